@@ -1,0 +1,55 @@
+"""One robot turn as other programs see it (contracts §2)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from sortbot.reasoning.intention import Intention
+
+Act = Literal["ask", "mismatch", "confirm", "execute", "inform", "fail", "greet"]
+SLOT_NAMES = (
+    "location",
+    "interrogative",
+    "Obj_qty",
+    "Obj_name",
+    "Obj_location",
+    "Obj_color",
+    "Obj_size",
+    "Des_name",
+    "Des_location",
+)
+
+
+@dataclass(frozen=True)
+class Explanation:
+    """Why the robot said what it said (for ``sortbot chat --explain``)."""
+
+    case_id: str | None = None
+    similarity: float | None = None
+    topic: str | None = None
+    filled: tuple[tuple[str, str], ...] = ()
+    map_match: float | None = None
+    missing: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Reply:
+    """A robot turn: text for the person, and the machine-readable act."""
+
+    text: str
+    act: Act
+    slots: tuple[str, ...] = ()
+    intention: Intention | None = None
+    answer: dict[str, Any] | None = None
+    explanation: Explanation = field(default_factory=Explanation, compare=False)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "text": self.text,
+            "act": self.act,
+            "slots": list(self.slots),
+            "intention": self.intention.to_json() if self.intention else None,
+            "answer": self.answer,
+        }

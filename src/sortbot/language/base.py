@@ -1,0 +1,137 @@
+"""The one interface every language implements, and the language-neutral values it returns.
+
+A :class:`Language` turns text into a :class:`Sentence` (tokens, POS, central word), scores
+word and sentence similarity (eqs. 3-4), and extracts a :class:`Parse`: what the utterance says
+about the paper's slots (Fig. 7), with every value in canonical form (English concept keys such
+as ``"red"``, ``"big"``, ``"left"``, and object names as the semantic map spells them), so the
+reasoning never sees language-specific words.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal, Protocol
+
+#: Universal POS tags used by both languages.
+Pos = Literal[
+    "NOUN", "VERB", "ADJ", "NUM", "DET", "PRON", "ADP", "ADV", "CONJ", "PART", "PUNCT", "INTJ", "X"
+]
+Interrogative = Literal["what", "how_many", "where"]
+#: A quantity: a positive number of objects, or every one that fits.
+Quantity = int | Literal["all"]
+#: Canonical spatial words (robot frame, contracts §1).
+Location = Literal["left", "right", "front", "back", "middle", "nearest", "farthest"]
+
+
+@dataclass(frozen=True)
+class Token:
+    """One word: surface text, lemma (lower-case base form) and universal POS tag."""
+
+    text: str
+    lemma: str
+    pos: Pos
+
+
+@dataclass(frozen=True)
+class Sentence:
+    """A tokenised sentence with its central word (the paper's Fig. 8 pipeline).
+
+    ``positions[i]`` is token i's position relative to the central word (eq. 4's ``pos``);
+    global qualifiers (politeness, fillers) are already removed from ``tokens``.
+    """
+
+    text: str
+    tokens: tuple[Token, ...]
+    central: int  # index into tokens, -1 when the sentence has no content word
+
+    @property
+    def positions(self) -> tuple[int, ...]:
+        anchor = max(self.central, 0)
+        return tuple(i - anchor for i in range(len(self.tokens)))
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """The words a scene gives meaning to, in canonical form (built from map + case base).
+
+    ``names``: the object names in the map (as the map spells them, canonicalised through the
+    bilingual lexicon, e.g. ``"苹果"`` -> ``"apple"``). ``containers``: the subset of names that
+    can be a destination. ``colors``: colours present in the map.
+    """
+
+    names: frozenset[str]
+    containers: frozenset[str]
+    colors: frozenset[str] = frozenset()
+
+
+@dataclass(frozen=True)
+class Mention:
+    """What an utterance says about one object or destination; ``None`` = not said.
+
+    ``name`` is a name of the :class:`Vocabulary` (or a category that covers several, see
+    ``names``); ``word`` is the user's own word for it, for replies ("the bin").
+    ``names`` lists every vocabulary name the word refers to: one for "apple", several for a
+    category like "fruit"; empty when the user named no object. ``unknown_name`` is a noun the
+    user used for the object that refers to nothing in the vocabulary ("the kiwis" on a table
+    without kiwis): the reasoning reports it instead of ignoring it.
+    """
+
+    name: str | None = None
+    names: frozenset[str] = frozenset()
+    word: str | None = None
+    color: str | None = None
+    size: Literal["big", "small"] | None = None
+    location: Location | None = None
+    unknown_name: str | None = None
+
+    @property
+    def empty(self) -> bool:
+        return not (self.name or self.color or self.size or self.location or self.unknown_name)
+
+
+@dataclass(frozen=True)
+class Parse:
+    """Everything one utterance says, language-neutral.
+
+    Topic cues (step 1 of retrieval): ``sort_cue`` is true when a sorting keyword occurs
+    (grab, take, put, move, want, 拿, 放, 抓, 要 ...), ``interrogative`` when a question word
+    does. ``obj`` / ``dest`` are the object and destination phrases; ``qty`` the object quantity
+    (Obj_qty); ``ask_location`` the place a question is about ("platform" or a container
+    mention). Dialogue acts: ``affirm`` (yes=True / no=False / neither=None), ``any_choice``
+    ("any", "whichever", 随便), ``correction`` ("no, the left one", "I said three", 不是...).
+    ``unknown`` are content words the layer could not interpret (for helpful replies).
+    """
+
+    sentence: Sentence
+    sort_cue: bool = False
+    interrogative: Interrogative | None = None
+    obj: Mention = field(default_factory=Mention)
+    qty: Quantity | None = None
+    dest: Mention = field(default_factory=Mention)
+    ask_location: Mention | None = None
+    affirm: bool | None = None
+    any_choice: bool = False
+    correction: bool = False
+    unknown: tuple[str, ...] = ()
+
+
+class Language(Protocol):
+    """One natural language: analysis, similarity, slot extraction and reply wording."""
+
+    code: str  # "en" or "zh"
+
+    def analyse(self, text: str) -> Sentence:
+        """Tokenise, POS-tag, drop global qualifiers, find the central word (Fig. 8)."""
+        ...
+
+    def word_similarity(self, a: Token, b: Token) -> float:
+        """Similarity of two words in [0, 1] from the lexical knowledge base."""
+        ...
+
+    def sentence_similarity(self, s1: Sentence, s2: Sentence) -> float:
+        """Relative-position-offset sentence similarity of eqs. 3-4, in [0, 1]."""
+        ...
+
+    def parse(self, text: str, vocab: Vocabulary) -> Parse:
+        """Extract the slots of an utterance against the scene's vocabulary."""
+        ...

@@ -1,0 +1,107 @@
+"""The bilingual concept lexicon (``data/lexicon/concepts.json``).
+
+It ties words of both languages to canonical concept keys: colours, sizes, places, object names
+and categories. It is data, not code: a new fruit or colour is a line in the file.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from sortbot import data_dir
+from sortbot.language.errors import LanguageError
+
+KINDS = ("colors", "sizes", "locations", "names")
+
+
+@dataclass(frozen=True)
+class Concept:
+    key: str
+    kind: str  # one of KINDS or "categories"
+    words: Mapping[str, tuple[str, ...]]  # language code -> words (first = preferred)
+    members: frozenset[str] = frozenset()  # categories only; "*" = every name
+
+    def word(self, lang: str) -> str:
+        """The word replies use for this concept in ``lang`` (falls back to the key)."""
+        words = self.words.get(lang, ())
+        return words[0] if words else self.key
+
+
+class Lexicon:
+    """Lookup from a word (either language) to concepts, and back."""
+
+    def __init__(self, raw: Mapping[str, Any], source: str = "<lexicon>") -> None:
+        self._concepts: dict[tuple[str, str], Concept] = {}
+        self._index: dict[tuple[str, str], list[Concept]] = {}
+        for kind in (*KINDS, "categories"):
+            table = raw.get(kind, {})
+            if not isinstance(table, Mapping):
+                raise LanguageError(f"{source}: '{kind}' must be an object")
+            for key, entry in table.items():
+                if key.startswith("_"):
+                    continue
+                concept = _concept(kind, key, entry, source)
+                self._concepts[(kind, key)] = concept
+                for lang, words in concept.words.items():
+                    for w in dict.fromkeys((key, *words) if lang == "en" else words):
+                        self._index.setdefault((lang, w.lower()), []).append(concept)
+
+    @classmethod
+    def load(cls, path: Path | None = None) -> Lexicon:
+        p = path or data_dir() / "lexicon" / "concepts.json"
+        try:
+            raw = json.loads(p.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise LanguageError(f"{p}: lexicon file is missing") from None
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+            raise LanguageError(f"{p}: cannot read lexicon ({err})") from None
+        if not isinstance(raw, Mapping):
+            raise LanguageError(f"{p}: lexicon must be a JSON object")
+        return cls(raw, source=str(p))
+
+    def lookup(self, word: str, lang: str, kind: str | None = None) -> tuple[Concept, ...]:
+        """Concepts a word can mean in ``lang`` (optionally of one kind)."""
+        found = self._index.get((lang, word.lower()), [])
+        return tuple(c for c in found if kind is None or c.kind == kind)
+
+    def concept(self, kind: str, key: str) -> Concept | None:
+        return self._concepts.get((kind, key))
+
+    def concepts(self, kind: str) -> tuple[Concept, ...]:
+        return tuple(c for (k, _), c in self._concepts.items() if k == kind)
+
+    def canonical(self, value: str, kind: str) -> str:
+        """Canonical key for a map attribute value in either language (``红色`` -> ``red``).
+
+        Values the lexicon does not know are returned lower-cased: a map may use any noun.
+        """
+        v = value.strip().lower()
+        for lang in ("en", "zh"):
+            hits = self.lookup(v, lang, kind)
+            if hits:
+                return hits[0].key
+        return v
+
+    def word(self, kind: str, key: str, lang: str) -> str:
+        """The word for a canonical key in a language (the key itself when unknown)."""
+        concept = self.concept(kind, key)
+        return concept.word(lang) if concept else key
+
+
+def _concept(kind: str, key: str, entry: Any, source: str) -> Concept:
+    if not isinstance(entry, Mapping):
+        raise LanguageError(f"{source}: {kind}.{key} must be an object")
+    words: dict[str, tuple[str, ...]] = {}
+    for lang in ("en", "zh"):
+        ws = entry.get(lang, [])
+        if not isinstance(ws, list) or not all(isinstance(w, str) and w for w in ws):
+            raise LanguageError(f"{source}: {kind}.{key}.{lang} must be a list of words")
+        words[lang] = tuple(ws)
+    members = entry.get("members", [])
+    if not isinstance(members, list):
+        raise LanguageError(f"{source}: {kind}.{key}.members must be a list")
+    return Concept(key=key, kind=kind, words=words, members=frozenset(members))

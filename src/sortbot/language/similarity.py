@@ -1,0 +1,62 @@
+"""Relative-position-offset sentence similarity (the paper's eqs. 3-4, Fig. 8).
+
+Language-neutral: a language supplies the analysed sentences (tokens and positions relative to
+the central word) and a word-similarity function over its lexical knowledge base.
+
+Eq. 3 sums ``Sim(W1i, W2j) * Wpos`` over word pairs and divides by ``Max(m, n)``. Summed over
+*all* pairs the value is unbounded (a sentence of ten "apple"s would beat an exact match), so,
+as the usual reading of the formula does, each word contributes its best-aligned partner: for
+word ``i`` of S1, ``max_j Sim(W1i, W2j) * Wpos(i, j)``. The score is made symmetric by averaging
+both directions, which keeps it in [0, 1] with 1 for identical sentences.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from sortbot.language.base import Sentence, Token
+
+WordSim = Callable[[Token, Token], float]
+
+
+def position_weight(pos1: int, pos2: int, length: int) -> float:
+    """Eq. 4: ``Wpos = 1 - |pos(W1) - pos(W2)| / Max(m, n)``, floored at 0."""
+    if length <= 0:
+        return 0.0
+    return max(0.0, 1.0 - abs(pos1 - pos2) / length)
+
+
+def _directed(s1: Sentence, s2: Sentence, word_sim: WordSim, length: int) -> float:
+    total = 0.0
+    p1, p2 = s1.positions, s2.positions
+    for i, w1 in enumerate(s1.tokens):
+        best = 0.0
+        for j, w2 in enumerate(s2.tokens):
+            sim = word_sim(w1, w2)
+            if sim <= best:
+                continue
+            score = sim * position_weight(p1[i], p2[j], length)  # eq. 3 term
+            best = max(best, score)
+        total += best
+    return total / length  # eq. 3 normalisation by Max(m, n)
+
+
+def sentence_similarity(s1: Sentence, s2: Sentence, word_sim: WordSim) -> float:
+    """Eqs. 3-4 similarity of two analysed sentences, in [0, 1].
+
+    >>> from sortbot.language.base import Sentence, Token
+    >>> t = lambda w: Token(w, w, "NOUN")
+    >>> a = Sentence("red apple", (t("red"), t("apple")), 1)
+    >>> exact = lambda x, y: 1.0 if x.lemma == y.lemma else 0.0
+    >>> sentence_similarity(a, a, exact)
+    1.0
+    >>> b = Sentence("green apple", (t("green"), t("apple")), 1)
+    >>> sentence_similarity(a, b, exact)
+    0.5
+    """
+    length = max(len(s1.tokens), len(s2.tokens))
+    if length == 0:
+        return 0.0
+    forward = _directed(s1, s2, word_sim, length)
+    backward = _directed(s2, s1, word_sim, length)
+    return min(1.0, (forward + backward) / 2.0)

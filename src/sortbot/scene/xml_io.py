@@ -1,0 +1,171 @@
+"""Read and write the semantic-map XML of contracts §1, safely and stably.
+
+Reading refuses DTDs, entities and external references (no billion laughs, no XXE), caps the
+file size, and reports a bad file in one message that names the element, the attribute and the
+problem. Writing is deterministic, so a map read and written back is byte-identical.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import defusedxml.ElementTree as SafeET
+from defusedxml import DefusedXmlException
+
+from sortbot.scene.errors import SceneError
+from sortbot.scene.model import SceneObject, SemanticMap
+
+#: Largest semantic-map file we read (a map of thousands of objects is far below it).
+MAX_MAP_BYTES = 4 * 1024 * 1024
+
+_REQUIRED = ("id", "name", "color", "shape", "x", "y", "z", "size")
+_FLOATS = ("x", "y", "z", "size")
+
+
+def parse_map(text: str | bytes, source: str = "<map>") -> SemanticMap:
+    """Parse semantic-map XML text.
+
+    >>> m = parse_map('<semantic_map><object id="1" name="apple" color="red" shape="sphere" '
+    ...               'x="0.4" y="0.05" z="0.7" size="0.09"/></semantic_map>')
+    >>> m.objects[0].name, m.objects[0].size
+    ('apple', 0.09)
+    """
+    raw = text.encode("utf-8") if isinstance(text, str) else text
+    if len(raw) > MAX_MAP_BYTES:
+        raise SceneError(f"{source}: file is larger than {MAX_MAP_BYTES} bytes")
+    try:
+        root = SafeET.fromstring(raw, forbid_dtd=True, forbid_entities=True, forbid_external=True)
+    except DefusedXmlException as err:
+        raise SceneError(f"{source}: refused XML construct ({type(err).__name__})") from err
+    except ET.ParseError as err:
+        raise SceneError(f"{source}: not well-formed XML ({err})") from err
+    except (ValueError, UnicodeDecodeError) as err:
+        raise SceneError(f"{source}: cannot decode XML ({err})") from err
+    if root.tag != "semantic_map":
+        raise SceneError(f"{source}: root element is <{root.tag}>, expected <semantic_map>")
+    frame = root.get("frame", "robot").strip() or "robot"
+    objects: list[SceneObject] = []
+    seen: set[int] = set()
+    for index, elem in enumerate(root.findall("object"), start=1):
+        obj = _parse_object(elem, index, source)
+        if obj.id in seen:
+            raise SceneError(f"{source}: <object> #{index}: attribute 'id' = {obj.id} is not unique")
+        seen.add(obj.id)
+        objects.append(obj)
+    return SemanticMap(objects=tuple(objects), frame=frame)
+
+
+def _parse_object(elem: ET.Element, index: int, source: str) -> SceneObject:
+    where = f"{source}: <object> #{index}"
+    for attr in _REQUIRED:
+        if attr not in elem.attrib:
+            raise SceneError(f"{where}: attribute '{attr}' is missing")
+    raw_id = elem.attrib["id"].strip()
+    if not raw_id.isdigit() or int(raw_id) <= 0:
+        raise SceneError(f"{where}: attribute 'id' = {raw_id!r} is not a positive integer")
+    values: dict[str, float] = {}
+    for attr in _FLOATS:
+        raw = elem.attrib[attr].strip()
+        try:
+            value = float(raw)
+        except ValueError:
+            raise SceneError(f"{where}: attribute '{attr}' = {raw!r} is not a number") from None
+        if not math.isfinite(value):
+            raise SceneError(f"{where}: attribute '{attr}' = {raw!r} is not a finite number")
+        values[attr] = value
+    if values["size"] < 0:
+        raise SceneError(f"{where}: attribute 'size' = {values['size']} is negative")
+    words: dict[str, str] = {}
+    for attr in ("name", "color", "shape"):
+        word = elem.attrib[attr].strip().lower()
+        if not word:
+            raise SceneError(f"{where}: attribute '{attr}' is empty")
+        words[attr] = word
+    extra = {k: v for k, v in elem.attrib.items() if k not in _REQUIRED}
+    return SceneObject(
+        id=int(raw_id),
+        name=words["name"],
+        color=words["color"],
+        shape=words["shape"],
+        x=values["x"],
+        y=values["y"],
+        z=values["z"],
+        size=values["size"],
+        extra=extra,
+    )
+
+
+def read_map(path: str | os.PathLike[str]) -> SemanticMap:
+    """Read a semantic-map file; every problem is a :class:`SceneError` naming the file."""
+    p = Path(path)
+    try:
+        size = p.stat().st_size
+        if size > MAX_MAP_BYTES:
+            raise SceneError(f"{p}: file is larger than {MAX_MAP_BYTES} bytes")
+        data = p.read_bytes()
+    except FileNotFoundError:
+        raise SceneError(f"{p}: no such file") from None
+    except IsADirectoryError:
+        raise SceneError(f"{p}: is a directory, not a map file") from None
+    except OSError as err:
+        raise SceneError(f"{p}: cannot read ({err.strerror})") from None
+    return parse_map(data, source=str(p))
+
+
+def _number(value: float) -> str:
+    # Shortest text that reads back as the same float: round trips are exact.
+    text = repr(float(value))
+    return "0.0" if text == "-0.0" else text
+
+
+def format_map(smap: SemanticMap) -> str:
+    """The XML text of a map, deterministic (objects in map order, fixed attribute order)."""
+    lines = ['<?xml version="1.0" encoding="utf-8"?>', f'<semantic_map frame="{_esc(smap.frame)}">']
+    for obj in smap.objects:
+        attrs = [
+            f'id="{obj.id}"',
+            f'name="{_esc(obj.name)}"',
+            f'color="{_esc(obj.color)}"',
+            f'shape="{_esc(obj.shape)}"',
+            *(f'{a}="{_number(getattr(obj, a))}"' for a in _FLOATS),
+            *(f'{k}="{_esc(v)}"' for k, v in sorted(obj.extra.items())),
+        ]
+        lines.append("  <object " + " ".join(attrs) + "/>")
+    lines.append("</semantic_map>")
+    return "\n".join(lines) + "\n"
+
+
+def _esc(text: str) -> str:
+    return (
+        text.replace("&", "&amp;")
+        .replace("<", "&lt;")
+        .replace(">", "&gt;")
+        .replace('"', "&quot;")
+        .replace("\n", "&#10;")
+        .replace("\t", "&#9;")
+        .replace("\r", "&#13;")
+    )
+
+
+def write_map(smap: SemanticMap, path: str | os.PathLike[str]) -> None:
+    """Write a map atomically: the file is either the old one or the complete new one."""
+    write_text_atomic(Path(path), format_map(smap))
+
+
+def write_text_atomic(path: Path, text: str) -> None:
+    """Write text to ``path`` through a temporary file in the same folder and a rename."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
