@@ -1,0 +1,90 @@
+"""``sortbot chat --scene FILE.xml [--lang en|zh]``: talk to the robot in the terminal.
+
+Reads one user line per line, from the keyboard or from piped input (end of input ends the
+conversation); ``--explain`` shows the reasoning behind each turn.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import TextIO
+
+from sortbot.dialogue.errors import DialogueError
+from sortbot.dialogue.reply import Reply
+from sortbot.dialogue.session import Session
+from sortbot.language.errors import LanguageError
+from sortbot.language.registry import LANGUAGES, load_language
+from sortbot.reasoning.cases import default_learned_path
+from sortbot.reasoning.errors import CaseBaseError
+from sortbot.reasoning.learning import CaseBase
+from sortbot.scene.errors import SceneError
+from sortbot.scene.xml_io import read_map
+
+
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("chat", help="talk to the robot about a scene")
+    p.add_argument("--scene", required=True, type=Path, help="semantic map XML (contracts §1)")
+    p.add_argument("--lang", default="en", choices=sorted(LANGUAGES), help="dialogue language")
+    p.add_argument("--explain", action="store_true", help="show the reasoning behind each turn")
+    p.add_argument("--json", action="store_true", help="print each reply as contracts §2 JSON too")
+    learn = p.add_mutually_exclusive_group()
+    learn.add_argument("--learned", type=Path, help="learned-cases file (default: per user)")
+    learn.add_argument("--no-learn", action="store_true", help="keep learned cases in memory only")
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        scene = read_map(args.scene)
+        language = load_language(args.lang)
+        learned = None if args.no_learn else (args.learned or default_learned_path(args.lang))
+        cases = CaseBase.load(language, learned_path=learned)
+        session = Session(scene, language, cases)
+    except (SceneError, LanguageError, CaseBaseError, DialogueError) as err:
+        print(f"sortbot chat: {err}", file=sys.stderr)
+        return 2
+    if hasattr(sys.stdin, "reconfigure"):
+        sys.stdin.reconfigure(errors="replace")  # a bad byte must not end the conversation
+    return converse(session, sys.stdin, sys.stdout, explain=args.explain, as_json=args.json)
+
+
+def show(reply: Reply, out: TextIO, explain: bool, as_json: bool) -> None:
+    print(f"Robot: {reply.text}", file=out)
+    if as_json:
+        print(json.dumps(reply.to_json(), ensure_ascii=False), file=out)
+    if explain:
+        e = reply.explanation
+        lines = [f"  act={reply.act} slots={list(reply.slots)}"]
+        if e.case_id:
+            lines.append(f"  case={e.case_id} similarity={e.similarity}")
+        if e.filled:
+            lines.append("  filled: " + ", ".join(f"{k}={v}" for k, v in e.filled))
+        if e.map_match is not None:
+            lines.append(f"  map_match={e.map_match:g}")
+        if e.missing:
+            lines.append("  missing nodes: " + ", ".join(e.missing))
+        lines += [f"  note: {n}" for n in e.notes]
+        print("\n".join(lines), file=out)
+    out.flush()
+
+
+def converse(
+    session: Session, inp: TextIO, out: TextIO, explain: bool = False, as_json: bool = False
+) -> int:
+    interactive = inp.isatty()
+    show(session.greet(), out, explain, as_json)
+    while True:
+        if interactive:
+            print("You: ", end="", file=out, flush=True)
+        line = inp.readline()
+        if not line:
+            break
+        line = line.rstrip("\n")
+        if not interactive:
+            print(f"You: {line}", file=out)
+        if line.strip().lower() in {"quit", "exit", "bye", "再见", "退出"}:
+            break
+        show(session.step(line), out, explain, as_json)
+    return 0

@@ -1,0 +1,285 @@
+"""Words for the reasoning's outcomes: the guidance functions' questions, mismatch reports,
+answers and confirmations, in the session's language."""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Sequence
+
+from sortbot.dialogue.phrases import Phrasebook
+from sortbot.dialogue.wording import Phrase, Wording
+from sortbot.language.lexicon import Lexicon
+from sortbot.reasoning.belief import Belief, Thing
+from sortbot.reasoning.desire import Change, Desire, ObjectSpec
+from sortbot.reasoning.interaction import Outcome
+
+
+class Renderer:
+    def __init__(self, lang: str, book: Phrasebook, wording: Wording, lexicon: Lexicon) -> None:
+        self.lang = lang
+        self.book = book
+        self.w = wording
+        self.lexicon = lexicon
+
+    # -- noun phrases -------------------------------------------------------------------------
+    def spec_phrase(self, spec: ObjectSpec, count: int | str | None, definite: bool = False) -> str:
+        name = spec.name if spec.name and spec.name in self._known_names(spec) else spec.name
+        if spec.names and len(spec.names) > 1 and spec.word:
+            name = spec.word
+        return self.w.np(Phrase(name, spec.color, spec.size, spec.location), count, definite)
+
+    @staticmethod
+    def _known_names(spec: ObjectSpec) -> frozenset[str]:
+        return spec.names | ({spec.name} if spec.name else set())
+
+    def things(self, things: Sequence[Thing]) -> str:
+        """``a big red apple, two small red apples, and two small green apples``."""
+        groups: Counter[tuple[str, str | None, str | None]] = Counter(
+            (t.name, t.color, t.size_class) for t in things
+        )
+        order = sorted(
+            groups, key=lambda g: min(t.id for t in things if (t.name, t.color, t.size_class) == g)
+        )
+        parts = [self.w.np(Phrase(n, c, s), groups[(n, c, s)]) for n, c, s in order]
+        return self.w.join(parts, self.book.say("list_last"))
+
+    def be(self, count: int) -> str:
+        return "is" if count == 1 else "are"
+
+    def container(self, thing: Thing, belief: Belief, spec: ObjectSpec | None = None) -> str:
+        """``the right basket`` / ``右边的篮子``: a container by its place among the others."""
+        loc = spec.location if spec and spec.location else self.relative_location(thing, belief)
+        noun = self.lexicon.word("names", thing.name, self.lang)
+        if self.lang == "zh":
+            return (self.w.location(loc) + "的" if loc else "") + noun
+        return f"the {loc} {noun}" if loc else f"the {noun}"
+
+    @staticmethod
+    def relative_location(thing: Thing, belief: Belief) -> str | None:
+        """Left/right/middle of a container among the containers of its name."""
+        peers = sorted(
+            (c for c in belief.containers if c.name == thing.name), key=lambda c: -c.xyz[1]
+        )
+        if len(peers) < 2:
+            return None
+        if thing.id == peers[0].id:
+            return "left"
+        if thing.id == peers[-1].id:
+            return "right"
+        return "middle" if len(peers) == 3 else None
+
+    def container_options(self, containers: Sequence[Thing], belief: Belief) -> str:
+        names = [self.container(c, belief) for c in containers]
+        if self.lang == "zh":
+            return "还是".join(names) if len(names) <= 2 else "、".join(names)
+        if len(names) == 2:
+            return f"{names[0]} or {names[1]}"
+        return ", ".join(names[:-1]) + ", or " + names[-1] if len(names) > 2 else "".join(names)
+
+    def side(self, thing: Thing, belief: Belief) -> str:
+        """Where on the platform: ``front left`` etc., relative to the platform's objects."""
+        items = belief.on_platform() or belief.items
+        mid_x = sorted(t.xyz[0] for t in items)[len(items) // 2] if items else thing.xyz[0]
+        y = thing.xyz[1]
+        lr = "left" if y > 0.03 else "right" if y < -0.03 else "middle"
+        fb = (
+            "front"
+            if thing.xyz[0] < mid_x - 0.03
+            else "back"
+            if thing.xyz[0] > mid_x + 0.03
+            else ""
+        )
+        coords = f" (x {thing.xyz[0]:.2f} m, y {thing.xyz[1]:.2f} m)"
+        if self.lang == "zh":
+            words = {"left": "左", "right": "右", "middle": "中间", "front": "前", "back": "后"}
+            text = words[lr] + (words[fb] if fb else "") + ("方" if lr != "middle" or fb else "")
+            return text + coords.replace(" m", "米")
+        if lr == "middle" and not fb:
+            return "in the middle" + coords
+        return "at the " + " ".join(w for w in (fb, lr) if w and w != "middle") + coords
+
+    def value(self, slot: str, value: str) -> str:
+        kind = {
+            "Obj_color": "colors",
+            "Obj_size": "sizes",
+            "Obj_location": "locations",
+            "Des_location": "locations",
+            "Obj_name": "names",
+            "Des_name": "names",
+        }.get(slot)
+        if slot == "Obj_qty" and value.isdigit():
+            return self.w.np(Phrase(None), int(value)) if False else self._number(int(value))
+        if kind:
+            return self.lexicon.word(kind, value, self.lang)
+        return value
+
+    def _number(self, n: int) -> str:
+        number = getattr(self.w, "number", None)
+        return str(number(n)) if number else str(n)
+
+    def changes(self, changes: Sequence[Change]) -> str:
+        if not changes:
+            return ""
+        c = changes[-1]
+        text = self.book.say(
+            "changed", new=self.value(c.slot, c.new), old=self.value(c.slot, c.old)
+        )
+        return text + ("" if self.lang == "zh" else " ")
+
+    # -- outcomes -----------------------------------------------------------------------------
+    def outcome(self, o: Outcome, belief: Belief) -> str:
+        d = o.desire
+        say = self.book.say
+        them = say("them") if d.qty not in (1,) else say("it")
+        if o.key == "ask_qty":
+            return say("ask_qty", objects=self.spec_phrase(d.obj, None))
+        if o.key in ("ask_destination", "ask_object", "ask_question", "ask_subject", "ask_task"):
+            return say(o.key, them=them)
+        if o.key in ("ask_des_location", "ask_des_name"):
+            pool = o.fitting or belief.containers
+            noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
+            return say(o.key, container=noun, options=self.container_options(pool, belief))
+        if o.key == "mm_none" or o.key == "inform_where_none":
+            return self._none(d.obj, belief)
+        if o.key == "mm_few":
+            n = len(o.fitting)
+            return say(
+                "mm_few",
+                objects=self.spec_phrase(d.obj, None),
+                be=self.be(n),
+                available=self.things(o.fitting) if n else "0",
+            )
+        if o.key == "mm_many":
+            single = d.qty == 1
+            return say(
+                "mm_many",
+                be=self.be(len(o.fitting)),
+                available=self.things(o.fitting),
+                one=("one" if single else "ones")
+                if self.lang == "en"
+                else ("个" if single else "些"),
+            )
+        if o.key == "mm_location":
+            spec = ObjectSpec(name=d.obj.name, color=d.obj.color, size=d.obj.size)
+            loc = self.w.location(d.obj.location or "")
+            return say("mm_location", object=self.spec_phrase(spec, 1), location=loc)
+        if o.key == "mm_dest_none":
+            spec = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
+            word = spec.unknown_name or spec.word or spec.name or ""
+            word = self.lexicon.word("names", word, self.lang) if spec.name == word else word
+            return say(
+                "mm_dest_none",
+                word=word,
+                them=them,
+                options=self.container_options(belief.containers, belief),
+            )
+        if o.key == "mm_dest_location":
+            spec = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
+            pool = o.fitting or belief.containers
+            noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
+            return say(
+                "mm_dest_location",
+                container=noun,
+                location=self.w.location(spec.location or ""),
+                be=self.be(len(pool)),
+                options=self.container_options(pool, belief),
+            )
+        if o.key == "confirm":
+            assert o.destination is not None
+            return say(
+                "confirm",
+                objects=self.spec_phrase(d.obj, len(o.objects)),
+                them=them,
+                destination=self.container(o.destination, belief, d.dest),
+            )
+        if o.key == "inform_count":
+            return self._count(o, belief)
+        if o.key == "inform_list":
+            return self._listing(o, belief)
+        if o.key == "inform_where":
+            return self._where(o, belief)
+        return say(o.key)
+
+    def _place(self, o: Outcome, belief: Belief) -> str:
+        if o.container is not None:
+            return self.book.say("place_container", container=self.container(o.container, belief))
+        return self.book.say("place_platform")
+
+    def _none(self, spec: ObjectSpec, belief: Belief) -> str:
+        pool = belief.on_platform()
+        if spec.unknown_name:
+            return self.book.say(
+                "mm_unknown_name",
+                word=spec.unknown_name,
+                be=self.be(len(pool)),
+                alternatives=self.things(pool),
+            )
+        alternatives = tuple(
+            t for t in pool if spec.name is None or t.name in (spec.names or {spec.name})
+        )
+        if alternatives:
+            return self.book.say(
+                "mm_none_alternatives",
+                object=self.spec_phrase(spec, 1),
+                be=self.be(len(alternatives)),
+                alternatives=self.things(alternatives),
+            )
+        return self.book.say("mm_none", object=self.spec_phrase(spec, 1))
+
+    def _count(self, o: Outcome, belief: Belief) -> str:
+        spec = o.desire.obj
+        if not o.objects:
+            return self.book.say(
+                "inform_count_none",
+                objects=self.spec_phrase(
+                    ObjectSpec(name=spec.name or spec.word, color=spec.color, size=spec.size)
+                    if not spec.unknown_name
+                    else ObjectSpec(name=spec.unknown_name),
+                    None,
+                ),
+                place=self._place(o, belief),
+            )
+        counted = (
+            self.spec_phrase(replace_location(spec), len(o.objects))
+            if not spec.empty
+            else self.things(o.objects)
+        )
+        return self.book.say("inform_count", be=self.be(len(o.objects)), counted=counted)
+
+    def _listing(self, o: Outcome, belief: Belief) -> str:
+        if not o.objects:
+            return self.book.say("inform_empty", place=self._place(o, belief))
+        return self.book.say(
+            "inform_list",
+            be=self.be(len(o.objects)),
+            listing=self.things(o.objects),
+            place=self._place(o, belief),
+        )
+
+    def _where(self, o: Outcome, belief: Belief) -> str:
+        parts = []
+        for t in o.objects:
+            where = (
+                self.book.say(
+                    "where_container", container=self.container(belief.get(t.inside), belief)
+                )
+                if t.inside is not None
+                else self.book.say("where_platform", side=self.side(t, belief))
+            )
+            parts.append(where)
+        spec = o.desire.obj
+        obj = self.spec_phrase(replace_location(spec), len(o.objects), definite=True)
+        obj = obj[0].upper() + obj[1:] if self.lang == "en" else obj
+        return self.book.say(
+            "inform_where",
+            Object=obj,
+            is_=None,
+            **{"is": self.be(len(o.objects))},
+            where=self.w.join(parts, self.book.say("list_last")),
+        )
+
+
+def replace_location(spec: ObjectSpec) -> ObjectSpec:
+    return ObjectSpec(
+        name=spec.name, names=spec.names, word=spec.word, color=spec.color, size=spec.size
+    )

@@ -1,0 +1,338 @@
+"""A conversation with the robot: one utterance in, one :class:`Reply` out (Algorithm 1).
+
+The session holds the dialogue state (the pending desire, what was just asked, the intention
+awaiting confirmation) and nothing global: two sessions in one process never interfere.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from sortbot.dialogue.phrases import Phrasebook
+from sortbot.dialogue.render import Renderer
+from sortbot.dialogue.reply import Explanation, Reply
+from sortbot.dialogue.wording import wording_for
+from sortbot.language.base import Language, Parse, Vocabulary
+from sortbot.language.lexicon import Lexicon
+from sortbot.reasoning.belief import Belief, build_belief
+from sortbot.reasoning.cases import Step
+from sortbot.reasoning.desire import Change, Desire, replenish
+from sortbot.reasoning.intention import Intention, reuse_solution
+from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
+from sortbot.reasoning.learning import LEARN_THRESHOLD, CaseBase
+from sortbot.reasoning.retrieval import Retrieved
+from sortbot.scene.model import SemanticMap
+
+#: Longest utterance the session reads (longer input is cut, not refused).
+MAX_UTTERANCE = 2000
+_DEFAULT_SORT = (
+    Step("move", "object", 0.1),
+    Step("open", "object", 0.1),
+    Step("move", "object", 0.0),
+    Step("close", "object", 0.0),
+    Step("move", "object", 0.1),
+    Step("move", "destination", 0.1),
+    Step("open", "destination", 0.1),
+    Step("home", "home", 0.0),
+)
+
+
+@dataclass(frozen=True)
+class _Pending:
+    """A desire under discussion, with the case retrieval found for it."""
+
+    desire: Desire
+    retrieved: Retrieved | None
+
+
+class Session:
+    """One conversation about one scene."""
+
+    def __init__(
+        self,
+        scene: SemanticMap,
+        language: Language,
+        cases: CaseBase | None = None,
+        *,
+        lexicon: Lexicon | None = None,
+        phrasebook: Phrasebook | None = None,
+        learn: bool = True,
+    ) -> None:
+        self.language = language
+        self.lexicon = lexicon or Lexicon.load()
+        self.cases = cases or CaseBase.load(language)
+        self.learn = learn
+        book = phrasebook or Phrasebook.load(language.code)
+        self.render = Renderer(
+            language.code, book, wording_for(language.code, self.lexicon), self.lexicon
+        )
+        self.book = book
+        self._pending: _Pending | None = None  # the sorting (or asking) desire being discussed
+        self._asked: tuple[str, ...] = ()
+        self._confirming: tuple[Intention, Outcome] | None = None
+        self.update_scene(scene)
+
+    # -- scene ----------------------------------------------------------------------------------
+    def update_scene(self, scene: SemanticMap) -> None:
+        """Take a new semantic map (e.g. after the robot moved things)."""
+        self.scene = scene
+        containers = self.cases.container_names | self._lexicon_containers()
+        self.belief: Belief = build_belief(scene, self.lexicon, containers)
+        self.vocab = Vocabulary(
+            names=self.belief.names,
+            containers=frozenset(t.name for t in self.belief.containers),
+            colors=self.belief.colors,
+        )
+
+    def _lexicon_containers(self) -> frozenset[str]:
+        concept = self.lexicon.concept("categories", "container")
+        return concept.members if concept else frozenset()
+
+    # -- turns ----------------------------------------------------------------------------------
+    def greet(self) -> Reply:
+        return Reply(self.book.say("greet"), "greet")
+
+    def step(self, utterance: str) -> Reply:
+        """One user turn."""
+        text = "".join(
+            ch for ch in utterance[:MAX_UTTERANCE] if ch.isprintable() or ch == " "
+        ).strip()
+        if not text:
+            return self._repeat_or_greet()
+        parse = self.language.parse(text, self.vocab)
+        if self._confirming is not None:
+            return self._on_confirmation(parse)
+        return self._on_utterance(parse)
+
+    def _repeat_or_greet(self) -> Reply:
+        return Reply(self.book.say("ask_task"), "ask", ("interrogative", "Obj_name"))
+
+    # -- topic selection and retrieval (Section IV-A-2) -----------------------------------------
+    def _retrieve(
+        self, parse: Parse, topics: tuple[str, ...], state: dict[str, str]
+    ) -> Retrieved | None:
+        return self.cases.index.best(parse.sentence, state, topics)
+
+    def _on_utterance(self, parse: Parse) -> Reply:
+        pending = self._pending
+        if parse.interrogative is not None:
+            return self._ask_turn(parse)
+        if parse.sort_cue or (pending is not None and pending.desire.topic == "sort"):
+            return self._sort_turn(parse)
+        if pending is not None and pending.desire.topic == "ask":
+            return self._ask_turn(parse)
+        # No keyword: let the case base decide (step 1 falls back to every topic).
+        fresh = Desire()
+        state = replenish(fresh, parse, (), self.vocab.containers)[0].slot_values()
+        best = self._retrieve(parse, ("ask", "sort"), state)
+        if best is not None and best.case.topic == "sort" and _has_content(parse):
+            return self._sort_turn(parse, best)
+        if _has_content(parse):
+            return self._sort_turn(parse, best)
+        return self._not_understood(parse)
+
+    def _not_understood(self, parse: Parse) -> Reply:
+        if parse.unknown:
+            words = (
+                ", ".join(f"'{w}'" for w in parse.unknown[:3])
+                if self.language.code == "en"
+                else "、".join(f"“{w}”" for w in parse.unknown[:3])
+            )
+            text = self.book.say("not_understood", words=words)
+        elif parse.affirm is not None:
+            text = self.book.say("nothing_to_confirm")
+        else:
+            text = self.book.say("off_topic")
+        return Reply(
+            text,
+            "ask",
+            ("interrogative", "Obj_name"),
+            explanation=Explanation(notes=("no topic keyword, no slot, no similar case",)),
+        )
+
+    def _is_new_desire(self, parse: Parse, pending: Desire) -> bool:
+        """A fresh command rather than more detail for the pending one."""
+        if parse.correction or any(s.startswith("Obj_") for s in self._asked if s != "Obj_qty"):
+            return False
+        new, old = parse.obj, pending.obj
+        if new.name and old.name and new.name != old.name:
+            return True
+        if new.color and old.color and new.color != old.color:
+            return True
+        return bool(new.size and old.size and new.size != old.size)
+
+    def _sort_turn(self, parse: Parse, best: Retrieved | None = None) -> Reply:
+        pending = self._pending
+        changes: list[Change] = []
+        if (
+            pending is not None
+            and pending.desire.topic == "sort"
+            and not self._is_new_desire(parse, pending.desire)
+        ):
+            desire, changes = replenish(pending.desire, parse, self._asked, self.vocab.containers)
+            # A new value for a slot the robot just questioned is an answer, not a change of mind.
+            changes = [c for c in changes if c.slot not in self._asked]
+            retrieved = pending.retrieved
+        else:
+            desire, _ = replenish(Desire(topic="sort"), parse, (), self.vocab.containers)
+            retrieved = best or self._retrieve(parse, ("sort",), desire.slot_values())
+        if parse.any_choice:
+            desire = replace(desire, any_choice=True)
+        if not desire.slot_values():
+            self._pending = None
+            return self._not_understood(parse)
+        self._pending = _Pending(desire, retrieved)
+        outcome = assess_sort(self.belief, desire)
+        self._pending = _Pending(outcome.desire, retrieved)
+        return self._reply_for(outcome, changes, retrieved)
+
+    def _ask_turn(self, parse: Parse) -> Reply:
+        pending = self._pending
+        if parse.interrogative is None and pending is not None and pending.desire.topic == "ask":
+            desire, _ = replenish(pending.desire, parse, self._asked, self.vocab.containers)
+            retrieved = pending.retrieved
+        else:
+            desire, _ = replenish(Desire(topic="ask"), parse, (), self.vocab.containers)
+            retrieved = self._retrieve(parse, ("ask",), desire.slot_values())
+        outcome = assess_ask(self.belief, desire)
+        if outcome.kind == "inform":
+            self._retain(desire, retrieved, {"answer": [t.id for t in outcome.objects]})
+            if pending is not None and pending.desire.topic == "ask":
+                self._pending = None
+                self._asked = ()
+            return self._reply_for(outcome, [], retrieved, keep_asked=True)
+        self._pending = _Pending(desire, retrieved)
+        return self._reply_for(outcome, [], retrieved)
+
+    # -- confirmation ---------------------------------------------------------------------------
+    def _on_confirmation(self, parse: Parse) -> Reply:
+        assert self._confirming is not None
+        intention, outcome = self._confirming
+        new_info = _has_content(parse) or parse.qty is not None
+        if parse.affirm is True and not new_info:
+            self._confirming = None
+            pending = self._pending
+            if pending is not None:
+                self._retain(
+                    pending.desire,
+                    pending.retrieved,
+                    {"objects": list(intention.objects), "to": intention.to},
+                )
+            self._pending = None
+            self._asked = ()
+            return Reply(
+                self.book.say("execute"),
+                "execute",
+                (),
+                intention,
+                explanation=Explanation(notes=("confirmed",)),
+            )
+        if parse.interrogative is not None and not parse.sort_cue:
+            answer = self._ask_turn(parse)
+            return answer
+        self._confirming = None
+        if new_info:
+            self._asked = ()  # a change at confirmation is reported back
+            return self._sort_turn(parse)
+        if parse.affirm is False:
+            slots = _rejection_slots(outcome)
+            self._asked = slots
+            return Reply(self.book.say("rejected"), "ask", slots)
+        self._confirming = (intention, outcome)
+        return Reply(self.render.outcome(outcome, self.belief), "confirm", (), intention)
+
+    # -- replies --------------------------------------------------------------------------------
+    def _reply_for(
+        self,
+        outcome: Outcome,
+        changes: list[Change],
+        retrieved: Retrieved | None,
+        keep_asked: bool = False,
+    ) -> Reply:
+        text = self.render.changes(changes) + self.render.outcome(outcome, self.belief)
+        explanation = Explanation(
+            case_id=retrieved.case.id if retrieved else None,
+            similarity=round(retrieved.similarity, 3) if retrieved else None,
+            topic=outcome.desire.topic,
+            filled=tuple(sorted(outcome.desire.slot_values().items())),
+            map_match=outcome.map_match,
+            missing=outcome.missing,
+        )
+        if outcome.kind == "inform":
+            if not keep_asked:
+                self._asked = ()
+            answer = (
+                {"count": outcome.count}
+                if outcome.key == "inform_count"
+                else {"objects": [t.id for t in outcome.objects]}
+            )
+            return Reply(text, "inform", (), None, answer, explanation)
+        if outcome.kind == "complete":
+            intention = self._intention(outcome)
+            self._confirming = (intention, outcome)
+            self._asked = ()
+            return Reply(text, "confirm", (), intention, None, explanation)
+        self._asked = outcome.slots
+        act = "ask" if outcome.kind == "ask" else "mismatch"
+        return Reply(text, act, outcome.slots, None, None, explanation)  # type: ignore[arg-type]
+
+    def _intention(self, outcome: Outcome) -> Intention:
+        assert outcome.destination is not None
+        case = self.cases.index.reuse(outcome.desire.slot_values(), "sort")
+        steps = case.solution if case is not None else _DEFAULT_SORT
+        template = tuple((s.op, s.at, s.dz) for s in steps if s.op != "answer") or tuple(
+            (s.op, s.at, s.dz) for s in _DEFAULT_SORT
+        )
+        return reuse_solution(
+            template,
+            tuple((t.id, t.xyz) for t in outcome.objects),
+            (outcome.destination.id, outcome.destination.xyz),
+            self.cases.home,
+        )
+
+    # -- case learning --------------------------------------------------------------------------
+    def _retain(
+        self, desire: Desire, retrieved: Retrieved | None, final: dict[str, object]
+    ) -> None:
+        if not self.learn or not desire.text:
+            return
+        if retrieved is not None and retrieved.similarity >= LEARN_THRESHOLD:
+            return
+        topic = desire.topic or "sort"
+        template = self.cases.index.reuse(desire.slot_values(), topic)
+        solution = template.solution if template is not None else _DEFAULT_SORT
+        self.cases.retain(topic, desire.text, desire.slot_values(), solution, final)
+
+
+_ALL_SORT_SLOTS = (
+    "Obj_qty",
+    "Obj_name",
+    "Obj_color",
+    "Obj_size",
+    "Obj_location",
+    "Des_name",
+    "Des_location",
+)
+
+
+def _rejection_slots(outcome: Outcome) -> tuple[str, ...]:
+    """After a "no": ask about what the robot inferred first, then everything else."""
+    d = outcome.desire
+    inferred = []
+    if d.any_choice or d.obj.location is None and len(outcome.fitting) > len(outcome.objects):
+        inferred.append("Obj_location")
+    if d.dest.location is None:
+        inferred.append("Des_location")
+    rest = [s for s in _ALL_SORT_SLOTS if s not in inferred]
+    return (*inferred, *rest)
+
+
+def _has_content(parse: Parse) -> bool:
+    return not (parse.obj.empty and parse.dest.empty) or parse.qty is not None
+
+
+def load_session(scene_path: Path, language: Language, **kwargs: object) -> Session:
+    from sortbot.scene.xml_io import read_map
+
+    return Session(read_map(scene_path), language, **kwargs)  # type: ignore[arg-type]

@@ -1,0 +1,133 @@
+"""How each language words noun phrases: counts, articles, plurals, measure words, places."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+from sortbot.language.lexicon import Lexicon
+
+_EN_NUMBERS = (
+    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
+    "fifteen sixteen seventeen eighteen nineteen twenty"
+).split()
+_EN_PLURAL_O = {"tomato", "potato", "mango", "echo", "hero"}
+_EN_LOCATION = {
+    "left": "on the left",
+    "right": "on the right",
+    "front": "at the front",
+    "back": "at the back",
+    "middle": "in the middle",
+    "nearest": "nearest to me",
+    "farthest": "farthest from me",
+}
+_ZH_DIGITS = "零一二三四五六七八九"
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """What a noun phrase describes: ``count`` things (None = unspecified, "all")."""
+
+    name: str | None
+    color: str | None = None
+    size: str | None = None
+    location: str | None = None
+
+
+class Wording(Protocol):
+    def np(self, p: Phrase, count: int | str | None, definite: bool = False) -> str: ...
+
+    def location(self, key: str) -> str: ...
+
+    def join(self, parts: Sequence[str], last: str) -> str: ...
+
+
+class EnglishWording:
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lexicon = lexicon
+
+    def number(self, n: int) -> str:
+        return _EN_NUMBERS[n] if 0 <= n < len(_EN_NUMBERS) else str(n)
+
+    def plural(self, noun: str) -> str:
+        if noun.endswith("y") and len(noun) > 1 and noun[-2] not in "aeiou":
+            return noun[:-1] + "ies"
+        if noun.endswith(("s", "x", "z", "ch", "sh")) or noun in _EN_PLURAL_O:
+            return noun + "es"
+        return noun + "s"
+
+    def np(self, p: Phrase, count: int | str | None, definite: bool = False) -> str:
+        """``two small green apples``, ``a big red apple``, ``all the red apples``."""
+        words = [
+            self.lexicon.word("sizes", p.size, "en") if p.size else "",
+            self.lexicon.word("colors", p.color, "en") if p.color else "",
+        ]
+        noun = self.lexicon.word("names", p.name, "en") if p.name else "object"
+        many = count == "all" or count is None or (isinstance(count, int) and count != 1)
+        head = " ".join(w for w in (*words, self.plural(noun) if many else noun) if w)
+        if p.location:
+            head += " " + self.location(p.location)
+        if count == "all":
+            return f"all the {head}"
+        if count is None:
+            return f"the {head}" if definite else head
+        if count == 1:
+            if definite:
+                return f"the {head}"
+            return ("an " if head[0] in "aeiou" else "a ") + head
+        return f"{'the ' if definite else ''}{self.number(int(count))} {head}"
+
+    def location(self, key: str) -> str:
+        return _EN_LOCATION.get(key, key)
+
+    def join(self, parts: Sequence[str], last: str) -> str:
+        if len(parts) <= 1:
+            return "".join(parts)
+        if len(parts) == 2:
+            return f"{parts[0]} and {parts[1]}"
+        return ", ".join(parts[:-1]) + last + parts[-1]
+
+
+class ChineseWording:
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lexicon = lexicon
+
+    def number(self, n: int) -> str:
+        if n == 2:
+            return "两"
+        if 0 <= n < 10:
+            return _ZH_DIGITS[n]
+        if 10 <= n < 20:
+            return "十" + (_ZH_DIGITS[n - 10] if n > 10 else "")
+        if 20 <= n < 100:
+            return _ZH_DIGITS[n // 10] + "十" + (_ZH_DIGITS[n % 10] if n % 10 else "")
+        return str(n)
+
+    def np(self, p: Phrase, count: int | str | None, definite: bool = False) -> str:
+        """``两个小绿苹果``, ``一个大红苹果``, ``所有的红苹果``."""
+        size = self.lexicon.word("sizes", p.size, "zh") if p.size else ""
+        color = self.lexicon.word("colors", p.color, "zh") if p.color else ""
+        if len(color) > 1 and color.endswith("色"):
+            color = color[:-1]
+        noun = self.lexicon.word("names", p.name, "zh") if p.name else "东西"
+        head = size.rstrip("的") + color + noun
+        if p.location:
+            head = self.location(p.location) + "的" + head
+        if count == "all":
+            return "所有的" + head
+        if count is None:
+            return ("那些" if definite else "") + head
+        return ("那" if definite and count != 1 else "") + self.number(int(count)) + "个" + head
+
+    def location(self, key: str) -> str:
+        return self.lexicon.word("locations", key, "zh")
+
+    def join(self, parts: Sequence[str], last: str) -> str:
+        if len(parts) <= 1:
+            return "".join(parts)
+        return "、".join(parts[:-1]) + "和" + parts[-1]
+
+
+def wording_for(lang: str, lexicon: Lexicon) -> Wording:
+    return ChineseWording(lexicon) if lang == "zh" else EnglishWording(lexicon)

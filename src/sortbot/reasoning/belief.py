@@ -1,0 +1,175 @@
+"""The robot's belief about the scene: the semantic map in canonical terms.
+
+Names and colours are canonicalised through the bilingual lexicon (``苹果`` -> ``apple``), big/small
+is derived per name (contracts §1: relative among objects of the same name), containers are the
+names the case base (or the lexicon's container category) knows as destinations, and each object
+knows the container it lies in, if any.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Literal
+
+from sortbot.language.base import Location
+from sortbot.language.lexicon import Lexicon
+from sortbot.scene.model import SemanticMap
+
+SizeClass = Literal["big", "small"]
+#: Two sizes of one name count as different classes when the larger exceeds the smaller by this.
+SIZE_GAP = 1.15
+
+
+@dataclass(frozen=True)
+class Thing:
+    """One object of the belief."""
+
+    id: int
+    name: str
+    color: str
+    size_class: SizeClass | None
+    xyz: tuple[float, float, float]
+    size: float
+    container: bool
+    inside: int | None  # id of the container it lies in
+
+    @property
+    def distance(self) -> float:
+        return math.hypot(self.xyz[0], self.xyz[1])
+
+
+@dataclass(frozen=True)
+class Belief:
+    things: tuple[Thing, ...]
+
+    def get(self, thing_id: int) -> Thing:
+        for t in self.things:
+            if t.id == thing_id:
+                return t
+        raise KeyError(thing_id)
+
+    @property
+    def containers(self) -> tuple[Thing, ...]:
+        return tuple(t for t in self.things if t.container)
+
+    @property
+    def items(self) -> tuple[Thing, ...]:
+        return tuple(t for t in self.things if not t.container)
+
+    @property
+    def names(self) -> frozenset[str]:
+        return frozenset(t.name for t in self.things)
+
+    @property
+    def colors(self) -> frozenset[str]:
+        return frozenset(t.color for t in self.things)
+
+    def on_platform(self) -> tuple[Thing, ...]:
+        return tuple(t for t in self.items if t.inside is None)
+
+    def inside(self, container_id: int) -> tuple[Thing, ...]:
+        return tuple(t for t in self.items if t.inside == container_id)
+
+
+def size_classes(sizes: dict[int, float]) -> dict[int, SizeClass | None]:
+    """Split one name's objects into big and small at the largest relative gap.
+
+    >>> size_classes({1: 0.09, 2: 0.065, 3: 0.066})
+    {1: 'big', 2: 'small', 3: 'small'}
+    >>> size_classes({1: 0.07})
+    {1: None}
+    """
+    if len(sizes) < 2:
+        return {i: None for i in sizes}
+    ordered = sorted(sizes.items(), key=lambda kv: kv[1])
+    best_ratio, cut = 1.0, 0
+    for k in range(1, len(ordered)):
+        low = max(ordered[k - 1][1], 1e-6)
+        ratio = ordered[k][1] / low
+        if ratio > best_ratio:
+            best_ratio, cut = ratio, k
+    if best_ratio < SIZE_GAP:
+        return {i: None for i in sizes}
+    ranked = {i: ("big" if rank >= cut else "small") for rank, (i, _) in enumerate(ordered)}
+    return {i: ranked[i] for i in sorted(ranked)}
+
+
+def build_belief(smap: SemanticMap, lexicon: Lexicon, container_names: Iterable[str]) -> Belief:
+    """Canonicalise a semantic map into a :class:`Belief`."""
+    known_containers = set(container_names)
+    names = {o.id: lexicon.canonical(o.name, "names") for o in smap}
+    colors = {o.id: lexicon.canonical(o.color, "colors") for o in smap}
+    by_name: dict[str, dict[int, float]] = {}
+    for o in smap:
+        by_name.setdefault(names[o.id], {})[o.id] = o.size
+    classes: dict[int, SizeClass | None] = {}
+    for group in by_name.values():
+        classes.update(size_classes(group))
+    containers = [o for o in smap if names[o.id] in known_containers]
+    things = []
+    for o in smap:
+        is_container = names[o.id] in known_containers
+        inside = None
+        if not is_container:
+            for c in containers:
+                if math.hypot(o.x - c.x, o.y - c.y) < c.size / 2:
+                    inside = c.id
+                    break
+        things.append(
+            Thing(
+                id=o.id,
+                name=names[o.id],
+                color=colors[o.id],
+                size_class=classes[o.id],
+                xyz=o.xyz,
+                size=o.size,
+                container=is_container,
+                inside=inside,
+            )
+        )
+    return Belief(tuple(things))
+
+
+def select_by_location(
+    candidates: tuple[Thing, ...], location: Location, count: int
+) -> tuple[Thing, ...]:
+    """The ``count`` candidates a spatial word picks out (contracts §1 robot frame).
+
+    Left/right/front/back/nearest/farthest rank the candidates (left = larger y, front = smaller
+    x, nearest = closest to the arm's base); "middle" needs an odd number of candidates and picks
+    the central ones by y. With a single candidate, left/right/front/back must hold absolutely
+    (left of the robot's x axis, etc.). Returns () when the word picks out nothing.
+    """
+    if not candidates or count <= 0 or count > len(candidates):
+        return ()
+    if len(candidates) == 1:
+        (t,) = candidates
+        x, y = t.xyz[0], t.xyz[1]
+        ok = {
+            "left": y > 0,
+            "right": y < 0,
+            "middle": True,
+            "nearest": True,
+            "farthest": True,
+            "front": True,
+            "back": True,
+        }[location]
+        return candidates if ok else ()
+    if location == "middle":
+        extra = len(candidates) - count
+        if extra <= 0 or extra % 2:
+            return ()
+        ordered = sorted(candidates, key=lambda t: -t.xyz[1])
+        return tuple(ordered[extra // 2 : extra // 2 + count])
+    keys = {
+        "left": lambda t: -t.xyz[1],
+        "right": lambda t: t.xyz[1],
+        "front": lambda t: t.xyz[0],
+        "back": lambda t: -t.xyz[0],
+        "nearest": lambda t: t.distance,
+        "farthest": lambda t: -t.distance,
+    }
+    ordered = sorted(candidates, key=keys[location])
+    return tuple(ordered[:count])

@@ -1,0 +1,156 @@
+"""The user's desire (the paper's BDI "desire"), replenished turn by turn from parses.
+
+A :class:`Desire` is the language-neutral content of what the user wants, slot by slot (Fig. 7).
+:func:`replenish` merges a new utterance into it: new values fill empty slots, and a value that
+differs from one already there replaces it (the paper leaves contradictions out; we take the
+latest word and report the change).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+from sortbot.language.base import Interrogative, Location, Mention, Parse, Quantity
+
+Topic = Literal["ask", "sort"]
+
+
+@dataclass(frozen=True)
+class ObjectSpec:
+    """The expected object (eq. 14's expobj): a name or category, colour, size, location."""
+
+    name: str | None = None
+    names: frozenset[str] = frozenset()
+    word: str | None = None
+    color: str | None = None
+    size: Literal["big", "small"] | None = None
+    location: Location | None = None
+    unknown_name: str | None = None
+
+    @property
+    def empty(self) -> bool:
+        return not (self.name or self.color or self.size or self.location or self.unknown_name)
+
+
+@dataclass(frozen=True)
+class Change:
+    """A slot value the latest utterance replaced (reported back to the user)."""
+
+    slot: str
+    old: str
+    new: str
+
+
+@dataclass(frozen=True)
+class Desire:
+    topic: Topic | None = None
+    interrogative: Interrogative | None = None
+    qty: Quantity | None = None
+    obj: ObjectSpec = field(default_factory=ObjectSpec)
+    dest: ObjectSpec = field(default_factory=ObjectSpec)
+    location: ObjectSpec | None = None  # the asking topic's place (None = the platform)
+    text: str = ""  # the utterance that started this desire
+    any_choice: bool = False  # the user let the robot choose among fitting objects
+    dest_id: int | None = None  # the container map matching resolved the destination to
+
+    def slot_values(self) -> dict[str, str]:
+        """The filled Fig. 7 slots, as strings (a case's initial state)."""
+        out: dict[str, str] = {}
+        if self.interrogative:
+            out["interrogative"] = self.interrogative
+        if self.topic == "ask" and self.location is not None:
+            out["location"] = self.location.name or "platform"
+            if self.location.location:
+                out["Des_location"] = self.location.location
+        if self.qty is not None:
+            out["Obj_qty"] = str(self.qty)
+        for slot, value in (
+            ("Obj_name", self.obj.name or self.obj.unknown_name),
+            ("Obj_color", self.obj.color),
+            ("Obj_size", self.obj.size),
+            ("Obj_location", self.obj.location),
+            ("Des_name", self.dest.name if self.topic == "sort" else None),
+            ("Des_location", self.dest.location if self.topic == "sort" else None),
+        ):
+            if value:
+                out[slot] = value
+        return out
+
+
+def spec_from(mention: Mention) -> ObjectSpec:
+    return ObjectSpec(
+        name=mention.name,
+        names=mention.names,
+        word=mention.word,
+        color=mention.color,
+        size=mention.size,
+        location=mention.location,
+        unknown_name=mention.unknown_name,
+    )
+
+
+_SPEC_SLOTS = (("name", "name"), ("color", "color"), ("size", "size"), ("location", "location"))
+
+
+def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: str, changes: list[Change]) -> ObjectSpec:
+    """Fill ``old`` from ``new``; a differing value replaces the old one and is recorded."""
+    updates: dict[str, object] = {}
+    if new.name or new.unknown_name:
+        if old.name and new.name and old.name != new.name:
+            changes.append(Change(f"{prefix}_name", old.word or old.name, new.word or new.name))
+        updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
+    for attr, slot in _SPEC_SLOTS[1:]:
+        value = getattr(new, attr)
+        if value is None:
+            continue
+        before = getattr(old, attr)
+        if before is not None and before != value:
+            changes.append(Change(f"{prefix}_{slot}", str(before), str(value)))
+        updates[attr] = value
+    return replace(old, **updates) if updates else old  # type: ignore[arg-type]
+
+
+def replenish(
+    desire: Desire,
+    parse: Parse,
+    asked: tuple[str, ...] = (),
+    containers: frozenset[str] = frozenset(),
+) -> tuple[Desire, list[Change]]:
+    """Merge one parsed utterance into the desire (Section IV-F "replenish the desire").
+
+    ``asked`` are the slots the robot just asked about: a bare phrase ("the left one") answers
+    whichever of the object or the destination was asked; ``containers`` are the names that
+    can be a destination.
+    """
+    changes: list[Change] = []
+    obj_mention, dest_mention = parse.obj, parse.dest
+    asked_dest = any(s.startswith("Des_") for s in asked)
+    asked_obj = any(s.startswith("Obj_") for s in asked)
+    if asked_dest and not asked_obj and dest_mention.empty and not obj_mention.empty:
+        if obj_mention.name is None or obj_mention.name in containers:
+            obj_mention, dest_mention = Mention(), obj_mention
+    if asked_obj and not asked_dest and obj_mention.empty and not dest_mention.empty:
+        if dest_mention.name is None or dest_mention.name not in containers:
+            obj_mention, dest_mention = dest_mention, Mention()
+    obj = merge_spec(desire.obj, spec_from(obj_mention), "Obj", changes)
+    dest = merge_spec(desire.dest, spec_from(dest_mention), "Des", changes)
+    qty = desire.qty
+    if parse.qty is not None:
+        if qty is not None and qty != parse.qty:
+            changes.append(Change("Obj_qty", str(qty), str(parse.qty)))
+        qty = parse.qty
+    interrogative = parse.interrogative or desire.interrogative
+    location = desire.location
+    if parse.ask_location is not None:
+        location = spec_from(parse.ask_location)
+    new = replace(
+        desire,
+        qty=qty,
+        obj=obj,
+        dest=dest,
+        interrogative=interrogative,
+        location=location,
+        text=desire.text or parse.sentence.text,
+    )
+    return new, changes

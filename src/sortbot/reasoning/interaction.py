@@ -1,0 +1,207 @@
+"""The dialogue and 3-D scene interaction module (Fig. 5): map matching, desire analysis and
+guidance for one desire against the belief, as pure functions.
+
+:func:`assess_sort` and :func:`assess_ask` return an :class:`Outcome`: what the robot must do
+next — ask for missing slots (desire analysis + guidance), report a mismatch with the scene (map
+matching), answer, or, for a complete and matching sorting desire, the objects and the
+destination the intention will use.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+from sortbot.reasoning.belief import Belief, Thing, select_by_location
+from sortbot.reasoning.desire import Desire, ObjectSpec
+from sortbot.reasoning.matching import (
+    match_destination,
+    match_objects,
+    relaxations,
+    sum_expobj,
+)
+from sortbot.reasoning.topics import ASKING, SORTING
+
+Kind = Literal["ask", "mismatch", "complete", "inform"]
+
+
+@dataclass(frozen=True)
+class Outcome:
+    kind: Kind
+    key: str  # phrasebook key
+    slots: tuple[str, ...] = ()
+    desire: Desire = field(default_factory=Desire)  # the desire with map-derived fields
+    objects: tuple[Thing, ...] = ()  # complete: what to sort; inform: what the answer is about
+    fitting: tuple[Thing, ...] = ()  # what fits the expected object (for wording)
+    destination: Thing | None = None
+    container: Thing | None = None  # asking topic: the container asked about
+    count: int | None = None
+    map_match: float | None = None
+    missing: tuple[str, ...] = ()
+
+
+def _spec_wo_location(spec: ObjectSpec) -> ObjectSpec:
+    return replace(spec, location=None)
+
+
+def distinguishing_slots(things: tuple[Thing, ...]) -> tuple[str, ...]:
+    """The slots that tell the fitting objects apart, then Obj_location (which one?)."""
+    slots = []
+    if len({t.color for t in things}) > 1:
+        slots.append("Obj_color")
+    if len({t.size_class for t in things}) > 1:
+        slots.append("Obj_size")
+    if len({t.name for t in things}) > 1:
+        slots.append("Obj_name")
+    return (*slots, "Obj_location")
+
+
+def assess_sort(belief: Belief, desire: Desire) -> Outcome:
+    """Map matching, then desire analysis, then the destination, for a sorting desire."""
+    pool = belief.on_platform()
+    spec = desire.obj
+    has_object = not _spec_wo_location(spec).empty
+    # Map matching: no such object (eq. 16 = 0) is reported as soon as it is known.
+    if has_object and not sum_expobj(pool, _spec_wo_location(spec)):
+        return Outcome(
+            "mismatch", "mm_none", tuple(relaxations(belief, spec, pool)), desire, map_match=0.0
+        )
+    missing = tuple(c.slot if hasattr(c, "slot") else c.name for c in SORTING.missing(desire))
+    guidance = SORTING.guidance(desire)
+    if guidance and guidance.slots[0].startswith("Obj_"):
+        return Outcome("ask", guidance.key, guidance.slots, desire, missing=missing)
+    om = match_objects(belief, spec, desire.qty, desire.any_choice)
+    if om.location_failed:
+        return Outcome(
+            "mismatch", "mm_location", ("Obj_location",), desire, fitting=om.fitting, map_match=0.0
+        )
+    if om.value is not None and om.value < 1:
+        return Outcome(
+            "mismatch", "mm_few", ("Obj_qty",), desire, fitting=om.fitting, map_match=om.value
+        )
+    if om.value is not None and om.value > 1:
+        return Outcome(
+            "mismatch",
+            "mm_many",
+            distinguishing_slots(om.fitting),
+            desire,
+            fitting=om.fitting,
+            map_match=om.value,
+        )
+    # The destination: resolve against the containers, then ask for what is still missing.
+    dest = desire.dest
+    destination: Thing | None = None
+    if not dest.empty:
+        dm = match_destination(belief, dest)
+        if dest.unknown_name or not dm.fitting:
+            return Outcome(
+                "mismatch",
+                "mm_dest_none",
+                ("Des_name", "Des_location"),
+                desire,
+                objects=om.selected,
+                fitting=om.fitting,
+                map_match=1.0,
+            )
+        if dm.location_failed:
+            return Outcome(
+                "mismatch",
+                "mm_dest_location",
+                ("Des_location",),
+                desire,
+                objects=om.selected,
+                fitting=dm.fitting,
+                map_match=1.0,
+            )
+        destination = dm.selected
+    desire = replace(desire, dest_id=destination.id if destination else None)
+    missing = tuple(c.slot if hasattr(c, "slot") else c.name for c in SORTING.missing(desire))
+    guidance = SORTING.guidance(desire)
+    if guidance:
+        return Outcome(
+            "ask",
+            guidance.key,
+            guidance.slots,
+            desire,
+            objects=om.selected,
+            fitting=om.fitting,
+            map_match=1.0,
+            missing=missing,
+        )
+    assert destination is not None  # the tree is valid only once the destination is resolved
+    return Outcome(
+        "complete",
+        "confirm",
+        (),
+        desire,
+        objects=om.selected,
+        fitting=om.fitting,
+        destination=destination,
+        map_match=1.0,
+    )
+
+
+def assess_ask(belief: Belief, desire: Desire) -> Outcome:
+    """Answer a what / how-many / where question from the belief (the asking topic)."""
+    missing = tuple(c.slot if hasattr(c, "slot") else c.name for c in ASKING.missing(desire))
+    guidance = ASKING.guidance(desire)
+    if guidance:
+        return Outcome("ask", guidance.key, guidance.slots, desire, missing=missing)
+    container: Thing | None = None
+    pool = belief.on_platform()
+    place = desire.location
+    if place is not None and not place.empty and (place.name or "platform") != "platform":
+        dm = match_destination(belief, place)
+        if place.unknown_name or not dm.fitting:
+            return Outcome("mismatch", "mm_dest_none", ("location",), desire)
+        if dm.selected is None:
+            slots = ("Des_location",) if not dm.location_failed else ("location",)
+            key = "ask_des_location" if not dm.location_failed else "mm_dest_location"
+            kind: Kind = "ask" if not dm.location_failed else "mismatch"
+            return Outcome(kind, key, slots, desire, fitting=dm.fitting)
+        container = dm.selected
+        pool = belief.inside(container.id)
+    spec = desire.obj
+    base = _spec_wo_location(spec)
+    if desire.interrogative == "where":
+        pool = belief.items
+        fitting = sum_expobj(pool, base)
+        if not fitting:
+            return Outcome(
+                "mismatch",
+                "inform_where_none",
+                tuple(relaxations(belief, spec, pool)),
+                desire,
+                map_match=0.0,
+            )
+        chosen = fitting
+        if spec.location:
+            chosen = select_by_location(fitting, spec.location, 1) or fitting
+        return Outcome(
+            "inform", "inform_where", (), desire, objects=chosen, fitting=fitting, count=len(chosen)
+        )
+    fitting = sum_expobj(pool, base) if not base.empty else pool
+    if spec.location and fitting:
+        wanted = desire.qty if isinstance(desire.qty, int) else 1
+        fitting = select_by_location(fitting, spec.location, min(wanted, len(fitting))) or fitting
+    if desire.interrogative == "how_many":
+        return Outcome(
+            "inform",
+            "inform_count",
+            (),
+            desire,
+            objects=fitting,
+            fitting=fitting,
+            container=container,
+            count=len(fitting),
+        )
+    return Outcome(
+        "inform",
+        "inform_list",
+        (),
+        desire,
+        objects=fitting,
+        fitting=fitting,
+        container=container,
+        count=len(fitting),
+    )

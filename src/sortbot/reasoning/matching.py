@@ -1,0 +1,129 @@
+"""Map matching (the paper's eqs. 14-16) and the choice of objects and destination.
+
+``sum_expobj`` counts the map's objects that have every attribute of the expected object
+(eqs. 14-15); ``map_match = sum_expobj / expected_qty`` (eq. 16): 0 = no such object, < 1 = too
+few, 1 = exactly, > 1 = more than asked (the robot must ask which).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from sortbot.language.base import Quantity
+from sortbot.reasoning.belief import Belief, Thing, select_by_location
+from sortbot.reasoning.desire import ObjectSpec
+
+#: Category member meaning "every name".
+ANY_NAME = "*"
+
+
+def fits(thing: Thing, spec: ObjectSpec) -> bool:
+    """Eq. 15's ``s(expobj ∩ object_i) = 1``: the thing has every attribute the spec gives."""
+    if spec.unknown_name:
+        return False
+    if spec.names and ANY_NAME not in spec.names and thing.name not in spec.names:
+        return False
+    if spec.name and not spec.names and spec.name != thing.name:
+        return False
+    if spec.color and thing.color != spec.color:
+        return False
+    return not (spec.size and thing.size_class is not None and thing.size_class != spec.size)
+
+
+def sum_expobj(candidates: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
+    """Eq. 14: the objects that fit the expected object (their count is sum_expobj)."""
+    return tuple(t for t in candidates if fits(t, spec))
+
+
+def map_match(count: int, qty: Quantity | None) -> float | None:
+    """Eq. 16: ``map_match = sum_expobj / expected Qty`` ("all" expects every fitting object)."""
+    if qty is None:
+        return None
+    if qty == "all":
+        return 1.0 if count > 0 else 0.0
+    return count / qty if qty > 0 else 0.0
+
+
+@dataclass(frozen=True)
+class ObjectMatch:
+    fitting: tuple[Thing, ...]  # sum_expobj objects, before any spatial choice
+    selected: tuple[Thing, ...]  # the objects the desire picks out (empty unless exact)
+    value: float | None  # map_match after the spatial choice (None while qty is unknown)
+    location_failed: bool = False
+
+
+def match_objects(
+    belief: Belief, spec: ObjectSpec, qty: Quantity | None, any_choice: bool = False
+) -> ObjectMatch:
+    """Match the expected objects against the platform's objects (not those in containers)."""
+    fitting = sum_expobj(belief.on_platform(), spec)
+    value = map_match(len(fitting), qty)
+    if value is None or value == 0:
+        return ObjectMatch(fitting, (), value)
+    wanted = len(fitting) if qty == "all" else int(qty)  # type: ignore[arg-type]
+    if spec.location and wanted <= len(fitting):
+        chosen = select_by_location(fitting, spec.location, wanted)
+        if not chosen:
+            return ObjectMatch(fitting, (), 0.0, location_failed=True)
+        return ObjectMatch(fitting, chosen, 1.0)
+    if value > 1 and any_choice:
+        chosen = select_by_location(fitting, "nearest", wanted)
+        return ObjectMatch(fitting, chosen, 1.0)
+    if value == 1:
+        return ObjectMatch(fitting, fitting, 1.0)
+    return ObjectMatch(fitting, (), value)
+
+
+@dataclass(frozen=True)
+class DestinationMatch:
+    fitting: tuple[Thing, ...]  # containers with the destination's name
+    selected: Thing | None
+    location_failed: bool = False
+
+
+def match_destination(
+    belief: Belief, spec: ObjectSpec, any_choice: bool = False
+) -> DestinationMatch:
+    """Find the one container the destination describes."""
+    fitting = sum_expobj(
+        belief.containers,
+        ObjectSpec(
+            name=spec.name,
+            names=spec.names,
+            color=spec.color,
+            size=spec.size,
+            unknown_name=spec.unknown_name,
+        ),
+    )
+    if not fitting:
+        return DestinationMatch(fitting, None)
+    if spec.location:
+        chosen = select_by_location(fitting, spec.location, 1)
+        if not chosen:
+            return DestinationMatch(fitting, None, location_failed=True)
+        return DestinationMatch(fitting, chosen[0])
+    if len(fitting) == 1:
+        return DestinationMatch(fitting, fitting[0])
+    if any_choice:
+        return DestinationMatch(fitting, select_by_location(fitting, "nearest", 1)[0])
+    return DestinationMatch(fitting, None)
+
+
+def relaxations(belief: Belief, spec: ObjectSpec, pool: tuple[Thing, ...]) -> list[str]:
+    """Which single attribute, if dropped, would let something fit (the slots to ask about)."""
+    slots: list[str] = []
+    for attr, slot in (("unknown_name", "Obj_name"), ("color", "Obj_color"), ("size", "Obj_size")):
+        if getattr(spec, attr) is None:
+            continue
+        relaxed = ObjectSpec(
+            name=spec.name,
+            names=spec.names,
+            color=None if attr == "color" else spec.color,
+            size=None if attr == "size" else spec.size,
+            unknown_name=None if attr == "unknown_name" else spec.unknown_name,
+        )
+        if sum_expobj(pool, relaxed):
+            slots.append(slot)
+    if spec.name and not slots:
+        slots.append("Obj_name")
+    return slots

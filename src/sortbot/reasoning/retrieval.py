@@ -1,0 +1,152 @@
+"""Case retrieval (Section IV-A-2, steps 1-4) over an index, and case reuse by desire state.
+
+Step 1 narrows the cases to the topics the utterance's keywords suggest; step 2 scores them by
+the relative-position-offset sentence similarity (eqs. 3-4) — blended with the agreement of the
+slots the utterance fills with the case's initial state, the extra semantic information the
+paper's conclusion asks for; step 3 ranks; step 4 keeps the best above a threshold.
+
+Scoring every case with eqs. 3-4 costs O(cases); the index keeps per-turn cost flat as the case
+base grows: an inverted index from lemmas to cases picks a short list by IDF-weighted overlap,
+and only that list gets the full sentence similarity.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+from sortbot.language.base import Language, Sentence
+from sortbot.reasoning.cases import Case
+
+#: Step 4: below this a case is not "similar" (a new case is built instead).
+SIMILARITY_THRESHOLD = 0.5
+#: Weight of eqs. 3-4 in the blended score (the rest is slot agreement).
+SENTENCE_WEIGHT = 0.6
+#: How many index candidates get the full eqs. 3-4 similarity.
+SHORTLIST = 24
+
+
+@dataclass(frozen=True)
+class Retrieved:
+    case: Case
+    similarity: float  # blended score used for ranking and the threshold
+    sentence: float  # eqs. 3-4 alone
+    structure: float  # slot agreement alone
+
+
+def state_similarity(query: Mapping[str, str], case: Mapping[str, str]) -> float:
+    """Agreement of two slot states in [0, 1]: same slot and value 1, same slot 0.5.
+
+    >>> state_similarity({"Obj_name": "apple", "Obj_qty": "2"}, {"Obj_name": "apple", "Obj_qty": "1"})
+    0.75
+    """
+    keys = set(query) | set(case)
+    if not keys:
+        return 0.0
+    total = 0.0
+    for key in keys:
+        if key in query and key in case:
+            total += 1.0 if query[key] == case[key] else 0.5
+    return total / len(keys)
+
+
+class CaseIndex:
+    """Cases of one language, indexed for retrieval; grows as cases are learned."""
+
+    def __init__(self, language: Language, cases: Iterable[Case] = ()) -> None:
+        self._language = language
+        self._cases: list[Case] = []
+        self._sentences: list[Sentence] = []
+        self._postings: dict[str, list[int]] = {}
+        self._by_topic: dict[str, list[int]] = {}
+        self._basic_by_topic: dict[str, list[int]] = {}
+        self._by_state: dict[frozenset[tuple[str, str]], int] = {}
+        for case in cases:
+            self.add(case)
+
+    def __len__(self) -> int:
+        return len(self._cases)
+
+    @property
+    def cases(self) -> tuple[Case, ...]:
+        return tuple(self._cases)
+
+    def add(self, case: Case) -> None:
+        index = len(self._cases)
+        sentence = self._language.analyse(case.problem)
+        self._cases.append(case)
+        self._sentences.append(sentence)
+        for lemma in {t.lemma for t in sentence.tokens}:
+            self._postings.setdefault(lemma, []).append(index)
+        self._by_topic.setdefault(case.topic, []).append(index)
+        if not case.learned:
+            self._basic_by_topic.setdefault(case.topic, []).append(index)
+        self._by_state.setdefault(frozenset(case.initial_state.items()), index)
+
+    def _shortlist(self, sentence: Sentence, topics: tuple[str, ...]) -> list[int]:
+        allowed = [i for t in topics for i in self._by_topic.get(t, [])]
+        if len(allowed) <= SHORTLIST:
+            return allowed
+        allowed_set = set(allowed) if len(topics) < len(self._by_topic) else None
+        n = len(self._cases)
+        scores: Counter[int] = Counter()
+        for lemma in {t.lemma for t in sentence.tokens}:
+            posting = self._postings.get(lemma)
+            if not posting:
+                continue
+            idf = math.log(1.0 + n / len(posting))
+            for i in posting:
+                scores[i] += idf
+        ranked = [i for i, _ in scores.most_common() if allowed_set is None or i in allowed_set]
+        if len(ranked) < SHORTLIST:
+            seen = set(ranked)
+            ranked += [i for i in allowed[:SHORTLIST] if i not in seen]
+        return ranked[:SHORTLIST]
+
+    def retrieve(
+        self,
+        sentence: Sentence,
+        state: Mapping[str, str],
+        topics: tuple[str, ...] = ("ask", "sort"),
+    ) -> list[Retrieved]:
+        """Steps 1-3: the candidate cases of ``topics``, best first."""
+        out = []
+        for i in self._shortlist(sentence, topics):
+            case = self._cases[i]
+            sent = self._language.sentence_similarity(sentence, self._sentences[i])  # eqs. 3-4
+            struct = state_similarity(state, case.initial_state)
+            score = SENTENCE_WEIGHT * sent + (1.0 - SENTENCE_WEIGHT) * struct
+            out.append(Retrieved(case, score, sent, struct))
+        out.sort(key=lambda r: (-r.similarity, r.case.id))  # step 3
+        return out
+
+    def best(
+        self,
+        sentence: Sentence,
+        state: Mapping[str, str],
+        topics: tuple[str, ...] = ("ask", "sort"),
+    ) -> Retrieved | None:
+        """Step 4: the most similar case, or None when none reaches the threshold."""
+        ranked = self.retrieve(sentence, state, topics)
+        if ranked and ranked[0].similarity >= SIMILARITY_THRESHOLD:
+            return ranked[0]
+        return None
+
+    def reuse(self, state: Mapping[str, str], topic: str) -> Case | None:
+        """The case whose initial state best fits a complete desire (Section IV-F reuse).
+
+        An exact state is found by hash; otherwise the basic cases are scanned (learned cases
+        reuse a basic case's solution, so scanning them adds nothing but time).
+        """
+        exact = self._by_state.get(frozenset(state.items()))
+        if exact is not None and self._cases[exact].topic == topic:
+            return self._cases[exact]
+        best: tuple[float, str, Case] | None = None
+        for i in self._basic_by_topic.get(topic, []):
+            case = self._cases[i]
+            key = (state_similarity(state, case.initial_state), case.id, case)
+            if best is None or key[:2] > best[:2]:
+                best = key
+        return best[2] if best else None

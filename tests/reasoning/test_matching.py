@@ -1,0 +1,65 @@
+"""Map matching, eqs. 14-16."""
+
+from __future__ import annotations
+
+from sortbot.reasoning.belief import Belief
+from sortbot.reasoning.desire import ObjectSpec
+from sortbot.reasoning.matching import (
+    map_match,
+    match_destination,
+    match_objects,
+    relaxations,
+    sum_expobj,
+)
+
+SMALL_GREEN = ObjectSpec(name="apple", names=frozenset({"apple"}), color="green", size="small")
+
+
+def test_eq_16_values() -> None:
+    assert map_match(2, 3) == 2 / 3
+    assert map_match(2, 2) == 1
+    assert map_match(2, 1) == 2
+    assert map_match(0, 1) == 0
+    assert map_match(3, "all") == 1 and map_match(0, "all") == 0
+    assert map_match(2, None) is None
+
+
+def test_the_papers_cases(platform: Belief) -> None:
+    assert len(sum_expobj(platform.items, SMALL_GREEN)) == 2  # eq. 14
+    assert match_objects(platform, SMALL_GREEN, 3).value == 2 / 3  # too few
+    exact = match_objects(platform, SMALL_GREEN, 2)
+    assert exact.value == 1 and {t.id for t in exact.selected} == {4, 5}
+    many = match_objects(platform, SMALL_GREEN, 1)
+    assert many.value == 2 and many.selected == ()
+    chosen = match_objects(platform, ObjectSpec(**{**SMALL_GREEN.__dict__, "location": "left"}), 1)
+    assert [t.id for t in chosen.selected] == [5]
+    anyone = match_objects(platform, SMALL_GREEN, 1, any_choice=True)
+    assert len(anyone.selected) == 1
+
+
+def test_all_and_categories(platform: Belief) -> None:
+    red = ObjectSpec(name="apple", names=frozenset({"apple"}), color="red")
+    assert {t.id for t in match_objects(platform, red, "all").selected} == {1, 2, 3}
+    anything = ObjectSpec(name="object", names=frozenset({"*"}))
+    assert len(match_objects(platform, anything, "all").selected) == 5
+
+
+def test_what_is_wrong_with_a_mismatch(platform: Belief) -> None:
+    yellow = ObjectSpec(name="apple", names=frozenset({"apple"}), color="yellow")
+    assert relaxations(platform, yellow, platform.items) == ["Obj_color"]
+    big_green = ObjectSpec(name="apple", names=frozenset({"apple"}), color="green", size="big")
+    assert set(relaxations(platform, big_green, platform.items)) == {"Obj_color", "Obj_size"}
+    kiwi = ObjectSpec(unknown_name="kiwi")
+    assert relaxations(platform, kiwi, platform.items) == ["Obj_name"]
+
+
+def test_destinations(platform: Belief) -> None:
+    basket = ObjectSpec(name="basket", names=frozenset({"basket"}))
+    assert match_destination(platform, basket).selected is None  # two baskets: which one?
+    right = match_destination(platform, ObjectSpec(**{**basket.__dict__, "location": "right"}))
+    assert right.selected is not None and right.selected.id == 7
+    middle = match_destination(platform, ObjectSpec(**{**basket.__dict__, "location": "middle"}))
+    assert middle.location_failed
+    only_side = match_destination(platform, ObjectSpec(location="left"))
+    assert only_side.selected is not None and only_side.selected.id == 6
+    assert match_destination(platform, ObjectSpec(unknown_name="bucket")).fitting == ()
