@@ -29,8 +29,15 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 DATA = HERE.parent
 SLOTS = {
-    "location", "interrogative", "Obj_qty", "Obj_name", "Obj_location", "Obj_color",
-    "Obj_size", "Des_name", "Des_location",
+    "location",
+    "interrogative",
+    "Obj_qty",
+    "Obj_name",
+    "Obj_location",
+    "Obj_color",
+    "Obj_size",
+    "Des_name",
+    "Des_location",
 }
 REQUIRED = ("id", "name", "color", "shape", "x", "y", "z", "size")
 ID_SHAPE = re.compile(r"^(en|zh)-([1-4])-\d+$")
@@ -123,8 +130,9 @@ def check_ids(value: object, what: str, objects: dict[int, bool] | None) -> list
     return out
 
 
-def check_episode(ep: object, folder: Path, scenes: dict, containers: set[str],
-                  cases: dict) -> list[str]:
+def check_episode(
+    ep: object, folder: Path, scenes: dict, containers: set[str], cases: dict
+) -> list[str]:
     if not isinstance(ep, dict):
         return ["an episode must be a JSON object"]
     out: list[str] = []
@@ -167,7 +175,7 @@ def check_episode(ep: object, folder: Path, scenes: dict, containers: set[str],
             out.append(f"scene {path} is unusable")
     exp = ep.get("expect")
     if not isinstance(exp, dict):
-        return out + ["'expect' must be an object"]
+        return [*out, "'expect' must be an object"]
     act = exp.get("act")
     if act == "sort":
         extra = set(exp) - {"act", "count", "from", "to"}
@@ -192,8 +200,9 @@ def check_episode(ep: object, folder: Path, scenes: dict, containers: set[str],
         has_c, has_o = "count" in exp, "objects" in exp
         if has_c == has_o:
             out.append("an inform 'expect' needs exactly one of 'count' and 'objects'")
-        if set(exp) - {"act", "count", "objects"}:
-            out.append(f"'expect' (inform) has unknown key(s) {sorted(set(exp) - {'act', 'count', 'objects'})}")
+        extra = set(exp) - {"act", "count", "objects"}
+        if extra:
+            out.append(f"'expect' (inform) has unknown key(s) {sorted(extra)}")
         if has_c and (not is_int(exp["count"]) or exp["count"] < 0):
             out.append("'expect.count' must be a non-negative integer")
         if has_o:
