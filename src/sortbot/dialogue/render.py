@@ -136,7 +136,9 @@ class Renderer:
         if o.key in ("ask_destination", "ask_object", "ask_question", "ask_subject", "ask_task"):
             return say(o.key, them=them)
         if o.key in ("ask_des_location", "ask_des_name"):
-            pool = o.fitting or belief.containers
+            place = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
+            named = tuple(c for c in belief.containers if place.name and c.name == place.name)
+            pool = named or belief.containers
             noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
             return say(o.key, container=noun, options=self.container_options(pool, belief))
         if o.key == "mm_none" or o.key == "inform_where_none":
@@ -162,7 +164,7 @@ class Renderer:
         if o.key == "mm_location":
             spec = ObjectSpec(name=d.obj.name, color=d.obj.color, size=d.obj.size)
             loc = self.w.location(d.obj.location or "")
-            return say("mm_location", object=self.spec_phrase(spec, 1), location=loc)
+            return say("mm_location", object=self.spec_phrase(spec, 0), location=loc)
         if o.key == "mm_dest_none":
             spec = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
             word = spec.unknown_name or spec.word or spec.name or ""
@@ -220,11 +222,11 @@ class Renderer:
         if alternatives:
             return self.book.say(
                 "mm_none_alternatives",
-                object=self.spec_phrase(spec, 1),
+                object=self.spec_phrase(spec, 0),
                 be=self.be(len(alternatives)),
                 alternatives=self.things(alternatives),
             )
-        return self.book.say("mm_none", object=self.spec_phrase(spec, 1))
+        return self.book.say("mm_none", object=self.spec_phrase(spec, 0))
 
     def _count(self, o: Outcome, belief: Belief) -> str:
         spec = o.desire.obj

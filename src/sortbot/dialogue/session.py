@@ -117,12 +117,16 @@ class Session:
     def _on_utterance(self, parse: Parse) -> Reply:
         pending = self._pending
         if parse.interrogative is not None:
+            if _off_topic(parse):
+                return self._not_understood(parse, off_topic=True)
             return self._ask_turn(parse)
         if parse.sort_cue or (pending is not None and pending.desire.topic == "sort"):
             return self._sort_turn(parse)
         if pending is not None and pending.desire.topic == "ask":
             return self._ask_turn(parse)
         # No keyword: let the case base decide (step 1 falls back to every topic).
+        if parse.unknown and not (pending is not None):
+            return self._not_understood(parse)
         fresh = Desire()
         state = replenish(fresh, parse, (), self.vocab.containers)[0].slot_values()
         best = self._retrieve(parse, ("ask", "sort"), state)
@@ -132,8 +136,10 @@ class Session:
             return self._sort_turn(parse, best)
         return self._not_understood(parse)
 
-    def _not_understood(self, parse: Parse) -> Reply:
-        if parse.unknown:
+    def _not_understood(self, parse: Parse, off_topic: bool = False) -> Reply:
+        if off_topic:
+            text = self.book.say("off_topic")
+        elif parse.unknown:
             words = (
                 ", ".join(f"'{w}'" for w in parse.unknown[:3])
                 if self.language.code == "en"
@@ -326,6 +332,15 @@ def _rejection_slots(outcome: Outcome) -> tuple[str, ...]:
         inferred.append("Des_location")
     rest = [s for s in _ALL_SORT_SLOTS if s not in inferred]
     return (*inferred, *rest)
+
+
+def _off_topic(parse: Parse) -> bool:
+    """A question about something that is not on the platform ("what's the weather like?")."""
+    if not (parse.obj.empty and parse.dest.empty) or parse.ask_location is not None:
+        return False
+    unknown = set(parse.unknown)
+    return any(t.pos == "NOUN" and (t.text in unknown or t.lemma in unknown)
+               for t in parse.sentence.tokens)
 
 
 def _has_content(parse: Parse) -> bool:

@@ -64,7 +64,8 @@ class EnglishWording:
             self.lexicon.word("colors", p.color, "en") if p.color else "",
         ]
         noun = self.lexicon.word("names", p.name, "en") if p.name else "object"
-        many = count == "all" or count is None or (isinstance(count, int) and count != 1)
+        # count 0 words the bare singular, as in "there is no yellow apple".
+        many = count == "all" or count is None or (isinstance(count, int) and count > 1)
         head = " ".join(w for w in (*words, self.plural(noun) if many else noun) if w)
         if p.location:
             head += " " + self.location(p.location)
@@ -72,6 +73,8 @@ class EnglishWording:
             return f"all the {head}"
         if count is None:
             return f"the {head}" if definite else head
+        if count == 0:
+            return head
         if count == 1:
             if definite:
                 return f"the {head}"
@@ -116,8 +119,8 @@ class ChineseWording:
             head = self.location(p.location) + "的" + head
         if count == "all":
             return "所有的" + head
-        if count is None:
-            return ("那些" if definite else "") + head
+        if count is None or count == 0:
+            return ("那些" if definite and count is None else "") + head
         return ("那" if definite and count != 1 else "") + self.number(int(count)) + "个" + head
 
     def location(self, key: str) -> str:

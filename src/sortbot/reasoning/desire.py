@@ -127,6 +127,12 @@ def replenish(
     obj_mention, dest_mention = parse.obj, parse.dest
     asked_dest = any(s.startswith("Des_") for s in asked)
     asked_obj = any(s.startswith("Obj_") for s in asked)
+    if obj_mention == dest_mention and not obj_mention.empty:
+        # The language could not tell whose phrase it is ("the green one"): what was asked decides.
+        if asked_dest and not asked_obj:
+            obj_mention = Mention()
+        else:
+            dest_mention = Mention()
     if asked_dest and not asked_obj and dest_mention.empty and not obj_mention.empty:
         if obj_mention.name is None or obj_mention.name in containers:
             obj_mention, dest_mention = Mention(), obj_mention

@@ -13,9 +13,11 @@ and only that list gets the full sentence similarity.
 from __future__ import annotations
 
 import math
-from collections import Counter
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
 
 from sortbot.language.base import Language, Sentence
 from sortbot.reasoning.cases import Case
@@ -39,7 +41,8 @@ class Retrieved:
 def state_similarity(query: Mapping[str, str], case: Mapping[str, str]) -> float:
     """Agreement of two slot states in [0, 1]: same slot and value 1, same slot 0.5.
 
-    >>> state_similarity({"Obj_name": "apple", "Obj_qty": "2"}, {"Obj_name": "apple", "Obj_qty": "1"})
+    >>> a, b = {"Obj_name": "apple", "Obj_qty": "2"}, {"Obj_name": "apple", "Obj_qty": "1"}
+    >>> state_similarity(a, b)
     0.75
     """
     keys = set(query) | set(case)
@@ -63,6 +66,7 @@ class CaseIndex:
         self._by_topic: dict[str, list[int]] = {}
         self._basic_by_topic: dict[str, list[int]] = {}
         self._by_state: dict[frozenset[tuple[str, str]], int] = {}
+        self._arrays: dict[str, npt.NDArray[np.intp]] = {}
         for case in cases:
             self.add(case)
 
@@ -85,25 +89,34 @@ class CaseIndex:
             self._basic_by_topic.setdefault(case.topic, []).append(index)
         self._by_state.setdefault(frozenset(case.initial_state.items()), index)
 
+    def _posting_array(self, lemma: str) -> npt.NDArray[np.intp] | None:
+        posting = self._postings.get(lemma)
+        if not posting:
+            return None
+        cached = self._arrays.get(lemma)
+        if cached is None or len(cached) != len(posting):
+            cached = np.asarray(posting, dtype=np.intp)
+            self._arrays[lemma] = cached
+        return cached
+
     def _shortlist(self, sentence: Sentence, topics: tuple[str, ...]) -> list[int]:
         allowed = [i for t in topics for i in self._by_topic.get(t, [])]
         if len(allowed) <= SHORTLIST:
             return allowed
-        allowed_set = set(allowed) if len(topics) < len(self._by_topic) else None
         n = len(self._cases)
-        scores: Counter[int] = Counter()
+        scores = np.zeros(n)
         for lemma in {t.lemma for t in sentence.tokens}:
-            posting = self._postings.get(lemma)
-            if not posting:
-                continue
-            idf = math.log(1.0 + n / len(posting))
-            for i in posting:
-                scores[i] += idf
-        ranked = [i for i, _ in scores.most_common() if allowed_set is None or i in allowed_set]
-        if len(ranked) < SHORTLIST:
-            seen = set(ranked)
-            ranked += [i for i in allowed[:SHORTLIST] if i not in seen]
-        return ranked[:SHORTLIST]
+            posting = self._posting_array(lemma)
+            if posting is not None:
+                scores[posting] += math.log(1.0 + n / len(posting))  # IDF-weighted overlap
+        if len(topics) < len(self._by_topic):
+            mask = np.full(n, -1.0)
+            mask[np.asarray(allowed, dtype=np.intp)] = 0.0
+            scores = np.where(mask == 0.0, scores, -1.0)
+        k = min(SHORTLIST, n)
+        top = np.argpartition(-scores, k - 1)[:k]
+        ranked = [int(i) for i in top[np.argsort(-scores[top], kind="stable")] if scores[i] >= 0]
+        return ranked
 
     def retrieve(
         self,

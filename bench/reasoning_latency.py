@@ -1,0 +1,241 @@
+"""Benchmark: per-turn latency of the dialogue with 15 basic cases vs a case base grown to
+10,000 cases, the time from ``sortbot chat`` start to its greeting, and a session's peak memory.
+
+Both case-base sizes run in this same process on the same turns, so the printed ratio is
+robust to a noisy machine. Targets (issue 2): p99 < 10 ms at 15 cases, < 50 ms at 10,000;
+greeting <= 2 s; peak resident memory <= 400 MB.
+
+    python bench/reasoning_latency.py [--lang en|zh] [--cases 10000] [--rounds 20]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import random
+import resource
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from tqdm import tqdm
+
+from sortbot import data_dir
+from sortbot.dialogue.session import Session
+from sortbot.language.registry import load_language
+from sortbot.reasoning.cases import Case, Step
+from sortbot.reasoning.learning import CaseBase
+from sortbot.scene import read_map
+
+DIALOGUES = {
+    "en": [
+        [
+            "What is that on the production line?",
+            "I want small green apples",
+            "Grab three",
+            "How many small green apples in the scene?",
+            "Take two small green apples",
+            "Put them into the right basket",
+            "Yes.",
+        ],
+        [
+            "put one small red apple into the left basket",
+            "the one on the right",
+            "no, the right basket",
+            "yes",
+        ],
+        ["where is the big red apple?", "put it in the bin", "the left one", "yes"],
+        ["could you please move all the red apples over to the left basket", "yes"],
+    ],
+    "zh": [
+        [
+            "生产线上是什么？",
+            "我要小的青苹果",
+            "拿三个",
+            "平台上有几个小青苹果？",
+            "拿两个小青苹果",
+            "把它们放到右边的篮子里",
+            "是的",
+        ],
+        ["拿一个小红苹果放到左边的篮子里", "右边的那个", "不对，右边的篮子", "是的"],
+        ["大红苹果在哪里？", "把所有红苹果都放进左边的篮子里", "是的"],
+    ],
+}
+FRUIT = {
+    "en": ["apple", "lemon", "pear", "orange", "peach", "plum", "banana", "mango"],
+    "zh": ["苹果", "柠檬", "梨", "橙子", "桃子", "李子", "香蕉", "芒果"],
+}
+COLOR = {
+    "en": ["red", "green", "yellow", "orange", "purple"],
+    "zh": ["红", "绿", "黄", "橙色", "紫色"],
+}
+SIZE = {"en": ["big", "small", ""], "zh": ["大", "小", ""]}
+VERB = {
+    "en": ["put", "move", "place", "drop", "take", "grab", "bring", "set"],
+    "zh": ["把", "将", "帮我把", "请把"],
+}
+PLACE = {"en": ["left", "right"], "zh": ["左边", "右边"]}
+DEST = {"en": ["basket", "box", "bin", "tray", "bowl"], "zh": ["篮子", "盒子", "桶", "托盘", "碗"]}
+NUM = {"en": ["one", "two", "three", "all the"], "zh": ["一个", "两个", "三个", "所有的"]}
+CANON_FRUIT = ["apple", "lemon", "pear", "orange", "peach", "plum", "banana", "mango"]
+CANON_COLOR = ["red", "green", "yellow", "orange", "purple"]
+CANON_DEST = ["basket", "box", "bin", "tray", "bowl"]
+
+
+def grown_cases(lang: str, n: int, seed: int = 7) -> list[Case]:
+    """``n`` distinct synthetic sorting cases, as many learned cases would look."""
+    rng = random.Random(seed)
+    template = (
+        Step("move", "object", 0.1),
+        Step("open", "object", 0.1),
+        Step("move", "object", 0.0),
+        Step("close", "object", 0.0),
+        Step("move", "object", 0.1),
+        Step("move", "destination", 0.1),
+        Step("open", "destination", 0.1),
+        Step("home", "home", 0.0),
+    )
+    out: list[Case] = []
+    seen: set[str] = set()
+    while len(out) < n:
+        f, c, s, v, p, d, q = (
+            rng.randrange(len(x))
+            for x in (
+                FRUIT[lang],
+                COLOR[lang],
+                SIZE[lang],
+                VERB[lang],
+                PLACE[lang],
+                DEST[lang],
+                NUM[lang],
+            )
+        )
+        extra = rng.randrange(1000)
+        if lang == "en":
+            text = (
+                f"{VERB[lang][v]} {NUM[lang][q]} {SIZE[lang][s]} {COLOR[lang][c]} "
+                f"{FRUIT[lang][f]}s into the {PLACE[lang][p]} {DEST[lang][d]} number {extra}"
+            )
+        else:
+            text = (
+                f"{VERB[lang][v]}{NUM[lang][q]}{SIZE[lang][s]}{COLOR[lang][c]}{FRUIT[lang][f]}"
+                f"放到{PLACE[lang][p]}的{DEST[lang][d]}里{extra}号"
+            )
+        text = " ".join(text.split())
+        if text in seen:
+            continue
+        seen.add(text)
+        state = {
+            "Obj_name": CANON_FRUIT[f],
+            "Obj_color": CANON_COLOR[c],
+            "Des_name": CANON_DEST[d],
+            "Des_location": ["left", "right"][p],
+            "Obj_qty": ["1", "2", "3", "all"][q],
+        }
+        if s < 2:
+            state["Obj_size"] = ["big", "small"][s]
+        out.append(Case(f"grown-{len(out)}", "sort", text, state, template, {}, learned=True))
+    return out
+
+
+def turn_latencies(lang: str, cases: CaseBase, rounds: int, bar: tqdm) -> list[float]:  # type: ignore[type-arg]
+    scene = read_map(data_dir() / "scenes" / "platform.xml")
+    times: list[float] = []
+    for _ in range(rounds):
+        for dialogue in DIALOGUES[lang]:
+            session = Session(scene, cases.language, cases, learn=False)
+            session.greet()
+            for line in dialogue:
+                t0 = time.perf_counter()
+                session.step(line)
+                times.append(time.perf_counter() - t0)
+        bar.update(1)
+    return times
+
+
+def pct(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
+
+
+def greeting_time(lang: str) -> float:
+    """Seconds from starting ``sortbot chat`` to its first line, lexicons included."""
+    scene = data_dir() / "scenes" / "platform.xml"
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "sortbot.cli.main",
+            "chat",
+            "--scene",
+            str(scene),
+            "--lang",
+            lang,
+            "--no-learn",
+        ],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    assert proc.stdout is not None
+    proc.stdout.readline()
+    elapsed = time.perf_counter() - t0
+    proc.communicate("", timeout=60)
+    return elapsed
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--lang", default="en", choices=["en", "zh"])
+    ap.add_argument("--cases", type=int, default=10_000)
+    ap.add_argument("--rounds", type=int, default=20)
+    args = ap.parse_args()
+    os.environ.setdefault("SORTBOT_LEARNED_DIR", "/tmp/sortbot-bench")
+
+    language = load_language(args.lang)
+    small = CaseBase.load(language)
+    big = CaseBase.load(language)
+    with tqdm(total=args.cases, desc=f"growing case base to {args.cases}", file=sys.stderr) as bar:
+        for case in grown_cases(args.lang, args.cases - len(big.index)):
+            big.index.add(case)
+            bar.update(1)
+    with tqdm(total=2 * args.rounds + 2, desc="dialogue rounds", file=sys.stderr) as bar:
+        # One untimed round per size fills the word-similarity caches (reported separately).
+        cold = turn_latencies(args.lang, small, 1, bar)
+        turn_latencies(args.lang, big, 1, bar)
+        # Interleave the two sizes so drift on a noisy machine hits both alike.
+        t_small: list[float] = []
+        t_big: list[float] = []
+        for _ in range(args.rounds):
+            t_small += turn_latencies(args.lang, small, 1, bar)
+            t_big += turn_latencies(args.lang, big, 1, bar)
+    greet = statistics.median(greeting_time(args.lang) for _ in range(3))
+    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+    ms = 1000.0
+    print(f"\nPer-turn latency ({args.lang}, {len(t_small)} turns per size)")
+    print(f"{'case base':>12} {'p50 ms':>9} {'p99 ms':>9} {'target p99':>11}")
+    print(
+        f"{len(small.index):>12} {pct(t_small, 0.5) * ms:9.2f} {pct(t_small, 0.99) * ms:9.2f} {'10 ms':>11}"
+    )
+    print(
+        f"{len(big.index):>12} {pct(t_big, 0.5) * ms:9.2f} {pct(t_big, 0.99) * ms:9.2f} {'50 ms':>11}"
+    )
+    print(
+        f"ratio {len(big.index)}/{len(small.index)} cases: p50 x{pct(t_big, 0.5) / pct(t_small, 0.5):.2f}, "
+        f"p99 x{pct(t_big, 0.99) / pct(t_small, 0.99):.2f}"
+    )
+    print(f"cold caches (first round, 15 cases): p50 {pct(cold, .5) * ms:.2f} ms, "
+          f"max {max(cold) * ms:.2f} ms")
+    print(f"sortbot chat start -> greeting: {greet:.2f} s (target <= 2 s)")
+    print(
+        f"peak resident memory of this process (both case bases): {peak_mb:.0f} MB (target <= 400 MB)"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

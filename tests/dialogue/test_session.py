@@ -1,0 +1,150 @@
+"""The dialogue session: every map-matching outcome, corrections, learning, bad input."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from sortbot.dialogue.session import Session
+from sortbot.language.base import Language
+from sortbot.reasoning.learning import CaseBase
+from sortbot.scene import SceneObject, SemanticMap
+from tests.dialogue.conftest import SessionFactory
+
+
+def test_no_such_object_names_the_wrong_attribute(session_en: SessionFactory) -> None:
+    s = session_en()
+    r = s.step("put the yellow apple into the left basket")
+    assert r.act == "mismatch" and r.slots[0] == "Obj_color"
+    assert "There is no yellow apple" in r.text
+    r = s.step("the green one")
+    assert r.act == "mismatch" and "Obj_location" in r.slots  # two green apples: which?
+    r = s.step("the one on the left")
+    assert r.act == "confirm" and r.intention is not None
+    assert r.intention.objects == (5,) and r.intention.to == 6
+
+
+def test_unknown_fruit_is_reported_not_guessed(session_en: SessionFactory) -> None:
+    r = session_en().step("grab the kiwi and put it in the right basket")
+    assert r.act == "mismatch" and r.slots == ("Obj_name",)
+    assert "kiwi" in r.text
+
+
+def test_more_than_asked_then_any(session_en: SessionFactory) -> None:
+    s = session_en()
+    r = s.step("put one small red apple into the right basket")
+    assert r.act == "mismatch" and r.slots[-1] == "Obj_location"
+    assert "which one" in r.text
+    r = s.step("any of them")
+    assert r.act == "confirm" and r.intention is not None
+    assert len(r.intention.objects) == 1 and r.intention.objects[0] in (2, 3)
+
+
+def test_all_of_a_kind(session_en: SessionFactory) -> None:
+    r = session_en().step("put all the red apples in the left basket")
+    assert r.act == "confirm" and r.intention is not None
+    assert sorted(r.intention.objects) == [1, 2, 3] and r.intention.to == 6
+
+
+def test_destination_that_is_not_there(session_en: SessionFactory) -> None:
+    s = session_en()
+    r = s.step("put the big red apple into the middle basket")
+    assert r.act == "mismatch" and r.slots == ("Des_location",)
+    r = s.step("the right one")
+    assert r.act == "confirm" and r.intention is not None and r.intention.to == 7
+
+
+def test_contradictions_replace_and_are_reported(session_en: SessionFactory) -> None:
+    s = session_en()
+    r = s.step("put two small green apples into the right basket")
+    assert r.act == "confirm"
+    r = s.step("no, the left basket")
+    assert r.act == "confirm" and r.intention is not None and r.intention.to == 6
+    assert "left instead of right" in r.text
+    s2 = session_en()
+    s2.step("put the small green apples into the left basket")  # asks how many
+    r = s2.step("two")
+    assert r.act == "confirm"
+    r = s2.step("I said one")
+    assert "one instead of two" in r.text
+
+
+def test_no_at_confirmation_asks_what_to_change(session_en: SessionFactory) -> None:
+    s = session_en()
+    s.step("put the big red apple into the left basket")
+    r = s.step("no")
+    assert r.act == "ask" and r.slots
+    r = s.step("the right basket")
+    assert r.act == "confirm" and r.intention is not None and r.intention.to == 7
+
+
+def test_questions_in_the_middle_keep_the_pending_desire(session_en: SessionFactory) -> None:
+    s = session_en()
+    assert s.step("I want the small red apples").act == "ask"
+    r = s.step("how many small red apples are there?")
+    assert r.act == "inform" and r.answer == {"count": 2}
+    r = s.step("both")
+    assert r.act == "ask" and r.slots[0].startswith("Des_")
+    r = s.step("into the left basket")
+    assert r.act == "confirm" and r.intention is not None
+    assert sorted(r.intention.objects) == [2, 3]
+
+
+def test_two_sessions_do_not_interfere(session_en: SessionFactory) -> None:
+    a, b = session_en(), session_en()
+    assert a.step("I want small green apples").act == "ask"
+    r = b.step("yes")
+    assert r.act == "ask"  # nothing to confirm in b
+    assert b.step("what is that on the platform?").act == "inform"
+    assert a.step("two").act == "ask"  # a still remembers its apples
+
+
+def test_case_learning_is_atomic_and_used_next_turn(english: Language, tmp_path: Path) -> None:
+    learned = tmp_path / "learned-en.json"
+    scene = SemanticMap(
+        (
+            SceneObject(1, "lemon", "yellow", "ellipsoid", 0.4, 0.1, 0.66, 0.07),
+            SceneObject(2, "lemon", "yellow", "ellipsoid", 0.45, -0.1, 0.66, 0.07),
+            SceneObject(3, "box", "brown", "box", 0.4, 0.4, 0.65, 0.3),
+            SceneObject(4, "box", "brown", "box", 0.4, -0.4, 0.65, 0.3),
+        )
+    )
+    cases = CaseBase.load(english, learned_path=learned)
+    s = Session(scene, english, cases)
+    utterance = "chuck every lemon over into the box on the right side"
+    r = s.step(utterance)
+    assert r.act == "confirm", r
+    before = len(cases.index)
+    assert s.step("yes").act == "execute"
+    assert len(cases.index) == before + 1
+    doc = json.loads(learned.read_text(encoding="utf-8"))
+    assert doc["cases"][0]["problem"] == utterance
+    assert not list(tmp_path.glob(".*tmp"))  # no temporary file left behind
+    # From the next turn on, the same words retrieve the learned case.
+    s.step(utterance)
+    best = cases.index.best(english.analyse(utterance), {}, ("sort",))
+    assert best is not None and best.case.learned
+    # A fresh session reads it back.
+    again = CaseBase.load(english, learned_path=learned)
+    assert any(c.learned for c in again.index.cases)
+
+
+def test_empty_and_hostile_lines(session_en: SessionFactory) -> None:
+    s = session_en()
+    for text in ["", "   ", "\x00\x1b[31m", "🍎🍎🍎", "<semantic_map/>", "'; DROP TABLE cases;--",
+                 "a" * 50_000, "put put put put", "into into the the", "何か"]:
+        r = s.step(text)
+        assert r.act in {"ask", "mismatch", "inform", "confirm", "greet"}
+        assert r.text
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.text(max_size=60), min_size=1, max_size=5))
+def test_random_conversations_never_crash(session_en: SessionFactory, lines: list[str]) -> None:
+    s = session_en()
+    for line in lines:
+        reply = s.step(line)
+        json.dumps(reply.to_json())
