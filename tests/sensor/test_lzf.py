@@ -5,10 +5,10 @@ from __future__ import annotations
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from lzf_ref import lzf_compress
 
 from sortbot.sensor.errors import SensorError
 from sortbot.sensor.lzf import lzf_decompress
+from tests.sensor.lzf_ref import lzf_compress
 
 
 @given(st.binary(max_size=3000))

@@ -11,10 +11,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-from lzf_ref import lzf_compress
 
 from sortbot.sensor.errors import SensorError
 from sortbot.sensor.pcd import format_pcd, parse_pcd, read_pcd, write_pcd
+from tests.sensor.lzf_ref import lzf_compress
 
 PCL_DATA = Path(__file__).parents[2] / "../shared/data/pcl"
 MUG = PCL_DATA / "table_scene_mug_stereo_textured.pcd"

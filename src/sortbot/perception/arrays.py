@@ -1,0 +1,36 @@
+"""Shape checks at the boundary of every perception stage."""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.errors import PerceptionError
+
+Points = npt.NDArray[np.float64]  # (N, 3)
+Colors = npt.NDArray[np.uint8]  # (N, 3)
+Mask = npt.NDArray[np.bool_]
+Index = npt.NDArray[np.int64]
+
+
+def as_points(pts: npt.ArrayLike, name: str = "points", finite: bool = True) -> Points:
+    """``pts`` as a contiguous (N, 3) float64 array; NaN/inf are refused when ``finite``."""
+    a = np.ascontiguousarray(pts, dtype=np.float64)
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise PerceptionError(f"{name} must have shape (N, 3), got {a.shape}")
+    if finite and not np.isfinite(a).all():
+        raise PerceptionError(f"{name} contains NaN or infinite coordinates")
+    return a
+
+
+def as_colors(rgb: npt.ArrayLike, n: int, name: str = "colors") -> Colors:
+    a = np.ascontiguousarray(rgb)
+    if a.shape != (n, 3) or a.dtype != np.uint8:
+        raise PerceptionError(f"{name} must be ({n}, 3) uint8, got {a.shape} {a.dtype}")
+    return a
+
+
+def positive(value: float, name: str) -> float:
+    if not (np.isfinite(value) and value > 0):
+        raise PerceptionError(f"{name} must be a positive number, got {value}")
+    return float(value)

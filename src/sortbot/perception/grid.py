@@ -1,0 +1,122 @@
+"""A uniform grid over a point set for fixed-radius neighbour search inside numba kernels.
+
+Points are bucketed by cell (CSR layout: ``order`` sorted by cell, ``starts`` offsets); a radius
+query visits the cells within the radius. With the cell about the search radius this is the
+fastest search for the dense, small clouds of a table scene (and it runs inside ``@njit``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.arrays import Index, Points, as_points, positive
+
+MAX_CELLS = 4_000_000
+
+
+@dataclass(frozen=True, eq=False)
+class Grid:
+    points: Points
+    origin: npt.NDArray[np.float64]
+    cell: float
+    dims: Index  # (3,) cells per axis
+    order: Index  # point indices sorted by cell
+    starts: Index  # (ncells + 1,) CSR offsets into ``order``
+
+
+def build_grid(points: npt.ArrayLike, cell: float) -> Grid:
+    """Bucket ``points`` (N, 3) into cubic cells of side ``cell`` (enlarged if too many)."""
+    pts = as_points(points)
+    cell = positive(cell, "cell")
+    lo = pts.min(axis=0) if len(pts) else np.zeros(3)
+    hi = pts.max(axis=0) if len(pts) else np.zeros(3)
+    span = hi - lo
+    while np.prod(np.floor(span / cell) + 1) > MAX_CELLS:
+        cell *= 1.5
+    dims = (np.floor(span / cell) + 1).astype(np.int64)
+    ijk = np.minimum(((pts - lo) / cell).astype(np.int64), dims - 1)
+    lin = (ijk[:, 0] * dims[1] + ijk[:, 1]) * dims[2] + ijk[:, 2]
+    order = np.argsort(lin, kind="stable").astype(np.int64)
+    counts = np.bincount(lin, minlength=int(np.prod(dims)))
+    starts = np.zeros(len(counts) + 1, dtype=np.int64)
+    np.cumsum(counts, out=starts[1:])
+    return Grid(pts, lo, float(cell), dims, order, starts)
+
+
+@numba.njit(cache=True, nogil=True)
+def radius_neighbors(
+    q: npt.NDArray[np.float64],
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    radius: float,
+    out_idx: Index,
+    out_d2: npt.NDArray[np.float64],
+) -> int:
+    """Indices and squared distances of points within ``radius`` of ``q`` (``d2 <= r2``).
+
+    Writes at most ``len(out_idx)`` of them (the rest are dropped) and returns the count.
+    """
+    r2 = radius * radius
+    reach = math.ceil(radius / cell)
+    ci = math.floor((q[0] - origin[0]) / cell)
+    cj = math.floor((q[1] - origin[1]) / cell)
+    ck = math.floor((q[2] - origin[2]) / cell)
+    n = 0
+    cap = out_idx.shape[0]
+    for i in range(max(ci - reach, 0), min(ci + reach, dims[0] - 1) + 1):
+        for j in range(max(cj - reach, 0), min(cj + reach, dims[1] - 1) + 1):
+            base = (i * dims[1] + j) * dims[2]
+            k0 = max(ck - reach, 0)
+            k1 = min(ck + reach, dims[2] - 1)
+            if k0 > k1:
+                continue
+            for s in range(starts[base + k0], starts[base + k1 + 1]):
+                p = order[s]
+                dx = pts[p, 0] - q[0]
+                dy = pts[p, 1] - q[1]
+                dz = pts[p, 2] - q[2]
+                d2 = dx * dx + dy * dy + dz * dz
+                if d2 <= r2 and n < cap:
+                    out_idx[n] = p
+                    out_d2[n] = d2
+                    n += 1
+    return n
+
+
+@numba.njit(cache=True, nogil=True)
+def count_neighbors(
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    queries: Points,
+    radius: float,
+) -> Index:
+    """Number of points within ``radius`` of each query (itself included if it is a point)."""
+    out = np.zeros(queries.shape[0], dtype=np.int64)
+    idx = np.empty(pts.shape[0], dtype=np.int64)
+    d2 = np.empty(pts.shape[0], dtype=np.float64)
+    for k in range(queries.shape[0]):
+        out[k] = radius_neighbors(
+            queries[k], pts, origin, cell, dims, order, starts, radius, idx, d2
+        )
+    return out
+
+
+def neighbor_counts(grid: Grid, queries: npt.ArrayLike, radius: float) -> Index:
+    """Points of ``grid`` within ``radius`` of each query (N, 3)."""
+    q = as_points(queries, "queries")
+    return count_neighbors(
+        grid.points, grid.origin, grid.cell, grid.dims, grid.order, grid.starts, q, radius
+    )

@@ -1,0 +1,144 @@
+"""Intrinsic Shape Signatures keypoints with PCL's semantics (``ISSKeypoint3D``).
+
+For each point, the scatter matrix of its neighbours within the salient radius about the point
+itself (not their mean); it is salient when λ2/λ1 < γ21 and λ3/λ2 < γ32 (λ1 ≥ λ2 ≥ λ3) and it has
+at least ``min_neighbors``; a keypoint is a salient point whose λ3 is the largest within the
+non-maxima radius (which must also hold ``min_neighbors`` points). No border estimation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.arrays import Index, Points, as_points, positive
+from sortbot.perception.grid import build_grid, radius_neighbors
+from sortbot.perception.linalg import eigvals3, scaled_copy
+
+
+@dataclass(frozen=True)
+class ISSParams:
+    salient_radius: float
+    non_max_radius: float
+    gamma_21: float = 0.975
+    gamma_32: float = 0.975
+    min_neighbors: int = 5
+
+    @classmethod
+    def for_resolution(cls, resolution: float) -> ISSParams:
+        """The usual choice: salient radius 6x and non-maxima radius 4x the cloud resolution."""
+        return cls(6.0 * resolution, 4.0 * resolution)
+
+
+@numba.njit(cache=True, nogil=True)
+def _third_eigenvalues(
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    radius: float,
+    g21: float,
+    g32: float,
+    min_n: int,
+) -> npt.NDArray[np.float64]:
+    n = pts.shape[0]
+    lam3 = np.zeros(n)
+    idx = np.empty(n, dtype=np.int64)
+    d2 = np.empty(n, dtype=np.float64)
+    cov = np.empty((3, 3))
+    sc = np.empty((3, 3))
+    for i in range(n):
+        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
+        if m < min_n:
+            continue
+        cov[:] = 0.0
+        for k in range(m):
+            p = idx[k]
+            dx, dy, dz = pts[p, 0] - pts[i, 0], pts[p, 1] - pts[i, 1], pts[p, 2] - pts[i, 2]
+            cov[0, 0] += dx * dx
+            cov[0, 1] += dx * dy
+            cov[0, 2] += dx * dz
+            cov[1, 1] += dy * dy
+            cov[1, 2] += dy * dz
+            cov[2, 2] += dz * dz
+        cov[1, 0], cov[2, 0], cov[2, 1] = cov[0, 1], cov[0, 2], cov[1, 2]
+        s = scaled_copy(cov, sc)
+        e3, e2, e1 = eigvals3(sc)  # ascending: e3 smallest
+        if e3 < 0 or e2 <= 0 or e1 <= 0:
+            continue
+        if e2 / e1 < g21 and e3 / e2 < g32:
+            lam3[i] = e3 * s
+    return lam3
+
+
+@numba.njit(cache=True, nogil=True)
+def _non_max(
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    radius: float,
+    lam3: npt.NDArray[np.float64],
+    min_n: int,
+) -> npt.NDArray[np.bool_]:
+    n = pts.shape[0]
+    keep = np.zeros(n, dtype=np.bool_)
+    idx = np.empty(n, dtype=np.int64)
+    d2 = np.empty(n, dtype=np.float64)
+    for i in range(n):
+        if lam3[i] <= 0.0:
+            continue
+        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
+        if m < min_n:
+            continue
+        is_max = True
+        for k in range(m):
+            if lam3[i] < lam3[idx[k]]:
+                is_max = False
+                break
+        keep[i] = is_max
+    return keep
+
+
+def iss_keypoints(points: npt.ArrayLike, params: ISSParams) -> Index:
+    """Indices of the ISS keypoints of an (N, 3) cloud, ascending."""
+    pts = as_points(points)
+    r_sal = positive(params.salient_radius, "salient_radius")
+    r_nm = positive(params.non_max_radius, "non_max_radius")
+    if len(pts) == 0:
+        return np.zeros(0, dtype=np.int64)
+    g = build_grid(pts, max(r_sal, r_nm))
+    args = (pts, g.origin, g.cell, g.dims, g.order, g.starts)
+    lam3 = _third_eigenvalues(*args, r_sal, params.gamma_21, params.gamma_32, params.min_neighbors)
+    keep = _non_max(*args, r_nm, lam3, params.min_neighbors)
+    return np.flatnonzero(keep).astype(np.int64)
+
+
+def uniform_keypoints(points: npt.ArrayLike, spacing: float) -> Index:
+    """One point per cube of side ``spacing``: the one nearest the cube's centroid.
+
+    ISS alone finds only a handful of keypoints on a smooth fruit; eq. 6's set statistics need
+    more, so descriptors are also computed on this uniform subsample.
+    """
+    pts = as_points(points)
+    spacing = positive(spacing, "spacing")
+    if len(pts) == 0:
+        return np.zeros(0, dtype=np.int64)
+    ijk = np.floor(pts / spacing).astype(np.int64)
+    ijk -= ijk.min(axis=0)
+    dims = ijk.max(axis=0) + 1
+    key = (ijk[:, 0] * dims[1] + ijk[:, 1]) * dims[2] + ijk[:, 2]
+    _, inv, counts = np.unique(key, return_inverse=True, return_counts=True)
+    cent = np.stack([np.bincount(inv, pts[:, k]) for k in range(3)], axis=1) / counts[:, None]
+    d = np.linalg.norm(pts - cent[inv], axis=1)
+    order = np.lexsort((d, inv))
+    first = np.ones(len(order), dtype=bool)
+    first[1:] = inv[order][1:] != inv[order][:-1]
+    return np.sort(order[first]).astype(np.int64)

@@ -1,0 +1,105 @@
+"""Closed-form eigen-decomposition of symmetric 3x3 matrices, for numba kernels.
+
+Eigenvalues by the trigonometric method (Smith 1961), eigenvectors by cross products of the
+rows of ``A - λI``: ~20x faster than a LAPACK call per matrix, which dominates otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+import numpy.typing as npt
+
+
+@numba.njit(cache=True, nogil=True)
+def eigvals3(a: npt.NDArray[np.float64]) -> tuple[float, float, float]:
+    """Eigenvalues of the symmetric 3x3 ``a``, ascending."""
+    p1 = a[0, 1] ** 2 + a[0, 2] ** 2 + a[1, 2] ** 2
+    q = (a[0, 0] + a[1, 1] + a[2, 2]) / 3.0
+    p2 = (a[0, 0] - q) ** 2 + (a[1, 1] - q) ** 2 + (a[2, 2] - q) ** 2 + 2.0 * p1
+    if p2 <= 1e-300:
+        return q, q, q
+    p = math.sqrt(p2 / 6.0)
+    b00 = (a[0, 0] - q) / p
+    b11 = (a[1, 1] - q) / p
+    b22 = (a[2, 2] - q) / p
+    b01 = a[0, 1] / p
+    b02 = a[0, 2] / p
+    b12 = a[1, 2] / p
+    det = (
+        b00 * (b11 * b22 - b12 * b12)
+        - b01 * (b01 * b22 - b12 * b02)
+        + b02 * (b01 * b12 - b11 * b02)
+    )
+    r = min(max(det / 2.0, -1.0), 1.0)
+    phi = math.acos(r) / 3.0
+    e3 = q + 2.0 * p * math.cos(phi)
+    e1 = q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
+    e2 = 3.0 * q - e1 - e3
+    return e1, e2, e3
+
+
+@numba.njit(cache=True, nogil=True)
+def eigvec3(a: npt.NDArray[np.float64], lam: float, out: npt.NDArray[np.float64]) -> bool:
+    """Unit eigenvector of ``a`` for eigenvalue ``lam`` into ``out``; False if degenerate."""
+    r0x, r0y, r0z = a[0, 0] - lam, a[0, 1], a[0, 2]
+    r1x, r1y, r1z = a[1, 0], a[1, 1] - lam, a[1, 2]
+    r2x, r2y, r2z = a[2, 0], a[2, 1], a[2, 2] - lam
+    best = -1.0
+    for c in range(3):
+        if c == 0:
+            ux, uy, uz, vx, vy, vz = r0x, r0y, r0z, r1x, r1y, r1z
+        elif c == 1:
+            ux, uy, uz, vx, vy, vz = r0x, r0y, r0z, r2x, r2y, r2z
+        else:
+            ux, uy, uz, vx, vy, vz = r1x, r1y, r1z, r2x, r2y, r2z
+        cx = uy * vz - uz * vy
+        cy = uz * vx - ux * vz
+        cz = ux * vy - uy * vx
+        n2 = cx * cx + cy * cy + cz * cz
+        if n2 > best:
+            best = n2
+            out[0], out[1], out[2] = cx, cy, cz
+    if best <= 1e-300:
+        return False
+    inv = 1.0 / math.sqrt(best)
+    out[0] *= inv
+    out[1] *= inv
+    out[2] *= inv
+    return True
+
+
+@numba.njit(cache=True, nogil=True)
+def scaled_copy(cov: npt.NDArray[np.float64], out: npt.NDArray[np.float64]) -> float:
+    """``out = cov / max|cov|`` (conditioning for the closed form); returns the scale."""
+    s = 0.0
+    for i in range(3):
+        for j in range(3):
+            s = max(s, abs(cov[i, j]))
+    if s == 0.0:
+        s = 1.0
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = cov[i, j] / s
+    return s
+
+
+def eigh3(a: npt.ArrayLike) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Eigenvalues (ascending) and eigenvectors (columns) of one symmetric 3x3 (for tests).
+
+    >>> w, v = eigh3([[2.0, 0, 0], [0, 3.0, 0], [0, 0, 1.0]])
+    >>> [round(x, 9) for x in w], [round(abs(x), 9) for x in v[:, 0]]
+    ([1.0, 2.0, 3.0], [0.0, 0.0, 1.0])
+    """
+    m = np.asarray(a, dtype=np.float64)
+    s = np.empty((3, 3))
+    scale = scaled_copy(m, s)
+    e = eigvals3(s)
+    vecs = np.zeros((3, 3))
+    for k in range(3):
+        v = np.zeros(3)
+        eigvec3(s, e[k], v)
+        vecs[:, k] = v
+    return np.array(e) * scale, vecs

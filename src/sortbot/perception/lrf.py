@@ -1,0 +1,119 @@
+"""SHOT local reference frames with PCL's semantics (``SHOTLocalReferenceFrameEstimation``).
+
+The covariance of the neighbours within ``radius`` about the keypoint (not their mean), each
+weighted by ``radius - distance`` and divided by the sum of weights; x is the eigenvector of
+the largest eigenvalue, z of the smallest, each turned to where most neighbours lie (ties: the
+five neighbours around the median distance decide), and y = z × x. Fewer than 5 neighbours
+(the keypoint itself not counted): NaN.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.arrays import Index, Points, as_points, positive
+from sortbot.perception.grid import build_grid, radius_neighbors
+from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy
+
+Frames = npt.NDArray[np.float64]  # (K, 3, 3): rows x, y, z axes
+
+
+@numba.njit(cache=True, nogil=True)
+def _disambiguate(
+    vij: Points, dist: npt.NDArray[np.float64], m: int, v: npt.NDArray[np.float64]
+) -> None:
+    plus = 0
+    for k in range(m):
+        if vij[k, 0] * v[0] + vij[k, 1] * v[1] + vij[k, 2] * v[2] >= 0:
+            plus += 1
+    plus = 2 * plus - m
+    if plus == 0:  # a tie: the five neighbours around the median distance vote
+        by_dist = np.argsort(dist[:m])
+        med = m // 2
+        plus = 0
+        for i in range(-2, 3):
+            r = by_dist[med - i]
+            if vij[r, 0] * v[0] + vij[r, 1] * v[1] + vij[r, 2] * v[2] > 0:
+                plus += 1
+        if plus < 3:
+            v[:] = -v
+    elif plus < 0:
+        v[:] = -v
+
+
+@numba.njit(cache=True, nogil=True)
+def _frames(
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    kps: Points,
+    radius: float,
+) -> Frames:
+    n = pts.shape[0]
+    out = np.full((kps.shape[0], 3, 3), np.nan)
+    idx = np.empty(n, dtype=np.int64)
+    d2 = np.empty(n, dtype=np.float64)
+    vij = np.empty((n, 3))
+    dist = np.empty(n)
+    cov = np.empty((3, 3))
+    sc = np.empty((3, 3))
+    x = np.empty(3)
+    z = np.empty(3)
+    for k in range(kps.shape[0]):
+        c = kps[k]
+        m = radius_neighbors(c, pts, origin, cell, dims, order, starts, radius, idx, d2)
+        cov[:] = 0.0
+        wsum = 0.0
+        valid = 0
+        for t in range(m):
+            p = idx[t]
+            dx, dy, dz = pts[p, 0] - c[0], pts[p, 1] - c[1], pts[p, 2] - c[2]
+            if dx == 0.0 and dy == 0.0 and dz == 0.0:
+                continue
+            w = radius - math.sqrt(d2[t])
+            vij[valid, 0], vij[valid, 1], vij[valid, 2] = dx, dy, dz
+            dist[valid] = d2[t]
+            cov[0, 0] += w * dx * dx
+            cov[0, 1] += w * dx * dy
+            cov[0, 2] += w * dx * dz
+            cov[1, 1] += w * dy * dy
+            cov[1, 2] += w * dy * dz
+            cov[2, 2] += w * dz * dz
+            wsum += w
+            valid += 1
+        if valid < 5 or wsum <= 0.0:
+            continue
+        cov[1, 0], cov[2, 0], cov[2, 1] = cov[0, 1], cov[0, 2], cov[1, 2]
+        scaled_copy(cov, sc)  # dividing by the weight sum does not change the eigenvectors
+        e_min, _, e_max = eigvals3(sc)
+        if not (eigvec3(sc, e_max, x) and eigvec3(sc, e_min, z)):
+            continue
+        dot = x[0] * z[0] + x[1] * z[1] + x[2] * z[2]
+        x -= dot * z
+        x /= math.sqrt(x[0] ** 2 + x[1] ** 2 + x[2] ** 2)
+        _disambiguate(vij, dist, valid, x)
+        _disambiguate(vij, dist, valid, z)
+        out[k, 0] = x
+        out[k, 2] = z
+        out[k, 1, 0] = z[1] * x[2] - z[2] * x[1]
+        out[k, 1, 1] = z[2] * x[0] - z[0] * x[2]
+        out[k, 1, 2] = z[0] * x[1] - z[1] * x[0]
+    return out
+
+
+def shot_frames(points: npt.ArrayLike, keypoints: npt.ArrayLike, radius: float) -> Frames:
+    """(K, 3, 3) frames (rows: x, y, z axes) at each keypoint (K, 3) over the cloud (N, 3)."""
+    pts = as_points(points)
+    kps = as_points(keypoints, "keypoints")
+    radius = positive(radius, "radius")
+    if len(pts) == 0:
+        return np.full((len(kps), 3, 3), np.nan)
+    g = build_grid(pts, radius)
+    return _frames(pts, g.origin, g.cell, g.dims, g.order, g.starts, kps, radius)

@@ -1,0 +1,76 @@
+"""Surface normals as PCL's ``NormalEstimation``: PCA of the neighbours within a radius
+(mean-centred covariance, smallest eigenvector), turned towards the viewpoint."""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.arrays import Index, Points, as_points, positive
+from sortbot.perception.grid import build_grid, radius_neighbors
+from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy
+
+
+@numba.njit(cache=True, nogil=True)
+def _normals(
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    radius: float,
+    vp: npt.NDArray[np.float64],
+) -> Points:
+    n = pts.shape[0]
+    out = np.full((n, 3), np.nan)
+    idx = np.empty(n, dtype=np.int64)
+    d2 = np.empty(n, dtype=np.float64)
+    cov = np.empty((3, 3))
+    sc = np.empty((3, 3))
+    v = np.empty(3)
+    for i in range(n):
+        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
+        if m < 3:
+            continue
+        cx = cy = cz = 0.0
+        for k in range(m):
+            p = idx[k]
+            cx += pts[p, 0]
+            cy += pts[p, 1]
+            cz += pts[p, 2]
+        cx /= m
+        cy /= m
+        cz /= m
+        cov[:] = 0.0
+        for k in range(m):
+            p = idx[k]
+            dx, dy, dz = pts[p, 0] - cx, pts[p, 1] - cy, pts[p, 2] - cz
+            cov[0, 0] += dx * dx
+            cov[0, 1] += dx * dy
+            cov[0, 2] += dx * dz
+            cov[1, 1] += dy * dy
+            cov[1, 2] += dy * dz
+            cov[2, 2] += dz * dz
+        cov[1, 0], cov[2, 0], cov[2, 1] = cov[0, 1], cov[0, 2], cov[1, 2]
+        scaled_copy(cov, sc)
+        e1, _, _ = eigvals3(sc)
+        if not eigvec3(sc, e1, v):
+            continue
+        # flipNormalTowardsViewpoint
+        if v[0] * (vp[0] - pts[i, 0]) + v[1] * (vp[1] - pts[i, 1]) + v[2] * (vp[2] - pts[i, 2]) < 0:
+            v[:] = -v
+        out[i, 0], out[i, 1], out[i, 2] = v[0], v[1], v[2]
+    return out
+
+
+def estimate_normals(
+    points: npt.ArrayLike, radius: float, viewpoint: npt.ArrayLike = (0.0, 0.0, 0.0)
+) -> Points:
+    """(N, 3) unit normals (NaN where fewer than 3 neighbours), facing ``viewpoint``."""
+    pts = as_points(points)
+    radius = positive(radius, "radius")
+    g = build_grid(pts, radius)
+    vp = np.asarray(viewpoint, dtype=np.float64).reshape(3)
+    return _normals(pts, g.origin, g.cell, g.dims, g.order, g.starts, radius, vp)

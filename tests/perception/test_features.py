@@ -1,0 +1,131 @@
+"""Normals, ISS keypoints, SHOT frames and CSHOT descriptors: properties that must hold."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from sortbot.perception.iss import ISSParams, iss_keypoints, uniform_keypoints
+from sortbot.perception.linalg import eigh3
+from sortbot.perception.lrf import shot_frames
+from sortbot.perception.normals import estimate_normals
+from sortbot.perception.shot import DESCRIPTOR_LEN, SHAPE_LEN, cshot, rgb_to_lab
+from tests.perception.synth import Box, Sphere, object_cloud
+
+
+@pytest.fixture(scope="module")
+def scene() -> tuple[np.ndarray, np.ndarray]:
+    return object_cloud(
+        [
+            Sphere((0.4, 0.05, 0.665), 0.04, (200, 30, 35)),
+            Box((0.35, -0.12, 0.65), (0.05, 0.05, 0.05), (40, 80, 200)),
+        ]
+    )
+
+
+def test_eigh3_matches_lapack() -> None:
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        x = rng.normal(size=(10, 3)) * rng.uniform(1e-3, 1, 3)
+        a = x.T @ x
+        w, v = eigh3(a)
+        w2, v2 = np.linalg.eigh(a)
+        np.testing.assert_allclose(w, w2, atol=1e-12 * w2.max())
+        np.testing.assert_allclose(np.abs((v * v2).sum(0)), 1, atol=1e-9)
+
+
+def test_normals_face_the_camera(scene: tuple[np.ndarray, np.ndarray]) -> None:
+    pts, _ = scene
+    n = estimate_normals(pts, 0.01)
+    ok = np.isfinite(n).all(1)
+    assert ok.mean() > 0.99
+    assert ((n[ok] * -pts[ok]).sum(1) >= 0).all()
+    np.testing.assert_allclose(np.linalg.norm(n[ok], axis=1), 1, atol=1e-9)
+
+
+def _rigid(seed: int) -> tuple[np.ndarray, np.ndarray]:
+    return Rotation.random(random_state=seed).as_matrix(), np.array([0.1, -0.2, 0.3])
+
+
+def test_iss_is_rigid_invariant(scene: tuple[np.ndarray, np.ndarray]) -> None:
+    pts, _ = scene
+    params = ISSParams.for_resolution(0.003)
+    kp = iss_keypoints(pts, params)
+    assert len(kp) > 3
+    r, t = _rigid(1)
+    kp2 = iss_keypoints(pts @ r.T + t, params)
+    overlap = len(np.intersect1d(kp, kp2)) / len(kp)
+    assert overlap > 0.9
+    assert iss_keypoints(np.zeros((0, 3)), params).size == 0
+
+
+def test_uniform_keypoints_cover_the_cloud(scene: tuple[np.ndarray, np.ndarray]) -> None:
+    pts, _ = scene
+    kp = uniform_keypoints(pts, 0.01)
+    assert len(np.unique(kp)) == len(kp) and 20 < len(kp) < len(pts)
+    d = np.linalg.norm(pts[:, None] - pts[kp][None], axis=2).min(1)
+    assert d.max() < 0.02
+
+
+def test_frames_are_right_handed_and_equivariant(scene: tuple[np.ndarray, np.ndarray]) -> None:
+    pts, _ = scene
+    kp = uniform_keypoints(pts, 0.02)
+    f = shot_frames(pts, pts[kp], 0.03)
+    ok = np.isfinite(f).all((1, 2))
+    assert ok.mean() > 0.9
+    for m in f[ok]:
+        np.testing.assert_allclose(m @ m.T, np.eye(3), atol=1e-9)
+        assert np.linalg.det(m) > 0
+    r, t = _rigid(2)
+    f2 = shot_frames(pts @ r.T + t, (pts @ r.T + t)[kp], 0.03)
+    agree = np.abs(np.einsum("kij,kij->ki", f2[ok], f[ok] @ r.T) - 1).max(1) < 1e-6
+    assert agree.mean() > 0.9
+
+
+def test_cshot_is_unit_length_and_rigid_invariant(scene: tuple[np.ndarray, np.ndarray]) -> None:
+    pts, col = scene
+    n = estimate_normals(pts, 0.01)
+    kp = uniform_keypoints(pts, 0.015)
+    d, f = cshot(pts, col, n, kp, 0.03)
+    assert d.shape == (len(kp), DESCRIPTOR_LEN) and f.shape == (len(kp), 3, 3)
+    ok = np.isfinite(d).all(1)
+    assert ok.mean() > 0.9
+    np.testing.assert_allclose(np.linalg.norm(d[ok], axis=1), 1, atol=1e-5)
+    assert (d[ok] >= -1e-6).all()
+    r, t = _rigid(3)
+    d2, f2 = cshot(pts @ r.T + t, col, n @ r.T, kp, 0.03)
+    same_frame = np.abs(np.einsum("kij,kij->ki", f2, f @ r.T) - 1).max(1) < 1e-6
+    both = ok & same_frame
+    cos = (d[both] * d2[both]).sum(1)
+    assert both.mean() > 0.8 and np.median(cos) > 0.999
+
+
+def test_cshot_colour_part_is_relative(scene: tuple[np.ndarray, np.ndarray]) -> None:
+    """A uniformly coloured object: all colour votes in the first bins, whatever its colour."""
+    pts, _ = scene
+    n = estimate_normals(pts, 0.01)
+    kp = uniform_keypoints(pts, 0.02)
+    red = np.tile(np.array([[200, 30, 35]], np.uint8), (len(pts), 1))
+    green = np.tile(np.array([[120, 190, 50]], np.uint8), (len(pts), 1))
+    dr, _ = cshot(pts, red, n, kp, 0.03)
+    dg, _ = cshot(pts, green, n, kp, 0.03)
+    ok = np.isfinite(dr).all(1)
+    np.testing.assert_allclose(dr[ok], dg[ok], atol=1e-6)
+    colour = dr[ok, SHAPE_LEN:].reshape(-1, 32, 31)
+    assert colour[:, :, 2:].max() < 1e-6
+
+
+def test_cshot_few_neighbours_give_nan() -> None:
+    pts = np.array([[0, 0, 1.0], [0.001, 0, 1.0], [0, 0.001, 1.0]])
+    d, _ = cshot(
+        pts, np.zeros((3, 3), np.uint8), np.tile([0, 0, -1.0], (3, 1)), np.array([0]), 0.03
+    )
+    assert np.isnan(d).all()
+
+
+def test_lab_of_primaries() -> None:
+    lab = rgb_to_lab(np.array([[255, 255, 255], [0, 0, 0], [255, 0, 0]], np.uint8))
+    np.testing.assert_allclose(lab[0], [1.0, 0, 0], atol=0.01)
+    np.testing.assert_allclose(lab[1], [0.0, 0, 0], atol=0.01)
+    assert lab[2, 1] > 0.5  # red: large positive a
