@@ -1,0 +1,210 @@
+"""``EnglishLanguage``: the English implementation of :class:`sortbot.language.base.Language`."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+from typing import TypeVar
+
+from sortbot.language.base import Parse, Sentence, Token, Vocabulary
+from sortbot.language.en import chunks as chunking
+from sortbot.language.en import slots
+from sortbot.language.en.names import NameResolver
+from sortbot.language.en.resources import EnglishWords, load_words
+from sortbot.language.en.tagging import Info, Word, sentence, tag, word_info
+from sortbot.language.en.tokens import tokenize
+from sortbot.language.en.wordnet import WordNet
+from sortbot.language.lexicon import Lexicon
+from sortbot.language.similarity import sentence_similarity
+
+_K = TypeVar("_K")
+_V = TypeVar("_V")
+_WN_POS = {"NOUN": "n", "VERB": "v", "ADJ": "a", "ADV": "r"}
+_CACHE_LIMIT = 50_000
+_NUMBER_SIMILARITY = 0.6  # "two" vs "three": both quantities, as HowNet's shared sememe gives
+
+
+class EnglishLanguage:
+    """English tokens, POS, WordNet similarity and slot extraction.
+
+    Every instance keeps its own caches; WordNet files are memory-mapped, not loaded.
+    """
+
+    code = "en"
+
+    def __init__(
+        self,
+        lexicon: Lexicon | None = None,
+        words_path: Path | None = None,
+        wordnet: WordNet | None = None,
+    ) -> None:
+        self.lexicon = lexicon or Lexicon.load()
+        self.wordnet = wordnet or WordNet()
+        self.words: EnglishWords = load_words(words_path)
+        self._names = NameResolver(self.lexicon, self.words, self.wordnet)
+        self._info: dict[str, Info] = {}
+        self._wsim: dict[tuple[str, str, str, str], float] = {}
+        self._sort: dict[str, bool] = {}
+        self._seeds: tuple[tuple[str, int], ...] | None = None
+
+    # -- Language protocol -------------------------------------------------------------------
+
+    def analyse(self, text: str) -> Sentence:
+        """Tokenise, tag, drop global qualifiers, find the central word (Fig. 8)."""
+        return self._analyse(text)[1]
+
+    def word_similarity(self, a: Token, b: Token) -> float:
+        """1 for the same lemma; Wu-Palmer over WordNet senses of the same POS; else 0."""
+        if a.lemma == b.lemma:
+            return 1.0
+        key = (a.lemma, a.pos, b.lemma, b.pos)
+        found = self._wsim.get(key)
+        if found is None:
+            found = self._word_similarity(a, b)
+            _remember(self._wsim, key, found)
+        return found
+
+    def sentence_similarity(self, s1: Sentence, s2: Sentence) -> float:
+        """Eqs. 3-4 with this language's word similarity."""
+        return sentence_similarity(s1, s2, self.word_similarity)
+
+    def parse(self, text: str, vocab: Vocabulary) -> Parse:
+        """The slots of an utterance against a scene's vocabulary."""
+        ws, sent, cues = self._analyse(text)
+        found = chunking.chunk(ws, set(cues.used), self.words, self._modifier, self.is_sort_verb)
+        parse = slots.assign(sent, ws, cues, found, vocab, self._names, self.words)
+        return replace(parse, unknown=self._unknown(ws, cues.used, vocab))
+
+    # -- pieces ------------------------------------------------------------------------------
+
+    def is_sort_verb(self, w: Word) -> bool:
+        """A sorting verb: listed in en.json, or a WordNet hyponym of a sorting synset."""
+        lemma = w.lemma
+        found = self._sort.get(lemma)
+        if found is None:
+            found = self._sort_verb(lemma)
+            _remember(self._sort, lemma, found)
+        return found
+
+    def _sort_verb(self, lemma: str) -> bool:
+        words = self.words
+        if lemma in words.not_sort_verbs:
+            return False
+        if lemma in words.sort_verbs:
+            return True
+        if self._seeds is None:
+            found = (self.wordnet.synset_named(n) for n in words.sort_synsets)
+            self._seeds = tuple(s.key for s in found if s is not None)
+        for s in self.wordnet.synsets(lemma, "v", limit=words.sort_senses):
+            if any(self.wordnet.is_a(s.key, k, words.sort_steps) for k in self._seeds):
+                return True
+        return False
+
+    def _analyse(self, text: str) -> tuple[tuple[Word, ...], Sentence, slots.Cues]:
+        if not isinstance(text, str):
+            text = str(text)
+        raw = tokenize(text, self.words.contractions, self.words.suffixes)
+        infos = [self._word_info(t.norm) for t in raw]
+        ws = tag(raw, infos, self.words)
+        cues = slots.read_cues(ws, self.words, self.is_sort_verb)
+        return ws, sentence(text, ws, cues.interrogative_at), cues
+
+    def _word_info(self, norm: str) -> Info:
+        found = self._info.get(norm)
+        if found is None:
+            found = word_info(norm, self.words, self.lexicon, self.wordnet)
+            _remember(self._info, norm, found)
+        return found
+
+    def _modifier(self, w: Word, before_noun: bool) -> tuple[str, str] | None:
+        """(slot, canonical key) for a colour, size or location word."""
+        lex, words = self.lexicon, self.words
+        for kind, slot in (("colors", "color"), ("sizes", "size"), ("locations", "location")):
+            hits = lex.lookup(w.norm, "en", kind) or lex.lookup(w.lemma, "en", kind)
+            if hits:
+                return slot, hits[0].key
+        if w.norm in words.location_extra:
+            return "location", words.location_extra[w.norm]
+        for form in (w.norm, w.lemma):
+            if form in words.size_extra:
+                return "size", words.size_extra[form]
+        adj = self.wordnet.morphy(w.norm, "a") if w.norm.isascii() else None
+        if adj and adj != w.norm:
+            hits = lex.lookup(adj, "en", "sizes")
+            if hits:
+                return "size", hits[0].key
+        if w.pos == "ADJ" or before_noun:
+            color = self._wordnet_color(w.lemma)
+            if color:
+                return "color", color
+        return None
+
+    def _wordnet_color(self, lemma: str) -> str | None:
+        wn = self.wordnet
+        for key, name in self.words.color_synsets.items():
+            root = wn.synset_named(name)
+            if root is None:
+                continue
+            for s in wn.synsets(lemma, "n", limit=3):
+                if wn.is_a(s.key, root.key, 3):
+                    return key
+        return None
+
+    def _word_similarity(self, a: Token, b: Token) -> float:
+        if a.pos == "NUM" and b.pos == "NUM":
+            return _NUMBER_SIMILARITY
+        pa, pb = _WN_POS.get(a.pos), _WN_POS.get(b.pos)
+        if pa is None or pa != pb:
+            return 0.0
+        wn = self.wordnet
+        sa = wn.synsets(a.lemma.replace(" ", "_"), pa)
+        sb = wn.synsets(b.lemma.replace(" ", "_"), pb)
+        if pa in ("a", "r"):
+            keys_a = {s.key for s in sa} | {k for s in sa for k in s.similar}
+            if keys_a & {s.key for s in sb}:
+                return 1.0 if {s.key for s in sa} & {s.key for s in sb} else 0.8
+            sa, sb = wn.synsets(a.lemma, "n", limit=3), wn.synsets(b.lemma, "n", limit=3)
+        return max((wn.wup(x.key, y.key) for x in sa for y in sb), default=0.0)
+
+    def _unknown(
+        self, ws: tuple[Word, ...], used: frozenset[int], vocab: Vocabulary
+    ) -> tuple[str, ...]:
+        """Content words nothing could interpret (for "I don't understand 'florp'")."""
+        out: list[str] = []
+        words = self.words
+        for i, w in enumerate(ws):
+            if i in used or w.qualifier or w.pos not in ("NOUN", "VERB", "ADJ", "X"):
+                continue
+            if w.norm.isdigit():
+                continue
+            n = w.norm
+            if (
+                words.tagged(n)
+                or n in words.neutral
+                or w.lemma in words.neutral
+                or self.lexicon.lookup(n, "en")
+                or self.lexicon.lookup(w.lemma, "en")
+                or n in words.everything_words
+                or n in words.location_extra
+                or n in words.size_extra
+            ):
+                continue
+            if w.pos == "VERB" and self.is_sort_verb(w):
+                continue
+            if w.pos in ("NOUN", "X"):
+                res = self._names.resolve(w.lemma, vocab)
+                if res.kind in ("name", "category", "platform"):
+                    continue
+                if res.kind == "unknown" and self.wordnet.has(w.lemma, "n"):
+                    continue  # a real object word, reported as Mention.unknown_name
+            if w.pos == "ADJ" and self._modifier(w, True):
+                continue
+            if n not in out:
+                out.append(n)
+        return tuple(out)
+
+
+def _remember(table: dict[_K, _V], key: _K, value: _V) -> None:
+    if len(table) >= _CACHE_LIMIT:
+        table.clear()
+    table[key] = value

@@ -1,0 +1,172 @@
+"""Resolving a head noun to the scene's names: exact, lexicon, categories, WordNet.
+
+The order is from surest to loosest: the name itself; a lexicon synonym ("mug" -> cup); a
+category that covers several names ("fruit", "things"); WordNet synonymy and hyponymy ("granny
+smith" -> apple); WordNet hypernymy as a category ("citrus" -> lemon, orange); and, for
+containers only, Wu-Palmer similarity ("bin" -> basket when only baskets are there: any
+container will do as a destination). Sibling objects are never merged: "kiwi" on a table of
+apples is reported as an unknown name, not silently taken for an apple.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from sortbot.language.base import Vocabulary
+from sortbot.language.en.resources import EnglishWords
+from sortbot.language.en.wordnet import SynsetKey, WordNet
+from sortbot.language.lexicon import Lexicon
+
+Kind = Literal["name", "category", "platform", "unknown", "other"]
+PLATFORM = "platform"
+EVERYTHING = "object"
+_CACHE_LIMIT = 20_000
+
+
+@dataclass(frozen=True)
+class Resolution:
+    """What a noun refers to in a scene."""
+
+    kind: Kind
+    name: str | None = None
+    names: frozenset[str] = frozenset()
+    unknown: str | None = None
+    container: bool = False  # every name it covers is a destination
+
+
+class NameResolver:
+    """Head noun -> :class:`Resolution`, memoised per instance."""
+
+    def __init__(self, lexicon: Lexicon, words: EnglishWords, wn: WordNet) -> None:
+        self._lex = lexicon
+        self._words = words
+        self._wn = wn
+        self._cache: dict[tuple[str, Vocabulary], Resolution] = {}
+        self._container_keys: tuple[SynsetKey, ...] | None = None
+
+    def resolve(self, lemma: str, vocab: Vocabulary) -> Resolution:
+        key = (lemma, vocab)
+        found = self._cache.get(key)
+        if found is None:
+            found = self._resolve(lemma, vocab)
+            if len(self._cache) >= _CACHE_LIMIT:
+                self._cache.clear()
+            self._cache[key] = found
+        return found
+
+    def is_container_word(self, lemma: str) -> bool:
+        """Whether a noun names a container (WordNet: a kind of container or receptacle)."""
+        for c in self._lex.lookup(lemma, "en", "categories"):
+            if c.key == "container":
+                return True
+        roots = self._containers()
+        return any(
+            any(self._wn.is_a(s.key, r) for r in roots)
+            for s in self._wn.synsets(_wn_form(lemma), "n", limit=3)
+        )
+
+    def is_object_word(self, lemma: str) -> bool:
+        """Whether a noun can name a thing on the platform (fruit, artifact, ...)."""
+        if self._lex.lookup(lemma, "en", "names") or self._lex.lookup(lemma, "en", "categories"):
+            return True
+        syns = self._wn.synsets(_wn_form(lemma), "n")
+        if not syns:
+            return True  # not an English word we know: let the reasoning report it
+        return any(s.lexfile in self._words.object_lexfiles for s in syns[:2])
+
+    # -- resolution steps --------------------------------------------------------------------
+
+    def _resolve(self, lemma: str, vocab: Vocabulary) -> Resolution:
+        if lemma in vocab.names:
+            return _res(vocab, lemma, {lemma})
+        if lemma in self._words.neutral and lemma not in self._words.everything_words:
+            return Resolution("other")  # "the colour of", "the size of"
+        for c in self._lex.lookup(lemma, "en", "names"):
+            if c.key in vocab.names:
+                return _res(vocab, c.key, {c.key})
+        platform = any(c.key == PLATFORM for c in self._lex.lookup(lemma, "en", "names"))
+        if platform or lemma in self._words.platform_words:
+            return Resolution("platform", PLATFORM)
+        things = vocab.names - vocab.containers
+        if lemma in self._words.everything_words:
+            return _res(vocab, EVERYTHING, things, category=True)
+        for c in self._lex.lookup(lemma, "en", "categories"):
+            covered = things if "*" in c.members else c.members & vocab.names
+            if covered:
+                return _res(vocab, c.key, covered, category=True)
+        return self._by_wordnet(lemma, vocab)
+
+    def _by_wordnet(self, lemma: str, vocab: Vocabulary) -> Resolution:
+        wn = self._wn
+        senses = wn.synsets(_wn_form(lemma), "n")
+        if not senses:
+            return Resolution("unknown", unknown=lemma)
+        mine = {s.key for s in senses}
+        same: set[str] = set()
+        kinds_of: set[str] = set()
+        covers: set[str] = set()
+        for name in sorted(vocab.names):
+            for s in wn.synsets(_wn_form(name), "n"):
+                if s.key in mine:
+                    same.add(name)
+                elif any(wn.is_a(k, s.key) for k in mine):
+                    kinds_of.add(name)  # the word is a kind of this name
+                elif any(wn.is_a(s.key, k) for k in mine):
+                    covers.add(name)  # the word is a category over this name
+        for found in (same, kinds_of):
+            if found:
+                return _res(vocab, lemma if len(found) > 1 else min(found), found, category=True)
+        if covers:
+            containers = self.is_container_word(lemma)
+            pool = covers & vocab.containers if containers else covers - vocab.containers
+            if pool:
+                return _res(vocab, lemma, pool, category=True)
+        if self.is_container_word(lemma):
+            near = self._nearest_container(mine, vocab)
+            if near:
+                return _res(vocab, lemma if len(near) > 1 else min(near), near, category=True)
+        if self.is_object_word(lemma):
+            return Resolution("unknown", unknown=lemma)
+        return Resolution("other")
+
+    def _nearest_container(self, mine: set[SynsetKey], vocab: Vocabulary) -> set[str]:
+        best, names = 0.0, set()
+        for name in vocab.containers:
+            score = max(
+                (
+                    self._wn.wup(k, s.key)
+                    for k in mine
+                    for s in self._wn.synsets(_wn_form(name), "n")
+                ),
+                default=0.0,
+            )
+            if score > best + 1e-9:
+                best, names = score, {name}
+            elif abs(score - best) <= 1e-9 and score > 0:
+                names.add(name)
+        return names if best >= self._words.container_min else set()
+
+    def _containers(self) -> tuple[SynsetKey, ...]:
+        if self._container_keys is None:
+            found = (self._wn.synset_named(n) for n in self._words.container_synsets)
+            self._container_keys = tuple(s.key for s in found if s is not None)
+        return self._container_keys
+
+
+def _wn_form(lemma: str) -> str:
+    return lemma.replace(" ", "_")
+
+
+def _res(
+    vocab: Vocabulary, name: str, names: set[str] | frozenset[str], category: bool = False
+) -> Resolution:
+    names = frozenset(names)
+    single = next(iter(names)) if len(names) == 1 else None
+    kind: Kind = "category" if category and single is None else "name"
+    return Resolution(
+        kind,
+        single or name,
+        names,
+        container=bool(names) and names <= vocab.containers,
+    )

@@ -1,0 +1,205 @@
+"""The English closed-class word lists and phrases of ``data/lexicon/en.json``, as typed values."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Generic, TypeVar
+
+from sortbot import data_dir
+from sortbot.language.en.tokens import norms, tokenize
+from sortbot.language.errors import LanguageError
+
+T = TypeVar("T")
+Tokenize = Callable[[str], tuple[str, ...]]
+
+
+@dataclass(frozen=True)
+class Match(Generic[T]):
+    """A phrase found in a token sequence: tokens ``start`` to ``end`` (exclusive)."""
+
+    start: int
+    end: int
+    value: T
+
+
+@dataclass(frozen=True)
+class PhraseSet(Generic[T]):
+    """Multi-word phrases (tuples of normalised tokens) mapped to values; longest match wins.
+
+    >>> ps = PhraseSet.of({("how", "many"): "how_many", ("what",): "what"})
+    >>> [(m.start, m.end, m.value) for m in ps.find(("so", "how", "many", "what"))]
+    [(1, 3, 'how_many'), (3, 4, 'what')]
+    """
+
+    table: Mapping[tuple[str, ...], T]
+    longest: int
+
+    @classmethod
+    def of(cls, table: Mapping[tuple[str, ...], T]) -> PhraseSet[T]:
+        clean = {k: v for k, v in table.items() if k}
+        return cls(clean, max((len(k) for k in clean), default=0))
+
+    def at(self, norms: tuple[str, ...], i: int) -> Match[T] | None:
+        """The longest phrase starting at token ``i``."""
+        for n in range(min(self.longest, len(norms) - i), 0, -1):
+            value = self.table.get(norms[i : i + n])
+            if value is not None:
+                return Match(i, i + n, value)
+        return None
+
+    def find(self, norms: tuple[str, ...]) -> list[Match[T]]:
+        """Non-overlapping matches, left to right, longest first at each position."""
+        found: list[Match[T]] = []
+        i = 0
+        while i < len(norms):
+            m = self.at(norms, i)
+            if m is None:
+                i += 1
+            else:
+                found.append(m)
+                i = m.end
+        return found
+
+    def __contains__(self, phrase: object) -> bool:
+        return phrase in self.table
+
+
+@dataclass(frozen=True)
+class EnglishWords:
+    """Everything ``en.json`` holds; phrases are tokenised with the layer's own tokenizer."""
+
+    contractions: Mapping[str, tuple[str, ...]]
+    suffixes: Mapping[str, str]
+    lemmas: Mapping[str, str]
+    pos: Mapping[str, frozenset[str]]  # universal tag -> words ("AUX" is tagged VERB)
+    numbers: Mapping[str, int]
+    quantities: PhraseSet[int | str]
+    singular_articles: frozenset[str]
+    qualifiers_anywhere: PhraseSet[bool]
+    qualifiers_lead: PhraseSet[bool]
+    sort_verbs: frozenset[str]
+    sort_phrases: PhraseSet[bool]
+    sort_synsets: tuple[str, ...]
+    sort_senses: int
+    sort_steps: int
+    not_sort_verbs: frozenset[str]
+    put_verbs: frozenset[str]
+    asking: PhraseSet[bool]
+    interrogatives: PhraseSet[str]
+    affirm: PhraseSet[bool]
+    affirm_alone_only: frozenset[tuple[str, ...]]
+    deny: PhraseSet[bool]
+    correction: PhraseSet[bool]
+    any_choice: PhraseSet[bool]
+    directional: PhraseSet[str]
+    source: PhraseSet[str]
+    place: PhraseSet[str]
+    location_phrases: PhraseSet[str]
+    location_extra: Mapping[str, str]
+    size_extra: Mapping[str, str]
+    color_synsets: Mapping[str, str]
+    pronouns: PhraseSet[bool]
+    everything_words: frozenset[str]
+    container_synsets: tuple[str, ...]
+    object_lexfiles: frozenset[int]
+    container_min: float
+    neutral: frozenset[str]
+    subject_pronouns: frozenset[str]
+    platform_words: frozenset[str]
+
+    def tagged(self, word: str) -> frozenset[str]:
+        """The closed-class tags a word can have (empty for open-class words)."""
+        return frozenset(tag for tag, words in self.pos.items() if word in words)
+
+
+def load_words(path: Path | None = None) -> EnglishWords:
+    """Read ``en.json``; its phrases are split with the same tokenizer as user input."""
+    p = path or data_dir() / "lexicon" / "en.json"
+    try:
+        raw = json.loads(p.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise LanguageError(f"{p}: English word list is missing") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise LanguageError(f"{p}: cannot read English word list ({err})") from None
+    if not isinstance(raw, Mapping):
+        raise LanguageError(f"{p}: must be a JSON object")
+    try:
+        contractions = {
+            k.lower(): tuple(v) for k, v in raw["contractions"].items() if not k.startswith("_")
+        }
+        suffixes = dict(raw["suffixes"])
+
+        def tok(text: str) -> tuple[str, ...]:
+            return norms(tokenize(text, contractions, suffixes))
+
+        return _build(raw, tok, contractions, suffixes)
+    except (KeyError, TypeError, ValueError, AttributeError) as err:
+        raise LanguageError(f"{p}: malformed English word list ({err!r})") from None
+
+
+def _build(
+    raw: Mapping[str, Any],
+    tok: Tokenize,
+    contractions: Mapping[str, tuple[str, ...]],
+    suffixes: Mapping[str, str],
+) -> EnglishWords:
+    def words(key: str) -> frozenset[str]:
+        return frozenset(w.lower() for w in _strings(raw[key]))
+
+    def phrases(items: Iterable[str]) -> PhraseSet[bool]:
+        return PhraseSet.of({tok(p): True for p in items})
+
+    def valued(table: Mapping[str, Any]) -> dict[tuple[str, ...], Any]:
+        return {tok(k): v for k, v in table.items() if not k.startswith("_")}
+
+    sort_syn = raw["sort_verb_synsets"]
+    lexfiles = {k: v for k, v in raw["object_lexfiles"].items() if not k.startswith("_")}
+    return EnglishWords(
+        contractions=contractions,
+        suffixes=suffixes,
+        lemmas={k: v for k, v in raw["lemmas"].items() if not k.startswith("_")},
+        pos={tag: frozenset(w.lower() for w in ws) for tag, ws in raw["pos"].items()},
+        numbers={k: int(v) for k, v in raw["numbers"].items()},
+        quantities=PhraseSet.of(valued(raw["quantity_phrases"])),
+        singular_articles=words("singular_articles"),
+        qualifiers_anywhere=phrases(_strings(raw["qualifiers"]["anywhere"])),
+        qualifiers_lead=phrases(_strings(raw["qualifiers"]["lead"])),
+        sort_verbs=words("sort_verbs"),
+        sort_phrases=phrases(_strings(raw["sort_phrases"])),
+        sort_synsets=tuple(_strings(sort_syn["synsets"])),
+        sort_senses=int(sort_syn["senses"]),
+        sort_steps=int(sort_syn["steps"]),
+        not_sort_verbs=words("not_sort_verbs"),
+        put_verbs=words("put_verbs"),
+        asking=phrases(_strings(raw["asking_phrases"])),
+        interrogatives=PhraseSet.of(valued(raw["interrogatives"])),
+        affirm=phrases(_strings(raw["affirm"])),
+        affirm_alone_only=frozenset(tok(p) for p in _strings(raw["affirm_alone_only"])),
+        deny=phrases(_strings(raw["deny"])),
+        correction=phrases(_strings(raw["correction"])),
+        any_choice=phrases(_strings(raw["any_choice"])),
+        directional=PhraseSet.of({tok(p): p for p in _strings(raw["directional_prepositions"])}),
+        source=PhraseSet.of({tok(p): p for p in _strings(raw["source_prepositions"])}),
+        place=PhraseSet.of({tok(p): p for p in _strings(raw["place_prepositions"])}),
+        location_phrases=PhraseSet.of(valued(raw["location_phrases"])),
+        location_extra={k: v for k, v in raw["location_extra"].items() if not k.startswith("_")},
+        size_extra={k: v for k, v in raw["size_extra"].items() if not k.startswith("_")},
+        color_synsets={k: v for k, v in raw["color_synsets"].items() if not k.startswith("_")},
+        pronouns=phrases(_strings(raw["pronouns"])),
+        everything_words=words("everything_words"),
+        container_synsets=tuple(_strings(raw["container_synsets"])),
+        object_lexfiles=frozenset(int(v) for v in lexfiles.values()),
+        container_min=float(raw["name_similarity"]["container_min"]),
+        neutral=words("neutral_words"),
+        subject_pronouns=words("subject_pronouns"),
+        platform_words=words("platform_words"),
+    )
+
+
+def _strings(items: Any) -> list[str]:
+    if not isinstance(items, list) or not all(isinstance(w, str) for w in items):
+        raise TypeError(f"expected a list of strings, got {items!r:.60}")
+    return items

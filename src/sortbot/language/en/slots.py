@@ -1,0 +1,485 @@
+"""Slot extraction: an analysed English utterance -> :class:`~sortbot.language.base.Parse`.
+
+Steps: dialogue acts (yes/no, corrections, "any") and topic cues (sorting verbs, question
+words, "tell me") are read from phrase lists over the whole utterance; noun phrases are
+chunked; each chunk gets a role from its preposition and head:
+
+- a chunk after a directional preposition ("into", "to", "on", ...) in a command is the
+  destination; so is a chunk without preposition headed by a container name;
+- in a question, a chunk after a place preposition headed by a container, the platform, or
+  nothing ("on the left") is the place asked about (``ask_location``);
+- other chunks with a head are the object; a headless chunk ("the left one", "left") said on
+  its own, with no verb to govern it, may answer either slot: it goes to ``obj`` *and*
+  ``dest`` (the reasoning knows which one it asked for).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from typing import Literal
+
+from sortbot.language.base import Interrogative, Mention, Parse, Quantity, Sentence, Vocabulary
+from sortbot.language.en.chunks import Chunk
+from sortbot.language.en.names import NameResolver, Resolution
+from sortbot.language.en.resources import EnglishWords, Match
+from sortbot.language.en.tagging import Word
+
+Role = Literal["thing", "container", "platform", "unknown", "other", "pronoun", "none"]
+_STRONG_DIRECTIONS = frozenset(
+    {
+        "into",
+        "onto",
+        "to",
+        "toward",
+        "towards",
+        "in to",
+        "over to",
+        "on to",
+        "inside",
+        "inside of",
+        "down into",
+        "over into",
+    }
+)
+
+
+@dataclass(frozen=True)
+class Cues:
+    """Topic cues and dialogue acts of an utterance, with the word indices they used."""
+
+    sort_cue: bool
+    interrogative: Interrogative | None
+    interrogative_at: int | None
+    affirm: bool | None
+    any_choice: bool
+    correction: bool
+    used: frozenset[int]  # words read as cues (not part of noun phrases)
+    asking: bool
+    negations: tuple[int, ...] = ()  # where "no", "not", "don't" ... start
+
+
+def read_cues(
+    ws: tuple[Word, ...], words: EnglishWords, is_sort_verb: Callable[[Word], bool]
+) -> Cues:
+    """Dialogue acts and topic cues (no noun phrases yet)."""
+    norms = tuple(w.norm for w in ws)
+    content = [i for i, w in enumerate(ws) if not w.punct]
+    bare = tuple(norms[i] for i in content)
+    core = [i for i in content if not ws[i].qualifier]
+    used: set[int] = set()
+
+    def spans(found: list[Match[bool]]) -> list[Match[bool]]:
+        return [m for m in found if not any(k in used for k in range(m.start, m.end))]
+
+    question = "?" in norms
+    asks = spans(words.asking.find(norms))
+    for m in asks:
+        used.update(range(m.start, m.end))
+    interrogative, at = _interrogative(ws, norms, words, asks, question)
+    if at is not None:
+        end = _phrase_end(words, norms, at)
+        used.update(range(at, end))
+    if interrogative is None and asks:
+        interrogative, at = "what", asks[0].start
+    anys = spans(words.any_choice.find(norms)) if interrogative is None else []
+    for m in anys:
+        used.update(range(m.start, m.end))
+
+    affirm: bool | None = None
+    negations: tuple[int, ...] = ()
+    if bare and (bare in words.affirm_alone_only or bare in words.affirm):
+        affirm = True
+        used.update(content)
+    elif bare and bare in words.deny:
+        affirm = False
+        used.update(content)
+    else:
+        first = next((i for i in core if i not in used), None)
+        if first is None and content:
+            first = content[0]
+        if first is not None:
+            a = words.affirm.at(norms, first)
+            if a is not None and a.value and norms[a.start : a.end] not in words.affirm_alone_only:
+                affirm = True
+                used.update(range(a.start, a.end))
+        denies = [
+            m for m in spans(words.deny.find(norms)) if interrogative is None or m.start == first
+        ]
+        negations = tuple(m.start for m in denies)
+        if affirm is None and denies:
+            affirm = False
+            for m in denies:
+                used.update(range(m.start, m.end))
+    corrections = spans(words.correction.find(norms))
+    for m in corrections:
+        used.update(range(m.start, m.end))
+    sort_at = _sort_cue(ws, norms, words, used, is_sort_verb)
+    sort_cue = sort_at is not None and not asks
+    if sort_cue and at is not None and sort_at is not None:
+        if at < sort_at:
+            sort_cue = False
+        else:
+            interrogative, at = None, None
+    return Cues(
+        sort_cue=sort_cue,
+        interrogative=interrogative,
+        interrogative_at=at,
+        affirm=affirm,
+        any_choice=bool(anys),
+        correction=bool(corrections),
+        used=frozenset(used),
+        asking=bool(asks) or interrogative is not None,
+        negations=negations,
+    )
+
+
+def _phrase_end(words: EnglishWords, norms: tuple[str, ...], at: int) -> int:
+    m = words.interrogatives.at(norms, at)
+    return m.end if m is not None else at + 1
+
+
+def _interrogative(
+    ws: tuple[Word, ...],
+    norms: tuple[str, ...],
+    words: EnglishWords,
+    asks: list[Match[bool]],
+    question: bool,
+) -> tuple[Interrogative | None, int | None]:
+    after_ask = {m.end for m in asks}
+    found: list[tuple[bool, Match[str]]] = []
+    for m in words.interrogatives.find(norms):
+        i = m.start
+        prev = _prev_content(ws, i)
+        clause_start = prev is None or ws[prev].punct or ws[prev].pos in ("CONJ", "INTJ")
+        phrase = norms[m.start : m.end]
+        strong = phrase in (("how", "many"), ("how", "much"), ("number", "of"))
+        wh = phrase[0] in ("what", "which", "where", "how")
+        relative = (
+            prev is not None and ws[prev].pos in ("NOUN", "PRON") and phrase[0] in ("which", "that")
+        )
+        after_prep = prev is not None and ws[prev].pos == "ADP"
+        if relative:
+            continue
+        if strong or clause_start or i in after_ask or (wh and (after_prep or question)):
+            found.append((strong, m))
+    if not found:
+        return None, None
+    best = next((m for strong, m in found if strong), found[0][1])
+    return best.value, best.start  # type: ignore[return-value]
+
+
+def _prev_content(ws: tuple[Word, ...], i: int) -> int | None:
+    j = i - 1
+    while j >= 0 and ws[j].qualifier:
+        j -= 1
+    return j if j >= 0 else None
+
+
+def _sort_cue(
+    ws: tuple[Word, ...],
+    norms: tuple[str, ...],
+    words: EnglishWords,
+    used: set[int],
+    is_sort_verb: Callable[[Word], bool],
+) -> int | None:
+    for m in words.sort_phrases.find(norms):
+        if not any(k in used for k in range(m.start, m.end)):
+            used.update(range(m.start, m.end))
+            return m.start
+    for i, w in enumerate(ws):
+        if i in used or w.pos != "VERB" or not is_sort_verb(w):
+            continue
+        nxt = next((j for j in range(i + 1, len(ws)) if not ws[j].qualifier), None)
+        if w.lemma in ("want", "need", "like") and nxt is not None and ws[nxt].norm == "to":
+            continue  # "want to know": the next verb decides
+        return i
+    return None
+
+
+# -- roles -----------------------------------------------------------------------------------
+
+
+def assign(
+    sentence: Sentence,
+    ws: tuple[Word, ...],
+    cues: Cues,
+    chunks: list[Chunk],
+    vocab: Vocabulary,
+    names: NameResolver,
+    words: EnglishWords,
+) -> Parse:
+    """Give every chunk a role and build the Parse."""
+    asking = cues.asking and not cues.sort_cue
+    has_put_verb = any(w.pos == "VERB" and w.lemma in words.put_verbs for w in ws)
+    chunks = _drop_negated(_attach_places(chunks, vocab, names, has_put_verb), ws, cues.negations)
+    resolved = [_resolve(c, vocab, names) for c in chunks]
+    chunks, resolved = _one_anaphora(chunks, resolved)
+    obj: tuple[Chunk, Resolution | None] | None = None
+    dest: tuple[Chunk, Resolution | None] | None = None
+    place: tuple[Chunk, Resolution | None] | None = None
+    said = {id(c): r[2] for c, r in zip(chunks, resolved, strict=True)}
+    loose: list[Chunk] = []
+    later_dest = [False] * len(chunks)
+    seen = False
+    for k in range(len(chunks) - 1, -1, -1):
+        later_dest[k] = seen
+        c, (role, _, _) = chunks[k], resolved[k]
+        if "dir" in c.prep_kinds and role in ("container", "pronoun"):
+            seen = True
+    for k, c in enumerate(chunks):
+        role, res, _ = resolved[k]
+        prep = c.prep_kinds
+        if asking:
+            if prep & {"place", "dir", "source"} and role in ("container", "platform", "none"):
+                if place is None:
+                    place = (c, res)
+                continue
+            if role in ("thing", "unknown", "pronoun", "container") and obj is None:
+                obj = (c, res)
+            elif obj is not None and _same_head(obj[0], c):
+                obj = (_merge(obj[0], c), obj[1])
+            elif role == "none" and c.content:
+                loose.append(c)
+            continue
+        if "dir" in prep or ("place" in prep and role in ("container", "platform")):
+            strong = c.prep in _STRONG_DIRECTIONS
+            if (
+                role == "none"
+                and not strong
+                and obj is not None
+                and obj[0].location is None
+                and (later_dest[k] or not has_put_verb)
+                and c.location is not None
+            ):
+                obj = (replace(obj[0], location=c.location), obj[1])
+                continue
+            if dest is None and role != "other":
+                dest = (c, res)
+            continue
+        if "source" in prep or "other" in prep or "of" in prep:
+            continue
+        if obj is not None and _same_head(obj[0], c):
+            obj = (_merge(obj[0], c), obj[1])
+            continue
+        if dest is not None and _same_head(dest[0], c):
+            dest = (_merge(dest[0], c), dest[1])
+            continue
+        if (
+            role == "container"
+            and dest is None
+            and not (c.verb and obj is None and _takes(c, words))
+        ):
+            dest = (c, res)
+        elif role in ("thing", "unknown", "pronoun", "container") and obj is None:
+            obj = (c, res)
+        elif role == "none" and c.content:
+            loose.append(c)
+    obj_chunk, obj_res = obj if obj else (None, None)
+    both = False
+    for c in loose:
+        if (
+            obj_chunk is None
+            and c.verb is None
+            and dest is None
+            and not cues.sort_cue
+            and not asking
+        ):
+            if c.modifiers_only:
+                both = True  # a bare answer: "the left one", "left"
+            obj_chunk, obj_res = c, None
+        elif obj_chunk is None:
+            obj_chunk, obj_res = c, None
+        else:
+            obj_chunk = _merge(obj_chunk, c)
+    obj_m = _mention(obj_chunk, obj_res, said.get(id(obj_chunk)))
+    dest_m = _mention(dest[0], dest[1], said.get(id(dest[0]))) if dest else Mention()
+    if both and obj_chunk is not None:
+        dest_m = obj_m
+    qty = _qty(obj_chunk, obj_res, both or asking)
+    ask_m = _mention(place[0], place[1], said.get(id(place[0]))) if place else None
+    sort_cue = cues.sort_cue or (
+        not asking and dest is not None and dest[0].prep in _STRONG_DIRECTIONS and obj is not None
+    )
+    correction = cues.correction or (
+        cues.affirm is False and (not obj_m.empty or not dest_m.empty or qty is not None)
+    )
+    return Parse(
+        sentence=sentence,
+        sort_cue=sort_cue,
+        interrogative=cues.interrogative if not cues.sort_cue else None,
+        obj=obj_m,
+        qty=qty,
+        dest=dest_m,
+        ask_location=ask_m,
+        affirm=cues.affirm,
+        any_choice=cues.any_choice,
+        correction=correction,
+        unknown=(),
+    )
+
+
+def _takes(c: Chunk, words: EnglishWords) -> bool:
+    """A container right after a take-verb is the object being taken ("grab the box")."""
+    return c.verb is not None and c.verb.lemma not in words.put_verbs
+
+
+def _attach_places(
+    chunks: list[Chunk], vocab: Vocabulary, names: NameResolver, has_put_verb: bool
+) -> list[Chunk]:
+    """ "the one on the right", "the apple at the back": a bare place right after a phrase
+    describes it, unless a put-verb needs it as the destination and none comes later."""
+    out: list[Chunk] = []
+    for k, c in enumerate(chunks):
+        prev = out[-1] if out else None
+        bare_place = (
+            c.headless
+            and c.location is not None
+            and c.prep is not None
+            and c.prep not in _STRONG_DIRECTIONS
+            and c.prep_kinds & {"place", "dir"}
+        )
+        later_dest = any(
+            "dir" in d.prep_kinds and (d.head is not None or d.pronoun) for d in chunks[k + 1 :]
+        )
+        if (
+            bare_place
+            and prev is not None
+            and prev.end == c.start
+            and prev.location is None
+            and (prev.head is not None or prev.pronoun)
+            and (later_dest or not has_put_verb or prev.one or _is_place(prev, vocab, names))
+        ):
+            out[-1] = replace(prev, end=c.end, location=c.location, location_after_head=True)
+            continue
+        out.append(c)
+    return out
+
+
+def _same_head(a: Chunk, b: Chunk) -> bool:
+    return a.head is not None and b.head is not None and a.head_lemma == b.head_lemma
+
+
+def _one_anaphora(
+    chunks: list[Chunk], resolved: list[tuple[Role, Resolution | None, str | None]]
+) -> tuple[list[Chunk], list[tuple[Role, Resolution | None, str | None]]]:
+    """ "one" stands for the last noun said before it: "wrong basket, the left one" is the left
+    basket. After a directional preposition it can only stand for a container."""
+    out_c, out_r = list(chunks), list(resolved)
+    for k, c in enumerate(chunks):
+        if not (c.one and c.head is None):
+            continue
+        for j in range(k - 1, -1, -1):
+            a, (role, res, said) = out_c[j], out_r[j]
+            if a.head is None or role in ("other", "platform", "pronoun", "none"):
+                continue
+            if "dir" in c.prep_kinds and role != "container":
+                break
+            out_c[k] = replace(
+                c,
+                head=a.head,
+                head_lemma=a.head_lemma,
+                compound=a.compound,
+                pronoun=False,
+                one=False,
+            )
+            out_r[k] = (role, res, said)
+            break
+    return out_c, out_r
+
+
+def _drop_negated(
+    chunks: list[Chunk], ws: tuple[Word, ...], negations: tuple[int, ...]
+) -> list[Chunk]:
+    """Leave out what the user rejects ("not the red ones, the green ones"), when something
+    else is said too: the first phrase after a negation in the same clause."""
+    if not negations:
+        return chunks
+    negated: set[int] = set()
+    for n in negations:
+        for k, c in enumerate(chunks):
+            if c.start > n and not any(ws[j].punct for j in range(n, c.start)):
+                negated.add(k)
+                break
+    if len(negated) == len(chunks):
+        return chunks
+    return [c for k, c in enumerate(chunks) if k not in negated]
+
+
+def _is_place(c: Chunk, vocab: Vocabulary, names: NameResolver) -> bool:
+    """A destination-like phrase: after a directional preposition or headed by a container."""
+    if c.prep_kinds & {"dir", "place"}:
+        return True
+    return _resolve(c, vocab, names)[0] in ("container", "platform")
+
+
+def _resolve(
+    c: Chunk, vocab: Vocabulary, names: NameResolver
+) -> tuple[Role, Resolution | None, str | None]:
+    if c.pronoun or c.head is None:
+        return ("none" if c.one or not c.pronoun else "pronoun"), None, None
+    lemma = c.head_lemma or c.head.lemma
+    if c.compound:
+        phrase = f"{c.compound[-1]} {lemma}"
+        joint = names.resolve(phrase, vocab)
+        if joint.kind in ("name", "category", "platform"):
+            return _role(joint, names, lemma), joint, phrase
+    res = names.resolve(lemma, vocab)
+    if res.kind == "unknown" and lemma != c.head.norm:
+        alt = names.resolve(c.head.norm, vocab)
+        if alt.kind in ("name", "category"):
+            res = alt
+    return _role(res, names, lemma), res, c.head.text.lower()
+
+
+def _role(res: Resolution, names: NameResolver, lemma: str) -> Role:
+    if res.kind == "platform":
+        return "platform"
+    if res.kind in ("name", "category"):
+        return "container" if res.container else "thing"
+    if res.kind == "unknown":
+        return "container" if names.is_container_word(lemma) else "unknown"
+    return "other"
+
+
+def _merge(a: Chunk, b: Chunk) -> Chunk:
+    return replace(
+        a,
+        color=a.color or b.color,
+        size=a.size or b.size,
+        location=a.location or b.location,
+        qty=a.qty if a.qty is not None else b.qty,
+    )
+
+
+def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Mention:
+    if c is None:
+        return Mention()
+    name: str | None = None
+    names: frozenset[str] = frozenset()
+    unknown: str | None = None
+    if res is not None and res.kind in ("name", "category", "platform"):
+        name, names = res.name, res.names
+    elif res is not None and res.kind == "unknown":
+        unknown = res.unknown
+    return Mention(
+        name=name,
+        names=names,
+        word=word,
+        color=c.color,
+        size=c.size,  # type: ignore[arg-type]
+        location=c.location,  # type: ignore[arg-type]
+        unknown_name=unknown,
+    )
+
+
+def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity | None:
+    if c is None:
+        return None
+    if c.qty is not None:
+        return c.qty
+    if no_default or c.head is None or c.pronoun or c.plural:
+        return None
+    if c.article is not None and res is not None and res.kind in ("name", "category", "unknown"):
+        return 1
+    return None

@@ -1,0 +1,283 @@
+"""POS tags, lemmas, global qualifiers and the central word (the paper's Fig. 8, for English).
+
+No trained tagger is available offline, so tags come from closed-class lists (``en.json``),
+the concept lexicon (colours, sizes, places, names), WordNet's POS for open-class words and a
+few context rules (an imperative verb opens a command; after a determiner comes an adjective
+or a noun; "orange" before a noun is a colour, after "an" a fruit).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from sortbot.language.base import Pos, Sentence, Token
+from sortbot.language.en.resources import EnglishWords
+from sortbot.language.en.tokens import RawToken
+from sortbot.language.en.wordnet import WordNet
+from sortbot.language.lexicon import Lexicon
+
+WN_TAGS: Mapping[str, Pos] = {"n": "NOUN", "v": "VERB", "a": "ADJ", "r": "ADV"}
+_MODIFIER_KINDS = frozenset({"colors", "sizes", "locations"})
+_CLOSED_ORDER: tuple[Pos, ...] = ("PRON", "ADP", "CONJ", "PART", "INTJ", "ADV", "DET")
+_CLAUSE_OPENERS: frozenset[Pos] = frozenset({"PUNCT", "CONJ", "INTJ"})
+
+
+@dataclass(frozen=True)
+class Info:
+    """What is known about one normalised word out of context."""
+
+    closed: frozenset[str]  # closed-class tags from en.json (AUX included)
+    lemmas: Mapping[str, str]  # WordNet POS letter -> lemma, for the POS the word has
+    kinds: frozenset[str]  # concept kinds from the lexicon ("colors", "names", ...)
+    number: int | None
+
+    @property
+    def nounish(self) -> bool:
+        if self.closed and "names" not in self.kinds:
+            return False
+        return "n" in self.lemmas or "names" in self.kinds or self.number is not None
+
+    @property
+    def modifier(self) -> bool:
+        return bool(self.kinds & _MODIFIER_KINDS) or "a" in self.lemmas
+
+
+@dataclass(frozen=True)
+class Word:
+    """A tagged token of the whole utterance (qualifiers and punctuation included)."""
+
+    text: str
+    norm: str
+    lemma: str
+    pos: Pos
+    qualifier: bool = False
+
+    @property
+    def punct(self) -> bool:
+        return self.pos == "PUNCT"
+
+    def token(self) -> Token:
+        return Token(self.text, self.lemma, self.pos)
+
+
+def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> Info:
+    """Out-of-context facts about a word (the caller caches them)."""
+    closed = words.tagged(norm)
+    number: int | None = None
+    if norm.isdigit():
+        number = int(norm) if len(norm) <= 7 else None
+    elif norm in words.numbers:
+        number = words.numbers[norm]
+    lemmas: dict[str, str] = {}
+    if norm.isascii() and norm.replace("'", "").isalpha():
+        for p in WN_TAGS:
+            base = wn.morphy(norm, p)
+            if base:
+                lemmas[p] = base
+    kinds = {c.kind for c in lexicon.lookup(norm, "en")}
+    if norm in words.location_extra:
+        kinds.add("locations")
+    if norm in words.size_extra:
+        kinds.add("sizes")
+    noun = lemmas.get("n")
+    if noun and noun != norm:
+        kinds |= {c.kind for c in lexicon.lookup(noun, "en") if c.kind in ("names", "categories")}
+    return Info(frozenset(closed), lemmas, frozenset(kinds), number)
+
+
+def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) -> tuple[Word, ...]:
+    """Tag every token; ``infos[i]`` is :func:`word_info` of ``tokens[i].norm``."""
+    qualifiers = _qualifiers(tokens, words)
+    tags: list[Pos] = []
+    prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
+    for i, t in enumerate(tokens):
+        j = i + 1
+        while j < len(tokens) and j in qualifiers:
+            j += 1
+        nxt = infos[j] if j < len(tokens) and not tokens[j].punct else None
+        tags.append("PUNCT" if t.punct else _tag(t.norm, infos[i], prev, nxt, words))
+        if i not in qualifiers:
+            prev = (tags[i], t.norm)
+    return tuple(
+        Word(t.text, t.norm, _lemma(t.norm, infos[i], tags[i], words), tags[i], i in qualifiers)
+        for i, t in enumerate(tokens)
+    )
+
+
+def _tag(
+    norm: str, info: Info, prev: tuple[Pos, str] | None, nxt: Info | None, words: EnglishWords
+) -> Pos:
+    ptag = prev[0] if prev else None
+    pnorm = prev[1] if prev else ""
+    after_modifier = ptag in ("DET", "ADJ", "NUM")
+    next_nounish = nxt is not None and (nxt.nounish or nxt.modifier or _norm_of(nxt) == "one")
+    if info.number is not None and not norm.isdigit() and norm == "one":
+        return "PRON" if ptag in ("DET", "ADJ") and not (nxt and nxt.nounish) else "NUM"
+    if info.number is not None:
+        return "NUM"
+    closed = info.closed
+    kinds = info.kinds
+    if kinds & _MODIFIER_KINDS and closed and (ptag == "DET" or next_nounish):
+        closed = frozenset()  # "the near basket", "the back one"
+    if closed:
+        if "AUX" in closed:
+            ends_phrase = nxt is None or bool(nxt.closed & {"ADP", "CONJ", "DET"})
+            named = "names" in info.kinds
+            if named and (after_modifier or (ptag == "NOUN" and ends_phrase)):
+                return "NOUN"  # "the can", "the trash can"
+            return "VERB"
+        if norm == "to":
+            return "PART" if nxt is not None and "v" in nxt.lemmas and not nxt.closed else "ADP"
+        if norm == "like" and (ptag == "VERB" or pnorm in words.subject_pronouns):
+            return "VERB"
+        if "DET" in closed and (next_nounish or norm in ("a", "an", "the")):
+            return "DET"
+        for t in _CLOSED_ORDER:
+            if t in closed:
+                return t
+    if kinds & _MODIFIER_KINDS:
+        if "names" in kinds and after_modifier and not next_nounish:
+            return "NOUN"  # "an orange"
+        if "locations" in kinds and ptag == "VERB" and pnorm in ("is", "are", "be", "have", "has"):
+            return "VERB"  # "what is left"
+        if "locations" in kinds and ptag == "DET" and not next_nounish:
+            return "NOUN"  # "on the left"
+        return "ADJ"
+    if "names" in kinds or "categories" in kinds:
+        return "NOUN"
+    return _open_tag(info, ptag, pnorm, nxt, after_modifier, words)
+
+
+def _norm_of(info: Info) -> str:
+    return info.lemmas.get("n", "")
+
+
+def _open_tag(
+    info: Info,
+    ptag: Pos | None,
+    pnorm: str,
+    nxt: Info | None,
+    after_modifier: bool,
+    words: EnglishWords,
+) -> Pos:
+    have = info.lemmas
+    if not have:
+        if after_modifier or ptag in ("ADP", "VERB"):
+            return "NOUN"
+        return "X"
+    if len(have) == 1:
+        return WN_TAGS[next(iter(have))]
+    if after_modifier:
+        if "a" in have and nxt is not None and nxt.nounish:
+            return "ADJ"
+        return "NOUN" if "n" in have else WN_TAGS[next(iter(have))]
+    verbal_context = (
+        ptag == "PART"
+        or pnorm in words.subject_pronouns
+        or (ptag == "VERB" and pnorm in words.pos.get("AUX", frozenset()))
+    )
+    if "v" in have and verbal_context:
+        return "VERB"
+    clause_start = ptag is None or ptag in _CLAUSE_OPENERS
+    if "v" in have and clause_start:
+        # Commands open with their verb: a listed sorting verb always, any other verb when an
+        # object phrase follows ("paint the apple"), not "fruit in the basket".
+        if have["v"] in words.sort_verbs and not (nxt is not None and "AUX" in nxt.closed):
+            return "VERB"
+        if (
+            nxt is not None
+            and (nxt.closed & {"DET", "PRON"} or nxt.number is not None or nxt.modifier)
+            and not nxt.closed & {"AUX", "ADP"}
+        ):
+            return "VERB"
+    for letter in ("n", "v", "a", "r"):
+        if letter in have:
+            return WN_TAGS[letter]
+    return "X"  # pragma: no cover - have is non-empty
+
+
+def _lemma(norm: str, info: Info, pos: Pos, words: EnglishWords) -> str:
+    if pos == "NUM" and info.number is not None:
+        return str(info.number)
+    if norm in words.lemmas:
+        return words.lemmas[norm]
+    letter = {"NOUN": "n", "VERB": "v", "ADJ": "a", "ADV": "r"}.get(pos)
+    if letter and letter in info.lemmas:
+        return info.lemmas[letter]
+    return norm
+
+
+def _qualifiers(tokens: tuple[RawToken, ...], words: EnglishWords) -> set[int]:
+    """Indices of global qualifiers: fillers and politeness anywhere, openers at clause start."""
+    norms = tuple(t.norm for t in tokens)
+    out: set[int] = set()
+    for m in words.qualifiers_anywhere.find(norms):
+        out.update(range(m.start, m.end))
+    i = 0
+    clause_start = True
+    while i < len(norms):
+        if tokens[i].punct:
+            clause_start = True
+            i += 1
+            continue
+        if clause_start:
+            lead = words.qualifiers_lead.at(norms, i)
+            if lead is not None:
+                out.update(range(lead.start, lead.end))
+                i = lead.end
+                continue
+            if i in out:
+                i += 1
+                continue
+        clause_start = False
+        i += 1
+    return out
+
+
+def sentence(text: str, tagged: tuple[Word, ...], interrogative_at: int | None) -> Sentence:
+    """The Fig. 8 sentence: qualifiers and punctuation dropped, central word marked.
+
+    The central word is the interrogative's head for questions (the noun it asks about, or
+    the question word itself), else the main verb, else the head noun.
+    """
+    kept = [w for i, w in enumerate(tagged) if not w.qualifier and not w.punct]
+    index_of = {id(w): j for j, w in enumerate(kept)}
+    tokens = tuple(w.token() for w in kept)
+    central = -1
+    if interrogative_at is not None and id(tagged[interrogative_at]) in index_of:
+        central = _question_head(kept, index_of[id(tagged[interrogative_at])])
+    if central < 0:
+        central = next((j for j, w in enumerate(kept) if w.pos == "VERB" and not _aux(w)), -1)
+    if central < 0:
+        central = _head_noun(kept)
+    if central < 0:
+        central = next((j for j, w in enumerate(kept) if w.pos in ("ADJ", "NUM", "X")), -1)
+    return Sentence(text, tokens, central)
+
+
+def _aux(w: Word) -> bool:
+    return w.lemma in ("be", "do", "have", "can", "will", "shall", "may", "must", "let")
+
+
+def _question_head(kept: list[Word], j: int) -> int:
+    """The noun a question word asks about ("how many *apples*"), else the word itself."""
+    k = j + 1
+    while (k < len(kept) and kept[k].pos in ("ADJ", "DET", "NUM", "ADV")) or (
+        k < len(kept) and kept[k].norm == "many"
+    ):
+        k += 1
+    if k < len(kept) and kept[k].pos == "NOUN":
+        while k + 1 < len(kept) and kept[k + 1].pos == "NOUN":
+            k += 1
+        return k
+    return j
+
+
+def _head_noun(kept: list[Word]) -> int:
+    for j, w in enumerate(kept):
+        if w.pos == "NOUN":
+            while j + 1 < len(kept) and kept[j + 1].pos == "NOUN":
+                j += 1
+            return j
+    return -1
