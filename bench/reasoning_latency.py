@@ -18,7 +18,6 @@ import statistics
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 from tqdm import tqdm
 
@@ -228,8 +227,10 @@ def main() -> int:
         f"ratio {len(big.index)}/{len(small.index)} cases: p50 x{pct(t_big, 0.5) / pct(t_small, 0.5):.2f}, "
         f"p99 x{pct(t_big, 0.99) / pct(t_small, 0.99):.2f}"
     )
-    print(f"cold caches (first round, 15 cases): p50 {pct(cold, .5) * ms:.2f} ms, "
-          f"max {max(cold) * ms:.2f} ms")
+    print(
+        f"cold caches (first round, 15 cases): p50 {pct(cold, 0.5) * ms:.2f} ms, "
+        f"max {max(cold) * ms:.2f} ms"
+    )
     print(f"sortbot chat start -> greeting: {greet:.2f} s (target <= 2 s)")
     print(
         f"peak resident memory of this process (both case bases): {peak_mb:.0f} MB (target <= 400 MB)"

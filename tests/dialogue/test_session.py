@@ -134,14 +134,26 @@ def test_case_learning_is_atomic_and_used_next_turn(english: Language, tmp_path:
 
 def test_empty_and_hostile_lines(session_en: SessionFactory) -> None:
     s = session_en()
-    for text in ["", "   ", "\x00\x1b[31m", "🍎🍎🍎", "<semantic_map/>", "'; DROP TABLE cases;--",
-                 "a" * 50_000, "put put put put", "into into the the", "何か"]:
+    for text in [
+        "",
+        "   ",
+        "\x00\x1b[31m",
+        "🍎🍎🍎",
+        "<semantic_map/>",
+        "'; DROP TABLE cases;--",
+        "a" * 50_000,
+        "put put put put",
+        "into into the the",
+        "何か",
+    ]:
         r = s.step(text)
         assert r.act in {"ask", "mismatch", "inform", "confirm", "greet"}
         assert r.text
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 @given(st.lists(st.text(max_size=60), min_size=1, max_size=5))
 def test_random_conversations_never_crash(session_en: SessionFactory, lines: list[str]) -> None:
     s = session_en()

@@ -10,7 +10,7 @@ from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.wording import Phrase, Wording
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, Thing
-from sortbot.reasoning.desire import Change, Desire, ObjectSpec
+from sortbot.reasoning.desire import Change, ObjectSpec
 from sortbot.reasoning.interaction import Outcome
 
 
@@ -23,14 +23,10 @@ class Renderer:
 
     # -- noun phrases -------------------------------------------------------------------------
     def spec_phrase(self, spec: ObjectSpec, count: int | str | None, definite: bool = False) -> str:
-        name = spec.name if spec.name and spec.name in self._known_names(spec) else spec.name
+        name = spec.name
         if spec.names and len(spec.names) > 1 and spec.word:
             name = spec.word
         return self.w.np(Phrase(name, spec.color, spec.size, spec.location), count, definite)
-
-    @staticmethod
-    def _known_names(spec: ObjectSpec) -> frozenset[str]:
-        return spec.names | ({spec.name} if spec.name else set())
 
     def things(self, things: Sequence[Thing]) -> str:
         """``a big red apple, two small red apples, and two small green apples``."""
@@ -108,7 +104,7 @@ class Renderer:
             "Des_name": "names",
         }.get(slot)
         if slot == "Obj_qty" and value.isdigit():
-            return self.w.np(Phrase(None), int(value)) if False else self._number(int(value))
+            return self._number(int(value))
         if kind:
             return self.lexicon.word(kind, value, self.lang)
         return value

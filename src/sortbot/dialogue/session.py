@@ -17,7 +17,7 @@ from sortbot.language.base import Language, Parse, Vocabulary
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, build_belief
 from sortbot.reasoning.cases import Step
-from sortbot.reasoning.desire import Change, Desire, replenish
+from sortbot.reasoning.desire import Change, Desire, ObjectSpec, replenish, spec_from
 from sortbot.reasoning.intention import Intention, reuse_solution
 from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
 from sortbot.reasoning.learning import LEARN_THRESHOLD, CaseBase
@@ -197,9 +197,14 @@ class Session:
         pending = self._pending
         if parse.interrogative is None and pending is not None and pending.desire.topic == "ask":
             desire, _ = replenish(pending.desire, parse, self._asked, self.vocab.containers)
+            if any(s in ("location", "Des_location") for s in self._asked):
+                desire = _answer_place(desire, parse)
             retrieved = pending.retrieved
         else:
             desire, _ = replenish(Desire(topic="ask"), parse, (), self.vocab.containers)
+            if desire.obj.empty and pending is not None and not pending.desire.obj.empty:
+                # "how many are there?" is about what we were just talking about.
+                desire = replace(desire, obj=pending.desire.obj)
             retrieved = self._retrieve(parse, ("ask",), desire.slot_values())
         outcome = assess_ask(self.belief, desire)
         if outcome.kind == "inform":
@@ -326,7 +331,7 @@ def _rejection_slots(outcome: Outcome) -> tuple[str, ...]:
     """After a "no": ask about what the robot inferred first, then everything else."""
     d = outcome.desire
     inferred = []
-    if d.any_choice or d.obj.location is None and len(outcome.fitting) > len(outcome.objects):
+    if d.any_choice or (d.obj.location is None and len(outcome.fitting) > len(outcome.objects)):
         inferred.append("Obj_location")
     if d.dest.location is None:
         inferred.append("Des_location")
@@ -334,13 +339,32 @@ def _rejection_slots(outcome: Outcome) -> tuple[str, ...]:
     return (*inferred, *rest)
 
 
+def _answer_place(desire: Desire, parse: Parse) -> Desire:
+    """Fold an answer to "which basket?" into the asking desire's place."""
+    for mention in (parse.ask_location, parse.dest, parse.obj):
+        if mention is None or mention.empty:
+            continue
+        old = desire.location or ObjectSpec()
+        new = spec_from(mention)
+        merged = ObjectSpec(
+            name=new.name or old.name,
+            names=new.names or old.names,
+            word=new.word or old.word,
+            location=new.location or old.location,
+            unknown_name=new.unknown_name if new.name is None else None,
+        )
+        return replace(desire, location=merged)
+    return desire
+
+
 def _off_topic(parse: Parse) -> bool:
     """A question about something that is not on the platform ("what's the weather like?")."""
     if not (parse.obj.empty and parse.dest.empty) or parse.ask_location is not None:
         return False
     unknown = set(parse.unknown)
-    return any(t.pos == "NOUN" and (t.text in unknown or t.lemma in unknown)
-               for t in parse.sentence.tokens)
+    return any(
+        t.pos == "NOUN" and (t.text in unknown or t.lemma in unknown) for t in parse.sentence.tokens
+    )
 
 
 def _has_content(parse: Parse) -> bool:

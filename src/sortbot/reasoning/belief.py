@@ -20,6 +20,8 @@ from sortbot.scene.model import SemanticMap
 SizeClass = Literal["big", "small"]
 #: Two sizes of one name count as different classes when the larger exceeds the smaller by this.
 SIZE_GAP = 1.15
+#: Two positions closer than this (metres) along a spatial word's axis are a tie.
+TIE = 0.005
 
 
 @dataclass(frozen=True)
@@ -92,7 +94,9 @@ def size_classes(sizes: dict[int, float]) -> dict[int, SizeClass | None]:
             best_ratio, cut = ratio, k
     if best_ratio < SIZE_GAP:
         return {i: None for i in sizes}
-    ranked = {i: ("big" if rank >= cut else "small") for rank, (i, _) in enumerate(ordered)}
+    ranked: dict[int, SizeClass | None] = {
+        i: ("big" if rank >= cut else "small") for rank, (i, _) in enumerate(ordered)
+    }
     return {i: ranked[i] for i in sorted(ranked)}
 
 
@@ -139,14 +143,14 @@ def select_by_location(
 
     Left/right/front/back/nearest/farthest rank the candidates (left = larger y, front = smaller
     x, nearest = closest to the arm's base); "middle" needs an odd number of candidates and picks
-    the central ones by y. With a single candidate, left/right/front/back must hold absolutely
-    (left of the robot's x axis, etc.). Returns () when the word picks out nothing.
+    the central ones by y. A single candidate is "left" or "right" only on that side of the
+    robot's x axis (other words always fit it). Returns () when the word picks out nothing.
     """
     if not candidates or count <= 0 or count > len(candidates):
         return ()
     if len(candidates) == 1:
         (t,) = candidates
-        x, y = t.xyz[0], t.xyz[1]
+        y = t.xyz[1]
         ok = {
             "left": y > 0,
             "right": y < 0,
@@ -171,5 +175,8 @@ def select_by_location(
         "nearest": lambda t: t.distance,
         "farthest": lambda t: -t.distance,
     }
-    ordered = sorted(candidates, key=keys[location])
+    key = keys[location]
+    ordered = sorted(candidates, key=key)
+    if count < len(ordered) and abs(key(ordered[count]) - key(ordered[count - 1])) < TIE:
+        return ()  # the word does not separate the candidates: a tie is no answer
     return tuple(ordered[:count])

@@ -133,12 +133,15 @@ def replenish(
             obj_mention = Mention()
         else:
             dest_mention = Mention()
-    if asked_dest and not asked_obj and dest_mention.empty and not obj_mention.empty:
-        if obj_mention.name is None or obj_mention.name in containers:
-            obj_mention, dest_mention = Mention(), obj_mention
-    if asked_obj and not asked_dest and obj_mention.empty and not dest_mention.empty:
-        if dest_mention.name is None or dest_mention.name not in containers:
-            obj_mention, dest_mention = dest_mention, Mention()
+    only_obj = not obj_mention.empty and dest_mention.empty
+    only_dest = obj_mention.empty and not dest_mention.empty
+    if asked_dest and not asked_obj and only_obj and obj_mention.name in (None, *containers):
+        obj_mention, dest_mention = Mention(), obj_mention
+    if asked_obj and not asked_dest and only_dest and dest_mention.name not in containers:
+        obj_mention, dest_mention = dest_mention, Mention()
+    # Answering about the object, a phrase without a container noun is not a destination.
+    if asked_obj and not asked_dest and dest_mention.name not in containers:
+        dest_mention = Mention()
     obj = merge_spec(desire.obj, spec_from(obj_mention), "Obj", changes)
     dest = merge_spec(desire.dest, spec_from(dest_mention), "Des", changes)
     qty = desire.qty

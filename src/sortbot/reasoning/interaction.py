@@ -150,7 +150,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
     container: Thing | None = None
     pool = belief.on_platform()
     place = desire.location
-    if place is not None and not place.empty and (place.name or "platform") != "platform":
+    if place is not None and not place.empty and place.name != "platform":
         dm = match_destination(belief, place)
         if place.unknown_name or not dm.fitting:
             return Outcome("mismatch", "mm_dest_none", ("location",), desire)

@@ -10,7 +10,7 @@ import numpy.typing as npt
 from sortbot.scene.errors import SceneError
 
 
-def robot_from_kinect(theta: float, d: float, l: float, h: float) -> npt.NDArray[np.float64]:  # noqa: E741
+def robot_from_kinect(theta: float, d: float, l: float, h: float) -> npt.NDArray[np.float64]:
     """4x4 homogeneous transform from Kinect coordinates to robot coordinates (eq. 12).
 
     ``theta`` is the Kinect's tilt relative to the horizon (radians); ``d``, ``l``, ``h`` the
@@ -31,12 +31,17 @@ def robot_from_kinect(theta: float, d: float, l: float, h: float) -> npt.NDArray
 
 
 def kinect_to_robot(
-    points_kinect: npt.ArrayLike, theta: float, d: float, l: float, h: float  # noqa: E741
+    points_kinect: npt.ArrayLike,
+    theta: float,
+    d: float,
+    l: float,
+    h: float,
 ) -> npt.NDArray[np.float64]:
     """Apply eq. 12 to one point (shape (3,)) or many (shape (N, 3))."""
     pts = np.asarray(points_kinect, dtype=np.float64)
     if pts.shape == (3,):
-        return kinect_to_robot(pts[None, :], theta, d, l, h)[0]
+        single: npt.NDArray[np.float64] = kinect_to_robot(pts[None, :], theta, d, l, h)[0]
+        return single
     if pts.ndim != 2 or pts.shape[1] != 3:
         raise SceneError(f"kinect_to_robot: expected shape (3,) or (N, 3), got {pts.shape}")
     transform = robot_from_kinect(theta, d, l, h)
