@@ -72,10 +72,9 @@ def plot_table(results: dict[str, list[Result]], path: Path, title: str = "") ->
                 xs,
                 [PAPER[m][str(ds)] * 100 for ds in (1, 2, 3, 4)],
                 marker="_",
-                s=200,
-                color=bars.patches[0].get_facecolor(),
-                edgecolor="black",
-                linewidths=2,
+                s=400,
+                color="black",
+                linewidths=2.5,
                 zorder=3,
             )
     ax.set_xticks(

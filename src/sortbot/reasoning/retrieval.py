@@ -77,6 +77,11 @@ class CaseIndex:
     def cases(self) -> tuple[Case, ...]:
         return tuple(self._cases)
 
+    @property
+    def analysed(self) -> tuple[tuple[Case, Sentence], ...]:
+        """Every case with its analysed problem sentence."""
+        return tuple(zip(self._cases, self._sentences, strict=True))
+
     def add(self, case: Case) -> None:
         index = len(self._cases)
         sentence = self._language.analyse(case.problem)

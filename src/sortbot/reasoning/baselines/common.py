@@ -1,0 +1,126 @@
+"""What both baselines share: one shot from the first utterance to an answer or an action."""
+
+from __future__ import annotations
+
+from sortbot.dialogue.phrases import Phrasebook
+from sortbot.dialogue.render import Renderer
+from sortbot.dialogue.reply import Explanation, Reply
+from sortbot.dialogue.wording import wording_for
+from sortbot.language.base import Language, Parse, Vocabulary
+from sortbot.language.lexicon import Lexicon
+from sortbot.reasoning.belief import Belief, build_belief
+from sortbot.reasoning.desire import Desire, replenish
+from sortbot.reasoning.intention import Intention, reuse_solution
+from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
+from sortbot.reasoning.learning import CaseBase
+from sortbot.scene.model import SemanticMap
+
+
+class OneShot:
+    """A mechanism without dialogue: it acts on the first utterance or fails (Fig. 3)."""
+
+    name = "baseline"
+
+    def __init__(
+        self,
+        scene: SemanticMap,
+        language: Language,
+        cases: CaseBase | None = None,
+        *,
+        lexicon: Lexicon | None = None,
+        learn: bool = False,
+    ) -> None:
+        self.language = language
+        self.lexicon = lexicon or Lexicon.load()
+        self.cases = cases or CaseBase.load(language)
+        book = Phrasebook.load(language.code)
+        self.book = book
+        self.render = Renderer(
+            language.code, book, wording_for(language.code, self.lexicon), self.lexicon
+        )
+        containers = self.cases.container_names | _lexicon_containers(self.lexicon)
+        self.belief: Belief = build_belief(scene, self.lexicon, containers)
+        self.vocab = Vocabulary(
+            self.belief.names, frozenset(t.name for t in self.belief.containers), self.belief.colors
+        )
+        self._done = False
+
+    def greet(self) -> Reply:
+        return Reply(self.book.say("greet"), "greet")
+
+    def step(self, utterance: str) -> Reply:
+        if self._done:
+            return self._fail("one request per session")
+        self._done = True
+        parse = self.language.parse(utterance, self.vocab)
+        topic = self.topic(parse)
+        if topic is None:
+            return self._fail("no case or rule fits the request")
+        desire, _ = replenish(Desire(topic=topic), parse, (), self.vocab.containers)
+        if not desire.slot_values():
+            return self._fail("no attribute could be extracted")
+        outcome = (
+            assess_sort(self.belief, desire) if topic == "sort" else assess_ask(self.belief, desire)
+        )
+        return self._act(outcome)
+
+    def topic(self, parse: Parse) -> str | None:  # pragma: no cover - overridden
+        raise NotImplementedError
+
+    def _act(self, outcome: Outcome) -> Reply:
+        note = (f"map_match={outcome.map_match}",)
+        if outcome.kind == "inform":
+            answer = (
+                {"count": outcome.count}
+                if outcome.key == "inform_count"
+                else {"objects": [t.id for t in outcome.objects]}
+            )
+            return Reply(
+                self.render.outcome(outcome, self.belief),
+                "inform",
+                (),
+                None,
+                answer,
+                Explanation(topic=outcome.desire.topic, notes=note),
+            )
+        if outcome.kind == "complete":
+            intention = self._intention(outcome)
+            return Reply(
+                self.book.say("execute"),
+                "execute",
+                (),
+                intention,
+                None,
+                Explanation(topic="sort", notes=note),
+            )
+        why = (
+            "the desire is incomplete"
+            if outcome.kind == "ask"
+            else "the desire does not fit the scene"
+        )
+        return self._fail(
+            f"{why} ({', '.join(outcome.slots) or outcome.key}); no dialogue to repair it"
+        )
+
+    def _intention(self, outcome: Outcome) -> Intention:
+        assert outcome.destination is not None
+        case = self.cases.index.reuse(outcome.desire.slot_values(), "sort")
+        steps = case.solution if case is not None else ()
+        template = tuple((s.op, s.at, s.dz) for s in steps if s.op != "answer")
+        return reuse_solution(
+            template,
+            tuple((t.id, t.xyz) for t in outcome.objects),
+            (outcome.destination.id, outcome.destination.xyz),
+            self.cases.home,
+        )
+
+    def _fail(self, why: str) -> Reply:
+        text = (
+            "Sorry, I cannot do that: " if self.language.code == "en" else "对不起，我做不到："
+        ) + why
+        return Reply(text, "fail", (), explanation=Explanation(notes=(why,)))
+
+
+def _lexicon_containers(lexicon: Lexicon) -> frozenset[str]:
+    concept = lexicon.concept("categories", "container")
+    return concept.members if concept else frozenset()

@@ -1,0 +1,104 @@
+"""The rule-based mechanism (after Ros et al., the paper's [10]).
+
+IF-THEN rules written from the 15 basic cases: each basic sentence becomes an exact phrase
+pattern in which only the words of a closed class (number, colour, size, object name, place,
+container) may vary over the lexicon's words for that class; everything else must be said word
+for word. IF the utterance matches a rule THEN its topic and attributes are known and the
+action follows if the scene fits; there is no similarity and no dialogue.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+from functools import cached_property
+
+from sortbot.language.base import Parse
+from sortbot.language.lexicon import Lexicon
+from sortbot.reasoning.baselines.common import OneShot
+
+_EN_NUMBERS = "a an one two three four five six seven eight nine ten both all every".split()
+_ZH_NUMBERS = list("一二两三四五六七八九十") + ["俩", "所有", "全部"]
+_PUNCT = re.compile(r"[\s,.!?;:，。！？；：、'\"“”]+")
+
+
+def _alternation(words: Iterable[str]) -> str:
+    ordered = sorted({w for w in words if w}, key=len, reverse=True)
+    return "(?:" + "|".join(re.escape(w) for w in ordered) + ")"
+
+
+def rule_patterns(
+    problems: Iterable[tuple[str, str]], lexicon: Lexicon, lang: str
+) -> list[tuple[re.Pattern[str], str]]:
+    """One exact pattern per basic sentence, closed-class words generalised."""
+    classes: dict[str, list[str]] = {}
+    for kind in ("colors", "sizes", "locations", "names"):
+        for concept in lexicon.concepts(kind):
+            for word in concept.words.get(lang, ()):
+                classes.setdefault(word.lower(), []).extend(
+                    w.lower() for c in lexicon.concepts(kind) for w in c.words.get(lang, ())
+                )
+    numbers = _EN_NUMBERS if lang == "en" else _ZH_NUMBERS
+    for n in numbers:
+        classes.setdefault(n, []).extend(numbers + [str(i) for i in range(1, 21)])
+    vocab_words = sorted(classes, key=len, reverse=True)
+    out = []
+    for text, topic in problems:
+        norm = normalise(text, lang)
+        pattern, i = "", 0
+        while i < len(norm):
+            for word in vocab_words:
+                if norm.startswith(word, i) and (lang == "zh" or _boundary(norm, i, len(word))):
+                    alts = classes[word]
+                    plural = "(?:e?s)?" if lang == "en" else ""
+                    pattern += _alternation(alts) + plural
+                    i += len(word) + (_plural_len(norm, i + len(word)) if lang == "en" else 0)
+                    break
+            else:
+                pattern += re.escape(norm[i])
+                i += 1
+        out.append((re.compile("^" + pattern + "$"), topic))
+    return out
+
+
+def _boundary(text: str, start: int, length: int) -> bool:
+    before = start == 0 or not text[start - 1].isalnum()
+    end = start + length
+    rest = text[end:]
+    after = (
+        end == len(text)
+        or not text[end].isalnum()
+        or rest.startswith(("s ", "es "))
+        or rest in ("s", "es")
+    )
+    return before and after
+
+
+def _plural_len(text: str, end: int) -> int:
+    for suffix in ("es", "s"):
+        if text.startswith(suffix, end) and (
+            end + len(suffix) == len(text) or not text[end + len(suffix)].isalnum()
+        ):
+            return len(suffix)
+    return 0
+
+
+def normalise(text: str, lang: str) -> str:
+    sep = " " if lang == "en" else ""
+    return sep.join(w for w in _PUNCT.split(text.lower()) if w)
+
+
+class RuleBased(OneShot):
+    name = "rule-based"
+
+    @cached_property
+    def rules(self) -> list[tuple[re.Pattern[str], str]]:
+        basic = [(c.problem, c.topic) for c in self.cases.index.cases if not c.learned]
+        return rule_patterns(basic, self.lexicon, self.language.code)
+
+    def topic(self, parse: Parse) -> str | None:
+        text = normalise(parse.sentence.text, self.language.code)
+        for pattern, topic in self.rules:
+            if pattern.match(text):  # IF the phrase is exactly a rule's THEN ...
+                return topic
+        return None
