@@ -11,6 +11,7 @@ from sortbot.eval.runner import Resources
 from sortbot.language.base import Vocabulary
 from sortbot.reasoning.belief import build_belief
 from sortbot.reasoning.desire import Desire, replenish
+from sortbot.reasoning.retrieval import topics_for
 
 
 @dataclass(frozen=True)
@@ -39,8 +40,11 @@ def similarity_test(
             belief.names, frozenset(t.name for t in belief.containers), belief.colors
         )
         parse = lang.parse(ep.say, vocab)
-        state = replenish(Desire(), parse, (), vocab.containers)[0].slot_values()
-        ranked = cases.index.retrieve(parse.sentence, state)
+        topics = topics_for(parse)
+        topic = topics[0] if len(topics) == 1 else None
+        desire = Desire(topic=topic)  # type: ignore[arg-type]
+        state = replenish(desire, parse, (), vocab.containers)[0].slot_values()
+        ranked = cases.index.retrieve(parse.sentence, state, topics)
         basic = [r for r in ranked if not r.case.learned]
         top = basic[0] if basic else None
         out.append(

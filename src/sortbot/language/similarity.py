@@ -8,6 +8,11 @@ Eq. 3 sums ``Sim(W1i, W2j) * Wpos`` over word pairs and divides by ``Max(m, n)``
 as the usual reading of the formula does, each word contributes its best-aligned partner: for
 word ``i`` of S1, ``max_j Sim(W1i, W2j) * Wpos(i, j)``. The score is made symmetric by averaging
 both directions, which keeps it in [0, 1] with 1 for identical sentences.
+
+Words are weighted by their part of speech: function words (articles, prepositions,
+pronouns, conjunctions) carry a fraction of a content word's weight. With every weight 1 this
+is eq. 3 exactly; the weights let "a small red apple ... right basket" find the case about
+small red apples rather than the one that shares its "a", "and", "it" and "in".
 """
 
 from __future__ import annotations
@@ -18,6 +23,13 @@ from sortbot.language.base import Sentence, Token
 
 WordSim = Callable[[Token, Token], float]
 
+#: Weight of a word in eq. 3 by POS; unlisted tags weigh 1.
+POS_WEIGHT = {"DET": 0.3, "ADP": 0.3, "PRON": 0.3, "CONJ": 0.2, "PART": 0.2, "PUNCT": 0.0, "INTJ": 0.1}
+
+
+def word_weight(token: Token) -> float:
+    return POS_WEIGHT.get(token.pos, 1.0)
+
 
 def position_weight(pos1: int, pos2: int, length: int) -> float:
     """Eq. 4: ``Wpos = 1 - |pos(W1) - pos(W2)| / Max(m, n)``, floored at 0."""
@@ -26,7 +38,9 @@ def position_weight(pos1: int, pos2: int, length: int) -> float:
     return max(0.0, 1.0 - abs(pos1 - pos2) / length)
 
 
-def _directed(s1: Sentence, s2: Sentence, word_sim: WordSim, length: int) -> float:
+def _directed(
+    s1: Sentence, s2: Sentence, word_sim: WordSim, length: int, norm: float
+) -> float:
     total = 0.0
     p1, p2 = s1.positions, s2.positions
     for i, w1 in enumerate(s1.tokens):
@@ -37,8 +51,8 @@ def _directed(s1: Sentence, s2: Sentence, word_sim: WordSim, length: int) -> flo
                 continue
             score = sim * position_weight(p1[i], p2[j], length)  # eq. 3 term
             best = max(best, score)
-        total += best
-    return total / length  # eq. 3 normalisation by Max(m, n)
+        total += word_weight(w1) * best
+    return total / norm  # eq. 3 normalisation by Max(m, n), counted in word weights
 
 
 def sentence_similarity(s1: Sentence, s2: Sentence, word_sim: WordSim) -> float:
@@ -57,6 +71,9 @@ def sentence_similarity(s1: Sentence, s2: Sentence, word_sim: WordSim) -> float:
     length = max(len(s1.tokens), len(s2.tokens))
     if length == 0:
         return 0.0
-    forward = _directed(s1, s2, word_sim, length)
-    backward = _directed(s2, s1, word_sim, length)
+    norm = max(sum(map(word_weight, s1.tokens)), sum(map(word_weight, s2.tokens)))
+    if norm <= 0:
+        return 0.0
+    forward = _directed(s1, s2, word_sim, length, norm)
+    backward = _directed(s2, s1, word_sim, length, norm)
     return min(1.0, (forward + backward) / 2.0)

@@ -19,13 +19,13 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.language.base import Language, Sentence
+from sortbot.language.base import Language, Parse, Sentence
 from sortbot.reasoning.cases import Case
 
 #: Step 4: below this a case is not "similar" (a new case is built instead).
 SIMILARITY_THRESHOLD = 0.5
 #: Weight of eqs. 3-4 in the blended score (the rest is slot agreement).
-SENTENCE_WEIGHT = 0.6
+SENTENCE_WEIGHT = 0.5
 #: How many index candidates get the full eqs. 3-4 similarity.
 SHORTLIST = 24
 
@@ -45,6 +45,7 @@ def state_similarity(query: Mapping[str, str], case: Mapping[str, str]) -> float
     >>> state_similarity(a, b)
     0.75
     """
+    query, case = _abstract(query), _abstract(case)
     keys = set(query) | set(case)
     if not keys:
         return 0.0
@@ -53,6 +54,23 @@ def state_similarity(query: Mapping[str, str], case: Mapping[str, str]) -> float
         if key in query and key in case:
             total += 1.0 if query[key] == case[key] else 0.5
     return total / len(keys)
+
+
+def _abstract(state: Mapping[str, str]) -> Mapping[str, str]:
+    """Compare a question's place by kind: the platform, or some container."""
+    place = state.get("location")
+    if place is None or place == "platform":
+        return state
+    return {**state, "location": "container"}
+
+
+def topics_for(parse: Parse) -> tuple[str, ...]:
+    """Step 1: the topics the utterance's keywords point to (both when it has none)."""
+    if parse.interrogative is not None:
+        return ("ask",)
+    if parse.sort_cue:
+        return ("sort",)
+    return ("ask", "sort")
 
 
 class CaseIndex:
