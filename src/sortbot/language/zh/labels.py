@@ -1,0 +1,185 @@
+"""Token labelling: what role each word plays in an utterance (the first half of ``parse``).
+
+Multi-word expressions (``哪个都行``, ``我说的是``, ``告诉我``, ``在哪``) are matched over the
+tokens whatever jieba made of them, before single words; then each remaining word gets one
+label. Negated stretches (``不是三个``, ``别放左边``) are marked so that slot filling skips them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Collection, Sequence
+from dataclasses import dataclass
+from enum import Enum
+
+from sortbot.language.base import Interrogative, Token
+from sortbot.language.zh.cilin import Cilin
+from sortbot.language.zh.numerals import Reading, read_quantity
+from sortbot.language.zh.wordlists import WordLists
+
+#: Longest expression matched, in tokens.
+MAX_SPAN = 5
+#: Verb endings that keep a sorting verb's meaning (拿起来, 拿走) or add a destination (放到).
+_VERB_ENDINGS = ("起来", "起", "走", "出来", "出", "上", "下", "好", "过来", "一下")
+
+
+class L(Enum):
+    """Labels."""
+
+    PUNCT = "punct"
+    QUAL = "qual"  # politeness, fillers
+    ANY = "any"  # any choice
+    CORR = "corr"  # correction marker
+    ASK = "ask"  # asking cue (想知道, 告诉我)
+    Q = "q"  # interrogative
+    NEG = "neg"  # negator opening a negated stretch
+    NO = "no"  # a no-word (不对, 错了)
+    PICK = "pick"  # sorting verb: take (拿, 抓, 要)
+    PUT = "put"  # sorting verb: place (放, 装, 移)
+    BA = "ba"  # 把 / 将: the object comes next
+    TO = "to"  # destination marker (到, 进, 入)
+    POST = "post"  # postposition (里, 上, 中)
+    DE = "de"  # 的
+    DEG = "deg"  # degree (一点, 最, 比较)
+    DEM = "dem"  # demonstrative (那个, 这)
+    NUM = "num"  # numeral (三个, 两)
+    ALL = "all"  # all (都, 全部)
+    MW = "mw"  # a lone measure word
+    WORD = "word"  # attribute or noun: resolved later
+    EXIST = "exist"  # 有
+    FUNC = "func"  # function word without slot meaning
+    OTHER = "other"  # anything else (other verbs, unknown words)
+
+
+@dataclass(frozen=True)
+class Label:
+    label: L
+    negated: bool = False
+    question: Interrogative | None = None
+    quantity: Reading | None = None
+    dest: bool = False  # a sorting verb with a destination ending (放到)
+
+
+def _matches(texts: Sequence[str], start: int, phrases: Collection[str]) -> int:
+    """Length in tokens of the longest phrase starting at ``start`` (0: none)."""
+    joined = ""
+    best = 0
+    for length in range(1, min(MAX_SPAN, len(texts) - start) + 1):
+        joined += texts[start + length - 1]
+        if joined in phrases:
+            best = length
+    return best
+
+
+def _sort_verb(word: str, pos: str, lists: WordLists, cilin: Cilin) -> tuple[L, bool] | None:
+    """``(PICK|PUT, has destination ending)`` for a sorting verb, else ``None``."""
+    if word in lists.put_verbs:
+        return L.PUT, False
+    if word in lists.pick_verbs:
+        return L.PICK, False
+    for end in sorted(lists.dest_markers | set(_VERB_ENDINGS), key=len, reverse=True):
+        stem = word[: -len(end)]
+        if word.endswith(end) and stem:
+            found = _sort_verb(stem, pos, lists, cilin)
+            if found:
+                return found[0], found[1] or end in lists.dest_markers
+    if pos == "VERB":
+        for code in cilin.codes.get(word, ()):
+            for senses, label in ((lists.put_senses, L.PUT), (lists.pick_senses, L.PICK)):
+                for sense in senses:  # Cilin synonyms of the seed senses
+                    if cilin.code_similarity(code, sense + "=") >= lists.sense_threshold:
+                        return label, False
+    return None
+
+
+def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> list[Label]:
+    """One :class:`Label` per token."""
+    texts = [t.lemma for t in tokens]
+    n = len(texts)
+    labels: list[Label | None] = [None] * n
+    for i, t in enumerate(tokens):
+        if t.pos == "PUNCT":
+            labels[i] = Label(L.PUNCT)
+
+    def spans(phrases: Collection[str], label: Label, single: bool = True) -> None:
+        i = 0
+        while i < n:
+            length = _matches(texts, i, phrases) if labels[i] is None else 0
+            if length and (single or length > 1) and all(x is None for x in labels[i : i + length]):
+                labels[i : i + length] = [label] * length
+                i += length
+            else:
+                i += 1
+
+    spans(lists.any_choice, Label(L.ANY))
+    spans(lists.corrections, Label(L.CORR))
+    spans(lists.ask_cues, Label(L.ASK))
+    spans({w for w in lists.pick_verbs if len(w) > 1}, Label(L.PICK), single=False)
+    for kind in ("where", "how_many", "what"):  # 什么地方 is where, not what
+        words = {w for w, k in lists.interrogatives.items() if k == kind}
+        spans(words, Label(L.Q, question=kind), single=False)
+    spans(lists.qualifiers - lists.yes - lists.demonstratives, Label(L.QUAL))
+
+    for i, t in enumerate(tokens):
+        if labels[i] is None:
+            labels[i] = _word_label(t, lists, cilin)
+    final = [lab or Label(L.OTHER) for lab in labels]
+    return _mark_negation(final, texts, lists)
+
+
+def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
+    w = t.lemma
+    if w in lists.interrogatives:
+        return Label(L.Q, question=lists.interrogatives[w])
+    if w in lists.negators:
+        return Label(L.NEG)
+    if w in lists.no and w not in lists.yes:
+        return Label(L.NO)
+    if w in lists.ba:
+        return Label(L.BA)
+    if w in lists.dest_markers:
+        return Label(L.TO)
+    verb = _sort_verb(w, t.pos, lists, cilin)
+    if verb:
+        return Label(verb[0], dest=verb[1])
+    if w in lists.postpositions:
+        return Label(L.POST)
+    if w == "的":
+        return Label(L.DE)
+    if w in lists.all:
+        return Label(L.ALL)
+    if w in lists.demonstratives:
+        return Label(L.DEM)
+    if w in lists.degree:
+        return Label(L.DEG)
+    if w in lists.existence_verbs:
+        return Label(L.EXIST)
+    quantity = read_quantity(w, lists.measure_words) if t.pos in ("NUM", "NOUN", "X") else None
+    if quantity == "question":
+        return Label(L.Q, question="how_many")
+    if quantity is not None:
+        return Label(L.NUM, quantity=quantity)
+    if w in lists.measure_words:
+        return Label(L.MW)
+    if w in lists.stopwords or w in lists.greetings or w in lists.yes or w in lists.qualifiers:
+        return Label(L.FUNC)
+    if t.pos in ("NOUN", "ADJ", "X", "PRON", "NUM", "VERB", "ADV"):
+        return Label(L.WORD)
+    return Label(L.FUNC)
+
+
+def _mark_negation(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:
+    """Mark what a negator governs: up to punctuation, a re-assertion (是, 要) or the end."""
+    out = list(labels)
+    i = 0
+    while i < len(out):
+        if out[i].label is not L.NEG:
+            i += 1
+            continue
+        j = i + 1
+        while j < len(out) and out[j].label not in (L.PUNCT, L.CORR, L.ANY):
+            if texts[j] in lists.reassert and j > i + 1:
+                break
+            out[j] = Label(out[j].label, True, out[j].question, out[j].quantity, out[j].dest)
+            j += 1
+        i = j
+    return out

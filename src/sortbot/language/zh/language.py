@@ -1,0 +1,105 @@
+"""The Chinese language layer: :class:`ChineseLanguage` (the ``Language`` protocol, ``zh``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from sortbot import data_dir
+from sortbot.language.base import Parse, Sentence, Token, Vocabulary
+from sortbot.language.lexicon import Lexicon
+from sortbot.language.similarity import sentence_similarity
+from sortbot.language.zh.cilin import Cilin, load_cilin
+from sortbot.language.zh.dictionary import load_table
+from sortbot.language.zh.labels import label_tokens
+from sortbot.language.zh.names import Resolver
+from sortbot.language.zh.slots import fill
+from sortbot.language.zh.tokens import Tagger, central_index, normalise
+from sortbot.language.zh.wordlists import WordLists, load_wordlists
+
+#: Discount for a word Cilin lacks, scored through its head (青苹果 ~ 苹果: 0.9).
+HEAD_DISCOUNT = 0.9
+
+
+class ChineseLanguage:
+    """Chinese: jieba segmentation, Cilin similarity, slot extraction against a scene.
+
+    >>> zh = ChineseLanguage()
+    >>> p = zh.parse("拿两个小青苹果", Vocabulary(frozenset({"apple", "basket"}), frozenset({"basket"})))
+    >>> (p.sort_cue, p.qty, p.obj.name, p.obj.color, p.obj.size)
+    (True, 2, 'apple', 'green', 'small')
+    """
+
+    code = "zh"
+
+    def __init__(self, lexicon: Lexicon | None = None, folder: Path | None = None) -> None:
+        base = folder or data_dir() / "lexicon"
+        self.lexicon = lexicon or Lexicon.load(base / "concepts.json")
+        self.lists: WordLists = load_wordlists(base / "zh.json")
+        self.cilin: Cilin = load_cilin(base / "cilin_ex.txt")
+        self._tagger = Tagger(load_table(), self.cilin, self.lexicon, self.lists)
+        self._resolver = Resolver(self.lexicon, self.cilin, self.lists)
+        self._word_memo: dict[tuple[str, str], float] = {}
+
+    def tokens(self, text: str) -> tuple[Token, ...]:
+        """Every token of ``text``, punctuation and qualifiers included."""
+        return self._tagger.tokens(text)
+
+    def analyse(self, text: str) -> Sentence:
+        return self._tagger.analyse(text)
+
+    def word_similarity(self, a: Token, b: Token) -> float:
+        """Cilin similarity of two words; lexicon synonyms score 1; OOV words by their head."""
+        x, y = a.lemma, b.lemma
+        if x == y:
+            return 1.0
+        key = (x, y) if x < y else (y, x)
+        found = self._word_memo.get(key)
+        if found is None:
+            found = self._word_similarity(x, y)
+            self._word_memo[key] = found
+        return found
+
+    def _word_similarity(self, x: str, y: str) -> float:
+        for kind in ("names", "colors", "sizes", "locations"):
+            cx = {c.key for c in self.lexicon.lookup(x, "zh", kind)}
+            if cx and cx & {c.key for c in self.lexicon.lookup(y, "zh", kind)}:
+                return 1.0
+        if x in self.cilin and y in self.cilin:
+            return self.cilin.similarity(x, y)
+        hx, hy = self._head(x), self._head(y)
+        if hx is None and hy is None:
+            return 0.0
+        score = self.cilin.similarity(hx or x, hy or y)
+        return score * HEAD_DISCOUNT if score < 1.0 or (hx and hy) else HEAD_DISCOUNT
+
+    def _head(self, word: str) -> str | None:
+        """The longest proper suffix Cilin knows, for a word it does not (青苹果 -> 苹果)."""
+        if word in self.cilin or len(word) < 2:
+            return None
+        for cut in range(1, len(word)):
+            if word[cut:] in self.cilin:
+                return word[cut:]
+        return None
+
+    def sentence_similarity(self, s1: Sentence, s2: Sentence) -> float:
+        return sentence_similarity(s1, s2, self.word_similarity)
+
+    def parse(self, text: str, vocab: Vocabulary) -> Parse:
+        tokens = self._tagger.tokens(text)
+        labels = label_tokens(tokens, self.lists, self.cilin)
+        kept = tuple(t for t in tokens if t.pos != "PUNCT" and t.lemma not in self.lists.qualifiers)
+        sentence = Sentence(normalise(text), kept, central_index(kept, self.lists))
+        s = fill(tokens, labels, vocab, self._resolver, self.lists)
+        return Parse(
+            sentence=sentence,
+            sort_cue=s.sort_cue,
+            interrogative=s.interrogative,
+            obj=s.obj,
+            qty=s.qty,
+            dest=s.dest,
+            ask_location=s.ask_location,
+            affirm=s.affirm,
+            any_choice=s.any_choice,
+            correction=s.correction,
+            unknown=s.unknown,
+        )

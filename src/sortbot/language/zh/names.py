@@ -1,0 +1,198 @@
+"""Chinese words to canonical attributes and to the scene's object names.
+
+Attributes (colour, size, place) come from the bilingual lexicon, also inside compounds
+(``小绿`` = small + green, ``靠左`` = left). A noun resolves to a vocabulary name:
+
+1. directly through the lexicon (``苹果`` -> ``apple``, ``水果`` -> every fruit in the scene);
+2. for other Cilin words, through the nearest lexicon concept by Cilin similarity (``篓子`` ->
+   ``basket``), only when it is near enough (``name`` threshold) and clearly nearer than any
+   other concept (``name_margin``), so that a fruit the lexicon does not know is reported, never
+   taken for its nearest sibling;
+3. for words neither knows (``青苹果``, ``塑料筐``), through their head: Chinese compounds are
+   head-final, so the longest known suffix names the thing and the rest may be attributes.
+
+A word naming a concept the scene lacks (``猕猴桃`` on an apple table) is ``unknown``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+from typing import Literal
+
+from sortbot.language.base import Vocabulary
+from sortbot.language.lexicon import Concept, Lexicon
+from sortbot.language.zh.cilin import Cilin
+from sortbot.language.zh.tokens import is_han
+from sortbot.language.zh.wordlists import WordLists
+
+AttrKind = Literal["color", "size", "location"]
+RefKind = Literal["name", "category", "platform", "pronoun", "unknown"]
+_KINDS: tuple[tuple[str, AttrKind], ...] = (
+    ("colors", "color"),
+    ("sizes", "size"),
+    ("locations", "location"),
+)
+_DEGREE_SUFFIXES = ("一点儿", "一点", "一些", "点儿", "点", "些", "的")
+PLATFORM = "platform"
+
+
+@dataclass(frozen=True)
+class Attr:
+    kind: AttrKind
+    key: str
+
+
+@dataclass(frozen=True)
+class Ref:
+    """What a noun refers to: a vocabulary name, a category, the platform, a pronoun, nothing."""
+
+    kind: RefKind
+    key: str | None
+    names: frozenset[str]
+    word: str
+    attrs: tuple[Attr, ...] = ()  # attributes inside the word itself (青苹果: green)
+    direct: bool = False  # found in the lexicon or the map itself, not by similarity
+    generic: bool = False  # a category of every object (东西, 物品)
+
+
+class Resolver:
+    """Word-level meaning against the lexicon and Cilin; memoised per instance."""
+
+    def __init__(self, lexicon: Lexicon, cilin: Cilin, lists: WordLists) -> None:
+        self._lexicon = lexicon
+        self._cilin = cilin
+        self._lists = lists
+        self._concepts: tuple[Concept, ...] = (
+            *lexicon.concepts("categories"),
+            *(c for c in lexicon.concepts("names") if lexicon.concept("categories", c.key) is None),
+        )
+        self._attr_memo: dict[str, tuple[Attr, ...] | None] = {}
+        self._ref_memo: dict[tuple[str, Vocabulary], Ref | None] = {}
+
+    # -- attributes -------------------------------------------------------------------------
+    def attributes(self, word: str) -> tuple[Attr, ...] | None:
+        """The attributes a word says (``小绿`` -> small, green); ``None`` if it is not one."""
+        if word not in self._attr_memo:
+            self._attr_memo[word] = self._attributes(word, depth=0)
+        return self._attr_memo[word]
+
+    def _attributes(self, word: str, depth: int) -> tuple[Attr, ...] | None:
+        for lang in ("zh", "en"):
+            for kind, attr in _KINDS:
+                hits = self._lexicon.lookup(word, lang, kind)
+                if hits:
+                    return (Attr(attr, hits[0].key),)
+        if depth > 3 or len(word) < 2:
+            return None
+        for suffix in _DEGREE_SUFFIXES:  # 大点, 大一点儿, 红的
+            if word.endswith(suffix) and len(word) > len(suffix):
+                found = self._attributes(word[: -len(suffix)], depth + 1)
+                if found:
+                    return found
+        for prefix in self._lists.location_prefixes | self._lists.degree:  # 靠左, 最右, 比较大
+            if word.startswith(prefix) and len(word) > len(prefix):
+                found = self._attributes(word[len(prefix) :], depth + 1)
+                if found:
+                    return found
+        for cut in range(len(word) - 1, 0, -1):  # 小绿, 大红
+            head = self._attributes(word[:cut], depth + 1)
+            if head:
+                tail = self._attributes(word[cut:], depth + 1)
+                if tail:
+                    return head + tail
+        return None
+
+    # -- names ------------------------------------------------------------------------------
+    def resolve(self, word: str, vocab: Vocabulary) -> Ref | None:
+        """What noun ``word`` refers to in ``vocab``; ``None`` for words that are no noun."""
+        key = (word, vocab)
+        if key not in self._ref_memo:
+            self._ref_memo[key] = self._resolve(word, vocab, depth=0)
+        return self._ref_memo[key]
+
+    def _resolve(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
+        lists = self._lists
+        if word in lists.pronouns:
+            return Ref("pronoun", None, frozenset(), word)
+        if word in lists.attribute_nouns or word in lists.measure_words:
+            return None
+        direct = self._lexicon_ref(word, vocab)
+        if direct is not None:
+            return replace(direct, direct=True)
+        if word in vocab.names:  # a map noun the lexicon does not know (Chinese-valued map)
+            return Ref("name", word, frozenset({word}), word, direct=True)
+        if self.attributes(word):
+            return None
+        if word in self._cilin:
+            return self._cilin_ref(word, vocab)
+        if depth < 3 and len(word) > 1 and is_han(word):
+            return self._head_ref(word, vocab, depth)
+        return None
+
+    def _lexicon_ref(self, word: str, vocab: Vocabulary) -> Ref | None:
+        for lang in ("zh", "en"):
+            cats = self._lexicon.lookup(word, lang, "categories")
+            if cats:
+                return self._concept_ref(cats[0], word, vocab)
+            names = self._lexicon.lookup(word, lang, "names")
+            if names:
+                return self._concept_ref(names[0], word, vocab)
+        return None
+
+    def _concept_ref(self, concept: Concept, word: str, vocab: Vocabulary) -> Ref:
+        if concept.kind == "categories" or self._lexicon.concept("categories", concept.key):
+            category = self._lexicon.concept("categories", concept.key) or concept
+            objects = vocab.names - vocab.containers
+            members = objects if "*" in category.members else category.members & vocab.names
+            if concept.key == "container":
+                members = members | vocab.containers
+            if concept.key in vocab.names:
+                members = members | {concept.key}
+            if members:
+                every = "*" in category.members
+                return Ref("category", concept.key, frozenset(members), word, generic=every)
+            return Ref("unknown", None, frozenset(), word)
+        if concept.key == PLATFORM:
+            return Ref("platform", PLATFORM, frozenset({PLATFORM}) & vocab.names, word)
+        if concept.key in vocab.names:
+            return Ref("name", concept.key, frozenset({concept.key}), word)
+        return Ref("unknown", None, frozenset(), word)
+
+    def _cilin_ref(self, word: str, vocab: Vocabulary) -> Ref:
+        scores: list[tuple[float, Concept | str]] = []
+        for concept in self._concepts:
+            words = concept.words.get("zh", ())
+            scores.append(
+                (max((self._cilin.similarity(word, w) for w in words), default=0), concept)
+            )
+        for name in vocab.names:
+            if is_han(name) and not self._lexicon.lookup(name, "zh", "names"):
+                scores.append((self._cilin.similarity(word, name), name))
+        scores.sort(key=lambda s: s[0], reverse=True)
+        if not scores:
+            return Ref("unknown", None, frozenset(), word)
+        best, target = scores[0]
+        second = scores[1][0] if len(scores) > 1 else 0.0
+        if best < self._lists.name_threshold or best - second < self._lists.name_margin:
+            return Ref("unknown", None, frozenset(), word)
+        if isinstance(target, str):
+            return Ref("name", target, frozenset({target}), word)
+        return self._concept_ref(target, word, vocab)
+
+    def _head_ref(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
+        for cut in range(1, len(word)):  # longest head first
+            head = self._resolve(word[cut:], vocab, depth + 1)
+            if head is None or head.kind in ("unknown", "pronoun"):
+                continue
+            modifier = self.attributes(word[:cut]) or ()
+            return Ref(head.kind, head.key, head.names, word, modifier + head.attrs)
+        return Ref("unknown", None, frozenset(), word)
+
+
+def describe(attrs: tuple[Attr, ...]) -> Mapping[AttrKind, str]:
+    """First value of each attribute kind."""
+    out: dict[AttrKind, str] = {}
+    for a in attrs:
+        out.setdefault(a.kind, a.key)
+    return out

@@ -1,0 +1,338 @@
+"""Slot filling: labelled tokens to a :class:`Parse` (the second half of ``parse``).
+
+Noun phrases (attributes, numerals, demonstratives, 的, a head noun, a closing postposition)
+are chunked left to right, and each gets a role from what precedes it in its clause: after
+把 or a taking verb (拿, 要) it is the object; after a destination marker (到, 进, 放到) the
+destination; after a placing verb without a marker (放右边) the destination when it is a
+container, a place or a bare location, else the object. Without such a cue the phrase's head
+decides: containers and bare locations (右边, 左边那个) are destinations, everything else the
+object. In a question the platform or a container with a postposition (桌子上, 篮子里) is the
+place asked about (``ask_location``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+from sortbot.language.base import Interrogative, Mention, Quantity, Token, Vocabulary
+from sortbot.language.zh.labels import L, Label
+from sortbot.language.zh.names import PLATFORM, Attr, Ref, Resolver, describe
+from sortbot.language.zh.numerals import Reading
+from sortbot.language.zh.tokens import is_han
+from sortbot.language.zh.wordlists import WordLists
+
+Role = Literal["obj", "dest", "ask"]
+Ctx = Literal["obj", "dest", "put"] | None
+#: Most unknown words reported (a garbage input must not produce a garbage reply).
+MAX_UNKNOWN = 8
+_PHRASE = frozenset({L.WORD, L.NUM, L.ALL, L.DE, L.DEG, L.DEM, L.MW, L.POST})
+_NAMED = ("name", "category", "platform")
+
+
+@dataclass
+class _Phrase:
+    """A noun phrase being read (mutable, local to one ``fill`` call)."""
+
+    ctx: Ctx
+    attrs: list[Attr] = field(default_factory=list)
+    ref: Ref | None = None
+    qty: Reading | None = None
+    all_strong: bool = False
+    all_weak: bool = False
+    post: bool = False
+    last_word: bool = False  # the previous token was a noun/attribute word of this phrase
+
+    @property
+    def empty(self) -> bool:
+        return not (self.attrs or self.ref or self.qty is not None or self.all_strong
+                    or self.all_weak)  # fmt: skip
+
+    @property
+    def bare(self) -> bool:
+        """Only a quantity / all: no noun, no attribute."""
+        return self.ref is None and not self.attrs
+
+
+@dataclass(frozen=True)
+class Slots:
+    sort_cue: bool
+    interrogative: Interrogative | None
+    obj: Mention
+    qty: Quantity | None
+    dest: Mention
+    ask_location: Mention | None
+    affirm: bool | None
+    any_choice: bool
+    correction: bool
+    unknown: tuple[str, ...]
+
+
+def fill(
+    tokens: Sequence[Token],
+    labels: Sequence[Label],
+    vocab: Vocabulary,
+    resolver: Resolver,
+    lists: WordLists,
+) -> Slots:
+    """The slots of one utterance."""
+    live = [lab for lab in labels if not lab.negated]
+    asking_cue = any(lab.label is L.ASK for lab in live)
+    sort_cue = any(lab.label in (L.PICK, L.PUT) for lab in live) and not asking_cue
+    interrogative = _interrogative(tokens, labels, lists, sort_cue, asking_cue)
+    asking = interrogative is not None and not sort_cue
+
+    phrases, unknown = _chunk(tokens, labels, vocab, resolver, lists)
+    roles: dict[Role, list[_Phrase]] = {"obj": [], "dest": [], "ask": []}
+    content = sum(1 for lab in live if lab.label not in (L.PUNCT, L.QUAL, L.FUNC, L.DE))
+    for ph in phrases:
+        if ph.ref is not None and ph.ref.kind == "unknown" and not _on_topic(ph, sort_cue, asking):
+            unknown.append(ph.ref.word)
+            ph.ref = None
+        if ph.empty or (ph.bare and ph.qty is None and not sort_cue and content > 1):
+            continue  # a lone 都 in an off-topic sentence says nothing
+        role = _role(ph, asking, vocab)
+        if role:
+            roles[role].append(ph)
+
+    qty = next((q for q in (_quantity(ph) for ph in roles["obj"]) if q is not None), None)
+    unknown += [t.text for t, lab in zip(tokens, labels, strict=True)
+                if lab.label is L.NUM and lab.quantity == "vague" and not lab.negated]  # fmt: skip
+    obj, dest = _mention(roles["obj"], vocab), _mention(roles["dest"], vocab)
+    ask = _mention(roles["ask"], vocab) if roles["ask"] else None
+    affirm = _affirm(tokens, labels, lists)
+    any_choice = any(lab.label is L.ANY for lab in labels)
+    said = not obj.empty or not dest.empty or qty is not None or any_choice
+    negated = any(lab.negated for lab in labels)
+    correction = any(lab.label is L.CORR for lab in live) or (said and (affirm is False or negated))
+    return Slots(
+        sort_cue=sort_cue,
+        interrogative=interrogative,
+        obj=obj,
+        qty=qty,
+        dest=dest,
+        ask_location=ask,
+        affirm=affirm,
+        any_choice=any_choice,
+        correction=correction,
+        unknown=tuple(dict.fromkeys(unknown))[:MAX_UNKNOWN],
+    )
+
+
+def _interrogative(
+    tokens: Sequence[Token],
+    labels: Sequence[Label],
+    lists: WordLists,
+    sort_cue: bool,
+    asking_cue: bool,
+) -> Interrogative | None:
+    found = [lab.question for lab in labels if lab.label is L.Q and not lab.negated]
+    words = [t.lemma for t, lab in zip(tokens, labels, strict=True) if lab.label is not L.PUNCT]
+    marked = "?" in "".join(t.text for t in tokens) or bool(
+        words and words[-1] in lists.question_particles
+    )
+    if found and found[0] is not None:
+        if found[0] == "how_many" and sort_cue and not marked:
+            return None  # 拿几个苹果: "a few", not a question
+        return found[0]
+    if sort_cue:
+        return None
+    exists = any(lab.label is L.EXIST and not lab.negated for lab in labels)
+    if exists and words and words[-1] in lists.question_particles:
+        return "how_many"  # 平台上有苹果吗
+    return "what" if asking_cue else None
+
+
+def _chunk(
+    tokens: Sequence[Token],
+    labels: Sequence[Label],
+    vocab: Vocabulary,
+    resolver: Resolver,
+    lists: WordLists,
+) -> tuple[list[_Phrase], list[str]]:
+    """Noun phrases with their clause context; words that fit nowhere."""
+    phrases: list[_Phrase] = []
+    unknown: list[str] = []
+    ctx: Ctx = None
+    put_seen = False
+    cur: _Phrase | None = None
+
+    def close() -> None:
+        nonlocal cur
+        if cur is not None and not cur.empty:
+            phrases.append(cur)
+        cur = None
+
+    for t, lab in zip(tokens, labels, strict=True):
+        k = lab.label
+        if lab.negated:
+            close()
+            continue
+        if k is L.WORD:
+            cur = cur or _Phrase(ctx)
+            verdict = _add_word(cur, t, vocab, resolver)
+            if verdict == "new":  # a second noun: 苹果的篮子, 苹果两个梨
+                close()
+                cur = _Phrase(ctx)
+                verdict = _add_word(cur, t, vocab, resolver)
+            if verdict == "no":
+                close()
+                if _is_content(t):
+                    unknown.append(t.text)
+            else:
+                cur.last_word = True
+            continue
+        if k in _PHRASE:
+            cur = cur or _Phrase(ctx)
+            cur.last_word = False
+            if k is L.NUM and lab.quantity is not None and lab.quantity != "vague":
+                if cur.qty is not None:
+                    close()
+                    cur = _Phrase(ctx)
+                cur.qty = lab.quantity
+            elif k is L.ALL:
+                if t.lemma in lists.all_weak:
+                    cur.all_weak = True
+                else:
+                    cur.all_strong = True
+            elif k is L.POST:
+                cur.post = True
+                close()
+            continue
+        close()
+        if k is L.PUNCT:
+            ctx, put_seen = None, False
+        elif k is L.BA:
+            ctx = "obj"
+        elif k is L.PICK:
+            ctx = "dest" if lab.dest else "obj"
+        elif k is L.PUT:
+            ctx, put_seen = ("dest" if lab.dest else "put"), True
+        elif k is L.TO and (t.lemma != "在" or put_seen):
+            ctx = "dest"
+        elif k is L.OTHER and _is_content(t):
+            unknown.append(t.text)
+    close()
+    return phrases, unknown
+
+
+def _add_word(
+    cur: _Phrase, t: Token, vocab: Vocabulary, resolver: Resolver
+) -> Literal["ok", "new", "no"]:
+    """Add a noun or attribute to the phrase: done, needs a new phrase, or not such a word."""
+    ref = resolver.resolve(t.lemma, vocab)
+    attrs = resolver.attributes(t.lemma)
+    if attrs and not (ref is not None and ref.direct and ref.kind in _NAMED):
+        cur.attrs.extend(attrs)  # 橙 is a colour unless the scene has oranges
+        return "ok"
+    if ref is not None and ref.kind in _NAMED and (ref.direct or t.pos in ("NOUN", "X")):
+        if cur.ref is not None and cur.ref.kind in _NAMED and not cur.last_word:
+            return "new"
+        cur.ref = ref  # adjacent nouns are a compound, head-final: 苹果篮子 is a basket
+        return "ok"
+    if ref is not None and (ref.kind == "pronoun" or (t.pos in ("NOUN", "X") and _is_content(t))):
+        if cur.ref is not None and cur.ref.kind in _NAMED:
+            return "new" if not cur.last_word else "ok"  # 苹果酱: keep the known part
+        cur.ref = ref
+        return "ok"
+    return "no"
+
+
+def _is_content(t: Token) -> bool:
+    return t.pos in ("NOUN", "VERB", "ADJ", "X") and (is_han(t.text) or t.text.isalpha())
+
+
+def _on_topic(ph: _Phrase, sort_cue: bool, asking: bool) -> bool:
+    """An unknown noun is an object the user means only where an object is expected."""
+    return ph.ctx is not None or sort_cue or asking or bool(ph.attrs) or ph.qty is not None
+
+
+def _role(ph: _Phrase, asking: bool, vocab: Vocabulary) -> Role | None:
+    ref = ph.ref
+    container = ref is not None and bool(ref.names) and ref.names <= vocab.containers
+    place = ref is not None and ref.kind == "platform"
+    loc_only = ref is None and bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
+    if asking:
+        if place or (container and ph.post) or loc_only:
+            return "ask"
+        generic = ref is not None and ref.generic
+        return None if generic and not ph.attrs else "obj"  # 有哪些东西: no restriction
+    if ph.ctx == "dest":
+        return "dest"
+    if ph.ctx == "obj":  # 把桌上的东西, 拿篮子里的苹果: the platform or container is a source
+        return None if place or (container and ph.post) else "obj"
+    if ph.ctx == "put":
+        return "dest" if container or place or ph.post or loc_only else "obj"
+    if container or (place and ph.post) or loc_only:
+        return "dest"
+    return None if place else "obj"
+
+
+def _quantity(ph: _Phrase) -> Quantity | None:
+    if ph.all_strong:
+        return "all"
+    if isinstance(ph.qty, int):
+        return "all" if ph.all_weak and ph.bare else ph.qty  # 两个都 = both
+    return "all" if ph.all_weak else None
+
+
+def _mention(phrases: Sequence[_Phrase], vocab: Vocabulary) -> Mention:
+    """One mention from every phrase of a role (the first value of each field wins)."""
+    out = Mention()
+    for ph in phrases:
+        ref = ph.ref
+        attrs = describe((*ph.attrs, *(ref.attrs if ref else ())))
+        names = ref.names if ref is not None and ref.kind in _NAMED else frozenset()
+        if ref is not None and ref.kind == "platform":
+            names = frozenset({PLATFORM}) & vocab.names
+        size = attrs.get("size")
+        out = replace(
+            out,
+            name=out.name or (ref.key if ref is not None and ref.kind in _NAMED else None),
+            names=out.names | names,
+            word=out.word or (ref.word if ref is not None else None),
+            color=out.color or attrs.get("color"),
+            size=out.size or (size if size in ("big", "small") else None),  # type: ignore[arg-type]
+            location=out.location or attrs.get("location"),  # type: ignore[arg-type]
+            unknown_name=out.unknown_name
+            or (ref.word if ref is not None and ref.kind == "unknown" else None),
+        )
+    return out
+
+
+def _affirm(tokens: Sequence[Token], labels: Sequence[Label], lists: WordLists) -> bool | None:
+    """Yes / no from the first clause that says something."""
+    words: list[str] = []
+    for t, lab in zip(tokens, labels, strict=True):
+        if lab.label is L.PUNCT:
+            if words:
+                break
+            continue
+        if lab.label is not L.QUAL:
+            words.append(t.lemma)
+    if len(words) > 1 and words[0] in ("我", "我们"):
+        words = words[1:]
+    if not words:
+        return None
+    joined = "".join(words)
+    if _says(joined, lists.yes):
+        return True
+    if _says(joined, lists.no):
+        return False
+    if words[0] in lists.no_lead or (words[0] in lists.negators and len(words) > 1):
+        return False
+    if words[0] in lists.yes_lead:
+        return True
+    return None
+
+
+def _says(text: str, words: frozenset[str]) -> bool:
+    """``text`` is one of ``words``, maybe repeated (对对对, 好好好)."""
+    if text in words:
+        return True
+    for size in range(1, len(text) // 2 + 1):
+        unit = text[:size]
+        if len(text) % size == 0 and unit * (len(text) // size) == text and unit in words:
+            return True
+    return False

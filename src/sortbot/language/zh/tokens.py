@@ -1,0 +1,183 @@
+"""Text to tokens: normalisation, jieba segmentation, universal POS tags, the central word.
+
+The paper's Fig. 8 pipeline up to the relative positions: segment and tag, drop the global
+qualifiers (politeness and fillers, ``zh.json``), and pick the central word: the interrogative
+for a question, else the main (non-modal) verb, else the head noun (the last noun: Chinese noun
+phrases are head-final).
+"""
+
+from __future__ import annotations
+
+import unicodedata
+from collections.abc import Iterable, Mapping
+
+from sortbot.language.base import Pos, Sentence, Token
+from sortbot.language.lexicon import Lexicon
+from sortbot.language.zh.cilin import Cilin
+from sortbot.language.zh.dictionary import Segmenter, WordTable
+from sortbot.language.zh.wordlists import WordLists
+
+#: Longest text analysed; the rest of a longer input is ignored (no utterance is that long).
+MAX_CHARS = 400
+
+_PREFIX_POS: tuple[tuple[str, Pos], ...] = (
+    ("eng", "X"), ("ad", "ADV"), ("an", "NOUN"), ("vn", "VERB"), ("mq", "NUM"), ("n", "NOUN"),
+    ("f", "NOUN"), ("s", "NOUN"), ("t", "NOUN"), ("j", "NOUN"), ("q", "NOUN"), ("v", "VERB"),
+    ("a", "ADJ"), ("b", "ADJ"), ("z", "ADJ"), ("d", "ADV"), ("m", "NUM"), ("r", "PRON"),
+    ("p", "ADP"), ("c", "CONJ"), ("u", "PART"), ("y", "PART"), ("h", "PART"), ("k", "PART"),
+    ("e", "INTJ"), ("o", "INTJ"), ("w", "PUNCT"),
+)  # fmt: skip
+_CILIN_CLASS_POS: dict[str, Pos] = {
+    "A": "NOUN", "B": "NOUN", "C": "NOUN", "D": "NOUN", "E": "ADJ", "F": "VERB", "G": "VERB",
+    "H": "VERB", "I": "VERB", "J": "VERB", "K": "PART", "L": "INTJ",
+}  # fmt: skip
+#: jieba tags given to our user words by kind (so ``红`` is an adjective, not jieba's noun).
+_KIND_TAGS = {"colors": "a", "sizes": "a", "locations": "f", "names": "n", "categories": "n"}
+
+
+def normalise(text: str) -> str:
+    """NFKC (full-width to ASCII), control and format characters to spaces, bounded length.
+
+    >>> normalise("拿２个\\x00苹果？")
+    '拿2个 苹果?'
+    """
+    text = unicodedata.normalize("NFKC", text[: MAX_CHARS * 2])
+    out = [" " if unicodedata.category(ch)[0] in "CZ" else ch for ch in text]
+    return "".join(out)[:MAX_CHARS].strip()
+
+
+def is_han(text: str) -> bool:
+    return bool(text) and all("\u3400" <= ch <= "\u9fff" for ch in text)
+
+
+def universal_pos(word: str, tag: str | None, cilin: Cilin) -> Pos:
+    """The universal tag for a jieba tag (``None``: a word jieba's HMM guessed)."""
+    if tag:
+        if tag == "x":
+            return _guess_pos(word, cilin)
+        for prefix, pos in _PREFIX_POS:
+            if tag.startswith(prefix):
+                return pos
+        return "X"
+    return _guess_pos(word, cilin)
+
+
+def _guess_pos(word: str, cilin: Cilin) -> Pos:
+    if all(unicodedata.category(ch)[0] == "P" for ch in word):
+        return "PUNCT"
+    if word.isascii() and word.isdigit():
+        return "NUM"
+    if is_han(word):
+        classes = cilin.classes(word)
+        return _CILIN_CLASS_POS.get(classes[0], "NOUN") if classes else "NOUN"
+    return "X"
+
+
+#: jieba tags for our function words jieba does not know (by ``zh.json`` list).
+_LIST_TAGS = {
+    "qualifiers": "y", "greetings": "e", "yes": "e", "no": "e", "negators": "d",
+    "corrections": "l", "any_choice": "l", "ask_cues": "v", "dest_markers": "p",
+    "postpositions": "f", "ba": "p", "demonstratives": "r", "pronouns": "r", "measure_words": "q",
+    "degree": "d", "attribute_nouns": "n", "modal_verbs": "v", "all": "d",
+}  # fmt: skip
+
+
+def user_words(lexicon: Lexicon, lists: WordLists) -> tuple[dict[str, str], dict[str, str]]:
+    """Words jieba must know: ``(overrides, defaults)``, each word -> jieba tag.
+
+    Overrides replace jieba's tag (``红`` is an adjective, not jieba's noun); defaults only
+    tag the words jieba's dictionary lacks.
+    """
+    defaults: dict[str, str] = dict.fromkeys(lists.all_words(), "x")
+    for name, tag in _LIST_TAGS.items():
+        for w in getattr(lists, name):
+            defaults[w] = tag
+    for w in lists.interrogatives:
+        defaults[w] = "r"
+    overrides: dict[str, str] = dict.fromkeys(lists.pick_verbs | lists.put_verbs, "v")
+    for kind, tag in _KIND_TAGS.items():
+        for concept in lexicon.concepts(kind):
+            for w in concept.words.get("zh", ()):
+                overrides[w.lower()] = tag
+    return overrides, defaults
+
+
+class Tagger:
+    """Segments and tags text; one per language instance (its jieba state is its own)."""
+
+    def __init__(self, table: WordTable, cilin: Cilin, lexicon: Lexicon, lists: WordLists) -> None:
+        self._cilin = cilin
+        self._lists = lists
+        overrides, defaults = user_words(lexicon, lists)
+        self._segmenter = Segmenter(table, {**defaults, **overrides}, overrides)
+        self._tags: Mapping[str, str] = {**defaults, **overrides}
+        self._overrides: Mapping[str, str] = overrides
+
+    def tokens(self, text: str) -> tuple[Token, ...]:
+        """All tokens of ``text`` (punctuation included, whitespace dropped)."""
+        out: list[Token] = []
+        for word, tag in self._split_guesses(self._segmenter.cut(normalise(text))):
+            if not word.strip():
+                continue
+            lemma = word.lower()
+            pos = universal_pos(word, self._overrides.get(lemma) or tag, self._cilin)
+            out.append(Token(word, lemma, pos))
+        return tuple(out)
+
+    def _split_guesses(
+        self, words: Iterable[tuple[str, str | None]]
+    ) -> Iterable[tuple[str, str | None]]:
+        """Undo HMM guesses made of words we know (``我要`` -> ``我`` ``要``, ``小绿``)."""
+        lists = self._lists
+        for word, tag in words:
+            head, rest = word[:1], word[1:]
+            if head in lists.qualifiers and (rest in lists.pick_verbs or rest in lists.put_verbs):
+                yield head, self._tags.get(head)  # 就要, 请拿: a qualifier glued to a verb
+                yield rest, self._tags.get(rest)
+                continue
+            if tag is None and len(word) > 1 and is_han(word) and word not in self._cilin:
+                parts = self._cover(word)
+                if parts:
+                    yield from ((p, self._tags.get(p)) for p in parts)
+                    continue
+            yield word, tag
+
+    def _cover(self, word: str) -> list[str] | None:
+        """Split ``word`` into known words, fewest pieces first; ``None`` if impossible."""
+        best: list[list[str] | None] = [None] * (len(word) + 1)
+        best[0] = []
+        for end in range(1, len(word) + 1):
+            for start in range(end):
+                prev = best[start]
+                piece = word[start:end]
+                if prev is None or piece not in self._tags:
+                    continue
+                if best[end] is None or len(prev) + 1 < len(best[end] or ()):
+                    best[end] = [*prev, piece]
+        return best[len(word)]
+
+    def analyse(self, text: str) -> Sentence:
+        """Fig. 8: tokens without qualifiers or punctuation, and the central word."""
+        kept = tuple(
+            t
+            for t in self.tokens(text)
+            if t.pos != "PUNCT" and t.lemma not in self._lists.qualifiers
+        )
+        return Sentence(normalise(text), kept, central_index(kept, self._lists))
+
+
+def central_index(tokens: tuple[Token, ...], lists: WordLists) -> int:
+    """Interrogative head, else main verb, else head noun, else the first word (-1: none)."""
+    if not tokens:
+        return -1
+    for i, t in enumerate(tokens):
+        if t.lemma in lists.interrogatives:
+            return i
+    verbs = [i for i, t in enumerate(tokens) if t.pos == "VERB"]
+    main = [i for i in verbs if tokens[i].lemma not in lists.modal_verbs]
+    if main or verbs:
+        return (main or verbs)[0]
+    nouns = [
+        i for i, t in enumerate(tokens) if t.pos == "NOUN" and t.lemma not in lists.measure_words
+    ]
+    return nouns[-1] if nouns else 0

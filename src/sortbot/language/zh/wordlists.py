@@ -1,0 +1,128 @@
+"""The Chinese function-word lists (``data/lexicon/zh.json``), validated into frozen sets."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+from sortbot.language.base import Interrogative
+from sortbot.language.errors import LanguageError
+
+_QUESTION_KINDS: tuple[Interrogative, ...] = ("what", "how_many", "where")
+
+
+@dataclass(frozen=True)
+class WordLists:
+    """Every list of ``zh.json``; see the file for what each one means."""
+
+    qualifiers: frozenset[str]
+    greetings: frozenset[str]
+    yes: frozenset[str]
+    yes_lead: frozenset[str]
+    no: frozenset[str]
+    no_lead: frozenset[str]
+    negators: frozenset[str]
+    reassert: frozenset[str]
+    corrections: frozenset[str]
+    any_choice: frozenset[str]
+    all: frozenset[str]
+    all_weak: frozenset[str]
+    interrogatives: Mapping[str, Interrogative]  # word -> kind
+    question_particles: frozenset[str]
+    existence_verbs: frozenset[str]
+    ask_cues: frozenset[str]
+    pick_verbs: frozenset[str]
+    put_verbs: frozenset[str]
+    pick_senses: frozenset[str]
+    put_senses: frozenset[str]
+    dest_markers: frozenset[str]
+    postpositions: frozenset[str]
+    ba: frozenset[str]
+    demonstratives: frozenset[str]
+    pronouns: frozenset[str]
+    measure_words: frozenset[str]
+    degree: frozenset[str]
+    location_prefixes: frozenset[str]
+    attribute_nouns: frozenset[str]
+    stopwords: frozenset[str]
+    modal_verbs: frozenset[str]
+    name_threshold: float
+    name_margin: float
+    sense_threshold: float
+
+    def all_words(self) -> frozenset[str]:
+        """Every word of every list (they become jieba user words)."""
+        out: set[str] = set(self.interrogatives)
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, frozenset) and f.name not in ("pick_senses", "put_senses"):
+                out |= value
+        return frozenset(out)
+
+
+def _words(raw: Mapping[str, Any], key: str, source: str, lower: bool = True) -> frozenset[str]:
+    value = raw.get(key, [])
+    if not isinstance(value, list) or not all(isinstance(w, str) and w.strip() for w in value):
+        raise LanguageError(f"{source}: '{key}' must be a list of words")
+    return frozenset(w.strip().lower() if lower else w.strip() for w in value)
+
+
+def _table(raw: Mapping[str, Any], key: str, source: str) -> Mapping[str, Any]:
+    value = raw.get(key, {})
+    if not isinstance(value, Mapping):
+        raise LanguageError(f"{source}: '{key}' must be an object")
+    return value
+
+
+def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLists:
+    """Validate the decoded ``zh.json``."""
+    simple = {
+        f.name: _words(raw, f.name, source)
+        for f in fields(WordLists)
+        if f.type == "frozenset[str]"
+        and f.name not in ("pick_verbs", "put_verbs")
+        and not f.name.endswith("_senses")
+    }
+    questions = _table(raw, "interrogatives", source)
+    interrogatives: dict[str, Interrogative] = {}
+    for kind in _QUESTION_KINDS:
+        for w in _words(questions, kind, f"{source}: interrogatives"):
+            interrogatives.setdefault(w, kind)
+    verbs = _table(raw, "sort_verbs", source)
+    senses = _table(raw, "sort_senses", source)
+    thresholds = _table(raw, "thresholds", source)
+    numbers: dict[str, float] = {}
+    for key, default in (("name", 0.85), ("name_margin", 0.05), ("sort_sense", 0.99)):
+        value = thresholds.get(key, default)
+        if not isinstance(value, int | float) or not 0.0 <= value <= 1.0:
+            raise LanguageError(f"{source}: thresholds.{key} must be a number in [0, 1]")
+        numbers[key] = float(value)
+    return WordLists(
+        **simple,
+        interrogatives=interrogatives,
+        pick_verbs=_words(verbs, "pick", f"{source}: sort_verbs"),
+        put_verbs=_words(verbs, "put", f"{source}: sort_verbs"),
+        pick_senses=_words(senses, "pick", f"{source}: sort_senses", lower=False),
+        put_senses=_words(senses, "put", f"{source}: sort_senses", lower=False),
+        name_threshold=numbers["name"],
+        name_margin=numbers["name_margin"],
+        sense_threshold=numbers["sort_sense"],
+    )
+
+
+@cache
+def load_wordlists(path: Path) -> WordLists:
+    """Load ``zh.json`` (once per process: the result is immutable)."""
+    try:
+        raw = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise LanguageError(f"{path}: Chinese word lists are missing") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise LanguageError(f"{path}: cannot read Chinese word lists ({err})") from None
+    if not isinstance(raw, Mapping):
+        raise LanguageError(f"{path}: must be a JSON object")
+    return parse_wordlists(raw, source=str(path))
