@@ -296,6 +296,61 @@ CASES: list[tuple[str, Vocabulary, dict[str, Any]]] = [
     ("just one", APPLES, {"qty": 1}),
     ("the red ones", APPLES, {"obj.color": "red", "qty": None}),
     ("into the basket", APPLES, {"dest.name": "basket", "obj": EMPTY}),
+    ("here on the table", APPLES, {"ask_location.name": "platform", "dest": EMPTY, "obj": EMPTY}),
+    ("in the left basket", APPLES, {"dest.location": "left", "ask_location.location": "left"}),
+    ("near", APPLES, {"dest.location": "front"}),
+    (
+        "the small yellow lemon closest to you",
+        FRUIT,
+        {"obj.name": "lemon", "obj.color": "yellow", "obj.location": "nearest", "dest": EMPTY},
+    ),
+    (
+        "put the three small red apples in the middle basket",
+        APPLES,
+        {"qty": 3, "obj.color": "red", "dest.location": "middle", "dest.color": None},
+    ),
+    (
+        "both small green apples go into the basket on the right, please",
+        APPLES,
+        {"sort_cue": True, "qty": 2, "obj.name": "apple", "dest.location": "right"},
+    ),
+    (
+        "the big green pear goes on the tray",
+        TRAYS_PEARS := Vocabulary(frozenset({"pear", "tray"}), frozenset({"tray"})),
+        {"obj.name": "pear", "dest.name": "tray"},
+    ),
+    (
+        "Could you pick up the two little green apples and drop them in the right basket?",
+        APPLES,
+        {"any_choice": False, "qty": 2, "sort_cue": True},
+    ),
+    ("put all four red apples into the left basket", APPLES, {"qty": 4, "obj.color": "red"}),
+    (
+        "I don't want the red ones, give me the green ones",
+        APPLES,
+        {"affirm": False, "correction": True, "obj.color": "green"},
+    ),
+    (
+        "wrong basket, the left one",
+        APPLES,
+        {"affirm": False, "dest.name": "basket", "dest.location": "left", "obj": EMPTY},
+    ),
+    (
+        "Hey robot, can you put the green apple in the basket on the left?",
+        APPLES,
+        {"sort_cue": True, "obj.name": "apple", "dest.location": "left", "unknown": ()},
+    ),
+    (
+        "Let's put the green ones in the left basket",
+        APPLES,
+        {"sort_cue": True, "obj.color": "green", "unknown": ()},
+    ),
+    (
+        "what's on the production line right now?",
+        APPLES,
+        {"ask_location.name": "platform", "ask_location.word": "production line", "unknown": ()},
+    ),
+    ("Tell me the colour of the big apple", APPLES, {"interrogative": "what", "obj.name": "apple"}),
     (
         "the bin on the right",
         APPLES,
@@ -304,7 +359,7 @@ CASES: list[tuple[str, Vocabulary, dict[str, Any]]] = [
     # -- confirmations and corrections -------------------------------------------------------
     ("yeah sure", APPLES, {"affirm": True}),
     ("ok", APPLES, {"affirm": True}),
-    ("right", APPLES, {"affirm": True, "dest": EMPTY}),
+    ("right", APPLES, {"affirm": True, "dest.location": "right"}),  # yes, or the right one
     ("that's right", APPLES, {"affirm": True}),
     ("yes please do", APPLES, {"affirm": True}),
     ("go ahead", APPLES, {"affirm": True}),

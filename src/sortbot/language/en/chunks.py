@@ -110,6 +110,8 @@ def chunk(
             i += 1
             continue
         loc = words.location_phrases.at(norms, i)
+        if loc is not None and loc.end < len(ws) and ws[loc.end].pos in ("NOUN", "ADJ", "PRON"):
+            loc = None  # "in the middle basket": a preposition and an adjective, not a place
         if loc is not None and loc.end - loc.start > 1:
             first = norms[i]
             kinds = _prep_kinds(words, norms, i)
@@ -165,6 +167,10 @@ def chunk(
             continue
         if w.pos == "NUM":
             n = int(w.lemma) if w.lemma.isdigit() else None
+            if b.cur is not None and b.cur.head is None and b.cur.qty == "all":
+                b.update(i, qty=n if n and n <= 1_000_000 else "all")  # "all four apples"
+                i += 1
+                continue
             if b.cur is not None and (b.cur.head is not None or b.cur.qty is not None):
                 b.close()
             b.update(i, qty=n if n and n <= 1_000_000 else None)

@@ -133,8 +133,8 @@ class EnglishLanguage:
             hits = lex.lookup(adj, "en", "sizes")
             if hits:
                 return "size", hits[0].key
-        if w.pos == "ADJ" or before_noun:
-            color = self._wordnet_color(w.lemma)
+        if w.pos == "ADJ" and before_noun and not lex.lookup(w.lemma, "en", "names"):
+            color = self._wordnet_color(w.lemma)  # "maroon apples", not "lemon"
             if color:
                 return "color", color
         return None
@@ -192,6 +192,11 @@ class EnglishLanguage:
             if w.pos == "VERB" and self.is_sort_verb(w):
                 continue
             if w.pos in ("NOUN", "X"):
+                nxt = ws[i + 1] if i + 1 < len(ws) else None
+                if nxt is not None and nxt.pos == "NOUN":
+                    joint = self._names.resolve(f"{w.lemma} {nxt.lemma}", vocab)
+                    if joint.kind in ("name", "category", "platform"):
+                        continue  # "production" in "production line"
                 res = self._names.resolve(w.lemma, vocab)
                 if res.kind in ("name", "category", "platform"):
                     continue

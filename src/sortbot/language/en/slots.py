@@ -82,7 +82,9 @@ def read_cues(
         used.update(range(at, end))
     if interrogative is None and asks:
         interrogative, at = "what", asks[0].start
-    anys = spans(words.any_choice.find(norms)) if interrogative is None else []
+    anys = [m for m in spans(words.any_choice.find(norms)) if not _verb_with_object(ws, m)]
+    if interrogative is not None:
+        anys = []
     for m in anys:
         used.update(range(m.start, m.end))
 
@@ -90,7 +92,8 @@ def read_cues(
     negations: tuple[int, ...] = ()
     if bare and (bare in words.affirm_alone_only or bare in words.affirm):
         affirm = True
-        used.update(content)
+        if bare not in words.affirm_alone_only:
+            used.update(content)  # "right" alone stays readable as a place too
     elif bare and bare in words.deny:
         affirm = False
         used.update(content)
@@ -132,6 +135,14 @@ def read_cues(
         asking=bool(asks) or interrogative is not None,
         negations=negations,
     )
+
+
+def _verb_with_object(ws: tuple[Word, ...], m: Match[bool]) -> bool:
+    """ "you pick" is a choice left to the robot, "you pick up the apple" a request."""
+    if not any(ws[k].pos == "VERB" for k in range(m.start, m.end)) or m.end >= len(ws):
+        return False
+    after = ws[m.end]
+    return after.pos in ("DET", "NOUN", "NUM", "ADJ") or after.norm in ("up", "out", "it", "them")
 
 
 def _phrase_end(words: EnglishWords, norms: tuple[str, ...], at: int) -> int:
@@ -212,9 +223,12 @@ def assign(
     """Give every chunk a role and build the Parse."""
     asking = cues.asking and not cues.sort_cue
     has_put_verb = any(w.pos == "VERB" and w.lemma in words.put_verbs for w in ws)
-    chunks = _drop_negated(_attach_places(chunks, vocab, names, has_put_verb), ws, cues.negations)
+    chunks = _attach_places(chunks, vocab, names, has_put_verb)
     resolved = [_resolve(c, vocab, names) for c in chunks]
     chunks, resolved = _one_anaphora(chunks, resolved)
+    keep = _not_negated(chunks, ws, cues.negations)
+    chunks = [c for k, c in enumerate(chunks) if k in keep]
+    resolved = [r for k, r in enumerate(resolved) if k in keep]
     obj: tuple[Chunk, Resolution | None] | None = None
     dest: tuple[Chunk, Resolution | None] | None = None
     place: tuple[Chunk, Resolution | None] | None = None
@@ -242,6 +256,13 @@ def assign(
             elif role == "none" and c.content:
                 loose.append(c)
             continue
+        fragment = not cues.sort_cue and c.verb is None
+        if fragment and "place" in prep and role in ("container", "platform") and place is None:
+            place = (c, res)  # also the answer when the robot asked "where?"
+            if role == "platform":
+                platform_ok = has_put_verb or c.prep in _STRONG_DIRECTIONS
+                if not platform_ok or dest is not None:
+                    continue
         if "dir" in prep or ("place" in prep and role in ("container", "platform")):
             strong = c.prep in _STRONG_DIRECTIONS
             if (
@@ -254,7 +275,8 @@ def assign(
             ):
                 obj = (replace(obj[0], location=c.location), obj[1])
                 continue
-            if dest is None and role != "other":
+            platform_ok = has_put_verb or c.prep in _STRONG_DIRECTIONS
+            if dest is None and role != "other" and (role != "platform" or platform_ok):
                 dest = (c, res)
             continue
         if "source" in prep or "other" in prep or "of" in prep:
@@ -292,6 +314,8 @@ def assign(
             obj_chunk, obj_res = c, None
         else:
             obj_chunk = _merge(obj_chunk, c)
+    if not asking and (obj_chunk is not None or cues.sort_cue):
+        place = None  # a command: its places are the object's and the destination's
     obj_m = _mention(obj_chunk, obj_res, said.get(id(obj_chunk)))
     dest_m = _mention(dest[0], dest[1], said.get(id(dest[0]))) if dest else Mention()
     if both and obj_chunk is not None:
@@ -299,7 +323,10 @@ def assign(
     qty = _qty(obj_chunk, obj_res, both or asking)
     ask_m = _mention(place[0], place[1], said.get(id(place[0]))) if place else None
     sort_cue = cues.sort_cue or (
-        not asking and dest is not None and dest[0].prep in _STRONG_DIRECTIONS and obj is not None
+        not asking
+        and dest is not None
+        and "dir" in dest[0].prep_kinds
+        and (obj is not None or not obj_m.empty or qty is not None)
     )
     correction = cues.correction or (
         cues.affirm is False and (not obj_m.empty or not dest_m.empty or qty is not None)
@@ -388,13 +415,10 @@ def _one_anaphora(
     return out_c, out_r
 
 
-def _drop_negated(
-    chunks: list[Chunk], ws: tuple[Word, ...], negations: tuple[int, ...]
-) -> list[Chunk]:
-    """Leave out what the user rejects ("not the red ones, the green ones"), when something
-    else is said too: the first phrase after a negation in the same clause."""
-    if not negations:
-        return chunks
+def _not_negated(chunks: list[Chunk], ws: tuple[Word, ...], negations: tuple[int, ...]) -> set[int]:
+    """Indices of the chunks to keep: what the user rejects ("not the red ones, the green
+    ones") is left out when something else is said too (the first phrase after a negation in
+    the same clause)."""
     negated: set[int] = set()
     for n in negations:
         for k, c in enumerate(chunks):
@@ -402,8 +426,8 @@ def _drop_negated(
                 negated.add(k)
                 break
     if len(negated) == len(chunks):
-        return chunks
-    return [c for k, c in enumerate(chunks) if k not in negated]
+        negated = set()
+    return {k for k in range(len(chunks)) if k not in negated}
 
 
 def _is_place(c: Chunk, vocab: Vocabulary, names: NameResolver) -> bool:

@@ -113,12 +113,14 @@ def _tag(
     after_modifier = ptag in ("DET", "ADJ", "NUM")
     next_nounish = nxt is not None and (nxt.nounish or nxt.modifier or _norm_of(nxt) == "one")
     if info.number is not None and not norm.isdigit() and norm == "one":
-        return "PRON" if ptag in ("DET", "ADJ") and not (nxt and nxt.nounish) else "NUM"
+        noun_next = nxt is not None and nxt.nounish and "v" not in nxt.lemmas
+        return "PRON" if ptag == "ADJ" or (ptag == "DET" and not noun_next) else "NUM"
     if info.number is not None:
         return "NUM"
     closed = info.closed
     kinds = info.kinds
-    if kinds & _MODIFIER_KINDS and closed and (ptag == "DET" or next_nounish):
+    alone = ptag is None and nxt is None
+    if kinds & _MODIFIER_KINDS and closed and (ptag == "DET" or next_nounish or alone):
         closed = frozenset()  # "the near basket", "the back one"
     if closed:
         if "AUX" in closed:
@@ -172,6 +174,8 @@ def _open_tag(
         if "a" in have and nxt is not None and nxt.nounish:
             return "ADJ"
         return "NOUN" if "n" in have else WN_TAGS[next(iter(have))]
+    if "v" in have and ptag in ("NOUN", "PRON") and nxt is not None and nxt.closed & {"ADP", "DET"}:
+        return "VERB"  # "the apples go into ...", "the pear goes on the tray"
     verbal_context = (
         ptag == "PART"
         or pnorm in words.subject_pronouns

@@ -166,17 +166,17 @@ class WordNet:
     def morphy(self, form: str, pos: str) -> str | None:
         """The base form of ``form`` in ``pos`` (WordNet's morphy), or ``None``.
 
-        Exceptions first (``grabbed`` -> ``grab``), else the form itself if it is a word,
+        As nltk: the form itself if it is a word, else its exceptions (``grabbed`` -> ``grab``),
         else the first detachment rule that gives a word (``boxes`` -> ``box``).
         """
         word = form.lower().replace(" ", "_")
         if not word or pos not in POS_FILES:
             return None
+        if self.has(word, pos):
+            return word
         for base in self._exceptions[pos].get(word, ()):
             if self.has(base, pos):
                 return base
-        if self.has(word, pos):
-            return word
         for old, new in _SUFFIXES[pos]:
             if word.endswith(old) and len(word) > len(old):
                 base = word[: len(word) - len(old)] + new
@@ -236,7 +236,7 @@ class WordNet:
         if not common and not root:
             return 0.0
         best_min = max((self.depths(k)[0] for k in common), default=-1)
-        if root and best_min <= 0:
+        if root and best_min <= 0 and not (a in pb and self.depths(a)[0] == best_min):
             # nltk sorts its fake "*ROOT*" before every real subsumer of equal min depth 0.
             len_a, len_b = max(pa.values()) + 1, max(pb.values()) + 1
             return 2.0 / (len_a + len_b + 2)
