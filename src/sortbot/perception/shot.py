@@ -222,6 +222,8 @@ def _cshot(
         for j in range(DESCRIPTOR_LEN):
             norm += h[j] * h[j]
         norm = math.sqrt(norm)
+        if norm == 0.0:  # no usable neighbour (PCL divides by zero: NaN)
+            continue
         for j in range(DESCRIPTOR_LEN):
             out[k, j] = h[j] / norm
     return out

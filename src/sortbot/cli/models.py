@@ -1,0 +1,113 @@
+"""``sortbot models``: the object model database (eq. 5).
+
+``sortbot models build [--models DIR]`` models every simulated object class from simulated
+views (needs the ``sim`` extra); ``sortbot models add NAME FILE.pcd [--color C] [--shape S]
+[--size M] [--models DIR]`` adds a model from a point cloud of one object (e.g. a real scan).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def add_parser(subparsers: Any) -> None:
+    p = subparsers.add_parser("models", help="build or extend the object model database")
+    sub = p.add_subparsers(dest="models_command", metavar="ACTION")
+    sub.required = True
+    b = sub.add_parser("build", help="model every simulated object class")
+    b.add_argument("--models", type=Path, default=None, help="database folder (data/models)")
+    b.add_argument("--views", type=int, default=6, help="azimuths per object (default 6)")
+    b.add_argument("--only", default=None, help="comma-separated class names to (re)build")
+    a = sub.add_parser("add", help="add a model from a point cloud of one object")
+    a.add_argument("name", help="the object's name (label), e.g. mug")
+    a.add_argument("file", type=Path, help="PCD file of the object (camera frame)")
+    a.add_argument("--color", default=None, help="its colour (default: measured)")
+    a.add_argument("--shape", default="object", help="its shape word (default: object)")
+    a.add_argument("--models", type=Path, default=None, help="database folder (data/models)")
+
+
+def _fail(message: str) -> int:
+    print(f"sortbot models: {message}", file=sys.stderr)
+    return 1
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        from sortbot.perception.errors import PerceptionError
+    except ImportError as err:  # pragma: no cover
+        return _fail(f"needs the perception extra ({err.name} missing): pip install .[perception]")
+    try:
+        if args.models_command == "build":
+            return _build(args)
+        return _add(args)
+    except PerceptionError as err:
+        return _fail(str(err))
+
+
+def _build(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from sortbot.perception.models import (
+        build_model,
+        database_bytes,
+        default_models_dir,
+        save_models,
+    )
+
+    try:
+        from sortbot.perception.simviews import model_specs, sim_views
+
+        specs = model_specs()
+    except ImportError as err:
+        return _fail(
+            f"building models needs the simulator ({err.name} missing): pip install .[sim]"
+        )
+    if args.only:
+        wanted = {w.strip() for w in args.only.split(",")}
+        specs = [s for s in specs if s.label in wanted]
+        if not specs:
+            return _fail(f"no simulated class among {sorted(wanted)}")
+    folder = args.models or default_models_dir()
+    for spec in tqdm(specs, desc="models", unit="model"):
+        views = list(sim_views(spec, azimuths=args.views))
+        save_models([build_model(spec.label, spec.shape, spec.size, spec.colors, views)], folder)
+    print(f"{len(specs)} models in {folder} ({database_bytes(folder) / 1e6:.1f} MB)")
+    return 0
+
+
+def _add(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from sortbot.perception.color import ColorTable, cluster_color
+    from sortbot.perception.models import build_model, default_models_dir, save_models
+    from sortbot.perception.preprocess import pass_through
+    from sortbot.sensor.errors import SensorError
+    from sortbot.sensor.pcd import read_pcd
+
+    try:
+        cloud = read_pcd(args.file)
+    except SensorError as err:
+        return _fail(str(err))
+    if cloud.rgb is None:
+        return _fail(f"{args.file}: the cloud has no colour (rgb/rgba field)")
+    xyz = cloud.xyz.reshape(-1, 3).astype(np.float64)
+    rgb = cloud.rgb.reshape(-1, 3)
+    keep = pass_through(xyz, 2, 0.05, 10.0)
+    if keep.sum() < 50:
+        return _fail(f"{args.file}: only {int(keep.sum())} valid points, need at least 50")
+    pts, col = xyz[keep], rgb[keep]
+    centre = (pts.min(axis=0) + pts.max(axis=0)) / 2  # the object frame: its box centre
+    to_obj = np.eye(4)
+    to_obj[:3, 3] = -centre
+    color = args.color or cluster_color(col, ColorTable.load())
+    size = float(np.ptp(pts, axis=0).max())
+    model = build_model(args.name, args.shape, size, (color,), [(pts, col, to_obj)])
+    model = type(model)(**{**model.__dict__, "name": f"{args.name}-scan"})
+    folder = save_models([model], args.models or default_models_dir())
+    print(
+        f"added {args.name} ({color}, {size:.3f} m, {len(model.keypoints)} descriptors) to {folder}"
+    )
+    return 0

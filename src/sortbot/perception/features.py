@@ -1,0 +1,51 @@
+"""The descriptor stage shared by modelling and recognition (Fig. 9): normals, ISS keypoints
+plus a uniform subsample, CSHOT at each."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.arrays import Index, Points, as_colors, as_points
+from sortbot.perception.iss import ISSParams, iss_keypoints, uniform_keypoints
+from sortbot.perception.lrf import Frames
+from sortbot.perception.normals import estimate_normals
+from sortbot.perception.shot import cshot
+
+
+@dataclass(frozen=True)
+class FeatureParams:
+    resolution: float = 0.003  # voxel leaf of the object clouds (m)
+    normal_radius: float = 0.01
+    shot_radius: float = 0.03
+    uniform_spacing: float = 0.012  # extra keypoints so eq. 6's statistics have enough samples
+    max_keypoints: int = 160  # per cloud: big objects get a random subset (time and eq. 6 alike)
+
+
+@dataclass(frozen=True, eq=False)
+class Features:
+    keypoints: Index  # indices into the cloud
+    descriptors: npt.NDArray[np.float32]  # (K, 1344), rows with NaN dropped
+    frames: Frames  # (K, 3, 3)
+
+
+def describe(
+    points: npt.ArrayLike,
+    colors: npt.ArrayLike,
+    params: FeatureParams = FeatureParams(),
+    normals: Points | None = None,
+) -> Features:
+    """Keypoints (ISS with PCL's semantics + uniform) and their CSHOT descriptors."""
+    pts = as_points(points)
+    col = as_colors(colors, len(pts))
+    nrm = estimate_normals(pts, params.normal_radius) if normals is None else normals
+    iss = iss_keypoints(pts, ISSParams.for_resolution(params.resolution))
+    kp = np.union1d(iss, uniform_keypoints(pts, params.uniform_spacing)).astype(np.int64)
+    if len(kp) > params.max_keypoints:
+        rng = np.random.default_rng(len(pts))  # deterministic per cloud
+        kp = np.sort(rng.choice(kp, params.max_keypoints, replace=False))
+    desc, frames = cshot(pts, col, nrm, kp, params.shot_radius)
+    ok = np.isfinite(desc).all(axis=1)
+    return Features(kp[ok], desc[ok], frames[ok])

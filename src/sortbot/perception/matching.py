@@ -1,0 +1,76 @@
+"""Recognition by the set distance of eqs. 6-8, and descriptor correspondences for the pose.
+
+A set of descriptors is summarised by its centroid and per-dimension standard deviation
+(eq. 7); two sets are as far apart as the L1 distance (eq. 8) of their centroids plus that of
+their deviations (eq. 6). Only the 1344 CSHOT values enter: the 9 frame values depend on the pose.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.errors import PerceptionError
+from sortbot.perception.shot import DESCRIPTOR_LEN
+
+Descriptors = npt.NDArray[np.float32]
+
+
+@dataclass(frozen=True, eq=False)
+class SetStats:
+    centroid: npt.NDArray[np.float64]
+    std: npt.NDArray[np.float64]
+    count: int
+
+
+def set_stats(descriptors: npt.ArrayLike) -> SetStats:
+    """Centroid and per-dimension standard deviation of a descriptor set (eq. 7)."""
+    d = np.asarray(descriptors, dtype=np.float64)
+    if d.ndim != 2 or d.shape[1] != DESCRIPTOR_LEN or len(d) == 0:
+        raise PerceptionError(f"descriptor set must be (K>0, {DESCRIPTOR_LEN}), got {d.shape}")
+    c = d.mean(axis=0)
+    std = np.sqrt(((d - c) ** 2).mean(axis=0))  # eq. 7 (1/|A|, not 1/(|A|-1))
+    return SetStats(c, std, len(d))
+
+
+def l1(a: npt.ArrayLike, b: npt.ArrayLike) -> float:
+    """L1 distance (eq. 8).
+
+    >>> l1([1.0, 2.0], [0.0, 4.0])
+    3.0
+    """
+    return float(np.abs(np.asarray(a, np.float64) - np.asarray(b, np.float64)).sum())
+
+
+def set_distance(a: SetStats, b: SetStats) -> float:
+    """D(A, B) = L1(C_A, C_B) + L1(std_A, std_B) (eq. 6)."""
+    return l1(a.centroid, b.centroid) + l1(a.std, b.std)
+
+
+def nearest_descriptors(
+    scene: npt.ArrayLike, model: npt.ArrayLike, max_ratio: float = 1.0
+) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.int64], npt.NDArray[np.float64]]:
+    """For each scene descriptor, the nearest model descriptor (L2): (scene i, model j, dist).
+
+    With ``max_ratio`` < 1, Lowe's ratio test keeps only distinctive matches.
+    """
+    s = np.asarray(scene, dtype=np.float32)
+    m = np.asarray(model, dtype=np.float32)
+    if len(s) == 0 or len(m) == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, np.zeros(0)
+    d2 = (s * s).sum(1)[:, None] + (m * m).sum(1)[None, :] - 2.0 * (s @ m.T)
+    np.maximum(d2, 0.0, out=d2)
+    k = min(2, len(m))
+    part = np.argpartition(d2, k - 1, axis=1)[:, :k]
+    pd = np.take_along_axis(d2, part, axis=1)
+    order = np.argsort(pd, axis=1)
+    part = np.take_along_axis(part, order, axis=1)
+    pd = np.take_along_axis(pd, order, axis=1)
+    i = np.arange(len(s))
+    keep = np.ones(len(s), dtype=bool)
+    if max_ratio < 1.0 and k == 2:
+        keep = np.sqrt(pd[:, 0]) < max_ratio * np.sqrt(pd[:, 1])
+    return i[keep].astype(np.int64), part[keep, 0].astype(np.int64), np.sqrt(pd[keep, 0])

@@ -1,0 +1,213 @@
+"""The object model database of eq. 5: ``C_n = {(x_i, y_i, z_i, f_i), label, size, color}``.
+
+One model per object class and size band: keypoints in the object's own frame (origin at its
+reference point, the bounding-box centre, as the semantic map's x y z), their CSHOT descriptors
+(float16 on disk) and frames, the registered model cloud (for verification), label, shape,
+nominal size and the colours the class comes in. On disk: ``<dir>/index.json`` plus one
+compressed ``.npz`` per model.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import zipfile
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from sortbot import data_dir
+from sortbot.perception.arrays import Points, as_colors, as_points
+from sortbot.perception.errors import PerceptionError
+from sortbot.perception.features import FeatureParams, describe
+from sortbot.perception.matching import SetStats, set_stats
+from sortbot.perception.normals import estimate_normals
+from sortbot.perception.preprocess import voxel_grid
+from sortbot.perception.shot import DESCRIPTOR_LEN
+
+INDEX = "index.json"
+FORMAT = 1
+
+
+@dataclass(frozen=True, eq=False)
+class ObjectModel:
+    label: str
+    shape: str
+    size: float
+    colors: tuple[str, ...]
+    keypoints: Points  # (K, 3) object frame
+    descriptors: npt.NDArray[np.float32]  # (K, 1344)
+    frames: npt.NDArray[np.float32]  # (K, 9)
+    cloud: Points  # (M, 3) registered model cloud, object frame
+    name: str = ""  # file stem; defaults to label + size
+
+    def __post_init__(self) -> None:
+        k = len(self.keypoints)
+        if self.descriptors.shape != (k, DESCRIPTOR_LEN) or self.frames.shape != (k, 9):
+            raise PerceptionError(f"model {self.label}: keypoints/descriptors/frames disagree")
+        if k == 0:
+            raise PerceptionError(f"model {self.label}: no descriptors")
+        if not self.size > 0:
+            raise PerceptionError(f"model {self.label}: size must be positive")
+
+    @property
+    def stem(self) -> str:
+        base = self.name or f"{self.label}-{round(self.size * 1000)}mm"
+        return re.sub(r"[^A-Za-z0-9_.-]+", "_", base)
+
+    def stats(self) -> SetStats:
+        """Eq. 7's centroid and deviations of the model's descriptor set."""
+        return set_stats(self.descriptors)
+
+
+def build_model(
+    label: str,
+    shape: str,
+    size: float,
+    colors: Sequence[str],
+    views: Sequence[tuple[Points, npt.NDArray[np.uint8], npt.NDArray[np.float64]]],
+    params: FeatureParams | None = None,
+    max_descriptors: int = 400,
+    seed: int = 0,
+) -> ObjectModel:
+    """A model from views of one object: each ``(points_camera, colors, camera_to_object)``.
+
+    Descriptors are computed per view (as the robot will see the object: one side at a time);
+    keypoints and clouds are moved into the object frame by the 4x4 ``camera_to_object`` (the
+    views' registration) and merged.
+    """
+    params = params or FeatureParams()
+    kps, descs, frames, clouds = [], [], [], []
+    for pts, col, to_obj in views:
+        p = as_points(pts)
+        c = as_colors(col, len(p))
+        vp, vc = voxel_grid(p, c, params.resolution)
+        assert vc is not None
+        if len(vp) < 20:
+            continue
+        f = describe(vp, vc, params, estimate_normals(vp, params.normal_radius))
+        rot, tr = to_obj[:3, :3], to_obj[:3, 3]
+        kps.append(vp[f.keypoints] @ rot.T + tr)
+        descs.append(f.descriptors)
+        frames.append((f.frames @ rot.T).reshape(-1, 9))  # axes (rows) into the object frame
+        clouds.append(vp @ rot.T + tr)
+    if not descs:
+        raise PerceptionError(f"model {label}: no usable view")
+    kp = np.vstack(kps)
+    de = np.vstack(descs)
+    fr = np.vstack(frames)
+    if len(kp) > max_descriptors:
+        pick = np.sort(np.random.default_rng(seed).choice(len(kp), max_descriptors, replace=False))
+        kp, de, fr = kp[pick], de[pick], fr[pick]
+    # the verification cloud: ~60 voxels across the object is plenty (keeps the database small)
+    cloud, _ = voxel_grid(np.vstack(clouds), None, max(params.resolution, size / 60))
+    return ObjectModel(
+        label,
+        shape,
+        float(size),
+        tuple(colors),
+        kp,
+        de.astype(np.float32),
+        fr.astype(np.float32),
+        cloud,
+    )
+
+
+def save_models(models: Sequence[ObjectModel], folder: str | os.PathLike[str]) -> Path:
+    """Write models (npz each) and the index; models already in the index are kept."""
+    root = Path(folder)
+    root.mkdir(parents=True, exist_ok=True)
+    index: dict[str, Any] = {"format": FORMAT, "models": []}
+    if (root / INDEX).exists():
+        index = _read_index(root)
+    entries = {e["file"]: e for e in index["models"]}
+    for m in models:
+        file = f"{m.stem}.npz"
+        tmp = root / f".{file}.tmp.npz"
+        np.savez_compressed(
+            tmp,
+            keypoints=m.keypoints.astype(np.float32),
+            descriptors=m.descriptors.astype(np.float16),
+            frames=m.frames.astype(np.float16),
+            cloud=m.cloud.astype(np.float32),
+        )
+        os.replace(tmp, root / file)
+        entries[file] = {
+            "file": file,
+            "label": m.label,
+            "shape": m.shape,
+            "size": round(m.size, 4),
+            "colors": list(m.colors),
+            "keypoints": len(m.keypoints),
+        }
+    index["models"] = sorted(entries.values(), key=lambda e: e["file"])
+    tmp = root / f".{INDEX}.tmp"
+    tmp.write_text(json.dumps(index, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+    os.replace(tmp, root / INDEX)
+    return root
+
+
+def _read_index(root: Path) -> dict[str, Any]:
+    p = root / INDEX
+    try:
+        raw = json.loads(p.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise PerceptionError(
+            f"{root}: no model database here (no {INDEX}); build one with 'sortbot models build'"
+        ) from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise PerceptionError(f"{p}: cannot read the model index ({err})") from None
+    if not isinstance(raw, dict) or not isinstance(raw.get("models"), list):
+        raise PerceptionError(f"{p}: model index must be an object with a 'models' list")
+    return raw
+
+
+def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectModel, ...]:
+    """All models of a database folder (default ``data/models``)."""
+    root = Path(folder) if folder is not None else default_models_dir()
+    index = _read_index(root)
+    out = []
+    entry: Any
+    for entry in index["models"]:
+        e: dict[str, Any] = entry
+        if not isinstance(e, dict):
+            raise PerceptionError(f"{root / INDEX}: a model entry is not an object")
+        try:
+            file = str(e["file"])
+            with np.load(root / file, allow_pickle=False) as z:
+                arrays = {
+                    k: np.asarray(z[k]) for k in ("keypoints", "descriptors", "frames", "cloud")
+                }
+            model = ObjectModel(
+                label=str(e["label"]),
+                shape=str(e["shape"]),
+                size=float(e["size"]),
+                colors=tuple(str(c) for c in e.get("colors", [])),
+                keypoints=arrays["keypoints"].astype(np.float64),
+                descriptors=arrays["descriptors"].astype(np.float32),
+                frames=arrays["frames"].astype(np.float32),
+                cloud=arrays["cloud"].astype(np.float64),
+                name=Path(file).stem,
+            )
+        except KeyError as err:
+            raise PerceptionError(f"{root}: model entry or file lacks {err}") from None
+        except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:
+            raise PerceptionError(f"{root}: cannot read model {e.get('file')!r} ({err})") from None
+        out.append(model)
+    if not out:
+        raise PerceptionError(f"{root}: the model database is empty")
+    return tuple(out)
+
+
+def default_models_dir() -> Path:
+    return data_dir() / "models"
+
+
+def database_bytes(folder: str | os.PathLike[str]) -> int:
+    """Size of a model database on disk."""
+    return sum(p.stat().st_size for p in Path(folder).iterdir() if p.is_file())

@@ -1,0 +1,319 @@
+"""The perception pipeline (Fig. 9): one RGB-D frame or organized cloud to a semantic map.
+
+pass-through -> table plane -> points above the table -> voxel grid -> clusters -> per cluster:
+colour and size from its points, CSHOT set -> eq. 6 ranking of the plausible models -> pose
+(eqs. 9-11) and verification -> merged objects -> eq. 12 to the robot frame -> eq. 13 map.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import numpy.typing as npt
+from scipy.spatial import cKDTree
+
+from sortbot.perception.arrays import Colors, Index, Points
+from sortbot.perception.cluster import euclidean_clusters
+from sortbot.perception.color import ColorTable, cluster_color
+from sortbot.perception.errors import PerceptionError
+from sortbot.perception.features import FeatureParams, describe
+from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent
+from sortbot.perception.matching import SetStats, nearest_descriptors, set_distance, set_stats
+from sortbot.perception.models import ObjectModel
+from sortbot.perception.plane import Plane, above_table, ransac_plane
+from sortbot.perception.pose import Pose, icp, ransac_pose
+from sortbot.perception.preprocess import pass_through, voxel_grid
+from sortbot.perception.verify import Hypothesis, VerifyParams, accept, merge_groups, plausible
+from sortbot.scene import SceneObject, SemanticMap, kinect_to_robot
+from sortbot.sensor import Mount, RGBDFrame
+from sortbot.sensor.pcd import PointCloud
+
+
+@dataclass(frozen=True)
+class PerceptionConfig:
+    z_range: tuple[float, float] = (0.3, 3.0)
+    plane_threshold: float = 0.012
+    min_table_points: int = 2000  # fewer inliers than this: there is no table
+    min_height: float = 0.008
+    max_height: float = 0.5
+    cluster_tolerance: float = 0.008
+    color_tolerance: float = 0.12  # 0 turns colour-conditional clustering off
+    min_cluster: int = 60
+    max_cluster: int = 200_000
+    features: FeatureParams = field(default_factory=FeatureParams)
+    verify: VerifyParams = field(default_factory=VerifyParams)
+    candidates: int = 3  # models tried (in eq. 6 order) per cluster
+    pose_threshold: float = 0.01
+
+
+@dataclass(frozen=True, eq=False)
+class Detection:
+    """One cluster's outcome: accepted (``label`` set) or rejected (``label`` None)."""
+
+    clusters: tuple[int, ...]
+    label: str | None
+    shape: str
+    color: str
+    size: float
+    center: tuple[float, float, float]  # camera frame
+    distance: float = float("nan")
+    fitness: float = 0.0
+    rmse: float = float("inf")
+    pose: Pose | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class Perception:
+    """The semantic map, stage timings (ms) and what a person debugging it wants to see."""
+
+    map: SemanticMap
+    timings: Mapping[str, float]
+    detections: tuple[Detection, ...]
+    points: Points = field(default_factory=lambda: np.zeros((0, 3)))  # object cloud (camera)
+    colors: Colors = field(default_factory=lambda: np.zeros((0, 3), np.uint8))
+    clusters: tuple[Index, ...] = ()
+    keypoints: tuple[Index, ...] = ()  # per cluster, indices into its points
+    plane: Plane | None = None
+    image: npt.NDArray[np.uint8] | None = None
+    K: npt.NDArray[np.float64] | None = None
+
+
+def _input(
+    source: RGBDFrame | PointCloud,
+) -> tuple[
+    Points, Colors, Mount | None, npt.NDArray[np.uint8] | None, npt.NDArray[np.float64] | None
+]:
+    if isinstance(source, RGBDFrame):
+        xyz = source.points().reshape(-1, 3).astype(np.float64)
+        return xyz, source.rgb.reshape(-1, 3), source.mount, source.rgb, source.K
+    if isinstance(source, PointCloud):
+        xyz = source.xyz.reshape(-1, 3).astype(np.float64)
+        rgb = source.rgb.reshape(-1, 3) if source.rgb is not None else None
+        if rgb is None:
+            raise PerceptionError("the cloud has no colour (rgb/rgba field): colour is needed")
+        image = source.rgb if source.organized else None
+        return xyz, rgb, None, image, None
+    raise PerceptionError(f"perceive needs an RGBDFrame or a PointCloud, got {type(source)}")
+
+
+class _Clock:
+    def __init__(self) -> None:
+        self.t = time.perf_counter()
+        self.timings: dict[str, float] = {}
+
+    def lap(self, name: str) -> None:
+        now = time.perf_counter()
+        self.timings[name] = self.timings.get(name, 0.0) + (now - self.t) * 1000.0
+        self.t = now
+
+
+def perceive(
+    source: RGBDFrame | PointCloud,
+    models: Sequence[ObjectModel],
+    frame: str = "robot",
+    config: PerceptionConfig | None = None,
+    colors: ColorTable | None = None,
+) -> Perception:
+    """Perceive one frame: the semantic map (eq. 13) in the robot or the camera frame."""
+    cfg = config or PerceptionConfig()
+    table_colors = colors or ColorTable.load()
+    if frame not in ("robot", "camera"):
+        raise PerceptionError(f"frame must be 'robot' or 'camera', got {frame!r}")
+    if not models:
+        raise PerceptionError("no object models: build them with 'sortbot models build'")
+    clock = _Clock()
+    xyz, rgb, mount, image, K = _input(source)
+    if frame == "robot" and mount is None:
+        raise PerceptionError(
+            "the input has no camera mount (eq. 12 parameters): use frame 'camera'"
+        )
+    keep = pass_through(xyz, 2, *cfg.z_range)
+    pts, col = xyz[keep], rgb[keep]
+    clock.lap("pass_through")
+    if len(pts) < cfg.min_table_points:
+        raise PerceptionError(f"only {len(pts)} valid points in range: no table in view")
+
+    up = None
+    if mount is not None:  # the robot's z in camera coordinates: the table is horizontal
+        up = mount.robot_from_camera()[:3, :3].T @ np.array([0.0, 0.0, 1.0])
+    stride = max(1, len(pts) // 60000)
+    coarse = pts[::stride]
+    try:
+        plane, inliers = ransac_plane(coarse, cfg.plane_threshold, up=up)
+    except PerceptionError as err:
+        raise PerceptionError(f"no table plane found ({err})") from None
+    if inliers.sum() * stride < cfg.min_table_points:
+        raise PerceptionError(f"no table plane found (best plane has {inliers.sum()} points)")
+    clock.lap("plane")
+
+    above = above_table(pts, plane, coarse[inliers], cfg.min_height, cfg.max_height)
+    obj_pts, obj_col = voxel_grid(pts[above], col[above], cfg.features.resolution)
+    assert obj_col is not None
+    clock.lap("above_table")
+
+    clusters = euclidean_clusters(
+        obj_pts,
+        cfg.cluster_tolerance,
+        cfg.min_cluster,
+        cfg.max_cluster,
+        obj_col,
+        cfg.color_tolerance,
+    )
+    clock.lap("cluster")
+
+    stats = [m.stats() for m in models]
+    trees: dict[int, cKDTree] = {}
+    raw: list[Detection] = []
+    kps: list[Index] = []
+    for ci, idx in enumerate(clusters):
+        det, kp = _recognise(
+            ci, obj_pts[idx], obj_col[idx], plane, models, stats, trees, cfg, table_colors, clock
+        )
+        raw.append(det)
+        kps.append(kp)
+    detections = _merge(raw, clusters, obj_pts, obj_col, plane, models, table_colors)
+    clock.lap("verify")
+
+    objects: list[SceneObject] = []
+    for det in detections:
+        if det.label is None:
+            continue
+        c = np.array(det.center)
+        if frame == "robot":
+            assert mount is not None
+            c = kinect_to_robot(c, mount.theta, mount.d, mount.l, mount.h)  # eq. 12
+        objects.append(
+            SceneObject(
+                id=len(objects) + 1,
+                name=det.label,
+                color=det.color,
+                shape=det.shape,
+                x=round(float(c[0]), 4),
+                y=round(float(c[1]), 4),
+                z=round(float(c[2]), 4),
+                size=round(det.size, 4),
+            )
+        )
+    smap = SemanticMap(objects=tuple(objects), frame=frame)
+    clock.lap("map")
+    timings = dict(clock.timings)
+    timings["total"] = sum(clock.timings.values())
+    return Perception(
+        smap,
+        timings,
+        tuple(detections),
+        obj_pts,
+        obj_col,
+        tuple(clusters),
+        tuple(kps),
+        plane,
+        image,
+        K,
+    )
+
+
+def _extents(pts: Points, plane: Plane) -> tuple[Extent, Extent | None]:
+    box = extent_on_table(pts, plane)
+    try:
+        sph: Extent | None = sphere_extent(pts, plane)
+    except PerceptionError:
+        sph = None
+    return box, sph
+
+
+def _recognise(
+    ci: int,
+    pts: Points,
+    col: Colors,
+    plane: Plane,
+    models: Sequence[ObjectModel],
+    stats: Sequence[SetStats],
+    trees: dict[int, cKDTree],
+    cfg: PerceptionConfig,
+    table_colors: ColorTable,
+    clock: _Clock,
+) -> tuple[Detection, Index]:
+    color = cluster_color(col, table_colors)
+    box, sph = _extents(pts, plane)
+    clock.lap("color_size")
+    feats = describe(pts, col, cfg.features)
+    clock.lap("features")
+    rejected = Detection((ci,), None, "unknown", color, box.size, box.center)
+    if len(feats.descriptors) < 3:
+        return rejected, feats.keypoints
+    scene_stats = set_stats(feats.descriptors)
+    ranked = []
+    for mi, m in enumerate(models):
+        ext = sph if (m.shape == "sphere" and sph is not None) else box
+        if plausible(m, color, ext.size, cfg.verify):
+            ranked.append((set_distance(scene_stats, stats[mi]), mi, ext))  # eq. 6
+    ranked.sort(key=lambda r: r[0])
+    clock.lap("match")
+    sub = pts[:: max(1, len(pts) // 400)]
+    for dist, mi, ext in ranked[: cfg.candidates]:
+        m = models[mi]
+        i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
+        try:
+            pose0, _ = ransac_pose(m.keypoints[j], pts[feats.keypoints[i]], cfg.pose_threshold)
+        except PerceptionError:
+            continue
+        if mi not in trees:
+            trees[mi] = cKDTree(m.cloud)
+        pose, fit, rmse = icp(m.cloud, sub, pose0, max_distance=cfg.pose_threshold)
+        h = Hypothesis((ci,), m, pose, dist, fit, rmse)
+        if accept(h, cfg.verify):
+            clock.lap("pose")
+            return (
+                Detection(
+                    (ci,), m.label, m.shape, color, ext.size, ext.center, dist, fit, rmse, pose
+                ),
+                feats.keypoints,
+            )
+    clock.lap("pose")
+    return rejected, feats.keypoints
+
+
+def _merge(
+    raw: Sequence[Detection],
+    clusters: Sequence[Index],
+    pts: Points,
+    col: Colors,
+    plane: Plane,
+    models: Sequence[ObjectModel],
+    table_colors: ColorTable,
+) -> list[Detection]:
+    """Clusters of one object (same label, overlapping) become one detection."""
+    accepted = [d for d in raw if d.label is not None]
+    out = [d for d in raw if d.label is None]
+    groups = merge_groups(
+        [str(d.label) for d in accepted],
+        [np.array(d.center) for d in accepted],
+        [d.size for d in accepted],
+    )
+    for g in groups:
+        if len(g) == 1:
+            out.append(accepted[g[0]])
+            continue
+        members = [accepted[k] for k in g]
+        idx = np.concatenate([clusters[c] for d in members for c in d.clusters])
+        best = min(members, key=lambda d: d.distance)
+        box, sph = _extents(pts[idx], plane)
+        ext = sph if (best.shape == "sphere" and sph is not None) else box
+        out.append(
+            Detection(
+                tuple(c for d in members for c in d.clusters),
+                best.label,
+                best.shape,
+                cluster_color(col[idx], table_colors),
+                ext.size,
+                ext.center,
+                best.distance,
+                best.fitness,
+                best.rmse,
+                best.pose,
+            )
+        )
+    return out

@@ -1,0 +1,88 @@
+"""Views of single simulated objects for offline modelling (Fig. 9's object modelling).
+
+Each object class is put alone on the simulated table (``sortbot.sim``, the ``sim`` extra) and
+seen by the simulated Kinect from several azimuths (the object turned) and tilts; the
+simulator's segmentation gives its pixels and its pose registers every view into the object's
+own frame (origin at the bounding-box centre, the map's x y z).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.arrays import Points
+from sortbot.scene import SceneObject, SemanticMap
+from sortbot.sensor import Mount
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    label: str
+    shape: str
+    size: float
+    colors: tuple[str, ...]
+
+
+def model_specs() -> list[ModelSpec]:
+    """One model per simulated class and size band (the band's middle size)."""
+    from sortbot.sim.objects import OBJECT_CLASSES
+
+    out = []
+    for cls in OBJECT_CLASSES.values():
+        for lo, hi in cls.sizes.values():
+            out.append(ModelSpec(cls.name, cls.shape, round((lo + hi) / 2, 4), tuple(cls.colors)))
+    return out
+
+
+def _quat_matrix(q: tuple[float, ...]) -> npt.NDArray[np.float64]:
+    x, y, z, w = q
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def sim_views(
+    spec: ModelSpec, azimuths: int = 8, tilts: tuple[float, ...] = (50.0, 62.0), seed: int = 0
+) -> Iterator[tuple[Points, npt.NDArray[np.uint8], npt.NDArray[np.float64]]]:
+    """(points in camera frame, colours, camera-to-object 4x4) for each view."""
+    from sortbot.sim.camera import DEFAULT_MOUNT, KinectCamera
+    from sortbot.sim.objects import object_class
+    from sortbot.sim.world import World
+
+    half = np.array(object_class(spec.label).geometry(spec.size).extents) / 2 + 0.004
+
+    color = spec.colors[0]
+    for k in range(azimuths):
+        yaw = 2 * math.pi * k / azimuths
+        obj = SceneObject(
+            1, spec.label, color, spec.shape, 0.45, 0.0, 0.7, spec.size, extra={"yaw": f"{yaw:.4f}"}
+        )
+        with World(SemanticMap(objects=(obj,))) as world:
+            world.settle()
+            pos, quat = world.pose(1)
+            world_from_obj = np.eye(4)
+            world_from_obj[:3, :3] = _quat_matrix(quat)
+            world_from_obj[:3, 3] = pos
+            obj_from_world = np.linalg.inv(world_from_obj)
+            for ti, tilt in enumerate(tilts):
+                mount = Mount(math.radians(tilt), DEFAULT_MOUNT.d, DEFAULT_MOUNT.l, DEFAULT_MOUNT.h)
+                render = KinectCamera(mount=mount).render(world, seed=seed + 31 * k + ti)
+                xyz = render.frame.points()
+                sel = (render.mask == 1) & np.isfinite(xyz).all(axis=2)
+                if sel.sum() < 50:
+                    continue
+                cam_to_obj = obj_from_world @ mount.robot_from_camera()
+                pts = xyz[sel].astype(np.float64)
+                # the mask is exact but noisy depth at the silhouette lands on the table
+                local = pts @ cam_to_obj[:3, :3].T + cam_to_obj[:3, 3]
+                inside = (np.abs(local) <= half).all(axis=1)
+                yield pts[inside], render.frame.rgb[sel][inside], cam_to_obj
