@@ -42,6 +42,7 @@ class _Phrase:
     all_strong: bool = False
     all_weak: bool = False
     post: bool = False
+    modifier: bool = False  # closed by a postposition and followed by 的: 篮子里的苹果
     last_word: bool = False  # the previous token was a noun/attribute word of this phrase
 
     @property
@@ -79,7 +80,13 @@ def fill(
     """The slots of one utterance."""
     live = [lab for lab in labels if not lab.negated]
     asking_cue = any(lab.label is L.ASK for lab in live)
-    sort_cue = any(lab.label in (L.PICK, L.PUT) for lab in live) and not asking_cue
+    questioned = any(lab.label is L.Q for lab in live)
+    sort_cue = not asking_cue and any(
+        lab.label in (L.PICK, L.PUT)
+        and not lab.negated
+        and not (questioned and _stative(tokens, i))  # 篮子里装了什么: a state, not a command
+        for i, lab in enumerate(labels)
+    )
     interrogative = _interrogative(tokens, labels, lists, sort_cue, asking_cue)
     asking = interrogative is not None and not sort_cue
 
@@ -118,6 +125,11 @@ def fill(
         correction=correction,
         unknown=tuple(dict.fromkeys(unknown))[:MAX_UNKNOWN],
     )
+
+
+def _stative(tokens: Sequence[Token], i: int) -> bool:
+    """The verb at ``i`` is followed by an aspect particle (装了, 放着)."""
+    return i + 1 < len(tokens) and tokens[i + 1].lemma in ("了", "着", "过")
 
 
 def _interrogative(
@@ -169,6 +181,8 @@ def _chunk(
         if lab.negated:
             close()
             continue
+        if k is L.DE and phrases and phrases[-1].post and cur is None:
+            phrases[-1].modifier = True  # the place the next noun is in, not a destination
         if k is L.WORD:
             cur = cur or _Phrase(ctx)
             verdict = _add_word(cur, t, vocab, resolver)
@@ -256,6 +270,9 @@ def _role(ph: _Phrase, asking: bool, vocab: Vocabulary) -> Role | None:
     if asking:
         if place or (container and ph.post) or loc_only:
             return "ask"
+    elif ph.modifier:
+        return None
+    if asking:
         generic = ref is not None and ref.generic
         return None if generic and not ph.attrs else "obj"  # 有哪些东西: no restriction
     if ph.ctx == "dest":

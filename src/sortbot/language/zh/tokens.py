@@ -135,6 +135,11 @@ class Tagger:
                 yield head, self._tags.get(head)  # 就要, 请拿: a qualifier glued to a verb
                 yield rest, self._tags.get(rest)
                 continue
+            stem, tail = word[:-1], word[-1:]
+            if len(word) > 2 and tail in lists.qualifiers and stem in self._tags:
+                yield stem, self._tags.get(stem) or tag  # 算了吧, 好的呀: a particle glued on
+                yield tail, self._tags.get(tail)
+                continue
             if tag is None and len(word) > 1 and is_han(word) and word not in self._cilin:
                 parts = self._cover(word)
                 if parts:
