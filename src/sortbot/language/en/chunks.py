@@ -106,6 +106,11 @@ def chunk(
             b.verb = None
             i += 1
             continue
+        early = words.quantities.at(norms, i) if w.qualifier else None
+        if early is not None and early.end - early.start > 1:
+            b.update(early.end - 1, qty=_quantity(early.value))  # "just the one", "only one"
+            i = early.end
+            continue
         if w.qualifier or i in skip:
             i += 1
             continue

@@ -9,6 +9,7 @@ from typing import TypeVar
 from sortbot.language.base import Parse, Sentence, Token, Vocabulary
 from sortbot.language.en import chunks as chunking
 from sortbot.language.en import slots
+from sortbot.language.en.cues import Cues, read_cues
 from sortbot.language.en.names import NameResolver
 from sortbot.language.en.resources import EnglishWords, load_words
 from sortbot.language.en.tagging import Info, Word, sentence, tag, word_info
@@ -100,13 +101,13 @@ class EnglishLanguage:
                 return True
         return False
 
-    def _analyse(self, text: str) -> tuple[tuple[Word, ...], Sentence, slots.Cues]:
+    def _analyse(self, text: str) -> tuple[tuple[Word, ...], Sentence, Cues]:
         if not isinstance(text, str):
             text = str(text)
         raw = tokenize(text, self.words.contractions, self.words.suffixes)
         infos = [self._word_info(t.norm) for t in raw]
         ws = tag(raw, infos, self.words)
-        cues = slots.read_cues(ws, self.words, self.is_sort_verb)
+        cues = read_cues(ws, self.words, self.is_sort_verb)
         return ws, sentence(text, ws, cues.interrogative_at), cues
 
     def _word_info(self, norm: str) -> Info:

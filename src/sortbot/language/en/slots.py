@@ -1,8 +1,7 @@
 """Slot extraction: an analysed English utterance -> :class:`~sortbot.language.base.Parse`.
 
-Steps: dialogue acts (yes/no, corrections, "any") and topic cues (sorting verbs, question
-words, "tell me") are read from phrase lists over the whole utterance; noun phrases are
-chunked; each chunk gets a role from its preposition and head:
+Dialogue acts and topic cues come from :mod:`sortbot.language.en.cues`, noun phrases from
+:mod:`sortbot.language.en.chunks`; here each chunk gets a role from its preposition and head:
 
 - a chunk after a directional preposition ("into", "to", "on", ...) in a command is the
   destination; so is a chunk without preposition headed by a container name;
@@ -15,14 +14,14 @@ chunked; each chunk gets a role from its preposition and head:
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Literal
 
-from sortbot.language.base import Interrogative, Mention, Parse, Quantity, Sentence, Vocabulary
+from sortbot.language.base import Mention, Parse, Quantity, Sentence, Vocabulary
 from sortbot.language.en.chunks import Chunk
+from sortbot.language.en.cues import Cues
 from sortbot.language.en.names import NameResolver, Resolution
-from sortbot.language.en.resources import EnglishWords, Match
+from sortbot.language.en.resources import EnglishWords
 from sortbot.language.en.tagging import Word
 
 Role = Literal["thing", "container", "platform", "unknown", "other", "pronoun", "none"]
@@ -42,170 +41,6 @@ _STRONG_DIRECTIONS = frozenset(
         "over into",
     }
 )
-
-
-@dataclass(frozen=True)
-class Cues:
-    """Topic cues and dialogue acts of an utterance, with the word indices they used."""
-
-    sort_cue: bool
-    interrogative: Interrogative | None
-    interrogative_at: int | None
-    affirm: bool | None
-    any_choice: bool
-    correction: bool
-    used: frozenset[int]  # words read as cues (not part of noun phrases)
-    asking: bool
-    negations: tuple[int, ...] = ()  # where "no", "not", "don't" ... start
-
-
-def read_cues(
-    ws: tuple[Word, ...], words: EnglishWords, is_sort_verb: Callable[[Word], bool]
-) -> Cues:
-    """Dialogue acts and topic cues (no noun phrases yet)."""
-    norms = tuple(w.norm for w in ws)
-    content = [i for i, w in enumerate(ws) if not w.punct]
-    bare = tuple(norms[i] for i in content)
-    core = [i for i in content if not ws[i].qualifier]
-    used: set[int] = set()
-
-    def spans(found: list[Match[bool]]) -> list[Match[bool]]:
-        return [m for m in found if not any(k in used for k in range(m.start, m.end))]
-
-    question = "?" in norms
-    asks = spans(words.asking.find(norms))
-    for m in asks:
-        used.update(range(m.start, m.end))
-    interrogative, at = _interrogative(ws, norms, words, asks, question)
-    if at is not None:
-        end = _phrase_end(words, norms, at)
-        used.update(range(at, end))
-    if interrogative is None and asks:
-        interrogative, at = "what", asks[0].start
-    anys = [m for m in spans(words.any_choice.find(norms)) if not _verb_with_object(ws, m)]
-    if interrogative is not None:
-        anys = []
-    for m in anys:
-        used.update(range(m.start, m.end))
-
-    affirm: bool | None = None
-    negations: tuple[int, ...] = ()
-    if bare and (bare in words.affirm_alone_only or bare in words.affirm):
-        affirm = True
-        if bare not in words.affirm_alone_only:
-            used.update(content)  # "right" alone stays readable as a place too
-    elif bare and bare in words.deny:
-        affirm = False
-        used.update(content)
-    else:
-        first = next((i for i in core if i not in used), None)
-        if first is None and content:
-            first = content[0]
-        if first is not None:
-            a = words.affirm.at(norms, first)
-            if a is not None and a.value and norms[a.start : a.end] not in words.affirm_alone_only:
-                affirm = True
-                used.update(range(a.start, a.end))
-        denies = [
-            m for m in spans(words.deny.find(norms)) if interrogative is None or m.start == first
-        ]
-        negations = tuple(m.start for m in denies)
-        if affirm is None and denies:
-            affirm = False
-            for m in denies:
-                used.update(range(m.start, m.end))
-    corrections = spans(words.correction.find(norms))
-    for m in corrections:
-        used.update(range(m.start, m.end))
-    sort_at = _sort_cue(ws, norms, words, used, is_sort_verb)
-    sort_cue = sort_at is not None and not asks
-    if sort_cue and at is not None and sort_at is not None:
-        if at < sort_at:
-            sort_cue = False
-        else:
-            interrogative, at = None, None
-    return Cues(
-        sort_cue=sort_cue,
-        interrogative=interrogative,
-        interrogative_at=at,
-        affirm=affirm,
-        any_choice=bool(anys),
-        correction=bool(corrections),
-        used=frozenset(used),
-        asking=bool(asks) or interrogative is not None,
-        negations=negations,
-    )
-
-
-def _verb_with_object(ws: tuple[Word, ...], m: Match[bool]) -> bool:
-    """ "you pick" is a choice left to the robot, "you pick up the apple" a request."""
-    if not any(ws[k].pos == "VERB" for k in range(m.start, m.end)) or m.end >= len(ws):
-        return False
-    after = ws[m.end]
-    return after.pos in ("DET", "NOUN", "NUM", "ADJ") or after.norm in ("up", "out", "it", "them")
-
-
-def _phrase_end(words: EnglishWords, norms: tuple[str, ...], at: int) -> int:
-    m = words.interrogatives.at(norms, at)
-    return m.end if m is not None else at + 1
-
-
-def _interrogative(
-    ws: tuple[Word, ...],
-    norms: tuple[str, ...],
-    words: EnglishWords,
-    asks: list[Match[bool]],
-    question: bool,
-) -> tuple[Interrogative | None, int | None]:
-    after_ask = {m.end for m in asks}
-    found: list[tuple[bool, Match[str]]] = []
-    for m in words.interrogatives.find(norms):
-        i = m.start
-        prev = _prev_content(ws, i)
-        clause_start = prev is None or ws[prev].punct or ws[prev].pos in ("CONJ", "INTJ")
-        phrase = norms[m.start : m.end]
-        strong = phrase in (("how", "many"), ("how", "much"), ("number", "of"))
-        wh = phrase[0] in ("what", "which", "where", "how")
-        relative = (
-            prev is not None and ws[prev].pos in ("NOUN", "PRON") and phrase[0] in ("which", "that")
-        )
-        after_prep = prev is not None and ws[prev].pos == "ADP"
-        if relative:
-            continue
-        if strong or clause_start or i in after_ask or (wh and (after_prep or question)):
-            found.append((strong, m))
-    if not found:
-        return None, None
-    best = next((m for strong, m in found if strong), found[0][1])
-    return best.value, best.start  # type: ignore[return-value]
-
-
-def _prev_content(ws: tuple[Word, ...], i: int) -> int | None:
-    j = i - 1
-    while j >= 0 and ws[j].qualifier:
-        j -= 1
-    return j if j >= 0 else None
-
-
-def _sort_cue(
-    ws: tuple[Word, ...],
-    norms: tuple[str, ...],
-    words: EnglishWords,
-    used: set[int],
-    is_sort_verb: Callable[[Word], bool],
-) -> int | None:
-    for m in words.sort_phrases.find(norms):
-        if not any(k in used for k in range(m.start, m.end)):
-            used.update(range(m.start, m.end))
-            return m.start
-    for i, w in enumerate(ws):
-        if i in used or w.pos != "VERB" or not is_sort_verb(w):
-            continue
-        nxt = next((j for j in range(i + 1, len(ws)) if not ws[j].qualifier), None)
-        if w.lemma in ("want", "need", "like") and nxt is not None and ws[nxt].norm == "to":
-            continue  # "want to know": the next verb decides
-        return i
-    return None
 
 
 # -- roles -----------------------------------------------------------------------------------
@@ -369,15 +204,19 @@ def _attach_places(
         later_dest = any(
             "dir" in d.prep_kinds and (d.head is not None or d.pronoun) for d in chunks[k + 1 :]
         )
-        if (
+        describes = (
             bare_place
             and prev is not None
             and prev.end == c.start
-            and prev.location is None
             and (prev.head is not None or prev.pronoun)
-            and (later_dest or not has_put_verb or prev.one or _is_place(prev, vocab, names))
-        ):
-            out[-1] = replace(prev, end=c.end, location=c.location, location_after_head=True)
+        )
+        if describes and prev is not None and prev.location is None:
+            if later_dest or not has_put_verb or prev.one or _is_place(prev, vocab, names):
+                out[-1] = replace(prev, end=c.end, location=c.location, location_after_head=True)
+                continue
+        elif describes and prev is not None and (later_dest or not has_put_verb):
+            # "the middle one at the back": one place slot; the first said is kept
+            out[-1] = replace(prev, end=c.end)
             continue
         out.append(c)
     return out

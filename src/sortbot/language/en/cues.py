@@ -1,0 +1,185 @@
+"""Topic cues and dialogue acts: sorting verbs, question words, yes/no, "any", corrections.
+
+Read from phrase lists (``en.json``) over the whole utterance, before noun phrases are
+chunked; the words they use are left out of the phrases (``Cues.used``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from sortbot.language.base import Interrogative
+from sortbot.language.en.resources import EnglishWords, Match
+from sortbot.language.en.tagging import Word
+
+
+@dataclass(frozen=True)
+class Cues:
+    """Topic cues and dialogue acts of an utterance, with the word indices they used."""
+
+    sort_cue: bool
+    interrogative: Interrogative | None
+    interrogative_at: int | None
+    affirm: bool | None
+    any_choice: bool
+    correction: bool
+    used: frozenset[int]  # words read as cues (not part of noun phrases)
+    asking: bool
+    negations: tuple[int, ...] = ()  # where "no", "not", "don't" ... start
+
+
+def read_cues(
+    ws: tuple[Word, ...], words: EnglishWords, is_sort_verb: Callable[[Word], bool]
+) -> Cues:
+    """Dialogue acts and topic cues (no noun phrases yet)."""
+    norms = tuple(w.norm for w in ws)
+    content = [i for i, w in enumerate(ws) if not w.punct]
+    bare = tuple(norms[i] for i in content)
+    core = [i for i in content if not ws[i].qualifier]
+    used: set[int] = set()
+
+    def spans(found: list[Match[bool]]) -> list[Match[bool]]:
+        return [m for m in found if not any(k in used for k in range(m.start, m.end))]
+
+    question = "?" in norms
+    asks = spans(words.asking.find(norms))
+    for m in asks:
+        used.update(range(m.start, m.end))
+    interrogative, at = _interrogative(ws, norms, words, asks, question)
+    if at is not None:
+        end = _phrase_end(words, norms, at)
+        used.update(range(at, end))
+    if interrogative is None and asks:
+        interrogative, at = "what", asks[0].start
+    anys = [m for m in spans(words.any_choice.find(norms)) if not _verb_with_object(ws, m)]
+    if interrogative is not None:
+        anys = []
+    for m in anys:
+        used.update(range(m.start, m.end))
+
+    affirm: bool | None = None
+    negations: tuple[int, ...] = ()
+    if bare and (bare in words.affirm_alone_only or bare in words.affirm):
+        affirm = True
+        if bare not in words.affirm_alone_only:
+            used.update(content)  # "right" alone stays readable as a place too
+    elif bare and bare in words.deny:
+        affirm = False
+        used.update(content)
+    else:
+        first = next((i for i in core if i not in used), None)
+        if first is None and content:
+            first = content[0]
+        if (
+            first is not None
+            and (norms[first],) in words.affirm_alone_only
+            and first + 1 < len(ws)
+            and ws[first + 1].punct
+        ):
+            used.add(first)  # "oh right, just the big one": a discourse marker, not a place
+        if first is not None:
+            a = words.affirm.at(norms, first)
+            if a is not None and a.value and norms[a.start : a.end] not in words.affirm_alone_only:
+                affirm = True
+                used.update(range(a.start, a.end))
+        denies = [
+            m for m in spans(words.deny.find(norms)) if interrogative is None or m.start == first
+        ]
+        negations = tuple(m.start for m in denies)
+        if affirm is None and denies:
+            affirm = False
+            for m in denies:
+                used.update(range(m.start, m.end))
+    corrections = spans(words.correction.find(norms))
+    for m in corrections:
+        used.update(range(m.start, m.end))
+    sort_at = _sort_cue(ws, norms, words, used, is_sort_verb)
+    sort_cue = sort_at is not None and not asks
+    if sort_cue and at is not None and sort_at is not None:
+        if at < sort_at:
+            sort_cue = False
+        else:
+            interrogative, at = None, None
+    return Cues(
+        sort_cue=sort_cue,
+        interrogative=interrogative,
+        interrogative_at=at,
+        affirm=affirm,
+        any_choice=bool(anys),
+        correction=bool(corrections),
+        used=frozenset(used),
+        asking=bool(asks) or interrogative is not None,
+        negations=negations,
+    )
+
+
+def _verb_with_object(ws: tuple[Word, ...], m: Match[bool]) -> bool:
+    """ "you pick" is a choice left to the robot, "you pick up the apple" a request."""
+    if not any(ws[k].pos == "VERB" for k in range(m.start, m.end)) or m.end >= len(ws):
+        return False
+    after = ws[m.end]
+    return after.pos in ("DET", "NOUN", "NUM", "ADJ") or after.norm in ("up", "out", "it", "them")
+
+
+def _phrase_end(words: EnglishWords, norms: tuple[str, ...], at: int) -> int:
+    m = words.interrogatives.at(norms, at)
+    return m.end if m is not None else at + 1
+
+
+def _interrogative(
+    ws: tuple[Word, ...],
+    norms: tuple[str, ...],
+    words: EnglishWords,
+    asks: list[Match[bool]],
+    question: bool,
+) -> tuple[Interrogative | None, int | None]:
+    after_ask = {m.end for m in asks}
+    found: list[tuple[bool, Match[str]]] = []
+    for m in words.interrogatives.find(norms):
+        i = m.start
+        prev = _prev_content(ws, i)
+        clause_start = prev is None or ws[prev].punct or ws[prev].pos in ("CONJ", "INTJ")
+        phrase = norms[m.start : m.end]
+        strong = phrase in (("how", "many"), ("how", "much"), ("number", "of"))
+        wh = phrase[0] in ("what", "which", "where", "how")
+        relative = (
+            prev is not None and ws[prev].pos in ("NOUN", "PRON") and phrase[0] in ("which", "that")
+        )
+        after_prep = prev is not None and ws[prev].pos == "ADP"
+        if relative:
+            continue
+        if strong or clause_start or i in after_ask or (wh and (after_prep or question)):
+            found.append((strong, m))
+    if not found:
+        return None, None
+    best = next((m for strong, m in found if strong), found[0][1])
+    return best.value, best.start  # type: ignore[return-value]
+
+
+def _prev_content(ws: tuple[Word, ...], i: int) -> int | None:
+    j = i - 1
+    while j >= 0 and ws[j].qualifier:
+        j -= 1
+    return j if j >= 0 else None
+
+
+def _sort_cue(
+    ws: tuple[Word, ...],
+    norms: tuple[str, ...],
+    words: EnglishWords,
+    used: set[int],
+    is_sort_verb: Callable[[Word], bool],
+) -> int | None:
+    for m in words.sort_phrases.find(norms):
+        if not any(k in used for k in range(m.start, m.end)):
+            used.update(range(m.start, m.end))
+            return m.start
+    for i, w in enumerate(ws):
+        if i in used or w.pos != "VERB" or not is_sort_verb(w):
+            continue
+        nxt = next((j for j in range(i + 1, len(ws)) if not ws[j].qualifier), None)
+        if w.lemma in ("want", "need", "like") and nxt is not None and ws[nxt].norm == "to":
+            continue  # "want to know": the next verb decides
+        return i
+    return None
