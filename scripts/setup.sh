@@ -1,20 +1,39 @@
 #!/usr/bin/env bash
 # Sets up everything sortbot needs on a fresh Debian 12 machine (run as root, or with sudo).
-# Idempotent: a second run only checks.
+# Idempotent: a second run only checks. Installs Debian packages with apt and Python packages
+# with pip; where the system Python refuses pip (PEP 668), it makes a .venv in the project and
+# links the `sortbot` command into /usr/local/bin.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root="$(pwd)"
+SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 
 APT_PACKAGES=(wordnet-base libusb-1.0-0)
+need_pip_fallback=0
+if [ -z "${PYTHON:-}" ] && [ ! -x .venv/bin/python ]; then
+  if ! python3 -m pip --version >/dev/null 2>&1 || \
+     [ -f "$(python3 -c 'import sysconfig; print(sysconfig.get_path("stdlib"))')/EXTERNALLY-MANAGED" ]; then
+    need_pip_fallback=1
+    APT_PACKAGES+=(python3-venv python3-pip python3-dev)
+  fi
+fi
+
 missing=()
 for pkg in "${APT_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
 done
 if [ ${#missing[@]} -gt 0 ]; then
-  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
   $SUDO apt-get update -q
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q "${missing[@]}"
 fi
 
-PY=${PYTHON:-python3}
-"$PY" -m pip install -q --disable-pip-version-check -e ".[dev]"
+if [ "$need_pip_fallback" -eq 1 ]; then
+  python3 -m venv .venv
+fi
+PY="$(bash scripts/python.sh)"
+"$PY" -m pip install -q --disable-pip-version-check --root-user-action=ignore -e ".[dev]"
+if [ -x .venv/bin/sortbot ] && ! command -v sortbot >/dev/null 2>&1; then
+  $SUDO ln -sf "$root/.venv/bin/sortbot" /usr/local/bin/sortbot
+fi
+command -v pyenv >/dev/null 2>&1 && pyenv rehash || true
 echo "sortbot is set up: try 'sortbot chat --scene data/scenes/platform.xml'"

@@ -238,6 +238,8 @@ def _add_word(
     ref = resolver.resolve(t.lemma, vocab)
     attrs = resolver.attributes(t.lemma)
     if attrs and not (ref is not None and ref.direct and ref.kind in _NAMED):
+        if cur.ref is not None and cur.ref.kind == "platform":
+            return "new"  # modifiers precede their noun: 桌上|小的青的 starts another phrase
         cur.attrs.extend(attrs)  # 橙 is a colour unless the scene has oranges
         return "ok"
     if ref is not None and ref.kind in _NAMED and (ref.direct or t.pos in ("NOUN", "X")):
