@@ -12,6 +12,7 @@ from sortbot.perception.arrays import Index, Points, as_colors, as_points
 from sortbot.perception.iss import ISSParams, iss_keypoints, uniform_keypoints
 from sortbot.perception.lrf import Frames
 from sortbot.perception.normals import estimate_normals
+from sortbot.perception.preprocess import voxel_grid
 from sortbot.perception.shot import cshot
 
 
@@ -22,13 +23,28 @@ class FeatureParams:
     shot_radius: float = 0.03
     uniform_spacing: float = 0.012  # extra keypoints so eq. 6's statistics have enough samples
     max_keypoints: int = 160  # per cloud: big objects get a random subset (time and eq. 6 alike)
+    large: float = 0.22  # objects at least this big (containers) are described at 2x the scale
+
+    def for_size(self, size: float) -> FeatureParams:
+        """The parameters for an object of this size (the same rule for models and scenes)."""
+        if size < self.large:
+            return self
+        return FeatureParams(
+            2 * self.resolution,
+            2 * self.normal_radius,
+            2 * self.shot_radius,
+            2 * self.uniform_spacing,
+            self.max_keypoints,
+            self.large,
+        )
 
 
 @dataclass(frozen=True, eq=False)
 class Features:
-    keypoints: Index  # indices into the cloud
+    keypoints: Index  # indices into ``points``
     descriptors: npt.NDArray[np.float32]  # (K, 1344), rows with NaN dropped
     frames: Frames  # (K, 3, 3)
+    points: Points  # the cloud described (the input, or its coarser voxel grid)
 
 
 def describe(
@@ -40,6 +56,10 @@ def describe(
     """Keypoints (ISS with PCL's semantics + uniform) and their CSHOT descriptors."""
     pts = as_points(points)
     col = as_colors(colors, len(pts))
+    if normals is None and params.resolution > FeatureParams().resolution:
+        vp, vc = voxel_grid(pts, col, params.resolution)  # coarser scale for big objects
+        assert vc is not None
+        pts, col = vp, vc
     nrm = estimate_normals(pts, params.normal_radius) if normals is None else normals
     iss = iss_keypoints(pts, ISSParams.for_resolution(params.resolution))
     kp = np.union1d(iss, uniform_keypoints(pts, params.uniform_spacing)).astype(np.int64)
@@ -48,4 +68,4 @@ def describe(
         kp = np.sort(rng.choice(kp, params.max_keypoints, replace=False))
     desc, frames = cshot(pts, col, nrm, kp, params.shot_radius)
     ok = np.isfinite(desc).all(axis=1)
-    return Features(kp[ok], desc[ok], frames[ok])
+    return Features(kp[ok], desc[ok], frames[ok], pts)

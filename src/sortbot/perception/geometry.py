@@ -26,6 +26,8 @@ class Extent:
     height: float
     length: float
     width: float
+    axis: tuple[float, float, float] = (1.0, 0.0, 0.0)  # the footprint's long side (unit)
+    normal: tuple[float, float, float] = (0.0, 0.0, 1.0)  # the table's normal (up)
 
 
 def fit_sphere(points: npt.ArrayLike, iterations: int = 3) -> tuple[Points, float]:
@@ -48,16 +50,18 @@ def fit_sphere(points: npt.ArrayLike, iterations: int = 3) -> tuple[Points, floa
     return c, r
 
 
-def _min_area_rect(xy: npt.NDArray[np.float64]) -> tuple[float, float, npt.NDArray[np.float64]]:
-    """(length, width, centre) of the minimum-area rectangle around 2-D points."""
+def _min_area_rect(
+    xy: npt.NDArray[np.float64],
+) -> tuple[float, float, npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """(length, width, centre, long-side direction) of the minimum-area rectangle (2-D)."""
     hull = hull_2d(xy)
     if len(hull) < 3:
         span = np.ptp(xy, axis=0) if len(xy) else np.zeros(2)
         mid = (xy.max(0) + xy.min(0)) / 2 if len(xy) else np.zeros(2)
-        return float(span.max()), float(span.min()), mid
+        return float(span.max()), float(span.min()), mid, np.array([1.0, 0.0])
     edges = np.roll(hull, -1, axis=0) - hull
     angles = np.unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), np.pi / 2))
-    best = (np.inf, 0.0, 0.0, np.zeros(2))
+    best = (np.inf, 0.0, 0.0, np.zeros(2), np.array([1.0, 0.0]))
     for a in angles:
         rot = np.array([[np.cos(a), np.sin(a)], [-np.sin(a), np.cos(a)]])
         q = hull @ rot.T
@@ -65,8 +69,9 @@ def _min_area_rect(xy: npt.NDArray[np.float64]) -> tuple[float, float, npt.NDArr
         area = float(np.prod(hi - lo))
         if area < best[0]:
             mid = rot.T @ ((lo + hi) / 2)
-            best = (area, float((hi - lo).max()), float((hi - lo).min()), mid)
-    return best[1], best[2], best[3]
+            side = rot[0] if (hi - lo)[0] >= (hi - lo)[1] else rot[1]
+            best = (area, float((hi - lo).max()), float((hi - lo).min()), mid, side)
+    return best[1], best[2], best[3], best[4]
 
 
 def extent_on_table(points: npt.ArrayLike, plane: Plane, trim: float = 1.0) -> Extent:
@@ -81,16 +86,19 @@ def extent_on_table(points: npt.ArrayLike, plane: Plane, trim: float = 1.0) -> E
     if trim > 0 and len(xy) > 50:  # drop the trim% farthest from the median (stray points)
         d = np.linalg.norm(xy - np.median(xy, axis=0), axis=1)
         xy = xy[d <= np.percentile(d, 100 - trim)]
-    length, width, mid = _min_area_rect(xy)
+    length, width, mid, side = _min_area_rect(xy)
     n = np.array(plane.normal)
     on_plane = mid @ basis - plane.d * n  # the footprint centre, on the plane
     centre = on_plane + n * top / 2
+    axis = side @ basis
     return Extent(
         (float(centre[0]), float(centre[1]), float(centre[2])),
         max(top, length),
         top,
         length,
         width,
+        (float(axis[0]), float(axis[1]), float(axis[2])),
+        (float(n[0]), float(n[1]), float(n[2])),
     )
 
 
@@ -98,4 +106,26 @@ def sphere_extent(points: npt.ArrayLike, plane: Plane) -> Extent:
     """Centre and diameter of a round object from a sphere fit of its visible cap."""
     c, r = fit_sphere(points)
     base = extent_on_table(points, plane)
-    return Extent((float(c[0]), float(c[1]), float(c[2])), 2 * r, base.height, 2 * r, 2 * r)
+    return Extent(
+        (float(c[0]), float(c[1]), float(c[2])),
+        2 * r,
+        base.height,
+        2 * r,
+        2 * r,
+        base.axis,
+        base.normal,
+    )
+
+
+def standing_poses(ext: Extent) -> list[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]:
+    """Pose hypotheses (R, t: object frame -> cloud frame) of an upright object: z along the
+    table normal, x along the footprint's long side, each of the four quarter turns."""
+    n = np.array(ext.normal)
+    a = np.array(ext.axis)
+    out = []
+    for k in range(4):
+        x = a if k % 2 == 0 else np.cross(n, a)
+        x = x if k < 2 else -x
+        r = np.stack([x, np.cross(n, x), n], axis=1)
+        out.append((r, np.array(ext.center)))
+    return out

@@ -45,6 +45,10 @@ class ObjectModel:
     frames: npt.NDArray[np.float32]  # (K, 9)
     cloud: Points  # (M, 3) registered model cloud, object frame
     name: str = ""  # file stem; defaults to label + size
+    #: Calibration of the cluster measurements (geometry.py) on this model's own views:
+    #: true size / measured size, and true centre height - measured (m, along the table normal).
+    size_scale: float = 1.0
+    height_offset: float = 0.0
 
     def __post_init__(self) -> None:
         k = len(self.keypoints)
@@ -81,8 +85,9 @@ def build_model(
     keypoints and clouds are moved into the object frame by the 4x4 ``camera_to_object`` (the
     views' registration) and merged.
     """
-    params = params or FeatureParams()
+    params = (params or FeatureParams()).for_size(size)
     kps, descs, frames, clouds = [], [], [], []
+    measured: list[tuple[float, float]] = []
     for pts, col, to_obj in views:
         p = as_points(pts)
         c = as_colors(col, len(p))
@@ -92,10 +97,11 @@ def build_model(
             continue
         f = describe(vp, vc, params, estimate_normals(vp, params.normal_radius))
         rot, tr = to_obj[:3, :3], to_obj[:3, 3]
-        kps.append(vp[f.keypoints] @ rot.T + tr)
+        kps.append(f.points[f.keypoints] @ rot.T + tr)
         descs.append(f.descriptors)
         frames.append((f.frames @ rot.T).reshape(-1, 9))  # axes (rows) into the object frame
         clouds.append(vp @ rot.T + tr)
+        measured.append(_measure(vp @ rot.T + tr, shape))
     if not descs:
         raise PerceptionError(f"model {label}: no usable view")
     kp = np.vstack(kps)
@@ -104,8 +110,9 @@ def build_model(
     if len(kp) > max_descriptors:
         pick = np.sort(np.random.default_rng(seed).choice(len(kp), max_descriptors, replace=False))
         kp, de, fr = kp[pick], de[pick], fr[pick]
-    # the verification cloud: ~60 voxels across the object is plenty (keeps the database small)
-    cloud, _ = voxel_grid(np.vstack(clouds), None, max(params.resolution, size / 60))
+    # the verification cloud: ~40 voxels across the object is plenty (keeps the database small)
+    cloud, _ = voxel_grid(np.vstack(clouds), None, max(params.resolution, size / 40))
+    sizes, heights = np.array(measured).T
     return ObjectModel(
         label,
         shape,
@@ -115,7 +122,24 @@ def build_model(
         de.astype(np.float32),
         fr.astype(np.float32),
         cloud,
+        size_scale=float(size / np.median(sizes)),
+        height_offset=float(-np.median(heights)),
     )
+
+
+def _measure(points_obj: Points, shape: str) -> tuple[float, float]:
+    """The pipeline's size and centre-height estimates on one view in the object frame (the
+    table is the plane under the object's box)."""
+    from sortbot.perception.geometry import extent_on_table, sphere_extent
+    from sortbot.perception.plane import Plane
+
+    bottom = float(points_obj[:, 2].min())
+    plane = Plane((0.0, 0.0, 1.0), -bottom)
+    above = points_obj[points_obj[:, 2] > bottom + 0.008]  # as the pipeline cuts the table
+    if len(above) < 10:
+        above = points_obj
+    ext = sphere_extent(above, plane) if shape == "sphere" else extent_on_table(above, plane)
+    return ext.size, ext.center[2]
 
 
 def save_models(models: Sequence[ObjectModel], folder: str | os.PathLike[str]) -> Path:
@@ -144,6 +168,8 @@ def save_models(models: Sequence[ObjectModel], folder: str | os.PathLike[str]) -
             "size": round(m.size, 4),
             "colors": list(m.colors),
             "keypoints": len(m.keypoints),
+            "size_scale": round(m.size_scale, 5),
+            "height_offset": round(m.height_offset, 5),
         }
     index["models"] = sorted(entries.values(), key=lambda e: e["file"])
     tmp = root / f".{INDEX}.tmp"
@@ -193,6 +219,8 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
                 frames=arrays["frames"].astype(np.float32),
                 cloud=arrays["cloud"].astype(np.float64),
                 name=Path(file).stem,
+                size_scale=float(e.get("size_scale", 1.0)),
+                height_offset=float(e.get("height_offset", 0.0)),
             )
         except KeyError as err:
             raise PerceptionError(f"{root}: model entry or file lacks {err}") from None

@@ -20,7 +20,7 @@ from sortbot.perception.cluster import euclidean_clusters
 from sortbot.perception.color import ColorTable, cluster_color
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.features import FeatureParams, describe
-from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent
+from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent, standing_poses
 from sortbot.perception.matching import SetStats, nearest_descriptors, set_distance, set_stats
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.plane import Plane, above_table, ransac_plane
@@ -63,6 +63,7 @@ class Detection:
     fitness: float = 0.0
     rmse: float = float("inf")
     pose: Pose | None = None
+    model: ObjectModel | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -165,7 +166,7 @@ def perceive(
     clock.lap("cluster")
 
     stats = [m.stats() for m in models]
-    trees: dict[int, cKDTree] = {}
+    trees: dict[int, cKDTree] = {}  # model clouds' search trees, built when first needed
     raw: list[Detection] = []
     kps: list[Index] = []
     for ci, idx in enumerate(clusters):
@@ -237,9 +238,9 @@ def _recognise(
     clock: _Clock,
 ) -> tuple[Detection, Index]:
     color = cluster_color(col, table_colors)
-    box, sph = _extents(pts, plane)
+    box, sph = _extents(pts[:: max(1, len(pts) // 3000)], plane)
     clock.lap("color_size")
-    feats = describe(pts, col, cfg.features)
+    feats = describe(pts, col, cfg.features.for_size(box.size))
     clock.lap("features")
     rejected = Detection((ci,), None, "unknown", color, box.size, box.center)
     if len(feats.descriptors) < 3:
@@ -252,28 +253,40 @@ def _recognise(
             ranked.append((set_distance(scene_stats, stats[mi]), mi, ext))  # eq. 6
     ranked.sort(key=lambda r: r[0])
     clock.lap("match")
-    sub = pts[:: max(1, len(pts) // 400)]
+    sub = pts[:: max(1, len(pts) // 200)]
     for dist, mi, ext in ranked[: cfg.candidates]:
         m = models[mi]
+        inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
         i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
-        try:
-            pose0, _ = ransac_pose(m.keypoints[j], pts[feats.keypoints[i]], cfg.pose_threshold)
-        except PerceptionError:
-            continue
+        if len(i) >= 3:  # ... and from descriptor correspondences (eqs. 9-10)
+            try:
+                inits.append(
+                    ransac_pose(m.keypoints[j], pts[feats.keypoints[i]], cfg.pose_threshold)[0]
+                )
+            except PerceptionError:
+                pass
         if mi not in trees:
             trees[mi] = cKDTree(m.cloud)
-        pose, fit, rmse = icp(m.cloud, sub, pose0, max_distance=cfg.pose_threshold)
+        tree = trees[mi]
+        trials = [icp(m.cloud, sub, p0, cfg.pose_threshold, 3, tree) for p0 in inits]
+        best = max(trials, key=lambda tr: (tr[1], -tr[2]))
+        pose, fit, rmse = icp(m.cloud, sub, best[0], cfg.pose_threshold, 10, tree)
         h = Hypothesis((ci,), m, pose, dist, fit, rmse)
         if accept(h, cfg.verify):
             clock.lap("pose")
+            size, centre = _calibrated(ext, m)
             return (
-                Detection(
-                    (ci,), m.label, m.shape, color, ext.size, ext.center, dist, fit, rmse, pose
-                ),
+                Detection((ci,), m.label, m.shape, color, size, centre, dist, fit, rmse, pose, m),
                 feats.keypoints,
             )
     clock.lap("pose")
     return rejected, feats.keypoints
+
+
+def _calibrated(ext: Extent, m: ObjectModel) -> tuple[float, tuple[float, float, float]]:
+    """Size and centre corrected by the model's calibration (measured against its views)."""
+    c = np.array(ext.center) + m.height_offset * np.array(ext.normal)
+    return ext.size * m.size_scale, (float(c[0]), float(c[1]), float(c[2]))
 
 
 def _merge(
@@ -302,18 +315,21 @@ def _merge(
         best = min(members, key=lambda d: d.distance)
         box, sph = _extents(pts[idx], plane)
         ext = sph if (best.shape == "sphere" and sph is not None) else box
+        assert best.model is not None
+        size, centre = _calibrated(ext, best.model)
         out.append(
             Detection(
                 tuple(c for d in members for c in d.clusters),
                 best.label,
                 best.shape,
                 cluster_color(col[idx], table_colors),
-                ext.size,
-                ext.center,
+                size,
+                centre,
                 best.distance,
                 best.fitness,
                 best.rmse,
                 best.pose,
+                best.model,
             )
         )
     return out

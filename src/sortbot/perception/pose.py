@@ -116,6 +116,7 @@ def icp(
     init: Pose,
     max_distance: float = 0.01,
     iterations: int = 15,
+    tree: cKDTree | None = None,
 ) -> tuple[Pose, float, float]:
     """Point-to-point ICP from ``init``, matching each scene point to the nearest model point.
 
@@ -127,7 +128,7 @@ def icp(
     if len(m) < 3 or len(s) < 3:
         raise PerceptionError("icp needs at least 3 points on each side")
     pose = init
-    tree = cKDTree(m)
+    tree = tree if tree is not None else cKDTree(m)  # callers may reuse the model's tree
     for _ in range(iterations):
         local = (s - pose.t) @ pose.R  # scene into model coordinates
         d, j = tree.query(local, distance_upper_bound=max_distance)

@@ -1,0 +1,133 @@
+"""Colour names, sizes and positions from a cluster's own points; eqs. 6-8; eqs. 9-11."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from sortbot import data_dir
+from sortbot.perception.color import ColorTable, cluster_color, hsv_cone
+from sortbot.perception.errors import PerceptionError
+from sortbot.perception.geometry import extent_on_table, fit_sphere, sphere_extent, standing_poses
+from sortbot.perception.matching import l1, nearest_descriptors, set_distance, set_stats
+from sortbot.perception.plane import Plane
+from sortbot.perception.pose import Pose, icp, ransac_pose, rigid_fit
+from sortbot.perception.shot import DESCRIPTOR_LEN
+
+TABLE = ColorTable.load()
+
+
+@pytest.mark.parametrize(
+    ("rgb", "name"),
+    [
+        ((200, 30, 35), "red"),
+        ((120, 190, 50), "green"),
+        ((245, 230, 60), "yellow"),
+        ((250, 140, 20), "orange"),
+        ((140, 90, 45), "brown"),
+        ((40, 80, 200), "blue"),
+        ((235, 235, 235), "white"),
+        ((40, 40, 40), "black"),
+        ((120, 18, 21), "red"),  # a shaded red stays red
+    ],
+)
+def test_colour_names(rgb: tuple[int, int, int], name: str) -> None:
+    assert TABLE.name_of(rgb) == name
+
+
+def test_colour_of_a_cluster_ignores_highlights_and_edges() -> None:
+    rgb = np.tile(np.array([[120, 190, 50]], np.uint8), (100, 1))
+    rgb[:20] = 255  # specular highlight
+    rgb[20:30] = 20  # dark silhouette
+    assert cluster_color(rgb, TABLE) == "green"
+
+
+def test_colour_names_are_lexicon_colours() -> None:
+    lexicon = json.loads((data_dir() / "lexicon" / "concepts.json").read_text("utf-8"))
+    assert set(TABLE.names) - set(lexicon["colors"]) <= {"silver"}
+
+
+def test_hsv_cone_puts_greys_on_the_axis() -> None:
+    cone = hsv_cone(np.array([[128, 128, 128], [255, 0, 0]]))
+    np.testing.assert_allclose(cone[0], [0, 0, 128 / 255], atol=1e-9)
+    np.testing.assert_allclose(cone[1], [1, 0, 1], atol=1e-9)
+
+
+def _cap(center: np.ndarray, r: float, n: int = 800, seed: int = 0) -> np.ndarray:
+    """The upper-front cap of a sphere (what a tilted camera sees)."""
+    rng = np.random.default_rng(seed)
+    v = rng.normal(size=(n * 3, 3))
+    v /= np.linalg.norm(v, axis=1, keepdims=True)
+    v = v[(v[:, 2] > -0.2) & (v[:, 0] > -0.3)][:n]
+    return center + r * v
+
+
+def test_sphere_fit_from_a_visible_cap() -> None:
+    c = np.array([0.4, 0.1, 0.04])
+    pts = _cap(c, 0.04) + np.random.default_rng(1).normal(0, 0.0008, (800, 3))
+    centre, r = fit_sphere(pts)
+    assert np.linalg.norm(centre - c) < 0.002 and abs(r - 0.04) < 0.002
+    ext = sphere_extent(pts, Plane((0.0, 0.0, 1.0), 0.0))
+    assert abs(ext.size - 0.08) < 0.004
+
+
+def test_box_extent_and_standing_poses() -> None:
+    rng = np.random.default_rng(0)
+    yaw = 0.5
+    rot = Rotation.from_euler("z", yaw).as_matrix()
+    top = np.c_[rng.uniform(-0.1, 0.1, 2000), rng.uniform(-0.05, 0.05, 2000), np.full(2000, 0.06)]
+    side = np.c_[rng.uniform(-0.1, 0.1, 800), np.full(800, -0.05), rng.uniform(0.01, 0.06, 800)]
+    pts = np.vstack([top, side]) @ rot.T + [0.4, 0.0, 0.0]
+    ext = extent_on_table(pts, Plane((0.0, 0.0, 1.0), 0.0))
+    assert abs(ext.length - 0.2) < 0.005 and abs(ext.width - 0.1) < 0.005
+    assert abs(ext.height - 0.06) < 0.002 and abs(ext.size - 0.2) < 0.005
+    np.testing.assert_allclose(ext.center, [0.4, 0.0, 0.03], atol=0.003)
+    axes = [r[:, 0] for r, _ in standing_poses(ext)]
+    assert min(np.linalg.norm(a - rot[:, 0]) for a in axes) < 0.02
+    with pytest.raises(PerceptionError):
+        extent_on_table(np.zeros((2, 3)), Plane((0.0, 0.0, 1.0), 0.0))
+
+
+def test_set_distance_eqs_6_to_8() -> None:
+    rng = np.random.default_rng(0)
+    a = rng.random((30, DESCRIPTOR_LEN))
+    b = rng.random((40, DESCRIPTOR_LEN))
+    sa, sb = set_stats(a), set_stats(b)
+    expect = l1(a.mean(0), b.mean(0)) + l1(a.std(0), b.std(0))  # numpy std: eq. 7's 1/|A|
+    assert set_distance(sa, sb) == pytest.approx(expect)
+    assert set_distance(sa, sa) == 0.0
+    with pytest.raises(PerceptionError):
+        set_stats(np.zeros((0, DESCRIPTOR_LEN)))
+
+
+def test_nearest_descriptors() -> None:
+    rng = np.random.default_rng(0)
+    model = rng.random((50, DESCRIPTOR_LEN)).astype(np.float32)
+    scene = model[[3, 7, 11]] + 0.001
+    i, j, d = nearest_descriptors(scene, model)
+    assert j.tolist() == [3, 7, 11] and i.tolist() == [0, 1, 2] and (d < 0.1).all()
+
+
+def test_arun_fit_ransac_and_icp_recover_a_pose() -> None:
+    rng = np.random.default_rng(0)
+    r = Rotation.random(random_state=4).as_matrix()
+    t = np.array([0.3, -0.1, 1.0])
+    p = rng.uniform(-0.05, 0.05, (200, 3))
+    q = p @ r.T + t
+    pose = rigid_fit(p, q)  # eqs. 9-10
+    np.testing.assert_allclose(pose.R, r, atol=1e-9)
+    np.testing.assert_allclose(pose.t, t, atol=1e-9)
+    noisy = q.copy()
+    noisy[:120] = rng.uniform(-0.05, 0.05, (120, 3)) + t  # 60% wrong correspondences
+    pose2, inl = ransac_pose(p, noisy, 0.004)
+    assert inl[120:].all() and np.abs(pose2.R - r).max() < 1e-6
+    start = Pose(Rotation.from_rotvec([0.05, 0, 0]).as_matrix() @ r, t + 0.003)
+    _, fitness, rmse = icp(p, q, start, 0.02, 30)
+    assert fitness == 1.0 and rmse < 1e-4
+    composed = Pose(np.eye(3), np.array([1.0, 0, 0])).compose(pose)  # eq. 11
+    np.testing.assert_allclose(composed.t, t + np.array([1.0, 0, 0]))
+    with pytest.raises(PerceptionError):
+        rigid_fit(p[:2], q[:2])

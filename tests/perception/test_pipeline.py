@@ -1,0 +1,194 @@
+"""The whole pipeline on synthetic frames: recognition, position, size, colour; bad input."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sortbot.cli.main import main
+from sortbot.perception.errors import PerceptionError
+from sortbot.perception.models import ObjectModel, build_model, load_models, save_models
+from sortbot.perception.pipeline import perceive
+from sortbot.scene import kinect_to_robot, read_map
+from sortbot.sensor import Mount, RGBDFrame, save_npz
+from sortbot.sensor.pcd import read_pcd, write_pcd
+from tests.perception.synth import (
+    MOUNT,
+    TABLE_Z,
+    Box,
+    Sphere,
+    on_table_box,
+    on_table_sphere,
+    render,
+)
+
+APPLE = 0.08
+CUBE = 0.05
+
+
+def _views(obj: Sphere | Box) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    out = []
+    for l_off in (-0.25, 0.0, 0.25):  # three camera positions: three sides of the object
+        mount = Mount(MOUNT.theta, MOUNT.d, l_off, MOUNT.h)
+        frame = render([obj], table=None, mount=mount)
+        xyz = frame.points().reshape(-1, 3).astype(np.float64)
+        ok = np.isfinite(xyz).all(1)
+        to_obj = mount.robot_from_camera()
+        to_obj[:3, 3] -= obj.center  # robot frame -> object frame (axis-aligned objects)
+        out.append((xyz[ok], frame.rgb.reshape(-1, 3)[ok], to_obj))
+    return out
+
+
+@pytest.fixture(scope="module")
+def models(tmp_path_factory: pytest.TempPathFactory) -> tuple[ObjectModel, ...]:
+    apple = on_table_sphere(0.4, 0.0, APPLE, (200, 30, 35))
+    cube = on_table_box(0.4, 0.0, (CUBE,) * 3, (40, 80, 200))
+    built = [
+        build_model("apple", "sphere", APPLE, ("red", "green"), _views(apple)),
+        build_model("cube", "box", CUBE, ("blue",), _views(cube)),
+    ]
+    folder = save_models(built, tmp_path_factory.mktemp("models"))
+    return load_models(folder)
+
+
+def _scene() -> tuple[RGBDFrame, list[tuple[str, str, np.ndarray, float]]]:
+    objs = [
+        on_table_sphere(0.45, 0.08, APPLE, (200, 30, 35)),
+        on_table_sphere(0.35, -0.10, APPLE, (120, 190, 50)),
+        on_table_box(0.5, -0.02, (CUBE,) * 3, (40, 80, 200)),
+    ]
+    truth = [
+        ("apple", "red", np.array(objs[0].center), APPLE),
+        ("apple", "green", np.array(objs[1].center), APPLE),
+        ("cube", "blue", np.array(objs[2].center), CUBE),
+    ]
+    return render(objs, noise=0.001, seed=3), truth
+
+
+def test_synthetic_scene_to_the_right_map(models: tuple[ObjectModel, ...]) -> None:
+    frame, truth = _scene()
+    result = perceive(frame, models)
+    assert result.map.frame == "robot"
+    assert len(result.map) == len(truth)
+    for name, color, centre, size in truth:
+        obj = min(result.map, key=lambda o: float(np.linalg.norm(np.array(o.xyz) - centre)))
+        assert (obj.name, obj.color) == (name, color)
+        assert np.linalg.norm(np.array(obj.xyz) - centre) < 0.005
+        assert abs(obj.size - size) / size < 0.1
+    assert set(result.timings) >= {"plane", "cluster", "features", "pose", "total"}
+
+
+def test_camera_frame_map_is_eq_12_away_from_the_robot_map(
+    models: tuple[ObjectModel, ...],
+) -> None:
+    frame, _ = _scene()
+    cam = perceive(frame, models, frame="camera").map
+    rob = perceive(frame, models, frame="robot").map
+    assert cam.frame == "camera" and len(cam) == len(rob)
+    for a, b in zip(cam, rob, strict=True):
+        moved = kinect_to_robot(a.xyz, MOUNT.theta, MOUNT.d, MOUNT.l, MOUNT.h)
+        np.testing.assert_allclose(moved, b.xyz, atol=2e-4)
+
+
+def test_empty_table_gives_an_empty_map(models: tuple[ObjectModel, ...]) -> None:
+    assert len(perceive(render([]), models).map) == 0
+
+
+def test_unknown_object_is_not_invented(models: tuple[ObjectModel, ...]) -> None:
+    tall = on_table_box(0.45, 0.0, (0.04, 0.04, 0.2), (240, 150, 180))  # a pink post
+    assert len(perceive(render([tall]), models).map) == 0
+
+
+def test_no_table_is_a_clear_error(models: tuple[ObjectModel, ...]) -> None:
+    frame = render([Sphere((0.45, 0.0, TABLE_Z + 0.04), 0.04, (200, 30, 35))], table=None)
+    with pytest.raises(PerceptionError, match="table"):
+        perceive(frame, models)
+
+
+def test_all_invalid_depth_is_a_clear_error(models: tuple[ObjectModel, ...]) -> None:
+    frame = render([])
+    blank = RGBDFrame(frame.rgb, np.full_like(frame.depth, np.nan), frame.K, frame.mount)
+    with pytest.raises(PerceptionError, match="no table"):
+        perceive(blank, models)
+
+
+def test_no_mount_needs_camera_frame(models: tuple[ObjectModel, ...], tmp_path: Path) -> None:
+    frame, _ = _scene()
+    write_pcd(tmp_path / "f.pcd", frame.points(), frame.rgb)
+    cloud = read_pcd(tmp_path / "f.pcd")
+    with pytest.raises(PerceptionError, match="frame 'camera'"):
+        perceive(cloud, models)
+    assert len(perceive(cloud, models, frame="camera").map) == 3
+    with pytest.raises(PerceptionError, match="no object models"):
+        perceive(cloud, (), frame="camera")
+
+
+def test_models_round_trip(models: tuple[ObjectModel, ...], tmp_path: Path) -> None:
+    save_models(models, tmp_path)
+    again = load_models(tmp_path)
+    assert [m.label for m in again] == [m.label for m in models]
+    np.testing.assert_allclose(again[0].descriptors, models[0].descriptors, atol=1e-3)
+    (tmp_path / "index.json").write_text("{nope", encoding="utf-8")
+    with pytest.raises(PerceptionError, match="cannot read the model index"):
+        load_models(tmp_path)
+    with pytest.raises(PerceptionError, match="no model database"):
+        load_models(tmp_path / "none")
+
+
+def test_cli_perceive(
+    models: tuple[ObjectModel, ...], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    db = save_models(models, tmp_path / "db")
+    frame, truth = _scene()
+    save_npz(frame, tmp_path / "f.npz")
+    out = tmp_path / "map.xml"
+    dbg = tmp_path / "debug"
+    code = main(
+        [
+            "perceive",
+            str(tmp_path / "f.npz"),
+            "--models",
+            str(db),
+            "--out",
+            str(out),
+            "--debug",
+            str(dbg),
+        ]
+    )
+    assert code == 0 and len(read_map(out)) == len(truth)
+    assert len(list(dbg.glob("*.png"))) == 5
+    write_pcd(tmp_path / "f.pcd", frame.points(), frame.rgb)
+    code = main(["perceive", str(tmp_path / "f.pcd"), "--models", str(db), "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 1 and "--frame camera" in err and err.count("\n") == 1
+    (tmp_path / "bad.pcd").write_bytes((tmp_path / "f.pcd").read_bytes()[:5000])
+    code = main(
+        [
+            "perceive",
+            str(tmp_path / "bad.pcd"),
+            "--frame",
+            "camera",
+            "--models",
+            str(db),
+            "--out",
+            str(out),
+        ]
+    )
+    assert code == 1 and "truncated" in capsys.readouterr().err
+    code = main(
+        ["perceive", str(tmp_path / "f.npz"), "--models", str(tmp_path / "none"), "--out", str(out)]
+    )
+    assert code == 1 and "no model database" in capsys.readouterr().err
+
+
+def test_cli_models_add(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    frame = render([on_table_sphere(0.45, 0.0, 0.07, (250, 140, 20))], table=None)
+    write_pcd(tmp_path / "orange.pcd", frame.points(), frame.rgb)
+    db = tmp_path / "db"
+    assert main(["models", "add", "orange", str(tmp_path / "orange.pcd"), "--models", str(db)]) == 0
+    (m,) = load_models(db)
+    assert m.label == "orange" and m.colors == ("orange",) and abs(m.size - 0.07) < 0.01
+    assert main(["models", "add", "x", str(tmp_path / "none.pcd"), "--models", str(db)]) == 1
+    assert "no such file" in capsys.readouterr().err
