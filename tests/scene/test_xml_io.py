@@ -44,7 +44,9 @@ def test_unknown_attributes_and_children_are_kept_or_ignored() -> None:
 
 
 def test_chinese_values_are_kept() -> None:
-    m = parse_map(GOOD.replace('name="apple"', 'name="苹果"').replace('color="red"', 'color="红色"'))
+    m = parse_map(
+        GOOD.replace('name="apple"', 'name="苹果"').replace('color="red"', 'color="红色"')
+    )
     assert m.by_id(1).name == "苹果" and m.by_id(1).color == "红色"
 
 
@@ -61,7 +63,7 @@ def test_chinese_values_are_kept() -> None:
     ],
 )
 def test_bad_files_name_the_problem(change: tuple[str, str], message: str) -> None:
-    with pytest.raises(SceneError, match="<object>|root|XML") as info:
+    with pytest.raises(SceneError, match=r"<object>|root|XML") as info:
         parse_map(GOOD.replace(*change, 1), source="m.xml")
     assert message in str(info.value)
     assert str(info.value).startswith("m.xml")

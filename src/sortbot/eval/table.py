@@ -64,7 +64,7 @@ def plot_table(results: dict[str, list[Result]], path: Path, title: str = "") ->
         r = rates(results[m])
         xs = [ds - 0.4 + width * (k + 0.5) for ds in (1, 2, 3, 4)]
         ys = [r.get(str(ds), 0.0) * 100 for ds in (1, 2, 3, 4)]
-        bars = ax.bar(xs, ys, width * 0.95, label=m)
+        ax.bar(xs, ys, width * 0.95, label=m)
         for x, y in zip(xs, ys, strict=True):
             ax.text(x, y + 1, f"{y:.0f}", ha="center", fontsize=7)
         if m in PAPER:

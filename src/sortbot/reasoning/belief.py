@@ -9,7 +9,7 @@ knows the container it lies in, if any.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Literal
 
@@ -167,7 +167,7 @@ def select_by_location(
             return ()
         ordered = sorted(candidates, key=lambda t: -t.xyz[1])
         return tuple(ordered[extra // 2 : extra // 2 + count])
-    keys = {
+    keys: dict[str, Callable[[Thing], float]] = {
         "left": lambda t: -t.xyz[1],
         "right": lambda t: t.xyz[1],
         "front": lambda t: t.xyz[0],

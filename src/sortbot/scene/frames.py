@@ -17,7 +17,7 @@ def robot_from_kinect(theta: float, d: float, l: float, h: float) -> npt.NDArray
     offsets from the robot origin to the Kinect origin along the robot's x, y and z axes.
 
     >>> T = robot_from_kinect(0.0, 1.0, 0.0, 0.5)
-    >>> [round(v, 6) + 0.0 for v in T @ [0.0, 0.0, 1.0, 1.0]]  # 1 m straight ahead of a level Kinect
+    >>> (T @ [0.0, 0.0, 1.0, 1.0]).round(6).tolist()  # 1 m along a level Kinect's axis
     [0.0, 0.0, 0.5, 1.0]
     """
     for name, value in (("theta", theta), ("d", d), ("l", l), ("h", h)):

@@ -10,14 +10,15 @@ from __future__ import annotations
 
 from sortbot.language.base import Parse
 from sortbot.reasoning.baselines.common import OneShot
+from sortbot.reasoning.desire import Topic
 from sortbot.reasoning.retrieval import SIMILARITY_THRESHOLD
 
 
 class CbrBdi(OneShot):
     name = "cbr-bdi"
 
-    def topic(self, parse: Parse) -> str | None:
-        best: tuple[float, str] | None = None
+    def topic(self, parse: Parse) -> Topic | None:
+        best: tuple[float, Topic] | None = None
         for case, sentence in self.cases.index.analysed:
             score = self.language.sentence_similarity(parse.sentence, sentence)  # eqs. 3-4
             if best is None or score > best[0]:

@@ -9,7 +9,7 @@ from sortbot.dialogue.wording import wording_for
 from sortbot.language.base import Language, Parse, Vocabulary
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, build_belief
-from sortbot.reasoning.desire import Desire, replenish
+from sortbot.reasoning.desire import Desire, Topic, replenish
 from sortbot.reasoning.intention import Intention, reuse_solution
 from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
 from sortbot.reasoning.learning import CaseBase
@@ -64,7 +64,7 @@ class OneShot:
         )
         return self._act(outcome)
 
-    def topic(self, parse: Parse) -> str | None:  # pragma: no cover - overridden
+    def topic(self, parse: Parse) -> Topic | None:  # pragma: no cover - overridden
         raise NotImplementedError
 
     def _act(self, outcome: Outcome) -> Reply:

@@ -16,9 +16,11 @@ from functools import cached_property
 from sortbot.language.base import Parse
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.baselines.common import OneShot
+from sortbot.reasoning.desire import Topic
 
-_EN_NUMBERS = "a an one two three four five six seven eight nine ten both all every".split()
-_ZH_NUMBERS = list("一二两三四五六七八九十") + ["俩", "所有", "全部"]
+_EN_NUMBERS = ["a", "an", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
+               "ten", "both", "all", "every"]  # fmt: skip
+_ZH_NUMBERS = [*"一二两三四五六七八九十", "俩", "所有", "全部"]
 _PUNCT = re.compile(r"[\s,.!?;:，。！？；：、'\"“”]+")
 
 
@@ -28,8 +30,8 @@ def _alternation(words: Iterable[str]) -> str:
 
 
 def rule_patterns(
-    problems: Iterable[tuple[str, str]], lexicon: Lexicon, lang: str
-) -> list[tuple[re.Pattern[str], str]]:
+    problems: Iterable[tuple[str, Topic]], lexicon: Lexicon, lang: str
+) -> list[tuple[re.Pattern[str], Topic]]:
     """One exact pattern per basic sentence, closed-class words generalised."""
     classes: dict[str, list[str]] = {}
     for kind in ("colors", "sizes", "locations", "names"):
@@ -92,11 +94,11 @@ class RuleBased(OneShot):
     name = "rule-based"
 
     @cached_property
-    def rules(self) -> list[tuple[re.Pattern[str], str]]:
+    def rules(self) -> list[tuple[re.Pattern[str], Topic]]:
         basic = [(c.problem, c.topic) for c in self.cases.index.cases if not c.learned]
         return rule_patterns(basic, self.lexicon, self.language.code)
 
-    def topic(self, parse: Parse) -> str | None:
+    def topic(self, parse: Parse) -> Topic | None:
         text = normalise(parse.sentence.text, self.language.code)
         for pattern, topic in self.rules:
             if pattern.match(text):  # IF the phrase is exactly a rule's THEN ...
