@@ -24,7 +24,15 @@ from sortbot.language.base import Sentence, Token
 WordSim = Callable[[Token, Token], float]
 
 #: Weight of a word in eq. 3 by POS; unlisted tags weigh 1.
-POS_WEIGHT = {"DET": 0.3, "ADP": 0.3, "PRON": 0.3, "CONJ": 0.2, "PART": 0.2, "PUNCT": 0.0, "INTJ": 0.1}
+POS_WEIGHT = {
+    "DET": 0.3,
+    "ADP": 0.3,
+    "PRON": 0.3,
+    "CONJ": 0.2,
+    "PART": 0.2,
+    "PUNCT": 0.0,
+    "INTJ": 0.1,
+}
 
 
 def word_weight(token: Token) -> float:
@@ -38,9 +46,7 @@ def position_weight(pos1: int, pos2: int, length: int) -> float:
     return max(0.0, 1.0 - abs(pos1 - pos2) / length)
 
 
-def _directed(
-    s1: Sentence, s2: Sentence, word_sim: WordSim, length: int, norm: float
-) -> float:
+def _directed(s1: Sentence, s2: Sentence, word_sim: WordSim, length: int, norm: float) -> float:
     total = 0.0
     p1, p2 = s1.positions, s2.positions
     for i, w1 in enumerate(s1.tokens):

@@ -53,7 +53,9 @@ def parse_map(text: str | bytes, source: str = "<map>") -> SemanticMap:
     for index, elem in enumerate(root.findall("object"), start=1):
         obj = _parse_object(elem, index, source)
         if obj.id in seen:
-            raise SceneError(f"{source}: <object> #{index}: attribute 'id' = {obj.id} is not unique")
+            raise SceneError(
+                f"{source}: <object> #{index}: attribute 'id' = {obj.id} is not unique"
+            )
         seen.add(obj.id)
         objects.append(obj)
     return SemanticMap(objects=tuple(objects), frame=frame)

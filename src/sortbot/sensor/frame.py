@@ -31,7 +31,7 @@ class Mount:
 
     theta: float
     d: float
-    l: float  # noqa: E741 - the paper's name
+    l: float
     h: float
 
     def robot_from_camera(self) -> npt.NDArray[np.float64]:
