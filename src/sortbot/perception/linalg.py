@@ -90,7 +90,7 @@ def eigh3(a: npt.ArrayLike) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.flo
     """Eigenvalues (ascending) and eigenvectors (columns) of one symmetric 3x3 (for tests).
 
     >>> w, v = eigh3([[2.0, 0, 0], [0, 3.0, 0], [0, 0, 1.0]])
-    >>> [round(x, 9) for x in w], [round(abs(x), 9) for x in v[:, 0]]
+    >>> [round(float(x), 9) for x in w], [round(abs(float(x)), 9) for x in v[:, 0]]
     ([1.0, 2.0, 3.0], [0.0, 0.0, 1.0])
     """
     m = np.asarray(a, dtype=np.float64)
