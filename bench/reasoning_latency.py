@@ -24,7 +24,7 @@ from tqdm import tqdm
 from sortbot import data_dir
 from sortbot.dialogue.session import Session
 from sortbot.language.registry import load_language
-from sortbot.reasoning.cases import Case, Step
+from sortbot.reasoning.cases import PICK_AND_PLACE, Case
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene import read_map
 
@@ -86,16 +86,7 @@ CANON_DEST = ["basket", "box", "bin", "tray", "bowl"]
 def grown_cases(lang: str, n: int, seed: int = 7) -> list[Case]:
     """``n`` distinct synthetic sorting cases, as many learned cases would look."""
     rng = random.Random(seed)
-    template = (
-        Step("move", "object", 0.1),
-        Step("open", "object", 0.1),
-        Step("move", "object", 0.0),
-        Step("close", "object", 0.0),
-        Step("move", "object", 0.1),
-        Step("move", "destination", 0.1),
-        Step("open", "destination", 0.1),
-        Step("home", "home", 0.0),
-    )
+    template = PICK_AND_PLACE
     out: list[Case] = []
     seen: set[str] = set()
     while len(out) < n:

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import json
 import string
 from collections.abc import Mapping
 from pathlib import Path
 
 from sortbot import data_dir
+from sortbot.datafile import read_json_object
 from sortbot.dialogue.errors import DialogueError
 
 
@@ -21,13 +21,8 @@ class Phrasebook:
     @classmethod
     def load(cls, lang: str, path: Path | None = None) -> Phrasebook:
         p = path or data_dir() / "phrases" / f"{lang}.json"
-        try:
-            raw = json.loads(p.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise DialogueError(f"{p}: no phrasebook for language {lang!r}") from None
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-            raise DialogueError(f"{p}: cannot read phrasebook ({err})") from None
-        if not isinstance(raw, dict) or not all(isinstance(v, str) for v in raw.values()):
+        raw = read_json_object(p, f"phrasebook for language {lang!r}", DialogueError)
+        if not all(isinstance(v, str) for v in raw.values()):
             raise DialogueError(f"{p}: a phrasebook maps keys to template strings")
         for key, template in raw.items():
             try:

@@ -7,7 +7,7 @@ from collections import Counter
 from collections.abc import Sequence
 
 from sortbot.dialogue.phrases import Phrasebook
-from sortbot.dialogue.wording import Phrase, Wording
+from sortbot.dialogue.wording import Phrase, Wording, wording_for
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import Change, ObjectSpec
@@ -20,6 +20,11 @@ class Renderer:
         self.book = book
         self.w = wording
         self.lexicon = lexicon
+
+    @classmethod
+    def load(cls, lang: str, lexicon: Lexicon, book: Phrasebook | None = None) -> Renderer:
+        """The renderer of a language, with its phrasebook from ``data/phrases``."""
+        return cls(lang, book or Phrasebook.load(lang), wording_for(lang, lexicon), lexicon)
 
     # -- noun phrases -------------------------------------------------------------------------
     def spec_phrase(self, spec: ObjectSpec, count: int | str | None, definite: bool = False) -> str:

@@ -8,17 +8,6 @@ from typing import Any, Literal
 from sortbot.reasoning.intention import Intention
 
 Act = Literal["ask", "mismatch", "confirm", "execute", "inform", "fail", "greet"]
-SLOT_NAMES = (
-    "location",
-    "interrogative",
-    "Obj_qty",
-    "Obj_name",
-    "Obj_location",
-    "Obj_color",
-    "Obj_size",
-    "Des_name",
-    "Des_location",
-)
 
 
 @dataclass(frozen=True)

@@ -12,12 +12,11 @@ from pathlib import Path
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.reply import Explanation, Reply
-from sortbot.dialogue.wording import wording_for
-from sortbot.language.base import Language, Parse, Vocabulary
+from sortbot.language.base import Language, Parse
 from sortbot.language.lexicon import Lexicon
-from sortbot.reasoning.belief import Belief, build_belief
-from sortbot.reasoning.cases import Step
-from sortbot.reasoning.desire import Change, Desire, ObjectSpec, replenish, spec_from
+from sortbot.reasoning.belief import Belief, build_belief, vocabulary
+from sortbot.reasoning.cases import PICK_AND_PLACE
+from sortbot.reasoning.desire import Change, Desire, ObjectSpec, replenish
 from sortbot.reasoning.intention import Intention, reuse_solution
 from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
 from sortbot.reasoning.learning import LEARN_THRESHOLD, CaseBase
@@ -26,16 +25,6 @@ from sortbot.scene.model import SemanticMap
 
 #: Longest utterance the session reads (longer input is cut, not refused).
 MAX_UTTERANCE = 2000
-_DEFAULT_SORT = (
-    Step("move", "object", 0.1),
-    Step("open", "object", 0.1),
-    Step("move", "object", 0.0),
-    Step("close", "object", 0.0),
-    Step("move", "object", 0.1),
-    Step("move", "destination", 0.1),
-    Step("open", "destination", 0.1),
-    Step("home", "home", 0.0),
-)
 
 
 @dataclass(frozen=True)
@@ -63,11 +52,8 @@ class Session:
         self.lexicon = lexicon or Lexicon.load()
         self.cases = cases or CaseBase.load(language)
         self.learn = learn
-        book = phrasebook or Phrasebook.load(language.code)
-        self.render = Renderer(
-            language.code, book, wording_for(language.code, self.lexicon), self.lexicon
-        )
-        self.book = book
+        self.render = Renderer.load(language.code, self.lexicon, phrasebook)
+        self.book = self.render.book
         self._pending: _Pending | None = None  # the sorting (or asking) desire being discussed
         self._asked: tuple[str, ...] = ()
         self._confirming: tuple[Intention, Outcome] | None = None
@@ -77,17 +63,9 @@ class Session:
     def update_scene(self, scene: SemanticMap) -> None:
         """Take a new semantic map (e.g. after the robot moved things)."""
         self.scene = scene
-        containers = self.cases.container_names | self._lexicon_containers()
-        self.belief: Belief = build_belief(scene, self.lexicon, containers)
-        self.vocab = Vocabulary(
-            names=self.belief.names,
-            containers=frozenset(t.name for t in self.belief.containers),
-            colors=self.belief.colors,
-        )
-
-    def _lexicon_containers(self) -> frozenset[str]:
-        concept = self.lexicon.concept("categories", "container")
-        return concept.members if concept else frozenset()
+        destinations = self.cases.destination_names(self.lexicon)
+        self.belief: Belief = build_belief(scene, self.lexicon, destinations)
+        self.vocab = vocabulary(self.belief)
 
     # -- turns ----------------------------------------------------------------------------------
     def greet(self) -> Reply:
@@ -291,9 +269,9 @@ class Session:
     def _intention(self, outcome: Outcome) -> Intention:
         assert outcome.destination is not None
         case = self.cases.index.reuse(outcome.desire.slot_values(), "sort")
-        steps = case.solution if case is not None else _DEFAULT_SORT
+        steps = case.solution if case is not None else PICK_AND_PLACE
         template = tuple((s.op, s.at, s.dz) for s in steps if s.op != "answer") or tuple(
-            (s.op, s.at, s.dz) for s in _DEFAULT_SORT
+            (s.op, s.at, s.dz) for s in PICK_AND_PLACE
         )
         return reuse_solution(
             template,
@@ -312,7 +290,7 @@ class Session:
             return
         topic = desire.topic or "sort"
         template = self.cases.index.reuse(desire.slot_values(), topic)
-        solution = template.solution if template is not None else _DEFAULT_SORT
+        solution = template.solution if template is not None else PICK_AND_PLACE
         self.cases.retain(topic, desire.text, desire.slot_values(), solution, final)
 
 
@@ -345,7 +323,7 @@ def _answer_place(desire: Desire, parse: Parse) -> Desire:
         if mention is None or mention.empty:
             continue
         old = desire.location or ObjectSpec()
-        new = spec_from(mention)
+        new = mention
         merged = ObjectSpec(
             name=new.name or old.name,
             names=new.names or old.names,

@@ -19,8 +19,8 @@ from sortbot.scene.xml_io import read_map
 #: name -> "module:factory"; each factory is ``(scene, language, cases, lexicon) -> Mechanism``.
 MECHANISMS = {
     "proposed": "sortbot.dialogue.session:Session",
-    "cbr-bdi": "sortbot.reasoning.baselines.cbr_bdi:CbrBdi",
-    "rule-based": "sortbot.reasoning.baselines.rule_based:RuleBased",
+    "cbr-bdi": "sortbot.dialogue.baselines.cbr_bdi:CbrBdi",
+    "rule-based": "sortbot.dialogue.baselines.rule_based:RuleBased",
 }
 Factory = Callable[..., Mechanism]
 

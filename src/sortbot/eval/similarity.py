@@ -8,8 +8,7 @@ from dataclasses import dataclass
 
 from sortbot.eval.episodes import Episode
 from sortbot.eval.runner import Resources
-from sortbot.language.base import Vocabulary
-from sortbot.reasoning.belief import build_belief
+from sortbot.reasoning.belief import build_belief, vocabulary
 from sortbot.reasoning.desire import Desire, replenish
 from sortbot.reasoning.retrieval import topics_for
 
@@ -35,10 +34,10 @@ def similarity_test(
             continue
         lang = res.language(ep.lang)
         cases = res.case_base(ep.lang)
-        belief = build_belief(res.scene(ep.scene), res.lexicon, cases.container_names)
-        vocab = Vocabulary(
-            belief.names, frozenset(t.name for t in belief.containers), belief.colors
+        belief = build_belief(
+            res.scene(ep.scene), res.lexicon, cases.destination_names(res.lexicon)
         )
+        vocab = vocabulary(belief)
         parse = lang.parse(ep.say, vocab)
         topics = topics_for(parse)
         topic = topics[0] if len(topics) == 1 else None

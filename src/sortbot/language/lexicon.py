@@ -6,13 +6,13 @@ and categories. It is data, not code: a new fruit or colour is a line in the fil
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from sortbot import data_dir
+from sortbot.datafile import read_json_object
 from sortbot.language.errors import LanguageError
 
 KINDS = ("colors", "sizes", "locations", "names")
@@ -53,15 +53,7 @@ class Lexicon:
     @classmethod
     def load(cls, path: Path | None = None) -> Lexicon:
         p = path or data_dir() / "lexicon" / "concepts.json"
-        try:
-            raw = json.loads(p.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise LanguageError(f"{p}: lexicon file is missing") from None
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-            raise LanguageError(f"{p}: cannot read lexicon ({err})") from None
-        if not isinstance(raw, Mapping):
-            raise LanguageError(f"{p}: lexicon must be a JSON object")
-        return cls(raw, source=str(p))
+        return cls(read_json_object(p, "lexicon", LanguageError), source=str(p))
 
     def lookup(self, word: str, lang: str, kind: str | None = None) -> tuple[Concept, ...]:
         """Concepts a word can mean in ``lang`` (optionally of one kind)."""

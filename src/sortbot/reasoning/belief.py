@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Literal
 
-from sortbot.language.base import Location
+from sortbot.language.base import Location, Vocabulary
 from sortbot.language.lexicon import Lexicon
 from sortbot.scene.model import SemanticMap
 
@@ -73,6 +73,15 @@ class Belief:
 
     def inside(self, container_id: int) -> tuple[Thing, ...]:
         return tuple(t for t in self.items if t.inside == container_id)
+
+
+def vocabulary(belief: Belief) -> Vocabulary:
+    """The words the belief gives meaning to, for the language layer's slot extraction."""
+    return Vocabulary(
+        names=belief.names,
+        containers=frozenset(t.name for t in belief.containers),
+        colors=belief.colors,
+    )
 
 
 def size_classes(sizes: dict[int, float]) -> dict[int, SizeClass | None]:

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from sortbot import data_dir
+from sortbot.datafile import read_json_object
 from sortbot.reasoning.errors import CaseBaseError
 from sortbot.scene.xml_io import write_text_atomic
 
@@ -50,6 +51,20 @@ class Step:
         if self.op == "answer":
             return {"op": "answer", "kind": self.kind}
         return {"op": self.op, "at": self.at, "dz": self.dz}
+
+
+#: The paper's Section IV-A-1 sequence for one object: above it by 100 mm, open, down, close,
+#: up, above the destination, open, home.
+PICK_AND_PLACE = (
+    Step("move", "object", 0.1),
+    Step("open", "object", 0.1),
+    Step("move", "object", 0.0),
+    Step("close", "object", 0.0),
+    Step("move", "object", 0.1),
+    Step("move", "destination", 0.1),
+    Step("open", "destination", 0.1),
+    Step("home", "home", 0.0),
+)
 
 
 @dataclass(frozen=True)
@@ -165,14 +180,7 @@ def parse_case_file(raw: Any, source: str, learned: bool = False) -> CaseFile:
 
 
 def read_case_file(path: Path, learned: bool = False) -> CaseFile:
-    try:
-        raw = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CaseBaseError(f"{path}: case file not found") from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise CaseBaseError(f"{path}: cannot read case file ({err})") from None
-    except json.JSONDecodeError as err:
-        raise CaseBaseError(f"{path}: malformed JSON at line {err.lineno}: {err.msg}") from None
+    raw = read_json_object(path, "case file", CaseBaseError)
     return parse_case_file(raw, str(path), learned)
 
 

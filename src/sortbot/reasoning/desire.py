@@ -11,26 +11,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Literal
 
-from sortbot.language.base import Interrogative, Location, Mention, Parse, Quantity
+from sortbot.language.base import Interrogative, Mention, Parse, Quantity
 
 Topic = Literal["ask", "sort"]
 
 
-@dataclass(frozen=True)
-class ObjectSpec:
-    """The expected object (eq. 14's expobj): a name or category, colour, size, location."""
-
-    name: str | None = None
-    names: frozenset[str] = frozenset()
-    word: str | None = None
-    color: str | None = None
-    size: Literal["big", "small"] | None = None
-    location: Location | None = None
-    unknown_name: str | None = None
-
-    @property
-    def empty(self) -> bool:
-        return not (self.name or self.color or self.size or self.location or self.unknown_name)
+#: The expected object (eq. 14's expobj): what a mention said, kept as the desire's value.
+ObjectSpec = Mention
 
 
 @dataclass(frozen=True)
@@ -76,18 +63,6 @@ class Desire:
             if value:
                 out[slot] = value
         return out
-
-
-def spec_from(mention: Mention) -> ObjectSpec:
-    return ObjectSpec(
-        name=mention.name,
-        names=mention.names,
-        word=mention.word,
-        color=mention.color,
-        size=mention.size,
-        location=mention.location,
-        unknown_name=mention.unknown_name,
-    )
 
 
 _SPEC_SLOTS = (("name", "name"), ("color", "color"), ("size", "size"), ("location", "location"))
@@ -142,8 +117,8 @@ def replenish(
     # Answering about the object, a phrase without a container noun is not a destination.
     if asked_obj and not asked_dest and dest_mention.name not in containers:
         dest_mention = Mention()
-    obj = merge_spec(desire.obj, spec_from(obj_mention), "Obj", changes)
-    dest = merge_spec(desire.dest, spec_from(dest_mention), "Des", changes)
+    obj = merge_spec(desire.obj, obj_mention, "Obj", changes)
+    dest = merge_spec(desire.dest, dest_mention, "Des", changes)
     qty = desire.qty
     if parse.qty is not None:
         if qty is not None and qty != parse.qty:
@@ -152,7 +127,7 @@ def replenish(
     interrogative = parse.interrogative or desire.interrogative
     location = desire.location
     if parse.ask_location is not None:
-        location = spec_from(parse.ask_location)
+        location = parse.ask_location
     new = replace(
         desire,
         qty=qty,

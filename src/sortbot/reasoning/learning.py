@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from sortbot.language.base import Language
+from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.cases import (
     Case,
     CaseFile,
@@ -82,6 +83,11 @@ class CaseBase:
             for c in self.index.cases
             if c.initial_state.get("location", "platform") != "platform"
         )
+
+    def destination_names(self, lexicon: Lexicon) -> frozenset[str]:
+        """Names that can be a destination: the case base's, plus the lexicon's containers."""
+        concept = lexicon.concept("categories", "container")
+        return self.container_names | (concept.members if concept else frozenset())
 
     def retain(
         self,

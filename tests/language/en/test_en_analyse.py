@@ -44,11 +44,11 @@ def test_tokenize_caps_length() -> None:
 
 
 def test_missing_word_list(tmp_path: Any) -> None:
-    with pytest.raises(LanguageError, match="missing"):
+    with pytest.raises(LanguageError, match="not found"):
         load_words(tmp_path / "nope.json")
     bad = tmp_path / "bad.json"
     bad.write_text("{", encoding="utf-8")
-    with pytest.raises(LanguageError, match="cannot read"):
+    with pytest.raises(LanguageError, match="malformed JSON at line 1"):
         load_words(bad)
     bad.write_text("{}", encoding="utf-8")
     with pytest.raises(LanguageError, match="malformed"):

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Generic, TypeVar
 
 from sortbot import data_dir
+from sortbot.datafile import read_json_object
 from sortbot.language.en.tokens import norms, tokenize
 from sortbot.language.errors import LanguageError
 
@@ -118,14 +118,7 @@ class EnglishWords:
 def load_words(path: Path | None = None) -> EnglishWords:
     """Read ``en.json``; its phrases are split with the same tokenizer as user input."""
     p = path or data_dir() / "lexicon" / "en.json"
-    try:
-        raw = json.loads(p.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise LanguageError(f"{p}: English word list is missing") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise LanguageError(f"{p}: cannot read English word list ({err})") from None
-    if not isinstance(raw, Mapping):
-        raise LanguageError(f"{p}: must be a JSON object")
+    raw = read_json_object(p, "English word list", LanguageError)
     try:
         contractions = {
             k.lower(): tuple(v) for k, v in raw["contractions"].items() if not k.startswith("_")

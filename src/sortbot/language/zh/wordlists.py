@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from functools import cache
 from pathlib import Path
 from typing import Any
 
+from sortbot.datafile import read_json_object
 from sortbot.language.base import Interrogative
 from sortbot.language.errors import LanguageError
 
@@ -117,12 +117,5 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
 @cache
 def load_wordlists(path: Path) -> WordLists:
     """Load ``zh.json`` (once per process: the result is immutable)."""
-    try:
-        raw = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise LanguageError(f"{path}: Chinese word lists are missing") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise LanguageError(f"{path}: cannot read Chinese word lists ({err})") from None
-    if not isinstance(raw, Mapping):
-        raise LanguageError(f"{path}: must be a JSON object")
+    raw = read_json_object(path, "Chinese word list", LanguageError)
     return parse_wordlists(raw, source=str(path))

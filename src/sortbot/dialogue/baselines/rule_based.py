@@ -13,9 +13,9 @@ import re
 from collections.abc import Iterable
 from functools import cached_property
 
+from sortbot.dialogue.baselines.common import OneShot
 from sortbot.language.base import Parse
 from sortbot.language.lexicon import Lexicon
-from sortbot.reasoning.baselines.common import OneShot
 from sortbot.reasoning.desire import Topic
 
 _EN_NUMBERS = ["a", "an", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",

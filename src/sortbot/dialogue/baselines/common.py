@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.reply import Explanation, Reply
-from sortbot.dialogue.wording import wording_for
-from sortbot.language.base import Language, Parse, Vocabulary
+from sortbot.language.base import Language, Parse
 from sortbot.language.lexicon import Lexicon
-from sortbot.reasoning.belief import Belief, build_belief
+from sortbot.reasoning.belief import Belief, build_belief, vocabulary
 from sortbot.reasoning.desire import Desire, Topic, replenish
 from sortbot.reasoning.intention import Intention, reuse_solution
 from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
@@ -33,16 +31,11 @@ class OneShot:
         self.language = language
         self.lexicon = lexicon or Lexicon.load()
         self.cases = cases or CaseBase.load(language)
-        book = Phrasebook.load(language.code)
-        self.book = book
-        self.render = Renderer(
-            language.code, book, wording_for(language.code, self.lexicon), self.lexicon
-        )
-        containers = self.cases.container_names | _lexicon_containers(self.lexicon)
-        self.belief: Belief = build_belief(scene, self.lexicon, containers)
-        self.vocab = Vocabulary(
-            self.belief.names, frozenset(t.name for t in self.belief.containers), self.belief.colors
-        )
+        self.render = Renderer.load(language.code, self.lexicon)
+        self.book = self.render.book
+        destinations = self.cases.destination_names(self.lexicon)
+        self.belief: Belief = build_belief(scene, self.lexicon, destinations)
+        self.vocab = vocabulary(self.belief)
         self._done = False
 
     def greet(self) -> Reply:
@@ -119,8 +112,3 @@ class OneShot:
             "Sorry, I cannot do that: " if self.language.code == "en" else "对不起，我做不到："
         ) + why
         return Reply(text, "fail", (), explanation=Explanation(notes=(why,)))
-
-
-def _lexicon_containers(lexicon: Lexicon) -> frozenset[str]:
-    concept = lexicon.concept("categories", "container")
-    return concept.members if concept else frozenset()

@@ -8,8 +8,8 @@ not fit the scene cannot be repaired: the mechanism fails.
 
 from __future__ import annotations
 
+from sortbot.dialogue.baselines.common import OneShot
 from sortbot.language.base import Parse
-from sortbot.reasoning.baselines.common import OneShot
 from sortbot.reasoning.desire import Topic
 from sortbot.reasoning.retrieval import SIMILARITY_THRESHOLD
 
