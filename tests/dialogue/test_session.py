@@ -160,3 +160,53 @@ def test_random_conversations_never_crash(session_en: SessionFactory, lines: lis
     for line in lines:
         reply = s.step(line)
         json.dumps(reply.to_json())
+
+
+def _orchard() -> SemanticMap:
+    return SemanticMap(
+        (
+            SceneObject(1, "peach", "pink", "sphere", 0.40, 0.05, 0.665, 0.08),
+            SceneObject(2, "plum", "purple", "sphere", 0.45, -0.05, 0.655, 0.05),
+            SceneObject(3, "can", "silver", "cylinder", 0.50, 0.00, 0.685, 0.12),
+            SceneObject(4, "mango", "yellow", "ellipsoid", 0.40, 0.40, 0.70, 0.1),
+            SceneObject(5, "bowl", "white", "bowl", 0.40, 0.40, 0.66, 0.25),
+            SceneObject(6, "tray", "brown", "box", 0.40, -0.40, 0.64, 0.3),
+        )
+    )
+
+
+def test_question_about_an_unnamed_container_asks_which(session_en: SessionFactory) -> None:
+    s = session_en(_orchard())
+    r = s.step("what's in it?")
+    assert r.act == "ask" and "location" in r.slots
+    assert "the bowl" in r.text and "the tray" in r.text
+    r = s.step("the bowl")
+    assert r.act == "inform" and r.answer == {"objects": [4]}
+
+
+def test_a_container_word_of_another_kind_is_not_mapped(session_en: SessionFactory) -> None:
+    s = session_en(_orchard())
+    r = s.step("what's in the bucket?")
+    assert r.act == "mismatch" and "bucket" in r.text
+    r = session_en().step("put the big red apple in the bin")  # one kind of container: fine
+    assert r.act == "ask" and r.slots == ("Des_location",)
+
+
+def test_colours_the_map_uses(session_en: SessionFactory, session_zh: SessionFactory) -> None:
+    r = session_en(_orchard()).step("where is the silver can?")
+    assert r.act == "inform" and r.answer == {"objects": [3]}
+    r = session_zh(_orchard()).step("银色的罐子在哪里？")
+    assert r.act == "inform" and r.answer == {"objects": [3]}
+
+
+def test_fewer_then_a_restricted_answer(
+    session_en: SessionFactory, session_zh: SessionFactory
+) -> None:
+    s = session_en()
+    assert s.step("move two big red apples to the right basket").act == "mismatch"
+    r = s.step("just the big one then")
+    assert r.act == "confirm" and r.intention is not None and r.intention.objects == (1,)
+    z = session_zh()
+    assert z.step("我要四个小红苹果").act == "mismatch"
+    r = z.step("那就全部")
+    assert r.act == "ask" and r.slots[0].startswith("Des_")

@@ -136,6 +136,15 @@ class Renderer:
             return say("ask_qty", objects=self.spec_phrase(d.obj, None))
         if o.key in ("ask_destination", "ask_object", "ask_question", "ask_subject", "ask_task"):
             return say(o.key, them=them)
+        if o.key in ("ask_container", "mm_place_none"):
+            place = d.location or ObjectSpec()
+            word = place.unknown_name or place.word or place.name or ""
+            return say(
+                o.key,
+                word=word,
+                be=self.be(len(o.fitting)),
+                options=self.container_options(o.fitting, belief),
+            )
         if o.key in ("ask_des_location", "ask_des_name"):
             place = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
             named = tuple(c for c in belief.containers if place.name and c.name == place.name)

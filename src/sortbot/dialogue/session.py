@@ -12,7 +12,7 @@ from pathlib import Path
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.reply import Explanation, Reply
-from sortbot.language.base import Language, Parse
+from sortbot.language.base import Language, Mention, Parse
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, build_belief, vocabulary
 from sortbot.reasoning.cases import PICK_AND_PLACE
@@ -78,13 +78,39 @@ class Session:
         ).strip()
         if not text:
             return self._repeat_or_greet()
-        parse = self.language.parse(text, self.vocab)
+        parse = self._strict_containers(self.language.parse(text, self.vocab))
         if self._confirming is not None:
             return self._on_confirmation(parse)
         return self._on_utterance(parse)
 
     def _repeat_or_greet(self) -> Reply:
         return Reply(self.book.say("ask_task"), "ask", ("interrogative", "Obj_name"))
+
+    def _strict_containers(self, parse: Parse) -> Parse:
+        """A container word the lexicon knows as another kind names that kind, not the nearest.
+
+        The language layer maps an absent container word to the most similar one in the scene
+        ("bin" -> the basket). That is right while the scene has one kind of container; with
+        several kinds, "the bucket" on a table with a bowl and a box is no bowl.
+        """
+        kinds = {t.name for t in self.belief.containers}
+        if len(kinds) <= 1:
+            return parse
+        dest = self._strict(parse.dest)
+        place = self._strict(parse.ask_location) if parse.ask_location is not None else None
+        if dest is parse.dest and place is parse.ask_location:
+            return parse
+        return replace(parse, dest=dest, ask_location=place)
+
+    def _strict(self, m: Mention) -> Mention:
+        if not m.name or not m.word or m.name not in self.vocab.containers:
+            return m
+        lemma = self.language.analyse(m.word)
+        words = {m.word.lower(), *(t.lemma for t in lemma.tokens)}
+        meant = {c.key for w in words for c in self.lexicon.lookup(w, self.language.code, "names")}
+        if not meant or m.name in meant:
+            return m
+        return replace(m, name=None, names=frozenset(), unknown_name=m.word)
 
     # -- topic selection and retrieval (Section IV-A-2) -----------------------------------------
     def _retrieve(

@@ -150,10 +150,30 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
     container: Thing | None = None
     pool = belief.on_platform()
     place = desire.location
+    if place is not None and place.empty and place.word:
+        # "what's in it?": some container, not yet named
+        if len(belief.containers) == 1:
+            place = replace(
+                place, name=belief.containers[0].name, names=frozenset({belief.containers[0].name})
+            )
+        elif belief.containers:
+            return Outcome(
+                "ask",
+                "ask_container",
+                ("location", "Des_location"),
+                desire,
+                fitting=belief.containers,
+            )
     if place is not None and not place.empty and place.name != "platform":
         dm = match_destination(belief, place)
         if place.unknown_name or not dm.fitting:
-            return Outcome("mismatch", "mm_dest_none", ("location",), desire)
+            return Outcome(
+                "mismatch",
+                "mm_place_none",
+                ("location", "Des_location"),
+                desire,
+                fitting=belief.containers,
+            )
         if dm.selected is None:
             slots = ("Des_location",) if not dm.location_failed else ("location",)
             key = "ask_des_location" if not dm.location_failed else "mm_dest_location"

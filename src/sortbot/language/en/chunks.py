@@ -111,6 +111,10 @@ def chunk(
             b.update(early.end - 1, qty=_quantity(early.value))  # "just the one", "only one"
             i = early.end
             continue
+        if w.qualifier and norms[i] in ("just", "only") and _restricts_to_one(ws, norms, i + 1):
+            b.update(i, qty=1)  # "just the big one": the restriction is a quantity of one
+            i += 1
+            continue
         if w.qualifier or i in skip:
             i += 1
             continue
@@ -304,6 +308,15 @@ def _preposition(
     if norms[i] == "of":
         return (i + 1, "of", frozenset({"of"}))
     return (i + 1, norms[i], frozenset({"other"}))
+
+
+def _restricts_to_one(ws: tuple[Word, ...], norms: tuple[str, ...], j: int) -> bool:
+    """``the/that [adjectives] one`` follows (after "just" or "only")."""
+    if j < len(ws) and norms[j] in ("the", "that", "this"):
+        j += 1
+    while j < len(ws) and ws[j].pos == "ADJ":
+        j += 1
+    return j < len(ws) and norms[j] == "one"
 
 
 def _plural(w: Word) -> bool:

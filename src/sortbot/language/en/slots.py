@@ -15,6 +15,7 @@ Dialogue acts and topic cues come from :mod:`sortbot.language.en.cues`, noun phr
 from __future__ import annotations
 
 from dataclasses import replace
+from itertools import pairwise
 from typing import Literal
 
 from sortbot.language.base import Mention, Parse, Quantity, Sentence, Vocabulary
@@ -157,6 +158,10 @@ def assign(
         dest_m = obj_m
     qty = _qty(obj_chunk, obj_res, both or asking)
     ask_m = _mention(place[0], place[1], said.get(id(place[0]))) if place else None
+    if asking and ask_m is None:
+        pointer = _container_pointer(ws)
+        if pointer:
+            ask_m = Mention(word=pointer)  # "what's in there?": a container not yet named
     sort_cue = cues.sort_cue or (
         not asking
         and dest is not None
@@ -334,6 +339,18 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
         location=c.location,  # type: ignore[arg-type]
         unknown_name=unknown,
     )
+
+
+_INSIDE = ("in", "inside", "into")
+_POINTERS = ("it", "there", "them", "that", "this", "here")
+
+
+def _container_pointer(ws: tuple[Word, ...]) -> str | None:
+    """The pronoun of "in it" / "in there": a question about some container's contents."""
+    for a, b in pairwise(ws):
+        if a.norm in _INSIDE and b.norm in _POINTERS:
+            return f"{a.norm} {b.norm}"
+    return None
 
 
 def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity | None:

@@ -75,6 +75,12 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
             base = wn.morphy(norm, p)
             if base:
                 lemmas[p] = base
+        if lemmas.get("n") == norm:
+            # WordNet lists a few plurals as nouns of their own ("eggs", "glasses"); for objects
+            # on a table the plural of the base noun is the reading people mean.
+            singular = _singular(norm, wn)
+            if singular:
+                lemmas["n"] = singular
     kinds = {c.kind for c in lexicon.lookup(norm, "en")}
     if norm in words.location_extra:
         kinds.add("locations")
@@ -84,6 +90,17 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
     if noun and noun != norm:
         kinds |= {c.kind for c in lexicon.lookup(noun, "en") if c.kind in ("names", "categories")}
     return Info(frozenset(closed), lemmas, frozenset(kinds), number)
+
+
+def _singular(norm: str, wn: WordNet) -> str | None:
+    candidates = []
+    if norm.endswith("ies"):
+        candidates.append(norm[:-3] + "y")
+    if norm.endswith("es"):
+        candidates.append(norm[:-2])
+    if norm.endswith("s") and not norm.endswith("ss"):
+        candidates.append(norm[:-1])
+    return next((c for c in candidates if len(c) > 1 and wn.morphy(c, "n") == c), None)
 
 
 def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) -> tuple[Word, ...]:

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from itertools import pairwise
 from typing import Literal
 
 from sortbot.language.base import Interrogative, Mention, Quantity, Token, Vocabulary
@@ -97,7 +98,9 @@ def fill(
         if ph.ref is not None and ph.ref.kind == "unknown" and not _on_topic(ph, sort_cue, asking):
             unknown.append(ph.ref.word)
             ph.ref = None
-        if ph.empty or (ph.bare and ph.qty is None and not sort_cue and content > 1):
+        if ph.empty or (
+            ph.bare and ph.qty is None and not ph.all_strong and not sort_cue and content > 1
+        ):
             continue  # a lone 都 in an off-topic sentence says nothing
         role = _role(ph, asking, vocab)
         if role:
@@ -108,6 +111,10 @@ def fill(
                 if lab.label is L.NUM and lab.quantity == "vague" and not lab.negated]  # fmt: skip
     obj, dest = _mention(roles["obj"], vocab), _mention(roles["dest"], vocab)
     ask = _mention(roles["ask"], vocab) if roles["ask"] else None
+    if asking and ask is None:
+        pointer = _container_pointer(tokens)
+        if pointer:
+            ask = Mention(word=pointer)  # 这里面有什么: a container not yet named
     affirm = _affirm(tokens, labels, lists)
     any_choice = any(lab.label is L.ANY for lab in labels)
     said = not obj.empty or not dest.empty or qty is not None or any_choice
@@ -125,6 +132,21 @@ def fill(
         correction=correction,
         unknown=tuple(dict.fromkeys(unknown))[:MAX_UNKNOWN],
     )
+
+
+_INSIDE = ("里面", "里头", "里边")
+_POINTERS = ("这", "那", "这个", "那个", "它")
+
+
+def _container_pointer(tokens: Sequence[Token]) -> str | None:
+    """这里面 / 那个里面 / 它里面: a question about some container's contents."""
+    for a, b in pairwise(tokens):
+        if b.text in _INSIDE and a.text in _POINTERS:
+            return a.text + b.text
+    for t in tokens:
+        if t.text in ("这里面", "那里面", "这里头", "那里头"):
+            return t.text
+    return None
 
 
 def _stative(tokens: Sequence[Token], i: int) -> bool:
