@@ -39,7 +39,8 @@ class Retrieved:
 
 
 def state_similarity(query: Mapping[str, str], case: Mapping[str, str]) -> float:
-    """Agreement of two slot states in [0, 1]: same slot and value 1, same slot 0.5.
+    """Agreement of two slot states in [0, 1]: same slot and value 1, same slot 0.5 (0 for
+    another interrogative: "how many" and "what" are different questions).
 
     >>> a, b = {"Obj_name": "apple", "Obj_qty": "2"}, {"Obj_name": "apple", "Obj_qty": "1"}
     >>> state_similarity(a, b)
@@ -52,8 +53,15 @@ def state_similarity(query: Mapping[str, str], case: Mapping[str, str]) -> float
     total = 0.0
     for key in keys:
         if key in query and key in case:
-            total += 1.0 if query[key] == case[key] else 0.5
+            if query[key] == case[key]:
+                total += 1.0
+            elif key not in _CATEGORICAL:
+                total += 0.5  # the same slot with another value: half a match
     return total / len(keys)
+
+
+#: Slots whose values are kinds of task, not descriptions: another value is no match at all.
+_CATEGORICAL = frozenset({"interrogative"})
 
 
 def _abstract(state: Mapping[str, str]) -> Mapping[str, str]:
