@@ -1,0 +1,1 @@
+"""The solution parsing node: intention → waypoints → IK → checked joint trajectories."""
