@@ -13,9 +13,11 @@ from sortbot.perception.color import ColorTable, cluster_color, hsv_cone
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.geometry import extent_on_table, fit_sphere, sphere_extent, standing_poses
 from sortbot.perception.matching import l1, nearest_descriptors, set_distance, set_stats
+from sortbot.perception.models import ObjectModel
 from sortbot.perception.plane import Plane
 from sortbot.perception.pose import Pose, icp, ransac_pose, rigid_fit
 from sortbot.perception.shot import DESCRIPTOR_LEN
+from sortbot.perception.verify import VerifyParams, color_match, plausible, size_outside
 
 TABLE = ColorTable.load()
 
@@ -131,3 +133,35 @@ def test_arun_fit_ransac_and_icp_recover_a_pose() -> None:
     np.testing.assert_allclose(composed.t, t + np.array([1.0, 0, 0]))
     with pytest.raises(PerceptionError):
         rigid_fit(p[:2], q[:2])
+
+
+def _model(colors: tuple[str, ...], rgb: tuple[tuple[int, int, int], ...]) -> ObjectModel:
+    k = np.zeros((3, 3))
+    return ObjectModel(
+        "apple",
+        "sphere",
+        0.09,
+        colors,
+        k,
+        np.zeros((3, DESCRIPTOR_LEN), np.float32),
+        np.zeros((3, 9), np.float32),
+        k,
+        size_range=(0.085, 0.095),
+        rgb=rgb,
+    )
+
+
+def test_colour_and_size_consistency_with_a_model() -> None:
+    m = _model(("red", "green"), ((200, 30, 35), (120, 190, 50)))
+    de, name = color_match(m, np.array([198, 32, 36]), "red")
+    assert name == "red" and de < 2
+    de_t, _ = color_match(m, np.array([215, 40, 30]), "red")  # a tomato's red is further
+    assert de_t > de
+    assert color_match(m, np.array([40, 80, 200]), "blue")[0] > 15
+    assert size_outside(m, 0.09) == 0.0 and size_outside(m, 0.1) == pytest.approx(5.0)
+    params = VerifyParams()
+    assert plausible(m, de, 0.096, params) and not plausible(m, de, 0.105, params)
+    assert not plausible(m, 30.0, 0.09, params)
+    unnamed = _model(("red",), ())
+    assert color_match(unnamed, np.array([0, 0, 0]), "red") == (0.0, "red")
+    assert color_match(unnamed, np.array([0, 0, 0]), "blue")[0] == np.inf

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sortbot.perception.cluster import euclidean_clusters
+from sortbot.perception.cluster import euclidean_clusters, merge_stacked
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.plane import above_table, fit_plane_lsq, hull_2d, inside_hull, ransac_plane
 from sortbot.perception.preprocess import (
@@ -105,3 +105,15 @@ def test_real_kinect_table_scene_gives_the_mug() -> None:
     assert len(clusters) == 1  # the mug
     extent = np.ptp(objects[clusters[0]], axis=0).max()
     assert 0.08 < extent < 0.16
+
+
+def test_stacked_parts_of_one_object_are_joined_side_by_side_ones_are_not() -> None:
+    rng = np.random.default_rng(0)
+    bulb = rng.normal(0, 0.015, (300, 3)) * [1, 1, 0.5] + [0.0, 0.0, 0.03]
+    top = rng.normal(0, 0.008, (100, 3)) + np.array([0.005, 0.0, 0.09])
+    beside = rng.normal(0, 0.015, (300, 3)) + np.array([0.07, 0.0, 0.03])
+    pts = np.vstack([bulb, top, beside])
+    clusters = [np.arange(300), np.arange(300, 400), np.arange(400, 700)]
+    basis = np.array([[1.0, 0, 0], [0, 1.0, 0]])
+    merged = merge_stacked(pts, clusters, basis)
+    assert sorted(len(c) for c in merged) == [300, 400]

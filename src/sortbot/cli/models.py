@@ -73,7 +73,16 @@ def _build(args: argparse.Namespace) -> int:
     folder = args.models or default_models_dir()
     for spec in tqdm(specs, desc="models", unit="model"):
         views = list(sim_views(spec, azimuths=args.views))
-        save_models([build_model(spec.label, spec.shape, spec.size, spec.colors, views)], folder)
+        model = build_model(
+            spec.label,
+            spec.shape,
+            spec.size,
+            spec.colors,
+            views,
+            size_range=spec.size_range,
+            rgb=spec.rgb,
+        )
+        save_models([model], folder)
     print(f"{len(specs)} models in {folder} ({database_bytes(folder) / 1e6:.1f} MB)")
     return 0
 
@@ -81,7 +90,7 @@ def _build(args: argparse.Namespace) -> int:
 def _add(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from sortbot.perception.color import ColorTable, cluster_color
+    from sortbot.perception.color import ColorTable, cluster_color, median_color
     from sortbot.perception.models import build_model, default_models_dir, save_models
     from sortbot.perception.preprocess import pass_through
     from sortbot.sensor.errors import SensorError
@@ -103,8 +112,11 @@ def _add(args: argparse.Namespace) -> int:
     to_obj = np.eye(4)
     to_obj[:3, 3] = -centre
     color = args.color or cluster_color(col, ColorTable.load())
+    r, g, b = (int(v) for v in median_color(col))
     size = float(np.ptp(pts, axis=0).max())
-    model = build_model(args.name, args.shape, size, (color,), [(pts, col, to_obj)])
+    model = build_model(
+        args.name, args.shape, size, (color,), [(pts, col, to_obj)], rgb=[(r, g, b)]
+    )
     model = type(model)(**{**model.__dict__, "name": f"{args.name}-scan"})
     folder = save_models([model], args.models or default_models_dir())
     print(

@@ -62,9 +62,11 @@ def write_debug_images(result: Perception, folder: str | Path) -> list[Path]:
         ax.scatter(u[idx], v[idx], s=0.5, color=cmap(i % 20))
     save(fig, "2_clusters.png")
     fig, ax = figure("keypoints (ISS + uniform)")
-    for i, (idx, kp) in enumerate(zip(result.clusters, result.keypoints, strict=True)):
+    for i, det in enumerate(result.detections):
+        idx = result.clusters[det.clusters[0]]
         ax.scatter(u[idx], v[idx], s=0.3, color="0.6")
-        ax.scatter(u[idx][kp], v[idx][kp], s=6, color=cmap(i % 20))
+        ku, kv = _project(det.keypoints, result.K, w)
+        ax.scatter(ku, kv, s=6, color=cmap(i % 20))
     save(fig, "3_keypoints.png")
     fig, ax = figure(f"objects: {len(result.map)}")
     for det in result.detections:

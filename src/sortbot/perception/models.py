@@ -49,6 +49,16 @@ class ObjectModel:
     #: true size / measured size, and true centre height - measured (m, along the table normal).
     size_scale: float = 1.0
     height_offset: float = 0.0
+    #: The sizes instances of this model come in (m); (0, 0) means "about ``size``".
+    size_range: tuple[float, float] = (0.0, 0.0)
+    #: The sRGB of each of ``colors`` (eq. 5's colour, absolute: CSHOT's is relative), or ().
+    rgb: tuple[tuple[int, int, int], ...] = ()
+
+    @property
+    def sizes(self) -> tuple[float, float]:
+        """The size band an instance may have (nominal +-15% when none was given)."""
+        lo, hi = self.size_range
+        return (lo, hi) if hi > 0 else (0.85 * self.size, 1.15 * self.size)
 
     def __post_init__(self) -> None:
         k = len(self.keypoints)
@@ -58,6 +68,8 @@ class ObjectModel:
             raise PerceptionError(f"model {self.label}: no descriptors")
         if not self.size > 0:
             raise PerceptionError(f"model {self.label}: size must be positive")
+        if self.rgb and len(self.rgb) != len(self.colors):
+            raise PerceptionError(f"model {self.label}: one rgb per colour name is needed")
 
     @property
     def stem(self) -> str:
@@ -78,6 +90,8 @@ def build_model(
     params: FeatureParams | None = None,
     max_descriptors: int = 400,
     seed: int = 0,
+    size_range: tuple[float, float] = (0.0, 0.0),
+    rgb: Sequence[tuple[int, int, int]] = (),
 ) -> ObjectModel:
     """A model from views of one object: each ``(points_camera, colors, camera_to_object)``.
 
@@ -124,6 +138,8 @@ def build_model(
         cloud,
         size_scale=float(size / np.median(sizes)),
         height_offset=float(-np.median(heights)),
+        size_range=size_range,
+        rgb=tuple(rgb),
     )
 
 
@@ -170,6 +186,8 @@ def save_models(models: Sequence[ObjectModel], folder: str | os.PathLike[str]) -
             "keypoints": len(m.keypoints),
             "size_scale": round(m.size_scale, 5),
             "height_offset": round(m.height_offset, 5),
+            "size_range": [round(v, 4) for v in m.size_range],
+            "rgb": [list(c) for c in m.rgb],
         }
     index["models"] = sorted(entries.values(), key=lambda e: e["file"])
     tmp = root / f".{INDEX}.tmp"
@@ -221,6 +239,8 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
                 name=Path(file).stem,
                 size_scale=float(e.get("size_scale", 1.0)),
                 height_offset=float(e.get("height_offset", 0.0)),
+                size_range=_pair(e.get("size_range", (0.0, 0.0))),
+                rgb=tuple(_rgb(c) for c in e.get("rgb", [])),
             )
         except KeyError as err:
             raise PerceptionError(f"{root}: model entry or file lacks {err}") from None
@@ -230,6 +250,18 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
     if not out:
         raise PerceptionError(f"{root}: the model database is empty")
     return tuple(out)
+
+
+def _pair(value: Any) -> tuple[float, float]:
+    lo, hi = (float(v) for v in value)
+    return (lo, hi)
+
+
+def _rgb(value: Any) -> tuple[int, int, int]:
+    r, g, b = (int(v) for v in value)
+    if not all(0 <= v <= 255 for v in (r, g, b)):
+        raise ValueError(f"rgb {value} is not 0-255")
+    return (r, g, b)
 
 
 def default_models_dir() -> Path:

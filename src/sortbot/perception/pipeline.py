@@ -7,26 +7,38 @@ colour and size from its points, CSHOT set -> eq. 6 ranking of the plausible mod
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import numpy.typing as npt
 from scipy.spatial import cKDTree
 
 from sortbot.perception.arrays import Colors, Index, Points
-from sortbot.perception.cluster import euclidean_clusters
-from sortbot.perception.color import ColorTable, cluster_color
+from sortbot.perception.cluster import convex_segments, euclidean_clusters, merge_stacked
+from sortbot.perception.color import ColorTable, cluster_color, median_color
 from sortbot.perception.errors import PerceptionError
-from sortbot.perception.features import FeatureParams, describe
+from sortbot.perception.features import FeatureParams, Features, describe
 from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent, standing_poses
 from sortbot.perception.matching import SetStats, nearest_descriptors, set_distance, set_stats
 from sortbot.perception.models import ObjectModel
-from sortbot.perception.plane import Plane, above_table, ransac_plane
-from sortbot.perception.pose import Pose, icp, ransac_pose
+from sortbot.perception.normals import estimate_normals
+from sortbot.perception.plane import Plane, above_table, plane_basis, ransac_plane
+from sortbot.perception.pose import Pose, icp, ransac_pose, residual
 from sortbot.perception.preprocess import pass_through, voxel_grid
-from sortbot.perception.verify import Hypothesis, VerifyParams, accept, merge_groups, plausible
+from sortbot.perception.verify import (
+    Hypothesis,
+    VerifyParams,
+    accept,
+    color_match,
+    merge_groups,
+    plausible,
+    score,
+    size_outside,
+)
 from sortbot.scene import SceneObject, SemanticMap, kinect_to_robot
 from sortbot.sensor import Mount, RGBDFrame
 from sortbot.sensor.pcd import PointCloud
@@ -45,8 +57,10 @@ class PerceptionConfig:
     max_cluster: int = 200_000
     features: FeatureParams = field(default_factory=FeatureParams)
     verify: VerifyParams = field(default_factory=VerifyParams)
-    candidates: int = 3  # models tried (in eq. 6 order) per cluster
+    candidates: int = 3  # at most this many shortlisted models are posed per cluster
     pose_threshold: float = 0.01
+    concavity: float = 0.2  # creases sharper than this split a cluster nothing explains
+    workers: int = field(default_factory=lambda: min(2, os.cpu_count() or 1))
 
 
 @dataclass(frozen=True, eq=False)
@@ -64,6 +78,8 @@ class Detection:
     rmse: float = float("inf")
     pose: Pose | None = None
     model: ObjectModel | None = None
+    #: Where its descriptors were computed (camera frame).
+    keypoints: Points = field(default_factory=lambda: np.zeros((0, 3)))
 
 
 @dataclass(frozen=True, eq=False)
@@ -76,27 +92,33 @@ class Perception:
     points: Points = field(default_factory=lambda: np.zeros((0, 3)))  # object cloud (camera)
     colors: Colors = field(default_factory=lambda: np.zeros((0, 3), np.uint8))
     clusters: tuple[Index, ...] = ()
-    keypoints: tuple[Index, ...] = ()  # per cluster, indices into its points
     plane: Plane | None = None
     image: npt.NDArray[np.uint8] | None = None
     K: npt.NDArray[np.float64] | None = None
 
 
 def _input(
-    source: RGBDFrame | PointCloud,
+    source: RGBDFrame | PointCloud, z_range: tuple[float, float]
 ) -> tuple[
     Points, Colors, Mount | None, npt.NDArray[np.uint8] | None, npt.NDArray[np.float64] | None
 ]:
+    """Points and colours in range (pass-through on z), mount, image and intrinsics."""
+    lo, hi = z_range
     if isinstance(source, RGBDFrame):
-        xyz = source.points().reshape(-1, 3).astype(np.float64)
-        return xyz, source.rgb.reshape(-1, 3), source.mount, source.rgb, source.K
+        d = source.depth
+        with np.errstate(invalid="ignore"):
+            v, u = np.nonzero(np.isfinite(d) & (d >= lo) & (d <= hi))  # pass-through on depth
+        z = d[v, u].astype(np.float64)
+        k = source.K
+        xyz = np.stack(((u - k[0, 2]) * z / k[0, 0], (v - k[1, 2]) * z / k[1, 1], z), axis=1)
+        return xyz, source.rgb[v, u], source.mount, source.rgb, source.K
     if isinstance(source, PointCloud):
-        xyz = source.xyz.reshape(-1, 3).astype(np.float64)
-        rgb = source.rgb.reshape(-1, 3) if source.rgb is not None else None
-        if rgb is None:
+        if source.rgb is None:
             raise PerceptionError("the cloud has no colour (rgb/rgba field): colour is needed")
+        xyz = source.xyz.reshape(-1, 3).astype(np.float64)
+        keep = pass_through(xyz, 2, lo, hi)
         image = source.rgb if source.organized else None
-        return xyz, rgb, None, image, None
+        return xyz[keep], source.rgb.reshape(-1, 3)[keep], None, image, None
     raise PerceptionError(f"perceive needs an RGBDFrame or a PointCloud, got {type(source)}")
 
 
@@ -126,13 +148,12 @@ def perceive(
     if not models:
         raise PerceptionError("no object models: build them with 'sortbot models build'")
     clock = _Clock()
-    xyz, rgb, mount, image, K = _input(source)
+    start = clock.t
+    pts, col, mount, image, K = _input(source, cfg.z_range)
     if frame == "robot" and mount is None:
         raise PerceptionError(
             "the input has no camera mount (eq. 12 parameters): use frame 'camera'"
         )
-    keep = pass_through(xyz, 2, *cfg.z_range)
-    pts, col = xyz[keep], rgb[keep]
     clock.lap("pass_through")
     if len(pts) < cfg.min_table_points:
         raise PerceptionError(f"only {len(pts)} valid points in range: no table in view")
@@ -163,18 +184,36 @@ def perceive(
         obj_col,
         cfg.color_tolerance,
     )
+    clusters = merge_stacked(obj_pts, clusters, plane_basis(plane))
     clock.lap("cluster")
 
     stats = [m.stats() for m in models]
     trees: dict[int, cKDTree] = {}  # model clouds' search trees, built when first needed
     raw: list[Detection] = []
-    kps: list[Index] = []
-    for ci, idx in enumerate(clusters):
+    kps: list[Points] = []
+
+    def work(ci: int) -> tuple[Detection, Points, dict[str, float]]:
+        own = _Clock()  # each worker times its own stages; they are summed below
+        idx = clusters[ci]
         det, kp = _recognise(
-            ci, obj_pts[idx], obj_col[idx], plane, models, stats, trees, cfg, table_colors, clock
+            ci, obj_pts[idx], obj_col[idx], plane, models, stats, trees, cfg, table_colors, own
         )
-        raw.append(det)
+        return det, kp, own.timings
+
+    # The numba kernels release the GIL: clusters are recognised on all cores.
+    with ThreadPoolExecutor(max_workers=max(1, cfg.workers)) as pool:
+        done = list(pool.map(work, range(len(clusters))))
+    for det, kp, times in done:
+        raw.append(replace(det, keypoints=kp))
         kps.append(kp)
+        for name, ms in times.items():
+            clock.timings[name] = clock.timings.get(name, 0.0) + ms
+    clock.t = time.perf_counter()
+    recognition_wall = sum(t for _, _, t_ in done for t in t_.values())
+    clusters = list(clusters)
+    raw, kps = _split_rejected(
+        raw, kps, clusters, obj_pts, obj_col, plane, models, stats, trees, cfg, table_colors, clock
+    )
     detections = _merge(raw, clusters, obj_pts, obj_col, plane, models, table_colors)
     clock.lap("verify")
 
@@ -201,7 +240,8 @@ def perceive(
     smap = SemanticMap(objects=tuple(objects), frame=frame)
     clock.lap("map")
     timings = dict(clock.timings)
-    timings["total"] = sum(clock.timings.values())
+    timings["total"] = (time.perf_counter() - start) * 1000.0  # wall clock
+    timings["recognition_cpu"] = recognition_wall
     return Perception(
         smap,
         timings,
@@ -209,11 +249,85 @@ def perceive(
         obj_pts,
         obj_col,
         tuple(clusters),
-        tuple(kps),
         plane,
         image,
         K,
     )
+
+
+def _split_rejected(
+    raw: list[Detection],
+    kps: list[Points],
+    clusters: list[Index],
+    pts: Points,
+    col: Colors,
+    plane: Plane,
+    models: Sequence[ObjectModel],
+    stats: Sequence[SetStats],
+    trees: dict[int, cKDTree],
+    cfg: PerceptionConfig,
+    table_colors: ColorTable,
+    clock: _Clock,
+) -> tuple[list[Detection], list[Points]]:
+    """Touching objects make one cluster that no model explains: split it at its concave
+    creases, recognise the parts, and try what is left over (joined again) once more."""
+    out, out_kps = [], []
+    for det, kp in zip(raw, kps, strict=True):
+        idx = clusters[det.clusters[0]]
+        if det.label is not None or len(idx) < 2 * cfg.min_cluster:
+            out.append(det)
+            out_kps.append(kp)
+            continue
+        normals = estimate_normals(pts[idx], cfg.features.normal_radius)
+        parts = convex_segments(
+            pts[idx], normals, cfg.cluster_tolerance, cfg.concavity, cfg.min_cluster // 2
+        )
+        clock.lap("split")
+        if len(parts) < 2:
+            out.append(det)
+            out_kps.append(kp)
+            continue
+        leftover: list[Index] = []
+        for part in parts:
+            clusters.append(idx[part])
+            d, k = _recognise(
+                len(clusters) - 1,
+                pts[idx[part]],
+                col[idx[part]],
+                plane,
+                models,
+                stats,
+                trees,
+                cfg,
+                table_colors,
+                clock,
+            )
+            if d.label is None:
+                clusters.pop()
+                leftover.append(idx[part])
+            else:
+                out.append(replace(d, keypoints=k))
+                out_kps.append(k)
+        if not leftover:
+            continue
+        rest = np.concatenate(leftover)
+        for sub in euclidean_clusters(pts[rest], cfg.cluster_tolerance, cfg.min_cluster):
+            clusters.append(rest[sub])
+            d, k = _recognise(
+                len(clusters) - 1,
+                pts[rest[sub]],
+                col[rest[sub]],
+                plane,
+                models,
+                stats,
+                trees,
+                cfg,
+                table_colors,
+                clock,
+            )
+            out.append(d)
+            out_kps.append(k)
+    return out, out_kps
 
 
 def _extents(pts: Points, plane: Plane) -> tuple[Extent, Extent | None]:
@@ -236,51 +350,90 @@ def _recognise(
     cfg: PerceptionConfig,
     table_colors: ColorTable,
     clock: _Clock,
-) -> tuple[Detection, Index]:
+) -> tuple[Detection, Points]:
     color = cluster_color(col, table_colors)
+    median = median_color(col)
     box, sph = _extents(pts[:: max(1, len(pts) // 3000)], plane)
     clock.lap("color_size")
     feats = describe(pts, col, cfg.features.for_size(box.size))
     clock.lap("features")
     rejected = Detection((ci,), None, "unknown", color, box.size, box.center)
     if len(feats.descriptors) < 3:
-        return rejected, feats.keypoints
+        return rejected, feats.points[feats.keypoints]
     scene_stats = set_stats(feats.descriptors)
     ranked = []
     for mi, m in enumerate(models):
         ext = sph if (m.shape == "sphere" and sph is not None) else box
-        if plausible(m, color, ext.size, cfg.verify):
-            ranked.append((set_distance(scene_stats, stats[mi]), mi, ext))  # eq. 6
+        de, cname = color_match(m, median, color)
+        size = ext.size * m.size_scale
+        if plausible(m, de, size, cfg.verify):
+            ranked.append((set_distance(scene_stats, stats[mi]), mi, ext, de, cname))  # eq. 6
     ranked.sort(key=lambda r: r[0])
     clock.lap("match")
-    sub = pts[:: max(1, len(pts) // 200)]
-    for dist, mi, ext in ranked[: cfg.candidates]:
+    if not ranked:
+        return rejected, feats.points[feats.keypoints]
+    # eq. 6 shortlists the models; verification picks the one that explains the cluster best
+    shortlist = [r for r in ranked if r[0] <= cfg.verify.shortlist * ranked[0][0]]
+    w_color, w_size, _ = cfg.verify.weights
+    shortlist.sort(key=lambda r: w_color * r[3] + w_size * size_outside(models[r[1]], r[2].size))
+    sub = pts[:: max(1, len(pts) // 250)]
+    kept: list[tuple[float, Hypothesis, Extent, str]] = []
+    for dist, mi, ext, de, cname in shortlist[: cfg.candidates]:
         m = models[mi]
-        inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
-        i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
-        if len(i) >= 3:  # ... and from descriptor correspondences (eqs. 9-10)
-            try:
-                inits.append(
-                    ransac_pose(m.keypoints[j], pts[feats.keypoints[i]], cfg.pose_threshold)[0]
-                )
-            except PerceptionError:
-                pass
-        if mi not in trees:
-            trees[mi] = cKDTree(m.cloud)
-        tree = trees[mi]
-        trials = [icp(m.cloud, sub, p0, cfg.pose_threshold, 3, tree) for p0 in inits]
-        best = max(trials, key=lambda tr: (tr[1], -tr[2]))
-        pose, fit, rmse = icp(m.cloud, sub, best[0], cfg.pose_threshold, 10, tree)
-        h = Hypothesis((ci,), m, pose, dist, fit, rmse)
-        if accept(h, cfg.verify):
-            clock.lap("pose")
-            size, centre = _calibrated(ext, m)
-            return (
-                Detection((ci,), m.label, m.shape, color, size, centre, dist, fit, rmse, pose, m),
-                feats.keypoints,
-            )
+        h = _hypothesis(ci, m, dist, ext, feats, sub, trees, mi, cfg)
+        if h is not None and accept(h, cfg.verify):
+            kept.append((score(h, de, ext.size * m.size_scale, cfg.verify), h, ext, cname))
     clock.lap("pose")
-    return rejected, feats.keypoints
+    if not kept:
+        return rejected, feats.points[feats.keypoints]
+    _, h, ext, cname = min(kept, key=lambda k: k[0])
+    m = h.model
+    size, centre = _calibrated(ext, m)
+    det = Detection(
+        (ci,),
+        m.label,
+        m.shape,
+        cname if m.rgb else color,
+        size,
+        centre,
+        h.distance,
+        h.fitness,
+        h.rmse,
+        h.pose,
+        m,
+    )
+    return det, feats.points[feats.keypoints]
+
+
+def _hypothesis(
+    ci: int,
+    m: ObjectModel,
+    dist: float,
+    ext: Extent,
+    feats: Features,
+    sub: Points,
+    trees: dict[int, cKDTree],
+    mi: int,
+    cfg: PerceptionConfig,
+) -> Hypothesis | None:
+    """Pose the model on the cluster (footprint and descriptor hypotheses, ICP-refined)."""
+    inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
+    if m.shape == "sphere":
+        inits = inits[:1]  # a round thing: its yaw does not change the fit
+    i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
+    if len(i) >= 3:  # ... and from descriptor correspondences (eqs. 9-10)
+        scene_kp = feats.points[feats.keypoints[i]]
+        try:
+            inits.append(ransac_pose(m.keypoints[j], scene_kp, cfg.pose_threshold)[0])
+        except PerceptionError:
+            pass
+    if mi not in trees:
+        trees[mi] = cKDTree(m.cloud)
+    tree = trees[mi]
+    trials = [(residual(tree, sub, p0, 2 * cfg.pose_threshold), p0) for p0 in inits]
+    (_, start) = max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))
+    pose, fit, rmse = icp(m.cloud, sub, start, cfg.pose_threshold, 10, tree)
+    return Hypothesis((ci,), m, pose, dist, fit, rmse)
 
 
 def _calibrated(ext: Extent, m: ObjectModel) -> tuple[float, tuple[float, float, float]]:
@@ -322,7 +475,7 @@ def _merge(
                 tuple(c for d in members for c in d.clusters),
                 best.label,
                 best.shape,
-                cluster_color(col[idx], table_colors),
+                color_match(best.model, median_color(col[idx]), best.color)[1],
                 size,
                 centre,
                 best.distance,

@@ -43,6 +43,10 @@ def rigid_fit(model: npt.ArrayLike, scene: npt.ArrayLike) -> Pose:
     q = as_points(scene, "scene points")
     if p.shape != q.shape or len(p) < 3:
         raise PerceptionError(f"rigid_fit needs two equal sets of >= 3 points: {p.shape} {q.shape}")
+    return _fit(p, q)
+
+
+def _fit(p: Points, q: Points) -> Pose:
     cp, cq = p.mean(0), q.mean(0)
     h = (p - cp).T @ (q - cq)
     u, _, vt = np.linalg.svd(h)
@@ -135,7 +139,7 @@ def icp(
         ok = np.isfinite(d)
         if ok.sum() < 3:
             break
-        step = rigid_fit(m[j[ok]], s[ok])
+        step = _fit(m[j[ok]], s[ok])
         if np.allclose(step.R, pose.R, atol=1e-7) and np.allclose(step.t, pose.t, atol=1e-7):
             pose = step
             break
@@ -146,3 +150,14 @@ def icp(
     fitness = float(ok.mean())
     rmse = float(np.sqrt((d[ok] ** 2).mean())) if ok.any() else float("inf")
     return pose, fitness, rmse
+
+
+def residual(
+    model_tree: cKDTree, scene_cloud: Points, pose: Pose, max_distance: float
+) -> tuple[float, float]:
+    """(fitness, rmse) of a posed model against scene points, without refining the pose."""
+    local = (scene_cloud - pose.t) @ pose.R
+    d, _ = model_tree.query(local, distance_upper_bound=max_distance)
+    ok = np.isfinite(d)
+    rmse = float(np.sqrt((d[ok] ** 2).mean())) if ok.any() else float("inf")
+    return float(ok.mean()), rmse

@@ -26,6 +26,8 @@ class ModelSpec:
     shape: str
     size: float
     colors: tuple[str, ...]
+    size_range: tuple[float, float]
+    rgb: tuple[tuple[int, int, int], ...]
 
 
 def model_specs() -> list[ModelSpec]:
@@ -35,7 +37,12 @@ def model_specs() -> list[ModelSpec]:
     out = []
     for cls in OBJECT_CLASSES.values():
         for lo, hi in cls.sizes.values():
-            out.append(ModelSpec(cls.name, cls.shape, round((lo + hi) / 2, 4), tuple(cls.colors)))
+            mid = round((lo + hi) / 2, 4)
+            rgb = tuple(
+                (round(255 * c[0]), round(255 * c[1]), round(255 * c[2]))
+                for c in cls.colors.values()
+            )
+            out.append(ModelSpec(cls.name, cls.shape, mid, tuple(cls.colors), (lo, hi), rgb))
     return out
 
 

@@ -12,14 +12,21 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.pose import Pose
+from sortbot.perception.shot import rgb_to_lab
 
 
 @dataclass(frozen=True)
 class VerifyParams:
-    size_ratio: tuple[float, float] = (0.8, 1.25)  # measured / model size
+    size_tolerance: float = 0.03  # relative slack around a model's size band
+    shortlist: float = 1.5  # models within this factor of the best eq. 6 distance are tried
+    max_color_de: float = 15.0  # CIELab ΔE from a model's nearest colour to be plausible
+    #: Weights of the choice among verified hypotheses: ΔE units, size outside the band in
+    #: percent, ICP residual in units of 0.1 mm.
+    weights: tuple[float, float, float] = (0.5, 1.0, 1.0)
     min_fitness: float = 0.6  # fraction of cluster points near the posed model
     max_rmse: float = 0.006  # m
     check_color: bool = True
@@ -35,12 +42,41 @@ class Hypothesis:
     rmse: float
 
 
-def plausible(model: ObjectModel, color: str, size: float, params: VerifyParams) -> bool:
-    """Colour and size consistency of a cluster with a model (before any pose work)."""
-    lo, hi = params.size_ratio
-    if not lo <= size / model.size <= hi:
+def lab(rgb: npt.ArrayLike) -> npt.NDArray[np.float64]:
+    """CIELab (L 0-100, a and b about -120-120) of sRGB colours (N, 3)."""
+    n = rgb_to_lab(np.asarray(rgb, dtype=np.uint8).reshape(-1, 3)).astype(np.float64)
+    out: npt.NDArray[np.float64] = n * np.array([100.0, 120.0, 120.0])
+    return out
+
+
+def color_match(model: ObjectModel, rgb: npt.ArrayLike, name: str) -> tuple[float, str]:
+    """(ΔE, colour name) of the model's colour nearest a cluster's median colour; a model
+    without colour values matches by name only (ΔE 0 or infinite)."""
+    if not model.rgb:
+        return (0.0, name) if (not model.colors or name in model.colors) else (np.inf, name)
+    d = np.linalg.norm(lab(model.rgb) - lab(rgb), axis=1)
+    k = int(np.argmin(d))
+    return float(d[k]), model.colors[k]
+
+
+def size_outside(model: ObjectModel, size: float) -> float:
+    """How far (percent of the size) a measured size lies outside the model's size band."""
+    lo, hi = model.sizes
+    return 100.0 * max(0.0, lo - size, size - hi) / size
+
+
+def plausible(model: ObjectModel, delta_e: float, size: float, params: VerifyParams) -> bool:
+    """Colour and size consistency of a cluster with a model (before any pose work); ``size``
+    is the cluster's measured size calibrated for this model."""
+    if params.check_color and delta_e > params.max_color_de:
         return False
-    return not (params.check_color and model.colors and color not in model.colors)
+    return size_outside(model, size) <= 100.0 * params.size_tolerance
+
+
+def score(h: Hypothesis, delta_e: float, size: float, params: VerifyParams) -> float:
+    """Lower is better: colour distance, size outside the band, ICP residual."""
+    w_color, w_size, w_fit = params.weights
+    return w_color * delta_e + w_size * size_outside(h.model, size) + w_fit * h.rmse / 1e-4
 
 
 def accept(h: Hypothesis, params: VerifyParams) -> bool:
