@@ -210,3 +210,24 @@ def test_fewer_then_a_restricted_answer(
     assert z.step("我要四个小红苹果").act == "mismatch"
     r = z.step("那就全部")
     assert r.act == "ask" and r.slots[0].startswith("Des_")
+
+
+def test_one_fitting_object_needs_no_quantity(session_en: SessionFactory) -> None:
+    r = session_en().step("put the big red apple away in the left basket")
+    assert r.act == "confirm" and r.intention is not None and r.intention.objects == (1,)
+
+
+def test_how_many_of_what(session_en: SessionFactory) -> None:
+    s = session_en()
+    r = s.step("how many are there?")
+    assert r.act == "ask" and r.slots == ("Obj_name",)
+    r = s.step("apples")
+    assert r.act == "inform" and r.answer == {"count": 5}
+
+
+def test_insisting_on_one_attribute_drops_the_other(session_en: SessionFactory) -> None:
+    s = session_en()
+    r = s.step("I want the big green apple")
+    assert r.act == "mismatch" and set(r.slots) == {"Obj_color", "Obj_size"}
+    r = s.step("the green one")
+    assert r.act == "mismatch" and "Obj_location" in r.slots  # two small green apples now fit

@@ -16,7 +16,7 @@ from sortbot.language.base import Language, Mention, Parse
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, build_belief, vocabulary
 from sortbot.reasoning.cases import PICK_AND_PLACE
-from sortbot.reasoning.desire import Change, Desire, ObjectSpec, replenish
+from sortbot.reasoning.desire import Change, Desire, ObjectSpec, keep_restated, replenish
 from sortbot.reasoning.intention import Intention, reuse_solution
 from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
 from sortbot.reasoning.learning import LEARN_THRESHOLD, CaseBase
@@ -56,6 +56,7 @@ class Session:
         self.book = self.render.book
         self._pending: _Pending | None = None  # the sorting (or asking) desire being discussed
         self._asked: tuple[str, ...] = ()
+        self._last_key = ""  # the phrasebook key of the last reply (what the robot just said)
         self._confirming: tuple[Intention, Outcome] | None = None
         self.update_scene(scene)
 
@@ -103,12 +104,13 @@ class Session:
         return replace(parse, dest=dest, ask_location=place)
 
     def _strict(self, m: Mention) -> Mention:
-        if not m.name or not m.word or m.name not in self.vocab.containers:
+        targets = m.names or frozenset({m.name} if m.name else ())
+        if not targets or not m.word or not targets <= self.vocab.containers:
             return m
         lemma = self.language.analyse(m.word)
         words = {m.word.lower(), *(t.lemma for t in lemma.tokens)}
         meant = {c.key for w in words for c in self.lexicon.lookup(w, self.language.code, "names")}
-        if not meant or m.name in meant:
+        if not meant or meant & targets:
             return m
         return replace(m, name=None, names=frozenset(), unknown_name=m.word)
 
@@ -183,6 +185,8 @@ class Session:
             desire, changes = replenish(pending.desire, parse, self._asked, self.vocab.containers)
             # A new value for a slot the robot just questioned is an answer, not a change of mind.
             changes = [c for c in changes if c.slot not in self._asked]
+            if self._last_key == "mm_none":
+                desire = keep_restated(desire, parse.obj, self._asked)
             retrieved = pending.retrieved
         else:
             desire, _ = replenish(Desire(topic="sort"), parse, (), self.vocab.containers)
@@ -289,6 +293,7 @@ class Session:
             self._asked = ()
             return Reply(text, "confirm", (), intention, None, explanation)
         self._asked = outcome.slots
+        self._last_key = outcome.key
         act = "ask" if outcome.kind == "ask" else "mismatch"
         return Reply(text, act, outcome.slots, None, None, explanation)  # type: ignore[arg-type]
 

@@ -138,3 +138,17 @@ def replenish(
         text=desire.text or parse.sentence.text,
     )
     return new, changes
+
+
+_RELAXABLE = {"Obj_color": "color", "Obj_size": "size"}
+
+
+def keep_restated(desire: Desire, said: Mention, questioned: tuple[str, ...]) -> Desire:
+    """After "there is no small yellow block": the user restating one of the questioned
+    attributes ("the yellow one") keeps it and drops the other questioned ones (the size)."""
+    attrs = {_RELAXABLE[s] for s in questioned if s in _RELAXABLE}
+    restated = {a for a in attrs if getattr(said, a) is not None}
+    if not restated or restated == attrs:
+        return desire
+    cleared = {a: None for a in attrs - restated}
+    return replace(desire, obj=replace(desire.obj, **cleared))  # type: ignore[arg-type]

@@ -66,6 +66,9 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
         return Outcome(
             "mismatch", "mm_none", tuple(relaxations(belief, spec, pool)), desire, map_match=0.0
         )
+    fitting = sum_expobj(pool, _spec_wo_location(spec)) if has_object else ()
+    if desire.qty is None and len(fitting) == 1:
+        desire = replace(desire, qty=1)  # only one fits: "how many?" has one answer
     missing = tuple(c.slot if hasattr(c, "slot") else c.name for c in SORTING.missing(desire))
     guidance = SORTING.guidance(desire)
     if guidance and guidance.slots[0].startswith("Obj_"):

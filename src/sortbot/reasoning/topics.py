@@ -97,6 +97,15 @@ def _ask_destination(desire: Desire) -> Guidance:
     return Guidance("ask_des_location", ("Des_location",))
 
 
+def _open_question(d: Desire) -> bool:
+    """ "What is there?" needs no object; "how many?" only when a container is named."""
+    if d.interrogative == "what":
+        return True
+    place = d.location
+    named = place is not None and (place.name not in (None, "platform") or bool(place.location))
+    return d.interrogative == "how_many" and named
+
+
 def _has_object(d: Desire) -> bool:
     return bool(d.obj.name or d.obj.names or d.obj.unknown_name)
 
@@ -143,11 +152,7 @@ ASKING = TopicTree(
         OrNode(
             "subject",
             (
-                Leaf(
-                    "interrogative",
-                    lambda d: d.interrogative in ("what", "how_many"),
-                    _const("ask_subject", "Obj_name"),
-                ),
+                Leaf("interrogative", _open_question, _const("ask_subject", "Obj_name")),
                 Leaf("Obj_name", _has_object, _const("ask_subject", "Obj_name")),
                 Leaf(
                     "Obj_color",
