@@ -201,3 +201,29 @@ def convex_segments(
     groups = [grp for grp in np.split(order, bounds) if len(grp) >= min_size]
     groups.sort(key=len, reverse=True)
     return groups
+
+
+def color_split(
+    colors: npt.ArrayLike, min_delta_e: float = 5.0, iterations: int = 10
+) -> npt.NDArray[np.int64] | None:
+    """Two-means split of a cluster by CIELab colour: a label (0/1) per point, or None when
+    the two means are closer than ``min_delta_e`` (one colour, nothing to split)."""
+    lab = rgb_to_lab(as_colors(colors, len(np.asarray(colors)))).astype(np.float64)
+    lab *= np.array([100.0, 120.0, 120.0])
+    if len(lab) < 2:
+        return None
+    # start from the two points farthest apart along the main colour axis
+    centred = lab - lab.mean(axis=0)
+    axis = np.linalg.svd(centred, full_matrices=False)[2][0]
+    proj = centred @ axis
+    centres = np.stack([lab[int(np.argmin(proj))], lab[int(np.argmax(proj))]])
+    labels = np.zeros(len(lab), dtype=np.int64)
+    for _ in range(iterations):
+        d = np.linalg.norm(lab[:, None, :] - centres[None], axis=2)
+        labels = np.argmin(d, axis=1).astype(np.int64)
+        if labels.min() == labels.max():
+            return None
+        centres = np.stack([np.median(lab[labels == k], axis=0) for k in (0, 1)])
+    if np.linalg.norm(centres[0] - centres[1]) < min_delta_e:
+        return None
+    return labels

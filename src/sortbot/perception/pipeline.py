@@ -18,7 +18,12 @@ import numpy.typing as npt
 from scipy.spatial import cKDTree
 
 from sortbot.perception.arrays import Colors, Index, Points
-from sortbot.perception.cluster import convex_segments, euclidean_clusters, merge_stacked
+from sortbot.perception.cluster import (
+    color_split,
+    convex_segments,
+    euclidean_clusters,
+    merge_stacked,
+)
 from sortbot.perception.color import ColorTable, cluster_color, median_color
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.features import FeatureParams, Features, describe
@@ -27,7 +32,7 @@ from sortbot.perception.matching import SetStats, nearest_descriptors, set_dista
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.normals import estimate_normals
 from sortbot.perception.plane import Plane, above_table, plane_basis, ransac_plane
-from sortbot.perception.pose import Pose, icp, ransac_pose, residual
+from sortbot.perception.pose import Pose, ransac_pose, residual, scaled_icp
 from sortbot.perception.preprocess import pass_through, voxel_grid
 from sortbot.perception.verify import (
     Hypothesis,
@@ -53,12 +58,13 @@ class PerceptionConfig:
     max_height: float = 0.5
     cluster_tolerance: float = 0.008
     color_tolerance: float = 0.12  # 0 turns colour-conditional clustering off
-    min_cluster: int = 60
+    min_cluster: int = 100
     max_cluster: int = 200_000
     features: FeatureParams = field(default_factory=FeatureParams)
     verify: VerifyParams = field(default_factory=VerifyParams)
     candidates: int = 3  # at most this many shortlisted models are posed per cluster
     pose_threshold: float = 0.01
+    size_from_model: bool = True  # size (and non-round objects' centre) from the fitted model
     concavity: float = 0.2  # creases sharper than this split a cluster nothing explains
     workers: int = field(default_factory=lambda: min(2, os.cpu_count() or 1))
 
@@ -282,6 +288,18 @@ def _split_rejected(
         parts = convex_segments(
             pts[idx], normals, cfg.cluster_tolerance, cfg.concavity, cfg.min_cluster // 2
         )
+        if len(parts) < 2:  # no crease: perhaps two colours bridged by mixed edge pixels
+            labels = color_split(col[idx])
+            parts = []
+            if labels is not None:
+                for side in (0, 1):
+                    sel = np.flatnonzero(labels == side)
+                    parts += [
+                        sel[c]
+                        for c in euclidean_clusters(
+                            pts[idx[sel]], cfg.cluster_tolerance, cfg.min_cluster // 2
+                        )
+                    ]
         clock.lap("split")
         if len(parts) < 2:
             out.append(det)
@@ -325,7 +343,7 @@ def _split_rejected(
                 table_colors,
                 clock,
             )
-            out.append(d)
+            out.append(replace(d, keypoints=k))
             out_kps.append(k)
     return out, out_kps
 
@@ -382,13 +400,18 @@ def _recognise(
         m = models[mi]
         h = _hypothesis(ci, m, dist, ext, feats, sub, trees, mi, cfg)
         if h is not None and accept(h, cfg.verify):
-            kept.append((score(h, de, ext.size * m.size_scale, cfg.verify), h, ext, cname))
+            kept.append((score(h, de, h.size, cfg.verify), h, ext, cname))
     clock.lap("pose")
     if not kept:
         return rejected, feats.points[feats.keypoints]
     _, h, ext, cname = min(kept, key=lambda k: k[0])
     m = h.model
     size, centre = _calibrated(ext, m)
+    if cfg.size_from_model:  # the posed, scaled model: its whole extent, its own origin
+        size = h.size
+        assert h.pose is not None
+        if m.shape != "sphere":
+            centre = (float(h.pose.t[0]), float(h.pose.t[1]), float(h.pose.t[2]))
     det = Detection(
         (ci,),
         m.label,
@@ -432,8 +455,8 @@ def _hypothesis(
     tree = trees[mi]
     trials = [(residual(tree, sub, p0, 2 * cfg.pose_threshold), p0) for p0 in inits]
     (_, start) = max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))
-    pose, fit, rmse = icp(m.cloud, sub, start, cfg.pose_threshold, 10, tree)
-    return Hypothesis((ci,), m, pose, dist, fit, rmse)
+    pose, scale, fit, rmse = scaled_icp(m.cloud, sub, start, cfg.pose_threshold, 10, tree)
+    return Hypothesis((ci,), m, pose, dist, fit, rmse, scale)
 
 
 def _calibrated(ext: Extent, m: ObjectModel) -> tuple[float, tuple[float, float, float]]:

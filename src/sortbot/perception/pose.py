@@ -161,3 +161,48 @@ def residual(
     ok = np.isfinite(d)
     rmse = float(np.sqrt((d[ok] ** 2).mean())) if ok.any() else float("inf")
     return float(ok.mean()), rmse
+
+
+def _similarity(p: Points, q: Points) -> tuple[Pose, float]:
+    """Umeyama's least-squares similarity (s, R, t) with q ≈ s R p + t (eq. 10 with a scale)."""
+    cp, cq = p.mean(0), q.mean(0)
+    pc, qc = p - cp, q - cq
+    u, d, vt = np.linalg.svd(qc.T @ pc / len(p))
+    sign = np.ones(3)
+    if np.linalg.det(u) * np.linalg.det(vt) < 0:
+        sign[2] = -1.0
+    r = u @ np.diag(sign) @ vt
+    var = (pc**2).sum() / len(p)
+    s = float((d * sign).sum() / var) if var > 0 else 1.0
+    return Pose(r, cq - s * r @ cp), s
+
+
+def scaled_icp(
+    model_cloud: npt.ArrayLike,
+    scene_cloud: npt.ArrayLike,
+    init: Pose,
+    max_distance: float = 0.01,
+    iterations: int = 8,
+    tree: cKDTree | None = None,
+    max_scale: float = 0.2,
+) -> tuple[Pose, float, float, float]:
+    """ICP that also fits the model's scale about its origin (instances differ in size):
+    returns the pose, the scale (clamped to 1 +- ``max_scale``), fitness and RMS distance."""
+    m = as_points(model_cloud, "model cloud")
+    s_pts = as_points(scene_cloud, "scene cloud")
+    tree = tree if tree is not None else cKDTree(m)
+    pose, scale = init, 1.0
+    for _ in range(iterations):
+        local = (s_pts - pose.t) @ pose.R / scale
+        d, j = tree.query(local, distance_upper_bound=max_distance / scale)
+        ok = np.isfinite(d)
+        if ok.sum() < 4:
+            break
+        pose, scale = _similarity(m[j[ok]], s_pts[ok])
+        scale = min(max(scale, 1.0 - max_scale), 1.0 + max_scale)
+    local = (s_pts - pose.t) @ pose.R / scale
+    d, _ = tree.query(local, distance_upper_bound=max_distance / scale)
+    ok = np.isfinite(d)
+    fitness = float(ok.mean())
+    rmse = float(np.sqrt((d[ok] ** 2).mean())) * scale if ok.any() else float("inf")
+    return pose, scale, fitness, rmse

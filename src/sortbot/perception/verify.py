@@ -21,14 +21,14 @@ from sortbot.perception.shot import rgb_to_lab
 
 @dataclass(frozen=True)
 class VerifyParams:
-    size_tolerance: float = 0.03  # relative slack around a model's size band
+    size_tolerance: float = 0.10  # relative slack around a model's band before any pose work
     shortlist: float = 1.5  # models within this factor of the best eq. 6 distance are tried
     max_color_de: float = 15.0  # CIELab ΔE from a model's nearest colour to be plausible
     #: Weights of the choice among verified hypotheses: ΔE units, size outside the band in
     #: percent, ICP residual in units of 0.1 mm.
     weights: tuple[float, float, float] = (0.5, 1.0, 1.0)
-    min_fitness: float = 0.6  # fraction of cluster points near the posed model
-    max_rmse: float = 0.006  # m
+    min_fitness: float = 0.85  # fraction of cluster points near the posed model
+    max_rmse: float = 0.003  # m, for objects described at the base resolution (2x for big ones)
     check_color: bool = True
 
 
@@ -40,6 +40,11 @@ class Hypothesis:
     distance: float  # eq. 6
     fitness: float
     rmse: float
+    scale: float = 1.0  # the instance's size over the model's (scaled ICP)
+
+    @property
+    def size(self) -> float:
+        return self.model.size * self.scale
 
 
 def lab(rgb: npt.ArrayLike) -> npt.NDArray[np.float64]:
@@ -79,9 +84,10 @@ def score(h: Hypothesis, delta_e: float, size: float, params: VerifyParams) -> f
     return w_color * delta_e + w_size * size_outside(h.model, size) + w_fit * h.rmse / 1e-4
 
 
-def accept(h: Hypothesis, params: VerifyParams) -> bool:
-    """Geometric verification of a posed hypothesis."""
-    return h.fitness >= params.min_fitness and h.rmse <= params.max_rmse
+def accept(h: Hypothesis, params: VerifyParams, large: float = 0.22) -> bool:
+    """Geometric verification of a posed hypothesis (big objects are modelled coarser)."""
+    limit = params.max_rmse * (2.0 if h.model.size >= large else 1.0)
+    return h.fitness >= params.min_fitness and h.rmse <= limit
 
 
 def merge_groups(
