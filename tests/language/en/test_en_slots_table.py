@@ -29,6 +29,11 @@ FRUIT = Vocabulary(
 )
 KITCHEN = Vocabulary(frozenset({"cup", "bottle", "can", "bin"}), frozenset({"bin"}))
 TRAYS = Vocabulary(frozenset({"ball", "cube", "tray"}), frozenset({"tray"}))
+TOYS = Vocabulary(
+    frozenset({"car", "ball", "box", "basket"}),
+    frozenset({"box", "basket"}),
+    frozenset({"red", "blue", "yellow"}),
+)
 
 EMPTY = "empty"
 
@@ -380,6 +385,79 @@ CASES: list[tuple[str, Vocabulary, dict[str, Any]]] = [
     ("actually, make it two", APPLES, {"qty": 2, "correction": True}),
     ("I meant the green apples", APPLES, {"correction": True, "obj.color": "green"}),
     ("put them in the left basket instead", APPLES, {"correction": True, "dest.location": "left"}),
+    # -- self-repairs inside one utterance: the later value wins for the slot it restates ------
+    (
+        "grab the green apple on the left, sorry, on the right",
+        FRUIT,
+        {"obj.name": "apple", "obj.color": "green", "obj.location": "right", "sort_cue": True},
+    ),
+    (
+        "the yellow ones, no, the orange ones",
+        FRUIT,
+        {"obj.color": "orange", "affirm": None, "correction": True},
+    ),
+    (
+        "put the lemon in the box, I mean the basket",
+        FRUIT,
+        {"obj.name": "lemon", "dest.name": "basket"},
+    ),
+    (
+        "the basket, I mean, the one on the right",
+        FRUIT,
+        {"dest.name": "basket", "dest.location": "right"},
+    ),
+    ("take three, sorry, two bananas", FRUIT, {"qty": 2, "obj.name": "banana"}),
+    (
+        "move the big cup - no - the small one - into the bin",
+        KITCHEN,
+        {"obj.name": "cup", "obj.size": "small", "dest.name": "bin"},
+    ),
+    (
+        "the big red apple, or rather the green one",
+        FRUIT,
+        {"obj.name": "apple", "obj.color": "green", "obj.size": "big"},
+    ),
+    (
+        "drop the banana in the box \u2013 sorry, in the right basket",
+        FRUIT,
+        {"obj.name": "banana", "dest.name": "basket", "dest.location": "right"},
+    ),
+    (
+        "put the apple, sorry, into the basket",  # a new role after the marker: no repair
+        FRUIT,
+        {"obj.name": "apple", "dest.name": "basket"},
+    ),
+    (
+        "grab the lemons, actually, put them in the box",  # a new clause: no repair
+        FRUIT,
+        {"obj.name": "lemon", "dest.name": "box"},
+    ),
+    ("not the small lemons, the big ones", FRUIT, {"obj.size": "big", "correction": True}),
+    # -- a question about the contents of a container not named -----------------------------
+    (
+        "Tell me what's inside.",
+        TOYS,
+        {"interrogative": "what", "ask_location.word": "inside", "ask_location.name": None},
+    ),
+    (
+        "how many things are in there?",
+        TOYS,
+        {"interrogative": "how_many", "ask_location.word": "in there"},
+    ),
+    # -- vehicles are objects, not the nearest container -------------------------------------
+    ("where's the red car?", TOYS, {"interrogative": "where", "obj.name": "car"}),
+    (
+        "put the truck in the bin",
+        KITCHEN,
+        {"obj.unknown_name": "truck", "obj.name": None, "dest.name": "bin"},
+    ),
+    # -- colour- or size-only follow-ups -----------------------------------------------------
+    ("how about the red one", TOYS, {"obj.color": "red", "interrogative": None}),
+    ("what about the small ones?", FRUIT, {"obj.size": "small", "interrogative": None}),
+    ("let's go with the blue one", TOYS, {"obj.color": "blue", "sort_cue": False}),
+    ("ok, the orange ones then", FRUIT, {"obj.color": "orange"}),
+    ("only the big ones", FRUIT, {"obj.size": "big", "qty": None}),
+    ("blue then", TOYS, {"obj.color": "blue", "dest.color": "blue"}),
     # -- any choice -------------------------------------------------------------------------
     ("any", APPLES, {"any_choice": True}),
     ("whichever, I don't care", APPLES, {"any_choice": True}),

@@ -2,6 +2,13 @@
 
 Read from phrase lists (``en.json``) over the whole utterance, before noun phrases are
 chunked; the words they use are left out of the phrases (``Cues.used``).
+
+Two cues shape the phrases rather than the acts: a *self-repair* marker said between two
+phrases ("the small one on the right, sorry, on the left", "the red, no, the green ones",
+"the tray, I mean the one on the left") makes the later phrase restate the earlier one (see
+:mod:`sortbot.language.en.slots`); a "no" that repairs is no answer to the robot. A
+*proposal* ("how about the big one", "what about the yellow ones", "go with the red one")
+offers the phrase after it as a plain answer: no question, no preposition.
 """
 
 from __future__ import annotations
@@ -27,6 +34,7 @@ class Cues:
     used: frozenset[int]  # words read as cues (not part of noun phrases)
     asking: bool
     negations: tuple[int, ...] = ()  # where "no", "not", "don't" ... start
+    repairs: tuple[tuple[int, int], ...] = ()  # self-repair markers (start, end) between phrases
 
 
 def read_cues(
@@ -43,10 +51,18 @@ def read_cues(
         return [m for m in found if not any(k in used for k in range(m.start, m.end))]
 
     question = "?" in norms
+    proposed: set[int] = set()
+    for m in words.proposals.find(norms):
+        if _opens_phrase(ws, m.end) and _starts_clause(ws, m.start):
+            proposed.update(range(m.start, m.end))
+    used.update(proposed)
+    repairs = _repairs(ws, norms, words, used)
+    for start, end in repairs:
+        used.update(range(start, end))
     asks = spans(words.asking.find(norms))
     for m in asks:
         used.update(range(m.start, m.end))
-    interrogative, at = _interrogative(ws, norms, words, asks, question)
+    interrogative, at = _interrogative(ws, norms, words, asks, question, frozenset(proposed))
     if at is not None:
         end = _phrase_end(words, norms, at)
         used.update(range(at, end))
@@ -107,11 +123,56 @@ def read_cues(
         interrogative_at=at,
         affirm=affirm,
         any_choice=bool(anys),
-        correction=bool(corrections),
+        correction=bool(corrections) or bool(repairs),
         used=frozenset(used),
         asking=bool(asks) or interrogative is not None,
         negations=negations,
+        repairs=repairs,
     )
+
+
+def _repairs(
+    ws: tuple[Word, ...], norms: tuple[str, ...], words: EnglishWords, used: set[int]
+) -> tuple[tuple[int, int], ...]:
+    """Self-repair markers with a phrase word before them and a phrase after them."""
+    found: list[tuple[int, int]] = []
+    for table, after_pause in ((words.repair, False), (words.repair_after_pause, True)):
+        for m in table.find(norms):
+            if any(k in used for k in range(m.start, m.end)):
+                continue
+            if any(m.start < e and s < m.end for s, e in found):
+                continue
+            before = _prev_content(ws, m.start)
+            if before is None:
+                continue
+            if after_pause and not ws[m.start - 1].punct:
+                continue
+            k = before
+            while k >= 0 and (ws[k].punct or ws[k].qualifier):
+                k -= 1
+            if k < 0 or not _phrase_word(ws[k]):
+                continue
+            if not _opens_phrase(ws, m.end) or (m.end < len(ws) and norms[m.end] == "than"):
+                continue  # "the red ones rather than the green": a preference, no repair
+            found.append((m.start, m.end))
+    return tuple(sorted(found))
+
+
+def _phrase_word(w: Word) -> bool:
+    """A word a noun phrase can end with: "the apple", "the red", "on the left", "two"."""
+    return w.pos in ("NOUN", "ADJ", "NUM", "PRON", "X") or (w.pos == "ADV" and w.norm != "not")
+
+
+def _opens_phrase(ws: tuple[Word, ...], j: int) -> bool:
+    """A noun phrase (or a bare place) starts at ``j``, pauses and qualifiers skipped."""
+    while j < len(ws) and (ws[j].punct or ws[j].qualifier):
+        j += 1
+    return j < len(ws) and ws[j].pos in ("DET", "ADJ", "NUM", "NOUN", "PRON", "ADP", "X")
+
+
+def _starts_clause(ws: tuple[Word, ...], i: int) -> bool:
+    prev = _prev_content(ws, i)
+    return prev is None or ws[prev].punct or ws[prev].pos in ("CONJ", "INTJ")
 
 
 def _verb_with_object(ws: tuple[Word, ...], m: Match[bool]) -> bool:
@@ -133,11 +194,14 @@ def _interrogative(
     words: EnglishWords,
     asks: list[Match[bool]],
     question: bool,
+    proposed: frozenset[int],
 ) -> tuple[Interrogative | None, int | None]:
     after_ask = {m.end for m in asks}
     found: list[tuple[bool, Match[str]]] = []
     for m in words.interrogatives.find(norms):
         i = m.start
+        if i in proposed:
+            continue  # "what about the big ones": a proposal, not a question
         prev = _prev_content(ws, i)
         clause_start = prev is None or ws[prev].punct or ws[prev].pos in ("CONJ", "INTJ")
         phrase = norms[m.start : m.end]

@@ -43,7 +43,7 @@ class NameResolver:
         self._words = words
         self._wn = wn
         self._cache: dict[tuple[str, Vocabulary], Resolution] = {}
-        self._container_keys: tuple[SynsetKey, ...] | None = None
+        self._container_keys: tuple[tuple[SynsetKey, ...], tuple[SynsetKey, ...]] | None = None
 
     def resolve(self, lemma: str, vocab: Vocabulary) -> Resolution:
         key = (lemma, vocab)
@@ -56,14 +56,19 @@ class NameResolver:
         return found
 
     def is_container_word(self, lemma: str) -> bool:
-        """Whether a noun names a container (WordNet: a kind of container or receptacle)."""
+        """Whether a noun names a container (WordNet: a kind of container or receptacle).
+
+        Vehicles are not: WordNet files wheeled vehicles under container ("car", "truck"), but a
+        toy car on the table is an object, never the nearest box.
+        """
         for c in self._lex.lookup(lemma, "en", "categories"):
             if c.key == "container":
                 return True
-        roots = self._containers()
+        roots, vehicles = self._containers()
+        wn = self._wn
         return any(
-            any(self._wn.is_a(s.key, r) for r in roots)
-            for s in self._wn.synsets(_wn_form(lemma), "n", limit=3)
+            any(wn.is_a(s.key, r) for r in roots) and not any(wn.is_a(s.key, v) for v in vehicles)
+            for s in wn.synsets(_wn_form(lemma), "n", limit=3)
         )
 
     def is_object_word(self, lemma: str) -> bool:
@@ -147,11 +152,18 @@ class NameResolver:
                 names.add(name)
         return names if best >= self._words.container_min else set()
 
-    def _containers(self) -> tuple[SynsetKey, ...]:
+    def _containers(self) -> tuple[tuple[SynsetKey, ...], tuple[SynsetKey, ...]]:
+        """The container roots and the roots excluded from them (vehicles)."""
         if self._container_keys is None:
-            found = (self._wn.synset_named(n) for n in self._words.container_synsets)
-            self._container_keys = tuple(s.key for s in found if s is not None)
+            self._container_keys = (
+                self._keys(self._words.container_synsets),
+                self._keys(self._words.not_container_synsets),
+            )
         return self._container_keys
+
+    def _keys(self, names: tuple[str, ...]) -> tuple[SynsetKey, ...]:
+        found = (self._wn.synset_named(n) for n in names)
+        return tuple(s.key for s in found if s is not None)
 
 
 def _wn_form(lemma: str) -> str:

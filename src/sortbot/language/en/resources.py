@@ -94,6 +94,9 @@ class EnglishWords:
     deny: PhraseSet[bool]
     correction: PhraseSet[bool]
     any_choice: PhraseSet[bool]
+    repair: PhraseSet[bool]  # self-repair markers between two phrases ("sorry", "i mean")
+    repair_after_pause: PhraseSet[bool]  # the same, only after a pause ("no", "wait")
+    proposals: PhraseSet[bool]  # "how about", "go with": the phrase after is a plain answer
     directional: PhraseSet[str]
     source: PhraseSet[str]
     place: PhraseSet[str]
@@ -104,6 +107,7 @@ class EnglishWords:
     pronouns: PhraseSet[bool]
     everything_words: frozenset[str]
     container_synsets: tuple[str, ...]
+    not_container_synsets: tuple[str, ...]
     object_lexfiles: frozenset[int]
     container_min: float
     neutral: frozenset[str]
@@ -174,6 +178,9 @@ def _build(
         deny=phrases(_strings(raw["deny"])),
         correction=phrases(_strings(raw["correction"])),
         any_choice=phrases(_strings(raw["any_choice"])),
+        repair=phrases(_strings(raw["self_repair"]["anywhere"])),
+        repair_after_pause=phrases(_strings(raw["self_repair"]["after_pause"])),
+        proposals=phrases(_strings(raw["proposal_phrases"])),
         directional=PhraseSet.of({tok(p): p for p in _strings(raw["directional_prepositions"])}),
         source=PhraseSet.of({tok(p): p for p in _strings(raw["source_prepositions"])}),
         place=PhraseSet.of({tok(p): p for p in _strings(raw["place_prepositions"])}),
@@ -184,6 +191,7 @@ def _build(
         pronouns=phrases(_strings(raw["pronouns"])),
         everything_words=words("everything_words"),
         container_synsets=tuple(_strings(raw["container_synsets"])),
+        not_container_synsets=tuple(_strings(raw["not_container_synsets"]["synsets"])),
         object_lexfiles=frozenset(int(v) for v in lexfiles.values()),
         container_min=float(raw["name_similarity"]["container_min"]),
         neutral=words("neutral_words"),

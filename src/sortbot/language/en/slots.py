@@ -10,6 +10,11 @@ Dialogue acts and topic cues come from :mod:`sortbot.language.en.cues`, noun phr
 - other chunks with a head are the object; a headless chunk ("the left one", "left") said on
   its own, with no verb to govern it, may answer either slot: it goes to ``obj`` *and*
   ``dest`` (the reasoning knows which one it asked for).
+
+Before roles are given, a self-repair ("the small potato on the right, sorry, on the left",
+"the red, no, the green ones", "the bucket, I mean the bowl") folds the phrase after the marker
+into the phrase before it: what the later phrase says wins for the slots it restates, the rest
+of the earlier phrase stands; a later phrase with a noun of its own replaces the earlier one.
 """
 
 from __future__ import annotations
@@ -62,6 +67,7 @@ def assign(
     chunks = _attach_places(chunks, vocab, names, has_put_verb)
     resolved = [_resolve(c, vocab, names) for c in chunks]
     chunks, resolved = _one_anaphora(chunks, resolved)
+    chunks, resolved = _self_repairs(chunks, resolved, cues.repairs)
     keep = _not_negated(chunks, ws, cues.negations)
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
@@ -259,6 +265,69 @@ def _one_anaphora(
     return out_c, out_r
 
 
+def _self_repairs(
+    chunks: list[Chunk],
+    resolved: list[tuple[Role, Resolution | None, str | None]],
+    repairs: tuple[tuple[int, int], ...],
+) -> tuple[list[Chunk], list[tuple[Role, Resolution | None, str | None]]]:
+    """Fold each phrase said right after a self-repair marker into the phrase before it."""
+    out_c, out_r = list(chunks), list(resolved)
+    for start, end in repairs:
+        before = [k for k, c in enumerate(out_c) if c.end <= start]
+        after = [k for k, c in enumerate(out_c) if c.start >= end]
+        if not before or not after or after[0] != before[-1] + 1:
+            continue
+        a, b = out_c[before[-1]], out_c[after[0]]
+        restated = _restate(a, out_r[before[-1]], b, out_r[after[0]])
+        if restated is None:
+            continue
+        out_c[before[-1]], out_r[before[-1]] = restated
+        del out_c[after[0]], out_r[after[0]]
+    return out_c, out_r
+
+
+def _restate(
+    a: Chunk,
+    ra: tuple[Role, Resolution | None, str | None],
+    b: Chunk,
+    rb: tuple[Role, Resolution | None, str | None],
+) -> tuple[Chunk, tuple[Role, Resolution | None, str | None]] | None:
+    """``b`` said again in place of ``a``, or ``None`` when ``b`` is no restatement of it."""
+    said = b.color or b.size or b.location or b.qty is not None or b.head is not None
+    bare_pronoun = b.pronoun and not b.one and b.head is None
+    if not said or bare_pronoun:
+        return None  # "put the apples, sorry, them": nothing restated
+    if b.verb is not None and (a.verb is None or a.verb.lemma != b.verb.lemma):
+        return None  # a new clause governed by another verb
+    placed = bool(b.prep_kinds & {"dir", "place"})
+    if b.head is not None and a.head is not None and b.head_lemma != a.head_lemma:
+        if b.prep is not None and placed != bool(a.prep_kinds & {"dir", "place"}):
+            return None  # "the apple, sorry, into the box": another role, no restatement
+        if {ra[0], rb[0]} == {"thing", "container"}:
+            return None  # "the apple, I mean the box": an object, then where it goes
+        keep = b if b.prep is not None else replace(b, prep=a.prep, prep_kinds=a.prep_kinds)
+        return replace(keep, start=a.start, verb=a.verb), rb  # a new noun: the phrase anew
+    if b.head is not None and a.head is None and placed and not a.prep_kinds & {"dir", "place"}:
+        return None
+    merged = replace(
+        a,
+        end=b.end,
+        head=b.head or a.head,
+        head_lemma=b.head_lemma if b.head is not None else a.head_lemma,
+        compound=b.compound if b.head is not None else a.compound,
+        pronoun=a.pronoun and b.head is None,
+        one=a.one and b.head is None,
+        color=b.color or a.color,
+        size=b.size or a.size,
+        location=b.location or a.location,
+        location_after_head=b.location_after_head if b.location else a.location_after_head,
+        qty=b.qty if b.qty is not None else a.qty,
+        article=a.article or b.article,
+        plural=b.plural if b.head is not None or b.one else a.plural,
+    )
+    return merged, (rb if b.head is not None and a.head is None else ra)
+
+
 def _not_negated(chunks: list[Chunk], ws: tuple[Word, ...], negations: tuple[int, ...]) -> set[int]:
     """Indices of the chunks to keep: what the user rejects ("not the red ones, the green
     ones") is left out when something else is said too (the first phrase after a negation in
@@ -346,10 +415,15 @@ _POINTERS = ("it", "there", "them", "that", "this", "here")
 
 
 def _container_pointer(ws: tuple[Word, ...]) -> str | None:
-    """The pronoun of "in it" / "in there": a question about some container's contents."""
+    """A question about some container's contents with the container left unsaid: the pronoun
+    of "in it" / "in there", or "inside" / "in" ending the clause ("what's inside?")."""
     for a, b in pairwise(ws):
         if a.norm in _INSIDE and b.norm in _POINTERS:
             return f"{a.norm} {b.norm}"
+    for k, w in enumerate(ws):
+        ends_clause = k + 1 == len(ws) or ws[k + 1].punct
+        if w.norm in _INSIDE and ends_clause and k > 0:
+            return w.norm
     return None
 
 

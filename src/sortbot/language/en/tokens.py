@@ -2,7 +2,9 @@
 
 A token keeps the user's text and a normalised form (``norm``) used for every lookup:
 lower case, contractions expanded (``don't`` -> ``do`` + ``not``, ``I'd`` -> ``i`` + ``would``),
-so a phrase list written once matches all the ways people type it.
+so a phrase list written once matches all the ways people type it. A dash set off from the
+words ("on the right — sorry, on the left —", " - ", "--") marks a clause like a comma does and
+is normalised to ``","``; a hyphen inside a word ("left-hand") is not a dash.
 """
 
 from __future__ import annotations
@@ -21,8 +23,10 @@ _TOKEN = re.compile(
     r"\d+(?:[.,]\d+)?"  # numbers
     r"|'?[^\W\d_]+(?:'[^\W\d_]+)*'?"  # words, with inner apostrophes ("don't", "'em")
     r"|[?!.,;:]"  # punctuation that marks clauses and questions
+    r"|[\u2012-\u2015\u2212]|(?<![^\W_])-+(?![^\W_])"  # dashes: en/em dash, a spaced hyphen
 )
 PUNCT = frozenset("?!.,;:")
+_DASHES = frozenset("-\u2012\u2013\u2014\u2015\u2212")
 
 
 @dataclass(frozen=True)
@@ -60,7 +64,11 @@ def tokenize(
     for m in _TOKEN.finditer(clean(text)):
         if len(out) >= MAX_TOKENS:
             break
-        out.extend(_split_word(m.group(), contractions, suffixes))
+        surface = m.group()
+        if surface[0] in _DASHES:
+            out.append(RawToken(surface, ","))  # a pause, like a comma
+            continue
+        out.extend(_split_word(surface, contractions, suffixes))
     return tuple(out[:MAX_TOKENS])
 
 
