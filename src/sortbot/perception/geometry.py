@@ -61,17 +61,15 @@ def _min_area_rect(
         return float(span.max()), float(span.min()), mid, np.array([1.0, 0.0])
     edges = np.roll(hull, -1, axis=0) - hull
     angles = np.unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), np.pi / 2))
-    best = (np.inf, 0.0, 0.0, np.zeros(2), np.array([1.0, 0.0]))
-    for a in angles:
-        rot = np.array([[np.cos(a), np.sin(a)], [-np.sin(a), np.cos(a)]])
-        q = hull @ rot.T
-        lo, hi = q.min(0), q.max(0)
-        area = float(np.prod(hi - lo))
-        if area < best[0]:
-            mid = rot.T @ ((lo + hi) / 2)
-            side = rot[0] if (hi - lo)[0] >= (hi - lo)[1] else rot[1]
-            best = (area, float((hi - lo).max()), float((hi - lo).min()), mid, side)
-    return best[1], best[2], best[3], best[4]
+    c, s_ = np.cos(angles), np.sin(angles)
+    u = hull @ np.stack([c, s_])  # (H, A): coordinates along each candidate side
+    v = hull @ np.stack([-s_, c])
+    du, dv = np.ptp(u, axis=0), np.ptp(v, axis=0)
+    k = int(np.argmin(du * dv))
+    ax_u, ax_v = np.array([c[k], s_[k]]), np.array([-s_[k], c[k]])
+    mid = ax_u * (u[:, k].max() + u[:, k].min()) / 2 + ax_v * (v[:, k].max() + v[:, k].min()) / 2
+    side = ax_u if du[k] >= dv[k] else ax_v
+    return float(max(du[k], dv[k])), float(min(du[k], dv[k])), mid, side
 
 
 def extent_on_table(points: npt.ArrayLike, plane: Plane, trim: float = 1.0) -> Extent:
@@ -102,10 +100,11 @@ def extent_on_table(points: npt.ArrayLike, plane: Plane, trim: float = 1.0) -> E
     )
 
 
-def sphere_extent(points: npt.ArrayLike, plane: Plane) -> Extent:
-    """Centre and diameter of a round object from a sphere fit of its visible cap."""
+def sphere_extent(points: npt.ArrayLike, plane: Plane, base: Extent | None = None) -> Extent:
+    """Centre and diameter of a round object from a sphere fit of its visible cap (``base``:
+    its :func:`extent_on_table`, if already known)."""
     c, r = fit_sphere(points)
-    base = extent_on_table(points, plane)
+    base = base or extent_on_table(points, plane)
     return Extent(
         (float(c[0]), float(c[1]), float(c[2])),
         2 * r,
@@ -128,4 +127,49 @@ def standing_poses(ext: Extent) -> list[tuple[npt.NDArray[np.float64], npt.NDArr
         x = x if k < 2 else -x
         r = np.stack([x, np.cross(n, x), n], axis=1)
         out.append((r, np.array(ext.center)))
+    return out
+
+
+def sphere_segments(
+    points: npt.ArrayLike,
+    radius_range: tuple[float, float] = (0.018, 0.065),
+    threshold: float = 0.003,
+    min_inliers: int = 80,
+    hypotheses: int = 400,
+    seed: int = 0,
+) -> list[npt.NDArray[np.int64]]:
+    """Round objects in a cluster, one by one: the RANSAC sphere (radius in ``radius_range``)
+    with most points within ``threshold``, its points taken out, again (touching fruit)."""
+    pts = as_points(points)
+    rng = np.random.default_rng(seed)
+    left = np.arange(len(pts))
+    out: list[npt.NDArray[np.int64]] = []
+    while len(left) >= min_inliers:
+        p = pts[left]
+        pick = rng.integers(0, len(p), size=(hypotheses, 4))
+        q = p[pick]  # (H, 4, 3): solve |x - c|^2 = r^2 through 4 points
+        a = 2.0 * (q[:, 1:] - q[:, :1])
+        b = (q[:, 1:] ** 2).sum(2) - (q[:, :1] ** 2).sum(2)
+        ok = np.abs(np.linalg.det(a)) > 1e-12
+        if not ok.any():
+            break
+        c = np.linalg.solve(a[ok], b[ok][..., None])[..., 0]
+        r = np.linalg.norm(q[ok, 0] - c, axis=1)
+        good = (r >= radius_range[0]) & (r <= radius_range[1])
+        if not good.any():
+            break
+        c, r = c[good], r[good]
+        dist = np.abs(np.linalg.norm(p[None, :, :] - c[:, None, :], axis=2) - r[:, None])
+        counts = (dist < threshold).sum(axis=1)
+        best = int(np.argmax(counts))
+        if counts[best] < min_inliers:
+            break
+        centre, rad = fit_sphere(p[dist[best] < threshold])
+        # the object: everything within the refitted sphere's shell (and inside it)
+        d = np.linalg.norm(p - centre, axis=1)
+        mine = d < rad + 2 * threshold
+        if mine.sum() < min_inliers:
+            break
+        out.append(left[mine])
+        left = left[~mine]
     return out

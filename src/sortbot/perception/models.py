@@ -9,6 +9,7 @@ compressed ``.npz`` per model.
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import re
@@ -28,7 +29,7 @@ from sortbot.perception.features import FeatureParams, describe
 from sortbot.perception.matching import SetStats, set_stats
 from sortbot.perception.normals import estimate_normals
 from sortbot.perception.preprocess import voxel_grid
-from sortbot.perception.shot import DESCRIPTOR_LEN
+from sortbot.perception.shot import DESCRIPTOR_LEN, rgb_to_lab
 
 INDEX = "index.json"
 FORMAT = 1
@@ -76,9 +77,22 @@ class ObjectModel:
         base = self.name or f"{self.label}-{round(self.size * 1000)}mm"
         return re.sub(r"[^A-Za-z0-9_.-]+", "_", base)
 
-    def stats(self) -> SetStats:
-        """Eq. 7's centroid and deviations of the model's descriptor set."""
+    @functools.cached_property
+    def _stats(self) -> SetStats:
         return set_stats(self.descriptors)
+
+    def stats(self) -> SetStats:
+        """Eq. 7's centroid and deviations of the model's descriptor set (computed once)."""
+        return self._stats
+
+    @functools.cached_property
+    def lab(self) -> npt.NDArray[np.float64]:
+        """CIELab of ``rgb`` (L 0-100, a and b about -120-120)."""
+        if not self.rgb:
+            return np.zeros((0, 3))
+        n = rgb_to_lab(np.array(self.rgb, dtype=np.uint8)).astype(np.float64)
+        out: npt.NDArray[np.float64] = n * np.array([100.0, 120.0, 120.0])
+        return out
 
 
 def build_model(

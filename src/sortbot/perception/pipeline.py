@@ -27,7 +27,13 @@ from sortbot.perception.cluster import (
 from sortbot.perception.color import ColorTable, cluster_color, median_color
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.features import FeatureParams, Features, describe
-from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent, standing_poses
+from sortbot.perception.geometry import (
+    Extent,
+    extent_on_table,
+    sphere_extent,
+    sphere_segments,
+    standing_poses,
+)
 from sortbot.perception.matching import SetStats, nearest_descriptors, set_distance, set_stats
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.normals import estimate_normals
@@ -275,83 +281,102 @@ def _split_rejected(
     table_colors: ColorTable,
     clock: _Clock,
 ) -> tuple[list[Detection], list[Points]]:
-    """Touching objects make one cluster that no model explains: split it at its concave
-    creases, recognise the parts, and try what is left over (joined again) once more."""
-    out, out_kps = [], []
+    """Touching objects make one cluster that no model explains. Split it, in turn, at its
+    concave creases, by colour, and into spheres; recognise the parts; what no model explains
+    is joined again and handed to the next way of splitting."""
+    out: list[Detection] = []
+    out_kps: list[Points] = []
+
+    def recognise(idx: Index) -> Detection:
+        clusters.append(idx)
+        d, k = _recognise(
+            len(clusters) - 1,
+            pts[idx],
+            col[idx],
+            plane,
+            models,
+            stats,
+            trees,
+            cfg,
+            table_colors,
+            clock,
+        )
+        if d.label is None:
+            clusters.pop()
+        return replace(d, keypoints=k)
+
+    def by_crease(idx: Index) -> list[Index]:
+        normals = estimate_normals(pts[idx], cfg.features.normal_radius)
+        parts = convex_segments(
+            pts[idx], normals, cfg.cluster_tolerance, cfg.concavity, cfg.min_cluster // 2
+        )
+        return [idx[p] for p in parts]
+
+    def by_colour(idx: Index) -> list[Index]:
+        labels = color_split(col[idx])
+        if labels is None:
+            return []
+        parts = []
+        for side in (0, 1):
+            sel = idx[labels == side]
+            parts += [
+                sel[c]
+                for c in euclidean_clusters(pts[sel], cfg.cluster_tolerance, cfg.min_cluster // 2)
+            ]
+        return parts
+
+    def by_sphere(idx: Index) -> list[Index]:
+        parts = [idx[p] for p in sphere_segments(pts[idx], min_inliers=cfg.min_cluster // 2)]
+        taken = np.concatenate(parts) if parts else np.zeros(0, np.int64)
+        rest = np.setdiff1d(idx, taken)
+        return parts + [
+            rest[c]
+            for c in euclidean_clusters(pts[rest], cfg.cluster_tolerance, cfg.min_cluster // 2)
+        ]
+
     for det, kp in zip(raw, kps, strict=True):
         idx = clusters[det.clusters[0]]
         if det.label is not None or len(idx) < 2 * cfg.min_cluster:
             out.append(det)
             out_kps.append(kp)
             continue
-        normals = estimate_normals(pts[idx], cfg.features.normal_radius)
-        parts = convex_segments(
-            pts[idx], normals, cfg.cluster_tolerance, cfg.concavity, cfg.min_cluster // 2
-        )
-        if len(parts) < 2:  # no crease: perhaps two colours bridged by mixed edge pixels
-            labels = color_split(col[idx])
-            parts = []
-            if labels is not None:
-                for side in (0, 1):
-                    sel = np.flatnonzero(labels == side)
-                    parts += [
-                        sel[c]
-                        for c in euclidean_clusters(
-                            pts[idx[sel]], cfg.cluster_tolerance, cfg.min_cluster // 2
-                        )
-                    ]
+        pending = [idx]
+        for split in (by_crease, by_colour, by_sphere):
+            still: list[Index] = []
+            for group in pending:
+                parts = split(group)
+                if len(parts) < 2:
+                    still.append(group)
+                    continue
+                leftover = []
+                for part in parts:
+                    d = recognise(part)
+                    if d.label is None:
+                        leftover.append(part)
+                    else:
+                        out.append(d)
+                        out_kps.append(d.keypoints)
+                if leftover:
+                    rest = np.concatenate(leftover)
+                    for c in euclidean_clusters(pts[rest], cfg.cluster_tolerance, cfg.min_cluster):
+                        d = recognise(rest[c])
+                        if d.label is None:
+                            still.append(rest[c])
+                        else:
+                            out.append(d)
+                            out_kps.append(d.keypoints)
+            pending = still
         clock.lap("split")
-        if len(parts) < 2:
+        if pending:  # what no model explains stays a rejected detection (never an object)
             out.append(det)
             out_kps.append(kp)
-            continue
-        leftover: list[Index] = []
-        for part in parts:
-            clusters.append(idx[part])
-            d, k = _recognise(
-                len(clusters) - 1,
-                pts[idx[part]],
-                col[idx[part]],
-                plane,
-                models,
-                stats,
-                trees,
-                cfg,
-                table_colors,
-                clock,
-            )
-            if d.label is None:
-                clusters.pop()
-                leftover.append(idx[part])
-            else:
-                out.append(replace(d, keypoints=k))
-                out_kps.append(k)
-        if not leftover:
-            continue
-        rest = np.concatenate(leftover)
-        for sub in euclidean_clusters(pts[rest], cfg.cluster_tolerance, cfg.min_cluster):
-            clusters.append(rest[sub])
-            d, k = _recognise(
-                len(clusters) - 1,
-                pts[rest[sub]],
-                col[rest[sub]],
-                plane,
-                models,
-                stats,
-                trees,
-                cfg,
-                table_colors,
-                clock,
-            )
-            out.append(replace(d, keypoints=k))
-            out_kps.append(k)
     return out, out_kps
 
 
 def _extents(pts: Points, plane: Plane) -> tuple[Extent, Extent | None]:
     box = extent_on_table(pts, plane)
     try:
-        sph: Extent | None = sphere_extent(pts, plane)
+        sph: Extent | None = sphere_extent(pts, plane, box)
     except PerceptionError:
         sph = None
     return box, sph
@@ -393,7 +418,15 @@ def _recognise(
     # eq. 6 shortlists the models; verification picks the one that explains the cluster best
     shortlist = [r for r in ranked if r[0] <= cfg.verify.shortlist * ranked[0][0]]
     w_color, w_size, _ = cfg.verify.weights
-    shortlist.sort(key=lambda r: w_color * r[3] + w_size * size_outside(models[r[1]], r[2].size))
+
+    def cheap(r: tuple[float, int, Extent, float, str]) -> float:
+        return w_color * r[3] + w_size * size_outside(
+            models[r[1]], r[2].size * models[r[1]].size_scale
+        )
+
+    shortlist.sort(key=cheap)
+    # pose only the models whose colour and size are near the best's
+    shortlist = [r for r in shortlist if cheap(r) <= cheap(shortlist[0]) + cfg.verify.gate]
     sub = pts[:: max(1, len(pts) // 250)]
     kept: list[tuple[float, Hypothesis, Extent, str]] = []
     for dist, mi, ext, de, cname in shortlist[: cfg.candidates]:

@@ -198,8 +198,11 @@ def scaled_icp(
         ok = np.isfinite(d)
         if ok.sum() < 4:
             break
+        prev_t, prev_s = pose.t, scale
         pose, scale = _similarity(m[j[ok]], s_pts[ok])
         scale = min(max(scale, 1.0 - max_scale), 1.0 + max_scale)
+        if np.linalg.norm(pose.t - prev_t) < 1e-5 and abs(scale - prev_s) < 1e-4:
+            break  # converged
     local = (s_pts - pose.t) @ pose.R / scale
     d, _ = tree.query(local, distance_upper_bound=max_distance / scale)
     ok = np.isfinite(d)

@@ -27,6 +27,7 @@ class VerifyParams:
     #: Weights of the choice among verified hypotheses: ΔE units, size outside the band in
     #: percent, ICP residual in units of 0.1 mm.
     weights: tuple[float, float, float] = (0.5, 1.0, 1.0)
+    gate: float = 3.0  # models whose colour-and-size score is this much worse are not posed
     min_fitness: float = 0.85  # fraction of cluster points near the posed model
     max_rmse: float = 0.003  # m, for objects described at the base resolution (2x for big ones)
     check_color: bool = True
@@ -59,7 +60,7 @@ def color_match(model: ObjectModel, rgb: npt.ArrayLike, name: str) -> tuple[floa
     without colour values matches by name only (ΔE 0 or infinite)."""
     if not model.rgb:
         return (0.0, name) if (not model.colors or name in model.colors) else (np.inf, name)
-    d = np.linalg.norm(lab(model.rgb) - lab(rgb), axis=1)
+    d = np.linalg.norm(model.lab - lab(rgb), axis=1)
     k = int(np.argmin(d))
     return float(d[k]), model.colors[k]
 
