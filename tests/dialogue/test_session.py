@@ -231,3 +231,22 @@ def test_insisting_on_one_attribute_drops_the_other(session_en: SessionFactory) 
     assert r.act == "mismatch" and set(r.slots) == {"Obj_color", "Obj_size"}
     r = s.step("the green one")
     assert r.act == "mismatch" and "Obj_location" in r.slots  # two small green apples now fit
+
+
+def test_destination_with_the_wrong_colour(session_en: SessionFactory) -> None:
+    scene = SemanticMap(
+        (
+            SceneObject(1, "cup", "white", "cylinder", 0.45, 0.0, 0.67, 0.09),
+            SceneObject(2, "tray", "black", "box", 0.35, 0.5, 0.64, 0.3),
+            SceneObject(3, "crate", "brown", "box", 0.35, -0.5, 0.68, 0.3),
+        )
+    )
+    s = session_en(scene)
+    r = s.step("put the cup on the white tray")
+    assert r.act == "mismatch" and r.text == "There is no white tray here, but there is a black tray."
+    r = s.step("the tray on the left then")
+    assert r.act == "confirm" and r.intention is not None and r.intention.to == 2
+    r = session_en(scene).step("put the cup in the crate")
+    assert r.act == "confirm" and "the crate" in r.text  # the map's own word, not "box"
+    r = session_en(scene).step("put the cup in the container on the right")
+    assert r.act == "confirm" and r.intention is not None and r.intention.to == 3

@@ -35,13 +35,13 @@ class Renderer:
 
     def things(self, things: Sequence[Thing]) -> str:
         """``a big red apple, two small red apples, and two small green apples``."""
-        groups: Counter[tuple[str, str | None, str | None]] = Counter(
-            (t.name, t.color, t.size_class) for t in things
-        )
-        order = sorted(
-            groups, key=lambda g: min(t.id for t in things if (t.name, t.color, t.size_class) == g)
-        )
-        parts = [self.w.np(Phrase(n, c, s), groups[(n, c, s)]) for n, c, s in order]
+
+        def key(t: Thing) -> tuple[str, str | None, str | None, str]:
+            return (t.name, t.color, t.size_class, self.noun(t))
+
+        groups: Counter[tuple[str, str | None, str | None, str]] = Counter(map(key, things))
+        order = sorted(groups, key=lambda g: min(t.id for t in things if key(t) == g))
+        parts = [self.w.np(Phrase(n, c, s, noun=w), groups[(n, c, s, w)]) for n, c, s, w in order]
         return self.w.join(parts, self.book.say("list_last"))
 
     def be(self, count: int) -> str:
@@ -50,10 +50,18 @@ class Renderer:
     def container(self, thing: Thing, belief: Belief, spec: ObjectSpec | None = None) -> str:
         """``the right basket`` / ``右边的篮子``: a container by its place among the others."""
         loc = spec.location if spec and spec.location else self.relative_location(thing, belief)
-        noun = self.lexicon.word("names", thing.name, self.lang)
+        noun = self.noun(thing)
         if self.lang == "zh":
             return (self.w.location(loc) + "的" if loc else "") + noun
         return f"the {loc} {noun}" if loc else f"the {noun}"
+
+    def noun(self, thing: Thing) -> str:
+        """The map's own word when it is a word of this language for the thing ("crate")."""
+        raw = thing.label
+        concepts = self.lexicon.lookup(raw, self.lang, "names") if raw != thing.name else ()
+        if any(c.key == thing.name for c in concepts):
+            return raw
+        return self.lexicon.word("names", thing.name, self.lang)
 
     @staticmethod
     def relative_location(thing: Thing, belief: Belief) -> str | None:
@@ -175,6 +183,14 @@ class Renderer:
             spec = ObjectSpec(name=d.obj.name, color=d.obj.color, size=d.obj.size)
             loc = self.w.location(d.obj.location or "")
             return say("mm_location", object=self.spec_phrase(spec, 0), location=loc)
+        if o.key == "mm_dest_attr":
+            wanted = ObjectSpec(name=d.dest.name, color=d.dest.color, size=d.dest.size)
+            return say(
+                "mm_dest_attr",
+                wanted=self.spec_phrase(wanted, 0),
+                be=self.be(len(o.fitting)),
+                available=self.things(o.fitting),
+            )
         if o.key == "mm_dest_none":
             spec = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
             word = spec.unknown_name or spec.word or spec.name or ""

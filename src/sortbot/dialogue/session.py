@@ -109,7 +109,10 @@ class Session:
             return m
         lemma = self.language.analyse(m.word)
         words = {m.word.lower(), *(t.lemma for t in lemma.tokens)}
-        meant = {c.key for w in words for c in self.lexicon.lookup(w, self.language.code, "names")}
+        lang = self.language.code
+        if any(self.lexicon.lookup(w, lang, "categories") for w in words):
+            return m  # "the container on the left": a category covers every kind
+        meant = {c.key for w in words for c in self.lexicon.lookup(w, lang, "names")}
         if not meant or meant & targets:
             return m
         return replace(m, name=None, names=frozenset(), unknown_name=m.word)
@@ -187,6 +190,11 @@ class Session:
             changes = [c for c in changes if c.slot not in self._asked]
             if self._last_key == "mm_none":
                 desire = keep_restated(desire, parse.obj, self._asked)
+            if self._last_key == "mm_dest_attr" and not parse.dest.empty:
+                # the destination said again: its colour and size are the ones said now
+                desire = replace(
+                    desire, dest=replace(desire.dest, color=parse.dest.color, size=parse.dest.size)
+                )
             retrieved = pending.retrieved
         else:
             desire, _ = replenish(Desire(topic="sort"), parse, (), self.vocab.containers)

@@ -52,6 +52,7 @@ class Phrase:
     color: str | None = None
     size: str | None = None
     location: str | None = None
+    noun: str | None = None  # the word to use instead of the lexicon's word for ``name``
 
 
 class Wording(Protocol):
@@ -82,7 +83,7 @@ class EnglishWording:
             self.lexicon.word("sizes", p.size, "en") if p.size else "",
             self.lexicon.word("colors", p.color, "en") if p.color else "",
         ]
-        noun = self.lexicon.word("names", p.name, "en") if p.name else "object"
+        noun = p.noun or (self.lexicon.word("names", p.name, "en") if p.name else "object")
         # count 0 words the bare singular, as in "there is no yellow apple".
         many = count == "all" or count is None or (isinstance(count, int) and count > 1)
         head = " ".join(w for w in (*words, self.plural(noun) if many else noun) if w)
@@ -132,7 +133,7 @@ class ChineseWording:
         color = self.lexicon.word("colors", p.color, "zh") if p.color else ""
         if len(color) > 1 and color.endswith("色"):
             color = color[:-1]
-        noun = self.lexicon.word("names", p.name, "zh") if p.name else "东西"
+        noun = p.noun or (self.lexicon.word("names", p.name, "zh") if p.name else "东西")
         head = size.rstrip("的") + color + noun
         if p.location:
             head = self.location(p.location) + "的" + head

@@ -36,6 +36,7 @@ class Thing:
     size: float
     container: bool
     inside: int | None  # id of the container it lies in
+    label: str = ""  # the map's own word for it ("crate"), for replies; ``name`` is canonical
 
     @property
     def distance(self) -> float:
@@ -140,6 +141,7 @@ def build_belief(smap: SemanticMap, lexicon: Lexicon, container_names: Iterable[
                 size=o.size,
                 container=is_container,
                 inside=inside,
+                label=o.name,
             )
         )
     return Belief(tuple(things))

@@ -96,6 +96,22 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
     destination: Thing | None = None
     if not dest.empty:
         dm = match_destination(belief, dest)
+        named = (
+            ()
+            if dm.fitting or dest.unknown_name
+            else match_destination(belief, replace(dest, color=None, size=None)).fitting
+        )
+        if named and (dest.color or dest.size):
+            # "the white tray" when the tray is black: the name is right, the attribute is not
+            return Outcome(
+                "mismatch",
+                "mm_dest_attr",
+                ("Des_name", "Des_location"),
+                desire,
+                objects=om.selected,
+                fitting=named,
+                map_match=1.0,
+            )
         if dest.unknown_name or not dm.fitting:
             return Outcome(
                 "mismatch",
