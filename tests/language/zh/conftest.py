@@ -22,6 +22,12 @@ FRUIT = vocab("apple banana orange pear box basket", "box basket", "red green ye
 TOYS = vocab("cube ball bin tray", "bin tray", "red blue yellow")
 #: Lemons into bowls.
 LEMONS = vocab("lemon bowl", "bowl", "yellow white")
+#: Toy cars among blocks and balls, into a box or onto a tray.
+GARAGE = vocab("car cube ball box tray", "box tray", "red blue green yellow")
+#: Vegetables into a bucket or a bowl (no bin: 桶 is the bucket here).
+VEG = vocab("tomato carrot onion potato bucket bowl", "bucket bowl", "red orange brown purple")
+#: Tableware and tins: a bin, a tray and a box.
+DESK = vocab("cup bottle can bin tray box", "bin tray box", "white red green silver")
 
 
 @pytest.fixture(scope="session")

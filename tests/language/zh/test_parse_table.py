@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
-from tests.language.zh.conftest import APPLES, FRUIT, LEMONS, TOYS
+from tests.language.zh.conftest import APPLES, DESK, FRUIT, GARAGE, LEMONS, TOYS, VEG
 
 from sortbot.language.base import Mention, Parse, Vocabulary
 from sortbot.language.zh import ChineseLanguage
@@ -97,7 +97,12 @@ ROWS: list[tuple[str, Vocabulary, M]] = [
     (
         "麻烦你把那个大苹果放进右边的筐里，谢谢",
         APPLES,
-        {**S, **obj(name="apple", size="big"), "dest": {"name": "basket", "location": "right"}},
+        {
+            **S,
+            "qty": 1,
+            **obj(name="apple", size="big"),
+            "dest": {"name": "basket", "location": "right"},
+        },
     ),
     (
         "请帮我拿一个红苹果放到左边的篮子里吧",
@@ -194,17 +199,17 @@ ROWS: list[tuple[str, Vocabulary, M]] = [
     (
         "把靠左的那个苹果放到桌子上",
         APPLES,
-        {**S, **obj(name="apple", location="left"), "dest": {"name": "platform"}},
+        {**S, "qty": 1, **obj(name="apple", location="left"), "dest": {"name": "platform"}},
     ),
     # -- commands, incomplete -------------------------------------------------------------
-    ("帮我拿一下那个红的吧", APPLES, {**S, **obj(color="red")}),
+    ("帮我拿一下那个红的吧", APPLES, {**S, "qty": 1, **obj(color="red")}),
     ("给我两个大一点的", APPLES, {**S, "qty": 2, **obj(size="big")}),
     ("我想要那两个红的", APPLES, {**S, "qty": 2, **obj(color="red")}),
     ("抓一个苹果", APPLES, {**S, "qty": 1, **obj(name="apple")}),
     ("分拣一下青苹果", APPLES, {**S, **obj(name="apple", color="green")}),
-    ("拿起最大的那个", APPLES, {**S, **obj(size="big")}),
+    ("拿起最大的那个", APPLES, {**S, "qty": 1, **obj(size="big")}),
     ("把苹果拿走", APPLES, {**S, **obj(name="apple")}),
-    ("递给我左边那个苹果", APPLES, {**S, **obj(name="apple", location="left")}),
+    ("递给我左边那个苹果", APPLES, {**S, "qty": 1, **obj(name="apple", location="left")}),
     ("把小个的放右边", APPLES, {**S, **obj(size="small"), "dest": {"location": "right"}}),
     ("来个红的", APPLES, {**S, **obj(color="red")}),
     # -- questions -----------------------------------------------------------------------
@@ -283,6 +288,57 @@ ROWS: list[tuple[str, Vocabulary, M]] = [
     ("把香蕉放进篮子", APPLES, {**S, **obj(unknown_name="香蕉"), "dest": {"name": "basket"}}),
     ("今天天气怎么样", APPLES, {}),
     ("你好", APPLES, {}),
+    # -- measure words of every kind in counts and answers -----------------------------------
+    ("两辆", GARAGE, {"qty": 2}),
+    ("就要一根吧", VEG, {**S, "qty": 1}),
+    ("那就拿这俩吧", VEG, {**S, "qty": 2}),
+    ("就桌上那六颗", VEG, {"qty": 6}),  # the platform is where they are, not a destination
+    ("桌子上这两根都拿走", VEG, {**S, "qty": "all"}),
+    ("两个，靠左的那两个", APPLES, {"qty": 2, **obj(location="left")}),
+    ("两个，最左边的", APPLES, {"qty": 2, **obj(location="left")}),  # which ones
+    ("两个，放左边", APPLES, {**S, "qty": 2, "dest": {"location": "left"}}),  # where to
+    # -- a singular demonstrative with a measure word is one object ----------------------------
+    (
+        "把这根胡萝卜放进碗里",
+        VEG,
+        {**S, "qty": 1, **obj(name="carrot"), "dest": {"name": "bowl"}},
+    ),
+    ("那辆蓝的", GARAGE, {"qty": 1, **obj(color="blue")}),
+    ("拿那只小的", APPLES, {**S, "qty": 1, **obj(size="small")}),
+    ("这辆车放进盒子", GARAGE, {**S, "qty": 1, **obj(name="car"), "dest": {"name": "box"}}),
+    ("那俩绿的", GARAGE, {"qty": 2, **obj(color="green")}),
+    ("这种苹果", APPLES, obj(name="apple")),  # a kind, not one
+    ("那堆土豆", VEG, obj(name="potato")),  # a heap, not one
+    ("桌上那个红的在哪", GARAGE, {"q": "where", "ask": {"name": "platform"}, **obj(color="red")}),
+    # -- household, vegetable and toy nouns; a word of two concepts means the scene's one ------
+    ("把洋葱放到碗里", VEG, {**S, **obj(name="onion"), "dest": {"name": "bowl"}}),
+    ("车子在哪儿", GARAGE, {"q": "where", **obj(name="car")}),
+    ("红色的积木块", GARAGE, obj(name="cube", color="red")),
+    ("把萝卜放进桶里", VEG, {**S, **obj(name="carrot"), "dest": {"name": "bucket"}}),
+    ("把易拉罐扔进垃圾桶", DESK, {**S, **obj(name="can"), "dest": {"name": "bin"}}),
+    ("把玻璃杯放进桶里", DESK, {**S, **obj(name="cup"), "dest": {"name": "bin"}}),
+    # -- colour / size with a demonstrative, no noun ---------------------------------------------
+    ("那蓝色的吧", GARAGE, obj(color="blue")),  # 那 = "then": no count
+    ("红色那辆", GARAGE, {"qty": 1, **obj(color="red")}),
+    ("绿的那个", APPLES, {"qty": 1, **obj(color="green")}),
+    ("小的那颗", VEG, {"qty": 1, **obj(size="small")}),
+    # -- self-repairs: what follows the dash or the retraction wins -----------------------------
+    (
+        "把红色的球——不对，绿色的球放到托盘上",
+        GARAGE,
+        {**S, **obj(name="ball", color="green"), "dest": {"name": "tray"}},
+    ),
+    ("拿大的——呃，大的红苹果", APPLES, {**S, **obj(name="apple", color="red", size="big")}),
+    ("拿苹果——哦不，拿梨", FRUIT, {**S, **obj(name="pear")}),
+    ("拿三个——不，两个", APPLES, {**S, "qty": 2}),
+    # -- containers pointed at, not named; stative verbs in questions -----------------------------
+    ("里头装着什么？", DESK, {"q": "what", "ask": {"word": "里头"}}),
+    ("那里面呢，有什么", DESK, {"q": "what", "ask": {"word": "那里面"}}),
+    ("盒子里放的是什么", DESK, {"q": "what", "ask": {"name": "box"}}),
+    ("嗯……篮子里有什么", APPLES, {"q": "what", "ask": {"name": "basket"}}),  # no yes
+    # -- where-questions after a mismatch (那 + attribute glued by jieba) -------------------------
+    ("那小的红杯子在哪儿", DESK, {"q": "where", **obj(name="cup", color="red", size="small")}),
+    ("那大的在哪", APPLES, {"q": "where", **obj(size="big")}),
 ]
 
 
@@ -293,6 +349,8 @@ def _check_mention(got: Mention | None, want: M | None, what: str) -> None:
     assert got is not None, f"{what}: expected {want}, got none"
     for key in ("name", "color", "size", "location", "unknown_name"):
         assert getattr(got, key) == want.get(key), f"{what}.{key}: {got}"
+    if "word" in want:
+        assert got.word == want["word"], f"{what}.word: {got}"
     if "names" in want:
         assert got.names == frozenset(want["names"]), f"{what}.names: {got}"
     elif want.get("name") and want["name"] != "platform":

@@ -148,7 +148,7 @@ def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
     if w in lists.all:
         return Label(L.ALL)
     if w in lists.demonstratives:
-        return Label(L.DEM)
+        return Label(L.DEM, quantity=demonstrative_count(w, lists))
     if w in lists.degree:
         return Label(L.DEG)
     if w in lists.existence_verbs:
@@ -165,6 +165,15 @@ def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
     if t.pos in ("NOUN", "ADJ", "X", "PRON", "NUM", "VERB", "ADV"):
         return Label(L.WORD)
     return Label(L.FUNC)
+
+
+def demonstrative_count(word: str, lists: WordLists) -> int | None:
+    """How many a demonstrative points at: 那个, 这一个 -> 1; 这俩 -> 2; 这, 那些, 这种 -> None."""
+    rest = word[1:]
+    if rest in lists.measure_words:
+        return None if rest in lists.collective_measures else 1
+    found = read_quantity(rest, lists.measure_words) if rest else None
+    return found if isinstance(found, int) else None
 
 
 def _mark_negation(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:

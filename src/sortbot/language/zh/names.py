@@ -4,6 +4,7 @@ Attributes (colour, size, place) come from the bilingual lexicon, also inside co
 (``小绿`` = small + green, ``靠左`` = left). A noun resolves to a vocabulary name:
 
 1. directly through the lexicon (``苹果`` -> ``apple``, ``水果`` -> every fruit in the scene);
+   a word of several concepts (``桶``: bin or bucket) means the one the scene has;
 2. for other Cilin words, through the nearest lexicon concept by Cilin similarity (``篓子`` ->
    ``basket``), only when it is near enough (``name`` threshold) and clearly nearer than any
    other concept (``name_margin``), so that a fruit the lexicon does not know is reported, never
@@ -118,9 +119,9 @@ class Resolver:
         if word in lists.attribute_nouns or word in lists.measure_words:
             return None
         direct = self._lexicon_ref(word, vocab)
-        if direct is not None:
+        if direct is not None and not (direct.kind == "unknown" and word in vocab.names):
             return replace(direct, direct=True)
-        if word in vocab.names:  # a map noun the lexicon does not know (Chinese-valued map)
+        if word in vocab.names:  # a map noun spelled as the map spells it (Chinese-valued map)
             return Ref("name", word, frozenset({word}), word, direct=True)
         if self.attributes(word):
             return None
@@ -136,8 +137,9 @@ class Resolver:
             if cats:
                 return self._concept_ref(cats[0], word, vocab)
             names = self._lexicon.lookup(word, lang, "names")
-            if names:
-                return self._concept_ref(names[0], word, vocab)
+            if names:  # 桶 is a bin or a bucket, 萝卜 a carrot or a radish: the scene's one
+                present = [c for c in names if c.key in vocab.names]
+                return self._concept_ref((present or names)[0], word, vocab)
         return None
 
     def _concept_ref(self, concept: Concept, word: str, vocab: Vocabulary) -> Ref:

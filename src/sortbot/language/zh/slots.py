@@ -7,7 +7,14 @@ destination; after a placing verb without a marker (放右边) the destination w
 container, a place or a bare location, else the object. Without such a cue the phrase's head
 decides: containers and bare locations (右边, 左边那个) are destinations, everything else the
 object. In a question the platform or a container with a postposition (桌子上, 篮子里) is the
-place asked about (``ask_location``).
+place asked about (``ask_location``); a bare 里面 (里面有什么) points at a container not yet named.
+
+A demonstrative or a count after a noun opens the next phrase (桌上|这仨: the platform is where
+the three are); a singular demonstrative with a measure word (那颗大的, 这辆车, 红的那个) is
+one object, unless a number says otherwise. After a bare count, a place-only thing phrase
+(一个，最右边那个) says which objects, not where they go. A self-repair (a dash, or a clause
+that only retracts: 黄色的车——哦不，蓝色的车) makes what follows win over what came before
+in the same role, and is not a correction of the robot's last turn.
 """
 
 from __future__ import annotations
@@ -45,6 +52,9 @@ class _Phrase:
     post: bool = False
     modifier: bool = False  # closed by a postposition and followed by 的: 篮子里的苹果
     last_word: bool = False  # the previous token was a noun/attribute word of this phrase
+    one: bool = False  # a singular demonstrative (那个, 这辆, 那颗): one object, unless counted
+    nominal: bool = False  # has 的 or a demonstrative: 右边那个 is a thing, 右边 may be a place
+    epoch: int = 0  # self-repairs before the phrase (黄色的车——哦不，蓝色的车): later ones win
 
     @property
     def empty(self) -> bool:
@@ -91,7 +101,7 @@ def fill(
     interrogative = _interrogative(tokens, labels, lists, sort_cue, asking_cue)
     asking = interrogative is not None and not sort_cue
 
-    phrases, unknown = _chunk(tokens, labels, vocab, resolver, lists)
+    phrases, unknown, repairs = _chunk(tokens, labels, vocab, resolver, lists)
     roles: dict[Role, list[_Phrase]] = {"obj": [], "dest": [], "ask": []}
     content = sum(1 for lab in live if lab.label not in (L.PUNCT, L.QUAL, L.FUNC, L.DE))
     for ph in phrases:
@@ -106,19 +116,22 @@ def fill(
         if role:
             roles[role].append(ph)
 
-    qty = next((q for q in (_quantity(ph) for ph in roles["obj"]) if q is not None), None)
+    _count_then_place(roles)
+    for role, found in roles.items():
+        roles[role] = _repaired(found)
+    qty = next((q for q in (_quantity(ph, asking) for ph in roles["obj"]) if q is not None), None)
     unknown += [t.text for t, lab in zip(tokens, labels, strict=True)
                 if lab.label is L.NUM and lab.quantity == "vague" and not lab.negated]  # fmt: skip
     obj, dest = _mention(roles["obj"], vocab), _mention(roles["dest"], vocab)
     ask = _mention(roles["ask"], vocab) if roles["ask"] else None
     if asking and ask is None:
-        pointer = _container_pointer(tokens)
+        pointer = _container_pointer(tokens, labels)
         if pointer:
             ask = Mention(word=pointer)  # 这里面有什么: a container not yet named
     affirm = _affirm(tokens, labels, lists)
     any_choice = any(lab.label is L.ANY for lab in labels)
     said = not obj.empty or not dest.empty or qty is not None or any_choice
-    negated = any(lab.negated for lab in labels)
+    negated = any(lab.negated for i, lab in enumerate(labels) if i not in repairs)
     correction = any(lab.label is L.CORR for lab in live) or (said and (affirm is False or negated))
     return Slots(
         sort_cue=sort_cue,
@@ -138,20 +151,50 @@ _INSIDE = ("里面", "里头", "里边")
 _POINTERS = ("这", "那", "这个", "那个", "它")
 
 
-def _container_pointer(tokens: Sequence[Token]) -> str | None:
-    """这里面 / 那个里面 / 它里面: a question about some container's contents."""
+def _container_pointer(tokens: Sequence[Token], labels: Sequence[Label]) -> str | None:
+    """这里面 / 那个里面 / 它里面 / a bare 里面: a question about some container's contents."""
     for a, b in pairwise(tokens):
         if b.text in _INSIDE and a.text in _POINTERS:
             return a.text + b.text
     for t in tokens:
         if t.text in ("这里面", "那里面", "这里头", "那里头"):
             return t.text
+    for i, (t, lab) in enumerate(zip(tokens, labels, strict=True)):
+        if t.text in _INSIDE and not lab.negated and (i == 0 or labels[i - 1].label is not L.WORD):
+            return t.text  # 里面有什么: inside something not named (after a noun it is that noun)
     return None
 
 
+def _pause(text: str) -> bool:
+    """A dash or an ellipsis: the speaker breaks off (and may start the phrase again)."""
+    return any(ch in text for ch in "—–-…~～") or "..." in text
+
+
+def _count_then_place(roles: dict[Role, list[_Phrase]]) -> None:
+    """一个，最右边那个: after a bare count, a place-only thing phrase says which objects."""
+    if not any(ph.bare and (ph.qty is not None or ph.all_strong) for ph in roles["obj"]):
+        return
+    for ph in list(roles["dest"]):
+        places = bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
+        if ph.ctx is None and ph.ref is None and places and ph.nominal and not ph.post:
+            roles["dest"].remove(ph)
+            roles["obj"].append(ph)
+
+
+def _repaired(phrases: list[_Phrase]) -> list[_Phrase]:
+    """Phrases of one role, later self-repairs first; a repaired noun replaces the earlier one."""
+    if len({ph.epoch for ph in phrases}) < 2:
+        return phrases
+    ordered = sorted(phrases, key=lambda ph: -ph.epoch)
+    named = [ph.epoch for ph in ordered if ph.ref is not None]
+    if not named:
+        return ordered
+    return [ph if ph.epoch >= named[0] else replace(ph, ref=None) for ph in ordered]
+
+
 def _stative(tokens: Sequence[Token], i: int) -> bool:
-    """The verb at ``i`` is followed by an aspect particle (装了, 放着)."""
-    return i + 1 < len(tokens) and tokens[i + 1].lemma in ("了", "着", "过")
+    """The verb at ``i`` is followed by an aspect particle or 的 (装了, 放着, 装的是)."""
+    return i + 1 < len(tokens) and tokens[i + 1].lemma in ("了", "着", "过", "的")
 
 
 def _interrogative(
@@ -184,13 +227,17 @@ def _chunk(
     vocab: Vocabulary,
     resolver: Resolver,
     lists: WordLists,
-) -> tuple[list[_Phrase], list[str]]:
-    """Noun phrases with their clause context; words that fit nowhere."""
+) -> tuple[list[_Phrase], list[str], set[int]]:
+    """Noun phrases with their clause context; words that fit nowhere; self-repair tokens."""
     phrases: list[_Phrase] = []
     unknown: list[str] = []
     ctx: Ctx = None
     put_seen = False
     cur: _Phrase | None = None
+    epoch = 0  # self-repairs so far
+    clause: list[tuple[int, L]] = []  # tokens since the last punctuation
+    repairs: set[int] = set()  # the 哦不 of 黄色的车——哦不，蓝色的: retracting, not correcting
+    after_dem = False  # the previous token was a bare demonstrative (那|颗)
 
     def close() -> None:
         nonlocal cur
@@ -198,19 +245,34 @@ def _chunk(
             phrases.append(cur)
         cur = None
 
-    for t, lab in zip(tokens, labels, strict=True):
+    for i, (t, lab) in enumerate(zip(tokens, labels, strict=True)):
         k = lab.label
+        dem_before, after_dem = after_dem, False
+        post_before = (
+            i > 0 and labels[i - 1].label is L.POST and cur is None and phrases and phrases[-1].post
+        )
+        if k is L.PUNCT:
+            retracting = _retraction([c for _, c in clause])
+            if retracting and phrases:
+                repairs.update(j for j, _ in clause)
+            if _pause(t.text) or retracting:
+                epoch += 1  # 黄色的车——哦不，蓝色的车: what follows replaces what came before
+            clause = []
+        else:
+            clause.append((i, k))
         if lab.negated:
             close()
             continue
         if k is L.DE and phrases and phrases[-1].post and cur is None:
             phrases[-1].modifier = True  # the place the next noun is in, not a destination
+        if k in (L.DEM, L.NUM) and post_before and phrases[-1].ctx in (None, "obj"):
+            phrases[-1].modifier = True  # 桌子上|这两根: where they are, not where they go
         if k is L.WORD:
-            cur = cur or _Phrase(ctx)
+            cur = cur or _Phrase(ctx, epoch=epoch)
             verdict = _add_word(cur, t, vocab, resolver)
             if verdict == "new":  # a second noun: 苹果的篮子, 苹果两个梨
                 close()
-                cur = _Phrase(ctx)
+                cur = _Phrase(ctx, epoch=epoch)
                 verdict = _add_word(cur, t, vocab, resolver)
             if verdict == "no":
                 close()
@@ -220,13 +282,27 @@ def _chunk(
                 cur.last_word = True
             continue
         if k in _PHRASE:
-            cur = cur or _Phrase(ctx)
+            if k in (L.DEM, L.NUM) and cur is not None and cur.ref is not None:
+                close()  # 桌上|这仨, 苹果|三个: a demonstrative or a count opens a noun phrase
+            cur = cur or _Phrase(ctx, epoch=epoch)
             cur.last_word = False
             if k is L.NUM and lab.quantity is not None and lab.quantity != "vague":
                 if cur.qty is not None:
                     close()
-                    cur = _Phrase(ctx)
+                    cur = _Phrase(ctx, epoch=epoch)
                 cur.qty = lab.quantity
+            elif k is L.DEM:
+                cur.nominal = True
+                if lab.quantity == 1:
+                    cur.one = True  # 那个, 这一个
+                elif isinstance(lab.quantity, int) and cur.qty is None:
+                    cur.qty = lab.quantity  # 这俩
+                after_dem = lab.quantity is None and len(t.lemma) == 1
+            elif k is L.MW:
+                if dem_before and t.lemma not in lists.collective_measures:
+                    cur.one = True  # 那|颗, 这|辆
+            elif k is L.DE:
+                cur.nominal = True
             elif k is L.ALL:
                 if t.lemma in lists.all_weak:
                     cur.all_weak = True
@@ -250,7 +326,7 @@ def _chunk(
         elif k is L.OTHER and _is_content(t):
             unknown.append(t.text)
     close()
-    return phrases, unknown
+    return phrases, unknown, repairs
 
 
 def _add_word(
@@ -310,12 +386,21 @@ def _role(ph: _Phrase, asking: bool, vocab: Vocabulary) -> Role | None:
     return None if place else "obj"
 
 
-def _quantity(ph: _Phrase) -> Quantity | None:
+def _quantity(ph: _Phrase, asking: bool) -> Quantity | None:
     if ph.all_strong:
         return "all"
     if isinstance(ph.qty, int):
         return "all" if ph.all_weak and ph.bare else ph.qty  # 两个都 = both
-    return "all" if ph.all_weak else None
+    if ph.all_weak:
+        return "all"
+    return 1 if ph.one and not ph.bare and not asking else None  # 那颗大的, 这辆车
+
+
+def _retraction(clause: Sequence[L]) -> bool:
+    """A clause that only takes back what came before: 哦不, 不对, 不是."""
+    return any(k in (L.NEG, L.NO) for k in clause) and all(
+        k in (L.NEG, L.NO, L.QUAL, L.FUNC) for k in clause
+    )
 
 
 def _mention(phrases: Sequence[_Phrase], vocab: Vocabulary) -> Mention:
@@ -347,6 +432,8 @@ def _affirm(tokens: Sequence[Token], labels: Sequence[Label], lists: WordLists) 
     words: list[str] = []
     for t, lab in zip(tokens, labels, strict=True):
         if lab.label is L.PUNCT:
+            if words and _pause(t.text) and all(w in lists.qualifiers for w in words):
+                words = []  # 嗯……: a hesitation, not a yes
             if words:
                 break
             continue

@@ -135,6 +135,10 @@ class Tagger:
                 yield head, self._tags.get(head)  # 就要, 请拿: a qualifier glued to a verb
                 yield rest, self._tags.get(rest)
                 continue
+            if word not in self._tags and self._glued(head, rest):
+                yield head, self._tags.get(head)  # 那大, 这辆, 支笔: two words jieba joined
+                yield rest, self._tags.get(rest)
+                continue
             stem, tail = word[:-1], word[-1:]
             if len(word) > 2 and tail in lists.qualifiers and stem in self._tags:
                 yield stem, self._tags.get(stem) or tag  # 算了吧, 好的呀: a particle glued on
@@ -146,6 +150,15 @@ class Tagger:
                     yield from ((p, self._tags.get(p)) for p in parts)
                     continue
             yield word, tag
+
+    def _glued(self, head: str, rest: str) -> bool:
+        """A demonstrative or a measure word glued to a measure word, attribute or name."""
+        lists = self._lists
+        if not rest:
+            return False
+        if head in lists.demonstratives:
+            return rest in lists.measure_words or self._overrides.get(rest) in ("a", "n")
+        return head in lists.measure_words and self._overrides.get(rest) == "n"
 
     def _cover(self, word: str) -> list[str] | None:
         """Split ``word`` into known words, fewest pieces first; ``None`` if impossible."""

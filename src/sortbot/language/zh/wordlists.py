@@ -45,6 +45,7 @@ class WordLists:
     demonstratives: frozenset[str]
     pronouns: frozenset[str]
     measure_words: frozenset[str]
+    collective_measures: frozenset[str]  # 种, 堆: a kind or a group, not one object
     degree: frozenset[str]
     location_prefixes: frozenset[str]
     attribute_nouns: frozenset[str]
