@@ -59,11 +59,17 @@ class JointSegment:
 
 @dataclass(frozen=True)
 class GripperEvent:
-    """Open or close the gripper; ``object_id`` is the object a close is meant to grasp."""
+    """Open or close the gripper; ``object_id`` is the object a close is meant to grasp.
+
+    ``width`` (m), when given, is the gap between the pads the fingers open or close to (an
+    open sized to the object keeps the fingers off its neighbours); None means fully open or
+    closed until contact.
+    """
 
     command: GripperCommand
     label: str
     object_id: int | None = None
+    width: float | None = None
 
 
 Step = JointSegment | GripperEvent

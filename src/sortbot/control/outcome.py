@@ -1,0 +1,226 @@
+"""The whole of one intention in the simulator: plan each object, execute, check the world.
+
+``execute_intention`` is what the loop (``sortbot run``) calls for a confirmed intention. Each
+object is planned against the world as it is (so the second apple sees the first already in
+the basket), executed, and checked: did it end in the container the user named, did anything
+else move out of place? A failure stops the intention safely (gripper opened, arm home when a
+path home exists) and is told in a sentence; it is never reported as a success.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+
+from sortbot.control.errors import ControlError, ControlFailureKind
+from sortbot.control.sim import SimRobot
+from sortbot.planning.errors import PlanningError, PlanningFailureKind
+from sortbot.planning.planner import Planner
+from sortbot.planning.world_state import state_of_world
+from sortbot.reasoning.intention import Action, Intention
+
+#: Why an object was not placed: a planning or control failure kind, or one of these.
+OutcomeKind = PlanningFailureKind | ControlFailureKind | str
+MISPLACED = "misplaced"  # executed, but the object did not end in the container
+NOT_ATTEMPTED = "not_attempted"  # an earlier object failed, so this one was left alone
+
+DISTURB_TOLERANCE = 0.03  # m an object not being sorted may move before it counts as disturbed
+
+
+@dataclass(frozen=True)
+class ObjectOutcome:
+    """What happened to one object of the intention."""
+
+    object_id: int
+    placed: bool
+    container: int | None  # where the world says it is now (None: not in a container)
+    kind: OutcomeKind | None  # None when placed
+    message: str  # a sentence saying what happened
+    planning_s: float = 0.0
+    execution_s: float = 0.0  # simulated seconds of motion
+    wall_s: float = 0.0  # wall-clock seconds of the execution
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """The result of an intention: per object, and what else moved out of place."""
+
+    intention: Intention
+    objects: tuple[ObjectOutcome, ...]
+    disturbed: tuple[int, ...]  # objects not being sorted that moved or changed container
+
+    @property
+    def ok(self) -> bool:
+        return all(o.placed for o in self.objects) and not self.disturbed
+
+    @property
+    def placed(self) -> tuple[int, ...]:
+        return tuple(o.object_id for o in self.objects if o.placed)
+
+    @property
+    def sentence(self) -> str:
+        """One line for the user, e.g. "done: 4, 5 are in 7" or what went wrong."""
+        parts = []
+        if self.placed:
+            ids = ", ".join(str(i) for i in self.placed)
+            parts.append(f"objects {ids} are in {self.intention.to}")
+        parts += [o.message for o in self.objects if not o.placed and o.kind != NOT_ATTEMPTED]
+        skipped = [o.object_id for o in self.objects if o.kind == NOT_ATTEMPTED]
+        if skipped:
+            parts.append("left alone: " + ", ".join(map(str, skipped)))
+        if self.disturbed:
+            parts.append("moved out of place: " + ", ".join(map(str, self.disturbed)))
+        head = "done" if self.ok else "failed"
+        return f"{head}: " + "; ".join(parts)
+
+
+def split_intention(intention: Intention) -> tuple[Intention, ...]:
+    """One intention per object: the solution cut after each object's "home" action."""
+    chunks: list[tuple[Action, ...]] = []
+    current: list[Action] = []
+    for action in intention.solution:
+        current.append(action)
+        if action.op == "home":
+            chunks.append(tuple(current))
+            current = []
+    if current:
+        if chunks:
+            chunks[-1] = chunks[-1] + tuple(current)
+        else:
+            chunks.append(tuple(current))
+    if len(chunks) != len(intention.objects):
+        return (intention,)
+    return tuple(
+        replace(intention, objects=(obj,), solution=chunk)
+        for obj, chunk in zip(intention.objects, chunks, strict=True)
+    )
+
+
+def _describe(world_scene_name: str, obj_id: int) -> str:
+    return f"object {obj_id} ({world_scene_name})"
+
+
+def execute_intention(
+    robot: SimRobot, intention: Intention, planner: Planner | None = None
+) -> Outcome:
+    """Plan and execute ``intention`` object by object in ``robot``'s world; check the result."""
+    world = robot.world
+    own = planner is None
+    planner = planner or Planner(robot.model)
+    planner.setup()
+    sorting = set(intention.objects)
+    start = {oid: world.pose(oid)[0] for oid in world.body_ids}
+    start_in = {oid: world.container_of(oid) for oid in world.body_ids}
+    results: list[ObjectOutcome] = []
+    try:
+        parts = split_intention(intention)
+        for part in parts:
+            if results and not results[-1].placed:
+                results += [
+                    ObjectOutcome(o, False, world.container_of(o), NOT_ATTEMPTED, "not attempted")
+                    for o in part.objects
+                ]
+                continue
+            results += _execute_part(robot, planner, part)
+    finally:
+        if own:
+            planner.shutdown()
+    disturbed = tuple(
+        oid
+        for oid in world.body_ids
+        if oid not in sorting
+        and oid != intention.to
+        and (
+            math.dist(world.pose(oid)[0], start[oid]) > DISTURB_TOLERANCE
+            or world.container_of(oid) != start_in[oid]
+        )
+    )
+    return Outcome(intention, tuple(results), disturbed)
+
+
+def _execute_part(robot: SimRobot, planner: Planner, part: Intention) -> list[ObjectOutcome]:
+    world = robot.world
+    name = {o.id: o.name for o in world.scene}
+    state = state_of_world(world, robot.read_joints().positions)
+    try:
+        plan = planner.plan(part, state)
+    except PlanningError as err:
+        return [
+            ObjectOutcome(o, False, world.container_of(o), err.kind, str(err)) for o in part.objects
+        ]
+    wall = time.perf_counter()
+    try:
+        result = robot.execute_plan(plan)
+    except ControlError as err:
+        result = None
+        failure_kind: OutcomeKind = err.kind
+        failure_text = str(err)
+    wall = time.perf_counter() - wall
+    per_object = plan.planning_time_s / max(1, len(part.objects))
+    if result is None or not result.ok:
+        if result is not None and result.failure is not None:
+            failure_kind = result.failure.kind or "fault"
+            failure_text = result.failure.message
+        _recover(robot, planner)
+        elapsed = result.elapsed_s if result is not None else 0.0
+        return [
+            ObjectOutcome(
+                o,
+                False,
+                world.container_of(o),
+                failure_kind,
+                f"{_describe(name.get(o, '?'), o)}: {failure_text}",
+                per_object,
+                elapsed,
+                wall,
+            )
+            for o in part.objects
+        ]
+    world.settle(1.0)
+    out = []
+    for o in part.objects:
+        where = world.container_of(o)
+        if where == part.to:
+            out.append(
+                ObjectOutcome(
+                    o,
+                    True,
+                    where,
+                    None,
+                    f"{_describe(name.get(o, '?'), o)} is in {part.to}",
+                    per_object,
+                    result.elapsed_s,
+                    wall,
+                )
+            )
+        else:
+            there = "on the table" if where is None else f"in {where}"
+            out.append(
+                ObjectOutcome(
+                    o,
+                    False,
+                    where,
+                    MISPLACED,
+                    f"{_describe(name.get(o, '?'), o)} ended {there}, not in {part.to}",
+                    per_object,
+                    result.elapsed_s,
+                    wall,
+                )
+            )
+    return out
+
+
+def _recover(robot: SimRobot, planner: Planner) -> None:
+    # Stop safely: let go of anything held, then go home if a collision-free path exists.
+    if robot.status.state != "enabled":
+        return
+    held = robot.holding
+    robot.operate_gripper("open", None, None, "open after a failure")
+    state = state_of_world(robot.world, robot.read_joints().positions)
+    ignore = frozenset({held}) if held is not None else frozenset()
+    try:
+        home = planner.plan_home(state, ignore=ignore)
+    except PlanningError:
+        return  # no safe way home: stay where it is
+    robot.execute_plan(home)

@@ -1,0 +1,101 @@
+"""Forward kinematics and the geometric Jacobian of a serial arm: pure numpy functions."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.planning.arm import ArmModel
+
+FloatArray = npt.NDArray[np.float64]
+
+
+def _axis_rotation(axis: FloatArray, angle: float) -> FloatArray:
+    # Rodrigues' formula for a unit axis.
+    x, y, z = axis
+    c, s = math.cos(angle), math.sin(angle)
+    t = 1.0 - c
+    return np.array(
+        [
+            [t * x * x + c, t * x * y - s * z, t * x * z + s * y],
+            [t * x * y + s * z, t * y * y + c, t * y * z - s * x],
+            [t * x * z - s * y, t * y * z + s * x, t * z * z + c],
+        ]
+    )
+
+
+def joint_frames(model: ArmModel, q: Sequence[float] | FloatArray) -> FloatArray:
+    """World frames (n, 4, 4) of each joint's child link at joint positions ``q``."""
+    frames = np.empty((model.dof, 4, 4))
+    current = np.eye(4)
+    for i in range(model.dof):
+        current = current @ model.origins[i]
+        angle = float(q[i])
+        if model.z_axes[i]:  # the usual case: turn the x and y columns about z
+            c, s = math.cos(angle), math.sin(angle)
+            x, y = current[:3, 0].copy(), current[:3, 1].copy()
+            current[:3, 0] = c * x + s * y
+            current[:3, 1] = c * y - s * x
+        else:
+            current[:3, :3] = current[:3, :3] @ _axis_rotation(model.axes[i], angle)
+        frames[i] = current
+    return frames
+
+
+def tcp_pose(model: ArmModel, q: Sequence[float] | FloatArray) -> FloatArray:
+    """The tool centre point's world frame (4, 4): the last link moved ``tcp_offset`` along z."""
+    last: FloatArray = joint_frames(model, q)[-1]
+    out: FloatArray = last.copy()
+    out[:3, 3] = last[:3, 3] + last[:3, 2] * model.tcp_offset
+    return out
+
+
+def jacobian(model: ArmModel, q: Sequence[float] | FloatArray) -> tuple[FloatArray, FloatArray]:
+    """The tool pose (4, 4) and the geometric Jacobian (6, n): rows vx vy vz wx wy wz."""
+    frames = joint_frames(model, q)
+    tool = frames[-1][:3, 3] + frames[-1][:3, 2] * model.tcp_offset
+    axes = np.einsum("nij,nj->ni", frames[:, :3, :3], model.axes)
+    jac = np.empty((6, model.dof))
+    jac[:3] = np.cross(axes, tool - frames[:, :3, 3]).T
+    jac[3:] = axes.T
+    pose = frames[-1].copy()
+    pose[:3, 3] = tool
+    return pose, jac
+
+
+def top_down(x: float, y: float, z: float, yaw: float) -> FloatArray:
+    """A tool frame at (x, y, z) pointing straight down, its closing (y) axis at ``yaw``.
+
+    >>> r = top_down(0.3, 0.0, 0.7, 0.0)[:3, :3]
+    >>> r[:, 2].tolist(), float(np.linalg.det(r))
+    ([0.0, 0.0, -1.0], 1.0)
+    """
+    c, s = math.cos(yaw), math.sin(yaw)
+    pose = np.eye(4)
+    # y along the yaw, z down, x = y × z (a right-handed frame).
+    pose[:3, 0] = (-s, c, 0.0)
+    pose[:3, 1] = (c, s, 0.0)
+    pose[:3, 2] = (0.0, 0.0, -1.0)
+    pose[:3, 3] = (x, y, z)
+    return pose
+
+
+def pose_error(current: FloatArray, target: FloatArray) -> FloatArray:
+    """The 6-vector (position error, rotation error as axis·angle) from ``current`` to ``target``."""
+    dp = target[:3, 3] - current[:3, 3]
+    r = target[:3, :3] @ current[:3, :3].T
+    angle = math.acos(max(-1.0, min(1.0, (float(np.trace(r)) - 1.0) / 2.0)))
+    if angle < 1e-9:
+        dw = np.zeros(3)
+    else:
+        v = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
+        if angle > math.pi - 1e-6:
+            # Near a half turn: the axis from the symmetric part.
+            w, vecs = np.linalg.eigh((r + r.T) / 2.0)
+            dw = vecs[:, int(np.argmax(w))] * angle
+        else:
+            dw = v * (angle / (2.0 * math.sin(angle)))
+    return np.concatenate([dp, dw])

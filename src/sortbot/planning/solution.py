@@ -1,0 +1,314 @@
+"""Solution parsing (Section II-B): the intention's actions → grasp and place waypoints.
+
+The paper's sequence per object (Section IV-A-1, contracts §2) is: above the object by 100 mm,
+open, down to the object, close, up, above the destination, open, home. Parsing keeps its
+points and adds what a real arm needs: a top-down grasp whose fingers close across the
+object's narrow side and away from its neighbours, a grasp height that keeps the fingertips
+off the table, approach and transit heights that clear the other objects and the container
+rims with the carried object hanging below the tool, and a free drop spot in the container.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sortbot.planning.arm import ArmModel
+from sortbot.planning.errors import PlanningError
+from sortbot.planning.world_state import ObjectPose, WorldState
+from sortbot.reasoning.intention import Action, Intention
+
+Xyz = tuple[float, float, float]
+
+CLEARANCE = 0.03  # m kept above everything the gripper or the carried object passes over
+FINGER_ROOM = 0.010  # m between each open finger and the object it closes on
+
+
+def preshape_gap(model: ArmModel, width: float) -> float:
+    """How far the fingers open for an object ``width`` wide: just enough, never beyond open."""
+    return min(model.gap_open, width + 2 * FINGER_ROOM)
+
+
+TIP_ABOVE_SUPPORT = 0.006  # m the fingertips stay above the table or a container floor
+CLEAR_ENOUGH = 0.03  # m of finger clearance beyond which directions are equally good
+_YAW_CANDIDATES = 12  # closing directions tried over half a turn
+
+
+@dataclass(frozen=True)
+class PickPlace:
+    """One object's pick-and-place, as the planner will execute it (robot frame, m, rad)."""
+
+    object_id: int
+    destination: int
+    pregrasp: Xyz  # tool above the object
+    grasp: Xyz  # tool between the fingers at the object
+    lift: Xyz  # tool after the straight lift (at transit height)
+    above_release: Xyz  # tool over the drop spot at transit height
+    release: Xyz  # where the gripper opens
+    yaw: float  # direction of the fingers' closing axis
+    width: float  # the object's extent across the fingers
+    hang: float  # how far the carried object reaches below the tool
+
+
+@dataclass(frozen=True)
+class SolutionPoints:
+    """The points one object's part of a solution names: above it, at it, over the target."""
+
+    object_id: int
+    above: Xyz
+    at: Xyz
+    destination: Xyz
+
+
+def parse_solution(intention: Intention) -> tuple[SolutionPoints, ...]:
+    """Split the solution into one run per object: the move before the close is the grasp, the
+    move before that the approach, the open after the close the release point.
+
+    >>> from sortbot.reasoning.intention import reuse_solution
+    >>> from sortbot.reasoning.cases import PICK_AND_PLACE
+    >>> steps = tuple((s.op, s.at, s.dz) for s in PICK_AND_PLACE)
+    >>> it = reuse_solution(steps, ((4, (0.35, 0.1, 0.66)),), (7, (0.4, -0.4, 0.68)), (0, 0, 0.789))
+    >>> parse_solution(it)[0].at
+    (0.35, 0.1, 0.66)
+    """
+    runs: list[SolutionPoints] = []
+    moves: list[Action] = []
+    grasp: tuple[Xyz, Xyz] | None = None
+    for action in intention.solution:
+        if action.op == "move":
+            moves.append(action)
+        elif action.op == "close":
+            if not moves:
+                raise PlanningError("invalid", "the solution closes the gripper before any move")
+            at = moves[-1].xyz
+            above = moves[-2].xyz if len(moves) >= 2 else (at[0], at[1], at[2] + 0.1)
+            grasp = (above, at)
+        elif action.op == "open" and grasp is not None:
+            if len(runs) >= len(intention.objects):
+                raise PlanningError("invalid", "the solution has more grasps than objects")
+            obj_id = intention.objects[len(runs)]
+            runs.append(SolutionPoints(obj_id, grasp[0], grasp[1], action.xyz))
+            grasp, moves = None, []
+    if grasp is not None:
+        raise PlanningError("invalid", "the solution closes the gripper but never opens it")
+    if len(runs) != len(intention.objects):
+        raise PlanningError(
+            "invalid",
+            f"the solution has {len(runs)} pick-and-place runs for {len(intention.objects)} objects",
+        )
+    return tuple(runs)
+
+
+def _footprint_width(obj: ObjectPose, yaw: float) -> float:
+    ex, ey, _ = obj.geometry.extents
+    if obj.cls.mesh is not None and not obj.cls.elongated:
+        return max(ex, ey)  # round: the same across any direction
+    d = yaw - obj.yaw
+    return abs(math.cos(d)) * ex + abs(math.sin(d)) * ey
+
+
+def _radius(obj: ObjectPose) -> float:
+    ex, ey, _ = obj.geometry.extents
+    return max(ex, ey) / 2.0
+
+
+def choose_grasp_yaw(
+    model: ArmModel, target: ObjectPose, others: tuple[ObjectPose, ...], at: Xyz
+) -> tuple[float, float]:
+    """The fingers' closing direction (rad) and the object's width across it.
+
+    Among directions where the object fits between the open fingers, the one whose fingers stay
+    farthest from the neighbours (discs of their largest extent) and containers; among those
+    clear enough, the one across the object's narrowest side.
+    """
+    best: tuple[float, float, float] | None = None  # (clearance, yaw, width)
+    near = _obstacles_near(others, at, 0.3)
+    pad = model.finger_width / 2.0
+    thick = model.finger_thickness
+    for k in range(_YAW_CANDIDATES):
+        yaw = target.yaw + k * math.pi / _YAW_CANDIDATES
+        width = _footprint_width(target, yaw)
+        if width + 2 * FINGER_ROOM > model.gap_open + 1e-9:
+            continue
+        half_open = preshape_gap(model, width) / 2.0
+        c, s = math.cos(yaw), math.sin(yaw)
+        clearance = math.inf
+        for side in (-1.0, 1.0):
+            for depth in (0.0, thick):
+                reach = side * (half_open + depth)
+                fx, fy = at[0] + reach * c, at[1] + reach * s
+                for across in (-pad, 0.0, pad):
+                    point = (fx - across * s, fy + across * c)
+                    clearance = min(clearance, _clearance(point, near))
+        # Clear enough is as good as clearer; then the narrowest hold (across the object).
+        score = min(clearance, CLEAR_ENOUGH)
+        if (
+            best is None
+            or score > best[0] + 1e-4
+            or (score > best[0] - 1e-4 and width < best[2] - 1e-4)
+        ):
+            best = (score, yaw, width)
+    if best is None:
+        ex, ey, _ = target.geometry.extents
+        raise PlanningError(
+            "invalid",
+            f"object {target.id} ({target.name}, {ex * 100:.0f} x {ey * 100:.0f} cm) does not fit "
+            f"between the open fingers ({model.gap_open * 100:.0f} cm) in any direction",
+            target.id,
+        )
+    yaw = math.remainder(best[1], math.pi)  # the fingers are symmetric: half a turn is the same
+    return yaw, best[2]
+
+
+@dataclass(frozen=True)
+class _Obstacle:
+    x: float
+    y: float
+    radius: float  # a disc; for a container, 0 and the box below
+    box: tuple[float, float, float, float] | None = None  # half x, half y, cos, sin of its yaw
+
+
+def _obstacles_near(others: tuple[ObjectPose, ...], at: Xyz, within: float) -> list[_Obstacle]:
+    out = []
+    for o in others:
+        if math.hypot(o.xyz[0] - at[0], o.xyz[1] - at[1]) > within + o.geometry.extents[0]:
+            continue
+        if o.is_container:
+            sx, sy, _ = o.geometry.extents
+            box = (sx / 2, sy / 2, math.cos(o.yaw), math.sin(o.yaw))
+            out.append(_Obstacle(o.xyz[0], o.xyz[1], 0.0, box))
+        else:
+            out.append(_Obstacle(o.xyz[0], o.xyz[1], _radius(o)))
+    return out
+
+
+def _clearance(point: tuple[float, float], near: list[_Obstacle]) -> float:
+    # Distance from a finger point to the nearest neighbour (a disc) or container (a box).
+    out = math.inf
+    for o in near:
+        dx, dy = point[0] - o.x, point[1] - o.y
+        if o.box is not None:
+            hx, hy, c, s = o.box
+            out = min(out, max(abs(c * dx + s * dy) - hx, abs(-s * dx + c * dy) - hy))
+        else:
+            out = min(out, math.hypot(dx, dy) - o.radius)
+    return out
+
+
+def _rim(obj: ObjectPose) -> float:
+    return obj.top
+
+
+def drop_spot(destination: ObjectPose, carried: ObjectPose, state: WorldState, nominal: Xyz) -> Xyz:
+    """A spot inside the container away from what it already holds (the nominal centre first)."""
+    geom = destination.geometry
+    spec = destination.cls.container
+    assert spec is not None
+    sx, sy, _ = geom.extents
+    room_x = max(0.0, sx / 2 - spec.wall - _radius(carried) - 0.01)
+    room_y = max(0.0, sy / 2 - spec.wall - _radius(carried) - 0.01)
+    inside = []
+    for o in state.objects:
+        if o.id in (destination.id, carried.id) or o.is_container:
+            continue
+        local = _to_local(destination, o.xyz)
+        if abs(local[0]) < sx / 2 and abs(local[1]) < sy / 2:
+            inside.append((local, _radius(o)))
+    best, best_gap = (0.0, 0.0), -math.inf
+    for fx in (0.0, -0.5, 0.5, -1.0, 1.0):
+        for fy in (0.0, -0.5, 0.5, -1.0, 1.0):
+            cand = (fx * room_x, fy * room_y)
+            gap = min(
+                (math.hypot(cand[0] - l[0], cand[1] - l[1]) - r for l, r in inside),
+                default=math.inf,
+            )
+            if gap > best_gap + 1e-6:
+                best, best_gap = cand, gap
+            if best_gap == math.inf:
+                break
+        if best_gap == math.inf:
+            break
+    x, y = _to_world(destination, best)
+    if not inside:  # an empty container: the solution's own point, kept inside
+        lx, ly, _ = _to_local(destination, nominal)
+        lx, ly = float(np.clip(lx, -room_x, room_x)), float(np.clip(ly, -room_y, room_y))
+        x, y = _to_world(destination, (lx, ly))
+    return (x, y, nominal[2])
+
+
+def _to_local(container: ObjectPose, xyz: Xyz) -> Xyz:
+    c, s = math.cos(container.yaw), math.sin(container.yaw)
+    dx, dy = xyz[0] - container.xyz[0], xyz[1] - container.xyz[1]
+    return (c * dx + s * dy, -s * dx + c * dy, xyz[2] - container.xyz[2])
+
+
+def _to_world(container: ObjectPose, local: tuple[float, float]) -> tuple[float, float]:
+    c, s = math.cos(container.yaw), math.sin(container.yaw)
+    return (
+        container.xyz[0] + c * local[0] - s * local[1],
+        container.xyz[1] + s * local[0] + c * local[1],
+    )
+
+
+def check_destination(intention: Intention, state: WorldState) -> ObjectPose:
+    """The intention's destination, which must be a container of the world state."""
+    if intention.act != "sort":
+        raise PlanningError("invalid", f"cannot plan an intention of act {intention.act!r}")
+    destination = state.get(intention.to)
+    if not destination.is_container:
+        raise PlanningError(
+            "invalid", f"the destination {destination.id} ({destination.name}) is not a container"
+        )
+    return destination
+
+
+def pick_place(
+    model: ArmModel, run: SolutionPoints, destination_id: int, state: WorldState
+) -> PickPlace:
+    """One object's waypoints, planned against ``state``."""
+    destination = state.get(destination_id)
+    target = state.get(run.object_id)
+    if target.is_container:
+        raise PlanningError(
+            "invalid", f"object {target.id} is a {target.name}: containers are not picked up"
+        )
+    others = tuple(o for o in state.objects if o.id != target.id)
+    yaw, width = choose_grasp_yaw(model, target, others, run.at)
+    ez = target.geometry.extents[2]
+    bottom, top = target.xyz[2] - ez / 2, target.xyz[2] + ez / 2
+    grasp_z = max(run.at[2], bottom + model.tip_below_tcp + TIP_ABOVE_SUPPORT)
+    grasp_z = min(grasp_z, top - 0.008)
+    hang = grasp_z - bottom
+    reach = model.gap_open / 2 + model.finger_width + 0.05
+    local_tops = [
+        o.top for o in others if math.hypot(o.xyz[0] - run.at[0], o.xyz[1] - run.at[1]) < reach
+    ]
+    pre_z = max(run.above[2], max(local_tops, default=0.0) + model.tip_below_tcp + CLEARANCE)
+    highest = max((o.top for o in others), default=0.0)
+    transit = max(pre_z, run.destination[2], highest + hang + CLEARANCE, top + CLEARANCE)
+    spot = drop_spot(destination, target, state, run.destination)
+    release_z = min(max(spot[2], _rim(destination) + hang + CLEARANCE), transit)
+    return PickPlace(
+        object_id=target.id,
+        destination=destination.id,
+        pregrasp=(run.at[0], run.at[1], pre_z),
+        grasp=(run.at[0], run.at[1], grasp_z),
+        lift=(run.at[0], run.at[1], transit),
+        above_release=(spot[0], spot[1], transit),
+        release=(spot[0], spot[1], release_z),
+        yaw=yaw,
+        width=width,
+        hang=hang,
+    )
+
+
+def placed(state: WorldState, pp: PickPlace, joints: tuple[float, ...]) -> WorldState:
+    """The world state expected after ``pp``: the object resting on the container's floor."""
+    target, destination = state.get(pp.object_id), state.get(pp.destination)
+    ez = target.geometry.extents[2]
+    floor = destination.xyz[2] - destination.geometry.extents[2] / 2
+    landed = (pp.release[0], pp.release[1], floor + 0.01 + ez / 2)
+    moved = ObjectPose(target.id, target.name, target.size, landed, target.quat)
+    return WorldState(tuple(moved if o.id == target.id else o for o in state.objects), joints)

@@ -1,0 +1,103 @@
+"""The planner: whole plans on random scenes, and each failure kind told."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from sortbot.planning.errors import PlanningError
+from sortbot.planning.planner import Planner
+from sortbot.planning.segment import GripperEvent, JointSegment
+from sortbot.planning.world_state import WorldState
+from sortbot.scene import SceneObject, SemanticMap
+from sortbot.sim import random_scene
+
+from .conftest import sort_intention
+
+
+def _targets(scene: SemanticMap) -> tuple[list[int], list[int]]:
+    loose = [o.id for o in scene if o.name not in ("basket", "box")]
+    containers = [o.id for o in scene if o.name in ("basket", "box")]
+    return loose, containers
+
+
+def test_plans_are_continuous_and_follow_the_paper_sequence(planner: Planner) -> None:
+    scene = random_scene(6)
+    loose, containers = _targets(scene)
+    state = WorldState.from_map(scene, planner.home)
+    plan = planner.plan(sort_intention(scene, (loose[0],), containers[0]), state)
+    kinds = [s.command if isinstance(s, GripperEvent) else "move" for s in plan.steps]
+    assert kinds[:5] == ["move", "open", "move", "close", "move"]
+    assert kinds[-2:] == ["open", "move"]
+    segments = plan.segments
+    assert np.allclose(segments[0].start, state.joints)
+    for a, b in itertools.pairwise(segments):
+        assert np.allclose(a.goal, b.start)
+    assert np.allclose(segments[-1].goal, planner.home)
+    assert [s.cartesian for s in segments[1:3]] == [True, True]  # descend and lift
+    assert plan.planning_time_s > 0 and plan.duration > 1.0
+
+
+def test_two_objects_are_planned_in_turn(planner: Planner) -> None:
+    scene = random_scene(3)
+    loose, containers = _targets(scene)
+    plan = planner.plan(
+        sort_intention(scene, (loose[0], loose[4]), containers[1]),
+        WorldState.from_map(scene, planner.home),
+    )
+    closes = [
+        s.object_id for s in plan.steps if isinstance(s, GripperEvent) and s.command == "close"
+    ]
+    assert closes == [loose[0], loose[4]]
+
+
+def _with(scene: SemanticMap, obj: SceneObject) -> SemanticMap:
+    return SemanticMap(objects=(*scene.objects, obj))
+
+
+def test_an_object_out_of_reach_is_unreachable(planner: Planner) -> None:
+    scene = _with(random_scene(6), SceneObject(50, "apple", "red", "sphere", 1.45, 0.0, 0.67, 0.09))
+    _, containers = _targets(scene)
+    with pytest.raises(PlanningError, match="out of reach") as err:
+        planner.plan(
+            sort_intention(scene, (50,), containers[0]), WorldState.from_map(scene, planner.home)
+        )
+    assert err.value.kind == "unreachable" and err.value.object_id == 50
+
+
+def test_a_boxed_in_object_is_a_collision(planner: Planner) -> None:
+    # Tall cans touching an apple all around: no room for the fingers.
+    objs = [SceneObject(1, "apple", "red", "sphere", 0.45, 0.0, 0.6675, 0.085)]
+    for k in range(8):
+        a = k * np.pi / 4
+        dx, dy = 0.079 * np.cos(a), 0.079 * np.sin(a)
+        objs.append(SceneObject(k + 2, "can", "red", "cylinder", 0.45 + dx, dy, 0.6875, 0.125))
+    objs.append(SceneObject(20, "basket", "brown", "box", 0.42, -0.38, 0.675, 0.30))
+    scene = SemanticMap(objects=tuple(objs))
+    with pytest.raises(PlanningError) as err:
+        planner.plan(sort_intention(scene, (1,), 20), WorldState.from_map(scene, planner.home))
+    assert err.value.kind == "collision"
+    assert "would touch" in str(err.value)
+
+
+def test_collision_check_finds_the_table(planner: Planner) -> None:
+    from sortbot.planning.trajectory import joint_move
+
+    scene = random_scene(6)
+    planner._scene.update(WorldState.from_map(scene, planner.home))
+    down = np.asarray(planner.model.home) + np.array([0.0, 1.2, 0.0, 0.0, 0.0, 0.0])
+    seg: JointSegment = joint_move(planner.model, planner.home, down, "into the table")
+    with pytest.raises(PlanningError, match="into the table") as err:
+        planner._scene.check(seg)
+    assert err.value.kind == "collision"
+
+
+def test_home_plan_starts_where_the_arm_is(planner: Planner) -> None:
+    scene = random_scene(6)
+    q = tuple(v + 0.05 for v in planner.home)
+    plan = planner.plan_home(WorldState.from_map(scene, q))
+    assert np.allclose(plan.segments[0].start, q) and np.allclose(
+        plan.segments[0].goal, planner.home
+    )
