@@ -63,3 +63,24 @@ def test_destinations(platform: Belief) -> None:
     only_side = match_destination(platform, ObjectSpec(location="left"))
     assert only_side.selected is not None and only_side.selected.id == 6
     assert match_destination(platform, ObjectSpec(unknown_name="bucket")).fitting == ()
+
+
+def test_one_size_names_are_neither_big_nor_small(lexicon: object) -> None:
+    from sortbot.language.lexicon import Lexicon
+    from sortbot.reasoning.belief import build_belief
+    from sortbot.scene import SceneObject, SemanticMap
+
+    assert isinstance(lexicon, Lexicon)
+    m = SemanticMap(
+        (
+            SceneObject(1, "cube", "blue", "box", 0.4, 0.0, 0.66, 0.06),
+            SceneObject(2, "cube", "blue", "box", 0.5, 0.0, 0.66, 0.04),
+            SceneObject(3, "car", "blue", "box", 0.4, 0.2, 0.66, 0.08),
+            SceneObject(4, "lemon", "yellow", "ellipsoid", 0.4, -0.2, 0.66, 0.07),
+        )
+    )
+    b = build_belief(m, lexicon, set())
+    big_blue = ObjectSpec(color="blue", size="big")
+    assert [t.id for t in sum_expobj(b.items, big_blue)] == [1]  # not the one-size car
+    big_lemon = ObjectSpec(name="lemon", names=frozenset({"lemon"}), size="big")
+    assert [t.id for t in sum_expobj(b.items, big_lemon)] == [4]  # nothing else fits: lenient

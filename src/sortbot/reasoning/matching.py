@@ -17,8 +17,13 @@ from sortbot.reasoning.desire import ObjectSpec
 ANY_NAME = "*"
 
 
-def fits(thing: Thing, spec: ObjectSpec) -> bool:
-    """Eq. 15's ``s(expobj ∩ object_i) = 1``: the thing has every attribute the spec gives."""
+def fits(thing: Thing, spec: ObjectSpec, lenient_size: bool = False) -> bool:
+    """Eq. 15's ``s(expobj ∩ object_i) = 1``: the thing has every attribute the spec gives.
+
+    A name that comes in one size only is neither big nor small; ``lenient_size`` lets such a
+    thing fit a size word anyway (used only when nothing fits strictly: "the big lemon" on a
+    table with one lemon means that lemon).
+    """
     if spec.unknown_name:
         return False
     if spec.names and ANY_NAME not in spec.names and thing.name not in spec.names:
@@ -27,12 +32,15 @@ def fits(thing: Thing, spec: ObjectSpec) -> bool:
         return False
     if spec.color and thing.color != spec.color:
         return False
-    return not (spec.size and thing.size_class is not None and thing.size_class != spec.size)
+    if not spec.size or thing.size_class == spec.size:
+        return True
+    return lenient_size and thing.size_class is None
 
 
 def sum_expobj(candidates: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
     """Eq. 14: the objects that fit the expected object (their count is sum_expobj)."""
-    return tuple(t for t in candidates if fits(t, spec))
+    strict = tuple(t for t in candidates if fits(t, spec))
+    return strict or tuple(t for t in candidates if fits(t, spec, lenient_size=True))
 
 
 def map_match(count: int, qty: Quantity | None) -> float | None:
