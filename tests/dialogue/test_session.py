@@ -243,7 +243,9 @@ def test_destination_with_the_wrong_colour(session_en: SessionFactory) -> None:
     )
     s = session_en(scene)
     r = s.step("put the cup on the white tray")
-    assert r.act == "mismatch" and r.text == "There is no white tray here, but there is a black tray."
+    assert (
+        r.act == "mismatch" and r.text == "There is no white tray here, but there is a black tray."
+    )
     r = s.step("the tray on the left then")
     assert r.act == "confirm" and r.intention is not None and r.intention.to == 2
     r = session_en(scene).step("put the cup in the crate")
