@@ -30,7 +30,6 @@ from sortbot.planning.solution import (
     parse_solution,
     pick_place,
     placed,
-    preshape_gap,
 )
 from sortbot.planning.trajectory import cartesian_line, joint_move
 from sortbot.planning.world_state import WorldState
@@ -132,7 +131,7 @@ class Planner:
         descend = cartesian_line(
             model, pre.q, poses["pregrasp"], poses["grasp"], f"descend to {oid}", object_id=oid
         )
-        opening = preshape_gap(model, pp.width)
+        opening = pp.opening
         scene.check(descend, ignore=frozenset({oid}), gripper_gap=opening)
         grasp_q = descend.goal
         carried = _carried(model, grasp_q, state.get(oid).xyz, state.get(oid).quat, oid)

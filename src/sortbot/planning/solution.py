@@ -24,14 +24,9 @@ Xyz = tuple[float, float, float]
 
 CLEARANCE = 0.03  # m kept above everything the gripper or the carried object passes over
 FINGER_ROOM = 0.010  # m between each open finger and the object it closes on
-
-
-def preshape_gap(model: ArmModel, width: float) -> float:
-    """How far the fingers open for an object ``width`` wide: just enough, never beyond open."""
-    return min(model.gap_open, width + 2 * FINGER_ROOM)
-
-
-TIP_ABOVE_SUPPORT = 0.006  # m the fingertips stay above the table or a container floor
+TIGHT_ROOM = 0.005  # m, the opening tried when the usual one touches a neighbour
+PAD_SHIFT = 0.008  # m the tool may sit off the object's centre along the pads
+TIP_ABOVE_SUPPORT = 0.005  # m the fingertips stay above the table or a container floor
 CLEAR_ENOUGH = 0.03  # m of finger clearance beyond which directions are equally good
 _YAW_CANDIDATES = 12  # closing directions tried over half a turn
 
@@ -49,6 +44,7 @@ class PickPlace:
     release: Xyz  # where the gripper opens
     yaw: float  # direction of the fingers' closing axis
     width: float  # the object's extent across the fingers
+    opening: float  # how far the fingers open for it
     hang: float  # how far the carried object reaches below the tool
 
 
@@ -114,42 +110,59 @@ def _radius(obj: ObjectPose) -> float:
     return max(ex, ey) / 2.0
 
 
-def choose_grasp_yaw(
-    model: ArmModel, target: ObjectPose, others: tuple[ObjectPose, ...], at: Xyz
-) -> tuple[float, float]:
-    """The fingers' closing direction (rad) and the object's width across it.
+@dataclass(frozen=True)
+class Grasp:
+    """A top-down grasp: the fingers' closing direction, the object's width across it, how far
+    the fingers open, and the tool's offset from the object's centre along the pads."""
 
-    Among directions where the object fits between the open fingers, the one whose fingers stay
-    farthest from the neighbours (discs of their largest extent) and containers; among those
-    clear enough, the one across the object's narrowest side.
+    yaw: float
+    width: float
+    opening: float
+    offset: tuple[float, float]
+
+
+def choose_grasp(
+    model: ArmModel, target: ObjectPose, others: tuple[ObjectPose, ...], at: Xyz
+) -> Grasp:
+    """The grasp whose fingers stay farthest from the neighbours (discs of their largest
+    extent) and containers; among those clear enough, the one across the narrowest side.
+
+    Tight spots also try a smaller opening and the tool moved a little along the pads (the
+    3 cm pads still hold the object).
     """
-    best: tuple[float, float, float] | None = None  # (clearance, yaw, width)
+    best: tuple[float, Grasp] | None = None
     near = _obstacles_near(others, at, 0.3)
     pad = model.finger_width / 2.0
     thick = model.finger_thickness
-    for k in range(_YAW_CANDIDATES):
-        yaw = target.yaw + k * math.pi / _YAW_CANDIDATES
-        width = _footprint_width(target, yaw)
-        if width + 2 * FINGER_ROOM > model.gap_open + 1e-9:
-            continue
-        half_open = preshape_gap(model, width) / 2.0
-        c, s = math.cos(yaw), math.sin(yaw)
-        clearance = math.inf
-        for side in (-1.0, 1.0):
-            for depth in (0.0, thick):
-                reach = side * (half_open + depth)
-                fx, fy = at[0] + reach * c, at[1] + reach * s
-                for across in (-pad, 0.0, pad):
-                    point = (fx - across * s, fy + across * c)
-                    clearance = min(clearance, _clearance(point, near))
-        # Clear enough is as good as clearer; then the narrowest hold (across the object).
-        score = min(clearance, CLEAR_ENOUGH)
-        if (
-            best is None
-            or score > best[0] + 1e-4
-            or (score > best[0] - 1e-4 and width < best[2] - 1e-4)
-        ):
-            best = (score, yaw, width)
+    for room in (FINGER_ROOM, TIGHT_ROOM):
+        for k in range(_YAW_CANDIDATES):
+            yaw = target.yaw + k * math.pi / _YAW_CANDIDATES
+            width = _footprint_width(target, yaw)
+            opening = min(model.gap_open, width + 2 * room)
+            if width + 2 * room > model.gap_open + 1e-9:
+                continue
+            c, s = math.cos(yaw), math.sin(yaw)
+            for shift in (0.0, PAD_SHIFT, -PAD_SHIFT):
+                ox, oy = -shift * s, shift * c  # along the pads (the tool's x axis)
+                clearance = math.inf
+                for side in (-1.0, 1.0):
+                    for depth in (0.0, thick):
+                        reach = side * (opening / 2 + depth)
+                        fx, fy = at[0] + ox + reach * c, at[1] + oy + reach * s
+                        for across in (-pad, 0.0, pad):
+                            point = (fx - across * s, fy + across * c)
+                            clearance = min(clearance, _clearance(point, near))
+                # Clear enough is as good as clearer; then the narrowest hold, centred.
+                score = min(clearance, CLEAR_ENOUGH)
+                grasp = Grasp(math.remainder(yaw, math.pi), width, opening, (ox, oy))
+                if (
+                    best is None
+                    or score > best[0] + 1e-4
+                    or (score > best[0] - 1e-4 and width < best[1].width - 1e-4)
+                ):
+                    best = (score, grasp)
+        if best is not None and best[0] >= CLEAR_ENOUGH:
+            break
     if best is None:
         ex, ey, _ = target.geometry.extents
         raise PlanningError(
@@ -158,8 +171,15 @@ def choose_grasp_yaw(
             f"between the open fingers ({model.gap_open * 100:.0f} cm) in any direction",
             target.id,
         )
-    yaw = math.remainder(best[1], math.pi)  # the fingers are symmetric: half a turn is the same
-    return yaw, best[2]
+    return best[1]
+
+
+def choose_grasp_yaw(
+    model: ArmModel, target: ObjectPose, others: tuple[ObjectPose, ...], at: Xyz
+) -> tuple[float, float]:
+    """The fingers' closing direction (rad) and the object's width across it."""
+    grasp = choose_grasp(model, target, others, at)
+    return grasp.yaw, grasp.width
 
 
 @dataclass(frozen=True)
@@ -275,12 +295,13 @@ def pick_place(
             "invalid", f"object {target.id} is a {target.name}: containers are not picked up"
         )
     others = tuple(o for o in state.objects if o.id != target.id)
-    yaw, width = choose_grasp_yaw(model, target, others, run.at)
-    ez = target.geometry.extents[2]
-    bottom, top = target.xyz[2] - ez / 2, target.xyz[2] + ez / 2
-    grasp_z = max(run.at[2], bottom + model.tip_below_tcp + TIP_ABOVE_SUPPORT)
-    grasp_z = min(grasp_z, top - 0.008)
+    grasp = choose_grasp(model, target, others, run.at)
+    half_z = target.half_height
+    bottom, top = target.xyz[2] - half_z, target.xyz[2] + half_z
+    # At the solution's point, but the fingertips off the support and the pads on the object.
+    grasp_z = max(min(run.at[2], top - 0.005), bottom + model.tip_below_tcp + TIP_ABOVE_SUPPORT)
     hang = grasp_z - bottom
+    gx, gy = run.at[0] + grasp.offset[0], run.at[1] + grasp.offset[1]
     reach = model.gap_open / 2 + model.finger_width + 0.05
     local_tops = [
         o.top for o in others if math.hypot(o.xyz[0] - run.at[0], o.xyz[1] - run.at[1]) < reach
@@ -288,18 +309,20 @@ def pick_place(
     pre_z = max(run.above[2], max(local_tops, default=0.0) + model.tip_below_tcp + CLEARANCE)
     highest = max((o.top for o in others), default=0.0)
     transit = max(pre_z, run.destination[2], highest + hang + CLEARANCE, top + CLEARANCE)
+    transit = max(transit, bottom + hang + (top - bottom) + CLEARANCE)
     spot = drop_spot(destination, target, state, run.destination)
     release_z = min(max(spot[2], _rim(destination) + hang + CLEARANCE), transit)
     return PickPlace(
         object_id=target.id,
         destination=destination.id,
-        pregrasp=(run.at[0], run.at[1], pre_z),
-        grasp=(run.at[0], run.at[1], grasp_z),
-        lift=(run.at[0], run.at[1], transit),
+        pregrasp=(gx, gy, pre_z),
+        grasp=(gx, gy, grasp_z),
+        lift=(gx, gy, transit),
         above_release=(spot[0], spot[1], transit),
         release=(spot[0], spot[1], release_z),
-        yaw=yaw,
-        width=width,
+        yaw=grasp.yaw,
+        width=grasp.width,
+        opening=grasp.opening,
         hang=hang,
     )
 

@@ -49,9 +49,16 @@ class ObjectPose:
         return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
 
     @property
+    def half_height(self) -> float:
+        """Half the vertical extent of its bounding box as it lies (a tilt counts)."""
+        x, y, z, w = self.quat
+        row = (2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y))
+        return sum(abs(r) * e for r, e in zip(row, self.geometry.extents, strict=True)) / 2.0
+
+    @property
     def top(self) -> float:
-        """Height of the top of its bounding box (upright objects; a tilt is ignored)."""
-        return self.xyz[2] + self.geometry.extents[2] / 2.0
+        """Height of the top of its bounding box as it lies."""
+        return self.xyz[2] + self.half_height
 
 
 @dataclass(frozen=True)
