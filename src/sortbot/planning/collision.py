@@ -96,9 +96,10 @@ class CollisionScene:
         shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self._cid)
         centre = (TABLE_CENTRE[0], TABLE_CENTRE[1], TABLE_TOP - TABLE_THICKNESS / 2)
         self._table = p.createMultiBody(0, shape, -1, centre, physicsClientId=self._cid)
-        p.setPhysicsEngineParameter(
-            contactBreakingThreshold=QUERY_DISTANCE, physicsClientId=self._cid
-        )
+        # No setPhysicsEngineParameter(contactBreakingThreshold=...): Bullet keeps that threshold
+        # in a process-wide global, so setting it here changes the contacts of every physics
+        # client in the process (the simulated world never came to rest). getClosestPoints
+        # takes its query distance as an argument instead.
         self._joint_index = self._joint_indices()
 
     def shutdown(self) -> None:
