@@ -113,6 +113,7 @@ def main() -> int:
         "errors": 0,
     }
     pos_err: list[float] = []
+    by_class: dict[str, list[float]] = {}
     ours: dict[str, list[float]] = {}
     theirs: dict[str, list[float]] = {}
     wrong: list[str] = []
@@ -144,6 +145,7 @@ def main() -> int:
             stats["size"] += ok_size
             stats["right"] += ok_name and ok_color and ok_size
             pos_err.append(d)
+            by_class.setdefault(t.name, []).append(d)
             if not (ok_name and ok_color and ok_size):
                 wrong.append(
                     f"scene {seed}: {t.color} {t.name} {t.size:.3f} seen as "
@@ -180,6 +182,10 @@ def main() -> int:
             f"position error median {1000 * statistics.median(pos_err):.1f} mm (target <= 5)"
             f"   p95 {1000 * float(np.percentile(pos_err, 95)):.1f} mm"
         )
+    print(
+        "position error by class (median mm): "
+        + ", ".join(f"{k} {1000 * statistics.median(v):.1f}" for k, v in sorted(by_class.items()))
+    )
     print(f"\n{'stage':>14} {'ours ms':>9} {'PCL ms':>9} {'PCL/ours':>9}")
     for name in ours:
         a = statistics.median(ours[name])

@@ -9,9 +9,16 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from sortbot import data_dir
+from sortbot.perception.cluster import color_split
 from sortbot.perception.color import ColorTable, cluster_color, hsv_cone
 from sortbot.perception.errors import PerceptionError
-from sortbot.perception.geometry import extent_on_table, fit_sphere, sphere_extent, standing_poses
+from sortbot.perception.geometry import (
+    extent_on_table,
+    fit_sphere,
+    sphere_extent,
+    sphere_segments,
+    standing_poses,
+)
 from sortbot.perception.matching import l1, nearest_descriptors, set_distance, set_stats
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.plane import Plane
@@ -165,3 +172,20 @@ def test_colour_and_size_consistency_with_a_model() -> None:
     unnamed = _model(("red",), ())
     assert color_match(unnamed, np.array([0, 0, 0]), "red") == (0.0, "red")
     assert color_match(unnamed, np.array([0, 0, 0]), "blue")[0] == np.inf
+
+
+def test_touching_spheres_come_apart() -> None:
+    a = _cap(np.array([0.0, 0.0, 0.04]), 0.04, 600, seed=1)
+    b = _cap(np.array([0.075, 0.0, 0.03]), 0.03, 500, seed=2)
+    pts = np.vstack([a, b])
+    parts = sphere_segments(pts, min_inliers=100)
+    assert len(parts) == 2
+    sizes = sorted(len(p) for p in parts)
+    assert abs(sizes[0] - 500) < 60 and abs(sizes[1] - 600) < 60
+
+
+def test_colour_split_of_two_colours_and_not_of_one() -> None:
+    rgb = np.array([[250, 140, 20]] * 50 + [[230, 200, 60]] * 40, np.uint8)
+    labels = color_split(rgb)
+    assert labels is not None and len(set(labels[:50])) == 1 and labels[0] != labels[-1]
+    assert color_split(np.array([[200, 30, 35]] * 30, np.uint8)) is None

@@ -192,3 +192,28 @@ def test_cli_models_add(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
     assert m.label == "orange" and m.colors == ("orange",) and abs(m.size - 0.07) < 0.01
     assert main(["models", "add", "x", str(tmp_path / "none.pcd"), "--models", str(db)]) == 1
     assert "no such file" in capsys.readouterr().err
+
+
+PCL_DATA = Path(__file__).parents[2] / "../shared/data/pcl"
+REAL = sorted(PCL_DATA.glob("*.pcd")) if PCL_DATA.exists() else []
+
+
+@pytest.mark.skipif(not REAL, reason="../shared/data/pcl is absent")
+@pytest.mark.parametrize("path", REAL, ids=lambda p: p.stem[:20])
+def test_real_kinect_frames_give_clusters_and_invent_nothing(path: Path) -> None:
+    result = perceive(read_pcd(path), load_models(), frame="camera")  # the simulated classes
+    assert result.plane is not None and len(result.clusters) >= 1
+    assert len(result.map) == 0  # none of the simulated classes is in these real scenes
+
+
+@pytest.mark.skipif(not REAL, reason="../shared/data/pcl is absent")
+def test_a_model_added_from_a_real_scan_is_found(tmp_path: Path) -> None:
+    mug_scene = read_pcd(PCL_DATA / "table_scene_mug_stereo_textured.pcd")
+    first = perceive(mug_scene, load_models(), frame="camera")
+    mug = first.clusters[0]
+    write_pcd(tmp_path / "mug.pcd", first.points[mug], first.colors[mug])
+    db = tmp_path / "db"
+    assert main(["models", "add", "mug", str(tmp_path / "mug.pcd"), "--models", str(db)]) == 0
+    found = perceive(mug_scene, load_models(db), frame="camera").map
+    assert [o.name for o in found] == ["mug"]
+    np.testing.assert_allclose(found.objects[0].xyz, first.points[mug].mean(0), atol=0.03)

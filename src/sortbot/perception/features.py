@@ -23,17 +23,18 @@ class FeatureParams:
     shot_radius: float = 0.03
     uniform_spacing: float = 0.012  # extra keypoints so eq. 6's statistics have enough samples
     max_keypoints: int = 160  # per cloud: big objects get a random subset (time and eq. 6 alike)
-    large: float = 0.22  # objects at least this big (containers) are described at 2x the scale
+    large: float = 0.22  # objects at least this big (containers) are described at 3x the scale
 
     def for_size(self, size: float) -> FeatureParams:
         """The parameters for an object of this size (the same rule for models and scenes)."""
         if size < self.large:
             return self
+        k = 3.0  # ~1/9 of the points: the time of a fruit, the detail a container needs
         return FeatureParams(
-            2 * self.resolution,
-            2 * self.normal_radius,
-            2 * self.shot_radius,
-            2 * self.uniform_spacing,
+            k * self.resolution,
+            k * self.normal_radius,
+            k * self.shot_radius,
+            k * self.uniform_spacing,
             self.max_keypoints,
             self.large,
         )

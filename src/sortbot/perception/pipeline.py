@@ -45,6 +45,8 @@ from sortbot.perception.verify import (
     VerifyParams,
     accept,
     color_match,
+    free_space_violation,
+    intrinsics_from_cloud,
     merge_groups,
     plausible,
     score,
@@ -70,7 +72,11 @@ class PerceptionConfig:
     verify: VerifyParams = field(default_factory=VerifyParams)
     candidates: int = 3  # at most this many shortlisted models are posed per cluster
     pose_threshold: float = 0.01
-    size_from_model: bool = True  # size (and non-round objects' centre) from the fitted model
+    free_space_margin: float = 0.01
+    max_free_space: float = 0.1  # of a posed model's points may lie where the camera saw beyond
+    good_start: float = 0.9  # a footprint pose this good needs no descriptor correspondences
+    size_from_model: bool = True  # size from the fitted (scaled) model
+    center_from_model: bool = True  # non-round objects' centre: the posed model's origin
     concavity: float = 0.2  # creases sharper than this split a cluster nothing explains
     workers: int = field(default_factory=lambda: min(2, os.cpu_count() or 1))
 
@@ -92,6 +98,7 @@ class Detection:
     model: ObjectModel | None = None
     #: Where its descriptors were computed (camera frame).
     keypoints: Points = field(default_factory=lambda: np.zeros((0, 3)))
+    scale: float = 1.0  # of the model, as fitted
 
 
 @dataclass(frozen=True, eq=False)
@@ -112,9 +119,14 @@ class Perception:
 def _input(
     source: RGBDFrame | PointCloud, z_range: tuple[float, float]
 ) -> tuple[
-    Points, Colors, Mount | None, npt.NDArray[np.uint8] | None, npt.NDArray[np.float64] | None
+    Points,
+    Colors,
+    Mount | None,
+    npt.NDArray[np.uint8] | None,
+    npt.NDArray[np.float64] | None,
+    npt.NDArray[np.floating] | None,
 ]:
-    """Points and colours in range (pass-through on z), mount, image and intrinsics."""
+    """Points and colours in range (pass-through on z), mount, image, intrinsics, depth."""
     lo, hi = z_range
     if isinstance(source, RGBDFrame):
         d = source.depth
@@ -123,14 +135,22 @@ def _input(
         z = d[v, u].astype(np.float64)
         k = source.K
         xyz = np.stack(((u - k[0, 2]) * z / k[0, 0], (v - k[1, 2]) * z / k[1, 1], z), axis=1)
-        return xyz, source.rgb[v, u], source.mount, source.rgb, source.K
+        return xyz, source.rgb[v, u], source.mount, source.rgb, source.K, d
     if isinstance(source, PointCloud):
         if source.rgb is None:
             raise PerceptionError("the cloud has no colour (rgb/rgba field): colour is needed")
         xyz = source.xyz.reshape(-1, 3).astype(np.float64)
         keep = pass_through(xyz, 2, lo, hi)
-        image = source.rgb if source.organized else None
-        return xyz[keep], source.rgb.reshape(-1, 3)[keep], None, image, None
+        if not source.organized:
+            return xyz[keep], source.rgb.reshape(-1, 3)[keep], None, None, None, None
+        return (
+            xyz[keep],
+            source.rgb.reshape(-1, 3)[keep],
+            None,
+            source.rgb,
+            intrinsics_from_cloud(source.xyz),
+            source.xyz[..., 2],
+        )
     raise PerceptionError(f"perceive needs an RGBDFrame or a PointCloud, got {type(source)}")
 
 
@@ -161,7 +181,7 @@ def perceive(
         raise PerceptionError("no object models: build them with 'sortbot models build'")
     clock = _Clock()
     start = clock.t
-    pts, col, mount, image, K = _input(source, cfg.z_range)
+    pts, col, mount, image, K, depth = _input(source, cfg.z_range)
     if frame == "robot" and mount is None:
         raise PerceptionError(
             "the input has no camera mount (eq. 12 parameters): use frame 'camera'"
@@ -227,6 +247,8 @@ def perceive(
         raw, kps, clusters, obj_pts, obj_col, plane, models, stats, trees, cfg, table_colors, clock
     )
     detections = _merge(raw, clusters, obj_pts, obj_col, plane, models, table_colors)
+    if depth is not None and K is not None:  # a model the camera sees through is not there
+        detections = [_free_space(d, depth, K, cfg) for d in detections]
     clock.lap("verify")
 
     objects: list[SceneObject] = []
@@ -341,6 +363,7 @@ def _split_rejected(
             out_kps.append(kp)
             continue
         pending = [idx]
+        found: list[Detection] = []
         for split in (by_crease, by_colour, by_sphere):
             still: list[Index] = []
             for group in pending:
@@ -354,8 +377,7 @@ def _split_rejected(
                     if d.label is None:
                         leftover.append(part)
                     else:
-                        out.append(d)
-                        out_kps.append(d.keypoints)
+                        found.append(d)
                 if leftover:
                     rest = np.concatenate(leftover)
                     for c in euclidean_clusters(pts[rest], cfg.cluster_tolerance, cfg.min_cluster):
@@ -363,11 +385,16 @@ def _split_rejected(
                         if d.label is None:
                             still.append(rest[c])
                         else:
-                            out.append(d)
-                            out_kps.append(d.keypoints)
+                            found.append(d)
             pending = still
         clock.lap("split")
-        if pending:  # what no model explains stays a rejected detection (never an object)
+        # All or nothing: touching objects are explained entirely by known models; a cluster
+        # with a sizeable unexplained part is something unknown, and pieces of it that happen
+        # to fit a model are not objects.
+        if found and not any(len(g) >= cfg.min_cluster for g in pending):
+            out += found
+            out_kps += [d.keypoints for d in found]
+        else:
             out.append(det)
             out_kps.append(kp)
     return out, out_kps
@@ -443,7 +470,7 @@ def _recognise(
     if cfg.size_from_model:  # the posed, scaled model: its whole extent, its own origin
         size = h.size
         assert h.pose is not None
-        if m.shape != "sphere":
+        if m.shape != "sphere" and cfg.center_from_model:
             centre = (float(h.pose.t[0]), float(h.pose.t[1]), float(h.pose.t[2]))
     det = Detection(
         (ci,),
@@ -457,6 +484,7 @@ def _recognise(
         h.rmse,
         h.pose,
         m,
+        scale=h.scale,
     )
     return det, feats.points[feats.keypoints]
 
@@ -476,20 +504,37 @@ def _hypothesis(
     inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
     if m.shape == "sphere":
         inits = inits[:1]  # a round thing: its yaw does not change the fit
-    i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
-    if len(i) >= 3:  # ... and from descriptor correspondences (eqs. 9-10)
-        scene_kp = feats.points[feats.keypoints[i]]
-        try:
-            inits.append(ransac_pose(m.keypoints[j], scene_kp, cfg.pose_threshold)[0])
-        except PerceptionError:
-            pass
     if mi not in trees:
         trees[mi] = cKDTree(m.cloud)
     tree = trees[mi]
     trials = [(residual(tree, sub, p0, 2 * cfg.pose_threshold), p0) for p0 in inits]
+    if max(t[0][0] for t in trials) < cfg.good_start:
+        # ... and, when the footprint does not place it, from descriptor correspondences
+        i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
+        if len(i) >= 3:  # RANSAC over the correspondences, Arun's fit (eqs. 9-10)
+            scene_kp = feats.points[feats.keypoints[i]]
+            try:
+                p0 = ransac_pose(m.keypoints[j], scene_kp, cfg.pose_threshold)[0]
+                trials.append((residual(tree, sub, p0, 2 * cfg.pose_threshold), p0))
+            except PerceptionError:
+                pass
     (_, start) = max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))
     pose, scale, fit, rmse = scaled_icp(m.cloud, sub, start, cfg.pose_threshold, 10, tree)
     return Hypothesis((ci,), m, pose, dist, fit, rmse, scale)
+
+
+def _free_space(
+    det: Detection,
+    depth: npt.NDArray[np.floating],
+    K: npt.NDArray[np.float64],
+    cfg: PerceptionConfig,
+) -> Detection:
+    if det.label is None or det.pose is None or det.model is None:
+        return det
+    posed = det.pose.apply(det.model.cloud * det.scale)
+    if free_space_violation(posed, depth, K, cfg.free_space_margin) <= cfg.max_free_space:
+        return det
+    return replace(det, label=None)
 
 
 def _calibrated(ext: Extent, m: ObjectModel) -> tuple[float, tuple[float, float, float]]:

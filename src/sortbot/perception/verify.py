@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
+from scipy.ndimage import minimum_filter
 
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.pose import Pose
@@ -87,7 +88,7 @@ def score(h: Hypothesis, delta_e: float, size: float, params: VerifyParams) -> f
 
 def accept(h: Hypothesis, params: VerifyParams, large: float = 0.22) -> bool:
     """Geometric verification of a posed hypothesis (big objects are modelled coarser)."""
-    limit = params.max_rmse * (2.0 if h.model.size >= large else 1.0)
+    limit = params.max_rmse * (2.0 if h.model.size >= large else 1.0)  # coarser: noisier fit
     return h.fitness >= params.min_fitness and h.rmse <= limit
 
 
@@ -115,3 +116,61 @@ def merge_groups(
     for i in range(n):
         groups.setdefault(find(i), []).append(i)
     return list(groups.values())
+
+
+def free_space_violation(
+    points_camera: npt.ArrayLike,
+    depth: npt.NDArray[np.floating],
+    K: npt.NDArray[np.float64],
+    margin: float = 0.01,
+    window: int = 5,
+    min_in_view: float = 0.9,
+) -> float:
+    """Fraction of a posed model's visible points the camera saw through (free-space
+    violation): the model's front-most point at each pixel, where even the nearest observed
+    depth within ``window`` pixels is more than ``margin`` beyond it. A model stuck onto part of
+    something else sticks out where the camera sees the table or the floor behind. A model
+    less than ``min_in_view`` inside the image counts as violating entirely."""
+    p = np.asarray(points_camera, dtype=np.float64)
+    p = p[p[:, 2] > 1e-3]
+    if len(p) == 0:
+        return 0.0
+    u = np.round(K[0, 0] * p[:, 0] / p[:, 2] + K[0, 2]).astype(np.int64)
+    v = np.round(K[1, 1] * p[:, 1] / p[:, 2] + K[1, 2]).astype(np.int64)
+    h, w = depth.shape
+    inside = (u >= 0) & (u < w) & (v >= 0) & (v < h)
+    if inside.mean() < min_in_view:
+        return 1.0  # mostly out of the picture: nothing to verify it by
+    u, v, z = u[inside], v[inside], p[inside, 2]
+    pix = v * w + u
+    order = np.lexsort((z, pix))  # the front-most model point of each pixel
+    first = np.ones(len(order), dtype=bool)
+    first[1:] = pix[order][1:] != pix[order][:-1]
+    front = order[first]
+    seen = _near_depth(depth, window)[v[front], u[front]]
+    known = np.isfinite(seen)
+    if not known.any():
+        return 0.0
+    return float((seen[known] > z[front][known] + margin).mean())
+
+
+def _near_depth(depth: npt.NDArray[np.floating], window: int) -> npt.NDArray[np.float64]:
+    """The nearest valid depth within a window around each pixel (NaN where none is valid)."""
+    d = np.where(np.isfinite(depth) & (depth > 0), depth, np.inf).astype(np.float64)
+    near: npt.NDArray[np.float64] = minimum_filter(d, size=window, mode="nearest")
+    near[~np.isfinite(near)] = np.nan
+    return near
+
+
+def intrinsics_from_cloud(xyz: npt.NDArray[np.floating]) -> npt.NDArray[np.float64] | None:
+    """Pinhole intrinsics of an organized cloud (H, W, 3), fitted to its own pixels."""
+    h, w, _ = xyz.shape
+    v, u = np.mgrid[0:h, 0:w]
+    ok = np.isfinite(xyz).all(axis=2) & (xyz[..., 2] > 0)
+    if ok.sum() < 100:
+        return None
+    x = xyz[..., 0][ok] / xyz[..., 2][ok]
+    y = xyz[..., 1][ok] / xyz[..., 2][ok]
+    fx, cx = np.polyfit(x, u[ok], 1)  # u = fx x/z + cx
+    fy, cy = np.polyfit(y, v[ok], 1)
+    return np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
