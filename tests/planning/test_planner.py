@@ -101,3 +101,26 @@ def test_home_plan_starts_where_the_arm_is(planner: Planner) -> None:
     assert np.allclose(plan.segments[0].start, q) and np.allclose(
         plan.segments[0].goal, planner.home
     )
+
+
+def test_skipping_samples_misses_no_collision(planner: Planner) -> None:
+    # Conservative advancement must agree with checking every sample.
+    from sortbot.planning.trajectory import joint_move
+
+    scene = random_scene(11)
+    planner._scene.update(WorldState.from_map(scene, planner.home))
+    rng = np.random.default_rng(5)
+    for _ in range(6):
+        goal = np.asarray(planner.model.home) + rng.uniform(-0.9, 0.9, 6) * [1, 0.8, 0.8, 1, 1, 1]
+        goal = np.clip(goal, planner.model.lower, planner.model.upper)
+        seg = joint_move(planner.model, planner.home, goal, "random")
+        every = [
+            planner._scene.contacts(np.asarray(q), frozenset(), None)[0] for q in seg.positions
+        ]
+        dense_hit = any(hit is not None for hit in every)
+        try:
+            planner._scene.check(seg)
+            sparse_hit = False
+        except PlanningError:
+            sparse_hit = True
+        assert sparse_hit == dense_hit

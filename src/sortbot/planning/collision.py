@@ -2,10 +2,12 @@
 
 A :class:`CollisionScene` owns its own headless PyBullet client holding the arm, the table top,
 the containers and the objects as static bodies. Each segment is checked along its samples,
-with the carried object, if any, following the tool. Distances come from one broad-phase contact query per sample (with the
-contact threshold raised to :data:`QUERY_DISTANCE`); a sample is skipped when the arm cannot
-have moved as far as the clearance found at the last checked one (conservative advancement),
-so the check is dense near obstacles and sparse in free space.
+with the carried object, if any, following the tool. Distances come from ``getClosestPoints``
+with an explicit query distance (:data:`QUERY_DISTANCE`; Bullet's contact threshold is a
+process-wide global, so it is left alone), for the link-obstacle pairs whose bounding boxes
+come that close. A sample is skipped when the arm cannot have moved as far as the clearance
+found at the last checked one (conservative advancement), so the check is dense near
+obstacles and sparse in free space.
 """
 
 from __future__ import annotations
@@ -38,7 +40,7 @@ FloatArray = npt.NDArray[np.float64]
 #: m: no point of the arm (or a carried object) is farther than this from joint i's axis.
 LEVERS = (1.3, 1.3, 0.95, 0.5, 0.5, 0.3)
 MIN_CHECK_STEP = 0.004  # m of motion between checks at the closest
-QUERY_DISTANCE = 0.04  # m: distances up to this are reported (the contact threshold)
+QUERY_DISTANCE = 0.04  # m: distances up to this are reported by each closest-points query
 ARM_MARGIN = 0.003  # m the arm keeps from everything it must not touch
 CARRIED_MARGIN = -0.002  # m: the carried object may graze (it starts resting on the table)
 TABLE_ID = 0  # the table's id in collision reports (scene ids are positive)
@@ -75,6 +77,10 @@ class CollisionScene:
         self._finger_index: list[int] = []
         self._shapes: dict[tuple[str, float], int] = {}
         self._body_to_id: dict[int, int] = {}
+        self._obstacles: list[tuple[int, int]] = []  # (body, object id)
+        self._aabb_lo: FloatArray = np.zeros((0, 3))
+        self._aabb_hi: FloatArray = np.zeros((0, 3))
+        self._links: list[int] = []
         self._names: dict[int, str] = {}
 
     def setup(self) -> None:
@@ -131,6 +137,7 @@ class CollisionScene:
         for name in self.model.joint_names:
             out.append(names[name])
         self._finger_index = [names[n] for n in GRIPPER_JOINTS if n in names]
+        self._links = list(range(-1, p.getNumJoints(self._arm, physicsClientId=self._cid)))
         return out
 
     # -- the world -------------------------------------------------------------------------
@@ -153,6 +160,9 @@ class CollisionScene:
             )
         self._body_to_id = {body: obj_id for obj_id, (_, body) in self._bodies.items()}
         self._body_to_id[self._table] = TABLE_ID
+        self._obstacles = list(self._body_to_id.items())
+        boxes = np.array([p.getAABB(body, physicsClientId=cid) for body, _ in self._obstacles])
+        self._aabb_lo, self._aabb_hi = boxes[:, 0], boxes[:, 1]
 
     def _build(self, o: ObjectPose) -> int:
         key = (o.name, o.size)
@@ -210,25 +220,47 @@ class CollisionScene:
             p.resetBasePositionAndOrientation(
                 carried_body, pose[:3, 3].tolist(), quat, physicsClientId=cid
             )
-        p.performCollisionDetection(physicsClientId=cid)
         clearance = QUERY_DISTANCE
-        for point in p.getContactPoints(bodyA=self._arm, physicsClientId=cid):
-            other, dist = point[2], point[8]
-            obj = self._body_to_id.get(other)
-            if obj is None or obj in ignore or other == carried_body:
+        # Broad phase: only link-obstacle pairs whose boxes, grown by the query distance, meet.
+        links = np.array(
+            [p.getAABB(self._arm, link, physicsClientId=cid) for link in self._links]
+        )  # (L, 2, 3)
+        lo, hi = self._aabb_lo, self._aabb_hi  # (B, 3) each
+        near = np.all(links[:, None, 0] <= hi[None] + QUERY_DISTANCE, axis=2) & np.all(
+            links[:, None, 1] >= lo[None] - QUERY_DISTANCE, axis=2
+        )  # (L, B)
+        for b, (body, obj) in enumerate(self._obstacles):
+            if obj in ignore or body == carried_body:
                 continue
-            if dist < ARM_MARGIN:
-                return (f"arm link {point[3]}", obj, dist), 0.0
-            clearance = min(clearance, dist - ARM_MARGIN)
-        if carried is not None:
-            for point in p.getContactPoints(bodyA=carried_body, physicsClientId=cid):
-                other, dist = point[2], point[8]
-                obj = self._body_to_id.get(other)
-                if obj is None or obj in ignore or other == self._arm:
+            for index in np.flatnonzero(near[:, b]).tolist():
+                for point in p.getClosestPoints(
+                    self._arm,
+                    body,
+                    QUERY_DISTANCE,
+                    linkIndexA=self._links[index],
+                    physicsClientId=cid,
+                ):
+                    dist = point[8]
+                    if dist < ARM_MARGIN:
+                        return (f"arm link {point[3]}", obj, dist), 0.0
+                    clearance = min(clearance, dist - ARM_MARGIN)
+        if carried_body >= 0:
+            assert carried is not None
+            c_lo, c_hi = (np.asarray(v) for v in p.getAABB(carried_body, physicsClientId=cid))
+            close = np.all(c_lo <= hi + QUERY_DISTANCE, axis=1) & np.all(
+                c_hi >= lo - QUERY_DISTANCE, axis=1
+            )
+            for b in np.flatnonzero(close).tolist():
+                body, obj = self._obstacles[b]
+                if obj in ignore or body == carried_body:
                     continue
-                if dist < CARRIED_MARGIN:
-                    return (f"the carried object {carried.object_id}", obj, dist), 0.0
-                clearance = min(clearance, dist - CARRIED_MARGIN)
+                for point in p.getClosestPoints(
+                    carried_body, body, QUERY_DISTANCE, physicsClientId=cid
+                ):
+                    dist = point[8]
+                    if dist < CARRIED_MARGIN:
+                        return (f"the carried object {carried.object_id}", obj, dist), 0.0
+                    clearance = min(clearance, dist - CARRIED_MARGIN)
         return None, clearance
 
     def restore(self, state: WorldState) -> None:
