@@ -9,6 +9,7 @@ from __future__ import annotations
 import hashlib
 import shutil
 import subprocess
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -53,8 +54,8 @@ def build_reference(cache: Path) -> Path:
 
 
 @pytest.fixture(scope="module")
-def pcl_ref(request: pytest.FixtureRequest) -> Path:
-    return build_reference(Path(str(request.config.cache.mkdir("pcl_ref"))))
+def pcl_ref() -> Path:
+    return build_reference(Path(tempfile.gettempdir()) / "sortbot-pcl-ref")
 
 
 def _clouds() -> list[tuple[str, np.ndarray, np.ndarray]]:

@@ -54,6 +54,8 @@ class ObjectModel:
     size_range: tuple[float, float] = (0.0, 0.0)
     #: The sRGB of each of ``colors`` (eq. 5's colour, absolute: CSHOT's is relative), or ().
     rgb: tuple[tuple[int, int, int], ...] = ()
+    #: Its measured height above the table at ``size`` (m; 0: unknown, e.g. a scan).
+    height: float = 0.0
 
     @property
     def sizes(self) -> tuple[float, float]:
@@ -115,7 +117,6 @@ def build_model(
     """
     params = (params or FeatureParams()).for_size(size)
     kps, descs, frames, clouds = [], [], [], []
-    measured: list[tuple[float, float]] = []
     for pts, col, to_obj in views:
         p = as_points(pts)
         c = as_colors(col, len(p))
@@ -129,7 +130,6 @@ def build_model(
         descs.append(f.descriptors)
         frames.append((f.frames @ rot.T).reshape(-1, 9))  # axes (rows) into the object frame
         clouds.append(vp @ rot.T + tr)
-        measured.append(_measure(vp @ rot.T + tr, shape))
     if not descs:
         raise PerceptionError(f"model {label}: no usable view")
     kp = np.vstack(kps)
@@ -140,7 +140,8 @@ def build_model(
         kp, de, fr = kp[pick], de[pick], fr[pick]
     # the verification cloud: ~40 voxels across the object is plenty (keeps the database small)
     cloud, _ = voxel_grid(np.vstack(clouds), None, max(params.resolution, size / 40))
-    sizes, heights = np.array(measured).T
+    bottom = float(np.vstack(clouds)[:, 2].min())  # the table under the object
+    sizes, centres, tops = np.array([_measure(c, shape, bottom) for c in clouds]).T
     return ObjectModel(
         label,
         shape,
@@ -151,25 +152,25 @@ def build_model(
         fr.astype(np.float32),
         cloud,
         size_scale=float(size / np.median(sizes)),
-        height_offset=float(-np.median(heights)),
+        height_offset=float(-np.median(centres)),
         size_range=size_range,
         rgb=tuple(rgb),
+        height=float(np.median(tops)),
     )
 
 
-def _measure(points_obj: Points, shape: str) -> tuple[float, float]:
-    """The pipeline's size and centre-height estimates on one view in the object frame (the
-    table is the plane under the object's box)."""
+def _measure(points_obj: Points, shape: str, bottom: float) -> tuple[float, float, float]:
+    """The pipeline's size, centre-height and height-above-table estimates on one view in the
+    object frame (the table is the plane ``z = bottom`` under it)."""
     from sortbot.perception.geometry import extent_on_table, sphere_extent
     from sortbot.perception.plane import Plane
 
-    bottom = float(points_obj[:, 2].min())
     plane = Plane((0.0, 0.0, 1.0), -bottom)
     above = points_obj[points_obj[:, 2] > bottom + 0.008]  # as the pipeline cuts the table
     if len(above) < 10:
         above = points_obj
     ext = sphere_extent(above, plane) if shape == "sphere" else extent_on_table(above, plane)
-    return ext.size, ext.center[2]
+    return ext.size, ext.center[2], ext.height
 
 
 def save_models(models: Sequence[ObjectModel], folder: str | os.PathLike[str]) -> Path:
@@ -202,6 +203,7 @@ def save_models(models: Sequence[ObjectModel], folder: str | os.PathLike[str]) -
             "height_offset": round(m.height_offset, 5),
             "size_range": [round(v, 4) for v in m.size_range],
             "rgb": [list(c) for c in m.rgb],
+            "height": round(m.height, 4),
         }
     index["models"] = sorted(entries.values(), key=lambda e: e["file"])
     tmp = root / f".{INDEX}.tmp"
@@ -255,6 +257,7 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
                 height_offset=float(e.get("height_offset", 0.0)),
                 size_range=_pair(e.get("size_range", (0.0, 0.0))),
                 rgb=tuple(_rgb(c) for c in e.get("rgb", [])),
+                height=float(e.get("height", 0.0)),
             )
         except KeyError as err:
             raise PerceptionError(f"{root}: model entry or file lacks {err}") from None

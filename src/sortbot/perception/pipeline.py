@@ -460,15 +460,32 @@ def _recognise(
         m = models[mi]
         h = _hypothesis(ci, m, dist, ext, feats, sub, trees, mi, cfg)
         if h is not None and accept(h, cfg.verify):
-            kept.append((score(h, de, h.size, cfg.verify), h, ext, cname))
+            size = _instance_size(h, ext, cfg)
+            kept.append((score(h, de, size, box.height, cfg.verify), h, ext, cname))
     clock.lap("pose")
     if not kept:
         return rejected, feats.points[feats.keypoints]
     _, h, ext, cname = min(kept, key=lambda k: k[0])
+    refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
+    if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
+        better = _hypothesis(
+            ci,
+            h.model,
+            h.distance,
+            ext,
+            feats,
+            sub,
+            trees,
+            models.index(h.model),
+            cfg,
+            force_descriptors=True,
+        )
+        if better is not None and accept(better, cfg.verify) and better.rmse < h.rmse:
+            h = better
     m = h.model
     size, centre = _calibrated(ext, m)
     if cfg.size_from_model:  # the posed, scaled model: its whole extent, its own origin
-        size = h.size
+        size = _instance_size(h, ext, cfg)
         assert h.pose is not None
         if m.shape != "sphere" and cfg.center_from_model:
             centre = (float(h.pose.t[0]), float(h.pose.t[1]), float(h.pose.t[2]))
@@ -499,6 +516,7 @@ def _hypothesis(
     trees: dict[int, cKDTree],
     mi: int,
     cfg: PerceptionConfig,
+    force_descriptors: bool = False,
 ) -> Hypothesis | None:
     """Pose the model on the cluster (footprint and descriptor hypotheses, ICP-refined)."""
     inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
@@ -508,7 +526,10 @@ def _hypothesis(
         trees[mi] = cKDTree(m.cloud)
     tree = trees[mi]
     trials = [(residual(tree, sub, p0, 2 * cfg.pose_threshold), p0) for p0 in inits]
-    if max(t[0][0] for t in trials) < cfg.good_start:
+    used = force_descriptors or max(t[0][0] for t in trials) < cfg.good_start
+    if force_descriptors:
+        trials = []
+    if used:
         # ... and, when the footprint does not place it, from descriptor correspondences
         i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
         if len(i) >= 3:  # RANSAC over the correspondences, Arun's fit (eqs. 9-10)
@@ -518,9 +539,19 @@ def _hypothesis(
                 trials.append((residual(tree, sub, p0, 2 * cfg.pose_threshold), p0))
             except PerceptionError:
                 pass
+    if not trials:
+        return None
     (_, start) = max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))
     pose, scale, fit, rmse = scaled_icp(m.cloud, sub, start, cfg.pose_threshold, 10, tree)
-    return Hypothesis((ci,), m, pose, dist, fit, rmse, scale)
+    return Hypothesis((ci,), m, pose, dist, fit, rmse, scale, used)
+
+
+def _instance_size(h: Hypothesis, ext: Extent, cfg: PerceptionConfig) -> float:
+    """The object's size: a round one's from its sphere fit (calibrated on the model's views),
+    any other from the scaled model fitted to it."""
+    if h.model.shape == "sphere" or not cfg.size_from_model:
+        return ext.size * h.model.size_scale
+    return h.size
 
 
 def _free_space(

@@ -28,6 +28,7 @@ class VerifyParams:
     #: Weights of the choice among verified hypotheses: ΔE units, size outside the band in
     #: percent, ICP residual in units of 0.1 mm.
     weights: tuple[float, float, float] = (0.5, 1.0, 1.0)
+    w_height: float = 0.5
     gate: float = 3.0  # models whose colour-and-size score is this much worse are not posed
     min_fitness: float = 0.85  # fraction of cluster points near the posed model
     max_rmse: float = 0.003  # m, for objects described at the base resolution (2x for big ones)
@@ -43,6 +44,7 @@ class Hypothesis:
     fitness: float
     rmse: float
     scale: float = 1.0  # the instance's size over the model's (scaled ICP)
+    from_descriptors: bool = False  # whether descriptor correspondences proposed a pose
 
     @property
     def size(self) -> float:
@@ -80,10 +82,15 @@ def plausible(model: ObjectModel, delta_e: float, size: float, params: VerifyPar
     return size_outside(model, size) <= 100.0 * params.size_tolerance
 
 
-def score(h: Hypothesis, delta_e: float, size: float, params: VerifyParams) -> float:
-    """Lower is better: colour distance, size outside the band, ICP residual."""
+def score(h: Hypothesis, delta_e: float, size: float, height: float, params: VerifyParams) -> float:
+    """Lower is better: colour distance, size outside the band, ICP residual, and how far the
+    measured height above the table is from the model's (scaled to the instance), in %."""
     w_color, w_size, w_fit = params.weights
-    return w_color * delta_e + w_size * size_outside(h.model, size) + w_fit * h.rmse / 1e-4
+    out = w_color * delta_e + w_size * size_outside(h.model, size) + w_fit * h.rmse / 1e-4
+    if h.model.height > 0:
+        expect = h.model.height * size / h.model.size
+        out += params.w_height * 100.0 * abs(height - expect) / expect
+    return out
 
 
 def accept(h: Hypothesis, params: VerifyParams, large: float = 0.22) -> bool:
