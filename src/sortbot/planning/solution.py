@@ -26,7 +26,7 @@ CLEARANCE = 0.03  # m kept above everything the gripper or the carried object pa
 FINGER_ROOM = 0.010  # m between each open finger and the object it closes on
 TIGHT_ROOM = 0.005  # m, the opening tried when the usual one touches a neighbour
 PAD_SHIFT = 0.008  # m the tool may sit off the object's centre along the pads
-TIP_ABOVE_SUPPORT = 0.005  # m the fingertips stay above the table or a container floor
+TIP_ABOVE_SUPPORT = 0.008  # m of fingertip above the support (more than ARM_MARGIN)
 CLEAR_ENOUGH = 0.03  # m of finger clearance beyond which directions are equally good
 _YAW_CANDIDATES = 12  # closing directions tried over half a turn
 
