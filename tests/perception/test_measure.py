@@ -167,7 +167,7 @@ def test_colour_and_size_consistency_with_a_model() -> None:
     assert color_match(m, np.array([40, 80, 200]), "blue")[0] > 15
     assert size_outside(m, 0.09) == 0.0 and size_outside(m, 0.1) == pytest.approx(5.0)
     params = VerifyParams()
-    assert plausible(m, de, 0.1, params) and not plausible(m, de, 0.115, params)
+    assert plausible(m, de, 0.11, params) and not plausible(m, de, 0.14, params)
     assert not plausible(m, 30.0, 0.09, params)
     unnamed = _model(("red",), ())
     assert color_match(unnamed, np.array([0, 0, 0]), "red") == (0.0, "red")

@@ -48,6 +48,7 @@ from sortbot.perception.verify import (
     free_space_violation,
     intrinsics_from_cloud,
     merge_groups,
+    near_depth,
     plausible,
     score,
     size_outside,
@@ -247,8 +248,9 @@ def perceive(
         raw, kps, clusters, obj_pts, obj_col, plane, models, stats, trees, cfg, table_colors, clock
     )
     detections = _merge(raw, clusters, obj_pts, obj_col, plane, models, table_colors)
-    if depth is not None and K is not None:  # a model the camera sees through is not there
-        detections = [_free_space(d, depth, K, cfg) for d in detections]
+    if depth is not None and K is not None and any(d.label for d in detections):
+        near = near_depth(depth)  # a model the camera sees through is not there
+        detections = [_free_space(d, near, K, cfg) for d in detections]
     clock.lap("verify")
 
     objects: list[SceneObject] = []
@@ -447,9 +449,10 @@ def _recognise(
     w_color, w_size, _ = cfg.verify.weights
 
     def cheap(r: tuple[float, int, Extent, float, str]) -> float:
-        return w_color * r[3] + w_size * size_outside(
-            models[r[1]], r[2].size * models[r[1]].size_scale
-        )
+        # the measured size only hints (part of an object may be hidden): the pose decides
+        m = models[r[1]]
+        size_hint = cfg.verify.w_cheap_size * size_outside(m, r[2].size * m.size_scale)
+        return w_color * r[3] + w_size * size_hint
 
     shortlist.sort(key=cheap)
     # pose only the models whose colour and size are near the best's
@@ -556,14 +559,14 @@ def _instance_size(h: Hypothesis, ext: Extent, cfg: PerceptionConfig) -> float:
 
 def _free_space(
     det: Detection,
-    depth: npt.NDArray[np.floating],
+    near: npt.NDArray[np.float64],
     K: npt.NDArray[np.float64],
     cfg: PerceptionConfig,
 ) -> Detection:
     if det.label is None or det.pose is None or det.model is None:
         return det
     posed = det.pose.apply(det.model.cloud * det.scale)
-    if free_space_violation(posed, depth, K, cfg.free_space_margin) <= cfg.max_free_space:
+    if free_space_violation(posed, near, K, cfg.free_space_margin) <= cfg.max_free_space:
         return det
     return replace(det, label=None)
 

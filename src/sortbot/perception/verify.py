@@ -22,14 +22,15 @@ from sortbot.perception.shot import rgb_to_lab
 
 @dataclass(frozen=True)
 class VerifyParams:
-    size_tolerance: float = 0.10  # relative slack around a model's band before any pose work
+    size_tolerance: float = 0.25  # relative slack around a model's band before any pose work
     shortlist: float = 1.5  # models within this factor of the best eq. 6 distance are tried
     max_color_de: float = 15.0  # CIELab ΔE from a model's nearest colour to be plausible
     #: Weights of the choice among verified hypotheses: ΔE units, size outside the band in
     #: percent, ICP residual in units of 0.1 mm.
     weights: tuple[float, float, float] = (0.5, 1.0, 1.0)
     w_height: float = 0.5
-    gate: float = 3.0  # models whose colour-and-size score is this much worse are not posed
+    gate: float = 3.0
+    w_cheap_size: float = 0.3  # weight of the measured size before posing (partly hidden!)  # models whose colour-and-size score is this much worse are not posed
     min_fitness: float = 0.85  # fraction of cluster points near the posed model
     max_rmse: float = 0.003  # m, for objects described at the base resolution (2x for big ones)
     check_color: bool = True
@@ -127,15 +128,15 @@ def merge_groups(
 
 def free_space_violation(
     points_camera: npt.ArrayLike,
-    depth: npt.NDArray[np.floating],
+    near: npt.NDArray[np.float64],
     K: npt.NDArray[np.float64],
     margin: float = 0.01,
-    window: int = 5,
     min_in_view: float = 0.9,
 ) -> float:
     """Fraction of a posed model's visible points the camera saw through (free-space
     violation): the model's front-most point at each pixel, where even the nearest observed
-    depth within ``window`` pixels is more than ``margin`` beyond it. A model stuck onto part of
+    depth around it (``near``: :func:`near_depth` of the depth image) is more than ``margin``
+    beyond it. A model stuck onto part of
     something else sticks out where the camera sees the table or the floor behind. A model
     less than ``min_in_view`` inside the image counts as violating entirely."""
     p = np.asarray(points_camera, dtype=np.float64)
@@ -144,7 +145,7 @@ def free_space_violation(
         return 0.0
     u = np.round(K[0, 0] * p[:, 0] / p[:, 2] + K[0, 2]).astype(np.int64)
     v = np.round(K[1, 1] * p[:, 1] / p[:, 2] + K[1, 2]).astype(np.int64)
-    h, w = depth.shape
+    h, w = near.shape
     inside = (u >= 0) & (u < w) & (v >= 0) & (v < h)
     if inside.mean() < min_in_view:
         return 1.0  # mostly out of the picture: nothing to verify it by
@@ -154,14 +155,14 @@ def free_space_violation(
     first = np.ones(len(order), dtype=bool)
     first[1:] = pix[order][1:] != pix[order][:-1]
     front = order[first]
-    seen = _near_depth(depth, window)[v[front], u[front]]
+    seen = near[v[front], u[front]]
     known = np.isfinite(seen)
     if not known.any():
         return 0.0
     return float((seen[known] > z[front][known] + margin).mean())
 
 
-def _near_depth(depth: npt.NDArray[np.floating], window: int) -> npt.NDArray[np.float64]:
+def near_depth(depth: npt.NDArray[np.floating], window: int = 5) -> npt.NDArray[np.float64]:
     """The nearest valid depth within a window around each pixel (NaN where none is valid)."""
     d = np.where(np.isfinite(depth) & (depth > 0), depth, np.inf).astype(np.float64)
     near: npt.NDArray[np.float64] = minimum_filter(d, size=window, mode="nearest")
