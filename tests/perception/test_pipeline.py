@@ -217,3 +217,32 @@ def test_a_model_added_from_a_real_scan_is_found(tmp_path: Path) -> None:
     found = perceive(mug_scene, load_models(db), frame="camera").map
     assert [o.name for o in found] == ["mug"]
     np.testing.assert_allclose(found.objects[0].xyz, first.points[mug].mean(0), atol=0.03)
+
+
+def test_models_build_from_the_simulator(tmp_path: Path) -> None:
+    pytest.importorskip("pybullet")
+    db = tmp_path / "db"
+    assert main(["models", "build", "--only", "cube", "--views", "2", "--models", str(db)]) == 0
+    built = load_models(db)
+    assert sorted(m.label for m in built) == ["cube", "cube"]
+    assert all(m.rgb and m.size_range[1] > 0 and m.height > 0 for m in built)
+    assert main(["models", "build", "--only", "unicorn", "--models", str(db)]) == 1
+
+
+def test_simulated_platform_scene_is_perceived_right() -> None:
+    pytest.importorskip("pybullet")
+    from sortbot import data_dir
+    from sortbot.sim.camera import KinectCamera
+    from sortbot.sim.world import World
+
+    with World(read_map(data_dir() / "scenes" / "platform.xml")) as world:
+        world.settle()
+        truth = world.truth()
+        frame = KinectCamera().render(world, seed=1).frame
+    seen = perceive(frame, load_models()).map
+    assert len(seen) == len(truth)
+    for t in truth:
+        s = min(seen, key=lambda o: float(np.linalg.norm(np.array(o.xyz) - np.array(t.xyz))))
+        assert (s.name, s.color) == (t.name, t.color)
+        assert np.linalg.norm(np.array(s.xyz) - np.array(t.xyz)) < 0.01
+        assert abs(s.size - t.size) <= 0.1 * t.size

@@ -370,6 +370,8 @@ def _split_rejected(
             still: list[Index] = []
             for group in pending:
                 parts = split(group)
+                if len(parts) >= 2:  # a pear's bulb and top are still one pear
+                    parts = merge_stacked(pts, parts, plane_basis(plane))
                 if len(parts) < 2:
                     still.append(group)
                     continue
