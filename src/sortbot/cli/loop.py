@@ -26,6 +26,7 @@ from sortbot.dialogue.session import Session
 from sortbot.language.lexicon import Lexicon
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.pipeline import perceive
+from sortbot.planning.planner import Planner
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.intention import Intention
 from sortbot.scene.frames import kinect_to_robot
@@ -52,6 +53,7 @@ class Look:
 class Loop:
     world: World
     robot: SimRobot
+    planner: Planner
     models: tuple[ObjectModel, ...]
     lexicon: Lexicon
     camera: KinectCamera = field(default_factory=KinectCamera)
@@ -102,7 +104,7 @@ class Loop:
             objects=tuple(look.to_truth[i] for i in intention.objects),
             to=look.to_truth[intention.to],
         )
-        outcome = execute_intention(self.robot, in_truth)
+        outcome = execute_intention(self.robot, in_truth, self.planner)
         self.executed.append(
             {
                 **in_truth.to_json(),

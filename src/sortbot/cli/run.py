@@ -41,6 +41,7 @@ def run(args: argparse.Namespace) -> int:
         from sortbot.control.sim import SimRobot
         from sortbot.perception.errors import PerceptionError
         from sortbot.perception.models import load_models
+        from sortbot.planning.planner import Planner
         from sortbot.sim import SimError, World, random_scene
     except ImportError as err:  # pragma: no cover - depends on the installed extras
         return _fail(
@@ -74,9 +75,9 @@ def run(args: argparse.Namespace) -> int:
     except (SceneError, SimError, LanguageError, CaseBaseError, PerceptionError) as err:
         return _fail(str(err))
     try:
-        with World(truth) as world, SimRobot(world) as robot:
+        with World(truth) as world, SimRobot(world) as robot, Planner(robot.model) as planner:
             world.settle()
-            loop = Loop(world, robot, models, lexicon, record=args.record, seed=args.seed)
+            loop = Loop(world, robot, planner, models, lexicon, record=args.record, seed=args.seed)
             look = loop.look()
             session = Session(look.perceived, language, cases, lexicon=lexicon, learn=False)
             print(
