@@ -1,0 +1,100 @@
+"""Benchmark: the end-to-end time of one scripted run of the paper's example dialogue
+(Section IV-F) through the whole loop — camera, perception, dialogue, planning, the simulated
+arm, the camera again — next to the same dialogue on the ground-truth map alone (the
+reference in this same run), printed as a ratio, with the time of each stage.
+
+    python bench/loop_bench.py [--lang en|zh] [--rounds 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+
+from tqdm import tqdm
+
+from sortbot import data_dir
+from sortbot.cli.loop import Loop
+from sortbot.control.sim import SimRobot
+from sortbot.dialogue.session import Session
+from sortbot.language.lexicon import Lexicon
+from sortbot.language.registry import load_language
+from sortbot.perception.models import load_models
+from sortbot.planning.planner import Planner
+from sortbot.reasoning.learning import CaseBase
+from sortbot.scene import read_map
+from sortbot.sim import World
+
+PAPER = {
+    "en": ["What is that on the production line?", "I want small green apples", "Grab three",
+           "How many small green apples in the scene?", "Take two small green apples",
+           "Put them into the right basket", "Yes."],
+    "zh": ["生产线上是什么？", "我要小的青苹果", "拿三个", "平台上有几个小青苹果？",
+           "拿两个小青苹果", "把它们放到右边的篮子里", "是的"],
+}  # fmt: skip
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--lang", default="en", choices=sorted(PAPER))
+    ap.add_argument("--rounds", type=int, default=3)
+    args = ap.parse_args()
+    lexicon = Lexicon.load()
+    language = load_language(args.lang, lexicon)
+    cases = CaseBase.load(language)
+    models = load_models()
+    truth = read_map(data_dir() / "scenes" / "platform.xml")
+    stages: dict[str, list[float]] = {
+        k: [] for k in ("world", "perception", "dialogue", "execution", "total")
+    }
+    reference: list[float] = []
+    placed = 0
+    for _ in tqdm(range(args.rounds), desc="scripted runs", file=sys.stderr):
+        t0 = time.perf_counter()
+        session = Session(truth, language, cases, lexicon=lexicon, learn=False)
+        for line in PAPER[args.lang]:
+            session.step(line)
+        reference.append(time.perf_counter() - t0)
+
+        start = time.perf_counter()
+        with World(truth) as world, SimRobot(world) as robot, Planner(robot.model) as planner:
+            world.settle()
+            stages["world"].append(time.perf_counter() - start)
+            loop = Loop(world, robot, planner, models, lexicon)
+            t = time.perf_counter()
+            look = loop.look()
+            perception = time.perf_counter() - t
+            session = Session(look.perceived, language, cases, lexicon=lexicon, learn=False)
+            dialogue = execution = 0.0
+            for line in PAPER[args.lang]:
+                t = time.perf_counter()
+                reply = session.step(line)
+                dialogue += time.perf_counter() - t
+                if reply.act == "execute" and reply.intention is not None:
+                    t = time.perf_counter()
+                    outcome = loop.carry_out(reply.intention)
+                    execution += time.perf_counter() - t
+                    placed += 0 if isinstance(outcome, str) else len(outcome.placed)
+                    t = time.perf_counter()
+                    session.update_scene(loop.look().perceived)
+                    perception += time.perf_counter() - t
+            stages["perception"].append(perception)
+            stages["dialogue"].append(dialogue)
+            stages["execution"].append(execution)
+        stages["total"].append(time.perf_counter() - start)
+
+    med = {k: statistics.median(v) for k, v in stages.items()}
+    ref = statistics.median(reference)
+    print(f"\nThe paper's dialogue ({args.lang}), {args.rounds} runs, medians in seconds")
+    for k in ("world", "perception", "dialogue", "execution", "total"):
+        print(f"  {k:<11} {med[k]:8.3f}")
+    print(f"  reference (same dialogue on the ground-truth map, no simulator): {ref:.4f}")
+    print(f"  ratio whole loop / dialogue alone: x{med['total'] / ref:.0f}")
+    print(f"  apples placed in the right basket: {placed}/{2 * args.rounds}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
