@@ -17,12 +17,13 @@ import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
-from types import ModuleType, TracebackType
+from types import ModuleType
 from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
 
+from sortbot.lifecycle import Lifecycle
 from sortbot.scene import SceneObject, SemanticMap
 from sortbot.sim.errors import SimError
 from sortbot.sim.objects import Geometry, ObjectClass, color_word, object_class
@@ -87,7 +88,7 @@ def plan_placements(scene: SemanticMap) -> list[_Placement]:
     return sorted(out, key=lambda p: (p.cls.container is None, p.obj.z))
 
 
-class World:
+class World(Lifecycle):
     """A PyBullet world holding the objects of a ground-truth semantic map."""
 
     def __init__(self, scene: SemanticMap, config: WorldConfig | None = None) -> None:
@@ -148,18 +149,6 @@ class World:
         if self._tmp is not None:
             self._tmp.cleanup()
             self._tmp = None
-
-    def __enter__(self) -> World:
-        self.setup()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.shutdown()
 
     # -- access ----------------------------------------------------------------------------
     @property

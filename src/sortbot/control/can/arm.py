@@ -17,8 +17,7 @@ import time
 from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
-from types import TracebackType
-from typing import TYPE_CHECKING, Any, Self
+from typing import TYPE_CHECKING, Any
 
 from sortbot.control.base import (
     DriveState,
@@ -35,6 +34,7 @@ from sortbot.control.can.config import CanArmConfig, JointConfig
 from sortbot.control.can.deps import require_can
 from sortbot.control.can.motion import check_limits, check_velocities, ramp, resample
 from sortbot.control.errors import ControlError, ControlFailureKind
+from sortbot.lifecycle import Lifecycle
 from sortbot.planning.segment import GripperCommand, JointSegment, Plan
 
 if TYPE_CHECKING:
@@ -87,7 +87,7 @@ class _Motion:
     message: str = ""
 
 
-class CanArm:
+class CanArm(Lifecycle):
     """Six CiA 402 joint modules and a gripper module on one CAN bus."""
 
     def __init__(self, config: CanArmConfig | None = None, bus: can.BusABC | None = None) -> None:
@@ -107,18 +107,6 @@ class CanArm:
         self._syncs = 0
 
     # -- lifecycle -------------------------------------------------------------------------
-
-    def __enter__(self) -> Self:
-        self.setup()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.shutdown()
 
     def setup(self) -> None:
         """Open the bus, configure every drive over SDO, start the cycle, enable the drives."""
