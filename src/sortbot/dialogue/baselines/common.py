@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
+
 from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.language.base import Language, Parse
@@ -14,7 +16,7 @@ from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.model import SemanticMap
 
 
-class OneShot:
+class OneShot(ABC):
     """A mechanism without dialogue: it acts on the first utterance or fails (Fig. 3)."""
 
     name = "baseline"
@@ -57,8 +59,9 @@ class OneShot:
         )
         return self._act(outcome)
 
-    def topic(self, parse: Parse) -> Topic | None:  # pragma: no cover - overridden
-        raise NotImplementedError
+    @abstractmethod
+    def topic(self, parse: Parse) -> Topic | None:
+        """The topic the mechanism assigns to the utterance, or None when it cannot."""
 
     def _act(self, outcome: Outcome) -> Reply:
         note = (f"map_match={outcome.map_match}",)
