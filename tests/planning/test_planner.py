@@ -124,3 +124,30 @@ def test_skipping_samples_misses_no_collision(planner: Planner) -> None:
         except PlanningError:
             sparse_hit = True
         assert sparse_hit == dense_hit
+
+
+def test_each_parts_travel_bounds_its_motion(planner: Planner) -> None:
+    # The per-part bound that lets samples be skipped: no link moves farther between samples.
+    from sortbot.planning.trajectory import joint_move
+
+    scene = planner._scene
+    scene.update(WorldState.from_map(random_scene(11), planner.home))
+    p, cid, arm = scene._p, scene._cid, scene._arm
+    rng = np.random.default_rng(3)
+    for _ in range(3):
+        goal = np.clip(
+            np.asarray(planner.model.home) + rng.uniform(-0.8, 0.8, 6),
+            planner.model.lower,
+            planner.model.upper,
+        )
+        positions = np.asarray(joint_move(planner.model, planner.home, goal, "random").positions)
+        travel = scene._travel(positions, None)
+        assert travel[:, :2].max() == 0.0  # the base and the housing under joint 1 never move
+        points = []
+        for q in positions:
+            scene.set_joints(q)
+            states = [p.getLinkState(arm, i, physicsClientId=cid) for i in scene._links[1:]]
+            points.append([s[0] for s in states])  # each link's centre of mass
+        moved = np.linalg.norm(np.diff(np.asarray(points), axis=0), axis=2)  # (N - 1, L - 1)
+        assert np.all(moved <= travel[1:, 1:-1] + 1e-9)
+        assert travel[1:, 2:-1].sum() > 0.0

@@ -24,7 +24,7 @@ import numpy.typing as npt
 
 from sortbot.planning.arm import GRIPPER_JOINTS, ArmModel, write_urdf
 from sortbot.planning.errors import PlanningError
-from sortbot.planning.kinematics import tcp_pose
+from sortbot.planning.kinematics import joint_frames_batch, tcp_pose
 from sortbot.planning.segment import JointSegment
 from sortbot.planning.world_state import (
     TABLE_CENTRE,
@@ -37,12 +37,11 @@ from sortbot.planning.world_state import (
 
 FloatArray = npt.NDArray[np.float64]
 
-#: m: no point of the arm (or a carried object) is farther than this from joint i's axis.
-LEVERS = (1.3, 1.3, 0.95, 0.5, 0.5, 0.3)
 MIN_CHECK_STEP = 0.004  # m of motion between checks at the closest
 QUERY_DISTANCE = 0.04  # m: distances up to this are reported by each closest-points query
 ARM_MARGIN = 0.003  # m the arm keeps from everything it must not touch
 CARRIED_MARGIN = -0.002  # m: the carried object may graze (it starts resting on the table)
+MAX_CLEARANCE = 0.5  # m: a clearance bound is never taken larger than this
 TABLE_ID = 0  # the table's id in collision reports (scene ids are positive)
 
 
@@ -82,6 +81,8 @@ class CollisionScene:
         self._aabb_hi: FloatArray = np.zeros((0, 3))
         self._links: list[int] = []
         self._names: dict[int, str] = {}
+        self._part_frame: npt.NDArray[np.int_] = np.zeros(0, dtype=int)
+        self._active_cache: dict[tuple[frozenset[int], int], npt.NDArray[np.bool_]] = {}
 
     def setup(self) -> None:
         if self._p is not None:
@@ -138,6 +139,19 @@ class CollisionScene:
             out.append(names[name])
         self._finger_index = [names[n] for n in GRIPPER_JOINTS if n in names]
         self._links = list(range(-1, p.getNumJoints(self._arm, physicsClientId=self._cid)))
+        # Each part's frame: the moving link it is fixed to (the palm and the fingers, whose
+        # opening is fixed during a segment, ride on link6), or -1 for the base and the housing
+        # under joint 1, which never move. The carried object (the last part) rides on link6.
+        parent = {
+            j: p.getJointInfo(self._arm, j, physicsClientId=self._cid)[16] for j in self._links[1:]
+        }
+        frame_of = []
+        for link in self._links:
+            while link >= 0 and link not in out:
+                link = parent[link]
+            frame_of.append(out.index(link) if link >= 0 else -1)
+        frame_of.append(self.model.dof - 1)
+        self._part_frame = np.asarray(frame_of)
         return out
 
     # -- the world -------------------------------------------------------------------------
@@ -163,6 +177,7 @@ class CollisionScene:
         self._obstacles = list(self._body_to_id.items())
         boxes = np.array([p.getAABB(body, physicsClientId=cid) for body, _ in self._obstacles])
         self._aabb_lo, self._aabb_hi = boxes[:, 0], boxes[:, 1]
+        self._active_cache.clear()
 
     def _build(self, o: ObjectPose) -> int:
         key = (o.name, o.size)
@@ -208,10 +223,24 @@ class CollisionScene:
         self, q: FloatArray, ignore: frozenset[int], carried: Carried | None
     ) -> tuple[tuple[str, int, float] | None, float]:
         """The first forbidden contact at ``q`` as (what touched, object id, distance), or None,
-        and the clearance: how far (m) every checked part is from touching, at most
-        :data:`QUERY_DISTANCE`."""
+        and the clearance: a lower bound (m) on how far every checked part is from touching."""
+        hit, per_part = self.clearances(q, ignore, carried)
+        return hit, float(per_part.min())
+
+    def clearances(
+        self, q: FloatArray, ignore: frozenset[int], carried: Carried | None
+    ) -> tuple[tuple[str, int, float] | None, FloatArray]:
+        """The first forbidden contact at ``q`` (or None) and, per moving part (each arm link,
+        then the carried object), a lower bound (m) on its distance from touching.
+
+        Only pairs whose bounding boxes come within :data:`QUERY_DISTANCE` are queried exactly;
+        any other pair is at least as far apart as its boxes, which bounds the clearance in free
+        space far beyond the query distance (so fewer samples need a check).
+        """
         p, cid = self._require(), self._cid
         self.set_joints(q)
+        n_links = len(self._links)
+        out = np.full(n_links + 1, MAX_CLEARANCE)
         carried_body = -1
         if carried is not None:
             carried_body = self._bodies[carried.object_id][1]
@@ -220,48 +249,89 @@ class CollisionScene:
             p.resetBasePositionAndOrientation(
                 carried_body, pose[:3, 3].tolist(), quat, physicsClientId=cid
             )
-        clearance = QUERY_DISTANCE
-        # Broad phase: only link-obstacle pairs whose boxes, grown by the query distance, meet.
+        active = self._active(ignore, carried_body)
+        if not active.any():
+            return None, out
+        lo, hi = self._aabb_lo[active], self._aabb_hi[active]  # (B, 3) each
+        bodies = [self._obstacles[b] for b in np.flatnonzero(active).tolist()]
         links = np.array(
             [p.getAABB(self._arm, link, physicsClientId=cid) for link in self._links]
         )  # (L, 2, 3)
-        lo, hi = self._aabb_lo, self._aabb_hi  # (B, 3) each
-        near = np.all(links[:, None, 0] <= hi[None] + QUERY_DISTANCE, axis=2) & np.all(
-            links[:, None, 1] >= lo[None] - QUERY_DISTANCE, axis=2
-        )  # (L, B)
-        for b, (body, obj) in enumerate(self._obstacles):
-            if obj in ignore or body == carried_body:
-                continue
-            for index in np.flatnonzero(near[:, b]).tolist():
-                for point in p.getClosestPoints(
-                    self._arm,
-                    body,
-                    QUERY_DISTANCE,
-                    linkIndexA=self._links[index],
-                    physicsClientId=cid,
-                ):
-                    dist = point[8]
-                    if dist < ARM_MARGIN:
-                        return (f"arm link {point[3]}", obj, dist), 0.0
-                    clearance = min(clearance, dist - ARM_MARGIN)
+        gaps = _box_gaps(links[:, 0], links[:, 1], lo, hi)  # (L, B)
+        # A queried pair without a point is farther apart than the query distance.
+        near = gaps < QUERY_DISTANCE
+        out[:n_links] = np.minimum(np.where(near, QUERY_DISTANCE, gaps).min(axis=1), MAX_CLEARANCE)
+        out[:n_links] -= ARM_MARGIN
+        for li, b in np.argwhere(near).tolist():
+            body, obj = bodies[b]
+            for point in p.getClosestPoints(
+                self._arm, body, QUERY_DISTANCE, linkIndexA=self._links[li], physicsClientId=cid
+            ):
+                dist = point[8]
+                if dist < ARM_MARGIN:
+                    return (f"arm link {point[3]}", obj, dist), np.zeros(n_links + 1)
+                out[li] = min(out[li], dist - ARM_MARGIN)
         if carried_body >= 0:
             assert carried is not None
-            c_lo, c_hi = (np.asarray(v) for v in p.getAABB(carried_body, physicsClientId=cid))
-            close = np.all(c_lo <= hi + QUERY_DISTANCE, axis=1) & np.all(
-                c_hi >= lo - QUERY_DISTANCE, axis=1
-            )
-            for b in np.flatnonzero(close).tolist():
-                body, obj = self._obstacles[b]
-                if obj in ignore or body == carried_body:
-                    continue
+            c_lo, c_hi = (np.asarray(v)[None] for v in p.getAABB(carried_body, physicsClientId=cid))
+            c_gaps = _box_gaps(c_lo, c_hi, lo, hi)[0]  # (B,)
+            c_near = c_gaps < QUERY_DISTANCE
+            free = float(np.where(c_near, QUERY_DISTANCE, c_gaps).min())
+            out[n_links] = min(free, MAX_CLEARANCE) - CARRIED_MARGIN
+            for b in np.flatnonzero(c_near).tolist():
+                body, obj = bodies[b]
                 for point in p.getClosestPoints(
                     carried_body, body, QUERY_DISTANCE, physicsClientId=cid
                 ):
                     dist = point[8]
                     if dist < CARRIED_MARGIN:
-                        return (f"the carried object {carried.object_id}", obj, dist), 0.0
-                    clearance = min(clearance, dist - CARRIED_MARGIN)
-        return None, clearance
+                        hit = (f"the carried object {carried.object_id}", obj, dist)
+                        return hit, np.zeros(n_links + 1)
+                    out[n_links] = min(out[n_links], dist - CARRIED_MARGIN)
+        return None, np.maximum(out, 0.0)
+
+    def _active(self, ignore: frozenset[int], carried_body: int) -> npt.NDArray[np.bool_]:
+        key = (ignore, carried_body)
+        mask = self._active_cache.get(key)
+        if mask is None:
+            mask = np.array(
+                [obj not in ignore and body != carried_body for body, obj in self._obstacles],
+                dtype=bool,
+            )
+            self._active_cache[key] = mask
+        return mask
+
+    def _travel(self, positions: FloatArray, carried: Carried | None) -> FloatArray:
+        """How far (m) each moving part (arm links, then the carried object) can have moved
+        from each sample to the next (row 0 is zeros): its frame's displacement plus its
+        radius about the frame's origin times the frame's turn."""
+        p, cid = self._require(), self._cid
+        frames = joint_frames_batch(self.model, positions)  # (N, dof, 4, 4)
+        origins, rots = frames[:, :, :3, 3], frames[:, :, :3, :3]
+        shift = np.linalg.norm(np.diff(origins, axis=0), axis=2)  # (N - 1, dof)
+        cos = (np.einsum("kjab,kjab->kj", rots[:-1], rots[1:]) - 1.0) / 2.0
+        turn = np.arccos(np.clip(cos, -1.0, 1.0))  # (N - 1, dof)
+        # Radii from the parts' boxes at the first sample (a box's far corner bounds its shape).
+        self.set_joints(positions[0])
+        boxes = [p.getAABB(self._arm, link, physicsClientId=cid) for link in self._links]
+        if carried is not None:
+            body = self._bodies[carried.object_id][1]
+            pose = tcp_pose(self.model, positions[0]) @ np.asarray(carried.in_tool)
+            p.resetBasePositionAndOrientation(
+                body, pose[:3, 3].tolist(), _quaternion(pose[:3, :3]), physicsClientId=cid
+            )
+            boxes.append(p.getAABB(body, physicsClientId=cid))
+        out = np.zeros((len(positions), len(self._links) + 1))  # no carried object: 0
+        for part, (lo, hi) in enumerate(boxes):
+            j = int(self._part_frame[part])
+            if j < 0:
+                continue
+            corners = np.array(
+                [[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])]
+            )
+            radius = float(np.max(np.linalg.norm(corners - origins[0, j], axis=1)))
+            out[1:, part] = shift[:, j] + radius * turn[:, j]
+        return out
 
     def restore(self, state: WorldState) -> None:
         """Put a carried object's body back where the state has it."""
@@ -281,17 +351,19 @@ class CollisionScene:
         """
         self.set_gripper(gripper_gap)
         positions = np.asarray(segment.positions)
-        # Conservative advancement: no point of the arm moves farther than the joints' travel
-        # times their levers, so samples within the last clearance need no check.
-        steps = np.abs(np.diff(positions, axis=0)) @ np.asarray(LEVERS)
-        travel = np.concatenate([[0.0], steps])
-        budget, moved = 0.0, 0.0
-        for k, q in enumerate(positions):
-            moved += float(travel[k])
-            if 0 < k < len(positions) - 1 and moved < budget:
+        # Conservative advancement: a sample needs no check while every part has moved (summed
+        # from sample to sample) less than its clearance at the last checked one.
+        travel = self._travel(positions, carried)  # (N, parts): how far each part moved
+        budget = np.zeros(travel.shape[1])
+        moved = np.zeros(travel.shape[1])
+        last = len(positions) - 1
+        for k in range(len(positions)):
+            moved += travel[k]
+            if 0 < k < last and bool(np.all(moved < budget)):
                 continue
-            hit, clearance = self.contacts(q, ignore, carried)
-            budget, moved = max(clearance, MIN_CHECK_STEP), 0.0
+            hit, clearance = self.clearances(positions[k], ignore, carried)
+            budget = np.maximum(clearance, MIN_CHECK_STEP)
+            moved[:] = 0.0
             if hit is not None:
                 what, obj, dist = hit
                 target = "the table" if obj == TABLE_ID else f"object {obj} ({self._names[obj]})"
@@ -301,6 +373,14 @@ class CollisionScene:
                     f"{k * segment.period:.2f} s ({dist * 1000:.0f} mm)",
                     segment.object_id,
                 )
+
+
+def _box_gaps(a_lo: FloatArray, a_hi: FloatArray, b_lo: FloatArray, b_hi: FloatArray) -> FloatArray:
+    """Distances (A, B) between axis-aligned boxes: a lower bound on the distance of what they
+    hold (0 when they overlap)."""
+    sep = np.maximum(b_lo[None] - a_hi[:, None], a_lo[:, None] - b_hi[None])
+    out: FloatArray = np.sqrt(np.sum(np.maximum(sep, 0.0) ** 2, axis=2))
+    return out
 
 
 def _quaternion(r: FloatArray) -> list[float]:

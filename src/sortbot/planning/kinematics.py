@@ -99,3 +99,26 @@ def pose_error(current: FloatArray, target: FloatArray) -> FloatArray:
         else:
             dw = v * (angle / (2.0 * math.sin(angle)))
     return np.concatenate([dp, dw])
+
+
+def joint_frames_batch(model: ArmModel, qs: FloatArray) -> FloatArray:
+    """World frames (m, n, 4, 4) of each joint's child link at each row of ``qs`` (m, n).
+
+    The same frames as :func:`joint_frames`, for a whole trajectory at once.
+    """
+    qs = np.asarray(qs, dtype=np.float64)
+    m = len(qs)
+    frames = np.empty((m, model.dof, 4, 4))
+    current = np.broadcast_to(np.eye(4), (m, 4, 4)).copy()
+    for i in range(model.dof):
+        current = current @ model.origins[i]
+        if model.z_axes[i]:
+            c, s = np.cos(qs[:, i])[:, None], np.sin(qs[:, i])[:, None]
+            x, y = current[:, :3, 0].copy(), current[:, :3, 1].copy()
+            current[:, :3, 0] = c * x + s * y
+            current[:, :3, 1] = c * y - s * x
+        else:
+            rot = np.stack([_axis_rotation(model.axes[i], float(a)) for a in qs[:, i]])
+            current[:, :3, :3] = current[:, :3, :3] @ rot
+        frames[:, i] = current
+    return frames
