@@ -111,3 +111,51 @@ def test_destination_must_be_a_container(planner: object, model: ArmModel) -> No
     with pytest.raises(PlanningError) as err:
         planner.plan(sort_intention(scene, (1,), 2), WorldState.from_map(scene, planner.home))
     assert err.value.kind == "invalid"
+
+
+def test_a_curved_banana_is_held_on_its_body(model: ArmModel) -> None:
+    # The banana's bounding-box centre is off the fruit: the grasp closes on the part of its
+    # body between the pads, centred on it and sized to it, not on the box.
+    from sortbot.planning.solution import _between_pads, _outline, choose_grasp
+
+    banana = ObjectPose(1, "banana", 0.18, (0.4, 0.0, 0.64))
+    grasp = choose_grasp(model, banana, (), banana.xyz)
+    outline = _outline(banana)
+    c, s = math.cos(grasp.yaw), math.sin(grasp.yaw)
+    along = -grasp.offset[0] * s + grasp.offset[1] * c
+    part = _between_pads(outline, grasp.yaw, along, model.finger_width / 2)
+    assert part is not None
+    mid, width = part
+    across = grasp.offset[0] * c + grasp.offset[1] * s
+    assert abs(across - mid) < 1e-9 and grasp.width == pytest.approx(width)
+    assert grasp.width < banana.geometry.extents[1] - 0.005  # narrower than its box
+
+
+def test_a_probed_grasp_keeps_off_a_neighbour_the_discs_miss(planner: object) -> None:
+    # A grasp is taken only when the exact gripper, swept down, clears the neighbours.
+    from sortbot.planning.planner import Planner
+
+    assert isinstance(planner, Planner)
+    scene = _scene(
+        (1, "apple", 0.45, 0.0, 0.67, 0.09), (2, "apple", 0.45, 0.08, 0.657, 0.065), BASKET
+    )
+    state = WorldState.from_map(scene, planner.home)
+    planner._scene.update(state)
+    pp = pick_place(
+        planner.model, parse_solution(sort_intention(scene, (1,), 9))[0], 9, state, planner._scene
+    )
+    tip = pp.grasp[2] - planner.model.tip_below_tcp
+    clear = planner._scene.gripper_clearance(
+        pp.grasp[:2],
+        pp.yaw,
+        tip,
+        pp.pregrasp[2] - pp.grasp[2],
+        (pp.opening, pp.width),
+        frozenset({1, 0}),
+    )
+    assert clear >= 0.004
+    # Straight across towards the neighbour, the fingers would touch it.
+    blocked = planner._scene.gripper_clearance(
+        pp.grasp[:2], math.pi / 2, tip, 0.1, (pp.opening,), frozenset({1, 0})
+    )
+    assert blocked < 0.003

@@ -13,6 +13,7 @@ obstacles and sparse in free space.
 from __future__ import annotations
 
 import contextlib
+import math
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +23,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from sortbot.planning import gripper
 from sortbot.planning.arm import GRIPPER_JOINTS, ArmModel, write_urdf
 from sortbot.planning.errors import PlanningError
 from sortbot.planning.kinematics import joint_frames_batch, tcp_pose
@@ -42,6 +44,7 @@ QUERY_DISTANCE = 0.04  # m: distances up to this are reported by each closest-po
 ARM_MARGIN = 0.003  # m the arm keeps from everything it must not touch
 CARRIED_MARGIN = -0.002  # m: the carried object may graze (it starts resting on the table)
 MAX_CLEARANCE = 0.5  # m: a clearance bound is never taken larger than this
+_PARKED = (0.0, 0.0, -10.0)  # where the gripper probes wait, far below everything
 TABLE_ID = 0  # the table's id in collision reports (scene ids are positive)
 
 
@@ -82,6 +85,7 @@ class CollisionScene:
         self._links: list[int] = []
         self._names: dict[int, str] = {}
         self._part_frame: npt.NDArray[np.int_] = np.zeros(0, dtype=int)
+        self._probes: dict[float, tuple[tuple[int, int], int]] = {}
         self._active_cache: dict[tuple[frozenset[int], int], npt.NDArray[np.bool_]] = {}
 
     def setup(self) -> None:
@@ -116,6 +120,7 @@ class CollisionScene:
         self._p, self._cid = None, -1
         self._bodies.clear()
         self._shapes.clear()
+        self._probes.clear()
 
     def __enter__(self) -> CollisionScene:
         self.setup()
@@ -300,6 +305,59 @@ class CollisionScene:
             )
             self._active_cache[key] = mask
         return mask
+
+    def gripper_clearance(
+        self,
+        xy: tuple[float, float],
+        yaw: float,
+        tip_z: float,
+        sweep: float,
+        gaps: tuple[float, ...],
+        ignore: frozenset[int],
+    ) -> float:
+        """How far (m, at most :data:`QUERY_DISTANCE`) the gripper stays from everything but
+        ``ignore`` as it comes straight down ``sweep`` m onto a top-down grasp at ``xy``, its
+        fingertips at ``tip_z`` and its closing axis at ``yaw``, with the pads ``gaps`` apart:
+        the fingers and the palm as boxes swept over the descent, no arm and no IK needed."""
+        p, cid = self._require(), self._cid
+        c, s = math.cos(yaw), math.sin(yaw)
+        turn = yaw + math.pi / 2  # the boxes' x axis along the pads, y along the closing axis
+        quat = (0.0, 0.0, math.sin(turn / 2), math.cos(turn / 2))
+        sweep = math.ceil(max(sweep, 0.0) / 0.01) * 0.01  # shapes are kept per centimetre
+        finger, palm = self._probe_bodies(sweep)
+        f_len, p_len = gripper.FINGER[2] + sweep, gripper.PALM[2] + sweep
+        placements = [(palm, (xy[0], xy[1], tip_z + gripper.FINGER[2] + p_len / 2))]
+        for gap in gaps:
+            for side in (-1.0, 1.0):
+                off = side * (gap / 2 + gripper.FINGER[1] / 2)
+                centre = (xy[0] + off * c, xy[1] + off * s, tip_z + f_len / 2)
+                placements.append((finger[len(placements) % 2], centre))
+        out = QUERY_DISTANCE
+        obstacles = [(b, o) for b, o in self._obstacles if o not in ignore]
+        for body, centre in placements:
+            p.resetBasePositionAndOrientation(body, centre, quat, physicsClientId=cid)
+            for other, _ in obstacles:
+                for point in p.getClosestPoints(body, other, QUERY_DISTANCE, physicsClientId=cid):
+                    out = min(out, float(point[8]))
+        for body, _ in placements:  # out of the way of the arm's queries
+            p.resetBasePositionAndOrientation(body, _PARKED, quat, physicsClientId=cid)
+        return out
+
+    def _probe_bodies(self, sweep: float) -> tuple[tuple[int, int], int]:
+        key = round(sweep, 3)
+        bodies = self._probes.get(key)
+        if bodies is None:
+            p, cid = self._p, self._cid
+            f_half = [gripper.FINGER[0] / 2, gripper.FINGER[1] / 2, (gripper.FINGER[2] + sweep) / 2]
+            p_half = [gripper.PALM[0] / 2, gripper.PALM[1] / 2, (gripper.PALM[2] + sweep) / 2]
+            f_shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=f_half, physicsClientId=cid)
+            p_shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=p_half, physicsClientId=cid)
+            made = [
+                int(p.createMultiBody(0, shape, -1, _PARKED, physicsClientId=cid))
+                for shape in (f_shape, f_shape, p_shape)
+            ]
+            bodies = self._probes[key] = ((made[0], made[1]), made[2])
+        return bodies
 
     def _travel(self, positions: FloatArray, carried: Carried | None) -> FloatArray:
         """How far (m) each moving part (arm links, then the carried object) can have moved

@@ -104,9 +104,9 @@ class Planner:
         self, run: SolutionPoints, destination: int, state: WorldState
     ) -> tuple[list[Step], WorldState]:
         model, scene = self.model, self._scene
-        pp = pick_place(model, run, destination, state)
-        oid = pp.object_id
         scene.update(state)
+        pp = pick_place(model, run, destination, state, scene)
+        oid = pp.object_id
         q = state.joints
         poses = {
             name: top_down(*xyz, pp.yaw)

@@ -11,21 +11,28 @@ rims with the carried object hanging below the tool, and a free drop spot in the
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
+import numpy.typing as npt
 
 from sortbot.planning.arm import ArmModel
+from sortbot.planning.collision import TABLE_ID
 from sortbot.planning.errors import PlanningError
 from sortbot.planning.world_state import ObjectPose, WorldState
 from sortbot.reasoning.intention import Action, Intention
 
 Xyz = tuple[float, float, float]
+FloatArray = npt.NDArray[np.float64]
 
 CLEARANCE = 0.03  # m kept above everything the gripper or the carried object passes over
 FINGER_ROOM = 0.010  # m between each open finger and the object it closes on
 TIGHT_ROOM = 0.005  # m, the opening tried when the usual one touches a neighbour
 PAD_SHIFT = 0.008  # m the tool may sit off the object's centre along the pads
+GRIPPER_MARGIN = 0.004  # m a probed grasp keeps from the neighbours (the arm's 3 mm and 1 more)
+SLICE_EXTRA = 0.004  # m beyond the pads' edges whose surface points count as between the pads
 TIP_ABOVE_SUPPORT = 0.008  # m of fingertip above the support (more than ARM_MARGIN)
 CLEAR_ENOUGH = 0.03  # m of finger clearance beyond which directions are equally good
 _YAW_CANDIDATES = 12  # closing directions tried over half a turn
@@ -97,14 +104,6 @@ def parse_solution(intention: Intention) -> tuple[SolutionPoints, ...]:
     return tuple(runs)
 
 
-def _footprint_width(obj: ObjectPose, yaw: float) -> float:
-    ex, ey, _ = obj.geometry.extents
-    if obj.cls.mesh is not None and not obj.cls.elongated:
-        return max(ex, ey)  # round: the same across any direction
-    d = yaw - obj.yaw
-    return abs(math.cos(d)) * ex + abs(math.sin(d)) * ey
-
-
 def _radius(obj: ObjectPose) -> float:
     ex, ey, _ = obj.geometry.extents
     return max(ex, ey) / 2.0
@@ -113,7 +112,8 @@ def _radius(obj: ObjectPose) -> float:
 @dataclass(frozen=True)
 class Grasp:
     """A top-down grasp: the fingers' closing direction, the object's width across it, how far
-    the fingers open, and the tool's offset from the object's centre along the pads."""
+    the fingers open, and the tool's offset from the object's centre (across and along the
+    pads: on the body, not on the bounding box's centre, for a curved object)."""
 
     yaw: float
     width: float
@@ -121,29 +121,88 @@ class Grasp:
     offset: tuple[float, float]
 
 
+#: A grasp checked against the world before it is taken: True when the gripper fits.
+GraspCheck = Callable[[Grasp], bool]
+
+
+def _outline(obj: ObjectPose) -> FloatArray:
+    """Points (k, 2) of the object's surface as it lies, projected on the table, relative to
+    its centre: the mesh's vertices, or a grid on each face of its boxes."""
+    geom = obj.geometry
+    if geom.mesh is not None:
+        local = np.asarray(geom.mesh.vertices, dtype=np.float64)
+    else:
+        grid = np.linspace(-0.5, 0.5, 6)
+        cube = np.array([(a, b, c) for a in grid for b in grid for c in grid])
+        cube = cube[np.max(np.abs(cube), axis=1) > 0.499]  # the faces only
+        local = np.concatenate(
+            [np.asarray(b.centre) + cube * np.asarray(b.extents) for b in geom.boxes]
+        )
+    x, y, z, w = obj.quat
+    rot = np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        ]
+    )
+    out: FloatArray = local @ rot.T
+    return out
+
+
+def _between_pads(
+    outline: FloatArray, yaw: float, shift: float, half_pad: float
+) -> tuple[float, float] | None:
+    """Where the object's part between the pads (a strip ``shift`` along them) is centred across
+    them and how wide it is, or None when too little of the object lies in the strip."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    across = outline @ np.array([c, s])
+    along = outline @ np.array([-s, c])
+    inside = np.abs(along - shift) <= half_pad + SLICE_EXTRA
+    if np.count_nonzero(inside) < 3:
+        return None
+    lo, hi = float(across[inside].min()), float(across[inside].max())
+    return (lo + hi) / 2.0, hi - lo
+
+
 def choose_grasp(
-    model: ArmModel, target: ObjectPose, others: tuple[ObjectPose, ...], at: Xyz
+    model: ArmModel,
+    target: ObjectPose,
+    others: tuple[ObjectPose, ...],
+    at: Xyz,
+    verify: GraspCheck | None = None,
 ) -> Grasp:
     """The grasp whose fingers stay farthest from the neighbours (discs of their largest
     extent) and containers; among those clear enough, the one across the narrowest side.
 
-    Tight spots also try a smaller opening and the tool moved a little along the pads (the
-    3 cm pads still hold the object).
+    Candidates close in 12 directions over half a turn, with the usual finger room or a tight
+    one, centred or moved along the pads (a little, or along an elongated object's length).
+    Each closes on the object's part between the pads (its surface points in the strip the
+    pads cover), so a curved object is held where its body is. Candidates are ranked by the
+    rule above and ``verify`` (the exact gripper against the world) takes the first that fits;
+    when none does, the best ranked is returned and the planner's own check tells why.
     """
-    best: tuple[float, Grasp] | None = None
     near = _obstacles_near(others, at, 0.3)
+    outline = _outline(target)
     pad = model.finger_width / 2.0
     thick = model.finger_thickness
-    for room in (FINGER_ROOM, TIGHT_ROOM):
+    shifts = [0.0, PAD_SHIFT, -PAD_SHIFT]
+    if target.cls.elongated:
+        length = max(target.geometry.extents[:2])
+        shifts += [f * length for f in (0.15, -0.15, 0.3, -0.3)]
+    ranked: list[tuple[tuple[float, ...], Grasp]] = []
+    for r_rank, room in enumerate((FINGER_ROOM, TIGHT_ROOM)):
         for k in range(_YAW_CANDIDATES):
             yaw = target.yaw + k * math.pi / _YAW_CANDIDATES
-            width = _footprint_width(target, yaw)
-            opening = min(model.gap_open, width + 2 * room)
-            if width + 2 * room > model.gap_open + 1e-9:
-                continue
             c, s = math.cos(yaw), math.sin(yaw)
-            for shift in (0.0, PAD_SHIFT, -PAD_SHIFT):
-                ox, oy = -shift * s, shift * c  # along the pads (the tool's x axis)
+            for shift in shifts:
+                part = _between_pads(outline, yaw, shift, pad)
+                if part is None:
+                    continue
+                mid, width = part
+                if width + 2 * room > model.gap_open + 1e-9:
+                    continue
+                opening = width + 2 * room
+                ox, oy = mid * c - shift * s, mid * s + shift * c
                 clearance = math.inf
                 for side in (-1.0, 1.0):
                     for depth in (0.0, thick):
@@ -152,18 +211,11 @@ def choose_grasp(
                         for across in (-pad, 0.0, pad):
                             point = (fx - across * s, fy + across * c)
                             clearance = min(clearance, _clearance(point, near))
-                # Clear enough is as good as clearer; then the narrowest hold, centred.
+                # Clear enough is as good as clearer; then the usual room, centred, narrowest.
                 score = min(clearance, CLEAR_ENOUGH)
-                grasp = Grasp(math.remainder(yaw, math.pi), width, opening, (ox, oy))
-                if (
-                    best is None
-                    or score > best[0] + 1e-4
-                    or (score > best[0] - 1e-4 and width < best[1].width - 1e-4)
-                ):
-                    best = (score, grasp)
-        if best is not None and best[0] >= CLEAR_ENOUGH:
-            break
-    if best is None:
+                key = (-math.floor(score / 0.002), float(r_rank), abs(shift), round(width, 3))
+                ranked.append((key, Grasp(math.remainder(yaw, math.pi), width, opening, (ox, oy))))
+    if not ranked:
         ex, ey, _ = target.geometry.extents
         raise PlanningError(
             "invalid",
@@ -171,7 +223,12 @@ def choose_grasp(
             f"between the open fingers ({model.gap_open * 100:.0f} cm) in any direction",
             target.id,
         )
-    return best[1]
+    ranked.sort(key=lambda kg: kg[0])
+    if verify is not None:
+        for _, grasp in ranked:
+            if verify(grasp):
+                return grasp
+    return ranked[0][1]
 
 
 def choose_grasp_yaw(
@@ -284,10 +341,29 @@ def check_destination(intention: Intention, state: WorldState) -> ObjectPose:
     return destination
 
 
+class GripperProbe(Protocol):
+    """The exact gripper against the world (a :class:`~sortbot.planning.collision.CollisionScene`)."""
+
+    def gripper_clearance(
+        self,
+        xy: tuple[float, float],
+        yaw: float,
+        tip_z: float,
+        sweep: float,
+        gaps: tuple[float, ...],
+        ignore: frozenset[int],
+    ) -> float: ...
+
+
 def pick_place(
-    model: ArmModel, run: SolutionPoints, destination_id: int, state: WorldState
+    model: ArmModel,
+    run: SolutionPoints,
+    destination_id: int,
+    state: WorldState,
+    probe: GripperProbe | None = None,
 ) -> PickPlace:
-    """One object's waypoints, planned against ``state``."""
+    """One object's waypoints, planned against ``state``; with a ``probe`` (set to ``state``),
+    the grasp is the best ranked one whose gripper clears the neighbours on its way down."""
     destination = state.get(destination_id)
     target = state.get(run.object_id)
     if target.is_container:
@@ -295,18 +371,29 @@ def pick_place(
             "invalid", f"object {target.id} is a {target.name}: containers are not picked up"
         )
     others = tuple(o for o in state.objects if o.id != target.id)
-    grasp = choose_grasp(model, target, others, run.at)
     half_z = target.half_height
     bottom, top = target.xyz[2] - half_z, target.xyz[2] + half_z
     # At the solution's point, but the fingertips off the support and the pads on the object.
     grasp_z = max(min(run.at[2], top - 0.005), bottom + model.tip_below_tcp + TIP_ABOVE_SUPPORT)
     hang = grasp_z - bottom
-    gx, gy = run.at[0] + grasp.offset[0], run.at[1] + grasp.offset[1]
     reach = model.gap_open / 2 + model.finger_width + 0.05
     local_tops = [
         o.top for o in others if math.hypot(o.xyz[0] - run.at[0], o.xyz[1] - run.at[1]) < reach
     ]
     pre_z = max(run.above[2], max(local_tops, default=0.0) + model.tip_below_tcp + CLEARANCE)
+    verify: GraspCheck | None = None
+    if probe is not None:
+        # The table is kept off by the grasp height; the probe looks for the neighbours.
+        tip_z, ignore = grasp_z - model.tip_below_tcp, frozenset({target.id, TABLE_ID})
+
+        def verify(g: Grasp) -> bool:
+            xy = (run.at[0] + g.offset[0], run.at[1] + g.offset[1])
+            gaps = (g.opening, g.width)  # open on the way down, closed on the way up
+            clear = probe.gripper_clearance(xy, g.yaw, tip_z, pre_z - grasp_z, gaps, ignore)
+            return clear >= GRIPPER_MARGIN
+
+    grasp = choose_grasp(model, target, others, run.at, verify)
+    gx, gy = run.at[0] + grasp.offset[0], run.at[1] + grasp.offset[1]
     highest = max((o.top for o in others), default=0.0)
     transit = max(pre_z, run.destination[2], highest + hang + CLEARANCE, top + CLEARANCE)
     transit = max(transit, bottom + hang + (top - bottom) + CLEARANCE)
