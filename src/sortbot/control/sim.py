@@ -16,7 +16,6 @@ import math
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from types import TracebackType
 from typing import Any
 
 import numpy as np
@@ -30,6 +29,7 @@ from sortbot.control.base import (
     PlanResult,
 )
 from sortbot.control.errors import ControlError, ControlFailureKind
+from sortbot.lifecycle import Lifecycle
 from sortbot.planning.arm import GRIPPER_JOINTS, ArmModel, write_urdf, xarm6
 from sortbot.planning.kinematics import tcp_pose
 from sortbot.planning.segment import GripperCommand, GripperEvent, JointSegment, Plan
@@ -57,7 +57,7 @@ class SimRobotConfig:
     watch_every: int = 4  # physics steps between checks for contacts, slip and tracking
 
 
-class SimRobot:
+class SimRobot(Lifecycle):
     """The arm and its gripper in a simulated world, behind the ``Manipulator`` protocol.
 
     >>> # with World(scene) as world, SimRobot(world) as robot: robot.execute_plan(plan)
@@ -131,18 +131,6 @@ class SimRobot:
                 self._release()
         self.body = -1
         self._state = "disabled"
-
-    def __enter__(self) -> SimRobot:
-        self.setup()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.shutdown()
 
     # -- the protocol ----------------------------------------------------------------------
     @property

@@ -17,12 +17,12 @@ import math
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from types import TracebackType
 from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
+from sortbot.lifecycle import Lifecycle
 from sortbot.planning import gripper
 from sortbot.planning.arm import GRIPPER_JOINTS, ArmModel, write_urdf
 from sortbot.planning.errors import PlanningError
@@ -66,7 +66,7 @@ def _pybullet() -> Any:
     return pybullet
 
 
-class CollisionScene:
+class CollisionScene(Lifecycle):
     """A kinematic copy of the arm and the world for collision queries (setup/shutdown)."""
 
     def __init__(self, model: ArmModel) -> None:
@@ -121,18 +121,6 @@ class CollisionScene:
         self._bodies.clear()
         self._shapes.clear()
         self._probes.clear()
-
-    def __enter__(self) -> CollisionScene:
-        self.setup()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.shutdown()
 
     def _joint_indices(self) -> list[int]:
         p, out = self._p, []

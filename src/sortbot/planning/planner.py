@@ -14,11 +14,11 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Sequence
-from types import TracebackType
 
 import numpy as np
 import numpy.typing as npt
 
+from sortbot.lifecycle import Lifecycle
 from sortbot.planning.arm import ArmModel, xarm6
 from sortbot.planning.collision import Carried, CollisionScene
 from sortbot.planning.ik import solve
@@ -50,7 +50,7 @@ def _seeds(model: ArmModel, q: Sequence[float], x: float, y: float) -> list[Floa
     return out
 
 
-class Planner:
+class Planner(Lifecycle):
     """Plans intentions for one arm; holds the kinematic copy used for collision checks."""
 
     def __init__(self, model: ArmModel | None = None) -> None:
@@ -62,18 +62,6 @@ class Planner:
 
     def shutdown(self) -> None:
         self._scene.shutdown()
-
-    def __enter__(self) -> Planner:
-        self.setup()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.shutdown()
 
     @property
     def home(self) -> tuple[float, ...]:
