@@ -21,7 +21,6 @@ import numpy as np
 
 from sortbot.control.outcome import Outcome, execute_intention
 from sortbot.control.sim import SimRobot
-from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.session import Session
 from sortbot.language.lexicon import Lexicon
 from sortbot.perception.models import ObjectModel
@@ -31,7 +30,7 @@ from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.intention import Intention
 from sortbot.scene.frames import kinect_to_robot
 from sortbot.scene.model import SemanticMap
-from sortbot.scene.xml_io import write_map
+from sortbot.scene.xml_io import write_map, write_text_atomic
 from sortbot.sensor.frame import RGBDFrame, save_npz
 from sortbot.sim.camera import KinectCamera
 from sortbot.sim.world import World
@@ -130,8 +129,6 @@ class Loop:
         return out
 
     def write_json(self, path: Path) -> None:
-        from sortbot.scene.xml_io import write_text_atomic
-
         doc = {"intentions": self.executed, "objects": self.final_state()}
         write_text_atomic(path, json.dumps(doc, ensure_ascii=False, indent=1) + "\n")
 
@@ -222,7 +219,3 @@ def _save_png(rgb: Any, path: Path) -> None:
     import matplotlib.pyplot as plt
 
     plt.imsave(path, rgb)
-
-
-def show(reply: Reply) -> str:
-    return f"Robot: {reply.text}"

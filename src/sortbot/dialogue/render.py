@@ -11,7 +11,7 @@ from sortbot.dialogue.wording import Phrase, Wording, wording_for
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import Change, ObjectSpec
-from sortbot.reasoning.interaction import Outcome
+from sortbot.reasoning.interaction import Outcome, without_location
 
 
 class Renderer:
@@ -268,7 +268,7 @@ class Renderer:
                 place=self._place(o, belief),
             )
         counted = (
-            self.spec_phrase(replace_location(spec), len(o.objects))
+            self.spec_phrase(without_location(spec), len(o.objects))
             if not spec.empty
             else self.things(o.objects)
         )
@@ -296,18 +296,11 @@ class Renderer:
             )
             parts.append(where)
         spec = o.desire.obj
-        obj = self.spec_phrase(replace_location(spec), len(o.objects), definite=True)
+        obj = self.spec_phrase(without_location(spec), len(o.objects), definite=True)
         obj = obj[0].upper() + obj[1:] if self.lang == "en" else obj
         return self.book.say(
             "inform_where",
             Object=obj,
-            is_=None,
             **{"is": self.be(len(o.objects))},
             where=self.w.join(parts, self.book.say("list_last")),
         )
-
-
-def replace_location(spec: ObjectSpec) -> ObjectSpec:
-    return ObjectSpec(
-        name=spec.name, names=spec.names, word=spec.word, color=spec.color, size=spec.size
-    )

@@ -7,7 +7,6 @@ awaiting confirmation) and nothing global: two sessions in one process never int
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from pathlib import Path
 
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
@@ -136,14 +135,10 @@ class Session:
         # No keyword: let the case base decide (step 1 falls back to every topic).
         if parse.unknown and not (pending is not None):
             return self._not_understood(parse)
-        fresh = Desire()
-        state = replenish(fresh, parse, (), self.vocab.containers)[0].slot_values()
-        best = self._retrieve(parse, ("ask", "sort"), state)
-        if best is not None and best.case.topic == "sort" and _has_content(parse):
-            return self._sort_turn(parse, best)
-        if _has_content(parse):
-            return self._sort_turn(parse, best)
-        return self._not_understood(parse)
+        if not _has_content(parse):
+            return self._not_understood(parse)
+        state = replenish(Desire(), parse, (), self.vocab.containers)[0].slot_values()
+        return self._sort_turn(parse, self._retrieve(parse, ("ask", "sort"), state))
 
     def _not_understood(self, parse: Parse, off_topic: bool = False) -> Reply:
         if off_topic:
@@ -236,7 +231,7 @@ class Session:
     def _on_confirmation(self, parse: Parse) -> Reply:
         assert self._confirming is not None
         intention, outcome = self._confirming
-        new_info = _has_content(parse) or parse.qty is not None
+        new_info = _has_content(parse)
         if parse.affirm is True and not new_info:
             self._confirming = None
             pending = self._pending
@@ -256,8 +251,7 @@ class Session:
                 explanation=Explanation(notes=("confirmed",)),
             )
         if parse.interrogative is not None and not parse.sort_cue:
-            answer = self._ask_turn(parse)
-            return answer
+            return self._ask_turn(parse)
         self._confirming = None
         if new_info:
             self._asked = ()  # a change at confirmation is reported back
@@ -386,9 +380,3 @@ def _off_topic(parse: Parse) -> bool:
 
 def _has_content(parse: Parse) -> bool:
     return not (parse.obj.empty and parse.dest.empty) or parse.qty is not None
-
-
-def load_session(scene_path: Path, language: Language, **kwargs: object) -> Session:
-    from sortbot.scene.xml_io import read_map
-
-    return Session(read_map(scene_path), language, **kwargs)  # type: ignore[arg-type]

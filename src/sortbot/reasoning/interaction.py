@@ -40,7 +40,8 @@ class Outcome:
     missing: tuple[str, ...] = ()
 
 
-def _spec_wo_location(spec: ObjectSpec) -> ObjectSpec:
+def without_location(spec: ObjectSpec) -> ObjectSpec:
+    """The expected object without its place: what eq. 14 counts before a spatial word picks."""
     return replace(spec, location=None)
 
 
@@ -60,16 +61,16 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
     """Map matching, then desire analysis, then the destination, for a sorting desire."""
     pool = belief.on_platform()
     spec = desire.obj
-    has_object = not _spec_wo_location(spec).empty
+    has_object = not without_location(spec).empty
+    fitting = sum_expobj(pool, without_location(spec)) if has_object else ()
     # Map matching: no such object (eq. 16 = 0) is reported as soon as it is known.
-    if has_object and not sum_expobj(pool, _spec_wo_location(spec)):
+    if has_object and not fitting:
         return Outcome(
             "mismatch", "mm_none", tuple(relaxations(belief, spec, pool)), desire, map_match=0.0
         )
-    fitting = sum_expobj(pool, _spec_wo_location(spec)) if has_object else ()
     if desire.qty is None and len(fitting) == 1:
         desire = replace(desire, qty=1)  # only one fits: "how many?" has one answer
-    missing = tuple(c.slot if hasattr(c, "slot") else c.name for c in SORTING.missing(desire))
+    missing = SORTING.missing_names(desire)
     guidance = SORTING.guidance(desire)
     if guidance and guidance.slots[0].startswith("Obj_"):
         return Outcome("ask", guidance.key, guidance.slots, desire, missing=missing)
@@ -134,7 +135,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
             )
         destination = dm.selected
     desire = replace(desire, dest_id=destination.id if destination else None)
-    missing = tuple(c.slot if hasattr(c, "slot") else c.name for c in SORTING.missing(desire))
+    missing = SORTING.missing_names(desire)
     guidance = SORTING.guidance(desire)
     if guidance:
         return Outcome(
@@ -162,7 +163,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
 
 def assess_ask(belief: Belief, desire: Desire) -> Outcome:
     """Answer a what / how-many / where question from the belief (the asking topic)."""
-    missing = tuple(c.slot if hasattr(c, "slot") else c.name for c in ASKING.missing(desire))
+    missing = ASKING.missing_names(desire)
     guidance = ASKING.guidance(desire)
     if guidance:
         return Outcome("ask", guidance.key, guidance.slots, desire, missing=missing)
@@ -201,7 +202,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
         container = dm.selected
         pool = belief.inside(container.id)
     spec = desire.obj
-    base = _spec_wo_location(spec)
+    base = without_location(spec)
     if desire.interrogative == "where":
         pool = belief.items
         fitting = sum_expobj(pool, base)

@@ -70,6 +70,10 @@ class TopicTree:
         """The children whose flag is 0, in the order guidance asks about them."""
         return tuple(c for c in self.children if not c.valid(desire))
 
+    def missing_names(self, desire: Desire) -> tuple[str, ...]:
+        """The names (slot or intermediate node) of the invalid children, for explanations."""
+        return tuple(c.slot if isinstance(c, Leaf) else c.name for c in self.missing(desire))
+
     def node_state(self, desire: Desire) -> tuple[bool, ...]:
         """The binary valid-state vector of eq. 21's ``node_state``."""
         return tuple(c.valid(desire) for c in self.children)
