@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 import numpy.typing as npt
 from scipy.spatial import cKDTree
+from threadpoolctl import ThreadpoolController
 
 from sortbot.perception.arrays import Colors, Index, Points
 from sortbot.perception.cluster import (
@@ -166,6 +167,9 @@ class _Clock:
         self.t = now
 
 
+_BLAS = ThreadpoolController()
+
+
 def perceive(
     source: RGBDFrame | PointCloud,
     models: Sequence[ObjectModel],
@@ -174,6 +178,19 @@ def perceive(
     colors: ColorTable | None = None,
 ) -> Perception:
     """Perceive one frame: the semantic map (eq. 13) in the robot or the camera frame."""
+    # The clusters run on our own worker threads; a multi-threaded BLAS under them only
+    # oversubscribes the cores (a 160 x 400 descriptor product took 28 ms instead of 2).
+    with _BLAS.limit(limits=1, user_api="blas"):
+        return _perceive(source, models, frame, config, colors)
+
+
+def _perceive(
+    source: RGBDFrame | PointCloud,
+    models: Sequence[ObjectModel],
+    frame: str,
+    config: PerceptionConfig | None,
+    colors: ColorTable | None,
+) -> Perception:
     cfg = config or PerceptionConfig()
     table_colors = colors or ColorTable.load()
     if frame not in ("robot", "camera"):
