@@ -120,3 +120,74 @@ def neighbor_counts(grid: Grid, queries: npt.ArrayLike, radius: float) -> Index:
     return count_neighbors(
         grid.points, grid.origin, grid.cell, grid.dims, grid.order, grid.starts, q, radius
     )
+
+
+@numba.njit(cache=True, nogil=True)
+def _scan(
+    q: npt.NDArray[np.float64],
+    pts: Points,
+    order: Index,
+    lo: int,
+    hi: int,
+    best: int,
+    best_d2: float,
+) -> tuple[int, float]:
+    for s in range(lo, hi):
+        p = order[s]
+        dx = pts[p, 0] - q[0]
+        dy = pts[p, 1] - q[1]
+        dz = pts[p, 2] - q[2]
+        d2 = dx * dx + dy * dy + dz * dz
+        if d2 <= best_d2:
+            best, best_d2 = p, d2
+    return best, best_d2
+
+
+@numba.njit(cache=True, nogil=True)
+def nearest_within(
+    q: npt.NDArray[np.float64],
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    radius: float,
+) -> tuple[int, float]:
+    """The point nearest ``q`` within ``radius`` and its squared distance; (-1, inf) if none.
+
+    Cells are visited in rings of growing Chebyshev distance around q's cell; every point of
+    ring r + 1 is at least r cells away, so the search stops once the best is nearer than that.
+    """
+    best, best_d2 = -1, radius * radius
+    reach = math.ceil(radius / cell)
+    ci = math.floor((q[0] - origin[0]) / cell)
+    cj = math.floor((q[1] - origin[1]) / cell)
+    ck = math.floor((q[2] - origin[2]) / cell)
+    for r in range(reach + 1):
+        k0, k1 = max(ck - r, 0), min(ck + r, dims[2] - 1)
+        if k0 <= k1:
+            for i in range(max(ci - r, 0), min(ci + r, dims[0] - 1) + 1):
+                for j in range(max(cj - r, 0), min(cj + r, dims[1] - 1) + 1):
+                    base = (i * dims[1] + j) * dims[2]
+                    if abs(i - ci) == r or abs(j - cj) == r:  # a face of the ring: all of k
+                        best, best_d2 = _scan(
+                            q, pts, order, starts[base + k0], starts[base + k1 + 1], best, best_d2
+                        )
+                    else:  # inside the ring's x-y square: only its two k layers
+                        for k in (ck - r, ck + r):
+                            if 0 <= k < dims[2]:
+                                best, best_d2 = _scan(
+                                    q,
+                                    pts,
+                                    order,
+                                    starts[base + k],
+                                    starts[base + k + 1],
+                                    best,
+                                    best_d2,
+                                )
+        if best >= 0 and best_d2 <= (r * cell) ** 2:
+            break
+    if best < 0:
+        return -1, math.inf
+    return best, best_d2

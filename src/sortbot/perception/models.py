@@ -26,8 +26,10 @@ from sortbot import data_dir
 from sortbot.perception.arrays import Points, as_colors, as_points
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.features import FeatureParams, describe
+from sortbot.perception.grid import Grid
 from sortbot.perception.matching import SetStats, set_stats
 from sortbot.perception.normals import estimate_normals
+from sortbot.perception.pose import model_grid
 from sortbot.perception.preprocess import voxel_grid
 from sortbot.perception.shot import DESCRIPTOR_LEN, rgb_to_lab
 
@@ -86,6 +88,11 @@ class ObjectModel:
     def stats(self) -> SetStats:
         """Eq. 7's centroid and deviations of the model's descriptor set (computed once)."""
         return self._stats
+
+    @functools.cached_property
+    def grid(self) -> Grid:
+        """The neighbour-search grid of ``cloud`` (ICP and residuals), built once."""
+        return model_grid(self.cloud)
 
     @functools.cached_property
     def lab(self) -> npt.NDArray[np.float64]:

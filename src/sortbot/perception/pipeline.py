@@ -15,7 +15,6 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 import numpy.typing as npt
-from scipy.spatial import cKDTree
 from threadpoolctl import ThreadpoolController
 
 from sortbot.perception.arrays import Colors, Index, Points
@@ -48,6 +47,7 @@ from sortbot.perception.verify import (
     color_match,
     free_space_violation,
     intrinsics_from_cloud,
+    lab,
     merge_groups,
     near_depth,
     plausible,
@@ -238,7 +238,6 @@ def _perceive(
     clock.lap("cluster")
 
     stats = [m.stats() for m in models]
-    trees: dict[int, cKDTree] = {}  # model clouds' search trees, built when first needed
     raw: list[Detection] = []
     kps: list[Points] = []
 
@@ -246,7 +245,7 @@ def _perceive(
         own = _Clock()  # each worker times its own stages; they are summed below
         idx = clusters[ci]
         det, kp = _recognise(
-            ci, obj_pts[idx], obj_col[idx], plane, models, stats, trees, cfg, table_colors, own
+            ci, obj_pts[idx], obj_col[idx], plane, models, stats, cfg, table_colors, own
         )
         return det, kp, own.timings
 
@@ -262,7 +261,7 @@ def _perceive(
     recognition_wall = sum(t for _, _, t_ in done for t in t_.values())
     clusters = list(clusters)
     raw, kps = _split_rejected(
-        raw, kps, clusters, obj_pts, obj_col, plane, models, stats, trees, cfg, table_colors, clock
+        raw, kps, clusters, obj_pts, obj_col, plane, models, stats, cfg, table_colors, clock
     )
     detections = _merge(raw, clusters, obj_pts, obj_col, plane, models, table_colors)
     if depth is not None and K is not None and any(d.label for d in detections):
@@ -317,7 +316,6 @@ def _split_rejected(
     plane: Plane,
     models: Sequence[ObjectModel],
     stats: Sequence[SetStats],
-    trees: dict[int, cKDTree],
     cfg: PerceptionConfig,
     table_colors: ColorTable,
     clock: _Clock,
@@ -337,7 +335,6 @@ def _split_rejected(
             plane,
             models,
             stats,
-            trees,
             cfg,
             table_colors,
             clock,
@@ -437,7 +434,6 @@ def _recognise(
     plane: Plane,
     models: Sequence[ObjectModel],
     stats: Sequence[SetStats],
-    trees: dict[int, cKDTree],
     cfg: PerceptionConfig,
     table_colors: ColorTable,
     clock: _Clock,
@@ -453,9 +449,10 @@ def _recognise(
         return rejected, feats.points[feats.keypoints]
     scene_stats = set_stats(feats.descriptors)
     ranked = []
+    median_lab = lab(median)
     for mi, m in enumerate(models):
         ext = sph if (m.shape == "sphere" and sph is not None) else box
-        de, cname = color_match(m, median, color)
+        de, cname = color_match(m, median, color, median_lab)
         size = ext.size * m.size_scale
         if plausible(m, de, size, cfg.verify):
             ranked.append((set_distance(scene_stats, stats[mi]), mi, ext, de, cname))  # eq. 6
@@ -480,7 +477,7 @@ def _recognise(
     kept: list[tuple[float, Hypothesis, Extent, str]] = []
     for dist, mi, ext, de, cname in shortlist[: cfg.candidates]:
         m = models[mi]
-        h = _hypothesis(ci, m, dist, ext, feats, sub, trees, mi, cfg)
+        h = _hypothesis(ci, m, dist, ext, feats, sub, cfg)
         if h is not None and accept(h, cfg.verify):
             size = _instance_size(h, ext, cfg)
             kept.append((score(h, de, size, box.height, cfg.verify), h, ext, cname))
@@ -497,8 +494,6 @@ def _recognise(
             ext,
             feats,
             sub,
-            trees,
-            models.index(h.model),
             cfg,
             force_descriptors=True,
         )
@@ -535,8 +530,6 @@ def _hypothesis(
     ext: Extent,
     feats: Features,
     sub: Points,
-    trees: dict[int, cKDTree],
-    mi: int,
     cfg: PerceptionConfig,
     force_descriptors: bool = False,
 ) -> Hypothesis | None:
@@ -544,9 +537,7 @@ def _hypothesis(
     inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
     if m.shape == "sphere":
         inits = inits[:1]  # a round thing: its yaw does not change the fit
-    if mi not in trees:
-        trees[mi] = cKDTree(m.cloud)
-    tree = trees[mi]
+    tree = m.grid
     trials = [(residual(tree, sub, p0, 2 * cfg.pose_threshold), p0) for p0 in inits]
     used = force_descriptors or max(t[0][0] for t in trials) < cfg.good_start
     if force_descriptors:

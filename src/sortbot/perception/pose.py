@@ -8,14 +8,16 @@ with the Kinect's own pose is eq. 11.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
-from scipy.spatial import cKDTree
 
-from sortbot.perception.arrays import Points, as_points
+from sortbot.perception.arrays import Index, Points, as_points
 from sortbot.perception.errors import PerceptionError
+from sortbot.perception.grid import Grid, build_grid, nearest_within
 
 
 @dataclass(frozen=True, eq=False)
@@ -114,67 +116,125 @@ def ransac_pose(
     return pose, inliers
 
 
-def icp(
-    model_cloud: npt.ArrayLike,
-    scene_cloud: npt.ArrayLike,
-    init: Pose,
-    max_distance: float = 0.01,
-    iterations: int = 15,
-    tree: cKDTree | None = None,
-) -> tuple[Pose, float, float]:
-    """Point-to-point ICP from ``init``, matching each scene point to the nearest model point.
-
-    Returns the pose, the fraction of scene points within ``max_distance`` of the posed model
-    (fitness) and their RMS distance.
-    """
-    m = as_points(model_cloud, "model cloud")
-    s = as_points(scene_cloud, "scene cloud")
-    if len(m) < 3 or len(s) < 3:
-        raise PerceptionError("icp needs at least 3 points on each side")
-    pose = init
-    tree = tree if tree is not None else cKDTree(m)  # callers may reuse the model's tree
-    for _ in range(iterations):
-        local = (s - pose.t) @ pose.R  # scene into model coordinates
-        d, j = tree.query(local, distance_upper_bound=max_distance)
-        ok = np.isfinite(d)
-        if ok.sum() < 3:
-            break
-        step = _fit(m[j[ok]], s[ok])
-        if np.allclose(step.R, pose.R, atol=1e-7) and np.allclose(step.t, pose.t, atol=1e-7):
-            pose = step
-            break
-        pose = step
-    local = (s - pose.t) @ pose.R
-    d, _ = tree.query(local, distance_upper_bound=max_distance)
-    ok = np.isfinite(d)
-    fitness = float(ok.mean())
-    rmse = float(np.sqrt((d[ok] ** 2).mean())) if ok.any() else float("inf")
-    return pose, fitness, rmse
+MODEL_CELL = 0.003  # m: the finest grid cell of a model cloud's nearest-point search
 
 
-def residual(
-    model_tree: cKDTree, scene_cloud: Points, pose: Pose, max_distance: float
-) -> tuple[float, float]:
-    """(fitness, rmse) of a posed model against scene points, without refining the pose."""
-    local = (scene_cloud - pose.t) @ pose.R
-    d, _ = model_tree.query(local, distance_upper_bound=max_distance)
-    ok = np.isfinite(d)
-    rmse = float(np.sqrt((d[ok] ** 2).mean())) if ok.any() else float("inf")
-    return float(ok.mean()), rmse
+def model_grid(cloud: npt.ArrayLike) -> Grid:
+    """The nearest-point search grid of a model cloud (built once per model and reused): cells
+    of 3 mm, or 1/40 of the model's extent for big ones (a basket's grid stays small)."""
+    m = as_points(cloud, "model cloud")
+    extent = float(np.ptp(m, axis=0).max()) if len(m) else 0.0
+    return build_grid(m, max(MODEL_CELL, extent / 40.0))
 
 
-def _similarity(p: Points, q: Points) -> tuple[Pose, float]:
-    """Umeyama's least-squares similarity (s, R, t) with q ≈ s R p + t (eq. 10 with a scale)."""
-    cp, cq = p.mean(0), q.mean(0)
-    pc, qc = p - cp, q - cq
-    u, d, vt = np.linalg.svd(qc.T @ pc / len(p))
+@numba.njit(cache=True, nogil=True)
+def _nearest(
+    m: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    scene: Points,
+    rot: npt.NDArray[np.float64],
+    t: npt.NDArray[np.float64],
+    scale: float,
+    radius: float,
+    out_j: Index,
+    out_d2: npt.NDArray[np.float64],
+) -> None:
+    """For each scene point, taken into model coordinates (R^T (q - t) / s), the nearest model
+    point within ``radius`` (model units): its index (-1 if none) and squared distance."""
+    q = np.empty(3)
+    for i in range(scene.shape[0]):
+        dx, dy, dz = scene[i, 0] - t[0], scene[i, 1] - t[1], scene[i, 2] - t[2]
+        for a in range(3):
+            q[a] = (rot[0, a] * dx + rot[1, a] * dy + rot[2, a] * dz) / scale
+        out_j[i], out_d2[i] = nearest_within(q, m, origin, cell, dims, order, starts, radius)
+
+
+@numba.njit(cache=True, nogil=True)
+def _umeyama(
+    m: Points,
+    scene: Points,
+    j: Index,
+    max_scale: float,
+    rot: npt.NDArray[np.float64],
+    t: npt.NDArray[np.float64],
+) -> float:
+    """Least-squares similarity q ~ s R p + t (eq. 10 with a scale; Umeyama 1991) of the
+    matched pairs (model j[i] -> scene i, j >= 0) into ``rot``, ``t``; returns s, clamped to
+    1 +- ``max_scale`` (``t`` follows the clamped s)."""
+    n = 0
+    cp = np.zeros(3)
+    cq = np.zeros(3)
+    for i in range(scene.shape[0]):
+        if j[i] >= 0:
+            n += 1
+            for a in range(3):
+                cp[a] += m[j[i], a]
+                cq[a] += scene[i, a]
+    cp /= n
+    cq /= n
+    cov = np.zeros((3, 3))
+    var = 0.0
+    for i in range(scene.shape[0]):
+        if j[i] >= 0:
+            for a in range(3):
+                pa = m[j[i], a] - cp[a]
+                var += pa * pa
+                for b in range(3):
+                    cov[a, b] += (scene[i, a] - cq[a]) * (m[j[i], b] - cp[b])
+    cov /= n
+    var /= n
+    u, d, vt = np.linalg.svd(cov)
     sign = np.ones(3)
     if np.linalg.det(u) * np.linalg.det(vt) < 0:
         sign[2] = -1.0
-    r = u @ np.diag(sign) @ vt
-    var = (pc**2).sum() / len(p)
-    s = float((d * sign).sum() / var) if var > 0 else 1.0
-    return Pose(r, cq - s * r @ cp), s
+    rot[:, :] = u @ np.diag(sign) @ vt
+    s = (d * sign).sum() / var if var > 0 else 1.0
+    s = min(max(s, 1.0 - max_scale), 1.0 + max_scale)
+    t[:] = cq - s * (rot @ cp)
+    return s
+
+
+@numba.njit(cache=True, nogil=True)
+def _icp(
+    m: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    scene: Points,
+    rot: npt.NDArray[np.float64],
+    t: npt.NDArray[np.float64],
+    max_distance: float,
+    iterations: int,
+    max_scale: float,
+) -> tuple[float, float, float]:
+    """ICP (scaled when ``max_scale`` > 0) from rot, t (updated in place): (scale, fitness,
+    rmse in scene units)."""
+    n = scene.shape[0]
+    j = np.empty(n, dtype=np.int64)
+    d2 = np.empty(n)
+    s = 1.0
+    grid = (m, origin, cell, dims, order, starts)
+    for _ in range(iterations):
+        _nearest(*grid, scene, rot, t, s, max_distance / s, j, d2)
+        if (j >= 0).sum() < 4:
+            break
+        prev_t, prev_s = t.copy(), s
+        s = _umeyama(m, scene, j, max_scale, rot, t)
+        step = math.sqrt(((t - prev_t) ** 2).sum())
+        if step < 1e-5 and abs(s - prev_s) < 1e-4:
+            break  # converged
+    _nearest(*grid, scene, rot, t, s, max_distance / s, j, d2)
+    ok = j >= 0
+    k = ok.sum()
+    if k == 0:
+        return s, 0.0, math.inf
+    return s, k / n, math.sqrt(d2[ok].mean()) * s
 
 
 def scaled_icp(
@@ -183,29 +243,80 @@ def scaled_icp(
     init: Pose,
     max_distance: float = 0.01,
     iterations: int = 8,
-    tree: cKDTree | None = None,
+    grid: Grid | None = None,
     max_scale: float = 0.2,
 ) -> tuple[Pose, float, float, float]:
-    """ICP that also fits the model's scale about its origin (instances differ in size):
-    returns the pose, the scale (clamped to 1 +- ``max_scale``), fitness and RMS distance."""
+    """ICP that also fits the model's scale about its origin (instances differ in size), each
+    scene point matched to the nearest model point within ``max_distance``: returns the pose,
+    the scale (clamped to 1 +- ``max_scale``), the fraction of scene points within
+    ``max_distance`` of the posed model (fitness) and their RMS distance. ``grid`` is the
+    model's :func:`model_grid` (callers reuse it)."""
     m = as_points(model_cloud, "model cloud")
     s_pts = as_points(scene_cloud, "scene cloud")
-    tree = tree if tree is not None else cKDTree(m)
-    pose, scale = init, 1.0
-    for _ in range(iterations):
-        local = (s_pts - pose.t) @ pose.R / scale
-        d, j = tree.query(local, distance_upper_bound=max_distance / scale)
-        ok = np.isfinite(d)
-        if ok.sum() < 4:
-            break
-        prev_t, prev_s = pose.t, scale
-        pose, scale = _similarity(m[j[ok]], s_pts[ok])
-        scale = min(max(scale, 1.0 - max_scale), 1.0 + max_scale)
-        if np.linalg.norm(pose.t - prev_t) < 1e-5 and abs(scale - prev_s) < 1e-4:
-            break  # converged
-    local = (s_pts - pose.t) @ pose.R / scale
-    d, _ = tree.query(local, distance_upper_bound=max_distance / scale)
-    ok = np.isfinite(d)
-    fitness = float(ok.mean())
-    rmse = float(np.sqrt((d[ok] ** 2).mean())) * scale if ok.any() else float("inf")
-    return pose, scale, fitness, rmse
+    if len(m) < 3 or len(s_pts) < 3:
+        raise PerceptionError("icp needs at least 3 points on each side")
+    g = grid if grid is not None else model_grid(m)
+    rot = np.array(init.R, dtype=np.float64, copy=True)
+    t = np.array(init.t, dtype=np.float64, copy=True)
+    scale, fitness, rmse = _icp(
+        g.points,
+        g.origin,
+        g.cell,
+        g.dims,
+        g.order,
+        g.starts,
+        s_pts,
+        rot,
+        t,
+        float(max_distance),
+        int(iterations),
+        float(max_scale),
+    )
+    return Pose(rot, t), float(scale), float(fitness), float(rmse)
+
+
+def icp(
+    model_cloud: npt.ArrayLike,
+    scene_cloud: npt.ArrayLike,
+    init: Pose,
+    max_distance: float = 0.01,
+    iterations: int = 15,
+    grid: Grid | None = None,
+) -> tuple[Pose, float, float]:
+    """Point-to-point rigid ICP from ``init``: the pose, fitness and RMS distance."""
+    pose, _, fitness, rmse = scaled_icp(
+        model_cloud, scene_cloud, init, max_distance, iterations, grid, max_scale=0.0
+    )
+    return pose, fitness, rmse
+
+
+def residual(
+    grid: Grid, scene_cloud: Points, pose: Pose, max_distance: float
+) -> tuple[float, float]:
+    """(fitness, rmse) of a posed model (its :func:`model_grid`) against scene points, without
+    refining the pose."""
+    s = as_points(scene_cloud, "scene cloud")
+    n = len(s)
+    j = np.empty(n, dtype=np.int64)
+    d2 = np.empty(n)
+    rot = np.asarray(pose.R, dtype=np.float64)
+    t = np.asarray(pose.t, dtype=np.float64)
+    _nearest(
+        grid.points,
+        grid.origin,
+        grid.cell,
+        grid.dims,
+        grid.order,
+        grid.starts,
+        s,
+        rot,
+        t,
+        1.0,
+        float(max_distance),
+        j,
+        d2,
+    )
+    ok = j >= 0
+    if not ok.any():
+        return (float(ok.mean()) if n else 0.0), float("inf")
+    return float(ok.mean()), float(np.sqrt(d2[ok].mean()))

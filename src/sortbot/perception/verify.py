@@ -59,12 +59,16 @@ def lab(rgb: npt.ArrayLike) -> npt.NDArray[np.float64]:
     return out
 
 
-def color_match(model: ObjectModel, rgb: npt.ArrayLike, name: str) -> tuple[float, str]:
-    """(ΔE, colour name) of the model's colour nearest a cluster's median colour; a model
-    without colour values matches by name only (ΔE 0 or infinite)."""
+def color_match(
+    model: ObjectModel, rgb: npt.ArrayLike, name: str, cielab: npt.ArrayLike | None = None
+) -> tuple[float, str]:
+    """(ΔE, colour name) of the model's colour nearest a cluster's median colour (``cielab``:
+    its :func:`lab`, when the caller has it already); a model without colour values matches
+    by name only (ΔE 0 or infinite)."""
     if not model.rgb:
         return (0.0, name) if (not model.colors or name in model.colors) else (np.inf, name)
-    d = np.linalg.norm(model.lab - lab(rgb), axis=1)
+    c = lab(rgb) if cielab is None else np.asarray(cielab, dtype=np.float64)
+    d = np.sqrt(((model.lab - c) ** 2).sum(axis=1))
     k = int(np.argmin(d))
     return float(d[k]), model.colors[k]
 
