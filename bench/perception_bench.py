@@ -34,6 +34,9 @@ from sortbot.sim.world import World
 
 ROOT = Path(__file__).resolve().parents[1]
 SIZE_TOLERANCE = 0.10  # relative: 0.065 vs 0.090 apples stay apart
+#: An object the camera sees on fewer pixels than this (e.g. behind a can) cannot make a
+#: cluster (the pipeline's smallest is 100 points): it is counted as hidden, not as missed.
+MIN_VISIBLE_PIXELS = 100
 
 
 def match(truth: SemanticMap, seen: SemanticMap) -> tuple[list[tuple[int, int, float]], int, int]:
@@ -111,6 +114,7 @@ def main() -> int:
         "missed": 0,
         "invented": 0,
         "errors": 0,
+        "hidden": 0,
     }
     pos_err: list[float] = []
     by_class: dict[str, list[float]] = {}
@@ -122,7 +126,10 @@ def main() -> int:
         with World(random_scene(seed)) as world:
             world.settle()
             truth = world.truth()
-            frame = camera.render(world, seed=seed).frame
+            render = camera.render(world, seed=seed)
+            frame = render.frame
+        pixels = np.bincount(render.mask.ravel(), minlength=max(o.id for o in truth) + 1)
+        hidden = {o.id for o in truth if pixels[o.id] < MIN_VISIBLE_PIXELS}
         try:
             result = perceive(frame, models)
         except PerceptionError as err:
@@ -132,10 +139,14 @@ def main() -> int:
         for name, ms in result.timings.items():
             ours.setdefault(name, []).append(ms)
         pairs, missed, invented = match(truth, result.map)
-        stats["objects"] += len(truth)
+        missed -= len(hidden) - sum(ti in hidden for ti, _, _ in pairs)  # hidden: not missed
+        stats["hidden"] += len(hidden)
+        stats["objects"] += len(truth) - len(hidden)
         stats["missed"] += missed
         stats["invented"] += invented
         for ti, si, d in pairs:
+            if ti in hidden:
+                continue
             t, s = truth.by_id(ti), result.map.by_id(si)
             ok_name = t.name == s.name
             ok_color = t.color == s.color
@@ -168,7 +179,10 @@ def main() -> int:
                     theirs.setdefault(name, []).append(float(ms))
 
     n = max(stats["objects"], 1)
-    print(f"\n{args.scenes} scenes, {stats['objects']} objects")
+    print(
+        f"\n{args.scenes} scenes, {stats['objects']} visible objects "
+        f"(+{stats['hidden']} hidden behind others: fewer than {MIN_VISIBLE_PIXELS} pixels)"
+    )
     print(
         f"fully right {stats['right'] / n:.1%} (target >= 99%)   name {stats['name'] / n:.1%}"
         f"   colour {stats['color'] / n:.1%}   size {stats['size'] / n:.1%}"

@@ -11,7 +11,7 @@ from sortbot.cli.main import main
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.models import ObjectModel, build_model, load_models, save_models
 from sortbot.perception.pipeline import perceive
-from sortbot.scene import kinect_to_robot, read_map
+from sortbot.scene import SemanticMap, kinect_to_robot, read_map
 from sortbot.sensor import Mount, RGBDFrame, save_npz
 from sortbot.sensor.pcd import read_pcd, write_pcd
 from tests.perception.synth import (
@@ -246,3 +246,71 @@ def test_simulated_platform_scene_is_perceived_right() -> None:
         assert (s.name, s.color) == (t.name, t.color)
         assert np.linalg.norm(np.array(s.xyz) - np.array(t.xyz)) < 0.01
         assert abs(s.size - t.size) <= 0.1 * t.size
+
+
+def test_one_object_per_place_on_the_table() -> None:
+    from sortbot.perception.verify import same_place
+
+    up = (0.0, -0.5, -0.8)  # a tilted camera's table normal: heights do not separate them
+    c = np.array([0.1, 0.2, 1.2])
+    above = c + 0.03 * np.array(up) / np.linalg.norm(up)
+    assert same_place([c, above], [0.1, 0.07], up, 0.22) == [(0, 1)]
+    assert same_place([c, above], [0.3, 0.07], up, 0.22) == []  # fruit in a basket
+    beside = c + np.array([0.06, 0.0, 0.0])
+    assert same_place([c, beside], [0.1, 0.07], up, 0.22) == []  # side by side
+
+
+def _random_scene_seen(seed: int) -> tuple[SemanticMap, SemanticMap]:
+    pytest.importorskip("pybullet")
+    from sortbot.sim.camera import KinectCamera
+    from sortbot.sim.random_scene import random_scene
+    from sortbot.sim.world import World
+
+    with World(random_scene(seed)) as world:
+        world.settle()
+        truth = world.truth()
+        frame = KinectCamera().render(world, seed=seed).frame
+    return truth, perceive(frame, load_models()).map
+
+
+@pytest.mark.parametrize(
+    "seed",
+    [
+        1070,  # a pear's bulb, cut from its top, touches an apple of the same green
+        1094,  # a red can touching a red cube: what the can explains leaves the cube
+    ],
+)
+def test_touching_objects_are_all_found(seed: int) -> None:
+    truth, seen = _random_scene_seen(seed)
+    assert len(seen) == len(truth)
+    for t in truth:
+        s = min(seen, key=lambda o: float(np.linalg.norm(np.array(o.xyz) - np.array(t.xyz))))
+        assert (s.name, s.color) == (t.name, t.color)
+        assert np.linalg.norm(np.array(s.xyz) - np.array(t.xyz)) < 0.02
+
+
+def test_a_pear_is_not_also_an_apple_in_its_place() -> None:
+    """Random scene 1020: a pear's bulb once became a second object (an apple) under it."""
+    truth, seen = _random_scene_seen(1020)
+    pear = next(t for t in truth if t.name == "pear")
+    near = [s for s in seen if np.linalg.norm(np.array(s.xyz[:2]) - np.array(pear.xyz[:2])) < 0.05]
+    assert [s.name for s in near] == ["pear"]
+    assert len(seen) == len(truth)
+
+
+def test_a_cluster_next_to_something_nearer_is_partly_hidden() -> None:
+    from sortbot.perception.verify import occluded
+
+    K = np.array([[500.0, 0.0, 50.0], [0.0, 500.0, 50.0], [0.0, 0.0, 1.0]])
+    depth = np.full((100, 100), 1.2)
+    v, u = np.mgrid[40:60, 40:60]
+    z = np.full(u.size, 1.0)  # a 20 x 20 pixel object 20 cm in front of the table
+    pts = np.stack([(u.ravel() - 50) * z / 500, (v.ravel() - 50) * z / 500, z], axis=1)
+    depth[40:60, 40:60] = 1.0
+    assert not occluded(pts, depth, K)
+    depth[40:60, 60:70] = 0.8  # something nearer right beside it
+    assert occluded(pts, depth, K)
+    depth[40:60, 60:70] = np.nan  # no depth there: nothing known to hide it
+    assert not occluded(pts, depth, K)
+    up = pts + np.array([0.0, -0.1, 0.0])  # 50 pixels up: past the top of the image
+    assert occluded(up, np.full((100, 100), 1.2), K)

@@ -24,38 +24,130 @@ def _find(parent: Index, i: int) -> int:
 
 
 @numba.njit(cache=True, nogil=True)
+def _cell_keys(pts: Points, cell: float) -> tuple[Index, Index]:
+    """Linear cell index of each point (cells of side ``cell`` or, if there would be too many
+    for int64 keys, a multiple of it) and the grid's dims."""
+    n = pts.shape[0]
+    lo = np.empty(3)
+    hi = np.empty(3)
+    for a in range(3):
+        lo[a] = pts[:, a].min()
+        hi[a] = pts[:, a].max()
+    dims = np.empty(3, dtype=np.int64)
+    while True:
+        cells = 1.0
+        for a in range(3):
+            cells *= np.floor((hi[a] - lo[a]) / cell) + 1
+        if cells <= 2.0**62:
+            break
+        cell *= 2.0
+    for a in range(3):
+        dims[a] = int((hi[a] - lo[a]) / cell) + 1
+    keys = np.empty(n, dtype=np.int64)
+    for p in range(n):
+        i = min(int((pts[p, 0] - lo[0]) / cell), dims[0] - 1)
+        j = min(int((pts[p, 1] - lo[1]) / cell), dims[1] - 1)
+        k = min(int((pts[p, 2] - lo[2]) / cell), dims[2] - 1)
+        keys[p] = (i * dims[1] + j) * dims[2] + k
+    return keys, dims
+
+
+@numba.njit(cache=True, nogil=True)
 def _components(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
+    cell_keys: Index,
     dims: Index,
     order: Index,
-    starts: Index,
     tol: float,
-    lab: npt.NDArray[np.float32],
+    colors_lab: npt.NDArray[np.float32],
     color_tol: float,
 ) -> Index:
+    """Union-find over the pairs closer than ``tol`` (and alike in colour) of the points taken
+    in cell order (``order`` sorts ``cell_keys``; cells of side >= ``tol``). Each cell meets its
+    own points and the 13 cells after it, so every pair is tested once. Each point's component
+    is named by its smallest index."""
     n = pts.shape[0]
+    xyz = np.empty((n, 3))  # in cell order: neighbours are near in memory
+    lab = np.empty((n, 3), dtype=np.float32)
+    keys = np.empty(n, dtype=np.int64)
+    for a in range(n):
+        keys[a] = cell_keys[order[a]]
+        for c in range(3):
+            xyz[a, c] = pts[order[a], c]
+            lab[a, c] = colors_lab[order[a], c]
     parent = np.arange(n)
-    idx = np.empty(n, dtype=np.int64)
-    d2 = np.empty(n, dtype=np.float64)
-    for i in range(n):
-        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, tol, idx, d2)
-        ri = _find(parent, i)
-        for k in range(m):
-            j = idx[k]
-            if j > i:
-                if color_tol > 0:  # CSHOT's colour distance (normalised CIELab L1)
-                    dl = abs(lab[i, 0] - lab[j, 0])
-                    dab = abs(lab[i, 1] - lab[j, 1]) + abs(lab[i, 2] - lab[j, 2])
-                    if (dl + dab / 2.0) / 3.0 > color_tol:
+    r2 = tol * tol
+    ctol = np.float32(3.0 * color_tol)  # CSHOT's (dL + (da + db) / 2) / 3 <= color_tol
+    ny, nz = dims[1], dims[2]
+    # The 13 cells after cell (i, j, k) in key order: (i, j, k + 1), and z = k - 1..k + 1 (one
+    # run of keys) in each of the columns (i, j + 1), (i + 1, j - 1), (i + 1, j), (i + 1, j + 1).
+    col_di = np.array([0, 1, 1, 1])
+    col_dj = np.array([1, -1, 0, 1])
+    ptr = np.zeros(4, dtype=np.int64)  # per column: its first point not before the run
+    s = 0
+    while s < n:
+        key = keys[s]
+        e = s
+        while e < n and keys[e] == key:
+            e += 1
+        i, j, k = key // (ny * nz), (key // nz) % ny, key % nz
+        for c in range(5):
+            if c == 0:  # the cell's own points, then the cell above it in z
+                lo, hi = s, e
+                if k + 1 < nz:
+                    while hi < n and keys[hi] == key + 1:
+                        hi += 1
+            else:
+                ii, jj = i + col_di[c - 1], j + col_dj[c - 1]
+                if ii >= dims[0] or jj < 0 or jj >= ny:
+                    continue
+                base = (ii * ny + jj) * nz + k
+                first = base - 1 if k > 0 else base
+                last = base + 1 if k + 1 < nz else base
+                lo = ptr[c - 1]
+                while lo < n and keys[lo] < first:  # the runs only move forward
+                    lo += 1
+                ptr[c - 1] = lo
+                hi = lo
+                while hi < n and keys[hi] <= last:
+                    hi += 1
+            for q in range(lo, hi):
+                pq = parent[q]
+                for a in range(s, min(e, q)):  # q's own cell: only the points before it
+                    if parent[a] == pq:  # one component already (an ancestor is for good)
                         continue
-                rj = _find(parent, j)
-                if rj != ri:
-                    parent[rj] = ri
-    for i in range(n):
-        parent[i] = _find(parent, i)
-    return parent
+                    dx = xyz[a, 0] - xyz[q, 0]
+                    dy = xyz[a, 1] - xyz[q, 1]
+                    dz = xyz[a, 2] - xyz[q, 2]
+                    if dx * dx + dy * dy + dz * dz > r2:
+                        continue
+                    if ctol > 0:
+                        dl = abs(lab[a, 0] - lab[q, 0])
+                        dab = abs(lab[a, 1] - lab[q, 1]) + abs(lab[a, 2] - lab[q, 2])
+                        if dl + np.float32(0.5) * dab > ctol:
+                            continue
+                    ra, rq = _find(parent, a), _find(parent, q)
+                    if ra != rq:
+                        parent[max(ra, rq)] = min(ra, rq)
+                    pq = parent[q]
+        s = e
+    first = np.full(n, n, dtype=np.int64)
+    for a in range(n):
+        r = _find(parent, a)
+        parent[a] = r
+        first[r] = min(first[r], order[a])
+    out = np.empty(n, dtype=np.int64)
+    for a in range(n):
+        out[order[a]] = first[parent[a]]
+    return out
+
+
+def _cluster_roots(
+    pts: Points, tolerance: float, lab: npt.NDArray[np.float32], color_tolerance: float
+) -> Index:
+    """Each point's component, named by its smallest index."""
+    keys, dims = _cell_keys(pts, tolerance)
+    return _components(pts, keys, dims, np.argsort(keys), tolerance, lab, color_tolerance)
 
 
 def euclidean_clusters(
@@ -76,18 +168,17 @@ def euclidean_clusters(
     tolerance = positive(tolerance, "tolerance")
     if len(pts) == 0:
         return []
-    g = build_grid(pts, tolerance)
     if colors is not None and color_tolerance > 0:
         lab = rgb_to_lab(as_colors(colors, len(pts)))
     else:
         lab, color_tolerance = np.zeros((len(pts), 3), np.float32), 0.0
-    roots = _components(
-        pts, g.origin, g.cell, g.dims, g.order, g.starts, tolerance, lab, color_tolerance
-    )
-    order = np.argsort(roots, kind="stable")
+    roots = _cluster_roots(pts, tolerance, lab, color_tolerance)
+    sizes = np.bincount(roots, minlength=len(pts))
+    sel = np.flatnonzero(((sizes >= min_size) & (sizes <= max_size))[roots])  # kept, ascending
+    order = sel[np.argsort(roots[sel], kind="stable")]
     bounds = np.flatnonzero(np.diff(roots[order])) + 1
-    groups = [grp for grp in np.split(order, bounds) if min_size <= len(grp) <= max_size]
-    groups.sort(key=len, reverse=True)
+    groups = np.split(order, bounds) if len(order) else []
+    groups.sort(key=len, reverse=True)  # ties: the one with the first point first
     return groups
 
 
@@ -106,13 +197,15 @@ def merge_stacked(
     what lies in a basket is not the basket.
     """
     pts = as_points(points)
-    b = np.asarray(basis, dtype=np.float64)
+    b = np.ascontiguousarray(basis, dtype=np.float64)
     n = len(clusters)
     if n < 2:
         return clusters
-    xy = [pts[c] @ b.T for c in clusters]
-    centre = [p.mean(axis=0) for p in xy]
-    span = [float(np.ptp(p, axis=0).max()) for p in xy]
+    starts = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum([len(c) for c in clusters], out=starts[1:])
+    centre, sizes = _footprints(pts, np.concatenate(clusters).astype(np.int64), starts, b)
+    apart = np.linalg.norm(centre[:, None] - centre[None], axis=2).tolist()
+    span = sizes.tolist()
     parent = list(range(n))
 
     def find(i: int) -> int:
@@ -125,7 +218,7 @@ def merge_stacked(
         for j in range(i + 1, n):
             if max(span[i], span[j]) >= max_size:
                 continue
-            if np.linalg.norm(centre[i] - centre[j]) < 0.5 * min(span[i], span[j]):
+            if apart[i][j] < 0.5 * min(span[i], span[j]):
                 parent[find(j)] = find(i)
     groups: dict[int, list[int]] = {}
     for i in range(n):
@@ -133,6 +226,32 @@ def merge_stacked(
     out = [np.sort(np.concatenate([clusters[k] for k in g])) for g in groups.values()]
     out.sort(key=len, reverse=True)
     return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _footprints(
+    pts: Points, idx: Index, starts: Index, basis: Points
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Each cluster's footprint on the plane of ``basis``: its centre and its larger side."""
+    m = starts.shape[0] - 1
+    centre = np.full((m, 2), np.nan)
+    span = np.zeros(m)
+    for c in range(m):
+        sx = sy = 0.0
+        x0 = y0 = np.inf
+        x1 = y1 = -np.inf
+        for t in range(starts[c], starts[c + 1]):
+            p = idx[t]
+            x = pts[p, 0] * basis[0, 0] + pts[p, 1] * basis[0, 1] + pts[p, 2] * basis[0, 2]
+            y = pts[p, 0] * basis[1, 0] + pts[p, 1] * basis[1, 1] + pts[p, 2] * basis[1, 2]
+            sx += x
+            sy += y
+            x0, x1, y0, y1 = min(x0, x), max(x1, x), min(y0, y), max(y1, y)
+        k = starts[c + 1] - starts[c]
+        if k > 0:
+            centre[c, 0], centre[c, 1] = sx / k, sy / k
+            span[c] = max(x1 - x0, y1 - y0)
+    return centre, span
 
 
 @numba.njit(cache=True, nogil=True)

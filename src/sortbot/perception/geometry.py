@@ -9,8 +9,10 @@ diameter from the visible cap).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -30,24 +32,56 @@ class Extent:
     normal: tuple[float, float, float] = (0.0, 0.0, 1.0)  # the table's normal (up)
 
 
+@numba.njit(cache=True, nogil=True)
+def _sphere_lsq(pts: Points, keep: npt.NDArray[np.bool_]) -> tuple[float, float, float, float]:
+    """Algebraic least-squares sphere through the kept points: |p|^2 = 2 c.p + (r^2 - |c|^2),
+    by its 4x4 normal equations."""
+    ata = np.zeros((4, 4))
+    atb = np.zeros(4)
+    row = np.empty(4)
+    for i in range(pts.shape[0]):
+        if not keep[i]:
+            continue
+        row[0], row[1], row[2], row[3] = 2 * pts[i, 0], 2 * pts[i, 1], 2 * pts[i, 2], 1.0
+        b = pts[i, 0] ** 2 + pts[i, 1] ** 2 + pts[i, 2] ** 2
+        for a in range(4):
+            atb[a] += row[a] * b
+            for c in range(4):
+                ata[a, c] += row[a] * row[c]
+    sol = np.linalg.lstsq(ata, atb)[0]
+    cc = sol[0] ** 2 + sol[1] ** 2 + sol[2] ** 2
+    return sol[0], sol[1], sol[2], math.sqrt(max(sol[3] + cc, 0.0))
+
+
+@numba.njit(cache=True, nogil=True)
+def _fit_sphere(pts: Points, iterations: int) -> tuple[float, float, float, float]:
+    n = pts.shape[0]
+    keep = np.ones(n, dtype=np.bool_)
+    res = np.empty(n)
+    cx, cy, cz, r = 0.0, 0.0, 0.0, 0.0
+    for _ in range(iterations):
+        cx, cy, cz, r = _sphere_lsq(pts, keep)
+        for i in range(n):
+            d = math.sqrt((pts[i, 0] - cx) ** 2 + (pts[i, 1] - cy) ** 2 + (pts[i, 2] - cz) ** 2)
+            res[i] = abs(d - r)
+        limit = max(3.0 * np.median(res), 1e-4)
+        count = 0
+        for i in range(n):
+            keep[i] = res[i] < limit
+            count += keep[i]
+        if count < 4:
+            break
+    return cx, cy, cz, r
+
+
 def fit_sphere(points: npt.ArrayLike, iterations: int = 3) -> tuple[Points, float]:
-    """Least-squares sphere (centre, radius): algebraic fit, then refits without outliers."""
+    """Least-squares sphere (centre, radius): algebraic fit, then refits without outliers
+    (residuals beyond 3x their median)."""
     pts = as_points(points)
     if len(pts) < 4:
         raise PerceptionError(f"a sphere needs at least 4 points, got {len(pts)}")
-    keep = np.ones(len(pts), dtype=bool)
-    c, r = pts.mean(axis=0), 0.0
-    for _ in range(iterations):
-        p = pts[keep]
-        a = np.c_[2 * p, np.ones(len(p))]
-        sol, *_ = np.linalg.lstsq(a, (p**2).sum(1), rcond=None)
-        c = sol[:3]
-        r = float(np.sqrt(max(sol[3] + c @ c, 0.0)))
-        res = np.abs(np.linalg.norm(pts - c, axis=1) - r)
-        keep = res < max(3.0 * np.median(res), 1e-4)
-        if keep.sum() < 4:
-            break
-    return c, r
+    cx, cy, cz, r = _fit_sphere(pts, iterations)
+    return np.array([cx, cy, cz]), float(r)
 
 
 def _min_area_rect(

@@ -17,6 +17,11 @@ import numpy.typing as npt
 from sortbot.perception.arrays import Index, Points, as_points, positive
 
 MAX_CELLS = 4_000_000
+#: Cells a third of the search radius: a query visits 7^3 small cells instead of 3^3 big ones,
+#: about half the volume, so half the candidate points (measured: features 12% faster).
+CELLS_PER_RADIUS = 3
+#: Parallel kernels split their loop over points into this many chunks (load balance).
+CHUNKS = 16
 
 
 @dataclass(frozen=True, eq=False)
@@ -27,6 +32,11 @@ class Grid:
     dims: Index  # (3,) cells per axis
     order: Index  # point indices sorted by cell
     starts: Index  # (ncells + 1,) CSR offsets into ``order``
+
+
+def search_grid(points: npt.ArrayLike, radius: float) -> Grid:
+    """The grid for fixed-radius queries of ``radius`` over ``points``."""
+    return build_grid(points, positive(radius, "radius") / CELLS_PER_RADIUS)
 
 
 def build_grid(points: npt.ArrayLike, cell: float) -> Grid:

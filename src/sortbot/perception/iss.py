@@ -15,7 +15,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points, positive
-from sortbot.perception.grid import build_grid, radius_neighbors
+from sortbot.perception.grid import CHUNKS, radius_neighbors, search_grid
 from sortbot.perception.linalg import eigvals3, scaled_copy
 
 
@@ -34,7 +34,7 @@ class ISSParams:
 
 
 @numba.njit(cache=True, nogil=True)
-def _third_eigenvalues(
+def _third_eigenvalues_range(
     pts: Points,
     origin: npt.NDArray[np.float64],
     cell: float,
@@ -45,14 +45,16 @@ def _third_eigenvalues(
     g21: float,
     g32: float,
     min_n: int,
-) -> npt.NDArray[np.float64]:
+    lam3: npt.NDArray[np.float64],
+    lo: int,
+    hi: int,
+) -> None:
     n = pts.shape[0]
-    lam3 = np.zeros(n)
     idx = np.empty(n, dtype=np.int64)
     d2 = np.empty(n, dtype=np.float64)
     cov = np.empty((3, 3))
     sc = np.empty((3, 3))
-    for i in range(n):
+    for i in range(lo, hi):
         m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
         if m < min_n:
             continue
@@ -73,10 +75,65 @@ def _third_eigenvalues(
             continue
         if e2 / e1 < g21 and e3 / e2 < g32:
             lam3[i] = e3 * s
+
+
+@numba.njit(cache=True, nogil=True, parallel=True)
+def _third_eigenvalues(
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    radius: float,
+    g21: float,
+    g32: float,
+    min_n: int,
+) -> npt.NDArray[np.float64]:
+    n = pts.shape[0]
+    lam3 = np.zeros(n)
+    chunks = min(CHUNKS, max(n, 1))
+    for c in numba.prange(chunks):  # on all cores: each chunk writes its own points
+        lo, hi = c * n // chunks, (c + 1) * n // chunks
+        _third_eigenvalues_range(
+            pts, origin, cell, dims, order, starts, radius, g21, g32, min_n, lam3, lo, hi
+        )
     return lam3
 
 
 @numba.njit(cache=True, nogil=True)
+def _non_max_range(
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    radius: float,
+    lam3: npt.NDArray[np.float64],
+    min_n: int,
+    keep: npt.NDArray[np.bool_],
+    lo: int,
+    hi: int,
+) -> None:
+    n = pts.shape[0]
+    idx = np.empty(n, dtype=np.int64)
+    d2 = np.empty(n, dtype=np.float64)
+    for i in range(lo, hi):
+        if lam3[i] <= 0.0:
+            continue
+        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
+        if m < min_n:
+            continue
+        is_max = True
+        for k in range(m):
+            if lam3[i] < lam3[idx[k]]:
+                is_max = False
+                break
+        keep[i] = is_max
+
+
+@numba.njit(cache=True, nogil=True, parallel=True)
 def _non_max(
     pts: Points,
     origin: npt.NDArray[np.float64],
@@ -90,20 +147,10 @@ def _non_max(
 ) -> npt.NDArray[np.bool_]:
     n = pts.shape[0]
     keep = np.zeros(n, dtype=np.bool_)
-    idx = np.empty(n, dtype=np.int64)
-    d2 = np.empty(n, dtype=np.float64)
-    for i in range(n):
-        if lam3[i] <= 0.0:
-            continue
-        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
-        if m < min_n:
-            continue
-        is_max = True
-        for k in range(m):
-            if lam3[i] < lam3[idx[k]]:
-                is_max = False
-                break
-        keep[i] = is_max
+    chunks = min(CHUNKS, max(n, 1))
+    for c in numba.prange(chunks):  # on all cores: each chunk writes its own points
+        lo, hi = c * n // chunks, (c + 1) * n // chunks
+        _non_max_range(pts, origin, cell, dims, order, starts, radius, lam3, min_n, keep, lo, hi)
     return keep
 
 
@@ -114,7 +161,7 @@ def iss_keypoints(points: npt.ArrayLike, params: ISSParams) -> Index:
     r_nm = positive(params.non_max_radius, "non_max_radius")
     if len(pts) == 0:
         return np.zeros(0, dtype=np.int64)
-    g = build_grid(pts, max(r_sal, r_nm))
+    g = search_grid(pts, max(r_sal, r_nm))
     args = (pts, g.origin, g.cell, g.dims, g.order, g.starts)
     lam3 = _third_eigenvalues(*args, r_sal, params.gamma_21, params.gamma_32, params.min_neighbors)
     keep = _non_max(*args, r_nm, lam3, params.min_neighbors)

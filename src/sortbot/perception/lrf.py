@@ -16,7 +16,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points, positive
-from sortbot.perception.grid import build_grid, radius_neighbors
+from sortbot.perception.grid import CHUNKS, radius_neighbors, search_grid
 from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy
 
 Frames = npt.NDArray[np.float64]  # (K, 3, 3): rows x, y, z axes
@@ -46,7 +46,7 @@ def _disambiguate(
 
 
 @numba.njit(cache=True, nogil=True)
-def _frames(
+def _frames_range(
     pts: Points,
     origin: npt.NDArray[np.float64],
     cell: float,
@@ -55,9 +55,11 @@ def _frames(
     starts: Index,
     kps: Points,
     radius: float,
-) -> Frames:
+    out: Frames,
+    lo: int,
+    hi: int,
+) -> None:
     n = pts.shape[0]
-    out = np.full((kps.shape[0], 3, 3), np.nan)
     idx = np.empty(n, dtype=np.int64)
     d2 = np.empty(n, dtype=np.float64)
     vij = np.empty((n, 3))
@@ -66,7 +68,7 @@ def _frames(
     sc = np.empty((3, 3))
     x = np.empty(3)
     z = np.empty(3)
-    for k in range(kps.shape[0]):
+    for k in range(lo, hi):
         c = kps[k]
         m = radius_neighbors(c, pts, origin, cell, dims, order, starts, radius, idx, d2)
         cov[:] = 0.0
@@ -105,6 +107,25 @@ def _frames(
         out[k, 1, 0] = z[1] * x[2] - z[2] * x[1]
         out[k, 1, 1] = z[2] * x[0] - z[0] * x[2]
         out[k, 1, 2] = z[0] * x[1] - z[1] * x[0]
+
+
+@numba.njit(cache=True, nogil=True, parallel=True)
+def _frames(
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    kps: Points,
+    radius: float,
+) -> Frames:
+    n = kps.shape[0]
+    out = np.full((n, 3, 3), np.nan)
+    chunks = min(CHUNKS, max(n, 1))
+    for c in numba.prange(chunks):  # on all cores: each chunk writes its own keypoints
+        lo, hi = c * n // chunks, (c + 1) * n // chunks
+        _frames_range(pts, origin, cell, dims, order, starts, kps, radius, out, lo, hi)
     return out
 
 
@@ -115,5 +136,5 @@ def shot_frames(points: npt.ArrayLike, keypoints: npt.ArrayLike, radius: float) 
     radius = positive(radius, "radius")
     if len(pts) == 0:
         return np.full((len(kps), 3, 3), np.nan)
-    g = build_grid(pts, radius)
+    g = search_grid(pts, radius)
     return _frames(pts, g.origin, g.cell, g.dims, g.order, g.starts, kps, radius)

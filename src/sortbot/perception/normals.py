@@ -8,12 +8,12 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points, positive
-from sortbot.perception.grid import build_grid, radius_neighbors
+from sortbot.perception.grid import CHUNKS, radius_neighbors, search_grid
 from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy
 
 
 @numba.njit(cache=True, nogil=True)
-def _normals(
+def _normals_range(
     pts: Points,
     origin: npt.NDArray[np.float64],
     cell: float,
@@ -22,15 +22,17 @@ def _normals(
     starts: Index,
     radius: float,
     vp: npt.NDArray[np.float64],
-) -> Points:
+    out: Points,
+    lo: int,
+    hi: int,
+) -> None:
     n = pts.shape[0]
-    out = np.full((n, 3), np.nan)
     idx = np.empty(n, dtype=np.int64)
     d2 = np.empty(n, dtype=np.float64)
     cov = np.empty((3, 3))
     sc = np.empty((3, 3))
     v = np.empty(3)
-    for i in range(n):
+    for i in range(lo, hi):
         m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
         if m < 3:
             continue
@@ -62,6 +64,25 @@ def _normals(
         if v[0] * (vp[0] - pts[i, 0]) + v[1] * (vp[1] - pts[i, 1]) + v[2] * (vp[2] - pts[i, 2]) < 0:
             v[:] = -v
         out[i, 0], out[i, 1], out[i, 2] = v[0], v[1], v[2]
+
+
+@numba.njit(cache=True, nogil=True, parallel=True)
+def _normals(
+    pts: Points,
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    radius: float,
+    vp: npt.NDArray[np.float64],
+) -> Points:
+    n = pts.shape[0]
+    out = np.full((n, 3), np.nan)
+    chunks = min(CHUNKS, max(n, 1))
+    for c in numba.prange(chunks):  # on all cores: each chunk writes its own rows
+        lo, hi = c * n // chunks, (c + 1) * n // chunks
+        _normals_range(pts, origin, cell, dims, order, starts, radius, vp, out, lo, hi)
     return out
 
 
@@ -71,6 +92,6 @@ def estimate_normals(
     """(N, 3) unit normals (NaN where fewer than 3 neighbours), facing ``viewpoint``."""
     pts = as_points(points)
     radius = positive(radius, "radius")
-    g = build_grid(pts, radius)
+    g = search_grid(pts, radius)
     vp = np.asarray(viewpoint, dtype=np.float64).reshape(3)
     return _normals(pts, g.origin, g.cell, g.dims, g.order, g.starts, radius, vp)

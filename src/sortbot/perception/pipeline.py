@@ -7,10 +7,8 @@ colour and size from its points, CSHOT set -> eq. 6 ranking of the plausible mod
 
 from __future__ import annotations
 
-import os
 import time
 from collections.abc import Mapping, Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -27,6 +25,7 @@ from sortbot.perception.cluster import (
 from sortbot.perception.color import ColorTable, cluster_color, median_color
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.features import FeatureParams, Features, describe
+from sortbot.perception.front import FrontParams, table_scene
 from sortbot.perception.geometry import (
     Extent,
     extent_on_table,
@@ -37,9 +36,8 @@ from sortbot.perception.geometry import (
 from sortbot.perception.matching import SetStats, nearest_descriptors, set_distance, set_stats
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.normals import estimate_normals
-from sortbot.perception.plane import Plane, above_table, plane_basis, ransac_plane
-from sortbot.perception.pose import Pose, ransac_pose, residual, scaled_icp
-from sortbot.perception.preprocess import pass_through, voxel_grid
+from sortbot.perception.plane import Plane, plane_basis
+from sortbot.perception.pose import Pose, covered, ransac_pose, residual, scaled_icp
 from sortbot.perception.verify import (
     Hypothesis,
     VerifyParams,
@@ -49,8 +47,9 @@ from sortbot.perception.verify import (
     intrinsics_from_cloud,
     lab,
     merge_groups,
-    near_depth,
+    occluded,
     plausible,
+    same_place,
     score,
     size_outside,
 )
@@ -80,7 +79,6 @@ class PerceptionConfig:
     size_from_model: bool = True  # size from the fitted (scaled) model
     center_from_model: bool = True  # non-round objects' centre: the posed model's origin
     concavity: float = 0.2  # creases sharper than this split a cluster nothing explains
-    workers: int = field(default_factory=lambda: min(2, os.cpu_count() or 1))
 
 
 @dataclass(frozen=True, eq=False)
@@ -119,40 +117,22 @@ class Perception:
 
 
 def _input(
-    source: RGBDFrame | PointCloud, z_range: tuple[float, float]
+    source: RGBDFrame | PointCloud,
 ) -> tuple[
-    Points,
-    Colors,
     Mount | None,
     npt.NDArray[np.uint8] | None,
     npt.NDArray[np.float64] | None,
     npt.NDArray[np.floating] | None,
 ]:
-    """Points and colours in range (pass-through on z), mount, image, intrinsics, depth."""
-    lo, hi = z_range
+    """Mount, image, intrinsics and depth of the input (``front.table_scene`` takes its points)."""
     if isinstance(source, RGBDFrame):
-        d = source.depth
-        with np.errstate(invalid="ignore"):
-            v, u = np.nonzero(np.isfinite(d) & (d >= lo) & (d <= hi))  # pass-through on depth
-        z = d[v, u].astype(np.float64)
-        k = source.K
-        xyz = np.stack(((u - k[0, 2]) * z / k[0, 0], (v - k[1, 2]) * z / k[1, 1], z), axis=1)
-        return xyz, source.rgb[v, u], source.mount, source.rgb, source.K, d
+        return source.mount, source.rgb, source.K, source.depth
     if isinstance(source, PointCloud):
         if source.rgb is None:
             raise PerceptionError("the cloud has no colour (rgb/rgba field): colour is needed")
-        xyz = source.xyz.reshape(-1, 3).astype(np.float64)
-        keep = pass_through(xyz, 2, lo, hi)
         if not source.organized:
-            return xyz[keep], source.rgb.reshape(-1, 3)[keep], None, None, None, None
-        return (
-            xyz[keep],
-            source.rgb.reshape(-1, 3)[keep],
-            None,
-            source.rgb,
-            intrinsics_from_cloud(source.xyz),
-            source.xyz[..., 2],
-        )
+            return None, None, None, None
+        return None, source.rgb, intrinsics_from_cloud(source.xyz), source.xyz[..., 2]
     raise PerceptionError(f"perceive needs an RGBDFrame or a PointCloud, got {type(source)}")
 
 
@@ -199,74 +179,71 @@ def _perceive(
         raise PerceptionError("no object models: build them with 'sortbot models build'")
     clock = _Clock()
     start = clock.t
-    pts, col, mount, image, K, depth = _input(source, cfg.z_range)
+    mount, image, K, depth = _input(source)
     if frame == "robot" and mount is None:
         raise PerceptionError(
             "the input has no camera mount (eq. 12 parameters): use frame 'camera'"
         )
-    clock.lap("pass_through")
-    if len(pts) < cfg.min_table_points:
-        raise PerceptionError(f"only {len(pts)} valid points in range: no table in view")
-
     up = None
     if mount is not None:  # the robot's z in camera coordinates: the table is horizontal
         up = mount.robot_from_camera()[:3, :3].T @ np.array([0.0, 0.0, 1.0])
-    stride = max(1, len(pts) // 60000)
-    coarse = pts[::stride]
-    try:
-        plane, inliers = ransac_plane(coarse, cfg.plane_threshold, up=up)
-    except PerceptionError as err:
-        raise PerceptionError(f"no table plane found ({err})") from None
-    if inliers.sum() * stride < cfg.min_table_points:
-        raise PerceptionError(f"no table plane found (best plane has {inliers.sum()} points)")
-    clock.lap("plane")
-
-    above = above_table(pts, plane, coarse[inliers], cfg.min_height, cfg.max_height)
-    obj_pts, obj_col = voxel_grid(pts[above], col[above], cfg.features.resolution)
-    assert obj_col is not None
-    clock.lap("above_table")
-
-    clusters = euclidean_clusters(
-        obj_pts,
+    front = FrontParams(
+        cfg.z_range,
+        cfg.plane_threshold,
+        cfg.min_table_points,
+        cfg.min_height,
+        cfg.max_height,
+        cfg.features.resolution,
         cfg.cluster_tolerance,
+        cfg.color_tolerance,
         cfg.min_cluster,
         cfg.max_cluster,
-        obj_col,
-        cfg.color_tolerance,
     )
-    clusters = merge_stacked(obj_pts, clusters, plane_basis(plane))
-    clock.lap("cluster")
+    scene = table_scene(source, up, front, clock.lap)  # pass-through ... clusters
+    plane, obj_pts, obj_col, clusters = scene.plane, scene.points, scene.colors, scene.clusters
 
     stats = [m.stats() for m in models]
     raw: list[Detection] = []
     kps: list[Points] = []
 
-    def work(ci: int) -> tuple[Detection, Points, dict[str, float]]:
-        own = _Clock()  # each worker times its own stages; they are summed below
-        idx = clusters[ci]
-        det, kp = _recognise(
-            ci, obj_pts[idx], obj_col[idx], plane, models, stats, cfg, table_colors, own
-        )
-        return det, kp, own.timings
+    def partial(idx: Index) -> bool:  # part of it hidden: its measured size is a lower bound
+        return depth is not None and K is not None and occluded(obj_pts[idx], depth, K)
 
-    # The numba kernels release the GIL: clusters are recognised on all cores.
-    with ThreadPoolExecutor(max_workers=max(1, cfg.workers)) as pool:
-        done = list(pool.map(work, range(len(clusters))))
-    for det, kp, times in done:
+    # One cluster after another: the numba kernels inside each stage run on all cores.
+    for ci, idx in enumerate(clusters):
+        det, kp = _recognise(
+            ci,
+            obj_pts[idx],
+            obj_col[idx],
+            plane,
+            models,
+            stats,
+            cfg,
+            table_colors,
+            clock,
+            partial(idx),
+        )
         raw.append(replace(det, keypoints=kp))
         kps.append(kp)
-        for name, ms in times.items():
-            clock.timings[name] = clock.timings.get(name, 0.0) + ms
-    clock.t = time.perf_counter()
-    recognition_wall = sum(t for _, _, t_ in done for t in t_.values())
     clusters = list(clusters)
     raw, kps = _split_rejected(
-        raw, kps, clusters, obj_pts, obj_col, plane, models, stats, cfg, table_colors, clock
+        raw,
+        kps,
+        clusters,
+        obj_pts,
+        obj_col,
+        plane,
+        models,
+        stats,
+        cfg,
+        table_colors,
+        clock,
     )
     detections = _merge(raw, clusters, obj_pts, obj_col, plane, models, table_colors)
     if depth is not None and K is not None and any(d.label for d in detections):
-        near = near_depth(depth)  # a model the camera sees through is not there
-        detections = [_free_space(d, near, K, cfg) for d in detections]
+        # a model the camera sees through is not there
+        detections = [_free_space(d, depth, K, cfg) for d in detections]
+    detections = _one_per_place(detections, clusters, obj_pts, plane, cfg)
     clock.lap("verify")
 
     objects: list[SceneObject] = []
@@ -293,7 +270,6 @@ def _perceive(
     clock.lap("map")
     timings = dict(clock.timings)
     timings["total"] = (time.perf_counter() - start) * 1000.0  # wall clock
-    timings["recognition_cpu"] = recognition_wall
     return Perception(
         smap,
         timings,
@@ -405,11 +381,32 @@ def _split_rejected(
                         else:
                             found.append(d)
             pending = still
+        if found:  # what the objects found explain is theirs: the rest may be one more object
+            still = []
+            for group in pending:
+                taken = np.zeros(len(group), dtype=bool)
+                for d in found:
+                    taken |= _covers(d, pts[group], cfg)
+                rest = group[~taken]
+                for c in euclidean_clusters(pts[rest], cfg.cluster_tolerance, cfg.min_cluster):
+                    d = recognise(rest[c])
+                    if d.label is None:
+                        still.append(rest[c])
+                    else:
+                        found.append(d)
+            pending = still
         clock.lap("split")
         # All or nothing: touching objects are explained entirely by known models; a cluster
         # with a sizeable unexplained part is something unknown, and pieces of it that happen
-        # to fit a model are not objects.
-        if found and not any(len(g) >= cfg.min_cluster for g in pending):
+        # to fit a model are not objects. A part may belong to an object recognised in
+        # another cluster (a pear's bulb cut from its top): that object explains it.
+        known = [d for d in raw if d.label is not None] + found
+        unexplained = [
+            g
+            for g in pending
+            if len(g) >= cfg.min_cluster and not any(_explains_part(d, pts[g], cfg) for d in known)
+        ]
+        if found and not unexplained:
             out += found
             out_kps += [d.keypoints for d in found]
         else:
@@ -437,7 +434,10 @@ def _recognise(
     cfg: PerceptionConfig,
     table_colors: ColorTable,
     clock: _Clock,
+    partial: bool = False,
 ) -> tuple[Detection, Points]:
+    """Recognise one cluster (``partial``: part of it may be hidden, so a measured size below a
+    model's band does not rule the model out; among the candidates it still counts)."""
     color = cluster_color(col, table_colors)
     median = median_color(col)
     box, sph = _extents(pts[:: max(1, len(pts) // 3000)], plane)
@@ -454,7 +454,7 @@ def _recognise(
         ext = sph if (m.shape == "sphere" and sph is not None) else box
         de, cname = color_match(m, median, color, median_lab)
         size = ext.size * m.size_scale
-        if plausible(m, de, size, cfg.verify):
+        if plausible(m, de, size, cfg.verify, partial):
             ranked.append((set_distance(scene_stats, stats[mi]), mi, ext, de, cname))  # eq. 6
     ranked.sort(key=lambda r: r[0])
     clock.lap("match")
@@ -569,16 +569,65 @@ def _instance_size(h: Hypothesis, ext: Extent, cfg: PerceptionConfig) -> float:
 
 def _free_space(
     det: Detection,
-    near: npt.NDArray[np.float64],
+    depth: npt.NDArray[np.floating],
     K: npt.NDArray[np.float64],
     cfg: PerceptionConfig,
 ) -> Detection:
     if det.label is None or det.pose is None or det.model is None:
         return det
     posed = det.pose.apply(det.model.cloud * det.scale)
-    if free_space_violation(posed, near, K, cfg.free_space_margin) <= cfg.max_free_space:
+    if free_space_violation(posed, depth, K, cfg.free_space_margin) <= cfg.max_free_space:
         return det
     return replace(det, label=None)
+
+
+def _explains(d: Detection, points: Points, cfg: PerceptionConfig) -> tuple[float, float]:
+    """How well a detection's posed model explains ``points``: (fitness, -rmse)."""
+    assert d.model is not None and d.pose is not None
+    fit, rmse = residual(d.model.grid, points, d.pose, 2 * cfg.pose_threshold, d.scale)
+    return fit, -rmse
+
+
+def _covers(d: Detection, points: Points, cfg: PerceptionConfig) -> npt.NDArray[np.bool_]:
+    """Mask of the points a detection's posed model covers."""
+    assert d.model is not None and d.pose is not None
+    return covered(d.model.grid, points, d.pose, 2 * cfg.pose_threshold, d.scale)
+
+
+def _explains_part(d: Detection, points: Points, cfg: PerceptionConfig) -> bool:
+    """Whether a detection's posed model covers these points (they are part of it)."""
+    if d.model is None or d.pose is None:
+        return False
+    sub = points[:: max(1, len(points) // 200)]
+    return _explains(d, sub, cfg)[0] >= cfg.verify.min_fitness
+
+
+def _one_per_place(
+    detections: Sequence[Detection],
+    clusters: Sequence[Index],
+    pts: Points,
+    plane: Plane,
+    cfg: PerceptionConfig,
+) -> list[Detection]:
+    """Two accepted objects in one place (a pear's bulb taken for an apple below the pear):
+    the one whose posed model explains more of both clusters' points stays and takes the
+    other's clusters; the other is rejected."""
+    out = list(detections)
+    live = [k for k, d in enumerate(out) if d.label is not None and d.pose is not None]
+    pairs = same_place(
+        [out[k].center for k in live], [out[k].size for k in live], plane.normal, cfg.features.large
+    )
+    for a, b in pairs:
+        i, j = live[a], live[b]
+        if out[i].label is None or out[j].label is None:
+            continue  # already resolved against another
+        both = np.concatenate([clusters[c] for k in (i, j) for c in out[k].clusters])
+        sub = pts[both[:: max(1, len(both) // 400)]]
+        better = _explains(out[i], sub, cfg) >= _explains(out[j], sub, cfg)
+        keep, drop = (i, j) if better else (j, i)
+        out[keep] = replace(out[keep], clusters=out[keep].clusters + out[drop].clusters)
+        out[drop] = replace(out[drop], label=None)
+    return out
 
 
 def _calibrated(ext: Extent, m: ObjectModel) -> tuple[float, tuple[float, float, float]]:

@@ -8,11 +8,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
 from scipy.spatial import ConvexHull, QhullError
 
-from sortbot.perception.arrays import Mask, Points, as_points, positive
+from sortbot.perception.arrays import Index, Mask, Points, as_points, positive
 from sortbot.perception.errors import PerceptionError
 
 
@@ -32,13 +33,62 @@ def fit_plane_lsq(points: npt.ArrayLike) -> Plane:
     pts = as_points(points)
     if len(pts) < 3:
         raise PerceptionError(f"a plane needs at least 3 points, got {len(pts)}")
-    c = pts.mean(axis=0)
-    cov = np.cov(pts, rowvar=False)
+    return _plane_from_moments(pts.mean(axis=0), np.cov(pts, rowvar=False))
+
+
+def _plane_from_moments(mean: npt.NDArray[np.float64], cov: npt.NDArray[np.float64]) -> Plane:
     n = np.linalg.eigh(cov)[1][:, 0]
-    d = -float(n @ c)
+    d = -float(n @ mean)
     if d < 0:  # the origin (camera) must be on the positive side: n . 0 + d > 0
         n, d = -n, -d
     return Plane((float(n[0]), float(n[1]), float(n[2])), d)
+
+
+@numba.njit(cache=True, nogil=True)
+def _inlier_counts(
+    pts: Points, normals: Points, ds: npt.NDArray[np.float64], threshold: float
+) -> Index:
+    counts = np.zeros(normals.shape[0], dtype=np.int64)
+    for h in range(normals.shape[0]):
+        nx, ny, nz, d = normals[h, 0], normals[h, 1], normals[h, 2], ds[h]
+        c = 0
+        for p in range(pts.shape[0]):
+            if abs(pts[p, 0] * nx + pts[p, 1] * ny + pts[p, 2] * nz + d) < threshold:
+                c += 1
+        counts[h] = c
+    return counts
+
+
+@numba.njit(cache=True, nogil=True)
+def _inlier_moments(
+    pts: Points, normal: npt.NDArray[np.float64], d: float, threshold: float
+) -> tuple[int, npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Count, mean and covariance of the points within ``threshold`` of the plane."""
+    inl = np.empty(pts.shape[0], dtype=np.int64)
+    m = 0
+    mean = np.zeros(3)
+    for p in range(pts.shape[0]):
+        h = pts[p, 0] * normal[0] + pts[p, 1] * normal[1] + pts[p, 2] * normal[2] + d
+        if abs(h) < threshold:
+            inl[m] = p
+            m += 1
+            for a in range(3):
+                mean[a] += pts[p, a]
+    cov = np.zeros((3, 3))
+    if m < 3:
+        return m, mean, cov
+    mean /= m
+    for k in range(m):
+        p = inl[k]
+        cx, cy, cz = pts[p, 0] - mean[0], pts[p, 1] - mean[1], pts[p, 2] - mean[2]
+        cov[0, 0] += cx * cx
+        cov[0, 1] += cx * cy
+        cov[0, 2] += cx * cz
+        cov[1, 1] += cy * cy
+        cov[1, 2] += cy * cz
+        cov[2, 2] += cz * cz
+    cov[1, 0], cov[2, 0], cov[2, 1] = cov[0, 1], cov[0, 2], cov[1, 2]
+    return m, mean, cov / (m - 1)
 
 
 def ransac_plane(
@@ -75,15 +125,15 @@ def ransac_plane(
         normals, ds = normals[keep], ds[keep]
     if len(normals) == 0:
         raise PerceptionError("no plane hypothesis fits the constraints")
-    counts = (np.abs(sub @ normals.T + ds) < threshold).sum(axis=0)
+    counts = _inlier_counts(sub, np.ascontiguousarray(normals), np.ascontiguousarray(ds), threshold)
     best = int(np.argmax(counts))
     plane = Plane(tuple(float(v) for v in normals[best]), float(ds[best]))  # type: ignore[arg-type]
-    inliers = np.abs(plane.heights(pts)) < threshold
     for _ in range(2):  # least-squares refinement on the whole cloud's inliers
-        if inliers.sum() < 3:
+        m, mean, cov = _inlier_moments(pts, np.array(plane.normal), plane.d, threshold)
+        if m < 3:
             break
-        plane = fit_plane_lsq(pts[inliers])
-        inliers = np.abs(plane.heights(pts)) < threshold
+        plane = _plane_from_moments(mean, cov)
+    inliers: Mask = np.abs(plane.heights(pts)) < threshold
     return plane, inliers
 
 
@@ -123,6 +173,59 @@ def plane_basis(plane: Plane) -> Points:
     return np.stack([u, np.cross(n, u)])
 
 
+def table_hull(
+    plane: Plane, table_points: npt.ArrayLike, inliers: Mask | None = None
+) -> npt.NDArray[np.float64]:
+    """Convex hull of the table's points (``table_points[inliers]`` if given) on the plane, in
+    :func:`plane_basis` coordinates."""
+    table = as_points(table_points, "table_points")
+    idx = np.arange(len(table)) if inliers is None else np.flatnonzero(inliers)
+    if len(idx) > 5000:  # the hull needs only a sample of the table
+        idx = idx[np.linspace(0, len(idx) - 1, 5000).astype(np.int64)]
+    return hull_2d(table[idx] @ plane_basis(plane).T)
+
+
+@numba.njit(cache=True, nogil=True)
+def _over_hull(pts: Points, basis: Points, hull: npt.NDArray[np.float64]) -> Mask:
+    n = hull.shape[0]
+    ax, ay = hull[:, 0].copy(), hull[:, 1].copy()
+    ex, ey = np.empty(n), np.empty(n)
+    for k in range(n):
+        ex[k] = hull[(k + 1) % n, 0] - hull[k, 0]
+        ey[k] = hull[(k + 1) % n, 1] - hull[k, 1]
+    b00, b01, b02 = basis[0, 0], basis[0, 1], basis[0, 2]
+    b10, b11, b12 = basis[1, 0], basis[1, 1], basis[1, 2]
+    mask = np.zeros(pts.shape[0], dtype=np.bool_)
+    if n < 3:
+        return mask
+    for p in range(pts.shape[0]):
+        x, y, z = pts[p, 0], pts[p, 1], pts[p, 2]
+        px = x * b00 + y * b01 + z * b02
+        py = x * b10 + y * b11 + z * b12
+        inside = True
+        for k in range(n):  # left of (or on) every counter-clockwise edge, as inside_hull
+            if ex[k] * (py - ay[k]) - ey[k] * (px - ax[k]) < -1e-9:
+                inside = False
+                break
+        mask[p] = inside
+    return mask
+
+
+def over_hull(points: npt.ArrayLike, plane: Plane, hull: npt.ArrayLike) -> Mask:
+    """Mask of points whose foot on the plane is inside (or on) ``hull``, a counter-clockwise
+    polygon in :func:`plane_basis` coordinates (:func:`inside_hull` of the projections)."""
+    pts = as_points(points)
+    h = np.ascontiguousarray(hull, dtype=np.float64).reshape(-1, 2)
+    return _over_hull(pts, plane_basis(plane), h)
+
+
+def height_band(points: npt.ArrayLike, plane: Plane, min_height: float, max_height: float) -> Mask:
+    """Mask of points strictly between ``min_height`` and ``max_height`` above the plane."""
+    h = plane.heights(as_points(points))
+    mask: Mask = (h > min_height) & (h < max_height)
+    return mask
+
+
 def above_table(
     points: npt.ArrayLike,
     plane: Plane,
@@ -136,14 +239,7 @@ def above_table(
     the table, not the wall behind it or the floor beside it.
     """
     pts = as_points(points)
-    h = plane.heights(pts)
-    band = (h > min_height) & (h < max_height)
-    basis = plane_basis(plane)
-    table = as_points(table_points, "table_points")
-    if len(table) > 5000:  # the hull needs only a sample of the table
-        table = table[np.linspace(0, len(table) - 1, 5000).astype(np.int64)]
-    hull = hull_2d(table @ basis.T)
+    idx = np.flatnonzero(height_band(pts, plane, min_height, max_height))
     mask = np.zeros(len(pts), dtype=bool)
-    idx = np.flatnonzero(band)
-    mask[idx] = inside_hull(pts[idx] @ basis.T, hull)
+    mask[idx] = over_hull(pts[idx], plane, table_hull(plane, table_points))
     return mask

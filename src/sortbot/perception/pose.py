@@ -290,33 +290,35 @@ def icp(
     return pose, fitness, rmse
 
 
-def residual(
-    grid: Grid, scene_cloud: Points, pose: Pose, max_distance: float
-) -> tuple[float, float]:
-    """(fitness, rmse) of a posed model (its :func:`model_grid`) against scene points, without
-    refining the pose."""
+def covered(
+    grid: Grid, scene_cloud: Points, pose: Pose, max_distance: float, scale: float = 1.0
+) -> npt.NDArray[np.bool_]:
+    """Mask of the scene points within ``max_distance`` of a posed model (its
+    :func:`model_grid`, scaled by ``scale`` about its origin)."""
+    return _match(grid, scene_cloud, pose, max_distance, scale)[0] >= 0
+
+
+def _match(
+    grid: Grid, scene_cloud: Points, pose: Pose, max_distance: float, scale: float
+) -> tuple[Index, npt.NDArray[np.float64]]:
     s = as_points(scene_cloud, "scene cloud")
     n = len(s)
     j = np.empty(n, dtype=np.int64)
     d2 = np.empty(n)
     rot = np.asarray(pose.R, dtype=np.float64)
     t = np.asarray(pose.t, dtype=np.float64)
-    _nearest(
-        grid.points,
-        grid.origin,
-        grid.cell,
-        grid.dims,
-        grid.order,
-        grid.starts,
-        s,
-        rot,
-        t,
-        1.0,
-        float(max_distance),
-        j,
-        d2,
-    )
+    grid_args = (grid.points, grid.origin, grid.cell, grid.dims, grid.order, grid.starts)
+    _nearest(*grid_args, s, rot, t, float(scale), float(max_distance) / scale, j, d2)
+    return j, d2
+
+
+def residual(
+    grid: Grid, scene_cloud: Points, pose: Pose, max_distance: float, scale: float = 1.0
+) -> tuple[float, float]:
+    """(fitness, rmse) of a posed model (its :func:`model_grid`, scaled by ``scale`` about its
+    origin) against scene points, without refining the pose."""
+    j, d2 = _match(grid, scene_cloud, pose, max_distance, scale)
     ok = j >= 0
     if not ok.any():
-        return (float(ok.mean()) if n else 0.0), float("inf")
-    return float(ok.mean()), float(np.sqrt(d2[ok].mean()))
+        return 0.0, float("inf")
+    return float(ok.mean()), float(np.sqrt(d2[ok].mean())) * scale

@@ -17,7 +17,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_colors, as_points, positive
-from sortbot.perception.grid import build_grid, radius_neighbors
+from sortbot.perception.grid import CHUNKS, radius_neighbors, search_grid
 from sortbot.perception.lrf import Frames, shot_frames
 
 SHAPE_BINS = 10  # PCL's nr_shape_bins_: 11 slots per volume
@@ -147,7 +147,7 @@ def _vote(
 
 
 @numba.njit(cache=True, nogil=True)
-def _cshot(
+def _cshot_range(
     pts: Points,
     normals: Points,
     lab: npt.NDArray[np.float32],
@@ -160,13 +160,15 @@ def _cshot(
     kp_lab: npt.NDArray[np.float32],
     frames: Frames,
     radius: float,
-) -> npt.NDArray[np.float32]:
+    out: npt.NDArray[np.float32],
+    lo: int,
+    hi: int,
+) -> None:
     n = pts.shape[0]
-    out = np.full((kps.shape[0], DESCRIPTOR_LEN), np.nan, dtype=np.float32)
     idx = np.empty(n, dtype=np.int64)
     d2 = np.empty(n, dtype=np.float64)
     h = np.empty(DESCRIPTOR_LEN)
-    for k in range(kps.shape[0]):
+    for k in range(lo, hi):
         fr = frames[k]
         if not (np.isfinite(fr[0, 0]) and np.isfinite(fr[1, 0]) and np.isfinite(fr[2, 0])):
             continue
@@ -226,6 +228,45 @@ def _cshot(
             continue
         for j in range(DESCRIPTOR_LEN):
             out[k, j] = h[j] / norm
+
+
+@numba.njit(cache=True, nogil=True, parallel=True)
+def _cshot(
+    pts: Points,
+    normals: Points,
+    lab: npt.NDArray[np.float32],
+    origin: npt.NDArray[np.float64],
+    cell: float,
+    dims: Index,
+    order: Index,
+    starts: Index,
+    kps: Points,
+    kp_lab: npt.NDArray[np.float32],
+    frames: Frames,
+    radius: float,
+) -> npt.NDArray[np.float32]:
+    n = kps.shape[0]
+    out = np.full((n, DESCRIPTOR_LEN), np.nan, dtype=np.float32)
+    chunks = min(CHUNKS, max(n, 1))
+    for c in numba.prange(chunks):  # on all cores: each chunk writes its own keypoints
+        lo, hi = c * n // chunks, (c + 1) * n // chunks
+        _cshot_range(
+            pts,
+            normals,
+            lab,
+            origin,
+            cell,
+            dims,
+            order,
+            starts,
+            kps,
+            kp_lab,
+            frames,
+            radius,
+            out,
+            lo,
+            hi,
+        )
     return out
 
 
@@ -257,7 +298,7 @@ def cshot(
     if len(kp) == 0 or len(pts) == 0:
         return np.zeros((len(kp), DESCRIPTOR_LEN), np.float32), frames
     lab = rgb_to_lab(col)
-    g = build_grid(pts, radius)
+    g = search_grid(pts, radius)
     desc = _cshot(
         pts, nrm, lab, g.origin, g.cell, g.dims, g.order, g.starts, kps, lab[kp], frames, radius
     )

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
 from scipy.ndimage import minimum_filter
@@ -73,18 +74,21 @@ def color_match(
     return float(d[k]), model.colors[k]
 
 
-def size_outside(model: ObjectModel, size: float) -> float:
-    """How far (percent of the size) a measured size lies outside the model's size band."""
+def size_outside(model: ObjectModel, size: float, partial: bool = False) -> float:
+    """How far (percent of the size) a measured size lies outside the model's size band; of a
+    ``partial`` view (part of the object hidden) only a size above the band counts."""
     lo, hi = model.sizes
-    return 100.0 * max(0.0, lo - size, size - hi) / size
+    return 100.0 * max(0.0, 0.0 if partial else lo - size, size - hi) / size
 
 
-def plausible(model: ObjectModel, delta_e: float, size: float, params: VerifyParams) -> bool:
+def plausible(
+    model: ObjectModel, delta_e: float, size: float, params: VerifyParams, partial: bool = False
+) -> bool:
     """Colour and size consistency of a cluster with a model (before any pose work); ``size``
     is the cluster's measured size calibrated for this model."""
     if params.check_color and delta_e > params.max_color_de:
         return False
-    return size_outside(model, size) <= 100.0 * params.size_tolerance
+    return size_outside(model, size, partial) <= 100.0 * params.size_tolerance
 
 
 def score(h: Hypothesis, delta_e: float, size: float, height: float, params: VerifyParams) -> float:
@@ -130,18 +134,67 @@ def merge_groups(
     return list(groups.values())
 
 
+def same_place(
+    centres: Sequence[npt.ArrayLike],
+    sizes: Sequence[float],
+    normal: npt.ArrayLike,
+    large: float,
+) -> list[tuple[int, int]]:
+    """Pairs of detections that claim one place on the table: footprint centres (the centres
+    projected along the table ``normal``) closer than half the smaller size, neither of them a
+    container (``large`` and up: what lies in a basket shares its footprint). Nothing on a
+    table stands inside another object, so only one of each pair can be there. Nearest first.
+
+    >>> same_place([(0, 0, 0), (0.01, 0, 0.02), (0.2, 0, 0)], [0.1, 0.07, 0.07], (0, 0, 1), 0.22)
+    [(0, 1)]
+    """
+    n = np.asarray(normal, dtype=np.float64)
+    n = n / np.linalg.norm(n)
+    c = np.array([np.asarray(x, dtype=np.float64) for x in centres]).reshape(-1, 3)
+    flat = c - np.outer(c @ n, n)
+    pairs = []
+    for i in range(len(c)):
+        for j in range(i + 1, len(c)):
+            if max(sizes[i], sizes[j]) >= large:
+                continue
+            d = float(np.linalg.norm(flat[i] - flat[j]))
+            if d < 0.5 * min(sizes[i], sizes[j]):
+                pairs.append((d, i, j))
+    return [(i, j) for _, i, j in sorted(pairs)]
+
+
+@numba.njit(cache=True, nogil=True)
+def _near(
+    depth: npt.NDArray[np.float64], v: npt.NDArray[np.int64], u: npt.NDArray[np.int64], half: int
+) -> npt.NDArray[np.float64]:
+    """The nearest valid depth within a (2 half + 1)^2 window around each pixel (v, u); NaN
+    where none is valid."""
+    h, w = depth.shape
+    out = np.full(len(v), np.nan)
+    for k in range(len(v)):
+        best = np.inf
+        for i in range(max(v[k] - half, 0), min(v[k] + half, h - 1) + 1):
+            for j in range(max(u[k] - half, 0), min(u[k] + half, w - 1) + 1):
+                d = depth[i, j]
+                if d > 0 and d < best:  # NaN compares false: invalid pixels drop out
+                    best = d
+        if best < np.inf:
+            out[k] = best
+    return out
+
+
 def free_space_violation(
     points_camera: npt.ArrayLike,
-    near: npt.NDArray[np.float64],
+    depth: npt.NDArray[np.floating],
     K: npt.NDArray[np.float64],
     margin: float = 0.01,
     min_in_view: float = 0.9,
+    window: int = 5,
 ) -> float:
     """Fraction of a posed model's visible points the camera saw through (free-space
-    violation): the model's front-most point at each pixel, where even the nearest observed
-    depth around it (``near``: :func:`near_depth` of the depth image) is more than ``margin``
-    beyond it. A model stuck onto part of
-    something else sticks out where the camera sees the table or the floor behind. A model
+    violation): the model's front-most point at each pixel, where even the nearest valid
+    depth in a ``window`` around it is more than ``margin`` beyond it. A model stuck onto part
+    of something else sticks out where the camera sees the table or the floor behind. A model
     less than ``min_in_view`` inside the image counts as violating entirely."""
     p = np.asarray(points_camera, dtype=np.float64)
     p = p[p[:, 2] > 1e-3]
@@ -149,7 +202,7 @@ def free_space_violation(
         return 0.0
     u = np.round(K[0, 0] * p[:, 0] / p[:, 2] + K[0, 2]).astype(np.int64)
     v = np.round(K[1, 1] * p[:, 1] / p[:, 2] + K[1, 2]).astype(np.int64)
-    h, w = near.shape
+    h, w = depth.shape
     inside = (u >= 0) & (u < w) & (v >= 0) & (v < h)
     if inside.mean() < min_in_view:
         return 1.0  # mostly out of the picture: nothing to verify it by
@@ -159,19 +212,48 @@ def free_space_violation(
     first = np.ones(len(order), dtype=bool)
     first[1:] = pix[order][1:] != pix[order][:-1]
     front = order[first]
-    seen = near[v[front], u[front]]
+    seen = _near(np.asarray(depth, dtype=np.float64), v[front], u[front], window // 2)
     known = np.isfinite(seen)
     if not known.any():
         return 0.0
     return float((seen[known] > z[front][known] + margin).mean())
 
 
-def near_depth(depth: npt.NDArray[np.floating], window: int = 5) -> npt.NDArray[np.float64]:
-    """The nearest valid depth within a window around each pixel (NaN where none is valid)."""
-    d = np.where(np.isfinite(depth) & (depth > 0), depth, np.inf).astype(np.float64)
-    near: npt.NDArray[np.float64] = minimum_filter(d, size=window, mode="nearest")
-    near[~np.isfinite(near)] = np.nan
-    return near
+def occluded(
+    points_camera: npt.ArrayLike,
+    depth: npt.NDArray[np.floating],
+    K: npt.NDArray[np.float64],
+    margin: float = 0.02,
+    ring: int = 3,
+    min_share: float = 0.05,
+) -> bool:
+    """Whether part of a cluster may be hidden: in the image, at least ``min_share`` of the
+    pixels in a ``ring`` around it show something nearer the camera than the cluster there
+    (by ``margin``), or the cluster touches the image border. Its measured size is then only
+    a lower bound."""
+    p = np.asarray(points_camera, dtype=np.float64).reshape(-1, 3)
+    p = p[p[:, 2] > 0]
+    h, w = depth.shape
+    if len(p) == 0:
+        return False
+    u = np.rint(K[0, 0] * p[:, 0] / p[:, 2] + K[0, 2]).astype(np.int64)
+    v = np.rint(K[1, 1] * p[:, 1] / p[:, 2] + K[1, 2]).astype(np.int64)
+    u0, u1, v0, v1 = u.min() - ring, u.max() + ring, v.min() - ring, v.max() + ring
+    if u0 < 0 or v0 < 0 or u1 >= w or v1 >= h:
+        return True  # cut off by the image border
+    own = np.full((v1 - v0 + 1, u1 - u0 + 1), np.inf)
+    np.minimum.at(own, (v - v0, u - u0), p[:, 2])
+    # the cluster's nearest depth within the ring's reach of each pixel
+    local = minimum_filter(own, size=2 * ring + 1, mode="constant", cval=np.inf)
+    around = np.isfinite(local) & ~np.isfinite(own)
+    # the voxel grid thins the cluster: its own pixels have gaps, so a gap is not the ring
+    around &= ~(minimum_filter(own, size=3, mode="constant", cval=np.inf) < np.inf)
+    seen = np.asarray(depth[v0 : v1 + 1, u0 : u1 + 1], dtype=np.float64)
+    valid = around & np.isfinite(seen) & (seen > 0)
+    if not valid.any():
+        return False
+    nearer = seen[valid] < local[valid] - margin
+    return bool(nearer.mean() >= min_share)
 
 
 def intrinsics_from_cloud(xyz: npt.NDArray[np.floating]) -> npt.NDArray[np.float64] | None:
