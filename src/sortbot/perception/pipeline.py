@@ -211,6 +211,8 @@ def _perceive(
 
     # One cluster after another: the numba kernels inside each stage run on all cores.
     for ci, idx in enumerate(clusters):
+        part = partial(idx)
+        clock.lap("occlusion")
         det, kp = _recognise(
             ci,
             obj_pts[idx],
@@ -221,7 +223,7 @@ def _perceive(
             cfg,
             table_colors,
             clock,
-            partial(idx),
+            part,
         )
         raw.append(replace(det, keypoints=kp))
         kps.append(kp)
@@ -520,6 +522,7 @@ def _recognise(
         m,
         scale=h.scale,
     )
+    clock.lap("pose")  # the chosen one's descriptor pose
     return det, feats.points[feats.keypoints]
 
 
