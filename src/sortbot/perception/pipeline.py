@@ -60,15 +60,7 @@ from sortbot.sensor.pcd import PointCloud
 
 @dataclass(frozen=True)
 class PerceptionConfig:
-    z_range: tuple[float, float] = (0.3, 3.0)
-    plane_threshold: float = 0.012
-    min_table_points: int = 2000  # fewer inliers than this: there is no table
-    min_height: float = 0.008
-    max_height: float = 0.5
-    cluster_tolerance: float = 0.008
-    color_tolerance: float = 0.12  # 0 turns colour-conditional clustering off
-    min_cluster: int = 100
-    max_cluster: int = 200_000
+    front: FrontParams = field(default_factory=FrontParams)  # pass-through ... clusters
     features: FeatureParams = field(default_factory=FeatureParams)
     verify: VerifyParams = field(default_factory=VerifyParams)
     candidates: int = 3  # at most this many shortlisted models are posed per cluster
@@ -187,18 +179,7 @@ def _perceive(
     up = None
     if mount is not None:  # the robot's z in camera coordinates: the table is horizontal
         up = mount.robot_from_camera()[:3, :3].T @ np.array([0.0, 0.0, 1.0])
-    front = FrontParams(
-        cfg.z_range,
-        cfg.plane_threshold,
-        cfg.min_table_points,
-        cfg.min_height,
-        cfg.max_height,
-        cfg.features.resolution,
-        cfg.cluster_tolerance,
-        cfg.color_tolerance,
-        cfg.min_cluster,
-        cfg.max_cluster,
-    )
+    front = replace(cfg.front, leaf=cfg.features.resolution)  # clouds as described
     scene = table_scene(source, up, front, clock.lap)  # pass-through ... clusters
     plane, obj_pts, obj_col, clusters = scene.plane, scene.points, scene.colors, scene.clusters
 
@@ -324,7 +305,11 @@ def _split_rejected(
     def by_crease(idx: Index) -> list[Index]:
         normals = estimate_normals(pts[idx], cfg.features.normal_radius)
         parts = convex_segments(
-            pts[idx], normals, cfg.cluster_tolerance, cfg.concavity, cfg.min_cluster // 2
+            pts[idx],
+            normals,
+            cfg.front.cluster_tolerance,
+            cfg.concavity,
+            cfg.front.min_cluster // 2,
         )
         return [idx[p] for p in parts]
 
@@ -337,22 +322,26 @@ def _split_rejected(
             sel = idx[labels == side]
             parts += [
                 sel[c]
-                for c in euclidean_clusters(pts[sel], cfg.cluster_tolerance, cfg.min_cluster // 2)
+                for c in euclidean_clusters(
+                    pts[sel], cfg.front.cluster_tolerance, cfg.front.min_cluster // 2
+                )
             ]
         return parts
 
     def by_sphere(idx: Index) -> list[Index]:
-        parts = [idx[p] for p in sphere_segments(pts[idx], min_inliers=cfg.min_cluster // 2)]
+        parts = [idx[p] for p in sphere_segments(pts[idx], min_inliers=cfg.front.min_cluster // 2)]
         taken = np.concatenate(parts) if parts else np.zeros(0, np.int64)
         rest = np.setdiff1d(idx, taken)
         return parts + [
             rest[c]
-            for c in euclidean_clusters(pts[rest], cfg.cluster_tolerance, cfg.min_cluster // 2)
+            for c in euclidean_clusters(
+                pts[rest], cfg.front.cluster_tolerance, cfg.front.min_cluster // 2
+            )
         ]
 
     for det, kp in zip(raw, kps, strict=True):
         idx = clusters[det.clusters[0]]
-        if det.label is not None or len(idx) < 2 * cfg.min_cluster:
+        if det.label is not None or len(idx) < 2 * cfg.front.min_cluster:
             out.append(det)
             out_kps.append(kp)
             continue
@@ -376,7 +365,9 @@ def _split_rejected(
                         found.append(d)
                 if leftover:
                     rest = np.concatenate(leftover)
-                    for c in euclidean_clusters(pts[rest], cfg.cluster_tolerance, cfg.min_cluster):
+                    for c in euclidean_clusters(
+                        pts[rest], cfg.front.cluster_tolerance, cfg.front.min_cluster
+                    ):
                         d = recognise(rest[c])
                         if d.label is None:
                             still.append(rest[c])
@@ -390,7 +381,9 @@ def _split_rejected(
                 for d in found:
                     taken |= _covers(d, pts[group], cfg)
                 rest = group[~taken]
-                for c in euclidean_clusters(pts[rest], cfg.cluster_tolerance, cfg.min_cluster):
+                for c in euclidean_clusters(
+                    pts[rest], cfg.front.cluster_tolerance, cfg.front.min_cluster
+                ):
                     d = recognise(rest[c])
                     if d.label is None:
                         still.append(rest[c])
@@ -406,7 +399,8 @@ def _split_rejected(
         unexplained = [
             g
             for g in pending
-            if len(g) >= cfg.min_cluster and not any(_explains_part(d, pts[g], cfg) for d in known)
+            if len(g) >= cfg.front.min_cluster
+            and not any(_explains_part(d, pts[g], cfg) for d in known)
         ]
         if found and not unexplained:
             out += found
