@@ -11,7 +11,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_colors, as_points, positive
-from sortbot.perception.grid import build_grid, radius_neighbors
+from sortbot.perception.grid import Cells, build_grid, radius_neighbors
 from sortbot.perception.shot import rgb_to_lab
 
 
@@ -258,11 +258,7 @@ def _footprints(
 def _convex_components(
     pts: Points,
     nrm: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     tol: float,
     concavity: float,
 ) -> Index:
@@ -273,7 +269,7 @@ def _convex_components(
     for i in range(n):
         if not np.isfinite(nrm[i, 0]):
             continue
-        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, tol, idx, d2)
+        m = radius_neighbors(pts[i], pts, cells, tol, idx, d2)
         for k in range(m):
             j = idx[k]
             if j <= i or not np.isfinite(nrm[j, 0]) or d2[k] == 0.0:
@@ -312,9 +308,7 @@ def convex_segments(
     if len(pts) == 0:
         return []
     g = build_grid(pts, positive(tolerance, "tolerance"))
-    roots = _convex_components(
-        pts, nrm, g.origin, g.cell, g.dims, g.order, g.starts, tolerance, concavity
-    )
+    roots = _convex_components(pts, nrm, g.cells, tolerance, concavity)
     order = np.argsort(roots, kind="stable")
     bounds = np.flatnonzero(np.diff(roots[order])) + 1
     groups = [grp for grp in np.split(order, bounds) if len(grp) >= min_size]

@@ -24,6 +24,10 @@ CELLS_PER_RADIUS = 3
 CHUNKS = 16
 
 
+#: What a numba kernel needs of a grid besides its points: (origin, cell, dims, order, starts).
+Cells = tuple[npt.NDArray[np.float64], float, Index, Index, Index]
+
+
 @dataclass(frozen=True, eq=False)
 class Grid:
     points: Points
@@ -32,6 +36,10 @@ class Grid:
     dims: Index  # (3,) cells per axis
     order: Index  # point indices sorted by cell
     starts: Index  # (ncells + 1,) CSR offsets into ``order``
+
+    @property
+    def cells(self) -> Cells:
+        return (self.origin, self.cell, self.dims, self.order, self.starts)
 
 
 def search_grid(points: npt.ArrayLike, radius: float) -> Grid:
@@ -62,11 +70,7 @@ def build_grid(points: npt.ArrayLike, cell: float) -> Grid:
 def radius_neighbors(
     q: npt.NDArray[np.float64],
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     radius: float,
     out_idx: Index,
     out_d2: npt.NDArray[np.float64],
@@ -75,6 +79,7 @@ def radius_neighbors(
 
     Writes at most ``len(out_idx)`` of them (the rest are dropped) and returns the count.
     """
+    origin, cell, dims, order, starts = cells
     r2 = radius * radius
     reach = math.ceil(radius / cell)
     ci = math.floor((q[0] - origin[0]) / cell)
@@ -105,11 +110,7 @@ def radius_neighbors(
 @numba.njit(cache=True, nogil=True)
 def count_neighbors(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     queries: Points,
     radius: float,
 ) -> Index:
@@ -118,18 +119,14 @@ def count_neighbors(
     idx = np.empty(pts.shape[0], dtype=np.int64)
     d2 = np.empty(pts.shape[0], dtype=np.float64)
     for k in range(queries.shape[0]):
-        out[k] = radius_neighbors(
-            queries[k], pts, origin, cell, dims, order, starts, radius, idx, d2
-        )
+        out[k] = radius_neighbors(queries[k], pts, cells, radius, idx, d2)
     return out
 
 
 def neighbor_counts(grid: Grid, queries: npt.ArrayLike, radius: float) -> Index:
     """Points of ``grid`` within ``radius`` of each query (N, 3)."""
     q = as_points(queries, "queries")
-    return count_neighbors(
-        grid.points, grid.origin, grid.cell, grid.dims, grid.order, grid.starts, q, radius
-    )
+    return count_neighbors(grid.points, grid.cells, q, radius)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -157,11 +154,7 @@ def _scan(
 def nearest_within(
     q: npt.NDArray[np.float64],
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     radius: float,
 ) -> tuple[int, float]:
     """The point nearest ``q`` within ``radius`` and its squared distance; (-1, inf) if none.
@@ -169,6 +162,7 @@ def nearest_within(
     Cells are visited in rings of growing Chebyshev distance around q's cell; every point of
     ring r + 1 is at least r cells away, so the search stops once the best is nearer than that.
     """
+    origin, cell, dims, order, starts = cells
     best, best_d2 = -1, radius * radius
     reach = math.ceil(radius / cell)
     ci = math.floor((q[0] - origin[0]) / cell)

@@ -15,7 +15,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points, positive
-from sortbot.perception.grid import CHUNKS, radius_neighbors, search_grid
+from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
 from sortbot.perception.linalg import eigvals3, scaled_copy
 
 
@@ -36,11 +36,7 @@ class ISSParams:
 @numba.njit(cache=True, nogil=True)
 def _third_eigenvalues_range(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     radius: float,
     g21: float,
     g32: float,
@@ -55,7 +51,7 @@ def _third_eigenvalues_range(
     cov = np.empty((3, 3))
     sc = np.empty((3, 3))
     for i in range(lo, hi):
-        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
+        m = radius_neighbors(pts[i], pts, cells, radius, idx, d2)
         if m < min_n:
             continue
         cov[:] = 0.0
@@ -80,11 +76,7 @@ def _third_eigenvalues_range(
 @numba.njit(cache=True, nogil=True, parallel=True)
 def _third_eigenvalues(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     radius: float,
     g21: float,
     g32: float,
@@ -95,20 +87,14 @@ def _third_eigenvalues(
     chunks = min(CHUNKS, max(n, 1))
     for c in numba.prange(chunks):  # on all cores: each chunk writes its own points
         lo, hi = c * n // chunks, (c + 1) * n // chunks
-        _third_eigenvalues_range(
-            pts, origin, cell, dims, order, starts, radius, g21, g32, min_n, lam3, lo, hi
-        )
+        _third_eigenvalues_range(pts, cells, radius, g21, g32, min_n, lam3, lo, hi)
     return lam3
 
 
 @numba.njit(cache=True, nogil=True)
 def _non_max_range(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     radius: float,
     lam3: npt.NDArray[np.float64],
     min_n: int,
@@ -122,7 +108,7 @@ def _non_max_range(
     for i in range(lo, hi):
         if lam3[i] <= 0.0:
             continue
-        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
+        m = radius_neighbors(pts[i], pts, cells, radius, idx, d2)
         if m < min_n:
             continue
         is_max = True
@@ -136,11 +122,7 @@ def _non_max_range(
 @numba.njit(cache=True, nogil=True, parallel=True)
 def _non_max(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     radius: float,
     lam3: npt.NDArray[np.float64],
     min_n: int,
@@ -150,7 +132,7 @@ def _non_max(
     chunks = min(CHUNKS, max(n, 1))
     for c in numba.prange(chunks):  # on all cores: each chunk writes its own points
         lo, hi = c * n // chunks, (c + 1) * n // chunks
-        _non_max_range(pts, origin, cell, dims, order, starts, radius, lam3, min_n, keep, lo, hi)
+        _non_max_range(pts, cells, radius, lam3, min_n, keep, lo, hi)
     return keep
 
 
@@ -162,7 +144,7 @@ def iss_keypoints(points: npt.ArrayLike, params: ISSParams) -> Index:
     if len(pts) == 0:
         return np.zeros(0, dtype=np.int64)
     g = search_grid(pts, max(r_sal, r_nm))
-    args = (pts, g.origin, g.cell, g.dims, g.order, g.starts)
+    args = (pts, g.cells)
     lam3 = _third_eigenvalues(*args, r_sal, params.gamma_21, params.gamma_32, params.min_neighbors)
     keep = _non_max(*args, r_nm, lam3, params.min_neighbors)
     return np.flatnonzero(keep).astype(np.int64)

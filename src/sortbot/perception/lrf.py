@@ -15,8 +15,8 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.perception.arrays import Index, Points, as_points, positive
-from sortbot.perception.grid import CHUNKS, radius_neighbors, search_grid
+from sortbot.perception.arrays import Points, as_points, positive
+from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
 from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy
 
 Frames = npt.NDArray[np.float64]  # (K, 3, 3): rows x, y, z axes
@@ -48,11 +48,7 @@ def _disambiguate(
 @numba.njit(cache=True, nogil=True)
 def _frames_range(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     kps: Points,
     radius: float,
     out: Frames,
@@ -70,7 +66,7 @@ def _frames_range(
     z = np.empty(3)
     for k in range(lo, hi):
         c = kps[k]
-        m = radius_neighbors(c, pts, origin, cell, dims, order, starts, radius, idx, d2)
+        m = radius_neighbors(c, pts, cells, radius, idx, d2)
         cov[:] = 0.0
         wsum = 0.0
         valid = 0
@@ -112,11 +108,7 @@ def _frames_range(
 @numba.njit(cache=True, nogil=True, parallel=True)
 def _frames(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     kps: Points,
     radius: float,
 ) -> Frames:
@@ -125,7 +117,7 @@ def _frames(
     chunks = min(CHUNKS, max(n, 1))
     for c in numba.prange(chunks):  # on all cores: each chunk writes its own keypoints
         lo, hi = c * n // chunks, (c + 1) * n // chunks
-        _frames_range(pts, origin, cell, dims, order, starts, kps, radius, out, lo, hi)
+        _frames_range(pts, cells, kps, radius, out, lo, hi)
     return out
 
 
@@ -137,4 +129,4 @@ def shot_frames(points: npt.ArrayLike, keypoints: npt.ArrayLike, radius: float) 
     if len(pts) == 0:
         return np.full((len(kps), 3, 3), np.nan)
     g = search_grid(pts, radius)
-    return _frames(pts, g.origin, g.cell, g.dims, g.order, g.starts, kps, radius)
+    return _frames(pts, g.cells, kps, radius)

@@ -7,19 +7,15 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.perception.arrays import Index, Points, as_points, positive
-from sortbot.perception.grid import CHUNKS, radius_neighbors, search_grid
+from sortbot.perception.arrays import Points, as_points, positive
+from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
 from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy
 
 
 @numba.njit(cache=True, nogil=True)
 def _normals_range(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     radius: float,
     vp: npt.NDArray[np.float64],
     out: Points,
@@ -33,7 +29,7 @@ def _normals_range(
     sc = np.empty((3, 3))
     v = np.empty(3)
     for i in range(lo, hi):
-        m = radius_neighbors(pts[i], pts, origin, cell, dims, order, starts, radius, idx, d2)
+        m = radius_neighbors(pts[i], pts, cells, radius, idx, d2)
         if m < 3:
             continue
         cx = cy = cz = 0.0
@@ -69,11 +65,7 @@ def _normals_range(
 @numba.njit(cache=True, nogil=True, parallel=True)
 def _normals(
     pts: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     radius: float,
     vp: npt.NDArray[np.float64],
 ) -> Points:
@@ -82,7 +74,7 @@ def _normals(
     chunks = min(CHUNKS, max(n, 1))
     for c in numba.prange(chunks):  # on all cores: each chunk writes its own rows
         lo, hi = c * n // chunks, (c + 1) * n // chunks
-        _normals_range(pts, origin, cell, dims, order, starts, radius, vp, out, lo, hi)
+        _normals_range(pts, cells, radius, vp, out, lo, hi)
     return out
 
 
@@ -94,4 +86,4 @@ def estimate_normals(
     radius = positive(radius, "radius")
     g = search_grid(pts, radius)
     vp = np.asarray(viewpoint, dtype=np.float64).reshape(3)
-    return _normals(pts, g.origin, g.cell, g.dims, g.order, g.starts, radius, vp)
+    return _normals(pts, g.cells, radius, vp)

@@ -302,6 +302,18 @@ def _split_rejected(
             clusters.pop()
         return replace(d, keypoints=k)
 
+    def regroup(rest: Index, found: list[Detection]) -> list[Index]:
+        """Cluster ``rest`` again and recognise each part: those recognised go to ``found``,
+        the others are returned."""
+        left = []
+        for c in euclidean_clusters(pts[rest], cfg.front.cluster_tolerance, cfg.front.min_cluster):
+            d = recognise(rest[c])
+            if d.label is None:
+                left.append(rest[c])
+            else:
+                found.append(d)
+        return left
+
     def by_crease(idx: Index) -> list[Index]:
         normals = estimate_normals(pts[idx], cfg.features.normal_radius)
         parts = convex_segments(
@@ -364,15 +376,7 @@ def _split_rejected(
                     else:
                         found.append(d)
                 if leftover:
-                    rest = np.concatenate(leftover)
-                    for c in euclidean_clusters(
-                        pts[rest], cfg.front.cluster_tolerance, cfg.front.min_cluster
-                    ):
-                        d = recognise(rest[c])
-                        if d.label is None:
-                            still.append(rest[c])
-                        else:
-                            found.append(d)
+                    still += regroup(np.concatenate(leftover), found)
             pending = still
         if found:  # what the objects found explain is theirs: the rest may be one more object
             still = []
@@ -380,15 +384,7 @@ def _split_rejected(
                 taken = np.zeros(len(group), dtype=bool)
                 for d in found:
                     taken |= _covers(d, pts[group], cfg)
-                rest = group[~taken]
-                for c in euclidean_clusters(
-                    pts[rest], cfg.front.cluster_tolerance, cfg.front.min_cluster
-                ):
-                    d = recognise(rest[c])
-                    if d.label is None:
-                        still.append(rest[c])
-                    else:
-                        found.append(d)
+                still += regroup(group[~taken], found)
             pending = still
         clock.lap("split")
         # All or nothing: touching objects are explained entirely by known models; a cluster

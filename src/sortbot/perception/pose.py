@@ -17,7 +17,7 @@ import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points
 from sortbot.perception.errors import PerceptionError
-from sortbot.perception.grid import Grid, build_grid, nearest_within
+from sortbot.perception.grid import Cells, Grid, build_grid, nearest_within
 
 
 @dataclass(frozen=True, eq=False)
@@ -130,11 +130,7 @@ def model_grid(cloud: npt.ArrayLike) -> Grid:
 @numba.njit(cache=True, nogil=True)
 def _nearest(
     m: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     scene: Points,
     rot: npt.NDArray[np.float64],
     t: npt.NDArray[np.float64],
@@ -150,7 +146,7 @@ def _nearest(
         dx, dy, dz = scene[i, 0] - t[0], scene[i, 1] - t[1], scene[i, 2] - t[2]
         for a in range(3):
             q[a] = (rot[0, a] * dx + rot[1, a] * dy + rot[2, a] * dz) / scale
-        out_j[i], out_d2[i] = nearest_within(q, m, origin, cell, dims, order, starts, radius)
+        out_j[i], out_d2[i] = nearest_within(q, m, cells, radius)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -201,11 +197,7 @@ def _umeyama(
 @numba.njit(cache=True, nogil=True)
 def _icp(
     m: Points,
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     scene: Points,
     rot: npt.NDArray[np.float64],
     t: npt.NDArray[np.float64],
@@ -219,9 +211,8 @@ def _icp(
     j = np.empty(n, dtype=np.int64)
     d2 = np.empty(n)
     s = 1.0
-    grid = (m, origin, cell, dims, order, starts)
     for _ in range(iterations):
-        _nearest(*grid, scene, rot, t, s, max_distance / s, j, d2)
+        _nearest(m, cells, scene, rot, t, s, max_distance / s, j, d2)
         if (j >= 0).sum() < 4:
             break
         prev_t, prev_s = t.copy(), s
@@ -229,7 +220,7 @@ def _icp(
         step = math.sqrt(((t - prev_t) ** 2).sum())
         if step < 1e-5 and abs(s - prev_s) < 1e-4:
             break  # converged
-    _nearest(*grid, scene, rot, t, s, max_distance / s, j, d2)
+    _nearest(m, cells, scene, rot, t, s, max_distance / s, j, d2)
     ok = j >= 0
     k = ok.sum()
     if k == 0:
@@ -260,11 +251,7 @@ def scaled_icp(
     t = np.array(init.t, dtype=np.float64, copy=True)
     scale, fitness, rmse = _icp(
         g.points,
-        g.origin,
-        g.cell,
-        g.dims,
-        g.order,
-        g.starts,
+        g.cells,
         s_pts,
         rot,
         t,
@@ -307,8 +294,7 @@ def _match(
     d2 = np.empty(n)
     rot = np.asarray(pose.R, dtype=np.float64)
     t = np.asarray(pose.t, dtype=np.float64)
-    grid_args = (grid.points, grid.origin, grid.cell, grid.dims, grid.order, grid.starts)
-    _nearest(*grid_args, s, rot, t, float(scale), float(max_distance) / scale, j, d2)
+    _nearest(grid.points, grid.cells, s, rot, t, float(scale), float(max_distance) / scale, j, d2)
     return j, d2
 
 

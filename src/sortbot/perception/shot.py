@@ -17,7 +17,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_colors, as_points, positive
-from sortbot.perception.grid import CHUNKS, radius_neighbors, search_grid
+from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
 from sortbot.perception.lrf import Frames, shot_frames
 
 SHAPE_BINS = 10  # PCL's nr_shape_bins_: 11 slots per volume
@@ -151,11 +151,7 @@ def _cshot_range(
     pts: Points,
     normals: Points,
     lab: npt.NDArray[np.float32],
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     kps: Points,
     kp_lab: npt.NDArray[np.float32],
     frames: Frames,
@@ -172,7 +168,7 @@ def _cshot_range(
         fr = frames[k]
         if not (np.isfinite(fr[0, 0]) and np.isfinite(fr[1, 0]) and np.isfinite(fr[2, 0])):
             continue
-        m = radius_neighbors(kps[k], pts, origin, cell, dims, order, starts, radius, idx, d2)
+        m = radius_neighbors(kps[k], pts, cells, radius, idx, d2)
         if m < 5:
             continue
         h[:] = 0.0
@@ -235,11 +231,7 @@ def _cshot(
     pts: Points,
     normals: Points,
     lab: npt.NDArray[np.float32],
-    origin: npt.NDArray[np.float64],
-    cell: float,
-    dims: Index,
-    order: Index,
-    starts: Index,
+    cells: Cells,
     kps: Points,
     kp_lab: npt.NDArray[np.float32],
     frames: Frames,
@@ -254,11 +246,7 @@ def _cshot(
             pts,
             normals,
             lab,
-            origin,
-            cell,
-            dims,
-            order,
-            starts,
+            cells,
             kps,
             kp_lab,
             frames,
@@ -299,7 +287,5 @@ def cshot(
         return np.zeros((len(kp), DESCRIPTOR_LEN), np.float32), frames
     lab = rgb_to_lab(col)
     g = search_grid(pts, radius)
-    desc = _cshot(
-        pts, nrm, lab, g.origin, g.cell, g.dims, g.order, g.starts, kps, lab[kp], frames, radius
-    )
+    desc = _cshot(pts, nrm, lab, g.cells, kps, lab[kp], frames, radius)
     return desc, frames
