@@ -8,7 +8,7 @@ colour and size from its points, CSHOT set -> eq. 6 ranking of the plausible mod
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -190,6 +190,13 @@ def _perceive(
     def partial(idx: Index) -> bool:  # part of it hidden: its measured size is a lower bound
         return depth is not None and K is not None and occluded(obj_pts[idx], depth, K)
 
+    sees_through = None
+    if depth is not None and K is not None:
+        seen, intrinsics = depth, K
+
+        def sees_through(posed: Points) -> float:
+            return free_space_violation(posed, seen, intrinsics, cfg.free_space_margin)
+
     # One cluster after another: the numba kernels inside each stage run on all cores.
     for ci, idx in enumerate(clusters):
         part = partial(idx)
@@ -205,6 +212,7 @@ def _perceive(
             table_colors,
             clock,
             part,
+            sees_through,
         )
         raw.append(replace(det, keypoints=kp))
         kps.append(kp)
@@ -427,9 +435,12 @@ def _recognise(
     table_colors: ColorTable,
     clock: _Clock,
     partial: bool = False,
+    sees_through: Callable[[Points], float] | None = None,
 ) -> tuple[Detection, Points]:
     """Recognise one cluster (``partial``: part of it may be hidden, so a measured size below a
-    model's band does not rule the model out; among the candidates it still counts)."""
+    model's band does not rule the model out, among the candidates it still counts, and an
+    elongated model is also posed with either end at the visible end; ``sees_through``: the
+    free-space violation of posed model points, to choose among those poses)."""
     color = cluster_color(col, table_colors)
     median = median_color(col)
     box, sph = _extents(pts[:: max(1, len(pts) // 3000)], plane)
@@ -469,7 +480,9 @@ def _recognise(
     kept: list[tuple[float, Hypothesis, Extent, str]] = []
     for dist, mi, ext, de, cname in shortlist[: cfg.candidates]:
         m = models[mi]
-        h = _hypothesis(ci, m, dist, ext, feats, sub, cfg)
+        h = _hypothesis(
+            ci, m, dist, ext, feats, sub, cfg, partial=partial, sees_through=sees_through
+        )
         if h is not None and accept(h, cfg.verify):
             size = _instance_size(h, ext, cfg)
             kept.append((score(h, de, size, box.height, cfg.verify), h, ext, cname))
@@ -525,12 +538,17 @@ def _hypothesis(
     sub: Points,
     cfg: PerceptionConfig,
     force_descriptors: bool = False,
+    partial: bool = False,
+    sees_through: Callable[[Points], float] | None = None,
 ) -> Hypothesis | None:
     """Pose the model on the cluster (footprint and descriptor hypotheses, ICP-refined)."""
     inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
     if m.shape == "sphere":
         inits = inits[:1]  # a round thing: its yaw does not change the fit
     tree = m.grid
+    hidden = m.size - ext.length  # how much of an elongated object the camera may not see
+    if partial and sees_through is not None and m.shape != "sphere" and hidden > cfg.pose_threshold:
+        return _hidden_end(ci, m, dist, ext, sub, cfg, inits, hidden, sees_through)
     trials = [(residual(tree, sub, p0, 2 * cfg.pose_threshold), p0) for p0 in inits]
     used = force_descriptors or max(t[0][0] for t in trials) < cfg.good_start
     if force_descriptors:
@@ -550,6 +568,36 @@ def _hypothesis(
     (_, start) = max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))
     pose, scale, fit, rmse = scaled_icp(m.cloud, sub, start, cfg.pose_threshold, 10, tree)
     return Hypothesis((ci,), m, pose, dist, fit, rmse, scale, used)
+
+
+def _hidden_end(
+    ci: int,
+    m: ObjectModel,
+    dist: float,
+    ext: Extent,
+    sub: Points,
+    cfg: PerceptionConfig,
+    inits: list[Pose],
+    hidden: float,
+    sees_through: Callable[[Points], float],
+) -> Hypothesis | None:
+    """A partly hidden elongated object: its visible part may be either end of it, so the model
+    is also posed shifted by the hidden length either way along the footprint; of the ICP-refined
+    poses the one the camera does not see through (free space), then the best fit, is kept."""
+    axis = np.array(ext.axis)
+    starts = []
+    for shift in (0.0, hidden / 2, -hidden / 2):
+        moved = [Pose(p.R, p.t + shift * axis) for p in inits]
+        trials = [(residual(m.grid, sub, p, 2 * cfg.pose_threshold), p) for p in moved]
+        starts.append(max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))[1])
+    best: tuple[tuple[bool, float, float], Hypothesis] | None = None
+    for start in starts:
+        pose, scale, fit, rmse = scaled_icp(m.cloud, sub, start, cfg.pose_threshold, 10, m.grid)
+        clear = sees_through(pose.apply(m.cloud * scale)) <= cfg.max_free_space
+        key = (clear, fit, -rmse)
+        if best is None or key > best[0]:
+            best = (key, Hypothesis((ci,), m, pose, dist, fit, rmse, scale, False))
+    return None if best is None else best[1]
 
 
 def _instance_size(h: Hypothesis, ext: Extent, cfg: PerceptionConfig) -> float:
