@@ -254,10 +254,10 @@ def test_one_object_per_place_on_the_table() -> None:
     up = (0.0, -0.5, -0.8)  # a tilted camera's table normal: heights do not separate them
     c = np.array([0.1, 0.2, 1.2])
     above = c + 0.03 * np.array(up) / np.linalg.norm(up)
-    assert same_place([c, above], [0.1, 0.07], up, 0.22) == [(0, 1)]
-    assert same_place([c, above], [0.3, 0.07], up, 0.22) == []  # fruit in a basket
-    beside = c + np.array([0.06, 0.0, 0.0])
-    assert same_place([c, beside], [0.1, 0.07], up, 0.22) == []  # side by side
+    assert same_place([c, above], [0.07, 0.06], up) == [(0, 1)]
+    beside = c + np.array([0.05, 0.0, 0.0])
+    assert same_place([c, beside], [0.07, 0.06], up) == []  # side by side, touching
+    assert same_place([c, beside], [0.12, 0.12], up) == [(0, 1)]  # wide ones overlap there
 
 
 def _random_scene_seen(seed: int) -> tuple[SemanticMap, SemanticMap]:

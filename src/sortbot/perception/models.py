@@ -90,6 +90,11 @@ class ObjectModel:
         return self._stats
 
     @functools.cached_property
+    def width(self) -> float:
+        """The footprint's narrower side (m): the model cloud's smaller extent across z (up)."""
+        return float(np.ptp(self.cloud[:, :2], axis=0).min()) if len(self.cloud) else self.size
+
+    @functools.cached_property
     def grid(self) -> Grid:
         """The neighbour-search grid of ``cloud`` (ICP and residuals), built once."""
         return model_grid(self.cloud)

@@ -643,6 +643,11 @@ def _explains_part(d: Detection, points: Points, cfg: PerceptionConfig) -> bool:
     return _explains(d, sub, cfg)[0] >= cfg.verify.min_fitness
 
 
+def _width(d: Detection) -> float:
+    """The narrower side of a detection's footprint: its posed model's, scaled."""
+    return d.size if d.model is None else d.model.width * d.scale
+
+
 def _one_per_place(
     detections: Sequence[Detection],
     clusters: Sequence[Index],
@@ -654,10 +659,16 @@ def _one_per_place(
     the one whose posed model explains more of both clusters' points stays and takes the
     other's clusters; the other is rejected."""
     out = list(detections)
-    live = [k for k, d in enumerate(out) if d.label is not None and d.pose is not None]
-    pairs = same_place(
-        [out[k].center for k in live], [out[k].size for k in live], plane.normal, cfg.features.large
-    )
+    live = [
+        k
+        for k, d in enumerate(out)
+        if d.label is not None
+        and d.pose is not None
+        and d.model is not None
+        and d.size < cfg.features.large  # what lies in a basket shares its footprint
+    ]
+    widths = [_width(out[k]) for k in live]
+    pairs = same_place([out[k].center for k in live], widths, plane.normal)
     for a, b in pairs:
         i, j = live[a], live[b]
         if out[i].label is None or out[j].label is None:

@@ -135,17 +135,15 @@ def merge_groups(
 
 
 def same_place(
-    centres: Sequence[npt.ArrayLike],
-    sizes: Sequence[float],
-    normal: npt.ArrayLike,
-    large: float,
+    centres: Sequence[npt.ArrayLike], widths: Sequence[float], normal: npt.ArrayLike
 ) -> list[tuple[int, int]]:
     """Pairs of detections that claim one place on the table: footprint centres (the centres
-    projected along the table ``normal``) closer than half the smaller size, neither of them a
-    container (``large`` and up: what lies in a basket shares its footprint). Nothing on a
-    table stands inside another object, so only one of each pair can be there. Nearest first.
+    projected along the table ``normal``) closer than half the narrower footprint's width.
+    Nothing on a table stands inside another object, so only one of each pair can be there
+    (the caller leaves out containers: what lies in a basket shares its footprint). Nearest
+    first.
 
-    >>> same_place([(0, 0, 0), (0.01, 0, 0.02), (0.2, 0, 0)], [0.1, 0.07, 0.07], (0, 0, 1), 0.22)
+    >>> same_place([(0, 0, 0), (0.01, 0, 0.02), (0.2, 0, 0)], [0.07, 0.06, 0.06], (0, 0, 1))
     [(0, 1)]
     """
     n = np.asarray(normal, dtype=np.float64)
@@ -155,10 +153,8 @@ def same_place(
     pairs = []
     for i in range(len(c)):
         for j in range(i + 1, len(c)):
-            if max(sizes[i], sizes[j]) >= large:
-                continue
             d = float(np.linalg.norm(flat[i] - flat[j]))
-            if d < 0.5 * min(sizes[i], sizes[j]):
+            if d < 0.5 * min(widths[i], widths[j]):
                 pairs.append((d, i, j))
     return [(i, j) for _, i, j in sorted(pairs)]
 
