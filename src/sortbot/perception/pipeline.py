@@ -230,7 +230,7 @@ def _perceive(
         table_colors,
         clock,
     )
-    detections = _merge(raw, clusters, obj_pts, obj_col, plane, models, table_colors)
+    detections = _merge(raw, clusters, obj_pts, obj_col, plane, models, table_colors, cfg)
     if depth is not None and K is not None and any(d.label for d in detections):
         # a model the camera sees through is not there
         detections = [_free_space(d, depth, K, cfg) for d in detections]
@@ -696,8 +696,10 @@ def _merge(
     plane: Plane,
     models: Sequence[ObjectModel],
     table_colors: ColorTable,
+    cfg: PerceptionConfig,
 ) -> list[Detection]:
-    """Clusters of one object (same label, overlapping) become one detection."""
+    """Clusters of one object (same label, overlapping, and one of their posed models explains
+    them all) become one detection."""
     accepted = [d for d in raw if d.label is not None]
     out = [d for d in raw if d.label is None]
     groups = merge_groups(
@@ -711,6 +713,10 @@ def _merge(
             continue
         members = [accepted[k] for k in g]
         idx = np.concatenate([clusters[c] for d in members for c in d.clusters])
+        union = pts[idx[:: max(1, len(idx) // 400)]]
+        if not any(_explains_part(d, union, cfg) for d in members):
+            out += members  # two of a kind side by side, not one object in pieces
+            continue
         best = min(members, key=lambda d: d.distance)
         box, sph = _extents(pts[idx], plane)
         ext = sph if (best.shape == "sphere" and sph is not None) else box
