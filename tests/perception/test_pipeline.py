@@ -279,6 +279,7 @@ def _random_scene_seen(seed: int) -> tuple[SemanticMap, SemanticMap]:
         1070,  # a pear's bulb, cut from its top, touches an apple of the same green
         1094,  # a red can touching a red cube: what the can explains leaves the cube
         1045,  # a banana half hidden behind a can: posed with its hidden end behind the can
+        1077,  # a green and a yellow banana side by side: two bananas, not one long one
     ],
 )
 def test_touching_and_partly_hidden_objects_are_all_found(seed: int) -> None:
