@@ -155,13 +155,18 @@ def standing_poses(ext: Extent) -> list[tuple[npt.NDArray[np.float64], npt.NDArr
     table normal, x along the footprint's long side, each of the four quarter turns."""
     n = np.array(ext.normal)
     a = np.array(ext.axis)
-    out = []
-    for k in range(4):
-        x = a if k % 2 == 0 else np.cross(n, a)
-        x = x if k < 2 else -x
-        r = np.stack([x, np.cross(n, x), n], axis=1)
-        out.append((r, np.array(ext.center)))
-    return out
+    b = _cross(n, a)
+    c = np.array(ext.center)
+    # x along a, n x a, -a, -(n x a); y = n x x (the next of them); z = n
+    sides = (a, b, -a, -b)
+    return [(np.stack([sides[k], sides[(k + 1) % 4], n], axis=1), c) for k in range(4)]
+
+
+def _cross(u: npt.NDArray[np.float64], v: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """u x v of two 3-vectors (np.cross costs ~20 us a call, more than the product)."""
+    return np.array(
+        [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+    )
 
 
 def sphere_segments(

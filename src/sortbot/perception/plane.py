@@ -6,6 +6,7 @@ so a point's signed distance is its height above the table.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numba
@@ -164,13 +165,17 @@ def inside_hull(xy: npt.ArrayLike, hull: npt.ArrayLike) -> Mask:
     return mask
 
 
+@functools.lru_cache(maxsize=16)
 def plane_basis(plane: Plane) -> Points:
-    """Two unit vectors spanning the plane (rows), for 2-D coordinates on the table."""
+    """Two unit vectors spanning the plane (rows), for 2-D coordinates on the table (computed
+    once per plane: read-only)."""
     n = np.array(plane.normal)
     a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
     u = np.cross(n, a)
     u /= np.linalg.norm(u)
-    return np.stack([u, np.cross(n, u)])
+    out = np.stack([u, np.cross(n, u)])
+    out.setflags(write=False)
+    return out
 
 
 def table_hull(
