@@ -151,3 +151,56 @@ def test_each_parts_travel_bounds_its_motion(planner: Planner) -> None:
         moved = np.linalg.norm(np.diff(np.asarray(points), axis=0), axis=2)  # (N - 1, L - 1)
         assert np.all(moved <= travel[1:, 1:-1] + 1e-9)
         assert travel[1:, 2:-1].sum() > 0.0
+
+
+def test_a_lift_that_would_rub_a_touching_neighbour_retreats_away_from_it(
+    planner: Planner,
+) -> None:
+    # A lying banana touching a big apple, whose equator is higher than the banana's middle:
+    # lifted straight up, the banana's side runs into the apple's bulge. The lift first moves
+    # up and away from the apple, then straight up.
+    import math
+
+    from sortbot.planning.kinematics import tcp_pose, top_down
+    from sortbot.planning.planner import RETREAT, _carried
+    from sortbot.planning.solution import parse_solution, pick_place
+    from sortbot.planning.trajectory import cartesian_line
+
+    scene = planner._scene
+    basket = SceneObject(9, "basket", "brown", "box", 0.42, 0.38, 0.675, 0.30)
+    banana = SceneObject(1, "banana", "yellow", "cylinder", 0.32, -0.15, 0.642, 0.198)
+
+    def world(dy: float) -> SemanticMap:
+        apple = SceneObject(2, "apple", "red", "sphere", 0.32, -0.15 - dy, 0.670, 0.09)
+        return SemanticMap((banana, apple, basket))
+
+    lo, hi = 0.0, 0.12  # the apple slid sideways until 0.5 mm from the banana
+    for _ in range(25):
+        mid = (lo + hi) / 2
+        scene.update(WorldState.from_map(world(mid), planner.home))
+        pts = scene._p.getClosestPoints(
+            scene._bodies[1][1], scene._bodies[2][1], 0.2, physicsClientId=scene._cid
+        )
+        lo, hi = (lo, mid) if min(pt[8] for pt in pts) > 0.0005 else (mid, hi)
+    touching = world(hi)
+    state = WorldState.from_map(touching, planner.home)
+    intention = sort_intention(touching, (1,), 9)
+
+    # Straight up would rub the apple.
+    scene.update(state)
+    pp = pick_place(planner.model, parse_solution(intention)[0], 9, state, scene)
+    grasp, up = top_down(*pp.grasp, pp.yaw), top_down(*pp.lift, pp.yaw)
+    q = planner.plan(intention, state).segments[1].goal  # where the descent ends
+    carried = _carried(planner.model, q, state.get(1).xyz, state.get(1).quat, 1)
+    straight = cartesian_line(planner.model, q, grasp, up, "straight")
+    with pytest.raises(PlanningError, match="carried object 1 would touch object 2"):
+        scene.check(straight, ignore=frozenset({1}), carried=carried, gripper_gap=pp.width)
+
+    plan = planner.plan(intention, state)
+    first, rise = (s for s in plan.segments if s.label.startswith("lift 1"))
+    move = tcp_pose(planner.model, first.goal)[:3, 3] - tcp_pose(planner.model, first.start)[:3, 3]
+    towards_apple = np.asarray(touching.by_id(2).xyz[:2]) - np.asarray(banana.xyz[:2])
+    assert move[2] == pytest.approx(RETREAT, abs=1e-3)
+    assert math.hypot(*move[:2]) == pytest.approx(RETREAT, abs=1e-3)
+    assert float(np.dot(move[:2], towards_apple)) < 0.0  # away from the apple
+    assert np.allclose(first.goal, rise.start)

@@ -116,14 +116,14 @@ def test_destination_must_be_a_container(planner: object, model: ArmModel) -> No
 def test_a_curved_banana_is_held_on_its_body(model: ArmModel) -> None:
     # The banana's bounding-box centre is off the fruit: the grasp closes on the part of its
     # body between the pads, centred on it and sized to it, not on the box.
-    from sortbot.planning.solution import _between_pads, _outline, choose_grasp
+    from sortbot.planning.grasp import between_pads, choose_grasp, outline
 
     banana = ObjectPose(1, "banana", 0.18, (0.4, 0.0, 0.64))
     grasp = choose_grasp(model, banana, (), banana.xyz)
-    outline = _outline(banana)
+    points = outline(banana)
     c, s = math.cos(grasp.yaw), math.sin(grasp.yaw)
     along = -grasp.offset[0] * s + grasp.offset[1] * c
-    part = _between_pads(outline, grasp.yaw, along, model.finger_width / 2)
+    part = between_pads(points, grasp.yaw, along, model.finger_width / 2)
     assert part is not None
     mid, width = part
     across = grasp.offset[0] * c + grasp.offset[1] * s
@@ -159,3 +159,80 @@ def test_a_probed_grasp_keeps_off_a_neighbour_the_discs_miss(planner: object) ->
         pp.grasp[:2], math.pi / 2, tip, 0.1, (pp.opening,), frozenset({1, 0})
     )
     assert blocked < 0.003
+
+
+def test_without_a_clear_grasp_the_clearest_probed_one_is_taken(model: ArmModel) -> None:
+    from sortbot.planning.grasp import choose_grasp
+
+    apple = ObjectPose(1, "apple", 0.08, (0.4, 0.0, 0.665))
+    probed: list[float] = []
+
+    def verify(grasp: object) -> float:  # nothing fits; the closer to yaw 0.5 the clearer
+        from sortbot.planning.grasp import Grasp
+
+        assert isinstance(grasp, Grasp)
+        probed.append(grasp.yaw)
+        return -0.01 - abs(grasp.yaw - 0.5)
+
+    grasp = choose_grasp(model, apple, (), apple.xyz, verify, margin=0.004)
+    assert len(probed) > 12  # every candidate, then the raised ones
+    assert abs(grasp.yaw - 0.5) == pytest.approx(min(abs(y - 0.5) for y in probed))
+
+
+def test_a_grasp_among_lower_neighbours_holds_the_body_higher(planner: object) -> None:
+    # A big apple with small ones touching it all round: at the usual height the fingers
+    # would pass beside the small apples' widest parts; raised, they pass above them, and the
+    # pads still hold the big apple close to its widest part.
+    from sortbot.planning.grasp import MAX_CONTACT_ANGLE
+    from sortbot.planning.planner import Planner
+
+    assert isinstance(planner, Planner)
+    big = (1, "apple", 0.45, 0.0, 0.625 + 0.045, 0.09)
+    small = []
+    for k in range(5):
+        a = 0.3 + k * 2 * math.pi / 5
+        d = 0.045 + 0.031 + 0.001
+        small.append((k + 2, "apple", 0.45 + d * math.cos(a), d * math.sin(a), 0.656, 0.062))
+    scene = _scene(big, *small, BASKET)
+    state = WorldState.from_map(scene, planner.home)
+    planner._scene.update(state)
+    run = parse_solution(sort_intention(scene, (1,), 9))[0]
+    pp = pick_place(planner.model, run, 9, state, planner._scene)
+    tip = pp.grasp[2] - planner.model.tip_below_tcp
+    assert tip > 0.670  # above the big apple's equator (0.670) ...
+    assert math.asin((tip - 0.670) / 0.045) <= MAX_CONTACT_ANGLE + 0.01  # ... within the grip
+    assert pp.width < 0.09  # the chord the pads hold up there
+    plan = planner.plan(sort_intention(scene, (1,), 9), state)
+    assert plan.steps
+
+
+def test_the_approach_clears_a_container_wall_next_to_the_object(model: ArmModel) -> None:
+    # The box's centre is far, but its wall is 3 cm from the apple: the gripper comes down
+    # to the apple from above the rim, not beside it.
+    box = (9, "box", 0.42, 0.40, 0.685, 0.30)  # wall at y = 0.25, rim at ~0.745
+    scene = _scene((1, "apple", 0.40, 0.19, 0.659, 0.068), box)
+    state = WorldState.from_map(scene, (0.0,) * 6)
+    pp = pick_place(model, parse_solution(sort_intention(scene, (1,), 9))[0], 9, state)
+    rim = state.get(9).top
+    assert pp.pregrasp[2] - model.tip_below_tcp >= rim + CLEARANCE - 1e-9
+
+
+def test_fingertips_keep_off_the_table_under_a_tilted_object(model: ArmModel) -> None:
+    # Tilted, a banana's box reaches below the table while its body rests on it: the
+    # fingertips keep their height above the table, not above the box's corner.
+    from sortbot.planning.grasp import outline
+    from sortbot.planning.solution import TIP_ABOVE_SUPPORT
+    from sortbot.planning.world_state import TABLE_TOP
+
+    tilt = 0.2
+    quat = (math.sin(tilt / 2), 0.0, 0.0, math.cos(tilt / 2))
+    banana = ObjectPose(1, "banana", 0.199, (0.40, 0.05, 0.0), quat)
+    resting = ObjectPose(
+        1, "banana", 0.199, (0.40, 0.05, TABLE_TOP - outline(banana)[:, 2].min()), quat
+    )
+    assert resting.xyz[2] - resting.half_height < TABLE_TOP - 0.002  # the box is below the table
+    basket = ObjectPose(9, "basket", 0.30, (0.42, -0.38, 0.675))
+    state = WorldState((resting, basket), (0.0,) * 6)
+    scene = _scene((1, "banana", *resting.xyz, 0.199), BASKET)
+    pp = pick_place(model, parse_solution(sort_intention(scene, (1,), 9))[0], 9, state)
+    assert pp.grasp[2] - model.tip_below_tcp >= TABLE_TOP + TIP_ABOVE_SUPPORT - 1e-9

@@ -80,6 +80,7 @@ class SimRobot(Lifecycle):
         self._held_in_flange: FloatArray | None = None
         self._finger_target = self.model.finger_position(None)
         self._command: FloatArray = np.asarray(self.model.home, dtype=np.float64)
+        self._resting: set[int] = set()  # bodies touching the arm when the segment began
         self.sim_time = 0.0  # seconds of physics this robot has stepped
 
     # -- lifecycle -------------------------------------------------------------------------
@@ -197,6 +198,7 @@ class SimRobot(Lifecycle):
         last = len(positions) - 1
         elapsed = 0.0
         names = self.world.object_of_body()
+        self.start_segment()
         for k in range(1, steps + 1):
             u = min(k * dt, segment.duration) / segment.period
             i = min(int(u), last - 1)
@@ -247,6 +249,44 @@ class SimRobot(Lifecycle):
     def gripper(self, command: GripperCommand, object_id: int | None = None) -> ExecutionResult:
         """Open fully, or close on ``object_id`` (or on whatever is between the fingers)."""
         return self.operate_gripper(command, object_id, None, f"gripper {command}")
+
+    # -- following another arm (a twin, see control.twin) -------------------------------------
+    def place(self, q: FloatArray) -> None:
+        """Put the arm at ``q`` at once (no physics), holding there: where a twin starts."""
+        self._require()
+        p, cid = self._p, self.world.client
+        for index, value in zip(self._joints, q, strict=True):
+            p.resetJointState(self.body, index, float(value), physicsClientId=cid)
+        self._command = np.asarray(q, dtype=np.float64)
+        self._send(self._command, np.zeros(self.model.dof))
+
+    def start_segment(self) -> None:
+        """A segment begins: what the arm rests against now (what stopped the last one) is no
+        collision while the arm moves away from it, only once they have come apart."""
+        self._require()
+        contacts = self._p.getContactPoints(bodyA=self.body, physicsClientId=self.world.client)
+        self._resting = {point[2] for point in contacts}
+
+    def hold(self) -> None:
+        """Hold where the arm is now (its measured joints become the targets)."""
+        self._require()
+        self._send(np.asarray(self.read_joints().positions), np.zeros(self.model.dof))
+
+    def follow(
+        self,
+        q: FloatArray,
+        v: FloatArray,
+        segment: JointSegment,
+        names: dict[int, int],
+        *,
+        watch: bool,
+    ) -> tuple[ControlFailureKind, str] | None:
+        """One physics step with ``q``, ``v`` (another arm's measured joints) as the targets;
+        with ``watch``, the contacts, the grasp and the tracking checks of :meth:`execute`."""
+        self._require()
+        self._send(q, v)
+        self._step()
+        return self._watch(segment, q, names) if watch else None
 
     # -- the gripper -----------------------------------------------------------------------
     def operate_gripper(
@@ -337,8 +377,11 @@ class SimRobot(Lifecycle):
             self.body, self._flange, computeForwardKinematics=1, physicsClientId=cid
         )
         pos, quat = p.getBasePositionAndOrientation(body, physicsClientId=cid)
-        inv_pos, inv_quat = p.invertTransform(link[4], link[5])
-        rel_pos, rel_quat = p.multiplyTransforms(inv_pos, inv_quat, pos, quat)
+        # The constraint's parent frame is relative to the link's centre of mass (link[0:2]),
+        # not to its URDF frame (link[4:6]): with the URDF frame the object jumped by the
+        # link's inertial offset (~1.3 cm) when the lift began, knocking over its neighbours.
+        inv_pos, inv_quat = p.invertTransform(link[0], link[1])
+        com_pos, com_quat = p.multiplyTransforms(inv_pos, inv_quat, pos, quat)
         self._constraint = p.createConstraint(
             self.body,
             self._flange,
@@ -346,12 +389,14 @@ class SimRobot(Lifecycle):
             -1,
             p.JOINT_FIXED,
             (0.0, 0.0, 0.0),
-            rel_pos,
+            com_pos,
             (0.0, 0.0, 0.0),
-            rel_quat,
+            com_quat,
             (0.0, 0.0, 0.0, 1.0),
             physicsClientId=cid,
         )
+        inv_pos, inv_quat = p.invertTransform(link[4], link[5])
+        rel_pos, _ = p.multiplyTransforms(inv_pos, inv_quat, pos, quat)  # for the slip check
         p.changeConstraint(self._constraint, maxForce=300.0, physicsClientId=cid)
         for link_index in range(-1, p.getNumJoints(self.body, physicsClientId=cid)):
             p.setCollisionFilterPair(self.body, body, link_index, -1, 0, physicsClientId=cid)
@@ -404,9 +449,11 @@ class SimRobot(Lifecycle):
         if self._state == "estop":
             return ("estop", "emergency stop")
         p, cid = self._p, self.world.client
-        for point in p.getContactPoints(bodyA=self.body, physicsClientId=cid):
+        contacts = p.getContactPoints(bodyA=self.body, physicsClientId=cid)
+        self._resting &= {point[2] for point in contacts}  # once apart, a touch counts again
+        for point in contacts:
             other, force = point[2], point[9]
-            if force < self.config.contact_force:
+            if force < self.config.contact_force or other in self._resting:
                 continue
             obj = names.get(other)
             if obj is not None and obj == self._held:

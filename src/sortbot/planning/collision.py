@@ -202,8 +202,8 @@ class CollisionScene(Lifecycle):
     # -- queries ---------------------------------------------------------------------------
     def set_joints(self, q: FloatArray | tuple[float, ...]) -> None:
         p = self._require()
-        for index, value in zip(self._joint_index, q, strict=True):
-            p.resetJointState(self._arm, index, float(value), physicsClientId=self._cid)
+        values = [[float(v)] for v in q]
+        p.resetJointStatesMultiDof(self._arm, self._joint_index, values, physicsClientId=self._cid)
 
     def set_gripper(self, gap: float | None) -> None:
         """Fingers at the angle leaving ``gap`` m between the pads (None: fully open)."""
@@ -321,15 +321,55 @@ class CollisionScene(Lifecycle):
                 centre = (xy[0] + off * c, xy[1] + off * s, tip_z + f_len / 2)
                 placements.append((finger[len(placements) % 2], centre))
         out = QUERY_DISTANCE
-        obstacles = [(b, o) for b, o in self._obstacles if o not in ignore]
-        for body, centre in placements:
+        keep = np.array([o not in ignore for _, o in self._obstacles], dtype=bool)
+        lo, hi = self._aabb_lo[keep], self._aabb_hi[keep]
+        candidates = [b for (b, o), k in zip(self._obstacles, keep.tolist(), strict=True) if k]
+        # Each box's axis-aligned bounds (turned by ``turn`` about z): only obstacles whose
+        # bounds come within the query distance are queried exactly.
+        ac, as_ = abs(math.cos(turn)), abs(math.sin(turn))
+        finger_half = (gripper.FINGER[0] / 2, gripper.FINGER[1] / 2, f_len / 2)
+        palm_half = (gripper.PALM[0] / 2, gripper.PALM[1] / 2, p_len / 2)
+        for i, (body, centre) in enumerate(placements):
+            hx, hy, hz = palm_half if i == 0 else finger_half
+            half = np.array([ac * hx + as_ * hy, as_ * hx + ac * hy, hz])
+            mid = np.asarray(centre)
+            apart = _box_gaps((mid - half)[None], (mid + half)[None], lo, hi)[0]
+            near = np.flatnonzero(apart < QUERY_DISTANCE).tolist()
+            if not near:
+                continue
             p.resetBasePositionAndOrientation(body, centre, quat, physicsClientId=cid)
-            for other, _ in obstacles:
-                for point in p.getClosestPoints(body, other, QUERY_DISTANCE, physicsClientId=cid):
+            for b in near:
+                for point in p.getClosestPoints(
+                    body, candidates[b], QUERY_DISTANCE, physicsClientId=cid
+                ):
                     out = min(out, float(point[8]))
-        for body, _ in placements:  # out of the way of the arm's queries
             p.resetBasePositionAndOrientation(body, _PARKED, quat, physicsClientId=cid)
         return out
+
+    def away_from_neighbours(
+        self,
+        obj_id: int,
+        xyz: tuple[float, float, float],
+        quat: tuple[float, float, float, float],
+        within: float,
+    ) -> tuple[float, float] | None:
+        """The horizontal direction (unit x, y) leading object ``obj_id``, at ``xyz``,
+        ``quat``, away from the objects its body comes within ``within`` m of (their contact
+        normals, the nearer the more), or None when nothing is that near."""
+        p, cid = self._require(), self._cid
+        body = self._bodies[obj_id][1]
+        p.resetBasePositionAndOrientation(body, xyz, quat, physicsClientId=cid)
+        push = np.zeros(2)
+        for other, oid in self._obstacles:
+            if oid in (obj_id, TABLE_ID):
+                continue
+            for point in p.getClosestPoints(body, other, within, physicsClientId=cid):
+                normal = np.asarray(point[7][:2])  # on the other body, pointing at this one
+                push += normal * (within - float(point[8]))
+        norm = float(np.linalg.norm(push))
+        if norm < 1e-9:
+            return None
+        return float(push[0] / norm), float(push[1] / norm)
 
     def _probe_bodies(self, sweep: float) -> tuple[tuple[int, int], int]:
         key = round(sweep, 3)
@@ -400,16 +440,11 @@ class CollisionScene(Lifecycle):
         # Conservative advancement: a sample needs no check while every part has moved (summed
         # from sample to sample) less than its clearance at the last checked one.
         travel = self._travel(positions, carried)  # (N, parts): how far each part moved
-        budget = np.zeros(travel.shape[1])
-        moved = np.zeros(travel.shape[1])
+        reach = np.cumsum(travel, axis=0)  # (N, parts): how far each part has come, in all
         last = len(positions) - 1
-        for k in range(len(positions)):
-            moved += travel[k]
-            if 0 < k < last and bool(np.all(moved < budget)):
-                continue
+        k = 0
+        while True:
             hit, clearance = self.clearances(positions[k], ignore, carried)
-            budget = np.maximum(clearance, MIN_CHECK_STEP)
-            moved[:] = 0.0
             if hit is not None:
                 what, obj, dist = hit
                 target = "the table" if obj == TABLE_ID else f"object {obj} ({self._names[obj]})"
@@ -419,6 +454,17 @@ class CollisionScene(Lifecycle):
                     f"{k * segment.period:.2f} s ({dist * 1000:.0f} mm)",
                     segment.object_id,
                 )
+            if k == last:
+                return
+            # The next sample to check: the first where some part has moved its clearance.
+            budget = reach[k] + np.maximum(clearance, MIN_CHECK_STEP)
+            k = min(
+                last,
+                min(
+                    int(np.searchsorted(reach[:, j], budget[j], side="left"))
+                    for j in range(reach.shape[1])
+                ),
+            )
 
 
 def _box_gaps(a_lo: FloatArray, a_hi: FloatArray, b_lo: FloatArray, b_hi: FloatArray) -> FloatArray:

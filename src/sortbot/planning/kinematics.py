@@ -29,6 +29,19 @@ def _axis_rotation(axis: FloatArray, angle: float) -> FloatArray:
 
 def joint_frames(model: ArmModel, q: Sequence[float] | FloatArray) -> FloatArray:
     """World frames (n, 4, 4) of each joint's child link at joint positions ``q``."""
+    if all(model.z_axes):
+        # Each joint: its origin turned about z by q, then chained (one matmul per joint).
+        qa = np.asarray(q, dtype=np.float64)
+        cq, sq = np.cos(qa)[:, None], np.sin(qa)[:, None]
+        o = model.origins
+        local = o.copy()
+        local[:, :3, 0] = cq * o[:, :3, 0] + sq * o[:, :3, 1]
+        local[:, :3, 1] = cq * o[:, :3, 1] - sq * o[:, :3, 0]
+        chain = np.empty((model.dof, 4, 4))
+        chain[0] = local[0]
+        for i in range(1, model.dof):
+            np.matmul(chain[i - 1], local[i], out=chain[i])
+        return chain
     frames = np.empty((model.dof, 4, 4))
     current = np.eye(4)
     for i in range(model.dof):
@@ -57,10 +70,17 @@ def jacobian(model: ArmModel, q: Sequence[float] | FloatArray) -> tuple[FloatArr
     """The tool pose (4, 4) and the geometric Jacobian (6, n): rows vx vy vz wx wy wz."""
     frames = joint_frames(model, q)
     tool = frames[-1][:3, 3] + frames[-1][:3, 2] * model.tcp_offset
-    axes = np.einsum("nij,nj->ni", frames[:, :3, :3], model.axes)
+    if all(model.z_axes):  # each joint turns about its frame's z column
+        axes = frames[:, :3, 2].T  # (3, n)
+    else:
+        axes = np.einsum("nij,nj->ni", frames[:, :3, :3], model.axes).T
+    lever = tool[:, None] - frames[:, :3, 3].T  # (3, n)
     jac = np.empty((6, model.dof))
-    jac[:3] = np.cross(axes, tool - frames[:, :3, 3]).T
-    jac[3:] = axes.T
+    # The cross product axis x lever, written out (np.cross costs more than the rest here).
+    jac[0] = axes[1] * lever[2] - axes[2] * lever[1]
+    jac[1] = axes[2] * lever[0] - axes[0] * lever[2]
+    jac[2] = axes[0] * lever[1] - axes[1] * lever[0]
+    jac[3:] = axes
     pose = frames[-1].copy()
     pose[:3, 3] = tool
     return pose, jac

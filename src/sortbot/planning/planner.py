@@ -1,8 +1,9 @@
 """The planner: an intention and the world state → a checked, timed :class:`Plan`.
 
 Per object: a joint move above it, open, a straight descent, close, a straight lift to transit
-height, a joint move over the drop spot (a straight descent when the drop is lower), open, and
-a joint move home. Every segment is collision-checked on a kinematic copy before the plan is
+height (first a short retreat up and away from the neighbours when straight up would rub one
+it touches), a joint move over the drop spot (a straight descent when the drop is lower), open,
+and a joint move home. Every segment is collision-checked on a kinematic copy before the plan is
 returned; a failure raises :class:`PlanningError` with its kind.
 
     with Planner() as planner:
@@ -21,10 +22,12 @@ import numpy.typing as npt
 from sortbot.lifecycle import Lifecycle
 from sortbot.planning.arm import ArmModel, xarm6
 from sortbot.planning.collision import Carried, CollisionScene
+from sortbot.planning.errors import PlanningError
 from sortbot.planning.ik import solve
 from sortbot.planning.kinematics import tcp_pose, top_down
 from sortbot.planning.segment import GripperEvent, JointSegment, Plan, Step
 from sortbot.planning.solution import (
+    PickPlace,
     SolutionPoints,
     check_destination,
     parse_solution,
@@ -32,10 +35,14 @@ from sortbot.planning.solution import (
     placed,
 )
 from sortbot.planning.trajectory import cartesian_line, joint_move
-from sortbot.planning.world_state import WorldState
+from sortbot.planning.world_state import ObjectPose, WorldState
 from sortbot.reasoning.intention import Intention
 
 FloatArray = npt.NDArray[np.float64]
+
+RETREAT = 0.015  # m up and as far sideways: a lift's first move away from touching neighbours
+RETREAT_NEAR = 0.005  # m: neighbours this near the lifted object push it away
+RETREAT_TURNS = (0.0, math.pi / 4, -math.pi / 4, math.pi / 2, -math.pi / 2)  # off the push
 
 
 def _seeds(model: ArmModel, q: Sequence[float], x: float, y: float) -> list[FloatArray]:
@@ -122,11 +129,10 @@ class Planner(Lifecycle):
         opening = pp.opening
         scene.check(descend, ignore=frozenset({oid}), gripper_gap=opening)
         grasp_q = descend.goal
-        carried = _carried(model, grasp_q, state.get(oid).xyz, state.get(oid).quat, oid)
-        lift = cartesian_line(
-            model, grasp_q, poses["grasp"], poses["lift"], f"lift {oid}", object_id=oid
-        )
-        scene.check(lift, ignore=frozenset({oid}), carried=carried, gripper_gap=pp.width)
+        target = state.get(oid)
+        carried = _carried(model, grasp_q, target.xyz, target.quat, oid)
+        lifts = self._lift(grasp_q, poses["grasp"], poses["lift"], carried, pp, target)
+        lift = lifts[-1]
         over = solve(
             model,
             poses["above_release"],
@@ -158,12 +164,54 @@ class Planner(Lifecycle):
             GripperEvent("open", f"open above {oid}", oid, opening),
             descend,
             GripperEvent("close", f"grasp {oid}", oid, pp.width),
-            lift,
+            *lifts,
             *moves,
             GripperEvent("open", f"release {oid} into {destination}", oid, opening),
             home,
         ]
         return steps, placed(state, pp, home.goal)
+
+    def _lift(
+        self,
+        q: tuple[float, ...],
+        grasp: FloatArray,
+        lift: FloatArray,
+        carried: Carried,
+        pp: PickPlace,
+        target: ObjectPose,
+    ) -> list[JointSegment]:
+        """Straight up to transit height; when that rubs a touching neighbour, first a short
+        retreat up and away from the neighbours (their contact normals), then straight up."""
+        model, scene, oid = self.model, self._scene, target.id
+
+        def check(segment: JointSegment) -> JointSegment:
+            scene.check(segment, ignore=frozenset({oid}), carried=carried, gripper_gap=pp.width)
+            return segment
+
+        try:
+            return [check(cartesian_line(model, q, grasp, lift, f"lift {oid}", object_id=oid))]
+        except PlanningError as err:
+            if err.kind != "collision":
+                raise
+            refused = err
+        away = scene.away_from_neighbours(oid, target.xyz, target.quat, RETREAT_NEAR)
+        if away is None:
+            raise refused
+        for turn in RETREAT_TURNS:
+            c, s = math.cos(turn), math.sin(turn)
+            dx, dy = (c * away[0] - s * away[1]) * RETREAT, (s * away[0] + c * away[1]) * RETREAT
+            out, up = grasp.copy(), lift.copy()
+            out[:3, 3] += (dx, dy, RETREAT)
+            up[:3, 3] += (dx, dy, 0.0)
+            try:
+                label = f"lift {oid} away from its neighbours"
+                back = check(cartesian_line(model, q, grasp, out, label, object_id=oid))
+                rise = cartesian_line(model, back.goal, out, up, f"lift {oid}", object_id=oid)
+                return [back, check(rise)]
+            except PlanningError as err:
+                if err.kind not in ("collision", "no_ik"):
+                    raise
+        raise refused
 
 
 def _carried(

@@ -11,7 +11,6 @@ rims with the carried object hanging below the tool, and a free drop spot in the
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -21,21 +20,23 @@ import numpy.typing as npt
 from sortbot.planning.arm import ArmModel
 from sortbot.planning.collision import TABLE_ID
 from sortbot.planning.errors import PlanningError
-from sortbot.planning.world_state import ObjectPose, WorldState
+from sortbot.planning.grasp import (
+    Grasp,
+    GraspCheck,
+    choose_grasp,
+    clearance,
+    obstacles_near,
+    outline,
+)
+from sortbot.planning.world_state import TABLE_TOP, ObjectPose, WorldState
 from sortbot.reasoning.intention import Action, Intention
 
 Xyz = tuple[float, float, float]
 FloatArray = npt.NDArray[np.float64]
 
 CLEARANCE = 0.03  # m kept above everything the gripper or the carried object passes over
-FINGER_ROOM = 0.010  # m between each open finger and the object it closes on
-TIGHT_ROOM = 0.005  # m, the opening tried when the usual one touches a neighbour
-PAD_SHIFT = 0.008  # m the tool may sit off the object's centre along the pads
 GRIPPER_MARGIN = 0.004  # m a probed grasp keeps from the neighbours (the arm's 3 mm and 1 more)
-SLICE_EXTRA = 0.004  # m beyond the pads' edges whose surface points count as between the pads
 TIP_ABOVE_SUPPORT = 0.008  # m of fingertip above the support (more than ARM_MARGIN)
-CLEAR_ENOUGH = 0.03  # m of finger clearance beyond which directions are equally good
-_YAW_CANDIDATES = 12  # closing directions tried over half a turn
 
 
 @dataclass(frozen=True)
@@ -109,169 +110,12 @@ def _radius(obj: ObjectPose) -> float:
     return max(ex, ey) / 2.0
 
 
-@dataclass(frozen=True)
-class Grasp:
-    """A top-down grasp: the fingers' closing direction, the object's width across it, how far
-    the fingers open, and the tool's offset from the object's centre (across and along the
-    pads: on the body, not on the bounding box's centre, for a curved object)."""
-
-    yaw: float
-    width: float
-    opening: float
-    offset: tuple[float, float]
-
-
-#: A grasp checked against the world before it is taken: True when the gripper fits.
-GraspCheck = Callable[[Grasp], bool]
-
-
-def _outline(obj: ObjectPose) -> FloatArray:
-    """Points (k, 2) of the object's surface as it lies, projected on the table, relative to
-    its centre: the mesh's vertices, or a grid on each face of its boxes."""
-    geom = obj.geometry
-    if geom.mesh is not None:
-        local = np.asarray(geom.mesh.vertices, dtype=np.float64)
-    else:
-        grid = np.linspace(-0.5, 0.5, 6)
-        cube = np.array([(a, b, c) for a in grid for b in grid for c in grid])
-        cube = cube[np.max(np.abs(cube), axis=1) > 0.499]  # the faces only
-        local = np.concatenate(
-            [np.asarray(b.centre) + cube * np.asarray(b.extents) for b in geom.boxes]
-        )
-    x, y, z, w = obj.quat
-    rot = np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        ]
-    )
-    out: FloatArray = local @ rot.T
-    return out
-
-
-def _between_pads(
-    outline: FloatArray, yaw: float, shift: float, half_pad: float
-) -> tuple[float, float] | None:
-    """Where the object's part between the pads (a strip ``shift`` along them) is centred across
-    them and how wide it is, or None when too little of the object lies in the strip."""
-    c, s = math.cos(yaw), math.sin(yaw)
-    across = outline @ np.array([c, s])
-    along = outline @ np.array([-s, c])
-    inside = np.abs(along - shift) <= half_pad + SLICE_EXTRA
-    if np.count_nonzero(inside) < 3:
-        return None
-    lo, hi = float(across[inside].min()), float(across[inside].max())
-    return (lo + hi) / 2.0, hi - lo
-
-
-def choose_grasp(
-    model: ArmModel,
-    target: ObjectPose,
-    others: tuple[ObjectPose, ...],
-    at: Xyz,
-    verify: GraspCheck | None = None,
-) -> Grasp:
-    """The grasp whose fingers stay farthest from the neighbours (discs of their largest
-    extent) and containers; among those clear enough, the one across the narrowest side.
-
-    Candidates close in 12 directions over half a turn, with the usual finger room or a tight
-    one, centred or moved along the pads (a little, or along an elongated object's length).
-    Each closes on the object's part between the pads (its surface points in the strip the
-    pads cover), so a curved object is held where its body is. Candidates are ranked by the
-    rule above and ``verify`` (the exact gripper against the world) takes the first that fits;
-    when none does, the best ranked is returned and the planner's own check tells why.
-    """
-    near = _obstacles_near(others, at, 0.3)
-    outline = _outline(target)
-    pad = model.finger_width / 2.0
-    thick = model.finger_thickness
-    shifts = [0.0, PAD_SHIFT, -PAD_SHIFT]
-    if target.cls.elongated:
-        length = max(target.geometry.extents[:2])
-        shifts += [f * length for f in (0.15, -0.15, 0.3, -0.3)]
-    ranked: list[tuple[tuple[float, ...], Grasp]] = []
-    for r_rank, room in enumerate((FINGER_ROOM, TIGHT_ROOM)):
-        for k in range(_YAW_CANDIDATES):
-            yaw = target.yaw + k * math.pi / _YAW_CANDIDATES
-            c, s = math.cos(yaw), math.sin(yaw)
-            for shift in shifts:
-                part = _between_pads(outline, yaw, shift, pad)
-                if part is None:
-                    continue
-                mid, width = part
-                if width + 2 * room > model.gap_open + 1e-9:
-                    continue
-                opening = width + 2 * room
-                ox, oy = mid * c - shift * s, mid * s + shift * c
-                clearance = math.inf
-                for side in (-1.0, 1.0):
-                    for depth in (0.0, thick):
-                        reach = side * (opening / 2 + depth)
-                        fx, fy = at[0] + ox + reach * c, at[1] + oy + reach * s
-                        for across in (-pad, 0.0, pad):
-                            point = (fx - across * s, fy + across * c)
-                            clearance = min(clearance, _clearance(point, near))
-                # Clear enough is as good as clearer; then the usual room, centred, narrowest.
-                score = min(clearance, CLEAR_ENOUGH)
-                key = (-math.floor(score / 0.002), float(r_rank), abs(shift), round(width, 3))
-                ranked.append((key, Grasp(math.remainder(yaw, math.pi), width, opening, (ox, oy))))
-    if not ranked:
-        ex, ey, _ = target.geometry.extents
-        raise PlanningError(
-            "invalid",
-            f"object {target.id} ({target.name}, {ex * 100:.0f} x {ey * 100:.0f} cm) does not fit "
-            f"between the open fingers ({model.gap_open * 100:.0f} cm) in any direction",
-            target.id,
-        )
-    ranked.sort(key=lambda kg: kg[0])
-    if verify is not None:
-        for _, grasp in ranked:
-            if verify(grasp):
-                return grasp
-    return ranked[0][1]
-
-
 def choose_grasp_yaw(
     model: ArmModel, target: ObjectPose, others: tuple[ObjectPose, ...], at: Xyz
 ) -> tuple[float, float]:
     """The fingers' closing direction (rad) and the object's width across it."""
     grasp = choose_grasp(model, target, others, at)
     return grasp.yaw, grasp.width
-
-
-@dataclass(frozen=True)
-class _Obstacle:
-    x: float
-    y: float
-    radius: float  # a disc; for a container, 0 and the box below
-    box: tuple[float, float, float, float] | None = None  # half x, half y, cos, sin of its yaw
-
-
-def _obstacles_near(others: tuple[ObjectPose, ...], at: Xyz, within: float) -> list[_Obstacle]:
-    out = []
-    for o in others:
-        if math.hypot(o.xyz[0] - at[0], o.xyz[1] - at[1]) > within + o.geometry.extents[0]:
-            continue
-        if o.is_container:
-            sx, sy, _ = o.geometry.extents
-            box = (sx / 2, sy / 2, math.cos(o.yaw), math.sin(o.yaw))
-            out.append(_Obstacle(o.xyz[0], o.xyz[1], 0.0, box))
-        else:
-            out.append(_Obstacle(o.xyz[0], o.xyz[1], _radius(o)))
-    return out
-
-
-def _clearance(point: tuple[float, float], near: list[_Obstacle]) -> float:
-    # Distance from a finger point to the nearest neighbour (a disc) or container (a box).
-    out = math.inf
-    for o in near:
-        dx, dy = point[0] - o.x, point[1] - o.y
-        if o.box is not None:
-            hx, hy, c, s = o.box
-            out = min(out, max(abs(c * dx + s * dy) - hx, abs(-s * dx + c * dy) - hy))
-        else:
-            out = min(out, math.hypot(dx, dy) - o.radius)
-    return out
 
 
 def _rim(obj: ObjectPose) -> float:
@@ -371,28 +215,32 @@ def pick_place(
             "invalid", f"object {target.id} is a {target.name}: containers are not picked up"
         )
     others = tuple(o for o in state.objects if o.id != target.id)
-    half_z = target.half_height
-    bottom, top = target.xyz[2] - half_z, target.xyz[2] + half_z
+    # Its lowest and highest surface points as it lies (a tilted box's corners reach lower).
+    heights = outline(target)[:, 2]
+    bottom, top = target.xyz[2] + float(heights.min()), target.xyz[2] + float(heights.max())
+    support = max(bottom, TABLE_TOP)  # what the fingertips come down towards
     # At the solution's point, but the fingertips off the support and the pads on the object.
-    grasp_z = max(min(run.at[2], top - 0.005), bottom + model.tip_below_tcp + TIP_ABOVE_SUPPORT)
-    hang = grasp_z - bottom
+    grasp_z = max(min(run.at[2], top - 0.005), support + model.tip_below_tcp + TIP_ABOVE_SUPPORT)
+    # Above whatever comes near the gripper (a container's wall too, not only its centre).
     reach = model.gap_open / 2 + model.finger_width + 0.05
-    local_tops = [
-        o.top for o in others if math.hypot(o.xyz[0] - run.at[0], o.xyz[1] - run.at[1]) < reach
-    ]
+    near = obstacles_near(others, run.at, reach)
+    xy = np.array([run.at[:2]])
+    local_tops = [o.top for o in near if float(clearance(xy, [o])[0]) < reach]
     pre_z = max(run.above[2], max(local_tops, default=0.0) + model.tip_below_tcp + CLEARANCE)
     verify: GraspCheck | None = None
     if probe is not None:
         # The table is kept off by the grasp height; the probe looks for the neighbours.
-        tip_z, ignore = grasp_z - model.tip_below_tcp, frozenset({target.id, TABLE_ID})
+        ignore = frozenset({target.id, TABLE_ID})
 
-        def verify(g: Grasp) -> bool:
+        def verify(g: Grasp) -> float:
             xy = (run.at[0] + g.offset[0], run.at[1] + g.offset[1])
             gaps = (g.opening, g.width)  # open on the way down, closed on the way up
-            clear = probe.gripper_clearance(xy, g.yaw, tip_z, pre_z - grasp_z, gaps, ignore)
-            return clear >= GRIPPER_MARGIN
+            tip_z = g.z - model.tip_below_tcp
+            return probe.gripper_clearance(xy, g.yaw, tip_z, pre_z - g.z, gaps, ignore)
 
-    grasp = choose_grasp(model, target, others, run.at, verify)
+    grasp = choose_grasp(model, target, others, run.at, verify, z=grasp_z, margin=GRIPPER_MARGIN)
+    grasp_z = grasp.z
+    hang = grasp_z - bottom
     gx, gy = run.at[0] + grasp.offset[0], run.at[1] + grasp.offset[1]
     highest = max((o.top for o in others), default=0.0)
     transit = max(pre_z, run.destination[2], highest + hang + CLEARANCE, top + CLEARANCE)

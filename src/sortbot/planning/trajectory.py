@@ -123,10 +123,15 @@ def cartesian_line(
     knots = max(2, math.ceil(length / CARTESIAN_STEP) + 1)
     qs = np.empty((knots, model.dof))
     q = np.asarray(start_q, dtype=np.float64)
+    step = np.zeros(model.dof)
     target = goal.copy()
     for k, u in enumerate(np.linspace(0.0, 1.0, knots)):
         target[:3, 3] = p0 + u * (p1 - p0)
-        sol = refine(model, target, q, max_iterations=30)
+        # From the last knot's solution moved on by the last step: the knots are evenly
+        # spaced along a line, so this is usually within a single iteration of the solution.
+        sol = refine(model, target, q + step, max_iterations=30)
+        if sol is None and k > 0:
+            sol = refine(model, target, q, max_iterations=30)
         if sol is None:
             x, y, z = target[:3, 3]
             raise PlanningError(
@@ -135,6 +140,7 @@ def cartesian_line(
                 f"({x:.2f}, {y:.2f}, {z:.2f})",
                 object_id,
             )
+        step = np.asarray(sol.q) - q if k > 0 else step
         q = np.asarray(sol.q)
         qs[k] = q
     # Joint travel per unit of path: the "delta" a quintic in s has to cover per joint.
