@@ -132,6 +132,42 @@ def test_case_learning_is_atomic_and_used_next_turn(english: Language, tmp_path:
     assert any(c.learned for c in again.index.cases)
 
 
+def _lemon_scene() -> SemanticMap:
+    return SemanticMap(
+        (
+            SceneObject(1, "lemon", "yellow", "ellipsoid", 0.4, 0.1, 0.66, 0.07),
+            SceneObject(2, "lemon", "yellow", "ellipsoid", 0.45, -0.1, 0.66, 0.07),
+            SceneObject(3, "box", "brown", "box", 0.4, 0.4, 0.65, 0.3),
+            SceneObject(4, "box", "brown", "box", 0.4, -0.4, 0.65, 0.3),
+        )
+    )
+
+
+def test_learning_after_execution_waits_for_the_worlds_verdict(
+    english: Language, tmp_path: Path
+) -> None:
+    learned = tmp_path / "learned-en.json"
+    cases = CaseBase.load(english, learned_path=learned)
+    s = Session(_lemon_scene(), english, cases, retain_after_execution=True)
+    before = len(cases.index)
+    utterance = "chuck every lemon over into the box on the right side"
+    assert s.step(utterance).act == "confirm"
+    assert s.step("yes").act == "execute"
+    assert len(cases.index) == before and not learned.exists()  # not before the outcome
+    assert s.report_outcome(False) is None  # a failed execution stores nothing
+    assert len(cases.index) == before and not learned.exists()
+    assert s.report_outcome(True) is None  # nothing is waiting any more
+    # The same request again, and this time the world says it worked.
+    assert s.step(utterance).act == "confirm"
+    assert s.step("yes").act == "execute"
+    case = s.report_outcome(True)
+    assert case is not None and case.learned and case.problem == utterance
+    assert case.final_state == {"objects": [1, 2], "to": 4}
+    assert len(cases.index) == before + 1
+    again = CaseBase.load(english, learned_path=learned)  # the file is valid
+    assert [c.problem for c in again.index.cases if c.learned] == [utterance]
+
+
 def test_empty_and_hostile_lines(session_en: SessionFactory) -> None:
     s = session_en()
     for text in [

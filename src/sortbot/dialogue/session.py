@@ -14,7 +14,7 @@ from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.language.base import Language, Mention, Parse
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, build_belief, vocabulary
-from sortbot.reasoning.cases import PICK_AND_PLACE
+from sortbot.reasoning.cases import PICK_AND_PLACE, Case
 from sortbot.reasoning.desire import Change, Desire, ObjectSpec, keep_restated, replenish
 from sortbot.reasoning.intention import Intention, reuse_solution
 from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
@@ -34,8 +34,22 @@ class _Pending:
     retrieved: Retrieved | None
 
 
+@dataclass(frozen=True)
+class _Retention:
+    """A confirmed desire waiting for the world to say whether its execution succeeded."""
+
+    desire: Desire
+    retrieved: Retrieved | None
+    final: dict[str, object]
+
+
 class Session:
-    """One conversation about one scene."""
+    """One conversation about one scene.
+
+    With ``retain_after_execution``, a confirmed sorting desire is learned only once
+    :meth:`report_outcome` says the executed intention succeeded (the whole loop checks the
+    world first); otherwise it is learned when the user confirms.
+    """
 
     def __init__(
         self,
@@ -46,11 +60,14 @@ class Session:
         lexicon: Lexicon | None = None,
         phrasebook: Phrasebook | None = None,
         learn: bool = True,
+        retain_after_execution: bool = False,
     ) -> None:
         self.language = language
         self.lexicon = lexicon or Lexicon.load()
         self.cases = cases or CaseBase.load(language)
         self.learn = learn
+        self.retain_after_execution = retain_after_execution
+        self._awaiting: _Retention | None = None  # confirmed, not yet executed
         self.render = Renderer.load(language.code, self.lexicon, phrasebook)
         self.book = self.render.book
         self._pending: _Pending | None = None  # the sorting (or asking) desire being discussed
@@ -236,11 +253,11 @@ class Session:
             self._confirming = None
             pending = self._pending
             if pending is not None:
-                self._retain(
-                    pending.desire,
-                    pending.retrieved,
-                    {"objects": list(intention.objects), "to": intention.to},
-                )
+                final: dict[str, object] = {"objects": list(intention.objects), "to": intention.to}
+                if self.retain_after_execution:
+                    self._awaiting = _Retention(pending.desire, pending.retrieved, final)
+                else:
+                    self._retain(pending.desire, pending.retrieved, final)
             self._pending = None
             self._asked = ()
             return Reply(
@@ -314,17 +331,26 @@ class Session:
         )
 
     # -- case learning --------------------------------------------------------------------------
+    def report_outcome(self, succeeded: bool) -> Case | None:
+        """The world's verdict on the last confirmed intention (``retain_after_execution``):
+        its case is retained only when it succeeded; a failed or partly failed execution
+        stores nothing. Returns the new case, if one was learned."""
+        awaiting, self._awaiting = self._awaiting, None
+        if awaiting is None or not succeeded:
+            return None
+        return self._retain(awaiting.desire, awaiting.retrieved, awaiting.final)
+
     def _retain(
         self, desire: Desire, retrieved: Retrieved | None, final: dict[str, object]
-    ) -> None:
+    ) -> Case | None:
         if not self.learn or not desire.text:
-            return
+            return None
         if retrieved is not None and retrieved.similarity >= LEARN_THRESHOLD:
-            return
+            return None
         topic = desire.topic or "sort"
         template = self.cases.index.reuse(desire.slot_values(), topic)
         solution = template.solution if template is not None else PICK_AND_PLACE
-        self.cases.retain(topic, desire.text, desire.slot_values(), solution, final)
+        return self.cases.retain(topic, desire.text, desire.slot_values(), solution, final)
 
 
 _ALL_SORT_SLOTS = (
