@@ -20,9 +20,20 @@ def test_the_papers_task_end_to_end(tmp_path: Path) -> None:
         "what is in the right basket?\n",
         encoding="utf-8",
     )
-    out, rec = tmp_path / "run.json", tmp_path / "rec"
+    out, rec, learned = tmp_path / "run.json", tmp_path / "rec", tmp_path / "learned-en.json"
     r = sortbot(
-        "run", "--scene", SCENE, "--script", str(script), "--json", str(out), "--record", str(rec)
+        "run",
+        "--scene",
+        SCENE,
+        "--script",
+        str(script),
+        "--json",
+        str(out),
+        "--record",
+        str(rec),
+        "--learned",
+        str(learned),
+        "--explain",
     )
     assert r.returncode == 0, r.stderr
     assert "Robot: done: two small green apples are in the right basket" in r.stdout
@@ -34,6 +45,11 @@ def test_the_papers_task_end_to_end(tmp_path: Path) -> None:
     assert where == {1: None, 2: None, 3: None, 4: 7, 5: 7, 6: None, 7: None}
     assert sorted(p.name for p in rec.glob("map-*.xml")) == ["map-000.xml", "map-001.xml"]
     assert len(list(rec.glob("frame-*.png"))) == 2
+    # The request had no close case and the world confirmed it: it is learned, in a valid file.
+    assert "  note: learned as case learned-1" in r.stdout
+    cases = json.loads(learned.read_text(encoding="utf-8"))["cases"]
+    assert [c["problem"] for c in cases] == ["I want small green apples"]
+    assert len(cases[0]["final_state"]["objects"]) == 2  # perception's ids for the two apples
 
 
 def test_run_bad_input(tmp_path: Path) -> None:
@@ -44,3 +60,144 @@ def test_run_bad_input(tmp_path: Path) -> None:
     r = sortbot("run", "--scene", str(bad), "--script", str(bad))
     assert r.returncode == 2 and "attribute 'id' is missing" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_run_refuses_a_can_interface_that_is_not_there(tmp_path: Path) -> None:
+    script = tmp_path / "lines.txt"
+    script.write_text("quit\n", encoding="utf-8")
+    r = sortbot(
+        "run",
+        "--scene",
+        SCENE,
+        "--script",
+        str(script),
+        "--no-learn",
+        "--arm",
+        "can",
+        "--can-interface",
+        "socketcan",
+        "--can-channel",
+        "nosuchcan7",
+    )
+    assert r.returncode == 2
+    (line,) = [x for x in r.stderr.splitlines() if not x.startswith("pybullet build time")]
+    assert line.startswith(
+        "sortbot run: cannot open CAN interface 'socketcan' channel 'nosuchcan7'"
+    )
+    assert line.endswith("without hardware, use --can-interface virtual (the default)")
+    assert "Traceback" not in r.stderr
+
+
+def test_run_on_the_can_arm_moves_the_fruit(tmp_path: Path) -> None:
+    # The planned trajectories go over the virtual CAN bus to the simulated joint modules;
+    # the world follows their encoders, so the apple really ends in the basket.
+    script = tmp_path / "lines.txt"
+    script.write_text("put the big red apple into the left basket\nyes\n", encoding="utf-8")
+    out = tmp_path / "run.json"
+    r = sortbot(
+        "run",
+        "--scene",
+        SCENE,
+        "--script",
+        str(script),
+        "--json",
+        str(out),
+        "--no-learn",
+        "--arm",
+        "can",
+    )
+    assert r.returncode == 0, r.stderr
+    assert "Robot: done: a big red apple is in the left basket" in r.stdout
+    where = {o["id"]: o["in"] for o in json.loads(out.read_text(encoding="utf-8"))["objects"]}
+    assert where[1] == 6
+
+
+def test_a_drive_fault_is_told_nothing_is_learned_and_the_dialogue_goes_on(
+    tmp_path: Path,
+) -> None:
+    # The whole loop in-process on the CAN arm; a joint module faults as soon as the arm
+    # moves. The robot stops and says so, keeps talking, and learns nothing from it.
+    pytest.importorskip("can", reason="the CAN backend is the 'can' extra")
+    pytest.importorskip("canopen", reason="the CAN backend is the 'can' extra")
+    import io
+    import threading
+    import time
+    import uuid
+    from dataclasses import replace
+
+    from sortbot.cli.loop import Loop
+    from sortbot.cli.run import converse
+    from sortbot.control.can import BusConfig, CanArm, sim_joints_for
+    from sortbot.control.can.config import config_for_arm
+    from sortbot.control.twin import TwinRobot
+    from sortbot.dialogue.session import Session
+    from sortbot.language.lexicon import Lexicon
+    from sortbot.language.registry import load_language
+    from sortbot.perception.models import load_models
+    from sortbot.planning.arm import xarm6
+    from sortbot.planning.planner import Planner
+    from sortbot.reasoning.learning import CaseBase
+    from sortbot.scene import read_map
+    from sortbot.sim import World
+
+    model = xarm6()
+    config = config_for_arm(
+        model.joint_names,
+        tuple(float(v) for v in model.lower),
+        tuple(float(v) for v in model.upper),
+        tuple(float(v) for v in model.max_velocity),
+        BusConfig("virtual", f"run-{uuid.uuid4().hex}"),
+    )
+    config = replace(config, heartbeat_timeout=1.0)
+    home = dict(zip(model.joint_names, (float(v) for v in model.home), strict=True))
+    lexicon = Lexicon.load()
+    language = load_language("en", lexicon)
+    learned = tmp_path / "learned-en.json"
+    cases = CaseBase.load(language, learned_path=learned)
+    lines = iter(
+        [
+            "I want small green apples",
+            "two",
+            "put them into the right basket",
+            "yes",
+            "how many small green apples are there?",
+        ]
+    )
+    out = io.StringIO()
+    done = threading.Event()
+    with (
+        World(read_map(SCENE)) as world,
+        sim_joints_for(config, home) as joints,
+        TwinRobot(world, CanArm(config), model) as robot,
+        Planner(model) as planner,
+    ):
+
+        def fault_when_moving() -> None:
+            while not done.is_set():
+                if abs(joints.snapshot(1).velocity) > 1000.0:  # counts/s: joint 1 turns
+                    joints.inject_fault(2)
+                    return
+                time.sleep(0.005)
+
+        watcher = threading.Thread(target=fault_when_moving, daemon=True)
+        watcher.start()
+        world.settle()
+        loop = Loop(world, robot, planner, load_models(), lexicon)
+        look = loop.look()
+        session = Session(
+            look.perceived, language, cases, lexicon=lexicon, retain_after_execution=True
+        )
+        try:
+            converse(loop, session, lines, out)
+        finally:
+            done.set()
+        assert robot.status.state == "fault"
+        assert world.container_of(4) is None and world.container_of(5) is None
+    text = out.getvalue().splitlines()
+    told = next(line for line in text if line.startswith("Robot: failed:"))
+    assert "joint2 (node 2) drive fault" in told
+    assert text[-2] == "You: how many small green apples are there?"
+    assert text[-1].startswith("Robot: There are two small green apples")
+    # The failed sorting request stored nothing (the question after it may be learned).
+    learned_cases = CaseBase.load(language, learned_path=learned).index.cases
+    assert not [c for c in learned_cases if c.learned and c.topic == "sort"]

@@ -19,8 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from sortbot.control.outcome import Outcome, execute_intention
-from sortbot.control.sim import SimRobot
+from sortbot.control.outcome import Outcome, WorldArm, execute_intention
 from sortbot.dialogue.session import Session
 from sortbot.language.lexicon import Lexicon
 from sortbot.perception.models import ObjectModel
@@ -51,7 +50,7 @@ class Look:
 @dataclass
 class Loop:
     world: World
-    robot: SimRobot
+    robot: WorldArm
     planner: Planner
     models: tuple[ObjectModel, ...]
     lexicon: Lexicon

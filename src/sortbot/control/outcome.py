@@ -12,13 +12,17 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, replace
+from typing import Protocol
 
+from sortbot.control.base import ExecutionResult, JointState, ManipulatorStatus, PlanResult
 from sortbot.control.errors import ControlError, ControlFailureKind
-from sortbot.control.sim import SimRobot
+from sortbot.planning.arm import ArmModel
 from sortbot.planning.errors import PlanningError, PlanningFailureKind
 from sortbot.planning.planner import Planner
+from sortbot.planning.segment import GripperCommand, Plan
 from sortbot.planning.world_state import state_of_world
 from sortbot.reasoning.intention import Action, Intention
+from sortbot.sim.world import World
 
 #: Why an object was not placed: a planning or control failure kind, or one of these.
 OutcomeKind = PlanningFailureKind | ControlFailureKind | str
@@ -26,6 +30,34 @@ MISPLACED = "misplaced"  # executed, but the object did not end in the container
 NOT_ATTEMPTED = "not_attempted"  # an earlier object failed, so this one was left alone
 
 DISTURB_TOLERANCE = 0.03  # m an object not being sorted may move before it counts as disturbed
+
+
+class WorldArm(Protocol):
+    """An arm acting in a simulated world: the simulator backend
+    (:class:`~sortbot.control.sim.SimRobot`) or a twin following the CAN arm's encoders
+    (:class:`~sortbot.control.twin.TwinRobot`)."""
+
+    @property
+    def world(self) -> World: ...
+
+    @property
+    def model(self) -> ArmModel: ...
+
+    @property
+    def holding(self) -> int | None: ...
+
+    @property
+    def status(self) -> ManipulatorStatus: ...
+
+    def read_joints(self) -> JointState: ...
+
+    def execute_plan(self, plan: Plan) -> PlanResult: ...
+
+    def operate_gripper(
+        self, command: GripperCommand, object_id: int | None, width: float | None, label: str
+    ) -> ExecutionResult: ...
+
+    def stop(self) -> None: ...
 
 
 @dataclass(frozen=True)
@@ -102,7 +134,7 @@ def _describe(world_scene_name: str, obj_id: int) -> str:
 
 
 def execute_intention(
-    robot: SimRobot, intention: Intention, planner: Planner | None = None
+    robot: WorldArm, intention: Intention, planner: Planner | None = None
 ) -> Outcome:
     """Plan and execute ``intention`` object by object in ``robot``'s world; check the result."""
     world = robot.world
@@ -139,7 +171,7 @@ def execute_intention(
     return Outcome(intention, tuple(results), disturbed)
 
 
-def _execute_part(robot: SimRobot, planner: Planner, part: Intention) -> list[ObjectOutcome]:
+def _execute_part(robot: WorldArm, planner: Planner, part: Intention) -> list[ObjectOutcome]:
     world = robot.world
     name = {o.id: o.name for o in world.scene}
     state = state_of_world(world, robot.read_joints().positions)
@@ -211,7 +243,7 @@ def _execute_part(robot: SimRobot, planner: Planner, part: Intention) -> list[Ob
     return out
 
 
-def _recover(robot: SimRobot, planner: Planner) -> None:
+def _recover(robot: WorldArm, planner: Planner) -> None:
     # Stop safely: let go of anything held, then go home if a collision-free path exists.
     if robot.status.state != "enabled":
         return

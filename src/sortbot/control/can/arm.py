@@ -43,6 +43,7 @@ if TYPE_CHECKING:
 
 S = DriveState402
 _FAULTED = (S.FAULT, S.FAULT_REACTION_ACTIVE)
+STANDSTILL = 0.01  # rad/s below which a stopped joint counts as at rest
 
 
 @dataclass
@@ -265,6 +266,21 @@ class CanArm(Lifecycle):
         if lost:
             names = ", ".join(f"{n.joint.name} (node {n.joint.node_id})" for n in lost)
             raise ControlError("timeout", f"cannot reset: {names} still not answering")
+        # A reset right after a stop must not re-enable drives that have not yet seen the stop:
+        # their last statusword would still say Operation Enabled, the enable would pass at
+        # once, and the drives would then brake in Quick Stop Active while the master thinks
+        # them enabled. So: two cycles of feedback after the stop, and every drive at rest.
+        with self._lock:
+            sync = self._syncs
+        self._wait(
+            lambda: all(
+                n.feedback >= sync + 2
+                and n.state is not S.OPERATION_ENABLED
+                and abs(n.velocity) <= n.joint.units.velocity_to_counts(STANDSTILL)
+                for n in self._live()
+            ),
+            self.config.enable_timeout,
+        )
         with self._lock:
             self._failure_kind = None
             self._state, self._message = "disabled", ""

@@ -22,8 +22,17 @@ _HINTS = {
 }
 
 
-def open_bus(can_mod: Any, config: BusConfig) -> can.BusABC:
-    """Open the configured bus, or say which interface failed and how to configure it."""
+WITHOUT_HARDWARE = (
+    "BusConfig(interface='virtual', channel=...) with the simulated joints "
+    "(sortbot.control.can.SimJoints)"
+)
+
+
+def open_bus(
+    can_mod: Any, config: BusConfig, without_hardware: str = WITHOUT_HARDWARE
+) -> can.BusABC:
+    """Open the configured bus, or say which interface failed, how to configure it, and what
+    to use without hardware (``without_hardware``)."""
     try:
         bus: can.BusABC = can_mod.Bus(
             interface=config.interface, channel=config.channel, bitrate=config.bitrate
@@ -35,9 +44,7 @@ def open_bus(can_mod: Any, config: BusConfig) -> can.BusABC:
         raise ControlError(
             "communication",
             f"cannot open CAN interface {config.interface!r} channel {config.channel!r} at "
-            f"{config.bitrate} bit/s ({err}): {hint}; without hardware, use "
-            "BusConfig(interface='virtual', channel=...) with the simulated joints "
-            "(sortbot.control.can.SimJoints)",
+            f"{config.bitrate} bit/s ({err}): {hint}; without hardware, use {without_hardware}",
         ) from err
     return bus
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from sortbot.control.can.protocol import JointUnits
 
@@ -118,3 +118,30 @@ class CanArmConfig:
     def modules(self) -> tuple[JointConfig, ...]:
         """The joints and then the gripper: every drive on the bus."""
         return (*self.joints, self.gripper.joint)
+
+
+def config_for_arm(
+    joint_names: tuple[str, ...],
+    lower: tuple[float, ...],
+    upper: tuple[float, ...],
+    max_velocity: tuple[float, ...],
+    bus: BusConfig,
+) -> CanArmConfig:
+    """A CAN arm whose modules 1..n are the planner's joints (names, limits, speeds) and
+    whose gripper is module n + 1, on ``bus`` (other fields: ``dataclasses.replace``).
+
+    >>> c = config_for_arm(("j1",), (-1.0,), (1.0,), (2.0,), BusConfig("virtual", "x"))
+    >>> [(j.name, j.node_id, j.lower, j.max_velocity) for j in c.modules]
+    [('j1', 1, -1.0, 2.0), ('gripper', 2, -0.05, 2.0)]
+    """
+    if not len(joint_names) == len(lower) == len(upper) == len(max_velocity):
+        raise ValueError("CAN arm: names, limits and velocities differ in length")
+    joints = tuple(
+        JointConfig(name, i, lo, hi, max_velocity=v)
+        for i, (name, lo, hi, v) in enumerate(
+            zip(joint_names, lower, upper, max_velocity, strict=True), start=1
+        )
+    )
+    grip = _default_gripper()
+    grip = replace(grip, joint=replace(grip.joint, node_id=len(joints) + 1))
+    return CanArmConfig(bus=bus, joints=joints, gripper=grip)
