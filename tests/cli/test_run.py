@@ -60,6 +60,8 @@ def test_run_bad_input(tmp_path: Path) -> None:
     r = sortbot("run", "--scene", str(bad), "--script", str(bad))
     assert r.returncode == 2 and "attribute 'id' is missing" in r.stderr
     assert "Traceback" not in r.stderr
+    r = sortbot("run", "--scene", SCENE, "--can-channel", "can0")
+    assert r.returncode == 2 and "are for --arm can" in r.stderr
 
 
 def test_run_refuses_a_can_interface_that_is_not_there(tmp_path: Path) -> None:

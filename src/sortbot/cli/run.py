@@ -94,6 +94,8 @@ def run(args: argparse.Namespace) -> int:
 
     if args.script is not None and not args.script.is_file():
         return _fail(f"{args.script}: no such script file")
+    if args.arm != "can" and (args.can_interface != "virtual" or args.can_channel is not None):
+        return _fail("--can-interface and --can-channel are for --arm can")
     try:
         truth = (
             random_scene(args.random)
