@@ -3,8 +3,9 @@
 Each task is the paper's action sequence (contracts §2) for one random loose object of a
 ``random_scene(seed)`` into one of its two containers, planned against the true world state and
 executed with physics. Success: the object ends inside the named container and nothing else
-moved out of place (3 cm). Two tasks share each scene (the second sees the first in its
-container). Planning time is raced against a reference planner in the same run: one PyBullet
+moved out of place (into or out of a container, or on the table by 3 cm; what lies in a
+container is in place while it stays in it). Two tasks share each scene (the second sees the
+first in its container). Planning time is raced against a reference planner in the same run: one PyBullet
 ``calculateInverseKinematics`` call per waypoint, without iteration, trajectories or collision
 checks (what a naive solution-parsing node would do); its position residuals are printed too.
 

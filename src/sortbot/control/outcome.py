@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Protocol
 
@@ -29,7 +30,7 @@ OutcomeKind = PlanningFailureKind | ControlFailureKind | str
 MISPLACED = "misplaced"  # executed, but the object did not end in the container
 NOT_ATTEMPTED = "not_attempted"  # an earlier object failed, so this one was left alone
 
-DISTURB_TOLERANCE = 0.03  # m an object not being sorted may move before it counts as disturbed
+DISTURB_TOLERANCE = 0.03  # m an object on the table may move before it counts as disturbed
 
 
 class WorldArm(Protocol):
@@ -163,12 +164,28 @@ def execute_intention(
         for oid in world.body_ids
         if oid not in sorting
         and oid != intention.to
-        and (
-            math.dist(world.pose(oid)[0], start[oid]) > DISTURB_TOLERANCE
-            or world.container_of(oid) != start_in[oid]
-        )
+        and out_of_place(start[oid], start_in[oid], world.pose(oid)[0], world.container_of(oid))
     )
     return Outcome(intention, tuple(results), disturbed)
+
+
+def out_of_place(
+    before: Sequence[float], was_in: int | None, after: Sequence[float], is_in: int | None
+) -> bool:
+    """Whether an object the robot was not sorting has been moved out of its place: into or out
+    of a container, or, on the table, by more than ``DISTURB_TOLERANCE``. In a container its
+    place is the container: nudged inside it, it is still there.
+
+    >>> out_of_place((0.4, 0.1, 0.7), None, (0.45, 0.1, 0.7), None)
+    True
+    >>> out_of_place((0.4, 0.4, 0.7), 9, (0.44, 0.4, 0.7), 9)
+    False
+    >>> out_of_place((0.4, 0.4, 0.7), 9, (0.4, 0.2, 0.66), None)
+    True
+    """
+    if is_in != was_in:
+        return True
+    return was_in is None and math.dist(before, after) > DISTURB_TOLERANCE
 
 
 def _execute_part(robot: WorldArm, planner: Planner, part: Intention) -> list[ObjectOutcome]:
