@@ -29,13 +29,13 @@ class FeatureParams:
         """The parameters for an object of this size (the same rule for models and scenes)."""
         if size < self.large:
             return self
-        k = 3.0  # ~1/9 of the points: the time of a fruit, the detail a container needs
+        k = 3.0  # ~1/9 of the points: the detail a container needs
         return FeatureParams(
             k * self.resolution,
             k * self.normal_radius,
             k * self.shot_radius,
             k * self.uniform_spacing,
-            self.max_keypoints,
+            self.max_keypoints // 2,  # a container fills any cap; half still gives eq. 6 enough
             self.large,
         )
 
