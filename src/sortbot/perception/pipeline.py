@@ -187,8 +187,19 @@ def _perceive(
     raw: list[Detection] = []
     kps: list[Points] = []
 
-    def partial(idx: Index) -> bool:  # part of it hidden: its measured size is a lower bound
-        return depth is not None and K is not None and occluded(obj_pts[idx], depth, K)
+    def partial(idx: Index) -> Callable[[], bool]:
+        """Whether part of the cluster is hidden (its measured size a lower bound): tested
+        once, and only when a decision needs it."""
+        memo: list[bool] = []
+
+        def test() -> bool:
+            if not memo:
+                memo.append(
+                    depth is not None and K is not None and occluded(obj_pts[idx], depth, K)
+                )
+            return memo[0]
+
+        return test
 
     sees_through = None
     if depth is not None and K is not None:
@@ -199,8 +210,6 @@ def _perceive(
 
     # One cluster after another: the numba kernels inside each stage run on all cores.
     for ci, idx in enumerate(clusters):
-        part = partial(idx)
-        clock.lap("occlusion")
         det, kp = _recognise(
             ci,
             obj_pts[idx],
@@ -211,7 +220,7 @@ def _perceive(
             cfg,
             table_colors,
             clock,
-            part,
+            partial(idx),
             sees_through,
         )
         raw.append(replace(det, keypoints=kp))
@@ -434,13 +443,14 @@ def _recognise(
     cfg: PerceptionConfig,
     table_colors: ColorTable,
     clock: _Clock,
-    partial: bool = False,
+    partial: Callable[[], bool] = lambda: False,
     sees_through: Callable[[Points], float] | None = None,
 ) -> tuple[Detection, Points]:
-    """Recognise one cluster (``partial``: part of it may be hidden, so a measured size below a
-    model's band does not rule the model out, among the candidates it still counts, and an
-    elongated model is also posed with either end at the visible end; ``sees_through``: the
-    free-space violation of posed model points, to choose among those poses)."""
+    """Recognise one cluster. ``partial()``: whether part of it may be hidden, asked only when
+    it matters; if so, a measured size below a model's band does not rule the model out (among
+    the candidates it still counts) and an elongated model is also posed with either end at the
+    visible end. ``sees_through``: the free-space violation of posed model points, to choose
+    among those poses."""
     color = cluster_color(col, table_colors)
     median = median_color(col)
     box, sph = _extents(pts[:: max(1, len(pts) // 3000)], plane)
@@ -457,7 +467,9 @@ def _recognise(
         ext = sph if (m.shape == "sphere" and sph is not None) else box
         de, cname = color_match(m, median, color, median_lab)
         size = ext.size * m.size_scale
-        if plausible(m, de, size, cfg.verify, partial):
+        if plausible(m, de, size, cfg.verify) or (
+            size < m.sizes[0] and plausible(m, de, size, cfg.verify, True) and partial()
+        ):
             ranked.append((set_distance(scene_stats, stats[mi]), mi, ext, de, cname))  # eq. 6
     ranked.sort(key=lambda r: r[0])
     clock.lap("match")
@@ -538,7 +550,7 @@ def _hypothesis(
     sub: Points,
     cfg: PerceptionConfig,
     force_descriptors: bool = False,
-    partial: bool = False,
+    partial: Callable[[], bool] = lambda: False,
     sees_through: Callable[[Points], float] | None = None,
 ) -> Hypothesis | None:
     """Pose the model on the cluster (footprint and descriptor hypotheses, ICP-refined)."""
@@ -547,7 +559,8 @@ def _hypothesis(
         inits = inits[:1]  # a round thing: its yaw does not change the fit
     tree = m.grid
     hidden = m.size - ext.length  # how much of an elongated object the camera may not see
-    if partial and sees_through is not None and m.shape != "sphere" and hidden > cfg.pose_threshold:
+    elongated = m.shape != "sphere" and hidden > cfg.pose_threshold
+    if elongated and sees_through is not None and partial():
         return _hidden_end(ci, m, dist, ext, sub, cfg, inits, hidden, sees_through)
     trials = [(residual(tree, sub, p0, 2 * cfg.pose_threshold), p0) for p0 in inits]
     used = force_descriptors or max(t[0][0] for t in trials) < cfg.good_start
