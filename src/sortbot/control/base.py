@@ -148,3 +148,28 @@ def run_steps(arm: Manipulator, steps: Sequence[Step]) -> PlanResult:
         if not result.ok:
             break
     return PlanResult(tuple(results))
+
+
+class WidthGripper(Protocol):
+    """An arm whose gripper closes to a planned width (the simulator, the CAN twin)."""
+
+    def execute(self, segment: JointSegment) -> ExecutionResult: ...
+
+    def operate_gripper(
+        self, command: GripperCommand, object_id: int | None, width: float | None, label: str
+    ) -> ExecutionResult: ...
+
+
+def run_plan(arm: WidthGripper, plan: Plan) -> PlanResult:
+    """Run a plan's steps in order, the gripper to each event's width, stopping at the first
+    failure."""
+    results: list[ExecutionResult] = []
+    for step in plan.steps:
+        if isinstance(step, GripperEvent):
+            result = arm.operate_gripper(step.command, step.object_id, step.width, step.label)
+        else:
+            result = arm.execute(step)
+        results.append(result)
+        if not result.ok:
+            break
+    return PlanResult(tuple(results))

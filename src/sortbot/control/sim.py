@@ -27,12 +27,13 @@ from sortbot.control.base import (
     JointState,
     ManipulatorStatus,
     PlanResult,
+    run_plan,
 )
 from sortbot.control.errors import ControlError, ControlFailureKind
 from sortbot.lifecycle import Lifecycle
 from sortbot.planning.arm import GRIPPER_JOINTS, ArmModel, write_urdf, xarm6
 from sortbot.planning.kinematics import tcp_pose
-from sortbot.planning.segment import GripperCommand, GripperEvent, JointSegment, Plan
+from sortbot.planning.segment import GripperCommand, JointSegment, Plan
 from sortbot.sim.world import World
 
 FloatArray = npt.NDArray[np.float64]
@@ -235,16 +236,7 @@ class SimRobot(Lifecycle):
 
     def execute_plan(self, plan: Plan) -> PlanResult:
         """Run the plan's steps in order, stopping at the first failure."""
-        results: list[ExecutionResult] = []
-        for step in plan.steps:
-            if isinstance(step, GripperEvent):
-                result = self.operate_gripper(step.command, step.object_id, step.width, step.label)
-            else:
-                result = self.execute(step)
-            results.append(result)
-            if not result.ok:
-                break
-        return PlanResult(tuple(results))
+        return run_plan(self, plan)
 
     def gripper(self, command: GripperCommand, object_id: int | None = None) -> ExecutionResult:
         """Open fully, or close on ``object_id`` (or on whatever is between the fingers)."""

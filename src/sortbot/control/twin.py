@@ -31,12 +31,13 @@ from sortbot.control.base import (
     Manipulator,
     ManipulatorStatus,
     PlanResult,
+    run_plan,
 )
 from sortbot.control.errors import ControlError, ControlFailureKind
 from sortbot.control.sim import SimRobot
 from sortbot.lifecycle import Lifecycle
 from sortbot.planning.arm import ArmModel
-from sortbot.planning.segment import GripperCommand, GripperEvent, JointSegment, Plan
+from sortbot.planning.segment import GripperCommand, JointSegment, Plan
 from sortbot.planning.trajectory import joint_move
 from sortbot.sim.world import World
 
@@ -109,16 +110,7 @@ class TwinRobot(Lifecycle):
 
     def execute_plan(self, plan: Plan) -> PlanResult:
         """Run the plan's steps in order, stopping at the first failure."""
-        results: list[ExecutionResult] = []
-        for step in plan.steps:
-            if isinstance(step, GripperEvent):
-                result = self.operate_gripper(step.command, step.object_id, step.width, step.label)
-            else:
-                result = self.execute(step)
-            results.append(result)
-            if not result.ok:
-                break
-        return PlanResult(tuple(results))
+        return run_plan(self, plan)
 
     def gripper(self, command: GripperCommand, object_id: int | None = None) -> ExecutionResult:
         return self.operate_gripper(command, object_id, None, f"gripper {command}")
