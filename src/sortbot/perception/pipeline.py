@@ -7,6 +7,7 @@ colour and size from its points, CSHOT set -> eq. 6 ranking of the plausible mod
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -150,8 +151,8 @@ def perceive(
     colors: ColorTable | None = None,
 ) -> Perception:
     """Perceive one frame: the semantic map (eq. 13) in the robot or the camera frame."""
-    # The clusters run on our own worker threads; a multi-threaded BLAS under them only
-    # oversubscribes the cores (a 160 x 400 descriptor product took 28 ms instead of 2).
+    # The numba kernels already use both cores; a multi-threaded BLAS beside them only
+    # oversubscribes them (a 160 x 400 descriptor product took 28 ms instead of 2).
     with _BLAS.limit(limits=1, user_api="blas"):
         return _perceive(source, models, frame, config, colors)
 
@@ -187,26 +188,18 @@ def _perceive(
     raw: list[Detection] = []
     kps: list[Points] = []
 
-    def partial(idx: Index) -> Callable[[], bool]:
-        """Whether part of the cluster is hidden (its measured size a lower bound): tested
-        once, and only when a decision needs it."""
-        memo: list[bool] = []
-
-        def test() -> bool:
-            if not memo:
-                memo.append(
-                    depth is not None and K is not None and occluded(obj_pts[idx], depth, K)
-                )
-            return memo[0]
-
-        return test
-
+    view = (depth, K) if depth is not None and K is not None else None
     sees_through = None
-    if depth is not None and K is not None:
-        seen, intrinsics = depth, K
+    if view is not None:
+        seen, intrinsics = view
 
         def sees_through(posed: Points) -> float:
             return free_space_violation(posed, seen, intrinsics, cfg.free_space_margin)
+
+    def partial(idx: Index) -> Callable[[], bool]:
+        """Whether part of the cluster is hidden (its measured size a lower bound): tested
+        once, and only when a decision needs it."""
+        return functools.cache(lambda: view is not None and occluded(obj_pts[idx], *view))
 
     # One cluster after another: the numba kernels inside each stage run on all cores.
     for ci, idx in enumerate(clusters):
@@ -240,9 +233,8 @@ def _perceive(
         clock,
     )
     detections = _merge(raw, clusters, obj_pts, obj_col, plane, models, table_colors, cfg)
-    if depth is not None and K is not None and any(d.label for d in detections):
-        # a model the camera sees through is not there
-        detections = [_free_space(d, depth, K, cfg) for d in detections]
+    if sees_through is not None:  # a model the camera sees through is not there
+        detections = [_free_space(d, sees_through, cfg) for d in detections]
     detections = _one_per_place(detections, clusters, obj_pts, plane, cfg)
     clock.lap("verify")
 
@@ -468,7 +460,7 @@ def _recognise(
         de, cname = color_match(m, median, color, median_lab)
         size = ext.size * m.size_scale
         if plausible(m, de, size, cfg.verify) or (
-            size < m.sizes[0] and plausible(m, de, size, cfg.verify, True) and partial()
+            plausible(m, de, size, cfg.verify, True) and partial()
         ):
             ranked.append((set_distance(scene_stats, stats[mi]), mi, ext, de, cname))  # eq. 6
     ranked.sort(key=lambda r: r[0])
@@ -562,7 +554,7 @@ def _hypothesis(
     elongated = m.shape != "sphere" and hidden > cfg.pose_threshold
     if elongated and sees_through is not None and partial():
         return _hidden_end(ci, m, dist, ext, sub, cfg, inits, hidden, sees_through)
-    trials = [(residual(tree, sub, p0, 2 * cfg.pose_threshold), p0) for p0 in inits]
+    trials = _trials(m, sub, inits, cfg)
     used = force_descriptors or max(t[0][0] for t in trials) < cfg.good_start
     if force_descriptors:
         trials = []
@@ -573,14 +565,28 @@ def _hypothesis(
             scene_kp = feats.points[feats.keypoints[i]]
             try:
                 p0 = ransac_pose(m.keypoints[j], scene_kp, cfg.pose_threshold)[0]
-                trials.append((residual(tree, sub, p0, 2 * cfg.pose_threshold), p0))
+                trials += _trials(m, sub, [p0], cfg)
             except PerceptionError:
                 pass
     if not trials:
         return None
-    (_, start) = max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))
-    pose, scale, fit, rmse = scaled_icp(m.cloud, sub, start, cfg.pose_threshold, 10, tree)
+    pose, scale, fit, rmse = scaled_icp(m.cloud, sub, _best(trials), cfg.pose_threshold, 10, tree)
     return Hypothesis((ci,), m, pose, dist, fit, rmse, scale, used)
+
+
+Trial = tuple[tuple[float, float], Pose]  # ((fitness, rmse), start pose)
+
+
+def _trials(
+    m: ObjectModel, sub: Points, poses: Sequence[Pose], cfg: PerceptionConfig
+) -> list[Trial]:
+    """Start poses with how well the model, posed there, explains the cluster's points."""
+    return [(residual(m.grid, sub, p, 2 * cfg.pose_threshold), p) for p in poses]
+
+
+def _best(trials: Sequence[Trial]) -> Pose:
+    """The start that explains most of the cluster, then fits it closest."""
+    return max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))[1]
 
 
 def _hidden_end(
@@ -601,8 +607,7 @@ def _hidden_end(
     starts = []
     for shift in (0.0, hidden / 2, -hidden / 2):
         moved = [Pose(p.R, p.t + shift * axis) for p in inits]
-        trials = [(residual(m.grid, sub, p, 2 * cfg.pose_threshold), p) for p in moved]
-        starts.append(max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))[1])
+        starts.append(_best(_trials(m, sub, moved, cfg)))
     best: tuple[tuple[bool, float, float], Hypothesis] | None = None
     for start in starts:
         pose, scale, fit, rmse = scaled_icp(m.cloud, sub, start, cfg.pose_threshold, 10, m.grid)
@@ -622,15 +627,11 @@ def _instance_size(h: Hypothesis, ext: Extent, cfg: PerceptionConfig) -> float:
 
 
 def _free_space(
-    det: Detection,
-    depth: npt.NDArray[np.floating],
-    K: npt.NDArray[np.float64],
-    cfg: PerceptionConfig,
+    det: Detection, sees_through: Callable[[Points], float], cfg: PerceptionConfig
 ) -> Detection:
     if det.label is None or det.pose is None or det.model is None:
         return det
-    posed = det.pose.apply(det.model.cloud * det.scale)
-    if free_space_violation(posed, depth, K, cfg.free_space_margin) <= cfg.max_free_space:
+    if sees_through(det.pose.apply(det.model.cloud * det.scale)) <= cfg.max_free_space:
         return det
     return replace(det, label=None)
 
@@ -726,8 +727,7 @@ def _merge(
             continue
         members = [accepted[k] for k in g]
         idx = np.concatenate([clusters[c] for d in members for c in d.clusters])
-        union = pts[idx[:: max(1, len(idx) // 400)]]
-        if not any(_explains_part(d, union, cfg) for d in members):
+        if not any(_explains_part(d, pts[idx], cfg) for d in members):
             out += members  # two of a kind side by side, not one object in pieces
             continue
         best = min(members, key=lambda d: d.distance)
