@@ -30,17 +30,26 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--lang", default="en", choices=sorted(LANGUAGES), help="dialogue language")
     p.add_argument("--explain", action="store_true", help="show the reasoning behind each turn")
     p.add_argument("--json", action="store_true", help="print each reply as contracts §2 JSON too")
+    add_learning_options(p)
+
+
+def add_learning_options(p: argparse.ArgumentParser) -> None:
+    """``--learned FILE | --no-learn`` (``chat`` and ``run``)."""
     learn = p.add_mutually_exclusive_group()
     learn.add_argument("--learned", type=Path, help="learned-cases file (default: per user)")
     learn.add_argument("--no-learn", action="store_true", help="keep learned cases in memory only")
+
+
+def learned_path(args: argparse.Namespace) -> Path | None:
+    """Where learned cases are kept: ``--learned``, the per-user default, or nowhere."""
+    return None if args.no_learn else (args.learned or default_learned_path(args.lang))
 
 
 def run(args: argparse.Namespace) -> int:
     try:
         scene = read_map(args.scene)
         language = load_language(args.lang)
-        learned = None if args.no_learn else (args.learned or default_learned_path(args.lang))
-        cases = CaseBase.load(language, learned_path=learned)
+        cases = CaseBase.load(language, learned_path=learned_path(args))
         session = Session(scene, language, cases)
     except (SceneError, LanguageError, CaseBaseError, DialogueError) as err:
         print(f"sortbot chat: {err}", file=sys.stderr)

@@ -20,6 +20,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
+from sortbot.cli.chat import add_learning_options, learned_path
 from sortbot.language.registry import LANGUAGES
 
 if TYPE_CHECKING:
@@ -44,9 +45,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--models", type=Path, help="model database (default data/models)")
     p.add_argument("--seed", type=int, default=0, help="camera noise seed")
     p.add_argument("--explain", action="store_true", help="show the reasoning behind each turn")
-    learn = p.add_mutually_exclusive_group()
-    learn.add_argument("--learned", type=Path, help="learned-cases file (default: per user)")
-    learn.add_argument("--no-learn", action="store_true", help="keep learned cases in memory only")
+    add_learning_options(p)
     p.add_argument(
         "--arm",
         default="sim",
@@ -87,7 +86,6 @@ def run(args: argparse.Namespace) -> int:
     from sortbot.language.errors import LanguageError
     from sortbot.language.lexicon import Lexicon
     from sortbot.language.registry import load_language
-    from sortbot.reasoning.cases import default_learned_path
     from sortbot.reasoning.errors import CaseBaseError
     from sortbot.reasoning.learning import CaseBase
     from sortbot.scene import SceneError, read_map
@@ -108,8 +106,7 @@ def run(args: argparse.Namespace) -> int:
         lexicon = Lexicon.load()
         language = load_language(args.lang, lexicon)
         models = load_models(args.models)
-        learned = None if args.no_learn else (args.learned or default_learned_path(args.lang))
-        cases = CaseBase.load(language, learned_path=learned)
+        cases = CaseBase.load(language, learned_path=learned_path(args))
     except (SceneError, SimError, LanguageError, CaseBaseError, PerceptionError) as err:
         return _fail(str(err))
     try:
