@@ -12,7 +12,14 @@ from tqdm import tqdm
 from sortbot.dialogue.errors import DialogueError
 from sortbot.eval.episodes import read_episodes
 from sortbot.eval.errors import EvalError
-from sortbot.eval.runner import MECHANISMS, Resources, rates, run_episodes, turns_per_correct
+from sortbot.eval.runner import (
+    MECHANISMS,
+    Resources,
+    rates,
+    repeats,
+    run_episodes,
+    turns_per_correct,
+)
 from sortbot.eval.similarity import similarity_test
 from sortbot.eval.table import format_table, plot_table
 from sortbot.language.errors import LanguageError
@@ -115,6 +122,7 @@ def _table(args: argparse.Namespace, episodes: list, res: Resources) -> int:  # 
         doc = {
             "rates": {m: rates(rs) for m, rs in results.items()},
             "turns_per_correct": {m: turns_per_correct(rs) for m, rs in results.items()},
+            "repeats": {m: repeats(rs) for m, rs in results.items()},
             "episodes": [r.to_json(m) for m, rs in results.items() for r in rs],
         }
         write_text_atomic(args.json, json.dumps(doc, ensure_ascii=False, indent=1) + "\n")

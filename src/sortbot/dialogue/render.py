@@ -7,11 +7,11 @@ from collections import Counter
 from collections.abc import Sequence
 
 from sortbot.dialogue.phrases import Phrasebook
-from sortbot.dialogue.wording import Phrase, Wording, wording_for
+from sortbot.dialogue.wording import Depth, Phrase, Side, Wording, wording_for
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, Thing
-from sortbot.reasoning.desire import Change, ObjectSpec
-from sortbot.reasoning.interaction import Outcome, without_location
+from sortbot.reasoning.desire import Attr, Change, ObjectSpec
+from sortbot.reasoning.interaction import Assessment, without_location
 
 
 class Renderer:
@@ -45,15 +45,12 @@ class Renderer:
         return self.w.join(parts, self.book.say("list_last"))
 
     def be(self, count: int) -> str:
-        return "is" if count == 1 else "are"
+        return self.w.be(count)
 
     def container(self, thing: Thing, belief: Belief, spec: ObjectSpec | None = None) -> str:
         """``the right basket`` / ``右边的篮子``: a container by its place among the others."""
         loc = spec.location if spec and spec.location else self.relative_location(thing, belief)
-        noun = self.noun(thing)
-        if self.lang == "zh":
-            return (self.w.location(loc) + "的" if loc else "") + noun
-        return f"the {loc} {noun}" if loc else f"the {noun}"
+        return self.w.container(self.noun(thing), loc)
 
     def noun(self, thing: Thing) -> str:
         """The map's own word when it is a word of this language for the thing ("crate")."""
@@ -78,65 +75,35 @@ class Renderer:
         return "middle" if len(peers) == 3 else None
 
     def container_options(self, containers: Sequence[Thing], belief: Belief) -> str:
-        names = [self.container(c, belief) for c in containers]
-        if self.lang == "zh":
-            return "还是".join(names) if len(names) <= 2 else "、".join(names)
-        if len(names) == 2:
-            return f"{names[0]} or {names[1]}"
-        return ", ".join(names[:-1]) + ", or " + names[-1] if len(names) > 2 else "".join(names)
+        return self.w.choices([self.container(c, belief) for c in containers])
 
     def side(self, thing: Thing, belief: Belief) -> str:
         """Where on the platform: ``front left`` etc., relative to the platform's objects."""
         items = belief.on_platform() or belief.items
         mid_x = sorted(t.xyz[0] for t in items)[len(items) // 2] if items else thing.xyz[0]
-        y = thing.xyz[1]
-        lr = "left" if y > 0.03 else "right" if y < -0.03 else "middle"
-        fb = (
-            "front"
-            if thing.xyz[0] < mid_x - 0.03
-            else "back"
-            if thing.xyz[0] > mid_x + 0.03
-            else ""
-        )
-        coords = f" (x {thing.xyz[0]:.2f} m, y {thing.xyz[1]:.2f} m)"
-        if self.lang == "zh":
-            words = {"left": "左", "right": "右", "middle": "中间", "front": "前", "back": "后"}
-            text = words[lr] + (words[fb] if fb else "") + ("方" if lr != "middle" or fb else "")
-            return text + coords.replace(" m", "米")
-        if lr == "middle" and not fb:
-            return "in the middle" + coords
-        return "at the " + " ".join(w for w in (fb, lr) if w and w != "middle") + coords
+        x, y = thing.xyz[0], thing.xyz[1]
+        lr: Side = "left" if y > 0.03 else "right" if y < -0.03 else "middle"
+        fb: Depth = "front" if x < mid_x - 0.03 else "back" if x > mid_x + 0.03 else ""
+        return self.w.side(fb, lr, x, y)
 
-    def value(self, slot: str, value: str) -> str:
-        kind = {
-            "Obj_color": "colors",
-            "Obj_size": "sizes",
-            "Obj_location": "locations",
-            "Des_location": "locations",
-            "Obj_name": "names",
-            "Des_name": "names",
-        }.get(slot)
-        if slot == "Obj_qty" and value.isdigit():
-            return self._number(int(value))
-        if kind:
-            return self.lexicon.word(kind, value, self.lang)
-        return value
-
-    def _number(self, n: int) -> str:
-        number = getattr(self.w, "number", None)
-        return str(number(n)) if number else str(n)
+    def value(self, attr: Attr, value: str) -> str:
+        """A slot value in words ("two", "green", "on the left")."""
+        if attr == "qty":
+            return self.w.number(int(value)) if value.isdigit() else self.book.say("all")
+        kind = {"color": "colors", "size": "sizes", "location": "locations", "name": "names"}
+        return self.lexicon.word(kind[attr], value, self.lang)
 
     def changes(self, changes: Sequence[Change]) -> str:
         if not changes:
             return ""
         c = changes[-1]
         text = self.book.say(
-            "changed", new=self.value(c.slot, c.new), old=self.value(c.slot, c.old)
+            "changed", new=self.value(c.attr, c.new), old=self.value(c.attr, c.old)
         )
-        return text + ("" if self.lang == "zh" else " ")
+        return text + self.w.sentence_gap
 
     # -- outcomes -----------------------------------------------------------------------------
-    def outcome(self, o: Outcome, belief: Belief) -> str:
+    def outcome(self, o: Assessment, belief: Belief) -> str:
         d = o.desire
         say = self.book.say
         them = say("them") if d.qty not in (1,) else say("it")
@@ -175,9 +142,7 @@ class Renderer:
                 "mm_many",
                 be=self.be(len(o.fitting)),
                 available=self.things(o.fitting),
-                one=("one" if single else "ones")
-                if self.lang == "en"
-                else ("个" if single else "些"),
+                one=self.w.which(single),
             )
         if o.key == "mm_location":
             spec = ObjectSpec(name=d.obj.name, color=d.obj.color, size=d.obj.size)
@@ -228,7 +193,7 @@ class Renderer:
             return self._where(o, belief)
         return say(o.key)
 
-    def _place(self, o: Outcome, belief: Belief) -> str:
+    def _place(self, o: Assessment, belief: Belief) -> str:
         if o.container is not None:
             return self.book.say("place_container", container=self.container(o.container, belief))
         return self.book.say("place_platform")
@@ -254,7 +219,7 @@ class Renderer:
             )
         return self.book.say("mm_none", object=self.spec_phrase(spec, 0))
 
-    def _count(self, o: Outcome, belief: Belief) -> str:
+    def _count(self, o: Assessment, belief: Belief) -> str:
         spec = o.desire.obj
         if not o.objects:
             return self.book.say(
@@ -274,7 +239,7 @@ class Renderer:
         )
         return self.book.say("inform_count", be=self.be(len(o.objects)), counted=counted)
 
-    def _listing(self, o: Outcome, belief: Belief) -> str:
+    def _listing(self, o: Assessment, belief: Belief) -> str:
         if not o.objects:
             return self.book.say("inform_empty", place=self._place(o, belief))
         return self.book.say(
@@ -284,7 +249,7 @@ class Renderer:
             place=self._place(o, belief),
         )
 
-    def _where(self, o: Outcome, belief: Belief) -> str:
+    def _where(self, o: Assessment, belief: Belief) -> str:
         parts = []
         for t in o.objects:
             where = (
@@ -297,7 +262,7 @@ class Renderer:
             parts.append(where)
         spec = o.desire.obj
         obj = self.spec_phrase(without_location(spec), len(o.objects), definite=True)
-        obj = obj[0].upper() + obj[1:] if self.lang == "en" else obj
+        obj = self.w.capital(obj)
         return self.book.say(
             "inform_where",
             Object=obj,

@@ -6,41 +6,34 @@ awaiting confirmation) and nothing global: two sessions in one process never int
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
+from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.reply import Explanation, Reply
+from sortbot.dialogue.state import (
+    AwaitingWorld,
+    Confirming,
+    Discussing,
+    Idle,
+    Pending,
+    State,
+)
 from sortbot.language.base import Language, Mention, Parse
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, build_belief, vocabulary
 from sortbot.reasoning.cases import PICK_AND_PLACE, Case
 from sortbot.reasoning.desire import Change, Desire, ObjectSpec, keep_restated, replenish
 from sortbot.reasoning.intention import Intention, reuse_solution
-from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
+from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort
 from sortbot.reasoning.learning import LEARN_THRESHOLD, CaseBase
 from sortbot.reasoning.retrieval import Retrieved
+from sortbot.reasoning.slots import SORT_SLOTS, Slot, Topic, about_object
 from sortbot.scene.model import SemanticMap
 
 #: Longest utterance the session reads (longer input is cut, not refused).
 MAX_UTTERANCE = 2000
-
-
-@dataclass(frozen=True)
-class _Pending:
-    """A desire under discussion, with the case retrieval found for it."""
-
-    desire: Desire
-    retrieved: Retrieved | None
-
-
-@dataclass(frozen=True)
-class _Retention:
-    """A confirmed desire waiting for the world to say whether its execution succeeded."""
-
-    desire: Desire
-    retrieved: Retrieved | None
-    final: dict[str, object]
 
 
 class Session:
@@ -67,14 +60,31 @@ class Session:
         self.cases = cases or CaseBase.load(language)
         self.learn = learn
         self.retain_after_execution = retain_after_execution
-        self._awaiting: _Retention | None = None  # confirmed, not yet executed
         self.render = Renderer.load(language.code, self.lexicon, phrasebook)
         self.book = self.render.book
-        self._pending: _Pending | None = None  # the sorting (or asking) desire being discussed
-        self._asked: tuple[str, ...] = ()
-        self._last_key = ""  # the phrasebook key of the last reply (what the robot just said)
-        self._confirming: tuple[Intention, Outcome] | None = None
+        self.state: State = Idle()
         self.update_scene(scene)
+
+    # -- state views ----------------------------------------------------------------------------
+    @property
+    def _pending(self) -> Pending | None:
+        """The desire under discussion (or awaiting confirmation), if any."""
+        s = self.state
+        return s.pending if isinstance(s, Discussing | Confirming) else None
+
+    @property
+    def _asked(self) -> tuple[Slot, ...]:
+        """The slots the robot just asked or complained about."""
+        return self.state.asked if isinstance(self.state, Discussing) else ()
+
+    @property
+    def _last_key(self) -> str:
+        return self.state.key if isinstance(self.state, Discussing) else ""
+
+    def _discuss(
+        self, pending: Pending | None, asked: tuple[Slot, ...] = (), key: str = ""
+    ) -> None:
+        self.state = Idle() if pending is None else Discussing(pending, asked, key)
 
     # -- scene ----------------------------------------------------------------------------------
     def update_scene(self, scene: SemanticMap) -> None:
@@ -96,8 +106,10 @@ class Session:
         if not text:
             return self._repeat_or_greet()
         parse = self._strict_containers(self.language.parse(text, self.vocab))
-        if self._confirming is not None:
-            return self._on_confirmation(parse)
+        if isinstance(self.state, AwaitingWorld):
+            self.state = Idle()  # the world never reported: nothing is learned from it
+        if isinstance(self.state, Confirming):
+            return self._on_confirmation(parse, self.state)
         return self._on_utterance(parse)
 
     def _repeat_or_greet(self) -> Reply:
@@ -135,7 +147,7 @@ class Session:
 
     # -- topic selection and retrieval (Section IV-A-2) -----------------------------------------
     def _retrieve(
-        self, parse: Parse, topics: tuple[str, ...], state: dict[str, str]
+        self, parse: Parse, topics: tuple[Topic, ...], state: dict[str, str]
     ) -> Retrieved | None:
         return self.cases.index.best(parse.sentence, state, topics)
 
@@ -161,11 +173,7 @@ class Session:
         if off_topic:
             text = self.book.say("off_topic")
         elif parse.unknown:
-            words = (
-                ", ".join(f"'{w}'" for w in parse.unknown[:3])
-                if self.language.code == "en"
-                else "、".join(f"“{w}”" for w in parse.unknown[:3])
-            )
+            words = self.render.w.quote(parse.unknown[:3])
             text = self.book.say("not_understood", words=words)
         elif parse.affirm is not None:
             text = self.book.say("nothing_to_confirm")
@@ -180,7 +188,7 @@ class Session:
 
     def _is_new_desire(self, parse: Parse, pending: Desire) -> bool:
         """A fresh command rather than more detail for the pending one."""
-        if parse.correction or any(s.startswith("Obj_") for s in self._asked if s != "Obj_qty"):
+        if parse.correction or any(about_object(s) for s in self._asked if s != "Obj_qty"):
             return False
         new, old = parse.obj, pending.obj
         if new.name and old.name and new.name != old.name:
@@ -214,12 +222,10 @@ class Session:
         if parse.any_choice:
             desire = replace(desire, any_choice=True)
         if not desire.slot_values():
-            self._pending = None
+            self.state = Idle()
             return self._not_understood(parse)
-        self._pending = _Pending(desire, retrieved)
         outcome = assess_sort(self.belief, desire)
-        self._pending = _Pending(outcome.desire, retrieved)
-        return self._reply_for(outcome, changes, retrieved)
+        return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved))
 
     def _ask_turn(self, parse: Parse) -> Reply:
         pending = self._pending
@@ -238,28 +244,26 @@ class Session:
         if outcome.kind == "inform":
             self._retain(desire, retrieved, {"answer": [t.id for t in outcome.objects]})
             if pending is not None and pending.desire.topic == "ask":
-                self._pending = None
-                self._asked = ()
-            return self._reply_for(outcome, [], retrieved, keep_asked=True)
-        self._pending = _Pending(desire, retrieved)
-        return self._reply_for(outcome, [], retrieved)
+                self.state = Idle()
+            # a question asked in the middle of a task leaves the task where it was
+            return self._reply_for(outcome, [], Pending(desire, retrieved), keep_state=True)
+        return self._reply_for(outcome, [], Pending(desire, retrieved))
 
     # -- confirmation ---------------------------------------------------------------------------
-    def _on_confirmation(self, parse: Parse) -> Reply:
-        assert self._confirming is not None
-        intention, outcome = self._confirming
+    def _on_confirmation(self, parse: Parse, confirming: Confirming) -> Reply:
+        intention, outcome, pending = (
+            confirming.intention,
+            confirming.assessment,
+            confirming.pending,
+        )
         new_info = _has_content(parse)
         if parse.affirm is True and not new_info:
-            self._confirming = None
-            pending = self._pending
-            if pending is not None:
-                final: dict[str, object] = {"objects": list(intention.objects), "to": intention.to}
-                if self.retain_after_execution:
-                    self._awaiting = _Retention(pending.desire, pending.retrieved, final)
-                else:
-                    self._retain(pending.desire, pending.retrieved, final)
-            self._pending = None
-            self._asked = ()
+            final: dict[str, object] = {"objects": list(intention.objects), "to": intention.to}
+            self.state = Idle()
+            if self.retain_after_execution:
+                self.state = AwaitingWorld(pending, final)
+            else:
+                self._retain(pending.desire, pending.retrieved, final)
             return Reply(
                 self.book.say("execute"),
                 "execute",
@@ -269,25 +273,26 @@ class Session:
             )
         if parse.interrogative is not None and not parse.sort_cue:
             return self._ask_turn(parse)
-        self._confirming = None
         if new_info:
-            self._asked = ()  # a change at confirmation is reported back
+            self._discuss(pending)  # a change at confirmation is reported back
             return self._sort_turn(parse)
         if parse.affirm is False:
             slots = _rejection_slots(outcome)
-            self._asked = slots
+            self._discuss(pending, slots, "rejected")
             return Reply(self.book.say("rejected"), "ask", slots)
-        self._confirming = (intention, outcome)
         return Reply(self.render.outcome(outcome, self.belief), "confirm", (), intention)
 
     # -- replies --------------------------------------------------------------------------------
     def _reply_for(
         self,
-        outcome: Outcome,
+        outcome: Assessment,
         changes: list[Change],
-        retrieved: Retrieved | None,
-        keep_asked: bool = False,
+        pending: Pending,
+        keep_state: bool = False,
     ) -> Reply:
+        """The reply to an assessment, and the state it leaves the session in (``keep_state``:
+        an answer given in passing leaves the discussion as it was)."""
+        retrieved = pending.retrieved
         text = self.render.changes(changes) + self.render.outcome(outcome, self.belief)
         explanation = Explanation(
             case_id=retrieved.case.id if retrieved else None,
@@ -298,8 +303,8 @@ class Session:
             missing=outcome.missing,
         )
         if outcome.kind == "inform":
-            if not keep_asked:
-                self._asked = ()
+            if not keep_state:
+                self._discuss(self._pending)
             answer = (
                 {"count": outcome.count}
                 if outcome.key == "inform_count"
@@ -308,16 +313,15 @@ class Session:
             return Reply(text, "inform", (), None, answer, explanation)
         if outcome.kind == "complete":
             intention = self._intention(outcome)
-            self._confirming = (intention, outcome)
-            self._asked = ()
+            self.state = Confirming(pending, intention, outcome)
             return Reply(text, "confirm", (), intention, None, explanation)
-        self._asked = outcome.slots
-        self._last_key = outcome.key
+        self.state = Discussing(pending, outcome.slots, outcome.key)
         act = "ask" if outcome.kind == "ask" else "mismatch"
         return Reply(text, act, outcome.slots, None, None, explanation)  # type: ignore[arg-type]
 
-    def _intention(self, outcome: Outcome) -> Intention:
-        assert outcome.destination is not None
+    def _intention(self, outcome: Assessment) -> Intention:
+        if outcome.destination is None:
+            raise DialogueError("a complete assessment names its destination")
         case = self.cases.index.reuse(outcome.desire.slot_values(), "sort")
         steps = case.solution if case is not None else PICK_AND_PLACE
         template = tuple((s.op, s.at, s.dz) for s in steps if s.op != "answer") or tuple(
@@ -335,10 +339,13 @@ class Session:
         """The world's verdict on the last confirmed intention (``retain_after_execution``):
         its case is retained only when it succeeded; a failed or partly failed execution
         stores nothing. Returns the new case, if one was learned."""
-        awaiting, self._awaiting = self._awaiting, None
-        if awaiting is None or not succeeded:
+        awaiting = self.state
+        if not isinstance(awaiting, AwaitingWorld):
             return None
-        return self._retain(awaiting.desire, awaiting.retrieved, awaiting.final)
+        self.state = Idle()
+        if not succeeded:
+            return None
+        return self._retain(awaiting.pending.desire, awaiting.pending.retrieved, awaiting.final)
 
     def _retain(
         self, desire: Desire, retrieved: Retrieved | None, final: dict[str, object]
@@ -353,26 +360,15 @@ class Session:
         return self.cases.retain(topic, desire.text, desire.slot_values(), solution, final)
 
 
-_ALL_SORT_SLOTS = (
-    "Obj_qty",
-    "Obj_name",
-    "Obj_color",
-    "Obj_size",
-    "Obj_location",
-    "Des_name",
-    "Des_location",
-)
-
-
-def _rejection_slots(outcome: Outcome) -> tuple[str, ...]:
+def _rejection_slots(outcome: Assessment) -> tuple[Slot, ...]:
     """After a "no": ask about what the robot inferred first, then everything else."""
     d = outcome.desire
-    inferred = []
+    inferred: list[Slot] = []
     if d.any_choice or (d.obj.location is None and len(outcome.fitting) > len(outcome.objects)):
         inferred.append("Obj_location")
     if d.dest.location is None:
         inferred.append("Des_location")
-    rest = [s for s in _ALL_SORT_SLOTS if s not in inferred]
+    rest = [s for s in SORT_SLOTS if s not in inferred]
     return (*inferred, *rest)
 
 

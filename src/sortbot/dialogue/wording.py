@@ -1,11 +1,18 @@
-"""How each language words noun phrases: counts, articles, plurals, measure words, places."""
+"""Each language's grammar for the robot's sentences: noun phrases (counts, articles, plurals,
+measure words), places, lists and choices, agreement.
+
+Templates live in the phrasebooks (``data/phrases/<lang>.json``); what cannot be a template —
+how words combine — lives here, one class per language, found by :func:`wording_for` from a
+table. A third language is a phrasebook and one more class, never a branch on its code.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Literal, Protocol
 
+from sortbot.dialogue.errors import DialogueError
 from sortbot.language.lexicon import Lexicon
 
 _EN_NUMBERS = [
@@ -55,17 +62,86 @@ class Phrase:
     noun: str | None = None  # the word to use instead of the lexicon's word for ``name``
 
 
+#: Where an object is on the platform: front/back and left/right/middle.
+Depth = Literal["front", "back", ""]
+Side = Literal["left", "right", "middle"]
+
+
 class Wording(Protocol):
+    """How one language combines words (everything else is a phrasebook template)."""
+
+    #: between two sentences of one reply ("Got it: … instead of …. " + the next one)
+    sentence_gap: str
+
     def np(self, p: Phrase, count: int | str | None, definite: bool = False) -> str: ...
+
+    def number(self, n: int) -> str: ...
+
+    def be(self, count: int) -> str:
+        """The copula agreeing with the first of ``count`` things listed ("there is a … and
+        two …")."""
+        ...
 
     def location(self, key: str) -> str: ...
 
     def join(self, parts: Sequence[str], last: str) -> str: ...
 
+    def choices(self, parts: Sequence[str]) -> str:
+        """Alternatives phrased as a choice: "a or b", "a, b, or c"."""
+        ...
+
+    def container(self, noun: str, location: str | None) -> str:
+        """A container by its place: "the left basket", "左边的篮子"."""
+        ...
+
+    def side(self, depth: Depth, side: Side, x: float, y: float) -> str:
+        """Where on the platform: "at the front left (x 0.35 m, y 0.15 m)"."""
+        ...
+
+    def quote(self, words: Sequence[str]) -> str:
+        """The user's own words said back: "'florp', 'zorb'"."""
+        ...
+
+    def capital(self, text: str) -> str:
+        """``text`` as the start of a sentence."""
+        ...
+
+    def which(self, single: bool) -> str:
+        """The pronoun of "which one(s)" for one thing or several."""
+        ...
+
 
 class EnglishWording:
+    sentence_gap = " "
+
     def __init__(self, lexicon: Lexicon) -> None:
         self.lexicon = lexicon
+
+    def be(self, count: int) -> str:
+        return "is" if count == 1 else "are"
+
+    def choices(self, parts: Sequence[str]) -> str:
+        if len(parts) <= 2:
+            return " or ".join(parts)
+        return ", ".join(parts[:-1]) + ", or " + parts[-1]
+
+    def container(self, noun: str, location: str | None) -> str:
+        return f"the {location} {noun}" if location else f"the {noun}"
+
+    def side(self, depth: Depth, side: Side, x: float, y: float) -> str:
+        coords = f" (x {x:.2f} m, y {y:.2f} m)"
+        if side == "middle" and not depth:
+            return "in the middle" + coords
+        return "at the " + " ".join(w for w in (depth, side) if w and w != "middle") + coords
+
+    def quote(self, words: Sequence[str]) -> str:
+        return ", ".join(f"'{w}'" for w in words)
+
+    def capital(self, text: str) -> str:
+        return text[:1].upper() + text[1:]
+
+    def which(self, single: bool) -> str:
+        return "one" if single else "ones"
 
     def number(self, n: int) -> str:
         return _EN_NUMBERS[n] if 0 <= n < len(_EN_NUMBERS) else str(n)
@@ -112,9 +188,39 @@ class EnglishWording:
         return ", ".join(parts[:-1]) + last + parts[-1]
 
 
+_ZH_SIDES = {"left": "左", "right": "右", "middle": "中间", "front": "前", "back": "后"}
+
+
 class ChineseWording:
+    sentence_gap = ""
+
     def __init__(self, lexicon: Lexicon) -> None:
         self.lexicon = lexicon
+
+    def be(self, count: int) -> str:
+        return ""  # no copula agreement in Chinese
+
+    def choices(self, parts: Sequence[str]) -> str:
+        if len(parts) <= 2:
+            return "还是".join(parts)
+        return "、".join(parts[:-1]) + "还是" + parts[-1]
+
+    def container(self, noun: str, location: str | None) -> str:
+        return (self.location(location) + "的" if location else "") + noun
+
+    def side(self, depth: Depth, side: Side, x: float, y: float) -> str:
+        text = _ZH_SIDES[side] + (_ZH_SIDES[depth] if depth else "")
+        text += "方" if side != "middle" or depth else ""
+        return text + f" (x {x:.2f}米, y {y:.2f}米)"
+
+    def quote(self, words: Sequence[str]) -> str:
+        return "、".join(f"“{w}”" for w in words)
+
+    def capital(self, text: str) -> str:
+        return text
+
+    def which(self, single: bool) -> str:
+        return "个" if single else "些"
 
     def number(self, n: int) -> str:
         if n == 2:
@@ -152,5 +258,16 @@ class ChineseWording:
         return "、".join(parts[:-1]) + "和" + parts[-1]
 
 
+#: The grammar of each language the robot speaks.
+GRAMMARS: dict[str, type[EnglishWording] | type[ChineseWording]] = {
+    "en": EnglishWording,
+    "zh": ChineseWording,
+}
+
+
 def wording_for(lang: str, lexicon: Lexicon) -> Wording:
-    return ChineseWording(lexicon) if lang == "zh" else EnglishWording(lexicon)
+    """The grammar of ``lang``; an unknown language is an error, not English."""
+    try:
+        return GRAMMARS[lang](lexicon)
+    except KeyError:
+        raise DialogueError(f"no wording for language {lang!r}") from None

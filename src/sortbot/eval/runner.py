@@ -94,6 +94,13 @@ def rates(results: list[Result]) -> dict[str, float]:
     return out
 
 
+def repeats(results: list[Result]) -> dict[str, int]:
+    """Verbatim repeats beyond two per dataset (issue 9's "never stuck": target 0)."""
+    return {
+        str(ds): sum(r.repeats for r in results if r.episode.dataset == ds) for ds in (1, 2, 3, 4)
+    }
+
+
 def turns_per_correct(results: list[Result]) -> dict[str, float | None]:
     out: dict[str, float | None] = {}
     for ds in (1, 2, 3, 4):

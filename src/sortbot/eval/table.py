@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from sortbot.eval.runner import rates, turns_per_correct
+from sortbot.eval.runner import rates, repeats, turns_per_correct
 from sortbot.eval.user import Result
 
 PAPER = {
@@ -22,28 +22,33 @@ LABELS = {
 
 def format_table(results: dict[str, list[Result]]) -> str:
     mechanisms = list(results)
-    head = f"{'':38}" + "".join(f"{m:>22}" for m in mechanisms)
-    lines = ["Table II: correct rate (n) | mean robot turns per correct episode", head]
+    head = f"{'':38}" + "".join(f"{m:>27}" for m in mechanisms)
+    lines = [
+        "Table II: correct rate (n) | mean robot turns per correct episode"
+        " | sentences repeated verbatim beyond two",
+        head,
+    ]
     for ds in (1, 2, 3, 4):
         cells = []
         for m in mechanisms:
             group = [r for r in results[m] if r.episode.dataset == ds]
             if not group:
-                cells.append(f"{'-':>22}")
+                cells.append(f"{'-':>27}")
                 continue
             rate = sum(r.correct for r in group) / len(group)
             turns = turns_per_correct(results[m])[str(ds)]
             t = f"{turns:.1f}" if turns is not None else "-"
-            cells.append(f"{rate * 100:6.1f}% ({len(group):3d}) | {t:>4}")
-        lines.append(f"{LABELS[ds]:38}" + "".join(f"{c:>22}" for c in cells))
+            rep = repeats(results[m])[str(ds)]
+            cells.append(f"{rate * 100:6.1f}% ({len(group):3d}) | {t:>4} | {rep:>2}")
+        lines.append(f"{LABELS[ds]:38}" + "".join(f"{c:>27}" for c in cells))
     paper = [f"{'paper, for reference':38}"]
     lines.append("")
     lines.append(
         paper[0]
         + "".join(
-            f"{' / '.join(f'{PAPER[m][str(d)] * 100:.0f}' for d in (1, 2, 3, 4)):>22}"
+            f"{' / '.join(f'{PAPER[m][str(d)] * 100:.0f}' for d in (1, 2, 3, 4)):>27}"
             if m in PAPER
-            else f"{'':>22}"
+            else f"{'':>27}"
             for m in mechanisms
         )
     )

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -31,6 +31,11 @@ class Result:
     reason: str
     transcript: tuple[dict[str, Any], ...]
 
+    @property
+    def repeats(self) -> int:
+        """Robot sentences said verbatim more than twice in this episode (each extra time)."""
+        return verbatim_repeats(str(t.get("text", "")) for t in self.transcript)
+
     def to_json(self, mechanism: str) -> dict[str, Any]:
         return {
             "id": self.episode.id,
@@ -40,8 +45,25 @@ class Result:
             "correct": self.correct,
             "robot_turns": self.robot_turns,
             "reason": self.reason,
+            "repeats": self.repeats,
             "transcript": list(self.transcript),
         }
+
+
+#: A sentence may be said twice (asked, then asked again after a "no"); more is a loop.
+REPEAT_ALLOWANCE = 2
+
+
+def verbatim_repeats(texts: Iterable[str]) -> int:
+    """How many times a sentence was said beyond the allowance of two, over all sentences.
+
+    >>> verbatim_repeats(["Which one?", "Which one?", "Which one?", "Okay."])
+    1
+    """
+    said: dict[str, int] = {}
+    for text in texts:
+        said[text] = said.get(text, 0) + 1
+    return sum(max(0, n - REPEAT_ALLOWANCE) for n in said.values())
 
 
 def satisfies(intention: Intention | None, expect: Expect) -> bool:

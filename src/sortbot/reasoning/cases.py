@@ -12,30 +12,18 @@ import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 from sortbot import data_dir
 from sortbot.datafile import read_json_object
 from sortbot.reasoning.errors import CaseBaseError
+from sortbot.reasoning.slots import SLOTS, TOPICS
+from sortbot.reasoning.slots import Topic as Topic  # re-exported for older importers
 from sortbot.scene.xml_io import write_text_atomic
 
-Topic = Literal["ask", "sort"]
-TOPICS: tuple[Topic, ...] = ("ask", "sort")
 ANSWER_KINDS = ("count", "list", "locate")
 TARGETS = ("object", "destination", "home")
 OPS = ("move", "open", "close", "home", "answer")
-#: Slot names of the paper's Fig. 7.
-SLOTS = (
-    "location",
-    "interrogative",
-    "Obj_qty",
-    "Obj_name",
-    "Obj_location",
-    "Obj_color",
-    "Obj_size",
-    "Des_name",
-    "Des_location",
-)
 
 
 @dataclass(frozen=True)

@@ -12,9 +12,8 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 from sortbot.language.base import Interrogative, Mention, Parse, Quantity
-
-Topic = Literal["ask", "sort"]
-
+from sortbot.reasoning.slots import Slot, about_destination, about_object
+from sortbot.reasoning.slots import Topic as Topic  # re-exported for older importers
 
 #: The expected object (eq. 14's expobj): what a mention said, kept as the desire's value.
 ObjectSpec = Mention
@@ -24,9 +23,10 @@ ObjectSpec = Mention
 class Change:
     """A slot value the latest utterance replaced (reported back to the user)."""
 
-    slot: str
+    slot: Slot
     old: str
     new: str
+    attr: Attr = "name"  # which attribute the values are (for wording them)
 
 
 @dataclass(frozen=True)
@@ -65,23 +65,43 @@ class Desire:
         return out
 
 
-_SPEC_SLOTS = (("name", "name"), ("color", "color"), ("size", "size"), ("location", "location"))
+Side = Literal["Obj", "Des"]
+Attr = Literal["name", "color", "size", "location", "qty"]
+#: The slot each attribute of a mention fills, for the object and for the destination.
+_SPEC_SLOTS: dict[Side, dict[str, Slot]] = {
+    "Obj": {
+        "name": "Obj_name",
+        "color": "Obj_color",
+        "size": "Obj_size",
+        "location": "Obj_location",
+    },
+    "Des": {
+        "name": "Des_name",
+        "color": "Des_name",  # a container's colour and size are part of naming it
+        "size": "Des_name",
+        "location": "Des_location",
+    },
+}
 
 
-def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: str, changes: list[Change]) -> ObjectSpec:
+def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Change]) -> ObjectSpec:
     """Fill ``old`` from ``new``; a differing value replaces the old one and is recorded."""
     updates: dict[str, object] = {}
+    slots = _SPEC_SLOTS[prefix]
     if new.name or new.unknown_name:
         if old.name and new.name and old.name != new.name:
-            changes.append(Change(f"{prefix}_name", old.word or old.name, new.word or new.name))
+            changes.append(
+                Change(slots["name"], old.word or old.name, new.word or new.name, "name")
+            )
         updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
-    for attr, slot in _SPEC_SLOTS[1:]:
+    attrs: tuple[Attr, ...] = ("color", "size", "location")
+    for attr in attrs:
         value = getattr(new, attr)
         if value is None:
             continue
         before = getattr(old, attr)
         if before is not None and before != value:
-            changes.append(Change(f"{prefix}_{slot}", str(before), str(value)))
+            changes.append(Change(slots[attr], str(before), str(value), attr))
         updates[attr] = value
     return replace(old, **updates) if updates else old  # type: ignore[arg-type]
 
@@ -89,7 +109,7 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: str, changes: list[Chan
 def replenish(
     desire: Desire,
     parse: Parse,
-    asked: tuple[str, ...] = (),
+    asked: tuple[Slot, ...] = (),
     containers: frozenset[str] = frozenset(),
 ) -> tuple[Desire, list[Change]]:
     """Merge one parsed utterance into the desire (Section IV-F "replenish the desire").
@@ -100,8 +120,8 @@ def replenish(
     """
     changes: list[Change] = []
     obj_mention, dest_mention = parse.obj, parse.dest
-    asked_dest = any(s.startswith("Des_") for s in asked)
-    asked_obj = any(s.startswith("Obj_") for s in asked)
+    asked_dest = any(about_destination(s) for s in asked)
+    asked_obj = any(about_object(s) for s in asked)
     if obj_mention == dest_mention and not obj_mention.empty:
         # The language could not tell whose phrase it is ("the green one"): what was asked decides.
         if asked_dest and not asked_obj:
@@ -122,7 +142,7 @@ def replenish(
     qty = desire.qty
     if parse.qty is not None:
         if qty is not None and qty != parse.qty:
-            changes.append(Change("Obj_qty", str(qty), str(parse.qty)))
+            changes.append(Change("Obj_qty", str(qty), str(parse.qty), "qty"))
         qty = parse.qty
     interrogative = parse.interrogative or desire.interrogative
     location = desire.location
@@ -143,7 +163,7 @@ def replenish(
 _RELAXABLE = {"Obj_color": "color", "Obj_size": "size"}
 
 
-def keep_restated(desire: Desire, said: Mention, questioned: tuple[str, ...]) -> Desire:
+def keep_restated(desire: Desire, said: Mention, questioned: tuple[Slot, ...]) -> Desire:
     """After "there is no small yellow block": the user restating one of the questioned
     attributes ("the yellow one") keeps it and drops the other questioned ones (the size)."""
     attrs = {_RELAXABLE[s] for s in questioned if s in _RELAXABLE}

@@ -1,7 +1,7 @@
 """The dialogue and 3-D scene interaction module (Fig. 5): map matching, desire analysis and
 guidance for one desire against the belief, as pure functions.
 
-:func:`assess_sort` and :func:`assess_ask` return an :class:`Outcome`: what the robot must do
+:func:`assess_sort` and :func:`assess_ask` return an :class:`Assessment`: what the robot must do
 next — ask for missing slots (desire analysis + guidance), report a mismatch with the scene (map
 matching), answer, or, for a complete and matching sorting desire, the objects and the
 destination the intention will use.
@@ -20,16 +20,20 @@ from sortbot.reasoning.matching import (
     relaxations,
     sum_expobj,
 )
+from sortbot.reasoning.slots import Slot
 from sortbot.reasoning.topics import ASKING, SORTING
 
 Kind = Literal["ask", "mismatch", "complete", "inform"]
 
 
 @dataclass(frozen=True)
-class Outcome:
+class Assessment:
+    """What the reasoning makes of one desire against the belief (not control's execution
+    outcome): ask, report a mismatch, answer, or the objects and destination to act on."""
+
     kind: Kind
     key: str  # phrasebook key
-    slots: tuple[str, ...] = ()
+    slots: tuple[Slot, ...] = ()
     desire: Desire = field(default_factory=Desire)  # the desire with map-derived fields
     objects: tuple[Thing, ...] = ()  # complete: what to sort; inform: what the answer is about
     fitting: tuple[Thing, ...] = ()  # what fits the expected object (for wording)
@@ -37,7 +41,7 @@ class Outcome:
     container: Thing | None = None  # asking topic: the container asked about
     count: int | None = None
     map_match: float | None = None
-    missing: tuple[str, ...] = ()
+    missing: tuple[str, ...] = ()  # topic-tree nodes (slots or OR-node names)
 
 
 def without_location(spec: ObjectSpec) -> ObjectSpec:
@@ -45,9 +49,9 @@ def without_location(spec: ObjectSpec) -> ObjectSpec:
     return replace(spec, location=None)
 
 
-def distinguishing_slots(things: tuple[Thing, ...]) -> tuple[str, ...]:
+def distinguishing_slots(things: tuple[Thing, ...]) -> tuple[Slot, ...]:
     """The slots that tell the fitting objects apart, then Obj_location (which one?)."""
-    slots = []
+    slots: list[Slot] = []
     if len({t.color for t in things}) > 1:
         slots.append("Obj_color")
     if len({t.size_class for t in things}) > 1:
@@ -57,7 +61,7 @@ def distinguishing_slots(things: tuple[Thing, ...]) -> tuple[str, ...]:
     return (*slots, "Obj_location")
 
 
-def assess_sort(belief: Belief, desire: Desire) -> Outcome:
+def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     """Map matching, then desire analysis, then the destination, for a sorting desire."""
     pool = belief.on_platform()
     spec = desire.obj
@@ -65,7 +69,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
     fitting = sum_expobj(pool, without_location(spec)) if has_object else ()
     # Map matching: no such object (eq. 16 = 0) is reported as soon as it is known.
     if has_object and not fitting:
-        return Outcome(
+        return Assessment(
             "mismatch", "mm_none", tuple(relaxations(belief, spec, pool)), desire, map_match=0.0
         )
     if desire.qty is None and len(fitting) == 1:
@@ -73,18 +77,18 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
     missing = SORTING.missing_names(desire)
     guidance = SORTING.guidance(desire)
     if guidance and guidance.slots[0].startswith("Obj_"):
-        return Outcome("ask", guidance.key, guidance.slots, desire, missing=missing)
+        return Assessment("ask", guidance.key, guidance.slots, desire, missing=missing)
     om = match_objects(belief, spec, desire.qty, desire.any_choice)
     if om.location_failed:
-        return Outcome(
+        return Assessment(
             "mismatch", "mm_location", ("Obj_location",), desire, fitting=om.fitting, map_match=0.0
         )
     if om.value is not None and om.value < 1:
-        return Outcome(
+        return Assessment(
             "mismatch", "mm_few", ("Obj_qty",), desire, fitting=om.fitting, map_match=om.value
         )
     if om.value is not None and om.value > 1:
-        return Outcome(
+        return Assessment(
             "mismatch",
             "mm_many",
             distinguishing_slots(om.fitting),
@@ -104,7 +108,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
         )
         if named and (dest.color or dest.size):
             # "the white tray" when the tray is black: the name is right, the attribute is not
-            return Outcome(
+            return Assessment(
                 "mismatch",
                 "mm_dest_attr",
                 ("Des_name", "Des_location"),
@@ -114,7 +118,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
                 map_match=1.0,
             )
         if dest.unknown_name or not dm.fitting:
-            return Outcome(
+            return Assessment(
                 "mismatch",
                 "mm_dest_none",
                 ("Des_name", "Des_location"),
@@ -124,7 +128,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
                 map_match=1.0,
             )
         if dm.location_failed:
-            return Outcome(
+            return Assessment(
                 "mismatch",
                 "mm_dest_location",
                 ("Des_location",),
@@ -138,7 +142,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
     missing = SORTING.missing_names(desire)
     guidance = SORTING.guidance(desire)
     if guidance:
-        return Outcome(
+        return Assessment(
             "ask",
             guidance.key,
             guidance.slots,
@@ -149,7 +153,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
             missing=missing,
         )
     assert destination is not None  # the tree is valid only once the destination is resolved
-    return Outcome(
+    return Assessment(
         "complete",
         "confirm",
         (),
@@ -161,12 +165,12 @@ def assess_sort(belief: Belief, desire: Desire) -> Outcome:
     )
 
 
-def assess_ask(belief: Belief, desire: Desire) -> Outcome:
+def assess_ask(belief: Belief, desire: Desire) -> Assessment:
     """Answer a what / how-many / where question from the belief (the asking topic)."""
     missing = ASKING.missing_names(desire)
     guidance = ASKING.guidance(desire)
     if guidance:
-        return Outcome("ask", guidance.key, guidance.slots, desire, missing=missing)
+        return Assessment("ask", guidance.key, guidance.slots, desire, missing=missing)
     container: Thing | None = None
     pool = belief.on_platform()
     place = desire.location
@@ -177,7 +181,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
                 place, name=belief.containers[0].name, names=frozenset({belief.containers[0].name})
             )
         elif belief.containers:
-            return Outcome(
+            return Assessment(
                 "ask",
                 "ask_container",
                 ("location", "Des_location"),
@@ -187,7 +191,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
     if place is not None and not place.empty and place.name != "platform":
         dm = match_destination(belief, place)
         if place.unknown_name or not dm.fitting:
-            return Outcome(
+            return Assessment(
                 "mismatch",
                 "mm_place_none",
                 ("location", "Des_location"),
@@ -195,10 +199,10 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
                 fitting=belief.containers,
             )
         if dm.selected is None:
-            slots = ("Des_location",) if not dm.location_failed else ("location",)
+            slots: tuple[Slot, ...] = ("Des_location",) if not dm.location_failed else ("location",)
             key = "ask_des_location" if not dm.location_failed else "mm_dest_location"
             kind: Kind = "ask" if not dm.location_failed else "mismatch"
-            return Outcome(kind, key, slots, desire, fitting=dm.fitting)
+            return Assessment(kind, key, slots, desire, fitting=dm.fitting)
         container = dm.selected
         pool = belief.inside(container.id)
     spec = desire.obj
@@ -207,7 +211,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
         pool = belief.items
         fitting = sum_expobj(pool, base)
         if not fitting:
-            return Outcome(
+            return Assessment(
                 "mismatch",
                 "inform_where_none",
                 tuple(relaxations(belief, spec, pool)),
@@ -217,7 +221,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
         chosen = fitting
         if spec.location:
             chosen = select_by_location(fitting, spec.location, 1) or fitting
-        return Outcome(
+        return Assessment(
             "inform", "inform_where", (), desire, objects=chosen, fitting=fitting, count=len(chosen)
         )
     fitting = sum_expobj(pool, base) if not base.empty else pool
@@ -225,7 +229,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
         wanted = desire.qty if isinstance(desire.qty, int) else 1
         fitting = select_by_location(fitting, spec.location, min(wanted, len(fitting))) or fitting
     if desire.interrogative == "how_many":
-        return Outcome(
+        return Assessment(
             "inform",
             "inform_count",
             (),
@@ -235,7 +239,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Outcome:
             container=container,
             count=len(fitting),
         )
-    return Outcome(
+    return Assessment(
         "inform",
         "inform_list",
         (),

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from sortbot.language.base import Quantity
 from sortbot.reasoning.belief import Belief, Thing, select_by_location
 from sortbot.reasoning.desire import ObjectSpec
+from sortbot.reasoning.slots import Slot
 
 #: Category member meaning "every name".
 ANY_NAME = "*"
@@ -117,10 +118,15 @@ def match_destination(
     return DestinationMatch(fitting, None)
 
 
-def relaxations(belief: Belief, spec: ObjectSpec, pool: tuple[Thing, ...]) -> list[str]:
+def relaxations(belief: Belief, spec: ObjectSpec, pool: tuple[Thing, ...]) -> list[Slot]:
     """Which single attribute, if dropped, would let something fit (the slots to ask about)."""
-    slots: list[str] = []
-    for attr, slot in (("unknown_name", "Obj_name"), ("color", "Obj_color"), ("size", "Obj_size")):
+    slots: list[Slot] = []
+    attrs: tuple[tuple[str, Slot], ...] = (
+        ("unknown_name", "Obj_name"),
+        ("color", "Obj_color"),
+        ("size", "Obj_size"),
+    )
+    for attr, slot in attrs:
         if getattr(spec, attr) is None:
             continue
         relaxed = ObjectSpec(

@@ -14,6 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from sortbot.reasoning.desire import Desire
+from sortbot.reasoning.slots import Slot, Topic
 
 
 @dataclass(frozen=True)
@@ -21,7 +22,7 @@ class Guidance:
     """A guidance solution (eq. 21): a message key for the phrasebook and the slots asked."""
 
     key: str
-    slots: tuple[str, ...]
+    slots: tuple[Slot, ...]
 
 
 GuideFn = Callable[[Desire], Guidance]
@@ -32,7 +33,7 @@ Test = Callable[[Desire], bool]
 class Leaf:
     """A leaf node: one slot of Fig. 7, valid when the desire holds it (eq. 17)."""
 
-    slot: str
+    slot: Slot
     test: Test
     guide: GuideFn
 
@@ -59,7 +60,7 @@ Child = Leaf | OrNode
 class TopicTree:
     """A topic node: valid (desire complete) when every child is (eq. 18)."""
 
-    topic: str
+    topic: Topic
     children: tuple[Child, ...]
     guide: GuideFn = field(default=lambda d: Guidance("ask_task", ()))
 
@@ -84,7 +85,7 @@ class TopicTree:
         return missing[0].guide(desire) if missing else None
 
 
-def _const(key: str, *slots: str) -> GuideFn:
+def _const(key: str, *slots: Slot) -> GuideFn:
     def guide(_: Desire) -> Guidance:
         return Guidance(key, slots)
 
@@ -173,4 +174,4 @@ ASKING = TopicTree(
     guide=_const("ask_task"),
 )
 
-TREES: dict[str, TopicTree] = {"sort": SORTING, "ask": ASKING}
+TREES: dict[Topic, TopicTree] = {"sort": SORTING, "ask": ASKING}

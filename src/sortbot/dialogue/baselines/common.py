@@ -11,7 +11,7 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, build_belief, vocabulary
 from sortbot.reasoning.desire import Desire, Topic, replenish
 from sortbot.reasoning.intention import Intention, reuse_solution
-from sortbot.reasoning.interaction import Outcome, assess_ask, assess_sort
+from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.model import SemanticMap
 
@@ -63,7 +63,7 @@ class OneShot(ABC):
     def topic(self, parse: Parse) -> Topic | None:
         """The topic the mechanism assigns to the utterance, or None when it cannot."""
 
-    def _act(self, outcome: Outcome) -> Reply:
+    def _act(self, outcome: Assessment) -> Reply:
         note = (f"map_match={outcome.map_match}",)
         if outcome.kind == "inform":
             answer = (
@@ -98,7 +98,7 @@ class OneShot(ABC):
             f"{why} ({', '.join(outcome.slots) or outcome.key}); no dialogue to repair it"
         )
 
-    def _intention(self, outcome: Outcome) -> Intention:
+    def _intention(self, outcome: Assessment) -> Intention:
         assert outcome.destination is not None
         case = self.cases.index.reuse(outcome.desire.slot_values(), "sort")
         steps = case.solution if case is not None else ()
@@ -111,7 +111,5 @@ class OneShot(ABC):
         )
 
     def _fail(self, why: str) -> Reply:
-        text = (
-            "Sorry, I cannot do that: " if self.language.code == "en" else "对不起，我做不到："
-        ) + why
+        text = self.book.say("cannot", why=why)
         return Reply(text, "fail", (), explanation=Explanation(notes=(why,)))

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
+from dataclasses import dataclass
 from functools import cached_property
 
 from sortbot.dialogue.baselines.common import OneShot
@@ -18,9 +19,41 @@ from sortbot.language.base import Parse
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.desire import Topic
 
-_EN_NUMBERS = ["a", "an", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
-               "ten", "both", "all", "every"]  # fmt: skip
-_ZH_NUMBERS = [*"一二两三四五六七八九十", "俩", "所有", "全部"]
+
+@dataclass(frozen=True)
+class Script:
+    """How a language's text is matched by a rule: its quantity words, whether words are
+    separated by spaces (and must match whole), and its plural endings."""
+
+    numbers: tuple[str, ...]
+    spaced: bool
+    plurals: tuple[str, ...] = ()
+
+
+SCRIPTS = {
+    "en": Script(
+        (
+            "a",
+            "an",
+            "one",
+            "two",
+            "three",
+            "four",
+            "five",
+            "six",
+            "seven",
+            "eight",
+            "nine",
+            "ten",
+            "both",
+            "all",
+            "every",
+        ),
+        spaced=True,
+        plurals=("es", "s"),
+    ),
+    "zh": Script((*"一二两三四五六七八九十", "俩", "所有", "全部"), spaced=False),
+}
 _PUNCT = re.compile(r"[\s,.!?;:，。！？；：、'\"“”]+")
 
 
@@ -40,7 +73,8 @@ def rule_patterns(
                 classes.setdefault(word.lower(), []).extend(
                     w.lower() for c in lexicon.concepts(kind) for w in c.words.get(lang, ())
                 )
-    numbers = _EN_NUMBERS if lang == "en" else _ZH_NUMBERS
+    script = SCRIPTS[lang]
+    numbers = list(script.numbers)
     for n in numbers:
         classes.setdefault(n, []).extend(numbers + [str(i) for i in range(1, 21)])
     vocab_words = sorted(classes, key=len, reverse=True)
@@ -50,11 +84,12 @@ def rule_patterns(
         pattern, i = "", 0
         while i < len(norm):
             for word in vocab_words:
-                if norm.startswith(word, i) and (lang == "zh" or _boundary(norm, i, len(word))):
-                    alts = classes[word]
-                    plural = "(?:e?s)?" if lang == "en" else ""
-                    pattern += _alternation(alts) + plural
-                    i += len(word) + (_plural_len(norm, i + len(word)) if lang == "en" else 0)
+                if norm.startswith(word, i) and (
+                    not script.spaced or _boundary(norm, i, len(word))
+                ):
+                    plural = _alternation(script.plurals) + "?" if script.plurals else ""
+                    pattern += _alternation(classes[word]) + plural
+                    i += len(word) + _plural_len(norm, i + len(word), script.plurals)
                     break
             else:
                 pattern += re.escape(norm[i])
@@ -76,8 +111,8 @@ def _boundary(text: str, start: int, length: int) -> bool:
     return before and after
 
 
-def _plural_len(text: str, end: int) -> int:
-    for suffix in ("es", "s"):
+def _plural_len(text: str, end: int, plurals: tuple[str, ...]) -> int:
+    for suffix in plurals:
         if text.startswith(suffix, end) and (
             end + len(suffix) == len(text) or not text[end + len(suffix)].isalnum()
         ):
@@ -86,7 +121,7 @@ def _plural_len(text: str, end: int) -> int:
 
 
 def normalise(text: str, lang: str) -> str:
-    sep = " " if lang == "en" else ""
+    sep = " " if SCRIPTS[lang].spaced else ""
     return sep.join(w for w in _PUNCT.split(text.lower()) if w)
 
 

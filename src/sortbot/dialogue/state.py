@@ -1,0 +1,60 @@
+"""The session's explicit state: idle, discussing a desire, confirming an intention, or
+awaiting the world's verdict on an executed one (instead of a handful of nullable fields).
+
+Each state is a frozen value; a turn maps (state, utterance) to (state, reply), so what the
+robot remembers between turns is exactly what the current state holds.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from sortbot.reasoning.desire import Desire
+from sortbot.reasoning.intention import Intention
+from sortbot.reasoning.interaction import Assessment
+from sortbot.reasoning.retrieval import Retrieved
+from sortbot.reasoning.slots import Slot
+
+
+@dataclass(frozen=True)
+class Pending:
+    """A desire under discussion, with the case retrieval found for it."""
+
+    desire: Desire
+    retrieved: Retrieved | None
+
+
+@dataclass(frozen=True)
+class Idle:
+    """No desire under discussion (a question just answered, a task just done)."""
+
+
+@dataclass(frozen=True)
+class Discussing:
+    """A desire is being completed or repaired: ``asked`` are the slots the robot just asked
+    about (or complained about); ``key`` is the phrasebook key of what it said."""
+
+    pending: Pending
+    asked: tuple[Slot, ...] = ()
+    key: str = ""
+
+
+@dataclass(frozen=True)
+class Confirming:
+    """The robot proposed ``intention`` and waits for yes or no."""
+
+    pending: Pending
+    intention: Intention
+    assessment: Assessment
+
+
+@dataclass(frozen=True)
+class AwaitingWorld:
+    """The user confirmed; the intention is being executed and its case is learned only if
+    the world says it succeeded (``Session.report_outcome``)."""
+
+    pending: Pending
+    final: dict[str, object]
+
+
+State = Idle | Discussing | Confirming | AwaitingWorld
