@@ -13,14 +13,7 @@ import numpy.typing as npt
 from sortbot.perception.arrays import Index, Points, as_colors, as_points, positive
 from sortbot.perception.grid import Cells, build_grid, radius_neighbors
 from sortbot.perception.shot import rgb_to_lab
-
-
-@numba.njit(cache=True, nogil=True)
-def _find(parent: Index, i: int) -> int:
-    while parent[i] != i:
-        parent[i] = parent[parent[i]]
-        i = parent[i]
-    return i
+from sortbot.perception.unionfind import find, sets_joined_by, union
 
 
 @numba.njit(cache=True, nogil=True)
@@ -126,14 +119,12 @@ def _components(
                         dab = abs(lab[a, 1] - lab[q, 1]) + abs(lab[a, 2] - lab[q, 2])
                         if dl + np.float32(0.5) * dab > ctol:
                             continue
-                    ra, rq = _find(parent, a), _find(parent, q)
-                    if ra != rq:
-                        parent[max(ra, rq)] = min(ra, rq)
+                    union(parent, a, q)
                     pq = parent[q]
         s = e
     first = np.full(n, n, dtype=np.int64)
     for a in range(n):
-        r = _find(parent, a)
+        r = find(parent, a)
         parent[a] = r
         first[r] = min(first[r], order[a])
     out = np.empty(n, dtype=np.int64)
@@ -206,24 +197,13 @@ def merge_stacked(
     centre, sizes = _footprints(pts, np.concatenate(clusters).astype(np.int64), starts, b)
     apart = np.linalg.norm(centre[:, None] - centre[None], axis=2).tolist()
     span = sizes.tolist()
-    parent = list(range(n))
-
-    def find(i: int) -> int:
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    for i in range(n):
-        for j in range(i + 1, n):
-            if max(span[i], span[j]) >= max_size:
-                continue
-            if apart[i][j] < 0.5 * min(span[i], span[j]):
-                parent[find(j)] = find(i)
-    groups: dict[int, list[int]] = {}
-    for i in range(n):
-        groups.setdefault(find(i), []).append(i)
-    out = [np.sort(np.concatenate([clusters[k] for k in g])) for g in groups.values()]
+    joined = [
+        (i, j)
+        for i in range(n)
+        for j in range(i + 1, n)
+        if max(span[i], span[j]) < max_size and apart[i][j] < 0.5 * min(span[i], span[j])
+    ]
+    out = [np.sort(np.concatenate([clusters[k] for k in g])) for g in sets_joined_by(n, joined)]
     out.sort(key=len, reverse=True)
     return out
 
@@ -280,11 +260,9 @@ def _convex_components(
                 dot += (nrm[i, a] - nrm[j, a]) * (pts[i, a] - pts[j, a])
             if dot < -concavity * np.sqrt(d2[k]):
                 continue
-            ri, rj = _find(parent, i), _find(parent, j)
-            if ri != rj:
-                parent[rj] = ri
+            union(parent, i, j)
     for i in range(n):
-        parent[i] = _find(parent, i)
+        parent[i] = find(parent, i)
     return parent
 
 

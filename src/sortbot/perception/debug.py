@@ -7,17 +7,19 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
+from sortbot.perception.pinhole import project
 from sortbot.perception.pipeline import Perception
 from sortbot.sensor import KINECT_V1
 
 
-def _project(points: npt.NDArray[np.float64], K: npt.NDArray[np.float64] | None, width: int):  # type: ignore[no-untyped-def]
+def _project(
+    points: npt.NDArray[np.float64], K: npt.NDArray[np.float64] | None, width: int
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     if K is None:
         fx, fy, cx, cy = KINECT_V1
         s = width / 640
         K = np.array([[fx * s, 0, cx * s], [0, fy * s, cy * s], [0, 0, 1.0]])
-    z = np.where(points[:, 2] > 0, points[:, 2], np.nan)
-    return K[0, 0] * points[:, 0] / z + K[0, 2], K[1, 1] * points[:, 1] / z + K[1, 2]
+    return project(points, K)
 
 
 def write_debug_images(result: Perception, folder: str | Path) -> list[Path]:

@@ -16,7 +16,7 @@ import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
-from sortbot.perception.linalg import eigvals3, scaled_copy
+from sortbot.perception.linalg import eigvals3, scaled_copy, scatter3
 
 
 @dataclass(frozen=True)
@@ -50,21 +50,12 @@ def _third_eigenvalues_range(
     d2 = np.empty(n, dtype=np.float64)
     cov = np.empty((3, 3))
     sc = np.empty((3, 3))
+    unweighted = np.empty(0)
     for i in range(lo, hi):
         m = radius_neighbors(pts[i], pts, cells, radius, idx, d2)
         if m < min_n:
             continue
-        cov[:] = 0.0
-        for k in range(m):
-            p = idx[k]
-            dx, dy, dz = pts[p, 0] - pts[i, 0], pts[p, 1] - pts[i, 1], pts[p, 2] - pts[i, 2]
-            cov[0, 0] += dx * dx
-            cov[0, 1] += dx * dy
-            cov[0, 2] += dx * dz
-            cov[1, 1] += dy * dy
-            cov[1, 2] += dy * dz
-            cov[2, 2] += dz * dz
-        cov[1, 0], cov[2, 0], cov[2, 1] = cov[0, 1], cov[0, 2], cov[1, 2]
+        scatter3(pts, idx, m, pts[i], unweighted, cov)  # about the point itself
         s = scaled_copy(cov, sc)
         e3, e2, e1 = eigvals3(sc)  # ascending: e3 smallest
         if e3 < 0 or e2 <= 0 or e1 <= 0:

@@ -86,6 +86,33 @@ def scaled_copy(cov: npt.NDArray[np.float64], out: npt.NDArray[np.float64]) -> f
     return s
 
 
+@numba.njit(cache=True, nogil=True)
+def scatter3(
+    pts: npt.NDArray[np.float64],
+    idx: npt.NDArray[np.int64],
+    m: int,
+    c: npt.NDArray[np.float64],
+    weights: npt.NDArray[np.float64],
+    cov: npt.NDArray[np.float64],
+) -> None:
+    """The neighbourhood scatter ``cov = sum_k w_k (p_k - c)(p_k - c)^T`` over the points
+    ``pts[idx[:m]]`` about ``c`` (their mean for normals and the plane, the query point for
+    ISS and the SHOT frame); ``w_k = weights[k]``, or 1 when ``weights`` is empty."""
+    weighted = weights.shape[0] > 0
+    cov[:] = 0.0
+    for k in range(m):
+        p = idx[k]
+        w = weights[k] if weighted else 1.0
+        dx, dy, dz = pts[p, 0] - c[0], pts[p, 1] - c[1], pts[p, 2] - c[2]
+        cov[0, 0] += w * dx * dx
+        cov[0, 1] += w * dx * dy
+        cov[0, 2] += w * dx * dz
+        cov[1, 1] += w * dy * dy
+        cov[1, 2] += w * dy * dz
+        cov[2, 2] += w * dz * dz
+    cov[1, 0], cov[2, 0], cov[2, 1] = cov[0, 1], cov[0, 2], cov[1, 2]
+
+
 def eigh3(a: npt.ArrayLike) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """Eigenvalues (ascending) and eigenvectors (columns) of one symmetric 3x3 (for tests).
 

@@ -17,7 +17,7 @@ import numpy.typing as npt
 
 from sortbot.perception.arrays import Points, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
-from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy
+from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy, scatter3
 
 Frames = npt.NDArray[np.float64]  # (K, 3, 3): rows x, y, z axes
 
@@ -60,6 +60,7 @@ def _frames_range(
     d2 = np.empty(n, dtype=np.float64)
     vij = np.empty((n, 3))
     dist = np.empty(n)
+    w = np.empty(n)
     cov = np.empty((3, 3))
     sc = np.empty((3, 3))
     x = np.empty(3)
@@ -67,28 +68,21 @@ def _frames_range(
     for k in range(lo, hi):
         c = kps[k]
         m = radius_neighbors(c, pts, cells, radius, idx, d2)
-        cov[:] = 0.0
         wsum = 0.0
         valid = 0
         for t in range(m):
             p = idx[t]
             dx, dy, dz = pts[p, 0] - c[0], pts[p, 1] - c[1], pts[p, 2] - c[2]
+            w[t] = radius - math.sqrt(d2[t])
             if dx == 0.0 and dy == 0.0 and dz == 0.0:
-                continue
-            w = radius - math.sqrt(d2[t])
+                continue  # the keypoint itself (it adds nothing to the scatter either)
             vij[valid, 0], vij[valid, 1], vij[valid, 2] = dx, dy, dz
             dist[valid] = d2[t]
-            cov[0, 0] += w * dx * dx
-            cov[0, 1] += w * dx * dy
-            cov[0, 2] += w * dx * dz
-            cov[1, 1] += w * dy * dy
-            cov[1, 2] += w * dy * dz
-            cov[2, 2] += w * dz * dz
-            wsum += w
+            wsum += w[t]
             valid += 1
         if valid < 5 or wsum <= 0.0:
             continue
-        cov[1, 0], cov[2, 0], cov[2, 1] = cov[0, 1], cov[0, 2], cov[1, 2]
+        scatter3(pts, idx, m, c, w[:m], cov)  # weighted by radius - distance
         scaled_copy(cov, sc)  # dividing by the weight sum does not change the eigenvectors
         e_min, _, e_max = eigvals3(sc)
         if not (eigvec3(sc, e_max, x) and eigvec3(sc, e_min, z)):

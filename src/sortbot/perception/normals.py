@@ -9,7 +9,7 @@ import numpy.typing as npt
 
 from sortbot.perception.arrays import Points, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
-from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy
+from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy, scatter3
 
 
 @numba.njit(cache=True, nogil=True)
@@ -28,6 +28,8 @@ def _normals_range(
     cov = np.empty((3, 3))
     sc = np.empty((3, 3))
     v = np.empty(3)
+    mean = np.empty(3)
+    unweighted = np.empty(0)
     for i in range(lo, hi):
         m = radius_neighbors(pts[i], pts, cells, radius, idx, d2)
         if m < 3:
@@ -38,20 +40,8 @@ def _normals_range(
             cx += pts[p, 0]
             cy += pts[p, 1]
             cz += pts[p, 2]
-        cx /= m
-        cy /= m
-        cz /= m
-        cov[:] = 0.0
-        for k in range(m):
-            p = idx[k]
-            dx, dy, dz = pts[p, 0] - cx, pts[p, 1] - cy, pts[p, 2] - cz
-            cov[0, 0] += dx * dx
-            cov[0, 1] += dx * dy
-            cov[0, 2] += dx * dz
-            cov[1, 1] += dy * dy
-            cov[1, 2] += dy * dz
-            cov[2, 2] += dz * dz
-        cov[1, 0], cov[2, 0], cov[2, 1] = cov[0, 1], cov[0, 2], cov[1, 2]
+        mean[0], mean[1], mean[2] = cx / m, cy / m, cz / m
+        scatter3(pts, idx, m, mean, unweighted, cov)  # about the neighbours' mean
         scaled_copy(cov, sc)
         e1, _, _ = eigvals3(sc)
         if not eigvec3(sc, e1, v):

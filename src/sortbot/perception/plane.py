@@ -16,6 +16,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from sortbot.perception.arrays import Index, Mask, Points, as_points, positive
 from sortbot.perception.errors import PerceptionError
+from sortbot.perception.linalg import scatter3
 
 
 @dataclass(frozen=True)
@@ -79,16 +80,7 @@ def _inlier_moments(
     if m < 3:
         return m, mean, cov
     mean /= m
-    for k in range(m):
-        p = inl[k]
-        cx, cy, cz = pts[p, 0] - mean[0], pts[p, 1] - mean[1], pts[p, 2] - mean[2]
-        cov[0, 0] += cx * cx
-        cov[0, 1] += cx * cy
-        cov[0, 2] += cx * cz
-        cov[1, 1] += cy * cy
-        cov[1, 2] += cy * cz
-        cov[2, 2] += cz * cz
-    cov[1, 0], cov[2, 0], cov[2, 1] = cov[0, 1], cov[0, 2], cov[1, 2]
+    scatter3(pts, inl, m, mean, np.empty(0), cov)
     return m, mean, cov / (m - 1)
 
 

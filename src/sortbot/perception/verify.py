@@ -17,8 +17,10 @@ import numpy.typing as npt
 from scipy.ndimage import minimum_filter
 
 from sortbot.perception.models import ObjectModel
+from sortbot.perception.pinhole import pixels
 from sortbot.perception.pose import Pose
 from sortbot.perception.shot import rgb_to_lab
+from sortbot.perception.unionfind import sets_joined_by
 
 
 @dataclass(frozen=True)
@@ -113,25 +115,15 @@ def merge_groups(
 ) -> list[list[int]]:
     """Groups of clusters that are one object: same label, centres closer than half its size."""
     n = len(labels)
-    parent = list(range(n))
-
-    def find(i: int) -> int:
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    for i in range(n):
-        for j in range(i + 1, n):
-            if labels[i] != labels[j]:
-                continue
-            limit = 0.5 * max(sizes[i], sizes[j])
-            if np.linalg.norm(np.asarray(centres[i]) - np.asarray(centres[j])) < limit:
-                parent[find(j)] = find(i)
-    groups: dict[int, list[int]] = {}
-    for i in range(n):
-        groups.setdefault(find(i), []).append(i)
-    return list(groups.values())
+    joined = [
+        (i, j)
+        for i in range(n)
+        for j in range(i + 1, n)
+        if labels[i] == labels[j]
+        and np.linalg.norm(np.asarray(centres[i]) - np.asarray(centres[j]))
+        < 0.5 * max(sizes[i], sizes[j])
+    ]
+    return sets_joined_by(n, joined)
 
 
 def same_place(
@@ -196,8 +188,7 @@ def free_space_violation(
     p = p[p[:, 2] > 1e-3]
     if len(p) == 0:
         return 0.0
-    u = np.round(K[0, 0] * p[:, 0] / p[:, 2] + K[0, 2]).astype(np.int64)
-    v = np.round(K[1, 1] * p[:, 1] / p[:, 2] + K[1, 2]).astype(np.int64)
+    u, v = pixels(p, K)
     h, w = depth.shape
     inside = (u >= 0) & (u < w) & (v >= 0) & (v < h)
     if inside.mean() < min_in_view:
@@ -232,8 +223,7 @@ def occluded(
     h, w = depth.shape
     if len(p) == 0:
         return False
-    u = np.rint(K[0, 0] * p[:, 0] / p[:, 2] + K[0, 2]).astype(np.int64)
-    v = np.rint(K[1, 1] * p[:, 1] / p[:, 2] + K[1, 2]).astype(np.int64)
+    u, v = pixels(p, K)
     u0, u1, v0, v1 = u.min() - ring, u.max() + ring, v.min() - ring, v.max() + ring
     if u0 < 0 or v0 < 0 or u1 >= w or v1 >= h:
         return True  # cut off by the image border

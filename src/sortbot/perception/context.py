@@ -1,0 +1,76 @@
+"""What every recognition stage of one frame reads: its object points, the table, the models,
+the configuration, the camera's view (for free space and occlusion) and the stage clock."""
+
+from __future__ import annotations
+
+import functools
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.arrays import Colors, Index, Points
+from sortbot.perception.color import ColorTable
+from sortbot.perception.config import PerceptionConfig
+from sortbot.perception.matching import SetStats
+from sortbot.perception.models import ObjectModel
+from sortbot.perception.plane import Plane
+from sortbot.perception.verify import free_space_violation, occluded
+
+
+class Clock:
+    """Milliseconds per stage name, summed over laps."""
+
+    def __init__(self) -> None:
+        self.start = self.t = time.perf_counter()
+        self.timings: dict[str, float] = {}
+
+    def lap(self, name: str) -> None:
+        now = time.perf_counter()
+        self.timings[name] = self.timings.get(name, 0.0) + (now - self.t) * 1000.0
+        self.t = now
+
+
+@dataclass(frozen=True)
+class View:
+    """The frame's depth image and intrinsics: what the camera saw at each pixel."""
+
+    depth: npt.NDArray[np.floating]
+    K: npt.NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class Context:
+    """One frame's recognition inputs (``points``/``colors``: the object cloud, camera frame)."""
+
+    points: Points
+    colors: Colors
+    plane: Plane
+    models: Sequence[ObjectModel]
+    stats: Sequence[SetStats]  # eq. 6 statistics of each model's descriptors
+    config: PerceptionConfig
+    color_table: ColorTable
+    clock: Clock
+    view: View | None = None
+
+    def sees_through(self, posed: Points) -> float:
+        """Free-space violation of posed model points (0 when there is no depth image)."""
+        if self.view is None:
+            return 0.0
+        return free_space_violation(
+            posed, self.view.depth, self.view.K, self.config.free_space_margin
+        )
+
+    def partial(self, idx: Index) -> Callable[[], bool]:
+        """Whether part of the cluster ``idx`` is hidden (its measured size a lower bound):
+        tested once, and only when a decision needs it."""
+        view = self.view
+        pts = self.points
+        return functools.cache(lambda: view is not None and occluded(pts[idx], view.depth, view.K))
+
+
+def never() -> bool:
+    """The ``partial`` of a part split from a cluster: its size is what was measured."""
+    return False

@@ -1,0 +1,251 @@
+"""Recognition of one cluster: colour and size from its points, its CSHOT set, the eq. 6
+ranking of the plausible models, pose hypotheses (eqs. 9-11) and verification."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.arrays import Colors, Points
+from sortbot.perception.color import cluster_color, median_color
+from sortbot.perception.context import Context, never
+from sortbot.perception.errors import PerceptionError
+from sortbot.perception.features import Features, describe
+from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent, standing_poses
+from sortbot.perception.matching import nearest_descriptors, set_distance, set_stats
+from sortbot.perception.models import ObjectModel
+from sortbot.perception.plane import Plane
+from sortbot.perception.pose import Pose, ransac_pose, residual, scaled_icp
+from sortbot.perception.records import Candidate, Detection, Verified
+from sortbot.perception.verify import (
+    Hypothesis,
+    accept,
+    color_match,
+    lab,
+    plausible,
+    score,
+    size_outside,
+)
+
+
+def extents(pts: Points, plane: Plane) -> tuple[Extent, Extent | None]:
+    """The cluster's footprint box and, when it is round enough to fit one, its sphere."""
+    box = extent_on_table(pts, plane)
+    try:
+        sph: Extent | None = sphere_extent(pts, plane, box)
+    except PerceptionError:
+        sph = None
+    return box, sph
+
+
+def calibrated(ext: Extent, m: ObjectModel) -> tuple[float, tuple[float, float, float]]:
+    """Size and centre corrected by the model's calibration (measured against its views)."""
+    c = np.array(ext.center) + m.height_offset * np.array(ext.normal)
+    return ext.size * m.size_scale, (float(c[0]), float(c[1]), float(c[2]))
+
+
+def recognise(
+    ci: int,
+    pts: Points,
+    col: Colors,
+    ctx: Context,
+    partial: Callable[[], bool] = never,
+) -> Detection:
+    """Recognise one cluster (index ``ci``). ``partial()``: whether part of it may be hidden,
+    asked only when it matters; if so, a measured size below a model's band does not rule the
+    model out (among the candidates it still counts) and an elongated model is also posed with
+    either end at the visible end, choosing among those poses by free space. The detection
+    carries the keypoints its descriptors were computed at."""
+    cfg, clock = ctx.config, ctx.clock
+    color = cluster_color(col, ctx.color_table)
+    median = median_color(col)
+    box, sph = extents(pts[:: max(1, len(pts) // 3000)], ctx.plane)
+    clock.lap("color_size")
+    feats = describe(pts, col, cfg.features.for_size(box.size))
+    clock.lap("features")
+    rejected = Detection(
+        (ci,), None, "unknown", color, box.size, box.center, keypoints=feats.points[feats.keypoints]
+    )
+    if len(feats.descriptors) < 3:
+        return rejected
+    ranked = _candidates(feats, box, sph, median, color, ctx, partial)
+    clock.lap("match")
+    if not ranked:
+        return rejected
+    sub = pts[:: max(1, len(pts) // 250)]
+    kept: list[Verified] = []
+    for c in _shortlist(ranked, ctx)[: cfg.candidates]:
+        h = _hypothesis(ci, c.model, c.distance, c.extent, feats, sub, ctx, partial=partial)
+        if h is not None and accept(h, cfg.verify):
+            size = instance_size(h, c.extent, ctx)
+            kept.append(
+                Verified(
+                    score(h, c.delta_e, size, box.height, cfg.verify), h, c.extent, c.color_name
+                )
+            )
+    clock.lap("pose")
+    if not kept:
+        return rejected
+    best = min(kept, key=lambda k: k.score)
+    h, ext = best.hypothesis, best.extent
+    refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
+    if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
+        better = _hypothesis(ci, h.model, h.distance, ext, feats, sub, ctx, force_descriptors=True)
+        if better is not None and accept(better, cfg.verify) and better.rmse < h.rmse:
+            h = better
+    m = h.model
+    size, centre = calibrated(ext, m)
+    if cfg.size_from_model:  # the posed, scaled model: its whole extent, its own origin
+        size = instance_size(h, ext, ctx)
+        assert h.pose is not None
+        if m.shape != "sphere" and cfg.center_from_model:
+            centre = (float(h.pose.t[0]), float(h.pose.t[1]), float(h.pose.t[2]))
+    det = Detection(
+        (ci,),
+        m.label,
+        m.shape,
+        best.color_name if m.rgb else color,
+        size,
+        centre,
+        h.distance,
+        h.fitness,
+        h.rmse,
+        h.pose,
+        m,
+        scale=h.scale,
+    )
+    clock.lap("pose")  # the chosen one's descriptor pose
+    return replace(det, keypoints=rejected.keypoints)
+
+
+def _candidates(
+    feats: Features,
+    box: Extent,
+    sph: Extent | None,
+    median: npt.NDArray[np.uint8],
+    color: str,
+    ctx: Context,
+    partial: Callable[[], bool],
+) -> list[Candidate]:
+    """The models whose colour and size band fit the cluster, nearest by eq. 6 first."""
+    scene_stats = set_stats(feats.descriptors)
+    median_lab = lab(median)
+    vp = ctx.config.verify
+    ranked = []
+    for m, model_stats in zip(ctx.models, ctx.stats, strict=True):
+        ext = sph if (m.shape == "sphere" and sph is not None) else box
+        de, cname = color_match(m, median, color, median_lab)
+        size = ext.size * m.size_scale
+        if plausible(m, de, size, vp) or (plausible(m, de, size, vp, True) and partial()):
+            ranked.append(Candidate(set_distance(scene_stats, model_stats), m, ext, de, cname))
+    ranked.sort(key=lambda c: c.distance)
+    return ranked
+
+
+def _shortlist(ranked: Sequence[Candidate], ctx: Context) -> list[Candidate]:
+    """eq. 6 shortlists the models; of those, the ones whose colour and size are near the
+    best's are posed (verification then picks the one that explains the cluster best)."""
+    vp = ctx.config.verify
+    short = [c for c in ranked if c.distance <= vp.shortlist * ranked[0].distance]
+    w_color, w_size, _ = vp.weights
+
+    def cheap(c: Candidate) -> float:
+        # the measured size only hints (part of an object may be hidden): the pose decides
+        size_hint = vp.w_cheap_size * size_outside(c.model, c.extent.size * c.model.size_scale)
+        return w_color * c.delta_e + w_size * size_hint
+
+    short.sort(key=cheap)
+    return [c for c in short if cheap(c) <= cheap(short[0]) + vp.gate]
+
+
+def _hypothesis(
+    ci: int,
+    m: ObjectModel,
+    dist: float,
+    ext: Extent,
+    feats: Features,
+    sub: Points,
+    ctx: Context,
+    force_descriptors: bool = False,
+    partial: Callable[[], bool] = never,
+) -> Hypothesis | None:
+    """Pose the model on the cluster (footprint and descriptor hypotheses, ICP-refined)."""
+    cfg = ctx.config
+    inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
+    if m.shape == "sphere":
+        inits = inits[:1]  # a round thing: its yaw does not change the fit
+    hidden = m.size - ext.length  # how much of an elongated object the camera may not see
+    elongated = m.shape != "sphere" and hidden > cfg.pose_threshold
+    if elongated and ctx.view is not None and partial():
+        return _hidden_end(ci, m, dist, ext, sub, ctx, inits, hidden)
+    trials = _trials(m, sub, inits, ctx)
+    used = force_descriptors or max(t[0][0] for t in trials) < cfg.good_start
+    if force_descriptors:
+        trials = []
+    if used:
+        # ... and, when the footprint does not place it, from descriptor correspondences
+        i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
+        if len(i) >= 3:  # RANSAC over the correspondences, Arun's fit (eqs. 9-10)
+            scene_kp = feats.points[feats.keypoints[i]]
+            try:
+                p0 = ransac_pose(m.keypoints[j], scene_kp, cfg.pose_threshold)[0]
+                trials += _trials(m, sub, [p0], ctx)
+            except PerceptionError:
+                pass
+    if not trials:
+        return None
+    pose, scale, fit, rmse = scaled_icp(m.cloud, sub, _best(trials), cfg.pose_threshold, 10, m.grid)
+    return Hypothesis((ci,), m, pose, dist, fit, rmse, scale, used)
+
+
+Trial = tuple[tuple[float, float], Pose]  # ((fitness, rmse), start pose)
+
+
+def _trials(m: ObjectModel, sub: Points, poses: Sequence[Pose], ctx: Context) -> list[Trial]:
+    """Start poses with how well the model, posed there, explains the cluster's points."""
+    return [(residual(m.grid, sub, p, 2 * ctx.config.pose_threshold), p) for p in poses]
+
+
+def _best(trials: Sequence[Trial]) -> Pose:
+    """The start that explains most of the cluster, then fits it closest."""
+    return max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))[1]
+
+
+def _hidden_end(
+    ci: int,
+    m: ObjectModel,
+    dist: float,
+    ext: Extent,
+    sub: Points,
+    ctx: Context,
+    inits: list[Pose],
+    hidden: float,
+) -> Hypothesis | None:
+    """A partly hidden elongated object: its visible part may be either end of it, so the model
+    is also posed shifted by the hidden length either way along the footprint; of the ICP-refined
+    poses the one the camera does not see through (free space), then the best fit, is kept."""
+    cfg = ctx.config
+    axis = np.array(ext.axis)
+    starts = []
+    for shift in (0.0, hidden / 2, -hidden / 2):
+        moved = [Pose(p.R, p.t + shift * axis) for p in inits]
+        starts.append(_best(_trials(m, sub, moved, ctx)))
+    best: tuple[tuple[bool, float, float], Hypothesis] | None = None
+    for start in starts:
+        pose, scale, fit, rmse = scaled_icp(m.cloud, sub, start, cfg.pose_threshold, 10, m.grid)
+        clear = ctx.sees_through(pose.apply(m.cloud * scale)) <= cfg.max_free_space
+        key = (clear, fit, -rmse)
+        if best is None or key > best[0]:
+            best = (key, Hypothesis((ci,), m, pose, dist, fit, rmse, scale, False))
+    return None if best is None else best[1]
+
+
+def instance_size(h: Hypothesis, ext: Extent, ctx: Context) -> float:
+    """The object's size: a round one's from its sphere fit (calibrated on the model's views),
+    any other from the scaled model fitted to it."""
+    if h.model.shape == "sphere" or not ctx.config.size_from_model:
+        return ext.size * h.model.size_scale
+    return h.size

@@ -1,0 +1,141 @@
+"""Touching objects: a cluster no model explains is split, recognised part by part, and kept
+as objects only if known models explain all of it."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from sortbot.perception.arrays import Index
+from sortbot.perception.cluster import (
+    color_split,
+    convex_segments,
+    euclidean_clusters,
+    merge_stacked,
+)
+from sortbot.perception.context import Context
+from sortbot.perception.geometry import sphere_segments
+from sortbot.perception.normals import estimate_normals
+from sortbot.perception.plane import plane_basis
+from sortbot.perception.recognise import recognise
+from sortbot.perception.records import Detection
+from sortbot.perception.resolve import covers, explains_part
+
+
+@dataclass(frozen=True, eq=False)
+class Part:
+    """A piece of a split cluster recognised as an object: the object and its points."""
+
+    detection: Detection
+    points: Index
+
+
+def split_rejected(
+    raw: Sequence[Detection], clusters: Sequence[Index], ctx: Context
+) -> tuple[list[Detection], list[Index]]:
+    """Touching objects make one cluster that no model explains. Split it, in turn, at its
+    concave creases, by colour, and into spheres; recognise the parts; what no model explains
+    is joined again and handed to the next way of splitting. Returns the detections and the
+    clusters they refer to: the given ones, then the parts that became objects."""
+    out: list[Detection] = []
+    parts_kept: list[Index] = list(clusters)
+    known = [d for d in raw if d.label is not None]
+    for det in raw:
+        idx = clusters[det.clusters[0]]
+        if det.label is not None or len(idx) < 2 * ctx.config.front.min_cluster:
+            out.append(det)
+            continue
+        found = _explain_by_parts(idx, ctx, known)
+        if found is None:
+            out.append(det)
+            continue
+        for part in found:
+            out.append(replace(part.detection, clusters=(len(parts_kept),)))
+            parts_kept.append(part.points)
+    return out, parts_kept
+
+
+def _explain_by_parts(idx: Index, ctx: Context, known: Sequence[Detection]) -> list[Part] | None:
+    """The objects a rejected cluster is made of, or None unless they explain all of it."""
+    cfg = ctx.config
+    pts = ctx.points
+    tol, min_cluster = cfg.front.cluster_tolerance, cfg.front.min_cluster
+    found: list[Part] = []
+
+    def attempt(part: Index) -> bool:
+        d = recognise(-1, pts[part], ctx.colors[part], ctx)
+        if d.label is not None:
+            found.append(Part(d, part))
+        return d.label is not None
+
+    def regroup(rest: Index) -> list[Index]:
+        """Cluster ``rest`` again and recognise each part: the unrecognised are returned."""
+        return [
+            rest[c] for c in euclidean_clusters(pts[rest], tol, min_cluster) if not attempt(rest[c])
+        ]
+
+    pending = [idx]
+    for split in _splitters(ctx):
+        still: list[Index] = []
+        for group in pending:
+            parts = split(group)
+            if len(parts) >= 2:  # a pear's bulb and top are still one pear
+                parts = merge_stacked(pts, parts, plane_basis(ctx.plane))
+            if len(parts) < 2:
+                still.append(group)
+                continue
+            leftover = [part for part in parts if not attempt(part)]
+            if leftover:
+                still += regroup(np.concatenate(leftover))
+        pending = still
+    if found:  # what the objects found explain is theirs: the rest may be one more object
+        still = []
+        for group in pending:
+            taken = np.zeros(len(group), dtype=bool)
+            for f in list(found):
+                taken |= covers(f.detection, pts[group], cfg)
+            still += regroup(group[~taken])
+        pending = still
+    ctx.clock.lap("split")
+    # All or nothing: touching objects are explained entirely by known models; a cluster
+    # with a sizeable unexplained part is something unknown, and pieces of it that happen
+    # to fit a model are not objects. A part may belong to an object recognised in
+    # another cluster (a pear's bulb cut from its top): that object explains it.
+    explaining = list(known) + [f.detection for f in found]
+    unexplained = [
+        g
+        for g in pending
+        if len(g) >= min_cluster and not any(explains_part(d, pts[g], cfg) for d in explaining)
+    ]
+    return found if found and not unexplained else None
+
+
+def _splitters(ctx: Context) -> tuple[Callable[[Index], list[Index]], ...]:
+    """The ways of splitting a cluster, in the order they are tried."""
+    cfg = ctx.config
+    pts, col = ctx.points, ctx.colors
+    tol, half = cfg.front.cluster_tolerance, cfg.front.min_cluster // 2
+
+    def by_crease(idx: Index) -> list[Index]:
+        normals = estimate_normals(pts[idx], cfg.features.normal_radius)
+        return [idx[p] for p in convex_segments(pts[idx], normals, tol, cfg.concavity, half)]
+
+    def by_colour(idx: Index) -> list[Index]:
+        labels = color_split(col[idx])
+        if labels is None:
+            return []
+        parts = []
+        for side in (0, 1):
+            sel = idx[labels == side]
+            parts += [sel[c] for c in euclidean_clusters(pts[sel], tol, half)]
+        return parts
+
+    def by_sphere(idx: Index) -> list[Index]:
+        parts = [idx[p] for p in sphere_segments(pts[idx], min_inliers=half)]
+        taken = np.concatenate(parts) if parts else np.zeros(0, np.int64)
+        rest = np.setdiff1d(idx, taken)
+        return parts + [rest[c] for c in euclidean_clusters(pts[rest], tol, half)]
+
+    return by_crease, by_colour, by_sphere
