@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 root="$(pwd)"
 SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 
-APT_PACKAGES=(wordnet-base libusb-1.0-0)
+APT_PACKAGES=(wordnet-base libusb-1.0-0 iproute2)  # iproute2: ip netns and tc for the three-host tests
 need_pip_fallback=0
 if [ -z "${PYTHON:-}" ] && [ ! -x .venv/bin/python ]; then
   if ! python3 -m pip --version >/dev/null 2>&1 || \

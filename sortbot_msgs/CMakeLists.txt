@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.8)
+project(sortbot_msgs)
+
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(builtin_interfaces REQUIRED)
+find_package(std_msgs REQUIRED)
+find_package(geometry_msgs REQUIRED)
+find_package(trajectory_msgs REQUIRED)
+
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/SemanticObject.msg"
+  "msg/SemanticMap.msg"
+  "msg/Action.msg"
+  "msg/Intention.msg"
+  "msg/Reply.msg"
+  "msg/ObjectOutcome.msg"
+  "msg/Outcome.msg"
+  "msg/CameraMount.msg"
+  "msg/ControlStep.msg"
+  "msg/ControlSequence.msg"
+  "msg/ArmStatus.msg"
+  DEPENDENCIES builtin_interfaces std_msgs geometry_msgs trajectory_msgs
+)
+
+ament_export_dependencies(rosidl_default_runtime)
+ament_package()
