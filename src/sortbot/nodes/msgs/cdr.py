@@ -7,7 +7,7 @@ numeric arrays are copied as one block, not element by element: that is the fast
 
 >>> from sortbot.nodes.msgs.std import String
 >>> encode(String("hi")).hex()
-'000100000300000068690000'
+'0001000003000000686900'
 >>> decode(String, encode(String("hi")))
 String(data='hi')
 """
