@@ -31,7 +31,7 @@ if [ "$need_pip_fallback" -eq 1 ]; then
   python3 -m venv .venv
 fi
 PY="$(bash scripts/python.sh)"
-"$PY" -m pip install -q --disable-pip-version-check --root-user-action=ignore -e ".[dev]"
+"$PY" -m pip install -q --disable-pip-version-check --root-user-action=ignore -c constraints.txt -e ".[dev]"
 if [ -x .venv/bin/sortbot ] && ! command -v sortbot >/dev/null 2>&1; then
   $SUDO ln -sf "$root/.venv/bin/sortbot" /usr/local/bin/sortbot
 fi

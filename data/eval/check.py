@@ -12,8 +12,8 @@ a semantic map), ``say`` (non-empty), ``answers`` (slot name -> non-empty string
 contracts §2) and ``expect`` (sort: count >= 1, count <= len(from), ``from`` distinct existing
 non-container ids, ``to`` an existing container; inform: ``count`` >= 0 or ``objects`` a list of
 distinct existing non-container ids). An id shaped like ``en-1-001`` must agree with ``lang``
-and ``dataset``. The optional ``case`` must name a case of ``data/cases/<lang>.json``.
-Containers are the names of the lexicon's ``container`` category (data/lexicon/concepts.json,
+and ``dataset``. The optional ``case`` must name a case of ``src/sortbot/data/cases/<lang>.json``.
+Containers are the names of the lexicon's ``container`` category (src/sortbot/data/lexicon/concepts.json,
 English and Chinese words), so a Chinese-valued scene (``name="篮子"``) is checked too.
 """
 
@@ -27,7 +27,8 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-DATA = HERE.parent
+# The runtime data the package ships (case bases, lexicon), read as plain files.
+DATA = HERE.parent.parent / "src" / "sortbot" / "data"
 SLOTS = {
     "location",
     "interrogative",
@@ -162,7 +163,7 @@ def check_episode(
         if not isinstance(ep["case"], str):
             out.append("'case' must be a string")
         elif known is not None and ep["case"] not in known:
-            out.append(f"'case' {ep['case']!r} is not a case of data/cases/{lang}.json")
+            out.append(f"'case' {ep['case']!r} is not a case of sortbot/data/cases/{lang}.json")
     objects = None
     if isinstance(ep.get("scene"), str) and ep["scene"].strip():
         path = (folder / ep["scene"]).resolve()

@@ -6,17 +6,22 @@ with ``cli`` wiring them together.
 """
 
 import os
+from importlib import resources
 from pathlib import Path
 
 __version__ = "0.1.0"
 
 
 def data_dir() -> Path:
-    """Folder of the project's data (case bases, lexicons, scenes, eval sets).
+    """Folder of the runtime data the package ships (``sortbot/data``).
 
-    ``SORTBOT_DATA`` overrides it; by default it is ``data/`` at the repository root.
+    Case bases, lexicons, phrasebooks, perception colours and models, and the example scenes
+    live inside the package and are found through :mod:`importlib.resources`, so an installed
+    ``sortbot`` works from any folder. ``SORTBOT_DATA`` names another folder of the same layout.
     """
     env = os.environ.get("SORTBOT_DATA")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[2] / "data"
+    # The package is installed as files (a wheel or an editable checkout), never zipped, so the
+    # resource folder is a real directory that the readers open with ordinary paths.
+    return Path(str(resources.files(__name__) / "data"))

@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
-from sortbot import data_dir
 from sortbot.eval.episodes import read_episodes
 from sortbot.eval.runner import Resources, rates, run_episodes
 
@@ -16,8 +17,8 @@ def resources() -> Resources:
 
 @pytest.mark.parametrize("folder", ["eval", "heldout"])
 @pytest.mark.parametrize("lang", ["en", "zh"])
-def test_pattern_of_table_ii(folder: str, lang: str, resources: Resources) -> None:
-    episodes, bad = read_episodes(data_dir() / folder / f"{lang}.jsonl")
+def test_pattern_of_table_ii(folder: str, lang: str, resources: Resources, repo_data: Path) -> None:
+    episodes, bad = read_episodes(repo_data / folder / f"{lang}.jsonl")
     assert not bad
     results = run_episodes(episodes, ["proposed", "cbr-bdi", "rule-based"], resources)
     proposed, cbr, rule = (rates(results[m]) for m in ("proposed", "cbr-bdi", "rule-based"))

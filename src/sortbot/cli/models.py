@@ -18,7 +18,9 @@ def add_parser(subparsers: Any) -> None:
     sub = p.add_subparsers(dest="models_command", metavar="ACTION")
     sub.required = True
     b = sub.add_parser("build", help="model every simulated object class")
-    b.add_argument("--models", type=Path, default=None, help="database folder (data/models)")
+    b.add_argument(
+        "--models", type=Path, default=None, help="database folder (default: the shipped models)"
+    )
     b.add_argument("--views", type=int, default=6, help="azimuths per object (default 6)")
     b.add_argument("--only", default=None, help="comma-separated class names to (re)build")
     a = sub.add_parser("add", help="add a model from a point cloud of one object")
@@ -26,7 +28,9 @@ def add_parser(subparsers: Any) -> None:
     a.add_argument("file", type=Path, help="PCD file of the object (camera frame)")
     a.add_argument("--color", default=None, help="its colour (default: measured)")
     a.add_argument("--shape", default="object", help="its shape word (default: object)")
-    a.add_argument("--models", type=Path, default=None, help="database folder (data/models)")
+    a.add_argument(
+        "--models", type=Path, default=None, help="database folder (default: the shipped models)"
+    )
 
 
 def _fail(message: str) -> int:

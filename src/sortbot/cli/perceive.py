@@ -12,7 +12,9 @@ from typing import Any
 def add_parser(subparsers: Any) -> None:
     p = subparsers.add_parser("perceive", help="turn one camera frame into a semantic map")
     p.add_argument("frame", type=Path, help="an RGB-D frame (.npz) or an organized cloud (.pcd)")
-    p.add_argument("--models", type=Path, default=None, help="model database (data/models)")
+    p.add_argument(
+        "--models", type=Path, default=None, help="model database (default: the shipped models)"
+    )
     p.add_argument(
         "--frame",
         dest="coords",

@@ -42,7 +42,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--script", type=Path, help="user lines from this file instead of the terminal")
     p.add_argument("--json", type=Path, help="write the executed intentions and the final world")
     p.add_argument("--record", type=Path, help="save every camera frame and map in this folder")
-    p.add_argument("--models", type=Path, help="model database (default data/models)")
+    p.add_argument("--models", type=Path, help="model database (default: the shipped models)")
     p.add_argument("--seed", type=int, default=0, help="camera noise seed")
     p.add_argument("--explain", action="store_true", help="show the reasoning behind each turn")
     add_learning_options(p)
@@ -81,6 +81,7 @@ def run(args: argparse.Namespace) -> int:
         return _fail(
             f"needs the sim and perception extras ({err.name} missing): bash scripts/setup.sh"
         )
+    from sortbot import data_dir
     from sortbot.dialogue.errors import DialogueError
     from sortbot.dialogue.session import Session
     from sortbot.language.errors import LanguageError
@@ -98,10 +99,7 @@ def run(args: argparse.Namespace) -> int:
         truth = (
             random_scene(args.random)
             if args.random is not None
-            else read_map(
-                args.scene
-                or Path(__file__).resolve().parents[3] / "data" / "scenes" / "platform.xml"
-            )
+            else read_map(args.scene or data_dir() / "scenes" / "platform.xml")
         )
         lexicon = Lexicon.load()
         language = load_language(args.lang, lexicon)

@@ -1,4 +1,4 @@
-"""The phrasebook: reply templates per language (``data/phrases/<lang>.json``)."""
+"""The phrasebook: reply templates per language (``sortbot/data/phrases/<lang>.json``)."""
 
 from __future__ import annotations
 

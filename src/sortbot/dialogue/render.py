@@ -23,7 +23,7 @@ class Renderer:
 
     @classmethod
     def load(cls, lang: str, lexicon: Lexicon, book: Phrasebook | None = None) -> Renderer:
-        """The renderer of a language, with its phrasebook from ``data/phrases``."""
+        """The renderer of a language, with its phrasebook from ``sortbot/data/phrases``."""
         return cls(lang, book or Phrasebook.load(lang), wording_for(lang, lexicon), lexicon)
 
     # -- noun phrases -------------------------------------------------------------------------

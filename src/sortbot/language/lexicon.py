@@ -1,4 +1,4 @@
-"""The bilingual concept lexicon (``data/lexicon/concepts.json``).
+"""The bilingual concept lexicon (``sortbot/data/lexicon/concepts.json``).
 
 It ties words of both languages to canonical concept keys: colours, sizes, places, object names
 and categories. It is data, not code: a new fruit or colour is a line in the file.

@@ -2,7 +2,7 @@
 
 The cluster's per-channel median colour, in the HSV cone (hue as angle, saturation x value as
 radius, value as height: greys meet on the axis), against the prototypes of a data table
-(``data/perception/colors.json``); the nearest prototype names the colour.
+(``sortbot/data/perception/colors.json``); the nearest prototype names the colour.
 """
 
 from __future__ import annotations

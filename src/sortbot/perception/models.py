@@ -240,7 +240,7 @@ def _read_index(root: Path) -> dict[str, Any]:
 
 
 def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectModel, ...]:
-    """All models of a database folder (default ``data/models``)."""
+    """All models of a database folder (default ``sortbot/data/models``)."""
     root = Path(folder) if folder is not None else default_models_dir()
     index = _read_index(root)
     out = []

@@ -1,6 +1,6 @@
 """The case base (the paper's eqs. 1-2): cases as frames <Initial_state, Solution, Final_state>.
 
-Cases live in human-editable JSON files under ``data/cases/`` (one per language). Learned cases
+Cases live in human-editable JSON files under ``sortbot/data/cases/`` (one per language). Learned cases
 go to a separate file, written atomically (temporary file + fsync + rename), so a crash never
 leaves a half-written case base and the shipped basic cases are never modified.
 """

@@ -1,6 +1,6 @@
 """The case base a session reasons with, and case learning (retain).
 
-Basic cases come from ``data/cases/<lang>.json`` and are never written. A confirmed desire that
+Basic cases come from ``sortbot/data/cases/<lang>.json`` and are never written. A confirmed desire that
 matched no case closely becomes a new case in the learned-cases file, written atomically, and
 enters the retrieval index at once, so it is used from the next turn on.
 """

@@ -1,4 +1,4 @@
-"""The English closed-class word lists and phrases of ``data/lexicon/en.json``, as typed values."""
+"""The English closed-class word lists and phrases of ``sortbot/data/lexicon/en.json``, as typed values."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The Chinese function-word lists (``data/lexicon/zh.json``), validated into frozen sets."""
+"""The Chinese function-word lists (``sortbot/data/lexicon/zh.json``), validated into frozen sets."""
 
 from __future__ import annotations
 
