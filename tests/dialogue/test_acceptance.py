@@ -20,7 +20,7 @@ def test_papers_dialogue_in_english(session_en: SessionFactory) -> None:
     r = _turn(s, "What is that on the production line?", "inform")
     assert r["answer"] == {"objects": [1, 2, 3, 4, 5]}
     assert r["text"] == (
-        "There are a big red apple, two small red apples, and two small green apples "
+        "There is a big red apple, two small red apples, and two small green apples "
         "on the platform."
     )
     r = _turn(s, "I want small green apples", "ask", ("Obj_qty",))

@@ -13,6 +13,20 @@ from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import Attr, Change, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, without_location
 
+#: Replies that name the containers in view (with none in view they say so instead).
+_ABOUT_CONTAINERS = frozenset(
+    {
+        "ask_destination",
+        "ask_des_name",
+        "ask_des_location",
+        "ask_container",
+        "mm_dest_none",
+        "mm_dest_location",
+        "mm_dest_attr",
+        "mm_place_none",
+    }
+)
+
 
 class Renderer:
     def __init__(self, lang: str, book: Phrasebook, wording: Wording, lexicon: Lexicon) -> None:
@@ -36,9 +50,7 @@ class Renderer:
     def things(self, things: Sequence[Thing]) -> str:
         """``a big red apple, two small red apples, and two small green apples``."""
 
-        def key(t: Thing) -> tuple[str, str | None, str | None, str]:
-            return (t.name, t.color, t.size_class, self.noun(t))
-
+        key = self._group
         groups: Counter[tuple[str, str | None, str | None, str]] = Counter(map(key, things))
         order = sorted(groups, key=lambda g: min(t.id for t in things if key(t) == g))
         parts = [self.w.np(Phrase(n, c, s, noun=w), groups[(n, c, s, w)]) for n, c, s, w in order]
@@ -46,6 +58,24 @@ class Renderer:
 
     def be(self, count: int) -> str:
         return self.w.be(count)
+
+    def be_list(self, things: Sequence[Thing]) -> str:
+        """The copula agreeing with the first group :meth:`things` lists ("there is a big red
+        apple and two small ones")."""
+        if not things:
+            return self.w.be(0)
+        groups = Counter(map(self._group, things))
+        first = min(groups, key=lambda g: min(t.id for t in things if self._group(t) == g))
+        return self.w.be(groups[first])
+
+    def _group(self, t: Thing) -> tuple[str, str | None, str | None, str]:
+        return (t.name, t.color, t.size_class, self.noun(t))
+
+    def container_list(self, containers: Sequence[Thing], belief: Belief) -> str:
+        """The containers as a statement lists them ("the left basket and the right one")."""
+        return self.w.join(
+            [self.container(c, belief) for c in containers], self.book.say("list_last")
+        )
 
     def container(self, thing: Thing, belief: Belief, spec: ObjectSpec | None = None) -> str:
         """``the right basket`` / ``右边的篮子``: a container by its place among the others."""
@@ -77,14 +107,21 @@ class Renderer:
     def container_options(self, containers: Sequence[Thing], belief: Belief) -> str:
         return self.w.choices([self.container(c, belief) for c in containers])
 
-    def side(self, thing: Thing, belief: Belief) -> str:
+    def side(self, thing: Thing, belief: Belief, coords: bool = True) -> str:
         """Where on the platform: ``front left`` etc., relative to the platform's objects."""
         items = belief.on_platform() or belief.items
         mid_x = sorted(t.xyz[0] for t in items)[len(items) // 2] if items else thing.xyz[0]
         x, y = thing.xyz[0], thing.xyz[1]
         lr: Side = "left" if y > 0.03 else "right" if y < -0.03 else "middle"
         fb: Depth = "front" if x < mid_x - 0.03 else "back" if x > mid_x + 0.03 else ""
-        return self.w.side(fb, lr, x, y)
+        return self.w.side(fb, lr, x if coords else None, y if coords else None)
+
+    def choice(self, thing: Thing, belief: Belief) -> str:
+        """One object named by its kind and its place, as one of several choices."""
+        spec = ObjectSpec(name=thing.name, color=thing.color, size=thing.size_class)
+        return self.book.say(
+            "choice_at", object=self.spec_phrase(spec, 0), side=self.side(thing, belief, False)
+        )
 
     def value(self, attr: Attr, value: str) -> str:
         """A slot value in words ("two", "green", "on the left")."""
@@ -107,6 +144,11 @@ class Renderer:
         d = o.desire
         say = self.book.say
         them = say("them") if d.qty not in (1,) else say("it")
+        if o.key in _ABOUT_CONTAINERS and not belief.containers:
+            seen = belief.items
+            if not seen:
+                return say("see_nothing")
+            return say("no_container", them=them, be=self.be_list(seen), seen=self.things(seen))
         if o.key == "ask_qty":
             return say("ask_qty", objects=self.spec_phrase(d.obj, None))
         if o.key in ("ask_destination", "ask_object", "ask_question", "ask_subject", "ask_task"):
@@ -118,7 +160,9 @@ class Renderer:
                 o.key,
                 word=word,
                 be=self.be(len(o.fitting)),
-                options=self.container_options(o.fitting, belief),
+                options=self.container_options(o.fitting, belief)
+                if o.key == "ask_container"
+                else self.container_list(o.fitting, belief),
             )
         if o.key in ("ask_des_location", "ask_des_name"):
             place = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
@@ -133,14 +177,14 @@ class Renderer:
             return say(
                 "mm_few",
                 objects=self.spec_phrase(d.obj, None),
-                be=self.be(n),
-                available=self.things(o.fitting) if n else "0",
+                be=self.be_list(o.fitting) if n else self.be(0),
+                available=self.things(o.fitting) if n else self.w.number(0),
             )
         if o.key == "mm_many":
             single = d.qty == 1
             return say(
                 "mm_many",
-                be=self.be(len(o.fitting)),
+                be=self.be_list(o.fitting),
                 available=self.things(o.fitting),
                 one=self.w.which(single),
             )
@@ -153,7 +197,7 @@ class Renderer:
             return say(
                 "mm_dest_attr",
                 wanted=self.spec_phrase(wanted, 0),
-                be=self.be(len(o.fitting)),
+                be=self.be_list(o.fitting),
                 available=self.things(o.fitting),
             )
         if o.key == "mm_dest_none":
@@ -175,7 +219,7 @@ class Renderer:
                 container=noun,
                 location=self.w.location(spec.location or ""),
                 be=self.be(len(pool)),
-                options=self.container_options(pool, belief),
+                options=self.container_list(pool, belief),
             )
         if o.key == "confirm":
             assert o.destination is not None
@@ -204,7 +248,7 @@ class Renderer:
             return self.book.say(
                 "mm_unknown_name",
                 word=spec.unknown_name,
-                be=self.be(len(pool)),
+                be=self.be_list(pool),
                 alternatives=self.things(pool),
             )
         alternatives = tuple(
@@ -214,7 +258,7 @@ class Renderer:
             return self.book.say(
                 "mm_none_alternatives",
                 object=self.spec_phrase(spec, 0),
-                be=self.be(len(alternatives)),
+                be=self.be_list(alternatives),
                 alternatives=self.things(alternatives),
             )
         return self.book.say("mm_none", object=self.spec_phrase(spec, 0))
@@ -237,14 +281,15 @@ class Renderer:
             if not spec.empty
             else self.things(o.objects)
         )
-        return self.book.say("inform_count", be=self.be(len(o.objects)), counted=counted)
+        be = self.be(len(o.objects)) if not spec.empty else self.be_list(o.objects)
+        return self.book.say("inform_count", be=be, counted=counted)
 
     def _listing(self, o: Assessment, belief: Belief) -> str:
         if not o.objects:
             return self.book.say("inform_empty", place=self._place(o, belief))
         return self.book.say(
             "inform_list",
-            be=self.be(len(o.objects)),
+            be=self.be_list(o.objects),
             listing=self.things(o.objects),
             place=self._place(o, belief),
         )

@@ -20,8 +20,10 @@ from sortbot.dialogue.state import (
     Pending,
     State,
 )
+from sortbot.dialogue.strategy import escalate
 from sortbot.language.base import Language, Mention, Parse
 from sortbot.language.lexicon import Lexicon
+from sortbot.language.text import prepare
 from sortbot.reasoning.belief import Belief, build_belief, vocabulary
 from sortbot.reasoning.cases import PICK_AND_PLACE, Case
 from sortbot.reasoning.desire import Change, Desire, ObjectSpec, keep_restated, replenish
@@ -63,6 +65,7 @@ class Session:
         self.render = Renderer.load(language.code, self.lexicon, phrasebook)
         self.book = self.render.book
         self.state: State = Idle()
+        self._said: tuple[str, int] = ("", 0)  # the last reply's text and how often in a row
         self.update_scene(scene)
 
     # -- state views ----------------------------------------------------------------------------
@@ -100,9 +103,24 @@ class Session:
 
     def step(self, utterance: str) -> Reply:
         """One user turn."""
-        text = "".join(
-            ch for ch in utterance[:MAX_UTTERANCE] if ch.isprintable() or ch == " "
-        ).strip()
+        reply = self._step(utterance)
+        text, times = self._said
+        times = times + 1 if reply.text == text else 1
+        if times > 2:
+            # the third time in a row: no sentence is said verbatim more than twice
+            self.state = Idle()
+            reply = Reply(self.book.say("stuck"), "ask", ("interrogative", "Obj_name"))
+            times = 1 if reply.text != text else times
+        self._said = (reply.text, times)
+        return reply
+
+    def _step(self, utterance: str) -> Reply:
+        prepared = prepare(utterance, MAX_UTTERANCE)
+        if prepared.junk:
+            # "{{7*7}}", "-2": no number to act on, and nothing else is read around it
+            text = self.book.say("not_understood", words=self.render.w.quote(prepared.junk[:3]))
+            return Reply(text, "ask", self._asked or ("interrogative", "Obj_name"))
+        text = prepared.text
         if not text:
             return self._repeat_or_greet()
         parse = self._strict_containers(self.language.parse(text, self.vocab))
@@ -191,6 +209,8 @@ class Session:
         if parse.correction or any(about_object(s) for s in self._asked if s != "Obj_qty"):
             return False
         new, old = parse.obj, pending.obj
+        if parse.sort_cue and (new.name or new.unknown_name) and not parse.dest.empty:
+            return True  # a whole new command: "put the big apple in the left basket"
         if new.name and old.name and new.name != old.name:
             return True
         if new.color and old.color and new.color != old.color:
@@ -209,7 +229,7 @@ class Session:
             # A new value for a slot the robot just questioned is an answer, not a change of mind.
             changes = [c for c in changes if c.slot not in self._asked]
             if self._last_key == "mm_none":
-                desire = keep_restated(desire, parse.obj, self._asked)
+                desire = keep_restated(desire, parse.obj, self._asked, pending.desire)
             if self._last_key == "mm_dest_attr" and not parse.dest.empty:
                 # the destination said again: its colour and size are the ones said now
                 desire = replace(
@@ -280,7 +300,13 @@ class Session:
             slots = _rejection_slots(outcome)
             self._discuss(pending, slots, "rejected")
             return Reply(self.book.say("rejected"), "ask", slots)
-        return Reply(self.render.outcome(outcome, self.belief), "confirm", (), intention)
+        question = self.render.outcome(outcome, self.belief)
+        if confirming.repeats >= 2:
+            self.state = Idle()  # a third unclear answer: say so, do nothing
+            return Reply(self.book.say("stuck"), "fail")
+        self.state = replace(confirming, repeats=confirming.repeats + 1)
+        key = "again" if confirming.repeats == 0 else "yes_or_no"
+        return Reply(self.book.say(key, question=question), "confirm", (), intention)
 
     # -- replies --------------------------------------------------------------------------------
     def _reply_for(
@@ -315,9 +341,23 @@ class Session:
             intention = self._intention(outcome)
             self.state = Confirming(pending, intention, outcome)
             return Reply(text, "confirm", (), intention, None, explanation)
-        self.state = Discussing(pending, outcome.slots, outcome.key)
+        prev = self.state if isinstance(self.state, Discussing) else None
+        repeats = prev.repeats + 1 if prev is not None and prev.said == text else 0
+        turn = escalate(
+            text,
+            outcome.slots,
+            repeats,
+            outcome.fitting if outcome.desire.topic == "sort" else (),
+            self.book.say,
+            lambda t: self.render.choice(t, self.belief),
+            self.render.w.choices,
+        )
+        if turn.gives_up:
+            self.state = Idle()
+            return Reply(turn.text, "fail", (), None, None, explanation)
+        self.state = Discussing(pending, turn.slots, outcome.key, text, repeats)
         act = "ask" if outcome.kind == "ask" else "mismatch"
-        return Reply(text, act, outcome.slots, None, None, explanation)  # type: ignore[arg-type]
+        return Reply(turn.text, act, turn.slots, None, None, explanation)  # type: ignore[arg-type]
 
     def _intention(self, outcome: Assessment) -> Intention:
         if outcome.destination is None:

@@ -37,6 +37,8 @@ class Discussing:
     pending: Pending
     asked: tuple[Slot, ...] = ()
     key: str = ""
+    said: str = ""  # the question as first worded (before any change of strategy)
+    repeats: int = 0  # how often that question followed an answer that did not help
 
 
 @dataclass(frozen=True)
@@ -46,6 +48,7 @@ class Confirming:
     pending: Pending
     intention: Intention
     assessment: Assessment
+    repeats: int = 0  # answers that were neither yes nor no nor a change
 
 
 @dataclass(frozen=True)

@@ -94,8 +94,9 @@ class Wording(Protocol):
         """A container by its place: "the left basket", "左边的篮子"."""
         ...
 
-    def side(self, depth: Depth, side: Side, x: float, y: float) -> str:
-        """Where on the platform: "at the front left (x 0.35 m, y 0.15 m)"."""
+    def side(self, depth: Depth, side: Side, x: float | None, y: float | None) -> str:
+        """Where on the platform: "at the front left (x 0.35 m, y 0.15 m)" (no coordinates
+        when they are None)."""
         ...
 
     def quote(self, words: Sequence[str]) -> str:
@@ -128,8 +129,8 @@ class EnglishWording:
     def container(self, noun: str, location: str | None) -> str:
         return f"the {location} {noun}" if location else f"the {noun}"
 
-    def side(self, depth: Depth, side: Side, x: float, y: float) -> str:
-        coords = f" (x {x:.2f} m, y {y:.2f} m)"
+    def side(self, depth: Depth, side: Side, x: float | None, y: float | None) -> str:
+        coords = f" (x {x:.2f} m, y {y:.2f} m)" if x is not None and y is not None else ""
         if side == "middle" and not depth:
             return "in the middle" + coords
         return "at the " + " ".join(w for w in (depth, side) if w and w != "middle") + coords
@@ -208,10 +209,10 @@ class ChineseWording:
     def container(self, noun: str, location: str | None) -> str:
         return (self.location(location) + "的" if location else "") + noun
 
-    def side(self, depth: Depth, side: Side, x: float, y: float) -> str:
+    def side(self, depth: Depth, side: Side, x: float | None, y: float | None) -> str:
         text = _ZH_SIDES[side] + (_ZH_SIDES[depth] if depth else "")
         text += "方" if side != "middle" or depth else ""
-        return text + f" (x {x:.2f}米, y {y:.2f}米)"
+        return text + (f" (x {x:.2f}米, y {y:.2f}米)" if x is not None and y is not None else "")
 
     def quote(self, words: Sequence[str]) -> str:
         return "、".join(f"“{w}”" for w in words)

@@ -163,12 +163,22 @@ def replenish(
 _RELAXABLE = {"Obj_color": "color", "Obj_size": "size"}
 
 
-def keep_restated(desire: Desire, said: Mention, questioned: tuple[Slot, ...]) -> Desire:
+def keep_restated(
+    desire: Desire, said: Mention, questioned: tuple[Slot, ...], before: Desire | None = None
+) -> Desire:
     """After "there is no small yellow block": the user restating one of the questioned
-    attributes ("the yellow one") keeps it and drops the other questioned ones (the size)."""
+    attributes ("the yellow one") keeps it and drops the other questioned ones (the size).
+
+    A value that *replaces* the one the robot complained about ("no, the small ones" after
+    "there is no big green apple") is a correction of that value alone: the others stand.
+    """
     attrs = {_RELAXABLE[s] for s in questioned if s in _RELAXABLE}
     restated = {a for a in attrs if getattr(said, a) is not None}
     if not restated or restated == attrs:
+        return desire
+    if before is not None and any(
+        getattr(before.obj, a) not in (None, getattr(said, a)) for a in restated
+    ):
         return desire
     cleared = {a: None for a in attrs - restated}
     return replace(desire, obj=replace(desire.obj, **cleared))  # type: ignore[arg-type]

@@ -175,7 +175,7 @@ def chunk(
             i += 1
             continue
         if w.pos == "NUM":
-            n = int(w.lemma) if w.lemma.isdigit() else None
+            n = int(w.lemma) if w.lemma.isascii() and w.lemma.isdigit() else None
             if b.cur is not None and b.cur.head is None and b.cur.qty == "all":
                 b.update(i, qty=n if n and n <= 1_000_000 else "all")  # "all four apples"
                 i += 1

@@ -65,7 +65,7 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
     """Out-of-context facts about a word (the caller caches them)."""
     closed = words.tagged(norm)
     number: int | None = None
-    if norm.isdigit():
+    if norm.isascii() and norm.isdigit():
         number = int(norm) if len(norm) <= 7 else None
     elif norm in words.numbers:
         number = words.numbers[norm]
