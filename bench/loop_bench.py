@@ -16,16 +16,13 @@ import time
 from tqdm import tqdm
 
 from sortbot import data_dir
-from sortbot.cli.loop import Loop
-from sortbot.control.sim import SimRobot
 from sortbot.dialogue.session import Session
 from sortbot.language.lexicon import Lexicon
 from sortbot.language.registry import load_language
 from sortbot.perception.models import load_models
-from sortbot.planning.planner import Planner
 from sortbot.reasoning.learning import CaseBase
+from sortbot.robot import Robot
 from sortbot.scene import read_map
-from sortbot.sim import World
 
 PAPER = {
     "en": ["What is that on the production line?", "I want small green apples", "Grab three",
@@ -59,26 +56,22 @@ def main() -> int:
         reference.append(time.perf_counter() - t0)
 
         start = time.perf_counter()
-        with World(truth) as world, SimRobot(world) as robot, Planner(robot.model) as planner:
-            world.settle()
-            stages["world"].append(time.perf_counter() - start)
-            loop = Loop(world, robot, planner, models, lexicon)
-            t = time.perf_counter()
-            look = loop.look()
-            perception = time.perf_counter() - t
-            session = Session(look.perceived, language, cases, lexicon=lexicon, learn=False)
-            dialogue = execution = 0.0
+        robot = Robot(truth, language, cases, models, lexicon, learn=False)
+        with robot:  # builds the world and the arm, then takes the first look
+            first = robot.last_look.perception_s
+            stages["world"].append(time.perf_counter() - start - first)
+            perception, dialogue, execution = first, 0.0, 0.0
             for line in PAPER[args.lang]:
                 t = time.perf_counter()
-                reply = session.step(line)
+                reply = robot.talk(line)
                 dialogue += time.perf_counter() - t
                 if reply.act == "execute" and reply.intention is not None:
                     t = time.perf_counter()
-                    outcome = loop.carry_out(reply.intention)
+                    acted = robot.act(reply.intention)
                     execution += time.perf_counter() - t
-                    placed += 0 if isinstance(outcome, str) else len(outcome.placed)
+                    placed += len(acted.outcome.placed) if acted.outcome is not None else 0
                     t = time.perf_counter()
-                    session.update_scene(loop.look().perceived)
+                    robot.look()
                     perception += time.perf_counter() - t
             stages["perception"].append(perception)
             stages["dialogue"].append(dialogue)

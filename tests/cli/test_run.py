@@ -121,24 +121,24 @@ def test_a_drive_fault_is_told_nothing_is_learned_and_the_dialogue_goes_on(
     # moves. The robot stops and says so, keeps talking, and learns nothing from it.
     pytest.importorskip("can", reason="the CAN backend is the 'can' extra")
     pytest.importorskip("canopen", reason="the CAN backend is the 'can' extra")
+    import contextlib
     import io
     import threading
     import time
     import uuid
+    from collections.abc import Iterator
     from dataclasses import replace
 
-    from sortbot.cli.loop import Loop
     from sortbot.cli.run import converse
     from sortbot.control.can import BusConfig, CanArm, sim_joints_for
     from sortbot.control.can.config import config_for_arm
     from sortbot.control.twin import TwinRobot
-    from sortbot.dialogue.session import Session
     from sortbot.language.lexicon import Lexicon
     from sortbot.language.registry import load_language
     from sortbot.perception.models import load_models
     from sortbot.planning.arm import xarm6
-    from sortbot.planning.planner import Planner
     from sortbot.reasoning.learning import CaseBase
+    from sortbot.robot import Robot
     from sortbot.scene import read_map
     from sortbot.sim import World
 
@@ -167,34 +167,31 @@ def test_a_drive_fault_is_told_nothing_is_learned_and_the_dialogue_goes_on(
     )
     out = io.StringIO()
     done = threading.Event()
-    with (
-        World(read_map(SCENE)) as world,
-        sim_joints_for(config, home) as joints,
-        TwinRobot(world, CanArm(config), model) as robot,
-        Planner(model) as planner,
-    ):
 
-        def fault_when_moving() -> None:
-            while not done.is_set():
-                if abs(joints.snapshot(1).velocity) > 1000.0:  # counts/s: joint 1 turns
-                    joints.inject_fault(2)
-                    return
-                time.sleep(0.005)
+    @contextlib.contextmanager
+    def faulting_arm(world: World) -> Iterator[TwinRobot]:
+        # The CAN arm with a joint module that faults as soon as joint 1 turns.
+        with sim_joints_for(config, home) as joints, TwinRobot(world, CanArm(config), model) as arm:
 
-        watcher = threading.Thread(target=fault_when_moving, daemon=True)
-        watcher.start()
-        world.settle()
-        loop = Loop(world, robot, planner, load_models(), lexicon)
-        look = loop.look()
-        session = Session(
-            look.perceived, language, cases, lexicon=lexicon, retain_after_execution=True
-        )
-        try:
-            converse(loop, session, lines, out)
-        finally:
-            done.set()
-        assert robot.status.state == "fault"
-        assert world.container_of(4) is None and world.container_of(5) is None
+            def fault_when_moving() -> None:
+                while not done.is_set():
+                    if abs(joints.snapshot(1).velocity) > 1000.0:  # counts/s: joint 1 turns
+                        joints.inject_fault(2)
+                        return
+                    time.sleep(0.005)
+
+            watcher = threading.Thread(target=fault_when_moving, daemon=True)
+            watcher.start()
+            try:
+                yield arm
+            finally:
+                done.set()
+
+    robot = Robot(read_map(SCENE), language, cases, load_models(), lexicon, arm=faulting_arm)
+    with robot:
+        converse(robot, lines, out)
+        assert robot.arm.status.state == "fault"
+        assert robot.world.container_of(4) is None and robot.world.container_of(5) is None
     text = out.getvalue().splitlines()
     told = next(line for line in text if line.startswith("Robot: failed:"))
     assert "joint2 (node 2) drive fault" in told

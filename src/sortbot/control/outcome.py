@@ -13,22 +13,31 @@ import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from typing import Protocol
+from typing import Literal, Protocol, get_args
 
 from sortbot.control.base import ExecutionResult, JointState, ManipulatorStatus, PlanResult
-from sortbot.control.errors import ControlError, ControlFailureKind
+from sortbot.control.errors import CONTROL_FAILURE_KINDS, ControlError, ControlFailureKind
 from sortbot.planning.arm import ArmModel
-from sortbot.planning.errors import PlanningError, PlanningFailureKind
+from sortbot.planning.errors import PLANNING_FAILURE_KINDS, PlanningError, PlanningFailureKind
 from sortbot.planning.planner import Planner
 from sortbot.planning.segment import GripperCommand, Plan
 from sortbot.planning.world_state import state_of_world
 from sortbot.reasoning.intention import Action, Intention
 from sortbot.sim.world import World
 
-#: Why an object was not placed: a planning or control failure kind, or one of these.
-OutcomeKind = PlanningFailureKind | ControlFailureKind | str
-MISPLACED = "misplaced"  # executed, but the object did not end in the container
-NOT_ATTEMPTED = "not_attempted"  # an earlier object failed, so this one was left alone
+#: What the outcome itself finds, beyond planning's and control's failure kinds.
+CheckKind = Literal[
+    "misplaced",  # executed, but the object did not end in the container
+    "not_attempted",  # an earlier object failed, so this one was left alone
+]
+MISPLACED: CheckKind = "misplaced"
+NOT_ATTEMPTED: CheckKind = "not_attempted"
+#: Why an object was not placed: a closed set, so that whoever words it (the robot's report)
+#: is checked against the kinds that exist (a table keyed by a kind no one emits is a type error).
+OutcomeKind = PlanningFailureKind | ControlFailureKind | CheckKind
+OUTCOME_KINDS: tuple[OutcomeKind, ...] = tuple(
+    dict.fromkeys((*PLANNING_FAILURE_KINDS, *CONTROL_FAILURE_KINDS, *get_args(CheckKind)))
+)  # "collision" and "invalid" are kinds of both planning and control
 
 DISTURB_TOLERANCE = 0.03  # m an object on the table may move before it counts as disturbed
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import contextlib
 import math
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
 from types import ModuleType
@@ -103,6 +103,8 @@ class World(Lifecycle):
         self.table_id = -1
         self.floor_id = -1
         self.renderer = "tiny"
+        self._step_listeners: list[Callable[[int], None]] = []
+        self.steps = 0  # physics steps taken since setup
 
     # -- lifecycle -------------------------------------------------------------------------
     def setup(self) -> None:
@@ -211,6 +213,20 @@ class World(Lifecycle):
         """Advance the physics by ``steps`` time steps."""
         for _ in range(steps):
             self.pybullet.stepSimulation(physicsClientId=self._client)
+            self.steps += 1
+            for listener in self._step_listeners:
+                listener(self.steps)
+
+    def on_step(self, listener: Callable[[int], None]) -> Callable[[], None]:
+        """Call ``listener(steps so far)`` after every physics step (in the stepping thread;
+        keep it short). Returns the function that removes it again."""
+        self._step_listeners.append(listener)
+
+        def remove() -> None:
+            if listener in self._step_listeners:
+                self._step_listeners.remove(listener)
+
+        return remove
 
     def at_rest(self) -> bool:
         p, cid, tol = self.pybullet, self._client, self.config.settle_speed
