@@ -1,0 +1,196 @@
+"""The recogniser's domain corpus: what the robot can understand, as token lists.
+
+Built at start from the case base's sentences (as they are, and with the scene's names,
+colours, sizes and places put in their slots), every phrase of the language's lexicon, number
+words, and the scene's noun phrases composed through the language's wording; and sentences
+from the task patterns of ``data/speech/<lang>.json``. Rebuilt when the scene changes.
+"""
+
+from __future__ import annotations
+
+import random
+import re
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from itertools import product
+from pathlib import Path
+from typing import Any
+
+from sortbot import data_dir
+from sortbot.datafile import read_json_object
+from sortbot.dialogue.wording import Phrase, Wording, wording_for
+from sortbot.language.lexicon import Lexicon
+from sortbot.reasoning.learning import CaseBase
+from sortbot.scene.model import SemanticMap
+from sortbot.speech.errors import SpeechError
+
+Tokens = tuple[str, ...]
+_SLOT = re.compile(r"\{([a-z_.]+)\}")
+
+
+@dataclass(frozen=True)
+class SceneWords:
+    """The scene's things in canonical form: (name, colour) per object kind, and containers."""
+
+    kinds: tuple[tuple[str, str], ...]
+    containers: tuple[str, ...]
+
+    @classmethod
+    def of(cls, scene: SemanticMap, lexicon: Lexicon, containers: Iterable[str]) -> SceneWords:
+        known = set(containers)
+        kinds: dict[tuple[str, str], None] = {}
+        boxes: dict[str, None] = {}
+        for o in scene:
+            name = lexicon.canonical(o.name, "names")
+            if name in known:
+                boxes[name] = None
+            else:
+                kinds[(name, lexicon.canonical(o.color, "colors"))] = None
+        return cls(tuple(kinds), tuple(boxes))
+
+
+def tokenize(text: str, lang: str) -> Tokens:
+    """The recogniser's words for a text: lower-case letters and apostrophes, or Chinese words.
+
+    >>> tokenize("Put the left-hand one, please!", "en")
+    ('put', 'the', 'left', 'hand', 'one', 'please')
+    """
+    if lang == "zh":  # the model's dictionary holds jieba-sized words
+        import jieba
+
+        return tuple(w for w in jieba.lcut(text) if re.fullmatch(r"[\u4e00-\u9fff]+", w))
+    return tuple(re.findall(r"[a-z]+(?:'[a-z]+)*", text.lower().replace("-", " ")))
+
+
+def _strings(raw: Any) -> Iterator[str]:
+    """Every phrase in a lexicon file: list items and table keys, not comments or synsets."""
+    if isinstance(raw, str):
+        yield raw
+    elif isinstance(raw, list):
+        for v in raw:
+            yield from _strings(v)
+    elif isinstance(raw, Mapping):
+        for k, v in raw.items():
+            if k.startswith("_"):
+                continue
+            if isinstance(v, (str, int, float)) or v is None:
+                yield k
+            yield from _strings(v) if not isinstance(v, str) or "." not in v else iter(())
+
+
+def _lists(raw: Mapping[str, Any]) -> dict[str, tuple[str, ...]]:
+    """Lexicon keys (and dotted sub-keys) to the phrases under them."""
+    out: dict[str, tuple[str, ...]] = {}
+    for key, value in raw.items():
+        if key.startswith("_"):
+            continue
+        out[key] = tuple(s for s in _strings(value) if "." not in s)
+        if isinstance(value, Mapping):
+            for sub, v in value.items():
+                if not sub.startswith("_") and isinstance(v, (list, Mapping)):
+                    out[f"{key}.{sub}"] = tuple(s for s in _strings(v) if "." not in s)
+    return out
+
+
+class CorpusBuilder:
+    """Everything but the scene, loaded once per language; :meth:`build` per scene."""
+
+    def __init__(self, lang: str, lexicon: Lexicon, cases: CaseBase, path: Path | None = None):
+        self.lang = lang
+        self.lexicon = lexicon
+        self.cases = cases
+        self.wording: Wording = wording_for(lang, lexicon)
+        lex_path = data_dir() / "lexicon" / f"{lang}.json"
+        self.lists = _lists(read_json_object(lex_path, "lexicon", SpeechError))
+        p = path or data_dir() / "speech" / f"{lang}.json"
+        spec = read_json_object(p, "speech corpus patterns", SpeechError)
+        self.templates = tuple(str(t) for t in spec.get("templates", ()))
+        self.samples = int(spec.get("samples", 40))
+        np_spec = spec.get("np", {})
+        self.counts: tuple[int | str | None, ...] = tuple(np_spec.get("counts", [None, 1]))
+        self.definite: tuple[bool, ...] = tuple(np_spec.get("definite", [False, True]))
+        for t in self.templates:
+            for slot in _SLOT.findall(t):
+                if slot not in ("np", "dest", "num") and slot not in self.lists:
+                    raise SpeechError("bad_path", f"{p}: template slot {{{slot}}} is unknown")
+
+    def concept_words(self, kind: str) -> tuple[str, ...]:
+        return tuple(
+            w for c in self.lexicon.concepts(kind) for w in c.words.get(self.lang, (c.key,))
+        )
+
+    def noun_phrases(self, scene: SceneWords) -> list[str]:
+        sizes: list[str | None] = [None, *(c.key for c in self.lexicon.concepts("sizes"))]
+        places: list[str | None] = [None, *(c.key for c in self.lexicon.concepts("locations"))]
+        out = []
+        for (name, color), size, place in product(scene.kinds, sizes, places):
+            for col in (None, color):
+                for count, definite in product(self.counts, self.definite):
+                    p = Phrase(name, col, size, place)
+                    out.append(self.wording.np(p, count, definite))
+        for name in scene.containers:
+            for place in places:
+                out.append(self.wording.np(Phrase(name, location=place), 1, True))
+                out.append(self.wording.np(Phrase(name, location=place), None, True))
+                if place:  # "the left basket": the place word as the noun's modifier
+                    word = self.lexicon.word("locations", place, self.lang)
+                    noun = self.lexicon.word("names", name, self.lang)
+                    out.append(self.wording.np(Phrase(name, noun=f"{word} {noun}"), 1, True))
+        return out
+
+    def case_sentences(self, scene: SceneWords) -> list[str]:
+        """Each case's problem, and again with the scene's values in the case's slots."""
+        out = []
+        for case in self.cases.index.cases:
+            out.append(case.problem)
+            state = case.initial_state
+            for (name, color), size in product(scene.kinds, ("big", "small")):
+                text = case.problem
+                swaps = {"Obj_name": name, "Obj_color": color, "Obj_size": size}
+                if scene.containers and "Des_name" in state:
+                    swaps["Des_name"] = scene.containers[0]
+                for slot, value in swaps.items():
+                    text = self._swap(text, slot, state.get(slot), value)
+                out.append(text)
+        return out
+
+    def _swap(self, text: str, slot: str, old: str | None, new: str) -> str:
+        kind = {"Obj_name": "names", "Des_name": "names", "Obj_color": "colors"}.get(slot, "sizes")
+        if old is None:
+            return text
+        a = self.lexicon.word(kind, old, self.lang)
+        b = self.lexicon.word(kind, new, self.lang)
+        if kind == "names":  # plural forms too, as the wording makes them
+            pa = self.wording.np(Phrase(old, noun=a), None)
+            pb = self.wording.np(Phrase(new, noun=b), None)
+            text = re.sub(rf"\b{re.escape(pa)}\b", pb, text) if pa != a else text
+        return re.sub(rf"\b{re.escape(a)}\b", b, text) if self.lang != "zh" else text.replace(a, b)
+
+    def build(self, scene: SemanticMap) -> list[Tokens]:
+        """The corpus for one scene (deterministic)."""
+        words = SceneWords.of(scene, self.lexicon, self.cases.destination_names(self.lexicon))
+        nps = self.noun_phrases(words)
+        dests = [p for p in nps if any(self._mentions(p, c) for c in words.containers)] or nps
+        things = [p for p in nps if p not in set(dests)] or nps
+        numbers = list(self.lists.get("numbers", ()))
+        lines: list[str] = [*self.case_sentences(words), *nps]
+        for values in self.lists.values():
+            lines.extend(values)
+        for kind in ("colors", "sizes", "locations", "names", "categories"):
+            lines.extend(self.concept_words(kind))
+        rng = random.Random(0)
+        fill = {"np": things, "dest": dests, "num": numbers or ["one"]}
+        for template in self.templates:
+            for _ in range(self.samples):
+                lines.append(
+                    _SLOT.sub(lambda m: rng.choice(self._choices(m.group(1), fill)), template)
+                )
+        out = [tokenize(line, self.lang) for line in lines]
+        return [t for t in dict.fromkeys(out) if t]
+
+    def _choices(self, slot: str, fill: Mapping[str, Sequence[str]]) -> Sequence[str]:
+        return fill.get(slot) or self.lists.get(slot) or ("",)
+
+    def _mentions(self, phrase: str, container: str) -> bool:
+        word = self.lexicon.word("names", container, self.lang)
+        return word in phrase

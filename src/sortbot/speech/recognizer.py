@@ -1,0 +1,224 @@
+"""Speech recognition with PocketSphinx and a domain language model rebuilt per scene.
+
+The domain model (what the robot understands, :mod:`sortbot.speech.corpus`) is mixed with a
+background word loop (:mod:`sortbot.speech.background`); every word gets a pronunciation
+(:mod:`sortbot.speech.pronounce`). The posterior of the best path is the confidence.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from sortbot.scene.model import SemanticMap
+from sortbot.speech.audio import RATE, Audio
+from sortbot.speech.background import background_unigrams, stock_model_dir
+from sortbot.speech.corpus import CorpusBuilder, Tokens
+from sortbot.speech.errors import SpeechError, missing_extra
+from sortbot.speech.ngram import train, to_arpa
+from sortbot.speech.pronounce import complete_dictionary, read_dictionary
+
+BACKGROUND_WEIGHT = 0.05  # share of the unigram mass for the general word loop
+ALTERNATIVES = 4
+EXTRA_CONFIG: dict[str, Any] = {}
+
+
+@dataclass(frozen=True)
+class AsrModel:
+    """An acoustic model folder, its pronunciation dictionary and its stock language model."""
+
+    lang: str
+    hmm: Path
+    dictionary: Path
+    stock_lm: Path | None
+    generate_pronunciations: bool  # espeak-ng phones fit this phone set (CMU, English)
+
+    @classmethod
+    def english(cls) -> AsrModel:
+        """The en-us model the PocketSphinx wheel ships."""
+        root = stock_model_dir()
+        return cls("en", root / "en-us", root / "cmudict-en-us.dict", root / "en-us.lm.bin", True)
+
+    @classmethod
+    def from_folder(cls, lang: str, folder: Path) -> AsrModel:
+        """A PocketSphinx model folder (e.g. zh-cn): a subfolder with ``mdef``, a ``.dic``."""
+        if not folder.is_dir():
+            raise SpeechError("no_model", f"{folder}: no such recogniser model folder")
+        hmm = next((p.parent for p in sorted(folder.rglob("mdef"))), None)
+        dicts = sorted([*folder.rglob("*.dic"), *folder.rglob("*.dict")])
+        lms = sorted([*folder.rglob("*.lm.bin"), *folder.rglob("*.lm"), *folder.rglob("*.arpa")])
+        if hmm is None or not dicts:
+            has_vosk = (folder / "am").is_dir() or (folder / "graph").is_dir()
+            what = "a Vosk model, which this build does not read" if has_vosk else "not one"
+            raise SpeechError(
+                "no_model",
+                f"{folder}: is {what}; give a PocketSphinx model folder "
+                "(an acoustic model with 'mdef' and a .dic pronunciation dictionary)",
+            )
+        return cls(lang, hmm, dicts[0], lms[0] if lms else None, False)
+
+
+def default_model(lang: str, folder: Path | None) -> AsrModel:
+    """``--asr-model DIR`` if given; else the wheel's model for English; else a clear line."""
+    if folder is not None:
+        return AsrModel.from_folder(lang, folder)
+    if lang == "en":
+        return AsrModel.english()
+    raise SpeechError(
+        "no_model",
+        f"no offline recogniser for {lang!r} installs from a package registry; "
+        "give a PocketSphinx model folder with --asr-model DIR (see docs/speech.md)",
+    )
+
+
+@dataclass(frozen=True)
+class Recognition:
+    """What the recogniser heard in one utterance."""
+
+    text: str
+    words: Tokens
+    confidence: float  # posterior probability of the best path, 0..1
+    alternatives: tuple[str, ...]  # the next best distinct hypotheses
+    out_of_domain: tuple[str, ...]  # words heard that the domain model does not contain
+    audio_seconds: float
+    decode_seconds: float
+
+    @property
+    def rtf(self) -> float:
+        return self.decode_seconds / self.audio_seconds if self.audio_seconds else 0.0
+
+
+class Decoder:
+    """One PocketSphinx decoder: the word search, and a phone loop for the confidence.
+
+    The confidence is the likelihood ratio of the best word path to the best free phone
+    sequence over the same audio (a filler model): speech the words explain as well as any
+    phones could scores near 1, speech forced onto the wrong words scores lower.
+    """
+
+    def __init__(self, model: AsrModel, lm: Path | None, dictionary: Path) -> None:
+        try:
+            import pocketsphinx as ps
+        except ImportError as err:
+            raise missing_extra(err.name or "pocketsphinx") from None
+        args: dict[str, Any] = {
+            "hmm": str(model.hmm),
+            "dict": str(dictionary),
+            "lm": str(lm) if lm else None,
+            "bestpath": True,
+            "dither": True,  # synthetic or gated audio has exact zeros, log(0) in the features
+            "logfn": "/dev/null",
+            "samprate": RATE,
+            **EXTRA_CONFIG,
+        }
+        try:
+            self._ps = ps.Decoder(**args)
+            self._words = self._ps.current_search()
+            phone_lm = model.hmm.parent / f"{model.hmm.name}-phone.lm.bin"
+            self._ps.add_allphone_file("phones", str(phone_lm) if phone_lm.exists() else None)
+        except (RuntimeError, ValueError, KeyError) as err:
+            raise SpeechError("no_model", f"{model.hmm}: PocketSphinx cannot load it ({err})")
+        self.joiner = "" if model.lang == "zh" else " "
+
+    def _run(self, search: str, pcm: bytes) -> Any:
+        self._ps.activate_search(search)
+        self._ps.start_utt()
+        self._ps.process_raw(pcm, False, True)
+        self._ps.end_utt()
+        return self._ps.hyp()
+
+    def decode(self, audio: Audio, vocabulary: frozenset[str] | None) -> Recognition:
+        t0 = time.perf_counter()
+        pcm = audio.at(RATE).pcm16()
+        hyp = self._run(self._words, pcm)
+        words: Tokens = ()
+        alts: list[str] = []
+        if hyp is not None:
+            words = tuple(
+                s.word.split("(")[0] for s in self._ps.seg() if not s.word.startswith(("<", "["))
+            )
+            for n in self._ps.nbest():
+                alt = self.joiner.join(w for w in n.hypstr.split() if not w.startswith("<"))
+                if alt and alt != self.joiner.join(words) and alt not in alts:
+                    alts.append(alt)
+                if len(alts) >= ALTERNATIVES:
+                    break
+        confidence = 0.0
+        if words and hyp is not None:
+            phones = self._run("phones", pcm)
+            if phones is not None and phones.score > 0:
+                confidence = min(1.0, hyp.score / phones.score)
+        ood = tuple(w for w in words if vocabulary is not None and w not in vocabulary)
+        return Recognition(
+            self.joiner.join(words),
+            words,
+            confidence,
+            tuple(alts),
+            ood,
+            audio.seconds,
+            time.perf_counter() - t0,
+        )
+
+
+class DomainRecognizer:
+    """PocketSphinx with the domain model of the current scene; :meth:`update_scene` rebuilds."""
+
+    def __init__(self, builder: CorpusBuilder, model: AsrModel, scene: SemanticMap) -> None:
+        self.builder = builder
+        self.model = model
+        self._tmp = tempfile.TemporaryDirectory(prefix="sortbot-asr-")
+        self._known = read_dictionary(model.dictionary)
+        english = model.generate_pronunciations
+        self._background = background_unigrams(self._known) if english else {}
+        self._decoder: Decoder | None = None
+        self.vocabulary: frozenset[str] = frozenset()
+        self.generated: Mapping[str, tuple[str, ...]] = {}
+        self._scene_key: object = None
+        self.update_scene(scene)
+
+    def update_scene(self, scene: SemanticMap) -> None:
+        """Rebuild the language model and dictionary for a new scene (after a look)."""
+        key = tuple((o.name, o.color) for o in scene)
+        if key == self._scene_key:
+            return
+        corpus = self.builder.build(scene)
+        domain = frozenset(w for s in corpus for w in s)
+        bg = {w: p for w, p in self._background.items() if w in self._known}
+        lm = train(corpus, bg, BACKGROUND_WEIGHT if bg else 0.0)
+        words = lm.vocabulary
+        prons, generated = complete_dictionary(
+            words, self._known, self.model.generate_pronunciations
+        )
+        root = Path(self._tmp.name)
+        (root / "domain.arpa").write_text(to_arpa(lm), encoding="utf-8")
+        lines = [
+            f"{w}{'' if i == 0 else f'({i + 1})'} {p}"
+            for w in sorted(prons)
+            for i, p in enumerate(prons[w])
+        ]
+        (root / "domain.dict").write_text("\n".join(lines) + "\n", encoding="utf-8")
+        self._decoder = Decoder(self.model, root / "domain.arpa", root / "domain.dict")
+        self.vocabulary = domain
+        self.generated = {w: prons[w] for w in generated}
+        self._scene_key = key
+
+    def recognize(self, audio: Audio) -> Recognition:
+        assert self._decoder is not None  # made by update_scene in __init__
+        return self._decoder.decode(audio, self.vocabulary)
+
+    def close(self) -> None:
+        self._tmp.cleanup()
+
+
+class StockRecognizer:
+    """The reference: PocketSphinx with the model's own general language model."""
+
+    def __init__(self, model: AsrModel) -> None:
+        self._decoder = Decoder(model, model.stock_lm, model.dictionary)
+
+    def recognize(self, audio: Audio) -> Recognition:
+        return self._decoder.decode(audio, None)
