@@ -9,9 +9,11 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import TextIO
 
+from sortbot.cli.voice import Voice, add_voice_options, explain_heard, open_voice
 from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.session import Session
@@ -22,6 +24,8 @@ from sortbot.reasoning.errors import CaseBaseError
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.errors import SceneError
 from sortbot.scene.xml_io import read_map
+from sortbot.speech.errors import SpeechError
+from sortbot.speech.voice import Heard
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -31,6 +35,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--explain", action="store_true", help="show the reasoning behind each turn")
     p.add_argument("--json", action="store_true", help="print each reply as contracts §2 JSON too")
     add_learning_options(p)
+    add_voice_options(p)
 
 
 def add_learning_options(p: argparse.ArgumentParser) -> None:
@@ -51,12 +56,18 @@ def run(args: argparse.Namespace) -> int:
         language = load_language(args.lang)
         cases = CaseBase.load(language, learned_path=learned_path(args))
         session = Session(scene, language, cases)
-    except (SceneError, LanguageError, CaseBaseError, DialogueError) as err:
+        voice = open_voice(args, session)
+    except (SceneError, LanguageError, CaseBaseError, DialogueError, SpeechError) as err:
         print(f"sortbot chat: {err}", file=sys.stderr)
         return 2
     if hasattr(sys.stdin, "reconfigure"):
         sys.stdin.reconfigure(errors="replace")  # a bad byte must not end the conversation
-    return converse(session, sys.stdin, sys.stdout, explain=args.explain, as_json=args.json)
+    with voice.stack:
+        try:
+            return converse(session, sys.stdin, sys.stdout, args.explain, args.json, voice)
+        except SpeechError as err:
+            print(f"sortbot chat: {err}", file=sys.stderr)
+            return 2
 
 
 def show(reply: Reply, out: TextIO, explain: bool, as_json: bool) -> None:
@@ -79,21 +90,45 @@ def show(reply: Reply, out: TextIO, explain: bool, as_json: bool) -> None:
     out.flush()
 
 
-def converse(
-    session: Session, inp: TextIO, out: TextIO, explain: bool = False, as_json: bool = False
-) -> int:
+def typed(inp: TextIO, out: TextIO) -> Iterator[Heard]:
+    """The user's lines from the keyboard or piped input."""
     interactive = inp.isatty()
-    show(session.greet(), out, explain, as_json)
     while True:
         if interactive:
             print("You: ", end="", file=out, flush=True)
         line = inp.readline()
         if not line:
+            return
+        yield Heard(line.rstrip("\n"), "keyboard")
+
+
+def converse(
+    session: Session,
+    inp: TextIO,
+    out: TextIO,
+    explain: bool = False,
+    as_json: bool = False,
+    voice: Voice | None = None,
+) -> int:
+    def reply(r: Reply) -> None:
+        show(r, out, explain, as_json)
+        if voice is not None:
+            voice.say(r.text)
+
+    reply(session.greet())
+    turns = voice.turns() if voice is not None and voice.turns else typed(inp, out)
+    for heard in turns:
+        if heard.source != "keyboard" or not inp.isatty():
+            print(f"You: {heard.text if heard.text is not None else '…'}", file=out)
+        if explain:
+            explain_heard(heard, out)
+        if heard.text is None:  # heard too unsure: ask again, never act on it
+            say_again = session.book.say("say_again")
+            print(f"Robot: {say_again}", file=out, flush=True)
+            if voice is not None:
+                voice.say(say_again)
+            continue
+        if heard.text.strip().lower() in {"quit", "exit", "bye", "再见", "退出"}:
             break
-        line = line.rstrip("\n")
-        if not interactive:
-            print(f"You: {line}", file=out)
-        if line.strip().lower() in {"quit", "exit", "bye", "再见", "退出"}:
-            break
-        show(session.step(line), out, explain, as_json)
+        reply(session.step(heard.text))
     return 0

@@ -121,7 +121,9 @@ def read_dictionary(path: Path, words: Iterable[str] | None = None) -> dict[str,
                 if phones and (wanted is None or word in wanted):
                     out.setdefault(word, []).append(phones.strip())
     except OSError as err:
-        raise SpeechError("no_model", f"{path}: cannot read the pronunciation dictionary ({err})")
+        raise SpeechError(
+            "no_model", f"{path}: cannot read the pronunciation dictionary ({err})"
+        ) from None
     return {w: tuple(p) for w, p in out.items()}
 
 
@@ -139,7 +141,9 @@ def espeak_pronunciations(words: Iterable[str], voice: str = "en-us") -> dict[st
             check=True,
         )
     except (OSError, subprocess.SubprocessError) as err:
-        raise SpeechError("missing_tool", f"espeak-ng could not make pronunciations: {err}")
+        raise SpeechError(
+            "missing_tool", f"espeak-ng could not make pronunciations: {err}"
+        ) from None
     lines = [ln.strip() for ln in done.stdout.decode("utf-8", "replace").splitlines()]
     lines = [ln for ln in lines if ln]
     out: dict[str, str] = {}

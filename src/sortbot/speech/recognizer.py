@@ -19,7 +19,7 @@ from sortbot.speech.audio import RATE, Audio
 from sortbot.speech.background import background_unigrams, stock_model_dir
 from sortbot.speech.corpus import CorpusBuilder, Tokens
 from sortbot.speech.errors import SpeechError, missing_extra
-from sortbot.speech.ngram import train, to_arpa
+from sortbot.speech.ngram import NgramModel, to_arpa, train
 from sortbot.speech.pronounce import complete_dictionary, read_dictionary
 
 BACKGROUND_WEIGHT = 0.05  # share of the unigram mass for the general word loop
@@ -121,7 +121,9 @@ class Decoder:
             phone_lm = model.hmm.parent / f"{model.hmm.name}-phone.lm.bin"
             self._ps.add_allphone_file("phones", str(phone_lm) if phone_lm.exists() else None)
         except (RuntimeError, ValueError, KeyError) as err:
-            raise SpeechError("no_model", f"{model.hmm}: PocketSphinx cannot load it ({err})")
+            raise SpeechError(
+                "no_model", f"{model.hmm}: PocketSphinx cannot load it ({err})"
+            ) from None
         self.joiner = "" if model.lang == "zh" else " "
 
     def _run(self, search: str, pcm: bytes) -> Any:
@@ -175,6 +177,7 @@ class DomainRecognizer:
         english = model.generate_pronunciations
         self._background = background_unigrams(self._known) if english else {}
         self._decoder: Decoder | None = None
+        self.lm = NgramModel({}, {})
         self.vocabulary: frozenset[str] = frozenset()
         self.generated: Mapping[str, tuple[str, ...]] = {}
         self._scene_key: object = None
@@ -202,6 +205,7 @@ class DomainRecognizer:
         ]
         (root / "domain.dict").write_text("\n".join(lines) + "\n", encoding="utf-8")
         self._decoder = Decoder(self.model, root / "domain.arpa", root / "domain.dict")
+        self.lm = lm
         self.vocabulary = domain
         self.generated = {w: prons[w] for w in generated}
         self._scene_key = key

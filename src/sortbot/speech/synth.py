@@ -29,7 +29,8 @@ _PHRASE_END = re.compile(r"(?<=[.!?;:,。！？；：，、])\s*")
 
 
 class Synthesizer(Protocol):
-    lang: str
+    @property
+    def lang(self) -> str: ...
 
     def phrases(self, text: str) -> Iterator[Audio]:
         """The reply spoken, one chunk per phrase."""

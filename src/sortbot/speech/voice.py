@@ -1,0 +1,195 @@
+"""Spoken turns for a conversation: user turns from WAV files or the microphone, replies
+spoken on the speaker and/or written as WAV files. ``chat`` and ``run`` are thin users.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from sortbot.language.lexicon import Lexicon
+from sortbot.reasoning.learning import CaseBase
+from sortbot.scene.model import SemanticMap
+from sortbot.speech.audio import Audio, read_wav, write_wav
+from sortbot.speech.corpus import CorpusBuilder
+from sortbot.speech.devices import Microphone, Speaker
+from sortbot.speech.endpoint import Endpointing, TurnJoiner, pocketsphinx_vad, segments
+from sortbot.speech.errors import SpeechError
+from sortbot.speech.ngram import EOS
+from sortbot.speech.recognizer import DomainRecognizer, Recognition, default_model
+from sortbot.speech.synth import Synthesizer, TtsName, synthesizer
+
+CONFIDENCE_MIN = 0.6  # below this the robot asks to hear it again, never acts on it
+END_MIN = 0.02  # p(</s> | last words) below this: the speaker has not finished
+DEFAULT_TIMING = Endpointing()
+
+
+@dataclass(frozen=True)
+class Heard:
+    """One user turn: the text for the dialogue (None: not understood, ask again)."""
+
+    text: str | None
+    source: str  # "keyboard", "microphone" or the WAV file
+    recognition: Recognition | None = None
+    parts: int = 1  # segments joined into this turn (a request split by a pause)
+    speech_end: float | None = None  # perf_counter time the speech ended (microphone)
+
+
+@dataclass(frozen=True)
+class VoiceOptions:
+    """What ``--voice``, ``--audio-in``, ``--audio-out``, ``--tts``, ``--asr-model`` ask for."""
+
+    lang: str
+    microphone: bool = False
+    speaker: bool = False
+    audio_in: Path | None = None
+    audio_out: Path | None = None
+    tts: TtsName = "espeak"
+    asr_model: Path | None = None
+
+    @property
+    def listens(self) -> bool:
+        return self.microphone or self.audio_in is not None
+
+    @property
+    def speaks(self) -> bool:
+        return self.speaker or self.audio_out is not None
+
+
+def input_files(path: Path) -> list[Path]:
+    """``--audio-in``: a WAV file, or a folder's WAV files in name order."""
+    if path.is_dir():
+        files = sorted(p for p in path.iterdir() if p.suffix.lower() == ".wav" and p.is_file())
+        if not files:
+            raise SpeechError("bad_path", f"{path}: the folder holds no .wav files")
+        return files
+    if not path.exists():
+        raise SpeechError("bad_path", f"{path}: no such WAV file or folder")
+    return [path]
+
+
+def check_output_dir(path: Path) -> Path:
+    """``--audio-out``: a folder we can write in (made if its parent exists), checked first."""
+    if path.exists() and not path.is_dir():
+        raise SpeechError("bad_path", f"{path}: exists and is not a folder")
+    try:
+        path.mkdir(exist_ok=True)
+        fd, probe = tempfile.mkstemp(dir=path, prefix=".probe-")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as err:
+        raise SpeechError(
+            "bad_path", f"{path}: cannot write replies there ({err.strerror})"
+        ) from None
+    return path
+
+
+class Listener:
+    """Audio to :class:`Heard`: the domain recogniser, the confidence rule, the end rule."""
+
+    def __init__(self, recognizer: DomainRecognizer, confidence_min: float = CONFIDENCE_MIN):
+        self.recognizer = recognizer
+        self.confidence_min = confidence_min
+
+    def update_scene(self, scene: SemanticMap) -> None:
+        self.recognizer.update_scene(scene)
+
+    def judge(self, audio: Audio) -> tuple[bool, Recognition]:
+        """Recognise; and does the sentence read as finished (p(</s> | last two words))?"""
+        rec = self.recognizer.recognize(audio)
+        lm = self.recognizer.lm
+        finished = not rec.words or lm.p(EOS, rec.words[-2:]) >= END_MIN
+        return finished, rec
+
+    def heard(self, rec: Recognition, source: str, parts: int = 1) -> Heard:
+        ok = bool(rec.words) and rec.confidence >= self.confidence_min
+        return Heard(rec.text if ok else None, source, rec, parts)
+
+    def hear(self, audio: Audio, source: str) -> Heard:
+        return self.heard(self.recognizer.recognize(audio), source)
+
+
+def file_turns(listener: Listener, files: list[Path], audio: list[Audio]) -> Iterator[Heard]:
+    for path, a in zip(files, audio, strict=True):
+        yield listener.hear(a, str(path))
+
+
+def microphone_turns(
+    listener: Listener, mic: Microphone, timing: Endpointing = DEFAULT_TIMING
+) -> Iterator[Heard]:
+    """Turns from the microphone: VAD segments, a fragment held to join what follows."""
+    classify, frame_bytes = pocketsphinx_vad(mic.rate)
+    joiner: TurnJoiner[Recognition] = TurnJoiner(listener.judge, timing)
+    started = time.perf_counter()
+    for item in segments(mic.frames(frame_bytes), classify, timing, mic.rate):
+        turn = joiner.feed(item)
+        if turn is not None:
+            heard = listener.heard(turn.judged, "microphone", turn.parts)
+            yield Heard(heard.text, heard.source, heard.recognition, turn.parts, started + turn.end)
+    last = joiner.close()
+    if last is not None:
+        yield listener.heard(last.judged, "microphone", last.parts)
+
+
+@dataclass
+class Mouth:
+    """Speaks replies: phrase by phrase on the speaker, whole into ``out_dir/reply-NNN.wav``."""
+
+    synth: Synthesizer
+    speaker: Speaker | None = None
+    out_dir: Path | None = None
+    mic: Microphone | None = None  # paused while speaking, so the robot does not hear itself
+    written: list[Path] = field(default_factory=list)
+    first_sample: list[float] = field(default_factory=list)  # perf_counter per reply
+
+    def say(self, text: str) -> None:
+        chunks: list[Audio] = []
+        if self.mic is not None:
+            self.mic.pause(True)
+        try:
+            for chunk in self.synth.phrases(text):
+                if not chunks:
+                    self.first_sample.append(time.perf_counter())
+                chunks.append(chunk)
+                if self.speaker is not None:
+                    self.speaker.play(chunk)
+        finally:
+            if self.mic is not None:
+                self.mic.pause(False)
+        if self.out_dir is not None and chunks:
+            whole = chunks[0]
+            for c in chunks[1:]:
+                whole = whole + c
+            path = self.out_dir / f"reply-{len(self.written) + 1:03d}.wav"
+            write_wav(path, whole)
+            self.written.append(path)
+
+
+def make_listener(
+    opts: VoiceOptions, lexicon: Lexicon, cases: CaseBase, scene: SemanticMap
+) -> Listener:
+    model = default_model(opts.lang, opts.asr_model)
+    builder = CorpusBuilder(opts.lang, lexicon, cases)
+    return Listener(DomainRecognizer(builder, model, scene))
+
+
+def make_mouth(opts: VoiceOptions, speaker: Speaker | None, mic: Microphone | None) -> Mouth:
+    out = check_output_dir(opts.audio_out) if opts.audio_out else None
+    return Mouth(synthesizer(opts.tts, opts.lang), speaker, out, mic)
+
+
+def turns_from(
+    opts: VoiceOptions, listener: Listener, mic: Microphone | None
+) -> Callable[[], Iterator[Heard]]:
+    """The user's turns: every input WAV read (and so checked) now, before any work."""
+    if opts.audio_in is not None:
+        files = input_files(opts.audio_in)
+        audio = [read_wav(p) for p in files]
+        return lambda: file_turns(listener, files, audio)
+    if mic is None:
+        raise SpeechError("no_device", "no microphone")
+    return lambda: microphone_turns(listener, mic)
