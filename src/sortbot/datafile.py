@@ -1,30 +1,158 @@
-"""Reading the project's human-editable JSON data files, with one kind of clear message."""
+"""Reading and writing the project's files (JSON, maps, learned cases), one way everywhere.
+
+Every reader caps the bytes it reads rather than trusting the size the file system reports:
+``/dev/zero``, a FIFO or a file in ``/proc`` report a size of 0 and never end. Every writer is
+atomic: a temporary ``.NAME.*.tmp`` next to the target, fsynced, renamed over it; a symlink is
+written through (its target is replaced, the link stays) and an existing file keeps its mode.
+"""
 
 from __future__ import annotations
 
+import contextlib
 import json
-from collections.abc import Mapping
+import os
+import stat
+import tempfile
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
+#: Default cap for a human-editable data file (case bases, lexicons, learned cases).
+MAX_DATA_BYTES = 64 * 1024 * 1024
 
-def read_json_object(path: Path, what: str, error: type[Exception]) -> Mapping[str, Any]:
+
+def read_bytes_capped(path: Path, cap: int, what: str, error: type[Exception]) -> bytes:
+    """At most ``cap`` bytes of ``path``; a larger file, or any OS problem, is ``error``.
+
+    >>> read_bytes_capped(Path("/dev/zero"), 16, "map", ValueError)
+    Traceback (most recent call last):
+    ValueError: /dev/zero: map is larger than 16 bytes
+    """
+    try:
+        with path.open("rb") as handle:
+            data = handle.read(cap + 1)
+    except FileNotFoundError:
+        raise error(f"{path}: {what} not found (no such file)") from None
+    except IsADirectoryError:
+        raise error(f"{path}: is a directory, not a {what}") from None
+    except OSError as err:
+        raise error(f"{path}: cannot read {what} ({err.strerror or err})") from None
+    if len(data) > cap:
+        raise error(f"{path}: {what} is larger than {cap} bytes")
+    return data
+
+
+def read_json_object(
+    path: Path, what: str, error: type[Exception], cap: int = MAX_DATA_BYTES
+) -> Mapping[str, Any]:
     """The JSON object in ``path``; any problem is ``error`` naming the file and ``what`` it is.
 
     >>> read_json_object(Path("/nonexistent.json"), "case file", ValueError)
     Traceback (most recent call last):
-    ValueError: /nonexistent.json: case file not found
+    ValueError: /nonexistent.json: case file not found (no such file)
+    """
+    return parse_json_object(read_bytes_capped(path, cap, what, error), str(path), what, error)
+
+
+def parse_json_object(
+    data: bytes, source: str, what: str, error: type[Exception]
+) -> Mapping[str, Any]:
+    """The JSON object in ``data`` (UTF-8); a problem is ``error`` naming ``source``."""
+    try:
+        raw = json.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as err:
+        raise error(f"{source}: {what} is not UTF-8 text (byte {err.start})") from None
+    except json.JSONDecodeError as err:
+        raise error(f"{source}: malformed JSON at line {err.lineno}: {err.msg}") from None
+    except RecursionError:
+        raise error(f"{source}: {what} is nested too deeply") from None
+    if not isinstance(raw, Mapping):
+        raise error(f"{source}: a {what} must be a JSON object")
+    return raw
+
+
+def nearest_folder(path: Path) -> Path:
+    """``path`` itself or its nearest ancestor that exists (where a new file's folders start)."""
+    while not path.exists() and path != path.parent:
+        path = path.parent
+    return path
+
+
+def cannot_write_in(folder: Path) -> str | None:
+    """Why no file can be created in ``folder`` (None if one can), found by trying.
+
+    ``os.access`` says yes to root on a read-only mount or ``/proc``; only creating a file tells.
+
+    >>> cannot_write_in(Path("/proc")) is not None
+    True
     """
     try:
-        raw = json.loads(path.read_text(encoding="utf-8"))
+        fd, tmp = tempfile.mkstemp(prefix=".sortbot-probe.", suffix=".tmp", dir=folder)
+    except OSError as err:
+        return f"{folder}: {err.strerror or err}"
+    os.close(fd)
+    os.unlink(tmp)
+    return None
+
+
+@contextlib.contextmanager
+def atomic_path(path: Path) -> Iterator[Path]:
+    """A temporary path next to ``path`` to write; renamed over ``path`` when the block ends
+    without error (a new file gets 0666 less the umask, an existing one keeps its mode),
+    removed otherwise. For writers that take a file name (a plot, an npz)."""
+    target = Path(os.path.realpath(path))
+    target.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        mode = stat.S_IMODE(target.stat().st_mode)
     except FileNotFoundError:
-        raise error(f"{path}: {what} not found") from None
-    except IsADirectoryError:
-        raise error(f"{path}: is a directory, not a {what}") from None
-    except json.JSONDecodeError as err:
-        raise error(f"{path}: malformed JSON at line {err.lineno}: {err.msg}") from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise error(f"{path}: cannot read {what} ({err})") from None
-    if not isinstance(raw, Mapping):
-        raise error(f"{path}: a {what} must be a JSON object")
-    return raw
+        mode = 0o666 & ~umask()
+    fd, name = tempfile.mkstemp(
+        prefix=f".{target.name}.", suffix=f".tmp{target.suffix}", dir=target.parent
+    )
+    os.close(fd)
+    tmp = Path(name)
+    try:
+        yield tmp
+        os.chmod(tmp, mode)
+        os.replace(tmp, target)
+    finally:
+        tmp.unlink(missing_ok=True)
+    _fsync_dir(target.parent)  # the rename itself survives a power cut
+
+
+def write_bytes_atomic(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically, fsynced (the module's rules)."""
+    with atomic_path(path) as tmp, tmp.open("wb") as handle:
+        handle.write(data)
+        handle.flush()
+        os.fsync(handle.fileno())
+
+
+def write_text_atomic(path: Path, text: str) -> None:
+    """Write UTF-8 ``text`` to ``path`` atomically (the module's rules)."""
+    write_bytes_atomic(path, text.encode("utf-8"))
+
+
+def umask() -> int:
+    """The process's umask."""
+    # Read, not set-and-restore: os.umask would change it for every thread for a moment.
+    try:
+        for line in Path("/proc/self/status").read_text(encoding="ascii").splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0o022
+
+
+def _fsync_dir(folder: Path) -> None:
+    try:
+        fd = os.open(folder, os.O_RDONLY | os.O_DIRECTORY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)

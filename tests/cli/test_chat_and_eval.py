@@ -78,12 +78,14 @@ def test_eval_writes_json_and_plot(tmp_path: Path) -> None:
     eps.write_text(json.dumps(good) + "\nnot json\n", encoding="utf-8")
     out, png = tmp_path / "r.json", tmp_path / "t.png"
     r = sortbot("eval", str(eps), "--json", str(out), "--plot", str(png), "--quiet")
-    assert r.returncode == 0, r.stderr
-    assert ":2: skipped" in r.stderr
+    # The good episode is scored and written; the bad line is told and makes the exit 2.
+    assert r.returncode == 2, r.stderr
+    assert ":2: skipped: malformed JSON" in r.stderr
     doc = json.loads(out.read_text(encoding="utf-8"))
     assert doc["rates"]["proposed"] == {"1": 1.0}
     assert doc["rates"]["rule-based"] == {"1": 1.0}
     assert doc["episodes"][0]["transcript"][1]["act"] == "confirm"
     assert png.stat().st_size > 1000
+    assert doc["skipped"] == [{"line": 2, "id": None, "reason": doc["skipped"][0]["reason"]}]
     r = sortbot("eval", str(tmp_path / "missing.jsonl"))
     assert r.returncode == 2 and "no such file" in r.stderr

@@ -92,11 +92,8 @@ def test_unwritable_output(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
     assert main([*argv, "--pcd", str(blocker / "f.pcd")]) != 0
     assert "is not a folder" in capsys.readouterr().err
     assert not good.exists()
-    assert (
-        main(["sim", "render", "--scene", str(PLATFORM), "--out", str(tmp_path / "no" / "f.npz")])
-        != 0
-    )
-    assert "does not exist" in capsys.readouterr().err
+    assert main(["sim", "render", "--scene", str(PLATFORM), "--out", "/proc/no/f.npz"]) == 2
+    assert "cannot write the output (/proc: " in capsys.readouterr().err
     assert main(["sim", "render", "--scene", str(PLATFORM)]) != 0
     assert "nothing to write" in capsys.readouterr().err
 
@@ -118,5 +115,7 @@ def test_entry_point_runs() -> None:
         text=True,
         check=False,
     )
-    assert done.returncode == 1
-    assert done.stderr.strip() == "sortbot sim render: /nonexistent.xml: no such file"
+    assert done.returncode == 2
+    assert done.stderr.strip() == (
+        "sortbot sim render: /nonexistent.xml: map file not found (no such file)"
+    )

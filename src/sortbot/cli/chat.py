@@ -13,10 +13,12 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TextIO
 
+from sortbot.cli.errors import CommandFailed, ExitCode, warn
 from sortbot.cli.voice import Voice, add_voice_options, explain_heard, open_voice
 from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.session import Session
+from sortbot.language.base import Language
 from sortbot.language.errors import LanguageError
 from sortbot.language.registry import LANGUAGES, load_language
 from sortbot.reasoning.cases import default_learned_path
@@ -54,20 +56,26 @@ def run(args: argparse.Namespace) -> int:
     try:
         scene = read_map(args.scene)
         language = load_language(args.lang)
-        cases = CaseBase.load(language, learned_path=learned_path(args))
+        cases = load_cases(language, args, "sortbot chat")
         session = Session(scene, language, cases)
         voice = open_voice(args, session)
     except (SceneError, LanguageError, CaseBaseError, DialogueError, SpeechError) as err:
-        print(f"sortbot chat: {err}", file=sys.stderr)
-        return 2
+        raise CommandFailed(str(err)) from None
     if hasattr(sys.stdin, "reconfigure"):
         sys.stdin.reconfigure(errors="replace")  # a bad byte must not end the conversation
     with voice.stack:
         try:
             return converse(session, sys.stdin, sys.stdout, args.explain, args.json, voice)
         except SpeechError as err:
-            print(f"sortbot chat: {err}", file=sys.stderr)
-            return 2
+            raise CommandFailed(str(err), ExitCode.FAILED) from None
+
+
+def load_cases(language: Language, args: argparse.Namespace, command: str) -> CaseBase:
+    """The case base with the learned store ``--learned``/``--no-learn`` name, checked now: a
+    store that cannot be written is said once on stderr and learning stays in memory."""
+    return CaseBase.load(
+        language, learned_path=learned_path(args), on_problem=lambda m: warn(command, m)
+    )
 
 
 def show(reply: Reply, out: TextIO, explain: bool, as_json: bool) -> None:

@@ -1,25 +1,29 @@
 """``sortbot``: one entry point, one module per subcommand: ``sortbot.cli.<command>`` with
 ``add_parser(subparsers)`` registering the subcommand ``<command>`` and ``run(args) -> int``.
 
-Every command exits non-zero with a one-line message naming the problem on bad input.
+Every command exits non-zero with a one-line message naming the problem on bad input; the
+exit codes are :class:`sortbot.cli.errors.ExitCode` (README "Exit codes").
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 from types import ModuleType
 
+from sortbot.cli.errors import CommandFailed, ExitCode, fail
+
 #: Subcommand modules under ``sortbot.cli``; a new command is one more entry.
-COMMANDS = ("chat", "eval", "sim", "perceive", "models", "run")
+COMMANDS = ("chat", "eval", "sim", "perceive", "models", "run", "cases")
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # type: ignore[override]
         # One line naming the problem, as contracts §4 asks, instead of the usage dump.
-        self.exit(2, f"sortbot: error: {message}\n")
+        self.exit(ExitCode.BAD_INPUT, f"{self.prog}: error: {' '.join(message.split())}\n")
 
 
 def build_parser() -> tuple[argparse.ArgumentParser, dict[str, ModuleType]]:
@@ -39,14 +43,38 @@ def build_parser() -> tuple[argparse.ArgumentParser, dict[str, ModuleType]]:
     return parser, modules
 
 
+def command_name(args: argparse.Namespace) -> str:
+    """``sortbot sim render``: the command as the user typed it, for its messages."""
+    words = ["sortbot", args.command]
+    sub = getattr(args, f"{args.command}_command", None)
+    if isinstance(sub, str):
+        words.append(sub)
+    return " ".join(words)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser, modules = build_parser()
     args = parser.parse_args(argv)
+    name = command_name(args)
     try:
         code: int = modules[args.command].run(args)
+    except CommandFailed as err:
+        return fail(name, err, err.code)
     except KeyboardInterrupt:
         print("", file=sys.stderr)
-        return 130
+        return ExitCode.INTERRUPTED
+    except BrokenPipeError:  # ``sortbot cases | head``: the reader left, nothing to say
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # so the flush at exit does not complain
+        return ExitCode.FAILED
+    except Exception as err:  # the last net: one line, never a traceback
+        if os.environ.get("SORTBOT_DEBUG"):
+            raise
+        return fail(
+            name,
+            f"internal error: {type(err).__name__}: {err} (SORTBOT_DEBUG=1 shows where)",
+            ExitCode.FAILED,
+        )
     return code
 
 

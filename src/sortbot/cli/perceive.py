@@ -4,9 +4,11 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 from typing import Any
+
+from sortbot.cli.errors import CommandFailed, ExitCode, one_line
+from sortbot.cli.outputs import check_output_file, check_output_folder
 
 
 def add_parser(subparsers: Any) -> None:
@@ -27,18 +29,19 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--timings", action="store_true", help="print stage timings (ms)")
 
 
-def _fail(message: str) -> int:
-    print(f"sortbot perceive: {message}", file=sys.stderr)
-    return 1
-
-
 def run(args: argparse.Namespace) -> int:
+    check_output_file(args.out, "map")
+    if args.debug is not None:
+        check_output_folder(args.debug, "debug image folder")
     try:
         from sortbot.perception.errors import PerceptionError
         from sortbot.perception.models import load_models
         from sortbot.perception.pipeline import perceive
     except ImportError as err:  # pragma: no cover
-        return _fail(f"needs the perception extra ({err.name} missing): pip install .[perception]")
+        raise CommandFailed(
+            f"needs the perception extra ({err.name} missing): pip install .[perception]",
+            ExitCode.FAILED,
+        ) from None
     from sortbot.scene import SceneError, write_map
     from sortbot.sensor import SensorError, load_npz
     from sortbot.sensor.pcd import read_pcd
@@ -46,29 +49,39 @@ def run(args: argparse.Namespace) -> int:
     path: Path = args.frame
     suffix = path.suffix.lower()
     if suffix not in (".npz", ".pcd"):
-        return _fail(f"{path}: expected a .npz frame or a .pcd cloud")
+        raise CommandFailed(f"{path}: expected a .npz frame or a .pcd cloud")
     try:
         source = load_npz(path) if suffix == ".npz" else read_pcd(path)
     except SensorError as err:
-        return _fail(str(err))
+        raise CommandFailed(str(err)) from None
     if suffix == ".pcd" and args.coords == "robot":
-        return _fail(
+        raise CommandFailed(
             f"{path}: a PCD file has no camera mount (eq. 12), so its objects cannot be "
             "put in the robot frame: use --frame camera"
         )
     try:
         models = load_models(args.models)
+    except PerceptionError as err:
+        raise CommandFailed(str(err)) from None
+    try:
         result = perceive(source, models, frame=args.coords)
     except PerceptionError as err:
-        return _fail(f"{path}: {err}")
+        raise CommandFailed(f"{path}: {err}", ExitCode.FAILED) from None
     try:
         write_map(result.map, args.out)
     except (OSError, SceneError) as err:
-        return _fail(f"{args.out}: cannot write the map ({err})")
+        raise CommandFailed(f"{args.out}: cannot write the map ({err})", ExitCode.FAILED) from None
     if args.debug is not None:
         from sortbot.perception.debug import write_debug_images
 
-        write_debug_images(result, args.debug)
+        try:
+            write_debug_images(result, args.debug)
+        except OSError as err:  # the map is written and stays
+            raise CommandFailed(
+                f"{args.debug}: the map is in {args.out}, the debug images failed "
+                f"({one_line(err)})",
+                ExitCode.FAILED,
+            ) from None
     if args.timings:
         print(" ".join(f"{k}={v:.1f}" for k, v in result.timings.items()))
     print(f"{len(result.map)} objects -> {args.out}")

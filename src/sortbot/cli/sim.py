@@ -2,23 +2,28 @@
 
 render: ground-truth map -> simulated world -> one Kinect frame (npz) and/or an organized PCD
 (x y z rgba in the camera frame, like a Kinect's), and optionally the settled ground truth.
-``--seed`` changes the depth noise and nothing else. Outputs are written all or nothing.
+``--seed`` changes the depth noise and nothing else. Output paths are checked before the world
+is built; outputs are written all or nothing.
 """
 
 from __future__ import annotations
 
 import argparse
-import os
-import sys
+import contextlib
 from pathlib import Path
 
 import numpy as np
 
+from sortbot.cli.errors import CommandFailed, ExitCode, one_line
+from sortbot.cli.outputs import (
+    atomic_path,
+    check_output_file,
+    check_outputs_differ,
+    non_negative_int,
+)
 from sortbot.scene import SceneError, format_map, read_map
 from sortbot.sensor import SensorError, save_npz
 from sortbot.sim.errors import SimError
-
-_ERRORS = (SceneError, SimError, SensorError, OSError)
 
 
 def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -30,43 +35,30 @@ def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) 
     render.add_argument("--out", type=Path, help="frame file (.npz): rgb, depth, K, mount")
     render.add_argument("--pcd", type=Path, help="organized PCD, x y z rgba, camera frame")
     render.add_argument("--truth", type=Path, help="the map after the objects settled (XML)")
-    render.add_argument("--seed", type=int, default=0, help="depth-noise seed (default 0)")
+    render.add_argument(
+        "--seed", type=non_negative_int, default=0, help="depth-noise seed (default 0)"
+    )
     render.add_argument("--no-noise", action="store_true", help="exact depth, no Kinect noise")
     render.add_argument("--ascii", action="store_true", help="write the PCD as ascii")
     rand = sub.add_parser("random", help="write a random ground-truth scene")
-    rand.add_argument("--seed", type=int, required=True)
+    rand.add_argument("--seed", type=non_negative_int, required=True)
     rand.add_argument("--out", required=True, type=Path, help="map file (XML)")
-    rand.add_argument("--objects", type=int, default=None, help="loose objects (default 3-8)")
+    rand.add_argument(
+        "--objects", type=non_negative_int, default=None, help="loose objects (default 3-8)"
+    )
     sim.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run a ``sim`` subcommand; bad input is one line on stderr and exit code 1."""
+    """Run a ``sim`` subcommand; bad input is one line on stderr (exit codes: cli/errors.py)."""
     try:
         if args.sim_command == "render":
             return _render(args)
         return _random(args)
-    except _ERRORS as err:
-        print(f"sortbot sim {args.sim_command}: {_one_line(err)}", file=sys.stderr)
-        return 1
-
-
-def _one_line(err: BaseException) -> str:
-    if isinstance(err, OSError) and err.filename is not None:
-        return f"{err.filename}: {err.strerror or err}"
-    return " ".join(str(err).split())
-
-
-def _check_writable(path: Path) -> None:
-    parent = path.parent if str(path.parent) else Path(".")
-    if path.is_dir():
-        raise SimError(f"{path}: is a directory")
-    if not parent.exists():
-        raise SimError(f"{path}: folder {parent} does not exist")
-    if not parent.is_dir():
-        raise SimError(f"{path}: {parent} is not a folder")
-    if not os.access(parent, os.W_OK):
-        raise SimError(f"{path}: folder {parent} is not writable")
+    except (SceneError, SensorError) as err:
+        raise CommandFailed(str(err)) from None
+    except (SimError, OSError) as err:
+        raise CommandFailed(one_line(err), ExitCode.FAILED) from None
 
 
 def _render(args: argparse.Namespace) -> int:
@@ -75,38 +67,30 @@ def _render(args: argparse.Namespace) -> int:
 
     outputs = [p for p in (args.out, args.pcd, args.truth) if p is not None]
     if args.out is None and args.pcd is None:
-        raise SimError("nothing to write: give --out FRAME.npz and/or --pcd FRAME.pcd")
+        raise CommandFailed("nothing to write: give --out FRAME.npz and/or --pcd FRAME.pcd")
     for path in outputs:
-        _check_writable(path)
+        check_output_file(path)
+    check_outputs_differ(*outputs)
     scene = read_map(args.scene)
     camera = KinectCamera(noise=None) if args.no_noise else KinectCamera()
     with World(scene) as world:
         render = camera.render(world, seed=args.seed)
         truth = world.truth()
 
-    staged: list[tuple[Path, Path]] = []
-    try:
+    # All or nothing: each output is staged next to its target and renamed only once all of
+    # them are complete.
+    with contextlib.ExitStack() as stack:
         if args.out is not None:
-            tmp = _temp_next_to(args.out, ".npz")
-            save_npz(render.frame, tmp)
-            staged.append((tmp, args.out))
+            save_npz(render.frame, stack.enter_context(atomic_path(args.out)))
         if args.pcd is not None:
             from sortbot.sensor.pcd import format_pcd
 
-            tmp = _temp_next_to(args.pcd, ".pcd")
-            tmp.write_bytes(
-                format_pcd(render.frame.points(), render.frame.rgb, binary=not args.ascii)
-            )
-            staged.append((tmp, args.pcd))
+            data = format_pcd(render.frame.points(), render.frame.rgb, binary=not args.ascii)
+            stack.enter_context(atomic_path(args.pcd)).write_bytes(data)
         if args.truth is not None:
-            tmp = _temp_next_to(args.truth, ".xml")
-            tmp.write_text(format_map(truth), encoding="utf-8")
-            staged.append((tmp, args.truth))
-        for tmp, final in staged:
-            os.replace(tmp, final)
-    finally:
-        for tmp, _ in staged:
-            tmp.unlink(missing_ok=True)
+            stack.enter_context(atomic_path(args.truth)).write_text(
+                format_map(truth), encoding="utf-8"
+            )
     valid = float(np.mean(render.frame.depth > 0))
     print(
         f"rendered {len(scene)} objects, {valid:.0%} valid depth -> {', '.join(map(str, outputs))}"
@@ -114,16 +98,11 @@ def _render(args: argparse.Namespace) -> int:
     return 0
 
 
-def _temp_next_to(path: Path, suffix: str) -> Path:
-    # In the same folder, so the final rename is atomic; ordinary permissions (umask).
-    return path.with_name(f".{path.name}.{os.getpid()}.tmp{suffix}")
-
-
 def _random(args: argparse.Namespace) -> int:
     from sortbot.scene import write_map
     from sortbot.sim.random_scene import random_scene
 
-    _check_writable(args.out)
+    check_output_file(args.out, "map")
     scene = random_scene(args.seed, n_objects=args.objects)
     write_map(scene, args.out)
     print(f"wrote {len(scene)} objects -> {args.out}")

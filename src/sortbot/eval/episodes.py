@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
+from sortbot.datafile import MAX_DATA_BYTES, read_bytes_capped
 from sortbot.eval.errors import EvalError
 
 
@@ -101,12 +102,11 @@ def parse_episode(raw: Any, folder: Path, line: int) -> Episode:
 
 def read_episodes(path: Path) -> tuple[list[Episode], list[BadLine]]:
     """All good episodes of a JSONL file, and the bad lines with their line numbers."""
+    data = read_bytes_capped(path, MAX_DATA_BYTES, "episode file", EvalError)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise EvalError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise EvalError(f"{path}: cannot read ({err})") from None
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise EvalError(f"{path}: not UTF-8 text (byte {err.start})") from None
     good: list[Episode] = []
     bad: list[BadLine] = []
     for number, line in enumerate(text.splitlines(), start=1):
@@ -116,6 +116,8 @@ def read_episodes(path: Path) -> tuple[list[Episode], list[BadLine]]:
             good.append(parse_episode(json.loads(line), path.parent, number))
         except json.JSONDecodeError as err:
             bad.append(BadLine(number, f"malformed JSON ({err.msg} at column {err.colno})"))
+        except RecursionError:
+            bad.append(BadLine(number, "JSON nested too deeply"))
         except EvalError as err:
             bad.append(BadLine(number, str(err)))
     return good, bad

@@ -19,7 +19,6 @@ from sortbot.datafile import read_json_object
 from sortbot.reasoning.errors import CaseBaseError
 from sortbot.reasoning.slots import SLOTS, TOPICS
 from sortbot.reasoning.slots import Topic as Topic  # re-exported for older importers
-from sortbot.scene.xml_io import write_text_atomic
 
 ANSWER_KINDS = ("count", "list", "locate")
 TARGETS = ("object", "destination", "home")
@@ -66,6 +65,8 @@ class Case:
     solution: tuple[Step, ...]
     final_state: Mapping[str, Any] = field(default_factory=dict)
     learned: bool = False
+    #: When a learned case was stored (ISO 8601, UTC); None for basic cases.
+    learned_at: str | None = None
 
     @property
     def num_isa(self) -> int:
@@ -80,7 +81,7 @@ class Case:
             "initial_state": dict(self.initial_state),
             "solution": [s.to_json() for s in self.solution],
             "final_state": dict(self.final_state),
-        }
+        } | ({"learned_at": self.learned_at} if self.learned_at else {})
 
 
 @dataclass(frozen=True)
@@ -138,7 +139,10 @@ def _case(raw: Any, where: str, learned: bool) -> Case:
     final = raw.get("final_state", {})
     if not isinstance(final, Mapping):
         raise CaseBaseError(f"{where}: 'final_state' must be an object")
-    return Case(cid, topic, problem.strip(), dict(state), solution, dict(final), learned)
+    when = raw.get("learned_at")
+    if when is not None and not isinstance(when, str):
+        raise CaseBaseError(f"{where}: 'learned_at' must be an ISO 8601 time string")
+    return Case(cid, topic, problem.strip(), dict(state), solution, dict(final), learned, when)
 
 
 def parse_case_file(raw: Any, source: str, learned: bool = False) -> CaseFile:
@@ -184,12 +188,7 @@ def default_learned_path(lang: str) -> Path:
     return Path(base) / f"learned-{lang}.json"
 
 
-def write_case_file(
-    path: Path, language: str, home: tuple[float, ...], cases: Iterable[Case]
-) -> None:
-    """Write a case file atomically (the old file stays intact if anything fails)."""
+def format_case_file(language: str, home: tuple[float, ...], cases: Iterable[Case]) -> str:
+    """The JSON text of a case file (the format :func:`parse_case_file` reads)."""
     doc = {"language": language, "home": list(home), "cases": [c.to_json() for c in cases]}
-    try:
-        write_text_atomic(path, json.dumps(doc, ensure_ascii=False, indent=2) + "\n")
-    except OSError as err:
-        raise CaseBaseError(f"{path}: cannot write case file ({err.strerror})") from None
+    return json.dumps(doc, ensure_ascii=False, indent=2) + "\n"

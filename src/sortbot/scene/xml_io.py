@@ -9,15 +9,17 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import defusedxml.ElementTree as SafeET
 from defusedxml import DefusedXmlException
 
+from sortbot.datafile import read_bytes_capped, write_text_atomic
 from sortbot.scene.errors import SceneError
 from sortbot.scene.model import SceneObject, SemanticMap
+
+__all__ = ["format_map", "parse_map", "read_map", "write_map", "write_text_atomic"]
 
 #: Largest semantic-map file we read (a map of thousands of objects is far below it).
 MAX_MAP_BYTES = 4 * 1024 * 1024
@@ -104,17 +106,7 @@ def _parse_object(elem: ET.Element, index: int, source: str) -> SceneObject:
 def read_map(path: str | os.PathLike[str]) -> SemanticMap:
     """Read a semantic-map file; every problem is a :class:`SceneError` naming the file."""
     p = Path(path)
-    try:
-        size = p.stat().st_size
-        if size > MAX_MAP_BYTES:
-            raise SceneError(f"{p}: file is larger than {MAX_MAP_BYTES} bytes")
-        data = p.read_bytes()
-    except FileNotFoundError:
-        raise SceneError(f"{p}: no such file") from None
-    except IsADirectoryError:
-        raise SceneError(f"{p}: is a directory, not a map file") from None
-    except OSError as err:
-        raise SceneError(f"{p}: cannot read ({err.strerror})") from None
+    data = read_bytes_capped(p, MAX_MAP_BYTES, "map file", SceneError)
     return parse_map(data, source=str(p))
 
 
@@ -156,18 +148,3 @@ def _esc(text: str) -> str:
 def write_map(smap: SemanticMap, path: str | os.PathLike[str]) -> None:
     """Write a map atomically: the file is either the old one or the complete new one."""
     write_text_atomic(Path(path), format_map(smap))
-
-
-def write_text_atomic(path: Path, text: str) -> None:
-    """Write text to ``path`` through a temporary file in the same folder and a rename."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise

@@ -16,11 +16,14 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
+from sortbot.datafile import read_bytes_capped, write_bytes_atomic
 from sortbot.sensor.errors import SensorError
 from sortbot.sensor.lzf import lzf_decompress
 
 #: Refuse headers that claim more points than this (a corrupt header must not allocate GBs).
 MAX_POINTS = 50_000_000
+#: Largest PCD file read (a 640x480 Kinect cloud in ascii is about 15 MB).
+MAX_PCD_BYTES = 512 * 1024 * 1024
 _TYPES = {("F", 4): "<f4", ("F", 8): "<f8"} | {
     (t, s): f"<{t.lower()}{s}" for t in ("U", "I") for s in (1, 2, 4, 8)
 }
@@ -187,7 +190,10 @@ def parse_pcd(raw: bytes, source: str = "<pcd>") -> PointCloud:
             raise SensorError(
                 f"{source}: PCD uncompressed size {usize} != {n} points x {rec.itemsize} bytes"
             )
-        data = lzf_decompress(bytes(body[8 : 8 + csize]), usize) if usize else b""
+        try:
+            data = lzf_decompress(bytes(body[8 : 8 + csize]), usize) if usize else b""
+        except SensorError as err:
+            raise SensorError(f"{source}: {err}") from None
         cols, off = {}, 0
         for name in rec.names or ():  # field-major: all x, then all y, ...
             ft = rec[name]
@@ -228,13 +234,7 @@ def _parse_ascii(
 def read_pcd(path: str | os.PathLike[str]) -> PointCloud:
     """Read a PCD file (ascii, binary or binary_compressed)."""
     p = Path(path)
-    try:
-        raw = p.read_bytes()
-    except FileNotFoundError:
-        raise SensorError(f"{p}: no such file") from None
-    except OSError as err:
-        raise SensorError(f"{p}: cannot read ({err.strerror})") from None
-    return parse_pcd(raw, source=str(p))
+    return parse_pcd(read_bytes_capped(p, MAX_PCD_BYTES, "PCD file", SensorError), source=str(p))
 
 
 def format_pcd(
@@ -280,11 +280,7 @@ def write_pcd(
 ) -> None:
     """Write a PCD file atomically (binary by default; ``binary=False`` for ascii)."""
     p = Path(path)
-    data = format_pcd(xyz, rgb, binary=binary)
-    tmp = p.with_name(f".{p.name}.tmp")
     try:
-        tmp.write_bytes(data)
-        os.replace(tmp, p)
+        write_bytes_atomic(p, format_pcd(xyz, rgb, binary=binary))
     except OSError as err:
-        tmp.unlink(missing_ok=True)
-        raise SensorError(f"{p}: cannot write ({err.strerror})") from None
+        raise SensorError(f"{p}: cannot write ({err.strerror or err})") from None
