@@ -140,3 +140,74 @@ def test_no_container_in_view_says_so(
     assert "container" in en.text and "big red apple" in en.text
     assert not en.text.rstrip().endswith(" .") and "into ." not in en.text
     assert "容器" in zh.text
+
+
+# -- issue 9 §1: location that combines ----------------------------------------------------
+
+_ROWS = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="apple" color="red" shape="sphere" x="0.35" y="0.15" z="0.66" size="0.07"/>
+  <object id="2" name="apple" color="red" shape="sphere" x="0.35" y="0.05" z="0.66" size="0.07"/>
+  <object id="3" name="apple" color="red" shape="sphere" x="0.35" y="-0.05" z="0.66" size="0.07"/>
+  <object id="4" name="apple" color="green" shape="sphere" x="0.50" y="0.15" z="0.66" size="0.07"/>
+  <object id="5" name="apple" color="green" shape="sphere" x="0.50" y="0.05" z="0.66" size="0.09"/>
+  <object id="6" name="pear" color="green" shape="sphere" x="0.50" y="-0.05" z="0.66" size="0.08"/>
+  <object id="7" name="basket" color="brown" shape="box" x="0.42" y="0.45" z="0.65" size="0.30"/>
+  <object id="8" name="basket" color="green" shape="box" x="0.42" y="-0.45" z="0.65" size="0.30"/>
+  <object id="9" name="box" color="blue" shape="box" x="0.75" y="0.0" z="0.65" size="0.20"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def rows_map(tmp_path_factory: pytest.TempPathFactory) -> SemanticMap:
+    from sortbot.scene import read_map
+
+    path = tmp_path_factory.mktemp("rows") / "rows.xml"
+    path.write_text(_ROWS, encoding="utf-8")
+    return read_map(path)
+
+
+def _moved(replies: list[Reply]) -> list[int]:
+    last = replies[-1]
+    assert last.act == "execute" and last.intention is not None, replies[-1].text
+    return sorted(last.intention.objects)
+
+
+@pytest.mark.parametrize(
+    ("lines", "expected"),
+    [
+        (("put the leftmost red apple into the box", "yes"), [1]),
+        (("put the red apple on the far left into the box", "yes"), [1]),
+        (("put the second red apple from the left into the box", "yes"), [2]),
+        (("put a red apple into the box", "the second from the right", "yes"), [2]),
+        (("put the apple at the back left into the box", "yes"), [4]),
+        (("put the front left apple into the box", "yes"), [1]),
+        (("put an apple from the back row into the box", "the left one", "yes"), [4]),
+        (("put the middle one of the red apples into the box", "yes"), [2]),
+        (("put the middle one in the back row into the box", "yes"), [5]),
+        (("put the apple in the front row, second from the right, into the box", "yes"), [2]),
+    ],
+)
+def test_combined_locations_en(
+    session_en: SessionFactory, rows_map: SemanticMap, lines: tuple[str, ...], expected: list[int]
+) -> None:
+    assert _moved(talk(session_en, *lines, scene=rows_map)) == expected
+
+
+@pytest.mark.parametrize(
+    ("lines", "expected"),
+    [
+        (("把最左边的红苹果放到盒子里", "是的"), [1]),
+        (("把左边第二个红苹果放到盒子里", "是的"), [2]),
+        (("把从右边数第二个红苹果放到盒子里", "是的"), [2]),
+        (("把左后方的那个苹果放到盒子里", "是的"), [4]),
+        (("把一个红苹果放到盒子里", "前面一排靠左的", "是的"), [1]),
+        (("把后排中间的那个放到盒子里", "是的"), [5]),
+        (("把第二排最左边的苹果放到盒子里", "是的"), [4]),
+    ],
+)
+def test_combined_locations_zh(
+    session_zh: SessionFactory, rows_map: SemanticMap, lines: tuple[str, ...], expected: list[int]
+) -> None:
+    assert _moved(talk(session_zh, *lines, scene=rows_map)) == expected

@@ -45,7 +45,7 @@ class Renderer:
         name = spec.name
         if spec.names and len(spec.names) > 1 and spec.word:
             name = spec.word
-        return self.w.np(Phrase(name, spec.color, spec.size, spec.location), count, definite)
+        return self.w.np(Phrase(name, spec.color, spec.size, spec.place_key), count, definite)
 
     def things(self, things: Sequence[Thing]) -> str:
         """``a big red apple, two small red apples, and two small green apples``."""
@@ -79,7 +79,15 @@ class Renderer:
 
     def container(self, thing: Thing, belief: Belief, spec: ObjectSpec | None = None) -> str:
         """``the right basket`` / ``右边的篮子``: a container by its place among the others."""
-        loc = spec.location if spec and spec.location else self.relative_location(thing, belief)
+        simple = (
+            spec is not None
+            and spec.location is not None
+            and spec.rank is None
+            and spec.row is None
+        )
+        loc = (
+            spec.location if simple and spec is not None else self.relative_location(thing, belief)
+        )
         return self.w.container(self.noun(thing), loc)
 
     def noun(self, thing: Thing) -> str:
@@ -127,7 +135,9 @@ class Renderer:
         """A slot value in words ("two", "green", "on the left")."""
         if attr == "qty":
             return self.w.number(int(value)) if value.isdigit() else self.book.say("all")
-        kind = {"color": "colors", "size": "sizes", "location": "locations", "name": "names"}
+        if attr == "location" and (" " in value or "#" in value or ":" in value):
+            return self.w.location(value)  # a place that combines: "second from the left"
+        kind = {"color": "colors", "size": "sizes", "name": "names", "location": "locations"}
         return self.lexicon.word(kind[attr], value, self.lang)
 
     def changes(self, changes: Sequence[Change]) -> str:
@@ -190,7 +200,7 @@ class Renderer:
             )
         if o.key == "mm_location":
             spec = ObjectSpec(name=d.obj.name, color=d.obj.color, size=d.obj.size)
-            loc = self.w.location(d.obj.location or "")
+            loc = self.w.location(d.obj.place_key or "")
             return say("mm_location", object=self.spec_phrase(spec, 0), location=loc)
         if o.key == "mm_dest_attr":
             wanted = ObjectSpec(name=d.dest.name, color=d.dest.color, size=d.dest.size)
@@ -217,7 +227,7 @@ class Renderer:
             return say(
                 "mm_dest_location",
                 container=noun,
-                location=self.w.location(spec.location or ""),
+                location=self.w.location(spec.place_key or ""),
                 be=self.be(len(pool)),
                 options=self.container_list(pool, belief),
             )

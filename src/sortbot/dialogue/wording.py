@@ -62,6 +62,37 @@ class Phrase:
     noun: str | None = None  # the word to use instead of the lexicon's word for ``name``
 
 
+@dataclass(frozen=True)
+class PlaceParts:
+    """A place key (:attr:`sortbot.language.base.Mention.place_key`) taken apart."""
+
+    location: str | None = None
+    also: str | None = None
+    rank: int | None = None
+    row: str | None = None
+    row_rank: int | None = None
+
+
+def parse_place(key: str) -> PlaceParts:
+    """>>> parse_place("row:front#2 back left#3")
+    PlaceParts(location='left', also='back', rank=3, row='front', row_rank=2)
+    """
+    row = row_rank = location = also = rank = None
+    words = key.split()
+    if words and words[0].startswith("row:"):
+        head, _, n = words.pop(0)[4:].partition("#")
+        row, row_rank = head, int(n) if n.isdigit() else None
+    if words:
+        last, _, n = words[-1].partition("#")
+        location, rank = last, int(n) if n.isdigit() else None
+        also = words[0] if len(words) > 1 else None
+    return PlaceParts(location, also, rank, row, row_rank)
+
+
+_EN_ORDINALS = ["zeroth", "first", "second", "third", "fourth", "fifth", "sixth", "seventh",
+                "eighth", "ninth", "tenth"]  # fmt: skip
+
+
 #: Where an object is on the platform: front/back and left/right/middle.
 Depth = Literal["front", "back", ""]
 Side = Literal["left", "right", "middle"]
@@ -179,7 +210,26 @@ class EnglishWording:
         return f"{'the ' if definite else ''}{self.number(int(count))} {head}"
 
     def location(self, key: str) -> str:
-        return _EN_LOCATION.get(key, key)
+        p = parse_place(key)
+        parts = []
+        if p.location is not None:
+            if p.rank is not None:
+                parts.append(f"{self.ordinal(p.rank)} from the {p.location}")
+            elif p.also is not None:
+                pair = (p.also, p.location) if p.also in ("front", "back") else (p.location, p.also)
+                parts.append("at the " + " ".join(pair))
+            else:
+                parts.append(_EN_LOCATION.get(p.location, p.location))
+        if p.row is not None:
+            kind = "column" if p.row in ("left", "right") else "row"
+            if p.row_rank and p.row_rank > 1:
+                parts.append(f"in the {self.ordinal(p.row_rank)} {kind} from the {p.row}")
+            else:
+                parts.append(f"in the {p.row} {kind}")
+        return " ".join(parts)
+
+    def ordinal(self, n: int) -> str:
+        return _EN_ORDINALS[n] if 0 <= n < len(_EN_ORDINALS) else f"{n}th"
 
     def join(self, parts: Sequence[str], last: str) -> str:
         if len(parts) <= 1:
@@ -250,8 +300,30 @@ class ChineseWording:
             return ("那些" if definite and count is None else "") + head
         return ("那" if definite and count != 1 else "") + self.number(int(count)) + "个" + head
 
+    def ordinal(self, n: int) -> str:
+        return "二" if n == 2 else self.number(n)
+
     def location(self, key: str) -> str:
-        return self.lexicon.word("locations", key, "zh")
+        p = parse_place(key)
+        text = ""
+        if p.row is not None:
+            side = _ZH_SIDES.get(p.row, p.row)
+            kind = "列" if p.row in ("left", "right") else "排"
+            n = p.row_rank or 1
+            text += f"{side}数第{self.ordinal(n)}{kind}" if n > 1 else f"{side}{kind}"
+        if p.location is not None:
+            word = self.lexicon.word("locations", p.location, "zh")
+            if p.rank is not None:
+                word = f"{word}数第{self.ordinal(p.rank)}个"
+            elif p.also is not None and p.also in _ZH_SIDES and p.location in _ZH_SIDES:
+                pair = (
+                    (p.location, p.also)
+                    if p.location in ("left", "right")
+                    else (p.also, p.location)
+                )
+                word = _ZH_SIDES[pair[0]] + _ZH_SIDES[pair[1]] + "方"
+            text += ("的" if text else "") + word
+        return text
 
     def join(self, parts: Sequence[str], last: str) -> str:
         if len(parts) <= 1:

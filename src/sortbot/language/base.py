@@ -83,10 +83,37 @@ class Mention:
     size: Literal["big", "small"] | None = None
     location: Location | None = None
     unknown_name: str | None = None
+    #: Places that combine (issue 9): ``also`` a second direction ("front left": location
+    #: left, also front); ``rank`` the n-th along ``location`` ("second from the left": 2);
+    #: ``row`` the row (front/back/middle, by x) or column (left/right, by y) the object is in,
+    #: ``row_rank`` the n-th row counted from that side ("the second row": front, 2).
+    also: Location | None = None
+    rank: int | None = None
+    row: Location | None = None
+    row_rank: int | None = None
 
     @property
     def empty(self) -> bool:
-        return not (self.name or self.color or self.size or self.location or self.unknown_name)
+        return not (
+            self.name or self.color or self.size or self.location or self.unknown_name or self.row
+        )
+
+    @property
+    def placed(self) -> bool:
+        """The mention says where the object is (a direction, a rank or a row)."""
+        return self.location is not None or self.row is not None
+
+    @property
+    def place_key(self) -> str | None:
+        """The place as one string (a slot value): "left", "front left", "left#2",
+        "row:front", "row:front#2 right"."""
+        parts = []
+        if self.row is not None:
+            parts.append(f"row:{self.row}" + (f"#{self.row_rank}" if self.row_rank else ""))
+        if self.location is not None:
+            where = f"{self.also} {self.location}" if self.also else self.location
+            parts.append(where + (f"#{self.rank}" if self.rank else ""))
+        return " ".join(parts) or None
 
 
 @dataclass(frozen=True)

@@ -147,6 +147,91 @@ def build_belief(smap: SemanticMap, lexicon: Lexicon, container_names: Iterable[
     return Belief(tuple(things))
 
 
+#: Two objects whose centres differ by more than this along a row's axis are in different rows.
+ROW_GAP = 0.05
+_AXIS: dict[str, Callable[[Thing], float]] = {
+    "left": lambda t: -t.xyz[1],
+    "right": lambda t: t.xyz[1],
+    "front": lambda t: t.xyz[0],
+    "back": lambda t: -t.xyz[0],
+    "nearest": lambda t: t.distance,
+    "farthest": lambda t: -t.distance,
+}
+
+
+def rows(candidates: tuple[Thing, ...], side: Location) -> list[tuple[Thing, ...]]:
+    """The rows of the candidates, the one at ``side`` first: front/back/middle group by x
+    (rows across the table), left/right by y (columns); a gap over ROW_GAP starts a new row.
+
+    >>> t = lambda i, x, y: Thing(i, "apple", "red", None, (x, y, 0.7), 0.07, False, None)
+    >>> [[a.id for a in r] for r in rows((t(1, .35, .1), t(2, .36, -.1), t(3, .5, 0)), "back")]
+    [[3], [1, 2]]
+    """
+    if side in ("left", "right"):
+        axis = _AXIS[side]
+    elif side in ("back", "farthest"):
+        axis = _AXIS["back"]
+    else:
+        axis = _AXIS["front"]
+    ordered = sorted(candidates, key=axis)
+    out: list[list[Thing]] = []
+    for t in ordered:
+        if out and axis(t) - axis(out[-1][-1]) <= ROW_GAP:
+            out[-1].append(t)
+        else:
+            out.append([t])
+    return [tuple(sorted(r, key=lambda t: t.id)) for r in out]
+
+
+def in_row(
+    candidates: tuple[Thing, ...], side: Location, rank: int | None = None
+) -> tuple[Thing, ...]:
+    """The candidates in the row a phrase names: "the front row", "the second row", "the
+    middle row" (only when there are three or more rows, its centre one). () when none."""
+    found = rows(candidates, side)
+    if side == "middle":
+        return found[len(found) // 2] if len(found) >= 3 and len(found) % 2 else ()
+    k = (rank or 1) - 1
+    return found[k] if 0 <= k < len(found) and (len(found) > 1 or rank is None) else ()
+
+
+def select_place(
+    candidates: tuple[Thing, ...],
+    location: Location,
+    count: int,
+    rank: int | None = None,
+    also: Location | None = None,
+) -> tuple[Thing, ...]:
+    """The ``count`` candidates a place picks out: a direction, optionally a second one
+    ("front left": the best in both together), or the ``rank``-th along the direction
+    ("the second from the left"). "Far left" is "left": the first along it. () when the
+    place does not separate the candidates."""
+    if rank is not None:
+        if location == "middle" or rank < 1 or rank - 1 + count > len(candidates):
+            return ()
+        key = _AXIS[location]
+        ordered = sorted(candidates, key=key)
+        chosen = ordered[rank - 1 : rank - 1 + count]
+        lo, hi = rank - 1, rank - 1 + count
+        if lo > 0 and abs(key(ordered[lo]) - key(ordered[lo - 1])) < TIE:
+            return ()
+        if hi < len(ordered) and abs(key(ordered[hi]) - key(ordered[hi - 1])) < TIE:
+            return ()
+        return tuple(chosen)
+    if also is None or also == location or location == "middle" or also == "middle":
+        return select_by_location(
+            candidates, also if location == "middle" and also else location, count
+        )
+    first, second = _AXIS[location], _AXIS[also]
+    by_first = {t.id: r for r, t in enumerate(sorted(candidates, key=first))}
+    by_second = {t.id: r for r, t in enumerate(sorted(candidates, key=second))}
+    score = {t.id: by_first[t.id] + by_second[t.id] for t in candidates}
+    ordered = sorted(candidates, key=lambda t: (score[t.id], first(t)))
+    if count < len(ordered) and score[ordered[count].id] == score[ordered[count - 1].id]:
+        return ()
+    return tuple(ordered[:count]) if count <= len(ordered) else ()
+
+
 def select_by_location(
     candidates: tuple[Thing, ...], location: Location, count: int
 ) -> tuple[Thing, ...]:
@@ -178,15 +263,7 @@ def select_by_location(
             return ()
         ordered = sorted(candidates, key=lambda t: -t.xyz[1])
         return tuple(ordered[extra // 2 : extra // 2 + count])
-    keys: dict[str, Callable[[Thing], float]] = {
-        "left": lambda t: -t.xyz[1],
-        "right": lambda t: t.xyz[1],
-        "front": lambda t: t.xyz[0],
-        "back": lambda t: -t.xyz[0],
-        "nearest": lambda t: t.distance,
-        "farthest": lambda t: -t.distance,
-    }
-    key = keys[location]
+    key = _AXIS[location]
     ordered = sorted(candidates, key=key)
     if count < len(ordered) and abs(key(ordered[count]) - key(ordered[count - 1])) < TIE:
         return ()  # the word does not separate the candidates: a tie is no answer

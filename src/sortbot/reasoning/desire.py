@@ -56,9 +56,9 @@ class Desire:
             ("Obj_name", self.obj.name or self.obj.unknown_name),
             ("Obj_color", self.obj.color),
             ("Obj_size", self.obj.size),
-            ("Obj_location", self.obj.location),
+            ("Obj_location", self.obj.place_key),
             ("Des_name", self.dest.name if self.topic == "sort" else None),
-            ("Des_location", self.dest.location if self.topic == "sort" else None),
+            ("Des_location", self.dest.place_key if self.topic == "sort" else None),
         ):
             if value:
                 out[slot] = value
@@ -94,7 +94,21 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
                 Change(slots["name"], old.word or old.name, new.word or new.name, "name")
             )
         updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
-    attrs: tuple[Attr, ...] = ("color", "size", "location")
+    if new.placed:
+        # a direction said anew replaces the old one with its rank; a row said anew replaces
+        # the row; "the middle one" after "the back row" is the middle of that row
+        place: dict[str, object] = {}
+        if new.location is not None:
+            place.update(location=new.location, also=new.also, rank=new.rank)
+        if new.row is not None:
+            place.update(row=new.row, row_rank=new.row_rank)
+        merged = replace(old, **place)  # type: ignore[arg-type]
+        if old.placed and old.location is not None and merged.place_key != old.place_key:
+            changes.append(
+                Change(slots["location"], old.place_key or "", merged.place_key or "", "location")
+            )
+        updates.update(place)
+    attrs: tuple[Attr, ...] = ("color", "size")
     for attr in attrs:
         value = getattr(new, attr)
         if value is None:

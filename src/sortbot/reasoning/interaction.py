@@ -12,11 +12,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Literal
 
-from sortbot.reasoning.belief import Belief, Thing, select_by_location
+from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import Desire, ObjectSpec
 from sortbot.reasoning.matching import (
     match_destination,
     match_objects,
+    pick,
     relaxations,
     sum_expobj,
 )
@@ -46,7 +47,7 @@ class Assessment:
 
 def without_location(spec: ObjectSpec) -> ObjectSpec:
     """The expected object without its place: what eq. 14 counts before a spatial word picks."""
-    return replace(spec, location=None)
+    return replace(spec, location=None, also=None, rank=None)
 
 
 def distinguishing_slots(things: tuple[Thing, ...]) -> tuple[Slot, ...]:
@@ -220,14 +221,14 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
             )
         chosen = fitting
         if spec.location:
-            chosen = select_by_location(fitting, spec.location, 1) or fitting
+            chosen = pick(fitting, spec, 1) or fitting
         return Assessment(
             "inform", "inform_where", (), desire, objects=chosen, fitting=fitting, count=len(chosen)
         )
     fitting = sum_expobj(pool, base) if not base.empty else pool
     if spec.location and fitting:
         wanted = desire.qty if isinstance(desire.qty, int) else 1
-        fitting = select_by_location(fitting, spec.location, min(wanted, len(fitting))) or fitting
+        fitting = pick(fitting, spec, min(wanted, len(fitting))) or fitting
     if desire.interrogative == "how_many":
         return Assessment(
             "inform",

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from sortbot.language.base import Quantity
-from sortbot.reasoning.belief import Belief, Thing, select_by_location
+from sortbot.reasoning.belief import Belief, Thing, in_row, select_by_location, select_place
 from sortbot.reasoning.desire import ObjectSpec
 from sortbot.reasoning.slots import Slot
 
@@ -39,9 +39,20 @@ def fits(thing: Thing, spec: ObjectSpec, lenient_size: bool = False) -> bool:
 
 
 def sum_expobj(candidates: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
-    """Eq. 14: the objects that fit the expected object (their count is sum_expobj)."""
+    """Eq. 14: the objects that fit the expected object (their count is sum_expobj); a row
+    ("the front row") narrows them to the row of the fitting objects it names."""
     strict = tuple(t for t in candidates if fits(t, spec))
-    return strict or tuple(t for t in candidates if fits(t, spec, lenient_size=True))
+    found = strict or tuple(t for t in candidates if fits(t, spec, lenient_size=True))
+    if spec.row is not None:
+        return in_row(found, spec.row, spec.row_rank)
+    return found
+
+
+def pick(fitting: tuple[Thing, ...], spec: ObjectSpec, count: int) -> tuple[Thing, ...]:
+    """The ``count`` fitting objects the spec's place picks out (() when it separates none)."""
+    if spec.location is None:
+        return ()
+    return select_place(fitting, spec.location, count, spec.rank, spec.also)
 
 
 def map_match(count: int, qty: Quantity | None) -> float | None:
@@ -71,7 +82,7 @@ def match_objects(
         return ObjectMatch(fitting, (), value)
     wanted = len(fitting) if qty == "all" else int(qty)  # type: ignore[arg-type]
     if spec.location and wanted <= len(fitting):
-        chosen = select_by_location(fitting, spec.location, wanted)
+        chosen = pick(fitting, spec, wanted)
         if not chosen:
             return ObjectMatch(fitting, (), 0.0, location_failed=True)
         return ObjectMatch(fitting, chosen, 1.0)
@@ -107,7 +118,7 @@ def match_destination(
     if not fitting:
         return DestinationMatch(fitting, None)
     if spec.location:
-        chosen = select_by_location(fitting, spec.location, 1)
+        chosen = pick(fitting, spec, 1)
         if not chosen:
             return DestinationMatch(fitting, None, location_failed=True)
         return DestinationMatch(fitting, chosen[0])

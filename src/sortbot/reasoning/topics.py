@@ -112,7 +112,9 @@ def _open_question(d: Desire) -> bool:
 
 
 def _has_object(d: Desire) -> bool:
-    return bool(d.obj.name or d.obj.names or d.obj.unknown_name)
+    """The object is named, or picked by the row it stands in ("the middle one of the back
+    row": a row is a row of objects)."""
+    return bool(d.obj.name or d.obj.names or d.obj.unknown_name or d.obj.row)
 
 
 SORTING = TopicTree(

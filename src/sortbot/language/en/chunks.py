@@ -41,6 +41,10 @@ class Chunk:
     plural: bool = False
     verb: Word | None = None  # the verb right before it (governs it)
     compound: tuple[str, ...] = field(default=())
+    also: str | None = None  # a second direction: "front left"
+    rank: int | None = None  # an ordinal: "the second (from the left)"
+    row: str | None = None  # "the front row", "the left column"
+    row_rank: int | None = None  # "the second row"
 
     @property
     def headless(self) -> bool:
@@ -55,6 +59,8 @@ class Chunk:
             and self.size is None
             and self.location is None
             and self.qty is None
+            and self.rank is None
+            and self.row is None
         )
 
     @property
@@ -133,6 +139,13 @@ def chunk(
                 b.update(loc.end - 1, location=loc.value)
             i = loc.end
             continue
+        rank = words.ordinals.get(norms[i])
+        if rank is not None and not (i > 0 and norms[i - 1] in ("a", "one")):
+            if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
+                b.close()
+            b.update(i, rank=rank)  # "the second (apple) from the left"
+            i += 1
+            continue
         qty = words.quantities.at(norms, i)
         if qty is not None and not _part_of_pronoun_one(ws, i, qty.end):
             value: Quantity | None = _quantity(qty.value)
@@ -201,7 +214,27 @@ def chunk(
                     b.update(i, location=key, location_after_head=True)  # "the one left"
                     i += 1
                     continue
+                if (
+                    kind == "location"
+                    and b.cur.location is not None
+                    and b.cur.also is None
+                    and b.cur.location_after_head
+                    and _crosses(b.cur.location, key)
+                ):
+                    b.update(i, also=b.cur.location, location=key)  # "the apple front left"
+                    i += 1
+                    continue
                 b.close()
+            if (
+                kind == "location"
+                and b.cur is not None
+                and b.cur.location is not None
+                and b.cur.also is None
+                and _crosses(b.cur.location, key)
+            ):
+                b.update(i, also=b.cur.location, location=key)  # "front left": both directions
+                i += 1
+                continue
             if b.cur is not None and getattr(b.cur, kind) is not None:
                 b.close()
             b.update(i, **{kind: key})
@@ -247,6 +280,14 @@ def chunk(
         i += 1
     b.close()
     return b.chunks
+
+
+_AXES = {"left": "y", "right": "y", "front": "x", "back": "x"}
+
+
+def _crosses(a: str, b: str) -> bool:
+    """Two directions on different axes combine ("front" + "left"); on one axis they do not."""
+    return a in _AXES and b in _AXES and _AXES[a] != _AXES[b]
 
 
 def _with_modifier(c: Chunk, kind: str, key: str) -> Chunk:

@@ -188,6 +188,8 @@ class EnglishLanguage:
                 or n in words.everything_words
                 or n in words.location_extra
                 or n in words.size_extra
+                or n in words.row_words
+                or n in words.ordinals
             ):
                 continue
             if w.pos == "VERB" and self.is_sort_verb(w):

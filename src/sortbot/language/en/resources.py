@@ -76,6 +76,8 @@ class EnglishWords:
     lemmas: Mapping[str, str]
     pos: Mapping[str, frozenset[str]]  # universal tag -> words ("AUX" is tagged VERB)
     numbers: Mapping[str, int]
+    ordinals: Mapping[str, int]
+    row_words: frozenset[str]
     quantities: PhraseSet[int | str]
     singular_articles: frozenset[str]
     qualifiers_anywhere: PhraseSet[bool]
@@ -160,6 +162,8 @@ def _build(
         lemmas={k: v for k, v in raw["lemmas"].items() if not k.startswith("_")},
         pos={tag: frozenset(w.lower() for w in ws) for tag, ws in raw["pos"].items()},
         numbers={k: int(v) for k, v in raw["numbers"].items()},
+        ordinals={k: int(v) for k, v in raw["ordinals"].items() if not k.startswith("_")},
+        row_words=frozenset(_strings(raw["row_words"])),
         quantities=PhraseSet.of(valued(raw["quantity_phrases"])),
         singular_articles=words("singular_articles"),
         qualifiers_anywhere=phrases(_strings(raw["qualifiers"]["anywhere"])),

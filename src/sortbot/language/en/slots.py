@@ -64,6 +64,7 @@ def assign(
     """Give every chunk a role and build the Parse."""
     asking = cues.asking and not cues.sort_cue
     has_put_verb = any(w.pos == "VERB" and w.lemma in words.put_verbs for w in ws)
+    chunks = _combined_places(chunks, words)
     chunks = _attach_places(chunks, vocab, names, has_put_verb)
     resolved = [_resolve(c, vocab, names) for c in chunks]
     chunks, resolved = _one_anaphora(chunks, resolved)
@@ -192,6 +193,120 @@ def assign(
     )
 
 
+def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
+    """Places that combine, read before roles are given (issue 9 §1 "location that combines"):
+
+    - a phrase headed by "row"/"column" names a row: "the front row", "the row at the back",
+      "the second row" (counted from the front), "the left column";
+    - an ordinal takes its direction from the "from the ..." after it: "the second (apple)
+      from the left";
+    - "X of the Y" with a headless X is one phrase: "the middle one of the red apples", "the
+      smaller of the green ones";
+    - a phrase that only names a row or a rank describes the phrase next to it: "the apple in
+      the front row", "the front row, second from the right".
+    """
+    out: list[Chunk] = []
+    for c in chunks:
+        if c.head is not None and (
+            c.head.norm in words.row_words or (c.head_lemma or "") in words.row_words
+        ):
+            c = _as_row(c)
+        prev = out[-1] if out else None
+        counted = prev is not None and prev.rank is not None and prev.location is None
+        if counted and "source" in c.prep_kinds and c.head is None and c.location is not None:
+            out[-1] = replace(out[-1], end=c.end, location=c.location)  # "second from the left"
+            continue
+        if prev is not None and "of" in c.prep_kinds and (prev.head is None or prev.one):
+            out[-1] = _partitive(prev, c)
+            continue
+        describes = _only_place(c) and (c.row is not None or "dir" not in c.prep_kinds)
+        if prev is not None and describes and ("dir" not in prev.prep_kinds or _only_place(prev)):
+            out[-1] = _with_place(prev, c)
+            continue
+        if prev is not None and _only_place(prev) and not c.prep_kinds & {"dir", "source"}:
+            out[-1] = _with_place(
+                replace(
+                    c,
+                    start=prev.start,
+                    prep=prev.prep or c.prep,
+                    prep_kinds=prev.prep_kinds or c.prep_kinds,
+                ),
+                prev,
+            )
+            continue
+        out.append(c)
+    return out
+
+
+def _as_row(c: Chunk) -> Chunk:
+    side = c.location or ("front" if c.rank is not None else None)
+    return replace(
+        c,
+        head=None,
+        head_lemma=None,
+        compound=(),
+        plural=False,
+        location=None,
+        also=None,
+        rank=None,
+        row=side,
+        row_rank=c.rank if side is not None else None,
+    )
+
+
+def _only_place(c: Chunk) -> bool:
+    """A phrase that says nothing but a row or a rank (with its direction)."""
+    return (
+        c.head is None
+        and not c.pronoun
+        and c.color is None
+        and c.size is None
+        and c.qty is None
+        and (c.row is not None or c.rank is not None)
+    )
+
+
+def _with_place(target: Chunk, place: Chunk) -> Chunk:
+    """``target`` with the row, rank and direction ``place`` adds (what target says wins)."""
+    keep_own = target.location is not None
+    return replace(
+        target,
+        start=min(target.start, place.start),
+        end=max(target.end, place.end),
+        row=target.row or place.row,
+        row_rank=target.row_rank if target.row else place.row_rank,
+        rank=target.rank if target.rank is not None else place.rank,
+        location=target.location if keep_own else place.location,
+        also=target.also if keep_own else place.also,
+    )
+
+
+def _partitive(a: Chunk, of: Chunk) -> Chunk:
+    """ "the middle one of the red apples": the head and attributes of the of-phrase, with
+    what the first phrase picks (its place, rank, size) on top."""
+    return replace(
+        of,
+        start=a.start,
+        prep=a.prep,
+        prep_kinds=a.prep_kinds,
+        verb=a.verb,
+        article=a.article,
+        qty=a.qty,
+        color=a.color or of.color,
+        size=a.size or of.size,
+        location=a.location or of.location,
+        also=a.also if a.location else of.also,
+        rank=a.rank if a.rank is not None else of.rank,
+        row=a.row or of.row,
+        row_rank=a.row_rank if a.row else of.row_rank,
+        plural=False if a.one and not a.plural else of.plural,
+        head=of.head if of.head is not None else a.head,
+        head_lemma=of.head_lemma if of.head is not None else a.head_lemma,
+        pronoun=of.pronoun and of.head is None,
+        one=False,
+    )
+
+
 def _takes(c: Chunk, words: EnglishWords) -> bool:
     """A container right after a take-verb is the object being taken ("grab the box")."""
     return c.verb is not None and c.verb.lemma not in words.put_verbs
@@ -223,7 +338,13 @@ def _attach_places(
         )
         if describes and prev is not None and prev.location is None:
             if later_dest or not has_put_verb or prev.one or _is_place(prev, vocab, names):
-                out[-1] = replace(prev, end=c.end, location=c.location, location_after_head=True)
+                out[-1] = replace(
+                    _with_place(prev, c),
+                    location=c.location,
+                    also=c.also,
+                    rank=c.rank,
+                    location_after_head=True,
+                )
                 continue
         elif describes and prev is not None and (later_dest or not has_put_verb):
             # "the middle one at the back": one place slot; the first said is kept
@@ -380,11 +501,16 @@ def _role(res: Resolution, names: NameResolver, lemma: str) -> Role:
 
 
 def _merge(a: Chunk, b: Chunk) -> Chunk:
+    own = a.location is not None
     return replace(
         a,
         color=a.color or b.color,
         size=a.size or b.size,
         location=a.location or b.location,
+        also=a.also if own else b.also,
+        rank=a.rank if own else b.rank,
+        row=a.row or b.row,
+        row_rank=a.row_rank if a.row else b.row_rank,
         qty=a.qty if a.qty is not None else b.qty,
     )
 
@@ -407,6 +533,10 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
         size=c.size,  # type: ignore[arg-type]
         location=c.location,  # type: ignore[arg-type]
         unknown_name=unknown,
+        also=c.also,  # type: ignore[arg-type]
+        rank=c.rank if c.location is not None else None,
+        row=c.row,  # type: ignore[arg-type]
+        row_rank=c.row_rank,
     )
 
 
@@ -432,6 +562,8 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
         return None
     if c.qty is not None:
         return c.qty
+    if not no_default and c.one and c.head is None and not c.plural and c.article is not None:
+        return 1  # "put the middle one in the box": one object
     if no_default or c.head is None or c.pronoun or c.plural:
         return None
     if c.article is not None and res is not None and res.kind in ("name", "category", "unknown"):

@@ -12,6 +12,7 @@ from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.labels import label_tokens
 from sortbot.language.zh.names import Resolver
+from sortbot.language.zh.places import read_places, with_places
 from sortbot.language.zh.slots import fill
 from sortbot.language.zh.tokens import Tagger, central_index, normalise
 from sortbot.language.zh.wordlists import WordLists, load_wordlists
@@ -85,6 +86,11 @@ class ChineseLanguage:
         return sentence_similarity(s1, s2, self.word_similarity)
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
+        rest, places = read_places(normalise(text))
+        parse = self._parse(rest, vocab)
+        return with_places(parse, rest, places) if places else parse
+
+    def _parse(self, text: str, vocab: Vocabulary) -> Parse:
         tokens = self._tagger.tokens(text)
         labels = label_tokens(tokens, self.lists, self.cilin)
         kept = tuple(t for t in tokens if t.pos != "PUNCT" and t.lemma not in self.lists.qualifiers)

@@ -1,0 +1,138 @@
+"""Chinese places that combine (issue 9 §1): rows, ordinals counted from a side, compound
+directions. Read before the slots, as a grammar over the closed class of direction morphemes:
+
+- a row or column: 前排 / 后面一排 / 中间那排 / 第二排 (counted from the front) / 左边一列;
+- an ordinal from a side: 左边第二个 / 从右边数第三个 / 左起第二个 / 前面第一个;
+- a compound direction: 左前方 / 右后边 / 前面靠左 (front, towards the left).
+
+Each place phrase is cut out of the text (its 的 stays, so 第二排的苹果 is still 苹果) and
+returned with the position it had, so the slot filler's phrase there gets it.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+
+from sortbot.language.base import Location, Mention, Parse
+from sortbot.language.zh.numerals import parse_number
+
+_SIDE: dict[str, Location] = {"左": "left", "右": "right", "前": "front", "后": "back"}
+_S = "[左右前后]"
+_SUFFIX = "(?:边|面|方|侧)?"
+_NUM = "[一二两三四五六七八九十0-9]+"
+_ROW = re.compile(
+    rf"(?:第(?P<n>{_NUM})(?P<k1>[排行列])"
+    rf"|(?P<side>{_S}|中间){_SUFFIX}(?:的)?(?:一|那|这)?(?P<k2>[排行列]))"
+)
+_RANK = re.compile(
+    rf"(?:从)?(?P<side>{_S}){_SUFFIX}(?:数|起|开始数)?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶)?"
+)
+#: 最左边 / 最前面: the first from that side (a superlative picks one).
+_MOST = re.compile(rf"最(?P<side>{_S}){_SUFFIX}")
+_COMPOUND = re.compile(
+    rf"(?P<a>[左右])(?P<b>[前后])(?:方|边|面)"
+    rf"|(?P<c>[前后])(?P<d>[左右])(?:方|边|面)"
+    rf"|(?P<e>[前后]){_SUFFIX}(?:靠|偏)(?P<f>[左右]){_SUFFIX}"
+)
+
+
+@dataclass(frozen=True)
+class ZhPlace:
+    """A place phrase found in the text, at ``start`` of the text left after the cut."""
+
+    start: int
+    location: Location | None = None
+    also: Location | None = None
+    rank: int | None = None
+    row: Location | None = None
+    row_rank: int | None = None
+
+
+def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
+    """The text without its combined place phrases, and the places.
+
+    >>> read_places("把第二排左边第一个苹果放到盒子里")
+    ('把苹果放到盒子里', (ZhPlace(start=1, location=None, also=None, rank=None, row='front', row_rank=2), ZhPlace(start=1, location='left', also=None, rank=1, row=None, row_rank=None)))
+    >>> read_places("左前方的苹果")[1][0].also
+    'front'
+    """
+    found: list[tuple[int, int, ZhPlace]] = []
+    for m in _ROW.finditer(text):
+        if m.group("n"):
+            n = parse_number(m.group("n"))
+            if n is None:
+                continue
+            row: Location = "left" if m.group("k1") == "列" else "front"
+            found.append((m.start(), m.end(), ZhPlace(0, row=row, row_rank=n)))
+        else:
+            side = m.group("side")
+            found.append((m.start(), m.end(), ZhPlace(0, row=_SIDE.get(side, "middle"))))
+    for m in _RANK.finditer(text):
+        n = parse_number(m.group("n"))
+        if n is None or _overlaps(found, m.start(), m.end()):
+            continue
+        found.append((m.start(), m.end(), ZhPlace(0, location=_SIDE[m.group("side")], rank=n)))
+    for m in _MOST.finditer(text):
+        if not _overlaps(found, m.start(), m.end()):
+            found.append((m.start(), m.end(), ZhPlace(0, location=_SIDE[m.group("side")], rank=1)))
+    for m in _COMPOUND.finditer(text):
+        if _overlaps(found, m.start(), m.end()):
+            continue
+        g = m.groupdict()
+        lr = g["a"] or g["d"] or g["f"]
+        fb = g["b"] or g["c"] or g["e"]
+        found.append((m.start(), m.end(), ZhPlace(0, location=_SIDE[lr], also=_SIDE[fb])))
+    found.sort(key=lambda f: f[0])
+    out_text, places, cut = "", [], 0
+    for start, end, place in found:
+        out_text += text[cut:start]
+        places.append(ZhPlace(len(out_text), place.location, place.also, place.rank,
+                              place.row, place.row_rank))  # fmt: skip
+        cut = end
+    out_text += text[cut:]
+    return out_text, tuple(places)
+
+
+#: Words after which a phrase says where things go (the destination), not which ones.
+_DEST_MARKERS = ("放到", "放进", "放在", "到", "进", "入")
+
+
+def with_places(parse: Parse, text: str, places: tuple[ZhPlace, ...]) -> Parse:
+    """The parse with each place on the phrase it was said in: the destination when it comes
+    after a destination marker (a row never names a container), else the object; a bare
+    answer that is both keeps both."""
+    starts = [text.find(m) for m in _DEST_MARKERS if m in text]
+    dest_from = min(starts) if starts else len(text) + 1
+    obj, dest = parse.obj, parse.dest
+    # a bare place answers whichever was asked, unless a count makes it the objects' (两个，最左边的)
+    both = obj == dest and (not obj.empty or parse.qty is None)
+    for p in places:
+        to_dest = p.row is None and p.start > dest_from and not dest.empty
+        if to_dest and not both:
+            dest = _placed(dest, p)
+        else:
+            obj = _placed(obj, p)
+            if both:
+                dest = _placed(dest, p)
+    if any(p.row for p in places) and dest.name is None and obj.name is None and not both:
+        # 后排中间的那个: a row is of objects, so the place said with it is the object's too
+        obj = replace(obj, location=obj.location or dest.location, also=obj.also or dest.also)
+        dest = Mention()
+    qty = parse.qty
+    if qty is None and obj.rank is not None:
+        qty = 1  # 左边第二个, 最左边的: one object
+    return replace(parse, obj=obj, dest=dest, qty=qty)
+
+
+def _placed(m: Mention, p: ZhPlace) -> Mention:
+    out = m
+    if p.row is not None:
+        out = replace(out, row=p.row, row_rank=p.row_rank)
+    if p.location is not None:
+        out = replace(out, location=p.location, also=p.also, rank=p.rank)
+    return out
+
+
+def _overlaps(found: list[tuple[int, int, ZhPlace]], start: int, end: int) -> bool:
+    return any(s < end and start < e for s, e, _ in found)
