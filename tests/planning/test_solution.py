@@ -222,7 +222,9 @@ def test_fingertips_keep_off_the_table_under_a_tilted_object(model: ArmModel) ->
     # fingertips keep their height above the table, not above the box's corner.
     from sortbot.planning.grasp import outline
     from sortbot.planning.solution import TIP_ABOVE_SUPPORT
-    from sortbot.planning.world_state import TABLE_TOP
+    from sortbot.workcell import TABLE
+
+    TABLE_TOP = TABLE.top
 
     tilt = 0.2
     quat = (math.sin(tilt / 2), 0.0, 0.0, math.cos(tilt / 2))

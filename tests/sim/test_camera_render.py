@@ -11,8 +11,9 @@ import pytest
 pytest.importorskip("pybullet", reason="the simulator tests need the 'sim' extra (PyBullet)")
 
 from sortbot.scene import SceneObject, SemanticMap, read_map
-from sortbot.sim import OBJECT_CLASSES, KinectCamera, Render, World
+from sortbot.sim import KinectCamera, Render, World
 from sortbot.sim.camera import CameraConfig, project
+from sortbot.workcell import OBJECT_CLASSES
 
 PLATFORM = Path(__file__).resolve().parents[2] / "data" / "scenes" / "platform.xml"
 CUBE = SceneObject(8, "cube", "blue", "box", 0.60, 0.05, 0.654, 0.058)

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.sim import OBJECT_CLASSES, SimError, random_scene
+from sortbot.sim import SimError, random_scene
 from sortbot.sim.footprint import gap
 from sortbot.sim.random_scene import AREA_X, AREA_Y, MIN_GAP, _footprint
+from sortbot.workcell import OBJECT_CLASSES, WorkcellError
 
 
 def test_deterministic_per_seed() -> None:
@@ -52,7 +53,7 @@ def test_scenes_have_touching_objects_and_variety() -> None:
 def test_count_and_bad_arguments() -> None:
     scene = random_scene(1, n_objects=6)
     assert len(scene) == 8
-    with pytest.raises(SimError, match="unknown object class"):
+    with pytest.raises(WorkcellError, match="unknown object class"):
         random_scene(1, weights={"kiwi": 1.0})
     with pytest.raises(SimError, match="n_objects"):
         random_scene(1, n_objects=-1)

@@ -11,7 +11,10 @@ import pytest
 pytest.importorskip("pybullet", reason="the simulator tests need the 'sim' extra (PyBullet)")
 
 from sortbot.scene import SceneObject, SemanticMap, read_map
-from sortbot.sim import OBJECT_CLASSES, TABLE_TOP, SimError, World, random_scene
+from sortbot.sim import SimError, World, random_scene
+from sortbot.workcell import OBJECT_CLASSES, TABLE
+
+TABLE_TOP = TABLE.top
 
 PLATFORM = Path(__file__).resolve().parents[2] / "data" / "scenes" / "platform.xml"
 

@@ -323,7 +323,7 @@ class SimRobot(Lifecycle):
 
     def _width_across(self, obj_id: int) -> float:
         # The object's extent along the fingers' closing axis (the tool's y axis).
-        from sortbot.sim.objects import object_class
+        from sortbot.workcell.objects import object_class
 
         o = self.world.scene.by_id(obj_id)
         extents = np.asarray(object_class(o.name).geometry(o.size).extents)

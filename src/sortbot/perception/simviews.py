@@ -32,7 +32,7 @@ class ModelSpec:
 
 def model_specs() -> list[ModelSpec]:
     """One model per simulated class and size band (the band's middle size)."""
-    from sortbot.sim.objects import OBJECT_CLASSES
+    from sortbot.workcell.objects import OBJECT_CLASSES
 
     out = []
     for cls in OBJECT_CLASSES.values():
@@ -62,8 +62,8 @@ def sim_views(
 ) -> Iterator[tuple[Points, npt.NDArray[np.uint8], npt.NDArray[np.float64]]]:
     """(points in camera frame, colours, camera-to-object 4x4) for each view."""
     from sortbot.sim.camera import DEFAULT_MOUNT, KinectCamera
-    from sortbot.sim.objects import object_class
     from sortbot.sim.world import World
+    from sortbot.workcell.objects import object_class
 
     half = np.array(object_class(spec.label).geometry(spec.size).extents) / 2 + 0.004
 

@@ -23,12 +23,13 @@ import numpy.typing as npt
 
 from sortbot.planning import gripper
 from sortbot.planning.errors import PlanningError
+from sortbot.workcell import WORKCELL
 
 FloatArray = npt.NDArray[np.float64]
 
 ARM_URDF = "xarm/xarm6_robot.urdf"  # relative to pybullet_data; the gripper is ours
 ARM_SCALE = 1.4
-ARM_MOUNT = 0.40  # m: the column from the floor to the xarm6's own base
+ARM_MOUNT = WORKCELL.arm.column  # m: the column from the floor to the xarm6's own base
 ARM_JOINTS = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
 GRIPPER_JOINTS = gripper.FINGER_JOINTS
 

@@ -28,14 +28,8 @@ from sortbot.planning.arm import GRIPPER_JOINTS, ArmModel, write_urdf
 from sortbot.planning.errors import PlanningError
 from sortbot.planning.kinematics import joint_frames_batch, tcp_pose
 from sortbot.planning.segment import JointSegment
-from sortbot.planning.world_state import (
-    TABLE_CENTRE,
-    TABLE_SIZE,
-    TABLE_THICKNESS,
-    TABLE_TOP,
-    ObjectPose,
-    WorldState,
-)
+from sortbot.planning.world_state import ObjectPose, WorldState
+from sortbot.workcell import TABLE
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -103,9 +97,9 @@ class CollisionScene(Lifecycle):
                 globalScaling=self.model.scale,
                 physicsClientId=self._cid,
             )
-        half = [TABLE_SIZE[0] / 2, TABLE_SIZE[1] / 2, TABLE_THICKNESS / 2]
+        half = [TABLE.depth / 2, TABLE.width / 2, TABLE.thickness / 2]
         shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self._cid)
-        centre = (TABLE_CENTRE[0], TABLE_CENTRE[1], TABLE_TOP - TABLE_THICKNESS / 2)
+        centre = (TABLE.centre[0], TABLE.centre[1], TABLE.top - TABLE.thickness / 2)
         self._table = p.createMultiBody(0, shape, -1, centre, physicsClientId=self._cid)
         # No setPhysicsEngineParameter(contactBreakingThreshold=...): Bullet keeps that threshold
         # in a process-wide global, so setting it here changes the contacts of every physics

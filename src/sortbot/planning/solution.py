@@ -28,8 +28,9 @@ from sortbot.planning.grasp import (
     obstacles_near,
     outline,
 )
-from sortbot.planning.world_state import TABLE_TOP, ObjectPose, WorldState
+from sortbot.planning.world_state import ObjectPose, WorldState
 from sortbot.reasoning.intention import Action, Intention
+from sortbot.workcell import TABLE
 
 Xyz = tuple[float, float, float]
 FloatArray = npt.NDArray[np.float64]
@@ -218,7 +219,7 @@ def pick_place(
     # Its lowest and highest surface points as it lies (a tilted box's corners reach lower).
     heights = outline(target)[:, 2]
     bottom, top = target.xyz[2] + float(heights.min()), target.xyz[2] + float(heights.max())
-    support = max(bottom, TABLE_TOP)  # what the fingertips come down towards
+    support = max(bottom, TABLE.top)  # what the fingertips come down towards
     # At the solution's point, but the fingertips off the support and the pads on the object.
     grasp_z = max(min(run.at[2], top - 0.005), support + model.tip_below_tcp + TIP_ABOVE_SUPPORT)
     # Above whatever comes near the gripper (a container's wall too, not only its centre).

@@ -1,6 +1,6 @@
 """What the planner knows of the world: each object's class, size and pose, and the arm's joints.
 
-Shapes come from the object registry (:mod:`sortbot.sim.objects`, pure geometry, no simulator):
+Shapes come from the object registry (:mod:`sortbot.workcell.objects`, pure geometry, no simulator):
 the same shapes the simulated world builds, and what a perceived map's names and sizes mean.
 """
 
@@ -12,13 +12,8 @@ from typing import Protocol
 
 from sortbot.planning.errors import PlanningError
 from sortbot.scene import SemanticMap
-from sortbot.sim.errors import SimError
-from sortbot.sim.objects import Geometry, ObjectClass, object_class
-
-TABLE_TOP = 0.625  # m, as the world builds it (sortbot.sim.world.TABLE_TOP)
-TABLE_CENTRE = (0.60, 0.0)
-TABLE_SIZE = (1.0, 1.5)
-TABLE_THICKNESS = 0.05
+from sortbot.workcell import WorkcellError
+from sortbot.workcell.objects import Geometry, ObjectClass, object_class
 
 
 @dataclass(frozen=True)
@@ -75,7 +70,7 @@ class WorldState:
         for o in self.objects:
             try:
                 o.geometry  # noqa: B018 - unknown names and sizes fail here
-            except SimError as err:
+            except WorkcellError as err:
                 raise PlanningError("invalid", f"world state: object {o.id}: {err}") from None
 
     def get(self, obj_id: int) -> ObjectPose:

@@ -8,7 +8,6 @@ Kinect v1 intrinsics exactly, so ``RGBDFrame.points()`` and eq. 12 recover robot
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -17,6 +16,7 @@ import numpy.typing as npt
 
 from sortbot.sensor import KINECT_V1, Mount, RGBDFrame
 from sortbot.sim.noise import KinectNoise, corrupt
+from sortbot.workcell import WORKCELL
 
 if TYPE_CHECKING:
     from sortbot.sim.world import World
@@ -25,7 +25,7 @@ FloatArray = npt.NDArray[np.float64]
 
 #: The default mount: at the far side of the table, facing the robot, tilted down 56°; the
 #: whole table top and both baskets are in view.
-DEFAULT_MOUNT = Mount(theta=math.radians(56.0), d=1.05, l=0.0, h=1.55)
+DEFAULT_MOUNT = WORKCELL.camera  # the workcell's Kinect mount (eq. 12)
 
 _OPTICAL_TO_GL = np.diag([1.0, -1.0, -1.0, 1.0])
 

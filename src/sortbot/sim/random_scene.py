@@ -15,8 +15,8 @@ import numpy as np
 from sortbot.scene import SceneObject, SemanticMap
 from sortbot.sim.errors import SimError
 from sortbot.sim.footprint import Footprint, gap
-from sortbot.sim.objects import OBJECT_CLASSES, ObjectClass, object_class
-from sortbot.sim.world import TABLE_TOP
+from sortbot.workcell import TABLE
+from sortbot.workcell.objects import OBJECT_CLASSES, ObjectClass, object_class
 
 #: Classes placed on the table and how often (apples dominate, as in the paper's platform).
 DEFAULT_WEIGHTS = {
@@ -139,7 +139,7 @@ def _object(
     y: float,
     extra: dict[str, str],
 ) -> SceneObject:
-    z = TABLE_TOP + cls.geometry(size).extents[2] / 2 + 0.0005
+    z = TABLE.top + cls.geometry(size).extents[2] / 2 + 0.0005
     return SceneObject(
         id=obj_id,
         name=cls.name,

@@ -26,17 +26,15 @@ import numpy.typing as npt
 from sortbot.lifecycle import Lifecycle
 from sortbot.scene import SceneObject, SemanticMap
 from sortbot.sim.errors import SimError
-from sortbot.sim.objects import Geometry, ObjectClass, color_word, object_class
-
-TABLE_TOP = 0.625  # pybullet_data's table.urdf
-TABLE_SIZE = (1.0, 1.5)  # x (depth), y (width) once turned to face the robot
+from sortbot.workcell import TABLE, WorkcellError
+from sortbot.workcell.objects import Geometry, ObjectClass, color_word, object_class
 
 
 @dataclass(frozen=True)
 class WorldConfig:
     """Physics and layout settings (SI units)."""
 
-    table_x: float = 0.60  # table centre: it spans x 0.10-1.10, y -0.75-0.75
+    table_x: float = TABLE.centre[0]  # the workcell's table (it spans x 0.10-1.10, y -0.75-0.75)
     time_step: float = 1.0 / 240.0
     settle_seconds: float = 5.0  # upper bound of a settle()
     settle_speed: float = 2e-3  # m/s (and 10x that in rad/s) counts as at rest
@@ -78,11 +76,11 @@ def plan_placements(scene: SemanticMap) -> list[_Placement]:
     containers first, then the rest from the lowest up."""
     out = []
     for obj in scene:
-        cls = object_class(obj.name)
-        rgba = cls.rgba(color_word(obj.color))
         try:
+            cls = object_class(obj.name)
+            rgba = cls.rgba(color_word(obj.color))
             geometry = cls.geometry(obj.size)
-        except SimError as err:
+        except WorkcellError as err:
             raise SimError(f"object {obj.id}: {err}") from None
         out.append(_Placement(obj, cls, geometry, rgba, _yaw(obj)))
     return sorted(out, key=lambda p: (p.cls.container is None, p.obj.z))
@@ -301,9 +299,9 @@ class World(Lifecycle):
             sx, sy, sz = geom.extents
             if abs(lx) < sx / 2 and abs(ly) < sy / 2:
                 return cz - sz / 2 + geom.boxes[0].extents[2]
-        half_x, half_y = TABLE_SIZE[0] / 2, TABLE_SIZE[1] / 2
+        half_x, half_y = TABLE.depth / 2, TABLE.width / 2
         if abs(x - self.config.table_x) < half_x and abs(y) < half_y:
-            return TABLE_TOP
+            return TABLE.top
         return 0.0
 
     def _build(self, p: ModuleType, pl: _Placement) -> int:

@@ -5,9 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sortbot.sim import OBJECT_CLASSES, SimError, object_class
 from sortbot.sim.footprint import Footprint, gap
-from sortbot.sim.objects import color_word
+from sortbot.workcell import OBJECT_CLASSES, WorkcellError, color_word, object_class
 
 
 @pytest.mark.parametrize("name", sorted(OBJECT_CLASSES))
@@ -34,11 +33,11 @@ def test_at_least_three_fruit_classes_and_a_distractor() -> None:
 
 
 def test_unknown_class_and_colour_are_clear_errors() -> None:
-    with pytest.raises(SimError, match=r"unknown object class 'kiwi'.*apple"):
+    with pytest.raises(WorkcellError, match=r"unknown object class 'kiwi'.*apple"):
         object_class("kiwi")
-    with pytest.raises(SimError, match=r"no 'purple' apple.*green, red"):
+    with pytest.raises(WorkcellError, match=r"no 'purple' apple.*green, red"):
         object_class("apple").rgba("purple")
-    with pytest.raises(SimError, match="size"):
+    with pytest.raises(WorkcellError, match="size"):
         object_class("apple").geometry(5.0)
 
 

@@ -12,8 +12,8 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
-from sortbot.sim import meshes
-from sortbot.sim.errors import SimError
+from sortbot.workcell import meshes
+from sortbot.workcell.errors import WorkcellError
 
 RGBA = tuple[float, float, float, float]
 
@@ -64,13 +64,13 @@ class ObjectClass:
             return self.colors[color]
         except KeyError:
             known = ", ".join(sorted(self.colors))
-            raise SimError(
+            raise WorkcellError(
                 f"no {color!r} {self.name} in the simulator (colours: {known})"
             ) from None
 
     def geometry(self, size: float) -> Geometry:
         if not 0.005 <= size <= 1.0:
-            raise SimError(f"{self.name}: size {size} m is outside 0.005-1.0 m")
+            raise WorkcellError(f"{self.name}: size {size} m is outside 0.005-1.0 m")
         return _geometry(self, round(size, 6))
 
 
@@ -369,7 +369,7 @@ _COLOR_ALIASES = {
 
 
 def object_class(name: str) -> ObjectClass:
-    """The registry entry for a map ``name``; an unknown name is a :class:`SimError`.
+    """The registry entry for a map ``name``; an unknown name is a :class:`WorkcellError`.
 
     >>> object_class("apple").shape
     'sphere'
@@ -379,7 +379,9 @@ def object_class(name: str) -> ObjectClass:
         return OBJECT_CLASSES[key]
     except KeyError:
         known = ", ".join(sorted(OBJECT_CLASSES))
-        raise SimError(f"unknown object class {name!r} (the simulator knows: {known})") from None
+        raise WorkcellError(
+            f"unknown object class {name!r} (the simulator knows: {known})"
+        ) from None
 
 
 def color_word(color: str) -> str:
