@@ -20,8 +20,6 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from sortbot.control.outcome import WorldArm, execute_intention
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.session import Session
@@ -48,10 +46,9 @@ from sortbot.robot.events import (
 from sortbot.robot.look import Look, match_to_world
 from sortbot.robot.record import record_look, write_report
 from sortbot.robot.result import ActResult, TurnResult
+from sortbot.robot.self_filter import remove_arm
 from sortbot.robot.telling import tell
-from sortbot.scene.frames import kinect_to_robot
 from sortbot.scene.model import SemanticMap
-from sortbot.sensor.frame import RGBDFrame
 from sortbot.sim.camera import KinectCamera
 from sortbot.sim.world import World
 
@@ -60,10 +57,6 @@ from sortbot.sim.world import World
 ArmFactory = Callable[[World], AbstractContextManager[WorldArm]]
 
 JOINT_RATE = 30.0  # JointsMoved events per simulated second while the arm moves
-
-#: Robot-frame box (x, y ranges) the table and the containers occupy: a pass-through filter
-#: that keeps the arm itself (standing behind the table's near edge) out of the map.
-WORKSPACE = ((0.12, 1.2), (-0.8, 0.8))
 
 
 class Robot(Lifecycle):
@@ -279,7 +272,8 @@ class Robot(Lifecycle):
         render = self.camera.render(self.world, seed=self.seed + index)
         self._emit(FrameSeen(index, render.frame))
         self._wait("wait_look")
-        frame = workspace_crop(render.frame, WORKSPACE)
+        # The arm out of the frame at its current joints; the table's extent is the plane's.
+        frame = remove_arm(render.frame, self.arm.model, self.arm.read_joints().positions)
         start = time.perf_counter()
         result = perceive(frame, self.models)
         spent = time.perf_counter() - start
@@ -363,18 +357,3 @@ class Robot(Lifecycle):
     def write_report(self, path: Path) -> None:
         """Contracts §4's JSON: the executed intentions and the final world."""
         write_report(path, self.executed, self.world)
-
-
-def workspace_crop(
-    frame: RGBDFrame, box: tuple[tuple[float, float], tuple[float, float]]
-) -> RGBDFrame:
-    """Invalidate the depth of pixels outside the workspace box (robot frame, eq. 12)."""
-    if frame.mount is None:
-        return frame
-    m = frame.mount
-    pts = frame.points().reshape(-1, 3)
-    robot = kinect_to_robot(np.nan_to_num(pts), m.theta, m.d, m.l, m.h)
-    (x0, x1), (y0, y1) = box
-    keep = (robot[:, 0] >= x0) & (robot[:, 0] <= x1) & (robot[:, 1] >= y0) & (robot[:, 1] <= y1)
-    depth = np.where(keep.reshape(frame.depth.shape), frame.depth, 0.0).astype(np.float32)
-    return replace(frame, depth=depth)
