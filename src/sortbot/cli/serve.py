@@ -1,0 +1,92 @@
+"""``sortbot serve [--scene GT.xml | --random SEED] [--lang en|zh] [--host H] [--port N]``: the
+web console (contracts §4): the whole robot, as ``sortbot run`` builds it, behind one page.
+
+Binds 127.0.0.1 unless ``--host`` says otherwise; on any other address the page needs a token
+(``SORTBOT_WEB_TOKEN``, or a random one printed here once).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from sortbot.cli.chat import add_learning_options, learned_path
+from sortbot.language.registry import LANGUAGES
+
+DEFAULT_PORT = 8765
+
+
+def add_parser(sub: Any) -> None:
+    p = sub.add_parser("serve", help="the web console: see the robot and talk to it in a browser")
+    src = p.add_mutually_exclusive_group()
+    src.add_argument("--scene", type=Path, help="ground-truth semantic map to build the world from")
+    src.add_argument("--random", type=int, metavar="SEED", help="a random scene from this seed")
+    p.add_argument("--lang", default="en", choices=sorted(LANGUAGES), help="dialogue language")
+    p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
+    p.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"port (default {DEFAULT_PORT})")
+    p.add_argument("--models", type=Path, help="model database (default data/models)")
+    p.add_argument("--seed", type=int, default=0, help="camera noise seed")
+    add_learning_options(p)
+
+
+def _fail(message: str) -> int:
+    print(f"sortbot serve: {message}", file=sys.stderr)
+    return 2
+
+
+def run(args: argparse.Namespace) -> int:
+    from sortbot.dialogue.errors import DialogueError
+    from sortbot.web.deps import require_web
+    from sortbot.web.errors import WebError
+
+    try:
+        require_web()
+        from sortbot.sim import SimError, random_scene
+    except WebError as err:
+        return _fail(str(err))
+    except ImportError as err:  # pragma: no cover - depends on the installed extras
+        return _fail(
+            f"needs the sim and perception extras ({err.name} missing): bash scripts/setup.sh"
+        )
+    from sortbot.control.errors import ControlError
+    from sortbot.language.errors import LanguageError
+    from sortbot.perception.errors import PerceptionError
+    from sortbot.reasoning.errors import CaseBaseError
+    from sortbot.scene import SceneError, read_map
+    from sortbot.web.app import WebConsole
+    from sortbot.web.bridge import RobotConfig, SimulatedRobot
+
+    try:
+        scene = (
+            random_scene(args.random)
+            if args.random is not None
+            else read_map(args.scene or _platform())
+        )
+        config = RobotConfig(scene, args.lang, learned_path(args), args.models, args.seed)
+        web = WebConsole(SimulatedRobot(config), args.lang, args.host, args.port)
+        print("sortbot serve: starting the robot…", file=sys.stderr, flush=True)
+        with web:
+            if web.access.token is not None:
+                print("sortbot serve: this address needs the token in the URL below", flush=True)
+            print(web.url, flush=True)
+            web.wait()
+    except (
+        SceneError,
+        SimError,
+        WebError,
+        DialogueError,
+        LanguageError,
+        PerceptionError,
+        CaseBaseError,
+        ControlError,
+    ) as err:
+        return _fail(str(err))
+    return 0
+
+
+def _platform() -> Path:
+    from sortbot import data_dir
+
+    return data_dir() / "scenes" / "platform.xml"

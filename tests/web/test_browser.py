@@ -1,0 +1,141 @@
+"""The console in a real browser (Debian's Chromium, headless, through Playwright).
+
+The page's own CSP forbids eval, so the test contexts bypass it to let Playwright evaluate.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+pytest.importorskip("starlette", reason="the web console tests need the 'web' extra")
+
+from sortbot.web.app import WebConsole  # noqa: E402
+from tests.web.conftest import TalkingRobot, artifacts  # noqa: E402
+
+HOSTILE = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="basket" color="brown" shape="box" x="0.42" y="-0.40" z="0.68" size="0.30"/>
+  <object id="2" name="apple&lt;img src=x onerror=&quot;window.pwned=1&quot;&gt;" color="green" shape="sphere" x="0.50" y="-0.08" z="0.66" size="0.066"/>
+</semantic_map>
+"""
+
+PAGE_TIMEOUT = 60_000  # ms
+
+
+def open_page(browser: Any, url: str) -> Any:
+    page = browser.new_page(bypass_csp=True, viewport={"width": 1280, "height": 1000})
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.errors = errors
+    page.goto(url)
+    page.wait_for_function("window.sortbot && window.sortbot.replies.length > 0", timeout=PAGE_TIMEOUT)
+    return page
+
+
+def say(page: Any, text: str) -> dict[str, Any]:
+    """Type a turn, press the button, return the robot's reply to it as the page shows it."""
+    n = page.evaluate("window.sortbot.replies.length")
+    page.fill("[data-testid=say]", text)
+    page.click("[data-testid=send]")
+    page.wait_for_function(f"window.sortbot.replies.length > {n}", timeout=PAGE_TIMEOUT)
+    reply: dict[str, Any] = page.evaluate(f"window.sortbot.replies[{n}]")
+    return reply
+
+
+@pytest.fixture(scope="module")
+def talk_console() -> Iterator[WebConsole]:
+    with WebConsole(TalkingRobot(delay=0.2), "en", "127.0.0.1", 0) as web:
+        assert web.wait_started(60)
+        yield web
+
+
+def test_two_browsers_one_conversation(chromium: Any, talk_console: WebConsole) -> None:
+    first, second = open_page(chromium, talk_console.url), open_page(chromium, talk_console.url)
+    reply = say(first, "I want small green apples")
+    assert reply["act"] == "ask"
+    second.wait_for_function(f"window.sortbot.replies.some(r => r.seq === {reply['seq']})")
+    assert second.evaluate(f"window.sortbot.replies.find(r => r.seq === {reply['seq']}).text") == reply["text"]
+    assert second.locator("#log .turn.other .text").last.text_content() == "I want small green apples"
+    assert first.locator("[data-testid=floor]").get_attribute("data-state") == "you"
+    assert second.locator("[data-testid=floor]").get_attribute("data-state") == "other"
+    second.fill("[data-testid=say]", "put the red apple into the left basket")
+    second.click("[data-testid=send]")
+    refusal = second.locator("[data-testid=refused]").last
+    refusal.wait_for(timeout=PAGE_TIMEOUT)
+    assert "another viewer" in (refusal.text_content() or "")
+    assert "left basket" not in (first.locator("#log").text_content() or "")
+    second.screenshot(path=str(artifacts() / "two-browsers-second.png"))
+    for page in (first, second):
+        assert not page.errors
+        page.close()
+
+
+def test_names_from_files_are_shown_not_run(chromium: Any, tmp_path: Path) -> None:
+    scene = tmp_path / "hostile.xml"
+    scene.write_text(HOSTILE, encoding="utf-8")
+    with WebConsole(TalkingRobot(scene), "en", "127.0.0.1", 0) as web:
+        assert web.wait_started(60)
+        page = open_page(chromium, web.url)
+        page.wait_for_function("window.sortbot.objects === 2")
+        names = page.locator("#objects td.name").all_text_contents()
+        assert any('<img src=x onerror="window.pwned=1">' in n for n in names)
+        assert page.locator("#objects img, #labels img").count() == 0
+        assert page.evaluate("window.pwned === undefined")
+        page.close()
+
+
+def canvas_colours(page: Any) -> int:
+    """Distinct colours in a screenshot of the 3-D canvas (a blank canvas has one)."""
+    from PIL import Image
+
+    png = page.locator("[data-testid=view3d]").screenshot()
+    pixels = np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).reshape(-1, 3)
+    return len(np.unique(pixels // 8, axis=0))
+
+
+@pytest.mark.slow
+def test_sorting_the_papers_apples_from_a_browser(chromium: Any) -> None:
+    """The issue's 'done when': the whole loop behind the page, the paper's dialogue typed in."""
+    pytest.importorskip("pybullet", reason="the whole loop needs the 'sim' extra")
+    pytest.importorskip("numba", reason="the whole loop needs the 'perception' extra")
+    from sortbot.scene import read_map
+    from sortbot.web.bridge import RobotConfig, SimulatedRobot
+    from tests.web.conftest import PLATFORM
+
+    robot = SimulatedRobot(RobotConfig(read_map(PLATFORM), "en"))
+    with WebConsole(robot, "en", "127.0.0.1", 0) as web:
+        assert web.wait_started(600)  # a fresh machine compiles perception's kernels first
+        page = open_page(chromium, web.url)
+        seen = sorted(t.label or t.name for t in robot.session.belief.things)
+        page.wait_for_function(f"window.sortbot.objects === {len(seen)}")
+        names = page.locator("#objects td.name").all_text_contents()
+        assert sorted(n.split(" (")[0] for n in names) == seen  # the table is what it saw
+        assert page.evaluate("window.sortbot.cloudPoints") > 5000
+        assert canvas_colours(page) > 20  # the 3-D view is drawn, not blank
+
+        reply = say(page, "put the two small green apples into the right basket")
+        for _ in range(4):  # answer what it asks, as a person would, until it confirms
+            if reply["act"] == "confirm":
+                break
+            answers = {"ask": "two", "mismatch": "the right basket"}
+            reply = say(page, answers.get(reply["act"], "the right basket"))
+        assert reply["act"] == "confirm", reply["text"]
+        assert say(page, "yes")["act"] == "execute"
+        outcome = page.locator("#outcomes li[data-ok]").first
+        outcome.wait_for(timeout=PAGE_TIMEOUT * 5)
+        assert outcome.get_attribute("data-ok") == "true", outcome.text_content()
+        assert page.evaluate("window.sortbot.armPoses") > 20
+        assert page.evaluate("window.sortbot.armTravel") > 0.3  # rad: the arm really moved
+        page.wait_for_function("!document.querySelector('[data-testid=status]').textContent.includes('…')")
+        page.screenshot(path=str(artifacts() / "sorted-apples.png"), full_page=True)
+        world = {o["id"]: o for o in robot.loop.final_state()}
+        greens_in = [o for o in world.values() if o["name"] == "apple" and o["in"] is not None]
+        assert len(greens_in) == 2
+        assert not page.errors
+        page.close()
