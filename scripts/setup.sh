@@ -10,6 +10,7 @@ SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 
 APT_PACKAGES=(wordnet-base libusb-1.0-0 iproute2)  # iproute2: ip netns and tc for the three-host tests
 APT_PACKAGES+=(espeak-ng libportaudio2)  # speech: synthesis and the sound devices
+APT_PACKAGES+=(chromium)  # the web console's browser tests: Playwright drives Debian's Chromium
 need_pip_fallback=0
 if [ -z "${PYTHON:-}" ] && [ ! -x .venv/bin/python ]; then
   if ! python3 -m pip --version >/dev/null 2>&1 || \

@@ -56,11 +56,6 @@ def talking() -> Iterator[TalkingRobot]:
     yield TalkingRobot()
 
 
-CHROMIUM = Path("/usr/bin/chromium")
-#: Flags for Debian's Chromium headless here: software WebGL, and root needs no sandbox.
-CHROMIUM_ARGS = ["--use-gl=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"]
-
-
 def artifacts() -> Path:
     """Where browser tests keep their screenshots (``SORTBOT_ARTIFACTS`` or build/)."""
     import os
@@ -78,9 +73,11 @@ def chromium() -> Iterator[object]:
     sync_api = pytest.importorskip(
         "playwright.sync_api", reason="browser tests need playwright (bash scripts/setup.sh)"
     )
+    from sortbot.web.headless import CHROMIUM, launch
+
     if not CHROMIUM.exists():
         pytest.skip("browser tests need Debian's chromium (apt-get install chromium)")
     with sync_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        browser = launch(p)
         yield browser
         browser.close()

@@ -15,8 +15,10 @@ import pytest
 
 pytest.importorskip("starlette", reason="the web console tests need the 'web' extra")
 
-from sortbot.web.app import WebConsole  # noqa: E402
-from tests.web.conftest import TalkingRobot, artifacts  # noqa: E402
+from sortbot.web.app import WebConsole
+from sortbot.web.headless import open_console as open_page
+from sortbot.web.headless import say
+from tests.web.conftest import TalkingRobot, artifacts
 
 HOSTILE = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
@@ -26,26 +28,6 @@ HOSTILE = """<?xml version="1.0" encoding="utf-8"?>
 """
 
 PAGE_TIMEOUT = 60_000  # ms
-
-
-def open_page(browser: Any, url: str) -> Any:
-    page = browser.new_page(bypass_csp=True, viewport={"width": 1280, "height": 1000})
-    errors: list[str] = []
-    page.on("pageerror", lambda e: errors.append(str(e)))
-    page.errors = errors
-    page.goto(url)
-    page.wait_for_function("window.sortbot && window.sortbot.replies.length > 0", timeout=PAGE_TIMEOUT)
-    return page
-
-
-def say(page: Any, text: str) -> dict[str, Any]:
-    """Type a turn, press the button, return the robot's reply to it as the page shows it."""
-    n = page.evaluate("window.sortbot.replies.length")
-    page.fill("[data-testid=say]", text)
-    page.click("[data-testid=send]")
-    page.wait_for_function(f"window.sortbot.replies.length > {n}", timeout=PAGE_TIMEOUT)
-    reply: dict[str, Any] = page.evaluate(f"window.sortbot.replies[{n}]")
-    return reply
 
 
 @pytest.fixture(scope="module")
@@ -60,8 +42,13 @@ def test_two_browsers_one_conversation(chromium: Any, talk_console: WebConsole) 
     reply = say(first, "I want small green apples")
     assert reply["act"] == "ask"
     second.wait_for_function(f"window.sortbot.replies.some(r => r.seq === {reply['seq']})")
-    assert second.evaluate(f"window.sortbot.replies.find(r => r.seq === {reply['seq']}).text") == reply["text"]
-    assert second.locator("#log .turn.other .text").last.text_content() == "I want small green apples"
+    assert (
+        second.evaluate(f"window.sortbot.replies.find(r => r.seq === {reply['seq']}).text")
+        == reply["text"]
+    )
+    assert (
+        second.locator("#log .turn.other .text").last.text_content() == "I want small green apples"
+    )
     assert first.locator("[data-testid=floor]").get_attribute("data-state") == "you"
     assert second.locator("[data-testid=floor]").get_attribute("data-state") == "other"
     second.fill("[data-testid=say]", "put the red apple into the left basket")
@@ -132,7 +119,9 @@ def test_sorting_the_papers_apples_from_a_browser(chromium: Any) -> None:
         assert outcome.get_attribute("data-ok") == "true", outcome.text_content()
         assert page.evaluate("window.sortbot.armPoses") > 20
         assert page.evaluate("window.sortbot.armTravel") > 0.3  # rad: the arm really moved
-        page.wait_for_function("!document.querySelector('[data-testid=status]').textContent.includes('…')")
+        page.wait_for_function(
+            "!document.querySelector('[data-testid=status]').textContent.includes('…')"
+        )
         page.screenshot(path=str(artifacts() / "sorted-apples.png"), full_page=True)
         world = {o["id"]: o for o in robot.loop.final_state()}
         greens_in = [o for o in world.values() if o["name"] == "apple" and o["in"] is not None]

@@ -13,13 +13,13 @@ import pytest
 
 pytest.importorskip("starlette", reason="the web console tests need the 'web' extra")
 pytest.importorskip("uvicorn", reason="the web console tests need the 'web' extra")
-from websockets.exceptions import ConnectionClosed, InvalidStatus  # noqa: E402
-from websockets.sync.client import ClientConnection, connect  # noqa: E402
+from websockets.exceptions import ConnectionClosed, InvalidStatus
+from websockets.sync.client import ClientConnection, connect
 
-from sortbot.web.app import WebConsole  # noqa: E402
-from sortbot.web.errors import WebError  # noqa: E402
-from sortbot.web.security import MAX_MESSAGE_BYTES, TOKEN_ENV  # noqa: E402
-from tests.web.conftest import TalkingRobot  # noqa: E402
+from sortbot.web.app import WebConsole
+from sortbot.web.errors import WebError
+from sortbot.web.security import MAX_MESSAGE_BYTES, TOKEN_ENV
+from tests.web.conftest import TalkingRobot
 
 TOKEN = "test-token-0123456789abcdef"
 

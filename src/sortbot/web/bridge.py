@@ -46,6 +46,7 @@ class SimulatedRobot:
         self._emit: Emit = lambda _m: None
         self._seq = 0
         self._last_arm = 0.0
+        self._table_top: float | None = None
         self.loop: Any = None
         self.session: Any = None
 
@@ -73,6 +74,7 @@ class SimulatedRobot:
         world.settle()
         camera = _kept_camera()
         self.loop = Loop(world, arm, planner, models, lexicon, camera=camera, seed=c.seed)
+        self._table_top = TABLE_TOP
         emit(table_message(world.config.table_x, TABLE_SIZE, TABLE_TOP, arm.model.mount))
         self._arm_moved(force=True)
         look = self.loop.look()
@@ -120,7 +122,9 @@ class SimulatedRobot:
     def _emit_look(self) -> None:
         render = self.loop.camera.last
         self._emit(camera_message(render.frame.rgb))
-        self._emit(cloud_message(render.frame))
+        self._emit(
+            cloud_message(render.frame, workspace=self.loop.workspace, table_top=self._table_top)
+        )
         self._emit({"type": "objects", "objects": objects_message(self.session.belief)})
 
     def _arm_moved(self, force: bool = False) -> None:

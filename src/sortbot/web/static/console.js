@@ -11,7 +11,7 @@ const $ = (id) => document.getElementById(id);
 // What the tests and the benchmark read: frames drawn, replies shown, arm poses seen.
 const probe = (window.sortbot = {
   fps: 0, frames: 0, replies: [], armPoses: 0, armTravel: 0, firstArm: null, lastArm: null, objects: 0,
-  cloudPoints: 0, you: null, connected: false,
+  cloudPoints: 0, you: null, connected: false, continuous: false, loadedAt: Date.now(),
 });
 
 function el(tag, cls, text) {
@@ -23,15 +23,20 @@ function el(tag, cls, text) {
 
 // ---------------------------------------------------------------- 3-D view
 const canvas = $("canvas3d");
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
 renderer.setPixelRatio(1);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0xcfd6df);
 const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 20);
 camera.up.set(0, 0, 1); // the robot frame: z up, x forward over the table, y to the left
-camera.position.set(-0.45, 0.85, 1.45);
+camera.position.set(1.75, -0.75, 1.55); // beside the Kinect, the arm at the back
 const controls = new OrbitControls(camera, canvas);
-controls.target.set(0.55, 0, 0.62);
+// Drawn when something changed (new data, the arm, the user turning the view), so an idle page
+// leaves the browser free; probe.continuous draws every frame (the benchmark's fps).
+let dirty = true;
+const redraw = () => { dirty = true; };
+controls.addEventListener("change", redraw);
+controls.target.set(0.45, 0, 0.62);
 controls.update();
 scene.add(new THREE.AmbientLight(0xffffff, 0.7));
 const sun = new THREE.DirectionalLight(0xffffff, 1.6);
@@ -74,9 +79,10 @@ function drawWorld(m) {
 const cloudGeometry = new THREE.BufferGeometry();
 const cloud = new THREE.Points(
   cloudGeometry,
-  new THREE.PointsMaterial({ size: 0.006, vertexColors: true }),
+  new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, vertexColors: true }),
 );
 scene.add(cloud);
+probe.showCloud = (on) => { cloud.visible = Boolean(on); dirty = true; }; // the benchmark's reference view
 
 function bytes(b64) {
   const s = atob(b64);
@@ -171,6 +177,7 @@ function drawArm(m) {
 function resize() {
   const w = canvas.clientWidth, h = canvas.clientHeight;
   if (canvas.width !== w || canvas.height !== h) {
+    dirty = true;
     renderer.setSize(w, h, false);
     camera.aspect = w / Math.max(h, 1);
     camera.updateProjectionMatrix();
@@ -180,8 +187,23 @@ function resize() {
 const v = new THREE.Vector3();
 let fpsFrames = 0, fpsStart = performance.now();
 function frame(now) {
+  requestAnimationFrame(frame);
   resize();
   controls.update();
+  if (dirty || probe.continuous) {
+    dirty = false;
+    draw();
+    fpsFrames += 1;
+  }
+  if (now - fpsStart >= 1000) {
+    probe.fps = (fpsFrames * 1000) / (now - fpsStart);
+    $("fps").textContent = fpsFrames > 1 ? `${probe.fps.toFixed(0)} fps` : "";
+    fpsFrames = 0;
+    fpsStart = now;
+  }
+}
+
+function draw() {
   renderer.render(scene, camera);
   const w = canvas.clientWidth, h = canvas.clientHeight;
   for (const l of labels) {
@@ -192,14 +214,6 @@ function frame(now) {
     l.el.style.top = `${((1 - v.y) / 2) * h}px`;
   }
   probe.frames += 1;
-  fpsFrames += 1;
-  if (now - fpsStart >= 1000) {
-    probe.fps = (fpsFrames * 1000) / (now - fpsStart);
-    $("fps").textContent = `${probe.fps.toFixed(0)} fps`;
-    fpsFrames = 0;
-    fpsStart = now;
-  }
-  requestAnimationFrame(frame);
 }
 requestAnimationFrame(frame);
 
@@ -253,13 +267,13 @@ function onReply(m) {
 }
 
 function onOutcome(m) {
-  const head = m.ok ? ui.outcome_ok : ui.outcome_failed;
   const li = el("li", "outcome", m.text);
   li.dataset.ok = m.ok;
   addEntry(li);
   const list = $("outcomes");
   list.querySelector(".none")?.remove();
-  const item = el("li", m.ok ? "ok" : "failed", `${head} — ${m.text}`);
+  const item = el("li", m.ok ? "ok" : "failed", m.text);
+  item.title = m.ok ? ui.outcome_ok : ui.outcome_failed;
   item.dataset.ok = m.ok;
   list.append(item);
 }
@@ -296,6 +310,8 @@ const handlers = {
   error: (m) => onNotice("error", m.text),
 };
 
+const redrawOn = { world: 1, cloud: 1, objects: 1, arm: 1 };
+
 const wsUrl = new URL("/ws", location.href);
 wsUrl.protocol = location.protocol === "https:" ? "wss:" : "ws:";
 if (params.get("token")) wsUrl.searchParams.set("token", params.get("token"));
@@ -303,6 +319,7 @@ const socket = new WebSocket(wsUrl);
 socket.addEventListener("message", (ev) => {
   const m = JSON.parse(ev.data);
   handlers[m.type]?.(m);
+  if (m.type in redrawOn) dirty = true;
 });
 socket.addEventListener("close", () => {
   probe.connected = false;
