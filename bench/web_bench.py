@@ -23,10 +23,10 @@ from typing import Any
 from tqdm import tqdm
 
 from sortbot import data_dir
-from sortbot.scene import read_map
+from sortbot.robot import Robot
 from sortbot.web import console as console_module
 from sortbot.web.app import WebConsole
-from sortbot.web.bridge import RobotConfig, SimulatedRobot
+from sortbot.web.bridge import RobotBridge
 from sortbot.web.headless import launch, open_console, say
 
 DIALOGUE = ("put the two small green apples into the right basket", "yes")
@@ -47,8 +47,8 @@ def fps(page: Any, seconds: float) -> float:
 
 def session(browser: Any, seconds: float) -> dict[str, Any]:
     """One console on the platform scene: the dialogue through the page, then the fps."""
-    robot = SimulatedRobot(RobotConfig(read_map(data_dir() / "scenes" / "platform.xml")))
-    with WebConsole(robot, "en", "127.0.0.1", 0) as web:
+    robot = Robot.simulated(data_dir() / "scenes" / "platform.xml", "en", learn=False)
+    with WebConsole(RobotBridge(robot), "en", "127.0.0.1", 0) as web:
         if not web.wait_started(900):
             raise SystemExit("the robot did not start")
         page = open_console(browser, web.url)

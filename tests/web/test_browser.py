@@ -91,12 +91,12 @@ def test_sorting_the_papers_apples_from_a_browser(chromium: Any) -> None:
     """The issue's 'done when': the whole loop behind the page, the paper's dialogue typed in."""
     pytest.importorskip("pybullet", reason="the whole loop needs the 'sim' extra")
     pytest.importorskip("numba", reason="the whole loop needs the 'perception' extra")
-    from sortbot.scene import read_map
-    from sortbot.web.bridge import RobotConfig, SimulatedRobot
+    from sortbot.robot import Robot
+    from sortbot.web.bridge import RobotBridge
     from tests.web.conftest import PLATFORM
 
-    robot = SimulatedRobot(RobotConfig(read_map(PLATFORM), "en"))
-    with WebConsole(robot, "en", "127.0.0.1", 0) as web:
+    robot = Robot.simulated(PLATFORM, "en")
+    with WebConsole(RobotBridge(robot), "en", "127.0.0.1", 0) as web:
         assert web.wait_started(600)  # a fresh machine compiles perception's kernels first
         page = open_page(chromium, web.url)
         seen = sorted(t.label or t.name for t in robot.session.belief.things)
@@ -123,8 +123,9 @@ def test_sorting_the_papers_apples_from_a_browser(chromium: Any) -> None:
             "!document.querySelector('[data-testid=status]').textContent.includes('…')"
         )
         page.screenshot(path=str(artifacts() / "sorted-apples.png"), full_page=True)
-        world = {o["id"]: o for o in robot.loop.final_state()}
-        greens_in = [o for o in world.values() if o["name"] == "apple" and o["in"] is not None]
-        assert len(greens_in) == 2
+        truth = robot.world.truth()
+        inside = [o for o in truth if o.name == "apple" and robot.world.container_of(o.id)]
+        assert sorted(o.color for o in inside) == ["green", "green"]
+        assert {robot.world.container_of(o.id) for o in inside} == {7}  # the right basket
         assert not page.errors
         page.close()

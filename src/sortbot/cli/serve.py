@@ -43,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
 
     try:
         require_web()
-        from sortbot.sim import SimError, random_scene
+        from sortbot.robot import Robot
     except WebError as err:
         return _fail(str(err))
     except ImportError as err:  # pragma: no cover - depends on the installed extras
@@ -54,20 +54,23 @@ def run(args: argparse.Namespace) -> int:
     from sortbot.language.errors import LanguageError
     from sortbot.perception.errors import PerceptionError
     from sortbot.reasoning.errors import CaseBaseError
-    from sortbot.scene import SceneError, read_map
+    from sortbot.robot import RobotError
+    from sortbot.scene import SceneError
+    from sortbot.sim import SimError
     from sortbot.web.app import WebConsole
-    from sortbot.web.bridge import RobotConfig, SimulatedRobot
+    from sortbot.web.bridge import RobotBridge
 
     try:
-        scene = (
-            random_scene(args.random)
-            if args.random is not None
-            else read_map(args.scene or _platform())
+        robot = Robot.simulated(
+            args.random if args.random is not None else (args.scene or _platform()),
+            args.lang,
+            learned=learned_path(args),
+            models=args.models,
+            seed=args.seed,
         )
-        config = RobotConfig(scene, args.lang, learned_path(args), args.models, args.seed)
-        web = WebConsole(SimulatedRobot(config), args.lang, args.host, args.port)
-        print("sortbot serve: starting the robot…", file=sys.stderr, flush=True)
+        web = WebConsole(RobotBridge(robot), args.lang, args.host, args.port)
         with web:
+            print("sortbot serve: the robot is starting; the page shows it", file=sys.stderr)
             if web.access.token is not None:
                 print("sortbot serve: this address needs the token in the URL below", flush=True)
             print(web.url, flush=True)
@@ -81,6 +84,7 @@ def run(args: argparse.Namespace) -> int:
         PerceptionError,
         CaseBaseError,
         ControlError,
+        RobotError,
     ) as err:
         return _fail(str(err))
     return 0

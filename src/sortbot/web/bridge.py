@@ -1,5 +1,6 @@
-"""The robot behind the console: the whole loop in simulation (the same as ``sortbot run``),
-turned into the console's messages. The only module of the console that knows the robot's API.
+"""The robot behind the console: a :class:`sortbot.robot.Robot` (the same loop as
+``sortbot run``) whose events become the console's messages. The only module of the console
+that knows the robot's API.
 
 It runs in one worker thread (the simulator is not shared between threads); ``emit`` is called
 from that thread and must be thread-safe (the console hands it to its event loop).
@@ -7,165 +8,102 @@ from that thread and must be thread-safe (the console hands it to its event loop
 
 from __future__ import annotations
 
-import contextlib
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
-from pathlib import Path
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from sortbot.dialogue.reply import Reply
-from sortbot.scene.model import SemanticMap
 from sortbot.web.protocol import Message, objects_message, reply_message
 from sortbot.web.scene3d import arm_message, camera_message, cloud_message, table_message
+
+if TYPE_CHECKING:
+    from sortbot.robot import Event, Robot
 
 Emit = Callable[[Message], None]
 #: Wall-clock seconds between two arm poses sent while it moves (30 a second).
 ARM_PERIOD = 1.0 / 30.0
 
 
-@dataclass(frozen=True)
-class RobotConfig:
-    """What ``sortbot serve`` builds: a world from ``scene``, talked to in ``lang``."""
+class RobotBridge:
+    """Drives one robot for the console: set up, greet, one turn at a time, events out."""
 
-    scene: SemanticMap
-    lang: str = "en"
-    learned: Path | None = None  # learned cases; None keeps them in memory
-    models: Path | None = None
-    seed: int = 0
-
-
-class SimulatedRobot:
-    """World, camera, perception, dialogue and the simulated arm; one turn at a time."""
-
-    def __init__(self, config: RobotConfig) -> None:
-        self.config = config
-        self._stack = contextlib.ExitStack()
+    def __init__(self, robot: Robot) -> None:
+        self.robot = robot
         self._emit: Emit = lambda _m: None
         self._seq = 0
         self._last_arm = 0.0
+        self._unsubscribe: Callable[[], None] | None = None
+        self._workspace: tuple[tuple[float, float], tuple[float, float]] | None = None
         self._table_top: float | None = None
-        self.loop: Any = None
-        self.session: Any = None
 
     def start(self, emit: Emit) -> None:
-        """Build the world, look, greet: every message a new page needs is emitted."""
-        from sortbot.cli.loop import Loop
-        from sortbot.dialogue.session import Session
-        from sortbot.language.lexicon import Lexicon
-        from sortbot.language.registry import load_language
-        from sortbot.perception.models import load_models
-        from sortbot.planning.planner import Planner
-        from sortbot.reasoning.learning import CaseBase
-        from sortbot.sim import World
+        """Build the world and look (seconds); every message a new page needs is emitted."""
+        from sortbot.robot.robot import WORKSPACE
         from sortbot.sim.world import TABLE_SIZE, TABLE_TOP
 
         self._emit = emit
-        c = self.config
-        lexicon = Lexicon.load()
-        language = load_language(c.lang, lexicon)
-        models = load_models(c.models)
-        cases = CaseBase.load(language, learned_path=c.learned)
-        world = self._stack.enter_context(World(c.scene))
-        arm = self._stack.enter_context(_watched_arm(world, self._arm_moved))
-        planner = self._stack.enter_context(Planner(arm.model))
-        world.settle()
-        camera = _kept_camera()
-        self.loop = Loop(world, arm, planner, models, lexicon, camera=camera, seed=c.seed)
-        self._table_top = TABLE_TOP
-        emit(table_message(world.config.table_x, TABLE_SIZE, TABLE_TOP, arm.model.mount))
-        self._arm_moved(force=True)
-        look = self.loop.look()
-        self.session = Session(
-            look.perceived, language, cases, lexicon=lexicon, retain_after_execution=True
-        )
-        self._emit_look()
-        self._reply(self.session.greet())
+        self._unsubscribe = self.robot.subscribe(self._on_event)
+        robot = self.robot
+        self._workspace, self._table_top = WORKSPACE, TABLE_TOP
+        robot.setup()
+        model = robot.arm.model
+        emit(table_message(robot.world.config.table_x, TABLE_SIZE, TABLE_TOP, model.mount))
+        emit(arm_message(model, robot.arm.read_joints().positions))
+        self._emit_objects()  # the first look came before the session existed
+        robot.greet()
 
     def say(self, text: str) -> Reply:
-        """One user turn: the reply, and when it executes, the action, its outcome, a new look."""
-        from sortbot.cli.loop import tell
-        from sortbot.control.outcome import Outcome
-
-        reply: Reply = self.session.step(text)
-        self._reply(reply)
-        if reply.act != "execute" or reply.intention is None:
-            return reply
-        belief, look = self.session.belief, self.loop.looks[-1]
-        outcome = self.loop.carry_out(reply.intention)
-        self._arm_moved(force=True)
-        ok = isinstance(outcome, Outcome) and outcome.ok
-        self._emit(
-            {
-                "type": "outcome",
-                "ok": ok,
-                "text": tell(outcome, belief, self.session, look),
-                "placed": list(outcome.placed) if isinstance(outcome, Outcome) else [],
-                "disturbed": list(outcome.disturbed) if isinstance(outcome, Outcome) else [],
-            }
-        )
-        self.session.report_outcome(ok)
-        self.session.update_scene(self.loop.look().perceived)
-        self._emit_look()
-        return reply
+        """One user turn: the reply, and when it executes, the action, its outcome, a new look
+        (all told through the robot's events)."""
+        return self.robot.turn(text).reply
 
     def stop(self) -> None:
-        self._stack.close()
+        if self._unsubscribe is not None:
+            self._unsubscribe()
+        self.robot.shutdown()
 
-    # -- messages ---------------------------------------------------------------------------
-    def _reply(self, reply: Reply) -> None:
-        self._seq += 1
-        self._emit(reply_message(self._seq, reply, time.time()))
+    # -- events -> messages ------------------------------------------------------------------
+    def _on_event(self, event: Event) -> None:
+        from sortbot.robot import Acted, FrameSeen, JointsMoved, MapMade, ReplyGiven, Waiting
 
-    def _emit_look(self) -> None:
-        render = self.loop.camera.last
-        self._emit(camera_message(render.frame.rgb))
-        self._emit(
-            cloud_message(render.frame, workspace=self.loop.workspace, table_top=self._table_top)
-        )
-        self._emit({"type": "objects", "objects": objects_message(self.session.belief)})
+        match event:
+            case FrameSeen(frame=frame):
+                self._emit(camera_message(frame.rgb))
+                cloud = cloud_message(frame, workspace=self._workspace, table_top=self._table_top)
+                self._emit(cloud)
+            case MapMade():
+                self._emit_objects()
+            case ReplyGiven(reply=reply):
+                self._seq += 1
+                self._emit(reply_message(self._seq, reply, time.time()))
+            case JointsMoved(positions=q):
+                now = time.monotonic()
+                if now - self._last_arm >= ARM_PERIOD:
+                    self._last_arm = now
+                    self._emit(arm_message(self.robot.arm.model, q))
+            case Acted(result=result):
+                self._emit(
+                    arm_message(self.robot.arm.model, self.robot.arm.read_joints().positions)
+                )
+                outcome = result.outcome
+                self._emit(
+                    {
+                        "type": "outcome",
+                        "ok": result.ok,
+                        "text": result.told,
+                        "problem": result.problem,
+                        "placed": list(outcome.placed) if outcome else [],  # the world's ids
+                        "disturbed": list(outcome.disturbed) if outcome else [],
+                    }
+                )
+            case Waiting(what=what):
+                self._emit({"type": "waiting", "text": what})
 
-    def _arm_moved(self, force: bool = False) -> None:
-        now = time.monotonic()
-        if not force and now - self._last_arm < ARM_PERIOD:
+    def _emit_objects(self) -> None:
+        from sortbot.robot import RobotError
+
+        try:
+            belief = self.robot.session.belief
+        except RobotError:  # the session comes after the first look: sent once it exists
             return
-        self._last_arm = now
-        arm = self.loop.robot if self.loop is not None else None
-        if arm is None:
-            return
-        self._emit(arm_message(arm.model, np.asarray(arm.read_joints().positions)))
-
-
-def _kept_camera_class() -> Any:
-    from sortbot.sim.camera import KinectCamera, Render
-
-    class KeptCamera(KinectCamera):
-        """The Kinect that keeps its last render (the page shows the frame the robot saw)."""
-
-        last: Render
-
-        def render(self, world: Any, seed: int = 0) -> Render:
-            out = super().render(world, seed)
-            object.__setattr__(self, "last", out)
-            return out
-
-    return KeptCamera
-
-
-def _kept_camera() -> Any:
-    return _kept_camera_class()()
-
-
-def _watched_arm(world: Any, moved: Callable[[], None]) -> Any:
-    from sortbot.control.sim import SimRobot
-
-    class WatchedArm(SimRobot):
-        """The simulated arm, telling the console its joints while it moves."""
-
-        def _step(self) -> None:
-            super()._step()
-            moved()
-
-    return WatchedArm(world)
+        self._emit({"type": "objects", "objects": objects_message(belief)})

@@ -286,6 +286,7 @@ function onNotice(cls, text) {
 
 function onStatus(m) {
   const parts = [`${m.viewers} ${ui.viewers}`];
+  if (!m.busy) $("doing").textContent = "";
   if (!m.started) parts.push(ui.starting);
   else if (m.busy) parts.push(ui.busy);
   $("status").textContent = parts.join(" · ");
@@ -308,6 +309,7 @@ const handlers = {
   status: onStatus,
   refused: (m) => onNotice("refused", m.reason),
   error: (m) => onNotice("error", m.text),
+  waiting: (m) => { $("doing").textContent = m.text; },
 };
 
 const redrawOn = { world: 1, cloud: 1, objects: 1, arm: 1 };
