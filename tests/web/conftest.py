@@ -3,9 +3,11 @@ file, no simulator) and helpers to run a console on loopback."""
 
 from __future__ import annotations
 
+import base64
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -15,6 +17,7 @@ from sortbot.dialogue.session import Session
 from sortbot.language.registry import load_language
 from sortbot.scene import read_map
 from sortbot.web.protocol import Message, objects_message, reply_message
+from sortbot.web.voice import WebVoice
 
 PLATFORM = data_dir() / "scenes" / "platform.xml"
 
@@ -22,8 +25,12 @@ PLATFORM = data_dir() / "scenes" / "platform.xml"
 class TalkingRobot:
     """The console's robot without an arm: the real dialogue over a scene file."""
 
-    def __init__(self, scene: Path = PLATFORM, lang: str = "en", delay: float = 0.0) -> None:
+    def __init__(
+        self, scene: Path = PLATFORM, lang: str = "en", delay: float = 0.0, voice: bool = False
+    ) -> None:
         self.scene, self.lang, self.delay = scene, lang, delay
+        self.voice: WebVoice | None = None
+        self.wants_voice = voice
         self.emit: Callable[[Message], None] = lambda _m: None
         self.session: Session | None = None
         self.heard: list[str] = []
@@ -32,6 +39,9 @@ class TalkingRobot:
     def start(self, emit: Callable[[Message], None]) -> None:
         self.emit = emit
         self.session = Session(read_map(self.scene), load_language(self.lang))
+        if self.wants_voice:
+            s = self.session
+            self.voice = WebVoice.open(self.lang, s.lexicon, s.cases, s.scene)
         emit({"type": "objects", "objects": objects_message(self.session.belief)})
         self._reply(self.session.greet())
 
@@ -41,7 +51,24 @@ class TalkingRobot:
         time.sleep(self.delay)  # a robot that takes its time (the floor tests need one)
         reply = self.session.step(text)
         self._reply(reply)
+        if self.speaks:
+            assert self.voice is not None
+            wav = self.voice.speak(reply.text)
+            src = "data:audio/wav;base64," + base64.b64encode(wav).decode("ascii")
+            self.emit({"type": "speech", "seq": self.seq, "src": src})
         return reply
+
+    @property
+    def listens(self) -> bool:  # without a voice the console must refuse audio
+        return self.voice is not None and self.voice.listens
+
+    @property
+    def speaks(self) -> bool:
+        return self.voice is not None and self.voice.speaks
+
+    def hear(self, pcm16: bytes) -> str | None:
+        assert self.voice is not None, "the console passed audio to a robot that does not listen"
+        return self.voice.hear(pcm16)
 
     def stop(self) -> None:
         self.session = None
@@ -68,16 +95,25 @@ def artifacts() -> Path:
 
 
 @pytest.fixture(scope="module")
-def chromium() -> Iterator[object]:
-    """Debian's Chromium driven by Playwright (never a downloaded browser)."""
+def playwright() -> Iterator[Any]:
+    """Playwright's handle, one per test module: its sync API keeps an event loop running in
+    this thread, so nothing else here may call asyncio.run() while it lives."""
     sync_api = pytest.importorskip(
         "playwright.sync_api", reason="browser tests need playwright (bash scripts/setup.sh)"
     )
-    from sortbot.web.headless import CHROMIUM, launch
+    from sortbot.web.headless import CHROMIUM
 
     if not CHROMIUM.exists():
         pytest.skip("browser tests need Debian's chromium (apt-get install chromium)")
     with sync_api.sync_playwright() as p:
-        browser = launch(p)
-        yield browser
-        browser.close()
+        yield p
+
+
+@pytest.fixture(scope="module")
+def chromium(playwright: Any) -> Iterator[Any]:
+    """Debian's Chromium driven by Playwright (never a downloaded browser)."""
+    from sortbot.web.headless import launch
+
+    browser = launch(playwright)
+    yield browser
+    browser.close()

@@ -129,3 +129,52 @@ def test_sorting_the_papers_apples_from_a_browser(chromium: Any) -> None:
         assert {robot.world.container_of(o.id) for o in inside} == {7}  # the right basket
         assert not page.errors
         page.close()
+
+
+@pytest.mark.slow
+def test_a_spoken_turn_through_the_microphone(playwright: Any, tmp_path: Path) -> None:
+    """Chromium's fake microphone plays an espeak-ng WAV of the request into the page."""
+    pytest.importorskip("pocketsphinx", reason="speech needs the 'speech' extra")
+    import shutil
+
+    from sortbot.speech.audio import silence
+    from sortbot.web.headless import CHROMIUM, CHROMIUM_ARGS
+    from sortbot.web.voice import wav_bytes
+
+    if shutil.which("espeak-ng") is None:
+        pytest.skip("needs Debian's espeak-ng (bash scripts/setup.sh)")
+    robot = TalkingRobot(voice=True)
+    with WebConsole(robot, "en", "127.0.0.1", 0) as web:
+        assert web.wait_started(120)
+        assert robot.voice is not None and robot.voice.listens, robot.voice
+        from sortbot.speech.synth import speak
+
+        said = speak(robot.voice.synth, "put the two small green apples into the right basket")
+        said = (silence(0.3, said.rate) + said + silence(1.5, said.rate)).at(16_000)
+        wav = tmp_path / "request.wav"
+        wav.write_bytes(wav_bytes(said.pcm16(), 16_000))
+        args = [
+            *CHROMIUM_ARGS,
+            "--use-fake-ui-for-media-stream",
+            "--use-fake-device-for-media-stream",
+            f"--use-file-for-fake-audio-capture={wav}",
+            "--autoplay-policy=no-user-gesture-required",
+        ]
+        browser = playwright.chromium.launch(executable_path=str(CHROMIUM), args=args)
+        try:
+            page = open_page(browser, web.url)
+            page.locator("[data-testid=mic]").wait_for(state="visible")
+            page.check("[data-testid=speak]")
+            page.click("[data-testid=mic]")
+            page.wait_for_function("document.querySelector('#mic').dataset.state === 'on'")
+            page.wait_for_timeout(said.seconds * 1000 - 600)
+            page.click("[data-testid=mic]")
+            page.wait_for_function("window.sortbot.replies.length > 1", timeout=PAGE_TIMEOUT)
+            turn = page.locator("#log .turn.mine").last
+            assert "green apples" in (turn.text_content() or ""), turn.text_content()
+            assert turn.locator(".spoken").count() == 1
+            assert page.evaluate("window.sortbot.replies[1].act") in ("confirm", "ask")
+            page.wait_for_function("window.sortbot.played > 0", timeout=PAGE_TIMEOUT)
+            assert not page.errors
+        finally:
+            browser.close()

@@ -8,8 +8,15 @@ from hypothesis import strategies as st
 
 from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.web.page import UI_KEYS, load_phrases, render_index
-from sortbot.web.protocol import Refusal, Say, parse_client, reply_message
-from sortbot.web.security import MAX_MESSAGE_BYTES, MAX_TURN_CHARS
+from sortbot.web.protocol import Hear, Refusal, Say, parse_client, reply_message
+from sortbot.web.security import MAX_TEXT_BYTES, MAX_TURN_CHARS
+
+
+def test_a_spoken_turn_is_whole_samples_of_sane_length() -> None:
+    assert parse_client(b"\x01\x00" * 16_000) == Hear(b"\x01\x00" * 16_000)
+    for raw in (b"\x01\x00" * 100, b"\x01" * 16_001):
+        with pytest.raises(Refusal):
+            parse_client(raw)
 
 
 def test_a_turn_is_parsed_and_normalised() -> None:
@@ -25,7 +32,8 @@ def test_a_turn_is_parsed_and_normalised() -> None:
         ('{"type": "say", "text": 3}', "malformed"),
         ('{"type": "say", "text": "   "}', "empty"),
         (json.dumps({"type": "say", "text": "a" * (MAX_TURN_CHARS + 1)}), "too_long"),
-        ("x" * (MAX_MESSAGE_BYTES + 1), "too_long"),
+        ("x" * (MAX_TEXT_BYTES + 1), "too_long"),
+        (b"\x00\x01" * 16_000 * 13, "too_long"),  # 13 s of audio
         ("[" * 100_000, "too_long"),
         (b"\x00\x01", "malformed"),
     ],

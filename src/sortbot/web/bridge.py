@@ -8,13 +8,16 @@ from that thread and must be thread-safe (the console hands it to its event loop
 
 from __future__ import annotations
 
+import base64
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from typing import TYPE_CHECKING
 
 from sortbot.dialogue.reply import Reply
 from sortbot.web.protocol import Message, objects_message, reply_message
 from sortbot.web.scene3d import arm_message, camera_message, cloud_message, table_message
+from sortbot.web.voice import WebVoice
 
 if TYPE_CHECKING:
     from sortbot.robot import Event, Robot
@@ -35,6 +38,8 @@ class RobotBridge:
         self._unsubscribe: Callable[[], None] | None = None
         self._workspace: tuple[tuple[float, float], tuple[float, float]] | None = None
         self._table_top: float | None = None
+        self.voice = WebVoice()  # opened with the robot; nothing until then
+        self._speech = ThreadPoolExecutor(1, thread_name_prefix="sortbot-speech")
 
     def start(self, emit: Emit) -> None:
         """Build the world and look (seconds); every message a new page needs is emitted."""
@@ -50,6 +55,9 @@ class RobotBridge:
         emit(table_message(robot.world.config.table_x, TABLE_SIZE, TABLE_TOP, model.mount))
         emit(arm_message(model, robot.arm.read_joints().positions))
         self._emit_objects()  # the first look came before the session existed
+        self.voice = WebVoice.open(
+            robot.language.code, robot.lexicon, robot.cases, robot.session.scene
+        )
         robot.greet()
 
     def say(self, text: str) -> Reply:
@@ -57,9 +65,22 @@ class RobotBridge:
         (all told through the robot's events)."""
         return self.robot.turn(text).reply
 
+    @property
+    def listens(self) -> bool:
+        return self.voice.listens
+
+    @property
+    def speaks(self) -> bool:
+        return self.voice.speaks
+
+    def hear(self, pcm16: bytes) -> str | None:
+        """The words of a spoken turn (the robot's recogniser, with this scene's model)."""
+        return self.voice.hear(pcm16)
+
     def stop(self) -> None:
         if self._unsubscribe is not None:
             self._unsubscribe()
+        self._speech.shutdown(wait=True)
         self.robot.shutdown()
 
     # -- events -> messages ------------------------------------------------------------------
@@ -71,11 +92,14 @@ class RobotBridge:
                 self._emit(camera_message(frame.rgb))
                 cloud = cloud_message(frame, workspace=self._workspace, table_top=self._table_top)
                 self._emit(cloud)
-            case MapMade():
+            case MapMade(look=look):
                 self._emit_objects()
+                self.voice.update_scene(look.perceived)
             case ReplyGiven(reply=reply):
                 self._seq += 1
                 self._emit(reply_message(self._seq, reply, time.time()))
+                if self.voice.speaks:  # synthesised beside the robot, which goes on meanwhile
+                    self._speech.submit(self._speak, self._seq, reply.text)
             case JointsMoved(positions=q):
                 now = time.monotonic()
                 if now - self._last_arm >= ARM_PERIOD:
@@ -98,6 +122,16 @@ class RobotBridge:
                 )
             case Waiting(what=what):
                 self._emit({"type": "waiting", "text": what})
+
+    def _speak(self, seq: int, text: str) -> None:
+        from sortbot.speech.errors import SpeechError
+
+        try:
+            wav = self.voice.speak(text)
+        except SpeechError:  # the text is on every page already; only its sound is lost
+            return
+        src = "data:audio/wav;base64," + base64.b64encode(wav).decode("ascii")
+        self._emit({"type": "speech", "seq": seq, "src": src})
 
     def _emit_objects(self) -> None:
         from sortbot.robot import RobotError

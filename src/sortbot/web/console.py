@@ -22,9 +22,11 @@ from typing import Protocol
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.reply import Reply
 from sortbot.web.protocol import (
+    Hear,
     Message,
     Refusal,
     RefusalKind,
+    Say,
     parse_client,
     refused,
     status_message,
@@ -42,6 +44,8 @@ QUEUE_LIMIT = 512
 HISTORY = 400
 #: The latest message of these types is what a page joining late starts from.
 STATE_TYPES = ("world", "camera", "cloud", "objects", "arm")
+#: Sent to the pages open now, not kept for later ones (a reply's sound is for the moment).
+TRANSIENT_TYPES = ("speech", "waiting")
 ARM_PERIOD = 1.0 / 30.0
 #: Messages the robot's thread waits to see sent, and how long at most (a stuck page).
 DELIVERED_TYPES = frozenset({"reply", "outcome"})
@@ -54,6 +58,14 @@ class Robot(Protocol):
     def start(self, emit: Callable[[Message], None]) -> None: ...
 
     def say(self, text: str) -> Reply: ...
+
+    def hear(self, pcm16: bytes) -> str | None: ...
+
+    @property
+    def listens(self) -> bool: ...
+
+    @property
+    def speaks(self) -> bool: ...
 
     def stop(self) -> None: ...
 
@@ -146,7 +158,7 @@ class Console:
         kind = message["type"]
         if kind in STATE_TYPES:
             self.state[kind] = message
-        else:
+        elif kind not in TRANSIENT_TYPES:
             self.history.append(message)
         if kind == "arm":  # the arm moves at physics rate: pages get 30 poses a second
             self._arm_pending = message
@@ -180,7 +192,8 @@ class Console:
     def join(self) -> Viewer:
         viewer = Viewer()
         self.viewers[viewer.id] = viewer
-        self._put(viewer, {"type": "hello", "you": viewer.id, "lang": self.lang})
+        voice = {"listen": self._offers("listens"), "speak": self._offers("speaks")}
+        self._put(viewer, {"type": "hello", "you": viewer.id, "lang": self.lang, "voice": voice})
         for kind in STATE_TYPES:
             if kind in self.state:
                 self._put(viewer, self.state[kind])
@@ -196,9 +209,16 @@ class Console:
             self.floor = None
         self._broadcast(self._status())
 
+    def _offers(self, what: str) -> bool:
+        return self.started.is_set() and bool(getattr(self.robot, what, False))
+
     def _status(self) -> Message:
         return status_message(
-            self.started.is_set(), self.busy, self._floor_holder(), len(self.viewers)
+            self.started.is_set(),
+            self.busy,
+            self._floor_holder(),
+            len(self.viewers),
+            {"listen": self._offers("listens"), "speak": self._offers("speaks")},
         )
 
     def _floor_holder(self) -> str | None:
@@ -215,9 +235,12 @@ class Console:
             self._refuse(viewer, "rate")
             return
         try:
-            say = parse_client(raw)
+            said = parse_client(raw)
         except Refusal as refusal:
             self._refuse(viewer, refusal.kind)
+            return
+        if isinstance(said, Hear) and not self._offers("listens"):
+            self._refuse(viewer, "no_voice")
             return
         if not self.started.is_set():
             self._refuse(viewer, "starting")
@@ -230,18 +253,27 @@ class Console:
             self._refuse(viewer, "floor")
             return
         # Taken now, before any await: a second message in the same instant finds it busy.
+        before = self.floor
         self.busy, self.floor, self.floor_since = True, viewer.id, self.clock()
-        task = asyncio.create_task(self._turn(viewer, say.text))
+        task = asyncio.create_task(self._turn(viewer, said, before))
         self._tasks.add(task)
         task.add_done_callback(self._tasks.discard)
 
-    async def _turn(self, viewer: Viewer, text: str) -> None:
+    async def _turn(self, viewer: Viewer, said: Say | Hear, floor_before: str | None) -> None:
         assert self._loop is not None
-        self.seq += 1
-        self.publish(turn_message(self.seq, viewer.id, text))
         self._broadcast(self._status())
         act = "fail"
         try:
+            if isinstance(said, Hear):
+                text = await self._loop.run_in_executor(self._executor, self.robot.hear, said.pcm16)
+                if text is None:  # nothing was said to the robot: the floor is as it was
+                    self._refuse(viewer, "not_heard")
+                    self.floor = floor_before
+                    return
+            else:
+                text = said.text
+            self.seq += 1
+            self.publish(turn_message(self.seq, viewer.id, text, isinstance(said, Hear)))
             reply = await self._loop.run_in_executor(self._executor, self.robot.say, text)
             act = reply.act
         except (
@@ -250,6 +282,7 @@ class Console:
             self.publish({"type": "error", "text": self.phrases.say("robot_error", error=err)})
         finally:
             self.busy = False
+            self._broadcast(self._status())
         self.floor_since = self.clock()
         if act not in OPEN_ACTS:
             self.floor = None

@@ -22,7 +22,8 @@ UI_KEYS = (
     "col_size", "col_xyz", "col_in", "container", "outcome", "outcome_none", "outcome_ok",
     "outcome_failed", "viewers", "floor_you", "floor_other", "floor_free", "busy", "connecting",
     "disconnected", "refused_malformed", "refused_too_long", "refused_rate", "refused_busy",
-    "refused_floor", "refused_empty", "refused_starting", "robot_error", "forbidden", "starting",
+    "refused_floor", "refused_empty", "refused_starting", "refused_no_voice", "refused_not_heard",
+    "mic", "mic_stop", "speak_replies", "spoken", "mic_denied", "robot_error", "forbidden", "starting",
 )  # fmt: skip
 _SLOT = re.compile(r"\{\{(ui:[a-z0-9_]+|lang|ui_json)\}\}")
 

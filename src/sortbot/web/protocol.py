@@ -2,7 +2,8 @@
 server sends (built here from the robot's values). JSON text frames, one object each, with a
 ``type``. Pure functions: the server and the tests share them.
 
-Page -> server: ``{"type": "say", "text": "..."}``.
+Page -> server: ``{"type": "say", "text": "..."}``, or a binary message: one spoken turn as
+16 kHz mono PCM16 (only when the console offers speech).
 Server -> page: ``hello``, ``world``, ``scene``, ``camera``, ``arm``, ``turn``, ``reply``,
 ``outcome``, ``status``, ``refused`` (see :func:`refused`).
 """
@@ -15,7 +16,8 @@ from typing import Any, Literal
 
 from sortbot.dialogue.reply import Reply
 from sortbot.reasoning.belief import Belief
-from sortbot.web.security import MAX_MESSAGE_BYTES, MAX_TURN_CHARS
+from sortbot.web.security import MAX_MESSAGE_BYTES, MAX_TEXT_BYTES, MAX_TURN_CHARS
+from sortbot.web.voice import MAX_SECONDS, RATE, audio_ok
 
 #: Why a page's message or turn was not taken; each has a sentence in the console phrasebook.
 RefusalKind = Literal[
@@ -26,6 +28,8 @@ RefusalKind = Literal[
     "busy",  # the robot is still carrying out a turn
     "floor",  # the robot is in a discussion with another browser
     "empty",  # nothing to say
+    "no_voice",  # audio sent to a console without a recogniser
+    "not_heard",  # the recogniser could not make out the words
 ]
 
 Message = dict[str, Any]
@@ -38,6 +42,13 @@ class Say:
     text: str
 
 
+@dataclass(frozen=True)
+class Hear:
+    """A user's spoken turn: 16 kHz mono PCM16 from the page's microphone."""
+
+    pcm16: bytes
+
+
 class Refusal(Exception):
     """A page's message is refused; ``kind`` names why."""
 
@@ -46,7 +57,7 @@ class Refusal(Exception):
         self.kind: RefusalKind = kind
 
 
-def parse_client(raw: str | bytes) -> Say:
+def parse_client(raw: str | bytes) -> Say | Hear:
     """One page message to a value, or :class:`Refusal`.
 
     >>> parse_client('{"type": "say", "text": " put the apple away "}')
@@ -57,8 +68,12 @@ def parse_client(raw: str | bytes) -> Say:
     sortbot.web.protocol.Refusal: malformed
     """
     if isinstance(raw, bytes):
-        raise Refusal("malformed")  # the page only sends text frames
-    if len(raw.encode("utf-8", errors="replace")) > MAX_MESSAGE_BYTES:
+        if len(raw) > MAX_MESSAGE_BYTES or len(raw) > 2 * RATE * MAX_SECONDS:
+            raise Refusal("too_long")
+        if not audio_ok(raw):
+            raise Refusal("malformed")
+        return Hear(raw)
+    if len(raw.encode("utf-8", errors="replace")) > MAX_TEXT_BYTES:
         raise Refusal("too_long")
     try:
         doc = json.loads(raw)
@@ -81,8 +96,8 @@ def refused(kind: RefusalKind, reason: str) -> Message:
     return {"type": "refused", "kind": kind, "reason": reason}
 
 
-def turn_message(seq: int, client: str, text: str) -> Message:
-    return {"type": "turn", "seq": seq, "from": client, "text": text}
+def turn_message(seq: int, client: str, text: str, spoken: bool = False) -> Message:
+    return {"type": "turn", "seq": seq, "from": client, "text": text, "spoken": spoken}
 
 
 def reply_message(seq: int, reply: Reply, produced_at: float) -> Message:
@@ -125,5 +140,14 @@ def objects_message(belief: Belief) -> list[Message]:
     return rows
 
 
-def status_message(started: bool, busy: bool, floor: str | None, viewers: int) -> Message:
-    return {"type": "status", "started": started, "busy": busy, "floor": floor, "viewers": viewers}
+def status_message(
+    started: bool, busy: bool, floor: str | None, viewers: int, voice: dict[str, bool]
+) -> Message:
+    return {
+        "type": "status",
+        "started": started,
+        "busy": busy,
+        "floor": floor,
+        "viewers": viewers,
+        "voice": voice,
+    }

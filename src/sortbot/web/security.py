@@ -20,8 +20,11 @@ from sortbot.web.errors import WebError
 
 TOKEN_ENV = "SORTBOT_WEB_TOKEN"
 MIN_TOKEN_LENGTH = 16
-#: Bytes of one websocket message the transport accepts (larger ones close that connection).
-MAX_MESSAGE_BYTES = 16 * 1024
+#: Bytes of one websocket message the transport accepts (larger ones close that connection):
+#: a spoken turn of 12 s at 16 kHz PCM16 and a little more.
+MAX_MESSAGE_BYTES = 400 * 1024
+#: Bytes of one text (JSON) message.
+MAX_TEXT_BYTES = 16 * 1024
 #: Characters of one user turn (a sentence, not a document).
 MAX_TURN_CHARS = 500
 LOOPBACK_NAMES = ("localhost",)

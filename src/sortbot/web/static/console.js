@@ -11,7 +11,7 @@ const $ = (id) => document.getElementById(id);
 // What the tests and the benchmark read: frames drawn, replies shown, arm poses seen.
 const probe = (window.sortbot = {
   fps: 0, frames: 0, replies: [], armPoses: 0, armTravel: 0, firstArm: null, lastArm: null, objects: 0,
-  cloudPoints: 0, you: null, connected: false, continuous: false, loadedAt: Date.now(),
+  cloudPoints: 0, you: null, connected: false, continuous: false, loadedAt: Date.now(), sentAudio: 0, speech: 0, played: 0,
 });
 
 function el(tag, cls, text) {
@@ -249,7 +249,61 @@ function onTurn(m) {
   const mine = m.from === probe.you;
   const li = el("li", `turn ${mine ? "mine" : "other"}`);
   li.append(el("span", "who", mine ? ui.you : ui.other_viewer), el("span", "text", m.text));
+  if (m.spoken) li.append(el("span", "spoken", ` ${ui.spoken}`));
   addEntry(li);
+}
+
+// ---------------------------------------------------------------- speech
+// The microphone records 16 kHz mono while the button is on; the turn goes to the server's
+// recogniser as one binary message (PCM16). Replies come back as WAVs, played when asked.
+let recording = null;
+async function startMic() {
+  try {
+    const stream = await navigator.mediaDevices.getUserMedia({ audio: { channelCount: 1 } });
+    const ctx = new AudioContext({ sampleRate: 16000 });
+    const source = ctx.createMediaStreamSource(stream);
+    const tap = ctx.createScriptProcessor(4096, 1, 1);
+    const chunks = [];
+    tap.onaudioprocess = (ev) => chunks.push(new Float32Array(ev.inputBuffer.getChannelData(0)));
+    source.connect(tap);
+    tap.connect(ctx.destination);
+    recording = { stream, ctx, chunks };
+    $("mic").textContent = ui.mic_stop;
+    $("mic").dataset.state = "on";
+  } catch (err) {
+    onNotice("refused", ui.mic_denied);
+  }
+}
+
+function stopMic() {
+  const { stream, ctx, chunks } = recording;
+  recording = null;
+  stream.getTracks().forEach((t) => t.stop());
+  ctx.close();
+  $("mic").textContent = ui.mic;
+  $("mic").dataset.state = "off";
+  const n = chunks.reduce((k, c) => k + c.length, 0);
+  const pcm = new Int16Array(n);
+  let i = 0;
+  for (const c of chunks) for (const x of c) pcm[i++] = Math.max(-1, Math.min(1, x)) * 32767;
+  probe.sentAudio += 1;
+  if (socket.readyState === WebSocket.OPEN) socket.send(pcm.buffer);
+}
+
+$("mic").addEventListener("click", () => (recording ? stopMic() : startMic()));
+
+function onSpeech(m) {
+  probe.speech += 1;
+  if (!$("speak").checked) return;
+  const audio = $("voice");
+  audio.src = m.src;
+  audio.play().then(() => { probe.played += 1; }).catch(() => {});
+}
+
+function offerVoice(voice) {
+  if (!voice) return;
+  $("mic").hidden = !voice.listen;
+  $("speak-label").hidden = !voice.speak;
 }
 
 function onReply(m) {
@@ -285,6 +339,7 @@ function onNotice(cls, text) {
 }
 
 function onStatus(m) {
+  offerVoice(m.voice);
   const parts = [`${m.viewers} ${ui.viewers}`];
   if (!m.busy) $("doing").textContent = "";
   if (!m.started) parts.push(ui.starting);
@@ -297,7 +352,7 @@ function onStatus(m) {
 
 // ---------------------------------------------------------------- the socket
 const handlers = {
-  hello: (m) => { probe.you = m.you; probe.connected = true; },
+  hello: (m) => { probe.you = m.you; probe.connected = true; offerVoice(m.voice); },
   world: drawWorld,
   camera: (m) => { $("camera").src = m.src; },
   cloud: drawCloud,
@@ -310,6 +365,7 @@ const handlers = {
   refused: (m) => onNotice("refused", m.reason),
   error: (m) => onNotice("error", m.text),
   waiting: (m) => { $("doing").textContent = m.text; },
+  speech: onSpeech,
 };
 
 const redrawOn = { world: 1, cloud: 1, objects: 1, arm: 1 };
