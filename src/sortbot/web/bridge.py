@@ -25,6 +25,8 @@ if TYPE_CHECKING:
 Emit = Callable[[Message], None]
 #: Wall-clock seconds between two arm poses sent while it moves (30 a second).
 ARM_PERIOD = 1.0 / 30.0
+#: Metres around the table top whose points the 3-D view still shows (a basket on its edge).
+CLOUD_MARGIN = 0.10
 
 
 class RobotBridge:
@@ -43,16 +45,17 @@ class RobotBridge:
 
     def start(self, emit: Emit) -> None:
         """Build the world and look (seconds); every message a new page needs is emitted."""
-        from sortbot.robot.robot import WORKSPACE
-        from sortbot.sim.world import TABLE_SIZE, TABLE_TOP
+        from sortbot.workcell.layout import WORKCELL
 
         self._emit = emit
         self._unsubscribe = self.robot.subscribe(self._on_event)
-        robot = self.robot
-        self._workspace, self._table_top = WORKSPACE, TABLE_TOP
+        robot, table = self.robot, WORKCELL.table
+        (x0, x1), (y0, y1) = table.x_range, table.y_range
+        m = CLOUD_MARGIN
+        self._workspace, self._table_top = ((x0 - m, x1 + m), (y0 - m, y1 + m)), table.top
         robot.setup()
         model = robot.arm.model
-        emit(table_message(robot.world.config.table_x, TABLE_SIZE, TABLE_TOP, model.mount))
+        emit(table_message(table.centre[0], table.size, table.top, WORKCELL.arm.column))
         emit(arm_message(model, robot.arm.read_joints().positions))
         self._emit_objects()  # the first look came before the session existed
         self.voice = WebVoice.open(
