@@ -5,7 +5,9 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Sequence
+from dataclasses import replace
 
+from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.wording import Depth, Phrase, Side, Wording, wording_for
 from sortbot.language.lexicon import Lexicon
@@ -235,7 +237,7 @@ class Renderer:
             assert o.destination is not None
             return say(
                 "confirm",
-                objects=self.spec_phrase(d.obj, len(o.objects)),
+                objects=self._objects(o),
                 them=them,
                 destination=self.container(o.destination, belief, d.dest),
             )
@@ -246,6 +248,30 @@ class Renderer:
         if o.key == "inform_where":
             return self._where(o, belief)
         return say(o.key)
+
+    def task(self, o: Assessment, belief: Belief) -> str:
+        """One task of several confirmed together: "grab X and put it into Y"."""
+        d = o.desire
+        if o.destination is None:
+            raise DialogueError("a task to confirm names its destination")
+        return self.book.say(
+            "task",
+            objects=self._objects(o),
+            them=self.book.say("them") if len(o.objects) > 1 else self.book.say("it"),
+            destination=self.container(o.destination, belief, d.dest),
+        )
+
+    def _objects(self, o: Assessment) -> str:
+        """The objects of a complete desire, with what an exclusion leaves out."""
+        d = o.desire
+        if d.exclude is None or d.exclude.empty:
+            return self.spec_phrase(d.obj, len(o.objects))
+        phrase = self.spec_phrase(d.obj, "all" if d.qty == "all" else len(o.objects))
+        named = (
+            d.exclude if d.exclude.name else replace(d.exclude, name=d.obj.name, names=d.obj.names)
+        )
+        left_out = self.spec_phrase(named, None, definite=True)
+        return self.book.say("except", objects=phrase, excluded=left_out)
 
     def _place(self, o: Assessment, belief: Belief) -> str:
         if o.container is not None:

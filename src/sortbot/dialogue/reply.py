@@ -33,12 +33,22 @@ class Reply:
     intention: Intention | None = None
     answer: dict[str, Any] | None = None
     explanation: Explanation = field(default_factory=Explanation, compare=False)
+    #: several commands in one utterance: what follows ``intention``, in order
+    then: tuple[Intention, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        out: dict[str, Any] = {
             "text": self.text,
             "act": self.act,
             "slots": list(self.slots),
             "intention": self.intention.to_json() if self.intention else None,
             "answer": self.answer,
         }
+        if self.then:
+            out["then"] = [i.to_json() for i in self.then]
+        return out
+
+    @property
+    def intentions(self) -> tuple[Intention, ...]:
+        """Every intention of the reply, in the order they are to be carried out."""
+        return ((self.intention,) if self.intention else ()) + self.then

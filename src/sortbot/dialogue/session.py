@@ -8,6 +8,13 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from sortbot.dialogue.discourse import (
+    Markers,
+    joined_by_and,
+    markers,
+    split_commands,
+    split_exclusion,
+)
 from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
@@ -16,20 +23,23 @@ from sortbot.dialogue.state import (
     AwaitingWorld,
     Confirming,
     Discussing,
+    Done,
     Idle,
     Pending,
+    Plan,
     State,
 )
 from sortbot.dialogue.strategy import escalate
 from sortbot.language.base import Language, Mention, Parse
 from sortbot.language.lexicon import Lexicon
 from sortbot.language.text import prepare
-from sortbot.reasoning.belief import Belief, build_belief, vocabulary
+from sortbot.reasoning.belief import Belief, Thing, build_belief, vocabulary
 from sortbot.reasoning.cases import PICK_AND_PLACE, Case
 from sortbot.reasoning.desire import Change, Desire, ObjectSpec, keep_restated, replenish
-from sortbot.reasoning.intention import Intention, reuse_solution
-from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort
+from sortbot.reasoning.intention import Intention, return_solution, reuse_solution
+from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, without_location
 from sortbot.reasoning.learning import LEARN_THRESHOLD, CaseBase
+from sortbot.reasoning.matching import fits
 from sortbot.reasoning.retrieval import Retrieved
 from sortbot.reasoning.slots import SORT_SLOTS, Slot, Topic, about_object
 from sortbot.scene.model import SemanticMap
@@ -65,6 +75,8 @@ class Session:
         self.render = Renderer.load(language.code, self.lexicon, phrasebook)
         self.book = self.render.book
         self.state: State = Idle()
+        self.plan = Plan()  # several commands said at once: those ready, those to come
+        self.history: list[Done] = []  # what was executed, oldest first
         self._said: tuple[str, int] = ("", 0)  # the last reply's text and how often in a row
         self.update_scene(scene)
 
@@ -123,12 +135,166 @@ class Session:
         text = prepared.text
         if not text:
             return self._repeat_or_greet()
-        parse = self._strict_containers(self.language.parse(text, self.vocab))
         if isinstance(self.state, AwaitingWorld):
             self.state = Idle()  # the world never reported: nothing is learned from it
+        m = markers(self.language.code)
+        memory = self._memory_turn(text, m)
+        if memory is not None:
+            return memory
+        if not isinstance(self.state, Confirming):
+            pieces = self._commands(text, m)
+            if isinstance(pieces, Reply):
+                return pieces
+            if len(pieces) > 1:
+                text, self.plan = pieces[0], Plan((), pieces[1:])
+            elif not isinstance(self.state, Discussing):
+                self.plan = Plan()  # a new request: an old plan is gone
+        parse = self._parse(text, m)
         if isinstance(self.state, Confirming):
             return self._on_confirmation(parse, self.state)
         return self._on_utterance(parse)
+
+    # -- beyond the paper: exclusion, several commands, undo and memory (issue 9 §2) ------------
+    def _parse(self, text: str, m: Markers) -> Parse:
+        """The language layer's parse, with an exclusion read apart ("except the big one")."""
+        ex = split_exclusion(text, m)
+        if ex is None:
+            return self._strict_containers(self.language.parse(text, self.vocab))
+        main = self._strict_containers(self.language.parse(ex.main, self.vocab))
+        left_out = self.language.parse(ex.excluded, self.vocab)
+        spec = left_out.obj if not left_out.obj.empty else left_out.dest
+        if spec.empty:
+            return replace(main, unknown=(*main.unknown, ex.excluded))
+        if main.qty is None:
+            main = replace(main, qty="all")  # "everything but the red ones"
+        return replace(main, exclude=spec)
+
+    def _commands(self, text: str, m: Markers) -> tuple[str, ...] | Reply:
+        """The commands of one utterance, in order; a Reply when an "and" joins two objects
+        the robot cannot take as one request (it says which part, and does nothing)."""
+        pieces: list[str] = []
+        for piece in split_commands(text, m):
+            if pieces and not (
+                self._is_command(piece) and self._is_command(pieces[-1], whole=True)
+            ):
+                pieces[-1] += (", " if m.spaced else "，") + piece  # one command after all
+            else:
+                pieces.append(piece)
+        out: list[str] = []
+        for piece in pieces:
+            joined = joined_by_and(piece, m)
+            if joined is None:
+                out.append(piece)
+                continue
+            left, right = piece[: joined[0]].strip(" ,，"), piece[joined[1] :].strip(" ,，")
+            gapped = self._gapped(left, right, m)
+            if self._is_command(left, whole=True) and self._is_command(gapped):
+                out.extend((left, gapped))
+            elif self._two_objects(left, right, m):
+                part = piece if len(piece) <= 80 else piece[:77] + "..."
+                return Reply(self.book.say("not_understood_part", part=part), "ask", self._asked)
+            else:
+                out.append(piece)
+        return tuple(out) or (text,)
+
+    def _is_command(self, text: str, whole: bool = False) -> bool:
+        """A piece that is a command of its own: a sorting verb with an object, or an object
+        with a destination (``whole``: the object and the destination both said)."""
+        p = self.language.parse(text, self.vocab)
+        if p.interrogative is not None or p.obj == p.dest:
+            return False  # a question, or a bare phrase that answers either slot
+        if whole:
+            return not p.obj.empty and not p.dest.empty
+        return (p.sort_cue and not p.obj.empty) or (not p.obj.empty and not p.dest.empty)
+
+    def _verb_first(self, text: str, m: Markers) -> str | None:
+        """The sorting verb a piece starts with ("put", "把"), if any."""
+        heads = [text.split()[0]] if m.spaced and text.split() else [text[:1], text[:2]]
+        for head in heads:
+            if head and self.language.parse(head, self.vocab).sort_cue:
+                return head
+        return None
+
+    def _gapped(self, left: str, right: str, m: Markers) -> str:
+        """ "put A in X and B in Y": the second clause shares the first one's verb."""
+        verb = self._verb_first(left, m)
+        if verb is None or self._verb_first(right, m) is not None:
+            return right
+        return f"{verb} {right}" if m.spaced else verb + right
+
+    def _two_objects(self, left: str, right: str, m: Markers) -> bool:
+        """ "the red one and the green one": two object phrases joined, no verb after "and"."""
+        a, b = self.language.parse(left, self.vocab), self.language.parse(right, self.vocab)
+        if self._verb_first(right, m) is not None and not b.dest.empty:
+            return False  # "grab X and put it into Y": one command, two verbs
+        if b.obj.empty or a.obj.empty or "all" in (a.qty, b.qty):
+            return False
+        return (b.obj.name, b.obj.color, b.obj.size) != (a.obj.name, a.obj.color, a.obj.size)
+
+    def _memory_turn(self, text: str, m: Markers) -> Reply | None:
+        """Undo and questions about what the robot did, answered from the session's history."""
+        if m.says(text, m.undo):
+            return self._undo()
+        if m.says(text, m.what_did_you_do):
+            if not self.history:
+                return Reply(self.book.say("did_nothing"), "inform", (), None, {"objects": []})
+            done = self.history[-1]
+            return Reply(
+                self.book.say("did", **self._done_words(done, done.moved)),
+                "inform",
+                (),
+                None,
+                {"objects": list(done.intention.objects)},
+            )
+        if m.says(text, m.where_did_you_put):
+            spec = self.language.parse(text, self.vocab).obj
+            for done in reversed(self.history):
+                moved = tuple(t for t in done.moved if fits(t, without_location(spec)))
+                if moved:
+                    return Reply(
+                        self.book.say("did_put", **self._done_words(done, moved)),
+                        "inform",
+                        (),
+                        None,
+                        {"objects": [t.id for t in moved]},
+                    )
+        return None  # nothing of the kind was moved: an ordinary "where is …?" question
+
+    def _done_words(self, done: Done, moved: tuple[Thing, ...]) -> dict[str, str]:
+        return {
+            "objects": self.render.things(moved),
+            "destination": self.render.container(done.destination, self.belief),
+        }
+
+    def _undo(self) -> Reply:
+        """ "put it back": a return intention for the last moved objects, to be confirmed."""
+        if not self.history:
+            return Reply(self.book.say("undo_nothing"), "inform", (), None, {"objects": []})
+        done = self.history[-1]
+        now = []
+        for t in done.moved:
+            current = next((b for b in self.belief.things if b.id == t.id), None)
+            now.append((t.id, current.xyz if current else done.destination.xyz))
+        steps = tuple((s.op, s.at, s.dz) for s in PICK_AND_PLACE)
+        intention = return_solution(
+            steps,
+            tuple(now),
+            tuple(t.xyz for t in done.moved),
+            done.destination.id,
+            self.cases.home,
+        )
+        many = len(done.moved) > 1
+        text = self.book.say(
+            "undo_confirm",
+            objects=self.render.things(done.moved),
+            container=self.render.container(done.destination, self.belief),
+            them=self.book.say("them" if many else "it"),
+            they_were=self.book.say("they_were" if many else "it_was"),
+        )
+        undo = Assessment("complete", "undo", (), Desire(topic="sort"), objects=done.moved,
+                          destination=done.destination)  # fmt: skip
+        self.state = Confirming(Pending(Desire(topic="sort"), None), intention, undo)
+        return Reply(text, "confirm", (), intention)
 
     def _repeat_or_greet(self) -> Reply:
         return Reply(self.book.say("ask_task"), "ask", ("interrogative", "Obj_name"))
@@ -278,19 +444,11 @@ class Session:
         )
         new_info = _has_content(parse)
         if parse.affirm is True and not new_info:
-            final: dict[str, object] = {"objects": list(intention.objects), "to": intention.to}
-            self.state = Idle()
-            if self.retain_after_execution:
-                self.state = AwaitingWorld(pending, final)
-            else:
-                self._retain(pending.desire, pending.retrieved, final)
-            return Reply(
-                self.book.say("execute"),
-                "execute",
-                (),
-                intention,
-                explanation=Explanation(notes=("confirmed",)),
-            )
+            return self._execute(confirming)
+        several = bool(confirming.before) or outcome.key == "undo"
+        if several and (parse.affirm is False or new_info):
+            self.state, self.plan = Idle(), Plan()  # the whole plan is called off
+            return Reply(self.book.say("cancelled"), "ask", ("interrogative", "Obj_name"))
         if parse.interrogative is not None and not parse.sort_cue:
             return self._ask_turn(parse)
         if new_info:
@@ -307,6 +465,37 @@ class Session:
         self.state = replace(confirming, repeats=confirming.repeats + 1)
         key = "again" if confirming.repeats == 0 else "yes_or_no"
         return Reply(self.book.say(key, question=question), "confirm", (), intention)
+
+    def _execute(self, confirming: Confirming) -> Reply:
+        """The user said yes: the intentions go, in order, and the history remembers them."""
+        intention, outcome, pending = (
+            confirming.intention,
+            confirming.assessment,
+            confirming.pending,
+        )
+        self.state, self.plan = Idle(), Plan()
+        if outcome.key == "undo":
+            if self.history:
+                self.history.pop()
+            return Reply(self.book.say("execute"), "execute", (), intention)
+        final: dict[str, object] = {"objects": list(intention.objects), "to": intention.to}
+        if self.retain_after_execution:
+            self.state = AwaitingWorld(pending, final)
+        else:
+            self._retain(pending.desire, pending.retrieved, final)
+        steps = (*confirming.before, (intention, outcome))
+        for did, assessed in steps:
+            if assessed.destination is not None:
+                self.history.append(Done(did, assessed.objects, assessed.destination))
+        chain = tuple(i for i, _ in steps)
+        return Reply(
+            self.book.say("execute"),
+            "execute",
+            (),
+            chain[0],
+            explanation=Explanation(notes=("confirmed",)),
+            then=chain[1:],
+        )
 
     # -- replies --------------------------------------------------------------------------------
     def _reply_for(
@@ -339,6 +528,24 @@ class Session:
             return Reply(text, "inform", (), None, answer, explanation)
         if outcome.kind == "complete":
             intention = self._intention(outcome)
+            plan = self.plan
+            if plan.queue:
+                # several commands: this one is ready, the next is discussed before anything moves
+                self.plan = Plan((*plan.ready, (intention, outcome)), plan.queue[1:])
+                self.state = Idle()
+                return self._on_utterance(self._parse(plan.queue[0], markers(self.language.code)))
+            if plan.ready:
+                tasks = [self.render.task(a, self.belief) for _, a in plan.ready]
+                text = self.render.changes(changes) + self.book.say(
+                    "confirm_several",
+                    first=tasks[0],
+                    rest=self.book.say("then_sep").join(
+                        [*tasks[1:], self.render.task(outcome, self.belief)]
+                    ),
+                )
+                self.state = Confirming(pending, intention, outcome, before=plan.ready)
+                first, *rest = (*(i for i, _ in plan.ready), intention)
+                return Reply(text, "confirm", (), first, None, explanation, tuple(rest))
             self.state = Confirming(pending, intention, outcome)
             return Reply(text, "confirm", (), intention, None, explanation)
         prev = self.state if isinstance(self.state, Discussing) else None

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from sortbot.reasoning.belief import Thing
 from sortbot.reasoning.desire import Desire
 from sortbot.reasoning.intention import Intention
 from sortbot.reasoning.interaction import Assessment
@@ -49,6 +50,8 @@ class Confirming:
     intention: Intention
     assessment: Assessment
     repeats: int = 0  # answers that were neither yes nor no nor a change
+    #: several commands confirmed together: the earlier ones, in order (``intention`` last)
+    before: tuple[tuple[Intention, Assessment], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -58,6 +61,25 @@ class AwaitingWorld:
 
     pending: Pending
     final: dict[str, object]
+
+
+@dataclass(frozen=True)
+class Done:
+    """One executed intention in the session's history (for "put it back", "what did you
+    just do?", "where did you put the pear?")."""
+
+    intention: Intention
+    moved: tuple[Thing, ...]  # the objects as they were before the move (where they came from)
+    destination: Thing
+
+
+@dataclass(frozen=True)
+class Plan:
+    """Several commands said in one utterance: the ones confirmed so far (with what they
+    move) and the texts still to discuss."""
+
+    ready: tuple[tuple[Intention, Assessment], ...] = ()
+    queue: tuple[str, ...] = ()
 
 
 State = Idle | Discussing | Confirming | AwaitingWorld

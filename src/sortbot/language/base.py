@@ -140,6 +140,8 @@ class Parse:
     any_choice: bool = False
     correction: bool = False
     unknown: tuple[str, ...] = ()
+    #: what an exclusion leaves out ("all the apples except the big one": the big one)
+    exclude: Mention | None = None
 
 
 class Language(Protocol):

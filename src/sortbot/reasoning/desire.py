@@ -40,6 +40,7 @@ class Desire:
     text: str = ""  # the utterance that started this desire
     any_choice: bool = False  # the user let the robot choose among fitting objects
     dest_id: int | None = None  # the container map matching resolved the destination to
+    exclude: ObjectSpec | None = None  # what an exclusion leaves out ("except the big one")
 
     def slot_values(self) -> dict[str, str]:
         """The filled Fig. 7 slots, as strings (a case's initial state)."""
@@ -170,6 +171,7 @@ def replenish(
         interrogative=interrogative,
         location=location,
         text=desire.text or parse.sentence.text,
+        exclude=parse.exclude or desire.exclude,
     )
     return new, changes
 

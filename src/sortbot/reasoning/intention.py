@@ -19,22 +19,63 @@ class Action:
         return {"op": self.op, "xyz": [round(v, 4) for v in self.xyz]}
 
 
+#: ``sort``: put ``objects`` into container ``to``. ``return`` (undo, issue 9 §2): take
+#: ``objects`` out of container ``to`` (where the last sort put them) back to ``back_to``,
+#: each object's place before that sort.
+IntentionAct = Literal["sort", "return"]
+Xyz = tuple[float, float, float]
+
+
 @dataclass(frozen=True)
 class Intention:
-    """What the robot will do: sort ``objects`` (map ids) into container ``to``."""
+    """What the robot will do: sort ``objects`` (map ids) into container ``to``, or return them
+    from it to where they were (``act == "return"``, ``back_to`` one place per object)."""
 
-    act: Literal["sort"]
+    act: IntentionAct
     objects: tuple[int, ...]
     to: int
     solution: tuple[Action, ...]
+    back_to: tuple[Xyz, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        out: dict[str, Any] = {
             "act": self.act,
             "objects": list(self.objects),
             "to": self.to,
             "solution": [a.to_json() for a in self.solution],
         }
+        if self.act == "return":
+            out["back_to"] = [[round(v, 4) for v in xyz] for xyz in self.back_to]
+        return out
+
+
+def return_solution(
+    steps: tuple[tuple[str, str, float], ...],
+    objects: tuple[tuple[int, Xyz], ...],
+    origins: tuple[Xyz, ...],
+    container: int,
+    home: Xyz,
+) -> Intention:
+    """Undo a sort: each object picked where it is now and placed back at its origin, with
+    the same pick-and-place template (its "destination" is the object's old place).
+
+    >>> tpl = (("move", "object", 0.1), ("move", "destination", 0.1), ("home", "home", 0.0))
+    >>> it = return_solution(tpl, ((4, (0.4, 0.4, 0.7)),), ((0.3, 0.1, 0.66),), 6, (0, 0, 0.8))
+    >>> it.act, it.to, [a.xyz for a in it.solution]
+    ('return', 6, [(0.4, 0.4, 0.8), (0.3, 0.1, 0.76), (0, 0, 0.8)])
+    """
+    actions: list[Action] = []
+    for (_, now), back in zip(objects, origins, strict=True):
+        for op, at, dz in steps:
+            base = {"object": now, "destination": back, "home": home}[at]
+            actions.append(Action(op=op, xyz=(base[0], base[1], round(base[2] + dz, 6))))  # type: ignore[arg-type]
+    return Intention(
+        act="return",
+        objects=tuple(i for i, _ in objects),
+        to=container,
+        solution=tuple(actions),
+        back_to=origins,
+    )
 
 
 def reuse_solution(

@@ -15,6 +15,7 @@ from typing import Literal
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import Desire, ObjectSpec
 from sortbot.reasoning.matching import (
+    excluding,
     match_destination,
     match_objects,
     pick,
@@ -67,7 +68,9 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     pool = belief.on_platform()
     spec = desire.obj
     has_object = not without_location(spec).empty
-    fitting = sum_expobj(pool, without_location(spec)) if has_object else ()
+    fitting = (
+        excluding(sum_expobj(pool, without_location(spec)), desire.exclude) if has_object else ()
+    )
     # Map matching: no such object (eq. 16 = 0) is reported as soon as it is known.
     if has_object and not fitting:
         return Assessment(
@@ -79,7 +82,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     guidance = SORTING.guidance(desire)
     if guidance and guidance.slots[0].startswith("Obj_"):
         return Assessment("ask", guidance.key, guidance.slots, desire, missing=missing)
-    om = match_objects(belief, spec, desire.qty, desire.any_choice)
+    om = match_objects(belief, spec, desire.qty, desire.any_choice, desire.exclude)
     if om.location_failed:
         return Assessment(
             "mismatch", "mm_location", ("Obj_location",), desire, fitting=om.fitting, map_match=0.0

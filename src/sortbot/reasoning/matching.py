@@ -72,11 +72,22 @@ class ObjectMatch:
     location_failed: bool = False
 
 
+def excluding(things: tuple[Thing, ...], spec: ObjectSpec | None) -> tuple[Thing, ...]:
+    """The things an exclusion ("except the big one") leaves."""
+    if spec is None or spec.empty:
+        return things
+    return tuple(t for t in things if not fits(t, spec))
+
+
 def match_objects(
-    belief: Belief, spec: ObjectSpec, qty: Quantity | None, any_choice: bool = False
+    belief: Belief,
+    spec: ObjectSpec,
+    qty: Quantity | None,
+    any_choice: bool = False,
+    exclude: ObjectSpec | None = None,
 ) -> ObjectMatch:
     """Match the expected objects against the platform's objects (not those in containers)."""
-    fitting = sum_expobj(belief.on_platform(), spec)
+    fitting = excluding(sum_expobj(belief.on_platform(), spec), exclude)
     value = map_match(len(fitting), qty)
     if value is None or value == 0:
         return ObjectMatch(fitting, (), value)

@@ -1,0 +1,158 @@
+"""Discourse beyond the paper (issue 9 §2), read before the slots: undo, questions about what
+the robot did, exclusion ("all the apples except the big one", 除了大的…), and several commands
+in one utterance ("…, then …", "…，再把…").
+
+The markers are data (``data/lexicon/discourse.json``, per language); English ones match whole
+words, Chinese ones as substrings. What a marker splits is parsed by the language layer as
+usual, so this module never reads slots itself.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cache
+
+from sortbot import data_dir
+from sortbot.datafile import read_json_object
+from sortbot.dialogue.errors import DialogueError
+
+_KEYS = ("undo", "what_did_you_do", "where_did_you_put", "except", "all_words", "then", "and")
+#: Languages written without spaces between words (markers match as substrings there).
+UNSPACED = frozenset({"zh", "ja"})
+
+
+@dataclass(frozen=True)
+class Markers:
+    """One language's discourse markers, longest first in each list."""
+
+    spaced: bool
+    undo: tuple[str, ...]
+    what_did_you_do: tuple[str, ...]
+    where_did_you_put: tuple[str, ...]
+    excepts: tuple[str, ...]
+    all_words: tuple[str, ...]
+    then: tuple[str, ...]
+    ands: tuple[str, ...]
+
+    def find(self, text: str, phrases: Sequence[str]) -> list[tuple[int, int]]:
+        """Where the phrases occur in ``text`` (lower-cased), left to right, not overlapping."""
+        low = text.lower()
+        spans: list[tuple[int, int]] = []
+        for p in phrases:
+            pattern = rf"(?<![\w']){re.escape(p)}(?![\w'])" if self.spaced else re.escape(p)
+            for m in re.finditer(pattern, low):
+                if not any(s < m.end() and m.start() < e for s, e in spans):
+                    spans.append((m.start(), m.end()))
+        return sorted(spans)
+
+    def says(self, text: str, phrases: Sequence[str]) -> bool:
+        return bool(self.find(text, phrases))
+
+
+@cache
+def markers(lang: str) -> Markers:
+    """The markers of ``lang`` (an unknown language has none: nothing is split)."""
+    raw = read_json_object(
+        data_dir() / "lexicon" / "discourse.json", "discourse markers", DialogueError
+    )
+    entry = raw.get(lang, {})
+    if not isinstance(entry, dict):
+        raise DialogueError(f"discourse markers for {lang!r} must be an object")
+    lists: dict[str, tuple[str, ...]] = {}
+    for key in _KEYS:
+        words = entry.get(key, [])
+        if not isinstance(words, list) or not all(isinstance(w, str) for w in words):
+            raise DialogueError(f"discourse markers {lang}.{key} must be a list of strings")
+        lists[key] = tuple(sorted((w.lower() for w in words), key=len, reverse=True))
+    return Markers(
+        lang not in UNSPACED,
+        lists["undo"],
+        lists["what_did_you_do"],
+        lists["where_did_you_put"],
+        lists["except"],
+        lists["all_words"],
+        lists["then"],
+        lists["and"],
+    )
+
+
+@dataclass(frozen=True)
+class Exclusion:
+    """ "all the apples except the big one": what is wanted and what is left out."""
+
+    main: str
+    excluded: str
+
+
+def split_exclusion(text: str, m: Markers) -> Exclusion | None:
+    """The wanted and the excluded part, when an exclusion marker follows (or, in Chinese,
+    leads) a phrase of "all"; None when there is no exclusion.
+
+    >>> split_exclusion("put all the apples except the big one into the box", markers("en"))
+    Exclusion(main='put all the apples into the box', excluded='the big one')
+    >>> split_exclusion("除了大的，其他苹果都放到左边", markers("zh"))
+    Exclusion(main='其他苹果都放到左边', excluded='大的')
+    """
+    found = m.find(text, m.excepts)
+    if not found:
+        return None
+    start, end = found[0]
+    if m.spaced:
+        if not m.says(text[:start], m.all_words):
+            return None
+        tail = text[end:]
+        cut = _phrase_end(tail)
+        return Exclusion(
+            " ".join((text[:start].strip() + " " + tail[cut:].strip()).split()),
+            tail[:cut].strip(" ,"),
+        )
+    rest = text[end:]
+    close = m.find(rest, ("以外", "之外", "，", ",", "、"))
+    if not close:
+        return None
+    cs, ce = close[0]
+    excluded = rest[:cs].strip(" ，,")
+    main = (text[:start] + rest[ce:]).strip(" ，,")
+    return Exclusion(main.lstrip("，, "), excluded) if excluded and main else None
+
+
+#: Words that end an excluded English phrase ("except the big one into the box").
+_PHRASE_END = re.compile(r"\s+(?:in|into|onto|to|on|inside|and|then|please)\b|[,.;!?]")
+
+
+def _phrase_end(tail: str) -> int:
+    m = _PHRASE_END.search(tail)
+    return m.start() if m else len(tail)
+
+
+def split_commands(text: str, m: Markers) -> tuple[str, ...]:
+    """Pieces joined by a "then" marker or a clause break (", ", "；", "，"): candidates for
+    several commands; the caller keeps a split only where each piece is a command.
+
+    >>> split_commands("put the red apple left, then the green ones right", markers("en"))
+    ('put the red apple left', 'the green ones right')
+    """
+    cuts = m.find(text, m.then)
+    cuts += [(s, e) for s, e in _breaks(text) if not any(a <= s < b for a, b in cuts)]
+    cuts.sort()
+    pieces, at = [], 0
+    for s, e in cuts:
+        pieces.append(text[at:s])
+        at = e
+    pieces.append(text[at:])
+    out = tuple(p.strip(" ,，;；") for p in pieces)
+    return tuple(p for p in out if p)
+
+
+def _breaks(text: str) -> list[tuple[int, int]]:
+    return [(mm.start(), mm.end()) for mm in re.finditer(r"[,;，；]\s*(?:and\s+)?", text)]
+
+
+def joined_by_and(text: str, m: Markers) -> tuple[int, int] | None:
+    """Where an "and" joins two phrases inside one piece (not at its start)."""
+    for s, e in m.find(text, m.ands):
+        if text[:s].strip() and text[e:].strip():
+            return s, e
+    return None
