@@ -25,3 +25,13 @@ def data_dir() -> Path:
     # The package is installed as files (a wheel or an editable checkout), never zipped, so the
     # resource folder is a real directory that the readers open with ordinary paths.
     return Path(str(resources.files(__name__) / "data"))
+
+
+def cache_dir() -> Path:
+    """Our per-user cache folder: ``SORTBOT_CACHE``, else ``$XDG_CACHE_HOME/sortbot``
+    (``~/.cache/sortbot``)."""
+    env = os.environ.get("SORTBOT_CACHE")
+    if env:
+        return Path(env)
+    xdg = os.environ.get("XDG_CACHE_HOME")
+    return (Path(xdg) if xdg else Path.home() / ".cache") / "sortbot"

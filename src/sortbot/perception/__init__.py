@@ -9,6 +9,9 @@ outliers), ``plane`` (table removal), ``cluster``, ``normals``, ``iss`` (keypoin
 Needs the ``perception`` extra (numba, scipy).
 """
 
+from sortbot.perception import numba_env
 from sortbot.perception.errors import PerceptionError
+
+numba_env.configure()  # before any kernel module is imported
 
 __all__ = ["PerceptionError"]

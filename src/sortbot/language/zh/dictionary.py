@@ -26,18 +26,10 @@ from typing import Any
 
 import jieba
 
+from sortbot import cache_dir
 from sortbot.language.errors import LanguageError
 
 MAGIC = b"sortbot-jieba-table 1\n"
-
-
-def cache_dir() -> Path:
-    """Our cache folder: ``$SORTBOT_CACHE`` or ``$XDG_CACHE_HOME/sortbot`` (``~/.cache/sortbot``)."""
-    env = os.environ.get("SORTBOT_CACHE")
-    if env:
-        return Path(env)
-    xdg = os.environ.get("XDG_CACHE_HOME")
-    return (Path(xdg) if xdg else Path.home() / ".cache") / "sortbot"
 
 
 @dataclass(frozen=True)

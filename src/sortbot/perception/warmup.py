@@ -1,0 +1,113 @@
+"""Paying the kernels' load (or, on a fresh install, compile) time before the first frame.
+
+A fresh process loads each compiled numba kernel on its first call (and numba initialises its
+typing registries on the very first): ~0.3 s spread over the first frame, or ~30 s of compiling
+when no cache exists yet. :func:`warm_up` perceives a small synthetic table scene (a sphere and a
+box, ray-cast with the Kinect's intrinsics and default mount), runs the touching-object
+splitters on its points, and computes each model's derived data (eq. 7 statistics, search grid),
+so that the first real frame costs what any other does. ``scripts/setup.sh`` calls it once to fill
+the cache; ``sortbot run`` and ``perceive`` start it in the background while they set up.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from collections.abc import Callable, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from sortbot.perception.cluster import color_split, convex_segments
+from sortbot.perception.geometry import sphere_segments
+from sortbot.perception.models import ObjectModel
+from sortbot.perception.normals import estimate_normals
+from sortbot.perception.pipeline import perceive
+from sortbot.sensor import KINECT_V1, Mount, RGBDFrame
+
+#: The simulator's default mount (``sim.camera.DEFAULT_MOUNT``; repeated to keep ``sim`` out).
+_MOUNT = Mount(theta=math.radians(56.0), d=1.05, l=0.0, h=1.55)
+_TABLE_Z = 0.625
+
+
+def synthetic_frame(width: int = 640, height: int = 480, seed: int = 0) -> RGBDFrame:
+    """A table top with a red ball (8 cm) and a blue cube (6 cm), ray-cast exactly, with 1 mm
+    depth noise."""
+    fx, fy, cx, cy = KINECT_V1
+    K = np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
+    T = _MOUNT.robot_from_camera()
+    v, u = np.mgrid[0:height, 0:width].astype(np.float64)
+    rays = np.stack([(u - cx) / fx, (v - cy) / fy, np.ones_like(u)], axis=-1).reshape(-1, 3)
+    o, d = T[:3, 3], rays @ T[:3, :3].T  # in the robot frame; t is the camera depth
+    t = np.full(len(d), np.inf)
+    rgb = np.zeros((len(d), 3), np.uint8)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tt = (_TABLE_Z - o[2]) / d[:, 2]  # the table top
+        hit = o + tt[:, None] * d
+        on = (tt > 0) & (hit[:, 0] > 0.1) & (hit[:, 0] < 1.0) & (np.abs(hit[:, 1]) < 0.6)
+    t[on], rgb[on] = tt[on], (150, 120, 90)
+    ball, r = np.array([0.55, 0.05, _TABLE_Z + 0.04]), 0.04
+    oc = o - ball
+    b = d @ oc
+    disc = b * b - (d * d).sum(1) * (oc @ oc - r * r)
+    with np.errstate(invalid="ignore"):
+        ts = (-b - np.sqrt(disc)) / (d * d).sum(1)
+    near = (disc > 0) & (ts > 0) & (ts < t)
+    t[near], rgb[near] = ts[near], (200, 30, 30)
+    lo, hi = np.array([0.52, -0.2, _TABLE_Z]), np.array([0.58, -0.14, _TABLE_Z + 0.06])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a, c = (lo - o) / d, (hi - o) / d
+    enter = np.nanmax(np.minimum(a, c), axis=1)
+    leave = np.nanmin(np.maximum(a, c), axis=1)
+    box = (enter < leave) & (enter > 0) & (enter < t)
+    t[box], rgb[box] = enter[box], (30, 60, 200)
+    depth = np.where(np.isfinite(t), t, 0.0)
+    depth += np.random.default_rng(seed).normal(0.0, 0.001, depth.shape) * (depth > 0)
+    return RGBDFrame(
+        rgb=rgb.reshape(height, width, 3),
+        depth=depth.reshape(height, width).astype(np.float32),
+        K=K,
+        mount=_MOUNT,
+    )
+
+
+def warm_up(
+    models: Sequence[ObjectModel],
+    say: Callable[[str], None] | None = None,
+    after: float = 2.0,
+) -> float:
+    """Load every perception kernel and each model's derived data; returns the seconds taken.
+    If it is still working after ``after`` seconds, ``say`` is told once what it is doing."""
+    start = time.perf_counter()
+    done = threading.Event()
+
+    def announce() -> None:
+        if not done.wait(after) and say is not None:
+            say("preparing the perception kernels (compiled once per installation; ~30 s the first time)")
+
+    watcher = threading.Thread(target=announce, daemon=True)
+    watcher.start()
+    try:
+        for m in models:  # eq. 7 statistics and ICP grids, computed once per model
+            m.stats()
+            _ = m.grid
+        result = perceive(synthetic_frame(), models)
+        pts = result.points[:: max(1, len(result.points) // 2000)]
+        if len(pts) >= 10:  # the touching-object splitters' kernels
+            convex_segments(pts, estimate_normals(pts, 0.01), 0.008)
+            sphere_segments(pts)
+            color_split(result.colors[:: max(1, len(result.colors) // 2000)])
+    finally:
+        done.set()
+    return time.perf_counter() - start
+
+
+def warm_up_in_background(
+    models: Sequence[ObjectModel], say: Callable[[str], None] | None = None
+) -> threading.Thread:
+    """:func:`warm_up` on a daemon thread (a frame perceived meanwhile waits for the kernels it
+    needs, never for all of them)."""
+    thread = threading.Thread(target=warm_up, args=(models, say), daemon=True, name="warm-up")
+    thread.start()
+    return thread
