@@ -38,4 +38,6 @@ if [ -x .venv/bin/sortbot ] && ! command -v sortbot >/dev/null 2>&1; then
   $SUDO ln -sf "$root/.venv/bin/sortbot" /usr/local/bin/sortbot
 fi
 command -v pyenv >/dev/null 2>&1 && pyenv rehash || true
+# Compile the perception kernels now (numba caches them), so the first 'sortbot run' does not
+"$PY" -m sortbot.perception.warmup
 echo "sortbot is set up: try 'sortbot chat --scene data/scenes/platform.xml'"

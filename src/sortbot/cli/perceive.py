@@ -37,6 +37,7 @@ def run(args: argparse.Namespace) -> int:
         from sortbot.perception.errors import PerceptionError
         from sortbot.perception.models import load_models
         from sortbot.perception.pipeline import perceive
+        from sortbot.perception.warmup import announced
     except ImportError as err:  # pragma: no cover
         raise CommandFailed(
             f"needs the perception extra ({err.name} missing): pip install .[perception]",
@@ -64,7 +65,8 @@ def run(args: argparse.Namespace) -> int:
     except PerceptionError as err:
         raise CommandFailed(str(err)) from None
     try:
-        result = perceive(source, models, frame=args.coords)
+        with announced(lambda m: print(f"sortbot perceive: {m}", file=sys.stderr)):
+            result = perceive(source, models, frame=args.coords)
     except PerceptionError as err:
         raise CommandFailed(f"{path}: {err}", ExitCode.FAILED) from None
     try:

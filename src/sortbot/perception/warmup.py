@@ -11,13 +11,14 @@ the cache; ``sortbot run`` and ``perceive`` start it in the background while the
 
 from __future__ import annotations
 
+import contextlib
 import math
+import sys
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 import numpy as np
-import numpy.typing as npt
 
 from sortbot.perception.cluster import color_split, convex_segments
 from sortbot.perception.geometry import sphere_segments
@@ -72,6 +73,31 @@ def synthetic_frame(width: int = 640, height: int = 480, seed: int = 0) -> RGBDF
     )
 
 
+#: What a wait on the kernels is, told when it lasts (a fresh install compiles them).
+PREPARING = (
+    "preparing the perception kernels (compiled once per installation, ~30 s the first time)"
+)
+
+
+@contextlib.contextmanager
+def announced(
+    say: Callable[[str], None] | None, message: str = PREPARING, after: float = 2.0
+) -> Iterator[None]:
+    """Tell ``say`` once what is happening if the block is still running after ``after`` s."""
+    done = threading.Event()
+
+    def announce() -> None:
+        if not done.wait(after) and say is not None:
+            say(message)
+
+    watcher = threading.Thread(target=announce, daemon=True)
+    watcher.start()
+    try:
+        yield
+    finally:
+        done.set()
+
+
 def warm_up(
     models: Sequence[ObjectModel],
     say: Callable[[str], None] | None = None,
@@ -80,15 +106,7 @@ def warm_up(
     """Load every perception kernel and each model's derived data; returns the seconds taken.
     If it is still working after ``after`` seconds, ``say`` is told once what it is doing."""
     start = time.perf_counter()
-    done = threading.Event()
-
-    def announce() -> None:
-        if not done.wait(after) and say is not None:
-            say("preparing the perception kernels (compiled once per installation; ~30 s the first time)")
-
-    watcher = threading.Thread(target=announce, daemon=True)
-    watcher.start()
-    try:
+    with announced(say, after=after):
         for m in models:  # eq. 7 statistics and ICP grids, computed once per model
             m.stats()
             _ = m.grid
@@ -98,8 +116,6 @@ def warm_up(
             convex_segments(pts, estimate_normals(pts, 0.01), 0.008)
             sphere_segments(pts)
             color_split(result.colors[:: max(1, len(result.colors) // 2000)])
-    finally:
-        done.set()
     return time.perf_counter() - start
 
 
@@ -111,3 +127,21 @@ def warm_up_in_background(
     thread = threading.Thread(target=warm_up, args=(models, say), daemon=True, name="warm-up")
     thread.start()
     return thread
+
+
+def main() -> int:
+    """``python -m sortbot.perception.warmup``: fill the kernel cache (``scripts/setup.sh``)."""
+    from sortbot.perception.errors import PerceptionError
+    from sortbot.perception.models import load_models
+
+    try:
+        seconds = warm_up(load_models(), lambda m: print(m, flush=True), after=0.0)
+    except PerceptionError as err:
+        print(f"perception warm-up: {err}", file=sys.stderr)
+        return 1
+    print(f"perception kernels ready ({seconds:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
