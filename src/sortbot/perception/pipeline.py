@@ -23,7 +23,9 @@ from sortbot.perception.config import PerceptionConfig
 from sortbot.perception.context import Clock, Context, View
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.front import table_scene
+from sortbot.perception.fusion import fuse
 from sortbot.perception.models import ObjectModel
+from sortbot.perception.pinhole import near_border, pixels
 from sortbot.perception.plane import Plane
 from sortbot.perception.recognise import recognise
 from sortbot.perception.records import Detection
@@ -34,7 +36,19 @@ from sortbot.scene import SceneObject, SemanticMap, kinect_to_robot
 from sortbot.sensor import Mount, RGBDFrame
 from sortbot.sensor.pcd import PointCloud
 
-__all__ = ["Detection", "Perception", "PerceptionConfig", "perceive"]
+__all__ = [
+    "UNIDENTIFIED",
+    "Detection",
+    "Perception",
+    "PerceptionConfig",
+    "perceive",
+    "perceive_frames",
+]
+
+#: The map attribute (contracts §1, optional) of an object seen but not identified: the image
+#: border cuts it and too little of it is in view to tell what it is. Its ``name`` is "object",
+#: its ``shape`` "unknown"; x y z and size are those of the part in view.
+UNIDENTIFIED = "unidentified"
 
 
 @dataclass(frozen=True, eq=False)
@@ -134,7 +148,8 @@ def _perceive(
     detections = [free_space(d, ctx) for d in detections]  # a model seen through is not there
     detections = one_per_place(detections, clusters, ctx)
     clock.lap("verify")
-    smap = _semantic_map(detections, frame, mount)
+    cut = _cut_by_border(detections, clusters, ctx)
+    smap = _semantic_map(detections, cut, frame, mount)
     clock.lap("map")
     timings = dict(clock.timings)
     timings["total"] = (time.perf_counter() - clock.start) * 1000.0  # wall clock
@@ -151,12 +166,53 @@ def _perceive(
     )
 
 
-def _semantic_map(detections: Sequence[Detection], frame: str, mount: Mount | None) -> SemanticMap:
-    """eq. 13: the accepted detections, in the robot frame by eq. 12 or in the camera's."""
-    objects: list[SceneObject] = []
-    for det in detections:
-        if det.label is None:
+def perceive_frames(
+    frames: Sequence[RGBDFrame],
+    models: Sequence[ObjectModel],
+    frame: str = "robot",
+    config: PerceptionConfig | None = None,
+    colors: ColorTable | None = None,
+) -> Perception:
+    """Perceive a still scene from several frames of one camera (3-5): their per-pixel median
+    (``fusion.fuse``), so that what one frame's noise breaks up or makes up does not count."""
+    start = time.perf_counter()
+    fused = fuse(frames)
+    fuse_ms = (time.perf_counter() - start) * 1000.0
+    result = perceive(fused, models, frame, config, colors)
+    timings = {"fuse": fuse_ms, **result.timings}
+    timings["total"] = result.timings["total"] + fuse_ms
+    return replace(result, timings=timings)
+
+
+def _cut_by_border(
+    detections: Sequence[Detection], clusters: Sequence[Index], ctx: Context
+) -> list[Detection]:
+    """The rejected detections the image border cuts, whose points no accepted object took:
+    something is there, too little in view to say what."""
+    if ctx.view is None:
+        return []
+    taken = {c for d in detections if d.label is not None for c in d.clusters}
+    out = []
+    for d in detections:
+        if d.label is not None or any(c in taken for c in d.clusters):
             continue
+        idx = np.concatenate([clusters[c] for c in d.clusters])
+        if near_border(*pixels(ctx.points[idx], ctx.view.K), ctx.view.depth.shape):
+            out.append(d)
+    return out
+
+
+def _semantic_map(
+    detections: Sequence[Detection],
+    unidentified: Sequence[Detection],
+    frame: str,
+    mount: Mount | None,
+) -> SemanticMap:
+    """eq. 13: the accepted detections, then the unidentified ones, in the robot frame by
+    eq. 12 or in the camera's."""
+    objects: list[SceneObject] = []
+    for det in [*(d for d in detections if d.label is not None), *unidentified]:
+        known = det.label is not None
         c = np.array(det.center)
         if frame == "robot":
             assert mount is not None
@@ -164,13 +220,14 @@ def _semantic_map(detections: Sequence[Detection], frame: str, mount: Mount | No
         objects.append(
             SceneObject(
                 id=len(objects) + 1,
-                name=det.label,
+                name=det.label or "object",
                 color=det.color,
-                shape=det.shape,
+                shape=det.shape if known else "unknown",
                 x=round(float(c[0]), 4),
                 y=round(float(c[1]), 4),
                 z=round(float(c[2]), 4),
                 size=round(det.size, 4),
+                extra={} if known else {UNIDENTIFIED: "true"},
             )
         )
     return SemanticMap(objects=tuple(objects), frame=frame)

@@ -17,7 +17,7 @@ import numpy.typing as npt
 from scipy.ndimage import minimum_filter
 
 from sortbot.perception.models import ObjectModel
-from sortbot.perception.pinhole import pixels
+from sortbot.perception.pinhole import near_border, pixels
 from sortbot.perception.pose import Pose
 from sortbot.perception.shot import rgb_to_lab
 from sortbot.perception.unionfind import sets_joined_by
@@ -157,8 +157,8 @@ def _near(
 ) -> npt.NDArray[np.float64]:
     """The nearest valid depth within a (2 half + 1)^2 window around each pixel (v, u); NaN
     where none is valid."""
-    h, w = depth.shape
     out = np.full(len(v), np.nan)
+    h, w = depth.shape
     for k in range(len(v)):
         best = np.inf
         for i in range(max(v[k] - half, 0), min(v[k] + half, h - 1) + 1):
@@ -188,8 +188,8 @@ def free_space_violation(
     p = p[p[:, 2] > 1e-3]
     if len(p) == 0:
         return 0.0
-    u, v = pixels(p, K)
     h, w = depth.shape
+    u, v = pixels(p, K)
     inside = (u >= 0) & (u < w) & (v >= 0) & (v < h)
     if inside.mean() < min_in_view:
         return 1.0  # mostly out of the picture: nothing to verify it by
@@ -220,13 +220,12 @@ def occluded(
     a lower bound."""
     p = np.asarray(points_camera, dtype=np.float64).reshape(-1, 3)
     p = p[p[:, 2] > 0]
-    h, w = depth.shape
     if len(p) == 0:
         return False
     u, v = pixels(p, K)
-    u0, u1, v0, v1 = u.min() - ring, u.max() + ring, v.min() - ring, v.max() + ring
-    if u0 < 0 or v0 < 0 or u1 >= w or v1 >= h:
+    if near_border(u, v, depth.shape):
         return True  # cut off by the image border
+    u0, u1, v0, v1 = u.min() - ring, u.max() + ring, v.min() - ring, v.max() + ring
     own = np.full((v1 - v0 + 1, u1 - u0 + 1), np.inf)
     np.minimum.at(own, (v - v0, u - u0), p[:, 2])
     # the cluster's nearest depth within the ring's reach of each pixel

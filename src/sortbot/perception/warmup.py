@@ -32,9 +32,15 @@ _MOUNT = Mount(theta=math.radians(56.0), d=1.05, l=0.0, h=1.55)
 _TABLE_Z = 0.625
 
 
-def synthetic_frame(width: int = 640, height: int = 480, seed: int = 0) -> RGBDFrame:
-    """A table top with a red ball (8 cm) and a blue cube (6 cm), ray-cast exactly, with 1 mm
-    depth noise."""
+def synthetic_frame(
+    ball: tuple[float, float] = (0.55, 0.05),
+    cube: tuple[float, float] = (0.55, -0.17),
+    width: int = 640,
+    height: int = 480,
+    seed: int = 0,
+) -> RGBDFrame:
+    """A table top with a red ball (8 cm) and a blue cube (6 cm) at these (x, y) of the robot
+    frame, ray-cast exactly, with 1 mm depth noise."""
     fx, fy, cx, cy = KINECT_V1
     K = np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
     T = _MOUNT.robot_from_camera()
@@ -48,15 +54,16 @@ def synthetic_frame(width: int = 640, height: int = 480, seed: int = 0) -> RGBDF
         hit = o + tt[:, None] * d
         on = (tt > 0) & (hit[:, 0] > 0.1) & (hit[:, 0] < 1.0) & (np.abs(hit[:, 1]) < 0.6)
     t[on], rgb[on] = tt[on], (150, 120, 90)
-    ball, r = np.array([0.55, 0.05, _TABLE_Z + 0.04]), 0.04
-    oc = o - ball
+    centre, r = np.array([ball[0], ball[1], _TABLE_Z + 0.04]), 0.04
+    oc = o - centre
     b = d @ oc
     disc = b * b - (d * d).sum(1) * (oc @ oc - r * r)
     with np.errstate(invalid="ignore"):
         ts = (-b - np.sqrt(disc)) / (d * d).sum(1)
     near = (disc > 0) & (ts > 0) & (ts < t)
     t[near], rgb[near] = ts[near], (200, 30, 30)
-    lo, hi = np.array([0.52, -0.2, _TABLE_Z]), np.array([0.58, -0.14, _TABLE_Z + 0.06])
+    lo = np.array([cube[0] - 0.03, cube[1] - 0.03, _TABLE_Z])
+    hi = np.array([cube[0] + 0.03, cube[1] + 0.03, _TABLE_Z + 0.06])
     with np.errstate(divide="ignore", invalid="ignore"):
         a, c = (lo - o) / d, (hi - o) / d
     enter = np.nanmax(np.minimum(a, c), axis=1)
@@ -81,13 +88,17 @@ PREPARING = (
 
 @contextlib.contextmanager
 def announced(
-    say: Callable[[str], None] | None, message: str = PREPARING, after: float = 2.0
+    say: Callable[[str], None] | None,
+    message: str = PREPARING,
+    after: float = 2.0,
+    quiet: threading.Event | None = None,
 ) -> Iterator[None]:
-    """Tell ``say`` once what is happening if the block is still running after ``after`` s."""
+    """Tell ``say`` once what is happening if the block is still running after ``after`` s
+    (and nobody set ``quiet`` meanwhile: no one waits for it any more)."""
     done = threading.Event()
 
     def announce() -> None:
-        if not done.wait(after) and say is not None:
+        if not done.wait(after) and say is not None and not (quiet and quiet.is_set()):
             say(message)
 
     watcher = threading.Thread(target=announce, daemon=True)
@@ -102,31 +113,50 @@ def warm_up(
     models: Sequence[ObjectModel],
     say: Callable[[str], None] | None = None,
     after: float = 2.0,
+    cancel: threading.Event | None = None,
 ) -> float:
     """Load every perception kernel and each model's derived data; returns the seconds taken.
-    If it is still working after ``after`` seconds, ``say`` is told once what it is doing."""
+    If it is still working after ``after`` seconds, ``say`` is told once what it is doing.
+    ``cancel``: stop at the next step (and say nothing)."""
     start = time.perf_counter()
-    with announced(say, after=after):
+    stop = cancel or threading.Event()
+    with announced(say, after=after, quiet=stop):
         for m in models:  # eq. 7 statistics and ICP grids, computed once per model
+            if stop.is_set():
+                return time.perf_counter() - start
             m.stats()
             _ = m.grid
+        if stop.is_set():
+            return time.perf_counter() - start
         result = perceive(synthetic_frame(), models)
         pts = result.points[:: max(1, len(result.points) // 2000)]
-        if len(pts) >= 10:  # the touching-object splitters' kernels
+        if len(pts) >= 10 and not stop.is_set():  # the touching-object splitters' kernels
             convex_segments(pts, estimate_normals(pts, 0.01), 0.008)
             sphere_segments(pts)
             color_split(result.colors[:: max(1, len(result.colors) // 2000)])
     return time.perf_counter() - start
 
 
-def warm_up_in_background(
-    models: Sequence[ObjectModel], say: Callable[[str], None] | None = None
-) -> threading.Thread:
-    """:func:`warm_up` on a daemon thread (a frame perceived meanwhile waits for the kernels it
-    needs, never for all of them)."""
-    thread = threading.Thread(target=warm_up, args=(models, say), daemon=True, name="warm-up")
-    thread.start()
-    return thread
+class Warming:
+    """:func:`warm_up` on a daemon thread, silent (a frame perceived meanwhile waits for the
+    kernels it needs, never for all of them: wrap that frame in :func:`announced`). :meth:`stop` before the process ends: it is never left
+    inside a kernel while the interpreter exits."""
+
+    def __init__(self, models: Sequence[ObjectModel]) -> None:
+        self._cancel = threading.Event()
+        self._thread = threading.Thread(
+            target=warm_up, args=(models, None, 2.0, self._cancel), daemon=True, name="warm-up"
+        )
+        self._thread.start()
+
+    def stop(self) -> None:
+        """Cancel what is left and wait for the step under way."""
+        self._cancel.set()
+        self._thread.join()
+
+    def wait(self) -> None:
+        """Wait until it is done."""
+        self._thread.join()
 
 
 def main() -> int:

@@ -1,0 +1,211 @@
+"""Scenes of the kinds real tables hold, for the perception benchmark (issue 15): deterministic
+per seed, each built on :func:`~sortbot.sim.random_scene.random_scene`'s two containers.
+
+- ``random``: the benchmark's usual random scene (3-8 objects of the common classes).
+- ``crowded``: 14-16 loose objects.
+- ``containers``: 1-3 objects lying in each container (its walls hide part of them).
+- ``edge``: 2-4 objects the image border cuts (30-70 % of their width in view), beside others.
+- ``angled``: the elongated classes at any yaw, touching often.
+- ``sizes``: every class at the smallest or largest size it comes in.
+- ``lookalike``: pairs of classes that share a mesh (tomato/apple, peach/apple, lemon/mango ...)
+  side by side, in a colour both have when there is one.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Literal, get_args
+
+import numpy as np
+
+from sortbot.scene import SceneObject, SemanticMap
+from sortbot.sensor import KINECT_V1, Mount
+from sortbot.sim.errors import SimError
+from sortbot.sim.footprint import Footprint, gap
+from sortbot.sim.objects import OBJECT_CLASSES, ObjectClass
+from sortbot.sim.random_scene import MIN_GAP, random_scene
+from sortbot.sim.world import TABLE_TOP
+
+SceneKind = Literal["random", "crowded", "containers", "edge", "angled", "sizes", "lookalike"]
+SCENE_KINDS: tuple[SceneKind, ...] = get_args(SceneKind)
+
+#: Loose classes (containers excluded) and the pairs that look alike (one mesh, near colours).
+LOOSE = tuple(sorted(n for n, c in OBJECT_CLASSES.items() if c.container is None))
+LOOKALIKE = (
+    ("apple", "tomato"),
+    ("apple", "peach"),
+    ("apple", "plum"),
+    ("orange", "tomato"),
+    ("lemon", "mango"),
+    ("lemon", "potato"),
+    ("lemon", "egg"),
+    ("potato", "egg"),
+    ("can", "cup"),
+)
+#: Where loose objects go in these scenes (robot frame): the table in front of the robot.
+AREA_X = (0.26, 0.72)
+AREA_Y = (-0.22, 0.22)
+_TABLE_X, _TABLE_Y = (0.14, 1.06), 0.71  # inside the table top, with a margin
+
+
+def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> SemanticMap:
+    """A scene of ``kind`` (see the module docstring); ``mount``: the camera, for ``edge``."""
+    if kind not in SCENE_KINDS:
+        raise SimError(f"unknown scene kind {kind!r} (kinds: {', '.join(SCENE_KINDS)})")
+    rng = np.random.default_rng([seed, SCENE_KINDS.index(kind)])
+    if kind == "random":
+        return random_scene(seed)
+    if kind == "crowded":
+        return random_scene(seed, n_objects=int(rng.integers(14, 17)), p_touch=0.5)
+    base = random_scene(seed, n_objects=0)
+    containers = list(base.objects)
+    walls = [_footprint_of(o) for o in containers]
+    placed: list[Footprint] = []
+    loose: list[SceneObject] = []
+
+    def put(
+        cls: ObjectClass,
+        color: str,
+        size: float,
+        spot: tuple[float, float] | None = None,
+        inside: bool = False,
+    ) -> bool:
+        """Place one object (at ``spot``, else anywhere in the area) clear of the others and,
+        unless it goes ``inside`` one, of the containers."""
+        yaw = float(rng.uniform(0.0, math.pi)) if cls.elongated else 0.0
+        fp = _footprint(cls, size, yaw)
+        for _ in range(80):
+            x, y = spot or (float(rng.uniform(*AREA_X)), float(rng.uniform(*AREA_Y)))
+            cand = fp.moved(round(x, 4), round(y, 4))
+            others = placed if inside else placed + walls
+            if all(gap(cand, p) >= MIN_GAP for p in others):
+                placed.append(cand)
+                loose.append(_loose(cls, color, size, cand, yaw))
+                return True
+            if spot is not None:
+                return False
+        return False
+
+    if kind == "containers":
+        for c in containers:
+            inner = OBJECT_CLASSES[c.name].geometry(c.size).extents
+            for _ in range(int(rng.integers(1, 4))):
+                cls, color, size = _draw(rng, ("apple", "orange", "lemon", "peach", "plum", "egg"))
+                half = [e / 2 - 0.012 - size / 2 for e in inner[:2]]
+                x = c.x + float(rng.uniform(-half[0], half[0]))
+                y = c.y + float(rng.uniform(-half[1], half[1]))
+                put(cls, color, size, (x, y), inside=True)
+        for _ in range(int(rng.integers(2, 5))):
+            put(*_draw(rng, LOOSE_COMMON))
+    elif kind == "edge":
+        view = mount or _default_mount()
+        for _ in range(int(rng.integers(2, 5))):
+            cls, color, size = _draw(rng, LOOSE_COMMON)
+            spot = _at_image_edge(rng, cls, size, view)
+            if spot is not None:
+                put(cls, color, size, spot)
+        for _ in range(int(rng.integers(2, 5))):
+            put(*_draw(rng, LOOSE_COMMON))
+    elif kind == "angled":
+        elongated = tuple(n for n in LOOSE if OBJECT_CLASSES[n].elongated)
+        for _ in range(int(rng.integers(4, 9))):
+            put(*_draw(rng, elongated))
+    elif kind == "sizes":
+        for name in rng.choice(LOOSE, size=int(rng.integers(5, 8)), replace=False):
+            cls = OBJECT_CLASSES[str(name)]
+            lo = min(r[0] for r in cls.sizes.values())
+            hi = max(r[1] for r in cls.sizes.values())
+            put(cls, str(rng.choice(sorted(cls.colors))), lo if rng.random() < 0.5 else hi)
+    elif kind == "lookalike":
+        for k in rng.choice(len(LOOKALIKE), size=int(rng.integers(2, 4)), replace=False):
+            a, b = (OBJECT_CLASSES[n] for n in LOOKALIKE[int(k)])
+            shared = sorted(set(a.colors) & set(b.colors))
+            for cls in (a, b):
+                color = str(rng.choice(shared or sorted(cls.colors)))
+                band = cls.sizes[str(rng.choice(sorted(cls.sizes)))]
+                put(cls, color, round(float(rng.uniform(*band)), 3))
+    objects = [
+        SceneObject(
+            id=i + 1,
+            name=o.name,
+            color=o.color,
+            shape=o.shape,
+            x=o.x,
+            y=o.y,
+            z=o.z,
+            size=o.size,
+            extra=o.extra,
+        )
+        for i, o in enumerate(loose + containers)
+    ]
+    return SemanticMap(objects=tuple(objects))
+
+
+#: The classes ordinary scenes hold (random scenes' own).
+LOOSE_COMMON = ("apple", "orange", "lemon", "banana", "pear", "can", "cube")
+
+
+def _draw(rng: np.random.Generator, names: Sequence[str]) -> tuple[ObjectClass, str, float]:
+    cls = OBJECT_CLASSES[str(rng.choice(list(names)))]
+    band = cls.sizes[str(rng.choice(sorted(cls.sizes)))]
+    return cls, str(rng.choice(sorted(cls.colors))), round(float(rng.uniform(*band)), 3)
+
+
+def _footprint(cls: ObjectClass, size: float, yaw: float) -> Footprint:
+    ex, ey, _ = cls.geometry(size).extents
+    if cls.mesh is not None and not cls.elongated:
+        return Footprint(0.0, 0.0, (max(ex, ey) / 2,) * 2, 0.0, True)
+    return Footprint(0.0, 0.0, (ex / 2, ey / 2), yaw)
+
+
+def _footprint_of(o: SceneObject) -> Footprint:
+    ex, ey, _ = OBJECT_CLASSES[o.name].geometry(o.size).extents
+    return Footprint(o.x, o.y, (ex / 2 + 0.005, ey / 2 + 0.005))
+
+
+def _loose(cls: ObjectClass, color: str, size: float, fp: Footprint, yaw: float) -> SceneObject:
+    z = TABLE_TOP + cls.geometry(size).extents[2] / 2 + 0.0005
+    extra = {"yaw": f"{yaw:.4f}"} if cls.elongated else {}
+    return SceneObject(
+        id=1,
+        name=cls.name,
+        color=color,
+        shape=cls.shape,
+        x=fp.x,
+        y=fp.y,
+        z=round(z, 4),
+        size=size,
+        extra=extra,
+    )
+
+
+def _default_mount() -> Mount:
+    from sortbot.sim.camera import DEFAULT_MOUNT
+
+    return DEFAULT_MOUNT
+
+
+def _at_image_edge(
+    rng: np.random.Generator, cls: ObjectClass, size: float, mount: Mount
+) -> tuple[float, float] | None:
+    """A spot on the table where the image border cuts the object, 30-70 % of it in view."""
+    fx, fy, cx, cy = KINECT_V1
+    camera_from_robot = np.linalg.inv(mount.robot_from_camera())
+    h = cls.geometry(size).extents[2]
+    for _ in range(400):
+        x = float(rng.uniform(*_TABLE_X))
+        y = float(rng.uniform(-_TABLE_Y, _TABLE_Y))
+        p = camera_from_robot @ np.array([x, y, TABLE_TOP + h / 2, 1.0])
+        if p[2] <= 0.3:
+            continue
+        u, v = fx * p[0] / p[2] + cx, fy * p[1] / p[2] + cy
+        r = fx * size / 2 / p[2]  # its half width in pixels
+        for border, at in ((u, 0.0), (u, 639.0), (v, 0.0), (v, 479.0)):
+            inside = (border - at) if at == 0.0 else (at - border)
+            if -0.4 * r <= inside <= 0.4 * r:  # 30-70 % of its width in the image
+                other = v if border is u else u
+                limit = 479.0 if border is u else 639.0
+                if 0.0 <= other <= limit:
+                    return x, y
+    return None
