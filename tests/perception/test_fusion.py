@@ -48,7 +48,9 @@ def test_a_pixel_valid_in_fewer_than_half_the_frames_stays_invalid() -> None:
 
 def test_frames_of_different_cameras_are_refused() -> None:
     _, frames = _noisy(2)
-    other = replace(frames[1], K=frames[1].K * 1.1)
+    K = frames[1].K.copy()
+    K[0, 0] *= 1.1
+    other = replace(frames[1], K=K)
     with pytest.raises(PerceptionError, match="one camera"):
         fuse([frames[0], other])
     with pytest.raises(PerceptionError, match="no frames"):

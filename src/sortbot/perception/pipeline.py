@@ -187,17 +187,23 @@ def perceive_frames(
 def _cut_by_border(
     detections: Sequence[Detection], clusters: Sequence[Index], ctx: Context
 ) -> list[Detection]:
-    """The rejected detections the image border cuts, whose points no accepted object took:
-    something is there, too little in view to say what."""
+    """The rejected detections the image border cuts, whose points no accepted object took,
+    that could be one object on the table (no larger than the largest model, and its lowest
+    point in view no higher than the tallest model stands: not the arm reaching in from
+    above): something is there, too little in view to say what."""
     if ctx.view is None:
         return []
     taken = {c for d in detections if d.label is not None for c in d.clusters}
+    largest = max(m.sizes[1] for m in ctx.models)
+    tallest = max(m.height or m.sizes[1] for m in ctx.models)
     out = []
     for d in detections:
-        if d.label is not None or any(c in taken for c in d.clusters):
+        if d.label is not None or any(c in taken for c in d.clusters) or d.size > largest:
             continue
         idx = np.concatenate([clusters[c] for c in d.clusters])
-        if near_border(*pixels(ctx.points[idx], ctx.view.K), ctx.view.depth.shape):
+        pts = ctx.points[idx]
+        on_table = float(np.percentile(ctx.plane.heights(pts), 2)) <= tallest
+        if on_table and near_border(*pixels(pts, ctx.view.K), ctx.view.depth.shape):
             out.append(d)
     return out
 

@@ -28,6 +28,7 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.lifecycle import Lifecycle
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.pipeline import perceive
+from sortbot.perception.warmup import Warming
 from sortbot.planning.planner import Planner
 from sortbot.reasoning.intention import Intention
 from sortbot.reasoning.learning import CaseBase
@@ -170,6 +171,9 @@ class Robot(Lifecycle):
             return
         stack = contextlib.ExitStack()
         try:
+            # perception's kernels load (or compile) while the world is built: the first look
+            # does not pay for them; stopped on shutdown, never left inside a kernel at exit
+            stack.callback(Warming(self.models).stop)
             self._wait("wait_world")
             stack.enter_context(self.world)
             self._arm = stack.enter_context(self.arm_factory(self.world))
