@@ -162,7 +162,7 @@ def test_cli_perceive(
     write_pcd(tmp_path / "f.pcd", frame.points(), frame.rgb)
     code = main(["perceive", str(tmp_path / "f.pcd"), "--models", str(db), "--out", str(out)])
     err = capsys.readouterr().err
-    assert code == 1 and "--frame camera" in err and err.count("\n") == 1
+    assert code == 2 and "--frame camera" in err and err.count("\n") == 1  # a usage error
     (tmp_path / "bad.pcd").write_bytes((tmp_path / "f.pcd").read_bytes()[:5000])
     code = main(
         [
@@ -176,11 +176,11 @@ def test_cli_perceive(
             str(out),
         ]
     )
-    assert code == 1 and "truncated" in capsys.readouterr().err
+    assert code == 2 and "truncated" in capsys.readouterr().err  # a malformed file
     code = main(
         ["perceive", str(tmp_path / "f.npz"), "--models", str(tmp_path / "none"), "--out", str(out)]
     )
-    assert code == 1 and "no model database" in capsys.readouterr().err
+    assert code == 2 and "no model database" in capsys.readouterr().err
 
 
 def test_cli_models_add(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

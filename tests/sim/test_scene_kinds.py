@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from sortbot.sensor import KINECT_V1
-from sortbot.sim.camera import DEFAULT_MOUNT
 from sortbot.sim.errors import SimError
-from sortbot.sim.objects import OBJECT_CLASSES
 from sortbot.sim.scene_kinds import LOOKALIKE, SCENE_KINDS, scene_of_kind
+from sortbot.workcell.layout import KINECT_MOUNT as DEFAULT_MOUNT
+from sortbot.workcell.objects import OBJECT_CLASSES
 
 
 @pytest.mark.parametrize("kind", SCENE_KINDS)

@@ -12,7 +12,6 @@ the cache; ``sortbot run`` and ``perceive`` start it in the background while the
 from __future__ import annotations
 
 import contextlib
-import math
 import sys
 import threading
 import time
@@ -25,11 +24,12 @@ from sortbot.perception.geometry import sphere_segments
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.normals import estimate_normals
 from sortbot.perception.pipeline import perceive
-from sortbot.sensor import KINECT_V1, Mount, RGBDFrame
+from sortbot.sensor import KINECT_V1, RGBDFrame
+from sortbot.workcell import TABLE
+from sortbot.workcell.layout import KINECT_MOUNT
 
-#: The simulator's default mount (``sim.camera.DEFAULT_MOUNT``; repeated to keep ``sim`` out).
-_MOUNT = Mount(theta=math.radians(56.0), d=1.05, l=0.0, h=1.55)
-_TABLE_Z = 0.625
+_MOUNT = KINECT_MOUNT
+_TABLE_Z = TABLE.top
 
 
 def synthetic_frame(

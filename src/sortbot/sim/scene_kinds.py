@@ -23,9 +23,10 @@ from sortbot.scene import SceneObject, SemanticMap
 from sortbot.sensor import KINECT_V1, Mount
 from sortbot.sim.errors import SimError
 from sortbot.sim.footprint import Footprint, gap
-from sortbot.sim.objects import OBJECT_CLASSES, ObjectClass
 from sortbot.sim.random_scene import MIN_GAP, random_scene
-from sortbot.sim.world import TABLE_TOP
+from sortbot.workcell import TABLE
+from sortbot.workcell.layout import KINECT_MOUNT
+from sortbot.workcell.objects import OBJECT_CLASSES, ObjectClass
 
 SceneKind = Literal["random", "crowded", "containers", "edge", "angled", "sizes", "lookalike"]
 SCENE_KINDS: tuple[SceneKind, ...] = get_args(SceneKind)
@@ -99,7 +100,7 @@ def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> Sem
         for _ in range(int(rng.integers(2, 5))):
             put(*_draw(rng, LOOSE_COMMON))
     elif kind == "edge":
-        view = mount or _default_mount()
+        view = mount or KINECT_MOUNT
         for _ in range(int(rng.integers(2, 5))):
             cls, color, size = _draw(rng, LOOSE_COMMON)
             spot = _at_image_edge(rng, cls, size, view)
@@ -165,7 +166,7 @@ def _footprint_of(o: SceneObject) -> Footprint:
 
 
 def _loose(cls: ObjectClass, color: str, size: float, fp: Footprint, yaw: float) -> SceneObject:
-    z = TABLE_TOP + cls.geometry(size).extents[2] / 2 + 0.0005
+    z = TABLE.top + cls.geometry(size).extents[2] / 2 + 0.0005
     extra = {"yaw": f"{yaw:.4f}"} if cls.elongated else {}
     return SceneObject(
         id=1,
@@ -180,12 +181,6 @@ def _loose(cls: ObjectClass, color: str, size: float, fp: Footprint, yaw: float)
     )
 
 
-def _default_mount() -> Mount:
-    from sortbot.sim.camera import DEFAULT_MOUNT
-
-    return DEFAULT_MOUNT
-
-
 def _at_image_edge(
     rng: np.random.Generator, cls: ObjectClass, size: float, mount: Mount
 ) -> tuple[float, float] | None:
@@ -196,7 +191,7 @@ def _at_image_edge(
     for _ in range(400):
         x = float(rng.uniform(*_TABLE_X))
         y = float(rng.uniform(-_TABLE_Y, _TABLE_Y))
-        p = camera_from_robot @ np.array([x, y, TABLE_TOP + h / 2, 1.0])
+        p = camera_from_robot @ np.array([x, y, TABLE.top + h / 2, 1.0])
         if p[2] <= 0.3:
             continue
         u, v = fx * p[0] / p[2] + cx, fy * p[1] / p[2] + cy
