@@ -7,6 +7,7 @@ conversation); ``--explain`` shows the reasoning behind each turn.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from collections.abc import Iterator
@@ -14,7 +15,7 @@ from pathlib import Path
 from typing import TextIO
 
 from sortbot.cli.errors import CommandFailed, ExitCode, warn
-from sortbot.cli.voice import Voice, add_voice_options, explain_heard, open_voice
+from sortbot.cli.voice import Voice, add_voice_options, open_voice
 from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.session import Session
@@ -27,7 +28,6 @@ from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.errors import SceneError
 from sortbot.scene.xml_io import read_map
 from sortbot.speech.errors import SpeechError
-from sortbot.speech.voice import Heard
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -98,8 +98,8 @@ def show(reply: Reply, out: TextIO, explain: bool, as_json: bool) -> None:
     out.flush()
 
 
-def typed(inp: TextIO, out: TextIO) -> Iterator[Heard]:
-    """The user's lines from the keyboard or piped input."""
+def typed(inp: TextIO, out: TextIO) -> Iterator[str]:
+    """The user's lines from the keyboard (prompted) or piped input (echoed)."""
     interactive = inp.isatty()
     while True:
         if interactive:
@@ -107,7 +107,10 @@ def typed(inp: TextIO, out: TextIO) -> Iterator[Heard]:
         line = inp.readline()
         if not line:
             return
-        yield Heard(line.rstrip("\n"), "keyboard")
+        line = line.rstrip("\n")
+        if not interactive:
+            print(f"You: {line}", file=out)
+        yield line
 
 
 def converse(
@@ -118,25 +121,14 @@ def converse(
     as_json: bool = False,
     voice: Voice | None = None,
 ) -> int:
-    def reply(r: Reply) -> None:
-        show(r, out, explain, as_json)
-        if voice is not None:
-            voice.say(r.text)
-
-    reply(session.greet())
-    turns = voice.turns() if voice is not None and voice.turns else typed(inp, out)
-    for heard in turns:
-        if heard.source != "keyboard" or not inp.isatty():
-            print(f"You: {heard.text if heard.text is not None else '…'}", file=out)
-        if explain:
-            explain_heard(heard, out)
-        if heard.text is None:  # heard too unsure: ask again, never act on it
-            say_again = session.book.say("say_again")
-            print(f"Robot: {say_again}", file=out, flush=True)
-            if voice is not None:
-                voice.say(say_again)
-            continue
-        if heard.text.strip().lower() in {"quit", "exit", "bye", "再见", "退出"}:
+    voice = voice or Voice(None, None, contextlib.ExitStack())
+    greeting = session.greet()
+    show(greeting, out, explain, as_json)
+    voice.say(greeting.text)
+    for line in voice.lines(typed(inp, out), out, explain, lambda: session.book.say("say_again")):
+        if line.strip().lower() in {"quit", "exit", "bye", "再见", "退出"}:
             break
-        reply(session.step(heard.text))
+        reply = session.step(line)
+        show(reply, out, explain, as_json)
+        voice.say(reply.text)
     return 0

@@ -18,7 +18,7 @@ from typing import TextIO
 from sortbot.dialogue.session import Session
 from sortbot.speech.errors import SpeechError
 from sortbot.speech.synth import TTS_NAMES
-from sortbot.speech.voice import Heard, Mouth, VoiceOptions
+from sortbot.speech.voice import Heard, Listener, Mouth, VoiceOptions
 
 
 def add_voice_options(p: argparse.ArgumentParser) -> None:
@@ -37,10 +37,30 @@ class Voice:
     turns: Callable[[], Iterator[Heard]] | None
     mouth: Mouth | None
     stack: contextlib.ExitStack
+    listener: Listener | None = None
 
     def say(self, text: str) -> None:
         if self.mouth is not None:
             self.mouth.say(text)
+
+    def lines(
+        self, typed: Iterator[str], out: TextIO, explain: bool, say_again: Callable[[], str]
+    ) -> Iterator[str]:
+        """The user's turns as text: typed, or heard (shown as ``You: ...``; a turn heard with
+        too little confidence is answered ``say_again()`` and never reaches the dialogue)."""
+        if self.turns is None:
+            yield from typed
+            return
+        for heard in self.turns():
+            print(f"You: {heard.text if heard.text is not None else '…'}", file=out)
+            if explain:
+                explain_heard(heard, out)
+            if heard.text is None:
+                again = say_again()
+                print(f"Robot: {again}", file=out, flush=True)
+                self.say(again)
+                continue
+            yield heard.text
 
 
 def open_voice(args: argparse.Namespace, session: Session, err: TextIO = sys.stderr) -> Voice:
@@ -73,11 +93,11 @@ def open_voice(args: argparse.Namespace, session: Session, err: TextIO = sys.std
         opts = VoiceOptions(opts.lang, audio_out=opts.audio_out, tts=opts.tts)
         mic = speaker = None
     mouth = make_mouth(opts, speaker, mic) if opts.speaks else None
-    turns = None
+    turns = listener = None
     if opts.listens:
         listener = make_listener(opts, session.lexicon, session.cases, session.scene)
         turns = turns_from(opts, listener, mic)
-    return Voice(turns, mouth, stack)
+    return Voice(turns, mouth, stack, listener)
 
 
 def explain_heard(heard: Heard, out: TextIO) -> None:

@@ -166,11 +166,10 @@ class Decoder:
         )
 
 
-class DomainRecognizer:
-    """PocketSphinx with the domain model of the current scene; :meth:`update_scene` rebuilds."""
+class CorpusRecognizer:
+    """PocketSphinx with a trigram model of a corpus (mixed with the background word loop)."""
 
-    def __init__(self, builder: CorpusBuilder, model: AsrModel, scene: SemanticMap) -> None:
-        self.builder = builder
+    def __init__(self, model: AsrModel) -> None:
         self.model = model
         self._tmp = tempfile.TemporaryDirectory(prefix="sortbot-asr-")
         self._known = read_dictionary(model.dictionary)
@@ -180,21 +179,13 @@ class DomainRecognizer:
         self.lm = NgramModel({}, {})
         self.vocabulary: frozenset[str] = frozenset()
         self.generated: Mapping[str, tuple[str, ...]] = {}
-        self._scene_key: object = None
-        self.update_scene(scene)
 
-    def update_scene(self, scene: SemanticMap) -> None:
-        """Rebuild the language model and dictionary for a new scene (after a look)."""
-        key = tuple((o.name, o.color) for o in scene)
-        if key == self._scene_key:
-            return
-        corpus = self.builder.build(scene)
-        domain = frozenset(w for s in corpus for w in s)
+    def compile(self, corpus: list[Tokens]) -> None:
+        """Build the language model and dictionary of ``corpus`` and load them."""
         bg = {w: p for w, p in self._background.items() if w in self._known}
         lm = train(corpus, bg, BACKGROUND_WEIGHT if bg else 0.0)
-        words = lm.vocabulary
         prons, generated = complete_dictionary(
-            words, self._known, self.model.generate_pronunciations
+            lm.vocabulary, self._known, self.model.generate_pronunciations
         )
         root = Path(self._tmp.name)
         (root / "domain.arpa").write_text(to_arpa(lm), encoding="utf-8")
@@ -206,16 +197,33 @@ class DomainRecognizer:
         (root / "domain.dict").write_text("\n".join(lines) + "\n", encoding="utf-8")
         self._decoder = Decoder(self.model, root / "domain.arpa", root / "domain.dict")
         self.lm = lm
-        self.vocabulary = domain
+        self.vocabulary = frozenset(w for s in corpus for w in s)
         self.generated = {w: prons[w] for w in generated}
-        self._scene_key = key
 
     def recognize(self, audio: Audio) -> Recognition:
-        assert self._decoder is not None  # made by update_scene in __init__
+        if self._decoder is None:
+            raise SpeechError("recognition", "the recogniser has no language model yet")
         return self._decoder.decode(audio, self.vocabulary)
 
     def close(self) -> None:
         self._tmp.cleanup()
+
+
+class DomainRecognizer(CorpusRecognizer):
+    """The domain model of the current scene; :meth:`update_scene` rebuilds it."""
+
+    def __init__(self, builder: CorpusBuilder, model: AsrModel, scene: SemanticMap) -> None:
+        super().__init__(model)
+        self.builder = builder
+        self._scene_key: object = None
+        self.update_scene(scene)
+
+    def update_scene(self, scene: SemanticMap) -> None:
+        """Rebuild the language model and dictionary for a new scene (after a look)."""
+        key = tuple(sorted((o.name, o.color) for o in scene))
+        if key != self._scene_key:
+            self.compile(self.builder.build(scene))
+            self._scene_key = key
 
 
 class StockRecognizer:

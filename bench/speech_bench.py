@@ -1,0 +1,407 @@
+"""Benchmark: speech in and out on the evaluation episodes (issue 12).
+
+Utterances are drawn from the episodes (every first utterance and every answer, evenly spaced
+through the file, never hand-picked), synthesised by espeak-ng at two speeds x two pitches and
+by Piper, mixed with white noise and with babble (other synthesised sentences) at 20, 10 and
+5 dB SNR, and recognised by the domain recogniser. Printed: WER and sentence accuracy per voice
+x noise, the real-time factor, the reference in the same run (PocketSphinx with its stock
+general language model), Table II through the voice (TTS -> audio -> ASR -> dialogue) next to
+typed Table II on the same episodes, the synthesis round trip, and the reply latency.
+
+    python bench/speech_bench.py [--utterances 200] [--jobs 2] [--plot speech_bench.png]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from multiprocessing import Pool
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from sortbot.dialogue.reply import Reply
+from sortbot.dialogue.session import Session
+from sortbot.eval.episodes import Episode, read_episodes
+from sortbot.eval.runner import Resources, rates
+from sortbot.eval.user import Result, play
+from sortbot.speech.audio import Audio, mix_at_snr
+from sortbot.speech.corpus import CorpusBuilder, tokenize
+from sortbot.speech.recognizer import (
+    AsrModel,
+    CorpusRecognizer,
+    DomainRecognizer,
+    Recognition,
+    StockRecognizer,
+)
+from sortbot.speech.synth import EspeakSynthesizer, PiperSynthesizer, Synthesizer, speak
+from sortbot.speech.voice import CONFIDENCE_MIN
+
+EPISODES = Path(__file__).resolve().parents[1] / "data" / "eval"
+#: voice name -> (synthesiser, speed in words per minute, pitch 0-99)
+VOICES = {
+    "espeak 140wpm p35": ("espeak", 140, 35),
+    "espeak 140wpm p65": ("espeak", 140, 65),
+    "espeak 180wpm p35": ("espeak", 180, 35),
+    "espeak 180wpm p65": ("espeak", 180, 65),
+    "piper joe": ("piper", 0, 0),
+}
+PRODUCT_VOICE = ("espeak", 160, 50)  # what chat and run speak with (the default --tts)
+NOISES: list[tuple[str, float | None]] = [
+    ("clean", None),
+    ("white", 20.0),
+    ("white", 10.0),
+    ("white", 5.0),
+    ("babble", 20.0),
+    ("babble", 10.0),
+    ("babble", 5.0),
+]
+BABBLE_TALKERS = 5
+
+
+def word_errors(ref: tuple[str, ...], hyp: tuple[str, ...]) -> int:
+    """Levenshtein distance over words (substitutions + deletions + insertions).
+
+    >>> word_errors(("put", "the", "apple"), ("put", "a", "apple", "here"))
+    2
+    """
+    row = list(range(len(hyp) + 1))
+    for i, r in enumerate(ref, 1):
+        prev, row[0] = row[0], i
+        for j, h in enumerate(hyp, 1):
+            prev, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, prev + (r != h))
+    return row[-1]
+
+
+@dataclass(frozen=True)
+class Utterance:
+    text: str
+    scene: Path
+    lang: str
+
+
+def utterances(episodes: list[Episode], n: int) -> list[Utterance]:
+    """Every first utterance and answer (unique per scene), then ``n`` of them evenly spaced."""
+    seen: dict[tuple[str, Path], Utterance] = {}
+    for ep in episodes:
+        for text in (ep.say, *ep.answers.values()):
+            seen.setdefault((text, ep.scene), Utterance(text, ep.scene, ep.lang))
+    items = list(seen.values())
+    if n >= len(items):
+        return items
+    step = len(items) / n
+    return [items[int(i * step)] for i in range(n)]
+
+
+# -- worker state (one per process) ------------------------------------------------------------
+_W: dict[str, Any] = {}
+
+
+def _synth(kind: str, speed: int, pitch: int) -> Synthesizer:
+    key = f"synth:{kind}:{speed}:{pitch}"
+    if key not in _W:
+        _W[key] = PiperSynthesizer() if kind == "piper" else EspeakSynthesizer("en", speed, pitch)
+    synth: Synthesizer = _W[key]
+    return synth
+
+
+def _recognizer(scene: Path) -> DomainRecognizer:
+    key = f"asr:{scene}"
+    if key not in _W:
+        res: Resources = _W["res"]
+        builder = CorpusBuilder("en", res.lexicon, res.case_base("en"))
+        _W[key] = DomainRecognizer(builder, AsrModel.english(), res.scene(scene))
+    rec: DomainRecognizer = _W[key]
+    return rec
+
+
+def _init() -> None:
+    _W["res"] = Resources()
+    _W["stock"] = StockRecognizer(AsrModel.english())
+
+
+@dataclass(frozen=True)
+class Heard:
+    voice: str
+    noise: str
+    ref: tuple[str, ...]
+    hyp: tuple[str, ...]
+    confidence: float
+    rtf: float
+    stock: tuple[str, ...] | None = None  # the reference recogniser's words (some clean cases)
+
+
+def _babble(utts: list[str], seed: int, length: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    synth = _synth(*PRODUCT_VOICE)
+    out = np.zeros(length, np.float64)
+    for text in rng.choice(utts, size=BABBLE_TALKERS, replace=False):
+        x = speak(synth, str(text)).samples
+        x = np.tile(x, int(np.ceil(length / len(x))) + 1)
+        off = int(rng.integers(0, len(x) - length + 1))
+        out += x[off : off + length]
+    return out.astype(np.float32)
+
+
+def _one(task: tuple[int, Utterance, str, list[str], bool]) -> list[Heard]:
+    """One utterance in one voice under every noise condition."""
+    idx, utt, voice, others, with_stock = task
+    audio = speak(_synth(*VOICES[voice]), utt.text)
+    rec = _recognizer(utt.scene)
+    ref = tokenize(utt.text, "en")
+    rng = np.random.default_rng(idx)
+    out = []
+    for kind, snr in NOISES:
+        if snr is None:
+            x = audio
+        else:
+            n = len(audio.samples)
+            noise = rng.standard_normal(n).astype(np.float32) if kind == "white" else None
+            if noise is None:
+                noise = _babble(others, idx, n)
+            x = Audio(mix_at_snr(audio.samples, noise, snr), audio.rate)
+        r = rec.recognize(x)
+        stock = None
+        if with_stock and snr is None:
+            stock = _W["stock"].recognize(x).words
+        name = "clean" if snr is None else f"{kind} {snr:g} dB"
+        out.append(Heard(voice, name, ref, r.words, r.confidence, r.rtf, stock))
+    return out
+
+
+class VoiceUser:
+    """The dialogue heard through the voice: the simulated user's text is spoken, recognised,
+    and only then given to the session (a low-confidence turn is answered 'say again', with
+    the same question's act and slots so the user repeats it)."""
+
+    def __init__(self, session: Session, synth: Synthesizer, rec: DomainRecognizer) -> None:
+        self.session = session
+        self.synth = synth
+        self.rec = rec
+        self.last: Reply | None = None
+        self.heard: list[Recognition] = []
+
+    def greet(self) -> Reply:
+        self.last = self.session.greet()
+        return self.last
+
+    def step(self, utterance: str) -> Reply:
+        r = self.rec.recognize(speak(self.synth, utterance))
+        self.heard.append(r)
+        if not r.words or r.confidence < CONFIDENCE_MIN:
+            assert self.last is not None
+            return replace(self.last, text=self.session.book.say("say_again"))
+        self.last = self.session.step(r.text)
+        return self.last
+
+
+def _episode(task: tuple[Episode, bool]) -> tuple[Result, int]:
+    ep, voiced = task
+    res: Resources = _W["res"]
+    session = Session(
+        res.scene(ep.scene),
+        res.language(ep.lang),
+        res.case_base(ep.lang),
+        lexicon=res.lexicon,
+        learn=False,
+    )
+    if not voiced:
+        return play(ep, session), 0
+    user = VoiceUser(session, _synth(*PRODUCT_VOICE), _recognizer(ep.scene))
+    result = play(ep, user)
+    return result, sum(1 for r in user.heard if r.confidence < CONFIDENCE_MIN)
+
+
+def _round_trip(texts: list[str]) -> tuple[int, int, list[tuple[str, str]]]:
+    """The robot's replies spoken by the product voice and recognised back by a listener that
+    knows the replies' language (a model of all of them), as the paper's synthesis test."""
+    corpus = [tokenize(t, "en") for t in texts]
+    rec = CorpusRecognizer(AsrModel.english())
+    rec.compile(corpus)
+    synth = _synth(*PRODUCT_VOICE)
+    ok, wrong = 0, []
+    for text, ref in tqdm(
+        list(zip(texts, corpus, strict=True)), desc="round trip", file=sys.stderr
+    ):
+        got = rec.recognize(speak(synth, text)).words
+        if got == ref:
+            ok += 1
+        else:
+            wrong.append((" ".join(ref), " ".join(got)))
+    return ok, len(texts), wrong
+
+
+def _latency(utts: list[Utterance], n: int) -> list[dict[str, float]]:
+    """End of speech -> first reply sample: the endpoint's pause, recognition of the turn,
+    the dialogue step, synthesis of the reply's first phrase (measured, the pause as set)."""
+    from sortbot.speech.endpoint import Endpointing
+
+    pause = Endpointing().pause
+    res: Resources = _W["res"]
+    out = []
+    synth = _synth(*PRODUCT_VOICE)
+    for u in utts[:n]:
+        audio = speak(synth, u.text)
+        rec = _recognizer(u.scene)
+        session = Session(res.scene(u.scene), res.language("en"), res.case_base("en"),
+                          lexicon=res.lexicon, learn=False)  # fmt: skip
+        t0 = time.perf_counter()
+        heard = rec.recognize(audio)
+        t1 = time.perf_counter()
+        reply = session.step(heard.text)
+        t2 = time.perf_counter()
+        next(iter(synth.phrases(reply.text)))
+        t3 = time.perf_counter()
+        out.append({"pause": pause, "asr": t1 - t0, "dialogue": t2 - t1, "tts": t3 - t2,
+                    "speech": audio.seconds})  # fmt: skip
+    return out
+
+
+def _table(
+    rows: list[Heard], key: Callable[[Heard], tuple[str, ...] | None]
+) -> tuple[float, float]:
+    errs = words = ok = n = 0
+    for h in rows:
+        hyp = key(h)
+        if hyp is None:
+            continue
+        e = word_errors(h.ref, hyp)
+        errs += e
+        words += len(h.ref)
+        ok += e == 0
+        n += 1
+    return (errs / words if words else float("nan"), ok / n if n else float("nan"))
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--utterances", type=int, default=200)
+    ap.add_argument("--episodes", type=int, default=0, help="episodes for Table II (0: all)")
+    ap.add_argument("--stock-every", type=int, default=4, help="reference on every Nth one")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--voices", default=",".join(VOICES), help="comma-separated voice names")
+    ap.add_argument("--latency", type=int, default=20, help="short replies to time")
+    ap.add_argument("--plot", type=Path, default=None)
+    ap.add_argument("--json", type=Path, default=None)
+    args = ap.parse_args()
+    voices = [v.strip() for v in args.voices.split(",") if v.strip()]
+    episodes, _bad = read_episodes(EPISODES / "en.jsonl")
+    utts = utterances(episodes, args.utterances)
+    texts = [u.text for u in utts]
+    tasks = [
+        (i, u, v, [t for t in texts if t != u.text], i % args.stock_every == 0)
+        for v in voices
+        for i, u in enumerate(utts)
+    ]
+    eps = episodes[: args.episodes] if args.episodes else episodes
+    t_start = time.perf_counter()
+    with Pool(args.jobs, initializer=_init) as pool:
+        heard: list[Heard] = []
+        for chunk in tqdm(pool.imap_unordered(_one, tasks), total=len(tasks), desc="utterances",
+                          file=sys.stderr):  # fmt: skip
+            heard.extend(chunk)
+        typed = list(tqdm(pool.imap(_episode, [(e, False) for e in eps]), total=len(eps),
+                          desc="Table II typed", file=sys.stderr))  # fmt: skip
+        voiced = list(tqdm(pool.imap(_episode, [(e, True) for e in eps]), total=len(eps),
+                           desc="Table II by voice", file=sys.stderr))  # fmt: skip
+    _init()
+    replies = sorted({t["text"] for r, _ in typed for t in r.transcript})
+    rt_ok, rt_n, rt_wrong = _round_trip(replies[:200])
+    lat = _latency(utts, args.latency)
+
+    print(f"speech bench: {len(utts)} utterances from {EPISODES / 'en.jsonl'}, "
+          f"{len(voices)} voices x {len(NOISES)} conditions, {len(eps)} episodes "
+          f"({time.perf_counter() - t_start:.0f} s)")  # fmt: skip
+    conds = [("clean" if s is None else f"{k} {s:g} dB") for k, s in NOISES]
+    print(f"\n{'voice':20s} " + " ".join(f"{c:>15s}" for c in conds))
+    print(f"{'':20s} " + " ".join(f"{'WER  sent.acc':>15s}" for _ in conds))
+    table: dict[str, dict[str, tuple[float, float]]] = {}
+    for v in voices:
+        cells = []
+        for c in conds:
+            w, a = _table([h for h in heard if h.voice == v and h.noise == c], lambda h: h.hyp)
+            table.setdefault(v, {})[c] = (w, a)
+            cells.append(f"{100 * w:5.1f}% {100 * a:6.1f}%")
+        print(f"{v:20s} " + " ".join(f"{x:>15s}" for x in cells))
+    all_clean = [h for h in heard if h.noise == "clean"]
+    w, a = _table(all_clean, lambda h: h.hyp)
+    w10 = _table([h for h in heard if h.noise.endswith(" 10 dB")], lambda h: h.hyp)[0]
+    print(f"\nall voices, clean: WER {100 * w:.1f}% (target <= 3%), sentence accuracy "
+          f"{100 * a:.1f}% (target >= 97%; paper 93%); at 10 dB: WER {100 * w10:.1f}% "
+          "(target <= 10%)")  # fmt: skip
+    with_stock = [h for h in all_clean if h.stock is not None]
+    ws, as_ = _table(with_stock, lambda h: h.stock)
+    wd, ad = _table(with_stock, lambda h: h.hyp)
+    print(f"reference (stock general LM) on the same {len(with_stock)} clean cases: WER "
+          f"{100 * ws:.1f}%, sentence accuracy {100 * as_:.1f}%; domain model WER {100 * wd:.1f}% "
+          f"= x{ws / max(wd, 1e-9):.1f} fewer errors")  # fmt: skip
+    rtfs = [h.rtf for h in heard]
+    print(f"real-time factor (decode incl. confidence pass): median {statistics.median(rtfs):.3f}, "
+          f"p90 {sorted(rtfs)[int(0.9 * len(rtfs))]:.3f} (target <= 0.1)")  # fmt: skip
+
+    tr_typed = rates([r for r, _ in typed])
+    tr_voice = rates([r for r, _ in voiced])
+    again = sum(n for _, n in voiced)
+    print("\nTable II (proposed), correct rate per dataset:")
+    print(f"{'':10s} " + " ".join(f"{d:>7s}" for d in sorted(tr_typed)) + "    all")
+    for name, rr, res in (("typed", tr_typed, typed), ("by voice", tr_voice, voiced)):
+        overall = sum(r.correct for r, _ in res) / len(res)
+        print(f"{name:10s} " + " ".join(f"{100 * rr[d]:6.1f}%" for d in sorted(rr))
+              + f" {100 * overall:6.1f}%")  # fmt: skip
+    print(
+        f"(by voice: product voice espeak {PRODUCT_VOICE[1]} wpm, {again} turns heard with "
+        "low confidence and asked again)"
+    )
+    print(
+        f"\nsynthesis round trip: {rt_ok}/{rt_n} = {100 * rt_ok / max(rt_n, 1):.1f}% of the "
+        "robot's replies recognised back exactly (target >= 99%; paper 99%)"
+    )
+    for ref, got in rt_wrong[:5]:
+        print(f"  said {ref!r} heard {got!r}")
+    if lat:
+        parts = {
+            k: statistics.median(d[k] for d in lat) for k in ("pause", "asr", "dialogue", "tts")
+        }
+        after = parts["asr"] + parts["dialogue"] + parts["tts"]
+        print(f"\nlatency, end of speech -> first reply sample (median of {len(lat)} short turns): "
+              f"pause {1000 * parts['pause']:.0f} ms + recognition {1000 * parts['asr']:.0f} ms + "
+              f"dialogue {1000 * parts['dialogue']:.0f} ms + first phrase {1000 * parts['tts']:.0f}"
+              f" ms = {1000 * (parts['pause'] + after):.0f} ms (target <= 300 ms)")  # fmt: skip
+    if args.json:
+        args.json.write_text(json.dumps({"table": table, "typed": tr_typed, "voice": tr_voice,
+                                         "round_trip": [rt_ok, rt_n], "latency": lat}, indent=1))  # fmt: skip
+    if args.plot:
+        _plot(table, voices, conds, args.plot)
+    return 0
+
+
+def _plot(table: dict[str, dict[str, tuple[float, float]]], voices: list[str], conds: list[str],
+          path: Path) -> None:  # fmt: skip
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    width = 0.8 / len(voices)
+    for k, v in enumerate(voices):
+        ys = [100 * table[v][c][1] for c in conds]
+        ax.bar(np.arange(len(conds)) + k * width, ys, width, label=v)
+    ax.axhline(97, color="k", linestyle="--", linewidth=0.8, label="target 97%")
+    ax.set_xticks(np.arange(len(conds)) + 0.4 - width / 2, conds)
+    ax.set_ylabel("sentence accuracy (%)")
+    ax.set_title("Domain recogniser on utterances of the evaluation episodes")
+    ax.legend(fontsize=8, loc="lower left")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
