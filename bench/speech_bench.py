@@ -340,7 +340,8 @@ def main() -> int:
     ws, as_ = _table(with_stock, lambda h: h.stock)
     wd, ad = _table(with_stock, lambda h: h.hyp)
     print(f"reference (stock general LM) on the same {len(with_stock)} clean cases: WER "
-          f"{100 * ws:.1f}%, sentence accuracy {100 * as_:.1f}%; domain model WER {100 * wd:.1f}% "
+          f"{100 * ws:.1f}%, sentence accuracy {100 * as_:.1f}%; domain model WER {100 * wd:.1f}%, "
+          f"sentence accuracy {100 * ad:.1f}%: "
           f"= x{ws / max(wd, 1e-9):.1f} fewer errors")  # fmt: skip
     rtfs = [h.rtf for h in heard]
     print(f"real-time factor (decode incl. confidence pass): median {statistics.median(rtfs):.3f}, "

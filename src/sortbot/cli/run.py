@@ -14,15 +14,17 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from sortbot.cli.chat import add_learning_options, learned_path, show
+from sortbot.cli.voice import add_voice_options, check_voice_paths, open_voice
 from sortbot.language.registry import LANGUAGES
 
 if TYPE_CHECKING:
     from sortbot.robot import Event, Robot
+    from sortbot.speech.voice import Listener
 
 STOP_WORDS = {"quit", "exit", "bye", "再见", "退出"}
 
@@ -40,6 +42,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--seed", type=int, default=0, help="camera noise seed")
     p.add_argument("--explain", action="store_true", help="show the reasoning behind each turn")
     add_learning_options(p)
+    add_voice_options(p)
     p.add_argument(
         "--arm",
         default="sim",
@@ -78,11 +81,16 @@ def run(args: argparse.Namespace) -> int:
     from sortbot.language.errors import LanguageError
     from sortbot.reasoning.errors import CaseBaseError
     from sortbot.scene import SceneError
+    from sortbot.speech.errors import SpeechError
 
     if args.script is not None and not args.script.is_file():
         return _fail(f"{args.script}: no such script file")
     if args.arm != "can" and (args.can_interface != "virtual" or args.can_channel is not None):
         return _fail("--can-interface and --can-channel are for --arm can")
+    try:
+        check_voice_paths(args)  # before the world is built: a bad WAV or folder costs nothing
+    except SpeechError as err:
+        return _fail(str(err))
     scene: Path | int = (
         args.random
         if args.random is not None
@@ -105,9 +113,20 @@ def run(args: argparse.Namespace) -> int:
         robot.subscribe(_show_wait)
     try:
         with robot:
-            interactive = args.script is None and sys.stdin.isatty()
-            lines = script_lines(args.script)
-            converse(robot, lines, sys.stdout, explain=args.explain, prompt=interactive)
+            voice = open_voice(args, robot.session)
+            with voice.stack:
+                if voice.listener is not None:  # the recogniser follows what the robot sees
+                    listener = voice.listener
+                    robot.subscribe(lambda e: _hear_scene(listener, e))
+                interactive = args.script is None and sys.stdin.isatty() and not voice.turns
+                lines = voice.lines(
+                    script_lines(args.script),
+                    sys.stdout,
+                    args.explain,
+                    lambda: robot.session.book.say("say_again"),
+                )
+                converse(robot, lines, sys.stdout, explain=args.explain, prompt=interactive,
+                         say=voice.say)  # fmt: skip
             if args.json is not None:
                 robot.write_report(args.json)
     except (
@@ -117,9 +136,17 @@ def run(args: argparse.Namespace) -> int:
         ControlError,
         CaseBaseError,
         RobotError,
+        SpeechError,
     ) as err:
         return _fail(str(err))
     return 0
+
+
+def _hear_scene(listener: Listener, event: Event) -> None:
+    from sortbot.robot.events import MapMade
+
+    if isinstance(event, MapMade):
+        listener.update_scene(event.look.perceived)
 
 
 def _show_wait(event: Event) -> None:
@@ -136,12 +163,15 @@ def converse(
     *,
     explain: bool = False,
     prompt: bool = False,
+    say: Callable[[str], None] = lambda text: None,
 ) -> None:
     """The conversation: each confirmed intention is carried out, told, and learned from only
     when the world says it was done. Ctrl-C while the arm moves is an emergency stop.
     ``prompt``: a person types at a terminal (prompted, lines not echoed)."""
     print(robot.sees(), file=out)
-    show(robot.greet(), out, explain, False)
+    greeting = robot.greet()
+    show(greeting, out, explain, False)
+    say(greeting.text)
     while True:
         if prompt:
             print("You: ", end="", file=out, flush=True)
@@ -154,8 +184,10 @@ def converse(
             break
         turn = robot.turn(line)
         show(turn.reply, out, explain, False)
+        say(turn.reply.text)
         if turn.acted is not None:
             print(f"Robot: {turn.acted.told}", file=out, flush=True)
+            say(turn.acted.told)
         if turn.learned is not None and explain:
             print(f"  note: learned as case {turn.learned.id}", file=out)
 

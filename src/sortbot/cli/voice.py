@@ -63,8 +63,21 @@ class Voice:
             yield heard.text
 
 
+def check_voice_paths(args: argparse.Namespace) -> None:
+    """``--audio-in`` readable WAVs and ``--audio-out`` a writable folder, before any work."""
+    from sortbot.speech.audio import read_wav
+    from sortbot.speech.voice import check_output_dir, input_files
+
+    if args.audio_in is not None:
+        for path in input_files(args.audio_in):
+            read_wav(path)
+    if args.audio_out is not None:
+        check_output_dir(args.audio_out)
+
+
 def open_voice(args: argparse.Namespace, session: Session, err: TextIO = sys.stderr) -> Voice:
     """The voice the options ask for; raises :class:`SpeechError` (one line) on bad input."""
+    check_voice_paths(args)
     opts = VoiceOptions(
         session.language.code,
         microphone=args.voice and args.audio_in is None,

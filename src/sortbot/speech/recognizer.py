@@ -144,6 +144,8 @@ class Decoder:
                 s.word.split("(")[0] for s in self._ps.seg() if not s.word.startswith(("<", "["))
             )
             for n in self._ps.nbest():
+                if n is None:
+                    break
                 alt = self.joiner.join(w for w in n.hypstr.split() if not w.startswith("<"))
                 if alt and alt != self.joiner.join(words) and alt not in alts:
                     alts.append(alt)

@@ -1,0 +1,213 @@
+"""Talking to the robot by voice: WAV turns in, WAV replies out, the microphone path with a
+request split by a pause, the confidence rule, and bad input (issue 12)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import wave
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sortbot import data_dir
+from sortbot.language.lexicon import Lexicon
+from sortbot.language.registry import load_language
+from sortbot.reasoning.learning import CaseBase
+from sortbot.scene.model import SceneObject, SemanticMap
+from sortbot.scene.xml_io import read_map
+from sortbot.speech.audio import RATE, Audio, silence, write_wav
+from sortbot.speech.corpus import CorpusBuilder
+from sortbot.speech.endpoint import Endpointing
+from sortbot.speech.errors import SpeechError
+from sortbot.speech.recognizer import AsrModel, DomainRecognizer, default_model
+from sortbot.speech.synth import EspeakSynthesizer, speak
+from sortbot.speech.voice import Listener, microphone_turns
+from tests.speech.conftest import needs_asr, needs_espeak
+
+SCENE = data_dir() / "scenes" / "platform.xml"
+
+
+@pytest.fixture(scope="module")
+def listener() -> Listener:
+    lexicon = Lexicon.load()
+    cases = CaseBase.load(load_language("en", lexicon))
+    builder = CorpusBuilder("en", lexicon, cases)
+    return Listener(DomainRecognizer(builder, AsrModel.english(), read_map(SCENE)))
+
+
+def _say(text: str) -> Audio:
+    return speak(EspeakSynthesizer("en", 150, 50), text)
+
+
+def _stereo_44k(path: Path, audio: Audio) -> None:
+    a = audio.at(44100)
+    pcm = (np.repeat(a.samples[:, None], 2, axis=1) * 32767).astype("<i2").tobytes()
+    with wave.open(str(path), "wb") as w:
+        w.setnchannels(2)
+        w.setsampwidth(2)
+        w.setframerate(44100)
+        w.writeframes(pcm)
+
+
+def sortbot(*args: str, stdin: str = "") -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "sortbot", *args],
+        input=stdin,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
+class FakeMicrophone:
+    """Plays a prepared recording as if it came from a microphone, frame by frame."""
+
+    rate = RATE
+
+    def __init__(self, audio: Audio) -> None:
+        self.audio = audio
+
+    def frames(self, frame_bytes: int) -> Iterator[bytes]:
+        pcm = self.audio.pcm16()
+        for i in range(0, len(pcm) - frame_bytes + 1, frame_bytes):
+            yield pcm[i : i + frame_bytes]
+
+    def pause(self, paused: bool) -> None:
+        pass
+
+
+@needs_asr
+def test_a_request_split_by_a_pause_is_one_turn(listener: Listener) -> None:
+    """The paper's problem: a long pause cut the request. The fragment reads as unfinished
+    ("... into the"), so it waits and is joined to what follows; nothing answers it alone."""
+    timing = Endpointing(pause=0.4, merge_window=1.5)
+    stream = (
+        silence(0.5)
+        + _say("put the small green apples into the")
+        + silence(0.9)
+        + _say("right basket")
+        + silence(2.0)
+    )
+    turns = list(microphone_turns(listener, FakeMicrophone(stream), timing))
+    assert len(turns) == 1
+    assert turns[0].parts == 2
+    assert turns[0].text is not None and turns[0].text.endswith("right basket")
+    assert "apples" in turns[0].text
+
+
+@needs_asr
+def test_a_finished_sentence_is_answered_without_waiting(listener: Listener) -> None:
+    timing = Endpointing(pause=0.4, merge_window=1.5)
+    first, second = "put the big red apple into the left basket", "two of them"
+    stream = silence(0.3) + _say(first) + silence(0.8) + _say(second) + silence(2.0)
+    turns = list(microphone_turns(listener, FakeMicrophone(stream), timing))
+    assert len(turns) == 2 and all(t.parts == 1 for t in turns)
+    assert turns[0].text is not None and turns[0].text.endswith("left basket")
+
+
+@needs_asr
+def test_noise_is_not_forced_into_a_command(listener: Listener) -> None:
+    rng = np.random.default_rng(3)
+    babble = Audio((0.3 * rng.standard_normal(RATE * 2)).astype(np.float32))
+    heard = listener.hear(babble, "noise")
+    assert heard.text is None  # "say again", never an action
+    assert heard.recognition is not None
+
+
+@needs_asr
+def test_out_of_domain_speech_keeps_its_own_words(listener: Listener) -> None:
+    rec = listener.recognizer.recognize(_say("what is the weather like tomorrow"))
+    assert rec.out_of_domain  # heard as general words, not bent into a sorting command
+    assert not {"basket", "apple", "apples", "put"} & set(rec.words)
+
+
+@needs_asr
+def test_a_new_object_name_gets_a_generated_pronunciation() -> None:
+    lexicon = Lexicon.load()
+    cases = CaseBase.load(load_language("en", lexicon))
+    scene = SemanticMap(
+        (
+            SceneObject(1, "rambutan", "red", "sphere", 0.3, 0.0, 0.8, 0.05),
+            SceneObject(2, "basket", "brown", "box", 0.3, 0.3, 0.8, 0.3),
+        )
+    )
+    rec = DomainRecognizer(CorpusBuilder("en", lexicon, cases), AsrModel.english(), scene)
+    assert "rambutan" in rec.vocabulary
+    assert "rambutan" in rec.generated
+    heard = rec.recognize(_say("put the rambutan into the basket"))
+    assert "rambutan" in heard.words
+
+
+def test_chinese_speech_input_needs_a_model_folder(tmp_path: Path) -> None:
+    with pytest.raises(SpeechError) as err:
+        default_model("zh", None)
+    assert "--asr-model" in str(err.value)
+    with pytest.raises(SpeechError) as err:
+        default_model("zh", tmp_path / "nowhere")
+    assert "nowhere" in str(err.value)
+    (tmp_path / "graph").mkdir()
+    with pytest.raises(SpeechError) as err:
+        default_model("zh", tmp_path)
+    assert "Vosk" in str(err.value)
+
+
+@needs_espeak
+def test_mandarin_replies_are_spoken_from_pinyin() -> None:
+    a = speak(EspeakSynthesizer("zh"), "好的，把两个小青苹果放进右边的篮子，对吗？")
+    assert a.rate == RATE and a.seconds > 2.0
+
+
+@needs_asr
+@pytest.mark.slow
+def test_chat_headless_from_wav_turns_to_wav_replies(tmp_path: Path) -> None:
+    turns = tmp_path / "turns"
+    turns.mkdir()
+    for i, text in enumerate(["put the small green apples into the right basket", "two", "yes"]):
+        _stereo_44k(turns / f"{i:02d}.wav", _say(text))
+    out = tmp_path / "replies"
+    r = sortbot(
+        "chat", "--scene", str(SCENE), "--no-learn", "--json", "--explain",
+        "--audio-in", str(turns), "--audio-out", str(out),
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    acts = [json.loads(x)["act"] for x in lines if x.startswith("{")]
+    assert acts[-1] == "execute", r.stdout
+    assert any(x.startswith("  heard: ") and "confidence=" in x for x in lines)
+    replies = sorted(out.glob("reply-*.wav"))
+    assert len(replies) == len(acts)  # greeting and every reply, each one WAV
+
+
+@needs_asr
+def test_bad_wav_and_bad_output_folder_are_one_line_before_any_work(tmp_path: Path) -> None:
+    turns = tmp_path / "turns"
+    turns.mkdir()
+    write_wav(turns / "01.wav", _say("yes"))
+    (turns / "02.wav").write_bytes(b"RIFF\x10\x00\x00\x00WAVEfmt garbage")
+    out = tmp_path / "replies"
+    r = sortbot("chat", "--scene", str(SCENE), "--no-learn", "--audio-in", str(turns),
+                "--audio-out", str(out))  # fmt: skip
+    assert r.returncode != 0
+    assert "02.wav" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not list(out.glob("*.wav")) if out.exists() else True
+    assert r.stdout == ""  # no greeting: nothing started
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    r = sortbot("chat", "--scene", str(SCENE), "--audio-out", str(blocker))
+    assert r.returncode != 0 and "not a folder" in r.stderr and r.stdout == ""
+
+
+@needs_asr
+def test_voice_without_a_sound_device_says_so_and_typing_still_works(tmp_path: Path) -> None:
+    r = sortbot(
+        "chat", "--scene", str(SCENE), "--no-learn", "--voice", stdin="what is on the platform?\n"
+    )
+    assert r.returncode == 0, r.stderr
+    if "no " not in r.stderr:
+        pytest.skip("this machine has a sound device")
+    assert len(r.stderr.strip().splitlines()) == 1 and "typed input instead" in r.stderr
+    assert "Robot: There" in r.stdout
