@@ -126,7 +126,7 @@ def run(args: argparse.Namespace) -> int:
                     lambda: robot.session.book.say("say_again"),
                 )
                 converse(robot, lines, sys.stdout, explain=args.explain, prompt=interactive,
-                         say=voice.say)  # fmt: skip
+                         say=voice.say, echo=voice.turns is None)  # fmt: skip
             if args.json is not None:
                 robot.write_report(args.json)
     except (
@@ -164,6 +164,7 @@ def converse(
     explain: bool = False,
     prompt: bool = False,
     say: Callable[[str], None] = lambda text: None,
+    echo: bool = True,
 ) -> None:
     """The conversation: each confirmed intention is carried out, told, and learned from only
     when the world says it was done. Ctrl-C while the arm moves is an emergency stop.
@@ -178,7 +179,7 @@ def converse(
         line = next(lines, None)
         if line is None:
             break
-        if not prompt:
+        if echo and not prompt:
             print(f"You: {line}", file=out)
         if line.strip().lower() in STOP_WORDS:
             break
