@@ -18,7 +18,16 @@ from sortbot import data_dir
 from sortbot.datafile import read_json_object
 from sortbot.dialogue.errors import DialogueError
 
-_KEYS = ("undo", "what_did_you_do", "where_did_you_put", "except", "all_words", "then", "and")
+_KEYS = (
+    "undo",
+    "what_did_you_do",
+    "where_did_you_put",
+    "except",
+    "all_words",
+    "then",
+    "and",
+    "other",
+)
 #: Languages written without spaces between words (markers match as substrings there).
 UNSPACED = frozenset({"zh", "ja"})
 
@@ -35,6 +44,7 @@ class Markers:
     all_words: tuple[str, ...]
     then: tuple[str, ...]
     ands: tuple[str, ...]
+    others: tuple[str, ...]  # "the other basket": the one not meant so far
 
     def find(self, text: str, phrases: Sequence[str]) -> list[tuple[int, int]]:
         """Where the phrases occur in ``text`` (lower-cased), left to right, not overlapping."""
@@ -75,6 +85,7 @@ def markers(lang: str) -> Markers:
         lists["all_words"],
         lists["then"],
         lists["and"],
+        lists["other"],
     )
 
 

@@ -342,6 +342,20 @@ class Renderer:
             )
             parts.append(where)
         spec = o.desire.obj
+        if len(o.objects) > 1:
+            # "where is the yellow one?" with several: how many, then each one as a list item
+            items = [
+                self.book.say("where_item", object=self.things([t]), where=w)
+                for t, w in zip(o.objects, parts, strict=True)
+            ]
+            return self.book.say(
+                "inform_where_several",
+                count=self.w.number(len(o.objects)),
+                objects=self.spec_phrase(without_location(spec), None)
+                if not without_location(spec).empty
+                else self.things(o.objects),
+                items=self.w.join(items, self.book.say("list_last")),
+            )
         obj = self.spec_phrase(without_location(spec), len(o.objects), definite=True)
         obj = self.w.capital(obj)
         return self.book.say(

@@ -41,7 +41,7 @@ from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, w
 from sortbot.reasoning.learning import LEARN_THRESHOLD, CaseBase
 from sortbot.reasoning.matching import fits
 from sortbot.reasoning.retrieval import Retrieved
-from sortbot.reasoning.slots import SORT_SLOTS, Slot, Topic, about_object
+from sortbot.reasoning.slots import SORT_SLOTS, Slot, Topic, about_destination, about_object
 from sortbot.scene.model import SemanticMap
 
 #: Longest utterance the session reads (longer input is cut, not refused).
@@ -77,6 +77,8 @@ class Session:
         self.state: State = Idle()
         self.plan = Plan()  # several commands said at once: those ready, those to come
         self.history: list[Done] = []  # what was executed, oldest first
+        #: the last proposal refused ("no") and how often in a row
+        self._refusals: tuple[tuple[object, ...], int] = ((), 0)
         self._said: tuple[str, int] = ("", 0)  # the last reply's text and how often in a row
         self.update_scene(scene)
 
@@ -138,6 +140,7 @@ class Session:
         if isinstance(self.state, AwaitingWorld):
             self.state = Idle()  # the world never reported: nothing is learned from it
         m = markers(self.language.code)
+        text = self._without_echo(text)
         memory = self._memory_turn(text, m)
         if memory is not None:
             return memory
@@ -149,12 +152,62 @@ class Session:
                 text, self.plan = pieces[0], Plan((), pieces[1:])
             elif not isinstance(self.state, Discussing):
                 self.plan = Plan()  # a new request: an old plan is gone
-        parse = self._parse(text, m)
+        parse = self._other(self._parse(text, m), text, m)
         if isinstance(self.state, Confirming):
             return self._on_confirmation(parse, self.state)
         return self._on_utterance(parse)
 
     # -- beyond the paper: exclusion, several commands, undo and memory (issue 9 §2) ------------
+    def _without_echo(self, text: str) -> str:
+        """ "no plums? fine, a lemon then", "没有红的？那就拿绿的": a question that echoes the
+        robot's words and is followed by more is no request: what follows is."""
+        for mark in ("?", "？"):
+            head, sep, rest = text.partition(mark)
+            if not sep or not rest.strip(" ,，.。!！"):
+                continue
+            said = self.language.parse(head + mark, self.vocab)
+            after = self.language.parse(rest, self.vocab)
+            if said.interrogative is None and not (after.obj.empty and after.dest.empty):
+                return rest.strip(" ,，")
+        return text
+
+    def _other(self, parse: Parse, text: str, m: Markers) -> Parse:
+        """ "sorry, I mean the other basket", 另一个篮子: the container of that kind that is not
+        the one meant so far (when there is exactly one such)."""
+        if not m.says(text, m.others):
+            return parse
+        said = {n for mm in (parse.obj, parse.dest) for n in (mm.name, *mm.names) if n}
+        about_dest = bool(said & self.vocab.containers) or any(
+            about_destination(s) for s in self._asked
+        )
+        current = self._current_destination()
+        if not about_dest or current is None:
+            return parse
+        peers = [c for c in self.belief.containers if c.id != current.id]
+        same = [c for c in peers if c.name == current.name]
+        pool = same or peers
+        if len(pool) != 1:
+            return parse
+        other = pool[0]
+        place = self.render.relative_location(other, self.belief)
+        dest = Mention(
+            name=other.name,
+            names=frozenset({other.name}),
+            word=other.label or other.name,
+            location=place,  # type: ignore[arg-type]
+            color=None if place else other.color,
+        )
+        obj = parse.obj if not (set(parse.obj.names) & self.vocab.containers) else Mention()
+        return replace(parse, dest=dest, obj=obj, correction=True)
+
+    def _current_destination(self) -> Thing | None:
+        s = self.state
+        if isinstance(s, Confirming):
+            return s.assessment.destination
+        if isinstance(s, Discussing) and s.pending.desire.dest_id is not None:
+            return self.belief.get(s.pending.desire.dest_id)
+        return None
+
     def _parse(self, text: str, m: Markers) -> Parse:
         """The language layer's parse, with an exclusion read apart ("except the big one")."""
         ex = split_exclusion(text, m)
@@ -375,6 +428,9 @@ class Session:
         if parse.correction or any(about_object(s) for s in self._asked if s != "Obj_qty"):
             return False
         new, old = parse.obj, pending.obj
+        asked_dest = bool(self._asked) and all(about_destination(s) for s in self._asked)
+        if asked_dest and not (new.name or new.unknown_name):
+            return False  # "the green one over on the right" answers "which container?"
         if parse.sort_cue and (new.name or new.unknown_name) and not parse.dest.empty:
             return True  # a whole new command: "put the big apple in the left basket"
         if new.name and old.name and new.name != old.name:
@@ -455,9 +511,7 @@ class Session:
             self._discuss(pending)  # a change at confirmation is reported back
             return self._sort_turn(parse)
         if parse.affirm is False:
-            slots = _rejection_slots(outcome)
-            self._discuss(pending, slots, "rejected")
-            return Reply(self.book.say("rejected"), "ask", slots)
+            return self._rejected(confirming)
         question = self.render.outcome(outcome, self.belief)
         if confirming.repeats >= 2:
             self.state = Idle()  # a third unclear answer: say so, do nothing
@@ -465,6 +519,29 @@ class Session:
         self.state = replace(confirming, repeats=confirming.repeats + 1)
         key = "again" if confirming.repeats == 0 else "yes_or_no"
         return Reply(self.book.say(key, question=question), "confirm", (), intention)
+
+    def _rejected(self, confirming: Confirming) -> Reply:
+        """A "no" at confirmation: ask what to change. The same proposal refused again means
+        the answer did not help: ask about the other part first (the destination if the
+        objects were asked, and back), then say plainly it cannot tell."""
+        key = (confirming.intention.objects, confirming.intention.to)
+        times = self._refusals[1] + 1 if self._refusals[0] == key else 1
+        self._refusals = (key, times)
+        slots = _rejection_slots(confirming.assessment)
+        if times == 1:
+            self._discuss(confirming.pending, slots, "rejected")
+            return Reply(self.book.say("rejected"), "ask", slots)
+        if times > 2:
+            self.state, self._refusals = Idle(), ((), 0)
+            return Reply(self.book.say("stuck"), "fail")
+        dest_first = tuple(s for s in slots if about_destination(s))
+        slots = (*dest_first, *(s for s in slots if s not in dest_first))
+        self._discuss(confirming.pending, slots, "rejected")
+        return Reply(
+            self.book.say("rejected_again", question=self.book.say(f"ask_slot_{slots[0]}")),
+            "ask",
+            slots,
+        )
 
     def _execute(self, confirming: Confirming) -> Reply:
         """The user said yes: the intentions go, in order, and the history remembers them."""

@@ -94,6 +94,9 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
             changes.append(
                 Change(slots["name"], old.word or old.name, new.word or new.name, "name")
             )
+            # another kind of object: what was said about the old kind does not carry over
+            # ("no yellow apple? then the pear": not a yellow pear)
+            old = replace(old, color=None, size=None, location=None, also=None, rank=None)
         updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
     if new.placed:
         # a direction said anew replaces the old one with its rank; a row said anew replaces
@@ -149,6 +152,18 @@ def replenish(
         obj_mention, dest_mention = Mention(), obj_mention
     if asked_obj and not asked_dest and only_dest and dest_mention.name not in containers:
         obj_mention, dest_mention = dest_mention, Mention()
+    # Answering about the destination, the colour and size said without an object noun are
+    # the container's ("the green one over on the right": the green basket on the right).
+    loose = obj_mention.name is None and not obj_mention.empty and not obj_mention.unknown_name
+    answers_dest = asked_dest and not asked_obj and not dest_mention.empty
+    if loose and answers_dest and dest_mention.color is None:
+        dest_mention = replace(
+            dest_mention,
+            color=obj_mention.color,
+            size=dest_mention.size or obj_mention.size,
+            location=dest_mention.location or obj_mention.location,
+        )
+        obj_mention = Mention()
     # Answering about the object, a phrase without a container noun is not a destination.
     if asked_obj and not asked_dest and dest_mention.name not in containers:
         dest_mention = Mention()
