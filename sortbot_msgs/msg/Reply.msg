@@ -1,6 +1,10 @@
 # A robot turn (contracts section 2). intention: empty or one.
 # answered: an inform turn; count is -1 unless the answer is a count.
+# heard: the utterance this turn answers; event: what an unasked turn is about
+# (greeting, outcome, stale_map, map_back, resumed), empty for an answer.
 std_msgs/Header header
+string heard
+string event
 string text
 string act
 string[] slots

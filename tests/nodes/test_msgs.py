@@ -101,9 +101,9 @@ SAMPLES: list[Any] = [
         ),
     ),
     _intention(),
-    robot.Reply(_header(), "How many?", "ask", ("Obj_qty",)),
-    robot.Reply(_header(), "Okay.", "execute", (), (_intention(),)),
-    robot.Reply(_header(), "There are two.", "inform", (), (), True, 2, ()),
+    robot.Reply(_header(), "I want apples", "", "How many?", "ask", ("Obj_qty",)),
+    robot.Reply(_header(), "yes", "", "Okay.", "execute", (), (_intention(),)),
+    robot.Reply(_header(), "", "outcome", "There are two.", "inform", (), (), True, 2, ()),
     robot.Outcome(
         _header(),
         "i-7f",

@@ -37,7 +37,12 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--lang", default="en", choices=sorted(LANGUAGES), help="dialogue language")
     p.add_argument("--script", type=Path, help="user lines from this file instead of the terminal")
     p.add_argument("--json", type=Path, help="write the executed intentions and the final world")
-    p.add_argument("--record", type=Path, help="save every camera frame and map in this folder")
+    p.add_argument(
+        "--record",
+        type=Path,
+        help="FILE.mcap: every topic of the node graph into one MCAP file (ROS 2 schemas); "
+        "a folder: every camera frame and map",
+    )
     p.add_argument("--models", type=Path, help="model database (default: the shipped models)")
     p.add_argument("--seed", type=int, default=0, help="camera noise seed")
     p.add_argument("--explain", action="store_true", help="show the reasoning behind each turn")
@@ -85,6 +90,8 @@ def run(args: argparse.Namespace) -> int:
 
     if args.script is not None and not args.script.is_file():
         return _fail(f"{args.script}: no such script file")
+    if args.record is not None and args.record.suffix == ".mcap":
+        return _run_recorded(args)
     if args.arm != "can" and (args.can_interface != "virtual" or args.can_channel is not None):
         return _fail("--can-interface and --can-channel are for --arm can")
     try:
@@ -139,6 +146,42 @@ def run(args: argparse.Namespace) -> int:
         SpeechError,
     ) as err:
         return _fail(str(err))
+    return 0
+
+
+def _run_recorded(args: argparse.Namespace) -> int:
+    """The same robot as the node graph in this process, every topic recorded (MCAP)."""
+    from sortbot.nodes.config import default_config
+    from sortbot.nodes.embedded import run_recorded
+    from sortbot.nodes.errors import NodesError
+
+    if args.arm != "sim":
+        return _fail("--record FILE.mcap runs the simulated arm (--arm sim)")
+    config = default_config()
+    config = config.with_params(
+        "world",
+        scene=str(args.scene) if args.scene else None,
+        random=args.random,
+        seed=args.seed,
+    )
+    config = config.with_params(
+        "object_recognition", models=str(args.models) if args.models else None
+    )
+    config = config.with_params(
+        "speech_recognition", script=str(args.script) if args.script else None
+    )
+    config = config.with_params(
+        "interactive_reasoning",
+        lang=args.lang,
+        no_learn=args.no_learn or None,
+        learned=str(args.learned) if args.learned else None,
+    )
+    try:
+        failure = run_recorded(config, args.record, args.json)
+    except NodesError as err:
+        return _fail(str(err))
+    if failure:
+        return _fail(failure)
     return 0
 
 

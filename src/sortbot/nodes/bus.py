@@ -4,7 +4,7 @@ passes the frozen messages between threads of one process (``sortbot run``); the
 
 Delivery is the same on both: each subscription hands messages to its node's
 :class:`Inbox`, which the node's one thread drains in order. ``sensor`` topics keep only the
-newest message per topic; ``latched`` topics give a late subscriber the last one published.
+newest message per topic; ``latched`` topics give a late subscriber the last one published (``history`` the last 32).
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import threading
 from collections.abc import Callable
 from typing import Any, Protocol
 
-from sortbot.nodes.topics import Topic
+from sortbot.nodes.topics import EVENTS_DEPTH, Topic
 
 log = logging.getLogger("sortbot.nodes")
 
@@ -86,7 +86,7 @@ class LocalBus:
 
     def __init__(self) -> None:
         self._subs: dict[str, list[tuple[Inbox, Handler]]] = {}
-        self._latched: dict[str, Any] = {}
+        self._latched: dict[str, list[Any]] = {}
         self._lock = threading.Lock()
         self.taps: list[Callable[[Topic[Any], Any], None]] = []  # e.g. a recorder
 
@@ -96,14 +96,16 @@ class LocalBus:
     def subscribe(self, topic: Topic[Any], inbox: Inbox, handler: Handler) -> None:
         with self._lock:
             self._subs.setdefault(topic.name, []).append((inbox, handler))
-            last = self._latched.get(topic.name)
-        if last is not None:
-            inbox.put(topic, handler, last)
+            kept = list(self._latched.get(topic.name, ()))
+        for msg in kept:
+            inbox.put(topic, handler, msg)
 
     def deliver(self, topic: Topic[Any], msg: Any) -> None:
         with self._lock:
-            if topic.qos == "latched":
-                self._latched[topic.name] = msg
+            if topic.qos in ("latched", "history"):
+                kept = self._latched.setdefault(topic.name, [])
+                kept.append(msg)
+                del kept[: -(1 if topic.qos == "latched" else EVENTS_DEPTH)]
             subs = list(self._subs.get(topic.name, ()))
             taps = list(self.taps)
         for tap in taps:

@@ -166,12 +166,20 @@ def msg_to_intention(msg: rm.Intention) -> Intention:
     )
 
 
-def reply_to_msg(reply: Any, header: std.Header, intention: rm.Intention | None) -> rm.Reply:
+def reply_to_msg(
+    reply: Any,
+    header: std.Header,
+    intention: rm.Intention | None,
+    heard: str = "",
+    event: str = "",
+) -> rm.Reply:
     """A dialogue Reply (contracts §2) as a message; ``intention`` carries its id."""
     answer = reply.answer or {}
     count = answer.get("count")
     return rm.Reply(
         header,
+        heard,
+        event,
         reply.text,
         reply.act,
         tuple(reply.slots),

@@ -146,10 +146,20 @@ def _qos(topic: Topic[Any]) -> Any:
             Policy.History.KeepLast(1),
             xcdr1,
         )
+    if topic.qos == "beats":
+        return Qos(
+            Policy.Reliability.BestEffort,
+            Policy.Durability.Volatile,
+            Policy.History.KeepLast(EVENTS_DEPTH),
+            xcdr1,
+        )
     reliable = Policy.Reliability.Reliable(duration(seconds=1))
     if topic.qos == "latched":
         return Qos(reliable, Policy.Durability.TransientLocal, Policy.History.KeepLast(1), xcdr1)
-    return Qos(reliable, Policy.Durability.Volatile, Policy.History.KeepLast(EVENTS_DEPTH), xcdr1)
+    durability = (
+        Policy.Durability.TransientLocal if topic.qos == "history" else Policy.Durability.Volatile
+    )
+    return Qos(reliable, durability, Policy.History.KeepLast(EVENTS_DEPTH), xcdr1)
 
 
 class _DdsPublisher:
@@ -195,8 +205,14 @@ class DdsBus:
             self._participant: Any = DomainParticipant(self.discovery.domain_id)
         except Exception as err:  # cyclonedds raises its DDSException for a bad interface
             raise NodesError("transport", f"cannot join DDS domain: {err}") from None
+        from cyclonedds.core import WaitSet
+
         self._topics: dict[str, Any] = {}
         self._keep: list[Any] = []
+        self._readers: list[tuple[Any, Topic[Any], Inbox, Handler]] = []
+        self._waitset = WaitSet(self._participant)
+        self._receiver: threading.Thread | None = None
+        self._closed = threading.Event()
         self._lock = threading.Lock()
         self.dropped = 0  # samples refused by the codec or for their size
 
@@ -218,32 +234,39 @@ class DdsBus:
         return _DdsPublisher(writer, topic, carrier(topic.type))
 
     def subscribe(self, topic: Topic[Any], inbox: Inbox, handler: Handler) -> None:
-        from cyclonedds.core import Listener
+        from cyclonedds.core import InstanceState, ReadCondition, SampleState, ViewState
         from cyclonedds.sub import DataReader
 
-        readers: list[Any] = []
+        reader = DataReader(self._participant, self._topic(topic), qos=_qos(topic))
+        mask = SampleState.Any | ViewState.Any | InstanceState.Any
+        condition = ReadCondition(reader, mask)
+        with self._lock:
+            self._readers.append((reader, topic, inbox, handler))
+            self._keep += [reader, condition]
+            self._waitset.attach(condition)
+            if self._receiver is None:
+                self._receiver = threading.Thread(
+                    target=self._receive, name="dds-receive", daemon=True
+                )
+                self._receiver.start()
 
-        def on_data(_: Any) -> None:  # the callback may fire before the reader is made
-            if not readers:
-                return
-            for sample in readers[0].take(N=64):
-                raw = getattr(sample, "_raw", None)
-                if raw is None:
-                    continue  # a dispose or an unregister: no data
-                msg = self.accept(topic, raw)
-                if msg is not None:
-                    inbox.put(topic, handler, msg)
+    def _receive(self) -> None:
+        """Take what arrived on every reader (no Python listeners: a callback that needs the
+        GIL inside Cyclone's delivery path deadlocks against a writer holding it)."""
+        from cyclonedds.util import duration
 
-        listener = Listener(on_data_available=on_data)  # type: ignore[no-untyped-call]
-        reader = DataReader(
-            self._participant,
-            self._topic(topic),
-            qos=_qos(topic),
-            listener=listener,
-        )
-        readers.append(reader)
-        self._keep.append(reader)
-        on_data(reader)  # what arrived before the reader was known
+        while not self._closed.is_set():
+            self._waitset.wait(duration(milliseconds=100))
+            with self._lock:
+                readers = list(self._readers)
+            for reader, topic, inbox, handler in readers:
+                for sample in reader.take(N=64):
+                    raw = getattr(sample, "_raw", None)
+                    if raw is None:
+                        continue  # a dispose or an unregister: no data
+                    msg = self.accept(topic, raw)
+                    if msg is not None:
+                        inbox.put(topic, handler, msg)
 
     def accept(self, topic: Topic[Any], raw: bytes) -> Any:
         """The message in ``raw``, or None (logged, counted) if it is oversized or malformed."""
@@ -264,6 +287,11 @@ class DdsBus:
             return None
 
     def close(self) -> None:
+        self._closed.set()
+        if self._receiver is not None and self._receiver is not threading.current_thread():
+            self._receiver.join(timeout=2.0)
+        with self._lock:
+            self._readers.clear()
         self._keep.clear()
         self._topics.clear()
         self._participant = None

@@ -7,8 +7,12 @@ QoS kinds (docs/nodes.md has the table):
   the latest outcome.
 - ``sensor``: best-effort, volatile, keep-last 1. Camera frames and clouds: a late frame is
   worth nothing, a newer one replaces it.
-- ``events``: reliable, volatile, keep-last 32. Every utterance, reply and control message
-  counts, in order.
+- ``events``: reliable, volatile, keep-last 32. Every utterance and control message counts,
+  in order.
+- ``history``: as ``events``, but transient-local: a late joiner (the user's side starting
+  after the robot greeted) gets the last 32 robot turns.
+- ``beats``: best-effort, volatile, keep-last 32: the nodes' heartbeats (one node's must not
+  replace another's).
 """
 
 from __future__ import annotations
@@ -18,7 +22,7 @@ from typing import Any, Generic, Literal, TypeVar
 
 from sortbot.nodes.msgs import robot, std
 
-QosKind = Literal["latched", "sensor", "events"]
+QosKind = Literal["latched", "sensor", "events", "history", "beats"]
 M = TypeVar("M")
 
 #: Keep-last depth of ``events`` topics (a burst of utterances or arm reports fits).
@@ -51,16 +55,17 @@ POINTS = Topic("points", std.PointCloud2, "sensor")
 SEMANTIC_MAP = Topic("semantic_map", robot.SemanticMap, "latched")
 SPEECH_TO_TEXT = Topic("speech_to_text", std.String, "events")
 TEXT_TO_SPEECH = Topic("text_to_speech", std.String, "events")
-REPLY = Topic("reply", robot.Reply, "events")
+REPLY = Topic("reply", robot.Reply, "history")
 INTENTION = Topic("intention", robot.Intention, "latched")
 CONTROL_SEQUENCE = Topic("control_sequence", robot.ControlSequence, "events")
 CONTROL_STATUS = Topic("control_status", robot.ArmStatus, "events")
 ARM_SEQUENCE = Topic("arm/sequence", robot.ControlSequence, "events")
 ARM_STATUS = Topic("arm/status", robot.ArmStatus, "events")
+ARM_STOP = Topic("arm/stop", std.Header, "events")
 JOINT_STATES = Topic("joint_states", std.JointState, "latched")
 WORLD_OBJECTS = Topic("world/objects", robot.SemanticMap, "latched")
 OUTCOME = Topic("outcome", robot.Outcome, "latched")
-ALIVE = Topic("sortbot/alive", std.Header, "sensor")
+ALIVE = Topic("sortbot/alive", std.Header, "beats")
 
 ALL: tuple[Topic[Any], ...] = (
     COLOR,
@@ -78,6 +83,7 @@ ALL: tuple[Topic[Any], ...] = (
     CONTROL_STATUS,
     ARM_SEQUENCE,
     ARM_STATUS,
+    ARM_STOP,
     JOINT_STATES,
     WORLD_OBJECTS,
     OUTCOME,

@@ -58,8 +58,10 @@ class Intention:
 @message("sortbot_msgs/msg/Reply")
 @dataclass(frozen=True)
 class Reply:
-    __msg_comment__ = "A robot turn (contracts section 2). intention: empty or one.\nanswered: an inform turn; count is -1 unless the answer is a count."
+    __msg_comment__ = "A robot turn (contracts section 2). intention: empty or one.\nanswered: an inform turn; count is -1 unless the answer is a count.\nheard: the utterance this turn answers; event: what an unasked turn is about\n(greeting, outcome, stale_map, map_back, resumed), empty for an answer."
     header: Header = field(default_factory=Header)
+    heard: Str = ""
+    event: Str = ""
     text: Str = ""
     act: Str = ""
     slots: Strs = ()

@@ -1,0 +1,83 @@
+"""``sortbot node NAME [--param KEY=VALUE ...] [--interface IF] [--peer ADDR ...]``: one node of
+the paper's Fig. 2 (or the simulated world) as a process on ROS 2-compatible DDS (contracts §4).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+NODE_NAMES = (
+    "world",
+    "cloud_collection",
+    "object_recognition",
+    "speech_recognition",
+    "speech_synthesis",
+    "interactive_reasoning",
+    "solution_parsing",
+    "manipulator_control",
+)
+
+
+def add_discovery_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--interface", default="lo", help="network interface DDS uses (default lo)")
+    p.add_argument(
+        "--peer",
+        action="append",
+        help="address of a peer to discover (repeatable; default 127.0.0.1)",
+    )
+    p.add_argument("--domain", type=int, default=0, help="DDS domain id (default 0)")
+
+
+def add_parser(sub: Any) -> None:
+    p = sub.add_parser("node", help="run one node of the robot (Fig. 2) on DDS")
+    p.add_argument("name", choices=NODE_NAMES, help="which node")
+    p.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a node parameter (VALUE is JSON, or a plain string)",
+    )
+    add_discovery_options(p)
+
+
+def parse_params(items: list[str]) -> dict[str, Any]:
+    """``KEY=VALUE`` pairs; VALUE as JSON when it parses, else as the string it is.
+
+    >>> parse_params(["seed=3", "scene=data/x.xml", 'peers=["a"]'])
+    {'seed': 3, 'scene': 'data/x.xml', 'peers': ['a']}
+    """
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ValueError(f"--param {item!r}: expected KEY=VALUE")
+        try:
+            out[key] = json.loads(value)
+        except ValueError:
+            out[key] = value
+    return out
+
+
+def _fail(message: str) -> int:
+    print(f"sortbot node: {message}", file=sys.stderr)
+    return 2
+
+
+def run(args: argparse.Namespace) -> int:
+    from sortbot.nodes.deps import require_dds
+    from sortbot.nodes.errors import NodesError
+
+    try:
+        params = parse_params(args.param)
+        require_dds()
+        from sortbot.nodes.dds import Discovery
+        from sortbot.nodes.process import run_node
+
+        discovery = Discovery(args.interface, tuple(args.peer or ("127.0.0.1",)), args.domain)
+        return run_node(args.name, params, discovery)
+    except (ValueError, NodesError) as err:
+        return _fail(str(err))
