@@ -116,7 +116,7 @@ def replay_perception(items: Sequence[Recorded], report: ReplayReport) -> None:
     with _Harness((CloudCollectionNode, ObjectRecognitionNode), {}) as h:
         pending: dict[str, dict[std.Time, std.Image]] = {T.COLOR.name: {}, T.DEPTH.name: {}}
         for item in items:
-            if item.topic in (T.CAMERA_INFO, T.MOUNT):
+            if item.topic in (T.CAMERA_INFO, T.MOUNT, T.JOINT_STATES):
                 h.pub[item.topic.name].publish(item.msg)
                 continue
             if item.topic not in (T.COLOR, T.DEPTH):
