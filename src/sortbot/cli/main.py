@@ -17,7 +17,19 @@ from types import ModuleType
 from sortbot.cli.errors import CommandFailed, ExitCode, fail
 
 #: Subcommand modules under ``sortbot.cli``; a new command is one more entry.
-COMMANDS = ("chat", "eval", "sim", "perceive", "models", "run", "cases", "serve", "node", "launch", "replay")
+COMMANDS = (
+    "chat",
+    "eval",
+    "sim",
+    "perceive",
+    "models",
+    "run",
+    "cases",
+    "serve",
+    "node",
+    "launch",
+    "replay",
+)
 
 
 class _Parser(argparse.ArgumentParser):
