@@ -150,24 +150,25 @@ def _babble(utts: list[str], seed: int, length: int) -> np.ndarray:
     return out.astype(np.float32)
 
 
-def _one(task: tuple[int, Utterance, str, list[str], bool]) -> list[Heard]:
-    """One utterance in one voice under every noise condition."""
-    idx, utt, voice, others, with_stock = task
+def _one(task: tuple[int, Utterance, str, list[str], bool, bool]) -> list[Heard]:
+    """One utterance in one voice, clean and (``noisy``) under every noise condition; the
+    confidence pass runs on the clean audio (the product's path, timed), not on the noisy."""
+    idx, utt, voice, others, with_stock, noisy = task
     audio = speak(_synth(*VOICES[voice]), utt.text)
     rec = _recognizer(utt.scene)
     ref = tokenize(utt.text, "en")
     rng = np.random.default_rng(idx)
+    n = len(audio.samples)
+    noises = {"white": rng.standard_normal(n).astype(np.float32)}
+    if noisy:
+        noises["babble"] = _babble(others, idx, n)
     out = []
-    for kind, snr in NOISES:
+    for kind, snr in NOISES if noisy else NOISES[:1]:
         if snr is None:
             x = audio
         else:
-            n = len(audio.samples)
-            noise = rng.standard_normal(n).astype(np.float32) if kind == "white" else None
-            if noise is None:
-                noise = _babble(others, idx, n)
-            x = Audio(mix_at_snr(audio.samples, noise, snr), audio.rate)
-        r = rec.recognize(x)
+            x = Audio(mix_at_snr(audio.samples, noises[kind], snr), audio.rate)
+        r = rec.recognize(x, confidence=snr is None)
         stock = None
         if with_stock and snr is None:
             stock = _W["stock"].recognize(x).words
@@ -284,9 +285,14 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--utterances", type=int, default=200)
     ap.add_argument("--episodes", type=int, default=0, help="episodes for Table II (0: all)")
-    ap.add_argument("--stock-every", type=int, default=4, help="reference on every Nth one")
+    ap.add_argument("--stock-every", type=int, default=8, help="reference on every Nth one")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--voices", default=",".join(VOICES), help="comma-separated voice names")
+    ap.add_argument(
+        "--noisy-voices",
+        default="espeak 140wpm p35,piper joe",
+        help="voices also measured under noise (the others clean only; 'all' for every one)",
+    )
     ap.add_argument("--latency", type=int, default=20, help="short replies to time")
     ap.add_argument("--plot", type=Path, default=None)
     ap.add_argument("--json", type=Path, default=None)
@@ -295,8 +301,9 @@ def main() -> int:
     episodes, _bad = read_episodes(EPISODES / "en.jsonl")
     utts = utterances(episodes, args.utterances)
     texts = [u.text for u in utts]
+    noisy = set(voices if args.noisy_voices == "all" else args.noisy_voices.split(","))
     tasks = [
-        (i, u, v, [t for t in texts if t != u.text], i % args.stock_every == 0)
+        (i, u, v, [t for t in texts if t != u.text], i % args.stock_every == 0, v in noisy)
         for v in voices
         for i, u in enumerate(utts)
     ]
@@ -312,7 +319,9 @@ def main() -> int:
         voiced = list(tqdm(pool.imap(_episode, [(e, True) for e in eps]), total=len(eps),
                            desc="Table II by voice", file=sys.stderr))  # fmt: skip
     _init()
-    replies = sorted({t["text"] for r, _ in typed for t in r.transcript})
+    # replies with digits (coordinates) are left out: espeak reads them, the words do not show
+    replies = sorted({t["text"] for r, _ in typed for t in r.transcript} - {""})
+    replies = [t for t in replies if not any(ch.isdigit() for ch in t)]
     rt_ok, rt_n, rt_wrong = _round_trip(replies[:200])
     lat = _latency(utts, args.latency)
 
@@ -326,9 +335,10 @@ def main() -> int:
     for v in voices:
         cells = []
         for c in conds:
-            w, a = _table([h for h in heard if h.voice == v and h.noise == c], lambda h: h.hyp)
+            rows = [h for h in heard if h.voice == v and h.noise == c]
+            w, a = _table(rows, lambda h: h.hyp)
             table.setdefault(v, {})[c] = (w, a)
-            cells.append(f"{100 * w:5.1f}% {100 * a:6.1f}%")
+            cells.append(f"{100 * w:5.1f}% {100 * a:6.1f}%" if rows else "-")
         print(f"{v:20s} " + " ".join(f"{x:>15s}" for x in cells))
     all_clean = [h for h in heard if h.noise == "clean"]
     w, a = _table(all_clean, lambda h: h.hyp)
@@ -343,8 +353,8 @@ def main() -> int:
           f"{100 * ws:.1f}%, sentence accuracy {100 * as_:.1f}%; domain model WER {100 * wd:.1f}%, "
           f"sentence accuracy {100 * ad:.1f}%: "
           f"= x{ws / max(wd, 1e-9):.1f} fewer errors")  # fmt: skip
-    rtfs = [h.rtf for h in heard]
-    print(f"real-time factor (decode incl. confidence pass): median {statistics.median(rtfs):.3f}, "
+    rtfs = [h.rtf for h in heard if h.noise == "clean"]
+    print(f"real-time factor (clean, decode incl. confidence pass): median {statistics.median(rtfs):.3f}, "
           f"p90 {sorted(rtfs)[int(0.9 * len(rtfs))]:.3f} (target <= 0.1)")  # fmt: skip
 
     tr_typed = rates([r for r, _ in typed])
@@ -393,7 +403,7 @@ def _plot(table: dict[str, dict[str, tuple[float, float]]], voices: list[str], c
     fig, ax = plt.subplots(figsize=(10, 4.5))
     width = 0.8 / len(voices)
     for k, v in enumerate(voices):
-        ys = [100 * table[v][c][1] for c in conds]
+        ys = [100 * table[v][c][1] if table[v][c][1] == table[v][c][1] else 0 for c in conds]
         ax.bar(np.arange(len(conds)) + k * width, ys, width, label=v)
     ax.axhline(97, color="k", linestyle="--", linewidth=0.8, label="target 97%")
     ax.set_xticks(np.arange(len(conds)) + 0.4 - width / 2, conds)

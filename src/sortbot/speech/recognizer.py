@@ -111,6 +111,7 @@ class Decoder:
             "lm": str(lm) if lm else None,
             "bestpath": True,
             "dither": True,  # synthetic or gated audio has exact zeros, log(0) in the features
+            "fwdflat": False,  # the flat second pass costs ~10% and gained nothing on the bench
             "logfn": "/dev/null",
             "samprate": RATE,
             **EXTRA_CONFIG,
@@ -133,7 +134,11 @@ class Decoder:
         self._ps.end_utt()
         return self._ps.hyp()
 
-    def decode(self, audio: Audio, vocabulary: frozenset[str] | None) -> Recognition:
+    def decode(
+        self, audio: Audio, vocabulary: frozenset[str] | None, confidence: bool = True
+    ) -> Recognition:
+        """Recognise one utterance; ``confidence=False`` skips the phone-loop pass (and reports
+        confidence 0), for measurements of the words alone."""
         t0 = time.perf_counter()
         pcm = audio.at(RATE).pcm16()
         hyp = self._run(self._words, pcm)
@@ -151,16 +156,16 @@ class Decoder:
                     alts.append(alt)
                 if len(alts) >= ALTERNATIVES:
                     break
-        confidence = 0.0
-        if words and hyp is not None:
+        conf = 0.0
+        if confidence and words and hyp is not None:
             phones = self._run("phones", pcm)
             if phones is not None and phones.score > 0:
-                confidence = min(1.0, hyp.score / phones.score)
+                conf = min(1.0, hyp.score / phones.score)
         ood = tuple(w for w in words if vocabulary is not None and w not in vocabulary)
         return Recognition(
             self.joiner.join(words),
             words,
-            confidence,
+            conf,
             tuple(alts),
             ood,
             audio.seconds,
@@ -202,10 +207,10 @@ class CorpusRecognizer:
         self.vocabulary = frozenset(w for s in corpus for w in s)
         self.generated = {w: prons[w] for w in generated}
 
-    def recognize(self, audio: Audio) -> Recognition:
+    def recognize(self, audio: Audio, confidence: bool = True) -> Recognition:
         if self._decoder is None:
             raise SpeechError("recognition", "the recogniser has no language model yet")
-        return self._decoder.decode(audio, self.vocabulary)
+        return self._decoder.decode(audio, self.vocabulary, confidence)
 
     def close(self) -> None:
         self._tmp.cleanup()
@@ -235,4 +240,4 @@ class StockRecognizer:
         self._decoder = Decoder(model, model.stock_lm, model.dictionary)
 
     def recognize(self, audio: Audio) -> Recognition:
-        return self._decoder.decode(audio, None)
+        return self._decoder.decode(audio, None, confidence=False)
