@@ -231,7 +231,7 @@ def _round_trip(texts: list[str]) -> tuple[int, int, list[tuple[str, str]]]:
     for text, ref in tqdm(
         list(zip(texts, corpus, strict=True)), desc="round trip", file=sys.stderr
     ):
-        got = rec.recognize(speak(synth, text)).words
+        got = rec.recognize(speak(synth, text), confidence=False).words
         if got == ref:
             ok += 1
         else:
@@ -284,7 +284,8 @@ def _table(
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--utterances", type=int, default=200)
-    ap.add_argument("--episodes", type=int, default=0, help="episodes for Table II (0: all)")
+    ap.add_argument("--episode-every", type=int, default=1, help="Table II on every Nth episode")
+    ap.add_argument("--round-trip", type=int, default=200, help="replies for the round trip")
     ap.add_argument("--stock-every", type=int, default=8, help="reference on every Nth one")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--voices", default=",".join(VOICES), help="comma-separated voice names")
@@ -307,7 +308,7 @@ def main() -> int:
         for v in voices
         for i, u in enumerate(utts)
     ]
-    eps = episodes[: args.episodes] if args.episodes else episodes
+    eps = episodes[:: args.episode_every]
     t_start = time.perf_counter()
     with Pool(args.jobs, initializer=_init) as pool:
         heard: list[Heard] = []
@@ -322,7 +323,7 @@ def main() -> int:
     # replies with digits (coordinates) are left out: espeak reads them, the words do not show
     replies = sorted({t["text"] for r, _ in typed for t in r.transcript} - {""})
     replies = [t for t in replies if not any(ch.isdigit() for ch in t)]
-    rt_ok, rt_n, rt_wrong = _round_trip(replies[:200])
+    rt_ok, rt_n, rt_wrong = _round_trip(replies[:: max(1, len(replies) // args.round_trip)])
     lat = _latency(utts, args.latency)
 
     print(f"speech bench: {len(utts)} utterances from {EPISODES / 'en.jsonl'}, "

@@ -211,3 +211,11 @@ def test_voice_without_a_sound_device_says_so_and_typing_still_works(tmp_path: P
         pytest.skip("this machine has a sound device")
     assert len(r.stderr.strip().splitlines()) == 1 and "typed input instead" in r.stderr
     assert "Robot: There" in r.stdout
+
+
+def test_run_checks_the_voice_paths_before_building_the_world(tmp_path: Path) -> None:
+    r = sortbot("run", "--audio-in", str(tmp_path / "missing.wav"))
+    assert r.returncode != 0 and r.stdout == ""
+    assert r.stderr.strip().splitlines() == [
+        f"sortbot run: {tmp_path / 'missing.wav'}: no such WAV file or folder"
+    ]
