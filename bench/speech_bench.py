@@ -150,10 +150,10 @@ def _babble(utts: list[str], seed: int, length: int) -> np.ndarray:
     return out.astype(np.float32)
 
 
-def _one(task: tuple[int, Utterance, str, list[str], bool, bool]) -> list[Heard]:
+def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[Heard]:
     """One utterance in one voice, clean and (``noisy``) under every noise condition; the
     confidence pass runs on the clean audio (the product's path, timed), not on the noisy."""
-    idx, utt, voice, others, with_stock, noisy = task
+    idx, utt, voice, others, with_stock, noisy, timed = task
     audio = speak(_synth(*VOICES[voice]), utt.text)
     rec = _recognizer(utt.scene)
     ref = tokenize(utt.text, "en")
@@ -168,7 +168,7 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool]) -> list[Heard]
             x = audio
         else:
             x = Audio(mix_at_snr(audio.samples, noises[kind], snr), audio.rate)
-        r = rec.recognize(x, confidence=snr is None)
+        r = rec.recognize(x, confidence=timed and snr is None)
         stock = None
         if with_stock and snr is None:
             stock = _W["stock"].recognize(x).words
@@ -287,6 +287,12 @@ def main() -> int:
     ap.add_argument("--episode-every", type=int, default=1, help="Table II on every Nth episode")
     ap.add_argument("--round-trip", type=int, default=200, help="replies for the round trip")
     ap.add_argument("--stock-every", type=int, default=8, help="reference on every Nth one")
+    ap.add_argument(
+        "--noisy-every",
+        type=int,
+        default=1,
+        help="noise and the timed confidence pass on every Nth",
+    )
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--voices", default=",".join(VOICES), help="comma-separated voice names")
     ap.add_argument(
@@ -304,7 +310,15 @@ def main() -> int:
     texts = [u.text for u in utts]
     noisy = set(voices if args.noisy_voices == "all" else args.noisy_voices.split(","))
     tasks = [
-        (i, u, v, [t for t in texts if t != u.text], i % args.stock_every == 0, v in noisy)
+        (
+            i,
+            u,
+            v,
+            [t for t in texts if t != u.text],
+            i % args.stock_every == 0,
+            v in noisy and i % args.noisy_every == 0,
+            i % args.noisy_every == 0,
+        )
         for v in voices
         for i, u in enumerate(utts)
     ]
@@ -354,7 +368,7 @@ def main() -> int:
           f"{100 * ws:.1f}%, sentence accuracy {100 * as_:.1f}%; domain model WER {100 * wd:.1f}%, "
           f"sentence accuracy {100 * ad:.1f}%: "
           f"= x{ws / max(wd, 1e-9):.1f} fewer errors")  # fmt: skip
-    rtfs = [h.rtf for h in heard if h.noise == "clean"]
+    rtfs = [h.rtf for h in heard if h.noise == "clean" and h.confidence > 0]
     print(f"real-time factor (clean, decode incl. confidence pass): median {statistics.median(rtfs):.3f}, "
           f"p90 {sorted(rtfs)[int(0.9 * len(rtfs))]:.3f} (target <= 0.1)")  # fmt: skip
 
