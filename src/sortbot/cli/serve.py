@@ -8,6 +8,7 @@ Binds 127.0.0.1 unless ``--host`` says otherwise; on any other address the page 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -31,13 +32,8 @@ def add_parser(sub: Any) -> None:
     add_learning_options(p)
 
 
-def _fail(message: str) -> int:
-    print(f"sortbot serve: {message}", file=sys.stderr)
-    return 2
-
-
 def run(args: argparse.Namespace) -> int:
-    from sortbot.dialogue.errors import DialogueError
+    from sortbot.cli.errors import ExitCode, fail
     from sortbot.web.deps import require_web
     from sortbot.web.errors import WebError
 
@@ -45,38 +41,45 @@ def run(args: argparse.Namespace) -> int:
         require_web()
         from sortbot.robot import Robot
     except WebError as err:
-        return _fail(str(err))
+        return fail("sortbot serve", err, ExitCode.FAILED)
     except ImportError as err:  # pragma: no cover - depends on the installed extras
-        return _fail(
-            f"needs the sim and perception extras ({err.name} missing): bash scripts/setup.sh"
-        )
+        message = f"needs the sim and perception extras ({err.name} missing): bash scripts/setup.sh"
+        return fail("sortbot serve", message, ExitCode.FAILED)
     from sortbot.control.errors import ControlError
+    from sortbot.dialogue.errors import DialogueError
     from sortbot.language.errors import LanguageError
     from sortbot.perception.errors import PerceptionError
     from sortbot.reasoning.errors import CaseBaseError
     from sortbot.robot import RobotError
-    from sortbot.scene import SceneError
-    from sortbot.sim import SimError
-    from sortbot.web.app import WebConsole
+    from sortbot.scene import SceneError, read_map
+    from sortbot.sim import SimError, random_scene
+    from sortbot.web.app import WebConsole, listen
     from sortbot.web.bridge import RobotBridge
+    from sortbot.web.security import make_access
 
+    # What the user gave is checked before the robot's seconds of start-up: the scene, the
+    # address and its token, the port.
+    try:
+        scene = (
+            random_scene(args.random)
+            if args.random is not None
+            else read_map(args.scene or _platform())
+        )
+        make_access(args.host, args.port, os.environ)
+        sock = listen(args.host, args.port)
+    except (SceneError, SimError, WebError) as err:
+        return fail("sortbot serve", err)
     try:
         robot = Robot.simulated(
-            args.random if args.random is not None else (args.scene or _platform()),
-            args.lang,
-            learned=learned_path(args),
-            models=args.models,
-            seed=args.seed,
+            scene, args.lang, learned=learned_path(args), models=args.models, seed=args.seed
         )
-        web = WebConsole(RobotBridge(robot), args.lang, args.host, args.port)
-        with web:
+        with WebConsole(RobotBridge(robot), args.lang, args.host, args.port, sock=sock) as web:
             print("sortbot serve: the robot is starting; the page shows it", file=sys.stderr)
             if web.access.token is not None:
                 print("sortbot serve: this address needs the token in the URL below", flush=True)
             print(web.url, flush=True)
             web.wait()
     except (
-        SceneError,
         SimError,
         WebError,
         DialogueError,
@@ -86,8 +89,9 @@ def run(args: argparse.Namespace) -> int:
         ControlError,
         RobotError,
     ) as err:
-        return _fail(str(err))
-    return 0
+        sock.close()
+        return fail("sortbot serve", err, ExitCode.FAILED)
+    return int(ExitCode.OK)
 
 
 def _platform() -> Path:

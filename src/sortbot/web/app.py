@@ -134,8 +134,12 @@ class WebConsole(Lifecycle):
         host: str = "127.0.0.1",
         port: int = 8765,
         env: Mapping[str, str] | None = None,
+        sock: socket.socket | None = None,
     ) -> None:
+        """``sock``: a socket :func:`listen` already bound (a command checks its port before
+        the robot's seconds of start-up); otherwise ``setup`` binds ``host:port``."""
         self.robot = robot
+        self._sock = sock
         self.lang = lang
         self.access = make_access(host, port, os.environ if env is None else env)
         self.phrases = load_phrases(lang)
@@ -155,7 +159,7 @@ class WebConsole(Lifecycle):
         from sortbot.web.deps import require_web
 
         require_web()
-        sock = listen(self.access.host, self.access.port)
+        sock, self._sock = self._sock or listen(self.access.host, self.access.port), None
         self.access = Access(self.access.host, sock.getsockname()[1], self.access.token)
         self._thread = threading.Thread(target=self._run, args=(sock,), name="sortbot-web")
         self._thread.start()
