@@ -29,7 +29,11 @@ from sortbot.web.app import WebConsole
 from sortbot.web.bridge import RobotBridge
 from sortbot.web.headless import launch, open_console, say
 
-DIALOGUE = ("put the two small green apples into the right basket", "yes")
+#: The paper's request, a question, and a second request once the first is done.
+DIALOGUE = (
+    ("put the two small green apples into the right basket", "yes"),
+    ("what is on the platform?", "put the big red apple into the left basket", "yes"),
+)
 BUDGET_MS = 100.0
 FPS_GOAL = 20.0
 
@@ -53,9 +57,14 @@ def session(browser: Any, seconds: float) -> dict[str, Any]:
             raise SystemExit("the robot did not start")
         page = open_console(browser, web.url)
         page.wait_for_function("window.sortbot.cloudPoints > 0")
-        for line in DIALOGUE:
-            say(page, line, timeout_ms=120_000)
-        page.wait_for_selector("#outcomes li[data-ok]", timeout=300_000)
+        for n, part in enumerate(DIALOGUE, 1):
+            for line in part:
+                say(page, line, timeout_ms=120_000)
+            page.wait_for_function(
+                f"document.querySelectorAll('#outcomes li[data-ok]').length >= {n}",
+                timeout=300_000,
+            )
+            page.wait_for_function("!window.sortbot.busy", timeout=300_000)  # the new look
         page.wait_for_function("window.sortbot.replies.every(r => r.painted !== null)")
         # Only replies produced while the page was open (the greeting came before it loaded).
         replies = page.evaluate("window.sortbot.replies.filter(r => r.t > window.sortbot.loadedAt)")

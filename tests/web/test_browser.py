@@ -119,9 +119,7 @@ def test_sorting_the_papers_apples_from_a_browser(chromium: Any) -> None:
         assert outcome.get_attribute("data-ok") == "true", outcome.text_content()
         assert page.evaluate("window.sortbot.armPoses") > 20
         assert page.evaluate("window.sortbot.armTravel") > 0.3  # rad: the arm really moved
-        page.wait_for_function(
-            "!document.querySelector('[data-testid=status]').textContent.includes('…')"
-        )
+        page.wait_for_function("!window.sortbot.busy", timeout=PAGE_TIMEOUT)  # looked again
         page.screenshot(path=str(artifacts() / "sorted-apples.png"), full_page=True)
         truth = robot.world.truth()
         inside = [o for o in truth if o.name == "apple" and robot.world.container_of(o.id)]

@@ -34,11 +34,21 @@ def open_console(browser: Any, url: str, timeout_ms: float = 60_000) -> Any:
     return page
 
 
+class Refused(Exception):
+    """The console refused the turn (its ``kind``: busy, floor, ...)."""
+
+
 def say(page: Any, text: str, timeout_ms: float = 60_000) -> dict[str, Any]:
-    """Type a turn, press the button, return the robot's reply as the page showed it."""
-    n = page.evaluate("window.sortbot.replies.length")
+    """Type a turn, press the button, return the robot's reply as the page showed it; raises
+    :class:`Refused` when the console refused the turn instead."""
+    n, r = page.evaluate("[window.sortbot.replies.length, window.sortbot.refusals.length]")
     page.fill("[data-testid=say]", text)
     page.click("[data-testid=send]")
-    page.wait_for_function(f"window.sortbot.replies.length > {n}", timeout=timeout_ms)
+    page.wait_for_function(
+        f"window.sortbot.replies.length > {n} || window.sortbot.refusals.length > {r}",
+        timeout=timeout_ms,
+    )
+    if page.evaluate(f"window.sortbot.refusals.length > {r}"):
+        raise Refused(page.evaluate(f"window.sortbot.refusals[{r}]"))
     reply: dict[str, Any] = page.evaluate(f"window.sortbot.replies[{n}]")
     return reply

@@ -11,7 +11,7 @@ const $ = (id) => document.getElementById(id);
 // What the tests and the benchmark read: frames drawn, replies shown, arm poses seen.
 const probe = (window.sortbot = {
   fps: 0, frames: 0, replies: [], armPoses: 0, armTravel: 0, firstArm: null, lastArm: null, objects: 0,
-  cloudPoints: 0, you: null, connected: false, continuous: false, loadedAt: Date.now(), sentAudio: 0, speech: 0, played: 0,
+  cloudPoints: 0, you: null, connected: false, continuous: false, loadedAt: Date.now(), sentAudio: 0, speech: 0, played: 0, busy: true, refusals: [],
 });
 
 function el(tag, cls, text) {
@@ -340,6 +340,7 @@ function onNotice(cls, text) {
 
 function onStatus(m) {
   offerVoice(m.voice);
+  probe.busy = m.busy;
   const parts = [`${m.viewers} ${ui.viewers}`];
   if (!m.busy) $("doing").textContent = "";
   if (!m.started) parts.push(ui.starting);
@@ -362,7 +363,7 @@ const handlers = {
   reply: onReply,
   outcome: onOutcome,
   status: onStatus,
-  refused: (m) => onNotice("refused", m.reason),
+  refused: (m) => { probe.refusals.push(m.kind); onNotice("refused", m.reason); },
   error: (m) => onNotice("error", m.text),
   waiting: (m) => { $("doing").textContent = m.text; },
   speech: onSpeech,
