@@ -197,7 +197,6 @@ function frame(now) {
   }
   if (now - fpsStart >= 1000) {
     probe.fps = (fpsFrames * 1000) / (now - fpsStart);
-    $("fps").textContent = fpsFrames > 1 ? `${probe.fps.toFixed(0)} fps` : "";
     fpsFrames = 0;
     fpsStart = now;
   }
