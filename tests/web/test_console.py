@@ -167,12 +167,17 @@ def test_a_page_that_falls_behind_is_let_go(talking: TalkingRobot) -> None:
     run(body, talking)
 
 
-def test_chinese_refusals() -> None:
+def test_a_chinese_console() -> None:
     robot = TalkingRobot(lang="zh")
 
     async def body(console: Console) -> None:
         a = console.join()
+        assert of(drain(a), "hello")[0]["lang"] == "zh"
         await console.receive(a, "oops")
         assert of(drain(a), "refused")[0]["reason"] == "控制台看不懂这条消息，已忽略。"
+        await console.receive(a, say("把两个小青苹果放到右边的篮子里"))
+        await console.idle()
+        reply = of(drain(a), "reply")[-1]["reply"]
+        assert reply["act"] == "confirm" and "苹果" in reply["text"]
 
     run(body, robot)
