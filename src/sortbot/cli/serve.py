@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 from pathlib import Path
 from typing import Any
@@ -73,6 +74,8 @@ def run(args: argparse.Namespace) -> int:
         robot = Robot.simulated(
             scene, args.lang, learned=learned_path(args), models=args.models, seed=args.seed
         )
+        # A service manager stops it with SIGTERM: the same clean stop as Ctrl-C.
+        signal.signal(signal.SIGTERM, _interrupt)
         with WebConsole(RobotBridge(robot), args.lang, args.host, args.port, sock=sock) as web:
             print("sortbot serve: the robot is starting; the page shows it", file=sys.stderr)
             if web.access.token is not None:
@@ -92,6 +95,10 @@ def run(args: argparse.Namespace) -> int:
         sock.close()
         return fail("sortbot serve", err, ExitCode.FAILED)
     return int(ExitCode.OK)
+
+
+def _interrupt(_signum: int, _frame: object) -> None:
+    raise KeyboardInterrupt
 
 
 def _platform() -> Path:
