@@ -116,6 +116,8 @@ def run(args: argparse.Namespace) -> int:
         )
     except (SceneError, SimError, LanguageError, CaseBaseError, PerceptionError) as err:
         return _fail(str(err))
+    for problem in robot.scene_check.problems():  # told before the world is built
+        print(f"sortbot run: warning: {problem}", file=sys.stderr)
     if sys.stderr.isatty():  # a person waits at a terminal: say what takes a while
         robot.subscribe(_show_wait)
     try:

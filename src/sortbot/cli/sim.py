@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sortbot.cli.errors import CommandFailed, ExitCode, one_line
+from sortbot.cli.errors import CommandFailed, ExitCode, one_line, warn
 from sortbot.cli.outputs import (
     atomic_path,
     check_output_file,
@@ -62,6 +62,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _render(args: argparse.Namespace) -> int:
+    from sortbot.robot.scene_check import check_scene
     from sortbot.sim.camera import KinectCamera
     from sortbot.sim.world import World
 
@@ -73,7 +74,10 @@ def _render(args: argparse.Namespace) -> int:
     check_outputs_differ(*outputs)
     scene = read_map(args.scene)
     camera = KinectCamera(noise=None) if args.no_noise else KinectCamera()
-    with World(scene) as world:
+    world = World(scene)  # a scene the simulator cannot build fails here
+    for problem in check_scene(scene, camera).problems():
+        warn("sortbot sim render", f"warning: {problem}")
+    with world:
         render = camera.render(world, seed=args.seed)
         truth = world.truth()
 

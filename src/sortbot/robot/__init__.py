@@ -8,24 +8,57 @@ events for whoever watches (a terminal, the web console, the DDS nodes)::
         robot.turn("put the big red apple into the left basket")
         print(robot.turn("yes").acted.told)  # done: a big red apple is in the left basket
 
-Needs the ``sim`` and ``perception`` extras. See ``docs/robot.md``.
+The robot needs the ``sim`` and ``perception`` extras; its names are imported on first use, so
+that its parts (``scene_check``, ``self_filter``, ``events``) work with the ``sim`` extra alone.
+See ``docs/robot.md``.
 """
 
-from sortbot.robot.arms import ARM_KINDS, ArmKind, CanBus
-from sortbot.robot.errors import RobotError
-from sortbot.robot.events import (
-    Acted,
-    Event,
-    FrameSeen,
-    JointsMoved,
-    MapMade,
-    ReplyGiven,
-    Subscriber,
-    Waiting,
-)
-from sortbot.robot.look import Look
-from sortbot.robot.result import ActProblem, ActResult, TurnResult
-from sortbot.robot.robot import ArmFactory, Robot
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from sortbot.robot.arms import ARM_KINDS, ArmKind, CanBus
+    from sortbot.robot.errors import RobotError
+    from sortbot.robot.events import (
+        Acted,
+        Event,
+        FrameSeen,
+        JointsMoved,
+        MapMade,
+        ReplyGiven,
+        Subscriber,
+        Waiting,
+    )
+    from sortbot.robot.look import Look
+    from sortbot.robot.result import ActProblem, ActResult, TurnResult
+    from sortbot.robot.robot import ArmFactory, Robot
+    from sortbot.robot.scene_check import SceneCheck, check_scene
+
+#: Each public name and the submodule that defines it.
+_WHERE = {
+    "ARM_KINDS": "arms",
+    "ActProblem": "result",
+    "ActResult": "result",
+    "Acted": "events",
+    "ArmFactory": "robot",
+    "ArmKind": "arms",
+    "CanBus": "arms",
+    "Event": "events",
+    "FrameSeen": "events",
+    "JointsMoved": "events",
+    "Look": "look",
+    "MapMade": "events",
+    "ReplyGiven": "events",
+    "Robot": "robot",
+    "RobotError": "errors",
+    "SceneCheck": "scene_check",
+    "Subscriber": "events",
+    "TurnResult": "result",
+    "Waiting": "events",
+    "check_scene": "scene_check",
+}
 
 __all__ = [
     "ARM_KINDS",
@@ -43,7 +76,15 @@ __all__ = [
     "ReplyGiven",
     "Robot",
     "RobotError",
+    "SceneCheck",
     "Subscriber",
     "TurnResult",
     "Waiting",
+    "check_scene",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f"{__name__}.{_WHERE[name]}"), name)

@@ -47,6 +47,7 @@ from sortbot.robot.events import (
 from sortbot.robot.look import Look, match_to_world
 from sortbot.robot.record import record_look, write_report
 from sortbot.robot.result import ActResult, TurnResult
+from sortbot.robot.scene_check import SceneCheck, check_scene
 from sortbot.robot.self_filter import remove_arm
 from sortbot.robot.telling import tell
 from sortbot.scene.model import SemanticMap
@@ -101,6 +102,8 @@ class Robot(Lifecycle):
             arm if callable(arm) else functools.partial(open_arm, arm, bus=can)
         )
         self.camera = camera or KinectCamera()
+        #: What the scene asks that this workcell cannot do (objects out of view or reach).
+        self.scene_check: SceneCheck = check_scene(truth, self.camera)
         self.record = record
         self.seed = seed
         self.learn = learn
