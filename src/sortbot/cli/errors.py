@@ -16,6 +16,8 @@ import sys
 from enum import IntEnum
 from typing import TextIO
 
+from sortbot.errors import SortbotError
+
 
 class ExitCode(IntEnum):
     OK = 0
@@ -24,7 +26,7 @@ class ExitCode(IntEnum):
     INTERRUPTED = 130
 
 
-class CommandFailed(Exception):
+class CommandFailed(SortbotError):
     """Raised inside a command to end it with one line and ``code``."""
 
     def __init__(self, message: str, code: ExitCode = ExitCode.BAD_INPUT) -> None:

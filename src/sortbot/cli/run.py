@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 from sortbot.cli.chat import add_learning_options, learned_path, show
 from sortbot.cli.voice import add_voice_options, check_voice_paths, open_voice
+from sortbot.errors import SortbotError, missing_extra_message
 from sortbot.language.registry import LANGUAGES
 
 if TYPE_CHECKING:
@@ -73,20 +74,11 @@ def _fail(message: str) -> int:
 
 def run(args: argparse.Namespace) -> int:
     try:
-        from sortbot.control.errors import ControlError
-        from sortbot.perception.errors import PerceptionError
-        from sortbot.robot import CanBus, Robot, RobotError
-        from sortbot.sim import SimError
+        from sortbot.robot import CanBus, Robot  # the robot needs the sim and perception extras
     except ImportError as err:  # pragma: no cover - depends on the installed extras
-        return _fail(
-            f"needs the sim and perception extras ({err.name} missing): bash scripts/setup.sh"
-        )
+        extra = "perception" if err.name in ("numba", "scipy", "threadpoolctl") else "sim"
+        return _fail(missing_extra_message(extra, err.name or extra, "the whole loop"))
     from sortbot import data_dir
-    from sortbot.dialogue.errors import DialogueError
-    from sortbot.language.errors import LanguageError
-    from sortbot.reasoning.errors import CaseBaseError
-    from sortbot.scene import SceneError
-    from sortbot.speech.errors import SpeechError
 
     if args.script is not None and not args.script.is_file():
         return _fail(f"{args.script}: no such script file")
@@ -96,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
         return _fail("--can-interface and --can-channel are for --arm can")
     try:
         check_voice_paths(args)  # before the world is built: a bad WAV or folder costs nothing
-    except SpeechError as err:
+    except SortbotError as err:  # a WAV or a folder of the voice options
         return _fail(str(err))
     scene: Path | int = (
         args.random
@@ -114,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
             record=args.record,
             seed=args.seed,
         )
-    except (SceneError, SimError, LanguageError, CaseBaseError, PerceptionError) as err:
+    except SortbotError as err:  # the scene, the language, the cases or the models
         return _fail(str(err))
     for problem in robot.scene_check.problems():  # told before the world is built
         print(f"sortbot run: warning: {problem}", file=sys.stderr)
@@ -138,15 +130,7 @@ def run(args: argparse.Namespace) -> int:
                          say=voice.say, echo=voice.turns is None)  # fmt: skip
             if args.json is not None:
                 robot.write_report(args.json)
-    except (
-        SimError,
-        PerceptionError,
-        DialogueError,
-        ControlError,
-        CaseBaseError,
-        RobotError,
-        SpeechError,
-    ) as err:
+    except SortbotError as err:  # the simulator, perception, the arm, a case file
         return _fail(str(err))
     return 0
 

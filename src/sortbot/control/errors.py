@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Literal
 
+from sortbot.errors import SortbotError
+
 ControlFailureKind = Literal[
     "not_ready",  # not set up, or not enabled
     "invalid",  # a segment that does not fit this arm (names, limits, jumps)
@@ -29,7 +31,7 @@ CONTROL_FAILURE_KINDS: tuple[ControlFailureKind, ...] = (
 )
 
 
-class ControlError(RuntimeError):
+class ControlError(SortbotError, RuntimeError):
     """A manipulator could not do what it was asked; ``kind`` says which way it failed."""
 
     def __init__(self, kind: ControlFailureKind, message: str) -> None:

@@ -1,5 +1,7 @@
 """Errors of the evaluation package."""
 
+from sortbot.errors import SortbotError
 
-class EvalError(ValueError):
+
+class EvalError(SortbotError, ValueError):
     """An evaluation file or episode is malformed."""

@@ -1,5 +1,7 @@
 """Errors of the language package."""
 
+from sortbot.errors import SortbotError
 
-class LanguageError(ValueError):
+
+class LanguageError(SortbotError, ValueError):
     """A language resource is missing or malformed, or a language is not supported."""

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from types import ModuleType
 
+from sortbot.errors import missing_extra_message
 from sortbot.nodes.errors import NodesError
 
-MISSING = "the node graph needs the dds extra (cyclonedds): pip install 'sortbot[dds]'"
+MISSING = missing_extra_message("dds", "cyclonedds", "the node graph")
 
 
 def require_dds() -> ModuleType:

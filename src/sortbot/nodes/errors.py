@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Literal
 
+from sortbot.errors import SortbotError
+
 NodesErrorKind = Literal[
     "missing_extra",  # the dds extra (cyclonedds) is not installed
     "codec",  # bytes that are not a valid message of the topic's type
@@ -14,7 +16,7 @@ NodesErrorKind = Literal[
 ]
 
 
-class NodesError(Exception):
+class NodesError(SortbotError):
     """A failure of the node layer, with its kind."""
 
     def __init__(self, kind: NodesErrorKind, message: str) -> None:

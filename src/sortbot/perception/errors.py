@@ -1,5 +1,7 @@
 """Errors of the perception package."""
 
+from sortbot.errors import SortbotError
 
-class PerceptionError(ValueError):
+
+class PerceptionError(SortbotError, ValueError):
     """Input the perception pipeline cannot use: bad shapes, no table, missing models."""

@@ -21,6 +21,7 @@ import defusedxml.ElementTree as SafeET
 import numpy as np
 import numpy.typing as npt
 
+from sortbot.errors import missing_extra_message
 from sortbot.planning import gripper
 from sortbot.planning.errors import PlanningError
 from sortbot.workcell import WORKCELL
@@ -184,9 +185,8 @@ def pybullet_data_path() -> Path:
     try:
         import pybullet_data
     except ImportError:
-        raise PlanningError(
-            "invalid", "the arm model needs PyBullet's data: pip install 'sortbot[sim]'"
-        ) from None
+        message = missing_extra_message("sim", "pybullet_data", "the arm model")
+        raise PlanningError("invalid", message) from None
     return Path(pybullet_data.getDataPath())
 
 

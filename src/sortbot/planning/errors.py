@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Literal
 
+from sortbot.errors import SortbotError
+
 PlanningFailureKind = Literal["unreachable", "no_ik", "collision", "invalid"]
 
 PLANNING_FAILURE_KINDS: tuple[PlanningFailureKind, ...] = (
@@ -14,7 +16,7 @@ PLANNING_FAILURE_KINDS: tuple[PlanningFailureKind, ...] = (
 )
 
 
-class PlanningError(ValueError):
+class PlanningError(SortbotError, ValueError):
     """A plan could not be made; ``kind`` says why, ``object_id`` which object it was for."""
 
     def __init__(

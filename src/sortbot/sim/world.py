@@ -23,6 +23,7 @@ from typing import Any, Literal
 import numpy as np
 import numpy.typing as npt
 
+from sortbot.errors import missing_extra_message
 from sortbot.lifecycle import Lifecycle
 from sortbot.scene import SceneObject, SemanticMap
 from sortbot.sim.errors import SimError
@@ -46,8 +47,10 @@ def _pybullet() -> tuple[ModuleType, str]:
     try:
         import pybullet
         import pybullet_data
-    except ImportError:
-        raise SimError("the simulator needs PyBullet: pip install 'sortbot[sim]'") from None
+    except ImportError as err:
+        raise SimError(
+            missing_extra_message("sim", err.name or "pybullet", "the simulator")
+        ) from None
     return pybullet, pybullet_data.getDataPath()
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Literal
 
+from sortbot.errors import SortbotError, missing_extra_message
+
 SpeechErrorKind = Literal[
     "missing_extra",  # a Python package of the `speech` extra is not installed
     "missing_tool",  # a program (espeak-ng) is not on PATH
@@ -16,7 +18,7 @@ SpeechErrorKind = Literal[
 ]
 
 
-class SpeechError(RuntimeError):
+class SpeechError(SortbotError, RuntimeError):
     """Speech in or out could not be done; the message is one line naming the problem."""
 
     def __init__(self, kind: SpeechErrorKind, message: str) -> None:
@@ -26,7 +28,4 @@ class SpeechError(RuntimeError):
 
 def missing_extra(module: str) -> SpeechError:
     """The one line for a missing package of the ``speech`` extra."""
-    return SpeechError(
-        "missing_extra",
-        f"speech needs the 'speech' extra ({module} missing): pip install '.[speech]'",
-    )
+    return SpeechError("missing_extra", missing_extra_message("speech", module, "speech"))

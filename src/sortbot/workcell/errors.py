@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from sortbot.errors import SortbotError
 
-class WorkcellError(ValueError):
+
+class WorkcellError(SortbotError, ValueError):
     """An object the workcell has no class for, or a size or colour it cannot have."""

@@ -17,7 +17,7 @@ from .conftest import require_can_extra
 def test_without_the_extra_the_error_names_it(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setitem(sys.modules, "can", None)  # as if python-can were not installed
     with pytest.raises(
-        ControlError, match=r"the extra 'can'\): pip install 'sortbot\[can\]'"
+        ControlError, match=r"needs the 'can' extra \(can missing\): pip install 'sortbot\[can\]'"
     ) as err:
         CanArm().setup()
     assert err.value.kind == "communication"

@@ -5,8 +5,7 @@ from __future__ import annotations
 from types import ModuleType
 
 from sortbot.control.errors import ControlError
-
-INSTALL_HINT = "pip install 'sortbot[can]'"
+from sortbot.errors import missing_extra_message
 
 
 def require_can() -> tuple[ModuleType, ModuleType]:
@@ -15,8 +14,6 @@ def require_can() -> tuple[ModuleType, ModuleType]:
         import can
         import canopen
     except ImportError as err:
-        raise ControlError(
-            "communication",
-            f"the CAN backend needs python-can and canopen (the extra 'can'): {INSTALL_HINT}",
-        ) from err
+        message = missing_extra_message("can", err.name or "python-can", "the CAN backend")
+        raise ControlError("communication", message) from err
     return can, canopen
