@@ -130,7 +130,7 @@ def grown_cases(lang: str, n: int, seed: int = 7) -> list[Case]:
     return out
 
 
-def turn_latencies(lang: str, cases: CaseBase, rounds: int, bar: tqdm) -> list[float]:  # type: ignore[type-arg]
+def turn_latencies(lang: str, cases: CaseBase, rounds: int, bar: tqdm) -> list[float]:
     scene = read_map(data_dir() / "scenes" / "platform.xml")
     times: list[float] = []
     for _ in range(rounds):

@@ -9,6 +9,8 @@ import pytest
 
 from tests.cli.test_chat_and_eval import SCENE, sortbot
 
+pytestmark = pytest.mark.slow  # every test here builds the simulated world
+
 pytest.importorskip("pybullet", reason="the simulator is the 'sim' extra: bash scripts/setup.sh")
 pytest.importorskip("numba", reason="perception is the 'perception' extra: bash scripts/setup.sh")
 

@@ -40,7 +40,7 @@ def test_papers_dialogue_in_english(session_en: SessionFactory) -> None:
     assert isinstance(intention, dict)
     assert sorted(intention["objects"]) == [4, 5] and intention["to"] == 7
     r = _turn(s, "Yes.", "execute")
-    assert r["text"].startswith("Okay")  # type: ignore[union-attr]
+    assert str(r["text"]).startswith("Okay")
     assert r["intention"] == intention
 
 

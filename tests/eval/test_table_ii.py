@@ -15,6 +15,7 @@ def resources() -> Resources:
     return Resources()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("folder", ["eval", "heldout"])
 @pytest.mark.parametrize("lang", ["en", "zh"])
 def test_pattern_of_table_ii(folder: str, lang: str, resources: Resources, repo_data: Path) -> None:

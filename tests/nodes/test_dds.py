@@ -120,7 +120,7 @@ def test_malformed_sample_is_dropped_with_a_log_line(
     # Valid CDR (Cyclone itself refuses a truncated or overlong one) but not UTF-8.
     sample._raw = b"\x00\x01\x00\x00\x03\x00\x00\x00\xff\xfe\x00\x00"
     with caplog.at_level(logging.WARNING, logger="sortbot.nodes"):
-        pub._writer.write(sample)  # type: ignore[attr-defined]
+        pub._writer.write(sample)
         pub.publish(std.String("still alive"))
         got = _drain(inbox, 1)
     assert [m.data for m in got] == ["still alive"]

@@ -72,7 +72,9 @@ SAMPLES: list[Any] = [
     std.String(""),
     _header(),
     std.Image(_header("kinect"), 2, 3, "rgb8", 0, 9, bytes(range(18))),
-    std.Image(_header("kinect"), 1, 2, "32FC1", 0, 8, np.float32([0.5, 1.5]).tobytes()),
+    std.Image(
+        _header("kinect"), 1, 2, "32FC1", 0, 8, np.array([0.5, 1.5], dtype=np.float32).tobytes()
+    ),
     std.CameraInfo(
         _header("kinect"), 480, 640, "plumb_bob", (0.0,) * 5, (525.0,) * 9, (1.0,) * 9, (2.0,) * 12
     ),

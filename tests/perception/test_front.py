@@ -51,7 +51,8 @@ def _frame() -> RGBDFrame:
 
 def _up(frame: RGBDFrame) -> np.ndarray:
     assert frame.mount is not None
-    return frame.mount.robot_from_camera()[:3, :3].T @ np.array([0.0, 0.0, 1.0])
+    up: np.ndarray = frame.mount.robot_from_camera()[:3, :3].T @ np.array([0.0, 0.0, 1.0])
+    return up
 
 
 def test_pass_through_pixels_is_the_depth_mask() -> None:

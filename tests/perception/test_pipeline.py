@@ -54,7 +54,7 @@ def models(tmp_path_factory: pytest.TempPathFactory) -> tuple[ObjectModel, ...]:
 
 
 def _scene() -> tuple[RGBDFrame, list[tuple[str, str, np.ndarray, float]]]:
-    objs = [
+    objs: list[Sphere | Box] = [
         on_table_sphere(0.45, 0.08, APPLE, (200, 30, 35)),
         on_table_sphere(0.35, -0.10, APPLE, (120, 190, 50)),
         on_table_box(0.5, -0.02, (CUBE,) * 3, (40, 80, 200)),

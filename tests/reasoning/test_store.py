@@ -41,7 +41,12 @@ def english() -> Language:
 def test_an_existing_learned_file_stays_valid(tmp_path: Path) -> None:
     # A file of the format written before the store (no learned_at) is read and extended.
     old = tmp_path / "learned-en.json"
-    case = {"id": "learned-1", "topic": "sort", "problem": "chuck a lemon", "initial_state": {}}
+    case: dict[str, object] = {
+        "id": "learned-1",
+        "topic": "sort",
+        "problem": "chuck a lemon",
+        "initial_state": {},
+    }
     case["solution"] = [s.to_json() for s in PICK_AND_PLACE]
     old.write_text(json.dumps({"language": "en", "cases": [case]}), encoding="utf-8")
     store = LearnedStore(old, "en")

@@ -33,6 +33,7 @@ def test_asking_tree() -> None:
 
 def test_a_new_topic_is_one_more_tree() -> None:
     greet = TopicTree(
-        "greet", (Leaf("Obj_name", lambda d: d.obj.name is not None, lambda d: Guidance("x", ())),)
+        "greet",  # type: ignore[arg-type]  # a topic the Topic literal does not know yet
+        (Leaf("Obj_name", lambda d: d.obj.name is not None, lambda d: Guidance("x", ())),),
     )
     assert not greet.valid(Desire()) and greet.guidance(Desire()) == Guidance("x", ())

@@ -36,7 +36,9 @@ def _write(path: Path, x: np.ndarray, rate: int, width: int, channels: int) -> N
 @pytest.mark.parametrize(
     ("rate", "width", "channels"), [(8000, 1, 1), (22050, 2, 2), (44100, 3, 1), (48000, 4, 2)]
 )
-def test_any_rate_width_and_channels_become_16k_mono(tmp_path, rate, width, channels):
+def test_any_rate_width_and_channels_become_16k_mono(
+    tmp_path: Path, rate: int, width: int, channels: int
+) -> None:
     p = tmp_path / "in.wav"
     _write(p, _tone(rate), rate, width, channels)
     a = read_wav(p)
@@ -48,7 +50,7 @@ def test_any_rate_width_and_channels_become_16k_mono(tmp_path, rate, width, chan
     assert abs(np.argmax(spectrum) * RATE / len(a.samples) - 440) < 5
 
 
-def test_corrupt_empty_and_missing_files_are_named(tmp_path):
+def test_corrupt_empty_and_missing_files_are_named(tmp_path: Path) -> None:
     bad = tmp_path / "bad.wav"
     bad.write_bytes(b"RIFF\x00\x00\x00\x00WAVEjunk")
     empty = tmp_path / "empty.wav"
@@ -60,7 +62,7 @@ def test_corrupt_empty_and_missing_files_are_named(tmp_path):
         assert "\n" not in str(err.value)
 
 
-def test_write_is_atomic_and_round_trips(tmp_path):
+def test_write_is_atomic_and_round_trips(tmp_path: Path) -> None:
     a = Audio(_tone(RATE))
     p = tmp_path / "out.wav"
     write_wav(p, a)
@@ -71,7 +73,7 @@ def test_write_is_atomic_and_round_trips(tmp_path):
 
 @settings(max_examples=25, deadline=None)
 @given(st.floats(-5, 30), st.integers(0, 2**31 - 1))
-def test_noise_is_mixed_at_the_asked_snr(snr, seed):
+def test_noise_is_mixed_at_the_asked_snr(snr: float, seed: int) -> None:
     rng = np.random.default_rng(seed)
     speech = _tone(RATE, 1.0)
     noise = rng.standard_normal(RATE // 3).astype(np.float32)

@@ -18,7 +18,7 @@ def _frames(pattern: str) -> list[bytes]:
     return out
 
 
-def test_a_pause_ends_a_segment_and_clicks_are_ignored():
+def test_a_pause_ends_a_segment_and_clicks_are_ignored() -> None:
     timing = Endpointing(pause=0.3, min_speech=0.15, lead=0.06)
     stream = _frames("...ss.........." + "ssssssss" + "..........." + "ssssss" + "....")
     segs = [s for s in segments(stream, energy_vad(), timing) if isinstance(s, Segment)]
@@ -32,7 +32,7 @@ def _seg(t: float, word: str) -> Segment:
     return Segment(Audio(np.full(1600, 0.1, np.float32)), t - 0.1, t)
 
 
-def test_an_unfinished_fragment_waits_and_joins_what_follows():
+def test_an_unfinished_fragment_waits_and_joins_what_follows() -> None:
     said: list[int] = []
 
     def judge(audio: Audio) -> tuple[bool, int]:
@@ -46,7 +46,7 @@ def test_an_unfinished_fragment_waits_and_joins_what_follows():
     assert turn is not None and turn.parts == 2 and turn.judged == 2
 
 
-def test_a_fragment_nobody_completes_is_the_turn_after_the_window():
+def test_a_fragment_nobody_completes_is_the_turn_after_the_window() -> None:
     joiner: TurnJoiner[str] = TurnJoiner(
         lambda a: (False, "fragment"), Endpointing(merge_window=1.0)
     )

@@ -10,7 +10,9 @@ WORDS = st.sampled_from(["put", "the", "apple", "in", "basket", "red", "two", "y
 
 @settings(max_examples=40, deadline=None)
 @given(st.lists(st.lists(WORDS, min_size=1, max_size=6), min_size=1, max_size=8), st.data())
-def test_every_history_gives_a_distribution(sentences, data):
+def test_every_history_gives_a_distribution(
+    sentences: list[list[str]], data: st.DataObject
+) -> None:
     bg = {"hello": 0.5, "world": 0.3, "apple": 0.2}
     m = train(sentences, bg, 0.1)
     vocab = sorted(m.vocabulary | {EOS})
@@ -22,7 +24,7 @@ def test_every_history_gives_a_distribution(sentences, data):
         assert abs(total - 1.0) < 1e-9
 
 
-def test_background_words_have_a_path_but_domain_words_win():
+def test_background_words_have_a_path_but_domain_words_win() -> None:
     m = train([["put", "the", "apple"]], {"football": 1.0, "apple": 1.0}, 0.05)
     assert 0 < m.p("football", [BOS]) < m.p("put", [BOS])
     arpa = to_arpa(m)

@@ -258,8 +258,7 @@ class CollisionScene(Lifecycle):
                 if dist < ARM_MARGIN:
                     return (f"arm link {point[3]}", obj, dist), np.zeros(n_links + 1)
                 out[li] = min(out[li], dist - ARM_MARGIN)
-        if carried_body >= 0:
-            assert carried is not None
+        if carried_body >= 0 and carried is not None:
             c_lo, c_hi = (np.asarray(v)[None] for v in p.getAABB(carried_body, physicsClientId=cid))
             c_gaps = _box_gaps(c_lo, c_hi, lo, hi)[0]  # (B,)
             c_near = c_gaps < QUERY_DISTANCE

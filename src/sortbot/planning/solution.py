@@ -127,7 +127,10 @@ def drop_spot(destination: ObjectPose, carried: ObjectPose, state: WorldState, n
     """A spot inside the container away from what it already holds (the nominal centre first)."""
     geom = destination.geometry
     spec = destination.cls.container
-    assert spec is not None
+    if spec is None:
+        raise PlanningError(
+            "invalid", f"object {destination.id} is not a container", destination.id
+        )
     sx, sy, _ = geom.extents
     room_x = max(0.0, sx / 2 - spec.wall - _radius(carried) - 0.01)
     room_y = max(0.0, sy / 2 - spec.wall - _radius(carried) - 0.01)

@@ -310,7 +310,8 @@ class World(Lifecycle):
     def _build(self, p: ModuleType, pl: _Placement) -> int:
         cid, geom, obj = self._client, pl.geometry, pl.obj
         if geom.mesh is not None:
-            assert self._tmp is not None
+            if self._tmp is None:
+                raise SimError("the world is not set up: no folder for its meshes")
             path = Path(self._tmp.name) / f"{pl.cls.name}-{obj.size:.6f}.obj"
             if not path.exists():
                 path.write_text(geom.mesh.to_obj(), encoding="ascii")

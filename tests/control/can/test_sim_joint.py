@@ -86,7 +86,7 @@ def test_a_target_beyond_the_software_limits_faults_the_drive(
     assert int.from_bytes(emcy[:2], "little") == p.ERROR_REFERENCE_LIMIT
     assert p.decode_tpdo2(master.expect(p.tpdo2_cob_id(5))).error_code == p.ERROR_REFERENCE_LIMIT
     assert wait_until(
-        lambda: master.cycle(5, 0, 0) and sim.snapshot(5).state is DriveState402.FAULT
+        lambda: bool(master.cycle(5, 0, 0)) and sim.snapshot(5).state is DriveState402.FAULT
     )
 
 
