@@ -1,7 +1,11 @@
-"""Fixtures every test package may use: where the repository's user-facing data lives."""
+"""Fixtures every test package may use: where the repository's user-facing data lives, and the
+``sortbot`` command run as a user runs it."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -15,3 +19,26 @@ REPO_DATA = Path(__file__).resolve().parents[1] / "data"
 def repo_data() -> Path:
     """``data/`` at the repository root (``data/eval``, ``data/heldout``, ``data/scenes``)."""
     return REPO_DATA
+
+
+#: Runs ``sortbot ARGS...`` in a fresh interpreter: (args..., stdin=, env=) -> the finished process.
+Sortbot = Callable[..., subprocess.CompletedProcess[str]]
+
+
+def _run_sortbot(
+    *args: str, stdin: str = "", env: dict[str, str] | None = None
+) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "sortbot", *args],
+        input=stdin,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
+    )
+
+
+@pytest.fixture(scope="session")
+def sortbot() -> Sortbot:
+    """The ``sortbot`` command as a user types it (stdout, stderr and the exit code kept)."""
+    return _run_sortbot

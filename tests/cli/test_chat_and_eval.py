@@ -3,29 +3,18 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from sortbot import data_dir
+
+if TYPE_CHECKING:
+    from tests.conftest import Sortbot
 
 SCENE = str(data_dir() / "scenes" / "platform.xml")
 
 
-def sortbot(
-    *args: str, stdin: str = "", env: dict[str, str] | None = None
-) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "sortbot", *args],
-        input=stdin,
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env=env,
-    )
-
-
-def test_chat_from_piped_input() -> None:
+def test_chat_from_piped_input(sortbot: Sortbot) -> None:
     lines = "What is that on the platform?\nput the big red apple in the left basket\nyes\n"
     r = sortbot("chat", "--scene", SCENE, "--no-learn", "--explain", stdin=lines)
     assert r.returncode == 0, r.stderr
@@ -35,13 +24,13 @@ def test_chat_from_piped_input() -> None:
     assert any(line.startswith("  case=ask-what-1") for line in out)
 
 
-def test_chat_in_chinese() -> None:
+def test_chat_in_chinese(sortbot: Sortbot) -> None:
     r = sortbot("chat", "--scene", SCENE, "--lang", "zh", "--no-learn", stdin="平台上有什么？\n")
     assert r.returncode == 0, r.stderr
     assert "苹果" in r.stdout
 
 
-def test_chat_bad_input_is_one_line(tmp_path: Path) -> None:
+def test_chat_bad_input_is_one_line(tmp_path: Path, sortbot: Sortbot) -> None:
     bad = tmp_path / "bad.xml"
     bad.write_text("<semantic_map><object id='x'/></semantic_map>", encoding="utf-8")
     for args in (
@@ -56,7 +45,7 @@ def test_chat_bad_input_is_one_line(tmp_path: Path) -> None:
         assert "Traceback" not in r.stderr
 
 
-def test_chat_with_a_broken_learned_file(tmp_path: Path) -> None:
+def test_chat_with_a_broken_learned_file(tmp_path: Path, sortbot: Sortbot) -> None:
     learned = tmp_path / "learned.json"
     learned.write_text("{oops", encoding="utf-8")
     r = sortbot("chat", "--scene", SCENE, "--learned", str(learned))
@@ -64,7 +53,7 @@ def test_chat_with_a_broken_learned_file(tmp_path: Path) -> None:
     assert learned.read_text(encoding="utf-8") == "{oops"  # nothing the user gave is lost
 
 
-def test_eval_writes_json_and_plot(tmp_path: Path) -> None:
+def test_eval_writes_json_and_plot(tmp_path: Path, sortbot: Sortbot) -> None:
     eps = tmp_path / "e.jsonl"
     good = {
         "id": "x-1",

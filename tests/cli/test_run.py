@@ -4,10 +4,16 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pytest
 
-from tests.cli.test_chat_and_eval import SCENE, sortbot
+from sortbot import data_dir
+
+if TYPE_CHECKING:
+    from tests.conftest import Sortbot
+
+SCENE = str(data_dir() / "scenes" / "platform.xml")
 
 pytestmark = pytest.mark.slow  # every test here builds the simulated world
 
@@ -15,7 +21,7 @@ pytest.importorskip("pybullet", reason="the simulator is the 'sim' extra: bash s
 pytest.importorskip("numba", reason="perception is the 'perception' extra: bash scripts/setup.sh")
 
 
-def test_the_papers_task_end_to_end(tmp_path: Path) -> None:
+def test_the_papers_task_end_to_end(tmp_path: Path, sortbot: Sortbot) -> None:
     script = tmp_path / "lines.txt"
     script.write_text(
         "I want small green apples\ntwo\nput them into the right basket\nyes\n"
@@ -54,7 +60,7 @@ def test_the_papers_task_end_to_end(tmp_path: Path) -> None:
     assert len(cases[0]["final_state"]["objects"]) == 2  # perception's ids for the two apples
 
 
-def test_run_bad_input(tmp_path: Path) -> None:
+def test_run_bad_input(tmp_path: Path, sortbot: Sortbot) -> None:
     r = sortbot("run", "--scene", SCENE, "--script", str(tmp_path / "none.txt"))
     assert r.returncode == 2 and "no such script file" in r.stderr
     bad = tmp_path / "bad.xml"
@@ -66,7 +72,7 @@ def test_run_bad_input(tmp_path: Path) -> None:
     assert r.returncode == 2 and "are for --arm can" in r.stderr
 
 
-def test_run_refuses_a_can_interface_that_is_not_there(tmp_path: Path) -> None:
+def test_run_refuses_a_can_interface_that_is_not_there(tmp_path: Path, sortbot: Sortbot) -> None:
     script = tmp_path / "lines.txt"
     script.write_text("quit\n", encoding="utf-8")
     r = sortbot(
@@ -92,7 +98,7 @@ def test_run_refuses_a_can_interface_that_is_not_there(tmp_path: Path) -> None:
     assert "Traceback" not in r.stderr
 
 
-def test_run_on_the_can_arm_moves_the_fruit(tmp_path: Path) -> None:
+def test_run_on_the_can_arm_moves_the_fruit(tmp_path: Path, sortbot: Sortbot) -> None:
     # The planned trajectories go over the virtual CAN bus to the simulated joint modules;
     # the world follows their encoders, so the apple really ends in the basket.
     script = tmp_path / "lines.txt"

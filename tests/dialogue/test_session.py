@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import get_args
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from sortbot.dialogue.reply import Act, Reply
 from sortbot.dialogue.session import Session
 from sortbot.language.base import Language
 from sortbot.reasoning.learning import CaseBase
@@ -196,6 +198,42 @@ def test_random_conversations_never_crash(session_en: SessionFactory, lines: lis
     for line in lines:
         reply = s.step(line)
         json.dumps(reply.to_json())
+        _assert_sound(reply, s.scene)
+
+
+def _assert_sound(reply: Reply, scene: SemanticMap) -> None:
+    """What every reply keeps to: a known act, words, and an intention only about the scene."""
+    assert reply.act in get_args(Act) and reply.text.strip()
+    if reply.intention is not None:
+        ids = {o.id for o in scene}
+        assert reply.act in ("confirm", "execute")
+        assert reply.intention.objects and set(reply.intention.objects) <= ids
+        assert reply.intention.to in ids and reply.intention.to not in reply.intention.objects
+
+
+# Pieces of real requests, so that random conversations also reach confirmations and intentions.
+_PIECES = {
+    "en": ["put", "grab", "the", "two", "all", "a", "big", "small", "red", "green", "apples",
+           "apple", "basket", "left", "right", "into", "not", "except", "and", "yes", "no",
+           "the other one", "how many", "what is on the table", "undo that", "instead"],
+    "zh": ["把", "两个", "所有", "大", "小", "红", "青", "苹果", "篮子", "左边", "右边", "放到",
+           "里", "不", "除了", "和", "是的", "不是", "平台上有什么", "几个"],
+}  # fmt: skip
+
+
+@settings(
+    max_examples=80, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(st.data())
+def test_random_requests_keep_to_the_scene(
+    session_en: SessionFactory, session_zh: SessionFactory, data: st.DataObject
+) -> None:
+    lang = data.draw(st.sampled_from(sorted(_PIECES)))
+    s = (session_en if lang == "en" else session_zh)()
+    sep = " " if lang == "en" else ""
+    words = st.lists(st.sampled_from(_PIECES[lang]), min_size=1, max_size=9).map(sep.join)
+    for line in data.draw(st.lists(words, min_size=1, max_size=6)):
+        _assert_sound(s.step(line), s.scene)
 
 
 def _orchard() -> SemanticMap:

@@ -198,7 +198,10 @@ PCL_DATA = Path(__file__).parents[2] / "../shared/data/pcl"
 REAL = sorted(PCL_DATA.glob("*.pcd")) if PCL_DATA.exists() else []
 
 
-@pytest.mark.skipif(not REAL, reason="../shared/data/pcl is absent")
+@pytest.mark.skipif(
+    not REAL,
+    reason="needs the PCL sample clouds in ../shared/data/pcl (next to the repository), absent here",
+)
 @pytest.mark.parametrize("path", REAL, ids=lambda p: p.stem[:20])
 def test_real_kinect_frames_give_clusters_and_invent_nothing(path: Path) -> None:
     result = perceive(read_pcd(path), load_models(), frame="camera")  # the simulated classes
@@ -206,7 +209,10 @@ def test_real_kinect_frames_give_clusters_and_invent_nothing(path: Path) -> None
     assert len(result.map) == 0  # none of the simulated classes is in these real scenes
 
 
-@pytest.mark.skipif(not REAL, reason="../shared/data/pcl is absent")
+@pytest.mark.skipif(
+    not REAL,
+    reason="needs the PCL sample clouds in ../shared/data/pcl (next to the repository), absent here",
+)
 def test_a_model_added_from_a_real_scan_is_found(tmp_path: Path) -> None:
     mug_scene = read_pcd(PCL_DATA / "table_scene_mug_stereo_textured.pcd")
     first = perceive(mug_scene, load_models(), frame="camera")

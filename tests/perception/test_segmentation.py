@@ -94,7 +94,10 @@ def test_clusters_respect_size_limits() -> None:
     assert euclidean_clusters(np.zeros((0, 3)), 0.01) == []
 
 
-@pytest.mark.skipif(not MUG.exists(), reason="../shared/data/pcl is absent")
+@pytest.mark.skipif(
+    not MUG.exists(),
+    reason="needs the PCL sample clouds in ../shared/data/pcl (next to the repository), absent here",
+)
 def test_real_kinect_table_scene_gives_the_mug() -> None:
     cloud = read_pcd(MUG)
     pts = cloud.xyz.reshape(-1, 3).astype(np.float64)

@@ -19,7 +19,10 @@ from tests.sensor.lzf_ref import lzf_compress
 PCL_DATA = Path(__file__).parents[2] / "../shared/data/pcl"
 MUG = PCL_DATA / "table_scene_mug_stereo_textured.pcd"
 KINECT = PCL_DATA / "kinect_frame_20121214T142255.814212.pcd"
-needs_data = pytest.mark.skipif(not MUG.exists(), reason="../shared/data/pcl is absent")
+needs_data = pytest.mark.skipif(
+    not MUG.exists(),
+    reason="needs the PCL sample clouds in ../shared/data/pcl (next to the repository), absent here",
+)
 
 HEADER = (
     "VERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n"

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from typing import Any
 
 import pytest
@@ -149,30 +148,3 @@ def test_instances_do_not_share_caches(en: Any) -> None:
     assert other._info is not en._info
     assert other._names is not en._names
     assert other.wordnet is not en.wordnet
-
-
-def test_construction_and_parse_are_fast() -> None:
-    from sortbot.language.en import EnglishLanguage
-
-    start = time.perf_counter()
-    lang = EnglishLanguage()
-    built = time.perf_counter() - start
-    vocab = Vocabulary(frozenset({"apple", "basket"}), frozenset({"basket"}))
-    first = time.perf_counter()
-    lang.parse("could you grab two small green apples and put them in the right basket", vocab)
-    first_parse = time.perf_counter() - first
-    lines = [
-        "grab two small green apples and put them in the right basket",
-        "how many red apples are on the table?",
-        "no, the left one",
-        "yes",
-    ]
-    start = time.perf_counter()
-    for _ in range(50):
-        for line in lines:
-            lang.parse(line, vocab)
-    warm = (time.perf_counter() - start) / (50 * len(lines))
-    # Budgets: greeting <= 2 s including lexicons; per-turn reasoning p99 < 10 ms.
-    assert built < 1.2, f"construction {built:.3f} s"
-    assert first_parse < 0.5, f"first parse {first_parse:.3f} s"
-    assert warm < 0.005, f"warm parse {warm * 1000:.2f} ms"

@@ -1,8 +1,7 @@
-"""The ChineseLanguage object: the Language protocol, load time, speed, independent sessions."""
+"""The ChineseLanguage object: the Language protocol and independent sessions (its speed is measured
+in bench/reasoning_latency.py)."""
 
 from __future__ import annotations
-
-import time
 
 from tests.language.zh.conftest import APPLES, vocab
 
@@ -14,25 +13,6 @@ from sortbot.language.zh import ChineseLanguage
 def test_is_a_language(zh: ChineseLanguage) -> None:
     lang: Language = zh
     assert lang.code == "zh"
-
-
-def test_construction_is_fast() -> None:
-    ChineseLanguage()  # the word table cache exists from here on
-    start = time.perf_counter()
-    ChineseLanguage()
-    assert time.perf_counter() - start < 1.2
-
-
-def test_warm_parse_is_fast(zh: ChineseLanguage) -> None:
-    lines = ["拿两个小青苹果", "把它们放到右边的篮子里", "平台上有几个小青苹果？", "是的"]
-    for line in lines:
-        zh.parse(line, APPLES)
-    start = time.perf_counter()
-    for _ in range(20):
-        for line in lines:
-            zh.parse(line, APPLES)
-    per_call = (time.perf_counter() - start) / (20 * len(lines))
-    assert per_call < 0.01  # ~1 ms here; generous for loaded machines
 
 
 def test_sessions_do_not_interfere() -> None:
