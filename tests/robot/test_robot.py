@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import math
 from dataclasses import replace
 from pathlib import Path
 
@@ -42,10 +43,11 @@ def test_a_whole_sorting_turn_with_its_events(tmp_path: Path) -> None:
         assert robot.sees() == "(I see 7 objects.)"
         assert robot.greet().act == "greet"
         confirm = robot.turn("put the big red apple into the left basket")
-        assert confirm.reply.act == "confirm" and confirm.acted is None and confirm.look is None
+        assert confirm.reply.act == "confirm" and confirm.acts == () and confirm.look is None
+        apple_was = robot.world.pose(1)[0]
         done = robot.turn("yes")
-        assert done.reply.act == "execute" and done.acted is not None and done.acted.ok
-        assert done.acted.told == "done: a big red apple is in the left basket"
+        assert done.reply.act == "execute" and done.ok and len(done.acts) == 1
+        assert done.acts[0].told == "done: a big red apple is in the left basket"
         assert done.look is robot.last_look and done.look.index == 1
         assert done.learned is None  # a basic case fits it closely: nothing new to learn
         assert robot.world.container_of(1) == 6
@@ -55,16 +57,23 @@ def test_a_whole_sorting_turn_with_its_events(tmp_path: Path) -> None:
         refused = robot.act(replace(done.reply.intention, objects=(99,)))
         assert refused.problem == "unmatched" and not refused.ok and refused.outcome is None
         assert refused.told.endswith(": 99")
+        # "Put it back": the robot takes the apple back to where it picked it up.
+        assert robot.turn("put it back").reply.act == "confirm"
+        back = robot.turn("yes")
+        assert back.ok and back.acts[0].told == "done: a big red apple is back where it was"
+        assert robot.world.container_of(1) is None and robot.moves == []
+        assert math.dist(robot.world.pose(1)[0][:2], apple_was[:2]) < 0.05
         robot.write_report(tmp_path / "run.json")
         unsubscribe()
         robot.look()
     doc = json.loads((tmp_path / "run.json").read_text(encoding="utf-8"))
-    assert [i["objects"] for i in doc["intentions"]] == [[1]] and doc["intentions"][0]["ok"]
+    assert [(i["act"], i["objects"]) for i in doc["intentions"]] == [("sort", [1]), ("return", [1])]
+    assert all(i["ok"] for i in doc["intentions"]) and len(doc["intentions"][1]["back_to"]) == 1
     kinds = [type(e) for e in events]
     # The first look, the greeting, two replies, the motion, the outcome and the look after it.
     assert kinds[:3] == [Waiting, FrameSeen, Waiting] and kinds[3] is MapMade
-    assert kinds.count(MapMade) == 2  # the look after unsubscribing is not seen
-    assert kinds.count(ReplyGiven) == 3 and kinds.count(Acted) == 2
+    assert kinds.count(MapMade) == 3  # the look after unsubscribing is not seen
+    assert kinds.count(ReplyGiven) == 5 and kinds.count(Acted) == 3
     moves = [e for e in events if isinstance(e, JointsMoved)]
     assert len(moves) > 30 and len(moves[0].positions) == len(moves[0].names) == 6
     assert all(b.time_s > a.time_s for a, b in itertools.pairwise(moves))

@@ -91,5 +91,5 @@ def test_a_basket_over_the_near_edge_is_seen_and_used(tmp_path: Path) -> None:
         assert look.to_world[near.id] == 6 and near.size == pytest.approx(0.30, abs=0.02)
         robot.turn("put the big red apple into the left basket")
         done = robot.turn("yes")
-        assert done.acted is not None and done.acted.ok, done.acted
+        assert done.ok, done.acts
         assert robot.world.container_of(1) == 6

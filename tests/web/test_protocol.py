@@ -50,7 +50,7 @@ def test_any_input_is_a_turn_or_a_refusal(raw: str | bytes) -> None:
         say = parse_client(raw)
     except Refusal:
         return
-    assert say.text and len(say.text) <= MAX_TURN_CHARS
+    assert isinstance(say, Say) and say.text and len(say.text) <= MAX_TURN_CHARS
 
 
 def test_reply_carries_the_reasoning_trace() -> None:

@@ -15,6 +15,7 @@ pytest.importorskip("starlette", reason="the web console tests need the 'web' ex
 pytest.importorskip("uvicorn", reason="the web console tests need the 'web' extra")
 from websockets.exceptions import ConnectionClosed, InvalidStatus
 from websockets.sync.client import ClientConnection, connect
+from websockets.typing import Origin
 
 from sortbot.web.app import WebConsole
 from sortbot.web.errors import WebError
@@ -54,12 +55,13 @@ def get(url: str, host: str | None = None) -> tuple[int, str]:
 
 def open_ws(port: int, token: str | None = None, origin: str | None = None) -> ClientConnection:
     query = f"?token={token}" if token else ""
-    return connect(
+    ws: ClientConnection = connect(
         f"ws://127.0.0.1:{port}/ws{query}",
-        origin=origin or f"http://127.0.0.1:{port}",  # type: ignore[arg-type]
+        origin=Origin(origin or f"http://127.0.0.1:{port}"),
         max_size=None,
         open_timeout=10,
     )
+    return ws
 
 
 def until(ws: ClientConnection, kind: str, **match: Any) -> dict[str, Any]:

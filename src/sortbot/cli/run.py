@@ -215,9 +215,9 @@ def converse(
         turn = robot.turn(line)
         show(turn.reply, out, explain, False)
         say(turn.reply.text)
-        if turn.acted is not None:
-            print(f"Robot: {turn.acted.told}", file=out, flush=True)
-            say(turn.acted.told)
+        for acted in turn.acts:
+            print(f"Robot: {acted.told}", file=out, flush=True)
+            say(acted.told)
         if turn.learned is not None and explain:
             print(f"  note: learned as case {turn.learned.id}", file=out)
 

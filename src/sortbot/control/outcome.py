@@ -22,7 +22,7 @@ from sortbot.planning.errors import PLANNING_FAILURE_KINDS, PlanningError, Plann
 from sortbot.planning.planner import Planner
 from sortbot.planning.segment import GripperCommand, Plan
 from sortbot.planning.world_state import state_of_world
-from sortbot.reasoning.intention import Action, Intention
+from sortbot.reasoning.intention import Action, Intention, Xyz
 from sortbot.sim.world import World
 
 #: What the outcome itself finds, beyond planning's and control's failure kinds.
@@ -40,6 +40,7 @@ OUTCOME_KINDS: tuple[OutcomeKind, ...] = tuple(
 )  # "collision" and "invalid" are kinds of both planning and control
 
 DISTURB_TOLERANCE = 0.03  # m an object on the table may move before it counts as disturbed
+RETURN_TOLERANCE = 0.05  # m from its old place a returned object may come to rest
 
 
 class WorldArm(Protocol):
@@ -131,11 +132,14 @@ def split_intention(intention: Intention) -> tuple[Intention, ...]:
             chunks[-1] = chunks[-1] + tuple(current)
         else:
             chunks.append(tuple(current))
-    if len(chunks) != len(intention.objects):
+    if len(chunks) != len(intention.objects) or len(intention.back_to) not in (0, len(chunks)):
         return (intention,)
+    backs: tuple[tuple[Xyz, ...], ...] = (
+        tuple((b,) for b in intention.back_to) if intention.back_to else ((),) * len(chunks)
+    )
     return tuple(
-        replace(intention, objects=(obj,), solution=chunk)
-        for obj, chunk in zip(intention.objects, chunks, strict=True)
+        replace(intention, objects=(obj,), solution=chunk, back_to=back)
+        for obj, chunk, back in zip(intention.objects, chunks, backs, strict=True)
     )
 
 
@@ -239,6 +243,9 @@ def _execute_part(robot: WorldArm, planner: Planner, part: Intention) -> list[Ob
     out = []
     for o in part.objects:
         where = world.container_of(o)
+        if part.act == "return":
+            out.append(_returned(world, o, part, name.get(o, "?"), where))
+            continue
         if where == part.to:
             out.append(
                 ObjectOutcome(
@@ -267,6 +274,19 @@ def _execute_part(robot: WorldArm, planner: Planner, part: Intention) -> list[Ob
                 )
             )
     return out
+
+
+def _returned(world: World, o: int, part: Intention, name: str, where: int | None) -> ObjectOutcome:
+    """A returned object is placed when it is out of the container and back at its place."""
+    back = part.back_to[0]
+    now = world.pose(o)[0]
+    home = where != part.to and math.dist(now[:2], back[:2]) <= RETURN_TOLERANCE
+    what = _describe(name, o)
+    at = f"({back[0]:.2f}, {back[1]:.2f})"
+    if home:
+        return ObjectOutcome(o, True, where, None, f"{what} is back at {at}")
+    there = "on the table" if where is None else f"in {where}"
+    return ObjectOutcome(o, False, where, MISPLACED, f"{what} ended {there}, not back at {at}")
 
 
 def _recover(robot: WorldArm, planner: Planner) -> None:

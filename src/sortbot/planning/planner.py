@@ -29,6 +29,7 @@ from sortbot.planning.segment import GripperEvent, JointSegment, Plan, Step
 from sortbot.planning.solution import (
     PickPlace,
     SolutionPoints,
+    Xyz,
     check_destination,
     parse_solution,
     pick_place,
@@ -80,8 +81,9 @@ class Planner(Lifecycle):
         self.setup()
         check_destination(intention, state)
         steps: list[Step] = []
-        for run in parse_solution(intention):
-            run_steps, state = self._plan_run(run, intention.to, state)
+        for i, run in enumerate(parse_solution(intention)):
+            onto = intention.back_to[i] if intention.act == "return" else None
+            run_steps, state = self._plan_run(run, intention.to, state, onto)
             steps += run_steps
         return Plan(intention, tuple(steps), time.perf_counter() - started)
 
@@ -96,11 +98,11 @@ class Planner(Lifecycle):
         return Plan(empty, (seg,), time.perf_counter() - started)
 
     def _plan_run(
-        self, run: SolutionPoints, destination: int, state: WorldState
+        self, run: SolutionPoints, destination: int, state: WorldState, onto: Xyz | None = None
     ) -> tuple[list[Step], WorldState]:
         model, scene = self.model, self._scene
         scene.update(state)
-        pp = pick_place(model, run, destination, state, scene)
+        pp = pick_place(model, run, destination, state, scene, onto)
         oid = pp.object_id
         q = state.joints
         poses = {

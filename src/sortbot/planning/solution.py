@@ -38,6 +38,7 @@ FloatArray = npt.NDArray[np.float64]
 CLEARANCE = 0.03  # m kept above everything the gripper or the carried object passes over
 GRIPPER_MARGIN = 0.004  # m a probed grasp keeps from the neighbours (the arm's 3 mm and 1 more)
 TIP_ABOVE_SUPPORT = 0.008  # m of fingertip above the support (more than ARM_MARGIN)
+SET_DOWN_GAP = 0.01  # m above its old support that a returned object is let go
 
 
 @dataclass(frozen=True)
@@ -55,6 +56,7 @@ class PickPlace:
     width: float  # the object's extent across the fingers
     opening: float  # how far the fingers open for it
     hang: float  # how far the carried object reaches below the tool
+    onto: Xyz | None = None  # put back on its own place (a return) instead of into ``destination``
 
 
 @dataclass(frozen=True)
@@ -178,9 +180,12 @@ def _to_world(container: ObjectPose, local: tuple[float, float]) -> tuple[float,
 
 
 def check_destination(intention: Intention, state: WorldState) -> ObjectPose:
-    """The intention's destination, which must be a container of the world state."""
-    if intention.act != "sort":
+    """The intention's container (where a sort puts the objects, where a return takes them
+    from), which must be a container of the world state."""
+    if intention.act not in ("sort", "return"):
         raise PlanningError("invalid", f"cannot plan an intention of act {intention.act!r}")
+    if intention.act == "return" and len(intention.back_to) != len(intention.objects):
+        raise PlanningError("invalid", "a return needs one place to go back to per object")
     destination = state.get(intention.to)
     if not destination.is_container:
         raise PlanningError(
@@ -209,9 +214,12 @@ def pick_place(
     destination_id: int,
     state: WorldState,
     probe: GripperProbe | None = None,
+    onto: Xyz | None = None,
 ) -> PickPlace:
     """One object's waypoints, planned against ``state``; with a ``probe`` (set to ``state``),
-    the grasp is the best ranked one whose gripper clears the neighbours on its way down."""
+    the grasp is the best ranked one whose gripper clears the neighbours on its way down.
+    With ``onto`` (a return), the object is set down with its centre there instead of being
+    dropped into the container."""
     destination = state.get(destination_id)
     target = state.get(run.object_id)
     if target.is_container:
@@ -249,8 +257,12 @@ def pick_place(
     highest = max((o.top for o in others), default=0.0)
     transit = max(pre_z, run.destination[2], highest + hang + CLEARANCE, top + CLEARANCE)
     transit = max(transit, bottom + hang + (top - bottom) + CLEARANCE)
-    spot = drop_spot(destination, target, state, run.destination)
-    release_z = min(max(spot[2], _rim(destination) + hang + CLEARANCE), transit)
+    if onto is None:
+        spot = drop_spot(destination, target, state, run.destination)
+        release_z = min(max(spot[2], _rim(destination) + hang + CLEARANCE), transit)
+    else:  # set down where it stood: its bottom just above where its bottom was
+        spot = onto
+        release_z = min(onto[2] - (top - bottom) / 2 + hang + SET_DOWN_GAP, transit)
     return PickPlace(
         object_id=target.id,
         destination=destination.id,
@@ -263,6 +275,7 @@ def pick_place(
         width=grasp.width,
         opening=grasp.opening,
         hang=hang,
+        onto=onto,
     )
 
 
@@ -272,5 +285,7 @@ def placed(state: WorldState, pp: PickPlace, joints: tuple[float, ...]) -> World
     ez = target.geometry.extents[2]
     floor = destination.xyz[2] - destination.geometry.extents[2] / 2
     landed = (pp.release[0], pp.release[1], floor + 0.01 + ez / 2)
+    if pp.onto is not None:  # back on its own place
+        landed = (pp.release[0], pp.release[1], pp.onto[2])
     moved = ObjectPose(target.id, target.name, target.size, landed, target.quat)
     return WorldState(tuple(moved if o.id == target.id else o for o in state.objects), joints)

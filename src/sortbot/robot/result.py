@@ -15,7 +15,17 @@ from sortbot.robot.look import Look
 ActProblem = Literal[
     "unmatched",  # a perceived object it names has no twin in the world: nothing moved
     "emergency_stop",  # stopped (Ctrl-C or :meth:`Robot.stop`) while the arm moved
+    "nothing_to_return",  # a return, but nothing the robot moved is still where it put it
 ]
+
+
+@dataclass(frozen=True)
+class Moved:
+    """One object a sort placed (world ids): where it was picked from and the container."""
+
+    object_id: int
+    came_from: tuple[float, float, float]
+    into: int
 
 
 @dataclass(frozen=True)
@@ -38,10 +48,20 @@ class ActResult:
 
 @dataclass(frozen=True)
 class TurnResult:
-    """One user turn through the whole robot: the reply; when it executes, what the act did,
-    the case learned from it (only if the world confirmed it) and the look taken afterwards."""
+    """One user turn through the whole robot: the reply; when it executes, what each of its
+    intentions did (in order; after a failure the rest are left), the case learned (only if
+    the world confirmed all of it) and the look taken afterwards."""
 
     reply: Reply
-    acted: ActResult | None = None
+    acts: tuple[ActResult, ...] = ()
     learned: Case | None = None
     look: Look | None = None
+
+    @property
+    def ok(self) -> bool:
+        """Every intention of the reply ran and the world confirms each."""
+        return (
+            bool(self.acts)
+            and len(self.acts) == len(self.reply.intentions)
+            and all(a.ok for a in self.acts)
+        )

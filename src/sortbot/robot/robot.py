@@ -30,7 +30,8 @@ from sortbot.perception.models import ObjectModel
 from sortbot.perception.pipeline import perceive
 from sortbot.perception.warmup import Warming
 from sortbot.planning.planner import Planner
-from sortbot.reasoning.intention import Intention
+from sortbot.reasoning.cases import PICK_AND_PLACE
+from sortbot.reasoning.intention import Intention, return_solution
 from sortbot.reasoning.learning import CaseBase
 from sortbot.robot.arms import ArmKind, CanBus, open_arm
 from sortbot.robot.errors import RobotError
@@ -46,7 +47,7 @@ from sortbot.robot.events import (
 )
 from sortbot.robot.look import Look, match_to_world
 from sortbot.robot.record import record_look, write_report
-from sortbot.robot.result import ActResult, TurnResult
+from sortbot.robot.result import ActResult, Moved, TurnResult
 from sortbot.robot.scene_check import SceneCheck, check_scene
 from sortbot.robot.self_filter import remove_arm
 from sortbot.robot.telling import tell
@@ -109,6 +110,9 @@ class Robot(Lifecycle):
         self.learn = learn
         self.looks: list[Look] = []
         self.executed: list[dict[str, Any]] = []  # contracts §4's intentions, in world ids
+        #: What each successful sort placed and where from (world ids), oldest first: a return
+        #: ("put it back") takes the last of them back to where they came from.
+        self.moves: list[tuple[Moved, ...]] = []
         self._subscribers: list[Subscriber] = []
         self._stack: contextlib.ExitStack | None = None
         self._arm: WorldArm | None = None
@@ -308,19 +312,27 @@ class Robot(Lifecycle):
 
     def act(self, intention: Intention) -> ActResult:
         """Carry out a confirmed intention (perceived ids of the last look) on the arm and check
-        it in the world. Ctrl-C while the arm moves is an emergency stop: the arm stops and
-        the result says so."""
+        it in the world. A ``return`` takes what the last sort placed back to where each object
+        was picked from (as the robot recorded it). Ctrl-C while the arm moves is an emergency
+        stop: the arm stops and the result says so."""
         look = self.last_look
         render, belief = self.session.render, self.session.belief
-        missing = [i for i in (*intention.objects, intention.to) if i not in look.to_world]
-        if missing:
-            told = self.say("unmatched", ids=", ".join(map(str, missing)))
-            return self._acted(ActResult(intention, None, told, "unmatched"))
-        in_world = replace(
-            intention,
-            objects=tuple(look.to_world[i] for i in intention.objects),
-            to=look.to_world[intention.to],
-        )
+        if intention.act == "return":
+            in_world = self._return_in_world(intention)
+            if in_world is None:
+                told = self.say("undo_nothing")
+                return self._acted(ActResult(intention, None, told, "nothing_to_return"))
+        else:
+            missing = [i for i in (*intention.objects, intention.to) if i not in look.to_world]
+            if missing:
+                told = self.say("unmatched", ids=", ".join(map(str, missing)))
+                return self._acted(ActResult(intention, None, told, "unmatched"))
+            in_world = replace(
+                intention,
+                objects=tuple(look.to_world[i] for i in intention.objects),
+                to=look.to_world[intention.to],
+            )
+        came_from = {o: self.world.pose(o)[0] for o in in_world.objects}
         self._wait("wait_act")
         self._moving = True
         try:
@@ -340,22 +352,46 @@ class Robot(Lifecycle):
                 "disturbed": list(outcome.disturbed),
             }
         )
+        if in_world.act == "sort" and outcome.placed:
+            self.moves.append(tuple(Moved(o, came_from[o], in_world.to) for o in outcome.placed))
+        elif in_world.act == "return" and outcome.ok:
+            self.moves.pop()
         told = tell(outcome, belief, render, look.from_world)
         return self._acted(ActResult(intention, outcome, told))
+
+    def _return_in_world(self, intention: Intention) -> Intention | None:
+        """The last sort's objects still in its container, back to where each was picked from
+        (world ids and positions; the dialogue's ids may name another look's objects)."""
+        if not self.moves:
+            return None
+        there = [m for m in self.moves[-1] if self.world.container_of(m.object_id) == m.into]
+        if not there:
+            return None
+        steps = tuple((s.op, s.at, s.dz) for s in PICK_AND_PLACE)
+        now = tuple((m.object_id, self.world.pose(m.object_id)[0]) for m in there)
+        return return_solution(
+            steps, now, tuple(m.came_from for m in there), there[0].into, self.cases.home
+        )
 
     def _acted(self, result: ActResult) -> ActResult:
         self._emit(Acted(result))
         return result
 
     def turn(self, text: str) -> TurnResult:
-        """``talk``; when the reply executes, ``act``, tell the session what the world says
-        (a case is learned only when it confirms) and look again."""
+        """``talk``; when the reply executes, ``act`` on each of its intentions in order (a
+        failure leaves the rest), tell the session what the world says (a case is learned only
+        when it confirms everything) and look again."""
         reply = self.talk(text)
-        if reply.act != "execute" or reply.intention is None:
+        if reply.act != "execute" or not reply.intentions:
             return TurnResult(reply)
-        acted = self.act(reply.intention)
-        learned = self.session.report_outcome(acted.ok)
-        return TurnResult(reply, acted, learned, self.look())
+        acts: list[ActResult] = []
+        for intention in reply.intentions:
+            acts.append(self.act(intention))
+            if not acts[-1].ok:
+                break
+        done = TurnResult(reply, tuple(acts))
+        learned = self.session.report_outcome(done.ok)
+        return replace(done, learned=learned, look=self.look())
 
     def stop(self) -> None:
         """Emergency stop: the arm halts now (callable from any thread)."""

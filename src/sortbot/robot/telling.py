@@ -50,7 +50,16 @@ def tell(outcome: Outcome, belief: Belief, render: Renderer, from_world: Mapping
     to = outcome.intention.to
     dest = belief.get(from_world[to]) if to in from_world else None
     parts: list[str] = []
-    if placed and dest is not None:
+    if placed and outcome.intention.act == "return":
+        parts.append(
+            book.say(
+                "told_returned",
+                objects=render.things(placed),
+                be=render.be(len(placed)),
+                they_were=book.say("they_were" if len(placed) > 1 else "it_was"),
+            )
+        )
+    elif placed and dest is not None:
         parts.append(
             book.say(
                 "told_placed",
