@@ -154,7 +154,7 @@ def main() -> int:
         if k not in SCENE_KINDS:
             print(f"perception_bench: unknown kind {k!r} ({', '.join(SCENE_KINDS)})")
             return 2
-        kinds.append(k)  # type: ignore[arg-type]
+        kinds.append(k)
 
     models = load_models(args.models)
     camera = KinectCamera()

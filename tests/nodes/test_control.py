@@ -18,8 +18,12 @@ from sortbot.nodes.node import Direct
 
 def _tap(bus: LocalBus, *topics: Any) -> queue.Queue[tuple[str, Any]]:
     out: queue.Queue[tuple[str, Any]] = queue.Queue()
+
+    def put(name: str) -> Any:
+        return lambda m: out.put((name, m))
+
     for t in topics:
-        bus.subscribe(t, Direct(), lambda m, n=t.name: out.put((n, m)))
+        bus.subscribe(t, Direct(), put(t.name))
     return out
 
 

@@ -26,14 +26,14 @@ def test_unwritable_package_folder_uses_the_user_cache(
     import numba.core.config
 
     monkeypatch.delenv(numba_env.ENV, raising=False)
-    monkeypatch.setattr(numba.core.config, "CACHE_DIR", numba.core.config.CACHE_DIR)
+    monkeypatch.setattr(numba.core.config, "CACHE_DIR", numba.core.config.CACHE_DIR)  # type: ignore[attr-defined]
     monkeypatch.setenv("SORTBOT_CACHE", str(tmp_path / "cache"))
     blocked = tmp_path / "pkg"
     blocked.write_text("a file where the package folder would be")  # mkdir fails, as read-only
     chosen = numba_env.configure(blocked)
     assert chosen == tmp_path / "cache" / "numba"
     assert os.environ[numba_env.ENV] == str(chosen)
-    assert str(chosen) == numba.core.config.CACHE_DIR
+    assert str(chosen) == numba.core.config.CACHE_DIR  # type: ignore[attr-defined]
 
 
 def test_no_writable_user_cache_falls_back_to_the_temporary_folder(
@@ -42,7 +42,7 @@ def test_no_writable_user_cache_falls_back_to_the_temporary_folder(
     import numba.core.config
 
     monkeypatch.delenv(numba_env.ENV, raising=False)
-    monkeypatch.setattr(numba.core.config, "CACHE_DIR", numba.core.config.CACHE_DIR)
+    monkeypatch.setattr(numba.core.config, "CACHE_DIR", numba.core.config.CACHE_DIR)  # type: ignore[attr-defined]
     (tmp_path / "file").write_text("x")
     monkeypatch.setenv("SORTBOT_CACHE", str(tmp_path / "file" / "below"))
     monkeypatch.setenv("TMPDIR", str(tmp_path / "tmp"))

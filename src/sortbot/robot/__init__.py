@@ -6,7 +6,7 @@ events for whoever watches (a terminal, the web console, the DDS nodes)::
 
     with Robot.simulated(Path("data/scenes/platform.xml"), "en") as robot:
         robot.turn("put the big red apple into the left basket")
-        print(robot.turn("yes").acted.told)  # done: a big red apple is in the left basket
+        print(robot.turn("yes").acts[0].told)  # done: a big red apple is in the left basket
 
 The robot needs the ``sim`` and ``perception`` extras; its names are imported on first use, so
 that its parts (``scene_check``, ``self_filter``, ``events``) work with the ``sim`` extra alone.

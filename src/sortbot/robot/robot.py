@@ -73,7 +73,7 @@ class Robot(Lifecycle):
             print(robot.greet().text)
             result = robot.turn("put the big red apple into the left basket")
             result = robot.turn("yes")
-            print(result.acted.told)   # done: a big red apple is in the left basket
+            print(result.acts[0].told)  # done: a big red apple is in the left basket
 
     ``subscribe`` delivers typed events (:mod:`sortbot.robot.events`) as they happen. ``arm``
     is ``"sim"``, ``"can"`` (on the bus ``can`` names) or an :data:`ArmFactory`.
