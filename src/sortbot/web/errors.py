@@ -4,10 +4,12 @@ from __future__ import annotations
 
 from typing import Literal
 
+from sortbot.errors import SortbotError
+
 WebErrorKind = Literal["missing_extra", "address", "token", "static"]
 
 
-class WebError(Exception):
+class WebError(SortbotError):
     """The console cannot start or serve (one line for the user)."""
 
     def __init__(self, message: str, kind: WebErrorKind) -> None:
