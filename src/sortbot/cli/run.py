@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from sortbot.cli.chat import add_learning_options, learned_path, show
+from sortbot.cli.errors import ExitCode, fail
 from sortbot.cli.voice import add_voice_options, check_voice_paths, open_voice
 from sortbot.errors import SortbotError, missing_extra_message
 from sortbot.language.registry import LANGUAGES
@@ -77,7 +78,8 @@ def run(args: argparse.Namespace) -> int:
         from sortbot.robot import CanBus, Robot  # the robot needs the sim and perception extras
     except ImportError as err:  # pragma: no cover - depends on the installed extras
         extra = "perception" if err.name in ("numba", "scipy", "threadpoolctl") else "sim"
-        return _fail(missing_extra_message(extra, err.name or extra, "the whole loop"))
+        message = missing_extra_message(extra, err.name or extra, "the whole loop")
+        return fail("sortbot run", message, ExitCode.FAILED)  # cli/errors.py: a missing extra
     from sortbot import data_dir
 
     if args.script is not None and not args.script.is_file():
