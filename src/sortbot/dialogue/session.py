@@ -30,7 +30,7 @@ from sortbot.dialogue.state import (
     State,
 )
 from sortbot.dialogue.strategy import escalate
-from sortbot.language.base import Language, Mention, Parse
+from sortbot.language.base import Language, Mention, Parse, Vocabulary
 from sortbot.language.lexicon import Lexicon
 from sortbot.language.text import prepare
 from sortbot.reasoning.belief import Belief, Thing, build_belief, vocabulary
@@ -75,6 +75,7 @@ class Session:
         self.render = Renderer.load(language.code, self.lexicon, phrasebook)
         self.book = self.render.book
         self.state: State = Idle()
+        self._parses: dict[str, Parse] = {}  # this turn's parses, by text
         self.plan = Plan()  # several commands said at once: those ready, those to come
         self.history: list[Done] = []  # what was executed, oldest first
         #: the last proposal refused ("no") and how often in a row
@@ -128,7 +129,17 @@ class Session:
         self._said = (reply.text, times)
         return reply
 
+    def _lp(self, text: str, vocab: Vocabulary | None = None) -> Parse:
+        """The language layer's parse of ``text``, once per turn (pieces are parsed again
+        while splitting several commands and exclusions)."""
+        found = self._parses.get(text)
+        if found is None:
+            found = self.language.parse(text, vocab or self.vocab)
+            self._parses[text] = found
+        return found
+
     def _step(self, utterance: str) -> Reply:
+        self._parses = {}
         prepared = prepare(utterance, MAX_UTTERANCE)
         if prepared.junk:
             # "{{7*7}}", "-2": no number to act on, and nothing else is read around it
@@ -165,8 +176,8 @@ class Session:
             head, sep, rest = text.partition(mark)
             if not sep or not rest.strip(" ,，.。!！"):
                 continue
-            said = self.language.parse(head + mark, self.vocab)
-            after = self.language.parse(rest, self.vocab)
+            said = self._lp(head + mark, self.vocab)
+            after = self._lp(rest, self.vocab)
             if said.interrogative is None and not (after.obj.empty and after.dest.empty):
                 return rest.strip(" ,，")
         return text
@@ -212,9 +223,9 @@ class Session:
         """The language layer's parse, with an exclusion read apart ("except the big one")."""
         ex = split_exclusion(text, m)
         if ex is None:
-            return self._strict_containers(self.language.parse(text, self.vocab))
-        main = self._strict_containers(self.language.parse(ex.main, self.vocab))
-        left_out = self.language.parse(ex.excluded, self.vocab)
+            return self._strict_containers(self._lp(text, self.vocab))
+        main = self._strict_containers(self._lp(ex.main, self.vocab))
+        left_out = self._lp(ex.excluded, self.vocab)
         spec = left_out.obj if not left_out.obj.empty else left_out.dest
         if spec.empty:
             return replace(main, unknown=(*main.unknown, ex.excluded))
@@ -253,7 +264,7 @@ class Session:
     def _is_command(self, text: str, whole: bool = False) -> bool:
         """A piece that is a command of its own: a sorting verb with an object, or an object
         with a destination (``whole``: the object and the destination both said)."""
-        p = self.language.parse(text, self.vocab)
+        p = self._lp(text, self.vocab)
         if p.interrogative is not None or p.obj == p.dest:
             return False  # a question, or a bare phrase that answers either slot
         if whole:
@@ -264,7 +275,7 @@ class Session:
         """The sorting verb a piece starts with ("put", "把"), if any."""
         heads = [text.split()[0]] if m.spaced and text.split() else [text[:1], text[:2]]
         for head in heads:
-            if head and self.language.parse(head, self.vocab).sort_cue:
+            if head and self._lp(head, self.vocab).sort_cue:
                 return head
         return None
 
@@ -277,7 +288,7 @@ class Session:
 
     def _two_objects(self, left: str, right: str, m: Markers) -> bool:
         """ "the red one and the green one": two object phrases joined, no verb after "and"."""
-        a, b = self.language.parse(left, self.vocab), self.language.parse(right, self.vocab)
+        a, b = self._lp(left, self.vocab), self._lp(right, self.vocab)
         if self._verb_first(right, m) is not None and not b.dest.empty:
             return False  # "grab X and put it into Y": one command, two verbs
         if b.obj.empty or a.obj.empty or "all" in (a.qty, b.qty):
@@ -300,7 +311,7 @@ class Session:
                 {"objects": list(done.intention.objects)},
             )
         if m.says(text, m.where_did_you_put):
-            spec = self.language.parse(text, self.vocab).obj
+            spec = self._lp(text, self.vocab).obj
             for done in reversed(self.history):
                 moved = tuple(t for t in done.moved if fits(t, without_location(spec)))
                 if moved:

@@ -31,6 +31,30 @@ SHORTLIST = 24
 
 
 @dataclass(frozen=True)
+class Retriever:
+    """Retrieval as a value (cbrkit's retriever-as-value): how the case index scores and picks.
+
+    ``sentence_weight`` blends eqs. 3-4 with the slot agreement (1.0 = the sentence alone);
+    ``shortlist`` is how many index candidates get the full similarity (None = every case of
+    the topics); ``threshold`` is step 4's. The proposed mechanism uses :data:`BLENDED`; the
+    traditional CBR-BDI baseline is :data:`SENTENCE_ONLY`, a configuration of the same code.
+    """
+
+    sentence_weight: float = 0.5
+    shortlist: int | None = 24
+    threshold: float = 0.5
+
+    def score(self, sentence: float, structure: float) -> float:
+        return self.sentence_weight * sentence + (1.0 - self.sentence_weight) * structure
+
+
+#: The proposed mechanism's retrieval: eqs. 3-4 blended with slot agreement, IDF shortlist.
+BLENDED = Retriever(SENTENCE_WEIGHT, SHORTLIST, SIMILARITY_THRESHOLD)
+#: Section III's traditional CBR-BDI: eqs. 3-4 alone over every case.
+SENTENCE_ONLY = Retriever(1.0, None, SIMILARITY_THRESHOLD)
+
+
+@dataclass(frozen=True)
 class Retrieved:
     case: Case
     similarity: float  # blended score used for ranking and the threshold
@@ -84,8 +108,11 @@ def topics_for(parse: Parse) -> tuple[str, ...]:
 class CaseIndex:
     """Cases of one language, indexed for retrieval; grows as cases are learned."""
 
-    def __init__(self, language: Language, cases: Iterable[Case] = ()) -> None:
+    def __init__(
+        self, language: Language, cases: Iterable[Case] = (), retriever: Retriever = BLENDED
+    ) -> None:
         self._language = language
+        self.retriever = retriever
         self._cases: list[Case] = []
         self._sentences: list[Sentence] = []
         self._postings: dict[str, list[int]] = {}
@@ -130,9 +157,11 @@ class CaseIndex:
             self._arrays[lemma] = cached
         return cached
 
-    def _shortlist(self, sentence: Sentence, topics: tuple[str, ...]) -> list[int]:
+    def _shortlist(
+        self, sentence: Sentence, topics: tuple[str, ...], size: int | None = SHORTLIST
+    ) -> list[int]:
         allowed = [i for t in topics for i in self._by_topic.get(t, [])]
-        if len(allowed) <= SHORTLIST:
+        if size is None or len(allowed) <= size:
             return allowed
         n = len(self._cases)
         scores = np.zeros(n)
@@ -144,7 +173,7 @@ class CaseIndex:
             mask = np.full(n, -1.0)
             mask[np.asarray(allowed, dtype=np.intp)] = 0.0
             scores = np.where(mask == 0.0, scores, -1.0)
-        k = min(SHORTLIST, n)
+        k = min(size, n)
         top = np.argpartition(-scores, k - 1)[:k]
         ranked = [int(i) for i in top[np.argsort(-scores[top], kind="stable")] if scores[i] >= 0]
         return ranked
@@ -154,15 +183,17 @@ class CaseIndex:
         sentence: Sentence,
         state: Mapping[str, str],
         topics: tuple[str, ...] = ("ask", "sort"),
+        retriever: Retriever | None = None,
     ) -> list[Retrieved]:
-        """Steps 1-3: the candidate cases of ``topics``, best first."""
+        """Steps 1-3: the candidate cases of ``topics``, best first (``retriever``: another
+        configuration than the index's own)."""
+        how = retriever or self.retriever
         out = []
-        for i in self._shortlist(sentence, topics):
+        for i in self._shortlist(sentence, topics, how.shortlist):
             case = self._cases[i]
             sent = self._language.sentence_similarity(sentence, self._sentences[i])  # eqs. 3-4
-            struct = state_similarity(state, case.initial_state)
-            score = SENTENCE_WEIGHT * sent + (1.0 - SENTENCE_WEIGHT) * struct
-            out.append(Retrieved(case, score, sent, struct))
+            struct = state_similarity(state, case.initial_state) if how.sentence_weight < 1 else 0.0
+            out.append(Retrieved(case, how.score(sent, struct), sent, struct))
         out.sort(key=lambda r: (-r.similarity, r.case.id))  # step 3
         return out
 
@@ -171,10 +202,12 @@ class CaseIndex:
         sentence: Sentence,
         state: Mapping[str, str],
         topics: tuple[str, ...] = ("ask", "sort"),
+        retriever: Retriever | None = None,
     ) -> Retrieved | None:
         """Step 4: the most similar case, or None when none reaches the threshold."""
-        ranked = self.retrieve(sentence, state, topics)
-        if ranked and ranked[0].similarity >= SIMILARITY_THRESHOLD:
+        how = retriever or self.retriever
+        ranked = self.retrieve(sentence, state, topics, how)
+        if ranked and ranked[0].similarity >= how.threshold:
             return ranked[0]
         return None
 

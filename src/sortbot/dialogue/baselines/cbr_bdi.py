@@ -4,25 +4,23 @@ The desire is the first utterance; retrieval finds the most similar case by the 
 similarity of eqs. 3-4 alone (no slot agreement, no dialogue); its attributes are extracted,
 map-matched against the scene, and its solution reused. An incomplete desire or one that does
 not fit the scene cannot be repaired: the mechanism fails.
+
+Its retrieval is the proposed mechanism's case index configured with
+:data:`~sortbot.reasoning.retrieval.SENTENCE_ONLY` (retrieval as a value), not a second
+implementation.
 """
 
 from __future__ import annotations
 
 from sortbot.dialogue.baselines.common import OneShot
 from sortbot.language.base import Parse
-from sortbot.reasoning.desire import Topic
-from sortbot.reasoning.retrieval import SIMILARITY_THRESHOLD
+from sortbot.reasoning.retrieval import SENTENCE_ONLY
+from sortbot.reasoning.slots import TOPICS, Topic
 
 
 class CbrBdi(OneShot):
     name = "cbr-bdi"
 
     def topic(self, parse: Parse) -> Topic | None:
-        best: tuple[float, Topic] | None = None
-        for case, sentence in self.cases.index.analysed:
-            score = self.language.sentence_similarity(parse.sentence, sentence)  # eqs. 3-4
-            if best is None or score > best[0]:
-                best = (score, case.topic)
-        if best is None or best[0] < SIMILARITY_THRESHOLD:
-            return None
-        return best[1]
+        best = self.cases.index.best(parse.sentence, {}, TOPICS, retriever=SENTENCE_ONLY)
+        return best.case.topic if best is not None else None
