@@ -15,7 +15,7 @@ from typing import Literal, Protocol
 from sortbot.dialogue.errors import DialogueError
 from sortbot.language.lexicon import Lexicon
 
-_EN_NUMBERS = [
+EN_NUMBERS = [
     "zero",
     "one",
     "two",
@@ -176,7 +176,7 @@ class EnglishWording:
         return "one" if single else "ones"
 
     def number(self, n: int) -> str:
-        return _EN_NUMBERS[n] if 0 <= n < len(_EN_NUMBERS) else str(n)
+        return EN_NUMBERS[n] if 0 <= n < len(EN_NUMBERS) else str(n)
 
     def plural(self, noun: str) -> str:
         if noun.endswith("y") and len(noun) > 1 and noun[-2] not in "aeiou":

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from sortbot.dialogue.baselines.common import OneShot
+from sortbot.dialogue.wording import EN_NUMBERS
 from sortbot.language.base import Parse
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.desire import Topic
@@ -32,23 +33,7 @@ class Script:
 
 SCRIPTS = {
     "en": Script(
-        (
-            "a",
-            "an",
-            "one",
-            "two",
-            "three",
-            "four",
-            "five",
-            "six",
-            "seven",
-            "eight",
-            "nine",
-            "ten",
-            "both",
-            "all",
-            "every",
-        ),
+        ("a", "an", *EN_NUMBERS[1:11], "both", "all", "every"),
         spaced=True,
         plurals=("es", "s"),
     ),

@@ -19,9 +19,9 @@ of the earlier phrase stands; a later phrase with a noun of its own replaces the
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 from itertools import pairwise
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from sortbot.language.base import Mention, Parse, Quantity, Sentence, Vocabulary
 from sortbot.language.en.chunks import Chunk
@@ -31,6 +31,16 @@ from sortbot.language.en.resources import EnglishWords
 from sortbot.language.en.tagging import Word
 
 Role = Literal["thing", "container", "platform", "unknown", "other", "pronoun", "none"]
+
+
+class Resolved(NamedTuple):
+    """What a chunk's head refers to: its role, the name resolution, and the user's word."""
+
+    role: Role
+    res: Resolution | None
+    said: str | None
+
+
 _STRONG_DIRECTIONS = frozenset(
     {
         "into",
@@ -72,74 +82,18 @@ def assign(
     keep = _not_negated(chunks, ws, cues.negations)
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
-    obj: tuple[Chunk, Resolution | None] | None = None
-    dest: tuple[Chunk, Resolution | None] | None = None
-    place: tuple[Chunk, Resolution | None] | None = None
     said = {id(c): r[2] for c, r in zip(chunks, resolved, strict=True)}
-    loose: list[Chunk] = []
-    later_dest = [False] * len(chunks)
-    seen = False
-    for k in range(len(chunks) - 1, -1, -1):
-        later_dest[k] = seen
-        c, (role, _, _) = chunks[k], resolved[k]
-        if "dir" in c.prep_kinds and role in ("container", "pronoun"):
-            seen = True
+    roles = _Roles()
+    later_dest = _later_destinations(chunks, resolved)
     for k, c in enumerate(chunks):
         role, res, _ = resolved[k]
-        prep = c.prep_kinds
         if asking:
-            if prep & {"place", "dir", "source"} and role in ("container", "platform", "none"):
-                if place is None:
-                    place = (c, res)
-                continue
-            if role in ("thing", "unknown", "pronoun", "container") and obj is None:
-                obj = (c, res)
-            elif obj is not None and _same_head(obj[0], c):
-                obj = (_merge(obj[0], c), obj[1])
-            elif role == "none" and c.content:
-                loose.append(c)
-            continue
-        fragment = not cues.sort_cue and c.verb is None
-        if fragment and "place" in prep and role in ("container", "platform") and place is None:
-            place = (c, res)  # also the answer when the robot asked "where?"
-            if role == "platform":
-                platform_ok = has_put_verb or c.prep in _STRONG_DIRECTIONS
-                if not platform_ok or dest is not None:
-                    continue
-        if "dir" in prep or ("place" in prep and role in ("container", "platform")):
-            strong = c.prep in _STRONG_DIRECTIONS
-            if (
-                role == "none"
-                and not strong
-                and obj is not None
-                and obj[0].location is None
-                and (later_dest[k] or not has_put_verb)
-                and c.location is not None
-            ):
-                obj = (replace(obj[0], location=c.location), obj[1])
-                continue
-            platform_ok = has_put_verb or c.prep in _STRONG_DIRECTIONS
-            if dest is None and role != "other" and (role != "platform" or platform_ok):
-                dest = (c, res)
-            continue
-        if "source" in prep or "other" in prep or "of" in prep:
-            continue
-        if obj is not None and _same_head(obj[0], c):
-            obj = (_merge(obj[0], c), obj[1])
-            continue
-        if dest is not None and _same_head(dest[0], c):
-            dest = (_merge(dest[0], c), dest[1])
-            continue
-        if (
-            role == "container"
-            and dest is None
-            and not (c.verb and obj is None and _takes(c, words))
-        ):
-            dest = (c, res)
-        elif role in ("thing", "unknown", "pronoun", "container") and obj is None:
-            obj = (c, res)
-        elif role == "none" and c.content:
-            loose.append(c)
+            _question_role(roles, c, res, role)
+        else:
+            _command_role(
+                roles, c, res, role, _Context(cues.sort_cue, has_put_verb, later_dest[k], words)
+            )
+    obj, dest, place, loose = roles.obj, roles.dest, roles.place, roles.loose
     obj_chunk, obj_res = obj if obj else (None, None)
     both = False
     for c in loose:
@@ -307,6 +261,99 @@ def _partitive(a: Chunk, of: Chunk) -> Chunk:
     )
 
 
+Found = tuple[Chunk, Resolution | None]
+
+
+@dataclass
+class _Roles:
+    """The role passes' result so far (local to one :func:`assign`)."""
+
+    obj: Found | None = None
+    dest: Found | None = None
+    place: Found | None = None
+    loose: list[Chunk] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class _Context:
+    """What a command chunk's role depends on besides the chunk itself."""
+
+    sort_cue: bool
+    has_put_verb: bool
+    later_dest: bool  # a destination phrase comes later in the utterance
+    words: EnglishWords
+
+
+def _later_destinations(chunks: list[Chunk], resolved: list[Resolved]) -> list[bool]:
+    """For each chunk: does a destination phrase (a directional preposition before a container
+    or a pronoun) come after it?"""
+    out = [False] * len(chunks)
+    seen = False
+    for k in range(len(chunks) - 1, -1, -1):
+        out[k] = seen
+        if "dir" in chunks[k].prep_kinds and resolved[k].role in ("container", "pronoun"):
+            seen = True
+    return out
+
+
+def _question_role(roles: _Roles, c: Chunk, res: Resolution | None, role: Role) -> None:
+    """Role pass for a question: the place asked about, the object asked about, the rest."""
+    if c.prep_kinds & {"place", "dir", "source"} and role in ("container", "platform", "none"):
+        if roles.place is None:
+            roles.place = (c, res)
+        return
+    if role in ("thing", "unknown", "pronoun", "container") and roles.obj is None:
+        roles.obj = (c, res)
+    elif roles.obj is not None and _same_head(roles.obj[0], c):
+        roles.obj = (_merge(roles.obj[0], c), roles.obj[1])
+    elif role == "none" and c.content:
+        roles.loose.append(c)
+
+
+def _command_role(
+    roles: _Roles, c: Chunk, res: Resolution | None, role: Role, ctx: _Context
+) -> None:
+    """Role pass for a command or an answer: the destination, the object, the rest."""
+    prep = c.prep_kinds
+    fragment = not ctx.sort_cue and c.verb is None
+    platform_ok = ctx.has_put_verb or c.prep in _STRONG_DIRECTIONS
+    if fragment and "place" in prep and role in ("container", "platform") and roles.place is None:
+        roles.place = (c, res)  # also the answer when the robot asked "where?"
+        if role == "platform" and (not platform_ok or roles.dest is not None):
+            return
+    if "dir" in prep or ("place" in prep and role in ("container", "platform")):
+        obj = roles.obj
+        if (
+            role == "none"
+            and c.prep not in _STRONG_DIRECTIONS
+            and obj is not None
+            and obj[0].location is None
+            and (ctx.later_dest or not ctx.has_put_verb)
+            and c.location is not None
+        ):
+            roles.obj = (replace(obj[0], location=c.location), obj[1])
+            return
+        if roles.dest is None and role != "other" and (role != "platform" or platform_ok):
+            roles.dest = (c, res)
+        return
+    if "source" in prep or "other" in prep or "of" in prep:
+        return
+    if roles.obj is not None and _same_head(roles.obj[0], c):
+        roles.obj = (_merge(roles.obj[0], c), roles.obj[1])
+    elif roles.dest is not None and _same_head(roles.dest[0], c):
+        roles.dest = (_merge(roles.dest[0], c), roles.dest[1])
+    elif (
+        role == "container"
+        and roles.dest is None
+        and not (c.verb and roles.obj is None and _takes(c, ctx.words))
+    ):
+        roles.dest = (c, res)
+    elif role in ("thing", "unknown", "pronoun", "container") and roles.obj is None:
+        roles.obj = (c, res)
+    elif role == "none" and c.content:
+        roles.loose.append(c)
+
+
 def _takes(c: Chunk, words: EnglishWords) -> bool:
     """A container right after a take-verb is the object being taken ("grab the box")."""
     return c.verb is not None and c.verb.lemma not in words.put_verbs
@@ -359,8 +406,8 @@ def _same_head(a: Chunk, b: Chunk) -> bool:
 
 
 def _one_anaphora(
-    chunks: list[Chunk], resolved: list[tuple[Role, Resolution | None, str | None]]
-) -> tuple[list[Chunk], list[tuple[Role, Resolution | None, str | None]]]:
+    chunks: list[Chunk], resolved: list[Resolved]
+) -> tuple[list[Chunk], list[Resolved]]:
     """ "one" stands for the last noun said before it: "wrong basket, the left one" is the left
     basket. After a directional preposition it can only stand for a container."""
     out_c, out_r = list(chunks), list(resolved)
@@ -381,16 +428,16 @@ def _one_anaphora(
                 pronoun=False,
                 one=False,
             )
-            out_r[k] = (role, res, said)
+            out_r[k] = Resolved(role, res, said)
             break
     return out_c, out_r
 
 
 def _self_repairs(
     chunks: list[Chunk],
-    resolved: list[tuple[Role, Resolution | None, str | None]],
+    resolved: list[Resolved],
     repairs: tuple[tuple[int, int], ...],
-) -> tuple[list[Chunk], list[tuple[Role, Resolution | None, str | None]]]:
+) -> tuple[list[Chunk], list[Resolved]]:
     """Fold each phrase said right after a self-repair marker into the phrase before it."""
     out_c, out_r = list(chunks), list(resolved)
     for start, end in repairs:
@@ -409,10 +456,10 @@ def _self_repairs(
 
 def _restate(
     a: Chunk,
-    ra: tuple[Role, Resolution | None, str | None],
+    ra: Resolved,
     b: Chunk,
-    rb: tuple[Role, Resolution | None, str | None],
-) -> tuple[Chunk, tuple[Role, Resolution | None, str | None]] | None:
+    rb: Resolved,
+) -> tuple[Chunk, Resolved] | None:
     """``b`` said again in place of ``a``, or ``None`` when ``b`` is no restatement of it."""
     said = b.color or b.size or b.location or b.qty is not None or b.head is not None
     bare_pronoun = b.pronoun and not b.one and b.head is None
@@ -471,23 +518,21 @@ def _is_place(c: Chunk, vocab: Vocabulary, names: NameResolver) -> bool:
     return _resolve(c, vocab, names)[0] in ("container", "platform")
 
 
-def _resolve(
-    c: Chunk, vocab: Vocabulary, names: NameResolver
-) -> tuple[Role, Resolution | None, str | None]:
+def _resolve(c: Chunk, vocab: Vocabulary, names: NameResolver) -> Resolved:
     if c.pronoun or c.head is None:
-        return ("none" if c.one or not c.pronoun else "pronoun"), None, None
+        return Resolved("none" if c.one or not c.pronoun else "pronoun", None, None)
     lemma = c.head_lemma or c.head.lemma
     if c.compound:
         phrase = f"{c.compound[-1]} {lemma}"
         joint = names.resolve(phrase, vocab)
         if joint.kind in ("name", "category", "platform"):
-            return _role(joint, names, lemma), joint, phrase
+            return Resolved(_role(joint, names, lemma), joint, phrase)
     res = names.resolve(lemma, vocab)
     if res.kind == "unknown" and lemma != c.head.norm:
         alt = names.resolve(c.head.norm, vocab)
         if alt.kind in ("name", "category"):
             res = alt
-    return _role(res, names, lemma), res, c.head.text.lower()
+    return Resolved(_role(res, names, lemma), res, c.head.text.lower())
 
 
 def _role(res: Resolution, names: NameResolver, lemma: str) -> Role:
