@@ -211,3 +211,22 @@ def test_combined_locations_zh(
     session_zh: SessionFactory, rows_map: SemanticMap, lines: tuple[str, ...], expected: list[int]
 ) -> None:
     assert _moved(talk(session_zh, *lines, scene=rows_map)) == expected
+
+
+def test_a_place_that_ties_says_so_and_lists_the_choices(
+    session_en: SessionFactory, rows_map: SemanticMap
+) -> None:
+    (r,) = talk(session_en, "put the apple closest to the robot into the box", scene=rows_map)
+    assert r.act == "mismatch" and r.slots == ("Obj_location",)
+    assert "cannot tell" in r.text and " or " in r.text
+    assert "There is no" not in r.text
+
+
+def test_colour_named_like_the_fruit_is_said_once(session_en: SessionFactory) -> None:
+    from sortbot import data_dir
+    from sortbot.scene import read_map
+
+    (r,) = talk(
+        session_en, "put a lemon in the box", scene=read_map(data_dir() / "scenes" / "rows.xml")
+    )
+    assert "an orange." in r.text and "orange orange" not in r.text

@@ -126,11 +126,18 @@ class Renderer:
         fb: Depth = "front" if x < mid_x - 0.03 else "back" if x > mid_x + 0.03 else ""
         return self.w.side(fb, lr, x if coords else None, y if coords else None)
 
-    def choice(self, thing: Thing, belief: Belief) -> str:
+    def choices(self, things: Sequence[Thing], belief: Belief) -> list[str]:
+        """Each thing by kind and place; with coordinates when two would read the same."""
+        plain = [self.choice(t, belief) for t in things]
+        if len(set(plain)) == len(plain):
+            return plain
+        return [self.choice(t, belief, coords=True) for t in things]
+
+    def choice(self, thing: Thing, belief: Belief, coords: bool = False) -> str:
         """One object named by its kind and its place, as one of several choices."""
         spec = ObjectSpec(name=thing.name, color=thing.color, size=thing.size_class)
         return self.book.say(
-            "choice_at", object=self.spec_phrase(spec, 0), side=self.side(thing, belief, False)
+            "choice_at", object=self.spec_phrase(spec, 0), side=self.side(thing, belief, coords)
         )
 
     def value(self, attr: Attr, value: str) -> str:
@@ -203,6 +210,14 @@ class Renderer:
         if o.key == "mm_location":
             spec = ObjectSpec(name=d.obj.name, color=d.obj.color, size=d.obj.size)
             loc = self.w.location(d.obj.place_key or "")
+            if len(o.fitting) > 1:
+                # the place does not single them out (a tie, a rank past the end)
+                return say(
+                    "mm_location_tie",
+                    object=self.spec_phrase(spec, 0),
+                    location=loc,
+                    choices=self.w.choices(self.choices(o.fitting[:4], belief)),
+                )
             return say("mm_location", object=self.spec_phrase(spec, 0), location=loc)
         if o.key == "mm_dest_attr":
             wanted = ObjectSpec(name=d.dest.name, color=d.dest.color, size=d.dest.size)

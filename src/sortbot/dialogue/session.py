@@ -644,7 +644,7 @@ class Session:
             repeats,
             outcome.fitting if outcome.desire.topic == "sort" else (),
             self.book.say,
-            lambda t: self.render.choice(t, self.belief),
+            lambda ts: self.render.choices(ts, self.belief),
             self.render.w.choices,
         )
         if turn.gives_up:

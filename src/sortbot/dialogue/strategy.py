@@ -48,7 +48,7 @@ def escalate(
     repeats: int,
     fitting: Sequence[Thing],
     say: Callable[..., str],
-    describe: Callable[[Thing], str],
+    describe: Callable[[Sequence[Thing]], list[str]],
     choices: Callable[[Sequence[str]], str],
 ) -> Turn:
     """The ``repeats``-th time (0 = first) a question is due: how to put it this time."""
@@ -62,6 +62,6 @@ def escalate(
     asked = rotate(slots, step)
     question = say(f"ask_slot_{asked[0]}")
     if 1 < len(fitting) <= MAX_CHOICES and step == 1:
-        listed = choices([describe(t) for t in fitting])
+        listed = choices(describe(fitting))
         return Turn(say("choose", choices=listed, question=question), asked)
     return Turn(say("cannot_tell", question=question), asked)

@@ -194,6 +194,8 @@ class EnglishWording:
         noun = p.noun or (self.lexicon.word("names", p.name, "en") if p.name else "object")
         # count 0 words the bare singular, as in "there is no yellow apple".
         many = count == "all" or count is None or (isinstance(count, int) and count > 1)
+        if words[1] == noun:
+            words[1] = ""  # "an orange", not "an orange orange"
         head = " ".join(w for w in (*words, self.plural(noun) if many else noun) if w)
         if p.location:
             head += " " + self.location(p.location)
@@ -291,6 +293,8 @@ class ChineseWording:
         if len(color) > 1 and color.endswith("色"):
             color = color[:-1]
         noun = p.noun or (self.lexicon.word("names", p.name, "zh") if p.name else "东西")
+        if color and noun.startswith(color):
+            color = ""  # 橙子, not 橙橙子
         head = size.rstrip("的") + color + noun
         if p.location:
             head = self.location(p.location) + "的" + head
@@ -313,7 +317,9 @@ class ChineseWording:
             text += f"{side}数第{self.ordinal(n)}{kind}" if n > 1 else f"{side}{kind}"
         if p.location is not None:
             word = self.lexicon.word("locations", p.location, "zh")
-            if p.rank is not None:
+            if p.rank == 1:
+                word = word if word.startswith("最") else "最" + word  # 最左边, 最近
+            elif p.rank is not None:
                 word = f"{word}数第{self.ordinal(p.rank)}个"
             elif p.also is not None and p.also in _ZH_SIDES and p.location in _ZH_SIDES:
                 pair = (
