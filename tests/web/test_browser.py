@@ -176,3 +176,22 @@ def test_a_spoken_turn_through_the_microphone(playwright: Any, tmp_path: Path) -
             assert not page.errors
         finally:
             browser.close()
+
+
+def test_a_page_without_its_token_is_refused(chromium: Any) -> None:
+    """Bound to every address (the test only connects over loopback), the page needs the token."""
+    from sortbot.web.security import TOKEN_ENV
+
+    token = "browser-token-0123456789"
+    with WebConsole(TalkingRobot(), "en", "0.0.0.0", 0, env={TOKEN_ENV: token}) as web:
+        assert web.wait_started(60)
+        base = f"http://127.0.0.1:{web.access.port}/"
+        page = chromium.new_page()
+        for url in (base, f"{base}?token=wrong-token-0123456789"):
+            response = page.goto(url)
+            assert response is not None and response.status == 403
+            assert "token" in (page.text_content("body") or "")
+        page.close()
+        page = open_page(chromium, f"{base}?token={token}")
+        assert page.evaluate("window.sortbot.connected")
+        page.close()
