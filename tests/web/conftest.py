@@ -34,6 +34,7 @@ class TalkingRobot:
         self.emit: Callable[[Message], None] = lambda _m: None
         self.session: Session | None = None
         self.heard: list[str] = []
+        self.audio: list[bytes] = []  # spoken turns as the console passed them on
         self.seq = 0
 
     def start(self, emit: Callable[[Message], None]) -> None:
@@ -68,6 +69,7 @@ class TalkingRobot:
 
     def hear(self, pcm16: bytes) -> str | None:
         assert self.voice is not None, "the console passed audio to a robot that does not listen"
+        self.audio.append(pcm16)
         return self.voice.hear(pcm16)
 
     def stop(self) -> None:

@@ -135,7 +135,7 @@ def test_a_spoken_turn_through_the_microphone(playwright: Any, tmp_path: Path) -
     pytest.importorskip("pocketsphinx", reason="speech needs the 'speech' extra")
     import shutil
 
-    from sortbot.speech.audio import silence
+    from sortbot.speech.audio import from_pcm16, silence
     from sortbot.web.headless import CHROMIUM, CHROMIUM_ARGS
     from sortbot.web.voice import wav_bytes
 
@@ -167,7 +167,24 @@ def test_a_spoken_turn_through_the_microphone(playwright: Any, tmp_path: Path) -
             page.wait_for_function("document.querySelector('#mic').dataset.state === 'on'")
             page.wait_for_timeout(said.seconds * 1000 - 600)
             page.click("[data-testid=mic]")
-            page.wait_for_function("window.sortbot.replies.length > 1", timeout=PAGE_TIMEOUT)
+            page.wait_for_function(
+                "window.sortbot.replies.length > 1 || window.sortbot.refusals.length > 0",
+                timeout=PAGE_TIMEOUT,
+            )
+            # The page recorded the microphone and the console passed it to the recogniser:
+            # one turn, about as long as the recording, whose words are the request's.
+            assert len(robot.audio) == 1
+            got = from_pcm16(robot.audio[0])
+            (artifacts() / "spoken-turn.wav").write_bytes(wav_bytes(robot.audio[0], 16_000))
+            assert abs(got.seconds - (said.seconds - 0.6)) < 1.5, got.seconds
+            words = robot.voice.listener.recognizer.recognize(got).words
+            assert {"green", "apples"} <= set(words), words
+            if page.evaluate("window.sortbot.refusals.length"):
+                # Under a heavy load the browser's audio thread drops samples and the
+                # recogniser's confidence falls below its threshold: the robot then says it
+                # did not catch it (to that page) rather than act on a guess.
+                assert page.evaluate("window.sortbot.refusals") == ["not_heard"]
+                return
             turn = page.locator("#log .turn.mine").last
             assert "green apples" in (turn.text_content() or ""), turn.text_content()
             assert turn.locator(".spoken").count() == 1

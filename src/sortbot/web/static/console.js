@@ -258,7 +258,10 @@ function onTurn(m) {
 let recording = null;
 async function startMic() {
   try {
-    const stream = await navigator.mediaDevices.getUserMedia({ audio: { channelCount: 1 } });
+    // The browser's voice-call processing (gain control, noise suppression, echo cancelling)
+    // distorts speech for a recogniser: raw audio is asked for.
+    const raw = { channelCount: 1, autoGainControl: false, noiseSuppression: false, echoCancellation: false };
+    const stream = await navigator.mediaDevices.getUserMedia({ audio: raw });
     const ctx = new AudioContext({ sampleRate: 16000 });
     const source = ctx.createMediaStreamSource(stream);
     const tap = ctx.createScriptProcessor(4096, 1, 1);
