@@ -29,7 +29,13 @@ def read_bytes_capped(path: Path, cap: int, what: str, error: type[Exception]) -
     ValueError: /dev/zero: map is larger than 16 bytes
     """
     try:
-        with path.open("rb") as handle:
+        # Non-blocking open: a FIFO nobody writes to reads as empty instead of hanging; reads
+        # then block as usual (a pipe being written, ``<(command)``, is read to its end).
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+        os.set_blocking(fd, True)
+        with os.fdopen(fd, "rb") as handle:
+            if stat.S_ISDIR(os.fstat(fd).st_mode):
+                raise IsADirectoryError(21, "Is a directory", str(path))
             data = handle.read(cap + 1)
     except FileNotFoundError:
         raise error(f"{path}: {what} not found (no such file)") from None

@@ -190,8 +190,19 @@ def test_cli_models_add(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
     assert main(["models", "add", "orange", str(tmp_path / "orange.pcd"), "--models", str(db)]) == 0
     (m,) = load_models(db)
     assert m.label == "orange" and m.colors == ("orange",) and abs(m.size - 0.07) < 0.01
-    assert main(["models", "add", "x", str(tmp_path / "none.pcd"), "--models", str(db)]) == 1
+    assert main(["models", "add", "x", str(tmp_path / "none.pcd"), "--models", str(db)]) == 2
     assert "no such file" in capsys.readouterr().err
+    # A second scan of one name, a name that only differs in punctuation, an empty name: refused.
+    orange = str(tmp_path / "orange.pcd")
+    assert main(["models", "add", "orange", orange, "--models", str(db)]) == 2
+    assert "--replace" in capsys.readouterr().err
+    assert main(["models", "add", "orange", orange, "--models", str(db), "--replace"]) == 0
+    assert main(["models", "add", " ", orange, "--models", str(db)]) == 2
+    assert "name is empty" in capsys.readouterr().err
+    # Names that differ only in non-ASCII letters are two models, not one file.
+    assert main(["models", "add", "橙子", orange, "--models", str(db)]) == 0
+    assert main(["models", "add", "柚子", orange, "--models", str(db)]) == 0
+    assert sorted(m.label for m in load_models(db)) == ["orange", "柚子", "橙子"]
 
 
 PCL_DATA = Path(__file__).parents[2] / "../shared/data/pcl"

@@ -58,7 +58,11 @@ def test_chinese_values_are_kept() -> None:
         ((' color="red"  ', " "), "attribute 'color' is missing"),
         (('id="6"', 'id="1"'), "attribute 'id' = 1 is not unique"),
         (('id="6"', 'id="-3"'), "attribute 'id' = '-3' is not a positive integer"),
-        (('size="0.300"', 'size="-1"'), "attribute 'size' = -1.0 is negative"),
+        (('size="0.300"', 'size="-1"'), "attribute 'size' = -1.0 m is not a real object's size"),
+        (('size="0.300"', 'size="0"'), "<object> #2: attribute 'size' = 0.0 m is not a real"),
+        (('x="0.100"', 'x="1e6"'), "<object> #2: attribute 'x' = 1000000.0 m is far outside"),
+        (('id="6"', 'id="²"'), "attribute 'id' = '²' is not a positive integer"),
+        (('id="6"', 'id="６"'), "attribute 'id' = '６' is not a positive integer"),
         (("</semantic_map>", ""), "not well-formed XML"),
     ],
 )
@@ -120,7 +124,7 @@ def maps(draw: st.DrawFn) -> SemanticMap:
             x=draw(coords),
             y=draw(coords),
             z=draw(coords),
-            size=draw(st.floats(min_value=0, max_value=2)),
+            size=draw(st.floats(min_value=0, max_value=2, exclude_min=True)),
         )
         for i in ids
     )
@@ -157,3 +161,20 @@ def test_random_attributes_never_crash(attrs: dict[str, str]) -> None:
         parse_map(f"<semantic_map><object {body}/></semantic_map>")
     except SceneError:
         pass
+
+
+def test_frames_and_encodings_name_the_problem() -> None:
+    body = '<object id="1" name="a" color="red" shape="s" x="0.4" y="0" z="0.7" size="0.1"/>'
+    with pytest.raises(SceneError, match="'frame' = 'mars' is not a known frame"):
+        parse_map(f'<semantic_map frame="mars">{body}</semantic_map>')
+    with pytest.raises(SceneError, match="the map is in the camera frame; this needs the robot"):
+        parse_map(f'<semantic_map frame="camera">{body}</semantic_map>')
+    camera = parse_map(f'<semantic_map frame="camera">{body}</semantic_map>', frames=("camera",))
+    assert camera.frame == "camera" and len(camera) == 1
+    with pytest.raises(SceneError, match="cannot decode XML"):
+        parse_map(f'<?xml version="1.0" encoding="klingon"?><semantic_map>{body}</semantic_map>')
+
+
+def test_dev_zero_is_capped() -> None:
+    with pytest.raises(SceneError, match="larger than"):
+        read_map("/dev/zero")

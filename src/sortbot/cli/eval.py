@@ -67,10 +67,11 @@ def run(args: argparse.Namespace) -> int:
     res = Resources()
     usable, skipped_here = usable_episodes(episodes, res)
     skipped = sorted([*skipped, *skipped_here], key=lambda s: s.line)
+    if not usable:  # one line: nothing was run, the first reason says what is wrong
+        first = f"; line {skipped[0].line}: {skipped[0].reason}" if skipped else ""
+        raise CommandFailed(f"{args.file}: no usable episode ({len(skipped)} skipped{first})")
     for s in skipped:
         warn(NAME, f"{args.file}:{s.line}: skipped: {s.reason}")
-    if not usable:
-        raise CommandFailed(f"{args.file}: no usable episode ({len(skipped)} skipped)")
     try:
         if args.similarity:
             code = _similarity(args, usable, res, skipped)

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from types import ModuleType
 
 from sortbot.cli.errors import CommandFailed, ExitCode, fail
+from sortbot.errors import MissingExtraError, SortbotError
 
 #: Subcommand modules under ``sortbot.cli``; a new command is one more entry.
 COMMANDS = (
@@ -72,6 +73,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         code: int = modules[args.command].run(args)
     except CommandFailed as err:
         return fail(name, err, err.code)
+    except MissingExtraError as err:
+        return fail(name, err, ExitCode.FAILED)
+    except SortbotError as err:  # a named problem the command did not word itself
+        return fail(name, err, ExitCode.BAD_INPUT)
     except KeyboardInterrupt:
         print("", file=sys.stderr)
         return ExitCode.INTERRUPTED

@@ -10,6 +10,7 @@ from typing import Any
 
 from sortbot.cli.errors import CommandFailed, ExitCode, one_line
 from sortbot.cli.outputs import check_output_file, check_output_folder
+from sortbot.errors import missing_extra_message
 
 
 def add_parser(subparsers: Any) -> None:
@@ -41,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
         from sortbot.perception.warmup import announced
     except ImportError as err:  # pragma: no cover
         raise CommandFailed(
-            f"needs the perception extra ({err.name} missing): pip install .[perception]",
+            missing_extra_message("perception", err.name or "numba", "sortbot perceive"),
             ExitCode.FAILED,
         ) from None
     from sortbot.scene import SceneError, write_map

@@ -13,14 +13,17 @@ modules in this process), and the simulated world follows the encoders.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from sortbot.cli.chat import add_learning_options, learned_path, show
-from sortbot.cli.errors import ExitCode, fail
+from sortbot.cli.errors import CommandFailed, ExitCode, fail, one_line, warn
+from sortbot.cli.outputs import check_output_file, check_output_folder, non_negative_int
 from sortbot.cli.voice import add_voice_options, check_voice_paths, open_voice
+from sortbot.datafile import read_bytes_capped
 from sortbot.errors import SortbotError, missing_extra_message
 from sortbot.language.registry import LANGUAGES
 
@@ -35,7 +38,9 @@ def add_parser(sub: Any) -> None:
     p = sub.add_parser("run", help="the whole loop in simulation: see, talk, sort")
     src = p.add_mutually_exclusive_group()
     src.add_argument("--scene", type=Path, help="ground-truth semantic map to build the world from")
-    src.add_argument("--random", type=int, metavar="SEED", help="a random scene from this seed")
+    src.add_argument(
+        "--random", type=non_negative_int, metavar="SEED", help="a random scene from this seed"
+    )
     p.add_argument("--lang", default="en", choices=sorted(LANGUAGES), help="dialogue language")
     p.add_argument("--script", type=Path, help="user lines from this file instead of the terminal")
     p.add_argument("--json", type=Path, help="write the executed intentions and the final world")
@@ -46,7 +51,7 @@ def add_parser(sub: Any) -> None:
         "a folder: every camera frame and map",
     )
     p.add_argument("--models", type=Path, help="model database (default: the shipped models)")
-    p.add_argument("--seed", type=int, default=0, help="camera noise seed")
+    p.add_argument("--seed", type=non_negative_int, default=0, help="camera noise seed")
     p.add_argument("--explain", action="store_true", help="show the reasoning behind each turn")
     add_learning_options(p)
     add_voice_options(p)
@@ -68,22 +73,31 @@ def add_parser(sub: Any) -> None:
     )
 
 
-def _fail(message: str) -> int:
-    print(f"sortbot run: {message}", file=sys.stderr)
-    return 2
+NAME = "sortbot run"
+#: Largest script read (a script is lines a person would type).
+MAX_SCRIPT_BYTES = 16 * 1024 * 1024
+
+
+def _fail(message: str, code: ExitCode = ExitCode.BAD_INPUT) -> int:
+    return fail(NAME, message, code)
 
 
 def run(args: argparse.Namespace) -> int:
+    script = _read_script(args.script)  # every path is checked before anything starts
+    if args.json is not None:
+        check_output_file(args.json, "run record (JSON)")
+    if args.record is not None and args.record.suffix == ".mcap":
+        check_output_file(args.record, "recording")
+    elif args.record is not None:
+        check_output_folder(args.record, "recording folder")
     try:
         from sortbot.robot import CanBus, Robot  # the robot needs the sim and perception extras
     except ImportError as err:  # pragma: no cover - depends on the installed extras
         extra = "perception" if err.name in ("numba", "scipy", "threadpoolctl") else "sim"
         message = missing_extra_message(extra, err.name or extra, "the whole loop")
-        return fail("sortbot run", message, ExitCode.FAILED)  # cli/errors.py: a missing extra
+        return _fail(message, ExitCode.FAILED)
     from sortbot import data_dir
 
-    if args.script is not None and not args.script.is_file():
-        return _fail(f"{args.script}: no such script file")
     if args.record is not None and args.record.suffix == ".mcap":
         return _run_recorded(args)
     if args.arm != "can" and (args.can_interface != "virtual" or args.can_channel is not None):
@@ -107,6 +121,7 @@ def run(args: argparse.Namespace) -> int:
             models=args.models,
             record=args.record,
             seed=args.seed,
+            on_problem=lambda message: warn(NAME, message),
         )
     except SortbotError as err:  # the scene, the language, the cases or the models
         return _fail(str(err))
@@ -115,7 +130,9 @@ def run(args: argparse.Namespace) -> int:
     if sys.stderr.isatty():  # a person waits at a terminal: say what takes a while
         robot.subscribe(_show_wait)
     try:
-        with robot:
+        with robot, contextlib.ExitStack() as keep:
+            if args.json is not None:  # a failure mid-way keeps the moves already made
+                keep.callback(_write_report, robot, args.json)
             voice = open_voice(args, robot.session)
             with voice.stack:
                 if voice.listener is not None:  # the recogniser follows what the robot sees
@@ -123,18 +140,40 @@ def run(args: argparse.Namespace) -> int:
                     robot.subscribe(lambda e: _hear_scene(listener, e))
                 interactive = args.script is None and sys.stdin.isatty() and not voice.turns
                 lines = voice.lines(
-                    script_lines(args.script),
+                    iter(script) if script is not None else stdin_lines(),
                     sys.stdout,
                     args.explain,
                     lambda: robot.session.book.say("say_again"),
                 )
                 converse(robot, lines, sys.stdout, explain=args.explain, prompt=interactive,
                          say=voice.say, echo=voice.turns is None)  # fmt: skip
-            if args.json is not None:
-                robot.write_report(args.json)
-    except SortbotError as err:  # the simulator, perception, the arm, a case file
-        return _fail(str(err))
+    except (SortbotError, OSError) as err:  # the simulator, perception, the arm, a case file
+        if not robot.executed:  # nothing was moved yet: setting up refused (a bus not there)
+            return _fail(one_line(err))
+        kept = f" (the moves made so far are in {args.json})" if args.json is not None else ""
+        return _fail(f"{one_line(err)}{kept}", ExitCode.FAILED)
     return 0
+
+
+def _read_script(path: Path | None) -> list[str] | None:
+    """The lines of ``--script``, read now (capped: ``/dev/zero`` is refused before any work)."""
+    if path is None:
+        return None
+    if path.is_dir():
+        raise CommandFailed(f"{path}: is a directory; --script takes a file of lines")
+    if not path.exists():
+        raise CommandFailed(f"{path}: no such script file")
+    data = read_bytes_capped(path, MAX_SCRIPT_BYTES, "script file", CommandFailed)
+    return data.decode("utf-8", errors="replace").splitlines()
+
+
+def _write_report(robot: Robot, path: Path) -> None:
+    from sortbot.robot.record import write_report
+
+    try:
+        robot.write_report(path)
+    except Exception:  # the world itself failed: the intentions are what must not be lost
+        write_report(path, robot.executed, None)
 
 
 def _run_recorded(args: argparse.Namespace) -> int:
@@ -224,12 +263,9 @@ def converse(
             print(f"  note: learned as case {turn.learned.id}", file=out)
 
 
-def script_lines(path: Path | None) -> Iterator[str]:
-    """The user's lines: from ``path``, or from standard input (a bad byte is replaced)."""
-    if path is None:
-        if hasattr(sys.stdin, "reconfigure"):
-            sys.stdin.reconfigure(errors="replace")
-        for line in sys.stdin:
-            yield line.rstrip("\n")
-        return
-    yield from path.read_text(encoding="utf-8", errors="replace").splitlines()
+def stdin_lines() -> Iterator[str]:
+    """The user's lines from standard input (a bad byte is replaced)."""
+    if hasattr(sys.stdin, "reconfigure"):
+        sys.stdin.reconfigure(errors="replace")
+    for line in sys.stdin:
+        yield line.rstrip("\n")

@@ -79,8 +79,11 @@ class Lexicon:
         return v
 
     def word(self, kind: str, key: str, lang: str) -> str:
-        """The word for a canonical key in a language (the key itself when unknown)."""
+        """The word for a canonical key in a language (the key itself when unknown). A scene
+        name that is a category's word ("object") is worded as that category (东西)."""
         concept = self.concept(kind, key)
+        if concept is None and kind == "names":
+            concept = self.concept("categories", key)
         return concept.word(lang) if concept else key
 
 

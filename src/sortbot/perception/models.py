@@ -13,6 +13,7 @@ import functools
 import json
 import os
 import re
+import unicodedata
 import zipfile
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -79,7 +80,8 @@ class ObjectModel:
     @property
     def stem(self) -> str:
         base = self.name or f"{self.label}-{round(self.size * 1000)}mm"
-        return re.sub(r"[^A-Za-z0-9_.-]+", "_", base)
+        # Letters of any script stay (苹果 and 梨 are two files, not one "_"); the rest is "_".
+        return re.sub(r"[^\w.-]+", "_", unicodedata.normalize("NFC", base)).lstrip(".") or "_"
 
     @functools.cached_property
     def _stats(self) -> SetStats:

@@ -84,7 +84,7 @@ class LearnedStore:
             self._refuse_read_only(st)
             self.read()  # malformed or of another language: refused here, before any turn
         problem = self._unwritable_folder()
-        if problem is None:
+        if problem is None and self._stale():
             with self._locked():  # sweeps what a killed writer left
                 pass
         return problem
@@ -157,6 +157,8 @@ class LearnedStore:
 
     def remove(self, case_id: str) -> bool:
         """Remove one case; False if the store has no case ``case_id``."""
+        if not any(c.id == case_id for c in self.read()):
+            return False  # nothing to change: not even a lock file is made
         with self._locked():
             cases = self.read()
             kept = tuple(c for c in cases if c.id != case_id)
@@ -174,6 +176,13 @@ class LearnedStore:
                 f"{self.path}: cannot write learned cases ({err.strerror or err})"
             ) from None
 
+    def _stale(self) -> list[Path]:
+        """Temporary files a killed writer of this store left (``write_text_atomic``'s)."""
+        folder = self.target.parent
+        return (
+            list(folder.glob(f".{glob_escape(self.target.name)}.*.tmp")) if folder.is_dir() else []
+        )
+
     @contextlib.contextmanager
     def _locked(self) -> Iterator[None]:
         folder = self.target.parent
@@ -190,7 +199,7 @@ class LearnedStore:
             fcntl.flock(fd, fcntl.LOCK_EX)
             with contextlib.suppress(FileNotFoundError):
                 self._refuse_read_only(self.target.stat())  # replacing it would defeat that
-            for stale in folder.glob(f".{glob_escape(self.target.name)}.*.tmp"):
+            for stale in self._stale():
                 stale.unlink(missing_ok=True)  # a killed writer's; we hold the lock
             yield
         finally:

@@ -34,9 +34,10 @@ def final_state(world: World) -> list[dict[str, Any]]:
     ]
 
 
-def write_report(path: Path, executed: list[dict[str, Any]], world: World) -> None:
-    """Contracts §4's JSON: the executed intentions and the final world, written atomically."""
-    doc = {"intentions": executed, "objects": final_state(world)}
+def write_report(path: Path, executed: list[dict[str, Any]], world: World | None) -> None:
+    """Contracts §4's JSON: the executed intentions and the final world, written atomically
+    (``world`` None: the world failed, the intentions are kept and the objects list is empty)."""
+    doc = {"intentions": executed, "objects": final_state(world) if world is not None else []}
     write_text_atomic(path, json.dumps(doc, ensure_ascii=False, indent=1) + "\n")
 
 

@@ -133,6 +133,7 @@ class Robot(Lifecycle):
         models: Path | None = None,
         record: Path | None = None,
         seed: int = 0,
+        on_problem: Callable[[str], None] | None = None,
     ) -> Robot:
         """A robot in a simulated world built from ``scene``: a ground-truth map, a map file,
         or the seed of a random scene. ``arm``: ``"sim"`` (the simulated arm) or ``"can"``
@@ -140,6 +141,7 @@ class Robot(Lifecycle):
         once the world confirms go to ``learned`` (None: kept in memory); ``learn=False``
         learns nothing. ``models``: the perception model database (default: the shipped one).
         ``record``: keep every frame and map in this folder. ``seed``: camera noise.
+        ``on_problem`` is told when learned cases cannot be stored (they stay in memory).
 
         Raises the error of whatever cannot be loaded (``SceneError``, ``SimError``,
         ``LanguageError``, ``CaseBaseError``, ``PerceptionError``) before anything starts."""
@@ -157,7 +159,7 @@ class Robot(Lifecycle):
         lexicon = Lexicon.load()
         language = load_language(lang, lexicon)
         database = load_models(models)
-        cases = CaseBase.load(language, learned_path=learned)
+        cases = CaseBase.load(language, learned_path=learned, on_problem=on_problem)
         return cls(
             truth,
             language,

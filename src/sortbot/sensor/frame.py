@@ -97,6 +97,9 @@ def load_npz(path: str | os.PathLike[str]) -> RGBDFrame:
     """Load a frame saved by :func:`save_npz`; a bad file is a :class:`SensorError`."""
     p = Path(path)
     try:
+        if p.exists() and not p.is_file():  # a FIFO would block, a device never ends
+            what = "a directory" if p.is_dir() else "not a regular file"
+            raise SensorError(f"{p}: is {what}, not a frame file")
         with zipfile.ZipFile(p) as archive:  # a zip bomb must not fill the memory
             unpacked = sum(i.file_size for i in archive.infolist())
         if unpacked > MAX_FRAME_BYTES:

@@ -29,6 +29,8 @@ from sortbot.language.zh.wordlists import WordLists
 
 AttrKind = Literal["color", "size", "location"]
 RefKind = Literal["name", "category", "platform", "pronoun", "unknown"]
+#: The longest word read as attributes (比较大一点儿的 is 7): longer ones are no attribute.
+_MAX_ATTRIBUTE_CHARS = 12
 _KINDS: tuple[tuple[str, AttrKind], ...] = (
     ("colors", "color"),
     ("sizes", "size"),
@@ -84,8 +86,8 @@ class Resolver:
                 hits = self._lexicon.lookup(word, lang, kind)
                 if hits:
                     return (Attr(attr, hits[0].key),)
-        if depth > 3 or len(word) < 2:
-            return None
+        if depth > 3 or len(word) < 2 or len(word) > _MAX_ATTRIBUTE_CHARS:
+            return None  # the cut search below is polynomial in the length: bound it
         for suffix in _DEGREE_SUFFIXES:  # 大点, 大一点儿, 红的
             if word.endswith(suffix) and len(word) > len(suffix):
                 found = self._attributes(word[: -len(suffix)], depth + 1)
