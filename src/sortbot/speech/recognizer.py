@@ -111,7 +111,7 @@ class Decoder:
             "lm": str(lm) if lm else None,
             "bestpath": True,
             "dither": True,  # synthetic or gated audio has exact zeros, log(0) in the features
-            "fwdflat": False,  # the flat second pass costs ~10% and gained nothing on the bench
+            "fwdflat": True,  # the flat second pass: ~10% slower, steadier on fragments
             "logfn": "/dev/null",
             "samprate": RATE,
             **EXTRA_CONFIG,
