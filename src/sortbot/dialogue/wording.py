@@ -74,7 +74,9 @@ class PlaceParts:
 
 
 def parse_place(key: str) -> PlaceParts:
-    """>>> parse_place("row:front#2 back left#3")
+    """The parts of a place key (location, what it combines with, ranks, row).
+
+    >>> parse_place("row:front#2 back left#3")
     PlaceParts(location='left', also='back', rank=3, row='front', row_rank=2)
     """
     row = row_rank = location = also = rank = None
