@@ -263,8 +263,8 @@ def main() -> int:
     for name in theirs:
         if name not in ours:
             print(f"{name:>14} {'':>9} {statistics.median(theirs[name]):9.1f}")
-    if theirs:
-        front = sum(statistics.median(v) for v in theirs.values())
+    if "total" in theirs:
+        front = statistics.median(theirs["total"])
         mine = statistics.median(ours["total"])
         print(
             f"PCL's front stages {front:.0f} ms vs our whole frame {mine:.0f} ms: x{front / mine:.2f}"
