@@ -182,7 +182,8 @@ class Robot(Lifecycle):
         try:
             # perception's kernels load (or compile) while the world is built: the first look
             # does not pay for them; stopped on shutdown, never left inside a kernel at exit
-            stack.callback(Warming(self.models).stop)
+            warming = Warming(self.models)
+            stack.callback(warming.stop)
             self._wait("wait_world")
             stack.enter_context(self.world)
             self._arm = stack.enter_context(self.arm_factory(self.world))
@@ -191,6 +192,7 @@ class Robot(Lifecycle):
             self.world.settle()
             self._stack = stack
             first = self.look()
+            warming.wait()  # done before the arm moves: no CPU taken from its bus timing
             self._session = Session(
                 first.perceived,
                 self.language,
