@@ -1,0 +1,80 @@
+"""The paper's three computers as three network namespaces joined by a bridge: the dialogue
+completes end to end with the objects in the basket; one host's link cut for 5 s is noticed
+(a stale map said) and recovered from. Needs root and iproute2; cleans up even on failure."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from sortbot import data_dir
+from sortbot.nodes.config import load_config
+from sortbot.nodes.registry import NODES
+from tests.nodes.conftest import needs_dds
+from tests.nodes.test_graph import PAPER
+
+ROOT = Path(__file__).resolve().parents[2]
+SCRIPT = ROOT / "scripts" / "three_hosts.sh"
+
+pytestmark = [
+    needs_dds,
+    pytest.mark.slow,
+    pytest.mark.skipif(
+        os.geteuid() != 0 or shutil.which("ip") is None, reason="needs root and iproute2 (ip netns)"
+    ),
+]
+
+
+@pytest.fixture
+def hosts() -> Any:
+    subprocess.run(["bash", str(SCRIPT), "up"], check=True, timeout=30)
+    try:
+        yield
+    finally:
+        subprocess.run(["bash", str(SCRIPT), "down"], check=False, timeout=30)
+
+
+def test_three_hosts_dialogue_with_a_cut_link(hosts: None, tmp_path: Path) -> None:
+    from sortbot.nodes.launch import Supervisor, supervise
+
+    script = tmp_path / "paper.txt"
+    script.write_text("\n".join(PAPER) + "\n")
+    config = load_config(data_dir() / "launch" / "three-hosts.toml", frozenset(NODES))
+    config = config.with_params("world", json=str(tmp_path / "world.json"))
+    config = config.with_params(
+        "speech_recognition", script=str(script), transcript=str(tmp_path / "turns.json")
+    )
+    config = config.with_params(
+        "interactive_reasoning", no_learn=True, state=str(tmp_path / "reasoning.json")
+    )
+    config = config.with_params("manipulator_control", executed=str(tmp_path / "executed.json"))
+    said: list[str] = []
+    sup = Supervisor(config, say=said.append)
+
+    def cut_after_start() -> None:
+        # Once the robot has answered the first line, cut the perception host off for 5 s.
+        deadline = time.monotonic() + 300
+        turns = tmp_path / "reasoning.json"
+        while time.monotonic() < deadline and not turns.exists():
+            time.sleep(0.5)
+        subprocess.run(["bash", str(SCRIPT), "cut", "sb-perception", "5"], check=False, timeout=30)
+
+    cutter = threading.Thread(target=cut_after_start, daemon=True)
+    cutter.start()
+    code = supervise(sup, timeout=500)
+    assert code == 0, said
+    where = {o["id"]: o["in"] for o in json.loads((tmp_path / "world.json").read_text())["objects"]}
+    assert where[4] == where[5] == 7
+    turns = json.loads((tmp_path / "turns.json").read_text())
+    texts = [t["text"] for t in turns]
+    assert any("cannot see the table" in t for t in texts), texts
+    assert any("can see the table again" in t for t in texts), texts
+    assert texts[-1].startswith("done:")
