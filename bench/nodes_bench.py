@@ -27,15 +27,9 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-PAPER = [
-    "What is that on the production line?",
-    "I want small green apples",
-    "Grab three",
-    "How many small green apples in the scene?",
-    "Take two small green apples",
-    "Put them into the right basket",
-    "Yes",
-]
+from loop_bench import PAPER as SCRIPTS  # the paper's dialogue (Section IV-F), one copy
+
+PAPER = SCRIPTS["en"]
 
 # The far end of each measurement, run as its own process.
 ECHO_OURS = """

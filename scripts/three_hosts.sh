@@ -16,6 +16,8 @@ BRIDGE=sb-br0
 
 up() {
   down 2>/dev/null || true
+  # Room for a burst of camera-frame fragments (best-effort: a lost fragment loses the frame).
+  [ "$(sysctl -n net.core.rmem_max)" -ge 16777216 ] || sysctl -q -w net.core.rmem_max=16777216
   ip netns add "$SWITCH"
   ip -n "$SWITCH" link add "$BRIDGE" type bridge
   ip -n "$SWITCH" link set "$BRIDGE" up
@@ -48,11 +50,19 @@ index() {  # the veth number of a host
   exit 2
 }
 
-cut_link() {  # host seconds
+cut_link() {  # host seconds: the host's end of the link down, then up again
   local i; i="$(index "$1")"
   ip -n "$1" link set "veth$i" down
   sleep "$2"
   ip -n "$1" link set "veth$i" up
+}
+
+has_netem() {  # whether this kernel has the netem qdisc
+  ip netns add sb-probe 2>/dev/null || true
+  local ok=0
+  ip netns exec sb-probe tc qdisc add dev lo root netem delay 1ms 2>/dev/null || ok=1
+  ip netns del sb-probe
+  return "$ok"
 }
 
 netem() {  # host [loss%] [delay]
@@ -65,5 +75,6 @@ case "${1:-}" in
   down) down ;;
   cut) cut_link "$2" "${3:-5}" ;;
   netem) netem "$2" "${3:-30}" "${4:-100ms}" ;;
+  has-netem) has_netem ;;
   *) echo "usage: $0 up|down|cut HOST SECONDS|netem HOST [LOSS%] [DELAY]" >&2; exit 2 ;;
 esac

@@ -59,17 +59,29 @@ def test_three_hosts_dialogue_with_a_cut_link(hosts: None, tmp_path: Path) -> No
     said: list[str] = []
     sup = Supervisor(config, say=said.append)
 
-    def cut_after_start() -> None:
-        # Once the robot has answered the first line, cut the perception host off for 5 s.
-        deadline = time.monotonic() + 300
-        turns = tmp_path / "reasoning.json"
-        while time.monotonic() < deadline and not turns.exists():
-            time.sleep(0.5)
-        subprocess.run(["bash", str(SCRIPT), "cut", "sb-perception", "5"], check=False, timeout=30)
+    cut = threading.Event()
 
-    cutter = threading.Thread(target=cut_after_start, daemon=True)
-    cutter.start()
+    def cut_mid_dialogue() -> None:
+        # The reasoning node's journal shows what it has heard: after the second line, cut
+        # the camera's host off for 5 s (the test process cannot join the namespaces' DDS).
+        journal = tmp_path / "reasoning.json"
+        deadline = time.monotonic() + 400
+        while time.monotonic() < deadline:
+            try:
+                heard = json.loads(journal.read_text()).get("heard", [])
+            except (OSError, ValueError):
+                heard = []
+            if PAPER[1] in heard:
+                cut.set()
+                subprocess.run(
+                    ["bash", str(SCRIPT), "cut", "sb-perception", "5"], check=False, timeout=30
+                )
+                return
+            time.sleep(0.2)
+
+    threading.Thread(target=cut_mid_dialogue, daemon=True).start()
     code = supervise(sup, timeout=500)
+    assert cut.is_set()
     assert code == 0, said
     where = {o["id"]: o["in"] for o in json.loads((tmp_path / "world.json").read_text())["objects"]}
     assert where[4] == where[5] == 7
@@ -78,3 +90,25 @@ def test_three_hosts_dialogue_with_a_cut_link(hosts: None, tmp_path: Path) -> No
     assert any("cannot see the table" in t for t in texts), texts
     assert any("can see the table again" in t for t in texts), texts
     assert texts[-1].startswith("done:")
+
+
+def test_three_hosts_dialogue_through_a_lossy_link(hosts: None, tmp_path: Path) -> None:
+    """30% loss and 100 ms delay on the dialogue host's link: the task still completes."""
+    from sortbot.nodes.launch import Supervisor, supervise
+
+    if subprocess.run(["bash", str(SCRIPT), "has-netem"], check=False, timeout=30).returncode:
+        pytest.skip("this kernel has no netem qdisc (tc qdisc ... netem is refused)")
+
+    subprocess.run(
+        ["bash", str(SCRIPT), "netem", "sb-dialogue", "30", "100ms"], check=True, timeout=30
+    )
+    script = tmp_path / "paper.txt"
+    script.write_text("\n".join(PAPER) + "\n")
+    config = load_config(data_dir() / "launch" / "three-hosts.toml", frozenset(NODES))
+    config = config.with_params("world", json=str(tmp_path / "world.json"))
+    config = config.with_params("speech_recognition", script=str(script))
+    config = config.with_params("interactive_reasoning", no_learn=True, stale_after=0.0)
+    said: list[str] = []
+    assert supervise(Supervisor(config, say=said.append), timeout=600) == 0, said
+    where = {o["id"]: o["in"] for o in json.loads((tmp_path / "world.json").read_text())["objects"]}
+    assert where[4] == where[5] == 7

@@ -59,7 +59,7 @@ def discovery_config(d: Discovery) -> str:
         f"<Discovery><ParticipantIndex>auto</ParticipantIndex>"
         f"<MaxAutoParticipantIndex>{d.max_participants}</MaxAutoParticipantIndex>"
         f"<Peers>{peers}</Peers></Discovery>"
-        "<Internal><SocketReceiveBufferSize min='default'/></Internal>"
+        "<Internal><SocketReceiveBufferSize min='default' max='16MB'/></Internal>"
         "</Domain></CycloneDDS>"
     )
 

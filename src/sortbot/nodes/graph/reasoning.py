@@ -162,8 +162,8 @@ class ReasoningNode(Node):
                 self.last_map = time.monotonic()
                 self.pub_look.publish(std.Header.now(self.name))
             return
-        if self.stale_after <= 0.0 or self.session is None or self.stale_said:
-            return
+        if self.stale_after <= 0.0 or self.stale_said or self.waiting is not None:
+            return  # while the arm acts the camera waits; the look after it is asked for
         age = time.monotonic() - self.last_map
         if age > self.stale_after:
             self.stale_said = True
