@@ -24,6 +24,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 from tqdm import tqdm
 
@@ -172,8 +173,8 @@ def ping_raw(n: int) -> list[float]:
         times = []
         for i in tqdm(range(n + 20), desc="raw", leave=False):
             t = time.perf_counter()
-            w.write(String_(f"ping {i}"))
-            got: list[object] = []
+            w.write(String_(data=f"ping {i}"))  # type: ignore[call-arg]
+            got: list[Any] = []
             deadline = time.monotonic() + 2.0
             while not got and time.monotonic() < deadline:
                 ws.wait(duration(seconds=0.5))
@@ -266,8 +267,8 @@ def _dialogue_span(path: Path) -> float:
 
         stamps = [r.msg.header.stamp.seconds for r in read_recording(path) if r.topic is T.REPLY]
     else:
-        stamps = json.loads(path.read_text())["stamps"]
-    return stamps[-1] - stamps[0]
+        stamps = [float(s) for s in json.loads(path.read_text())["stamps"]]
+    return float(stamps[-1] - stamps[0])
 
 
 def main() -> int:
