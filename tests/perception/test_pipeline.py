@@ -243,7 +243,7 @@ def test_models_build_from_the_simulator(tmp_path: Path) -> None:
     built = load_models(db)
     assert sorted(m.label for m in built) == ["cube", "cube"]
     assert all(m.rgb and m.size_range[1] > 0 and m.height > 0 for m in built)
-    assert main(["models", "build", "--only", "unicorn", "--models", str(db)]) == 1
+    assert main(["models", "build", "--only", "unicorn", "--models", str(db)]) == 2  # bad input
 
 
 def test_simulated_platform_scene_is_perceived_right() -> None:
