@@ -208,3 +208,38 @@ def test_a_drive_fault_is_told_nothing_is_learned_and_the_dialogue_goes_on(
     # The failed sorting request stored nothing (the question after it may be learned).
     learned_cases = CaseBase.load(language, learned_path=learned).index.cases
     assert not [c for c in learned_cases if c.learned and c.topic == "sort"]
+
+
+@pytest.mark.slow
+def test_a_failure_mid_way_keeps_the_moves_already_made(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # The camera dies on the look after the first move: the run fails (exit 1, one line that
+    # says where the moves are), and its --json still holds the move the arm made.
+    from sortbot.cli.main import main
+    from sortbot.robot import Robot, RobotError
+
+    looks = {"n": 0}
+    real_look = Robot.look
+
+    def look_then_fail(self: Robot) -> object:
+        looks["n"] += 1
+        if looks["n"] > 1:
+            raise RobotError("the camera stopped answering")
+        return real_look(self)
+
+    monkeypatch.setattr(Robot, "look", look_then_fail)
+    script = tmp_path / "lines.txt"
+    script.write_text("put the big red apple into the left basket\nyes\n", encoding="utf-8")
+    out = tmp_path / "run.json"
+    argv = ["run", "--scene", SCENE, "--script", str(script), "--json", str(out), "--no-learn"]
+    assert main(argv) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1] == (
+        f"sortbot run: the camera stopped answering (the moves made so far are in {out})"
+    )
+    assert "Traceback" not in "\n".join(err)
+    doc = json.loads(out.read_text(encoding="utf-8"))
+    (intention,) = doc["intentions"]
+    assert intention["ok"] and intention["to"] == 6 and len(intention["objects"]) == 1
+    assert {o["id"]: o["in"] for o in doc["objects"]}[intention["objects"][0]] == 6
