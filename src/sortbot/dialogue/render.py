@@ -260,7 +260,7 @@ class Renderer:
             return self._count(o, belief)
         if o.key == "inform_list":
             return self._listing(o, belief)
-        if o.key == "inform_where":
+        if o.key in ("inform_where", "where_which"):
             return self._where(o, belief)
         return say(o.key)
 
@@ -364,7 +364,7 @@ class Renderer:
                 for t, w in zip(o.objects, parts, strict=True)
             ]
             return self.book.say(
-                "inform_where_several",
+                "inform_where_several" if o.key == "where_which" else "inform_where_all",
                 count=self.w.number(len(o.objects)),
                 objects=self.spec_phrase(without_location(spec), None)
                 if not without_location(spec).empty

@@ -493,7 +493,12 @@ class Session:
                 # "how many are there?" is about what we were just talking about.
                 desire = replace(desire, obj=pending.desire.obj)
             retrieved = self._retrieve(parse, ("ask",), desire.slot_values())
+        if desire.interrogative == "where":
+            desire = _where_number(desire, parse)
         outcome = assess_ask(self.belief, desire)
+        if outcome.key == "where_which" and self._last_key == "where_which":
+            # the answer to "which one?" did not single one out: say where each of them is
+            outcome = assess_ask(self.belief, replace(desire, qty="all"))
         if outcome.kind == "inform":
             self._retain(desire, retrieved, {"answer": [t.id for t in outcome.objects]})
             if pending is not None and pending.desire.topic == "ask":
@@ -705,6 +710,16 @@ def _rejection_slots(outcome: Assessment) -> tuple[Slot, ...]:
         inferred.append("Des_location")
     rest = [s for s in SORT_SLOTS if s not in inferred]
     return (*inferred, *rest)
+
+
+def _where_number(desire: Desire, parse: Parse) -> Desire:
+    """ "Where is the tomato?" asks for one, "where are the tomatoes?" for all of them: the
+    number of the phrase said last decides, unless a quantity was said."""
+    if parse.qty is not None or parse.plural is None:
+        return desire
+    if parse.plural:
+        return replace(desire, qty="all")
+    return desire if desire.qty is not None else replace(desire, qty=1)
 
 
 def _answer_place(desire: Desire, parse: Parse) -> Desire:

@@ -142,6 +142,9 @@ class Parse:
     unknown: tuple[str, ...] = ()
     #: what an exclusion leaves out ("all the apples except the big one": the big one)
     exclude: Mention | None = None
+    #: the object phrase's grammatical number where the language marks it ("the tomato":
+    #: False, "the tomatoes", "them": True); None when unmarked or no object phrase was said
+    plural: bool | None = None
 
 
 class Language(Protocol):

@@ -63,6 +63,14 @@ def distinguishing_slots(things: tuple[Thing, ...]) -> tuple[Slot, ...]:
     return (*slots, "Obj_location")
 
 
+def which_slots(things: tuple[Thing, ...]) -> tuple[Slot, ...]:
+    """ "Which one do you mean?": what tells them apart, the place, or a name or a number
+    ("the banana", "both of them")."""
+    slots = distinguishing_slots(things)
+    rest: tuple[Slot, ...] = tuple(s for s in ("Obj_name", "Obj_qty") if s not in slots)
+    return (*slots, *rest)
+
+
 def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     """Map matching, then desire analysis, then the destination, for a sorting desire."""
     pool = belief.on_platform()
@@ -225,6 +233,18 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
         chosen = fitting
         if spec.location:
             chosen = pick(fitting, spec, 1) or fitting
+        if desire.qty == 1 and len(chosen) > 1:
+            # "where is the yellow one?" asks for one: say how many there are, ask which
+            return Assessment(
+                "mismatch",
+                "where_which",
+                which_slots(chosen),
+                desire,
+                objects=chosen,
+                fitting=chosen,
+                count=len(chosen),
+                map_match=float(len(chosen)),
+            )
         return Assessment(
             "inform", "inform_where", (), desire, objects=chosen, fitting=fitting, count=len(chosen)
         )

@@ -144,6 +144,7 @@ def assign(
         any_choice=cues.any_choice,
         correction=correction,
         unknown=(),
+        plural=_number(obj_chunk),
     )
 
 
@@ -253,7 +254,8 @@ def _partitive(a: Chunk, of: Chunk) -> Chunk:
         rank=a.rank if a.rank is not None else of.rank,
         row=a.row or of.row,
         row_rank=a.row_rank if a.row else of.row_rank,
-        plural=False if a.one and not a.plural else of.plural,
+        # "the closer of the two", "the biggest of the apples": a headless singular picks one
+        plural=False if (a.one or a.head is None) and not a.plural else of.plural,
         head=of.head if of.head is not None else a.head,
         head_lemma=of.head_lemma if of.head is not None else a.head_lemma,
         pronoun=of.pronoun and of.head is None,
@@ -600,6 +602,14 @@ def _container_pointer(ws: tuple[Word, ...]) -> str | None:
         if w.norm in _INSIDE and ends_clause and k > 0:
             return w.norm
     return None
+
+
+def _number(c: Chunk | None) -> bool | None:
+    """The object phrase's number: "the tomato", "the red one" one; "the tomatoes", "them"
+    several; a phrase with no noun or pronoun ("on the left") says nothing."""
+    if c is None or (c.head is None and not c.pronoun):
+        return None
+    return c.plural
 
 
 def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity | None:

@@ -40,7 +40,8 @@ class Info:
 
     @property
     def modifier(self) -> bool:
-        return bool(self.kinds & _MODIFIER_KINDS) or "a" in self.lemmas
+        # a closed-class word's rare adjective sense ("in" = fashionable) modifies nothing
+        return bool(self.kinds & _MODIFIER_KINDS) or ("a" in self.lemmas and not self.closed)
 
 
 @dataclass(frozen=True)

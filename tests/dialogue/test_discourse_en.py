@@ -1,0 +1,114 @@
+"""English discourse of issue 9 §1 on a scene of its own (not the held-out sentences)."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap
+from tests.dialogue.conftest import SessionFactory
+
+# Two green pears one behind the other, a red and a blue mug side by side, an orange (the
+# fruit) next to an orange ball, a yellow basket left, a white basket right, a crate at the
+# back with a yellow pear in it.
+_PANTRY = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="pear" color="green" shape="sphere" x="0.30" y="0.20" z="0.66" size="0.08"/>
+  <object id="2" name="pear" color="green" shape="sphere" x="0.55" y="0.20" z="0.66" size="0.08"/>
+  <object id="3" name="mug" color="red" shape="cylinder" x="0.35" y="0.00" z="0.66" size="0.07"/>
+  <object id="4" name="mug" color="blue" shape="cylinder" x="0.35" y="-0.15" z="0.66" size="0.07"/>
+  <object id="5" name="orange" color="orange" shape="sphere" x="0.50" y="-0.05" z="0.66" size="0.08"/>
+  <object id="6" name="ball" color="orange" shape="sphere" x="0.58" y="-0.22" z="0.66" size="0.07"/>
+  <object id="7" name="basket" color="yellow" shape="box" x="0.42" y="0.45" z="0.65" size="0.30"/>
+  <object id="8" name="basket" color="white" shape="box" x="0.42" y="-0.45" z="0.65" size="0.30"/>
+  <object id="9" name="crate" color="brown" shape="box" x="0.78" y="0.00" z="0.65" size="0.24"/>
+  <object id="10" name="pear" color="yellow" shape="sphere" x="0.78" y="0.02" z="0.66" size="0.06"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def pantry(tmp_path_factory: pytest.TempPathFactory) -> SemanticMap:
+    from sortbot.scene import read_map
+
+    path = tmp_path_factory.mktemp("pantry") / "pantry.xml"
+    path.write_text(_PANTRY, encoding="utf-8")
+    return read_map(path)
+
+
+def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
+    s = factory(scene=scene, learn=False)
+    return [s.step(line) for line in lines]
+
+
+def _moved(replies: list[Reply]) -> tuple[list[int], int | None]:
+    last = replies[-1]
+    assert last.intention is not None, last.text
+    return sorted(last.intention.objects), last.intention.to
+
+
+# -- questions keep their number ------------------------------------------------------------
+
+
+def test_where_is_one_of_several_asks_which(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    first, answer = talk(session_en, pantry, "Where's the mug?", "the blue one")
+    assert first.act == "mismatch" and "There are two" in first.text and "Which one" in first.text
+    assert answer.act == "inform" and answer.answer == {"objects": [4]}
+
+
+def test_where_are_several_lists_them(session_en: SessionFactory, pantry: SemanticMap) -> None:
+    (r,) = talk(session_en, pantry, "where are the mugs?")
+    assert r.act == "inform" and r.answer == {"objects": [3, 4]}
+    assert "Which one" not in r.text
+
+
+def test_an_answer_that_does_not_pick_gets_the_list(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    first, again = talk(session_en, pantry, "can you tell me where the mug is?", "the mug")
+    assert first.act == "mismatch"
+    assert again.act == "inform" and again.answer == {"objects": [3, 4]}
+
+
+def test_which_one_counts_what_is_in_containers(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    first, answer = talk(session_en, pantry, "where is the pear?", "the green one at the front")
+    assert first.act == "mismatch" and "three pears" in first.text
+    assert answer.act == "inform" and answer.answer == {"objects": [1]}
+
+
+# -- two readings: "orange" ------------------------------------------------------------------
+
+
+def test_the_orange_before_a_preposition_is_the_fruit(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    (r,) = talk(session_en, pantry, "move the orange to the crate")
+    assert r.act == "confirm" and _moved([r]) == ([5], 9)
+
+
+def test_orange_before_a_noun_is_the_colour(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    (r,) = talk(session_en, pantry, "move the orange ball to the crate")
+    assert r.act == "confirm" and _moved([r]) == ([6], 9)
+
+
+# -- comparatives of place ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("line", "expected"),
+    [
+        ("drop the farther of the two pears into the white basket", [2]),
+        ("drop the nearer of the pears into the white basket", [1]),
+    ],
+)
+def test_the_er_of_the_group_is_one_object(
+    session_en: SessionFactory, pantry: SemanticMap, line: str, expected: list[int]
+) -> None:
+    (r,) = talk(session_en, pantry, line)
+    assert r.act == "confirm" and _moved([r]) == (expected, 8)
