@@ -220,7 +220,8 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
     spec = desire.obj
     base = without_location(spec)
     if desire.interrogative == "where":
-        pool = belief.items
+        # everywhere, unless the question (or the answer to "which one?") names a container
+        pool = belief.items if container is None else pool
         fitting = sum_expobj(pool, base)
         if not fitting:
             return Assessment(

@@ -108,4 +108,5 @@ class ChineseLanguage:
             any_choice=s.any_choice,
             correction=s.correction,
             unknown=s.unknown,
+            plural=s.plural,
         )

@@ -79,6 +79,24 @@ class Slots:
     any_choice: bool
     correction: bool
     unknown: tuple[str, ...]
+    plural: bool | None = None
+
+
+#: Words that make a noun phrase plural (这些苹果, 孩子们, 那几个).
+_PLURAL_MARKS = ("些", "们", "几")
+
+
+def _plural(phrases: Sequence[_Phrase], tokens: Sequence[Token]) -> bool | None:
+    """The object phrase's number: plural when counted above one, said with 都/所有 or a plural
+    mark; otherwise singular (a bare noun is unmarked in Chinese, and a question about it,
+    苹果在哪儿, is about one); None without an object phrase."""
+    if not phrases:
+        return None
+    counted = any(
+        ph.all_strong or ph.all_weak or (isinstance(ph.qty, int) and ph.qty > 1) for ph in phrases
+    )
+    marked = any(m in t.text for t in tokens for m in _PLURAL_MARKS)
+    return counted or marked
 
 
 def fill(
@@ -144,6 +162,7 @@ def fill(
         any_choice=any_choice,
         correction=correction,
         unknown=tuple(dict.fromkeys(unknown))[:MAX_UNKNOWN],
+        plural=_plural(roles["obj"], tokens),
     )
 
 
@@ -371,7 +390,8 @@ def _role(ph: _Phrase, asking: bool, vocab: Vocabulary) -> Role | None:
         if place or (container and ph.post) or loc_only:
             return "ask"
     elif ph.modifier:
-        return None
+        # 篮子里的那个 said alone: where the object is (what "which one?" is answered with)
+        return "ask" if container and ph.ctx is None else None
     if asking:
         generic = ref is not None and ref.generic
         return None if generic and not ph.attrs else "obj"  # 有哪些东西: no restriction
