@@ -112,3 +112,64 @@ def test_the_er_of_the_group_is_one_object(
 ) -> None:
     (r,) = talk(session_en, pantry, line)
     assert r.act == "confirm" and _moved([r]) == (expected, 8)
+
+
+# -- rows are lines of one kind; an answer to a tie narrows within it ------------------------
+
+# A front row of three blue cups, a back row of three white cups, a 2x2 block of lemons, a
+# crate at the back.
+_SHELF = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="cup" color="blue" shape="cylinder" x="0.32" y="0.15" z="0.66" size="0.07"/>
+  <object id="2" name="cup" color="blue" shape="cylinder" x="0.32" y="0.00" z="0.66" size="0.07"/>
+  <object id="3" name="cup" color="blue" shape="cylinder" x="0.32" y="-0.15" z="0.66" size="0.07"/>
+  <object id="4" name="cup" color="white" shape="cylinder" x="0.46" y="0.15" z="0.66" size="0.07"/>
+  <object id="5" name="cup" color="white" shape="cylinder" x="0.46" y="0.00" z="0.66" size="0.07"/>
+  <object id="6" name="cup" color="white" shape="cylinder" x="0.46" y="-0.15" z="0.66" size="0.07"/>
+  <object id="7" name="lemon" color="yellow" shape="sphere" x="0.30" y="-0.32" z="0.66" size="0.07"/>
+  <object id="8" name="lemon" color="yellow" shape="sphere" x="0.30" y="-0.46" z="0.66" size="0.07"/>
+  <object id="9" name="lemon" color="yellow" shape="sphere" x="0.44" y="-0.32" z="0.66" size="0.07"/>
+  <object id="10" name="lemon" color="yellow" shape="sphere" x="0.44" y="-0.46" z="0.66" size="0.07"/>
+  <object id="11" name="crate" color="brown" shape="box" x="0.78" y="0.10" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def shelf(tmp_path_factory: pytest.TempPathFactory) -> SemanticMap:
+    from sortbot.scene import read_map
+
+    path = tmp_path_factory.mktemp("shelf") / "shelf.xml"
+    path.write_text(_SHELF, encoding="utf-8")
+    return read_map(path)
+
+
+def test_a_row_counts_every_colour_of_the_kind(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    first, *rest = talk(
+        session_en, shelf, "place the white cup from the front row in the crate",
+        "hm, then the blue one on the right", "yes",
+    )  # fmt: skip
+    assert first.act == "mismatch" and {"Obj_color", "Obj_location"} <= set(first.slots)
+    assert _moved(rest) == ([3], 11)
+
+
+def test_a_row_past_the_last_asks_about_the_place(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    first, *rest = talk(
+        session_en, shelf, "take the white cup from the fourth row and put it in the crate",
+        "the second row, on the left then", "yes",
+    )  # fmt: skip
+    assert first.act == "mismatch" and first.slots == ("Obj_location",)
+    assert _moved(rest) == ([4], 11)
+
+
+@pytest.mark.parametrize(("answer", "expected"), [("the back one", 9), ("the front one", 7)])
+def test_an_answer_to_a_tie_narrows_within_it(
+    session_en: SessionFactory, shelf: SemanticMap, answer: str, expected: int
+) -> None:
+    first, *rest = talk(session_en, shelf, "put the lemon on the left in the crate", answer, "yes")
+    assert first.act == "mismatch" and "cannot tell" in first.text
+    assert _moved(rest) == ([expected], 11)

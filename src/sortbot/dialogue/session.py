@@ -35,7 +35,14 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.language.text import prepare
 from sortbot.reasoning.belief import Belief, Thing, build_belief, vocabulary
 from sortbot.reasoning.cases import PICK_AND_PLACE, Case
-from sortbot.reasoning.desire import Change, Desire, ObjectSpec, keep_restated, replenish
+from sortbot.reasoning.desire import (
+    Change,
+    Desire,
+    ObjectSpec,
+    keep_restated,
+    refine_place,
+    replenish,
+)
 from sortbot.reasoning.intention import Intention, return_solution, reuse_solution
 from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, without_location
 from sortbot.reasoning.learning import LEARN_THRESHOLD, CaseBase
@@ -463,6 +470,8 @@ class Session:
             changes = [c for c in changes if c.slot not in self._asked]
             if self._last_key == "mm_none":
                 desire = keep_restated(desire, parse.obj, self._asked, pending.desire)
+            if self._last_key == "mm_location" and not parse.correction:
+                desire = replace(desire, obj=refine_place(pending.desire.obj, desire.obj))
             if self._last_key == "mm_dest_attr" and not parse.dest.empty:
                 # the destination said again: its colour and size are the ones said now
                 desire = replace(

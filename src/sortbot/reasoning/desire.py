@@ -191,6 +191,24 @@ def replenish(
     return new, changes
 
 
+_AXES = {"left": "y", "right": "y", "front": "x", "back": "x"}
+
+
+def refine_place(before: ObjectSpec, after: ObjectSpec) -> ObjectSpec:
+    """An answer to "I cannot tell which plum is on the left" that gives a direction across the
+    first ("the front one") picks among those on the left: the front left one.
+
+    >>> refine_place(ObjectSpec(location="left"), ObjectSpec(location="front")).also
+    'left'
+    """
+    old, new = before.location, after.location
+    if old is None or new is None or before.also or after.also or before.rank or after.rank:
+        return after
+    if old not in _AXES or new not in _AXES or _AXES[old] == _AXES[new]:
+        return after
+    return replace(after, also=old)
+
+
 _RELAXABLE = {"Obj_color": "color", "Obj_size": "size"}
 
 

@@ -7,7 +7,7 @@ few, 1 = exactly, > 1 = more than asked (the robot must ask which).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from sortbot.language.base import Quantity
 from sortbot.reasoning.belief import Belief, Thing, in_row, select_by_location, select_place
@@ -40,12 +40,16 @@ def fits(thing: Thing, spec: ObjectSpec, lenient_size: bool = False) -> bool:
 
 def sum_expobj(candidates: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
     """Eq. 14: the objects that fit the expected object (their count is sum_expobj); a row
-    ("the front row") narrows them to the row of the fitting objects it names."""
+    ("the front row") narrows them to those in the row it names. Rows are lines of one kind of
+    object: "the white egg in the second row" counts the rows of eggs, whatever their colour."""
     strict = tuple(t for t in candidates if fits(t, spec))
     found = strict or tuple(t for t in candidates if fits(t, spec, lenient_size=True))
-    if spec.row is not None:
-        return in_row(found, spec.row, spec.row_rank)
-    return found
+    if spec.row is None:
+        return found
+    kind = replace(spec, color=None, size=None)
+    peers = tuple(t for t in candidates if fits(t, kind)) if kind.name or kind.names else found
+    row = {t.id for t in in_row(peers, spec.row, spec.row_rank)}
+    return tuple(t for t in found if t.id in row)
 
 
 def pick(fitting: tuple[Thing, ...], spec: ObjectSpec, count: int) -> tuple[Thing, ...]:
@@ -147,6 +151,7 @@ def relaxations(belief: Belief, spec: ObjectSpec, pool: tuple[Thing, ...]) -> li
         ("unknown_name", "Obj_name"),
         ("color", "Obj_color"),
         ("size", "Obj_size"),
+        ("row", "Obj_location"),  # "the third row" with two rows of eggs
     )
     for attr, slot in attrs:
         if getattr(spec, attr) is None:
@@ -157,6 +162,8 @@ def relaxations(belief: Belief, spec: ObjectSpec, pool: tuple[Thing, ...]) -> li
             color=None if attr == "color" else spec.color,
             size=None if attr == "size" else spec.size,
             unknown_name=None if attr == "unknown_name" else spec.unknown_name,
+            row=None if attr == "row" else spec.row,
+            row_rank=None if attr == "row" else spec.row_rank,
         )
         if sum_expobj(pool, relaxed):
             slots.append(slot)

@@ -174,6 +174,9 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
         if prev is not None and "of" in c.prep_kinds and (prev.head is None or prev.one):
             out[-1] = _partitive(prev, c)
             continue
+        if prev is not None and prev.row is not None and _only_place(prev) and _bare_side(c):
+            out[-1] = _with_place(prev, c)  # "the second row, on the left": a side in the row
+            continue
         describes = _only_place(c) and (c.row is not None or "dir" not in c.prep_kinds)
         if prev is not None and describes and ("dir" not in prev.prep_kinds or _only_place(prev)):
             out[-1] = _with_place(prev, c)
@@ -191,6 +194,19 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
             continue
         out.append(c)
     return out
+
+
+def _bare_side(c: Chunk) -> bool:
+    """A direction with no noun, not said as where to put something ("on the left", "left")."""
+    return (
+        c.head is None
+        and not c.pronoun
+        and c.location is not None
+        and c.row is None
+        and c.color is None
+        and c.size is None
+        and c.prep not in _STRONG_DIRECTIONS
+    )
 
 
 def _as_row(c: Chunk) -> Chunk:
