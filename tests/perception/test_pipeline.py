@@ -277,7 +277,7 @@ def test_one_object_per_place_on_the_table() -> None:
     assert same_place([c, beside], [0.12, 0.12], up) == [(0, 1)]  # wide ones overlap there
 
 
-def _random_scene_seen(seed: int) -> tuple[SemanticMap, SemanticMap]:
+def _random_scene_seen(seed: int, noise: int | None = None) -> tuple[SemanticMap, SemanticMap]:
     pytest.importorskip("pybullet")
     from sortbot.sim.camera import KinectCamera
     from sortbot.sim.random_scene import random_scene
@@ -286,21 +286,26 @@ def _random_scene_seen(seed: int) -> tuple[SemanticMap, SemanticMap]:
     with World(random_scene(seed)) as world:
         world.settle()
         truth = world.truth()
-        frame = KinectCamera().render(world, seed=seed).frame
+        frame = KinectCamera().render(world, seed=seed if noise is None else noise).frame
     return truth, perceive(frame, load_models()).map
 
 
 @pytest.mark.parametrize(
-    "seed",
+    ("seed", "noise"),
     [
-        1070,  # a pear's bulb, cut from its top, touches an apple of the same green
-        1094,  # a red can touching a red cube: what the can explains leaves the cube
-        1045,  # a banana half hidden behind a can: posed with its hidden end behind the can
-        1077,  # a green and a yellow banana side by side: two bananas, not one long one
+        (1070, None),  # a pear's bulb, cut from its top, touches an apple of the same green
+        (1094, None),  # a red can touching a red cube: what the can explains leaves the cube
+        (1045, None),  # a banana half hidden behind a can: posed with its hidden end behind it
+        (1077, None),  # a green and a yellow banana side by side: two bananas, not one long one
+        # a yellow apple touching a green pear, one cluster with the pear's bulb under this
+        # noise (the bench's since it fuses frames): posed as one big apple the camera sees
+        # through, which must send the cluster on to be split, not drop the apple
+        (1005, 1005 * 7),
+        (1005, 1005),
     ],
 )
-def test_touching_and_partly_hidden_objects_are_all_found(seed: int) -> None:
-    truth, seen = _random_scene_seen(seed)
+def test_touching_and_partly_hidden_objects_are_all_found(seed: int, noise: int | None) -> None:
+    truth, seen = _random_scene_seen(seed, noise)
     assert len(seen) == len(truth)
     for t in truth:
         s = min(seen, key=lambda o: float(np.linalg.norm(np.array(o.xyz) - np.array(t.xyz))))

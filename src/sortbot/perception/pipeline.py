@@ -143,9 +143,12 @@ def _perceive(
         recognise(ci, ctx.points[idx], ctx.colors[idx], ctx, ctx.partial(idx))
         for ci, idx in enumerate(scene.clusters)
     ]
+    # A model the camera sees through is not there: its cluster is one nothing explains yet
+    # (an apple sized as one sphere with the bottom of the pear it touches), split as such.
+    raw = [free_space(d, ctx) for d in raw]
     detections, clusters = split_rejected(raw, scene.clusters, ctx)
     detections = merge(detections, clusters, ctx)
-    detections = [free_space(d, ctx) for d in detections]  # a model seen through is not there
+    detections = [free_space(d, ctx) for d in detections]  # the parts split and merged too
     detections = one_per_place(detections, clusters, ctx)
     clock.lap("verify")
     cut = _cut_by_border(detections, clusters, ctx)
