@@ -10,7 +10,7 @@ from tests.dialogue.conftest import SessionFactory
 
 # Two green pears one behind the other, a red and a blue mug side by side, an orange (the
 # fruit) next to an orange ball, a yellow basket left, a white basket right, a crate at the
-# back with a yellow pear in it.
+# back with a yellow pear in it, a lime in the white basket.
 _PANTRY = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
   <object id="1" name="pear" color="green" shape="sphere" x="0.30" y="0.20" z="0.66" size="0.08"/>
@@ -23,6 +23,7 @@ _PANTRY = """<?xml version="1.0" encoding="utf-8"?>
   <object id="8" name="basket" color="white" shape="box" x="0.42" y="-0.45" z="0.65" size="0.30"/>
   <object id="9" name="crate" color="brown" shape="box" x="0.78" y="0.00" z="0.65" size="0.24"/>
   <object id="10" name="pear" color="yellow" shape="sphere" x="0.78" y="0.02" z="0.66" size="0.06"/>
+  <object id="11" name="lime" color="green" shape="sphere" x="0.40" y="-0.47" z="0.66" size="0.05"/>
 </semantic_map>
 """
 
@@ -116,11 +117,11 @@ def test_the_er_of_the_group_is_one_object(
 
 # -- rows are lines of one kind; an answer to a tie narrows within it ------------------------
 
-# A front row of three blue cups, a back row of three white cups, a 2x2 block of lemons, a
+# A front row of a red and two blue cups, a back row of three white cups, a 2x2 block of lemons, a
 # crate at the back.
 _SHELF = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
-  <object id="1" name="cup" color="blue" shape="cylinder" x="0.32" y="0.15" z="0.66" size="0.07"/>
+  <object id="1" name="cup" color="red" shape="cylinder" x="0.32" y="0.15" z="0.66" size="0.07"/>
   <object id="2" name="cup" color="blue" shape="cylinder" x="0.32" y="0.00" z="0.66" size="0.07"/>
   <object id="3" name="cup" color="blue" shape="cylinder" x="0.32" y="-0.15" z="0.66" size="0.07"/>
   <object id="4" name="cup" color="white" shape="cylinder" x="0.46" y="0.15" z="0.66" size="0.07"/>
@@ -173,3 +174,39 @@ def test_an_answer_to_a_tie_narrows_within_it(
     first, *rest = talk(session_en, shelf, "put the lemon on the left in the crate", answer, "yes")
     assert first.act == "mismatch" and "cannot tell" in first.text
     assert _moved(rest) == ([expected], 11)
+
+
+def test_middle_of_a_row_is_judged_in_the_row(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    replies = talk(
+        session_en, shelf, "move the blue cup in the middle of the front row to the crate", "yes"
+    )
+    assert _moved(replies) == ([2], 11)
+
+
+# -- fragments answer what was asked ----------------------------------------------------------
+
+
+def test_the_one_in_a_container_answers_which_one(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    first, answer = talk(session_en, pantry, "where's the pear?", "the one in the crate")
+    assert first.act == "mismatch"
+    assert answer.act == "inform" and answer.answer == {"objects": [10]}
+
+
+def test_a_colour_answers_which_container(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    first, answer = talk(session_en, pantry, "what is inside the basket?", "the white one")
+    assert first.act == "ask" and first.slots[0] in ("location", "Des_location")
+    assert answer.act == "inform" and answer.answer == {"objects": [11]}
+
+
+def test_somewhere_leaves_the_destination_to_ask(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    first, *rest = talk(session_en, pantry, "put the red mug somewhere", "in the crate", "yes")
+    assert first.act == "ask" and any(s.startswith("Des_") for s in first.slots)
+    assert _moved(rest) == ([3], 9)

@@ -412,6 +412,9 @@ class Session:
             if _off_topic(parse):
                 return self._not_understood(parse, off_topic=True)
             return self._ask_turn(parse)
+        asking = pending is not None and pending.desire.topic == "ask" and bool(self._asked)
+        if asking and _fragment(parse):
+            return self._ask_turn(parse)  # "which one?" -> "the one in the red basket"
         if parse.sort_cue or (pending is not None and pending.desire.topic == "sort"):
             return self._sort_turn(parse)
         if pending is not None and pending.desire.topic == "ask":
@@ -744,6 +747,8 @@ def _answer_place(desire: Desire, parse: Parse) -> Desire:
             name=new.name or old.name,
             names=new.names or old.names,
             word=new.word or old.word,
+            color=new.color or old.color,  # "the brown one", "the one in the red basket"
+            size=new.size or old.size,
             location=new.location or old.location,
             unknown_name=new.unknown_name if new.name is None else None,
         )
@@ -759,6 +764,11 @@ def _off_topic(parse: Parse) -> bool:
     return any(
         t.pos == "NOUN" and (t.text in unknown or t.lemma in unknown) for t in parse.sentence.tokens
     )
+
+
+def _fragment(parse: Parse) -> bool:
+    """A phrase with no verb: it answers what was just asked rather than starting a command."""
+    return not any(t.pos == "VERB" for t in parse.sentence.tokens)
 
 
 def _has_content(parse: Parse) -> bool:

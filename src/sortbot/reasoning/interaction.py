@@ -233,7 +233,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
             )
         chosen = fitting
         if spec.location:
-            chosen = pick(fitting, spec, 1) or fitting
+            chosen = pick(fitting, spec, 1, pool) or fitting
         if desire.qty == 1 and len(chosen) > 1:
             # "where is the yellow one?" asks for one: say how many there are, ask which
             return Assessment(
@@ -252,7 +252,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
     fitting = sum_expobj(pool, base) if not base.empty else pool
     if spec.location and fitting:
         wanted = desire.qty if isinstance(desire.qty, int) else 1
-        fitting = pick(fitting, spec, min(wanted, len(fitting))) or fitting
+        fitting = pick(fitting, spec, min(wanted, len(fitting)), pool) or fitting
     if desire.interrogative == "how_many":
         return Assessment(
             "inform",

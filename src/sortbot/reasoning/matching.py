@@ -46,16 +46,40 @@ def sum_expobj(candidates: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, 
     found = strict or tuple(t for t in candidates if fits(t, spec, lenient_size=True))
     if spec.row is None:
         return found
-    kind = replace(spec, color=None, size=None)
-    peers = tuple(t for t in candidates if fits(t, kind)) if kind.name or kind.names else found
-    row = {t.id for t in in_row(peers, spec.row, spec.row_rank)}
+    row = {t.id for t in row_of_kind(candidates, spec, found)}
     return tuple(t for t in found if t.id in row)
 
 
-def pick(fitting: tuple[Thing, ...], spec: ObjectSpec, count: int) -> tuple[Thing, ...]:
-    """The ``count`` fitting objects the spec's place picks out (() when it separates none)."""
+def row_of_kind(
+    candidates: tuple[Thing, ...], spec: ObjectSpec, found: tuple[Thing, ...] = ()
+) -> tuple[Thing, ...]:
+    """Every object of the spec's kind in the row it names, whatever its colour and size
+    (without a name: the row of ``found``)."""
+    if spec.row is None:
+        return ()
+    kind = replace(spec, color=None, size=None)
+    peers = tuple(t for t in candidates if fits(t, kind)) if kind.name or kind.names else found
+    return in_row(peers, spec.row, spec.row_rank)
+
+
+def pick(
+    fitting: tuple[Thing, ...],
+    spec: ObjectSpec,
+    count: int,
+    candidates: tuple[Thing, ...] = (),
+) -> tuple[Thing, ...]:
+    """The ``count`` fitting objects the spec's place picks out (() when it separates none).
+
+    "The small red apple in the middle of the front row": the middle is that of the row
+    (``candidates`` holds the row's other objects), and it must be a small red apple."""
     if spec.location is None:
         return ()
+    if spec.location == "middle" and spec.row is not None and spec.also is None and candidates:
+        row = row_of_kind(candidates, spec, fitting)
+        middle = select_place(row, "middle", count, spec.rank)
+        ids = {t.id for t in fitting}
+        if middle and all(t.id in ids for t in middle):
+            return middle
     return select_place(fitting, spec.location, count, spec.rank, spec.also)
 
 
@@ -97,7 +121,7 @@ def match_objects(
         return ObjectMatch(fitting, (), value)
     wanted = len(fitting) if qty == "all" else int(qty)  # type: ignore[arg-type]
     if spec.location and wanted <= len(fitting):
-        chosen = pick(fitting, spec, wanted)
+        chosen = pick(fitting, spec, wanted, belief.on_platform())
         if not chosen:
             return ObjectMatch(fitting, (), 0.0, location_failed=True)
         return ObjectMatch(fitting, chosen, 1.0)
