@@ -196,9 +196,7 @@ def test_the_one_in_a_container_answers_which_one(
     assert answer.act == "inform" and answer.answer == {"objects": [10]}
 
 
-def test_a_colour_answers_which_container(
-    session_en: SessionFactory, pantry: SemanticMap
-) -> None:
+def test_a_colour_answers_which_container(session_en: SessionFactory, pantry: SemanticMap) -> None:
     first, answer = talk(session_en, pantry, "what is inside the basket?", "the white one")
     assert first.act == "ask" and first.slots[0] in ("location", "Des_location")
     assert answer.act == "inform" and answer.answer == {"objects": [11]}
