@@ -16,8 +16,7 @@ from sortbot.nodes import topics as T
 from sortbot.nodes.bus import Inbox
 from sortbot.nodes.msgs import encode, robot, std
 from sortbot.nodes.msgs.fields import fields
-from tests.nodes.conftest import needs_dds
-from tests.nodes.test_msgs import SAMPLES
+from tests.nodes.conftest import SAMPLES, needs_dds
 
 pytestmark = needs_dds
 

@@ -8,39 +8,22 @@ import os
 import signal
 import threading
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import pytest
 
-from sortbot.nodes.config import default_config
-from tests.nodes.conftest import needs_dds
+from sortbot.nodes.config import LaunchConfig, default_config
+from tests.nodes.conftest import PAPER, needs_dds, scripted
 
 pytest.importorskip("pybullet", reason="the world node needs the sim extra")
 
-PAPER = [
-    "What is that on the production line?",
-    "I want small green apples",
-    "Grab three",
-    "How many small green apples in the scene?",
-    "Take two small green apples",
-    "Put them into the right basket",
-    "Yes",
-]
 
-
-def _configured(tmp_path: Path) -> Any:
-    script = tmp_path / "paper.txt"
-    script.write_text("\n".join(PAPER) + "\n")
-    config = default_config()
-    config = config.with_params("world", json=str(tmp_path / "world.json"))
-    config = config.with_params(
-        "speech_recognition", script=str(script), transcript=str(tmp_path / "turns.json")
-    )
-    config = config.with_params(
-        "interactive_reasoning", no_learn=True, state=str(tmp_path / "reasoning.json")
-    )
-    return config.with_params("manipulator_control", executed=str(tmp_path / "executed.json"))
+@pytest.fixture
+def configured(tmp_path: Path) -> LaunchConfig:
+    return scripted(default_config(), tmp_path)
 
 
 def _in_basket(tmp_path: Path) -> dict[int, int | None]:
@@ -49,12 +32,12 @@ def _in_basket(tmp_path: Path) -> dict[int, int | None]:
 
 
 @pytest.mark.slow
-def test_paper_dialogue_in_one_process(tmp_path: Path) -> None:
+def test_paper_dialogue_in_one_process(configured: LaunchConfig, tmp_path: Path) -> None:
     from sortbot.nodes.embedded import Graph
     from sortbot.nodes.record import McapSink
 
     recording = tmp_path / "run.mcap"
-    with Graph(_configured(tmp_path), McapSink(recording)) as graph:
+    with Graph(configured, McapSink(recording)) as graph:
         assert graph.wait(timeout=400) is None
     where = _in_basket(tmp_path)
     assert where[4] == where[5] == 7
@@ -90,34 +73,57 @@ def _replay_finds_no_difference_but_a_changed_reply(recording: Path, tmp_path: P
     assert len(report.differences) == 1 and "'How many?' recorded" in report.differences[0]
 
 
-@needs_dds
-@pytest.mark.slow
-def test_launch_survives_reasoning_killed_mid_dialogue(tmp_path: Path) -> None:
-    from sortbot.nodes import topics as T
+@dataclass
+class Supervised:
+    """What a supervised run of the graph said, and whether its fault was injected."""
+
+    code: int
+    said: list[str]
+    killed: bool
+
+
+def supervise_killing(
+    config: LaunchConfig, topic: Any, when: Callable[[Any], bool], victim: str, pause: float = 0.0
+) -> Supervised:
+    """Run the graph as processes; the first ``topic`` message for which ``when`` holds
+    gets ``victim`` killed (SIGKILL, ``pause`` s later), as a crash would."""
     from sortbot.nodes.dds import DdsBus
     from sortbot.nodes.launch import Supervisor, supervise
     from sortbot.nodes.node import Direct
 
     said: list[str] = []
-    sup = Supervisor(_configured(tmp_path), say=said.append)
+    sup = Supervisor(config, say=said.append)
     killed = threading.Event()
     watcher = DdsBus()
 
-    def on_reply(msg: Any) -> None:
-        if msg.heard == PAPER[2] and not killed.is_set():  # mid-dialogue: the quantity asked
+    def on_message(msg: Any) -> None:
+        if when(msg) and not killed.is_set():
             killed.set()
-            time.sleep(0.3)
-            os.kill(sup.pid("interactive_reasoning"), signal.SIGKILL)
+            time.sleep(pause)
+            os.kill(sup.pid(victim), signal.SIGKILL)
 
-    watcher.subscribe(T.REPLY, Direct(), on_reply)
+    watcher.subscribe(topic, Direct(), on_message)
     try:
         code = supervise(sup, timeout=400)
     finally:
         watcher.close()
-    assert killed.is_set()
-    assert code == 0, said
-    assert any("interactive_reasoning died (signal 9)" in s for s in said)
-    assert any("interactive_reasoning restarted" in s for s in said)
+    return Supervised(code, said, killed.is_set())
+
+
+@needs_dds
+@pytest.mark.slow
+def test_launch_survives_reasoning_killed_mid_dialogue(
+    configured: LaunchConfig, tmp_path: Path
+) -> None:
+    from sortbot.nodes import topics as T
+
+    run = supervise_killing(  # mid-dialogue: once the quantity was asked
+        configured, T.REPLY, lambda m: m.heard == PAPER[2], "interactive_reasoning", pause=0.3
+    )
+    assert run.killed
+    assert run.code == 0, run.said
+    assert any("interactive_reasoning died (signal 9)" in s for s in run.said)
+    assert any("interactive_reasoning restarted" in s for s in run.said)
     where = _in_basket(tmp_path)
     assert where[4] == where[5] == 7
     executed = json.loads((tmp_path / "executed.json").read_text())["sequences"]
@@ -126,31 +132,18 @@ def test_launch_survives_reasoning_killed_mid_dialogue(tmp_path: Path) -> None:
 
 @needs_dds
 @pytest.mark.slow
-def test_control_killed_mid_motion_stops_and_is_not_redone(tmp_path: Path) -> None:
+def test_control_killed_mid_motion_stops_and_is_not_redone(
+    configured: LaunchConfig, tmp_path: Path
+) -> None:
     from sortbot.nodes import topics as T
-    from sortbot.nodes.dds import DdsBus
-    from sortbot.nodes.launch import Supervisor, supervise
-    from sortbot.nodes.node import Direct
 
-    config = _configured(tmp_path).with_params("world", realtime=1.0)  # the arm at its own pace
-    said: list[str] = []
-    sup = Supervisor(config, say=said.append)
-    killed = threading.Event()
-    watcher = DdsBus()
-
-    def on_arm(msg: Any) -> None:
-        if msg.state == "running" and msg.step >= 2 and not killed.is_set():  # mid-motion
-            killed.set()
-            os.kill(sup.pid("manipulator_control"), signal.SIGKILL)
-
-    watcher.subscribe(T.ARM_STATUS, Direct(), on_arm)
-    try:
-        code = supervise(sup, timeout=400)
-    finally:
-        watcher.close()
-    assert killed.is_set()
-    assert code == 0, said
-    assert any("manipulator_control died (signal 9)" in s for s in said)
+    config = configured.with_params("world", realtime=1.0)  # the arm at its own pace
+    run = supervise_killing(  # mid-motion
+        config, T.ARM_STATUS, lambda m: m.state == "running" and m.step >= 2, "manipulator_control"
+    )
+    assert run.killed
+    assert run.code == 0, run.said
+    assert any("manipulator_control died (signal 9)" in s for s in run.said)
     executed = json.loads((tmp_path / "executed.json").read_text())["sequences"]
     assert list(executed.values()) == ["interrupted"]  # reported, never run again
     turns = json.loads((tmp_path / "turns.json").read_text())
