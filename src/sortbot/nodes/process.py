@@ -10,6 +10,7 @@ import threading
 from collections.abc import Mapping
 from typing import Any
 
+from sortbot.errors import SortbotError
 from sortbot.nodes.dds import DdsBus, Discovery
 from sortbot.nodes.registry import NODES
 
@@ -31,10 +32,13 @@ def run_node(name: str, params: Mapping[str, Any], discovery: Discovery) -> int:
             node.setup()
         except Exception as err:  # a node that cannot start says why in one line
             logging.getLogger("sortbot.nodes").debug("setup failed", exc_info=True)
-            print(
-                f"sortbot node {name}: cannot start: {type(err).__name__}: {err}", file=sys.stderr
+            why = (
+                str(err)
+                if isinstance(err, SortbotError | ValueError)
+                else f"{type(err).__name__}: {err}"
             )
-            return 1
+            print(f"sortbot node {name}: cannot start: {why}", file=sys.stderr)
+            return 2 if isinstance(err, ValueError) else 1
         while not stop.is_set() and not node.done.wait(0.1):
             pass
     finally:
