@@ -8,21 +8,24 @@
    for the same bytes (the slow path);
 3. the paper's dialogue end to end as separate processes (``sortbot launch``) vs the same
    nodes in one process (``sortbot run --record x.mcap``), whole run and dialogue only
-   (from the greeting to the outcome; target within 20%).
+   cut into start-up (to the greeting), dialogue (greeting to outcome) and shut-down, with
+   the CPU seconds of all processes; the two run alternately so the machine's load falls on
+   both (target: whole run within 20%).
 
-    python bench/nodes_bench.py [--pings 300] [--seconds 5] [--skip-dialogue]
+    python bench/nodes_bench.py [--pings 300] [--seconds 5] [--skip-dialogue] [--rounds 2]
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -250,25 +253,64 @@ def slow_path_ms() -> tuple[float, float]:
     return theirs * 1e3, ours * 1e3
 
 
-def dialogue(cmd: list[str], transcript: Path) -> tuple[float, float]:
-    """Whole wall time, and greeting-to-outcome time from the replies' stamps."""
-    t = time.perf_counter()
+@dataclass(frozen=True)
+class Phases:
+    """One scripted run of the paper's dialogue, cut where the time goes (wall seconds), and
+    the CPU seconds of every process it ran."""
+
+    startup: float  # start of the command to the greeting
+    dialogue: float  # greeting to the outcome told
+    shutdown: float  # the outcome to the command's exit
+    cpu: float  # user + system of the command and all its children
+
+    @property
+    def whole(self) -> float:
+        return self.startup + self.dialogue + self.shutdown
+
+
+def dialogue(cmd: list[str], recording: Path) -> Phases:
+    """Run ``cmd`` (it records into ``recording``) and cut its wall time at the replies."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.time()
     subprocess.run(
         cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=900
     )
-    whole = time.perf_counter() - t
-    return whole, _dialogue_span(transcript)
+    t1 = time.time()
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    first, last = _reply_stamps(recording)
+    return Phases(first - t0, last - first, t1 - last, cpu)
 
 
-def _dialogue_span(path: Path) -> float:
-    if path.suffix == ".mcap":
-        from sortbot.nodes import topics as T
-        from sortbot.nodes.record import read_recording
+def _reply_stamps(path: Path) -> tuple[float, float]:
+    from sortbot.nodes import topics as T
+    from sortbot.nodes.record import read_recording
 
-        stamps = [r.msg.header.stamp.seconds for r in read_recording(path) if r.topic is T.REPLY]
-    else:
-        stamps = [float(s) for s in json.loads(path.read_text())["stamps"]]
-    return float(stamps[-1] - stamps[0])
+    stamps = [r.msg.header.stamp.seconds for r in read_recording(path) if r.topic is T.REPLY]
+    return float(stamps[0]), float(stamps[-1])
+
+
+def _median(runs: list[Phases]) -> Phases:
+    return Phases(
+        *(statistics.median(getattr(r, k) for r in runs) for k in Phases.__dataclass_fields__)
+    )
+
+
+def compare_dialogue(rounds: int) -> tuple[Phases, Phases]:
+    """``launch`` and ``run`` alternately (the machine's load falls on both alike), medians."""
+    many: list[Phases] = []
+    one: list[Phases] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        script = Path(tmp) / "paper.txt"
+        script.write_text("\n".join(PAPER) + "\n")
+        rec = Path(tmp) / "run.mcap"
+        py = [sys.executable, "-m", "sortbot"]
+        run = [*py, "run", "--script", str(script), "--no-learn", "--record", str(rec)]
+        launch = [*py, "launch", "--script", str(script), "--record", str(rec)]
+        for _ in tqdm(range(rounds), desc="dialogue rounds", leave=False):
+            one.append(dialogue(run, rec))
+            many.append(dialogue(launch, rec))
+    return _median(many), _median(one)
 
 
 def main() -> int:
@@ -276,7 +318,11 @@ def main() -> int:
     ap.add_argument("--pings", type=int, default=300)
     ap.add_argument("--seconds", type=float, default=5.0)
     ap.add_argument("--skip-dialogue", action="store_true")
+    ap.add_argument("--rounds", type=int, default=2, help="dialogue runs of each kind")
+    ap.add_argument("--dialogue-only", action="store_true", help="only the launch/run comparison")
     args = ap.parse_args()
+    if args.dialogue_only:
+        return _print_dialogue(args.rounds)
 
     raw = ping_raw(args.pings)
     ours = ping_ours(args.pings)
@@ -294,23 +340,17 @@ def main() -> int:
     )
     if args.skip_dialogue:
         return 0
-    with tempfile.TemporaryDirectory() as tmp:
-        script = Path(tmp) / "paper.txt"
-        script.write_text("\n".join(PAPER) + "\n")
-        rec_launch, rec_run = Path(tmp) / "launch.mcap", Path(tmp) / "run.mcap"
-        py = [sys.executable, "-m", "sortbot"]
-        one = dialogue(
-            [*py, "run", "--script", str(script), "--no-learn", "--record", str(rec_run)], rec_run
-        )
-        many = dialogue(
-            [*py, "launch", "--script", str(script), "--record", str(rec_launch)], rec_launch
-        )
-    print(
-        f"the paper's dialogue, whole run: launch {many[0]:.1f} s, one process {one[0]:.1f} s: x{many[0] / one[0]:.2f}"
-    )
-    print(
-        f"the paper's dialogue, greeting to outcome: launch {many[1]:.1f} s, one process {one[1]:.1f} s: x{many[1] / one[1]:.2f} (target <= 1.2)"
-    )
+    return _print_dialogue(args.rounds)
+
+
+def _print_dialogue(rounds: int) -> int:
+    many, one = compare_dialogue(rounds)
+    print(f"the paper's dialogue, medians of {rounds} alternating runs (launch | one process):")
+    for what in ("startup", "dialogue", "shutdown", "whole", "cpu"):
+        a, b = getattr(many, what), getattr(one, what)
+        unit = "CPU s" if what == "cpu" else "s"
+        print(f"  {what:<9} {a:6.1f} | {b:6.1f} {unit}: x{a / b:.2f}")
+    print(f"  whole run x{many.whole / one.whole:.2f} (target <= 1.2)")
     return 0
 
 

@@ -39,12 +39,16 @@ class _Parser(argparse.ArgumentParser):
         self.exit(ExitCode.BAD_INPUT, f"{self.prog}: error: {' '.join(message.split())}\n")
 
 
-def build_parser() -> tuple[argparse.ArgumentParser, dict[str, ModuleType]]:
+def build_parser(
+    only: str | None = None,
+) -> tuple[argparse.ArgumentParser, dict[str, ModuleType]]:
+    """The parser of every command, or of command ``only`` alone (a command's start-up does
+    not import the other commands' modules: ``launch`` starts eight ``sortbot node``)."""
     parser = _Parser(prog="sortbot", description="Talk to the object-sorting robot.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     modules: dict[str, ModuleType] = {}
-    for name in COMMANDS:
+    for name in (only,) if only in COMMANDS else COMMANDS:
         try:
             module = importlib.import_module(f"sortbot.cli.{name}")
         except ModuleNotFoundError as err:
@@ -66,8 +70,9 @@ def command_name(args: argparse.Namespace) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser, modules = build_parser()
-    args = parser.parse_args(argv)
+    words = list(sys.argv[1:] if argv is None else argv)
+    parser, modules = build_parser(words[0] if words else None)
+    args = parser.parse_args(words)
     name = command_name(args)
     try:
         code: int = modules[args.command].run(args)

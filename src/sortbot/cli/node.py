@@ -9,17 +9,6 @@ import json
 import sys
 from typing import Any
 
-NODE_NAMES = (
-    "world",
-    "cloud_collection",
-    "object_recognition",
-    "speech_recognition",
-    "speech_synthesis",
-    "interactive_reasoning",
-    "solution_parsing",
-    "manipulator_control",
-)
-
 
 def add_discovery_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--interface", default="lo", help="network interface DDS uses (default lo)")
@@ -33,7 +22,9 @@ def add_discovery_options(p: argparse.ArgumentParser) -> None:
 
 def add_parser(sub: Any) -> None:
     p = sub.add_parser("node", help="run one node of the robot (Fig. 2) on DDS")
-    p.add_argument("name", choices=NODE_NAMES, help="which node")
+    from sortbot.nodes.registry import NODES
+
+    p.add_argument("name", choices=tuple(NODES), help="which node")
     p.add_argument(
         "--param",
         action="append",

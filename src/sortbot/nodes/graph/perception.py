@@ -64,9 +64,13 @@ class ObjectRecognitionNode(Node):
 
     def start(self) -> None:
         from sortbot.perception.models import load_models
+        from sortbot.perception.warmup import Warming
         from sortbot.planning.arm import xarm6
 
         self.models = load_models(self.param("models", None))
+        # The kernels load (or compile) while the other nodes start: the first cloud does not
+        # wait for them, as in ``sortbot run``.
+        self.warming = Warming(self.models)
         self.arm = xarm6()
         self.info: std.CameraInfo | None = None
         self.mount: Mount | None = None
@@ -110,3 +114,6 @@ class ObjectRecognitionNode(Node):
         self.maps.publish(
             map_to_msg(result.map, std.Header(cloud.header.stamp, "robot"), self.looks)
         )
+
+    def stop(self) -> None:
+        self.warming.stop()  # never left inside a kernel while the process exits
