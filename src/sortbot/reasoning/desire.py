@@ -170,10 +170,14 @@ def replenish(
     obj = merge_spec(desire.obj, obj_mention, "Obj", changes)
     dest = merge_spec(desire.dest, dest_mention, "Des", changes)
     qty = desire.qty
-    if parse.qty is not None:
-        if qty is not None and qty != parse.qty:
-            changes.append(Change("Obj_qty", str(qty), str(parse.qty), "qty"))
-        qty = parse.qty
+    said_qty = parse.qty
+    if said_qty == 1 and obj_mention.empty and not parse.obj.empty and not dest_mention.empty:
+        # the phrase answered "where?": its "that one" (红色的那个) is one container, not one object
+        said_qty = None
+    if said_qty is not None:
+        if qty is not None and qty != said_qty:
+            changes.append(Change("Obj_qty", str(qty), str(said_qty), "qty"))
+        qty = said_qty
     interrogative = parse.interrogative or desire.interrogative
     location = desire.location
     if parse.ask_location is not None:

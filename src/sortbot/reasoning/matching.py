@@ -7,6 +7,7 @@ few, 1 = exactly, > 1 = more than asked (the robot must ask which).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 from sortbot.language.base import Quantity
@@ -126,7 +127,10 @@ def match_objects(
             return ObjectMatch(fitting, (), 0.0, location_failed=True)
         return ObjectMatch(fitting, chosen, 1.0)
     if value > 1 and any_choice:
-        chosen = select_by_location(fitting, "nearest", wanted)
+        # the nearest ones; any of them when they are equally near (never none at all)
+        chosen = select_by_location(fitting, "nearest", wanted) or tuple(
+            sorted(fitting, key=lambda t: math.hypot(t.xyz[0], t.xyz[1]))[:wanted]
+        )
         return ObjectMatch(fitting, chosen, 1.0)
     if value == 1:
         return ObjectMatch(fitting, fitting, 1.0)
