@@ -195,7 +195,11 @@ ROWS: list[tuple[str, Vocabulary, M]] = [
         FRUIT,
         {**S, "qty": 2, **obj(name="pear"), "dest": {"name": "box", "location": "right"}},
     ),
-    ("挑个大一点的橙子给我", FRUIT, {**S, **obj(name="orange", size="big")}),
+    (
+        "挑个大一点的橙子给我",
+        FRUIT,
+        {**S, "qty": 1, **obj(name="orange", size="big")},
+    ),  # 挑个 = 挑一个
     (
         "把靠左的那个苹果放到桌子上",
         APPLES,

@@ -122,8 +122,32 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
     for i, t in enumerate(tokens):
         if labels[i] is None:
             labels[i] = _word_label(t, lists, cilin)
-    final = [lab or Label(L.OTHER) for lab in labels]
+    final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts)
     return _mark_negation(final, texts, lists)
+
+
+#: Words that make a wh-word a free choice: 随便哪个, 不管哪个, 无论哪两个.
+_FREE = ("不管", "无论", "不论")
+
+
+def _free_choice(labels: list[Label], texts: Sequence[str]) -> list[Label]:
+    """A wh-word with 都/随便 is a free choice, not a question (哪个橙子都行, 随便哪两个,
+    哪两个都可以): the 哪 words of such a clause become "any"; a count stays a count."""
+    out = list(labels)
+    start = 0
+    for end in [*(i for i, lab in enumerate(labels) if lab.label is L.PUNCT), len(labels)]:
+        clause = range(start, end)
+        free = any(out[i].label is L.ANY or texts[i] in _FREE for i in clause)
+        if free:
+            for i in clause:
+                if out[i].label is L.Q and texts[i].startswith("哪") and texts[i] not in _PLACES:
+                    out[i] = Label(L.ANY)
+        start = end + 1
+    return out
+
+
+#: 哪 words that ask where, even beside 都 (哪里都找了: a place, not a choice of objects).
+_PLACES = frozenset({"哪里", "哪儿", "哪边"})
 
 
 def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
@@ -154,6 +178,8 @@ def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
     if w in lists.existence_verbs:
         return Label(L.EXIST)
     quantity = read_quantity(w, lists.measure_words) if t.pos in ("NUM", "NOUN", "X") else None
+    if quantity is None and t.pos in ("NOUN", "VERB", "X") and _verb_one(w, lists):
+        quantity = 1  # 换个, 挑个: a verb with 个 is 换一个
     if quantity == "question":
         return Label(L.Q, question="how_many")
     if quantity is not None:
@@ -165,6 +191,22 @@ def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
     if t.pos in ("NOUN", "ADJ", "X", "PRON", "NUM", "VERB", "ADV"):
         return Label(L.WORD)
     return Label(L.FUNC)
+
+
+#: First characters of X个 words that are no "verb + one" (整个, 每个, 某个, 半个 …).
+_NOT_VERB = frozenset("整每各某半单几哪这那多零一二两三四五六七八九十百千俩仨")
+
+
+def _verb_one(word: str, lists: WordLists) -> bool:
+    """换个 / 挑个 / 选个: a one-character verb with 个 and no numeral (口语 for 换一个); the
+    tagger's adjectives and adverbs (小个, 大个, 真个) are not."""
+    return (
+        len(word) == 2
+        and word[1] == "个"
+        and word[0] not in _NOT_VERB
+        and word[0] not in lists.demonstratives
+        and not word[0].isdigit()
+    )
 
 
 def demonstrative_count(word: str, lists: WordLists) -> int | None:

@@ -125,9 +125,23 @@ def with_places(parse: Parse, text: str, places: tuple[ZhPlace, ...]) -> Parse:
         obj = replace(obj, location=obj.location or dest.location, also=obj.also or dest.also)
         dest = Mention()
     qty = parse.qty
-    if qty is None and obj.rank is not None:
-        qty = 1  # 左边第二个, 最左边的: one object
+    if qty is None and _singles_out(obj, text, places):
+        qty = 1
     return replace(parse, obj=obj, dest=dest, qty=qty)
+
+
+#: A singular demonstrative right after a place phrase (第二排靠左的那个, 左前方这颗).
+_ONE_AFTER = re.compile("的?[那这]一?[个颗只枚件块根条粒辆台支本片]")
+
+
+def _singles_out(obj: Mention, text: str, places: tuple[ZhPlace, ...]) -> bool:
+    """The object place names one position: a rank (左边第二个, 最左边的), a corner (左前方),
+    a side within a row (第二排靠右), or a place said with 那个 (前排靠左的那个)."""
+    if obj.rank is not None or obj.also is not None:
+        return True
+    if obj.row is not None and obj.location is not None:
+        return True
+    return obj.placed and any(_ONE_AFTER.match(text, p.start) for p in places)
 
 
 def _placed(m: Mention, p: ZhPlace) -> Mention:

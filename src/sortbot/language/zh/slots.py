@@ -320,6 +320,8 @@ def _chunk(
             elif k is L.MW:
                 if dem_before and t.lemma not in lists.collective_measures:
                     cur.one = True  # 那|颗, 这|辆
+                elif i > 0 and labels[i - 1].label in (L.PICK, L.PUT) and cur.qty is None:
+                    cur.qty = 1  # 挑|个苹果: a verb with a bare measure word is 挑一个
             elif k is L.DE:
                 cur.nominal = True
             elif k is L.ALL:

@@ -1,0 +1,71 @@
+"""Chinese discourse of issue 9 §1 on the rows scene (a front row of three red apples, a back
+row of two green apples and an orange; a brown basket left, a green basket right, an orange
+box at the back), with sentences of our own."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot import data_dir
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap, read_map
+from tests.dialogue.conftest import SessionFactory
+
+
+@pytest.fixture(scope="module")
+def rows() -> SemanticMap:
+    return read_map(data_dir() / "scenes" / "rows.xml")
+
+
+def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
+    s = factory(scene=scene)
+    return [s.step(line) for line in lines]
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("把右后方的东西放进盒子", [6]),  # a corner: one thing
+        ("前排靠右的苹果放到左边篮子里", [3]),  # a side within a row
+        ("第一排偏左的红苹果搁盒子里", [1]),
+    ],
+)
+def test_a_place_that_names_one_position_is_one_object(
+    session_zh: SessionFactory, rows: SemanticMap, say: str, moved: list[int]
+) -> None:
+    first, done = talk(session_zh, rows, say, "是的")
+    assert first.act == "confirm", first.text  # no "how many?"
+    assert done.intention is not None and list(done.intention.objects) == moved
+
+
+def test_a_place_with_that_one_is_one_object(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    s = session_zh(scene=rows)
+    assert s.language.parse("后排靠左的那个", s.vocab).qty == 1
+    assert s.language.parse("前面一排右边这个", s.vocab).qty == 1
+
+
+@pytest.mark.parametrize(
+    ("lines", "count"),
+    [
+        (("把一个红苹果放进盒子", "哪个红苹果都行"), 1),
+        (("两个红苹果放进盒子里", "随便哪两个"), 2),
+        (("给我挑个红苹果放盒子里", "不管哪个都可以"), 1),
+    ],
+)
+def test_a_wh_word_with_dou_is_a_free_choice(
+    session_zh: SessionFactory, rows: SemanticMap, lines: tuple[str, ...], count: int
+) -> None:
+    *_, r = talk(session_zh, rows, *lines)
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and len(r.intention.objects) == count
+    assert set(r.intention.objects) <= {1, 2, 3}
+
+
+def test_that_one_answering_where_is_the_container(
+    session_zh: SessionFactory, rows: SemanticMap
+) -> None:
+    asked, r = talk(session_zh, rows, "前排的苹果都收起来", "绿色的那个")
+    assert asked.act == "ask" and "Des_name" in asked.slots
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and sorted(r.intention.objects) == [1, 2, 3]
+    assert r.intention.to == 8
