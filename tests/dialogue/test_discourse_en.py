@@ -208,3 +208,42 @@ def test_somewhere_leaves_the_destination_to_ask(
     first, *rest = talk(session_en, pantry, "put the red mug somewhere", "in the crate", "yes")
     assert first.act == "ask" and any(s.startswith("Des_") for s in first.slots)
     assert _moved(rest) == ([3], 9)
+
+
+def test_the_back_row_of_a_kind_is_all_of_it(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    replies = talk(session_en, shelf, "move the back row of cups to the crate", "yes")
+    assert _moved(replies) == ([4, 5, 6], 11)
+
+
+# -- corrections replace: "the other one" ------------------------------------------------------
+
+
+def test_the_other_object_after_no_drops_the_withdrawn_colour(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    replies = talk(
+        session_en, pantry, "put the red mug in the yellow basket", "no",
+        "the basket is right, it's the other mug I want", "yes",
+    )  # fmt: skip
+    assert "blue instead of red" in replies[2].text
+    assert _moved(replies) == ([4], 7)
+
+
+def test_the_other_container_after_no_drops_its_colour(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    replies = talk(
+        session_en, pantry, "put the blue mug in the yellow basket", "no", "oops, the other basket",
+        "yes",
+    )  # fmt: skip
+    assert _moved(replies) == ([4], 8)
+
+
+def test_the_other_one_named_in_apposition(session_en: SessionFactory, pantry: SemanticMap) -> None:
+    replies = talk(
+        session_en, pantry, "put the blue mug in the white basket",
+        "no, hang on, the other one, the yellow basket", "yes",
+    )  # fmt: skip
+    assert _moved(replies) == ([4], 7)

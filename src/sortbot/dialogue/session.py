@@ -190,33 +190,94 @@ class Session:
         return text
 
     def _other(self, parse: Parse, text: str, m: Markers) -> Parse:
-        """ "sorry, I mean the other basket", 另一个篮子: the container of that kind that is not
-        the one meant so far (when there is exactly one such)."""
-        if not m.says(text, m.others):
+        """ "sorry, I mean the other basket", "I meant the other banana", 另一个篮子: the one of
+        that kind that is not the one meant so far (when there is exactly one such); what the
+        withdrawn one was (its colour, its place) goes with it."""
+        if not (parse.obj.other or parse.dest.other or m.says(text, m.others)):
             return parse
+        bare = parse.obj == parse.dest  # "the other one": the slot asked decides
+        side = self._other_side(parse, bare)
+        if side == "dest":
+            dest = self._other_container(parse.dest)
+            if dest is None:
+                return parse
+            named_container = set(parse.obj.names) & self.vocab.containers
+            obj = Mention() if bare or named_container else parse.obj
+            return replace(parse, dest=dest, obj=obj, correction=True)
+        if side == "obj":
+            others = self._other_objects(parse.obj)
+            if others is None:
+                return parse
+            dest = Mention() if bare else parse.dest
+            return replace(parse, obj=others, dest=dest, correction=True)
+        return parse
+
+    def _other_side(self, parse: Parse, bare: bool) -> str | None:
+        """Whether "other" is about the destination or the object."""
+        containers = self.vocab.containers
+        if not bare and parse.dest.other:
+            return "dest"
+        if not bare and parse.obj.other:
+            return "dest" if set(parse.obj.names) & containers else "obj"
         said = {n for mm in (parse.obj, parse.dest) for n in (mm.name, *mm.names) if n}
-        about_dest = bool(said & self.vocab.containers) or any(
-            about_destination(s) for s in self._asked
-        )
+        if said & containers:
+            return "dest"
+        if bare and self._asked:
+            return "dest" if about_destination(self._asked[0]) else "obj"
+        return "dest" if any(about_destination(s) for s in self._asked) else None
+
+    def _other_container(self, said: Mention) -> Mention | None:
         current = self._current_destination()
-        if not about_dest or current is None:
-            return parse
+        if current is None:
+            return None
         peers = [c for c in self.belief.containers if c.id != current.id]
+        named = [c for c in peers if said.names and c.name in said.names]
         same = [c for c in peers if c.name == current.name]
-        pool = same or peers
+        pool = named or same or peers
         if len(pool) != 1:
-            return parse
+            return None
         other = pool[0]
-        place = self.render.relative_location(other, self.belief)
-        dest = Mention(
+        return Mention(
             name=other.name,
             names=frozenset({other.name}),
             word=other.label or other.name,
-            location=place,  # type: ignore[arg-type]
-            color=None if place else other.color,
+            color=other.color,
+            location=self.render.relative_location(other, self.belief),  # type: ignore[arg-type]
+            other=True,
         )
-        obj = parse.obj if not (set(parse.obj.names) & self.vocab.containers) else Mention()
-        return replace(parse, dest=dest, obj=obj, correction=True)
+
+    def _other_objects(self, said: Mention) -> Mention | None:
+        """The objects of the same kind that are not the ones the robot was about to take."""
+        current = self._current_objects()
+        kinds = {t.name for t in current}
+        names = set(said.names) or kinds
+        if not current or len(names) != 1:
+            return None
+        ids = {t.id for t in current}
+        pool = [t for t in self.belief.on_platform() if t.name in names and t.id not in ids]
+        if not pool or len(pool) > len(current):
+            return None  # several others: which of them is discussed, not guessed
+        colors, sizes = {t.color for t in pool}, {t.size_class for t in pool}
+        (name,) = names
+        spec = Mention(
+            name=name,
+            names=frozenset(names),
+            word=said.word or name,
+            color=colors.pop() if len(colors) == 1 else None,
+            size=sizes.pop() if len(sizes) == 1 else None,
+            other=True,
+        )
+        if any(fits(t, spec) for t in current):
+            return None  # the others look the same: nothing but a place tells them apart
+        return spec
+
+    def _current_objects(self) -> tuple[Thing, ...]:
+        s = self.state
+        if isinstance(s, Confirming):
+            return s.assessment.objects
+        if isinstance(s, Discussing) and s.pending.desire.topic == "sort":
+            return assess_sort(self.belief, s.pending.desire).objects
+        return ()
 
     def _current_destination(self) -> Thing | None:
         s = self.state
@@ -470,7 +531,9 @@ class Session:
         ):
             desire, changes = replenish(pending.desire, parse, self._asked, self.vocab.containers)
             # A new value for a slot the robot just questioned is an answer, not a change of mind.
-            changes = [c for c in changes if c.slot not in self._asked]
+            # After "no" -> "what should I change?" the answer is a change: it is said back.
+            if self._last_key != "rejected":
+                changes = [c for c in changes if c.slot not in self._asked]
             if self._last_key == "mm_none":
                 desire = keep_restated(desire, parse.obj, self._asked, pending.desire)
             if self._last_key == "mm_location" and not parse.correction:

@@ -91,6 +91,9 @@ class Mention:
     rank: int | None = None
     row: Location | None = None
     row_rank: int | None = None
+    #: "the other basket", "the other one": not the one meant so far (a correction); the
+    #: dialogue resolves it against what it was about to use
+    other: bool = False
 
     @property
     def empty(self) -> bool:

@@ -89,6 +89,8 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
     """Fill ``old`` from ``new``; a differing value replaces the old one and is recorded."""
     updates: dict[str, object] = {}
     slots = _SPEC_SLOTS[prefix]
+    if new.other:
+        old = _withdrawn(old, new, slots, changes)
     if new.name or new.unknown_name:
         if old.name and new.name and old.name != new.name:
             changes.append(
@@ -122,6 +124,23 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
             changes.append(Change(slots[attr], str(before), str(value), attr))
         updates[attr] = value
     return replace(old, **updates) if updates else old  # type: ignore[arg-type]
+
+
+def _withdrawn(
+    old: ObjectSpec, new: ObjectSpec, slots: dict[str, Slot], changes: list[Change]
+) -> ObjectSpec:
+    """ "The other banana", "the other basket": the one meant so far is withdrawn with its
+    colour, size and place; the values that differ are reported."""
+    attrs: tuple[Attr, ...] = ("color", "size")
+    for attr in attrs:
+        before, after = getattr(old, attr), getattr(new, attr)
+        if before is not None and after is not None and before != after:
+            changes.append(Change(slots[attr], str(before), str(after), attr))
+    if old.place_key and new.place_key and old.place_key != new.place_key:
+        changes.append(Change(slots["location"], old.place_key, new.place_key, "location"))
+    return replace(
+        old, color=None, size=None, location=None, also=None, rank=None, row=None, row_rank=None
+    )
 
 
 def replenish(

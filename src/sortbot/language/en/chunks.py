@@ -45,6 +45,7 @@ class Chunk:
     rank: int | None = None  # an ordinal: "the second (from the left)"
     row: str | None = None  # "the front row", "the left column"
     row_rank: int | None = None  # "the second row"
+    other: bool = False  # "the other basket": not the one meant so far
 
     @property
     def headless(self) -> bool:
@@ -61,6 +62,14 @@ class Chunk:
             and self.qty is None
             and self.rank is None
             and self.row is None
+        )
+
+    @property
+    def content_besides_pronoun(self) -> bool:
+        """Something said besides "one"/"it": a colour, size, place, quantity, rank or row."""
+        return any(
+            v is not None
+            for v in (self.color, self.size, self.location, self.qty, self.rank, self.row)
         )
 
     @property
@@ -119,6 +128,10 @@ def chunk(
             continue
         if w.qualifier and norms[i] in ("just", "only") and _restricts_to_one(ws, norms, i + 1):
             b.update(i, qty=1)  # "just the big one": the restriction is a quantity of one
+            i += 1
+            continue
+        if i in skip and norms[i] == "other" and not w.qualifier:
+            b.update(i, other=True)  # read as a correction cue, and it marks the phrase
             i += 1
             continue
         if w.qualifier or i in skip:

@@ -79,6 +79,7 @@ def assign(
     resolved = [_resolve(c, vocab, names) for c in chunks]
     chunks, resolved = _one_anaphora(chunks, resolved)
     chunks, resolved = _self_repairs(chunks, resolved, cues.repairs)
+    chunks, resolved = _other_appositions(chunks, resolved)
     keep = _not_negated(chunks, ws, cues.negations)
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
@@ -254,7 +255,9 @@ def _with_place(target: Chunk, place: Chunk) -> Chunk:
 
 def _partitive(a: Chunk, of: Chunk) -> Chunk:
     """ "the middle one of the red apples": the head and attributes of the of-phrase, with
-    what the first phrase picks (its place, rank, size) on top."""
+    what the first phrase picks (its place, rank, size) on top. "The front row of apples" is
+    every apple in that row."""
+    whole_row = a.row is not None and a.rank is None and a.location is None and a.qty is None
     return replace(
         of,
         start=a.start,
@@ -262,7 +265,7 @@ def _partitive(a: Chunk, of: Chunk) -> Chunk:
         prep_kinds=a.prep_kinds,
         verb=a.verb,
         article=a.article,
-        qty=a.qty,
+        qty="all" if whole_row and a.article == "the" else a.qty,
         color=a.color or of.color,
         size=a.size or of.size,
         location=a.location or of.location,
@@ -271,11 +274,12 @@ def _partitive(a: Chunk, of: Chunk) -> Chunk:
         row=a.row or of.row,
         row_rank=a.row_rank if a.row else of.row_rank,
         # "the closer of the two", "the biggest of the apples": a headless singular picks one
-        plural=False if (a.one or a.head is None) and not a.plural else of.plural,
+        plural=False if (a.one or a.head is None) and not (a.plural or whole_row) else of.plural,
         head=of.head if of.head is not None else a.head,
         head_lemma=of.head_lemma if of.head is not None else a.head_lemma,
         pronoun=of.pronoun and of.head is None,
         one=False,
+        other=a.other or of.other,
     )
 
 
@@ -368,8 +372,15 @@ def _command_role(
         roles.dest = (c, res)
     elif role in ("thing", "unknown", "pronoun", "container") and roles.obj is None:
         roles.obj = (c, res)
+    elif role in ("thing", "unknown") and roles.obj is not None and _bare_pronoun(roles.obj[0]):
+        roles.obj = (c, res)  # "it's the other mug I want", "put it in, the pear"
     elif role == "none" and c.content:
         roles.loose.append(c)
+
+
+def _bare_pronoun(c: Chunk) -> bool:
+    """ "it", "them": a pronoun with nothing said about it."""
+    return c.pronoun and not c.one and c.head is None and not c.content_besides_pronoun
 
 
 def _takes(c: Chunk, words: EnglishWords) -> bool:
@@ -451,6 +462,25 @@ def _one_anaphora(
     return out_c, out_r
 
 
+def _other_appositions(
+    chunks: list[Chunk], resolved: list[Resolved]
+) -> tuple[list[Chunk], list[Resolved]]:
+    """ "the other one, the brown basket": a bare "the other one" followed by a phrase with a
+    noun is that phrase (which is then the other one)."""
+    out_c, out_r = list(chunks), list(resolved)
+    k = 0
+    while k + 1 < len(out_c):
+        a, b = out_c[k], out_c[k + 1]
+        bare = a.other and a.head is None and not a.content_besides_pronoun
+        if bare and b.head is not None and b.verb is None:
+            out_c[k + 1] = replace(b, start=a.start, prep=b.prep or a.prep,
+                                   prep_kinds=b.prep_kinds or a.prep_kinds, other=True)  # fmt: skip
+            del out_c[k], out_r[k]
+            continue
+        k += 1
+    return out_c, out_r
+
+
 def _self_repairs(
     chunks: list[Chunk],
     resolved: list[Resolved],
@@ -510,6 +540,7 @@ def _restate(
         qty=b.qty if b.qty is not None else a.qty,
         article=a.article or b.article,
         plural=b.plural if b.head is not None or b.one else a.plural,
+        other=a.other or b.other,
     )
     return merged, (rb if b.head is not None and a.head is None else ra)
 
@@ -575,6 +606,7 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
         row=a.row or b.row,
         row_rank=a.row_rank if a.row else b.row_rank,
         qty=a.qty if a.qty is not None else b.qty,
+        other=a.other or b.other,
     )
 
 
@@ -600,6 +632,7 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
         rank=c.rank if c.location is not None else None,
         row=c.row,  # type: ignore[arg-type]
         row_rank=c.row_rank,
+        other=c.other,
     )
 
 
