@@ -69,3 +69,29 @@ def test_that_one_answering_where_is_the_container(
     assert r.act == "confirm", r.text
     assert r.intention is not None and sorted(r.intention.objects) == [1, 2, 3]
     assert r.intention.to == 8
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("两个绿苹果里大一点的那个放进盒子", [5]),  # the group's count is not the quantity
+        ("这两个绿苹果中靠左的放到盒子里", [4]),
+        ("把两个绿苹果里离机器人远一点的那个搁到盒子里", [4]),  # distance, not x
+        ("后排的苹果里面小的那个放盒子里", [4]),
+    ],
+)
+def test_a_partitive_picks_one_of_the_group(
+    session_zh: SessionFactory, rows: SemanticMap, say: str, moved: list[int]
+) -> None:
+    first, done = talk(session_zh, rows, say, "是的")
+    assert first.act == "confirm", first.text
+    assert done.intention is not None and list(done.intention.objects) == moved
+    assert done.intention.to == 9
+
+
+def test_a_container_with_li_is_no_partitive(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    s = session_zh(scene=rows)
+    p = s.language.parse("两个红苹果放到左边的篮子里", s.vocab)
+    assert p.qty == 2 and p.dest.name == "basket"
+    p = s.language.parse("离你最近的那个苹果", s.vocab)
+    assert p.obj.location == "nearest" and not p.unknown

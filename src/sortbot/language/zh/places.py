@@ -3,7 +3,8 @@ directions. Read before the slots, as a grammar over the closed class of directi
 
 - a row or column: 前排 / 后面一排 / 中间那排 / 第二排 (counted from the front) / 左边一列;
 - an ordinal from a side: 左边第二个 / 从右边数第三个 / 左起第二个 / 前面第一个;
-- a compound direction: 左前方 / 右后边 / 前面靠左 (front, towards the left).
+- a compound direction: 左前方 / 右后边 / 前面靠左 (front, towards the left);
+- a distance from the robot: 离机器人近一点 / 离你最远 (nearest / farthest).
 
 Each place phrase is cut out of the text (its 的 stays, so 第二排的苹果 is still 苹果) and
 returned with the position it had, so the slot filler's phrase there gets it.
@@ -39,6 +40,12 @@ _COMPOUND = re.compile(
     rf"(?P<a>[左右])(?P<b>[前后])(?:方|边|面)"
     rf"|(?P<c>[前后])(?P<d>[左右])(?:方|边|面)"
     rf"|(?P<e>[前后]){_SUFFIX}(?:靠|偏)(?P<f>[左右]){_SUFFIX}"
+)
+
+
+#: Distance from the robot (离机器人近一点, 离你最远): nearest / farthest, by distance, not by x.
+_FROM = re.compile(
+    r"离(?:机器人|机械臂|手臂|你|我)(?:这边|那边)?(?:最|更|比较|稍微)?(?P<d>近|远)(?:一点|一些|点|些)?"
 )
 
 
@@ -81,6 +88,10 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     for m in _MOST.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
             found.append((m.start(), m.end(), ZhPlace(0, location=_SIDE[m.group("side")], rank=1)))
+    for m in _FROM.finditer(text):
+        if not _overlaps(found, m.start(), m.end()):
+            where: Location = "nearest" if m.group("d") == "近" else "farthest"
+            found.append((m.start(), m.end(), ZhPlace(0, location=where)))
     for m in _COMPOUND.finditer(text):
         if _overlaps(found, m.start(), m.end()):
             continue

@@ -55,6 +55,8 @@ class _Phrase:
     one: bool = False  # a singular demonstrative (那个, 这辆, 那颗): one object, unless counted
     nominal: bool = False  # has 的 or a demonstrative: 右边那个 is a thing, 右边 may be a place
     epoch: int = 0  # self-repairs before the phrase (黄色的车——哦不，蓝色的车): later ones win
+    group: bool = False  # 两个橙子里: the group a partitive picks from (its count is the group's)
+    pick: bool = False  # 两个橙子里|近一点的那个: the one picked from the group before it
 
     @property
     def empty(self) -> bool:
@@ -134,6 +136,7 @@ def fill(
         if role:
             roles[role].append(ph)
 
+    _partitives(phrases, roles)
     _count_then_place(roles)
     for role, found in roles.items():
         roles[role] = _repaired(found)
@@ -187,6 +190,22 @@ def _container_pointer(tokens: Sequence[Token], labels: Sequence[Label]) -> str 
 def _pause(text: str) -> bool:
     """A dash or an ellipsis: the speaker breaks off (and may start the phrase again)."""
     return any(ch in text for ch in "—–-…~～") or "..." in text
+
+
+def _partitives(phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]]) -> None:
+    """两个橙子里靠后的那个: the group and the pick are one object mention (the group says what
+    kind, the pick which one); the group's count is the group's, the pick is one unless it is
+    counted itself (三个苹果里挑两个)."""
+    for group, chosen in pairwise(phrases):
+        if not (group.group and chosen.pick):
+            continue
+        both = (group, chosen)
+        for role in roles:
+            roles[role] = [ph for ph in roles[role] if all(ph is not b for b in both)]
+        roles["obj"].extend(both)
+        group.qty, group.all_strong, group.all_weak = None, False, False
+        if chosen.qty is None and not (chosen.all_strong or chosen.all_weak):
+            chosen.qty = 1
 
 
 def _count_then_place(roles: dict[Role, list[_Phrase]]) -> None:
@@ -260,7 +279,9 @@ def _chunk(
 
     def close() -> None:
         nonlocal cur
-        if cur is not None and not cur.empty:
+        picked = cur is not None and bool(phrases) and phrases[-1].group and not cur.post
+        if cur is not None and (not cur.empty or (picked and cur.one)):
+            cur.pick = picked  # 两个橙子里 | 靠后的那个 (| 的那个, its place read apart)
             phrases.append(cur)
         cur = None
 
@@ -271,6 +292,8 @@ def _chunk(
             i > 0 and labels[i - 1].label is L.POST and cur is None and phrases and phrases[-1].post
         )
         if k is L.PUNCT:
+            if cur is None and phrases:
+                phrases[-1].group = False  # a partitive picks within its clause
             retracting = _retraction([c for _, c in clause])
             if retracting and phrases:
                 repairs.update(j for j, _ in clause)
@@ -331,6 +354,7 @@ def _chunk(
                     cur.all_strong = True
             elif k is L.POST:
                 cur.post = True
+                cur.group = _partitive_group(cur, t, vocab)
                 close()
             continue
         close()
@@ -348,6 +372,24 @@ def _chunk(
             unknown.append(t.text)
     close()
     return phrases, unknown, repairs
+
+
+#: Postpositions that can open a partitive (两个橙子里, 红色的里面, 三个苹果中).
+_PARTITIVE_POSTS = frozenset({"里", "里面", "里头", "里边", "中", "当中", "之中"})
+
+
+def _partitive_group(ph: _Phrase, post: Token, vocab: Vocabulary) -> bool:
+    """两个橙子里 / 两个红色的里面 / 这些苹果中: a counted group of objects closed by 里 or 中 is
+    what a partitive picks from, not a place (篮子里 is a container, 桌子上 the platform)."""
+    if post.lemma not in _PARTITIVE_POSTS:
+        return False
+    counted = (isinstance(ph.qty, int) and ph.qty > 1) or ph.all_strong or ph.all_weak
+    ref = ph.ref
+    if ref is None:
+        return counted and bool(ph.attrs)
+    if ref.kind == "platform" or (ref.names and ref.names <= vocab.containers):
+        return False
+    return counted
 
 
 def _add_word(
