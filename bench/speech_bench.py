@@ -42,7 +42,7 @@ from sortbot.speech.recognizer import (
     StockRecognizer,
 )
 from sortbot.speech.synth import EspeakSynthesizer, PiperSynthesizer, Synthesizer, speak
-from sortbot.speech.voice import CONFIDENCE_MIN
+from sortbot.speech.voice import CONFIDENCE_MIN, expected_slots
 
 EPISODES = Path(__file__).resolve().parents[1] / "data" / "eval"
 #: voice name -> (synthesiser, speed in words per minute, pitch 0-99)
@@ -85,14 +85,16 @@ class Utterance:
     text: str
     scene: Path
     lang: str
+    expect: tuple[str, ...] = ()  # the slot this answers (what the robot asked); () first turn
 
 
 def utterances(episodes: list[Episode], n: int) -> list[Utterance]:
     """Every first utterance and answer (unique per scene), then ``n`` of them evenly spaced."""
     seen: dict[tuple[str, Path], Utterance] = {}
     for ep in episodes:
-        for text in (ep.say, *ep.answers.values()):
-            seen.setdefault((text, ep.scene), Utterance(text, ep.scene, ep.lang))
+        turns = [(ep.say, ()), *((a, (slot,)) for slot, a in ep.answers.items())]
+        for text, expect in turns:
+            seen.setdefault((text, ep.scene), Utterance(text, ep.scene, ep.lang, expect))
     items = list(seen.values())
     if n >= len(items):
         return items
@@ -168,7 +170,7 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[
             x = audio
         else:
             x = Audio(mix_at_snr(audio.samples, noises[kind], snr), audio.rate)
-        r = rec.recognize(x, confidence=timed and snr is None)
+        r = rec.recognize(x, confidence=timed and snr is None, expect=utt.expect)
         stock = None
         if with_stock and snr is None:
             stock = _W["stock"].recognize(x).words
@@ -194,7 +196,8 @@ class VoiceUser:
         return self.last
 
     def step(self, utterance: str) -> Reply:
-        r = self.rec.recognize(speak(self.synth, utterance))
+        expect = expected_slots(self.last) if self.last is not None else ()
+        r = self.rec.recognize(speak(self.synth, utterance), expect=expect)
         self.heard.append(r)
         if not r.words or r.confidence < CONFIDENCE_MIN:
             assert self.last is not None

@@ -219,3 +219,36 @@ def test_run_checks_the_voice_paths_before_building_the_world(tmp_path: Path) ->
     assert r.stderr.strip().splitlines() == [
         f"sortbot run: {tmp_path / 'missing.wav'}: no such WAV file or folder"
     ]
+
+
+def test_what_the_robot_asked_decides_what_is_expected() -> None:
+    from sortbot.dialogue.reply import Reply
+    from sortbot.speech.voice import expected_slots
+
+    assert expected_slots(Reply("Which colour?", "ask", ("Obj_color",))) == ("Obj_color",)
+    assert expected_slots(Reply("Okay, grab it. Correct?", "confirm")) == ("confirm",)
+    assert expected_slots(Reply("There are two.", "inform")) == ()
+
+
+def test_answer_patterns_are_filled_from_the_scene() -> None:
+    lexicon = Lexicon.load()
+    builder = CorpusBuilder("en", lexicon, CaseBase.load(load_language("en", lexicon)))
+    scene = read_map(SCENE)
+    colours = builder.answers_to(scene, ("Obj_color",))
+    assert ("the", "green", "ones") in colours and ("red",) in colours
+    assert builder.answers_to(scene, ("no_such_slot",)) == []
+    general = set(builder.build(scene))
+    assert ("will", "you") not in general  # a lexicon fragment is no sentence of its own
+    assert "will" in builder.words()
+
+
+@needs_asr
+def test_an_expected_answer_gets_its_own_model(listener: Listener) -> None:
+    rec = listener.recognizer
+    name = rec.expectation(("Obj_color", "Obj_size"))
+    assert name is not None and rec.expectation(("Obj_size", "Obj_color")) == name
+    assert rec.expectation(("nothing_known",)) is None
+    general, answers = rec.model_for(None), rec.model_for(name)
+    assert answers.p("ones", ["the", "green"]) > general.p("ones", ["the", "green"])
+    heard = rec.recognize(_say("the green ones"), expect=("Obj_color",))
+    assert heard.words[:2] == ("the", "green")  # espeak's "ones" is often heard as "one"

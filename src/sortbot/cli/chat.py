@@ -131,4 +131,6 @@ def converse(
         reply = session.step(line)
         show(reply, out, explain, as_json)
         voice.say(reply.text)
+        if voice.listener is not None:  # the next turn is heard as an answer to this one
+            voice.listener.expect(reply)
     return 0

@@ -135,7 +135,7 @@ def run(args: argparse.Namespace) -> int:
                 keep.callback(_write_report, robot, args.json)
             voice = open_voice(args, robot.session)
             with voice.stack:
-                if voice.listener is not None:  # the recogniser follows what the robot sees
+                if voice.listener is not None:  # it follows what the robot sees and asks
                     listener = voice.listener
                     robot.subscribe(lambda e: _hear_scene(listener, e))
                 interactive = args.script is None and sys.stdin.isatty() and not voice.turns
@@ -213,10 +213,13 @@ def _run_recorded(args: argparse.Namespace) -> int:
 
 
 def _hear_scene(listener: Listener, event: Event) -> None:
-    from sortbot.robot.events import MapMade
+    """The recogniser follows what the robot sees, and what it has just asked."""
+    from sortbot.robot.events import MapMade, ReplyGiven
 
     if isinstance(event, MapMade):
         listener.update_scene(event.look.perceived)
+    elif isinstance(event, ReplyGiven):
+        listener.expect(event.reply)
 
 
 def _show_wait(event: Event) -> None:

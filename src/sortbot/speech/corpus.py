@@ -26,6 +26,8 @@ from sortbot.speech.errors import SpeechError
 
 Tokens = tuple[str, ...]
 _SLOT = re.compile(r"\{([a-z_.]+)\}")
+#: Template slots filled from the scene and the concepts (the others name lexicon lists).
+FILL_SLOTS = ("np", "dest", "num", "color", "size", "location", "place", "name", "container")
 
 
 @dataclass(frozen=True)
@@ -109,10 +111,22 @@ class CorpusBuilder:
         np_spec = spec.get("np", {})
         self.counts: tuple[int | str | None, ...] = tuple(np_spec.get("counts", [None, 1]))
         self.definite: tuple[bool, ...] = tuple(np_spec.get("definite", [False, True]))
-        for t in self.templates:
+        self.alone: tuple[str, ...] = tuple(str(k) for k in spec.get("alone", ()))
+        raw_answers = spec.get("answers", {})
+        if not isinstance(raw_answers, Mapping):
+            raise SpeechError("bad_path", f"{p}: 'answers' must be a table of slot -> templates")
+        self.answers: dict[str, tuple[str, ...]] = {
+            str(k): tuple(str(t) for t in v) for k, v in raw_answers.items()
+        }
+        self.answer_share = float(spec.get("answer_share", 0.5))
+        every = [*self.templates, *(t for ts in self.answers.values() for t in ts)]
+        for t in every:
             for slot in _SLOT.findall(t):
-                if slot not in ("np", "dest", "num") and slot not in self.lists:
+                if slot not in FILL_SLOTS and slot not in self.lists:
                     raise SpeechError("bad_path", f"{p}: template slot {{{slot}}} is unknown")
+        for key in self.alone:
+            if key not in self.lists:
+                raise SpeechError("bad_path", f"{p}: 'alone' names {key!r}, no lexicon list")
 
     def concept_words(self, kind: str) -> tuple[str, ...]:
         return tuple(
@@ -166,25 +180,70 @@ class CorpusBuilder:
             text = re.sub(rf"\b{re.escape(pa)}\b", pb, text) if pa != a else text
         return re.sub(rf"\b{re.escape(a)}\b", b, text) if self.lang != "zh" else text.replace(a, b)
 
-    def build(self, scene: SemanticMap) -> list[Tokens]:
-        """The corpus for one scene (deterministic)."""
-        words = SceneWords.of(scene, self.lexicon, self.cases.destination_names(self.lexicon))
+    def _fill(self, words: SceneWords) -> dict[str, Sequence[str]]:
         nps = self.noun_phrases(words)
         dests = [p for p in nps if any(self._mentions(p, c) for c in words.containers)] or nps
-        things = [p for p in nps if p not in set(dests)] or nps
-        numbers = list(self.lists.get("numbers", ()))
-        lines: list[str] = [*self.case_sentences(words), *nps]
-        for values in self.lists.values():
-            lines.extend(values)
-        for kind in ("colors", "sizes", "locations", "names", "categories"):
-            lines.extend(self.concept_words(kind))
+        dest_set = set(dests)
+        things = [p for p in nps if p not in dest_set] or nps
+        names: list[str] = []
+        for name, _color in words.kinds:
+            noun = self.lexicon.word("names", name, self.lang)
+            names += [noun, self.wording.np(Phrase(name, noun=noun), None)]
+        return {
+            "np": things,
+            "dest": dests,
+            "num": list(self.lists.get("numbers", ())) or ["one"],
+            "color": self.concept_words("colors"),
+            "size": self.concept_words("sizes"),
+            "location": self.concept_words("locations"),
+            "place": [self.wording.location(c.key) for c in self.lexicon.concepts("locations")],
+            "name": list(dict.fromkeys(names)),
+            "container": [self.lexicon.word("names", c, self.lang) for c in words.containers],
+        }
+
+    def _sample(self, templates: Sequence[str], fill: Mapping[str, Sequence[str]]) -> list[str]:
         rng = random.Random(0)
-        fill = {"np": things, "dest": dests, "num": numbers or ["one"]}
-        for template in self.templates:
+        out = []
+        for template in templates:
             for _ in range(self.samples):
-                lines.append(
+                out.append(
                     _SLOT.sub(lambda m: rng.choice(self._choices(m.group(1), fill)), template)
                 )
+        return out
+
+    def build(self, scene: SemanticMap) -> list[Tokens]:
+        """The corpus for one scene (deterministic): the sentences a user may say.
+
+        The lexicon's phrases are sentences of their own only for the lists named ``alone``
+        in the patterns file (yes, no, numbers ...); the rest are :meth:`words`.
+        """
+        words = SceneWords.of(scene, self.lexicon, self.cases.destination_names(self.lexicon))
+        fill = self._fill(words)
+        lines: list[str] = [*self.case_sentences(words), *fill["np"], *fill["dest"]]
+        for key in self.alone:
+            lines.extend(self.lists[key])
+        lines.extend(self._sample(self.templates, fill))
+        return self._tokens(lines)
+
+    def words(self) -> Tokens:
+        """Every word of the lexicon's phrases and the concepts: in the vocabulary, so that
+        the recogniser can hear them anywhere, without being sentences of their own."""
+        lines = [v for values in self.lists.values() for v in values]
+        for kind in ("colors", "sizes", "locations", "names", "categories"):
+            lines.extend(self.concept_words(kind))
+        return tuple(dict.fromkeys(w for line in lines for w in tokenize(line, self.lang)))
+
+    def answers_to(self, scene: SemanticMap, slots: Sequence[str]) -> list[Tokens]:
+        """What a user may answer when the robot has asked for ``slots`` (an ``ask`` reply's
+        slots, or ``confirm``): the answer patterns of those slots, filled from the scene.
+        Empty when the patterns file has none for them."""
+        templates = [t for slot in slots for t in self.answers.get(slot, ())]
+        if not templates:
+            return []
+        words = SceneWords.of(scene, self.lexicon, self.cases.destination_names(self.lexicon))
+        return self._tokens(self._sample(list(dict.fromkeys(templates)), self._fill(words)))
+
+    def _tokens(self, lines: Iterable[str]) -> list[Tokens]:
         out = [tokenize(line, self.lang) for line in lines]
         return [t for t in dict.fromkeys(out) if t]
 

@@ -44,17 +44,23 @@ def train(
     sentences: Iterable[Sequence[str]],
     background: Mapping[str, float] | None = None,
     background_weight: float = 0.05,
+    words: Iterable[str] = (),
 ) -> NgramModel:
     """A trigram model of ``sentences`` (token lists), mixed with ``background`` unigrams.
 
     ``background`` maps words to (unnormalised) probabilities; it gets ``background_weight``
-    of the unigram mass.
+    of the unigram mass. ``words`` are in the vocabulary as unigrams only (each gets the
+    smoothing mass of an unseen word), not as sentences of their own: a lexicon's words that
+    are no utterance alone ("will", "which") must not make "<s> will </s>" likely.
 
     >>> m = train([["put", "it", "here"], ["put", "them", "here"]])
     >>> round(m.p("it", ["<s>", "put"]), 3), round(m.p("here", ["put", "it"]), 3)
     (0.25, 0.5)
     >>> round(sum(m.p(w, ["put"]) for w in m.vocabulary | {"</s>"}), 6)
     1.0
+    >>> m2 = train([["put", "it", "here"]], words=["which"])
+    >>> "which" in m2.vocabulary, m2.p("which", ["<s>"]) < m2.p("put", ["<s>"])
+    (True, True)
     """
     counts: list[Counter[tuple[str, ...]]] = [Counter(), Counter(), Counter()]
     for sent in sentences:
@@ -67,6 +73,9 @@ def train(
     prob: dict[tuple[str, ...], float] = {}
     # Unigrams: add-half smoothed domain estimate, mixed with the background.
     uni = {g[0]: c for g, c in counts[0].items()}
+    for w in words:
+        if w not in (BOS, EOS):
+            uni.setdefault(w, 0)
     total = sum(uni.values())
     bg = {w: p for w, p in (background or {}).items() if p > 0 and w not in (BOS, EOS)}
     bg_total = sum(bg.values())

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import tempfile
 import time
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -127,6 +127,13 @@ class Decoder:
             ) from None
         self.joiner = "" if model.lang == "zh" else " "
 
+    def add_lm(self, name: str, lm: Path) -> None:
+        """Another language model over the same dictionary, decoded with ``search=name``."""
+        try:
+            self._ps.add_lm_file(name, str(lm))
+        except (RuntimeError, ValueError, KeyError) as err:
+            raise SpeechError("recognition", f"{lm}: PocketSphinx cannot load it ({err})") from None
+
     def _run(self, search: str, pcm: bytes) -> Any:
         self._ps.activate_search(search)
         self._ps.start_utt()
@@ -135,13 +142,18 @@ class Decoder:
         return self._ps.hyp()
 
     def decode(
-        self, audio: Audio, vocabulary: frozenset[str] | None, confidence: bool = True
+        self,
+        audio: Audio,
+        vocabulary: frozenset[str] | None,
+        confidence: bool = True,
+        search: str | None = None,
     ) -> Recognition:
         """Recognise one utterance; ``confidence=False`` skips the phone-loop pass (and reports
-        confidence 0), for measurements of the words alone."""
+        confidence 0), for measurements of the words alone; ``search`` names a model given to
+        :meth:`add_lm` (default: the decoder's own)."""
         t0 = time.perf_counter()
         pcm = audio.at(RATE).pcm16()
-        hyp = self._run(self._words, pcm)
+        hyp = self._run(search or self._words, pcm)
         words: Tokens = ()
         alts: list[str] = []
         if hyp is not None:
@@ -173,6 +185,20 @@ class Decoder:
         )
 
 
+def answer_repeats(general: Sequence[Tokens], answers: Sequence[Tokens], share: float) -> int:
+    """How many times the answer patterns go into the corpus so that they hold ``share`` of
+    its word counts (at least once).
+
+    >>> answer_repeats([("a", "b", "c")] * 30, [("yes",)] * 4, 0.5)
+    15
+    """
+    n_gen = sum(len(t) + 1 for t in general)
+    n_ans = sum(len(t) + 1 for t in answers)
+    if n_ans == 0 or not 0 < share < 1:
+        return 1
+    return max(1, round(share / (1 - share) * n_gen / n_ans))
+
+
 class CorpusRecognizer:
     """PocketSphinx with a trigram model of a corpus (mixed with the background word loop)."""
 
@@ -186,11 +212,19 @@ class CorpusRecognizer:
         self.lm = NgramModel({}, {})
         self.vocabulary: frozenset[str] = frozenset()
         self.generated: Mapping[str, tuple[str, ...]] = {}
+        self._corpus: list[Tokens] = []
+        self._words: Tokens = ()
+        self._searches: dict[str, NgramModel] = {}
 
-    def compile(self, corpus: list[Tokens]) -> None:
-        """Build the language model and dictionary of ``corpus`` and load them."""
+    def _train(self, corpus: Sequence[Tokens], words: Iterable[str]) -> NgramModel:
         bg = {w: p for w, p in self._background.items() if w in self._known}
-        lm = train(corpus, bg, BACKGROUND_WEIGHT if bg else 0.0)
+        return train(corpus, bg, BACKGROUND_WEIGHT if bg else 0.0, words)
+
+    def compile(self, corpus: list[Tokens], words: Iterable[str] = ()) -> None:
+        """Build the language model and dictionary of ``corpus`` and load them; ``words`` are
+        in the vocabulary (and the dictionary) without being sentences."""
+        words = tuple(words)
+        lm = self._train(corpus, words)
         prons, generated = complete_dictionary(
             lm.vocabulary, self._known, self.model.generate_pronunciations
         )
@@ -204,33 +238,90 @@ class CorpusRecognizer:
         (root / "domain.dict").write_text("\n".join(lines) + "\n", encoding="utf-8")
         self._decoder = Decoder(self.model, root / "domain.arpa", root / "domain.dict")
         self.lm = lm
-        self.vocabulary = frozenset(w for s in corpus for w in s)
+        self.vocabulary = frozenset(w for s in corpus for w in s) | frozenset(words)
         self.generated = {w: prons[w] for w in generated}
+        self._corpus, self._words, self._searches = list(corpus), words, {}
 
-    def recognize(self, audio: Audio, confidence: bool = True) -> Recognition:
+    def add_expectation(self, name: str, answers: Sequence[Tokens], share: float) -> None:
+        """A second model for when ``answers`` are expected: the corpus with the answers
+        weighted to ``share`` of its counts (words outside the dictionary were given to
+        :meth:`compile` as ``words``)."""
         if self._decoder is None:
             raise SpeechError("recognition", "the recogniser has no language model yet")
-        return self._decoder.decode(audio, self.vocabulary, confidence)
+        reps = answer_repeats(self._corpus, answers, share)
+        lm = self._train([*self._corpus, *(list(answers) * reps)], self._words)
+        path = Path(self._tmp.name) / f"expect-{len(self._searches)}.arpa"
+        path.write_text(to_arpa(lm), encoding="utf-8")
+        self._decoder.add_lm(name, path)
+        self._searches[name] = lm
+
+    def model_for(self, name: str | None) -> NgramModel:
+        """The language model a search uses (the general one for None or an unknown name)."""
+        return self._searches.get(name, self.lm) if name else self.lm
+
+    def recognize(
+        self, audio: Audio, confidence: bool = True, search: str | None = None
+    ) -> Recognition:
+        if self._decoder is None:
+            raise SpeechError("recognition", "the recogniser has no language model yet")
+        name = search if search in self._searches else None
+        return self._decoder.decode(audio, self.vocabulary, confidence, name)
 
     def close(self) -> None:
         self._tmp.cleanup()
 
 
 class DomainRecognizer(CorpusRecognizer):
-    """The domain model of the current scene; :meth:`update_scene` rebuilds it."""
+    """The domain model of the current scene; :meth:`update_scene` rebuilds it.
+
+    ``recognize(audio, expect=slots)``: the robot has just asked for ``slots`` (an ``ask``
+    reply's slots, or ``("confirm",)``): a model weighted to the answers of those slots is
+    used (built on first use, per scene), the general one when nothing is expected.
+    """
 
     def __init__(self, builder: CorpusBuilder, model: AsrModel, scene: SemanticMap) -> None:
         super().__init__(model)
         self.builder = builder
         self._scene_key: object = None
+        self._scene = scene
         self.update_scene(scene)
 
     def update_scene(self, scene: SemanticMap) -> None:
         """Rebuild the language model and dictionary for a new scene (after a look)."""
         key = tuple(sorted((o.name, o.color) for o in scene))
         if key != self._scene_key:
-            self.compile(self.builder.build(scene))
+            answer_words = {
+                w
+                for slot in self.builder.answers
+                for t in self.builder.answers_to(scene, (slot,))
+                for w in t
+            }
+            words = (*self.builder.words(), *sorted(answer_words))
+            self.compile(self.builder.build(scene), words)
             self._scene_key = key
+            self._scene = scene
+
+    def expectation(self, expect: Sequence[str]) -> str | None:
+        """The search for answers to ``expect`` (built now if new); None: the general one."""
+        slots = tuple(sorted({s for s in expect if s in self.builder.answers}))
+        if not slots:
+            return None
+        name = "expect:" + "+".join(slots)
+        if name not in self._searches:
+            answers = self.builder.answers_to(self._scene, slots)
+            if not answers:
+                return None
+            self.add_expectation(name, answers, self.builder.answer_share)
+        return name
+
+    def recognize(
+        self,
+        audio: Audio,
+        confidence: bool = True,
+        search: str | None = None,
+        expect: Sequence[str] = (),
+    ) -> Recognition:
+        return super().recognize(audio, confidence, search or self.expectation(expect))
 
 
 class StockRecognizer:

@@ -11,6 +11,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from sortbot.dialogue.reply import Reply
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.model import SemanticMap
@@ -88,20 +89,41 @@ def check_output_dir(path: Path) -> Path:
     return path
 
 
+def expected_slots(reply: Reply) -> tuple[str, ...]:
+    """What the user's next turn answers: the slots an ``ask``/``mismatch`` reply asked for,
+    ``("confirm",)`` after a confirmation question, nothing after anything else."""
+    if reply.act in ("ask", "mismatch"):
+        return reply.slots
+    if reply.act == "confirm":
+        return ("confirm",)
+    return ()
+
+
 class Listener:
-    """Audio to :class:`Heard`: the domain recogniser, the confidence rule, the end rule."""
+    """Audio to :class:`Heard`: the domain recogniser, the confidence rule, the end rule.
+
+    :meth:`expect` tells it what the robot has just asked, so the next turns are heard with
+    the model weighted to those answers."""
 
     def __init__(self, recognizer: DomainRecognizer, confidence_min: float = CONFIDENCE_MIN):
         self.recognizer = recognizer
         self.confidence_min = confidence_min
+        self.expecting: tuple[str, ...] = ()
 
     def update_scene(self, scene: SemanticMap) -> None:
         self.recognizer.update_scene(scene)
 
+    def expect(self, reply: Reply) -> None:
+        """The robot's last reply: its question decides the answers expected next."""
+        self.expecting = expected_slots(reply)
+
+    def recognize(self, audio: Audio) -> Recognition:
+        return self.recognizer.recognize(audio, expect=self.expecting)
+
     def judge(self, audio: Audio) -> tuple[bool, Recognition]:
         """Recognise; and does the sentence read as finished (p(</s> | last two words))?"""
-        rec = self.recognizer.recognize(audio)
-        lm = self.recognizer.lm
+        rec = self.recognize(audio)
+        lm = self.recognizer.model_for(self.recognizer.expectation(self.expecting))
         finished = not rec.words or lm.p(EOS, rec.words[-2:]) >= END_MIN
         return finished, rec
 
@@ -110,7 +132,7 @@ class Listener:
         return Heard(rec.text if ok else None, source, rec, parts)
 
     def hear(self, audio: Audio, source: str) -> Heard:
-        return self.heard(self.recognizer.recognize(audio), source)
+        return self.heard(self.recognize(audio), source)
 
 
 def file_turns(listener: Listener, files: list[Path], audio: list[Audio]) -> Iterator[Heard]:
