@@ -247,3 +247,22 @@ def test_the_other_one_named_in_apposition(session_en: SessionFactory, pantry: S
         "no, hang on, the other one, the yellow basket", "yes",
     )  # fmt: skip
     assert _moved(replies) == ([4], 7)
+
+
+@pytest.mark.parametrize(
+    ("line", "expected"),
+    [
+        ("put the lemon at the back on the right in the crate", 10),
+        ("the lemon on the left at the front goes in the crate", 7),
+        ("the white cup on the right goes into the crate", 6),
+    ],
+)
+def test_two_place_phrases_combine(
+    session_en: SessionFactory, shelf: SemanticMap, line: str, expected: int
+) -> None:
+    assert _moved(talk(session_en, shelf, line, "yes")) == ([expected], 11)
+
+
+def test_a_relative_clause_gives_the_place(session_en: SessionFactory, pantry: SemanticMap) -> None:
+    replies = talk(session_en, pantry, "move the pear that's nearer into the crate", "yes")
+    assert _moved(replies) == ([1], 9)

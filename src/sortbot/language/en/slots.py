@@ -423,11 +423,26 @@ def _attach_places(
                 )
                 continue
         elif describes and prev is not None and (later_dest or not has_put_verb):
+            if _crosses(prev, c):
+                # "the plum at the front on the right": both directions together
+                out[-1] = replace(prev, end=c.end, also=prev.location, location=c.location)
+                continue
             # "the middle one at the back": one place slot; the first said is kept
             out[-1] = replace(prev, end=c.end)
             continue
         out.append(c)
     return out
+
+
+_AXES = {"left": "y", "right": "y", "front": "x", "back": "x"}
+
+
+def _crosses(a: Chunk, b: Chunk) -> bool:
+    """Two single directions on different axes ("at the back" + "on the right")."""
+    if a.also is not None or b.also is not None or a.rank is not None or b.rank is not None:
+        return False
+    x, y = _AXES.get(a.location or ""), _AXES.get(b.location or "")
+    return x is not None and y is not None and x != y
 
 
 def _same_head(a: Chunk, b: Chunk) -> bool:

@@ -109,14 +109,21 @@ def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) ->
     qualifiers = _qualifiers(tokens, words)
     tags: list[Pos] = []
     prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
+    # this clause has a noun and no verb yet: "the tomato at the back | goes"
+    noun, verb = False, False
     for i, t in enumerate(tokens):
+        subject = noun and not verb
         j = i + 1
         while j < len(tokens) and j in qualifiers:
             j += 1
         nxt = infos[j] if j < len(tokens) and not tokens[j].punct else None
-        tags.append("PUNCT" if t.punct else _tag(t.norm, infos[i], prev, nxt, words))
+        tags.append("PUNCT" if t.punct else _tag(t.norm, infos[i], prev, nxt, words, subject))
         if i not in qualifiers:
             prev = (tags[i], t.norm)
+        if tags[i] in ("PUNCT", "CONJ"):
+            noun, verb = False, False
+        verb = verb or tags[i] == "VERB"
+        noun = noun or tags[i] == "NOUN"
     return tuple(
         Word(t.text, t.norm, _lemma(t.norm, infos[i], tags[i], words), tags[i], i in qualifiers)
         for i, t in enumerate(tokens)
@@ -124,7 +131,12 @@ def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) ->
 
 
 def _tag(
-    norm: str, info: Info, prev: tuple[Pos, str] | None, nxt: Info | None, words: EnglishWords
+    norm: str,
+    info: Info,
+    prev: tuple[Pos, str] | None,
+    nxt: Info | None,
+    words: EnglishWords,
+    subject: bool = False,
 ) -> Pos:
     ptag = prev[0] if prev else None
     pnorm = prev[1] if prev else ""
@@ -159,14 +171,15 @@ def _tag(
     if kinds & _MODIFIER_KINDS:
         if "names" in kinds and after_modifier and not next_nounish:
             return "NOUN"  # "an orange"
-        if "locations" in kinds and ptag == "VERB" and pnorm in ("is", "are", "be", "have", "has"):
-            return "VERB"  # "what is left"
+        after_be = ptag == "VERB" and pnorm in ("is", "are", "be", "have", "has")
+        if "locations" in kinds and after_be and norm not in words.location_extra:
+            return "VERB"  # "what is left", "that one is right" (not "that's farther away")
         if "locations" in kinds and ptag == "DET" and not next_nounish:
             return "NOUN"  # "on the left"
         return "ADJ"
     if "names" in kinds or "categories" in kinds:
         return "NOUN"
-    return _open_tag(info, ptag, pnorm, nxt, after_modifier, words)
+    return _open_tag(info, ptag, pnorm, nxt, after_modifier, words, subject)
 
 
 def _norm_of(info: Info) -> str:
@@ -180,6 +193,7 @@ def _open_tag(
     nxt: Info | None,
     after_modifier: bool,
     words: EnglishWords,
+    subject: bool = False,
 ) -> Pos:
     have = info.lemmas
     if not have:
@@ -191,6 +205,9 @@ def _open_tag(
     if after_modifier:
         if "a" in have and nxt is not None and nxt.nounish:
             return "ADJ"
+        verb_next = nxt is not None and bool(nxt.closed & {"ADP", "DET"})
+        if "v" in have and subject and ptag != "DET" and verb_next:
+            return "VERB"  # "the red tomato at the back goes into the bucket"
         return "NOUN" if "n" in have else WN_TAGS[next(iter(have))]
     if "v" in have and ptag in ("NOUN", "PRON") and nxt is not None and nxt.closed & {"ADP", "DET"}:
         return "VERB"  # "the apples go into ...", "the pear goes on the tray"
