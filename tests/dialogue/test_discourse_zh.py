@@ -95,3 +95,38 @@ def test_a_container_with_li_is_no_partitive(session_zh: SessionFactory, rows: S
     assert p.qty == 2 and p.dest.name == "basket"
     p = s.language.parse("离你最近的那个苹果", s.vocab)
     assert p.obj.location == "nearest" and not p.unknown
+
+
+def test_the_other_one_after_no_is_the_other_object(
+    session_zh: SessionFactory, rows: SemanticMap
+) -> None:
+    first, no, changed = talk(
+        session_zh, rows, "把大的绿苹果放进盒子", "不对", "盒子是对的，我要的是另外一个绿苹果"
+    )
+    assert first.intention is not None and list(first.intention.objects) == [5]
+    assert no.act == "ask"
+    assert changed.act == "confirm" and changed.intention is not None
+    assert list(changed.intention.objects) == [4] and changed.intention.to == 9
+
+
+_ORCHARD = """<semantic_map frame="robot">
+  <object id="1" name="pear" color="green" shape="sphere" x="0.35" y="0.15" z="0.66" size="0.07"/>
+  <object id="2" name="pear" color="green" shape="sphere" x="0.35" y="0.00" z="0.66" size="0.07"/>
+  <object id="3" name="lime" color="green" shape="sphere" x="0.43" y="-0.25" z="0.66" size="0.05"/>
+  <object id="4" name="pear" color="yellow" shape="sphere" x="0.50" y="0.15" z="0.66" size="0.07"/>
+  <object id="5" name="pear" color="yellow" shape="sphere" x="0.50" y="0.00" z="0.66" size="0.07"/>
+  <object id="6" name="plum" color="purple" shape="sphere" x="0.62" y="-0.20" z="0.66" size="0.05"/>
+  <object id="7" name="bowl" color="white" shape="box" x="0.45" y="0.45" z="0.65" size="0.25"/>
+</semantic_map>"""
+
+
+def test_a_row_without_a_kind_asks_what_it_is(session_zh: SessionFactory) -> None:
+    from sortbot.scene import parse_map
+
+    first, named, done = talk(
+        session_zh, parse_map(_ORCHARD), "后面那排右数第二个放碗里", "梨", "是的"
+    )
+    assert first.act == "mismatch" and first.slots[0] == "Obj_name"
+    assert named.act == "confirm", named.text
+    assert named.intention is not None and list(named.intention.objects) == [4]
+    assert done.act == "execute"

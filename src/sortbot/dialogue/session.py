@@ -254,7 +254,12 @@ class Session:
         if not current or len(names) != 1:
             return None
         ids = {t.id for t in current}
-        pool = [t for t in self.belief.on_platform() if t.name in names and t.id not in ids]
+        described = ObjectSpec(names=frozenset(names), color=said.color, size=said.size)
+        pool = [
+            t
+            for t in self.belief.on_platform()
+            if t.name in names and t.id not in ids and fits(t, described)  # 另外一个绿苹果
+        ]
         if not pool or len(pool) > len(current):
             return None  # several others: which of them is discussed, not guessed
         colors, sizes = {t.color for t in pool}, {t.size_class for t in pool}

@@ -92,8 +92,12 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
         return Assessment("ask", guidance.key, guidance.slots, desire, missing=missing)
     om = match_objects(belief, spec, desire.qty, desire.any_choice, desire.exclude)
     if om.location_failed:
+        # "the second from the left in the back row" with no kind named: the rows and ranks
+        # are those of one kind of object, so what it is may settle it
+        unnamed = spec.row is not None and not (spec.name or spec.names or spec.unknown_name)
+        slots: tuple[Slot, ...] = ("Obj_name", "Obj_location") if unnamed else ("Obj_location",)
         return Assessment(
-            "mismatch", "mm_location", ("Obj_location",), desire, fitting=om.fitting, map_match=0.0
+            "mismatch", "mm_location", slots, desire, fitting=om.fitting, map_match=0.0
         )
     if om.value is not None and om.value < 1:
         return Assessment(

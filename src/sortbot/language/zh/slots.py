@@ -35,6 +35,8 @@ Role = Literal["obj", "dest", "ask"]
 Ctx = Literal["obj", "dest", "put"] | None
 #: Most unknown words reported (a garbage input must not produce a garbage reply).
 MAX_UNKNOWN = 8
+#: 另 / 另外 / 另一边: "the other".
+_OTHER = "另"
 _PHRASE = frozenset({L.WORD, L.NUM, L.ALL, L.DE, L.DEG, L.DEM, L.MW, L.POST})
 _NAMED = ("name", "category", "platform")
 
@@ -57,11 +59,12 @@ class _Phrase:
     epoch: int = 0  # self-repairs before the phrase (黄色的车——哦不，蓝色的车): later ones win
     group: bool = False  # 两个橙子里: the group a partitive picks from (its count is the group's)
     pick: bool = False  # 两个橙子里|近一点的那个: the one picked from the group before it
+    other: bool = False  # 另一根香蕉, 另外那个: not the one meant so far
 
     @property
     def empty(self) -> bool:
         return not (self.attrs or self.ref or self.qty is not None or self.all_strong
-                    or self.all_weak)  # fmt: skip
+                    or self.all_weak or self.other)  # fmt: skip
 
     @property
     def bare(self) -> bool:
@@ -144,6 +147,8 @@ def fill(
     unknown += [t.text for t, lab in zip(tokens, labels, strict=True)
                 if lab.label is L.NUM and lab.quantity == "vague" and not lab.negated]  # fmt: skip
     obj, dest = _mention(roles["obj"], vocab), _mention(roles["dest"], vocab)
+    if obj.other and dest.empty and obj == replace(Mention(), other=True):
+        dest = obj  # 另外那个 alone: the other object or the other container, as was asked
     ask = _mention(roles["ask"], vocab) if roles["ask"] else None
     if asking and ask is None:
         pointer = _container_pointer(tokens, labels)
@@ -276,10 +281,13 @@ def _chunk(
     clause: list[tuple[int, L]] = []  # tokens since the last punctuation
     repairs: set[int] = set()  # the 哦不 of 黄色的车——哦不，蓝色的: retracting, not correcting
     after_dem = False  # the previous token was a bare demonstrative (那|颗)
+    other = False  # 另 was said: the next phrase is "the other one"
 
     def close() -> None:
-        nonlocal cur
+        nonlocal cur, other
         picked = cur is not None and bool(phrases) and phrases[-1].group and not cur.post
+        if cur is not None and other:
+            cur.other, other = True, False
         if cur is not None and (not cur.empty or (picked and cur.one)):
             cur.pick = picked  # 两个橙子里 | 靠后的那个 (| 的那个, its place read apart)
             phrases.append(cur)
@@ -304,6 +312,11 @@ def _chunk(
             clause.append((i, k))
         if lab.negated:
             close()
+            continue
+        if t.lemma.startswith(_OTHER) and k in (L.WORD, L.FUNC, L.OTHER):
+            other = True  # 另一根香蕉, 另外那个, 另一边的篮子: the phrase it opens is "the other"
+            if cur is not None:
+                cur.other = True
             continue
         if k is L.DE and phrases and phrases[-1].post and cur is None:
             phrases[-1].modifier = True  # the place the next noun is in, not a destination
@@ -487,6 +500,7 @@ def _mention(phrases: Sequence[_Phrase], vocab: Vocabulary) -> Mention:
             location=out.location or attrs.get("location"),  # type: ignore[arg-type]
             unknown_name=out.unknown_name
             or (ref.word if ref is not None and ref.kind == "unknown" else None),
+            other=out.other or ph.other,
         )
     return out
 
