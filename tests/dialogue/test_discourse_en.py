@@ -266,3 +266,59 @@ def test_two_place_phrases_combine(
 def test_a_relative_clause_gives_the_place(session_en: SessionFactory, pantry: SemanticMap) -> None:
     replies = talk(session_en, pantry, "move the pear that's nearer into the crate", "yes")
     assert _moved(replies) == ([1], 9)
+
+
+# -- two readings: ripe and unripe; substitutes -----------------------------------------------
+
+_RIPE = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="tomato" color="red" shape="sphere" x="0.32" y="0.10" z="0.66" size="0.07"/>
+  <object id="2" name="tomato" color="green" shape="sphere" x="0.45" y="0.10" z="0.66" size="0.07"/>
+  <object id="3" name="banana" color="green" shape="cylinder" x="0.35" y="-0.12" z="0.66" size="0.18"/>
+  <object id="4" name="banana" color="yellow" shape="cylinder" x="0.50" y="-0.12" z="0.66" size="0.18"/>
+  <object id="5" name="bowl" color="white" shape="box" x="0.75" y="0.00" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def ripe(tmp_path_factory: pytest.TempPathFactory) -> SemanticMap:
+    from sortbot.scene import read_map
+
+    path = tmp_path_factory.mktemp("ripe") / "ripe.xml"
+    path.write_text(_RIPE, encoding="utf-8")
+    return read_map(path)
+
+
+@pytest.mark.parametrize(
+    ("lines", "expected"),
+    [
+        (("put the ripe tomato in the bowl", "yes"), [1]),
+        (("put the unripe tomato in the bowl", "yes"), [2]),
+        (("put the ripe banana in the bowl", "yes"), [4]),
+        (("put the ripe ones in the bowl", "both of them", "yes"), [1, 4]),
+    ],
+)
+def test_ripe_is_any_colour_but_unripe_green(
+    session_en: SessionFactory, ripe: SemanticMap, lines: tuple[str, ...], expected: list[int]
+) -> None:
+    assert _moved(talk(session_en, ripe, *lines)) == (expected, 5)
+
+
+def test_furthest_to_the_left_is_the_leftmost(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    replies = talk(
+        session_en, shelf, "put the white cup furthest to the left into the crate", "yes"
+    )
+    assert _moved(replies) == ([4], 11)
+
+
+def test_a_named_substitute_drops_the_colour_nothing_had(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    first, *rest = talk(
+        session_en, pantry, "move the purple one to the crate", "no purple? then the ball", "yes"
+    )
+    assert first.act == "mismatch"
+    assert _moved(rest) == ([6], 9)

@@ -46,7 +46,7 @@ from sortbot.reasoning.desire import (
 from sortbot.reasoning.intention import Intention, return_solution, reuse_solution
 from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, without_location
 from sortbot.reasoning.learning import LEARN_THRESHOLD, CaseBase
-from sortbot.reasoning.matching import fits
+from sortbot.reasoning.matching import fits, sum_expobj
 from sortbot.reasoning.retrieval import Retrieved
 from sortbot.reasoning.slots import SORT_SLOTS, Slot, Topic, about_destination, about_object
 from sortbot.scene.model import SemanticMap
@@ -541,6 +541,7 @@ class Session:
                 changes = [c for c in changes if c.slot not in self._asked]
             if self._last_key == "mm_none":
                 desire = keep_restated(desire, parse.obj, self._asked, pending.desire)
+                desire = self._substitute(desire, parse)
             if self._last_key == "mm_location" and not parse.correction:
                 desire = replace(desire, obj=refine_place(pending.desire.obj, desire.obj))
             if self._last_key == "mm_dest_attr" and not parse.dest.empty:
@@ -559,6 +560,19 @@ class Session:
             return self._not_understood(parse)
         outcome = assess_sort(self.belief, desire)
         return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved))
+
+    def _substitute(self, desire: Desire, parse: Parse) -> Desire:
+        """ "There is no red object" -> "then the lemon": a named substitute that fits on its
+        own replaces the description nothing fitted (not a red lemon)."""
+        said = parse.obj
+        if not (said.name or said.names) or self._fits_any(desire.obj):
+            return desire
+        if not self._fits_any(said):
+            return desire
+        return replace(desire, obj=said)
+
+    def _fits_any(self, spec: ObjectSpec) -> bool:
+        return bool(sum_expobj(self.belief.on_platform(), without_location(spec)))
 
     def _ask_turn(self, parse: Parse) -> Reply:
         pending = self._pending

@@ -17,6 +17,8 @@ from sortbot.reasoning.slots import Slot
 
 #: Category member meaning "every name".
 ANY_NAME = "*"
+#: "The ripe orange": a fruit of any colour but the green of unripe fruit (issue 9 §1).
+RIPE, UNRIPE = "ripe", "green"
 
 
 def fits(thing: Thing, spec: ObjectSpec, lenient_size: bool = False) -> bool:
@@ -32,7 +34,10 @@ def fits(thing: Thing, spec: ObjectSpec, lenient_size: bool = False) -> bool:
         return False
     if spec.name and not spec.names and spec.name != thing.name:
         return False
-    if spec.color and thing.color != spec.color:
+    if spec.color == RIPE:
+        if thing.color == UNRIPE:
+            return False
+    elif spec.color and thing.color != spec.color:
         return False
     if not spec.size or thing.size_class == spec.size:
         return True
