@@ -130,3 +130,19 @@ def test_a_row_without_a_kind_asks_what_it_is(session_zh: SessionFactory) -> Non
     assert named.act == "confirm", named.text
     assert named.intention is not None and list(named.intention.objects) == [4]
     assert done.act == "execute"
+
+
+def test_a_new_description_after_no_such_object_drops_the_questioned_colour(
+    session_zh: SessionFactory, rows: SemanticMap
+) -> None:
+    none, r = talk(
+        session_zh, rows, "把后排的红苹果放进盒子", "后面是绿的啊？那就拿后排最左边那个吧"
+    )
+    assert none.act == "mismatch" and "Obj_color" in none.slots
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and list(r.intention.objects) == [4]
+
+
+def test_a_restated_colour_is_kept(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    _, r = talk(session_zh, rows, "把后排的红苹果放进盒子", "红的，后排最左边那个")
+    assert r.act == "mismatch"  # still no red apple there: said back, not silently dropped

@@ -542,6 +542,7 @@ class Session:
             if self._last_key == "mm_none":
                 desire = keep_restated(desire, parse.obj, self._asked, pending.desire)
                 desire = self._substitute(desire, parse)
+                desire = self._withdrawn(desire, parse.obj)
             if self._last_key == "mm_location" and not parse.correction:
                 desire = replace(desire, obj=refine_place(pending.desire.obj, desire.obj))
             if self._last_key == "mm_dest_attr" and not parse.dest.empty:
@@ -573,6 +574,29 @@ class Session:
 
     def _fits_any(self, spec: ObjectSpec) -> bool:
         return bool(sum_expobj(self.belief.on_platform(), without_location(spec)))
+
+    def _withdrawn(self, desire: Desire, said: Mention) -> Desire:
+        """ "There is no red apple in the back row" -> "then the big one at the right end of
+        the back row" (那就拿后排最右边那个大的): an answer that describes the object anew
+        without restating the questioned attribute withdraws it, when nothing fits with it
+        and something does without it (issue 9 §1 echo, then replacement)."""
+        if without_location(said).empty and not said.placed:
+            return desire
+        if assess_sort(self.belief, desire).key != "mm_none":
+            return desire
+        for slot in self._asked:
+            attr = _QUESTIONED.get(slot)
+            if attr is None or getattr(said, attr) is not None or getattr(desire.obj, attr) is None:
+                continue
+            obj = (
+                replace(desire.obj, color=None)
+                if attr == "color"
+                else replace(desire.obj, size=None)
+            )
+            relaxed = replace(desire, obj=obj)
+            if assess_sort(self.belief, relaxed).key != "mm_none":
+                return relaxed
+        return desire
 
     def _ask_turn(self, parse: Parse) -> Reply:
         pending = self._pending
@@ -794,6 +818,10 @@ class Session:
         template = self.cases.index.reuse(desire.slot_values(), topic)
         solution = template.solution if template is not None else PICK_AND_PLACE
         return self.cases.retain(topic, desire.text, desire.slot_values(), solution, final)
+
+
+#: The attribute of the object a complaint about a slot questioned.
+_QUESTIONED: dict[str, str] = {"Obj_color": "color", "Obj_size": "size"}
 
 
 def _rejection_slots(outcome: Assessment) -> tuple[Slot, ...]:
