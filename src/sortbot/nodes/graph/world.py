@@ -35,6 +35,7 @@ log = logging.getLogger("sortbot.nodes")
 
 CONTROL = "manipulator_control"
 LEASE = 1.0  # s without a heartbeat of the control node before the arm holds
+JOINT_RATE = 30.0  # joint states a second while the arm moves (a driver's usual rate)
 
 
 class HeldSimRobot(SimRobot):
@@ -44,6 +45,8 @@ class HeldSimRobot(SimRobot):
     halt: str | None = None
     realtime: float = 0.0
     _t0: float | None = None
+    on_moved: Any = None  # called with no argument at most JOINT_RATE times a wall second
+    _last_moved = 0.0
 
     def _watch(self, segment: JointSegment, command: Any, names: dict[int, int]) -> Any:
         if self.halt is not None:
@@ -52,6 +55,9 @@ class HeldSimRobot(SimRobot):
 
     def _step(self) -> None:
         super()._step()
+        if self.on_moved is not None and time.monotonic() - self._last_moved >= 1.0 / JOINT_RATE:
+            self._last_moved = time.monotonic()
+            self.on_moved()
         if self.realtime > 0.0:
             if self._t0 is None:
                 self._t0 = time.monotonic() - self.sim_time / self.realtime
@@ -79,6 +85,7 @@ class WorldNode(Node):
         self.arm = HeldSimRobot(self.world)
         self.arm.realtime = float(self.param("realtime", 0.0))
         self.arm.setup()
+        self.arm.on_moved = self._joints_moved
         self.world.settle()
         self.camera = KinectCamera()
         self.looks = 0
@@ -141,6 +148,15 @@ class WorldNode(Node):
         self.pub[T.COLOR.name].publish(color)
 
     # -- the state of the world ------------------------------------------------------------
+    def _joints_moved(self) -> None:
+        if getattr(self, "running", False):  # while a sequence runs: the joints as it moves
+            joints = self.arm.read_joints()
+            self.pub[T.JOINT_STATES.name].publish(
+                std.JointState(
+                    std.Header.now("robot"), joints.names, joints.positions, joints.velocities, ()
+                )
+            )
+
     def publish_state(self) -> std.Header:
         header = std.Header.now("robot")
         joints = self.arm.read_joints()
