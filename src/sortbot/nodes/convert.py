@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from sortbot.dialogue.reply import Reply
 from sortbot.nodes.errors import NodesError
 from sortbot.nodes.msgs import robot as rm
 from sortbot.nodes.msgs import std
@@ -188,6 +189,13 @@ def reply_to_msg(
         int(count) if isinstance(count, int) else -1,
         tuple(int(i) for i in answer.get("objects", ())),
     )
+
+
+def msg_to_reply(msg: rm.Reply) -> Reply:
+    """The dialogue's reply from its message (the reasoning trace stays in the reasoning node)."""
+    answer = reply_json(msg)["answer"]
+    intention = msg_to_intention(msg.intention[0]) if msg.intention else None
+    return Reply(msg.text, msg.act, tuple(msg.slots), intention, answer)  # type: ignore[arg-type]
 
 
 def reply_json(msg: rm.Reply) -> dict[str, Any]:

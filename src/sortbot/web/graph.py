@@ -22,6 +22,7 @@ from sortbot.dialogue.reply import Reply
 from sortbot.nodes import topics as T
 from sortbot.nodes.bus import Bus
 from sortbot.nodes.config import LaunchConfig
+from sortbot.nodes.convert import msg_to_reply
 from sortbot.nodes.launch import FINISHER, Supervisor
 from sortbot.nodes.msgs import robot as rm
 from sortbot.nodes.msgs import std
@@ -135,7 +136,7 @@ class GraphBridge:
                 continue
             if msg.act == "execute":
                 self._wait(lambda r: r.event == "outcome", ANSWER_TIMEOUT)
-            return _reply(msg)
+            return msg_to_reply(msg)
         raise WebError(f"the node graph did not answer {text!r}", "graph")
 
     @property
@@ -185,7 +186,10 @@ class GraphBridge:
         with self._lock:
             self._seq += 1
             seq = self._seq
-        self._emit(reply_message(seq, _reply(msg), time.time()))
+        reply = msg_to_reply(msg)
+        self._emit(reply_message(seq, reply, time.time()))
+        if self.voice.listener is not None:  # the next turn is heard as an answer to this
+            self.voice.listener.expect(reply)
         if self.voice.speaks:  # synthesised beside the graph, which goes on meanwhile
             self._speech.submit(self._speak, seq, msg.text)
         if msg.event == "outcome":
@@ -261,12 +265,3 @@ class GraphBridge:
         frame = msgs_to_frame(color, depth, info, msg_to_mount(mount) if mount else None)
         self._emit(camera_message(frame.rgb))
         self._emit(cloud_message(frame, workspace=self._workspace, table_top=self._table_top))
-
-
-def _reply(msg: rm.Reply) -> Reply:
-    """The dialogue's reply from its message (the reasoning trace stays in the reasoning node)."""
-    from sortbot.nodes.convert import msg_to_intention, reply_json
-
-    answer = reply_json(msg)["answer"]
-    intention = msg_to_intention(msg.intention[0]) if msg.intention else None
-    return Reply(msg.text, msg.act, tuple(msg.slots), intention, answer)  # type: ignore[arg-type]

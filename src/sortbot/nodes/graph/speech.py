@@ -93,6 +93,7 @@ class Ears:
             self.mic = SoundDeviceMicrophone()
             self.mic.setup()
         self.listener: Any = None
+        self.expecting: Any = None  # the robot's latest reply (dialogue Reply)
         self.first_map = threading.Event()
         self._lock = threading.Lock()
 
@@ -104,9 +105,20 @@ class Ears:
         with self._lock:
             if self.listener is None:
                 self.listener = make_listener(self.opts, self.lexicon, self.cases, scene)
+                if self.expecting is not None:
+                    self.listener.expect(self.expecting)
             else:
                 self.listener.update_scene(scene)
         self.first_map.set()
+
+    def expect(self, msg: rm.Reply) -> None:
+        """The robot's latest reply: what it asked weights the answers heard next."""
+        from sortbot.nodes.convert import msg_to_reply
+
+        with self._lock:
+            self.expecting = msg_to_reply(msg)
+            if self.listener is not None:
+                self.listener.expect(self.expecting)
 
     def turns(self) -> Iterator[Heard]:
         from sortbot.speech.voice import file_turns, microphone_turns
@@ -141,9 +153,14 @@ class SpeechRecognitionNode(Node):
             self.robot_says = self.publisher(T.TEXT_TO_SPEECH)
             self.subscribe(T.SEMANTIC_MAP, self.ears.update_scene)
         self.pub = self.publisher(T.SPEECH_TO_TEXT)
-        self.watch(T.REPLY, self.replies.put)
+        self.watch(T.REPLY, self._reply)
         self.user = threading.Thread(target=self._converse, name="speech-user", daemon=True)
         self.user.start()
+
+    def _reply(self, msg: rm.Reply) -> None:
+        if self.ears is not None:  # the next turn is heard as an answer to this one
+            self.ears.expect(msg)
+        self.replies.put(msg)
 
     def _next(self, deadline: float) -> rm.Reply | None:
         while not self.done.is_set():
