@@ -322,3 +322,38 @@ def test_a_named_substitute_drops_the_colour_nothing_had(
     )
     assert first.act == "mismatch"
     assert _moved(rest) == ([6], 9)
+
+
+# -- beyond the paper: shared destinations, undo of several, ordinals ------------------------
+
+
+def test_two_objects_share_one_destination(session_en: SessionFactory, pantry: SemanticMap) -> None:
+    first, done = talk(session_en, pantry, "put the blue mug and the ball into the crate", "yes")
+    assert first.act == "confirm" and "first" in first.text
+    assert [(i.objects, i.to) for i in done.intentions] == [((4,), 9), ((6,), 9)]
+
+
+def test_undo_returns_every_part_of_several_commands(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    s = session_en(scene=pantry, learn=False)
+    s.step("put the red mug in the yellow basket and the ball in the white basket")
+    s.step("yes")
+    did = s.step("what have you done?")
+    assert did.answer == {"objects": [3, 6]}
+    undo = s.step("put them back")
+    assert undo.act == "confirm"
+    assert [(i.act, i.objects, i.to) for i in undo.intentions] == [
+        ("return", (6,), 8),
+        ("return", (3,), 7),
+    ]
+    assert s.step("yes").act == "execute"
+    assert s.step("undo that").answer == {"objects": []}  # nothing left to undo
+
+
+def test_an_ordinal_without_a_side_counts_from_the_left_and_says_so(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    first, done = talk(session_en, shelf, "put the second white cup in the crate", "yes")
+    assert "second from the left" in first.text
+    assert _moved([done]) == ([5], 11)

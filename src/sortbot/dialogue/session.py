@@ -171,6 +171,10 @@ class Session:
             elif not isinstance(self.state, Discussing):
                 self.plan = Plan()  # a new request: an old plan is gone
         parse = self._other(self._parse(text, m), text, m)
+        if self.plan.queue and parse.dest.empty and not parse.obj.empty:
+            later = self._lp(self.plan.queue[0], self.vocab)
+            if not later.dest.empty:
+                parse = replace(parse, dest=later.dest, sort_cue=True)  # "A and B into X"
         if isinstance(self.state, Confirming):
             return self._on_confirmation(parse, self.state)
         return self._on_utterance(parse)
@@ -327,12 +331,22 @@ class Session:
             gapped = self._gapped(left, right, m)
             if self._is_command(left, whole=True) and self._is_command(gapped):
                 out.extend((left, gapped))
+            elif self._shares_destination(left, gapped, m):
+                out.extend((left, gapped))  # "put A and B in X": two tasks, one destination
             elif self._two_objects(left, right, m):
                 part = piece if len(piece) <= 80 else piece[:77] + "..."
                 return Reply(self.book.say("not_understood_part", part=part), "ask", self._asked)
             else:
                 out.append(piece)
         return tuple(out) or (text,)
+
+    def _shares_destination(self, left: str, gapped: str, m: Markers) -> bool:
+        """ "put the lemon and the banana in the box": a command with a verb and an object but
+        no destination, joined to one that says where; both go there."""
+        if self._verb_first(left, m) is None or not self._is_command(gapped, whole=True):
+            return False
+        a = self._lp(left, self.vocab)
+        return a.dest.empty and not a.obj.empty and a.interrogative is None
 
     def _is_command(self, text: str, whole: bool = False) -> bool:
         """A piece that is a command of its own: a sorting verb with an object, or an object
@@ -375,13 +389,14 @@ class Session:
         if m.says(text, m.what_did_you_do):
             if not self.history:
                 return Reply(self.book.say("did_nothing"), "inform", (), None, {"objects": []})
-            done = self.history[-1]
+            batch = self._last_batch()
+            said = [self.book.say("did", **self._done_words(d, d.moved)) for d in batch]
             return Reply(
-                self.book.say("did", **self._done_words(done, done.moved)),
+                self.render.w.sentence_gap.join(said),
                 "inform",
                 (),
                 None,
-                {"objects": list(done.intention.objects)},
+                {"objects": [i for d in batch for i in d.intention.objects]},
             )
         if m.says(text, m.where_did_you_put):
             spec = self._lp(text, self.vocab).obj
@@ -403,35 +418,63 @@ class Session:
             "destination": self.render.container(done.destination, self.belief),
         }
 
+    def _last_batch(self) -> tuple[Done, ...]:
+        """What the last confirmation executed (several commands said at once: all of them)."""
+        last = self.history[-1].batch
+        return tuple(d for d in self.history if d.batch == last)
+
     def _undo(self) -> Reply:
-        """ "put it back": a return intention for the last moved objects, to be confirmed."""
+        """ "put it back": return intentions for what the last confirmation moved, the last
+        moved first, to be confirmed together."""
         if not self.history:
             return Reply(self.book.say("undo_nothing"), "inform", (), None, {"objects": []})
-        done = self.history[-1]
-        now = []
-        for t in done.moved:
-            current = next((b for b in self.belief.things if b.id == t.id), None)
-            now.append((t.id, current.xyz if current else done.destination.xyz))
         steps = tuple((s.op, s.at, s.dz) for s in PICK_AND_PLACE)
-        intention = return_solution(
-            steps,
-            tuple(now),
-            tuple(t.xyz for t in done.moved),
-            done.destination.id,
-            self.cases.home,
-        )
-        many = len(done.moved) > 1
-        text = self.book.say(
-            "undo_confirm",
-            objects=self.render.things(done.moved),
-            container=self.render.container(done.destination, self.belief),
-            them=self.book.say("them" if many else "it"),
-            they_were=self.book.say("they_were" if many else "it_was"),
-        )
-        undo = Assessment("complete", "undo", (), Desire(topic="sort"), objects=done.moved,
-                          destination=done.destination)  # fmt: skip
-        self.state = Confirming(Pending(Desire(topic="sort"), None), intention, undo)
-        return Reply(text, "confirm", (), intention)
+        undos: list[tuple[Intention, Assessment]] = []
+        tasks: list[str] = []
+        for done in reversed(self._last_batch()):
+            now = []
+            for t in done.moved:
+                current = next((b for b in self.belief.things if b.id == t.id), None)
+                now.append((t.id, current.xyz if current else done.destination.xyz))
+            intention = return_solution(
+                steps, tuple(now), tuple(t.xyz for t in done.moved), done.destination.id,
+                self.cases.home,
+            )  # fmt: skip
+            many = len(done.moved) > 1
+            tasks.append(
+                self.book.say(
+                    "undo_task",
+                    objects=self.render.things(done.moved),
+                    container=self.render.container(done.destination, self.belief),
+                    them=self.book.say("them" if many else "it"),
+                    they_were=self.book.say("they_were" if many else "it_was"),
+                )
+            )
+            undo = Assessment("complete", "undo", (), Desire(topic="sort"), objects=done.moved,
+                              destination=done.destination)  # fmt: skip
+            undos.append((intention, undo))
+        (first, _), *_ = undos
+        if len(undos) == 1:
+            done = self.history[-1]
+            many = len(done.moved) > 1
+            text = self.book.say(
+                "undo_confirm",
+                objects=self.render.things(done.moved),
+                container=self.render.container(done.destination, self.belief),
+                them=self.book.say("them" if many else "it"),
+                they_were=self.book.say("they_were" if many else "it_was"),
+            )
+        else:
+            text = self.book.say(
+                "confirm_several",
+                first=tasks[0],
+                rest=self.book.say("then_sep").join(tasks[1:]),
+            )
+        *before, (last, assessed) = undos
+        pending = Pending(Desire(topic="sort"), None)
+        self.state = Confirming(pending, last, assessed, before=tuple(before))
+        rest = tuple(i for i, _ in undos[1:])
+        return Reply(text, "confirm", (), first, then=rest)
 
     def _repeat_or_greet(self) -> Reply:
         return Reply(self.book.say("ask_task"), "ask", ("interrogative", "Obj_name"))
@@ -689,17 +732,20 @@ class Session:
         self.state, self.plan = Idle(), Plan()
         if outcome.key == "undo":
             if self.history:
-                self.history.pop()
-            return Reply(self.book.say("execute"), "execute", (), intention)
+                undone = self.history[-1].batch
+                self.history = [d for d in self.history if d.batch != undone]
+            chain = (*(i for i, _ in confirming.before), intention)
+            return Reply(self.book.say("execute"), "execute", (), chain[0], then=chain[1:])
         final: dict[str, object] = {"objects": list(intention.objects), "to": intention.to}
         if self.retain_after_execution:
             self.state = AwaitingWorld(pending, final)
         else:
             self._retain(pending.desire, pending.retrieved, final)
         steps = (*confirming.before, (intention, outcome))
+        batch = self.history[-1].batch + 1 if self.history else 1
         for did, assessed in steps:
             if assessed.destination is not None:
-                self.history.append(Done(did, assessed.objects, assessed.destination))
+                self.history.append(Done(did, assessed.objects, assessed.destination, batch))
         chain = tuple(i for i, _ in steps)
         return Reply(
             self.book.say("execute"),
@@ -746,7 +792,8 @@ class Session:
                 # several commands: this one is ready, the next is discussed before anything moves
                 self.plan = Plan((*plan.ready, (intention, outcome)), plan.queue[1:])
                 self.state = Idle()
-                return self._on_utterance(self._parse(plan.queue[0], markers(self.language.code)))
+                nxt = self._parse(plan.queue[0], markers(self.language.code))
+                return self._on_utterance(_one_for(nxt, outcome.desire.obj))
             if plan.ready:
                 tasks = [self.render.task(a, self.belief) for _, a in plan.ready]
                 text = self.render.changes(changes) + self.book.say(
@@ -874,6 +921,15 @@ def _off_topic(parse: Parse) -> bool:
     return any(
         t.pos == "NOUN" and (t.text in unknown or t.lemma in unknown) for t in parse.sentence.tokens
     )
+
+
+def _one_for(parse: Parse, before: ObjectSpec) -> Parse:
+    """ "the big apple and the small ones": an object said without a noun in the next command
+    is of the kind the one before named."""
+    obj = parse.obj
+    if obj.empty or obj.name or obj.names or obj.unknown_name or not before.name:
+        return parse
+    return replace(parse, obj=replace(obj, name=before.name, names=before.names, word=before.word))
 
 
 def _fragment(parse: Parse) -> bool:

@@ -71,6 +71,7 @@ class Done:
     intention: Intention
     moved: tuple[Thing, ...]  # the objects as they were before the move (where they came from)
     destination: Thing
+    batch: int = 0  # the confirmation it was executed with (several commands share one)
 
 
 @dataclass(frozen=True)

@@ -635,16 +635,18 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
         name, names = res.name, res.names
     elif res is not None and res.kind == "unknown":
         unknown = res.unknown
+    # "the second apple" with no side: counted from the left, as the confirmation then says
+    location = c.location if c.location is not None or c.rank is None else "left"
     return Mention(
         name=name,
         names=names,
         word=word,
         color=c.color,
         size=c.size,  # type: ignore[arg-type]
-        location=c.location,  # type: ignore[arg-type]
+        location=location,  # type: ignore[arg-type]
         unknown_name=unknown,
         also=c.also,  # type: ignore[arg-type]
-        rank=c.rank if c.location is not None else None,
+        rank=c.rank if location is not None else None,
         row=c.row,  # type: ignore[arg-type]
         row_rank=c.row_rank,
         other=c.other,
