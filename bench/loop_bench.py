@@ -3,15 +3,22 @@
 arm, the camera again — next to the same dialogue on the ground-truth map alone (the
 reference in this same run), printed as a ratio, with the time of each stage.
 
-    python bench/loop_bench.py [--lang en|zh] [--rounds 3]
+``--first-run`` instead times a fresh ``sortbot run`` process from its start to the greeting
+(issue 9 §3: <= 10 s after the README's setup, whose warm-up filled the kernel cache), next to
+the same interpreter only importing the robot (the reference in this run).
+
+    python bench/loop_bench.py [--lang en|zh] [--rounds 3] [--first-run]
 """
 
 from __future__ import annotations
 
 import argparse
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 from tqdm import tqdm
 
@@ -33,11 +40,52 @@ PAPER = {
 }  # fmt: skip
 
 
+def _to_greeting(lang: str) -> float:
+    """Seconds from starting ``python -m sortbot run`` to its greeting on standard output."""
+    with tempfile.TemporaryDirectory() as tmp:
+        script = Path(tmp) / "quit.txt"
+        script.write_text("quit\n")
+        cmd = [sys.executable, "-m", "sortbot", "run", "--lang", lang, "--no-learn"]
+        t = time.perf_counter()
+        p = subprocess.Popen(
+            [*cmd, "--script", str(script)],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.DEVNULL,
+            text=True,
+        )
+        assert p.stdout is not None
+        greeted = None
+        for line in p.stdout:
+            if greeted is None and line.startswith("Robot:"):
+                greeted = time.perf_counter() - t
+        p.wait()
+    if greeted is None:
+        raise SystemExit("sortbot run never greeted")
+    return greeted
+
+
+def first_run(lang: str, rounds: int) -> int:
+    imports = []
+    greetings = []
+    for _ in tqdm(range(rounds), desc="fresh processes", file=sys.stderr):
+        t = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "import sortbot.robot, sortbot.cli.run"], check=True)
+        imports.append(time.perf_counter() - t)
+        greetings.append(_to_greeting(lang))
+    g, i = statistics.median(greetings), statistics.median(imports)
+    print(f"first sortbot run ({lang}) to its greeting, median of {rounds} fresh processes:")
+    print(f"  {g:.1f} s (target <= 10 s); Python importing the robot alone {i:.1f} s: x{g / i:.1f}")
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--lang", default="en", choices=sorted(PAPER))
     ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--first-run", action="store_true", help="time a fresh run to its greeting")
     args = ap.parse_args()
+    if args.first_run:
+        return first_run(args.lang, args.rounds)
     lexicon = Lexicon.load()
     language = load_language(args.lang, lexicon)
     cases = CaseBase.load(language)

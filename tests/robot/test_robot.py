@@ -69,7 +69,8 @@ def test_a_whole_sorting_turn_with_its_events(tmp_path: Path) -> None:
     doc = json.loads((tmp_path / "run.json").read_text(encoding="utf-8"))
     assert [(i["act"], i["objects"]) for i in doc["intentions"]] == [("sort", [1]), ("return", [1])]
     assert all(i["ok"] for i in doc["intentions"]) and len(doc["intentions"][1]["back_to"]) == 1
-    kinds = [type(e) for e in events]
+    kernels = robot.say("wait_kernels")  # said only if the first look took over 2 s
+    kinds = [type(e) for e in events if not (isinstance(e, Waiting) and e.what == kernels)]
     # The first look, the greeting, two replies, the motion, the outcome and the look after it.
     assert kinds[:3] == [Waiting, FrameSeen, Waiting] and kinds[3] is MapMade
     assert kinds.count(MapMade) == 3  # the look after unsubscribing is not seen
@@ -82,3 +83,34 @@ def test_a_whole_sorting_turn_with_its_events(tmp_path: Path) -> None:
     assert told[0] == "done: a big red apple is in the left basket"
     waits = [e.what for e in events if isinstance(e, Waiting)]
     assert "(moving the arm…)" in waits and "(looking at the table…)" in waits
+
+
+def test_a_slow_first_look_says_what_it_waits_for(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Issue 9 §3: a wait over 2 s at start-up (the kernels compiling on a fresh install, here
+    a first look slowed to 3 s) is told while it lasts, not after."""
+    import time
+
+    import sortbot.robot.robot as module
+
+    real = module.perceive  # type: ignore[attr-defined]
+    told_at: list[float] = []
+    first = [True]
+
+    def slow(*args: object, **kwargs: object) -> object:
+        if first[0]:
+            first[0] = False
+            time.sleep(3.0)
+        return real(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(module, "perceive", slow)
+    robot = Robot.simulated(PLATFORM, "en", learn=False)
+    kernels = robot.say("wait_kernels")
+    robot.subscribe(
+        lambda e: told_at.append(time.monotonic()) if getattr(e, "what", "") == kernels else None
+    )
+    start = time.monotonic()
+    with robot:
+        done = time.monotonic()
+    assert len(told_at) == 1, "the wait was not told"
+    assert told_at[0] < done - 0.5  # while waiting, not afterwards
+    assert told_at[0] - start >= 2.0

@@ -28,7 +28,7 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.lifecycle import Lifecycle
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.pipeline import perceive
-from sortbot.perception.warmup import Warming
+from sortbot.perception.warmup import Warming, announced
 from sortbot.planning.planner import Planner
 from sortbot.reasoning.cases import PICK_AND_PLACE
 from sortbot.reasoning.intention import Intention, return_solution
@@ -191,8 +191,10 @@ class Robot(Lifecycle):
             stack.callback(self.world.on_step(self._on_step))
             self.world.settle()
             self._stack = stack
-            first = self.look()
-            warming.wait()  # done before the arm moves: no CPU taken from its bus timing
+            # On a fresh install the kernels compile here (~30 s); a wait over 2 s says so.
+            with announced(lambda m: self._emit(Waiting(m)), self.say("wait_kernels")):
+                first = self.look()
+                warming.wait()  # done before the arm moves: no CPU taken from its bus timing
             self._session = Session(
                 first.perceived,
                 self.language,
