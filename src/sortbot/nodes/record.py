@@ -112,18 +112,13 @@ class Recorder(Lifecycle):
         self.sink: McapSink | None = None
 
     def setup(self) -> None:
-        self.sink = McapSink(self.path)
+        sink = self.sink = McapSink(self.path)
         if self._bus is None:
             from sortbot.nodes.dds import DdsBus
 
             self._bus = DdsBus(self._discovery)
         for topic in T.ALL:
-            self._bus.subscribe(topic, Direct(), self._writer_for(topic))
-
-    def _writer_for(self, topic: Topic[Any]) -> Callable[[Any], None]:
-        sink = self.sink
-        assert sink is not None
-        return lambda msg: sink.write(topic, msg)
+            self._bus.subscribe(topic, Direct(), _writer_for(sink, topic))
 
     def shutdown(self) -> None:
         if self.sink is not None:
@@ -132,6 +127,10 @@ class Recorder(Lifecycle):
         if self._own and self._bus is not None:
             self._bus.close()
             self._bus = None
+
+
+def _writer_for(sink: McapSink, topic: Topic[Any]) -> Callable[[Any], None]:
+    return lambda msg: sink.write(topic, msg)
 
 
 @dataclass(frozen=True)

@@ -260,12 +260,12 @@ class Console:
         task.add_done_callback(self._tasks.discard)
 
     async def _turn(self, viewer: Viewer, said: Say | Hear, floor_before: str | None) -> None:
-        assert self._loop is not None
+        loop = asyncio.get_running_loop()  # the turn runs on the console's loop
         self._broadcast(self._status())
         act = "fail"
         try:
             if isinstance(said, Hear):
-                text = await self._loop.run_in_executor(self._executor, self.robot.hear, said.pcm16)
+                text = await loop.run_in_executor(self._executor, self.robot.hear, said.pcm16)
                 if text is None:  # nothing was said to the robot: the floor is as it was
                     self._refuse(viewer, "not_heard")
                     self.floor = floor_before
@@ -274,7 +274,7 @@ class Console:
                 text = said.text
             self.seq += 1
             self.publish(turn_message(self.seq, viewer.id, text, isinstance(said, Hear)))
-            reply = await self._loop.run_in_executor(self._executor, self.robot.say, text)
+            reply = await loop.run_in_executor(self._executor, self.robot.say, text)
             act = reply.act
         except (
             Exception

@@ -110,9 +110,11 @@ class GraphBridge:
         emit(table_message(table.centre[0], table.size, table.top, WORKCELL.arm.column))
         emit(arm_message(self._arm, (0.0,) * len(self._arm.joint_names)))
         if self.launch:
-            self._sup = Supervisor(self.config)
-            self._sup.start()
-            self._poller = threading.Thread(target=self._supervise, daemon=True, name="graph")
+            self._sup = sup = Supervisor(self.config)
+            sup.start()
+            self._poller = threading.Thread(
+                target=self._supervise, args=(sup,), daemon=True, name="graph"
+            )
             self._poller.start()
         if self._wait(lambda r: r.event in ("greeting", "resumed"), START_TIMEOUT) is None:
             raise WebError(f"the node graph did not greet within {START_TIMEOUT:.0f} s", "graph")
@@ -161,10 +163,9 @@ class GraphBridge:
         self._speech.shutdown(wait=True)
 
     # -- the topics -> messages (on the bus's thread) ----------------------------------------
-    def _supervise(self) -> None:
-        assert self._sup is not None
+    def _supervise(self, sup: Supervisor) -> None:
         while not self._stop.wait(0.1):
-            self._sup.poll()  # restarts a node that died (and says so)
+            sup.poll()  # restarts a node that died (and says so)
 
     def _next(self, deadline: float) -> rm.Reply | None:
         left = deadline - time.monotonic()

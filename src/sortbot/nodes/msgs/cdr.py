@@ -198,9 +198,8 @@ def _get(cls: type[M], view: memoryview, pos: int) -> tuple[M, int]:
                     n, pos = _get_count(view, pos, 1 if kind == "string" else STRUCT[kind][1])
                 values[f.name], pos = _get_prims(view, pos, kind, n)
         else:
-            assert f.nested is not None
             if f.count is None:
-                values[f.name], pos = _get(f.nested, view, pos)
+                values[f.name], pos = _get(f.message, view, pos)
             else:
                 n = f.count
                 if n == 0:
@@ -208,7 +207,7 @@ def _get(cls: type[M], view: memoryview, pos: int) -> tuple[M, int]:
                 items: list[Any] = []
                 for _ in range(n):
                     item: Any
-                    item, pos = _get(f.nested, view, pos)
+                    item, pos = _get(f.message, view, pos)
                     items.append(item)
                 values[f.name] = tuple(items)
     return cls(**values), pos

@@ -93,6 +93,17 @@ class Field:
     nested: type | None = None
     count: int | None = None
 
+    def __post_init__(self) -> None:
+        if (self.prim is not None) + self.blob + (self.nested is not None) != 1:
+            raise TypeError(f"field {self.name}: one of a primitive, a blob or a message")
+
+    @property
+    def message(self) -> type:
+        """The nested message type of a field that is neither a primitive nor a blob."""
+        if self.nested is None:
+            raise TypeError(f"field {self.name} holds no message")
+        return self.nested
+
 
 T = TypeVar("T")
 _TYPENAME = "__ros_typename__"
@@ -165,8 +176,7 @@ def _type_text(field: Field, owner: type) -> str:
     if field.prim is not None:
         base: str = field.prim.kind
     else:
-        assert field.nested is not None
-        pkg, _, name = typename(field.nested).split("/")
+        pkg, _, name = typename(field.message).split("/")
         base = name if pkg == typename(owner).split("/")[0] else f"{pkg}/{name}"
     if field.count is None:
         return base
