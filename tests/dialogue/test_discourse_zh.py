@@ -146,3 +146,34 @@ def test_a_new_description_after_no_such_object_drops_the_questioned_colour(
 def test_a_restated_colour_is_kept(session_zh: SessionFactory, rows: SemanticMap) -> None:
     _, r = talk(session_zh, rows, "把后排的红苹果放进盒子", "红的，后排最左边那个")
     assert r.act == "mismatch"  # still no red apple there: said back, not silently dropped
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("把右后角那个水果放进盒子", [6]),  # a corner
+        ("最靠近你的那个绿苹果搁盒子里", [5]),  # nearest the robot
+        ("后排中间那个放进盒子", [5]),  # a place-only topic before its verb is the object
+        ("右边第二个红苹果放到盒子里", [2]),
+    ],
+)
+def test_more_places(
+    session_zh: SessionFactory, rows: SemanticMap, say: str, moved: list[int]
+) -> None:
+    first, done = talk(session_zh, rows, say, "是的")
+    assert first.act == "confirm", first.text
+    assert done.intention is not None and list(done.intention.objects) == moved
+
+
+def test_an_excluded_place_leaves_out_one(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    (r,) = talk(session_zh, rows, "除了最右边的，别的红苹果都放到盒子里")
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and sorted(r.intention.objects) == [1, 2]
+
+
+def test_which_basket_lists_baskets_not_objects(
+    session_zh: SessionFactory, rows: SemanticMap
+) -> None:
+    *_, r = talk(session_zh, rows, "把一个红苹果放进篮子里", "左边的", "不知道", "不知道")
+    assert r.slots and all(s.startswith("Des_") for s in r.slots)
+    assert "篮子" in r.text and "苹果" not in r.text

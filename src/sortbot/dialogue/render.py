@@ -285,7 +285,8 @@ class Renderer:
         named = (
             d.exclude if d.exclude.name else replace(d.exclude, name=d.obj.name, names=d.obj.names)
         )
-        left_out = self.spec_phrase(named, None, definite=True)
+        # a place leaves out the one it picks ("except the leftmost one"), a description all
+        left_out = self.spec_phrase(named, 1 if named.location else None, definite=True)
         return self.book.say("except", objects=phrase, excluded=left_out)
 
     def _place(self, o: Assessment, belief: Belief) -> str:

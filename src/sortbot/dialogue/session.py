@@ -814,7 +814,7 @@ class Session:
             text,
             outcome.slots,
             repeats,
-            outcome.fitting if outcome.desire.topic == "sort" else (),
+            self._choices(outcome),
             self.book.say,
             lambda ts: self.render.choices(ts, self.belief),
             self.render.w.choices,
@@ -825,6 +825,19 @@ class Session:
         self.state = Discussing(pending, turn.slots, outcome.key, text, repeats)
         act = "ask" if outcome.kind == "ask" else "mismatch"
         return Reply(turn.text, act, turn.slots, None, None, explanation)  # type: ignore[arg-type]
+
+    def _choices(self, outcome: Assessment) -> tuple[Thing, ...]:
+        """What "do you mean A or B?" lists: the objects, or the containers when every slot
+        asked is about the destination (never the objects for "which basket?")."""
+        if outcome.desire.topic != "sort":
+            return ()
+        if outcome.slots and all(about_destination(s) for s in outcome.slots):
+            if all(t.container for t in outcome.fitting) and outcome.fitting:
+                return outcome.fitting
+            names = outcome.desire.dest.names or {outcome.desire.dest.name}
+            named = tuple(c for c in self.belief.containers if c.name in names)
+            return named or self.belief.containers
+        return outcome.fitting
 
     def _intention(self, outcome: Assessment) -> Intention:
         if outcome.destination is None:

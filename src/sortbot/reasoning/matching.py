@@ -107,10 +107,19 @@ class ObjectMatch:
 
 
 def excluding(things: tuple[Thing, ...], spec: ObjectSpec | None) -> tuple[Thing, ...]:
-    """The things an exclusion ("except the big one") leaves."""
+    """The things an exclusion ("except the big one") leaves. An excluded place ("except the
+    leftmost one", 除了最左边那个) leaves out the one it picks among those it describes, not
+    every thing (a place is no attribute a thing has on its own)."""
     if spec is None or spec.empty:
         return things
-    return tuple(t for t in things if not fits(t, spec))
+    described = sum_expobj(things, replace(spec, location=None, also=None, rank=None))
+    if spec.location is not None:
+        left_out = {t.id for t in pick(described, spec, 1)}
+        if not left_out:
+            return ()  # the place picks none: nothing is taken rather than too much
+    else:
+        left_out = {t.id for t in described}
+    return tuple(t for t in things if t.id not in left_out)
 
 
 def match_objects(

@@ -37,8 +37,8 @@ _RANK = re.compile(
 #: 最左边 / 最前面: the first from that side (a superlative picks one).
 _MOST = re.compile(rf"最(?P<side>{_S}){_SUFFIX}")
 _COMPOUND = re.compile(
-    rf"(?P<a>[左右])(?P<b>[前后])(?:方|边|面)"
-    rf"|(?P<c>[前后])(?P<d>[左右])(?:方|边|面)"
+    rf"(?P<a>[左右])(?P<b>[前后])(?:方|边|面|角)"
+    rf"|(?P<c>[前后])(?P<d>[左右])(?:方|边|面|角)"
     rf"|(?P<e>[前后]){_SUFFIX}(?:靠|偏)(?P<f>[左右]){_SUFFIX}"
 )
 
@@ -46,6 +46,7 @@ _COMPOUND = re.compile(
 #: Distance from the robot (离机器人近一点, 离你最远): nearest / farthest, by distance, not by x.
 _FROM = re.compile(
     r"离(?:机器人|机械臂|手臂|你|我)(?:这边|那边)?(?:最|更|比较|稍微)?(?P<d>近|远)(?:一点|一些|点|些)?"
+    r"|(?:最|更|比较)?(?P<n>靠近|挨着)(?:机器人|机械臂|你|我)(?:一点|一些|点|些)?"
 )
 
 
@@ -90,7 +91,7 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
             found.append((m.start(), m.end(), ZhPlace(0, location=_SIDE[m.group("side")], rank=1)))
     for m in _FROM.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
-            where: Location = "nearest" if m.group("d") == "近" else "farthest"
+            where: Location = "nearest" if m.group("n") or m.group("d") == "近" else "farthest"
             found.append((m.start(), m.end(), ZhPlace(0, location=where)))
     for m in _COMPOUND.finditer(text):
         if _overlaps(found, m.start(), m.end()):

@@ -141,6 +141,7 @@ def fill(
 
     _partitives(phrases, roles)
     _count_then_place(roles)
+    _topic_place(roles)
     for role, found in roles.items():
         roles[role] = _repaired(found)
     qty = next((q for q in (_quantity(ph, asking) for ph in roles["obj"]) if q is not None), None)
@@ -211,6 +212,19 @@ def _partitives(phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]]) ->
         group.qty, group.all_strong, group.all_weak = None, False, False
         if chosen.qty is None and not (chosen.all_strong or chosen.all_weak):
             chosen.qty = 1
+
+
+def _topic_place(roles: dict[Role, list[_Phrase]]) -> None:
+    """中间那个放进盒子, 后排左边的放到篮子里: a place-only thing phrase before a verb that has its
+    own destination is the topic, the object moved (not a second destination)."""
+    marked = [ph for ph in roles["dest"] if ph.ctx == "dest"]
+    if not marked or roles["obj"]:
+        return
+    for ph in list(roles["dest"]):
+        places = ph.ref is None and bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
+        if ph.ctx is None and places and ph.nominal and not ph.post:
+            roles["dest"].remove(ph)
+            roles["obj"].append(ph)
 
 
 def _count_then_place(roles: dict[Role, list[_Phrase]]) -> None:
