@@ -357,3 +357,31 @@ def test_an_ordinal_without_a_side_counts_from_the_left_and_says_so(
     first, done = talk(session_en, shelf, "put the second white cup in the crate", "yes")
     assert "second from the left" in first.text
     assert _moved([done]) == ([5], 11)
+
+
+# -- a container told by what is in it -------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "lines",
+    [
+        ("put the ball in the basket with the lime", "yes"),
+        ("put the ball into the basket that has the lime in it", "yes"),
+        ("put the ball into the basket containing the lime", "yes"),
+        ("put the ball in a basket", "the one the lime is in", "yes"),
+        ("put the ball in a basket", "the same one as the lime", "yes"),
+    ],
+)
+def test_a_container_named_by_its_contents(
+    session_en: SessionFactory, pantry: SemanticMap, lines: tuple[str, ...]
+) -> None:
+    assert _moved(talk(session_en, pantry, *lines)) == ([6], 8)
+
+
+def test_with_and_no_other_object_brings_it_along(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    assert _moved(talk(session_en, pantry, "into the crate with the ball, please", "yes")) == (
+        [6],
+        9,
+    )

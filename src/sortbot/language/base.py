@@ -94,11 +94,20 @@ class Mention:
     #: "the other basket", "the other one": not the one meant so far (a correction); the
     #: dialogue resolves it against what it was about to use
     other: bool = False
+    #: a container told by what is in it ("the basket with the plum", "the one the egg is in"):
+    #: the names of those objects
+    holds: frozenset[str] = frozenset()
 
     @property
     def empty(self) -> bool:
         return not (
-            self.name or self.color or self.size or self.location or self.unknown_name or self.row
+            self.name
+            or self.color
+            or self.size
+            or self.location
+            or self.unknown_name
+            or self.row
+            or self.holds
         )
 
     @property

@@ -100,6 +100,8 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
             # ("no yellow apple? then the pear": not a yellow pear)
             old = replace(old, color=None, size=None, location=None, also=None, rank=None)
         updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
+    if new.holds:
+        updates["holds"] = new.holds
     if new.placed:
         # a direction said anew replaces the old one with its rank; a row said anew replaces
         # the row; "the middle one" after "the back row" is the middle of that row
@@ -181,6 +183,7 @@ def replenish(
             color=obj_mention.color,
             size=dest_mention.size or obj_mention.size,
             location=dest_mention.location or obj_mention.location,
+            holds=dest_mention.holds or obj_mention.holds,
         )
         obj_mention = Mention()
     # Answering about the object, a phrase without a container noun is not a destination.

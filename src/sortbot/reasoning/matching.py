@@ -172,6 +172,11 @@ def match_destination(
             unknown_name=spec.unknown_name,
         ),
     )
+    if spec.holds:
+        # "the basket with the plum": the containers something of that kind is in
+        fitting = tuple(
+            c for c in fitting if any(t.name in spec.holds for t in belief.inside(c.id))
+        )
     if not fitting:
         return DestinationMatch(fitting, None)
     if spec.location:

@@ -46,6 +46,7 @@ class Chunk:
     row: str | None = None  # "the front row", "the left column"
     row_rank: int | None = None  # "the second row"
     other: bool = False  # "the other basket": not the one meant so far
+    holds: frozenset[str] = frozenset()  # "the basket with the plum": names of what is in it
 
     @property
     def headless(self) -> bool:
@@ -261,6 +262,11 @@ def chunk(
             b.update(i, head=w, head_lemma=w.lemma, compound=compound, plural=_plural(w))
             i += 1
             continue
+        if w.norm in ("that", "which", "who") and b.cur is not None and b.cur.head is not None:
+            b.close()  # a relative clause: "the basket that has the egg"
+            pending_be = True
+            i += 1
+            continue
         pron = words.pronouns.at(norms, i) if w.pos in ("PRON", "DET", "NUM") else None
         if pron is not None:
             if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
@@ -276,11 +282,6 @@ def chunk(
             continue
         if w.pos == "PRON" and w.norm in words.everything_words:
             b.update(i, head=w, head_lemma=w.norm)
-            i += 1
-            continue
-        if w.norm in ("that", "which", "who") and b.cur is not None and b.cur.head is not None:
-            b.close()
-            pending_be = True
             i += 1
             continue
         if w.pos == "VERB" and w.lemma == "be" and pending_be:

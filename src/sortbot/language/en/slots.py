@@ -80,6 +80,7 @@ def assign(
     chunks, resolved = _one_anaphora(chunks, resolved)
     chunks, resolved = _self_repairs(chunks, resolved, cues.repairs)
     chunks, resolved = _other_appositions(chunks, resolved)
+    chunks, resolved = _contents(chunks, resolved, ws)
     keep = _not_negated(chunks, ws, cues.negations)
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
@@ -358,6 +359,9 @@ def _command_role(
         if roles.dest is None and role != "other" and (role != "platform" or platform_ok):
             roles.dest = (c, res)
         return
+    if c.prep == "with" and role in ("thing", "unknown") and roles.obj is None:
+        roles.obj = (c, res)  # "into the bucket with the kiwi, please": the kiwi goes there
+        return
     if "source" in prep or "other" in prep or "of" in prep:
         return
     if roles.obj is not None and _same_head(roles.obj[0], c):
@@ -494,6 +498,52 @@ def _other_appositions(
             continue
         k += 1
     return out_c, out_r
+
+
+_HOLDING = frozenset({"contain", "hold", "have"})  # "the box containing / that has the lemon"
+_IN = frozenset({"in", "inside", "on"})
+
+
+def _contents(
+    chunks: list[Chunk], resolved: list[Resolved], ws: tuple[Word, ...]
+) -> tuple[list[Chunk], list[Resolved]]:
+    """A container told by what is in it: "the basket with the plum", "the box containing the
+    lemon", "the one the egg is in". The object phrase becomes what the container holds."""
+    out_c, out_r = list(chunks), list(resolved)
+    k = 1
+    while k < len(out_c):
+        a, c, ra, rc = out_c[k - 1], out_c[k], out_r[k - 1], out_r[k]
+        holder = ra.role == "container" or (ra.role == "none" and a.one)
+        names = (rc.res.names or frozenset({rc.res.name} if rc.res.name else ())) if rc.res else ()
+        # "into the bucket with the kiwi" brings the kiwi along when nothing else is the object
+        other_object = any(
+            r.role in ("thing", "pronoun", "unknown") for j, r in enumerate(out_r) if j != k
+        )
+        answer = not any(w.pos == "VERB" for w in ws) and "dir" not in a.prep_kinds
+        with_ok = other_object or answer  # "the one with the plum" answers "which basket?"
+        if holder and rc.role == "thing" and names and _holds(a, c, ws, with_ok):
+            out_c[k - 1] = replace(a, end=c.end, holds=frozenset(names))
+            del out_c[k], out_r[k]
+            continue
+        k += 1
+    return out_c, out_r
+
+
+def _holds(a: Chunk, c: Chunk, ws: tuple[Word, ...], with_ok: bool) -> bool:
+    """``c`` says what is in ``a``: "with c", "containing c", "c is in"."""
+    if c.prep == "with" or (c.prep == "as" and a.one):
+        return with_ok  # "the basket with the plum", "the same one as the plum"
+    between = ws[a.end : c.start]
+    if c.prep is None and any(w.lemma in _HOLDING for w in between):
+        return True
+    after = ws[c.end : c.end + 3]
+    return (
+        c.prep is None
+        and len(after) >= 2
+        and after[0].lemma == "be"
+        and after[1].norm in _IN
+        and (len(after) == 2 or after[2].punct)
+    )
 
 
 def _self_repairs(
@@ -650,6 +700,7 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
         row=c.row,  # type: ignore[arg-type]
         row_rank=c.row_rank,
         other=c.other,
+        holds=c.holds,
     )
 
 
