@@ -177,3 +177,43 @@ def test_which_basket_lists_baskets_not_objects(
     *_, r = talk(session_zh, rows, "把一个红苹果放进篮子里", "左边的", "不知道", "不知道")
     assert r.slots and all(s.startswith("Des_") for s in r.slots)
     assert "篮子" in r.text and "苹果" not in r.text
+
+
+_STALL = """<semantic_map frame="robot">
+  <object id="1" name="orange" color="orange" shape="sphere" x="0.32" y="0.10" z="0.66" size="0.08"/>
+  <object id="2" name="orange" color="green" shape="sphere" x="0.45" y="0.10" z="0.66" size="0.07"/>
+  <object id="3" name="pear" color="yellow" shape="sphere" x="0.35" y="-0.15" z="0.66" size="0.10"/>
+  <object id="4" name="pear" color="yellow" shape="sphere" x="0.50" y="-0.15" z="0.66" size="0.07"/>
+  <object id="5" name="box" color="white" shape="box" x="0.75" y="0.00" z="0.65" size="0.24"/>
+  <object id="6" name="pear" color="yellow" shape="sphere" x="0.75" y="0.03" z="0.66" size="0.07"/>
+</semantic_map>"""
+
+
+@pytest.fixture(scope="module")
+def stall() -> SemanticMap:
+    from sortbot.scene import parse_map
+
+    return parse_map(_STALL)
+
+
+@pytest.mark.parametrize(
+    ("lines", "moved"),
+    [
+        (("成熟的橙子放进箱子", "是的"), [1]),  # ripe: not the green one
+        (("把个头最大的梨搁箱子里", "是的"), [3]),  # a size superlative is one
+        (("把黄色的东西放到箱子里", "梨", "大的", "是的"), [3]),  # a member refines 东西
+    ],
+)
+def test_ripe_superlative_and_refined_kind(
+    session_zh: SessionFactory, stall: SemanticMap, lines: tuple[str, ...], moved: list[int]
+) -> None:
+    *_, done = talk(session_zh, stall, *lines)
+    assert done.act == "execute", done.text
+    assert done.intention is not None and list(done.intention.objects) == moved
+    assert done.intention.to == 5
+
+
+def test_the_one_on_the_table_answers_which(session_zh: SessionFactory, stall: SemanticMap) -> None:
+    first, r = talk(session_zh, stall, "小梨在哪里？", "桌上的那个")
+    assert first.act == "mismatch"
+    assert r.act == "inform" and r.answer == {"objects": [4]}

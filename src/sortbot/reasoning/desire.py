@@ -92,7 +92,9 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
     if new.other:
         old = _withdrawn(old, new, slots, changes)
     if new.name or new.unknown_name:
-        if old.name and new.name and old.name != new.name:
+        # a member of the category said before ("the red thing" -> "the apple") refines it
+        refines = len(old.names) > 1 and new.name in old.names
+        if old.name and new.name and old.name != new.name and not refines:
             changes.append(
                 Change(slots["name"], old.word or old.name, new.word or new.name, "name")
             )

@@ -225,7 +225,10 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
     base = without_location(spec)
     if desire.interrogative == "where":
         # everywhere, unless the question (or the answer to "which one?") names a container
-        pool = belief.items if container is None else pool
+        # or the table (箱子里那个, "the one on the table")
+        if container is None:
+            on_table = place is not None and place.name == "platform"
+            pool = belief.on_platform() if on_table else belief.items
         fitting = sum_expobj(pool, base)
         if not fitting:
             return Assessment(

@@ -60,6 +60,7 @@ class _Phrase:
     group: bool = False  # 两个橙子里: the group a partitive picks from (its count is the group's)
     pick: bool = False  # 两个橙子里|近一点的那个: the one picked from the group before it
     other: bool = False  # 另一根香蕉, 另外那个: not the one meant so far
+    most: bool = False  # a size superlative (最大的): one object
 
     @property
     def empty(self) -> bool:
@@ -135,7 +136,7 @@ def fill(
             ph.bare and ph.qty is None and not ph.all_strong and not sort_cue and content > 1
         ):
             continue  # a lone 都 in an off-topic sentence says nothing
-        role = _role(ph, asking, vocab)
+        role = _role(ph, asking, vocab, sort_cue)
         if role:
             roles[role].append(ph)
 
@@ -429,6 +430,8 @@ def _add_word(
         if cur.ref is not None and cur.ref.kind == "platform":
             return "new"  # modifiers precede their noun: 桌上|小的青的 starts another phrase
         cur.attrs.extend(attrs)  # 橙 is a colour unless the scene has oranges
+        if "最" in t.lemma and any(a.kind == "size" for a in attrs):
+            cur.most = True  # 最大的, 个头最小的: the one that is most so
         return "ok"
     if ref is not None and ref.kind in _NAMED and (ref.direct or t.pos in ("NOUN", "X")):
         if cur.ref is not None and cur.ref.kind in _NAMED and not cur.last_word:
@@ -452,7 +455,7 @@ def _on_topic(ph: _Phrase, sort_cue: bool, asking: bool) -> bool:
     return ph.ctx is not None or sort_cue or asking or bool(ph.attrs) or ph.qty is not None
 
 
-def _role(ph: _Phrase, asking: bool, vocab: Vocabulary) -> Role | None:
+def _role(ph: _Phrase, asking: bool, vocab: Vocabulary, sort_cue: bool = False) -> Role | None:
     ref = ph.ref
     container = ref is not None and bool(ref.names) and ref.names <= vocab.containers
     place = ref is not None and ref.kind == "platform"
@@ -461,8 +464,9 @@ def _role(ph: _Phrase, asking: bool, vocab: Vocabulary) -> Role | None:
         if place or (container and ph.post) or loc_only:
             return "ask"
     elif ph.modifier:
-        # 篮子里的那个 said alone: where the object is (what "which one?" is answered with)
-        return "ask" if container and ph.ctx is None else None
+        # 篮子里的那个 / 桌上的那个 said alone: where the object is (what "which one?" is
+        # answered with); in a command the place is only where the objects are taken from
+        return "ask" if (container or (place and not sort_cue)) and ph.ctx is None else None
     if asking:
         generic = ref is not None and ref.generic
         return None if generic and not ph.attrs else "obj"  # 有哪些东西: no restriction
@@ -474,6 +478,8 @@ def _role(ph: _Phrase, asking: bool, vocab: Vocabulary) -> Role | None:
         return "dest" if container or place or ph.post or loc_only else "obj"
     if container or (place and ph.post) or loc_only:
         return "dest"
+    if place and ph.nominal and not sort_cue:
+        return "ask"  # 桌上的那个 said alone: the one on the table
     return None if place else "obj"
 
 
@@ -484,6 +490,8 @@ def _quantity(ph: _Phrase, asking: bool) -> Quantity | None:
         return "all" if ph.all_weak and ph.bare else ph.qty  # 两个都 = both
     if ph.all_weak:
         return "all"
+    if ph.most and not asking:
+        return 1  # 最大的苹果: a superlative picks one
     return 1 if ph.one and not ph.bare and not asking else None  # 那颗大的, 这辆车
 
 
