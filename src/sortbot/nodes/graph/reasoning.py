@@ -31,7 +31,9 @@ from sortbot.scene.xml_io import write_text_atomic
 
 log = logging.getLogger("sortbot.nodes")
 
-ASK_AGAIN = 2.0  # s between requests for a look while no map has come
+ASK_AGAIN = 2.0  # s before asking again for a look while no map has come; doubles each time
+ASK_AGAIN_MAX = 8.0  # (a graph still starting perceives slowly: each look it asks costs a
+# render, a fused cloud and a recognition, which only slows the first map further)
 
 
 class ReasoningNode(Node):
@@ -61,6 +63,7 @@ class ReasoningNode(Node):
         self.map_msg: rm.SemanticMap | None = None  # the map the session reasons on
         self.newest: rm.SemanticMap | None = None
         self.last_map = 0.0
+        self.ask_again = ASK_AGAIN
         self.stale_said = False
         self.heard: list[str] = []  # utterances since the last finished task
         self.waiting: str | None = None  # id of the intention whose outcome is awaited
@@ -158,7 +161,9 @@ class ReasoningNode(Node):
 
     def tick(self) -> None:
         if self.session is None:  # nothing seen yet: ask the camera again now and then
-            if time.monotonic() - self.last_map > ASK_AGAIN:
+            if time.monotonic() - self.last_map > self.ask_again:
+                if self.last_map > 0.0:
+                    self.ask_again = min(ASK_AGAIN_MAX, self.ask_again * 2.0)
                 self.last_map = time.monotonic()
                 self.pub_look.publish(std.Header.now(self.name))
             return
