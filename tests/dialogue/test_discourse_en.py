@@ -385,3 +385,44 @@ def test_with_and_no_other_object_brings_it_along(
         [6],
         9,
     )
+
+
+# -- words that change the meaning are understood or said back ------------------------------
+
+
+@pytest.mark.parametrize(
+    ("line", "word"),
+    [
+        ("move the pear or the ball to the crate", "or"),
+        ("put the red mug in the crate unless it is full", "unless"),
+        ("put the blue mug in the white basket only if it fits", "only if"),
+    ],
+)
+def test_an_unhandled_meaning_word_is_said_back_and_nothing_moves(
+    session_en: SessionFactory, pantry: SemanticMap, line: str, word: str
+) -> None:
+    (r,) = talk(session_en, pantry, line)
+    assert r.act == "ask" and not r.intentions and f"'{word}'" in r.text
+
+
+def test_polite_if_and_repair_or_change_nothing(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    (r,) = talk(
+        session_en, pantry, "if you could, put the ball, or rather the red mug, in the crate"
+    )
+    assert r.act == "confirm" and _moved([r]) == ([3], 9)
+
+
+def test_exclusion_by_place(session_en: SessionFactory, shelf: SemanticMap) -> None:
+    (r,) = talk(
+        session_en, shelf, "all the white cups except the one on the far left go in the crate"
+    )
+    assert r.act == "confirm" and _moved([r]) == ([5, 6], 11)
+
+
+def test_far_left_before_a_noun_is_the_leftmost(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    (r,) = talk(session_en, shelf, "put the far right white cup into the crate")
+    assert r.act == "confirm" and _moved([r]) == ([6], 11)

@@ -27,6 +27,8 @@ _KEYS = (
     "then",
     "and",
     "other",
+    "unhandled",
+    "unhandled_ok",
 )
 #: Languages written without spaces between words (markers match as substrings there).
 UNSPACED = frozenset({"zh", "ja"})
@@ -45,6 +47,10 @@ class Markers:
     then: tuple[str, ...]
     ands: tuple[str, ...]
     others: tuple[str, ...]  # "the other basket": the one not meant so far
+    #: words that change the meaning and that the robot does not act on ("or", "unless"),
+    #: and the phrases where they change nothing ("or rather", "if you could")
+    unhandled: tuple[str, ...] = ()
+    unhandled_ok: tuple[str, ...] = ()
 
     def find(self, text: str, phrases: Sequence[str]) -> list[tuple[int, int]]:
         """Where the phrases occur in ``text`` (lower-cased), left to right, not overlapping."""
@@ -59,6 +65,14 @@ class Markers:
 
     def says(self, text: str, phrases: Sequence[str]) -> bool:
         return bool(self.find(text, phrases))
+
+    def unhandled_word(self, text: str) -> str | None:
+        """The first meaning-changing word the robot does not act on ("unless"), if any."""
+        fine = self.find(text, self.unhandled_ok)
+        for s, e in self.find(text, self.unhandled):
+            if not any(fs <= s and e <= fe for fs, fe in fine):
+                return text[s:e]
+        return None
 
 
 @cache
@@ -86,6 +100,8 @@ def markers(lang: str) -> Markers:
         lists["then"],
         lists["and"],
         lists["other"],
+        lists["unhandled"],
+        lists["unhandled_ok"],
     )
 
 
@@ -95,6 +111,28 @@ class Exclusion:
 
     main: str
     excluded: str
+
+
+def exclusion_readings(
+    text: str, m: Markers, verbs: frozenset[str] = frozenset()
+) -> tuple[Exclusion, ...]:
+    """Every way to end the excluded phrase, the longest first: "all the limes except the one
+    on the far right go on the tray" may leave out "the one" or "the one on the far right"
+    (the language layer tells which reading keeps a place for each part); ``verbs`` are the
+    utterance's verbs, before which a phrase ends too."""
+    first = split_exclusion(text, m)
+    if first is None or not m.spaced:
+        return (first,) if first is not None else ()
+    start, end = m.find(text, m.excepts)[0]
+    head, tail = text[:start].strip(), text[end:]
+    cuts = [c.start() for c in _PHRASE_END.finditer(tail)] + [len(tail)]
+    cuts += [w.start() for w in re.finditer(r"\s+(\w+)", tail) if w.group(1).lower() in verbs]
+    out = []
+    for cut in sorted(set(cuts), reverse=True):
+        excluded = tail[:cut].strip(" ,")
+        if excluded:
+            out.append(Exclusion(" ".join((head + " " + tail[cut:].strip()).split()), excluded))
+    return tuple(out)
 
 
 def split_exclusion(text: str, m: Markers) -> Exclusion | None:

@@ -9,11 +9,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 from sortbot.dialogue.discourse import (
+    Exclusion,
     Markers,
+    exclusion_readings,
     joined_by_and,
     markers,
     split_commands,
-    split_exclusion,
 )
 from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.phrases import Phrasebook
@@ -158,6 +159,13 @@ class Session:
         if isinstance(self.state, AwaitingWorld):
             self.state = Idle()  # the world never reported: nothing is learned from it
         m = markers(self.language.code)
+        word = m.unhandled_word(text)
+        if word is not None and not self._lp(text).any_choice:  # "the left or the right, any"
+            # "or", "unless": a word that changes the meaning is said back, and nothing moves
+            part = text if len(text) <= 80 else text[:77] + "..."
+            return Reply(
+                self.book.say("not_understood_word", word=word, part=part), "ask", self._asked
+            )
         text = self._without_echo(text)
         memory = self._memory_turn(text, m)
         if memory is not None:
@@ -298,7 +306,7 @@ class Session:
 
     def _parse(self, text: str, m: Markers) -> Parse:
         """The language layer's parse, with an exclusion read apart ("except the big one")."""
-        ex = split_exclusion(text, m)
+        ex = self._exclusion(text, m)
         if ex is None:
             return self._strict_containers(self._lp(text, self.vocab))
         main = self._strict_containers(self._lp(ex.main, self.vocab))
@@ -309,6 +317,20 @@ class Session:
         if main.qty is None:
             main = replace(main, qty="all")  # "everything but the red ones"
         return replace(main, exclude=spec)
+
+    def _exclusion(self, text: str, m: Markers) -> Exclusion | None:
+        """The reading of an exclusion whose left-out part is one phrase with no destination
+        and whose main part keeps the destination, the longest such first."""
+        verbs = frozenset(
+            t.text.lower() for t in self.language.analyse(text).tokens if t.pos == "VERB"
+        )
+        readings = exclusion_readings(text, m, verbs)
+        for ex in readings:
+            main, left_out = self._lp(ex.main, self.vocab), self._lp(ex.excluded, self.vocab)
+            no_dest = left_out.dest.empty or left_out.dest == left_out.obj
+            if no_dest and not left_out.obj.empty and not main.dest.empty:
+                return ex
+        return readings[-1] if readings else None
 
     def _commands(self, text: str, m: Markers) -> tuple[str, ...] | Reply:
         """The commands of one utterance, in order; a Reply when an "and" joins two objects

@@ -139,7 +139,10 @@ def chunk(
             i += 1
             continue
         loc = words.location_phrases.at(norms, i)
-        if loc is not None and loc.end < len(ws) and ws[loc.end].pos in ("NOUN", "ADJ", "PRON"):
+        before_noun = (
+            loc is not None and loc.end < len(ws) and ws[loc.end].pos in ("NOUN", "ADJ", "PRON")
+        )
+        if before_noun and w.pos == "ADP":
             loc = None  # "in the middle basket": a preposition and an adjective, not a place
         if loc is not None and loc.end - loc.start > 1:
             first = norms[i]
