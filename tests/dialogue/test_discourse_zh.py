@@ -217,3 +217,34 @@ def test_the_one_on_the_table_answers_which(session_zh: SessionFactory, stall: S
     first, r = talk(session_zh, stall, "小梨在哪里？", "桌上的那个")
     assert first.act == "mismatch"
     assert r.act == "inform" and r.answer == {"objects": [4]}
+
+
+@pytest.mark.parametrize(
+    ("lines", "to"),
+    [
+        (("把那个大梨放进装着梨的箱子", "是的"), 5),
+        (("把橙色的橙子放到箱子里", "是的"), 5),
+    ],
+)
+def test_a_container_told_by_what_it_holds(
+    session_zh: SessionFactory, stall: SemanticMap, lines: tuple[str, ...], to: int
+) -> None:
+    *_, done = talk(session_zh, stall, *lines)
+    assert done.intention is not None and done.intention.to == to
+
+
+def test_what_a_container_holds_is_no_object(session_zh: SessionFactory) -> None:
+    from sortbot.scene import parse_map
+
+    two = parse_map(
+        _STALL.replace(
+            "</semantic_map>",
+            '  <object id="7" name="basket" color="brown" shape="box" x="0.40" y="0.45" z="0.65"'
+            ' size="0.26"/>\n</semantic_map>',
+        )
+    )
+    s = session_zh(scene=two)
+    p = s.language.parse("把青的橙子放到梨所在的那个里面", s.vocab)
+    assert p.obj.name == "orange" and p.dest.holds == frozenset({"pear"})
+    _, r = talk(session_zh, two, "把青的橙子放进去", "有梨的那个")
+    assert r.intention is not None and r.intention.to == 5

@@ -10,6 +10,7 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.language.similarity import sentence_similarity
 from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.dictionary import load_table
+from sortbot.language.zh.holds import read_holds, with_holds
 from sortbot.language.zh.labels import label_tokens
 from sortbot.language.zh.names import Resolver
 from sortbot.language.zh.places import read_places, with_places
@@ -86,9 +87,19 @@ class ChineseLanguage:
         return sentence_similarity(s1, s2, self.word_similarity)
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
-        rest, places = read_places(normalise(text))
+        told, held = read_holds(normalise(text), lambda word: self._held(word, vocab))
+        rest, places = read_places(told)
         parse = self._parse(rest, vocab)
-        return with_places(parse, rest, places) if places else parse
+        parse = with_places(parse, rest, places) if places else parse
+        return with_holds(parse, held)
+
+    def _held(self, word: str, vocab: Vocabulary) -> frozenset[str]:
+        """The object kinds ``word`` names in the scene (not containers): what a container
+        holds in 有李子的篮子."""
+        ref = self._resolver.resolve(word, vocab)
+        if ref is None or ref.kind != "name" or not ref.direct:
+            return frozenset()
+        return frozenset(ref.names - vocab.containers)
 
     def _parse(self, text: str, vocab: Vocabulary) -> Parse:
         tokens = self._tagger.tokens(text)

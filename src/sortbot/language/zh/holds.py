@@ -1,0 +1,67 @@
+"""A container told by what is in it (issue 9 §1 fragments): 有李子的那个篮子, 装着鸡蛋的箱子,
+李子在的那个, 柠檬所在的篮子. Read before the slots, like the places: the relative clause is cut
+out of the text (its 的 stays, so 有李子的那个篮子 is still 的那个篮子) and the names of what the
+container holds are put on the destination.
+
+A clause is only read so when its noun names an object kind of the scene that is not a
+container: 桌上有红的吗 (no noun) and 有篮子的 (a container) are left as they are.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import replace
+
+from sortbot.language.base import Parse
+
+#: 有李子的 / 装着鸡蛋的 / 放了柠檬的 (…的 container): the noun follows the verb.
+_HAS = re.compile(r"(?:有|装着|装有|装了|放着|放了|盛着)(?P<n>[^，,。；;的有在]{1,6}?)的")
+#: 李子在的 / 柠檬所在的 / 鸡蛋在里面的: the noun precedes 在.
+_IN = re.compile(r"(?:所在|在里面|在里头|在里边|在)的")
+_LONGEST = 6
+
+
+def read_holds(text: str, names_of: Callable[[str], frozenset[str]]) -> tuple[str, frozenset[str]]:
+    """The text without the clause and the names of what the container holds.
+
+    ``names_of`` gives the scene's object names a word refers to (empty when none, or when it
+    names a container).
+
+    >>> plum = lambda w: frozenset({"plum"}) if w == "李子" else frozenset()
+    >>> read_holds("把猕猴桃放进有李子的那个篮子里", plum)
+    ('把猕猴桃放进的那个篮子里', frozenset({'plum'}))
+    >>> read_holds("放到李子所在的那个里面", plum)
+    ('放到的那个里面', frozenset({'plum'}))
+    >>> read_holds("桌上有红的吗", plum)
+    ('桌上有红的吗', frozenset())
+    """
+    for m in _HAS.finditer(text):
+        names = names_of(_bare(m.group("n")))
+        if names:
+            return text[: m.start()] + "的" + text[m.end() :], names
+    for m in _IN.finditer(text):
+        # the longest word before 在 that names an object kind (李子, not 子)
+        for start in range(max(0, m.start() - _LONGEST), m.start()):
+            names = names_of(_bare(text[start : m.start()]))
+            if names:
+                return text[:start] + "的" + text[m.end() :], names
+    return text, frozenset()
+
+
+def _bare(word: str) -> str:
+    for dem in ("那个", "这个", "那", "这"):
+        word = word.removeprefix(dem)
+    return word
+
+
+def with_holds(parse: Parse, names: frozenset[str]) -> Parse:
+    """The parse with the destination told by its contents; a bare answer (的那个, 左边的) that
+    named neither side is the destination."""
+    if not names:
+        return parse
+    dest = replace(parse.dest, holds=names)
+    obj = parse.obj
+    if obj == parse.dest:
+        obj = dest  # still either side: the slot asked decides
+    return replace(parse, obj=obj, dest=dest)
