@@ -111,166 +111,242 @@ def chunk(
     is_sort_verb: Callable[[Word], bool],
 ) -> list[Chunk]:
     """The noun phrases of tagged words; ``skip`` holds indices already read as other cues."""
-    b = _Builder()
-    norms = tuple(w.norm for w in ws)
-    i = 0
-    pending_be = False  # "the apples that are green": modifiers go back to the last head
-    while i < len(ws):
-        w = ws[i]
-        if w.punct:
-            b.close()
-            b.verb = None
-            i += 1
-            continue
-        early = words.quantities.at(norms, i) if w.qualifier else None
-        if early is not None and early.end - early.start > 1:
-            b.update(early.end - 1, qty=_quantity(early.value))  # "just the one", "only one"
-            i = early.end
-            continue
-        if w.qualifier and norms[i] in ("just", "only") and _restricts_to_one(ws, norms, i + 1):
-            b.update(i, qty=1)  # "just the big one": the restriction is a quantity of one
-            i += 1
-            continue
-        if i in skip and norms[i] == "other" and not w.qualifier:
-            b.update(i, other=True)  # read as a correction cue, and it marks the phrase
-            i += 1
-            continue
-        if w.qualifier or i in skip:
-            i += 1
-            continue
-        loc = words.location_phrases.at(norms, i)
-        before_noun = (
-            loc is not None and loc.end < len(ws) and ws[loc.end].pos in ("NOUN", "ADJ", "PRON")
+    return _Scan(ws, skip, words, modifier, is_sort_verb).run()
+
+
+class _Scan:
+    """One left-to-right pass over the words: each reader takes the word at ``i`` (a pause, a
+    restriction, a place phrase, an ordinal, a quantity, a preposition, an article, a number,
+    a predicate after "that is", a modifier, a noun, a relative pronoun, a pronoun) and returns
+    where to go on, or None when the word is not its kind."""
+
+    def __init__(
+        self,
+        ws: tuple[Word, ...],
+        skip: set[int],
+        words: EnglishWords,
+        modifier: Modifiers,
+        is_sort_verb: Callable[[Word], bool],
+    ) -> None:
+        self.ws, self.skip, self.words = ws, skip, words
+        self.modifier, self.is_sort_verb = modifier, is_sort_verb
+        self.norms = tuple(w.norm for w in ws)
+        self.b = _Builder()
+        self.pending_be = False  # "the apples that are green": modifiers go back to the head
+
+    def run(self) -> list[Chunk]:
+        readers = (
+            self._pause,
+            self._restriction,
+            self._cue,
+            self._place_phrase,
+            self._ordinal,
+            self._quantity,
+            self._preposition,
+            self._article,
+            self._number,
+            self._predicate,
+            self._modifier,
+            self._noun,
+            self._relative,
+            self._pronoun,
+            self._copula,
         )
+        i = 0
+        while i < len(self.ws):
+            for read in readers:
+                nxt = read(i, self.ws[i])
+                if nxt is not None:
+                    i = nxt
+                    break
+            else:
+                i = self._other(i, self.ws[i])
+        self.b.close()
+        return self.b.chunks
+
+    # -- readers --------------------------------------------------------------------------
+
+    def _pause(self, i: int, w: Word) -> int | None:
+        if not w.punct:
+            return None
+        self.b.close()
+        self.b.verb = None
+        return i + 1
+
+    def _restriction(self, i: int, w: Word) -> int | None:
+        """ "just the one", "only one", "just the big one": a quantity of one."""
+        if not w.qualifier:
+            return None
+        early = self.words.quantities.at(self.norms, i)
+        if early is not None and early.end - early.start > 1:
+            self.b.update(early.end - 1, qty=_quantity(early.value))
+            return early.end
+        if self.norms[i] in ("just", "only") and _restricts_to_one(self.ws, self.norms, i + 1):
+            self.b.update(i, qty=1)
+            return i + 1
+        return None
+
+    def _cue(self, i: int, w: Word) -> int | None:
+        """Qualifiers and words read as cues are no part of a phrase, but "other" marks it."""
+        if i in self.skip and self.norms[i] == "other" and not w.qualifier:
+            self.b.update(i, other=True)  # read as a correction cue, and it marks the phrase
+            return i + 1
+        return i + 1 if w.qualifier or i in self.skip else None
+
+    def _place_phrase(self, i: int, w: Word) -> int | None:
+        """A place of several words: "on the left hand side", "far left", "in front"."""
+        ws, b = self.ws, self.b
+        loc = self.words.location_phrases.at(self.norms, i)
+        if loc is None or loc.end - loc.start <= 1:
+            return None
+        before_noun = loc.end < len(ws) and ws[loc.end].pos in ("NOUN", "ADJ", "PRON")
         if before_noun and w.pos == "ADP":
-            loc = None  # "in the middle basket": a preposition and an adjective, not a place
-        if loc is not None and loc.end - loc.start > 1:
-            first = norms[i]
-            kinds = _prep_kinds(words, norms, i)
-            if b.cur is not None and b.cur.head is not None and b.cur.location is None:
-                b.update(loc.end - 1, location=loc.value, location_after_head=True)
-            elif b.cur is not None and b.cur.head is None and b.cur.location is None:
-                b.update(loc.end - 1, location=loc.value)
-            else:
-                b.open(i, prep=first if kinds else None, prep_kinds=kinds)
-                b.update(loc.end - 1, location=loc.value)
-            i = loc.end
-            continue
-        rank = words.ordinals.get(norms[i])
-        if rank is not None and not (i > 0 and norms[i - 1] in ("a", "one")):
-            if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
-                b.close()
-            b.update(i, rank=rank)  # "the second (apple) from the left"
-            i += 1
-            continue
-        qty = words.quantities.at(norms, i)
-        if qty is not None and not _part_of_pronoun_one(ws, i, qty.end):
-            value: Quantity | None = _quantity(qty.value)
-            last_word = ws[qty.end - 1]
-            if b.cur is None or b.cur.head is not None or b.cur.qty is not None:
-                carry = b.cur if b.cur is not None and _only_prep(b.cur) else None
-                b.open(
-                    i,
-                    prep=carry.prep if carry else None,
-                    prep_kinds=carry.prep_kinds if carry else frozenset(),
-                )
-            b.update(qty.end - 1, qty=value)
-            if last_word.norm in words.everything_words:
-                b.update(qty.end - 1, head=last_word, head_lemma=last_word.norm)
-            elif words.pronouns.at(norms, qty.end - 1) is not None and qty.end - qty.start > 1:
-                b.update(qty.end - 1, pronoun=True)
-            i = qty.end
-            continue
-        prep = _preposition(words, norms, ws, i)
-        if prep is not None and "other" in prep[2] and i > 0 and ws[i - 1].pos == "VERB":
-            i += 1  # a verb particle: "pick up", "put down"
-            continue
-        if prep is not None:
-            end, text, kinds = prep
-            if text == "of" and b.cur is not None and b.cur.head is None and b.cur.qty is not None:
-                i = end  # partitive: "two of the apples" keeps the quantity
-                continue
-            b.open(i, prep=text, prep_kinds=kinds)
-            b.update(end - 1)
-            i = end
-            continue
-        if w.pos == "DET" or w.norm in ("a", "an", "the"):
-            if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
-                b.close()
-            article = "a" if w.norm in words.singular_articles else "the"
-            if b.cur is None:
-                b.open(i, article=article)
-            else:
-                b.update(i, article=b.cur.article or article)
-            i += 1
-            continue
-        if w.pos == "NUM":
-            n = int(w.lemma) if w.lemma.isascii() and w.lemma.isdigit() else None
-            if b.cur is not None and b.cur.head is None and b.cur.qty == "all":
-                b.update(i, qty=n if n and n <= 1_000_000 else "all")  # "all four apples"
-                i += 1
-                continue
-            if b.cur is not None and (b.cur.head is not None or b.cur.qty is not None):
-                b.close()
-            b.update(i, qty=n if n and n <= 1_000_000 else None)
-            i += 1
-            continue
-        if pending_be and b.chunks and w.pos in ("ADJ", "NOUN") and modifier(w, False):
-            kind, key = modifier(w, False) or ("", "")
-            described = b.chunks[-1]
-            if getattr(described, kind) is None:
-                b.chunks[-1] = _with_modifier(described, kind, key)
-            i += 1
-            continue
+            return None  # "in the middle basket": a preposition and an adjective, not a place
+        kinds = _prep_kinds(self.words, self.norms, i)
+        if b.cur is not None and b.cur.head is not None and b.cur.location is None:
+            b.update(loc.end - 1, location=loc.value, location_after_head=True)
+        elif b.cur is not None and b.cur.head is None and b.cur.location is None:
+            b.update(loc.end - 1, location=loc.value)
+        else:
+            b.open(i, prep=self.norms[i] if kinds else None, prep_kinds=kinds)
+            b.update(loc.end - 1, location=loc.value)
+        return loc.end
+
+    def _ordinal(self, i: int, w: Word) -> int | None:
+        """ "the second (apple) from the left"."""
+        rank = self.words.ordinals.get(self.norms[i])
+        if rank is None or (i > 0 and self.norms[i - 1] in ("a", "one")):
+            return None
+        if self.b.cur is not None and (self.b.cur.head is not None or self.b.cur.pronoun):
+            self.b.close()
+        self.b.update(i, rank=rank)
+        return i + 1
+
+    def _quantity(self, i: int, w: Word) -> int | None:
+        """ "two", "all", "both of them", "everything"."""
+        ws, b, words = self.ws, self.b, self.words
+        qty = words.quantities.at(self.norms, i)
+        if qty is None or _part_of_pronoun_one(ws, i, qty.end):
+            return None
+        value: Quantity | None = _quantity(qty.value)
+        last_word = ws[qty.end - 1]
+        if b.cur is None or b.cur.head is not None or b.cur.qty is not None:
+            carry = b.cur if b.cur is not None and _only_prep(b.cur) else None
+            b.open(
+                i,
+                prep=carry.prep if carry else None,
+                prep_kinds=carry.prep_kinds if carry else frozenset(),
+            )
+        b.update(qty.end - 1, qty=value)
+        if last_word.norm in words.everything_words:
+            b.update(qty.end - 1, head=last_word, head_lemma=last_word.norm)
+        elif words.pronouns.at(self.norms, qty.end - 1) is not None and qty.end - qty.start > 1:
+            b.update(qty.end - 1, pronoun=True)
+        return qty.end
+
+    def _preposition(self, i: int, w: Word) -> int | None:
+        prep = _preposition(self.words, self.norms, self.ws, i)
+        if prep is None:
+            return None
+        if "other" in prep[2] and i > 0 and self.ws[i - 1].pos == "VERB":
+            return i + 1  # a verb particle: "pick up", "put down"
+        end, text, kinds = prep
+        cur = self.b.cur
+        if text == "of" and cur is not None and cur.head is None and cur.qty is not None:
+            return end  # partitive: "two of the apples" keeps the quantity
+        self.b.open(i, prep=text, prep_kinds=kinds)
+        self.b.update(end - 1)
+        return end
+
+    def _article(self, i: int, w: Word) -> int | None:
+        if not (w.pos == "DET" or w.norm in ("a", "an", "the")):
+            return None
+        b = self.b
+        if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
+            b.close()
+        article = "a" if w.norm in self.words.singular_articles else "the"
+        if b.cur is None:
+            b.open(i, article=article)
+        else:
+            b.update(i, article=b.cur.article or article)
+        return i + 1
+
+    def _number(self, i: int, w: Word) -> int | None:
+        if w.pos != "NUM":
+            return None
+        b = self.b
+        n = int(w.lemma) if w.lemma.isascii() and w.lemma.isdigit() else None
+        value: Quantity | None = n if n and n <= 1_000_000 else None
+        if b.cur is not None and b.cur.head is None and b.cur.qty == "all":
+            b.update(i, qty=value or "all")  # "all four apples"
+            return i + 1
+        if b.cur is not None and (b.cur.head is not None or b.cur.qty is not None):
+            b.close()
+        b.update(i, qty=value)
+        return i + 1
+
+    def _predicate(self, i: int, w: Word) -> int | None:
+        """ "the apples that are green": the modifier describes the phrase before."""
+        b = self.b
+        if not (self.pending_be and b.chunks and w.pos in ("ADJ", "NOUN")):
+            return None
+        mod = self.modifier(w, False)
+        if mod is None:
+            return None
+        kind, key = mod
+        if getattr(b.chunks[-1], kind) is None:
+            b.chunks[-1] = _with_modifier(b.chunks[-1], kind, key)
+        return i + 1
+
+    def _modifier(self, i: int, w: Word) -> int | None:
+        """A colour, size or place word; two places on crossing axes combine ("front left")."""
+        ws, b = self.ws, self.b
         before_noun = i + 1 < len(ws) and ws[i + 1].pos in ("NOUN", "ADJ", "PRON")
-        mod = modifier(w, before_noun) if w.pos in ("ADJ", "NOUN", "ADV") else None
-        if mod is not None and not (w.pos == "NOUN" and mod[0] == "color" and not before_noun):
-            kind, key = mod
-            if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
-                if kind == "location" and b.cur.location is None:
-                    b.update(i, location=key, location_after_head=True)  # "the one left"
-                    i += 1
-                    continue
-                if (
-                    kind == "location"
-                    and b.cur.location is not None
-                    and b.cur.also is None
-                    and b.cur.location_after_head
-                    and _crosses(b.cur.location, key)
-                ):
-                    b.update(i, also=b.cur.location, location=key)  # "the apple front left"
-                    i += 1
-                    continue
-                b.close()
-            if (
-                kind == "location"
-                and b.cur is not None
-                and b.cur.location is not None
-                and b.cur.also is None
-                and _crosses(b.cur.location, key)
-            ):
-                b.update(i, also=b.cur.location, location=key)  # "front left": both directions
-                i += 1
-                continue
-            if b.cur is not None and getattr(b.cur, kind) is not None:
-                b.close()
-            b.update(i, **{kind: key})
-            i += 1
-            continue
-        if w.pos == "NOUN" or (w.pos == "X" and b.cur is not None and not b.cur.pronoun):
-            if b.cur is not None and b.cur.pronoun:
-                b.close()
-            prev = b.cur.head if b.cur is not None else None
-            compound = (prev.lemma,) if prev is not None else ()
-            b.update(i, head=w, head_lemma=w.lemma, compound=compound, plural=_plural(w))
-            i += 1
-            continue
-        if w.norm in ("that", "which", "who") and b.cur is not None and b.cur.head is not None:
-            b.close()  # a relative clause: "the basket that has the egg"
-            pending_be = True
-            i += 1
-            continue
-        pron = words.pronouns.at(norms, i) if w.pos in ("PRON", "DET", "NUM") else None
+        mod = self.modifier(w, before_noun) if w.pos in ("ADJ", "NOUN", "ADV") else None
+        if mod is None or (w.pos == "NOUN" and mod[0] == "color" and not before_noun):
+            return None
+        kind, key = mod
+        cur = b.cur
+        if cur is not None and (cur.head is not None or cur.pronoun):
+            if kind == "location" and cur.location is None:
+                b.update(i, location=key, location_after_head=True)  # "the one left"
+                return i + 1
+            if kind == "location" and cur.location_after_head and _joins(cur, key):
+                b.update(i, also=cur.location, location=key)  # "the apple front left"
+                return i + 1
+            b.close()
+        cur = b.cur
+        if kind == "location" and cur is not None and _joins(cur, key):
+            b.update(i, also=cur.location, location=key)  # "front left": both directions
+            return i + 1
+        if cur is not None and getattr(cur, kind) is not None:
+            b.close()
+        b.update(i, **{kind: key})
+        return i + 1
+
+    def _noun(self, i: int, w: Word) -> int | None:
+        b = self.b
+        if not (w.pos == "NOUN" or (w.pos == "X" and b.cur is not None and not b.cur.pronoun)):
+            return None
+        if b.cur is not None and b.cur.pronoun:
+            b.close()
+        prev = b.cur.head if b.cur is not None else None
+        compound = (prev.lemma,) if prev is not None else ()
+        b.update(i, head=w, head_lemma=w.lemma, compound=compound, plural=_plural(w))
+        return i + 1
+
+    def _relative(self, i: int, w: Word) -> int | None:
+        """ "the basket that has the egg": a relative clause starts."""
+        cur = self.b.cur
+        if w.norm not in ("that", "which", "who") or cur is None or cur.head is None:
+            return None
+        self.b.close()
+        self.pending_be = True
+        return i + 1
+
+    def _pronoun(self, i: int, w: Word) -> int | None:
+        b, norms = self.b, self.norms
+        pron = self.words.pronouns.at(norms, i) if w.pos in ("PRON", "DET", "NUM") else None
         if pron is not None:
             if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
                 b.close()
@@ -281,22 +357,27 @@ def chunk(
                 one=last_norm in ("one", "ones"),
                 plural=last_norm in ("them", "those", "these", "ones", "they"),
             )
-            i = pron.end
-            continue
-        if w.pos == "PRON" and w.norm in words.everything_words:
+            return pron.end
+        if w.pos == "PRON" and w.norm in self.words.everything_words:
             b.update(i, head=w, head_lemma=w.norm)
-            i += 1
-            continue
-        if w.pos == "VERB" and w.lemma == "be" and pending_be:
-            i += 1
-            continue
-        b.close()
-        pending_be = False
+            return i + 1
+        return None
+
+    def _copula(self, i: int, w: Word) -> int | None:
+        return i + 1 if w.pos == "VERB" and w.lemma == "be" and self.pending_be else None
+
+    def _other(self, i: int, w: Word) -> int:
+        """Any other word ends the phrase; a sorting verb governs the next one."""
+        self.b.close()
+        self.pending_be = False
         if w.pos == "VERB":
-            b.verb = w if is_sort_verb(w) else None
-        i += 1
-    b.close()
-    return b.chunks
+            self.b.verb = w if self.is_sort_verb(w) else None
+        return i + 1
+
+
+def _joins(c: Chunk, key: str) -> bool:
+    """A second direction that combines with the phrase's one ("front" + "left")."""
+    return c.location is not None and c.also is None and _crosses(c.location, key)
 
 
 _AXES = {"left": "y", "right": "y", "front": "x", "back": "x"}

@@ -43,7 +43,6 @@ def read_cues(
     """Dialogue acts and topic cues (no noun phrases yet)."""
     norms = tuple(w.norm for w in ws)
     content = [i for i, w in enumerate(ws) if not w.punct]
-    bare = tuple(norms[i] for i in content)
     core = [i for i in content if not ws[i].qualifier]
     used: set[int] = set()
 
@@ -74,39 +73,7 @@ def read_cues(
     for m in anys:
         used.update(range(m.start, m.end))
 
-    affirm: bool | None = None
-    negations: tuple[int, ...] = ()
-    if bare and (bare in words.affirm_alone_only or bare in words.affirm):
-        affirm = True
-        if bare not in words.affirm_alone_only:
-            used.update(content)  # "right" alone stays readable as a place too
-    elif bare and bare in words.deny:
-        affirm = False
-        used.update(content)
-    else:
-        first = next((i for i in core if i not in used), None)
-        if first is None and content:
-            first = content[0]
-        if (
-            first is not None
-            and (norms[first],) in words.affirm_alone_only
-            and first + 1 < len(ws)
-            and ws[first + 1].punct
-        ):
-            used.add(first)  # "oh right, just the big one": a discourse marker, not a place
-        if first is not None:
-            a = words.affirm.at(norms, first)
-            if a is not None and a.value and norms[a.start : a.end] not in words.affirm_alone_only:
-                affirm = True
-                used.update(range(a.start, a.end))
-        denies = [
-            m for m in spans(words.deny.find(norms)) if interrogative is None or m.start == first
-        ]
-        negations = tuple(m.start for m in denies)
-        if affirm is None and denies:
-            affirm = False
-            for m in denies:
-                used.update(range(m.start, m.end))
+    affirm, negations = _yes_no(ws, norms, words, content, core, used, interrogative is not None)
     corrections = spans(words.correction.find(norms))
     for m in corrections:
         used.update(range(m.start, m.end))
@@ -129,6 +96,52 @@ def read_cues(
         negations=negations,
         repairs=repairs,
     )
+
+
+def _yes_no(
+    ws: tuple[Word, ...],
+    norms: tuple[str, ...],
+    words: EnglishWords,
+    content: list[int],
+    core: list[int],
+    used: set[int],
+    question: bool,
+) -> tuple[bool | None, tuple[int, ...]]:
+    """Yes / no / neither, and where negations start; the words read are added to ``used``."""
+    bare = tuple(norms[i] for i in content)
+    if bare and (bare in words.affirm_alone_only or bare in words.affirm):
+        if bare not in words.affirm_alone_only:
+            used.update(content)  # "right" alone stays readable as a place too
+        return True, ()
+    if bare and bare in words.deny:
+        used.update(content)
+        return False, ()
+    affirm: bool | None = None
+    first = next((i for i in core if i not in used), None)
+    if first is None and content:
+        first = content[0]
+    if (
+        first is not None
+        and (norms[first],) in words.affirm_alone_only
+        and first + 1 < len(ws)
+        and ws[first + 1].punct
+    ):
+        used.add(first)  # "oh right, just the big one": a discourse marker, not a place
+    if first is not None:
+        a = words.affirm.at(norms, first)
+        if a is not None and a.value and norms[a.start : a.end] not in words.affirm_alone_only:
+            affirm = True
+            used.update(range(a.start, a.end))
+    denies = [
+        m
+        for m in words.deny.find(norms)
+        if not any(k in used for k in range(m.start, m.end)) and (not question or m.start == first)
+    ]
+    if affirm is None and denies:
+        affirm = False
+        for m in denies:
+            used.update(range(m.start, m.end))
+    return affirm, tuple(m.start for m in denies)
 
 
 def _repairs(
