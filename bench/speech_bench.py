@@ -54,6 +54,26 @@ VOICES = {
     "piper joe": ("piper", 0, 0),
 }
 PRODUCT_VOICE = ("espeak", 160, 50)  # what chat and run speak with (the default --tts)
+REPLY_VOICES = {
+    "espeak 160wpm (default)": PRODUCT_VOICE,
+    "piper joe (--tts piper)": VOICES["piper joe"],
+}
+#: Speech outside the task, for the confidence threshold: everyday requests and remarks
+#: (written for this check, about nothing on the platform), in the product and Piper voices.
+OUT_OF_DOMAIN = [
+    "what is the weather like tomorrow",
+    "my brother lives in a small town by the sea",
+    "could you recommend a good book to read",
+    "the meeting has been moved to thursday afternoon",
+    "i forgot my password again",
+    "turn on the radio and play some music",
+    "how old is the president of france",
+    "we should paint the kitchen walls",
+    "did you watch the football game last night",
+    "remind me to call my mother at six",
+    "the train was late because of the snow",
+    "can you help me write an email to my boss",
+]
 NOISES: list[tuple[str, float | None]] = [
     ("clean", None),
     ("white", 20.0),
@@ -138,6 +158,7 @@ class Heard:
     confidence: float
     rtf: float
     stock: tuple[str, ...] | None = None  # the reference recogniser's words (some clean cases)
+    timed: bool = False  # the confidence pass ran
 
 
 def _babble(utts: list[str], seed: int, length: int) -> np.ndarray:
@@ -158,7 +179,7 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[
     idx, utt, voice, others, with_stock, noisy, timed = task
     audio = speak(_synth(*VOICES[voice]), utt.text)
     rec = _recognizer(utt.scene)
-    ref = tokenize(utt.text, "en")
+    ref = rec.builder.respell(tokenize(utt.text, "en"))
     rng = np.random.default_rng(idx)
     n = len(audio.samples)
     noises = {"white": rng.standard_normal(n).astype(np.float32)}
@@ -171,11 +192,13 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[
         else:
             x = Audio(mix_at_snr(audio.samples, noises[kind], snr), audio.rate)
         r = rec.recognize(x, confidence=timed and snr is None, expect=utt.expect)
+        r = replace(r, words=rec.builder.respell(r.words))
         stock = None
         if with_stock and snr is None:
             stock = _W["stock"].recognize(x).words
         name = "clean" if snr is None else f"{kind} {snr:g} dB"
-        out.append(Heard(voice, name, ref, r.words, r.confidence, r.rtf, stock))
+        conf_pass = timed and snr is None
+        out.append(Heard(voice, name, ref, r.words, r.confidence, r.rtf, stock, conf_pass))
     return out
 
 
@@ -223,13 +246,15 @@ def _episode(task: tuple[Episode, bool]) -> tuple[Result, int]:
     return result, sum(1 for r in user.heard if r.confidence < CONFIDENCE_MIN)
 
 
-def _round_trip(texts: list[str]) -> tuple[int, int, list[tuple[str, str]]]:
-    """The robot's replies spoken by the product voice and recognised back by a listener that
+def _round_trip(
+    texts: list[str], voice: tuple[str, int, int]
+) -> tuple[int, int, list[tuple[str, str]]]:
+    """The robot's replies spoken by one of its voices and recognised back by a listener that
     knows the replies' language (a model of all of them), as the paper's synthesis test."""
     corpus = [tokenize(t, "en") for t in texts]
     rec = CorpusRecognizer(AsrModel.english())
     rec.compile(corpus)
-    synth = _synth(*PRODUCT_VOICE)
+    synth = _synth(*voice)
     ok, wrong = 0, []
     for text, ref in tqdm(
         list(zip(texts, corpus, strict=True)), desc="round trip", file=sys.stderr
@@ -240,6 +265,29 @@ def _round_trip(texts: list[str]) -> tuple[int, int, list[tuple[str, str]]]:
         else:
             wrong.append((" ".join(ref), " ".join(got)))
     return ok, len(texts), wrong
+
+
+def _calibration(heard: list[Heard], scene: Path) -> dict[str, list[float]]:
+    """Confidences of utterances heard right and wrong (clean, where the confidence pass ran),
+    of out-of-domain sentences and of noise bursts: what the threshold is chosen from."""
+    clean = [h for h in heard if h.noise == "clean" and h.timed]
+    out = {
+        "episode utterances heard right": [h.confidence for h in clean if h.hyp == h.ref],
+        "episode utterances heard wrong": [h.confidence for h in clean if h.hyp != h.ref],
+    }
+    rec = _recognizer(scene)
+    ood = []
+    for voice in (PRODUCT_VOICE, VOICES["piper joe"]):
+        for text in OUT_OF_DOMAIN:
+            ood.append(rec.recognize(speak(_synth(*voice), text)).confidence)
+    out["out-of-domain sentences"] = ood
+    rng = np.random.default_rng(0)
+    noise = []
+    for _ in range(20):
+        x = rng.uniform(0.05, 0.4) * rng.standard_normal(int(16000 * rng.uniform(0.5, 3.0)))
+        noise.append(rec.recognize(Audio(x.astype(np.float32))).confidence)
+    out["white noise bursts"] = noise
+    return out
 
 
 def _latency(utts: list[Utterance], n: int) -> list[dict[str, float]]:
@@ -340,7 +388,9 @@ def main() -> int:
     # replies with digits (coordinates) are left out: espeak reads them, the words do not show
     replies = sorted({t["text"] for r, _ in typed for t in r.transcript} - {""})
     replies = [t for t in replies if not any(ch.isdigit() for ch in t)]
-    rt_ok, rt_n, rt_wrong = _round_trip(replies[:: max(1, len(replies) // args.round_trip)])
+    rt_texts = replies[:: max(1, len(replies) // args.round_trip)]
+    round_trips = {name: _round_trip(rt_texts, v) for name, v in REPLY_VOICES.items()}
+    calibration = _calibration(heard, utts[0].scene)
     lat = _latency(utts, args.latency)
 
     print(f"speech bench: {len(utts)} utterances from {EPISODES / 'en.jsonl'}, "
@@ -371,7 +421,7 @@ def main() -> int:
           f"{100 * ws:.1f}%, sentence accuracy {100 * as_:.1f}%; domain model WER {100 * wd:.1f}%, "
           f"sentence accuracy {100 * ad:.1f}%: "
           f"= x{ws / max(wd, 1e-9):.1f} fewer errors")  # fmt: skip
-    rtfs = [h.rtf for h in heard if h.noise == "clean" and h.confidence > 0]
+    rtfs = [h.rtf for h in heard if h.timed]
     print(f"real-time factor (clean, decode incl. confidence pass): median {statistics.median(rtfs):.3f}, "
           f"p90 {sorted(rtfs)[int(0.9 * len(rtfs))]:.3f} (target <= 0.1)")  # fmt: skip
 
@@ -388,12 +438,17 @@ def main() -> int:
         f"(by voice: product voice espeak {PRODUCT_VOICE[1]} wpm, {again} turns heard with "
         "low confidence and asked again)"
     )
-    print(
-        f"\nsynthesis round trip: {rt_ok}/{rt_n} = {100 * rt_ok / max(rt_n, 1):.1f}% of the "
-        "robot's replies recognised back exactly (target >= 99%; paper 99%)"
-    )
-    for ref, got in rt_wrong[:5]:
-        print(f"  said {ref!r} heard {got!r}")
+    for name, (rt_ok, rt_n, rt_wrong) in round_trips.items():
+        print(f"\nsynthesis round trip, {name}: {rt_ok}/{rt_n} = {100 * rt_ok / max(rt_n, 1):.1f}%"
+              " of the robot's replies recognised back exactly (target >= 99%; paper 99%)")  # fmt: skip
+        for ref, got in rt_wrong[:5]:
+            print(f"  said {ref!r} heard {got!r}")
+    print(f"\nconfidence (threshold {CONFIDENCE_MIN}): share at or above it")
+    for kind, cs in calibration.items():
+        above = sum(c >= CONFIDENCE_MIN for c in cs) / max(len(cs), 1)
+        q = np.percentile(cs, [10, 50, 90]) if cs else [float("nan")] * 3
+        print(f"  {kind:34s} n={len(cs):3d}  {100 * above:5.1f}%   p10/p50/p90 "
+              f"{q[0]:.2f}/{q[1]:.2f}/{q[2]:.2f}")  # fmt: skip
     if lat:
         parts = {
             k: statistics.median(d[k] for d in lat) for k in ("pause", "asr", "dialogue", "tts")
@@ -404,8 +459,9 @@ def main() -> int:
               f"dialogue {1000 * parts['dialogue']:.0f} ms + first phrase {1000 * parts['tts']:.0f}"
               f" ms = {1000 * (parts['pause'] + after):.0f} ms (target <= 300 ms)")  # fmt: skip
     if args.json:
+        rts = {k: v[:2] for k, v in round_trips.items()}
         args.json.write_text(json.dumps({"table": table, "typed": tr_typed, "voice": tr_voice,
-                                         "round_trip": [rt_ok, rt_n], "latency": lat}, indent=1))  # fmt: skip
+                                         "round_trip": rts, "latency": lat}, indent=1))  # fmt: skip
     if args.plot:
         _plot(table, voices, conds, args.plot)
     return 0

@@ -95,8 +95,9 @@ def test_a_request_split_by_a_pause_is_one_turn(listener: Listener) -> None:
     turns = list(microphone_turns(listener, FakeMicrophone(stream), timing))
     assert len(turns) == 1
     assert turns[0].parts == 2
-    assert turns[0].text is not None and turns[0].text.endswith("right basket")
-    assert "apples" in turns[0].text
+    heard = turns[0].recognition  # what was heard (whether confident enough is another test)
+    assert heard is not None and heard.text.endswith("right basket")
+    assert "apples" in heard.text
 
 
 @needs_asr
@@ -106,7 +107,8 @@ def test_a_finished_sentence_is_answered_without_waiting(listener: Listener) -> 
     stream = silence(0.3) + _say(first) + silence(0.8) + _say(second) + silence(2.0)
     turns = list(microphone_turns(listener, FakeMicrophone(stream), timing))
     assert len(turns) == 2 and all(t.parts == 1 for t in turns)
-    assert turns[0].text is not None and turns[0].text.endswith("left basket")
+    heard = turns[0].recognition
+    assert heard is not None and heard.text.endswith("left basket")
 
 
 @needs_asr
@@ -114,7 +116,7 @@ def test_noise_is_not_forced_into_a_command(listener: Listener) -> None:
     rng = np.random.default_rng(3)
     babble = Audio((0.3 * rng.standard_normal(RATE * 2)).astype(np.float32))
     heard = listener.hear(babble, "noise")
-    assert heard.text is None  # "say again", never an action
+    assert heard.text is None, heard.recognition  # "say again", never an action
     assert heard.recognition is not None
 
 

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import random
 import re
-from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
-from itertools import product
+from itertools import pairwise, product
 from pathlib import Path
 from typing import Any
 
@@ -23,11 +23,22 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.model import SemanticMap
 from sortbot.speech.errors import SpeechError
+from sortbot.speech.languages import Tokens, speech_language
 
-Tokens = tuple[str, ...]
 _SLOT = re.compile(r"\{([a-z_.]+)\}")
 #: Template slots filled from the scene and the concepts (the others name lexicon lists).
-FILL_SLOTS = ("np", "dest", "num", "color", "size", "location", "place", "name", "container")
+FILL_SLOTS = (
+    "np",
+    "dest",
+    "num",
+    "color",
+    "size",
+    "location",
+    "place",
+    "name",
+    "container",
+    "surface",
+)
 
 
 @dataclass(frozen=True)
@@ -52,16 +63,28 @@ class SceneWords:
 
 
 def tokenize(text: str, lang: str) -> Tokens:
-    """The recogniser's words for a text: lower-case letters and apostrophes, or Chinese words.
+    """The recogniser's words for a text (:mod:`sortbot.speech.languages` says how).
 
     >>> tokenize("Put the left-hand one, please!", "en")
     ('put', 'the', 'left', 'hand', 'one', 'please')
     """
-    if lang == "zh":  # the model's dictionary holds jieba-sized words
-        import jieba
+    return speech_language(lang).words(text)
 
-        return tuple(w for w in jieba.lcut(text) if re.fullmatch(r"[\u4e00-\u9fff]+", w))
-    return tuple(re.findall(r"[a-z]+(?:'[a-z]+)*", text.lower().replace("-", " ")))
+
+def contract(sentence: Tokens, rules: Sequence[tuple[Tokens, str]]) -> Tokens:
+    """The sentence with every rule's words replaced by its contraction.
+
+    >>> contract(("what", "is", "on", "the", "table"), [(("what", "is"), "what's")])
+    ("what's", 'on', 'the', 'table')
+    """
+    out = list(sentence)
+    for parts, word in rules:
+        n, i = len(parts), 0
+        while i + n <= len(out):
+            if tuple(out[i : i + n]) == parts:
+                out[i : i + n] = [word]
+            i += 1
+    return tuple(out)
 
 
 def _strings(raw: Any) -> Iterator[str]:
@@ -102,8 +125,8 @@ class CorpusBuilder:
         self.lexicon = lexicon
         self.cases = cases
         self.wording: Wording = wording_for(lang, lexicon)
-        lex_path = data_dir() / "lexicon" / f"{lang}.json"
-        self.lists = _lists(read_json_object(lex_path, "lexicon", SpeechError))
+        self._lex_path = data_dir() / "lexicon" / f"{lang}.json"
+        self.lists = _lists(read_json_object(self._lex_path, "lexicon", SpeechError))
         p = path or data_dir() / "speech" / f"{lang}.json"
         spec = read_json_object(p, "speech corpus patterns", SpeechError)
         self.templates = tuple(str(t) for t in spec.get("templates", ()))
@@ -119,6 +142,10 @@ class CorpusBuilder:
             str(k): tuple(str(t) for t in v) for k, v in raw_answers.items()
         }
         self.answer_share = float(spec.get("answer_share", 0.5))
+        self.spoken_as = [
+            (tokenize(str(a), lang), tokenize(str(b), lang))
+            for a, b in spec.get("spoken_as", {}).items()
+        ]
         every = [*self.templates, *(t for ts in self.answers.values() for t in ts)]
         for t in every:
             for slot in _SLOT.findall(t):
@@ -178,7 +205,9 @@ class CorpusBuilder:
             pa = self.wording.np(Phrase(old, noun=a), None)
             pb = self.wording.np(Phrase(new, noun=b), None)
             text = re.sub(rf"\b{re.escape(pa)}\b", pb, text) if pa != a else text
-        return re.sub(rf"\b{re.escape(a)}\b", b, text) if self.lang != "zh" else text.replace(a, b)
+        if not speech_language(self.lang).word_boundaries:
+            return text.replace(a, b)
+        return re.sub(rf"\b{re.escape(a)}\b", b, text)
 
     def _fill(self, words: SceneWords) -> dict[str, Sequence[str]]:
         nps = self.noun_phrases(words)
@@ -199,7 +228,12 @@ class CorpusBuilder:
             "place": [self.wording.location(c.key) for c in self.lexicon.concepts("locations")],
             "name": list(dict.fromkeys(names)),
             "container": [self.lexicon.word("names", c, self.lang) for c in words.containers],
+            "surface": [*self.lists.get("platform_words", ()), *self._platform_words()],
         }
+
+    def _platform_words(self) -> tuple[str, ...]:
+        concept = self.lexicon.concept("names", "platform")
+        return concept.words.get(self.lang, ()) if concept is not None else ()
 
     def _sample(self, templates: Sequence[str], fill: Mapping[str, Sequence[str]]) -> list[str]:
         rng = random.Random(0)
@@ -243,8 +277,38 @@ class CorpusBuilder:
         words = SceneWords.of(scene, self.lexicon, self.cases.destination_names(self.lexicon))
         return self._tokens(self._sample(list(dict.fromkeys(templates)), self._fill(words)))
 
+    def respell(self, words: Tokens) -> Tokens:
+        """``spoken_as``: one spelling for word sequences that sound the same."""
+        for old, new in self.spoken_as:
+            n, i, out = len(old), 0, list(words)
+            while i + n <= len(out):
+                if tuple(out[i : i + n]) == old:
+                    out[i : i + n] = new
+                i += 1
+            words = tuple(out)
+        return words
+
+    def contractions(
+        self, corpus: Iterable[Tokens], is_word: Callable[[str], bool]
+    ) -> list[tuple[Tokens, str]]:
+        """Spoken contractions of the corpus's word pairs ("what is" -> "what's"): the
+        lexicon's whole-word contractions with an apostrophe and its suffix rules (n't, 's,
+        're ...), kept where ``is_word`` (the pronunciation dictionary) knows the result."""
+        raw = read_json_object(self._lex_path, "lexicon", SpeechError)
+        rules: dict[Tokens, str] = {}
+        suffixes = {v: k for k, v in raw.get("suffixes", {}).items() if isinstance(v, str)}
+        pairs = {(a, b) for t in corpus for a, b in pairwise(t)}
+        for a, b in sorted(pairs):  # the generic rules first: "is not" -> "isn't"
+            word = a + suffixes[b] if b in suffixes else ""
+            if word and is_word(word):
+                rules[(a, b)] = word
+        for word, parts in raw.get("contractions", {}).items():
+            if "'" in word and isinstance(parts, list) and is_word(word):
+                rules.setdefault(tuple(str(p) for p in parts), word)
+        return list(rules.items())
+
     def _tokens(self, lines: Iterable[str]) -> list[Tokens]:
-        out = [tokenize(line, self.lang) for line in lines]
+        out = [self.respell(tokenize(line, self.lang)) for line in lines]
         return [t for t in dict.fromkeys(out) if t]
 
     def _choices(self, slot: str, fill: Mapping[str, Sequence[str]]) -> Sequence[str]:

@@ -15,15 +15,20 @@ from pathlib import Path
 from typing import Any
 
 from sortbot.scene.model import SemanticMap
-from sortbot.speech.audio import RATE, Audio
+from sortbot.speech.audio import RATE, Audio, silence
 from sortbot.speech.background import background_unigrams, stock_model_dir
-from sortbot.speech.corpus import CorpusBuilder, Tokens
+from sortbot.speech.corpus import CorpusBuilder, contract
 from sortbot.speech.errors import SpeechError, missing_extra
+from sortbot.speech.languages import Tokens, speech_language
 from sortbot.speech.ngram import NgramModel, to_arpa, train
 from sortbot.speech.pronounce import complete_dictionary, read_dictionary
 
 BACKGROUND_WEIGHT = 0.05  # share of the unigram mass for the general word loop
 ALTERNATIVES = 4
+#: Silence put before every utterance: the acoustic model expects silence before speech, and a
+#: WAV trimmed at its first sound lost its first phone ("put two apples" heard "what two
+#: apples"; on 50 Piper utterances the WER went 10.1% -> 7.6% with it, espeak unchanged).
+LEAD_IN = 0.2
 EXTRA_CONFIG: dict[str, Any] = {}
 
 
@@ -40,8 +45,14 @@ class AsrModel:
     @classmethod
     def english(cls) -> AsrModel:
         """The en-us model the PocketSphinx wheel ships."""
-        root = stock_model_dir()
-        return cls("en", root / "en-us", root / "cmudict-en-us.dict", root / "en-us.lm.bin", True)
+        return cls.shipped("en", "en-us")
+
+    @classmethod
+    def shipped(cls, lang: str, name: str) -> AsrModel:
+        """A model the PocketSphinx wheel ships (folder ``name``: acoustic model, CMU-style
+        dictionary, stock language model); espeak-ng phones are mapped to its phone set."""
+        root = stock_model_dir().parent / name
+        return cls(lang, root / name, root / f"cmudict-{name}.dict", root / f"{name}.lm.bin", True)
 
     @classmethod
     def from_folder(cls, lang: str, folder: Path) -> AsrModel:
@@ -66,8 +77,9 @@ def default_model(lang: str, folder: Path | None) -> AsrModel:
     """``--asr-model DIR`` if given; else the wheel's model for English; else a clear line."""
     if folder is not None:
         return AsrModel.from_folder(lang, folder)
-    if lang == "en":
-        return AsrModel.english()
+    shipped = speech_language(lang).stock_model
+    if shipped is not None:
+        return AsrModel.shipped(lang, shipped)
     raise SpeechError(
         "no_model",
         f"no offline recogniser for {lang!r} installs from a package registry; "
@@ -111,6 +123,7 @@ class Decoder:
             "lm": str(lm) if lm else None,
             "bestpath": True,
             "dither": True,  # synthetic or gated audio has exact zeros, log(0) in the features
+            "seed": 1,  # the dither's noise is the same every run: a WAV is heard the same way
             "fwdflat": True,  # the flat second pass: ~10% slower, steadier on fragments
             "logfn": "/dev/null",
             "samprate": RATE,
@@ -125,7 +138,7 @@ class Decoder:
             raise SpeechError(
                 "no_model", f"{model.hmm}: PocketSphinx cannot load it ({err})"
             ) from None
-        self.joiner = "" if model.lang == "zh" else " "
+        self.joiner = speech_language(model.lang).joiner
 
     def add_lm(self, name: str, lm: Path) -> None:
         """Another language model over the same dictionary, decoded with ``search=name``."""
@@ -152,7 +165,7 @@ class Decoder:
         confidence 0), for measurements of the words alone; ``search`` names a model given to
         :meth:`add_lm` (default: the decoder's own)."""
         t0 = time.perf_counter()
-        pcm = audio.at(RATE).pcm16()
+        pcm = (silence(LEAD_IN) + audio.at(RATE)).pcm16()
         hyp = self._run(search or self._words, pcm)
         words: Tokens = ()
         alts: list[str] = []
@@ -297,7 +310,12 @@ class DomainRecognizer(CorpusRecognizer):
                 for w in t
             }
             words = (*self.builder.words(), *sorted(answer_words))
-            self.compile(self.builder.build(scene), words)
+            corpus = self.builder.build(scene)
+            rules = self.builder.contractions(corpus, self._known.__contains__)
+            spoken = [contract(t, rules) for t in corpus]
+            self.compile(
+                [*corpus, *(c for c, t in zip(spoken, corpus, strict=True) if c != t)], words
+            )
             self._scene_key = key
             self._scene = scene
 

@@ -24,7 +24,10 @@ from sortbot.speech.ngram import EOS
 from sortbot.speech.recognizer import DomainRecognizer, Recognition, default_model
 from sortbot.speech.synth import Synthesizer, TtsName, synthesizer
 
-CONFIDENCE_MIN = 0.6  # below this the robot asks to hear it again, never acts on it
+#: Below this the robot asks to hear it again, never acts on it. Measured (bench/speech_bench.py,
+#: confidence section): utterances of the episodes heard right scored >= 0.83, general English
+#: sentences 0.55-0.90 (median 0.7), so 0.8 keeps the right ones and refuses most others.
+CONFIDENCE_MIN = 0.8
 END_MIN = 0.02  # p(</s> | last words) below this: the speaker has not finished
 DEFAULT_TIMING = Endpointing()
 
