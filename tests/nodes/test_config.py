@@ -62,3 +62,24 @@ def test_bad_files(tmp_path: Path) -> None:
     bad.write_text("[[node]\nname = 1\n")
     with pytest.raises(NodesError, match="not valid TOML"):
         load_config(bad, KNOWN)
+
+
+def test_a_lossy_host_for_fault_tests() -> None:
+    from sortbot.nodes.dds import Discovery, discovery_config
+
+    doc = {
+        "hosts": {"a": {"netns": "sb-a", "interface": "veth-a", "loss": 0.3}},
+        "node": [{"name": "world", "host": "a"}],
+    }
+    config = parse_config(doc, "t.toml", KNOWN)
+    world = next(n for n in config.nodes if n.name == "world")
+    assert config.discovery_for(world.host).loss == 0.3
+    assert node_command(world, config)[-2:] == ["--loss", "0.3"]
+    assert "<XmitLossiness>300</XmitLossiness>" in discovery_config(Discovery(loss=0.3))
+    assert "XmitLossiness" not in discovery_config(Discovery())
+    other = next(n for n in config.nodes if n.name == "cloud_collection")
+    assert "--loss" not in node_command(other, config)
+    for bad in (1.0, -0.1, "x"):
+        doc["hosts"]["a"]["loss"] = bad  # type: ignore[index]
+        with pytest.raises(NodesError, match=r"hosts\.a\.loss must be a share in \[0, 1\)"):
+            parse_config(doc, "t.toml", KNOWN)

@@ -146,14 +146,32 @@ def test_three_hosts_links_cut_for_5_s(hosts: None, tmp_path: Path) -> None:
 
 
 def test_three_hosts_dialogue_through_a_lossy_link(hosts: None, tmp_path: Path) -> None:
-    """30% loss and 100 ms delay on the dialogue host's link: the task still completes."""
+    """30% loss (and 100 ms delay, where the kernel has netem) on the dialogue host's link:
+    the task still completes. Without netem (this machine's kernel has no netem, no gact
+    action, no prio qdisc, no iptables) the loss is Cyclone's own: 30% of the dialogue
+    host's outgoing packets dropped before they are sent; the delay cannot be made here."""
     from sortbot.nodes.launch import Supervisor, supervise
 
-    if _hosts_script("has-netem", check=False).returncode:
-        pytest.skip("this kernel has no netem qdisc (tc qdisc ... netem is refused)")
-    _hosts_script("netem", "sb-dialogue", "30", "100ms")
     config = _three_hosts(tmp_path).with_params("interactive_reasoning", stale_after=0.0)
+    if _hosts_script("has-netem", check=False).returncode == 0:
+        _hosts_script("netem", "sb-dialogue", "30", "100ms")
+    else:
+        config = _lossy(config, "dialogue", 0.3)
     said: list[str] = []
     assert supervise(Supervisor(config, say=said.append), timeout=600) == 0, said
     where = _where(tmp_path)
     assert where[4] == where[5] == 7
+    executed = json.loads((tmp_path / "executed.json").read_text())["sequences"]
+    assert sorted(executed.values()) == ["done", "done"], executed  # retransmitted, not redone
+
+
+def _lossy(config: LaunchConfig, host: str, loss: float) -> LaunchConfig:
+    """``config`` with every node of ``host`` dropping ``loss`` of its outgoing packets."""
+    from dataclasses import replace
+
+    nodes = tuple(
+        replace(n, host=replace(n.host, loss=loss)) if n.host.name == host else n
+        for n in config.nodes
+    )
+    assert any(n.host.loss for n in nodes), f"no node on host {host}"
+    return LaunchConfig(nodes, config.discovery)

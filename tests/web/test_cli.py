@@ -42,3 +42,17 @@ def test_a_short_token(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFi
 def test_a_bad_port(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["serve", "--port", "99999"]) == 2
     assert "port 99999" in one_error(capsys)
+
+
+def test_config_without_the_graph(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["serve", "--port", "0", "--config", str(tmp_path / "g.toml")]) == 2
+    assert "--config is for --launch or --attach" in one_error(capsys)
+
+
+def test_launch_with_a_missing_description(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    pytest.importorskip("cyclonedds", reason="--launch needs the 'dds' extra")
+    code = main(["serve", "--port", "0", "--launch", "--config", str(tmp_path / "g.toml")])
+    assert code == 2  # bad input, said before anything starts
+    assert "g.toml: no such launch configuration" in one_error(capsys)

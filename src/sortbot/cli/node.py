@@ -18,6 +18,12 @@ def add_discovery_options(p: argparse.ArgumentParser) -> None:
         help="address of a peer to discover (repeatable; default 127.0.0.1)",
     )
     p.add_argument("--domain", type=int, default=0, help="DDS domain id (default 0)")
+    p.add_argument(
+        "--loss",
+        type=float,
+        default=0.0,
+        help="fault tests: share of outgoing packets to drop (0 <= LOSS < 1; default 0)",
+    )
 
 
 def add_parser(sub: Any) -> None:
@@ -68,7 +74,11 @@ def run(args: argparse.Namespace) -> int:
         from sortbot.nodes.dds import Discovery
         from sortbot.nodes.process import run_node
 
-        discovery = Discovery(args.interface, tuple(args.peer or ("127.0.0.1",)), args.domain)
+        if not 0.0 <= args.loss < 1.0:
+            raise ValueError(f"--loss {args.loss}: a share in [0, 1)")
+        discovery = Discovery(
+            args.interface, tuple(args.peer or ("127.0.0.1",)), args.domain, loss=args.loss
+        )
         return run_node(args.name, params, discovery)
     except (ValueError, NodesError) as err:
         return _fail(str(err))

@@ -85,10 +85,16 @@ def run(args: argparse.Namespace) -> int:
     if args.config is not None and not (args.launch or args.attach):
         sock.close()
         return fail("sortbot serve", "--config is for --launch or --attach")
+    bridge: Any = None
+    if args.launch or args.attach:
+        try:  # the description is read before anything starts
+            bridge = _graph_bridge(args)
+        except NodesError as err:
+            sock.close()
+            code = ExitCode.FAILED if err.kind == "missing_extra" else ExitCode.BAD_INPUT
+            return fail("sortbot serve", err, code)
     try:
-        if args.launch or args.attach:
-            bridge: Any = _graph_bridge(args)
-        else:
+        if bridge is None:
             robot = Robot.simulated(
                 scene, args.lang, learned=learned_path(args), models=args.models, seed=args.seed
             )

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import tomllib
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -50,6 +50,7 @@ class Host:
     netns: str | None = None  # None: this machine's own network
     address: str = "127.0.0.1"
     interface: str = "lo"
+    loss: float = 0.0  # fault tests: share of the host's outgoing packets dropped
 
 
 LOCAL = Host("local")
@@ -69,9 +70,10 @@ class LaunchConfig:
 
     def discovery_for(self, host: Host) -> Discovery:
         """Discovery as seen from ``host``: its interface, the configured peers."""
+        d = self.discovery
         if host.netns is None:
-            return self.discovery
-        return Discovery(host.interface, self.discovery.peers, self.discovery.domain_id)
+            return replace(d, loss=host.loss) if host.loss else d
+        return Discovery(host.interface, d.peers, d.domain_id, loss=host.loss)
 
     def with_params(self, name: str, **params: Any) -> LaunchConfig:
         """The same description with ``params`` added to node ``name``'s (None values skipped)."""
@@ -105,8 +107,15 @@ def parse_config(doc: Mapping[str, Any], where: str, known: frozenset[str]) -> L
     for name, h in _table(doc, "hosts", where).items():
         if not isinstance(h, Mapping):
             raise NodesError("config", f"{where}: hosts.{name} must be a table")
+        loss = h.get("loss", 0.0)
+        if not isinstance(loss, int | float) or not 0.0 <= loss < 1.0:
+            raise NodesError("config", f"{where}: hosts.{name}.loss must be a share in [0, 1)")
         hosts[name] = Host(
-            name, h.get("netns"), str(h.get("address", "127.0.0.1")), str(h.get("interface", "lo"))
+            name,
+            h.get("netns"),
+            str(h.get("address", "127.0.0.1")),
+            str(h.get("interface", "lo")),
+            float(loss),
         )
     listed = doc.get("node", [])
     if not isinstance(listed, list):

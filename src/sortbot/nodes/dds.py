@@ -43,6 +43,9 @@ class Discovery:
     peers: tuple[str, ...] = ("127.0.0.1",)
     domain_id: int = 0
     max_participants: int = 32  # per host: unicast discovery probes this many port pairs
+    #: Fault injection: the share of outgoing packets dropped (Cyclone's own XmitLossiness),
+    #: for the lossy-link test where the kernel has no netem. 0 in any real use.
+    loss: float = 0.0
 
 
 def discovery_config(d: Discovery) -> str:
@@ -52,6 +55,9 @@ def discovery_config(d: Discovery) -> str:
     True
     """
     peers = "".join(f"<Peer address={quoteattr(p)}/>" for p in d.peers)
+    lossy = (
+        f"<Test><XmitLossiness>{round(d.loss * 1000)}</XmitLossiness></Test>" if d.loss > 0 else ""
+    )
     return (
         "<CycloneDDS><Domain id='any'>"
         f"<General><Interfaces><NetworkInterface name={quoteattr(d.interface)}/></Interfaces>"
@@ -59,7 +65,7 @@ def discovery_config(d: Discovery) -> str:
         f"<Discovery><ParticipantIndex>auto</ParticipantIndex>"
         f"<MaxAutoParticipantIndex>{d.max_participants}</MaxAutoParticipantIndex>"
         f"<Peers>{peers}</Peers></Discovery>"
-        "<Internal><SocketReceiveBufferSize min='default' max='16MB'/></Internal>"
+        f"<Internal>{lossy}<SocketReceiveBufferSize min='default' max='16MB'/></Internal>"
         "</Domain></CycloneDDS>"
     )
 

@@ -39,6 +39,8 @@ def node_command(spec: NodeSpec, config: LaunchConfig, python: str = sys.executa
     ]
     for peer in d.peers:
         cmd += ["--peer", peer]
+    if d.loss > 0:
+        cmd += ["--loss", str(d.loss)]
     for key, value in spec.params.items():
         cmd += ["--param", f"{key}={json.dumps(value)}"]
     if spec.host.netns is not None:
