@@ -143,6 +143,10 @@ def split_exclusion(text: str, m: Markers) -> Exclusion | None:
     Exclusion(main='put all the apples into the box', excluded='the big one')
     >>> split_exclusion("除了大的，其他苹果都放到左边", markers("zh"))
     Exclusion(main='其他苹果都放到左边', excluded='大的')
+    >>> split_exclusion("橙色的东西除了杯子都放进右边篮子", markers("zh"))
+    Exclusion(main='橙色的东西都放进右边篮子', excluded='杯子')
+    >>> split_exclusion("把绿苹果放进箱子，但不要那个大的", markers("zh"))
+    Exclusion(main='把绿苹果放进箱子', excluded='那个大的')
     """
     found = m.find(text, m.excepts)
     if not found:
@@ -158,13 +162,22 @@ def split_exclusion(text: str, m: Markers) -> Exclusion | None:
             tail[:cut].strip(" ,"),
         )
     rest = text[end:]
-    close = m.find(rest, ("以外", "之外", "，", ",", "、"))
+    close = m.find(rest, ("以外", "之外", "，", ",", "、", "；", "。"))
+    keep = m.find(rest, _ZH_ALL_AFTER)  # 除了杯子都放进…: 都 ends the excluded part, and stays
+    if keep and (not close or keep[0][0] < close[0][0]):
+        close = [(keep[0][0], keep[0][0])]
     if not close:
-        return None
+        if not text[:start].rstrip().endswith(("，", ",", "；")):
+            return None
+        close = [(len(rest), len(rest))]  # 把绿苹果放进箱子，但不要那个大的: to the end
     cs, ce = close[0]
-    excluded = rest[:cs].strip(" ，,")
-    main = (text[:start] + rest[ce:]).strip(" ，,")
+    excluded = rest[:cs].strip(" ，,。")
+    main = (text[:start] + rest[ce:]).strip(" ，,。")
     return Exclusion(main.lstrip("，, "), excluded) if excluded and main else None
+
+
+#: Words after a Chinese excluded phrase that belong to the rest (除了杯子都…, 除了大的全…).
+_ZH_ALL_AFTER = ("都", "全", "也都")
 
 
 #: Words that end an excluded English phrase ("except the big one into the box").

@@ -337,8 +337,10 @@ class Session:
         the robot cannot take as one request (it says which part, and does nothing)."""
         pieces: list[str] = []
         for piece in split_commands(text, m):
-            if pieces and not (
-                self._is_command(piece) and self._is_command(pieces[-1], whole=True)
+            excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
+            if pieces and (
+                excepting
+                or not (self._is_command(piece) and self._is_command(pieces[-1], whole=True))
             ):
                 pieces[-1] += (", " if m.spaced else "，") + piece  # one command after all
             else:
