@@ -68,7 +68,9 @@ def run(args: argparse.Namespace) -> int:
         "speech_recognition",
         script=str(args.script.resolve()) if args.script else None,
         transcript=str(args.transcript.resolve()) if args.transcript else None,
+        lang=args.lang,  # the recogniser's model and the sentence asking again
     )
+    config = config.with_params("speech_synthesis", lang=args.lang)  # the voice
     config = config.with_params(
         "interactive_reasoning", lang=args.lang, state=str(state / "reasoning.json")
     )

@@ -154,6 +154,7 @@ def _graph_bridge(args: argparse.Namespace) -> Any:
         learned=str(learned) if learned else None,
     )
     config = config.with_params("manipulator_control", executed=str(state / "executed.json"))
+    config = config.with_params("speech_synthesis", lang=args.lang)
     return GraphBridge(config, args.lang, launch=args.launch)
 
 
