@@ -426,3 +426,28 @@ def test_far_left_before_a_noun_is_the_leftmost(
 ) -> None:
     (r,) = talk(session_en, shelf, "put the far right white cup into the crate")
     assert r.act == "confirm" and _moved([r]) == ([6], 11)
+
+
+@pytest.mark.parametrize(
+    ("line", "expected"),
+    [
+        ("put the cup on the right in the back row into the crate", [6]),
+        ("put the last cup in the front row in the crate", [3]),
+        ("move the middle cup of the last row to the crate", [5]),
+        ("move the last blue cup from the left to the crate", [3]),
+    ],
+)
+def test_rows_with_a_side_and_the_last(
+    session_en: SessionFactory, shelf: SemanticMap, line: str, expected: list[int]
+) -> None:
+    assert _moved(talk(session_en, shelf, line, "yes")) == (expected, 11)
+
+
+def test_a_row_without_a_name_counts_the_rows_of_that_kind(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    first, answer = talk(
+        session_en, shelf, "where is the white one?", "the left one in the second row"
+    )
+    assert first.act == "mismatch"
+    assert answer.act == "inform" and answer.answer == {"objects": [4]}

@@ -60,11 +60,15 @@ def row_of_kind(
     candidates: tuple[Thing, ...], spec: ObjectSpec, found: tuple[Thing, ...] = ()
 ) -> tuple[Thing, ...]:
     """Every object of the spec's kind in the row it names, whatever its colour and size
-    (without a name: the row of ``found``)."""
+    (without a name: of the kinds ``found`` are, "the brown one in the second row")."""
     if spec.row is None:
         return ()
     kind = replace(spec, color=None, size=None)
-    peers = tuple(t for t in candidates if fits(t, kind)) if kind.name or kind.names else found
+    if kind.name or kind.names:
+        peers = tuple(t for t in candidates if fits(t, kind))
+    else:
+        kinds = {t.name for t in found}
+        peers = tuple(t for t in candidates if t.name in kinds) or found
     return in_row(peers, spec.row, spec.row_rank)
 
 

@@ -47,6 +47,7 @@ class Chunk:
     row_rank: int | None = None  # "the second row"
     other: bool = False  # "the other basket": not the one meant so far
     holds: frozenset[str] = frozenset()  # "the basket with the plum": names of what is in it
+    last: bool = False  # the rank counts from the other end: "the last row", "the last one"
 
     @property
     def headless(self) -> bool:
@@ -219,7 +220,7 @@ class _Scan:
             return None
         if self.b.cur is not None and (self.b.cur.head is not None or self.b.cur.pronoun):
             self.b.close()
-        self.b.update(i, rank=rank)
+        self.b.update(i, rank=abs(rank), last=rank < 0)
         return i + 1
 
     def _quantity(self, i: int, w: Word) -> int | None:

@@ -171,7 +171,8 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
         prev = out[-1] if out else None
         counted = prev is not None and prev.rank is not None and prev.location is None
         if counted and "source" in c.prep_kinds and c.head is None and c.location is not None:
-            out[-1] = replace(out[-1], end=c.end, location=c.location)  # "second from the left"
+            side = _OPPOSITE.get(c.location, c.location) if out[-1].last else c.location
+            out[-1] = replace(out[-1], end=c.end, location=side)  # "second from the left"
             continue
         if prev is not None and "of" in c.prep_kinds and (prev.head is None or prev.one):
             out[-1] = _partitive(prev, c)
@@ -180,6 +181,9 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
             out[-1] = _with_place(prev, c)  # "the second row, on the left": a side in the row
             continue
         describes = _only_place(c) and (c.row is not None or "dir" not in c.prep_kinds)
+        if prev is not None and describes and c.row is not None and _bare_side(prev):
+            out[-1] = _with_place(prev, c)  # "(the apple) on the left in the front row"
+            continue
         if prev is not None and describes and ("dir" not in prev.prep_kinds or _only_place(prev)):
             out[-1] = _with_place(prev, c)
             continue
@@ -198,6 +202,9 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
     return out
 
 
+_OPPOSITE = {"left": "right", "right": "left", "front": "back", "back": "front"}
+
+
 def _bare_side(c: Chunk) -> bool:
     """A direction with no noun, not said as where to put something ("on the left", "left")."""
     return (
@@ -212,7 +219,8 @@ def _bare_side(c: Chunk) -> bool:
 
 
 def _as_row(c: Chunk) -> Chunk:
-    side = c.location or ("front" if c.rank is not None else None)
+    counted = "back" if c.last else "front"  # rows count from the front; the last from the back
+    side = c.location or (counted if c.rank is not None else None)
     return replace(
         c,
         head=None,
@@ -344,6 +352,9 @@ def _command_role(
         roles.place = (c, res)  # also the answer when the robot asked "where?"
         if role == "platform" and (not platform_ok or roles.dest is not None):
             return
+    if c.row is not None and c.head is None and roles.obj is not None:
+        roles.obj = (_merge(roles.obj[0], c), roles.obj[1])  # a row is never where things go
+        return
     if "dir" in prep or ("place" in prep and role in ("container", "platform")):
         obj = roles.obj
         if (
@@ -686,7 +697,9 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
     elif res is not None and res.kind == "unknown":
         unknown = res.unknown
     # "the second apple" with no side: counted from the left, as the confirmation then says
-    location = c.location if c.location is not None or c.rank is None else "left"
+    # ("the last one": the first from the right)
+    side = "right" if c.last else "left"
+    location = c.location if c.location is not None or c.rank is None else side
     return Mention(
         name=name,
         names=names,
