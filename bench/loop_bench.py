@@ -40,6 +40,10 @@ PAPER = {
 }  # fmt: skip
 
 
+#: What a run imports before it can start (the robot, its simulator, perception's kernels).
+IMPORTS = "from sortbot.robot import Robot; import sortbot.cli.run, sortbot.robot.robot"
+
+
 def _to_greeting(lang: str) -> float:
     """Seconds from starting ``python -m sortbot run`` to its greeting on standard output."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -69,12 +73,14 @@ def first_run(lang: str, rounds: int) -> int:
     greetings = []
     for _ in tqdm(range(rounds), desc="fresh processes", file=sys.stderr):
         t = time.perf_counter()
-        subprocess.run([sys.executable, "-c", "import sortbot.robot, sortbot.cli.run"], check=True)
+        subprocess.run([sys.executable, "-c", IMPORTS], check=True)
         imports.append(time.perf_counter() - t)
         greetings.append(_to_greeting(lang))
     g, i = statistics.median(greetings), statistics.median(imports)
     print(f"first sortbot run ({lang}) to its greeting, median of {rounds} fresh processes:")
-    print(f"  {g:.1f} s (target <= 10 s); Python importing the robot alone {i:.1f} s: x{g / i:.1f}")
+    print(
+        f"  {g:.1f} s (target <= 10 s); Python importing what it needs alone {i:.1f} s: x{g / i:.1f}"
+    )
     return 0
 
 
