@@ -287,119 +287,164 @@ def _chunk(
     lists: WordLists,
 ) -> tuple[list[_Phrase], list[str], set[int]]:
     """Noun phrases with their clause context; words that fit nowhere; self-repair tokens."""
-    phrases: list[_Phrase] = []
-    unknown: list[str] = []
-    ctx: Ctx = None
-    put_seen = False
-    cur: _Phrase | None = None
-    epoch = 0  # self-repairs so far
-    clause: list[tuple[int, L]] = []  # tokens since the last punctuation
-    repairs: set[int] = set()  # the 哦不 of 黄色的车——哦不，蓝色的: retracting, not correcting
-    after_dem = False  # the previous token was a bare demonstrative (那|颗)
-    other = False  # 另 was said: the next phrase is "the other one"
+    chunker = _Chunker(labels, vocab, resolver, lists)
+    for i, (t, lab) in enumerate(zip(tokens, labels, strict=True)):
+        chunker.step(i, t, lab)
+    chunker.close()
+    return chunker.phrases, chunker.unknown, chunker.repairs
 
-    def close() -> None:
-        nonlocal cur, other
+
+class _Chunker:
+    """The left-to-right chunker's state and its passes over one token: the clause (pauses and
+    retractions), the marks a token puts on the phrase before it, the noun phrase being built,
+    and the clause context a verb or a marker sets for the phrases after it."""
+
+    def __init__(
+        self, labels: Sequence[Label], vocab: Vocabulary, resolver: Resolver, lists: WordLists
+    ) -> None:
+        self.labels, self.vocab, self.resolver, self.lists = labels, vocab, resolver, lists
+        self.phrases: list[_Phrase] = []
+        self.unknown: list[str] = []
+        self.repairs: set[int] = set()  # the 哦不 of 黄色的车——哦不，蓝色的: retracting
+        self.ctx: Ctx = None
+        self.put_seen = False
+        self.cur: _Phrase | None = None
+        self.epoch = 0  # self-repairs so far
+        self.clause: list[tuple[int, L]] = []  # tokens since the last punctuation
+        self.after_dem = False  # the previous token was a bare demonstrative (那|颗)
+        self.other = False  # 另 was said: the next phrase is "the other one"
+
+    def step(self, i: int, t: Token, lab: Label) -> None:
+        k = lab.label
+        dem_before, self.after_dem = self.after_dem, False
+        post_before = (
+            i > 0
+            and self.labels[i - 1].label is L.POST
+            and self.cur is None
+            and bool(self.phrases)
+            and self.phrases[-1].post
+        )
+        self._clause(i, t, k)
+        if lab.negated:
+            self.close()
+            return
+        if t.lemma.startswith(_OTHER) and k in (L.WORD, L.FUNC, L.OTHER):
+            self.other = True  # 另一根香蕉, 另外那个, 另一边的篮子: its phrase is "the other"
+            if self.cur is not None:
+                self.cur.other = True
+            return
+        self._mark_before(k, post_before)
+        if k is L.WORD:
+            self._word(t)
+        elif k in _PHRASE:
+            self._phrase_part(i, t, lab, dem_before)
+        else:
+            self.close()
+            self._cue(t, lab)
+
+    def close(self) -> None:
+        """End the phrase being read (kept unless it says nothing)."""
+        cur, phrases = self.cur, self.phrases
         picked = cur is not None and bool(phrases) and phrases[-1].group and not cur.post
-        if cur is not None and other:
-            cur.other, other = True, False
+        if cur is not None and self.other:
+            cur.other, self.other = True, False
         if cur is not None and (not cur.empty or (picked and cur.one)):
             cur.pick = picked  # 两个橙子里 | 靠后的那个 (| 的那个, its place read apart)
             phrases.append(cur)
-        cur = None
+        self.cur = None
 
-    for i, (t, lab) in enumerate(zip(tokens, labels, strict=True)):
-        k = lab.label
-        dem_before, after_dem = after_dem, False
-        post_before = (
-            i > 0 and labels[i - 1].label is L.POST and cur is None and phrases and phrases[-1].post
-        )
-        if k is L.PUNCT:
-            if cur is None and phrases:
-                phrases[-1].group = False  # a partitive picks within its clause
-            retracting = _retraction([c for _, c in clause])
-            if retracting and phrases:
-                repairs.update(j for j, _ in clause)
-            if _pause(t.text) or retracting:
-                epoch += 1  # 黄色的车——哦不，蓝色的车: what follows replaces what came before
-            clause = []
+    def _open(self) -> _Phrase:
+        self.cur = self.cur or _Phrase(self.ctx, epoch=self.epoch)
+        return self.cur
+
+    def _clause(self, i: int, t: Token, k: L) -> None:
+        """Pauses and retractions at punctuation; the tokens of the clause so far."""
+        if k is not L.PUNCT:
+            self.clause.append((i, k))
+            return
+        if self.cur is None and self.phrases:
+            self.phrases[-1].group = False  # a partitive picks within its clause
+        retracting = _retraction([c for _, c in self.clause])
+        if retracting and self.phrases:
+            self.repairs.update(j for j, _ in self.clause)
+        if _pause(t.text) or retracting:
+            self.epoch += 1  # 黄色的车——哦不，蓝色的车: what follows replaces what came before
+        self.clause = []
+
+    def _mark_before(self, k: L, post_before: bool) -> None:
+        """What a token says about the closed phrase before it: a place it is in."""
+        last = self.phrases[-1] if self.phrases else None
+        if k is L.DE and last is not None and last.post and self.cur is None:
+            last.modifier = True  # the place the next noun is in, not a destination
+        if k in (L.DEM, L.NUM) and post_before and last is not None and last.ctx in (None, "obj"):
+            last.modifier = True  # 桌子上|这两根: where they are, not where they go
+
+    def _word(self, t: Token) -> None:
+        """A noun or an attribute: into the phrase, or a new phrase, or an unknown word."""
+        cur = self._open()
+        verdict = _add_word(cur, t, self.vocab, self.resolver)
+        if verdict == "new":  # a second noun: 苹果的篮子, 苹果两个梨
+            self.close()
+            cur = self._open()
+            verdict = _add_word(cur, t, self.vocab, self.resolver)
+        if verdict == "no":
+            self.close()
+            if _is_content(t):
+                self.unknown.append(t.text)
         else:
-            clause.append((i, k))
-        if lab.negated:
-            close()
-            continue
-        if t.lemma.startswith(_OTHER) and k in (L.WORD, L.FUNC, L.OTHER):
-            other = True  # 另一根香蕉, 另外那个, 另一边的篮子: the phrase it opens is "the other"
-            if cur is not None:
-                cur.other = True
-            continue
-        if k is L.DE and phrases and phrases[-1].post and cur is None:
-            phrases[-1].modifier = True  # the place the next noun is in, not a destination
-        if k in (L.DEM, L.NUM) and post_before and phrases[-1].ctx in (None, "obj"):
-            phrases[-1].modifier = True  # 桌子上|这两根: where they are, not where they go
-        if k is L.WORD:
-            cur = cur or _Phrase(ctx, epoch=epoch)
-            verdict = _add_word(cur, t, vocab, resolver)
-            if verdict == "new":  # a second noun: 苹果的篮子, 苹果两个梨
-                close()
-                cur = _Phrase(ctx, epoch=epoch)
-                verdict = _add_word(cur, t, vocab, resolver)
-            if verdict == "no":
-                close()
-                if _is_content(t):
-                    unknown.append(t.text)
+            cur.last_word = True
+
+    def _phrase_part(self, i: int, t: Token, lab: Label, dem_before: bool) -> None:
+        """A numeral, demonstrative, measure word, 的, 都 or postposition of a noun phrase."""
+        k = lab.label
+        if k in (L.DEM, L.NUM) and self.cur is not None and self.cur.ref is not None:
+            self.close()  # 桌上|这仨, 苹果|三个: a demonstrative or a count opens a noun phrase
+        cur = self._open()
+        cur.last_word = False
+        if k is L.NUM and lab.quantity is not None and lab.quantity != "vague":
+            if cur.qty is not None:
+                self.close()
+                cur = self._open()
+            cur.qty = lab.quantity
+        elif k is L.DEM:
+            cur.nominal = True
+            if lab.quantity == 1:
+                cur.one = True  # 那个, 这一个
+            elif isinstance(lab.quantity, int) and cur.qty is None:
+                cur.qty = lab.quantity  # 这俩
+            self.after_dem = lab.quantity is None and len(t.lemma) == 1
+        elif k is L.MW:
+            if dem_before and t.lemma not in self.lists.collective_measures:
+                cur.one = True  # 那|颗, 这|辆
+            elif i > 0 and self.labels[i - 1].label in (L.PICK, L.PUT) and cur.qty is None:
+                cur.qty = 1  # 挑|个苹果: a verb with a bare measure word is 挑一个
+        elif k is L.DE:
+            cur.nominal = True
+        elif k is L.ALL:
+            if t.lemma in self.lists.all_weak:
+                cur.all_weak = True
             else:
-                cur.last_word = True
-            continue
-        if k in _PHRASE:
-            if k in (L.DEM, L.NUM) and cur is not None and cur.ref is not None:
-                close()  # 桌上|这仨, 苹果|三个: a demonstrative or a count opens a noun phrase
-            cur = cur or _Phrase(ctx, epoch=epoch)
-            cur.last_word = False
-            if k is L.NUM and lab.quantity is not None and lab.quantity != "vague":
-                if cur.qty is not None:
-                    close()
-                    cur = _Phrase(ctx, epoch=epoch)
-                cur.qty = lab.quantity
-            elif k is L.DEM:
-                cur.nominal = True
-                if lab.quantity == 1:
-                    cur.one = True  # 那个, 这一个
-                elif isinstance(lab.quantity, int) and cur.qty is None:
-                    cur.qty = lab.quantity  # 这俩
-                after_dem = lab.quantity is None and len(t.lemma) == 1
-            elif k is L.MW:
-                if dem_before and t.lemma not in lists.collective_measures:
-                    cur.one = True  # 那|颗, 这|辆
-                elif i > 0 and labels[i - 1].label in (L.PICK, L.PUT) and cur.qty is None:
-                    cur.qty = 1  # 挑|个苹果: a verb with a bare measure word is 挑一个
-            elif k is L.DE:
-                cur.nominal = True
-            elif k is L.ALL:
-                if t.lemma in lists.all_weak:
-                    cur.all_weak = True
-                else:
-                    cur.all_strong = True
-            elif k is L.POST:
-                cur.post = True
-                cur.group = _partitive_group(cur, t, vocab)
-                close()
-            continue
-        close()
+                cur.all_strong = True
+        elif k is L.POST:
+            cur.post = True
+            cur.group = _partitive_group(cur, t, self.vocab)
+            self.close()
+
+    def _cue(self, t: Token, lab: Label) -> None:
+        """The clause context a verb or a marker sets for the phrases after it."""
+        k = lab.label
         if k is L.PUNCT:
-            ctx, put_seen = None, False
+            self.ctx, self.put_seen = None, False
         elif k is L.BA:
-            ctx = "obj"
+            self.ctx = "obj"
         elif k is L.PICK:
-            ctx = "dest" if lab.dest else "obj"
+            self.ctx = "dest" if lab.dest else "obj"
         elif k is L.PUT:
-            ctx, put_seen = ("dest" if lab.dest else "put"), True
-        elif k is L.TO and (t.lemma != "在" or put_seen):
-            ctx = "dest"
+            self.ctx, self.put_seen = ("dest" if lab.dest else "put"), True
+        elif k is L.TO and (t.lemma != "在" or self.put_seen):
+            self.ctx = "dest"
         elif k is L.OTHER and _is_content(t):
-            unknown.append(t.text)
-    close()
-    return phrases, unknown, repairs
+            self.unknown.append(t.text)
 
 
 #: Postpositions that can open a partitive (两个橙子里, 红色的里面, 三个苹果中).
