@@ -451,3 +451,9 @@ def test_a_row_without_a_name_counts_the_rows_of_that_kind(
     )
     assert first.act == "mismatch"
     assert answer.act == "inform" and answer.answer == {"objects": [4]}
+
+
+def test_everything_is_worded_as_objects(session_en: SessionFactory, shelf: SemanticMap) -> None:
+    (r,) = talk(session_en, shelf, "put everything except the cups into the crate")
+    assert r.act == "confirm" and _moved([r]) == ([7, 8, 9, 10], 11)
+    assert "everythings" not in r.text and "objects" in r.text

@@ -84,7 +84,11 @@ def assign(
     keep = _not_negated(chunks, ws, cues.negations)
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
-    said = {id(c): r[2] for c, r in zip(chunks, resolved, strict=True)}
+    # "everything" is no noun to say back ("nine everythings"): the category's word is used
+    said = {
+        id(c): r[2] if r[2] not in words.everything_words else None
+        for c, r in zip(chunks, resolved, strict=True)
+    }
     roles = _Roles()
     later_dest = _later_destinations(chunks, resolved)
     for k, c in enumerate(chunks):
