@@ -157,6 +157,7 @@ class Heard:
     hyp: tuple[str, ...]
     confidence: float
     rtf: float
+    cpu_rtf: float
     stock: tuple[str, ...] | None = None  # the reference recogniser's words (some clean cases)
     timed: bool = False  # the confidence pass ran
 
@@ -198,14 +199,18 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[
             stock = _W["stock"].recognize(x).words
         name = "clean" if snr is None else f"{kind} {snr:g} dB"
         conf_pass = timed and snr is None
-        out.append(Heard(voice, name, ref, r.words, r.confidence, r.rtf, stock, conf_pass))
+        out.append(
+            Heard(voice, name, ref, r.words, r.confidence, r.rtf, r.cpu_rtf, stock, conf_pass)
+        )
     return out
 
 
 class VoiceUser:
     """The dialogue heard through the voice: the simulated user's text is spoken, recognised,
     and only then given to the session (a low-confidence turn is answered 'say again', with
-    the same question's act and slots so the user repeats it)."""
+    the same question's act and slots so the user repeats it). Asked to say it again, the
+    user says it more slowly (20 words per minute slower each time), as people do; the same
+    audio again would only be heard the same way."""
 
     def __init__(self, session: Session, synth: Synthesizer, rec: DomainRecognizer) -> None:
         self.session = session
@@ -213,18 +218,26 @@ class VoiceUser:
         self.rec = rec
         self.last: Reply | None = None
         self.heard: list[Recognition] = []
+        self._again = 0
 
     def greet(self) -> Reply:
         self.last = self.session.greet()
         return self.last
 
+    def _voice(self) -> Synthesizer:
+        if self._again == 0 or not isinstance(self.synth, EspeakSynthesizer):
+            return self.synth
+        return _synth("espeak", max(100, self.synth.speed - 20 * self._again), self.synth.pitch)
+
     def step(self, utterance: str) -> Reply:
         expect = expected_slots(self.last) if self.last is not None else ()
-        r = self.rec.recognize(speak(self.synth, utterance), expect=expect)
+        r = self.rec.recognize(speak(self._voice(), utterance), expect=expect)
         self.heard.append(r)
         if not r.words or r.confidence < CONFIDENCE_MIN:
             assert self.last is not None
+            self._again += 1
             return replace(self.last, text=self.session.book.say("say_again"))
+        self._again = 0
         self.last = self.session.step(r.text)
         return self.last
 
@@ -422,8 +435,11 @@ def main() -> int:
           f"sentence accuracy {100 * ad:.1f}%: "
           f"= x{ws / max(wd, 1e-9):.1f} fewer errors")  # fmt: skip
     rtfs = [h.rtf for h in heard if h.timed]
-    print(f"real-time factor (clean, decode incl. confidence pass): median {statistics.median(rtfs):.3f}, "
-          f"p90 {sorted(rtfs)[int(0.9 * len(rtfs))]:.3f} (target <= 0.1)")  # fmt: skip
+    cpus = sorted(h.cpu_rtf for h in heard if h.timed)
+    print(f"real-time factor (clean, decode incl. confidence pass): wall median "
+          f"{statistics.median(rtfs):.3f}, p90 {sorted(rtfs)[int(0.9 * len(rtfs))]:.3f}; CPU time "
+          f"median {statistics.median(cpus):.3f}, p90 {cpus[int(0.9 * len(cpus))]:.3f} "
+          "(target <= 0.1)")  # fmt: skip
 
     tr_typed = rates([r for r, _ in typed])
     tr_voice = rates([r for r, _ in voiced])

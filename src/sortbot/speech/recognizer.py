@@ -98,10 +98,15 @@ class Recognition:
     out_of_domain: tuple[str, ...]  # words heard that the domain model does not contain
     audio_seconds: float
     decode_seconds: float
+    cpu_seconds: float = 0.0  # the process's CPU time for it (wall time suffers from load)
 
     @property
     def rtf(self) -> float:
         return self.decode_seconds / self.audio_seconds if self.audio_seconds else 0.0
+
+    @property
+    def cpu_rtf(self) -> float:
+        return self.cpu_seconds / self.audio_seconds if self.audio_seconds else 0.0
 
 
 class Decoder:
@@ -164,7 +169,7 @@ class Decoder:
         """Recognise one utterance; ``confidence=False`` skips the phone-loop pass (and reports
         confidence 0), for measurements of the words alone; ``search`` names a model given to
         :meth:`add_lm` (default: the decoder's own)."""
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         pcm = (silence(LEAD_IN) + audio.at(RATE)).pcm16()
         hyp = self._run(search or self._words, pcm)
         words: Tokens = ()
@@ -195,6 +200,7 @@ class Decoder:
             ood,
             audio.seconds,
             time.perf_counter() - t0,
+            time.process_time() - c0,
         )
 
 
