@@ -457,3 +457,20 @@ def test_everything_is_worded_as_objects(session_en: SessionFactory, shelf: Sema
     (r,) = talk(session_en, shelf, "put everything except the cups into the crate")
     assert r.act == "confirm" and _moved([r]) == ([7, 8, 9, 10], 11)
     assert "everythings" not in r.text and "objects" in r.text
+
+
+@pytest.mark.parametrize(
+    "lines",
+    [
+        (
+            "put the red mug into the yellow basket on the right",
+            "oh, it's on the other side",
+            "yes",
+        ),
+        ("put the red mug into the basket on the right", "no", "the opposite side", "yes"),
+    ],
+)
+def test_the_other_side_flips_the_direction(
+    session_en: SessionFactory, pantry: SemanticMap, lines: tuple[str, ...]
+) -> None:
+    assert _moved(talk(session_en, pantry, *lines)) == ([3], 7)

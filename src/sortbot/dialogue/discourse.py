@@ -29,6 +29,7 @@ _KEYS = (
     "other",
     "unhandled",
     "unhandled_ok",
+    "other_side",
 )
 #: Languages written without spaces between words (markers match as substrings there).
 UNSPACED = frozenset({"zh", "ja"})
@@ -51,6 +52,7 @@ class Markers:
     #: and the phrases where they change nothing ("or rather", "if you could")
     unhandled: tuple[str, ...] = ()
     unhandled_ok: tuple[str, ...] = ()
+    other_side: tuple[str, ...] = ()  # "it's on the other side": the opposite direction
 
     def find(self, text: str, phrases: Sequence[str]) -> list[tuple[int, int]]:
         """Where the phrases occur in ``text`` (lower-cased), left to right, not overlapping."""
@@ -102,6 +104,7 @@ def markers(lang: str) -> Markers:
         lists["other"],
         lists["unhandled"],
         lists["unhandled_ok"],
+        lists["other_side"],
     )
 
 

@@ -178,7 +178,8 @@ class Session:
                 text, self.plan = pieces[0], Plan((), pieces[1:])
             elif not isinstance(self.state, Discussing):
                 self.plan = Plan()  # a new request: an old plan is gone
-        parse = self._other(self._parse(text, m), text, m)
+        parse = self._parse(text, m)
+        parse = self._opposite(parse, text, m) or self._other(parse, text, m)
         if self.plan.queue and parse.dest.empty and not parse.obj.empty:
             later = self._lp(self.plan.queue[0], self.vocab)
             if not later.dest.empty:
@@ -223,6 +224,25 @@ class Session:
             dest = Mention() if bare else parse.dest
             return replace(parse, obj=others, dest=dest, correction=True)
         return parse
+
+    def _opposite(self, parse: Parse, text: str, m: Markers) -> Parse | None:
+        """ "Oh, it's on the other side": the direction meant so far, flipped (the object's
+        when the robot asked about the object's place, else the destination's)."""
+        if not m.says(text, m.other_side):
+            return None
+        pending = self._pending
+        if pending is None or pending.desire.topic != "sort":
+            return None
+        about_obj = bool(self._asked) and self._asked[0] == "Obj_location"
+        spec = pending.desire.obj if about_obj else pending.desire.dest
+        flipped = _OPPOSITE.get(spec.location or "")
+        if flipped is None or spec.also is not None:
+            return None
+        said = Mention(location=flipped)  # type: ignore[arg-type]  # its colour stays
+        if about_obj:
+            return replace(parse, obj=said, dest=Mention(), correction=True)
+        return replace(parse, dest=replace(said, name=spec.name, names=spec.names), obj=Mention(),
+                       correction=True)  # fmt: skip
 
     def _other_side(self, parse: Parse, bare: bool) -> str | None:
         """Whether "other" is about the destination or the object."""
@@ -958,6 +978,9 @@ def _off_topic(parse: Parse) -> bool:
     return any(
         t.pos == "NOUN" and (t.text in unknown or t.lemma in unknown) for t in parse.sentence.tokens
     )
+
+
+_OPPOSITE = {"left": "right", "right": "left", "front": "back", "back": "front"}
 
 
 def _one_for(parse: Parse, before: ObjectSpec) -> Parse:
