@@ -59,10 +59,16 @@ class Markers:
         low = text.lower()
         spans: list[tuple[int, int]] = []
         for p in phrases:
-            pattern = rf"(?<![\w']){re.escape(p)}(?![\w'])" if self.spaced else re.escape(p)
-            for m in re.finditer(pattern, low):
-                if not any(s < m.end() and m.start() < e for s, e in spans):
-                    spans.append((m.start(), m.end()))
+            if p not in low:
+                continue  # (most phrases: no regex run for them)
+            found = (
+                ((m.start(), m.end()) for m in _whole_word(p).finditer(low))
+                if self.spaced
+                else _occurrences(low, p)
+            )
+            for start, end in found:
+                if not any(s < end and start < e for s, e in spans):
+                    spans.append((start, end))
         return sorted(spans)
 
     def says(self, text: str, phrases: Sequence[str]) -> bool:
@@ -75,6 +81,20 @@ class Markers:
             if not any(fs <= s and e <= fe for fs, fe in fine):
                 return text[s:e]
         return None
+
+
+@cache
+def _whole_word(phrase: str) -> re.Pattern[str]:
+    return re.compile(rf"(?<![\w']){re.escape(phrase)}(?![\w'])")
+
+
+def _occurrences(text: str, phrase: str) -> list[tuple[int, int]]:
+    """Where ``phrase`` occurs in ``text``, left to right, not overlapping."""
+    out, at = [], text.find(phrase)
+    while at >= 0 and phrase:
+        out.append((at, at + len(phrase)))
+        at = text.find(phrase, at + len(phrase))
+    return out
 
 
 @cache

@@ -341,6 +341,8 @@ class Session:
     def _exclusion(self, text: str, m: Markers) -> Exclusion | None:
         """The reading of an exclusion whose left-out part is one phrase with no destination
         and whose main part keeps the destination, the longest such first."""
+        if not m.says(text, m.excepts):
+            return None  # (most turns: no tagging spent on them)
         verbs = frozenset(
             t.text.lower() for t in self.language.analyse(text).tokens if t.pos == "VERB"
         )
