@@ -14,6 +14,8 @@ from sortbot.workcell.objects import OBJECT_CLASSES
 
 @pytest.mark.parametrize("kind", SCENE_KINDS)
 def test_each_kind_is_deterministic_with_two_containers(kind: str) -> None:
+    if kind == "lying":
+        pytest.importorskip("pybullet", reason="rests are found in the simulator")
     a, b = scene_of_kind(kind, 5), scene_of_kind(kind, 5)  # type: ignore[arg-type]
     assert a == b
     containers = [o for o in a if OBJECT_CLASSES[o.name].container is not None]
@@ -41,6 +43,19 @@ def test_kinds_hold_what_they_name() -> None:
     pairs = {frozenset(p) for p in LOOKALIKE}
     names = {o.name for o in scene_of_kind("lookalike", 2)}
     assert any(p <= names for p in pairs)
+
+
+def test_lying_scenes_hold_objects_off_their_upright_pose() -> None:
+    pytest.importorskip("pybullet", reason="rests are found in the simulator")
+    from sortbot.sim.rest import euler_matrix
+
+    tilted = 0
+    for seed in range(3):
+        for o in scene_of_kind("lying", seed):
+            if "roll" in o.extra:
+                r = euler_matrix(float(o.extra["roll"]), float(o.extra["pitch"]), 0.0)
+                tilted += r[2, 2] < 0.9
+    assert tilted >= 6
 
 
 def test_edge_objects_straddle_the_image_border() -> None:

@@ -9,6 +9,9 @@ per seed, each built on :func:`~sortbot.sim.random_scene.random_scene`'s two con
 - ``sizes``: every class at the smallest or largest size it comes in.
 - ``lookalike``: pairs of classes that share a mesh (tomato/apple, peach/apple, lemon/mango ...)
   side by side, in a colour both have when there is one.
+- ``lying``: objects in any of their stable resting poses (``sortbot.sim.rest``: a pear or a
+  can on its side, a carrot on its flat end ...) at any yaw, written as ``roll``/``pitch``/
+  ``yaw`` attributes (needs the ``sim`` extra: the rests are found by letting bodies settle).
 """
 
 from __future__ import annotations
@@ -24,11 +27,14 @@ from sortbot.sensor import KINECT_V1, Mount
 from sortbot.sim.errors import SimError
 from sortbot.sim.footprint import Footprint, gap
 from sortbot.sim.random_scene import MIN_GAP, random_scene
+from sortbot.sim.rest import Rest, resting_poses
 from sortbot.workcell import TABLE
 from sortbot.workcell.layout import KINECT_MOUNT
 from sortbot.workcell.objects import OBJECT_CLASSES, ObjectClass
 
-SceneKind = Literal["random", "crowded", "containers", "edge", "angled", "sizes", "lookalike"]
+SceneKind = Literal[
+    "random", "crowded", "containers", "edge", "angled", "sizes", "lookalike", "lying"
+]
 SCENE_KINDS: tuple[SceneKind, ...] = get_args(SceneKind)
 
 #: Loose classes (containers excluded) and the pairs that look alike (one mesh, near colours).
@@ -71,18 +77,22 @@ def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> Sem
         size: float,
         spot: tuple[float, float] | None = None,
         inside: bool = False,
+        rest: Rest | None = None,
     ) -> bool:
         """Place one object (at ``spot``, else anywhere in the area) clear of the others and,
-        unless it goes ``inside`` one, of the containers."""
+        unless it goes ``inside`` one, of the containers; in ``rest`` (at any yaw) if given."""
         yaw = float(rng.uniform(0.0, math.pi)) if cls.elongated else 0.0
         fp = _footprint(cls, size, yaw)
+        if rest is not None:
+            yaw = round(float(rng.uniform(-math.pi, math.pi)), 4)
+            fp = Footprint(0.0, 0.0, rest.footprint(size), yaw)
         for _ in range(80):
             x, y = spot or (float(rng.uniform(*AREA_X)), float(rng.uniform(*AREA_Y)))
             cand = fp.moved(round(x, 4), round(y, 4))
             others = placed if inside else placed + walls
             if all(gap(cand, p) >= MIN_GAP for p in others):
                 placed.append(cand)
-                loose.append(_loose(cls, color, size, cand, yaw))
+                loose.append(_loose(cls, color, size, cand, yaw, rest))
                 return True
             if spot is not None:
                 return False
@@ -126,6 +136,14 @@ def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> Sem
                 color = str(rng.choice(shared or sorted(cls.colors)))
                 band = cls.sizes[str(rng.choice(sorted(cls.sizes)))]
                 put(cls, color, round(float(rng.uniform(*band)), 3))
+    elif kind == "lying":
+        lying = [n for n in LOOSE if len(resting_poses(n)) > 1]
+        for _ in range(int(rng.integers(4, 8))):
+            cls, color, size = _draw(rng, lying)
+            rests = resting_poses(cls.name)
+            # mostly not the way scenes put it down without roll and pitch
+            k = int(rng.integers(1, len(rests))) if rng.random() < 0.75 else 0
+            put(cls, color, size, rest=rests[k])
     objects = [
         SceneObject(
             id=i + 1,
@@ -165,9 +183,14 @@ def _footprint_of(o: SceneObject) -> Footprint:
     return Footprint(o.x, o.y, (ex / 2 + 0.005, ey / 2 + 0.005))
 
 
-def _loose(cls: ObjectClass, color: str, size: float, fp: Footprint, yaw: float) -> SceneObject:
+def _loose(
+    cls: ObjectClass, color: str, size: float, fp: Footprint, yaw: float, rest: Rest | None = None
+) -> SceneObject:
     z = TABLE.top + cls.geometry(size).extents[2] / 2 + 0.0005
     extra = {"yaw": f"{yaw:.4f}"} if cls.elongated else {}
+    if rest is not None:
+        z = TABLE.top + rest.height * size + 0.0005
+        extra = {"roll": f"{rest.roll:.4f}", "pitch": f"{rest.pitch:.4f}", "yaw": f"{yaw:.4f}"}
     return SceneObject(
         id=1,
         name=cls.name,

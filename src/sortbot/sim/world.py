@@ -60,18 +60,41 @@ class _Placement:
     cls: ObjectClass
     geometry: Geometry
     rgba: tuple[float, float, float, float]
-    yaw: float
+    euler: tuple[float, float, float]  # roll, pitch, yaw (rad)
 
 
-def _yaw(obj: SceneObject) -> float:
-    raw = obj.extra.get("yaw", "0")
+#: The optional attributes that turn an object (radians; the body rotated about the world's
+#: x by roll, then y by pitch, then z by yaw): a pear with roll="1.5708" is put down on its
+#: side and rests there (or wherever it rolls to). Without them an object stands upright.
+ANGLES = ("roll", "pitch", "yaw")
+
+
+def _angle(obj: SceneObject, key: str) -> float:
+    raw = obj.extra.get(key, "0")
     try:
         value = float(raw)
     except ValueError:
-        raise SimError(f"object {obj.id}: attribute 'yaw' = {raw!r} is not a number") from None
+        raise SimError(f"object {obj.id}: attribute {key!r} = {raw!r} is not a number") from None
     if not math.isfinite(value):
-        raise SimError(f"object {obj.id}: attribute 'yaw' = {raw!r} is not finite")
+        raise SimError(f"object {obj.id}: attribute {key!r} = {raw!r} is not finite")
     return value
+
+
+def _euler(obj: SceneObject) -> tuple[float, float, float]:
+    roll, pitch, yaw = (_angle(obj, k) for k in ANGLES)
+    return roll, pitch, yaw
+
+
+def half_height(geometry: Geometry, rotation: npt.NDArray[np.float64]) -> float:
+    """How far below its origin a body of ``geometry`` turned by ``rotation`` reaches."""
+    if geometry.mesh is not None:
+        corners = geometry.mesh.vertices
+    else:
+        signs = np.array([[i, j, k] for i in (-1, 1) for j in (-1, 1) for k in (-1, 1)]) / 2
+        corners = np.vstack(
+            [np.array(b.centre) + signs * np.array(b.extents) for b in geometry.boxes]
+        )
+    return float(-(corners @ rotation[2]).min())
 
 
 def plan_placements(scene: SemanticMap) -> list[_Placement]:
@@ -85,7 +108,7 @@ def plan_placements(scene: SemanticMap) -> list[_Placement]:
             geometry = cls.geometry(obj.size)
         except WorkcellError as err:
             raise SimError(f"object {obj.id}: {err}") from None
-        out.append(_Placement(obj, cls, geometry, rgba, _yaw(obj)))
+        out.append(_Placement(obj, cls, geometry, rgba, _euler(obj)))
     return sorted(out, key=lambda p: (p.cls.container is None, p.obj.z))
 
 
@@ -189,9 +212,11 @@ class World(Lifecycle):
         for obj in self.scene:
             (x, y, z), quat = self.pose(obj.id)
             extra = dict(obj.extra)
-            if "yaw" in extra:
-                yaw = self.pybullet.getEulerFromQuaternion(quat)[2]
-                extra["yaw"] = f"{yaw:.4f}"
+            turned = [k for k in ANGLES if k in extra]
+            if turned:  # as it rests now; a turned object says all three
+                angles = self.pybullet.getEulerFromQuaternion(quat)
+                keys = ANGLES if turned != ["yaw"] else ("yaw",)
+                extra.update({k: f"{angles[ANGLES.index(k)]:.4f}" for k in keys})
             objects.append(replace(obj, x=round(x, 4), y=round(y, 4), z=round(z, 4), extra=extra))
         return SemanticMap(objects=tuple(objects), frame=self.scene.frame)
 
@@ -340,8 +365,9 @@ class World(Lifecycle):
             raise SimError(f"object {obj.id}: PyBullet could not build its shape")
         # Never inside the table or a basket floor: lift onto the support, or let it drop.
         bottom = self._support(obj.x, obj.y) + 0.0005
-        z = max(obj.z, bottom + geom.extents[2] / 2)
-        quat = p.getQuaternionFromEuler((0.0, 0.0, pl.yaw))
+        quat = p.getQuaternionFromEuler(pl.euler)
+        rotation = np.asarray(p.getMatrixFromQuaternion(quat)).reshape(3, 3)
+        z = max(obj.z, bottom + half_height(geom, rotation))
         body = int(
             p.createMultiBody(
                 geom.mass, shape, visual, (obj.x, obj.y, z), quat, physicsClientId=cid
