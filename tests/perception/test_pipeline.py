@@ -11,7 +11,7 @@ from sortbot.cli.main import main
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.models import ObjectModel, build_model, load_models, save_models
 from sortbot.perception.pipeline import perceive
-from sortbot.scene import SemanticMap, kinect_to_robot, read_map
+from sortbot.scene import SceneObject, SemanticMap, kinect_to_robot, read_map
 from sortbot.sensor import Mount, RGBDFrame, save_npz
 from sortbot.sensor.pcd import read_pcd, write_pcd
 from tests.perception.synth import (
@@ -338,3 +338,33 @@ def test_a_cluster_next_to_something_nearer_is_partly_hidden() -> None:
     assert not occluded(pts, depth, K)
     up = pts + np.array([0.0, -0.1, 0.0])  # 50 pixels up: past the top of the image
     assert occluded(up, np.full((100, 100), 1.2), K)
+
+
+def test_a_pear_lying_on_its_side_is_seen_as_a_pear_lying_so() -> None:
+    """Pose hypotheses cover each model's resting poses: a pear that fell over is a pear of
+    its size, posed with its axis along the table where it lies."""
+    pytest.importorskip("pybullet")
+    from sortbot.sim.camera import KinectCamera
+    from sortbot.sim.rest import resting_poses
+    from sortbot.sim.world import World
+
+    side = resting_poses("pear")[1]
+    turn = {"roll": str(side.roll), "pitch": str(side.pitch), "yaw": "2.2"}
+    pear = SceneObject(1, "pear", "yellow", "pear", 0.5, 0.05, 0.0, 0.104, extra=turn)
+    with World(SemanticMap(objects=(pear,))) as world:
+        world.settle()
+        truth = world.truth().by_id(1)
+        quat = world.pose(1)[1]
+        axis = np.asarray(world.pybullet.getMatrixFromQuaternion(quat)).reshape(3, 3)[:, 2]
+        render = KinectCamera().render(world, seed=3)
+    result = perceive(render.frame, load_models())
+    (seen,) = result.map
+    assert (seen.name, seen.color) == ("pear", "yellow")
+    assert seen.size == pytest.approx(0.104, rel=0.1)
+    assert np.linalg.norm(np.array(seen.xyz) - np.array(truth.xyz)) < 0.01
+    (det,) = [d for d in result.detections if d.label == "pear"]
+    assert det.pose is not None
+    assert render.frame.mount is not None
+    robot_from_camera = render.frame.mount.robot_from_camera()[:3, :3]
+    posed = robot_from_camera @ det.pose.R[:, 2]  # the pear's axis (bottom to stalk)
+    assert float(posed @ axis) > np.cos(np.radians(20))

@@ -69,7 +69,7 @@ def _build(args: argparse.Namespace) -> int:
     )
 
     try:
-        from sortbot.perception.simviews import model_specs, sim_views
+        from sortbot.perception.simviews import model_rests, model_specs, sim_views
 
         specs = model_specs()
     except ImportError as err:
@@ -85,6 +85,12 @@ def _build(args: argparse.Namespace) -> int:
     folder = args.models or default_models_dir()
     for spec in tqdm(specs, desc="models", unit="model"):
         views = list(sim_views(spec, azimuths=args.views))
+        view_rests = [0] * len(views)
+        rests = model_rests(spec)
+        for k, rest in enumerate(rests, start=1):
+            lying = list(sim_views(spec, azimuths=args.views, rest=rest))
+            views += lying
+            view_rests += [k] * len(lying)
         model = build_model(
             spec.label,
             spec.shape,
@@ -93,6 +99,8 @@ def _build(args: argparse.Namespace) -> int:
             views,
             size_range=spec.size_range,
             rgb=spec.rgb,
+            rests=[(r.rotation, r.height * spec.size) for r in rests],
+            view_rests=view_rests,
         )
         save_models([model], folder)
     print(f"{len(specs)} models in {folder} ({database_bytes(folder) / 1e6:.1f} MB)")

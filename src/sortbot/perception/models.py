@@ -39,6 +39,28 @@ FORMAT = 1
 
 
 @dataclass(frozen=True, eq=False)
+class ModelRest:
+    """One way the object rests on a table: ``rotation`` takes the object frame to the table's
+    (z up, x along the rested footprint's long side), ``origin`` is where the object's origin
+    then is (x y from the footprint's centre, z above the table) and ``height`` the measured
+    height above the table, both at the model's size (m)."""
+
+    rotation: npt.NDArray[np.float64]
+    origin: tuple[float, float, float]
+    height: float
+
+    @property
+    def up(self) -> npt.NDArray[np.float64]:
+        """The table's normal (up) in the object frame."""
+        out: npt.NDArray[np.float64] = self.rotation[2]
+        return out
+
+
+#: The upright rest of a model without others (a scan): as it stands in its own frame.
+UPRIGHT = np.eye(3)
+
+
+@dataclass(frozen=True, eq=False)
 class ObjectModel:
     label: str
     shape: str
@@ -59,6 +81,9 @@ class ObjectModel:
     rgb: tuple[tuple[int, int, int], ...] = ()
     #: Its measured height above the table at ``size`` (m; 0: unknown, e.g. a scan).
     height: float = 0.0
+    #: The ways it rests on a table besides upright (a pear on its side): what pose
+    #: hypotheses cover beside the upright footprint's.
+    rests: tuple[ModelRest, ...] = ()
 
     @property
     def sizes(self) -> tuple[float, float]:
@@ -96,6 +121,17 @@ class ObjectModel:
         """The footprint's narrower side (m): the model cloud's smaller extent across z (up)."""
         return float(np.ptp(self.cloud[:, :2], axis=0).min()) if len(self.cloud) else self.size
 
+    def rest_of(self, rotation: npt.ArrayLike, normal: npt.ArrayLike) -> ModelRest | None:
+        """The rest (of ``rests``) nearest a pose ``rotation`` (object to cloud frame) on a
+        table of ``normal``, or None when upright is nearer."""
+        up = np.asarray(rotation, dtype=np.float64).T @ np.asarray(normal, dtype=np.float64)
+        best, cos = None, float(up[2])  # upright: the table's normal along the object's z
+        for r in self.rests:
+            c = float(up @ r.up)
+            if c > cos:
+                best, cos = r, c
+        return best
+
     @functools.cached_property
     def grid(self) -> Grid:
         """The neighbour-search grid of ``cloud`` (ICP and residuals), built once."""
@@ -122,16 +158,22 @@ def build_model(
     seed: int = 0,
     size_range: tuple[float, float] = (0.0, 0.0),
     rgb: Sequence[tuple[int, int, int]] = (),
+    rests: Sequence[tuple[npt.NDArray[np.float64], float]] = (),
+    view_rests: Sequence[int] = (),
 ) -> ObjectModel:
     """A model from views of one object: each ``(points_camera, colors, camera_to_object)``.
 
     Descriptors are computed per view (as the robot will see the object: one side at a time);
     keypoints and clouds are moved into the object frame by the 4x4 ``camera_to_object`` (the
-    views' registration) and merged.
+    views' registration) and merged. ``rests``: the other ways it rests on a table, each the
+    rotation object -> table (z up) and its origin's height above the table (m); the view
+    ``view_rests[i]`` says which of them view i shows (0: upright, k: ``rests[k - 1]``). The
+    calibration is measured on the upright views.
     """
     params = (params or FeatureParams()).for_size(size)
     kps, descs, frames, clouds = [], [], [], []
-    for pts, col, to_obj in views:
+    kept_rests: list[int] = []
+    for v, (pts, col, to_obj) in enumerate(views):
         p = as_points(pts)
         c = as_colors(col, len(p))
         vp, vc = voxel_grid(p, c, params.resolution)
@@ -144,18 +186,26 @@ def build_model(
         descs.append(f.descriptors)
         frames.append((f.frames @ rot.T).reshape(-1, 9))  # axes (rows) into the object frame
         clouds.append(vp @ rot.T + tr)
+        kept_rests.append(view_rests[v] if view_rests else 0)
     if not descs:
         raise PerceptionError(f"model {label}: no usable view")
     kp = np.vstack(kps)
     de = np.vstack(descs)
     fr = np.vstack(frames)
-    if len(kp) > max_descriptors:
-        pick = np.sort(np.random.default_rng(seed).choice(len(kp), max_descriptors, replace=False))
+    limit = max_descriptors * (1 + len(rests))  # as many per rest as upright
+    if len(kp) > limit:
+        pick = np.sort(np.random.default_rng(seed).choice(len(kp), limit, replace=False))
         kp, de, fr = kp[pick], de[pick], fr[pick]
     # the verification cloud: ~40 voxels across the object is plenty (keeps the database small)
     cloud, _ = voxel_grid(np.vstack(clouds), None, max(params.resolution, size / 40))
-    bottom = float(np.vstack(clouds)[:, 2].min())  # the table under the object
-    sizes, centres, tops = np.array([_measure(c, shape, bottom) for c in clouds]).T
+    upright = [c for c, r in zip(clouds, kept_rests, strict=True) if r == 0] or clouds
+    bottom = float(np.vstack(upright)[:, 2].min())  # the table under the object
+    sizes, centres, tops = np.array([_measure(c, shape, bottom) for c in upright]).T
+    model_rests = []
+    for k, (rotation, origin_height) in enumerate(rests, start=1):
+        shown = [c for c, r in zip(clouds, kept_rests, strict=True) if r == k]
+        if shown:
+            model_rests.append(_rest(cloud, shown, np.asarray(rotation), origin_height, shape))
     return ObjectModel(
         label,
         shape,
@@ -170,17 +220,47 @@ def build_model(
         size_range=size_range,
         rgb=tuple(rgb),
         height=float(np.median(tops)),
+        rests=tuple(model_rests),
     )
 
 
-def _measure(points_obj: Points, shape: str, bottom: float) -> tuple[float, float, float]:
+def _rest(
+    cloud: Points,
+    shown: Sequence[Points],
+    rotation: npt.NDArray[np.float64],
+    origin_height: float,
+    shape: str,
+) -> ModelRest:
+    """A rest of the model: its rotation turned so the rested footprint's long side is x,
+    where the origin then is, and the height measured on the views that show it."""
+    flat = cloud @ rotation.T
+    xy = flat[:, :2] - flat[:, :2].mean(axis=0)
+    major = np.linalg.eigh(xy.T @ xy)[1][:, 1]
+    a = -float(np.arctan2(major[1], major[0]))
+    turn = np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0.0, 0.0, 1.0]])
+    rot = turn @ rotation
+    flat = cloud @ rot.T
+    mid = (flat[:, :2].max(axis=0) + flat[:, :2].min(axis=0)) / 2
+    up = rot[2]
+    tops = [_measure(c, shape, 0.0, (up, origin_height))[2] for c in shown]
+    return ModelRest(rot, (-float(mid[0]), -float(mid[1]), origin_height), float(np.median(tops)))
+
+
+def _measure(
+    points_obj: Points,
+    shape: str,
+    bottom: float,
+    table: tuple[npt.NDArray[np.float64], float] | None = None,
+) -> tuple[float, float, float]:
     """The pipeline's size, centre-height and height-above-table estimates on one view in the
-    object frame (the table is the plane ``z = bottom`` under it)."""
+    object frame (the table is the plane ``z = bottom`` under it, or ``table``: its normal in
+    the object frame and the origin's height above it)."""
     from sortbot.perception.geometry import extent_on_table, sphere_extent
     from sortbot.perception.plane import Plane
 
-    plane = Plane((0.0, 0.0, 1.0), -bottom)
-    above = points_obj[points_obj[:, 2] > bottom + 0.008]  # as the pipeline cuts the table
+    up, over = table if table is not None else (np.array([0.0, 0.0, 1.0]), -bottom)
+    plane = Plane((float(up[0]), float(up[1]), float(up[2])), over)
+    above = points_obj[plane.heights(points_obj) > 0.008]  # as the pipeline cuts the table
     if len(above) < 10:
         above = points_obj
     ext = sphere_extent(above, plane) if shape == "sphere" else extent_on_table(above, plane)
@@ -218,6 +298,14 @@ def save_models(models: Sequence[ObjectModel], folder: str | os.PathLike[str]) -
             "size_range": [round(v, 4) for v in m.size_range],
             "rgb": [list(c) for c in m.rgb],
             "height": round(m.height, 4),
+            "rests": [
+                {
+                    "rotation": [round(float(v), 6) for v in r.rotation.ravel()],
+                    "origin": [round(v, 5) for v in r.origin],
+                    "height": round(r.height, 5),
+                }
+                for r in m.rests
+            ],
         }
     index["models"] = sorted(entries.values(), key=lambda e: e["file"])
     tmp = root / f".{INDEX}.tmp"
@@ -272,6 +360,7 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
                 size_range=_pair(e.get("size_range", (0.0, 0.0))),
                 rgb=tuple(_rgb(c) for c in e.get("rgb", [])),
                 height=float(e.get("height", 0.0)),
+                rests=tuple(_model_rest(r) for r in e.get("rests", [])),
             )
         except KeyError as err:
             raise PerceptionError(f"{root}: model entry or file lacks {err}") from None
@@ -281,6 +370,14 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
     if not out:
         raise PerceptionError(f"{root}: the model database is empty")
     return tuple(out)
+
+
+def _model_rest(entry: Any) -> ModelRest:
+    rotation = np.array([float(v) for v in entry["rotation"]], dtype=np.float64).reshape(3, 3)
+    if not np.allclose(rotation @ rotation.T, np.eye(3), atol=1e-4):
+        raise ValueError("a rest's rotation is not a rotation")
+    ox, oy, oz = (float(v) for v in entry["origin"])
+    return ModelRest(rotation, (ox, oy, oz), float(entry["height"]))
 
 
 def _pair(value: Any) -> tuple[float, float]:

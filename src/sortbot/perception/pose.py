@@ -18,6 +18,7 @@ import numpy.typing as npt
 from sortbot.perception.arrays import Index, Points, as_points
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.grid import Cells, Grid, build_grid, nearest_within
+from sortbot.perception.plane import Plane
 
 
 @dataclass(frozen=True, eq=False)
@@ -194,6 +195,11 @@ def _umeyama(
     return s
 
 
+#: How far (m) a posed model's lowest points may go under the floor: the model clouds' own
+#: noise near the table, and the voxel grid's.
+SINK = 0.004
+
+
 @numba.njit(cache=True, nogil=True)
 def _icp(
     m: Points,
@@ -204,19 +210,30 @@ def _icp(
     max_distance: float,
     iterations: int,
     max_scale: float,
+    floor: npt.NDArray[np.float64],
 ) -> tuple[float, float, float]:
     """ICP (scaled when ``max_scale`` > 0) from rot, t (updated in place): (scale, fitness,
-    rmse in scene units)."""
+    rmse in scene units). ``floor`` (nx, ny, nz, d; all 0: none) is a plane the posed model
+    may not sink under (its 2nd percentile point is lifted to ``SINK`` under it)."""
     n = scene.shape[0]
     j = np.empty(n, dtype=np.int64)
     d2 = np.empty(n)
     s = 1.0
+    up = floor[:3]
+    below = np.empty(m.shape[0])
     for _ in range(iterations):
         _nearest(m, cells, scene, rot, t, s, max_distance / s, j, d2)
         if (j >= 0).sum() < 4:
             break
         prev_t, prev_s = t.copy(), s
         s = _umeyama(m, scene, j, max_scale, rot, t)
+        if up[0] != 0.0 or up[1] != 0.0 or up[2] != 0.0:
+            axis = s * (rot.T @ up)  # the floor's normal, in scaled model coordinates
+            for k in range(m.shape[0]):
+                below[k] = m[k, 0] * axis[0] + m[k, 1] * axis[1] + m[k, 2] * axis[2]
+            low = np.percentile(below, 2.0) + (up @ t) + floor[3] + SINK
+            if low < 0.0:
+                t -= low * up
         step = math.sqrt(((t - prev_t) ** 2).sum())
         if step < 1e-5 and abs(s - prev_s) < 1e-4:
             break  # converged
@@ -236,12 +253,15 @@ def scaled_icp(
     iterations: int = 8,
     grid: Grid | None = None,
     max_scale: float = 0.2,
+    floor: Plane | None = None,
 ) -> tuple[Pose, float, float, float]:
     """ICP that also fits the model's scale about its origin (instances differ in size), each
     scene point matched to the nearest model point within ``max_distance``: returns the pose,
     the scale (clamped to 1 +- ``max_scale``), the fraction of scene points within
     ``max_distance`` of the posed model (fitness) and their RMS distance. ``grid`` is the
-    model's :func:`model_grid` (callers reuse it)."""
+    model's :func:`model_grid` (callers reuse it). ``floor``: the table, which the posed
+    model may not sink into (the camera sees nothing of an object under the band above the
+    table: without it a smaller model sunk into the table fits the part in view as well)."""
     m = as_points(model_cloud, "model cloud")
     s_pts = as_points(scene_cloud, "scene cloud")
     if len(m) < 3 or len(s_pts) < 3:
@@ -258,6 +278,7 @@ def scaled_icp(
         float(max_distance),
         int(iterations),
         float(max_scale),
+        np.zeros(4) if floor is None else np.array([*floor.normal, floor.d], dtype=np.float64),
     )
     return Pose(rot, t), float(scale), float(fitness), float(rmse)
 

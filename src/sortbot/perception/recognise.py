@@ -81,9 +81,13 @@ def recognise(
         h = _hypothesis(ci, c.model, c.distance, c.extent, feats, sub, ctx, partial=partial)
         if h is not None and accept(h, cfg.verify):
             size = instance_size(h, c.extent, ctx)
+            expect = expected_height(h, size, ctx)
             kept.append(
                 Verified(
-                    score(h, c.delta_e, size, box.height, cfg.verify), h, c.extent, c.color_name
+                    score(h, c.delta_e, size, box.height, cfg.verify, expect),
+                    h,
+                    c.extent,
+                    c.color_name,
                 )
             )
     clock.lap("pose")
@@ -94,7 +98,12 @@ def recognise(
     refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
     if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
         better = _hypothesis(ci, h.model, h.distance, ext, feats, sub, ctx, force_descriptors=True)
-        if better is not None and accept(better, cfg.verify) and better.rmse < h.rmse:
+        if (
+            better is not None
+            and accept(better, cfg.verify)
+            and better.rmse < h.rmse
+            and _clear(better, ctx)  # never a pose the camera sees through for a closer fit
+        ):
             h = better
     m = h.model
     size, centre = calibrated(ext, m)
@@ -177,14 +186,19 @@ def _hypothesis(
     inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
     if m.shape == "sphere":
         inits = inits[:1]  # a round thing: its yaw does not change the fit
+    lying = [] if m.shape == "sphere" else resting_poses(ext, m)  # in each of its other rests
     hidden = m.size - ext.length  # how much of an elongated object the camera may not see
     elongated = m.shape != "sphere" and hidden > cfg.pose_threshold
     if elongated and ctx.view is not None and partial():
-        return _hidden_end(ci, m, dist, ext, sub, ctx, inits, hidden)
+        return _hidden_end(ci, m, dist, ext, sub, ctx, inits + lying, hidden)
     trials = _trials(m, sub, inits, ctx)
-    used = force_descriptors or max(t[0][0] for t in trials) < cfg.good_start
+    rested = [_trials(m, sub, lying[k : k + 4], ctx) for k in range(0, len(lying), 4)]
+    best_fit = max(t[0][0] for group in (trials, *rested) for t in group)
+    used = force_descriptors or best_fit < cfg.good_start
     if force_descriptors:
-        trials = []
+        trials, rested = [], []
+    if rested:  # upright or lying: each way's best start refined, the one that fits kept
+        return _either_way(ci, m, dist, ext, sub, ctx, [trials, *rested])
     if used:
         # ... and, when the footprint does not place it, from descriptor correspondences
         i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
@@ -197,8 +211,78 @@ def _hypothesis(
                 pass
     if not trials:
         return None
-    pose, scale, fit, rmse = scaled_icp(m.cloud, sub, _best(trials), cfg.pose_threshold, 10, m.grid)
+    pose, scale, fit, rmse = scaled_icp(
+        m.cloud, sub, _best(trials), cfg.pose_threshold, 10, m.grid, floor=ctx.plane
+    )
     return Hypothesis((ci,), m, pose, dist, fit, rmse, scale, used)
+
+
+def resting_poses(ext: Extent, m: ObjectModel) -> list[Pose]:
+    """Pose hypotheses of the model lying in each of its rests (``ObjectModel.rests``) on the
+    cluster's footprint: the rested footprint's long side along the cluster's, each of the four
+    quarter turns, the origin where the rest puts it above the table."""
+    n, a = np.array(ext.normal), np.array(ext.axis)
+    table = np.stack([a, np.cross(n, a), n], axis=1)  # table frame -> cloud frame
+    base = np.array(ext.center) - n * ext.height / 2  # the footprint's centre, on the table
+    out = []
+    for rest in m.rests:
+        ox, oy, oz = rest.origin
+        for k in range(4):
+            c, s = _QUARTER[k]
+            turn = table @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+            out.append(Pose(turn @ rest.rotation, base + turn @ np.array([ox, oy, oz])))
+    return out
+
+
+_QUARTER = ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))  # cos, sin of k quarter turns
+
+
+def expected_height(h: Hypothesis, size: float, ctx: Context) -> float:
+    """The height above the table the model, posed as ``h`` and of ``size``, would show: its
+    upright height, or that of the rest the pose is nearest (0: unknown)."""
+    m = h.model
+    rest = None if h.pose is None else m.rest_of(h.pose.R, ctx.plane.normal)
+    height = m.height if rest is None else rest.height
+    return height * size / m.size
+
+
+def _either_way(
+    ci: int,
+    m: ObjectModel,
+    dist: float,
+    ext: Extent,
+    sub: Points,
+    ctx: Context,
+    groups: Sequence[Sequence[Trial]],
+) -> Hypothesis | None:
+    """Of the model standing and lying in each of its rests (a group of start poses each), the
+    ICP-refined best start of each way that explains about as much of the cluster as the best
+    way does; kept: the one the camera does not see through, explaining the cluster, nearest
+    in residual and in the height it shows above the table (an egg on its side or flat)."""
+    cfg = ctx.config
+    firsts = [max(g, key=lambda tr: (tr[0][0], -tr[0][1])) for g in groups if g]
+    top = max(f[0][0] for f in firsts)
+    best: tuple[tuple[bool, bool, float], Hypothesis] | None = None
+    for (fit0, _), start in firsts:
+        if fit0 < top - 0.15:
+            continue
+        pose, scale, fit, rmse = scaled_icp(
+            m.cloud, sub, start, cfg.pose_threshold, 10, m.grid, floor=ctx.plane
+        )
+        h = Hypothesis((ci,), m, pose, dist, fit, rmse, scale, False)
+        clear = ctx.sees_through(pose.apply(m.cloud * scale)) <= cfg.max_free_space
+        expect = expected_height(h, h.size, ctx)
+        off = 100.0 * abs(ext.height - expect) / expect if expect > 0 else 0.0
+        key = (clear, accept(h, cfg.verify), -(rmse / 1e-4 + cfg.verify.w_height * off))
+        if best is None or key > best[0]:
+            best = (key, h)
+    return None if best is None else best[1]
+
+
+def _clear(h: Hypothesis, ctx: Context) -> bool:
+    """Whether the camera does not see through the posed model (free space)."""
+    assert h.pose is not None
+    return ctx.sees_through(h.pose.apply(h.model.cloud * h.scale)) <= ctx.config.max_free_space
 
 
 Trial = tuple[tuple[float, float], Pose]  # ((fitness, rmse), start pose)
@@ -235,7 +319,9 @@ def _hidden_end(
         starts.append(_best(_trials(m, sub, moved, ctx)))
     best: tuple[tuple[bool, float, float], Hypothesis] | None = None
     for start in starts:
-        pose, scale, fit, rmse = scaled_icp(m.cloud, sub, start, cfg.pose_threshold, 10, m.grid)
+        pose, scale, fit, rmse = scaled_icp(
+            m.cloud, sub, start, cfg.pose_threshold, 10, m.grid, floor=ctx.plane
+        )
         clear = ctx.sees_through(pose.apply(m.cloud * scale)) <= cfg.max_free_space
         key = (clear, fit, -rmse)
         if best is None or key > best[0]:

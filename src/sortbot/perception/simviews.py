@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -18,6 +19,9 @@ import numpy.typing as npt
 from sortbot.perception.arrays import Points
 from sortbot.scene import SceneObject, SemanticMap
 from sortbot.sensor import Mount
+
+if TYPE_CHECKING:
+    from sortbot.sim.rest import Rest
 
 
 @dataclass(frozen=True)
@@ -57,10 +61,26 @@ def _quat_matrix(q: tuple[float, ...]) -> npt.NDArray[np.float64]:
     )
 
 
+def model_rests(spec: ModelSpec) -> list[Rest]:
+    """The resting poses a model covers beside upright: the class's (``sim.rest``) other than
+    the one it stands in without roll and pitch; none for round things (a sphere's pose
+    hypotheses do not turn it)."""
+    from sortbot.sim.rest import resting_poses
+
+    if spec.shape == "sphere":
+        return []
+    return list(resting_poses(spec.label)[1:])
+
+
 def sim_views(
-    spec: ModelSpec, azimuths: int = 8, tilts: tuple[float, ...] = (50.0, 62.0), seed: int = 0
+    spec: ModelSpec,
+    azimuths: int = 8,
+    tilts: tuple[float, ...] = (50.0, 62.0),
+    seed: int = 0,
+    rest: Rest | None = None,
 ) -> Iterator[tuple[Points, npt.NDArray[np.uint8], npt.NDArray[np.float64]]]:
-    """(points in camera frame, colours, camera-to-object 4x4) for each view."""
+    """(points in camera frame, colours, camera-to-object 4x4) for each view of the object
+    standing upright, or lying in ``rest``."""
     from sortbot.sim.camera import DEFAULT_MOUNT, KinectCamera
     from sortbot.sim.world import World
     from sortbot.workcell.objects import object_class
@@ -70,9 +90,11 @@ def sim_views(
     color = spec.colors[0]
     for k in range(azimuths):
         yaw = 2 * math.pi * k / azimuths
-        obj = SceneObject(
-            1, spec.label, color, spec.shape, 0.45, 0.0, 0.7, spec.size, extra={"yaw": f"{yaw:.4f}"}
-        )
+        turn = {"yaw": f"{yaw:.4f}"}
+        if rest is not None:
+            turn |= {"roll": f"{rest.roll:.4f}", "pitch": f"{rest.pitch:.4f}"}
+        z = 0.7 if rest is None else 0.0  # dropped upright, put down lying (no tumbling)
+        obj = SceneObject(1, spec.label, color, spec.shape, 0.45, 0.0, z, spec.size, extra=turn)
         with World(SemanticMap(objects=(obj,))) as world:
             world.settle()
             pos, quat = world.pose(1)

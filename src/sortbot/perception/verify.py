@@ -93,13 +93,22 @@ def plausible(
     return size_outside(model, size, partial) <= 100.0 * params.size_tolerance
 
 
-def score(h: Hypothesis, delta_e: float, size: float, height: float, params: VerifyParams) -> float:
+def score(
+    h: Hypothesis,
+    delta_e: float,
+    size: float,
+    height: float,
+    params: VerifyParams,
+    expect: float | None = None,
+) -> float:
     """Lower is better: colour distance, size outside the band, ICP residual, and how far the
-    measured height above the table is from the model's (scaled to the instance), in %."""
+    measured height above the table is from the ``expect``ed one (default: the model's
+    upright height scaled to the instance; 0: unknown), in %."""
     w_color, w_size, w_fit = params.weights
     out = w_color * delta_e + w_size * size_outside(h.model, size) + w_fit * h.rmse / 1e-4
-    if h.model.height > 0:
+    if expect is None:
         expect = h.model.height * size / h.model.size
+    if expect > 0:
         out += params.w_height * 100.0 * abs(height - expect) / expect
     return out
 
