@@ -8,6 +8,7 @@ import json
 import math
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -114,3 +115,32 @@ def test_a_slow_first_look_says_what_it_waits_for(monkeypatch: pytest.MonkeyPatc
     assert len(told_at) == 1, "the wait was not told"
     assert told_at[0] < done - 0.5  # while waiting, not afterwards
     assert told_at[0] - start >= 2.0
+
+
+class _CountingCamera:
+    """A camera that notes the noise seed of every frame it renders."""
+
+    def __init__(self, camera: Any) -> None:
+        self.camera = camera
+        self.seeds: list[int] = []
+
+    def render(self, world: Any, seed: int = 0) -> Any:
+        self.seeds.append(seed)
+        return self.camera.render(world, seed=seed)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.camera, name)
+
+
+def test_a_look_fuses_the_frames_it_takes() -> None:
+    """Issue 15: each look renders ``frames`` frames of the still scene and perceives their
+    fusion; one frame is the old look."""
+    for frames in (3, 1):
+        robot = Robot.simulated(PLATFORM, "en", learn=False, frames=frames)
+        camera = _CountingCamera(robot.camera)
+        robot.camera = camera  # type: ignore[assignment]
+        with robot:
+            assert len(robot.last_look.perceived) == 7
+        assert len(camera.seeds) == frames and len(set(camera.seeds)) == frames
+    with pytest.raises(ValueError, match="at least one frame"):
+        Robot.simulated(PLATFORM, "en", learn=False, frames=0)

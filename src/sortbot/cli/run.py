@@ -52,6 +52,12 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("--models", type=Path, help="model database (default: the shipped models)")
     p.add_argument("--seed", type=non_negative_int, default=0, help="camera noise seed")
+    p.add_argument(
+        "--frames",
+        type=_frame_count,
+        default=None,
+        help="camera frames fused per look (default: the robot's, 3; 1: none fused)",
+    )
     p.add_argument("--explain", action="store_true", help="show the reasoning behind each turn")
     add_learning_options(p)
     add_voice_options(p)
@@ -122,6 +128,7 @@ def run(args: argparse.Namespace) -> int:
             record=args.record,
             seed=args.seed,
             on_problem=lambda message: warn(NAME, message),
+            **({} if args.frames is None else {"frames": args.frames}),
         )
     except SortbotError as err:  # the scene, the language, the cases or the models
         return _fail(str(err))
@@ -272,3 +279,11 @@ def stdin_lines() -> Iterator[str]:
         sys.stdin.reconfigure(errors="replace")
     for line in sys.stdin:
         yield line.rstrip("\n")
+
+
+def _frame_count(text: str) -> int:
+    """An argparse type for --frames: 1-9 frames a look (a still scene; more only cost)."""
+    value = non_negative_int(text)
+    if not 1 <= value <= 9:
+        raise argparse.ArgumentTypeError(f"{value} frames: give 1 to 9")
+    return value

@@ -26,6 +26,7 @@ from sortbot.dialogue.session import Session
 from sortbot.language.base import Language
 from sortbot.language.lexicon import Lexicon
 from sortbot.lifecycle import Lifecycle
+from sortbot.perception.fusion import fuse
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.pipeline import perceive
 from sortbot.perception.warmup import Warming, announced
@@ -60,6 +61,9 @@ from sortbot.sim.world import World
 ArmFactory = Callable[[World], AbstractContextManager[WorldArm]]
 
 JOINT_RATE = 30.0  # JointsMoved events per simulated second while the arm moves
+#: Camera frames a look fuses (issue 15: objects that one frame's noise drops or breaks up;
+#: bench/perception_bench.py --frames 3 measures what it buys).
+LOOK_FRAMES = 3
 
 
 class Robot(Lifecycle):
@@ -93,7 +97,10 @@ class Robot(Lifecycle):
         record: Path | None = None,
         seed: int = 0,
         learn: bool = True,
+        frames: int = LOOK_FRAMES,
     ) -> None:
+        if frames < 1:
+            raise ValueError(f"a look takes at least one frame, got {frames}")
         self.world = World(truth)  # a map the simulator cannot build fails here
         self.language = language
         self.cases = cases
@@ -107,6 +114,7 @@ class Robot(Lifecycle):
         self.scene_check: SceneCheck = check_scene(truth, self.camera)
         self.record = record
         self.seed = seed
+        self.frames = frames
         self.learn = learn
         self.looks: list[Look] = []
         self.executed: list[dict[str, Any]] = []  # contracts §4's intentions, in world ids
@@ -134,6 +142,7 @@ class Robot(Lifecycle):
         record: Path | None = None,
         seed: int = 0,
         on_problem: Callable[[str], None] | None = None,
+        frames: int = LOOK_FRAMES,
     ) -> Robot:
         """A robot in a simulated world built from ``scene``: a ground-truth map, a map file,
         or the seed of a random scene. ``arm``: ``"sim"`` (the simulated arm) or ``"can"``
@@ -141,6 +150,7 @@ class Robot(Lifecycle):
         once the world confirms go to ``learned`` (None: kept in memory); ``learn=False``
         learns nothing. ``models``: the perception model database (default: the shipped one).
         ``record``: keep every frame and map in this folder. ``seed``: camera noise.
+        ``frames``: camera frames fused per look (their per-pixel median).
         ``on_problem`` is told when learned cases cannot be stored (they stay in memory).
 
         Raises the error of whatever cannot be loaded (``SceneError``, ``SimError``,
@@ -171,6 +181,7 @@ class Robot(Lifecycle):
             record=record,
             seed=seed,
             learn=learn,
+            frames=frames,
         )
 
     # -- lifecycle -------------------------------------------------------------------------
@@ -286,13 +297,18 @@ class Robot(Lifecycle):
         """Render the camera, perceive the frame, match it to the world's objects; the session
         reasons on this map from now on."""
         index = len(self.looks)
-        render = self.camera.render(self.world, seed=self.seed + index)
+        # A still scene seen a few times: what one frame's noise breaks up or makes up does
+        # not count (fused: their per-pixel median; the first is the one shown and recorded).
+        seeds = [self.seed + index + 1000 * f for f in range(self.frames)]
+        renders = [self.camera.render(self.world, seed=s) for s in seeds]
+        render = renders[0]
         self._emit(FrameSeen(index, render.frame))
         self._wait("wait_look")
         # The arm out of the frame at its current joints; the table's extent is the plane's.
-        frame = remove_arm(render.frame, self.arm.model, self.arm.read_joints().positions)
+        joints = self.arm.read_joints().positions
+        frames = [remove_arm(r.frame, self.arm.model, joints) for r in renders]
         start = time.perf_counter()
-        result = perceive(frame, self.models)
+        result = perceive(frames[0] if len(frames) == 1 else fuse(frames), self.models)
         spent = time.perf_counter() - start
         look = Look(
             index, render.frame, result.map, match_to_world(result.map, self.world.truth()), spent
