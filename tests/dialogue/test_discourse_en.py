@@ -474,3 +474,10 @@ def test_the_other_side_flips_the_direction(
     session_en: SessionFactory, pantry: SemanticMap, lines: tuple[str, ...]
 ) -> None:
     assert _moved(talk(session_en, pantry, *lines)) == ([3], 7)
+
+
+def test_a_quantity_in_apposition_is_the_objects_quantity(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    (r,) = talk(session_en, shelf, "put the white cups, all of them, into the crate")
+    assert r.act == "confirm" and _moved([r]) == ([4, 5, 6], 11)

@@ -393,6 +393,9 @@ def _command_role(
         roles.obj = (c, res)
     elif role in ("thing", "unknown") and roles.obj is not None and _bare_pronoun(roles.obj[0]):
         roles.obj = (c, res)  # "it's the other mug I want", "put it in, the pear"
+    elif role == "pronoun" and roles.obj is not None and c.qty is not None:
+        if roles.obj[0].qty is None:  # "the red apples, all of them", "the limes, both of them"
+            roles.obj = (replace(roles.obj[0], qty=c.qty), roles.obj[1])
     elif role == "none" and c.content:
         roles.loose.append(c)
 
