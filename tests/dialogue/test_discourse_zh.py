@@ -248,3 +248,19 @@ def test_what_a_container_holds_is_no_object(session_zh: SessionFactory) -> None
     assert p.obj.name == "orange" and p.dest.holds == frozenset({"pear"})
     _, r = talk(session_zh, two, "把青的橙子放进去", "有梨的那个")
     assert r.intention is not None and r.intention.to == 5
+
+
+@pytest.mark.parametrize(
+    ("lines", "moved"),
+    [
+        (("把红苹果放进盒子", "一个就够了", "最右边那个", "是的"), [3]),  # 就够了 is no noun
+        (("把红苹果放进盒子", "左边两个", "是的"), [1, 2]),  # a counted place is things
+        (("把最靠后的苹果放进盒子", "大的", "是的"), [5]),  # 最靠后: a superlative
+    ],
+)
+def test_counts_and_superlatives_in_answers(
+    session_zh: SessionFactory, rows: SemanticMap, lines: tuple[str, ...], moved: list[int]
+) -> None:
+    *_, done = talk(session_zh, rows, *lines)
+    assert done.act == "execute", done.text
+    assert done.intention is not None and sorted(done.intention.objects) == moved

@@ -34,8 +34,8 @@ _ROW = re.compile(
 _RANK = re.compile(
     rf"(?:从)?(?P<side>{_S}){_SUFFIX}(?:数|起|开始数)?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶)?"
 )
-#: 最左边 / 最前面: the first from that side (a superlative picks one).
-_MOST = re.compile(rf"最(?P<side>{_S}){_SUFFIX}")
+#: 最左边 / 最前面 / 最靠后: the first from that side (a superlative picks one).
+_MOST = re.compile(rf"最(?:靠)?(?P<side>{_S}){_SUFFIX}")
 _COMPOUND = re.compile(
     rf"(?P<a>[左右])(?P<b>[前后])(?:方|边|面|角)"
     rf"|(?P<c>[前后])(?P<d>[左右])(?:方|边|面|角)"

@@ -505,6 +505,8 @@ def _role(ph: _Phrase, asking: bool, vocab: Vocabulary, sort_cue: bool = False) 
     container = ref is not None and bool(ref.names) and ref.names <= vocab.containers
     place = ref is not None and ref.kind == "platform"
     loc_only = ref is None and bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
+    if loc_only and isinstance(ph.qty, int) and not ph.post and ph.ctx != "dest":
+        return "obj"  # 左边两个, 前面三个: counted, so things (a destination is never counted)
     if asking:
         if place or (container and ph.post) or loc_only:
             return "ask"
