@@ -13,6 +13,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/SemanticMap.msg"
   "msg/Action.msg"
   "msg/Intention.msg"
+  "msg/Explanation.msg"
   "msg/Reply.msg"
   "msg/ObjectOutcome.msg"
   "msg/Outcome.msg"

@@ -2,6 +2,7 @@
 # answered: an inform turn; count is -1 unless the answer is a count.
 # heard: the utterance this turn answers; event: what an unasked turn is about
 # (greeting, outcome, stale_map, map_back, resumed), empty for an answer.
+# explanation: the turn's reasoning trace (beside contracts section 2, not in it).
 std_msgs/Header header
 string heard
 string event
@@ -12,3 +13,4 @@ Intention[] intention
 bool answered
 int32 count
 uint32[] answer_objects
+Explanation explanation

@@ -57,6 +57,19 @@ def intention() -> robot.Intention:
     return robot.Intention(header(), "i-7f", 3, "sort", (4, 5), 7, (act, robot.Action("open")))
 
 
+def explanation() -> robot.Explanation:
+    return robot.Explanation(
+        "en-sort-3",
+        (0.8125,),
+        "sort",
+        ("Obj_name", "Obj_color", "Obj_size"),
+        ("apple", "green", "小"),
+        (0.0,),
+        ("Obj_qty", "Des_name"),
+        ("two readings",),
+    )
+
+
 SAMPLES: list[Any] = [
     std.String("put the two small green apples into the right basket"),
     std.String("把两个小青苹果放到右边的篮子里"),
@@ -97,6 +110,17 @@ SAMPLES: list[Any] = [
     robot.Reply(header(), "I want apples", "", "How many?", "ask", ("Obj_qty",)),
     robot.Reply(header(), "yes", "", "Okay.", "execute", (), (intention(),)),
     robot.Reply(header(), "", "outcome", "There are two.", "inform", (), (), True, 2, ()),
+    robot.Reply(
+        header(),
+        "我要小青苹果",
+        "",
+        "你要几个？",
+        "ask",
+        ("Obj_qty",),
+        explanation=explanation(),
+    ),
+    explanation(),
+    robot.Explanation(notes=("confirmed",)),
     robot.Outcome(
         header(),
         "i-7f",

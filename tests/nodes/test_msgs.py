@@ -96,3 +96,37 @@ def test_wrong_fixed_array_length_is_refused() -> None:
     bad = dataclasses.replace(std.CameraInfo(), k=(1.0, 2.0))
     with pytest.raises(NodesError, match="k: 2 values, not 9"):
         encode(bad)
+
+
+def test_a_reply_carries_its_reasoning_trace_beside_the_contract() -> None:
+    from sortbot.dialogue.reply import Explanation, Reply
+    from sortbot.nodes.convert import msg_to_reply, reply_json, reply_to_msg
+
+    trace = Explanation(
+        "en-sort-3",
+        0.8125,
+        "sort",
+        (("Obj_name", "apple"), ("Obj_color", "green")),
+        0.0,
+        ("Obj_qty",),
+        ("two readings",),
+    )
+    reply = Reply("How many?", "ask", ("Obj_qty",), explanation=trace)
+    msg = decode(robot.Reply, encode(reply_to_msg(reply, std.Header(), None, "I want apples")))
+    back = msg_to_reply(msg)
+    assert back == reply and back.explanation == trace
+    # contracts §2 is the same five fields, the trace is not among them
+    assert reply_json(msg) == reply.to_json()
+    assert list(reply_json(msg)) == ["text", "act", "slots", "intention", "answer"]
+    unknown = msg_to_reply(
+        decode(robot.Reply, encode(reply_to_msg(Reply("Hi.", "greet"), std.Header(), None)))
+    )
+    assert unknown.explanation == Explanation()  # not known stays not known (None, not 0)
+
+
+def test_a_trace_whose_slots_and_values_disagree_is_left_out() -> None:
+    from sortbot.nodes.convert import msg_to_reply
+
+    bad = robot.Explanation("c", (0.5,), "sort", ("Obj_name", "Obj_color"), ("apple",))
+    reply = msg_to_reply(robot.Reply(text="How many?", act="ask", explanation=bad))
+    assert reply.text == "How many?" and reply.explanation.case_id is None

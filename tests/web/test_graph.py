@@ -65,6 +65,13 @@ def test_the_bridge_drives_the_graph_in_one_process(tmp_path: Path) -> None:
         finally:
             bridge.stop()
     assert seen.of("reply")[0]["reply"]["act"] == "greet"
+    # per turn the reasoning trace, carried on the graph's reply message as in one process
+    shown = {m["reply"]["text"]: m["trace"] for m in seen.of("reply")}
+    what, want, three, _, two, basket, _ = (shown[r.text] for r in replies)
+    assert what["case"] == "ask-what-1" and what["similarity"] > 0.5  # the retrieved case
+    assert ["Obj_color", "green"] in want["filled"] and "Obj_qty" in want["missing"]
+    assert three["map_match"] is not None and three["map_match"] < 1  # too few green apples
+    assert "Des_name" in two["missing"] and basket["map_match"] == 1 and not basket["missing"]
     assert [r.act for r in replies][-1] == "execute"
     assert replies[-1].intention is not None and len(replies[-1].intention.objects) == 2
     outcome = seen.of("outcome")

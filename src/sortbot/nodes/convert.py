@@ -3,12 +3,13 @@ messages on the wire. Pure functions, each a pair ``x_to_msg`` / ``msg_to_x``.""
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
-from sortbot.dialogue.reply import Reply
+from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.nodes.errors import NodesError
 from sortbot.nodes.msgs import robot as rm
 from sortbot.nodes.msgs import std
@@ -16,6 +17,8 @@ from sortbot.planning.segment import GripperEvent, JointSegment, Plan, Step
 from sortbot.reasoning.intention import Action, Intention
 from sortbot.scene.model import SceneObject, SemanticMap
 from sortbot.sensor.frame import Mount, RGBDFrame
+
+log = logging.getLogger(__name__)
 
 CAMERA_FRAME = "kinect"
 
@@ -188,14 +191,59 @@ def reply_to_msg(
         reply.answer is not None,
         int(count) if isinstance(count, int) else -1,
         tuple(int(i) for i in answer.get("objects", ())),
+        explanation_to_msg(reply.explanation),
+    )
+
+
+def explanation_to_msg(e: Explanation) -> rm.Explanation:
+    """A turn's reasoning trace as a message (a value not known is an empty field)."""
+    return rm.Explanation(
+        e.case_id or "",
+        () if e.similarity is None else (float(e.similarity),),
+        e.topic or "",
+        tuple(k for k, _ in e.filled),
+        tuple(v for _, v in e.filled),
+        () if e.map_match is None else (float(e.map_match),),
+        tuple(e.missing),
+        tuple(e.notes),
+    )
+
+
+def msg_to_explanation(msg: rm.Explanation) -> Explanation:
+    if len(msg.filled_slots) != len(msg.filled_values):
+        raise NodesError(
+            "codec",
+            f"Explanation: {len(msg.filled_slots)} filled slots, {len(msg.filled_values)} values",
+        )
+    return Explanation(
+        msg.case_id or None,
+        msg.similarity[0] if msg.similarity else None,
+        msg.topic or None,
+        tuple(zip(msg.filled_slots, msg.filled_values, strict=True)),
+        msg.map_match[0] if msg.map_match else None,
+        tuple(msg.missing),
+        tuple(msg.notes),
     )
 
 
 def msg_to_reply(msg: rm.Reply) -> Reply:
-    """The dialogue's reply from its message (the reasoning trace stays in the reasoning node)."""
+    """The dialogue's reply from its message, with the turn's reasoning trace (a trace that
+    does not fit together is logged and left out: the turn itself is still good)."""
     answer = reply_json(msg)["answer"]
     intention = msg_to_intention(msg.intention[0]) if msg.intention else None
-    return Reply(msg.text, msg.act, tuple(msg.slots), intention, answer)  # type: ignore[arg-type]
+    try:
+        explanation = msg_to_explanation(msg.explanation)
+    except NodesError as err:
+        log.warning("a reply without its trace: %s", err)
+        explanation = Explanation()
+    return Reply(
+        msg.text,
+        msg.act,  # type: ignore[arg-type]
+        tuple(msg.slots),
+        intention,
+        answer,
+        explanation,
+    )
 
 
 def reply_json(msg: rm.Reply) -> dict[str, Any]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from sortbot.nodes.msgs.fields import F64, I32, U32, Bool, Str, Strs, U32s, message
+from sortbot.nodes.msgs.fields import F64, I32, U32, Bool, F64s, Str, Strs, U32s, message
 from sortbot.nodes.msgs.std import Header, JointTrajectory, Point, Quaternion
 
 
@@ -55,10 +55,26 @@ class Intention:
     solution: tuple[Action, ...] = ()
 
 
+@message("sortbot_msgs/msg/Explanation")
+@dataclass(frozen=True)
+class Explanation:
+    """Why the robot said what it said: the per-turn reasoning trace (``chat --explain``)."""
+
+    __msg_comment__ = "Why the robot said what it said (the reasoning trace of one turn): the retrieved case\nand its similarity, the topic, the filled slots (filled_slots[i] holds filled_values[i]),\nthe map-matching value, the topic-tree nodes still missing, and notes.\nWhen not known, case_id and topic are empty and similarity and map_match hold no value."
+    case_id: Str = ""
+    similarity: F64s = ()
+    topic: Str = ""
+    filled_slots: Strs = ()
+    filled_values: Strs = ()
+    map_match: F64s = ()
+    missing: Strs = ()
+    notes: Strs = ()
+
+
 @message("sortbot_msgs/msg/Reply")
 @dataclass(frozen=True)
 class Reply:
-    __msg_comment__ = "A robot turn (contracts section 2). intention: empty or one.\nanswered: an inform turn; count is -1 unless the answer is a count.\nheard: the utterance this turn answers; event: what an unasked turn is about\n(greeting, outcome, stale_map, map_back, resumed), empty for an answer."
+    __msg_comment__ = "A robot turn (contracts section 2). intention: empty or one.\nanswered: an inform turn; count is -1 unless the answer is a count.\nheard: the utterance this turn answers; event: what an unasked turn is about\n(greeting, outcome, stale_map, map_back, resumed), empty for an answer.\nexplanation: the turn's reasoning trace (beside contracts section 2, not in it)."
     header: Header = field(default_factory=Header)
     heard: Str = ""
     event: Str = ""
@@ -69,6 +85,7 @@ class Reply:
     answered: Bool = False
     count: I32 = -1
     answer_objects: U32s = ()
+    explanation: Explanation = field(default_factory=Explanation)
 
 
 @message("sortbot_msgs/msg/ObjectOutcome")
@@ -146,6 +163,7 @@ ALL = (
     SemanticMap,
     Action,
     Intention,
+    Explanation,
     Reply,
     ObjectOutcome,
     Outcome,
