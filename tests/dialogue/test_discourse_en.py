@@ -481,3 +481,17 @@ def test_a_quantity_in_apposition_is_the_objects_quantity(
 ) -> None:
     (r,) = talk(session_en, shelf, "put the white cups, all of them, into the crate")
     assert r.act == "confirm" and _moved([r]) == ([4, 5, 6], 11)
+
+
+def test_two_names_joined_answer_which_ones(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    _, second, done = talk(
+        session_en,
+        pantry,
+        "put the two orange things into the crate",
+        "the orange and the ball",
+        "yes",
+    )
+    assert second.act == "confirm" and "an orange ball" in second.text
+    assert _moved([done]) == ([5, 6], 9)

@@ -279,6 +279,9 @@ class Renderer:
     def _objects(self, o: Assessment) -> str:
         """The objects of a complete desire, with what an exclusion leaves out."""
         d = o.desire
+        named_each = len(d.obj.names) > 1 and not d.obj.word and d.obj.name in d.obj.names
+        if named_each and not d.exclude and o.objects:
+            return self.things(o.objects)  # "the lemon and the banana": each by its name
         if d.exclude is None or d.exclude.empty:
             return self.spec_phrase(d.obj, len(o.objects))
         phrase = self.spec_phrase(d.obj, "all" if d.qty == "all" else len(o.objects))

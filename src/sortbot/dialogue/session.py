@@ -379,7 +379,7 @@ class Session:
                 out.extend((left, gapped))
             elif self._shares_destination(left, gapped, m):
                 out.extend((left, gapped))  # "put A and B in X": two tasks, one destination
-            elif self._two_objects(left, right, m):
+            elif self._two_objects(left, right, m) and not self._both_named(piece, left, right):
                 part = piece if len(piece) <= 80 else piece[:77] + "..."
                 return Reply(self.book.say("not_understood_part", part=part), "ask", self._asked)
             else:
@@ -418,6 +418,12 @@ class Session:
         if verb is None or self._verb_first(right, m) is not None:
             return right
         return f"{verb} {right}" if m.spaced else verb + right
+
+    def _both_named(self, piece: str, left: str, right: str) -> bool:
+        """ "the lemon and the banana": the language read the two names as one phrase."""
+        names = set(self._lp(piece, self.vocab).obj.names)
+        said = [self._lp(t, self.vocab).obj for t in (left, right)]
+        return len(names) > 1 and all(s.name in names for s in said)
 
     def _two_objects(self, left: str, right: str, m: Markers) -> bool:
         """ "the red one and the green one": two object phrases joined, no verb after "and"."""

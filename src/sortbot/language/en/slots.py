@@ -81,6 +81,7 @@ def assign(
     chunks, resolved = _self_repairs(chunks, resolved, cues.repairs)
     chunks, resolved = _other_appositions(chunks, resolved)
     chunks, resolved = _contents(chunks, resolved, ws)
+    chunks, resolved = _conjoined(chunks, resolved, ws)
     keep = _not_negated(chunks, ws, cues.negations)
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
@@ -541,6 +542,39 @@ def _contents(
         with_ok = other_object or answer  # "the one with the plum" answers "which basket?"
         if holder and rc.role == "thing" and names and _holds(a, c, ws, with_ok):
             out_c[k - 1] = replace(a, end=c.end, holds=frozenset(names))
+            del out_c[k], out_r[k]
+            continue
+        k += 1
+    return out_c, out_r
+
+
+def _conjoined(
+    chunks: list[Chunk], resolved: list[Resolved], ws: tuple[Word, ...]
+) -> tuple[list[Chunk], list[Resolved]]:
+    """ "the lemon and the banana": two plain names joined by "and" are one phrase naming both
+    (two objects when each is said in the singular)."""
+    out_c, out_r = list(chunks), list(resolved)
+    k = 1
+    while k < len(out_c):
+        a, c, ra, rc = out_c[k - 1], out_c[k], out_r[k - 1], out_r[k]
+        between = [w.norm for w in ws[a.end : c.start] if not w.punct]
+        plain = all(not x.content_besides_pronoun and not x.other and x.head for x in (a, c))
+        if (
+            between == ["and"]
+            and ra.role == rc.role == "thing"
+            and ra.res is not None
+            and rc.res is not None
+            and c.prep is None
+            and plain
+            and ra.res.name != rc.res.name
+        ):
+            names = (ra.res.names or frozenset({ra.res.name or ""})) | (
+                rc.res.names or frozenset({rc.res.name or ""})
+            )
+            res = replace(ra.res, names=frozenset(n for n in names if n))
+            singular = not a.plural and not c.plural
+            merged = replace(a, end=c.end, qty=2 if singular else None, plural=True)
+            out_c[k - 1], out_r[k - 1] = merged, Resolved("thing", res, None)
             del out_c[k], out_r[k]
             continue
         k += 1
