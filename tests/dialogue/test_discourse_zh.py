@@ -264,3 +264,26 @@ def test_counts_and_superlatives_in_answers(
     *_, done = talk(session_zh, rows, *lines)
     assert done.act == "execute", done.text
     assert done.intention is not None and sorted(done.intention.objects) == moved
+
+
+def test_no_such_container_then_another(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    replies = talk(session_zh, rows, "把橙子放进碗里", "哦没有碗，那就放盒子里吧")
+    assert replies[0].act == "mismatch" and "Des_name" in replies[0].slots
+    r = replies[-1]
+    assert r.act == "confirm", r.text  # 没有碗 is no object named 碗
+    assert r.intention is not None and list(r.intention.objects) == [6] and r.intention.to == 9
+
+
+def test_a_lone_place_with_that_one_answers_how_many(
+    session_zh: SessionFactory, rows: SemanticMap
+) -> None:
+    asked, r = talk(session_zh, rows, "把红苹果放进盒子", "右边那个")
+    assert asked.slots == ("Obj_qty",)
+    assert r.act == "confirm" and r.intention is not None and list(r.intention.objects) == [3]
+
+
+def test_put_with_a_colour_only_is_where(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    asked, _, done = talk(session_zh, rows, "把红苹果放进篮子里", "放绿色那个", "都要")
+    assert "Obj_qty" in asked.slots or "Des_location" in asked.slots
+    assert done.intention is not None and done.intention.to == 8
+    assert sorted(done.intention.objects) == [1, 2, 3]

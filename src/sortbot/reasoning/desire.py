@@ -173,7 +173,16 @@ def replenish(
     only_dest = obj_mention.empty and not dest_mention.empty
     if asked_dest and not asked_obj and only_obj and obj_mention.name in (None, *containers):
         obj_mention, dest_mention = Mention(), obj_mention
-    if asked_obj and not asked_dest and only_dest and dest_mention.name not in containers:
+    # (a placing verb said where it goes: 放绿色那个, "put it in the green one"; a bare place,
+    # "the two at the front", still answers "which ones?")
+    verb_dest = parse.sort_cue and only_dest and not dest_mention.placed
+    if (
+        asked_obj
+        and not asked_dest
+        and only_dest
+        and dest_mention.name not in containers
+        and not verb_dest
+    ):
         obj_mention, dest_mention = dest_mention, Mention()
     # Answering about the destination, the colour and size said without an object noun are
     # the container's ("the green one over on the right": the green basket on the right).
@@ -189,7 +198,7 @@ def replenish(
         )
         obj_mention = Mention()
     # Answering about the object, a phrase without a container noun is not a destination.
-    if asked_obj and not asked_dest and dest_mention.name not in containers:
+    if asked_obj and not asked_dest and dest_mention.name not in containers and not verb_dest:
         dest_mention = Mention()
     obj = merge_spec(desire.obj, obj_mention, "Obj", changes)
     dest = merge_spec(desire.dest, dest_mention, "Des", changes)

@@ -252,7 +252,8 @@ ROWS: list[tuple[str, Vocabulary, M]] = [
     ("就要一个吧", APPLES, {**S, "qty": 1}),
     ("右边的篮子", APPLES, {"dest": {"name": "basket", "location": "right"}}),
     ("放右边", APPLES, {**S, "dest": {"location": "right"}}),
-    ("左边那个", APPLES, {"dest": {"location": "left"}}),
+    # alone, it names an object or a container alike (the slot asked decides); 那个 is one
+    ("左边那个", APPLES, {"qty": 1, **obj(location="left"), "dest": {"location": "left"}}),
     ("右边", APPLES, {"dest": {"location": "right"}}),
     ("放到左边的篓子里", APPLES, {**S, "dest": {"name": "basket", "location": "left"}}),
     ("小的", APPLES, {**obj(size="small")}),

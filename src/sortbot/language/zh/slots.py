@@ -143,12 +143,17 @@ def fill(
     _partitives(phrases, roles)
     _count_then_place(roles)
     _topic_place(roles)
+    _put_target(roles)
     for role, found in roles.items():
         roles[role] = _repaired(found)
     qty = next((q for q in (_quantity(ph, asking) for ph in roles["obj"]) if q is not None), None)
     unknown += [t.text for t, lab in zip(tokens, labels, strict=True)
                 if lab.label is L.NUM and lab.quantity == "vague" and not lab.negated]  # fmt: skip
     obj, dest = _mention(roles["obj"], vocab), _mention(roles["dest"], vocab)
+    lone = _lone_place(roles)
+    if lone is not None:
+        obj = dest  # 前面那个 said alone: the object or the container, as was asked
+        qty = 1 if qty is None and lone.one else qty
     if obj.other and dest.empty and obj == replace(Mention(), other=True):
         dest = obj  # 另外那个 alone: the other object or the other container, as was asked
     ask = _mention(roles["ask"], vocab) if roles["ask"] else None
@@ -213,6 +218,30 @@ def _partitives(phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]]) ->
         group.qty, group.all_strong, group.all_weak = None, False, False
         if chosen.qty is None and not (chosen.all_strong or chosen.all_weak):
             chosen.qty = 1
+
+
+def _put_target(roles: dict[Role, list[_Phrase]]) -> None:
+    """放绿色那个, 放大的那个吧: after a placing verb with no 把, a phrase with no noun and no
+    count is where it goes (放两个 and 放苹果 are objects)."""
+    if roles["dest"]:
+        return
+    for ph in list(roles["obj"]):
+        counted = ph.qty is not None or ph.all_strong or ph.all_weak
+        if ph.ctx == "put" and ph.ref is None and ph.attrs and ph.nominal and not counted:
+            roles["obj"].remove(ph)
+            roles["dest"].append(ph)
+
+
+def _lone_place(roles: dict[Role, list[_Phrase]]) -> _Phrase | None:
+    """The one phrase said, when it is only a place with 那个/的 (前面那个, 靠左的): it names an
+    object or a container alike."""
+    if roles["obj"] or roles["ask"] or len(roles["dest"]) != 1:
+        return None
+    (ph,) = roles["dest"]
+    places = ph.ref is None and bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
+    if ph.ctx is None and places and ph.nominal and not ph.post:
+        return ph
+    return None
 
 
 def _topic_place(roles: dict[Role, list[_Phrase]]) -> None:
