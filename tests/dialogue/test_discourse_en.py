@@ -495,3 +495,18 @@ def test_two_names_joined_answer_which_ones(
     )
     assert second.act == "confirm" and "an orange ball" in second.text
     assert _moved([done]) == ([5, 6], 9)
+
+
+def test_a_question_about_two_kinds_counts_both(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    (r,) = talk(session_en, pantry, "how many mugs and balls are there?")
+    assert r.act == "inform" and r.answer == {"count": 3}
+    assert "mug" in r.text and "ball" in r.text
+
+
+def test_a_question_about_two_containers_is_said_back(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    (r,) = talk(session_en, pantry, "what is in the white basket and the crate?")
+    assert r.act == "ask" and r.answer is None and "did not understand" in r.text

@@ -279,8 +279,7 @@ class Renderer:
     def _objects(self, o: Assessment) -> str:
         """The objects of a complete desire, with what an exclusion leaves out."""
         d = o.desire
-        named_each = len(d.obj.names) > 1 and not d.obj.word and d.obj.name in d.obj.names
-        if named_each and not d.exclude and o.objects:
+        if _named_each(d.obj) and not d.exclude and o.objects:
             return self.things(o.objects)  # "the lemon and the banana": each by its name
         if d.exclude is None or d.exclude.empty:
             return self.spec_phrase(d.obj, len(o.objects))
@@ -331,12 +330,13 @@ class Renderer:
                 ),
                 place=self._place(o, belief),
             )
+        listed = spec.empty or _named_each(spec)  # "lemons and limes": each kind by its name
         counted = (
-            self.spec_phrase(without_location(spec), len(o.objects))
-            if not spec.empty
-            else self.things(o.objects)
+            self.things(o.objects)
+            if listed
+            else self.spec_phrase(without_location(spec), len(o.objects))
         )
-        be = self.be(len(o.objects)) if not spec.empty else self.be_list(o.objects)
+        be = self.be_list(o.objects) if listed else self.be(len(o.objects))
         return self.book.say("inform_count", be=be, counted=counted)
 
     def _listing(self, o: Assessment, belief: Belief) -> str:
@@ -383,3 +383,8 @@ class Renderer:
             **{"is": self.be(len(o.objects))},
             where=self.w.join(parts, self.book.say("list_last")),
         )
+
+
+def _named_each(spec: ObjectSpec) -> bool:
+    """A phrase naming several kinds one by one ("the lemon and the banana"), not a category."""
+    return len(spec.names) > 1 and not spec.word and spec.name in spec.names

@@ -379,7 +379,9 @@ class Session:
                 out.extend((left, gapped))
             elif self._shares_destination(left, gapped, m):
                 out.extend((left, gapped))  # "put A and B in X": two tasks, one destination
-            elif self._two_objects(left, right, m) and not self._both_named(piece, left, right):
+            elif (
+                self._two_objects(left, right, m) and not self._both_named(piece, left, right)
+            ) or self._two_places(left, right):
                 part = piece if len(piece) <= 80 else piece[:77] + "..."
                 return Reply(self.book.say("not_understood_part", part=part), "ask", self._asked)
             else:
@@ -418,6 +420,15 @@ class Session:
         if verb is None or self._verb_first(right, m) is not None:
             return right
         return f"{verb} {right}" if m.spaced else verb + right
+
+    def _two_places(self, left: str, right: str) -> bool:
+        """ "what is in the brown basket and the box?": a question about two containers (one
+        question at a time: said back, not read as boxes in the basket)."""
+        a, b = self._lp(left, self.vocab), self._lp(right, self.vocab)
+        if a.interrogative is None or a.ask_location is None or a.ask_location.empty:
+            return False
+        named = set(b.obj.names) | set(b.dest.names)
+        return bool(named) and named <= self.vocab.containers
 
     def _both_named(self, piece: str, left: str, right: str) -> bool:
         """ "the lemon and the banana": the language read the two names as one phrase."""
