@@ -510,3 +510,8 @@ def test_a_question_about_two_containers_is_said_back(
 ) -> None:
     (r,) = talk(session_en, pantry, "what is in the white basket and the crate?")
     assert r.act == "ask" and r.answer is None and "did not understand" in r.text
+
+
+def test_but_not_after_a_plural_excludes(session_en: SessionFactory, shelf: SemanticMap) -> None:
+    (r,) = talk(session_en, shelf, "put the blue cups but not the one on the right in the crate")
+    assert r.act == "confirm" and _moved([r]) == ([2], 11)

@@ -137,13 +137,14 @@ class Exclusion:
 
 
 def exclusion_readings(
-    text: str, m: Markers, verbs: frozenset[str] = frozenset()
+    text: str, m: Markers, verbs: frozenset[str] = frozenset(), plural: bool = False
 ) -> tuple[Exclusion, ...]:
     """Every way to end the excluded phrase, the longest first: "all the limes except the one
     on the far right go on the tray" may leave out "the one" or "the one on the far right"
     (the language layer tells which reading keeps a place for each part); ``verbs`` are the
-    utterance's verbs, before which a phrase ends too."""
-    first = split_exclusion(text, m)
+    utterance's verbs, before which a phrase ends too; ``plural``: the phrase before the
+    marker names several ("the oranges but not the big one"), as good as "all"."""
+    first = split_exclusion(text, m, plural)
     if first is None or not m.spaced:
         return (first,) if first is not None else ()
     start, end = m.find(text, m.excepts)[0]
@@ -158,7 +159,7 @@ def exclusion_readings(
     return tuple(out)
 
 
-def split_exclusion(text: str, m: Markers) -> Exclusion | None:
+def split_exclusion(text: str, m: Markers, plural: bool = False) -> Exclusion | None:
     """The wanted and the excluded part, when an exclusion marker follows (or, in Chinese,
     leads) a phrase of "all"; None when there is no exclusion.
 
@@ -176,7 +177,7 @@ def split_exclusion(text: str, m: Markers) -> Exclusion | None:
         return None
     start, end = found[0]
     if m.spaced:
-        if not m.says(text[:start], m.all_words):
+        if not (plural or m.says(text[:start], m.all_words)):
             return None
         tail = text[end:]
         cut = _phrase_end(tail)

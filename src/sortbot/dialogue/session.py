@@ -346,7 +346,10 @@ class Session:
         verbs = frozenset(
             t.text.lower() for t in self.language.analyse(text).tokens if t.pos == "VERB"
         )
-        readings = exclusion_readings(text, m, verbs)
+        start = m.find(text, m.excepts)[0][0]
+        before = self._lp(text[:start], self.vocab) if m.spaced and start else None
+        several = before is not None and before.plural is True and not before.obj.empty
+        readings = exclusion_readings(text, m, verbs, several)
         for ex in readings:
             main, left_out = self._lp(ex.main, self.vocab), self._lp(ex.excluded, self.vocab)
             no_dest = left_out.dest.empty or left_out.dest == left_out.obj
