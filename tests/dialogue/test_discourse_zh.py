@@ -155,6 +155,7 @@ def test_a_restated_colour_is_kept(session_zh: SessionFactory, rows: SemanticMap
         ("最靠近你的那个绿苹果搁盒子里", [5]),  # nearest the robot
         ("后排中间那个放进盒子", [5]),  # a place-only topic before its verb is the object
         ("右边第二个红苹果放到盒子里", [2]),
+        ("把红苹果中间的那个放进盒子", [2]),  # the noun first, then which one of them
     ],
 )
 def test_more_places(

@@ -426,8 +426,11 @@ class _Chunker:
     def _phrase_part(self, i: int, t: Token, lab: Label, dem_before: bool) -> None:
         """A numeral, demonstrative, measure word, 的, 都 or postposition of a noun phrase."""
         k = lab.label
-        if k in (L.DEM, L.NUM) and self.cur is not None and self.cur.ref is not None:
-            self.close()  # 桌上|这仨, 苹果|三个: a demonstrative or a count opens a noun phrase
+        ref = self.cur.ref if self.cur is not None else None
+        # 红苹果中间的那个: a demonstrative after 的 is "that one" of the phrase itself
+        own = k is L.DEM and i > 0 and self.labels[i - 1].label is L.DE
+        if k in (L.DEM, L.NUM) and ref is not None and not (own and ref.kind != "platform"):
+            self.close()  # 桌上|这仨, 苹果|三个: a demonstrative or a count opens a phrase
         cur = self._open()
         cur.last_word = False
         if k is L.NUM and lab.quantity is not None and lab.quantity != "vague":
