@@ -10,9 +10,12 @@
    nodes in one process (``sortbot run --record x.mcap``), whole run and dialogue only
    cut into start-up (to the greeting), dialogue (greeting to outcome) and shut-down, with
    the CPU seconds of all processes; the two run alternately so the machine's load falls on
-   both (target: whole run within 20%).
+   both (target: whole run within 20%). ``launch`` forks its nodes from one pre-imported
+   interpreter (``--start spawn``: a fresh interpreter each) and runs on a DDS domain of its
+   own, so another graph on the machine (a test of another checkout) does not answer it.
 
     python bench/nodes_bench.py [--pings 300] [--seconds 5] [--skip-dialogue] [--rounds 2]
+        [--dialogue-only] [--start fork|spawn]
 """
 
 from __future__ import annotations
@@ -296,7 +299,7 @@ def _median(runs: list[Phases]) -> Phases:
     )
 
 
-def compare_dialogue(rounds: int) -> tuple[Phases, Phases]:
+def compare_dialogue(rounds: int, start: str = "fork") -> tuple[Phases, Phases]:
     """``launch`` and ``run`` alternately (the machine's load falls on both alike), medians."""
     many: list[Phases] = []
     one: list[Phases] = []
@@ -306,7 +309,10 @@ def compare_dialogue(rounds: int) -> tuple[Phases, Phases]:
         rec = Path(tmp) / "run.mcap"
         py = [sys.executable, "-m", "sortbot"]
         run = [*py, "run", "--script", str(script), "--no-learn", "--record", str(rec)]
-        launch = [*py, "launch", "--script", str(script), "--record", str(rec)]
+        config = Path(tmp) / "launch.toml"  # a domain of its own: no other graph answers
+        config.write_text(f"[discovery]\ndomain = {100 + os.getpid() % 100}\n")
+        launch = [*py, "launch", "--config", str(config), "--start", start]
+        launch += ["--script", str(script), "--record", str(rec)]
         for _ in tqdm(range(rounds), desc="dialogue rounds", leave=False):
             one.append(dialogue(run, rec))
             many.append(dialogue(launch, rec))
@@ -320,9 +326,10 @@ def main() -> int:
     ap.add_argument("--skip-dialogue", action="store_true")
     ap.add_argument("--rounds", type=int, default=2, help="dialogue runs of each kind")
     ap.add_argument("--dialogue-only", action="store_true", help="only the launch/run comparison")
+    ap.add_argument("--start", choices=("fork", "spawn"), default="fork", help="launch's nodes")
     args = ap.parse_args()
     if args.dialogue_only:
-        return _print_dialogue(args.rounds)
+        return _print_dialogue(args.rounds, args.start)
 
     raw = ping_raw(args.pings)
     ours = ping_ours(args.pings)
@@ -340,12 +347,14 @@ def main() -> int:
     )
     if args.skip_dialogue:
         return 0
-    return _print_dialogue(args.rounds)
+    return _print_dialogue(args.rounds, args.start)
 
 
-def _print_dialogue(rounds: int) -> int:
-    many, one = compare_dialogue(rounds)
-    print(f"the paper's dialogue, medians of {rounds} alternating runs (launch | one process):")
+def _print_dialogue(rounds: int, start: str) -> int:
+    many, one = compare_dialogue(rounds, start)
+    print(
+        f"the paper's dialogue, medians of {rounds} alternating runs (launch --start {start} | one process):"
+    )
     for what in ("startup", "dialogue", "shutdown", "whole", "cpu"):
         a, b = getattr(many, what), getattr(one, what)
         unit = "CPU s" if what == "cpu" else "s"

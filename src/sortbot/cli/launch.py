@@ -30,6 +30,13 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--record", type=Path, help="record every topic into this MCAP file")
     p.add_argument("--state", type=Path, help="folder for the nodes' journals (default: a new one)")
     p.add_argument("--timeout", type=float, help="stop after this many seconds")
+    p.add_argument(
+        "--start",
+        choices=("fork", "spawn"),
+        default="fork",
+        help="fork the nodes of a host without a namespace from one pre-imported interpreter "
+        "(default), or spawn a fresh interpreter for each",
+    )
 
 
 def _fail(message: str) -> int:
@@ -85,7 +92,7 @@ def run(args: argparse.Namespace) -> int:
         except NodesError as err:
             return _fail(str(err))
     try:
-        return supervise(Supervisor(config), args.timeout)
+        return supervise(Supervisor(config, start_method=args.start), args.timeout)
     finally:
         if recorder is not None:
             recorder.shutdown()

@@ -1,6 +1,10 @@
 """The supervisor of ``sortbot launch``: one process per node (in its host's network namespace
 when it has one), a node that dies restarted with back-off (and said so), everything stopped
-cleanly on Ctrl-C or when the conversation is over."""
+cleanly on Ctrl-C or when the conversation is over.
+
+``start="fork"``: the nodes of hosts without a namespace are forked from one pre-imported
+interpreter (:mod:`sortbot.nodes.forkserver`) instead of each importing numpy, numba and
+cyclonedds again; ``"spawn"`` (the default) starts a fresh ``python -m sortbot node``."""
 
 from __future__ import annotations
 
@@ -12,9 +16,12 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import IO
+from typing import IO, Literal, Protocol
 
 from sortbot.nodes.config import LaunchConfig, NodeSpec
+from sortbot.nodes.forkserver import ForkServer
+
+Start = Literal["spawn", "fork"]
 
 BACKOFF_START = 0.5  # s before the first restart; doubles each time, up to BACKOFF_MAX
 BACKOFF_MAX = 8.0
@@ -48,10 +55,21 @@ def node_command(spec: NodeSpec, config: LaunchConfig, python: str = sys.executa
     return cmd
 
 
+class Process(Protocol):
+    """What the supervisor needs of a node's process (a Popen, or one forked by the server)."""
+
+    @property
+    def pid(self) -> int: ...
+    def poll(self) -> int | None: ...
+    def send_signal(self, sig: int) -> None: ...
+    def wait(self, timeout: float | None = None) -> int: ...
+    def kill(self) -> None: ...
+
+
 @dataclass
 class Running:
     spec: NodeSpec
-    process: subprocess.Popen[bytes]
+    process: Process
     started: float
     restarts: int = 0
     backoff: float = BACKOFF_START
@@ -67,13 +85,25 @@ class Supervisor:
     stdin: IO[bytes] | None = None  # the user's terminal, for the speech recognition node
     env: dict[str, str] = field(default_factory=lambda: dict(os.environ))
     running: dict[str, Running] = field(default_factory=dict)
+    start_method: Start = "spawn"
+    _forks: ForkServer | None = None
 
-    def _spawn(self, spec: NodeSpec, restarts: int = 0) -> subprocess.Popen[bytes]:
+    def _spawn(self, spec: NodeSpec, restarts: int = 0) -> Process:
         env = {**self.env, "SORTBOT_RESTARTS": str(restarts)}
+        cmd = node_command(spec, self.config)
+        forks = self._forks
+        if forks is not None and spec.host.netns is None:
+            if forks.alive():
+                return forks.fork(cmd[3:], env, stdin=spec.name == FINISHER)  # after -m sortbot
+            self._forks = None
+            self.say("the fork server has ended; nodes are spawned from now on")
         stdin = self.stdin if spec.name == FINISHER else subprocess.DEVNULL
-        return subprocess.Popen(node_command(spec, self.config), stdin=stdin, env=env)
+        return subprocess.Popen(cmd, stdin=stdin, env=env)
 
     def start(self) -> None:
+        local = [s.name for s in self.config.nodes if s.host.netns is None]
+        if self.start_method == "fork" and local:
+            self._forks = ForkServer(local, self.env, self.stdin)
         for spec in self.config.nodes:
             self.running[spec.name] = Running(spec, self._spawn(spec), time.monotonic())
 
@@ -105,6 +135,11 @@ class Supervisor:
             r.backoff = min(BACKOFF_MAX, r.backoff * 2)
         return None
 
+    @property
+    def fork_server(self) -> ForkServer | None:
+        """The server forking this graph's nodes (None when they are spawned)."""
+        return self._forks
+
     def pid(self, name: str) -> int:
         return self.running[name].process.pid
 
@@ -125,6 +160,9 @@ class Supervisor:
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait(5)
+        if self._forks is not None:
+            self._forks.close()
+            self._forks = None
 
 
 def supervise(sup: Supervisor, timeout: float | None = None, tick: float = 0.1) -> int:
