@@ -190,7 +190,7 @@ def _hypothesis(
     hidden = m.size - ext.length  # how much of an elongated object the camera may not see
     elongated = m.shape != "sphere" and hidden > cfg.pose_threshold
     if elongated and ctx.view is not None and partial():
-        return _hidden_end(ci, m, dist, ext, sub, ctx, inits + lying, hidden)
+        return _hidden_end(ci, m, dist, ext, sub, ctx, inits, hidden)
     trials = _trials(m, sub, inits, ctx)
     rested = [_trials(m, sub, lying[k : k + 4], ctx) for k in range(0, len(lying), 4)]
     best_fit = max(t[0][0] for group in (trials, *rested) for t in group)

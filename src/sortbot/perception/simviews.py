@@ -64,10 +64,13 @@ def _quat_matrix(q: tuple[float, ...]) -> npt.NDArray[np.float64]:
 def model_rests(spec: ModelSpec) -> list[Rest]:
     """The resting poses a model covers beside upright: the class's (``sim.rest``) other than
     the one it stands in without roll and pitch; none for round things (a sphere's pose
-    hypotheses do not turn it)."""
+    hypotheses do not turn it) nor for the classes that already lie (the catalogue's
+    elongated ones: their other rests, a carrot on its cut end, are balances a table seldom
+    shows, and their views made the lying fits worse: angled 2001's carrot was lost)."""
     from sortbot.sim.rest import resting_poses
+    from sortbot.workcell.objects import object_class
 
-    if spec.shape == "sphere":
+    if spec.shape == "sphere" or object_class(spec.label).elongated:
         return []
     return list(resting_poses(spec.label)[1:])
 
