@@ -3,12 +3,17 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+
+# Each test run speaks DDS on a domain of its own (ROS 2's variable, inherited by the node
+# processes the tests start), so two runs on one machine never hear each other's nodes.
+os.environ.setdefault("ROS_DOMAIN_ID", str(1 + os.getpid() % 200))
 
 # The repository's own data for users and tests (evaluation sets, held-out sets, scenes): not
 # part of the installed package, whose runtime data is ``sortbot.data_dir()``.

@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from sortbot.nodes.config import DEFAULT_NODES, default_config, load_config, parse_config
+from sortbot.nodes.dds import Discovery
 from sortbot.nodes.errors import NodesError
 from sortbot.nodes.launch import node_command
 
@@ -83,3 +84,15 @@ def test_a_lossy_host_for_fault_tests() -> None:
         doc["hosts"]["a"]["loss"] = bad  # type: ignore[index]
         with pytest.raises(NodesError, match=r"hosts\.a\.loss must be a share in \[0, 1\)"):
             parse_config(doc, "t.toml", KNOWN)
+
+
+def test_domain_comes_from_ros_domain_id(monkeypatch: pytest.MonkeyPatch) -> None:
+    """As in ROS 2: ROS_DOMAIN_ID picks the domain, unset is 0, anything else is bad input."""
+    monkeypatch.setenv("ROS_DOMAIN_ID", "17")
+    assert Discovery().domain_id == 17
+    monkeypatch.delenv("ROS_DOMAIN_ID")
+    assert Discovery().domain_id == 0
+    for bad in ("seven", "-1", "233"):
+        monkeypatch.setenv("ROS_DOMAIN_ID", bad)
+        with pytest.raises(NodesError, match="ROS_DOMAIN_ID"):
+            Discovery()

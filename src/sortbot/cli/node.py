@@ -17,7 +17,9 @@ def add_discovery_options(p: argparse.ArgumentParser) -> None:
         action="append",
         help="address of a peer to discover (repeatable; default 127.0.0.1)",
     )
-    p.add_argument("--domain", type=int, default=0, help="DDS domain id (default 0)")
+    p.add_argument(
+        "--domain", type=int, default=None, help="DDS domain id (default $ROS_DOMAIN_ID, else 0)"
+    )
     p.add_argument(
         "--loss",
         type=float,
@@ -71,13 +73,16 @@ def run(args: argparse.Namespace) -> int:
     try:
         params = parse_params(args.param)
         require_dds()
-        from sortbot.nodes.dds import Discovery
+        from sortbot.nodes.dds import Discovery, default_domain
         from sortbot.nodes.process import run_node
 
         if not 0.0 <= args.loss < 1.0:
             raise ValueError(f"--loss {args.loss}: a share in [0, 1)")
         discovery = Discovery(
-            args.interface, tuple(args.peer or ("127.0.0.1",)), args.domain, loss=args.loss
+            args.interface,
+            tuple(args.peer or ("127.0.0.1",)),
+            default_domain() if args.domain is None else args.domain,
+            loss=args.loss,
         )
         return run_node(args.name, params, discovery)
     except (ValueError, NodesError) as err:

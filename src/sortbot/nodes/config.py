@@ -27,7 +27,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from sortbot.nodes.dds import Discovery
+from sortbot.nodes.dds import Discovery, default_domain
 from sortbot.nodes.errors import NodesError
 
 #: The graph of Fig. 2 plus the simulated world, in a start order that lets late joiners
@@ -102,7 +102,9 @@ def parse_config(doc: Mapping[str, Any], where: str, known: frozenset[str]) -> L
     peers = d.get("peers", ["127.0.0.1"])
     if not isinstance(peers, list) or not all(isinstance(p, str) for p in peers):
         raise NodesError("config", f"{where}: discovery.peers must be a list of addresses")
-    discovery = Discovery(str(d.get("interface", "lo")), tuple(peers), int(d.get("domain", 0)))
+    discovery = Discovery(
+        str(d.get("interface", "lo")), tuple(peers), int(d.get("domain", default_domain()))
+    )
     hosts = {"local": LOCAL}
     for name, h in _table(doc, "hosts", where).items():
         if not isinstance(h, Mapping):

@@ -18,7 +18,7 @@ import logging
 import os
 import threading
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 from xml.sax.saxutils import quoteattr
 
@@ -35,13 +35,31 @@ log = logging.getLogger("sortbot.nodes")
 MAX_SAMPLE = 16 * 1024 * 1024
 
 
+#: ROS 2's variable for the DDS domain: the robot's nodes and a ROS 2 machine meet on the same one,
+#: and two robots (or two test runs) on one network stay apart on different ones.
+DOMAIN_ENV = "ROS_DOMAIN_ID"
+MAX_DOMAIN = 232  # the highest id the RTPS default port mapping (7400 + 250 * id) keeps valid
+
+
+def default_domain() -> int:
+    """The domain id from ``ROS_DOMAIN_ID`` (0 when unset), as ROS 2 reads it."""
+    raw = os.environ.get(DOMAIN_ENV, "").strip()
+    if not raw:
+        return 0
+    if not raw.isdigit() or int(raw) > MAX_DOMAIN:
+        raise NodesError(
+            "config", f"{DOMAIN_ENV}={raw!r} is not a DDS domain id (0 to {MAX_DOMAIN})"
+        )
+    return int(raw)
+
+
 @dataclass(frozen=True)
 class Discovery:
     """Where the participants look for each other: an interface and unicast peers."""
 
     interface: str = "lo"
     peers: tuple[str, ...] = ("127.0.0.1",)
-    domain_id: int = 0
+    domain_id: int = field(default_factory=default_domain)
     max_participants: int = 32  # per host: unicast discovery probes this many port pairs
     #: Fault injection: the share of outgoing packets dropped (Cyclone's own XmitLossiness),
     #: for the lossy-link test where the kernel has no netem. 0 in any real use.
