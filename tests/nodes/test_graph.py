@@ -16,6 +16,7 @@ from typing import Any
 import pytest
 
 from sortbot.nodes.config import LaunchConfig, default_config
+from sortbot.nodes.launch import Start
 from tests.nodes.conftest import PAPER, needs_dds, scripted
 
 pytest.importorskip("pybullet", reason="the world node needs the sim extra")
@@ -83,16 +84,22 @@ class Supervised:
 
 
 def supervise_killing(
-    config: LaunchConfig, topic: Any, when: Callable[[Any], bool], victim: str, pause: float = 0.0
+    config: LaunchConfig,
+    topic: Any,
+    when: Callable[[Any], bool],
+    victim: str,
+    pause: float = 0.0,
+    start: Start = "spawn",
 ) -> Supervised:
-    """Run the graph as processes; the first ``topic`` message for which ``when`` holds
-    gets ``victim`` killed (SIGKILL, ``pause`` s later), as a crash would."""
+    """Run the graph as processes (spawned, or forked by the fork server); the first
+    ``topic`` message for which ``when`` holds gets ``victim`` killed (SIGKILL, ``pause`` s
+    later), as a crash would."""
     from sortbot.nodes.dds import DdsBus
     from sortbot.nodes.launch import Supervisor, supervise
     from sortbot.nodes.node import Direct
 
     said: list[str] = []
-    sup = Supervisor(config, say=said.append)
+    sup = Supervisor(config, say=said.append, start_method=start)
     killed = threading.Event()
     watcher = DdsBus()
 
@@ -117,8 +124,13 @@ def test_launch_survives_reasoning_killed_mid_dialogue(
 ) -> None:
     from sortbot.nodes import topics as T
 
-    run = supervise_killing(  # mid-dialogue: once the quantity was asked
-        configured, T.REPLY, lambda m: m.heard == PAPER[2], "interactive_reasoning", pause=0.3
+    run = supervise_killing(  # mid-dialogue: once the quantity was asked; nodes forked
+        configured,
+        T.REPLY,
+        lambda m: m.heard == PAPER[2],
+        "interactive_reasoning",
+        pause=0.3,
+        start="fork",
     )
     assert run.killed
     assert run.code == 0, run.said

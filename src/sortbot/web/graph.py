@@ -110,7 +110,7 @@ class GraphBridge:
         emit(table_message(table.centre[0], table.size, table.top, WORKCELL.arm.column))
         emit(arm_message(self._arm, (0.0,) * len(self._arm.joint_names)))
         if self.launch:
-            self._sup = sup = Supervisor(self.config)
+            self._sup = sup = Supervisor(self.config, start_method="fork")
             sup.start()
             self._poller = threading.Thread(
                 target=self._supervise, args=(sup,), daemon=True, name="graph"
