@@ -515,3 +515,41 @@ def test_a_question_about_two_containers_is_said_back(
 def test_but_not_after_a_plural_excludes(session_en: SessionFactory, shelf: SemanticMap) -> None:
     (r,) = talk(session_en, shelf, "put the blue cups but not the one on the right in the crate")
     assert r.act == "confirm" and _moved([r]) == ([2], 11)
+
+
+# -- an undo with a new instruction in the same utterance -------------------------------------
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "No, put it back and put it in the white basket instead",
+        "undo that, then move it into the crate",
+        "put it back. The ball goes in the crate",
+        "return it, and take the lime as well",
+    ],
+)
+def test_undo_with_a_second_instruction_is_said_back_and_nothing_moves(
+    session_en: SessionFactory, pantry: SemanticMap, line: str
+) -> None:
+    s = session_en(scene=pantry, learn=False)
+    s.step("put the red mug in the yellow basket")
+    assert s.step("yes").act == "execute"
+    r = s.step(line)
+    assert r.act == "ask" and r.intention is None and not r.intentions
+    assert "undo" in r.text and "'" in r.text  # the part not acted on is quoted
+    undo = s.step("put it back")  # the undo alone is still there to be done
+    assert undo.act == "confirm" and [(i.act, i.objects) for i in undo.intentions] == [
+        ("return", (3,))
+    ]
+
+
+@pytest.mark.parametrize("line", ["No, put it back please", "undo that, thanks", "put it back!"])
+def test_undo_with_only_politeness_is_an_undo(
+    session_en: SessionFactory, pantry: SemanticMap, line: str
+) -> None:
+    s = session_en(scene=pantry, learn=False)
+    s.step("put the red mug in the yellow basket")
+    s.step("yes")
+    r = s.step(line)
+    assert r.act == "confirm" and [i.act for i in r.intentions] == ["return"]

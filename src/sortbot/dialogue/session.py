@@ -451,6 +451,12 @@ class Session:
     def _memory_turn(self, text: str, m: Markers) -> Reply | None:
         """Undo and questions about what the robot did, answered from the session's history."""
         if m.says(text, m.undo):
+            rest = self._beside_undo(text, m)
+            if rest is not None:
+                # "put it back and put it in the right basket instead": the second part is
+                # not acted on, so it is said back and nothing moves (never half a request)
+                part = rest if len(rest) <= 80 else rest[:77] + "..."
+                return Reply(self.book.say("undo_and_more", part=part), "ask", self._asked)
             return self._undo()
         if m.says(text, m.what_did_you_do):
             if not self.history:
@@ -477,6 +483,23 @@ class Session:
                         {"objects": [t.id for t in moved]},
                     )
         return None  # nothing of the kind was moved: an ordinary "where is …?" question
+
+    def _beside_undo(self, text: str, m: Markers) -> str | None:
+        """What an undo utterance asks for besides the undo ("…, and put it in the right
+        basket instead"): the words left when the undo phrases are taken out, if they name
+        an object, a destination or a question."""
+        rest, at = [], 0
+        for start, end in m.find(text, m.undo):
+            rest.append(text[at:start])
+            at = end
+        rest.append(text[at:])
+        left = " ".join(r.strip(" ,，.。!！;；") for r in rest if r.strip(" ,，.。!！;；"))
+        if not left:
+            return None
+        p = self._lp(left, self.vocab)
+        if p.obj.empty and p.dest.empty and p.interrogative is None:
+            return None  # "no, put it back please", "undo it, thanks"
+        return left
 
     def _done_words(self, done: Done, moved: tuple[Thing, ...]) -> dict[str, str]:
         return {
