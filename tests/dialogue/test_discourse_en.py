@@ -553,3 +553,26 @@ def test_undo_with_only_politeness_is_an_undo(
     s.step("yes")
     r = s.step(line)
     assert r.act == "confirm" and [i.act for i in r.intentions] == ["return"]
+
+
+# -- comparatives of place: the extreme one of the group named ---------------------------------
+
+
+@pytest.mark.parametrize(
+    ("lines", "moved"),
+    [
+        (("put the closer of the two pears in the crate", "yes"), ([1], 9)),
+        (("move the nearer green pear into the crate", "yes"), ([1], 9)),
+        (("put the closer mug in the crate", "yes"), ([3], 9)),  # same x: by distance
+        (("put the mug further to the right in the crate", "yes"), ([4], 9)),
+        (("put the mug that is more to the left in the crate", "yes"), ([3], 9)),
+        (("put the mug in the crate", "the one farther right", "yes"), ([4], 9)),
+    ],
+)
+def test_a_comparative_of_place_picks_the_extreme_of_the_group(
+    session_en: SessionFactory,
+    pantry: SemanticMap,
+    lines: tuple[str, ...],
+    moved: tuple[list[int], int],
+) -> None:
+    assert _moved([talk(session_en, pantry, *lines)[-1]]) == moved
