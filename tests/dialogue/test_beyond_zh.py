@@ -58,3 +58,28 @@ def test_a_meaning_changing_word_is_said_back_and_nothing_moves(
 def test_a_polite_if_changes_nothing(session_zh: SessionFactory, rows: SemanticMap) -> None:
     r = first_reply(session_zh, rows, "如果可以的话，把橙子放进盒子")
     assert r.act == "confirm" and r.intention is not None and list(r.intention.objects) == [6]
+
+
+@pytest.mark.parametrize(
+    ("undo", "said_back"),
+    [
+        ("放回去，放右边的篮子", True),  # an undo and a new destination in one utterance
+        ("撤销，改放到右边的篮子里", True),
+        ("把它放回去，然后把绿苹果放到右边的篮子里", True),
+        ("把它放回去吧", False),  # the undo alone
+        ("把那个苹果放回去", False),  # what is put back, said before the undo
+        ("把大红苹果放回原处", False),
+        ("把绿苹果放回去", True),  # names what was not moved: not this undo
+    ],
+)
+def test_an_undo_with_more_in_it_does_not_drop_the_rest(
+    session_zh: SessionFactory, undo: str, said_back: bool
+) -> None:
+    s = session_zh()
+    s.step("把大红苹果放到左边的篮子里")
+    assert s.step("是的").act == "execute"
+    r = s.step(undo)
+    if said_back:
+        assert r.act == "ask" and r.intention is None and not r.then, r.text
+    else:
+        assert r.act == "confirm" and r.intention is not None and r.intention.act == "return"

@@ -493,6 +493,8 @@ class Session:
             rest.append(text[at:start])
             at = end
         rest.append(text[at:])
+        if self._names_the_undone(rest[0]):
+            rest[0] = ""  # "把那个苹果放回去": the object put back, said before the undo
         left = " ".join(r.strip(" ,，.。!！;；") for r in rest if r.strip(" ,，.。!！;；"))
         if not left:
             return None
@@ -500,6 +502,19 @@ class Session:
         if p.obj.empty and p.dest.empty and p.interrogative is None:
             return None  # "no, put it back please", "undo it, thanks"
         return left
+
+    def _names_the_undone(self, before: str) -> bool:
+        """The words before an undo name nothing else than what the last confirmation moved
+        (把它放回去, 把大红苹果放回去)."""
+        p = self._lp(before, self.vocab)
+        if not p.dest.empty or p.interrogative is not None:
+            return False
+        if p.obj.empty:
+            return True  # "把它放回去": no name, only the undo's own words
+        if not self.history:
+            return False
+        spec = without_location(p.obj)
+        return any(fits(t, spec) for d in self._last_batch() for t in d.moved)
 
     def _done_words(self, done: Done, moved: tuple[Thing, ...]) -> dict[str, str]:
         return {
