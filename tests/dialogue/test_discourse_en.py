@@ -576,3 +576,15 @@ def test_a_comparative_of_place_picks_the_extreme_of_the_group(
     moved: tuple[list[int], int],
 ) -> None:
     assert _moved([talk(session_en, pantry, *lines)[-1]]) == moved
+
+
+def test_a_bare_answer_to_which_container_after_two_refusals_names_the_container(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    replies = talk(
+        session_en, pantry,
+        "put the red mug in the yellow basket", "no", "the red mug", "no",
+        "the white one over on the right", "yes",
+    )  # fmt: skip
+    assert "container" in replies[3].text
+    assert _moved(replies) == ([3], 8)

@@ -819,7 +819,11 @@ class Session:
             return Reply(self.book.say("stuck"), "fail")
         dest_first = tuple(s for s in slots if about_destination(s))
         slots = (*dest_first, *(s for s in slots if s not in dest_first))
-        self._discuss(confirming.pending, slots, "rejected")
+        # the question names one side ("which container?"): a bare answer is about that side
+        side = about_destination(slots[0])
+        self._discuss(
+            confirming.pending, tuple(s for s in slots if about_destination(s) == side), "rejected"
+        )
         return Reply(
             self.book.say("rejected_again", question=self.book.say(f"ask_slot_{slots[0]}")),
             "ask",
