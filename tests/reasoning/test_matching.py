@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from sortbot.reasoning.belief import Belief
+from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import ObjectSpec
 from sortbot.reasoning.matching import (
     map_match,
@@ -84,3 +84,23 @@ def test_one_size_names_are_neither_big_nor_small(lexicon: object) -> None:
     assert [t.id for t in sum_expobj(b.items, big_blue)] == [1]  # not the one-size car
     big_lemon = ObjectSpec(name="lemon", names=frozenset({"lemon"}), size="big")
     assert [t.id for t in sum_expobj(b.items, big_lemon)] == [4]  # nothing else fits: lenient
+
+
+def test_a_kind_in_one_line_counts_the_tables_rows() -> None:
+    """ "the pear in the second row": pears lie in one line behind a row of apples and
+    tomatoes, so the table's rows count; a kind with rows of its own keeps counting them."""
+
+    def thing(i: int, name: str, x: float, y: float) -> Thing:
+        return Thing(i, name, "green", None, (x, y, 0.66), 0.07, False, None)
+
+    table = (
+        thing(1, "apple", 0.33, 0.2), thing(2, "tomato", 0.33, 0.0),
+        thing(3, "pear", 0.48, 0.2), thing(4, "pear", 0.48, 0.06), thing(5, "pear", 0.48, -0.08),
+        thing(6, "apple", 0.62, 0.1),
+    )  # fmt: skip
+    pear = ObjectSpec(name="pear", names=frozenset({"pear"}), row="front", row_rank=2)
+    assert [t.id for t in sum_expobj(table, pear)] == [3, 4, 5]
+    apple = ObjectSpec(name="apple", names=frozenset({"apple"}), row="front", row_rank=2)
+    assert [t.id for t in sum_expobj(table, apple)] == [6]  # the apples' own second row
+    third = ObjectSpec(name="pear", names=frozenset({"pear"}), row="front", row_rank=4)
+    assert sum_expobj(table, third) == ()

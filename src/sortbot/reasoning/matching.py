@@ -47,7 +47,8 @@ def fits(thing: Thing, spec: ObjectSpec, lenient_size: bool = False) -> bool:
 def sum_expobj(candidates: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
     """Eq. 14: the objects that fit the expected object (their count is sum_expobj); a row
     ("the front row") narrows them to those in the row it names. Rows are lines of one kind of
-    object: "the white egg in the second row" counts the rows of eggs, whatever their colour."""
+    object: "the white egg in the second row" counts the rows of eggs, whatever their colour
+    (the table's rows when the kind has no such row)."""
     strict = tuple(t for t in candidates if fits(t, spec))
     found = strict or tuple(t for t in candidates if fits(t, spec, lenient_size=True))
     if spec.row is None:
@@ -69,7 +70,12 @@ def row_of_kind(
     else:
         kinds = {t.name for t in found}
         peers = tuple(t for t in candidates if t.name in kinds) or found
-    return in_row(peers, spec.row, spec.row_rank)
+    row = in_row(peers, spec.row, spec.row_rank)
+    if row or len(peers) == len(candidates):
+        return row
+    # the kind lies in one line only: the table's rows count, whatever lies in them ("the pear
+    # in the second row" behind a row of apples and tomatoes)
+    return in_row(candidates, spec.row, spec.row_rank)
 
 
 def pick(
