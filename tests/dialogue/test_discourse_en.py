@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from sortbot.dialogue.reply import Reply
@@ -588,3 +590,25 @@ def test_a_bare_answer_to_which_container_after_two_refusals_names_the_container
     )  # fmt: skip
     assert "container" in replies[3].text
     assert _moved(replies) == ([3], 8)
+
+
+_TWO_LIMES = _PANTRY.replace(
+    "</semantic_map>",
+    '  <object id="12" name="lime" color="green" shape="sphere" x="0.62" y="-0.05" z="0.66"'
+    ' size="0.05"/>\n</semantic_map>',
+)
+
+
+@pytest.mark.parametrize(
+    "answer", ["the one on the table", "the lime on the table", "on the table"]
+)
+def test_which_one_answered_by_on_the_table_means_not_in_a_container(
+    session_en: SessionFactory, tmp_path: Path, answer: str
+) -> None:
+    from sortbot.scene import read_map
+
+    path = tmp_path / "limes.xml"
+    path.write_text(_TWO_LIMES, encoding="utf-8")
+    asked, told = talk(session_en, read_map(path), "Where is the lime?", answer)
+    assert "two limes" in asked.text
+    assert told.act == "inform" and told.answer == {"objects": [12]}

@@ -750,7 +750,8 @@ class Session:
         if parse.interrogative is None and pending is not None and pending.desire.topic == "ask":
             desire, _ = replenish(pending.desire, parse, self._asked, self.vocab.containers)
             about_place = bool(self._asked) and self._asked[0] in ("location", "Des_location")
-            if about_place or parse.dest.name in self.vocab.containers:
+            on_table = parse.ask_location is not None and parse.ask_location.name == "platform"
+            if about_place or on_table or parse.dest.name in self.vocab.containers:
                 # "which basket?" -> "the left one"; "which lemon?" -> 箱子里那个 (the one in it)
                 desire = _answer_place(desire, parse)
             retrieved = pending.retrieved

@@ -118,8 +118,15 @@ def assign(
             obj_chunk, obj_res = c, None
         else:
             obj_chunk = _merge(obj_chunk, c)
-    if not asking and (obj_chunk is not None or cues.sort_cue):
-        place = None  # a command: its places are the object's and the destination's
+    on_table = place is not None and place[1] is not None and place[1].kind == "platform"
+    if (
+        not asking
+        and (obj_chunk is not None or cues.sort_cue)
+        and not (on_table and not any(w.pos == "VERB" for w in ws))
+    ):
+        # a command: its places are the object's and the destination's ("the one on the
+        # table", said without a verb, still tells where the thing is: not in a container)
+        place = None
     obj_m = _mention(obj_chunk, obj_res, said.get(id(obj_chunk)))
     dest_m = _mention(dest[0], dest[1], said.get(id(dest[0]))) if dest else Mention()
     if both and obj_chunk is not None:
