@@ -104,3 +104,22 @@ def test_a_kind_in_one_line_counts_the_tables_rows() -> None:
     assert [t.id for t in sum_expobj(table, apple)] == [6]  # the apples' own second row
     third = ObjectSpec(name="pear", names=frozenset({"pear"}), row="front", row_rank=4)
     assert sum_expobj(table, third) == ()
+
+
+def test_a_word_for_any_thing_counts_the_rows_of_what_fits() -> None:
+    """ "the red thing in the back row": red cups in front, a red can in the row of cans behind,
+    bottles at the very back; the rows are those of the kinds that are red."""
+
+    def thing(i: int, name: str, color: str, x: float, y: float) -> Thing:
+        return Thing(i, name, color, None, (x, y, 0.66), 0.07, False, None)
+
+    table = (
+        thing(1, "cup", "red", 0.32, 0.19), thing(2, "cup", "blue", 0.32, 0.05),
+        thing(3, "can", "red", 0.46, 0.18), thing(4, "can", "silver", 0.46, 0.04),
+        thing(5, "bottle", "green", 0.60, 0.15),
+    )  # fmt: skip
+    anything = frozenset({"cup", "can", "bottle"})
+    red = ObjectSpec(name="object", names=anything, color="red", row="back")
+    assert [t.id for t in sum_expobj(table, red)] == [3]
+    green = ObjectSpec(name="object", names=anything, color="green", row="back")
+    assert [t.id for t in sum_expobj(table, green)] == [5]

@@ -61,13 +61,13 @@ def row_of_kind(
     candidates: tuple[Thing, ...], spec: ObjectSpec, found: tuple[Thing, ...] = ()
 ) -> tuple[Thing, ...]:
     """Every object of the spec's kind in the row it names, whatever its colour and size
-    (without a name: of the kinds ``found`` are, "the brown one in the second row")."""
+    (without a name, or with a word for any thing: of the kinds ``found`` are, "the brown one
+    in the second row", "the red thing in the back row")."""
     if spec.row is None:
         return ()
     kind = replace(spec, color=None, size=None)
-    if kind.name or kind.names:
-        peers = tuple(t for t in candidates if fits(t, kind))
-    else:
+    peers = tuple(t for t in candidates if fits(t, kind))
+    if not (kind.name or kind.names) or len(peers) == len(candidates):
         kinds = {t.name for t in found}
         peers = tuple(t for t in candidates if t.name in kinds) or found
     row = in_row(peers, spec.row, spec.row_rank)
