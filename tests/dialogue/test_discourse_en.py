@@ -612,3 +612,18 @@ def test_which_one_answered_by_on_the_table_means_not_in_a_container(
     asked, told = talk(session_en, read_map(path), "Where is the lime?", answer)
     assert "two limes" in asked.text
     assert told.act == "inform" and told.answer == {"objects": [12]}
+
+
+@pytest.mark.parametrize(
+    ("lines", "count"),
+    [
+        (("How many mugs are there in the front row?",), 2),
+        (("how many things are in the front row?",), 3),
+        (("How many are there in the front row?",), 3),
+    ],
+)
+def test_a_row_in_a_question_is_where_the_objects_stand_not_a_container(
+    session_en: SessionFactory, pantry: SemanticMap, lines: tuple[str, ...], count: int
+) -> None:
+    last = talk(session_en, pantry, *lines)[-1]
+    assert last.act == "inform" and last.answer == {"count": count}, last.text

@@ -761,6 +761,7 @@ class Session:
                 # "how many are there?" is about what we were just talking about.
                 desire = replace(desire, obj=pending.desire.obj)
             retrieved = self._retrieve(parse, ("ask",), desire.slot_values())
+        desire = _row_is_the_objects(desire)
         if desire.interrogative == "where":
             desire = _where_number(desire, parse)
         outcome = assess_ask(self.belief, desire)
@@ -1013,6 +1014,18 @@ def _where_number(desire: Desire, parse: Parse) -> Desire:
     if parse.plural:
         return replace(desire, qty="all")
     return desire if desire.qty is not None else replace(desire, qty=1)
+
+
+def _row_is_the_objects(desire: Desire) -> Desire:
+    """ "How many are there in the front row?": a row names no container; it is where the
+    objects asked about stand."""
+    place = desire.location
+    if place is None or place.row is None or place.name or place.names or place.word:
+        return desire
+    obj = desire.obj
+    if obj.row is not None:
+        return replace(desire, location=None)
+    return replace(desire, obj=replace(obj, row=place.row, row_rank=place.row_rank), location=None)
 
 
 def _answer_place(desire: Desire, parse: Parse) -> Desire:
