@@ -18,6 +18,11 @@ def words(zh: ChineseLanguage, text: str) -> list[str]:
         ("拿两个小青苹果", ["拿", "两个", "小", "青苹果"]),
         ("我要小的青苹果", ["我", "要", "小的", "青苹果"]),
         ("小绿苹果", ["小", "绿", "苹果"]),
+        # a place glued to its postposition is the place and the postposition (桌上那个:
+        # "the one on the table", like 桌子上那个); a word that only ends so stays whole
+        ("桌上的橘子", ["桌", "上", "的", "橘子"]),
+        ("台子上绿色的", ["台子", "上", "绿色", "的"]),
+        ("马上放进盒子", ["放进", "盒子"]),  # 马上 is a qualifier, no 马 on a table
     ],
 )
 def test_segmentation(zh: ChineseLanguage, text: str, expected: list[str]) -> None:

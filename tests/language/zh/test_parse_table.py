@@ -297,7 +297,8 @@ ROWS: list[tuple[str, Vocabulary, M]] = [
     ("两辆", GARAGE, {"qty": 2}),
     ("就要一根吧", VEG, {**S, "qty": 1}),
     ("那就拿这俩吧", VEG, {**S, "qty": 2}),
-    ("就桌上那六颗", VEG, {"qty": 6}),  # the platform is where they are, not a destination
+    # the platform is where they are (as in 桌子上那六颗), not a destination
+    ("就桌上那六颗", VEG, {"qty": 6, "ask": {"name": "platform"}}),
     ("桌子上这两根都拿走", VEG, {**S, "qty": "all"}),
     ("两个，靠左的那两个", APPLES, {"qty": 2, **obj(location="left")}),
     ("两个，最左边的", APPLES, {"qty": 2, **obj(location="left")}),  # which ones

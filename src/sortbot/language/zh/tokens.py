@@ -108,6 +108,7 @@ class Tagger:
     def __init__(self, table: WordTable, cilin: Cilin, lexicon: Lexicon, lists: WordLists) -> None:
         self._cilin = cilin
         self._lists = lists
+        self._lexicon = lexicon
         overrides, defaults = user_words(lexicon, lists)
         self._segmenter = Segmenter(table, {**defaults, **overrides}, overrides)
         self._tags: Mapping[str, str] = {**defaults, **overrides}
@@ -140,6 +141,10 @@ class Tagger:
                 yield rest, self._tags.get(rest)
                 continue
             stem, tail = word[:-1], word[-1:]
+            if tail in lists.postpositions and self._lexicon.lookup(stem, "zh", "names"):
+                yield stem, self._tags.get(stem) or tag  # 桌上, 台子上, 盒里: a place and its 上
+                yield tail, self._tags.get(tail)
+                continue
             if len(word) > 2 and tail in lists.qualifiers and stem in self._tags:
                 yield stem, self._tags.get(stem) or tag  # 算了吧, 好的呀: a particle glued on
                 yield tail, self._tags.get(tail)
