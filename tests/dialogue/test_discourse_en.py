@@ -627,3 +627,19 @@ def test_a_row_in_a_question_is_where_the_objects_stand_not_a_container(
 ) -> None:
     last = talk(session_en, pantry, *lines)[-1]
     assert last.act == "inform" and last.answer == {"count": count}, last.text
+
+
+@pytest.mark.parametrize(
+    "answer",
+    [
+        "not green, sorry, the one on the right",
+        "not the green one, the one on the right",
+        "no, not green, the right one",
+    ],
+)
+def test_a_rejected_attribute_is_withdrawn(
+    session_en: SessionFactory, pantry: SemanticMap, answer: str
+) -> None:
+    asked, told = talk(session_en, pantry, "Where is the green mug?", answer)
+    assert asked.act == "mismatch"
+    assert told.act == "inform" and told.answer == {"objects": [4]}, told.text

@@ -200,6 +200,19 @@ def replenish(
     # Answering about the object, a phrase without a container noun is not a destination.
     if asked_obj and not asked_dest and dest_mention.name not in containers and not verb_dest:
         dest_mention = Mention()
+    withdrawn = parse.exclude if parse.correction else None
+    if withdrawn is not None and withdrawn.name is None and not withdrawn.names:
+        # "not the green one, the big one": what is rejected is no longer wanted
+        old = desire.obj
+        desire = replace(
+            desire,
+            obj=replace(
+                old,
+                color=None if old.color == withdrawn.color else old.color,
+                size=None if old.size == withdrawn.size else old.size,
+                location=None if old.location == withdrawn.location else old.location,
+            ),
+        )
     obj = merge_spec(desire.obj, obj_mention, "Obj", changes)
     dest = merge_spec(desire.dest, dest_mention, "Des", changes)
     qty = desire.qty

@@ -78,11 +78,17 @@ def assign(
     chunks = _attach_places(chunks, vocab, names, has_put_verb)
     resolved = [_resolve(c, vocab, names) for c in chunks]
     chunks, resolved = _one_anaphora(chunks, resolved)
-    chunks, resolved = _self_repairs(chunks, resolved, cues.repairs)
+    chunks, resolved = _self_repairs(chunks, resolved, cues.repairs, _negated_at(ws, cues))
     chunks, resolved = _other_appositions(chunks, resolved)
     chunks, resolved = _contents(chunks, resolved, ws)
     chunks, resolved = _conjoined(chunks, resolved, ws)
     keep = _not_negated(chunks, ws, cues.negations)
+    # "not the green one, the big one": a rejected attribute (no noun) is withdrawn
+    rejected = [
+        (c, r.res)
+        for k, (c, r) in enumerate(zip(chunks, resolved, strict=True))
+        if k not in keep and c.head is None and not c.prep_kinds
+    ]
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
     # "everything" is no noun to say back ("nine everythings"): the category's word is used
@@ -158,6 +164,7 @@ def assign(
         any_choice=cues.any_choice,
         correction=correction,
         unknown=(),
+        exclude=_mention(*rejected[0], None) if len(rejected) == 1 else None,
         plural=_number(obj_chunk),
     )
 
@@ -605,12 +612,19 @@ def _holds(a: Chunk, c: Chunk, ws: tuple[Word, ...], with_ok: bool) -> bool:
     )
 
 
+def _negated_at(ws: tuple[Word, ...], cues: Cues) -> frozenset[int]:
+    """Where a phrase starts right after a negation ("not green": the index of "green")."""
+    return frozenset(n + 1 for n in cues.negations if n + 1 < len(ws) and not ws[n + 1].punct)
+
+
 def _self_repairs(
     chunks: list[Chunk],
     resolved: list[Resolved],
     repairs: tuple[tuple[int, int], ...],
+    negated: frozenset[int] = frozenset(),
 ) -> tuple[list[Chunk], list[Resolved]]:
-    """Fold each phrase said right after a self-repair marker into the phrase before it."""
+    """Fold each phrase said right after a self-repair marker into the phrase before it,
+    unless that phrase was negated ("not green, sorry, the big one": the second replaces it)."""
     out_c, out_r = list(chunks), list(resolved)
     for start, end in repairs:
         before = [k for k, c in enumerate(out_c) if c.end <= start]
@@ -618,6 +632,8 @@ def _self_repairs(
         if not before or not after or after[0] != before[-1] + 1:
             continue
         a, b = out_c[before[-1]], out_c[after[0]]
+        if a.start in negated:
+            continue
         restated = _restate(a, out_r[before[-1]], b, out_r[after[0]])
         if restated is None:
             continue
