@@ -288,6 +288,14 @@ ROWS: list[tuple[str, Vocabulary, M]] = [
     ),
     ("换成右边的篮子", APPLES, {"corr": True, "dest": {"name": "basket", "location": "right"}}),
     ("错了，应该是大的", APPLES, {"affirm": False, "corr": True, **obj(size="big")}),
+    # a thing said to be somewhere (在, no placing verb) is placed there, not sent there
+    ("小的在左边", APPLES, {**obj(size="small", location="left")}),
+    ("青苹果在右边", APPLES, {**obj(name="apple", color="green", location="right")}),
+    (
+        "把苹果放在右边的篮子里",
+        APPLES,
+        {**S, **obj(name="apple"), "dest": {"name": "basket", "location": "right"}},
+    ),
     # -- names the scene does not have; off-topic ----------------------------------------------
     ("拿两个猕猴桃", APPLES, {**S, "qty": 2, **obj(unknown_name="猕猴桃")}),
     ("把香蕉放进篮子", APPLES, {**S, **obj(unknown_name="香蕉"), "dest": {"name": "basket"}}),

@@ -475,8 +475,24 @@ class _Chunker:
             self.ctx, self.put_seen = ("dest" if lab.dest else "put"), True
         elif k is L.TO and (t.lemma != "在" or self.put_seen):
             self.ctx = "dest"
+        elif (
+            k is L.TO
+            and self.phrases
+            and self.cur is None
+            and self._names_a_thing(self.phrases[-1])
+        ):
+            self.ctx = "obj"  # 大的在右边: where the thing said is, not where it goes
         elif k is L.OTHER and _is_content(t):
             self.unknown.append(t.text)
+
+    def _names_a_thing(self, ph: _Phrase) -> bool:
+        """A phrase that can only be an object (大的, 那个苹果): no container or platform."""
+        ref = ph.ref
+        if ref is not None and (
+            ref.kind == "platform" or (ref.names and ref.names <= self.vocab.containers)
+        ):
+            return False
+        return ref is not None or bool(ph.attrs)
 
 
 #: Postpositions that can open a partitive (两个橙子里, 红色的里面, 三个苹果中).
