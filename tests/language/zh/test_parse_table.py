@@ -288,6 +288,9 @@ ROWS: list[tuple[str, Vocabulary, M]] = [
     ),
     ("换成右边的篮子", APPLES, {"corr": True, "dest": {"name": "basket", "location": "right"}}),
     ("错了，应该是大的", APPLES, {"affirm": False, "corr": True, **obj(size="big")}),
+    # "all of them, the X one too": the one said with 也 is among all, not the only one
+    ("苹果全拿走，青的那个也要", APPLES, {**S, "qty": "all", **obj(name="apple")}),
+    ("青的那个也要", APPLES, {**S, "qty": 1, **obj(color="green")}),
     # a thing said to be somewhere (在, no placing verb) is placed there, not sent there
     ("小的在左边", APPLES, {**obj(size="small", location="left")}),
     ("青苹果在右边", APPLES, {**obj(name="apple", color="green", location="right")}),

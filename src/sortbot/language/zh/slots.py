@@ -61,6 +61,7 @@ class _Phrase:
     pick: bool = False  # 两个橙子里|近一点的那个: the one picked from the group before it
     other: bool = False  # 另一根香蕉, 另外那个: not the one meant so far
     most: bool = False  # a size superlative (最大的): one object
+    also: bool = False  # 绿的那个也要: one more of those meant, not a narrowing
 
     @property
     def empty(self) -> bool:
@@ -147,6 +148,9 @@ def fill(
     for role, found in roles.items():
         roles[role] = _repaired(found)
     qty = next((q for q in (_quantity(ph, asking) for ph in roles["obj"]) if q is not None), None)
+    if qty == "all" and any(not ph.also for ph in roles["obj"]):
+        # 三个都放，绿的那个也要: the one said "too" is among all of them, not the only one
+        roles["obj"] = [ph for ph in roles["obj"] if not ph.also]
     unknown += [t.text for t, lab in zip(tokens, labels, strict=True)
                 if lab.label is L.NUM and lab.quantity == "vague" and not lab.negated]  # fmt: skip
     obj, dest = _mention(roles["obj"], vocab), _mention(roles["dest"], vocab)
@@ -182,6 +186,7 @@ def fill(
 
 
 _INSIDE = ("里面", "里头", "里边")
+_ALSO = frozenset({"也", "也要"})  # "too": said of one more of the things meant
 _POINTERS = ("这", "那", "这个", "那个", "它")
 
 
@@ -354,6 +359,10 @@ class _Chunker:
             and self.phrases[-1].post
         )
         self._clause(i, t, k)
+        if t.lemma in _ALSO:
+            last = self.cur or (self.phrases[-1] if self.phrases else None)
+            if last is not None:
+                last.also = True
         if lab.negated:
             self.close()
             return
