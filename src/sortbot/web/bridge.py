@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 from sortbot.dialogue.reply import Reply
 from sortbot.web.protocol import Message, objects_message, reply_message
 from sortbot.web.scene3d import arm_message, camera_message, cloud_message, table_message
-from sortbot.web.voice import WebVoice
+from sortbot.web.voice import VoicedBridge, WebVoice
 
 if TYPE_CHECKING:
     from sortbot.robot import Event, Robot
@@ -29,7 +29,7 @@ ARM_PERIOD = 1.0 / 30.0
 CLOUD_MARGIN = 0.10
 
 
-class RobotBridge:
+class RobotBridge(VoicedBridge):
     """Drives one robot for the console: set up, greet, one turn at a time, events out."""
 
     def __init__(self, robot: Robot) -> None:
@@ -67,18 +67,6 @@ class RobotBridge:
         """One user turn: the reply, and when it executes, the action, its outcome, a new look
         (all told through the robot's events)."""
         return self.robot.turn(text).reply
-
-    @property
-    def listens(self) -> bool:
-        return self.voice.listens
-
-    @property
-    def speaks(self) -> bool:
-        return self.voice.speaks
-
-    def hear(self, pcm16: bytes) -> str | None:
-        """The words of a spoken turn (the robot's recogniser, with this scene's model)."""
-        return self.voice.hear(pcm16)
 
     def stop(self) -> None:
         if self._unsubscribe is not None:

@@ -29,7 +29,7 @@ from sortbot.nodes.msgs import std
 from sortbot.nodes.node import Direct
 from sortbot.web.errors import WebError
 from sortbot.web.protocol import Message, objects_message, reply_message
-from sortbot.web.voice import WebVoice
+from sortbot.web.voice import VoicedBridge, WebVoice
 
 Emit = Callable[[Message], None]
 #: Seconds the graph may take to greet (processes start, the first look is perceived).
@@ -44,7 +44,7 @@ def without_user_side(config: LaunchConfig) -> LaunchConfig:
     return LaunchConfig(tuple(n for n in config.nodes if n.name != FINISHER), config.discovery)
 
 
-class GraphBridge:
+class GraphBridge(VoicedBridge):
     """Drives the node graph for the console: one turn at a time, the topics out as messages.
 
     ``launch``: start the graph's processes (else join a running graph); ``bus``: the bus to
@@ -140,17 +140,6 @@ class GraphBridge:
                 self._wait(lambda r: r.event == "outcome", ANSWER_TIMEOUT)
             return msg_to_reply(msg)
         raise WebError(f"the node graph did not answer {text!r}", "graph")
-
-    @property
-    def listens(self) -> bool:
-        return self.voice.listens
-
-    @property
-    def speaks(self) -> bool:
-        return self.voice.speaks
-
-    def hear(self, pcm16: bytes) -> str | None:
-        return self.voice.hear(pcm16)
 
     def stop(self) -> None:
         self._stop.set()

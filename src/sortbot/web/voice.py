@@ -95,3 +95,22 @@ def audio_ok(pcm16: bytes) -> bool:
     """A spoken turn's length is sane: whole samples, between the shortest and longest turn."""
     samples = len(pcm16) // 2
     return len(pcm16) % 2 == 0 and MIN_SECONDS * RATE <= samples <= MAX_SECONDS * RATE
+
+
+class VoicedBridge:
+    """What every bridge (one process or the node graph) gives the page's microphone button
+    and spoken replies: its ``voice``, opened once the robot knows its scene."""
+
+    voice: WebVoice
+
+    @property
+    def listens(self) -> bool:
+        return self.voice.listens
+
+    @property
+    def speaks(self) -> bool:
+        return self.voice.speaks
+
+    def hear(self, pcm16: bytes) -> str | None:
+        """The words of a spoken turn (the robot's recogniser, with this scene's model)."""
+        return self.voice.hear(pcm16)
