@@ -102,3 +102,29 @@ def test_a_dead_fork_server_leaves_restarts_to_spawning() -> None:
     finally:
         sup.stop()
     assert all(_gone(r.process.pid) for r in sup.running.values())
+
+
+def test_lines_that_arrive_together_are_all_read() -> None:
+    """A fork's answer and a node's exit in one packet: both are read, none waits unseen (the
+    supervisor read through a buffered file, and select did not see the buffered exit, so a
+    stopped node looked alive until stop() killed a process that was gone)."""
+    import socket
+
+    from sortbot.nodes.forkserver import Lines
+
+    a, b = socket.socketpair()
+    with a, b:
+        a.sendall(b'{"pid": 7}\n{"exit": 7, "code": 0}\n{"pa')
+        lines = Lines(b)
+        assert lines.read(1.0) == {"pid": 7}
+        assert lines.read(0.0) == {"exit": 7, "code": 0}
+        assert lines.read(0.0) is None  # half a line stays until the rest comes
+        a.sendall(b'rt": 1}\n')
+        assert lines.read(1.0) == {"part": 1}
+        a.close()
+        try:
+            lines.read(1.0)
+        except EOFError:
+            pass
+        else:
+            raise AssertionError("a closed socket must end the reading")

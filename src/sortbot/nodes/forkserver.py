@@ -24,6 +24,7 @@ import socket
 import subprocess
 import sys
 import time
+from collections import deque
 from collections.abc import Sequence
 from typing import Any
 
@@ -56,31 +57,53 @@ def serve(fd: int, nodes: Sequence[str]) -> int:
     for name in nodes:
         NODES[name]  # the node's own module (the world's simulator, perception's kernels)
     sock = socket.socket(fileno=fd)
-    out = sock.makefile("w", encoding="utf-8")
-    inp = sock.makefile("r", encoding="utf-8")
-    _send(out, {"ready": os.getpid()})
+    lines = Lines(sock)
+    lines.send({"ready": os.getpid()})
     children: set[int] = set()
     while True:
-        readable, _, _ = select.select([sock], [], [], 0.05)
-        if readable:
-            line = inp.readline()
-            if not line:
-                break  # the supervisor is gone: its nodes are its to stop
-            pid = _fork(json.loads(line), (sock.fileno(), fd))
+        try:
+            request = lines.read(0.05)
+        except EOFError:
+            break  # the supervisor is gone: its nodes are its to stop
+        if request is not None:
+            pid = _fork(request, (sock.fileno(), fd))
             children.add(pid)
-            _send(out, {"pid": pid})
+            lines.send({"pid": pid})
         for pid in list(children):
             done, status = os.waitpid(pid, os.WNOHANG)
             if done:
                 children.discard(pid)
                 code = os.waitstatus_to_exitcode(status)
-                _send(out, {"exit": pid, "code": code})
+                lines.send({"exit": pid, "code": code})
     return 0
 
 
-def _send(out: Any, msg: dict[str, Any]) -> None:
-    out.write(json.dumps(msg) + "\n")
-    out.flush()  # a socket's text file is not line-buffered
+class Lines:
+    """JSON objects, one a line, on a socket. Read from the socket itself, not through a
+    buffered file: ``select`` cannot see what a file has already buffered, so a second line
+    that arrived with the first (a node's exit after a fork's answer) would wait unseen."""
+
+    def __init__(self, sock: socket.socket) -> None:
+        self._sock = sock
+        self._buf = b""
+        self._lines: deque[dict[str, Any]] = deque()
+
+    def send(self, msg: dict[str, Any]) -> None:
+        self._sock.sendall((json.dumps(msg) + "\n").encode())
+
+    def read(self, timeout: float) -> dict[str, Any] | None:
+        """The next object, None when none came within ``timeout`` s; EOFError once closed."""
+        end = time.monotonic() + timeout
+        while not self._lines:
+            left = max(0.0, end - time.monotonic())
+            if not select.select([self._sock], [], [], left)[0]:
+                return None
+            chunk = self._sock.recv(65536)
+            if not chunk:
+                raise EOFError("the other end closed")
+            *complete, self._buf = (self._buf + chunk).split(b"\n")
+            self._lines.extend(json.loads(line) for line in complete if line.strip())
+        return self._lines.popleft()
 
 
 def _fork(request: dict[str, Any], close: Sequence[int]) -> int:
@@ -133,8 +156,7 @@ class ForkServer:
         )
         theirs.close()
         self._sock = mine
-        self._in = mine.makefile("r", encoding="utf-8")
-        self._out = mine.makefile("w", encoding="utf-8")
+        self._lines = Lines(mine)
         self.exits: dict[int, int] = {}
         if self._read(READY_TIMEOUT).get("ready") is None:
             raise NodesError("transport", "the fork server did not start")
@@ -143,13 +165,12 @@ class ForkServer:
         """The next line from the server that is not an exit (exits are kept)."""
         end = time.monotonic() + timeout
         while True:
-            left = end - time.monotonic()
-            if left <= 0 or not select.select([self._sock], [], [], left)[0]:
+            try:
+                msg = self._lines.read(max(0.0, end - time.monotonic()))
+            except EOFError:
+                raise NodesError("transport", "the fork server has ended") from None
+            if msg is None:
                 raise NodesError("transport", "the fork server does not answer")
-            line = self._in.readline()
-            if not line:
-                raise NodesError("transport", "the fork server has ended")
-            msg: dict[str, Any] = json.loads(line)
             if "exit" in msg:
                 self.exits[int(msg["exit"])] = int(msg["code"])
             else:
@@ -159,25 +180,22 @@ class ForkServer:
         return self.process.poll() is None
 
     def fork(self, argv: Sequence[str], env: dict[str, str], stdin: bool) -> Forked:
-        _send(self._out, {"argv": list(argv), "env": env, "stdin": stdin})
+        self._lines.send({"argv": list(argv), "env": env, "stdin": stdin})
         return Forked(int(self._read(READY_TIMEOUT)["pid"]), self)
 
     def collect(self) -> None:
         """Take the exits the server has told so far (without waiting)."""
-        while select.select([self._sock], [], [], 0)[0]:
-            line = self._in.readline()
-            if not line:
+        while True:
+            try:
+                msg = self._lines.read(0.0)
+            except EOFError:
                 return
-            msg = json.loads(line)
+            if msg is None:
+                return
             if "exit" in msg:
                 self.exits[int(msg["exit"])] = int(msg["code"])
 
     def close(self) -> None:
-        for f in (self._in, self._out):  # the socket stays open while a file of it is
-            try:
-                f.close()
-            except OSError:
-                pass
         self._sock.close()
         try:
             self.process.wait(5)
@@ -205,7 +223,10 @@ class Forked:
 
     def send_signal(self, sig: int) -> None:
         if self.poll() is None:
-            os.kill(self.pid, sig)
+            try:
+                os.kill(self.pid, sig)
+            except ProcessLookupError:  # it ended (and was reaped) since the server last told
+                pass
 
     def kill(self) -> None:
         self.send_signal(signal.SIGKILL)
