@@ -159,6 +159,8 @@ def main() -> int:
     models = load_models(args.models)
     camera = KinectCamera()
     exe = pcl_reference()
+    if exe is None:
+        print("PCL's reference is left out: it needs Debian's libpcl-dev (apt install libpcl-dev)")
     with World(random_scene(0)) as world:  # warm-up: numba's cached kernels load once
         world.settle()
         perceive(camera.render(world, seed=0).frame, models)
