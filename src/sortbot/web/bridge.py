@@ -8,21 +8,19 @@ from that thread and must be thread-safe (the console hands it to its event loop
 
 from __future__ import annotations
 
-import base64
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from typing import TYPE_CHECKING
 
 from sortbot.dialogue.reply import Reply
-from sortbot.web.protocol import Message, objects_message, reply_message
+from sortbot.web.protocol import Emit, objects_message, outcome_message, reply_message
 from sortbot.web.scene3d import arm_message, camera_message, cloud_message, table_message
 from sortbot.web.voice import VoicedBridge, WebVoice
 
 if TYPE_CHECKING:
     from sortbot.robot import Event, Robot
 
-Emit = Callable[[Message], None]
 #: Wall-clock seconds between two arm poses sent while it moves (30 a second).
 ARM_PERIOD = 1.0 / 30.0
 #: Metres around the table top whose points the 3-D view still shows (a basket on its edge).
@@ -102,27 +100,16 @@ class RobotBridge(VoicedBridge):
                 )
                 outcome = result.outcome
                 self._emit(
-                    {
-                        "type": "outcome",
-                        "ok": result.ok,
-                        "text": result.told,
-                        "problem": result.problem,
-                        "placed": list(outcome.placed) if outcome else [],  # the world's ids
-                        "disturbed": list(outcome.disturbed) if outcome else [],
-                    }
+                    outcome_message(
+                        result.ok,
+                        result.told,
+                        result.problem,
+                        outcome.placed if outcome else (),  # the world's ids
+                        outcome.disturbed if outcome else (),
+                    )
                 )
             case Waiting(what=what):
                 self._emit({"type": "waiting", "text": what})
-
-    def _speak(self, seq: int, text: str) -> None:
-        from sortbot.speech.errors import SpeechError
-
-        try:
-            wav = self.voice.speak(text)
-        except SpeechError:  # the text is on every page already; only its sound is lost
-            return
-        src = "data:audio/wav;base64," + base64.b64encode(wav).decode("ascii")
-        self._emit({"type": "speech", "seq": seq, "src": src})
 
     def _emit_objects(self) -> None:
         from sortbot.robot import RobotError

@@ -10,7 +10,6 @@ the launch supervisor: a node that dies is restarted) or join one launched elsew
 
 from __future__ import annotations
 
-import base64
 import queue
 import threading
 import time
@@ -28,10 +27,9 @@ from sortbot.nodes.msgs import robot as rm
 from sortbot.nodes.msgs import std
 from sortbot.nodes.node import Direct
 from sortbot.web.errors import WebError
-from sortbot.web.protocol import Message, objects_message, reply_message
+from sortbot.web.protocol import Emit, Message, objects_message, outcome_message, reply_message
 from sortbot.web.voice import VoicedBridge, WebVoice
 
-Emit = Callable[[Message], None]
 #: Seconds the graph may take to greet (processes start, the first look is perceived).
 START_TIMEOUT = 300.0
 #: Seconds a turn waits for its answer, and an execution for its outcome.
@@ -186,27 +184,16 @@ class GraphBridge(VoicedBridge):
             self._emit(self._outcome_message(msg.text))
         self._replies.put(msg)
 
-    def _speak(self, seq: int, text: str) -> None:
-        from sortbot.speech.errors import SpeechError
-
-        try:
-            wav = self.voice.speak(text)
-        except SpeechError:  # the text is on every page already; only its sound is lost
-            return
-        src = "data:audio/wav;base64," + base64.b64encode(wav).decode("ascii")
-        self._emit({"type": "speech", "seq": seq, "src": src})
-
     def _outcome_message(self, told: str) -> Message:
         o = self._outcome
         ok = o is not None and o.status == "done"
-        return {
-            "type": "outcome",
-            "ok": ok,
-            "text": told,
-            "problem": None if ok or o is None else o.status,
-            "placed": [x.object_id for x in o.objects if x.placed] if o else [],
-            "disturbed": list(o.disturbed) if o else [],
-        }
+        return outcome_message(
+            ok,
+            told,
+            None if ok or o is None else o.status,
+            [x.object_id for x in o.objects if x.placed] if o else [],
+            list(o.disturbed) if o else [],
+        )
 
     def _on_outcome(self, msg: rm.Outcome) -> None:
         self._outcome = msg

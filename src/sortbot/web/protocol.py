@@ -11,6 +11,7 @@ Server -> page: ``hello``, ``world``, ``scene``, ``camera``, ``arm``, ``turn``, 
 from __future__ import annotations
 
 import json
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -33,6 +34,8 @@ RefusalKind = Literal[
 ]
 
 Message = dict[str, Any]
+#: Sends one message to every page (thread-safe: the console hands it to its event loop).
+Emit = Callable[[Message], None]
 
 
 @dataclass(frozen=True)
@@ -138,6 +141,20 @@ def objects_message(belief: Belief) -> list[Message]:
             }
         )
     return rows
+
+
+def outcome_message(
+    ok: bool, told: str, problem: str | None, placed: Sequence[int], disturbed: Sequence[int]
+) -> Message:
+    """What the world says an action did: the robot's words and the world's ids."""
+    return {
+        "type": "outcome",
+        "ok": ok,
+        "text": told,
+        "problem": problem,
+        "placed": list(placed),
+        "disturbed": list(disturbed),
+    }
 
 
 def status_message(

@@ -7,10 +7,14 @@ then shows only what works, and :attr:`WebVoice.missing` says why.
 
 from __future__ import annotations
 
+import base64
 import io
 import wave
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from sortbot.web.protocol import Emit
 
 #: The rate the page records at and the recogniser's acoustic model expects.
 RATE = 16_000
@@ -102,6 +106,7 @@ class VoicedBridge:
     and spoken replies: its ``voice``, opened once the robot knows its scene."""
 
     voice: WebVoice
+    _emit: Emit
 
     @property
     def listens(self) -> bool:
@@ -114,3 +119,14 @@ class VoicedBridge:
     def hear(self, pcm16: bytes) -> str | None:
         """The words of a spoken turn (the robot's recogniser, with this scene's model)."""
         return self.voice.hear(pcm16)
+
+    def _speak(self, seq: int, text: str) -> None:
+        """A reply's sound to every page (synthesised beside the robot, which goes on)."""
+        from sortbot.speech.errors import SpeechError
+
+        try:
+            wav = self.voice.speak(text)
+        except SpeechError:  # the text is on every page already; only its sound is lost
+            return
+        src = "data:audio/wav;base64," + base64.b64encode(wav).decode("ascii")
+        self._emit({"type": "speech", "seq": seq, "src": src})
