@@ -160,12 +160,10 @@ _ROWS = """<?xml version="1.0" encoding="utf-8"?>
 
 
 @pytest.fixture(scope="module")
-def rows_map(tmp_path_factory: pytest.TempPathFactory) -> SemanticMap:
-    from sortbot.scene import read_map
+def rows_map() -> SemanticMap:
+    from sortbot.scene import parse_map
 
-    path = tmp_path_factory.mktemp("rows") / "rows.xml"
-    path.write_text(_ROWS, encoding="utf-8")
-    return read_map(path)
+    return parse_map(_ROWS)
 
 
 def _moved(replies: list[Reply]) -> list[int]:

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from sortbot.dialogue.reply import Reply
@@ -31,12 +29,10 @@ _PANTRY = """<?xml version="1.0" encoding="utf-8"?>
 
 
 @pytest.fixture(scope="module")
-def pantry(tmp_path_factory: pytest.TempPathFactory) -> SemanticMap:
-    from sortbot.scene import read_map
+def pantry() -> SemanticMap:
+    from sortbot.scene import parse_map
 
-    path = tmp_path_factory.mktemp("pantry") / "pantry.xml"
-    path.write_text(_PANTRY, encoding="utf-8")
-    return read_map(path)
+    return parse_map(_PANTRY)
 
 
 def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
@@ -139,12 +135,10 @@ _SHELF = """<?xml version="1.0" encoding="utf-8"?>
 
 
 @pytest.fixture(scope="module")
-def shelf(tmp_path_factory: pytest.TempPathFactory) -> SemanticMap:
-    from sortbot.scene import read_map
+def shelf() -> SemanticMap:
+    from sortbot.scene import parse_map
 
-    path = tmp_path_factory.mktemp("shelf") / "shelf.xml"
-    path.write_text(_SHELF, encoding="utf-8")
-    return read_map(path)
+    return parse_map(_SHELF)
 
 
 def test_a_row_counts_every_colour_of_the_kind(
@@ -284,12 +278,10 @@ _RIPE = """<?xml version="1.0" encoding="utf-8"?>
 
 
 @pytest.fixture(scope="module")
-def ripe(tmp_path_factory: pytest.TempPathFactory) -> SemanticMap:
-    from sortbot.scene import read_map
+def ripe() -> SemanticMap:
+    from sortbot.scene import parse_map
 
-    path = tmp_path_factory.mktemp("ripe") / "ripe.xml"
-    path.write_text(_RIPE, encoding="utf-8")
-    return read_map(path)
+    return parse_map(_RIPE)
 
 
 @pytest.mark.parametrize(
@@ -603,13 +595,11 @@ _TWO_LIMES = _PANTRY.replace(
     "answer", ["the one on the table", "the lime on the table", "on the table"]
 )
 def test_which_one_answered_by_on_the_table_means_not_in_a_container(
-    session_en: SessionFactory, tmp_path: Path, answer: str
+    session_en: SessionFactory, answer: str
 ) -> None:
-    from sortbot.scene import read_map
+    from sortbot.scene import parse_map
 
-    path = tmp_path / "limes.xml"
-    path.write_text(_TWO_LIMES, encoding="utf-8")
-    asked, told = talk(session_en, read_map(path), "Where is the lime?", answer)
+    asked, told = talk(session_en, parse_map(_TWO_LIMES), "Where is the lime?", answer)
     assert "two limes" in asked.text
     assert told.act == "inform" and told.answer == {"objects": [12]}
 
