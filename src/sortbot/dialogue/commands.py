@@ -1,0 +1,103 @@
+"""Several commands said at once ("put A in X and B in Y"): where one utterance splits into
+commands, and the "and" the robot cannot take as one request (said back, nothing moves)."""
+
+from __future__ import annotations
+
+from sortbot.dialogue.core import SessionCore
+from sortbot.dialogue.discourse import Markers, joined_by_and, split_commands
+from sortbot.dialogue.reply import Reply
+
+
+class Commands(SessionCore):
+    """Splitting an utterance into the commands it holds."""
+
+    def _commands(self, text: str, m: Markers) -> tuple[str, ...] | Reply:
+        """The commands of one utterance, in order; a Reply when an "and" joins two objects
+        the robot cannot take as one request (it says which part, and does nothing)."""
+        pieces: list[str] = []
+        for piece in split_commands(text, m):
+            excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
+            if pieces and (
+                excepting
+                or not (self._is_command(piece) and self._is_command(pieces[-1], whole=True))
+            ):
+                pieces[-1] += (", " if m.spaced else "，") + piece  # one command after all
+            else:
+                pieces.append(piece)
+        out: list[str] = []
+        for piece in pieces:
+            joined = joined_by_and(piece, m)
+            if joined is None:
+                out.append(piece)
+                continue
+            left, right = piece[: joined[0]].strip(" ,，"), piece[joined[1] :].strip(" ,，")
+            gapped = self._gapped(left, right, m)
+            if self._is_command(left, whole=True) and self._is_command(gapped):
+                out.extend((left, gapped))
+            elif self._shares_destination(left, gapped, m):
+                out.extend((left, gapped))  # "put A and B in X": two tasks, one destination
+            elif (
+                self._two_objects(left, right, m) and not self._both_named(piece, left, right)
+            ) or self._two_places(left, right):
+                part = piece if len(piece) <= 80 else piece[:77] + "..."
+                return Reply(self.book.say("not_understood_part", part=part), "ask", self._asked)
+            else:
+                out.append(piece)
+        return tuple(out) or (text,)
+
+    def _shares_destination(self, left: str, gapped: str, m: Markers) -> bool:
+        """ "put the lemon and the banana in the box": a command with a verb and an object but
+        no destination, joined to one that says where; both go there."""
+        if self._verb_first(left, m) is None or not self._is_command(gapped, whole=True):
+            return False
+        a = self._lp(left, self.vocab)
+        return a.dest.empty and not a.obj.empty and a.interrogative is None
+
+    def _is_command(self, text: str, whole: bool = False) -> bool:
+        """A piece that is a command of its own: a sorting verb with an object, or an object
+        with a destination (``whole``: the object and the destination both said)."""
+        p = self._lp(text, self.vocab)
+        if p.interrogative is not None or p.obj == p.dest:
+            return False  # a question, or a bare phrase that answers either slot
+        if whole:
+            return not p.obj.empty and not p.dest.empty
+        return (p.sort_cue and not p.obj.empty) or (not p.obj.empty and not p.dest.empty)
+
+    def _verb_first(self, text: str, m: Markers) -> str | None:
+        """The sorting verb a piece starts with ("put", "把"), if any."""
+        heads = [text.split()[0]] if m.spaced and text.split() else [text[:1], text[:2]]
+        for head in heads:
+            if head and self._lp(head, self.vocab).sort_cue:
+                return head
+        return None
+
+    def _gapped(self, left: str, right: str, m: Markers) -> str:
+        """ "put A in X and B in Y": the second clause shares the first one's verb."""
+        verb = self._verb_first(left, m)
+        if verb is None or self._verb_first(right, m) is not None:
+            return right
+        return f"{verb} {right}" if m.spaced else verb + right
+
+    def _two_places(self, left: str, right: str) -> bool:
+        """ "what is in the brown basket and the box?": a question about two containers (one
+        question at a time: said back, not read as boxes in the basket)."""
+        a, b = self._lp(left, self.vocab), self._lp(right, self.vocab)
+        if a.interrogative is None or a.ask_location is None or a.ask_location.empty:
+            return False
+        named = set(b.obj.names) | set(b.dest.names)
+        return bool(named) and named <= self.vocab.containers
+
+    def _both_named(self, piece: str, left: str, right: str) -> bool:
+        """ "the lemon and the banana": the language read the two names as one phrase."""
+        names = set(self._lp(piece, self.vocab).obj.names)
+        said = [self._lp(t, self.vocab).obj for t in (left, right)]
+        return len(names) > 1 and all(s.name in names for s in said)
+
+    def _two_objects(self, left: str, right: str, m: Markers) -> bool:
+        """ "the red one and the green one": two object phrases joined, no verb after "and"."""
+        a, b = self._lp(left, self.vocab), self._lp(right, self.vocab)
+        if self._verb_first(right, m) is not None and not b.dest.empty:
+            return False  # "grab X and put it into Y": one command, two verbs
+        if b.obj.empty or a.obj.empty or "all" in (a.qty, b.qty):
+            return False
+        return (b.obj.name, b.obj.color, b.obj.size) != (a.obj.name, a.obj.color, a.obj.size)

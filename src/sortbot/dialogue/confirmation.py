@@ -1,0 +1,107 @@
+"""The turn after a proposal: "yes" executes it (and the history remembers it), "no" asks what
+to change, new information changes the desire, anything else is asked again."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from sortbot.dialogue.reply import Explanation, Reply
+from sortbot.dialogue.rules import has_content, rejection_slots
+from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle, Plan
+from sortbot.dialogue.turns import Turns
+from sortbot.language.base import Parse
+from sortbot.reasoning.slots import about_destination
+
+
+class Confirmation(Turns):
+    """Confirming, refusing or changing a proposal."""
+
+    # -- confirmation ---------------------------------------------------------------------------
+    def _on_confirmation(self, parse: Parse, confirming: Confirming) -> Reply:
+        intention, outcome, pending = (
+            confirming.intention,
+            confirming.assessment,
+            confirming.pending,
+        )
+        new_info = has_content(parse)
+        if parse.affirm is True and not new_info:
+            return self._execute(confirming)
+        several = bool(confirming.before) or outcome.key == "undo"
+        if several and (parse.affirm is False or new_info):
+            self.state, self.plan = Idle(), Plan()  # the whole plan is called off
+            return Reply(self.book.say("cancelled"), "ask", ("interrogative", "Obj_name"))
+        if parse.interrogative is not None and not parse.sort_cue:
+            return self._ask_turn(parse)
+        if new_info:
+            self._discuss(pending)  # a change at confirmation is reported back
+            return self._sort_turn(parse)
+        if parse.affirm is False:
+            return self._rejected(confirming)
+        question = self.render.outcome(outcome, self.belief)
+        if confirming.repeats >= 2:
+            self.state = Idle()  # a third unclear answer: say so, do nothing
+            return Reply(self.book.say("stuck"), "fail")
+        self.state = replace(confirming, repeats=confirming.repeats + 1)
+        key = "again" if confirming.repeats == 0 else "yes_or_no"
+        return Reply(self.book.say(key, question=question), "confirm", (), intention)
+
+    def _rejected(self, confirming: Confirming) -> Reply:
+        """A "no" at confirmation: ask what to change. The same proposal refused again means
+        the answer did not help: ask about the other part first (the destination if the
+        objects were asked, and back), then say plainly it cannot tell."""
+        key = (confirming.intention.objects, confirming.intention.to)
+        times = self._refusals[1] + 1 if self._refusals[0] == key else 1
+        self._refusals = (key, times)
+        slots = rejection_slots(confirming.assessment)
+        if times == 1:
+            self._discuss(confirming.pending, slots, "rejected")
+            return Reply(self.book.say("rejected"), "ask", slots)
+        if times > 2:
+            self.state, self._refusals = Idle(), ((), 0)
+            return Reply(self.book.say("stuck"), "fail")
+        dest_first = tuple(s for s in slots if about_destination(s))
+        slots = (*dest_first, *(s for s in slots if s not in dest_first))
+        # the question names one side ("which container?"): a bare answer is about that side
+        side = about_destination(slots[0])
+        self._discuss(
+            confirming.pending, tuple(s for s in slots if about_destination(s) == side), "rejected"
+        )
+        return Reply(
+            self.book.say("rejected_again", question=self.book.say(f"ask_slot_{slots[0]}")),
+            "ask",
+            slots,
+        )
+
+    def _execute(self, confirming: Confirming) -> Reply:
+        """The user said yes: the intentions go, in order, and the history remembers them."""
+        intention, outcome, pending = (
+            confirming.intention,
+            confirming.assessment,
+            confirming.pending,
+        )
+        self.state, self.plan = Idle(), Plan()
+        if outcome.key == "undo":
+            if self.history:
+                undone = self.history[-1].batch
+                self.history = [d for d in self.history if d.batch != undone]
+            chain = (*(i for i, _ in confirming.before), intention)
+            return Reply(self.book.say("execute"), "execute", (), chain[0], then=chain[1:])
+        final: dict[str, object] = {"objects": list(intention.objects), "to": intention.to}
+        if self.retain_after_execution:
+            self.state = AwaitingWorld(pending, final)
+        else:
+            self._retain(pending.desire, pending.retrieved, final)
+        steps = (*confirming.before, (intention, outcome))
+        batch = self.history[-1].batch + 1 if self.history else 1
+        for did, assessed in steps:
+            if assessed.destination is not None:
+                self.history.append(Done(did, assessed.objects, assessed.destination, batch))
+        chain = tuple(i for i, _ in steps)
+        return Reply(
+            self.book.say("execute"),
+            "execute",
+            (),
+            chain[0],
+            explanation=Explanation(notes=("confirmed",)),
+            then=chain[1:],
+        )

@@ -1,0 +1,89 @@
+"""The state one conversation holds, and the views every part of a turn reads.
+
+:class:`SessionCore` owns the dialogue state (the pending desire, what was just asked, the
+intention awaiting confirmation), the scene's belief and this turn's parses; the parts of a turn
+(:mod:`.reading`, :mod:`.other`, :mod:`.commands`, :mod:`.memory`, :mod:`.reuse`, :mod:`.turns`,
+:mod:`.confirmation`) build on it, and :class:`~sortbot.dialogue.session.Session` puts them
+together. Nothing is global: two sessions in one process never interfere.
+"""
+
+from __future__ import annotations
+
+from sortbot.dialogue.phrases import Phrasebook
+from sortbot.dialogue.render import Renderer
+from sortbot.dialogue.state import Confirming, Discussing, Done, Idle, Pending, Plan, State
+from sortbot.language.base import Language, Parse, Vocabulary
+from sortbot.language.lexicon import Lexicon
+from sortbot.reasoning.belief import Belief, build_belief, vocabulary
+from sortbot.reasoning.learning import CaseBase
+from sortbot.reasoning.slots import Slot
+from sortbot.scene.model import SemanticMap
+
+
+class SessionCore:
+    """The state of one conversation about one scene, and its views."""
+
+    def __init__(
+        self,
+        scene: SemanticMap,
+        language: Language,
+        cases: CaseBase | None = None,
+        *,
+        lexicon: Lexicon | None = None,
+        phrasebook: Phrasebook | None = None,
+        learn: bool = True,
+        retain_after_execution: bool = False,
+    ) -> None:
+        self.language = language
+        self.lexicon = lexicon or Lexicon.load()
+        self.cases = cases or CaseBase.load(language)
+        self.learn = learn
+        self.retain_after_execution = retain_after_execution
+        self.render = Renderer.load(language.code, self.lexicon, phrasebook)
+        self.book = self.render.book
+        self.state: State = Idle()
+        self._parses: dict[str, Parse] = {}  # this turn's parses, by text
+        self.plan = Plan()  # several commands said at once: those ready, those to come
+        self.history: list[Done] = []  # what was executed, oldest first
+        #: the last proposal refused ("no") and how often in a row
+        self._refusals: tuple[tuple[object, ...], int] = ((), 0)
+        self._said: tuple[str, int] = ("", 0)  # the last reply's text and how often in a row
+        self.update_scene(scene)
+
+    # -- state views ----------------------------------------------------------------------------
+    @property
+    def _pending(self) -> Pending | None:
+        """The desire under discussion (or awaiting confirmation), if any."""
+        s = self.state
+        return s.pending if isinstance(s, Discussing | Confirming) else None
+
+    @property
+    def _asked(self) -> tuple[Slot, ...]:
+        """The slots the robot just asked or complained about."""
+        return self.state.asked if isinstance(self.state, Discussing) else ()
+
+    @property
+    def _last_key(self) -> str:
+        return self.state.key if isinstance(self.state, Discussing) else ""
+
+    def _discuss(
+        self, pending: Pending | None, asked: tuple[Slot, ...] = (), key: str = ""
+    ) -> None:
+        self.state = Idle() if pending is None else Discussing(pending, asked, key)
+
+    # -- scene ----------------------------------------------------------------------------------
+    def update_scene(self, scene: SemanticMap) -> None:
+        """Take a new semantic map (e.g. after the robot moved things)."""
+        self.scene = scene
+        destinations = self.cases.destination_names(self.lexicon)
+        self.belief: Belief = build_belief(scene, self.lexicon, destinations)
+        self.vocab = vocabulary(self.belief)
+
+    def _lp(self, text: str, vocab: Vocabulary | None = None) -> Parse:
+        """The language layer's parse of ``text``, once per turn (pieces are parsed again
+        while splitting several commands and exclusions)."""
+        found = self._parses.get(text)
+        if found is None:
+            found = self.language.parse(text, vocab or self.vocab)
+            self._parses[text] = found
+        return found

@@ -1,0 +1,91 @@
+"""How one utterance is read before a turn acts on it: a question echoed back before the
+request, an exclusion read apart ("everything except the big one"), and container words that
+name another kind than the nearest one in the scene."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from sortbot.dialogue.core import SessionCore
+from sortbot.dialogue.discourse import Exclusion, Markers, exclusion_readings
+from sortbot.language.base import Mention, Parse
+
+
+class Reading(SessionCore):
+    """Reading an utterance into the parse a turn acts on."""
+
+    def _without_echo(self, text: str) -> str:
+        """ "no plums? fine, a lemon then", "没有红的？那就拿绿的": a question that echoes the
+        robot's words and is followed by more is no request: what follows is."""
+        for mark in ("?", "？"):
+            head, sep, rest = text.partition(mark)
+            if not sep or not rest.strip(" ,，.。!！"):
+                continue
+            said = self._lp(head + mark, self.vocab)
+            after = self._lp(rest, self.vocab)
+            if said.interrogative is None and not (after.obj.empty and after.dest.empty):
+                return rest.strip(" ,，")
+        return text
+
+    def _parse(self, text: str, m: Markers) -> Parse:
+        """The language layer's parse, with an exclusion read apart ("except the big one")."""
+        ex = self._exclusion(text, m)
+        if ex is None:
+            return self._strict_containers(self._lp(text, self.vocab))
+        main = self._strict_containers(self._lp(ex.main, self.vocab))
+        left_out = self._lp(ex.excluded, self.vocab)
+        spec = left_out.obj if not left_out.obj.empty else left_out.dest
+        if spec.empty:
+            return replace(main, unknown=(*main.unknown, ex.excluded))
+        if main.qty is None:
+            main = replace(main, qty="all")  # "everything but the red ones"
+        return replace(main, exclude=spec)
+
+    def _exclusion(self, text: str, m: Markers) -> Exclusion | None:
+        """The reading of an exclusion whose left-out part is one phrase with no destination
+        and whose main part keeps the destination, the longest such first."""
+        if not m.says(text, m.excepts):
+            return None  # (most turns: no tagging spent on them)
+        verbs = frozenset(
+            t.text.lower() for t in self.language.analyse(text).tokens if t.pos == "VERB"
+        )
+        start = m.find(text, m.excepts)[0][0]
+        before = self._lp(text[:start], self.vocab) if m.spaced and start else None
+        several = before is not None and before.plural is True and not before.obj.empty
+        readings = exclusion_readings(text, m, verbs, several)
+        for ex in readings:
+            main, left_out = self._lp(ex.main, self.vocab), self._lp(ex.excluded, self.vocab)
+            no_dest = left_out.dest.empty or left_out.dest == left_out.obj
+            if no_dest and not left_out.obj.empty and not main.dest.empty:
+                return ex
+        return readings[-1] if readings else None
+
+    def _strict_containers(self, parse: Parse) -> Parse:
+        """A container word the lexicon knows as another kind names that kind, not the nearest.
+
+        The language layer maps an absent container word to the most similar one in the scene
+        ("bin" -> the basket). That is right while the scene has one kind of container; with
+        several kinds, "the bucket" on a table with a bowl and a box is no bowl.
+        """
+        kinds = {t.name for t in self.belief.containers}
+        if len(kinds) <= 1:
+            return parse
+        dest = self._strict(parse.dest)
+        place = self._strict(parse.ask_location) if parse.ask_location is not None else None
+        if dest is parse.dest and place is parse.ask_location:
+            return parse
+        return replace(parse, dest=dest, ask_location=place)
+
+    def _strict(self, m: Mention) -> Mention:
+        targets = m.names or frozenset({m.name} if m.name else ())
+        if not targets or not m.word or not targets <= self.vocab.containers:
+            return m
+        lemma = self.language.analyse(m.word)
+        words = {m.word.lower(), *(t.lemma for t in lemma.tokens)}
+        lang = self.language.code
+        if any(self.lexicon.lookup(w, lang, "categories") for w in words):
+            return m  # "the container on the left": a category covers every kind
+        meant = {c.key for w in words for c in self.lexicon.lookup(w, lang, "names")}
+        if not meant or meant & targets:
+            return m
+        return replace(m, name=None, names=frozenset(), unknown_name=m.word)

@@ -1,0 +1,288 @@
+"""A turn about a task or a question (Algorithm 1): topic selection and retrieval, the
+desire replenished from the parse, the map matched, and the reply with the state it leaves
+(a proposal to confirm, a question, a mismatch with its guidance, or an answer)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from sortbot.dialogue.discourse import markers
+from sortbot.dialogue.reading import Reading
+from sortbot.dialogue.reply import Explanation, Reply
+from sortbot.dialogue.reuse import CaseCycle
+from sortbot.dialogue.rules import (
+    QUESTIONED,
+    answer_place,
+    fragment,
+    has_content,
+    off_topic,
+    one_for,
+    row_is_the_objects,
+    where_number,
+)
+from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
+from sortbot.dialogue.strategy import escalate
+from sortbot.language.base import Mention, Parse
+from sortbot.reasoning.belief import Thing
+from sortbot.reasoning.desire import (
+    Change,
+    Desire,
+    ObjectSpec,
+    keep_restated,
+    refine_place,
+    replenish,
+)
+from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, without_location
+from sortbot.reasoning.matching import sum_expobj
+from sortbot.reasoning.retrieval import Retrieved
+from sortbot.reasoning.slots import Topic, about_destination, about_object
+
+
+class Turns(Reading, CaseCycle):
+    """Sorting and question turns, and the reply each leaves."""
+
+    # -- topic selection and retrieval (Section IV-A-2) -----------------------------------------
+    def _retrieve(
+        self, parse: Parse, topics: tuple[Topic, ...], state: dict[str, str]
+    ) -> Retrieved | None:
+        return self.cases.index.best(parse.sentence, state, topics)
+
+    def _on_utterance(self, parse: Parse) -> Reply:
+        pending = self._pending
+        if parse.interrogative is not None:
+            if off_topic(parse):
+                return self._not_understood(parse, off_topic=True)
+            return self._ask_turn(parse)
+        asking = pending is not None and pending.desire.topic == "ask" and bool(self._asked)
+        if asking and fragment(parse):
+            return self._ask_turn(parse)  # "which one?" -> "the one in the red basket"
+        if parse.sort_cue or (pending is not None and pending.desire.topic == "sort"):
+            return self._sort_turn(parse)
+        if pending is not None and pending.desire.topic == "ask":
+            return self._ask_turn(parse)
+        # No keyword: let the case base decide (step 1 falls back to every topic).
+        if parse.unknown and not (pending is not None):
+            return self._not_understood(parse)
+        if not has_content(parse):
+            return self._not_understood(parse)
+        state = replenish(Desire(), parse, (), self.vocab.containers)[0].slot_values()
+        return self._sort_turn(parse, self._retrieve(parse, ("ask", "sort"), state))
+
+    def _not_understood(self, parse: Parse, off_topic: bool = False) -> Reply:
+        if off_topic:
+            text = self.book.say("off_topic")
+        elif parse.unknown:
+            words = self.render.w.quote(parse.unknown[:3])
+            text = self.book.say("not_understood", words=words)
+        elif parse.affirm is not None:
+            text = self.book.say("nothing_to_confirm")
+        else:
+            text = self.book.say("off_topic")
+        return Reply(
+            text,
+            "ask",
+            ("interrogative", "Obj_name"),
+            explanation=Explanation(notes=("no topic keyword, no slot, no similar case",)),
+        )
+
+    def _is_new_desire(self, parse: Parse, pending: Desire) -> bool:
+        """A fresh command rather than more detail for the pending one."""
+        if parse.correction or any(about_object(s) for s in self._asked if s != "Obj_qty"):
+            return False
+        new, old = parse.obj, pending.obj
+        asked_dest = bool(self._asked) and all(about_destination(s) for s in self._asked)
+        if asked_dest and not (new.name or new.unknown_name):
+            return False  # "the green one over on the right" answers "which container?"
+        if parse.sort_cue and (new.name or new.unknown_name) and not parse.dest.empty:
+            return True  # a whole new command: "put the big apple in the left basket"
+        if new.name and old.name and new.name != old.name and new.name not in old.names:
+            return True  # (a member of the category said before refines it: 东西 -> 苹果)
+        if new.color and old.color and new.color != old.color:
+            return True
+        return bool(new.size and old.size and new.size != old.size)
+
+    def _sort_turn(self, parse: Parse, best: Retrieved | None = None) -> Reply:
+        pending = self._pending
+        changes: list[Change] = []
+        if (
+            pending is not None
+            and pending.desire.topic == "sort"
+            and not self._is_new_desire(parse, pending.desire)
+        ):
+            desire, changes = replenish(pending.desire, parse, self._asked, self.vocab.containers)
+            # A new value for a slot the robot just questioned is an answer, not a change of mind.
+            # After "no" -> "what should I change?" the answer is a change: it is said back.
+            if self._last_key != "rejected":
+                changes = [c for c in changes if c.slot not in self._asked]
+            if self._last_key == "mm_none":
+                desire = keep_restated(desire, parse.obj, self._asked, pending.desire)
+                desire = self._substitute(desire, parse)
+                desire = self._withdrawn(desire, parse.obj)
+            if self._last_key == "mm_location" and not parse.correction:
+                desire = replace(desire, obj=refine_place(pending.desire.obj, desire.obj))
+            if self._last_key == "mm_dest_attr" and not parse.dest.empty:
+                # the destination said again: its colour and size are the ones said now
+                desire = replace(
+                    desire, dest=replace(desire.dest, color=parse.dest.color, size=parse.dest.size)
+                )
+            retrieved = pending.retrieved
+        else:
+            desire, _ = replenish(Desire(topic="sort"), parse, (), self.vocab.containers)
+            retrieved = best or self._retrieve(parse, ("sort",), desire.slot_values())
+        if parse.any_choice:
+            desire = replace(desire, any_choice=True)
+        if not desire.slot_values():
+            self.state = Idle()
+            return self._not_understood(parse)
+        outcome = assess_sort(self.belief, desire)
+        return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved))
+
+    def _substitute(self, desire: Desire, parse: Parse) -> Desire:
+        """ "There is no red object" -> "then the lemon": a named substitute that fits on its
+        own replaces the description nothing fitted (not a red lemon)."""
+        said = parse.obj
+        if not (said.name or said.names) or self._fits_any(desire.obj):
+            return desire
+        if not self._fits_any(said):
+            return desire
+        return replace(desire, obj=said)
+
+    def _fits_any(self, spec: ObjectSpec) -> bool:
+        return bool(sum_expobj(self.belief.on_platform(), without_location(spec)))
+
+    def _withdrawn(self, desire: Desire, said: Mention) -> Desire:
+        """ "There is no red apple in the back row" -> "then the big one at the right end of
+        the back row" (那就拿后排最右边那个大的): an answer that describes the object anew
+        without restating the questioned attribute withdraws it, when nothing fits with it
+        and something does without it (issue 9 §1 echo, then replacement)."""
+        if without_location(said).empty and not said.placed:
+            return desire
+        if assess_sort(self.belief, desire).key != "mm_none":
+            return desire
+        for slot in self._asked:
+            attr = QUESTIONED.get(slot)
+            if attr is None or getattr(said, attr) is not None or getattr(desire.obj, attr) is None:
+                continue
+            obj = (
+                replace(desire.obj, color=None)
+                if attr == "color"
+                else replace(desire.obj, size=None)
+            )
+            relaxed = replace(desire, obj=obj)
+            if assess_sort(self.belief, relaxed).key != "mm_none":
+                return relaxed
+        return desire
+
+    def _ask_turn(self, parse: Parse) -> Reply:
+        pending = self._pending
+        if parse.interrogative is None and pending is not None and pending.desire.topic == "ask":
+            desire, _ = replenish(pending.desire, parse, self._asked, self.vocab.containers)
+            about_place = bool(self._asked) and self._asked[0] in ("location", "Des_location")
+            on_table = parse.ask_location is not None and parse.ask_location.name == "platform"
+            if about_place or on_table or parse.dest.name in self.vocab.containers:
+                # "which basket?" -> "the left one"; "which lemon?" -> 箱子里那个 (the one in it)
+                desire = answer_place(desire, parse)
+            retrieved = pending.retrieved
+        else:
+            desire, _ = replenish(Desire(topic="ask"), parse, (), self.vocab.containers)
+            if desire.obj.empty and pending is not None and not pending.desire.obj.empty:
+                # "how many are there?" is about what we were just talking about.
+                desire = replace(desire, obj=pending.desire.obj)
+            retrieved = self._retrieve(parse, ("ask",), desire.slot_values())
+        desire = row_is_the_objects(desire)
+        if desire.interrogative == "where":
+            desire = where_number(desire, parse)
+        outcome = assess_ask(self.belief, desire)
+        if outcome.key == "where_which" and self._last_key == "where_which":
+            # the answer to "which one?" did not single one out: say where each of them is
+            outcome = assess_ask(self.belief, replace(desire, qty="all"))
+        if outcome.kind == "inform":
+            self._retain(desire, retrieved, {"answer": [t.id for t in outcome.objects]})
+            if pending is not None and pending.desire.topic == "ask":
+                self.state = Idle()
+            # a question asked in the middle of a task leaves the task where it was
+            return self._reply_for(outcome, [], Pending(desire, retrieved), keep_state=True)
+        return self._reply_for(outcome, [], Pending(desire, retrieved))
+
+    # -- replies --------------------------------------------------------------------------------
+    def _reply_for(
+        self,
+        outcome: Assessment,
+        changes: list[Change],
+        pending: Pending,
+        keep_state: bool = False,
+    ) -> Reply:
+        """The reply to an assessment, and the state it leaves the session in (``keep_state``:
+        an answer given in passing leaves the discussion as it was)."""
+        retrieved = pending.retrieved
+        text = self.render.changes(changes) + self.render.outcome(outcome, self.belief)
+        explanation = Explanation(
+            case_id=retrieved.case.id if retrieved else None,
+            similarity=round(retrieved.similarity, 3) if retrieved else None,
+            topic=outcome.desire.topic,
+            filled=tuple(sorted(outcome.desire.slot_values().items())),
+            map_match=outcome.map_match,
+            missing=outcome.missing,
+        )
+        if outcome.kind == "inform":
+            if not keep_state:
+                self._discuss(self._pending)
+            answer = (
+                {"count": outcome.count}
+                if outcome.key == "inform_count"
+                else {"objects": [t.id for t in outcome.objects]}
+            )
+            return Reply(text, "inform", (), None, answer, explanation)
+        if outcome.kind == "complete":
+            intention = self._intention(outcome)
+            plan = self.plan
+            if plan.queue:
+                # several commands: this one is ready, the next is discussed before anything moves
+                self.plan = Plan((*plan.ready, (intention, outcome)), plan.queue[1:])
+                self.state = Idle()
+                nxt = self._parse(plan.queue[0], markers(self.language.code))
+                return self._on_utterance(one_for(nxt, outcome.desire.obj))
+            if plan.ready:
+                tasks = [self.render.task(a, self.belief) for _, a in plan.ready]
+                text = self.render.changes(changes) + self.book.say(
+                    "confirm_several",
+                    first=tasks[0],
+                    rest=self.book.say("then_sep").join(
+                        [*tasks[1:], self.render.task(outcome, self.belief)]
+                    ),
+                )
+                self.state = Confirming(pending, intention, outcome, before=plan.ready)
+                first, *rest = (*(i for i, _ in plan.ready), intention)
+                return Reply(text, "confirm", (), first, None, explanation, tuple(rest))
+            self.state = Confirming(pending, intention, outcome)
+            return Reply(text, "confirm", (), intention, None, explanation)
+        prev = self.state if isinstance(self.state, Discussing) else None
+        repeats = prev.repeats + 1 if prev is not None and prev.said == text else 0
+        turn = escalate(
+            text,
+            outcome.slots,
+            repeats,
+            self._choices(outcome),
+            self.book.say,
+            lambda ts: self.render.choices(ts, self.belief),
+            self.render.w.choices,
+        )
+        if turn.gives_up:
+            self.state = Idle()
+            return Reply(turn.text, "fail", (), None, None, explanation)
+        self.state = Discussing(pending, turn.slots, outcome.key, text, repeats)
+        act = "ask" if outcome.kind == "ask" else "mismatch"
+        return Reply(turn.text, act, turn.slots, None, None, explanation)  # type: ignore[arg-type]
+
+    def _choices(self, outcome: Assessment) -> tuple[Thing, ...]:
+        """What "do you mean A or B?" lists: the objects, or the containers when every slot
+        asked is about the destination (never the objects for "which basket?")."""
+        if outcome.desire.topic != "sort":
+            return ()
+        if outcome.slots and all(about_destination(s) for s in outcome.slots):
+            if all(t.container for t in outcome.fitting) and outcome.fitting:
+                return outcome.fitting
+            names = outcome.desire.dest.names or {outcome.desire.dest.name}
+            named = tuple(c for c in self.belief.containers if c.name in names)
+            return named or self.belief.containers
+        return outcome.fitting
