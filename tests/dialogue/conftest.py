@@ -5,6 +5,7 @@ from collections.abc import Callable
 import pytest
 
 from sortbot import data_dir
+from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.session import Session
 from sortbot.language.base import Language
 from sortbot.language.registry import load_language
@@ -44,3 +45,10 @@ def session_zh(chinese: Language, platform_map: SemanticMap) -> SessionFactory:
         return Session(scene or platform_map, chinese, CaseBase.load(chinese), **kw)  # type: ignore[arg-type]
 
     return make
+
+
+def talk(make: SessionFactory, *lines: str, **session: object) -> list[Reply]:
+    """The replies of one new session (``make(**session)``, e.g. ``scene=``, ``learn=``) to
+    ``lines``, said in turn."""
+    s = make(**session)
+    return [s.step(line) for line in lines]

@@ -5,13 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
-from tests.dialogue.conftest import SessionFactory
-
-
-def talk(make: SessionFactory, *lines: str) -> list[Reply]:
-    s = make()
-    return [s.step(line) for line in lines]
+from tests.dialogue.conftest import SessionFactory, talk
 
 
 @pytest.mark.parametrize(

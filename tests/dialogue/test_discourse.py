@@ -8,13 +8,7 @@ import pytest
 
 from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap
-from tests.dialogue.conftest import SessionFactory
-
-
-def talk(session_factory: SessionFactory, *lines: str, **kw: object) -> list[Reply]:
-    s = session_factory(**kw)
-    return [s.step(line) for line in lines]
-
+from tests.dialogue.conftest import SessionFactory, talk
 
 # -- issue 10: read numbers only where they are numbers -------------------------------------
 

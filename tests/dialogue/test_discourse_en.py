@@ -6,7 +6,7 @@ import pytest
 
 from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap
-from tests.dialogue.conftest import SessionFactory
+from tests.dialogue.conftest import SessionFactory, talk
 
 # Two green pears one behind the other, a red and a blue mug side by side, an orange (the
 # fruit) next to an orange ball, a yellow basket left, a white basket right, a crate at the
@@ -35,11 +35,6 @@ def pantry() -> SemanticMap:
     return parse_map(_PANTRY)
 
 
-def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
-    s = factory(scene=scene, learn=False)
-    return [s.step(line) for line in lines]
-
-
 def _moved(replies: list[Reply]) -> tuple[list[int], int | None]:
     last = replies[-1]
     assert last.intention is not None, last.text
@@ -52,13 +47,13 @@ def _moved(replies: list[Reply]) -> tuple[list[int], int | None]:
 def test_where_is_one_of_several_asks_which(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    first, answer = talk(session_en, pantry, "Where's the mug?", "the blue one")
+    first, answer = talk(session_en, "Where's the mug?", "the blue one", scene=pantry, learn=False)
     assert first.act == "mismatch" and "There are two" in first.text and "Which one" in first.text
     assert answer.act == "inform" and answer.answer == {"objects": [4]}
 
 
 def test_where_are_several_lists_them(session_en: SessionFactory, pantry: SemanticMap) -> None:
-    (r,) = talk(session_en, pantry, "where are the mugs?")
+    (r,) = talk(session_en, "where are the mugs?", scene=pantry, learn=False)
     assert r.act == "inform" and r.answer == {"objects": [3, 4]}
     assert "Which one" not in r.text
 
@@ -66,7 +61,9 @@ def test_where_are_several_lists_them(session_en: SessionFactory, pantry: Semant
 def test_an_answer_that_does_not_pick_gets_the_list(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    first, again = talk(session_en, pantry, "can you tell me where the mug is?", "the mug")
+    first, again = talk(
+        session_en, "can you tell me where the mug is?", "the mug", scene=pantry, learn=False
+    )
     assert first.act == "mismatch"
     assert again.act == "inform" and again.answer == {"objects": [3, 4]}
 
@@ -74,7 +71,9 @@ def test_an_answer_that_does_not_pick_gets_the_list(
 def test_which_one_counts_what_is_in_containers(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    first, answer = talk(session_en, pantry, "where is the pear?", "the green one at the front")
+    first, answer = talk(
+        session_en, "where is the pear?", "the green one at the front", scene=pantry, learn=False
+    )
     assert first.act == "mismatch" and "three pears" in first.text
     assert answer.act == "inform" and answer.answer == {"objects": [1]}
 
@@ -85,14 +84,14 @@ def test_which_one_counts_what_is_in_containers(
 def test_the_orange_before_a_preposition_is_the_fruit(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    (r,) = talk(session_en, pantry, "move the orange to the crate")
+    (r,) = talk(session_en, "move the orange to the crate", scene=pantry, learn=False)
     assert r.act == "confirm" and _moved([r]) == ([5], 9)
 
 
 def test_orange_before_a_noun_is_the_colour(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    (r,) = talk(session_en, pantry, "move the orange ball to the crate")
+    (r,) = talk(session_en, "move the orange ball to the crate", scene=pantry, learn=False)
     assert r.act == "confirm" and _moved([r]) == ([6], 9)
 
 
@@ -109,7 +108,7 @@ def test_orange_before_a_noun_is_the_colour(
 def test_the_er_of_the_group_is_one_object(
     session_en: SessionFactory, pantry: SemanticMap, line: str, expected: list[int]
 ) -> None:
-    (r,) = talk(session_en, pantry, line)
+    (r,) = talk(session_en, line, scene=pantry, learn=False)
     assert r.act == "confirm" and _moved([r]) == (expected, 8)
 
 
@@ -144,10 +143,7 @@ def shelf() -> SemanticMap:
 def test_a_row_counts_every_colour_of_the_kind(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:
-    first, *rest = talk(
-        session_en, shelf, "place the white cup from the front row in the crate",
-        "hm, then the blue one on the right", "yes",
-    )  # fmt: skip
+    first, *rest = talk(session_en, "place the white cup from the front row in the crate", "hm, then the blue one on the right", "yes", scene=shelf, learn=False)  # fmt: skip
     assert first.act == "mismatch" and {"Obj_color", "Obj_location"} <= set(first.slots)
     assert _moved(rest) == ([3], 11)
 
@@ -155,10 +151,7 @@ def test_a_row_counts_every_colour_of_the_kind(
 def test_a_row_past_the_last_asks_about_the_place(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:
-    first, *rest = talk(
-        session_en, shelf, "take the white cup from the fourth row and put it in the crate",
-        "the second row, on the left then", "yes",
-    )  # fmt: skip
+    first, *rest = talk(session_en, "take the white cup from the fourth row and put it in the crate", "the second row, on the left then", "yes", scene=shelf, learn=False)  # fmt: skip
     assert first.act == "mismatch" and first.slots == ("Obj_location",)
     assert _moved(rest) == ([4], 11)
 
@@ -167,7 +160,14 @@ def test_a_row_past_the_last_asks_about_the_place(
 def test_an_answer_to_a_tie_narrows_within_it(
     session_en: SessionFactory, shelf: SemanticMap, answer: str, expected: int
 ) -> None:
-    first, *rest = talk(session_en, shelf, "put the lemon on the left in the crate", answer, "yes")
+    first, *rest = talk(
+        session_en,
+        "put the lemon on the left in the crate",
+        answer,
+        "yes",
+        scene=shelf,
+        learn=False,
+    )
     assert first.act == "mismatch" and "cannot tell" in first.text
     assert _moved(rest) == ([expected], 11)
 
@@ -176,7 +176,11 @@ def test_middle_of_a_row_is_judged_in_the_row(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:
     replies = talk(
-        session_en, shelf, "move the blue cup in the middle of the front row to the crate", "yes"
+        session_en,
+        "move the blue cup in the middle of the front row to the crate",
+        "yes",
+        scene=shelf,
+        learn=False,
     )
     assert _moved(replies) == ([2], 11)
 
@@ -187,13 +191,17 @@ def test_middle_of_a_row_is_judged_in_the_row(
 def test_the_one_in_a_container_answers_which_one(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    first, answer = talk(session_en, pantry, "where's the pear?", "the one in the crate")
+    first, answer = talk(
+        session_en, "where's the pear?", "the one in the crate", scene=pantry, learn=False
+    )
     assert first.act == "mismatch"
     assert answer.act == "inform" and answer.answer == {"objects": [10]}
 
 
 def test_a_colour_answers_which_container(session_en: SessionFactory, pantry: SemanticMap) -> None:
-    first, answer = talk(session_en, pantry, "what is inside the basket?", "the white one")
+    first, answer = talk(
+        session_en, "what is inside the basket?", "the white one", scene=pantry, learn=False
+    )
     assert first.act == "ask" and first.slots[0] in ("location", "Des_location")
     assert answer.act == "inform" and answer.answer == {"objects": [11]}
 
@@ -201,7 +209,9 @@ def test_a_colour_answers_which_container(session_en: SessionFactory, pantry: Se
 def test_somewhere_leaves_the_destination_to_ask(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    first, *rest = talk(session_en, pantry, "put the red mug somewhere", "in the crate", "yes")
+    first, *rest = talk(
+        session_en, "put the red mug somewhere", "in the crate", "yes", scene=pantry, learn=False
+    )
     assert first.act == "ask" and any(s.startswith("Des_") for s in first.slots)
     assert _moved(rest) == ([3], 9)
 
@@ -209,7 +219,9 @@ def test_somewhere_leaves_the_destination_to_ask(
 def test_the_back_row_of_a_kind_is_all_of_it(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:
-    replies = talk(session_en, shelf, "move the back row of cups to the crate", "yes")
+    replies = talk(
+        session_en, "move the back row of cups to the crate", "yes", scene=shelf, learn=False
+    )
     assert _moved(replies) == ([4, 5, 6], 11)
 
 
@@ -219,10 +231,7 @@ def test_the_back_row_of_a_kind_is_all_of_it(
 def test_the_other_object_after_no_drops_the_withdrawn_colour(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    replies = talk(
-        session_en, pantry, "put the red mug in the yellow basket", "no",
-        "the basket is right, it's the other mug I want", "yes",
-    )  # fmt: skip
+    replies = talk(session_en, "put the red mug in the yellow basket", "no", "the basket is right, it's the other mug I want", "yes", scene=pantry, learn=False)  # fmt: skip
     assert "blue instead of red" in replies[2].text
     assert _moved(replies) == ([4], 7)
 
@@ -230,18 +239,12 @@ def test_the_other_object_after_no_drops_the_withdrawn_colour(
 def test_the_other_container_after_no_drops_its_colour(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    replies = talk(
-        session_en, pantry, "put the blue mug in the yellow basket", "no", "oops, the other basket",
-        "yes",
-    )  # fmt: skip
+    replies = talk(session_en, "put the blue mug in the yellow basket", "no", "oops, the other basket", "yes", scene=pantry, learn=False)  # fmt: skip
     assert _moved(replies) == ([4], 8)
 
 
 def test_the_other_one_named_in_apposition(session_en: SessionFactory, pantry: SemanticMap) -> None:
-    replies = talk(
-        session_en, pantry, "put the blue mug in the white basket",
-        "no, hang on, the other one, the yellow basket", "yes",
-    )  # fmt: skip
+    replies = talk(session_en, "put the blue mug in the white basket", "no, hang on, the other one, the yellow basket", "yes", scene=pantry, learn=False)  # fmt: skip
     assert _moved(replies) == ([4], 7)
 
 
@@ -256,11 +259,13 @@ def test_the_other_one_named_in_apposition(session_en: SessionFactory, pantry: S
 def test_two_place_phrases_combine(
     session_en: SessionFactory, shelf: SemanticMap, line: str, expected: int
 ) -> None:
-    assert _moved(talk(session_en, shelf, line, "yes")) == ([expected], 11)
+    assert _moved(talk(session_en, line, "yes", scene=shelf, learn=False)) == ([expected], 11)
 
 
 def test_a_relative_clause_gives_the_place(session_en: SessionFactory, pantry: SemanticMap) -> None:
-    replies = talk(session_en, pantry, "move the pear that's nearer into the crate", "yes")
+    replies = talk(
+        session_en, "move the pear that's nearer into the crate", "yes", scene=pantry, learn=False
+    )
     assert _moved(replies) == ([1], 9)
 
 
@@ -296,14 +301,18 @@ def ripe() -> SemanticMap:
 def test_ripe_is_any_colour_but_unripe_green(
     session_en: SessionFactory, ripe: SemanticMap, lines: tuple[str, ...], expected: list[int]
 ) -> None:
-    assert _moved(talk(session_en, ripe, *lines)) == (expected, 5)
+    assert _moved(talk(session_en, *lines, scene=ripe, learn=False)) == (expected, 5)
 
 
 def test_furthest_to_the_left_is_the_leftmost(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:
     replies = talk(
-        session_en, shelf, "put the white cup furthest to the left into the crate", "yes"
+        session_en,
+        "put the white cup furthest to the left into the crate",
+        "yes",
+        scene=shelf,
+        learn=False,
     )
     assert _moved(replies) == ([4], 11)
 
@@ -312,7 +321,12 @@ def test_a_named_substitute_drops_the_colour_nothing_had(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
     first, *rest = talk(
-        session_en, pantry, "move the purple one to the crate", "no purple? then the ball", "yes"
+        session_en,
+        "move the purple one to the crate",
+        "no purple? then the ball",
+        "yes",
+        scene=pantry,
+        learn=False,
     )
     assert first.act == "mismatch"
     assert _moved(rest) == ([6], 9)
@@ -322,7 +336,9 @@ def test_a_named_substitute_drops_the_colour_nothing_had(
 
 
 def test_two_objects_share_one_destination(session_en: SessionFactory, pantry: SemanticMap) -> None:
-    first, done = talk(session_en, pantry, "put the blue mug and the ball into the crate", "yes")
+    first, done = talk(
+        session_en, "put the blue mug and the ball into the crate", "yes", scene=pantry, learn=False
+    )
     assert first.act == "confirm" and "first" in first.text
     assert [(i.objects, i.to) for i in done.intentions] == [((4,), 9), ((6,), 9)]
 
@@ -348,7 +364,9 @@ def test_undo_returns_every_part_of_several_commands(
 def test_an_ordinal_without_a_side_counts_from_the_left_and_says_so(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:
-    first, done = talk(session_en, shelf, "put the second white cup in the crate", "yes")
+    first, done = talk(
+        session_en, "put the second white cup in the crate", "yes", scene=shelf, learn=False
+    )
     assert "second from the left" in first.text
     assert _moved([done]) == ([5], 11)
 
@@ -369,13 +387,15 @@ def test_an_ordinal_without_a_side_counts_from_the_left_and_says_so(
 def test_a_container_named_by_its_contents(
     session_en: SessionFactory, pantry: SemanticMap, lines: tuple[str, ...]
 ) -> None:
-    assert _moved(talk(session_en, pantry, *lines)) == ([6], 8)
+    assert _moved(talk(session_en, *lines, scene=pantry, learn=False)) == ([6], 8)
 
 
 def test_with_and_no_other_object_brings_it_along(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    assert _moved(talk(session_en, pantry, "into the crate with the ball, please", "yes")) == (
+    assert _moved(
+        talk(session_en, "into the crate with the ball, please", "yes", scene=pantry, learn=False)
+    ) == (
         [6],
         9,
     )
@@ -395,7 +415,7 @@ def test_with_and_no_other_object_brings_it_along(
 def test_an_unhandled_meaning_word_is_said_back_and_nothing_moves(
     session_en: SessionFactory, pantry: SemanticMap, line: str, word: str
 ) -> None:
-    (r,) = talk(session_en, pantry, line)
+    (r,) = talk(session_en, line, scene=pantry, learn=False)
     assert r.act == "ask" and not r.intentions and f"'{word}'" in r.text
 
 
@@ -403,14 +423,20 @@ def test_polite_if_and_repair_or_change_nothing(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
     (r,) = talk(
-        session_en, pantry, "if you could, put the ball, or rather the red mug, in the crate"
+        session_en,
+        "if you could, put the ball, or rather the red mug, in the crate",
+        scene=pantry,
+        learn=False,
     )
     assert r.act == "confirm" and _moved([r]) == ([3], 9)
 
 
 def test_exclusion_by_place(session_en: SessionFactory, shelf: SemanticMap) -> None:
     (r,) = talk(
-        session_en, shelf, "all the white cups except the one on the far left go in the crate"
+        session_en,
+        "all the white cups except the one on the far left go in the crate",
+        scene=shelf,
+        learn=False,
     )
     assert r.act == "confirm" and _moved([r]) == ([5, 6], 11)
 
@@ -418,7 +444,7 @@ def test_exclusion_by_place(session_en: SessionFactory, shelf: SemanticMap) -> N
 def test_far_left_before_a_noun_is_the_leftmost(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:
-    (r,) = talk(session_en, shelf, "put the far right white cup into the crate")
+    (r,) = talk(session_en, "put the far right white cup into the crate", scene=shelf, learn=False)
     assert r.act == "confirm" and _moved([r]) == ([6], 11)
 
 
@@ -434,21 +460,27 @@ def test_far_left_before_a_noun_is_the_leftmost(
 def test_rows_with_a_side_and_the_last(
     session_en: SessionFactory, shelf: SemanticMap, line: str, expected: list[int]
 ) -> None:
-    assert _moved(talk(session_en, shelf, line, "yes")) == (expected, 11)
+    assert _moved(talk(session_en, line, "yes", scene=shelf, learn=False)) == (expected, 11)
 
 
 def test_a_row_without_a_name_counts_the_rows_of_that_kind(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:
     first, answer = talk(
-        session_en, shelf, "where is the white one?", "the left one in the second row"
+        session_en,
+        "where is the white one?",
+        "the left one in the second row",
+        scene=shelf,
+        learn=False,
     )
     assert first.act == "mismatch"
     assert answer.act == "inform" and answer.answer == {"objects": [4]}
 
 
 def test_everything_is_worded_as_objects(session_en: SessionFactory, shelf: SemanticMap) -> None:
-    (r,) = talk(session_en, shelf, "put everything except the cups into the crate")
+    (r,) = talk(
+        session_en, "put everything except the cups into the crate", scene=shelf, learn=False
+    )
     assert r.act == "confirm" and _moved([r]) == ([7, 8, 9, 10], 11)
     assert "everythings" not in r.text and "objects" in r.text
 
@@ -467,13 +499,15 @@ def test_everything_is_worded_as_objects(session_en: SessionFactory, shelf: Sema
 def test_the_other_side_flips_the_direction(
     session_en: SessionFactory, pantry: SemanticMap, lines: tuple[str, ...]
 ) -> None:
-    assert _moved(talk(session_en, pantry, *lines)) == ([3], 7)
+    assert _moved(talk(session_en, *lines, scene=pantry, learn=False)) == ([3], 7)
 
 
 def test_a_quantity_in_apposition_is_the_objects_quantity(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:
-    (r,) = talk(session_en, shelf, "put the white cups, all of them, into the crate")
+    (r,) = talk(
+        session_en, "put the white cups, all of them, into the crate", scene=shelf, learn=False
+    )
     assert r.act == "confirm" and _moved([r]) == ([4, 5, 6], 11)
 
 
@@ -482,10 +516,11 @@ def test_two_names_joined_answer_which_ones(
 ) -> None:
     _, second, done = talk(
         session_en,
-        pantry,
         "put the two orange things into the crate",
         "the orange and the ball",
         "yes",
+        scene=pantry,
+        learn=False,
     )
     assert second.act == "confirm" and "an orange ball" in second.text
     assert _moved([done]) == ([5, 6], 9)
@@ -494,7 +529,7 @@ def test_two_names_joined_answer_which_ones(
 def test_a_question_about_two_kinds_counts_both(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    (r,) = talk(session_en, pantry, "how many mugs and balls are there?")
+    (r,) = talk(session_en, "how many mugs and balls are there?", scene=pantry, learn=False)
     assert r.act == "inform" and r.answer == {"count": 3}
     assert "mug" in r.text and "ball" in r.text
 
@@ -502,12 +537,17 @@ def test_a_question_about_two_kinds_counts_both(
 def test_a_question_about_two_containers_is_said_back(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    (r,) = talk(session_en, pantry, "what is in the white basket and the crate?")
+    (r,) = talk(session_en, "what is in the white basket and the crate?", scene=pantry, learn=False)
     assert r.act == "ask" and r.answer is None and "did not understand" in r.text
 
 
 def test_but_not_after_a_plural_excludes(session_en: SessionFactory, shelf: SemanticMap) -> None:
-    (r,) = talk(session_en, shelf, "put the blue cups but not the one on the right in the crate")
+    (r,) = talk(
+        session_en,
+        "put the blue cups but not the one on the right in the crate",
+        scene=shelf,
+        learn=False,
+    )
     assert r.act == "confirm" and _moved([r]) == ([2], 11)
 
 
@@ -569,17 +609,13 @@ def test_a_comparative_of_place_picks_the_extreme_of_the_group(
     lines: tuple[str, ...],
     moved: tuple[list[int], int],
 ) -> None:
-    assert _moved([talk(session_en, pantry, *lines)[-1]]) == moved
+    assert _moved([talk(session_en, *lines, scene=pantry, learn=False)[-1]]) == moved
 
 
 def test_a_bare_answer_to_which_container_after_two_refusals_names_the_container(
     session_en: SessionFactory, pantry: SemanticMap
 ) -> None:
-    replies = talk(
-        session_en, pantry,
-        "put the red mug in the yellow basket", "no", "the red mug", "no",
-        "the white one over on the right", "yes",
-    )  # fmt: skip
+    replies = talk(session_en, "put the red mug in the yellow basket", "no", "the red mug", "no", "the white one over on the right", "yes", scene=pantry, learn=False)  # fmt: skip
     assert "container" in replies[3].text
     assert _moved(replies) == ([3], 8)
 
@@ -599,7 +635,9 @@ def test_which_one_answered_by_on_the_table_means_not_in_a_container(
 ) -> None:
     from sortbot.scene import parse_map
 
-    asked, told = talk(session_en, parse_map(_TWO_LIMES), "Where is the lime?", answer)
+    asked, told = talk(
+        session_en, "Where is the lime?", answer, scene=parse_map(_TWO_LIMES), learn=False
+    )
     assert "two limes" in asked.text
     assert told.act == "inform" and told.answer == {"objects": [12]}
 
@@ -615,7 +653,7 @@ def test_which_one_answered_by_on_the_table_means_not_in_a_container(
 def test_a_row_in_a_question_is_where_the_objects_stand_not_a_container(
     session_en: SessionFactory, pantry: SemanticMap, lines: tuple[str, ...], count: int
 ) -> None:
-    last = talk(session_en, pantry, *lines)[-1]
+    last = talk(session_en, *lines, scene=pantry, learn=False)[-1]
     assert last.act == "inform" and last.answer == {"count": count}, last.text
 
 
@@ -630,6 +668,6 @@ def test_a_row_in_a_question_is_where_the_objects_stand_not_a_container(
 def test_a_rejected_attribute_is_withdrawn(
     session_en: SessionFactory, pantry: SemanticMap, answer: str
 ) -> None:
-    asked, told = talk(session_en, pantry, "Where is the green mug?", answer)
+    asked, told = talk(session_en, "Where is the green mug?", answer, scene=pantry, learn=False)
     assert asked.act == "mismatch"
     assert told.act == "inform" and told.answer == {"objects": [4]}, told.text

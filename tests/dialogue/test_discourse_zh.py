@@ -7,19 +7,13 @@ from __future__ import annotations
 import pytest
 
 from sortbot import data_dir
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, read_map
-from tests.dialogue.conftest import SessionFactory
+from tests.dialogue.conftest import SessionFactory, talk
 
 
 @pytest.fixture(scope="module")
 def rows() -> SemanticMap:
     return read_map(data_dir() / "scenes" / "rows.xml")
-
-
-def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
-    s = factory(scene=scene)
-    return [s.step(line) for line in lines]
 
 
 @pytest.mark.parametrize(
@@ -33,7 +27,7 @@ def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply
 def test_a_place_that_names_one_position_is_one_object(
     session_zh: SessionFactory, rows: SemanticMap, say: str, moved: list[int]
 ) -> None:
-    first, done = talk(session_zh, rows, say, "是的")
+    first, done = talk(session_zh, say, "是的", scene=rows)
     assert first.act == "confirm", first.text  # no "how many?"
     assert done.intention is not None and list(done.intention.objects) == moved
 
@@ -55,7 +49,7 @@ def test_a_place_with_that_one_is_one_object(session_zh: SessionFactory, rows: S
 def test_a_wh_word_with_dou_is_a_free_choice(
     session_zh: SessionFactory, rows: SemanticMap, lines: tuple[str, ...], count: int
 ) -> None:
-    *_, r = talk(session_zh, rows, *lines)
+    *_, r = talk(session_zh, *lines, scene=rows)
     assert r.act == "confirm", r.text
     assert r.intention is not None and len(r.intention.objects) == count
     assert set(r.intention.objects) <= {1, 2, 3}
@@ -64,7 +58,7 @@ def test_a_wh_word_with_dou_is_a_free_choice(
 def test_that_one_answering_where_is_the_container(
     session_zh: SessionFactory, rows: SemanticMap
 ) -> None:
-    asked, r = talk(session_zh, rows, "前排的苹果都收起来", "绿色的那个")
+    asked, r = talk(session_zh, "前排的苹果都收起来", "绿色的那个", scene=rows)
     assert asked.act == "ask" and "Des_name" in asked.slots
     assert r.act == "confirm", r.text
     assert r.intention is not None and sorted(r.intention.objects) == [1, 2, 3]
@@ -83,7 +77,7 @@ def test_that_one_answering_where_is_the_container(
 def test_a_partitive_picks_one_of_the_group(
     session_zh: SessionFactory, rows: SemanticMap, say: str, moved: list[int]
 ) -> None:
-    first, done = talk(session_zh, rows, say, "是的")
+    first, done = talk(session_zh, say, "是的", scene=rows)
     assert first.act == "confirm", first.text
     assert done.intention is not None and list(done.intention.objects) == moved
     assert done.intention.to == 9
@@ -101,7 +95,7 @@ def test_the_other_one_after_no_is_the_other_object(
     session_zh: SessionFactory, rows: SemanticMap
 ) -> None:
     first, no, changed = talk(
-        session_zh, rows, "把大的绿苹果放进盒子", "不对", "盒子是对的，我要的是另外一个绿苹果"
+        session_zh, "把大的绿苹果放进盒子", "不对", "盒子是对的，我要的是另外一个绿苹果", scene=rows
     )
     assert first.intention is not None and list(first.intention.objects) == [5]
     assert no.act == "ask"
@@ -124,7 +118,7 @@ def test_a_row_without_a_kind_asks_what_it_is(session_zh: SessionFactory) -> Non
     from sortbot.scene import parse_map
 
     first, named, done = talk(
-        session_zh, parse_map(_ORCHARD), "后面那排右数第二个放碗里", "梨", "是的"
+        session_zh, "后面那排右数第二个放碗里", "梨", "是的", scene=parse_map(_ORCHARD)
     )
     assert first.act == "mismatch" and first.slots[0] == "Obj_name"
     assert named.act == "confirm", named.text
@@ -136,7 +130,7 @@ def test_a_new_description_after_no_such_object_drops_the_questioned_colour(
     session_zh: SessionFactory, rows: SemanticMap
 ) -> None:
     none, r = talk(
-        session_zh, rows, "把后排的红苹果放进盒子", "后面是绿的啊？那就拿后排最左边那个吧"
+        session_zh, "把后排的红苹果放进盒子", "后面是绿的啊？那就拿后排最左边那个吧", scene=rows
     )
     assert none.act == "mismatch" and "Obj_color" in none.slots
     assert r.act == "confirm", r.text
@@ -144,7 +138,7 @@ def test_a_new_description_after_no_such_object_drops_the_questioned_colour(
 
 
 def test_a_restated_colour_is_kept(session_zh: SessionFactory, rows: SemanticMap) -> None:
-    _, r = talk(session_zh, rows, "把后排的红苹果放进盒子", "红的，后排最左边那个")
+    _, r = talk(session_zh, "把后排的红苹果放进盒子", "红的，后排最左边那个", scene=rows)
     assert r.act == "mismatch"  # still no red apple there: said back, not silently dropped
 
 
@@ -161,13 +155,13 @@ def test_a_restated_colour_is_kept(session_zh: SessionFactory, rows: SemanticMap
 def test_more_places(
     session_zh: SessionFactory, rows: SemanticMap, say: str, moved: list[int]
 ) -> None:
-    first, done = talk(session_zh, rows, say, "是的")
+    first, done = talk(session_zh, say, "是的", scene=rows)
     assert first.act == "confirm", first.text
     assert done.intention is not None and list(done.intention.objects) == moved
 
 
 def test_an_excluded_place_leaves_out_one(session_zh: SessionFactory, rows: SemanticMap) -> None:
-    (r,) = talk(session_zh, rows, "除了最右边的，别的红苹果都放到盒子里")
+    (r,) = talk(session_zh, "除了最右边的，别的红苹果都放到盒子里", scene=rows)
     assert r.act == "confirm", r.text
     assert r.intention is not None and sorted(r.intention.objects) == [1, 2]
 
@@ -175,7 +169,7 @@ def test_an_excluded_place_leaves_out_one(session_zh: SessionFactory, rows: Sema
 def test_which_basket_lists_baskets_not_objects(
     session_zh: SessionFactory, rows: SemanticMap
 ) -> None:
-    *_, r = talk(session_zh, rows, "把一个红苹果放进篮子里", "左边的", "不知道", "不知道")
+    *_, r = talk(session_zh, "把一个红苹果放进篮子里", "左边的", "不知道", "不知道", scene=rows)
     assert r.slots and all(s.startswith("Des_") for s in r.slots)
     assert "篮子" in r.text and "苹果" not in r.text
 
@@ -208,14 +202,14 @@ def stall() -> SemanticMap:
 def test_ripe_superlative_and_refined_kind(
     session_zh: SessionFactory, stall: SemanticMap, lines: tuple[str, ...], moved: list[int]
 ) -> None:
-    *_, done = talk(session_zh, stall, *lines)
+    *_, done = talk(session_zh, *lines, scene=stall)
     assert done.act == "execute", done.text
     assert done.intention is not None and list(done.intention.objects) == moved
     assert done.intention.to == 5
 
 
 def test_the_one_on_the_table_answers_which(session_zh: SessionFactory, stall: SemanticMap) -> None:
-    first, r = talk(session_zh, stall, "小梨在哪里？", "桌上的那个")
+    first, r = talk(session_zh, "小梨在哪里？", "桌上的那个", scene=stall)
     assert first.act == "mismatch"
     assert r.act == "inform" and r.answer == {"objects": [4]}
 
@@ -230,7 +224,7 @@ def test_the_one_on_the_table_answers_which(session_zh: SessionFactory, stall: S
 def test_a_container_told_by_what_it_holds(
     session_zh: SessionFactory, stall: SemanticMap, lines: tuple[str, ...], to: int
 ) -> None:
-    *_, done = talk(session_zh, stall, *lines)
+    *_, done = talk(session_zh, *lines, scene=stall)
     assert done.intention is not None and done.intention.to == to
 
 
@@ -247,7 +241,7 @@ def test_what_a_container_holds_is_no_object(session_zh: SessionFactory) -> None
     s = session_zh(scene=two)
     p = s.language.parse("把青的橙子放到梨所在的那个里面", s.vocab)
     assert p.obj.name == "orange" and p.dest.holds == frozenset({"pear"})
-    _, r = talk(session_zh, two, "把青的橙子放进去", "有梨的那个")
+    _, r = talk(session_zh, "把青的橙子放进去", "有梨的那个", scene=two)
     assert r.intention is not None and r.intention.to == 5
 
 
@@ -262,13 +256,13 @@ def test_what_a_container_holds_is_no_object(session_zh: SessionFactory) -> None
 def test_counts_and_superlatives_in_answers(
     session_zh: SessionFactory, rows: SemanticMap, lines: tuple[str, ...], moved: list[int]
 ) -> None:
-    *_, done = talk(session_zh, rows, *lines)
+    *_, done = talk(session_zh, *lines, scene=rows)
     assert done.act == "execute", done.text
     assert done.intention is not None and sorted(done.intention.objects) == moved
 
 
 def test_no_such_container_then_another(session_zh: SessionFactory, rows: SemanticMap) -> None:
-    replies = talk(session_zh, rows, "把橙子放进碗里", "哦没有碗，那就放盒子里吧")
+    replies = talk(session_zh, "把橙子放进碗里", "哦没有碗，那就放盒子里吧", scene=rows)
     assert replies[0].act == "mismatch" and "Des_name" in replies[0].slots
     r = replies[-1]
     assert r.act == "confirm", r.text  # 没有碗 is no object named 碗
@@ -278,13 +272,13 @@ def test_no_such_container_then_another(session_zh: SessionFactory, rows: Semant
 def test_a_lone_place_with_that_one_answers_how_many(
     session_zh: SessionFactory, rows: SemanticMap
 ) -> None:
-    asked, r = talk(session_zh, rows, "把红苹果放进盒子", "右边那个")
+    asked, r = talk(session_zh, "把红苹果放进盒子", "右边那个", scene=rows)
     assert asked.slots == ("Obj_qty",)
     assert r.act == "confirm" and r.intention is not None and list(r.intention.objects) == [3]
 
 
 def test_put_with_a_colour_only_is_where(session_zh: SessionFactory, rows: SemanticMap) -> None:
-    asked, _, done = talk(session_zh, rows, "把红苹果放进篮子里", "放绿色那个", "都要")
+    asked, _, done = talk(session_zh, "把红苹果放进篮子里", "放绿色那个", "都要", scene=rows)
     assert "Obj_qty" in asked.slots or "Des_location" in asked.slots
     assert done.intention is not None and done.intention.to == 8
     assert sorted(done.intention.objects) == [1, 2, 3]

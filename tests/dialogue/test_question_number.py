@@ -6,9 +6,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory
+from tests.dialogue.conftest import SessionFactory, talk
 
 _PEARS = """<semantic_map frame="robot">
   <object id="1" name="pear" color="yellow" shape="sphere" x="0.40" y="0.20" z="0.66" size="0.08"/>
@@ -24,11 +23,6 @@ def pears() -> SemanticMap:
     return parse_map(_PEARS)
 
 
-def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
-    s = factory(scene=scene)
-    return [s.step(line) for line in lines]
-
-
 @pytest.mark.parametrize(
     ("lines", "expected"),
     [
@@ -40,20 +34,20 @@ def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply
 def test_where_one_of_several_asks_which_zh(
     session_zh: SessionFactory, pears: SemanticMap, lines: tuple[str, ...], expected: list[int]
 ) -> None:
-    first, *_, last = talk(session_zh, pears, *lines)
+    first, *_, last = talk(session_zh, *lines, scene=pears)
     assert first.act == "mismatch" and "四个" in first.text
     assert "Obj_location" in first.slots
     assert last.act == "inform" and last.answer == {"objects": expected}
 
 
 def test_where_one_of_several_asks_which_en(session_en: SessionFactory, pears: SemanticMap) -> None:
-    first, last = talk(session_en, pears, "where's the pear?", "the green one")
+    first, last = talk(session_en, "where's the pear?", "the green one", scene=pears)
     assert first.act == "mismatch" and "four" in first.text
     assert last.act == "inform" and last.answer == {"objects": [3]}
 
 
 def test_plural_where_lists_them_all(session_zh: SessionFactory, pears: SemanticMap) -> None:
-    (r,) = talk(session_zh, pears, "梨都在哪儿？")
+    (r,) = talk(session_zh, "梨都在哪儿？", scene=pears)
     assert r.act == "inform" and sorted(r.answer["objects"]) == [1, 2, 3, 5]  # type: ignore[index]
     assert "哪一个" not in r.text
 
@@ -61,5 +55,5 @@ def test_plural_where_lists_them_all(session_zh: SessionFactory, pears: Semantic
 def test_an_answer_that_does_not_narrow_lists_them(
     session_zh: SessionFactory, pears: SemanticMap
 ) -> None:
-    _, r = talk(session_zh, pears, "黄色的梨在哪儿？", "黄色的梨")
+    _, r = talk(session_zh, "黄色的梨在哪儿？", "黄色的梨", scene=pears)
     assert r.act == "inform" and sorted(r.answer["objects"]) == [1, 2, 5]  # type: ignore[index]
