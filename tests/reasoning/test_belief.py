@@ -1,7 +1,15 @@
 from __future__ import annotations
 
 from sortbot.language.lexicon import Lexicon
-from sortbot.reasoning.belief import Belief, build_belief, select_by_location, size_classes
+from sortbot.reasoning.belief import (
+    Belief,
+    Thing,
+    build_belief,
+    select_by_location,
+    select_place,
+    size_classes,
+    vocabulary,
+)
 from sortbot.scene import SceneObject, SemanticMap
 
 
@@ -59,3 +67,27 @@ def test_spatial_words_rank_candidates(platform: Belief) -> None:
     assert [t.id for t in select_by_location(baskets, "left", 1)] == [6]
     assert select_by_location(baskets, "middle", 1) == ()
     assert select_by_location(apples, "left", 9) == ()
+
+
+def _at(i: int, x: float, y: float) -> Thing:
+    return Thing(i, "cup", "red", None, (x, y, 0.66), 0.07, False, None)
+
+
+def test_two_directions_pick_the_thing_nearest_that_corner() -> None:
+    # 4 is the leftmost by 2 cm, 3 is 13 cm further back: 3 is the back left one
+    cups = (_at(3, 0.45, 0.18), _at(4, 0.32, 0.20), _at(5, 0.32, -0.25))
+    assert [t.id for t in select_place(cups, "left", 1, also="back")] == [3]
+    assert [t.id for t in select_place(cups, "left", 1, also="front")] == [4]
+    assert [t.id for t in select_place(cups, "right", 1, also="front")] == [5]
+
+
+def test_two_directions_that_do_not_separate_are_no_answer() -> None:
+    # along the back-left diagonal 1 and 2 are the same distance: a tie
+    cups = (_at(1, 0.40, 0.10), _at(2, 0.30, 0.20), _at(3, 0.30, -0.20))
+    assert select_place(cups, "left", 1, also="back") == ()
+
+
+def test_vocabulary_says_which_values_each_name_has(platform: Belief) -> None:
+    v = vocabulary(platform)
+    assert v.can_be("apple", "big") and v.can_be("apple", "green")
+    assert not v.can_be("basket", "big") and not v.can_be("apple", "blue")

@@ -82,6 +82,9 @@ def vocabulary(belief: Belief) -> Vocabulary:
         names=belief.names,
         containers=frozenset(t.name for t in belief.containers),
         colors=belief.colors,
+        described=frozenset(
+            (t.name, value) for t in belief.things for value in (t.color, t.size_class) if value
+        ),
     )
 
 
@@ -222,14 +225,16 @@ def select_place(
         return select_by_location(
             candidates, also if location == "middle" and also else location, count
         )
+    # two directions: the candidates nearest that corner, i.e. furthest along the diagonal
+    # (in metres, so a red can 14 cm further back and 1 cm less to the left is "back left")
     first, second = _AXIS[location], _AXIS[also]
-    by_first = {t.id: r for r, t in enumerate(sorted(candidates, key=first))}
-    by_second = {t.id: r for r, t in enumerate(sorted(candidates, key=second))}
-    score = {t.id: by_first[t.id] + by_second[t.id] for t in candidates}
+    score = {t.id: first(t) + second(t) for t in candidates}
     ordered = sorted(candidates, key=lambda t: (score[t.id], first(t)))
-    if count < len(ordered) and score[ordered[count].id] == score[ordered[count - 1].id]:
+    if count > len(ordered):
         return ()
-    return tuple(ordered[:count]) if count <= len(ordered) else ()
+    if count < len(ordered) and score[ordered[count].id] - score[ordered[count - 1].id] < TIE:
+        return ()
+    return tuple(ordered[:count])
 
 
 def select_by_location(
