@@ -56,12 +56,20 @@ class Vocabulary:
 
     ``names``: the object names in the map (as the map spells them, canonicalised through the
     bilingual lexicon, e.g. ``"苹果"`` -> ``"apple"``). ``containers``: the subset of names that
-    can be a destination. ``colors``: colours present in the map.
+    can be a destination. ``colors``: colours present in the map. ``described``: the (name,
+    value) pairs the map holds, a value being a colour or a size class ("tomato", "big"): what
+    a word like "the big one" can name; empty when unknown (then any name may carry any value).
     """
 
     names: frozenset[str]
     containers: frozenset[str]
     colors: frozenset[str] = frozenset()
+    described: frozenset[tuple[str, str]] = frozenset()
+
+    def can_be(self, name: str, value: str) -> bool:
+        """Some object called ``name`` has the colour or size class ``value`` (or nothing is
+        known about the scene's attributes)."""
+        return not self.described or (name, value) in self.described
 
 
 @dataclass(frozen=True)

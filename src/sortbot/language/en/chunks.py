@@ -48,6 +48,7 @@ class Chunk:
     other: bool = False  # "the other basket": not the one meant so far
     holds: frozenset[str] = frozenset()  # "the basket with the plum": names of what is in it
     last: bool = False  # the rank counts from the other end: "the last row", "the last one"
+    after_be: bool = False  # right after "is"/"are": "(the big one) is on the right"
 
     @property
     def headless(self) -> bool:
@@ -73,6 +74,11 @@ class Chunk:
             v is not None
             for v in (self.color, self.size, self.location, self.qty, self.rank, self.row)
         )
+
+    @property
+    def placed(self) -> bool:
+        """The phrase says where: a direction, a rank or a row."""
+        return self.location is not None or self.rank is not None or self.row is not None
 
     @property
     def modifiers_only(self) -> bool:
@@ -209,7 +215,12 @@ class _Scan:
         elif b.cur is not None and b.cur.head is None and b.cur.location is None:
             b.update(loc.end - 1, location=loc.value)
         else:
-            b.open(i, prep=self.norms[i] if kinds else None, prep_kinds=kinds)
+            b.open(
+                i,
+                prep=self.norms[i] if kinds else None,
+                prep_kinds=kinds,
+                after_be=self._after_be(i),
+            )
             b.update(loc.end - 1, location=loc.value)
         return loc.end
 
@@ -255,9 +266,12 @@ class _Scan:
         cur = self.b.cur
         if text == "of" and cur is not None and cur.head is None and cur.qty is not None:
             return end  # partitive: "two of the apples" keeps the quantity
-        self.b.open(i, prep=text, prep_kinds=kinds)
+        self.b.open(i, prep=text, prep_kinds=kinds, after_be=self._after_be(i))
         self.b.update(end - 1)
         return end
+
+    def _after_be(self, i: int) -> bool:
+        return i > 0 and self.ws[i - 1].pos == "VERB" and self.ws[i - 1].lemma == "be"
 
     def _article(self, i: int, w: Word) -> int | None:
         if not (w.pos == "DET" or w.norm in ("a", "an", "the")):
@@ -289,7 +303,7 @@ class _Scan:
     def _predicate(self, i: int, w: Word) -> int | None:
         """ "the apples that are green": the modifier describes the phrase before."""
         b = self.b
-        if not (self.pending_be and b.chunks and w.pos in ("ADJ", "NOUN")):
+        if not (self.pending_be and b.chunks and b.cur is None and w.pos in ("ADJ", "NOUN")):
             return None
         mod = self.modifier(w, False)
         if mod is None:

@@ -75,9 +75,11 @@ def assign(
     asking = cues.asking and not cues.sort_cue
     has_put_verb = any(w.pos == "VERB" and w.lemma in words.put_verbs for w in ws)
     chunks = _combined_places(chunks, words)
+    if not asking:
+        chunks = _said_to_be(chunks)
     chunks = _attach_places(chunks, vocab, names, has_put_verb)
     resolved = [_resolve(c, vocab, names) for c in chunks]
-    chunks, resolved = _one_anaphora(chunks, resolved)
+    chunks, resolved = _one_anaphora(chunks, resolved, vocab)
     chunks, resolved = _self_repairs(chunks, resolved, cues.repairs, _negated_at(ws, cues))
     chunks, resolved = _other_appositions(chunks, resolved)
     chunks, resolved = _contents(chunks, resolved, ws)
@@ -216,6 +218,27 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
                 ),
                 prev,
             )
+            continue
+        out.append(c)
+    return out
+
+
+def _said_to_be(chunks: list[Chunk]) -> list[Chunk]:
+    """ "the big one is on the right": a place said with "is" describes the phrase before it
+    (where that thing is), never where to put it."""
+    out: list[Chunk] = []
+    for c in chunks:
+        prev = out[-1] if out else None
+        bare = c.head is None and not c.pronoun and c.color is None and c.size is None
+        if (
+            prev is not None
+            and c.after_be
+            and bare
+            and c.placed
+            and (prev.head is not None or prev.pronoun)
+            and not prev.placed
+        ):
+            out[-1] = replace(_with_place(prev, c), location_after_head=True)
             continue
         out.append(c)
     return out
@@ -487,31 +510,42 @@ def _same_head(a: Chunk, b: Chunk) -> bool:
 
 
 def _one_anaphora(
-    chunks: list[Chunk], resolved: list[Resolved]
+    chunks: list[Chunk], resolved: list[Resolved], vocab: Vocabulary
 ) -> tuple[list[Chunk], list[Resolved]]:
     """ "one" stands for the last noun said before it: "wrong basket, the left one" is the left
-    basket. After a directional preposition it can only stand for a container."""
+    basket. After a directional preposition it can only stand for a container. A colour or
+    size goes to a noun whose things can have it: in "the tomato on the left in the green
+    basket, the big one", "big" can name a tomato, not one of two baskets of one size."""
     out_c, out_r = list(chunks), list(resolved)
     for k, c in enumerate(chunks):
         if not (c.one and c.head is None):
             continue
+        found: list[int] = []
         for j in range(k - 1, -1, -1):
-            a, (role, res, said) = out_c[j], out_r[j]
+            a, (role, _, _) = out_c[j], out_r[j]
             if a.head is None or role in ("other", "platform", "pronoun", "none"):
                 continue
             if "dir" in c.prep_kinds and role != "container":
                 break
-            out_c[k] = replace(
-                c,
-                head=a.head,
-                head_lemma=a.head_lemma,
-                compound=a.compound,
-                pronoun=False,
-                one=False,
-            )
-            out_r[k] = Resolved(role, res, said)
-            break
+            found.append(j)
+        if not found:
+            continue
+        values = [v for v in (c.color, c.size) if v]
+        fitting = [j for j in found if values and _can_carry(out_r[j].res, values, vocab)]
+        a = out_c[(fitting or found)[0]]
+        out_c[k] = replace(
+            c, head=a.head, head_lemma=a.head_lemma, compound=a.compound, pronoun=False, one=False
+        )
+        out_r[k] = out_r[(fitting or found)[0]]
     return out_c, out_r
+
+
+def _can_carry(res: Resolution | None, values: list[str], vocab: Vocabulary) -> bool:
+    """Some thing the resolved noun names has every one of ``values`` (colour, size class)."""
+    if res is None or res.kind not in ("name", "category"):
+        return False
+    named = res.names or frozenset({res.name} if res.name else ())
+    return any(all(vocab.can_be(n, v) for v in values) for n in named)
 
 
 def _other_appositions(

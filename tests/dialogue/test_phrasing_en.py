@@ -1,0 +1,97 @@
+"""English phrasings found by probing beyond the data sets (issue 9 §1): afterthoughts,
+places said with "is", relative clauses, and two directions that combine."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory
+
+# A small and a big plum side by side; three red cups, two at the front (left and right), one
+# at the back a centimetre less to the left than the front-left one; a brown box left and a
+# blue box right of one size; a white bowl at the back.
+_SHED = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="plum" color="purple" shape="sphere" x="0.30" y="0.20" z="0.65" size="0.05"/>
+  <object id="2" name="plum" color="purple" shape="sphere" x="0.30" y="-0.10" z="0.66" size="0.07"/>
+  <object id="3" name="cup" color="red" shape="cylinder" x="0.45" y="0.18" z="0.66" size="0.07"/>
+  <object id="4" name="cup" color="red" shape="cylinder" x="0.32" y="0.20" z="0.66" size="0.07"/>
+  <object id="5" name="cup" color="red" shape="cylinder" x="0.32" y="-0.25" z="0.66" size="0.07"/>
+  <object id="6" name="box" color="brown" shape="box" x="0.42" y="0.45" z="0.65" size="0.25"/>
+  <object id="7" name="box" color="blue" shape="box" x="0.42" y="-0.48" z="0.65" size="0.25"/>
+  <object id="8" name="bowl" color="white" shape="cylinder" x="0.78" y="0.00" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def shed() -> SemanticMap:
+    return parse_map(_SHED)
+
+
+def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
+    s = factory(scene=scene, learn=False)
+    return [s.step(line) for line in lines]
+
+
+def _proposed(reply: Reply) -> tuple[list[int], int | None]:
+    assert reply.act == "confirm" and reply.intention is not None, reply.text
+    return sorted(reply.intention.objects), reply.intention.to
+
+
+def test_afterthought_size_goes_to_the_noun_it_can_describe(
+    session_en: SessionFactory, shed: SemanticMap
+) -> None:
+    # the bowl is one of a kind; "big" tells plums apart
+    (reply,) = talk(session_en, shed, "put the plum in the bowl, the big one")
+    assert _proposed(reply) == ([2], 8)
+
+
+def test_afterthought_colour_goes_to_the_container_when_only_it_can_have_it(
+    session_en: SessionFactory, shed: SemanticMap
+) -> None:
+    first, answer = talk(session_en, shed, "put the plum in the box, the blue one", "the small one")
+    assert first.act == "mismatch" and "box" not in first.text  # it asks about the plum only
+    assert _proposed(answer) == ([1], 7)
+
+
+def test_afterthought_that_contradicts_the_place_is_discussed_then_a_place_said_with_is(
+    session_en: SessionFactory, shed: SemanticMap
+) -> None:
+    first, answer = talk(
+        session_en,
+        shed,
+        "drop the plum on the left into the blue box, the big one",
+        "the big one's on the right, take that one",
+    )
+    assert first.act == "mismatch" and "big plum" in first.text
+    assert _proposed(answer) == ([2], 7)
+
+
+def test_place_said_with_is_describes_the_thing_not_the_destination(
+    session_en: SessionFactory, shed: SemanticMap
+) -> None:
+    first, answer = talk(
+        session_en, shed, "put the plum in the brown box", "the small one is on the left"
+    )
+    assert first.act == "mismatch"
+    assert _proposed(answer) == ([1], 6)
+
+
+def test_relative_clause_keeps_the_destination_colour(
+    session_en: SessionFactory, shed: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, shed, "move the plum that is on the left into the blue box")
+    assert _proposed(reply) == ([1], 7)
+
+
+def test_two_directions_pick_the_corner_not_the_best_rank_sum(
+    session_en: SessionFactory, shed: SemanticMap
+) -> None:
+    # cup 3 is 13 cm further back than cup 4 and 2 cm less to the left: it is the back left one
+    (back_left,) = talk(session_en, shed, "grab the red cup at the back on the left, into the bowl")
+    assert _proposed(back_left) == ([3], 8)
+    (front_left,) = talk(session_en, shed, "put the cup front left in the bowl")
+    assert _proposed(front_left) == ([4], 8)
