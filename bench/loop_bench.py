@@ -13,6 +13,7 @@ the same interpreter only importing the robot (the reference in this run).
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import subprocess
 import sys
@@ -31,13 +32,10 @@ from sortbot.reasoning.learning import CaseBase
 from sortbot.robot import Robot
 from sortbot.scene import read_map
 
-PAPER = {
-    "en": ["What is that on the production line?", "I want small green apples", "Grab three",
-           "How many small green apples in the scene?", "Take two small green apples",
-           "Put them into the right basket", "Yes."],
-    "zh": ["生产线上是什么？", "我要小的青苹果", "拿三个", "平台上有几个小青苹果？",
-           "拿两个小青苹果", "把它们放到右边的篮子里", "是的"],
-}  # fmt: skip
+#: The user's side of the paper's dialogue (Section IV-F), one copy for the tests and benchmarks.
+PAPER: dict[str, list[str]] = json.loads(
+    (Path(__file__).parent.parent / "data" / "eval" / "paper_dialogue.json").read_text("utf-8")
+)
 
 
 #: What a run imports before it can start (the robot, its simulator, perception's kernels).

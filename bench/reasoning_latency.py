@@ -11,6 +11,7 @@ greeting <= 2 s; peak resident memory <= 400 MB.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import random
 import resource
@@ -18,6 +19,7 @@ import statistics
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 from tqdm import tqdm
 
@@ -28,17 +30,13 @@ from sortbot.reasoning.cases import PICK_AND_PLACE, Case
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene import read_map
 
+#: The user's side of the paper's dialogue (Section IV-F), one copy for the tests and benchmarks.
+PAPER: dict[str, list[str]] = json.loads(
+    (Path(__file__).parent.parent / "data" / "eval" / "paper_dialogue.json").read_text("utf-8")
+)
 DIALOGUES = {
     "en": [
-        [
-            "What is that on the production line?",
-            "I want small green apples",
-            "Grab three",
-            "How many small green apples in the scene?",
-            "Take two small green apples",
-            "Put them into the right basket",
-            "Yes.",
-        ],
+        PAPER["en"],
         [
             "put one small red apple into the left basket",
             "the one on the right",
@@ -49,15 +47,7 @@ DIALOGUES = {
         ["could you please move all the red apples over to the left basket", "yes"],
     ],
     "zh": [
-        [
-            "生产线上是什么？",
-            "我要小的青苹果",
-            "拿三个",
-            "平台上有几个小青苹果？",
-            "拿两个小青苹果",
-            "把它们放到右边的篮子里",
-            "是的",
-        ],
+        PAPER["zh"],
         ["拿一个小红苹果放到左边的篮子里", "右边的那个", "不对，右边的篮子", "是的"],
         ["大红苹果在哪里？", "把所有红苹果都放进左边的篮子里", "是的"],
     ],

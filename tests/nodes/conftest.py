@@ -3,6 +3,7 @@ and the paper's dialogue (Section IV-F) as the user's side says it."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any
 
@@ -15,15 +16,10 @@ from sortbot.nodes.msgs import robot, std
 
 needs_dds = pytest.mark.skipif(not dds_available(), reason=MISSING)
 
-PAPER = [
-    "What is that on the production line?",
-    "I want small green apples",
-    "Grab three",
-    "How many small green apples in the scene?",
-    "Take two small green apples",
-    "Put them into the right basket",
-    "Yes",
-]
+#: The user's side of the paper's dialogue (Section IV-F), one copy for the tests and benchmarks.
+PAPER: list[str] = json.loads(
+    (Path(__file__).parents[2] / "data" / "eval" / "paper_dialogue.json").read_text("utf-8")
+)["en"]
 
 
 def scripted(config: LaunchConfig, tmp_path: Path) -> LaunchConfig:
