@@ -11,6 +11,7 @@ import shutil
 import subprocess
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -58,7 +59,7 @@ def pcl_ref() -> Path:
     return build_reference(Path(tempfile.gettempdir()) / "sortbot-pcl-ref")
 
 
-def _clouds() -> list[tuple[str, np.ndarray, np.ndarray]]:
+def _clouds() -> list[Any]:
     out = []
     pts, col = object_cloud(
         [
@@ -67,7 +68,7 @@ def _clouds() -> list[tuple[str, np.ndarray, np.ndarray]]:
             Sphere((0.5, -0.05, 0.66), 0.035, (120, 190, 50)),
         ]
     )
-    out.append(("synthetic", pts, col))
+    out.append(pytest.param(("synthetic", pts, col), id="synthetic"))
     if MUG.exists():
         cloud = read_pcd(MUG)
         assert cloud.rgb is not None
@@ -79,11 +80,14 @@ def _clouds() -> list[tuple[str, np.ndarray, np.ndarray]]:
         above = above_table(xyz, plane, xyz[inl])
         p, c = voxel_grid(xyz[above], rgb[above], 0.003)
         assert c is not None
-        out.append(("kinect-mug", p, c))
+        out.append(pytest.param(("kinect-mug", p, c), id="kinect-mug"))
+    else:
+        reason = "needs the PCL sample clouds in ../shared/data/pcl (next to the repository), absent here"
+        out.append(pytest.param(None, id="kinect-mug", marks=pytest.mark.skip(reason=reason)))
     return out
 
 
-@pytest.mark.parametrize("case", _clouds(), ids=lambda c: c[0])
+@pytest.mark.parametrize("case", _clouds())
 def test_normals_iss_and_cshot_agree_with_pcl(
     case: tuple[str, np.ndarray, np.ndarray], pcl_ref: Path, tmp_path: Path
 ) -> None:

@@ -249,7 +249,8 @@ class Renderer:
                 options=self.container_list(pool, belief),
             )
         if o.key == "confirm":
-            assert o.destination is not None
+            if o.destination is None:
+                raise DialogueError("a complete assessment names its destination")
             return say(
                 "confirm",
                 objects=self._objects(o),

@@ -14,6 +14,7 @@ from typing import Literal
 
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import Desire, ObjectSpec
+from sortbot.reasoning.errors import ReasoningError
 from sortbot.reasoning.matching import (
     excluding,
     match_destination,
@@ -168,7 +169,8 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
             map_match=1.0,
             missing=missing,
         )
-    assert destination is not None  # the tree is valid only once the destination is resolved
+    if destination is None:  # the tree is valid only once the destination is resolved
+        raise ReasoningError("a valid desire tree without a resolved destination")
     return Assessment(
         "complete",
         "confirm",

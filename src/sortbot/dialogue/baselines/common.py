@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 
+from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.language.base import Language, Parse
@@ -99,7 +100,8 @@ class OneShot(ABC):
         )
 
     def _intention(self, outcome: Assessment) -> Intention:
-        assert outcome.destination is not None
+        if outcome.destination is None:
+            raise DialogueError("a complete assessment names its destination")
         case = self.cases.index.reuse(outcome.desire.slot_values(), "sort")
         steps = case.solution if case is not None else ()
         template = tuple((s.op, s.at, s.dz) for s in steps if s.op != "answer")

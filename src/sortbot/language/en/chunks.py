@@ -97,10 +97,8 @@ class _Builder:
         return self.cur
 
     def update(self, i: int, **kw: object) -> None:
-        if self.cur is None:
-            self.open(i)
-        assert self.cur is not None
-        self.cur = replace(self.cur, end=i + 1, **kw)  # type: ignore[arg-type]
+        cur = self.open(i) if self.cur is None else self.cur
+        self.cur = replace(cur, end=i + 1, **kw)  # type: ignore[arg-type]
 
     def close(self) -> None:
         if self.cur is not None and self.cur.content:
