@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib
 import inspect
+import sys
 from pathlib import Path
 
 import pytest
@@ -41,3 +42,41 @@ def test_a_missing_extra_is_one_line_naming_it() -> None:
     assert str(err.value) == missing_extra_message("sim", "sortbot_no_such_module", "the simulator")
     assert "pip install 'sortbot[sim]'" in str(err.value) and err.value.extra == "sim"
     assert isinstance(err.value, ImportError) and "\n" not in str(err.value)
+
+
+def _block(monkeypatch: pytest.MonkeyPatch, *modules: str) -> None:
+    """Make ``import MODULE`` fail as if the extra were not installed."""
+    for name in modules:
+        monkeypatch.setitem(sys.modules, name, None)
+
+
+@pytest.mark.parametrize(
+    ("guard", "blocked", "extra"),
+    [
+        ("sortbot.nodes.deps:require_dds", ("cyclonedds", "cyclonedds.domain"), "dds"),
+        ("sortbot.nodes.record:_require_mcap", ("mcap", "mcap.writer"), "dds"),
+        ("sortbot.web.deps:require_web", ("starlette",), "web"),
+        ("sortbot.sim.world:_pybullet", ("pybullet",), "sim"),
+        ("sortbot.planning.arm:pybullet_data_path", ("pybullet_data",), "sim"),
+    ],
+)
+def test_every_guard_reports_a_missing_extra_the_one_way(
+    monkeypatch: pytest.MonkeyPatch, guard: str, blocked: tuple[str, ...], extra: str
+) -> None:
+    module, _, name = guard.partition(":")
+    check = getattr(importlib.import_module(module), name)
+    _block(monkeypatch, *blocked)
+    with pytest.raises(MissingExtraError) as err:
+        check()
+    assert err.value.extra == extra and f"pip install 'sortbot[{extra}]'" in str(err.value)
+
+
+def test_a_missing_extra_ends_a_command_with_exit_1(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from sortbot.cli.main import main
+
+    _block(monkeypatch, "cyclonedds", "cyclonedds.domain")
+    assert main(["launch"]) == 1  # cli/errors.py: a missing extra is 1, bad input 2
+    (line,) = capsys.readouterr().err.splitlines()
+    assert line == "sortbot launch: " + missing_extra_message("dds", "cyclonedds", "the node graph")

@@ -7,11 +7,11 @@ restarted with back-off; Ctrl-C stops everything.
 from __future__ import annotations
 
 import argparse
-import sys
 import tempfile
 from pathlib import Path
 from typing import Any
 
+from sortbot.cli.errors import fail
 from sortbot.language.registry import LANGUAGES
 
 
@@ -40,8 +40,7 @@ def add_parser(sub: Any) -> None:
 
 
 def _fail(message: str) -> int:
-    print(f"sortbot launch: {message}", file=sys.stderr)
-    return 2
+    return fail("sortbot launch", message)  # bad input: exit 2 (cli/errors.py)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -6,8 +6,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from typing import Any
+
+from sortbot.cli.errors import fail
 
 
 def add_discovery_options(p: argparse.ArgumentParser) -> None:
@@ -62,8 +63,7 @@ def parse_params(items: list[str]) -> dict[str, Any]:
 
 
 def _fail(message: str) -> int:
-    print(f"sortbot node: {message}", file=sys.stderr)
-    return 2
+    return fail("sortbot node", message)  # bad input: exit 2 (cli/errors.py)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -5,10 +5,10 @@ Exit 0 when there is none, 1 when something differs."""
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 from typing import Any
 
+from sortbot.cli.errors import fail
 from sortbot.language.registry import LANGUAGES
 
 
@@ -27,8 +27,7 @@ def run(args: argparse.Namespace) -> int:
         items = list(read_recording(args.recording))
         report = replay(items, {"lang": args.lang})
     except NodesError as err:
-        print(f"sortbot replay: {err}", file=sys.stderr)
-        return 2
+        return fail("sortbot replay", err)
     for line in report.differences:
         print(f"differs: {line}")
     verdict = "no differences" if report.same else f"{len(report.differences)} differences"

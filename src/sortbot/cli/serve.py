@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from sortbot.cli.chat import add_learning_options, learned_path
+from sortbot.errors import MissingExtraError
 from sortbot.language.registry import LANGUAGES
 
 DEFAULT_PORT = 8765
@@ -47,12 +48,11 @@ def add_parser(sub: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     from sortbot.cli.errors import ExitCode, fail
     from sortbot.web.deps import require_web
-    from sortbot.web.errors import WebError
 
     try:
         require_web()
         from sortbot.robot import Robot
-    except WebError as err:
+    except MissingExtraError as err:
         return fail("sortbot serve", err, ExitCode.FAILED)
     except ImportError as err:  # pragma: no cover - depends on the installed extras
         message = f"needs the sim and perception extras ({err.name} missing): bash scripts/setup.sh"
@@ -68,6 +68,7 @@ def run(args: argparse.Namespace) -> int:
     from sortbot.sim import SimError, random_scene
     from sortbot.web.app import WebConsole, listen
     from sortbot.web.bridge import RobotBridge
+    from sortbot.web.errors import WebError
     from sortbot.web.security import make_access
 
     # What the user gave is checked before the robot's seconds of start-up: the scene, the
@@ -89,9 +90,9 @@ def run(args: argparse.Namespace) -> int:
     if args.launch or args.attach:
         try:  # the description is read before anything starts
             bridge = _graph_bridge(args)
-        except NodesError as err:
+        except (NodesError, MissingExtraError) as err:
             sock.close()
-            code = ExitCode.FAILED if err.kind == "missing_extra" else ExitCode.BAD_INPUT
+            code = ExitCode.FAILED if isinstance(err, MissingExtraError) else ExitCode.BAD_INPUT
             return fail("sortbot serve", err, code)
     try:
         if bridge is None:

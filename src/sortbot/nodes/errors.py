@@ -7,7 +7,6 @@ from typing import Literal
 from sortbot.errors import SortbotError
 
 NodesErrorKind = Literal[
-    "missing_extra",  # the dds extra (cyclonedds) is not installed
     "codec",  # bytes that are not a valid message of the topic's type
     "config",  # a launch configuration that cannot be used
     "transport",  # the middleware refused something (participant, topic, QoS)

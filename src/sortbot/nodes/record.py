@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
+from sortbot.errors import require
 from sortbot.lifecycle import Lifecycle
 from sortbot.nodes import topics as T
 from sortbot.nodes.bus import Bus
@@ -27,13 +28,7 @@ from sortbot.nodes.topics import Topic
 
 
 def _require_mcap() -> Any:
-    try:
-        import mcap.writer
-    except ImportError:
-        raise NodesError(
-            "missing_extra", "recording needs the dds extra (mcap): pip install 'sortbot[dds]'"
-        ) from None
-    return mcap.writer
+    return require("mcap.writer", "dds", "recording")
 
 
 class McapSink:
@@ -144,12 +139,7 @@ class Recorded:
 
 def read_recording(path: Path) -> Iterator[Recorded]:
     """The messages of an MCAP recording in time order; NodesError if it is not one of ours."""
-    try:
-        from mcap.reader import make_reader
-    except ImportError:
-        raise NodesError(
-            "missing_extra", "replay needs the dds extra (mcap): pip install 'sortbot[dds]'"
-        ) from None
+    make_reader = require("mcap.reader", "dds", "replay").make_reader
     by_ros = {t.ros_name: t for t in T.ALL}
     try:
         with path.open("rb") as f:

@@ -21,7 +21,7 @@ import defusedxml.ElementTree as SafeET
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.errors import missing_extra_message
+from sortbot.errors import require
 from sortbot.planning import gripper
 from sortbot.planning.errors import PlanningError
 from sortbot.workcell import WORKCELL
@@ -182,12 +182,7 @@ def arm_from_urdf(
 
 def pybullet_data_path() -> Path:
     """The folder of ``pybullet_data`` (the arm's URDF and meshes)."""
-    try:
-        import pybullet_data
-    except ImportError:
-        message = missing_extra_message("sim", "pybullet_data", "the arm model")
-        raise PlanningError("invalid", message) from None
-    return Path(pybullet_data.getDataPath())
+    return Path(require("pybullet_data", "sim", "the arm model").getDataPath())
 
 
 def write_urdf(model: ArmModel, folder: Path) -> Path:

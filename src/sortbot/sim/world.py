@@ -23,7 +23,7 @@ from typing import Any, Literal
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.errors import missing_extra_message
+from sortbot.errors import require
 from sortbot.lifecycle import Lifecycle
 from sortbot.scene import SceneObject, SemanticMap
 from sortbot.sim.errors import SimError
@@ -44,13 +44,8 @@ class WorldConfig:
 
 
 def _pybullet() -> tuple[ModuleType, str]:
-    try:
-        import pybullet
-        import pybullet_data
-    except ImportError as err:
-        raise SimError(
-            missing_extra_message("sim", err.name or "pybullet", "the simulator")
-        ) from None
+    pybullet = require("pybullet", "sim", "the simulator")
+    pybullet_data = require("pybullet_data", "sim", "the simulator")
     return pybullet, pybullet_data.getDataPath()
 
 

@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-from sortbot.web.errors import WebError
-
-EXTRA_HINT = "pip install 'sortbot[web]' (or bash scripts/setup.sh)"
+from sortbot.errors import MissingExtraError
 
 
 def require_web() -> None:
-    """Raise :class:`WebError` naming the extra when starlette, uvicorn or websockets is absent."""
+    """Raise :class:`~sortbot.errors.MissingExtraError` naming the ``web`` extra when starlette, uvicorn or websockets is absent."""
     missing = []
     for module in ("starlette", "uvicorn", "websockets"):
         try:
@@ -16,7 +14,4 @@ def require_web() -> None:
         except ImportError:
             missing.append(module)
     if missing:
-        raise WebError(
-            f"the web console needs the web extra ({', '.join(missing)} missing): {EXTRA_HINT}",
-            "missing_extra",
-        )
+        raise MissingExtraError("web", ", ".join(missing), "the web console")

@@ -6,7 +6,7 @@ from typing import Literal
 
 from sortbot.errors import SortbotError
 
-WebErrorKind = Literal["missing_extra", "address", "token", "static", "graph"]
+WebErrorKind = Literal["address", "token", "static", "graph"]
 
 
 class WebError(SortbotError):
