@@ -29,7 +29,7 @@ Contract every backend keeps:
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from types import TracebackType
 from typing import Literal, Protocol, Self, runtime_checkable
@@ -135,19 +135,29 @@ class Manipulator(Protocol):
     def reset(self) -> None: ...
 
 
-def run_steps(arm: Manipulator, steps: Sequence[Step]) -> PlanResult:
-    """Run segments and gripper events in order, stopping after the first failure."""
+def _run(
+    steps: Sequence[Step],
+    execute: Callable[[JointSegment], ExecutionResult],
+    grip: Callable[[GripperEvent], ExecutionResult],
+) -> PlanResult:
+    """Segments through ``execute`` and gripper events through ``grip``, in order, stopping
+    after the first failure."""
     results: list[ExecutionResult] = []
     for step in steps:
-        if isinstance(step, GripperEvent):
-            result = arm.gripper(step.command, step.object_id)
-            result = replace(result, label=step.label)
-        else:
-            result = arm.execute(step)
+        result = grip(step) if isinstance(step, GripperEvent) else execute(step)
         results.append(result)
         if not result.ok:
             break
     return PlanResult(tuple(results))
+
+
+def run_steps(arm: Manipulator, steps: Sequence[Step]) -> PlanResult:
+    """Run segments and gripper events in order, stopping after the first failure."""
+    return _run(
+        steps,
+        arm.execute,
+        lambda e: replace(arm.gripper(e.command, e.object_id), label=e.label),
+    )
 
 
 class WidthGripper(Protocol):
@@ -163,13 +173,8 @@ class WidthGripper(Protocol):
 def run_plan(arm: WidthGripper, plan: Plan) -> PlanResult:
     """Run a plan's steps in order, the gripper to each event's width, stopping at the first
     failure."""
-    results: list[ExecutionResult] = []
-    for step in plan.steps:
-        if isinstance(step, GripperEvent):
-            result = arm.operate_gripper(step.command, step.object_id, step.width, step.label)
-        else:
-            result = arm.execute(step)
-        results.append(result)
-        if not result.ok:
-            break
-    return PlanResult(tuple(results))
+    return _run(
+        plan.steps,
+        arm.execute,
+        lambda e: arm.operate_gripper(e.command, e.object_id, e.width, e.label),
+    )
