@@ -88,33 +88,38 @@ def test_a_whole_sorting_turn_with_its_events(tmp_path: Path) -> None:
 
 def test_a_slow_first_look_says_what_it_waits_for(monkeypatch: pytest.MonkeyPatch) -> None:
     """Issue 9 §3: a wait over 2 s at start-up (the kernels compiling on a fresh install, here
-    a first look slowed to 3 s) is told while it lasts, not after."""
+    a first look held until the wait is told) is told while it lasts, not after. The look ends
+    on the event, not after a fixed sleep, so a loaded machine cannot race it."""
+    import threading
     import time
 
     import sortbot.robot.robot as module
 
     real = module.perceive  # type: ignore[attr-defined]
     told_at: list[float] = []
-    first = [True]
+    told = threading.Event()
+    during: list[bool] = []  # per slowed look: had the wait been told before it ended?
 
     def slow(*args: object, **kwargs: object) -> object:
-        if first[0]:
-            first[0] = False
-            time.sleep(3.0)
+        if not during:
+            during.append(told.wait(60))  # never told: the look ends after 60 s, untold
         return real(*args, **kwargs)  # type: ignore[arg-type]
+
+    def note(event: object) -> None:
+        if getattr(event, "what", "") == kernels:
+            told_at.append(time.monotonic())
+            told.set()
 
     monkeypatch.setattr(module, "perceive", slow)
     robot = Robot.simulated(PLATFORM, "en", learn=False)
     kernels = robot.say("wait_kernels")
-    robot.subscribe(
-        lambda e: told_at.append(time.monotonic()) if getattr(e, "what", "") == kernels else None
-    )
+    robot.subscribe(note)
     start = time.monotonic()
     with robot:
-        done = time.monotonic()
-    assert len(told_at) == 1, "the wait was not told"
-    assert told_at[0] < done - 0.5  # while waiting, not afterwards
-    assert told_at[0] - start >= 2.0
+        pass
+    assert during == [True], "the wait was not told while the first look lasted"
+    assert len(told_at) == 1
+    assert told_at[0] - start >= 2.0  # not before the wait was long (a delay only adds to it)
 
 
 class _CountingCamera:
