@@ -7,7 +7,7 @@ import pytest
 
 from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory
+from tests.dialogue.conftest import SessionFactory, talk
 
 # A small and a big plum side by side; three red cups, two at the front (left and right), one
 # at the back a centimetre less to the left than the front-left one; a brown box left and a
@@ -31,11 +31,6 @@ def shed() -> SemanticMap:
     return parse_map(_SHED)
 
 
-def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
-    s = factory(scene=scene, learn=False)
-    return [s.step(line) for line in lines]
-
-
 def _proposed(reply: Reply) -> tuple[list[int], int | None]:
     assert reply.act == "confirm" and reply.intention is not None, reply.text
     return sorted(reply.intention.objects), reply.intention.to
@@ -45,14 +40,20 @@ def test_afterthought_size_goes_to_the_noun_it_can_describe(
     session_en: SessionFactory, shed: SemanticMap
 ) -> None:
     # the bowl is one of a kind; "big" tells plums apart
-    (reply,) = talk(session_en, shed, "put the plum in the bowl, the big one")
+    (reply,) = talk(session_en, "put the plum in the bowl, the big one", scene=shed, learn=False)
     assert _proposed(reply) == ([2], 8)
 
 
 def test_afterthought_colour_goes_to_the_container_when_only_it_can_have_it(
     session_en: SessionFactory, shed: SemanticMap
 ) -> None:
-    first, answer = talk(session_en, shed, "put the plum in the box, the blue one", "the small one")
+    first, answer = talk(
+        session_en,
+        "put the plum in the box, the blue one",
+        "the small one",
+        scene=shed,
+        learn=False,
+    )
     assert first.act == "mismatch" and "box" not in first.text  # it asks about the plum only
     assert _proposed(answer) == ([1], 7)
 
@@ -62,9 +63,10 @@ def test_afterthought_that_contradicts_the_place_is_discussed_then_a_place_said_
 ) -> None:
     first, answer = talk(
         session_en,
-        shed,
         "drop the plum on the left into the blue box, the big one",
         "the big one's on the right, take that one",
+        scene=shed,
+        learn=False,
     )
     assert first.act == "mismatch" and "big plum" in first.text
     assert _proposed(answer) == ([2], 7)
@@ -74,7 +76,11 @@ def test_place_said_with_is_describes_the_thing_not_the_destination(
     session_en: SessionFactory, shed: SemanticMap
 ) -> None:
     first, answer = talk(
-        session_en, shed, "put the plum in the brown box", "the small one is on the left"
+        session_en,
+        "put the plum in the brown box",
+        "the small one is on the left",
+        scene=shed,
+        learn=False,
     )
     assert first.act == "mismatch"
     assert _proposed(answer) == ([1], 6)
@@ -83,7 +89,9 @@ def test_place_said_with_is_describes_the_thing_not_the_destination(
 def test_relative_clause_keeps_the_destination_colour(
     session_en: SessionFactory, shed: SemanticMap
 ) -> None:
-    (reply,) = talk(session_en, shed, "move the plum that is on the left into the blue box")
+    (reply,) = talk(
+        session_en, "move the plum that is on the left into the blue box", scene=shed, learn=False
+    )
     assert _proposed(reply) == ([1], 7)
 
 
@@ -91,7 +99,12 @@ def test_two_directions_pick_the_corner_not_the_best_rank_sum(
     session_en: SessionFactory, shed: SemanticMap
 ) -> None:
     # cup 3 is 13 cm further back than cup 4 and 2 cm less to the left: it is the back left one
-    (back_left,) = talk(session_en, shed, "grab the red cup at the back on the left, into the bowl")
+    (back_left,) = talk(
+        session_en,
+        "grab the red cup at the back on the left, into the bowl",
+        scene=shed,
+        learn=False,
+    )
     assert _proposed(back_left) == ([3], 8)
-    (front_left,) = talk(session_en, shed, "put the cup front left in the bowl")
+    (front_left,) = talk(session_en, "put the cup front left in the bowl", scene=shed, learn=False)
     assert _proposed(front_left) == ([4], 8)
