@@ -61,25 +61,31 @@ def test_a_polite_if_changes_nothing(session_zh: SessionFactory, rows: SemanticM
 
 
 @pytest.mark.parametrize(
-    ("undo", "said_back"),
+    ("undo", "reading"),
     [
-        ("放回去，放右边的篮子", True),  # an undo and a new destination in one utterance
-        ("撤销，改放到右边的篮子里", True),
-        ("把它放回去，然后把绿苹果放到右边的篮子里", True),
-        ("把它放回去吧", False),  # the undo alone
-        ("把那个苹果放回去", False),  # what is put back, said before the undo
-        ("把大红苹果放回原处", False),
-        ("把绿苹果放回去", True),  # names what was not moved: not this undo
+        ("放回去，放右边的篮子", "undo, then"),  # an undo and a new destination in one utterance
+        ("撤销，改放到右边的篮子里", "undo, then"),
+        ("把它放回去，然后把绿苹果放到右边的篮子里", "undo, then how many"),
+        ("把它放回去吧", "undo"),  # the undo alone
+        ("把那个苹果放回去", "undo"),  # what is put back, said before the undo
+        ("把大红苹果放回原处", "undo"),
+        ("把绿苹果放回去", "said back"),  # names what was not moved: not this undo
     ],
 )
 def test_an_undo_with_more_in_it_does_not_drop_the_rest(
-    session_zh: SessionFactory, undo: str, said_back: bool
+    session_zh: SessionFactory, undo: str, reading: str
 ) -> None:
     s = session_zh()
     s.step("把大红苹果放到左边的篮子里")
     assert s.step("是的").act == "execute"
     r = s.step(undo)
-    if said_back:
+    if reading == "said back":
         assert r.act == "ask" and r.intention is None and not r.then, r.text
-    else:
-        assert r.act == "confirm" and r.intention is not None and r.intention.act == "return"
+    elif reading == "undo":
+        assert r.act == "confirm" and [i.act for i in r.intentions] == ["return"], r.text
+    else:  # issue 9 §2: confirmed together, the undo first
+        if reading.endswith("how many"):  # a bare noun leaves the number open: asked first
+            assert r.act == "ask" and "Obj_qty" in r.slots, r.text
+            r = s.step("两个都要")
+        assert r.act == "confirm" and [i.act for i in r.intentions] == ["return", "sort"], r.text
+        assert r.intentions[1].to == 7 and "先" in r.text

@@ -555,27 +555,88 @@ def test_but_not_after_a_plural_excludes(session_en: SessionFactory, shelf: Sema
 
 
 @pytest.mark.parametrize(
-    "line",
+    ("line", "then"),
     [
-        "No, put it back and put it in the white basket instead",
-        "undo that, then move it into the crate",
-        "put it back. The ball goes in the crate",
-        "return it, and take the lime as well",
+        ("No, put it back and put it in the white basket instead", ((3,), 8)),
+        ("undo that, then move it into the crate", ((3,), 9)),
+        ("undo that, I meant the white basket", ((3,), 8)),
+        ("put it back. The ball goes in the crate", ((6,), 9)),
+        ("put it back and then put the blue mug in the white basket", ((4,), 8)),
     ],
 )
-def test_undo_with_a_second_instruction_is_said_back_and_nothing_moves(
-    session_en: SessionFactory, pantry: SemanticMap, line: str
+def test_undo_with_a_second_instruction_is_the_first_of_two_parts(
+    session_en: SessionFactory, pantry: SemanticMap, line: str, then: tuple[tuple[int], int]
 ) -> None:
+    # issue 9 §2: both parts confirmed together ("first …, then …"), executed in order
     s = session_en(scene=pantry, learn=False)
     s.step("put the red mug in the yellow basket")
     assert s.step("yes").act == "execute"
     r = s.step(line)
-    assert r.act == "ask" and r.intention is None and not r.intentions
-    assert "undo" in r.text and "'" in r.text  # the part not acted on is quoted
-    undo = s.step("put it back")  # the undo alone is still there to be done
-    assert undo.act == "confirm" and [(i.act, i.objects) for i in undo.intentions] == [
-        ("return", (3,))
+    assert r.act == "confirm" and "first take" in r.text and ", then " in r.text, r.text
+    parts = [(i.act, i.objects, i.to) for i in r.intentions]
+    assert parts == [("return", (3,), 7), ("sort", *then)]
+    done = s.step("yes")
+    assert done.act == "execute" and [(i.act, i.objects) for i in done.intentions] == [
+        ("return", (3,)),
+        ("sort", then[0]),
     ]
+    assert s.step("what did you just do?").answer == {"objects": list(then[0])}
+
+
+def test_undo_with_a_second_part_that_needs_more_asks_before_anything_moves(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    s = session_en(scene=pantry, learn=False)
+    s.step("put the red mug in the yellow basket")
+    s.step("yes")
+    ask = s.step("return it, and take the ball as well")  # where the ball goes is not said
+    assert ask.act == "ask" and ask.intention is None and "Des_name" in ask.slots
+    r = s.step("into the crate")
+    assert [(i.act, i.objects, i.to) for i in r.intentions] == [
+        ("return", (3,), 7),
+        ("sort", (6,), 9),
+    ]
+    assert s.step("no").act == "ask"  # the whole plan is called off
+    assert s.step("put it back").intentions[0].act == "return"  # the undo alone is still there
+
+
+def test_a_refused_undo_then_plan_leaves_the_table_as_it_is(
+    session_en: SessionFactory, pantry: SemanticMap
+) -> None:
+    s = session_en(scene=pantry, learn=False)
+    s.step("put the red mug in the yellow basket")
+    s.step("yes")
+    s.step("undo that, I meant the white basket")
+    s.step("no")
+    # the next request is read against the scene, not the table as the undo would leave it
+    r = s.step("put the ball in the crate")
+    assert [(i.act, i.objects, i.to) for i in r.intentions] == [("sort", (6,), 9)]
+
+
+@pytest.mark.parametrize(
+    ("line", "reading"),
+    [
+        ("put the red mug back", "undo"),  # "put … back" around what was moved
+        ("could you put the red one back where it was", "undo"),
+        ("put the blue mug back", "said back"),  # the blue mug was never moved
+        ("put the pear at the back in the crate", "sort"),  # "back" is a place here
+        ("put the ball in the back crate", "sort"),
+    ],
+)
+def test_put_something_back_names_what_goes_back(
+    session_en: SessionFactory, pantry: SemanticMap, line: str, reading: str
+) -> None:
+    s = session_en(scene=pantry, learn=False)
+    s.step("put the red mug in the yellow basket")
+    s.step("yes")
+    r = s.step(line)
+    acts = [i.act for i in r.intentions]
+    if reading == "undo":
+        assert r.act == "confirm" and acts == ["return"], r.text
+    elif reading == "said back":
+        assert r.act == "ask" and not acts and "blue mug" in r.text, r.text
+    else:
+        assert r.act == "confirm" and acts == ["sort"] and r.intentions[0].to == 9, r.text
 
 
 @pytest.mark.parametrize("line", ["No, put it back please", "undo that, thanks", "put it back!"])

@@ -149,3 +149,21 @@ def test_a_look_fuses_the_frames_it_takes() -> None:
         assert len(camera.seeds) == frames and len(set(camera.seeds)) == frames
     with pytest.raises(ValueError, match="at least one frame"):
         Robot.simulated(PLATFORM, "en", learn=False, frames=0)
+
+
+@pytest.mark.slow
+def test_an_undo_and_a_new_destination_in_one_utterance_move_in_order(tmp_path: Path) -> None:
+    # issue 9 §2: "undo that, I meant the right basket" is two parts confirmed together; the
+    # look after the first sort gives the apple a new id, and the plan still names it
+    robot = Robot.simulated(PLATFORM, "en", learned=tmp_path / "learned.json")
+    with robot:
+        robot.turn("put the big red apple into the left basket")
+        assert robot.turn("yes").ok and robot.world.container_of(1) == 6
+        plan = robot.turn("undo that, I meant the right basket").reply
+        assert plan.act == "confirm" and [i.act for i in plan.intentions] == ["return", "sort"]
+        done = robot.turn("yes")
+        assert done.ok and [a.told for a in done.acts] == [
+            "done: a big red apple is back where it was",
+            "done: a big red apple is in the right basket",
+        ]
+        assert robot.world.container_of(1) == 7

@@ -7,7 +7,7 @@ from dataclasses import replace
 
 from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.dialogue.rules import has_content, rejection_slots
-from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle, Plan
+from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Parse
 from sortbot.reasoning.slots import about_destination
@@ -28,7 +28,8 @@ class Confirmation(Turns):
             return self._execute(confirming)
         several = bool(confirming.before) or outcome.key == "undo"
         if several and (parse.affirm is False or new_info):
-            self.state, self.plan = Idle(), Plan()  # the whole plan is called off
+            self.state = Idle()
+            self._drop_plan()  # the whole plan is called off
             return Reply(self.book.say("cancelled"), "ask", ("interrogative", "Obj_name"))
         if parse.interrogative is not None and not parse.sort_cue:
             return self._ask_turn(parse)
@@ -79,22 +80,25 @@ class Confirmation(Turns):
             confirming.assessment,
             confirming.pending,
         )
-        self.state, self.plan = Idle(), Plan()
+        self.state = Idle()
+        self._drop_plan()
+        steps = (*confirming.before, (intention, outcome))
+        if any(assessed.key == "undo" for _, assessed in steps) and self.history:
+            undone = self.history[-1].batch  # what goes back is no longer "what I did"
+            self.history = [d for d in self.history if d.batch != undone]
         if outcome.key == "undo":
-            if self.history:
-                undone = self.history[-1].batch
-                self.history = [d for d in self.history if d.batch != undone]
             chain = (*(i for i, _ in confirming.before), intention)
             return Reply(self.book.say("execute"), "execute", (), chain[0], then=chain[1:])
         final: dict[str, object] = {"objects": list(intention.objects), "to": intention.to}
-        if self.retain_after_execution:
+        # "undo that, I meant the right basket" is no sentence to learn a sorting case from
+        learnable = not any(assessed.key == "undo" for _, assessed in confirming.before)
+        if learnable and self.retain_after_execution:
             self.state = AwaitingWorld(pending, final)
-        else:
+        elif learnable:
             self._retain(pending.desire, pending.retrieved, final)
-        steps = (*confirming.before, (intention, outcome))
         batch = self.history[-1].batch + 1 if self.history else 1
         for did, assessed in steps:
-            if assessed.destination is not None:
+            if assessed.destination is not None and assessed.key != "undo":
                 self.history.append(Done(did, assessed.objects, assessed.destination, batch))
         chain = tuple(i for i, _ in steps)
         return Reply(

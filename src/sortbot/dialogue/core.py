@@ -48,6 +48,9 @@ class SessionCore:
         #: the last proposal refused ("no") and how often in a row
         self._refusals: tuple[tuple[object, ...], int] = ((), 0)
         self._said: tuple[str, int] = ("", 0)  # the last reply's text and how often in a row
+        #: the scene's own belief while a plan is discussed against the table as it will be
+        #: after an undo ("put it back and put it in the right basket"); None otherwise
+        self._world: tuple[Belief, Vocabulary] | None = None
         self.update_scene(scene)
 
     # -- state views ----------------------------------------------------------------------------
@@ -74,10 +77,25 @@ class SessionCore:
     # -- scene ----------------------------------------------------------------------------------
     def update_scene(self, scene: SemanticMap) -> None:
         """Take a new semantic map (e.g. after the robot moved things)."""
-        self.scene = scene
+        self.scene, self._world = scene, None
         destinations = self.cases.destination_names(self.lexicon)
         self.belief: Belief = build_belief(scene, self.lexicon, destinations)
         self.vocab = vocabulary(self.belief)
+
+    def _suppose(self, belief: Belief) -> None:
+        """Discuss what follows against ``belief`` (the table as an undo will leave it) until
+        the plan is executed or dropped."""
+        if self._world is None:
+            self._world = (self.belief, self.vocab)
+        self.belief = belief
+
+    def _drop_plan(self) -> None:
+        """No plan any more: the commands said together are gone, and the belief is the
+        scene's own again."""
+        self.plan = Plan()
+        if self._world is not None:
+            self.belief, self.vocab = self._world
+            self._world = None
 
     def _lp(self, text: str, vocab: Vocabulary | None = None) -> Parse:
         """The language layer's parse of ``text``, once per turn (pieces are parsed again

@@ -10,7 +10,7 @@ usual, so this module never reads slots itself.
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import cache
 
@@ -30,7 +30,11 @@ _KEYS = (
     "unhandled",
     "unhandled_ok",
     "other_side",
+    "gap_not_before",
+    "gap_not_after",
 )
+#: A marker's gap ("put … back"): one to this many words.
+GAP_WORDS = 6
 #: Languages written without spaces between words (markers match as substrings there).
 UNSPACED = frozenset({"zh", "ja"})
 
@@ -53,23 +57,54 @@ class Markers:
     unhandled: tuple[str, ...] = ()
     unhandled_ok: tuple[str, ...] = ()
     other_side: tuple[str, ...] = ()  # "it's on the other side": the opposite direction
+    #: a gapped marker ("put … back") does not match when its gap ends with one of these
+    #: words ("put the pear at the back") or one of the others follows it ("… back left")
+    gap_not_before: tuple[str, ...] = ()
+    gap_not_after: tuple[str, ...] = ()
 
     def find(self, text: str, phrases: Sequence[str]) -> list[tuple[int, int]]:
         """Where the phrases occur in ``text`` (lower-cased), left to right, not overlapping."""
+        return [(s, e) for s, e, _ in self.matches(text, phrases)]
+
+    def gaps(self, text: str, phrases: Sequence[str]) -> list[tuple[int, int]]:
+        """The gaps of the gapped markers found ("the big pear" in "put the big pear back")."""
+        return [g for _, _, g in self.matches(text, phrases) if g is not None]
+
+    def matches(
+        self, text: str, phrases: Sequence[str]
+    ) -> list[tuple[int, int, tuple[int, int] | None]]:
+        """Where the phrases occur (start, end, and the gap of a gapped one), left to right,
+        not overlapping."""
         low = text.lower()
-        spans: list[tuple[int, int]] = []
+        spans: list[tuple[int, int, tuple[int, int] | None]] = []
         for p in phrases:
-            if p not in low:
+            gapped = GAP in p
+            if not gapped and p not in low:
                 continue  # (most phrases: no regex run for them)
-            found = (
-                ((m.start(), m.end()) for m in _whole_word(p).finditer(low))
-                if self.spaced
-                else _occurrences(low, p)
-            )
-            for start, end in found:
-                if not any(s < end and start < e for s, e in spans):
-                    spans.append((start, end))
-        return sorted(spans)
+            if gapped and not self.spaced:
+                continue  # (no gapped markers where words are not spaced)
+            found: Iterable[tuple[int, int, tuple[int, int] | None]]
+            if gapped:
+                found = self._gapped(low, p)
+            elif self.spaced:
+                found = ((m.start(), m.end(), None) for m in _whole_word(p).finditer(low))
+            else:
+                found = ((s, e, None) for s, e in _occurrences(low, p))
+            for start, end, gap in found:
+                if not any(s < end and start < e for s, e, _ in spans):
+                    spans.append((start, end, gap))
+        return sorted(spans, key=lambda m: m[:2])
+
+    def _gapped(self, low: str, phrase: str) -> Iterable[tuple[int, int, tuple[int, int]]]:
+        head, _, tail = (part.strip() for part in phrase.partition(GAP))
+        if head not in low or tail.split()[0] not in low:
+            return
+        for m in _gapped_pattern(head, tail).finditer(low):
+            words = m.group("gap").split()
+            after = low[m.end() :].split()
+            if words[-1] in self.gap_not_before or (after and after[0] in self.gap_not_after):
+                continue
+            yield m.start(), m.end(), m.span("gap")
 
     def says(self, text: str, phrases: Sequence[str]) -> bool:
         return bool(self.find(text, phrases))
@@ -86,6 +121,16 @@ class Markers:
 @cache
 def _whole_word(phrase: str) -> re.Pattern[str]:
     return re.compile(rf"(?<![\w']){re.escape(phrase)}(?![\w'])")
+
+
+#: Where a marker has a gap of words ("put … back").
+GAP = "…"
+
+
+@cache
+def _gapped_pattern(head: str, tail: str) -> re.Pattern[str]:
+    gap = rf"(?P<gap>[\w'-]+(?:\s+[\w'-]+){{0,{GAP_WORDS - 1}}}?)"
+    return re.compile(rf"(?<![\w']){re.escape(head)}\s+{gap}\s+{re.escape(tail)}(?![\w'])")
 
 
 def _occurrences(text: str, phrase: str) -> list[tuple[int, int]]:
@@ -125,6 +170,8 @@ def markers(lang: str) -> Markers:
         lists["unhandled"],
         lists["unhandled_ok"],
         lists["other_side"],
+        lists["gap_not_before"],
+        lists["gap_not_after"],
     )
 
 

@@ -3,11 +3,16 @@ lemon?", "put it back"), answered from the session's history (issue 9 §2)."""
 
 from __future__ import annotations
 
-from sortbot.dialogue.core import SessionCore
+import math
+from dataclasses import dataclass, replace
+
+from sortbot.dialogue.commands import Commands
 from sortbot.dialogue.discourse import Markers
 from sortbot.dialogue.reply import Reply
-from sortbot.dialogue.state import Confirming, Done, Pending
-from sortbot.reasoning.belief import Thing
+from sortbot.dialogue.state import Confirming, Done, Idle, Pending, Plan
+from sortbot.dialogue.turns import Turns
+from sortbot.language.base import Mention
+from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.cases import PICK_AND_PLACE
 from sortbot.reasoning.desire import Desire
 from sortbot.reasoning.intention import Intention, return_solution
@@ -15,18 +20,20 @@ from sortbot.reasoning.interaction import Assessment, without_location
 from sortbot.reasoning.matching import fits
 
 
-class Memory(SessionCore):
+class Memory(Turns, Commands):
     """The history of what was executed, and the turns that ask about it or undo it."""
 
     def _memory_turn(self, text: str, m: Markers) -> Reply | None:
         """Undo and questions about what the robot did, answered from the session's history."""
         if m.says(text, m.undo):
-            rest = self._beside_undo(text, m)
+            rest = self._beside_undo(text, m) if self.history else None
+            if rest is not None and rest.new:
+                return self._undo_then(rest.text, m)
             if rest is not None:
-                # "put it back and put it in the right basket instead": the second part is
-                # not acted on, so it is said back and nothing moves (never half a request)
-                part = rest if len(rest) <= 80 else rest[:77] + "..."
-                return Reply(self.book.say("undo_and_more", part=part), "ask", self._asked)
+                # "put the green apple back" when the green apple was not moved: not this
+                # undo, so it is said back and nothing moves
+                part = rest.text if len(rest.text) <= 80 else rest.text[:77] + "..."
+                return Reply(self.book.say("undo_not_moved", part=part), "ask", self._asked)
             return self._undo()
         if m.says(text, m.what_did_you_do):
             if not self.history:
@@ -54,30 +61,40 @@ class Memory(SessionCore):
                     )
         return None  # nothing of the kind was moved: an ordinary "where is …?" question
 
-    def _beside_undo(self, text: str, m: Markers) -> str | None:
+    def _beside_undo(self, text: str, m: Markers) -> Beside | None:
         """What an undo utterance asks for besides the undo ("…, and put it in the right
-        basket instead"): the words left when the undo phrases are taken out, if they name
-        an object, a destination or a question."""
-        rest, at = [], 0
-        for start, end in m.find(text, m.undo):
+        basket instead"), or the thing it names that was not just moved ("put the green
+        apple back"); None for an undo and nothing else."""
+        rest, at, named = [], 0, []
+        for start, end, gap in m.matches(text, m.undo):
             rest.append(text[at:start])
             at = end
+            if gap is not None:
+                named.append(text[gap[0] : gap[1]])  # "put the big pear back"
         rest.append(text[at:])
         if self._names_the_undone(rest[0]):
             rest[0] = ""  # "把那个苹果放回去": the object put back, said before the undo
-        left = " ".join(r.strip(" ,，.。!！;；") for r in rest if r.strip(" ,，.。!！;；"))
+        strip = " ,，.。!！;；"
+        for said in named:
+            if not self._names_the_undone(said):
+                return Beside(said.strip(strip), False)
+        left = " ".join(r.strip(strip) for r in rest if r.strip(strip))
         if not left:
             return None
         p = self._lp(left, self.vocab)
         if p.obj.empty and p.dest.empty and p.interrogative is None:
             return None  # "no, put it back please", "undo it, thanks"
-        return left
+        # what is said after the undo, or a place to put things, is a new instruction; an
+        # object said before it and nothing else is what the user wants put back
+        after = any(r.strip(strip) for r in rest[1:])
+        return Beside(left, (after or not p.dest.empty) and p.interrogative is None)
 
     def _names_the_undone(self, before: str) -> bool:
         """The words before an undo name nothing else than what the last confirmation moved
         (把它放回去, 把大红苹果放回去)."""
         p = self._lp(before, self.vocab)
-        if not p.dest.empty or p.interrogative is not None:
+        bare = p.obj == p.dest  # "the big red one": a phrase that could name either
+        if (not p.dest.empty and not bare) or p.interrogative is not None:
             return False
         if p.obj.empty:
             return True  # "把它放回去": no name, only the undo's own words
@@ -97,37 +114,32 @@ class Memory(SessionCore):
         last = self.history[-1].batch
         return tuple(d for d in self.history if d.batch == last)
 
-    def _undo(self) -> Reply:
-        """ "put it back": return intentions for what the last confirmation moved, the last
-        moved first, to be confirmed together."""
-        if not self.history:
-            return Reply(self.book.say("undo_nothing"), "inform", (), None, {"objects": []})
+    def _undo_steps(self) -> list[tuple[Intention, Assessment, str]]:
+        """The return intentions for what the last confirmation moved, the last moved first,
+        each with its assessment and its wording as one task of several."""
         steps = tuple((s.op, s.at, s.dz) for s in PICK_AND_PLACE)
-        undos: list[tuple[Intention, Assessment]] = []
-        tasks: list[str] = []
+        out: list[tuple[Intention, Assessment, str]] = []
         for done in reversed(self._last_batch()):
             now = []
             for t in done.moved:
-                current = next((b for b in self.belief.things if b.id == t.id), None)
+                current = self._now(t, done)
                 now.append((t.id, current.xyz if current else done.destination.xyz))
             intention = return_solution(
                 steps, tuple(now), tuple(t.xyz for t in done.moved), done.destination.id,
                 self.cases.home,
             )  # fmt: skip
-            many = len(done.moved) > 1
-            tasks.append(
-                self.book.say(
-                    "undo_task",
-                    objects=self.render.things(done.moved),
-                    container=self.render.container(done.destination, self.belief),
-                    them=self.book.say("them" if many else "it"),
-                    they_were=self.book.say("they_were" if many else "it_was"),
-                )
-            )
             undo = Assessment("complete", "undo", (), Desire(topic="sort"), objects=done.moved,
                               destination=done.destination)  # fmt: skip
-            undos.append((intention, undo))
-        (first, _), *_ = undos
+            out.append((intention, undo, self.render.task(undo, self.belief)))
+        return out
+
+    def _undo(self) -> Reply:
+        """ "put it back": return intentions for what the last confirmation moved, the last
+        moved first, to be confirmed together."""
+        self._drop_plan()
+        if not self.history:
+            return Reply(self.book.say("undo_nothing"), "inform", (), None, {"objects": []})
+        undos = self._undo_steps()
         if len(undos) == 1:
             done = self.history[-1]
             many = len(done.moved) > 1
@@ -141,11 +153,86 @@ class Memory(SessionCore):
         else:
             text = self.book.say(
                 "confirm_several",
-                first=tasks[0],
-                rest=self.book.say("then_sep").join(tasks[1:]),
+                first=undos[0][2],
+                rest=self.book.say("then_sep").join(task for _, _, task in undos[1:]),
             )
-        *before, (last, assessed) = undos
+        *before, (last, assessed, _) = undos
         pending = Pending(Desire(topic="sort"), None)
-        self.state = Confirming(pending, last, assessed, before=tuple(before))
-        rest = tuple(i for i, _ in undos[1:])
-        return Reply(text, "confirm", (), first, then=rest)
+        self.state = Confirming(pending, last, assessed, before=tuple((i, a) for i, a, _ in before))
+        return Reply(text, "confirm", (), undos[0][0], then=tuple(i for i, _, _ in undos[1:]))
+
+    def _undo_then(self, rest: str, m: Markers) -> Reply:
+        """ "put it back and then put the pear in the left basket", "undo that, I meant the
+        right basket": the undo is the first part of a plan (issue 9 §2); the rest is read
+        against the table as the undo leaves it and confirmed with it ("first …, then …").
+        Said without an object of its own, the rest is about the objects put back."""
+        self._drop_plan()
+        undos = self._undo_steps()
+        moved = tuple(t for d in self._last_batch() for t in d.moved)
+        pieces = self._commands(rest, m)
+        if isinstance(pieces, Reply):
+            return pieces
+        parse = self._parse(pieces[0], m)
+        back: dict[int, Thing] = {}  # the belief's id now -> the thing where it will be again
+        for done in self._last_batch():
+            for t in done.moved:
+                now = self._now(t, done)
+                back[now.id if now else t.id] = replace(t, id=now.id) if now else t
+        own = set(back)
+        restored = tuple(back.pop(b.id, b) for b in self.belief.things) + tuple(back.values())
+        if _names_nothing(parse.obj):
+            # only what goes back can be meant: the rest of the table is no candidate
+            restored = tuple(
+                t for t in restored if t.id in own or t.container or t.inside is not None
+            )
+            parse = replace(
+                parse, obj=_described(moved), qty=len(moved), sort_cue=True, plural=len(moved) > 1
+            )
+        self._suppose(Belief(restored))
+        self.state = Idle()
+        self.plan = Plan(tuple((i, a) for i, a, _ in undos), tuple(pieces[1:]))
+        return self._on_utterance(parse)
+
+    def _now(self, t: Thing, done: Done) -> Thing | None:
+        """The belief's object that ``t`` (as it was before ``done`` moved it) now is: the
+        same id, or, after a new look with new ids, the same kind of thing in the container
+        nearest to where it was put."""
+        same = next((b for b in self.belief.things if b.id == t.id and b.name == t.name), None)
+        if same is not None:
+            return same
+        alike = [
+            b
+            for b in self.belief.items
+            if b.name == t.name and b.color == t.color and b.inside is not None
+        ]
+        where = done.destination.xyz
+        return min(alike, key=lambda b: math.dist(b.xyz[:2], where[:2]), default=None)
+
+
+@dataclass(frozen=True)
+class Beside:
+    """The words of an undo utterance besides the undo; ``new``: they are a new instruction
+    (said after the undo, or saying where to put something), not what to put back."""
+
+    text: str
+    new: bool
+
+
+def _names_nothing(m: Mention) -> bool:
+    """No object said, or only "it"/"them": the objects just put back are meant."""
+    return not (m.name or m.names or m.unknown_name or m.color or m.size or m.placed)
+
+
+def _described(things: tuple[Thing, ...]) -> Mention:
+    """The objects put back, as the object of the instruction that follows the undo."""
+    names = frozenset(t.name for t in things)
+    colors = {t.color for t in things}
+    sizes = {t.size_class for t in things}
+    (name,) = names if len(names) == 1 else (None,)
+    return Mention(
+        name=name,
+        names=names,
+        word=things[0].label or things[0].name if len(names) == 1 else None,
+        color=colors.pop() if len(colors) == 1 else None,
+        size=sizes.pop() if len(sizes) == 1 else None,
+    )

@@ -270,6 +270,15 @@ class Renderer:
         d = o.desire
         if o.destination is None:
             raise DialogueError("a task to confirm names its destination")
+        if o.key == "undo":  # "take the pear out of the left basket and put it back …"
+            many = len(o.objects) > 1
+            return self.book.say(
+                "undo_task",
+                objects=self.things(o.objects),
+                container=self.container(o.destination, belief),
+                them=self.book.say("them" if many else "it"),
+                they_were=self.book.say("they_were" if many else "it_was"),
+            )
         return self.book.say(
             "task",
             objects=self._objects(o),

@@ -82,7 +82,7 @@ class Session(Confirmation, Memory, Commands, Others):
             if len(pieces) > 1:
                 text, self.plan = pieces[0], Plan((), pieces[1:])
             elif not isinstance(self.state, Discussing):
-                self.plan = Plan()  # a new request: an old plan is gone
+                self._drop_plan()  # a new request: an old plan is gone
         parse = self._parse(text, m)
         parse = self._opposite(parse, text, m) or self._other(parse, text, m)
         if self.plan.queue and parse.dest.empty and not parse.obj.empty:
