@@ -10,10 +10,12 @@ from dataclasses import replace
 from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.wording import Depth, Phrase, Side, Wording, wording_for
+from sortbot.language.base import Landmark
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import Attr, Change, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, without_location
+from sortbot.reasoning.matching import landmark_things
 
 #: Replies that name the containers in view (with none in view they say so instead).
 _ABOUT_CONTAINERS = frozenset(
@@ -47,7 +49,32 @@ class Renderer:
         name = spec.name
         if spec.names and len(spec.names) > 1 and spec.word:
             name = spec.word
-        return self.w.np(Phrase(name, spec.color, spec.size, spec.place_key), count, definite)
+        near = self.near(spec)
+        return self.w.np(
+            Phrase(name, spec.color, spec.size, spec.place_key, near=near), count, definite
+        )
+
+    def near(self, spec: ObjectSpec) -> str | None:
+        """Where the spec stands to its landmark, in words ("next to the blue cup")."""
+        lm = spec.near
+        if lm is None:
+            return None
+        if lm.second is not None:
+            return self.book.say(
+                f"rel_{lm.relation}_two",
+                landmark=self.landmark(lm.what),
+                second=self.landmark(lm.second),
+            )
+        pair = lm.relation == "between"  # "between the two apples"
+        return self.book.say(f"rel_{lm.relation}", landmark=self.landmark(lm.what, pair))
+
+    def landmark(self, what: ObjectSpec, pair: bool = False) -> str:
+        """A landmark by the user's description ("the blue cup", "the two apples"; the user's
+        own word when the scene has no such thing)."""
+        if what.unknown_name:
+            return self.book.say("the", np=what.unknown_name)
+        plain = replace(what, near=None)
+        return self.book.say("the", np=self.spec_phrase(plain, 2 if pair else 0))
 
     def things(self, things: Sequence[Thing]) -> str:
         """``a big red apple, two small red apples, and two small green apples``."""
@@ -189,6 +216,16 @@ class Renderer:
             pool = named or belief.containers
             noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
             return say(o.key, container=noun, options=self.container_options(pool, belief))
+        if o.key == "mm_landmark_none":
+            lm = o.landmark
+            assert lm is not None
+            found = lm.second is not None and self._seen(lm.what, belief)
+            missing = lm.second if found and lm.second is not None else lm.what
+            return say(
+                "mm_landmark_none",
+                landmark=self.landmark(missing, lm.relation == "between" and lm.second is None),
+                object=self.spec_phrase(replace(d.obj, near=None), 0),
+            )
         if o.key == "mm_none" or o.key == "inform_where_none":
             return self._none(d.obj, belief)
         if o.key == "mm_few":
@@ -302,6 +339,9 @@ class Renderer:
         return self.book.say("except", objects=phrase, excluded=left_out)
 
     def _place(self, o: Assessment, belief: Belief) -> str:
+        near = self.near(o.desire.obj)
+        if near is not None and o.container is None:
+            return self.book.say("place_landmark", near=near)  # "nothing next to the bowl"
         if o.container is not None:
             return self.book.say("place_container", container=self.container(o.container, belief))
         return self.book.say("place_platform")
@@ -326,6 +366,10 @@ class Renderer:
                 alternatives=self.things(alternatives),
             )
         return self.book.say("mm_none", object=self.spec_phrase(spec, 0))
+
+    @staticmethod
+    def _seen(what: ObjectSpec, belief: Belief) -> bool:
+        return bool(landmark_things(belief.things, Landmark("beside", what))[0])
 
     def _count(self, o: Assessment, belief: Belief) -> str:
         spec = o.desire.obj

@@ -60,6 +60,7 @@ class Phrase:
     size: str | None = None
     location: str | None = None
     noun: str | None = None  # the word to use instead of the lexicon's word for ``name``
+    near: str | None = None  # where it stands to a landmark, in words ("next to the blue cup")
 
 
 @dataclass(frozen=True)
@@ -201,6 +202,8 @@ class EnglishWording:
         head = " ".join(w for w in (*words, self.plural(noun) if many else noun) if w)
         if p.location:
             head += " " + self.location(p.location)
+        if p.near:
+            head += " " + p.near  # a relation follows its noun: "the apple next to the cup"
         if count == "all":
             return f"all the {head}"
         if count is None:
@@ -300,6 +303,8 @@ class ChineseWording:
         head = size.rstrip("的") + color + noun
         if p.location:
             head = self.location(p.location) + "的" + head
+        if p.near:
+            head = p.near + "的" + head  # a relation precedes its noun: 蓝杯子旁边的苹果
         if count == "all":
             return "所有的" + head
         if count is None or count == 0:

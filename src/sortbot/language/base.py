@@ -21,6 +21,11 @@ Interrogative = Literal["what", "how_many", "where"]
 Quantity = int | Literal["all"]
 #: Canonical spatial words (robot frame, contracts §1).
 Location = Literal["left", "right", "front", "back", "middle", "nearest", "farthest"]
+#: How a thing stands to a landmark (robot frame): next to it, on one side of it (left_of: at
+#: larger y), nearest to / farthest from it, or between two landmarks.
+Relation = Literal[
+    "beside", "left_of", "right_of", "front_of", "behind", "nearest_to", "farthest_from", "between"
+]
 
 
 @dataclass(frozen=True)
@@ -105,6 +110,9 @@ class Mention:
     #: a container told by what is in it ("the basket with the plum", "the one the egg is in"):
     #: the names of those objects
     holds: frozenset[str] = frozenset()
+    #: a thing told by where it stands to another ("the apple next to the blue cup",
+    #: 碗旁边的梨): the relation and the landmark's own description
+    near: Landmark | None = None
 
     @property
     def empty(self) -> bool:
@@ -116,6 +124,7 @@ class Mention:
             or self.unknown_name
             or self.row
             or self.holds
+            or self.near
         )
 
     @property
@@ -134,6 +143,17 @@ class Mention:
             where = f"{self.also} {self.location}" if self.also else self.location
             parts.append(where + (f"#{self.rank}" if self.rank else ""))
         return " ".join(parts) or None
+
+
+@dataclass(frozen=True)
+class Landmark:
+    """Where a thing stands to a landmark: ``relation`` to the thing(s) ``what`` describes
+    (a name, a colour, a place of its own: "the left basket"); ``second`` the other end of
+    "between the bowl and the basket" ("between the two apples" has ``what`` only)."""
+
+    relation: Relation
+    what: Mention
+    second: Mention | None = None
 
 
 @dataclass(frozen=True)

@@ -57,13 +57,18 @@ class Desire:
             ("Obj_name", self.obj.name or self.obj.unknown_name),
             ("Obj_color", self.obj.color),
             ("Obj_size", self.obj.size),
-            ("Obj_location", self.obj.place_key),
+            ("Obj_location", self.obj.place_key or _near_key(self.obj)),
             ("Des_name", self.dest.name if self.topic == "sort" else None),
             ("Des_location", self.dest.place_key if self.topic == "sort" else None),
         ):
             if value:
                 out[slot] = value
         return out
+
+
+def _near_key(spec: ObjectSpec) -> str | None:
+    """A landmark as a slot value ("near:beside")."""
+    return f"near:{spec.near.relation}" if spec.near is not None else None
 
 
 Side = Literal["Obj", "Des"]
@@ -100,10 +105,14 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
             )
             # another kind of object: what was said about the old kind does not carry over
             # ("no yellow apple? then the pear": not a yellow pear)
-            old = replace(old, color=None, size=None, location=None, also=None, rank=None)
+            old = replace(
+                old, color=None, size=None, location=None, also=None, rank=None, near=None
+            )
         updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
     if new.holds:
         updates["holds"] = new.holds
+    if new.near is not None:
+        updates["near"] = new.near  # "the one next to the blue cup": a landmark said anew
     if new.placed:
         # a direction said anew replaces the old one with its rank; a row said anew replaces
         # the row; "the middle one" after "the back row" is the middle of that row
@@ -143,7 +152,15 @@ def _withdrawn(
     if old.place_key and new.place_key and old.place_key != new.place_key:
         changes.append(Change(slots["location"], old.place_key, new.place_key, "location"))
     return replace(
-        old, color=None, size=None, location=None, also=None, rank=None, row=None, row_rank=None
+        old,
+        color=None,
+        size=None,
+        location=None,
+        also=None,
+        rank=None,
+        row=None,
+        row_rank=None,
+        near=None,
     )
 
 

@@ -12,11 +12,14 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Literal
 
+from sortbot.language.base import Landmark
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import Desire, ObjectSpec
 from sortbot.reasoning.errors import ReasoningError
+from sortbot.reasoning.landmarks import closest
 from sortbot.reasoning.matching import (
     excluding,
+    landmark_things,
     match_destination,
     match_objects,
     pick,
@@ -45,6 +48,7 @@ class Assessment:
     count: int | None = None
     map_match: float | None = None
     missing: tuple[str, ...] = ()  # topic-tree nodes (slots or OR-node names)
+    landmark: Landmark | None = None  # a landmark the scene lacks (said back, then dropped)
 
 
 def without_location(spec: ObjectSpec) -> ObjectSpec:
@@ -72,13 +76,32 @@ def which_slots(things: tuple[Thing, ...]) -> tuple[Slot, ...]:
     return (*slots, *rest)
 
 
+def _no_landmark(desire: Desire) -> Assessment:
+    """A landmark the scene lacks is said back ("I don't see the kettle"), and the desire goes
+    on without it: the answer to "which one do you mean?" tells the object anew."""
+    spec = desire.obj
+    return Assessment(
+        "mismatch",
+        "mm_landmark_none",
+        ("Obj_location",),
+        replace(desire, obj=replace(spec, near=None)),
+        map_match=0.0,
+        landmark=spec.near,
+    )
+
+
 def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     """Map matching, then desire analysis, then the destination, for a sorting desire."""
     pool = belief.on_platform()
     spec = desire.obj
     has_object = not without_location(spec).empty
+    if spec.near is not None and not landmark_things(belief.things, spec.near)[0]:
+        # "the apple next to the kettle" with no kettle: the landmark is said back, not ignored
+        return _no_landmark(desire)
     fitting = (
-        excluding(sum_expobj(pool, without_location(spec)), desire.exclude) if has_object else ()
+        excluding(sum_expobj(pool, without_location(spec), belief.things), desire.exclude)
+        if has_object
+        else ()
     )
     # Map matching: no such object (eq. 16 = 0) is reported as soon as it is known.
     if has_object and not fitting:
@@ -225,13 +248,15 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
         pool = belief.inside(container.id)
     spec = desire.obj
     base = without_location(spec)
+    if spec.near is not None and not landmark_things(belief.things, spec.near)[0]:
+        return _no_landmark(desire)
     if desire.interrogative == "where":
         # everywhere, unless the question (or the answer to "which one?") names a container
         # or the table (箱子里那个, "the one on the table")
         if container is None:
             on_table = place is not None and place.name == "platform"
             pool = belief.on_platform() if on_table else belief.items
-        fitting = sum_expobj(pool, base)
+        fitting = sum_expobj(pool, base, belief.things)
         if not fitting:
             return Assessment(
                 "mismatch",
@@ -243,6 +268,9 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
         chosen = fitting
         if spec.location:
             chosen = pick(fitting, spec, 1, pool) or fitting
+        elif spec.near is not None and desire.qty == 1 and len(chosen) > 1:
+            anchors, _ = landmark_things(belief.things, spec.near)
+            chosen = closest(fitting, spec.near.relation, anchors, 1) or fitting
         if desire.qty == 1 and len(chosen) > 1:
             # "where is the yellow one?" asks for one: say how many there are, ask which
             return Assessment(
@@ -258,7 +286,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
         return Assessment(
             "inform", "inform_where", (), desire, objects=chosen, fitting=fitting, count=len(chosen)
         )
-    fitting = sum_expobj(pool, base) if not base.empty else pool
+    fitting = sum_expobj(pool, base, belief.things) if not base.empty else pool
     if spec.location and fitting:
         wanted = desire.qty if isinstance(desire.qty, int) else 1
         fitting = pick(fitting, spec, min(wanted, len(fitting)), pool) or fitting

@@ -10,13 +10,16 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from sortbot.language.base import Quantity
+from sortbot.language.base import Landmark, Quantity
 from sortbot.reasoning.belief import Belief, Thing, in_row, select_by_location, select_place
 from sortbot.reasoning.desire import ObjectSpec
+from sortbot.reasoning.landmarks import closest, related, tied
 from sortbot.reasoning.slots import Slot
 
 #: Category member meaning "every name".
 ANY_NAME = "*"
+#: Relations that pick the most so of all ("the one nearest the basket"), not those that hold.
+SUPERLATIVE = frozenset({"nearest_to", "farthest_from"})
 #: "The ripe orange": a fruit of any colour but the green of unripe fruit (issue 9 §1).
 RIPE, UNRIPE = "ripe", "green"
 
@@ -44,17 +47,45 @@ def fits(thing: Thing, spec: ObjectSpec, lenient_size: bool = False) -> bool:
     return lenient_size and thing.size_class is None
 
 
-def sum_expobj(candidates: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
+def sum_expobj(
+    candidates: tuple[Thing, ...], spec: ObjectSpec, scene: tuple[Thing, ...] | None = None
+) -> tuple[Thing, ...]:
     """Eq. 14: the objects that fit the expected object (their count is sum_expobj); a row
     ("the front row") narrows them to those in the row it names. Rows are lines of one kind of
     object: "the white egg in the second row" counts the rows of eggs, whatever their colour
-    (the table's rows when the kind has no such row)."""
+    (the table's rows when the kind has no such row). A landmark ("next to the blue cup")
+    narrows them to those standing so to it, the nearest first; the landmark is looked for
+    in ``scene`` (every thing, containers too; the candidates when not given)."""
     strict = tuple(t for t in candidates if fits(t, spec))
     found = strict or tuple(t for t in candidates if fits(t, spec, lenient_size=True))
+    if spec.near is not None:
+        anchors, second = landmark_things(scene if scene is not None else candidates, spec.near)
+        found = related(found, spec.near.relation, anchors, second) if anchors else ()
     if spec.row is None:
         return found
     row = {t.id for t in row_of_kind(candidates, spec, found)}
     return tuple(t for t in found if t.id in row)
+
+
+def landmark_things(
+    scene: tuple[Thing, ...], landmark: Landmark
+) -> tuple[tuple[Thing, ...], tuple[Thing, ...]]:
+    """The things a landmark's description picks out (its kind, colour, size, then its own
+    place: "the left basket"), and those of the other end of "between"; ((), ()) when either
+    describes nothing in the scene."""
+
+    def things(what: ObjectSpec) -> tuple[Thing, ...]:
+        base = replace(what, location=None, also=None, rank=None, near=None)
+        found = sum_expobj(scene, base) if not base.empty else ()
+        if found and what.location is not None:
+            found = pick(found, what, 1, scene)
+        return found
+
+    first = things(landmark.what)
+    second = things(landmark.second) if landmark.second is not None else ()
+    if not first or (landmark.second is not None and not second):
+        return (), ()
+    return first, second
 
 
 def row_of_kind(
@@ -140,7 +171,7 @@ def match_objects(
     exclude: ObjectSpec | None = None,
 ) -> ObjectMatch:
     """Match the expected objects against the platform's objects (not those in containers)."""
-    fitting = excluding(sum_expobj(belief.on_platform(), spec), exclude)
+    fitting = excluding(sum_expobj(belief.on_platform(), spec, belief.things), exclude)
     value = map_match(len(fitting), qty)
     if value is None or value == 0:
         return ObjectMatch(fitting, (), value)
@@ -150,6 +181,16 @@ def match_objects(
         if not chosen:
             return ObjectMatch(fitting, (), 0.0, location_failed=True)
         return ObjectMatch(fitting, chosen, 1.0)
+    if spec.near is not None and value > 1:
+        # "the apple next to the cup" with two near it: the one clearly nearest, else ask
+        anchors, _ = landmark_things(belief.things, spec.near)
+        chosen = closest(fitting, spec.near.relation, anchors, wanted)
+        if chosen:
+            return ObjectMatch(fitting, chosen, 1.0)
+        if spec.near.relation in SUPERLATIVE:
+            # "the one nearest the basket" with two about as near: the choice is between those
+            fitting = tied(fitting, spec.near.relation, anchors, wanted)
+            value = map_match(len(fitting), qty) or 0.0
     if value > 1 and any_choice:
         # the nearest ones; any of them when they are equally near (never none at all)
         chosen = select_by_location(fitting, "nearest", wanted) or tuple(
@@ -209,6 +250,7 @@ def relaxations(belief: Belief, spec: ObjectSpec, pool: tuple[Thing, ...]) -> li
         ("color", "Obj_color"),
         ("size", "Obj_size"),
         ("row", "Obj_location"),  # "the third row" with two rows of eggs
+        ("near", "Obj_location"),  # "the pear next to the bowl" with no pear near it
     )
     for attr, slot in attrs:
         if getattr(spec, attr) is None:
@@ -221,8 +263,9 @@ def relaxations(belief: Belief, spec: ObjectSpec, pool: tuple[Thing, ...]) -> li
             unknown_name=None if attr == "unknown_name" else spec.unknown_name,
             row=None if attr == "row" else spec.row,
             row_rank=None if attr == "row" else spec.row_rank,
+            near=None if attr == "near" else spec.near,
         )
-        if sum_expobj(pool, relaxed):
+        if sum_expobj(pool, relaxed, belief.things):
             slots.append(slot)
     if spec.name and not slots:
         slots.append("Obj_name")

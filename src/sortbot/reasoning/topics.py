@@ -113,8 +113,8 @@ def _open_question(d: Desire) -> bool:
 
 def _has_object(d: Desire) -> bool:
     """The object is named, or picked by the row it stands in ("the middle one of the back
-    row": a row is a row of objects)."""
-    return bool(d.obj.name or d.obj.names or d.obj.unknown_name or d.obj.row)
+    row": a row is a row of objects) or by a landmark (篮子前面的那个)."""
+    return bool(d.obj.name or d.obj.names or d.obj.unknown_name or d.obj.row or d.obj.near)
 
 
 SORTING = TopicTree(

@@ -6,10 +6,11 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TypeVar
 
-from sortbot.language.base import Parse, Sentence, Token, Vocabulary
+from sortbot.language.base import Mention, Parse, Sentence, Token, Vocabulary
 from sortbot.language.en import chunks as chunking
 from sortbot.language.en import slots
 from sortbot.language.en.cues import Cues, read_cues
+from sortbot.language.en.landmarks import read_landmarks, with_landmarks
 from sortbot.language.en.names import NameResolver
 from sortbot.language.en.resources import EnglishWords, load_words
 from sortbot.language.en.tagging import Info, Word, sentence, tag, word_info
@@ -71,6 +72,32 @@ class EnglishLanguage:
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
         """The slots of an utterance against a scene's vocabulary."""
+        if not isinstance(text, str):
+            text = str(text)
+        rest, marks = read_landmarks(text, lambda words: self._landmark(words, vocab))
+        if marks:
+            found = with_landmarks(self._parse(rest, vocab), rest, marks, self.words.put_verbs)
+            if found is not None:
+                return replace(found, sentence=self._analyse(text)[1])
+        return self._parse(text, vocab)
+
+    def _landmark(self, words: str, vocab: Vocabulary) -> Mention:
+        """What a landmark's words describe ("the blue cup", "the left basket"); a noun the
+        scene lacks is kept as the user's word, to be said back."""
+        p = self._parse(words, vocab)
+        said = p.obj if not p.obj.empty else p.dest
+        targets = said.names or frozenset({said.name} if said.name else ())
+        if targets and targets <= vocab.containers and said.word:
+            # the nearest container will do as a destination ("bin" -> basket), not as a
+            # landmark: "next to the kettle" with no kettle is said back
+            forms = {said.word.lower(), *(t.lemma for t in p.sentence.tokens)}
+            if not any(self.lexicon.lookup(w, "en", "categories") for w in forms):
+                meant = {c.key for w in forms for c in self.lexicon.lookup(w, "en", "names")}
+                if not (meant | forms) & targets:
+                    return Mention(unknown_name=said.word)
+        return said
+
+    def _parse(self, text: str, vocab: Vocabulary) -> Parse:
         ws, sent, cues = self._analyse(text)
         found = chunking.chunk(ws, set(cues.used), self.words, self._modifier, self.is_sort_verb)
         parse = slots.assign(sent, ws, cues, found, vocab, self._names, self.words)

@@ -5,13 +5,14 @@ from __future__ import annotations
 from pathlib import Path
 
 from sortbot import data_dir
-from sortbot.language.base import Parse, Sentence, Token, Vocabulary
+from sortbot.language.base import Mention, Parse, Sentence, Token, Vocabulary
 from sortbot.language.lexicon import Lexicon
 from sortbot.language.similarity import sentence_similarity
 from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.holds import read_holds, with_holds
 from sortbot.language.zh.labels import label_tokens
+from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
 from sortbot.language.zh.names import Resolver
 from sortbot.language.zh.places import read_places, with_places
 from sortbot.language.zh.slots import fill
@@ -88,10 +89,23 @@ class ChineseLanguage:
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
         told, held = read_holds(normalise(text), lambda word: self._held(word, vocab))
-        rest, places = read_places(told)
+        marked, marks = read_landmarks(
+            told, lambda words: self._landmark(words, vocab), vocab.containers
+        )
+        rest, places = read_places(marked)
         parse = self._parse(rest, vocab)
         parse = with_places(parse, rest, places) if places else parse
+        parse = with_landmarks(parse, marked, marks) if marks else parse
         return with_holds(parse, held)
+
+    def _landmark(self, words: str, vocab: Vocabulary) -> Mention:
+        """What a landmark's words describe (蓝杯子, 左边那个篮子); a noun the scene lacks is
+        kept as the user's word (水壶旁边的: no kettle), to be said back."""
+        p = self._parse(words, vocab)
+        said = p.obj if not p.obj.empty else p.dest
+        if said.empty and len(p.unknown) == 1:
+            return Mention(unknown_name=p.unknown[0])
+        return said
 
     def _held(self, word: str, vocab: Vocabulary) -> frozenset[str]:
         """The object kinds ``word`` names in the scene (not containers): what a container

@@ -1,0 +1,123 @@
+"""Things told by a landmark, through the whole dialogue (issue 9), in both languages, on
+``landmarks.xml``: red cups 1 and 3 either side of blue cup 2, yellow pear 4 in front of the
+bowl 10 and green pear 5 behind it, lemon 7 between red apples 6 and 8, green apple 9 by the
+basket 11."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot import data_dir
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap, read_map
+from tests.dialogue.conftest import SessionFactory
+
+
+@pytest.fixture(scope="module")
+def table() -> SemanticMap:
+    return read_map(data_dir() / "scenes" / "landmarks.xml")
+
+
+def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
+    s = factory(scene=scene)
+    return [s.step(line) for line in lines]
+
+
+def moved(r: Reply) -> tuple[list[int], int]:
+    assert r.intention is not None, r.text
+    return sorted(r.intention.objects), r.intention.to
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("把碗前面的梨放进篮子里", [4], 11),
+        ("碗后面那个梨放到篮子里", [5], 11),
+        ("把两个红苹果中间的东西放到碗里", [7], 10),
+        ("帮我把离篮子最近的苹果放进碗里", [9], 10),
+        ("篮子旁边的那个放到碗里", [9], 10),
+        ("把挨着蓝杯子的红杯子都放进篮子", [1, 3], 11),
+        ("把柠檬左边的苹果放到篮子里", [6], 11),
+    ],
+)
+def test_zh_a_landmark_tells_the_object(
+    session_zh: SessionFactory, table: SemanticMap, say: str, objects: list[int], to: int
+) -> None:
+    first, done = talk(session_zh, table, say, "是的")
+    assert first.act == "confirm", first.text
+    assert moved(done) == (objects, to)
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("put the pear in front of the bowl into the basket", [4], 11),
+        ("the pear behind the bowl goes in the basket", [5], 11),
+        ("grab the lemon between the two red apples and put it in the bowl", [7], 10),
+        ("put the apple closest to the basket into the bowl", [9], 10),
+        ("move the red cup to the left of the blue cup into the basket", [1], 11),
+        ("put the cup between the two red cups in the bowl", [2], 10),
+    ],
+)
+def test_en_a_landmark_tells_the_object(
+    session_en: SessionFactory, table: SemanticMap, say: str, objects: list[int], to: int
+) -> None:
+    first, done = talk(session_en, table, say, "yes")
+    assert first.act == "confirm", first.text
+    assert moved(done) == (objects, to)
+
+
+def test_zh_a_landmark_and_a_side_together_answer_which(
+    session_zh: SessionFactory, table: SemanticMap
+) -> None:
+    """heldout4 zh 2-017: 挨着蓝杯子的 is a landmark, not the colour blue."""
+    which, confirm = talk(session_zh, table, "把那个红杯子放碗里", "右边那个，挨着蓝杯子的")
+    assert which.act == "mismatch" and "Obj_location" in which.slots
+    assert confirm.act == "confirm" and "蓝色" not in confirm.text, confirm.text
+    assert confirm.intention is not None and list(confirm.intention.objects) == [3]
+
+
+@pytest.mark.parametrize(
+    ("factory", "lines", "said"),
+    [
+        ("session_zh", ("把挨着水壶的杯子放到碗里", "右边那个"), "水壶"),
+        (
+            "session_en",
+            ("put the pear next to the kettle in the basket", "the green one"),
+            "kettle",
+        ),
+    ],
+)
+def test_an_unknown_landmark_is_said_back_then_the_answer_decides(
+    request: pytest.FixtureRequest,
+    table: SemanticMap,
+    factory: str,
+    lines: tuple[str, str],
+    said: str,
+) -> None:
+    complaint, confirm = talk(request.getfixturevalue(factory), table, *lines)
+    assert complaint.act == "mismatch" and said in complaint.text
+    assert confirm.act == "confirm", confirm.text
+
+
+def test_a_tie_to_the_landmark_asks_which(session_en: SessionFactory, table: SemanticMap) -> None:
+    """Both red cups are as near the blue cup: the robot asks, it does not pick one."""
+    (r,) = talk(session_en, table, "put the red cup next to the blue cup into the basket")
+    assert r.act == "mismatch" and "Obj_location" in r.slots, r.text
+
+
+@pytest.mark.parametrize(
+    ("factory", "say", "objects"),
+    [
+        ("session_zh", "碗旁边有什么", [4, 5]),
+        ("session_zh", "篮子旁边的苹果在哪", [9]),
+        ("session_en", "what is behind the bowl?", [5]),
+        ("session_en", "where is the fruit between the two apples?", [7]),
+    ],
+)
+def test_questions_about_a_landmark(
+    request: pytest.FixtureRequest, table: SemanticMap, factory: str, say: str, objects: list[int]
+) -> None:
+    (r,) = talk(request.getfixturevalue(factory), table, say)
+    assert r.act == "inform", r.text
+    assert r.answer is not None and sorted(r.answer["objects"]) == objects
