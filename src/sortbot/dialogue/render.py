@@ -216,18 +216,8 @@ class Renderer:
             pool = named or belief.containers
             noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
             return say(o.key, container=noun, options=self.container_options(pool, belief))
-        if o.key == "mm_landmark_none":
-            lm = o.landmark
-            assert lm is not None
-            found = lm.second is not None and self._seen(lm.what, belief)
-            missing = lm.second if found and lm.second is not None else lm.what
-            return say(
-                "mm_landmark_none",
-                landmark=self.landmark(missing, lm.relation == "between" and lm.second is None),
-                object=self.spec_phrase(replace(d.obj, near=None), 0),
-            )
-        if o.key == "mm_none" or o.key == "inform_where_none":
-            return self._none(d.obj, belief)
+        if o.key in ("mm_none", "inform_where_none", "mm_landmark_none"):
+            return self._none(d.obj, belief, o)
         if o.key == "mm_few":
             n = len(o.fitting)
             return say(
@@ -346,7 +336,9 @@ class Renderer:
             return self.book.say("place_container", container=self.container(o.container, belief))
         return self.book.say("place_platform")
 
-    def _none(self, spec: ObjectSpec, belief: Belief) -> str:
+    def _none(self, spec: ObjectSpec, belief: Belief, o: Assessment) -> str:
+        if o.landmark is not None:
+            return self._no_landmark(o, belief)
         pool = belief.on_platform()
         if spec.unknown_name:
             return self.book.say(
@@ -366,6 +358,20 @@ class Renderer:
                 alternatives=self.things(alternatives),
             )
         return self.book.say("mm_none", object=self.spec_phrase(spec, 0))
+
+    def _no_landmark(self, o: Assessment, belief: Belief) -> str:
+        """ "I don't see the kettle here. Which pear do you mean?" (the end of "between" that
+        is not there)."""
+        lm = o.landmark
+        if lm is None:
+            raise DialogueError("a missing landmark is reported with the landmark")
+        found = lm.second is not None and self._seen(lm.what, belief)
+        missing = lm.second if found and lm.second is not None else lm.what
+        return self.book.say(
+            "mm_landmark_none",
+            landmark=self.landmark(missing, lm.relation == "between" and lm.second is None),
+            object=self.spec_phrase(replace(o.desire.obj, near=None), 0),
+        )
 
     @staticmethod
     def _seen(what: ObjectSpec, belief: Belief) -> bool:
