@@ -4,7 +4,7 @@ ranking of the plausible models, pose hypotheses (eqs. 9-11) and verification.""
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 import numpy.typing as npt
@@ -78,7 +78,7 @@ def recognise(
     sub = pts[:: max(1, len(pts) // 250)]
     kept: list[Verified] = []
     for c in _shortlist(ranked, ctx)[: cfg.candidates]:
-        h = _hypothesis(ci, c.model, c.distance, c.extent, feats, sub, ctx, partial=partial)
+        h = _hypothesis(Posing(ci, c.model, c.distance, c.extent, sub, ctx), feats, partial=partial)
         if h is not None and accept(h, cfg.verify):
             size = instance_size(h, c.extent, ctx)
             expect = expected_height(h, size, ctx)
@@ -97,7 +97,8 @@ def recognise(
     h, ext = best.hypothesis, best.extent
     refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
     if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
-        better = _hypothesis(ci, h.model, h.distance, ext, feats, sub, ctx, force_descriptors=True)
+        posing = Posing(ci, h.model, h.distance, ext, sub, ctx)
+        better = _hypothesis(posing, feats, force_descriptors=True)
         if (
             better is not None
             and accept(better, cfg.verify)
@@ -170,18 +171,59 @@ def _shortlist(ranked: Sequence[Candidate], ctx: Context) -> list[Candidate]:
     return [c for c in short if cheap(c) <= cheap(short[0]) + vp.gate]
 
 
+@dataclass(frozen=True, eq=False)
+class Posing:
+    """One model being posed on one cluster: what every pose hypothesis of it shares."""
+
+    cluster: int  # the cluster's index in the frame
+    model: ObjectModel
+    distance: float  # eq. 6, carried into the hypothesis
+    extent: Extent  # the cluster's measured extent the model is compared with
+    sub: Points  # the cluster's points the fits are measured on (a subsample)
+    ctx: Context
+
+    def trials(self, poses: Sequence[Pose]) -> list[Trial]:
+        """Start poses with how well the model, posed there, explains the cluster's points."""
+        reach = 2 * self.ctx.config.pose_threshold
+        out = []
+        for p in poses:
+            fitness, rmse = residual(self.model.grid, self.sub, p, reach)
+            out.append(Trial(fitness, rmse, p))
+        return out
+
+    def refine(self, start: Pose, from_descriptors: bool = False) -> Hypothesis:
+        """The scaled ICP (Umeyama) fit from ``start``, as a hypothesis."""
+        m, ctx = self.model, self.ctx
+        pose, scale, fit, rmse = scaled_icp(
+            m.cloud, self.sub, start, ctx.config.pose_threshold, 10, m.grid, floor=ctx.plane
+        )
+        return Hypothesis(
+            (self.cluster,), m, pose, self.distance, fit, rmse, scale, from_descriptors
+        )
+
+
+@dataclass(frozen=True)
+class Trial:
+    """A start pose and how well the model, posed there, explains the cluster's points."""
+
+    fitness: float  # of the points within reach of the posed model
+    rmse: float
+    start: Pose
+
+    @property
+    def rank(self) -> tuple[float, float]:
+        """Most explained first, then closest."""
+        return (self.fitness, -self.rmse)
+
+
 def _hypothesis(
-    ci: int,
-    m: ObjectModel,
-    dist: float,
-    ext: Extent,
+    posing: Posing,
     feats: Features,
-    sub: Points,
-    ctx: Context,
     force_descriptors: bool = False,
     partial: Callable[[], bool] = never,
 ) -> Hypothesis | None:
     """Pose the model on the cluster (footprint and descriptor hypotheses, ICP-refined)."""
+    m, ext, ctx = posing.model, posing.extent, posing.ctx
     cfg = ctx.config
     inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
     if m.shape == "sphere":
@@ -190,15 +232,15 @@ def _hypothesis(
     hidden = m.size - ext.length  # how much of an elongated object the camera may not see
     elongated = m.shape != "sphere" and hidden > cfg.pose_threshold
     if elongated and ctx.view is not None and partial():
-        return _hidden_end(ci, m, dist, ext, sub, ctx, inits, hidden)
-    trials = _trials(m, sub, inits, ctx)
-    rested = [_trials(m, sub, lying[k : k + 4], ctx) for k in range(0, len(lying), 4)]
-    best_fit = max(t[0][0] for group in (trials, *rested) for t in group)
+        return _hidden_end(posing, inits, hidden)
+    trials = posing.trials(inits)
+    rested = [posing.trials(lying[k : k + 4]) for k in range(0, len(lying), 4)]
+    best_fit = max(t.fitness for group in (trials, *rested) for t in group)
     used = force_descriptors or best_fit < cfg.good_start
     if force_descriptors:
         trials, rested = [], []
     if rested:  # upright or lying: each way's best start refined, the one that fits kept
-        return _either_way(ci, m, dist, ext, sub, ctx, [trials, *rested])
+        return _either_way(posing, [trials, *rested])
     if used:
         # ... and, when the footprint does not place it, from descriptor correspondences
         i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
@@ -206,15 +248,12 @@ def _hypothesis(
             scene_kp = feats.points[feats.keypoints[i]]
             try:
                 p0 = ransac_pose(m.keypoints[j], scene_kp, cfg.pose_threshold)[0]
-                trials += _trials(m, sub, [p0], ctx)
+                trials += posing.trials([p0])
             except PerceptionError:
                 pass
     if not trials:
         return None
-    pose, scale, fit, rmse = scaled_icp(
-        m.cloud, sub, _best(trials), cfg.pose_threshold, 10, m.grid, floor=ctx.plane
-    )
-    return Hypothesis((ci,), m, pose, dist, fit, rmse, scale, used)
+    return posing.refine(_best(trials), used)
 
 
 def resting_poses(ext: Extent, m: ObjectModel) -> list[Pose]:
@@ -246,34 +285,24 @@ def expected_height(h: Hypothesis, size: float, ctx: Context) -> float:
     return height * size / m.size
 
 
-def _either_way(
-    ci: int,
-    m: ObjectModel,
-    dist: float,
-    ext: Extent,
-    sub: Points,
-    ctx: Context,
-    groups: Sequence[Sequence[Trial]],
-) -> Hypothesis | None:
+def _either_way(posing: Posing, groups: Sequence[Sequence[Trial]]) -> Hypothesis | None:
     """Of the model standing and lying in each of its rests (a group of start poses each), the
     ICP-refined best start of each way that explains about as much of the cluster as the best
     way does; kept: the one the camera does not see through, explaining the cluster, nearest
     in residual and in the height it shows above the table (an egg on its side or flat)."""
+    ctx, ext = posing.ctx, posing.extent
     cfg = ctx.config
-    firsts = [max(g, key=lambda tr: (tr[0][0], -tr[0][1])) for g in groups if g]
-    top = max(f[0][0] for f in firsts)
+    firsts = [max(g, key=lambda tr: tr.rank) for g in groups if g]
+    top = max(f.fitness for f in firsts)
     best: tuple[tuple[bool, bool, float], Hypothesis] | None = None
-    for (fit0, _), start in firsts:
-        if fit0 < top - 0.15:
+    for first in firsts:
+        if first.fitness < top - 0.15:
             continue
-        pose, scale, fit, rmse = scaled_icp(
-            m.cloud, sub, start, cfg.pose_threshold, 10, m.grid, floor=ctx.plane
-        )
-        h = Hypothesis((ci,), m, pose, dist, fit, rmse, scale, False)
-        clear = ctx.sees_through(pose.apply(m.cloud * scale)) <= cfg.max_free_space
+        h = posing.refine(first.start)
+        clear = _clear(h, ctx)
         expect = expected_height(h, h.size, ctx)
         off = 100.0 * abs(ext.height - expect) / expect if expect > 0 else 0.0
-        key = (clear, accept(h, cfg.verify), -(rmse / 1e-4 + cfg.verify.w_height * off))
+        key = (clear, accept(h, cfg.verify), -(h.rmse / 1e-4 + cfg.verify.w_height * off))
         if best is None or key > best[0]:
             best = (key, h)
     return None if best is None else best[1]
@@ -285,47 +314,23 @@ def _clear(h: Hypothesis, ctx: Context) -> bool:
     return ctx.sees_through(h.pose.apply(h.model.cloud * h.scale)) <= ctx.config.max_free_space
 
 
-Trial = tuple[tuple[float, float], Pose]  # ((fitness, rmse), start pose)
-
-
-def _trials(m: ObjectModel, sub: Points, poses: Sequence[Pose], ctx: Context) -> list[Trial]:
-    """Start poses with how well the model, posed there, explains the cluster's points."""
-    return [(residual(m.grid, sub, p, 2 * ctx.config.pose_threshold), p) for p in poses]
-
-
 def _best(trials: Sequence[Trial]) -> Pose:
     """The start that explains most of the cluster, then fits it closest."""
-    return max(trials, key=lambda tr: (tr[0][0], -tr[0][1]))[1]
+    return max(trials, key=lambda tr: tr.rank).start
 
 
-def _hidden_end(
-    ci: int,
-    m: ObjectModel,
-    dist: float,
-    ext: Extent,
-    sub: Points,
-    ctx: Context,
-    inits: list[Pose],
-    hidden: float,
-) -> Hypothesis | None:
+def _hidden_end(posing: Posing, inits: Sequence[Pose], hidden: float) -> Hypothesis | None:
     """A partly hidden elongated object: its visible part may be either end of it, so the model
     is also posed shifted by the hidden length either way along the footprint; of the ICP-refined
     poses the one the camera does not see through (free space), then the best fit, is kept."""
-    cfg = ctx.config
-    axis = np.array(ext.axis)
-    starts = []
+    axis = np.array(posing.extent.axis)
+    best: tuple[tuple[bool, float, float], Hypothesis] | None = None
     for shift in (0.0, hidden / 2, -hidden / 2):
         moved = [Pose(p.R, p.t + shift * axis) for p in inits]
-        starts.append(_best(_trials(m, sub, moved, ctx)))
-    best: tuple[tuple[bool, float, float], Hypothesis] | None = None
-    for start in starts:
-        pose, scale, fit, rmse = scaled_icp(
-            m.cloud, sub, start, cfg.pose_threshold, 10, m.grid, floor=ctx.plane
-        )
-        clear = ctx.sees_through(pose.apply(m.cloud * scale)) <= cfg.max_free_space
-        key = (clear, fit, -rmse)
+        h = posing.refine(_best(posing.trials(moved)))
+        key = (_clear(h, posing.ctx), h.fitness, -h.rmse)
         if best is None or key > best[0]:
-            best = (key, Hypothesis((ci,), m, pose, dist, fit, rmse, scale, False))
+            best = (key, h)
     return None if best is None else best[1]
 
 
