@@ -108,3 +108,43 @@ def test_two_directions_pick_the_corner_not_the_best_rank_sum(
     assert _proposed(back_left) == ([3], 8)
     (front_left,) = talk(session_en, "put the cup front left in the bowl", scene=shed, learn=False)
     assert _proposed(front_left) == ([4], 8)
+
+
+# -- "the X one and the Y one" answering which objects -----------------------------------------
+
+
+def test_two_phrases_answering_which_are_each_a_task_of_the_desire(
+    session_en: SessionFactory,
+) -> None:
+    asked, both, done = talk(
+        session_en,
+        "move two apples to the right basket",
+        "the big one and the green one on the right",
+        "yes",
+        learn=False,
+    )
+    assert asked.act == "mismatch"
+    assert both.act == "confirm" and "first" in both.text and ", then " in both.text
+    assert [(i.objects, i.to) for i in both.intentions] == [((1,), 7), ((4,), 7)]
+    assert done.act == "execute" and len(done.intentions) == 2
+
+
+def test_one_of_two_phrases_that_needs_more_is_discussed_first(
+    session_en: SessionFactory,
+) -> None:
+    _, which, both = talk(
+        session_en,
+        "move two apples to the right basket",
+        "the big one and a small red one",
+        "the one at the back",
+        learn=False,
+    )
+    assert which.act == "mismatch" and which.intention is None  # which small red apple?
+    assert [(i.objects, i.to) for i in both.intentions] == [((1,), 7), ((3,), 7)]
+
+
+def test_two_phrases_that_both_need_more_are_said_back(session_en: SessionFactory) -> None:
+    _, back = talk(
+        session_en, "move two apples to the right basket", "a red one and a green one", learn=False
+    )
+    assert back.act == "ask" and not back.intentions and "a red one and a green one" in back.text

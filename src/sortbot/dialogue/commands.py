@@ -3,12 +3,20 @@ commands, and the "and" the robot cannot take as one request (said back, nothing
 
 from __future__ import annotations
 
-from sortbot.dialogue.core import SessionCore
+from dataclasses import replace
+
 from sortbot.dialogue.discourse import Markers, joined_by_and, split_commands
 from sortbot.dialogue.reply import Reply
+from sortbot.dialogue.rules import fragment
+from sortbot.dialogue.state import Discussing, Pending, Plan
+from sortbot.dialogue.turns import Turns
+from sortbot.language.base import Mention
+from sortbot.reasoning.desire import replenish
+from sortbot.reasoning.interaction import Assessment, assess_sort
+from sortbot.reasoning.slots import about_object
 
 
-class Commands(SessionCore):
+class Commands(Turns):
     """Splitting an utterance into the commands it holds."""
 
     def _commands(self, text: str, m: Markers) -> tuple[str, ...] | Reply:
@@ -36,6 +44,8 @@ class Commands(SessionCore):
                 out.extend((left, gapped))
             elif self._shares_destination(left, gapped, m):
                 out.extend((left, gapped))  # "put A and B in X": two tasks, one destination
+            elif (each := self._each_answers(left, right)) is not None:
+                return each  # "which ones?" -> "the big red one and the small green one"
             elif (
                 self._two_objects(left, right, m) and not self._both_named(piece, left, right)
             ) or self._two_places(left, right):
@@ -101,3 +111,32 @@ class Commands(SessionCore):
         if b.obj.empty or a.obj.empty or "all" in (a.qty, b.qty):
             return False
         return (b.obj.name, b.obj.color, b.obj.size) != (a.obj.name, a.obj.color, a.obj.size)
+
+    def _each_answers(self, left: str, right: str) -> Reply | None:
+        """ "Which ones?" -> "the big red one and the small green one on the left": two object
+        phrases that together answer the question about the objects are each one task of the
+        desire discussed (its noun and destination), confirmed together. One that does not
+        fit on its own yet is discussed, the other waiting; None when neither fits or both
+        name the same objects."""
+        pending = self._pending
+        if not isinstance(self.state, Discussing) or pending is None:
+            return None
+        if pending.desire.topic != "sort" or not self._asked or not about_object(self._asked[0]):
+            return None
+        outcomes: list[Assessment] = []
+        for text in (left, right):
+            p = self._lp(text, self.vocab)
+            bare = p.dest.empty or p.dest == p.obj
+            if not fragment(p) or p.obj.empty or not bare or p.interrogative is not None:
+                return None
+            qty = p.qty if p.qty is not None else ("all" if p.plural else 1)
+            part = replace(p, dest=Mention(), qty=qty)
+            base = replace(pending.desire, qty=None)
+            desire, _ = replenish(base, part, self._asked, self.vocab.containers)
+            outcomes.append(assess_sort(self.belief, desire))
+        ready = [o for o in outcomes if o.kind == "complete"]
+        if not ready or ({t.id for t in ready[0].objects} & {t.id for t in outcomes[1].objects}):
+            return None
+        later = outcomes[1] if ready[0] is outcomes[0] else outcomes[0]
+        self.plan = Plan(((self._intention(ready[0]), ready[0]),), ())
+        return self._reply_for(later, [], Pending(later.desire, pending.retrieved))

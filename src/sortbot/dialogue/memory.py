@@ -10,7 +10,6 @@ from sortbot.dialogue.commands import Commands
 from sortbot.dialogue.discourse import Markers
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.state import Confirming, Done, Idle, Pending, Plan
-from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Mention
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.cases import PICK_AND_PLACE
@@ -20,7 +19,7 @@ from sortbot.reasoning.interaction import Assessment, without_location
 from sortbot.reasoning.matching import fits
 
 
-class Memory(Turns, Commands):
+class Memory(Commands):
     """The history of what was executed, and the turns that ask about it or undo it."""
 
     def _memory_turn(self, text: str, m: Markers) -> Reply | None:
