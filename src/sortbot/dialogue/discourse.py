@@ -218,6 +218,8 @@ def split_exclusion(text: str, m: Markers, plural: bool = False) -> Exclusion | 
     Exclusion(main='橙色的东西都放进右边篮子', excluded='杯子')
     >>> split_exclusion("把绿苹果放进箱子，但不要那个大的", markers("zh"))
     Exclusion(main='把绿苹果放进箱子', excluded='那个大的')
+    >>> split_exclusion("除了红的以外", markers("zh"))
+    Exclusion(main='', excluded='红的')
     """
     found = m.find(text, m.excepts)
     if not found:
@@ -237,18 +239,35 @@ def split_exclusion(text: str, m: Markers, plural: bool = False) -> Exclusion | 
     keep = m.find(rest, _ZH_ALL_AFTER)  # 除了杯子都放进…: 都 ends the excluded part, and stays
     if keep and (not close or keep[0][0] < close[0][0]):
         close = [(keep[0][0], keep[0][0])]
+    leads = not text[:start].strip(" ，,。")  # 除了红的: an answer that only leaves out
     if not close:
-        if not text[:start].rstrip().endswith(("，", ",", "；")):
+        if not (leads or text[:start].rstrip().endswith(("，", ",", "；"))):
             return None
         close = [(len(rest), len(rest))]  # 把绿苹果放进箱子，但不要那个大的: to the end
     cs, ce = close[0]
     excluded = rest[:cs].strip(" ，,。")
     main = (text[:start] + rest[ce:]).strip(" ，,。")
+    if excluded and not main and leads:
+        return Exclusion("", excluded)  # 除了红的(以外): the rest of what was meant
     return Exclusion(main.lstrip("，, "), excluded) if excluded and main else None
 
 
-#: Words after a Chinese excluded phrase that belong to the rest (除了杯子都…, 除了大的全…).
-_ZH_ALL_AFTER = ("都", "全", "也都")
+#: Words after a Chinese excluded phrase that belong to the rest (除了杯子都…, 除了大的全…,
+#: 除了柠檬还有什么, 除了红的其他都要, 除了柠檬桌上还有什么).
+_ZH_ALL_AFTER = (
+    "都",
+    "全",
+    "也都",
+    "还",
+    "也",
+    "别的",
+    "其他",
+    "其余",
+    "桌上",
+    "桌子上",
+    "台上",
+    "平台上",
+)
 
 
 #: Words that end an excluded English phrase ("except the big one into the box").

@@ -256,7 +256,8 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
         if container is None:
             on_table = place is not None and place.name == "platform"
             pool = belief.on_platform() if on_table else belief.items
-        fitting = sum_expobj(pool, base, belief.things)
+        # "where are the apples?" - "not the red ones" / 除了红的: what is left out is no answer
+        fitting = excluding(sum_expobj(pool, base, belief.things), desire.exclude)
         if not fitting:
             return Assessment(
                 "mismatch",
@@ -286,7 +287,9 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
         return Assessment(
             "inform", "inform_where", (), desire, objects=chosen, fitting=fitting, count=len(chosen)
         )
-    fitting = sum_expobj(pool, base, belief.things) if not base.empty else pool
+    fitting = excluding(
+        sum_expobj(pool, base, belief.things) if not base.empty else pool, desire.exclude
+    )
     if spec.location and fitting:
         wanted = desire.qty if isinstance(desire.qty, int) else 1
         fitting = pick(fitting, spec, min(wanted, len(fitting)), pool) or fitting

@@ -134,4 +134,5 @@ class ChineseLanguage:
             correction=s.correction,
             unknown=s.unknown,
             plural=s.plural,
+            exclude=s.exclude,
         )

@@ -87,6 +87,7 @@ class Slots:
     correction: bool
     unknown: tuple[str, ...]
     plural: bool | None = None
+    exclude: Mention | None = None
 
 
 #: Words that make a noun phrase plural (这些苹果, 孩子们, 那几个).
@@ -182,7 +183,42 @@ def fill(
         correction=correction,
         unknown=tuple(dict.fromkeys(unknown))[:MAX_UNKNOWN],
         plural=_plural(roles["obj"], tokens),
+        exclude=_rejected(tokens, labels, vocab, resolver),
     )
+
+
+def _rejected(
+    tokens: Sequence[Token], labels: Sequence[Label], vocab: Vocabulary, resolver: Resolver
+) -> Mention | None:
+    """The colour or size a negation rejects with no noun of its own (不是绿的, 不要红的,
+    不是大的那个): what is no longer wanted; None when a negated stretch names a thing
+    (不要红的苹果: that is a name said, and replaced by what follows) or there are several."""
+    stretches: list[list[Token]] = []
+    for i, (t, lab) in enumerate(zip(tokens, labels, strict=True)):
+        if not lab.negated:
+            continue
+        if i == 0 or not labels[i - 1].negated:
+            stretches.append([])
+        if lab.label is L.WORD:
+            stretches[-1].append(t)
+    found: list[Mention] = []
+    for words in stretches:
+        attrs: list[Attr] = []
+        for t in words:
+            ref = resolver.resolve(t.lemma, vocab)
+            if ref is not None and ref.kind in _NAMED and ref.direct:
+                return None
+            attrs.extend(resolver.attributes(t.lemma) or ())
+        said = describe(tuple(a for a in attrs if a.kind in ("color", "size")))
+        size = said.get("size")
+        if said:
+            found.append(
+                Mention(
+                    color=said.get("color"),
+                    size=size if size in ("big", "small") else None,  # type: ignore[arg-type]
+                )
+            )
+    return found[0] if len(found) == 1 else None
 
 
 _INSIDE = ("里面", "里头", "里边")

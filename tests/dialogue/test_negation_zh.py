@@ -1,0 +1,78 @@
+"""Chinese negation and exclusion that withdraw what they name (issue 9 §1 corrections, §2
+exclusion), on the rows scene: red apples 1-3 (front row), green apples 4 (small) and 5 (big)
+and an orange 6 (back row), baskets 7 (left) and 8 (right), box 9."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot import data_dir
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap, read_map
+from tests.dialogue.conftest import SessionFactory
+
+
+@pytest.fixture(scope="module")
+def rows() -> SemanticMap:
+    return read_map(data_dir() / "scenes" / "rows.xml")
+
+
+def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
+    s = factory(scene=scene)
+    return [s.step(line) for line in lines]
+
+
+@pytest.mark.parametrize(
+    "answer",
+    ["不是黄的，我说的是大的那个", "不是黄色的那个，是大的", "不要黄的，大的"],
+)
+def test_a_negated_colour_after_a_where_question_is_withdrawn(
+    session_zh: SessionFactory, rows: SemanticMap, answer: str
+) -> None:
+    """heldout4 zh 4-004: the colour complained about and then negated is no longer asked."""
+    complaint, r = talk(session_zh, rows, "黄苹果在哪儿？", answer)
+    assert complaint.act == "mismatch" and "Obj_color" in complaint.slots
+    assert r.act == "inform", r.text
+    assert r.answer == {"objects": [5]}
+
+
+@pytest.mark.parametrize("answer", ["不要红的", "不是红色的那个", "除了红的", "除了红的以外"])
+def test_leaving_a_colour_out_of_a_question(
+    session_zh: SessionFactory, rows: SemanticMap, answer: str
+) -> None:
+    which, r = talk(session_zh, rows, "苹果在哪儿？", answer)
+    assert which.act == "mismatch", which.text
+    assert r.act == "inform" and "红" not in r.text, r.text  # only the green ones
+    assert r.answer is not None and sorted(r.answer["objects"]) == [4, 5]
+
+
+@pytest.mark.parametrize(
+    ("say", "objects"),
+    [
+        ("除了苹果还有什么", [6]),
+        ("除了红苹果，桌上还有什么", [4, 5, 6]),
+        ("除了橙子桌上都有什么", [1, 2, 3, 4, 5]),
+    ],
+)
+def test_an_exclusion_in_a_question(
+    session_zh: SessionFactory, rows: SemanticMap, say: str, objects: list[int]
+) -> None:
+    (r,) = talk(session_zh, rows, say)
+    assert r.act == "inform", r.text
+    assert r.answer is not None and sorted(r.answer["objects"]) == objects
+
+
+def test_a_bare_exclusion_answers_how_many(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    *_, r = talk(session_zh, rows, "把苹果放进左边的篮子", "除了红的")
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and sorted(r.intention.objects) == [4, 5]
+
+
+def test_a_negated_name_is_replaced_not_excluded(
+    session_zh: SessionFactory, rows: SemanticMap
+) -> None:
+    """不要红的苹果，要绿的: the rejected phrase names a thing, the new one replaces it."""
+    s = session_zh(scene=rows)
+    p = s.language.parse("不要红的苹果，要绿的", s.vocab)
+    assert p.exclude is None and p.obj.color == "green"
+    assert s.language.parse("不是大的，是小的", s.vocab).exclude is not None
