@@ -14,7 +14,6 @@ import numpy.typing as npt
 from sortbot.perception.arrays import Colors, Index, Points
 from sortbot.perception.color import ColorTable
 from sortbot.perception.config import PerceptionConfig
-from sortbot.perception.matching import SetStats
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.plane import Plane
 from sortbot.perception.verify import free_space_violation, occluded
@@ -49,7 +48,6 @@ class Context:
     colors: Colors
     plane: Plane
     models: Sequence[ObjectModel]
-    stats: Sequence[SetStats]  # eq. 6 statistics of each model's descriptors
     config: PerceptionConfig
     color_table: ColorTable
     clock: Clock

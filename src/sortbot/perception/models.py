@@ -138,6 +138,11 @@ class ObjectModel:
         return model_grid(self.cloud)
 
     @functools.cached_property
+    def lab_values(self) -> tuple[tuple[float, float, float], ...]:
+        """``lab`` as plain numbers, one (L, a, b) per colour."""
+        return tuple((float(r[0]), float(r[1]), float(r[2])) for r in self.lab)
+
+    @functools.cached_property
     def lab(self) -> npt.NDArray[np.float64]:
         """CIELab of ``rgb`` (L 0-100, a and b about -120-120)."""
         if not self.rgb:

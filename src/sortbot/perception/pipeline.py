@@ -132,7 +132,6 @@ def _perceive(
         scene.colors,
         scene.plane,
         models,
-        [m.stats() for m in models],
         cfg,
         colors or ColorTable.load(),
         clock,

@@ -145,12 +145,13 @@ def _candidates(
     median_lab = lab(median)
     vp = ctx.config.verify
     ranked = []
-    for m, model_stats in zip(ctx.models, ctx.stats, strict=True):
+    for m in ctx.models:
         ext = sph if (m.shape == "sphere" and sph is not None) else box
         de, cname = color_match(m, median, color, median_lab)
         size = ext.size * m.size_scale
         if plausible(m, de, size, vp) or (plausible(m, de, size, vp, True) and partial()):
-            ranked.append(Candidate(set_distance(scene_stats, model_stats), m, ext, de, cname))
+            # a model's eq. 7 statistics are computed the first time a cluster may be it
+            ranked.append(Candidate(set_distance(scene_stats, m.stats()), m, ext, de, cname))
     ranked.sort(key=lambda c: c.distance)
     return ranked
 

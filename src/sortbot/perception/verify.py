@@ -8,6 +8,7 @@ whose accepted hypotheses name the same label and overlap in space are one objec
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -71,9 +72,14 @@ def color_match(
     if not model.rgb:
         return (0.0, name) if (not model.colors or name in model.colors) else (np.inf, name)
     c = lab(rgb) if cielab is None else np.asarray(cielab, dtype=np.float64)
-    d = np.sqrt(((model.lab - c) ** 2).sum(axis=1))
-    k = int(np.argmin(d))
-    return float(d[k]), model.colors[k]
+    cl, ca, cb = c.reshape(-1)[:3].tolist()
+    # a model has one to three colours: plain floats, not arrays (called per model per cluster)
+    best, name = math.inf, model.colors[0]
+    for (ml, ma, mb), cname in zip(model.lab_values, model.colors, strict=True):
+        d = math.sqrt((ml - cl) ** 2 + (ma - ca) ** 2 + (mb - cb) ** 2)
+        if d < best:
+            best, name = d, cname
+    return best, name
 
 
 def size_outside(model: ObjectModel, size: float, partial: bool = False) -> float:
