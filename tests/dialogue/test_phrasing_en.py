@@ -148,3 +148,50 @@ def test_two_phrases_that_both_need_more_are_said_back(session_en: SessionFactor
         session_en, "move two apples to the right basket", "a red one and a green one", learn=False
     )
     assert back.act == "ask" and not back.intentions and "a red one and a green one" in back.text
+
+
+# -- containers one behind the other; a bare correction at confirmation -----------------------
+
+
+@pytest.fixture(scope="module")
+def toys() -> SemanticMap:
+    from sortbot import data_dir
+    from sortbot.scene import read_map
+
+    return read_map(data_dir() / "scenes" / "toys.xml")  # boxes 9 (front), 10 (back), both left
+
+
+def test_containers_one_behind_the_other_are_told_by_front_and_back(
+    session_en: SessionFactory, toys: SemanticMap
+) -> None:
+    which, _, _, did = talk(
+        session_en,
+        "drop the big red ball into a box",
+        "the nearer one",
+        "yes",
+        "what have you done?",
+        scene=toys,
+        learn=False,
+    )
+    assert "front box" in which.text and "back box" in which.text and "left" not in which.text
+    assert "front box" in did.text
+
+
+@pytest.mark.parametrize(
+    ("first", "change", "moved"),
+    [
+        ("put the green cube in the back box", "hmm, no, the front one", ([5], 9)),
+        ("put the cup into the front box", "no, the far one", ([8], 10)),
+        ("put the small red ball in the back box", "no, the big one", ([1], 10)),
+    ],
+)
+def test_a_bare_change_at_confirmation_is_about_what_it_changes(
+    session_en: SessionFactory,
+    toys: SemanticMap,
+    first: str,
+    change: str,
+    moved: tuple[list[int], int],
+) -> None:
+    # one green cube, one cup: "the front one" can only change which box
+    _, changed = talk(session_en, first, change, scene=toys, learn=False)
+    assert _proposed(changed) == moved

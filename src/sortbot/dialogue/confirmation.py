@@ -9,7 +9,9 @@ from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.dialogue.rules import has_content, rejection_slots
 from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle
 from sortbot.dialogue.turns import Turns
-from sortbot.language.base import Parse
+from sortbot.language.base import Mention, Parse
+from sortbot.reasoning.desire import replenish
+from sortbot.reasoning.interaction import assess_sort
 from sortbot.reasoning.slots import about_destination
 
 
@@ -35,7 +37,7 @@ class Confirmation(Turns):
             return self._ask_turn(parse)
         if new_info:
             self._discuss(pending)  # a change at confirmation is reported back
-            return self._sort_turn(parse)
+            return self._sort_turn(self._changed_side(parse, confirming))
         if parse.affirm is False:
             return self._rejected(confirming)
         question = self.render.outcome(outcome, self.belief)
@@ -45,6 +47,23 @@ class Confirmation(Turns):
         self.state = replace(confirming, repeats=confirming.repeats + 1)
         key = "again" if confirming.repeats == 0 else "yes_or_no"
         return Reply(self.book.say(key, question=question), "confirm", (), intention)
+
+    def _changed_side(self, parse: Parse, confirming: Confirming) -> Parse:
+        """ "No, the front one" at confirmation, a phrase that could name the object or the
+        destination: a change is meant, so it is about the destination when, read as about
+        the object, it would leave the proposal as it is (one green cube, two boxes)."""
+        if parse.obj != parse.dest or parse.obj.empty or confirming.pending.desire.topic != "sort":
+            return parse
+        as_obj = replace(parse, dest=Mention())
+        desire, _ = replenish(confirming.pending.desire, as_obj, (), self.vocab.containers)
+        outcome = assess_sort(self.belief, desire)
+        before = confirming.assessment
+        same = (
+            outcome.kind == "complete"
+            and {t.id for t in outcome.objects} == {t.id for t in before.objects}
+            and outcome.destination == before.destination
+        )
+        return replace(parse, obj=Mention(), qty=None) if same else parse
 
     def _rejected(self, confirming: Confirming) -> Reply:
         """A "no" at confirmation: ask what to change. The same proposal refused again means

@@ -12,7 +12,7 @@ from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.wording import Depth, Phrase, Side, Wording, wording_for
 from sortbot.language.base import Landmark
 from sortbot.language.lexicon import Lexicon
-from sortbot.reasoning.belief import Belief, Thing
+from sortbot.reasoning.belief import TIE, Belief, Thing
 from sortbot.reasoning.desire import Attr, Change, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, without_location
 from sortbot.reasoning.matching import landmark_things
@@ -129,16 +129,28 @@ class Renderer:
 
     @staticmethod
     def relative_location(thing: Thing, belief: Belief) -> str | None:
-        """Left/right/middle of a container among the containers of its name."""
-        peers = sorted(
-            (c for c in belief.containers if c.name == thing.name), key=lambda c: -c.xyz[1]
-        )
+        """Left/right/middle of a container among the containers of its name, or front/back/
+        middle when they stand one behind the other (two boxes both on the left): along the
+        axis they spread over most, and only a place no other one shares."""
+        peers = [c for c in belief.containers if c.name == thing.name]
         if len(peers) < 2:
             return None
-        if thing.id == peers[0].id:
-            return "left"
-        if thing.id == peers[-1].id:
-            return "right"
+        spread = {
+            axis: max(c.xyz[axis] for c in peers) - min(c.xyz[axis] for c in peers)
+            for axis in (0, 1)
+        }
+        axis = 1 if spread[1] >= spread[0] else 0
+        ends = ("left", "right") if axis == 1 else ("back", "front")  # largest first
+        ordered = sorted(peers, key=lambda c: -c.xyz[axis])
+        at = [c.xyz[axis] for c in ordered]
+        k = next(i for i, c in enumerate(ordered) if c.id == thing.id)
+        apart = all(abs(at[k] - at[j]) >= TIE for j in range(len(at)) if j != k)
+        if not apart:
+            return None
+        if k == 0:
+            return ends[0]
+        if k == len(ordered) - 1:
+            return ends[1]
         return "middle" if len(peers) == 3 else None
 
     def container_options(self, containers: Sequence[Thing], belief: Belief) -> str:
