@@ -290,7 +290,7 @@ class Renderer:
         if o.key == "confirm":
             if o.destination is None:
                 raise DialogueError("a complete assessment names its destination")
-            return say(
+            return self._picked(o, belief) + say(
                 "confirm",
                 objects=self._objects(o),
                 them=them,
@@ -370,6 +370,15 @@ class Renderer:
                 alternatives=self.things(alternatives),
             )
         return self.book.say("mm_none", object=self.spec_phrase(spec, 0))
+
+    def _picked(self, o: Assessment, belief: Belief) -> str:
+        """ "Any of them": which ones the robot chose, by kind and place ("I'll take the small
+        red apple at the front left.")."""
+        d = o.desire
+        if not d.any_choice or not o.objects or len(o.fitting) <= len(o.objects):
+            return ""
+        chosen = self.w.join(self.choices(o.objects, belief), self.book.say("list_last"))
+        return self.book.say("picked", choice=chosen) + self.w.sentence_gap
 
     def _no_landmark(self, o: Assessment, belief: Belief) -> str:
         """ "I don't see the kettle here. Which pear do you mean?" (the end of "between" that

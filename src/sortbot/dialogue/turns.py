@@ -35,7 +35,7 @@ from sortbot.reasoning.desire import (
 from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, without_location
 from sortbot.reasoning.matching import sum_expobj
 from sortbot.reasoning.retrieval import Retrieved
-from sortbot.reasoning.slots import Topic, about_destination, about_object
+from sortbot.reasoning.slots import Slot, Topic, about_destination, about_object
 
 
 class Turns(Reading, CaseCycle):
@@ -130,7 +130,7 @@ class Turns(Reading, CaseCycle):
             desire, _ = replenish(Desire(topic="sort"), parse, (), self.vocab.containers)
             retrieved = best or self._retrieve(parse, ("sort",), desire.slot_values())
         if parse.any_choice:
-            desire = replace(desire, any_choice=True)
+            desire = _any(desire, parse, self._asked, self.vocab.containers)
         if not desire.slot_values():
             self.state = Idle()
             return self._not_understood(parse)
@@ -286,3 +286,16 @@ class Turns(Reading, CaseCycle):
             named = tuple(c for c in self.belief.containers if c.name in names)
             return named or self.belief.containers
         return outcome.fitting
+
+
+def _any(
+    desire: Desire, parse: Parse, asked: tuple[Slot, ...], containers: frozenset[str]
+) -> Desire:
+    """ "Any", 随便, 哪个都行: the robot may choose the container when that is what was asked
+    or what the words name (哪个篮子都可以, "any basket"), else the objects."""
+    of_dest = any(about_destination(s) for s in asked) and not any(about_object(s) for s in asked)
+    said = parse.dest
+    names_dest = said.name in containers and (parse.obj.empty or parse.obj == said)
+    if (of_dest and parse.obj.name is None) or names_dest:
+        return replace(desire, any_dest=True)
+    return replace(desire, any_choice=True)

@@ -39,6 +39,7 @@ class Desire:
     location: ObjectSpec | None = None  # the asking topic's place (None = the platform)
     text: str = ""  # the utterance that started this desire
     any_choice: bool = False  # the user let the robot choose among fitting objects
+    any_dest: bool = False  # the user let the robot choose the container (随便放哪个篮子)
     dest_id: int | None = None  # the container map matching resolved the destination to
     exclude: ObjectSpec | None = None  # what an exclusion leaves out ("except the big one")
 

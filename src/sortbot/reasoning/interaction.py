@@ -139,8 +139,9 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     # The destination: resolve against the containers, then ask for what is still missing.
     dest = desire.dest
     destination: Thing | None = None
-    if not dest.empty:
-        dm = match_destination(belief, dest)
+    if not dest.empty or (desire.any_dest and belief.containers):
+        # (any container will do: "wherever you like" picks one, the nearest)
+        dm = match_destination(belief, dest, desire.any_dest)
         named = (
             ()
             if dm.fitting or dest.unknown_name

@@ -238,7 +238,11 @@ def match_destination(
     if len(fitting) == 1:
         return DestinationMatch(fitting, fitting[0])
     if any_choice:
-        return DestinationMatch(fitting, select_by_location(fitting, "nearest", 1)[0])
+        # the nearest; the first of those equally near (never none at all)
+        nearest = select_by_location(fitting, "nearest", 1) or (
+            min(fitting, key=lambda t: (round(t.distance, 3), t.id)),
+        )
+        return DestinationMatch(fitting, nearest[0])
     return DestinationMatch(fitting, None)
 
 

@@ -1,0 +1,78 @@
+""" "Any", 随便, 哪个都行 said of the container or of the objects (issue 9): the robot chooses
+and says what it chose, in both languages, on the rows scene (red apples 1-3, green apples 4
+and 5, an orange 6; baskets 7 left and 8 right, box 9)."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot import data_dir
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap, read_map
+from tests.dialogue.conftest import SessionFactory
+
+
+@pytest.fixture(scope="module")
+def rows() -> SemanticMap:
+    return read_map(data_dir() / "scenes" / "rows.xml")
+
+
+def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
+    s = factory(scene=scene)
+    return [s.step(line) for line in lines]
+
+
+@pytest.mark.parametrize(
+    ("factory", "lines"),
+    [
+        ("session_zh", ("把红苹果都放进篮子", "随便")),
+        ("session_zh", ("把红苹果都放进篮子", "哪个都行")),
+        ("session_zh", ("把红苹果都放进篮子", "哪个篮子都可以")),
+        ("session_zh", ("把红苹果都收起来", "放哪都行")),
+        ("session_en", ("put all the red apples in a basket", "whichever")),
+        ("session_en", ("put all the red apples in a basket", "any basket is fine")),
+        ("session_en", ("put all the red apples away", "wherever you like")),
+    ],
+)
+def test_any_container_is_chosen_and_named(
+    request: pytest.FixtureRequest, rows: SemanticMap, factory: str, lines: tuple[str, ...]
+) -> None:
+    *_, r = talk(request.getfixturevalue(factory), rows, *lines)
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and r.intention.to in (7, 8, 9)
+    assert sorted(r.intention.objects) == [1, 2, 3]
+    basket = "篮子" if factory == "session_zh" else "basket"
+    if r.intention.to in (7, 8):
+        assert basket in r.text
+
+
+@pytest.mark.parametrize(
+    ("factory", "lines", "count"),
+    [
+        ("session_zh", ("把一个红苹果放进右边的篮子", "随便哪个"), 1),
+        ("session_zh", ("两个红苹果放到左边篮子", "随便"), 2),
+        ("session_en", ("put a red apple in the right basket", "any of them"), 1),
+    ],
+)
+def test_any_object_is_chosen_and_said(
+    request: pytest.FixtureRequest,
+    rows: SemanticMap,
+    factory: str,
+    lines: tuple[str, ...],
+    count: int,
+) -> None:
+    which, r = talk(request.getfixturevalue(factory), rows, *lines)
+    assert which.act == "mismatch", which.text
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and len(r.intention.objects) == count
+    assert set(r.intention.objects) <= {1, 2, 3}
+    # which ones were taken is said, by place: "I'll take the ... at the front left"
+    assert any(w in r.text for w in ("前方", "front")), r.text
+
+
+def test_any_said_of_the_objects_does_not_choose_the_container(
+    session_zh: SessionFactory, rows: SemanticMap
+) -> None:
+    """随便哪个 about the apple leaves "which basket?" to be asked."""
+    *_, r = talk(session_zh, rows, "把一个红苹果放进篮子", "随便哪个")
+    assert r.act == "ask" and "Des_location" in r.slots, r.text
