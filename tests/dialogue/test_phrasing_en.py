@@ -183,6 +183,7 @@ def test_containers_one_behind_the_other_are_told_by_front_and_back(
         ("put the green cube in the back box", "hmm, no, the front one", ([5], 9)),
         ("put the cup into the front box", "no, the far one", ([8], 10)),
         ("put the small red ball in the back box", "no, the big one", ([1], 10)),
+        ("put the cup in the back box", "no, not the back one, the one in front", ([8], 9)),
     ],
 )
 def test_a_bare_change_at_confirmation_is_about_what_it_changes(
@@ -195,3 +196,34 @@ def test_a_bare_change_at_confirmation_is_about_what_it_changes(
     # one green cube, one cup: "the front one" can only change which box
     _, changed = talk(session_en, first, change, scene=toys, learn=False)
     assert _proposed(changed) == moved
+
+
+def test_a_bare_colour_no_object_has_is_about_the_container(session_en: SessionFactory) -> None:
+    # the plums are purple; "the brown one" at confirmation changes the box
+    _, changed = talk(
+        session_en,
+        "put the small plum in the blue box",
+        "the brown one",
+        scene=parse_map(_SHED),
+        learn=False,
+    )
+    assert _proposed(changed) == ([1], 6)
+
+
+@pytest.mark.parametrize(
+    ("line", "moved"),
+    [
+        # "orange" after an ordinal is the fruit: the last one counted from the right
+        ("put the last orange in the left box", ([5], 9)),
+        ("put the first orange in the left box", ([4], 9)),
+    ],
+)
+def test_an_ordinal_before_a_noun_that_is_also_a_colour(
+    session_en: SessionFactory, line: str, moved: tuple[list[int], int]
+) -> None:
+    from sortbot import data_dir
+    from sortbot.scene import read_map
+
+    stand = read_map(data_dir() / "scenes" / "fruit_stand.xml")
+    (reply,) = talk(session_en, line, scene=stand, learn=False)
+    assert _proposed(reply) == moved

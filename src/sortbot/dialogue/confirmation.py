@@ -51,19 +51,27 @@ class Confirmation(Turns):
     def _changed_side(self, parse: Parse, confirming: Confirming) -> Parse:
         """ "No, the front one" at confirmation, a phrase that could name the object or the
         destination: a change is meant, so it is about the destination when, read as about
-        the object, it would leave the proposal as it is (one green cube, two boxes)."""
+        the object, it would leave the proposal as it is (one green cube, two boxes) or fit
+        nothing while the destination reading fits ("the brown one" with no brown cup)."""
         if parse.obj != parse.dest or parse.obj.empty or confirming.pending.desire.topic != "sort":
             return parse
-        as_obj = replace(parse, dest=Mention())
-        desire, _ = replenish(confirming.pending.desire, as_obj, (), self.vocab.containers)
-        outcome = assess_sort(self.belief, desire)
-        before = confirming.assessment
+        desire, before = confirming.pending.desire, confirming.assessment
+        containers = self.vocab.containers
+        as_obj = assess_sort(self.belief, replenish(desire, replace(parse, dest=Mention()),
+                                                    (), containers)[0])  # fmt: skip
+        as_dest = replace(parse, obj=Mention(), qty=None, exclude=None)  # "not the green one"
         same = (
-            outcome.kind == "complete"
-            and {t.id for t in outcome.objects} == {t.id for t in before.objects}
-            and outcome.destination == before.destination
+            as_obj.kind == "complete"
+            and {t.id for t in as_obj.objects} == {t.id for t in before.objects}
+            and as_obj.destination == before.destination
         )
-        return replace(parse, obj=Mention(), qty=None) if same else parse
+        if same:
+            return as_dest
+        if as_obj.kind != "complete":
+            dest = assess_sort(self.belief, replenish(desire, as_dest, (), containers)[0])
+            if dest.kind == "complete" and dest.destination != before.destination:
+                return as_dest
+        return parse
 
     def _rejected(self, confirming: Confirming) -> Reply:
         """A "no" at confirmation: ask what to change. The same proposal refused again means

@@ -147,6 +147,8 @@ def _tag(
         return "PRON" if ptag == "ADJ" or (ptag == "DET" and not noun_next) else "NUM"
     if info.number is not None:
         return "NUM"
+    if norm in words.ordinals and ptag == "DET":
+        return "ADJ"  # "the last orange": an ordinal after the article, then the noun
     closed = info.closed
     kinds = info.kinds
     alone = ptag is None and nxt is None
