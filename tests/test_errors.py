@@ -80,3 +80,25 @@ def test_a_missing_extra_ends_a_command_with_exit_1(
     assert main(["launch"]) == 1  # cli/errors.py: a missing extra is 1, bad input 2
     (line,) = capsys.readouterr().err.splitlines()
     assert line == "sortbot launch: " + missing_extra_message("dds", "cyclonedds", "the node graph")
+
+
+def test_each_guarded_module_names_the_extra_that_installs_it() -> None:
+    """EXTRA_OF against pyproject.toml: the extra named for a module lists its distribution."""
+    import importlib.metadata
+    import re
+    import tomllib
+
+    from sortbot.errors import EXTRA_OF, missing_extra
+
+    pyproject = tomllib.loads((PACKAGE.parents[1] / "pyproject.toml").read_text("utf-8"))
+    extras = pyproject["project"]["optional-dependencies"]
+    installed = importlib.metadata.packages_distributions()
+    checked = 0
+    for module, extra in EXTRA_OF.items():
+        listed = {re.split(r"[<>=!~\[; ]", d, maxsplit=1)[0].lower() for d in extras[extra]}
+        for dist in installed.get(module, []):
+            assert dist.lower() in listed, f"{module} ({dist}) is not in the '{extra}' extra"
+            checked += 1
+        err = missing_extra(ImportError(name=f"{module}.sub"), "this", "sim")
+        assert err.extra == extra and f"({module} missing)" in str(err)
+    assert checked >= len(EXTRA_OF) // 2  # most of them installed here (the dev extra)

@@ -34,6 +34,37 @@ def missing_extra_message(extra: str, module: str, what: str = "this") -> str:
     return f"{what} needs the '{extra}' extra ({module} missing): pip install 'sortbot[{extra}]'"
 
 
+#: The optional extra that installs each third-party module imported behind a guard (the top
+#: package's import name), so that an ImportError met deep inside a part names the right one.
+EXTRA_OF: dict[str, str] = {
+    "numba": "perception",
+    "scipy": "perception",
+    "threadpoolctl": "perception",
+    "pybullet": "sim",
+    "pybullet_data": "sim",
+    "can": "can",
+    "canopen": "can",
+    "cyclonedds": "dds",
+    "mcap": "dds",
+    "starlette": "web",
+    "uvicorn": "web",
+    "websockets": "web",
+    "PIL": "web",
+    "matplotlib": "plot",
+}
+
+
+def missing_extra(err: ImportError, what: str, extra: str) -> MissingExtraError:
+    """The error for ``err``, met while importing a part that needs optional extras: the
+    extra of the module that is missing (:data:`EXTRA_OF`), else ``extra``.
+
+    >>> str(missing_extra(ImportError(name="numba.core"), "the whole loop", "sim"))
+    "the whole loop needs the 'perception' extra (numba missing): pip install 'sortbot[perception]'"
+    """
+    module = (err.name or "").partition(".")[0]
+    return MissingExtraError(EXTRA_OF.get(module, extra), module or extra, what)
+
+
 def require(module: str, extra: str, what: str = "this") -> ModuleType:
     """Import ``module`` of the optional extra ``extra``, or raise :class:`MissingExtraError`."""
     try:

@@ -13,10 +13,10 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from sortbot.cli.errors import CommandFailed, ExitCode
+from sortbot.cli.errors import CommandFailed
 from sortbot.cli.outputs import check_output_folder, non_negative_int
 from sortbot.datafile import MAX_DATA_BYTES, parse_json_object, read_bytes_capped
-from sortbot.errors import missing_extra_message
+from sortbot.errors import missing_extra
 
 
 def add_parser(subparsers: Any) -> None:
@@ -46,10 +46,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         from sortbot.perception.errors import PerceptionError
     except ImportError as err:  # pragma: no cover
-        raise CommandFailed(
-            missing_extra_message("perception", err.name or "numba", "sortbot models"),
-            ExitCode.FAILED,
-        ) from None
+        raise missing_extra(err, "sortbot models", "perception") from None
     try:
         if args.models_command == "build":
             return _build(args)
@@ -73,10 +70,7 @@ def _build(args: argparse.Namespace) -> int:
 
         specs = model_specs()
     except ImportError as err:
-        raise CommandFailed(
-            f"building models needs the simulator ({err.name} missing): pip install .[sim]",
-            ExitCode.FAILED,
-        ) from None
+        raise missing_extra(err, "building models", "sim") from None
     if args.only:
         wanted = {w.strip() for w in args.only.split(",")}
         specs = [s for s in specs if s.label in wanted]

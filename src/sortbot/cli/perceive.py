@@ -10,7 +10,7 @@ from typing import Any
 
 from sortbot.cli.errors import CommandFailed, ExitCode, one_line
 from sortbot.cli.outputs import check_output_file, check_output_folder
-from sortbot.errors import missing_extra_message
+from sortbot.errors import missing_extra
 
 
 def add_parser(subparsers: Any) -> None:
@@ -41,10 +41,7 @@ def run(args: argparse.Namespace) -> int:
         from sortbot.perception.pipeline import perceive
         from sortbot.perception.warmup import announced
     except ImportError as err:  # pragma: no cover
-        raise CommandFailed(
-            missing_extra_message("perception", err.name or "numba", "sortbot perceive"),
-            ExitCode.FAILED,
-        ) from None
+        raise missing_extra(err, "sortbot perceive", "perception") from None
     from sortbot.scene import SceneError, write_map
     from sortbot.sensor import SensorError, load_npz
     from sortbot.sensor.pcd import read_pcd

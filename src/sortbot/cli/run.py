@@ -24,7 +24,7 @@ from sortbot.cli.errors import CommandFailed, ExitCode, fail, one_line, warn
 from sortbot.cli.outputs import check_output_file, check_output_folder, non_negative_int
 from sortbot.cli.voice import add_voice_options, check_voice_paths, open_voice
 from sortbot.datafile import read_bytes_capped
-from sortbot.errors import SortbotError, missing_extra_message
+from sortbot.errors import SortbotError, missing_extra
 from sortbot.language.registry import LANGUAGES
 
 if TYPE_CHECKING:
@@ -99,9 +99,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         from sortbot.robot import CanBus, Robot  # the robot needs the sim and perception extras
     except ImportError as err:  # pragma: no cover - depends on the installed extras
-        extra = "perception" if err.name in ("numba", "scipy", "threadpoolctl") else "sim"
-        message = missing_extra_message(extra, err.name or extra, "the whole loop")
-        return _fail(message, ExitCode.FAILED)
+        return _fail(str(missing_extra(err, "the whole loop", "sim")), ExitCode.FAILED)
     from sortbot import data_dir
 
     if args.record is not None and args.record.suffix == ".mcap":

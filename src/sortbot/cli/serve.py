@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from sortbot.cli.chat import add_learning_options, learned_path
-from sortbot.errors import MissingExtraError
+from sortbot.errors import MissingExtraError, missing_extra
 from sortbot.language.registry import LANGUAGES
 
 DEFAULT_PORT = 8765
@@ -55,8 +55,9 @@ def run(args: argparse.Namespace) -> int:
     except MissingExtraError as err:
         return fail("sortbot serve", err, ExitCode.FAILED)
     except ImportError as err:  # pragma: no cover - depends on the installed extras
-        message = f"needs the sim and perception extras ({err.name} missing): bash scripts/setup.sh"
-        return fail("sortbot serve", message, ExitCode.FAILED)
+        return fail(
+            "sortbot serve", missing_extra(err, "the console's robot", "sim"), ExitCode.FAILED
+        )
     from sortbot.control.errors import ControlError
     from sortbot.dialogue.errors import DialogueError
     from sortbot.language.errors import LanguageError
