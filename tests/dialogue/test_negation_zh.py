@@ -76,3 +76,22 @@ def test_a_negated_name_is_replaced_not_excluded(
     p = s.language.parse("不要红的苹果，要绿的", s.vocab)
     assert p.exclude is None and p.obj.color == "green"
     assert s.language.parse("不是大的，是小的", s.vocab).exclude is not None
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("红苹果都放右边，中间那个不要", [1, 3], 8),
+        ("大的除外，其他苹果都放左边", [1, 2, 3, 4], 7),
+        ("把苹果放进盒子，绿的不要", [1, 2, 3], 9),
+        ("青苹果都放盒子里，大的别放", [4], 9),
+    ],
+)
+def test_what_is_left_out_can_be_said_before_the_marker(
+    session_zh: SessionFactory, rows: SemanticMap, say: str, objects: list[int], to: int
+) -> None:
+    """中间那个不要, 大的除外: the clause that ends with the marker is what is left out."""
+    (r,) = talk(session_zh, rows, say)
+    assert r.act == "confirm", r.text
+    assert r.intention is not None
+    assert (sorted(r.intention.objects), r.intention.to) == (objects, to)

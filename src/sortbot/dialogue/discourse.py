@@ -32,6 +32,7 @@ _KEYS = (
     "other_side",
     "gap_not_before",
     "gap_not_after",
+    "except_after",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -61,6 +62,8 @@ class Markers:
     #: words ("put the pear at the back") or one of the others follows it ("… back left")
     gap_not_before: tuple[str, ...] = ()
     gap_not_after: tuple[str, ...] = ()
+    #: said after what is left out, closing its clause: 中间那个不要, 大的除外
+    except_after: tuple[str, ...] = ()
 
     def find(self, text: str, phrases: Sequence[str]) -> list[tuple[int, int]]:
         """Where the phrases occur in ``text`` (lower-cased), left to right, not overlapping."""
@@ -172,6 +175,7 @@ def markers(lang: str) -> Markers:
         lists["other_side"],
         lists["gap_not_before"],
         lists["gap_not_after"],
+        lists["except_after"],
     )
 
 
@@ -223,7 +227,7 @@ def split_exclusion(text: str, m: Markers, plural: bool = False) -> Exclusion | 
     """
     found = m.find(text, m.excepts)
     if not found:
-        return None
+        return _left_out_after(text, m)
     start, end = found[0]
     if m.spaced:
         if not (plural or m.says(text[:start], m.all_words)):
@@ -250,6 +254,31 @@ def split_exclusion(text: str, m: Markers, plural: bool = False) -> Exclusion | 
     if excluded and not main and leads:
         return Exclusion("", excluded)  # 除了红的(以外): the rest of what was meant
     return Exclusion(main.lstrip("，, "), excluded) if excluded and main else None
+
+
+_CLAUSES = re.compile(r"[，,；;。]")
+
+
+def _left_out_after(text: str, m: Markers) -> Exclusion | None:
+    """红苹果都放右边，中间那个不要 / 大的除外，其他都放左边: one clause that ends with a marker
+    said after what it leaves out; the other clauses are what is wanted.
+
+    >>> _left_out_after("红苹果都放右边，中间那个不要", markers("zh"))
+    Exclusion(main='红苹果都放右边', excluded='中间那个')
+    """
+    if m.spaced or not m.except_after:
+        return None
+    clauses = [c.strip() for c in _CLAUSES.split(text) if c.strip(" !！吧")]
+    if len(clauses) < 2:
+        return None
+    for k, clause in enumerate(clauses):
+        bare = clause.rstrip(" !！吧了啊")
+        for marker in m.except_after:
+            head = bare.removesuffix(marker).removesuffix("就").strip()
+            if bare.endswith(marker) and head:
+                rest = [c for j, c in enumerate(clauses) if j != k]
+                return Exclusion("，".join(rest), head)
+    return None
 
 
 #: Words after a Chinese excluded phrase that belong to the rest (除了杯子都…, 除了大的全…,

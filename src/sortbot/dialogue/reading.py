@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from sortbot.dialogue.core import SessionCore
-from sortbot.dialogue.discourse import Exclusion, Markers, exclusion_readings
+from sortbot.dialogue.discourse import Exclusion, Markers, exclusion_readings, split_exclusion
 from sortbot.language.base import Mention, Parse
 
 
@@ -45,7 +45,8 @@ class Reading(SessionCore):
         """The reading of an exclusion whose left-out part is one phrase with no destination
         and whose main part keeps the destination, the longest such first."""
         if not m.says(text, m.excepts):
-            return None  # (most turns: no tagging spent on them)
+            # 中间那个不要: what is left out is said before the marker (or nothing is)
+            return split_exclusion(text, m) if m.says(text, m.except_after) else None
         verbs = frozenset(
             t.text.lower() for t in self.language.analyse(text).tokens if t.pos == "VERB"
         )

@@ -84,3 +84,9 @@ def test_that_one_beside_a_landmark_is_one(zh: ChineseLanguage) -> None:
     assert zh.parse("篮子旁边的那个放到碗里", TABLE).qty == 1
     assert zh.parse("离碗最近的梨", TABLE).qty == 1
     assert zh.parse("碗旁边的梨都放进篮子", TABLE).qty == "all"
+
+
+def test_the_verb_of_a_relative_clause_goes_with_the_landmark(zh: ChineseLanguage) -> None:
+    p = zh.parse("放在碗前面的那个梨，放进篮子", TABLE)
+    assert p.obj.name == "pear" and p.obj.near is not None
+    assert p.obj.near.relation == "front_of" and p.dest.name == "basket"

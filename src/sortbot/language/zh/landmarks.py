@@ -51,6 +51,8 @@ _SELF = frozenset({"机器人", "机械臂", "手臂", "你", "我", "我们", "
 #: What may come before a postposed landmark's noun phrase and ends it (a verb, 把, a marker).
 _STOP = re.compile(r"[，,。；;！!？?：:、]|把|将|拿|抓|取|要|放|是|给|帮|请|在|到|进|从|离")
 _AND = re.compile(r"和|跟|与")
+#: The verb of a relative clause before its landmark (放在碗前面的, 在篮子旁边的).
+_LOCATIVE = ("放在", "摆在", "搁在", "位于", "就在", "在")
 _PAIR = re.compile(r"(?P<a>.+?)(?:和|跟|与|同)(?P<b>.+)")
 _TWO = re.compile(r"^(?:这|那)?(?:两|二|俩)")
 _LONGEST = 10
@@ -103,6 +105,9 @@ def read_landmarks(
             continue
         got = _postposed(m, lm, text[m.end() :], mention, containers)
         if got is not None:
+            if text.startswith("的", m.end()):
+                # 放在碗前面的那个梨: the verb of the relative clause goes with it
+                start -= next((len(v) for v in _LOCATIVE if text.endswith(v, 0, start)), 0)
             found.append((start, m.end(), got))
     found.sort(key=lambda f: f[0])
     out, marks, cut = "", [], 0

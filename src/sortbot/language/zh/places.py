@@ -45,8 +45,8 @@ _COMPOUND = re.compile(
 
 #: Distance from the robot (离机器人近一点, 离你最远): nearest / farthest, by distance, not by x.
 _FROM = re.compile(
-    r"离(?:机器人|机械臂|手臂|你|我)(?:这边|那边)?(?:最|更|比较|稍微)?(?P<d>近|远)(?:一点|一些|点|些)?"
-    r"|(?:最|更|比较)?(?P<n>靠近|挨着)(?:机器人|机械臂|你|我)(?:一点|一些|点|些)?"
+    r"离(?:机器人|机械臂|手臂|你|我)(?:这边|那边)?(?P<m>最)?(?:更|比较|稍微)?(?P<d>近|远)(?:一点|一些|点|些)?"
+    r"|(?P<m2>最)?(?:更|比较)?(?P<n>靠近|挨着)(?:机器人|机械臂|你|我)(?:一点|一些|点|些)?"
 )
 
 
@@ -92,7 +92,8 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     for m in _FROM.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
             where: Location = "nearest" if m.group("n") or m.group("d") == "近" else "farthest"
-            found.append((m.start(), m.end(), ZhPlace(0, location=where)))
+            most = 1 if m.group("m") or m.group("m2") else None  # 离我最近的: the one nearest
+            found.append((m.start(), m.end(), ZhPlace(0, location=where, rank=most)))
     for m in _COMPOUND.finditer(text):
         if _overlaps(found, m.start(), m.end()):
             continue

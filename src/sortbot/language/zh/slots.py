@@ -286,9 +286,10 @@ def _lone_place(roles: dict[Role, list[_Phrase]]) -> _Phrase | None:
 
 
 def _topic_place(roles: dict[Role, list[_Phrase]]) -> None:
-    """中间那个放进盒子, 后排左边的放到篮子里: a place-only thing phrase before a verb that has its
-    own destination is the topic, the object moved (not a second destination)."""
-    marked = [ph for ph in roles["dest"] if ph.ctx == "dest"]
+    """中间那个放进盒子, 后排左边的放到篮子里, 左边那个放右边篮子里: a place-only thing phrase
+    before a verb that has its own destination is the topic, the object moved (not a second
+    destination)."""
+    marked = [ph for ph in roles["dest"] if ph.ctx in ("dest", "put")]
     if not marked or roles["obj"]:
         return
     for ph in list(roles["dest"]):

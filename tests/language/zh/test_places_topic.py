@@ -1,0 +1,24 @@
+"""Places said as the topic before a placing verb, and superlative distances from the robot."""
+
+from __future__ import annotations
+
+from tests.language.zh.conftest import vocab
+
+from sortbot.language.zh import ChineseLanguage
+
+ROWS = vocab("apple orange plum basket box", "basket box", "red green orange brown")
+
+
+def test_a_place_before_a_placing_verb_is_the_object(zh: ChineseLanguage) -> None:
+    """左边那个放右边篮子里: the left one goes into the right basket (not the left basket)."""
+    p = zh.parse("左边那个放右边篮子里", ROWS)
+    assert p.obj.location == "left" and p.qty == 1
+    assert (p.dest.name, p.dest.location) == ("basket", "right")
+    q = zh.parse("后排左边那个放右边篮子里", ROWS)
+    assert (q.obj.row, q.obj.location, q.dest.location) == ("back", "left", "right")
+
+
+def test_the_nearest_to_the_robot_is_one(zh: ChineseLanguage) -> None:
+    assert zh.parse("离我最近的李子放中间篮子", ROWS).qty == 1
+    assert zh.parse("最靠近你的苹果", ROWS).qty == 1
+    assert zh.parse("离你近一点的苹果", ROWS).qty is None  # a comparative says no number
