@@ -5,11 +5,10 @@ says the executed intention succeeded)."""
 from __future__ import annotations
 
 from sortbot.dialogue.core import SessionCore
-from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.state import AwaitingWorld, Idle
 from sortbot.reasoning.cases import PICK_AND_PLACE, Case
 from sortbot.reasoning.desire import Desire
-from sortbot.reasoning.intention import Intention, reuse_solution
+from sortbot.reasoning.intention import Intention, intention_for
 from sortbot.reasoning.interaction import Assessment
 from sortbot.reasoning.learning import LEARN_THRESHOLD
 from sortbot.reasoning.retrieval import Retrieved
@@ -19,19 +18,11 @@ class CaseCycle(SessionCore):
     """Reuse and retain."""
 
     def _intention(self, outcome: Assessment) -> Intention:
-        if outcome.destination is None:
-            raise DialogueError("a complete assessment names its destination")
         case = self.cases.index.reuse(outcome.desire.slot_values(), "sort")
         steps = case.solution if case is not None else PICK_AND_PLACE
-        template = tuple((s.op, s.at, s.dz) for s in steps if s.op != "answer") or tuple(
-            (s.op, s.at, s.dz) for s in PICK_AND_PLACE
-        )
-        return reuse_solution(
-            template,
-            tuple((t.id, t.xyz) for t in outcome.objects),
-            (outcome.destination.id, outcome.destination.xyz),
-            self.cases.home,
-        )
+        if all(s.op == "answer" for s in steps):
+            steps = PICK_AND_PLACE  # no motion in the case (or no case): the default one
+        return intention_for(outcome, steps, self.cases.home)
 
     # -- case learning --------------------------------------------------------------------------
     def report_outcome(self, succeeded: bool) -> Case | None:

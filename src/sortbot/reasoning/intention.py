@@ -2,8 +2,15 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
+
+from sortbot.reasoning.errors import ReasoningError
+
+if TYPE_CHECKING:
+    from sortbot.reasoning.cases import Step
+    from sortbot.reasoning.interaction import Assessment
 
 Op = Literal["move", "open", "close", "home"]
 
@@ -103,4 +110,20 @@ def reuse_solution(
             actions.append(Action(op=op, xyz=xyz))  # type: ignore[arg-type]
     return Intention(
         act="sort", objects=tuple(i for i, _ in objects), to=dest_id, solution=tuple(actions)
+    )
+
+
+def intention_for(
+    assessment: Assessment, steps: Sequence[Step], home: tuple[float, float, float]
+) -> Intention:
+    """Case reuse for a complete sorting assessment: a case's solution ``steps`` (its answers
+    left out) filled in for the assessment's objects and destination."""
+    if assessment.destination is None:
+        raise ReasoningError("a complete assessment names its destination")
+    template = tuple((s.op, s.at, s.dz) for s in steps if s.op != "answer")
+    return reuse_solution(
+        template,
+        tuple((t.id, t.xyz) for t in assessment.objects),
+        (assessment.destination.id, assessment.destination.xyz),
+        home,
     )

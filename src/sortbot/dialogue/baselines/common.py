@@ -4,14 +4,13 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 
-from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.language.base import Language, Parse
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, build_belief, vocabulary
 from sortbot.reasoning.desire import Desire, Topic, replenish
-from sortbot.reasoning.intention import Intention, reuse_solution
+from sortbot.reasoning.intention import Intention, intention_for
 from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.model import SemanticMap
@@ -100,17 +99,8 @@ class OneShot(ABC):
         )
 
     def _intention(self, outcome: Assessment) -> Intention:
-        if outcome.destination is None:
-            raise DialogueError("a complete assessment names its destination")
         case = self.cases.index.reuse(outcome.desire.slot_values(), "sort")
-        steps = case.solution if case is not None else ()
-        template = tuple((s.op, s.at, s.dz) for s in steps if s.op != "answer")
-        return reuse_solution(
-            template,
-            tuple((t.id, t.xyz) for t in outcome.objects),
-            (outcome.destination.id, outcome.destination.xyz),
-            self.cases.home,
-        )
+        return intention_for(outcome, case.solution if case is not None else (), self.cases.home)
 
     def _fail(self, why: str) -> Reply:
         text = self.book.say("cannot", why=why)
