@@ -227,3 +227,37 @@ def test_an_ordinal_before_a_noun_that_is_also_a_colour(
     stand = read_map(data_dir() / "scenes" / "fruit_stand.xml")
     (reply,) = talk(session_en, line, scene=stand, learn=False)
     assert _proposed(reply) == moved
+
+
+# -- names the lexicon does not list, read through WordNet ------------------------------------
+
+_STALL = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="fig" color="purple" shape="sphere" x="0.32" y="0.18" z="0.65" size="0.05"/>
+  <object id="2" name="fig" color="green" shape="sphere" x="0.32" y="0.04" z="0.65" size="0.05"/>
+  <object id="3" name="apricot" color="orange" shape="sphere" x="0.32" y="-0.10" z="0.65" size="0.05"/>
+  <object id="4" name="kumquat" color="orange" shape="sphere" x="0.46" y="0.15" z="0.65" size="0.04"/>
+  <object id="5" name="papaya" color="yellow" shape="sphere" x="0.46" y="-0.05" z="0.67" size="0.14"/>
+  <object id="6" name="mug" color="white" shape="cylinder" x="0.58" y="0.10" z="0.66" size="0.08"/>
+  <object id="7" name="tray" color="black" shape="box" x="0.42" y="0.45" z="0.65" size="0.28"/>
+  <object id="8" name="bowl" color="white" shape="cylinder" x="0.42" y="-0.45" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+
+
+def test_a_category_covers_names_the_lexicon_does_not_list(session_en: SessionFactory) -> None:
+    stall = parse_map(_STALL)
+    (reply,) = talk(
+        session_en, "put every fruit except the figs on the tray", scene=stall, learn=False
+    )
+    assert _proposed(reply) == ([3, 4, 5], 7)
+    (told,) = talk(session_en, "which fruit do you see?", scene=stall, learn=False)
+    assert told.answer == {"objects": [1, 2, 3, 4, 5]}
+
+
+def test_a_fruit_not_on_the_table_is_not_taken_for_one_sharing_a_colour_name(
+    session_en: SessionFactory,
+) -> None:
+    # WordNet's "peach" and "apricot" are one colour: the peach is missing, not the apricot
+    (reply,) = talk(session_en, "put the peach in the bowl", scene=parse_map(_STALL), learn=False)
+    assert reply.act == "mismatch" and "peach" in reply.text and reply.intention is None

@@ -15,7 +15,7 @@ from typing import Literal
 
 from sortbot.language.base import Vocabulary
 from sortbot.language.en.resources import EnglishWords
-from sortbot.language.en.wordnet import SynsetKey, WordNet
+from sortbot.language.en.wordnet import Synset, SynsetKey, WordNet
 from sortbot.language.lexicon import Lexicon
 
 Kind = Literal["name", "category", "platform", "unknown", "other"]
@@ -98,16 +98,39 @@ class NameResolver:
             return _res(vocab, EVERYTHING, things, category=True)
         for c in self._lex.lookup(lemma, "en", "categories"):
             covered = things if "*" in c.members else c.members & vocab.names
+            # a name the lexicon does not know ("fig", "papaya") is in the category when
+            # WordNet files it under the category's word ("fruit")
+            covered |= self._kinds_of(lemma, things - self._known_names(things))
             if covered:
                 return _res(vocab, c.key, covered, category=True)
         return self._by_wordnet(lemma, vocab)
+
+    def _known_names(self, names: frozenset[str]) -> frozenset[str]:
+        return frozenset(n for n in names if self._lex.lookup(n, "en", "names"))
+
+    def _kinds_of(self, lemma: str, names: frozenset[str]) -> frozenset[str]:
+        """The names WordNet files (as objects) under ``lemma``."""
+        if not names:
+            return frozenset()
+        wn = self._wn
+        mine = [s.key for s in self._object_senses(lemma)]
+        return frozenset(
+            n for n in names if any(wn.is_a(s.key, k) for s in self._object_senses(n) for k in mine)
+        )
+
+    def _object_senses(self, lemma: str) -> list[Synset]:
+        """The noun senses of ``lemma`` that can be things on the platform (not "peach" the
+        colour, which is also "apricot")."""
+        senses = self._wn.synsets(_wn_form(lemma), "n")
+        return [s for s in senses if s.lexfile in self._words.object_lexfiles]
 
     def _by_wordnet(self, lemma: str, vocab: Vocabulary) -> Resolution:
         wn = self._wn
         senses = wn.synsets(_wn_form(lemma), "n")
         if not senses:
             return Resolution("unknown", unknown=lemma)
-        mine = {s.key for s in senses}
+        # senses that are things, so a shared colour sense ("peach", "apricot") merges nothing
+        mine = {s.key for s in senses if s.lexfile in self._words.object_lexfiles}
         same: set[str] = set()
         kinds_of: set[str] = set()
         covers: set[str] = set()
