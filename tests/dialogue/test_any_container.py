@@ -7,19 +7,13 @@ from __future__ import annotations
 import pytest
 
 from sortbot import data_dir
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, read_map
-from tests.dialogue.conftest import SessionFactory
+from tests.dialogue.conftest import SessionFactory, talk
 
 
 @pytest.fixture(scope="module")
 def rows() -> SemanticMap:
     return read_map(data_dir() / "scenes" / "rows.xml")
-
-
-def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
-    s = factory(scene=scene)
-    return [s.step(line) for line in lines]
 
 
 @pytest.mark.parametrize(
@@ -37,7 +31,7 @@ def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply
 def test_any_container_is_chosen_and_named(
     request: pytest.FixtureRequest, rows: SemanticMap, factory: str, lines: tuple[str, ...]
 ) -> None:
-    *_, r = talk(request.getfixturevalue(factory), rows, *lines)
+    *_, r = talk(request.getfixturevalue(factory), *lines, scene=rows)
     assert r.act == "confirm", r.text
     assert r.intention is not None and r.intention.to in (7, 8, 9)
     assert sorted(r.intention.objects) == [1, 2, 3]
@@ -61,7 +55,7 @@ def test_any_object_is_chosen_and_said(
     lines: tuple[str, ...],
     count: int,
 ) -> None:
-    which, r = talk(request.getfixturevalue(factory), rows, *lines)
+    which, r = talk(request.getfixturevalue(factory), *lines, scene=rows)
     assert which.act == "mismatch", which.text
     assert r.act == "confirm", r.text
     assert r.intention is not None and len(r.intention.objects) == count
@@ -74,5 +68,5 @@ def test_any_said_of_the_objects_does_not_choose_the_container(
     session_zh: SessionFactory, rows: SemanticMap
 ) -> None:
     """随便哪个 about the apple leaves "which basket?" to be asked."""
-    *_, r = talk(session_zh, rows, "把一个红苹果放进篮子", "随便哪个")
+    *_, r = talk(session_zh, "把一个红苹果放进篮子", "随便哪个", scene=rows)
     assert r.act == "ask" and "Des_location" in r.slots, r.text

@@ -10,17 +10,12 @@ import pytest
 from sortbot import data_dir
 from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, read_map
-from tests.dialogue.conftest import SessionFactory
+from tests.dialogue.conftest import SessionFactory, talk
 
 
 @pytest.fixture(scope="module")
 def table() -> SemanticMap:
     return read_map(data_dir() / "scenes" / "landmarks.xml")
-
-
-def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
-    s = factory(scene=scene)
-    return [s.step(line) for line in lines]
 
 
 def moved(r: Reply) -> tuple[list[int], int]:
@@ -43,7 +38,7 @@ def moved(r: Reply) -> tuple[list[int], int]:
 def test_zh_a_landmark_tells_the_object(
     session_zh: SessionFactory, table: SemanticMap, say: str, objects: list[int], to: int
 ) -> None:
-    first, done = talk(session_zh, table, say, "是的")
+    first, done = talk(session_zh, say, "是的", scene=table)
     assert first.act == "confirm", first.text
     assert moved(done) == (objects, to)
 
@@ -62,7 +57,7 @@ def test_zh_a_landmark_tells_the_object(
 def test_en_a_landmark_tells_the_object(
     session_en: SessionFactory, table: SemanticMap, say: str, objects: list[int], to: int
 ) -> None:
-    first, done = talk(session_en, table, say, "yes")
+    first, done = talk(session_en, say, "yes", scene=table)
     assert first.act == "confirm", first.text
     assert moved(done) == (objects, to)
 
@@ -71,7 +66,7 @@ def test_zh_a_landmark_and_a_side_together_answer_which(
     session_zh: SessionFactory, table: SemanticMap
 ) -> None:
     """heldout4 zh 2-017: 挨着蓝杯子的 is a landmark, not the colour blue."""
-    which, confirm = talk(session_zh, table, "把那个红杯子放碗里", "右边那个，挨着蓝杯子的")
+    which, confirm = talk(session_zh, "把那个红杯子放碗里", "右边那个，挨着蓝杯子的", scene=table)
     assert which.act == "mismatch" and "Obj_location" in which.slots
     assert confirm.act == "confirm" and "蓝色" not in confirm.text, confirm.text
     assert confirm.intention is not None and list(confirm.intention.objects) == [3]
@@ -95,14 +90,14 @@ def test_an_unknown_landmark_is_said_back_then_the_answer_decides(
     lines: tuple[str, str],
     said: str,
 ) -> None:
-    complaint, confirm = talk(request.getfixturevalue(factory), table, *lines)
+    complaint, confirm = talk(request.getfixturevalue(factory), *lines, scene=table)
     assert complaint.act == "mismatch" and said in complaint.text
     assert confirm.act == "confirm", confirm.text
 
 
 def test_a_tie_to_the_landmark_asks_which(session_en: SessionFactory, table: SemanticMap) -> None:
     """Both red cups are as near the blue cup: the robot asks, it does not pick one."""
-    (r,) = talk(session_en, table, "put the red cup next to the blue cup into the basket")
+    (r,) = talk(session_en, "put the red cup next to the blue cup into the basket", scene=table)
     assert r.act == "mismatch" and "Obj_location" in r.slots, r.text
 
 
@@ -118,6 +113,6 @@ def test_a_tie_to_the_landmark_asks_which(session_en: SessionFactory, table: Sem
 def test_questions_about_a_landmark(
     request: pytest.FixtureRequest, table: SemanticMap, factory: str, say: str, objects: list[int]
 ) -> None:
-    (r,) = talk(request.getfixturevalue(factory), table, say)
+    (r,) = talk(request.getfixturevalue(factory), say, scene=table)
     assert r.act == "inform", r.text
     assert r.answer is not None and sorted(r.answer["objects"]) == objects

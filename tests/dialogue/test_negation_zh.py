@@ -7,19 +7,13 @@ from __future__ import annotations
 import pytest
 
 from sortbot import data_dir
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, read_map
-from tests.dialogue.conftest import SessionFactory
+from tests.dialogue.conftest import SessionFactory, talk
 
 
 @pytest.fixture(scope="module")
 def rows() -> SemanticMap:
     return read_map(data_dir() / "scenes" / "rows.xml")
-
-
-def talk(factory: SessionFactory, scene: SemanticMap, *lines: str) -> list[Reply]:
-    s = factory(scene=scene)
-    return [s.step(line) for line in lines]
 
 
 @pytest.mark.parametrize(
@@ -30,7 +24,7 @@ def test_a_negated_colour_after_a_where_question_is_withdrawn(
     session_zh: SessionFactory, rows: SemanticMap, answer: str
 ) -> None:
     """heldout4 zh 4-004: the colour complained about and then negated is no longer asked."""
-    complaint, r = talk(session_zh, rows, "黄苹果在哪儿？", answer)
+    complaint, r = talk(session_zh, "黄苹果在哪儿？", answer, scene=rows)
     assert complaint.act == "mismatch" and "Obj_color" in complaint.slots
     assert r.act == "inform", r.text
     assert r.answer == {"objects": [5]}
@@ -40,7 +34,7 @@ def test_a_negated_colour_after_a_where_question_is_withdrawn(
 def test_leaving_a_colour_out_of_a_question(
     session_zh: SessionFactory, rows: SemanticMap, answer: str
 ) -> None:
-    which, r = talk(session_zh, rows, "苹果在哪儿？", answer)
+    which, r = talk(session_zh, "苹果在哪儿？", answer, scene=rows)
     assert which.act == "mismatch", which.text
     assert r.act == "inform" and "红" not in r.text, r.text  # only the green ones
     assert r.answer is not None and sorted(r.answer["objects"]) == [4, 5]
@@ -57,13 +51,13 @@ def test_leaving_a_colour_out_of_a_question(
 def test_an_exclusion_in_a_question(
     session_zh: SessionFactory, rows: SemanticMap, say: str, objects: list[int]
 ) -> None:
-    (r,) = talk(session_zh, rows, say)
+    (r,) = talk(session_zh, say, scene=rows)
     assert r.act == "inform", r.text
     assert r.answer is not None and sorted(r.answer["objects"]) == objects
 
 
 def test_a_bare_exclusion_answers_how_many(session_zh: SessionFactory, rows: SemanticMap) -> None:
-    *_, r = talk(session_zh, rows, "把苹果放进左边的篮子", "除了红的")
+    *_, r = talk(session_zh, "把苹果放进左边的篮子", "除了红的", scene=rows)
     assert r.act == "confirm", r.text
     assert r.intention is not None and sorted(r.intention.objects) == [4, 5]
 
@@ -91,7 +85,7 @@ def test_what_is_left_out_can_be_said_before_the_marker(
     session_zh: SessionFactory, rows: SemanticMap, say: str, objects: list[int], to: int
 ) -> None:
     """中间那个不要, 大的除外: the clause that ends with the marker is what is left out."""
-    (r,) = talk(session_zh, rows, say)
+    (r,) = talk(session_zh, say, scene=rows)
     assert r.act == "confirm", r.text
     assert r.intention is not None
     assert (sorted(r.intention.objects), r.intention.to) == (objects, to)
