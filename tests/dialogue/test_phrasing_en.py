@@ -261,3 +261,21 @@ def test_a_fruit_not_on_the_table_is_not_taken_for_one_sharing_a_colour_name(
     # WordNet's "peach" and "apricot" are one colour: the peach is missing, not the apricot
     (reply,) = talk(session_en, "put the peach in the bowl", scene=parse_map(_STALL), learn=False)
     assert reply.act == "mismatch" and "peach" in reply.text and reply.intention is None
+
+
+def test_a_colour_word_of_the_scene_the_lexicon_lacks_is_a_colour(
+    session_en: SessionFactory,
+) -> None:
+    blocks = parse_map(
+        """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="block" color="navy" shape="box" x="0.40" y="0.10" z="0.65" size="0.05"/>
+  <object id="2" name="block" color="blue" shape="box" x="0.40" y="-0.10" z="0.65" size="0.05"/>
+  <object id="3" name="bin" color="grey" shape="box" x="0.42" y="0.45" z="0.65" size="0.28"/>
+</semantic_map>
+"""
+    )
+    (navy,) = talk(session_en, "put the navy block in the bin", scene=blocks, learn=False)
+    assert _proposed(navy) == ([1], 3)  # "navy" was dropped and the robot asked which block
+    (blue,) = talk(session_en, "put the blue block in the bin", scene=blocks, learn=False)
+    assert _proposed(blue) == ([2], 3)

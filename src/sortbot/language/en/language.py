@@ -99,7 +99,11 @@ class EnglishLanguage:
 
     def _parse(self, text: str, vocab: Vocabulary) -> Parse:
         ws, sent, cues = self._analyse(text)
-        found = chunking.chunk(ws, set(cues.used), self.words, self._modifier, self.is_sort_verb)
+
+        def modifier(w: Word, before_noun: bool) -> tuple[str, str] | None:
+            return self._modifier(w, before_noun, vocab.colors)
+
+        found = chunking.chunk(ws, set(cues.used), self.words, modifier, self.is_sort_verb)
         parse = slots.assign(sent, ws, cues, found, vocab, self._names, self.words)
         return replace(parse, unknown=self._unknown(ws, cues.used, vocab))
 
@@ -144,9 +148,14 @@ class EnglishLanguage:
             _remember(self._info, norm, found)
         return found
 
-    def _modifier(self, w: Word, before_noun: bool) -> tuple[str, str] | None:
-        """(slot, canonical key) for a colour, size or location word."""
+    def _modifier(
+        self, w: Word, before_noun: bool, colors: frozenset[str] = frozenset()
+    ) -> tuple[str, str] | None:
+        """(slot, canonical key) for a colour, size or location word; ``colors`` are the
+        scene's own colour words, a colour even when the lexicon lacks them ("navy")."""
         lex, words = self.lexicon, self.words
+        if before_noun and w.norm in colors and not lex.lookup(w.norm, "en"):
+            return "color", w.norm
         for kind, slot in (("colors", "color"), ("sizes", "size"), ("locations", "location")):
             hits = lex.lookup(w.norm, "en", kind) or lex.lookup(w.lemma, "en", kind)
             if hits:
