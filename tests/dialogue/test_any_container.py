@@ -70,3 +70,20 @@ def test_any_said_of_the_objects_does_not_choose_the_container(
     """随便哪个 about the apple leaves "which basket?" to be asked."""
     *_, r = talk(session_zh, "把一个红苹果放进篮子", "随便哪个", scene=rows)
     assert r.act == "ask" and "Des_location" in r.slots, r.text
+
+
+def test_any_answering_how_many_is_one(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    ask, r = talk(session_zh, rows, "把青苹果放进盒子", "哪个都行")
+    assert ask.act == "ask" and "Obj_qty" in ask.slots, ask.text
+    assert r.act == "confirm" and r.intention is not None, r.text
+    assert len(r.intention.objects) == 1 and set(r.intention.objects) <= {4, 5}
+
+
+def test_both_answers_which_one_of_a_question(
+    session_zh: SessionFactory, rows: SemanticMap
+) -> None:
+    """青苹果在哪 - 两个都要: a number answers "which one?", even said with 要."""
+    which, r = talk(session_zh, rows, "青苹果在哪", "两个都要")
+    assert which.act == "mismatch", which.text
+    assert r.act == "inform" and r.answer is not None, r.text
+    assert sorted(r.answer["objects"]) == [4, 5]

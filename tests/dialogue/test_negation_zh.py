@@ -89,3 +89,10 @@ def test_what_is_left_out_can_be_said_before_the_marker(
     assert r.act == "confirm", r.text
     assert r.intention is not None
     assert (sorted(r.intention.objects), r.intention.to) == (objects, to)
+
+
+def test_no_size_is_no_rejection(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    """没有大小 says what there is not (no size), not what is unwanted."""
+    s = session_zh(scene=rows)
+    assert s.language.parse("香蕉没有大小，随便哪根", s.vocab).exclude is None
+    assert s.language.parse("没有红的", s.vocab).exclude is None

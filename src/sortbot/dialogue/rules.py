@@ -93,5 +93,16 @@ def fragment(parse: Parse) -> bool:
     return not any(t.pos == "VERB" for t in parse.sentence.tokens)
 
 
+def only_number(parse: Parse) -> bool:
+    """A number and nothing it is of (两个都要, "both of them"): the answer to "which one?" of
+    a question, even with a verb in it."""
+    said = parse.obj
+    return (
+        parse.qty is not None
+        and not (said.name or said.names or said.unknown_name)
+        and (parse.dest.empty or parse.dest == said)
+    )
+
+
 def has_content(parse: Parse) -> bool:
     return not (parse.obj.empty and parse.dest.empty) or parse.qty is not None

@@ -17,6 +17,7 @@ from sortbot.dialogue.rules import (
     has_content,
     off_topic,
     one_for,
+    only_number,
     row_is_the_objects,
     where_number,
 )
@@ -54,8 +55,8 @@ class Turns(Reading, CaseCycle):
                 return self._not_understood(parse, off_topic=True)
             return self._ask_turn(parse)
         asking = pending is not None and pending.desire.topic == "ask" and bool(self._asked)
-        if asking and fragment(parse):
-            return self._ask_turn(parse)  # "which one?" -> "the one in the red basket"
+        if asking and (fragment(parse) or only_number(parse)):
+            return self._ask_turn(parse)  # "which one?" -> "the one in the red basket", 两个都要
         if parse.sort_cue or (pending is not None and pending.desire.topic == "sort"):
             return self._sort_turn(parse)
         if pending is not None and pending.desire.topic == "ask":
@@ -298,4 +299,7 @@ def _any(
     names_dest = said.name in containers and (parse.obj.empty or parse.obj == said)
     if (of_dest and parse.obj.name is None) or names_dest:
         return replace(desire, any_dest=True)
+    if "Obj_qty" in asked and desire.qty is None:
+        # "how many?" - 哪根都行 / "any": one of them, and the reply says which it took
+        return replace(desire, any_choice=True, qty=1)
     return replace(desire, any_choice=True)

@@ -183,12 +183,19 @@ def fill(
         correction=correction,
         unknown=tuple(dict.fromkeys(unknown))[:MAX_UNKNOWN],
         plural=_plural(roles["obj"], tokens),
-        exclude=_rejected(tokens, labels, vocab, resolver),
+        exclude=_rejected(tokens, labels, vocab, resolver, lists.attribute_nouns),
     )
 
 
+_ABSENT = frozenset({"没有", "没"})
+
+
 def _rejected(
-    tokens: Sequence[Token], labels: Sequence[Label], vocab: Vocabulary, resolver: Resolver
+    tokens: Sequence[Token],
+    labels: Sequence[Label],
+    vocab: Vocabulary,
+    resolver: Resolver,
+    attribute_nouns: frozenset[str] = frozenset(),
 ) -> Mention | None:
     """The colour or size a negation rejects with no noun of its own (不是绿的, 不要红的,
     不是大的那个): what is no longer wanted; None when a negated stretch names a thing
@@ -198,11 +205,15 @@ def _rejected(
         if not lab.negated:
             continue
         if i == 0 or not labels[i - 1].negated:
-            stretches.append([])
-        if lab.label is L.WORD:
+            # 没有大小 / 没有红的 says what there is not, not what is not wanted
+            absent = i > 0 and tokens[i - 1].lemma in _ABSENT
+            stretches.append([] if not absent else [Token("", "", "X")])
+        if lab.label is L.WORD and t.lemma not in attribute_nouns:
             stretches[-1].append(t)
     found: list[Mention] = []
     for words in stretches:
+        if words and not words[0].text:
+            continue  # a stretch after 没有
         attrs: list[Attr] = []
         for t in words:
             ref = resolver.resolve(t.lemma, vocab)
@@ -556,7 +567,8 @@ def _partitive_group(ph: _Phrase, post: Token, vocab: Vocabulary) -> bool:
         return counted and bool(ph.attrs)
     if ref.kind == "platform" or (ref.names and ref.names <= vocab.containers):
         return False
-    return counted
+    # 小红苹果里最靠前的那个: a kind of object (not a container) is a group to pick from too
+    return counted or (ref.kind in ("name", "category") and ref.direct and bool(ref.names))
 
 
 def _add_word(
