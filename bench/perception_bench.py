@@ -160,7 +160,10 @@ def main() -> int:
     camera = KinectCamera()
     exe = pcl_reference()
     if exe is None:
-        print("PCL's reference is left out: it needs Debian's libpcl-dev (apt install libpcl-dev)")
+        print(
+            "PCL's reference is left out: it needs Debian's libpcl-dev "
+            "(SORTBOT_WITH_PCL=1 scripts/setup.sh, or apt install libpcl-dev)"
+        )
     with World(random_scene(0)) as world:  # warm-up: numba's cached kernels load once
         world.settle()
         perceive(camera.render(world, seed=0).frame, models)

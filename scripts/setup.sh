@@ -11,6 +11,9 @@ SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 APT_PACKAGES=(wordnet-base libusb-1.0-0 iproute2)  # iproute2: ip netns and tc for the three-host tests
 APT_PACKAGES+=(espeak-ng libportaudio2)  # speech: synthesis and the sound devices
 APT_PACKAGES+=(chromium)  # the web console's browser tests: Playwright drives Debian's Chromium
+# PCL, only for the perception bench's reference column and the parity test (~1 GB download
+# with VTK, Boost and Qt, several GB installed): asked for with SORTBOT_WITH_PCL=1
+if [ "${SORTBOT_WITH_PCL:-0}" = "1" ]; then APT_PACKAGES+=(libpcl-dev g++ pkg-config); fi
 need_pip_fallback=0
 if [ -z "${PYTHON:-}" ] && [ ! -x .venv/bin/python ]; then
   if ! python3 -m pip --version >/dev/null 2>&1 || \
