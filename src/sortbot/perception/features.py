@@ -24,6 +24,11 @@ class FeatureParams:
     uniform_spacing: float = 0.012  # extra keypoints so eq. 6's statistics have enough samples
     max_keypoints: int = 160  # per cloud: big objects get a random subset (time and eq. 6 alike)
     large: float = 0.22  # objects at least this big (containers) are described at 3x the scale
+    #: ISS looks for keypoints on the cloud's voxel grid of this leaf (0: on the cloud itself),
+    #: its radii unchanged (6x and 4x ``resolution``); a keypoint is the cloud's point nearest
+    #: the coarse one. At 2x the leaf a quarter of the points, each with a quarter of the
+    #: neighbours: ISS took a third of the descriptor stage and gives ~1 keypoint in 6.
+    iss_leaf: float = 0.006
 
     def for_size(self, size: float) -> FeatureParams:
         """The parameters for an object of this size (the same rule for models and scenes)."""
@@ -37,6 +42,7 @@ class FeatureParams:
             k * self.uniform_spacing,
             self.max_keypoints // 2,  # a container fills any cap; half still gives eq. 6 enough
             self.large,
+            k * self.iss_leaf,
         )
 
 
@@ -62,7 +68,7 @@ def describe(
         assert vc is not None
         pts, col = vp, vc
     nrm = estimate_normals(pts, params.normal_radius) if normals is None else normals
-    iss = iss_keypoints(pts, ISSParams.for_resolution(params.resolution))
+    iss = _iss(pts, params)
     kp = np.union1d(iss, uniform_keypoints(pts, params.uniform_spacing)).astype(np.int64)
     if len(kp) > params.max_keypoints:
         rng = np.random.default_rng(len(pts))  # deterministic per cloud
@@ -70,3 +76,17 @@ def describe(
     desc, frames = cshot(pts, col, nrm, kp, params.shot_radius)
     ok = np.isfinite(desc).all(axis=1)
     return Features(kp[ok], desc[ok], frames[ok], pts)
+
+
+def _iss(pts: Points, params: FeatureParams) -> Index:
+    """ISS keypoints (indices into ``pts``), found on the coarser grid ``params.iss_leaf``."""
+    iss_params = ISSParams.for_resolution(params.resolution)
+    if params.iss_leaf <= params.resolution or len(pts) == 0:
+        return iss_keypoints(pts, iss_params)
+    coarse, _ = voxel_grid(pts, None, params.iss_leaf)
+    found = coarse[iss_keypoints(coarse, iss_params)]
+    if len(found) == 0:
+        return np.zeros(0, dtype=np.int64)
+    # the cloud's point nearest each (a handful per object: a dense distance table is cheap)
+    d2 = (found * found).sum(1)[:, None] - 2.0 * found @ pts.T + (pts * pts).sum(1)[None, :]
+    return np.unique(np.argmin(d2, axis=1)).astype(np.int64)
