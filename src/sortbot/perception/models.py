@@ -67,7 +67,8 @@ class ObjectModel:
     size: float
     colors: tuple[str, ...]
     keypoints: Points  # (K, 3) object frame
-    descriptors: npt.NDArray[np.float32]  # (K, 1344)
+    #: (K, 1344), as stored: the database's float16 stays so until a cluster may be this model
+    descriptors: npt.NDArray[np.floating[Any]]
     frames: npt.NDArray[np.float32]  # (K, 9)
     cloud: Points  # (M, 3) registered model cloud, object frame
     name: str = ""  # file stem; defaults to label + size
@@ -107,6 +108,11 @@ class ObjectModel:
         base = self.name or f"{self.label}-{round(self.size * 1000)}mm"
         # Letters of any script stay (苹果 and 梨 are two files, not one "_"); the rest is "_".
         return re.sub(r"[^\w.-]+", "_", unicodedata.normalize("NFC", base)).lstrip(".") or "_"
+
+    @functools.cached_property
+    def descriptors32(self) -> npt.NDArray[np.float32]:
+        """``descriptors`` in float32 (descriptor correspondences), converted once."""
+        return np.asarray(self.descriptors, dtype=np.float32)
 
     @functools.cached_property
     def _stats(self) -> SetStats:
@@ -356,7 +362,7 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
                 size=float(e["size"]),
                 colors=tuple(str(c) for c in e.get("colors", [])),
                 keypoints=arrays["keypoints"].astype(np.float64),
-                descriptors=arrays["descriptors"].astype(np.float32),
+                descriptors=arrays["descriptors"],  # float16: converted when needed
                 frames=arrays["frames"].astype(np.float32),
                 cloud=arrays["cloud"].astype(np.float64),
                 name=Path(file).stem,

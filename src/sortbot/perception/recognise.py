@@ -244,7 +244,7 @@ def _hypothesis(
         return _either_way(posing, [trials, *rested])
     if used:
         # ... and, when the footprint does not place it, from descriptor correspondences
-        i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors)
+        i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors32)
         if len(i) >= 3:  # RANSAC over the correspondences, Arun's fit (eqs. 9-10)
             scene_kp = feats.points[feats.keypoints[i]]
             try:
