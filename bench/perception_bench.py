@@ -18,13 +18,16 @@ PCL's side needs Debian ``libpcl-dev`` (``bench/pcl_ref/pcl_ref.cpp`` is compile
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
+import os
 import resource
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -32,9 +35,10 @@ import numpy.typing as npt
 from tqdm import tqdm
 
 from sortbot.perception.errors import PerceptionError
-from sortbot.perception.models import database_bytes, default_models_dir, load_models
+from sortbot.perception.models import ObjectModel, database_bytes, default_models_dir, load_models
 from sortbot.perception.pipeline import UNIDENTIFIED, perceive, perceive_frames
 from sortbot.scene import SemanticMap
+from sortbot.sensor import RGBDFrame
 from sortbot.sensor.pcd import write_pcd
 from sortbot.sim.camera import KinectCamera
 from sortbot.sim.random_scene import random_scene
@@ -88,13 +92,27 @@ def pcl_reference() -> Path | None:
     )
     if res.returncode != 0:
         return None
-    exe = Path(tempfile.gettempdir()) / "sortbot_pcl_ref_bench"
     src = ROOT / "bench/pcl_ref/pcl_ref.cpp"
-    if not exe.exists() or exe.stat().st_mtime < src.stat().st_mtime:
+    # named by its source: a checkout newer than the program (another worktree) is no reason
+    # to compile PCL's headers again (minutes on a busy machine)
+    digest = hashlib.sha256(src.read_bytes()).hexdigest()[:12]
+    exe = Path(tempfile.gettempdir()) / f"sortbot_pcl_ref_bench-{digest}"
+    if not exe.exists():
+        part = exe.with_name(f"{exe.name}.{os.getpid()}")  # two benches at once: one file each
         subprocess.run(
-            ["g++", "-O2", "-fopenmp", "-std=c++17", str(src), "-o", str(exe), *res.stdout.split()],
+            [
+                "g++",
+                "-O2",
+                "-fopenmp",
+                "-std=c++17",
+                str(src),
+                "-o",
+                str(part),
+                *res.stdout.split(),
+            ],
             check=True,
         )
+        os.replace(part, exe)
     return exe
 
 
@@ -111,12 +129,22 @@ def first_frame(frames: int) -> dict[str, float]:
         frame = KinectCamera().render(world, seed=7).frame
     out = {"import_and_models_ms": (t1 - t0) * 1000.0}
     if frames == 0:  # the first frame pays for loading the kernels
-        out["first_ms"] = perceive(frame, models).timings["total"]
+        out["first_ms"], out["first_cpu_ms"] = _timed(frame, models)
     else:
         out["warm_up_ms"] = warm_up(models) * 1000.0
-        out["first_after_warm_up_ms"] = perceive(frame, models).timings["total"]
-    out["warm_ms"] = statistics.median(perceive(frame, models).timings["total"] for _ in range(3))
+        out["first_after_warm_up_ms"], out["first_after_warm_up_cpu_ms"] = _timed(frame, models)
+    warm = [_timed(frame, models) for _ in range(3)]
+    out["warm_ms"] = statistics.median(w for w, _ in warm)
+    out["warm_cpu_ms"] = statistics.median(c for _, c in warm)
     return out
+
+
+def _timed(frame: RGBDFrame, models: Sequence[ObjectModel]) -> tuple[float, float]:
+    """A frame's wall time (ms, the pipeline's own) and this process's CPU time for it (ms,
+    all its threads): the CPU figure moves less with other work on the machine."""
+    start = time.process_time()
+    wall = perceive(frame, models).timings["total"]
+    return wall, (time.process_time() - start) * 1000.0
 
 
 def _fresh(after_warm_up: bool) -> dict[str, float]:
@@ -171,6 +199,7 @@ def main() -> int:
     per_kind = {k: _new_stats() for k in kinds}
     pos_err: dict[str, list[float]] = {k: [] for k in kinds}
     ours: dict[str, list[float]] = {}
+    ours_cpu: list[float] = []  # CPU ms per frame, all threads
     theirs: dict[str, list[float]] = {}
     wrong: list[str] = []
     total = len(kinds) * args.scenes
@@ -187,6 +216,7 @@ def main() -> int:
             render = renders[0]
             pixels = np.bincount(render.mask.ravel(), minlength=max(o.id for o in truth) + 1)
             hidden = {o.id for o in truth if pixels[o.id] < MIN_VISIBLE_PIXELS}
+            cpu = time.process_time()
             try:
                 if args.frames > 1:
                     result = perceive_frames([r.frame for r in renders], models)
@@ -196,6 +226,7 @@ def main() -> int:
                 stats["errors"] += 1
                 wrong.append(f"{kind} {seed}: {err}")
                 continue
+            ours_cpu.append((time.process_time() - cpu) * 1000.0)
             for name, ms in result.timings.items():
                 ours.setdefault(name, []).append(ms)
             pairs, missed, invented = match(truth, result.map)
@@ -274,14 +305,20 @@ def main() -> int:
         print(
             f"PCL's front stages {front:.0f} ms vs our whole frame {mine:.0f} ms: x{front / mine:.2f}"
         )
+    if ours_cpu:
+        print(
+            f"our frame's CPU time (both cores' threads) {statistics.median(ours_cpu):.0f} ms median"
+        )
     fresh: dict[str, dict[str, float]] = {}
     if not args.no_first_frame:
         fresh = {"cold": _fresh(False), "warmed_up": _fresh(True)}
         c, w = fresh["cold"], fresh["warmed_up"]
         print(
-            f"\nfresh process: first frame {c['first_ms']:.0f} ms (then {c['warm_ms']:.0f} warm); "
-            f"with the warm-up 'run' does while it sets up ({w['warm_up_ms']:.0f} ms): first frame "
-            f"{w['first_after_warm_up_ms']:.0f} ms (then {w['warm_ms']:.0f}); "
+            f"\nfresh process: first frame {c['first_ms']:.0f} ms (then {c['warm_ms']:.0f} warm), "
+            f"CPU {c['first_cpu_ms']:.0f} ms (then {c['warm_cpu_ms']:.0f}); with the warm-up 'run' "
+            f"does while it sets up ({w['warm_up_ms']:.0f} ms): first frame "
+            f"{w['first_after_warm_up_ms']:.0f} ms (then {w['warm_ms']:.0f}), CPU "
+            f"{w['first_after_warm_up_cpu_ms']:.0f} ms (then {w['warm_cpu_ms']:.0f}); "
             f"import + models {c['import_and_models_ms']:.0f} ms"
         )
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
@@ -299,6 +336,7 @@ def main() -> int:
                     "per_kind": per_kind,
                     "position_errors": pos_err,
                     "ours_ms": ours,
+                    "ours_cpu_ms": ours_cpu,
                     "pcl_ms": theirs,
                     "fresh": fresh,
                     "wrong": wrong,
