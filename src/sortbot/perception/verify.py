@@ -168,7 +168,7 @@ def same_place(
 
 @numba.njit(cache=True, nogil=True)
 def _near(
-    depth: npt.NDArray[np.float64], v: npt.NDArray[np.int64], u: npt.NDArray[np.int64], half: int
+    depth: npt.NDArray[np.floating], v: npt.NDArray[np.int64], u: npt.NDArray[np.int64], half: int
 ) -> npt.NDArray[np.float64]:
     """The nearest valid depth within a (2 half + 1)^2 window around each pixel (v, u); NaN
     where none is valid."""
@@ -184,6 +184,14 @@ def _near(
         if best < np.inf:
             out[k] = best
     return out
+
+
+def _image(depth: npt.NDArray[np.floating]) -> npt.NDArray[np.floating]:
+    """The depth image as the kernels take it: as it is when it is float32 or float64 (a
+    frame's is float32: converting the whole image for each posed model cost ~1 ms a check)."""
+    if depth.dtype in (np.float32, np.float64) and depth.flags.c_contiguous:
+        return depth
+    return np.ascontiguousarray(depth, dtype=np.float64)
 
 
 def free_space_violation(
@@ -214,7 +222,7 @@ def free_space_violation(
     first = np.ones(len(order), dtype=bool)
     first[1:] = pix[order][1:] != pix[order][:-1]
     front = order[first]
-    seen = _near(np.asarray(depth, dtype=np.float64), v[front], u[front], window // 2)
+    seen = _near(_image(depth), v[front], u[front], window // 2)
     known = np.isfinite(seen)
     if not known.any():
         return 0.0
