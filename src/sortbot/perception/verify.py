@@ -167,23 +167,42 @@ def same_place(
 
 
 @numba.njit(cache=True, nogil=True)
-def _near(
-    depth: npt.NDArray[np.floating], v: npt.NDArray[np.int64], u: npt.NDArray[np.int64], half: int
-) -> npt.NDArray[np.float64]:
-    """The nearest valid depth within a (2 half + 1)^2 window around each pixel (v, u); NaN
-    where none is valid."""
-    out = np.full(len(v), np.nan)
+def _seen_through(
+    depth: npt.NDArray[np.floating],
+    u: npt.NDArray[np.int64],
+    v: npt.NDArray[np.int64],
+    z: npt.NDArray[np.float64],
+    half: int,
+    margin: float,
+) -> tuple[int, int]:
+    """Of the pixels (u, v) the points of depth ``z`` fall in (all inside the image), with
+    the front-most point of each: how many show a valid depth within a (2 half + 1)^2 window,
+    and at how many even the nearest of those is more than ``margin`` beyond the point."""
+    u0, u1, v0, v1 = u.min(), u.max(), v.min(), v.max()
+    front = np.full((v1 - v0 + 1, u1 - u0 + 1), np.inf)  # a z-buffer over the points' box
+    for k in range(len(z)):
+        i, j = v[k] - v0, u[k] - u0
+        if z[k] < front[i, j]:
+            front[i, j] = z[k]
     h, w = depth.shape
-    for k in range(len(v)):
-        best = np.inf
-        for i in range(max(v[k] - half, 0), min(v[k] + half, h - 1) + 1):
-            for j in range(max(u[k] - half, 0), min(u[k] + half, w - 1) + 1):
-                d = depth[i, j]
-                if d > 0 and d < best:  # NaN compares false: invalid pixels drop out
-                    best = d
-        if best < np.inf:
-            out[k] = best
-    return out
+    known = beyond = 0
+    for i in range(front.shape[0]):
+        for j in range(front.shape[1]):
+            zf = front[i, j]
+            if zf == np.inf:
+                continue
+            r, c = i + v0, j + u0
+            best = np.inf
+            for a in range(max(r - half, 0), min(r + half, h - 1) + 1):
+                for b in range(max(c - half, 0), min(c + half, w - 1) + 1):
+                    d = depth[a, b]
+                    if d > 0 and d < best:  # NaN compares false: invalid pixels drop out
+                        best = d
+            if best < np.inf:
+                known += 1
+                if best > zf + margin:
+                    beyond += 1
+    return known, beyond
 
 
 def _image(depth: npt.NDArray[np.floating]) -> npt.NDArray[np.floating]:
@@ -216,17 +235,10 @@ def free_space_violation(
     inside = (u >= 0) & (u < w) & (v >= 0) & (v < h)
     if inside.mean() < min_in_view:
         return 1.0  # mostly out of the picture: nothing to verify it by
-    u, v, z = u[inside], v[inside], p[inside, 2]
-    pix = v * w + u
-    order = np.lexsort((z, pix))  # the front-most model point of each pixel
-    first = np.ones(len(order), dtype=bool)
-    first[1:] = pix[order][1:] != pix[order][:-1]
-    front = order[first]
-    seen = _near(_image(depth), v[front], u[front], window // 2)
-    known = np.isfinite(seen)
-    if not known.any():
-        return 0.0
-    return float((seen[known] > z[front][known] + margin).mean())
+    known, beyond = _seen_through(
+        _image(depth), u[inside], v[inside], p[inside, 2], window // 2, float(margin)
+    )
+    return beyond / known if known else 0.0
 
 
 def occluded(
