@@ -41,6 +41,7 @@ from sortbot.speech.recognizer import (
     Recognition,
     StockRecognizer,
 )
+from sortbot.speech.rescore import SceneReader
 from sortbot.speech.synth import EspeakSynthesizer, PiperSynthesizer, Synthesizer, speak
 from sortbot.speech.voice import CONFIDENCE_MIN, expected_slots
 
@@ -144,6 +145,26 @@ def _recognizer(scene: Path) -> DomainRecognizer:
     return rec
 
 
+def _reader(scene: Path) -> SceneReader:
+    key = f"reader:{scene}"
+    if key not in _W:
+        res: Resources = _W["res"]
+        cases = res.case_base("en")
+        _W[key] = SceneReader(cases.language, res.lexicon, cases.destination_names(res.lexicon),
+                              res.scene(scene))  # fmt: skip
+    reader: SceneReader = _W[key]
+    return reader
+
+
+def _heard(scene: Path, audio: Audio, expect: tuple[str, ...], confidence: bool = True) -> tuple[
+        Recognition, tuple[str, ...]]:  # fmt: skip
+    """What the product's listener hears (the N-best read against the scene), and the
+    decoder's own first hypothesis."""
+    rec = _recognizer(scene)
+    r = rec.recognize(audio, confidence=confidence, expect=expect)
+    return _reader(scene).choose(r, expect, rec.vocabulary), r.words
+
+
 def _init() -> None:
     _W["res"] = Resources()
     _W["stock"] = StockRecognizer(AsrModel.english())
@@ -160,6 +181,7 @@ class Heard:
     cpu_rtf: float
     stock: tuple[str, ...] | None = None  # the reference recogniser's words (some clean cases)
     timed: bool = False  # the confidence pass ran
+    top: tuple[str, ...] = ()  # the decoder's own first hypothesis (before the N-best is read)
 
 
 def _babble(utts: list[str], seed: int, length: int) -> np.ndarray:
@@ -192,16 +214,16 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[
             x = audio
         else:
             x = Audio(mix_at_snr(audio.samples, noises[kind], snr), audio.rate)
-        r = rec.recognize(x, confidence=timed and snr is None, expect=utt.expect)
+        r, top = _heard(utt.scene, x, utt.expect, confidence=timed and snr is None)
         r = replace(r, words=rec.builder.respell(r.words))
         stock = None
         if with_stock and snr is None:
             stock = _W["stock"].recognize(x).words
         name = "clean" if snr is None else f"{kind} {snr:g} dB"
         conf_pass = timed and snr is None
-        out.append(
-            Heard(voice, name, ref, r.words, r.confidence, r.rtf, r.cpu_rtf, stock, conf_pass)
-        )
+        top = rec.builder.respell(top)
+        h = Heard(voice, name, ref, r.words, r.confidence, r.rtf, r.cpu_rtf, stock, conf_pass, top)
+        out.append(h)
     return out
 
 
@@ -212,10 +234,10 @@ class VoiceUser:
     user says it more slowly (20 words per minute slower each time), as people do; the same
     audio again would only be heard the same way."""
 
-    def __init__(self, session: Session, synth: Synthesizer, rec: DomainRecognizer) -> None:
+    def __init__(self, session: Session, synth: Synthesizer, scene: Path) -> None:
         self.session = session
         self.synth = synth
-        self.rec = rec
+        self.scene = scene
         self.last: Reply | None = None
         self.heard: list[Recognition] = []
         self._again = 0
@@ -231,7 +253,7 @@ class VoiceUser:
 
     def step(self, utterance: str) -> Reply:
         expect = expected_slots(self.last) if self.last is not None else ()
-        r = self.rec.recognize(speak(self._voice(), utterance), expect=expect)
+        r, _ = _heard(self.scene, speak(self._voice(), utterance), expect)
         self.heard.append(r)
         if not r.words or r.confidence < CONFIDENCE_MIN:
             assert self.last is not None
@@ -242,7 +264,7 @@ class VoiceUser:
         return self.last
 
 
-def _episode(task: tuple[Episode, bool]) -> tuple[Result, int]:
+def _episode(task: tuple[Episode, tuple[str, int, int] | None]) -> tuple[Result, int]:
     ep, voiced = task
     res: Resources = _W["res"]
     session = Session(
@@ -254,7 +276,7 @@ def _episode(task: tuple[Episode, bool]) -> tuple[Result, int]:
     )
     if not voiced:
         return play(ep, session), 0
-    user = VoiceUser(session, _synth(*PRODUCT_VOICE), _recognizer(ep.scene))
+    user = VoiceUser(session, _synth(*voiced), ep.scene)
     result = play(ep, user)
     return result, sum(1 for r in user.heard if r.confidence < CONFIDENCE_MIN)
 
@@ -304,9 +326,10 @@ def _calibration(heard: list[Heard], scene: Path) -> dict[str, list[float]]:
 
 
 def _latency(utts: list[Utterance], n: int) -> list[dict[str, float]]:
-    """End of speech -> first reply sample: the endpoint's pause, recognition of the turn,
-    the dialogue step, synthesis of the reply's first phrase (measured, the pause as set)."""
-    from sortbot.speech.endpoint import Endpointing
+    """End of speech -> first reply sample: the endpoint's pause, what is left of recognition
+    at the end of speech (the audio is decoded while it is spoken, in 30 ms frames as the
+    microphone gives them), the dialogue step, synthesis of the reply's first phrase."""
+    from sortbot.speech.endpoint import FRAME_SECONDS, Endpointing
 
     pause = Endpointing().pause
     res: Resources = _W["res"]
@@ -317,8 +340,12 @@ def _latency(utts: list[Utterance], n: int) -> list[dict[str, float]]:
         rec = _recognizer(u.scene)
         session = Session(res.scene(u.scene), res.language("en"), res.case_base("en"),
                           lexicon=res.lexicon, learn=False)  # fmt: skip
+        live = rec.start()
+        step = int(FRAME_SECONDS * audio.rate)
+        for i in range(0, len(audio.samples), step):
+            live.feed(Audio(audio.samples[i : i + step], audio.rate))
         t0 = time.perf_counter()
-        heard = rec.recognize(audio)
+        heard = live.finish()
         t1 = time.perf_counter()
         reply = session.step(heard.text)
         t2 = time.perf_counter()
@@ -365,6 +392,11 @@ def main() -> int:
         help="voices also measured under noise (the others clean only; 'all' for every one)",
     )
     ap.add_argument("--latency", type=int, default=20, help="short replies to time")
+    ap.add_argument(
+        "--table-voices",
+        default="espeak,piper",
+        help="voices the simulated user speaks Table II in (espeak: the product voice)",
+    )
     ap.add_argument("--plot", type=Path, default=None)
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
@@ -387,16 +419,23 @@ def main() -> int:
         for i, u in enumerate(utts)
     ]
     eps = episodes[:: args.episode_every]
+    table_voices = {
+        name: v
+        for name, v in REPLY_VOICES.items()
+        if any(name.startswith(t.strip()) for t in args.table_voices.split(",") if t.strip())
+    }
     t_start = time.perf_counter()
     with Pool(args.jobs, initializer=_init) as pool:
         heard: list[Heard] = []
         for chunk in tqdm(pool.imap_unordered(_one, tasks), total=len(tasks), desc="utterances",
                           file=sys.stderr):  # fmt: skip
             heard.extend(chunk)
-        typed = list(tqdm(pool.imap(_episode, [(e, False) for e in eps]), total=len(eps),
+        typed = list(tqdm(pool.imap(_episode, [(e, None) for e in eps]), total=len(eps),
                           desc="Table II typed", file=sys.stderr))  # fmt: skip
-        voiced = list(tqdm(pool.imap(_episode, [(e, True) for e in eps]), total=len(eps),
-                           desc="Table II by voice", file=sys.stderr))  # fmt: skip
+        voiced: dict[str, list[tuple[Result, int]]] = {}
+        for tv, v in table_voices.items():
+            voiced[tv] = list(tqdm(pool.imap(_episode, [(e, v) for e in eps]), total=len(eps),
+                                   desc=f"Table II by voice, {tv}", file=sys.stderr))  # fmt: skip
     _init()
     # replies with digits (coordinates) are left out: espeak reads them, the words do not show
     replies = sorted({t["text"] for r, _ in typed for t in r.transcript} - {""})
@@ -422,6 +461,13 @@ def main() -> int:
             cells.append(f"{100 * w:5.1f}% {100 * a:6.1f}%" if rows else "-")
         print(f"{v:20s} " + " ".join(f"{x:>15s}" for x in cells))
     all_clean = [h for h in heard if h.noise == "clean"]
+    for v in voices:
+        rows = [h for h in all_clean if h.voice == v]
+        w0, a0 = _table(rows, lambda h: h.top)
+        w1, a1 = _table(rows, lambda h: h.hyp)
+        print(f"  {v}, clean: the decoder's first hypothesis WER {100 * w0:.1f}% sentence "
+              f"accuracy {100 * a0:.1f}%; the N-best read against the scene {100 * w1:.1f}% / "
+              f"{100 * a1:.1f}%")  # fmt: skip
     w, a = _table(all_clean, lambda h: h.hyp)
     w10 = _table([h for h in heard if h.noise.endswith(" 10 dB")], lambda h: h.hyp)[0]
     print(f"\nall voices, clean: WER {100 * w:.1f}% (target <= 3%), sentence accuracy "
@@ -442,18 +488,20 @@ def main() -> int:
           "(target <= 0.1)")  # fmt: skip
 
     tr_typed = rates([r for r, _ in typed])
-    tr_voice = rates([r for r, _ in voiced])
-    again = sum(n for _, n in voiced)
+    tr_voice = {name: rates([r for r, _ in res]) for name, res in voiced.items()}
     print("\nTable II (proposed), correct rate per dataset:")
-    print(f"{'':10s} " + " ".join(f"{d:>7s}" for d in sorted(tr_typed)) + "    all")
-    for name, rr, res in (("typed", tr_typed, typed), ("by voice", tr_voice, voiced)):
-        overall = sum(r.correct for r, _ in res) / len(res)
-        print(f"{name:10s} " + " ".join(f"{100 * rr[d]:6.1f}%" for d in sorted(rr))
+    print(f"{'':24s} " + " ".join(f"{d:>7s}" for d in sorted(tr_typed)) + "    all")
+    t2_rows: list[tuple[str, dict[str, float], list[tuple[Result, int]]]] = [
+        ("typed", tr_typed, typed)
+    ]
+    t2_rows += [(f"by voice, {n.split(' (')[0]}", tr_voice[n], voiced[n]) for n in voiced]
+    for label, rr, t2 in t2_rows:
+        overall = sum(r.correct for r, _ in t2) / len(t2)
+        print(f"{label:24s} " + " ".join(f"{100 * rr[d]:6.1f}%" for d in sorted(rr))
               + f" {100 * overall:6.1f}%")  # fmt: skip
-    print(
-        f"(by voice: product voice espeak {PRODUCT_VOICE[1]} wpm, {again} turns heard with "
-        "low confidence and asked again)"
-    )
+    for tv, t2 in voiced.items():
+        print(f"({tv}: {sum(n for _, n in t2)} turns heard with low confidence and asked "
+              "again; espeak then speaks 20 wpm slower each time)")  # fmt: skip
     for name, (rt_ok, rt_n, rt_wrong) in round_trips.items():
         print(f"\nsynthesis round trip, {name}: {rt_ok}/{rt_n} = {100 * rt_ok / max(rt_n, 1):.1f}%"
               " of the robot's replies recognised back exactly (target >= 99%; paper 99%)")  # fmt: skip

@@ -2,8 +2,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from sortbot.speech.audio import Audio
-from sortbot.speech.endpoint import Endpointing, Segment, TurnJoiner, energy_vad, segments
+from sortbot.speech.audio import Audio, from_pcm16
+from sortbot.speech.endpoint import (
+    Endpointing,
+    Segment,
+    Speech,
+    TurnJoiner,
+    energy_vad,
+    events,
+    segments,
+)
 
 FRAME = 480  # 30 ms at 16 kHz
 
@@ -55,3 +63,19 @@ def test_a_fragment_nobody_completes_is_the_turn_after_the_window() -> None:
     turn = joiner.feed(2.05)
     assert turn is not None and turn.parts == 1 and turn.judged == "fragment"
     assert joiner.close() is None
+
+
+def test_the_speech_as_it_comes_is_the_segment_heard_at_its_end() -> None:
+    """A decoder fed the Speech events while the user speaks has heard exactly the segment's
+    audio when the segment ends (so only the end of the search is left then)."""
+    timing = Endpointing(pause=0.3, min_speech=0.15, lead=0.06)
+    stream = _frames("....ss" + "." * 12 + "ssssssss" + "." * 12 + "ssssss" + "....")
+    fed: list[bytes] = []
+    heard: list[bytes] = []
+    for item in events(stream, energy_vad(), timing):
+        if isinstance(item, Speech):
+            fed = [item.pcm] if item.first else [*fed, item.pcm]
+        elif isinstance(item, Segment):
+            assert np.array_equal(from_pcm16(b"".join(fed)).samples, item.audio.samples)
+            heard.append(b"".join(fed))
+    assert len(heard) == 2  # the click started a stream that no segment ended

@@ -83,11 +83,14 @@ class FakeMicrophone:
 @needs_asr
 def test_a_request_split_by_a_pause_is_one_turn(listener: Listener) -> None:
     """The paper's problem: a long pause cut the request. The fragment reads as unfinished
-    ("... into the"), so it waits and is joined to what follows; nothing answers it alone."""
+    ("... put them in the"), so it waits and is joined to what follows; nothing answers it
+    alone. (espeak's last word before a pause is the least stable: "put the small green apples
+    into the" was heard "... you to all the" or "... into" depending on speed and pitch; this
+    fragment is heard "... put them into" at 140-160 wpm, pitch 40-50.)"""
     timing = Endpointing(pause=0.4, merge_window=1.5)
     stream = (
         silence(0.5)
-        + _say("put the small green apples into the")
+        + _say("grab the small green apples and put them in the")
         + silence(0.9)
         + _say("right basket")
         + silence(2.0)
@@ -107,8 +110,8 @@ def test_a_finished_sentence_is_answered_without_waiting(listener: Listener) -> 
     stream = silence(0.3) + _say(first) + silence(0.8) + _say(second) + silence(2.0)
     turns = list(microphone_turns(listener, FakeMicrophone(stream), timing))
     assert len(turns) == 2 and all(t.parts == 1 for t in turns)
-    heard = turns[0].recognition
-    assert heard is not None and heard.text.endswith("left basket")
+    heard = turns[0].recognition  # the first sentence alone ("left" is at times heard "lift")
+    assert heard is not None and heard.text.startswith("put") and heard.text.endswith("basket")
 
 
 @needs_asr

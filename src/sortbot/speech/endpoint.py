@@ -20,13 +20,14 @@ from sortbot.speech.audio import RATE, Audio, from_pcm16, silence
 R = TypeVar("R")
 
 FRAME_SECONDS = 0.03
+GAP = 0.2  # silence put between two joined segments
 
 
 @dataclass(frozen=True)
 class Endpointing:
     """Timing of the endpointer, in seconds."""
 
-    pause: float = 0.45  # silence that ends a segment
+    pause: float = 0.3  # silence that ends a segment (a fragment is caught by TurnJoiner)
     min_speech: float = 0.15  # shorter bursts are clicks, not speech
     lead: float = 0.2  # audio kept before the speech started (its onset)
     merge_window: float = 1.5  # how long a fragment waits for the rest of the request
@@ -41,16 +42,28 @@ class Segment:
     end: float
 
 
-def segments(
+@dataclass(frozen=True)
+class Speech:
+    """Audio of a segment as it comes, before the segment has ended: its onset (the lead
+    kept before the speech started, and the first speech frame) with ``first``, then each
+    frame; a decoder fed these has heard the segment's audio when the :class:`Segment` comes."""
+
+    pcm: bytes
+    first: bool
+
+
+def events(
     frames: Iterable[bytes],
     is_speech: Callable[[bytes], bool],
     timing: Endpointing = Endpointing(),
     rate: int = RATE,
-) -> Iterator[Segment | float]:
-    """Cut a frame stream into speech segments.
+) -> Iterator[Speech | Segment | float]:
+    """Cut a frame stream into speech segments, with the speech as it comes.
 
-    Yields each :class:`Segment` as soon as its closing pause has passed, and the stream time
-    (a float) after every frame outside speech, so that a caller can act on timeouts.
+    Yields :class:`Speech` for the audio of a segment under way, each :class:`Segment` as soon
+    as its closing pause has passed, and the stream time (a float) after every frame outside
+    speech, so that a caller can act on timeouts. Speech too short to be a segment (a click)
+    yields no Segment: the next ``first`` Speech starts anew.
     """
     frame_len = None
     t = 0.0
@@ -68,11 +81,13 @@ def segments(
                 speech = [*lead, frame]
                 start = t - frame_len * (len(lead) + 1)
                 silent, voiced = 0.0, frame_len
+                yield Speech(b"".join(speech), True)
             else:
                 lead = [*lead, frame][-max(1, round(timing.lead / frame_len)) :]
                 yield t
             continue
         speech.append(frame)
+        yield Speech(frame, False)
         if speaking:
             silent = 0.0
             voiced += frame_len
@@ -85,6 +100,18 @@ def segments(
             yield t
     if speech and voiced >= timing.min_speech:
         yield Segment(from_pcm16(b"".join(speech), rate), start, t - silent)
+
+
+def segments(
+    frames: Iterable[bytes],
+    is_speech: Callable[[bytes], bool],
+    timing: Endpointing = Endpointing(),
+    rate: int = RATE,
+) -> Iterator[Segment | float]:
+    """:func:`events` without the speech under way: segments and stream times."""
+    for item in events(frames, is_speech, timing, rate):
+        if not isinstance(item, Speech):
+            yield item
 
 
 def energy_vad(threshold: float = 0.01) -> Callable[[bytes], bool]:
@@ -147,6 +174,11 @@ class TurnJoiner(Generic[R]):
         finished, self._last = self.judge(self._audio())
         return self._flush() if finished else None
 
+    def held(self) -> Audio | None:
+        """The fragment waiting, as the next segment will be joined to it (with the gap), or
+        None: what a decoder fed while the next segment is spoken must hear first."""
+        return self._audio() + silence(GAP, self._held[0].audio.rate) if self._held else None
+
     def close(self) -> Turn[R] | None:
         """The held fragment at the end of the stream, if any."""
         return self._flush() if self._held else None
@@ -154,7 +186,7 @@ class TurnJoiner(Generic[R]):
     def _audio(self) -> Audio:
         audio = self._held[0].audio
         for seg in self._held[1:]:
-            audio = audio + silence(0.2, audio.rate) + seg.audio
+            audio = audio + silence(GAP, audio.rate) + seg.audio
         return audio
 
     def _flush(self) -> Turn[R]:

@@ -2,7 +2,8 @@
 
 The domain model (what the robot understands, :mod:`sortbot.speech.corpus`) is mixed with a
 background word loop (:mod:`sortbot.speech.background`); every word gets a pronunciation
-(:mod:`sortbot.speech.pronounce`). The posterior of the best path is the confidence.
+(:mod:`sortbot.speech.pronounce`). The confidence is the best path's likelihood against a free
+phone loop's. Both searches run while the user speaks (:class:`Live`).
 """
 
 from __future__ import annotations
@@ -99,6 +100,7 @@ class Recognition:
     audio_seconds: float
     decode_seconds: float
     cpu_seconds: float = 0.0  # the process's CPU time for it (wall time suffers from load)
+    wait_seconds: float = 0.0  # of decode_seconds, those after the end of speech (finish)
 
     @property
     def rtf(self) -> float:
@@ -109,15 +111,28 @@ class Recognition:
         return self.cpu_seconds / self.audio_seconds if self.audio_seconds else 0.0
 
 
+BLOCK_SECONDS = 0.1  # audio handed to the search at a time when a whole utterance is given
+
+
 class Decoder:
-    """One PocketSphinx decoder: the word search, and a phone loop for the confidence.
+    """Two PocketSphinx decoders over the same frames: the word search, and a free phone loop
+    for the confidence.
 
     The confidence is the likelihood ratio of the best word path to the best free phone
     sequence over the same audio (a filler model): speech the words explain as well as any
-    phones could scores near 1, speech forced onto the wrong words scores lower.
+    phones could scores near 1, speech forced onto the wrong words scores lower. Both searches
+    run while the audio comes in (:meth:`start`, :class:`Live`), so at the end of speech only
+    their last passes are left.
     """
 
-    def __init__(self, model: AsrModel, lm: Path | None, dictionary: Path) -> None:
+    def __init__(
+        self,
+        model: AsrModel,
+        lm: Path | None,
+        dictionary: Path,
+        phone_loop: bool = True,
+        cmn: tuple[str, str | None] | None = None,
+    ) -> None:
         try:
             import pocketsphinx as ps
         except ImportError as err:
@@ -129,7 +144,10 @@ class Decoder:
             "bestpath": True,
             "dither": True,  # synthetic or gated audio has exact zeros, log(0) in the features
             "seed": 1,  # the dither's noise is the same every run: a WAV is heard the same way
-            "fwdflat": True,  # the flat second pass: ~10% slower, steadier on fragments
+            "fwdflat": True,  # the flat second pass (~60 ms after the end of speech): its score is what the confidence is calibrated on
+            # cepstral mean updated as frames come (the model's own "batch" waits for the whole
+            # utterance, so nothing could be searched before it ended); see :attr:`warm`
+            "cmn": "live",
             "logfn": "/dev/null",
             "samprate": RATE,
             **EXTRA_CONFIG,
@@ -137,13 +155,32 @@ class Decoder:
         try:
             self._ps = ps.Decoder(**args)
             self._words = self._ps.current_search()
-            phone_lm = model.hmm.parent / f"{model.hmm.name}-phone.lm.bin"
-            self._ps.add_allphone_file("phones", str(phone_lm) if phone_lm.exists() else None)
+            self._phones = ps.Decoder(**{**args, "lm": None}) if phone_loop else None
+            if self._phones is not None:
+                phone_lm = model.hmm.parent / f"{model.hmm.name}-phone.lm.bin"
+                lm_path = str(phone_lm) if phone_lm.exists() else None
+                self._phones.add_allphone_file("phones", lm_path)
+                self._phones.activate_search("phones")
         except (RuntimeError, ValueError, KeyError) as err:
             raise SpeechError(
                 "no_model", f"{model.hmm}: PocketSphinx cannot load it ({err})"
             ) from None
         self.joiner = speech_language(model.lang).joiner
+        self._live: Live | None = None
+        #: The live cepstral mean starts from the model's generic estimate, which is far from a
+        #: given voice and channel: the first utterance was heard badly ("put the small green
+        #: apples" as "robot the small green apples"). Until the estimate has seen one
+        #: utterance, an utterance is decoded again at its end with the estimate it left; a
+        #: recogniser rebuilt for a new scene takes over the old one's (``cmn``).
+        self.warm = cmn is not None
+        if cmn is not None:
+            self._ps.set_cmn(cmn[0])
+            if self._phones is not None and cmn[1] is not None:
+                self._phones.set_cmn(cmn[1])
+
+    def cmn(self) -> tuple[str, str | None]:
+        """The cepstral mean estimates of both searches, for a decoder that follows this one."""
+        return self._ps.get_cmn(), self._phones.get_cmn() if self._phones is not None else None
 
     def add_lm(self, name: str, lm: Path) -> None:
         """Another language model over the same dictionary, decoded with ``search=name``."""
@@ -152,12 +189,20 @@ class Decoder:
         except (RuntimeError, ValueError, KeyError) as err:
             raise SpeechError("recognition", f"{lm}: PocketSphinx cannot load it ({err})") from None
 
-    def _run(self, search: str, pcm: bytes) -> Any:
-        self._ps.activate_search(search)
-        self._ps.start_utt()
-        self._ps.process_raw(pcm, False, True)
-        self._ps.end_utt()
-        return self._ps.hyp()
+    def start(
+        self,
+        vocabulary: frozenset[str] | None,
+        confidence: bool = True,
+        search: str | None = None,
+    ) -> Live:
+        """Begin an utterance (an unfinished one before it is dropped); ``confidence=False``
+        skips the phone loop (confidence 0), for measurements of the words alone; ``search``
+        names a model given to :meth:`add_lm` (default: the decoder's own)."""
+        if self._live is not None:
+            self._live.drop()
+        self._ps.activate_search(search or self._words)
+        self._live = Live(self, vocabulary, confidence)
+        return self._live
 
     def decode(
         self,
@@ -166,41 +211,121 @@ class Decoder:
         confidence: bool = True,
         search: str | None = None,
     ) -> Recognition:
-        """Recognise one utterance; ``confidence=False`` skips the phone-loop pass (and reports
-        confidence 0), for measurements of the words alone; ``search`` names a model given to
-        :meth:`add_lm` (default: the decoder's own)."""
-        t0, c0 = time.perf_counter(), time.process_time()
-        pcm = (silence(LEAD_IN) + audio.at(RATE)).pcm16()
-        hyp = self._run(search or self._words, pcm)
-        words: Tokens = ()
+        """Recognise a whole utterance, handed over block by block as a microphone would."""
+        live = self.start(vocabulary, confidence, search)
+        step = int(BLOCK_SECONDS * audio.rate)
+        for i in range(0, len(audio.samples), step):
+            live.feed(Audio(audio.samples[i : i + step], audio.rate))
+        return live.finish()
+
+    def _hypothesis(self) -> tuple[Any, Tokens, list[str]]:
+        hyp = self._ps.hyp()
+        if hyp is None:
+            return None, (), []
+        words = tuple(
+            s.word.split("(")[0] for s in self._ps.seg() if not s.word.startswith(("<", "["))
+        )
         alts: list[str] = []
-        if hyp is not None:
-            words = tuple(
-                s.word.split("(")[0] for s in self._ps.seg() if not s.word.startswith(("<", "["))
-            )
-            for n in self._ps.nbest():
-                if n is None:
-                    break
-                alt = self.joiner.join(w for w in n.hypstr.split() if not w.startswith("<"))
-                if alt and alt != self.joiner.join(words) and alt not in alts:
-                    alts.append(alt)
-                if len(alts) >= ALTERNATIVES:
-                    break
+        for n in self._ps.nbest():
+            if n is None:
+                break
+            alt = self.joiner.join(w for w in n.hypstr.split() if not w.startswith("<"))
+            if alt and alt != self.joiner.join(words) and alt not in alts:
+                alts.append(alt)
+            if len(alts) >= ALTERNATIVES:
+                break
+        return hyp, words, alts
+
+
+class Live:
+    """One utterance decoded while it is spoken: :meth:`feed` the audio as it comes (both
+    searches advance), :meth:`finish` at the end of speech: only the searches' last passes,
+    the best path and the confidence are left then. Made by :meth:`Decoder.start`."""
+
+    def __init__(self, decoder: Decoder, vocabulary: frozenset[str] | None, confidence: bool):
+        self._d = decoder
+        self._vocabulary = vocabulary
+        self.samples = 0  # samples fed (at their own rate), the lead-in not counted
+        self.seconds = 0.0
+        self._wall = self._cpu = 0.0
+        self._pcm: list[bytes] = []  # kept while the cepstral mean is not yet warm
+        self._open = True
+        decoders = [decoder._ps]
+        if confidence and decoder._phones is not None:
+            decoders.append(decoder._phones)
+        self._cmn_before = [ps.get_cmn() for ps in decoders]
+        for ps in decoders:
+            ps.start_utt()
+        self._decoders = decoders
+        self._push(silence(LEAD_IN))
+
+    def _push(self, audio: Audio) -> None:
+        t0, c0 = time.perf_counter(), time.process_time()
+        pcm = audio.at(RATE).pcm16()
+        if not self._d.warm:
+            self._pcm.append(pcm)
+        for ps in self._decoders:
+            ps.process_raw(pcm, False, False)
+        self._wall += time.perf_counter() - t0
+        self._cpu += time.process_time() - c0
+
+    def feed(self, audio: Audio) -> None:
+        """The next piece of the utterance (any rate)."""
+        if not self._open:
+            raise SpeechError("recognition", "this utterance is finished")
+        self.samples += len(audio.samples)
+        self.seconds += audio.seconds
+        self._push(audio)
+
+    def drop(self) -> None:
+        """Abandon the utterance (speech that turned out to be a click)."""
+        if self._open:
+            for ps in self._decoders:
+                ps.end_utt()
+            self._open = False
+
+    def finish(self) -> Recognition:
+        """End the utterance: the words, the alternatives, the confidence."""
+        if not self._open:
+            raise SpeechError("recognition", "this utterance is finished")
+        t0, c0 = time.perf_counter(), time.process_time()
+        d = self._d
+        self.drop()
+        warming = not d.warm
+        if warming:  # decoded again with the estimate this utterance left
+            pcm = b"".join(self._pcm)
+            for ps in self._decoders:
+                ps.start_utt()
+                ps.process_raw(pcm, False, False)
+                ps.end_utt()
+        hyp, words, alts = d._hypothesis()
+        voc = self._vocabulary
+        ood = tuple(w for w in words if voc is not None and w not in voc)
+        if not words or len(ood) == len(words):
+            # nothing of the task heard (a noise burst is heard as a general word or two, "if"):
+            # its spectrum must not become the channel's estimate for the next turn
+            for ps, cmn in zip(self._decoders, self._cmn_before, strict=True):
+                ps.set_cmn(cmn)
+        elif warming:
+            d.warm = True
         conf = 0.0
-        if confidence and words and hyp is not None:
-            phones = self._run("phones", pcm)
+        if len(self._decoders) > 1 and words and hyp is not None:
+            phones = self._decoders[1].hyp()
             if phones is not None and phones.score > 0:
                 conf = min(1.0, hyp.score / phones.score)
-        ood = tuple(w for w in words if vocabulary is not None and w not in vocabulary)
+        if d._live is self:
+            d._live = None
+        wait = time.perf_counter() - t0
         return Recognition(
-            self.joiner.join(words),
+            d.joiner.join(words),
             words,
             conf,
             tuple(alts),
             ood,
-            audio.seconds,
-            time.perf_counter() - t0,
-            time.process_time() - c0,
+            self.seconds,
+            self._wall + wait,
+            self._cpu + time.process_time() - c0,
+            wait,
         )
 
 
@@ -255,7 +380,8 @@ class CorpusRecognizer:
             for i, p in enumerate(prons[w])
         ]
         (root / "domain.dict").write_text("\n".join(lines) + "\n", encoding="utf-8")
-        self._decoder = Decoder(self.model, root / "domain.arpa", root / "domain.dict")
+        cmn = self._decoder.cmn() if self._decoder is not None and self._decoder.warm else None
+        self._decoder = Decoder(self.model, root / "domain.arpa", root / "domain.dict", cmn=cmn)
         self.lm = lm
         self.vocabulary = frozenset(w for s in corpus for w in s) | frozenset(words)
         self.generated = {w: prons[w] for w in generated}
@@ -278,13 +404,21 @@ class CorpusRecognizer:
         """The language model a search uses (the general one for None or an unknown name)."""
         return self._searches.get(name, self.lm) if name else self.lm
 
+    def _search(self, search: str | None) -> tuple[Decoder, str | None]:
+        if self._decoder is None:
+            raise SpeechError("recognition", "the recogniser has no language model yet")
+        return self._decoder, search if search in self._searches else None
+
     def recognize(
         self, audio: Audio, confidence: bool = True, search: str | None = None
     ) -> Recognition:
-        if self._decoder is None:
-            raise SpeechError("recognition", "the recogniser has no language model yet")
-        name = search if search in self._searches else None
-        return self._decoder.decode(audio, self.vocabulary, confidence, name)
+        decoder, name = self._search(search)
+        return decoder.decode(audio, self.vocabulary, confidence, name)
+
+    def start(self, confidence: bool = True, search: str | None = None) -> Live:
+        """An utterance to decode while it is spoken (:class:`Live`)."""
+        decoder, name = self._search(search)
+        return decoder.start(self.vocabulary, confidence, name)
 
     def close(self) -> None:
         self._tmp.cleanup()
@@ -347,12 +481,17 @@ class DomainRecognizer(CorpusRecognizer):
     ) -> Recognition:
         return super().recognize(audio, confidence, search or self.expectation(expect))
 
+    def start(
+        self, confidence: bool = True, search: str | None = None, expect: Sequence[str] = ()
+    ) -> Live:
+        return super().start(confidence, search or self.expectation(expect))
+
 
 class StockRecognizer:
     """The reference: PocketSphinx with the model's own general language model."""
 
     def __init__(self, model: AsrModel) -> None:
-        self._decoder = Decoder(model, model.stock_lm, model.dictionary)
+        self._decoder = Decoder(model, model.stock_lm, model.dictionary, phone_loop=False)
 
     def recognize(self, audio: Audio) -> Recognition:
         return self._decoder.decode(audio, None, confidence=False)

@@ -15,13 +15,14 @@ from sortbot.dialogue.reply import Reply
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.model import SemanticMap
-from sortbot.speech.audio import Audio, read_wav, write_wav
+from sortbot.speech.audio import Audio, from_pcm16, read_wav, write_wav
 from sortbot.speech.corpus import CorpusBuilder
 from sortbot.speech.devices import Microphone, Speaker
-from sortbot.speech.endpoint import Endpointing, TurnJoiner, pocketsphinx_vad, segments
+from sortbot.speech.endpoint import Endpointing, Speech, TurnJoiner, events, pocketsphinx_vad
 from sortbot.speech.errors import SpeechError
 from sortbot.speech.ngram import EOS
-from sortbot.speech.recognizer import DomainRecognizer, Recognition, default_model
+from sortbot.speech.recognizer import DomainRecognizer, Live, Recognition, default_model
+from sortbot.speech.rescore import SceneReader
 from sortbot.speech.synth import Synthesizer, TtsName, synthesizer
 
 #: Below this the robot asks to hear it again, never acts on it. Measured (bench/speech_bench.py,
@@ -108,24 +109,57 @@ class Listener:
     :meth:`expect` tells it what the robot has just asked, so the next turns are heard with
     the model weighted to those answers."""
 
-    def __init__(self, recognizer: DomainRecognizer, confidence_min: float = CONFIDENCE_MIN):
+    def __init__(
+        self,
+        recognizer: DomainRecognizer,
+        confidence_min: float = CONFIDENCE_MIN,
+        reader: SceneReader | None = None,
+    ):
         self.recognizer = recognizer
         self.confidence_min = confidence_min
+        self.reader = reader  # picks among the N-best by what the dialogue reads in them
         self.expecting: tuple[str, ...] = ()
+        self._live: Live | None = None
 
     def update_scene(self, scene: SemanticMap) -> None:
         self.recognizer.update_scene(scene)
+        if self.reader is not None:
+            self.reader.update_scene(scene)
+
+    def _read(self, rec: Recognition) -> Recognition:
+        if self.reader is None:
+            return rec
+        return self.reader.choose(rec, self.expecting, self.recognizer.vocabulary)
 
     def expect(self, reply: Reply) -> None:
         """The robot's last reply: its question decides the answers expected next."""
         self.expecting = expected_slots(reply)
 
     def recognize(self, audio: Audio) -> Recognition:
-        return self.recognizer.recognize(audio, expect=self.expecting)
+        return self._read(self.recognizer.recognize(audio, expect=self.expecting))
+
+    def begin(self, before: Audio | None = None) -> None:
+        """Speech has started: decode it as it comes (:meth:`feed`); ``before``, a held
+        fragment and the gap, is heard first, so the joined turn needs no second decoding."""
+        self._live = self.recognizer.start(expect=self.expecting)
+        if before is not None:
+            self._live.feed(before)
+
+    def feed(self, audio: Audio) -> None:
+        """More of the speech under way (after :meth:`begin`)."""
+        if self._live is not None:
+            self._live.feed(audio)
 
     def judge(self, audio: Audio) -> tuple[bool, Recognition]:
-        """Recognise; and does the sentence read as finished (p(</s> | last two words))?"""
-        rec = self.recognize(audio)
+        """Recognise (finish the utterance decoded while it was spoken, if it was fed exactly
+        this audio); and does the sentence read as finished (p(</s> | last two words))?"""
+        live, self._live = self._live, None
+        if live is not None and live.samples == len(audio.samples):
+            rec = self._read(live.finish())
+        else:
+            if live is not None:
+                live.drop()
+            rec = self.recognize(audio)
         lm = self.recognizer.model_for(self.recognizer.expectation(self.expecting))
         finished = not rec.words or lm.p(EOS, rec.words[-2:]) >= END_MIN
         return finished, rec
@@ -146,11 +180,17 @@ def file_turns(listener: Listener, files: list[Path], audio: list[Audio]) -> Ite
 def microphone_turns(
     listener: Listener, mic: Microphone, timing: Endpointing = DEFAULT_TIMING
 ) -> Iterator[Heard]:
-    """Turns from the microphone: VAD segments, a fragment held to join what follows."""
+    """Turns from the microphone: VAD segments, decoded while they are spoken, a fragment
+    held to join what follows."""
     classify, frame_bytes = pocketsphinx_vad(mic.rate)
     joiner: TurnJoiner[Recognition] = TurnJoiner(listener.judge, timing)
     started = time.perf_counter()
-    for item in segments(mic.frames(frame_bytes), classify, timing, mic.rate):
+    for item in events(mic.frames(frame_bytes), classify, timing, mic.rate):
+        if isinstance(item, Speech):
+            if item.first:
+                listener.begin(joiner.held())
+            listener.feed(from_pcm16(item.pcm, mic.rate))
+            continue
         turn = joiner.feed(item)
         if turn is not None:
             heard = listener.heard(turn.judged, "microphone", turn.parts)
@@ -199,7 +239,8 @@ def make_listener(
 ) -> Listener:
     model = default_model(opts.lang, opts.asr_model)
     builder = CorpusBuilder(opts.lang, lexicon, cases)
-    return Listener(DomainRecognizer(builder, model, scene))
+    reader = SceneReader(cases.language, lexicon, cases.destination_names(lexicon), scene)
+    return Listener(DomainRecognizer(builder, model, scene), reader=reader)
 
 
 def make_mouth(opts: VoiceOptions, speaker: Speaker | None, mic: Microphone | None) -> Mouth:
