@@ -66,6 +66,14 @@ class Discovery:
     loss: float = 0.0
 
 
+#: s a participant stays known without hearing from it (Cyclone's default is 10 s). With the
+#: default, the lossy-link test (30% of one host's packets dropped) failed about one run in
+#: three: a reliable sample that host wrote (an intention, a greeting) never arrived in two
+#: minutes; with 60 s, none of six runs did. A node's own liveliness is its heartbeat on
+#: ``alive``, watched by the supervisor, not this lease.
+LEASE_S = 60
+
+
 def discovery_config(d: Discovery) -> str:
     """The Cyclone DDS XML configuration for ``d`` (multicast off, peers named).
 
@@ -82,7 +90,7 @@ def discovery_config(d: Discovery) -> str:
         "<AllowMulticast>false</AllowMulticast><MaxMessageSize>65500B</MaxMessageSize></General>"
         f"<Discovery><ParticipantIndex>auto</ParticipantIndex>"
         f"<MaxAutoParticipantIndex>{d.max_participants}</MaxAutoParticipantIndex>"
-        f"<Peers>{peers}</Peers></Discovery>"
+        f"<Peers>{peers}</Peers><LeaseDuration>{LEASE_S} s</LeaseDuration></Discovery>"
         f"<Internal>{lossy}<SocketReceiveBufferSize min='default' max='16MB'/></Internal>"
         "</Domain></CycloneDDS>"
     )

@@ -32,6 +32,9 @@ from sortbot.scene.xml_io import write_text_atomic
 log = logging.getLogger("sortbot.nodes")
 
 ASK_AGAIN = 2.0  # s before asking again for a look while no map has come; doubles each time
+RESEND = 5.0  # s before a waiting intention is sent again; doubles each time, to RESEND_MAX
+RESEND_MAX = 40.0  # (a lossy link can stall a reliable sample for minutes; the same id is
+# carried out once: solution parsing drops an intention it has seen)
 ASK_AGAIN_MAX = 8.0  # (a graph still starting perceives slowly: each look it asks costs a
 # render, a fused cloud and a recognition, which only slows the first map further)
 
@@ -68,6 +71,9 @@ class ReasoningNode(Node):
         self.heard: list[str] = []  # utterances since the last finished task
         self.waiting: str | None = None  # id of the intention whose outcome is awaited
         self.waiting_to: int | None = None  # and its destination
+        self.sent: rm.Intention | None = None  # the waiting intention, to send again
+        self.resend_at = 0.0
+        self.resend_after = RESEND
         self.told: set[str] = set()
         self.journal = self._load_journal()
         self.pub_tts = self.publisher(T.TEXT_TO_SPEECH)
@@ -160,6 +166,10 @@ class ReasoningNode(Node):
         self._save()
 
     def tick(self) -> None:
+        sent = self.sent
+        if sent is not None and sent.id == self.waiting and time.monotonic() >= self.resend_at:
+            log.debug("reasoning: no outcome for %s yet: sent again", self.waiting)
+            self._send(sent, 2.0 * self.resend_after)
         if self.session is None:  # nothing seen yet: ask the camera again now and then
             if time.monotonic() - self.last_map > self.ask_again:
                 if self.last_map > 0.0:
@@ -197,7 +207,12 @@ class ReasoningNode(Node):
         self._save()
         self.say(reply, intention, msg.data)
         if intention is not None:
-            self.pub_intention.publish(intention)
+            self._send(intention, RESEND)
+
+    def _send(self, intention: rm.Intention, after: float) -> None:
+        self.pub_intention.publish(intention)
+        self.sent, self.resend_after = intention, min(after, RESEND_MAX)
+        self.resend_at = time.monotonic() + self.resend_after
 
     def _outcome(self, msg: rm.Outcome) -> None:
         if (
