@@ -73,7 +73,7 @@ def test_any_said_of_the_objects_does_not_choose_the_container(
 
 
 def test_any_answering_how_many_is_one(session_zh: SessionFactory, rows: SemanticMap) -> None:
-    ask, r = talk(session_zh, rows, "把青苹果放进盒子", "哪个都行")
+    ask, r = talk(session_zh, "把青苹果放进盒子", "哪个都行", scene=rows)
     assert ask.act == "ask" and "Obj_qty" in ask.slots, ask.text
     assert r.act == "confirm" and r.intention is not None, r.text
     assert len(r.intention.objects) == 1 and set(r.intention.objects) <= {4, 5}
@@ -83,7 +83,7 @@ def test_both_answers_which_one_of_a_question(
     session_zh: SessionFactory, rows: SemanticMap
 ) -> None:
     """青苹果在哪 - 两个都要: a number answers "which one?", even said with 要."""
-    which, r = talk(session_zh, rows, "青苹果在哪", "两个都要")
+    which, r = talk(session_zh, "青苹果在哪", "两个都要", scene=rows)
     assert which.act == "mismatch", which.text
     assert r.act == "inform" and r.answer is not None, r.text
     assert sorted(r.answer["objects"]) == [4, 5]
