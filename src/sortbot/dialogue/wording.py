@@ -300,7 +300,7 @@ class ChineseWording:
         noun = p.noun or (self.lexicon.word("names", p.name, "zh") if p.name else "东西")
         if color and noun.startswith(color):
             color = ""  # 橙子, not 橙橙子
-        if color and not (p.noun or p.name):
+        if color and p.color and not (p.noun or p.name):
             color = self.lexicon.word("colors", p.color, "zh") + "的"  # 橙色的东西, not 橙东西
         head = size.rstrip("的") + color + noun
         if p.location:
