@@ -279,3 +279,37 @@ def test_a_colour_word_of_the_scene_the_lexicon_lacks_is_a_colour(
     assert _proposed(navy) == ([1], 3)  # "navy" was dropped and the robot asked which block
     (blue,) = talk(session_en, "put the blue block in the bin", scene=blocks, learn=False)
     assert _proposed(blue) == ([2], 3)
+
+
+# -- a second object said after a whole command goes where the first went ---------------------
+
+
+@pytest.mark.parametrize(
+    ("line", "second"),
+    [
+        # "at the front" singles out no basket (both stand at one depth): it says which apple
+        ("put the big red apple in the left basket and also the small red apple at the front",
+         ((2,), 6)),
+        ("put the big red apple in the left basket and the small red apple at the front",
+         ((2,), 6)),
+        ("put the big red apple in the left basket, then the green apple at the back", ((5,), 6)),
+        # a place that picks one basket is where the second goes
+        ("put the big red apple in the left basket and the green ones on the right", ((4, 5), 7)),
+        ("put the big red apple in the left basket and the green ones in the right one",
+         ((4, 5), 7)),
+    ],
+)  # fmt: skip
+def test_a_second_object_after_a_whole_command_is_not_lost(
+    session_en: SessionFactory, line: str, second: tuple[tuple[int, ...], int]
+) -> None:
+    s = session_en(learn=False)
+    r = s.step(line)
+    if r.act == "ask":  # "the green ones": how many may be asked first
+        r = s.step("both")
+    assert r.act == "confirm" and "first" in r.text, r.text
+    assert [(i.objects, i.to) for i in r.intentions] == [((1,), 6), second]
+
+
+def test_colour_ones_then_a_place_is_where_they_go(session_en: SessionFactory) -> None:
+    (r,) = talk(session_en, "can you put the two green ones on the right", learn=False)
+    assert _proposed(r) == ([4, 5], 7)

@@ -11,6 +11,7 @@ from sortbot.dialogue.rules import fragment
 from sortbot.dialogue.state import Discussing, Pending, Plan
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Mention
+from sortbot.reasoning.belief import select_by_location
 from sortbot.reasoning.desire import replenish
 from sortbot.reasoning.interaction import Assessment, assess_sort
 from sortbot.reasoning.slots import about_object
@@ -25,9 +26,14 @@ class Commands(Turns):
         pieces: list[str] = []
         for piece in split_commands(text, m):
             excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
-            if pieces and (
-                excepting
-                or not (self._is_command(piece) and self._is_command(pieces[-1], whole=True))
+            also = bool(pieces) and self._after_then(text, piece, m) and self._object_only(piece)
+            if (
+                pieces
+                and not also
+                and (
+                    excepting
+                    or not (self._is_command(piece) and self._is_command(pieces[-1], whole=True))
+                )
             ):
                 pieces[-1] += (", " if m.spaced else "，") + piece  # one command after all
             else:
@@ -40,7 +46,16 @@ class Commands(Turns):
                 continue
             left, right = piece[: joined[0]].strip(" ,，"), piece[joined[1] :].strip(" ,，")
             gapped = self._gapped(left, right, m)
-            if self._is_command(left, whole=True) and self._is_command(gapped):
+            whole = self._is_command(left, whole=True)
+            put = self._lp(gapped, self.vocab).dest
+            # a place that picks no container ("at the front" of two baskets side by side)
+            # tells where the object is; one that picks one ("on the right") is where it goes
+            named = bool(put.name or put.names or put.holds) or bool(
+                put.location and select_by_location(self.belief.containers, put.location, 1)
+            )
+            if whole and not named and self._object_only(right):
+                out.extend((left, right))  # "put A in X and B at the front": B goes to X too
+            elif whole and self._is_command(gapped):
                 out.extend((left, gapped))
             elif self._shares_destination(left, gapped, m):
                 out.extend((left, gapped))  # "put A and B in X": two tasks, one destination
@@ -54,6 +69,25 @@ class Commands(Turns):
             else:
                 out.append(piece)
         return tuple(out) or (text,)
+
+    def _object_only(self, text: str) -> bool:
+        """A phrase that names objects and nothing else: no verb, no place to put them, no
+        question ("the small red apple at the front")."""
+        p = self._lp(text, self.vocab)
+        bare = p.obj == p.dest
+        names = bool(p.obj.name or p.obj.names or p.obj.unknown_name)
+        return (
+            names
+            and (p.dest.empty or bare)
+            and p.interrogative is None
+            and not any(t.pos == "VERB" for t in p.sentence.tokens)
+        )
+
+    def _after_then(self, text: str, piece: str, m: Markers) -> bool:
+        """``piece`` follows a "then" marker in ``text`` ("…, and also B", "…, then B")."""
+        at = text.find(piece)
+        before = text[:at].rstrip(" ,，;；")
+        return at > 0 and any(e == len(before) for _, e in m.find(text, m.then))
 
     def _shares_destination(self, left: str, gapped: str, m: Markers) -> bool:
         """ "put the lemon and the banana in the box": a command with a verb and an object but

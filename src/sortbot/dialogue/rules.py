@@ -88,6 +88,15 @@ def one_for(parse: Parse, before: ObjectSpec) -> Parse:
     return replace(parse, obj=replace(obj, name=before.name, names=before.names, word=before.word))
 
 
+def same_destination(parse: Parse, before: Desire) -> Parse:
+    """ "put A in X and also B", "…, then B": a later command that names an object and no
+    place to put it goes where the one before went."""
+    bare = parse.obj == parse.dest
+    if parse.obj.empty or not (parse.dest.empty or bare) or before.dest.empty:
+        return parse
+    return replace(parse, dest=before.dest, sort_cue=True)
+
+
 def fragment(parse: Parse) -> bool:
     """A phrase with no verb: it answers what was just asked rather than starting a command."""
     return not any(t.pos == "VERB" for t in parse.sentence.tokens)

@@ -19,6 +19,7 @@ from sortbot.dialogue.rules import (
     one_for,
     only_number,
     row_is_the_objects,
+    same_destination,
     where_number,
 )
 from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
@@ -242,7 +243,8 @@ class Turns(Reading, CaseCycle):
                 self.plan = Plan((*plan.ready, (intention, outcome)), plan.queue[1:])
                 self.state = Idle()
                 nxt = self._parse(plan.queue[0], markers(self.language.code))
-                return self._on_utterance(one_for(nxt, outcome.desire.obj))
+                nxt = same_destination(one_for(nxt, outcome.desire.obj), outcome.desire)
+                return self._on_utterance(nxt)
             if plan.ready:
                 tasks = [self.render.task(a, self.belief) for _, a in plan.ready]
                 text = self.render.changes(changes) + self.book.say(

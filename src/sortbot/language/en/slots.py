@@ -458,6 +458,7 @@ def _attach_places(
         prev = out[-1] if out else None
         bare_place = (
             c.headless
+            and not c.one  # "in the right one" names a thing (a container), not a place
             and c.location is not None
             and c.prep is not None
             and c.prep not in _STRONG_DIRECTIONS
@@ -473,7 +474,10 @@ def _attach_places(
             and (prev.head is not None or prev.pronoun)
         )
         if describes and prev is not None and prev.location is None:
-            if later_dest or not has_put_verb or prev.one or _is_place(prev, vocab, names):
+            # "put the one on the left in …" describes; "put the green ones on the right" (no
+            # destination after it) says where they go
+            bare_one = prev.one and not prev.content_besides_pronoun
+            if later_dest or not has_put_verb or bare_one or _is_place(prev, vocab, names):
                 out[-1] = replace(
                     _with_place(prev, c),
                     location=c.location,
