@@ -27,6 +27,8 @@ TABLE = Vocabulary(
         ("the pear in front of the bowl", "pear", "front_of", "bowl", None),
         ("the apple farthest from the basket", "apple", "farthest_from", "basket", None),
         ("the cup between the two red cups", "cup", "between", "cup", "red"),
+        ("put the pear behind the cup in the basket", "pear", "behind", "cup", None),  # no modal
+        ("the lemon by the middle basket", "lemon", "beside", "basket", None),
     ],
 )
 def test_the_landmark_is_a_phrase_of_its_own(

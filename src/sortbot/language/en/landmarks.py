@@ -124,7 +124,8 @@ def _noun_phrase(words: list[str], pair: bool) -> tuple[list[str], list[str]]:
     first: list[str] = []
     for i, w in enumerate(words):
         bare = w.lower().strip("'\"")
-        if i > 0 and bare in _END:
+        after_det = i == 1 and _DET.match(words[0]) is not None  # "the can", "the hand"
+        if i > 0 and bare in _END and not after_det:
             if pair and bare == "and" and i + 1 < len(words) and _DET.match(words[i + 1]):
                 rest, _ = _noun_phrase(words[i + 1 :], pair=False)
                 return first, rest
@@ -143,7 +144,7 @@ def _two(words: list[str]) -> bool:
 
 def _landmark(words: str, mention: Reader) -> Mention | None:
     low = set(words.lower().split())
-    if low & _SELF or low & _SIDES:
+    if low & _SELF or (low - {"the", "a", "an", "that", "this"}) <= _SIDES:
         return None  # "closest to me", "nearest the front": a place, not a landmark
     said = words.split()
     while len(said) > 1:  # the longest start of the words that names something
