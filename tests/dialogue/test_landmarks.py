@@ -116,3 +116,18 @@ def test_questions_about_a_landmark(
     (r,) = talk(request.getfixturevalue(factory), say, scene=table)
     assert r.act == "inform", r.text
     assert r.answer is not None and sorted(r.answer["objects"]) == objects
+
+
+@pytest.mark.parametrize(
+    ("factory", "say", "text"),
+    [
+        ("session_zh", "碗旁边有几个梨", "碗旁边有两个梨"),
+        ("session_en", "how many pears are next to the bowl?", "two pears next to the bowl"),
+    ],
+)
+def test_a_count_by_a_landmark_says_where(
+    request: pytest.FixtureRequest, table: SemanticMap, factory: str, say: str, text: str
+) -> None:
+    (r,) = talk(request.getfixturevalue(factory), say, scene=table)
+    assert r.act == "inform" and r.answer == {"count": 2}
+    assert text in r.text, r.text

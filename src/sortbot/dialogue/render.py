@@ -418,6 +418,11 @@ class Renderer:
             else self.spec_phrase(without_location(spec), len(o.objects))
         )
         be = self.be_list(o.objects) if listed else self.be(len(o.objects))
+        if spec.near is not None and not listed:
+            # "there are two plums next to the can" / 罐子旁边有两个李子
+            counted = self.spec_phrase(replace(without_location(spec), near=None), len(o.objects))
+            near = self.book.say("place_landmark", near=self.near(spec))
+            return self.book.say("inform_count_at", be=be, counted=counted, place=near)
         return self.book.say("inform_count", be=be, counted=counted)
 
     def _listing(self, o: Assessment, belief: Belief) -> str:
