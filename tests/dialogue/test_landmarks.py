@@ -131,3 +131,20 @@ def test_a_count_by_a_landmark_says_where(
     (r,) = talk(request.getfixturevalue(factory), say, scene=table)
     assert r.act == "inform" and r.answer == {"count": 2}
     assert text in r.text, r.text
+
+
+@pytest.mark.parametrize(
+    ("factory", "say", "objects"),
+    [
+        ("session_zh", "除了碗前面的梨，其他梨都放进篮子", [5]),
+        ("session_zh", "除了蓝杯子旁边的，其他杯子都放进碗里", [2]),
+        ("session_en", "put all the pears except the one behind the bowl in the basket", [4]),
+    ],
+)
+def test_an_exclusion_told_by_a_landmark(
+    request: pytest.FixtureRequest, table: SemanticMap, factory: str, say: str, objects: list[int]
+) -> None:
+    """The landmark of what is left out is a container: it is looked for in the whole scene."""
+    (r,) = talk(request.getfixturevalue(factory), say, scene=table)
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and sorted(r.intention.objects) == objects

@@ -99,7 +99,9 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
         # "the apple next to the kettle" with no kettle: the landmark is said back, not ignored
         return _no_landmark(desire)
     fitting = (
-        excluding(sum_expobj(pool, without_location(spec), belief.things), desire.exclude)
+        excluding(
+            sum_expobj(pool, without_location(spec), belief.things), desire.exclude, belief.things
+        )
         if has_object
         else ()
     )
@@ -258,7 +260,7 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
             on_table = place is not None and place.name == "platform"
             pool = belief.on_platform() if on_table else belief.items
         # "where are the apples?" - "not the red ones" / 除了红的: what is left out is no answer
-        fitting = excluding(sum_expobj(pool, base, belief.things), desire.exclude)
+        fitting = excluding(sum_expobj(pool, base, belief.things), desire.exclude, belief.things)
         if not fitting:
             return Assessment(
                 "mismatch",
@@ -289,7 +291,9 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
             "inform", "inform_where", (), desire, objects=chosen, fitting=fitting, count=len(chosen)
         )
     fitting = excluding(
-        sum_expobj(pool, base, belief.things) if not base.empty else pool, desire.exclude
+        sum_expobj(pool, base, belief.things) if not base.empty else pool,
+        desire.exclude,
+        belief.things,
     )
     if spec.location and fitting:
         wanted = desire.qty if isinstance(desire.qty, int) else 1

@@ -147,13 +147,16 @@ class ObjectMatch:
     location_failed: bool = False
 
 
-def excluding(things: tuple[Thing, ...], spec: ObjectSpec | None) -> tuple[Thing, ...]:
+def excluding(
+    things: tuple[Thing, ...], spec: ObjectSpec | None, scene: tuple[Thing, ...] | None = None
+) -> tuple[Thing, ...]:
     """The things an exclusion ("except the big one") leaves. An excluded place ("except the
     leftmost one", 除了最左边那个) leaves out the one it picks among those it describes, not
     every thing (a place is no attribute a thing has on its own)."""
     if spec is None or spec.empty:
         return things
-    described = sum_expobj(things, replace(spec, location=None, also=None, rank=None))
+    # (a landmark is looked for in the whole scene: 除了碗旁边的梨)
+    described = sum_expobj(things, replace(spec, location=None, also=None, rank=None), scene)
     if spec.location is not None:
         left_out = {t.id for t in pick(described, spec, 1)}
         if not left_out:
@@ -171,7 +174,9 @@ def match_objects(
     exclude: ObjectSpec | None = None,
 ) -> ObjectMatch:
     """Match the expected objects against the platform's objects (not those in containers)."""
-    fitting = excluding(sum_expobj(belief.on_platform(), spec, belief.things), exclude)
+    fitting = excluding(
+        sum_expobj(belief.on_platform(), spec, belief.things), exclude, belief.things
+    )
     value = map_match(len(fitting), qty)
     if value is None or value == 0:
         return ObjectMatch(fitting, (), value)
