@@ -313,3 +313,15 @@ def test_a_second_object_after_a_whole_command_is_not_lost(
 def test_colour_ones_then_a_place_is_where_they_go(session_en: SessionFactory) -> None:
     (r,) = talk(session_en, "can you put the two green ones on the right", learn=False)
     assert _proposed(r) == ([4, 5], 7)
+
+
+def test_an_afterthought_that_contradicts_the_phrase_wins(session_en: SessionFactory) -> None:
+    # said last, "the small one" replaces "big" (it was dropped and the big apple proposed)
+    which, r = talk(
+        session_en,
+        "put the big red apple in the left basket, the small one",
+        "the one at the back",
+        learn=False,
+    )
+    assert which.act == "mismatch" and "small red apples" in which.text
+    assert _proposed(r) == ([3], 6)

@@ -49,6 +49,9 @@ class Chunk:
     holds: frozenset[str] = frozenset()  # "the basket with the plum": names of what is in it
     last: bool = False  # the rank counts from the other end: "the last row", "the last one"
     after_be: bool = False  # right after "is"/"are": "(the big one) is on the right"
+    #: "…, the small one": a "one" that took its noun from a phrase said before; what it says
+    #: is said last, so it wins over that phrase
+    afterthought: bool = False
 
     @property
     def headless(self) -> bool:

@@ -538,7 +538,13 @@ def _one_anaphora(
         fitting = [j for j in found if values and _can_carry(out_r[j].res, values, vocab)]
         a = out_c[(fitting or found)[0]]
         out_c[k] = replace(
-            c, head=a.head, head_lemma=a.head_lemma, compound=a.compound, pronoun=False, one=False
+            c,
+            head=a.head,
+            head_lemma=a.head_lemma,
+            compound=a.compound,
+            pronoun=False,
+            one=False,
+            afterthought=True,
         )
         out_r[k] = out_r[(fitting or found)[0]]
     return out_c, out_r
@@ -773,6 +779,15 @@ def _role(res: Resolution, names: NameResolver, lemma: str) -> Role:
 
 
 def _merge(a: Chunk, b: Chunk) -> Chunk:
+    if b.afterthought:  # "the big red apple …, the small one": said last, it wins
+        a = replace(
+            a,
+            color=b.color or a.color,
+            size=b.size or a.size,
+            location=b.location or a.location,
+            also=b.also if b.location else a.also,
+            rank=b.rank if b.location else a.rank,
+        )
     own = a.location is not None
     return replace(
         a,
