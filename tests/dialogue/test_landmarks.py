@@ -148,3 +148,13 @@ def test_an_exclusion_told_by_a_landmark(
     (r,) = talk(request.getfixturevalue(factory), say, scene=table)
     assert r.act == "confirm", r.text
     assert r.intention is not None and sorted(r.intention.objects) == objects
+
+
+@pytest.mark.parametrize("say", ["碗对面的梨放进篮子", "把碗外面的梨放进篮子"])
+def test_a_relation_not_understood_is_said_back(
+    session_zh: SessionFactory, table: SemanticMap, say: str
+) -> None:
+    """对面, 外面: a place the robot cannot judge is said back and nothing moves."""
+    (r,) = talk(session_zh, say, scene=table)
+    assert r.act == "ask" and r.intention is None
+    assert "对面" in r.text or "外面" in r.text, r.text
