@@ -158,3 +158,26 @@ def test_a_relation_not_understood_is_said_back(
     (r,) = talk(session_zh, say, scene=table)
     assert r.act == "ask" and r.intention is None
     assert "对面" in r.text or "外面" in r.text, r.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "put the pear opposite the bowl in the basket",
+        "put the pear across from the bowl in the basket",
+    ],
+)
+def test_en_a_relation_not_understood_is_said_back(
+    session_en: SessionFactory, table: SemanticMap, say: str
+) -> None:
+    (r,) = talk(session_en, say, scene=table)
+    assert r.act == "ask" and r.intention is None
+    assert "opposite" in r.text or "across" in r.text, r.text
+
+
+def test_en_far_side_of_is_behind(session_en: SessionFactory, table: SemanticMap) -> None:
+    first, done = talk(
+        session_en, "put the pear on the far side of the bowl into the basket", "yes", scene=table
+    )
+    assert first.act == "confirm", first.text
+    assert done.intention is not None and list(done.intention.objects) == [5]
