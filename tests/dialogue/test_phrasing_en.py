@@ -325,3 +325,33 @@ def test_an_afterthought_that_contradicts_the_phrase_wins(session_en: SessionFac
     )
     assert which.act == "mismatch" and "small red apples" in which.text
     assert _proposed(r) == ([3], 6)
+
+
+# -- a fragment right after an answer asks the same question about what it names -------------
+
+
+@pytest.mark.parametrize(
+    ("question", "again", "answer"),
+    [
+        ("how many balls are there?", "and cubes?", {"count": 3}),
+        ("how many red balls are there?", "what about the blue ones?", {"count": 2}),
+        ("where is the cup?", "and the bottle?", {"objects": [11]}),
+        ("what's in the front box?", "and in the back one?", {"objects": []}),
+    ],
+)
+def test_a_fragment_after_an_answer_asks_it_again(
+    session_en: SessionFactory, toys: SemanticMap, question: str, again: str, answer: object
+) -> None:
+    first, second = talk(session_en, question, again, scene=toys, learn=False)
+    assert first.act == "inform"
+    assert second.act == "inform" and second.answer == answer, second.text
+
+
+def test_a_command_after_an_answer_is_a_command(
+    session_en: SessionFactory, toys: SemanticMap
+) -> None:
+    _, r = talk(
+        session_en, "how many cubes are there?", "and put the green one in the back box",
+        scene=toys, learn=False,
+    )  # fmt: skip
+    assert _proposed(r) == ([5], 10)

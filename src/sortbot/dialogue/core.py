@@ -15,6 +15,7 @@ from sortbot.dialogue.state import Confirming, Discussing, Done, Idle, Pending, 
 from sortbot.language.base import Language, Parse, Vocabulary
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, build_belief, vocabulary
+from sortbot.reasoning.desire import Desire
 from sortbot.reasoning.learning import CaseBase
 from sortbot.reasoning.slots import Slot
 from sortbot.scene.model import SemanticMap
@@ -51,6 +52,10 @@ class SessionCore:
         #: the scene's own belief while a plan is discussed against the table as it will be
         #: after an undo ("put it back and put it in the right basket"); None otherwise
         self._world: tuple[Belief, Vocabulary] | None = None
+        #: the question the last turn answered, and the one the turn before answered ("how
+        #: many balls?" -> "and cubes?" asks it again about the cubes)
+        self._answered: Desire | None = None
+        self._answered_before: Desire | None = None
         self.update_scene(scene)
 
     # -- state views ----------------------------------------------------------------------------

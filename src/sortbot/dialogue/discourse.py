@@ -33,6 +33,7 @@ _KEYS = (
     "gap_not_before",
     "gap_not_after",
     "except_after",
+    "follow_up",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -64,6 +65,12 @@ class Markers:
     gap_not_after: tuple[str, ...] = ()
     #: said after what is left out, closing its clause: 中间那个不要, 大的除外
     except_after: tuple[str, ...] = ()
+    #: words that open a fragment asking the question just answered again ("and cubes?")
+    follow_up: tuple[str, ...] = ()
+
+    def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
+        """``text`` starts with one of the phrases (as whole words where words are spaced)."""
+        return any(s == 0 for s, _ in self.find(text.strip(), phrases))
 
     def find(self, text: str, phrases: Sequence[str]) -> list[tuple[int, int]]:
         """Where the phrases occur in ``text`` (lower-cased), left to right, not overlapping."""
@@ -176,6 +183,7 @@ def markers(lang: str) -> Markers:
         lists["gap_not_before"],
         lists["gap_not_after"],
         lists["except_after"],
+        lists["follow_up"],
     )
 
 

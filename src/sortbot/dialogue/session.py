@@ -53,6 +53,7 @@ class Session(Confirmation, Memory, Commands, Others):
 
     def _step(self, utterance: str) -> Reply:
         self._parses = {}
+        self._answered_before, self._answered = self._answered, None
         prepared = prepare(utterance, MAX_UTTERANCE)
         if prepared.junk:
             # "{{7*7}}", "-2": no number to act on, and nothing else is read around it

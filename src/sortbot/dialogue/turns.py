@@ -50,6 +50,9 @@ class Turns(Reading, CaseCycle):
         return self.cases.index.best(parse.sentence, state, topics)
 
     def _on_utterance(self, parse: Parse) -> Reply:
+        again = self._asked_again(parse)
+        if again is not None:
+            return again
         pending = self._pending
         if parse.interrogative is not None:
             if off_topic(parse):
@@ -69,6 +72,34 @@ class Turns(Reading, CaseCycle):
             return self._not_understood(parse)
         state = replenish(Desire(), parse, (), self.vocab.containers)[0].slot_values()
         return self._sort_turn(parse, self._retrieve(parse, ("ask", "sort"), state))
+
+    def _asked_again(self, parse: Parse) -> Reply | None:
+        """ "How many balls are there?" -> "and cubes?", "what about the blue ones?", "and
+        in the back box?": a fragment right after an answer asks the same question about
+        what it names (its object, or the container it names)."""
+        last = self._answered_before
+        if last is None or not isinstance(self.state, Idle) or parse.sort_cue:
+            return None
+        text = parse.sentence.text.strip()
+        m = markers(self.language.code)
+        follows = m.opens_with(text, m.follow_up) or text.endswith(("?", "？"))
+        verbs = [t for t in parse.sentence.tokens if t.pos == "VERB" and t.lemma != "be"]
+        if not follows or verbs or (parse.obj.empty and parse.dest.empty):
+            return None
+        place = parse.ask_location or parse.dest
+        containers = self.vocab.containers
+        in_one = parse.obj.empty and place is not None and place.location is not None
+        if place is not None and not place.empty and (place.names & containers or in_one):
+            desire = answer_place(replace(last, location=None), parse)
+        elif not parse.obj.empty and not (parse.obj.names and parse.obj.names <= containers):
+            said = one_for(parse, last.obj).obj  # "what about the blue ones?": blue balls
+            desire = replace(last, obj=said, qty=None, exclude=None)
+        else:
+            return None
+        desire = row_is_the_objects(desire)
+        if desire.interrogative == "where":
+            desire = where_number(desire, parse)
+        return self._reply_for(assess_ask(self.belief, desire), [], Pending(desire, None))
 
     def _not_understood(self, parse: Parse, off_topic: bool = False) -> Reply:
         if off_topic:
@@ -227,6 +258,8 @@ class Turns(Reading, CaseCycle):
             missing=outcome.missing,
         )
         if outcome.kind == "inform":
+            if outcome.desire.topic == "ask":
+                self._answered = outcome.desire
             if not keep_state:
                 self._discuss(self._pending)
             answer = (
