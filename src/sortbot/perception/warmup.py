@@ -6,7 +6,9 @@ when no cache exists yet. :func:`warm_up` perceives a small synthetic table scen
 box, ray-cast with the Kinect's intrinsics and default mount), runs the touching-object
 splitters on its points, and computes each model's derived data (eq. 7 statistics, search grid),
 so that the first real frame costs what any other does. ``scripts/setup.sh`` calls it once to fill
-the cache; ``sortbot run`` and ``perceive`` start it in the background while they set up.
+the cache; ``sortbot run`` and the perception node start it in the background while they set
+up (a one-shot ``sortbot perceive`` does not: beside its reading of the models it only
+competed for the interpreter, see docs/perception.md).
 """
 
 from __future__ import annotations
