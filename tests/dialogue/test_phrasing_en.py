@@ -355,3 +355,11 @@ def test_a_command_after_an_answer_is_a_command(
         scene=toys, learn=False,
     )  # fmt: skip
     assert _proposed(r) == ([5], 10)
+
+
+def test_the_biggest_of_several_kinds_is_judged_across_them(session_en: SessionFactory) -> None:
+    # each kind comes in one size: "biggest" compares the kinds (the papaya)
+    (r,) = talk(
+        session_en, "put the biggest fruit in the bowl", scene=parse_map(_STALL), learn=False
+    )
+    assert _proposed(r) == ([5], 8)

@@ -123,3 +123,18 @@ def test_a_word_for_any_thing_counts_the_rows_of_what_fits() -> None:
     assert [t.id for t in sum_expobj(table, red)] == [3]
     green = ObjectSpec(name="object", names=anything, color="green", row="back")
     assert [t.id for t in sum_expobj(table, green)] == [5]
+
+
+def test_big_is_judged_across_kinds_when_each_kind_has_one_size() -> None:
+    from sortbot.reasoning.belief import Thing
+    from sortbot.reasoning.desire import ObjectSpec
+    from sortbot.reasoning.matching import sum_expobj
+
+    def t(i: int, name: str, size: float) -> Thing:
+        return Thing(i, name, "green", None, (0.4, 0.1 * i, 0.66), size, False, None)
+
+    fruit = (t(1, "fig", 0.05), t(2, "lime", 0.05), t(3, "papaya", 0.14))
+    spec = ObjectSpec(names=frozenset({"fig", "lime", "papaya"}), size="big")
+    assert [x.id for x in sum_expobj(fruit, spec)] == [3]
+    one_kind = ObjectSpec(name="fig", names=frozenset({"fig"}), size="big")
+    assert [x.id for x in sum_expobj(fruit, one_kind)] == [1]  # "the big fig": the only fig

@@ -11,7 +11,14 @@ import math
 from dataclasses import dataclass, replace
 
 from sortbot.language.base import Landmark, Quantity
-from sortbot.reasoning.belief import Belief, Thing, in_row, select_by_location, select_place
+from sortbot.reasoning.belief import (
+    Belief,
+    Thing,
+    in_row,
+    select_by_location,
+    select_place,
+    size_classes,
+)
 from sortbot.reasoning.desire import ObjectSpec
 from sortbot.reasoning.landmarks import closest, related, tied
 from sortbot.reasoning.slots import Slot
@@ -57,7 +64,8 @@ def sum_expobj(
     narrows them to those standing so to it, the nearest first; the landmark is looked for
     in ``scene`` (every thing, containers too; the candidates when not given)."""
     strict = tuple(t for t in candidates if fits(t, spec))
-    found = strict or tuple(t for t in candidates if fits(t, spec, lenient_size=True))
+    found = strict or _big_among_kinds(candidates, spec)
+    found = found or tuple(t for t in candidates if fits(t, spec, lenient_size=True))
     if spec.near is not None:
         anchors, second = landmark_things(scene if scene is not None else candidates, spec.near)
         found = related(found, spec.near.relation, anchors, second) if anchors else ()
@@ -65,6 +73,19 @@ def sum_expobj(
         return found
     row = {t.id for t in row_of_kind(candidates, spec, found)}
     return tuple(t for t in found if t.id in row)
+
+
+def _big_among_kinds(candidates: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
+    """ "The biggest fruit" on a table of figs, an apricot and a papaya: when nothing is big
+    among its own kind and the words cover several kinds, big and small are judged across
+    them (the papaya); () when that does not help either."""
+    if not spec.size:
+        return ()
+    loose = tuple(t for t in candidates if fits(t, replace(spec, size=None)))
+    if len({t.name for t in loose}) < 2:
+        return ()
+    classes = size_classes({t.id: t.size for t in loose})
+    return tuple(t for t in loose if classes[t.id] == spec.size)
 
 
 def landmark_things(
