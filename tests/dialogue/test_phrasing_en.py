@@ -363,3 +363,32 @@ def test_the_biggest_of_several_kinds_is_judged_across_them(session_en: SessionF
         session_en, "put the biggest fruit in the bowl", scene=parse_map(_STALL), learn=False
     )
     assert _proposed(r) == ([5], 8)
+
+
+@pytest.mark.parametrize(
+    ("task", "answer"),
+    [
+        ("put the figs on the tray", "none of them"),  # asked how many
+        ("put the fig in the bowl", "neither"),  # asked which
+        ("put the papaya in the bowl", "forget it"),  # at confirmation
+    ],
+)
+def test_declining_every_choice_calls_the_task_off(
+    session_en: SessionFactory, task: str, answer: str
+) -> None:
+    s = session_en(scene=parse_map(_STALL), learn=False)
+    assert s.step(task).act in ("ask", "mismatch", "confirm")
+    r = s.step(answer)
+    assert r.act == "ask" and not r.intentions and "won't" in r.text, r.text
+    assert s.step("yes").act != "execute"  # nothing is left to confirm
+
+
+def test_none_with_a_new_choice_is_that_choice(session_en: SessionFactory) -> None:
+    _, r = talk(
+        session_en,
+        "put the fig in the bowl",
+        "none, the green one",
+        scene=parse_map(_STALL),
+        learn=False,
+    )
+    assert _proposed(r) == ([2], 8)

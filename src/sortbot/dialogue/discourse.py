@@ -34,6 +34,7 @@ _KEYS = (
     "gap_not_after",
     "except_after",
     "follow_up",
+    "cancel",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -67,6 +68,8 @@ class Markers:
     except_after: tuple[str, ...] = ()
     #: words that open a fragment asking the question just answered again ("and cubes?")
     follow_up: tuple[str, ...] = ()
+    #: said with nothing else about a task, they call it off ("none of them", "forget it")
+    cancel: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -184,6 +187,7 @@ def markers(lang: str) -> Markers:
         lists["gap_not_after"],
         lists["except_after"],
         lists["follow_up"],
+        lists["cancel"],
     )
 
 

@@ -17,6 +17,7 @@ from sortbot.dialogue.discourse import markers
 from sortbot.dialogue.memory import Memory
 from sortbot.dialogue.other import Others
 from sortbot.dialogue.reply import Reply
+from sortbot.dialogue.rules import has_content
 from sortbot.dialogue.state import AwaitingWorld, Confirming, Discussing, Idle, Plan
 from sortbot.language.text import prepare
 
@@ -90,6 +91,14 @@ class Session(Confirmation, Memory, Commands, Others):
             later = self._lp(self.plan.queue[0], self.vocab)
             if not later.dest.empty:
                 parse = replace(parse, dest=later.dest, sort_cue=True)  # "A and B into X"
+        task = isinstance(self.state, Confirming) or (
+            isinstance(self.state, Discussing) and self.state.pending.desire.topic == "sort"
+        )
+        if task and m.says(text, m.cancel) and not has_content(parse):
+            # "how many pears?" -> "none of them", "forget it": the task is called off
+            self.state = Idle()
+            self._drop_plan()
+            return Reply(self.book.say("cancelled"), "ask", ("interrogative", "Obj_name"))
         if isinstance(self.state, Confirming):
             return self._on_confirmation(parse, self.state)
         return self._on_utterance(parse)
