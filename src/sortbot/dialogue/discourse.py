@@ -35,6 +35,8 @@ _KEYS = (
     "except_after",
     "follow_up",
     "cancel",
+    "same_place",
+    "same_container",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -70,6 +72,10 @@ class Markers:
     follow_up: tuple[str, ...] = ()
     #: said with nothing else about a task, they call it off ("none of them", "forget it")
     cancel: tuple[str, ...] = ()
+    #: the container used last ("in the same basket", "there too", 放那儿, 同一个篮子)
+    same_place: tuple[str, ...] = ()
+    #: the same, said with a container's name ("the same basket", 同一个篮子)
+    same_container: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -188,6 +194,8 @@ def markers(lang: str) -> Markers:
         lists["except_after"],
         lists["follow_up"],
         lists["cancel"],
+        lists["same_place"],
+        lists["same_container"],
     )
 
 

@@ -164,11 +164,37 @@ class Turns(Reading, CaseCycle):
             retrieved = best or self._retrieve(parse, ("sort",), desire.slot_values())
         if parse.any_choice:
             desire = _any(desire, parse, self._asked, self.vocab.containers)
+        desire = self._same_place(desire, parse)
         if not desire.slot_values():
             self.state = Idle()
             return self._not_understood(parse)
         outcome = assess_sort(self.belief, desire)
         return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved))
+
+    def _same_place(self, desire: Desire, parse: Parse) -> Desire:
+        """ "In the same basket", "there too", 放那儿, 同一个篮子: the container of the last move,
+        when nothing said names another one."""
+        if not self.history:
+            return desire
+        m = markers(self.language.code)
+        text = parse.sentence.text
+        place, same = m.says(text, m.same_place), m.says(text, m.same_container)
+        if not (place or same):
+            return desire
+        last = self.history[-1].destination
+        said = parse.dest if parse.dest != parse.obj else Mention()
+        # "the same basket", 刚才那个篮子: the noun of the last one (however the rest was read)
+        noun = same and self.render.noun(last).lower() in text.lower()
+        named = said.location is None and said.color is None and (said.name == last.name or noun)
+        if not ((place and said.empty) or named) or desire.dest.placed:
+            return desire
+        names = frozenset({last.name})
+        return replace(
+            desire,
+            dest=replace(
+                desire.dest, name=last.name, names=names, unknown_name=None, thing=last.id
+            ),
+        )
 
     def _substitute(self, desire: Desire, parse: Parse) -> Desire:
         """ "There is no red object" -> "then the lemon": a named substitute that fits on its

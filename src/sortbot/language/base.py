@@ -113,6 +113,8 @@ class Mention:
     #: a thing told by where it stands to another ("the apple next to the blue cup",
     #: 碗旁边的梨): the relation and the landmark's own description
     near: Landmark | None = None
+    #: a thing the dialogue has already resolved it to ("the same basket" as the last move)
+    thing: int | None = None
 
     @property
     def empty(self) -> bool:
@@ -125,6 +127,7 @@ class Mention:
             or self.row
             or self.holds
             or self.near
+            or self.thing is not None
         )
 
     @property

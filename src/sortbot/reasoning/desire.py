@@ -114,6 +114,10 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
         updates["holds"] = new.holds
     if new.near is not None:
         updates["near"] = new.near  # "the one next to the blue cup": a landmark said anew
+    if new.thing is not None:
+        updates["thing"] = new.thing  # "the same basket": the one resolved
+    elif old.thing is not None and (new.name or new.placed or new.color or new.other):
+        updates["thing"] = None  # another one said: what was resolved no longer holds
     if new.placed:
         # a direction said anew replaces the old one with its rank; a row said anew replaces
         # the row; "the middle one" after "the back row" is the middle of that row

@@ -249,6 +249,8 @@ def match_destination(
             unknown_name=spec.unknown_name,
         ),
     )
+    if spec.thing is not None:
+        fitting = tuple(c for c in fitting if c.id == spec.thing)  # "the same basket"
     if spec.holds:
         # "the basket with the plum": the containers something of that kind is in
         fitting = tuple(
