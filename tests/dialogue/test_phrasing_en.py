@@ -392,3 +392,27 @@ def test_none_with_a_new_choice_is_that_choice(session_en: SessionFactory) -> No
         learn=False,
     )
     assert _proposed(r) == ([2], 8)
+
+
+def test_how_many_containers_counts_the_containers(
+    session_en: SessionFactory, toys: SemanticMap
+) -> None:
+    (r,) = talk(session_en, "how many boxes are there?", scene=toys, learn=False)
+    assert r.act == "inform" and r.answer == {"count": 2}, r.text
+
+
+def test_which_container_offers_only_those_of_the_colour_said(session_en: SessionFactory) -> None:
+    three = parse_map(
+        """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="plum" color="purple" shape="sphere" x="0.40" y="0.00" z="0.65" size="0.05"/>
+  <object id="2" name="basket" color="brown" shape="box" x="0.42" y="0.44" z="0.65" size="0.30"/>
+  <object id="3" name="basket" color="green" shape="box" x="0.42" y="-0.50" z="0.65" size="0.30"/>
+  <object id="4" name="basket" color="green" shape="box" x="0.74" y="0.00" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+    )
+    which, r = talk(session_en, "put the plum in the green basket", "the one at the back",
+                    scene=three, learn=False)  # fmt: skip
+    assert "left basket" not in which.text and which.text.count("basket") == 3, which.text
+    assert _proposed(r) == ([1], 4)

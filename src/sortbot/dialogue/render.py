@@ -225,7 +225,9 @@ class Renderer:
         if o.key in ("ask_des_location", "ask_des_name"):
             place = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
             named = tuple(c for c in belief.containers if place.name and c.name == place.name)
-            pool = named or belief.containers
+            # "the green basket" of two green ones: the choice is between those two
+            colored = tuple(c for c in named if place.color and c.color == place.color)
+            pool = colored or named or belief.containers
             noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
             return say(o.key, container=noun, options=self.container_options(pool, belief))
         if o.key in ("mm_none", "inform_where_none", "mm_landmark_none"):
