@@ -35,7 +35,9 @@ _RANK = re.compile(
     rf"(?:从)?(?P<side>{_S}){_SUFFIX}(?:数|起|开始数)?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶)?"
 )
 #: 最左边 / 最前面 / 最靠后: the first from that side (a superlative picks one).
-_MOST = re.compile(rf"最(?:靠)?(?P<side>{_S}){_SUFFIX}")
+_MOST = re.compile(
+    rf"最(?:靠)?(?:(?P<side>[左右]){_SUFFIX}|(?P<fb>[前后])(?:边|面|方|侧|头|(?=的|[那这一]|排)))"
+)  # 最后把… / 最前 alone is "finally" / "first", 最后面的 / 最后那个 / 最前排 a place
 _COMPOUND = re.compile(
     rf"(?P<a>[左右])(?P<b>[前后])(?:方|边|面|角)"
     rf"|(?P<c>[前后])(?P<d>[左右])(?:方|边|面|角)"
@@ -88,7 +90,8 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
         found.append((m.start(), m.end(), ZhPlace(0, location=_SIDE[m.group("side")], rank=n)))
     for m in _MOST.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
-            found.append((m.start(), m.end(), ZhPlace(0, location=_SIDE[m.group("side")], rank=1)))
+            side = _SIDE[m.group("side") or m.group("fb")]
+            found.append((m.start(), m.end(), ZhPlace(0, location=side, rank=1)))
     for m in _FROM.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
             where: Location = "nearest" if m.group("n") or m.group("d") == "近" else "farthest"

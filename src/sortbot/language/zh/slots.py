@@ -677,6 +677,9 @@ def _mention(phrases: Sequence[_Phrase], vocab: Vocabulary) -> Mention:
             or (ref.word if ref is not None and ref.kind == "unknown" else None),
             other=out.other or ph.other,
         )
+    kinds = {ph.ref.key for ph in phrases if ph.ref is not None and ph.ref.kind == "name"}
+    if len(kinds) > 1:
+        out = replace(out, word=None)  # 柠檬和罐子: each kind by its own name, no one word
     return out
 
 
