@@ -416,3 +416,15 @@ def test_which_container_offers_only_those_of_the_colour_said(session_en: Sessio
                     scene=three, learn=False)  # fmt: skip
     assert "left basket" not in which.text and which.text.count("basket") == 3, which.text
     assert _proposed(r) == ([1], 4)
+
+
+def test_a_second_command_into_the_left_one_is_kept(session_en: SessionFactory) -> None:
+    # "in the left one" is a container, not where the pears are: the second half was merged
+    # into the first and lost
+    from sortbot import data_dir
+    from sortbot.scene import read_map
+
+    s = session_en(scene=read_map(data_dir() / "scenes" / "market_zh.xml"), learn=False)
+    s.step("put the big red apple in the right basket, and the pears in the left one")
+    r = s.step("both")
+    assert [(i.objects, i.to) for i in r.intentions] == [((1,), 10), ((6, 7), 9)], r.text

@@ -401,6 +401,7 @@ def _command_role(
         obj = roles.obj
         if (
             role == "none"
+            and not c.one  # "in the right one" is a container
             and c.prep not in _STRONG_DIRECTIONS
             and obj is not None
             and obj[0].location is None
