@@ -618,6 +618,7 @@ def test_a_refused_undo_then_plan_leaves_the_table_as_it_is(
     [
         ("put the red mug back", "undo"),  # "put … back" around what was moved
         ("could you put the red one back where it was", "undo"),
+        ("take it out again", "undo"),
         ("put the blue mug back", "said back"),  # the blue mug was never moved
         ("put the pear at the back in the crate", "sort"),  # "back" is a place here
         ("put the ball in the back crate", "sort"),
