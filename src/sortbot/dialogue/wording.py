@@ -246,6 +246,7 @@ class EnglishWording:
         return ", ".join(parts[:-1]) + last + parts[-1]
 
 
+_ZH_THING = "东西"  # a thing of no named kind
 _ZH_SIDES = {"left": "左", "right": "右", "middle": "中间", "front": "前", "back": "后"}
 
 
@@ -297,10 +298,10 @@ class ChineseWording:
         color = self.lexicon.word("colors", p.color, "zh") if p.color else ""
         if len(color) > 1 and color.endswith("色"):
             color = color[:-1]
-        noun = p.noun or (self.lexicon.word("names", p.name, "zh") if p.name else "东西")
+        noun = p.noun or (self.lexicon.word("names", p.name, "zh") if p.name else _ZH_THING)
         if color and noun.startswith(color):
             color = ""  # 橙子, not 橙橙子
-        if color and p.color and not (p.noun or p.name):
+        if color and p.color and noun == _ZH_THING:
             color = self.lexicon.word("colors", p.color, "zh") + "的"  # 橙色的东西, not 橙东西
         head = size.rstrip("的") + color + noun
         if p.location:
