@@ -44,3 +44,20 @@ def test_two_kinds_are_each_named(session_zh: SessionFactory, crowded: SemanticM
     (r,) = talk(session_zh, "把柠檬和罐子都放到右边篮子", scene=crowded)
     assert r.intention is not None and sorted(r.intention.objects) == [11, 12]
     assert "罐子" in r.text and "两个柠檬" not in r.text, r.text
+
+
+@pytest.mark.parametrize(
+    ("say", "count"),
+    [
+        ("把红苹果一个一个放进右边篮子", 5),
+        ("苹果一个不留全放右边篮子", 8),
+        ("红苹果挨个放进右边篮子", 5),
+    ],
+)
+def test_one_by_one_is_every_one(
+    session_zh: SessionFactory, crowded: SemanticMap, say: str, count: int
+) -> None:
+    """一个一个 / 一个不留 / 挨个: every one of them (five red apples, eight apples), not one."""
+    (r,) = talk(session_zh, say, scene=crowded)
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and len(r.intention.objects) == count
