@@ -181,3 +181,29 @@ def test_en_far_side_of_is_behind(session_en: SessionFactory, table: SemanticMap
     )
     assert first.act == "confirm", first.text
     assert done.intention is not None and list(done.intention.objects) == [5]
+
+
+def test_a_landmark_taken_back_is_dropped(session_zh: SessionFactory, table: SemanticMap) -> None:
+    """把碗前面的…不对，把柠檬放进碗里: the retracted landmark is no part of the object."""
+    (r,) = talk(session_zh, "把碗前面的…不对，把柠檬放进碗里", scene=table)
+    assert r.act == "confirm" and "碗前面" not in r.text, r.text
+    assert r.intention is not None and list(r.intention.objects) == [7]
+
+
+def test_a_thing_in_a_container_is_no_landmark(session_zh: SessionFactory) -> None:
+    """Two red apples on the table and one in a basket: "between the two red apples" is
+    between those on the table."""
+    from sortbot.scene import parse_map
+
+    scene = parse_map(
+        """<semantic_map frame="robot">
+        <object id="1" name="apple" color="red" shape="sphere" x="0.33" y="0.22" z="0.66" size="0.065"/>
+        <object id="2" name="apple" color="red" shape="sphere" x="0.33" y="0.02" z="0.66" size="0.065"/>
+        <object id="3" name="lemon" color="yellow" shape="sphere" x="0.34" y="0.12" z="0.66" size="0.06"/>
+        <object id="4" name="lemon" color="yellow" shape="sphere" x="0.40" y="-0.25" z="0.66" size="0.06"/>
+        <object id="5" name="basket" color="green" shape="box" x="0.46" y="-0.47" z="0.65" size="0.28"/>
+        <object id="6" name="apple" color="red" shape="sphere" x="0.47" y="-0.48" z="0.66" size="0.065"/>
+        </semantic_map>"""
+    )
+    (r,) = talk(session_zh, "把两个红苹果中间的柠檬放进篮子", scene=scene)
+    assert r.intention is not None and list(r.intention.objects) == [3], r.text

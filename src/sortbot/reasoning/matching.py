@@ -95,11 +95,14 @@ def landmark_things(
     place: "the left basket"), and those of the other end of "between"; ((), ()) when either
     describes nothing in the scene."""
 
+    # what lies in a container is out of sight as a landmark: containers and what is on the table
+    seen = tuple(t for t in scene if t.inside is None)
+
     def things(what: ObjectSpec) -> tuple[Thing, ...]:
         base = replace(what, location=None, also=None, rank=None, near=None)
-        found = sum_expobj(scene, base) if not base.empty else ()
+        found = sum_expobj(seen, base) if not base.empty else ()
         if found and what.location is not None:
-            found = pick(found, what, 1, scene)
+            found = pick(found, what, 1, seen)
         return found
 
     first = things(landmark.what)

@@ -198,6 +198,8 @@ def with_landmarks(parse: Parse, text: str, marks: tuple[ZhLandmark, ...]) -> Pa
     (挨着蓝杯子的) keeps both, for the slot asked to decide. "The nearest to" picks one."""
     starts = [text.find(m) for m in _DEST_MARKERS if m in text]
     dest_from = min(starts) if starts else len(text) + 1
+    retracted = max((m.end() for m in _RETRACT.finditer(text)), default=0)
+    marks = tuple(m for m in marks if m.start >= retracted)  # 碗旁边的…不对，大番茄: taken back
     obj, dest = parse.obj, parse.dest
     both = obj == dest
     qty = parse.qty
@@ -214,5 +216,7 @@ def with_landmarks(parse: Parse, text: str, marks: tuple[ZhLandmark, ...]) -> Pa
     return replace(parse, obj=obj, dest=dest, qty=qty)
 
 
+#: A self-repair that takes back what came before it (…不对，/ 哦不，/ 说错了，).
+_RETRACT = re.compile(r"(?:不对|哦不|说错了|错了|不是不是)[，,]")
 #: A singular demonstrative right after the landmark phrase (篮子旁边的那个, 碗前面这只).
 _ONE_AFTER = re.compile("的?[那这]一?[个颗只枚件块根条粒辆台支本片串]")
