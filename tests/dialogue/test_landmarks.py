@@ -9,7 +9,7 @@ import pytest
 
 from sortbot import data_dir
 from sortbot.dialogue.reply import Reply
-from sortbot.scene import SemanticMap, read_map
+from sortbot.scene import SemanticMap, parse_map, read_map
 from tests.dialogue.conftest import SessionFactory, talk
 
 
@@ -193,8 +193,6 @@ def test_a_landmark_taken_back_is_dropped(session_zh: SessionFactory, table: Sem
 def test_a_thing_in_a_container_is_no_landmark(session_zh: SessionFactory) -> None:
     """Two red apples on the table and one in a basket: "between the two red apples" is
     between those on the table."""
-    from sortbot.scene import parse_map
-
     scene = parse_map(
         """<semantic_map frame="robot">
         <object id="1" name="apple" color="red" shape="sphere" x="0.33" y="0.22" z="0.66" size="0.065"/>
