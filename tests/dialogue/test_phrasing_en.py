@@ -428,3 +428,11 @@ def test_a_second_command_into_the_left_one_is_kept(session_en: SessionFactory) 
     s.step("put the big red apple in the right basket, and the pears in the left one")
     r = s.step("both")
     assert [(i.objects, i.to) for i in r.intentions] == [((1,), 10), ((6, 7), 9)], r.text
+
+
+def test_what_did_you_do_after_an_undo_says_what_went_back(session_en: SessionFactory) -> None:
+    *_, did = talk(
+        session_en, "put the big red apple in the left basket", "yes", "put it back", "yes",
+        "what did you just do?", learn=False,
+    )  # fmt: skip
+    assert did.act == "inform" and did.answer == {"objects": [1]} and "back" in did.text

@@ -113,6 +113,10 @@ class Confirmation(Turns):
         if any(assessed.key == "undo" for _, assessed in steps) and self.history:
             undone = self.history[-1].batch  # what goes back is no longer "what I did"
             self.history = [d for d in self.history if d.batch != undone]
+        # an undo on its own is what "what did you just do?" is then about
+        self.put_back = (
+            tuple(t for _, a in steps for t in a.objects) if outcome.key == "undo" else ()
+        )
         if outcome.key == "undo":
             chain = (*(i for i, _ in confirming.before), intention)
             return Reply(self.book.say("execute"), "execute", (), chain[0], then=chain[1:])

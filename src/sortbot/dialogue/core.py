@@ -14,7 +14,7 @@ from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.state import Confirming, Discussing, Done, Idle, Pending, Plan, State
 from sortbot.language.base import Language, Parse, Vocabulary
 from sortbot.language.lexicon import Lexicon
-from sortbot.reasoning.belief import Belief, build_belief, vocabulary
+from sortbot.reasoning.belief import Belief, Thing, build_belief, vocabulary
 from sortbot.reasoning.desire import Desire
 from sortbot.reasoning.learning import CaseBase
 from sortbot.reasoning.slots import Slot
@@ -46,6 +46,8 @@ class SessionCore:
         self._parses: dict[str, Parse] = {}  # this turn's parses, by text
         self.plan = Plan()  # several commands said at once: those ready, those to come
         self.history: list[Done] = []  # what was executed, oldest first
+        #: what the last executed undo put back, until something is moved again
+        self.put_back: tuple[Thing, ...] = ()
         #: the last proposal refused ("no") and how often in a row
         self._refusals: tuple[tuple[object, ...], int] = ((), 0)
         self._said: tuple[str, int] = ("", 0)  # the last reply's text and how often in a row

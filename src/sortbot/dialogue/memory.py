@@ -35,6 +35,15 @@ class Memory(Commands):
                 return Reply(self.book.say("undo_not_moved", part=part), "ask", self._asked)
             return self._undo()
         if m.says(text, m.what_did_you_do):
+            back = self.put_back
+            if back:
+                many = len(back) > 1
+                back_text = self.book.say(
+                    "did_undo",
+                    objects=self.render.things(back),
+                    they_were=self.book.say("they_were" if many else "it_was"),
+                )
+                return Reply(back_text, "inform", (), None, {"objects": [t.id for t in back]})
             if not self.history:
                 return Reply(self.book.say("did_nothing"), "inform", (), None, {"objects": []})
             batch = self._last_batch()
