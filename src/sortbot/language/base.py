@@ -115,6 +115,8 @@ class Mention:
     near: Landmark | None = None
     #: a thing the dialogue has already resolved it to ("the same basket" as the last move)
     thing: int | None = None
+    #: the size said as a superlative ("the biggest", 最大的): the one most so, not any big one
+    most: bool = False
 
     @property
     def empty(self) -> bool:

@@ -114,6 +114,8 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
         updates["holds"] = new.holds
     if new.near is not None:
         updates["near"] = new.near  # "the one next to the blue cup": a landmark said anew
+    if new.size is not None:
+        updates["most"] = new.most  # "the biggest" said anew, or only "the big one"
     if new.thing is not None:
         updates["thing"] = new.thing  # "the same basket": the one resolved
     elif old.thing is not None and (new.name or new.placed or new.color or new.other):

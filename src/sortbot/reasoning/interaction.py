@@ -22,6 +22,7 @@ from sortbot.reasoning.matching import (
     landmark_things,
     match_destination,
     match_objects,
+    most_so,
     pick,
     relaxations,
     sum_expobj,
@@ -275,6 +276,8 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
         elif spec.near is not None and desire.qty == 1 and len(chosen) > 1:
             anchors, _ = landmark_things(belief.things, spec.near)
             chosen = closest(fitting, spec.near.relation, anchors, 1) or fitting
+        if spec.most and spec.size is not None and desire.qty == 1 and len(chosen) > 1:
+            chosen = most_so(chosen, spec.size, 1) or chosen  # "where is the biggest pear?"
         if desire.qty == 1 and len(chosen) > 1:
             # "where is the yellow one?" asks for one: say how many there are, ask which
             return Assessment(
@@ -302,6 +305,10 @@ def assess_ask(belief: Belief, desire: Desire) -> Assessment:
     if spec.location and fitting:
         wanted = desire.qty if isinstance(desire.qty, int) else 1
         fitting = pick(fitting, spec, min(wanted, len(fitting)), pool) or fitting
+    if spec.most and spec.size is not None and len(fitting) > 1:
+        # 哪个梨最大, "which pear is the biggest?": the one most so
+        wanted = desire.qty if isinstance(desire.qty, int) else 1
+        fitting = most_so(fitting, spec.size, min(wanted, len(fitting))) or fitting
     if desire.interrogative == "how_many":
         return Assessment(
             "inform",

@@ -154,6 +154,26 @@ def pick(
     return select_place(fitting, spec.location, count, spec.rank, spec.also)
 
 
+#: Two sizes closer than this (m) do not make one "the biggest".
+SIZE_TIE = 0.003
+
+
+def most_so(things: tuple[Thing, ...], size: str, count: int) -> tuple[Thing, ...]:
+    """The ``count`` biggest (or smallest) of ``things``, when they are clearly so; ().
+
+    >>> t = lambda i, s: Thing(i, "pear", "green", "big", (0.4, 0.0, 0.7), s, False, None)
+    >>> [x.id for x in most_so((t(1, 0.095), t(3, 0.09)), "big", 1)]
+    [1]
+    """
+    if count <= 0 or count >= len(things):
+        return things if count == len(things) else ()
+    sign = -1.0 if size == "big" else 1.0
+    ordered = sorted(things, key=lambda t: sign * t.size)
+    if abs(ordered[count].size - ordered[count - 1].size) < SIZE_TIE:
+        return ()
+    return tuple(ordered[:count])
+
+
 def map_match(count: int, qty: Quantity | None) -> float | None:
     """Eq. 16: ``map_match = sum_expobj / expected Qty`` ("all" expects every fitting object)."""
     if qty is None:
@@ -210,6 +230,11 @@ def match_objects(
         if not chosen:
             return ObjectMatch(fitting, (), 0.0, location_failed=True)
         return ObjectMatch(fitting, chosen, 1.0)
+    if spec.most and spec.size is not None and value > 1:
+        # "the biggest pear" with two big ones: the largest, when it is clearly so
+        chosen = most_so(fitting, spec.size, wanted)
+        if chosen:
+            return ObjectMatch(fitting, chosen, 1.0)
     if spec.near is not None and value > 1:
         # "the apple next to the cup" with two near it: the one clearly nearest, else ask
         anchors, _ = landmark_things(belief.things, spec.near)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 from pathlib import Path
 from typing import TypeVar
@@ -78,8 +79,8 @@ class EnglishLanguage:
         if marks:
             found = with_landmarks(self._parse(rest, vocab), rest, marks, self.words.put_verbs)
             if found is not None:
-                return replace(found, sentence=self._analyse(text)[1])
-        return self._parse(text, vocab)
+                return _superlative(replace(found, sentence=self._analyse(text)[1]), text)
+        return _superlative(self._parse(text, vocab), text)
 
     def _landmark(self, words: str, vocab: Vocabulary) -> Mention:
         """What a landmark's words describe ("the blue cup", "the left basket"); a noun the
@@ -246,6 +247,18 @@ class EnglishLanguage:
             if n not in out:
                 out.append(n)
         return tuple(out)
+
+
+_SUPERLATIVES = re.compile(
+    r"\b(?:biggest|largest|smallest|tiniest|littlest|most (?:big|large|small))\b", re.IGNORECASE
+)
+
+
+def _superlative(parse: Parse, text: str) -> Parse:
+    """ "The biggest pear": the size is the one most so (a superlative word with the size)."""
+    if parse.obj.size is None or not _SUPERLATIVES.search(text):
+        return parse
+    return replace(parse, obj=replace(parse.obj, most=True))
 
 
 def _remember(table: dict[_K, _V], key: _K, value: _V) -> None:

@@ -676,6 +676,7 @@ def _mention(phrases: Sequence[_Phrase], vocab: Vocabulary) -> Mention:
             unknown_name=out.unknown_name
             or (ref.word if ref is not None and ref.kind == "unknown" else None),
             other=out.other or ph.other,
+            most=out.most or (ph.most and size in ("big", "small")),
         )
     kinds = {ph.ref.key for ph in phrases if ph.ref is not None and ph.ref.kind == "name"}
     if len(kinds) > 1:
