@@ -159,9 +159,12 @@ class TwinRobot(Lifecycle):
             raise raised[0]
         result = outcome[0]
         if failure is not None:
-            self.arm.reset()
-            self._back_to_the_twin()
             kind, message = failure
+            if kind != "estop":  # the world stopped the arm: its quick stop is ours to undo
+                self.arm.reset()
+                self._back_to_the_twin()
+            # an emergency stop (stop() from any thread) stays latched on both until reset(),
+            # whichever of the two saw it first
             return ExecutionResult(
                 segment.label,
                 False,

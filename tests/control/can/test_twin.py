@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import threading
+import time
 import uuid
 from collections.abc import Iterator
 from dataclasses import replace
@@ -123,13 +124,23 @@ def test_a_drive_fault_stops_the_arm_and_says_so(
     assert not again.ok and again.kind == "fault"  # latched until reset
 
 
+@pytest.mark.parametrize("first", ["arm", "twin"])
 def test_an_emergency_stop_from_another_thread_halts_both(
-    sim_and_twin: tuple[SimJoints, TwinRobot],
+    sim_and_twin: tuple[SimJoints, TwinRobot], first: str
 ) -> None:
+    """Latched on both whichever side sees the stop first (under load the twin's world can
+    see it before the arm's motion thread returns; that path once reset the arm)."""
     _, twin = sim_and_twin
     start = np.asarray(twin.read_joints().positions)
     goal = start + np.array([1.0, 0.0, 0.0, 0.0, 0.0, 0.0])
-    timer = threading.Timer(0.4, twin.stop)
+
+    def stop() -> None:
+        if first == "twin":
+            twin.sim.stop()
+            time.sleep(0.05)
+        twin.stop()
+
+    timer = threading.Timer(0.4, stop)
     timer.start()
     try:
         result = twin.execute(joint_move(twin.model, start, goal, "long turn"))
