@@ -145,9 +145,6 @@ class Decoder:
             "dither": True,  # synthetic or gated audio has exact zeros, log(0) in the features
             "seed": 1,  # the dither's noise is the same every run: a WAV is heard the same way
             "fwdflat": True,  # the flat second pass (~60 ms after the end of speech): its score is what the confidence is calibrated on
-            # cepstral mean updated as frames come (the model's own "batch" waits for the whole
-            # utterance, so nothing could be searched before it ended); see :attr:`warm`
-            "cmn": "live",
             "logfn": "/dev/null",
             "samprate": RATE,
             **EXTRA_CONFIG,
@@ -194,14 +191,16 @@ class Decoder:
         vocabulary: frozenset[str] | None,
         confidence: bool = True,
         search: str | None = None,
+        whole: bool = False,
     ) -> Live:
         """Begin an utterance (an unfinished one before it is dropped); ``confidence=False``
         skips the phone loop (confidence 0), for measurements of the words alone; ``search``
-        names a model given to :meth:`add_lm` (default: the decoder's own)."""
+        names a model given to :meth:`add_lm` (default: the decoder's own); ``whole``: the
+        audio is searched at :meth:`Live.finish`, in one piece (see :class:`Live`)."""
         if self._live is not None:
             self._live.drop()
         self._ps.activate_search(search or self._words)
-        self._live = Live(self, vocabulary, confidence)
+        self._live = Live(self, vocabulary, confidence, whole)
         return self._live
 
     def decode(
@@ -211,8 +210,8 @@ class Decoder:
         confidence: bool = True,
         search: str | None = None,
     ) -> Recognition:
-        """Recognise a whole utterance, handed over block by block as a microphone would."""
-        live = self.start(vocabulary, confidence, search)
+        """Recognise an utterance that is there whole (a WAV turn), with its own cepstral mean."""
+        live = self.start(vocabulary, confidence, search, whole=True)
         step = int(BLOCK_SECONDS * audio.rate)
         for i in range(0, len(audio.samples), step):
             live.feed(Audio(audio.samples[i : i + step], audio.rate))
@@ -240,10 +239,25 @@ class Decoder:
 class Live:
     """One utterance decoded while it is spoken: :meth:`feed` the audio as it comes (both
     searches advance), :meth:`finish` at the end of speech: only the searches' last passes,
-    the best path and the confidence are left then. Made by :meth:`Decoder.start`."""
+    the best path and the confidence are left then. Made by :meth:`Decoder.start`.
 
-    def __init__(self, decoder: Decoder, vocabulary: frozenset[str] | None, confidence: bool):
+    The cepstral mean is then a running estimate carried from the utterances before (the
+    model's batch mean needs the whole utterance). That costs accuracy where conditions
+    change from one utterance to the next: on the bench, which alternates clean audio and
+    5 dB noise, espeak's clean WER went 28 % -> 39 % and 10 dB WER 42 % -> 76 %. So audio
+    that is there whole (``whole``: a WAV turn, the console's recorded turn) is searched in one
+    piece at :meth:`finish`, with its own mean, as before; the microphone streams.
+    """
+
+    def __init__(
+        self,
+        decoder: Decoder,
+        vocabulary: frozenset[str] | None,
+        confidence: bool,
+        whole: bool = False,
+    ):
         self._d = decoder
+        self._whole = whole
         self._vocabulary = vocabulary
         self.samples = 0  # samples fed (at their own rate), the lead-in not counted
         self.seconds = 0.0
@@ -262,8 +276,10 @@ class Live:
     def _push(self, audio: Audio) -> None:
         t0, c0 = time.perf_counter(), time.process_time()
         pcm = audio.at(RATE).pcm16()
-        if not self._d.warm:
+        if self._whole or not self._d.warm:
             self._pcm.append(pcm)
+        if self._whole:
+            return
         for ps in self._decoders:
             ps.process_raw(pcm, False, False)
         self._wall += time.perf_counter() - t0
@@ -290,8 +306,12 @@ class Live:
             raise SpeechError("recognition", "this utterance is finished")
         t0, c0 = time.perf_counter(), time.process_time()
         d = self._d
+        if self._whole:  # searched now, in one piece, with the utterance's own mean
+            pcm = b"".join(self._pcm)
+            for ps in self._decoders:
+                ps.process_raw(pcm, False, True)
         self.drop()
-        warming = not d.warm
+        warming = not d.warm and not self._whole
         if warming:  # decoded again with the estimate this utterance left
             pcm = b"".join(self._pcm)
             for ps in self._decoders:
@@ -306,7 +326,7 @@ class Live:
             # its spectrum must not become the channel's estimate for the next turn
             for ps, cmn in zip(self._decoders, self._cmn_before, strict=True):
                 ps.set_cmn(cmn)
-        elif warming:
+        else:
             d.warm = True
         conf = 0.0
         if len(self._decoders) > 1 and words and hyp is not None:
