@@ -85,11 +85,14 @@ def assign(
     chunks, resolved = _contents(chunks, resolved, ws)
     chunks, resolved = _conjoined(chunks, resolved, ws)
     keep = _not_negated(chunks, ws, cues.negations)
-    # "not the green one, the big one": a rejected attribute (no noun) is withdrawn
+    # "not the green one, the big one": a rejected attribute (no noun) is withdrawn; said
+    # alone ("not the red ones", "don't take the big one") a rejected thing is what the
+    # answer leaves out, never what it asks for
+    alone = not keep
     rejected = [
         (c, r.res)
         for k, (c, r) in enumerate(zip(chunks, resolved, strict=True))
-        if k not in keep and c.head is None and not c.prep_kinds
+        if k not in keep and not c.prep_kinds and (c.head is None or (alone and r.role == "thing"))
     ]
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
@@ -732,16 +735,14 @@ def _restate(
 
 def _not_negated(chunks: list[Chunk], ws: tuple[Word, ...], negations: tuple[int, ...]) -> set[int]:
     """Indices of the chunks to keep: what the user rejects ("not the red ones, the green
-    ones") is left out when something else is said too (the first phrase after a negation in
-    the same clause)."""
+    ones", "not the red ones" alone) is left out (the first phrase after a negation in the
+    same clause)."""
     negated: set[int] = set()
     for n in negations:
         for k, c in enumerate(chunks):
             if c.start > n and not any(ws[j].punct for j in range(n, c.start)):
                 negated.add(k)
                 break
-    if len(negated) == len(chunks):
-        negated = set()
     return {k for k in range(len(chunks)) if k not in negated}
 
 
