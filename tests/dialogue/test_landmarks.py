@@ -52,6 +52,9 @@ def test_zh_a_landmark_tells_the_object(
         ("put the apple closest to the basket into the bowl", [9], 10),
         ("move the red cup to the left of the blue cup into the basket", [1], 11),
         ("put the cup between the two red cups in the bowl", [2], 10),
+        # a landmark said as "one" is another of the object's kind, not the object itself
+        ("move the cup to the left of the blue one into the basket", [1], 11),
+        ("put the cup between the two red ones in the bowl", [2], 10),
     ],
 )
 def test_en_a_landmark_tells_the_object(

@@ -108,8 +108,9 @@ def read_landmarks(text: str, mention: Reader) -> tuple[str, tuple[EnLandmark, .
         first, second = _noun_phrase(words, pair=relation == "between")
         if not first:
             continue
-        a = _landmark(" ".join(first), mention)
-        b = _landmark(" ".join(second), mention) if second else None
+        noun = _noun_before(text[: m.start()], mention)
+        a = _landmark(_with_noun(first, noun), mention)
+        b = _landmark(_with_noun(second, noun), mention) if second else None
         if a is None or (second and b is None):
             continue
         if relation == "between" and b is None and not _two(first):
@@ -139,6 +140,24 @@ def _noun_phrase(words: list[str], pair: bool) -> tuple[list[str], list[str]]:
             break
         first.append(w)
     return first, []
+
+
+def _noun_before(text: str, mention: Reader) -> str | None:
+    """The noun the user named last before the relation ("the apple" in "the apple in front
+    of the big red one"), which a landmark said as "one" stands for."""
+    for w in reversed(text.split()):
+        what = mention(f"the {w}")
+        if what.name or what.unknown_name:
+            return w
+    return None
+
+
+def _with_noun(words: list[str], noun: str | None) -> str:
+    """ "the big red one" with the noun said before: "the big red apple" (the landmark is
+    another of the same kind, never the object itself read twice)."""
+    if noun is not None and len(words) > 1 and words[-1].lower() in ("one", "ones"):
+        return " ".join((*words[:-1], noun))
+    return " ".join(words)
 
 
 def _two(words: list[str]) -> bool:
