@@ -52,3 +52,14 @@ def test_a_negated_destination_at_confirmation_is_no_confirmation_of_it(
     )
     assert first.act == "confirm" and first.intention is not None and first.intention.to == 6
     assert not (r.act == "confirm" and r.intention is not None and r.intention.to == 6), r.text
+
+
+@pytest.mark.parametrize(
+    "answer", ["anywhere but the left basket", "not in the left basket", "not the left basket"]
+)
+def test_a_container_left_out_is_no_destination(session_en: SessionFactory, answer: str) -> None:
+    """ "Where?" - "anywhere but the left basket": the other basket, said in the proposal
+    (the robot chooses, as for "anywhere"), and the left basket never."""
+    _, r = talk(session_en, "grab two small green apples", answer)
+    assert r.act == "confirm" and r.intention is not None, r.text
+    assert r.intention.to == 7 and "except" not in r.text, r.text

@@ -37,8 +37,9 @@ class Reading(SessionCore):
         spec = left_out.obj if not left_out.obj.empty else left_out.dest
         if spec.empty:
             return replace(main, unknown=(*main.unknown, ex.excluded))
-        if main.qty is None:
-            main = replace(main, qty="all")  # "everything but the red ones"
+        if main.qty is None and spec.name not in self.vocab.containers:
+            main = replace(main, qty="all")  # "everything but the red ones" (not "anywhere
+            # but the left basket": that leaves out a destination)
         return replace(main, exclude=spec)
 
     def _exclusion(self, text: str, m: Markers) -> Exclusion | None:

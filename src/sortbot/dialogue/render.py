@@ -332,8 +332,9 @@ class Renderer:
         d = o.desire
         if _named_each(d.obj) and not d.exclude and o.objects:
             return self.things(o.objects)  # "the lemon and the banana": each by its name
-        if d.exclude is None or d.exclude.empty:
-            return self.spec_phrase(d.obj, len(o.objects))
+        if d.exclude is None or d.exclude.empty or _of_containers(d.exclude, o):
+            return self.spec_phrase(d.obj, len(o.objects))  # ("not in the left basket": the
+            # destination then says where they go)
         phrase = self.spec_phrase(d.obj, "all" if d.qty == "all" else len(o.objects))
         named = (
             d.exclude if d.exclude.name else replace(d.exclude, name=d.obj.name, names=d.obj.names)
@@ -476,3 +477,8 @@ class Renderer:
 def _named_each(spec: ObjectSpec) -> bool:
     """A phrase naming several kinds one by one ("the lemon and the banana"), not a category."""
     return len(spec.names) > 1 and not spec.word and spec.name in spec.names
+
+
+def _of_containers(spec: ObjectSpec, o: Assessment) -> bool:
+    """An exclusion that left out a container, not objects ("anywhere but the left basket")."""
+    return o.destination is not None and spec.name == o.destination.name

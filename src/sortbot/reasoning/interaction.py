@@ -23,6 +23,7 @@ from sortbot.reasoning.matching import (
     match_destination,
     match_objects,
     most_so,
+    names_containers,
     pick,
     relaxations,
     sum_expobj,
@@ -95,14 +96,15 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     """Map matching, then desire analysis, then the destination, for a sorting desire."""
     pool = belief.on_platform()
     spec = desire.obj
+    # "anywhere but the left basket": an exclusion of containers is about the destination
+    dest_out = desire.exclude if names_containers(belief, desire.exclude) else None
+    obj_out = None if dest_out is not None else desire.exclude
     has_object = not without_location(spec).empty
     if spec.near is not None and not landmark_things(belief.things, spec.near)[0]:
         # "the apple next to the kettle" with no kettle: the landmark is said back, not ignored
         return _no_landmark(desire)
     fitting = (
-        excluding(
-            sum_expobj(pool, without_location(spec), belief.things), desire.exclude, belief.things
-        )
+        excluding(sum_expobj(pool, without_location(spec), belief.things), obj_out, belief.things)
         if has_object
         else ()
     )
@@ -117,7 +119,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     guidance = SORTING.guidance(desire)
     if guidance and guidance.slots[0].startswith("Obj_"):
         return Assessment("ask", guidance.key, guidance.slots, desire, missing=missing)
-    om = match_objects(belief, spec, desire.qty, desire.any_choice, desire.exclude)
+    om = match_objects(belief, spec, desire.qty, desire.any_choice, obj_out)
     if om.location_failed:
         # "the second from the left in the back row" with no kind named: the rows and ranks
         # are those of one kind of object, so what it is may settle it
@@ -142,9 +144,11 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     # The destination: resolve against the containers, then ask for what is still missing.
     dest = desire.dest
     destination: Thing | None = None
-    if not dest.empty or (desire.any_dest and belief.containers):
-        # (any container will do: "wherever you like" picks one, the nearest)
-        dm = match_destination(belief, dest, desire.any_dest)
+    any_dest = desire.any_dest or (dest.empty and dest_out is not None)
+    if not dest.empty or (any_dest and belief.containers):
+        # (any container will do: "wherever you like" picks one, the nearest; "not in the
+        # left basket" any other)
+        dm = match_destination(belief, dest, any_dest, dest_out)
         named = (
             ()
             if dm.fitting or dest.unknown_name

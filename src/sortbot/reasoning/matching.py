@@ -263,10 +263,19 @@ class DestinationMatch:
     location_failed: bool = False
 
 
+def names_containers(belief: Belief, spec: ObjectSpec | None) -> bool:
+    """An exclusion of containers ("anywhere but the left basket", "not in the box"): it
+    leaves out destinations, not objects."""
+    if spec is None:
+        return False
+    names = spec.names or frozenset({spec.name} if spec.name else ())
+    return bool(names) and names <= {c.name for c in belief.containers}
+
+
 def match_destination(
-    belief: Belief, spec: ObjectSpec, any_choice: bool = False
+    belief: Belief, spec: ObjectSpec, any_choice: bool = False, exclude: ObjectSpec | None = None
 ) -> DestinationMatch:
-    """Find the one container the destination describes."""
+    """Find the one container the destination describes (never one ``exclude`` names)."""
     fitting = sum_expobj(
         belief.containers,
         ObjectSpec(
@@ -277,6 +286,7 @@ def match_destination(
             unknown_name=spec.unknown_name,
         ),
     )
+    fitting = excluding(fitting, exclude, belief.things)
     if spec.thing is not None:
         fitting = tuple(c for c in fitting if c.id == spec.thing)  # "the same basket"
     if spec.holds:

@@ -92,7 +92,10 @@ def assign(
     rejected = [
         (c, r.res)
         for k, (c, r) in enumerate(zip(chunks, resolved, strict=True))
-        if k not in keep and not c.prep_kinds and (c.head is None or (alone and r.role == "thing"))
+        if k not in keep
+        and (c.head is None or alone)
+        and (not c.prep_kinds or (alone and r.role == "container"))
+        and (c.head is None or r.role in ("thing", "container"))
     ]
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
