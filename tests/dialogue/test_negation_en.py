@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import pytest
 
+from sortbot.scene import parse_map
 from tests.dialogue.conftest import SessionFactory, talk
 
 # platform.xml: 1 big red apple, 2 small red apples (2, 3), 2 small green apples (4, 5),
@@ -63,3 +64,38 @@ def test_a_container_left_out_is_no_destination(session_en: SessionFactory, answ
     _, r = talk(session_en, "grab two small green apples", answer)
     assert r.act == "confirm" and r.intention is not None, r.text
     assert r.intention.to == 7 and "except" not in r.text, r.text
+
+
+THREE_BASKETS = """<semantic_map frame="robot">
+  <object id="1" name="apple" color="green" shape="sphere" size="0.08" x="0.30" y="-0.27" z="0.665"/>
+  <object id="2" name="plum" color="purple" shape="sphere" size="0.055" x="0.60" y="0.22" z="0.6525"/>
+  <object id="3" name="orange" color="orange" shape="sphere" size="0.09" x="0.34" y="0.16" z="0.67"/>
+  <object id="4" name="orange" color="orange" shape="sphere" size="0.065" x="0.34" y="0.02" z="0.6575"/>
+  <object id="10" name="basket" color="orange" shape="box" size="0.28" x="0.42" y="0.47" z="0.65"/>
+  <object id="11" name="basket" color="green" shape="box" size="0.26" x="0.78" y="0.00" z="0.65"/>
+  <object id="12" name="basket" color="brown" shape="box" size="0.28" x="0.42" y="-0.47" z="0.65"/>
+</semantic_map>"""
+
+
+@pytest.mark.parametrize(
+    ("say", "offered", "never"),
+    [
+        ("put the apple in the basket that isn't green", "the left basket or the right", "middle"),
+        ("put the apple in a basket which is not orange", "the middle basket or the right", "left"),
+    ],
+)
+def test_a_negated_clause_leaves_its_container_out(
+    session_en: SessionFactory, say: str, offered: str, never: str
+) -> None:
+    (r,) = talk(session_en, say, scene=parse_map(THREE_BASKETS))
+    assert r.act == "ask" and offered in r.text and never not in r.text, r.text
+
+
+def test_a_negated_clause_leaves_its_objects_out(session_en: SessionFactory) -> None:
+    r, done = talk(
+        session_en,
+        "put the orange that is not big in the green basket",
+        "yes",
+        scene=parse_map(THREE_BASKETS),
+    )
+    assert done.intention is not None and list(done.intention.objects) == [4], (r.text, done.text)

@@ -15,7 +15,7 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import TIE, Belief, Thing
 from sortbot.reasoning.desire import Attr, Change, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, without_location
-from sortbot.reasoning.matching import landmark_things
+from sortbot.reasoning.matching import excluding, landmark_things, names_containers
 
 #: Replies that name the containers in view (with none in view they say so instead).
 _ABOUT_CONTAINERS = frozenset(
@@ -223,13 +223,7 @@ class Renderer:
                 else self.container_list(o.fitting, belief),
             )
         if o.key in ("ask_des_location", "ask_des_name"):
-            place = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
-            named = tuple(c for c in belief.containers if place.name and c.name == place.name)
-            # "the green basket" of two green ones: the choice is between those two
-            colored = tuple(c for c in named if place.color and c.color == place.color)
-            pool = colored or named or belief.containers
-            noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
-            return say(o.key, container=noun, options=self.container_options(pool, belief))
+            return self._which_container(o, belief)
         if o.key in ("mm_none", "inform_where_none", "mm_landmark_none"):
             return self._none(d.obj, belief, o)
         if o.key == "mm_few":
@@ -326,6 +320,19 @@ class Renderer:
             them=self.book.say("them") if len(o.objects) > 1 else self.book.say("it"),
             destination=self.container(o.destination, belief, d.dest),
         )
+
+    def _which_container(self, o: Assessment, belief: Belief) -> str:
+        """ "Which basket: the left basket or the right basket?" """
+        d = o.desire
+        place = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
+        named = tuple(c for c in belief.containers if place.name and c.name == place.name)
+        # "the green basket" of two green ones: the choice is between those two
+        colored = tuple(c for c in named if place.color and c.color == place.color)
+        pool = colored or named or belief.containers
+        if names_containers(belief, d.exclude):  # "the basket that isn't green"
+            pool = excluding(pool, d.exclude, belief.things) or pool
+        noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
+        return self.book.say(o.key, container=noun, options=self.container_options(pool, belief))
 
     def _objects(self, o: Assessment) -> str:
         """The objects of a complete desire, with what an exclusion leaves out."""

@@ -108,7 +108,7 @@ def read_landmarks(text: str, mention: Reader) -> tuple[str, tuple[EnLandmark, .
         first, second = _noun_phrase(words, pair=relation == "between")
         if not first:
             continue
-        noun = _noun_before(text[: m.start()], mention)
+        noun = noun_before(text[: m.start()], mention)
         a = _landmark(_with_noun(first, noun), mention)
         b = _landmark(_with_noun(second, noun), mention) if second else None
         if a is None or (second and b is None):
@@ -142,7 +142,7 @@ def _noun_phrase(words: list[str], pair: bool) -> tuple[list[str], list[str]]:
     return first, []
 
 
-def _noun_before(text: str, mention: Reader) -> str | None:
+def noun_before(text: str, mention: Reader) -> str | None:
     """The noun the user named last before the relation ("the apple" in "the apple in front
     of the big red one"), which a landmark said as "one" stands for."""
     for w in reversed(text.split()):

@@ -11,8 +11,9 @@ from sortbot.language.base import Mention, Parse, Sentence, Token, Vocabulary
 from sortbot.language.en import chunks as chunking
 from sortbot.language.en import slots
 from sortbot.language.en.cues import Cues, read_cues
-from sortbot.language.en.landmarks import read_landmarks, with_landmarks
+from sortbot.language.en.landmarks import noun_before, read_landmarks, with_landmarks
 from sortbot.language.en.names import NameResolver
+from sortbot.language.en.negated import cut_negated_clauses
 from sortbot.language.en.resources import EnglishWords, load_words
 from sortbot.language.en.tagging import Info, Word, sentence, tag, word_info
 from sortbot.language.en.tokens import tokenize
@@ -75,12 +76,25 @@ class EnglishLanguage:
         """The slots of an utterance against a scene's vocabulary."""
         if not isinstance(text, str):
             text = str(text)
-        rest, marks = read_landmarks(text, lambda words: self._landmark(words, vocab))
+
+        def reader(words: str) -> Mention:
+            return self._landmark(words, vocab)
+
+        said = text
+        text, left_out = cut_negated_clauses(text, reader, lambda t: noun_before(t, reader))
+        rest, marks = read_landmarks(text, reader)
+        parse = None
         if marks:
             found = with_landmarks(self._parse(rest, vocab), rest, marks, self.words.put_verbs)
             if found is not None:
-                return _superlative(replace(found, sentence=self._analyse(text)[1]), text)
-        return _superlative(self._parse(text, vocab), text)
+                parse = replace(found, sentence=self._analyse(text)[1])
+        parse = _superlative(parse or self._parse(text, vocab), text)
+        if not left_out:
+            return parse
+        if len(left_out) == 1 and parse.exclude is None:
+            # "the basket that isn't green": what the clause denies is left out
+            return replace(parse, exclude=left_out[0], sentence=self._analyse(said)[1])
+        return replace(parse, unknown=(*parse.unknown, "not"))  # said back, never ignored
 
     def _landmark(self, words: str, vocab: Vocabulary) -> Mention:
         """What a landmark's words describe ("the blue cup", "the left basket"); a noun the

@@ -1,0 +1,52 @@
+"""English relative clauses under negation (issue 9 §2): "the basket that isn't green", "the
+apples which are not red", "the one that's not big". The clause is cut out of the text and its
+predicate read as what the phrase before it leaves out: "the basket that isn't green" is a
+basket, never the green one. Only a predicate of attributes is read (colour, size: one or two
+words); any other clause under negation stays in the text, where its "not" is said back.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+
+from sortbot.language.base import Mention
+
+_CLAUSE = re.compile(
+    r"\s*,?\s*\b(?:that|which|who)\s+(?:is\s+not|isn't|are\s+not|aren't|'s\s+not|is\s+n't)"
+    r"\s+(?P<what>[A-Za-z]+(?:\s+[A-Za-z]+)?)\b",
+    re.IGNORECASE,
+)
+
+Reader = Callable[[str], Mention]
+
+
+def cut_negated_clauses(
+    text: str, read: Reader, noun_before: Callable[[str], str | None]
+) -> tuple[str, tuple[Mention, ...]]:
+    """The text without its negated attribute clauses, and what each leaves out.
+
+    >>> def read(t):
+    ...     w = t.split()
+    ...     return Mention(name=w[-1], names=frozenset({w[-1]}), color=w[1] if len(w) > 2 else None)
+    >>> cut_negated_clauses("put it in the basket that isn't green", read, lambda t: "basket")
+    ('put it in the basket', (Mention(name='basket', ...color='green'...),))
+    """
+    out, found, cut = "", [], 0
+    for m in _CLAUSE.finditer(text):
+        noun = noun_before(text[: m.start()])
+        if noun is None:
+            continue
+        for words in (m.group("what"), m.group("what").split()[0]):
+            what = read(f"the {words} {noun}")
+            if (what.color or what.size) and (what.name or what.names):
+                break
+        else:
+            continue
+        end = m.start("what") + len(words)
+        out += text[cut : m.start()]
+        found.append(what)
+        cut = end
+    if not found:
+        return text, ()
+    return " ".join((out + text[cut:]).split()), tuple(found)
