@@ -368,3 +368,16 @@ def test_a_pear_lying_on_its_side_is_seen_as_a_pear_lying_so() -> None:
     robot_from_camera = render.frame.mount.robot_from_camera()[:3, :3]
     posed = robot_from_camera @ det.pose.R[:, 2]  # the pear's axis (bottom to stalk)
     assert float(posed @ axis) > np.cos(np.radians(20))
+
+
+def test_a_views_table_not_its_lowest_stray_point_is_what_heights_are_measured_from() -> None:
+    cube = on_table_box(0.4, 0.0, (CUBE,) * 3, (40, 80, 200))
+    views = _views(cube)
+    pts, col, to_obj = views[0]
+    stray = np.linalg.inv(to_obj) @ np.array([0.0, 0.0, -CUBE / 2 - 0.004, 1.0])  # 4 mm under
+    noisy = [(np.vstack([pts, stray[:3]]), np.vstack([col, col[:1]]), to_obj), *views[1:]]
+    table = (np.array([0.0, 0.0, 1.0]), CUBE / 2)  # the origin (box centre) 25 mm above it
+    lowest = build_model("cube", "box", CUBE, ("blue",), noisy)
+    given = build_model("cube", "box", CUBE, ("blue",), [(*v, table) for v in noisy])
+    assert lowest.height > CUBE + 0.003  # measured from the stray point
+    assert abs(given.height - CUBE) < 0.002

@@ -78,19 +78,19 @@ def _build(args: argparse.Namespace) -> int:
             raise CommandFailed(f"no simulated class among {sorted(wanted)}")
     folder = args.models or default_models_dir()
     for spec in tqdm(specs, desc="models", unit="model"):
-        views = list(sim_views(spec, azimuths=args.views))
-        view_rests = [0] * len(views)
+        seen = list(sim_views(spec, azimuths=args.views))
+        view_rests = [0] * len(seen)
         rests = model_rests(spec)
         for k, rest in enumerate(rests, start=1):
             lying = list(sim_views(spec, azimuths=args.views, rest=rest))
-            views += lying
+            seen += lying
             view_rests += [k] * len(lying)
         model = build_model(
             spec.label,
             spec.shape,
             spec.size,
             spec.colors,
-            views,
+            seen,
             size_range=spec.size_range,
             rgb=spec.rgb,
             rests=[(r.rotation, r.height * spec.size) for r in rests],

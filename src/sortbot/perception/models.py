@@ -158,12 +158,22 @@ class ObjectModel:
         return out
 
 
+#: A table in an object's frame: its unit normal and the origin's height above it (m).
+Table = tuple[npt.NDArray[np.float64], float]
+#: One view of an object: points (camera frame), colours, camera -> object 4x4, and where
+#: known the table under it.
+View = (
+    tuple[Points, npt.NDArray[np.uint8], npt.NDArray[np.float64]]
+    | tuple[Points, npt.NDArray[np.uint8], npt.NDArray[np.float64], Table]
+)
+
+
 def build_model(
     label: str,
     shape: str,
     size: float,
     colors: Sequence[str],
-    views: Sequence[tuple[Points, npt.NDArray[np.uint8], npt.NDArray[np.float64]]],
+    views: Sequence[View],
     params: FeatureParams | None = None,
     max_descriptors: int = 400,
     seed: int = 0,
@@ -172,19 +182,24 @@ def build_model(
     rests: Sequence[tuple[npt.NDArray[np.float64], float]] = (),
     view_rests: Sequence[int] = (),
 ) -> ObjectModel:
-    """A model from views of one object: each ``(points_camera, colors, camera_to_object)``.
+    """A model from views of one object: each ``(points_camera, colors, camera_to_object)``,
+    or with a fourth, ``table``.
 
     Descriptors are computed per view (as the robot will see the object: one side at a time);
     keypoints and clouds are moved into the object frame by the 4x4 ``camera_to_object`` (the
     views' registration) and merged. ``rests``: the other ways it rests on a table, each the
     rotation object -> table (z up) and its origin's height above the table (m); the view
     ``view_rests[i]`` says which of them view i shows (0: upright, k: ``rests[k - 1]``). The
-    calibration is measured on the upright views.
+    calibration is measured on the upright views. A view's ``table``, where known (a
+    simulator's views), is the table under the object in the object frame (its normal and the
+    origin's height above it): the view is measured against it, else against the lowest
+    upright view point and its rest's given height.
     """
     params = (params or FeatureParams()).for_size(size)
     kps, descs, frames, clouds = [], [], [], []
     kept_rests: list[int] = []
-    for v, (pts, col, to_obj) in enumerate(views):
+    kept_tables: list[Table | None] = []
+    for v, (pts, col, to_obj, *table) in enumerate(views):
         p = as_points(pts)
         c = as_colors(col, len(p))
         vp, vc = voxel_grid(p, c, params.resolution)
@@ -198,6 +213,7 @@ def build_model(
         frames.append((f.frames @ rot.T).reshape(-1, 9))  # axes (rows) into the object frame
         clouds.append(vp @ rot.T + tr)
         kept_rests.append(view_rests[v] if view_rests else 0)
+        kept_tables.append(table[0] if table else None)
     if not descs:
         raise PerceptionError(f"model {label}: no usable view")
     kp = np.vstack(kps)
@@ -209,14 +225,24 @@ def build_model(
         kp, de, fr = kp[pick], de[pick], fr[pick]
     # the verification cloud: ~40 voxels across the object is plenty (keeps the database small)
     cloud, _ = voxel_grid(np.vstack(clouds), None, max(params.resolution, size / 40))
-    upright = [c for c, r in zip(clouds, kept_rests, strict=True) if r == 0] or clouds
-    bottom = float(np.vstack(upright)[:, 2].min())  # the table under the object
-    sizes, centres, tops = np.array([_measure(c, shape, bottom) for c in upright]).T
+    up_k = [i for i, r in enumerate(kept_rests) if r == 0] or list(range(len(clouds)))
+    bottom = float(np.vstack([clouds[i] for i in up_k])[:, 2].min())  # no table given: this
+    sizes, centres, tops = np.array(
+        [_measure(clouds[i], shape, bottom, kept_tables[i]) for i in up_k]
+    ).T
     model_rests = []
     for k, (rotation, origin_height) in enumerate(rests, start=1):
-        shown = [c for c, r in zip(clouds, kept_rests, strict=True) if r == k]
+        shown = [i for i, r in enumerate(kept_rests) if r == k]
         if shown:
-            model_rests.append(_rest(cloud, shown, np.asarray(rotation), origin_height, shape))
+            model_rests.append(
+                _rest(
+                    cloud,
+                    [(clouds[i], kept_tables[i]) for i in shown],
+                    np.asarray(rotation),
+                    origin_height,
+                    shape,
+                )
+            )
     return ObjectModel(
         label,
         shape,
@@ -237,7 +263,7 @@ def build_model(
 
 def _rest(
     cloud: Points,
-    shown: Sequence[Points],
+    shown: Sequence[tuple[Points, Table | None]],
     rotation: npt.NDArray[np.float64],
     origin_height: float,
     shape: str,
@@ -253,7 +279,7 @@ def _rest(
     flat = cloud @ rot.T
     mid = (flat[:, :2].max(axis=0) + flat[:, :2].min(axis=0)) / 2
     up = rot[2]
-    tops = [_measure(c, shape, 0.0, (up, origin_height))[2] for c in shown]
+    tops = [_measure(c, shape, 0.0, table or (up, origin_height))[2] for c, table in shown]
     return ModelRest(rot, (-float(mid[0]), -float(mid[1]), origin_height), float(np.median(tops)))
 
 

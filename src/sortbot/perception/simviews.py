@@ -17,8 +17,10 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Points
+from sortbot.perception.models import Table
 from sortbot.scene import SceneObject, SemanticMap
 from sortbot.sensor import Mount
+from sortbot.workcell import TABLE
 
 if TYPE_CHECKING:
     from sortbot.sim.rest import Rest
@@ -81,9 +83,12 @@ def sim_views(
     tilts: tuple[float, ...] = (50.0, 62.0),
     seed: int = 0,
     rest: Rest | None = None,
-) -> Iterator[tuple[Points, npt.NDArray[np.uint8], npt.NDArray[np.float64]]]:
-    """(points in camera frame, colours, camera-to-object 4x4) for each view of the object
-    standing upright, or lying in ``rest``."""
+) -> Iterator[tuple[Points, npt.NDArray[np.uint8], npt.NDArray[np.float64], Table]]:
+    """(points in camera frame, colours, camera-to-object 4x4, the table in the object frame)
+    for each view of the object standing upright, or lying in ``rest``. The table is the one
+    the simulator put it on (its normal and the origin's height above it): measured against
+    the views' lowest point instead, a silhouette noise outlier, a model's height read ~3 mm
+    high."""
     from sortbot.sim.camera import DEFAULT_MOUNT, KinectCamera
     from sortbot.sim.world import World
     from sortbot.workcell.objects import object_class
@@ -105,6 +110,7 @@ def sim_views(
             world_from_obj[:3, :3] = _quat_matrix(quat)
             world_from_obj[:3, 3] = pos
             obj_from_world = np.linalg.inv(world_from_obj)
+            table = (obj_from_world[:3, :3] @ np.array([0.0, 0.0, 1.0]), float(pos[2]) - TABLE.top)
             for ti, tilt in enumerate(tilts):
                 mount = Mount(math.radians(tilt), DEFAULT_MOUNT.d, DEFAULT_MOUNT.l, DEFAULT_MOUNT.h)
                 render = KinectCamera(mount=mount).render(world, seed=seed + 31 * k + ti)
@@ -117,4 +123,4 @@ def sim_views(
                 # the mask is exact but noisy depth at the silhouette lands on the table
                 local = pts @ cam_to_obj[:3, :3].T + cam_to_obj[:3, 3]
                 inside = (np.abs(local) <= half).all(axis=1)
-                yield pts[inside], render.frame.rgb[sel][inside], cam_to_obj
+                yield pts[inside], render.frame.rgb[sel][inside], cam_to_obj, table
