@@ -90,6 +90,9 @@ def _explain_by_parts(idx: Index, ctx: Context, known: Sequence[Detection]) -> l
             if leftover:
                 still += regroup(np.concatenate(leftover))
         pending = still
+    _give_back(
+        found, ctx, recognise_part=lambda part: recognise(-1, pts[part], ctx.colors[part], ctx)
+    )
     if found:  # what the objects found explain is theirs: the rest may be one more object
         still = []
         for group in pending:
@@ -110,6 +113,32 @@ def _explain_by_parts(idx: Index, ctx: Context, known: Sequence[Detection]) -> l
         if len(g) >= min_cluster and not any(explains_part(d, pts[g], cfg) for d in explaining)
     ]
     return found if found and not unexplained else None
+
+
+def _give_back(
+    found: list[Part], ctx: Context, recognise_part: Callable[[Index], Detection]
+) -> None:
+    """A split cuts where the objects' shapes suggest, not where they meet: a sphere's ball
+    around a cube takes the side of the can it touches. Points of a part that another object
+    found explains are that object's; the rest of the part is recognised again, and replaces
+    the part if it is still an object (in place, in order: an object found again no longer
+    claims its neighbour's points)."""
+    cfg = ctx.config
+    pts = ctx.points
+    min_part = cfg.front.min_cluster
+    for k, f in enumerate(found):
+        others = [g.detection for j, g in enumerate(found) if j != k]
+        if not others:
+            return
+        theirs = np.zeros(len(f.points), dtype=bool)
+        for d in others:
+            theirs |= covers(d, pts[f.points], cfg)
+        if theirs.sum() < min_part // 2 or (~theirs).sum() < min_part:
+            continue
+        rest = f.points[~theirs]
+        d = recognise_part(rest)
+        if d.label is not None:
+            found[k] = Part(d, rest)
 
 
 def _splitters(ctx: Context) -> tuple[Callable[[Index], list[Index]], ...]:
