@@ -99,3 +99,22 @@ def test_a_negated_clause_leaves_its_objects_out(session_en: SessionFactory) -> 
         scene=parse_map(THREE_BASKETS),
     )
     assert done.intention is not None and list(done.intention.objects) == [4], (r.text, done.text)
+
+
+def test_a_nameless_exclusion_after_the_destination_is_a_container(
+    session_en: SessionFactory,
+) -> None:
+    """ "into any basket except the green one": the one is a basket (said after it), while in
+    "all the oranges except the big one into …" it is an orange."""
+    scene = parse_map(THREE_BASKETS)
+    (r,) = talk(session_en, "put the apple into any basket except the green one", scene=scene)
+    assert "middle" not in r.text, r.text
+    assert r.act != "confirm" or (r.intention is not None and r.intention.to != 11), r.text
+    first, done = talk(
+        session_en,
+        "put all the oranges except the big one into the green basket",
+        "yes",
+        scene=scene,
+    )
+    assert done.intention is not None, first.text
+    assert (list(done.intention.objects), done.intention.to) == ([4], 11), first.text

@@ -4,6 +4,7 @@ name another kind than the nearest one in the scene."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 from sortbot.dialogue.core import SessionCore
@@ -37,6 +38,9 @@ class Reading(SessionCore):
         spec = left_out.obj if not left_out.obj.empty else left_out.dest
         if spec.empty:
             return replace(main, unknown=(*main.unknown, ex.excluded))
+        if not (spec.name or spec.names) and _last_said(text, ex.excluded, main) == "dest":
+            # "into any basket except the green one": the one is a basket
+            spec = replace(spec, name=main.dest.name, names=main.dest.names)
         if main.qty is None and spec.name not in self.vocab.containers:
             main = replace(main, qty="all")  # "everything but the red ones" (not "anywhere
             # but the left basket": that leaves out a destination)
@@ -91,3 +95,26 @@ class Reading(SessionCore):
         if not meant or meant & targets:
             return m
         return replace(m, name=None, names=frozenset(), unknown_name=m.word)
+
+
+def _last_said(text: str, excluded: str, main: Parse) -> str | None:
+    """Which of the main part's phrases was named last before the excluded one ("obj" or
+    "dest"): a nameless excluded phrase ("the green one") is one of those."""
+    before = text.lower()[: max(text.lower().find(excluded.lower()), 0)]
+    at = {
+        role: before.rfind(m.word.lower())
+        for role, m in (("obj", main.obj), ("dest", main.dest))
+        if m.word
+    }
+    found = {role: i for role, i in at.items() if i >= 0}
+    if not found:
+        return None
+    last = max(found, key=lambda r: found[r])
+    m = main.obj if last == "obj" else main.dest
+    between = before[found[last] + len(m.word or "") :]
+    # only right before the marker ("any basket except the green one"); after a clause break
+    # (把红苹果都放进盒子，但是不要最右边那个) the one left out is of the objects
+    return last if not _CLAUSE_BREAK.search(between) and len(between.split()) <= 2 else None
+
+
+_CLAUSE_BREAK = re.compile(r"[,，;；。.!！?？]")
