@@ -9,6 +9,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_colors, as_points
+from sortbot.perception.errors import given
 from sortbot.perception.iss import ISSParams, iss_keypoints, uniform_keypoints
 from sortbot.perception.lrf import Frames
 from sortbot.perception.normals import estimate_normals
@@ -65,8 +66,7 @@ def describe(
     col = as_colors(colors, len(pts))
     if normals is None and params.resolution > FeatureParams().resolution:
         vp, vc = voxel_grid(pts, col, params.resolution)  # coarser scale for big objects
-        assert vc is not None
-        pts, col = vp, vc
+        pts, col = vp, given(vc, "the colours of the downsampled points")
     nrm = estimate_normals(pts, params.normal_radius) if normals is None else normals
     iss = _iss(pts, params)
     kp = np.union1d(iss, uniform_keypoints(pts, params.uniform_spacing)).astype(np.int64)

@@ -19,7 +19,7 @@ import numpy.typing as npt
 
 from sortbot.perception.arrays import Colors, Index, Points
 from sortbot.perception.cluster import euclidean_clusters, merge_stacked
-from sortbot.perception.errors import PerceptionError
+from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.plane import Plane, over_hull, plane_basis, ransac_plane, table_hull
 from sortbot.perception.preprocess import voxel_grid
 from sortbot.sensor import RGBDFrame
@@ -249,7 +249,7 @@ def table_scene(
     pts = points(idx)
     inside = over_hull(pts, plane, table_hull(plane, coarse, inliers))
     obj_pts, obj_col = voxel_grid(pts[inside], rgb[idx[inside]], p.leaf)
-    assert obj_col is not None
+    obj_col = given(obj_col, "the colours of the points above the table")
     tick("above_table")
 
     clusters = euclidean_clusters(

@@ -25,7 +25,7 @@ import numpy.typing as npt
 
 from sortbot import data_dir
 from sortbot.perception.arrays import Points, as_colors, as_points
-from sortbot.perception.errors import PerceptionError
+from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.features import FeatureParams, describe
 from sortbot.perception.grid import Grid
 from sortbot.perception.matching import SetStats, set_stats
@@ -203,7 +203,7 @@ def build_model(
         p = as_points(pts)
         c = as_colors(col, len(p))
         vp, vc = voxel_grid(p, c, params.resolution)
-        assert vc is not None
+        vc = given(vc, "the colours of a view's downsampled points")
         if len(vp) < 20:
             continue
         f = describe(vp, vc, params, estimate_normals(vp, params.normal_radius))

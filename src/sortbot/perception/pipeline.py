@@ -21,7 +21,7 @@ from sortbot.perception.arrays import Colors, Index, Points
 from sortbot.perception.color import ColorTable
 from sortbot.perception.config import PerceptionConfig
 from sortbot.perception.context import Clock, Context, View
-from sortbot.perception.errors import PerceptionError
+from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.front import table_scene
 from sortbot.perception.fusion import fuse
 from sortbot.perception.models import ObjectModel
@@ -223,8 +223,8 @@ def _semantic_map(
         known = det.label is not None
         c = np.array(det.center)
         if frame == "robot":
-            assert mount is not None
-            c = kinect_to_robot(c, mount.theta, mount.d, mount.l, mount.h)  # eq. 12
+            m = given(mount, "the camera mount of a robot-frame map")
+            c = kinect_to_robot(c, m.theta, m.d, m.l, m.h)  # eq. 12
         objects.append(
             SceneObject(
                 id=len(objects) + 1,

@@ -12,7 +12,7 @@ import numpy.typing as npt
 from sortbot.perception.arrays import Colors, Points
 from sortbot.perception.color import cluster_color, median_color
 from sortbot.perception.context import Context, never
-from sortbot.perception.errors import PerceptionError
+from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.features import Features, describe
 from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent, standing_poses
 from sortbot.perception.matching import nearest_descriptors, set_distance, set_stats
@@ -110,9 +110,9 @@ def recognise(
     size, centre = calibrated(ext, m)
     if cfg.size_from_model:  # the posed, scaled model: its whole extent, its own origin
         size = instance_size(h, ext, ctx)
-        assert h.pose is not None
+        pose = given(h.pose, "a hypothesis's pose")
         if m.shape != "sphere" and cfg.center_from_model:
-            centre = (float(h.pose.t[0]), float(h.pose.t[1]), float(h.pose.t[2]))
+            centre = (float(pose.t[0]), float(pose.t[1]), float(pose.t[2]))
     det = Detection(
         (ci,),
         m.label,
@@ -311,8 +311,8 @@ def _either_way(posing: Posing, groups: Sequence[Sequence[Trial]]) -> Hypothesis
 
 def _clear(h: Hypothesis, ctx: Context) -> bool:
     """Whether the camera does not see through the posed model (free space)."""
-    assert h.pose is not None
-    return ctx.sees_through(h.pose.apply(h.model.cloud * h.scale)) <= ctx.config.max_free_space
+    pose = given(h.pose, "a hypothesis's pose")
+    return ctx.sees_through(pose.apply(h.model.cloud * h.scale)) <= ctx.config.max_free_space
 
 
 def _best(trials: Sequence[Trial]) -> Pose:

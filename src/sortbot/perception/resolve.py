@@ -13,6 +13,7 @@ from sortbot.perception.arrays import Index, Points
 from sortbot.perception.color import median_color
 from sortbot.perception.config import PerceptionConfig
 from sortbot.perception.context import Context
+from sortbot.perception.errors import given
 from sortbot.perception.pose import covered, residual
 from sortbot.perception.recognise import calibrated, extents
 from sortbot.perception.records import Detection
@@ -21,15 +22,15 @@ from sortbot.perception.verify import color_match, merge_groups, same_place
 
 def explains(d: Detection, points: Points, cfg: PerceptionConfig) -> tuple[float, float]:
     """How well a detection's posed model explains ``points``: (fitness, -rmse)."""
-    assert d.model is not None and d.pose is not None
-    fit, rmse = residual(d.model.grid, points, d.pose, 2 * cfg.pose_threshold, d.scale)
+    model, pose = given(d.model, "a detection's model"), given(d.pose, "a detection's pose")
+    fit, rmse = residual(model.grid, points, pose, 2 * cfg.pose_threshold, d.scale)
     return fit, -rmse
 
 
 def covers(d: Detection, points: Points, cfg: PerceptionConfig) -> npt.NDArray[np.bool_]:
     """Mask of the points a detection's posed model covers."""
-    assert d.model is not None and d.pose is not None
-    return covered(d.model.grid, points, d.pose, 2 * cfg.pose_threshold, d.scale)
+    model, pose = given(d.model, "a detection's model"), given(d.pose, "a detection's pose")
+    return covered(model.grid, points, pose, 2 * cfg.pose_threshold, d.scale)
 
 
 def explains_part(d: Detection, points: Points, cfg: PerceptionConfig) -> bool:
@@ -63,14 +64,14 @@ def merge(raw: Sequence[Detection], clusters: Sequence[Index], ctx: Context) -> 
         best = min(members, key=lambda d: d.distance)
         box, sph = extents(pts[idx], ctx.plane)
         ext = sph if (best.shape == "sphere" and sph is not None) else box
-        assert best.model is not None
-        size, centre = calibrated(ext, best.model)
+        model = given(best.model, "a detection's model")
+        size, centre = calibrated(ext, model)
         out.append(
             Detection(
                 tuple(c for d in members for c in d.clusters),
                 best.label,
                 best.shape,
-                color_match(best.model, median_color(ctx.colors[idx]), best.color)[1],
+                color_match(model, median_color(ctx.colors[idx]), best.color)[1],
                 size,
                 centre,
                 best.distance,

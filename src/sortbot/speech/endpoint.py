@@ -16,6 +16,7 @@ from typing import Generic, TypeVar
 import numpy as np
 
 from sortbot.speech.audio import RATE, Audio, from_pcm16, silence
+from sortbot.speech.errors import SpeechError
 
 R = TypeVar("R")
 
@@ -190,7 +191,9 @@ class TurnJoiner(Generic[R]):
         return audio
 
     def _flush(self) -> Turn[R]:
-        assert self._last is not None  # judged when the last segment came in
-        turn = Turn(self._audio(), self._held[-1].end, len(self._held), self._last)
+        last = self._last  # judged when the last segment came in
+        if last is None:  # not an assert: python -O would strip it
+            raise SpeechError("recognition", "internal: a turn was flushed before any segment")
+        turn = Turn(self._audio(), self._held[-1].end, len(self._held), last)
         self._held, self._last = [], None
         return turn
