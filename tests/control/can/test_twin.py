@@ -145,7 +145,7 @@ def test_an_emergency_stop_from_another_thread_halts_both(
     try:
         result = twin.execute(joint_move(twin.model, start, goal, "long turn"))
     finally:
-        timer.cancel()
+        timer.join()  # the stop has been said to both before anything is reset
     assert not result.ok and result.kind == "estop"
     assert twin.status.state == "estop"
     twin.reset()
