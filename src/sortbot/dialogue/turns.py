@@ -196,27 +196,31 @@ class Turns(Reading, CaseCycle):
             ),
         )
 
-    def _substitute(self, desire: Desire, parse: Parse) -> Desire:
+    def _substitute(
+        self, desire: Desire, parse: Parse, pool: tuple[Thing, ...] | None = None
+    ) -> Desire:
         """ "There is no red object" -> "then the lemon": a named substitute that fits on its
-        own replaces the description nothing fitted (not a red lemon)."""
+        own replaces the description nothing fitted (not a red lemon). ``pool`` is where it
+        is looked for (the platform's objects unless said)."""
         said = parse.obj
-        if not (said.name or said.names) or self._fits_any(desire.obj):
+        among = self.belief.on_platform() if pool is None else pool
+        if not (said.name or said.names) or self._fits_any(desire.obj, among):
             return desire
-        if not self._fits_any(said):
+        if not self._fits_any(said, among):
             return desire
         return replace(desire, obj=said)
 
-    def _fits_any(self, spec: ObjectSpec) -> bool:
-        return bool(sum_expobj(self.belief.on_platform(), without_location(spec)))
+    def _fits_any(self, spec: ObjectSpec, pool: tuple[Thing, ...]) -> bool:
+        return bool(sum_expobj(pool, without_location(spec)))
 
-    def _withdrawn(self, desire: Desire, said: Mention) -> Desire:
+    def _withdrawn(self, desire: Desire, said: Mention, anew: bool = False) -> Desire:
         """ "There is no red apple in the back row" -> "then the big one at the right end of
         the back row" (那就拿后排最右边那个大的): an answer that describes the object anew
         without restating the questioned attribute withdraws it, when nothing fits with it
         and something does without it (issue 9 §1 echo, then replacement)."""
-        if without_location(said).empty and not said.placed:
-            return desire
-        if assess_sort(self.belief, desire).key != "mm_none":
+        if without_location(said).empty and not said.placed and not anew:
+            return desire  # ("anew": "the one on the table" tells it by where it is)
+        if not self._fits_nothing(desire):
             return desire
         for slot in self._asked:
             attr = QUESTIONED.get(slot)
@@ -228,14 +232,27 @@ class Turns(Reading, CaseCycle):
                 else replace(desire.obj, size=None)
             )
             relaxed = replace(desire, obj=obj)
-            if assess_sort(self.belief, relaxed).key != "mm_none":
+            if not self._fits_nothing(relaxed):
                 return relaxed
         return desire
+
+    def _fits_nothing(self, desire: Desire) -> bool:
+        """Map matching finds nothing for the desire's object (eq. 16 = 0)."""
+        if desire.topic == "ask":
+            return assess_ask(self.belief, desire).key == "inform_where_none"
+        return assess_sort(self.belief, desire).key == "mm_none"
 
     def _ask_turn(self, parse: Parse) -> Reply:
         pending = self._pending
         if parse.interrogative is None and pending is not None and pending.desire.topic == "ask":
             desire, _ = replenish(pending.desire, parse, self._asked, self.vocab.containers)
+            if self._last_key == "inform_where_none":
+                # "where's the purple one?" - "sorry, I mean the banana": a thing named anew
+                # that is there replaces the description nothing fitted (not a purple banana)
+                desire = keep_restated(desire, parse.obj, self._asked, pending.desire)
+                desire = self._substitute(desire, parse, self.belief.items)
+                on_table = parse.ask_location is not None and parse.ask_location.name == "platform"
+                desire = self._withdrawn(desire, parse.obj, anew=on_table)
             about_place = bool(self._asked) and self._asked[0] in ("location", "Des_location")
             on_table = parse.ask_location is not None and parse.ask_location.name == "platform"
             if about_place or on_table or parse.dest.name in self.vocab.containers:

@@ -24,6 +24,9 @@ class Concept:
     kind: str  # one of KINDS or "categories"
     words: Mapping[str, tuple[str, ...]]  # language code -> words (first = preferred)
     members: frozenset[str] = frozenset()  # categories only; "*" = every name
+    #: colours only: words of the concept that name a shade of their own ("teal", "scarlet"):
+    #: two things a scene gives two of them stay apart (see ``reasoning.belief``)
+    shades: frozenset[str] = frozenset()
 
     def word(self, lang: str) -> str:
         """The word replies use for this concept in ``lang`` (falls back to the key)."""
@@ -59,6 +62,14 @@ class Lexicon:
         """Concepts a word can mean in ``lang`` (optionally of one kind)."""
         found = self._index.get((lang, word.lower()), [])
         return tuple(c for c in found if kind is None or c.kind == kind)
+
+    def is_shade(self, word: str) -> bool:
+        """A colour word that names a shade of its concept ("teal" of cyan), not the colour
+        itself ("red", 红色)."""
+        w = word.strip().lower()
+        return any(w in c.shades for c in self.lookup(w, "en", "colors")) or any(
+            w in c.shades for c in self.lookup(w, "zh", "colors")
+        )
 
     def concept(self, kind: str, key: str) -> Concept | None:
         return self._concepts.get((kind, key))
@@ -99,4 +110,13 @@ def _concept(kind: str, key: str, entry: Any, source: str) -> Concept:
     members = entry.get("members", [])
     if not isinstance(members, list):
         raise LanguageError(f"{source}: {kind}.{key}.members must be a list")
-    return Concept(key=key, kind=kind, words=words, members=frozenset(members))
+    shades = entry.get("shades", [])
+    if not isinstance(shades, list) or not all(isinstance(w, str) for w in shades):
+        raise LanguageError(f"{source}: {kind}.{key}.shades must be a list of words")
+    return Concept(
+        key=key,
+        kind=kind,
+        words=words,
+        members=frozenset(members),
+        shades=frozenset(w.lower() for w in shades),
+    )

@@ -37,6 +37,9 @@ class Thing:
     container: bool
     inside: int | None  # id of the container it lies in
     label: str = ""  # the map's own word for it ("crate"), for replies; ``name`` is canonical
+    #: the colour a general word names it by when ``color`` is a shade the scene keeps apart
+    #: ("teal" and "turquoise" cups: "the cyan cup" is either); "" when ``color`` is that word
+    hue: str = ""
 
     @property
     def distance(self) -> float:
@@ -67,7 +70,8 @@ class Belief:
 
     @property
     def colors(self) -> frozenset[str]:
-        return frozenset(t.color for t in self.things)
+        """Every colour word the belief answers to: the things' colours and their hues."""
+        return frozenset(c for t in self.things for c in (t.color, t.hue) if c)
 
     def on_platform(self) -> tuple[Thing, ...]:
         return tuple(t for t in self.items if t.inside is None)
@@ -83,7 +87,10 @@ def vocabulary(belief: Belief) -> Vocabulary:
         containers=frozenset(t.name for t in belief.containers),
         colors=belief.colors,
         described=frozenset(
-            (t.name, value) for t in belief.things for value in (t.color, t.size_class) if value
+            (t.name, value)
+            for t in belief.things
+            for value in (t.color, t.hue, t.size_class)
+            if value
         ),
     )
 
@@ -117,7 +124,7 @@ def build_belief(smap: SemanticMap, lexicon: Lexicon, container_names: Iterable[
     """Canonicalise a semantic map into a :class:`Belief`."""
     known_containers = set(container_names)
     names = {o.id: lexicon.canonical(o.name, "names") for o in smap}
-    colors = {o.id: lexicon.canonical(o.color, "colors") for o in smap}
+    colors, hues = _colors(smap, lexicon)
     by_name: dict[str, dict[int, float]] = {}
     for o in smap:
         by_name.setdefault(names[o.id], {})[o.id] = o.size
@@ -145,9 +152,35 @@ def build_belief(smap: SemanticMap, lexicon: Lexicon, container_names: Iterable[
                 container=is_container,
                 inside=inside,
                 label=o.name,
+                hue=hues.get(o.id, ""),
             )
         )
     return Belief(tuple(things))
+
+
+def _colors(smap: SemanticMap, lexicon: Lexicon) -> tuple[dict[int, str], dict[int, str]]:
+    """Each object's colour as a canonical key (``红色`` -> ``red``), except where the scene
+    names two shades of one colour ("teal" and "turquoise", "scarlet" and "red"): the scene's
+    values decide, so each keeps its own word, with the key as its hue unless a thing of the
+    plain colour is there (then "red" names that one)."""
+    keys = {o.id: lexicon.canonical(o.color, "colors") for o in smap}
+    said: dict[int, str] = {}
+    for o in smap:
+        raw = o.color.strip().lower()
+        said[o.id] = raw if raw != keys[o.id] and lexicon.is_shade(raw) else keys[o.id]
+    meanings: dict[str, set[str]] = {}
+    for i, key in keys.items():
+        meanings.setdefault(key, set()).add(said[i])
+    colors: dict[int, str] = {}
+    hues: dict[int, str] = {}
+    for i, key in keys.items():
+        if len(meanings[key]) < 2:
+            colors[i] = key
+            continue
+        colors[i] = said[i]
+        if said[i] != key and key not in meanings[key]:
+            hues[i] = key
+    return colors, hues
 
 
 #: Two objects whose centres differ by more than this along a row's axis are in different rows.

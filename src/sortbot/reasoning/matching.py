@@ -47,7 +47,7 @@ def fits(thing: Thing, spec: ObjectSpec, lenient_size: bool = False) -> bool:
     if spec.color == RIPE:
         if thing.color == UNRIPE:
             return False
-    elif spec.color and thing.color != spec.color:
+    elif spec.color and spec.color not in (thing.color, thing.hue):
         return False
     if not spec.size or thing.size_class == spec.size:
         return True

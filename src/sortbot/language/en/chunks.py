@@ -335,6 +335,13 @@ class _Scan:
         if kind == "location" and cur is not None and _joins(cur, key):
             b.update(i, also=cur.location, location=key)  # "front left": both directions
             return i + 1
+        if kind == "color" and cur is not None and cur.color is not None and cur.end == i:
+            prev = self.modifier(ws[i - 1], True) if i > 0 else None
+            if prev is not None and prev[0] == "color" and cur.head is None:
+                # one colour in two words: "lime green", "navy blue" name the shade first;
+                # "reddish brown", "yellowish green" the colour last
+                b.update(i, color=key if ws[i - 1].norm.endswith("ish") else cur.color)
+                return i + 1
         if cur is not None and getattr(cur, kind) is not None:
             b.close()
         b.update(i, **{kind: key})

@@ -169,8 +169,10 @@ class EnglishLanguage:
         """(slot, canonical key) for a colour, size or location word; ``colors`` are the
         scene's own colour words, a colour even when the lexicon lacks them ("navy")."""
         lex, words = self.lexicon, self.words
-        if before_noun and w.norm in colors and not lex.lookup(w.norm, "en"):
-            return "color", w.norm
+        if before_noun and w.norm in colors and not lex.lookup(w.norm, "en", "colors"):
+            return "color", w.norm  # "navy cans"; "the lime ball" when the scene has one
+        if w.norm in colors and lex.is_shade(w.norm):
+            return "color", w.norm  # "the teal cup" beside a turquoise one: the scene's shade
         for kind, slot in (("colors", "color"), ("sizes", "size"), ("locations", "location")):
             hits = lex.lookup(w.norm, "en", kind) or lex.lookup(w.lemma, "en", kind)
             if hits:

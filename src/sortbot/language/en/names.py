@@ -10,7 +10,7 @@ apples is reported as an unknown name, not silently taken for an apple.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 from sortbot.language.base import Vocabulary
@@ -33,6 +33,7 @@ class Resolution:
     names: frozenset[str] = frozenset()
     unknown: str | None = None
     container: bool = False  # every name it covers is a destination
+    approximate: bool = False  # another container word, taken for the nearest one ("bin")
 
 
 class NameResolver:
@@ -153,7 +154,8 @@ class NameResolver:
         if self.is_container_word(lemma):
             near = self._nearest_container(mine, vocab)
             if near:
-                return _res(vocab, lemma if len(near) > 1 else min(near), near, category=True)
+                taken = _res(vocab, lemma if len(near) > 1 else min(near), near, category=True)
+                return replace(taken, approximate=True)
         if self.is_object_word(lemma):
             return Resolution("unknown", unknown=lemma)
         return Resolution("other")

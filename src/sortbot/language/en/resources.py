@@ -89,6 +89,7 @@ class EnglishWords:
     sort_steps: int
     not_sort_verbs: frozenset[str]
     put_verbs: frozenset[str]
+    placing_verbs: frozenset[str]  # a thing as subject: "the pear goes in the box"
     asking: PhraseSet[bool]
     interrogatives: PhraseSet[str]
     affirm: PhraseSet[bool]
@@ -175,6 +176,7 @@ def _build(
         sort_steps=int(sort_syn["steps"]),
         not_sort_verbs=words("not_sort_verbs"),
         put_verbs=words("put_verbs"),
+        placing_verbs=words("placing_verbs"),
         asking=phrases(_strings(raw["asking_phrases"])),
         interrogatives=PhraseSet.of(valued(raw["interrogatives"])),
         affirm=phrases(_strings(raw["affirm"])),

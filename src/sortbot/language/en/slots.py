@@ -136,7 +136,9 @@ def assign(
     if (
         not asking
         and (obj_chunk is not None or cues.sort_cue)
-        and not (on_table and not any(w.pos == "VERB" for w in ws))
+        and not (
+            on_table and not any(w.pos == "VERB" for k, w in enumerate(ws) if k not in cues.used)
+        )
     ):
         # a command: its places are the object's and the destination's ("the one on the
         # table", said without a verb, still tells where the thing is: not in a container)
@@ -400,6 +402,8 @@ def _command_role(
         roles.place = (c, res)  # also the answer when the robot asked "where?"
         if role == "platform" and (not platform_ok or roles.dest is not None):
             return
+    if role == "platform" and ctx.later_dest and roles.obj is not None:
+        return  # "the kiwi on the table into the basket": where the kiwi is, not where it goes
     if c.row is not None and c.head is None and roles.obj is not None:
         roles.obj = (_merge(roles.obj[0], c), roles.obj[1])  # a row is never where things go
         return
@@ -432,8 +436,15 @@ def _command_role(
         role == "container"
         and roles.dest is None
         and not (c.verb and roles.obj is None and _takes(c, ctx.words))
+        and not (roles.obj is None and ctx.later_dest and not prep)
     ):
         roles.dest = (c, res)
+    elif role == "container" and roles.obj is None and ctx.later_dest and not prep:
+        # "put the glass on the tray": what goes onto the destination said later is the
+        # object, whatever container it is (or the word's nearest container would be)
+        lemma = c.head_lemma or (c.head.lemma if c.head is not None else "")
+        exact = res is not None and not res.approximate
+        roles.obj = (c, res if exact else Resolution("unknown", unknown=lemma))
     elif role in ("thing", "unknown", "pronoun", "container") and roles.obj is None:
         roles.obj = (c, res)
     elif role in ("thing", "unknown") and roles.obj is not None and _bare_pronoun(roles.obj[0]):

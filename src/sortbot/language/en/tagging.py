@@ -144,7 +144,11 @@ def _tag(
     next_nounish = nxt is not None and (nxt.nounish or nxt.modifier or _norm_of(nxt) == "one")
     if info.number is not None and not norm.isdigit() and norm == "one":
         noun_next = nxt is not None and nxt.nounish and "v" not in nxt.lemmas
-        return "PRON" if ptag == "ADJ" or (ptag == "DET" and not noun_next) else "NUM"
+        # "the lime one" (a thing of that colour the scene names): after a noun, too
+        after_noun = ptag == "NOUN" and not noun_next and (nxt is None or nxt.number is None)
+        return (
+            "PRON" if ptag == "ADJ" or (ptag in ("DET",) and not noun_next) or after_noun else "NUM"
+        )
     if info.number is not None:
         return "NUM"
     if norm in words.ordinals and ptag == "DET":
@@ -171,8 +175,8 @@ def _tag(
             if t in closed:
                 return t
     if kinds & _MODIFIER_KINDS:
-        if "names" in kinds and after_modifier and not next_nounish:
-            return "NOUN"  # "an orange"
+        if "names" in kinds and after_modifier and (not next_nounish or _placing(nxt, words)):
+            return "NOUN"  # "an orange", "the orange goes in the basket", "the lime put …"
         after_be = ptag == "VERB" and pnorm in ("is", "are", "be", "have", "has")
         if "locations" in kinds and after_be and norm not in words.location_extra:
             return "VERB"  # "what is left", "that one is right" (not "that's farther away")
@@ -182,6 +186,15 @@ def _tag(
     if "names" in kinds or "categories" in kinds:
         return "NOUN"
     return _open_tag(info, ptag, pnorm, nxt, after_modifier, words, subject)
+
+
+def _placing(info: Info | None, words: EnglishWords) -> bool:
+    """A verb of putting or going that is no thing's name ("put", "moved", "goes"): after a
+    word that is both a fruit and a colour it is the verb, and the word the fruit."""
+    if info is None or info.kinds & {"names", "categories"}:
+        return False
+    verb = info.lemmas.get("v")
+    return verb is not None and (verb in words.put_verbs or verb in words.placing_verbs)
 
 
 def _norm_of(info: Info) -> str:

@@ -1,0 +1,183 @@
+"""English as people say it (issue 9 §1), on ``shades.xml``: a fruit named before a verb of
+putting, the table as where a thing is, a container word for the object, a correction of a
+where-question, and look-alike colours the scene keeps apart. Sentences of our own, not the
+held-out ones."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot import data_dir
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap, read_map
+from tests.dialogue.conftest import SessionFactory, talk
+
+# shades.xml: cups 1 teal, 2 turquoise, 3 scarlet (front row), 4 crimson; 5 a lime (the
+# fruit), 6 a lime-coloured ball; cans 7 navy, 8 blue; 9 an orange; kiwi 10 in the bowl,
+# kiwi 11 on the table; basket 12 (left), box 13 (right), orange bowl 14 (back)
+BASKET, BOX, BOWL = 12, 13, 14
+
+
+@pytest.fixture(scope="module")
+def shades() -> SemanticMap:
+    return read_map(data_dir() / "scenes" / "shades.xml")
+
+
+def _moved(replies: list[Reply]) -> tuple[list[int], int | None]:
+    last = replies[-1]
+    assert last.intention is not None, last.text
+    return sorted(last.intention.objects), last.intention.to
+
+
+# -- a fruit that is also a colour, before a verb of putting ------------------------------
+
+
+@pytest.mark.parametrize(
+    ("say", "to"),
+    [
+        ("I'd like the orange put in the basket.", BASKET),
+        ("I want the orange moved to the box", BOX),
+        ("the orange goes in the bowl", BOWL),
+        ("Have the orange put in the box, please.", BOX),
+        ("the orange belongs in the basket", BASKET),
+        ("Could you get the orange placed in the bowl?", BOWL),
+        ("I need the orange dropped into the box on the right", BOX),
+    ],
+)
+def test_a_fruit_before_a_verb_of_putting_is_the_fruit(
+    session_en: SessionFactory, shades: SemanticMap, say: str, to: int
+) -> None:
+    replies = talk(session_en, say, scene=shades, learn=False)
+    assert _moved(replies) == ([9], to)
+    assert "orange object" not in replies[-1].text
+
+
+def test_a_colour_before_a_container_stays_its_colour(
+    session_en: SessionFactory, shades: SemanticMap
+) -> None:
+    assert _moved(talk(session_en, "put the lime in the orange bowl", scene=shades)) == (
+        [5],
+        BOWL,
+    )
+
+
+# -- "on the table": where the thing is, when the destination comes later ------------------
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "Put the kiwi on the table into the basket.",
+        "move the kiwi that's on the table to the basket",
+        "the kiwi on the table goes into the basket",
+        "take the kiwi lying on the table and put it in the basket",
+        "grab the kiwi on the platform and drop it into the basket",
+        "the kiwi from the table into the basket, please",
+    ],
+)
+def test_the_table_said_with_the_object_is_where_it_is(
+    session_en: SessionFactory, shades: SemanticMap, say: str
+) -> None:
+    assert _moved(talk(session_en, say, scene=shades, learn=False)) == ([11], BASKET)
+
+
+# -- a container word for the object: the destination said later stands --------------------
+
+
+@pytest.mark.parametrize(
+    ("say", "word"),
+    [
+        ("Put the glass on the tray.", "glass"),
+        ("put the jar into the box", "jar"),
+        ("move the vase to the basket", "vase"),
+        ("put the bucket in the bowl", "bucket"),
+        ("drop the jug into the box", "jug"),
+    ],
+)
+def test_a_container_word_before_the_destination_is_the_object(
+    session_en: SessionFactory, shades: SemanticMap, say: str, word: str
+) -> None:
+    (r,) = talk(session_en, say, scene=shades, learn=False)
+    assert r.act == "mismatch" and r.slots[0] == "Obj_name", r.text
+    assert f"no {word}" in r.text, r.text
+
+
+@pytest.mark.parametrize(
+    ("say", "answer", "to"),
+    [
+        ("put the jar into the box", "no jar? the lime then", BOX),
+        ("move the vase to the basket", "no vase? ok, the lime instead", BASKET),
+        ("put the bucket in the bowl", "then the lime", BOWL),
+    ],
+)
+def test_the_substitute_goes_where_the_first_was_to_go(
+    session_en: SessionFactory, shades: SemanticMap, say: str, answer: str, to: int
+) -> None:
+    assert _moved(talk(session_en, say, answer, scene=shades, learn=False)) == ([5], to)
+
+
+# -- a where-question corrected ------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("ask", "answer", "found"),
+    [
+        ("Where's the purple one?", "sorry, I mean the orange", [9]),
+        ("where is the pink ball?", "sorry, I mean the ball", [6]),
+        ("where's the white can?", "oh, I meant the navy one", [7]),
+        ("where is the yellow kiwi?", "I mean the one on the table", [11]),
+        ("where's the black lime?", "the lime, sorry", [5]),
+        ("where is the blue cup?", "sorry, the teal one", [1]),
+    ],
+)
+def test_a_correction_of_a_where_question_replaces_what_nothing_fitted(
+    session_en: SessionFactory, shades: SemanticMap, ask: str, answer: str, found: list[int]
+) -> None:
+    first, r = talk(session_en, ask, answer, scene=shades, learn=False)
+    assert first.act == "mismatch", first.text
+    assert r.act == "inform" and r.answer == {"objects": found}, r.text
+
+
+# -- look-alike colours: the scene's values decide ------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("say", "taken"),
+    [
+        ("put the teal cup in the basket", [1]),
+        ("put the turquoise cup in the basket", [2]),
+        ("move the scarlet cup to the basket", [3]),
+        ("the crimson cup goes in the basket", [4]),
+        ("put the navy can in the basket", [7]),
+        ("put the navy blue can in the basket", [7]),
+        ("put the blue can in the basket", [8]),
+        ("put the lime ball in the basket", [6]),
+        ("put the lime green ball in the basket", [6]),
+        ("put the lime one in the basket", [6]),
+        ("put the lime in the basket", [5]),
+        ("put the teal one in the basket", [1]),
+    ],
+)
+def test_look_alike_colours_are_told_apart_by_the_scene(
+    session_en: SessionFactory, shades: SemanticMap, say: str, taken: list[int]
+) -> None:
+    assert _moved(talk(session_en, say, scene=shades, learn=False)) == (taken, BASKET)
+
+
+@pytest.mark.parametrize(("say", "shades_said"), [("red", ("scarlet", "crimson"))])
+def test_the_general_colour_asks_which_shade(
+    session_en: SessionFactory, shades: SemanticMap, say: str, shades_said: tuple[str, str]
+) -> None:
+    first, r = talk(
+        session_en, f"put the {say} cup in the box", "the crimson one", scene=shades, learn=False
+    )
+    assert first.act == "mismatch" and all(s in first.text for s in shades_said), first.text
+    assert _moved([first, r]) == ([4], BOX)
+
+
+def test_a_cyan_cup_is_either_shade(session_en: SessionFactory, shades: SemanticMap) -> None:
+    first, r = talk(
+        session_en, "put the cyan cup in the box", "the turquoise one", scene=shades, learn=False
+    )
+    assert "teal cup" in first.text and "turquoise cup" in first.text, first.text
+    assert _moved([first, r]) == ([2], BOX)
