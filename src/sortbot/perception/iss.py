@@ -16,7 +16,13 @@ import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
-from sortbot.perception.linalg import eigvals3, scaled_copy, scatter3
+from sortbot.perception.linalg import eigvals3
+from sortbot.perception.neighbourhood import (
+    ABOUT_POINT,
+    neighbour_buffers,
+    neighbourhood_covariance,
+    workspace,
+)
 
 
 @dataclass(frozen=True)
@@ -45,19 +51,12 @@ def _third_eigenvalues_range(
     lo: int,
     hi: int,
 ) -> None:
-    n = pts.shape[0]
-    idx = np.empty(n, dtype=np.int64)
-    d2 = np.empty(n, dtype=np.float64)
-    cov = np.empty((3, 3))
-    sc = np.empty((3, 3))
-    unweighted = np.empty(0)
+    ws = workspace(pts.shape[0])
     for i in range(lo, hi):
-        m = radius_neighbors(pts[i], pts, cells, radius, idx, d2)
+        m, s = neighbourhood_covariance(pts[i], pts, cells, radius, ABOUT_POINT, min_n, ws)
         if m < min_n:
             continue
-        scatter3(pts, idx, m, pts[i], unweighted, cov)  # about the point itself
-        s = scaled_copy(cov, sc)
-        e3, e2, e1 = eigvals3(sc)  # ascending: e3 smallest
+        e3, e2, e1 = eigvals3(ws[4])  # ascending: e3 smallest
         if e3 < 0 or e2 <= 0 or e1 <= 0:
             continue
         if e2 / e1 < g21 and e3 / e2 < g32:
@@ -93,9 +92,7 @@ def _non_max_range(
     lo: int,
     hi: int,
 ) -> None:
-    n = pts.shape[0]
-    idx = np.empty(n, dtype=np.int64)
-    d2 = np.empty(n, dtype=np.float64)
+    idx, d2 = neighbour_buffers(pts.shape[0])
     for i in range(lo, hi):
         if lam3[i] <= 0.0:
             continue

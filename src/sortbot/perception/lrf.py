@@ -16,8 +16,9 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Points, as_points, positive
-from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
-from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy, scatter3
+from sortbot.perception.grid import CHUNKS, Cells, search_grid
+from sortbot.perception.linalg import eigvals3, eigvec3
+from sortbot.perception.neighbourhood import WEIGHTED, neighbourhood_covariance, workspace
 
 Frames = npt.NDArray[np.float64]  # (K, 3, 3): rows x, y, z axes
 
@@ -56,24 +57,22 @@ def _frames_range(
     hi: int,
 ) -> None:
     n = pts.shape[0]
-    idx = np.empty(n, dtype=np.int64)
-    d2 = np.empty(n, dtype=np.float64)
+    ws = workspace(n)
+    idx, d2, w, _, sc = ws
     vij = np.empty((n, 3))
     dist = np.empty(n)
-    w = np.empty(n)
-    cov = np.empty((3, 3))
-    sc = np.empty((3, 3))
     x = np.empty(3)
     z = np.empty(3)
     for k in range(lo, hi):
         c = kps[k]
-        m = radius_neighbors(c, pts, cells, radius, idx, d2)
+        m, _ = neighbourhood_covariance(c, pts, cells, radius, WEIGHTED, 5, ws)
+        if m < 5:  # fewer than 5 besides the keypoint either
+            continue
         wsum = 0.0
         valid = 0
         for t in range(m):
             p = idx[t]
             dx, dy, dz = pts[p, 0] - c[0], pts[p, 1] - c[1], pts[p, 2] - c[2]
-            w[t] = radius - math.sqrt(d2[t])
             if dx == 0.0 and dy == 0.0 and dz == 0.0:
                 continue  # the keypoint itself (it adds nothing to the scatter either)
             vij[valid, 0], vij[valid, 1], vij[valid, 2] = dx, dy, dz
@@ -82,8 +81,6 @@ def _frames_range(
             valid += 1
         if valid < 5 or wsum <= 0.0:
             continue
-        scatter3(pts, idx, m, c, w[:m], cov)  # weighted by radius - distance
-        scaled_copy(cov, sc)  # dividing by the weight sum does not change the eigenvectors
         e_min, _, e_max = eigvals3(sc)
         if not (eigvec3(sc, e_max, x) and eigvec3(sc, e_min, z)):
             continue

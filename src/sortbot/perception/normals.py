@@ -8,8 +8,9 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Points, as_points, positive
-from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
-from sortbot.perception.linalg import eigvals3, eigvec3, scaled_copy, scatter3
+from sortbot.perception.grid import CHUNKS, Cells, search_grid
+from sortbot.perception.linalg import eigvals3, eigvec3
+from sortbot.perception.neighbourhood import ABOUT_MEAN, neighbourhood_covariance, workspace
 
 
 @numba.njit(cache=True, nogil=True)
@@ -22,27 +23,13 @@ def _normals_range(
     lo: int,
     hi: int,
 ) -> None:
-    n = pts.shape[0]
-    idx = np.empty(n, dtype=np.int64)
-    d2 = np.empty(n, dtype=np.float64)
-    cov = np.empty((3, 3))
-    sc = np.empty((3, 3))
+    ws = workspace(pts.shape[0])
+    sc = ws[4]
     v = np.empty(3)
-    mean = np.empty(3)
-    unweighted = np.empty(0)
     for i in range(lo, hi):
-        m = radius_neighbors(pts[i], pts, cells, radius, idx, d2)
+        m, _ = neighbourhood_covariance(pts[i], pts, cells, radius, ABOUT_MEAN, 3, ws)
         if m < 3:
             continue
-        cx = cy = cz = 0.0
-        for k in range(m):
-            p = idx[k]
-            cx += pts[p, 0]
-            cy += pts[p, 1]
-            cz += pts[p, 2]
-        mean[0], mean[1], mean[2] = cx / m, cy / m, cz / m
-        scatter3(pts, idx, m, mean, unweighted, cov)  # about the neighbours' mean
-        scaled_copy(cov, sc)
         e1, _, _ = eigvals3(sc)
         if not eigvec3(sc, e1, v):
             continue

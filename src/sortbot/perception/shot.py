@@ -19,6 +19,7 @@ import numpy.typing as npt
 from sortbot.perception.arrays import Index, Points, as_colors, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
 from sortbot.perception.lrf import Frames, shot_frames
+from sortbot.perception.neighbourhood import neighbour_buffers
 
 SHAPE_BINS = 10  # PCL's nr_shape_bins_: 11 slots per volume
 COLOR_BINS = 30  # PCL's nr_color_bins_: 31 slots per volume
@@ -160,9 +161,7 @@ def _cshot_range(
     lo: int,
     hi: int,
 ) -> None:
-    n = pts.shape[0]
-    idx = np.empty(n, dtype=np.int64)
-    d2 = np.empty(n, dtype=np.float64)
+    idx, d2 = neighbour_buffers(pts.shape[0])
     h = np.empty(DESCRIPTOR_LEN)
     for k in range(lo, hi):
         fr = frames[k]
