@@ -181,3 +181,72 @@ def test_a_cyan_cup_is_either_shade(session_en: SessionFactory, shades: Semantic
     )
     assert "teal cup" in first.text and "turquoise cup" in first.text, first.text
     assert _moved([first, r]) == ([2], BOX)
+
+
+# -- "middle" within the group named, when another word narrowed it -----------------------
+
+# five apples in a line, left to right: 1 big red, 2 small green, 3 small red, 4 small red,
+# 5 big green; a basket left, a box right
+_LINE = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="apple" color="red" shape="sphere" x="0.35" y="0.30" z="0.67" size="0.09"/>
+  <object id="2" name="apple" color="green" shape="sphere" x="0.35" y="0.15" z="0.66" size="0.065"/>
+  <object id="3" name="apple" color="red" shape="sphere" x="0.35" y="0.00" z="0.66" size="0.065"/>
+  <object id="4" name="apple" color="red" shape="sphere" x="0.35" y="-0.15" z="0.66" size="0.065"/>
+  <object id="5" name="apple" color="green" shape="sphere" x="0.35" y="-0.30" z="0.67" size="0.09"/>
+  <object id="6" name="basket" color="brown" shape="box" x="0.45" y="0.55" z="0.65" size="0.24"/>
+  <object id="7" name="box" color="white" shape="box" x="0.45" y="-0.55" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def line() -> SemanticMap:
+    from sortbot.scene import parse_map
+
+    return parse_map(_LINE)
+
+
+@pytest.mark.parametrize(
+    "lines",
+    [
+        ("put the red apple in the basket", "the small one, the middle one of the red ones"),
+        ("put the small red apple in the middle into the basket",),
+        ("put the small one in the middle of the red apples into the basket",),
+        ("the red apple in the basket", "the small one in the middle"),
+        ("put the middle one of the small apples in the basket",),
+    ],
+)
+def test_the_middle_is_judged_within_the_group_named(
+    session_en: SessionFactory, line: SemanticMap, lines: tuple[str, ...]
+) -> None:
+    assert _moved(talk(session_en, *lines, scene=line, learn=False)) == ([3], 6)
+
+
+def test_a_middle_outside_what_was_said_is_asked_about(
+    session_en: SessionFactory, line: SemanticMap
+) -> None:
+    # the big apples (1, 5) have no middle, and the middle of all five is a small one
+    (r,) = talk(session_en, "put the big apple in the middle into the box", scene=line)
+    assert r.act == "mismatch" and r.intention is None, r.text
+
+
+# -- how many in a container the scene lacks: none ------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("ask", "word"),
+    [
+        ("How many in the bowl?", "bowl"),
+        ("how many apples are in the bucket?", "bucket"),
+        ("how many things are there in the jar?", "jar"),
+        ("how many apples are in the cupboard?", "cupboard"),
+        ("and how many green apples are inside the tray?", "tray"),
+    ],
+)
+def test_how_many_in_an_absent_container_is_none(
+    session_en: SessionFactory, line: SemanticMap, ask: str, word: str
+) -> None:
+    (r,) = talk(session_en, ask, scene=line, learn=False)
+    assert r.act == "inform" and r.answer == {"count": 0}, r.text
+    assert f"no {word}" in r.text and "basket" in r.text, r.text

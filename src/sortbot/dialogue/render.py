@@ -211,7 +211,7 @@ class Renderer:
             return say("ask_qty", objects=self.spec_phrase(d.obj, None))
         if o.key in ("ask_destination", "ask_object", "ask_question", "ask_subject", "ask_task"):
             return say(o.key, them=them)
-        if o.key in ("ask_container", "mm_place_none"):
+        if o.key in ("ask_container", "mm_place_none", "inform_count_no_place"):
             place = d.location or ObjectSpec()
             word = place.unknown_name or place.word or place.name or ""
             return say(

@@ -307,7 +307,7 @@ class Turns(Reading, CaseCycle):
                 self._discuss(self._pending)
             answer = (
                 {"count": outcome.count}
-                if outcome.key == "inform_count"
+                if outcome.key in ("inform_count", "inform_count_no_place")
                 else {"objects": [t.id for t in outcome.objects]}
             )
             return Reply(text, "inform", (), None, answer, explanation)

@@ -214,8 +214,27 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     )
 
 
+def _absent_place(belief: Belief, desire: Desire) -> Assessment | None:
+    """ "How many (tomatoes) in the bowl?" with no bowl: none, whatever the object (the answer
+    says there is no bowl and names the containers there are)."""
+    place = desire.location
+    if desire.interrogative != "how_many" or place is None or place.name == "platform":
+        return None
+    if place.empty or not belief.containers:
+        return None
+    if not place.unknown_name and match_destination(belief, place).fitting:
+        return None
+    return Assessment(
+        "inform", "inform_count_no_place", (), desire, fitting=belief.containers, count=0
+    )
+
+
 def assess_ask(belief: Belief, desire: Desire) -> Assessment:
     """Answer a what / how-many / where question from the belief (the asking topic)."""
+    return _absent_place(belief, desire) or _answer(belief, desire)
+
+
+def _answer(belief: Belief, desire: Desire) -> Assessment:
     missing = ASKING.missing_names(desire)
     guidance = ASKING.guidance(desire)
     if guidance:

@@ -151,7 +151,29 @@ def pick(
         ids = {t.id for t in fitting}
         if middle and all(t.id in ids for t in middle):
             return middle
-    return select_place(fitting, spec.location, count, spec.rank, spec.also)
+    found = select_place(fitting, spec.location, count, spec.rank, spec.also)
+    if found or spec.location != "middle" or spec.row is not None or spec.also is not None:
+        return found
+    return _middle_of_group(fitting, spec, count, candidates)
+
+
+def _middle_of_group(
+    fitting: tuple[Thing, ...], spec: ObjectSpec, count: int, candidates: tuple[Thing, ...]
+) -> tuple[Thing, ...]:
+    """ "The small one, the middle one of the red ones": the middle is judged within the group
+    named (the red tomatoes), not among those another word narrowed it to (the two small red
+    ones, which have none); it must still be one of those. The size said apart is dropped
+    first, then the colour."""
+    ids = {t.id for t in fitting}
+    base = replace(spec, location=None, also=None, rank=None)
+    for wider in (replace(base, size=None), replace(base, color=None)):
+        if wider == base:
+            continue
+        group = sum_expobj(candidates, wider)
+        middle = select_place(group, "middle", count) if len(group) > len(fitting) else ()
+        if middle and all(t.id in ids for t in middle):
+            return middle
+    return ()
 
 
 #: Two sizes closer than this (m) do not make one "the biggest".

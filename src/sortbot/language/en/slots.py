@@ -378,8 +378,18 @@ def _later_destinations(chunks: list[Chunk], resolved: list[Resolved]) -> list[b
 
 
 def _question_role(roles: _Roles, c: Chunk, res: Resolution | None, role: Role) -> None:
-    """Role pass for a question: the place asked about, the object asked about, the rest."""
-    if c.prep_kinds & {"place", "dir", "source"} and role in ("container", "platform", "none"):
+    """Role pass for a question: the place asked about, the object asked about, the rest.
+
+    A place asked about is the container the word names: another container word ("the jar"
+    beside a basket) or a thing that holds things ("the fridge") is said back as not there,
+    never taken for the nearest container or dropped."""
+    held = role == "unknown" and c.prep in _INSIDE and c.head is not None
+    if c.prep_kinds & {"place", "dir", "source"} and (
+        role in ("container", "platform", "none") or held
+    ):
+        if res is not None and (res.approximate or held):
+            lemma = c.head_lemma or (c.head.lemma if c.head is not None else "")
+            res = Resolution("unknown", unknown=lemma)
         if roles.place is None:
             roles.place = (c, res)
         return
