@@ -113,6 +113,7 @@ class Renderer:
             and spec.location is not None
             and spec.rank is None
             and spec.row is None
+            and spec.also is None
         )
         loc = (
             spec.location if simple and spec is not None else self.relative_location(thing, belief)
@@ -328,7 +329,7 @@ class Renderer:
         named = tuple(c for c in belief.containers if place.name and c.name == place.name)
         # "the green basket" of two green ones: the choice is between those two
         colored = tuple(c for c in named if place.color and c.color == place.color)
-        pool = colored or named or belief.containers
+        pool = o.choices or colored or named or belief.containers
         if names_containers(belief, d.exclude):  # "the basket that isn't green"
             pool = excluding(pool, d.exclude, belief.things) or pool
         noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""

@@ -40,6 +40,9 @@ class Discussing:
     key: str = ""
     said: str = ""  # the question as first worded (before any change of strategy)
     repeats: int = 0  # how often that question followed an answer that did not help
+    #: the containers a "which one?" offered because a place did not single one out (the
+    #: tray and the bowl, both at the back): a place said next is judged among them
+    offered: tuple[Thing, ...] = ()
 
 
 @dataclass(frozen=True)

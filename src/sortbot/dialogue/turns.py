@@ -25,7 +25,7 @@ from sortbot.dialogue.rules import (
 from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
 from sortbot.dialogue.strategy import escalate
 from sortbot.language.base import Mention, Parse
-from sortbot.reasoning.belief import Thing
+from sortbot.reasoning.belief import Thing, select_place
 from sortbot.reasoning.desire import (
     Change,
     Desire,
@@ -158,6 +158,16 @@ class Turns(Reading, CaseCycle):
                 desire = replace(
                     desire, dest=replace(desire.dest, color=parse.dest.color, size=parse.dest.size)
                 )
+            offered = self.state.offered if isinstance(self.state, Discussing) else ()
+            among = _among(offered, parse.dest) if not parse.correction else None
+            if among is not None:
+                # "at the back: the tray or the bowl?" - "the left one": the left of those two
+                dest = replace(desire.dest, location=None, also=None, rank=None, row=None)
+                names = frozenset({among.name})
+                desire = replace(
+                    desire, dest=replace(dest, name=among.name, names=names, thing=among.id)
+                )
+                changes = [c for c in changes if not about_destination(c.slot)]
             retrieved = pending.retrieved
         else:
             desire, _ = replenish(Desire(topic="sort"), parse, (), self.vocab.containers)
@@ -349,7 +359,7 @@ class Turns(Reading, CaseCycle):
         if turn.gives_up:
             self.state = Idle()
             return Reply(turn.text, "fail", (), None, None, explanation)
-        self.state = Discussing(pending, turn.slots, outcome.key, text, repeats)
+        self.state = Discussing(pending, turn.slots, outcome.key, text, repeats, outcome.choices)
         act = "ask" if outcome.kind == "ask" else "mismatch"
         return Reply(turn.text, act, turn.slots, None, None, explanation)  # type: ignore[arg-type]
 
@@ -368,6 +378,18 @@ class Turns(Reading, CaseCycle):
                 named = excluding(named or self.belief.containers, left_out, self.belief.things)
             return named or self.belief.containers
         return outcome.fitting
+
+
+def _among(offered: tuple[Thing, ...], said: Mention) -> Thing | None:
+    """The one of the containers offered that a place said alone picks out (左边那个, "the
+    one on the right"); None when nothing was offered, more than a place was said, or the
+    place does not pick one of them."""
+    if len(offered) < 2 or said.location is None or said.row is not None:
+        return None
+    if said.name or said.names or said.color or said.size or said.unknown_name or said.near:
+        return None
+    chosen = select_place(offered, said.location, 1, said.rank, said.also)
+    return chosen[0] if len(chosen) == 1 else None
 
 
 def _any(

@@ -87,6 +87,10 @@ class Lexicon:
             hits = self.lookup(v, lang, kind)
             if hits:
                 return hits[0].key
+        for base in _singulars(v) if kind == "names" else ():  # a map may say "grapes"
+            hits = self.lookup(base, "en", kind)
+            if hits:
+                return hits[0].key
         return v
 
     def word(self, kind: str, key: str, lang: str) -> str:
@@ -96,6 +100,26 @@ class Lexicon:
         if concept is None and kind == "names":
             concept = self.concept("categories", key)
         return concept.word(lang) if concept else key
+
+
+def _singulars(word: str) -> tuple[str, ...]:
+    """The singular forms an English plural map value may have, most specific first
+    ("berries" -> "berry", "boxes" -> "box", "grapes" -> "grape"); () when it is no plural.
+
+    >>> _singulars("cherries")
+    ('cherry', 'cherrie', 'cherri')
+    >>> _singulars("kiwi")
+    ()
+    """
+    if not word.isascii() or len(word) < 3 or not word.endswith("s") or word.endswith("ss"):
+        return ()
+    out = []
+    if word.endswith("ies"):
+        out.append(word[:-3] + "y")
+    out.append(word[:-1])
+    if word.endswith("es"):
+        out.append(word[:-2])
+    return tuple(out)
 
 
 def _concept(kind: str, key: str, entry: Any, source: str) -> Concept:

@@ -270,6 +270,23 @@ def select_place(
     return tuple(ordered[:count])
 
 
+def tied_first(candidates: tuple[Thing, ...], location: Location) -> tuple[Thing, ...]:
+    """The candidates that share the first place along a direction when no one of them is
+    first (the tray and the bowl both at the back): what "at the back" leaves to choose
+    from; () when one is first, or for "middle".
+
+    >>> t = lambda i, x, y: Thing(i, "tray", "blue", None, (x, y, 0.65), 0.3, True, None)
+    >>> [c.id for c in tied_first((t(1, .72, .25), t(2, .72, -.28), t(3, .34, .5)), "back")]
+    [1, 2]
+    """
+    if location not in _AXIS or len(candidates) < 2:
+        return ()
+    key = _AXIS[location]
+    first = min(key(t) for t in candidates)
+    tied = tuple(t for t in candidates if key(t) - first < TIE)
+    return tied if len(tied) > 1 else ()
+
+
 def select_by_location(
     candidates: tuple[Thing, ...], location: Location, count: int
 ) -> tuple[Thing, ...]:

@@ -29,7 +29,7 @@ from sortbot.reasoning.matching import (
     sum_expobj,
 )
 from sortbot.reasoning.slots import Slot
-from sortbot.reasoning.topics import ASKING, SORTING
+from sortbot.reasoning.topics import ASKING, SORTING, Guidance
 
 Kind = Literal["ask", "mismatch", "complete", "inform"]
 
@@ -51,6 +51,9 @@ class Assessment:
     map_match: float | None = None
     missing: tuple[str, ...] = ()  # topic-tree nodes (slots or OR-node names)
     landmark: Landmark | None = None  # a landmark the scene lacks (said back, then dropped)
+    #: the containers a destination's place leaves to choose from ("at the back": the tray
+    #: and the bowl), when it does not single one out
+    choices: tuple[Thing, ...] = ()
 
 
 def without_location(spec: ObjectSpec) -> ObjectSpec:
@@ -144,6 +147,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     # The destination: resolve against the containers, then ask for what is still missing.
     dest = desire.dest
     destination: Thing | None = None
+    tie: tuple[Thing, ...] = ()
     any_dest = desire.any_dest or (dest.empty and dest_out is not None)
     if not dest.empty or (any_dest and belief.containers):
         # (any container will do: "wherever you like" picks one, the nearest; "not in the
@@ -186,9 +190,14 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
                 map_match=1.0,
             )
         destination = dm.selected
+        if destination is None and dest.location is not None and len(dm.fitting) > 1:
+            tie = dm.fitting
     desire = replace(desire, dest_id=destination.id if destination else None)
     missing = SORTING.missing_names(desire)
     guidance = SORTING.guidance(desire)
+    if guidance is None and tie:
+        # "the basket at the back" with two baskets there: which of those
+        guidance = Guidance("ask_des_location", ("Des_location",))
     if guidance:
         return Assessment(
             "ask",
@@ -199,6 +208,7 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
             fitting=om.fitting,
             map_match=1.0,
             missing=missing,
+            choices=tie,
         )
     if destination is None:  # the tree is valid only once the destination is resolved
         raise ReasoningError("a valid desire tree without a resolved destination")

@@ -18,6 +18,7 @@ from sortbot.reasoning.belief import (
     select_by_location,
     select_place,
     size_classes,
+    tied_first,
 )
 from sortbot.reasoning.desire import ObjectSpec
 from sortbot.reasoning.landmarks import closest, related, tied
@@ -320,9 +321,13 @@ def match_destination(
         return DestinationMatch(fitting, None)
     if spec.location:
         chosen = pick(fitting, spec, 1)
-        if not chosen:
-            return DestinationMatch(fitting, None, location_failed=True)
-        return DestinationMatch(fitting, chosen[0])
+        if chosen:
+            return DestinationMatch(fitting, chosen[0])
+        first = spec.rank in (None, 1) and not spec.also  # "at the back", "the backmost"
+        tie = tied_first(fitting, spec.location) if first else ()
+        if tie:  # "at the back" with a tray and a bowl both there: which of those two
+            return DestinationMatch(tie, None)
+        return DestinationMatch(fitting, None, location_failed=True)
     if len(fitting) == 1:
         return DestinationMatch(fitting, fitting[0])
     if any_choice:
@@ -359,6 +364,6 @@ def relaxations(belief: Belief, spec: ObjectSpec, pool: tuple[Thing, ...]) -> li
         )
         if sum_expobj(pool, relaxed, belief.things):
             slots.append(slot)
-    if spec.name and not slots:
-        slots.append("Obj_name")
+    if (spec.name or spec.unknown_name) and not slots:
+        slots.append("Obj_name")  # "the purple grapes" with neither: the name first
     return slots

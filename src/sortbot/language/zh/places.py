@@ -42,6 +42,8 @@ _COMPOUND = re.compile(
     rf"(?P<a>[左右])(?P<b>[前后])(?:方|边|面|角)"
     rf"|(?P<c>[前后])(?P<d>[左右])(?:方|边|面|角)"
     rf"|(?P<e>[前后]){_SUFFIX}(?:靠|偏)(?P<f>[左右]){_SUFFIX}"
+    rf"|(?P<g>[前后])(?:边|面|方|头)(?P<h>[左右])(?:边|面|方|侧)"  # 后面左边那个
+    rf"|(?P<i>[左右])(?:边|面|侧)(?P<j>[前后])(?:边|面|方|头)"  # 右边前面的
 )
 
 
@@ -101,8 +103,8 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
         if _overlaps(found, m.start(), m.end()):
             continue
         g = m.groupdict()
-        lr = g["a"] or g["d"] or g["f"]
-        fb = g["b"] or g["c"] or g["e"]
+        lr = g["a"] or g["d"] or g["f"] or g["h"] or g["i"]
+        fb = g["b"] or g["c"] or g["e"] or g["g"] or g["j"]
         found.append((m.start(), m.end(), ZhPlace(0, location=_SIDE[lr], also=_SIDE[fb])))
     found.sort(key=lambda f: f[0])
     out_text, places, cut = "", [], 0
@@ -129,7 +131,9 @@ def with_places(parse: Parse, text: str, places: tuple[ZhPlace, ...]) -> Parse:
     # a bare place answers whichever was asked, unless a count makes it the objects' (两个，最左边的)
     both = obj == dest and (not obj.empty or parse.qty is None)
     for p in places:
-        to_dest = p.row is None and p.start > dest_from and not dest.empty
+        # after a destination marker, or said of a container alone (右边前面的盒子)
+        of_dest = p.start > dest_from or (obj.empty and parse.qty is None)
+        to_dest = p.row is None and of_dest and (not dest.empty or p.start > dest_from)
         if to_dest and not both:
             dest = _placed(dest, p)
         else:

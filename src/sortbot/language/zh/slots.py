@@ -62,11 +62,12 @@ class _Phrase:
     other: bool = False  # 另一根香蕉, 另外那个: not the one meant so far
     most: bool = False  # a size superlative (最大的): one object
     also: bool = False  # 绿的那个也要: one more of those meant, not a narrowing
+    there: bool = False  # 桌上那个: "that one" right after a place (one, when said alone)
 
     @property
     def empty(self) -> bool:
         return not (self.attrs or self.ref or self.qty is not None or self.all_strong
-                    or self.all_weak or self.other)  # fmt: skip
+                    or self.all_weak or self.other or self.there)  # fmt: skip
 
     @property
     def bare(self) -> bool:
@@ -135,7 +136,10 @@ def fill(
             unknown.append(ph.ref.word)
             ph.ref = None
         if ph.empty or (
-            ph.bare and ph.qty is None and not ph.all_strong and not sort_cue and content > 1
+            ph.bare
+            and ph.qty is None
+            and not (ph.all_strong or ph.there or sort_cue)
+            and content > 1
         ):
             continue  # a lone 都 in an off-topic sentence says nothing
         role = _role(ph, asking, vocab, sort_cue)
@@ -424,6 +428,9 @@ class _Chunker:
             self._word(t)
         elif k in _PHRASE:
             self._phrase_part(i, t, lab, dem_before)
+            cur = self.cur
+            if k is L.DEM and lab.quantity == 1 and cur and self._after_place(i, post_before):
+                cur.there = True  # 桌上那个, 碗里的那个: the one there
         else:
             self.close()
             self._cue(t, lab)
@@ -465,6 +472,19 @@ class _Chunker:
         if k in (L.DEM, L.NUM) and post_before and last is not None and last.ctx in (None, "obj"):
             last.modifier = True  # 桌子上|这两根: where they are, not where they go
 
+    def _after_place(self, i: int, post_before: bool) -> bool:
+        """Token ``i`` follows a place phrase closed by a postposition (桌上|那个, 碗里的|那个)."""
+        if post_before:
+            return True
+        labels, phrases = self.labels, self.phrases
+        return (
+            i > 1
+            and labels[i - 1].label is L.DE
+            and labels[i - 2].label is L.POST
+            and bool(phrases)
+            and phrases[-1].post
+        )
+
     def _word(self, t: Token) -> None:
         """A noun or an attribute: into the phrase, or a new phrase, or an unknown word."""
         cur = self._open()
@@ -499,6 +519,8 @@ class _Chunker:
             cur.nominal = True
             if lab.quantity == 1:
                 cur.one = True  # 那个, 这一个
+                if t.lemma[1:] not in self.lists.measure_words and cur.qty is None:
+                    cur.qty = 1  # 那一个: the numeral said is a count (那就那一个 = just one)
             elif isinstance(lab.quantity, int) and cur.qty is None:
                 cur.qty = lab.quantity  # 这俩
             self.after_dem = lab.quantity is None and len(t.lemma) == 1
@@ -645,6 +667,8 @@ def _quantity(ph: _Phrase, asking: bool) -> Quantity | None:
         return "all"
     if ph.most and not asking:
         return 1  # 最大的苹果: a superlative picks one
+    if ph.there and ph.bare and not asking:
+        return 1  # 桌上那个 answering "not enough kiwis": the one on the table
     return 1 if ph.one and not ph.bare and not asking else None  # 那颗大的, 这辆车
 
 
