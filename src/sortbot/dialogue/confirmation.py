@@ -111,8 +111,16 @@ class Confirmation(Turns):
         self._drop_plan()
         steps = (*confirming.before, (intention, outcome))
         if any(assessed.key == "undo" for _, assessed in steps) and self.history:
-            undone = self.history[-1].batch  # what goes back is no longer "what I did"
-            self.history = [d for d in self.history if d.batch != undone]
+            # what goes back is no longer "what I did"; what stays ("put one of them back")
+            # still is
+            undone = self.history[-1].batch
+            back = {t.id for _, a in steps if a.key == "undo" for t in a.objects}
+            kept = []
+            for d in self.history:
+                left = tuple(t for t in d.moved if d.batch != undone or t.id not in back)
+                if left:
+                    kept.append(replace(d, moved=left))
+            self.history = kept
         # an undo on its own is what "what did you just do?" is then about
         self.put_back = (
             tuple(t for _, a in steps for t in a.objects) if outcome.key == "undo" else ()

@@ -51,6 +51,7 @@ class SessionCore:
         #: the last proposal refused ("no") and how often in a row
         self._refusals: tuple[tuple[object, ...], int] = ((), 0)
         self._said: tuple[str, int] = ("", 0)  # the last reply's text and how often in a row
+        self._last_act = ""  # the last reply's act ("execute": a correction may move it again)
         #: the scene's own belief while a plan is discussed against the table as it will be
         #: after an undo ("put it back and put it in the right basket"); None otherwise
         self._world: tuple[Belief, Vocabulary] | None = None

@@ -37,6 +37,8 @@ _KEYS = (
     "cancel",
     "same_place",
     "same_container",
+    "if_absent",
+    "undo_particle",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -76,6 +78,10 @@ class Markers:
     same_place: tuple[str, ...] = ()
     #: the same, said with a container's name ("the same basket", 同一个篮子)
     same_container: tuple[str, ...] = ()
+    #: a condition on the table ("if there are no pears, …", 如果没有梨，…): checked, not ignored
+    if_absent: tuple[str, ...] = ()
+    #: undo verbs whose object follows ("put back the red ones")
+    undo_particle: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -124,6 +130,19 @@ class Markers:
             if words[-1] in self.gap_not_before or (after and after[0] in self.gap_not_after):
                 continue
             yield m.start(), m.end(), m.span("gap")
+
+    def object_after_particle(self, text: str) -> str:
+        """ "put back the red ones" -> "put the red ones back": an undo verb's object said
+        after its particle moves into the gap the undo markers read."""
+        for s, e in self.find(text, self.undo_particle):
+            verb, _, particle = text[s:e].rpartition(" ")
+            tail = text[e:]
+            cut = re.search(r"[,;.!?]|\b(?:and|then)\b", tail)
+            obj = tail[: cut.start()] if cut else tail
+            if obj.strip():
+                rest = tail[len(obj) :]
+                return f"{text[:s]}{verb} {obj.strip()} {particle}{rest}"
+        return text
 
     def says(self, text: str, phrases: Sequence[str]) -> bool:
         return bool(self.find(text, phrases))
@@ -196,6 +215,8 @@ def markers(lang: str) -> Markers:
         lists["cancel"],
         lists["same_place"],
         lists["same_container"],
+        lists["if_absent"],
+        lists["undo_particle"],
     )
 
 

@@ -24,6 +24,7 @@ class Memory(Commands):
 
     def _memory_turn(self, text: str, m: Markers) -> Reply | None:
         """Undo and questions about what the robot did, answered from the session's history."""
+        text = m.object_after_particle(text)
         if m.says(text, m.undo):
             rest = self._beside_undo(text, m) if self.history else None
             if rest is not None and rest.new:
@@ -33,7 +34,7 @@ class Memory(Commands):
                 # undo, so it is said back and nothing moves
                 part = rest.text if len(rest.text) <= 80 else rest.text[:77] + "..."
                 return Reply(self.book.say("undo_not_moved", part=part), "ask", self._asked)
-            return self._undo()
+            return self._undo(self._undo_selection(text, m) if self.history else None)
         if m.says(text, m.what_did_you_do):
             back = self.put_back
             if back:
@@ -53,7 +54,7 @@ class Memory(Commands):
                 "inform",
                 (),
                 None,
-                {"objects": [i for d in batch for i in d.intention.objects]},
+                {"objects": [t.id for d in batch for t in d.moved]},
             )
         if m.says(text, m.where_did_you_put):
             spec = self._lp(text, self.vocab).obj
@@ -97,6 +98,25 @@ class Memory(Commands):
         after = any(r.strip(strip) for r in rest[1:])
         return Beside(left, (after or not p.dest.empty) and p.interrogative is None)
 
+    def _undo_selection(self, text: str, m: Markers) -> frozenset[int] | None:
+        """ "Put one of them back", "take the green one back out", "put two back": the ids of
+        the moved objects the undo's own words pick (a kind, a colour, a size, a number; the
+        last moved first), or None for all of them."""
+        moved = [t for d in self._last_batch() for t in d.moved]
+        said = [text[g[0] : g[1]] for _, _, g in m.matches(text, m.undo) if g is not None]
+        spans = m.matches(text, m.undo)
+        if spans:
+            said.append(text[: spans[0][0]])  # "the green one, put it back"
+        chosen = moved
+        for words in (w for w in said if w.strip()):
+            p = self._lp(words, self.vocab)
+            spec = without_location(p.obj)
+            if spec.name or spec.names or spec.color or spec.size:
+                chosen = [t for t in chosen if fits(t, spec)] or chosen
+            if isinstance(p.qty, int) and 0 < p.qty < len(chosen):
+                chosen = chosen[len(chosen) - p.qty :]
+        return frozenset(t.id for t in chosen) if len(chosen) < len(moved) else None
+
     def _names_the_undone(self, before: str) -> bool:
         """The words before an undo name nothing else than what the last confirmation moved
         (把它放回去, 把大红苹果放回去)."""
@@ -122,39 +142,45 @@ class Memory(Commands):
         last = self.history[-1].batch
         return tuple(d for d in self.history if d.batch == last)
 
-    def _undo_steps(self) -> list[tuple[Intention, Assessment, str]]:
-        """The return intentions for what the last confirmation moved, the last moved first,
-        each with its assessment and its wording as one task of several."""
+    def _undo_steps(
+        self, only: frozenset[int] | None = None
+    ) -> list[tuple[Intention, Assessment, str]]:
+        """The return intentions for what the last confirmation moved (``only`` those ids),
+        the last moved first, each with its assessment and its wording as one task of
+        several."""
         steps = tuple((s.op, s.at, s.dz) for s in PICK_AND_PLACE)
         out: list[tuple[Intention, Assessment, str]] = []
         for done in reversed(self._last_batch()):
+            back = tuple(t for t in done.moved if only is None or t.id in only)
+            if not back:
+                continue
             now = []
-            for t in done.moved:
+            for t in back:
                 current = self._now(t, done)
                 now.append((t.id, current.xyz if current else done.destination.xyz))
             intention = return_solution(
-                steps, tuple(now), tuple(t.xyz for t in done.moved), done.destination.id,
+                steps, tuple(now), tuple(t.xyz for t in back), done.destination.id,
                 self.cases.home,
             )  # fmt: skip
-            undo = Assessment("complete", "undo", (), Desire(topic="sort"), objects=done.moved,
+            undo = Assessment("complete", "undo", (), Desire(topic="sort"), objects=back,
                               destination=done.destination)  # fmt: skip
             out.append((intention, undo, self.render.task(undo, self.belief)))
         return out
 
-    def _undo(self) -> Reply:
-        """ "put it back": return intentions for what the last confirmation moved, the last
-        moved first, to be confirmed together."""
+    def _undo(self, only: frozenset[int] | None = None) -> Reply:
+        """ "put it back": return intentions for what the last confirmation moved (``only``
+        those: "put one of them back"), the last moved first, to be confirmed together."""
         self._drop_plan()
         if not self.history:
             return Reply(self.book.say("undo_nothing"), "inform", (), None, {"objects": []})
-        undos = self._undo_steps()
+        undos = self._undo_steps(only)
         if len(undos) == 1:
-            done = self.history[-1]
-            many = len(done.moved) > 1
+            back = undos[0][1]
+            many = len(back.objects) > 1
             text = self.book.say(
                 "undo_confirm",
-                objects=self.render.things(done.moved),
-                container=self.render.container(done.destination, self.belief),
+                objects=self.render.things(back.objects),
+                container=self.render.container(back.destination, self.belief),  # type: ignore[arg-type]
                 them=self.book.say("them" if many else "it"),
                 they_were=self.book.say("they_were" if many else "it_was"),
             )
@@ -188,13 +214,13 @@ class Memory(Commands):
                 back[now.id if now else t.id] = replace(t, id=now.id) if now else t
         own = set(back)
         restored = tuple(back.pop(b.id, b) for b in self.belief.things) + tuple(back.values())
-        if _names_nothing(parse.obj):
+        if names_nothing(parse.obj):
             # only what goes back can be meant: the rest of the table is no candidate
             restored = tuple(
                 t for t in restored if t.id in own or t.container or t.inside is not None
             )
             parse = replace(
-                parse, obj=_described(moved), qty=len(moved), sort_cue=True, plural=len(moved) > 1
+                parse, obj=described(moved), qty=len(moved), sort_cue=True, plural=len(moved) > 1
             )
         self._suppose(Belief(restored))
         self.state = Idle()
@@ -226,12 +252,12 @@ class Beside:
     new: bool
 
 
-def _names_nothing(m: Mention) -> bool:
+def names_nothing(m: Mention) -> bool:
     """No object said, or only "it"/"them": the objects just put back are meant."""
     return not (m.name or m.names or m.unknown_name or m.color or m.size or m.placed)
 
 
-def _described(things: tuple[Thing, ...]) -> Mention:
+def described(things: tuple[Thing, ...]) -> Mention:
     """The objects put back, as the object of the instruction that follows the undo."""
     names = frozenset(t.name for t in things)
     colors = {t.color for t in things}

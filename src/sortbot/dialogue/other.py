@@ -7,7 +7,7 @@ from dataclasses import replace
 
 from sortbot.dialogue.core import SessionCore
 from sortbot.dialogue.discourse import Markers
-from sortbot.dialogue.state import Confirming, Discussing
+from sortbot.dialogue.state import Confirming, Discussing, Idle
 from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.belief import Thing
 from sortbot.reasoning.desire import ObjectSpec
@@ -44,16 +44,27 @@ class Others(SessionCore):
             return replace(parse, obj=others, dest=dest, correction=True)
         return parse
 
+    def _just_moved(self) -> bool:
+        """The last reply executed a move and nothing has been discussed since."""
+        return isinstance(self.state, Idle) and self._last_act == "execute" and bool(self.history)
+
     def _opposite(self, parse: Parse, text: str, m: Markers) -> Parse | None:
         """ "Oh, it's on the other side": the direction meant so far, flipped (the object's
         when the robot asked about the object's place, else the destination's)."""
         if not m.says(text, m.other_side):
             return None
         pending = self._pending
-        if pending is None or pending.desire.topic != "sort":
+        if self._just_moved():
+            # "actually, the other side" right after the move: where it went, flipped
+            done = self.history[-1].destination
+            where = self.render.relative_location(done, self.belief)
+            spec = Mention(name=done.name, names=frozenset({done.name}), location=where)  # type: ignore[arg-type]
+            about_obj = False
+        elif pending is None or pending.desire.topic != "sort":
             return None
-        about_obj = bool(self._asked) and self._asked[0] == "Obj_location"
-        spec = pending.desire.obj if about_obj else pending.desire.dest
+        else:
+            about_obj = bool(self._asked) and self._asked[0] == "Obj_location"
+            spec = pending.desire.obj if about_obj else pending.desire.dest
         flipped = _OPPOSITE.get(spec.location or "")
         if flipped is None or spec.also is not None:
             return None
@@ -131,6 +142,8 @@ class Others(SessionCore):
         s = self.state
         if isinstance(s, Confirming):
             return s.assessment.objects
+        if self._just_moved():
+            return self.history[-1].moved  # "no, the other one" right after the move
         if isinstance(s, Discussing) and s.pending.desire.topic == "sort":
             return assess_sort(self.belief, s.pending.desire).objects
         return ()
@@ -139,6 +152,8 @@ class Others(SessionCore):
         s = self.state
         if isinstance(s, Confirming):
             return s.assessment.destination
+        if self._just_moved():
+            return self.history[-1].destination
         if isinstance(s, Discussing) and s.pending.desire.dest_id is not None:
             return self.belief.get(s.pending.desire.dest_id)
         return None

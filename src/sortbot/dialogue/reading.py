@@ -9,7 +9,10 @@ from dataclasses import replace
 
 from sortbot.dialogue.core import SessionCore
 from sortbot.dialogue.discourse import Exclusion, Markers, exclusion_readings, split_exclusion
+from sortbot.dialogue.reply import Reply
 from sortbot.language.base import Mention, Parse
+from sortbot.reasoning.interaction import without_location
+from sortbot.reasoning.matching import sum_expobj
 
 
 class Reading(SessionCore):
@@ -27,6 +30,38 @@ class Reading(SessionCore):
             if said.interrogative is None and not (after.obj.empty and after.dest.empty):
                 return rest.strip(" ,，")
         return text
+
+    def _if_absent(self, text: str, m: Markers) -> str | Reply:
+        """ "If there are no pears, the apple will do", "take a lemon if you have no limes",
+        如果没有梨，就拿苹果: the condition is checked against the table. When nothing it
+        names is there, what it governs is the request; otherwise the text stays as it is
+        (the robot says what is there, and does nothing)."""
+        found = m.matches(text, m.if_absent)
+        if not found:
+            return text
+        start, end, _ = found[0]
+        rest = text[end:]
+        cut = _CONDITION_END.search(rest)
+        if cut is not None:
+            named, main = rest[: cut.start()], text[:start] + rest[cut.end() :]
+        elif start > 0:
+            named, main = rest, text[:start]  # the request first: "…, if you have no limes"
+        else:
+            return text
+        said = self._lp(named, self.vocab)
+        spec = said.obj if not said.obj.empty else said.dest
+        if spec.empty or not main.strip(" ,，.。"):
+            return text
+        pool = self.belief.on_platform()
+        if spec.name in self.vocab.containers:
+            pool = self.belief.containers
+        there = sum_expobj(pool, without_location(spec), self.belief.things)
+        if there:  # the condition does not hold: nothing it governs is done
+            seen = self.book.say(
+                "condition_false", be=self.render.be_list(there), seen=self.render.things(there)
+            )
+            return Reply(seen, "ask", ("interrogative", "Obj_name"))
+        return main.strip(" ,，")
 
     def _parse(self, text: str, m: Markers) -> Parse:
         """The language layer's parse, with an exclusion read apart ("except the big one")."""
@@ -118,3 +153,5 @@ def _last_said(text: str, excluded: str, main: Parse) -> str | None:
 
 
 _CLAUSE_BREAK = re.compile(r"[,，;；。.!！?？]")
+#: Where a condition's phrase ends: a clause break or "then" (如果没有梨，就…)
+_CONDITION_END = re.compile(r"[,，;；。.!！]|\bthen\b")

@@ -11,11 +11,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from sortbot.dialogue.again import Again
 from sortbot.dialogue.commands import Commands
 from sortbot.dialogue.confirmation import Confirmation
 from sortbot.dialogue.discourse import markers
-from sortbot.dialogue.memory import Memory
-from sortbot.dialogue.other import Others
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import has_content
 from sortbot.dialogue.state import AwaitingWorld, Confirming, Discussing, Idle, Plan
@@ -27,7 +26,7 @@ __all__ = ["MAX_UTTERANCE", "Session"]
 MAX_UTTERANCE = 2000
 
 
-class Session(Confirmation, Memory, Commands, Others):
+class Session(Confirmation, Again, Commands):
     """One conversation about one scene.
 
     With ``retain_after_execution``, a confirmed sorting desire is learned only once
@@ -50,6 +49,7 @@ class Session(Confirmation, Memory, Commands, Others):
             reply = Reply(self.book.say("stuck"), "ask", ("interrogative", "Obj_name"))
             times = 1 if reply.text != text else times
         self._said = (reply.text, times)
+        self._last_act = reply.act
         return reply
 
     def _step(self, utterance: str) -> Reply:
@@ -66,6 +66,10 @@ class Session(Confirmation, Memory, Commands, Others):
         if isinstance(self.state, AwaitingWorld):
             self.state = Idle()  # the world never reported: nothing is learned from it
         m = markers(self.language.code)
+        held = self._if_absent(text, m)
+        if isinstance(held, Reply):
+            return held
+        text = held
         word = m.unhandled_word(text)
         if word is not None and not self._lp(text).any_choice:  # "the left or the right, any"
             # "or", "unless": a word that changes the meaning is said back, and nothing moves
@@ -74,7 +78,7 @@ class Session(Confirmation, Memory, Commands, Others):
                 self.book.say("not_understood_word", word=word, part=part), "ask", self._asked
             )
         text = self._without_echo(text)
-        memory = self._memory_turn(text, m)
+        memory = self._memory_turn(text, m) or self._moved_again(text, m)
         if memory is not None:
             return memory
         if not isinstance(self.state, Confirming):
