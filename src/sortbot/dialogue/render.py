@@ -326,14 +326,18 @@ class Renderer:
         """ "Which basket: the left basket or the right basket?" """
         d = o.desire
         place = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
-        named = tuple(c for c in belief.containers if place.name and c.name == place.name)
-        # "the green basket" of two green ones: the choice is between those two
+        named = tuple(c for c in belief.containers if not place.name or c.name == place.name)
+        # "the green basket" of two green ones, "the white one" of a white basket and a white
+        # bowl: the choice is between those two
         colored = tuple(c for c in named if place.color and c.color == place.color)
         pool = o.choices or colored or named or belief.containers
         if names_containers(belief, d.exclude):  # "the basket that isn't green"
             pool = excluding(pool, d.exclude, belief.things) or pool
+        options = self.container_options(pool, belief)
+        if len({c.name for c in pool}) > 1:
+            return self.book.say("ask_container", options=options)  # not "which box: the bowl"
         noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
-        return self.book.say(o.key, container=noun, options=self.container_options(pool, belief))
+        return self.book.say(o.key, container=noun, options=options)
 
     def _objects(self, o: Assessment) -> str:
         """The objects of a complete desire, with what an exclusion leaves out."""

@@ -107,7 +107,10 @@ def _open_question(d: Desire) -> bool:
     if d.interrogative == "what":
         return True
     place = d.location
-    named = place is not None and (place.name not in (None, "platform") or bool(place.location))
+    named = place is not None and (
+        place.name not in (None, "platform")
+        or bool(place.location or place.color)  # "how many in the white one?"
+    )
     return d.interrogative == "how_many" and named
 
 

@@ -122,6 +122,13 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
     for i, t in enumerate(tokens):
         if labels[i] is None:
             labels[i] = _word_label(t, lists, cilin)
+    for i in range(n - 1):
+        after = labels[i + 1]
+        counted = after is not None and (
+            after.label is L.NUM or (after.label is L.Q and after.question == "how_many")
+        )
+        if texts[i] in lists.counted_pick_verbs and counted:
+            labels[i] = Label(L.PICK)  # 来几个茄子, 来两个: "give me", not "come"
     final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts)
     return _mark_negation(final, texts, lists)
 

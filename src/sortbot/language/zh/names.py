@@ -73,6 +73,12 @@ class Resolver:
         self._attr_memo: dict[str, tuple[Attr, ...] | None] = {}
         self._ref_memo: dict[tuple[str, Vocabulary], Ref | None] = {}
 
+    def container_word(self, word: str) -> bool:
+        """The word names a kind of container (碗, 桶), whether or not the scene has one."""
+        kinds = self._lexicon.concept("categories", "container")
+        members = kinds.members if kinds is not None else frozenset()
+        return any(c.key in members for c in self._lexicon.lookup(word, "zh", "names"))
+
     # -- attributes -------------------------------------------------------------------------
     def attributes(self, word: str) -> tuple[Attr, ...] | None:
         """The attributes a word says (``小绿`` -> small, green); ``None`` if it is not one."""

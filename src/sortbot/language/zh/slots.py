@@ -142,7 +142,15 @@ def fill(
             and content > 1
         ):
             continue  # a lone 都 in an off-topic sentence says nothing
-        role = _role(ph, asking, vocab, sort_cue)
+        absent_container = (
+            asking
+            and ph.post
+            and ph.ref is not None
+            and ph.ref.kind == "unknown"
+            and resolver.container_word(ph.ref.word)
+        )
+        # 碗里有几个苹果 with no bowl here: the container asked about, not the thing counted
+        role = "ask" if absent_container else _role(ph, asking, vocab, sort_cue)
         if role:
             roles[role].append(ph)
 
@@ -635,8 +643,20 @@ def _role(ph: _Phrase, asking: bool, vocab: Vocabulary, sort_cue: bool = False) 
     loc_only = ref is None and bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
     if loc_only and isinstance(ph.qty, int) and not ph.post and ph.ctx != "dest":
         return "obj"  # 左边两个, 前面三个: counted, so things (a destination is never counted)
+    # 白色那个里面有什么: a description with no noun closed by 里面 is the container asked
+    # about, when some container fits it
+    unnamed_place = (
+        ref is None
+        and bool(ph.attrs)
+        and ph.post
+        and not ph.group
+        and all(
+            a.kind == "location" or any(vocab.can_be(c, a.key) for c in vocab.containers)
+            for a in ph.attrs
+        )
+    )
     if asking:
-        if place or (container and ph.post) or loc_only:
+        if place or (container and ph.post) or loc_only or unnamed_place:
             return "ask"
     elif ph.modifier:
         # 篮子里的那个 / 桌上的那个 said alone: where the object is (what "which one?" is

@@ -36,6 +36,7 @@ class WordLists:
     existence_verbs: frozenset[str]
     ask_cues: frozenset[str]
     pick_verbs: frozenset[str]
+    counted_pick_verbs: frozenset[str]  # 来: a sorting verb before a count (来几个, 来两个)
     put_verbs: frozenset[str]
     pick_senses: frozenset[str]
     put_senses: frozenset[str]
