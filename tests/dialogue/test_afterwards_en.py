@@ -178,3 +178,65 @@ def test_a_condition_that_does_not_hold_moves_nothing(
 ) -> None:
     (r,) = talk(session_en, say, scene=rows, learn=False)
     assert r.intention is None and "will not do that" in r.text, r.text
+
+
+# -- negation, exclusion and number as a demanding user says them ---------------------------
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "don't put the orange in the box",
+        "never put the orange in the box",
+        "please don't move the apples",
+        "do not take the big green apple",
+    ],
+)
+def test_a_denied_command_moves_nothing(
+    session_en: SessionFactory, rows: object, say: str
+) -> None:
+    (r,) = talk(session_en, say, scene=rows, learn=False)
+    assert r.intention is None and r.act == "ask", r.text
+    assert "will not" in r.text, r.text
+
+
+@pytest.mark.parametrize(
+    ("say", "taken", "to"),
+    [
+        ("don't put the orange in the box, put it in the left basket", [6], 7),
+        ("do not move the orange into the box; move it into the green basket", [6], 8),
+        ("don't take the orange, take the big green apple and put it in the box", [5], 9),
+    ],
+)
+def test_what_a_denied_command_was_about_is_it_in_the_next(
+    session_en: SessionFactory, rows: object, say: str, taken: list[int], to: int
+) -> None:
+    assert _last(talk(session_en, say, scene=rows, learn=False)) == ("sort", taken, to)
+
+
+@pytest.mark.parametrize(
+    ("say", "taken"),
+    [
+        ("put all the apples in the box except the one on the far right", [1, 2, 4, 5]),
+        ("put the apples in the box but not the big one", [1, 2, 3, 4]),
+        ("put the red apples in the box except the middle one", [1, 3]),
+    ],
+)
+def test_an_exclusion_after_the_only_container_of_its_kind_is_of_the_objects(
+    session_en: SessionFactory, rows: object, say: str, taken: list[int]
+) -> None:
+    assert _last(talk(session_en, say, scene=rows, learn=False)) == ("sort", taken, 9)
+
+
+@pytest.mark.parametrize(
+    ("say", "taken", "to"),
+    [
+        ("put the red apples in the box", [1, 2, 3], 9),
+        ("move the green apples to the brown basket", [4, 5], 7),
+        ("the red apples go in the green basket", [1, 2, 3], 8),
+    ],
+)
+def test_a_definite_plural_is_every_one_that_fits(
+    session_en: SessionFactory, rows: object, say: str, taken: list[int], to: int
+) -> None:
+    assert _last(talk(session_en, say, scene=rows, learn=False)) == ("sort", taken, to)

@@ -425,8 +425,8 @@ def test_a_second_command_into_the_left_one_is_kept(session_en: SessionFactory) 
     from sortbot.scene import read_map
 
     s = session_en(scene=read_map(data_dir() / "scenes" / "market_zh.xml"), learn=False)
-    s.step("put the big red apple in the right basket, and the pears in the left one")
-    r = s.step("both")
+    # ("the pears", a definite plural, are both of them)
+    r = s.step("put the big red apple in the right basket, and the pears in the left one")
     assert [(i.objects, i.to) for i in r.intentions] == [((1,), 10), ((6, 7), 9)], r.text
 
 

@@ -12,7 +12,7 @@ from sortbot.dialogue.discourse import Exclusion, Markers, exclusion_readings, s
 from sortbot.dialogue.reply import Reply
 from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.interaction import without_location
-from sortbot.reasoning.matching import sum_expobj
+from sortbot.reasoning.matching import excluding, sum_expobj
 
 
 class Reading(SessionCore):
@@ -74,8 +74,15 @@ class Reading(SessionCore):
         if spec.empty:
             return replace(main, unknown=(*main.unknown, ex.excluded))
         if not (spec.name or spec.names) and _last_said(text, ex.excluded, main) == "dest":
-            # "into any basket except the green one": the one is a basket
-            spec = replace(spec, name=main.dest.name, names=main.dest.names)
+            # "into any basket except the green one": the one is a basket, when it leaves some
+            # of those baskets out and some in ("all the plums in the box except the one on
+            # the far right", with one box, is about the plums)
+            as_dest = replace(spec, name=main.dest.name, names=main.dest.names)
+            named = main.dest.names or frozenset({main.dest.name} if main.dest.name else ())
+            peers = tuple(c for c in self.belief.containers if c.name in named)
+            kept = excluding(peers, as_dest, self.belief.things)
+            if 0 < len(kept) < len(peers):
+                spec = as_dest
         if main.qty is None and spec.name not in self.vocab.containers:
             main = replace(main, qty="all")  # "everything but the red ones" (not "anywhere
             # but the left basket": that leaves out a destination)

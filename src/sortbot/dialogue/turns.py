@@ -107,6 +107,8 @@ class Turns(Reading, CaseCycle):
         elif parse.unknown:
             words = self.render.w.quote(parse.unknown[:3])
             text = self.book.say("not_understood", words=words)
+        elif parse.affirm is False and parse.sort_cue:
+            text = self.book.say("declined")  # "don't put the lemon in the box": nothing moves
         elif parse.affirm is not None:
             text = self.book.say("nothing_to_confirm")
         else:

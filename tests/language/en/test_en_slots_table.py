@@ -145,7 +145,7 @@ CASES: list[tuple[str, Vocabulary, dict[str, Any]]] = [
     (
         "hmm well, just sort the green apples into the left basket",
         APPLES,
-        {"sort_cue": True, "obj.color": "green", "dest.location": "left", "qty": None},
+        {"sort_cue": True, "obj.color": "green", "dest.location": "left", "qty": "all"},
     ),
     (
         "Take the apple on the left and put it in the right basket",
@@ -173,7 +173,7 @@ CASES: list[tuple[str, Vocabulary, dict[str, Any]]] = [
     (
         "Grab the lemons and put them in the box",
         FRUIT,
-        {"obj.name": "lemon", "dest.name": "box", "qty": None},
+        {"obj.name": "lemon", "dest.name": "box", "qty": "all"},
     ),
     (
         "put all the fruit in the basket",

@@ -84,7 +84,7 @@ def assign(
     chunks, resolved = _other_appositions(chunks, resolved)
     chunks, resolved = _contents(chunks, resolved, ws)
     chunks, resolved = _conjoined(chunks, resolved, ws)
-    keep = _not_negated(chunks, ws, cues.negations)
+    keep = _not_negated(chunks, ws, cues.negations, words)
     # "not the green one, the big one": a rejected attribute (no noun) is withdrawn; said
     # alone ("not the red ones", "don't take the big one") a rejected thing is what the
     # answer leaves out, never what it asks for
@@ -93,10 +93,12 @@ def assign(
         (c, r.res)
         for k, (c, r) in enumerate(zip(chunks, resolved, strict=True))
         if k not in keep
+        and not _bare_pronoun(c)
         and (c.head is None or alone)
         and (not c.prep_kinds or (alone and r.role == "container"))
         and (c.head is None or r.role in ("thing", "container"))
     ]
+    chunks, resolved = _antecedent_of_denied(chunks, resolved, keep, ws, cues.negations, words)
     chunks = [c for k, c in enumerate(chunks) if k in keep]
     resolved = [r for k, r in enumerate(resolved) if k in keep]
     # "everything" is no noun to say back ("nine everythings"): the category's word is used
@@ -757,17 +759,76 @@ def _restate(
     return merged, (rb if b.head is not None and a.head is None else ra)
 
 
-def _not_negated(chunks: list[Chunk], ws: tuple[Word, ...], negations: tuple[int, ...]) -> set[int]:
+def _not_negated(
+    chunks: list[Chunk], ws: tuple[Word, ...], negations: tuple[int, ...], words: EnglishWords
+) -> set[int]:
     """Indices of the chunks to keep: what the user rejects ("not the red ones, the green
     ones", "not the red ones" alone) is left out (the first phrase after a negation in the
-    same clause)."""
+    same clause); a denied command ("don't put the lemon in the box", "never move …") is
+    left out whole, up to the end of its clause."""
     negated: set[int] = set()
     for n in negations:
+        end = _denied_clause(ws, n, words)
         for k, c in enumerate(chunks):
             if c.start > n and not any(ws[j].punct for j in range(n, c.start)):
                 negated.add(k)
+                if end is None:
+                    break
+                negated.update(j for j, d in enumerate(chunks) if n < d.start < end)
                 break
     return {k for k in range(len(chunks)) if k not in negated}
+
+
+def _denied_clause(ws: tuple[Word, ...], n: int, words: EnglishWords) -> int | None:
+    """Where the clause of a denied command ends ("don't | put the lemon in the box |, …"),
+    or None when the negation is not on a verb of moving ("not the red ones")."""
+    k = n + 1
+    while k < len(ws) and k <= n + 3 and (ws[k].qualifier or ws[k].lemma in _DENY_FILLERS):
+        k += 1
+    if k >= len(ws) or ws[k].pos != "VERB":
+        return None
+    if ws[k].lemma not in words.sort_verbs and ws[k].lemma not in words.put_verbs:
+        return None
+    end = k + 1
+    while end < len(ws) and not ws[end].punct and ws[end].pos != "CONJ":
+        end += 1
+    return end
+
+
+_DENY_FILLERS = frozenset({"do", "not", "ever", "you", "please"})
+
+
+def _antecedent_of_denied(
+    chunks: list[Chunk],
+    resolved: list[Resolved],
+    keep: set[int],
+    ws: tuple[Word, ...],
+    negations: tuple[int, ...],
+    words: EnglishWords,
+) -> tuple[list[Chunk], list[Resolved]]:
+    """ "Don't put the lemon in the box, put it in the basket": "it" is what the denied
+    command was about (its place was denied, not the thing)."""
+    denied = [
+        k
+        for k, c in enumerate(chunks)
+        if k not in keep
+        and resolved[k].role in ("thing", "unknown")
+        and any(n < c.start and (_denied_clause(ws, n, words) or 0) > c.start for n in negations)
+    ]
+    if not denied:
+        return chunks, resolved
+    source = denied[0]
+    out_c, out_r = list(chunks), list(resolved)
+    for k in sorted(keep):
+        c = chunks[k]
+        if k > source and _bare_pronoun(c) and not c.prep_kinds:
+            a = chunks[source]
+            out_c[k] = replace(
+                a, start=c.start, end=c.end, verb=c.verb, prep=c.prep, prep_kinds=c.prep_kinds
+            )
+            out_r[k] = resolved[source]
+            break
+    return out_c, out_r
 
 
 def _is_place(c: Chunk, vocab: Vocabulary, names: NameResolver) -> bool:
@@ -892,6 +953,8 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
         return c.qty
     if not no_default and c.one and c.head is None and not c.plural and c.article is not None:
         return 1  # "put the middle one in the box": one object
+    if not no_default and c.plural and c.article == "the" and c.head is not None:
+        return "all"  # "the white mugs": every one that fits
     if no_default or c.head is None or c.pronoun or c.plural:
         return None
     if c.article is not None and res is not None and res.kind in ("name", "category", "unknown"):

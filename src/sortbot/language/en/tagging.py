@@ -234,6 +234,8 @@ def _open_tag(
     if "v" in have and verbal_context:
         return "VERB"
     clause_start = ptag is None or ptag in _CLAUSE_OPENERS
+    if "v" in have and ptag == "ADV" and have["v"] in words.sort_verbs:
+        return "VERB"  # "never put …", "now move …", "then take …"
     if "v" in have and clause_start:
         # Commands open with their verb: a listed sorting verb always, any other verb when an
         # object phrase follows ("paint the apple"), not "fruit in the basket".
