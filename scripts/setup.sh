@@ -41,6 +41,8 @@ if [ -x .venv/bin/sortbot ] && ! command -v sortbot >/dev/null 2>&1; then
   $SUDO ln -sf "$root/.venv/bin/sortbot" /usr/local/bin/sortbot
 fi
 command -v pyenv >/dev/null 2>&1 && pyenv rehash || true
-# Compile the perception kernels now (numba caches them), so the first 'sortbot run' does not
-"$PY" -m sortbot.perception.warmup
+# Compile the perception kernels now: numba's cache, then one module compiled ahead of time, so
+# that a fresh process's first frame pays neither numba's start-up nor the compiling
+# (docs/perception.md "Start-up"); without a C compiler numba's cache still serves.
+"$PY" -m sortbot.perception.aot || echo "(perception kernels: numba's cache only)"
 echo "sortbot is set up: try 'sortbot chat --scene data/scenes/platform.xml'"

@@ -6,17 +6,17 @@ clusters with fewer than ``min_size`` or more than ``max_size`` points are dropp
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_colors, as_points, positive
 from sortbot.perception.grid import Cells, build_grid, radius_neighbors
+from sortbot.perception.kernels import kernel
 from sortbot.perception.shot import rgb_to_lab
 from sortbot.perception.unionfind import find, sets_joined_by, union
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _cell_keys(pts: Points, cell: float) -> tuple[Index, Index]:
     """Linear cell index of each point (cells of side ``cell`` or, if there would be too many
     for int64 keys, a multiple of it) and the grid's dims."""
@@ -45,7 +45,7 @@ def _cell_keys(pts: Points, cell: float) -> tuple[Index, Index]:
     return keys, dims
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _components(
     pts: Points,
     cell_keys: Index,
@@ -208,7 +208,7 @@ def merge_stacked(
     return out
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _footprints(
     pts: Points, idx: Index, starts: Index, basis: Points
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
@@ -234,7 +234,7 @@ def _footprints(
     return centre, span
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _convex_components(
     pts: Points,
     nrm: Points,

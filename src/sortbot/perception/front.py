@@ -13,13 +13,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Colors, Index, Points
 from sortbot.perception.cluster import euclidean_clusters, merge_stacked
 from sortbot.perception.errors import PerceptionError, given
+from sortbot.perception.kernels import kernel
 from sortbot.perception.plane import Plane, over_hull, plane_basis, ransac_plane, table_hull
 from sortbot.perception.preprocess import voxel_grid
 from sortbot.sensor import RGBDFrame
@@ -55,7 +55,7 @@ class TableScene:
 Cloud = npt.NDArray[np.floating]  # (N, 3) float32 or float64, NaN where invalid
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _valid_pixels(depth: npt.NDArray[np.floating], lo: float, hi: float) -> Index:
     h, w = depth.shape
     out = np.empty(h * w, dtype=np.int64)
@@ -69,7 +69,7 @@ def _valid_pixels(depth: npt.NDArray[np.floating], lo: float, hi: float) -> Inde
     return out[:m]
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _valid_points(xyz: Cloud, lo: float, hi: float) -> Index:
     out = np.empty(xyz.shape[0], dtype=np.int64)
     m = 0
@@ -88,7 +88,7 @@ def pass_through_pixels(depth: npt.NDArray[np.floating], low: float, high: float
     return _valid_pixels(np.ascontiguousarray(depth), low, high)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _back_project(
     depth: npt.NDArray[np.floating], k: npt.NDArray[np.float64], pixels: Index
 ) -> Points:
@@ -115,7 +115,7 @@ def back_project(depth: npt.NDArray[np.floating], K: npt.ArrayLike, pixels: Inde
     return _back_project(np.ascontiguousarray(depth), np.asarray(K, dtype=np.float64), idx)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _band_pixels(
     depth: npt.NDArray[np.floating],
     k: npt.NDArray[np.float64],
@@ -144,7 +144,7 @@ def _band_pixels(
     return out[:m]
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _band_points(
     xyz: Cloud,
     valid: Index,

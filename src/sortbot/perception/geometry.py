@@ -12,12 +12,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Points, as_points
 from sortbot.perception.errors import PerceptionError
+from sortbot.perception.kernels import kernel
 from sortbot.perception.plane import Plane, hull_2d, plane_basis
 
 
@@ -32,7 +32,7 @@ class Extent:
     normal: tuple[float, float, float] = (0.0, 0.0, 1.0)  # the table's normal (up)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _sphere_lsq(pts: Points, keep: npt.NDArray[np.bool_]) -> tuple[float, float, float, float]:
     """Algebraic least-squares sphere through the kept points: |p|^2 = 2 c.p + (r^2 - |c|^2),
     by its 4x4 normal equations."""
@@ -53,7 +53,7 @@ def _sphere_lsq(pts: Points, keep: npt.NDArray[np.bool_]) -> tuple[float, float,
     return sol[0], sol[1], sol[2], math.sqrt(max(sol[3] + cc, 0.0))
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _fit_sphere(pts: Points, iterations: int) -> tuple[float, float, float, float]:
     n = pts.shape[0]
     keep = np.ones(n, dtype=np.bool_)

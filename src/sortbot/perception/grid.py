@@ -10,11 +10,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points, positive
+from sortbot.perception.kernels import kernel
 
 MAX_CELLS = 4_000_000
 #: Cells a third of the search radius: a query visits 7^3 small cells instead of 3^3 big ones,
@@ -66,7 +66,7 @@ def build_grid(points: npt.ArrayLike, cell: float) -> Grid:
     return Grid(pts, lo, float(cell), dims, order, starts)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def radius_neighbors(
     q: npt.NDArray[np.float64],
     pts: Points,
@@ -107,7 +107,7 @@ def radius_neighbors(
     return n
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def count_neighbors(
     pts: Points,
     cells: Cells,
@@ -129,7 +129,7 @@ def neighbor_counts(grid: Grid, queries: npt.ArrayLike, radius: float) -> Index:
     return count_neighbors(grid.points, grid.cells, q, radius)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _scan(
     q: npt.NDArray[np.float64],
     pts: Points,
@@ -150,7 +150,7 @@ def _scan(
     return best, best_d2
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def nearest_within(
     q: npt.NDArray[np.float64],
     pts: Points,

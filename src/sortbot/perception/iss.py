@@ -10,12 +10,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
+from sortbot.perception.kernels import kernel, prange
 from sortbot.perception.linalg import eigvals3
 from sortbot.perception.neighbourhood import (
     ABOUT_POINT,
@@ -39,7 +39,7 @@ class ISSParams:
         return cls(6.0 * resolution, 4.0 * resolution)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _third_eigenvalues_range(
     pts: Points,
     cells: Cells,
@@ -63,7 +63,7 @@ def _third_eigenvalues_range(
             lam3[i] = e3 * s
 
 
-@numba.njit(cache=True, nogil=True, parallel=True)
+@kernel(parallel=True)
 def _third_eigenvalues(
     pts: Points,
     cells: Cells,
@@ -75,13 +75,13 @@ def _third_eigenvalues(
     n = pts.shape[0]
     lam3 = np.zeros(n)
     chunks = min(CHUNKS, max(n, 1))
-    for c in numba.prange(chunks):  # on all cores: each chunk writes its own points
+    for c in prange(chunks):  # on all cores: each chunk writes its own points
         lo, hi = c * n // chunks, (c + 1) * n // chunks
         _third_eigenvalues_range(pts, cells, radius, g21, g32, min_n, lam3, lo, hi)
     return lam3
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _non_max_range(
     pts: Points,
     cells: Cells,
@@ -107,7 +107,7 @@ def _non_max_range(
         keep[i] = is_max
 
 
-@numba.njit(cache=True, nogil=True, parallel=True)
+@kernel(parallel=True)
 def _non_max(
     pts: Points,
     cells: Cells,
@@ -118,7 +118,7 @@ def _non_max(
     n = pts.shape[0]
     keep = np.zeros(n, dtype=np.bool_)
     chunks = min(CHUNKS, max(n, 1))
-    for c in numba.prange(chunks):  # on all cores: each chunk writes its own points
+    for c in prange(chunks):  # on all cores: each chunk writes its own points
         lo, hi = c * n // chunks, (c + 1) * n // chunks
         _non_max_range(pts, cells, radius, lam3, min_n, keep, lo, hi)
     return keep

@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
+from sortbot.perception.kernels import kernel
 
-@numba.njit(cache=True, nogil=True)
+
+@kernel
 def eigvals3(a: npt.NDArray[np.float64]) -> tuple[float, float, float]:
     """Eigenvalues of the symmetric 3x3 ``a``, ascending."""
     p1 = a[0, 1] ** 2 + a[0, 2] ** 2 + a[1, 2] ** 2
@@ -41,7 +42,7 @@ def eigvals3(a: npt.NDArray[np.float64]) -> tuple[float, float, float]:
     return e1, e2, e3
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def eigvec3(a: npt.NDArray[np.float64], lam: float, out: npt.NDArray[np.float64]) -> bool:
     """Unit eigenvector of ``a`` for eigenvalue ``lam`` into ``out``; False if degenerate."""
     r0x, r0y, r0z = a[0, 0] - lam, a[0, 1], a[0, 2]
@@ -71,7 +72,7 @@ def eigvec3(a: npt.NDArray[np.float64], lam: float, out: npt.NDArray[np.float64]
     return True
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def scaled_copy(cov: npt.NDArray[np.float64], out: npt.NDArray[np.float64]) -> float:
     """``out = cov / max|cov|`` (conditioning for the closed form); returns the scale."""
     s = 0.0
@@ -86,7 +87,7 @@ def scaled_copy(cov: npt.NDArray[np.float64], out: npt.NDArray[np.float64]) -> f
     return s
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def scatter3(
     pts: npt.NDArray[np.float64],
     idx: npt.NDArray[np.int64],

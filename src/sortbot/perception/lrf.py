@@ -11,19 +11,19 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Points, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, search_grid
+from sortbot.perception.kernels import kernel, prange
 from sortbot.perception.linalg import eigvals3, eigvec3
 from sortbot.perception.neighbourhood import WEIGHTED, neighbourhood_covariance, workspace
 
 Frames = npt.NDArray[np.float64]  # (K, 3, 3): rows x, y, z axes
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _disambiguate(
     vij: Points, dist: npt.NDArray[np.float64], m: int, v: npt.NDArray[np.float64]
 ) -> None:
@@ -46,7 +46,7 @@ def _disambiguate(
         v[:] = -v
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _frames_range(
     pts: Points,
     cells: Cells,
@@ -96,7 +96,7 @@ def _frames_range(
         out[k, 1, 2] = z[0] * x[1] - z[1] * x[0]
 
 
-@numba.njit(cache=True, nogil=True, parallel=True)
+@kernel(parallel=True)
 def _frames(
     pts: Points,
     cells: Cells,
@@ -106,7 +106,7 @@ def _frames(
     n = kps.shape[0]
     out = np.full((n, 3, 3), np.nan)
     chunks = min(CHUNKS, max(n, 1))
-    for c in numba.prange(chunks):  # on all cores: each chunk writes its own keypoints
+    for c in prange(chunks):  # on all cores: each chunk writes its own keypoints
         lo, hi = c * n // chunks, (c + 1) * n // chunks
         _frames_range(pts, cells, kps, radius, out, lo, hi)
     return out

@@ -17,12 +17,12 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points
 from sortbot.perception.grid import Cells, radius_neighbors
+from sortbot.perception.kernels import kernel
 from sortbot.perception.linalg import scaled_copy, scatter3
 
 ABOUT_MEAN = 0
@@ -35,21 +35,21 @@ Floats = npt.NDArray[np.float64]
 Workspace = tuple[Index, Floats, Floats, Floats, Floats]
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def neighbour_buffers(n: int) -> tuple[Index, Floats]:
     """Room for the indices and squared distances of up to ``n`` neighbours
     (:func:`~sortbot.perception.grid.radius_neighbors`)."""
     return np.empty(n, dtype=np.int64), np.empty(n, dtype=np.float64)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def workspace(n: int) -> Workspace:
     """The buffers :func:`neighbourhood_covariance` writes, for a cloud of ``n`` points."""
     idx, d2 = neighbour_buffers(n)
     return idx, d2, np.empty(n), np.empty(3), np.empty((3, 3))
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def neighbourhood_covariance(
     q: Floats,
     pts: Points,

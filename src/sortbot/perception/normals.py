@@ -3,17 +3,17 @@
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Points, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, search_grid
+from sortbot.perception.kernels import kernel, prange
 from sortbot.perception.linalg import eigvals3, eigvec3
 from sortbot.perception.neighbourhood import ABOUT_MEAN, neighbourhood_covariance, workspace
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _normals_range(
     pts: Points,
     cells: Cells,
@@ -39,7 +39,7 @@ def _normals_range(
         out[i, 0], out[i, 1], out[i, 2] = v[0], v[1], v[2]
 
 
-@numba.njit(cache=True, nogil=True, parallel=True)
+@kernel(parallel=True)
 def _normals(
     pts: Points,
     cells: Cells,
@@ -49,7 +49,7 @@ def _normals(
     n = pts.shape[0]
     out = np.full((n, 3), np.nan)
     chunks = min(CHUNKS, max(n, 1))
-    for c in numba.prange(chunks):  # on all cores: each chunk writes its own rows
+    for c in prange(chunks):  # on all cores: each chunk writes its own rows
         lo, hi = c * n // chunks, (c + 1) * n // chunks
         _normals_range(pts, cells, radius, vp, out, lo, hi)
     return out

@@ -9,13 +9,12 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import numpy.typing as npt
-from scipy.spatial import ConvexHull, QhullError
 
 from sortbot.perception.arrays import Index, Mask, Points, as_points, positive
 from sortbot.perception.errors import PerceptionError
+from sortbot.perception.kernels import kernel
 from sortbot.perception.linalg import scatter3
 
 
@@ -46,7 +45,7 @@ def _plane_from_moments(mean: npt.NDArray[np.float64], cov: npt.NDArray[np.float
     return Plane((float(n[0]), float(n[1]), float(n[2])), d)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _inlier_counts(
     pts: Points, normals: Points, ds: npt.NDArray[np.float64], threshold: float
 ) -> Index:
@@ -61,7 +60,7 @@ def _inlier_counts(
     return counts
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _inlier_moments(
     pts: Points, normal: npt.NDArray[np.float64], d: float, threshold: float
 ) -> tuple[int, npt.NDArray[np.float64], npt.NDArray[np.float64]]:
@@ -130,16 +129,40 @@ def ransac_plane(
     return plane, inliers
 
 
+@kernel
+def _monotone_chain(p: npt.NDArray[np.float64]) -> Index:
+    """Andrew's monotone chain on points sorted by x, then y: the hull's vertices
+    counter-clockwise from the leftmost (collinear points are not vertices)."""
+    n = p.shape[0]
+    hull = np.empty(2 * n, dtype=np.int64)
+    k = 0
+    for rnd in range(2):  # the lower chain left to right, then the upper one back
+        start = k + 1
+        for t in range(n) if rnd == 0 else range(n - 2, -1, -1):
+            while k >= (2 if rnd == 0 else start):
+                a, b = hull[k - 2], hull[k - 1]
+                cross = (p[b, 0] - p[a, 0]) * (p[t, 1] - p[a, 1]) - (p[b, 1] - p[a, 1]) * (
+                    p[t, 0] - p[a, 0]
+                )
+                if cross > 0.0:
+                    break
+                k -= 1
+            hull[k] = t
+            k += 1
+    return hull[: k - 1]
+
+
 def hull_2d(xy: npt.ArrayLike) -> npt.NDArray[np.float64]:
-    """Convex hull (counter-clockwise vertices) of 2-D points; fewer than 3 points: as given."""
+    """Convex hull (counter-clockwise vertices) of 2-D points; fewer than 3 points: as given;
+    all on one line: none."""
     p = np.asarray(xy, dtype=np.float64)
     if len(p) < 3:
         return p
-    try:
-        hull = ConvexHull(p)
-    except QhullError:  # all points on a line
+    s = np.ascontiguousarray(p[np.lexsort((p[:, 1], p[:, 0]))])
+    vertices = _monotone_chain(s)
+    if len(vertices) < 3:  # all points on a line
         return p[:0]
-    out: npt.NDArray[np.float64] = p[hull.vertices]  # counter-clockwise in 2-D
+    out: npt.NDArray[np.float64] = s[vertices]
     return out
 
 
@@ -182,7 +205,7 @@ def table_hull(
     return hull_2d(table[idx] @ plane_basis(plane).T)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _over_hull(pts: Points, basis: Points, hull: npt.NDArray[np.float64]) -> Mask:
     n = hull.shape[0]
     ax, ay = hull[:, 0].copy(), hull[:, 1].copy()

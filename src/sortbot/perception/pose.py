@@ -11,13 +11,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.grid import Cells, Grid, build_grid, nearest_within
+from sortbot.perception.kernels import kernel
 from sortbot.perception.plane import Plane
 
 
@@ -128,7 +128,7 @@ def model_grid(cloud: npt.ArrayLike) -> Grid:
     return build_grid(m, max(MODEL_CELL, extent / 40.0))
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _nearest(
     m: Points,
     cells: Cells,
@@ -150,7 +150,7 @@ def _nearest(
         out_j[i], out_d2[i] = nearest_within(q, m, cells, radius)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _umeyama(
     m: Points,
     scene: Points,
@@ -200,7 +200,7 @@ def _umeyama(
 SINK = 0.004
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _icp(
     m: Points,
     cells: Cells,

@@ -6,14 +6,13 @@ averaged) and ``StatisticalOutlierRemoval`` / ``RadiusOutlierRemoval``.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 import numpy.typing as npt
-from scipy.spatial import cKDTree
 
 from sortbot.perception.arrays import Colors, Index, Mask, Points, as_colors, as_points, positive
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.grid import build_grid, neighbor_counts
+from sortbot.perception.kernels import kernel
 
 
 def pass_through(points: npt.ArrayLike, axis: int = 2, low: float = 0.3, high: float = 3.0) -> Mask:
@@ -53,7 +52,7 @@ def voxel_grid(
     return out, np.clip(np.rint(mean), 0, 255).astype(np.uint8)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _voxel_keys(pts: Points, leaf: float) -> tuple[Index, float]:
     """Each point's voxel, (i * ny + j) * nz + k of its indices from the lowest; the count."""
     n = pts.shape[0]
@@ -73,7 +72,7 @@ def _voxel_keys(pts: Points, leaf: float) -> tuple[Index, float]:
     return key, float(hi[0] - lo[0] + 1) * float(ny) * float(nz)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _voxel_means(
     pts: Points, col: Colors | None, key: Index, order: Index
 ) -> tuple[Points, npt.NDArray[np.float64]]:
@@ -109,6 +108,8 @@ def statistical_outliers(points: npt.ArrayLike, k: int = 20, std_mul: float = 1.
     pts = as_points(points)
     if len(pts) <= k:
         return np.ones(len(pts), dtype=bool)
+    from scipy.spatial import cKDTree  # here: scipy.spatial takes ~0.2 s to import
+
     d, _ = cKDTree(pts).query(pts, k=k + 1)
     mean_d = d[:, 1:].mean(axis=1)
     limit = mean_d.mean() + std_mul * mean_d.std()

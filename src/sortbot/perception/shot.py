@@ -12,12 +12,12 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_colors, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
+from sortbot.perception.kernels import kernel, prange
 from sortbot.perception.lrf import Frames, shot_frames
 from sortbot.perception.neighbourhood import neighbour_buffers
 
@@ -63,7 +63,7 @@ def rgb_to_lab(rgb: npt.ArrayLike) -> npt.NDArray[np.float32]:
     return lab.reshape(c.shape).astype(np.float32)
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _volume(x: float, y: float, z: float, d: float, half: float) -> int:
     # PCL's sector bits: azimuth sector * 4 + shell * 2 + (z > 0)
     bit4 = 1 if (y > 0) or (y == 0.0 and x < 0) else 0
@@ -80,7 +80,7 @@ def _volume(x: float, y: float, z: float, d: float, half: float) -> int:
     return v
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _vote(
     h: npt.NDArray[np.float64],
     offset: int,
@@ -147,7 +147,7 @@ def _vote(
     h[base + step] += w
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _cshot_range(
     pts: Points,
     normals: Points,
@@ -225,7 +225,7 @@ def _cshot_range(
             out[k, j] = h[j] / norm
 
 
-@numba.njit(cache=True, nogil=True, parallel=True)
+@kernel(parallel=True)
 def _cshot(
     pts: Points,
     normals: Points,
@@ -239,7 +239,7 @@ def _cshot(
     n = kps.shape[0]
     out = np.full((n, DESCRIPTOR_LEN), np.nan, dtype=np.float32)
     chunks = min(CHUNKS, max(n, 1))
-    for c in numba.prange(chunks):  # on all cores: each chunk writes its own keypoints
+    for c in prange(chunks):  # on all cores: each chunk writes its own keypoints
         lo, hi = c * n // chunks, (c + 1) * n // chunks
         _cshot_range(
             pts,

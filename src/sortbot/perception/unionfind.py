@@ -6,13 +6,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-import numba
 import numpy as np
 
 from sortbot.perception.arrays import Index
+from sortbot.perception.kernels import kernel
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def find(parent: Index, i: int) -> int:
     """The root of ``i``'s set (halving the path on the way)."""
     while parent[i] != i:
@@ -21,7 +21,7 @@ def find(parent: Index, i: int) -> int:
     return i
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def union(parent: Index, a: int, b: int) -> int:
     """Join the sets of ``a`` and ``b``; returns the root (the smaller of the two roots)."""
     ra, rb = find(parent, a), find(parent, b)

@@ -12,11 +12,10 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import numpy.typing as npt
-from scipy.ndimage import minimum_filter
 
+from sortbot.perception.kernels import kernel
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.pinhole import near_border, pixels
 from sortbot.perception.pose import Pose
@@ -166,7 +165,7 @@ def same_place(
     return [(i, j) for _, i, j in sorted(pairs)]
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _seen_through(
     depth: npt.NDArray[np.floating],
     u: npt.NDArray[np.int64],
@@ -264,16 +263,32 @@ def occluded(
     own = np.full((v1 - v0 + 1, u1 - u0 + 1), np.inf)
     np.minimum.at(own, (v - v0, u - u0), p[:, 2])
     # the cluster's nearest depth within the ring's reach of each pixel
-    local = minimum_filter(own, size=2 * ring + 1, mode="constant", cval=np.inf)
+    local = _min_filter(own, 2 * ring + 1)
     around = np.isfinite(local) & ~np.isfinite(own)
     # the voxel grid thins the cluster: its own pixels have gaps, so a gap is not the ring
-    around &= ~(minimum_filter(own, size=3, mode="constant", cval=np.inf) < np.inf)
+    around &= ~(_min_filter(own, 3) < np.inf)
     seen = np.asarray(depth[v0 : v1 + 1, u0 : u1 + 1], dtype=np.float64)
     valid = around & np.isfinite(seen) & (seen > 0)
     if not valid.any():
         return False
     nearer = seen[valid] < local[valid] - margin
     return bool(nearer.mean() >= min_share)
+
+
+def _min_filter(image: npt.NDArray[np.float64], size: int) -> npt.NDArray[np.float64]:
+    """The minimum over each pixel's ``size`` x ``size`` window (odd), +inf outside the image
+    (scipy.ndimage's ``minimum_filter`` with ``mode="constant", cval=inf``), row then column."""
+    r = size // 2
+    h, w = image.shape
+    padded = np.full((h + 2 * r, w + 2 * r), np.inf)
+    padded[r : r + h, r : r + w] = image
+    rows = padded[:, :w].copy()
+    for k in range(1, size):
+        np.minimum(rows, padded[:, k : k + w], out=rows)
+    out = rows[:h].copy()
+    for k in range(1, size):
+        np.minimum(out, rows[k : k + h], out=out)
+    return out
 
 
 def intrinsics_from_cloud(xyz: npt.NDArray[np.floating]) -> npt.NDArray[np.float64] | None:
