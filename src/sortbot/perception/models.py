@@ -24,6 +24,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot import data_dir
+from sortbot.perception import modelcache
 from sortbot.perception.arrays import Points, as_colors, as_points
 from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.features import FeatureParams, describe
@@ -367,10 +368,15 @@ def _read_index(root: Path) -> dict[str, Any]:
 
 
 def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectModel, ...]:
-    """All models of a database folder (default ``sortbot/data/models``)."""
+    """All models of a database folder (default ``sortbot/data/models``), from the cache of
+    the database as loaded (:mod:`~sortbot.perception.modelcache`) when there is one; else
+    from its files, then that cache is written for the next process."""
     root = Path(folder) if folder is not None else default_models_dir()
     index = _read_index(root)
+    cache = _cache_folder(root)
+    cached = modelcache.load(cache) if cache is not None else None
     out = []
+    files = []
     entry: Any
     for entry in index["models"]:
         e: dict[str, Any] = entry
@@ -378,19 +384,25 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
             raise PerceptionError(f"{root / INDEX}: a model entry is not an object")
         try:
             file = str(e["file"])
-            with np.load(root / file, allow_pickle=False) as z:
-                arrays = {
-                    k: np.asarray(z[k]) for k in ("keypoints", "descriptors", "frames", "cloud")
-                }
+            derived = cached.get(file) if cached is not None else None
+            if derived is not None:
+                arrays = derived[0]
+            else:
+                with np.load(root / file, allow_pickle=False) as z:
+                    arrays = {
+                        k: np.asarray(z[k]) for k in ("keypoints", "descriptors", "frames", "cloud")
+                    }
             model = ObjectModel(
                 label=str(e["label"]),
                 shape=str(e["shape"]),
                 size=float(e["size"]),
                 colors=tuple(str(c) for c in e.get("colors", [])),
-                keypoints=arrays["keypoints"].astype(np.float64),
-                descriptors=arrays["descriptors"],  # float16: converted when needed
-                frames=arrays["frames"].astype(np.float32),
-                cloud=arrays["cloud"].astype(np.float64),
+                keypoints=arrays["keypoints"].astype(np.float64, copy=False),
+                descriptors=arrays[
+                    "descriptors"
+                ],  # float16 (float32 cached): converted when needed
+                frames=arrays["frames"].astype(np.float32, copy=False),
+                cloud=arrays["cloud"].astype(np.float64, copy=False),
                 name=Path(file).stem,
                 size_scale=float(e.get("size_scale", 1.0)),
                 height_offset=float(e.get("height_offset", 0.0)),
@@ -403,10 +415,44 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
             raise PerceptionError(f"{root}: model entry or file lacks {err}") from None
         except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:
             raise PerceptionError(f"{root}: cannot read model {e.get('file')!r} ({err})") from None
+        if derived is not None:
+            _derived(model, *derived)
         out.append(model)
+        files.append(file)
     if not out:
         raise PerceptionError(f"{root}: the model database is empty")
+    if cache is not None and cached is None:
+        modelcache.store(cache, list(zip(files, out, strict=True)), root)
     return tuple(out)
+
+
+#: A database smaller than this (a test's, a few scans) loads fast enough uncached.
+CACHE_FROM_BYTES = 1_000_000
+
+
+def _cache_folder(root: Path) -> Path | None:
+    try:
+        if database_bytes(root) < CACHE_FROM_BYTES:
+            return None
+        return modelcache.folder(root, root / INDEX)
+    except OSError:
+        return None
+
+
+def _derived(model: ObjectModel, arrays: dict[str, Any], cell: float, count: int) -> None:
+    """Give a model loaded from the cache the derived data it would compute on first use (its
+    cached properties): eq. 7's statistics, float32 descriptors and the search grid."""
+    space = vars(model)  # a cached_property's value lives here (the dataclass is frozen)
+    space["_stats"] = SetStats(arrays["centroid"][0], arrays["std"][0], count)
+    space["descriptors32"] = np.asarray(model.descriptors, dtype=np.float32)
+    space["grid"] = Grid(
+        model.cloud,
+        arrays["grid_origin"][0],
+        cell,
+        arrays["grid_dims"][0],
+        arrays["grid_order"],
+        arrays["grid_starts"],
+    )
 
 
 def _model_rest(entry: Any) -> ModelRest:
