@@ -15,7 +15,7 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import TIE, Belief, Thing
 from sortbot.reasoning.desire import Attr, Change, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, without_location
-from sortbot.reasoning.matching import excluding, landmark_things, names_containers
+from sortbot.reasoning.matching import excluding, landmark_things
 
 #: Replies that name the containers in view (with none in view they say so instead).
 _ABOUT_CONTAINERS = frozenset(
@@ -331,8 +331,8 @@ class Renderer:
         # bowl: the choice is between those two
         colored = tuple(c for c in named if place.color and c.color == place.color)
         pool = o.choices or colored or named or belief.containers
-        if names_containers(belief, d.exclude):  # "the basket that isn't green"
-            pool = excluding(pool, d.exclude, belief.things) or pool
+        if o.dest_out is not None:  # "the basket that isn't green"
+            pool = excluding(pool, o.dest_out, belief.things) or pool
         options = self.container_options(pool, belief)
         if len({c.name for c in pool}) > 1:
             return self.book.say("ask_container", options=options)  # not "which box: the bowl"
@@ -344,7 +344,7 @@ class Renderer:
         d = o.desire
         if _named_each(d.obj) and not d.exclude and o.objects:
             return self.things(o.objects)  # "the lemon and the banana": each by its name
-        if d.exclude is None or d.exclude.empty or _of_containers(d.exclude, o):
+        if d.exclude is None or d.exclude.empty or o.dest_out is not None:
             return self.spec_phrase(d.obj, len(o.objects))  # ("not in the left basket": the
             # destination then says where they go)
         phrase = self.spec_phrase(d.obj, "all" if d.qty == "all" else len(o.objects))
@@ -489,8 +489,3 @@ class Renderer:
 def _named_each(spec: ObjectSpec) -> bool:
     """A phrase naming several kinds one by one ("the lemon and the banana"), not a category."""
     return len(spec.names) > 1 and not spec.word and spec.name in spec.names
-
-
-def _of_containers(spec: ObjectSpec, o: Assessment) -> bool:
-    """An exclusion that left out a container, not objects ("anywhere but the left basket")."""
-    return o.destination is not None and spec.name == o.destination.name

@@ -35,7 +35,7 @@ from sortbot.reasoning.desire import (
     replenish,
 )
 from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, without_location
-from sortbot.reasoning.matching import excluding, names_containers, sum_expobj
+from sortbot.reasoning.matching import excluding, sum_expobj
 from sortbot.reasoning.retrieval import Retrieved
 from sortbot.reasoning.slots import Slot, Topic, about_destination, about_object
 
@@ -375,8 +375,8 @@ class Turns(Reading, CaseCycle):
                 return outcome.fitting
             names = outcome.desire.dest.names or {outcome.desire.dest.name}
             named = tuple(c for c in self.belief.containers if c.name in names)
-            left_out = outcome.desire.exclude  # "the basket that isn't green": never offered
-            if names_containers(self.belief, left_out):
+            left_out = outcome.dest_out  # "the basket that isn't green": never offered
+            if left_out is not None:
                 named = excluding(named or self.belief.containers, left_out, self.belief.things)
             return named or self.belief.containers
         return outcome.fitting

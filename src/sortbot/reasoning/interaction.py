@@ -54,6 +54,9 @@ class Assessment:
     #: the containers a destination's place leaves to choose from ("at the back": the tray
     #: and the bowl), when it does not single one out
     choices: tuple[Thing, ...] = ()
+    #: the desire's exclusion when it names containers ("anywhere but the left basket", "any
+    #: basket except the green one"): destinations it leaves out, never objects
+    dest_out: ObjectSpec | None = None
 
 
 def without_location(spec: ObjectSpec) -> ObjectSpec:
@@ -95,12 +98,26 @@ def _no_landmark(desire: Desire) -> Assessment:
     )
 
 
+def _containers_left_out(belief: Belief, desire: Desire) -> ObjectSpec | None:
+    """The desire's exclusion when it leaves out containers, not objects ("anywhere but the
+    left basket", "not in the box")."""
+    return desire.exclude if names_containers(belief, desire.exclude) else None
+
+
+def _carrying(outcome: Assessment, dest_out: ObjectSpec | None) -> Assessment:
+    return outcome if dest_out is None else replace(outcome, dest_out=dest_out)
+
+
 def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     """Map matching, then desire analysis, then the destination, for a sorting desire."""
+    dest_out = _containers_left_out(belief, desire)
+    return _carrying(_assess_sort(belief, desire, dest_out), dest_out)
+
+
+def _assess_sort(belief: Belief, desire: Desire, dest_out: ObjectSpec | None) -> Assessment:
     pool = belief.on_platform()
     spec = desire.obj
     # "anywhere but the left basket": an exclusion of containers is about the destination
-    dest_out = desire.exclude if names_containers(belief, desire.exclude) else None
     obj_out = None if dest_out is not None else desire.exclude
     has_object = not without_location(spec).empty
     if spec.near is not None and not landmark_things(belief.things, spec.near)[0]:
@@ -241,7 +258,8 @@ def _absent_place(belief: Belief, desire: Desire) -> Assessment | None:
 
 def assess_ask(belief: Belief, desire: Desire) -> Assessment:
     """Answer a what / how-many / where question from the belief (the asking topic)."""
-    return _absent_place(belief, desire) or _answer(belief, desire)
+    dest_out = _containers_left_out(belief, desire)
+    return _carrying(_absent_place(belief, desire) or _answer(belief, desire), dest_out)
 
 
 def _answer(belief: Belief, desire: Desire) -> Assessment:
