@@ -5,7 +5,9 @@ but no simulated fruit. :class:`TwinRobot` streams each segment to such an arm a
 runs, steps the simulated world with the arm's *reported* joint positions as targets, in step
 with the wall clock. So the fruit in the world moves as the encoders say the arm moved, and the
 outcome (is the fruit in the basket, did anything else move?) is checked in the world as with
-the simulator backend.
+the simulator backend. Each physics step aims at where the encoders were at that step's time
+(between two looks at them, on the line between the two readings), so a twin that looks seldom
+(a loaded machine) replays the same path a little later instead of chasing jumps.
 
 What each side decides:
 
@@ -21,7 +23,7 @@ from __future__ import annotations
 
 import threading
 import time
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -34,7 +36,7 @@ from sortbot.control.base import (
     run_plan,
 )
 from sortbot.control.errors import ControlError, ControlFailureKind
-from sortbot.control.sim import SimRobot
+from sortbot.control.sim import FloatArray, SimRobot
 from sortbot.lifecycle import Lifecycle
 from sortbot.planning.arm import ArmModel
 from sortbot.planning.segment import GripperCommand, JointSegment, Plan
@@ -46,6 +48,36 @@ POLL = 0.002  # s between looks at the encoders
 HOLD_SETTLE = 0.05  # s the twin holds still after the world stopped it
 STARTED = 1e-4  # rad the encoders move from a segment's start before the world is watched
 AGREE = 0.001  # rad between the encoders and the twin when the arm is brought back to it
+
+
+@dataclass
+class EncoderTrack:
+    """The encoder readings of one segment at the twin's times (s since it began, ascending),
+    and where the encoders were at any time between them."""
+
+    times: list[float] = field(default_factory=list)
+    positions: list[FloatArray] = field(default_factory=list)
+    velocities: list[FloatArray] = field(default_factory=list)
+    _at: int = 0  # the reading at or before the last time asked (times are asked in order)
+
+    def add(self, t: float, q: FloatArray, v: FloatArray) -> None:
+        self.times.append(t)
+        self.positions.append(q)
+        self.velocities.append(v)
+
+    def at(self, t: float) -> tuple[FloatArray, FloatArray]:
+        """Positions and velocities at ``t``, linearly between the readings around it (the
+        first before the first reading, the last after the last)."""
+        times = self.times
+        while self._at + 1 < len(times) and times[self._at + 1] <= t:
+            self._at += 1
+        k = self._at
+        if k + 1 >= len(times) or t <= times[k]:
+            return self.positions[k], self.velocities[k]
+        f = (t - times[k]) / (times[k + 1] - times[k])
+        q0, q1 = self.positions[k], self.positions[k + 1]
+        v0, v1 = self.velocities[k], self.velocities[k + 1]
+        return q0 + f * (q1 - q0), v0 + f * (v1 - v0)
 
 
 class TwinRobot(Lifecycle):
@@ -202,27 +234,35 @@ class TwinRobot(Lifecycle):
     def _follow(
         self, segment: JointSegment, thread: threading.Thread
     ) -> tuple[ControlFailureKind, str] | None:
-        """Step the world with the encoders' positions as targets, in step with the clock."""
+        """Step the world in step with the clock, each step aimed at where the encoders were
+        at its time; once the arm is done, the rest of their path."""
         dt = self.world.config.time_step
         every = self.sim.config.watch_every
         started = time.monotonic()
         stepped = 0
         names = self.world.object_of_body()
         start = np.asarray(segment.start)
+        track = EncoderTrack()
         moving = False  # until the encoders move, the world has nothing new to tell
-        while thread.is_alive():
+        while True:
+            running = thread.is_alive()
             measured = self.arm.read_joints()
-            q, v = np.asarray(measured.positions), np.asarray(measured.velocities)
-            moving = moving or float(np.max(np.abs(q - start))) > STARTED
-            due = min(int((time.monotonic() - started) / dt), stepped + MAX_CATCH_UP)
+            now = time.monotonic() - started
+            track.add(now, np.asarray(measured.positions), np.asarray(measured.velocities))
+            due = int(now / dt)
+            if running:  # look at the encoders again soon, however far behind
+                due = min(due, stepped + MAX_CATCH_UP)
             while stepped < due:
                 stepped += 1
+                q, v = track.at(stepped * dt)
+                moving = moving or float(np.max(np.abs(q - start))) > STARTED
                 watch = moving and stepped % every == 0
                 failure = self.sim.follow(q, v, segment, names, watch=watch)
                 if failure is not None:
                     return failure
+            if not running:
+                return None
             time.sleep(POLL)
-        return None
 
     def _settle(self, segment: JointSegment) -> tuple[ControlFailureKind, str] | None:
         """After the arm is done: the twin onto the final encoder positions."""

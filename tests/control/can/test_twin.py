@@ -5,7 +5,7 @@ from __future__ import annotations
 import threading
 import time
 import uuid
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import replace
 
 import numpy as np
@@ -16,6 +16,7 @@ from .conftest import require_can_extra
 require_can_extra()
 pytest.importorskip("pybullet", reason="the simulated world needs the 'sim' extra (PyBullet)")
 
+from sortbot.control import twin as twin_module  # noqa: E402
 from sortbot.control.can import BusConfig, CanArm, SimJoints, sim_joints_for  # noqa: E402
 from sortbot.control.can import protocol as p  # noqa: E402
 from sortbot.control.can.config import config_for_arm  # noqa: E402
@@ -70,6 +71,25 @@ def _twin_joints(twin: TwinRobot) -> np.ndarray:
     return np.asarray(twin.sim.read_joints().positions)
 
 
+def _once_moved(
+    twin: TwinRobot, start: np.ndarray, rad: float, then: Callable[[], None]
+) -> threading.Thread:
+    """A thread that calls ``then`` once the first joint's encoder is ``rad`` past ``start``
+    (where the motion is, not when: a loaded machine moves the arm later)."""
+
+    def watch() -> None:
+        give_up = time.monotonic() + 60.0  # (a motion that never starts fails the test, late)
+        while abs(twin.read_joints().positions[0] - start[0]) < rad:
+            if time.monotonic() > give_up:
+                break
+            time.sleep(0.001)
+        then()
+
+    thread = threading.Thread(target=watch, name="stop-once-moved", daemon=True)
+    thread.start()
+    return thread
+
+
 def test_the_twin_starts_and_ends_where_the_encoders_are(
     sim_and_twin: tuple[SimJoints, TwinRobot],
 ) -> None:
@@ -108,20 +128,33 @@ def test_a_drive_fault_stops_the_arm_and_says_so(
     joints, twin = sim_and_twin
     start = np.asarray(twin.read_joints().positions)
     goal = start + np.array([1.0, 0.0, 0.0, 0.0, 0.0, 0.0])
-    timer = threading.Timer(0.4, joints.inject_fault, (1, p.ERROR_GENERIC))
-    timer.start()
+    faulty = _once_moved(twin, start, 0.2, lambda: joints.inject_fault(1, p.ERROR_GENERIC))
     try:
         result = twin.execute(joint_move(twin.model, start, goal, "long turn"))
     finally:
-        timer.cancel()
+        faulty.join()
     assert not result.ok and result.kind == "fault"
     assert "joint1" in result.message and "fault" in result.message
     assert twin.status.state == "fault"
     stopped = np.asarray(twin.read_joints().positions)
-    assert 0.01 < stopped[0] - start[0] < 0.99  # stopped on the way
+    assert 0.2 <= stopped[0] - start[0] < 0.99  # stopped on the way
     assert np.allclose(_twin_joints(twin), stopped, atol=0.02)  # the world stopped with it
     again = twin.execute(joint_move(twin.model, stopped, start, "back"))
     assert not again.ok and again.kind == "fault"  # latched until reset
+
+
+def test_a_twin_starved_of_the_processor_still_follows_the_encoders(
+    sim_and_twin: tuple[SimJoints, TwinRobot], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """On a loaded machine the twin looks at the encoders seldom (here every 0.25 s, against
+    2 ms): the world still follows the path they took, in their time, and no joint lags."""
+    _, twin = sim_and_twin
+    monkeypatch.setattr(twin_module, "POLL", 0.25)
+    start = np.asarray(twin.read_joints().positions)
+    goal = start + np.array([1.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    result = twin.execute(joint_move(twin.model, start, goal, "long turn"))
+    assert result.ok, result.message
+    assert np.allclose(_twin_joints(twin), goal, atol=0.02)
 
 
 @pytest.mark.parametrize("first", ["arm", "twin"])
@@ -140,13 +173,14 @@ def test_an_emergency_stop_from_another_thread_halts_both(
             time.sleep(0.05)
         twin.stop()
 
-    timer = threading.Timer(0.4, stop)
-    timer.start()
+    stopper = _once_moved(twin, start, 0.2, stop)  # mid-turn, however slow the machine
     try:
         result = twin.execute(joint_move(twin.model, start, goal, "long turn"))
     finally:
-        timer.join()  # the stop has been said to both before anything is reset
+        stopper.join()  # the stop has been said to both before anything is reset
     assert not result.ok and result.kind == "estop"
+    stopped = np.asarray(twin.read_joints().positions)
+    assert 0.2 <= stopped[0] - start[0] < 0.99  # halted on the way
     assert twin.status.state == "estop"
     twin.reset()
     assert twin.status.state == "enabled"
