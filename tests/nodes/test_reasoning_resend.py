@@ -50,8 +50,8 @@ def rig(monkeypatch: pytest.MonkeyPatch) -> Rig:
 def _confirmed(n: reasoning.ReasoningNode) -> str:
     for line in ("Take two small green apples", "Put them into the right basket", "Yes"):
         n._utterance(std.String(line))
-    assert n.waiting is not None, "no intention was confirmed"
-    return str(n.waiting)
+    assert n.awaited is not None, "no intention was confirmed"
+    return n.awaited.id
 
 
 def test_an_intention_without_outcome_is_sent_again_less_and_less_often(rig: Rig) -> None:

@@ -18,6 +18,7 @@ import json
 import logging
 import time
 import uuid
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, cast
 
@@ -37,6 +38,19 @@ RESEND_MAX = 40.0  # (a lossy link can stall a reliable sample for minutes; the 
 # carried out once: solution parsing drops an intention it has seen)
 ASK_AGAIN_MAX = 8.0  # (a graph still starting perceives slowly: each look it asks costs a
 # render, a fused cloud and a recognition, which only slows the first map further)
+
+
+@dataclass(frozen=True)
+class Awaited:
+    """The confirmed intention whose outcome the node waits for."""
+
+    id: str
+    to: int | None  # its destination
+    #: the message as last sent, to send again at ``resend_at``; None after a restart (the
+    #: intention was sent before the crash, and solution parsing has it or not)
+    sent: rm.Intention | None = None
+    resend_at: float = 0.0
+    resend_after: float = RESEND
 
 
 class ReasoningNode(Node):
@@ -69,11 +83,7 @@ class ReasoningNode(Node):
         self.ask_again = ASK_AGAIN
         self.stale_said = False
         self.heard: list[str] = []  # utterances since the last finished task
-        self.waiting: str | None = None  # id of the intention whose outcome is awaited
-        self.waiting_to: int | None = None  # and its destination
-        self.sent: rm.Intention | None = None  # the waiting intention, to send again
-        self.resend_at = 0.0
-        self.resend_after = RESEND
+        self.awaited: Awaited | None = None
         self.told: set[str] = set()
         self.journal = self._load_journal()
         self.pub_tts = self.publisher(T.TEXT_TO_SPEECH)
@@ -100,8 +110,8 @@ class ReasoningNode(Node):
             return
         doc = {
             "heard": self.heard,
-            "waiting": self.waiting,
-            "to": self.waiting_to,
+            "waiting": self.awaited.id if self.awaited else None,
+            "to": self.awaited.to if self.awaited else None,
             "told": sorted(self.told)[-50:],
         }
         write_text_atomic(self.state_path, json.dumps(doc, ensure_ascii=False) + "\n")
@@ -128,7 +138,7 @@ class ReasoningNode(Node):
                 self.tell(self.session.book.say("node_map_back"), "map_back")
         if self.session is None:
             self._begin(msg)
-        elif self.waiting is None and self.map_msg is not None and self._after_outcome:
+        elif self.awaited is None and self.map_msg is not None and self._after_outcome:
             self._after_outcome = False
             self.map_msg = msg
             self.session.update_scene(msg_to_map(msg))
@@ -157,19 +167,19 @@ class ReasoningNode(Node):
         for line in heard:  # replayed quietly: it was said and answered before the crash
             last = self.session.step(line)
         self.heard = heard
-        self.waiting = str(waiting) if isinstance(waiting, str) else None
         to = self.journal.get("to")
-        self.waiting_to = to if isinstance(to, int) else None
+        if isinstance(waiting, str):
+            self.awaited = Awaited(waiting, to if isinstance(to, int) else None)
         text = last.text if last is not None else self.session.greet().text
         act = last.act if last is not None else "greet"
         self.tell(book.say("node_resumed", last=text), "resumed", act, heard[-1] if heard else "")
         self._save()
 
     def tick(self) -> None:
-        sent = self.sent
-        if sent is not None and sent.id == self.waiting and time.monotonic() >= self.resend_at:
-            log.debug("reasoning: no outcome for %s yet: sent again", self.waiting)
-            self._send(sent, 2.0 * self.resend_after)
+        awaited = self.awaited
+        if awaited and awaited.sent is not None and time.monotonic() >= awaited.resend_at:
+            log.debug("reasoning: no outcome for %s yet: sent again", awaited.id)
+            self._send(awaited.sent, 2.0 * awaited.resend_after)
         if self.session is None:  # nothing seen yet: ask the camera again now and then
             if time.monotonic() - self.last_map > self.ask_again:
                 if self.last_map > 0.0:
@@ -177,7 +187,7 @@ class ReasoningNode(Node):
                 self.last_map = time.monotonic()
                 self.pub_look.publish(std.Header.now(self.name))
             return
-        if self.stale_after <= 0.0 or self.stale_said or self.waiting is not None:
+        if self.stale_after <= 0.0 or self.stale_said or self.awaited is not None:
             return  # while the arm acts the camera waits; the look after it is asked for
         age = time.monotonic() - self.last_map
         if age > self.stale_after:
@@ -199,10 +209,9 @@ class ReasoningNode(Node):
         self.heard.append(msg.data)
         intention = None
         if reply.act == "execute" and reply.intention is not None and self.map_msg is not None:
-            self.waiting = uuid.uuid4().hex
-            self.waiting_to = reply.intention.to
+            self.awaited = Awaited(uuid.uuid4().hex, reply.intention.to)
             intention = intention_to_msg(
-                reply.intention, self.waiting, self.map_msg.look, std.Header.now("robot")
+                reply.intention, self.awaited.id, self.map_msg.look, std.Header.now("robot")
             )
         self._save()
         self.say(reply, intention, msg.data)
@@ -210,15 +219,20 @@ class ReasoningNode(Node):
             self._send(intention, RESEND)
 
     def _send(self, intention: rm.Intention, after: float) -> None:
+        """Publish the awaited intention; it is sent again after ``after`` s (at most
+        ``RESEND_MAX``) while no outcome has come."""
         self.pub_intention.publish(intention)
-        self.sent, self.resend_after = intention, min(after, RESEND_MAX)
-        self.resend_at = time.monotonic() + self.resend_after
+        if self.awaited is not None and self.awaited.id == intention.id:
+            after = min(after, RESEND_MAX)
+            at = time.monotonic() + after
+            self.awaited = replace(self.awaited, sent=intention, resend_at=at, resend_after=after)
 
     def _outcome(self, msg: rm.Outcome) -> None:
         if (
             self.session is None
             or msg.intention_id in self.told
-            or msg.intention_id != self.waiting
+            or self.awaited is None
+            or msg.intention_id != self.awaited.id
         ):
             return
         self.told.add(msg.intention_id)
@@ -233,7 +247,7 @@ class ReasoningNode(Node):
             text = self._told(msg)
         ok = msg.status == "done"
         self.session.report_outcome(ok)
-        self.waiting = self.waiting_to = None
+        self.awaited = None
         self.heard = []
         self._save()
         self.tell(text, "outcome")
@@ -252,9 +266,8 @@ class ReasoningNode(Node):
             )
             for o in msg.objects
         )
-        intention = Intention(
-            "sort", tuple(o.object_id for o in msg.objects), self.waiting_to or 0, ()
-        )
+        to = self.awaited.to if self.awaited else None
+        intention = Intention("sort", tuple(o.object_id for o in msg.objects), to or 0, ())
         outcome = Outcome(intention, objects, tuple(msg.disturbed))
         ids = {o.object_id for o in msg.objects} | set(msg.disturbed) | {intention.to}
         return tell(outcome, self.session.belief, self.session.render, {i: i for i in ids})
