@@ -204,3 +204,60 @@ def test_how_many_in_a_container_not_here_is_none(
 def test_how_many_in_a_container_that_is_here_still_counts(session_en: SessionFactory) -> None:
     (reply,) = talk(session_en, "How many apples are in the box?", scene=_scene("rows.xml"))
     assert reply.answer == {"count": 0} and "no apples in the box" in reply.text
+
+
+# -- a destination told by its colour alone, and a wrong colour for the container asked about -
+_SHELF_SCENE = Path(__file__).resolve().parents[2] / "data" / "scenes" / "shelf.xml"
+
+
+@pytest.mark.parametrize(
+    ("lang", "say", "answer", "to"),
+    [
+        ("en", "Put the kettle in the white one.", "the bowl", 12),
+        ("en", "Put the kettle in the white one.", "the one at the back", 12),
+        ("en", "Drop the yam into the white one.", "the basket", 11),
+        ("zh", "把水壶放到白色那个里面", "后面那个", 12),
+        ("zh", "红薯放进白色的那个里", "篮子", 11),
+    ],
+)
+def test_a_destination_told_by_colour_alone_asks_among_those(
+    session_en: SessionFactory,
+    session_zh: SessionFactory,
+    lang: str,
+    say: str,
+    answer: str,
+    to: int,
+) -> None:
+    """shelf: a white basket 11, a white bowl 12, a black bin 13."""
+    make = session_en if lang == "en" else session_zh
+    which, confirm = talk(make, say, answer, scene=read_map(_SHELF_SCENE))
+    assert which.act == "ask" and "Des_location" in which.slots, which.text
+    assert ("basket" in which.text and "bowl" in which.text and "bin" not in which.text) or (
+        "篮子" in which.text and "碗" in which.text and "垃圾桶" not in which.text
+    )
+    assert confirm.intention is not None and confirm.intention.to == to, confirm.text
+
+
+def test_a_colour_only_one_container_has_is_taken(session_en: SessionFactory) -> None:
+    (reply,) = talk(session_en, "Put the kettle in the black one.", scene=read_map(_SHELF_SCENE))
+    assert reply.act == "confirm" and reply.intention is not None and reply.intention.to == 13
+
+
+@pytest.mark.parametrize(
+    ("lang", "say", "said"),
+    [
+        ("en", "What is in the green tray?", "no green tray"),
+        ("en", "How many peppers are in the green tray?", "no green tray"),
+        ("zh", "绿色的托盘里有什么？", "没有绿托盘"),
+    ],
+)
+def test_a_wrong_colour_for_the_container_asked_about_is_said(
+    session_en: SessionFactory, session_zh: SessionFactory, lang: str, say: str, said: str
+) -> None:
+    """veg_rows (heldout6): a green basket and a red tray; "the green tray" is no tray."""
+    veg = read_map(
+        Path(__file__).resolve().parents[2] / "data" / "heldout6" / "scenes" / "veg_rows.xml"
+    )
+    make = session_en if lang == "en" else session_zh
+    (reply,) = talk(make, say, scene=veg)
+    assert said in reply.text, reply.text

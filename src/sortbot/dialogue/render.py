@@ -213,16 +213,7 @@ class Renderer:
         if o.key in ("ask_destination", "ask_object", "ask_question", "ask_subject", "ask_task"):
             return say(o.key, them=them)
         if o.key in ("ask_container", "mm_place_none", "inform_count_no_place"):
-            place = d.location or ObjectSpec()
-            word = place.unknown_name or place.word or place.name or ""
-            return say(
-                o.key,
-                word=word,
-                be=self.be(len(o.fitting)),
-                options=self.container_options(o.fitting, belief)
-                if o.key == "ask_container"
-                else self.container_list(o.fitting, belief),
-            )
+            return self._asked_place(o, belief)
         if o.key in ("ask_des_location", "ask_des_name"):
             return self._which_container(o, belief)
         if o.key in ("mm_none", "inform_where_none", "mm_landmark_none"):
@@ -320,6 +311,22 @@ class Renderer:
             objects=self._objects(o),
             them=self.book.say("them") if len(o.objects) > 1 else self.book.say("it"),
             destination=self.container(o.destination, belief, d.dest),
+        )
+
+    def _asked_place(self, o: Assessment, belief: Belief) -> str:
+        """A question's container that is not here, or not yet told ("which one: ...")."""
+        place = o.desire.location or ObjectSpec()
+        word = place.unknown_name or place.word or place.name or ""
+        if not place.unknown_name and place.name and (place.color or place.size):
+            # "in the green tray" with a red tray: no green tray, not "no tray"
+            word = self.spec_phrase(replace(place, location=None), 0)
+        return self.book.say(
+            o.key,
+            word=word,
+            be=self.be(len(o.fitting)),
+            options=self.container_options(o.fitting, belief)
+            if o.key == "ask_container"
+            else self.container_list(o.fitting, belief),
         )
 
     def _which_container(self, o: Assessment, belief: Belief) -> str:

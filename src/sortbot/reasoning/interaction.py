@@ -207,14 +207,19 @@ def _assess_sort(belief: Belief, desire: Desire, dest_out: ObjectSpec | None) ->
                 map_match=1.0,
             )
         destination = dm.selected
-        if destination is None and dest.location is not None and len(dm.fitting) > 1:
+        said = dest.location is not None or dest.color is not None or dest.size is not None
+        if destination is None and said and len(dm.fitting) > 1:
             tie = dm.fitting
     desire = replace(desire, dest_id=destination.id if destination else None)
     missing = SORTING.missing_names(desire)
     guidance = SORTING.guidance(desire)
-    if guidance is None and tie:
-        # "the basket at the back" with two baskets there: which of those
-        guidance = Guidance("ask_des_location", ("Des_location",))
+    if tie and (guidance is None or guidance.key == "ask_destination"):
+        # "the basket at the back" with two baskets there, "the white one" of a white basket
+        # and a white bowl: which of those (not "where are you going to put it?")
+        kinds = len({t.name for t in tie}) > 1
+        guidance = Guidance(
+            "ask_des_location", ("Des_location", "Des_name") if kinds else ("Des_location",)
+        )
     if guidance:
         return Assessment(
             "ask",
