@@ -261,3 +261,11 @@ def test_a_wrong_colour_for_the_container_asked_about_is_said(
     make = session_en if lang == "en" else session_zh
     (reply,) = talk(make, say, scene=veg)
     assert said in reply.text, reply.text
+
+
+def test_a_new_name_does_not_take_a_colour_word(session_en: SessionFactory) -> None:
+    """ "the green onion" is an onion that is green, not the scallion the lexicon now knows."""
+    onions = parse_map(_SHELF.replace('name="yam" color="red"', 'name="onion" color="green"'))
+    first, done = talk(session_en, "Put the green onion in the box.", "yes", scene=onions)
+    assert first.act == "confirm", first.text
+    assert done.intention is not None and list(done.intention.objects) == [5]
