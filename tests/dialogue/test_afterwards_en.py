@@ -192,9 +192,7 @@ def test_a_condition_that_does_not_hold_moves_nothing(
         "do not take the big green apple",
     ],
 )
-def test_a_denied_command_moves_nothing(
-    session_en: SessionFactory, rows: object, say: str
-) -> None:
+def test_a_denied_command_moves_nothing(session_en: SessionFactory, rows: object, say: str) -> None:
     (r,) = talk(session_en, say, scene=rows, learn=False)
     assert r.intention is None and r.act == "ask", r.text
     assert "will not" in r.text, r.text

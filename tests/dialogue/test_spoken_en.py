@@ -250,3 +250,81 @@ def test_how_many_in_an_absent_container_is_none(
     (r,) = talk(session_en, ask, scene=line, learn=False)
     assert r.act == "inform" and r.answer == {"count": 0}, r.text
     assert f"no {word}" in r.text and "basket" in r.text, r.text
+
+
+# -- a demanding user's second round -------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "put the lime in the box but the orange in the basket",
+        "put the lime in the box, but the orange in the basket",
+        "put the lime in the box while the orange goes in the basket",
+        "the lime goes in the box whereas the orange goes in the basket",
+    ],
+)
+def test_but_between_two_commands_is_two_commands(
+    session_en: SessionFactory, shades: SemanticMap, say: str
+) -> None:
+    (r,) = talk(session_en, say, scene=shades, learn=False)
+    assert [(list(i.objects), i.to) for i in r.intentions] == [([5], BOX), ([9], BASKET)], r.text
+
+
+def test_but_before_what_is_left_out_stays_an_exclusion(
+    session_en: SessionFactory, shades: SemanticMap
+) -> None:
+    (r,) = talk(session_en, "put the cups in the box but the teal one", scene=shades)
+    assert _moved([r]) == ([2, 3, 4], BOX)
+
+
+@pytest.mark.parametrize(
+    ("say", "taken"),
+    [
+        ("put the orange furthest to the right in the box", [9]),
+        ("put the lime closest to you in the box", [5]),
+        ("put the orange nearest the bowl in the box", [9]),
+    ],
+)
+def test_a_fruit_before_a_place_word_is_the_fruit(
+    session_en: SessionFactory, shades: SemanticMap, say: str, taken: list[int]
+) -> None:
+    assert _moved(talk(session_en, say, scene=shades, learn=False)) == (taken, BOX)
+
+
+def test_the_same_one_answering_where_is_the_last_container(
+    session_en: SessionFactory, shades: SemanticMap
+) -> None:
+    replies = talk(
+        session_en,
+        "put the lime in the bowl",
+        "yes",
+        "now the orange",
+        "the same one",
+        scene=shades,
+    )
+    assert replies[2].act == "ask" and _moved(replies) == ([9], BOWL)
+
+
+def test_anywhere_but_a_container_is_not_said_as_an_object_left_out(
+    session_en: SessionFactory, shades: SemanticMap
+) -> None:
+    (r,) = talk(session_en, "put the lime anywhere but the box", scene=shades, learn=False)
+    assert r.intention is not None and r.intention.to != BOX
+    assert "except" not in r.text, r.text
+
+
+@pytest.mark.parametrize(
+    ("ask", "answer"),
+    [
+        ("what's on the left?", {"objects": [1, 4, 7, 11]}),
+        ("how many cups are on the left?", {"count": 2}),
+        ("which can is on the far left?", {"objects": [7]}),
+        ("what cups are at the front?", {"objects": [1, 2, 3]}),
+    ],
+)
+def test_a_side_in_a_question_is_where_the_things_are(
+    session_en: SessionFactory, shades: SemanticMap, ask: str, answer: dict[str, object]
+) -> None:
+    (r,) = talk(session_en, ask, scene=shades, learn=False)
+    assert r.act == "inform" and r.answer == answer, r.text

@@ -40,6 +40,10 @@ class Commands(Turns):
                 pieces.append(piece)
         out: list[str] = []
         for piece in pieces:
+            two = self._contrasted(piece, m)
+            if two is not None:
+                out.extend(two)  # "put A in X but B in Y": two commands, not an exclusion
+                continue
             joined = joined_by_and(piece, m)
             if joined is None:
                 out.append(piece)
@@ -69,6 +73,19 @@ class Commands(Turns):
             else:
                 out.append(piece)
         return tuple(out) or (text,)
+
+    def _contrasted(self, piece: str, m: Markers) -> tuple[str, str] | None:
+        """ "Put the bottle in the tray but the red can in the box": a contrast between two
+        whole commands (the second may share the first's verb); None when what follows the
+        marker is no command of its own ("… but not the red one" leaves something out)."""
+        for s, e in m.find(piece, m.contrast):
+            left, right = piece[:s].strip(" ,，"), piece[e:].strip(" ,，")
+            if not left or not right or not self._is_command(left, whole=True):
+                continue
+            gapped = self._gapped(left, right, m)
+            if self._is_command(gapped, whole=True) and self._lp(right).affirm is not False:
+                return left, gapped
+        return None
 
     def _object_only(self, text: str) -> bool:
         """A phrase that names objects and nothing else: no verb, no place to put them, no

@@ -39,6 +39,7 @@ _KEYS = (
     "same_container",
     "if_absent",
     "undo_particle",
+    "contrast",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -82,6 +83,8 @@ class Markers:
     if_absent: tuple[str, ...] = ()
     #: undo verbs whose object follows ("put back the red ones")
     undo_particle: tuple[str, ...] = ()
+    #: words that set two commands against each other ("… but B in Y", "…，而…")
+    contrast: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -217,6 +220,7 @@ def markers(lang: str) -> Markers:
         lists["same_container"],
         lists["if_absent"],
         lists["undo_particle"],
+        lists["contrast"],
     )
 
 

@@ -280,7 +280,7 @@ class Renderer:
                 raise DialogueError("a complete assessment names its destination")
             return self._picked(o, belief) + say(
                 "confirm",
-                objects=self._objects(o),
+                objects=self._objects(o, belief),
                 them=them,
                 destination=self.container(o.destination, belief, d.dest),
             )
@@ -308,7 +308,7 @@ class Renderer:
             )
         return self.book.say(
             "task",
-            objects=self._objects(o),
+            objects=self._objects(o, belief),
             them=self.book.say("them") if len(o.objects) > 1 else self.book.say("it"),
             destination=self.container(o.destination, belief, d.dest),
         )
@@ -346,7 +346,7 @@ class Renderer:
         noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
         return self.book.say(o.key, container=noun, options=options)
 
-    def _objects(self, o: Assessment) -> str:
+    def _objects(self, o: Assessment, belief: Belief) -> str:
         """The objects of a complete desire, with what an exclusion leaves out."""
         d = o.desire
         if _named_each(d.obj) and not d.exclude and o.objects:

@@ -198,7 +198,10 @@ class Turns(Reading, CaseCycle):
         # "the same basket", 刚才那个篮子: the noun of the last one (however the rest was read)
         noun = same and self.render.noun(last).lower() in text.lower()
         named = said.location is None and said.color is None and (said.name == last.name or noun)
-        if not ((place and said.empty) or named) or desire.dest.placed:
+        # "where?" - "the same one": the container the robot used last
+        asked = any(about_destination(s) for s in self._asked) and said.name is None
+        bare = same and asked and said.location is None and said.color is None
+        if not ((place and said.empty) or named or bare) or desire.dest.placed:
             return desire
         names = frozenset({last.name})
         return replace(
@@ -280,6 +283,10 @@ class Turns(Reading, CaseCycle):
         desire = row_is_the_objects(desire)
         if desire.interrogative == "where":
             desire = where_number(desire, parse)
+        elif desire.interrogative == "what" and desire.obj.placed and desire.qty is None:
+            # "which can is on the far right?" asks for one; "what's on the left?" for all
+            # that are there
+            desire = replace(desire, qty=1) if parse.plural is False else desire
         outcome = assess_ask(self.belief, desire)
         if outcome.key == "where_which" and self._last_key == "where_which":
             # the answer to "which one?" did not single one out: say where each of them is

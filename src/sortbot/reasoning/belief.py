@@ -195,6 +195,22 @@ _AXIS: dict[str, Callable[[Thing], float]] = {
 }
 
 
+def on_side(things: tuple[Thing, ...], side: Location) -> tuple[Thing, ...]:
+    """The things in the ``side`` half of where they stand ("what's on the left?"): beyond
+    the middle of their spread along that side's axis; () for a word that is no side.
+
+    >>> t = lambda i, y: Thing(i, "cup", "red", None, (0.4, y, 0.7), 0.07, False, None)
+    >>> [x.id for x in on_side((t(1, 0.3), t(2, 0.0), t(3, -0.3)), "left")]
+    [1]
+    """
+    if side not in ("left", "right", "front", "back") or not things:
+        return ()
+    key = _AXIS[side]
+    values = [key(t) for t in things]
+    middle = (min(values) + max(values)) / 2
+    return tuple(t for t, v in zip(things, values, strict=True) if v < middle - TIE)
+
+
 def rows(candidates: tuple[Thing, ...], side: Location) -> list[tuple[Thing, ...]]:
     """The rows of the candidates, the one at ``side`` first: front/back/middle group by x
     (rows across the table), left/right by y (columns); a gap over ROW_GAP starts a new row.

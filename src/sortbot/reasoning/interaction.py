@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 from sortbot.language.base import Landmark
-from sortbot.reasoning.belief import Belief, Thing
+from sortbot.reasoning.belief import Belief, Thing, on_side
 from sortbot.reasoning.desire import Desire, ObjectSpec
 from sortbot.reasoning.errors import ReasoningError
 from sortbot.reasoning.landmarks import closest
@@ -246,6 +246,25 @@ def _assess_sort(belief: Belief, desire: Desire, dest_out: ObjectSpec | None) ->
     )
 
 
+def _placed_among(
+    fitting: tuple[Thing, ...], desire: Desire, pool: tuple[Thing, ...]
+) -> tuple[Thing, ...]:
+    """What a what / how-many question's place and superlative leave of the fitting things."""
+    spec = desire.obj
+    only_place = spec.also is None and spec.rank is None and spec.row is None
+    if spec.location and fitting and only_place and desire.qty in (None, "all"):
+        # "what's on the left?", "how many are at the back?": the things in that half
+        fitting = on_side(fitting, spec.location) or fitting
+    elif spec.location and fitting:
+        wanted = desire.qty if isinstance(desire.qty, int) else 1
+        fitting = pick(fitting, spec, min(wanted, len(fitting)), pool) or fitting
+    if spec.most and spec.size is not None and len(fitting) > 1:
+        # 哪个梨最大, "which pear is the biggest?": the one most so
+        wanted = desire.qty if isinstance(desire.qty, int) else 1
+        fitting = most_so(fitting, spec.size, min(wanted, len(fitting))) or fitting
+    return fitting
+
+
 def _absent_place(belief: Belief, desire: Desire) -> Assessment | None:
     """ "How many (tomatoes) in the bowl?" with no bowl: none, whatever the object (the answer
     says there is no bowl and names the containers there are)."""
@@ -358,13 +377,7 @@ def _answer(belief: Belief, desire: Desire) -> Assessment:
         desire.exclude,
         belief.things,
     )
-    if spec.location and fitting:
-        wanted = desire.qty if isinstance(desire.qty, int) else 1
-        fitting = pick(fitting, spec, min(wanted, len(fitting)), pool) or fitting
-    if spec.most and spec.size is not None and len(fitting) > 1:
-        # 哪个梨最大, "which pear is the biggest?": the one most so
-        wanted = desire.qty if isinstance(desire.qty, int) else 1
-        fitting = most_so(fitting, spec.size, min(wanted, len(fitting))) or fitting
+    fitting = _placed_among(fitting, desire, pool)
     if desire.interrogative == "how_many":
         return Assessment(
             "inform",

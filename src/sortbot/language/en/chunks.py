@@ -318,6 +318,9 @@ class _Scan:
         """A colour, size or place word; two places on crossing axes combine ("front left")."""
         ws, b = self.ws, self.b
         before_noun = i + 1 < len(ws) and ws[i + 1].pos in ("NOUN", "ADJ", "PRON")
+        if before_noun and w.pos == "NOUN" and ws[i + 1].pos == "ADJ":
+            nxt = self.modifier(ws[i + 1], False)
+            before_noun = nxt is None or nxt[0] != "location"  # "the lime furthest to …"
         mod = self.modifier(w, before_noun) if w.pos in ("ADJ", "NOUN", "ADV") else None
         if mod is None or (w.pos == "NOUN" and mod[0] == "color" and not before_noun):
             return None

@@ -386,6 +386,16 @@ def _question_role(roles: _Roles, c: Chunk, res: Resolution | None, role: Role) 
     beside a basket) or a thing that holds things ("the fridge") is said back as not there,
     never taken for the nearest container or dropped."""
     held = role == "unknown" and c.prep in _INSIDE and c.head is not None
+    side = role == "none" and not c.one and c.prep not in _INSIDE and c.location is not None
+    if side and c.prep_kinds & {"place", "dir"} and not c.holds:
+        # "what's on the left?", "how many cans are on the right?": where the things are,
+        # not a container
+        if roles.obj is None:
+            roles.obj = (c, None)
+            return
+        if roles.obj[0].location is None:
+            roles.obj = (_with_place(roles.obj[0], c), roles.obj[1])
+            return
     if c.prep_kinds & {"place", "dir", "source"} and (
         role in ("container", "platform", "none") or held
     ):
@@ -953,8 +963,11 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
         return c.qty
     if not no_default and c.one and c.head is None and not c.plural and c.article is not None:
         return 1  # "put the middle one in the box": one object
-    if not no_default and c.plural and c.article == "the" and c.head is not None:
-        return "all"  # "the white mugs": every one that fits
+    placed = c.location is not None or c.rank is not None or c.row is not None
+    if not no_default and c.plural and c.article == "the" and c.head is not None and not placed:
+        # "the white mugs": every one that fits ("the grapes on the right" may be one bunch
+        # of grapes: how many is asked)
+        return "all"
     if no_default or c.head is None or c.pronoun or c.plural:
         return None
     if c.article is not None and res is not None and res.kind in ("name", "category", "unknown"):

@@ -117,7 +117,11 @@ def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) ->
         while j < len(tokens) and j in qualifiers:
             j += 1
         nxt = infos[j] if j < len(tokens) and not tokens[j].punct else None
-        tags.append("PUNCT" if t.punct else _tag(t.norm, infos[i], prev, nxt, words, subject))
+        after = infos[j + 1] if nxt is not None and j + 1 < len(tokens) else None
+        if after is not None and tokens[j + 1].punct:
+            after = None
+        tag_i = _tag(t.norm, infos[i], prev, nxt, words, subject, after)
+        tags.append("PUNCT" if t.punct else tag_i)
         if i not in qualifiers:
             prev = (tags[i], t.norm)
         if tags[i] in ("PUNCT", "CONJ"):
@@ -137,6 +141,7 @@ def _tag(
     nxt: Info | None,
     words: EnglishWords,
     subject: bool = False,
+    after: Info | None = None,
 ) -> Pos:
     ptag = prev[0] if prev else None
     pnorm = prev[1] if prev else ""
@@ -177,6 +182,8 @@ def _tag(
     if kinds & _MODIFIER_KINDS:
         if "names" in kinds and after_modifier and (not next_nounish or _placing(nxt, words)):
             return "NOUN"  # "an orange", "the orange goes in the basket", "the lime put …"
+        if "names" in kinds and after_modifier and _place_after(nxt, after):
+            return "NOUN"  # "the lime furthest to the right", "the orange nearest the box"
         after_be = ptag == "VERB" and pnorm in ("is", "are", "be", "have", "has")
         if "locations" in kinds and after_be and norm not in words.location_extra:
             return "VERB"  # "what is left", "that one is right" (not "that's farther away")
@@ -195,6 +202,14 @@ def _placing(info: Info | None, words: EnglishWords) -> bool:
         return False
     verb = info.lemmas.get("v")
     return verb is not None and (verb in words.put_verbs or verb in words.placing_verbs)
+
+
+def _place_after(nxt: Info | None, after: Info | None) -> bool:
+    """A place word that relates to something said next ("furthest to …", "nearest the …",
+    "closest", ending the phrase): what comes before it is the noun it describes."""
+    if nxt is None or "locations" not in nxt.kinds or nxt.kinds & {"colors", "names"}:
+        return False
+    return after is None or bool(after.closed & {"ADP", "DET", "PART"})
 
 
 def _norm_of(info: Info) -> str:
