@@ -12,6 +12,7 @@ from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.desire import replenish
 from sortbot.reasoning.interaction import assess_sort
+from sortbot.reasoning.matching import names_containers
 from sortbot.reasoning.slots import about_destination
 
 
@@ -25,7 +26,8 @@ class Confirmation(Turns):
             confirming.assessment,
             confirming.pending,
         )
-        new_info = has_content(parse)
+        # "not in the left basket" at confirmation: another destination is wanted
+        new_info = has_content(parse) or names_containers(self.belief, parse.exclude)
         if parse.affirm is True and not new_info:
             return self._execute(confirming)
         several = bool(confirming.before) or outcome.key == "undo"

@@ -13,6 +13,7 @@ from sortbot.dialogue.reply import Reply
 from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.interaction import without_location
 from sortbot.reasoning.matching import excluding, sum_expobj
+from sortbot.reasoning.slots import about_destination
 
 
 class Reading(SessionCore):
@@ -73,7 +74,15 @@ class Reading(SessionCore):
         spec = left_out.obj if not left_out.obj.empty else left_out.dest
         if spec.empty:
             return replace(main, unknown=(*main.unknown, ex.excluded))
-        if not (spec.name or spec.names) and _last_said(text, ex.excluded, main) == "dest":
+        asked_dest = bool(self._asked) and all(about_destination(s) for s in self._asked)
+        dest = main.dest
+        anywhere = dest.name is None and bool(dest.names) and dest.names <= self.vocab.containers
+        nameless = not (spec.name or spec.names)
+        if nameless and (anywhere or (asked_dest and main.obj.empty)):
+            # 放哪儿都行，除了左边的 / "where?" - 除了左边的都行, "anywhere but the left one":
+            # one of the containers
+            spec = replace(spec, name=dest.name, names=dest.names or self.vocab.containers)
+        elif nameless and _last_said(text, ex.excluded, main) == "dest":
             # "into any basket except the green one": the one is a basket, when it leaves some
             # of those baskets out and some in ("all the plums in the box except the one on
             # the far right", with one box, is about the plums)
@@ -83,7 +92,8 @@ class Reading(SessionCore):
             kept = excluding(peers, as_dest, self.belief.things)
             if 0 < len(kept) < len(peers):
                 spec = as_dest
-        if main.qty is None and spec.name not in self.vocab.containers:
+        containers = bool(spec.names) and spec.names <= self.vocab.containers
+        if main.qty is None and spec.name not in self.vocab.containers and not containers:
             main = replace(main, qty="all")  # "everything but the red ones" (not "anywhere
             # but the left basket": that leaves out a destination)
         return replace(main, exclude=spec)

@@ -35,7 +35,7 @@ from sortbot.reasoning.desire import (
     replenish,
 )
 from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, without_location
-from sortbot.reasoning.matching import excluding, sum_expobj
+from sortbot.reasoning.matching import excluding, names_containers, sum_expobj
 from sortbot.reasoning.retrieval import Retrieved
 from sortbot.reasoning.slots import Slot, Topic, about_destination, about_object
 
@@ -160,6 +160,13 @@ class Turns(Reading, CaseCycle):
                 desire = replace(
                     desire, dest=replace(desire.dest, color=parse.dest.color, size=parse.dest.size)
                 )
+            if names_containers(self.belief, parse.exclude) and parse.dest.empty:
+                # 别放左边那个 / "not in that basket": the destination meant so far is ruled
+                # out (when it is one of those left out), any other will do
+                meant = assess_sort(self.belief, replace(desire, exclude=None)).destination
+                left_out = excluding(self.belief.containers, parse.exclude, self.belief.things)
+                if meant is not None and meant not in left_out:
+                    desire = replace(desire, dest=ObjectSpec(), dest_id=None)
             offered = self.state.offered if isinstance(self.state, Discussing) else ()
             among = _among(offered, parse.dest) if not parse.correction else None
             if among is not None:
@@ -409,7 +416,9 @@ def _any(
     of_dest = any(about_destination(s) for s in asked) and not any(about_object(s) for s in asked)
     said = parse.dest
     names_dest = said.name in containers and (parse.obj.empty or parse.obj == said)
-    if (of_dest and parse.obj.name is None) or names_dest:
+    # "put it anywhere", 放哪儿都行: a destination of every container, no one of them named
+    anywhere = said.name is None and bool(said.names) and said.names <= containers
+    if (of_dest and parse.obj.name is None) or names_dest or (anywhere and not said.placed):
         return replace(desire, any_dest=True)
     if "Obj_qty" in asked and desire.qty is None:
         # "how many?" - 哪根都行 / "any": one of them, and the reply says which it took

@@ -147,7 +147,10 @@ def _free_choice(labels: list[Label], texts: Sequence[str]) -> list[Label]:
         free = any(out[i].label is L.ANY or texts[i] in _FREE for i in clause)
         if free:
             for i in clause:
-                if out[i].label is L.Q and texts[i].startswith("哪") and texts[i] not in _PLACES:
+                # 放哪儿都行: a place after a placing verb is any destination
+                placed = i > 0 and out[i - 1].label in (L.PUT, L.TO)
+                place_ok = texts[i] not in _PLACES or placed
+                if out[i].label is L.Q and texts[i].startswith("哪") and place_ok:
                     out[i] = Label(L.ANY)
         start = end + 1
     return out

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from sortbot import data_dir
@@ -11,10 +12,10 @@ from sortbot.language.similarity import sentence_similarity
 from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.holds import read_holds, with_holds
-from sortbot.language.zh.labels import label_tokens
+from sortbot.language.zh.labels import L, label_tokens
 from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
 from sortbot.language.zh.names import Resolver
-from sortbot.language.zh.places import read_places, with_places
+from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
 from sortbot.language.zh.slots import fill
 from sortbot.language.zh.tokens import Tagger, central_index, normalise
 from sortbot.language.zh.wordlists import WordLists, load_wordlists
@@ -94,9 +95,38 @@ class ChineseLanguage:
         )
         rest, places = read_places(marked)
         parse = self._parse(rest, vocab)
-        parse = with_places(parse, rest, places) if places else parse
+        denied = self._denied(rest, places) if places else ()
+        kept = tuple(p for p in places if replace(p, dest=True) not in denied and p not in denied)
+        parse = with_places(parse, rest, kept) if kept else parse
+        parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
         return with_holds(parse, held)
+
+    def _denied(self, text: str, places: tuple[ZhPlace, ...]) -> tuple[ZhPlace, ...]:
+        """The places said under a negation (不要放后面左边那个, 别拿最左边的): the token right
+        before the place is negated (or is the negator), so the place is left out, never
+        asked for. Each comes back with ``dest`` set when a placing verb was negated."""
+        tokens = self._tagger.tokens(text)
+        labels = label_tokens(tokens, self.lists, self.cilin)
+        ends, at = [], 0
+        for t in tokens:
+            found = text.find(t.text, at)
+            at = found + len(t.text) if found >= 0 else at
+            ends.append(at)
+        out = []
+        for p in places:
+            before = [i for i, e in enumerate(ends) if e <= p.start]
+            if not before:
+                continue
+            k = before[-1]
+            if not (labels[k].negated or labels[k].label is L.NEG):
+                continue
+            start = k
+            while start > 0 and labels[start - 1].negated:
+                start -= 1
+            placing = any(labels[i].label in (L.PUT, L.TO) for i in range(start, k + 1))
+            out.append(replace(p, dest=placing))
+        return tuple(out)
 
     def _landmark(self, words: str, vocab: Vocabulary) -> Mention:
         """What a landmark's words describe (蓝杯子, 左边那个篮子); a noun the scene lacks is

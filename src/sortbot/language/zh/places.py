@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
-from sortbot.language.base import Location, Mention, Parse
+from sortbot.language.base import Location, Mention, Parse, Vocabulary
 from sortbot.language.zh.numerals import parse_number
 
 _SIDE: dict[str, Location] = {
@@ -64,6 +64,20 @@ class ZhPlace:
     rank: int | None = None
     row: Location | None = None
     row_rank: int | None = None
+    dest: bool = False  # said under a negated placing verb (不要放后面左边那个)
+
+
+def with_denied_places(parse: Parse, places: tuple[ZhPlace, ...], vocab: Vocabulary) -> Parse:
+    """The parse with a place said under a negation as what is left out: one of the
+    containers after a negated placing verb (不要放后面左边那个), else one of the objects
+    (不要最左边那个); a second such place is not understood (said back)."""
+    if parse.exclude is not None or len(places) > 1:
+        return replace(parse, unknown=(*parse.unknown, "不要"))
+    (p,) = places
+    left_out = _placed(Mention(), p)
+    if p.dest:
+        left_out = replace(left_out, names=vocab.containers)
+    return replace(parse, exclude=left_out)
 
 
 def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
@@ -132,7 +146,7 @@ def with_places(parse: Parse, text: str, places: tuple[ZhPlace, ...]) -> Parse:
     both = obj == dest and (not obj.empty or parse.qty is None)
     for p in places:
         # after a destination marker, or said of a container alone (右边前面的盒子)
-        of_dest = p.start > dest_from or (obj.empty and parse.qty is None)
+        of_dest = p.start > dest_from or (obj.empty and parse.qty is None and not parse.sort_cue)
         to_dest = p.row is None and of_dest and (not dest.empty or p.start > dest_from)
         if to_dest and not both:
             dest = _placed(dest, p)

@@ -180,6 +180,16 @@ def fill(
             ask = Mention(word=pointer)  # 这里面有什么: a container not yet named
     affirm = _affirm(tokens, labels, lists)
     any_choice = any(lab.label is L.ANY for lab in labels)
+    anywhere = any(
+        lab.label is L.ANY and i > 0 and labels[i - 1].label in (L.PUT, L.TO) and not lab.negated
+        for i, lab in enumerate(labels)
+    )
+    if anywhere and dest.empty:
+        # 放哪儿都行, 放哪都可以: any of the containers (named by none of them)
+        dest = Mention(
+            names=vocab.containers,
+            word=next(t.text for t, lab in zip(tokens, labels, strict=True) if lab.label is L.ANY),
+        )
     said = not obj.empty or not dest.empty or qty is not None or any_choice
     negated = any(lab.negated for i, lab in enumerate(labels) if i not in repairs)
     correction = any(lab.label is L.CORR for lab in live) or (said and (affirm is False or negated))
@@ -195,7 +205,8 @@ def fill(
         correction=correction,
         unknown=tuple(dict.fromkeys(unknown))[:MAX_UNKNOWN],
         plural=_plural(roles["obj"], tokens),
-        exclude=_rejected(tokens, labels, vocab, resolver, lists.attribute_nouns),
+        exclude=_rejected(tokens, labels, vocab, resolver, lists.attribute_nouns)
+        or _rejected_destination(tokens, labels, vocab, resolver),
     )
 
 
@@ -241,6 +252,53 @@ def _rejected(
                     size=size if size in ("big", "small") else None,  # type: ignore[arg-type]
                 )
             )
+    return found[0] if len(found) == 1 else None
+
+
+def _rejected_destination(
+    tokens: Sequence[Token], labels: Sequence[Label], vocab: Vocabulary, resolver: Resolver
+) -> Mention | None:
+    """The container a negation rules out as the destination (别放左边那个, 不要放篮子里,
+    不放红碗里, 不要盒子): a negated placing verb or marker with what follows it, or a negated
+    container; a phrase with no container word is one of the scene's containers (its place,
+    colour or size tells which). None when the negation names an object, or there is none."""
+    found: list[Mention] = []
+    i = 0
+    while i < len(tokens):
+        if not labels[i].negated:
+            i += 1
+            continue
+        j = i
+        while j < len(tokens) and labels[j].negated:
+            j += 1
+        stretch = range(i, j)
+        placing = labels[i].label in (L.PUT, L.TO)
+        names: frozenset[str] = frozenset()
+        attrs: list[Attr] = []
+        for k in stretch:
+            if labels[k].label is not L.WORD:
+                continue
+            ref = resolver.resolve(tokens[k].lemma, vocab)
+            if ref is not None and ref.kind in _NAMED and ref.names:
+                if not ref.names <= vocab.containers:
+                    return None  # 不要放苹果: an object under negation, not a destination
+                names = names | ref.names
+                attrs.extend(ref.attrs)
+            else:
+                attrs.extend(resolver.attributes(tokens[k].lemma) or ())
+        said = describe(tuple(attrs))
+        if names or (placing and said):
+            size = said.get("size")
+            found.append(
+                Mention(
+                    name=next(iter(names)) if len(names) == 1 else None,
+                    names=names or vocab.containers,
+                    color=said.get("color"),
+                    size=size if size in ("big", "small") else None,  # type: ignore[arg-type]
+                    location=said.get("location"),  # type: ignore[arg-type]
+                )
+            )
+        i = j
     return found[0] if len(found) == 1 else None
 
 
