@@ -28,7 +28,10 @@ GAP = 0.2  # silence put between two joined segments
 class Endpointing:
     """Timing of the endpointer, in seconds."""
 
-    pause: float = 0.3  # silence that ends a segment (a fragment is caught by TurnJoiner)
+    #: silence that ends a segment; a fragment that reads as unfinished is held by TurnJoiner.
+    #: 0.2 s cuts none of the bench's 120 utterances (60 episode sentences x espeak and
+    #: Piper, commas included); 0.15 s cuts 3 (session 6; it was 0.45 s, then 0.3 s)
+    pause: float = 0.2
     min_speech: float = 0.15  # shorter bursts are clicks, not speech
     lead: float = 0.2  # audio kept before the speech started (its onset)
     merge_window: float = 1.5  # how long a fragment waits for the rest of the request
