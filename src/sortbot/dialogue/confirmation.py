@@ -30,6 +30,8 @@ class Confirmation(Turns):
         new_info = has_content(parse) or names_containers(self.belief, parse.exclude)
         if parse.affirm is True and not new_info:
             return self._execute(confirming)
+        if parse.affirm is None and _go_ahead(parse) and not new_info:
+            return self._execute(confirming)  # 放进去吧 / "put it in": the proposal said again
         several = bool(confirming.before) or outcome.key == "undo"
         if several and (parse.affirm is False or new_info):
             self.state = Idle()
@@ -150,3 +152,15 @@ class Confirmation(Turns):
             explanation=Explanation(notes=("confirmed",)),
             then=chain[1:],
         )
+
+
+def _go_ahead(parse: Parse) -> bool:
+    """A sorting verb and nothing else (放进去, 放吧, 拿吧): the proposal told to go ahead."""
+    return (
+        parse.sort_cue
+        and parse.interrogative is None
+        and not parse.unknown
+        and not parse.correction
+        and parse.exclude is None
+        and not parse.any_choice
+    )

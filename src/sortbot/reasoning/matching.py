@@ -317,6 +317,14 @@ def match_destination(
         fitting = tuple(
             c for c in fitting if any(t.name in spec.holds for t in belief.inside(c.id))
         )
+    if spec.near is not None and fitting:
+        # "the box next to the bowl", 碗旁边的盒子: the containers standing so to it (the
+        # nearest when the relation is "nearest to", or when one is clearly nearest of those)
+        anchors, second = landmark_things(belief.things, spec.near)
+        near = related(fitting, spec.near.relation, anchors, second) if anchors else ()
+        if spec.near.relation in SUPERLATIVE or len(near) > 1:
+            near = closest(near, spec.near.relation, anchors, 1) or near
+        fitting = near
     if not fitting:
         return DestinationMatch(fitting, None)
     if spec.location:

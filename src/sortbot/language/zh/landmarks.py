@@ -205,7 +205,9 @@ def with_landmarks(parse: Parse, text: str, marks: tuple[ZhLandmark, ...]) -> Pa
     both = obj == dest
     qty = parse.qty
     for mark in marks:
-        if mark.start > dest_from and not dest.empty and not both:
+        # after a destination marker, or said of a container alone (碗旁边的盒子)
+        of_dest = mark.start > dest_from or (obj.empty and not parse.sort_cue)
+        if of_dest and not dest.empty and not both:
             dest = replace(dest, near=mark.landmark)
             continue
         obj = replace(obj, near=mark.landmark)
