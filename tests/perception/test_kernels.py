@@ -53,6 +53,27 @@ def test_a_kernel_outside_the_kernel_modules_is_refused() -> None:
         kernels.kernel(stray)
 
 
+def test_small_svd_and_least_squares_are_numpys() -> None:
+    from sortbot.perception.linalg import det3, lstsq_small, svd_small
+
+    rng = np.random.default_rng(0)
+    for trial in range(200):
+        n = 3 + trial % 2
+        a = rng.normal(size=(n, n))
+        if trial % 5 == 0:
+            a[:, -1] = 2 * a[:, 0]  # rank deficient
+        u, s, vt = svd_small(a)
+        assert np.allclose(u @ np.diag(s) @ vt, a, atol=1e-12)
+        assert np.allclose(s, np.linalg.svd(a)[1], atol=1e-12)
+        assert np.allclose(u.T @ u, np.eye(n), atol=1e-12)
+        assert np.allclose(vt @ vt.T, np.eye(n), atol=1e-12)
+        b = rng.normal(size=n)
+        if trial % 5:
+            assert np.allclose(lstsq_small(a, b), np.linalg.lstsq(a, b, rcond=None)[0])
+        if n == 3:
+            assert abs(det3(a) - np.linalg.det(a)) < 1e-12
+
+
 def _run(code: str, mode: str) -> dict[str, object]:
     env = {**os.environ, kernels.MODE_ENV: mode, "PYTHONPATH": str(ROOT / "src")}
     out = subprocess.run(
@@ -70,6 +91,7 @@ from sortbot.perception.pipeline import perceive
 from sortbot.perception.warmup import synthetic_frame
 m = perceive(synthetic_frame(), load_models()).map
 print(json.dumps({"mode": kernels.mode(), "numba": "numba" in sys.modules,
+    "scipy": any(name.startswith("scipy") for name in sys.modules),
     "fallbacks": kernels.fallbacks(),
     "objects": [(o.name, o.color, o.x, o.y, o.z, o.size) for o in m]}))
 """
@@ -85,6 +107,7 @@ def test_the_compiled_kernels_give_numbas_map_without_numba() -> None:
     aot = _run(_PERCEIVE, "auto")
     jit = _run(_PERCEIVE, "jit")
     assert aot["mode"] == "aot" and not aot["numba"] and aot["fallbacks"] == []
+    assert not aot["scipy"]  # no LAPACK or BLAS call in a kernel (they import scipy.linalg)
     assert jit["mode"] == "jit" and jit["numba"]
     assert aot["objects"] == jit["objects"] and jit["objects"]
 

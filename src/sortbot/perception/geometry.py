@@ -18,6 +18,7 @@ import numpy.typing as npt
 from sortbot.perception.arrays import Points, as_points
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.kernels import kernel
+from sortbot.perception.linalg import lstsq_small
 from sortbot.perception.plane import Plane, hull_2d, plane_basis
 
 
@@ -48,7 +49,7 @@ def _sphere_lsq(pts: Points, keep: npt.NDArray[np.bool_]) -> tuple[float, float,
             atb[a] += row[a] * b
             for c in range(4):
                 ata[a, c] += row[a] * row[c]
-    sol = np.linalg.lstsq(ata, atb)[0]
+    sol = lstsq_small(ata, atb)
     cc = sol[0] ** 2 + sol[1] ** 2 + sol[2] ** 2
     return sol[0], sol[1], sol[2], math.sqrt(max(sol[3] + cc, 0.0))
 

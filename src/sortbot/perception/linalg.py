@@ -131,3 +131,93 @@ def eigh3(a: npt.ArrayLike) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.flo
         eigvec3(s, e[k], v)
         vecs[:, k] = v
     return np.array(e) * scale, vecs
+
+
+@kernel
+def svd_small(
+    a: npt.NDArray[np.float64],
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """``u, s, vt`` of a small square matrix, ``a = u @ diag(s) @ vt``, singular values
+    descending (as ``np.linalg.svd``), by one-sided Jacobi rotations (Hestenes): accurate to
+    rounding for any rank, and no LAPACK, whose first call in a kernel compiled ahead of time
+    imports scipy.linalg (~0.2 s). Where a singular value is 0, ``u``'s column completes an
+    orthonormal basis. (Matrix products in a kernel call BLAS, which imports scipy.linalg too:
+    the kernels multiply by loops.)"""
+    n = a.shape[0]
+    b = a.copy()
+    v = np.eye(n)
+    for _ in range(60):
+        rotated = False
+        for p in range(n - 1):
+            for q in range(p + 1, n):
+                alpha, beta, gamma = 0.0, 0.0, 0.0
+                for k in range(n):
+                    alpha += b[k, p] * b[k, p]
+                    beta += b[k, q] * b[k, q]
+                    gamma += b[k, p] * b[k, q]
+                if gamma == 0.0 or abs(gamma) <= 1e-15 * math.sqrt(alpha * beta):
+                    continue
+                rotated = True
+                zeta = (beta - alpha) / (2.0 * gamma)
+                t = math.copysign(1.0, zeta) / (abs(zeta) + math.sqrt(1.0 + zeta * zeta))
+                c = 1.0 / math.sqrt(1.0 + t * t)
+                s = c * t
+                for k in range(n):
+                    bp, bq = b[k, p], b[k, q]
+                    b[k, p], b[k, q] = c * bp - s * bq, s * bp + c * bq
+                    vp, vq = v[k, p], v[k, q]
+                    v[k, p], v[k, q] = c * vp - s * vq, s * vp + c * vq
+        if not rotated:
+            break
+    sv = np.empty(n)
+    for j in range(n):
+        sv[j] = math.sqrt((b[:, j] ** 2).sum())
+    order = np.argsort(-sv)
+    u = np.zeros((n, n))
+    vt = np.empty((n, n))
+    s_out = np.empty(n)
+    top = sv[order[0]] if n else 0.0
+    for j in range(n):
+        col = order[j]
+        s_out[j] = sv[col]
+        vt[j, :] = v[:, col]
+        if sv[col] > 1e-300 and sv[col] > 1e-15 * top:
+            u[:, j] = b[:, col] / sv[col]
+    for j in range(n):  # complete u where a singular value vanished (Gram-Schmidt on e_k)
+        if (u[:, j] ** 2).sum() > 0.5:
+            continue
+        for k in range(n):
+            e = np.zeros(n)
+            e[k] = 1.0
+            for i in range(n):
+                if i != j and (u[:, i] ** 2).sum() > 0.5:
+                    e -= (u[:, i] * e).sum() * u[:, i]
+            norm = math.sqrt((e**2).sum())
+            if norm > 1e-6:
+                u[:, j] = e / norm
+                break
+    return u, s_out, vt
+
+
+@kernel
+def det3(a: npt.NDArray[np.float64]) -> float:
+    """The determinant of a 3x3 matrix (no LAPACK: ``svd_small``)."""
+    d: float = a[0, 0] * (a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1])
+    d -= a[0, 1] * (a[1, 0] * a[2, 2] - a[1, 2] * a[2, 0])
+    d += a[0, 2] * (a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0])
+    return d
+
+
+@kernel
+def lstsq_small(a: npt.NDArray[np.float64], b: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """The minimum-norm least-squares solution of a small square system, as
+    ``np.linalg.lstsq(a, b)[0]`` (singular values under machine epsilon times the largest
+    count as 0), by :func:`svd_small`."""
+    u, s, vt = svd_small(a)
+    n = a.shape[0]
+    x = np.zeros(n)
+    cut = np.finfo(np.float64).eps * s[0] if n else 0.0
+    for j in range(n):
+        if s[j] > cut:
+            x += ((u[:, j] * b).sum() / s[j]) * vt[j, :]
+    return x

@@ -18,6 +18,7 @@ from sortbot.perception.arrays import Index, Points, as_points
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.grid import Cells, Grid, build_grid, nearest_within
 from sortbot.perception.kernels import kernel
+from sortbot.perception.linalg import det3, svd_small
 from sortbot.perception.plane import Plane
 
 
@@ -184,14 +185,18 @@ def _umeyama(
                     cov[a, b] += (scene[i, a] - cq[a]) * (m[j[i], b] - cp[b])
     cov /= n
     var /= n
-    u, d, vt = np.linalg.svd(cov)
+    u, d, vt = svd_small(cov)
     sign = np.ones(3)
-    if np.linalg.det(u) * np.linalg.det(vt) < 0:
+    if det3(u) * det3(vt) < 0:
         sign[2] = -1.0
-    rot[:, :] = u @ np.diag(sign) @ vt
+    for a in range(3):  # u diag(sign) vt, and below rot cp: no BLAS (module docstring)
+        for b in range(3):
+            rot[a, b] = u[a, 0] * sign[0] * vt[0, b] + u[a, 1] * sign[1] * vt[1, b]
+            rot[a, b] += u[a, 2] * sign[2] * vt[2, b]
     s = (d * sign).sum() / var if var > 0 else 1.0
     s = min(max(s, 1.0 - max_scale), 1.0 + max_scale)
-    t[:] = cq - s * (rot @ cp)
+    for a in range(3):
+        t[a] = cq[a] - s * (rot[a, 0] * cp[0] + rot[a, 1] * cp[1] + rot[a, 2] * cp[2])
     return s
 
 
@@ -228,10 +233,17 @@ def _icp(
         prev_t, prev_s = t.copy(), s
         s = _umeyama(m, scene, j, max_scale, rot, t)
         if up[0] != 0.0 or up[1] != 0.0 or up[2] != 0.0:
-            axis = s * (rot.T @ up)  # the floor's normal, in scaled model coordinates
+            axis = np.empty(3)  # the floor's normal, in scaled model coordinates
+            for a in range(3):
+                axis[a] = s * (rot[0, a] * up[0] + rot[1, a] * up[1] + rot[2, a] * up[2])
             for k in range(m.shape[0]):
                 below[k] = m[k, 0] * axis[0] + m[k, 1] * axis[1] + m[k, 2] * axis[2]
-            low = np.percentile(below, 2.0) + (up @ t) + floor[3] + SINK
+            low = (
+                np.percentile(below, 2.0)
+                + (up[0] * t[0] + up[1] * t[1] + up[2] * t[2])
+                + floor[3]
+                + SINK
+            )
             if low < 0.0:
                 t -= low * up
         step = math.sqrt(((t - prev_t) ** 2).sum())
