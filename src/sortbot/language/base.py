@@ -117,6 +117,10 @@ class Mention:
     thing: int | None = None
     #: the size said as a superlative ("the biggest", 最大的): the one most so, not any big one
     most: bool = False
+    #: the attributes said of the group a place is judged within, in the utterance that says
+    #: the place ("the middle one of the red cups", 红杯子里中间那个: the colour): when the
+    #: group narrowed by the other words has no middle, these are never dropped
+    group: frozenset[Literal["color", "size"]] = frozenset()
 
     @property
     def empty(self) -> bool:

@@ -107,7 +107,14 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
             # another kind of object: what was said about the old kind does not carry over
             # ("no yellow apple? then the pear": not a yellow pear)
             old = replace(
-                old, color=None, size=None, location=None, also=None, rank=None, near=None
+                old,
+                color=None,
+                size=None,
+                location=None,
+                also=None,
+                rank=None,
+                near=None,
+                group=frozenset(),
             )
         updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
     if new.holds:
@@ -134,6 +141,11 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
                 Change(slots["location"], old.place_key or "", merged.place_key or "", "location")
             )
         updates.update(place)
+    if new.placed:
+        updates["group"] = new.group  # the group a place is judged within is said with it
+    elif new.color is not None or new.size is not None:
+        said = {a for a in ("color", "size") if getattr(new, a) is not None}
+        updates["group"] = (old.group - said) | new.group
     attrs: tuple[Attr, ...] = ("color", "size")
     for attr in attrs:
         value = getattr(new, attr)
@@ -168,6 +180,7 @@ def _withdrawn(
         row=None,
         row_rank=None,
         near=None,
+        group=frozenset(),
     )
 
 

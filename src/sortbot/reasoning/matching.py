@@ -164,11 +164,12 @@ def _middle_of_group(
     """ "The small one, the middle one of the red ones": the middle is judged within the group
     named (the red tomatoes), not among those another word narrowed it to (the two small red
     ones, which have none); it must still be one of those. The size said apart is dropped
-    first, then the colour."""
+    first, then the colour; what was said of the group itself never is ("the middle one of
+    the red cups" with two red cups has no middle, whatever the middle of all the cups is)."""
     ids = {t.id for t in fitting}
     base = replace(spec, location=None, also=None, rank=None)
-    for wider in (replace(base, size=None), replace(base, color=None)):
-        if wider == base:
+    for attr, wider in (("size", replace(base, size=None)), ("color", replace(base, color=None))):
+        if wider == base or attr in spec.group:
             continue
         group = sum_expobj(candidates, wider)
         middle = select_place(group, "middle", count) if len(group) > len(fitting) else ()

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from typing import Literal
 
 from sortbot.language.base import Quantity
 from sortbot.language.en.resources import EnglishWords
@@ -52,6 +53,9 @@ class Chunk:
     #: "…, the small one": a "one" that took its noun from a phrase said before; what it says
     #: is said last, so it wins over that phrase
     afterthought: bool = False
+    #: the attributes said of the group an of-phrase picks from ("the middle one of the red
+    #: apples": the colour)
+    group: frozenset[Literal["color", "size"]] = frozenset()
 
     @property
     def headless(self) -> bool:

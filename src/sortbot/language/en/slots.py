@@ -341,7 +341,18 @@ def _partitive(a: Chunk, of: Chunk) -> Chunk:
         pronoun=of.pronoun and of.head is None,
         one=False,
         other=a.other or of.other,
+        group=of.group | _said_of(of),
     )
+
+
+def _said_of(c: Chunk) -> frozenset[Literal["color", "size"]]:
+    """The attributes a phrase says (its colour, its size)."""
+    said: set[Literal["color", "size"]] = set()
+    if c.color is not None:
+        said.add("color")
+    if c.size is not None:
+        said.add("size")
+    return frozenset(said)
 
 
 Found = tuple[Chunk, Resolution | None]
@@ -897,6 +908,7 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
         row_rank=a.row_rank if a.row else b.row_rank,
         qty=a.qty if a.qty is not None else b.qty,
         other=a.other or b.other,
+        group=a.group | b.group,
     )
 
 
@@ -928,6 +940,7 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
         row_rank=c.row_rank,
         other=c.other,
         holds=c.holds,
+        group=c.group,
     )
 
 

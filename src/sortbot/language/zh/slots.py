@@ -19,14 +19,14 @@ in the same role, and is not a correction of the robot's last turn.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from itertools import pairwise
 from typing import Literal
 
 from sortbot.language.base import Interrogative, Mention, Quantity, Token, Vocabulary
 from sortbot.language.zh.labels import L, Label
-from sortbot.language.zh.names import PLATFORM, Attr, Ref, Resolver, describe
+from sortbot.language.zh.names import PLATFORM, Attr, AttrKind, Ref, Resolver, describe
 from sortbot.language.zh.numerals import Reading
 from sortbot.language.zh.tokens import is_han
 from sortbot.language.zh.wordlists import WordLists
@@ -779,11 +779,22 @@ def _mention(phrases: Sequence[_Phrase], vocab: Vocabulary) -> Mention:
             or (ref.word if ref is not None and ref.kind == "unknown" else None),
             other=out.other or ph.other,
             most=out.most or (ph.most and size in ("big", "small")),
+            group=out.group | (_said_of(attrs) if ph.group else frozenset()),
         )
     kinds = {ph.ref.key for ph in phrases if ph.ref is not None and ph.ref.kind == "name"}
     if len(kinds) > 1:
         out = replace(out, word=None)  # 柠檬和罐子: each kind by its own name, no one word
     return out
+
+
+def _said_of(attrs: Mapping[AttrKind, str]) -> frozenset[Literal["color", "size"]]:
+    """The colour and size a group says (红杯子里: the colour)."""
+    said: set[Literal["color", "size"]] = set()
+    if attrs.get("color"):
+        said.add("color")
+    if attrs.get("size") in ("big", "small"):
+        said.add("size")
+    return frozenset(said)
 
 
 def _affirm(tokens: Sequence[Token], labels: Sequence[Label], lists: WordLists) -> bool | None:
