@@ -328,3 +328,35 @@ def test_a_side_in_a_question_is_where_the_things_are(
 ) -> None:
     (r,) = talk(session_en, ask, scene=shades, learn=False)
     assert r.act == "inform" and r.answer == answer, r.text
+
+
+def test_the_other_one_at_confirmation_is_the_other_object_of_its_kind(
+    session_en: SessionFactory, shades: SemanticMap, line: SemanticMap
+) -> None:
+    # one box: "the other one" can only be the other can
+    replies = talk(session_en, "put the navy can in the box", "no, the other one", scene=shades)
+    assert _moved(replies) == ([8], BOX)
+    # two other red apples: which of them is asked, the big one is not proposed again
+    replies = talk(
+        session_en, "put the red apple in the box", "the big one", "no, the other one", scene=line
+    )
+    assert replies[-1].intention is None, replies[-1].text
+
+
+def test_the_other_one_at_confirmation_is_the_other_container_of_its_kind(
+    session_en: SessionFactory,
+) -> None:
+    from sortbot.scene import read_map
+
+    rows = read_map(data_dir() / "scenes" / "rows.xml")  # one orange, two baskets
+    replies = talk(
+        session_en, "put the orange in the brown basket", "no, the other one", scene=rows
+    )
+    assert _moved(replies) == ([6], 8)
+
+
+def test_the_things_in_a_row_are_the_whole_row(
+    session_en: SessionFactory, shades: SemanticMap
+) -> None:
+    (r,) = talk(session_en, "put the cups in the front row into the box", scene=shades)
+    assert _moved([r]) == ([1, 2, 3], BOX)

@@ -29,6 +29,8 @@ class Others(SessionCore):
             return parse
         bare = parse.obj == parse.dest  # "the other one": the slot asked decides
         side = self._other_side(parse, bare)
+        if side is None and bare:
+            side = self._only_other()  # at confirmation: the side that has one other
         if side == "dest":
             dest = self._other_container(parse.dest)
             if dest is None:
@@ -88,6 +90,23 @@ class Others(SessionCore):
             return "dest" if about_destination(self._asked[0]) else "obj"
         return "dest" if any(about_destination(s) for s in self._asked) else None
 
+    def _only_other(self) -> str | None:
+        """ "No, the other one" with nothing asked: the objects when another one of the same
+        kind and colour is there and no second container of the destination's kind, the
+        destination the other way round; None when both or neither could be meant."""
+        current = self._current_destination()
+        same = [
+            c
+            for c in self.belief.containers
+            if current is not None and c.id != current.id and c.name == current.name
+        ]
+        objects = self._other_objects(Mention()) is not None
+        if objects and not same:
+            return "obj"
+        if len(same) == 1 and not objects:
+            return "dest"
+        return None
+
     def _other_container(self, said: Mention) -> Mention | None:
         current = self._current_destination()
         if current is None:
@@ -122,6 +141,10 @@ class Others(SessionCore):
             for t in self.belief.on_platform()
             if t.name in names and t.id not in ids and fits(t, described)  # 另外一个绿苹果
         ]
+        shared = {t.color for t in current}
+        if len(pool) > len(current) and said.color is None and len(shared) == 1:
+            # "the red cup" - "the big one" - "no, the other one": the other red cup
+            pool = [t for t in pool if t.color in shared]
         if not pool or len(pool) > len(current):
             return None  # several others: which of them is discussed, not guessed
         colors, sizes = {t.color for t in pool}, {t.size_class for t in pool}
