@@ -5,7 +5,16 @@ Both case-base sizes run in this same process on the same turns, so the printed 
 robust to a noisy machine. Targets (issue 2): p99 < 10 ms at 15 cases, < 50 ms at 10,000;
 greeting <= 2 s; peak resident memory <= 400 MB.
 
-    python bench/reasoning_latency.py [--lang en|zh] [--cases 10000] [--rounds 20]
+Each turn is timed twice: wall time (what a user waits) and the thread's CPU time (the work
+the turn does). On a loaded machine the two part in the tail: a turn the kernel preempts
+waits for the other processes' time slices (~10 ms each at a load of 7 on two cores), which no
+change to the code shortens; the number of turns preempted (involuntary context switches) is
+printed. After every turn a fixed reference computation (no sortbot code, the same work in
+every commit) is timed the same way, and the turns are printed as a ratio of it: a figure
+that holds from one load to another. The 15-case base runs ``--repeat`` times per round so
+its p99 is read from over a thousand turns.
+
+    python bench/reasoning_latency.py [--lang en|zh] [--cases 10000] [--rounds 20] [--repeat 5]
 """
 
 from __future__ import annotations
@@ -19,6 +28,9 @@ import statistics
 import subprocess
 import sys
 import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 
 from tqdm import tqdm
@@ -120,19 +132,65 @@ def grown_cases(lang: str, n: int, seed: int = 7) -> list[Case]:
     return out
 
 
-def turn_latencies(lang: str, cases: CaseBase, rounds: int, bar: tqdm) -> list[float]:
+@dataclass
+class Timings:
+    """Per-run wall and CPU seconds, and how many runs the kernel preempted."""
+
+    wall: list[float] = field(default_factory=list)
+    cpu: list[float] = field(default_factory=list)
+    preempted: int = 0
+
+    def __iadd__(self, other: Timings) -> Timings:
+        self.wall += other.wall
+        self.cpu += other.cpu
+        self.preempted += other.preempted
+        return self
+
+
+def _switches() -> int:
+    """Involuntary context switches of this thread so far (the kernel ran another process)."""
+    who = getattr(resource, "RUSAGE_THREAD", resource.RUSAGE_SELF)
+    return resource.getrusage(who).ru_nivcsw
+
+
+def timed(run: Callable[[], object], into: Timings) -> None:
+    s0 = _switches()
+    c0, w0 = time.thread_time(), time.perf_counter()
+    run()
+    wall, cpu = time.perf_counter() - w0, time.thread_time() - c0
+    into.wall.append(wall)
+    into.cpu.append(cpu)
+    into.preempted += _switches() > s0
+
+
+#: The reference computation's input: fixed, so every commit does the same work.
+_REFERENCE_DATA = [random.Random(0).random() for _ in range(3000)]
+
+
+def reference_work() -> float:
+    """Fixed pure-Python work of about a quick turn (sorting, a dict, strings); no sortbot code."""
+    ordered = sorted(_REFERENCE_DATA)
+    index = {f"{x:.6f}": i for i, x in enumerate(ordered[::3])}
+    return sum(ordered[i] for i in index.values()) + len(" ".join(index))
+
+
+def turn_latencies(
+    lang: str, cases: CaseBase, rounds: int, bar: tqdm, reference: Timings | None = None
+) -> Timings:
+    """Every turn of the dialogues, ``rounds`` times; ``reference`` gets one timed reference
+    computation after each turn."""
     scene = read_map(data_dir() / "scenes" / "platform.xml")
-    times: list[float] = []
+    out = Timings()
     for _ in range(rounds):
         for dialogue in DIALOGUES[lang]:
             session = Session(scene, cases.language, cases, learn=False)
             session.greet()
             for line in dialogue:
-                t0 = time.perf_counter()
-                session.step(line)
-                times.append(time.perf_counter() - t0)
+                timed(partial(session.step, line), out)
+                if reference is not None:
+                    timed(reference_work, reference)
         bar.update(1)
-    return times
+    return out
 
 
 def pct(values: list[float], q: float) -> float:
@@ -172,6 +230,7 @@ def main() -> int:
     ap.add_argument("--lang", default="en", choices=["en", "zh"])
     ap.add_argument("--cases", type=int, default=10_000)
     ap.add_argument("--rounds", type=int, default=20)
+    ap.add_argument("--repeat", type=int, default=5, help="15-case rounds per round (default 5)")
     args = ap.parse_args()
     os.environ.setdefault("SORTBOT_LEARNED_DIR", "/tmp/sortbot-bench")
 
@@ -182,35 +241,52 @@ def main() -> int:
         for case in grown_cases(args.lang, args.cases - len(big.index)):
             big.index.add(case)
             bar.update(1)
-    with tqdm(total=2 * args.rounds + 2, desc="dialogue rounds", file=sys.stderr) as bar:
+    total = args.rounds * (args.repeat + 1) + 2
+    with tqdm(total=total, desc="dialogue rounds", file=sys.stderr) as bar:
         # One untimed round per size fills the word-similarity caches (reported separately).
         cold = turn_latencies(args.lang, small, 1, bar)
         turn_latencies(args.lang, big, 1, bar)
         # Interleave the two sizes so drift on a noisy machine hits both alike.
-        t_small: list[float] = []
-        t_big: list[float] = []
+        t_small, t_big, ref = Timings(), Timings(), Timings()
         for _ in range(args.rounds):
-            t_small += turn_latencies(args.lang, small, 1, bar)
+            t_small += turn_latencies(args.lang, small, args.repeat, bar, ref)
             t_big += turn_latencies(args.lang, big, 1, bar)
     greet = statistics.median(greeting_time(args.lang) for _ in range(3))
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
     ms = 1000.0
-    print(f"\nPer-turn latency ({args.lang}, {len(t_small)} turns per size)")
-    print(f"{'case base':>12} {'p50 ms':>9} {'p99 ms':>9} {'target p99':>11}")
     print(
-        f"{len(small.index):>12} {pct(t_small, 0.5) * ms:9.2f} {pct(t_small, 0.99) * ms:9.2f} {'10 ms':>11}"
+        f"\nPer-turn latency ({args.lang}; {len(t_small.wall)} turns at {len(small.index)} cases, "
+        f"{len(t_big.wall)} at {len(big.index)})"
+    )
+    head = ("case base", "p50 ms", "p99 ms", "CPU p50", "CPU p99", "preempted", "target p99")
+    print(
+        f"{head[0]:>12} {head[1]:>8} {head[2]:>8} {head[3]:>8} {head[4]:>8} {head[5]:>10} {head[6]:>11}"
+    )
+    for name, t, target in (
+        (str(len(small.index)), t_small, "10 ms"),
+        (str(len(big.index)), t_big, "50 ms"),
+        ("reference", ref, ""),
+    ):
+        share = f"{100 * t.preempted / len(t.wall):.0f} %"
+        print(
+            f"{name:>12} {pct(t.wall, 0.5) * ms:8.2f} {pct(t.wall, 0.99) * ms:8.2f} "
+            f"{pct(t.cpu, 0.5) * ms:8.2f} {pct(t.cpu, 0.99) * ms:8.2f} {share:>10} {target:>11}"
+        )
+    print(
+        f"ratio {len(big.index)}/{len(small.index)} cases: "
+        f"p50 x{pct(t_big.wall, 0.5) / pct(t_small.wall, 0.5):.2f}, "
+        f"p99 x{pct(t_big.wall, 0.99) / pct(t_small.wall, 0.99):.2f}"
+    )
+    unit = pct(ref.cpu, 0.5)
+    print(
+        f"ratio {len(small.index)} cases / reference work (CPU p50 {unit * ms:.2f} ms): "
+        f"CPU p50 x{pct(t_small.cpu, 0.5) / unit:.2f}, CPU p99 x{pct(t_small.cpu, 0.99) / unit:.2f}; "
+        f"wall p99 x{pct(t_small.wall, 0.99) / pct(ref.wall, 0.99):.2f} the reference's wall p99"
     )
     print(
-        f"{len(big.index):>12} {pct(t_big, 0.5) * ms:9.2f} {pct(t_big, 0.99) * ms:9.2f} {'50 ms':>11}"
-    )
-    print(
-        f"ratio {len(big.index)}/{len(small.index)} cases: p50 x{pct(t_big, 0.5) / pct(t_small, 0.5):.2f}, "
-        f"p99 x{pct(t_big, 0.99) / pct(t_small, 0.99):.2f}"
-    )
-    print(
-        f"cold caches (first round, 15 cases): p50 {pct(cold, 0.5) * ms:.2f} ms, "
-        f"max {max(cold) * ms:.2f} ms"
+        f"cold caches (first round, 15 cases): p50 {pct(cold.wall, 0.5) * ms:.2f} ms, "
+        f"max {max(cold.wall) * ms:.2f} ms"
     )
     print(f"sortbot chat start -> greeting: {greet:.2f} s (target <= 2 s)")
     print(
