@@ -109,9 +109,17 @@ class Commands(Turns):
     def _shares_destination(self, left: str, gapped: str, m: Markers) -> bool:
         """ "put the lemon and the banana in the box": a command with a verb and an object but
         no destination, joined to one that says where; both go there."""
-        if self._verb_first(left, m) is None or not self._is_command(gapped, whole=True):
+        if not self._is_command(gapped, whole=True):
             return False
         a = self._lp(left, self.vocab)
+        if self._verb_first(left, m) is None:
+            # 把大青苹果和橙子放进盒子 (no verb before 和): two tasks when one phrase has a
+            # colour, size or place of its own (one mention would give it to both, and drop
+            # the orange); 把柠檬和罐子都放… stays one task of two kinds
+            b = self._lp(gapped, self.vocab).obj
+            own = (a.obj.color, a.obj.size, a.obj.place_key) != (b.color, b.size, b.place_key)
+            if not (a.obj.name or a.obj.names) or not own:
+                return False
         return a.dest.empty and not a.obj.empty and a.interrogative is None
 
     def _is_command(self, text: str, whole: bool = False) -> bool:

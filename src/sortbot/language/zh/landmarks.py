@@ -57,6 +57,8 @@ _LOCATIVE = ("放在", "摆在", "搁在", "位于", "就在", "在")
 _PAIR = re.compile(r"(?P<a>.+?)(?:和|跟|与|同)(?P<b>.+)")
 _TWO = re.compile(r"^(?:这|那)?(?:两|二|俩)")
 _LONGEST = 10
+#: Postpositions that make the words before a side a group picked from (红苹果里右边那个).
+_WITHIN = ("里", "里面", "里头", "中", "当中", "之中")
 
 Reader = Callable[[str], Mention]
 
@@ -102,8 +104,8 @@ def read_landmarks(
             continue
         start = _phrase_start(text, m.start(), pair=bool(m.group("mid")))
         lm = text[start : m.start()]
-        if not lm or lm.endswith("的"):
-            continue
+        if not lm or lm.endswith(("的", *_WITHIN)):
+            continue  # 红苹果里右边那个: the right one of the red apples, no landmark
         got = _postposed(m, lm, text[m.end() :], mention, containers)
         if got is not None:
             if text.startswith("的", m.end()):

@@ -34,6 +34,8 @@ _ROW = re.compile(
 _RANK = re.compile(
     rf"(?:从)?(?P<side>{_S}){_SUFFIX}(?:数|起|开始数)?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶)?"
 )
+#: 第二个 with no side said: counted from the left, as one reads a row (第二排 is a row).
+_BARE_RANK = re.compile(rf"第(?P<n>{_NUM})(?:个|只|颗|根|块|串|瓶|件)")
 #: 最左边 / 最前面 / 最靠后: the first from that side (a superlative picks one).
 _MOST = re.compile(
     rf"最(?:靠)?(?:(?P<side>[左右]){_SUFFIX}|(?P<fb>[前后])(?:边|面|方|侧|头|(?=的|[那这一]|排)))"
@@ -104,6 +106,11 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
         if n is None or _overlaps(found, m.start(), m.end()):
             continue
         found.append((m.start(), m.end(), ZhPlace(0, location=_SIDE[m.group("side")], rank=n)))
+    for m in _BARE_RANK.finditer(text):
+        n = parse_number(m.group("n"))
+        if n is None or _overlaps(found, m.start(), m.end()):
+            continue
+        found.append((m.start(), m.end(), ZhPlace(0, location="left", rank=n)))
     for m in _MOST.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
             side = _SIDE[m.group("side") or m.group("fb")]

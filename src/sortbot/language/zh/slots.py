@@ -572,6 +572,17 @@ class _Chunker:
         ref = self.cur.ref if self.cur is not None else None
         # 红苹果中间的那个: a demonstrative after 的 is "that one" of the phrase itself
         own = k is L.DEM and i > 0 and self.labels[i - 1].label is L.DE
+        # 红苹果中间那个, 青苹果左边那个: "that one" right after a place word of the phrase is
+        # the one at that place (landmark sides are read before: 碗左边那个)
+        cur0 = self.cur
+        placed = (
+            k is L.DEM
+            and cur0 is not None
+            and cur0.last_word
+            and bool(cur0.attrs)
+            and cur0.attrs[-1].kind == "location"
+        )
+        own = own or placed
         if k in (L.DEM, L.NUM) and ref is not None and not (own and ref.kind != "platform"):
             self.close()  # 桌上|这仨, 苹果|三个: a demonstrative or a count opens a phrase
         cur = self._open()
