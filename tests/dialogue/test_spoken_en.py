@@ -360,3 +360,30 @@ def test_the_things_in_a_row_are_the_whole_row(
 ) -> None:
     (r,) = talk(session_en, "put the cups in the front row into the box", scene=shades)
     assert _moved([r]) == ([1, 2, 3], BOX)
+
+
+@pytest.mark.parametrize(
+    ("say", "said"),
+    [
+        ("put the orange one in the box", "grab an orange and"),
+        ("put the teal one in the box", "grab a teal cup and"),
+        ("put the navy one in the basket", "grab a navy can and"),
+    ],
+)
+def test_the_proposal_names_the_kind_the_words_left_out(
+    session_en: SessionFactory, shades: SemanticMap, say: str, said: str
+) -> None:
+    (r,) = talk(session_en, say, scene=shades, learn=False)
+    assert said in r.text and "object" not in r.text, r.text
+
+
+def test_the_proposal_uses_the_maps_own_word(session_en: SessionFactory) -> None:
+    from sortbot.scene import parse_map
+
+    mugs = parse_map(
+        _LINE.replace('name="apple" color="red"', 'name="mug" color="red"').replace(
+            'name="apple" color="green"', 'name="mug" color="green"'
+        )
+    )
+    (r,) = talk(session_en, "put the green mugs in the box", scene=mugs, learn=False)
+    assert "two green mugs" in r.text, r.text

@@ -45,14 +45,37 @@ class Renderer:
         return cls(lang, book or Phrasebook.load(lang), wording_for(lang, lexicon), lexicon)
 
     # -- noun phrases -------------------------------------------------------------------------
-    def spec_phrase(self, spec: ObjectSpec, count: int | str | None, definite: bool = False) -> str:
+    def spec_phrase(
+        self,
+        spec: ObjectSpec,
+        count: int | str | None,
+        definite: bool = False,
+        noun: str | None = None,
+    ) -> str:
         name = spec.name
         if spec.names and len(spec.names) > 1 and spec.word:
             name = spec.word
         near = self.near(spec)
         return self.w.np(
-            Phrase(name, spec.color, spec.size, spec.place_key, near=near), count, definite
+            Phrase(name, spec.color, spec.size, spec.place_key, noun=noun, near=near),
+            count,
+            definite,
         )
+
+    def chosen_phrase(self, spec: ObjectSpec, things: Sequence[Thing]) -> str:
+        """What is about to be moved, by what was said, with the kind the things are when the
+        words named none ("the orange one": "an orange", not "an orange object") and the
+        map's own word for them ("mugs", not "cups")."""
+        kinds = {t.name for t in things}
+        nouns = {self.noun(t) for t in things}
+        if len(kinds) != 1 or len(nouns) != 1:
+            return self.spec_phrase(spec, len(things))
+        (kind,), (noun,) = kinds, nouns
+        unnamed = spec.name is None or (len(spec.names) > 1 and kind in spec.names)
+        if unnamed or spec.name == kind:
+            spec = replace(spec, name=kind, names=frozenset({kind}), word=None)
+        own = noun if spec.name == kind else None
+        return self.spec_phrase(spec, len(things), noun=own)
 
     def near(self, spec: ObjectSpec) -> str | None:
         """Where the spec stands to its landmark, in words ("next to the blue cup")."""
@@ -352,7 +375,7 @@ class Renderer:
         if _named_each(d.obj) and not d.exclude and o.objects:
             return self.things(o.objects)  # "the lemon and the banana": each by its name
         if d.exclude is None or d.exclude.empty or o.dest_out is not None:
-            return self.spec_phrase(d.obj, len(o.objects))  # ("not in the left basket": the
+            return self.chosen_phrase(d.obj, o.objects)  # ("not in the left basket": the
             # destination then says where they go)
         phrase = self.spec_phrase(d.obj, "all" if d.qty == "all" else len(o.objects))
         named = (
