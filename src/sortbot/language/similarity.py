@@ -46,18 +46,32 @@ def position_weight(pos1: int, pos2: int, length: int) -> float:
     return max(0.0, 1.0 - abs(pos1 - pos2) / length)
 
 
-def _directed(s1: Sentence, s2: Sentence, word_sim: WordSim, length: int, norm: float) -> float:
+def _directed(
+    s1: tuple[Token, ...],
+    p1: tuple[int, ...],
+    w1: tuple[float, ...],
+    s2: tuple[Token, ...],
+    p2: tuple[int, ...],
+    word_sim: WordSim,
+    length: int,
+    norm: float,
+) -> float:
+    """One direction of eq. 3: each word of ``s1`` (weights ``w1``) with its best-aligned
+    partner in ``s2``; ``p1``, ``p2`` their positions (eq. 4's ``Wpos`` written out, as
+    :func:`position_weight` computes it)."""
     total = 0.0
-    p1, p2 = s1.positions, s2.positions
-    for i, w1 in enumerate(s1.tokens):
+    pairs = tuple(zip(s2, p2, strict=True))
+    for a, pos_a, weight in zip(s1, p1, w1, strict=True):
         best = 0.0
-        for j, w2 in enumerate(s2.tokens):
-            sim = word_sim(w1, w2)
+        for b, pos_b in pairs:
+            sim = word_sim(a, b)
             if sim <= best:
                 continue
-            score = sim * position_weight(p1[i], p2[j], length)  # eq. 3 term
-            best = max(best, score)
-        total += word_weight(w1) * best
+            wpos = 1.0 - abs(pos_a - pos_b) / length
+            score = sim * (wpos if wpos > 0.0 else 0.0)  # eq. 3 term
+            if score > best:
+                best = score
+        total += weight * best
     return total / norm  # eq. 3 normalisation by Max(m, n), counted in word weights
 
 
@@ -74,12 +88,15 @@ def sentence_similarity(s1: Sentence, s2: Sentence, word_sim: WordSim) -> float:
     >>> sentence_similarity(a, b, exact)
     0.5
     """
-    length = max(len(s1.tokens), len(s2.tokens))
+    t1, t2 = s1.tokens, s2.tokens
+    length = max(len(t1), len(t2))
     if length == 0:
         return 0.0
-    norm = max(sum(map(word_weight, s1.tokens)), sum(map(word_weight, s2.tokens)))
+    w1, w2 = tuple(map(word_weight, t1)), tuple(map(word_weight, t2))
+    norm = max(sum(w1), sum(w2))
     if norm <= 0:
         return 0.0
-    forward = _directed(s1, s2, word_sim, length, norm)
-    backward = _directed(s2, s1, word_sim, length, norm)
+    p1, p2 = s1.positions, s2.positions
+    forward = _directed(t1, p1, w1, t2, p2, word_sim, length, norm)
+    backward = _directed(t2, p2, w2, t1, p1, word_sim, length, norm)
     return min(1.0, (forward + backward) / 2.0)

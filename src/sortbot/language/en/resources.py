@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Generic, TypeVar
 
@@ -36,15 +36,25 @@ class PhraseSet(Generic[T]):
 
     table: Mapping[tuple[str, ...], T]
     longest: int
+    #: the longest phrase starting with each first word (a word starting none is not looked
+    #: up: most tokens of a sentence start no phrase of a given set)
+    starts: Mapping[str, int] = field(default_factory=dict)
 
     @classmethod
     def of(cls, table: Mapping[tuple[str, ...], T]) -> PhraseSet[T]:
         clean = {k: v for k, v in table.items() if k}
-        return cls(clean, max((len(k) for k in clean), default=0))
+        starts: dict[str, int] = {}
+        for k in clean:
+            starts[k[0]] = max(starts.get(k[0], 0), len(k))
+        return cls(clean, max((len(k) for k in clean), default=0), starts)
 
     def at(self, norms: tuple[str, ...], i: int) -> Match[T] | None:
         """The longest phrase starting at token ``i``."""
-        for n in range(min(self.longest, len(norms) - i), 0, -1):
+        if 0 <= i < len(norms) and self.starts:
+            longest = self.starts.get(norms[i], 0)
+        else:
+            longest = self.longest
+        for n in range(min(longest, len(norms) - i), 0, -1):
             value = self.table.get(norms[i : i + n])
             if value is not None:
                 return Match(i, i + n, value)
