@@ -20,6 +20,7 @@ its p99 is read from over a thousand turns.
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import os
 import random
@@ -241,6 +242,7 @@ def main() -> int:
         for case in grown_cases(args.lang, args.cases - len(big.index)):
             big.index.add(case)
             bar.update(1)
+    gc.freeze()  # as ``sortbot chat`` does once it has loaded
     total = args.rounds * (args.repeat + 1) + 2
     with tqdm(total=total, desc="dialogue rounds", file=sys.stderr) as bar:
         # One untimed round per size fills the word-similarity caches (reported separately).

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import gc
 import json
 import sys
 from collections.abc import Iterator
@@ -58,6 +59,9 @@ def run(args: argparse.Namespace) -> int:
         language = load_language(args.lang)
         cases = load_cases(language, args, "sortbot chat")
         session = Session(scene, language, cases)
+        # what is loaded lives as long as the process: a full collection no longer walks it
+        # in the middle of a turn (13-20 ms of CPU for the lexicons and cases of either language)
+        gc.freeze()
         voice = open_voice(args, session)
     except (SceneError, LanguageError, CaseBaseError, DialogueError, SpeechError) as err:
         raise CommandFailed(str(err)) from None
