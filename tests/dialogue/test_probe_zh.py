@@ -61,3 +61,49 @@ def test_a_joined_object_that_needs_a_count_is_asked_not_dropped(
     (r,) = talk(session_zh, "把青苹果和橙子放进盒子", scene=rows)
     assert r.act in ("ask", "confirm"), r.text
     assert r.act == "ask" or {6} <= {i for it in (r.intention, *r.then) if it for i in it.objects}
+
+
+@pytest.mark.parametrize(
+    ("lines", "alternatives"),
+    [
+        (("把红苹果放进篮子", "左边的还是右边的？"), "还是"),
+        (("青苹果放进盒子", "大的还是小的"), "还是"),
+        (("把苹果放好", "红的还是绿的？"), "还是"),
+    ],
+)
+def test_a_choice_asked_back_acts_on_nothing(
+    session_zh: SessionFactory, rows: SemanticMap, lines: tuple[str, ...], alternatives: str
+) -> None:
+    *_, r = talk(session_zh, *lines, scene=rows)
+    assert r.act != "confirm" and r.intention is None, r.text
+    assert alternatives in r.text  # the word not understood is said back
+
+
+@pytest.mark.parametrize(
+    ("lines", "to"),
+    [
+        (("把橙子放进左边的篮子", "等等，还是放盒子里吧"), 9),
+        (("把橙子放进盒子", "我还是要放右边篮子"), 8),
+    ],
+)
+def test_haishi_rather_still_works(
+    session_zh: SessionFactory, rows: SemanticMap, lines: tuple[str, ...], to: int
+) -> None:
+    *_, r = talk(session_zh, *lines, scene=rows)
+    assert r.act == "confirm" and r.intention is not None and r.intention.to == to, r.text
+
+
+@pytest.mark.parametrize(
+    "lines",
+    [
+        ("把黄色的苹果放进盒子", "哦不是黄色的，是绿色的", "大的"),
+        ("把大的红苹果放进盒子", "不是大的，是小的", "最左边的"),
+        ("黄苹果放盒子里", "不对，不是黄的，青的那个大的"),
+    ],
+)
+def test_a_withdrawn_value_is_not_said_as_an_exclusion(
+    session_zh: SessionFactory, rows: SemanticMap, lines: tuple[str, ...]
+) -> None:
+    *_, r = talk(session_zh, *lines, scene=rows)
+    assert r.act == "confirm", r.text
+    assert "除了" not in r.text, r.text

@@ -13,7 +13,7 @@ from sortbot.dialogue.wording import Depth, Phrase, Side, Wording, wording_for
 from sortbot.language.base import Landmark
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import TIE, Belief, Thing
-from sortbot.reasoning.desire import Attr, Change, ObjectSpec
+from sortbot.reasoning.desire import Attr, Change, Desire, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, without_location
 from sortbot.reasoning.matching import excluding, landmark_things
 
@@ -374,7 +374,7 @@ class Renderer:
         d = o.desire
         if _named_each(d.obj) and not d.exclude and o.objects:
             return self.things(o.objects)  # "the lemon and the banana": each by its name
-        if d.exclude is None or d.exclude.empty or o.dest_out is not None:
+        if d.exclude is None or d.exclude.empty or o.dest_out is not None or _moot(d):
             return self.chosen_phrase(d.obj, o.objects)  # ("not in the left basket": the
             # destination then says where they go)
         phrase = self.spec_phrase(d.obj, "all" if d.qty == "all" else len(o.objects))
@@ -519,3 +519,14 @@ class Renderer:
 def _named_each(spec: ObjectSpec) -> bool:
     """A phrase naming several kinds one by one ("the lemon and the banana"), not a category."""
     return len(spec.names) > 1 and not spec.word and spec.name in spec.names
+
+
+def _moot(d: Desire) -> bool:
+    """An exclusion the objects' own description already rules out (不是橙色的，是红色的: a
+    colour or size withdrawn and replaced): saying it would only confuse ("all but the orange
+    cups: a red cup")."""
+    ex, obj = d.exclude, d.obj
+    if ex is None or ex.name or ex.names or ex.placed or ex.near is not None:
+        return False
+    told = [(a, b) for a, b in ((ex.color, obj.color), (ex.size, obj.size)) if a is not None]
+    return bool(told) and all(b is not None and a != b for a, b in told)
