@@ -7,19 +7,15 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.perception.pinhole import project
 from sortbot.perception.pipeline import Perception
 from sortbot.sensor import KINECT_V1
+from sortbot.sensor.pinhole import intrinsic_matrix, project
 
 
 def _project(
     points: npt.NDArray[np.float64], K: npt.NDArray[np.float64] | None, width: int
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-    if K is None:
-        fx, fy, cx, cy = KINECT_V1
-        s = width / 640
-        K = np.array([[fx * s, 0, cx * s], [0, fy * s, cy * s], [0, 0, 1.0]])
-    return project(points, K)
+    return project(points, intrinsic_matrix(KINECT_V1, width / 640) if K is None else K)
 
 
 def write_debug_images(result: Perception, folder: str | Path) -> list[Path]:

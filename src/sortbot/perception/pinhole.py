@@ -1,5 +1,5 @@
-"""The pinhole projection of camera-frame points to pixels (``u = fx x / z + cx``,
-``v = fy y / z + cy``); ``front`` holds its inverse for depth images."""
+"""Pixels of camera-frame points and the image border, on :mod:`sortbot.sensor.pinhole`'s
+projection; ``front`` holds its inverse for depth images."""
 
 from __future__ import annotations
 
@@ -7,14 +7,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Points
-
-Coords = npt.NDArray[np.float64]
-
-
-def project(points: Points, K: npt.NDArray[np.float64]) -> tuple[Coords, Coords]:
-    """Sub-pixel image coordinates (u, v) of (N, 3) points; NaN where z <= 0 (behind)."""
-    z = np.where(points[:, 2] > 0, points[:, 2], np.nan)
-    return K[0, 0] * points[:, 0] / z + K[0, 2], K[1, 1] * points[:, 1] / z + K[1, 2]
+from sortbot.sensor.pinhole import project
 
 
 def pixels(

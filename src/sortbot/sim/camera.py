@@ -15,6 +15,8 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.sensor import KINECT_V1, Mount, RGBDFrame
+from sortbot.sensor.pinhole import intrinsic_matrix
+from sortbot.sensor.pinhole import project as pinhole
 from sortbot.sim.noise import KinectNoise, corrupt
 from sortbot.workcell import WORKCELL
 
@@ -41,8 +43,7 @@ class CameraConfig:
     far: float = 8.0
 
     def K(self) -> FloatArray:
-        fx, fy, cx, cy = self.intrinsics
-        return np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
+        return intrinsic_matrix(self.intrinsics)
 
 
 def view_matrix(mount: Mount) -> FloatArray:
@@ -91,13 +92,13 @@ def metric_depth(buffer: npt.ArrayLike, near: float, far: float) -> npt.NDArray[
 
 
 def project(points_robot: npt.ArrayLike, mount: Mount, config: CameraConfig) -> FloatArray:
-    """Pixel coordinates (u, v) and depth z of robot-frame points, shape (N, 3)."""
+    """Pixel coordinates (u, v) and depth z of robot-frame points, shape (N, 3); u and v are
+    NaN for points behind the camera."""
     pts = np.atleast_2d(np.asarray(points_robot, dtype=np.float64))
     camera_from_robot = np.linalg.inv(mount.robot_from_camera())
     cam = pts @ camera_from_robot[:3, :3].T + camera_from_robot[:3, 3]
-    fx, fy, cx, cy = config.intrinsics
-    z = cam[:, 2]
-    return np.stack((fx * cam[:, 0] / z + cx, fy * cam[:, 1] / z + cy, z), axis=-1)
+    u, v = pinhole(cam, config.K())
+    return np.stack((u, v, cam[:, 2]), axis=-1)
 
 
 @dataclass(frozen=True, eq=False)

@@ -23,7 +23,8 @@ from typing import Literal, get_args
 import numpy as np
 
 from sortbot.scene import SceneObject, SemanticMap
-from sortbot.sensor import KINECT_V1, Mount
+from sortbot.sensor import Mount
+from sortbot.sim.camera import CameraConfig, project
 from sortbot.sim.errors import SimError
 from sortbot.sim.footprint import Footprint, gap
 from sortbot.sim.random_scene import MIN_GAP, random_scene
@@ -208,17 +209,15 @@ def _at_image_edge(
     rng: np.random.Generator, cls: ObjectClass, size: float, mount: Mount
 ) -> tuple[float, float] | None:
     """A spot on the table where the image border cuts the object, 30-70 % of it in view."""
-    fx, fy, cx, cy = KINECT_V1
-    camera_from_robot = np.linalg.inv(mount.robot_from_camera())
+    config = CameraConfig()
     h = cls.geometry(size).extents[2]
     for _ in range(400):
         x = float(rng.uniform(*_TABLE_X))
         y = float(rng.uniform(-_TABLE_Y, _TABLE_Y))
-        p = camera_from_robot @ np.array([x, y, TABLE.top + h / 2, 1.0])
-        if p[2] <= 0.3:
+        u, v, z = (float(c) for c in project([(x, y, TABLE.top + h / 2)], mount, config)[0])
+        if z <= 0.3:
             continue
-        u, v = fx * p[0] / p[2] + cx, fy * p[1] / p[2] + cy
-        r = fx * size / 2 / p[2]  # its half width in pixels
+        r = config.intrinsics[0] * size / 2 / z  # its half width in pixels
         for border, at in ((u, 0.0), (u, 639.0), (v, 0.0), (v, 479.0)):
             inside = (border - at) if at == 0.0 else (at - border)
             if -0.4 * r <= inside <= 0.4 * r:  # 30-70 % of its width in the image
