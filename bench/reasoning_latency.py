@@ -10,8 +10,9 @@ the turn does). On a loaded machine the two part in the tail: a turn the kernel 
 waits for the other processes' time slices (~10 ms each at a load of 7 on two cores), which no
 change to the code shortens; the number of turns preempted (involuntary context switches) is
 printed. After every turn a fixed reference computation (no sortbot code, the same work in
-every commit) is timed the same way, and the turns are printed as a ratio of it: a figure
-that holds from one load to another. The 15-case base runs ``--repeat`` times per round so
+every commit) is timed the same way: its own wall p99 shows the machine's tail for 0.4 ms of
+work, and the turns' CPU time is printed as a ratio of its CPU p50 (a wall-time ratio is not:
+whether either p99 falls on a preempted run flips it). The 15-case base runs ``--repeat`` times per round so
 its p99 is read from over a thousand turns.
 
     python bench/reasoning_latency.py [--lang en|zh] [--cases 10000] [--rounds 20] [--repeat 5]
@@ -282,9 +283,8 @@ def main() -> int:
     )
     unit = pct(ref.cpu, 0.5)
     print(
-        f"ratio {len(small.index)} cases / reference work (CPU p50 {unit * ms:.2f} ms): "
-        f"CPU p50 x{pct(t_small.cpu, 0.5) / unit:.2f}, CPU p99 x{pct(t_small.cpu, 0.99) / unit:.2f}; "
-        f"wall p99 x{pct(t_small.wall, 0.99) / pct(ref.wall, 0.99):.2f} the reference's wall p99"
+        f"ratio {len(small.index)} cases / reference work (its CPU p50 {unit * ms:.2f} ms): "
+        f"CPU p50 x{pct(t_small.cpu, 0.5) / unit:.2f}, CPU p99 x{pct(t_small.cpu, 0.99) / unit:.2f}"
     )
     print(
         f"cold caches (first round, 15 cases): p50 {pct(cold.wall, 0.5) * ms:.2f} ms, "
