@@ -123,7 +123,9 @@ def size_classes(sizes: dict[int, float]) -> dict[int, SizeClass | None]:
 def build_belief(smap: SemanticMap, lexicon: Lexicon, container_names: Iterable[str]) -> Belief:
     """Canonicalise a semantic map into a :class:`Belief`."""
     known_containers = set(container_names)
-    names = {o.id: lexicon.canonical(o.name, "names") for o in smap}
+    keys = {o.id: lexicon.canonical(o.name, "names") for o in smap}
+    split = _names(smap, lexicon, keys)  # a container keeps the key the case base knows it by
+    names = {i: keys[i] if keys[i] in known_containers else n for i, n in split}
     colors, hues = _colors(smap, lexicon)
     by_name: dict[str, dict[int, float]] = {}
     for o in smap:
@@ -131,10 +133,10 @@ def build_belief(smap: SemanticMap, lexicon: Lexicon, container_names: Iterable[
     classes: dict[int, SizeClass | None] = {}
     for group in by_name.values():
         classes.update(size_classes(group))
-    containers = [o for o in smap if names[o.id] in known_containers]
+    containers = [o for o in smap if keys[o.id] in known_containers]
     things = []
     for o in smap:
-        is_container = names[o.id] in known_containers
+        is_container = keys[o.id] in known_containers
         inside = None
         if not is_container:
             for c in containers:
@@ -156,6 +158,21 @@ def build_belief(smap: SemanticMap, lexicon: Lexicon, container_names: Iterable[
             )
         )
     return Belief(tuple(things))
+
+
+def _names(smap: SemanticMap, lexicon: Lexicon, keys: dict[int, str]) -> list[tuple[int, str]]:
+    """Each object's name as a canonical key (``苹果`` -> ``apple``), except where the scene's own
+    values hold two names the lexicon merges (``橙子`` and ``橘子``, both ``orange``): the scene
+    tells them apart, so each keeps its own word; with one of them alone the merge stands."""
+    said: dict[int, str] = {}
+    for o in smap:  # a word of the lexicon's own; "grapes" beside "grape" is one word
+        raw = o.name.strip().lower()
+        direct = any(lexicon.lookup(raw, lang, "names") for lang in ("en", "zh"))
+        said[o.id] = raw if direct else keys[o.id]
+    meanings: dict[str, set[str]] = {}
+    for i, key in keys.items():
+        meanings.setdefault(key, set()).add(said[i])
+    return [(i, key if len(meanings[key]) < 2 else said[i]) for i, key in keys.items()]
 
 
 def _colors(smap: SemanticMap, lexicon: Lexicon) -> tuple[dict[int, str], dict[int, str]]:

@@ -155,6 +155,9 @@ class Resolver:
             category = self._lexicon.concept("categories", concept.key) or concept
             objects = vocab.names - vocab.containers
             members = objects if "*" in category.members else category.members & vocab.names
+            members = members | {  # 橙子 and 橘子 kept apart by the scene are still fruit
+                n for n in objects if self._lexicon.canonical(n, "names") in category.members
+            }
             if concept.key == "container":
                 members = members | vocab.containers
             if concept.key in vocab.names:
