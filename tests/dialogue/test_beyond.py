@@ -59,14 +59,16 @@ def test_several_commands_confirmed_together_and_executed_in_order(
     assert sorted(second_i.objects) == [4, 5] and second_i.to == 7
 
 
-def test_two_objects_into_one_destination_are_two_tasks(session_en: SessionFactory) -> None:
+def test_two_objects_into_one_destination_are_one_intention(session_en: SessionFactory) -> None:
+    """Two tasks are discussed, but what goes into one container is one intention (§3)."""
     first, second, done = talk(
         session_en, "put the big apple and the small ones into the left basket", "two green ones",
         "yes",
     )  # fmt: skip
     assert first.act == "ask" and first.slots == ("Obj_qty",) and "apples" in first.text
     assert second.act == "confirm" and "first" in second.text
-    assert [(sorted(i.objects), i.to) for i in done.intentions] == [([1], 6), ([4, 5], 6)]
+    assert [(sorted(i.objects), i.to) for i in second.intentions] == [([1, 4, 5], 6)]
+    assert [(sorted(i.objects), i.to) for i in done.intentions] == [([1, 4, 5], 6)]
 
 
 @pytest.mark.parametrize(

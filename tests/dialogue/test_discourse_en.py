@@ -339,8 +339,9 @@ def test_two_objects_share_one_destination(session_en: SessionFactory, pantry: S
     first, done = talk(
         session_en, "put the blue mug and the ball into the crate", "yes", scene=pantry, learn=False
     )
-    assert first.act == "confirm" and "first" in first.text
-    assert [(i.objects, i.to) for i in done.intentions] == [((4,), 9), ((6,), 9)]
+    assert first.act == "confirm" and "first" in first.text  # both named when confirming
+    assert [(i.objects, i.to) for i in first.intentions] == [((4, 6), 9)]  # one intention
+    assert [(i.objects, i.to) for i in done.intentions] == [((4, 6), 9)]
 
 
 def test_undo_returns_every_part_of_several_commands(

@@ -125,8 +125,8 @@ def test_two_phrases_answering_which_are_each_a_task_of_the_desire(
     )
     assert asked.act == "mismatch"
     assert both.act == "confirm" and "first" in both.text and ", then " in both.text
-    assert [(i.objects, i.to) for i in both.intentions] == [((1,), 7), ((4,), 7)]
-    assert done.act == "execute" and len(done.intentions) == 2
+    assert [(i.objects, i.to) for i in both.intentions] == [((1, 4), 7)]  # one container: one
+    assert done.act == "execute" and [i.objects for i in done.intentions] == [(1, 4)]
 
 
 def test_one_of_two_phrases_that_needs_more_is_discussed_first(
@@ -140,7 +140,7 @@ def test_one_of_two_phrases_that_needs_more_is_discussed_first(
         learn=False,
     )
     assert which.act == "mismatch" and which.intention is None  # which small red apple?
-    assert [(i.objects, i.to) for i in both.intentions] == [((1,), 7), ((3,), 7)]
+    assert [(i.objects, i.to) for i in both.intentions] == [((1, 3), 7)]
 
 
 def test_two_phrases_that_both_need_more_are_said_back(session_en: SessionFactory) -> None:
@@ -307,7 +307,9 @@ def test_a_second_object_after_a_whole_command_is_not_lost(
     if r.act == "ask":  # "the green ones": how many may be asked first
         r = s.step("both")
     assert r.act == "confirm" and "first" in r.text, r.text
-    assert [(i.objects, i.to) for i in r.intentions] == [((1,), 6), second]
+    # into the same basket: one intention with both (contracts §3); else two, in order
+    same = [((1, *second[0]), 6)] if second[1] == 6 else [((1,), 6), second]
+    assert [(i.objects, i.to) for i in r.intentions] == same
 
 
 def test_colour_ones_then_a_place_is_where_they_go(session_en: SessionFactory) -> None:

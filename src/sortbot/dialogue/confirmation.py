@@ -11,6 +11,7 @@ from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.desire import replenish
+from sortbot.reasoning.intention import one_per_container
 from sortbot.reasoning.interaction import assess_sort
 from sortbot.reasoning.matching import names_containers
 from sortbot.reasoning.slots import about_destination
@@ -50,7 +51,8 @@ class Confirmation(Turns):
             return Reply(self.book.say("stuck"), "fail")
         self.state = replace(confirming, repeats=confirming.repeats + 1)
         key = "again" if confirming.repeats == 0 else "yes_or_no"
-        return Reply(self.book.say(key, question=question), "confirm", (), intention)
+        first, *rest = one_per_container((*(i for i, _ in confirming.before), intention))
+        return Reply(self.book.say(key, question=question), "confirm", (), first, then=tuple(rest))
 
     def _changed_side(self, parse: Parse, confirming: Confirming) -> Parse:
         """ "No, the front one" at confirmation, a phrase that could name the object or the
@@ -143,7 +145,7 @@ class Confirmation(Turns):
         for did, assessed in steps:
             if assessed.destination is not None and assessed.key != "undo":
                 self.history.append(Done(did, assessed.objects, assessed.destination, batch))
-        chain = tuple(i for i, _ in steps)
+        chain = one_per_container(tuple(i for i, _ in steps))
         return Reply(
             self.book.say("execute"),
             "execute",

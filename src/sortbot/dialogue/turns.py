@@ -34,6 +34,7 @@ from sortbot.reasoning.desire import (
     refine_place,
     replenish,
 )
+from sortbot.reasoning.intention import one_per_container
 from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, without_location
 from sortbot.reasoning.matching import excluding, names_containers, sum_expobj
 from sortbot.reasoning.retrieval import Retrieved
@@ -357,7 +358,7 @@ class Turns(Reading, CaseCycle):
                     ),
                 )
                 self.state = Confirming(pending, intention, outcome, before=plan.ready)
-                first, *rest = (*(i for i, _ in plan.ready), intention)
+                first, *rest = one_per_container((*(i for i, _ in plan.ready), intention))
                 return Reply(text, "confirm", (), first, None, explanation, tuple(rest))
             self.state = Confirming(pending, intention, outcome)
             return Reply(text, "confirm", (), intention, None, explanation)

@@ -85,6 +85,27 @@ def return_solution(
     )
 
 
+def one_per_container(chain: Sequence[Intention]) -> tuple[Intention, ...]:
+    """Several sorts said at once that all go into one container ("put the yellow block and
+    the green ball in the bin") are one intention with every object, the solutions one after
+    the other (contracts §2: ``intention`` is what the robot does); any other chain (an undo,
+    two containers, an object twice) stays as it is.
+
+    >>> a = Intention("sort", (4,), 12, (Action("home", (0, 0, 1)),))
+    >>> b = Intention("sort", (7,), 12, (Action("open", (1, 0, 1)),))
+    >>> [(i.objects, i.to, len(i.solution)) for i in one_per_container((a, b))]
+    [((4, 7), 12, 2)]
+    >>> len(one_per_container((a, Intention("sort", (7,), 9, ()))))
+    2
+    """
+    objects = tuple(o for i in chain for o in i.objects)
+    same = len({i.to for i in chain}) == 1 and all(i.act == "sort" for i in chain)
+    if len(chain) < 2 or not same or len(set(objects)) != len(objects):
+        return tuple(chain)
+    solution = tuple(a for i in chain for a in i.solution)
+    return (Intention(act="sort", objects=objects, to=chain[0].to, solution=solution),)
+
+
 def reuse_solution(
     steps: tuple[tuple[str, str, float], ...],
     objects: tuple[tuple[int, tuple[float, float, float]], ...],
