@@ -622,6 +622,8 @@ def test_a_refused_undo_then_plan_leaves_the_table_as_it_is(
         ("take it out again", "undo"),
         ("put the blue mug back", "said back"),  # the blue mug was never moved
         ("put the pear at the back in the crate", "sort"),  # "back" is a place here
+        ("put the pear that's furthest back in the crate", "sort"),  # a place, by degree
+        ("take the pear farther back into the crate", "sort"),
         ("put the ball in the back crate", "sort"),
     ],
 )
