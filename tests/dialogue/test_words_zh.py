@@ -121,3 +121,24 @@ def test_a_colour_with_that_one_inside_is_the_containers(
     last = replies[-1]
     assert last.act == "inform", last.text
     assert last.answer == {"objects": objects}
+
+
+_BAKERY = """<semantic_map frame="robot">
+  <object id="1" name="roll" color="brown" shape="ellipsoid" x="0.40" y="0.10" z="0.67" size="0.10"/>
+  <object id="2" name="cup" color="white" shape="cylinder" x="0.45" y="-0.10" z="0.67" size="0.09"/>
+  <object id="3" name="cup" color="blue" shape="cylinder" x="0.55" y="-0.20" z="0.67" size="0.09"/>
+  <object id="4" name="basket" color="white" shape="box" x="0.30" y="0.55" z="0.65" size="0.26"/>
+</semantic_map>"""
+
+
+def test_a_bread_roll_is_mianbao(session_zh: SessionFactory) -> None:
+    (r,) = talk(session_zh, "把面包放进篮子", scene=parse_map(_BAKERY))
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and list(r.intention.objects) == [1]
+    assert "roll" not in r.text
+
+
+def test_guoqu_after_the_verb_is_no_object(session_zh: SessionFactory) -> None:
+    r = talk(session_zh, "杯子都放过去", "篮子", scene=parse_map(_BAKERY))[-1]
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and sorted(r.intention.objects) == [2, 3]
