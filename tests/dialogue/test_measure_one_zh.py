@@ -42,3 +42,28 @@ def test_that_bunch_is_one(
 def test_that_kind_is_not_one(session_zh: SessionFactory, stall: SemanticMap) -> None:
     (r,) = talk(session_zh, "那种葡萄放篮子里", scene=stall)
     assert not (r.act == "confirm" and r.intention is not None and len(r.intention.objects) == 1)
+
+
+_VEG = """<semantic_map frame="robot">
+  <object id="1" name="茄子" color="紫色" shape="椭球" x="0.30" y="0.22" z="0.72" size="0.20"/>
+  <object id="2" name="茄子" color="紫色" shape="椭球" x="0.30" y="0.02" z="0.69" size="0.14"/>
+  <object id="3" name="茄子" color="紫色" shape="椭球" x="0.30" y="-0.18" z="0.69" size="0.14"/>
+  <object id="4" name="盒子" color="白色" shape="箱形" x="0.46" y="-0.58" z="0.65" size="0.28"/>
+  <object id="5" name="篮子" color="白色" shape="箱形" x="0.46" y="0.58" z="0.65" size="0.28"/>
+</semantic_map>"""
+
+
+@pytest.mark.parametrize(("say", "moved"), [("小茄子，左边那个", [2]), ("小茄子，右边那个", [3])])
+def test_a_named_thing_then_that_one_at_a_place_is_one(
+    session_zh: SessionFactory, say: str, moved: list[int]
+) -> None:
+    r = talk(session_zh, say, "盒子", scene=parse_map(_VEG))[-1]
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and sorted(r.intention.objects) == moved
+    assert r.intention.to == 4
+
+
+def test_a_place_after_a_verb_is_still_the_destination(session_zh: SessionFactory) -> None:
+    (r,) = talk(session_zh, "把大茄子放到左边那个", scene=parse_map(_VEG))
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and list(r.intention.objects) == [1] and r.intention.to == 5

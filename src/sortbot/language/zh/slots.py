@@ -381,14 +381,31 @@ def _topic_place(roles: dict[Role, list[_Phrase]]) -> None:
 
 
 def _count_then_place(roles: dict[Role, list[_Phrase]]) -> None:
-    """一个，最右边那个: after a bare count, a place-only thing phrase says which objects."""
-    if not any(ph.bare and (ph.qty is not None or ph.all_strong) for ph in roles["obj"]):
+    """一个，最右边那个: after a bare count, a place-only thing phrase says which objects; so
+    does a definite one (那个, 这颗) after a thing named with no count or place of its own and no
+    verb before either (小茄子，左边那个: the left one of the small aubergines)."""
+    counted = any(ph.bare and (ph.qty is not None or ph.all_strong) for ph in roles["obj"])
+    named = len(roles["obj"]) == 1 and _unplaced_name(roles["obj"][0])
+    if not (counted or named):
         return
     for ph in list(roles["dest"]):
         places = bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
-        if ph.ctx is None and ph.ref is None and places and ph.nominal and not ph.post:
+        which = counted or (ph.one and ph.qty is None)
+        if ph.ctx is None and ph.ref is None and places and ph.nominal and not ph.post and which:
             roles["dest"].remove(ph)
             roles["obj"].append(ph)
+
+
+def _unplaced_name(ph: _Phrase) -> bool:
+    """A thing named with no verb, count, all or place of its own (小茄子, 红的苹果)."""
+    return (
+        ph.ctx is None
+        and ph.ref is not None
+        and ph.ref.kind == "name"
+        and ph.qty is None
+        and not (ph.all_strong or ph.all_weak or ph.one)
+        and not any(a.kind == "location" for a in (*ph.attrs, *ph.ref.attrs))
+    )
 
 
 def _repaired(phrases: list[_Phrase]) -> list[_Phrase]:
