@@ -86,7 +86,7 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     """The text without its combined place phrases, and the places.
 
     >>> read_places("把第二排左边第一个苹果放到盒子里")
-    ('把苹果放到盒子里', (ZhPlace(start=1, location=None, also=None, rank=None, row='front', row_rank=2), ZhPlace(start=1, location='left', also=None, rank=1, row=None, row_rank=None)))
+    ('把苹果放到盒子里', (ZhPlace(start=1, location=None, also=None, rank=None, row='front', row_rank=2, dest=False), ZhPlace(start=1, location='left', also=None, rank=1, row=None, row_rank=None, dest=False)))
     >>> read_places("左前方的苹果")[1][0].also
     'front'
     """
