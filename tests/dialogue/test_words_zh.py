@@ -142,3 +142,17 @@ def test_guoqu_after_the_verb_is_no_object(session_zh: SessionFactory) -> None:
     r = talk(session_zh, "杯子都放过去", "篮子", scene=parse_map(_BAKERY))[-1]
     assert r.act == "confirm", r.text
     assert r.intention is not None and sorted(r.intention.objects) == [2, 3]
+
+
+def test_two_things_joined_one_absent_says_the_absent_one(session_zh: SessionFactory) -> None:
+    r = talk(session_zh, "我要一个面包跟一个香蕉", scene=parse_map(_BAKERY))[0]
+    assert r.act == "mismatch" and "香蕉" in r.text and "没听懂" not in r.text, r.text
+    r = talk(
+        session_zh,
+        "我要一个面包跟一个香蕉",
+        "没香蕉就算了，面包吧",
+        "篮子",
+        scene=parse_map(_BAKERY),
+    )[-1]
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and list(r.intention.objects) == [1] and r.intention.to == 4

@@ -66,7 +66,9 @@ class Commands(Turns):
             elif (each := self._each_answers(left, right)) is not None:
                 return each  # "which ones?" -> "the big red one and the small green one"
             elif (
-                self._two_objects(left, right, m) and not self._both_named(piece, left, right)
+                self._two_objects(left, right, m)
+                and not self._both_named(piece, left, right)
+                and not self._one_absent(left, right)
             ) or self._two_places(left, right):
                 part = piece if len(piece) <= 80 else piece[:77] + "..."
                 return Reply(self.book.say("not_understood_part", part=part), "ask", self._asked)
@@ -161,6 +163,14 @@ class Commands(Turns):
         names = set(self._lp(piece, self.vocab).obj.names)
         said = [self._lp(t, self.vocab).obj for t in (left, right)]
         return len(names) > 1 and all(s.name in names for s in said)
+
+    def _one_absent(self, left: str, right: str) -> bool:
+        """ "a peach and a banana" with no banana here: the absent one is said back (there is
+        no banana) as for one thing, rather than the sentence as not understood."""
+        a, b = (self._lp(t, self.vocab).obj for t in (left, right))
+        return bool(a.unknown_name) != bool(b.unknown_name) and bool(
+            a.name or a.names or b.name or b.names
+        )
 
     def _two_objects(self, left: str, right: str, m: Markers) -> bool:
         """ "the red one and the green one": two object phrases joined, no verb after "and"."""
