@@ -67,3 +67,12 @@ def test_a_place_after_a_verb_is_still_the_destination(session_zh: SessionFactor
     (r,) = talk(session_zh, "把大茄子放到左边那个", scene=parse_map(_VEG))
     assert r.act == "confirm", r.text
     assert r.intention is not None and list(r.intention.objects) == [1] and r.intention.to == 5
+
+
+@pytest.mark.parametrize("say", ["要樱桃，不过只要前面那串", "要樱桃，前面那串"])
+def test_a_taking_verb_then_that_one_at_a_place_is_one(
+    session_zh: SessionFactory, stall: SemanticMap, say: str
+) -> None:
+    r = talk(session_zh, say, "篮子", scene=stall)[-1]
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and list(r.intention.objects) == [1]

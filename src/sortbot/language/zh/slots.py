@@ -382,8 +382,8 @@ def _topic_place(roles: dict[Role, list[_Phrase]]) -> None:
 
 def _count_then_place(roles: dict[Role, list[_Phrase]]) -> None:
     """一个，最右边那个: after a bare count, a place-only thing phrase says which objects; so
-    does a definite one (那个, 这颗) after a thing named with no count or place of its own and no
-    verb before either (小茄子，左边那个: the left one of the small aubergines)."""
+    does a definite one (那个, 这颗) after a thing named with no count or place of its own
+    (小茄子，左边那个: the left one of the small aubergines; 要樱桃，不过只要前面那串)."""
     counted = any(ph.bare and (ph.qty is not None or ph.all_strong) for ph in roles["obj"])
     named = len(roles["obj"]) == 1 and _unplaced_name(roles["obj"][0])
     if not (counted or named):
@@ -397,9 +397,10 @@ def _count_then_place(roles: dict[Role, list[_Phrase]]) -> None:
 
 
 def _unplaced_name(ph: _Phrase) -> bool:
-    """A thing named with no verb, count, all or place of its own (小茄子, 红的苹果)."""
+    """A thing named with no count, all or place of its own, and no verb but one of taking
+    (小茄子, 要樱桃)."""
     return (
-        ph.ctx is None
+        ph.ctx in (None, "obj")
         and ph.ref is not None
         and ph.ref.kind == "name"
         and ph.qty is None
