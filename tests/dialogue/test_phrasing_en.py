@@ -438,3 +438,37 @@ def test_what_did_you_do_after_an_undo_says_what_went_back(session_en: SessionFa
         "what did you just do?", learn=False,
     )  # fmt: skip
     assert did.act == "inform" and did.answer == {"objects": [1]} and "back" in did.text
+
+
+# -- object phrases joined by "and", said alone: a set (issue 9, heldout7) ---------------------
+
+
+def test_two_counted_phrases_answering_which_are_read_as_a_set(
+    session_en: SessionFactory,
+) -> None:
+    asked, where, parts, done = talk(
+        session_en,
+        "grab three apples",
+        "the two small red ones and the big one",
+        "the right basket",
+        "yes",
+        learn=False,
+    )
+    assert asked.act == "mismatch"
+    assert where.act == "ask" and where.slots[0].startswith("Des_"), where.text
+    assert parts.act == "confirm" and "first" in parts.text, parts.text
+    assert [(sorted(i.objects), i.to) for i in parts.intentions] == [([1, 2, 3], 7)]
+    assert done.act == "execute" and [sorted(i.objects) for i in done.intentions] == [[1, 2, 3]]
+
+
+def test_two_named_objects_said_alone_are_one_request(session_en: SessionFactory) -> None:
+    where, both = talk(
+        session_en,
+        "the big apple and the small green apple at the back",
+        "the right basket",
+        learn=False,
+    )
+    assert where.act == "ask" and where.slots[0].startswith("Des_"), where.text
+    assert both.act == "confirm", both.text
+    ((objects, to),) = [(sorted(i.objects), i.to) for i in both.intentions]
+    assert to == 7 and len(objects) == 2 and objects[0] == 1 and objects[1] in (4, 5)

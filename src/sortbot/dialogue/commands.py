@@ -12,7 +12,7 @@ from sortbot.dialogue.state import Discussing, Pending, Plan
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Mention
 from sortbot.reasoning.belief import select_by_location
-from sortbot.reasoning.desire import replenish
+from sortbot.reasoning.desire import Desire, replenish
 from sortbot.reasoning.interaction import Assessment, assess_sort
 from sortbot.reasoning.slots import about_object
 
@@ -65,6 +65,14 @@ class Commands(Turns):
                 out.extend((left, gapped))  # "put A and B in X": two tasks, one destination
             elif (each := self._each_answers(left, right)) is not None:
                 return each  # "which ones?" -> "the big red one and the small green one"
+            elif self._set_of_objects(left, right):
+                out.extend((left, right))  # "the orange can and the green can": one each
+                if isinstance(self.state, Discussing):
+                    # "grab three balls" -> "the two red ones and the green one": the parts
+                    # say how many each, not the number first asked for
+                    p = self.state.pending
+                    asked_for = Pending(replace(p.desire, qty=None), p.retrieved)
+                    self.state = replace(self.state, pending=asked_for)
             elif (
                 self._two_objects(left, right, m)
                 and not self._both_named(piece, left, right)
@@ -88,6 +96,50 @@ class Commands(Turns):
             if self._is_command(gapped, whole=True) and self._lp(right).affirm is not False:
                 return left, gapped
         return None
+
+    def _set_of_objects(self, left: str, right: str) -> bool:
+        """ "the orange can and the green can", "the two red ones and the green one": two
+        phrases that each name objects and nothing else, said to start a task or to answer
+        which objects; each is a part of the request (one container, one intention)."""
+        if not (self._object_only_or_one(left) and self._object_only_or_one(right)):
+            return False
+        if isinstance(self.state, Discussing) and not (
+            self._asked and about_object(self._asked[0])
+        ):
+            return False
+        # a part the table has nothing for ("and the blue corn") is said back with the rest
+        return self._on_table(left) and self._on_table(right)
+
+    def _on_table(self, text: str) -> bool:
+        """Something on the table fits the objects ``text`` names (of the kind discussed),
+        and the phrase says how many of them, or only one fits."""
+        pending = self._pending
+        discussed = isinstance(self.state, Discussing) and pending is not None
+        base = replace(pending.desire, qty=None) if discussed and pending else Desire("sort")
+        said = self._lp(text, self.vocab)
+        desire, _ = replenish(
+            base, replace(said, dest=Mention()), self._asked, self.vocab.containers
+        )
+        outcome = assess_sort(self.belief, desire)
+        # how many of it is said, or only one fits ("a red one" of three: said back)
+        counted = said.qty is not None or said.plural or len(outcome.fitting) == 1
+        return outcome.key != "mm_none" and counted
+
+    def _object_only_or_one(self, text: str) -> bool:
+        """An object phrase with no verb ("the green can"), or one that says only what the
+        object is like ("the two red ones", "the green one") while objects are discussed."""
+        if self._object_only(text):
+            return True
+        p = self._lp(text, self.vocab)
+        said = p.obj
+        like = bool(said.color or said.size or said.location)
+        return (
+            isinstance(self.state, Discussing)
+            and like
+            and (p.dest.empty or p.dest == said)
+            and p.interrogative is None
+            and fragment(p)
+        )
 
     def _object_only(self, text: str) -> bool:
         """A phrase that names objects and nothing else: no verb, no place to put them, no

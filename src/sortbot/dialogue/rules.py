@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from sortbot.language.base import Parse
+from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.desire import Desire, ObjectSpec
 from sortbot.reasoning.interaction import Assessment
 from sortbot.reasoning.slots import SORT_SLOTS, Slot
@@ -85,7 +85,10 @@ def one_for(parse: Parse, before: ObjectSpec) -> Parse:
     obj = parse.obj
     if obj.empty or obj.name or obj.names or obj.unknown_name or not before.name:
         return parse
-    return replace(parse, obj=replace(obj, name=before.name, names=before.names, word=before.word))
+    named = replace(obj, name=before.name, names=before.names, word=before.word)
+    # a bare phrase ("the green one") was read as either side: with a noun it is the object
+    dest = Mention() if parse.dest == obj else parse.dest
+    return replace(parse, obj=named, dest=dest)
 
 
 def same_destination(parse: Parse, before: Desire) -> Parse:
