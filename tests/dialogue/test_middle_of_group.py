@@ -129,3 +129,14 @@ def test_a_word_narrowing_the_group_named_is_dropped(
 ) -> None:
     make = session_en if lang == "en" else session_zh
     assert _moved(talk(make, *lines, scene=line, learn=False)) == ([3], BASKET)
+
+
+def test_the_middle_one_said_without_a_measure_word_is_one_zh(
+    session_zh: SessionFactory, cups: SemanticMap
+) -> None:
+    """中间的杯子 (no 那个): the middle one is one cup, not a question of how many."""
+    r = talk(session_zh, "把中间的杯子放到盒子里", scene=cups, learn=False)[0]
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and list(r.intention.objects) == [3]
+    (r,) = talk(session_zh, "红杯子里中间的", scene=cups, learn=False)
+    assert r.act == "mismatch", r.text  # two red cups have no middle: the robot asks which

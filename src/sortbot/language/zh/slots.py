@@ -774,6 +774,9 @@ def _quantity(ph: _Phrase, asking: bool) -> Quantity | None:
         return "all"
     if ph.most and not asking:
         return 1  # 最大的苹果: a superlative picks one
+    attrs = (*ph.attrs, *(ph.ref.attrs if ph.ref is not None else ()))
+    if not asking and any(a.kind == "location" and a.key == "middle" for a in attrs):
+        return 1  # 中间的橘子: the middle one is one (two of them have none, and the robot asks)
     if ph.there and ph.bare and not asking:
         return 1  # 桌上那个 answering "not enough kiwis": the one on the table
     return 1 if ph.one and not ph.bare and not asking else None  # 那颗大的, 这辆车
