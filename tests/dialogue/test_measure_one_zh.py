@@ -76,3 +76,14 @@ def test_a_taking_verb_then_that_one_at_a_place_is_one(
     r = talk(session_zh, say, "篮子", scene=stall)[-1]
     assert r.act == "confirm", r.text
     assert r.intention is not None and list(r.intention.objects) == [1]
+
+
+def test_on_the_table_before_a_count_is_where_they_are(session_zh: SessionFactory) -> None:
+    """桌上就两个？那就这两个 after 'not enough': the table is where the two are, not a new
+    object or destination."""
+    r = talk(session_zh, "拿三个小茄子放盒子里", "桌上就两个？那就这两个", scene=parse_map(_VEG))[
+        -1
+    ]
+    assert r.act == "confirm", r.text
+    assert r.intention is not None and sorted(r.intention.objects) == [2, 3]
+    assert r.intention.to == 4

@@ -385,6 +385,9 @@ def _count_then_place(roles: dict[Role, list[_Phrase]]) -> None:
     does a definite one (那个, 这颗) after a thing named with no count or place of its own
     (小茄子，左边那个: the left one of the small aubergines; 要樱桃，不过只要前面那串)."""
     counted = any(ph.bare and (ph.qty is not None or ph.all_strong) for ph in roles["obj"])
+    for ph in list(roles["dest"]) if counted else ():
+        if ph.ref is not None and ph.ref.kind == "platform" and ph.post and ph.ctx is None:
+            roles["dest"].remove(ph)  # 桌上就两个: where the counted things are, not a destination
     named = len(roles["obj"]) == 1 and _unplaced_name(roles["obj"][0])
     if not (counted or named):
         return
