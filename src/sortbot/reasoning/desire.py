@@ -106,16 +106,7 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
             )
             # another kind of object: what was said about the old kind does not carry over
             # ("no yellow apple? then the pear": not a yellow pear)
-            old = replace(
-                old,
-                color=None,
-                size=None,
-                location=None,
-                also=None,
-                rank=None,
-                near=None,
-                group=frozenset(),
-            )
+            old = _without_looks_and_place(old)
         updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
     if new.holds:
         updates["holds"] = new.holds
@@ -170,8 +161,14 @@ def _withdrawn(
             changes.append(Change(slots[attr], str(before), str(after), attr))
     if old.place_key and new.place_key and old.place_key != new.place_key:
         changes.append(Change(slots["location"], old.place_key, new.place_key, "location"))
+    return _without_looks_and_place(old)
+
+
+def _without_looks_and_place(spec: ObjectSpec) -> ObjectSpec:
+    """``spec`` with its colour, size and every word of place (row, landmark, group) dropped:
+    what was said about a thing withdrawn or replaced by another kind."""
     return replace(
-        old,
+        spec,
         color=None,
         size=None,
         location=None,
