@@ -169,10 +169,17 @@ def _names(smap: SemanticMap, lexicon: Lexicon, keys: dict[int, str]) -> list[tu
         raw = o.name.strip().lower()
         direct = any(lexicon.lookup(raw, lang, "names") for lang in ("en", "zh"))
         said[o.id] = raw if direct else keys[o.id]
+    meanings = _meanings(keys, said)
+    return [(i, key if len(meanings[key]) < 2 else said[i]) for i, key in keys.items()]
+
+
+def _meanings(keys: dict[int, str], said: dict[int, str]) -> dict[str, set[str]]:
+    """For each canonical key, the scene's own words that map to it (two or more: the scene
+    keeps them apart)."""
     meanings: dict[str, set[str]] = {}
     for i, key in keys.items():
         meanings.setdefault(key, set()).add(said[i])
-    return [(i, key if len(meanings[key]) < 2 else said[i]) for i, key in keys.items()]
+    return meanings
 
 
 def _colors(smap: SemanticMap, lexicon: Lexicon) -> tuple[dict[int, str], dict[int, str]]:
@@ -185,9 +192,7 @@ def _colors(smap: SemanticMap, lexicon: Lexicon) -> tuple[dict[int, str], dict[i
     for o in smap:
         raw = o.color.strip().lower()
         said[o.id] = raw if raw != keys[o.id] and lexicon.is_shade(raw) else keys[o.id]
-    meanings: dict[str, set[str]] = {}
-    for i, key in keys.items():
-        meanings.setdefault(key, set()).add(said[i])
+    meanings = _meanings(keys, said)
     colors: dict[int, str] = {}
     hues: dict[int, str] = {}
     for i, key in keys.items():
