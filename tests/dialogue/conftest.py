@@ -52,3 +52,27 @@ def talk(make: SessionFactory, *lines: str, **session: object) -> list[Reply]:
     ``lines``, said in turn."""
     s = make(**session)
     return [s.step(line) for line in lines]
+
+
+# five apples in a line, left to right: 1 big red, 2 small green, 3 small red, 4 small red,
+# 5 big green; a basket (6) left, a box (7) right. The two small red ones (3, 4) have no
+# middle, the three red ones (1, 3, 4) do.
+APPLE_LINE = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="apple" color="red" shape="sphere" x="0.35" y="0.30" z="0.67" size="0.09"/>
+  <object id="2" name="apple" color="green" shape="sphere" x="0.35" y="0.15" z="0.66" size="0.065"/>
+  <object id="3" name="apple" color="red" shape="sphere" x="0.35" y="0.00" z="0.66" size="0.065"/>
+  <object id="4" name="apple" color="red" shape="sphere" x="0.35" y="-0.15" z="0.66" size="0.065"/>
+  <object id="5" name="apple" color="green" shape="sphere" x="0.35" y="-0.30" z="0.67" size="0.09"/>
+  <object id="6" name="basket" color="brown" shape="box" x="0.45" y="0.55" z="0.65" size="0.24"/>
+  <object id="7" name="box" color="white" shape="box" x="0.45" y="-0.55" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def line() -> SemanticMap:
+    """The five apples in a line (``APPLE_LINE``)."""
+    from sortbot.scene import parse_map
+
+    return parse_map(APPLE_LINE)

@@ -26,30 +26,12 @@ _CUPS = """<?xml version="1.0" encoding="utf-8"?>
 </semantic_map>
 """
 
-# five apples in a line, left to right: 1 big red, 2 small green, 3 small red, 4 small red,
-# 5 big green; the two small red ones (3, 4) have no middle, the three red ones (1, 3, 4) do
-_LINE = """<?xml version="1.0" encoding="utf-8"?>
-<semantic_map frame="robot">
-  <object id="1" name="apple" color="red" shape="sphere" x="0.35" y="0.30" z="0.67" size="0.09"/>
-  <object id="2" name="apple" color="green" shape="sphere" x="0.35" y="0.15" z="0.66" size="0.065"/>
-  <object id="3" name="apple" color="red" shape="sphere" x="0.35" y="0.00" z="0.66" size="0.065"/>
-  <object id="4" name="apple" color="red" shape="sphere" x="0.35" y="-0.15" z="0.66" size="0.065"/>
-  <object id="5" name="apple" color="green" shape="sphere" x="0.35" y="-0.30" z="0.67" size="0.09"/>
-  <object id="6" name="basket" color="brown" shape="box" x="0.45" y="0.55" z="0.65" size="0.24"/>
-  <object id="7" name="box" color="white" shape="box" x="0.45" y="-0.55" z="0.65" size="0.24"/>
-</semantic_map>
-"""
 BASKET, BOX = 6, 7
 
 
 @pytest.fixture(scope="module")
 def cups() -> SemanticMap:
     return parse_map(_CUPS)
-
-
-@pytest.fixture(scope="module")
-def line() -> SemanticMap:
-    return parse_map(_LINE)
 
 
 def _moved(replies: list[Reply]) -> tuple[list[int], int | None]:

@@ -10,7 +10,7 @@ import pytest
 from sortbot import data_dir
 from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, read_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import APPLE_LINE, SessionFactory, talk
 
 # shades.xml: cups 1 teal, 2 turquoise, 3 scarlet (front row), 4 crimson; 5 a lime (the
 # fruit), 6 a lime-coloured ball; cans 7 navy, 8 blue; 9 an orange; kiwi 10 in the bowl,
@@ -184,27 +184,6 @@ def test_a_cyan_cup_is_either_shade(session_en: SessionFactory, shades: Semantic
 
 
 # -- "middle" within the group named, when another word narrowed it -----------------------
-
-# five apples in a line, left to right: 1 big red, 2 small green, 3 small red, 4 small red,
-# 5 big green; a basket left, a box right
-_LINE = """<?xml version="1.0" encoding="utf-8"?>
-<semantic_map frame="robot">
-  <object id="1" name="apple" color="red" shape="sphere" x="0.35" y="0.30" z="0.67" size="0.09"/>
-  <object id="2" name="apple" color="green" shape="sphere" x="0.35" y="0.15" z="0.66" size="0.065"/>
-  <object id="3" name="apple" color="red" shape="sphere" x="0.35" y="0.00" z="0.66" size="0.065"/>
-  <object id="4" name="apple" color="red" shape="sphere" x="0.35" y="-0.15" z="0.66" size="0.065"/>
-  <object id="5" name="apple" color="green" shape="sphere" x="0.35" y="-0.30" z="0.67" size="0.09"/>
-  <object id="6" name="basket" color="brown" shape="box" x="0.45" y="0.55" z="0.65" size="0.24"/>
-  <object id="7" name="box" color="white" shape="box" x="0.45" y="-0.55" z="0.65" size="0.24"/>
-</semantic_map>
-"""
-
-
-@pytest.fixture(scope="module")
-def line() -> SemanticMap:
-    from sortbot.scene import parse_map
-
-    return parse_map(_LINE)
 
 
 @pytest.mark.parametrize(
@@ -381,7 +360,7 @@ def test_the_proposal_uses_the_maps_own_word(session_en: SessionFactory) -> None
     from sortbot.scene import parse_map
 
     mugs = parse_map(
-        _LINE.replace('name="apple" color="red"', 'name="mug" color="red"').replace(
+        APPLE_LINE.replace('name="apple" color="red"', 'name="mug" color="red"').replace(
             'name="apple" color="green"', 'name="mug" color="green"'
         )
     )
