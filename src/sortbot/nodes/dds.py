@@ -72,6 +72,12 @@ class Discovery:
 #: minutes; with 60 s, none of six runs did. A node's own liveliness is its heartbeat on
 #: ``alive``, watched by the supervisor, not this lease.
 LEASE_S = 60
+#: s between a participant's own announcements (Cyclone's default is 30 s). A participant
+#: whose announcements to a peer are lost stays unknown to it until one gets through; with
+#: 30% loss and 30 s, a pair of the lossy-link test's nodes stayed apart for 60-90 s about
+#: once in a hundred, and the test has dozens of pairs: the robot's greeting never reached
+#: the user's side in two minutes (one CI run). With 5 s the wait is seconds.
+SPDP_INTERVAL_S = 5
 
 
 def discovery_config(d: Discovery) -> str:
@@ -90,7 +96,8 @@ def discovery_config(d: Discovery) -> str:
         "<AllowMulticast>false</AllowMulticast><MaxMessageSize>65500B</MaxMessageSize></General>"
         f"<Discovery><ParticipantIndex>auto</ParticipantIndex>"
         f"<MaxAutoParticipantIndex>{d.max_participants}</MaxAutoParticipantIndex>"
-        f"<Peers>{peers}</Peers><LeaseDuration>{LEASE_S} s</LeaseDuration></Discovery>"
+        f"<Peers>{peers}</Peers><SPDPInterval>{SPDP_INTERVAL_S} s</SPDPInterval>"
+        f"<LeaseDuration>{LEASE_S} s</LeaseDuration></Discovery>"
         f"<Internal>{lossy}<SocketReceiveBufferSize min='default' max='16MB'/></Internal>"
         "</Domain></CycloneDDS>"
     )

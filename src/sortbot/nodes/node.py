@@ -35,27 +35,50 @@ class Direct(Inbox):
 
 
 class Liveliness:
-    """When each node was last heard; ``lost(name)`` once a lease has passed without it."""
+    """When each node was last heard; ``lost(name)`` once a lease has passed without it while
+    others were heard.
 
-    def __init__(self, lease: float) -> None:
+    The verdict needs evidence: the watcher must itself have been hearing heartbeats (any
+    node's, its own among them). A watcher whose process (or host) was starved for longer than
+    a lease wakes to a backlog of beats; judged on the first of them, every other node would
+    look lost (under load on 2 cores the arm was stopped mid-motion that way). So after a gap
+    in *all* beats of more than half a lease (and two beat periods), every node gets a fresh lease from the moment
+    the watcher hears again, and no node is judged lost while nothing at all is heard.
+    """
+
+    def __init__(self, lease: float, clock: Callable[[], float] = time.monotonic) -> None:
         self.lease = lease
+        self._clock = clock
         self._seen: dict[str, float] = {}
+        self._last_any: float | None = None
         self._lock = threading.Lock()
 
+    @property
+    def _starved(self) -> float:
+        """s without any beat after which the watcher, not the others, was away."""
+        return max(self.lease / 2, 2 * HEARTBEAT)
+
     def heard(self, msg: std.Header) -> None:
+        now = self._clock()
         with self._lock:
-            self._seen[msg.frame_id] = time.monotonic()
+            if self._last_any is not None and now - self._last_any > self._starved:
+                self._seen = dict.fromkeys(self._seen, now)  # the watcher was away, not they
+            self._seen[msg.frame_id] = now
+            self._last_any = now
 
     def alive(self, name: str) -> bool:
         with self._lock:
             seen = self._seen.get(name)
-        return seen is not None and time.monotonic() - seen <= self.lease
+        return seen is not None and self._clock() - seen <= self.lease
 
     def lost(self, name: str) -> bool:
-        """Heard once, then silent for longer than the lease."""
+        """Heard once, then silent for longer than the lease while other beats arrived."""
+        now = self._clock()
         with self._lock:
-            seen = self._seen.get(name)
-        return seen is not None and time.monotonic() - seen > self.lease
+            seen, last_any = self._seen.get(name), self._last_any
+        if seen is None or last_any is None or now - last_any > self._starved:
+            return False
+        return now - seen > self.lease
 
 
 class Node(Lifecycle):
