@@ -62,7 +62,8 @@ class Commands(Turns):
             elif whole and self._is_command(gapped):
                 out.extend((left, gapped))
             elif self._shares_destination(left, gapped, m):
-                out.extend((left, gapped))  # "put A and B in X": two tasks, one destination
+                # "put A and B in X": two tasks, one destination
+                out.extend((self._each(left, gapped, m), gapped))
             elif (each := self._each_answers(left, right)) is not None:
                 return each  # "which ones?" -> "the big red one and the small green one"
             elif self._set_of_objects(left, right):
@@ -175,6 +176,17 @@ class Commands(Turns):
             if not (a.obj.name or a.obj.names) or not own:
                 return False
         return a.dest.empty and not a.obj.empty and a.interrogative is None
+
+    def _each(self, left: str, gapped: str, m: Markers) -> str:
+        """ "A和B都放…": a word of each said after the second object (都) is of the first
+        one too, when the first says no number of its own; ``left`` with it said."""
+        said = m.find(gapped, m.each_after)
+        if not said or self._lp(gapped, self.vocab).qty != "all":
+            return left
+        if self._lp(left, self.vocab).qty is not None:
+            return left  # 一个苹果和梨都…: its own number stands
+        s, e = said[0]
+        return f"{left} {gapped[s:e]}" if m.spaced else left + gapped[s:e]
 
     def _is_command(self, text: str, whole: bool = False) -> bool:
         """A piece that is a command of its own: a sorting verb with an object, or an object

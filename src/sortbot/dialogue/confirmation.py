@@ -144,7 +144,9 @@ class Confirmation(Turns):
         batch = self.history[-1].batch + 1 if self.history else 1
         for did, assessed in steps:
             if assessed.destination is not None and assessed.key != "undo":
-                self.history.append(Done(did, assessed.objects, assessed.destination, batch))
+                self.history.append(
+                    Done(did, assessed.objects, assessed.destination, batch, assessed.desire)
+                )
         chain = one_per_container(tuple(i for i, _ in steps))
         return Reply(
             self.book.say("execute"),

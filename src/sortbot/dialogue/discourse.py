@@ -40,6 +40,8 @@ _KEYS = (
     "if_absent",
     "undo_particle",
     "contrast",
+    "each_after",
+    "one_more",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -85,6 +87,10 @@ class Markers:
     undo_particle: tuple[str, ...] = ()
     #: words that set two commands against each other ("… but B in Y", "…，而…")
     contrast: tuple[str, ...] = ()
+    #: said after two joined objects, of each of them (苹果和梨都放…): the first one's too
+    each_after: tuple[str, ...] = ()
+    #: one more of what was just moved, to the same place (再来一个, 再拿两个)
+    one_more: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -221,6 +227,8 @@ def markers(lang: str) -> Markers:
         lists["if_absent"],
         lists["undo_particle"],
         lists["contrast"],
+        lists["each_after"],
+        lists["one_more"],
     )
 
 

@@ -13,9 +13,9 @@ from sortbot.dialogue.state import Confirming, Done, Idle, Pending, Plan
 from sortbot.language.base import Mention
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.cases import PICK_AND_PLACE
-from sortbot.reasoning.desire import Desire
+from sortbot.reasoning.desire import Desire, replenish
 from sortbot.reasoning.intention import Intention, return_solution
-from sortbot.reasoning.interaction import Assessment, without_location
+from sortbot.reasoning.interaction import Assessment, assess_sort, without_location
 from sortbot.reasoning.matching import fits
 
 
@@ -69,6 +69,64 @@ class Memory(Commands):
                         {"objects": [t.id for t in moved]},
                     )
         return None  # nothing of the kind was moved: an ordinary "where is …?" question
+
+    def _one_more(self, text: str, m: Markers) -> Reply | None:
+        """ "再来一个", "再拿两个", "再来一个红的": more of what the last move was asked for,
+        into the same container (unless a new one is said), from what is still on the table;
+        None when the utterance is no such request (it names a kind of its own, or asks)."""
+        last = self.history[-1] if self.history else None
+        if last is None or last.desire is None or not isinstance(self.state, Idle):
+            return None
+        if not m.says(text, m.one_more):
+            return None
+        parse = self._lp(text, self.vocab)
+        said = parse.obj
+        if parse.interrogative is not None or said.name or said.names or said.unknown_name:
+            return None  # 再拿一个苹果: a request of its own
+        dest = parse.dest if parse.dest != said else Mention()
+        if parse.dest == said:
+            parse = replace(parse, dest=Mention())
+        same = last.destination
+        # the same kind of thing; where the last one stood only told which it was
+        obj = replace(
+            last.desire.obj,
+            thing=None,
+            location=None,
+            also=None,
+            rank=None,
+            row=None,
+            row_rank=None,
+            near=None,
+        )
+        into = (
+            Mention()
+            if not dest.empty
+            else replace(
+                last.desire.dest, name=same.name, names=frozenset({same.name}), thing=same.id
+            )
+        )
+        base = replace(
+            last.desire, qty=None, exclude=None, obj=obj, dest=into, dest_id=None, text=""
+        )
+        qty = parse.qty if parse.qty is not None else 1
+        desire, _ = replenish(base, replace(parse, qty=qty), (), self.vocab.containers)
+        self._suppose(self._after_moves())
+        retrieved = self._retrieve(parse, ("sort",), desire.slot_values())
+        outcome = assess_sort(self.belief, desire)
+        return self._reply_for(outcome, [], Pending(outcome.desire, retrieved))
+
+    def _after_moves(self) -> Belief:
+        """The table with what the history moved in the containers it went to (a session
+        that is told no new look still sees it where it was)."""
+        put = {t.id: d.destination for d in self.history for t in d.moved}
+        return Belief(
+            tuple(
+                replace(t, inside=put[t.id].id, xyz=put[t.id].xyz)
+                if t.id in put and t.inside is None and not t.container
+                else t
+                for t in self.belief.things
+            )
+        )
 
     def _beside_undo(self, text: str, m: Markers) -> Beside | None:
         """What an undo utterance asks for besides the undo ("…, and put it in the right

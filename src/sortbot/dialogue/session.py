@@ -78,7 +78,7 @@ class Session(Confirmation, Again, Commands):
                 self.book.say("not_understood_word", word=word, part=part), "ask", self._asked
             )
         text = self._without_echo(text)
-        memory = self._memory_turn(text, m) or self._moved_again(text, m)
+        memory = self._memory_turn(text, m) or self._one_more(text, m) or self._moved_again(text, m)
         if memory is not None:
             return memory
         if not isinstance(self.state, Confirming):

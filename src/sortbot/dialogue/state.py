@@ -75,6 +75,7 @@ class Done:
     moved: tuple[Thing, ...]  # the objects as they were before the move (where they came from)
     destination: Thing
     batch: int = 0  # the confirmation it was executed with (several commands share one)
+    desire: Desire | None = None  # what was asked for ("one more": the same again)
 
 
 @dataclass(frozen=True)

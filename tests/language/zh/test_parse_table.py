@@ -90,6 +90,7 @@ ROWS: list[tuple[str, Vocabulary, M]] = [
         APPLES,
         {
             **S,
+            "qty": 1,  # the nearest one: a superlative picks one
             **obj(name="apple", location="nearest"),
             "dest": {"name": "basket", "location": "right"},
         },

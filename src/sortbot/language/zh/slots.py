@@ -33,6 +33,8 @@ from sortbot.language.zh.wordlists import WordLists
 
 Role = Literal["obj", "dest", "ask"]
 Ctx = Literal["obj", "dest", "put"] | None
+#: Places said as a distance from the robot (最近的, 近一点): the superlative picks one.
+_BY_DISTANCE = frozenset({"nearest", "farthest"})
 #: Most unknown words reported (a garbage input must not produce a garbage reply).
 MAX_UNKNOWN = 8
 #: 另 / 另外 / 另一边: "the other".
@@ -701,8 +703,10 @@ def _add_word(
         if cur.ref is not None and cur.ref.kind == "platform":
             return "new"  # modifiers precede their noun: 桌上|小的青的 starts another phrase
         cur.attrs.extend(attrs)  # 橙 is a colour unless the scene has oranges
-        if "最" in t.lemma and any(a.kind == "size" for a in attrs):
-            cur.most = True  # 最大的, 个头最小的: the one that is most so
+        if "最" in t.lemma and any(
+            a.kind == "size" or (a.kind == "location" and a.key in _BY_DISTANCE) for a in attrs
+        ):
+            cur.most = True  # 最大的, 个头最小的, 最近的: the one that is most so
         return "ok"
     if ref is not None and ref.kind in _NAMED and (ref.direct or t.pos in ("NOUN", "X")):
         if cur.ref is not None and cur.ref.kind in _NAMED and not cur.last_word:

@@ -73,6 +73,8 @@ def _guess_pos(word: str, cilin: Cilin) -> Pos:
     return "X"
 
 
+#: "Again" before a verb (再来一个, 又拿了两个).
+_AGAIN = frozenset("再又")
 #: jieba tags for our function words jieba does not know (by ``zh.json`` list).
 _LIST_TAGS = {
     "qualifiers": "y", "greetings": "e", "yes": "e", "no": "e", "negators": "d",
@@ -136,6 +138,13 @@ class Tagger:
                 yield head, self._tags.get(head)  # 就要, 请拿: a qualifier glued to a verb
                 yield rest, self._tags.get(rest)
                 continue
+            verb = self._verb_after_again(word)
+            if verb:
+                # 再来一个, 又拿两个: jieba's idiom is "again" + a sorting verb + a count
+                yield head, "d"
+                yield verb, "v"
+                yield from self._segmenter.cut(word[1 + len(verb) :])
+                continue
             if word not in self._tags and self._glued(head, rest):
                 yield head, self._tags.get(head)  # 那大, 这辆, 支笔: two words jieba joined
                 yield rest, self._tags.get(rest)
@@ -155,6 +164,15 @@ class Tagger:
                     yield from ((p, self._tags.get(p)) for p in parts)
                     continue
             yield word, tag
+
+    def _verb_after_again(self, word: str) -> str | None:
+        """The sorting verb right after 再/又 in a word jieba keeps whole (再来一个: 来)."""
+        if len(word) < 3 or word[0] not in _AGAIN:
+            return None
+        lists = self._lists
+        verbs = lists.pick_verbs | lists.put_verbs | lists.counted_pick_verbs
+        found = [v for v in verbs if word.startswith(v, 1) and len(word) > 1 + len(v)]
+        return max(found, key=len) if found else None
 
     def _glued(self, head: str, rest: str) -> bool:
         """A demonstrative or a measure word glued to a measure word, attribute or name."""
