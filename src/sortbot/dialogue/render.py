@@ -356,7 +356,8 @@ class Renderer:
         """ "Which basket: the left basket or the right basket?" """
         d = o.desire
         place = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
-        named = tuple(c for c in belief.containers if not place.name or c.name == place.name)
+        kinds = place.names or {place.name}  # (a word of two kinds here: 桶, a bin or a bucket)
+        named = tuple(c for c in belief.containers if not place.name or c.name in kinds)
         # "the green basket" of two green ones, "the white one" of a white basket and a white
         # bowl: the choice is between those two
         colored = tuple(c for c in named if place.color and c.color == place.color)

@@ -122,6 +122,18 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
     for i, t in enumerate(tokens):
         if labels[i] is None:
             labels[i] = _word_label(t, lists, cilin)
+    for i in range(1, n - 1):
+        before, after = labels[i - 1], labels[i + 1]
+        measure = texts[i] in lists.ba or texts[i] in lists.noun_measures
+        if (
+            measure
+            and before is not None
+            and before.label is L.DEM
+            and before.quantity is None
+            and after is not None
+            and after.label is L.WORD
+        ):
+            labels[i] = Label(L.MW)  # 那把叉子, 这盒牛奶: a measure word, not 把 / a box
     for i in range(n - 1):
         after = labels[i + 1]
         counted = after is not None and (
@@ -187,7 +199,8 @@ def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
         return Label(L.DEG)
     if w in lists.existence_verbs:
         return Label(L.EXIST)
-    quantity = read_quantity(w, lists.measure_words) if t.pos in ("NUM", "NOUN", "X") else None
+    measures = lists.measure_words | lists.noun_measures
+    quantity = read_quantity(w, measures) if t.pos in ("NUM", "NOUN", "X") else None
     if quantity is None and t.pos in ("NOUN", "VERB", "X") and _verb_one(w, lists):
         quantity = 1  # 换个, 挑个: a verb with 个 is 换一个
     if quantity == "question":

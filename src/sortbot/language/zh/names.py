@@ -147,7 +147,12 @@ class Resolver:
             names = self._lexicon.lookup(word, lang, "names")
             if names:  # 桶 is a bin or a bucket, 萝卜 a carrot or a radish: the scene's one
                 present = [c for c in names if c.key in vocab.names]
-                return self._concept_ref((present or names)[0], word, vocab)
+                ref = self._concept_ref((present or names)[0], word, vocab)
+                if len(present) > 1 and ref.kind == "name":
+                    # the scene has both (盘子: a plate and a tray): either, as the role and
+                    # the rest of the description decide (an object is no container)
+                    ref = replace(ref, names=frozenset(c.key for c in present))
+                return ref
         return None
 
     def _concept_ref(self, concept: Concept, word: str, vocab: Vocabulary) -> Ref:

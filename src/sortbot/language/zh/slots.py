@@ -393,9 +393,11 @@ def _count_then_place(roles: dict[Role, list[_Phrase]]) -> None:
     named = len(roles["obj"]) == 1 and _unplaced_name(roles["obj"][0])
     if not (counted or named):
         return
+    # 那个黄梨，左边的: a place said after the thing, with no container said anywhere
+    alone = len(roles["dest"]) == 1
     for ph in list(roles["dest"]):
         places = bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
-        which = counted or (ph.one and ph.qty is None)
+        which = counted or ((ph.one or alone) and ph.qty is None)
         if ph.ctx is None and ph.ref is None and places and ph.nominal and not ph.post and which:
             roles["dest"].remove(ph)
             roles["obj"].append(ph)
@@ -408,8 +410,8 @@ def _unplaced_name(ph: _Phrase) -> bool:
         ph.ctx in (None, "obj")
         and ph.ref is not None
         and ph.ref.kind == "name"
-        and ph.qty is None
-        and not (ph.all_strong or ph.all_weak or ph.one)
+        and (ph.qty is None or (ph.one and ph.qty == 1))  # 那个黄梨: that one, no count
+        and not (ph.all_strong or ph.all_weak)
         and not any(a.kind == "location" for a in (*ph.attrs, *ph.ref.attrs))
     )
 
