@@ -42,6 +42,7 @@ _KEYS = (
     "contrast",
     "each_after",
     "one_more",
+    "restrict",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -91,6 +92,9 @@ class Markers:
     each_after: tuple[str, ...] = ()
     #: one more of what was just moved, to the same place (再来一个, 再拿两个)
     one_more: tuple[str, ...] = ()
+    #: a contrast that narrows what was said, not one that leaves something out ("the
+    #: cherries, but only the red ones"): the last word stays, the contrast goes
+    restrict: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -151,6 +155,19 @@ class Markers:
             if obj.strip():
                 rest = tail[len(obj) :]
                 return f"{text[:s]}{verb} {obj.strip()} {particle}{rest}"
+        return text
+
+    def restricted(self, text: str) -> str:
+        """ "the cherries, but only the red ones" -> "the cherries, only the red ones": a
+        contrast that narrows the phrase before it is no exclusion; what follows it says
+        more about the same objects.
+
+        >>> markers("en").restricted("the cherries but only the red ones, in the basket")
+        'the cherries, only the red ones, in the basket'
+        """
+        for s, e in reversed(self.find(text, self.restrict)):
+            word = text[s:e].split()[-1] if self.spaced else text[s:e]
+            text = f"{text[:s].rstrip(' ,')}, {word}{text[e:]}" if self.spaced else text
         return text
 
     def says(self, text: str, phrases: Sequence[str]) -> bool:
@@ -229,6 +246,7 @@ def markers(lang: str) -> Markers:
         lists["contrast"],
         lists["each_after"],
         lists["one_more"],
+        lists["restrict"],
     )
 
 

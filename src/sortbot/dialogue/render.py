@@ -225,7 +225,8 @@ class Renderer:
     def outcome(self, o: Assessment, belief: Belief) -> str:
         d = o.desire
         say = self.book.say
-        them = say("them") if d.qty not in (1,) else say("it")
+        one = d.qty == 1 or (d.qty == "all" and len(o.objects) == 1)  # all of one: "it"
+        them = say("it") if one else say("them")
         if o.key in _ABOUT_CONTAINERS and not belief.containers:
             seen = belief.items
             if not seen:

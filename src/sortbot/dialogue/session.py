@@ -69,7 +69,7 @@ class Session(Confirmation, Again, Commands):
         held = self._if_absent(text, m)
         if isinstance(held, Reply):
             return held
-        text = held
+        text = m.restricted(held)  # "…, but only the red ones": no exclusion
         word = m.unhandled_word(text)
         if word is not None and not self._lp(text).any_choice:  # "the left or the right, any"
             # "or", "unless": a word that changes the meaning is said back, and nothing moves

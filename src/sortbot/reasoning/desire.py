@@ -197,12 +197,18 @@ def replenish(
     obj_mention, dest_mention = parse.obj, parse.dest
     asked_dest = any(about_destination(s) for s in asked)
     asked_obj = any(about_object(s) for s in asked)
+    one_object = False
     if obj_mention == dest_mention and not obj_mention.empty:
         # The language could not tell whose phrase it is ("the green one"): what was asked decides.
-        if asked_dest and not asked_obj:
+        if (asked_dest and not asked_obj) or (parse.sort_cue and _place_only(obj_mention)):
+            # (a verb said, and a place that is still either's - 放到后面右边那个里面: where
+            # it goes)
             obj_mention = Mention()
         else:
             dest_mention = Mention()
+            # "the one at the front left" taken as the object: one thing (the language marks
+            # the number, "the green ones" being several)
+            one_object = parse.plural is False and parse.qty is None
     only_obj = not obj_mention.empty and dest_mention.empty
     only_dest = obj_mention.empty and not dest_mention.empty
     if asked_dest and not asked_obj and only_obj and obj_mention.name in (None, *containers):
@@ -254,6 +260,8 @@ def replenish(
     if said_qty == 1 and obj_mention.empty and not parse.obj.empty and not dest_mention.empty:
         # the phrase answered "where?": its "that one" (红色的那个) is one container, not one object
         said_qty = None
+    if said_qty is None and one_object and qty is None:
+        said_qty = 1
     if said_qty is not None:
         if qty is not None and qty != said_qty:
             changes.append(Change("Obj_qty", str(qty), str(said_qty), "qty"))
@@ -273,6 +281,16 @@ def replenish(
         exclude=parse.exclude or desire.exclude,
     )
     return new, changes
+
+
+def _place_only(m: Mention) -> bool:
+    """A mention that says only where ("the one at the back right")."""
+    return m.placed and without_place(m).empty
+
+
+def without_place(m: Mention) -> Mention:
+    """``m`` without any word of place (direction, rank, row)."""
+    return replace(m, location=None, also=None, rank=None, row=None, row_rank=None)
 
 
 _AXES = {"left": "y", "right": "y", "front": "x", "back": "x"}

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 from sortbot.language.base import Landmark
-from sortbot.reasoning.belief import Belief, Thing, on_side
+from sortbot.reasoning.belief import Belief, Thing, on_side, tied_first
 from sortbot.reasoning.desire import Desire, ObjectSpec
 from sortbot.reasoning.errors import ReasoningError
 from sortbot.reasoning.landmarks import closest
@@ -143,11 +143,14 @@ def _assess_sort(belief: Belief, desire: Desire, dest_out: ObjectSpec | None) ->
     if om.location_failed:
         # "the second from the left in the back row" with no kind named: the rows and ranks
         # are those of one kind of object, so what it is may settle it
-        unnamed = spec.row is not None and not (spec.name or spec.names or spec.unknown_name)
+        # ("the leftmost one" with no kind named: likewise)
+        unnamed = spec.placed and not (spec.name or spec.names or spec.unknown_name)
         slots: tuple[Slot, ...] = ("Obj_name", "Obj_location") if unnamed else ("Obj_location",)
-        return Assessment(
-            "mismatch", "mm_location", slots, desire, fitting=om.fitting, map_match=0.0
-        )
+        among = om.fitting
+        if unnamed and spec.location is not None and spec.also is None and spec.rank is None:
+            # the choice is between those that share that place, not any of the whole table
+            among = tied_first(om.fitting, spec.location) or among
+        return Assessment("mismatch", "mm_location", slots, desire, fitting=among, map_match=0.0)
     if om.value is not None and om.value < 1:
         return Assessment(
             "mismatch", "mm_few", ("Obj_qty",), desire, fitting=om.fitting, map_match=om.value

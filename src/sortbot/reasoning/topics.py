@@ -116,8 +116,10 @@ def _open_question(d: Desire) -> bool:
 
 def _has_object(d: Desire) -> bool:
     """The object is named, or picked by the row it stands in ("the middle one of the back
-    row": a row is a row of objects) or by a landmark (篮子前面的那个)."""
-    return bool(d.obj.name or d.obj.names or d.obj.unknown_name or d.obj.row or d.obj.near)
+    row": a row is a row of objects), by a landmark (篮子前面的那个) or by its place among
+    the things on the platform ("the one at the front left")."""
+    o = d.obj
+    return bool(o.name or o.names or o.unknown_name or o.row or o.near or o.location)
 
 
 SORTING = TopicTree(

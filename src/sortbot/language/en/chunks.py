@@ -38,7 +38,9 @@ class Chunk:
     location: str | None = None
     location_after_head: bool = False
     qty: Quantity | None = None
-    article: str | None = None  # "a" (a, an, another) or "the" (the, this, that)
+    #: "a" (a, an, another), "some" (some, several: how many is left open) or "the" (the,
+    #: this, that)
+    article: str | None = None
     plural: bool = False
     verb: Word | None = None  # the verb right before it (governs it)
     compound: tuple[str, ...] = field(default=())
@@ -219,6 +221,9 @@ class _Scan:
             b.update(loc.end - 1, location=loc.value, location_after_head=True)
         elif b.cur is not None and b.cur.head is None and b.cur.location is None:
             b.update(loc.end - 1, location=loc.value)
+        elif b.cur is not None and b.cur.head is None and _joins(b.cur, loc.value):
+            # "on the back left hand side": the second direction in several words
+            b.update(loc.end - 1, also=b.cur.location, location=loc.value)
         else:
             b.open(
                 i,
@@ -258,7 +263,8 @@ class _Scan:
         if last_word.norm in words.everything_words:
             b.update(qty.end - 1, head=last_word, head_lemma=last_word.norm)
         elif words.pronouns.at(self.norms, qty.end - 1) is not None and qty.end - qty.start > 1:
-            b.update(qty.end - 1, pronoun=True)
+            # "only the one (on the left)": a "one" that stands for the noun said before
+            b.update(qty.end - 1, pronoun=True, one=last_word.norm in ("one", "ones"))
         return qty.end
 
     def _preposition(self, i: int, w: Word) -> int | None:
@@ -269,8 +275,9 @@ class _Scan:
             return i + 1  # a verb particle: "pick up", "put down"
         end, text, kinds = prep
         cur = self.b.cur
-        if text == "of" and cur is not None and cur.head is None and cur.qty is not None:
-            return end  # partitive: "two of the apples" keeps the quantity
+        counted = cur is not None and (cur.qty is not None or cur.article == "some")
+        if text == "of" and cur is not None and cur.head is None and counted:
+            return end  # partitive: "two of the apples" keeps the quantity ("some of": none)
         self.b.open(i, prep=text, prep_kinds=kinds, after_be=self._after_be(i))
         self.b.update(end - 1)
         return end
@@ -284,7 +291,13 @@ class _Scan:
         b = self.b
         if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
             b.close()
-        article = "a" if w.norm in self.words.singular_articles else "the"
+        article = (
+            "a"
+            if w.norm in self.words.singular_articles
+            else "some"
+            if w.norm in self.words.open_articles
+            else "the"
+        )
         if b.cur is None:
             b.open(i, article=article)
         else:
@@ -358,6 +371,16 @@ class _Scan:
         b = self.b
         if not (w.pos == "NOUN" or (w.pos == "X" and b.cur is not None and not b.cur.pronoun)):
             return None
+        cur = b.cur
+        if (
+            w.lemma in self.words.place_nouns
+            and cur is not None
+            and cur.head is None
+            and not cur.pronoun
+            and cur.location is not None
+        ):
+            b.update(i)  # "in the back left corner", "at the right end": a place, no thing
+            return i + 1
         if b.cur is not None and b.cur.pronoun:
             b.close()
         prev = b.cur.head if b.cur is not None else None

@@ -88,8 +88,11 @@ class EnglishWords:
     numbers: Mapping[str, int]
     ordinals: Mapping[str, int]
     row_words: frozenset[str]
+    #: nouns that end a place and name no thing ("the back left corner", "the far side")
+    place_nouns: frozenset[str]
     quantities: PhraseSet[int | str]
     singular_articles: frozenset[str]
+    open_articles: frozenset[str]  # "some", "several": a number not said
     qualifiers_anywhere: PhraseSet[bool]
     qualifiers_lead: PhraseSet[bool]
     sort_verbs: frozenset[str]
@@ -175,8 +178,10 @@ def _build(
         numbers={k: int(v) for k, v in raw["numbers"].items()},
         ordinals={k: int(v) for k, v in raw["ordinals"].items() if not k.startswith("_")},
         row_words=frozenset(_strings(raw["row_words"])),
+        place_nouns=frozenset(_strings(raw["place_nouns"])),
         quantities=PhraseSet.of(valued(raw["quantity_phrases"])),
         singular_articles=words("singular_articles"),
+        open_articles=words("open_articles"),
         qualifiers_anywhere=phrases(_strings(raw["qualifiers"]["anywhere"])),
         qualifiers_lead=phrases(_strings(raw["qualifiers"]["lead"])),
         sort_verbs=words("sort_verbs"),

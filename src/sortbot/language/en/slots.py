@@ -77,7 +77,10 @@ def assign(
     chunks = _combined_places(chunks, words)
     if not asking:
         chunks = _said_to_be(chunks)
-    chunks = _attach_places(chunks, vocab, names, has_put_verb)
+    put_at = next(
+        (k for k, w in enumerate(ws) if w.pos == "VERB" and w.lemma in words.put_verbs), None
+    )
+    chunks = _attach_places(chunks, vocab, names, put_at)
     resolved = [_resolve(c, vocab, names) for c in chunks]
     chunks, resolved = _one_anaphora(chunks, resolved, vocab)
     chunks, resolved = _self_repairs(chunks, resolved, cues.repairs, _negated_at(ws, cues))
@@ -500,13 +503,16 @@ def _takes(c: Chunk, words: EnglishWords) -> bool:
 
 
 def _attach_places(
-    chunks: list[Chunk], vocab: Vocabulary, names: NameResolver, has_put_verb: bool
+    chunks: list[Chunk], vocab: Vocabulary, names: NameResolver, put_at: int | None
 ) -> list[Chunk]:
     """ "the one on the right", "the apple at the back": a bare place right after a phrase
-    describes it, unless a put-verb needs it as the destination and none comes later."""
+    describes it, unless a put-verb (``put_at``: the first one's index) said before the phrase
+    needs it as the destination and none comes later ("the block at the front left, move it":
+    the verb comes after, so the place is the block's)."""
     out: list[Chunk] = []
     for k, c in enumerate(chunks):
         prev = out[-1] if out else None
+        has_put_verb = put_at is not None and prev is not None and put_at < prev.start
         bare_place = (
             c.headless
             and not c.one  # "in the right one" names a thing (a container), not a place
@@ -897,6 +903,9 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
             rank=b.rank if b.location else a.rank,
         )
     own = a.location is not None
+    qty = a.qty if a.qty is not None else b.qty
+    if qty is None and _bare_pronoun(a) and not a.plural and b.headless and not b.plural:
+        qty = 1  # "the one at the back right, put it in the tray": "it" is one thing
     return replace(
         a,
         color=a.color or b.color,
@@ -906,7 +915,7 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
         rank=a.rank if own else b.rank,
         row=a.row or b.row,
         row_rank=a.row_rank if a.row else b.row_rank,
-        qty=a.qty if a.qty is not None else b.qty,
+        qty=qty,
         other=a.other or b.other,
         group=a.group | b.group,
     )

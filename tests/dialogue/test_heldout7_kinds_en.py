@@ -1,0 +1,152 @@
+"""The kinds of English failure heldout7 showed (issue 9 §1), each with sentences of our own on
+a scene of our own: a place that names no kind ("the one at the front left", "the block at the
+front left, move it"), "tidy up" and its kin as verbs of putting away, a contrast that narrows
+("the apples, but only the green one") rather than leaves out, and "some" that leaves the
+number open (the robot asks how many)."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, talk
+
+# front row (x 0.30), left to right: 1 red mug, 2 yellow lemon, 3 green can; middle row
+# (x 0.50): 4 red apple, 5 green apple; at the back right (x 0.65): 6 yellow pear; a brown
+# basket on the left, a white box on the right
+_DESK = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="mug" color="red" shape="cylinder" x="0.30" y="0.25" z="0.67" size="0.09"/>
+  <object id="2" name="lemon" color="yellow" shape="sphere" x="0.30" y="0.05" z="0.65" size="0.06"/>
+  <object id="3" name="can" color="green" shape="cylinder" x="0.30" y="-0.20" z="0.66" size="0.07"/>
+  <object id="4" name="apple" color="red" shape="sphere" x="0.50" y="0.20" z="0.66" size="0.07"/>
+  <object id="5" name="apple" color="green" shape="sphere" x="0.50" y="-0.05" z="0.66" size="0.07"/>
+  <object id="6" name="pear" color="yellow" shape="sphere" x="0.65" y="-0.20" z="0.66" size="0.07"/>
+  <object id="7" name="basket" color="brown" shape="box" x="0.40" y="0.55" z="0.65" size="0.26"/>
+  <object id="8" name="box" color="white" shape="box" x="0.40" y="-0.55" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+BASKET, BOX = 7, 8
+
+
+@pytest.fixture(scope="module")
+def desk() -> SemanticMap:
+    return parse_map(_DESK)
+
+
+def _moved(replies: list[Reply]) -> tuple[list[int], int | None]:
+    last = replies[-1]
+    assert last.act == "execute", [r.text for r in replies]
+    assert last.intention is not None
+    return sorted(last.intention.objects), last.intention.to
+
+
+# -- a place with no kind named -----------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("the one at the front left, put it in the basket", "yes"), [1], BASKET),
+        (("move the thing at the back right to the box", "yes"), [6], BOX),
+        (("the one at the front right", "the basket", "yes"), [3], BASKET),
+        (("the pear at the back right, move it", "the box", "yes"), [6], BOX),
+        (("the apple on the left, could you move it", "into the box", "yes"), [4], BOX),
+        (("take the one in the back left corner and put it in the box", "yes"), [4], BOX),
+        (("the thing in the front right corner goes in the basket", "yes"), [3], BASKET),
+    ],
+)
+def test_a_place_alone_names_the_thing_there(
+    session_en: SessionFactory,
+    desk: SemanticMap,
+    lines: tuple[str, ...],
+    moved: list[int],
+    to: int,
+) -> None:
+    assert _moved(talk(session_en, *lines, scene=desk)) == (moved, to)
+
+
+def test_a_place_that_several_share_asks_between_those(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    """The can and the pear are both on the far right: the robot names those two (not any
+    four things of the table) and asks, and a kind settles it."""
+    first, *rest = talk(
+        session_en, "the one on the far right", "the pear", "the box", "yes", scene=desk
+    )
+    assert first.act == "mismatch" and "Obj_name" in first.slots, first.text
+    assert "can" in first.text and "pear" in first.text and "mug" not in first.text
+    assert _moved(rest) == ([6], BOX)
+
+
+# -- verbs of putting away --------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("tidy up the red mug", "the basket", "yes"), [1], BASKET),
+        (("could you clean up the apples please", "the box", "yes"), [4, 5], BOX),
+        (("please tidy the lemon away into the box", "yes"), [2], BOX),
+        (("clear away the green can", "into the basket", "yes"), [3], BASKET),
+        (("can you tidy away the pear", "the white box", "yes"), [6], BOX),
+    ],
+)
+def test_tidying_up_is_putting_away(
+    session_en: SessionFactory,
+    desk: SemanticMap,
+    lines: tuple[str, ...],
+    moved: list[int],
+    to: int,
+) -> None:
+    assert _moved(talk(session_en, *lines, scene=desk)) == (moved, to)
+
+
+def test_tidy_up_with_no_object_asks_which(session_en: SessionFactory, desk: SemanticMap) -> None:
+    (reply,) = talk(session_en, "tidy up please", scene=desk)
+    assert reply.act == "ask" and "Obj_name" in reply.slots, reply.text
+
+
+# -- a contrast that narrows ------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("I'd like the apples, but only the green one, in the box", "yes"), [5], BOX),
+        (("put the apples in the basket, but just the red one", "yes"), [4], BASKET),
+        (("the yellow things, but only the one at the back, into the box", "yes"), [6], BOX),
+        (("the apples but only the red one", "the box", "yes"), [4], BOX),
+    ],
+)
+def test_but_only_narrows_what_was_said(
+    session_en: SessionFactory,
+    desk: SemanticMap,
+    lines: tuple[str, ...],
+    moved: list[int],
+    to: int,
+) -> None:
+    first, *_ = replies = talk(session_en, *lines, scene=desk)
+    assert "except" not in first.text, first.text
+    assert _moved(replies) == (moved, to)
+
+
+def test_but_not_still_leaves_out(session_en: SessionFactory, desk: SemanticMap) -> None:
+    replies = talk(session_en, "the apples but not the red one in the box", "yes", scene=desk)
+    assert _moved(replies) == ([5], BOX)
+
+
+# -- "some" leaves the number open ------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("grab some apples", "both", "the box", "yes"), [4, 5], BOX),
+        (("put some of the yellow things in the basket", "the pear", "yes"), [6], BASKET),
+        (("several apples in the box please", "the red one", "yes"), [4], BOX),
+    ],
+)
+def test_some_asks_how_many(
+    session_en: SessionFactory,
+    desk: SemanticMap,
+    lines: tuple[str, ...],
+    moved: list[int],
+    to: int,
+) -> None:
+    first, *_ = replies = talk(session_en, *lines, scene=desk)
+    assert first.act == "ask" and first.slots == ("Obj_qty",), first.text
+    assert _moved(replies) == (moved, to)
