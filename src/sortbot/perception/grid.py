@@ -7,6 +7,7 @@ fastest search for the dense, small clouds of a table scene (and it runs inside 
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -22,6 +23,9 @@ MAX_CELLS = 4_000_000
 CELLS_PER_RADIUS = 3
 #: Parallel kernels split their loop over points into this many chunks (load balance).
 CHUNKS = 16
+#: :attr:`Grid.gaps` counts a cell's distance to the nearest non-empty one up to this many cells
+#: (a larger distance reads as this one: a lower bound is all :func:`nearest_within` needs).
+GAP_CAP = 16
 
 
 #: What a numba kernel needs of a grid besides its points: (origin, cell, dims, order, starts).
@@ -40,6 +44,40 @@ class Grid:
     @property
     def cells(self) -> Cells:
         return (self.origin, self.cell, self.dims, self.order, self.starts)
+
+    @functools.cached_property
+    def gaps(self) -> npt.NDArray[np.uint8]:
+        """Per cell (linear index, as ``starts``), the Chebyshev distance in cells to the
+        nearest cell holding a point, capped at ``GAP_CAP``: the rings of
+        :func:`nearest_within` nearer than that are empty (computed once per grid)."""
+        return cell_gaps(self.dims, self.starts)
+
+
+def cell_gaps(dims: Index, starts: Index) -> npt.NDArray[np.uint8]:
+    """:attr:`Grid.gaps` of a grid of ``dims`` cells with CSR offsets ``starts``: grown from
+    the non-empty cells one ring (a 3x3x3 dilation, axis by axis) at a time.
+
+    >>> cell_gaps(np.array([1, 1, 4]), np.array([0, 1, 1, 1, 1])).tolist()
+    [0, 1, 2, 3]
+    """
+    near = (np.diff(starts) > 0).reshape(tuple(int(d) for d in dims))
+    gaps = np.full(near.shape, GAP_CAP, dtype=np.uint8)
+    gaps[near] = 0
+    for ring in range(1, GAP_CAP):
+        if near.all():
+            break
+        grown = near.copy()
+        for axis in range(3):
+            ahead = [slice(None)] * 3
+            behind = [slice(None)] * 3
+            ahead[axis], behind[axis] = slice(1, None), slice(None, -1)
+            step = grown.copy()
+            step[tuple(ahead)] |= grown[tuple(behind)]
+            step[tuple(behind)] |= grown[tuple(ahead)]
+            grown = step
+        gaps[grown & ~near] = ring
+        near = grown
+    return gaps.ravel()
 
 
 def search_grid(points: npt.ArrayLike, radius: float) -> Grid:
@@ -155,12 +193,17 @@ def nearest_within(
     q: npt.NDArray[np.float64],
     pts: Points,
     cells: Cells,
+    gaps: npt.NDArray[np.uint8],
     radius: float,
 ) -> tuple[int, float]:
     """The point nearest ``q`` within ``radius`` and its squared distance; (-1, inf) if none.
 
     Cells are visited in rings of growing Chebyshev distance around q's cell; every point of
     ring r + 1 is at least r cells away, so the search stops once the best is nearer than that.
+    The rings nearer than ``gaps`` (:attr:`Grid.gaps`) of q's cell (or of the grid cell nearest
+    it, when q is outside) hold no point and are skipped; when even the first ring that may hold
+    one is farther than ``radius``, nothing is (a query far from the model returns at once
+    instead of visiting every cell within the radius).
     """
     origin, cell, dims, order, starts = cells
     best, best_d2 = -1, radius * radius
@@ -168,7 +211,13 @@ def nearest_within(
     ci = math.floor((q[0] - origin[0]) / cell)
     cj = math.floor((q[1] - origin[1]) / cell)
     ck = math.floor((q[2] - origin[2]) / cell)
-    for r in range(reach + 1):
+    i0 = min(max(ci, 0), dims[0] - 1)
+    j0 = min(max(cj, 0), dims[1] - 1)
+    k0_ = min(max(ck, 0), dims[2] - 1)
+    first = int(gaps[(i0 * dims[1] + j0) * dims[2] + k0_])
+    if (first - 1) * cell > radius:
+        return -1, math.inf
+    for r in range(first, reach + 1):
         k0, k1 = max(ck - r, 0), min(ck + r, dims[2] - 1)
         if k0 <= k1:
             for i in range(max(ci - r, 0), min(ci + r, dims[0] - 1) + 1):

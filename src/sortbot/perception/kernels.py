@@ -285,14 +285,10 @@ def type_key(args: Iterable[Any]) -> str:
     for a in args:
         t = type(a)
         if t is np.ndarray:
-            f = a.flags
-            if not f.aligned:
+            part = _array_key(a)
+            if part == "?":
                 return "?"
-            layout = "C" if f.c_contiguous else "F" if f.f_contiguous else "A"
-            dt = _dtype_name(a.dtype)
-            if dt == "?":
-                return "?"
-            parts.append(f"{dt}{a.ndim}{layout}{'' if f.writeable else 'r'}")
+            parts.append(part)
         elif t in _SCALARS:
             parts.append(_SCALARS[t])
         elif a is None:
@@ -307,6 +303,26 @@ def type_key(args: Iterable[Any]) -> str:
         else:
             return "?"
     return ",".join(parts)
+
+
+#: An array's part of :func:`type_key` by (dtype, rank, C, F, writeable, aligned): a kernel
+#: call spelled its arrays' keys out each time (~3 us an array, ~250 calls a frame).
+_ARRAY_KEYS: dict[tuple[Any, ...], str] = {}
+
+
+def _array_key(a: np.ndarray[Any, Any]) -> str:
+    f = a.flags
+    k = (a.dtype, a.ndim, f.c_contiguous, f.f_contiguous, f.writeable, f.aligned)
+    part = _ARRAY_KEYS.get(k)
+    if part is None:
+        dt = _dtype_name(a.dtype)
+        if not f.aligned or dt == "?":
+            part = "?"
+        else:
+            layout = "C" if f.c_contiguous else "F" if f.f_contiguous else "A"
+            part = f"{dt}{a.ndim}{layout}{'' if f.writeable else 'r'}"
+        _ARRAY_KEYS[k] = part
+    return part
 
 
 def numba_type_key(types_: Sequence[Any]) -> str | None:

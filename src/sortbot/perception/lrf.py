@@ -15,7 +15,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Points, as_points, positive
-from sortbot.perception.grid import CHUNKS, Cells, search_grid
+from sortbot.perception.grid import CHUNKS, Cells, Grid, search_grid
 from sortbot.perception.kernels import kernel, prange
 from sortbot.perception.linalg import eigvals3, eigvec3
 from sortbot.perception.neighbourhood import WEIGHTED, neighbourhood_covariance, workspace
@@ -112,12 +112,16 @@ def _frames(
     return out
 
 
-def shot_frames(points: npt.ArrayLike, keypoints: npt.ArrayLike, radius: float) -> Frames:
-    """(K, 3, 3) frames (rows: x, y, z axes) at each keypoint (K, 3) over the cloud (N, 3)."""
+def shot_frames(
+    points: npt.ArrayLike, keypoints: npt.ArrayLike, radius: float, grid: Grid | None = None
+) -> Frames:
+    """(K, 3, 3) frames (rows: x, y, z axes) at each keypoint (K, 3) over the cloud (N, 3).
+    ``grid``: the cloud's :func:`~sortbot.perception.grid.search_grid` for ``radius``, when the
+    caller has it (CSHOT searches the same neighbourhoods)."""
     pts = as_points(points)
     kps = as_points(keypoints, "keypoints")
     radius = positive(radius, "radius")
     if len(pts) == 0:
         return np.full((len(kps), 3, 3), np.nan)
-    g = search_grid(pts, radius)
+    g = search_grid(pts, radius) if grid is None else grid
     return _frames(pts, g.cells, kps, radius)

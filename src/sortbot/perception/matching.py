@@ -49,19 +49,31 @@ def set_distance(a: SetStats, b: SetStats) -> float:
     return l1(a.centroid, b.centroid) + l1(a.std, b.std)
 
 
+def squared_norms(descriptors: npt.ArrayLike) -> npt.NDArray[np.float32]:
+    """Each descriptor's squared L2 norm (float32), as :func:`nearest_descriptors` uses it."""
+    d = np.asarray(descriptors, dtype=np.float32)
+    out: npt.NDArray[np.float32] = (d * d).sum(1)
+    return out
+
+
 def nearest_descriptors(
-    scene: npt.ArrayLike, model: npt.ArrayLike, max_ratio: float = 1.0
+    scene: npt.ArrayLike,
+    model: npt.ArrayLike,
+    max_ratio: float = 1.0,
+    norms2: npt.NDArray[np.float32] | None = None,
 ) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.int64], npt.NDArray[np.float64]]:
     """For each scene descriptor, the nearest model descriptor (L2): (scene i, model j, dist).
 
-    With ``max_ratio`` < 1, Lowe's ratio test keeps only distinctive matches.
+    With ``max_ratio`` < 1, Lowe's ratio test keeps only distinctive matches. ``norms2``: the
+    model's :func:`squared_norms`, when kept (a model's are computed once, not per cluster).
     """
     s = np.asarray(scene, dtype=np.float32)
     m = np.asarray(model, dtype=np.float32)
     if len(s) == 0 or len(m) == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, np.zeros(0)
-    d2 = (s * s).sum(1)[:, None] + (m * m).sum(1)[None, :] - 2.0 * (s @ m.T)
+    mm = squared_norms(m) if norms2 is None else norms2
+    d2 = squared_norms(s)[:, None] + mm[None, :] - 2.0 * (s @ m.T)
     np.maximum(d2, 0.0, out=d2)
     k = min(2, len(m))
     part = np.argpartition(d2, k - 1, axis=1)[:, :k]

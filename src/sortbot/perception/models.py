@@ -29,7 +29,7 @@ from sortbot.perception.arrays import Points, as_colors, as_points
 from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.features import FeatureParams, describe
 from sortbot.perception.grid import Grid
-from sortbot.perception.matching import SetStats, set_stats
+from sortbot.perception.matching import SetStats, set_stats, squared_norms
 from sortbot.perception.normals import estimate_normals
 from sortbot.perception.pose import model_grid
 from sortbot.perception.preprocess import voxel_grid
@@ -114,6 +114,11 @@ class ObjectModel:
     def descriptors32(self) -> npt.NDArray[np.float32]:
         """``descriptors`` in float32 (descriptor correspondences), converted once."""
         return np.asarray(self.descriptors, dtype=np.float32)
+
+    @functools.cached_property
+    def norms2(self) -> npt.NDArray[np.float32]:
+        """Each of ``descriptors32``'s squared norms (descriptor correspondences), once."""
+        return squared_norms(self.descriptors32)
 
     @functools.cached_property
     def _stats(self) -> SetStats:

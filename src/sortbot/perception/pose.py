@@ -133,6 +133,7 @@ def model_grid(cloud: npt.ArrayLike) -> Grid:
 def _nearest(
     m: Points,
     cells: Cells,
+    gaps: npt.NDArray[np.uint8],
     scene: Points,
     rot: npt.NDArray[np.float64],
     t: npt.NDArray[np.float64],
@@ -148,7 +149,7 @@ def _nearest(
         dx, dy, dz = scene[i, 0] - t[0], scene[i, 1] - t[1], scene[i, 2] - t[2]
         for a in range(3):
             q[a] = (rot[0, a] * dx + rot[1, a] * dy + rot[2, a] * dz) / scale
-        out_j[i], out_d2[i] = nearest_within(q, m, cells, radius)
+        out_j[i], out_d2[i] = nearest_within(q, m, cells, gaps, radius)
 
 
 @kernel
@@ -209,6 +210,7 @@ SINK = 0.004
 def _icp(
     m: Points,
     cells: Cells,
+    gaps: npt.NDArray[np.uint8],
     scene: Points,
     rot: npt.NDArray[np.float64],
     t: npt.NDArray[np.float64],
@@ -227,7 +229,7 @@ def _icp(
     up = floor[:3]
     below = np.empty(m.shape[0])
     for _ in range(iterations):
-        _nearest(m, cells, scene, rot, t, s, max_distance / s, j, d2)
+        _nearest(m, cells, gaps, scene, rot, t, s, max_distance / s, j, d2)
         if (j >= 0).sum() < 4:
             break
         prev_t, prev_s = t.copy(), s
@@ -249,7 +251,7 @@ def _icp(
         step = math.sqrt(((t - prev_t) ** 2).sum())
         if step < 1e-5 and abs(s - prev_s) < 1e-4:
             break  # converged
-    _nearest(m, cells, scene, rot, t, s, max_distance / s, j, d2)
+    _nearest(m, cells, gaps, scene, rot, t, s, max_distance / s, j, d2)
     ok = j >= 0
     k = ok.sum()
     if k == 0:
@@ -284,6 +286,7 @@ def scaled_icp(
     scale, fitness, rmse = _icp(
         g.points,
         g.cells,
+        g.gaps,
         s_pts,
         rot,
         t,
@@ -327,7 +330,18 @@ def _match(
     d2 = np.empty(n)
     rot = np.asarray(pose.R, dtype=np.float64)
     t = np.asarray(pose.t, dtype=np.float64)
-    _nearest(grid.points, grid.cells, s, rot, t, float(scale), float(max_distance) / scale, j, d2)
+    _nearest(
+        grid.points,
+        grid.cells,
+        grid.gaps,
+        s,
+        rot,
+        t,
+        float(scale),
+        float(max_distance) / scale,
+        j,
+        d2,
+    )
     return j, d2
 
 

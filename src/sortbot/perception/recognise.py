@@ -77,8 +77,10 @@ def recognise(
         return rejected
     sub = pts[:: max(1, len(pts) // 250)]
     kept: list[Verified] = []
+    seeds: dict[int, Pose | None] = {}  # each model's descriptor start, found once
     for c in _shortlist(ranked, ctx)[: cfg.candidates]:
-        h = _hypothesis(Posing(ci, c.model, c.distance, c.extent, sub, ctx), feats, partial=partial)
+        posing = Posing(ci, c.model, c.distance, c.extent, sub, ctx)
+        h = _hypothesis(posing, feats, partial=partial, seeds=seeds)
         if h is not None and accept(h, cfg.verify):
             size = instance_size(h, c.extent, ctx)
             expect = expected_height(h, size, ctx)
@@ -98,7 +100,7 @@ def recognise(
     refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
     if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
         posing = Posing(ci, h.model, h.distance, ext, sub, ctx)
-        better = _hypothesis(posing, feats, force_descriptors=True)
+        better = _hypothesis(posing, feats, force_descriptors=True, seeds=seeds)
         if (
             better is not None
             and accept(better, cfg.verify)
@@ -222,8 +224,11 @@ def _hypothesis(
     feats: Features,
     force_descriptors: bool = False,
     partial: Callable[[], bool] = never,
+    seeds: dict[int, Pose | None] | None = None,
 ) -> Hypothesis | None:
-    """Pose the model on the cluster (footprint and descriptor hypotheses, ICP-refined)."""
+    """Pose the model on the cluster (footprint and descriptor hypotheses, ICP-refined).
+    ``seeds``: the descriptor starts (:func:`_descriptor_start`) already found for this
+    cluster, by model (filled in)."""
     m, ext, ctx = posing.model, posing.extent, posing.ctx
     cfg = ctx.config
     inits = [Pose(r, t) for r, t in standing_poses(ext)]  # hypotheses from the footprint
@@ -234,27 +239,38 @@ def _hypothesis(
     elongated = m.shape != "sphere" and hidden > cfg.pose_threshold
     if elongated and ctx.view is not None and partial():
         return _hidden_end(posing, inits, hidden)
-    trials = posing.trials(inits)
-    rested = [posing.trials(lying[k : k + 4]) for k in range(0, len(lying), 4)]
-    best_fit = max(t.fitness for group in (trials, *rested) for t in group)
-    used = force_descriptors or best_fit < cfg.good_start
-    if force_descriptors:
-        trials, rested = [], []
-    if rested:  # upright or lying: each way's best start refined, the one that fits kept
-        return _either_way(posing, [trials, *rested])
+    trials: list[Trial] = []
+    used = force_descriptors  # forced: the footprint starts are not wanted, nor scored
+    if not force_descriptors:
+        trials = posing.trials(inits)
+        rested = [posing.trials(lying[k : k + 4]) for k in range(0, len(lying), 4)]
+        if rested:  # upright or lying: each way's best start refined, the one that fits kept
+            return _either_way(posing, [trials, *rested])
+        used = max(t.fitness for t in trials) < cfg.good_start
     if used:
         # ... and, when the footprint does not place it, from descriptor correspondences
-        i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors32)
-        if len(i) >= 3:  # RANSAC over the correspondences, Arun's fit (eqs. 9-10)
-            scene_kp = feats.points[feats.keypoints[i]]
-            try:
-                p0 = ransac_pose(m.keypoints[j], scene_kp, cfg.pose_threshold)[0]
-                trials += posing.trials([p0])
-            except PerceptionError:
-                pass
+        memo = {} if seeds is None else seeds
+        if id(m) not in memo:
+            memo[id(m)] = _descriptor_start(feats, m, cfg.pose_threshold)
+        p0 = memo[id(m)]
+        if p0 is not None:
+            trials += posing.trials([p0])
     if not trials:
         return None
     return posing.refine(_best(trials), used)
+
+
+def _descriptor_start(feats: Features, m: ObjectModel, threshold: float) -> Pose | None:
+    """The model's pose from its descriptor correspondences with the cluster's: RANSAC over
+    them, Arun's fit (eqs. 9-10); None when there are too few or no consistent pose."""
+    i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors32, norms2=m.norms2)
+    if len(i) < 3:
+        return None
+    scene_kp = feats.points[feats.keypoints[i]]
+    try:
+        return ransac_pose(m.keypoints[j], scene_kp, threshold)[0]
+    except PerceptionError:
+        return None
 
 
 def resting_poses(ext: Extent, m: ObjectModel) -> list[Pose]:

@@ -280,11 +280,11 @@ def cshot(
         raise ValueError("keypoints must be indices into the cloud")
     radius = positive(radius, "radius")
     kps = pts[kp]
+    g = search_grid(pts, radius) if len(pts) else None  # the frames' neighbourhoods too
     if frames is None:
-        frames = shot_frames(pts, kps, radius)
-    if len(kp) == 0 or len(pts) == 0:
+        frames = shot_frames(pts, kps, radius, g)
+    if len(kp) == 0 or g is None:
         return np.zeros((len(kp), DESCRIPTOR_LEN), np.float32), frames
     lab = rgb_to_lab(col)
-    g = search_grid(pts, radius)
     desc = _cshot(pts, nrm, lab, g.cells, kps, lab[kp], frames, radius)
     return desc, frames
