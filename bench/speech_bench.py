@@ -202,7 +202,7 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[
     idx, utt, voice, others, with_stock, noisy, timed = task
     audio = speak(_synth(*VOICES[voice]), utt.text)
     rec = _recognizer(utt.scene)
-    ref = rec.builder.respell(tokenize(utt.text, "en"))
+    ref = rec.plain(tokenize(utt.text, "en"))
     rng = np.random.default_rng(idx)
     n = len(audio.samples)
     noises = {"white": rng.standard_normal(n).astype(np.float32)}
@@ -215,13 +215,13 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[
         else:
             x = Audio(mix_at_snr(audio.samples, noises[kind], snr), audio.rate)
         r, top = _heard(utt.scene, x, utt.expect, confidence=timed and snr is None)
-        r = replace(r, words=rec.builder.respell(r.words))
+        r = replace(r, words=rec.plain(r.words))
         stock = None
         if with_stock and snr is None:
             stock = _W["stock"].recognize(x).words
         name = "clean" if snr is None else f"{kind} {snr:g} dB"
         conf_pass = timed and snr is None
-        top = rec.builder.respell(top)
+        top = rec.plain(top)
         h = Heard(voice, name, ref, r.words, r.confidence, r.rtf, r.cpu_rtf, stock, conf_pass, top)
         out.append(h)
     return out

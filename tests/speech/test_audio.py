@@ -85,3 +85,21 @@ def test_noise_is_mixed_at_the_asked_snr(snr: float, seed: int) -> None:
     added = mixed / scale - speech
     measured = 10 * np.log10(rms(speech) ** 2 / rms(added) ** 2)
     assert abs(measured - snr) < 0.3
+
+
+def test_the_floor_fills_digital_silence_and_leaves_a_recording_alone() -> None:
+    from sortbot.speech.audio import speech_level, with_floor
+
+    rng = np.random.default_rng(3)
+    tone = np.concatenate([np.zeros(RATE // 2, np.float32), _tone(RATE)])
+    level = speech_level(tone)
+    assert level == pytest.approx(0.5 / np.sqrt(2), rel=0.01)  # the pause does not lower it
+    floored = with_floor(tone, level, rng, below_db=40.0)
+    gap = floored[: RATE // 2]  # the digital silence now holds the floor, 40 dB down
+    assert 20 * np.log10(level / rms(gap)) == pytest.approx(40.0, abs=0.5)
+    # a recording with a floor of its own at 30 dB keeps its SNR within a dB
+    recorded = mix_at_snr(tone, rng.standard_normal(len(tone)).astype(np.float32), 30.0)
+    noise_before = rms(recorded[: RATE // 2])
+    noise_after = rms(with_floor(recorded, speech_level(recorded), rng)[: RATE // 2])
+    assert 20 * np.log10(noise_after / noise_before) < 0.5
+    assert with_floor(tone, 0.0, rng) is tone  # no level known: nothing added

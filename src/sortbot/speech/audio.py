@@ -147,18 +147,47 @@ def rms(x: Samples) -> float:
     return float(np.sqrt(np.mean(np.square(x, dtype=np.float64)))) if len(x) else 0.0
 
 
+def speech_level(x: Samples) -> float:
+    """The RMS of the active part of ``x`` (|x| above 1 % of its peak): a spoken command's
+    level, which pauses and lead-in silence do not lower.
+
+    >>> round(speech_level(np.concatenate([np.zeros(800), 0.5 * np.ones(800)]).astype(np.float32)), 3)
+    0.5
+    """
+    if len(x) == 0:
+        return 0.0
+    return rms(x[np.abs(x) > 0.01 * float(np.max(np.abs(x)))])
+
+
+def with_floor(
+    x: Samples, level: float, rng: np.random.Generator, below_db: float = 40.0
+) -> Samples:
+    """``x`` with white noise ``below_db`` under ``level`` (a speech level, :func:`speech_level`)
+    added: the noise floor every microphone recording has and synthetic or digitally gated
+    audio lacks. Audio that already has a floor as loud (a real recording, noisy speech) is
+    changed by a fraction of a dB.
+
+    >>> y = with_floor(np.zeros(16000, np.float32), 0.1, np.random.default_rng(0))
+    >>> round(20 * math.log10(0.1 / rms(y)))
+    40
+    """
+    if len(x) == 0 or level <= 0.0:
+        return x
+    g = level * 10 ** (-below_db / 20)
+    return (x + g * rng.standard_normal(len(x))).astype(np.float32)
+
+
 def mix_at_snr(speech: Samples, noise: Samples, snr_db: float) -> Samples:
     """``speech + g*noise`` with ``g`` chosen so that 10·log10(P_speech / P_noise) = snr_db.
 
-    The speech power is measured over its active part (|x| above 1% of its peak), as SNR of
-    a spoken command is meant; the noise is tiled or cut to the speech's length.
+    The speech power is measured over its active part (:func:`speech_level`), as SNR of a
+    spoken command is meant; the noise is tiled or cut to the speech's length.
     """
     if len(speech) == 0:
         return speech
     reps = math.ceil(len(speech) / max(len(noise), 1))
     n = np.tile(noise, reps)[: len(speech)].astype(np.float64)
-    active = speech[np.abs(speech) > 0.01 * float(np.max(np.abs(speech)))]
-    p_speech = rms(active) ** 2
+    p_speech = speech_level(speech) ** 2
     p_noise = rms(n.astype(np.float32)) ** 2
     if p_noise == 0.0:
         return speech

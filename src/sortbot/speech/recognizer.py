@@ -15,8 +15,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from sortbot.scene.model import SemanticMap
-from sortbot.speech.audio import RATE, Audio, silence
+from sortbot.speech.audio import RATE, Audio, silence, speech_level, with_floor
 from sortbot.speech.background import background_unigrams, stock_model_dir
 from sortbot.speech.corpus import CorpusBuilder, contract
 from sortbot.speech.errors import SpeechError, missing_extra
@@ -30,6 +32,19 @@ ALTERNATIVES = 4
 #: WAV trimmed at its first sound lost its first phone ("put two apples" heard "what two
 #: apples"; on 50 Piper utterances the WER went 10.1% -> 7.6% with it, espeak unchanged).
 LEAD_IN = 0.2
+#: The noise floor put under every utterance, this many dB below its speech level
+#: (:func:`~sortbot.speech.audio.with_floor`). Audio without one (synthetic speech, digitally
+#: gated or cleaned recordings) has filterbank channels near log(0), far from the recordings
+#: the acoustic model was trained on; PocketSphinx's dither (one bit) is too small to fill
+#: them. On 60+60 episode utterances (session 7, WER / sentence accuracy, no floor -> 60, 50,
+#: 40, 30 dB): espeak 33.2/30.0 -> 27.7/48.3, 18.2/58.3, 13.9/63.3, 10.2/66.7 %; Piper
+#: 8.0/80.0 -> 6.9/81.7, 6.6/83.3, 8.4/80.0, 9.1/75.0 %. 40 dB is the floor of a quiet room's
+#: recording, so a real recording (which has one already) is changed by < 1 dB; 30 dB, the
+#: best for espeak, starts to cost Piper.
+FLOOR_DB = 40.0
+#: The speech level assumed for the floor of a streamed utterance before one has been heard
+#: (-26 dBFS, a typical recording level); then the level of the last utterance heard.
+DEFAULT_LEVEL = 0.05
 EXTRA_CONFIG: dict[str, Any] = {}
 
 
@@ -132,6 +147,7 @@ class Decoder:
         dictionary: Path,
         phone_loop: bool = True,
         cmn: tuple[str, str | None] | None = None,
+        level: float = DEFAULT_LEVEL,
     ) -> None:
         try:
             import pocketsphinx as ps
@@ -170,13 +186,15 @@ class Decoder:
         #: utterance, an utterance is decoded again at its end with the estimate it left; a
         #: recogniser rebuilt for a new scene takes over the old one's (``cmn``).
         self.warm = cmn is not None
+        self.level = level  # the speech level of the last utterance heard (the floor's)
         if cmn is not None:
             self._ps.set_cmn(cmn[0])
             if self._phones is not None and cmn[1] is not None:
                 self._phones.set_cmn(cmn[1])
 
     def cmn(self) -> tuple[str, str | None]:
-        """The cepstral mean estimates of both searches, for a decoder that follows this one."""
+        """The cepstral mean estimates of both searches, for a decoder that follows this one
+        (with :attr:`level`)."""
         return self._ps.get_cmn(), self._phones.get_cmn() if self._phones is not None else None
 
     def add_lm(self, name: str, lm: Path) -> None:
@@ -263,6 +281,8 @@ class Live:
         self.seconds = 0.0
         self._wall = self._cpu = 0.0
         self._pcm: list[bytes] = []  # kept while the cepstral mean is not yet warm
+        self._raw: list[np.ndarray] = []  # the utterance as fed, for its speech level
+        self._rng = np.random.default_rng(1)  # the floor's noise: a WAV is heard the same way
         self._open = True
         decoders = [decoder._ps]
         if confidence and decoder._phones is not None:
@@ -275,11 +295,13 @@ class Live:
 
     def _push(self, audio: Audio) -> None:
         t0, c0 = time.perf_counter(), time.process_time()
-        pcm = audio.at(RATE).pcm16()
-        if self._whole or not self._d.warm:
-            self._pcm.append(pcm)
+        x = audio.at(RATE).samples
+        self._raw.append(x)
         if self._whole:
             return
+        pcm = Audio(with_floor(x, self._d.level, self._rng, FLOOR_DB)).pcm16()
+        if not self._d.warm:
+            self._pcm.append(pcm)
         for ps in self._decoders:
             ps.process_raw(pcm, False, False)
         self._wall += time.perf_counter() - t0
@@ -306,8 +328,10 @@ class Live:
             raise SpeechError("recognition", "this utterance is finished")
         t0, c0 = time.perf_counter(), time.process_time()
         d = self._d
-        if self._whole:  # searched now, in one piece, with the utterance's own mean
-            pcm = b"".join(self._pcm)
+        raw = np.concatenate(self._raw) if self._raw else np.zeros(0, np.float32)
+        level = speech_level(raw)
+        if self._whole:  # searched now, in one piece, with the utterance's own mean and level
+            pcm = Audio(with_floor(raw, level, self._rng, FLOOR_DB)).pcm16()
             for ps in self._decoders:
                 ps.process_raw(pcm, False, True)
         self.drop()
@@ -328,6 +352,7 @@ class Live:
                 ps.set_cmn(cmn)
         else:
             d.warm = True
+            d.level = level
         conf = 0.0
         if len(self._decoders) > 1 and words and hyp is not None:
             phones = self._decoders[1].hyp()
@@ -400,8 +425,12 @@ class CorpusRecognizer:
             for i, p in enumerate(prons[w])
         ]
         (root / "domain.dict").write_text("\n".join(lines) + "\n", encoding="utf-8")
-        cmn = self._decoder.cmn() if self._decoder is not None and self._decoder.warm else None
-        self._decoder = Decoder(self.model, root / "domain.arpa", root / "domain.dict", cmn=cmn)
+        old = self._decoder
+        cmn = old.cmn() if old is not None and old.warm else None
+        level = old.level if old is not None else DEFAULT_LEVEL
+        self._decoder = Decoder(
+            self.model, root / "domain.arpa", root / "domain.dict", cmn=cmn, level=level
+        )
         self.lm = lm
         self.vocabulary = frozenset(w for s in corpus for w in s) | frozenset(words)
         self.generated = {w: prons[w] for w in generated}
@@ -456,6 +485,7 @@ class DomainRecognizer(CorpusRecognizer):
         super().__init__(model)
         self.builder = builder
         self._scene_key: object = None
+        self._expanded: dict[str, Tokens] = {}
         self._scene = scene
         self.update_scene(scene)
 
@@ -472,12 +502,20 @@ class DomainRecognizer(CorpusRecognizer):
             words = (*self.builder.words(), *sorted(answer_words))
             corpus = self.builder.build(scene)
             rules = self.builder.contractions(corpus, self._known.__contains__)
+            self._expanded = {word: parts for parts, word in rules}
             spoken = [contract(t, rules) for t in corpus]
             self.compile(
                 [*corpus, *(c for c, t in zip(spoken, corpus, strict=True) if c != t)], words
             )
             self._scene_key = key
             self._scene = scene
+
+    def plain(self, words: Tokens) -> Tokens:
+        """``words`` with one spelling for what sounds the same (``spoken_as``) and the
+        corpus's contractions written out ("where's" -> "where is"), which the dialogue reads
+        alike: how a hypothesis is compared with what was said (as a scoring GLM does)."""
+        out = [p for w in self.builder.respell(words) for p in self._expanded.get(w, (w,))]
+        return self.builder.respell(tuple(out))
 
     def expectation(self, expect: Sequence[str]) -> str | None:
         """The search for answers to ``expect`` (built now if new); None: the general one."""
