@@ -150,3 +150,53 @@ def test_some_asks_how_many(
     first, *_ = replies = talk(session_en, *lines, scene=desk)
     assert first.act == "ask" and first.slots == ("Obj_qty",), first.text
     assert _moved(replies) == (moved, to)
+
+
+# -- a part of the request not on the table, withdrawn ------------------------------------------
+# the desk has no blue apple and no banana
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        # the part that is there waits while the robot says the other is not
+        (("the lemon and the blue apple", "forget the apple", "the box", "yes"), [2], BOX),
+        (
+            ("the lemon and the blue apple", "no blue one? just the lemon", "the box", "yes"),
+            [2],
+            BOX,
+        ),
+        (("the blue apple and the lemon", "never mind the apple", "the box", "yes"), [2], BOX),
+        (
+            ("I want the pear and a banana", "no banana then, just the pear", "the box", "yes"),
+            [6],
+            BOX,
+        ),
+        (("the mug and a banana", "skip the banana", "the basket", "yes"), [1], BASKET),
+        # a destination said for both: the part that is there is proposed at once
+        (
+            ("put the lemon and the blue apple in the box", "forget about the apple", "yes"),
+            [2],
+            BOX,
+        ),
+        # a substitute for the missing part: both are moved
+        (("the lemon and the blue apple", "the green one then", "the box", "yes"), [2, 5], BOX),
+    ],
+)
+def test_a_part_not_on_the_table_is_said_back_then_withdrawn(
+    session_en: SessionFactory,
+    desk: SemanticMap,
+    lines: tuple[str, ...],
+    moved: list[int],
+    to: int,
+) -> None:
+    first, *_ = replies = talk(session_en, *lines, scene=desk)
+    assert first.act == "mismatch", first.text  # never a silent drop of the missing part
+    assert "blue apple" in first.text or "banana" in first.text, first.text
+    assert _moved(replies) == (moved, to)
+
+
+def test_withdrawing_another_thing_is_not_a_withdrawal(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    """ "forget the pear" names neither part: nothing is dropped, nothing moves."""
+    replies = talk(session_en, "the lemon and the blue apple", "forget the pear", scene=desk)
+    assert all(r.act not in ("confirm", "execute") for r in replies), [r.text for r in replies]

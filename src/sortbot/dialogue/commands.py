@@ -3,17 +3,19 @@ commands, and the "and" the robot cannot take as one request (said back, nothing
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 from sortbot.dialogue.discourse import Markers, joined_by_and, split_commands
 from sortbot.dialogue.reply import Reply
-from sortbot.dialogue.rules import fragment
-from sortbot.dialogue.state import Discussing, Pending, Plan
+from sortbot.dialogue.rules import fragment, has_content
+from sortbot.dialogue.state import Discussing, Idle, Pending, Plan
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Mention
 from sortbot.reasoning.belief import select_by_location
 from sortbot.reasoning.desire import Desire, replenish
-from sortbot.reasoning.interaction import Assessment, assess_sort
+from sortbot.reasoning.interaction import Assessment, assess_sort, without_location
+from sortbot.reasoning.matching import sum_expobj
 from sortbot.reasoning.slots import about_object
 
 
@@ -23,6 +25,7 @@ class Commands(Turns):
     def _commands(self, text: str, m: Markers) -> tuple[str, ...] | Reply:
         """The commands of one utterance, in order; a Reply when an "and" joins two objects
         the robot cannot take as one request (it says which part, and does nothing)."""
+        self._beside = None
         pieces: list[str] = []
         for piece in split_commands(text, m):
             excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
@@ -66,6 +69,11 @@ class Commands(Turns):
                 out.extend((self._each(left, gapped, m), gapped))
             elif (each := self._each_answers(left, right)) is not None:
                 return each  # "which ones?" -> "the big red one and the small green one"
+            elif (parts := self._part_absent(left, right)) is not None:
+                # "the green ball and the pink block" with no pink block: that part is
+                # discussed first (said back, nothing moves), the other waits beside it
+                self._beside = parts[1]
+                out.extend(parts)
             elif self._set_of_objects(left, right):
                 out.extend((left, right))  # "the orange can and the green can": one each
                 if isinstance(self.state, Discussing):
@@ -110,6 +118,96 @@ class Commands(Turns):
             return False
         # a part the table has nothing for ("and the blue corn") is said back with the rest
         return self._on_table(left) and self._on_table(right)
+
+    def _part_absent(self, left: str, right: str) -> tuple[str, str] | None:
+        """ "The green ball and the pink block", "a peach and a banana": two object phrases,
+        one of which nothing on the table fits: (that one, the other), else None."""
+        # ("I want the banana and the red cherries": the first may carry the verb)
+        request = self._is_command(left) and self._lp(left, self.vocab).dest.empty
+        if not ((request or self._object_only_or_one(left)) and self._object_only_or_one(right)):
+            return None
+        if isinstance(self.state, Discussing) and not (
+            self._asked and about_object(self._asked[0])
+        ):
+            return None
+        there = [self._fits_some(t) for t in (left, right)]
+        if there[0] == there[1]:
+            return None
+        return (right, left) if there[0] else (left, right)
+
+    def _fits_some(self, text: str) -> bool:
+        """Something on the table fits the objects ``text`` names (of the kind discussed)."""
+        pending = self._pending
+        discussed = isinstance(self.state, Discussing) and pending is not None
+        base = replace(pending.desire, qty=None) if discussed and pending else Desire("sort")
+        said = self._lp(text, self.vocab)
+        desire, _ = replenish(
+            base, replace(said, dest=Mention()), self._asked, self.vocab.containers
+        )
+        return assess_sort(self.belief, desire).key != "mm_none"
+
+    def _withdrawal(self, text: str, m: Markers) -> str | Reply | None:
+        """The answer to "there is no pink block" while other parts of the request wait or are
+        ready ("the green ball and the pink block", "put A and B in the box"):
+
+        - withdrawing the missing part ("forget the block", "never mind the banana", "no
+          block then") drops it; what else the answer says is the request, else the part
+          that waits is, else the parts ready are proposed again;
+        - naming the part that waits again ("just the green ball") means that part alone.
+
+        Returns the text to read as the request (the state and plan updated), a proposal of
+        the parts ready, or None when the answer is read as usual (a substitute: "the blue
+        one then")."""
+        plan, pending = self.plan, self._pending
+        parts = bool(plan.queue or plan.ready)
+        at_none = isinstance(self.state, Discussing) and self._last_key == "mm_none"
+        if pending is None or not parts or not at_none:
+            return None
+        withdrawn, rest = _withdrawn_clauses(text, m)
+        if withdrawn and not all(self._names_discussed(w, pending.desire.obj) for w in withdrawn):
+            return None  # it withdraws something else: read as usual
+        waiting = plan.beside if plan.queue[:1] == (plan.beside,) else None
+        said = self._lp(rest, self.vocab) if rest else None
+        if (
+            said is not None
+            and waiting is not None
+            and not said.obj.empty
+            and self._refers_to(said.obj, self._lp(waiting, self.vocab).obj)
+        ):
+            withdrawn, rest = [*withdrawn, ""], waiting  # that part alone
+        if not withdrawn:
+            return None
+        self.state = Idle()
+        if rest and said is not None and has_content(said):
+            self.plan = Plan(plan.ready, plan.queue[1:] if rest == waiting else plan.queue)
+            return rest
+        if plan.queue:
+            self.plan = Plan(plan.ready, plan.queue[1:])
+            return plan.queue[0]
+        *before, (_, last) = plan.ready
+        self.plan = Plan(tuple(before), ())
+        return self._reply_for(last, [], Pending(last.desire, None))
+
+    def _names_discussed(self, words: str, spec: Mention) -> bool:
+        """ "the block", "the banana": a phrase that names the thing discussed (the pink
+        block nothing fits) by its kind or its unknown word, with no colour or size of its
+        own that differs."""
+        said = self._lp(words, self.vocab).obj
+        kinds = said.names or frozenset({said.name} if said.name else ())
+        theirs = spec.names or frozenset({spec.name} if spec.name else ())
+        unknown = said.unknown_name is not None and said.unknown_name == spec.unknown_name
+        if not (kinds & theirs or unknown):
+            return False
+        return all(getattr(said, a) in (None, getattr(spec, a)) for a in ("color", "size"))
+
+    def _refers_to(self, said: Mention, waiting: Mention) -> bool:
+        """ "just the cherries" for "the red cherries": the things the waiting part names are
+        among those the answer names, and the answer names nothing of another kind."""
+        pool = self.belief.on_platform()
+        theirs = {t.id for t in sum_expobj(pool, without_location(waiting), self.belief.things)}
+        found = sum_expobj(pool, without_location(said), self.belief.things)
+        kinds = waiting.names or frozenset({waiting.name} if waiting.name else ())
+        return bool(theirs) and theirs <= {t.id for t in found} and {t.name for t in found} <= kinds
 
     def _on_table(self, text: str) -> bool:
         """Something on the table fits the objects ``text`` names (of the kind discussed),
@@ -273,3 +371,22 @@ class Commands(Turns):
         later = outcomes[1] if ready[0] is outcomes[0] else outcomes[0]
         self.plan = Plan(((self._intention(ready[0]), ready[0]),), ())
         return self._reply_for(later, [], Pending(later.desire, pending.retrieved))
+
+
+def _withdrawn_clauses(text: str, m: Markers) -> tuple[list[str], str]:
+    """The phrases withdrawn ("forget the block, just the green ball": ["the block"]) and the
+    rest of the utterance ("just the green ball")."""
+    withdrawn: list[str] = []
+    rest: list[str] = []
+    for clause in re.split(r"[,;.!]+", text):
+        clause = clause.strip()
+        found = m.matches(clause, m.withdraw)
+        if found and found[0][0] == 0:
+            what = clause[found[0][1] :].strip()
+            what = re.sub(r"\s+(?:then|now|please)$", "", what)
+            if what and what.lower() not in ("it", "that", "them"):
+                withdrawn.append(what)
+                continue
+        if clause:
+            rest.append(clause)
+    return withdrawn, ", ".join(rest)

@@ -43,6 +43,7 @@ _KEYS = (
     "each_after",
     "one_more",
     "restrict",
+    "withdraw",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -95,6 +96,9 @@ class Markers:
     #: a contrast that narrows what was said, not one that leaves something out ("the
     #: cherries, but only the red ones"): the last word stays, the contrast goes
     restrict: tuple[str, ...] = ()
+    #: said before a part of the request the robot complained about, they drop that part
+    #: ("forget the block", "never mind the banana")
+    withdraw: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -247,6 +251,7 @@ def markers(lang: str) -> Markers:
         lists["each_after"],
         lists["one_more"],
         lists["restrict"],
+        lists["withdraw"],
     )
 
 

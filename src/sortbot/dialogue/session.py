@@ -81,12 +81,18 @@ class Session(Confirmation, Again, Commands):
         memory = self._memory_turn(text, m) or self._one_more(text, m) or self._moved_again(text, m)
         if memory is not None:
             return memory
-        if not isinstance(self.state, Confirming):
+        withdrawal = self._withdrawal(text, m)  # "forget the block, just the green ball"
+        if isinstance(withdrawal, Reply):
+            return withdrawal
+        if withdrawal is not None:
+            text = withdrawal  # what is left of the request (its other parts stay planned)
+        elif not isinstance(self.state, Confirming):
             pieces = self._commands(text, m)
             if isinstance(pieces, Reply):
                 return pieces
             if len(pieces) > 1:
-                text, self.plan = pieces[0], Plan((), pieces[1:])
+                beside, self._beside = self._beside, None
+                text, self.plan = pieces[0], Plan((), pieces[1:], beside)
             elif not isinstance(self.state, Discussing):
                 self._drop_plan()  # a new request: an old plan is gone
         parse = self._parse(text, m)

@@ -85,6 +85,10 @@ class Plan:
 
     ready: tuple[tuple[Intention, Assessment], ...] = ()
     queue: tuple[str, ...] = ()
+    #: "the green ball and the pink block" with no pink block: the part that is there waits
+    #: (first in the queue) while the other is discussed; an answer that names it again
+    #: ("just the green ball") or withdraws the other ("forget the block") leaves it alone
+    beside: str | None = None
 
 
 State = Idle | Discussing | Confirming | AwaitingWorld
