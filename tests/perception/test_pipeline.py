@@ -381,3 +381,47 @@ def test_a_views_table_not_its_lowest_stray_point_is_what_heights_are_measured_f
     given = build_model("cube", "box", CUBE, ("blue",), [(*v, table) for v in noisy])
     assert lowest.height > CUBE + 0.003  # measured from the stray point
     assert abs(given.height - CUBE) < 0.002
+
+
+def _one_seen(obj: SceneObject, seed: int = 3) -> tuple[SceneObject, SemanticMap]:
+    pytest.importorskip("pybullet")
+    from sortbot.sim.camera import KinectCamera
+    from sortbot.sim.world import World
+
+    with World(SemanticMap(objects=(obj,))) as world:
+        world.settle()
+        truth = world.truth().by_id(1)
+        frame = KinectCamera().render(world, seed=seed).frame
+    return truth, perceive(frame, load_models()).map
+
+
+def test_a_carrot_standing_on_its_cut_end_is_a_carrot_of_its_length() -> None:
+    """Every resting pose of a model is a hypothesis, the elongated classes' too: a carrot on
+    its cut end was posed lying only, a pose the camera sees through, and missed."""
+    pytest.importorskip("pybullet")
+    from sortbot.sim.rest import resting_poses
+
+    end = resting_poses("carrot")[1]
+    assert abs(end.pitch) == pytest.approx(np.pi / 2, abs=0.05)  # on its end
+    turn = {"roll": str(end.roll), "pitch": str(end.pitch), "yaw": "0.8"}
+    carrot = SceneObject(1, "carrot", "orange", "cylinder", 0.5, -0.05, 0.0, 0.126, extra=turn)
+    truth, seen = _one_seen(carrot)
+    (s,) = seen
+    assert (s.name, s.color) == ("carrot", "orange")
+    assert s.size == pytest.approx(0.126, rel=0.1)
+    assert np.linalg.norm(np.array(s.xyz) - np.array(truth.xyz)) < 0.01
+
+
+def test_an_apple_the_image_border_cuts_is_still_an_apple() -> None:
+    """What is in view of an object the border cuts tells what it is when it is distinctive (a
+    posed model is verified by its points inside the image): named, not 'unidentified'."""
+    from sortbot.perception.pipeline import UNIDENTIFIED
+
+    # the image's lower border crosses the table at x ~ 0.896: a third of the apple is out
+    apple = SceneObject(1, "apple", "green", "sphere", 0.88, 0.1, 0.0, 0.09)
+    truth, seen = _one_seen(apple)
+    (s,) = seen
+    assert UNIDENTIFIED not in s.extra
+    assert (s.name, s.color) == ("apple", "green")
+    assert s.size == pytest.approx(0.09, rel=0.1)
+    assert np.linalg.norm(np.array(s.xyz) - np.array(truth.xyz)) < 0.01

@@ -66,7 +66,7 @@ def _build(args: argparse.Namespace) -> int:
     )
 
     try:
-        from sortbot.perception.simviews import model_rests, model_specs, sim_views
+        from sortbot.perception.simviews import model_rests, model_specs, rests_viewed, sim_views
 
         specs = model_specs()
     except ImportError as err:
@@ -81,7 +81,7 @@ def _build(args: argparse.Namespace) -> int:
         seen = list(sim_views(spec, azimuths=args.views))
         view_rests = [0] * len(seen)
         rests = model_rests(spec)
-        for k, rest in enumerate(rests, start=1):
+        for k, rest in enumerate(rests if rests_viewed(spec) else [], start=1):
             lying = list(sim_views(spec, azimuths=args.views, rest=rest))
             seen += lying
             view_rests += [k] * len(lying)

@@ -15,6 +15,7 @@ from sortbot.perception.arrays import Colors, Index, Points
 from sortbot.perception.color import ColorTable
 from sortbot.perception.config import PerceptionConfig
 from sortbot.perception.models import ObjectModel
+from sortbot.perception.pinhole import near_border, pixels
 from sortbot.perception.plane import Plane
 from sortbot.perception.verify import free_space_violation, occluded
 
@@ -60,6 +61,11 @@ class Context:
         return free_space_violation(
             posed, self.view.depth, self.view.K, self.config.free_space_margin
         )
+
+    def cut_by_border(self, pts: Points) -> bool:
+        """Whether the image border cuts these points' object (0: no depth image)."""
+        view = self.view
+        return view is not None and near_border(*pixels(pts, view.K), view.depth.shape)
 
     def partial(self, idx: Index) -> Callable[[], bool]:
         """Whether part of the cluster ``idx`` is hidden (its measured size a lower bound):

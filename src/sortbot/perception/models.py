@@ -225,7 +225,7 @@ def build_model(
     kp = np.vstack(kps)
     de = np.vstack(descs)
     fr = np.vstack(frames)
-    limit = max_descriptors * (1 + len(rests))  # as many per rest as upright
+    limit = max_descriptors * len(set(kept_rests))  # as many per rest viewed as upright
     if len(kp) > limit:
         pick = np.sort(np.random.default_rng(seed).choice(len(kp), limit, replace=False))
         kp, de, fr = kp[pick], de[pick], fr[pick]
@@ -239,16 +239,15 @@ def build_model(
     model_rests = []
     for k, (rotation, origin_height) in enumerate(rests, start=1):
         shown = [i for i, r in enumerate(kept_rests) if r == k]
-        if shown:
-            model_rests.append(
-                _rest(
-                    cloud,
-                    [(clouds[i], kept_tables[i]) for i in shown],
-                    np.asarray(rotation),
-                    origin_height,
-                    shape,
-                )
+        model_rests.append(
+            _rest(
+                cloud,
+                [(clouds[i], kept_tables[i]) for i in shown],
+                np.asarray(rotation),
+                origin_height,
+                shape,
             )
+        )
     return ObjectModel(
         label,
         shape,
@@ -275,7 +274,8 @@ def _rest(
     shape: str,
 ) -> ModelRest:
     """A rest of the model: its rotation turned so the rested footprint's long side is x,
-    where the origin then is, and the height measured on the views that show it."""
+    where the origin then is, and the height measured on the views that show it (none: on
+    the model cloud itself)."""
     flat = cloud @ rotation.T
     xy = flat[:, :2] - flat[:, :2].mean(axis=0)
     major = np.linalg.eigh(xy.T @ xy)[1][:, 1]
@@ -285,7 +285,9 @@ def _rest(
     flat = cloud @ rot.T
     mid = (flat[:, :2].max(axis=0) + flat[:, :2].min(axis=0)) / 2
     up = rot[2]
-    tops = [_measure(c, shape, 0.0, table or (up, origin_height))[2] for c, table in shown]
+    # no view shows it: the whole model cloud, put down so, as one view from everywhere
+    views = shown or [(cloud, None)]
+    tops = [_measure(c, shape, 0.0, table or (up, origin_height))[2] for c, table in views]
     return ModelRest(rot, (-float(mid[0]), -float(mid[1]), origin_height), float(np.median(tops)))
 
 

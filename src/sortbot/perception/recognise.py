@@ -76,17 +76,18 @@ def recognise(
     if not ranked:
         return rejected
     sub = pts[:: max(1, len(pts) // 250)]
+    cut = partial() and ctx.cut_by_border(pts)  # its top may be out of view too
     kept: list[Verified] = []
     seeds: dict[int, Pose | None] = {}  # each model's descriptor start, found once
-    for c in _shortlist(ranked, ctx)[: cfg.candidates]:
-        posing = Posing(ci, c.model, c.distance, c.extent, sub, ctx)
+    for c in _shortlist(ranked, ctx, cut)[: cfg.candidates]:
+        posing = Posing(ci, c.model, c.distance, c.extent, sub, ctx, _band(c.model) if cut else 0.2)
         h = _hypothesis(posing, feats, partial=partial, seeds=seeds)
         if h is not None and accept(h, cfg.verify):
             size = instance_size(h, c.extent, ctx)
             expect = expected_height(h, size, ctx)
             kept.append(
                 Verified(
-                    score(h, c.delta_e, size, box.height, cfg.verify, expect),
+                    score(h, c.delta_e, size, box.height, cfg.verify, expect, cut),
                     h,
                     c.extent,
                     c.color_name,
@@ -99,7 +100,7 @@ def recognise(
     h, ext = best.hypothesis, best.extent
     refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
     if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
-        posing = Posing(ci, h.model, h.distance, ext, sub, ctx)
+        posing = Posing(ci, h.model, h.distance, ext, sub, ctx, _band(h.model) if cut else 0.2)
         better = _hypothesis(posing, feats, force_descriptors=True, seeds=seeds)
         if (
             better is not None
@@ -158,20 +159,26 @@ def _candidates(
     return ranked
 
 
-def _shortlist(ranked: Sequence[Candidate], ctx: Context) -> list[Candidate]:
+def _shortlist(ranked: Sequence[Candidate], ctx: Context, cut: bool = False) -> list[Candidate]:
     """eq. 6 shortlists the models; of those, the ones whose colour and size are near the
-    best's are posed (verification then picks the one that explains the cluster best)."""
+    best's are posed (verification then picks the one that explains the cluster best), in
+    the order of colour and size, or, of an object the image border ``cut``s, in eq. 6's."""
     vp = ctx.config.verify
     short = [c for c in ranked if c.distance <= vp.shortlist * ranked[0].distance]
     w_color, w_size, _ = vp.weights
 
     def cheap(c: Candidate) -> float:
-        # the measured size only hints (part of an object may be hidden): the pose decides
-        size_hint = vp.w_cheap_size * size_outside(c.model, c.extent.size * c.model.size_scale)
+        # the measured size only hints (part of an object may be hidden): the pose decides;
+        # of a cut one only a size above the band counts (a banana's end is a banana)
+        size = c.extent.size * c.model.size_scale
+        size_hint = vp.w_cheap_size * size_outside(c.model, size, cut)
         return w_color * c.delta_e + w_size * size_hint
 
     short.sort(key=cheap)
-    return [c for c in short if cheap(c) <= cheap(short[0]) + vp.gate]
+    gated = [c for c in short if cheap(c) <= cheap(short[0]) + vp.gate]
+    if cut:  # the size of a part says little: of the models its colour admits, shape first
+        gated.sort(key=lambda c: c.distance)
+    return gated
 
 
 @dataclass(frozen=True, eq=False)
@@ -184,6 +191,10 @@ class Posing:
     extent: Extent  # the cluster's measured extent the model is compared with
     sub: Points  # the cluster's points the fits are measured on (a subsample)
     ctx: Context
+    #: How far the fitted scale may go from the model's (relative): of an object the image
+    #: border cuts, only within the model's size band (the part in view does not pin the
+    #: size: the scaled ICP shrank a banana whose end was in view to fit it)
+    max_scale: float = 0.2
 
     def trials(self, poses: Sequence[Pose]) -> list[Trial]:
         """Start poses with how well the model, posed there, explains the cluster's points."""
@@ -198,11 +209,24 @@ class Posing:
         """The scaled ICP (Umeyama) fit from ``start``, as a hypothesis."""
         m, ctx = self.model, self.ctx
         pose, scale, fit, rmse = scaled_icp(
-            m.cloud, self.sub, start, ctx.config.pose_threshold, 10, m.grid, floor=ctx.plane
+            m.cloud,
+            self.sub,
+            start,
+            ctx.config.pose_threshold,
+            10,
+            m.grid,
+            max_scale=self.max_scale,
+            floor=ctx.plane,
         )
         return Hypothesis(
             (self.cluster,), m, pose, self.distance, fit, rmse, scale, from_descriptors
         )
+
+
+def _band(m: ObjectModel) -> float:
+    """The relative scale either way that keeps an instance of ``m`` inside its size band."""
+    lo, hi = m.sizes
+    return max(hi - m.size, m.size - lo) / m.size
 
 
 @dataclass(frozen=True)
@@ -235,8 +259,9 @@ def _hypothesis(
     if m.shape == "sphere":
         inits = inits[:1]  # a round thing: its yaw does not change the fit
     lying = [] if m.shape == "sphere" else resting_poses(ext, m)  # in each of its other rests
-    hidden = m.size - ext.length  # how much of an elongated object the camera may not see
-    elongated = m.shape != "sphere" and hidden > cfg.pose_threshold
+    # how much of the model's footprint, along and across, the camera may not see
+    hidden = (m.size - ext.length, m.width - ext.width)
+    elongated = m.shape != "sphere" and max(hidden) > cfg.pose_threshold
     if elongated and ctx.view is not None and partial():
         return _hidden_end(posing, inits, hidden)
     trials: list[Trial] = []
@@ -336,14 +361,22 @@ def _best(trials: Sequence[Trial]) -> Pose:
     return max(trials, key=lambda tr: tr.rank).start
 
 
-def _hidden_end(posing: Posing, inits: Sequence[Pose], hidden: float) -> Hypothesis | None:
-    """A partly hidden elongated object: its visible part may be either end of it, so the model
-    is also posed shifted by the hidden length either way along the footprint; of the ICP-refined
-    poses the one the camera does not see through (free space), then the best fit, is kept."""
+def _hidden_end(
+    posing: Posing, inits: Sequence[Pose], hidden: tuple[float, float]
+) -> Hypothesis | None:
+    """A partly hidden object: its visible part may be either end or side of it (the image
+    border cuts a banana's end, a cube's side), so the model is also posed shifted by half the
+    ``hidden`` length (along the footprint, across it) either way; of the ICP-refined poses
+    the one the camera does not see through (free space), then the best fit, is kept."""
     axis = np.array(posing.extent.axis)
+    across = np.cross(np.array(posing.extent.normal), axis)
+    steps = [0.0 * axis]
+    for length, direction in zip(hidden, (axis, across), strict=True):
+        if length > posing.ctx.config.pose_threshold:
+            steps += [length / 2 * direction, -length / 2 * direction]
     best: tuple[tuple[bool, float, float], Hypothesis] | None = None
-    for shift in (0.0, hidden / 2, -hidden / 2):
-        moved = [Pose(p.R, p.t + shift * axis) for p in inits]
+    for step in steps:
+        moved = [Pose(p.R, p.t + step) for p in inits]
         h = posing.refine(_best(posing.trials(moved)))
         key = (_clear(h, posing.ctx), h.fitness, -h.rmse)
         if best is None or key > best[0]:

@@ -66,15 +66,23 @@ def _quat_matrix(q: tuple[float, ...]) -> npt.NDArray[np.float64]:
 def model_rests(spec: ModelSpec) -> list[Rest]:
     """The resting poses a model covers beside upright: the class's (``sim.rest``) other than
     the one it stands in without roll and pitch; none for round things (a sphere's pose
-    hypotheses do not turn it) nor for the classes that already lie (the catalogue's
-    elongated ones: their other rests, a carrot on its cut end, are balances a table seldom
-    shows, and their views made the lying fits worse: angled 2001's carrot was lost)."""
+    hypotheses do not turn it). A carrot's other rest is on its cut end: without it a carrot
+    standing so was posed lying, a pose the camera sees through, and missed."""
     from sortbot.sim.rest import resting_poses
-    from sortbot.workcell.objects import object_class
 
-    if spec.shape == "sphere" or object_class(spec.label).elongated:
+    if spec.shape == "sphere":
         return []
     return list(resting_poses(spec.label)[1:])
+
+
+def rests_viewed(spec: ModelSpec) -> bool:
+    """Whether the model is built from views of its other rests too, or they are posed from
+    its upright views' cloud alone: not for the classes that already lie (the catalogue's
+    elongated ones, a carrot): views of a carrot on its end made the lying fits worse (angled
+    2001's carrot was lost), while the lying views' cloud covers the whole carrot already."""
+    from sortbot.workcell.objects import object_class
+
+    return not object_class(spec.label).elongated
 
 
 def sim_views(

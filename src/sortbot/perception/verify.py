@@ -105,16 +105,19 @@ def score(
     height: float,
     params: VerifyParams,
     expect: float | None = None,
+    cut: bool = False,
 ) -> float:
     """Lower is better: colour distance, size outside the band, ICP residual, and how far the
     measured height above the table is from the ``expect``ed one (default: the model's
-    upright height scaled to the instance; 0: unknown), in %."""
+    upright height scaled to the instance; 0: unknown), in %. Of an object the image border
+    ``cut``s the top may be out of view too: only a height above the expected one counts."""
     w_color, w_size, w_fit = params.weights
     out = w_color * delta_e + w_size * size_outside(h.model, size) + w_fit * h.rmse / 1e-4
     if expect is None:
         expect = h.model.height * size / h.model.size
     if expect > 0:
-        out += params.w_height * 100.0 * abs(height - expect) / expect
+        off = max(0.0, height - expect) if cut else abs(height - expect)
+        out += params.w_height * 100.0 * off / expect
     return out
 
 
@@ -217,14 +220,16 @@ def free_space_violation(
     depth: npt.NDArray[np.floating],
     K: npt.NDArray[np.float64],
     margin: float = 0.01,
-    min_in_view: float = 0.9,
+    min_in_view: float = 0.5,
     window: int = 5,
 ) -> float:
     """Fraction of a posed model's visible points the camera saw through (free-space
     violation): the model's front-most point at each pixel, where even the nearest valid
     depth in a ``window`` around it is more than ``margin`` beyond it. A model stuck onto part
     of something else sticks out where the camera sees the table or the floor behind. A model
-    less than ``min_in_view`` inside the image counts as violating entirely."""
+    is verified by its points inside the image (the border may cut an object: what is in view
+    tells what it is, the model completes it), but one less than ``min_in_view`` inside counts
+    as violating entirely: too little of it is seen to verify it by."""
     p = np.asarray(points_camera, dtype=np.float64)
     p = p[p[:, 2] > 1e-3]
     if len(p) == 0:
