@@ -116,6 +116,28 @@ def test_unclear_confirmation_is_not_repeated_verbatim(session_en: SessionFactor
     assert all(r.act != "execute" for r in replies)
 
 
+@pytest.mark.parametrize(
+    ("factory", "request_", "no"),
+    [
+        ("session_en", "put the big apple in the left basket", "no"),
+        ("session_zh", "把大苹果放到左边的篮子里", "不对"),
+    ],
+)
+def test_no_sentence_a_third_time_even_apart(
+    request: pytest.FixtureRequest, factory: str, request_: str, no: str
+) -> None:
+    """The same request, refused at each confirmation, said again and again: the proposal
+    and the questions between come back, but none a third time in the task; in the end the
+    robot says plainly that it cannot work it out, and nothing moves."""
+    session = request.getfixturevalue(factory)(learn=False)
+    replies = [session.step(request_)]
+    while replies[-1].act != "fail" and len(replies) < 16:
+        replies.append(session.step(no if len(replies) % 2 else request_))
+    assert max(Counter(r.text for r in replies).values()) <= 2, [r.text for r in replies]
+    assert "fail" in {r.act for r in replies}
+    assert all(r.act != "execute" for r in replies)
+
+
 def test_list_agrees_with_its_first_item(session_en: SessionFactory) -> None:
     (r,) = talk(session_en, "put a red apple in the left basket")
     assert r.text.startswith("There is a big red apple and two small red apples")

@@ -52,7 +52,8 @@ class SessionCore:
         self.put_back: tuple[Thing, ...] = ()
         #: the last proposal refused ("no") and how often in a row
         self._refusals: tuple[tuple[object, ...], int] = ((), 0)
-        self._said: tuple[str, int] = ("", 0)  # the last reply's text and how often in a row
+        #: how often each sentence was said in the task under way (none a third time)
+        self._said: dict[str, int] = {}
         self._last_act = ""  # the last reply's act ("execute": a correction may move it again)
         #: the scene's own belief while a plan is discussed against the table as it will be
         #: after an undo ("put it back and put it in the right basket"); None otherwise

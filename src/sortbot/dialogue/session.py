@@ -41,16 +41,26 @@ class Session(Confirmation, Again, Commands):
     def step(self, utterance: str) -> Reply:
         """One user turn."""
         reply = self._step(utterance)
-        text, times = self._said
-        times = times + 1 if reply.text == text else 1
-        if times > 2:
-            # the third time in a row: no sentence is said verbatim more than twice
-            self.state = Idle()
-            reply = Reply(self.book.say("stuck"), "ask", ("interrogative", "Obj_name"))
-            times = 1 if reply.text != text else times
-        self._said = (reply.text, times)
+        if reply.act in ("execute", "inform"):
+            self._said = {}  # the task is done: what comes next is a new one
+        else:
+            if self._said.get(reply.text, 0) >= 2:
+                reply = self._unstuck()
+            self._said[reply.text] = self._said.get(reply.text, 0) + 1
         self._last_act = reply.act
         return reply
+
+    def _unstuck(self) -> Reply:
+        """A sentence already said twice in this task is not said a third time (issue 9): the
+        robot starts the task over; when that too was said twice, it says plainly that it
+        cannot work the request out and leaves it, nothing moved."""
+        self.state = Idle()
+        stuck = self.book.say("stuck")
+        if self._said.get(stuck, 0) < 2:
+            return Reply(stuck, "ask", ("interrogative", "Obj_name"))
+        self._drop_plan()
+        self._said = {}
+        return Reply(self.book.say("stuck_give_up"), "fail")
 
     def _step(self, utterance: str) -> Reply:
         self._parses = {}
