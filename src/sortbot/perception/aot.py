@@ -5,6 +5,11 @@ scene, as a frame, as an organized cloud and as a plain cloud, with the touching
 splitters; records each kernel's signatures; and compiles exactly those with numba's
 ahead-of-time compiler into one extension module (:mod:`~sortbot.perception.kernels` says how it
 is found and used). ``scripts/setup.sh`` runs it; ~2 min on 2 cores. Needs a C compiler.
+
+The compiled functions release the interpreter's lock while they run (numba's ``nogil``, which
+its ahead-of-time compiler does not offer: its compile flags are given ``release_gil`` here),
+as the kernels in numba do: the compiled loops run on one core each, so the pipeline recognises
+clusters on as many threads as there are cores (``kernels.threads``).
 """
 
 from __future__ import annotations
@@ -40,9 +45,25 @@ def workload() -> None:
     perceive(PointCloud(xyz=xyz.reshape(-1, 3), rgb=frame.rgb.reshape(-1, 3)), models, "camera")
 
 
+def _release_gil() -> None:
+    """Make numba's ahead-of-time compiler wrap each export so that it releases the GIL (as
+    ``njit(nogil=True)`` does): the kernels touch no Python object while they run."""
+    import numba.pycc.compiler as pycc_compiler
+    from numba.core.compiler import Flags
+
+    class NoGilFlags(Flags):
+        def __init__(self, *args: object, **kwargs: object) -> None:
+            super().__init__(*args, **kwargs)  # type: ignore[no-untyped-call]
+            setattr(self, "release_gil", True)  # noqa: B010 (numba types its options loosely)
+
+    pycc_compiler.Flags = NoGilFlags  # type: ignore[attr-defined]
+
+
 def build(folder: Path | None = None) -> Path:
     """Run :func:`workload` in numba, then compile its signatures; returns the module's path."""
     from numba.pycc.cc import CC
+
+    _release_gil()
 
     if kernels.mode() != "jit":
         raise RuntimeError("the kernels must run in numba to be recorded")

@@ -4,6 +4,7 @@ the configuration, the camera's view (for free space and occlusion) and the stag
 from __future__ import annotations
 
 import functools
+import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -21,16 +22,28 @@ from sortbot.perception.verify import free_space_violation, occluded
 
 
 class Clock:
-    """Milliseconds per stage name, summed over laps."""
+    """Milliseconds per stage name, summed over laps. Each thread laps from its own last lap
+    (or :meth:`resume`): the stages that threads run side by side (recognition) are summed over
+    the threads, so they may add up to more than the frame's wall time."""
 
     def __init__(self) -> None:
-        self.start = self.t = time.perf_counter()
+        self.start = time.perf_counter()
         self.timings: dict[str, float] = {}
+        self._last = threading.local()
+        self._last.t = self.start
+        self._lock = threading.Lock()
+
+    def resume(self) -> None:
+        """This thread's next lap counts from now (a worker starting, or the thread that
+        waited for them going on)."""
+        self._last.t = time.perf_counter()
 
     def lap(self, name: str) -> None:
         now = time.perf_counter()
-        self.timings[name] = self.timings.get(name, 0.0) + (now - self.t) * 1000.0
-        self.t = now
+        since = getattr(self._last, "t", now)
+        with self._lock:
+            self.timings[name] = self.timings.get(name, 0.0) + (now - since) * 1000.0
+        self._last.t = now
 
 
 @dataclass(frozen=True)

@@ -123,6 +123,24 @@ def mode() -> str:
     return _state.mode or "jit"
 
 
+#: At most this many threads recognise a frame's clusters side by side (``threads``).
+MAX_THREADS = 8
+
+
+def threads() -> int:
+    """How many threads may run kernels side by side: the cores this process may use (at most
+    ``MAX_THREADS``) when the compiled module runs them (its loops run on one core each and
+    release the GIL, ``aot``); 1 in numba, whose kernels spread their own loops over the cores
+    (``prange``) and whose parallel launches are not all safe from several threads at once."""
+    if mode() != "aot":
+        return 1
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cores = os.cpu_count() or 1
+    return max(1, min(cores, MAX_THREADS))
+
+
 @overload
 def kernel(func: F) -> F: ...
 @overload
@@ -192,7 +210,7 @@ def _sources_digest() -> str:
     """What the compiled module must have been built from: the kernel modules' sources, this
     file, numpy's and Python's versions and the machine."""
     h = hashlib.sha256()
-    for name in (*KERNEL_MODULES, "kernels"):
+    for name in (*KERNEL_MODULES, "kernels", "aot"):  # aot: how it is compiled (GIL-free)
         h.update(name.encode())
         h.update((_HERE / f"{name}.py").read_bytes())
     h.update(f"{np.__version__} {sys.version} {platform.machine()} {_cpu()}".encode())

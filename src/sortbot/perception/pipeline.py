@@ -9,14 +9,17 @@ frame -> eq. 13 map.
 
 from __future__ import annotations
 
+import threading
 import time
 from collections.abc import Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 import numpy.typing as npt
 from threadpoolctl import ThreadpoolController
 
+from sortbot.perception import kernels
 from sortbot.perception.arrays import Colors, Index, Points
 from sortbot.perception.color import ColorTable
 from sortbot.perception.config import PerceptionConfig
@@ -137,11 +140,7 @@ def _perceive(
         clock,
         given.view,
     )
-    # One cluster after another: the numba kernels inside each stage run on all cores.
-    raw = [
-        recognise(ci, ctx.points[idx], ctx.colors[idx], ctx, ctx.partial(idx))
-        for ci, idx in enumerate(scene.clusters)
-    ]
+    raw = _recognise_all(scene.clusters, ctx)
     # A model the camera sees through is not there: its cluster is one nothing explains yet
     # (an apple sized as one sphere with the bottom of the pear it touches), split as such.
     raw = [free_space(d, ctx) for d in raw]
@@ -166,6 +165,42 @@ def _perceive(
         given.image,
         None if given.view is None else given.view.K,
     )
+
+
+_POOL: list[ThreadPoolExecutor] = []  # one, made on first use
+_POOL_LOCK = threading.Lock()
+
+
+def _pool(workers: int) -> ThreadPoolExecutor:
+    with _POOL_LOCK:
+        if not _POOL:
+            _POOL.append(ThreadPoolExecutor(workers, thread_name_prefix="sortbot-recognise"))
+        return _POOL[0]
+
+
+def _recognise_all(clusters: Sequence[Index], ctx: Context) -> list[Detection]:
+    """Each cluster recognised (``recognise``), in cluster order. The clusters are independent:
+    with the compiled kernels (one core each, the GIL released) they are recognised on a
+    thread per core (``kernels.threads``), the largest first; in numba one after another,
+    its kernels spreading their loops over the cores themselves."""
+
+    def one(ci: int) -> Detection:
+        idx = clusters[ci]
+        return recognise(ci, ctx.points[idx], ctx.colors[idx], ctx, ctx.partial(idx))
+
+    workers = min(kernels.threads(), len(clusters))
+    if workers < 2:
+        return [one(ci) for ci in range(len(clusters))]
+
+    def timed(ci: int) -> Detection:
+        ctx.clock.resume()
+        return one(ci)
+
+    largest = sorted(range(len(clusters)), key=lambda ci: -len(clusters[ci]))
+    futures = {ci: _pool(workers).submit(timed, ci) for ci in largest}
+    out = [futures[ci].result() for ci in range(len(clusters))]
+    ctx.clock.resume()  # the waiting is the workers' stages
+    return out
 
 
 def perceive_frames(
