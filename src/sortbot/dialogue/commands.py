@@ -9,7 +9,7 @@ from dataclasses import replace
 from sortbot.dialogue.discourse import Markers, joined_by_and, split_commands
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import fragment, has_content
-from sortbot.dialogue.state import Discussing, Idle, Pending, Plan
+from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Mention
 from sortbot.reasoning.belief import select_by_location
@@ -92,6 +92,86 @@ class Commands(Turns):
             else:
                 out.append(piece)
         return tuple(out) or (text,)
+
+    def _withdrawn_part(self, text: str, m: Markers) -> Reply | None:
+        """ "算了，不要积木了，只要绿球" while blocks and a green ball are asked for: a clause that
+        takes back a kind of thing of a request of several parts drops the parts about it
+        (discussed, still to come, or being confirmed); what else is said (只要绿球) is the
+        request, or, when it is a part still to come, that part; with 只要 nothing else stays.
+        With nothing left, the task is called off. None when no part is taken back."""
+        pending = self._pending
+        if not m.take_back or pending is None or pending.desire.topic != "sort":
+            return None
+        state = self.state
+        confirming = state if isinstance(state, Confirming) else None
+        ready = (
+            (*confirming.before, (confirming.intention, confirming.assessment))
+            if confirming is not None
+            else self.plan.ready
+        )
+        queue = () if confirming is not None else self.plan.queue
+        withdrawn, said_now = self._taken_back(text, m)
+        if not withdrawn:
+            return None
+
+        def gone(spec: Mention) -> bool:
+            return not set(spec.names or {spec.name}) - withdrawn
+
+        kept = tuple((i, a) for i, a in ready if not gone(a.desire.obj))
+        left = [q for q in queue if not gone(self._lp(q, self.vocab).obj)]
+        current_gone = confirming is None and gone(pending.desire.obj)
+        if len(kept) == len(ready) and len(left) == len(queue) and not current_gone:
+            return None
+        if said_now:
+            now = self._lp(said_now, self.vocab).obj
+
+            def same(spec: Mention) -> bool:
+                return spec.names == now.names and now.color in (None, spec.color)
+
+            later = [q for q in left if same(self._lp(q, self.vocab).obj)]
+            if m.says(said_now, m.only):
+                left = later  # 只要红球: only that, nothing else of the request
+                kept = tuple((i, a) for i, a in kept if same(a.desire.obj))
+            if later or any(same(a.desire.obj) for _, a in kept):
+                said_now = ""  # 只要绿球: the part still to come, with its own destination
+        self.state = Idle()
+        if confirming is None and not current_gone:
+            # a later part taken back (绿球不要了): the part discussed goes on, asked anew
+            self.plan = Plan(kept, tuple(left))
+            return self._reply_for(assess_sort(self.belief, pending.desire), [], pending)
+        pieces = [p for p in (said_now, *left) if p]
+        if pieces:
+            self.plan = Plan(kept, tuple(pieces[1:]))
+            nxt = self._lp(pieces[0], self.vocab)
+            if nxt.dest.empty and not pending.desire.dest.empty:
+                nxt = replace(nxt, dest=pending.desire.dest, sort_cue=True)  # the same place
+            return self._on_utterance(nxt)
+        if kept:
+            *before, (_, last) = kept
+            self.plan = Plan(tuple(before), ())
+            return self._reply_for(last, [], Pending(last.desire, pending.retrieved))
+        self._drop_plan()
+        return Reply(self.book.say("cancelled"), "ask", ("interrogative", "Obj_name"))
+
+    def _taken_back(self, text: str, m: Markers) -> tuple[set[str], str]:
+        """The kinds of thing ``text`` takes back (积木不要了, 不要积木了: the blocks), and what
+        else it says (只要绿球); no kinds when a clause of taking back names none (不要红的)."""
+        withdrawn: set[str] = set()
+        kept: list[str] = []
+        for clause in re.split(r"[,，;；。.!！]", text):
+            clause = clause.strip()
+            said = m.find(clause, m.take_back)
+            if not said:
+                kept.append(clause)
+                continue
+            rest = "".join(clause[a:b] for a, b in _gaps(said, len(clause))).strip(" 了")
+            obj = self._lp(rest, self.vocab).obj if rest else None
+            if obj is None or obj.empty:
+                continue  # 算了 alone: giving up on what was just said
+            if not (obj.name or obj.names):
+                return set(), ""  # 不要红的: which one, not a part taken back
+            withdrawn |= set(obj.names or {obj.name or ""})
+        return withdrawn, "，".join(k for k in kept if k)
 
     def _contrasted(self, piece: str, m: Markers) -> tuple[str, str] | None:
         """ "Put the bottle in the tray but the red can in the box": a contrast between two
@@ -390,3 +470,13 @@ def _withdrawn_clauses(text: str, m: Markers) -> tuple[list[str], str]:
         if clause:
             rest.append(clause)
     return withdrawn, ", ".join(rest)
+
+
+def _gaps(spans: list[tuple[int, int]], end: int) -> list[tuple[int, int]]:
+    """The stretches of a text of length ``end`` between the ``spans``."""
+    out, at = [], 0
+    for s, e in spans:
+        out.append((at, s))
+        at = e
+    out.append((at, end))
+    return out

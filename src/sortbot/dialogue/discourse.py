@@ -44,6 +44,8 @@ _KEYS = (
     "one_more",
     "restrict",
     "withdraw",
+    "take_back",
+    "only",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -99,6 +101,11 @@ class Markers:
     #: said before a part of the request the robot complained about, they drop that part
     #: ("forget the block", "never mind the banana")
     withdraw: tuple[str, ...] = ()
+    #: said with a kind of thing asked for, they take that part of the request back
+    #: (积木不要了, 不要积木了, 积木就算了)
+    take_back: tuple[str, ...] = ()
+    #: "only" before what is wanted (只要绿球): nothing else of the request stays
+    only: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -252,6 +259,8 @@ def markers(lang: str) -> Markers:
         lists["one_more"],
         lists["restrict"],
         lists["withdraw"],
+        lists["take_back"],
+        lists["only"],
     )
 
 

@@ -12,7 +12,7 @@ from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.wording import Depth, Phrase, Side, Wording, wording_for
 from sortbot.language.base import Landmark
 from sortbot.language.lexicon import Lexicon
-from sortbot.reasoning.belief import TIE, Belief, Thing
+from sortbot.reasoning.belief import TIE, Belief, Thing, tied_first
 from sortbot.reasoning.desire import Attr, Change, Desire, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, without_location
 from sortbot.reasoning.matching import excluding, landmark_things
@@ -267,7 +267,7 @@ class Renderer:
                     "mm_location_tie",
                     object=self.spec_phrase(spec, 0),
                     location=loc,
-                    choices=self.w.choices(self.choices(o.fitting[:4], belief)),
+                    choices=self.w.choices(self.choices(_tied(o.fitting, d.obj)[:4], belief)),
                 )
             return say("mm_location", object=self.spec_phrase(spec, 0), location=loc)
         if o.key == "mm_dest_attr":
@@ -532,3 +532,11 @@ def _moot(d: Desire) -> bool:
         return False
     told = [(a, b) for a, b in ((ex.color, obj.color), (ex.size, obj.size)) if a is not None]
     return bool(told) and all(b is not None and a != b for a, b in told)
+
+
+def _tied(fitting: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
+    """The things a superlative place could not tell apart ("the rightmost" with two at the
+    right end): those sharing the first place along it; else all that fit."""
+    if spec.location is None or spec.also is not None or spec.rank not in (None, 1):
+        return fitting
+    return tied_first(fitting, spec.location) or fitting

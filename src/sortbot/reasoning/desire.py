@@ -304,7 +304,9 @@ def refine_place(before: ObjectSpec, after: ObjectSpec) -> ObjectSpec:
     'left'
     """
     old, new = before.location, after.location
-    if old is None or new is None or before.also or after.also or before.rank or after.rank:
+    # (a superlative that tied, "the leftmost": the front one of those is the front left one)
+    ranked = before.rank not in (None, 1)
+    if old is None or new is None or before.also or after.also or ranked or after.rank:
         return after
     if old not in _AXES or new not in _AXES or _AXES[old] == _AXES[new]:
         return after

@@ -155,7 +155,7 @@ def with_places(parse: Parse, text: str, places: tuple[ZhPlace, ...]) -> Parse:
         # after a destination marker, or said of a container alone (右边前面的盒子)
         of_dest = p.start > dest_from or (obj.empty and parse.qty is None and not parse.sort_cue)
         to_dest = p.row is None and of_dest and (not dest.empty or p.start > dest_from)
-        if to_dest and not both:
+        if to_dest and (not both or p.start > dest_from):  # 放到后面右边那个里面: where to
             dest = _placed(dest, p)
         else:
             obj = _placed(obj, p)
