@@ -74,7 +74,7 @@ class Commands(Turns):
                 # discussed first (said back, nothing moves), the other waits beside it
                 self._beside = parts[1]
                 out.extend(parts)
-            elif self._set_of_objects(left, right):
+            elif self._set_of_objects(left, right) or self._verb_and_set(left, right):
                 out.extend((left, right))  # "the orange can and the green can": one each
                 if isinstance(self.state, Discussing):
                     # "grab three balls" -> "the two red ones and the green one": the parts
@@ -185,6 +185,17 @@ class Commands(Turns):
             if self._is_command(gapped, whole=True) and self._lp(right).affirm is not False:
                 return left, gapped
         return None
+
+    def _verb_and_set(self, left: str, right: str) -> bool:
+        """ "put the knife and the red lid away", "move the stapler and the green pen": a
+        sorting verb, then two object phrases and no destination for either (one container,
+        asked once, for both)."""
+        if isinstance(self.state, Discussing):
+            return False
+        a = self._lp(left, self.vocab)
+        if not a.sort_cue or a.obj.empty or not a.dest.empty or a.interrogative is not None:
+            return False
+        return self._object_only(right) and self._on_table(left) and self._on_table(right)
 
     def _set_of_objects(self, left: str, right: str) -> bool:
         """ "the orange can and the green can", "the two red ones and the green one": two

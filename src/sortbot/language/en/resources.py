@@ -102,6 +102,7 @@ class EnglishWords:
     sort_steps: int
     not_sort_verbs: frozenset[str]
     put_verbs: frozenset[str]
+    motion_verbs: frozenset[str]  # put verbs whose goal needs "to"/"into": "move it to the left"
     placing_verbs: frozenset[str]  # a thing as subject: "the pear goes in the box"
     asking: PhraseSet[bool]
     interrogatives: PhraseSet[str]
@@ -191,6 +192,7 @@ def _build(
         sort_steps=int(sort_syn["steps"]),
         not_sort_verbs=words("not_sort_verbs"),
         put_verbs=words("put_verbs"),
+        motion_verbs=frozenset(_strings(raw["motion_verbs"]["words"])),
         placing_verbs=words("placing_verbs"),
         asking=phrases(_strings(raw["asking_phrases"])),
         interrogatives=PhraseSet.of(valued(raw["interrogatives"])),

@@ -77,8 +77,14 @@ def assign(
     chunks = _combined_places(chunks, words)
     if not asking:
         chunks = _said_to_be(chunks)
+    # (a motion verb's bare place describes its object: "move the cucumber on the right")
     put_at = next(
-        (k for k, w in enumerate(ws) if w.pos == "VERB" and w.lemma in words.put_verbs), None
+        (
+            k
+            for k, w in enumerate(ws)
+            if w.pos == "VERB" and w.lemma in words.put_verbs and w.lemma not in words.motion_verbs
+        ),
+        None,
     )
     chunks = _attach_places(chunks, vocab, names, put_at)
     resolved = [_resolve(c, vocab, names) for c in chunks]
@@ -528,8 +534,8 @@ def _attach_places(
             bare_place
             and prev is not None
             and prev.end == c.start
-            and (prev.head is not None or prev.pronoun)
-        )
+            and (prev.head is not None or prev.pronoun or isinstance(prev.qty, int))
+        )  # (a count is things too: "the two on the left")
         if describes and prev is not None and prev.location is None:
             # "put the one on the left in …" describes; "put the green ones on the right" (no
             # destination after it) says where they go
@@ -574,7 +580,8 @@ def _one_anaphora(
     chunks: list[Chunk], resolved: list[Resolved], vocab: Vocabulary
 ) -> tuple[list[Chunk], list[Resolved]]:
     """ "one" stands for the last noun said before it: "wrong basket, the left one" is the left
-    basket. After a directional preposition it can only stand for a container. A colour or
+    basket. After a directional preposition it can only stand for a container; "ones" (several)
+    for a container only when no thing was named. A colour or
     size goes to a noun whose things can have it: in "the tomato on the left in the green
     basket, the big one", "big" can name a tomato, not one of two baskets of one size."""
     out_c, out_r = list(chunks), list(resolved)
@@ -589,6 +596,9 @@ def _one_anaphora(
             if "dir" in c.prep_kinds and role != "container":
                 break
             found.append(j)
+        if c.plural:
+            # "put the pens in the red box, only the blue ones": several are no one container
+            found = [j for j in found if out_r[j][0] != "container"] or found
         if not found:
             continue
         values = [v for v in (c.color, c.size) if v]
@@ -994,4 +1004,6 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
         return None
     if c.article is not None and res is not None and res.kind in ("name", "category", "unknown"):
         return 1
+    if (c.rank is not None or c.last) and res is not None and res.kind == "name":
+        return 1  # "second pen from the right into the box": an ordinal picks one
     return None

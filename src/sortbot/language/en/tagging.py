@@ -192,6 +192,9 @@ def _tag(
         return "ADJ"
     if "names" in kinds or "categories" in kinds:
         return "NOUN"
+    participle = norm.endswith("ing") and "v" in info.lemmas
+    if participle and ptag == "NUM" and (nxt is None or nxt.closed & {"ADP", "ADV", "DET"}):
+        return "VERB"  # "the three lying on the table": a count, then where they lie
     return _open_tag(info, ptag, pnorm, nxt, after_modifier, words, subject)
 
 
