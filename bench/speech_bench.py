@@ -482,7 +482,7 @@ def main() -> int:
           f"= x{ws / max(wd, 1e-9):.1f} fewer errors")  # fmt: skip
     rtfs = [h.rtf for h in heard if h.timed]
     cpus = sorted(h.cpu_rtf for h in heard if h.timed)
-    print(f"real-time factor (clean, decode incl. confidence pass): wall median "
+    print(f"real-time factor (clean, decode incl. the confidence): wall median "
           f"{statistics.median(rtfs):.3f}, p90 {sorted(rtfs)[int(0.9 * len(rtfs))]:.3f}; CPU time "
           f"median {statistics.median(cpus):.3f}, p90 {cpus[int(0.9 * len(cpus))]:.3f} "
           "(target <= 0.1)")  # fmt: skip
@@ -512,7 +512,7 @@ def main() -> int:
         above = sum(c >= CONFIDENCE_MIN for c in cs) / max(len(cs), 1)
         q = np.percentile(cs, [10, 50, 90]) if cs else [float("nan")] * 3
         print(f"  {kind:34s} n={len(cs):3d}  {100 * above:5.1f}%   p10/p50/p90 "
-              f"{q[0]:.2f}/{q[1]:.2f}/{q[2]:.2f}")  # fmt: skip
+              f"{q[0]:.2g}/{q[1]:.2g}/{q[2]:.2g}")  # fmt: skip
     if lat:
         parts = {
             k: statistics.median(d[k] for d in lat) for k in ("pause", "asr", "dialogue", "tts")

@@ -118,7 +118,7 @@ def explain_heard(heard: Heard, out: TextIO) -> None:
     rec = heard.recognition
     if rec is None:
         return
-    lines = [f"  heard: {rec.text!r} confidence={rec.confidence:.2f} rtf={rec.rtf:.3f}"]
+    lines = [f"  heard: {rec.text!r} confidence={rec.confidence:.2g} rtf={rec.rtf:.3f}"]
     if heard.parts > 1:
         lines.append(f"  joined {heard.parts} parts split by pauses")
     if rec.alternatives:

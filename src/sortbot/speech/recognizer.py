@@ -2,8 +2,8 @@
 
 The domain model (what the robot understands, :mod:`sortbot.speech.corpus`) is mixed with a
 background word loop (:mod:`sortbot.speech.background`); every word gets a pronunciation
-(:mod:`sortbot.speech.pronounce`). The confidence is the best path's likelihood against a free
-phone loop's. Both searches run while the user speaks (:class:`Live`).
+(:mod:`sortbot.speech.pronounce`). The confidence is the best path's posterior probability in
+the search's own word lattice. The search runs while the user speaks (:class:`Live`).
 """
 
 from __future__ import annotations
@@ -45,6 +45,17 @@ FLOOR_DB = 40.0
 #: The speech level assumed for the floor of a streamed utterance before one has been heard
 #: (-26 dBFS, a typical recording level); then the level of the last utterance heard.
 DEFAULT_LEVEL = 0.05
+#: The flat second pass (PocketSphinx's ``fwdflat``) after the tree search: off (session 7).
+#: It was ~60 ms of CPU after the end of speech and a fifth of the search's CPU, for the same
+#: accuracy (60+60 utterances: espeak 66.7 % sentences either way, Piper 76.7 -> 81.7 %); its
+#: denser lattice separated out-of-domain speech better by the posterior alone, which the
+#: general words' factor below makes up for.
+FWDFLAT = False
+#: The confidence is multiplied by this for every word of the general loop heard (a word
+#: outside the task's vocabulary): the garbage path winning a stretch of the audio is evidence
+#: against a command, as in keyword spotting. One such word in a clearly heard request still
+#: passes; speech the general words pervade does not (see docs/speech.md, session 7).
+GENERAL_WORD_FACTOR = 0.1
 EXTRA_CONFIG: dict[str, Any] = {}
 
 
@@ -109,7 +120,7 @@ class Recognition:
 
     text: str
     words: Tokens
-    confidence: float  # posterior probability of the best path, 0..1
+    confidence: float  # the best path's posterior in the word lattice (x general words), 0..1
     alternatives: tuple[str, ...]  # the next best distinct hypotheses
     out_of_domain: tuple[str, ...]  # words heard that the domain model does not contain
     audio_seconds: float
@@ -130,14 +141,16 @@ BLOCK_SECONDS = 0.1  # audio handed to the search at a time when a whole utteran
 
 
 class Decoder:
-    """Two PocketSphinx decoders over the same frames: the word search, and a free phone loop
-    for the confidence.
+    """A PocketSphinx word search, and the confidence from its own word lattice.
 
-    The confidence is the likelihood ratio of the best word path to the best free phone
-    sequence over the same audio (a filler model): speech the words explain as well as any
-    phones could scores near 1, speech forced onto the wrong words scores lower. Both searches
-    run while the audio comes in (:meth:`start`, :class:`Live`), so at the end of speech only
-    their last passes are left.
+    The confidence is the posterior probability of the best path among all the paths of the
+    lattice (forward-backward over it, ``bestpath``): speech the words explain clearly better
+    than any other sequence scores near 1; speech the domain's words fit no better than many
+    others (out-of-domain speech, a wrong guess) spreads the posterior over them. It replaced
+    (session 7) a second search, a free phone loop as the filler model, which cost a third of
+    the CPU and separated no better (see ``docs/speech.md``). The search runs while the audio
+    comes in (:meth:`start`, :class:`Live`), so at the end of speech only its last pass and
+    the lattice are left.
     """
 
     def __init__(
@@ -145,8 +158,7 @@ class Decoder:
         model: AsrModel,
         lm: Path | None,
         dictionary: Path,
-        phone_loop: bool = True,
-        cmn: tuple[str, str | None] | None = None,
+        cmn: str | None = None,
         level: float = DEFAULT_LEVEL,
     ) -> None:
         try:
@@ -157,10 +169,10 @@ class Decoder:
             "hmm": str(model.hmm),
             "dict": str(dictionary),
             "lm": str(lm) if lm else None,
-            "bestpath": True,
+            "bestpath": True,  # the lattice search, whose forward-backward gives the posterior
             "dither": True,  # synthetic or gated audio has exact zeros, log(0) in the features
             "seed": 1,  # the dither's noise is the same every run: a WAV is heard the same way
-            "fwdflat": True,  # the flat second pass (~60 ms after the end of speech): its score is what the confidence is calibrated on
+            "fwdflat": FWDFLAT,
             "logfn": "/dev/null",
             "samprate": RATE,
             **EXTRA_CONFIG,
@@ -168,12 +180,6 @@ class Decoder:
         try:
             self._ps = ps.Decoder(**args)
             self._words = self._ps.current_search()
-            self._phones = ps.Decoder(**{**args, "lm": None}) if phone_loop else None
-            if self._phones is not None:
-                phone_lm = model.hmm.parent / f"{model.hmm.name}-phone.lm.bin"
-                lm_path = str(phone_lm) if phone_lm.exists() else None
-                self._phones.add_allphone_file("phones", lm_path)
-                self._phones.activate_search("phones")
         except (RuntimeError, ValueError, KeyError) as err:
             raise SpeechError(
                 "no_model", f"{model.hmm}: PocketSphinx cannot load it ({err})"
@@ -188,14 +194,11 @@ class Decoder:
         self.warm = cmn is not None
         self.level = level  # the speech level of the last utterance heard (the floor's)
         if cmn is not None:
-            self._ps.set_cmn(cmn[0])
-            if self._phones is not None and cmn[1] is not None:
-                self._phones.set_cmn(cmn[1])
+            self._ps.set_cmn(cmn)
 
-    def cmn(self) -> tuple[str, str | None]:
-        """The cepstral mean estimates of both searches, for a decoder that follows this one
-        (with :attr:`level`)."""
-        return self._ps.get_cmn(), self._phones.get_cmn() if self._phones is not None else None
+    def cmn(self) -> str:
+        """The cepstral mean estimate, for a decoder that follows this one (with :attr:`level`)."""
+        return str(self._ps.get_cmn())
 
     def add_lm(self, name: str, lm: Path) -> None:
         """Another language model over the same dictionary, decoded with ``search=name``."""
@@ -212,7 +215,7 @@ class Decoder:
         whole: bool = False,
     ) -> Live:
         """Begin an utterance (an unfinished one before it is dropped); ``confidence=False``
-        skips the phone loop (confidence 0), for measurements of the words alone; ``search``
+        skips the posterior (confidence 0), for measurements of the words alone; ``search``
         names a model given to :meth:`add_lm` (default: the decoder's own); ``whole``: the
         audio is searched at :meth:`Live.finish`, in one piece (see :class:`Live`)."""
         if self._live is not None:
@@ -255,9 +258,9 @@ class Decoder:
 
 
 class Live:
-    """One utterance decoded while it is spoken: :meth:`feed` the audio as it comes (both
-    searches advance), :meth:`finish` at the end of speech: only the searches' last passes,
-    the best path and the confidence are left then. Made by :meth:`Decoder.start`.
+    """One utterance decoded while it is spoken: :meth:`feed` the audio as it comes (the
+    search advances), :meth:`finish` at the end of speech: only the search's last pass, the
+    best path and the confidence are left then. Made by :meth:`Decoder.start`.
 
     The cepstral mean is then a running estimate carried from the utterances before (the
     model's batch mean needs the whole utterance). That costs accuracy where conditions
@@ -284,13 +287,9 @@ class Live:
         self._raw: list[np.ndarray] = []  # the utterance as fed, for its speech level
         self._rng = np.random.default_rng(1)  # the floor's noise: a WAV is heard the same way
         self._open = True
-        decoders = [decoder._ps]
-        if confidence and decoder._phones is not None:
-            decoders.append(decoder._phones)
-        self._cmn_before = [ps.get_cmn() for ps in decoders]
-        for ps in decoders:
-            ps.start_utt()
-        self._decoders = decoders
+        self._confidence = confidence
+        self._cmn_before = decoder._ps.get_cmn()
+        decoder._ps.start_utt()
         self._push(silence(LEAD_IN))
 
     def _push(self, audio: Audio) -> None:
@@ -302,8 +301,7 @@ class Live:
         pcm = Audio(with_floor(x, self._d.level, self._rng, FLOOR_DB)).pcm16()
         if not self._d.warm:
             self._pcm.append(pcm)
-        for ps in self._decoders:
-            ps.process_raw(pcm, False, False)
+        self._d._ps.process_raw(pcm, False, False)
         self._wall += time.perf_counter() - t0
         self._cpu += time.process_time() - c0
 
@@ -318,8 +316,7 @@ class Live:
     def drop(self) -> None:
         """Abandon the utterance (speech that turned out to be a click)."""
         if self._open:
-            for ps in self._decoders:
-                ps.end_utt()
+            self._d._ps.end_utt()
             self._open = False
 
     def finish(self) -> Recognition:
@@ -332,32 +329,27 @@ class Live:
         level = speech_level(raw)
         if self._whole:  # searched now, in one piece, with the utterance's own mean and level
             pcm = Audio(with_floor(raw, level, self._rng, FLOOR_DB)).pcm16()
-            for ps in self._decoders:
-                ps.process_raw(pcm, False, True)
+            d._ps.process_raw(pcm, False, True)
         self.drop()
         warming = not d.warm and not self._whole
         if warming:  # decoded again with the estimate this utterance left
             pcm = b"".join(self._pcm)
-            for ps in self._decoders:
-                ps.start_utt()
-                ps.process_raw(pcm, False, False)
-                ps.end_utt()
+            d._ps.start_utt()
+            d._ps.process_raw(pcm, False, False)
+            d._ps.end_utt()
         hyp, words, alts = d._hypothesis()
         voc = self._vocabulary
         ood = tuple(w for w in words if voc is not None and w not in voc)
         if not words or len(ood) == len(words):
             # nothing of the task heard (a noise burst is heard as a general word or two, "if"):
             # its spectrum must not become the channel's estimate for the next turn
-            for ps, cmn in zip(self._decoders, self._cmn_before, strict=True):
-                ps.set_cmn(cmn)
+            d._ps.set_cmn(self._cmn_before)
         else:
             d.warm = True
             d.level = level
         conf = 0.0
-        if len(self._decoders) > 1 and words and hyp is not None:
-            phones = self._decoders[1].hyp()
-            if phones is not None and phones.score > 0:
-                conf = min(1.0, hyp.score / phones.score)
+        if self._confidence and words and hyp is not None:
+            conf = max(0.0, min(1.0, d._ps.get_prob())) * GENERAL_WORD_FACTOR ** len(ood)
         if d._live is self:
             d._live = None
         wait = time.perf_counter() - t0
@@ -549,7 +541,7 @@ class StockRecognizer:
     """The reference: PocketSphinx with the model's own general language model."""
 
     def __init__(self, model: AsrModel) -> None:
-        self._decoder = Decoder(model, model.stock_lm, model.dictionary, phone_loop=False)
+        self._decoder = Decoder(model, model.stock_lm, model.dictionary)
 
     def recognize(self, audio: Audio) -> Recognition:
         return self._decoder.decode(audio, None, confidence=False)

@@ -25,10 +25,13 @@ from sortbot.speech.recognizer import DomainRecognizer, Live, Recognition, defau
 from sortbot.speech.rescore import SceneReader
 from sortbot.speech.synth import Synthesizer, TtsName, synthesizer
 
-#: Below this the robot asks to hear it again, never acts on it. Measured (bench/speech_bench.py,
-#: confidence section): utterances of the episodes heard right scored >= 0.83, general English
-#: sentences 0.55-0.90 (median 0.7), so 0.8 keeps the right ones and refuses most others.
-CONFIDENCE_MIN = 0.8
+#: Below this the robot asks to hear it again, never acts on it. The confidence is the best
+#: path's posterior in the word lattice (``recognizer.Decoder``), which spreads over many
+#: paths in a long utterance: measured (session 7, 60+60 episode utterances in espeak and
+#: Piper, 24 general English sentences, 20 noise bursts; the bench prints it each run), those
+#: heard right scored p10 0.012 / p50 0.11, general sentences p50 2.6e-5 once their general
+#: words count; 0.001 kept every one heard right and passed 2 of the 24 general sentences.
+CONFIDENCE_MIN = 0.001
 END_MIN = 0.02  # p(</s> | last words) below this: the speaker has not finished
 DEFAULT_TIMING = Endpointing()
 
