@@ -425,3 +425,16 @@ def test_an_apple_the_image_border_cuts_is_still_an_apple() -> None:
     assert (s.name, s.color) == ("apple", "green")
     assert s.size == pytest.approx(0.09, rel=0.1)
     assert np.linalg.norm(np.array(s.xyz) - np.array(truth.xyz)) < 0.01
+
+
+def test_a_pear_the_camera_sees_in_two_pieces_is_one_pear() -> None:
+    """A pear lying on its side hides part of itself: its neck and bulb are two clusters 16
+    mm apart, each posed as a pear the camera sees through. Recognised together they are one
+    pear of its size (lying scene 1000)."""
+    turn = {"roll": "-1.9245", "pitch": "0.8202", "yaw": "1.0754"}
+    pear = SceneObject(1, "pear", "green", "pear", 0.6943, -0.1527, 0.0, 0.103, extra=turn)
+    truth, seen = _one_seen(pear)
+    (s,) = seen
+    assert (s.name, s.color) == ("pear", "green")
+    assert s.size == pytest.approx(0.103, rel=0.1)
+    assert np.linalg.norm(np.array(s.xyz) - np.array(truth.xyz)) < 0.01

@@ -21,7 +21,7 @@ from sortbot.perception.normals import estimate_normals
 from sortbot.perception.plane import plane_basis
 from sortbot.perception.recognise import recognise
 from sortbot.perception.records import Detection
-from sortbot.perception.resolve import covers, explains_part
+from sortbot.perception.resolve import covers, explains_part, free_space
 
 
 @dataclass(frozen=True, eq=False)
@@ -55,6 +55,39 @@ def split_rejected(
             out.append(replace(part.detection, clusters=(len(parts_kept),)))
             parts_kept.append(part.points)
     return out, parts_kept
+
+
+def join_pieces(
+    raw: Sequence[Detection], clusters: Sequence[Index], ctx: Context
+) -> list[Detection]:
+    """One object the camera sees in pieces: a pear lying on its side hides part of itself,
+    its neck and its bulb two clusters 16 mm apart, each posed as a pear the camera sees
+    through and refused. Two refused clusters of one colour nearer each other than
+    ``JOIN_GAP`` are recognised as one, and kept so (one detection of both clusters) when
+    that is an object the camera does not see through."""
+    out: list[Detection | None] = list(raw)
+    refused = [k for k, d in enumerate(raw) if d.label is None and d.model is not None]
+    sub = {k: ctx.points[clusters[raw[k].clusters[0]]][::4] for k in refused}
+    for n, a in enumerate(refused):
+        for b in refused[n + 1 :]:
+            da, db = out[a], out[b]
+            if da is None or db is None or da.label is not None or da.color != db.color:
+                continue  # already joined to another, or not one colour
+            pa, pb = sub[a], sub[b]
+            gap = np.sqrt(((pa[:, None, :] - pb[None, :, :]) ** 2).sum(axis=2)).min()
+            if gap > JOIN_GAP:
+                continue
+            ca, cb = da.clusters[0], db.clusters[0]
+            idx = np.concatenate([clusters[ca], clusters[cb]])
+            joined = free_space(recognise(ca, ctx.points[idx], ctx.colors[idx], ctx), ctx)
+            if joined.label is not None:
+                out[a], out[b] = replace(joined, clusters=(ca, cb)), None
+    return [d for d in out if d is not None]
+
+
+#: How far apart (m) two pieces of one object the camera sees may be: its self-occlusion
+#: gap (a lying pear's neck behind its bulb: 16 mm), twice the clustering's 8 mm and more.
+JOIN_GAP = 0.02
 
 
 def _explain_by_parts(idx: Index, ctx: Context, known: Sequence[Detection]) -> list[Part] | None:
