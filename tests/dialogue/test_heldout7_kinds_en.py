@@ -200,3 +200,56 @@ def test_withdrawing_another_thing_is_not_a_withdrawal(
     """ "forget the pear" names neither part: nothing is dropped, nothing moves."""
     replies = talk(session_en, "the lemon and the blue apple", "forget the pear", scene=desk)
     assert all(r.act not in ("confirm", "execute") for r in replies), [r.text for r in replies]
+
+
+# -- echo, then a replacement ------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("a watermelon", "no? ok then a pear", "the box", "yes"), [6], BOX),
+        (("the kiwi", "alright then the lemon, any lemon", "the basket", "yes"), [2], BASKET),
+        (("a banana please", "fine then the red apple", "the box", "yes"), [4], BOX),
+        (("a banana please", "no banana? ok, the mug then", "the basket", "yes"), [1], BASKET),
+    ],
+)
+def test_a_particle_then_a_replacement(
+    session_en: SessionFactory,
+    desk: SemanticMap,
+    lines: tuple[str, ...],
+    moved: list[int],
+    to: int,
+) -> None:
+    """ "ok then a pear": the particle before "then" is no command of its own."""
+    assert _moved(talk(session_en, *lines, scene=desk)) == (moved, to)
+
+
+# -- a row corrected by where they all are ------------------------------------------------------
+def test_they_are_all_in_front_withdraws_the_row(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    """ "they're all at the back" says where the things are (no count, no "all of them"); the
+    side said contradicts the front row, which is withdrawn; the next clause picks one."""
+    replies = talk(
+        session_en,
+        "the apple in the front row",
+        "oh, they're all at the back. the one on the far left then",
+        "the basket",
+        "yes",
+        scene=desk,
+    )
+    assert "all instead of" not in replies[1].text, replies[1].text
+    assert "front row" not in replies[-2].text, replies[-2].text
+    assert _moved(replies) == ([4], BASKET)
+
+
+def test_they_are_both_names_no_number(session_en: SessionFactory, desk: SemanticMap) -> None:
+    replies = talk(
+        session_en,
+        "the apple in the back row",
+        "oh, they're both in the middle row. the one on the right then",
+        "the box",
+        "yes",
+        scene=desk,
+    )
+    assert "two instead of" not in replies[1].text, replies[1].text
+    assert _moved(replies) == ([5], BOX)

@@ -29,7 +29,13 @@ class Commands(Turns):
         pieces: list[str] = []
         for piece in split_commands(text, m):
             excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
-            also = bool(pieces) and self._after_then(text, piece, m) and self._object_only(piece)
+            # ("ok then a peach": a particle before "then" is no command of its own)
+            also = (
+                bool(pieces)
+                and has_content(self._lp(pieces[-1], self.vocab))
+                and self._after_then(text, piece, m)
+                and self._object_only(piece)
+            )
             if (
                 pieces
                 and not also

@@ -126,8 +126,25 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
             place.update(location=new.location, also=new.also, rank=new.rank)
         if new.row is not None:
             place.update(row=new.row, row_rank=new.row_rank)
+        elif (
+            old.row is not None
+            and old.row_rank is None
+            and _OPPOSITE.get(old.row)
+            in (
+                new.location,
+                new.also,
+            )
+        ):
+            # "the peach in the back row" -> "they're all in front, the one on the left": the
+            # side said anew contradicts the row, which is withdrawn
+            place.update(row=None, row_rank=None)
         merged = replace(old, **place)  # type: ignore[arg-type]
-        if old.placed and old.location is not None and merged.place_key != old.place_key:
+        contradicted = old.row is not None and merged.row is None
+        if (
+            old.placed
+            and (old.location is not None or contradicted)
+            and merged.place_key != old.place_key
+        ):
             changes.append(
                 Change(slots["location"], old.place_key or "", merged.place_key or "", "location")
             )
@@ -294,6 +311,7 @@ def without_place(m: Mention) -> Mention:
 
 
 _AXES = {"left": "y", "right": "y", "front": "x", "back": "x"}
+_OPPOSITE = {"left": "right", "right": "left", "front": "back", "back": "front"}
 
 
 def refine_place(before: ObjectSpec, after: ObjectSpec) -> ObjectSpec:

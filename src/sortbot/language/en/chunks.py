@@ -252,6 +252,9 @@ class _Scan:
             return None
         value: Quantity | None = _quantity(qty.value)
         last_word = ws[qty.end - 1]
+        single = qty.end - qty.start == 1 and ws[i].norm in ("all", "both", "each")
+        if single and _floating(ws, i, words):
+            return i + 1  # "they're all in front", "they are all red": said of them, no count
         if b.cur is None or b.cur.head is not None or b.cur.qty is not None:
             carry = b.cur if b.cur is not None and _only_prep(b.cur) else None
             b.open(
@@ -426,6 +429,20 @@ class _Scan:
         if w.pos == "VERB":
             self.b.verb = w if self.is_sort_verb(w) else None
         return i + 1
+
+
+def _floating(ws: tuple[Word, ...], i: int, words: EnglishWords) -> bool:
+    """ "all", "both" right after a pronoun subject and "be" ("they're all in front", "they
+    are both red"): it says the predicate of every one of them, it picks no number."""
+    j = i - 1
+    while j >= 0 and ws[j].qualifier:
+        j -= 1
+    return (
+        j >= 1
+        and ws[j].lemma == "be"
+        and ws[j - 1].pos == "PRON"
+        and ws[j - 1].norm in words.subject_pronouns | {"these", "those", "it"}
+    )
 
 
 def _joins(c: Chunk, key: str) -> bool:

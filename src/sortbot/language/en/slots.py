@@ -912,6 +912,18 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
             also=b.also if b.location else a.also,
             rank=b.rank if b.location else a.rank,
         )
+    if (
+        a.location is not None
+        and b.location is not None
+        and a.also is None
+        and b.also is None
+        and a.rank is None
+        and b.rank is None
+        and _AXES.get(a.location, "") != _AXES.get(b.location, "")
+        and {a.location, b.location} <= _AXES.keys()
+    ):
+        # "they're all in front, the one on the far left": both directions together
+        a = replace(a, also=a.location, location=b.location)
     own = a.location is not None
     qty = a.qty if a.qty is not None else b.qty
     if qty is None and _bare_pronoun(a) and not a.plural and b.headless and not b.plural:
