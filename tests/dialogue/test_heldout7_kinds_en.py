@@ -253,3 +253,58 @@ def test_they_are_both_names_no_number(session_en: SessionFactory, desk: Semanti
     )
     assert "two instead of" not in replies[1].text, replies[1].text
     assert _moved(replies) == ([5], BOX)
+
+
+# -- a rank counted in the group the user named -------------------------------------------------
+# a front row of four cups, left to right: 1 red, 2 blue, 3 red, 4 white (no middle); a green
+# cup behind; a basket on the left, a box on the right
+_CUPS = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="cup" color="red" shape="cylinder" x="0.32" y="0.24" z="0.66" size="0.08"/>
+  <object id="2" name="cup" color="blue" shape="cylinder" x="0.32" y="0.08" z="0.66" size="0.08"/>
+  <object id="3" name="cup" color="red" shape="cylinder" x="0.32" y="-0.08" z="0.66" size="0.08"/>
+  <object id="4" name="cup" color="white" shape="cylinder" x="0.32" y="-0.24" z="0.66" size="0.08"/>
+  <object id="5" name="cup" color="green" shape="cylinder" x="0.55" y="0.10" z="0.66" size="0.08"/>
+  <object id="6" name="basket" color="brown" shape="box" x="0.40" y="0.55" z="0.65" size="0.26"/>
+  <object id="7" name="box" color="white" shape="box" x="0.40" y="-0.55" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize(
+    "answer",
+    ["the blue one, second from the left", "the blue one, the third from the right"],
+)
+def test_a_rank_with_a_colour_counts_in_the_row(session_en: SessionFactory, answer: str) -> None:
+    """The front row has no middle; "the blue one, second from the left" counts the row's
+    cups (one blue cup alone has no second)."""
+    replies = talk(
+        session_en,
+        "put the cup in the middle of the front row into the box",
+        answer,
+        "yes",
+        scene=parse_map(_CUPS),
+    )
+    assert _moved(replies) == ([2], 7)
+
+
+# -- a number said by other words ---------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("second apple from the left into the box", "yes"), [5], BOX),  # no article: one
+        (("put three apples in the box", "ok, the two lying on the table", "yes"), [4, 5], BOX),
+        (("apples, but only the green one", "the box", "yes"), [5], BOX),
+        (("the apples, the right one", "the basket", "yes"), [5], BASKET),
+        # a verb said with the first of two things named: both, one destination
+        (("put the mug and the green can away", "the basket", "yes"), [1, 3], BASKET),
+    ],
+)
+def test_how_many_from_the_words(
+    session_en: SessionFactory,
+    desk: SemanticMap,
+    lines: tuple[str, ...],
+    moved: list[int],
+    to: int,
+) -> None:
+    assert _moved(talk(session_en, *lines, scene=desk)) == (moved, to)

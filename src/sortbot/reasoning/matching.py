@@ -153,9 +153,37 @@ def pick(
         if middle and all(t.id in ids for t in middle):
             return middle
     found = select_place(fitting, spec.location, count, spec.rank, spec.also)
-    if found or spec.location != "middle" or spec.row is not None or spec.also is not None:
+    if found or not candidates:
+        return found
+    if spec.rank is not None:
+        # "the blue one, second from the left" (of the front row): the rank counts in the
+        # group the other words narrow, the blue one must be that one
+        return _rank_in_group(fitting, spec, count, candidates)
+    if spec.location != "middle" or spec.row is not None or spec.also is not None:
         return found
     return _middle_of_group(fitting, spec, count, candidates)
+
+
+def _rank_in_group(
+    fitting: tuple[Thing, ...], spec: ObjectSpec, count: int, candidates: tuple[Thing, ...]
+) -> tuple[Thing, ...]:
+    """A rank past the end of the fitting ones ("the blue one, second from the left" with one
+    blue block) is counted among the group its colour, then its size, narrowed: those of its
+    kind (in its row) whatever their colour; what it picks must fit."""
+    if spec.location is None:
+        return ()
+    ids = {t.id for t in fitting}
+    base = replace(spec, location=None, also=None, rank=None)
+    for wider in (replace(base, color=None), replace(base, color=None, size=None)):
+        if wider == base:
+            continue
+        group = sum_expobj(candidates, wider)
+        if len(group) <= len(fitting):
+            continue
+        chosen = select_place(group, spec.location, count, spec.rank, spec.also)
+        if chosen and all(t.id in ids for t in chosen):
+            return chosen
+    return ()
 
 
 def _middle_of_group(

@@ -928,6 +928,8 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
     qty = a.qty if a.qty is not None else b.qty
     if qty is None and _bare_pronoun(a) and not a.plural and b.headless and not b.plural:
         qty = 1  # "the one at the back right, put it in the tray": "it" is one thing
+    if b.afterthought and not b.plural and b.article is not None and b.qty is None:
+        qty = 1  # "the apples, the right one": said last, one of them
     return replace(
         a,
         color=a.color or b.color,
