@@ -9,6 +9,7 @@ frame -> eq. 13 map.
 
 from __future__ import annotations
 
+import os
 import threading
 import time
 from collections.abc import Mapping, Sequence
@@ -179,6 +180,16 @@ def _pool(workers: int) -> ThreadPoolExecutor:
         return _POOL[0]
 
 
+#: Caps the recognition threads (``1``: one cluster after another), e.g. on a machine whose
+#: cores are busy with other work, where a second thread only adds its hand-overs.
+THREADS_ENV = "SORTBOT_THREADS"
+
+
+def _thread_cap() -> int:
+    raw = os.environ.get(THREADS_ENV, "")
+    return int(raw) if raw.isdigit() and int(raw) > 0 else kernels.MAX_THREADS
+
+
 def _recognise_all(clusters: Sequence[Index], ctx: Context) -> list[Detection]:
     """Each cluster recognised (``recognise``), in cluster order. The clusters are independent:
     with the compiled kernels (one core each, the GIL released) they are recognised on a
@@ -189,7 +200,7 @@ def _recognise_all(clusters: Sequence[Index], ctx: Context) -> list[Detection]:
         idx = clusters[ci]
         return recognise(ci, ctx.points[idx], ctx.colors[idx], ctx, ctx.partial(idx))
 
-    workers = min(kernels.threads(), len(clusters))
+    workers = min(kernels.threads(), _thread_cap(), len(clusters))
     if workers < 2:
         return [one(ci) for ci in range(len(clusters))]
 
