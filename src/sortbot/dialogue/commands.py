@@ -29,6 +29,8 @@ class Commands(Turns):
         pieces: list[str] = []
         for piece in split_commands(text, m):
             excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
+            # "…，不过只要红的": a contrast that narrows what came before, no command of its own
+            excepting = excepting or any(s == 0 for s, _ in m.find(piece, m.restrict))
             # ("ok then a peach": a particle before "then" is no command of its own)
             also = (
                 bool(pieces)

@@ -122,6 +122,10 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
     for i, t in enumerate(tokens):
         if labels[i] is None:
             labels[i] = _word_label(t, lists, cilin)
+    for i in range(n - 1):
+        lab = labels[i]
+        if lab is not None and lab.label is L.ALL and texts[i + 1] in _SAYING_WHERE:
+            labels[i] = Label(L.FUNC)  # 梨都在前排: where they all are, not "all of them"
     for i in range(1, n - 1):
         before, after = labels[i - 1], labels[i + 1]
         measure = texts[i] in lists.ba or texts[i] in lists.noun_measures
@@ -145,6 +149,8 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
     return _mark_negation(final, texts, lists)
 
 
+#: After 都, a statement of where or what things are (都在前排, 都是红的), not a request.
+_SAYING_WHERE = frozenset({"在", "是"})
 #: Words that make a wh-word a free choice: 随便哪个, 不管哪个, 无论哪两个.
 _FREE = ("不管", "无论", "不论")
 

@@ -65,6 +65,7 @@ class _Phrase:
     most: bool = False  # a size superlative (最大的): one object
     also: bool = False  # 绿的那个也要: one more of those meant, not a narrowing
     there: bool = False  # 桌上那个: "that one" right after a place (one, when said alone)
+    only: bool = False  # said after 只要 / 只拿 (樱桃，不过只要红的): every one of those
 
     @property
     def empty(self) -> bool:
@@ -163,6 +164,10 @@ def fill(
     for role, found in roles.items():
         roles[role] = _repaired(found)
     qty = next((q for q in (_quantity(ph, asking) for ph in roles["obj"]) if q is not None), None)
+    tidy = any(t.lemma in lists.tidy_verbs and not lab.negated
+               for t, lab in zip(tokens, labels, strict=True))  # fmt: skip
+    if qty is None and tidy and roles["obj"] and not asking:
+        qty = "all"  # 把积木收拾一下, 收拾一下桌上的樱桃: putting them all away
     if qty == "all" and any(not ph.also for ph in roles["obj"]):
         # 三个都放，绿的那个也要: the one said "too" is among all of them, not the only one
         roles["obj"] = [ph for ph in roles["obj"] if not ph.also]
@@ -182,6 +187,9 @@ def fill(
             ask = Mention(word=pointer)  # 这里面有什么: a container not yet named
     affirm = _affirm(tokens, labels, lists)
     any_choice = any(lab.label is L.ANY for lab in labels)
+    named = any(ph.ref is not None for ph in roles["obj"])
+    if any_choice and qty is None and named and not asking and _any_one(tokens, labels, lists):
+        qty = 1  # 樱桃吧，哪个都行: any one of them (随便哪个 alone answers which, not how many)
     anywhere = any(
         lab.label is L.ANY and i > 0 and labels[i - 1].label in (L.PUT, L.TO) and not lab.negated
         for i, lab in enumerate(labels)
@@ -305,7 +313,11 @@ def _rejected_destination(
 
 
 _INSIDE = ("里面", "里头", "里边")
-_ALSO = frozenset({"也", "也要"})  # "too": said of one more of the things meant
+_ALSO = frozenset({"也", "也要"})
+#: A sentence-final particle of bidding or suggesting (那就几个红的吧): no question
+_BIDDING = frozenset({"吧", "呗"})
+#: "Only" before what is wanted (只要红的): the phrase is every one of those
+_ONLY = frozenset({"只要", "只需要", "只想要"})  # "too": said of one more of the things meant
 _POINTERS = ("这", "那", "这个", "那个", "它")
 
 
@@ -444,9 +456,10 @@ def _interrogative(
     marked = "?" in "".join(t.text for t in tokens) or bool(
         words and words[-1] in lists.question_particles
     )
+    bidding = bool(words) and words[-1] in _BIDDING and "?" not in "".join(t.text for t in tokens)
     if found and found[0] is not None:
-        if found[0] == "how_many" and sort_cue and not marked:
-            return None  # 拿几个苹果: "a few", not a question
+        if found[0] == "how_many" and (sort_cue or bidding) and not marked:
+            return None  # 拿几个苹果, 那就几个红的吧: "a few", not a question
         return found[0]
     if sort_cue:
         return None
@@ -490,6 +503,7 @@ class _Chunker:
         self.clause: list[tuple[int, L]] = []  # tokens since the last punctuation
         self.after_dem = False  # the previous token was a bare demonstrative (那|颗)
         self.other = False  # 另 was said: the next phrase is "the other one"
+        self.only = False  # 只要 / 只拿 was said in this clause
 
     def step(self, i: int, t: Token, lab: Label) -> None:
         k = lab.label
@@ -502,6 +516,10 @@ class _Chunker:
             and self.phrases[-1].post
         )
         self._clause(i, t, k)
+        if k is L.PUNCT:
+            self.only = False
+        elif t.lemma in _ONLY or (t.lemma == "只" and self._verb_next(i)):
+            self.only = True
         if t.lemma in _ALSO:
             last = self.cur or (self.phrases[-1] if self.phrases else None)
             if last is not None:
@@ -538,8 +556,12 @@ class _Chunker:
         self.cur = None
 
     def _open(self) -> _Phrase:
-        self.cur = self.cur or _Phrase(self.ctx, epoch=self.epoch)
+        self.cur = self.cur or _Phrase(self.ctx, epoch=self.epoch, only=self.only)
         return self.cur
+
+    def _verb_next(self, i: int) -> bool:
+        """A sorting verb follows token ``i`` (只|拿红的)."""
+        return i + 1 < len(self.labels) and self.labels[i + 1].label in (L.PICK, L.PUT)
 
     def _clause(self, i: int, t: Token, k: L) -> None:
         """Pauses and retractions at punctuation; the tokens of the clause so far."""
@@ -786,9 +808,24 @@ def _quantity(ph: _Phrase, asking: bool) -> Quantity | None:
     attrs = (*ph.attrs, *(ph.ref.attrs if ph.ref is not None else ()))
     if not asking and any(a.kind == "location" and a.key == "middle" for a in attrs):
         return 1  # 中间的橘子: the middle one is one (two of them have none, and the robot asks)
+    if ph.only and ph.ref is None and ph.attrs and ph.nominal and not ph.one and not asking:
+        return "all"  # 不过只要红的, 只拿大的: every one of those, not "how many?"
     if ph.there and ph.bare and not asking:
         return 1  # 桌上那个 answering "not enough kiwis": the one on the table
     return 1 if ph.one and not ph.bare and not asking else None  # 那颗大的, 这辆车
+
+
+def _any_one(tokens: Sequence[Token], labels: Sequence[Label], lists: WordLists) -> bool:
+    """A free choice of one (哪个都行, 随便哪一个, 任意一个, 哪颗都可以), not of several (哪些)."""
+    for t, lab in zip(tokens, labels, strict=True):
+        if lab.label is not L.ANY or lab.negated:
+            continue
+        for at in range(len(t.lemma)):
+            if t.lemma[at] in "哪一":
+                rest = t.lemma[at + 1 :].removeprefix("一")
+                if any(rest.startswith(w) for w in lists.measure_words - lists.collective_measures):
+                    return True
+    return False
 
 
 def _retraction(clause: Sequence[L]) -> bool:
