@@ -169,6 +169,8 @@ def test_several_ones_after_a_container_are_things(
         ("Third cup from the left into the box.", {9}, 11),
         ("Second cup from the right in the basket.", {8}, 10),
         ("First mug from the left into the box", {1}, 11),
+        ("Put the 2nd cup from the left into the box", {8}, 11),  # an ordinal in digits
+        ("3RD cup from the right into the basket", {7}, 10),
     ],
 )
 def test_an_ordinal_without_article_picks_one(
@@ -241,6 +243,31 @@ def test_a_verb_with_two_objects_asks_one_destination(
     first, *rest = talk(session_en, say, "the box", scene=desk)
     assert first.act == "ask" and "Des_name" in first.slots, first.text
     _confirmed(rest, moved, 11)
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "Put the plate, the spoon and the red mug in the box.",
+        "Move the plate, the spoon, and the red mug to the box",
+        "Put the plate, the spoon, the red mug in the box",
+    ],
+)
+def test_a_list_of_objects_is_one_task_each(
+    session_en: SessionFactory, desk: SemanticMap, say: str
+) -> None:
+    """The middle one of a list is no apposition to drop: every object listed goes."""
+    _confirmed(talk(session_en, say, scene=desk), {1, 5, 6}, 11)
+
+
+def test_a_list_without_destination_asks_once(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    first, *rest = talk(
+        session_en, "Put the plate, the spoon and the red mug away.", "the box", scene=desk
+    )
+    assert first.act == "ask" and "Des_name" in first.slots, first.text
+    _confirmed(rest, {1, 5, 6}, 11)
 
 
 # -- zh: a word of two kinds the scene both has --------------------------------------------------

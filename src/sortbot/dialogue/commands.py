@@ -57,9 +57,16 @@ class Commands(Turns):
                 continue
             joined = joined_by_and(piece, m)
             if joined is None:
-                out.append(piece)
+                # "put the plate, the spoon in the box": a list without "and", each its task
+                out.extend(self._enumerated(piece, m, last=True) or [piece])
                 continue
             left, right = piece[: joined[0]].strip(" ,，"), piece[joined[1] :].strip(" ,，")
+            listed = self._enumerated(left, m)
+            if listed:
+                # "put the plate, the spoon and the red mug in the box": the ones listed
+                # before the last go where it goes, one task each
+                out.extend(listed[:-1])
+                left = listed[-1]
             gapped = self._gapped(left, right, m)
             whole = self._is_command(left, whole=True)
             put = self._lp(gapped, self.vocab).dest
@@ -193,6 +200,28 @@ class Commands(Turns):
             if self._is_command(gapped, whole=True) and self._lp(right).affirm is not False:
                 return left, gapped
         return None
+
+    def _enumerated(self, text: str, m: Markers, last: bool = False) -> list[str]:
+        """ "put the plate, the spoon" (before "and the red mug …"): a command with no
+        destination and object phrases listed after it, each a command of its own sharing the
+        verb; [] when ``text`` is no such list. With ``last`` the list is the whole request
+        and its last phrase may say where all go ("put the plate, the spoon in the box"); then
+        each phrase names a kind of its own (not "the cup, the red cup": said again)."""
+        parts = [p.strip() for p in re.split(r"[,，、]", text) if p.strip()]
+        if len(parts) < 2 or not self._is_command(parts[0]):
+            return []
+        first = self._lp(parts[0], self.vocab)
+        if not first.dest.empty:
+            return []
+        listed = [self._gapped(parts[0], p, m) for p in parts[1:]]
+        for k, p in enumerate(parts[1:]):
+            placed = last and k == len(parts) - 2 and self._is_command(listed[k], whole=True)
+            if not ((self._object_only(p) or placed) and self._on_table(p)):
+                return []
+        names = [self._lp(p, self.vocab).obj.name for p in parts]
+        if last and (None in names or len(set(names)) < len(names)):
+            return []
+        return [parts[0], *listed]
 
     def _verb_and_set(self, left: str, right: str) -> bool:
         """ "put the knife and the red lid away", "move the stapler and the green pen": a

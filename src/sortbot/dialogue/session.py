@@ -111,9 +111,12 @@ class Session(Confirmation, Again, Commands):
         parse = self._parse(text, m)
         parse = self._opposite(parse, text, m) or self._other(parse, text, m)
         if self.plan.queue and parse.dest.empty and not parse.obj.empty:
-            later = self._lp(self.plan.queue[0], self.vocab)
-            if not later.dest.empty:
-                parse = replace(parse, dest=later.dest, sort_cue=True)  # "A and B into X"
+            # "A and B into X", "A, B and C into X": where the next part that says it goes
+            for piece in self.plan.queue:
+                later = self._lp(piece, self.vocab)
+                if not later.dest.empty:
+                    parse = replace(parse, dest=later.dest, sort_cue=True)
+                    break
         task = isinstance(self.state, Confirming) or (
             isinstance(self.state, Discussing) and self.state.pending.desire.topic == "sort"
         )

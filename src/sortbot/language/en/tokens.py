@@ -20,7 +20,8 @@ MAX_CHARS = 4000
 
 _QUOTES = str.maketrans({"’": "'", "‘": "'", "`": "'", "´": "'", "ʼ": "'"})
 _TOKEN = re.compile(
-    r"\d+(?:[.,]\d+)?"  # numbers
+    r"\d+(?i:st|nd|rd|th)\b"  # ordinals in digits ("the 2nd cup"), one word
+    r"|\d+(?:[.,]\d+)?"  # numbers
     r"|'?[^\W\d_]+(?:'[^\W\d_]+)*'?"  # words, with inner apostrophes ("don't", "'em")
     r"|[?!.,;:]"  # punctuation that marks clauses and questions
     r"|[\u2012-\u2015\u2212]|(?<![^\W_])-+(?![^\W_])"  # dashes: en/em dash, a spaced hyphen
@@ -54,6 +55,8 @@ def tokenize(
 ) -> tuple[RawToken, ...]:
     """Split text into tokens, expanding contractions.
 
+    >>> [t.norm for t in tokenize("the 2nd, 3RD or 11th", {}, {})]
+    ['the', '2nd', ',', '3rd', 'or', '11th']
     >>> tokenize("Don't grab the 2 apples!", {}, {"n't": "not"})  # doctest: +NORMALIZE_WHITESPACE
     (RawToken(text='Do', norm='do'), RawToken(text="n't", norm='not'),
      RawToken(text='grab', norm='grab'), RawToken(text='the', norm='the'),
