@@ -122,3 +122,19 @@ def test_a_compound_place_after_fangdao_is_the_destination(
     assert _moved([second]) == ([11], TRAY)
     (r,) = talk(session_zh, "放到左后方那个里面", scene=toys, learn=False)
     assert r.intention is None and r.act == "ask", r.text  # which object, not a ball taken
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("把倒数第一排最右边那个放到托盘里", ([12], TRAY)),  # the back row: its right end
+        ("倒数第二个香蕉放篮子里", ([3], BASKET)),  # the second from the right end
+        ("把积木里倒数第一个放到托盘上", ([9], TRAY)),
+        ("从左边数第二把香蕉放盒子里", ([4], BOX)),
+    ],
+)
+def test_counted_from_the_end(
+    session_zh: SessionFactory, toys: SemanticMap, say: str, moved: tuple[list[int], int]
+) -> None:
+    """倒数第二个 / 倒数第一排: counted from the other end (the right, the back)."""
+    assert _moved(talk(session_zh, say, scene=toys, learn=False)) == moved

@@ -28,14 +28,14 @@ _S = "[左右前后]"
 _SUFFIX = "(?:边|面|方|侧)?"
 _NUM = "[一二两三四五六七八九十0-9]+"
 _ROW = re.compile(
-    rf"(?:第(?P<n>{_NUM})(?P<k1>[排行列])"
+    rf"(?:(?P<rev>倒数)?第(?P<n>{_NUM})(?P<k1>[排行列])"
     rf"|(?P<side>{_S}|中间){_SUFFIX}(?:的)?(?:一|那|这)?(?P<k2>[排行列]))"
 )
 _RANK = re.compile(
-    rf"(?:从)?(?P<side>{_S}){_SUFFIX}(?:数|起|开始数)?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶)?"
+    rf"(?:从)?(?P<side>{_S}){_SUFFIX}(?:数|起|开始数)?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶|把|串|盒)?"
 )
 #: 第二个 with no side said: counted from the left, as one reads a row (第二排 is a row).
-_BARE_RANK = re.compile(rf"第(?P<n>{_NUM})(?:个|只|颗|根|块|串|瓶|件)")
+_BARE_RANK = re.compile(rf"(?P<rev>倒数)?第(?P<n>{_NUM})(?:个|只|颗|根|块|串|瓶|件|把|盒)")
 #: 最左边 / 最前面 / 最靠后: the first from that side (a superlative picks one).
 _MOST = re.compile(
     rf"最(?:靠)?(?:(?P<side>[左右]){_SUFFIX}|(?P<fb>[前后])(?:边|面|方|侧|头|(?=的|[那这一]|排)))"
@@ -96,7 +96,13 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
             n = parse_number(m.group("n"))
             if n is None:
                 continue
-            row: Location = "left" if m.group("k1") == "列" else "front"
+            # 倒数第二排: counted from the other end (the back; 列 from the right)
+            rev = bool(m.group("rev"))
+            row: Location = (
+                ("right" if rev else "left")
+                if m.group("k1") == "列"
+                else ("back" if rev else "front")
+            )
             found.append((m.start(), m.end(), ZhPlace(0, row=row, row_rank=n)))
         else:
             side = m.group("side")
@@ -110,7 +116,8 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
         n = parse_number(m.group("n"))
         if n is None or _overlaps(found, m.start(), m.end()):
             continue
-        found.append((m.start(), m.end(), ZhPlace(0, location="left", rank=n)))
+        first: Location = "right" if m.group("rev") else "left"  # 倒数第二个: from the end
+        found.append((m.start(), m.end(), ZhPlace(0, location=first, rank=n)))
     for m in _MOST.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
             side = _SIDE[m.group("side") or m.group("fb")]
