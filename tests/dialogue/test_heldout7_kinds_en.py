@@ -308,3 +308,89 @@ def test_how_many_from_the_words(
     to: int,
 ) -> None:
     assert _moved(talk(session_en, *lines, scene=desk)) == (moved, to)
+
+
+# -- a thing named by the container it is in ----------------------------------------------------
+# kiwi 1 lies in the bowl, kiwi 2 on the table
+_FRUIT = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="kiwi" color="brown" shape="sphere" x="0.62" y="0.00" z="0.68" size="0.05"/>
+  <object id="2" name="kiwi" color="brown" shape="sphere" x="0.32" y="0.10" z="0.66" size="0.05"/>
+  <object id="3" name="strawberry" color="red" shape="cone" x="0.40" y="-0.10" z="0.65" size="0.04"/>
+  <object id="6" name="bowl" color="white" shape="cylinder" x="0.62" y="0.00" z="0.65" size="0.20"/>
+  <object id="7" name="basket" color="brown" shape="box" x="0.35" y="0.55" z="0.65" size="0.26"/>
+  <object id="8" name="box" color="blue" shape="box" x="0.35" y="-0.58" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("put the kiwi in the bowl into the basket", "yes"), [1], 7),
+        (("take the kiwi from the bowl and put it in the box", "yes"), [1], 8),
+        (("put the kiwi from the white bowl into the basket", "yes"), [1], 7),
+        (("take the kiwi out of the bowl", "the box", "yes"), [1], 8),
+        (("put the kiwi in the basket", "yes"), [2], 7),  # "in" with no later destination
+    ],
+)
+def test_a_thing_in_a_container_is_taken_from_there(
+    session_en: SessionFactory, lines: tuple[str, ...], moved: list[int], to: int
+) -> None:
+    """It was put into the bowl (the basket dropped), or the kiwi on the table was taken."""
+    assert _moved(talk(session_en, *lines, scene=parse_map(_FRUIT))) == (moved, to)
+
+
+def test_nothing_of_that_kind_in_the_container_moves_nothing(session_en: SessionFactory) -> None:
+    (reply,) = talk(
+        session_en, "the strawberry from the bowl into the box", scene=parse_map(_FRUIT)
+    )
+    assert reply.act == "mismatch", reply.text
+
+
+# -- the group said first: "of the red cups, …" ---------------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("of the red cups, put the left one in the box", "yes"), [1], 7),
+        (("of the red cups, the one on the right goes in the basket", "yes"), [3], 6),
+        (("from the red cups, take the right one", "the box", "yes"), [3], 7),
+    ],
+)
+def test_a_group_said_first_keeps_its_colour(
+    session_en: SessionFactory, lines: tuple[str, ...], moved: list[int], to: int
+) -> None:
+    assert _moved(talk(session_en, *lines, scene=parse_map(_CUPS))) == (moved, to)
+
+
+def test_a_group_said_first_has_no_middle(session_en: SessionFactory) -> None:
+    """Two red cups have no middle (the middle of the whole row does not count)."""
+    (reply,) = talk(
+        session_en, "of the red cups, put the middle one in the box", scene=parse_map(_CUPS)
+    )
+    assert reply.act == "mismatch", reply.text
+    assert "blue" not in reply.text and "white" not in reply.text, reply.text
+
+
+# -- "between the other two" is the one in the middle -------------------------------------------
+_THREE = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="3" name="strawberry" color="red" shape="cone" x="0.40" y="-0.10" z="0.65" size="0.04"/>
+  <object id="4" name="strawberry" color="red" shape="cone" x="0.40" y="-0.20" z="0.65" size="0.04"/>
+  <object id="5" name="strawberry" color="red" shape="cone" x="0.40" y="-0.30" z="0.65" size="0.04"/>
+  <object id="7" name="basket" color="brown" shape="box" x="0.35" y="0.55" z="0.65" size="0.26"/>
+  <object id="8" name="box" color="blue" shape="box" x="0.35" y="-0.58" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "the strawberry between the other two, into the box",
+        "put the strawberry between the other strawberries in the box",
+        "move the strawberry that is between the others into the box",
+    ],
+)
+def test_between_the_other_two(session_en: SessionFactory, say: str) -> None:
+    assert _moved(talk(session_en, say, "yes", scene=parse_map(_THREE))) == ([4], 8)

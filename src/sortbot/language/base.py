@@ -121,6 +121,9 @@ class Mention:
     #: the place ("the middle one of the red cups", 红杯子里中间那个: the colour): when the
     #: group narrowed by the other words has no middle, these are never dropped
     group: frozenset[Literal["color", "size"]] = frozenset()
+    #: the container a thing is in ("the kiwi in the bowl into the basket", "take the kiwi
+    #: from the bowl"): it is taken from there, not from the table
+    within: Mention | None = None
 
     @property
     def empty(self) -> bool:

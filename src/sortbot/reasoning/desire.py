@@ -110,6 +110,8 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
         updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
     if new.holds:
         updates["holds"] = new.holds
+    if new.within is not None:
+        updates["within"] = new.within  # "the kiwi in the bowl": taken from there
     if new.near is not None:
         updates["near"] = new.near  # "the one next to the blue cup": a landmark said anew
     if new.size is not None:

@@ -24,6 +24,7 @@ from sortbot.reasoning.matching import (
     match_objects,
     most_so,
     names_containers,
+    object_pool,
     pick,
     relaxations,
     sum_expobj,
@@ -115,8 +116,8 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
 
 
 def _assess_sort(belief: Belief, desire: Desire, dest_out: ObjectSpec | None) -> Assessment:
-    pool = belief.on_platform()
     spec = desire.obj
+    pool = object_pool(belief, spec)
     # "anywhere but the left basket": an exclusion of containers is about the destination
     obj_out = None if dest_out is not None else desire.exclude
     has_object = not without_location(spec).empty

@@ -262,6 +262,23 @@ def excluding(
     return tuple(t for t in things if t.id not in left_out)
 
 
+def object_pool(belief: Belief, spec: ObjectSpec) -> tuple[Thing, ...]:
+    """Where the expected objects are looked for: on the platform, or in the containers the
+    spec says they are in ("the kiwi in the bowl"; none when no such container is here)."""
+    if spec.within is None:
+        return belief.on_platform()
+    where = spec.within
+    named = ObjectSpec(
+        name=where.name, names=where.names, color=where.color, size=where.size,
+        unknown_name=where.unknown_name,
+    )  # fmt: skip
+    holders = sum_expobj(belief.containers, named)
+    if where.location is not None and len(holders) > 1:
+        holders = pick(holders, where, 1)
+    ids = {c.id for c in holders}
+    return tuple(t for t in belief.items if t.inside in ids)
+
+
 def match_objects(
     belief: Belief,
     spec: ObjectSpec,
@@ -270,15 +287,14 @@ def match_objects(
     exclude: ObjectSpec | None = None,
 ) -> ObjectMatch:
     """Match the expected objects against the platform's objects (not those in containers)."""
-    fitting = excluding(
-        sum_expobj(belief.on_platform(), spec, belief.things), exclude, belief.things
-    )
+    pool = object_pool(belief, spec)
+    fitting = excluding(sum_expobj(pool, spec, belief.things), exclude, belief.things)
     value = map_match(len(fitting), qty)
     if value is None or value == 0:
         return ObjectMatch(fitting, (), value)
     wanted = len(fitting) if qty == "all" else int(qty)  # type: ignore[arg-type]
     if spec.location and wanted <= len(fitting):
-        chosen = pick(fitting, spec, wanted, belief.on_platform())
+        chosen = pick(fitting, spec, wanted, pool)
         if not chosen:
             return ObjectMatch(fitting, (), 0.0, location_failed=True)
         return ObjectMatch(fitting, chosen, 1.0)

@@ -91,6 +91,24 @@ class EnLandmark:
     landmark: Landmark
 
 
+#: "between the other two", "between the others", "between the other apples": no landmark of
+#: its own, the one in the middle of its kind
+_AMONG_OTHERS = re.compile(
+    r"\bbetween\s+(?:the\s+)?(?:other\s+two|two\s+others|others|other\s+ones|other\s+\w+s)"
+    r"(?:\s+of\s+them)?\b",
+    re.IGNORECASE,
+)
+
+
+def among_others(text: str) -> str:
+    """ "Between the other two" names no landmark: it is the one in the middle.
+
+    >>> among_others("the pear between the other two, into the box")
+    'the pear in the middle, into the box'
+    """
+    return _AMONG_OTHERS.sub("in the middle", text)
+
+
 def read_landmarks(text: str, mention: Reader) -> tuple[str, tuple[EnLandmark, ...]]:
     """The text without its landmark phrases, and the landmarks.
 

@@ -11,7 +11,12 @@ from sortbot.language.base import Mention, Parse, Sentence, Token, Vocabulary
 from sortbot.language.en import chunks as chunking
 from sortbot.language.en import slots
 from sortbot.language.en.cues import Cues, read_cues
-from sortbot.language.en.landmarks import noun_before, read_landmarks, with_landmarks
+from sortbot.language.en.landmarks import (
+    among_others,
+    noun_before,
+    read_landmarks,
+    with_landmarks,
+)
 from sortbot.language.en.names import NameResolver
 from sortbot.language.en.negated import cut_negated_clauses
 from sortbot.language.en.resources import EnglishWords, load_words
@@ -80,7 +85,7 @@ class EnglishLanguage:
         def reader(words: str) -> Mention:
             return self._landmark(words, vocab)
 
-        said = text
+        text = said = among_others(text)
         text, left_out = cut_negated_clauses(text, reader, lambda t: noun_before(t, reader))
         rest, marks = read_landmarks(text, reader)
         parse = None

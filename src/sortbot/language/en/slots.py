@@ -155,6 +155,9 @@ def assign(
         # table", said without a verb, still tells where the thing is: not in a container)
         place = None
     obj_m = _mention(obj_chunk, obj_res, said.get(id(obj_chunk)))
+    if roles.within is not None and not obj_m.empty:
+        within = roles.within
+        obj_m = replace(obj_m, within=_mention(within[0], within[1], said.get(id(within[0]))))
     dest_m = _mention(dest[0], dest[1], said.get(id(dest[0]))) if dest else Mention()
     if both and obj_chunk is not None:
         dest_m = obj_m
@@ -375,6 +378,7 @@ class _Roles:
     dest: Found | None = None
     place: Found | None = None
     loose: list[Chunk] = field(default_factory=list)
+    within: Found | None = None  # the container the object is in ("from the bowl")
 
 
 @dataclass(frozen=True)
@@ -446,6 +450,8 @@ def _command_role(
             return
     if role == "platform" and ctx.later_dest and roles.obj is not None:
         return  # "the kiwi on the table into the basket": where the kiwi is, not where it goes
+    if _taken_from(roles, c, res, role, ctx):
+        return
     if c.row is not None and c.head is None and roles.obj is not None:
         roles.obj = (_merge(roles.obj[0], c), roles.obj[1])  # a row is never where things go
         return
@@ -496,6 +502,18 @@ def _command_role(
             roles.obj = (replace(roles.obj[0], qty=c.qty), roles.obj[1])
     elif role == "none" and c.content:
         roles.loose.append(c)
+
+
+def _taken_from(roles: _Roles, c: Chunk, res: Resolution | None, role: Role, ctx: _Context) -> bool:
+    """ "the kiwi in the bowl into the basket", "take the kiwi from the bowl": a container
+    said after the object, with "from" or with "in" before the destination, is where the
+    object is taken from (kept in ``roles.within``)."""
+    inside = c.prep in ("in", "inside") and ctx.later_dest and roles.dest is None
+    if role != "container" or roles.obj is None or not ("source" in c.prep_kinds or inside):
+        return False
+    if roles.within is None:
+        roles.within = (c, res)
+    return True
 
 
 def _bare_pronoun(c: Chunk) -> bool:
@@ -604,6 +622,17 @@ def _one_anaphora(
         values = [v for v in (c.color, c.size) if v]
         fitting = [j for j in found if values and _can_carry(out_r[j].res, values, vocab)]
         a = out_c[(fitting or found)[0]]
+        group = {}
+        if a.prep_kinds & {"of", "source"}:
+            # "of the red cups, put the left one …", "from the cups in the front row, the
+            # middle one": the group said first is what the one is picked from
+            group = {
+                "color": c.color or a.color,
+                "size": c.size or a.size,
+                "row": c.row or a.row,
+                "row_rank": c.row_rank if c.row else a.row_rank,
+                "group": c.group | _said_of(a),
+            }
         out_c[k] = replace(
             c,
             head=a.head,
@@ -612,6 +641,7 @@ def _one_anaphora(
             pronoun=False,
             one=False,
             afterthought=True,
+            **group,  # type: ignore[arg-type]
         )
         out_r[k] = out_r[(fitting or found)[0]]
     return out_c, out_r

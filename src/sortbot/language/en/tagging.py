@@ -127,7 +127,8 @@ def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) ->
         if tags[i] in ("PUNCT", "CONJ"):
             noun, verb = False, False
         verb = verb or tags[i] == "VERB"
-        noun = noun or tags[i] == "NOUN"
+        # ("the one on the right | goes": "one" stands for a noun)
+        noun = noun or tags[i] == "NOUN" or (tags[i] == "PRON" and t.norm in ("one", "ones"))
     return tuple(
         Word(t.text, t.norm, _lemma(t.norm, infos[i], tags[i], words), tags[i], i in qualifiers)
         for i, t in enumerate(tokens)
