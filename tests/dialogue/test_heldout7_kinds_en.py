@@ -394,3 +394,20 @@ _THREE = """<?xml version="1.0" encoding="utf-8"?>
 )
 def test_between_the_other_two(session_en: SessionFactory, say: str) -> None:
     assert _moved(talk(session_en, say, "yes", scene=parse_map(_THREE))) == ([4], 8)
+
+
+# -- what was understood, said back -------------------------------------------------------------
+def test_a_number_changed_by_a_colour_names_the_objects(session_en: SessionFactory) -> None:
+    """Three of four cups asked for, "the two red ones" answered: the robot says it now means
+    two red cups (not only "two instead of three")."""
+    replies = talk(
+        session_en, "put three cups into the box", "the two red ones", scene=parse_map(_CUPS)
+    )
+    assert "two red cups instead of three cups" in replies[-1].text, replies[-1].text
+    assert replies[-1].act == "confirm" and replies[-1].intention is not None
+    assert sorted(replies[-1].intention.objects) == [1, 3]
+
+
+def test_a_number_alone_is_said_as_a_number(session_en: SessionFactory) -> None:
+    replies = talk(session_en, "put three cups into the box", "no, two", scene=parse_map(_CUPS))
+    assert "two instead of three" in replies[-1].text, replies[-1].text

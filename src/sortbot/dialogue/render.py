@@ -212,13 +212,20 @@ class Renderer:
         kind = {"color": "colors", "size": "sizes", "name": "names", "location": "locations"}
         return self.lexicon.word(kind[attr], value, self.lang)
 
-    def changes(self, changes: Sequence[Change]) -> str:
+    def changes(self, changes: Sequence[Change], obj: ObjectSpec | None = None) -> str:
+        """ "Got it: two instead of three."; a number changed while the objects are described
+        by their colour or size (``obj``, what is now meant) names them: "two yellow cans
+        instead of three cans" (not "two instead of three", which says less than was meant)."""
         if not changes:
             return ""
         c = changes[-1]
-        text = self.book.say(
-            "changed", new=self.value(c.attr, c.new), old=self.value(c.attr, c.old)
-        )
+        new, old = self.value(c.attr, c.new), self.value(c.attr, c.old)
+        described = obj is not None and (obj.color is not None or obj.size is not None)
+        if c.attr == "qty" and described and obj is not None and (obj.name or obj.names):
+            kind = ObjectSpec(name=obj.name, names=obj.names, word=obj.word)
+            new = self.spec_phrase(obj, _count(c.new))
+            old = self.spec_phrase(kind, _count(c.old))
+        text = self.book.say("changed", new=new, old=old)
         return text + self.w.sentence_gap
 
     # -- outcomes -----------------------------------------------------------------------------
@@ -540,3 +547,8 @@ def _tied(fitting: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
     if spec.location is None or spec.also is not None or spec.rank not in (None, 1):
         return fitting
     return tied_first(fitting, spec.location) or fitting
+
+
+def _count(value: str) -> int | str:
+    """A quantity slot value as a count for a noun phrase ("2" -> 2, "all" stays)."""
+    return int(value) if value.isdigit() else value

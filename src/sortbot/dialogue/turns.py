@@ -189,7 +189,8 @@ class Turns(Reading, CaseCycle):
             self.state = Idle()
             return self._not_understood(parse)
         outcome = assess_sort(self.belief, desire)
-        return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved))
+        before = pending.desire.obj if pending is not None else None
+        return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved), before=before)
 
     def _same_place(self, desire: Desire, parse: Parse) -> Desire:
         """ "In the same basket", "there too", 放那儿, 同一个篮子: the container of the last move,
@@ -314,11 +315,17 @@ class Turns(Reading, CaseCycle):
         changes: list[Change],
         pending: Pending,
         keep_state: bool = False,
+        before: ObjectSpec | None = None,
     ) -> Reply:
         """The reply to an assessment, and the state it leaves the session in (``keep_state``:
-        an answer given in passing leaves the discussion as it was)."""
+        an answer given in passing leaves the discussion as it was; ``before``: the object as
+        meant before this turn, so a change says what the answer made of it)."""
+        now = outcome.desire.obj
+        described: ObjectSpec | None = now
+        if before is None or (before.color, before.size) == (now.color, now.size):
+            described = None  # the number alone changed: "one instead of two"
         retrieved = pending.retrieved
-        text = self.render.changes(changes) + self.render.outcome(outcome, self.belief)
+        text = self.render.changes(changes, described) + self.render.outcome(outcome, self.belief)
         explanation = Explanation(
             case_id=retrieved.case.id if retrieved else None,
             similarity=round(retrieved.similarity, 3) if retrieved else None,
@@ -350,7 +357,7 @@ class Turns(Reading, CaseCycle):
                 return self._on_utterance(nxt)
             if plan.ready:
                 tasks = [self.render.task(a, self.belief) for _, a in plan.ready]
-                text = self.render.changes(changes) + self.book.say(
+                text = self.render.changes(changes, described) + self.book.say(
                     "confirm_several",
                     first=tasks[0],
                     rest=self.book.say("then_sep").join(
