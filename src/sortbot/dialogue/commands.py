@@ -11,7 +11,7 @@ from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import fragment, has_content
 from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
 from sortbot.dialogue.turns import Turns
-from sortbot.language.base import Mention
+from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.belief import select_by_location
 from sortbot.reasoning.desire import Desire, replenish
 from sortbot.reasoning.interaction import Assessment, assess_sort, without_location
@@ -265,6 +265,11 @@ class Commands(Turns):
 
     def _fits_some(self, text: str) -> bool:
         """Something on the table fits the objects ``text`` names (of the kind discussed)."""
+        return self._assess_objects(text)[1].key != "mm_none"
+
+    def _assess_objects(self, text: str) -> tuple[Parse, Assessment]:
+        """``text`` read as objects of the kind discussed (no destination), and how the table
+        answers them."""
         pending = self._pending
         discussed = isinstance(self.state, Discussing) and pending is not None
         base = replace(pending.desire, qty=None) if discussed and pending else Desire("sort")
@@ -272,7 +277,7 @@ class Commands(Turns):
         desire, _ = replenish(
             base, replace(said, dest=Mention()), self._asked, self.vocab.containers
         )
-        return assess_sort(self.belief, desire).key != "mm_none"
+        return said, assess_sort(self.belief, desire)
 
     def _withdrawal(self, text: str, m: Markers) -> str | Reply | None:
         """The answer to "there is no pink block" while other parts of the request wait or are
@@ -340,14 +345,7 @@ class Commands(Turns):
     def _on_table(self, text: str) -> bool:
         """Something on the table fits the objects ``text`` names (of the kind discussed),
         and the phrase says how many of them, or only one fits."""
-        pending = self._pending
-        discussed = isinstance(self.state, Discussing) and pending is not None
-        base = replace(pending.desire, qty=None) if discussed and pending else Desire("sort")
-        said = self._lp(text, self.vocab)
-        desire, _ = replenish(
-            base, replace(said, dest=Mention()), self._asked, self.vocab.containers
-        )
-        outcome = assess_sort(self.belief, desire)
+        said, outcome = self._assess_objects(text)
         # how many of it is said, or only one fits ("a red one" of three: said back)
         counted = said.qty is not None or said.plural or len(outcome.fitting) == 1
         return outcome.key != "mm_none" and counted

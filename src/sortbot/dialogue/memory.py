@@ -13,7 +13,7 @@ from sortbot.dialogue.state import Confirming, Done, Idle, Pending, Plan
 from sortbot.language.base import Mention
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.cases import PICK_AND_PLACE
-from sortbot.reasoning.desire import Desire, replenish
+from sortbot.reasoning.desire import Desire, replenish, without_place_words
 from sortbot.reasoning.intention import Intention, return_solution
 from sortbot.reasoning.interaction import Assessment, assess_sort, without_location
 from sortbot.reasoning.matching import fits
@@ -88,16 +88,7 @@ class Memory(Commands):
             parse = replace(parse, dest=Mention())
         same = last.destination
         # the same kind of thing; where the last one stood only told which it was
-        obj = replace(
-            last.desire.obj,
-            thing=None,
-            location=None,
-            also=None,
-            rank=None,
-            row=None,
-            row_rank=None,
-            near=None,
-        )
+        obj = replace(without_place_words(last.desire.obj), thing=None)
         into = (
             Mention()
             if not dest.empty

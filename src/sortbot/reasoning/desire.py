@@ -183,21 +183,15 @@ def _withdrawn(
     return _without_looks_and_place(old)
 
 
+def without_place_words(spec: ObjectSpec) -> ObjectSpec:
+    """``spec`` with every word of place dropped (side, compound, rank, row, landmark)."""
+    return replace(spec, location=None, also=None, rank=None, row=None, row_rank=None, near=None)
+
+
 def _without_looks_and_place(spec: ObjectSpec) -> ObjectSpec:
     """``spec`` with its colour, size and every word of place (row, landmark, group) dropped:
     what was said about a thing withdrawn or replaced by another kind."""
-    return replace(
-        spec,
-        color=None,
-        size=None,
-        location=None,
-        also=None,
-        rank=None,
-        row=None,
-        row_rank=None,
-        near=None,
-        group=frozenset(),
-    )
+    return replace(without_place_words(spec), color=None, size=None, group=frozenset())
 
 
 def replenish(
