@@ -1,0 +1,114 @@
+"""The kinds of failure heldout9 showed (issue 9 §1), each with sentences of our own on a scene
+of our own, then the heldout9 episode itself.
+
+Chinese names of an English-valued scene: every kind the English side names through WordNet
+needs its Chinese words in the bilingual lexicon (hand tools, a razor, dates), or a Chinese
+user naming a screwdriver on the table is told there is none.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from sortbot.dialogue.reply import Reply
+from sortbot.eval.episodes import Episode, read_episodes
+from sortbot.eval.runner import Resources, make_robot
+from sortbot.eval.user import play
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, talk
+
+_HELDOUT9 = Path(__file__).resolve().parents[2] / "data" / "heldout9"
+
+#: A shed shelf (English names): 1 saw, 2 hammer, 3 green pliers, 4 red pliers, 5 drill,
+#: 6 razor, 7 date; a grey box (8, left) and a black bucket (9, right).
+_SHED = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="saw" color="silver" shape="box" x="0.30" y="0.25" z="0.66" size="0.25"/>
+  <object id="2" name="hammer" color="brown" shape="box" x="0.30" y="0.05" z="0.66" size="0.22"/>
+  <object id="3" name="pliers" color="green" shape="box" x="0.30" y="-0.15" z="0.65" size="0.15"/>
+  <object id="4" name="pliers" color="red" shape="box" x="0.50" y="0.20" z="0.65" size="0.15"/>
+  <object id="5" name="drill" color="yellow" shape="box" x="0.50" y="0.00" z="0.68" size="0.20"/>
+  <object id="6" name="razor" color="white" shape="box" x="0.50" y="-0.20" z="0.64" size="0.10"/>
+  <object id="7" name="date" color="brown" shape="sphere" x="0.65" y="0.00" z="0.64" size="0.04"/>
+  <object id="8" name="box" color="grey" shape="box" x="0.40" y="0.55" z="0.65" size="0.26"/>
+  <object id="9" name="bucket" color="black" shape="cylinder" x="0.40" y="-0.55" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+BOX, BUCKET = 8, 9
+
+
+@pytest.fixture(scope="module")
+def shed() -> SemanticMap:
+    return parse_map(_SHED)
+
+
+@pytest.fixture(scope="module")
+def resources() -> Resources:
+    return Resources()
+
+
+def _episode(lang: str, ident: str) -> Episode:
+    episodes, bad = read_episodes(_HELDOUT9 / f"{lang}.jsonl")
+    assert not bad
+    return next(e for e in episodes if e.id == ident)
+
+
+def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
+    last = replies[-1]
+    assert last.act == "confirm", [r.text for r in replies]
+    assert last.intention is not None
+    assert set(last.intention.objects) == objects and last.intention.to == to, last.text
+
+
+# -- zh: Chinese names of the kinds of an English-valued scene ---------------------------------
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("把锤子放进盒子里", {2}, BOX),
+        ("把那把锯子放到桶里", {1}, BUCKET),
+        ("把红色的钳子放到盒子里", {4}, BOX),
+        ("把剃须刀放到桶里", {6}, BUCKET),
+        ("把那个枣放进盒子里", {7}, BOX),
+        ("把电钻放到右边的桶里", {5}, BUCKET),
+    ],
+)
+def test_chinese_names_a_tool_on_an_english_valued_table(
+    session_zh: SessionFactory, shed: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_zh, say, scene=shed), moved, to)
+
+
+def test_the_robot_says_tools_in_chinese(session_zh: SessionFactory, shed: SemanticMap) -> None:
+    """Asked how many, or told of a thing missing, the robot names the kinds in Chinese."""
+    (count,) = talk(session_zh, "桌上有几把钳子？", scene=shed)
+    assert count.act == "inform" and count.answer == {"count": 2}, count.text
+    (missing,) = talk(session_zh, "把扳手放进盒子里", scene=shed)
+    assert missing.act == "mismatch", missing.text
+    assert "hammer" not in missing.text and "锤子" in missing.text, missing.text
+
+
+def test_tools_as_a_category(session_zh: SessionFactory, shed: SemanticMap) -> None:
+    _confirmed(talk(session_zh, "把工具都放到盒子里", scene=shed), {1, 2, 3, 4, 5}, BOX)
+
+
+# -- the heldout9 episodes -------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("lang", "ident"),
+    [
+        ("zh", "h9-zh-1-033"),
+        ("zh", "h9-zh-1-034"),
+        ("zh", "h9-zh-1-035"),
+        ("zh", "h9-zh-2-031"),
+        ("zh", "h9-zh-2-032"),
+        ("zh", "h9-zh-3-035"),
+        ("zh", "h9-zh-4-024"),
+        ("zh", "h9-zh-4-031"),
+        ("zh", "h9-zh-4-033"),
+    ],
+)
+def test_heldout9_episode(resources: Resources, lang: str, ident: str) -> None:
+    episode = _episode(lang, ident)
+    result = play(episode, make_robot("proposed", episode, resources))
+    assert result.correct, result.reason
