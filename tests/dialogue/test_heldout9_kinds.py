@@ -3,7 +3,9 @@ of our own, then the heldout9 episode itself.
 
 Chinese names of an English-valued scene: every kind the English side names through WordNet
 needs its Chinese words in the bilingual lexicon (hand tools, a razor, dates), or a Chinese
-user naming a screwdriver on the table is told there is none.
+user naming a screwdriver on the table is told there is none. "Middle" said with a colour
+("the middle blue toothbrush", 中间那个红汽车) is the middle of the things of that colour: two
+have none and the robot asks, whatever the middle of all of that kind is.
 """
 
 from __future__ import annotations
@@ -93,10 +95,60 @@ def test_tools_as_a_category(session_zh: SessionFactory, shed: SemanticMap) -> N
     _confirmed(talk(session_zh, "把工具都放到盒子里", scene=shed), {1, 2, 3, 4, 5}, BOX)
 
 
+#: Balls left to right: 1 red, 2 blue, 3 red, 4 red (the red ones' middle is 3, the four have
+#: none); cubes left to right: 5 green, 6 green, 7 yellow (all three: 6; the green ones: none).
+_TOYS = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="ball" color="red" shape="sphere" x="0.30" y="0.30" z="0.66" size="0.07"/>
+  <object id="2" name="ball" color="blue" shape="sphere" x="0.30" y="0.15" z="0.66" size="0.07"/>
+  <object id="3" name="ball" color="red" shape="sphere" x="0.30" y="0.00" z="0.66" size="0.07"/>
+  <object id="4" name="ball" color="red" shape="sphere" x="0.30" y="-0.15" z="0.66" size="0.07"/>
+  <object id="5" name="cube" color="green" shape="box" x="0.55" y="0.20" z="0.66" size="0.06"/>
+  <object id="6" name="cube" color="green" shape="box" x="0.55" y="0.00" z="0.66" size="0.06"/>
+  <object id="7" name="cube" color="yellow" shape="box" x="0.55" y="-0.20" z="0.66" size="0.06"/>
+  <object id="8" name="box" color="grey" shape="box" x="0.40" y="0.55" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize(
+    ("lang", "say"),
+    [
+        ("en", "put the middle red ball in the box"),
+        ("en", "the middle red ball goes in the box"),
+        ("zh", "把中间那个红球放到盒子里"),
+        ("zh", "中间的红色的球放进盒子"),
+    ],
+)
+def test_middle_with_a_colour_is_the_middle_of_that_colour(
+    session_en: SessionFactory, session_zh: SessionFactory, lang: str, say: str
+) -> None:
+    make = session_en if lang == "en" else session_zh
+    _confirmed(talk(make, say, scene=parse_map(_TOYS)), {3}, 8)
+
+
+@pytest.mark.parametrize(
+    ("lang", "say"),
+    [
+        ("en", "put the middle green cube in the box"),
+        ("zh", "把中间那个绿色的方块放到盒子里"),
+    ],
+)
+def test_an_even_group_of_that_colour_has_no_middle(
+    session_en: SessionFactory, session_zh: SessionFactory, lang: str, say: str
+) -> None:
+    make = session_en if lang == "en" else session_zh
+    (reply,) = talk(make, say, scene=parse_map(_TOYS), learn=False)
+    assert reply.intention is None and reply.act in ("mismatch", "ask"), reply.text
+
+
 # -- the heldout9 episodes -------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("lang", "ident"),
     [
+        ("en", "h9-en-2-009"),
+        ("zh", "h9-zh-2-008"),
+        ("zh", "h9-zh-2-021"),
         ("zh", "h9-zh-1-033"),
         ("zh", "h9-zh-1-034"),
         ("zh", "h9-zh-1-035"),

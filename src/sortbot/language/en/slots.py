@@ -1003,7 +1003,23 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
         row_rank=c.row_rank,
         other=c.other,
         holds=c.holds,
-        group=c.group,
+        # "the middle blue toothbrush": the colour said with "middle" names the group it is
+        # the middle of (two blue ones have none), as "the middle one of the blue ones" does
+        group=c.group | (_said_of(c) if _middle_of_what_it_says(c) else frozenset()),
+    )
+
+
+def _middle_of_what_it_says(c: Chunk) -> bool:
+    """ "The middle blue toothbrush": "middle" before the colour and noun picks among what they
+    name. Not "the red cup in the middle" (the one in the middle, which is red), nor a group
+    named apart ("the middle one of the red ones"), nor a word said as an afterthought."""
+    return (
+        c.location == "middle"
+        and not c.location_after_head
+        and c.head is not None
+        and not c.pronoun
+        and not c.afterthought
+        and not c.group
     )
 
 

@@ -857,12 +857,26 @@ def _mention(phrases: Sequence[_Phrase], vocab: Vocabulary) -> Mention:
             or (ref.word if ref is not None and ref.kind == "unknown" else None),
             other=out.other or ph.other,
             most=out.most or (ph.most and size in ("big", "small")),
-            group=out.group | (_said_of(attrs) if ph.group else frozenset()),
+            # 红杯子里中间那个 (a partitive), 中间那个红汽车 (said with 中间): the group it is
+            # the middle of keeps that colour and size (two red cars have no middle)
+            group=out.group
+            | (_said_of(attrs) if ph.group or _middle_of_itself(ph) else frozenset()),
         )
     kinds = {ph.ref.key for ph in phrases if ph.ref is not None and ph.ref.kind == "name"}
     if len(kinds) > 1:
         out = replace(out, word=None)  # 柠檬和罐子: each kind by its own name, no one word
     return out
+
+
+def _middle_of_itself(ph: _Phrase) -> bool:
+    """中间那个红汽车: 中间 with a colour or size and a noun of its own, picking from no group
+    said before it (红苹果里中间的小苹果 picks among the red apples)."""
+    return (
+        ph.ref is not None
+        and ph.ref.kind in _NAMED
+        and not ph.pick
+        and any(a.kind == "location" and a.key == "middle" for a in ph.attrs)
+    )
 
 
 def _said_of(attrs: Mapping[AttrKind, str]) -> frozenset[Literal["color", "size"]]:
