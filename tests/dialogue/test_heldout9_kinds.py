@@ -5,7 +5,9 @@ Chinese names of an English-valued scene: every kind the English side names thro
 needs its Chinese words in the bilingual lexicon (hand tools, a razor, dates), or a Chinese
 user naming a screwdriver on the table is told there is none. "Middle" said with a colour
 ("the middle blue toothbrush", 中间那个红汽车) is the middle of the things of that colour: two
-have none and the robot asks, whatever the middle of all of that kind is.
+have none and the robot asks, whatever the middle of all of that kind is. A Chinese word for a
+kind that is also a size and that kind's word (小汽车 = 小 + 汽车) says the size where the scene
+has that kind in two sizes, and is just the name where it has not.
 """
 
 from __future__ import annotations
@@ -142,6 +144,32 @@ def test_an_even_group_of_that_colour_has_no_middle(
     assert reply.intention is None and reply.act in ("mismatch", "ask"), reply.text
 
 
+#: A big red car (1), a small red car (2), one train (3, the only one), a grey box (4).
+_CARS = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="car" color="red" shape="box" x="0.35" y="0.20" z="0.70" size="0.15"/>
+  <object id="2" name="car" color="red" shape="box" x="0.35" y="0.00" z="0.67" size="0.09"/>
+  <object id="3" name="train" color="blue" shape="box" x="0.35" y="-0.20" z="0.67" size="0.09"/>
+  <object id="4" name="box" color="grey" shape="box" x="0.50" y="0.55" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("把小汽车放到盒子里", {2}),
+        ("把那个红色的小汽车放到盒子里", {2}),
+        ("小车放盒子里，就一个", {2}),
+        ("把小火车放到盒子里", {3}),
+    ],
+)
+def test_a_size_inside_a_word_for_the_kind(
+    session_zh: SessionFactory, say: str, moved: set[int]
+) -> None:
+    _confirmed(talk(session_zh, say, scene=parse_map(_CARS)), moved, 4)
+
+
 # -- the heldout9 episodes -------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("lang", "ident"),
@@ -149,6 +177,8 @@ def test_an_even_group_of_that_colour_has_no_middle(
         ("en", "h9-en-2-009"),
         ("zh", "h9-zh-2-008"),
         ("zh", "h9-zh-2-021"),
+        ("zh", "h9-zh-1-015"),
+        ("zh", "h9-zh-3-005"),
         ("zh", "h9-zh-1-033"),
         ("zh", "h9-zh-1-034"),
         ("zh", "h9-zh-1-035"),

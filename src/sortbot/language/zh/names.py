@@ -152,8 +152,22 @@ class Resolver:
                     # the scene has both (盘子: a plate and a tray): either, as the role and
                     # the rest of the description decide (an object is no container)
                     ref = replace(ref, names=frozenset(c.key for c in present))
+                if ref.kind == "name" and ref.key is not None:
+                    ref = replace(ref, attrs=self._size_in_name(word, ref.key, vocab))
                 return ref
         return None
+
+    def _size_in_name(self, word: str, key: str, vocab: Vocabulary) -> tuple[Attr, ...]:
+        """小汽车 is a word for any car, and also 小 + 汽车: where the scene has cars of both
+        sizes the size it says tells them apart (the small car); elsewhere it is just the name."""
+        if not (vocab.described and vocab.can_be(key, "big") and vocab.can_be(key, "small")):
+            return ()
+        for cut in range(1, len(word)):
+            size = [a for a in self.attributes(word[:cut]) or () if a.kind == "size"]
+            rest = self._lexicon.lookup(word[cut:], "zh", "names")
+            if size and any(c.key == key for c in rest):
+                return (size[0],)
+        return ()
 
     def _concept_ref(self, concept: Concept, word: str, vocab: Vocabulary) -> Ref:
         if concept.kind == "categories" or self._lexicon.concept("categories", concept.key):
