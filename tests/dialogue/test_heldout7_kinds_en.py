@@ -202,6 +202,25 @@ def test_withdrawing_another_thing_is_not_a_withdrawal(
     assert all(r.act not in ("confirm", "execute") for r in replies), [r.text for r in replies]
 
 
+@pytest.mark.parametrize(
+    ("lines", "moved"),
+    [
+        (("put the apples and the lemon in the box", "never mind the lemon", "yes"), [4, 5]),
+        (("put the lemon and the pear in the box", "forget the pear", "yes"), [2]),
+        (("put the lemon and the pear in the box", "no pear then", "yes"), [2]),
+    ],
+)
+def test_a_part_withdrawn_while_confirming_leaves_the_rest(
+    session_en: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: list[int]
+) -> None:
+    """The same withdrawal as 算了，积木不要了 (tests/dialogue/test_withdraw_zh.py): a kind taken
+    back while several parts are confirmed drops that part only; the rest is confirmed again
+    (the whole task was called off)."""
+    replies = talk(session_en, *lines, scene=desk)
+    assert replies[1].act == "confirm", replies[1].text
+    assert _moved(replies) == (moved, BOX)
+
+
 # -- echo, then a replacement ------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("lines", "moved", "to"),

@@ -108,14 +108,57 @@ class Commands(Turns):
                 out.append(piece)
         return tuple(out) or (text,)
 
-    def _withdrawn_part(self, text: str, m: Markers) -> Reply | None:
-        """ "算了，不要积木了，只要绿球" while blocks and a green ball are asked for: a clause that
-        takes back a kind of thing of a request of several parts drops the parts about it
-        (discussed, still to come, or being confirmed); what else is said (只要绿球) is the
-        request, or, when it is a part still to come, that part; with 只要 nothing else stays.
-        With nothing left, the task is called off. None when no part is taken back."""
+    def _withdrawal(self, text: str, m: Markers) -> str | Reply | None:
+        """A part of a request taken back (markers ``withdraw``, and ``only`` before what is
+        still wanted), in either of two readings:
+
+        - a kind of thing of a request of several parts ("never mind the blocks",
+          算了，不要积木了，只要绿球, 积木就算了): the parts about it go wherever they are
+          (discussed, still to come, being confirmed; :meth:`_kind_withdrawn`);
+        - the part the robot just said the table has nothing for ("forget the block", "never
+          mind the banana" with no word known for it, "just the green ball" naming the part
+          that waits; :meth:`_missing_withdrawn`).
+
+        Returns the text to read as the request (the state and plan updated), the reply, or
+        None when nothing is taken back (the utterance is read as usual)."""
+        phrases, rest = self._withdrawn_clauses(text, m)
+        kinds: set[str] = set()
+        for phrase in phrases:
+            obj = self._lp(phrase, self.vocab).obj
+            if not (obj.name or obj.names):
+                kinds = set()  # 不要红的, "never mind the banana": no kind of the request
+                break
+            kinds |= set(obj.names or {obj.name or ""})
+        taken = self._kind_withdrawn(kinds, rest, m) if kinds else None
+        return taken if taken is not None else self._missing_withdrawn(phrases, rest)
+
+    def _withdrawn_clauses(self, text: str, m: Markers) -> tuple[list[str], str]:
+        """The phrases the clauses of ``text`` take back with a ``withdraw`` marker ("forget
+        the block", 积木不要了, 不要积木了: "the block", 积木), and the other clauses ("just the
+        green ball", 只要绿球). A clause whose marker takes back nothing named (算了, "forget
+        it") gives up on what was just said: it is neither."""
+        withdrawn: list[str] = []
+        kept: list[str] = []
+        for clause in re.split(r"[,，;；。.!！]", text):
+            clause = clause.strip()
+            said = m.find(clause, m.withdraw)
+            if not said:
+                kept.append(clause)
+                continue
+            words = (clause[a:b].strip() for a, b in _gaps(said, len(clause)))
+            rest = (" " if m.spaced else "").join(w for w in words if w).strip(" 了")
+            if rest and not self._lp(rest, self.vocab).obj.empty:
+                withdrawn.append(rest)
+        return withdrawn, (", " if m.spaced else "，").join(k for k in kept if k)
+
+    def _kind_withdrawn(self, withdrawn: set[str], said_now: str, m: Markers) -> Reply | None:
+        """The ``withdrawn`` kinds of thing dropped from a request of several parts (the parts
+        about them discussed, still to come, or being confirmed); what else is said
+        (``said_now``: 只要绿球) is the request, or, when it is a part still to come, that
+        part; after an ``only`` marker nothing else of the request stays. With nothing left,
+        the task is called off. None when no part of the request is of those kinds."""
         pending = self._pending
-        if not m.take_back or pending is None or pending.desire.topic != "sort":
+        if pending is None or pending.desire.topic != "sort":
             return None
         state = self.state
         confirming = state if isinstance(state, Confirming) else None
@@ -125,9 +168,6 @@ class Commands(Turns):
             else self.plan.ready
         )
         queue = () if confirming is not None else self.plan.queue
-        withdrawn, said_now = self._taken_back(text, m)
-        if not withdrawn:
-            return None
 
         def gone(spec: Mention) -> bool:
             return not set(spec.names or {spec.name}) - withdrawn
@@ -167,26 +207,6 @@ class Commands(Turns):
             return self._reply_for(last, [], Pending(last.desire, pending.retrieved))
         self._drop_plan()
         return Reply(self.book.say("cancelled"), "ask", ("interrogative", "Obj_name"))
-
-    def _taken_back(self, text: str, m: Markers) -> tuple[set[str], str]:
-        """The kinds of thing ``text`` takes back (积木不要了, 不要积木了: the blocks), and what
-        else it says (只要绿球); no kinds when a clause of taking back names none (不要红的)."""
-        withdrawn: set[str] = set()
-        kept: list[str] = []
-        for clause in re.split(r"[,，;；。.!！]", text):
-            clause = clause.strip()
-            said = m.find(clause, m.take_back)
-            if not said:
-                kept.append(clause)
-                continue
-            rest = "".join(clause[a:b] for a, b in _gaps(said, len(clause))).strip(" 了")
-            obj = self._lp(rest, self.vocab).obj if rest else None
-            if obj is None or obj.empty:
-                continue  # 算了 alone: giving up on what was just said
-            if not (obj.name or obj.names):
-                return set(), ""  # 不要红的: which one, not a part taken back
-            withdrawn |= set(obj.names or {obj.name or ""})
-        return withdrawn, "，".join(k for k in kept if k)
 
     def _contrasted(self, piece: str, m: Markers) -> tuple[str, str] | None:
         """ "Put the bottle in the tray but the red can in the box": a contrast between two
@@ -279,13 +299,14 @@ class Commands(Turns):
         )
         return said, assess_sort(self.belief, desire)
 
-    def _withdrawal(self, text: str, m: Markers) -> str | Reply | None:
+    def _missing_withdrawn(self, phrases: list[str], rest: str) -> str | Reply | None:
         """The answer to "there is no pink block" while other parts of the request wait or are
         ready ("the green ball and the pink block", "put A and B in the box"):
 
-        - withdrawing the missing part ("forget the block", "never mind the banana", "no
-          block then") drops it; what else the answer says is the request, else the part
-          that waits is, else the parts ready are proposed again;
+        - withdrawing the missing part (``phrases`` that name it: "forget the block", "never
+          mind the banana", "no block then") drops it; what else the answer says (``rest``)
+          is the request, else the part that waits is, else the parts ready are proposed
+          again;
         - naming the part that waits again ("just the green ball") means that part alone.
 
         Returns the text to read as the request (the state and plan updated), a proposal of
@@ -296,7 +317,7 @@ class Commands(Turns):
         at_none = isinstance(self.state, Discussing) and self._last_key == "mm_none"
         if pending is None or not parts or not at_none:
             return None
-        withdrawn, rest = _withdrawn_clauses(text, m)
+        withdrawn = list(phrases)
         if withdrawn and not all(self._names_discussed(w, pending.desire.obj) for w in withdrawn):
             return None  # it withdraws something else: read as usual
         waiting = plan.beside if plan.queue[:1] == (plan.beside,) else None
@@ -497,25 +518,6 @@ class Commands(Turns):
         later = outcomes[1] if ready[0] is outcomes[0] else outcomes[0]
         self.plan = Plan(((self._intention(ready[0]), ready[0]),), ())
         return self._reply_for(later, [], Pending(later.desire, pending.retrieved))
-
-
-def _withdrawn_clauses(text: str, m: Markers) -> tuple[list[str], str]:
-    """The phrases withdrawn ("forget the block, just the green ball": ["the block"]) and the
-    rest of the utterance ("just the green ball")."""
-    withdrawn: list[str] = []
-    rest: list[str] = []
-    for clause in re.split(r"[,;.!]+", text):
-        clause = clause.strip()
-        found = m.matches(clause, m.withdraw)
-        if found and found[0][0] == 0:
-            what = clause[found[0][1] :].strip()
-            what = re.sub(r"\s+(?:then|now|please)$", "", what)
-            if what and what.lower() not in ("it", "that", "them"):
-                withdrawn.append(what)
-                continue
-        if clause:
-            rest.append(clause)
-    return withdrawn, ", ".join(rest)
 
 
 def _gaps(spans: list[tuple[int, int]], end: int) -> list[tuple[int, int]]:

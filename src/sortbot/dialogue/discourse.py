@@ -44,7 +44,6 @@ _KEYS = (
     "one_more",
     "restrict",
     "withdraw",
-    "take_back",
     "only",
 )
 #: A marker's gap ("put … back"): one to this many words.
@@ -98,12 +97,9 @@ class Markers:
     #: a contrast that narrows what was said, not one that leaves something out ("the
     #: cherries, but only the red ones"): the last word stays, the contrast goes
     restrict: tuple[str, ...] = ()
-    #: said before a part of the request the robot complained about, they drop that part
-    #: ("forget the block", "never mind the banana")
+    #: said with a part of a request, they take that part back ("forget the block",
+    #: "never mind the banana", 积木不要了, 不要积木了, 积木就算了)
     withdraw: tuple[str, ...] = ()
-    #: said with a kind of thing asked for, they take that part of the request back
-    #: (积木不要了, 不要积木了, 积木就算了)
-    take_back: tuple[str, ...] = ()
     #: "only" before what is wanted (只要绿球): nothing else of the request stays
     only: tuple[str, ...] = ()
 
@@ -259,7 +255,6 @@ def markers(lang: str) -> Markers:
         lists["one_more"],
         lists["restrict"],
         lists["withdraw"],
-        lists["take_back"],
         lists["only"],
     )
 

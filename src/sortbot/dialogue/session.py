@@ -91,10 +91,8 @@ class Session(Confirmation, Again, Commands):
         memory = self._memory_turn(text, m) or self._one_more(text, m) or self._moved_again(text, m)
         if memory is not None:
             return memory
-        withdrawn = self._withdrawn_part(text, m)  # 算了，不要积木了，只要绿球
-        if withdrawn is not None:
-            return withdrawn
-        withdrawal = self._withdrawal(text, m)  # "forget the block, just the green ball"
+        # a part taken back: "forget the block, just the green ball", 算了，不要积木了
+        withdrawal = self._withdrawal(text, m)
         if isinstance(withdrawal, Reply):
             return withdrawal
         if withdrawal is not None:
