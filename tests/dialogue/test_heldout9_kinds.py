@@ -7,7 +7,8 @@ user naming a screwdriver on the table is told there is none. "Middle" said with
 ("the middle blue toothbrush", 中间那个红汽车) is the middle of the things of that colour: two
 have none and the robot asks, whatever the middle of all of that kind is. A Chinese word for a
 kind that is also a size and that kind's word (小汽车 = 小 + 汽车) says the size where the scene
-has that kind in two sizes, and is just the name where it has not.
+has that kind in two sizes, and is just the name where it has not. English "pliers" (and the
+other nouns with no singular) is understood and said as "a pair of pliers", not "a pliers".
 """
 
 from __future__ import annotations
@@ -170,6 +171,20 @@ def test_a_size_inside_a_word_for_the_kind(
     _confirmed(talk(session_zh, say, scene=parse_map(_CARS)), moved, 4)
 
 
+# -- en: a noun with no singular ---------------------------------------------------------------
+def test_pliers_are_understood_and_counted_in_pairs(
+    session_en: SessionFactory, shed: SemanticMap
+) -> None:
+    _confirmed(talk(session_en, "put the red pliers in the bucket", scene=shed), {4}, BUCKET)
+    (count,) = talk(session_en, "how many pliers are there?", scene=shed)
+    assert count.act == "inform" and count.answer == {"count": 2}, count.text
+    assert "two pairs of pliers" in count.text, count.text
+    # a definite plural is every one that fits, said in pairs
+    (both,) = talk(session_en, "move the pliers to the box", scene=shed)
+    assert both.act == "confirm" and "two pairs of pliers" in both.text, both.text
+    _confirmed([both], {3, 4}, BOX)
+
+
 # -- the heldout9 episodes -------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("lang", "ident"),
@@ -177,6 +192,9 @@ def test_a_size_inside_a_word_for_the_kind(
         ("en", "h9-en-2-009"),
         ("zh", "h9-zh-2-008"),
         ("zh", "h9-zh-2-021"),
+        ("en", "h9-en-2-018"),
+        ("en", "h9-en-2-038"),
+        ("en", "h9-en-4-022"),
         ("zh", "h9-zh-1-015"),
         ("zh", "h9-zh-3-005"),
         ("zh", "h9-zh-1-033"),

@@ -39,6 +39,11 @@ EN_NUMBERS = [
     "twenty",
 ]
 _EN_PLURAL_O = {"tomato", "potato", "mango", "echo", "hero"}
+#: Nouns with no singular: counted in pairs ("a pair of pliers", "two pairs of scissors").
+_EN_PAIRS = {
+    "pliers", "scissors", "tongs", "tweezers", "glasses", "goggles", "binoculars",
+    "trousers", "pants", "shorts", "jeans", "headphones",
+}  # fmt: skip
 _EN_LOCATION = {
     "left": "on the left",
     "right": "on the right",
@@ -182,6 +187,8 @@ class EnglishWording:
         return EN_NUMBERS[n] if 0 <= n < len(EN_NUMBERS) else str(n)
 
     def plural(self, noun: str) -> str:
+        if noun in _EN_PAIRS:
+            return noun
         if noun.endswith("y") and len(noun) > 1 and noun[-2] not in "aeiou":
             return noun[:-1] + "ies"
         if noun.endswith(("s", "x", "z", "ch", "sh")) or noun in _EN_PLURAL_O:
@@ -213,8 +220,11 @@ class EnglishWording:
         if count == 1:
             if definite:
                 return f"the {head}"
+            if noun in _EN_PAIRS:
+                return f"a pair of {head}"
             return ("an " if head[0] in "aeiou" else "a ") + head
-        return f"{'the ' if definite else ''}{self.number(int(count))} {head}"
+        pairs = " pairs of" if noun in _EN_PAIRS else ""
+        return f"{'the ' if definite else ''}{self.number(int(count))}{pairs} {head}"
 
     def location(self, key: str) -> str:
         p = parse_place(key)
