@@ -9,6 +9,8 @@ have none and the robot asks, whatever the middle of all of that kind is. A Chin
 kind that is also a size and that kind's word (小汽车 = 小 + 汽车) says the size where the scene
 has that kind in two sizes, and is just the name where it has not. English "pliers" (and the
 other nouns with no singular) is understood and said as "a pair of pliers", not "a pliers".
+After "no" and "what should I change?", a bare place that leaves the only such object as it is
+names another container, even one of another kind ("the one on the right": the bucket there).
 """
 
 from __future__ import annotations
@@ -185,6 +187,32 @@ def test_pliers_are_understood_and_counted_in_pairs(
     _confirmed([both], {3, 4}, BOX)
 
 
+# -- a change after "no": the container said by its place -------------------------------------
+@pytest.mark.parametrize(
+    ("lang", "lines", "moved", "to"),
+    [
+        ("en", ("put the hammer in the box", "no", "the one on the right"), {2}, BUCKET),
+        ("zh", ("把锤子放进盒子里", "不对", "右边那个"), {2}, BUCKET),
+        ("zh", ("把那个枣放到桶里", "不是", "左边的那个"), {7}, BOX),
+        # the object reading still wins where it changes the object
+        ("en", ("put the green pliers in the box", "no", "the red one"), {4}, BOX),
+    ],
+)
+def test_a_place_after_no_names_the_other_container(
+    session_en: SessionFactory,
+    session_zh: SessionFactory,
+    shed: SemanticMap,
+    lang: str,
+    lines: tuple[str, ...],
+    moved: set[int],
+    to: int,
+) -> None:
+    make = session_en if lang == "en" else session_zh
+    replies = talk(make, *lines, scene=shed, learn=False)
+    assert replies[-2].act == "ask", replies[-2].text
+    _confirmed(replies, moved, to)
+
+
 # -- the heldout9 episodes -------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("lang", "ident"),
@@ -195,6 +223,8 @@ def test_pliers_are_understood_and_counted_in_pairs(
         ("en", "h9-en-2-018"),
         ("en", "h9-en-2-038"),
         ("en", "h9-en-4-022"),
+        ("zh", "h9-zh-1-012"),
+        ("zh", "h9-zh-1-026"),
         ("zh", "h9-zh-1-015"),
         ("zh", "h9-zh-3-005"),
         ("zh", "h9-zh-1-033"),

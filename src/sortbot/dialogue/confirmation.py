@@ -9,10 +9,8 @@ from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.dialogue.rules import has_content, rejection_slots
 from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle
 from sortbot.dialogue.turns import Turns
-from sortbot.language.base import Mention, Parse
-from sortbot.reasoning.desire import replenish
+from sortbot.language.base import Parse
 from sortbot.reasoning.intention import one_per_container
-from sortbot.reasoning.interaction import assess_sort
 from sortbot.reasoning.matching import names_containers
 from sortbot.reasoning.slots import about_destination
 
@@ -55,29 +53,8 @@ class Confirmation(Turns):
         return Reply(self.book.say(key, question=question), "confirm", (), first, then=tuple(rest))
 
     def _changed_side(self, parse: Parse, confirming: Confirming) -> Parse:
-        """ "No, the front one" at confirmation, a phrase that could name the object or the
-        destination: a change is meant, so it is about the destination when, read as about
-        the object, it would leave the proposal as it is (one green cube, two boxes) or fit
-        nothing while the destination reading fits ("the brown one" with no brown cup)."""
-        if parse.obj != parse.dest or parse.obj.empty or confirming.pending.desire.topic != "sort":
-            return parse
-        desire, before = confirming.pending.desire, confirming.assessment
-        containers = self.vocab.containers
-        as_obj = assess_sort(self.belief, replenish(desire, replace(parse, dest=Mention()),
-                                                    (), containers)[0])  # fmt: skip
-        as_dest = replace(parse, obj=Mention(), qty=None, exclude=None)  # "not the green one"
-        same = (
-            as_obj.kind == "complete"
-            and {t.id for t in as_obj.objects} == {t.id for t in before.objects}
-            and as_obj.destination == before.destination
-        )
-        if same:
-            return as_dest
-        if as_obj.kind != "complete":
-            dest = assess_sort(self.belief, replenish(desire, as_dest, (), containers)[0])
-            if dest.kind == "complete" and dest.destination != before.destination:
-                return as_dest
-        return parse
+        """ "No, the front one" at confirmation: see :meth:`Turns._side_of_change`."""
+        return self._side_of_change(parse, confirming.pending.desire, confirming.assessment)
 
     def _rejected(self, confirming: Confirming) -> Reply:
         """A "no" at confirmation: ask what to change. The same proposal refused again means

@@ -137,9 +137,64 @@ class Turns(Reading, CaseCycle):
             return True
         return bool(new.size and old.size and new.size != old.size)
 
+    def _side_of_change(
+        self, parse: Parse, desire: Desire, before: Assessment, another: bool = False
+    ) -> Parse:
+        """ "No, the front one" at confirmation, or after "what should I change?": a phrase
+        that could name the object or the destination is a change, so it is about the
+        destination when, read as about the object, it would leave the proposal as it is (one
+        green cube, two boxes) or fit nothing while the destination reading fits ("the brown
+        one" with no brown cup)."""
+        if parse.obj != parse.dest or parse.obj.empty or desire.topic != "sort":
+            return parse
+        containers = self.vocab.containers
+        as_obj = assess_sort(self.belief, replenish(desire, replace(parse, dest=Mention()),
+                                                    (), containers)[0])  # fmt: skip
+        as_dest = replace(parse, obj=Mention(), qty=None, exclude=None)  # "not the green one"
+        same = (
+            as_obj.kind == "complete"
+            and {t.id for t in as_obj.objects} == {t.id for t in before.objects}
+            and as_obj.destination == before.destination
+        )
+        if same:
+            return as_dest
+        if as_obj.kind != "complete":
+            # after "what should I change?" the container itself may be what changes
+            starts = (
+                (desire, replace(desire, dest=ObjectSpec(), dest_id=None)) if another else (desire,)
+            )
+            for start in starts:
+                dest = assess_sort(self.belief, replenish(start, as_dest, (), containers)[0])
+                if dest.kind == "complete" and dest.destination != before.destination:
+                    return as_dest
+        return parse
+
+    def _another_container(self, parse: Parse, pending: Pending) -> Pending:
+        """After "what should I change?", a place or colour of a destination that the container
+        proposed cannot have ("the one on the right" with the only basket on the left) names
+        another container: the one proposed is dropped when what was said then fits one."""
+        d = pending.desire
+        if not parse.obj.empty or parse.dest.empty or parse.dest.name or parse.dest.names:
+            return pending
+        containers = self.vocab.containers
+        kept = assess_sort(self.belief, replenish(d, parse, (), containers)[0])
+        if kept.kind == "complete":
+            return pending
+        fresh = replace(d, dest=ObjectSpec(), dest_id=None)
+        other = assess_sort(self.belief, replenish(fresh, parse, (), containers)[0])
+        if other.kind != "complete" or other.destination == assess_sort(self.belief, d).destination:
+            return pending
+        return replace(pending, desire=fresh)
+
     def _sort_turn(self, parse: Parse, best: Retrieved | None = None) -> Reply:
         pending = self._pending
         changes: list[Change] = []
+        if self._last_key == "rejected" and pending is not None and pending.desire.topic == "sort":
+            # the answer to "what should I change?" is a change, as it is at the confirmation
+            parse = self._side_of_change(
+                parse, pending.desire, assess_sort(self.belief, pending.desire), another=True
+            )
+            pending = self._another_container(parse, pending)
         if (
             pending is not None
             and pending.desire.topic == "sort"
