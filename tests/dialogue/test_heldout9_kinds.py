@@ -11,6 +11,7 @@ has that kind in two sizes, and is just the name where it has not. English "plie
 other nouns with no singular) is understood and said as "a pair of pliers", not "a pliers".
 After "no" and "what should I change?", a bare place that leaves the only such object as it is
 names another container, even one of another kind ("the one on the right": the bucket there).
+"The dates except the one on the left", with no destination said, leaves out the left one.
 """
 
 from __future__ import annotations
@@ -211,6 +212,21 @@ def test_a_place_after_no_names_the_other_container(
     replies = talk(make, *lines, scene=shed, learn=False)
     assert replies[-2].act == "ask", replies[-2].text
     _confirmed(replies, moved, to)
+
+
+# -- an exclusion by place, no destination said --------------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved"),
+    [
+        (("the red balls except the one on the left", "the box"), {3, 4}),
+        (("the green cubes except the one on the right", "into the box"), {5}),
+        (("all the red balls but the one on the right", "the box"), {1, 3}),
+    ],
+)
+def test_except_the_one_at_a_place(
+    session_en: SessionFactory, lines: tuple[str, ...], moved: set[int]
+) -> None:
+    _confirmed(talk(session_en, *lines, scene=parse_map(_TOYS), learn=False), moved, 8)
 
 
 # -- the heldout9 episodes -------------------------------------------------------------------

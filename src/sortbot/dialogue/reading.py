@@ -111,12 +111,17 @@ class Reading(SessionCore):
         before = self._lp(text[:start], self.vocab) if m.spaced and start else None
         several = before is not None and before.plural is True and not before.obj.empty
         readings = exclusion_readings(text, m, verbs, several)
+        said: list[Exclusion] = []
         for ex in readings:
             main, left_out = self._lp(ex.main, self.vocab), self._lp(ex.excluded, self.vocab)
             no_dest = left_out.dest.empty or left_out.dest == left_out.obj
             if no_dest and not left_out.obj.empty and not main.dest.empty:
                 return ex
-        return readings[-1] if readings else None
+            if no_dest and not left_out.obj.empty:
+                said.append(ex)
+        # no destination said: the longest left-out part that says something ("the dates
+        # except the one on the left" leaves out the left one, not "the one" of the left dates)
+        return said[0] if said else readings[-1] if readings else None
 
     def _strict_containers(self, parse: Parse) -> Parse:
         """A container word the lexicon knows as another kind names that kind, not the nearest.
