@@ -128,7 +128,7 @@ class Commands(Turns):
             if not (obj.name or obj.names):
                 kinds = set()  # 不要红的, "never mind the banana": no kind of the request
                 break
-            kinds |= set(obj.names or {obj.name or ""})
+            kinds |= obj.named
         taken = self._kind_withdrawn(kinds, rest, m) if kinds else None
         return taken if taken is not None else self._missing_withdrawn(phrases, rest)
 
@@ -170,7 +170,7 @@ class Commands(Turns):
         queue = () if confirming is not None else self.plan.queue
 
         def gone(spec: Mention) -> bool:
-            return not set(spec.names or {spec.name}) - withdrawn
+            return bool(spec.named) and not spec.named - withdrawn
 
         kept = tuple((i, a) for i, a in ready if not gone(a.desire.obj))
         left = [q for q in queue if not gone(self._lp(q, self.vocab).obj)]
@@ -260,9 +260,7 @@ class Commands(Turns):
         which objects; each is a part of the request (one container, one intention)."""
         if not (self._object_only_or_one(left) and self._object_only_or_one(right)):
             return False
-        if isinstance(self.state, Discussing) and not (
-            self._asked and about_object(self._asked[0])
-        ):
+        if self._asked_other_than_objects():
             return False
         # a part the table has nothing for ("and the blue corn") is said back with the rest
         return self._on_table(left) and self._on_table(right)
@@ -274,14 +272,19 @@ class Commands(Turns):
         request = self._is_command(left) and self._lp(left, self.vocab).dest.empty
         if not ((request or self._object_only_or_one(left)) and self._object_only_or_one(right)):
             return None
-        if isinstance(self.state, Discussing) and not (
-            self._asked and about_object(self._asked[0])
-        ):
+        if self._asked_other_than_objects():
             return None
         there = [self._fits_some(t) for t in (left, right)]
         if there[0] == there[1]:
             return None
         return (right, left) if there[0] else (left, right)
+
+    def _asked_other_than_objects(self) -> bool:
+        """Under discussion, the question last asked is not about the objects (an answer
+        there names no set of objects)."""
+        return isinstance(self.state, Discussing) and not (
+            self._asked and about_object(self._asked[0])
+        )
 
     def _fits_some(self, text: str) -> bool:
         """Something on the table fits the objects ``text`` names (of the kind discussed)."""
@@ -347,8 +350,8 @@ class Commands(Turns):
         block nothing fits) by its kind or its unknown word, with no colour or size of its
         own that differs."""
         said = self._lp(words, self.vocab).obj
-        kinds = said.names or frozenset({said.name} if said.name else ())
-        theirs = spec.names or frozenset({spec.name} if spec.name else ())
+        kinds = said.named
+        theirs = spec.named
         unknown = said.unknown_name is not None and said.unknown_name == spec.unknown_name
         if not (kinds & theirs or unknown):
             return False
@@ -360,7 +363,7 @@ class Commands(Turns):
         pool = self.belief.on_platform()
         theirs = {t.id for t in sum_expobj(pool, without_location(waiting), self.belief.things)}
         found = sum_expobj(pool, without_location(said), self.belief.things)
-        kinds = waiting.names or frozenset({waiting.name} if waiting.name else ())
+        kinds = waiting.named
         return bool(theirs) and theirs <= {t.id for t in found} and {t.name for t in found} <= kinds
 
     def _on_table(self, text: str) -> bool:

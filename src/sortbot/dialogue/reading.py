@@ -87,7 +87,7 @@ class Reading(SessionCore):
             # of those baskets out and some in ("all the plums in the box except the one on
             # the far right", with one box, is about the plums)
             as_dest = replace(spec, name=main.dest.name, names=main.dest.names)
-            named = main.dest.names or frozenset({main.dest.name} if main.dest.name else ())
+            named = main.dest.named
             peers = tuple(c for c in self.belief.containers if c.name in named)
             kept = excluding(peers, as_dest, self.belief.things)
             if 0 < len(kept) < len(peers):
@@ -140,7 +140,7 @@ class Reading(SessionCore):
         return replace(parse, dest=dest, ask_location=place)
 
     def _strict(self, m: Mention) -> Mention:
-        targets = m.names or frozenset({m.name} if m.name else ())
+        targets = m.named
         if not targets or not m.word or not targets <= self.vocab.containers:
             return m
         lemma = self.language.analyse(m.word)

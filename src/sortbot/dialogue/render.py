@@ -364,7 +364,7 @@ class Renderer:
         """ "Which basket: the left basket or the right basket?" """
         d = o.desire
         place = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
-        kinds = place.names or {place.name}  # (a word of two kinds here: 桶, a bin or a bucket)
+        kinds = place.named  # (a word of two kinds here: 桶, a bin or a bucket)
         named = tuple(c for c in belief.containers if not place.name or c.name in kinds)
         # "the green basket" of two green ones, "the white one" of a white basket and a white
         # bowl: the choice is between those two
@@ -413,9 +413,7 @@ class Renderer:
                 be=self.be_list(pool),
                 alternatives=self.things(pool),
             )
-        alternatives = tuple(
-            t for t in pool if spec.name is None or t.name in (spec.names or {spec.name})
-        )
+        alternatives = tuple(t for t in pool if spec.name is None or t.name in spec.named)
         if alternatives:
             return self.book.say(
                 "mm_none_alternatives",

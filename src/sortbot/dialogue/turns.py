@@ -450,7 +450,7 @@ class Turns(Reading, CaseCycle):
         if outcome.slots and all(about_destination(s) for s in outcome.slots):
             if all(t.container for t in outcome.fitting) and outcome.fitting:
                 return outcome.fitting
-            names = outcome.desire.dest.names or {outcome.desire.dest.name}
+            names = outcome.desire.dest.named
             named = tuple(c for c in self.belief.containers if c.name in names)
             left_out = outcome.dest_out  # "the basket that isn't green": never offered
             if left_out is not None:

@@ -140,6 +140,11 @@ class Mention:
         )
 
     @property
+    def named(self) -> frozenset[str]:
+        """Every vocabulary name the mention refers to: ``names``, or its one ``name``."""
+        return self.names or frozenset({self.name} if self.name else ())
+
+    @property
     def placed(self) -> bool:
         """The mention says where the object is (a direction, a rank or a row)."""
         return self.location is not None or self.row is not None

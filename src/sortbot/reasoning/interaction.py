@@ -372,7 +372,7 @@ def _answer(belief: Belief, desire: Desire) -> Assessment:
         return Assessment(
             "inform", "inform_where", (), desire, objects=chosen, fitting=fitting, count=len(chosen)
         )
-    named = base.names or frozenset({base.name} if base.name else ())
+    named = base.named
     kinds = frozenset(t.name for t in belief.containers)
     if desire.interrogative == "how_many" and container is None and named and named <= kinds:
         pool = belief.containers  # "how many baskets are there?": the containers themselves

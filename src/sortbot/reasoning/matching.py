@@ -336,7 +336,7 @@ def names_containers(belief: Belief, spec: ObjectSpec | None) -> bool:
     leaves out destinations, not objects."""
     if spec is None:
         return False
-    names = spec.names or frozenset({spec.name} if spec.name else ())
+    names = spec.named
     return bool(names) and names <= {c.name for c in belief.containers}
 
 

@@ -106,7 +106,7 @@ class EnglishLanguage:
         scene lacks is kept as the user's word, to be said back."""
         p = self._parse(words, vocab)
         said = p.obj if not p.obj.empty else p.dest
-        targets = said.names or frozenset({said.name} if said.name else ())
+        targets = said.named
         if targets and targets <= vocab.containers and said.word:
             # the nearest container will do as a destination ("bin" -> basket), not as a
             # landmark: "next to the kettle" with no kettle is said back
