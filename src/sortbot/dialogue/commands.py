@@ -4,7 +4,7 @@ commands, and the "and" the robot cannot take as one request (said back, nothing
 from __future__ import annotations
 
 import re
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from sortbot.dialogue.discourse import Markers, joined_by_and, split_commands
 from sortbot.dialogue.reply import Reply
@@ -19,13 +19,23 @@ from sortbot.reasoning.matching import sum_expobj
 from sortbot.reasoning.slots import about_object
 
 
+@dataclass(frozen=True)
+class Split:
+    """The commands one utterance holds, in order, and the one of them that waits beside
+    a part the table has nothing for ("the green ball and the pink block" with no pink
+    block: the green ball waits while the block is discussed; :attr:`Plan.beside`)."""
+
+    commands: tuple[str, ...]
+    beside: str | None = None
+
+
 class Commands(Turns):
     """Splitting an utterance into the commands it holds."""
 
-    def _commands(self, text: str, m: Markers) -> tuple[str, ...] | Reply:
+    def _commands(self, text: str, m: Markers) -> Split | Reply:
         """The commands of one utterance, in order; a Reply when an "and" joins two objects
         the robot cannot take as one request (it says which part, and does nothing)."""
-        self._beside = None
+        beside: str | None = None
         pieces: list[str] = []
         for piece in split_commands(text, m):
             excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
@@ -87,7 +97,7 @@ class Commands(Turns):
             elif (parts := self._part_absent(left, right)) is not None:
                 # "the green ball and the pink block" with no pink block: that part is
                 # discussed first (said back, nothing moves), the other waits beside it
-                self._beside = parts[1]
+                beside = parts[1]
                 out.extend(parts)
             elif self._set_of_objects(left, right) or self._verb_and_set(left, right):
                 out.extend((left, right))  # "the orange can and the green can": one each
@@ -106,7 +116,7 @@ class Commands(Turns):
                 return Reply(self.book.say("not_understood_part", part=part), "ask", self._asked)
             else:
                 out.append(piece)
-        return tuple(out) or (text,)
+        return Split(tuple(out) or (text,), beside)
 
     def _withdrawal(self, text: str, m: Markers) -> str | Reply | None:
         """A part of a request taken back (markers ``withdraw``, and ``only`` before what is

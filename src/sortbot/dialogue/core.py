@@ -45,8 +45,6 @@ class SessionCore:
         self.state: State = Idle()
         self._parses: dict[str, Parse] = {}  # this turn's parses, by text
         self.plan = Plan()  # several commands said at once: those ready, those to come
-        #: while splitting an utterance: the part said with one the table has nothing for
-        self._beside: str | None = None
         self.history: list[Done] = []  # what was executed, oldest first
         #: what the last executed undo put back, until something is moved again
         self.put_back: tuple[Thing, ...] = ()

@@ -252,9 +252,10 @@ class Memory(Commands):
         self._drop_plan()
         undos = self._undo_steps()
         moved = tuple(t for d in self._last_batch() for t in d.moved)
-        pieces = self._commands(rest, m)
-        if isinstance(pieces, Reply):
-            return pieces
+        split = self._commands(rest, m)
+        if isinstance(split, Reply):
+            return split
+        pieces = split.commands
         parse = self._parse(pieces[0], m)
         back: dict[int, Thing] = {}  # the belief's id now -> the thing where it will be again
         for done in self._last_batch():

@@ -98,12 +98,12 @@ class Session(Confirmation, Again, Commands):
         if withdrawal is not None:
             text = withdrawal  # what is left of the request (its other parts stay planned)
         elif not isinstance(self.state, Confirming):
-            pieces = self._commands(text, m)
-            if isinstance(pieces, Reply):
-                return pieces
+            split = self._commands(text, m)
+            if isinstance(split, Reply):
+                return split
+            pieces = split.commands
             if len(pieces) > 1:
-                beside, self._beside = self._beside, None
-                text, self.plan = pieces[0], Plan((), pieces[1:], beside)
+                text, self.plan = pieces[0], Plan((), pieces[1:], split.beside)
             elif not isinstance(self.state, Discussing):
                 self._drop_plan()  # a new request: an old plan is gone
         parse = self._parse(text, m)
