@@ -66,6 +66,7 @@ class _Phrase:
     also: bool = False  # 绿的那个也要: one more of those meant, not a narrowing
     there: bool = False  # 桌上那个: "that one" right after a place (one, when said alone)
     only: bool = False  # said after 只要 / 只拿 (樱桃，不过只要红的): every one of those
+    inside: bool = False  # closed by 里 / 里面 (篮子里, 红色的那个里面): the inside of a thing
 
     @property
     def empty(self) -> bool:
@@ -662,6 +663,7 @@ class _Chunker:
                 cur.all_strong = True
         elif k is L.POST:
             cur.post = True
+            cur.inside = t.lemma in _INSIDE_POSTS
             cur.group = _partitive_group(cur, t, self.vocab)
             self.close()
 
@@ -698,6 +700,8 @@ class _Chunker:
         return ref is not None or bool(ph.attrs)
 
 
+#: Postpositions of the inside of a thing (篮子里, 红色的那个里面).
+_INSIDE_POSTS = frozenset({"里", *_INSIDE})
 #: Postpositions that can open a partitive (两个橙子里, 红色的里面, 三个苹果中).
 _PARTITIVE_POSTS = frozenset({"里", "里面", "里头", "里边", "中", "当中", "之中"})
 
@@ -780,6 +784,8 @@ def _role(ph: _Phrase, asking: bool, vocab: Vocabulary, sort_cue: bool = False) 
         # 篮子里的那个 / 桌上的那个 said alone: where the object is (what "which one?" is
         # answered with); in a command the place is only where the objects are taken from
         return "ask" if (container or (place and not sort_cue)) and ph.ctx is None else None
+    elif unnamed_place and ph.inside and ph.nominal and ph.qty is None and ph.ctx != "obj":
+        return "dest"  # 棕色的那个里面，放两个柿子: only a container has an inside
     if asking:
         generic = ref is not None and ref.generic
         return None if generic and not ph.attrs else "obj"  # 有哪些东西: no restriction

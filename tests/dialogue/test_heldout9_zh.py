@@ -1,0 +1,102 @@
+"""Chinese kinds of failure heldout9 showed (issue 9 §1-§2), each with sentences and a scene of
+our own, then the heldout9 episodes themselves.
+
+A container told by its colour alone and closed by 里面 (黑色的那个里面，放红铅笔) is where the
+things go: only a container has an inside, even when objects of that colour lie on the table.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from sortbot.dialogue.reply import Reply
+from sortbot.eval.episodes import Episode, read_episodes
+from sortbot.eval.runner import Resources, make_robot
+from sortbot.eval.user import play
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, talk
+
+_HELDOUT9 = Path(__file__).resolve().parents[2] / "data" / "heldout9"
+
+#: A desk: pencils 1 red, 2 black, 3 black; erasers 4 white, 5 pink; a yellow ruler 6; a
+#: black bowl (7, left), a white box (8, right) and a white basket (9, at the back).
+_DESK = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="铅笔" color="红色" shape="圆柱形" x="0.30" y="0.20" z="0.64" size="0.15"/>
+  <object id="2" name="铅笔" color="黑色" shape="圆柱形" x="0.30" y="0.05" z="0.64" size="0.15"/>
+  <object id="3" name="铅笔" color="黑色" shape="圆柱形" x="0.30" y="-0.10" z="0.64" size="0.15"/>
+  <object id="4" name="橡皮" color="白色" shape="箱形" x="0.45" y="0.15" z="0.64" size="0.04"/>
+  <object id="5" name="橡皮" color="粉色" shape="箱形" x="0.45" y="-0.05" z="0.64" size="0.04"/>
+  <object id="6" name="尺子" color="黄色" shape="箱形" x="0.45" y="-0.20" z="0.64" size="0.20"/>
+  <object id="7" name="碗" color="黑色" shape="圆柱形" x="0.40" y="0.55" z="0.65" size="0.20"/>
+  <object id="8" name="盒子" color="白色" shape="箱形" x="0.40" y="-0.55" z="0.65" size="0.26"/>
+  <object id="9" name="篮子" color="白色" shape="箱形" x="0.80" y="0.05" z="0.65" size="0.28"/>
+</semantic_map>
+"""
+BOWL, BOX, BASKET = 7, 8, 9
+
+
+@pytest.fixture(scope="module")
+def desk() -> SemanticMap:
+    return parse_map(_DESK)
+
+
+@pytest.fixture(scope="module")
+def resources() -> Resources:
+    return Resources()
+
+
+def _episode(ident: str) -> Episode:
+    episodes, bad = read_episodes(_HELDOUT9 / "zh.jsonl")
+    assert not bad
+    return next(e for e in episodes if e.id == ident)
+
+
+def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
+    last = replies[-1]
+    assert last.act == "confirm", [r.text for r in replies]
+    moved = {o for i in last.intentions for o in i.objects}
+    assert moved == objects and last.intention is not None and last.intention.to == to, last.text
+
+
+# -- a container told by its colour, closed by 里面 ---------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("黑色的那个里面，放那支红铅笔",), {1}, BOWL),  # black pencils too: 里面 is a container's
+        (("黑色那个里头放尺子吧",), {6}, BOWL),
+        (("往黑色的那个里面放一块粉色的橡皮",), {5}, BOWL),
+    ],
+)
+def test_a_colour_closed_by_inside_is_the_container(
+    session_zh: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, to)
+
+
+def test_two_containers_of_that_colour_are_asked_about(
+    session_zh: SessionFactory, desk: SemanticMap
+) -> None:
+    first, answered = talk(
+        session_zh, "白色的那个里面，放那把尺子", "盒子", scene=desk, learn=False
+    )
+    assert first.act == "ask" and set(first.slots) & {"Des_name", "Des_location"}, first.text
+    _confirmed([answered], {6}, BOX)
+
+
+def test_a_counted_group_closed_by_inside_is_still_a_partitive(
+    session_zh: SessionFactory, desk: SemanticMap
+) -> None:
+    """两支黑色的里面左边那支: the pick among the two black pencils, not a black container."""
+    replies = talk(session_zh, "两支黑色的里面左边那支放到盒子里", scene=desk, learn=False)
+    _confirmed(replies, {2}, BOX)
+
+
+# -- the heldout9 episodes -------------------------------------------------------------------
+@pytest.mark.parametrize("ident", ["h9-zh-4-035"])
+def test_heldout9_episode(resources: Resources, ident: str) -> None:
+    episode = _episode(ident)
+    result = play(episode, make_robot("proposed", episode, resources))
+    assert result.correct, result.reason
