@@ -118,6 +118,25 @@ class Commands(Turns):
                 out.append(piece)
         return Split(tuple(out) or (text,), beside)
 
+    def _parts_counted(self, parse: Parse) -> Parse:
+        """ "The comb and the razor" - "where?" - "both into the back box": a number said with
+        no object while the parts of one request are discussed counts those parts together
+        ("both", "all of them", "the two"), not more of the part discussed now."""
+        qty = parse.qty
+        if not self.plan.queue or qty is None or not parse.obj.empty:
+            return parse
+        if not isinstance(self.state, Discussing) or self.state.pending.desire.topic != "sort":
+            return parse
+        parts = [
+            self.state.pending.desire.qty,
+            *(self._lp(p, self.vocab).qty for p in self.plan.queue),
+        ]
+        counted = sum(len(a.objects) for _, a in self.plan.ready)
+        counted += sum(n if isinstance(n, int) else 1 for n in parts)
+        if qty == "all" or qty == counted:
+            return replace(parse, qty=None)
+        return parse
+
     def _withdrawal(self, text: str, m: Markers) -> str | Reply | None:
         """A part of a request taken back (markers ``withdraw``, and ``only`` before what is
         still wanted), in either of two readings:

@@ -21,13 +21,17 @@ class Reading(SessionCore):
 
     def _without_echo(self, text: str) -> str:
         """ "no plums? fine, a lemon then", "没有红的？那就拿绿的": a question that echoes the
-        robot's words and is followed by more is no request: what follows is."""
+        robot's words and is followed by more is no request: what follows is. A request put as
+        a question ("could you put the soap in the far box? the one at the back") is no echo:
+        what follows it adds to it."""
         for mark in ("?", "？"):
             head, sep, rest = text.partition(mark)
             if not sep or not rest.strip(" ,，.。!！"):
                 continue
             said = self._lp(head + mark, self.vocab)
             after = self._lp(rest, self.vocab)
+            if said.sort_cue and not said.obj.empty and said.affirm is None:
+                continue
             if said.interrogative is None and not (after.obj.empty and after.dest.empty):
                 return rest.strip(" ,，")
         return text

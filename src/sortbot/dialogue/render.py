@@ -229,10 +229,13 @@ class Renderer:
         return text + self.w.sentence_gap
 
     # -- outcomes -----------------------------------------------------------------------------
-    def outcome(self, o: Assessment, belief: Belief) -> str:
+    def outcome(self, o: Assessment, belief: Belief, together: bool = False) -> str:
+        """What the robot says of an assessment; ``together``: the desire is one part of a
+        request whose other parts go where it goes ("the comb and the razor": "where are you
+        going to put them?")."""
         d = o.desire
         say = self.book.say
-        one = d.qty == 1 or (d.qty == "all" and len(o.objects) == 1)  # all of one: "it"
+        one = not together and (d.qty == 1 or (d.qty == "all" and len(o.objects) == 1))
         them = say("it") if one else say("them")
         if o.key in _ABOUT_CONTAINERS and not belief.containers:
             seen = belief.items

@@ -108,6 +108,7 @@ class Session(Confirmation, Again, Commands):
                 self._drop_plan()  # a new request: an old plan is gone
         parse = self._parse(text, m)
         parse = self._opposite(parse, text, m) or self._other(parse, text, m)
+        parse = self._parts_counted(parse)
         if self.plan.queue and parse.dest.empty and not parse.obj.empty:
             # "A and B into X", "A, B and C into X": where the next part that says it goes
             for piece in self.plan.queue:

@@ -380,7 +380,16 @@ class Turns(Reading, CaseCycle):
         if before is None or (before.color, before.size) == (now.color, now.size):
             described = None  # the number alone changed: "one instead of two"
         retrieved = pending.retrieved
-        text = self.render.changes(changes, described) + self.render.outcome(outcome, self.belief)
+        # "the comb and the razor": "where are you going to put them?" when the parts that
+        # wait say no place of their own (they go where this one goes)
+        together = (
+            outcome.key == "ask_destination"
+            and bool(self.plan.queue)
+            and all(self._lp(p, self.vocab).dest.empty for p in self.plan.queue)
+        )
+        text = self.render.changes(changes, described) + self.render.outcome(
+            outcome, self.belief, together
+        )
         explanation = Explanation(
             case_id=retrieved.case.id if retrieved else None,
             similarity=round(retrieved.similarity, 3) if retrieved else None,

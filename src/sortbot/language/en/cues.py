@@ -158,7 +158,7 @@ def _repairs(
             before = _prev_content(ws, m.start)
             if before is None:
                 continue
-            if after_pause and not ws[m.start - 1].punct:
+            if after_pause and not _after_pause(ws, m.start):
                 continue
             k = before
             while k >= 0 and (ws[k].punct or ws[k].qualifier):
@@ -169,6 +169,15 @@ def _repairs(
                 continue  # "the red ones rather than the green": a preference, no repair
             found.append((m.start, m.end))
     return tuple(sorted(found))
+
+
+def _after_pause(ws: tuple[Word, ...], i: int) -> bool:
+    """A pause comes before ``i``, fillers between them skipped: "the razor, ah no, the comb",
+    "the red, um, no wait, the green ones"."""
+    j = i - 1
+    while j >= 0 and ws[j].qualifier and not ws[j].punct:
+        j -= 1
+    return j >= 0 and ws[j].punct
 
 
 def _phrase_word(w: Word) -> bool:

@@ -1,0 +1,124 @@
+"""English discourse kinds heldout9 showed (issue 9 §1), each with sentences of our own on a
+desk of our own.
+
+A request put as a question and followed by an afterthought ("could you put it in the far
+tray? the one at the back") is no echo of the robot's words: the afterthought adds to it. A
+self-repair marker said after a pause counts with a filler between ("the blue mug, oh no, the
+red mug"). While the parts of one request ("the eraser and the notebook") are discussed, "both"
+or "the two" in the answer counts those parts, it asks for no more of the first one, and the
+robot asks where to put *them*.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, talk
+
+#: A desk: 1 red mug, 2 blue mug, 3 black stapler (front row, left to right); 4 and 5 blue
+#: pens, 6 white eraser (middle row); 7 green notebook (back); two green trays on the right,
+#: one at the front (8) and one at the back (9); a grey bin on the left (10).
+_DESK = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="mug" color="red" shape="cylinder" x="0.30" y="0.22" z="0.67" size="0.10"/>
+  <object id="2" name="mug" color="blue" shape="cylinder" x="0.30" y="0.02" z="0.67" size="0.10"/>
+  <object id="3" name="stapler" color="black" shape="box" x="0.30" y="-0.18" z="0.66" size="0.12"/>
+  <object id="4" name="pen" color="blue" shape="cylinder" x="0.50" y="0.25" z="0.63" size="0.14"/>
+  <object id="5" name="pen" color="blue" shape="cylinder" x="0.50" y="0.05" z="0.63" size="0.14"/>
+  <object id="6" name="eraser" color="white" shape="box" x="0.50" y="-0.15" z="0.63" size="0.05"/>
+  <object id="7" name="notebook" color="green" shape="box" x="0.65" y="0.10" z="0.64" size="0.20"/>
+  <object id="8" name="tray" color="green" shape="box" x="0.35" y="-0.55" z="0.65" size="0.26"/>
+  <object id="9" name="tray" color="green" shape="box" x="0.75" y="-0.50" z="0.65" size="0.26"/>
+  <object id="10" name="bin" color="grey" shape="cylinder" x="0.45" y="0.55" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+FRONT_TRAY, BACK_TRAY, BIN = 8, 9, 10
+
+
+@pytest.fixture(scope="module")
+def desk() -> SemanticMap:
+    return parse_map(_DESK)
+
+
+def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
+    last = replies[-1]
+    assert last.act == "confirm", [r.text for r in replies]
+    moved = {o for i in last.intentions for o in i.objects}
+    assert moved == objects and {i.to for i in last.intentions} == {to}, last.text
+
+
+# -- a request put as a question, then an afterthought ----------------------------------------
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("the red mug, would you put it in the far tray? the one at the back.", {1}, BACK_TRAY),
+        ("could you move the stapler onto the tray? the front one please", {3}, FRONT_TRAY),
+        ("can you put the eraser in a tray? the one in front.", {6}, FRONT_TRAY),
+    ],
+)
+def test_afterthought_after_a_request_put_as_a_question(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_en, say, scene=desk), moved, to)
+
+
+def test_an_echo_question_still_gives_way_to_what_follows(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    """ "No basket? then the bin": the echo is no request, the substitute is."""
+    replies = talk(
+        session_en, "put the stapler in the basket", "no basket? then the bin", scene=desk
+    )
+    assert replies[0].act == "mismatch", replies[0].text
+    _confirmed(replies, {3}, BIN)
+
+
+# -- a self-repair after a pause and a filler ---------------------------------------------------
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("grab the blue mug, oh no, the red mug, and put it in the bin", {1}),
+        ("the eraser, um, no, the stapler, into the bin", {3}),
+        ("put the notebook, er, wait, the eraser in the bin", {6}),
+    ],
+)
+def test_self_repair_with_a_filler(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int]
+) -> None:
+    _confirmed(talk(session_en, say, scene=desk), moved, BIN)
+
+
+def test_repair_without_a_pause_is_no_repair(session_en: SessionFactory, desk: SemanticMap) -> None:
+    """ "No" with no pause before it (after a filler or not) repairs nothing: "put the red mug
+    in the bin, no" has nothing after it to restate the mug."""
+    (reply,) = talk(session_en, "put the red mug in the bin oh no", scene=desk)
+    assert reply.intention is None or set(reply.intention.objects) == {1}, reply.text
+
+
+# -- "both" counts the parts of one request -----------------------------------------------------
+@pytest.mark.parametrize(
+    "answer",
+    ["both of them into the bin", "both in the bin", "put the two of them in the bin",
+     "all of them into the bin"],
+)  # fmt: skip
+def test_both_counts_the_parts_named(
+    session_en: SessionFactory, desk: SemanticMap, answer: str
+) -> None:
+    replies = talk(session_en, "the eraser and the notebook", answer, scene=desk)
+    assert replies[0].text.endswith("put them?"), replies[0].text
+    _confirmed(replies, {6, 7}, BIN)
+
+
+def test_more_than_the_parts_is_still_a_number(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    """Three, after two things were named, is no count of them: it is said back as a change."""
+    replies = talk(session_en, "the eraser and the notebook", "three into the bin", scene=desk)
+    assert replies[-1].act != "confirm", replies[-1].text
+
+
+def test_one_thing_is_put_as_it(session_en: SessionFactory, desk: SemanticMap) -> None:
+    (reply,) = talk(session_en, "the eraser please", scene=desk)
+    assert "it?" in reply.text, reply.text
