@@ -127,3 +127,33 @@ print(json.dumps({"before": before, "after": kernels.mode(), "idx": idx.tolist()
 """
     out = _run(code, "auto")
     assert out == {"before": "aot", "after": "jit", "idx": [1, 3], "fallbacks": 1}
+
+
+@pytest.mark.parametrize(
+    ("cores", "cap", "expected"),
+    [
+        (6, None, 6),  # a thread per core
+        (12, None, kernels.MAX_THREADS),  # at most MAX_THREADS
+        (6, "2", 2),  # SORTBOT_THREADS caps them
+        (6, "1", 1),
+        (2, "4", 2),  # the cap is no more than a cap
+        (6, "0", 6),  # not a positive number: no cap
+        (6, "many", 6),
+    ],
+)
+def test_threads_are_the_cores_under_both_caps(
+    monkeypatch: pytest.MonkeyPatch, cores: int, cap: str | None, expected: int
+) -> None:
+    monkeypatch.setattr(kernels, "mode", lambda: "aot")
+    monkeypatch.setattr(os, "sched_getaffinity", lambda _pid: set(range(cores)), raising=False)
+    if cap is None:
+        monkeypatch.delenv(kernels.THREADS_ENV, raising=False)
+    else:
+        monkeypatch.setenv(kernels.THREADS_ENV, cap)
+    assert kernels.threads() == expected
+
+
+def test_numba_kernels_run_on_one_thread(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(kernels, "mode", lambda: "jit")
+    monkeypatch.setenv(kernels.THREADS_ENV, "4")
+    assert kernels.threads() == 1

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +11,7 @@ import pytest
 from sortbot.cli.main import main
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.models import ObjectModel, build_model, load_models, save_models
-from sortbot.perception.pipeline import perceive
+from sortbot.perception.pipeline import _pool, perceive
 from sortbot.scene import SceneObject, SemanticMap, kinect_to_robot, read_map
 from sortbot.sensor import Mount, RGBDFrame, save_npz
 from sortbot.sensor.pcd import read_pcd, write_pcd
@@ -438,3 +439,30 @@ def test_a_pear_the_camera_sees_in_two_pieces_is_one_pear() -> None:
     assert (s.name, s.color) == ("pear", "green")
     assert s.size == pytest.approx(0.103, rel=0.1)
     assert np.linalg.norm(np.array(s.xyz) - np.array(truth.xyz)) < 0.01
+
+
+def _most_at_once(workers: int, tasks: int) -> int:
+    """How many of ``tasks`` tasks the recognition pool of ``workers`` threads runs at once."""
+    lock, running, most = threading.Lock(), [0], [0]
+    release = threading.Event()
+
+    def task() -> None:
+        with lock:
+            running[0] += 1
+            most[0] = max(most[0], running[0])
+        release.wait(0.3)  # long enough for every free thread to take a task
+        with lock:
+            running[0] -= 1
+
+    futures = [_pool(workers).submit(task) for _ in range(tasks)]
+    for f in futures:
+        f.result(timeout=10)
+    return most[0]
+
+
+def test_the_recognition_pool_has_the_threads_asked_each_time() -> None:
+    # the first call's number of threads is not the pool of every later call
+    assert _most_at_once(2, 4) == 2
+    assert _most_at_once(3, 4) == 3
+    assert _most_at_once(2, 4) == 2
+    assert _pool(3) is _pool(3) and _pool(2) is not _pool(3)

@@ -125,20 +125,26 @@ def mode() -> str:
 
 #: At most this many threads recognise a frame's clusters side by side (``threads``).
 MAX_THREADS = 8
+#: Caps those threads (``1``: one cluster after another), e.g. on a machine whose cores are
+#: busy with other work, where a second thread only adds its hand-overs.
+THREADS_ENV = "SORTBOT_THREADS"
 
 
 def threads() -> int:
     """How many threads may run kernels side by side: the cores this process may use (at most
-    ``MAX_THREADS``) when the compiled module runs them (its loops run on one core each and
-    release the GIL, ``aot``); 1 in numba, whose kernels spread their own loops over the cores
-    (``prange``) and whose parallel launches are not all safe from several threads at once."""
+    ``MAX_THREADS``, and at most ``SORTBOT_THREADS`` when that is a positive number) when the
+    compiled module runs them (its loops run on one core each and release the GIL, ``aot``); 1
+    in numba, whose kernels spread their own loops over the cores (``prange``) and whose
+    parallel launches are not all safe from several threads at once."""
     if mode() != "aot":
         return 1
     try:
         cores = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):
         cores = os.cpu_count() or 1
-    return max(1, min(cores, MAX_THREADS))
+    raw = os.environ.get(THREADS_ENV, "")
+    cap = int(raw) if raw.isdigit() and int(raw) > 0 else MAX_THREADS
+    return max(1, min(cores, MAX_THREADS, cap))
 
 
 @overload

@@ -9,7 +9,6 @@ frame -> eq. 13 map.
 
 from __future__ import annotations
 
-import os
 import threading
 import time
 from collections.abc import Mapping, Sequence
@@ -169,25 +168,19 @@ def _perceive(
     )
 
 
-_POOL: list[ThreadPoolExecutor] = []  # one, made on first use
-_POOL_LOCK = threading.Lock()
+_POOLS: dict[int, ThreadPoolExecutor] = {}  # by their number of threads, made on first use
+_POOLS_LOCK = threading.Lock()
 
 
 def _pool(workers: int) -> ThreadPoolExecutor:
-    with _POOL_LOCK:
-        if not _POOL:
-            _POOL.append(ThreadPoolExecutor(workers, thread_name_prefix="sortbot-recognise"))
-        return _POOL[0]
-
-
-#: Caps the recognition threads (``1``: one cluster after another), e.g. on a machine whose
-#: cores are busy with other work, where a second thread only adds its hand-overs.
-THREADS_ENV = "SORTBOT_THREADS"
-
-
-def _thread_cap() -> int:
-    raw = os.environ.get(THREADS_ENV, "")
-    return int(raw) if raw.isdigit() and int(raw) > 0 else kernels.MAX_THREADS
+    """The recognition threads, ``workers`` of them: one pool for each number asked (a later
+    call with another number does not get the first call's pool)."""
+    with _POOLS_LOCK:
+        pool = _POOLS.get(workers)
+        if pool is None:
+            pool = ThreadPoolExecutor(workers, thread_name_prefix="sortbot-recognise")
+            _POOLS[workers] = pool
+        return pool
 
 
 def _recognise_all(clusters: Sequence[Index], ctx: Context) -> list[Detection]:
@@ -200,8 +193,8 @@ def _recognise_all(clusters: Sequence[Index], ctx: Context) -> list[Detection]:
         idx = clusters[ci]
         return recognise(ci, ctx.points[idx], ctx.colors[idx], ctx, ctx.partial(idx))
 
-    workers = min(kernels.threads(), _thread_cap(), len(clusters))
-    if workers < 2:
+    workers = kernels.threads()
+    if min(workers, len(clusters)) < 2:
         return [one(ci) for ci in range(len(clusters))]
 
     def timed(ci: int) -> Detection:
@@ -209,7 +202,8 @@ def _recognise_all(clusters: Sequence[Index], ctx: Context) -> list[Detection]:
         return one(ci)
 
     largest = sorted(range(len(clusters)), key=lambda ci: -len(clusters[ci]))
-    futures = {ci: _pool(workers).submit(timed, ci) for ci in largest}
+    pool = _pool(workers)  # no more of its threads busy than there are clusters
+    futures = {ci: pool.submit(timed, ci) for ci in largest}
     out = [futures[ci].result() for ci in range(len(clusters))]
     ctx.clock.resume()  # the waiting is the workers' stages
     return out
