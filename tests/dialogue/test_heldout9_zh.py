@@ -2,7 +2,9 @@
 our own, then the heldout9 episodes themselves.
 
 A container told by its colour alone and closed by 里面 (黑色的那个里面，放红铅笔) is where the
-things go: only a container has an inside, even when objects of that colour lie on the table.
+things go: only a container has an inside, even when objects of that colour lie on the table. Chinese
+names of the things of a sewing or craft table that is English-valued (扣子, 线轴, 顶针, 丝带,
+毛线, 珠子, 别针), understood and said in Chinese, never as the English word.
 """
 
 from __future__ import annotations
@@ -92,6 +94,63 @@ def test_a_counted_group_closed_by_inside_is_still_a_partitive(
     """两支黑色的里面左边那支: the pick among the two black pencils, not a black container."""
     replies = talk(session_zh, "两支黑色的里面左边那支放到盒子里", scene=desk, learn=False)
     _confirmed(replies, {2}, BOX)
+
+
+# -- Chinese names of a craft table's things (English-valued) -------------------------------
+#: 1 blue button, 2 yellow button, 3 big red spool, 4 small red spool, 5 silver thimble,
+#: 6 green ribbon, 7 grey yarn, 8 white bead, 9 silver pin; a brown box (10, left) and a
+#: white tray (11, right).
+_CRAFT = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="button" color="blue" shape="cylinder" x="0.30" y="0.20" z="0.63" size="0.03"/>
+  <object id="2" name="button" color="yellow" shape="cylinder" x="0.30" y="0.05" z="0.63" size="0.03"/>
+  <object id="3" name="spool" color="red" shape="cylinder" x="0.30" y="-0.10" z="0.66" size="0.08"/>
+  <object id="4" name="spool" color="red" shape="cylinder" x="0.45" y="0.20" z="0.65" size="0.04"/>
+  <object id="5" name="thimble" color="silver" shape="cylinder" x="0.45" y="0.05" z="0.64" size="0.03"/>
+  <object id="6" name="ribbon" color="green" shape="box" x="0.45" y="-0.10" z="0.63" size="0.12"/>
+  <object id="7" name="yarn" color="gray" shape="sphere" x="0.60" y="0.15" z="0.67" size="0.09"/>
+  <object id="8" name="bead" color="white" shape="sphere" x="0.60" y="0.00" z="0.63" size="0.02"/>
+  <object id="9" name="pin" color="silver" shape="box" x="0.60" y="-0.15" z="0.63" size="0.04"/>
+  <object id="10" name="box" color="brown" shape="box" x="0.40" y="0.55" z="0.65" size="0.26"/>
+  <object id="11" name="tray" color="white" shape="box" x="0.40" y="-0.55" z="0.65" size="0.30"/>
+</semantic_map>
+"""
+CRAFT_BOX, CRAFT_TRAY = 10, 11
+
+
+@pytest.fixture(scope="module")
+def craft() -> SemanticMap:
+    return parse_map(_CRAFT)
+
+
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("把蓝色的纽扣放到盒子里", {1}, CRAFT_BOX),
+        ("把那个大线轴放进托盘", {3}, CRAFT_TRAY),
+        ("把顶针放盒子里", {5}, CRAFT_BOX),
+        ("帮我把丝带放到托盘上", {6}, CRAFT_TRAY),
+        ("把毛线团放进盒子里", {7}, CRAFT_BOX),
+        ("把那颗珠子放到托盘里", {8}, CRAFT_TRAY),
+        ("把别针放盒子里吧", {9}, CRAFT_BOX),
+    ],
+)
+def test_chinese_names_a_craft_table_thing(
+    session_zh: SessionFactory, craft: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_zh, say, scene=craft, learn=False), moved, to)
+
+
+def test_the_robot_says_craft_things_in_chinese(
+    session_zh: SessionFactory, craft: SemanticMap
+) -> None:
+    """A thing the table lacks (针) is said back in Chinese with what there is, every name in
+    Chinese."""
+    (r,) = talk(session_zh, "把针放到盒子里", scene=craft, learn=False)
+    assert r.act == "mismatch" and "针" in r.text, r.text
+    assert not any("a" <= ch.lower() <= "z" for ch in r.text), r.text
+    for word in ("扣子", "线轴", "顶针", "丝带", "珠子"):
+        assert word in r.text, r.text
 
 
 # -- the heldout9 episodes -------------------------------------------------------------------
