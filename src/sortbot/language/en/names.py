@@ -35,6 +35,11 @@ class Resolution:
     container: bool = False  # every name it covers is a destination
     approximate: bool = False  # another container word, taken for the nearest one ("bin")
 
+    @property
+    def named(self) -> frozenset[str]:
+        """Every vocabulary name the noun refers to: ``names``, or its one ``name``."""
+        return self.names or frozenset({self.name} if self.name else ())
+
 
 class NameResolver:
     """Head noun -> :class:`Resolution`, memoised per instance."""

@@ -651,8 +651,7 @@ def _can_carry(res: Resolution | None, values: list[str], vocab: Vocabulary) -> 
     """Some thing the resolved noun names has every one of ``values`` (colour, size class)."""
     if res is None or res.kind not in ("name", "category"):
         return False
-    named = res.names or frozenset({res.name} if res.name else ())
-    return any(all(vocab.can_be(n, v) for v in values) for n in named)
+    return any(all(vocab.can_be(n, v) for v in values) for n in res.named)
 
 
 def _other_appositions(
@@ -688,7 +687,7 @@ def _contents(
     while k < len(out_c):
         a, c, ra, rc = out_c[k - 1], out_c[k], out_r[k - 1], out_r[k]
         holder = ra.role == "container" or (ra.role == "none" and a.one)
-        names = (rc.res.names or frozenset({rc.res.name} if rc.res.name else ())) if rc.res else ()
+        names = rc.res.named if rc.res else frozenset()
         # "into the bucket with the kiwi" brings the kiwi along when nothing else is the object
         other_object = any(
             r.role in ("thing", "pronoun", "unknown") for j, r in enumerate(out_r) if j != k
@@ -696,7 +695,7 @@ def _contents(
         answer = not any(w.pos == "VERB" for w in ws) and "dir" not in a.prep_kinds
         with_ok = other_object or answer  # "the one with the plum" answers "which basket?"
         if holder and rc.role == "thing" and names and _holds(a, c, ws, with_ok):
-            out_c[k - 1] = replace(a, end=c.end, holds=frozenset(names))
+            out_c[k - 1] = replace(a, end=c.end, holds=names)
             del out_c[k], out_r[k]
             continue
         k += 1
@@ -723,10 +722,7 @@ def _conjoined(
             and plain
             and ra.res.name != rc.res.name
         ):
-            names = (ra.res.names or frozenset({ra.res.name or ""})) | (
-                rc.res.names or frozenset({rc.res.name or ""})
-            )
-            res = replace(ra.res, names=frozenset(n for n in names if n))
+            res = replace(ra.res, names=ra.res.named | rc.res.named)
             singular = not a.plural and not c.plural
             merged = replace(a, end=c.end, qty=2 if singular else None, plural=True)
             out_c[k - 1], out_r[k - 1] = merged, Resolved("thing", res, None)
