@@ -4,7 +4,11 @@ our own, then the heldout9 episodes themselves.
 A container told by its colour alone and closed by 里面 (黑色的那个里面，放红铅笔) is where the
 things go: only a container has an inside, even when objects of that colour lie on the table. Chinese
 names of the things of a sewing or craft table that is English-valued (扣子, 线轴, 顶针, 丝带,
-毛线, 珠子, 别针), understood and said in Chinese, never as the English word.
+毛线, 珠子, 别针), understood and said in Chinese, never as the English word. Two kinds joined
+by 和 / 跟 and described differently (粉色的橡皮和红铅笔, 把尺子跟小的碗拿走) are two parts of
+one request, each with its own colour or size (one phrase would give the first one's colour to
+both); a restriction that names one of them (铅笔和尺子，不过只要黑色的铅笔) narrows that part
+alone, to every one of those.
 """
 
 from __future__ import annotations
@@ -96,6 +100,45 @@ def test_a_counted_group_closed_by_inside_is_still_a_partitive(
     _confirmed(replies, {2}, BOX)
 
 
+# -- two kinds joined, each described; a restriction of one of them ---------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("粉色的橡皮和红铅笔。", "碗"), {5, 1}, BOWL),
+        (("把尺子跟红色的铅笔收一下", "盒子"), {6, 1}, BOX),
+        (("帮我把白橡皮和尺子拿走吧", "碗"), {4, 6}, BOWL),
+        (("红铅笔和白色的橡皮放到盒子里",), {1, 4}, BOX),
+    ],
+)
+def test_two_kinds_each_with_its_own_description(
+    session_zh: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, to)
+
+
+@pytest.mark.parametrize(
+    ("lines", "moved", "to"),
+    [
+        (("铅笔和尺子，不过只要黑色的铅笔", "盒子"), {2, 3, 6}, BOX),
+        (("把铅笔和橡皮放进碗里，但是只要黑铅笔", "两块都要"), {2, 3, 4, 5}, BOWL),
+        (("橡皮跟尺子，可是只要粉的橡皮", "碗"), {5, 6}, BOWL),
+    ],
+)
+def test_a_restriction_narrows_the_kind_it_names(
+    session_zh: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int], to: int
+) -> None:
+    """不过只要黑色的铅笔: every black pencil, and the ruler still wanted."""
+    _confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, to)
+
+
+def test_a_restriction_of_the_only_kind_still_narrows_it(
+    session_zh: SessionFactory, desk: SemanticMap
+) -> None:
+    _confirmed(
+        talk(session_zh, "铅笔，不过只要黑铅笔", "盒子", scene=desk, learn=False), {2, 3}, BOX
+    )
+
+
 # -- Chinese names of a craft table's things (English-valued) -------------------------------
 #: 1 blue button, 2 yellow button, 3 big red spool, 4 small red spool, 5 silver thimble,
 #: 6 green ribbon, 7 grey yarn, 8 white bead, 9 silver pin; a brown box (10, left) and a
@@ -154,7 +197,7 @@ def test_the_robot_says_craft_things_in_chinese(
 
 
 # -- the heldout9 episodes -------------------------------------------------------------------
-@pytest.mark.parametrize("ident", ["h9-zh-4-035"])
+@pytest.mark.parametrize("ident", ["h9-zh-4-035", "h9-zh-3-027", "h9-zh-4-011"])
 def test_heldout9_episode(resources: Resources, ident: str) -> None:
     episode = _episode(ident)
     result = play(episode, make_robot("proposed", episode, resources))

@@ -61,6 +61,10 @@ class Commands(Turns):
                 pieces.append(piece)
         out: list[str] = []
         for piece in pieces:
+            narrowed = self._narrowed(piece, m)
+            if narrowed is not None:
+                out.extend(narrowed)  # "cookies and chocolate, but only the small cookies"
+                continue
             two = self._contrasted(piece, m)
             if two is not None:
                 out.extend(two)  # "put A in X but B in Y": two commands, not an exclusion
@@ -107,6 +111,10 @@ class Commands(Turns):
                     p = self.state.pending
                     asked_for = Pending(replace(p.desire, qty=None), p.retrieved)
                     self.state = replace(self.state, pending=asked_for)
+            elif self._both_named(piece, left, right) and self._told_apart(left, gapped):
+                # "the small car and the big doll", 把西瓜和大菠萝拿走: one phrase cannot
+                # carry the size of one kind and not the other's: two parts, one destination
+                out.extend((self._each(left, gapped, m), gapped))
             elif (
                 self._two_objects(left, right, m)
                 and not self._both_named(piece, left, right)
@@ -504,6 +512,35 @@ class Commands(Turns):
         names = set(self._lp(piece, self.vocab).obj.names)
         said = [self._lp(t, self.vocab).obj for t in (left, right)]
         return len(names) > 1 and all(s.name in names for s in said)
+
+    def _narrowed(self, piece: str, m: Markers) -> list[str] | None:
+        """ "The cookies and the chocolate, but only the small cookies", 饼干和巧克力，不过只要
+        小的饼干: a restriction (marker ``restrict``) that names one kind of two joined by
+        "and" narrows that part alone; the two parts, the restriction said with its own.
+        None when it names no kind, or both parts or neither (it narrows all that was said)."""
+        said = [s for s, _ in m.find(piece, m.restrict) if s > 0]
+        if not said:
+            return None
+        body, narrowing = piece[: said[-1]].strip(" ,，"), piece[said[-1] :]
+        kinds = self._lp(narrowing, self.vocab).obj.named
+        joined = joined_by_and(body, m)
+        if not kinds or joined is None:
+            return None
+        left, right = body[: joined[0]].strip(" ,，"), body[joined[1] :].strip(" ,，")
+        parts = [left, self._gapped(left, right, m)]
+        hits = [i for i, p in enumerate(parts) if self._lp(p, self.vocab).obj.named & kinds]
+        if len(hits) != 1:
+            return None
+        parts[hits[0]] += (", " if m.spaced else "，") + narrowing
+        return parts
+
+    def _told_apart(self, left: str, right: str) -> bool:
+        """Two phrases that each name one kind of object, of different kinds, and describe
+        them differently (a colour, size or place said of one and not the other)."""
+        a, b = (self._lp(t, self.vocab).obj for t in (left, right))
+        if not (a.name and b.name) or a.named == b.named or len(a.named | b.named) < 2:
+            return False
+        return (a.color, a.size, a.place_key) != (b.color, b.size, b.place_key)
 
     def _one_absent(self, left: str, right: str) -> bool:
         """ "a peach and a banana" with no banana here: the absent one is said back (there is

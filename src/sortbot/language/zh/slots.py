@@ -814,8 +814,9 @@ def _quantity(ph: _Phrase, asking: bool) -> Quantity | None:
     attrs = (*ph.attrs, *(ph.ref.attrs if ph.ref is not None else ()))
     if not asking and any(a.kind == "location" and a.key == "middle" for a in attrs):
         return 1  # 中间的橘子: the middle one is one (two of them have none, and the robot asks)
-    if ph.only and ph.ref is None and ph.attrs and ph.nominal and not ph.one and not asking:
-        return "all"  # 不过只要红的, 只拿大的: every one of those, not "how many?"
+    described = ph.nominal or ph.ref is not None
+    if ph.only and ph.attrs and described and not ph.one and not asking:
+        return "all"  # 不过只要红的, 只拿大的, 只要小的饼干: every one of those, not "how many?"
     if ph.there and ph.bare and not asking:
         return 1  # 桌上那个 answering "not enough kiwis": the one on the table
     return 1 if ph.one and not ph.bare and not asking else None  # 那颗大的, 这辆车
