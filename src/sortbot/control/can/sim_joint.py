@@ -16,8 +16,7 @@ import math
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
-from types import TracebackType
-from typing import TYPE_CHECKING, Any, Self
+from typing import TYPE_CHECKING, Any
 
 from sortbot.control.can import protocol as p
 from sortbot.control.can.cia402 import (
@@ -29,6 +28,7 @@ from sortbot.control.can.cia402 import (
 )
 from sortbot.control.can.config import CanArmConfig
 from sortbot.control.can.deps import require_can
+from sortbot.lifecycle import Lifecycle
 
 if TYPE_CHECKING:
     import can
@@ -223,8 +223,9 @@ class _Drive:
             self.following_since = None
 
 
-class SimJoints:
-    """Simulated joint modules on a virtual CAN bus; ``start()`` boots them, ``stop()`` ends."""
+class SimJoints(Lifecycle):
+    """Simulated joint modules on a virtual CAN bus; ``setup()`` boots them, ``shutdown()``
+    ends (:class:`~sortbot.lifecycle.Lifecycle`: ``with`` calls both)."""
 
     def __init__(
         self, modules: Sequence[SimJointParams], channel: str, interface: str = "virtual"
@@ -240,23 +241,11 @@ class SimJoints:
         self._network: canopen.Network | None = None
         self._sim_time = 0.0
 
-    def __enter__(self) -> Self:
-        self.start()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.stop()
-
     @property
     def node_ids(self) -> tuple[int, ...]:
         return tuple(m.node_id for m in self._params)
 
-    def start(self) -> None:
+    def setup(self) -> None:
         """Open the bus and boot every module (boot-up message, then pre-operational)."""
         if self._network is not None:
             return
@@ -279,7 +268,7 @@ class SimJoints:
             drive.node.nmt.send_command(p.NMT_RESET_NODE)  # boot-up message
             drive.node.nmt.send_command(p.NMT_PRE_OPERATIONAL)
 
-    def stop(self) -> None:
+    def shutdown(self) -> None:
         """Stop heartbeats and the receive thread, close the bus. Idempotent."""
         network, self._network = self._network, None
         if network is None:
