@@ -45,4 +45,6 @@ command -v pyenv >/dev/null 2>&1 && pyenv rehash || true
 # that a fresh process's first frame pays neither numba's start-up nor the compiling
 # (docs/perception.md "Start-up"); without a C compiler numba's cache still serves.
 "$PY" -m sortbot.perception.aot || echo "(perception kernels: numba's cache only)"
+# Index CC-CEDICT (the Chinese-English bridge) into the cache now, not at the first Chinese word.
+"$PY" -c "from sortbot.language.cedict import load_cedict; load_cedict()" || echo "(CC-CEDICT: indexed on first use)"
 echo "sortbot is set up: try 'sortbot chat --scene data/scenes/platform.xml'"

@@ -1,7 +1,8 @@
 """The bilingual concept lexicon (``sortbot/data/lexicon/concepts.json``).
 
 It ties words of both languages to canonical concept keys: colours, sizes, places, object names
-and categories. It is data, not code: a new fruit or colour is a line in the file.
+and categories. It is data, not code: a new fruit or colour is a line in the file. Names it
+does not know are worded through CC-CEDICT (:mod:`sortbot.language.bridge`), which it overrides.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from typing import Any
 
 from sortbot import data_dir
 from sortbot.datafile import read_json_object
+from sortbot.language.bridge import Bridge, is_han
 from sortbot.language.errors import LanguageError
 
 KINDS = ("colors", "sizes", "locations", "names")
@@ -37,7 +39,11 @@ class Concept:
 class Lexicon:
     """Lookup from a word (either language) to concepts, and back."""
 
-    def __init__(self, raw: Mapping[str, Any], source: str = "<lexicon>") -> None:
+    def __init__(
+        self, raw: Mapping[str, Any], source: str = "<lexicon>", bridge: Bridge | None = None
+    ) -> None:
+        #: CC-CEDICT for the names the lexicon lacks (``None``: the lexicon alone)
+        self.bridge = bridge
         self._concepts: dict[tuple[str, str], Concept] = {}
         self._index: dict[tuple[str, str], list[Concept]] = {}
         for kind in (*KINDS, "categories"):
@@ -56,7 +62,7 @@ class Lexicon:
     @classmethod
     def load(cls, path: Path | None = None) -> Lexicon:
         p = path or data_dir() / "lexicon" / "concepts.json"
-        return cls(read_json_object(p, "lexicon", LanguageError), source=str(p))
+        return cls(read_json_object(p, "lexicon", LanguageError), source=str(p), bridge=Bridge())
 
     def lookup(self, word: str, lang: str, kind: str | None = None) -> tuple[Concept, ...]:
         """Concepts a word can mean in ``lang`` (optionally of one kind)."""
@@ -95,11 +101,19 @@ class Lexicon:
 
     def word(self, kind: str, key: str, lang: str) -> str:
         """The word for a canonical key in a language (the key itself when unknown). A scene
-        name that is a category's word ("object") is worded as that category (东西)."""
+        name that is a category's word ("object") is worded as that category (东西); a name the
+        lexicon lacks, in the other language's script, as CC-CEDICT words it (button -> 扣子)."""
         concept = self.concept(kind, key)
         if concept is None and kind == "names":
             concept = self.concept("categories", key)
-        return concept.word(lang) if concept else key
+        if concept is not None:
+            return concept.word(lang)
+        if kind == "names" and self.bridge is not None:
+            if lang == "zh" and key.isascii():
+                return self.bridge.chinese_word(key) or key
+            if lang == "en" and is_han(key):
+                return self.bridge.english_word(key) or key
+        return key
 
 
 def _singulars(word: str) -> tuple[str, ...]:

@@ -1,6 +1,7 @@
 """Resolving a head noun to the scene's names: exact, lexicon, categories, WordNet.
 
 The order is from surest to loosest: the name itself; a lexicon synonym ("mug" -> cup); a
+Chinese name of a Chinese-valued map the word is CC-CEDICT's gloss of ("mangosteen" -> 山竹); a
 category that covers several names ("fruit", "things"); WordNet synonymy and hyponymy ("granny
 smith" -> apple); WordNet hypernymy as a category ("citrus" -> lemon, orange); and, for
 containers only, Wu-Palmer similarity ("bin" -> basket when only baskets are there: any
@@ -96,6 +97,9 @@ class NameResolver:
         for c in self._lex.lookup(lemma, "en", "names"):
             if c.key in vocab.names:
                 return _res(vocab, c.key, {c.key})
+        bridged = self._lex.bridge.chinese_names(lemma, vocab.names) if self._lex.bridge else ()
+        if bridged:  # a Chinese-valued map: 山竹 for "mangosteen" (CC-CEDICT's gloss)
+            return _res(vocab, bridged[0], set(bridged))
         platform = any(c.key == PLATFORM for c in self._lex.lookup(lemma, "en", "names"))
         if platform or lemma in self._words.platform_words:
             return Resolution("platform", PLATFORM)

@@ -5,11 +5,13 @@ Attributes (colour, size, place) come from the bilingual lexicon, also inside co
 
 1. directly through the lexicon (``苹果`` -> ``apple``, ``水果`` -> every fruit in the scene);
    a word of several concepts (``桶``: bin or bucket) means the one the scene has;
-2. for other Cilin words, through the nearest lexicon concept by Cilin similarity (``篓子`` ->
+2. for other words CC-CEDICT glosses with an English name of the scene, that name
+   (``扣子`` "button", ``线轴`` "thread spool" -> ``spool``, see :mod:`sortbot.language.bridge`);
+3. for other Cilin words, through the nearest lexicon concept by Cilin similarity (``篓子`` ->
    ``basket``), only when it is near enough (``name`` threshold) and clearly nearer than any
    other concept (``name_margin``), so that a fruit the lexicon does not know is reported, never
    taken for its nearest sibling;
-3. for words neither knows (``青苹果``, ``塑料筐``), through their head: Chinese compounds are
+4. for words none knows (``青苹果``, ``塑料筐``), through their head: Chinese compounds are
    head-final, so the longest known suffix names the thing and the rest may be attributes.
 
 A word naming a concept the scene lacks (``猕猴桃`` on an apple table) is ``unknown``.
@@ -133,10 +135,45 @@ class Resolver:
             return Ref("name", word, frozenset({word}), word, direct=True)
         if self.attributes(word):
             return None
+        bridged = self._bridged(word, vocab, depth)
+        if bridged is not None:
+            return bridged
         if word in self._cilin:
-            return self._cilin_ref(word, vocab)
+            ref = self._cilin_ref(word, vocab)
+            if ref.kind == "unknown" and depth < 3:
+                return self._attribute_and_bridged(word, vocab, depth) or ref
+            return ref
         if depth < 3 and len(word) > 1 and is_han(word):
             return self._head_ref(word, vocab, depth)
+        return None
+
+    def _bridged(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
+        """The scene's English names CC-CEDICT glosses ``word`` with (盘子 on a table with a
+        plate and a tray: either, as for a lexicon word of two concepts). An attribute the word
+        starts with is kept when the rest names the same (红辣椒 "hot red pepper": red)."""
+        bridge = self._lexicon.bridge
+        if bridge is None or not is_han(word):
+            return None
+        found = bridge.english_names(word, sorted(vocab.names - {PLATFORM}))
+        if not found:
+            return None
+        ref = Ref("name", found[0], frozenset(found), word, direct=True)
+        for cut in range(1, len(word) if depth < 3 else 1):
+            attrs = self.attributes(word[:cut])
+            rest = self._resolve(word[cut:], vocab, depth + 1) if attrs else None
+            if attrs and rest is not None and rest.key == ref.key:
+                return replace(ref, attrs=attrs + rest.attrs)
+        return ref
+
+    def _attribute_and_bridged(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
+        """A word Cilin has but cannot place that is an attribute and a word CC-CEDICT names a
+        scene thing with (红灯笼: red + 灯笼 "lantern"); a compound whose first part is no
+        attribute (猕猴桃) stays unknown."""
+        for cut in range(1, len(word)):
+            attrs = self.attributes(word[:cut])
+            found = self._bridged(word[cut:], vocab, depth + 1) if attrs else None
+            if attrs and found is not None:
+                return replace(found, word=word, attrs=attrs + found.attrs)
         return None
 
     def _lexicon_ref(self, word: str, vocab: Vocabulary) -> Ref | None:

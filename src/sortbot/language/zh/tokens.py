@@ -124,6 +124,8 @@ class Tagger:
                 continue
             lemma = word.lower()
             pos = universal_pos(word, self._overrides.get(lemma) or tag, self._cilin)
+            if pos == "VERB" and lemma not in self._tags and self._only_a_noun(lemma):
+                pos = "NOUN"  # jieba tags 信封 (envelope) a verb
             out.append(Token(word, lemma, pos))
         return tuple(out)
 
@@ -164,6 +166,14 @@ class Tagger:
                     yield from ((p, self._tags.get(p)) for p in parts)
                     continue
             yield word, tag
+
+    def _only_a_noun(self, word: str) -> bool:
+        """CC-CEDICT gives the word noun senses only (信封 "envelope", no "to ...")."""
+        bridge = self._lexicon.bridge
+        if bridge is None or len(word) < 2:
+            return False
+        entry = bridge.entry(word)
+        return entry is not None and bool(entry.glosses) and not entry.verb
 
     def _verb_after_again(self, word: str) -> str | None:
         """The sorting verb right after 再/又 in a word jieba keeps whole (再来一个: 来)."""

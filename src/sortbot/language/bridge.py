@@ -1,0 +1,196 @@
+"""Words of one language for the scene names of the other, through CC-CEDICT.
+
+The hand-written lexicon stays the override; the bridge answers what it does not know:
+
+- a Chinese noun means the English scene names that are one of its glosses (扣子 "button"), or
+  the head of one (线轴 "thread spool" is a spool), singular or plural, one word or several
+  (红薯 "sweet potato" is ``sweet_potato``);
+- an English noun means the Chinese scene names it is a gloss (or a gloss's head) of
+  ("mangosteen" for 山竹);
+- replies name an English-valued object in Chinese (button -> 扣子) and a Chinese-valued one in
+  English, with the measure word CEDICT gives the noun.
+
+A gloss's head stands for the whole only when English does not make the whole a thing of its
+own: WordNet knows "sweet potato" and does not file it under potato, so 红薯 never means the
+potato of a table without sweet potatoes, while "thread spool", which WordNet lacks, is a spool.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from typing import TYPE_CHECKING
+
+from sortbot.language.cedict import Cedict, Entry, load_cedict
+
+if TYPE_CHECKING:
+    from sortbot.language.en.wordnet import WordNet
+
+
+def singulars(word: str) -> tuple[str, ...]:
+    """The singular forms an English plural may have, most specific first
+    ("berries" -> "berry", "boxes" -> "box", "grapes" -> "grape"); () when it is no plural.
+
+    >>> singulars("cherries")
+    ('cherry', 'cherrie', 'cherri')
+    >>> singulars("kiwi")
+    ()
+    """
+    if not word.isascii() or len(word) < 3 or not word.endswith("s") or word.endswith("ss"):
+        return ()
+    out = []
+    if word.endswith("ies"):
+        out.append(word[:-3] + "y")
+    out.append(word[:-1])
+    if word.endswith("es"):
+        out.append(word[:-2])
+    return tuple(out)
+
+
+def forms(phrase: str) -> frozenset[str]:
+    """A name or gloss as words (``sweet_potato`` -> "sweet potato"), its singulars and, when
+    it is several words, them written as one ("pine cone", "pinecone").
+
+    >>> sorted(forms("Chopsticks"))
+    ['chopstick', 'chopsticks']
+    """
+    words = phrase.strip().lower().replace("_", " ").replace("-", " ").split()
+    if not words:
+        return frozenset()
+    head = " ".join(words[:-1])
+    out = {" ".join(words), *((head + " " + s).strip() for s in singulars(words[-1]))}
+    return frozenset(out | ({"".join(w.split()) for w in out} if len(words) > 1 else set()))
+
+
+def is_han(text: str) -> bool:
+    return bool(text) and all("\u3400" <= ch <= "\u9fff" for ch in text)
+
+
+class Bridge:
+    """CC-CEDICT between the two languages; loads the index on first use, memoised."""
+
+    def __init__(
+        self,
+        index: Callable[[], Cedict] = load_cedict,
+        wordnet: Callable[[], WordNet | None] | None = None,
+    ) -> None:
+        self._index_of = index
+        self._wordnet_of = wordnet or _default_wordnet
+        self._index: Cedict | None = None
+        self._wn: WordNet | None = None
+        self._wn_loaded = False
+        self._kind_memo: dict[tuple[str, str], bool] = {}
+
+    @property
+    def index(self) -> Cedict:
+        if self._index is None:
+            self._index = self._index_of()
+        return self._index
+
+    def entry(self, word: str) -> Entry | None:
+        """CEDICT's entry of a Chinese word."""
+        return self.index.entry(word) if is_han(word) else None
+
+    def glosses(self, word: str) -> tuple[str, ...]:
+        """CEDICT's noun glosses of a Chinese word (normalised phrases), main sense first."""
+        entry = self.index.entry(word) if is_han(word) else None
+        return entry.glosses if entry else ()
+
+    def classifiers(self, word: str) -> tuple[str, ...]:
+        """CEDICT's measure words for a Chinese noun (CL:根[gen1],...), in its order."""
+        entry = self.index.entry(word) if is_han(word) else None
+        return entry.classifiers if entry else ()
+
+    def english_names(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+        """The English names among ``names`` the Chinese ``word`` means: those that are one of
+        its glosses, in the glosses' order, else those that are a gloss's head."""
+        english = [n for n in names if n.isascii()]
+        glosses = self.glosses(word) if english else ()
+        return self._matches(glosses, english)
+
+    def chinese_names(self, lemma: str, names: Iterable[str]) -> tuple[str, ...]:
+        """The Chinese names among ``names`` the English ``lemma`` means (it is one of their
+        glosses, else the head of one)."""
+        exact: list[str] = []
+        headed: list[str] = []
+        for name in sorted(n for n in names if is_han(n)):
+            found = self._matches(self.glosses(name), [lemma])
+            if found:
+                (exact if self._exact(self.glosses(name), lemma) else headed).append(name)
+        return tuple(exact or headed)
+
+    def chinese_word(self, name: str) -> str | None:
+        """The Chinese word for an English name: the headword whose main sense it is."""
+        for phrase in forms(name):
+            for found in self.index.words_for(phrase):
+                word, _, gloss = found.partition("~")
+                if not gloss or self._head_stands(gloss, phrase):
+                    return word
+        return None
+
+    def english_word(self, name: str) -> str | None:
+        """The English word for a Chinese name: its main noun gloss."""
+        glosses = self.glosses(name)
+        return glosses[0] if glosses else None
+
+    # -- matching ----------------------------------------------------------------------------
+
+    def _matches(self, glosses: tuple[str, ...], names: list[str]) -> tuple[str, ...]:
+        if not glosses or not names:
+            return ()
+        wanted = {n: forms(n) for n in names}
+        exact = [n for g in glosses for n, f in wanted.items() if forms(g) & f]
+        if exact:
+            return tuple(dict.fromkeys(exact))
+        headed = []
+        for g in glosses:
+            words = g.split()
+            for cut in range(1, len(words)):
+                tail = " ".join(words[cut:])
+                for n, f in wanted.items():
+                    if forms(tail) & f and self._head_stands(g, tail):
+                        headed.append(n)
+        return tuple(dict.fromkeys(headed))
+
+    @staticmethod
+    def _exact(glosses: tuple[str, ...], lemma: str) -> bool:
+        f = forms(lemma)
+        return any(forms(g) & f for g in glosses)
+
+    def _head_stands(self, gloss: str, head: str) -> bool:
+        """A gloss's head names what the gloss names: WordNet lacks the whole, or files it under
+        the head ("paper clip" is a clip; "sweet potato" is no potato). Without WordNet, no."""
+        key = (gloss, head)
+        found = self._kind_memo.get(key)
+        if found is None:
+            found = self._kind_memo[key] = self._is_kind(gloss, head)
+        return found
+
+    def _is_kind(self, gloss: str, head: str) -> bool:
+        if not self._wn_loaded:
+            self._wn, self._wn_loaded = self._wordnet_of(), True
+        wn = self._wn
+        if wn is None:
+            return False
+        whole = wn.synsets(gloss.replace(" ", "_"), "n")
+        if not whole:
+            whole = wn.synsets(_singular_phrase(gloss).replace(" ", "_"), "n")
+        if not whole:
+            return True
+        heads = [s.key for s in wn.synsets(_singular_phrase(head).replace(" ", "_"), "n")]
+        heads += [s.key for s in wn.synsets(head.replace(" ", "_"), "n")]
+        return any(wn.is_a(s.key, h) for s in whole for h in heads)
+
+
+def _singular_phrase(phrase: str) -> str:
+    words = phrase.split()
+    if not words:
+        return phrase
+    found = singulars(words[-1])
+    return " ".join([*words[:-1], found[0]]) if found else phrase
+
+
+def _default_wordnet() -> WordNet | None:
+    # imported here: the English package imports the lexicon, which holds a bridge
+    from sortbot.language.en.wordnet import WordNet, wordnet_available
+
+    return WordNet() if wordnet_available() else None  # memory-mapped: opening is cheap
