@@ -26,6 +26,7 @@ from sortbot.nodes.launch import FINISHER, Supervisor
 from sortbot.nodes.msgs import robot as rm
 from sortbot.nodes.msgs import std
 from sortbot.nodes.node import Direct
+from sortbot.nodes.talk import say_line, wait_for
 from sortbot.web.errors import WebError
 from sortbot.web.protocol import Emit, Message, objects_message, outcome_message, reply_message
 from sortbot.web.voice import VoicedBridge, WebVoice
@@ -114,30 +115,17 @@ class GraphBridge(VoicedBridge):
                 target=self._supervise, args=(sup,), daemon=True, name="graph"
             )
             self._poller.start()
-        if self._wait(lambda r: r.event in ("greeting", "resumed"), START_TIMEOUT) is None:
+        if wait_for(self._next, ("greeting", "resumed"), START_TIMEOUT) is None:
             raise WebError(f"the node graph did not greet within {START_TIMEOUT:.0f} s", "graph")
 
     def say(self, text: str) -> Reply:
         """One user turn through the graph: its answer, and for an execution the outcome told
         (the line is said again if the robot was restarted before hearing it, or could not
         see the table)."""
-        self._say.publish(std.String(text))
-        deadline = time.monotonic() + ANSWER_TIMEOUT
-        while (msg := self._next(deadline)) is not None:
-            if msg.event == "resumed" and msg.heard != text:
-                self._say.publish(std.String(text))  # restarted before it heard this line
-                continue
-            if msg.heard != text:
-                continue
-            if msg.event == "stale_map":
-                if self._wait(lambda r: r.event == "map_back", ANSWER_TIMEOUT) is None:
-                    break
-                self._say.publish(std.String(text))
-                continue
-            if msg.act == "execute":
-                self._wait(lambda r: r.event == "outcome", ANSWER_TIMEOUT)
-            return msg_to_reply(msg)
-        raise WebError(f"the node graph did not answer {text!r}", "graph")
+        answer = say_line(text, self._say, self._next, ANSWER_TIMEOUT)
+        if answer is None:
+            raise WebError(f"the node graph did not answer {text!r}", "graph")
+        return msg_to_reply(answer.reply)
 
     def stop(self) -> None:
         self._stop.set()
@@ -162,13 +150,6 @@ class GraphBridge(VoicedBridge):
             return self._replies.get(timeout=left)
         except queue.Empty:
             return None
-
-    def _wait(self, want: Callable[[rm.Reply], bool], timeout: float) -> rm.Reply | None:
-        deadline = time.monotonic() + timeout
-        while (msg := self._next(deadline)) is not None:
-            if want(msg):
-                return msg
-        return None
 
     def _on_reply(self, msg: rm.Reply) -> None:
         with self._lock:

@@ -34,6 +34,7 @@ from sortbot.nodes.convert import reply_json
 from sortbot.nodes.msgs import robot as rm
 from sortbot.nodes.msgs import std
 from sortbot.nodes.node import Node
+from sortbot.nodes.talk import say_line, wait_for
 from sortbot.scene.xml_io import write_text_atomic
 
 if TYPE_CHECKING:
@@ -175,13 +176,6 @@ class SpeechRecognitionNode(Node):
             return reply
         return None
 
-    def _wait_for(self, *events: str) -> rm.Reply | None:
-        deadline = time.monotonic() + ANSWER_TIMEOUT
-        while (reply := self._next(deadline)) is not None:
-            if reply.event in events:
-                return reply
-        return None
-
     def _converse(self) -> None:
         try:
             self._talk()
@@ -191,7 +185,7 @@ class SpeechRecognitionNode(Node):
         self.finish(self.failed)
 
     def _talk(self) -> None:
-        if self._wait_for("greeting", "resumed") is None:
+        if wait_for(self._next, ("greeting", "resumed"), ANSWER_TIMEOUT) is None:
             self.failed = "the robot never greeted"
             return
         pace = float(self.param("pace", 0.0))
@@ -219,23 +213,8 @@ class SpeechRecognitionNode(Node):
 
     def _say(self, line: str) -> bool:
         """Say ``line`` until the robot has answered it (and, for an execute, told the outcome)."""
-        self.pub.publish(std.String(line))
-        deadline = time.monotonic() + ANSWER_TIMEOUT
-        while (reply := self._next(deadline)) is not None:
-            if reply.event == "resumed" and reply.heard != line:
-                self.pub.publish(std.String(line))  # restarted before it heard this line
-                continue
-            if reply.heard != line:
-                continue
-            if reply.event == "stale_map":
-                if self._wait_for("map_back") is None:
-                    return False
-                self.pub.publish(std.String(line))
-                continue
-            if reply.act == "execute":
-                return self._wait_for("outcome") is not None
-            return True
-        return False
+        answer = say_line(line, self.pub, self._next, ANSWER_TIMEOUT)
+        return answer is not None and answer.told
 
     def stop(self) -> None:
         if self.ears is not None:
