@@ -6,7 +6,8 @@ tray? the one at the back") is no echo of the robot's words: the afterthought ad
 self-repair marker said after a pause counts with a filler between ("the blue mug, oh no, the
 red mug"). While the parts of one request ("the eraser and the notebook") are discussed, "both"
 or "the two" in the answer counts those parts, it asks for no more of the first one, and the
-robot asks where to put *them*.
+robot asks where to put *them*. Told there are not enough, or asked how many, a phrase in the
+singular ("the one on the table", "the red one then") answers the number: one.
 """
 
 from __future__ import annotations
@@ -17,21 +18,23 @@ from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
 from tests.dialogue.conftest import SessionFactory, talk
 
-#: A desk: 1 red mug, 2 blue mug, 3 black stapler (front row, left to right); 4 and 5 blue
-#: pens, 6 white eraser (middle row); 7 green notebook (back); two green trays on the right,
-#: one at the front (8) and one at the back (9); a grey bin on the left (10).
+#: A desk: 1 red mug, 2 blue mug, 3 black stapler (front row, left to right); 4 blue pen, 5
+#: red pen, 6 white eraser (middle row); 7 green notebook (back); two green trays on the right,
+#: one at the front (8) and one at the back (9); a grey bin on the left (10) with a red pen in
+#: it (11).
 _DESK = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
   <object id="1" name="mug" color="red" shape="cylinder" x="0.30" y="0.22" z="0.67" size="0.10"/>
   <object id="2" name="mug" color="blue" shape="cylinder" x="0.30" y="0.02" z="0.67" size="0.10"/>
   <object id="3" name="stapler" color="black" shape="box" x="0.30" y="-0.18" z="0.66" size="0.12"/>
   <object id="4" name="pen" color="blue" shape="cylinder" x="0.50" y="0.25" z="0.63" size="0.14"/>
-  <object id="5" name="pen" color="blue" shape="cylinder" x="0.50" y="0.05" z="0.63" size="0.14"/>
+  <object id="5" name="pen" color="red" shape="cylinder" x="0.50" y="0.05" z="0.63" size="0.14"/>
   <object id="6" name="eraser" color="white" shape="box" x="0.50" y="-0.15" z="0.63" size="0.05"/>
   <object id="7" name="notebook" color="green" shape="box" x="0.65" y="0.10" z="0.64" size="0.20"/>
   <object id="8" name="tray" color="green" shape="box" x="0.35" y="-0.55" z="0.65" size="0.26"/>
   <object id="9" name="tray" color="green" shape="box" x="0.75" y="-0.50" z="0.65" size="0.26"/>
   <object id="10" name="bin" color="grey" shape="cylinder" x="0.45" y="0.55" z="0.65" size="0.24"/>
+  <object id="11" name="pen" color="red" shape="cylinder" x="0.46" y="0.56" z="0.66" size="0.14"/>
 </semantic_map>
 """
 FRONT_TRAY, BACK_TRAY, BIN = 8, 9, 10
@@ -122,3 +125,23 @@ def test_more_than_the_parts_is_still_a_number(
 def test_one_thing_is_put_as_it(session_en: SessionFactory, desk: SemanticMap) -> None:
     (reply,) = talk(session_en, "the eraser please", scene=desk)
     assert "it?" in reply.text, reply.text
+
+
+# -- a singular phrase answers "how many?" ------------------------------------------------------
+@pytest.mark.parametrize(
+    "answer", ["the one on the table", "ok, the one on the table then", "fine, the red one"]
+)
+def test_the_one_answers_not_enough(
+    session_en: SessionFactory, desk: SemanticMap, answer: str
+) -> None:
+    """Two red pens asked for, one on the desk and one in the bin: "the one on the table"."""
+    replies = talk(session_en, "put two red pens in the front tray", answer, scene=desk)
+    assert replies[0].act == "mismatch" and replies[0].slots == ("Obj_qty",), replies[0].text
+    _confirmed(replies, {5}, FRONT_TRAY)
+
+
+def test_the_ones_is_no_number(session_en: SessionFactory, desk: SemanticMap) -> None:
+    """ "The ones on the table" is still several: no number of one is made of it."""
+    replies = talk(session_en, "put two red pens in the front tray", "the ones on the table",
+                   scene=desk)  # fmt: skip
+    assert replies[-1].act != "confirm", replies[-1].text

@@ -275,6 +275,10 @@ def replenish(
         said_qty = None
     if said_qty is None and one_object and qty is None:
         said_qty = 1
+    if said_qty is None and "Obj_qty" in asked and parse.plural is False and dest_mention.empty:
+        # "how many?" / "there is only one" - "the one on the table", "the red one then": a
+        # phrase in the singular answers the number too
+        said_qty = 1
     if said_qty is not None:
         if qty is not None and qty != said_qty:
             changes.append(Change("Obj_qty", str(qty), str(said_qty), "qty"))
