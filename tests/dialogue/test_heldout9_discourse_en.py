@@ -7,7 +7,9 @@ self-repair marker said after a pause counts with a filler between ("the blue mu
 red mug"). While the parts of one request ("the eraser and the notebook") are discussed, "both"
 or "the two" in the answer counts those parts, it asks for no more of the first one, and the
 robot asks where to put *them*. Told there are not enough, or asked how many, a phrase in the
-singular ("the one on the table", "the red one then") answers the number: one.
+singular ("the one on the table", "the red one then") answers the number: one. A place said
+with "is" ("that one's in the bin") says where a thing is, never where to put it; a "one" with a
+colour no noun said can have ("the red one" after "the bin") stands for none of them.
 """
 
 from __future__ import annotations
@@ -15,6 +17,9 @@ from __future__ import annotations
 import pytest
 
 from sortbot.dialogue.reply import Reply
+from sortbot.dialogue.session import Session
+from sortbot.language.base import Language
+from sortbot.reasoning.learning import CaseBase
 from sortbot.scene import SemanticMap, parse_map
 from tests.dialogue.conftest import SessionFactory, talk
 
@@ -145,3 +150,31 @@ def test_the_ones_is_no_number(session_en: SessionFactory, desk: SemanticMap) ->
     replies = talk(session_en, "put two red pens in the front tray", "the ones on the table",
                    scene=desk)  # fmt: skip
     assert replies[-1].act != "confirm", replies[-1].text
+
+
+# -- "that one's in the bin": where a thing is, never where it goes ----------------------------
+@pytest.mark.parametrize(
+    "answer",
+    [
+        "sorry, that one's in the bin. the blue mug then",
+        "oh it is in the bin. ok the blue one then",
+        "right, it's in the bin, so the blue mug",
+    ],
+)
+def test_a_place_said_with_is_is_no_destination(
+    session_en: SessionFactory, desk: SemanticMap, answer: str
+) -> None:
+    replies = talk(session_en, "put the black mug in the front tray", answer, scene=desk)
+    assert replies[0].act == "mismatch", replies[0].text
+    _confirmed(replies, {2}, FRONT_TRAY)
+
+
+def test_what_is_in_a_container_is_taken_from_there(english: Language, desk: SemanticMap) -> None:
+    """ "The red pen is in the bin" says where that pen is; "it should be in the bin" (no
+    finite "is") still says where it goes."""
+    vocab = Session(desk, english, CaseBase.load(english)).vocab
+    stated = english.parse("the red pen is in the bin", vocab)
+    assert stated.dest.empty and stated.obj.within is not None, stated
+    assert stated.obj.within.name == "bin" and stated.obj.color == "red"
+    meant = english.parse("it should be in the bin", vocab)
+    assert meant.dest.name == "bin", meant

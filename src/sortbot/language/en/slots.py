@@ -117,13 +117,18 @@ def assign(
     }
     roles = _Roles()
     later_dest = _later_destinations(chunks, resolved)
+    stated = _stated_places(ws)
     for k, c in enumerate(chunks):
         role, res, _ = resolved[k]
         if asking:
             _question_role(roles, c, res, role)
         else:
             _command_role(
-                roles, c, res, role, _Context(cues.sort_cue, has_put_verb, later_dest[k], words)
+                roles,
+                c,
+                res,
+                role,
+                _Context(cues.sort_cue, has_put_verb, later_dest[k], words, stated),
             )
     obj, dest, place, loose = roles.obj, roles.dest, roles.place, roles.loose
     obj_chunk, obj_res = obj if obj else (None, None)
@@ -389,6 +394,17 @@ class _Context:
     has_put_verb: bool
     later_dest: bool  # a destination phrase comes later in the utterance
     words: EnglishWords
+    #: where a phrase starts right after "is"/"are" ("that one's | in the basket")
+    stated: frozenset[int] = frozenset()
+
+
+_IS = frozenset({"is", "are", "was", "were", "am"})
+
+
+def _stated_places(ws: tuple[Word, ...]) -> frozenset[int]:
+    """Where a phrase starts right after a finite "be" ("it is | in the box"; not "it should
+    be | in the box", which says where it goes)."""
+    return frozenset(k + 1 for k, w in enumerate(ws) if w.lemma == "be" and w.norm in _IS)
 
 
 def _later_destinations(chunks: list[Chunk], resolved: list[Resolved]) -> list[bool]:
@@ -442,6 +458,8 @@ def _command_role(
 ) -> None:
     """Role pass for a command or an answer: the destination, the object, the rest."""
     prep = c.prep_kinds
+    if _stated_where(roles, c, res, role, ctx) or _taken_from(roles, c, res, role, ctx):
+        return
     fragment = not ctx.sort_cue and c.verb is None
     platform_ok = ctx.has_put_verb or c.prep in _STRONG_DIRECTIONS
     if fragment and "place" in prep and role in ("container", "platform") and roles.place is None:
@@ -450,8 +468,6 @@ def _command_role(
             return
     if role == "platform" and ctx.later_dest and roles.obj is not None:
         return  # "the kiwi on the table into the basket": where the kiwi is, not where it goes
-    if _taken_from(roles, c, res, role, ctx):
-        return
     if c.row is not None and c.head is None and roles.obj is not None:
         roles.obj = (_merge(roles.obj[0], c), roles.obj[1])  # a row is never where things go
         return
@@ -502,6 +518,22 @@ def _command_role(
             roles.obj = (replace(roles.obj[0], qty=c.qty), roles.obj[1])
     elif role == "none" and c.content:
         roles.loose.append(c)
+
+
+def _stated_where(
+    roles: _Roles, c: Chunk, res: Resolution | None, role: Role, ctx: _Context
+) -> bool:
+    """ "No yellow spool? right, that one's in the basket": a container said after "is" tells
+    where a thing is, never where it goes (no put-verb said); it is where the object is taken
+    from when the object is what is said to be there ("the yellow spool is in the basket")."""
+    stated = c.start in ctx.stated and role == "container" and c.prep_kinds & {"place", "dir"}
+    if not stated or ctx.has_put_verb:
+        return False
+    obj = roles.obj
+    said_of = obj is not None and obj[0].head is not None and obj[0].end == c.start - 1
+    if said_of and roles.within is None:
+        roles.within = (c, res)
+    return True
 
 
 def _taken_from(roles: _Roles, c: Chunk, res: Resolution | None, role: Role, ctx: _Context) -> bool:
@@ -621,6 +653,10 @@ def _one_anaphora(
             continue
         values = [v for v in (c.color, c.size) if v]
         fitting = [j for j in found if values and _can_carry(out_r[j].res, values, vocab)]
+        if values and not fitting and vocab.described:
+            # "it's in the bin. the red one then" with no red bin: "one" stands for no noun
+            # said here whose things cannot be red (what was asked decides)
+            continue
         a = out_c[(fitting or found)[0]]
         group = {}
         if a.prep_kinds & {"of", "source"}:
