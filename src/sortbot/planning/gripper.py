@@ -31,16 +31,23 @@ def gripper_urdf(scale: float) -> str:
     def f(v: float) -> str:
         return f"{v / scale:.6f}"
 
-    palm_z = PALM[2] / 2
+    def box_link(name: str, xyz: str, size: tuple[float, float, float], mass: str, i: str) -> str:
+        """A gray box ``size`` centred at ``xyz``, seen and colliding as it is, of ``mass`` and
+        inertia ``i`` about each of its axes."""
+        origin = f'<origin xyz="{xyz}"/>'
+        box = f'<geometry><box size="{f(size[0])} {f(size[1])} {f(size[2])}"/></geometry>'
+        return f"""
+  <link name="{name}">
+    <visual>{origin}{box}
+      <material name="GripperGray"><color rgba="0.35 0.35 0.38 1"/></material></visual>
+    <collision>{origin}{box}</collision>
+    <inertial>{origin}<mass value="{mass}"/><inertia ixx="{i}" ixy="0" ixz="0" iyy="{i}" iyz="0" izz="{i}"/></inertial>
+  </link>"""
+
     finger_z = PALM[2] + FINGER[2] / 2
     parts = [
-        f"""
-  <link name="gripper_palm">
-    <visual><origin xyz="0 0 {f(palm_z)}"/><geometry><box size="{f(PALM[0])} {f(PALM[1])} {f(PALM[2])}"/></geometry>
-      <material name="GripperGray"><color rgba="0.35 0.35 0.38 1"/></material></visual>
-    <collision><origin xyz="0 0 {f(palm_z)}"/><geometry><box size="{f(PALM[0])} {f(PALM[1])} {f(PALM[2])}"/></geometry></collision>
-    <inertial><origin xyz="0 0 {f(palm_z)}"/><mass value="0.3"/><inertia ixx="0.0005" ixy="0" ixz="0" iyy="0.0005" iyz="0" izz="0.0005"/></inertial>
-  </link>
+        box_link("gripper_palm", f"0 0 {f(PALM[2] / 2)}", PALM, "0.3", "0.0005")
+        + """
   <joint name="gripper_fix" type="fixed">
     <parent link="link6"/><child link="gripper_palm"/><origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>"""
@@ -48,13 +55,8 @@ def gripper_urdf(scale: float) -> str:
     for name, side in (("left", 1.0), ("right", -1.0)):
         y = side * FINGER[1] / 2
         parts.append(
-            f"""
-  <link name="{name}_finger">
-    <visual><origin xyz="0 {f(y)} {f(finger_z)}"/><geometry><box size="{f(FINGER[0])} {f(FINGER[1])} {f(FINGER[2])}"/></geometry>
-      <material name="GripperGray"><color rgba="0.35 0.35 0.38 1"/></material></visual>
-    <collision><origin xyz="0 {f(y)} {f(finger_z)}"/><geometry><box size="{f(FINGER[0])} {f(FINGER[1])} {f(FINGER[2])}"/></geometry></collision>
-    <inertial><origin xyz="0 {f(y)} {f(finger_z)}"/><mass value="0.05"/><inertia ixx="0.00005" ixy="0" ixz="0" iyy="0.00005" iyz="0" izz="0.00005"/></inertial>
-  </link>
+            box_link(f"{name}_finger", f"0 {f(y)} {f(finger_z)}", FINGER, "0.05", "0.00005")
+            + f"""
   <joint name="{name}_finger_joint" type="prismatic">
     <parent link="gripper_palm"/><child link="{name}_finger"/><origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 {side:.0f} 0"/>
