@@ -252,6 +252,9 @@ class _Scan:
             return None
         value: Quantity | None = _quantity(qty.value)
         last_word = ws[qty.end - 1]
+        paired = "pair" in self.norms[qty.start : qty.end]
+        if paired and qty.end < len(ws) and ws[qty.end].norm in words.pair_nouns:
+            value = 1  # "a pair of pliers": one thing that has no singular
         single = qty.end - qty.start == 1 and ws[i].norm in ("all", "both", "each")
         if single and _floating(ws, i, words):
             return i + 1  # "they're all in front", "they are all red": said of them, no count

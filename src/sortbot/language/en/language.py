@@ -248,6 +248,7 @@ class EnglishLanguage:
                 or n in words.size_extra
                 or n in words.row_words
                 or n in words.ordinals
+                or w.lemma in words.measure_nouns  # "a pair of pliers", "two rolls of tape"
             ):
                 continue
             if w.pos == "VERB" and self.is_sort_verb(w):

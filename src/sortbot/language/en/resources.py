@@ -123,6 +123,8 @@ class EnglishWords:
     color_synsets: Mapping[str, str]
     pronouns: PhraseSet[bool]
     everything_words: frozenset[str]
+    measure_nouns: frozenset[str]  # "both rolls of tape": the measure counts the thing after "of"
+    pair_nouns: frozenset[str]  # no singular: "a pair of pliers" is one thing
     container_synsets: tuple[str, ...]
     not_container_synsets: tuple[str, ...]
     object_lexfiles: frozenset[int]
@@ -213,6 +215,8 @@ def _build(
         color_synsets={k: v for k, v in raw["color_synsets"].items() if not k.startswith("_")},
         pronouns=phrases(_strings(raw["pronouns"])),
         everything_words=words("everything_words"),
+        measure_nouns=frozenset(_strings(raw["measure_nouns"]["words"])),
+        pair_nouns=frozenset(_strings(raw["pair_nouns"]["words"])),
         container_synsets=tuple(_strings(raw["container_synsets"])),
         not_container_synsets=tuple(_strings(raw["not_container_synsets"]["synsets"])),
         object_lexfiles=frozenset(int(v) for v in lexfiles.values()),

@@ -75,6 +75,7 @@ def assign(
     asking = cues.asking and not cues.sort_cue
     has_put_verb = any(w.pos == "VERB" and w.lemma in words.put_verbs for w in ws)
     chunks = _combined_places(chunks, words)
+    chunks = _measured(chunks, vocab, words)
     if not asking:
         chunks = _said_to_be(chunks)
     # (a motion verb's bare place describes its object: "move the cucumber on the right")
@@ -247,6 +248,44 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
             )
             continue
         out.append(c)
+    return out
+
+
+def _measured(chunks: list[Chunk], vocab: Vocabulary, words: EnglishWords) -> list[Chunk]:
+    """ "Both rolls of tape", "a bar of soap", "two pairs of scissors": a measure noun counts
+    the thing its of-phrase names; the thing is the phrase's noun, the measure gives the
+    number (and "the"/"a"). Not when the scene has a thing of the measure's own name ("a ball
+    of yarn" beside balls)."""
+    out: list[Chunk] = []
+    for c in chunks:
+        prev = out[-1] if out else None
+        measure = prev.head_lemma if prev is not None and prev.head is not None else None
+        if (
+            prev is None
+            or measure not in words.measure_nouns
+            or "of" not in c.prep_kinds
+            or c.head is None
+            or prev.end != c.start
+            or measure in vocab.names
+        ):
+            out.append(c)
+            continue
+        out[-1] = replace(
+            c,
+            start=prev.start,
+            prep=prev.prep,
+            prep_kinds=prev.prep_kinds,
+            verb=prev.verb,
+            article=prev.article or c.article,
+            qty=prev.qty if prev.qty is not None else c.qty,
+            plural=prev.plural,
+            color=c.color or prev.color,
+            size=c.size or prev.size,
+            location=c.location or prev.location,
+            location_after_head=c.location_after_head if c.location else prev.location_after_head,
+            rank=prev.rank if prev.rank is not None else c.rank,
+            other=prev.other or c.other,
+        )
     return out
 
 
