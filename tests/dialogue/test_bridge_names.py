@@ -117,3 +117,28 @@ def test_a_word_whose_gloss_has_another_head_is_not_taken(
     assert reply.act in ("confirm", "ask"), reply.text  # 线轴 "thread spool" is a spool
     (reply,) = talk(session_zh, "把红薯放进盒子", scene=table)
     assert reply.act == "mismatch", reply.text
+
+
+#: A fruit bowl: 1 and 2 yellow bananas, 3 red apple, 4 blue pencil; a white bowl (5).
+_BOWL = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="banana" color="yellow" shape="box" x="0.30" y="0.20" z="0.66" size="0.18"/>
+  <object id="2" name="banana" color="yellow" shape="box" x="0.30" y="-0.05" z="0.66" size="0.18"/>
+  <object id="3" name="apple" color="red" shape="sphere" x="0.50" y="0.10" z="0.66" size="0.08"/>
+  <object id="4" name="pencil" color="blue" shape="box" x="0.50" y="-0.15" z="0.64" size="0.15"/>
+  <object id="5" name="bowl" color="white" shape="cylinder" x="0.40" y="0.55" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+
+
+def test_replies_count_with_the_noun_s_measure_word(session_zh: SessionFactory) -> None:
+    bowl = parse_map(_BOWL)
+    (qty,) = talk(session_zh, "把香蕉放到碗里", scene=bowl)
+    assert qty.act == "ask" and "几根香蕉" in qty.text, qty.text
+    (listing,) = talk(session_zh, "桌子上有什么？", scene=bowl)
+    for said in ("两根黄香蕉", "一个红苹果", "一支蓝铅笔"):
+        assert said in listing.text, listing.text
+    confirm = talk(session_zh, "把两根香蕉放到碗里", scene=bowl)[-1]
+    assert confirm.act == "confirm" and "两根" in confirm.text, confirm.text
+    (where,) = talk(session_zh, "香蕉在哪里？", scene=bowl)
+    assert "两根" in where.text and "两个" not in where.text, where.text

@@ -144,3 +144,30 @@ def test_words_for_replies(bridge: Bridge) -> None:
     assert bridge.chinese_word("thimble") == "顶针"
     assert bridge.chinese_word("xyzzy") is None
     assert bridge.english_word("橡子") == "acorn"
+
+
+# -- measure words ---------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def counting() -> frozenset[str]:
+    from sortbot import data_dir
+    from sortbot.language.zh.wordlists import load_wordlists
+
+    return load_wordlists(data_dir() / "lexicon" / "zh.json").counting_measures
+
+
+@pytest.mark.parametrize(
+    ("noun", "measure"),
+    [
+        ("苹果", None),  # CEDICT lists 个 first: 个
+        ("香蕉", "根"),  # 枝,根,个,把: 枝 is rarely any noun's first, 把 also counts bunches
+        ("剪刀", "把"),  # its first: a bunch-counter taken where the noun gives it first
+        ("筷子", "根"),  # 对,根,把,双: one chopstick, not a pair
+        ("手套", "只"),  # 双,只: one glove
+        ("眼镜", "副"),  # its only classifier counts a pair: one thing
+        ("铅笔", "支"),
+        ("信封", None),
+        ("扣子", None),  # no classifier in CEDICT
+    ],
+)
+def test_classifier(bridge: Bridge, counting: frozenset[str], noun: str, measure: str) -> None:
+    assert bridge.classifier(noun, counting) == measure

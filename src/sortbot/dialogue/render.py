@@ -62,6 +62,13 @@ class Renderer:
             definite,
         )
 
+    def measure(self, spec: ObjectSpec | None) -> str:
+        """The measure word counting what ``spec`` names (你要抓几根香蕉); 个's for nothing named."""
+        if spec is None or not spec.name:
+            return self.w.measure(Phrase(None, None, None, None))
+        name = spec.word if spec.names and len(spec.names) > 1 and spec.word else spec.name
+        return self.w.measure(Phrase(name, None, None, None))
+
     def chosen_phrase(self, spec: ObjectSpec, things: Sequence[Thing]) -> str:
         """What is about to be moved, by what was said, with the kind the things are when the
         words named none ("the orange one": "an orange", not "an orange object") and the
@@ -243,7 +250,9 @@ class Renderer:
                 return say("see_nothing")
             return say("no_container", them=them, be=self.be_list(seen), seen=self.things(seen))
         if o.key == "ask_qty":
-            return say("ask_qty", objects=self.spec_phrase(d.obj, None))
+            return say(
+                "ask_qty", objects=self.spec_phrase(d.obj, None), measure=self.measure(d.obj)
+            )
         if o.key in ("ask_destination", "ask_object", "ask_question", "ask_subject", "ask_task"):
             return say(o.key, them=them)
         if o.key in ("ask_container", "mm_place_none", "inform_count_no_place"):
@@ -511,6 +520,7 @@ class Renderer:
             return self.book.say(
                 "inform_where_several" if o.key == "where_which" else "inform_where_all",
                 count=self.w.number(len(o.objects)),
+                measure=self.measure(spec if not without_location(spec).empty else None),
                 objects=self.spec_phrase(without_location(spec), None)
                 if not without_location(spec).empty
                 else self.things(o.objects),

@@ -12,8 +12,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal, Protocol
 
+from sortbot import data_dir
 from sortbot.dialogue.errors import DialogueError
 from sortbot.language.lexicon import Lexicon
+from sortbot.language.zh.wordlists import load_wordlists
 
 EN_NUMBERS = [
     "zero",
@@ -150,6 +152,10 @@ class Wording(Protocol):
         """The pronoun of "which one(s)" for one thing or several."""
         ...
 
+    def measure(self, p: Phrase) -> str:
+        """The measure word a count of the phrase's noun takes (一根香蕉: 根; English: none)."""
+        ...
+
 
 class EnglishWording:
     sentence_gap = " "
@@ -182,6 +188,9 @@ class EnglishWording:
 
     def which(self, single: bool) -> str:
         return "one" if single else "ones"
+
+    def measure(self, p: Phrase) -> str:
+        return ""
 
     def number(self, n: int) -> str:
         return EN_NUMBERS[n] if 0 <= n < len(EN_NUMBERS) else str(n)
@@ -265,6 +274,24 @@ class ChineseWording:
 
     def __init__(self, lexicon: Lexicon) -> None:
         self.lexicon = lexicon
+        self._counting = load_wordlists(data_dir() / "lexicon" / "zh.json").counting_measures
+        self._measures: dict[str, str] = {}
+
+    def measure(self, p: Phrase) -> str:
+        return self.measure_of(self.noun(p))
+
+    def noun(self, p: Phrase) -> str:
+        return p.noun or (self.lexicon.word("names", p.name, "zh") if p.name else _ZH_THING)
+
+    def measure_of(self, noun: str) -> str:
+        """The measure word counting one ``noun``: CC-CEDICT's that fits (一根香蕉, 一把剪刀),
+        else 个."""
+        found = self._measures.get(noun)
+        if found is None:
+            bridge = self.lexicon.bridge
+            found = (bridge.classifier(noun, self._counting) if bridge else None) or "个"
+            self._measures[noun] = found
+        return found
 
     def be(self, count: int) -> str:
         return ""  # no copula agreement in Chinese
@@ -308,7 +335,7 @@ class ChineseWording:
         color = self.lexicon.word("colors", p.color, "zh") if p.color else ""
         if len(color) > 1 and color.endswith("色"):
             color = color[:-1]
-        noun = p.noun or (self.lexicon.word("names", p.name, "zh") if p.name else _ZH_THING)
+        noun = self.noun(p)
         if color and noun.startswith(color):
             color = ""  # 橙子, not 橙橙子
         if color and p.color and noun == _ZH_THING:
@@ -322,7 +349,8 @@ class ChineseWording:
             return "所有的" + head
         if count is None or count == 0:
             return ("那些" if definite and count is None else "") + head
-        return ("那" if definite and count != 1 else "") + self.number(int(count)) + "个" + head
+        measure = self.measure_of(noun)
+        return ("那" if definite and count != 1 else "") + self.number(int(count)) + measure + head
 
     def ordinal(self, n: int) -> str:
         return "二" if n == 2 else self.number(n)

@@ -17,13 +17,21 @@ potato of a table without sweet potatoes, while "thread spool", which WordNet la
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Collection, Iterable
 from typing import TYPE_CHECKING
 
 from sortbot.language.cedict import Cedict, Entry, load_cedict
 
 if TYPE_CHECKING:
     from sortbot.language.en.wordnet import WordNet
+
+#: English nouns of groups: a classifier glossed with one also counts bunches (把 "bunch").
+_GROUP_NOUNS = frozenset(
+    {"bunch", "bundle", "handful", "pair", "set", "group", "cluster", "dozen", "batch", "pile"}
+)
+#: A classifier given first to this many times fewer nouns than another of a noun's is that
+#: noun's special one (枝 2, 根 43 nouns): the commoner is said.
+_RARE_FACTOR = 4
 
 
 def singulars(word: str) -> tuple[str, ...]:
@@ -79,6 +87,7 @@ class Bridge:
         self._wn: WordNet | None = None
         self._wn_loaded = False
         self._kind_memo: dict[tuple[str, str], bool] = {}
+        self._primary_counts: dict[str, int] | None = None
 
     @property
     def index(self) -> Cedict:
@@ -99,6 +108,30 @@ class Bridge:
         """CEDICT's measure words for a Chinese noun (CL:根[gen1],...), in its order."""
         entry = self.index.entry(word) if is_han(word) else None
         return entry.classifiers if entry else ()
+
+    def classifier(self, noun: str, counting: Collection[str]) -> str | None:
+        """The measure word that counts one ``noun`` in a reply, from CEDICT's (``None``: none
+        fits, say 个). ``counting`` are the measure words of single things (not 双, 串, 瓶).
+
+        CEDICT lists the usual one first, so 个 first is 个 (苹果 个,颗); otherwise the first
+        that counts single things, passing over one CEDICT rarely gives any noun first when a
+        much commoner one follows (香蕉 枝,根,个,把: 枝 is a branch of them, 根) and one that
+        also counts a bunch unless it comes first (把: 剪刀's, not 香蕉's). A noun whose only
+        classifier counts a pair is one thing (眼镜 副)."""
+        cls = self.classifiers(noun)
+        if not cls or cls[0] == "个":
+            return None
+        found = [
+            c
+            for c in cls
+            if c in counting and c != "个" and (c == cls[0] or not self._counts_groups(c))
+        ]
+        if not found:
+            return cls[0] if len(cls) == 1 and cls[0] != "个" and len(cls[0]) == 1 else None
+        primary = self._primary()
+        best = max(primary.get(c, 0) for c in found)
+        usual = [c for c in found if primary.get(c, 0) * _RARE_FACTOR >= best]
+        return usual[0]
 
     def english_names(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
         """The English names among ``names`` the Chinese ``word`` means: those that are one of
@@ -131,6 +164,17 @@ class Bridge:
         """The English word for a Chinese name: its main noun gloss."""
         glosses = self.glosses(name)
         return glosses[0] if glosses else None
+
+    # -- measure words -----------------------------------------------------------------------
+
+    def _primary(self) -> dict[str, int]:
+        if self._primary_counts is None:
+            self._primary_counts = self.index.primary_counts()
+        return self._primary_counts
+
+    def _counts_groups(self, classifier: str) -> bool:
+        """CEDICT's own glosses of a classifier name a group (把: "bunch", "bundle")."""
+        return any(set(g.split()) & _GROUP_NOUNS for g in self.glosses(classifier))
 
     # -- matching ----------------------------------------------------------------------------
 

@@ -49,6 +49,8 @@ class WordLists:
     collective_measures: frozenset[str]  # 种, 堆: a kind or a group, not one object
     tidy_verbs: frozenset[str]  # 收拾, 整理: putting away every one of the things named
     noun_measures: frozenset[str]  # 盒, 罐: a container's noun, a measure after 那 / a numeral
+    #: the measure words of single things a reply may count with (根, 把; not 双, 串, 瓶)
+    counting_measures: frozenset[str]
     degree: frozenset[str]
     location_prefixes: frozenset[str]
     attribute_nouns: frozenset[str]
@@ -63,9 +65,13 @@ class WordLists:
         out: set[str] = set(self.interrogatives)
         for f in fields(self):
             value = getattr(self, f.name)
-            if isinstance(value, frozenset) and f.name not in ("pick_senses", "put_senses"):
+            if isinstance(value, frozenset) and f.name not in _NOT_WORDS:
                 out |= value
         return frozenset(out)
+
+
+#: Lists that are no words of the user's (senses) or only the robot's (counting_measures).
+_NOT_WORDS = frozenset({"pick_senses", "put_senses", "counting_measures"})
 
 
 def _words(raw: Mapping[str, Any], key: str, source: str, lower: bool = True) -> frozenset[str]:
