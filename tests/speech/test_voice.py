@@ -19,7 +19,7 @@ from sortbot.language.registry import load_language
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.model import SceneObject, SemanticMap
 from sortbot.scene.xml_io import read_map
-from sortbot.speech.audio import RATE, Audio, silence, write_wav
+from sortbot.speech.audio import RATE, Audio, mix_at_snr, silence, write_wav
 from sortbot.speech.corpus import CorpusBuilder
 from sortbot.speech.endpoint import Endpointing
 from sortbot.speech.errors import SpeechError
@@ -257,3 +257,27 @@ def test_an_expected_answer_gets_its_own_model(listener: Listener) -> None:
     assert answers.p("ones", ["the", "green"]) > general.p("ones", ["the", "green"])
     heard = rec.recognize(_say("the green ones"), expect=("Obj_color",))
     assert heard.words[:2] == ("the", "green")  # espeak's "ones" is often heard as "one"
+
+
+@needs_asr
+def test_a_whole_utterance_is_filtered_without_its_lead_in(
+    listener: Listener, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import sortbot.speech.recognizer as recognizer
+    from sortbot.speech import denoise
+
+    seen: list[int] = []
+    real = denoise.denoise
+
+    def spy(x: np.ndarray) -> np.ndarray:
+        seen.append(len(x))
+        return real(x)
+
+    audio = _say("put the red apple into the basket")
+    rng = np.random.default_rng(0)
+    noise = rng.standard_normal(len(audio.samples)).astype(np.float32)
+    noisy = Audio(mix_at_snr(audio.samples, noise, 20.0), audio.rate)
+    monkeypatch.setattr(recognizer, "denoise", spy, raising=True)
+    heard = listener.recognizer.recognize(noisy)
+    assert seen == [len(noisy.at(RATE).samples)]  # the lead-in's silence is not its background
+    assert heard.words

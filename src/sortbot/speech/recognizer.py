@@ -21,6 +21,7 @@ from sortbot.scene.model import SemanticMap
 from sortbot.speech.audio import RATE, Audio, silence, speech_level, with_floor
 from sortbot.speech.background import background_unigrams, stock_model_dir
 from sortbot.speech.corpus import CorpusBuilder, contract
+from sortbot.speech.denoise import denoise
 from sortbot.speech.errors import SpeechError, missing_extra
 from sortbot.speech.languages import Tokens, speech_language
 from sortbot.speech.ngram import NgramModel, to_arpa, train
@@ -56,6 +57,11 @@ FWDFLAT = False
 #: against a command, as in keyword spotting. One such word in a clearly heard request still
 #: passes; speech the general words pervade does not (see docs/speech.md, session 7).
 GENERAL_WORD_FACTOR = 0.1
+#: Audio that is there whole is filtered first (:func:`~sortbot.speech.denoise.denoise`, a
+#: Wiener filter with the utterance's own noise estimate): espeak at 10 dB white noise, 60
+#: episode utterances, WER 41.5 -> 27.3 %, babble 79.6 -> 72.4 % (session 8). A streamed
+#: utterance is not (its noise estimate would need the frames still to come).
+DENOISE = True
 EXTRA_CONFIG: dict[str, Any] = {}
 
 
@@ -326,6 +332,9 @@ class Live:
         t0, c0 = time.perf_counter(), time.process_time()
         d = self._d
         raw = np.concatenate(self._raw) if self._raw else np.zeros(0, np.float32)
+        if self._whole and DENOISE:  # the lead-in's silence is no part of the background
+            lead = len(self._raw[0]) if self._raw else 0
+            raw = np.concatenate([raw[:lead], denoise(raw[lead:])])
         level = speech_level(raw)
         if self._whole:  # searched now, in one piece, with the utterance's own mean and level
             pcm = Audio(with_floor(raw, level, self._rng, FLOOR_DB)).pcm16()
