@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sortbot.speech.audio import RATE
-from sortbot.speech.denoise import FRAME, HOP, _window, denoise, noise_spectrum, wiener_gains
+from sortbot.speech.denoise import FRAME, HOP, Wiener, _window, background, denoise, noise_spectrum
 
 
 def _vowel(seconds: float = 1.0) -> np.ndarray:
@@ -41,9 +41,27 @@ def test_speech_with_digital_silence_around_it_is_left_as_it_is() -> None:
     assert np.array_equal(denoise(clean), clean)
 
 
-def test_no_noise_means_a_gain_of_one() -> None:
-    power = np.abs(np.random.default_rng(0).standard_normal((20, FRAME // 2 + 1)))
-    assert np.array_equal(wiener_gains(power, np.zeros(FRAME // 2 + 1)), np.ones_like(power))
+def test_no_noise_gives_the_input_back() -> None:
+    x = np.random.default_rng(0).standard_normal(5000).astype(np.float32)
+    f = Wiener(np.zeros(FRAME // 2 + 1))
+    y = np.concatenate([f.feed(x), f.flush()])
+    assert len(y) == len(x) and np.allclose(y, x, atol=1e-5)
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.lists(st.integers(1, 3 * FRAME), min_size=1, max_size=12))
+def test_streamed_in_any_blocks_it_is_the_whole_utterance_filtered(blocks: list[int]) -> None:
+    rng = np.random.default_rng(len(blocks))
+    x = (_vowel(0.5) + 0.03 * rng.standard_normal(RATE // 2)).astype(np.float32)
+    noise = background(x)
+    assert noise is not None
+    f = Wiener(noise)
+    parts, i = [], 0
+    for n in blocks:
+        parts.append(f.feed(x[i : i + n]))
+        i += n
+    parts += [f.feed(x[i:]), f.flush()]
+    assert np.allclose(np.concatenate(parts), denoise(x), atol=1e-6)
 
 
 def test_the_background_is_the_quiet_frames_level() -> None:

@@ -267,9 +267,9 @@ def test_a_whole_utterance_is_filtered_without_its_lead_in(
     from sortbot.speech import denoise
 
     seen: list[int] = []
-    real = denoise.denoise
+    real = denoise.background
 
-    def spy(x: np.ndarray) -> np.ndarray:
+    def spy(x: np.ndarray) -> np.ndarray | None:
         seen.append(len(x))
         return real(x)
 
@@ -277,7 +277,26 @@ def test_a_whole_utterance_is_filtered_without_its_lead_in(
     rng = np.random.default_rng(0)
     noise = rng.standard_normal(len(audio.samples)).astype(np.float32)
     noisy = Audio(mix_at_snr(audio.samples, noise, 20.0), audio.rate)
-    monkeypatch.setattr(recognizer, "denoise", spy, raising=True)
+    monkeypatch.setattr(recognizer, "background", spy, raising=True)
     heard = listener.recognizer.recognize(noisy)
     assert seen == [len(noisy.at(RATE).samples)]  # the lead-in's silence is not its background
     assert heard.words
+
+
+@needs_asr
+def test_a_streamed_turn_is_filtered_with_the_last_turns_background(listener: Listener) -> None:
+    rec = listener.recognizer
+    audio = _say("put the red apple into the basket")
+    noise = np.random.default_rng(1).standard_normal(len(audio.samples)).astype(np.float32)
+    noisy = Audio(mix_at_snr(audio.samples, noise, 20.0), audio.rate)
+    rec.recognize(noisy)
+    decoder = rec._decoder
+    assert decoder is not None and decoder.noise is not None  # the room's noise, kept
+    live = rec.start()
+    assert live._filter is not None
+    for i in range(0, len(noisy.samples), 480):
+        live.feed(Audio(noisy.samples[i : i + 480], noisy.rate))
+    streamed = live.finish()
+    assert streamed.words and live.samples == len(noisy.samples)
+    rec.recognize(audio)  # a clean turn: nothing to remove next time
+    assert decoder.noise is None

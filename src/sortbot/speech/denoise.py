@@ -50,20 +50,72 @@ def noise_spectrum(power: np.ndarray) -> np.ndarray:
     return noise
 
 
-def wiener_gains(power: np.ndarray, noise: np.ndarray) -> np.ndarray:
-    """Per frame and frequency, the Wiener gain xi / (1 + xi) of the decision-directed a priori
-    SNR xi, never below :data:`GAIN_FLOOR`; one where there is no noise."""
-    gains = np.ones_like(power)
-    safe = np.where(noise > 0.0, noise, 1.0)
-    has_noise = noise > 0.0
-    last = np.zeros(power.shape[1])  # the last frame's clean power estimate
-    for t in range(power.shape[0]):
-        post = power[t] / safe  # a posteriori SNR
-        prio = SMOOTHING * last / safe + (1.0 - SMOOTHING) * np.maximum(post - 1.0, 0.0)
-        g = np.where(has_noise, np.maximum(prio / (1.0 + prio), GAIN_FLOOR), 1.0)
-        gains[t] = g
-        last = g * g * power[t]
-    return gains
+class Wiener:
+    """The filter over audio as it comes, with a noise spectrum known beforehand (for the
+    microphone: the background of the last utterance heard). :meth:`feed` returns the samples
+    that are complete, one hop (16 ms) behind; :meth:`flush` the rest. Fed a whole utterance
+    it gives what :func:`denoise` gives with the same noise spectrum."""
+
+    def __init__(self, noise: np.ndarray) -> None:
+        self.noise = noise
+        self._safe = np.where(noise > 0.0, noise, 1.0)
+        self._w = _window()
+        self._last = np.zeros(len(noise))  # the last frame's clean power estimate
+        self._inp = np.zeros(FRAME - HOP)  # samples not yet in a finished frame
+        self._out = np.zeros(FRAME)  # the overlap-add of the frames so far
+        self._skip = FRAME - HOP  # what comes out first is the priming's
+        self._fed = self._given = 0
+
+    def _frame(self, x: np.ndarray) -> None:
+        spec = np.fft.rfft(x * self._w)
+        power = np.abs(spec) ** 2
+        post = power / self._safe  # a posteriori SNR
+        prio = SMOOTHING * self._last / self._safe + (1.0 - SMOOTHING) * np.maximum(post - 1, 0)
+        g = np.where(self.noise > 0.0, np.maximum(prio / (1.0 + prio), GAIN_FLOOR), 1.0)
+        self._last = g * g * power
+        self._out += np.fft.irfft(spec * g, n=FRAME) * self._w
+
+    def _run(self, x: np.ndarray) -> Samples:
+        self._inp = np.concatenate([self._inp, x.astype(np.float64)])
+        done = []
+        while len(self._inp) >= FRAME:
+            self._frame(self._inp[:FRAME])
+            done.append(self._out[:HOP].copy())
+            self._out = np.concatenate([self._out[HOP:], np.zeros(HOP)])
+            self._inp = self._inp[HOP:]
+        y = np.concatenate(done) if done else np.zeros(0)
+        cut = min(self._skip, len(y))
+        self._skip -= cut
+        y = y[cut:][: self._fed - self._given]
+        self._given += len(y)
+        return y.astype(np.float32)
+
+    def feed(self, x: Samples) -> Samples:
+        """The next samples in; the filtered samples that are complete out."""
+        self._fed += len(x)
+        return self._run(x)
+
+    def flush(self) -> Samples:
+        """The filtered samples still held (the input ends here)."""
+        return self._run(np.zeros(FRAME))
+
+
+def background(x: Samples) -> np.ndarray | None:
+    """The noise spectrum of a whole utterance (:func:`noise_spectrum` of its frames), or None
+    where there is nothing to remove: no background (digital silence) or no speech over it."""
+    if len(x) < FRAME:
+        return None
+    w = _window()
+    # padded so that every sample is in two frames; the padding's frames are not counted
+    pad = np.concatenate([np.zeros(FRAME), x.astype(np.float64), np.zeros(FRAME)])
+    n = (len(pad) - FRAME) // HOP + 1
+    idx = np.arange(FRAME)[None, :] + HOP * np.arange(n)[:, None]
+    power = (np.abs(np.fft.rfft(pad[idx] * w, axis=1)) ** 2)[2:-2]
+    noise = noise_spectrum(power)
+    quiet, loud = np.percentile(power.sum(axis=1), [NOISE_PERCENTILE, 100.0 - NOISE_PERCENTILE])
+    if not noise.any() or loud < SPEECH_OVER_NOISE * quiet:
+        return None
+    return noise
 
 
 def denoise(x: Samples) -> Samples:
@@ -81,21 +133,8 @@ def denoise(x: Samples) -> Samples:
     >>> bool(np.array_equal(denoise(quiet), quiet))
     True
     """
-    if len(x) < FRAME:
+    noise = background(x)
+    if noise is None:
         return x
-    w = _window()
-    # padded so that every sample is in two frames; the padding's frames are not counted
-    pad = np.concatenate([np.zeros(FRAME), x.astype(np.float64), np.zeros(FRAME)])
-    n = (len(pad) - FRAME) // HOP + 1
-    idx = np.arange(FRAME)[None, :] + HOP * np.arange(n)[:, None]
-    spec = np.fft.rfft(pad[idx] * w, axis=1)
-    power = np.abs(spec) ** 2
-    noise = noise_spectrum(power[2:-2])
-    totals = power[2:-2].sum(axis=1)
-    quiet, loud = np.percentile(totals, [NOISE_PERCENTILE, 100.0 - NOISE_PERCENTILE])
-    if not noise.any() or loud < SPEECH_OVER_NOISE * quiet:
-        return x
-    frames = np.fft.irfft(spec * wiener_gains(power, noise), n=FRAME, axis=1) * w
-    out = np.zeros(len(pad))
-    np.add.at(out, idx, frames)
-    return out[FRAME : FRAME + len(x)].astype(np.float32)
+    f = Wiener(noise)
+    return np.concatenate([f.feed(x), f.flush()])

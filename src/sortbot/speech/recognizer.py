@@ -21,7 +21,7 @@ from sortbot.scene.model import SemanticMap
 from sortbot.speech.audio import RATE, Audio, silence, speech_level, with_floor
 from sortbot.speech.background import background_unigrams, stock_model_dir
 from sortbot.speech.corpus import CorpusBuilder, contract
-from sortbot.speech.denoise import denoise
+from sortbot.speech.denoise import Wiener, background
 from sortbot.speech.errors import SpeechError, missing_extra
 from sortbot.speech.languages import Tokens, speech_language
 from sortbot.speech.ngram import NgramModel, to_arpa, train
@@ -59,8 +59,9 @@ FWDFLAT = False
 GENERAL_WORD_FACTOR = 0.1
 #: Audio that is there whole is filtered first (:func:`~sortbot.speech.denoise.denoise`, a
 #: Wiener filter with the utterance's own noise estimate): espeak at 10 dB white noise, 60
-#: episode utterances, WER 41.5 -> 27.3 %, babble 79.6 -> 72.4 % (session 8). A streamed
-#: utterance is not (its noise estimate would need the frames still to come).
+#: episode utterances, WER 41.5 -> 29.1 %, 20 dB 15.3 -> 14.2 % (session 8). A streamed
+#: utterance (the microphone) is filtered as it comes with the background of the last
+#: utterance heard (its own would need the frames still to come).
 DENOISE = True
 EXTRA_CONFIG: dict[str, Any] = {}
 
@@ -166,6 +167,7 @@ class Decoder:
         dictionary: Path,
         cmn: str | None = None,
         level: float = DEFAULT_LEVEL,
+        noise: np.ndarray | None = None,
     ) -> None:
         try:
             import pocketsphinx as ps
@@ -199,6 +201,9 @@ class Decoder:
         #: recogniser rebuilt for a new scene takes over the old one's (``cmn``).
         self.warm = cmn is not None
         self.level = level  # the speech level of the last utterance heard (the floor's)
+        #: the background's spectrum in the last utterance heard (None: none to remove), the
+        #: noise estimate of the next streamed utterance's filter
+        self.noise = noise
         if cmn is not None:
             self._ps.set_cmn(cmn)
 
@@ -295,6 +300,9 @@ class Live:
         self._open = True
         self._confidence = confidence
         self._cmn_before = decoder._ps.get_cmn()
+        #: a streamed utterance is filtered with the background of the last one heard
+        noise = decoder.noise if DENOISE and not whole else None
+        self._filter = Wiener(noise) if noise is not None else None
         decoder._ps.start_utt()
         self._push(silence(LEAD_IN))
 
@@ -304,12 +312,16 @@ class Live:
         self._raw.append(x)
         if self._whole:
             return
+        self._decode(self._filter.feed(x) if self._filter is not None else x)
+        self._wall += time.perf_counter() - t0
+        self._cpu += time.process_time() - c0
+
+    def _decode(self, x: np.ndarray) -> None:
+        """Streamed samples to the search, with the noise floor."""
         pcm = Audio(with_floor(x, self._d.level, self._rng, FLOOR_DB)).pcm16()
         if not self._d.warm:
             self._pcm.append(pcm)
         self._d._ps.process_raw(pcm, False, False)
-        self._wall += time.perf_counter() - t0
-        self._cpu += time.process_time() - c0
 
     def feed(self, audio: Audio) -> None:
         """The next piece of the utterance (any rate)."""
@@ -332,13 +344,17 @@ class Live:
         t0, c0 = time.perf_counter(), time.process_time()
         d = self._d
         raw = np.concatenate(self._raw) if self._raw else np.zeros(0, np.float32)
-        if self._whole and DENOISE:  # the lead-in's silence is no part of the background
-            lead = len(self._raw[0]) if self._raw else 0
-            raw = np.concatenate([raw[:lead], denoise(raw[lead:])])
+        lead = len(self._raw[0]) if self._raw else 0  # no part of the background
+        noise = background(raw[lead:]) if DENOISE else None
+        if self._whole and noise is not None:
+            f = Wiener(noise)
+            raw = np.concatenate([raw[:lead], f.feed(raw[lead:]), f.flush()])
         level = speech_level(raw)
         if self._whole:  # searched now, in one piece, with the utterance's own mean and level
             pcm = Audio(with_floor(raw, level, self._rng, FLOOR_DB)).pcm16()
             d._ps.process_raw(pcm, False, True)
+        elif self._filter is not None:  # what the filter still holds
+            self._decode(self._filter.flush())
         self.drop()
         warming = not d.warm and not self._whole
         if warming:  # decoded again with the estimate this utterance left
@@ -356,6 +372,7 @@ class Live:
         else:
             d.warm = True
             d.level = level
+            d.noise = noise
         conf = 0.0
         if self._confidence and words and hyp is not None:
             conf = max(0.0, min(1.0, d._ps.get_prob())) * GENERAL_WORD_FACTOR ** len(ood)
@@ -429,8 +446,9 @@ class CorpusRecognizer:
         old = self._decoder
         cmn = old.cmn() if old is not None and old.warm else None
         level = old.level if old is not None else DEFAULT_LEVEL
+        noise = old.noise if old is not None else None
         self._decoder = Decoder(
-            self.model, root / "domain.arpa", root / "domain.dict", cmn=cmn, level=level
+            self.model, root / "domain.arpa", root / "domain.dict", cmn, level, noise
         )
         self.lm = lm
         self.vocabulary = frozenset(w for s in corpus for w in s) | frozenset(words)
