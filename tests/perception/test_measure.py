@@ -19,7 +19,13 @@ from sortbot.perception.geometry import (
     sphere_segments,
     standing_poses,
 )
-from sortbot.perception.matching import l1, nearest_descriptors, set_distance, set_stats
+from sortbot.perception.matching import (
+    l1,
+    nearest_descriptors,
+    set_distance,
+    set_stats,
+    support,
+)
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.plane import Plane
 from sortbot.perception.pose import Pose, icp, ransac_pose, rigid_fit
@@ -118,6 +124,30 @@ def test_nearest_descriptors() -> None:
     scene = model[[3, 7, 11]] + 0.001
     i, j, d = nearest_descriptors(scene, model)
     assert j.tolist() == [3, 7, 11] and i.tolist() == [0, 1, 2] and (d < 0.1).all()
+
+
+def test_nearest_descriptors_on_the_models_support() -> None:
+    """Compared on the dimensions the model's descriptors use, as on all of them: the same
+    nearest descriptors and distances, the scene's values elsewhere counted in full."""
+    rng = np.random.default_rng(1)
+    model = rng.random((60, DESCRIPTOR_LEN)).astype(np.float32)
+    model[:, rng.random(DESCRIPTOR_LEN) < 0.7] = 0.0  # most bins empty, as CSHOT's colour part
+    scene = (model[rng.integers(0, 60, 25)] + rng.normal(0, 0.05, (25, DESCRIPTOR_LEN))).astype(
+        np.float32
+    )
+    cols = support(model)
+    assert (
+        0 < len(cols) < DESCRIPTOR_LEN
+        and (model[:, np.setdiff1d(range(DESCRIPTOR_LEN), cols)] == 0).all()
+    )
+    full = nearest_descriptors(scene, model)
+    on = nearest_descriptors(
+        scene, np.ascontiguousarray(model[:, cols]), columns=cols, norms2=(model * model).sum(1)
+    )
+    assert full[1].tolist() == on[1].tolist() and full[0].tolist() == on[0].tolist()
+    np.testing.assert_allclose(full[2], on[2], rtol=1e-4)
+    ratio = nearest_descriptors(scene, model, max_ratio=0.9)
+    assert set(ratio[0].tolist()) <= set(full[0].tolist())
 
 
 def test_arun_fit_ransac_and_icp_recover_a_pose() -> None:

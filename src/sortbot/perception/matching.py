@@ -56,16 +56,27 @@ def squared_norms(descriptors: npt.ArrayLike) -> npt.NDArray[np.float32]:
     return out
 
 
+def support(descriptors: npt.ArrayLike) -> npt.NDArray[np.int64]:
+    """The dimensions in which some descriptor of the set is non-zero. A CSHOT set has ~380 of
+    its 1344: the colour bins of large Lab differences stay empty on an object of few colours,
+    and they add nothing to a dot product with it (:func:`nearest_descriptors`)."""
+    d = np.asarray(descriptors)
+    return np.flatnonzero((d != 0).any(axis=0)).astype(np.int64)
+
+
 def nearest_descriptors(
     scene: npt.ArrayLike,
     model: npt.ArrayLike,
     max_ratio: float = 1.0,
     norms2: npt.NDArray[np.float32] | None = None,
+    columns: npt.NDArray[np.int64] | None = None,
 ) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.int64], npt.NDArray[np.float64]]:
     """For each scene descriptor, the nearest model descriptor (L2): (scene i, model j, dist).
 
     With ``max_ratio`` < 1, Lowe's ratio test keeps only distinctive matches. ``norms2``: the
     model's :func:`squared_norms`, when kept (a model's are computed once, not per cluster).
+    ``columns``: the model's :func:`support`, with ``model`` given on those columns only (every
+    other column of it is zero): the distances are the same, from a product ~3.5x smaller.
     """
     s = np.asarray(scene, dtype=np.float32)
     m = np.asarray(model, dtype=np.float32)
@@ -73,16 +84,18 @@ def nearest_descriptors(
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, np.zeros(0)
     mm = squared_norms(m) if norms2 is None else norms2
-    d2 = squared_norms(s)[:, None] + mm[None, :] - 2.0 * (s @ m.T)
+    ss = squared_norms(s)
+    on = s if columns is None else np.ascontiguousarray(s[:, columns])
+    d2 = ss[:, None] + mm[None, :] - 2.0 * (on @ m.T)
     np.maximum(d2, 0.0, out=d2)
-    k = min(2, len(m))
-    part = np.argpartition(d2, k - 1, axis=1)[:, :k]
+    i = np.arange(len(s))
+    if max_ratio >= 1.0 or len(m) < 2:  # the nearest only
+        j = np.argmin(d2, axis=1)
+        return i.astype(np.int64), j.astype(np.int64), np.sqrt(d2[i, j]).astype(np.float64)
+    part = np.argpartition(d2, 1, axis=1)[:, :2]
     pd = np.take_along_axis(d2, part, axis=1)
     order = np.argsort(pd, axis=1)
     part = np.take_along_axis(part, order, axis=1)
     pd = np.take_along_axis(pd, order, axis=1)
-    i = np.arange(len(s))
-    keep = np.ones(len(s), dtype=bool)
-    if max_ratio < 1.0 and k == 2:
-        keep = np.sqrt(pd[:, 0]) < max_ratio * np.sqrt(pd[:, 1])
+    keep = np.sqrt(pd[:, 0]) < max_ratio * np.sqrt(pd[:, 1])
     return i[keep].astype(np.int64), part[keep, 0].astype(np.int64), np.sqrt(pd[keep, 0])

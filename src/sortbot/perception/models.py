@@ -29,7 +29,7 @@ from sortbot.perception.arrays import Points, as_colors, as_points
 from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.features import FeatureParams, describe
 from sortbot.perception.grid import Grid
-from sortbot.perception.matching import SetStats, set_stats, squared_norms
+from sortbot.perception.matching import SetStats, set_stats, squared_norms, support
 from sortbot.perception.normals import estimate_normals
 from sortbot.perception.pose import model_grid
 from sortbot.perception.preprocess import voxel_grid
@@ -119,6 +119,16 @@ class ObjectModel:
     def norms2(self) -> npt.NDArray[np.float32]:
         """Each of ``descriptors32``'s squared norms (descriptor correspondences), once."""
         return squared_norms(self.descriptors32)
+
+    @functools.cached_property
+    def support(self) -> npt.NDArray[np.int64]:
+        """The descriptor dimensions some of the model's descriptors use (matching.support)."""
+        return support(self.descriptors32)
+
+    @functools.cached_property
+    def supported(self) -> npt.NDArray[np.float32]:
+        """``descriptors32`` on its ``support`` only: what correspondences compare, once."""
+        return np.ascontiguousarray(self.descriptors32[:, self.support])
 
     @functools.cached_property
     def _stats(self) -> SetStats:

@@ -59,20 +59,76 @@ def _fit(p: Points, q: Points) -> Pose:
     return Pose(r, cq - r @ cp)
 
 
-def _batch_fit(
-    p: npt.NDArray[np.float64], q: npt.NDArray[np.float64]
-) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-    """Arun's fit (eq. 10) for a batch of point triples: (B, 3, 3) each -> R (B,3,3), t (B,3)."""
-    cp, cq = p.mean(1), q.mean(1)
-    h = np.einsum("bki,bkj->bij", p - cp[:, None], q - cq[:, None])
-    u, _, vt = np.linalg.svd(h)
-    d = np.sign(np.linalg.det(np.einsum("bji,bkj->bik", vt, u)))
-    d[d == 0] = 1.0
-    vt = vt.copy()
-    vt[:, 2, :] *= d[:, None]
-    r = np.einsum("bji,bkj->bik", vt, u)  # V diag(1,1,d) U^T
-    t = cq - np.einsum("bij,bj->bi", r, cp)
-    return r, t
+@kernel
+def _best_triple(
+    p: Points,
+    q: Points,
+    pick: npt.NDArray[np.int64],
+    threshold: float,
+    inliers: npt.NDArray[np.bool_],
+) -> int:
+    """RANSAC's hypotheses: of the correspondence triples ``pick`` (rows of indices) that a
+    rigid motion can map (their distances agree within 2 ``threshold``, not collinear), the
+    one whose Arun fit (eq. 10) brings most correspondences within ``threshold`` (the first
+    such); its inliers into ``inliers``, their count returned (-1: no triple qualifies)."""
+    n = p.shape[0]
+    best = -1
+    h = np.empty((3, 3))
+    r = np.empty((3, 3))
+    here = np.empty(n, dtype=np.bool_)
+    e1 = np.empty(3)
+    e2 = np.empty(3)
+    for b in range(pick.shape[0]):
+        i0, i1, i2 = pick[b, 0], pick[b, 1], pick[b, 2]
+        worst, shortest = 0.0, math.inf
+        for u, v in ((i0, i1), (i0, i2), (i1, i2)):
+            dp = math.sqrt(
+                (p[u, 0] - p[v, 0]) ** 2 + (p[u, 1] - p[v, 1]) ** 2 + (p[u, 2] - p[v, 2]) ** 2
+            )
+            dq = math.sqrt(
+                (q[u, 0] - q[v, 0]) ** 2 + (q[u, 1] - q[v, 1]) ** 2 + (q[u, 2] - q[v, 2]) ** 2
+            )
+            worst = max(worst, abs(dp - dq))
+            shortest = min(shortest, dp)
+        for a in range(3):
+            e1[a] = p[i1, a] - p[i0, a]
+            e2[a] = p[i2, a] - p[i0, a]
+        cx = e1[1] * e2[2] - e1[2] * e2[1]
+        cy = e1[2] * e2[0] - e1[0] * e2[2]
+        cz = e1[0] * e2[1] - e1[1] * e2[0]
+        area = math.sqrt(cx * cx + cy * cy + cz * cz)
+        if not (worst <= 2 * threshold and area > 1e-6 and shortest > 0):
+            continue
+        cp = np.zeros(3)
+        cq = np.zeros(3)
+        for k in (i0, i1, i2):
+            for a in range(3):
+                cp[a] += p[k, a] / 3.0
+                cq[a] += q[k, a] / 3.0
+        h[:] = 0.0
+        for k in (i0, i1, i2):
+            for a in range(3):
+                for c in range(3):
+                    h[a, c] += (p[k, a] - cp[a]) * (q[k, c] - cq[c])
+        u_, _, vt = svd_small(h)
+        d = 1.0 if det3(u_) * det3(vt) >= 0 else -1.0
+        for a in range(3):  # V diag(1, 1, d) U^T
+            for c in range(3):
+                r[a, c] = vt[0, a] * u_[c, 0] + vt[1, a] * u_[c, 1] + d * vt[2, a] * u_[c, 2]
+        count = 0
+        for k in range(n):
+            dist2 = 0.0
+            for a in range(3):
+                m = r[a, 0] * (p[k, 0] - cp[0]) + r[a, 1] * (p[k, 1] - cp[1])
+                m += r[a, 2] * (p[k, 2] - cp[2]) + cq[a] - q[k, a]
+                dist2 += m * m
+            here[k] = math.sqrt(dist2) < threshold
+            if here[k]:
+                count += 1
+        if count > best:
+            best = count
+            inliers[:] = here
+    return best
 
 
 def ransac_pose(
@@ -95,20 +151,9 @@ def ransac_pose(
         if n <= 64
         else (rng.integers(0, n, size=(iterations, 3)))
     )
-    a, b = p[pick], q[pick]
-    # rigid correspondences preserve distances; degenerate (collinear) triples are useless
-    pairs = ([0, 0, 1], [1, 2, 2])
-    dp = np.linalg.norm(a[:, pairs[0]] - a[:, pairs[1]], axis=2)
-    dq = np.linalg.norm(b[:, pairs[0]] - b[:, pairs[1]], axis=2)
-    area = np.linalg.norm(np.cross(a[:, 1] - a[:, 0], a[:, 2] - a[:, 0]), axis=1)
-    ok = (np.abs(dp - dq).max(axis=1) <= 2 * threshold) & (area > 1e-6) & (dp.min(axis=1) > 0)
-    if not ok.any():
+    best_in = np.zeros(n, dtype=np.bool_)
+    if _best_triple(p, q, pick.astype(np.int64), float(threshold), best_in) < 0:
         raise PerceptionError("no consistent pose among the correspondences")
-    r, t = _batch_fit(a[ok], b[ok])
-    moved = np.einsum("bij,nj->bni", r, p) + t[:, None, :]
-    inl = np.linalg.norm(moved - q[None], axis=2) < threshold
-    best = int(np.argmax(inl.sum(axis=1)))
-    best_in = inl[best]
     if best_in.sum() < 3:
         raise PerceptionError("no consistent pose among the correspondences")
     pose = rigid_fit(p[best_in], q[best_in])
@@ -201,6 +246,44 @@ def _umeyama(
     return s
 
 
+@kernel
+def percentile_in_place(a: npt.NDArray[np.float64], q: float) -> float:
+    """``np.percentile(a, q)`` (its linear interpolation between the two nearest ranks) of a
+    non-empty array without NaN, found by selection in ``a`` itself (reordered): without the
+    copy and the NaN scan, ~2x faster (the ICP takes it of every model point each step)."""
+    n = a.shape[0]
+    rank = 1 + (n - 1) * (q / 100.0)
+    f = math.floor(rank)
+    frac = rank - f
+    k = int(f - 1)
+    lo, hi = 0, n - 1
+    while lo < hi:  # Hoare's selection: a[:k] <= a[k] <= a[k + 1:]
+        pivot = a[(lo + hi) // 2]
+        i, j = lo, hi
+        while i <= j:
+            while a[i] < pivot:
+                i += 1
+            while a[j] > pivot:
+                j -= 1
+            if i <= j:
+                a[i], a[j] = a[j], a[i]
+                i += 1
+                j -= 1
+        if k <= j:
+            hi = j
+        elif k >= i:
+            lo = i
+        else:
+            break
+    lower = a[k]
+    if k + 1 >= n:
+        return float(lower)
+    upper = a[k + 1]
+    for t in range(k + 2, n):
+        upper = min(upper, a[t])
+    return float(lower * (1 - frac) + upper * frac)
+
+
 #: How far (m) a posed model's lowest points may go under the floor: the model clouds' own
 #: noise near the table, and the voxel grid's.
 SINK = 0.004
@@ -241,7 +324,7 @@ def _icp(
             for k in range(m.shape[0]):
                 below[k] = m[k, 0] * axis[0] + m[k, 1] * axis[1] + m[k, 2] * axis[2]
             low = (
-                np.percentile(below, 2.0)
+                percentile_in_place(below, 2.0)
                 + (up[0] * t[0] + up[1] * t[1] + up[2] * t[2])
                 + floor[3]
                 + SINK

@@ -145,7 +145,8 @@ def _candidates(
 ) -> list[Candidate]:
     """The models whose colour and size band fit the cluster, nearest by eq. 6 first."""
     scene_stats = set_stats(feats.descriptors)
-    median_lab = lab(median)
+    cl, ca, cb = lab(median).reshape(-1)[:3].tolist()
+    median_lab = (float(cl), float(ca), float(cb))  # plain numbers: matched to every model
     vp = ctx.config.verify
     ranked = []
     for m in ctx.models:
@@ -288,7 +289,9 @@ def _hypothesis(
 def _descriptor_start(feats: Features, m: ObjectModel, threshold: float) -> Pose | None:
     """The model's pose from its descriptor correspondences with the cluster's: RANSAC over
     them, Arun's fit (eqs. 9-10); None when there are too few or no consistent pose."""
-    i, j, _ = nearest_descriptors(feats.descriptors, m.descriptors32, norms2=m.norms2)
+    i, j, _ = nearest_descriptors(
+        feats.descriptors, m.supported, norms2=m.norms2, columns=m.support
+    )
     if len(i) < 3:
         return None
     scene_kp = feats.points[feats.keypoints[i]]

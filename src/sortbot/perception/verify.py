@@ -63,15 +63,21 @@ def lab(rgb: npt.ArrayLike) -> npt.NDArray[np.float64]:
 
 
 def color_match(
-    model: ObjectModel, rgb: npt.ArrayLike, name: str, cielab: npt.ArrayLike | None = None
+    model: ObjectModel,
+    rgb: npt.ArrayLike,
+    name: str,
+    cielab: npt.ArrayLike | tuple[float, float, float] | None = None,
 ) -> tuple[float, str]:
     """(ΔE, colour name) of the model's colour nearest a cluster's median colour (``cielab``:
-    its :func:`lab`, when the caller has it already); a model without colour values matches
-    by name only (ΔE 0 or infinite)."""
+    its :func:`lab`, when the caller has it already, as an array or three plain numbers); a
+    model without colour values matches by name only (ΔE 0 or infinite)."""
     if not model.rgb:
         return (0.0, name) if (not model.colors or name in model.colors) else (np.inf, name)
-    c = lab(rgb) if cielab is None else np.asarray(cielab, dtype=np.float64)
-    cl, ca, cb = c.reshape(-1)[:3].tolist()
+    if isinstance(cielab, tuple):  # a cluster's, matched against every model: no arrays
+        cl, ca, cb = cielab
+    else:
+        c = lab(rgb) if cielab is None else np.asarray(cielab, dtype=np.float64)
+        cl, ca, cb = c.reshape(-1)[:3].tolist()
     # a model has one to three colours: plain floats, not arrays (called per model per cluster)
     best, name = math.inf, model.colors[0]
     for (ml, ma, mb), cname in zip(model.lab_values, model.colors, strict=True):

@@ -26,6 +26,7 @@ from sortbot.perception.geometry import sphere_segments
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.normals import estimate_normals
 from sortbot.perception.pipeline import perceive
+from sortbot.perception.pose import ransac_pose
 from sortbot.sensor import KINECT_V1, RGBDFrame
 from sortbot.workcell import TABLE
 from sortbot.workcell.layout import KINECT_MOUNT
@@ -136,6 +137,8 @@ def warm_up(
             convex_segments(pts, estimate_normals(pts, 0.01), 0.008)
             sphere_segments(pts)
             color_split(result.colors[:: max(1, len(result.colors) // 2000)])
+            # the descriptor pose's RANSAC, which this scene's sphere and box need no more of
+            ransac_pose(pts[:50], pts[:50], 0.01)
     return time.perf_counter() - start
 
 
