@@ -13,9 +13,9 @@ import json
 import os
 import stat
 import tempfile
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 #: Default cap for a human-editable data file (case bases, lexicons, learned cases).
 MAX_DATA_BYTES = 64 * 1024 * 1024
@@ -137,6 +137,30 @@ def write_bytes_atomic(path: Path, data: bytes) -> None:
 def write_text_atomic(path: Path, text: str) -> None:
     """Write UTF-8 ``text`` to ``path`` atomically (the module's rules)."""
     write_bytes_atomic(path, text.encode("utf-8"))
+
+
+T = TypeVar("T")
+
+
+def cached(
+    path: Path,
+    key: str,
+    load: Callable[[bytes, str], T | None],
+    build: Callable[[], T],
+    dump: Callable[[T, str], bytes],
+) -> T:
+    """What ``build`` makes, kept in the cache file ``path`` under ``key``: read back when
+    ``load`` finds it current (None: stale or damaged, it is then built again), else built and
+    written for next time, atomically and at best (without a cache folder it still works, just
+    slower next time)."""
+    with contextlib.suppress(OSError):
+        found = load(path.read_bytes(), key)
+        if found is not None:
+            return found
+    made = build()
+    with contextlib.suppress(OSError):
+        write_bytes_atomic(path, dump(made, key))
+    return made
 
 
 def umask() -> int:

@@ -16,13 +16,10 @@ have it (best first); loading them is two string splits, a lookup a binary searc
 from __future__ import annotations
 
 import array
-import contextlib
 import gzip
 import importlib.util
 import json
-import os
 import re
-import tempfile
 from collections import Counter
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -31,6 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from sortbot import cache_dir
+from sortbot.datafile import cached
 from sortbot.language.errors import LanguageError
 
 MAGIC = b"sortbot-cedict 3\n"
@@ -326,22 +324,15 @@ def load_cedict(folder: Path | None = None) -> Cedict:
     st = src.stat()
     key = f"{DATA_FILE}-{st.st_size}-{int(st.st_mtime)}"
     path = (folder or cache_dir() / "cedict") / "cedict.index"
-    with contextlib.suppress(OSError):
-        found = _load(path.read_bytes(), key)
-        if found is not None:
-            return found
-    try:
-        with gzip.open(src, "rt", encoding="utf-8") as f:
-            entries = parse_entries(f, source=str(src))
-    except (OSError, EOFError, UnicodeDecodeError) as err:
-        raise LanguageError(f"{src}: cannot read CC-CEDICT ({err})") from None
-    from sortbot.language.zh.dictionary import load_table  # frequencies, at build time only
 
-    index = build_index(entries, load_table().freq)
-    with contextlib.suppress(OSError):  # no cache folder: still works, just slower next time
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".cedict.")
-        with os.fdopen(fd, "wb") as out:
-            out.write(_dump(index, key))
-        os.replace(tmp, path)
-    return index
+    def build() -> Cedict:
+        try:
+            with gzip.open(src, "rt", encoding="utf-8") as f:
+                entries = parse_entries(f, source=str(src))
+        except (OSError, EOFError, UnicodeDecodeError) as err:
+            raise LanguageError(f"{src}: cannot read CC-CEDICT ({err})") from None
+        from sortbot.language.zh.dictionary import load_table  # frequencies, at build only
+
+        return build_index(entries, load_table().freq)
+
+    return cached(path, key, _load, build, _dump)

@@ -14,7 +14,7 @@ from typing import Any
 
 from sortbot import data_dir
 from sortbot.datafile import read_json_object
-from sortbot.language.bridge import Bridge, is_han
+from sortbot.language.bridge import Bridge, is_han, singulars
 from sortbot.language.errors import LanguageError
 
 KINDS = ("colors", "sizes", "locations", "names")
@@ -93,7 +93,7 @@ class Lexicon:
             hits = self.lookup(v, lang, kind)
             if hits:
                 return hits[0].key
-        for base in _singulars(v) if kind == "names" else ():  # a map may say "grapes"
+        for base in singulars(v) if kind == "names" else ():  # a map may say "grapes"
             hits = self.lookup(base, "en", kind)
             if hits:
                 return hits[0].key
@@ -114,26 +114,6 @@ class Lexicon:
             if lang == "en" and is_han(key):
                 return self.bridge.english_word(key) or key
         return key
-
-
-def _singulars(word: str) -> tuple[str, ...]:
-    """The singular forms an English plural map value may have, most specific first
-    ("berries" -> "berry", "boxes" -> "box", "grapes" -> "grape"); () when it is no plural.
-
-    >>> _singulars("cherries")
-    ('cherry', 'cherrie', 'cherri')
-    >>> _singulars("kiwi")
-    ()
-    """
-    if not word.isascii() or len(word) < 3 or not word.endswith("s") or word.endswith("ss"):
-        return ()
-    out = []
-    if word.endswith("ies"):
-        out.append(word[:-3] + "y")
-    out.append(word[:-1])
-    if word.endswith("es"):
-        out.append(word[:-2])
-    return tuple(out)
 
 
 def _concept(kind: str, key: str, entry: Any, source: str) -> Concept:

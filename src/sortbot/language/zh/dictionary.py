@@ -14,10 +14,7 @@ from __future__ import annotations
 
 import array
 import bisect
-import contextlib
 import json
-import os
-import tempfile
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import cache
@@ -27,6 +24,7 @@ from typing import Any
 import jieba
 
 from sortbot import cache_dir
+from sortbot.datafile import cached
 from sortbot.language.errors import LanguageError
 
 MAGIC = b"sortbot-jieba-table 1\n"
@@ -131,19 +129,12 @@ def load_table(folder: Path | None = None) -> WordTable:
         raise LanguageError(f"{src}: jieba dictionary is missing ({err})") from None
     key = f"jieba-{jieba.__version__}-{st.st_size}-{int(st.st_mtime)}"
     path = (folder or cache_dir() / "jieba") / "dict.table"
-    with contextlib.suppress(OSError):
-        table = _load(path.read_bytes(), key)
-        if table is not None:
-            return table
-    with src.open(encoding="utf-8") as f:
-        table = build_table(f, source=str(src))
-    with contextlib.suppress(OSError):  # no cache folder: still works, just slower next time
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".dict.")
-        with os.fdopen(fd, "wb") as out:
-            out.write(_dump(table, key))
-        os.replace(tmp, path)
-    return table
+
+    def build() -> WordTable:
+        with src.open(encoding="utf-8") as f:
+            return build_table(f, source=str(src))
+
+    return cached(path, key, _load, build, _dump)
 
 
 class _Freq:
