@@ -8,9 +8,10 @@ whose gloss it is, and a reply names an English-valued object in Chinese (button
 the measure word CEDICT gives it (CL:根[gen1]).
 
 The package's file is read directly (its API parses 122k lines on every start). Built once into
-our cache folder (``cache_dir()/cedict``) as two sorted, newline-joined tables: each simplified
-headword with its noun glosses and classifiers, and each gloss phrase with the headwords that
-have it (best first); loading them is two string splits, a lookup a binary search.
+our cache folder (``cache_dir()/cedict``) as two sorted tables: each simplified headword with
+its noun glosses and classifiers, and each gloss phrase with the headwords that have it (best
+first); the file's bytes are used in place (loading is reading them, a few milliseconds), a
+lookup is a binary search (~35 us).
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ import importlib.util
 import json
 import re
 from collections import Counter
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -72,16 +73,17 @@ class Entry:
 
 @dataclass(frozen=True)
 class Table:
-    """Sorted UTF-8 keys with a value each, as two blobs and their offsets (read-only).
+    """Sorted UTF-8 keys with a value each: two blobs in one buffer and their end offsets.
 
-    Nothing is split at load: a lookup binary-searches the key blob (UTF-8 byte order is code
-    point order).
+    Nothing is split or copied at load: the buffer is the cache file's bytes, and a lookup
+    binary-searches the keys (UTF-8 byte order is code point order).
     """
 
-    keys: bytes
-    key_ends: array.array[int]
-    values: bytes
-    value_ends: array.array[int]
+    buf: bytes
+    key_at: int  # where the key blob starts in buf
+    key_ends: Sequence[int]  # end of each key, from key_at
+    value_at: int
+    value_ends: Sequence[int]
 
     @classmethod
     def of(cls, rows: dict[str, str]) -> Table:
@@ -96,22 +98,31 @@ class Table:
             at += len(v)
             value_ends.append(at)
         keys = b"".join(k for k, _ in encoded)
-        return cls(keys, key_ends, b"".join(v for _, v in encoded), value_ends)
+        return cls(keys + b"".join(v for _, v in encoded), 0, key_ends, len(keys), value_ends)
 
     def __len__(self) -> int:
         return len(self.key_ends)
 
+    def blobs(self) -> tuple[bytes, bytes]:
+        """The key and the value blob."""
+        key_size = self.key_ends[-1] if len(self) else 0
+        value_size = self.value_ends[-1] if len(self) else 0
+        return (
+            bytes(self.buf[self.key_at : self.key_at + key_size]),
+            bytes(self.buf[self.value_at : self.value_at + value_size]),
+        )
+
     def get(self, key: str) -> str | None:
         target = key.encode("utf-8")
-        ends = self.key_ends
+        ends, buf, base = self.key_ends, self.buf, self.key_at
         lo, hi = 0, len(ends)
         while lo < hi:
             mid = (lo + hi) // 2
-            start = ends[mid - 1] if mid else 0
-            found = self.keys[start : ends[mid]]
+            found = buf[base + (ends[mid - 1] if mid else 0) : base + ends[mid]]
             if found == target:
-                vstart = self.value_ends[mid - 1] if mid else 0
-                return self.values[vstart : self.value_ends[mid]].decode("utf-8")
+                vends, vbase = self.value_ends, self.value_at
+                value = buf[vbase + (vends[mid - 1] if mid else 0) : vbase + vends[mid]]
+                return value.decode("utf-8")
             if found < target:
                 lo = mid + 1
             else:
@@ -266,41 +277,45 @@ def build_index(entries: dict[str, Entry], frequency: Callable[[str], int]) -> C
 
 def _dump(index: Cedict, key: str) -> bytes:
     tables = (index.senses, index.headwords)
-    header = {"key": key, "sizes": [[len(t.keys), len(t.values), len(t)] for t in tables]}
-    head = json.dumps(header).encode("utf-8")
+    blobs = [t.blobs() for t in tables]
+    sizes = [[len(k), len(v), len(t)] for t, (k, v) in zip(tables, blobs, strict=True)]
+    head = json.dumps({"key": key, "sizes": sizes}).encode("utf-8")
     body = b"".join(
-        t.keys + t.values + t.key_ends.tobytes() + t.value_ends.tobytes() for t in tables
+        k + v + array.array("I", t.key_ends).tobytes() + array.array("I", t.value_ends).tobytes()
+        for t, (k, v) in zip(tables, blobs, strict=True)
     )
     return MAGIC + f"{len(head)}\n".encode() + head + body
 
 
 def _load(data: bytes, key: str) -> Cedict | None:
-    """Parse a cache file; ``None`` when it is stale or damaged (it is then rebuilt)."""
+    """Read a cache file's tables in place; ``None`` when it is stale or damaged (it is then
+    rebuilt)."""
     try:
-        if not data.startswith(MAGIC):
+        if data[: len(MAGIC)] != MAGIC:
             return None
-        line, rest = data[len(MAGIC) :].split(b"\n", 1)
-        header: dict[str, Any] = json.loads(rest[: int(line)])
+        newline = data.find(b"\n", len(MAGIC))
+        head_size = int(data[len(MAGIC) : newline])
+        at = newline + 1 + head_size
+        header: dict[str, Any] = json.loads(data[newline + 1 : at])
         if header.get("key") != key:
             return None
-        at = int(line)
+        view = memoryview(data)
         tables = []
         for key_size, value_size, count in header["sizes"]:
-            keys = rest[at : at + key_size]
-            at += key_size
-            values = rest[at : at + value_size]
-            at += value_size
-            key_ends, value_ends = array.array("I"), array.array("I")
-            for ends in (key_ends, value_ends):
-                ends.frombytes(rest[at : at + count * ends.itemsize])
-                at += count * ends.itemsize
-            if len(keys) != key_size or len(value_ends) != count:
+            key_at, value_at = at, at + key_size
+            at = value_at + value_size
+            key_ends = view[at : at + 4 * count].cast("I")
+            value_ends = view[at + 4 * count : at + 8 * count].cast("I")
+            at += 8 * count
+            if len(value_ends) != count or (count and key_ends[-1] != key_size):
                 return None
-            tables.append(Table(keys, key_ends, values, value_ends))
-        if at != len(rest) or len(tables) != 2:
+            if count and value_ends[-1] != value_size:
+                return None
+            tables.append(Table(data, key_at, key_ends, value_at, value_ends))
+        if at != len(data) or len(tables) != 2:
             return None
         return Cedict(tables[0], tables[1])
-    except (ValueError, KeyError, TypeError):
+    except (ValueError, KeyError, TypeError, IndexError):
         return None
 
 
