@@ -178,3 +178,26 @@ def test_what_is_in_a_container_is_taken_from_there(english: Language, desk: Sem
     assert stated.obj.within.name == "bin" and stated.obj.color == "red"
     meant = english.parse("it should be in the bin", vocab)
     assert meant.dest.name == "bin", meant
+
+
+# -- "X, not Y": what the second phrase names is left out of the first --------------------------
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("the mugs, not the blue one, into the bin", {1}, BIN),
+        ("put the pens in the back tray, not the red one", {4}, BACK_TRAY),
+        # a nameless phrase that leaves out one of the containers named is about them
+        ("put the mugs in a tray, not the back one", {1, 2}, FRONT_TRAY),
+        ("put the mugs in the front tray, not in the back tray", {1, 2}, FRONT_TRAY),
+    ],
+)
+def test_not_after_a_phrase_leaves_out(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_en, say, scene=desk), moved, to)
+
+
+def test_not_after_a_bare_plural(session_en: SessionFactory, desk: SemanticMap) -> None:
+    """ "Mugs, not the one on the left": the one on the right, then where it goes."""
+    replies = talk(session_en, "mugs, not the one on the left", "the bin", scene=desk)
+    _confirmed(replies, {2}, BIN)

@@ -191,7 +191,11 @@ class Markers:
 
 @cache
 def _whole_word(phrase: str) -> re.Pattern[str]:
-    return re.compile(rf"(?<![\w']){re.escape(phrase)}(?![\w'])")
+    """The phrase as whole words; a phrase that starts or ends with a mark (", not") is bounded
+    by that mark on that side."""
+    before = r"(?<![\w'])" if re.match(r"[\w']", phrase) else ""
+    after = r"(?![\w'])" if re.search(r"[\w']$", phrase) else ""
+    return re.compile(before + re.escape(phrase) + after)
 
 
 #: Where a marker has a gap of words ("put … back").

@@ -86,7 +86,7 @@ class Reading(SessionCore):
             # 放哪儿都行，除了左边的 / "where?" - 除了左边的都行, "anywhere but the left one":
             # one of the containers
             spec = replace(spec, name=dest.name, names=dest.names or self.vocab.containers)
-        elif nameless and _last_said(text, ex.excluded, main) == "dest":
+        elif nameless and _last_said(text, ex.excluded, main, m) == "dest":
             # "into any basket except the green one": the one is a basket, when it leaves some
             # of those baskets out and some in ("all the plums in the box except the one on
             # the far right", with one box, is about the plums)
@@ -158,10 +158,14 @@ class Reading(SessionCore):
         return replace(m, name=None, names=frozenset(), unknown_name=m.word)
 
 
-def _last_said(text: str, excluded: str, main: Parse) -> str | None:
+def _last_said(text: str, excluded: str, main: Parse, markers: Markers) -> str | None:
     """Which of the main part's phrases was named last before the excluded one ("obj" or
-    "dest"): a nameless excluded phrase ("the green one") is one of those."""
+    "dest"): a nameless excluded phrase ("the green one") is one of those. The marker is no
+    part of what is between them (", not the back one": its comma is no clause break)."""
     before = text.lower()[: max(text.lower().find(excluded.lower()), 0)]
+    marks = [s for s, _ in markers.find(before, markers.excepts)]
+    if marks and before[marks[-1]] in ",，":
+        before = before[: marks[-1]]
     at = {
         role: before.rfind(m.word.lower())
         for role, m in (("obj", main.obj), ("dest", main.dest))
