@@ -15,7 +15,6 @@ from typing import Literal, Protocol
 from sortbot import data_dir
 from sortbot.dialogue.errors import DialogueError
 from sortbot.language.lexicon import Lexicon
-from sortbot.language.zh.wordlists import load_wordlists
 
 EN_NUMBERS = [
     "zero",
@@ -273,6 +272,9 @@ class ChineseWording:
     sentence_gap = ""
 
     def __init__(self, lexicon: Lexicon) -> None:
+        # imported here: the zh package loads jieba, which an English session never needs
+        from sortbot.language.zh.wordlists import load_wordlists
+
         self.lexicon = lexicon
         self._counting = load_wordlists(data_dir() / "lexicon" / "zh.json").counting_measures
         self._measures: dict[str, str] = {}
