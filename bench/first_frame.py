@@ -40,7 +40,8 @@ def main() -> int:
         f"kernels {kernels.mode()}: import {ms * (t1 - t0):.0f} ms (CPU {ms * (c1 - c0):.0f}), "
         f"models {ms * (t2 - t1):.0f} ({ms * (c2 - c1):.0f}), first frame {ms * (t4 - t3):.0f} "
         f"({ms * (c4 - c3):.0f}), warm {ms * (t5 - t4):.0f} ({ms * (c5 - c4):.0f}); numba "
-        f"imported: {'numba' in sys.modules}, scipy: {any(m.startswith('scipy') for m in sys.modules)}"
+        f"imported: {'numba' in sys.modules}, scipy: {any(m.startswith('scipy') for m in sys.modules)}, "
+        f"numpy.ma: {'numpy.ma' in sys.modules}"
     )
     for name, result in (("first", first), ("warm", warm)):
         print(f"{name:>6}: " + " ".join(f"{k}={v:.0f}" for k, v in result.timings.items()))

@@ -92,6 +92,7 @@ from sortbot.perception.warmup import synthetic_frame
 m = perceive(synthetic_frame(), load_models()).map
 print(json.dumps({"mode": kernels.mode(), "numba": "numba" in sys.modules,
     "scipy": any(name.startswith("scipy") for name in sys.modules),
+    "numpy.ma": "numpy.ma" in sys.modules,
     "fallbacks": kernels.fallbacks(),
     "objects": [(o.name, o.color, o.x, o.y, o.z, o.size) for o in m]}))
 """
@@ -108,6 +109,7 @@ def test_the_compiled_kernels_give_numbas_map_without_numba() -> None:
     jit = _run(_PERCEIVE, "jit")
     assert aot["mode"] == "aot" and not aot["numba"] and aot["fallbacks"] == []
     assert not aot["scipy"]  # no LAPACK or BLAS call in a kernel (they import scipy.linalg)
+    assert not aot["numpy.ma"]  # np.unique imports it (~40 ms of a first frame): arrays.unique
     assert jit["mode"] == "jit" and jit["numba"]
     assert aot["objects"] == jit["objects"] and jit["objects"]
 

@@ -35,8 +35,10 @@ def test_cached_models_are_the_models_and_give_the_same_map(cache_in: Path) -> N
         assert np.array_equal(a.stats().std, b.stats().std)
         assert a.stats().count == b.stats().count
         assert a.grid.cell == b.grid.cell
-        for attr in ("origin", "dims", "order", "starts"):
+        for attr in ("origin", "dims", "order", "starts", "gaps"):
             assert np.array_equal(getattr(a.grid, attr), getattr(b.grid, attr))
+        assert np.array_equal(a.norms2, b.norms2) and np.array_equal(a.support, b.support)
+        assert np.array_equal(a.supported, b.supported)
     frame = synthetic_frame()
     assert perceive(frame, fresh).map == perceive(frame, cached).map
 

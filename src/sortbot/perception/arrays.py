@@ -34,3 +34,18 @@ def positive(value: float, name: str) -> float:
     if not (np.isfinite(value) and value > 0):
         raise PerceptionError(f"{name} must be a positive number, got {value}")
     return float(value)
+
+
+def unique(values: npt.ArrayLike) -> npt.NDArray[np.generic]:
+    """The sorted distinct values of a 1-D array without NaN: ``np.unique``'s, which asks
+    numpy.ma whether the array is masked, importing it (~40 ms of a fresh process's first
+    frame); this sorts and keeps each first of equal neighbours, as ``np.unique`` does.
+
+    >>> unique([3, 1, 3, 2]).tolist()
+    [1, 2, 3]
+    """
+    s = np.sort(np.asarray(values).ravel())
+    keep = np.ones(len(s), dtype=np.bool_)
+    np.not_equal(s[1:], s[:-1], out=keep[1:])
+    out: npt.NDArray[np.generic] = s[keep]
+    return out

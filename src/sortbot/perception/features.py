@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.perception.arrays import Index, Points, as_colors, as_points
+from sortbot.perception.arrays import Index, Points, as_colors, as_points, unique
 from sortbot.perception.errors import given
 from sortbot.perception.iss import ISSParams, iss_keypoints, uniform_keypoints
 from sortbot.perception.lrf import Frames
@@ -69,7 +69,8 @@ def describe(
         pts, col = vp, given(vc, "the colours of the downsampled points")
     nrm = estimate_normals(pts, params.normal_radius) if normals is None else normals
     iss = _iss(pts, params)
-    kp = np.union1d(iss, uniform_keypoints(pts, params.uniform_spacing)).astype(np.int64)
+    kp = unique(np.concatenate([iss, uniform_keypoints(pts, params.uniform_spacing)]))
+    kp = kp.astype(np.int64)
     if len(kp) > params.max_keypoints:
         rng = np.random.default_rng(len(pts))  # deterministic per cloud
         kp = np.sort(rng.choice(kp, params.max_keypoints, replace=False))
@@ -89,4 +90,4 @@ def _iss(pts: Points, params: FeatureParams) -> Index:
         return np.zeros(0, dtype=np.int64)
     # the cloud's point nearest each (a handful per object: a dense distance table is cheap)
     d2 = (found * found).sum(1)[:, None] - 2.0 * found @ pts.T + (pts * pts).sum(1)[None, :]
-    return np.unique(np.argmin(d2, axis=1)).astype(np.int64)
+    return unique(np.argmin(d2, axis=1)).astype(np.int64)

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.perception.arrays import Points, as_points
+from sortbot.perception.arrays import Points, as_points, unique
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.kernels import kernel
 from sortbot.perception.linalg import lstsq_small
@@ -95,7 +95,7 @@ def _min_area_rect(
         mid = (xy.max(0) + xy.min(0)) / 2 if len(xy) else np.zeros(2)
         return float(span.max()), float(span.min()), mid, np.array([1.0, 0.0])
     edges = np.roll(hull, -1, axis=0) - hull
-    angles = np.unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), np.pi / 2))
+    angles = unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), np.pi / 2))
     c, s_ = np.cos(angles), np.sin(angles)
     u = hull @ np.stack([c, s_])  # (H, A): coordinates along each candidate side
     v = hull @ np.stack([-s_, c])

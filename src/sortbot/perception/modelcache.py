@@ -28,7 +28,7 @@ import numpy.typing as npt
 from sortbot.perception.grid import Grid
 from sortbot.perception.matching import SetStats
 
-FORMAT = 1
+FORMAT = 2
 #: Per model: each an array whose first axis is concatenated over the models.
 KINDS = (
     "keypoints",
@@ -41,6 +41,9 @@ KINDS = (
     "grid_dims",
     "grid_order",
     "grid_starts",
+    "grid_gaps",
+    "norms2",
+    "support",
 )
 Arrays = dict[str, npt.NDArray[Any]]
 
@@ -86,6 +89,9 @@ def arrays_of(model: Any) -> tuple[Arrays, float, int]:
         "grid_dims": grid.dims[None],
         "grid_order": grid.order,
         "grid_starts": grid.starts,
+        "grid_gaps": grid.gaps,
+        "norms2": model.norms2,
+        "support": model.support,
     }
     return arrays, grid.cell, stats.count
 

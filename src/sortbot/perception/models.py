@@ -458,11 +458,12 @@ def _cache_folder(root: Path) -> Path | None:
 
 def _derived(model: ObjectModel, arrays: dict[str, Any], cell: float, count: int) -> None:
     """Give a model loaded from the cache the derived data it would compute on first use (its
-    cached properties): eq. 7's statistics, float32 descriptors and the search grid."""
+    cached properties): eq. 7's statistics, float32 descriptors, the search grid and its gaps,
+    the descriptors' squared norms and support."""
     space = vars(model)  # a cached_property's value lives here (the dataclass is frozen)
     space["_stats"] = SetStats(arrays["centroid"][0], arrays["std"][0], count)
     space["descriptors32"] = np.asarray(model.descriptors, dtype=np.float32)
-    space["grid"] = Grid(
+    grid = Grid(
         model.cloud,
         arrays["grid_origin"][0],
         cell,
@@ -470,6 +471,10 @@ def _derived(model: ObjectModel, arrays: dict[str, Any], cell: float, count: int
         arrays["grid_order"],
         arrays["grid_starts"],
     )
+    vars(grid)["gaps"] = arrays["grid_gaps"]  # its cached property, as computed
+    space["grid"] = grid
+    space["norms2"] = arrays["norms2"]
+    space["support"] = arrays["support"]
 
 
 def _model_rest(entry: Any) -> ModelRest:

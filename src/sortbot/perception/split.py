@@ -8,7 +8,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from sortbot.perception.arrays import Index
+from sortbot.perception.arrays import Index, unique
 from sortbot.perception.cluster import (
     color_split,
     convex_segments,
@@ -197,7 +197,8 @@ def _splitters(ctx: Context) -> tuple[Callable[[Index], list[Index]], ...]:
     def by_sphere(idx: Index) -> list[Index]:
         parts = [idx[p] for p in sphere_segments(pts[idx], min_inliers=half)]
         taken = np.concatenate(parts) if parts else np.zeros(0, np.int64)
-        rest = np.setdiff1d(idx, taken)
+        kept = unique(idx)  # np.setdiff1d's result, without numpy.ma (arrays.unique)
+        rest = kept[~np.isin(kept, taken)]
         return parts + [rest[c] for c in euclidean_clusters(pts[rest], tol, half)]
 
     return by_crease, by_colour, by_sphere
