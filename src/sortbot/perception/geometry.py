@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.perception.arrays import Points, as_points, unique
+from sortbot.perception.arrays import Points, as_points, percentile, unique
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.kernels import kernel
 from sortbot.perception.linalg import lstsq_small
@@ -113,12 +113,12 @@ def extent_on_table(points: npt.ArrayLike, plane: Plane, trim: float = 1.0) -> E
     if len(pts) < 3:
         raise PerceptionError(f"an object needs at least 3 points, got {len(pts)}")
     heights = plane.heights(pts)
-    top = float(np.percentile(heights, 100 - trim))
+    top = percentile(heights, 100 - trim)
     basis = plane_basis(plane)
     xy = pts @ basis.T
     if trim > 0 and len(xy) > 50:  # drop the trim% farthest from the median (stray points)
         d = np.linalg.norm(xy - np.median(xy, axis=0), axis=1)
-        xy = xy[d <= np.percentile(d, 100 - trim)]
+        xy = xy[d <= percentile(d, 100 - trim)]
     length, width, mid, side = _min_area_rect(xy)
     n = np.array(plane.normal)
     on_plane = mid @ basis - plane.d * n  # the footprint centre, on the plane

@@ -20,7 +20,7 @@ import numpy.typing as npt
 from threadpoolctl import ThreadpoolController
 
 from sortbot.perception import kernels
-from sortbot.perception.arrays import Colors, Index, Points
+from sortbot.perception.arrays import Colors, Index, Points, percentile
 from sortbot.perception.color import ColorTable
 from sortbot.perception.config import PerceptionConfig
 from sortbot.perception.context import Clock, Context, View
@@ -245,7 +245,7 @@ def _cut_by_border(
             continue
         idx = np.concatenate([clusters[c] for c in d.clusters])
         pts = ctx.points[idx]
-        on_table = float(np.percentile(ctx.plane.heights(pts), 2)) <= tallest
+        on_table = percentile(ctx.plane.heights(pts), 2.0) <= tallest
         if on_table and near_border(*pixels(pts, ctx.view.K), ctx.view.depth.shape):
             out.append(d)
     return out
