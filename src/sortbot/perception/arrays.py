@@ -71,3 +71,20 @@ def percentile(values: npt.ArrayLike, q: float) -> float:
     gamma = at - lo
     step = above - below  # numpy's _lerp: from the nearer end
     return above - step * (1.0 - gamma) if gamma >= 0.5 else below + step * gamma
+
+
+def median_rows(values: npt.ArrayLike) -> npt.NDArray[Any]:
+    """``np.median(values, axis=0)`` of a non-empty (N, K) array without NaN, as np.median
+    computes it (the mean of the middle one or two values of each column, from one
+    ``np.partition``; float64 of integers, the input's own float type of floats), without its
+    asking numpy.ma whether the result is masked (importing it in a fresh process).
+
+    >>> median_rows([[1, 4], [3, 2], [2, 9], [8, 1]]).tolist()
+    [2.5, 3.0]
+    """
+    a = np.asarray(values)
+    mid = a.shape[0] // 2
+    if a.shape[0] % 2:
+        return np.asarray(np.partition(a, mid, axis=0)[mid : mid + 1].mean(axis=0))
+    part = np.partition(a, [mid - 1, mid], axis=0)
+    return np.asarray(part[mid - 1 : mid + 1].mean(axis=0))

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.perception.arrays import Index, Points, as_colors, as_points, positive
+from sortbot.perception.arrays import Index, Points, as_colors, as_points, median_rows, positive
 from sortbot.perception.grid import Cells, build_grid, radius_neighbors
 from sortbot.perception.kernels import kernel
 from sortbot.perception.shot import rgb_to_lab
@@ -314,7 +314,7 @@ def color_split(
         labels = np.argmin(d, axis=1).astype(np.int64)
         if labels.min() == labels.max():
             return None
-        centres = np.stack([np.median(lab[labels == k], axis=0) for k in (0, 1)])
+        centres = np.stack([median_rows(lab[labels == k]) for k in (0, 1)])
     if np.linalg.norm(centres[0] - centres[1]) < min_delta_e:
         return None
     return labels

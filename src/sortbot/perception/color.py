@@ -15,6 +15,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot import data_dir
+from sortbot.perception.arrays import median_rows
 from sortbot.perception.errors import PerceptionError
 
 
@@ -79,7 +80,7 @@ def median_color(rgb: npt.ArrayLike) -> npt.NDArray[np.uint8]:
     c = np.asarray(rgb)
     if c.ndim != 2 or c.shape[1] != 3 or len(c) == 0:
         raise PerceptionError(f"colours must be a non-empty (N, 3) array, got {c.shape}")
-    out: npt.NDArray[np.uint8] = np.median(c, axis=0).round().astype(np.uint8)
+    out: npt.NDArray[np.uint8] = median_rows(c).round().astype(np.uint8)
     return out
 
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from sortbot.perception.arrays import Points, as_points, percentile, unique
+from sortbot.perception.arrays import Points, as_points, median_rows, percentile, unique
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.kernels import kernel
 from sortbot.perception.linalg import lstsq_small
@@ -117,7 +117,7 @@ def extent_on_table(points: npt.ArrayLike, plane: Plane, trim: float = 1.0) -> E
     basis = plane_basis(plane)
     xy = pts @ basis.T
     if trim > 0 and len(xy) > 50:  # drop the trim% farthest from the median (stray points)
-        d = np.linalg.norm(xy - np.median(xy, axis=0), axis=1)
+        d = np.linalg.norm(xy - median_rows(xy), axis=1)
         xy = xy[d <= percentile(d, 100 - trim)]
     length, width, mid, side = _min_area_rect(xy)
     n = np.array(plane.normal)
