@@ -26,7 +26,7 @@ from sortbot.perception.matching import (
     set_stats,
     support,
 )
-from sortbot.perception.models import ObjectModel
+from sortbot.perception.models import ObjectModel, smooth_cloud
 from sortbot.perception.plane import Plane
 from sortbot.perception.pose import Pose, icp, ransac_pose, rigid_fit
 from sortbot.perception.shot import DESCRIPTOR_LEN
@@ -219,3 +219,18 @@ def test_colour_split_of_two_colours_and_not_of_one() -> None:
     labels = color_split(rgb)
     assert labels is not None and len(set(labels[:50])) == 1 and labels[0] != labels[-1]
     assert color_split(np.array([[200, 30, 35]] * 30, np.uint8)) is None
+
+
+def test_a_model_cloud_is_smoothed_onto_its_surface() -> None:
+    # a 6 cm ball seen with ~1.5 mm of depth noise, as the union of a model's views is
+    rng = np.random.default_rng(3)
+    d = rng.normal(size=(3000, 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    noisy = d * (0.03 + rng.normal(0.0, 0.0015, (3000, 1)))
+    lone = np.array([[0.2, 0.0, 0.0]])  # too few neighbours to fit a plane to: it stays
+    out = smooth_cloud(np.vstack((noisy, lone)), 0.009)
+    before = np.abs(np.linalg.norm(noisy, axis=1) - 0.03)
+    after = np.abs(np.linalg.norm(out[:-1], axis=1) - 0.03)
+    assert np.median(after) < 0.5 * np.median(before)
+    assert np.median(np.linalg.norm(out[:-1], axis=1)) == pytest.approx(0.03, abs=0.001)
+    assert np.array_equal(out[-1], lone[0])

@@ -17,6 +17,12 @@ class PerceptionConfig:
     candidates: int = 3  # at most this many shortlisted models are posed per cluster
     pose_threshold: float = 0.01
     free_space_margin: float = 0.01
+    #: The pixels (square, odd) about a posed model point searched for a depth in front of it
+    #: (``verify.free_space_violation``): 7, ~5 mm either side at 0.9 m. A model cloud is the
+    #: union of its noisy views, ~3 mm fatter than the object on each side, and the camera
+    #: loses an object's silhouette at grazing incidence: with 5 a carrot standing on its end
+    #: (a third of its pixels outline) was seen through on 11 % of them, and missed.
+    free_space_window: int = 7
     max_free_space: float = 0.1  # of a posed model's points may lie where the camera saw beyond
     good_start: float = 0.9  # a footprint pose this good needs no descriptor correspondences
     size_from_model: bool = True  # size from the fitted (scaled) model

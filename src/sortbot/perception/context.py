@@ -71,8 +71,13 @@ class Context:
         """Free-space violation of posed model points (0 when there is no depth image)."""
         if self.view is None:
             return 0.0
+        cfg = self.config
         return free_space_violation(
-            posed, self.view.depth, self.view.K, self.config.free_space_margin
+            posed,
+            self.view.depth,
+            self.view.K,
+            cfg.free_space_margin,
+            window=cfg.free_space_window,
         )
 
     def cut_by_border(self, pts: Points) -> bool:

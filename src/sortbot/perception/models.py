@@ -240,7 +240,9 @@ def build_model(
         pick = np.sort(np.random.default_rng(seed).choice(len(kp), limit, replace=False))
         kp, de, fr = kp[pick], de[pick], fr[pick]
     # the verification cloud: ~40 voxels across the object is plenty (keeps the database small)
-    cloud, _ = voxel_grid(np.vstack(clouds), None, max(params.resolution, size / 40))
+    cell = max(params.resolution, size / 40)
+    cloud, _ = voxel_grid(np.vstack(clouds), None, cell)
+    cloud = smooth_cloud(cloud, SMOOTHING * cell)
     up_k = [i for i, r in enumerate(kept_rests) if r == 0] or list(range(len(clouds)))
     bottom = float(np.vstack([clouds[i] for i in up_k])[:, 2].min())  # no table given: this
     sizes, centres, tops = np.array(
@@ -274,6 +276,33 @@ def build_model(
         height=float(np.median(tops)),
         rests=tuple(model_rests),
     )
+
+
+#: The radius of :func:`smooth_cloud` on a model cloud, in its voxels.
+SMOOTHING = 3.0
+
+
+def smooth_cloud(cloud: npt.ArrayLike, radius: float) -> Points:
+    """Each point moved onto the plane fitted to its neighbours within ``radius`` (weights
+    1 - (d / radius)^2; first-order moving least squares, PCL's ``MovingLeastSquares``
+    without the polynomial): the union of a model's views is a shell as thick as their depth
+    noise (a 45 mm cube's faces 7 mm thick, 5th-95th percentile; 2.2 mm after), which posed
+    models the camera saw through at their outline and fitted touching objects worse (a long
+    banana in a crowded group). A point with fewer than 6 neighbours stays."""
+    from scipy.spatial import cKDTree  # building models only: a frame never needs scipy
+
+    pts = np.asarray(cloud, dtype=np.float64)
+    out = pts.copy()
+    for i, near in enumerate(cKDTree(pts).query_ball_point(pts, radius)):
+        if len(near) < 6:
+            continue
+        q = pts[near]
+        w = 1.0 - (np.linalg.norm(q - pts[i], axis=1) / radius) ** 2
+        c = (w[:, None] * q).sum(axis=0) / w.sum()
+        d = q - c
+        normal = np.linalg.eigh((w[:, None] * d).T @ d)[1][:, 0]
+        out[i] = pts[i] - float((pts[i] - c) @ normal) * normal
+    return out
 
 
 def _rest(

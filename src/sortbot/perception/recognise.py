@@ -82,6 +82,16 @@ def recognise(
     for c in _shortlist(ranked, ctx, cut)[: cfg.candidates]:
         posing = Posing(ci, c.model, c.distance, c.extent, sub, ctx, _band(c.model) if cut else 0.2)
         h = _hypothesis(posing, feats, partial=partial, seeds=seeds)
+        if (
+            h is not None
+            and not h.from_descriptors
+            and h.fitness >= cfg.verify.min_fitness
+            and not accept(h, cfg.verify)
+        ):  # it explains the cluster but not closely: the footprint's start may be a local
+            # minimum (a mango at an angle, 2.4 mm); the descriptor start may not be
+            again = _hypothesis(posing, feats, force_descriptors=True, seeds=seeds)
+            if again is not None and again.rmse < h.rmse and _clear(again, ctx):
+                h = again
         if h is not None and accept(h, cfg.verify):
             size = instance_size(h, c.extent, ctx)
             expect = expected_height(h, size, ctx)
