@@ -18,7 +18,7 @@ from collections.abc import Callable
 from contextlib import AbstractContextManager
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from sortbot.control.outcome import WorldArm, execute_intention
 from sortbot.dialogue.reply import Reply
@@ -229,21 +229,15 @@ class Robot(Lifecycle):
     # -- parts -----------------------------------------------------------------------------
     @property
     def arm(self) -> WorldArm:
-        if self._arm is None:
-            raise RobotError("the robot is not set up: use it in a 'with' block")
-        return self._arm
+        return _set_up(self._arm)
 
     @property
     def planner(self) -> Planner:
-        if self._planner is None:
-            raise RobotError("the robot is not set up: use it in a 'with' block")
-        return self._planner
+        return _set_up(self._planner)
 
     @property
     def session(self) -> Session:
-        if self._session is None:
-            raise RobotError("the robot is not set up: use it in a 'with' block")
-        return self._session
+        return _set_up(self._session)
 
     @property
     def last_look(self) -> Look:
@@ -422,3 +416,13 @@ class Robot(Lifecycle):
     def write_report(self, path: Path) -> None:
         """Contracts §4's JSON: the executed intentions and the final world."""
         write_report(path, self.executed, self.world)
+
+
+_Part = TypeVar("_Part")
+
+
+def _set_up(part: _Part | None) -> _Part:
+    """A part the robot has only while it is set up (its arm, planner, session)."""
+    if part is None:
+        raise RobotError("the robot is not set up: use it in a 'with' block")
+    return part
