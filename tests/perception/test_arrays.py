@@ -30,12 +30,14 @@ def test_percentile_is_numpys_to_the_bit() -> None:
 
 def test_median_rows_is_numpys_to_the_bit() -> None:
     rng = np.random.default_rng(2)
-    for t in range(300):
+    for _ in range(100):
         n = int(rng.integers(1, 2000))
-        c = [
-            rng.integers(0, 256, (n, 3)).astype(np.uint8),  # a cluster's colours
-            rng.normal(size=(n, 2)),  # footprint coordinates
-            rng.normal(size=(n, 3)).astype(np.float32),  # Lab
-        ][t % 3]
-        got, want = median_rows(c), np.median(c, axis=0)
-        assert got.dtype == want.dtype and np.array_equal(got, want)
+        colours = rng.integers(0, 256, (n, 3)).astype(np.uint8)  # a cluster's colours
+        footprint = rng.normal(size=(n, 2))
+        lab = rng.normal(size=(n, 3)).astype(np.float32)
+        for got, want in (
+            (median_rows(colours), np.median(colours, axis=0)),
+            (median_rows(footprint), np.median(footprint, axis=0)),
+            (median_rows(lab), np.median(lab, axis=0)),
+        ):
+            assert got.dtype == want.dtype and np.array_equal(got, want)
