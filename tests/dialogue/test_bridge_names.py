@@ -133,8 +133,10 @@ _BOWL = """<?xml version="1.0" encoding="utf-8"?>
 
 def test_replies_count_with_the_noun_s_measure_word(session_zh: SessionFactory) -> None:
     bowl = parse_map(_BOWL)
-    (qty,) = talk(session_zh, "把香蕉放到碗里", scene=bowl)
+    (qty,) = talk(session_zh, "香蕉放到碗里", scene=bowl)
     assert qty.act == "ask" and "几根香蕉" in qty.text, qty.text
+    (which,) = talk(session_zh, "把香蕉放到碗里", scene=bowl)  # which one, or both?
+    assert which.act == "ask" and "两根都要" in which.text, which.text
     (listing,) = talk(session_zh, "桌子上有什么？", scene=bowl)
     for said in ("两根黄香蕉", "一个红苹果", "一支蓝铅笔"):
         assert said in listing.text, listing.text

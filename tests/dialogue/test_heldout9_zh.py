@@ -8,7 +8,10 @@ names of the things of a sewing or craft table that is English-valued (扣子, �
 by 和 / 跟 and described differently (粉色的橡皮和红铅笔, 把尺子跟小的碗拿走) are two parts of
 one request, each with its own colour or size (one phrase would give the first one's colour to
 both); a restriction that names one of them (铅笔和尺子，不过只要黑色的铅笔) narrows that part
-alone, to every one of those.
+alone, to every one of those. The object of 把 said with no number (把铅笔放进碗里: definite, and
+Chinese marks no number) that several things fit is one of them or several: the robot asks
+which one, or how many, and either answer does; without 把 (我要铅笔) it asks how many, as in
+the paper. 那双筷子 is one pair (one thing), as 一双 is.
 """
 
 from __future__ import annotations
@@ -55,7 +58,8 @@ def resources() -> Resources:
 
 
 def _episode(ident: str) -> Episode:
-    episodes, bad = read_episodes(_HELDOUT9 / "zh.jsonl")
+    folder = _HELDOUT9.with_name("heldout10") if ident.startswith("h10") else _HELDOUT9
+    episodes, bad = read_episodes(folder / "zh.jsonl")
     assert not bad
     return next(e for e in episodes if e.id == ident)
 
@@ -139,6 +143,63 @@ def test_a_restriction_of_the_only_kind_still_narrows_it(
     )
 
 
+# -- a kind said with no number: which one, or how many? -------------------------------------
+@pytest.mark.parametrize(
+    ("answer", "moved"),
+    [("红的", {1}), ("三支都要", {1, 2, 3}), ("要两支黑的", {2, 3}), ("最左边那支", {1})],
+)
+def test_no_number_asks_which_one_or_how_many(
+    session_zh: SessionFactory, desk: SemanticMap, answer: str, moved: set[int]
+) -> None:
+    first, *rest = talk(session_zh, "把铅笔放进碗里", answer, scene=desk, learn=False)
+    assert first.act == "ask" and first.slots[0] == "Obj_qty", first.text
+    assert {"Obj_color", "Obj_location"} <= set(first.slots), first.slots
+    assert "哪" in first.text and "几" in first.text, first.text  # which one, or how many
+    _confirmed(rest, moved, BOWL)
+
+
+def test_two_fitting_offer_both(session_zh: SessionFactory, desk: SemanticMap) -> None:
+    first, answered = talk(session_zh, "把橡皮放盒子里吧", "粉色那块", scene=desk, learn=False)
+    assert first.slots[0] == "Obj_qty" and "两块都要" in first.text, first.text
+    _confirmed([answered], {5}, BOX)
+
+
+@pytest.mark.parametrize(
+    ("say", "slots"),
+    [
+        ("把左边的铅笔放进碗里", ("Obj_qty",)),  # a place said: how many of those?
+        ("把两支铅笔放进碗里", ("Obj_color", "Obj_location")),  # a number said: which two?
+        ("把红铅笔放进碗里", ()),  # one fits: confirmed
+        ("把铅笔都放进碗里", ()),
+        ("我要铅笔", ("Obj_qty",)),  # no 把: some pencils, how many? (the paper's question)
+        ("铅笔放碗里", ("Obj_qty",)),
+    ],
+)
+def test_a_number_place_or_single_fit_asks_no_such_question(
+    session_zh: SessionFactory, desk: SemanticMap, say: str, slots: tuple[str, ...]
+) -> None:
+    (r,) = talk(session_zh, say, scene=desk, learn=False)
+    assert r.slots == slots, r.text
+
+
+#: chopsticks 1 black (left), 2 red (right); a spoon 3; a blue box (4).
+_CUTLERY = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="筷子" color="黑色" shape="圆柱形" x="0.35" y="0.15" z="0.63" size="0.22"/>
+  <object id="2" name="筷子" color="红色" shape="圆柱形" x="0.35" y="-0.10" z="0.63" size="0.22"/>
+  <object id="3" name="勺子" color="白色" shape="箱形" x="0.50" y="0.00" z="0.63" size="0.14"/>
+  <object id="4" name="盒子" color="蓝色" shape="箱形" x="0.40" y="0.55" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize("say", ["把那双筷子放到盒子里", "这双筷子放盒子里"])
+def test_that_pair_is_one_thing(session_zh: SessionFactory, say: str) -> None:
+    first, answered = talk(session_zh, say, "红的那双", scene=parse_map(_CUTLERY), learn=False)
+    assert first.act == "mismatch" and "几" not in first.text, first.text  # which pair?
+    _confirmed([answered], {2}, 4)
+
+
 # -- Chinese names of a craft table's things (English-valued) -------------------------------
 #: 1 blue button, 2 yellow button, 3 big red spool, 4 small red spool, 5 silver thimble,
 #: 6 green ribbon, 7 grey yarn, 8 white bead, 9 silver pin; a brown box (10, left) and a
@@ -196,9 +257,12 @@ def test_the_robot_says_craft_things_in_chinese(
         assert word in r.text, r.text
 
 
-# -- the heldout9 episodes -------------------------------------------------------------------
-@pytest.mark.parametrize("ident", ["h9-zh-4-035", "h9-zh-3-027", "h9-zh-4-011"])
-def test_heldout9_episode(resources: Resources, ident: str) -> None:
+# -- the heldout9 and heldout10 episodes -------------------------------------------------------------------
+@pytest.mark.parametrize(
+    "ident",
+    ["h9-zh-4-035", "h9-zh-3-027", "h9-zh-4-011", "h10-zh-2-009", "h10-zh-2-032", "h10-zh-3-009"],
+)
+def test_heldout_episode(resources: Resources, ident: str) -> None:
     episode = _episode(ident)
     result = play(episode, make_robot("proposed", episode, resources))
     assert result.correct, result.reason

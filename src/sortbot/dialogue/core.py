@@ -60,6 +60,9 @@ class SessionCore:
         #: many balls?" -> "and cubes?" asks it again about the cubes)
         self._answered: Desire | None = None
         self._answered_before: Desire | None = None
+        #: the object under discussion was said definite with no number (把火龙果): "how
+        #: many?" about it asks which one, or how many
+        self._either_number = False
         self.update_scene(scene)
 
     # -- state views ----------------------------------------------------------------------------

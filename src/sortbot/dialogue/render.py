@@ -269,13 +269,17 @@ class Renderer:
                 be=self.be_list(o.fitting) if n else self.be(0),
                 available=self.things(o.fitting) if n else self.w.number(0),
             )
-        if o.key == "mm_many":
-            single = d.qty == 1
+        if o.key in ("mm_many", "ask_which_or_qty"):
+            # which one(s)? - or, of a kind said with no number, which one or how many?
             return say(
-                "mm_many",
+                o.key,
                 be=self.be_list(o.fitting),
                 available=self.things(o.fitting),
-                one=self.w.which(single),
+                one=self.w.which(d.qty == 1 or o.key != "mm_many"),
+                more=say(
+                    "more_both" if len(o.fitting) == 2 else "more_count",
+                    measure=self.measure(d.obj),
+                ),
             )
         if o.key == "mm_location":
             spec = ObjectSpec(name=d.obj.name, color=d.obj.color, size=d.obj.size)

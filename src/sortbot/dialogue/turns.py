@@ -35,7 +35,13 @@ from sortbot.reasoning.desire import (
     replenish,
 )
 from sortbot.reasoning.intention import one_per_container
-from sortbot.reasoning.interaction import Assessment, assess_ask, assess_sort, without_location
+from sortbot.reasoning.interaction import (
+    Assessment,
+    assess_ask,
+    assess_sort,
+    which_or_how_many,
+    without_location,
+)
 from sortbot.reasoning.matching import excluding, names_containers, sum_expobj
 from sortbot.reasoning.retrieval import Retrieved
 from sortbot.reasoning.slots import Slot, Topic, about_destination, about_object
@@ -243,6 +249,8 @@ class Turns(Reading, CaseCycle):
         if not desire.slot_values():
             self.state = Idle()
             return self._not_understood(parse)
+        if not parse.obj.empty:
+            self._either_number = parse.either_number  # 把火龙果放进篮子里: one, or more?
         outcome = assess_sort(self.belief, desire)
         before = pending.desire.obj if pending is not None else None
         return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved), before=before)
@@ -375,6 +383,8 @@ class Turns(Reading, CaseCycle):
         """The reply to an assessment, and the state it leaves the session in (``keep_state``:
         an answer given in passing leaves the discussion as it was; ``before``: the object as
         meant before this turn, so a change says what the answer made of it)."""
+        if self._either_number:
+            outcome = which_or_how_many(self.belief, outcome)
         now = outcome.desire.obj
         described: ObjectSpec | None = now
         if before is None or (before.color, before.size) == (now.color, now.size):

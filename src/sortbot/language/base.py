@@ -202,6 +202,10 @@ class Parse:
     #: the object phrase's grammatical number where the language marks it ("the tomato":
     #: False, "the tomatoes", "them": True); None when unmarked or no object phrase was said
     plural: bool | None = None
+    #: the object phrase is definite but says no number (把火龙果放进篮子里: the one, or all
+    #: of them?), where the language can leave the number unsaid: several fitting, the robot
+    #: asks which one or how many
+    either_number: bool = False
 
 
 class Language(Protocol):

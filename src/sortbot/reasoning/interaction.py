@@ -65,6 +65,10 @@ def without_location(spec: ObjectSpec) -> ObjectSpec:
     return replace(spec, location=None, also=None, rank=None)
 
 
+#: Most objects offered as "which one, or how many?" (more is a count, not a choice).
+MAX_OFFERED = 4
+
+
 def distinguishing_slots(things: tuple[Thing, ...]) -> tuple[Slot, ...]:
     """The slots that tell the fitting objects apart, then Obj_location (which one?)."""
     slots: list[Slot] = []
@@ -113,6 +117,22 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     """Map matching, then desire analysis, then the destination, for a sorting desire."""
     dest_out = _containers_left_out(belief, desire)
     return _carrying(_assess_sort(belief, desire, dest_out), dest_out)
+
+
+def which_or_how_many(belief: Belief, outcome: Assessment) -> Assessment:
+    """ "How many?" about a kind said with no number (把火龙果放进篮子里: Chinese marks none)
+    when several fit and nothing says where: it may be one of them or several, so the robot
+    asks which one, or how many - the slots of both questions (``ask_which_or_qty``)."""
+    spec = outcome.desire.obj
+    if outcome.key != "ask_qty" or spec.placed or spec.near is not None or spec.most:
+        return outcome
+    dest_out = outcome.dest_out
+    obj_out = None if dest_out is not None else outcome.desire.exclude
+    fitting = match_objects(belief, spec, None, False, obj_out).fitting
+    if not 1 < len(fitting) <= MAX_OFFERED:
+        return outcome
+    slots: tuple[Slot, ...] = ("Obj_qty", *distinguishing_slots(fitting))
+    return replace(outcome, key="ask_which_or_qty", slots=slots, fitting=fitting)
 
 
 def _assess_sort(belief: Belief, desire: Desire, dest_out: ObjectSpec | None) -> Assessment:

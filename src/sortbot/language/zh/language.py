@@ -165,4 +165,5 @@ class ChineseLanguage:
             unknown=s.unknown,
             plural=s.plural,
             exclude=s.exclude,
+            either_number=s.either_number,
         )

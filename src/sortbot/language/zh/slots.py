@@ -66,6 +66,7 @@ class _Phrase:
     also: bool = False  # 绿的那个也要: one more of those meant, not a narrowing
     there: bool = False  # 桌上那个: "that one" right after a place (one, when said alone)
     only: bool = False  # said after 只要 / 只拿 (樱桃，不过只要红的): every one of those
+    ba: bool = False  # the object of 把 (把火龙果放进篮子里): definite, its number unsaid
     inside: bool = False  # closed by 里 / 里面 (篮子里, 红色的那个里面): the inside of a thing
 
     @property
@@ -93,6 +94,7 @@ class Slots:
     unknown: tuple[str, ...]
     plural: bool | None = None
     exclude: Mention | None = None
+    either_number: bool = False
 
 
 #: Words that make a noun phrase plural (这些苹果, 孩子们, 那几个).
@@ -110,6 +112,16 @@ def _plural(phrases: Sequence[_Phrase], tokens: Sequence[Token]) -> bool | None:
     )
     marked = any(m in t.text for t in tokens for m in _PLURAL_MARKS)
     return counted or marked
+
+
+def _either_number(phrases: Sequence[_Phrase], tokens: Sequence[Token]) -> bool:
+    """把火龙果 / 把白碟子: the object of 把 is definite, and a bare noun says no number (the
+    one, or all of them); a count, a plural mark, a demonstrative or a superlative says it."""
+    return (
+        _plural(phrases, tokens) is False
+        and any(ph.ba and ph.ref is not None and ph.ref.kind == "name" for ph in phrases)
+        and not any(ph.one or ph.most or ph.there or ph.qty is not None for ph in phrases)
+    )
 
 
 def fill(
@@ -216,6 +228,7 @@ def fill(
         correction=correction,
         unknown=tuple(dict.fromkeys(unknown))[:MAX_UNKNOWN],
         plural=_plural(roles["obj"], tokens),
+        either_number=qty is None and _either_number(roles["obj"], tokens),
         exclude=_rejected(tokens, labels, vocab, resolver, lists.attribute_nouns)
         or _rejected_destination(tokens, labels, vocab, resolver),
     )
@@ -505,6 +518,7 @@ class _Chunker:
         self.after_dem = False  # the previous token was a bare demonstrative (那|颗)
         self.other = False  # 另 was said: the next phrase is "the other one"
         self.only = False  # 只要 / 只拿 was said in this clause
+        self.ba = False  # 把 was said in this clause
 
     def step(self, i: int, t: Token, lab: Label) -> None:
         k = lab.label
@@ -518,7 +532,7 @@ class _Chunker:
         )
         self._clause(i, t, k)
         if k is L.PUNCT:
-            self.only = False
+            self.only = self.ba = False
         elif t.lemma in _ONLY or (t.lemma == "只" and self._verb_next(i)):
             self.only = True
         if t.lemma in _ALSO:
@@ -557,7 +571,7 @@ class _Chunker:
         self.cur = None
 
     def _open(self) -> _Phrase:
-        self.cur = self.cur or _Phrase(self.ctx, epoch=self.epoch, only=self.only)
+        self.cur = self.cur or _Phrase(self.ctx, epoch=self.epoch, only=self.only, ba=self.ba)
         return self.cur
 
     def _verb_next(self, i: int) -> bool:
@@ -673,7 +687,7 @@ class _Chunker:
         if k is L.PUNCT:
             self.ctx, self.put_seen = None, False
         elif k is L.BA:
-            self.ctx = "obj"
+            self.ctx, self.ba = "obj", True
         elif k is L.PICK:
             self.ctx = "dest" if lab.dest else "obj"
         elif k is L.PUT:
