@@ -201,3 +201,26 @@ def test_not_after_a_bare_plural(session_en: SessionFactory, desk: SemanticMap) 
     """ "Mugs, not the one on the left": the one on the right, then where it goes."""
     replies = talk(session_en, "mugs, not the one on the left", "the bin", scene=desk)
     _confirmed(replies, {2}, BIN)
+
+
+# -- a where-question the user answers at once ----------------------------------------------------
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("the stapler, where should it go... the bin.", {3}, BIN),
+        ("the green notebook, hmm, where does it belong? in the back tray", {7}, BACK_TRAY),
+        ("the eraser - where shall I put it? the front tray", {6}, FRONT_TRAY),
+    ],
+)
+def test_a_question_answered_at_once_is_a_request(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_en, say, scene=desk), moved, to)
+
+
+def test_a_where_question_is_still_a_question(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    """ "Where is the stapler? in the bin?" asks where it is (no placing verb): it is answered."""
+    (reply,) = talk(session_en, "where is the stapler? on the left?", scene=desk)
+    assert reply.act == "inform" and reply.answer == {"objects": [3]}, reply.text

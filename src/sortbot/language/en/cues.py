@@ -67,6 +67,12 @@ def read_cues(
         used.update(range(at, end))
     if interrogative is None and asks:
         interrogative, at = "what", asks[0].start
+    answered = _answered_where(ws, words, interrogative, at)
+    if answered is not None:
+        # "the purple cabbage, where should it go... the box": a question the user answers
+        # at once is no question; its words are no phrase
+        used.update(range(at or 0, answered))
+        interrogative, at = None, None
     anys = [m for m in spans(words.any_choice.find(norms)) if not _verb_with_object(ws, m)]
     if interrogative is not None:
         anys = []
@@ -78,7 +84,7 @@ def read_cues(
     for m in corrections:
         used.update(range(m.start, m.end))
     sort_at = _sort_cue(ws, norms, words, used, is_sort_verb)
-    sort_cue = sort_at is not None and not asks
+    sort_cue = (sort_at is not None and not asks) or answered is not None
     if sort_cue and at is not None and sort_at is not None:
         if at < sort_at:
             sort_cue = False
@@ -96,6 +102,26 @@ def read_cues(
         negations=negations,
         repairs=repairs,
     )
+
+
+def _answered_where(
+    ws: tuple[Word, ...], words: EnglishWords, interrogative: Interrogative | None, at: int | None
+) -> int | None:
+    """Where the clause of a "where should it go / where do I put it" question ends when the
+    user answers it in the same breath ("…, where should it go... the box", "where does it
+    belong? in the bowl"): a where-question about placing, closed by a pause and followed by
+    more words. None when there is no such question."""
+    if interrogative != "where" or at is None:
+        return None
+    end = next((k for k in range(at + 1, len(ws)) if ws[k].punct), None)
+    if end is None:
+        return None
+    placing = words.placing_verbs | words.put_verbs
+    if not any(ws[k].norm in placing or ws[k].lemma in placing for k in range(at + 1, end)):
+        return None
+    if not any(not w.punct and not w.qualifier for w in ws[end:]):
+        return None
+    return end
 
 
 def _yes_no(
