@@ -242,7 +242,8 @@ def build_model(
     # the verification cloud: ~40 voxels across the object is plenty (keeps the database small)
     cell = max(params.resolution, size / 40)
     cloud, _ = voxel_grid(np.vstack(clouds), None, cell)
-    cloud = smooth_cloud(cloud, SMOOTHING * cell)
+    if size < params.large:  # a container's 9 mm voxels average its noise already
+        cloud = smooth_cloud(cloud, SMOOTHING * cell)
     up_k = [i for i, r in enumerate(kept_rests) if r == 0] or list(range(len(clouds)))
     bottom = float(np.vstack([clouds[i] for i in up_k])[:, 2].min())  # no table given: this
     sizes, centres, tops = np.array(
@@ -278,7 +279,9 @@ def build_model(
     )
 
 
-#: The radius of :func:`smooth_cloud` on a model cloud, in its voxels.
+#: The radius of :func:`smooth_cloud` on a model cloud, in its voxels (not on a container's:
+#: its voxels are 9 mm, and a plane 27 mm across merged a basket's thin wall with its rim, its
+#: centre then 2-3 mm off).
 SMOOTHING = 3.0
 
 
