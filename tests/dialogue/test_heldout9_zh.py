@@ -11,7 +11,8 @@ both); a restriction that names one of them (铅笔和尺子，不过只要黑�
 alone, to every one of those. The object of 把 said with no number (把铅笔放进碗里: definite, and
 Chinese marks no number) that several things fit is one of them or several: the robot asks
 which one, or how many, and either answer does; without 把 (我要铅笔) it asks how many, as in
-the paper. 那双筷子 is one pair (one thing), as 一双 is.
+the paper. 那双筷子 is one pair (one thing), as 一双 is. A question broken off by a pause and
+answered by a command after it (尺子放哪儿呢……放碗里吧) is thinking aloud: the command.
 """
 
 from __future__ import annotations
@@ -200,6 +201,29 @@ def test_that_pair_is_one_thing(session_zh: SessionFactory, say: str) -> None:
     _confirmed([answered], {2}, 4)
 
 
+# -- a question thought aloud, then the command -----------------------------------------------
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("尺子放哪儿呢……放碗里吧", {6}, BOWL),
+        ("尺子放哪个好呢——就放盒子里", {6}, BOX),
+        ("粉橡皮放哪里呢...放到碗里", {5}, BOWL),
+    ],
+)
+def test_a_question_thought_aloud_then_the_command(
+    session_zh: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_zh, say, scene=desk, learn=False), moved, to)
+
+
+@pytest.mark.parametrize("say", ["尺子放哪儿呢……", "尺子在哪儿？"])
+def test_a_question_with_no_command_after_it_is_asked(
+    session_zh: SessionFactory, desk: SemanticMap, say: str
+) -> None:
+    (r,) = talk(session_zh, say, scene=desk, learn=False)
+    assert r.act == "inform" and r.answer == {"objects": [6]}, r.text
+
+
 # -- Chinese names of a craft table's things (English-valued) -------------------------------
 #: 1 blue button, 2 yellow button, 3 big red spool, 4 small red spool, 5 silver thimble,
 #: 6 green ribbon, 7 grey yarn, 8 white bead, 9 silver pin; a brown box (10, left) and a
@@ -260,7 +284,15 @@ def test_the_robot_says_craft_things_in_chinese(
 # -- the heldout9 and heldout10 episodes -------------------------------------------------------------------
 @pytest.mark.parametrize(
     "ident",
-    ["h9-zh-4-035", "h9-zh-3-027", "h9-zh-4-011", "h10-zh-2-009", "h10-zh-2-032", "h10-zh-3-009"],
+    [
+        "h9-zh-4-035",
+        "h9-zh-3-027",
+        "h9-zh-4-011",
+        "h10-zh-2-009",
+        "h10-zh-2-032",
+        "h10-zh-3-009",
+        "h10-zh-3-024",
+    ],
 )
 def test_heldout_episode(resources: Resources, ident: str) -> None:
     episode = _episode(ident)

@@ -132,6 +132,7 @@ def fill(
     lists: WordLists,
 ) -> Slots:
     """The slots of one utterance."""
+    labels = _thought_aloud(tokens, labels)
     live = [lab for lab in labels if not lab.negated]
     asking_cue = any(lab.label is L.ASK for lab in live)
     questioned = any(lab.label is L.Q for lab in live)
@@ -347,6 +348,22 @@ def _container_pointer(tokens: Sequence[Token], labels: Sequence[Label]) -> str 
         if t.text in _INSIDE and not lab.negated and (i == 0 or labels[i - 1].label is not L.WORD):
             return t.text  # 里面有什么: inside something not named (after a noun it is that noun)
     return None
+
+
+def _thought_aloud(tokens: Sequence[Token], labels: Sequence[Label]) -> Sequence[Label]:
+    """红筷子放哪儿呢……放盒子里: a question broken off by a pause and answered by a command
+    after it is the speaker thinking aloud; its question words ask nothing."""
+    pauses = [i for i, t in enumerate(tokens) if labels[i].label is L.PUNCT and _pause(t.text)]
+    if not pauses:
+        return labels
+    cut = pauses[-1]
+    told = any(lab.label in (L.PICK, L.PUT, L.TO) and not lab.negated for lab in labels[cut:])
+    if not told or not any(lab.label is L.Q for lab in labels[:cut]):
+        return labels
+    return [
+        replace(lab, label=L.FUNC, question=None) if i < cut and lab.label is L.Q else lab
+        for i, lab in enumerate(labels)
+    ]
 
 
 def _pause(text: str) -> bool:
