@@ -224,3 +224,25 @@ def test_a_where_question_is_still_a_question(
     """ "Where is the stapler? in the bin?" asks where it is (no placing verb): it is answered."""
     (reply,) = talk(session_en, "where is the stapler? on the left?", scene=desk)
     assert reply.act == "inform" and reply.answer == {"objects": [3]}, reply.text
+
+
+# -- "in there, the grey one": the container pointed at ---------------------------------------
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("put the stapler in there, the grey one", {3}, BIN),
+        ("the eraser goes in there, the green one at the back.", {6}, BACK_TRAY),
+    ],
+)
+def test_the_one_after_there_is_the_container(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_en, say, scene=desk), moved, to)
+
+
+def test_the_one_after_there_that_fits_the_object_is_the_object(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    """ "Put the mugs in there, the blue one": a blue mug (no blue container): where is asked."""
+    (reply,) = talk(session_en, "put the mugs in there, the blue one", scene=desk)
+    assert reply.act == "ask" and reply.slots[0].startswith("Des"), reply.text

@@ -132,6 +132,13 @@ def assign(
                 _Context(cues.sort_cue, has_put_verb, later_dest[k], words, stated),
             )
     obj, dest, place, loose = roles.obj, roles.dest, roles.place, roles.loose
+    there = _pointed_goal(ws, words) if not asking and dest is None else None
+    said_there = [c for c in loose if there is not None and c.one and c.start > there]
+    if said_there and said_there[0].content_besides_pronoun:
+        # "put the lemon in there, the orange one" (no orange lemon): the one said after
+        # "there" is the container pointed at
+        dest = (said_there[0], None)
+        loose = [c for c in loose if c is not said_there[0]]
     obj_chunk, obj_res = obj if obj else (None, None)
     both = False
     for c in loose:
@@ -1108,6 +1115,16 @@ def _container_pointer(ws: tuple[Word, ...]) -> str | None:
         ends_clause = k + 1 == len(ws) or ws[k + 1].punct
         if w.norm in _INSIDE and ends_clause and k > 0:
             return w.norm
+    return None
+
+
+def _pointed_goal(ws: tuple[Word, ...], words: EnglishWords) -> int | None:
+    """Where "there" follows a directional preposition ("put it in there", "over there"): a
+    container pointed at and not named."""
+    norms = tuple(w.norm for w in ws)
+    for k in range(1, len(ws)):
+        if norms[k] == "there" and words.directional.at(norms, k - 1) is not None:
+            return k
     return None
 
 
