@@ -66,24 +66,29 @@ class Wiener:
         self._skip = FRAME - HOP  # what comes out first is the priming's
         self._fed = self._given = 0
 
-    def _frame(self, x: np.ndarray) -> None:
-        spec = np.fft.rfft(x * self._w)
+    def _frames(self, frames: np.ndarray) -> np.ndarray:
+        """Frames x samples in, their filtered frames out (the FFTs at once, the gains in
+        order: each frame's a priori SNR takes the last one's estimate)."""
+        spec = np.fft.rfft(frames * self._w, axis=1)
         power = np.abs(spec) ** 2
-        post = power / self._safe  # a posteriori SNR
-        prio = SMOOTHING * self._last / self._safe + (1.0 - SMOOTHING) * np.maximum(post - 1, 0)
-        g = np.where(self.noise > 0.0, np.maximum(prio / (1.0 + prio), GAIN_FLOOR), 1.0)
-        self._last = g * g * power
-        self._out += np.fft.irfft(spec * g, n=FRAME) * self._w
+        gains = np.empty_like(power)
+        for t in range(len(power)):
+            post = power[t] / self._safe  # a posteriori SNR
+            prio = SMOOTHING * self._last / self._safe + (1 - SMOOTHING) * np.maximum(post - 1, 0)
+            g = np.where(self.noise > 0.0, np.maximum(prio / (1.0 + prio), GAIN_FLOOR), 1.0)
+            self._last = g * g * power[t]
+            gains[t] = g
+        out: np.ndarray = np.fft.irfft(spec * gains, n=FRAME, axis=1) * self._w
+        return out
 
     def _run(self, x: np.ndarray) -> Samples:
-        self._inp = np.concatenate([self._inp, x.astype(np.float64)])
-        done = []
-        while len(self._inp) >= FRAME:
-            self._frame(self._inp[:FRAME])
-            done.append(self._out[:HOP].copy())
-            self._out = np.concatenate([self._out[HOP:], np.zeros(HOP)])
-            self._inp = self._inp[HOP:]
-        y = np.concatenate(done) if done else np.zeros(0)
+        inp = np.concatenate([self._inp, x.astype(np.float64)])
+        n = (len(inp) - FRAME) // HOP + 1 if len(inp) >= FRAME else 0
+        acc = np.concatenate([self._out, np.zeros(n * HOP)])
+        if n:
+            idx = np.arange(FRAME)[None, :] + HOP * np.arange(n)[:, None]
+            np.add.at(acc, idx, self._frames(inp[idx]))
+        y, self._out, self._inp = acc[: n * HOP], acc[n * HOP :], inp[n * HOP :]
         cut = min(self._skip, len(y))
         self._skip -= cut
         y = y[cut:][: self._fed - self._given]
