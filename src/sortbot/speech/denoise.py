@@ -60,7 +60,7 @@ class Wiener:
         self.noise = noise
         self._safe = np.where(noise > 0.0, noise, 1.0)
         self._w = _window()
-        self._last = np.zeros(len(noise))  # the last frame's clean power estimate
+        self._last = np.zeros(len(noise))  # the last frame's clean power over the noise's
         self._inp = np.zeros(FRAME - HOP)  # samples not yet in a finished frame
         self._out = np.zeros(FRAME)  # the overlap-add of the frames so far
         self._skip = FRAME - HOP  # what comes out first is the priming's
@@ -71,13 +71,17 @@ class Wiener:
         order: each frame's a priori SNR takes the last one's estimate)."""
         spec = np.fft.rfft(frames * self._w, axis=1)
         power = np.abs(spec) ** 2
+        snr = power / self._safe  # a posteriori SNR
+        fresh = (1 - SMOOTHING) * np.maximum(snr - 1, 0)  # its part of the a priori SNR
         gains = np.empty_like(power)
+        last = self._last  # the last frame's clean power / the noise's
         for t in range(len(power)):
-            post = power[t] / self._safe  # a posteriori SNR
-            prio = SMOOTHING * self._last / self._safe + (1 - SMOOTHING) * np.maximum(post - 1, 0)
-            g = np.where(self.noise > 0.0, np.maximum(prio / (1.0 + prio), GAIN_FLOOR), 1.0)
-            self._last = g * g * power[t]
+            prio = SMOOTHING * last + fresh[t]
+            g = np.maximum(prio / (1.0 + prio), GAIN_FLOOR)
+            last = g * g * snr[t]
             gains[t] = g
+        self._last = last
+        gains[:, self.noise <= 0.0] = 1.0
         out: np.ndarray = np.fft.irfft(spec * gains, n=FRAME, axis=1) * self._w
         return out
 
