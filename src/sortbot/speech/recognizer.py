@@ -201,11 +201,23 @@ class Decoder:
         #: recogniser rebuilt for a new scene takes over the old one's (``cmn``).
         self.warm = cmn is not None
         self.level = level  # the speech level of the last utterance heard (the floor's)
-        #: the background's spectrum in the last utterance heard (None: none to remove), the
-        #: noise estimate of the next streamed utterance's filter
-        self.noise = noise
+        self._noise = noise
+        self._heard: np.ndarray | None = None  # the last utterance, its background not yet taken
         if cmn is not None:
             self._ps.set_cmn(cmn)
+
+    @property
+    def noise(self) -> np.ndarray | None:
+        """The background's spectrum in the last utterance heard (None: none to remove), the
+        noise estimate of the next streamed utterance's filter. Taken when it is needed (as
+        the next utterance starts), not at the end of speech, where the reply waits."""
+        if self._heard is not None:
+            self._noise, self._heard = background(self._heard), None
+        return self._noise
+
+    def heard(self, samples: np.ndarray) -> None:
+        """The last utterance heard (without the lead-in): its background is the room's."""
+        self._heard = samples
 
     def cmn(self) -> str:
         """The cepstral mean estimate, for a decoder that follows this one (with :attr:`level`)."""
@@ -344,11 +356,12 @@ class Live:
         t0, c0 = time.perf_counter(), time.process_time()
         d = self._d
         raw = np.concatenate(self._raw) if self._raw else np.zeros(0, np.float32)
-        lead = len(self._raw[0]) if self._raw else 0  # no part of the background
-        noise = background(raw[lead:]) if DENOISE else None
-        if self._whole and noise is not None:
+        lead = len(self._raw[0]) if self._raw else 0
+        spoken = raw[lead:]  # the lead-in's silence is no part of the background
+        noise = background(spoken) if DENOISE and self._whole else None
+        if noise is not None:
             f = Wiener(noise)
-            raw = np.concatenate([raw[:lead], f.feed(raw[lead:]), f.flush()])
+            raw = np.concatenate([raw[:lead], f.feed(spoken), f.flush()])
         level = speech_level(raw)
         if self._whole:  # searched now, in one piece, with the utterance's own mean and level
             pcm = Audio(with_floor(raw, level, self._rng, FLOOR_DB)).pcm16()
@@ -372,7 +385,7 @@ class Live:
         else:
             d.warm = True
             d.level = level
-            d.noise = noise
+            d.heard(spoken)
         conf = 0.0
         if self._confidence and words and hyp is not None:
             conf = max(0.0, min(1.0, d._ps.get_prob())) * GENERAL_WORD_FACTOR ** len(ood)
