@@ -12,7 +12,9 @@ alone, to every one of those. The object of 把 said with no number (把铅笔�
 Chinese marks no number) that several things fit is one of them or several: the robot asks
 which one, or how many, and either answer does; without 把 (我要铅笔) it asks how many, as in
 the paper. 那双筷子 is one pair (one thing), as 一双 is. A question broken off by a pause and
-answered by a command after it (尺子放哪儿呢……放碗里吧) is thinking aloud: the command.
+answered by a command after it (尺子放哪儿呢……放碗里吧) is thinking aloud: the command. One
+kind of a request of two kinds taken back (把尺子和橡皮都放进碗里 -> 尺子就算了) leaves the
+other, asked about or proposed anew; never the one taken back.
 """
 
 from __future__ import annotations
@@ -222,6 +224,22 @@ def test_a_question_with_no_command_after_it_is_asked(
 ) -> None:
     (r,) = talk(session_zh, say, scene=desk, learn=False)
     assert r.act == "inform" and r.answer == {"objects": [6]}, r.text
+
+
+# -- one kind of two taken back ---------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("lines", "moved"),
+    [
+        (("把尺子和橡皮都放进碗里", "尺子就算了"), {4, 5}),
+        (("把尺子和橡皮都放进碗里", "橡皮不要了"), {6}),
+        (("把尺子和橡皮放进碗里", "尺子算了", "两块都要"), {4, 5}),
+        (("尺子跟红铅笔放碗里", "铅笔先不要"), {6}),
+    ],
+)
+def test_one_kind_of_two_taken_back_leaves_the_other(
+    session_zh: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int]
+) -> None:
+    _confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, BOWL)
 
 
 # -- Chinese names of a craft table's things (English-valued) -------------------------------

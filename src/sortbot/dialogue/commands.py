@@ -209,6 +209,12 @@ class Commands(Turns):
         def gone(spec: Mention) -> bool:
             return bool(spec.named) and not spec.named - withdrawn
 
+        cut = _without_kinds(pending.desire, withdrawn)
+        if cut is not None and not said_now and not (confirming and confirming.before):
+            # 把西瓜和石榴放进托盘 -> 西瓜就算了: the part of two kinds goes on with the other
+            self.state = Idle()
+            outcome = assess_sort(self.belief, cut)
+            return self._reply_for(outcome, [], Pending(outcome.desire, pending.retrieved))
         kept = tuple((i, a) for i, a in ready if not gone(a.desire.obj))
         left = [q for q in queue if not gone(self._lp(q, self.vocab).obj)]
         current_gone = confirming is None and gone(pending.desire.obj)
@@ -587,6 +593,19 @@ class Commands(Turns):
         later = outcomes[1] if ready[0] is outcomes[0] else outcomes[0]
         self.plan = Plan(((self._intention(ready[0]), ready[0]),), ())
         return self._reply_for(later, [], Pending(later.desire, pending.retrieved))
+
+
+def _without_kinds(desire: Desire, withdrawn: set[str]) -> Desire | None:
+    """A desire about several kinds of thing with some of them taken back (西瓜和石榴, then
+    西瓜就算了): the desire about the others, its number asked anew unless it was all of them;
+    None when it names none of those kinds or only those."""
+    spec = desire.obj
+    rest = spec.named - withdrawn
+    if not spec.named & withdrawn or not rest:
+        return None
+    name = spec.name if spec.name in rest else min(rest)
+    obj = replace(spec, name=name, names=frozenset(rest), word=None)
+    return replace(desire, obj=obj, qty=desire.qty if desire.qty == "all" else None)
 
 
 def _gaps(spans: list[tuple[int, int]], end: int) -> list[tuple[int, int]]:

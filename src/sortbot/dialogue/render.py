@@ -278,7 +278,8 @@ class Renderer:
                 one=self.w.which(d.qty == 1 or o.key != "mm_many"),
                 more=say(
                     "more_both" if len(o.fitting) == 2 else "more_count",
-                    measure=self.measure(d.obj),
+                    # (柚子和椰子: 个 counts things of several kinds)
+                    measure=self.measure(d.obj if len({t.name for t in o.fitting}) == 1 else None),
                 ),
             )
         if o.key == "mm_location":
