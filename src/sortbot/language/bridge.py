@@ -152,16 +152,44 @@ class Bridge:
         return tuple(exact or headed)
 
     def chinese_word(self, name: str) -> str | None:
-        """The Chinese word for an English name: the headword whose main sense it is."""
-        for phrase in forms(name):
-            for found in self.index.words_for(phrase):
-                word, _, gloss = found.partition("~")
-                if not gloss or self._head_stands(gloss, phrase):
+        """The Chinese word for an English name: the headword a speaker would say for it (the
+        index ranks them), for the name as written, its singular, then a name written as one
+        word split in two ("pinecone": "pine cone", 松球; "paintbrush"). A single character
+        found first gives way to a word of several found for a later form: it is mostly bound
+        or literary. (Plurals are not tried: "bowls" is a game, 滚球.)"""
+        single = None
+        for phrase in (*_ordered(forms(name)), *_split_compound(name)):
+            word = self._best(phrase)
+            if word is not None and len(word) > 1:
+                return word
+            single = single or word
+        return single
+
+    def _best(self, phrase: str) -> str | None:
+        """The first of the phrase's headwords that names it; a single character for which
+        it is no main sense gives way to a later word of several (轴 "axis; ...; spool", 线轴
+        "thread spool")."""
+        first = None
+        for found in self.index.words_for(phrase):
+            word, _, gloss = found.partition("~")
+            if gloss and not self._head_stands(gloss, phrase):
+                continue
+            if first is None:
+                if len(word) > 1 or self._main_sense(word, phrase):
                     return word
-        return None
+                first = word
+            elif len(word) > 1:
+                return word
+        return first
+
+    def _main_sense(self, word: str, phrase: str) -> bool:
+        glosses = self.glosses(word)
+        return bool(glosses) and bool(forms(glosses[0]) & forms(phrase))
 
     def english_word(self, name: str) -> str | None:
-        """The English word for a Chinese name: its main noun gloss."""
+        """The English word for a Chinese name: its main noun gloss (never a variant's
+        pointer, a classifier, a surname, a verb, a marked sense or an explanation: the
+        index keeps none of them as glosses)."""
         glosses = self.glosses(name)
         return glosses[0] if glosses else None
 
@@ -223,6 +251,20 @@ class Bridge:
         heads = [s.key for s in wn.synsets(_singular_phrase(head).replace(" ", "_"), "n")]
         heads += [s.key for s in wn.synsets(head.replace(" ", "_"), "n")]
         return any(wn.is_a(s.key, h) for s in whole for h in heads)
+
+
+def _ordered(found: frozenset[str]) -> list[str]:
+    """A name's forms, most specific first: as written (the longest), then its singulars."""
+    return sorted(found, key=lambda f: (" " not in f and len(f.split()) > 1, -len(f), f))
+
+
+def _split_compound(name: str) -> list[str]:
+    """A name written as one word, as two ("pinecone" -> "pine cone"), each part three
+    letters or more, the longer first part first."""
+    word = name.strip().lower()
+    if not word.isalpha() or not word.isascii():
+        return []
+    return [f"{word[:cut]} {word[cut:]}" for cut in range(len(word) - 3, 2, -1)]
 
 
 def _singular_phrase(phrase: str) -> str:

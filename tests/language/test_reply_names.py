@@ -1,0 +1,135 @@
+"""Reply naming through CC-CEDICT (issue 9, the robot's own wording): the word a speaker would
+say for a scene object the lexicon (concepts.json) does not know, in both directions, and the
+user saying that word back meaning the same object."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from sortbot import data_dir
+from sortbot.language.bridge import Bridge
+from sortbot.language.cedict import gloss_phrases, usage
+from sortbot.language.zh.dictionary import load_table
+
+#: English scene names -> the Chinese words a native speaker accepts for them.
+_ZH = {
+    "compass": {"指南针", "罗盘", "圆规"}, "feather": {"羽毛"}, "pinecone": {"松果", "松球"},
+    "stamp": {"邮票"}, "envelope": {"信封"}, "shampoo": {"洗发水"}, "mirror": {"镜子"},
+    "kite": {"风筝"}, "cheese": {"奶酪"}, "teddy_bear": {"泰迪熊"}, "acorn": {"橡子"},
+    "ladle": {"勺子"}, "spatula": {"铲子"}, "thermos": {"暖瓶", "保温瓶"},
+    "candlestick": {"烛台"}, "lamp": {"灯"}, "pillow": {"枕头"}, "blanket": {"毯子"},
+    "scarf": {"围巾"}, "umbrella": {"雨伞", "伞"}, "cushion": {"坐垫", "垫子"},
+    "broom": {"扫帚"}, "mop": {"拖把"}, "chalk": {"粉笔"}, "pushpin": {"图钉", "大头钉"},
+    "magnet": {"磁铁"}, "zipper": {"拉链"}, "padlock": {"挂锁", "锁"}, "bolt": {"螺栓"},
+    "chisel": {"凿子"}, "shovel": {"铲子", "铁锹"}, "rake": {"耙子"}, "funnel": {"漏斗"},
+    "thermometer": {"温度计"}, "stethoscope": {"听诊器"}, "bandage": {"绷带"},
+    "syringe": {"注射器"}, "pill": {"药丸", "药片"}, "tweezers": {"镊子"},
+    "lipstick": {"口红"}, "perfume": {"香水"}, "necklace": {"项链"}, "earring": {"耳环"},
+    "sunglasses": {"墨镜", "太阳镜"}, "harmonica": {"口琴"}, "drum": {"鼓"},
+    "violin": {"小提琴"}, "guitar": {"吉他"}, "robot": {"机器人"}, "rattle": {"拨浪鼓"},
+    "skateboard": {"滑板"}, "raisin": {"葡萄干"}, "almond": {"杏仁"}, "hazelnut": {"榛子"},
+    "dumpling": {"饺子"}, "sausage": {"香肠"}, "ham": {"火腿"}, "cracker": {"饼干"},
+    "muffin": {"松饼"}, "pancake": {"煎饼", "薄饼"}, "jam": {"果酱"}, "honey": {"蜂蜜"},
+    "butter": {"黄油"}, "yogurt": {"酸奶"}, "tofu": {"豆腐"}, "trumpet": {"喇叭", "小号"},
+}  # fmt: skip
+#: Known misses: CEDICT's only gloss for the usual word is another form (拖鞋 "slippers",
+#: 衣架 "clothes hanger", 放大镜 "magnifying glass"), or a rarer word ranks first.
+_ZH_MISSES = {
+    "slipper": "拖鞋", "hanger": "衣架", "folder": "文件夹", "protractor": "量角器",
+    "magnifier": "放大镜", "cashew": "腰果", "pistachio": "开心果", "noodle": "面条",
+    "bacon": "培根", "puppet": "木偶", "whisk": "打蛋器",
+}  # fmt: skip
+#: Chinese scene names -> the English words a speaker accepts.
+_EN = {
+    "指南针": {"compass"}, "羽毛": {"feather"}, "松果": {"pine cone"}, "邮票": {"stamp"},
+    "信封": {"envelope"}, "镜子": {"mirror"}, "风筝": {"kite"}, "奶酪": {"cheese"},
+    "橡子": {"acorn"}, "枕头": {"pillow"}, "毯子": {"blanket"}, "围巾": {"scarf"},
+    "雨伞": {"umbrella"}, "扫帚": {"broom"}, "拖把": {"mop"}, "粉笔": {"chalk"},
+    "磁铁": {"magnet"}, "拉链": {"zipper"}, "漏斗": {"funnel"}, "温度计": {"thermometer"},
+    "绷带": {"bandage"}, "镊子": {"tweezers"}, "口红": {"lipstick"}, "香水": {"perfume"},
+    "项链": {"necklace"}, "耳环": {"earring"}, "口琴": {"harmonica"},
+    "小提琴": {"violin", "fiddle"}, "吉他": {"guitar"}, "葡萄干": {"raisin"},
+    "杏仁": {"almond"}, "饺子": {"dumpling"}, "香肠": {"sausage"}, "火腿": {"ham"},
+    "果酱": {"jam"}, "蜂蜜": {"honey"}, "黄油": {"butter"}, "酸奶": {"yogurt"},
+    "豆腐": {"tofu"}, "毛笔": {"writing brush"}, "算盘": {"abacus"}, "扇子": {"fan"},
+    "灯笼": {"lantern"}, "月饼": {"mooncake"},
+    "图钉": {"thumbtack"}, "挂锁": {"padlock"}, "烛台": {"candlestick"},
+    "滑板": {"skateboard"}, "拖鞋": {"slippers"}, "衣架": {"clothes hanger"},
+    "放大镜": {"magnifying glass"}, "面条": {"noodles"}, "木偶": {"puppet"},
+}  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def bridge() -> Bridge:
+    return Bridge()
+
+
+def _lexicon_words() -> set[str]:
+    found: set[str] = set()
+
+    def walk(node: object) -> None:
+        if isinstance(node, dict):
+            for k, v in node.items():
+                found.add(k)
+                walk(v)
+        elif isinstance(node, list):
+            for v in node:
+                walk(v)
+        elif isinstance(node, str):
+            found.add(node)
+
+    walk(json.loads((data_dir() / "lexicon" / "concepts.json").read_text("utf-8")))
+    return found
+
+
+def test_the_lists_are_beyond_the_lexicon() -> None:
+    known = _lexicon_words()
+    assert not known & (set(_ZH) | set(_ZH_MISSES) | set(_EN))
+
+
+@pytest.mark.parametrize("name", sorted(_ZH))
+def test_chinese_reply_word_is_the_common_word(bridge: Bridge, name: str) -> None:
+    word = bridge.chinese_word(name)
+    assert word in _ZH[name]
+    assert load_table().freq(word) > 0  # a word jieba's dictionary knows
+    # the user saying it back means the same scene object
+    assert bridge.english_names(word, [name, "box"]) == (name,)
+
+
+@pytest.mark.parametrize("name", sorted(_ZH_MISSES))
+@pytest.mark.xfail(strict=True, reason="CEDICT glosses the usual word otherwise")
+def test_chinese_reply_word_known_misses(bridge: Bridge, name: str) -> None:
+    assert bridge.chinese_word(name) == _ZH_MISSES[name]
+
+
+def test_rarer_senses_and_bound_characters_lose(bridge: Bridge) -> None:
+    assert bridge.chinese_word("ruler") == "尺子"  # not 统治者, a person
+    assert bridge.chinese_word("coin") == "硬币"  # not 钱, money
+    assert bridge.chinese_word("scissors") == "剪刀"  # not 开刃 "to edge a knife, scissor"
+    assert bridge.chinese_word("pen") == "笔"  # a free single character stays
+    assert bridge.chinese_word("paperclip") == "回形针"  # "paper clip"
+    assert bridge.chinese_word("xyzzy") is None
+
+
+@pytest.mark.parametrize("name", sorted(_EN))
+def test_english_reply_word_is_a_plain_noun(bridge: Bridge, name: str) -> None:
+    word = bridge.english_word(name)
+    assert word in _EN[name]
+    assert word is not None and bridge.chinese_names(word, [name, "盒子"]) == (name,)
+
+
+def test_no_marked_or_explaining_gloss_is_a_name() -> None:
+    assert gloss_phrases("to edge a knife, scissor, sword etc") == ()
+    assert gloss_phrases("(formal, honorific) your writing") == ()
+    assert gloss_phrases("(literary) feather") == ()
+    assert gloss_phrases("surname Li") == ()
+    assert gloss_phrases("a small round flat cake made of rice flour") == ()
+    assert gloss_phrases("sth used for cutting") == ()
+
+
+def test_usage_prefers_things_and_free_words() -> None:
+    assert usage("硬币", 185, 0, ("枚",)) > usage("铸币", 205, 0, ())
+    assert usage("指南针", 177, 0, ()) > usage("规", 2070, 0, ())
+    assert usage("笔", 3249, 0, ("支",)) > usage("大笔", 197, 1, ())
