@@ -58,6 +58,21 @@ class Lexicon:
                 for lang, words in concept.words.items():
                     for w in dict.fromkeys((key, *words) if lang == "en" else words):
                         self._index.setdefault((lang, w.lower()), []).append(concept)
+        self._add_colour_forms()
+
+    def _add_colour_forms(self) -> None:
+        """A Chinese colour is said with or without 色 (金色 / 金, 银 / 银色): each form the
+        file lists also stands for the other, unless that form already names a colour."""
+        for concept in self.concepts("colors"):
+            for w in concept.words.get("zh", ()):
+                if w.endswith("色") and len(w) > 1:
+                    other = w[:-1]
+                elif len(w) == 1:
+                    other = w + "色"
+                else:
+                    continue
+                if not self.lookup(other, "zh", "colors"):
+                    self._index.setdefault(("zh", other), []).append(concept)
 
     @classmethod
     def load(cls, path: Path | None = None) -> Lexicon:

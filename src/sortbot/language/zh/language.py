@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 from pathlib import Path
 
@@ -19,6 +20,9 @@ from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places,
 from sortbot.language.zh.slots import fill
 from sortbot.language.zh.tokens import Tagger, central_index, normalise
 from sortbot.language.zh.wordlists import WordLists, load_wordlists
+
+#: A clause boundary (kept by the split, so clauses join back as said).
+_CLAUSES = re.compile(r"([,，、;；:：!！])")
 
 #: Discount for a word Cilin lacks, scored through its head (青苹果 ~ 苹果: 0.9).
 HEAD_DISCOUNT = 0.9
@@ -89,7 +93,8 @@ class ChineseLanguage:
         return sentence_similarity(s1, s2, self.word_similarity)
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
-        told, held = read_holds(normalise(text), lambda word: self._held(word, vocab))
+        text = self._without_address(normalise(text), vocab)
+        told, held = read_holds(text, lambda word: self._held(word, vocab))
         marked, marks = read_landmarks(
             told, lambda words: self._landmark(words, vocab), vocab.containers
         )
@@ -101,6 +106,31 @@ class ChineseLanguage:
         parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
         return with_holds(parse, held)
+
+    def _without_address(self, text: str, vocab: Vocabulary) -> str:
+        """``text`` without a form of address said apart from the request (师傅，… ; …，老板):
+        a first or last clause that is one word naming only a person in Cilin (class A) and
+        nothing the scene holds is the listener's name, not an object."""
+        parts = _CLAUSES.split(text)
+        if len(parts) < 3:
+            return text
+        if self._is_address(parts[0], vocab):
+            text = "".join(parts[2:])
+            parts = parts[2:]
+        if len(parts) >= 3 and self._is_address(parts[-1], vocab):
+            text = "".join(parts[:-2])
+        return text
+
+    def _is_address(self, clause: str, vocab: Vocabulary) -> bool:
+        words = [
+            t.lemma
+            for t in self._tagger.tokens(clause)
+            if t.pos != "PUNCT" and t.lemma not in self.lists.qualifiers
+        ]
+        if len(words) != 1 or self.cilin.classes(words[0]) != ("A",):
+            return False
+        ref = self._resolver.resolve(words[0], vocab)
+        return ref is None or ref.kind == "unknown"
 
     def _denied(self, text: str, places: tuple[ZhPlace, ...]) -> tuple[ZhPlace, ...]:
         """The places said under a negation (不要放后面左边那个, 别拿最左边的): the token right

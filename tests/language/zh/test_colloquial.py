@@ -1,0 +1,70 @@
+"""Colloquial Mandarin (issue 9): everyday verbs of moving, forms of address and closing
+formulas, colours said with or without 色."""
+
+from __future__ import annotations
+
+import pytest
+from tests.language.zh.conftest import DESK, vocab
+
+from sortbot.language.lexicon import Lexicon
+from sortbot.language.zh import ChineseLanguage
+
+#: A workbench valued in Chinese, as a map written in Chinese gives it.
+BENCH = vocab("螺丝刀 扳手 盒子 托盘", "盒子 托盘", "gold silver black")
+
+
+@pytest.mark.parametrize(("short", "key"), [("金", "gold"), ("金色", "gold"), ("银", "silver")])
+def test_a_colour_is_said_with_or_without_se(short: str, key: str) -> None:
+    lexicon = Lexicon.load()
+    assert [c.key for c in lexicon.lookup(short, "zh", "colors")] == [key]
+    assert lexicon.canonical(short, "colors") == key
+
+
+def test_a_form_already_a_colour_keeps_its_own_meaning() -> None:
+    lexicon = Lexicon.load()  # 青 is green, 青色 too: neither is re-derived from the other
+    assert [c.key for c in lexicon.lookup("青色", "zh", "colors")] == ["green"]
+
+
+@pytest.mark.parametrize(
+    "said", ["把金的扳手放托盘上", "金色的扳手搁托盘上", "把那个金扳手弄到托盘上"]
+)
+def test_metallic_colour_on_a_chinese_map(zh: ChineseLanguage, said: str) -> None:
+    p = zh.parse(said, BENCH)
+    assert (p.obj.name, p.obj.color, p.dest.name) == ("扳手", "gold", "托盘")
+
+
+@pytest.mark.parametrize(
+    ("said", "dest"),
+    [
+        ("把白杯子弄到盒子里", "box"),
+        ("白杯子整托盘上去", "tray"),
+        ("那个白杯子，弄走。", None),
+        ("那个白杯子，整走", None),
+        ("把白杯子拿开", None),
+    ],
+)
+def test_colloquial_verbs_of_moving(zh: ChineseLanguage, said: str, dest: str | None) -> None:
+    p = zh.parse(said, DESK)
+    assert p.sort_cue and not p.unknown
+    assert (p.obj.name, p.obj.color, p.dest.name) == ("cup", "white", dest)
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "师傅，麻烦把白杯子搁盒子里，得嘞谢谢。",
+        "老板，白杯子放盒子里",
+        "白杯子放盒子里吧，兄弟",
+        "好嘞，把白杯子放到盒子里",
+    ],
+)
+def test_address_and_closing_formulas_are_no_objects(zh: ChineseLanguage, said: str) -> None:
+    p = zh.parse(said, DESK)
+    assert not p.unknown
+    assert (p.obj.name, p.obj.color, p.dest.name) == ("cup", "white", "box")
+
+
+def test_a_person_the_scene_holds_is_no_address(zh: ChineseLanguage) -> None:
+    dolls = vocab("士兵 盒子", "盒子", "red")  # toy soldiers: 士兵，放盒子里 names the toys
+    p = zh.parse("士兵，放盒子里", dolls)
+    assert p.obj.name == "士兵"
