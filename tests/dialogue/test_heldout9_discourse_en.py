@@ -246,3 +246,25 @@ def test_the_one_after_there_that_fits_the_object_is_the_object(
     """ "Put the mugs in there, the blue one": a blue mug (no blue container): where is asked."""
     (reply,) = talk(session_en, "put the mugs in there, the blue one", scene=desk)
     assert reply.act == "ask" and reply.slots[0].startswith("Des"), reply.text
+
+
+# -- "whatever's on the far left": the thing there, no choice left to the robot ----------------
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("whatever's on the far left of the front row goes in the bin", {1}, BIN),
+        ("Whatever is at the back goes into the front tray.", {7}, FRONT_TRAY),
+    ],
+)
+def test_whatever_is_there_is_the_object(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    _confirmed(talk(session_en, say, scene=desk), moved, to)
+
+
+def test_whatever_alone_is_still_a_free_choice(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    """ "Which tray?" - "whatever": the robot picks one."""
+    replies = talk(session_en, "put the stapler in a tray", "whatever", scene=desk)
+    assert replies[-1].act == "confirm", replies[-1].text

@@ -294,6 +294,8 @@ class _Scan:
     def _article(self, i: int, w: Word) -> int | None:
         if not (w.pos == "DET" or w.norm in ("a", "an", "the")):
             return None
+        if w.norm in self.words.everything_words:
+            return None  # "whatever's on the left": the thing itself (see _pronoun)
         b = self.b
         if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
             b.close()
@@ -417,8 +419,11 @@ class _Scan:
                 plural=last_norm in ("them", "those", "these", "ones", "they"),
             )
             return pron.end
-        if w.pos == "PRON" and w.norm in self.words.everything_words:
-            b.update(i, head=w, head_lemma=w.norm)
+        if w.pos in ("PRON", "DET") and w.norm in self.words.everything_words:
+            # "whatever's on the far right": said with "is", the one thing there (as "the
+            # thing on the far right" is)
+            one = w.norm == "whatever" and i + 1 < len(norms) and norms[i + 1] == "is"
+            b.update(i, head=w, head_lemma=w.norm, **({"article": "the"} if one else {}))
             return i + 1
         return None
 

@@ -73,7 +73,11 @@ def read_cues(
         # at once is no question; its words are no phrase
         used.update(range(at or 0, answered))
         interrogative, at = None, None
-    anys = [m for m in spans(words.any_choice.find(norms)) if not _verb_with_object(ws, m)]
+    anys = [
+        m
+        for m in spans(words.any_choice.find(norms))
+        if not _verb_with_object(ws, m) and not _free_relative(ws, m)
+    ]
     if interrogative is not None:
         anys = []
     for m in anys:
@@ -229,6 +233,19 @@ def _verb_with_object(ws: tuple[Word, ...], m: Match[bool]) -> bool:
         return False
     after = ws[m.end]
     return after.pos in ("DET", "NOUN", "NUM", "ADJ") or after.norm in ("up", "out", "it", "them")
+
+
+def _free_relative(ws: tuple[Word, ...], m: Match[bool]) -> bool:
+    """ "Whatever's on the far right goes in the box", "whatever is in front": the thing
+    described by the clause, no choice left to the robot."""
+    k = m.end
+    return (
+        m.end - m.start == 1
+        and ws[m.start].norm == "whatever"
+        and k + 1 < len(ws)
+        and ws[k].lemma == "be"
+        and ws[k + 1].pos == "ADP"
+    )
 
 
 def _phrase_end(words: EnglishWords, norms: tuple[str, ...], at: int) -> int:

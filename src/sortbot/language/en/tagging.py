@@ -196,7 +196,7 @@ def _tag(
     participle = norm.endswith("ing") and "v" in info.lemmas
     if participle and ptag == "NUM" and (nxt is None or nxt.closed & {"ADP", "ADV", "DET"}):
         return "VERB"  # "the three lying on the table": a count, then where they lie
-    return _open_tag(info, ptag, pnorm, nxt, after_modifier, words, subject)
+    return _open_tag(info, ptag, pnorm, nxt, after_modifier, words, subject, norm)
 
 
 def _placing(info: Info | None, words: EnglishWords) -> bool:
@@ -228,8 +228,12 @@ def _open_tag(
     after_modifier: bool,
     words: EnglishWords,
     subject: bool = False,
+    norm: str = "",
 ) -> Pos:
     have = info.lemmas
+    going = have.get("v")
+    if going in words.placing_verbs and going != norm and nxt is not None and "ADP" in nxt.closed:
+        return "VERB"  # "whatever is at the back goes in the box": no noun "goes"
     if not have:
         if after_modifier or ptag in ("ADP", "VERB"):
             return "NOUN"
