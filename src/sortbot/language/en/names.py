@@ -51,6 +51,7 @@ class NameResolver:
         self._wn = wn
         self._cache: dict[tuple[str, Vocabulary], Resolution] = {}
         self._container_keys: tuple[tuple[SynsetKey, ...], tuple[SynsetKey, ...]] | None = None
+        self._surface_keys: tuple[SynsetKey, ...] | None = None
 
     def resolve(self, lemma: str, vocab: Vocabulary) -> Resolution:
         key = (lemma, vocab)
@@ -101,7 +102,7 @@ class NameResolver:
         if bridged:  # a Chinese-valued map: 山竹 for "mangosteen" (CC-CEDICT's gloss)
             return _res(vocab, bridged[0], set(bridged))
         platform = any(c.key == PLATFORM for c in self._lex.lookup(lemma, "en", "names"))
-        if platform or lemma in self._words.platform_words:
+        if platform or lemma in self._words.platform_words or self._is_surface_word(lemma):
             return Resolution("platform", PLATFORM)
         things = vocab.names - vocab.containers
         if lemma in self._words.everything_words:
@@ -185,6 +186,20 @@ class NameResolver:
             elif abs(score - best) <= 1e-9 and score > 0:
                 names.add(name)
         return names if best >= self._words.container_min else set()
+
+    def _is_surface_word(self, lemma: str) -> bool:
+        """Whether a noun's first sense is a surface things stand on ("shelf", "desk",
+        "countertop", "deck"): said of the table, it names the platform. A container is not
+        ("tray": WordNet files it under container), nor a noun whose usual sense is another."""
+        if self._surface_keys is None:
+            self._surface_keys = self._keys(self._words.platform_synsets)
+        wn = self._wn
+        first = wn.synsets(_wn_form(lemma), "n", limit=1)
+        return (
+            bool(first)
+            and any(wn.is_a(first[0].key, r) for r in self._surface_keys)
+            and (not self.is_container_word(lemma))
+        )
 
     def _containers(self) -> tuple[tuple[SynsetKey, ...], tuple[SynsetKey, ...]]:
         """The container roots and the roots excluded from them (vehicles)."""

@@ -132,6 +132,7 @@ class EnglishWords:
     neutral: frozenset[str]
     subject_pronouns: frozenset[str]
     platform_words: frozenset[str]
+    platform_synsets: tuple[str, ...]  # a noun whose first sense is one names the platform
 
     def tagged(self, word: str) -> frozenset[str]:
         """The closed-class tags a word can have (empty for open-class words)."""
@@ -224,6 +225,7 @@ def _build(
         neutral=words("neutral_words"),
         subject_pronouns=words("subject_pronouns"),
         platform_words=words("platform_words"),
+        platform_synsets=tuple(_strings(raw["platform_synsets"]["synsets"])),
     )
 
 
