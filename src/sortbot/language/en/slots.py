@@ -1036,8 +1036,8 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
     qty = a.qty if a.qty is not None else b.qty
     if qty is None and _bare_pronoun(a) and not a.plural and b.headless and not b.plural:
         qty = 1  # "the one at the back right, put it in the tray": "it" is one thing
-    if b.afterthought and not b.plural and b.article is not None and b.qty is None:
-        qty = 1  # "the apples, the right one": said last, one of them
+    if b.afterthought and not b.plural and (b.article is not None or b.one) and b.qty is None:
+        qty = 1  # "the apples, the right one", "carabiner, orange one": said last, one of them
     return replace(
         a,
         color=a.color or b.color,
@@ -1151,6 +1151,11 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
     if no_default or c.head is None or c.pronoun or c.plural:
         return None
     if c.article is not None and res is not None and res.kind in ("name", "category", "unknown"):
+        return 1
+    if c.article is None and (c.color or c.size) and res is not None and res.kind == "name":
+        # a bare singular narrowed by a colour or size is a clipped "the small bone" ("Small
+        # bone.", "red cup in the bin"): one; a bare noun alone may be a mass or a kind
+        # ("garlic in the bin", "corn, please"): how many stays asked
         return 1
     if (c.rank is not None or c.last) and res is not None and res.kind == "name":
         return 1  # "second pen from the right into the box": an ordinal picks one
