@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from sortbot.reasoning.belief import Belief, Thing
 from sortbot.reasoning.desire import ObjectSpec
 from sortbot.reasoning.matching import (
     map_match,
     match_destination,
     match_objects,
+    pick,
     relaxations,
     sum_expobj,
 )
@@ -138,3 +141,27 @@ def test_big_is_judged_across_kinds_when_each_kind_has_one_size() -> None:
     assert [x.id for x in sum_expobj(fruit, spec)] == [3]
     one_kind = ObjectSpec(name="fig", names=frozenset({"fig"}), size="big")
     assert [x.id for x in sum_expobj(fruit, one_kind)] == [1]  # "the big fig": the only fig
+
+
+def test_the_middle_of_a_row_counts_whatever_stands_in_it_when_its_kind_has_none() -> None:
+    """ "the red one in the middle of the front row": four cups and a jug in front (the cups
+    alone have no middle one), a red cup behind; the third thing of the row is the middle one,
+    and it must still be a red cup. A row of five cups keeps its own middle."""
+
+    def thing(i: int, name: str, color: str, x: float, y: float) -> Thing:
+        return Thing(i, name, color, None, (x, y, 0.66), 0.07, False, None)
+
+    front = (
+        thing(1, "cup", "red", 0.31, 0.26), thing(2, "cup", "blue", 0.31, 0.13),
+        thing(3, "cup", "red", 0.31, 0.01), thing(4, "cup", "green", 0.31, -0.12),
+        thing(5, "jug", "white", 0.31, -0.25),
+    )  # fmt: skip
+    back = (thing(6, "cup", "red", 0.58, 0.05),)
+    red_middle = ObjectSpec(
+        name="cup", names=frozenset({"cup"}), color="red", location="middle", row="front"
+    )
+    fitting = sum_expobj(front + back, replace(red_middle, location=None, row=None))
+    assert [t.id for t in pick(fitting, red_middle, 1, front + back)] == [3]
+    # five cups and a red jug: the cups' own middle one (the third cup) is meant
+    five = (*front[:4], thing(5, "cup", "blue", 0.31, -0.25), thing(8, "jug", "red", 0.31, -0.38))
+    assert [t.id for t in pick(fitting, red_middle, 1, five + back)] == [3]

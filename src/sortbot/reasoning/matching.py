@@ -147,11 +147,14 @@ def pick(
     if spec.location is None:
         return ()
     if spec.location == "middle" and spec.row is not None and spec.also is None and candidates:
-        row = row_of_kind(candidates, spec, fitting)
-        middle = select_place(row, "middle", count, spec.rank)
         ids = {t.id for t in fitting}
-        if middle and all(t.id in ids for t in middle):
-            return middle
+        # the row of its kind first; when that has no middle one (four collars), the row of
+        # whatever stands in it (four collars and a leash: the third thing is the middle one)
+        of_kind = row_of_kind(candidates, spec, fitting)
+        for row in (of_kind, in_row(candidates, spec.row, spec.row_rank)):
+            middle = select_place(row, "middle", count, spec.rank)
+            if middle and all(t.id in ids for t in middle):
+                return middle
     found = select_place(fitting, spec.location, count, spec.rank, spec.also)
     if found or not candidates:
         return found
