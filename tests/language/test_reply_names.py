@@ -33,12 +33,13 @@ _ZH = {
     "dumpling": {"饺子"}, "sausage": {"香肠"}, "ham": {"火腿"}, "cracker": {"饼干"},
     "muffin": {"松饼"}, "pancake": {"煎饼", "薄饼"}, "jam": {"果酱"}, "honey": {"蜂蜜"},
     "butter": {"黄油"}, "yogurt": {"酸奶"}, "tofu": {"豆腐"}, "trumpet": {"喇叭", "小号"},
+    "noodle": {"面条"},  # CEDICT has "noodles" only
 }  # fmt: skip
 #: Known misses: CEDICT's only gloss for the usual word is another form (拖鞋 "slippers",
 #: 衣架 "clothes hanger", 放大镜 "magnifying glass"), or a rarer word ranks first.
 _ZH_MISSES = {
     "slipper": "拖鞋", "hanger": "衣架", "folder": "文件夹", "protractor": "量角器",
-    "magnifier": "放大镜", "cashew": "腰果", "pistachio": "开心果", "noodle": "面条",
+    "magnifier": "放大镜", "cashew": "腰果", "pistachio": "开心果",
     "bacon": "培根", "puppet": "木偶", "whisk": "打蛋器",
 }  # fmt: skip
 #: Chinese scene names -> the English words a speaker accepts.

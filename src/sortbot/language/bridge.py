@@ -156,14 +156,15 @@ class Bridge:
         index ranks them), for the name as written, its singular, then a name written as one
         word split in two ("pinecone": "pine cone", 松球; "paintbrush"). A single character
         found first gives way to a word of several found for a later form: it is mostly bound
-        or literary. (Plurals are not tried: "bowls" is a game, 滚球.)"""
+        or literary. The plural is tried only when nothing else is found (面条 "noodles"): a
+        plural gloss may be another thing ("bowls", 滚球, the game)."""
         single = None
         for phrase in (*_ordered(forms(name)), *_split_compound(name)):
             word = self._best(phrase)
             if word is not None and len(word) > 1:
                 return word
             single = single or word
-        return single
+        return single or self._best(_plural(name))
 
     def _best(self, phrase: str) -> str | None:
         """The first of the phrase's headwords that names it; a single character for which
@@ -256,6 +257,19 @@ class Bridge:
 def _ordered(found: frozenset[str]) -> list[str]:
     """A name's forms, most specific first: as written (the longest), then its singulars."""
     return sorted(found, key=lambda f: (" " not in f and len(f.split()) > 1, -len(f), f))
+
+
+def _plural(name: str) -> str:
+    """The plural of a name's last word ("noodle" -> "noodles", "berry" -> "berries")."""
+    words = name.strip().lower().replace("_", " ").split()
+    if not words or words[-1].endswith("s"):
+        return " ".join(words)
+    last = words[-1]
+    if last.endswith("y") and last[-2:-1] not in ("a", "e", "i", "o", "u", ""):
+        last = last[:-1] + "ies"
+    else:
+        last += "es" if last.endswith(("ch", "sh", "x")) else "s"
+    return " ".join([*words[:-1], last])
 
 
 def _split_compound(name: str) -> list[str]:
