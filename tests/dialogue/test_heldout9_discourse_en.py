@@ -268,3 +268,16 @@ def test_whatever_alone_is_still_a_free_choice(
     """ "Which tray?" - "whatever": the robot picks one."""
     replies = talk(session_en, "put the stapler in a tray", "whatever", scene=desk)
     assert replies[-1].act == "confirm", replies[-1].text
+
+
+def test_the_confirmation_says_where_the_object_is_taken_from(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    """The red pen in the bin, not the one on the desk: the confirmation says "from the bin"."""
+    (reply,) = talk(
+        session_en, "take the red pen from the bin and put it in the front tray", scene=desk
+    )
+    assert reply.intention is not None and reply.intention.objects == (11,), reply.text
+    assert "red pen from the bin" in reply.text, reply.text
+    (table,) = talk(session_en, "put the blue pen in the front tray", scene=desk)
+    assert " from " not in table.text, table.text

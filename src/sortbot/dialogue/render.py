@@ -396,6 +396,17 @@ class Renderer:
         return self.book.say(o.key, container=noun, options=options)
 
     def _objects(self, o: Assessment, belief: Belief) -> str:
+        """The objects of a complete desire, and the container they are taken from when they
+        all lie in one ("a red pen from the bin"): the user hears that it is not one on the
+        table."""
+        said = self._objects_said(o, belief)
+        inside = {t.inside for t in o.objects}
+        box = next((t for t in belief.things if inside == {t.id}), None)
+        if box is None:
+            return said
+        return self.book.say("from_container", objects=said, container=self.container(box, belief))
+
+    def _objects_said(self, o: Assessment, belief: Belief) -> str:
         """The objects of a complete desire, with what an exclusion leaves out."""
         d = o.desire
         if _named_each(d.obj) and not d.exclude and o.objects:
