@@ -68,3 +68,47 @@ def test_a_person_the_scene_holds_is_no_address(zh: ChineseLanguage) -> None:
     dolls = vocab("士兵 盒子", "盒子", "red")  # toy soldiers: 士兵，放盒子里 names the toys
     p = zh.parse("士兵，放盒子里", dolls)
     assert p.obj.name == "士兵"
+
+
+#: A Chinese-valued garage bench whose key is a compound (车钥匙).
+GARAGE_ZH = vocab("车钥匙 螺母 桶 盒子", "桶 盒子", "black gold")
+
+
+@pytest.mark.parametrize("said", ["把车钥匙放盒子里", "钥匙搁盒子里", "车钥匙在哪儿呢？"])
+def test_a_compound_name_and_its_head(zh: ChineseLanguage, said: str) -> None:
+    p = zh.parse(said, GARAGE_ZH)
+    assert p.obj.name == "车钥匙" and p.obj.unknown_name is None and not p.unknown
+
+
+def test_the_head_names_every_compound_of_it(zh: ChineseLanguage) -> None:
+    two = vocab("车钥匙 门钥匙 盒子", "盒子", "black")
+    assert zh.parse("把钥匙放盒子里", two).obj.names == {"车钥匙", "门钥匙"}
+
+
+def test_a_compound_said_for_the_head_on_the_map(zh: ChineseLanguage) -> None:
+    keys = vocab("钥匙 盒子", "盒子", "black")
+    assert zh.parse("把车钥匙放盒子里", keys).obj.name == "钥匙"
+
+
+#: A pet shelf valued in English.
+PETS = vocab("collar leash bone box basket", "box basket", "red purple black")
+
+
+@pytest.mark.parametrize(
+    ("said", "name"),
+    [
+        ("把紫色的项圈放篮子里", "collar"),
+        ("那根狗绳搁盒子里", "leash"),
+        ("红领子放盒子里", "collar"),
+    ],
+)
+def test_pet_words_cedict_lacks(zh: ChineseLanguage, said: str, name: str) -> None:
+    p = zh.parse(said, PETS)
+    assert p.obj.name == name and not p.unknown
+
+
+@pytest.mark.parametrize("said", ["金螺母甭放桶里，放别的地儿。", "金螺母放别的地方"])
+def test_a_place_noun_is_no_object(zh: ChineseLanguage, said: str) -> None:
+    p = zh.parse(said, GARAGE_ZH)
+    assert (p.obj.name, p.obj.color, p.obj.unknown_name) == ("螺母", "gold", None)
+    assert p.dest.name is None and p.dest.unknown_name is None

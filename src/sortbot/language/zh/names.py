@@ -129,6 +129,9 @@ class Resolver:
         if word in lists.attribute_nouns or word in lists.measure_words:
             return None
         direct = self._lexicon_ref(word, vocab)
+        compounds = self._compounds(word, vocab)
+        if compounds and (direct is None or direct.kind == "unknown"):
+            return Ref("name", min(compounds), compounds, word, direct=True)
         if direct is not None and not (direct.kind == "unknown" and word in vocab.names):
             return replace(direct, direct=True)
         if word in vocab.names:  # a map noun spelled as the map spells it (Chinese-valued map)
@@ -146,6 +149,16 @@ class Resolver:
         if depth < 3 and len(word) > 1 and is_han(word):
             return self._head_ref(word, vocab, depth)
         return None
+
+    @staticmethod
+    def _compounds(word: str, vocab: Vocabulary) -> frozenset[str]:
+        """The scene's Chinese names whose head is ``word`` (车钥匙, 门钥匙 for 钥匙): the
+        head alone names them, as 钥匙 names the only key on the table."""
+        if len(word) < 2 or not is_han(word):
+            return frozenset()
+        return frozenset(
+            n for n in vocab.names if len(n) > len(word) and n.endswith(word) and is_han(n)
+        )
 
     def _bridged(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
         """The scene's English names CC-CEDICT glosses ``word`` with (盘子 on a table with a
