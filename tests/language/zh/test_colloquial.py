@@ -112,3 +112,34 @@ def test_a_place_noun_is_no_object(zh: ChineseLanguage, said: str) -> None:
     p = zh.parse(said, GARAGE_ZH)
     assert (p.obj.name, p.obj.color, p.obj.unknown_name) == ("螺母", "gold", None)
     assert p.dest.name is None and p.dest.unknown_name is None
+
+
+#: Instruments valued in Chinese: nouns jieba's dictionary lacks (沙锤).
+BAND = vocab("沙锤 笛子 铃鼓 盒子 篮子", "盒子 篮子", "yellow green red")
+
+
+@pytest.mark.parametrize(
+    ("said", "verb"), [("沙锤放盒子里", "放"), ("把中间那个沙锤搁盒子里", "搁")]
+)
+def test_a_noun_jieba_lacks_is_not_glued_to_its_verb(
+    zh: ChineseLanguage, said: str, verb: str
+) -> None:
+    assert ["沙锤", verb] == [t.text for t in zh.tokens(said) if t.text in ("沙锤", verb)]
+    p = zh.parse(said, BAND)
+    assert p.sort_cue and (p.obj.name, p.dest.name) == ("沙锤", "盒子")
+
+
+@pytest.mark.parametrize(
+    ("said", "qty"),
+    [
+        ("把那个铃鼓和那根笛子都放到篮子里", 2),
+        ("一个铃鼓和两根笛子放盒子里", 3),
+        ("把铃鼓和笛子都放到篮子里", "all"),
+        ("把那个铃鼓放到篮子里", 1),
+    ],
+)
+def test_each_thing_said_with_its_count_adds_up(
+    zh: ChineseLanguage, said: str, qty: int | str
+) -> None:
+    p = zh.parse(said, BAND)
+    assert p.qty == qty

@@ -177,7 +177,10 @@ def fill(
     _put_target(roles)
     for role, found in roles.items():
         roles[role] = _repaired(found)
-    qty = next((q for q in (_quantity(ph, asking) for ph in roles["obj"]) if q is not None), None)
+    counts = [_quantity(ph, asking) for ph in roles["obj"]]
+    qty = next((q for q in counts if q is not None), None)
+    total = _conjuncts_total(roles["obj"], counts)
+    qty = total or qty  # 那个铃鼓和那根笛子(都): the two of them
     tidy = any(t.lemma in lists.tidy_verbs and not lab.negated
                for t, lab in zip(tokens, labels, strict=True))  # fmt: skip
     if qty is None and tidy and roles["obj"] and not asking:
@@ -831,6 +834,24 @@ def _role(ph: _Phrase, asking: bool, vocab: Vocabulary, sort_cue: bool = False) 
     if place and ph.nominal and not sort_cue:
         return "ask"  # 桌上的那个 said alone: the one on the table
     return None if place else "obj"
+
+
+def _conjuncts_total(phrases: list[_Phrase], counts: list[Quantity | None]) -> int | None:
+    """How many two or more phrases naming different things ask for, each with its own count
+    or singular demonstrative (一个A和两个B: three; 那个A和那根B都: two, 都 gathering them);
+    ``None`` when one of them is uncounted (A和B都: all of both) or two name one thing."""
+    refs = [ph.ref.key if ph.ref is not None else None for ph in phrases]
+    if len(phrases) < 2 or None in refs or len(set(refs)) < len(refs):
+        return None
+    total = 0
+    for ph, q in zip(phrases, counts, strict=True):
+        if isinstance(ph.qty, int):
+            total += ph.qty
+        elif ph.one or isinstance(q, int):
+            total += q if isinstance(q, int) else 1
+        else:
+            return None
+    return total
 
 
 def _quantity(ph: _Phrase, asking: bool) -> Quantity | None:

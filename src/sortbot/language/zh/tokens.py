@@ -160,6 +160,11 @@ class Tagger:
                 yield stem, self._tags.get(stem) or tag  # 算了吧, 好的呀: a particle glued on
                 yield tail, self._tags.get(tail)
                 continue
+            verbs = lists.pick_verbs | lists.put_verbs
+            if tag is None and len(stem) > 1 and is_han(word) and tail in verbs:
+                yield stem, tag  # 沙锤放: a noun jieba lacks, guessed together with its verb
+                yield tail, self._tags.get(tail)
+                continue
             if tag is None and len(word) > 1 and is_han(word) and word not in self._cilin:
                 parts = self._cover(word)
                 if parts:
