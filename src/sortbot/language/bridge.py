@@ -18,6 +18,7 @@ potato of a table without sweet potatoes, while "thread spool", which WordNet la
 from __future__ import annotations
 
 from collections.abc import Callable, Collection, Iterable
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from sortbot.language.cedict import Cedict, Entry, load_cedict
@@ -71,6 +72,14 @@ def forms(phrase: str) -> frozenset[str]:
 
 def is_han(text: str) -> bool:
     return bool(text) and all("\u3400" <= ch <= "\u9fff" for ch in text)
+
+
+@dataclass(frozen=True)
+class _Direction:
+    """How a scene name of the other language is told and worded in one language."""
+
+    foreign: Callable[[str], bool]
+    word: Callable[[Bridge, str], str | None]
 
 
 class Bridge:
@@ -194,6 +203,16 @@ class Bridge:
         glosses = self.glosses(name)
         return glosses[0] if glosses else None
 
+    def word_in(self, name: str, lang: str) -> str | None:
+        """A scene name written in the other language's script, worded in ``lang`` (button ->
+        扣子 for Chinese, 橡子 -> acorn for English); None when the name is in ``lang``'s own
+        script already or CC-CEDICT has no word for it. The two directions are the
+        dictionary's own: CC-CEDICT is Chinese-English."""
+        direction = _DIRECTIONS.get(lang)
+        if direction is None or not direction.foreign(name):
+            return None
+        return direction.word(self, name)
+
     # -- measure words -----------------------------------------------------------------------
 
     def _primary(self) -> dict[str, int]:
@@ -294,3 +313,10 @@ def _default_wordnet() -> WordNet | None:
     from sortbot.language.en.wordnet import WordNet, wordnet_available
 
     return WordNet() if wordnet_available() else None  # memory-mapped: opening is cheap
+
+
+#: Per language of the reply: a name in the other script, and the bridge's word for it.
+_DIRECTIONS: dict[str, _Direction] = {
+    "zh": _Direction(foreign=str.isascii, word=Bridge.chinese_word),
+    "en": _Direction(foreign=is_han, word=Bridge.english_word),
+}

@@ -14,7 +14,7 @@ from typing import Any
 
 from sortbot import data_dir
 from sortbot.datafile import read_json_object
-from sortbot.language.bridge import Bridge, is_han, singulars
+from sortbot.language.bridge import Bridge, singulars
 from sortbot.language.errors import LanguageError
 
 KINDS = ("colors", "sizes", "locations", "names")
@@ -124,10 +124,7 @@ class Lexicon:
         if concept is not None:
             return concept.word(lang)
         if kind == "names" and self.bridge is not None:
-            if lang == "zh" and key.isascii():
-                return self.bridge.chinese_word(key) or key
-            if lang == "en" and is_han(key):
-                return self.bridge.english_word(key) or key
+            return self.bridge.word_in(key, lang) or key
         return key
 
 
