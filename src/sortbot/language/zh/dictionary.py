@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import array
 import bisect
+import copy
 import json
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -188,9 +189,32 @@ class Segmenter:
             for seg in tk.cut(w, HMM=False):
                 p *= (table.freq(seg) or 1) / table.total
             extra[w] = int(p * table.total) + 1
-        tk.FREQ = _Freq(table, extra)
-        tk.total = table.total + sum(extra.values())
-        self._tokenizer = tk
+        self._extra = extra
+        self._tokenizer = self._make_tokenizer(extra, folder)
+        self._folder = folder
+        self._top = max(table.freqs, default=1)
+
+    def _make_tokenizer(self, extra: Mapping[str, int], folder: Path | None) -> Any:
+        tk = jieba.Tokenizer()
+        tk.tmp_dir = str(folder or cache_dir() / "jieba")
+        tk.FREQ = _Freq(self._table, extra)
+        tk.total = self._table.total + sum(extra.values())
+        tk.initialized = True
+        return tk
+
+    def with_units(self, words: Iterable[str], tag: str = "n") -> Segmenter:
+        """A copy that keeps each of ``words`` whole wherever it occurs in a text, whatever
+        jieba's frequencies say (a scene's own names: 毛线球, not 毛线 + 球; 羊角包放, not
+        羊角 + 包放). Each gets the frequency of the table's most frequent word, so no route
+        through its pieces or across its edges outscores it; a word the table lacks is
+        tagged ``tag``."""
+        units = [w for w in words if len(w) > 1]
+        top = self._top
+        out = copy.copy(self)
+        out._defaults = {**self._defaults, **{w: tag for w in units if w not in self._defaults}}
+        out._extra = {**self._extra, **dict.fromkeys(units, top)}
+        out._tokenizer = self._make_tokenizer(out._extra, self._folder)
+        return out
 
     def cut(self, text: str) -> list[tuple[str, str | None]]:
         """Words of ``text`` with their jieba POS tag (``None`` for words jieba guessed)."""

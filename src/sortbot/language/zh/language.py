@@ -26,6 +26,8 @@ _CLAUSES = re.compile(r"([,，、;；:：!！])")
 
 #: Discount for a word Cilin lacks, scored through its head (青苹果 ~ 苹果: 0.9).
 HEAD_DISCOUNT = 0.9
+#: Scene taggers kept at once (one per distinct set of scene names).
+SCENE_TAGGERS = 16
 
 
 class ChineseLanguage:
@@ -47,6 +49,7 @@ class ChineseLanguage:
         self._tagger = Tagger(load_table(), self.cilin, self.lexicon, self.lists)
         self._resolver = Resolver(self.lexicon, self.cilin, self.lists)
         self._word_memo: dict[tuple[str, str], float] = {}
+        self._scene_taggers: dict[frozenset[str], Tagger] = {}
 
     def tokens(self, text: str) -> tuple[Token, ...]:
         """Every token of ``text``, punctuation and qualifiers included."""
@@ -89,6 +92,16 @@ class ChineseLanguage:
                 return word[cut:]
         return None
 
+    def _tagger_for(self, vocab: Vocabulary) -> Tagger:
+        """The tagger that keeps the scene's own names whole (one per name set, kept)."""
+        key = vocab.names | vocab.containers
+        found = self._scene_taggers.get(key)
+        if found is None:
+            if len(self._scene_taggers) >= SCENE_TAGGERS:
+                self._scene_taggers.clear()
+            found = self._scene_taggers[key] = self._tagger.with_names(key)
+        return found
+
     def sentence_similarity(self, s1: Sentence, s2: Sentence) -> float:
         return sentence_similarity(s1, s2, self.word_similarity)
 
@@ -100,7 +113,7 @@ class ChineseLanguage:
         )
         rest, places = read_places(marked)
         parse = self._parse(rest, vocab)
-        denied = self._denied(rest, places) if places else ()
+        denied = self._denied(rest, places, vocab) if places else ()
         kept = tuple(p for p in places if replace(p, dest=True) not in denied and p not in denied)
         parse = with_places(parse, rest, kept) if kept else parse
         parse = with_denied_places(parse, denied, vocab) if denied else parse
@@ -124,7 +137,7 @@ class ChineseLanguage:
     def _is_address(self, clause: str, vocab: Vocabulary) -> bool:
         words = [
             t.lemma
-            for t in self._tagger.tokens(clause)
+            for t in self._tagger_for(vocab).tokens(clause)
             if t.pos != "PUNCT" and t.lemma not in self.lists.qualifiers
         ]
         if len(words) != 1 or self.cilin.classes(words[0]) != ("A",):
@@ -132,11 +145,13 @@ class ChineseLanguage:
         ref = self._resolver.resolve(words[0], vocab)
         return ref is None or ref.kind == "unknown"
 
-    def _denied(self, text: str, places: tuple[ZhPlace, ...]) -> tuple[ZhPlace, ...]:
+    def _denied(
+        self, text: str, places: tuple[ZhPlace, ...], vocab: Vocabulary
+    ) -> tuple[ZhPlace, ...]:
         """The places said under a negation (不要放后面左边那个, 别拿最左边的): the token right
         before the place is negated (or is the negator), so the place is left out, never
         asked for. Each comes back with ``dest`` set when a placing verb was negated."""
-        tokens = self._tagger.tokens(text)
+        tokens = self._tagger_for(vocab).tokens(text)
         labels = label_tokens(tokens, self.lists, self.cilin)
         ends, at = [], 0
         for t in tokens:
@@ -176,7 +191,7 @@ class ChineseLanguage:
         return frozenset(ref.names - vocab.containers)
 
     def _parse(self, text: str, vocab: Vocabulary) -> Parse:
-        tokens = self._tagger.tokens(text)
+        tokens = self._tagger_for(vocab).tokens(text)
         labels = label_tokens(tokens, self.lists, self.cilin)
         kept = tuple(t for t in tokens if t.pos != "PUNCT" and t.lemma not in self.lists.qualifiers)
         sentence = Sentence(normalise(text), kept, central_index(kept, self.lists))

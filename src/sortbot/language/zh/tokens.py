@@ -8,6 +8,7 @@ phrases are head-final).
 
 from __future__ import annotations
 
+import copy
 import unicodedata
 from collections.abc import Iterable, Mapping
 
@@ -115,6 +116,17 @@ class Tagger:
         self._segmenter = Segmenter(table, {**defaults, **overrides}, overrides)
         self._tags: Mapping[str, str] = {**defaults, **overrides}
         self._overrides: Mapping[str, str] = overrides
+
+    def with_names(self, names: Iterable[str]) -> Tagger:
+        """A copy whose segmentation keeps each Chinese name of ``names`` (a scene's objects
+        and containers) as one noun, even inside a longer run (粉色毛线球, 羊角包放托盘上)."""
+        units = sorted({n.lower() for n in names if len(n) > 1 and is_han(n)})
+        if not units:
+            return self
+        out = copy.copy(self)
+        out._segmenter = self._segmenter.with_units(units, _KIND_TAGS["names"])
+        out._tags = {**dict.fromkeys(units, _KIND_TAGS["names"]), **self._tags}
+        return out
 
     def tokens(self, text: str) -> tuple[Token, ...]:
         """All tokens of ``text`` (punctuation included, whitespace dropped)."""

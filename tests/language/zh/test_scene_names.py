@@ -1,0 +1,54 @@
+"""A scene's own Chinese names segment as units, whatever jieba's frequencies say (issue 9)."""
+
+from __future__ import annotations
+
+from tests.language.zh.conftest import vocab
+
+from sortbot.language.zh import ChineseLanguage
+from sortbot.language.zh.dictionary import Segmenter, build_table
+
+#: A snack table with Chinese-valued names jieba cuts apart: 毛毡球 (毛毡 + 球),
+#: 肉松卷 (肉松 + 卷放 before a verb), 牛角面包 (牛角 + 面包).
+SNACKS = vocab("毛毡球 肉松卷 牛角面包 盘子 篮子", "盘子 篮子")
+
+
+def words(zh: ChineseLanguage, text: str) -> list[str]:
+    return [t.text for t in zh._tagger_for(SNACKS).tokens(text)]
+
+
+def test_without_the_scene_jieba_cuts_the_names(zh: ChineseLanguage) -> None:
+    """The failure the scene tagger fixes (if jieba ever learns these words, pick others)."""
+    assert "毛毡球" not in [t.text for t in zh.tokens("蓝色毛毡球")]
+    assert "肉松卷" not in [t.text for t in zh.tokens("肉松卷放盘子上")]
+
+
+def test_scene_names_stay_whole_inside_longer_runs(zh: ChineseLanguage) -> None:
+    assert words(zh, "蓝色毛毡球") == ["蓝色", "毛毡球"]
+    assert words(zh, "肉松卷放盘子上") == ["肉松卷", "放", "盘子", "上"]
+    assert words(zh, "把牛角面包放到篮子里") == ["把", "牛角面包", "放到", "篮子", "里"]
+    assert words(zh, "毛毡球，红色的。")[0] == "毛毡球"
+
+
+def test_parse_finds_the_scene_names(zh: ChineseLanguage) -> None:
+    p = zh.parse("肉松卷放盘子上", SNACKS)
+    assert (p.obj.name, p.dest.name, p.unknown) == ("肉松卷", "盘子", ())
+    p = zh.parse("把两个粉色的毛毡球都放到篮子里", SNACKS)
+    assert (p.obj.name, p.obj.color, p.qty, p.dest.name) == ("毛毡球", "pink", 2, "篮子")
+
+
+def test_names_of_another_scene_do_not_leak(zh: ChineseLanguage) -> None:
+    """The units belong to the scene: on a table without 肉松卷 jieba's split stands."""
+    other = vocab("苹果 盘子", "盘子")
+    assert "肉松卷" not in [t.text for t in zh._tagger_for(other).tokens("肉松卷放盘子上")]
+    assert words(zh, "肉松卷放盘子上")[0] == "肉松卷"
+
+
+def test_segmenter_units_beat_a_frequent_split() -> None:
+    """A unit wins over pieces the table rates far higher, and across its own edges."""
+    table = build_table(["红 900 a", "豆 800 n", "红豆 5 n", "豆沙 900 n", "沙 10 n", "包 700 n"])
+    seg = Segmenter(table, {})
+    assert [w for w, _ in seg.cut("红豆沙包")] != ["红豆沙包"]
+    unit = seg.with_units(["红豆沙包", "x"])
+    assert unit.cut("红豆沙包") == [("红豆沙包", "n")]
+    assert [w for w, _ in unit.cut("红红豆沙包")] == ["红", "红豆沙包"]
+    assert [w for w, _ in seg.cut("红豆沙包")] != ["红豆沙包"]  # the original is unchanged
