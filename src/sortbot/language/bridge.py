@@ -160,6 +160,24 @@ class Bridge:
                 (exact if self._exact(self.glosses(name), lemma) else headed).append(name)
         return tuple(exact or headed)
 
+    def synonyms(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+        """The Chinese names among ``names`` that mean what the Chinese ``word`` means: the
+        main noun gloss of one is a noun gloss of the other (松果 "pine cone; strobile" and
+        松球 "pine cone"; 铁锹 "spade; shovel" and 铲子 "shovel; spade; ..."). A sense that is
+        neither's main one (桶 "bucket; can; barrel" and 罐头 "can") is no synonymy."""
+        mine = self.glosses(word)
+        if not mine:
+            return ()
+        found = []
+        for name in sorted(n for n in names if is_han(n) and n != word):
+            theirs = self.glosses(name)
+            if theirs and (
+                forms(mine[0]) & {f for g in theirs for f in forms(g)}
+                or forms(theirs[0]) & {f for g in mine for f in forms(g)}
+            ):
+                found.append(name)
+        return tuple(found)
+
     def chinese_word(self, name: str) -> str | None:
         """The Chinese word for an English name: the headword a speaker would say for it (the
         index ranks them), for the name as written, its singular, then a name written as one

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from tests.language.zh.conftest import vocab
 
+from sortbot.language.bridge import Bridge
+from sortbot.language.cedict import build_index, parse_entries
 from sortbot.language.zh import ChineseLanguage
 from sortbot.language.zh.dictionary import Segmenter, build_table
 
@@ -52,3 +54,37 @@ def test_segmenter_units_beat_a_frequent_split() -> None:
     assert unit.cut("红豆沙包") == [("红豆沙包", "n")]
     assert [w for w, _ in unit.cut("红红豆沙包")] == ["红", "红豆沙包"]
     assert [w for w, _ in seg.cut("红豆沙包")] != ["红豆沙包"]  # the original is unchanged
+
+
+def test_a_chinese_synonym_of_a_scene_name_means_it(zh: ChineseLanguage) -> None:
+    """A word CC-CEDICT gives the scene name's main sense names it (松果 and 松球 "pine cone";
+    铁锹 "spade; shovel" and 铲子 "shovel; spade; ...")."""
+    garden = vocab("松球 铲子 禾苗 篮子", "篮子")
+    assert zh.parse("把松果放到篮子里", garden).obj.name == "松球"
+    assert zh.parse("拿那把铁锹", garden).obj.name == "铲子"
+    assert zh.parse("把两棵秧苗放到篮子里", garden).obj.name == "禾苗"
+
+
+def test_a_synonym_jieba_lacks_is_one_word_on_the_scene(zh: ChineseLanguage) -> None:
+    """牛角面包 (CEDICT: "croissant", as for 羊角包) is one word where the map
+    has a 羊角包, and names it."""
+    bakery = vocab("羊角包 盘子", "盘子")
+    assert "牛角面包" in [t.text for t in zh._tagger_for(bakery).tokens("牛角面包放盘子上")]
+    p = zh.parse("牛角面包放盘子上", bakery)
+    assert (p.obj.name, p.dest.name) == ("羊角包", "盘子")
+
+
+def test_synonymy_needs_the_main_sense_of_one_side() -> None:
+    """Made-up entries: 甲物 and 乙物 share only a minor sense (no synonyms); 丙物's main
+    sense is a minor one of 甲物 (synonyms, either way round)."""
+    lines = [
+        "甲物 甲物 [jia3 wu4] /bucket/can/",
+        "乙物 乙物 [yi3 wu4] /jar/can/",
+        "丙物 丙物 [bing3 wu4] /can/",
+    ]
+    index = build_index(parse_entries(lines), lambda w: 0)
+    bridge = Bridge(index=lambda: index, wordnet=lambda: None)
+    assert bridge.synonyms("甲物", ["乙物", "丙物", "甲物"]) == ("丙物",)
+    assert bridge.synonyms("乙物", ["甲物"]) == ()
+    assert bridge.synonyms("丙物", ["乙物", "甲物"]) == ("乙物", "甲物")
+    assert bridge.synonyms("丁物", ["甲物"]) == ()  # no entry

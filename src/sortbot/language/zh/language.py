@@ -18,7 +18,7 @@ from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
 from sortbot.language.zh.names import Resolver
 from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
 from sortbot.language.zh.slots import fill
-from sortbot.language.zh.tokens import Tagger, central_index, normalise
+from sortbot.language.zh.tokens import Tagger, central_index, is_han, normalise
 from sortbot.language.zh.wordlists import WordLists, load_wordlists
 
 #: A clause boundary (kept by the split, so clauses join back as said).
@@ -99,8 +99,24 @@ class ChineseLanguage:
         if found is None:
             if len(self._scene_taggers) >= SCENE_TAGGERS:
                 self._scene_taggers.clear()
-            found = self._scene_taggers[key] = self._tagger.with_names(key)
+            units = key | self._synonym_units(key)
+            found = self._scene_taggers[key] = self._tagger.with_names(units)
         return found
+
+    def _synonym_units(self, names: frozenset[str]) -> frozenset[str]:
+        """Words jieba lacks that CC-CEDICT gives the main sense of a Chinese scene name
+        (羊角面包 for 羊角包, "croissant"): kept whole too, so the name's synonym is one word."""
+        bridge = self.lexicon.bridge
+        table = load_table()
+        if bridge is None:
+            return frozenset()
+        out = set()
+        for name in names:
+            glosses = bridge.glosses(name) if is_han(name) else ()
+            for found in bridge.index.words_for(glosses[0]) if glosses else ():
+                if "~" not in found and len(found) > 1 and not table.freq(found):
+                    out.add(found)
+        return frozenset(out)
 
     def sentence_similarity(self, s1: Sentence, s2: Sentence) -> float:
         return sentence_similarity(s1, s2, self.word_similarity)

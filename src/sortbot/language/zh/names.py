@@ -138,7 +138,7 @@ class Resolver:
             return Ref("name", word, frozenset({word}), word, direct=True)
         if self.attributes(word):
             return None
-        bridged = self._bridged(word, vocab, depth)
+        bridged = self._bridged(word, vocab, depth) or self._synonym(word, vocab)
         if bridged is not None:
             return bridged
         if word in self._cilin:
@@ -177,6 +177,18 @@ class Resolver:
             if attrs and rest is not None and rest.key == ref.key:
                 return replace(ref, attrs=attrs + rest.attrs)
         return ref
+
+    def _synonym(self, word: str, vocab: Vocabulary) -> Ref | None:
+        """The scene's Chinese names (of a Chinese-valued map, the lexicon lacks them) that
+        CC-CEDICT gives the same main sense as ``word`` (松果 on a table with 松球)."""
+        bridge = self._lexicon.bridge
+        if bridge is None or not is_han(word):
+            return None
+        own = [n for n in vocab.names if is_han(n) and not self._lexicon.lookup(n, "zh", "names")]
+        found = bridge.synonyms(word, own)
+        if not found:
+            return None
+        return Ref("name", found[0], frozenset(found), word, direct=True)
 
     def _attribute_and_bridged(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
         """A word Cilin has but cannot place that is an attribute and a word CC-CEDICT names a
