@@ -1,0 +1,85 @@
+"""English kinds heldout11 showed (issue 9 §1), each with sentences of our own on a kitchen
+counter of our own.
+
+A singular indefinite ("a blue cup", "one spoon") with several fitting lets the robot choose:
+it takes one (the nearest) and says which, instead of asking "which one?" - a definite ("the
+blue cup") still asks, and a place said with the indefinite still picks among them.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.dialogue.reply import Reply
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, talk
+
+#: A counter: 1 blue cup (left), 2 blue cup (right), 3 red cup (front row); 4, 5, 6 silver
+#: spoons (middle row, left to right); a black box on the left (7), a white box on the
+#: right (8).
+_COUNTER = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="cup" color="blue" shape="cylinder" x="0.32" y="0.20" z="0.67" size="0.09"/>
+  <object id="2" name="cup" color="blue" shape="cylinder" x="0.32" y="-0.16" z="0.67" size="0.09"/>
+  <object id="3" name="cup" color="red" shape="cylinder" x="0.32" y="0.02" z="0.67" size="0.09"/>
+  <object id="4" name="spoon" color="silver" shape="box" x="0.52" y="0.18" z="0.63" size="0.15"/>
+  <object id="5" name="spoon" color="silver" shape="box" x="0.52" y="0.00" z="0.63" size="0.15"/>
+  <object id="6" name="spoon" color="silver" shape="box" x="0.52" y="-0.20" z="0.63" size="0.15"/>
+  <object id="7" name="box" color="black" shape="box" x="0.40" y="0.55" z="0.65" size="0.24"/>
+  <object id="8" name="box" color="white" shape="box" x="0.40" y="-0.55" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+BLUE_CUPS, SPOONS, LEFT_BOX, RIGHT_BOX = {1, 2}, {4, 5, 6}, 7, 8
+
+
+@pytest.fixture(scope="module")
+def counter() -> SemanticMap:
+    return parse_map(_COUNTER)
+
+
+def _moved(reply: Reply) -> tuple[set[int], set[int]]:
+    return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
+
+
+@pytest.mark.parametrize(
+    ("say", "among", "to"),
+    [
+        ("put a blue cup in the white box", BLUE_CUPS, RIGHT_BOX),
+        ("Could you move one spoon to the box on the left?", SPOONS, LEFT_BOX),
+        ("an spoon into the black box please", SPOONS, LEFT_BOX),
+    ],
+)
+def test_an_indefinite_lets_the_robot_choose_and_say_which(
+    session_en: SessionFactory, counter: SemanticMap, say: str, among: set[int], to: int
+) -> None:
+    (reply,) = talk(session_en, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    moved, dest = _moved(reply)
+    assert len(moved) == 1 and moved <= among and dest == {to}, reply.text
+    assert "take" in reply.text  # it says which one it took
+
+
+def test_a_definite_with_several_fitting_still_asks_which(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "put the blue cup in the white box", scene=counter)
+    assert reply.act == "mismatch" and "Obj_location" in reply.slots, reply.text
+
+
+def test_a_place_said_with_an_indefinite_still_picks(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "put a blue cup on the right into the black box", scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert _moved(reply) == ({2}, {LEFT_BOX}), reply.text
+
+
+def test_an_indefinite_leaves_only_the_wrong_destination_to_discuss(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    """ "a cup in the green box" with no green box: the box is discussed, not which cup."""
+    replies = talk(session_en, "put a blue cup in the green box", "the white one", scene=counter)
+    assert replies[0].act == "mismatch" and "Des_name" in replies[0].slots, replies[0].text
+    assert replies[-1].act == "confirm", [r.text for r in replies]
+    moved, dest = _moved(replies[-1])
+    assert len(moved) == 1 and moved <= BLUE_CUPS and dest == {RIGHT_BOX}
