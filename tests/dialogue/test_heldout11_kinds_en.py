@@ -83,3 +83,27 @@ def test_an_indefinite_leaves_only_the_wrong_destination_to_discuss(
     assert replies[-1].act == "confirm", [r.text for r in replies]
     moved, dest = _moved(replies[-1])
     assert len(moved) == 1 and moved <= BLUE_CUPS and dest == {RIGHT_BOX}
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("put the blue cup on the left somewhere", {1}),
+        ("could you move the blue cup on the right someplace, please", {2}),
+    ],
+)
+def test_an_open_destination_after_a_place_leaves_the_place_to_the_object(
+    session_en: SessionFactory, counter: SemanticMap, say: str, moved: set[int]
+) -> None:
+    """ "... on the left somewhere": the place is the cup's, where it goes is still open."""
+    first, last = talk(session_en, say, "in the white box", scene=counter)
+    assert first.act == "ask" and "Des_name" in first.slots, first.text
+    assert last.act == "confirm" and _moved(last) == (moved, {RIGHT_BOX}), last.text
+
+
+def test_a_place_after_somewhere_is_still_the_destination(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    """ "put it somewhere on the left": the place is where it goes."""
+    (reply,) = talk(session_en, "put the red cup somewhere on the left", scene=counter)
+    assert reply.act == "confirm" and _moved(reply) == ({3}, {LEFT_BOX}), reply.text

@@ -87,7 +87,10 @@ def assign(
         ),
         None,
     )
-    chunks = _attach_places(chunks, vocab, names, put_at)
+    # "put the white sock on the left somewhere": an open destination said after the place
+    # ("somewhere", "anywhere") leaves that place to the object
+    open_at = max((k for k, w in enumerate(ws) if w.norm in _OPEN_PLACES), default=None)
+    chunks = _attach_places(chunks, vocab, names, put_at, open_at)
     resolved = [_resolve(c, vocab, names) for c in chunks]
     chunks, resolved = _one_anaphora(chunks, resolved, vocab)
     chunks, resolved = _self_repairs(chunks, resolved, cues.repairs, _negated_at(ws, cues))
@@ -605,8 +608,16 @@ def _takes(c: Chunk, words: EnglishWords) -> bool:
     return c.verb is not None and c.verb.lemma not in words.put_verbs
 
 
+#: words that say "some place, not named": where to put it is left open
+_OPEN_PLACES = frozenset({"somewhere", "someplace", "anywhere"})
+
+
 def _attach_places(
-    chunks: list[Chunk], vocab: Vocabulary, names: NameResolver, put_at: int | None
+    chunks: list[Chunk],
+    vocab: Vocabulary,
+    names: NameResolver,
+    put_at: int | None,
+    open_at: int | None = None,
 ) -> list[Chunk]:
     """ "the one on the right", "the apple at the back": a bare place right after a phrase
     describes it, unless a put-verb (``put_at``: the first one's index) said before the phrase
@@ -626,7 +637,7 @@ def _attach_places(
         )
         later_dest = any(
             "dir" in d.prep_kinds and (d.head is not None or d.pronoun) for d in chunks[k + 1 :]
-        )
+        ) or (open_at is not None and open_at >= c.end)
         describes = (
             bare_place
             and prev is not None
