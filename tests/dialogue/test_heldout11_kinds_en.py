@@ -107,3 +107,28 @@ def test_a_place_after_somewhere_is_still_the_destination(
     """ "put it somewhere on the left": the place is where it goes."""
     (reply,) = talk(session_en, "put the red cup somewhere on the left", scene=counter)
     assert reply.act == "confirm" and _moved(reply) == ({3}, {LEFT_BOX}), reply.text
+
+
+def test_a_substitute_in_the_plural_asks_how_many(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    """ "no green cup? the blue ones then": not one blue cup of two - how many is asked."""
+    replies = talk(
+        session_en,
+        "put the green cup in the black box",
+        "no green cup? the blue ones then",
+        "both",
+        scene=counter,
+    )
+    assert replies[0].act == "mismatch", replies[0].text
+    assert replies[1].act == "ask" and "Obj_qty" in replies[1].slots, replies[1].text
+    assert replies[-1].act == "confirm" and _moved(replies[-1]) == (BLUE_CUPS, {LEFT_BOX})
+
+
+def test_a_substitute_in_the_singular_is_still_one(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    replies = talk(
+        session_en, "put the green cup in the black box", "the red one then", scene=counter
+    )
+    assert replies[-1].act == "confirm" and _moved(replies[-1]) == ({3}, {LEFT_BOX})

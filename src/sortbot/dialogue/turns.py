@@ -215,6 +215,12 @@ class Turns(Reading, CaseCycle):
                 desire = keep_restated(desire, parse.obj, self._asked, pending.desire)
                 desire = self._substitute(desire, parse)
                 desire = self._withdrawn(desire, parse.obj)
+                plural = parse.plural is True and parse.qty is None and not parse.obj.placed
+                if plural and pending.desire.qty == 1:
+                    # "no purple? the pink ones then": a substitute in the plural is not the
+                    # one thing asked for; how many of them is asked, not taken as one (a place
+                    # said with it picks, as "the one in the middle" does)
+                    desire = replace(desire, qty=None)
             if self._last_key == "mm_location" and not parse.correction:
                 desire = replace(desire, obj=refine_place(pending.desire.obj, desire.obj))
             if self._last_key == "mm_dest_attr" and not parse.dest.empty:
