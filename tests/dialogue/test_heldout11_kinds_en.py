@@ -1,9 +1,8 @@
 """English kinds heldout11 showed (issue 9 §1), each with sentences of our own on a kitchen
 counter of our own.
 
-A singular indefinite ("a blue cup", "one spoon") with several fitting lets the robot choose:
-it takes one (the nearest) and says which, instead of asking "which one?" - a definite ("the
-blue cup") still asks, and a place said with the indefinite still picks among them.
+A place before "somewhere" is the object's; a substitute in the plural opens the number. A
+cup told by a place is picked among several, and "the blue cup" with two asks which.
 """
 
 from __future__ import annotations
@@ -41,24 +40,6 @@ def _moved(reply: Reply) -> tuple[set[int], set[int]]:
     return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
 
 
-@pytest.mark.parametrize(
-    ("say", "among", "to"),
-    [
-        ("put a blue cup in the white box", BLUE_CUPS, RIGHT_BOX),
-        ("Could you move one spoon to the box on the left?", SPOONS, LEFT_BOX),
-        ("an spoon into the black box please", SPOONS, LEFT_BOX),
-    ],
-)
-def test_an_indefinite_lets_the_robot_choose_and_say_which(
-    session_en: SessionFactory, counter: SemanticMap, say: str, among: set[int], to: int
-) -> None:
-    (reply,) = talk(session_en, say, scene=counter)
-    assert reply.act == "confirm", reply.text
-    moved, dest = _moved(reply)
-    assert len(moved) == 1 and moved <= among and dest == {to}, reply.text
-    assert "take" in reply.text  # it says which one it took
-
-
 def test_a_definite_with_several_fitting_still_asks_which(
     session_en: SessionFactory, counter: SemanticMap
 ) -> None:
@@ -72,17 +53,6 @@ def test_a_place_said_with_an_indefinite_still_picks(
     (reply,) = talk(session_en, "put a blue cup on the right into the black box", scene=counter)
     assert reply.act == "confirm", reply.text
     assert _moved(reply) == ({2}, {LEFT_BOX}), reply.text
-
-
-def test_an_indefinite_leaves_only_the_wrong_destination_to_discuss(
-    session_en: SessionFactory, counter: SemanticMap
-) -> None:
-    """ "a cup in the green box" with no green box: the box is discussed, not which cup."""
-    replies = talk(session_en, "put a blue cup in the green box", "the white one", scene=counter)
-    assert replies[0].act == "mismatch" and "Des_name" in replies[0].slots, replies[0].text
-    assert replies[-1].act == "confirm", [r.text for r in replies]
-    moved, dest = _moved(replies[-1])
-    assert len(moved) == 1 and moved <= BLUE_CUPS and dest == {RIGHT_BOX}
 
 
 @pytest.mark.parametrize(

@@ -251,10 +251,6 @@ class Turns(Reading, CaseCycle):
             retrieved = best or self._retrieve(parse, ("sort",), desire.slot_values())
         if parse.any_choice:
             desire = _any(desire, parse, self._asked, self.vocab.containers)
-        elif parse.indefinite and not parse.obj.empty:
-            # "a white sock", "one glove": any of those that fit will do (the reply says which
-            # one the robot took); a place said with it still picks among them
-            desire = replace(desire, any_choice=True)
         desire = self._same_place(desire, parse)
         if not desire.slot_values():
             self.state = Idle()
