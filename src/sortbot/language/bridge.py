@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from sortbot.language.cedict import Cedict, Entry, load_cedict
+from sortbot.language.text import is_han
 
 if TYPE_CHECKING:
     from sortbot.language.en.wordnet import WordNet
@@ -68,10 +69,6 @@ def forms(phrase: str) -> frozenset[str]:
     head = " ".join(words[:-1])
     out = {" ".join(words), *((head + " " + s).strip() for s in singulars(words[-1]))}
     return frozenset(out | ({"".join(w.split()) for w in out} if len(words) > 1 else set()))
-
-
-def is_han(text: str) -> bool:
-    return bool(text) and all("\u3400" <= ch <= "\u9fff" for ch in text)
 
 
 @dataclass(frozen=True)

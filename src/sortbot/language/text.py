@@ -52,6 +52,15 @@ def strip_controls(text: str) -> str:
     return "".join(" " if unicodedata.category(ch) in ("Cc", "Cf") else ch for ch in text)
 
 
+def is_han(text: str) -> bool:
+    """True for a non-empty run of Chinese characters only (CJK unified ideographs).
+
+    >>> is_han("扣子"), is_han("button"), is_han("红button"), is_han("")
+    (True, False, False, False)
+    """
+    return bool(text) and all("\u3400" <= ch <= "\u9fff" for ch in text)
+
+
 def _is_han(ch: str) -> bool:
     return "\u3400" <= ch <= "\u9fff" or "\uf900" <= ch <= "\ufaff"
 

@@ -10,6 +10,7 @@ from sortbot import data_dir
 from sortbot.language.base import Mention, Parse, Sentence, Token, Vocabulary
 from sortbot.language.lexicon import Lexicon
 from sortbot.language.similarity import sentence_similarity
+from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.holds import read_holds, with_holds
@@ -18,7 +19,7 @@ from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
 from sortbot.language.zh.names import Resolver
 from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
 from sortbot.language.zh.slots import fill
-from sortbot.language.zh.tokens import Tagger, central_index, is_han, normalise
+from sortbot.language.zh.tokens import Tagger, central_index, normalise
 from sortbot.language.zh.wordlists import WordLists, load_wordlists
 
 #: A clause boundary (kept by the split, so clauses join back as said).

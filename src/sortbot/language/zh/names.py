@@ -25,8 +25,8 @@ from typing import Literal
 
 from sortbot.language.base import Vocabulary
 from sortbot.language.lexicon import Concept, Lexicon
+from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin
-from sortbot.language.zh.tokens import is_han
 from sortbot.language.zh.wordlists import WordLists
 
 AttrKind = Literal["color", "size", "location"]

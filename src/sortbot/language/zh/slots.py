@@ -25,10 +25,10 @@ from itertools import pairwise
 from typing import Literal
 
 from sortbot.language.base import Interrogative, Mention, Quantity, Token, Vocabulary
+from sortbot.language.text import is_han
 from sortbot.language.zh.labels import L, Label
 from sortbot.language.zh.names import PLATFORM, Attr, AttrKind, Ref, Resolver, describe
 from sortbot.language.zh.numerals import Reading
-from sortbot.language.zh.tokens import is_han
 from sortbot.language.zh.wordlists import WordLists
 
 Role = Literal["obj", "dest", "ask"]

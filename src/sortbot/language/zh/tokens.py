@@ -14,6 +14,7 @@ from collections.abc import Iterable, Mapping
 
 from sortbot.language.base import Pos, Sentence, Token
 from sortbot.language.lexicon import Lexicon
+from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin
 from sortbot.language.zh.dictionary import Segmenter, WordTable
 from sortbot.language.zh.wordlists import WordLists
@@ -45,10 +46,6 @@ def normalise(text: str) -> str:
     text = unicodedata.normalize("NFKC", text[: MAX_CHARS * 2])
     out = [" " if unicodedata.category(ch)[0] in "CZ" else ch for ch in text]
     return "".join(out)[:MAX_CHARS].strip()
-
-
-def is_han(text: str) -> bool:
-    return bool(text) and all("\u3400" <= ch <= "\u9fff" for ch in text)
 
 
 def universal_pos(word: str, tag: str | None, cilin: Cilin) -> Pos:
