@@ -45,6 +45,11 @@ command -v pyenv >/dev/null 2>&1 && pyenv rehash || true
 # that a fresh process's first frame pays neither numba's start-up nor the compiling
 # (docs/perception.md "Start-up"); without a C compiler numba's cache still serves.
 "$PY" -m sortbot.perception.aot || echo "(perception kernels: numba's cache only)"
-# Index CC-CEDICT (the Chinese-English bridge) into the cache now, not at the first Chinese word.
+# Index CC-CEDICT (the Chinese-English bridge) and the Cilin thesaurus into the cache now, not
+# at the first Chinese session.
 "$PY" -c "from sortbot.language.cedict import load_cedict; load_cedict()" || echo "(CC-CEDICT: indexed on first use)"
+"$PY" -c "from sortbot.language.zh import ChineseLanguage; ChineseLanguage()" || echo "(Cilin: indexed on first use)"
+# Byte-compile the package: a shell with PYTHONDONTWRITEBYTECODE set would otherwise compile
+# every module again on each start (half a second of a session's start).
+"$PY" -m compileall -q src >/dev/null || echo "(not byte-compiled: modules compile at each start)"
 echo "sortbot is set up: try 'sortbot chat --scene data/scenes/platform.xml'"

@@ -12,7 +12,6 @@ from hypothesis import strategies as st
 from sortbot.language.bridge import Bridge, forms
 from sortbot.language.cedict import (
     INDEX_FILE,
-    Table,
     _dump,
     _load,
     build_index,
@@ -21,6 +20,7 @@ from sortbot.language.cedict import (
     parse_entries,
 )
 from sortbot.language.errors import LanguageError
+from sortbot.language.table import Table
 
 _LINES = [
     "# a comment",

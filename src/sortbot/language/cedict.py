@@ -16,21 +16,19 @@ lookup is a binary search (~35 us).
 
 from __future__ import annotations
 
-import array
 import gzip
 import importlib.util
-import json
 import re
 from collections import Counter
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
-from typing import Any
 
 from sortbot import cache_dir
 from sortbot.datafile import cached
 from sortbot.language.errors import LanguageError
+from sortbot.language.table import Table, dump_tables, load_tables
 
 MAGIC = b"sortbot-cedict 4\n"
 #: Named by its format, so that a tree of an older one sharing the cache keeps its own.
@@ -85,65 +83,6 @@ class Entry:
     senses: int = 1  # how many glosses the word has in all
     variant: bool = False  # its glosses are its standard form's (鑳, old variant of 键)
     verb: bool = False  # some gloss is a verb ("to fasten"): the word can be one
-
-
-@dataclass(frozen=True)
-class Table:
-    """Sorted UTF-8 keys with a value each: two blobs in one buffer and their end offsets.
-
-    Nothing is split or copied at load: the buffer is the cache file's bytes, and a lookup
-    binary-searches the keys (UTF-8 byte order is code point order).
-    """
-
-    buf: bytes
-    key_at: int  # where the key blob starts in buf
-    key_ends: Sequence[int]  # end of each key, from key_at
-    value_at: int
-    value_ends: Sequence[int]
-
-    @classmethod
-    def of(cls, rows: dict[str, str]) -> Table:
-        encoded = sorted((k.encode("utf-8"), v.encode("utf-8")) for k, v in rows.items())
-        key_ends, value_ends = array.array("I"), array.array("I")
-        at = 0
-        for k, _ in encoded:
-            at += len(k)
-            key_ends.append(at)
-        at = 0
-        for _, v in encoded:
-            at += len(v)
-            value_ends.append(at)
-        keys = b"".join(k for k, _ in encoded)
-        return cls(keys + b"".join(v for _, v in encoded), 0, key_ends, len(keys), value_ends)
-
-    def __len__(self) -> int:
-        return len(self.key_ends)
-
-    def blobs(self) -> tuple[bytes, bytes]:
-        """The key and the value blob."""
-        key_size = self.key_ends[-1] if len(self) else 0
-        value_size = self.value_ends[-1] if len(self) else 0
-        return (
-            bytes(self.buf[self.key_at : self.key_at + key_size]),
-            bytes(self.buf[self.value_at : self.value_at + value_size]),
-        )
-
-    def get(self, key: str) -> str | None:
-        target = key.encode("utf-8")
-        ends, buf, base = self.key_ends, self.buf, self.key_at
-        lo, hi = 0, len(ends)
-        while lo < hi:
-            mid = (lo + hi) // 2
-            found = buf[base + (ends[mid - 1] if mid else 0) : base + ends[mid]]
-            if found == target:
-                vends, vbase = self.value_ends, self.value_at
-                value = buf[vbase + (vends[mid - 1] if mid else 0) : vbase + vends[mid]]
-                return value.decode("utf-8")
-            if found < target:
-                lo = mid + 1
-            else:
-                hi = mid
-        return None
 
 
 @dataclass(frozen=True)
@@ -314,47 +253,12 @@ def usage(word: str, freq: int, position: int, classifiers: Sequence[str]) -> fl
 
 
 def _dump(index: Cedict, key: str) -> bytes:
-    tables = (index.senses, index.headwords)
-    blobs = [t.blobs() for t in tables]
-    sizes = [[len(k), len(v), len(t)] for t, (k, v) in zip(tables, blobs, strict=True)]
-    head = json.dumps({"key": key, "sizes": sizes}).encode("utf-8")
-    body = b"".join(
-        k + v + array.array("I", t.key_ends).tobytes() + array.array("I", t.value_ends).tobytes()
-        for t, (k, v) in zip(tables, blobs, strict=True)
-    )
-    return MAGIC + f"{len(head)}\n".encode() + head + body
+    return dump_tables(MAGIC, key, (index.senses, index.headwords))
 
 
 def _load(data: bytes, key: str) -> Cedict | None:
-    """Read a cache file's tables in place; ``None`` when it is stale or damaged (it is then
-    rebuilt)."""
-    try:
-        if data[: len(MAGIC)] != MAGIC:
-            return None
-        newline = data.find(b"\n", len(MAGIC))
-        head_size = int(data[len(MAGIC) : newline])
-        at = newline + 1 + head_size
-        header: dict[str, Any] = json.loads(data[newline + 1 : at])
-        if header.get("key") != key:
-            return None
-        view = memoryview(data)
-        tables = []
-        for key_size, value_size, count in header["sizes"]:
-            key_at, value_at = at, at + key_size
-            at = value_at + value_size
-            key_ends = view[at : at + 4 * count].cast("I")
-            value_ends = view[at + 4 * count : at + 8 * count].cast("I")
-            at += 8 * count
-            if len(value_ends) != count or (count and key_ends[-1] != key_size):
-                return None
-            if count and value_ends[-1] != value_size:
-                return None
-            tables.append(Table(data, key_at, key_ends, value_at, value_ends))
-        if at != len(data) or len(tables) != 2:
-            return None
-        return Cedict(tables[0], tables[1])
-    except (ValueError, KeyError, TypeError, IndexError):
-        return None
+    tables = load_tables(data, MAGIC, key, 2)
+    return Cedict(*tables) if tables else None
 
 
 def source_file() -> Path:

@@ -27,7 +27,7 @@ def _latin_words(text: str) -> Tokens:
 
 def _chinese_words(text: str) -> Tokens:
     """jieba-sized words of Chinese characters (what a Mandarin dictionary holds)."""
-    import jieba
+    from sortbot.language.zh._jieba import jieba
 
     return tuple(w for w in jieba.lcut(text) if re.fullmatch(r"[\u4e00-\u9fff]+", w))
 

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import pytest
 
 from sortbot.language.base import Token
 from sortbot.language.errors import LanguageError
 from sortbot.language.zh import ChineseLanguage
-from sortbot.language.zh.cilin import parse_cilin
+from sortbot.language.zh.cilin import INDEX_FILE, load_cilin, parse_cilin
 
 
 def tok(w: str) -> Token:
@@ -81,3 +84,43 @@ def test_deeper_prefix_is_more_similar() -> None:
 def test_malformed_line() -> None:
     with pytest.raises(LanguageError, match="not a Cilin entry"):
         parse_cilin(["Ba01A01 乙"])
+
+
+_LINES = ["Ba01A01= 乙 乙二", "Ba01A02= 丙 乙", "Bb01A01@ 己", "Aa01A01# 甲 庚"]
+
+
+def test_the_cache_reads_back_what_parsing_gives(tmp_path: Path) -> None:
+    src = tmp_path / "cilin_ex.txt"
+    src.write_text("\n".join(_LINES), encoding="utf-8")
+    parsed = parse_cilin(_LINES)
+    built = load_cilin.__wrapped__(src, tmp_path)
+    assert (tmp_path / INDEX_FILE).is_file()
+    cached = load_cilin.__wrapped__(src, tmp_path)
+    assert not isinstance(cached.codes, dict)  # read from the cache file, not parsed
+    for words in (("乙", "乙二"), ("乙", "丙"), ("乙", "己"), ("甲", "庚"), ("乙", "无")):
+        assert cached.similarity(*words) == built.similarity(*words) == parsed.similarity(*words)
+    assert cached.senses("乙") == ("Ba01A01=", "Ba01A02=") and cached.senses("无") == ()
+    assert "己" in cached and "无" not in cached and cached.classes("甲") == ("A",)
+
+
+def test_an_edited_file_is_parsed_again(tmp_path: Path) -> None:
+    src = tmp_path / "cilin_ex.txt"
+    src.write_text("\n".join(_LINES), encoding="utf-8")
+    assert "丁" not in load_cilin.__wrapped__(src, tmp_path)
+    src.write_text("\n".join([*_LINES, "Ba01A03= 丁"]), encoding="utf-8")
+    os.utime(src, ns=(1, 1))  # a different mtime even on a coarse clock
+    assert "丁" in load_cilin.__wrapped__(src, tmp_path)
+
+
+def test_a_damaged_cache_is_rebuilt(tmp_path: Path) -> None:
+    src = tmp_path / "cilin_ex.txt"
+    src.write_text("\n".join(_LINES), encoding="utf-8")
+    load_cilin.__wrapped__(src, tmp_path)
+    index = tmp_path / INDEX_FILE
+    index.write_bytes(index.read_bytes()[:-3])
+    assert load_cilin.__wrapped__(src, tmp_path).senses("乙二") == ("Ba01A01=",)
+
+
+def test_a_missing_file_is_named(tmp_path: Path) -> None:
+    with pytest.raises(LanguageError, match=r"cilin_ex\.txt: Cilin file is missing"):
+        load_cilin.__wrapped__(tmp_path / "cilin_ex.txt", tmp_path)

@@ -22,11 +22,10 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-import jieba
-
 from sortbot import cache_dir
 from sortbot.datafile import cached
 from sortbot.language.errors import LanguageError
+from sortbot.language.zh._jieba import jieba
 
 MAGIC = b"sortbot-jieba-table 1\n"
 

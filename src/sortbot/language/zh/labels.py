@@ -83,7 +83,7 @@ def _sort_verb(word: str, pos: str, lists: WordLists, cilin: Cilin) -> tuple[L, 
             if found:
                 return found[0], found[1] or end in lists.dest_markers
     if pos == "VERB":
-        for code in cilin.codes.get(word, ()):
+        for code in cilin.senses(word):
             for senses, label in ((lists.put_senses, L.PUT), (lists.pick_senses, L.PICK)):
                 for sense in senses:  # Cilin synonyms of the seed senses
                     if cilin.code_similarity(code, sense + "=") >= lists.sense_threshold:
