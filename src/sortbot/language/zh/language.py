@@ -108,9 +108,9 @@ class ChineseLanguage:
         """Words jieba lacks that CC-CEDICT gives the main sense of a Chinese scene name
         (羊角面包 for 羊角包, "croissant"): kept whole too, so the name's synonym is one word."""
         bridge = self.lexicon.bridge
-        table = load_table()
         if bridge is None:
             return frozenset()
+        table = load_table()
         out = set()
         for name in names:
             glosses = bridge.glosses(name) if is_han(name) else ()
