@@ -10,8 +10,13 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cache
+from typing import TYPE_CHECKING
 
 from sortbot.speech.errors import SpeechError
+
+if TYPE_CHECKING:
+    from sortbot.language.zh.dictionary import Segmenter
 
 Tokens = tuple[str, ...]
 
@@ -26,10 +31,18 @@ def _latin_words(text: str) -> Tokens:
 
 
 def _chinese_words(text: str) -> Tokens:
-    """jieba-sized words of Chinese characters (what a Mandarin dictionary holds)."""
-    from sortbot.language.zh._jieba import jieba
+    """jieba-sized words of Chinese characters (what a Mandarin dictionary holds), cut as the
+    dialogue cuts them."""
+    return tuple(w for w, _ in _segmenter().cut(text) if re.fullmatch(r"[\u4e00-\u9fff]+", w))
 
-    return tuple(w for w in jieba.lcut(text) if re.fullmatch(r"[\u4e00-\u9fff]+", w))
+
+@cache
+def _segmenter() -> Segmenter:
+    # Our segmenter over jieba's dictionary, loaded from the cache in ~50 ms; jieba's own
+    # default one builds a half-million-entry dict (0.7 s, 4 s under load) on first use.
+    from sortbot.language.zh.dictionary import Segmenter, load_table
+
+    return Segmenter(load_table(), {})
 
 
 @dataclass(frozen=True)
