@@ -31,6 +31,10 @@ if TYPE_CHECKING:
 _GROUP_NOUNS = frozenset(
     {"bunch", "bundle", "handful", "pair", "set", "group", "cluster", "dozen", "batch", "pile"}
 )
+#: Hypernym steps from a scene name up to a gloss that is its category (vial -> bottle: 1),
+#: and the gloss's senses tried (its commonest first).
+_KIND_STEPS = 2
+_KIND_SENSES = 2
 #: A classifier given first to this many times fewer nouns than another of a noun's is that
 #: noun's special one (枝 2, 根 43 nouns): the commoner is said.
 _RARE_FACTOR = 4
@@ -145,6 +149,33 @@ class Bridge:
         english = [n for n in names if n.isascii()]
         glosses = self.glosses(word) if english else ()
         return self._matches(glosses, english)
+
+    def english_kinds(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+        """The English names among ``names`` that WordNet files under a noun gloss of the
+        Chinese ``word`` (药瓶 "medicine bottle": a vial is a bottle), the main gloss first:
+        the word is their category, as "bottle" is in English. A gloss WordNet lacks stands
+        for its head ("medicine bottle" for "bottle"). Within ``_KIND_STEPS`` hypernym steps,
+        so a wide gloss ("device") names no scene thing."""
+        english = sorted(n for n in names if n.isascii())
+        if not english:
+            return ()
+        wn = self._wordnet()
+        if wn is None:
+            return ()
+        for gloss in self.glosses(word):
+            keys = [s.key for s in wn.synsets(_wordnet_head(wn, gloss), "n", limit=_KIND_SENSES)]
+            found = tuple(
+                n
+                for n in english
+                if any(
+                    wn.is_a(s.key, k, _KIND_STEPS)
+                    for s in wn.synsets(n.replace(" ", "_"), "n")
+                    for k in keys
+                )
+            )
+            if found:
+                return found
+        return ()
 
     def chinese_names(self, lemma: str, names: Iterable[str]) -> tuple[str, ...]:
         """The Chinese names among ``names`` the English ``lemma`` means (it is one of their
@@ -272,10 +303,13 @@ class Bridge:
             found = self._kind_memo[key] = self._is_kind(gloss, head)
         return found
 
-    def _is_kind(self, gloss: str, head: str) -> bool:
+    def _wordnet(self) -> WordNet | None:
         if not self._wn_loaded:
             self._wn, self._wn_loaded = self._wordnet_of(), True
-        wn = self._wn
+        return self._wn
+
+    def _is_kind(self, gloss: str, head: str) -> bool:
+        wn = self._wordnet()
         if wn is None:
             return False
         whole = wn.synsets(gloss.replace(" ", "_"), "n")
@@ -286,6 +320,17 @@ class Bridge:
         heads = [s.key for s in wn.synsets(_singular_phrase(head).replace(" ", "_"), "n")]
         heads += [s.key for s in wn.synsets(head.replace(" ", "_"), "n")]
         return any(wn.is_a(s.key, h) for s in whole for h in heads)
+
+
+def _wordnet_head(wn: WordNet, gloss: str) -> str:
+    """The longest tail of a gloss WordNet has, as a WordNet lemma ("medicine bottle" ->
+    "bottle"); the gloss itself when WordNet has no tail of it."""
+    words = _singular_phrase(gloss).split()
+    for cut in range(len(words)):
+        lemma = "_".join(words[cut:])
+        if wn.synsets(lemma, "n", limit=1):
+            return lemma
+    return "_".join(words)
 
 
 def _ordered(found: frozenset[str]) -> list[str]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from tests.language.zh.conftest import vocab
 
+from sortbot.language.base import Vocabulary
 from sortbot.language.bridge import Bridge
 from sortbot.language.cedict import build_index, parse_entries
 from sortbot.language.zh import ChineseLanguage
@@ -88,3 +89,31 @@ def test_synonymy_needs_the_main_sense_of_one_side() -> None:
     assert bridge.synonyms("乙物", ["甲物"]) == ()
     assert bridge.synonyms("丙物", ["乙物", "甲物"]) == ("乙物", "甲物")
     assert bridge.synonyms("丁物", ["甲物"]) == ()  # no entry
+
+
+def test_chinese_words_of_english_scene_names_stay_whole(zh: ChineseLanguage) -> None:
+    """On an English-valued table the CC-CEDICT words for its names are units too (刨丝器
+    "grater", jieba: 刨 + 丝器), and a one-character one splits jieba's guess (鸭放)."""
+    kitchen = vocab("grater duck peeler box", "box")
+    assert words_of(zh, kitchen, "把刨丝器放到盒子里") == ["把", "刨丝器", "放到", "盒子", "里"]
+    assert words_of(zh, kitchen, "鸭放盒子里")[:2] == ["鸭", "放"]
+    assert zh.parse("两个刨丝器放盒子", kitchen).obj.name == "grater"
+    other = vocab("apple box", "box")
+    assert "刨丝器" not in words_of(zh, other, "把刨丝器放到盒子里")
+
+
+def test_a_gloss_that_is_a_category_of_scene_names(zh: ChineseLanguage) -> None:
+    """鞋子 "shoe" covers the sneakers and the sandals (WordNet files both under shoe); 药瓶
+    "medicine bottle" (WordNet lacks it: its head) the only bottle; 体温计 "thermometer" is
+    above none of them and names nothing."""
+    shoes = vocab("sneaker sandal flask box", "box")
+    ref = zh._resolver.resolve("鞋子", shoes)
+    assert ref is not None and ref.names == {"sneaker", "sandal"}
+    ref = zh._resolver.resolve("药瓶", shoes)
+    assert ref is not None and ref.names == {"flask"}
+    ref = zh._resolver.resolve("体温计", shoes)
+    assert ref is None or ref.kind == "unknown"
+
+
+def words_of(zh: ChineseLanguage, scene: Vocabulary, text: str) -> list[str]:
+    return [t.text for t in zh._tagger_for(scene).tokens(text)]

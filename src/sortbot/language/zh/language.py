@@ -100,7 +100,7 @@ class ChineseLanguage:
         if found is None:
             if len(self._scene_taggers) >= SCENE_TAGGERS:
                 self._scene_taggers.clear()
-            units = key | self._synonym_units(key)
+            units = key | self._synonym_units(key) | self._english_name_units(key)
             found = self._scene_taggers[key] = self._tagger.with_names(units)
         return found
 
@@ -116,6 +116,27 @@ class ChineseLanguage:
             glosses = bridge.glosses(name) if is_han(name) else ()
             for found in bridge.index.words_for(glosses[0]) if glosses else ():
                 if "~" not in found and len(found) > 1 and not table.freq(found):
+                    out.add(found)
+        return frozenset(out)
+
+    def _english_name_units(self, names: frozenset[str]) -> frozenset[str]:
+        """The Chinese words CC-CEDICT glosses with an English scene name (吸入器 "inhaler",
+        熊 "bear"), kept whole on that scene: jieba lacks 吸入器 (吸入 + 器) and guesses 熊放
+        for 熊 + 放. Words jieba knows of several characters keep jieba's segmentation."""
+        bridge = self.lexicon.bridge
+        if bridge is None:
+            return frozenset()
+        table = load_table()
+        out = set()
+        for name in names:
+            if not name.isascii():
+                continue
+            for found in bridge.index.words_for(name.replace("_", " ").lower()):
+                if (
+                    "~" not in found
+                    and is_han(found)
+                    and (len(found) == 1 or not table.freq(found))
+                ):
                     out.add(found)
         return frozenset(out)
 

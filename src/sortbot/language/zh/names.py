@@ -132,6 +132,10 @@ class Resolver:
         compounds = self._compounds(word, vocab)
         if compounds and (direct is None or direct.kind == "unknown"):
             return Ref("name", min(compounds), compounds, word, direct=True)
+        if direct is not None and direct.kind == "unknown" and word not in vocab.names:
+            # a lexicon word for a thing the scene lacks (回形针 "paperclip") may still name a
+            # scene thing CC-CEDICT ties it to (a clip: a paper clip is one, in WordNet)
+            return self._bridged(word, vocab, depth) or replace(direct, direct=True)
         if direct is not None and not (direct.kind == "unknown" and word in vocab.names):
             return replace(direct, direct=True)
         if word in vocab.names:  # a map noun spelled as the map spells it (Chinese-valued map)
@@ -167,9 +171,15 @@ class Resolver:
         bridge = self._lexicon.bridge
         if bridge is None or not is_han(word):
             return None
-        found = bridge.english_names(word, sorted(vocab.names - {PLATFORM}))
+        names = sorted(vocab.names - {PLATFORM})
+        found = bridge.english_names(word, names)
         if not found:
-            return None
+            kinds = bridge.english_kinds(word, names)  # 药瓶 "medicine bottle": the vials
+            if len(kinds) > 1:
+                return Ref("category", word, frozenset(kinds), word, direct=True)
+            if not kinds:
+                return None
+            found = kinds
         ref = Ref("name", found[0], frozenset(found), word, direct=True)
         for cut in range(1, len(word) if depth < 3 else 1):
             attrs = self.attributes(word[:cut])

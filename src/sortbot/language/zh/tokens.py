@@ -116,13 +116,17 @@ class Tagger:
 
     def with_names(self, names: Iterable[str]) -> Tagger:
         """A copy whose segmentation keeps each Chinese name of ``names`` (a scene's objects
-        and containers) as one noun, even inside a longer run (粉色毛线球, 羊角包放托盘上)."""
-        units = sorted({n.lower() for n in names if len(n) > 1 and is_han(n)})
-        if not units:
+        and containers) as one noun, even inside a longer run (粉色毛线球, 羊角包放托盘上).
+        A name of one character is no unit (jieba keeps those) but a known word a guess of
+        jieba's is split into (熊放绿 -> 熊 放 绿)."""
+        han = {n.lower() for n in names if is_han(n)}
+        units = sorted(n for n in han if len(n) > 1)
+        if not han:
             return self
         out = copy.copy(self)
-        out._segmenter = self._segmenter.with_units(units, _KIND_TAGS["names"])
-        out._tags = {**dict.fromkeys(units, _KIND_TAGS["names"]), **self._tags}
+        if units:
+            out._segmenter = self._segmenter.with_units(units, _KIND_TAGS["names"])
+        out._tags = {**dict.fromkeys(sorted(han), _KIND_TAGS["names"]), **self._tags}
         return out
 
     def tokens(self, text: str) -> tuple[Token, ...]:
