@@ -18,6 +18,7 @@ PCL's side needs Debian ``libpcl-dev`` (``bench/pcl_ref/pcl_ref.cpp`` is compile
 from __future__ import annotations
 
 import argparse
+import glob
 import hashlib
 import json
 import os
@@ -27,23 +28,29 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import numpy.typing as npt
 from tqdm import tqdm
 
+from sortbot.cli.errors import one_line
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.models import ObjectModel, database_bytes, default_models_dir, load_models
 from sortbot.perception.pipeline import UNIDENTIFIED, perceive, perceive_frames
-from sortbot.scene import SemanticMap
+from sortbot.scene import SceneError, SceneObject, SemanticMap, read_map
 from sortbot.sensor import RGBDFrame
 from sortbot.sensor.pcd import write_pcd
 from sortbot.sim.camera import KinectCamera
+from sortbot.sim.errors import SimError
 from sortbot.sim.random_scene import random_scene
 from sortbot.sim.scene_kinds import SCENE_KINDS, SceneKind, scene_of_kind
 from sortbot.sim.world import World
+from sortbot.workcell import TABLE, WorkcellError
+from sortbot.workcell.objects import color_word, object_class
 
 ROOT = Path(__file__).resolve().parents[1]
 SIZE_TOLERANCE = 0.10  # relative: 0.065 vs 0.090 apples stay apart
@@ -71,6 +78,230 @@ def match(truth: SemanticMap, seen: SemanticMap) -> tuple[list[tuple[int, int, f
             used_s.add(si)
             out.append((ti, si, d))
     return out, len(truth) - len(out), len(seen) - len(out)
+
+
+def score(
+    truth: SemanticMap,
+    seen: SemanticMap,
+    mask: npt.NDArray[np.integer],
+    hidden: set[int],
+    tag: str,
+    rows: dict[int, str],
+    stats: dict[str, dict[str, int]],
+    pos_err: dict[str, list[float]],
+    wrong: list[str],
+) -> int:
+    """Score one frame's map against the truth (``tag``: the frame, in the ``wrong`` lines),
+    each true object in the row ``rows`` names
+    (the scene's kind, or where a scene file's object lies); returns the invented count (seen
+    objects matched to no true one). Fully right: name, colour (the map's words, Chinese ones
+    through the registry) and size within 10 %; an unidentified object is right where the
+    image border cuts the true one; a hidden object (fewer than ``MIN_VISIBLE_PIXELS``) is
+    counted as hidden, neither right nor missed."""
+    pairs, _, invented = match(truth, seen)
+    found = {ti: (si, d) for ti, si, d in pairs}
+    for t in truth:
+        row = rows[t.id]
+        st = stats.setdefault(row, _new_stats())
+        errs = pos_err.setdefault(row, [])
+        where = tag if row in tag else f"{tag} ({row})"
+        if t.id in hidden:
+            st["hidden"] += 1
+            continue
+        st["objects"] += 1
+        if t.id not in found:
+            st["missed"] += 1
+            wrong.append(f"{where}: {t.color} {t.name} {t.size:.3f} missed")
+            continue
+        si, d = found[t.id]
+        s = seen.by_id(si)
+        errs.append(d)
+        if s.extra.get(UNIDENTIFIED) == "true":  # "something here I cannot make out"
+            cut = cut_by_border(mask, t.id)
+            st["unidentified"] += 1
+            st["right"] += cut  # right only for what the image border really cuts
+            if not cut:
+                wrong.append(f"{where}: {t.color} {t.name} only 'unidentified'")
+            continue
+        name, color = _words(t)
+        ok_name = name == s.name
+        ok_color = color == s.color
+        ok_size = abs(s.size - t.size) <= SIZE_TOLERANCE * t.size
+        st["name"] += ok_name
+        st["color"] += ok_color
+        st["size"] += ok_size
+        st["right"] += ok_name and ok_color and ok_size
+        if not (ok_name and ok_color and ok_size):
+            wrong.append(
+                f"{where}: {t.color} {t.name} {t.size:.3f} seen as {s.color} {s.name} {s.size:.3f}"
+            )
+    return invented
+
+
+def _words(t: SceneObject) -> tuple[str, str]:
+    """A true object's class and colour in the words perception reports (a map may say them
+    in Chinese: 苹果, 红色)."""
+    try:
+        return object_class(t.name).name, color_word(t.color)
+    except WorkcellError:
+        return t.name, t.color
+
+
+def _unsimulated(obj: SceneObject) -> str | None:
+    """Why the simulator cannot place ``obj`` (a class, colour or size it lacks), or None."""
+    try:
+        cls = object_class(obj.name)
+    except WorkcellError:
+        return "class"
+    try:
+        cls.rgba(color_word(obj.color))
+    except WorkcellError:
+        return "colour"
+    try:
+        cls.geometry(obj.size)
+    except WorkcellError:
+        return "size"
+    return None
+
+
+def scene_files(
+    paths: Sequence[Path], models: Sequence[ObjectModel], seed: int, frames: int
+) -> dict[str, object]:
+    """Score perception on scene files written by others, each rendered with the workcell's
+    camera as ``sortbot sim render`` renders it (the objects settle first). Objects the
+    simulator cannot place (a class, colour or size it lacks) are left out of the world and
+    counted per reason; of the placed ones, each is scored in one row: ``containers`` (the
+    baskets, boxes, trays, bins themselves), ``in containers`` (lying in one), ``edge`` (the
+    image border cuts it), ``loose`` (the rest), or not scored: ``out of view`` (not a pixel
+    of it in the image), ``off the table`` (it fell), ``hidden`` in its row (fewer than
+    ``MIN_VISIBLE_PIXELS``, behind a taller one). Invented objects are counted per scene."""
+    camera = KinectCamera()
+    stats: dict[str, dict[str, int]] = {}
+    pos_err: dict[str, list[float]] = {}
+    wrong: list[str] = []
+    left_out: dict[str, list[str]] = {"class": [], "colour": [], "size": []}
+    scenes: list[dict[str, object]] = []
+    for i, path in enumerate(tqdm(paths, desc="scene files", unit="scene")):
+        tag = str(path)
+        try:
+            scene = read_map(path)
+        except (SceneError, OSError) as err:
+            wrong.append(f"{tag}: not read ({one_line(err)})")
+            continue
+        placed = []
+        for obj in scene:
+            reason = _unsimulated(obj)
+            if reason is None:
+                placed.append(obj)
+            else:
+                left_out[reason].append(f"{obj.color} {obj.name} {obj.size:g}")
+        row: dict[str, object] = {"scene": tag, "objects": len(scene), "placed": len(placed)}
+        scenes.append(row)
+        if not placed:
+            continue
+        try:
+            with World(SemanticMap(objects=tuple(placed), frame=scene.frame)) as world:
+                world.settle()
+                truth = world.truth()
+                inside = {o.id for o in truth if world.container_of(o.id) is not None}
+                renders = [camera.render(world, seed=(seed + i) * 7 + f) for f in range(frames)]
+        except SimError as err:
+            wrong.append(f"{tag}: the simulator failed ({one_line(err)})")
+            continue
+        mask = renders[0].mask
+        pixels = np.bincount(mask.ravel(), minlength=max(o.id for o in truth) + 1)
+        hidden = {o.id for o in truth if pixels[o.id] < MIN_VISIBLE_PIXELS}
+
+        rows = {t.id: _row_of(t, pixels[t.id], t.id in inside, mask) for t in truth}
+
+        try:
+            if frames > 1:
+                result = perceive_frames([r.frame for r in renders], models)
+            else:
+                result = perceive(renders[0].frame, models)
+        except PerceptionError as err:
+            wrong.append(f"{tag}: {err}")
+            continue
+        mine: dict[str, dict[str, int]] = {}
+        errs: dict[str, list[float]] = {}
+        invented = score(truth, result.map, mask, hidden, tag, rows, mine, errs, wrong)
+        if invented:
+            wrong.append(f"{tag}: {invented} invented")
+        for key, st in mine.items():
+            total = stats.setdefault(key, _new_stats())
+            for k, v in st.items():
+                total[k] += v
+            pos_err.setdefault(key, []).extend(errs.get(key, []))
+        stats.setdefault("all", _new_stats())["invented"] += invented
+        row.update(
+            scored=sum(st["objects"] for st in mine.values()),
+            right=sum(st["right"] for st in mine.values()),
+            missed=sum(st["missed"] for st in mine.values()),
+            invented=invented,
+            position_mm=1000 * statistics.median(e for v in errs.values() for e in v)
+            if any(errs.values())
+            else None,
+        )
+    return {
+        "per_row": stats,
+        "position_errors": pos_err,
+        "left_out": left_out,
+        "scenes": scenes,
+        "wrong": wrong,
+    }
+
+
+def _row_of(t: SceneObject, pixels: int, inside: bool, mask: npt.NDArray[np.integer]) -> str:
+    """The row of ``scene_files``' table a placed object is scored in."""
+    if t.z < TABLE.top - 0.02:
+        return "off the table"
+    if pixels == 0:
+        return "out of view"
+    if object_class(t.name).container is not None:
+        return "containers"
+    if inside:
+        return "in containers"
+    return "edge" if cut_by_border(mask, t.id) else "loose"
+
+
+def _report_scene_files(out: dict[str, object]) -> None:
+    scenes = cast(list[dict[str, object]], out["scenes"])
+    stats = cast(dict[str, dict[str, int]], out["per_row"])
+    pos_err = cast(dict[str, list[float]], out["position_errors"])
+    left_out = cast(dict[str, list[str]], out["left_out"])
+    print(
+        f"\n{'scene':<44} {'in file':>7} {'placed':>6} {'scored':>6} {'right':>6} "
+        f"{'missed':>6} {'invent':>6} {'pos mm':>6}"
+    )
+    for sc in scenes:
+        if "scored" not in sc:
+            print(f"{sc['scene']:<44} {sc['objects']:>7} {sc['placed']:>6}")
+            continue
+        pos = sc["position_mm"]
+        print(
+            f"{sc['scene']:<44} {sc['objects']:>7} {sc['placed']:>6} {sc['scored']:>6} "
+            f"{sc['right']:>6} {sc['missed']:>6} {sc['invented']:>6} "
+            f"{'-' if pos is None else f'{pos:.1f}':>6}"
+        )
+    print(
+        f"\n{'row':>13} {'objects':>7} {'right':>7} {'name':>6} {'colour':>6} {'size':>6} "
+        f"{'missed':>6} {'invent':>6} {'unid.':>5} {'pos mm':>6} {'p95 mm':>6} {'hidden':>6}"
+    )
+    every = _new_stats()
+    for key in ("loose", "edge", "in containers", "containers", "out of view", "off the table"):
+        if key in stats:
+            for k in every:
+                every[k] += stats[key][k]
+            _row(key, stats[key], pos_err.get(key, []), width=13)
+    every["invented"] = stats.get("all", _new_stats())["invented"]
+    _row("all", every, [e for v in pos_err.values() for e in v], width=13)
+    print("targets: right >= 99.5 % on every row, 0 invented, position median <= 3 mm")
+    n = sum(len(v) for v in left_out.values())
+    print(f"\nnot simulated, left out of the worlds: {n} objects")
+    for reason, objs in left_out.items():
+        if objs:
+            common = ", ".join(f"{k} x{c}" for k, c in Counter(objs).most_common(8))
+            print(f"  a {reason} the simulator lacks: {len(objs)} ({common}, ...)")
 
 
 def pcl_reference() -> Path | None:
@@ -173,6 +404,14 @@ def main() -> int:
     ap.add_argument("--no-first-frame", action="store_true", help="skip the fresh processes")
     ap.add_argument("--first-frame", type=int, default=None, help=argparse.SUPPRESS)
     ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument(
+        "--scene-files",
+        nargs="+",
+        default=None,
+        metavar="GLOB",
+        help="score scene XML maps written by others instead of the kinds (e.g. "
+        "'data/heldout*/scenes/*.xml'); --seed is then the first noise seed",
+    )
     args = ap.parse_args()
     if args.first_frame is not None:
         print(json.dumps(first_frame(args.first_frame)))
@@ -185,6 +424,18 @@ def main() -> int:
         kinds.append(k)
 
     models = load_models(args.models)
+    if args.scene_files is not None:
+        paths = sorted({Path(f) for g in args.scene_files for f in glob.glob(g)} or set())
+        if not paths:
+            print(f"perception_bench: no scene file matches {' '.join(args.scene_files)}")
+            return 2
+        scored = scene_files(paths, models, args.seed, args.frames)
+        if args.json:
+            args.json.write_text(json.dumps(scored, indent=1, ensure_ascii=False), encoding="utf-8")
+        _report_scene_files(scored)
+        for line in cast(list[str], scored["wrong"]):
+            print("  " + line)
+        return 0
     camera = KinectCamera()
     exe = pcl_reference()
     if exe is None:
@@ -196,7 +447,7 @@ def main() -> int:
         world.settle()
         perceive(camera.render(world, seed=0).frame, models)
 
-    per_kind = {k: _new_stats() for k in kinds}
+    per_kind: dict[str, dict[str, int]] = {k: _new_stats() for k in kinds}
     pos_err: dict[str, list[float]] = {k: [] for k in kinds}
     ours: dict[str, list[float]] = {}
     ours_cpu: list[float] = []  # CPU ms per frame, all threads
@@ -229,39 +480,21 @@ def main() -> int:
             ours_cpu.append((time.process_time() - cpu) * 1000.0)
             for name, ms in result.timings.items():
                 ours.setdefault(name, []).append(ms)
-            pairs, missed, invented = match(truth, result.map)
-            missed -= len(hidden) - sum(ti in hidden for ti, _, _ in pairs)  # hidden: not missed
-            stats["hidden"] += len(hidden)
-            stats["objects"] += len(truth) - len(hidden)
-            stats["missed"] += missed
-            for ti, si, d in pairs:
-                t, s = truth.by_id(ti), result.map.by_id(si)
-                if ti in hidden:
-                    continue
-                if s.extra.get(UNIDENTIFIED) == "true":  # "something here I cannot make out"
-                    cut = cut_by_border(render.mask, ti)
-                    stats["unidentified"] += 1
-                    stats["right"] += cut  # right only for what the image border really cuts
-                    if not cut:
-                        wrong.append(f"{kind} {seed}: {t.color} {t.name} only 'unidentified'")
-                    pos_err[kind].append(d)
-                    continue
-                ok_name = t.name == s.name
-                ok_color = t.color == s.color
-                ok_size = abs(s.size - t.size) <= SIZE_TOLERANCE * t.size
-                stats["name"] += ok_name
-                stats["color"] += ok_color
-                stats["size"] += ok_size
-                stats["right"] += ok_name and ok_color and ok_size
-                pos_err[kind].append(d)
-                if not (ok_name and ok_color and ok_size):
-                    wrong.append(
-                        f"{kind} {seed}: {t.color} {t.name} {t.size:.3f} seen as "
-                        f"{s.color} {s.name} {s.size:.3f}"
-                    )
+            tag = f"{kind} {seed}"
+            invented = score(
+                truth,
+                result.map,
+                render.mask,
+                hidden,
+                tag,
+                dict.fromkeys((o.id for o in truth), kind),
+                per_kind,
+                pos_err,
+                wrong,
+            )
             stats["invented"] += invented
-            if missed or invented:
-                wrong.append(f"{kind} {seed}: {missed} missed, {invented} invented")
+            if invented:
+                wrong.append(f"{tag}: {invented} invented")
             if exe is not None and (k % args.pcl_every == 0):
                 with tempfile.TemporaryDirectory() as tmp:
                     pcd = Path(tmp) / "frame.pcd"
@@ -348,14 +581,15 @@ def main() -> int:
     return 0
 
 
-def _row(kind: str, st: dict[str, int], errs: list[float]) -> None:
+def _row(kind: str, st: dict[str, int], errs: list[float], width: int = 11) -> None:
     n = max(st["objects"], 1)
     med = 1000 * statistics.median(errs) if errs else float("nan")
     p95 = 1000 * float(np.percentile(errs, 95)) if errs else float("nan")
     print(
-        f"{kind:>11} {st['objects']:>7} {st['right'] / n:>7.1%} {st['name'] / n:>6.1%} "
+        f"{kind:>{width}} {st['objects']:>7} {st['right'] / n:>7.1%} {st['name'] / n:>6.1%} "
         f"{st['color'] / n:>6.1%} {st['size'] / n:>6.1%} {st['missed']:>6} {st['invented']:>6} "
         f"{st['unidentified']:>5} {med:>6.1f} {p95:>6.1f}"
+        + (f" {st['hidden']:>6}" if width != 11 else "")
     )
 
 
