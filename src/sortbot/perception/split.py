@@ -8,7 +8,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from sortbot.perception.arrays import Index, unique
+from sortbot.perception.arrays import Index, Points, unique
 from sortbot.perception.cluster import (
     color_split,
     convex_segments,
@@ -16,6 +16,7 @@ from sortbot.perception.cluster import (
     merge_stacked,
 )
 from sortbot.perception.context import Context
+from sortbot.perception.errors import given
 from sortbot.perception.geometry import sphere_segments
 from sortbot.perception.normals import estimate_normals
 from sortbot.perception.plane import plane_basis
@@ -64,25 +65,61 @@ def join_pieces(
     its neck and its bulb two clusters 16 mm apart, each posed as a pear the camera sees
     through and refused. Two refused clusters of one colour nearer each other than
     ``JOIN_GAP`` are recognised as one, and kept so (one detection of both clusters) when
-    that is an object the camera does not see through."""
+    that is an object the camera does not see through. So is a refused piece and an object
+    of its colour that near: one piece alone may pass for a smaller object (the bulb for an
+    apple, the neck for a small pear) while the piece beside it, its neck or bulb, is
+    refused or too small for any model; the object both pieces make replaces it."""
     out: list[Detection | None] = list(raw)
-    refused = [k for k, d in enumerate(raw) if d.label is None and d.model is not None]
-    sub = {k: ctx.points[clusters[raw[k].clusters[0]]][::4] for k in refused}
+    pieces = [k for k, d in enumerate(raw) if d.label is None and len(d.clusters) == 1]
+    refused = [k for k in pieces if raw[k].model is not None]
+    sub: dict[tuple[int, ...], Points] = {}
+
+    def gap(a: int, b: int) -> float:
+        ends = []
+        for k in (a, b):
+            ids = given(out[k], "a piece").clusters
+            if ids not in sub:
+                sub[ids] = ctx.points[np.concatenate([clusters[c] for c in ids])][::4]
+            ends.append(sub[ids])
+        pa, pb = ends
+        return float(np.sqrt(((pa[:, None, :] - pb[None, :, :]) ** 2).sum(axis=2)).min())
+
+    def join(a: int, b: int) -> Detection:
+        da, db = given(out[a], "a piece"), given(out[b], "a piece")
+        ids = (*da.clusters, *db.clusters)
+        idx = np.concatenate([clusters[c] for c in ids])
+        joined = free_space(recognise(ids[0], ctx.points[idx], ctx.colors[idx], ctx), ctx)
+        return replace(joined, clusters=ids)
+
     for n, a in enumerate(refused):
         for b in refused[n + 1 :]:
             da, db = out[a], out[b]
             if da is None or db is None or da.label is not None or da.color != db.color:
                 continue  # already joined to another, or not one colour
-            pa, pb = sub[a], sub[b]
-            gap = np.sqrt(((pa[:, None, :] - pb[None, :, :]) ** 2).sum(axis=2)).min()
-            if gap > JOIN_GAP:
+            if gap(a, b) > JOIN_GAP:
                 continue
-            ca, cb = da.clusters[0], db.clusters[0]
-            idx = np.concatenate([clusters[ca], clusters[cb]])
-            joined = free_space(recognise(ca, ctx.points[idx], ctx.colors[idx], ctx), ctx)
+            joined = join(a, b)
             if joined.label is not None:
-                out[a], out[b] = replace(joined, clusters=(ca, cb)), None
+                out[a], out[b] = joined, None
+    for k in pieces:
+        for j, dj in enumerate(out):
+            dk = out[k]
+            if dk is None or dk.label is not None:
+                break  # joined meanwhile
+            if dj is None or dj.label is None or dj.color != dk.color or _container(dj, ctx):
+                continue  # a piece in a basket of its colour is no part of the basket
+            reach = (dj.size + dk.size) / 2 + JOIN_GAP  # their centres, before every point
+            if np.linalg.norm(np.subtract(dj.center, dk.center)) > reach or gap(j, k) > JOIN_GAP:
+                continue
+            joined = join(j, k)
+            if joined.label is not None:
+                out[j], out[k] = joined, None
     return [d for d in out if d is not None]
+
+
+def _container(d: Detection, ctx: Context) -> bool:
+    """Whether ``d`` is a container (its model as large as one)."""
+    return d.model is not None and d.model.size >= ctx.config.features.large
 
 
 #: How far apart (m) two pieces of one object the camera sees may be: its self-occlusion
