@@ -129,6 +129,8 @@ class Resolver:
         if word in lists.attribute_nouns or word in lists.measure_words:
             return None
         direct = self._lexicon_ref(word, vocab)
+        if direct is not None and direct.kind == "unknown":
+            direct = self._main_sense(word, vocab) or direct
         compounds = self._compounds(word, vocab)
         if compounds and (direct is None or direct.kind == "unknown"):
             return Ref("name", min(compounds), compounds, word, direct=True)
@@ -187,6 +189,16 @@ class Resolver:
             if attrs and rest is not None and rest.key == ref.key:
                 return replace(ref, attrs=attrs + rest.attrs)
         return ref
+
+    def _main_sense(self, word: str, vocab: Vocabulary) -> Ref | None:
+        """A lexicon word for a thing not on the table that names one that is, by CC-CEDICT's
+        main sense of it (勺子, the lexicon's spoon, is "scoop; ladle": the scoop here, the
+        word a reply calls it)."""
+        bridge = self._lexicon.bridge
+        if bridge is None or not is_han(word):
+            return None
+        found = bridge.main_names(word, sorted(vocab.names - {PLATFORM}))
+        return Ref("name", found[0], frozenset(found), word) if found else None
 
     def _synonym(self, word: str, vocab: Vocabulary) -> Ref | None:
         """The scene's Chinese names (of a Chinese-valued map, the lexicon lacks them) that

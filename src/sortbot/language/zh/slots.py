@@ -172,6 +172,7 @@ def fill(
             roles[role].append(ph)
 
     _partitives(phrases, roles)
+    _trailing_destination(phrases, roles)
     _count_then_place(roles)
     _topic_place(roles)
     _put_target(roles)
@@ -388,6 +389,40 @@ def _partitives(phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]]) ->
         group.qty, group.all_strong, group.all_weak = None, False, False
         if chosen.qty is None and not (chosen.all_strong or chosen.all_weak):
             chosen.qty = 1
+
+
+def _trailing_destination(phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]]) -> None:
+    """银色的小口琴搁篮子里……红色那个: a phrase with no noun and no count said after a named
+    container destination, telling a kind of attribute (colour, size, place) that the object
+    has been told by already, is about the nearest noun it can be about: the container (the
+    object keeps its own colour; 红苹果放篮子里，左边那个 stays the left apple)."""
+    where = {id(ph): i for i, ph in enumerate(phrases)}
+    named = [
+        where[id(ph)] for ph in roles["dest"] if ph.ref is not None and ph.ref.kind != "platform"
+    ]
+    if not named:
+        return
+    last = max(named)
+    told = {
+        a.kind
+        for ph in roles["obj"]
+        if ph.ref is not None and where[id(ph)] < last
+        for a in (*ph.attrs, *ph.ref.attrs)
+    }
+    for ph in list(roles["obj"]):
+        counted = ph.qty not in (None, 1) or ph.all_strong or ph.all_weak
+        kinds = {a.kind for a in ph.attrs}
+        if (
+            where[id(ph)] > last
+            and ph.ref is None
+            and ph.nominal
+            and kinds
+            and kinds <= told
+            and not counted
+            and ph.ctx is None
+        ):
+            roles["obj"].remove(ph)
+            roles["dest"].append(ph)
 
 
 def _put_target(roles: dict[Role, list[_Phrase]]) -> None:
