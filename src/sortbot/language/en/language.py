@@ -21,7 +21,7 @@ from sortbot.language.en.names import NameResolver
 from sortbot.language.en.negated import cut_negated_clauses
 from sortbot.language.en.resources import EnglishWords, load_words
 from sortbot.language.en.tagging import Info, Word, sentence, tag, word_info
-from sortbot.language.en.tokens import tokenize
+from sortbot.language.en.tokens import RawToken, tokenize
 from sortbot.language.en.wordnet import WordNet
 from sortbot.language.lexicon import Lexicon
 from sortbot.language.similarity import sentence_similarity
@@ -52,6 +52,7 @@ class EnglishLanguage:
         self.words: EnglishWords = load_words(words_path)
         self._names = NameResolver(self.lexicon, self.words, self.wordnet)
         self._info: dict[str, Info] = {}
+        self._spelling: dict[str, str] = {}
         self._wsim: dict[tuple[str, str, str, str], float] = {}
         self._sort: dict[str, bool] = {}
         self._seeds: tuple[tuple[str, int], ...] | None = None
@@ -155,11 +156,34 @@ class EnglishLanguage:
     def _analyse(self, text: str) -> tuple[tuple[Word, ...], Sentence, Cues]:
         if not isinstance(text, str):
             text = str(text)
-        raw = tokenize(text, self.words.contractions, self.words.suffixes)
+        raw = tuple(
+            self._spelled(t) for t in tokenize(text, self.words.contractions, self.words.suffixes)
+        )
         infos = [self._word_info(t.norm) for t in raw]
         ws = tag(raw, infos, self.words)
         cues = read_cues(ws, self.words, self.is_sort_verb)
         return ws, sentence(text, ws, cues.interrogative_at), cues
+
+    def _spelled(self, t: RawToken) -> RawToken:
+        """A word nobody knows that is a known word with two neighbouring letters swapped
+        ("teh", "rigth", "bukcet") is that word: the commonest slip of typing. Only when
+        exactly one such word is known (the closed-class lists or the lexicon), so a real
+        word or an unknown name stays as typed."""
+        n = t.norm
+        found = self._spelling.get(n)
+        if found is None:
+            found = n
+            unknown = 3 <= len(n) <= 20 and n.isascii() and n.isalpha() and not self._known(n)
+            if unknown and not any(self.wordnet.morphy(n, p) for p in ("n", "v", "a", "r")):
+                swaps = {n[:i] + n[i + 1] + n[i] + n[i + 2 :] for i in range(len(n) - 1)}
+                known = sorted(w for w in swaps - {n} if self._known(w))
+                if len(known) == 1:
+                    found = known[0]
+            _remember(self._spelling, n, found)
+        return t if found == n else RawToken(found, found)
+
+    def _known(self, norm: str) -> bool:
+        return bool(self.words.tagged(norm) or self.lexicon.lookup(norm, "en"))
 
     def _word_info(self, norm: str) -> Info:
         found = self._info.get(norm)

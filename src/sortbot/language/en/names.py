@@ -79,6 +79,10 @@ class NameResolver:
             for s in wn.synsets(_wn_form(lemma), "n", limit=3)
         )
 
+    def is_measure_word(self, lemma: str) -> bool:
+        """Whether a noun measures out a thing ("roll", "bar", "piece": en.json measure_nouns)."""
+        return lemma in self._words.measure_nouns
+
     def is_object_word(self, lemma: str) -> bool:
         """Whether a noun can name a thing on the platform (fruit, artifact, ...)."""
         if self._lex.lookup(lemma, "en", "names") or self._lex.lookup(lemma, "en", "categories"):

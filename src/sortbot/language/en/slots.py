@@ -1003,6 +1003,12 @@ def _resolve(c: Chunk, vocab: Vocabulary, names: NameResolver) -> Resolved:
         joint = names.resolve(phrase, vocab)
         if joint.kind in ("name", "category", "platform"):
             return Resolved(_role(joint, names, lemma), joint, phrase)
+        if names.is_measure_word(lemma) and lemma not in vocab.names:
+            # "the gauze roll", "a soap bar": a measure noun after a thing's name is that
+            # thing (as "a roll of gauze" is); the user's word is the thing's
+            thing = names.resolve(c.compound[-1], vocab)
+            if thing.kind in ("name", "category") and not thing.container:
+                return Resolved("thing", thing, c.compound[-1])
     res = names.resolve(lemma, vocab)
     if res.kind == "unknown" and lemma != c.head.norm:
         alt = names.resolve(c.head.norm, vocab)

@@ -83,6 +83,17 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
             if singular:
                 lemmas["n"] = singular
     kinds = {c.kind for c in lexicon.lookup(norm, "en")}
+    if (
+        not lemmas
+        and not closed
+        and not kinds
+        and len(norm) >= 3
+        and norm.isascii()
+        and norm.isalpha()
+    ):
+        # a word WordNet lacks is, on a table of things, a thing's name ("pompom", "yoyo"), and
+        # with a plural ending it is that name said in the plural ("pompoms", "yoyos")
+        lemmas["n"] = _unlisted_singular(norm, lexicon)
     if norm in words.location_extra:
         kinds.add("locations")
     if norm in words.size_extra:
@@ -91,6 +102,18 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
     if noun and noun != norm:
         kinds |= {c.kind for c in lexicon.lookup(noun, "en") if c.kind in ("names", "categories")}
     return Info(frozenset(closed), lemmas, frozenset(kinds), number)
+
+
+def _unlisted_singular(norm: str, lexicon: Lexicon) -> str:
+    """The singular of a noun WordNet lacks: a listed name's plural is that name, any other
+    plural ending is cut (not "-ss", "-us": "floss", "cactus")."""
+    if norm.endswith("ies") and len(norm) > 4:
+        return norm[:-3] + "y"
+    if norm.endswith("es") and lexicon.lookup(norm[:-2], "en"):
+        return norm[:-2]
+    if norm.endswith("s") and not norm.endswith(("ss", "us")) and len(norm) > 3:
+        return norm[:-1]
+    return norm
 
 
 def _singular(norm: str, wn: WordNet) -> str | None:
@@ -157,8 +180,12 @@ def _tag(
         )
     if info.number is not None:
         return "NUM"
-    if norm in words.ordinals and ptag == "DET":
-        return "ADJ"  # "the last orange": an ordinal after the article, then the noun
+    if norm in words.ordinals and (
+        ptag == "DET" or ((ptag is None or ptag in _CLAUSE_OPENERS) and next_nounish)
+    ):
+        # "the last orange": an ordinal after the article, then the noun; "second peg from the
+        # left, in the bucket": a terse ordinal opening the phrase, then the noun
+        return "ADJ"
     closed = info.closed
     kinds = info.kinds
     alone = ptag is None and nxt is None
@@ -292,6 +319,8 @@ def _qualifiers(tokens: tuple[RawToken, ...], words: EnglishWords) -> set[int]:
     norms = tuple(t.norm for t in tokens)
     out: set[int] = set()
     for m in words.qualifiers_anywhere.find(norms):
+        if m.end - m.start > 1 and m.start > 0 and "DET" in words.tagged(norms[m.start - 1]):
+            continue  # "second from the right away": after "the", "right" is the side
         out.update(range(m.start, m.end))
     i = 0
     clause_start = True
