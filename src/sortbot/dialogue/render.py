@@ -442,6 +442,11 @@ class Renderer:
                 alternatives=self.things(pool),
             )
         alternatives = tuple(t for t in pool if spec.name is None or t.name in spec.named)
+        if spec.name is not None and spec.color is not None and "Obj_name" in o.slots:
+            # "no silver sticker, but … and a silver glitter": the colour may be right, the name off
+            alternatives += tuple(
+                t for t in pool if t.name not in spec.named and spec.color in (t.color, t.hue)
+            )
         if alternatives:
             return self.book.say(
                 "mm_none_alternatives",

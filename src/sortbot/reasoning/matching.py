@@ -420,6 +420,11 @@ def relaxations(belief: Belief, spec: ObjectSpec, pool: tuple[Thing, ...]) -> li
         )
         if sum_expobj(pool, relaxed, belief.things):
             slots.append(slot)
+    if spec.name and spec.color and "Obj_color" in slots:
+        # "the silver sticker" with silver glitter there: the name may be the word that is off
+        other = ObjectSpec(color=spec.color, size=spec.size)
+        if any(t.name not in spec.named for t in sum_expobj(pool, other, belief.things)):
+            slots.append("Obj_name")
     if (spec.name or spec.unknown_name) and not slots:
         slots.append("Obj_name")  # "the purple grapes" with neither: the name first
     return slots
