@@ -45,7 +45,8 @@ def test_any_container_is_chosen_and_named(
     [
         ("session_zh", ("把一个红苹果放进右边的篮子", "随便哪个"), 1),
         ("session_zh", ("两个红苹果放到左边篮子", "随便"), 2),
-        ("session_en", ("put a red apple in the right basket", "any of them"), 1),
+        # ("a red apple" lets the robot choose at once: test_heldout11_kinds_en)
+        ("session_en", ("put the red apple in the right basket", "any of them"), 1),
     ],
 )
 def test_any_object_is_chosen_and_said(

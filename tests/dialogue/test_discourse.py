@@ -139,7 +139,7 @@ def test_no_sentence_a_third_time_even_apart(
 
 
 def test_list_agrees_with_its_first_item(session_en: SessionFactory) -> None:
-    (r,) = talk(session_en, "put a red apple in the left basket")
+    (r,) = talk(session_en, "put the red apple in the left basket")
     assert r.text.startswith("There is a big red apple and two small red apples")
 
 
@@ -194,7 +194,7 @@ def _moved(replies: list[Reply]) -> list[int]:
         (("put the leftmost red apple into the box", "yes"), [1]),
         (("put the red apple on the far left into the box", "yes"), [1]),
         (("put the second red apple from the left into the box", "yes"), [2]),
-        (("put a red apple into the box", "the second from the right", "yes"), [2]),
+        (("put the red apple into the box", "the second from the right", "yes"), [2]),
         (("put the apple at the back left into the box", "yes"), [4]),
         (("put the front left apple into the box", "yes"), [1]),
         (("put an apple from the back row into the box", "the left one", "yes"), [4]),

@@ -26,7 +26,7 @@ def test_a_negated_colour_after_a_where_question_names_the_rest(
 def test_a_negated_colour_answering_which_one_leaves_those_out(
     session_en: SessionFactory, answer: str
 ) -> None:
-    _, r = talk(session_en, "put a small apple in the right basket", answer)
+    _, r = talk(session_en, "put the small apple in the right basket", answer)
     assert "red" not in r.text and "green" in r.text, r.text
 
 

@@ -37,7 +37,7 @@ def test_unknown_fruit_is_reported_not_guessed(session_en: SessionFactory) -> No
 
 def test_more_than_asked_then_any(session_en: SessionFactory) -> None:
     s = session_en()
-    r = s.step("put one small red apple into the right basket")
+    r = s.step("put the small red apple into the right basket")
     assert r.act == "mismatch" and r.slots[-1] == "Obj_location"
     assert "which one" in r.text
     r = s.step("any of them")

@@ -5,12 +5,14 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from sortbot.dialogue.discourse import markers
 from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.dialogue.rules import has_content, rejection_slots
-from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle
+from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle, Pending
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Parse
 from sortbot.reasoning.intention import one_per_container
+from sortbot.reasoning.interaction import assess_sort
 from sortbot.reasoning.matching import names_containers
 from sortbot.reasoning.slots import about_destination
 
@@ -38,6 +40,8 @@ class Confirmation(Turns):
             return Reply(self.book.say("cancelled"), "ask", ("interrogative", "Obj_name"))
         if parse.interrogative is not None and not parse.sort_cue:
             return self._ask_turn(parse)
+        if self._turns_down_choice(parse, parse.sentence.text, markers(self.language.code)):
+            return self._choose_again(confirming)
         if new_info:
             self._discuss(pending)  # a change at confirmation is reported back
             return self._sort_turn(self._changed_side(parse, confirming))
@@ -51,6 +55,19 @@ class Confirmation(Turns):
         key = "again" if confirming.repeats == 0 else "yes_or_no"
         first, *rest = one_per_container((*(i for i, _ in confirming.before), intention))
         return Reply(self.book.say(key, question=question), "confirm", (), first, then=tuple(rest))
+
+    def _choose_again(self, confirming: Confirming) -> Reply:
+        """The objects the robot chose are turned down: it takes others of those that fit
+        (and says which); when every one has been turned down, the ones before the last.
+        Nothing else of the proposal changes."""
+        desire, chosen = confirming.pending.desire, confirming.assessment.objects
+        fitting = {t.id for t in confirming.assessment.fitting}
+        declined = desire.declined | {t.id for t in chosen}
+        if len(fitting - declined) < len(chosen):
+            declined = frozenset(t.id for t in chosen)  # round again, never the same ones
+        desire = replace(desire, declined=declined)
+        outcome = assess_sort(self.belief, desire)
+        return self._reply_for(outcome, [], Pending(outcome.desire, confirming.pending.retrieved))
 
     def _changed_side(self, parse: Parse, confirming: Confirming) -> Parse:
         """ "No, the front one" at confirmation: see :meth:`Turns._side_of_change`."""

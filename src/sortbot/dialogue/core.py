@@ -9,6 +9,9 @@ together. Nothing is global: two sessions in one process never interfere.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+from sortbot.dialogue.discourse import Markers
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.state import Confirming, Discussing, Done, Idle, Pending, Plan, State
@@ -16,6 +19,7 @@ from sortbot.language.base import Language, Parse, Vocabulary
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, Thing, build_belief, vocabulary
 from sortbot.reasoning.desire import Desire
+from sortbot.reasoning.interaction import robot_chose_destination, robot_chose_objects
 from sortbot.reasoning.learning import CaseBase
 from sortbot.reasoning.slots import Slot
 from sortbot.scene.model import SemanticMap
@@ -80,6 +84,38 @@ class SessionCore:
     @property
     def _last_key(self) -> str:
         return self.state.key if isinstance(self.state, Discussing) else ""
+
+    def _robot_chose(self) -> str | None:
+        """The side of the proposal awaiting confirmation that the robot chose itself among
+        several that fit ("a green apple": which apple; "any basket": which basket), when it
+        chose only one of them; None otherwise."""
+        s = self.state
+        if not isinstance(s, Confirming) or s.before:
+            return None
+        objects = robot_chose_objects(s.assessment)
+        destination = robot_chose_destination(self.belief, s.assessment)
+        if objects == destination:
+            return None
+        return "obj" if objects else "dest"
+
+    def _turns_down_choice(self, parse: Parse, text: str, m: Markers) -> bool:
+        """ "No, the other one", "not that one", "another one", "the other apple": the user
+        turns down the objects the robot chose, saying nothing of what else they should be
+        (nothing but the kind of those chosen) and nothing that only a container can be."""
+        s = self.state
+        if self._robot_chose() != "obj" or not isinstance(s, Confirming):
+            return False
+        if parse.interrogative is not None or parse.qty is not None or parse.any_choice:
+            return False
+        kinds = {t.name for t in s.assessment.objects}
+        said = (parse.obj, parse.dest) + ((parse.exclude,) if parse.exclude is not None else ())
+        for mention in said:
+            rest = replace(mention, name=None, names=frozenset(), word=None, other=False)
+            if not rest.empty or not mention.named <= kinds or mention.unknown_name:
+                return False
+        other = parse.obj.other or parse.dest.other or m.says(text, m.others)
+        that_one = parse.exclude is not None  # "not that one", "not this apple"
+        return (other or that_one) and not parse.unknown
 
     def _discuss(
         self, pending: Pending | None, asked: tuple[Slot, ...] = (), key: str = ""

@@ -25,10 +25,18 @@ class Others(SessionCore):
         """ "sorry, I mean the other basket", "I meant the other banana", 另一个篮子: the one of
         that kind that is not the one meant so far (when there is exactly one such); what the
         withdrawn one was (its colour, its place) goes with it."""
-        if not (parse.obj.other or parse.dest.other or m.says(text, m.others)):
+        # "not that one" of the container the robot chose: the other one
+        that_one = parse.exclude is not None and parse.exclude.empty and parse.obj.empty
+        declined = that_one and self._robot_chose() == "dest"
+        if not (parse.obj.other or parse.dest.other or m.says(text, m.others) or declined):
             return parse
+        if declined:
+            parse = replace(parse, exclude=None)
         bare = parse.obj == parse.dest  # "the other one": the slot asked decides
-        side = self._other_side(parse, bare)
+        chose = self._robot_chose() if bare else None
+        # the robot chose one of several ("I'll take the … at the front right"): a bare "the
+        # other one" corrects that choice, not the slot the user said
+        side = chose or self._other_side(parse, bare)
         if side is None and bare:
             side = self._only_other()  # at confirmation: the side that has one other
         if side == "dest":
@@ -41,6 +49,8 @@ class Others(SessionCore):
         if side == "obj":
             others = self._other_objects(parse.obj)
             if others is None:
+                # (look-alikes, or several others: the robot chooses again, see
+                # :meth:`_turns_down_choice`)
                 return parse
             dest = Mention() if bare else parse.dest
             return replace(parse, obj=others, dest=dest, correction=True)

@@ -14,7 +14,7 @@ from sortbot.language.base import Landmark
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import TIE, Belief, Thing, tied_first
 from sortbot.reasoning.desire import Attr, Change, Desire, ObjectSpec
-from sortbot.reasoning.interaction import Assessment, without_location
+from sortbot.reasoning.interaction import Assessment, robot_chose_objects, without_location
 from sortbot.reasoning.matching import excluding, landmark_things
 
 #: Replies that name the containers in view (with none in view they say so instead).
@@ -459,8 +459,7 @@ class Renderer:
     def _picked(self, o: Assessment, belief: Belief) -> str:
         """ "Any of them": which ones the robot chose, by kind and place ("I'll take the small
         red apple at the front left.")."""
-        d = o.desire
-        if not d.any_choice or not o.objects or len(o.fitting) <= len(o.objects):
+        if not robot_chose_objects(o):
             return ""
         chosen = self.w.join(self.choices(o.objects, belief), self.book.say("list_last"))
         return self.book.say("picked", choice=chosen) + self.w.sentence_gap

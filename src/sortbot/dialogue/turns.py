@@ -250,7 +250,11 @@ class Turns(Reading, CaseCycle):
             desire, _ = replenish(Desire(topic="sort"), parse, (), self.vocab.containers)
             retrieved = best or self._retrieve(parse, ("sort",), desire.slot_values())
         if parse.any_choice:
-            desire = _any(desire, parse, self._asked, self.vocab.containers)
+            desire = _any(desire, parse, self._asked, self.vocab.containers, self._one_fits(desire))
+        elif parse.indefinite and not parse.obj.empty:
+            # "a white sock", "one glove": any of those that fit will do (the reply says which
+            # one the robot took); a place said with it still picks among them
+            desire = replace(desire, any_choice=True)
         desire = self._same_place(desire, parse)
         if not desire.slot_values():
             self.state = Idle()
@@ -302,6 +306,14 @@ class Turns(Reading, CaseCycle):
         if not self._fits_any(said, among):
             return desire
         return replace(desire, obj=said)
+
+    def _one_fits(self, desire: Desire) -> bool:
+        """The objects leave nothing to choose: as many fit as are wanted (one for a number
+        not said), or every one is wanted."""
+        if desire.qty == "all" or desire.obj.empty:
+            return desire.qty == "all"
+        fitting = sum_expobj(self.belief.on_platform(), without_location(desire.obj))
+        return 0 < len(fitting) <= (desire.qty if isinstance(desire.qty, int) else 1)
 
     def _fits_any(self, spec: ObjectSpec, pool: tuple[Thing, ...]) -> bool:
         return bool(sum_expobj(pool, without_location(spec)))
@@ -497,13 +509,19 @@ def _among(offered: tuple[Thing, ...], said: Mention) -> Thing | None:
 
 
 def _any(
-    desire: Desire, parse: Parse, asked: tuple[Slot, ...], containers: frozenset[str]
+    desire: Desire,
+    parse: Parse,
+    asked: tuple[Slot, ...],
+    containers: frozenset[str],
+    objects_settled: bool = False,
 ) -> Desire:
     """ "Any", 随便, 哪个都行: the robot may choose the container when that is what was asked
-    or what the words name (哪个篮子都可以, "any basket"), else the objects."""
+    or what the words name (哪个篮子都可以, "any basket", "the big apple in any basket" when
+    the objects leave nothing to choose: ``objects_settled``), else the objects."""
     of_dest = any(about_destination(s) for s in asked) and not any(about_object(s) for s in asked)
     said = parse.dest
-    names_dest = said.name in containers and (parse.obj.empty or parse.obj == said)
+    alone = parse.obj.empty or parse.obj == said or objects_settled
+    names_dest = said.name in containers and alone
     # "put it anywhere", 放哪儿都行: a destination of every container, no one of them named
     anywhere = said.name is None and bool(said.names) and said.names <= containers
     if (of_dest and parse.obj.name is None) or names_dest or (anywhere and not said.placed):

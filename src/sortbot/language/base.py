@@ -206,6 +206,9 @@ class Parse:
     #: of them?), where the language can leave the number unsaid: several fitting, the robot
     #: asks which one or how many
     either_number: bool = False
+    #: the object phrase is a singular indefinite ("a white sock", "one glove"): any one of
+    #: those that fit will do, so the robot picks one and says which, it does not ask
+    indefinite: bool = False
 
 
 class Language(Protocol):

@@ -42,6 +42,10 @@ class Desire:
     any_dest: bool = False  # the user let the robot choose the container (随便放哪个篮子)
     dest_id: int | None = None  # the container map matching resolved the destination to
     exclude: ObjectSpec | None = None  # what an exclusion leaves out ("except the big one")
+    #: the things the robot chose and the user turned down ("no, the other one", "not that
+    #: one"): choosing again, it takes others of those that fit (they still fit: the user
+    #: said nothing against what they are)
+    declined: frozenset[int] = frozenset()
 
     def slot_values(self) -> dict[str, str]:
         """The filled Fig. 7 slots, as strings (a case's initial state)."""

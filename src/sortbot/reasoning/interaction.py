@@ -60,6 +60,20 @@ class Assessment:
     dest_out: ObjectSpec | None = None
 
 
+def robot_chose_objects(o: Assessment) -> bool:
+    """The robot chose which of the fitting objects to take ("a green apple", "any of them"):
+    more fit than it takes, and it was left to choose."""
+    return o.desire.any_choice and bool(o.objects) and len(o.fitting) > len(o.objects)
+
+
+def robot_chose_destination(belief: Belief, o: Assessment) -> bool:
+    """The robot chose the container ("put it in any basket"): several fit what was said."""
+    d = o.desire
+    if not d.any_dest or o.destination is None or d.dest.placed:
+        return False
+    return len(match_destination(belief, d.dest, False, o.dest_out).fitting) > 1
+
+
 def without_location(spec: ObjectSpec) -> ObjectSpec:
     """The expected object without its place: what eq. 14 counts before a spatial word picks."""
     return replace(spec, location=None, also=None, rank=None)
@@ -160,7 +174,7 @@ def _assess_sort(belief: Belief, desire: Desire, dest_out: ObjectSpec | None) ->
     guidance = SORTING.guidance(desire)
     if guidance and guidance.slots[0].startswith("Obj_"):
         return Assessment("ask", guidance.key, guidance.slots, desire, missing=missing)
-    om = match_objects(belief, spec, desire.qty, desire.any_choice, obj_out)
+    om = match_objects(belief, spec, desire.qty, desire.any_choice, obj_out, desire.declined)
     if om.location_failed:
         # "the second from the left in the back row" with no kind named: the rows and ranks
         # are those of one kind of object, so what it is may settle it

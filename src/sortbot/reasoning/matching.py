@@ -288,8 +288,11 @@ def match_objects(
     qty: Quantity | None,
     any_choice: bool = False,
     exclude: ObjectSpec | None = None,
+    declined: frozenset[int] = frozenset(),
 ) -> ObjectMatch:
-    """Match the expected objects against the platform's objects (not those in containers)."""
+    """Match the expected objects against the platform's objects (not those in containers);
+    choosing among them (``any_choice``), the robot leaves the ones the user ``declined``
+    unless too few others are left."""
     pool = object_pool(belief, spec)
     fitting = excluding(sum_expobj(pool, spec, belief.things), exclude, belief.things)
     value = map_match(len(fitting), qty)
@@ -318,8 +321,10 @@ def match_objects(
             value = map_match(len(fitting), qty) or 0.0
     if value > 1 and any_choice:
         # the nearest ones; any of them when they are equally near (never none at all)
-        chosen = select_by_location(fitting, "nearest", wanted) or tuple(
-            sorted(fitting, key=lambda t: math.hypot(t.xyz[0], t.xyz[1]))[:wanted]
+        rest = tuple(t for t in fitting if t.id not in declined)
+        among = rest if len(rest) >= wanted else fitting
+        chosen = select_by_location(among, "nearest", wanted) or tuple(
+            sorted(among, key=lambda t: math.hypot(t.xyz[0], t.xyz[1]))[:wanted]
         )
         return ObjectMatch(fitting, chosen, 1.0)
     if value == 1:

@@ -206,6 +206,7 @@ def assign(
         unknown=(),
         exclude=_mention(*rejected[0], None) if len(rejected) == 1 else None,
         plural=_number(obj_chunk),
+        indefinite=_indefinite(obj_chunk, qty),
     )
 
 
@@ -1151,6 +1152,14 @@ def _number(c: Chunk | None) -> bool | None:
     if c is None or (c.head is None and not c.pronoun):
         return None
     return c.plural
+
+
+def _indefinite(c: Chunk | None, qty: Quantity | None) -> bool:
+    """ "a white sock", "an apple", "one glove": a single object of a kind, not a particular one
+    ("the white sock", "the one on the left", "one of them" are particular)."""
+    if c is None or qty != 1 or c.plural or c.head is None or c.pronoun:
+        return False
+    return c.article == "a" or (c.article is None and c.qty == 1)
 
 
 def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity | None:
