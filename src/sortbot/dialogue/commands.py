@@ -8,7 +8,7 @@ from dataclasses import dataclass, replace
 
 from sortbot.dialogue.discourse import Markers, joined_by_and, split_commands
 from sortbot.dialogue.reply import Reply
-from sortbot.dialogue.rules import fragment, has_content
+from sortbot.dialogue.rules import fragment, has_content, one_for
 from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Mention, Parse
@@ -129,20 +129,29 @@ class Commands(Turns):
     def _parts_counted(self, parse: Parse) -> Parse:
         """ "The comb and the razor" - "where?" - "both into the back box": a number said with
         no object while the parts of one request are discussed counts those parts together
-        ("both", "all of them", "the two"), not more of the part discussed now."""
+        ("both", "all of them", "the two"), not more of the part discussed now. When it is
+        every one of each part ("plasters and bandages" - "how many plasters?" - "all four",
+        two of each; "all of them"), each part whose number was not said takes all of its
+        own (:attr:`Plan.all_of_each`)."""
         qty = parse.qty
         if not self.plan.queue or qty is None or not parse.obj.empty:
             return parse
         if not isinstance(self.state, Discussing) or self.state.pending.desire.topic != "sort":
             return parse
-        parts = [
-            self.state.pending.desire.qty,
-            *(self._lp(p, self.vocab).qty for p in self.plan.queue),
-        ]
+        desire = self.state.pending.desire
+        later = [self._lp(p, self.vocab) for p in self.plan.queue]
+        parts = [(desire.qty, desire.obj), *((p.qty, p.obj) for p in later)]
         counted = sum(len(a.objects) for _, a in self.plan.ready)
-        counted += sum(n if isinstance(n, int) else 1 for n in parts)
-        if qty == "all" or qty == counted:
+        one_each = counted + sum(n if isinstance(n, int) else 1 for n, _ in parts)
+        if qty == one_each:
             return replace(parse, qty=None)
+        fits = [len(sum_expobj(self.belief.on_platform(), without_location(o))) for _, o in parts]
+        every = counted + sum(
+            n if isinstance(n, int) else f for (n, _), f in zip(parts, fits, strict=True)
+        )
+        if qty == "all" or qty == every:
+            self.plan = replace(self.plan, all_of_each=True)
+            return replace(parse, qty="all" if desire.qty is None else None)
         return parse
 
     def _withdrawal(self, text: str, m: Markers) -> str | Reply | None:
@@ -295,7 +304,30 @@ class Commands(Turns):
         a = self._lp(left, self.vocab)
         if not a.sort_cue or a.obj.empty or not a.dest.empty or a.interrogative is not None:
             return False
-        return self._object_only(right) and self._on_table(left) and self._on_table(right)
+        if not self._on_table(left):
+            return False
+        if self._object_only(right):
+            return self._on_table(right)
+        return self._one_of_kind(a.obj, right)
+
+    def _one_of_kind(self, before: Mention, right: str) -> bool:
+        """ "put the white radish and the red one": a phrase after "and" that says only what
+        the object is like, no noun, no verb, no place, is one of the kind named before it;
+        something of that kind and look is on the table."""
+        p = self._lp(right, self.vocab)
+        said = p.obj
+        like = bool(said.color or said.size) and not (said.name or said.names or said.unknown_name)
+        if not like or not (before.name or before.names) or not fragment(p):
+            return False
+        if not (p.dest.empty or p.dest == said) or p.interrogative is not None or p.unknown:
+            return False
+        one = one_for(p, before)
+        desire, _ = replenish(
+            Desire("sort"), replace(one, dest=Mention()), (), self.vocab.containers
+        )
+        outcome = assess_sort(self.belief, desire)
+        counted = p.qty is not None or p.plural or len(outcome.fitting) == 1
+        return outcome.key != "mm_none" and counted
 
     def _set_of_objects(self, left: str, right: str) -> bool:
         """ "the orange can and the green can", "the two red ones and the green one": two

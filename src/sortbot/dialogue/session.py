@@ -113,7 +113,8 @@ class Session(Confirmation, Again, Commands):
             # "A and B into X", "A, B and C into X": where the next part that says it goes
             for piece in self.plan.queue:
                 later = self._lp(piece, self.vocab)
-                if not later.dest.empty:
+                # ("… and the red one": a bare phrase after "and" is one more object)
+                if not later.dest.empty and later.dest != later.obj:
                     parse = replace(parse, dest=later.dest, sort_cue=True)
                     break
         task = isinstance(self.state, Confirming) or (

@@ -89,6 +89,10 @@ class Plan:
     #: (first in the queue) while the other is discussed; an answer that names it again
     #: ("just the green ball") or withdraws the other ("forget the block") leaves it alone
     beside: str | None = None
+    #: a number said for the parts together that is every one of each ("plasters and
+    #: bandages" - "how many plasters?" - "all four", with two of each): the parts still to
+    #: come whose number was not said take all of theirs
+    all_of_each: bool = False
 
 
 State = Idle | Discussing | Confirming | AwaitingWorld

@@ -22,7 +22,7 @@ from sortbot.dialogue.rules import (
     same_destination,
     where_number,
 )
-from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
+from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending
 from sortbot.dialogue.strategy import escalate
 from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.belief import Thing, select_place
@@ -413,7 +413,7 @@ class Turns(Reading, CaseCycle):
         together = (
             outcome.key == "ask_destination"
             and bool(self.plan.queue)
-            and all(self._lp(p, self.vocab).dest.empty for p in self.plan.queue)
+            and all(_no_place(self._lp(p, self.vocab)) for p in self.plan.queue)
         )
         text = self.render.changes(changes, described) + self.render.outcome(
             outcome, self.belief, together
@@ -442,9 +442,13 @@ class Turns(Reading, CaseCycle):
             plan = self.plan
             if plan.queue:
                 # several commands: this one is ready, the next is discussed before anything moves
-                self.plan = Plan((*plan.ready, (intention, outcome)), plan.queue[1:])
+                self.plan = replace(
+                    plan, ready=(*plan.ready, (intention, outcome)), queue=plan.queue[1:]
+                )
                 self.state = Idle()
                 nxt = self._parse(plan.queue[0], markers(self.language.code))
+                if plan.all_of_each and nxt.qty is None:
+                    nxt = replace(nxt, qty="all")  # "all four": all of this part too
                 nxt = same_destination(one_for(nxt, outcome.desire.obj), outcome.desire)
                 return self._on_utterance(nxt)
             if plan.ready:
@@ -494,6 +498,11 @@ class Turns(Reading, CaseCycle):
                 named = excluding(named or self.belief.containers, left_out, self.belief.things)
             return named or self.belief.containers
         return outcome.fitting
+
+
+def _no_place(parse: Parse) -> bool:
+    """The parse says no place to put its objects (a bare "the red one" is an object here)."""
+    return parse.dest.empty or parse.dest == parse.obj
 
 
 def _among(offered: tuple[Thing, ...], said: Mention) -> Thing | None:
