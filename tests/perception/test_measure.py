@@ -28,7 +28,15 @@ from sortbot.perception.matching import (
 )
 from sortbot.perception.models import ObjectModel, smooth_cloud
 from sortbot.perception.plane import Plane
-from sortbot.perception.pose import Pose, icp, ransac_pose, rigid_fit
+from sortbot.perception.pose import (
+    Pose,
+    best_start,
+    icp,
+    model_grid,
+    ransac_pose,
+    residual,
+    rigid_fit,
+)
 from sortbot.perception.shot import DESCRIPTOR_LEN
 from sortbot.perception.verify import VerifyParams, color_match, plausible, size_outside
 
@@ -170,6 +178,31 @@ def test_arun_fit_ransac_and_icp_recover_a_pose() -> None:
     np.testing.assert_allclose(composed.t, t + np.array([1.0, 0, 0]))
     with pytest.raises(PerceptionError):
         rigid_fit(p[:2], q[:2])
+
+
+def test_best_start_is_the_best_of_scoring_each_start() -> None:
+    """One kernel call ranks the starts as scoring each with ``residual`` does (most points
+    within reach, then the smallest RMS; the first of equals), though it gives up on a
+    start as soon as it cannot win."""
+    rng = np.random.default_rng(3)
+    model = rng.uniform(-0.04, 0.04, (1500, 3))
+    grid = model_grid(model)
+    r = Rotation.random(random_state=7).as_matrix()
+    t = np.array([0.1, 0.0, 0.9])
+    scene = (model[::6] + rng.normal(0.0, 0.001, (250, 3))) @ r.T + t
+    for seed in range(6):
+        turns = Rotation.random(12, random_state=seed).as_matrix()
+        poses = [Pose(r, t + 0.002 * seed)] + [
+            Pose(x @ r, t + 0.01 * k) for k, x in enumerate(turns)
+        ]
+        poses = poses[seed:] + poses[:seed] + [poses[seed]]  # the winner anywhere, and twice
+        scored = [residual(grid, scene, p, 0.02) for p in poses]
+        want = max(range(len(poses)), key=lambda k: (scored[k][0], -scored[k][1]))
+        k, fitness, rmse = best_start(grid, scene, poses, 0.02)
+        assert k == want and fitness == scored[want][0]
+        assert rmse == pytest.approx(scored[want][1], rel=1e-12)
+    far = [Pose(np.eye(3), t + 1.0), Pose(np.eye(3), t + 2.0)]  # nothing within reach
+    assert best_start(grid, scene, far, 0.02) == (0, 0.0, np.inf)
 
 
 def _model(colors: tuple[str, ...], rgb: tuple[tuple[int, int, int], ...]) -> ObjectModel:

@@ -7,7 +7,7 @@ import functools
 import threading
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
@@ -18,6 +18,7 @@ from sortbot.perception.config import PerceptionConfig
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.pinhole import near_border, pixels
 from sortbot.perception.plane import Plane
+from sortbot.perception.pose import Pose
 from sortbot.perception.verify import free_space_violation, occluded
 
 
@@ -66,6 +67,9 @@ class Context:
     color_table: ColorTable
     clock: Clock
     view: View | None = None
+    #: :meth:`sees_posed`'s answers, by (model, pose, scale): a frame's posed models are
+    #: checked when recognition chooses them and again after splitting and merging
+    _seen: dict[tuple[ObjectModel, Pose, float], float] = field(default_factory=dict, repr=False)
 
     def sees_through(self, posed: Points) -> float:
         """Free-space violation of posed model points (0 when there is no depth image)."""
@@ -79,6 +83,18 @@ class Context:
             cfg.free_space_margin,
             window=cfg.free_space_window,
         )
+
+    def sees_posed(self, model: ObjectModel, pose: Pose, scale: float = 1.0) -> float:
+        """:meth:`sees_through` of ``model`` posed at ``pose``, scaled by ``scale`` about its
+        origin; worked out once per frame for each pose (the pose object itself, not its
+        values, is the key: a hypothesis's pose is checked when it is chosen, and the
+        detection that carries it again after splitting and merging)."""
+        key = (model, pose, scale)
+        seen = self._seen.get(key)
+        if seen is None:
+            seen = self.sees_through(pose.apply(model.cloud * scale))
+            self._seen[key] = seen
+        return seen
 
     def cut_by_border(self, pts: Points) -> bool:
         """Whether the image border cuts these points' object (0: no depth image)."""

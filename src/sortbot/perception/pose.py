@@ -198,6 +198,67 @@ def _nearest(
 
 
 @kernel
+def _best_start(
+    m: Points,
+    cells: Cells,
+    gaps: npt.NDArray[np.uint8],
+    scene: Points,
+    rots: npt.NDArray[np.float64],
+    ts: npt.NDArray[np.float64],
+    radius: float,
+    out: npt.NDArray[np.float64],
+) -> int:
+    """Of the start poses (``rots[k]``, ``ts[k]``), the one whose posed model has most scene
+    points within ``radius`` of it, then the smallest RMS distance of those (the first such):
+    its index, and its fitness and RMS into ``out``. A pose is given up as soon as more of
+    its points are unmatched than the best one so far has: it can no longer be the best, so
+    the answer is that of scoring every pose in full (``residual``), at a fraction of it."""
+    n = scene.shape[0]
+    q = np.empty(3)
+    best, best_hits, best_rmse = -1, -1, math.inf
+    for k in range(rots.shape[0]):
+        rot, t = rots[k], ts[k]
+        hits, misses, s2 = 0, 0, 0.0
+        for i in range(n):
+            dx, dy, dz = scene[i, 0] - t[0], scene[i, 1] - t[1], scene[i, 2] - t[2]
+            for a in range(3):
+                q[a] = rot[0, a] * dx + rot[1, a] * dy + rot[2, a] * dz
+            j, d2 = nearest_within(q, m, cells, gaps, radius)
+            if j >= 0:
+                hits += 1
+                s2 += d2
+            else:
+                misses += 1
+                if misses > n - best_hits:
+                    break  # fewer hits than the best's, whatever the rest give
+        if misses > n - best_hits:
+            continue
+        rmse = math.sqrt(s2 / hits) if hits > 0 else math.inf
+        if hits > best_hits or (hits == best_hits and rmse < best_rmse):
+            best, best_hits, best_rmse = k, hits, rmse
+    out[0] = best_hits / n if n > 0 else 0.0
+    out[1] = best_rmse
+    return best
+
+
+def best_start(
+    grid: Grid, scene_cloud: Points, poses: list[Pose], max_distance: float
+) -> tuple[int, float, float]:
+    """Of start ``poses`` of a model (its :func:`model_grid`), the one that explains most of
+    the scene points (within ``max_distance``), then fits them closest (the first such): its
+    index, fitness and RMS distance, as :func:`residual` of each would rank them; one kernel
+    call for all of them."""
+    s = as_points(scene_cloud, "scene cloud")
+    if not poses:
+        raise PerceptionError("best_start needs at least one pose")
+    rots = np.ascontiguousarray([p.R for p in poses], dtype=np.float64)
+    ts = np.ascontiguousarray([p.t for p in poses], dtype=np.float64)
+    out = np.zeros(2)
+    k = _best_start(grid.points, grid.cells, grid.gaps, s, rots, ts, float(max_distance), out)
+    return int(k), float(out[0]), float(out[1])
+
+
+@kernel
 def _umeyama(
     m: Points,
     scene: Points,

@@ -18,7 +18,7 @@ from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent, 
 from sortbot.perception.matching import nearest_descriptors, set_distance, set_stats
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.plane import Plane
-from sortbot.perception.pose import Pose, ransac_pose, residual, scaled_icp
+from sortbot.perception.pose import Pose, best_start, ransac_pose, scaled_icp
 from sortbot.perception.records import Candidate, Detection, Verified
 from sortbot.perception.verify import (
     Hypothesis,
@@ -207,14 +207,12 @@ class Posing:
     #: size: the scaled ICP shrank a banana whose end was in view to fit it)
     max_scale: float = 0.2
 
-    def trials(self, poses: Sequence[Pose]) -> list[Trial]:
-        """Start poses with how well the model, posed there, explains the cluster's points."""
+    def best(self, poses: Sequence[Pose]) -> Trial:
+        """Of start poses, the one that explains most of the cluster's points, then fits
+        them closest (the first such), with how well it does: one kernel call for all."""
         reach = 2 * self.ctx.config.pose_threshold
-        out = []
-        for p in poses:
-            fitness, rmse = residual(self.model.grid, self.sub, p, reach)
-            out.append(Trial(fitness, rmse, p))
-        return out
+        k, fitness, rmse = best_start(self.model.grid, self.sub, list(poses), reach)
+        return Trial(fitness, rmse, poses[k])
 
     def refine(self, start: Pose, from_descriptors: bool = False) -> Hypothesis:
         """The scaled ICP (Umeyama) fit from ``start``, as a hypothesis."""
@@ -275,14 +273,14 @@ def _hypothesis(
     elongated = m.shape != "sphere" and max(hidden) > cfg.pose_threshold
     if elongated and ctx.view is not None and partial():
         return _hidden_end(posing, inits, hidden)
-    trials: list[Trial] = []
+    best: Trial | None = None
     used = force_descriptors  # forced: the footprint starts are not wanted, nor scored
     if not force_descriptors:
-        trials = posing.trials(inits)
-        rested = [posing.trials(lying[k : k + 4]) for k in range(0, len(lying), 4)]
+        best = posing.best(inits)
+        rested = [posing.best(lying[k : k + 4]) for k in range(0, len(lying), 4)]
         if rested:  # upright or lying: each way's best start refined, the one that fits kept
-            return _either_way(posing, [trials, *rested])
-        used = max(t.fitness for t in trials) < cfg.good_start
+            return _either_way(posing, [best, *rested])
+        used = best.fitness < cfg.good_start
     if used:
         # ... and, when the footprint does not place it, from descriptor correspondences
         memo = {} if seeds is None else seeds
@@ -290,10 +288,12 @@ def _hypothesis(
             memo[id(m)] = _descriptor_start(feats, m, cfg.pose_threshold)
         p0 = memo[id(m)]
         if p0 is not None:
-            trials += posing.trials([p0])
-    if not trials:
+            seeded = posing.best([p0])
+            if best is None or seeded.rank > best.rank:  # ties: the footprint's, scored first
+                best = seeded
+    if best is None:
         return None
-    return posing.refine(_best(trials), used)
+    return posing.refine(best.start, used)
 
 
 def _descriptor_start(feats: Features, m: ObjectModel, threshold: float) -> Pose | None:
@@ -340,14 +340,13 @@ def expected_height(h: Hypothesis, size: float, ctx: Context) -> float:
     return height * size / m.size
 
 
-def _either_way(posing: Posing, groups: Sequence[Sequence[Trial]]) -> Hypothesis | None:
-    """Of the model standing and lying in each of its rests (a group of start poses each), the
-    ICP-refined best start of each way that explains about as much of the cluster as the best
+def _either_way(posing: Posing, firsts: Sequence[Trial]) -> Hypothesis | None:
+    """Of the model standing and lying in each of its rests (the best of a group of start
+    poses each, ``Posing.best``), the ICP-refined best start of each way that explains about as much of the cluster as the best
     way does; kept: the one the camera does not see through, explaining the cluster, nearest
     in residual and in the height it shows above the table (an egg on its side or flat)."""
     ctx, ext = posing.ctx, posing.extent
     cfg = ctx.config
-    firsts = [max(g, key=lambda tr: tr.rank) for g in groups if g]
     top = max(f.fitness for f in firsts)
     best: tuple[tuple[bool, bool, float], Hypothesis] | None = None
     for first in firsts:
@@ -366,12 +365,7 @@ def _either_way(posing: Posing, groups: Sequence[Sequence[Trial]]) -> Hypothesis
 def _clear(h: Hypothesis, ctx: Context) -> bool:
     """Whether the camera does not see through the posed model (free space)."""
     pose = given(h.pose, "a hypothesis's pose")
-    return ctx.sees_through(pose.apply(h.model.cloud * h.scale)) <= ctx.config.max_free_space
-
-
-def _best(trials: Sequence[Trial]) -> Pose:
-    """The start that explains most of the cluster, then fits it closest."""
-    return max(trials, key=lambda tr: tr.rank).start
+    return ctx.sees_posed(h.model, pose, h.scale) <= ctx.config.max_free_space
 
 
 def _hidden_end(
@@ -390,7 +384,7 @@ def _hidden_end(
     best: tuple[tuple[bool, float, float], Hypothesis] | None = None
     for step in steps:
         moved = [Pose(p.R, p.t + step) for p in inits]
-        h = posing.refine(_best(posing.trials(moved)))
+        h = posing.refine(posing.best(moved).start)
         key = (_clear(h, posing.ctx), h.fitness, -h.rmse)
         if best is None or key > best[0]:
             best = (key, h)

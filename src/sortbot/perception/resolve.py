@@ -88,7 +88,7 @@ def free_space(det: Detection, ctx: Context) -> Detection:
     """A model the camera sees through is not there: the detection is rejected."""
     if ctx.view is None or det.label is None or det.pose is None or det.model is None:
         return det
-    if ctx.sees_through(det.pose.apply(det.model.cloud * det.scale)) <= ctx.config.max_free_space:
+    if ctx.sees_posed(det.model, det.pose, det.scale) <= ctx.config.max_free_space:
         return det
     return replace(det, label=None)
 
