@@ -28,6 +28,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import zlib
 from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
@@ -174,14 +175,15 @@ def scene_files(
     baskets, boxes, trays, bins themselves), ``in containers`` (lying in one), ``edge`` (the
     image border cuts it), ``loose`` (the rest), or not scored: ``out of view`` (not a pixel
     of it in the image), ``off the table`` (it fell), ``hidden`` in its row (fewer than
-    ``MIN_VISIBLE_PIXELS``, behind a taller one). Invented objects are counted per scene."""
+    ``MIN_VISIBLE_PIXELS``, behind a taller one). Invented objects are counted per scene.
+    Each scene's noise is drawn from ``seed`` and its file's name (``_noise_seed``)."""
     camera = KinectCamera()
     stats: dict[str, dict[str, int]] = {}
     pos_err: dict[str, list[float]] = {}
     wrong: list[str] = []
     left_out: dict[str, list[str]] = {"class": [], "colour": [], "size": []}
     scenes: list[dict[str, object]] = []
-    for i, path in enumerate(tqdm(paths, desc="scene files", unit="scene")):
+    for path in tqdm(paths, desc="scene files", unit="scene"):
         tag = str(path)
         try:
             scene = read_map(path)
@@ -204,7 +206,8 @@ def scene_files(
                 world.settle()
                 truth = world.truth()
                 inside = {o.id for o in truth if world.container_of(o.id) is not None}
-                renders = [camera.render(world, seed=(seed + i) * 7 + f) for f in range(frames)]
+                noise = _noise_seed(seed, path)
+                renders = [camera.render(world, seed=noise + f) for f in range(frames)]
         except SimError as err:
             wrong.append(f"{tag}: the simulator failed ({one_line(err)})")
             continue
@@ -249,6 +252,12 @@ def scene_files(
         "scenes": scenes,
         "wrong": wrong,
     }
+
+
+def _noise_seed(seed: int, path: Path) -> int:
+    """A scene file's camera-noise seed: from ``seed`` and the file's name, so that a scene
+    sees the same noise whichever other files are scored with it."""
+    return (seed * 7 + zlib.crc32(path.as_posix().encode("utf-8"))) % 2**31
 
 
 def _row_of(t: SceneObject, pixels: int, inside: bool, mask: npt.NDArray[np.integer]) -> str:
@@ -410,7 +419,7 @@ def main() -> int:
         default=None,
         metavar="GLOB",
         help="score scene XML maps written by others instead of the kinds (e.g. "
-        "'data/heldout*/scenes/*.xml'); --seed is then the first noise seed",
+        "'data/heldout*/scenes/*.xml'); --seed and each file's name then draw its noise",
     )
     args = ap.parse_args()
     if args.first_frame is not None:

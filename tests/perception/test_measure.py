@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -26,7 +27,7 @@ from sortbot.perception.matching import (
     set_stats,
     support,
 )
-from sortbot.perception.models import ObjectModel, smooth_cloud
+from sortbot.perception.models import ObjectModel, class_ranges, smooth_cloud
 from sortbot.perception.plane import Plane
 from sortbot.perception.pose import (
     Pose,
@@ -235,6 +236,24 @@ def test_colour_and_size_consistency_with_a_model() -> None:
     unnamed = _model(("red",), ())
     assert color_match(unnamed, np.array([0, 0, 0]), "red") == (0.0, "red")
     assert color_match(unnamed, np.array([0, 0, 0]), "blue")[0] == np.inf
+
+
+def test_a_size_between_a_class_s_bands_is_the_class_s() -> None:
+    # the models are built at a class's two bands; a 7 cm tomato between them is a tomato,
+    # but a basket's walls keep their height, so a container keeps to its own bands
+    entries = [
+        {"label": "tomato", "size": 0.0585, "size_range": [0.055, 0.062]},
+        {"label": "tomato", "size": 0.084, "size_range": [0.080, 0.088]},
+        {"label": "basket", "size": 0.27, "size_range": [0.26, 0.28]},
+        {"label": "basket", "size": 0.31, "size_range": [0.30, 0.32]},
+        {"label": "scan", "size": 0.05},
+    ]
+    assert class_ranges(entries) == {"tomato": (0.055, 0.088)}
+    small = replace(_model(("red",), ()), size_range=(0.055, 0.062))
+    assert size_outside(small, 0.07) > 10.0  # its own band only: as before
+    whole = replace(small, class_range=(0.055, 0.088))
+    assert size_outside(whole, 0.07) == 0.0
+    assert size_outside(whole, 0.1) == pytest.approx(12.0)
 
 
 def test_touching_spheres_come_apart() -> None:

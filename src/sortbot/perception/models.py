@@ -87,11 +87,23 @@ class ObjectModel:
     #: hypotheses cover beside the upright footprint's.
     rests: tuple[ModelRest, ...] = ()
 
+    #: The sizes its class comes in, every model of the label together (m): a class's
+    #: models are built at its size bands, but a tomato between them is a tomato all the
+    #: same; (0, 0): this model's own ``sizes``.
+    class_range: tuple[float, float] = (0.0, 0.0)
+
     @property
     def sizes(self) -> tuple[float, float]:
         """The size band an instance may have (nominal +-15% when none was given)."""
         lo, hi = self.size_range
         return (lo, hi) if hi > 0 else (0.85 * self.size, 1.15 * self.size)
+
+    @property
+    def class_sizes(self) -> tuple[float, float]:
+        """The sizes an instance of its class may have: from its smallest model's band to
+        its largest's (``class_range``), or this model's band."""
+        lo, hi = self.class_range
+        return (lo, hi) if hi > 0 else self.sizes
 
     def __post_init__(self) -> None:
         k = len(self.keypoints)
@@ -426,6 +438,7 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
     cached = modelcache.load(cache) if cache is not None else None
     out = []
     files = []
+    ranges = class_ranges(index["models"])
     entry: Any
     for entry in index["models"]:
         e: dict[str, Any] = entry
@@ -459,6 +472,7 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
                 rgb=tuple(_rgb(c) for c in e.get("rgb", [])),
                 height=float(e.get("height", 0.0)),
                 rests=tuple(_model_rest(r) for r in e.get("rests", [])),
+                class_range=ranges.get(str(e["label"]), (0.0, 0.0)),
             )
         except KeyError as err:
             raise PerceptionError(f"{root}: model entry or file lacks {err}") from None
@@ -473,6 +487,31 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
     if cache is not None and cached is None:
         modelcache.store(cache, list(zip(files, out, strict=True)), root)
     return tuple(out)
+
+
+#: Models this large are containers (``FeatureParams.large``): a basket's walls keep their
+#: height whatever its size, so between its bands it is not itself scaled (a 0.273 basket
+#: lies in a bin's sizes and only the bands, interleaved, tell them apart).
+CONTAINER_SIZE = 0.22
+
+
+def class_ranges(entries: Any) -> dict[str, tuple[float, float]]:
+    """Each label's sizes over the index ``entries`` that give a band: the smallest band's
+    low end to the largest band's high end; left out: labels without bands and containers
+    (``CONTAINER_SIZE``), whose shape does not scale with their size as a fruit's does."""
+    out: dict[str, tuple[float, float]] = {}
+    for e in entries if isinstance(entries, list) else []:
+        try:
+            label = str(e["label"])
+            lo, hi = _pair(e.get("size_range", (0.0, 0.0)))
+            size = float(e["size"])
+        except (KeyError, TypeError, ValueError, AttributeError):
+            continue  # the model loop says what is wrong with the entry
+        if hi <= 0 or size >= CONTAINER_SIZE:
+            continue
+        a, b = out.get(label, (lo, hi))
+        out[label] = (min(a, lo), max(b, hi))
+    return out
 
 
 #: A database smaller than this (a test's, a few scans) loads fast enough uncached.

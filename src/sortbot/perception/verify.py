@@ -88,9 +88,11 @@ def color_match(
 
 
 def size_outside(model: ObjectModel, size: float, partial: bool = False) -> float:
-    """How far (percent of the size) a measured size lies outside the model's size band; of a
-    ``partial`` view (part of the object hidden) only a size above the band counts."""
-    lo, hi = model.sizes
+    """How far (percent of the size) a measured size lies outside the sizes the model's class
+    comes in (``ObjectModel.class_sizes``: a 7 cm tomato, between the bands its models were
+    built at, is as much a tomato as a 6 or an 8 cm one); of a ``partial`` view (part of the
+    object hidden) only a size above them counts."""
+    lo, hi = model.class_sizes
     return 100.0 * max(0.0, 0.0 if partial else lo - size, size - hi) / size
 
 
