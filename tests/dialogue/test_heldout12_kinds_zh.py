@@ -1,10 +1,10 @@
 """Chinese kinds of failure heldout12 showed (issue 9 §1), each with a scene and sentences of
 our own, then the heldout12 episodes themselves.
 
-A phrase with no noun said after the destination (银色的小口琴搁篮子里……红色那个), telling a
-kind of attribute the object has been told by already, is about the nearest noun it can be
-about, the container; one telling something new of the object (小钢笔放篮子里，蓝的那个)
-stays the object's. A Chinese word names the scene's kind of the thing it glosses (铲子
+A phrase with no noun said after the destination (银色的小口琴搁篮子里……红色那个) is about the
+nearest noun it can be about, the container, when the table has several of those and one can
+be what it says, or when it tells a kind of attribute the object was told by already; one no
+container can be (小钢笔放篮子里，银色的那个 with no silver basket) stays the object's. A Chinese word names the scene's kind of the thing it glosses (铲子
 "shovel" on a table whose scoop is "a shovel-like tool" in WordNet), and a word the lexicon
 ties to a thing not on the table means the thing CC-CEDICT gives as its main sense (勺子,
 the lexicon's spoon, is "scoop": the word the robot itself calls the scoop by); a rarer
@@ -86,12 +86,32 @@ def test_a_colour_after_the_destination_is_the_containers(
     _confirmed(talk(session_zh, line, scene=desk), {2}, to)
 
 
-def test_a_colour_the_object_was_not_told_by_stays_the_objects(
+def test_a_colour_no_container_has_stays_the_objects(
     session_zh: SessionFactory, desk: SemanticMap
 ) -> None:
-    replies = talk(session_zh, "小钢笔放篮子里，蓝色的那个", "前面的那个", scene=desk)
+    replies = talk(session_zh, "小钢笔放篮子里，银色的那个", "前面的那个", scene=desk)
     assert replies[0].act == "ask" and "Des_location" in replies[0].slots, replies[0].text
-    _confirmed(replies, {3}, RED_BASKET)
+    _confirmed(replies, {2}, RED_BASKET)
+
+
+@pytest.mark.parametrize(
+    ("line", "to"),
+    [
+        ("小的银钢笔放篮子里，前面那个", RED_BASKET),
+        ("把银色的小钢笔放进篮子，后面的那个", BLUE_BASKET),
+    ],
+)
+def test_a_place_after_the_destination_is_the_containers(
+    session_zh: SessionFactory, desk: SemanticMap, line: str, to: int
+) -> None:
+    _confirmed(talk(session_zh, line, scene=desk), {2}, to)
+
+
+def test_with_one_container_a_place_after_it_is_the_objects(
+    session_zh: SessionFactory, desk: SemanticMap
+) -> None:
+    # one box: 左边那个 tells no box apart, so it is the left one of the silver pens
+    _confirmed(talk(session_zh, "银钢笔放盒子里，左边那个", scene=desk), {1}, BOX)
 
 
 # -- a kind of the thing said, and the main sense of a lexicon word ------------------------------

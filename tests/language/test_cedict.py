@@ -125,9 +125,6 @@ def test_forms() -> None:
         ("红薯", ["sweet_potato", "potato"], ("sweet_potato",)),
         ("盘子", ["plate", "tray", "cup"], ("tray", "plate")),  # either, in CEDICT's order
         ("镜子", ["苹果"], ()),  # Chinese names are not the bridge's to match
-        ("铲子", ["scoop", "bone"], ("scoop",)),  # "shovel": WordNet files a scoop under it
-        ("铲子", ["trowel", "scoop"], ("trowel",)),  # a gloss said outright comes first
-        ("工具", ["scoop"], ()),  # "tool": a scoop is a kind of it three steps down, no name
         ("桶", ["can"], ("can",)),  # a gloss, though not the main one (the lexicon decides)
     ],
 )
@@ -143,11 +140,11 @@ def test_english_word_to_chinese_names(bridge: Bridge) -> None:
     assert bridge.chinese_names("potato", ["红薯"]) == ()
 
 
-def test_main_names_are_the_main_sense_or_the_reply_word(bridge: Bridge) -> None:
-    assert bridge.main_names("勺子", ["scoop", "box"]) == ("scoop",)  # "scoop; ladle"
-    assert bridge.main_names("桶", ["can", "box"]) == ()  # "bucket; can; barrel": not its main
-    assert bridge.main_names("扣子", ["button"]) == ("button",)
-    assert bridge.main_names("镜子", ["苹果"]) == ()
+def test_names_of_the_main_sense_only(bridge: Bridge) -> None:
+    assert bridge.english_names("勺子", ["scoop", "box"], senses=1) == ("scoop",)
+    assert bridge.english_names("桶", ["can", "box"], senses=1) == ()  # "bucket; can; barrel"
+    assert bridge.english_kinds("铲子", ["scoop", "bone"]) == ("scoop",)  # a shovel
+    assert bridge.english_kinds("铲子", ["scoop", "bone"], senses=1) == ("scoop",)
 
 
 def test_words_for_replies(bridge: Bridge) -> None:

@@ -64,12 +64,16 @@ class Vocabulary:
     can be a destination. ``colors``: colours present in the map. ``described``: the (name,
     value) pairs the map holds, a value being a colour or a size class ("tomato", "big"): what
     a word like "the big one" can name; empty when unknown (then any name may carry any value).
+    ``single``: the names the map holds exactly one thing of, counting containers and the
+    objects on the platform, not those inside a container (one basket: "the front one" tells no
+    basket apart); empty when unknown.
     """
 
     names: frozenset[str]
     containers: frozenset[str]
     colors: frozenset[str] = frozenset()
     described: frozenset[tuple[str, str]] = frozenset()
+    single: frozenset[str] = frozenset()
 
     def can_be(self, name: str, value: str) -> bool:
         """Some object called ``name`` has the colour or size class ``value`` (or nothing is

@@ -143,27 +143,19 @@ class Bridge:
         usual = [c for c in found if primary.get(c, 0) * _RARE_FACTOR >= best]
         return usual[0]
 
-    def english_names(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+    def english_names(
+        self, word: str, names: Iterable[str], senses: int | None = None
+    ) -> tuple[str, ...]:
         """The English names among ``names`` the Chinese ``word`` means: those that are one of
-        its glosses, in the glosses' order, else those that are a gloss's head."""
+        its glosses (the first ``senses`` of them; all when None), in the glosses' order, else
+        those that are a gloss's head."""
         english = [n for n in names if n.isascii()]
-        glosses = self.glosses(word) if english else ()
-        return self._matches(glosses, english) or self._kinds_of(glosses[:1], english)
+        glosses = self.glosses(word)[:senses] if english else ()
+        return self._matches(glosses, english)
 
-    def main_names(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
-        """The English names among ``names`` that the Chinese ``word``'s main noun gloss is
-        (勺子 "scoop; ladle": a scoop), or whose own Chinese word (:meth:`chinese_word`, the
-        word a reply says) is ``word``. What a word the hand-written lexicon ties to a thing
-        not on the table means on this one; a rarer sense (桶 "bucket; can; barrel" and a can)
-        never is."""
-        english = [n for n in names if n.isascii()]
-        glosses = self.glosses(word) if english else ()
-        if not glosses:
-            return ()
-        main = forms(glosses[0])
-        return tuple(n for n in english if forms(n) & main or self.chinese_word(n) == word)
-
-    def english_kinds(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+    def english_kinds(
+        self, word: str, names: Iterable[str], senses: int | None = None
+    ) -> tuple[str, ...]:
         """The English names among ``names`` that WordNet files under a noun gloss of the
         Chinese ``word`` (药瓶 "medicine bottle": a vial is a bottle), the main gloss first:
         the word is their category, as "bottle" is in English. A gloss WordNet lacks stands
@@ -175,7 +167,7 @@ class Bridge:
         wn = self._wordnet()
         if wn is None:
             return ()
-        for gloss in self.glosses(word):
+        for gloss in self.glosses(word)[:senses]:
             keys = [s.key for s in wn.synsets(_wordnet_head(wn, gloss), "n", limit=_KIND_SENSES)]
             found = tuple(
                 n
@@ -301,34 +293,6 @@ class Bridge:
                     if forms(tail) & f and self._head_stands(g, tail):
                         headed.append(n)
         return tuple(dict.fromkeys(headed))
-
-    def _kinds_of(self, glosses: tuple[str, ...], names: list[str]) -> tuple[str, ...]:
-        """The names WordNet files directly under one of ``glosses`` (a word's main sense:
-        铲子 "shovel" on a table with a scoop, "a shovel-like tool", and no shovel): a kind
-        of the thing said, as "the tool" names the one tool. One step only and within one
-        lexicographer file (an artifact under an artifact): a thing of another sort or a
-        remote kind is never read into the word. Without WordNet, none."""
-        if not glosses or not names:
-            return ()
-        if not self._wn_loaded:
-            self._wn, self._wn_loaded = self._wordnet_of(), True
-        wn = self._wn
-        if wn is None:
-            return ()
-        heads = {
-            s.key: s.lexfile
-            for g in glosses
-            for form in (g, _singular_phrase(g))
-            for s in wn.synsets(form.replace(" ", "_"), "n")
-        }
-        found = []
-        for name in names:
-            for form in dict.fromkeys((name, _singular_phrase(name.replace("_", " ")))):
-                senses = wn.synsets(form.replace(" ", "_"), "n")
-                if any(heads.get(h) == s.lexfile for s in senses for h in s.hypernyms):
-                    found.append(name)
-                    break
-        return tuple(found)
 
     @staticmethod
     def _exact(glosses: tuple[str, ...], lemma: str) -> bool:

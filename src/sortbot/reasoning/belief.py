@@ -9,6 +9,7 @@ knows the container it lies in, if any.
 from __future__ import annotations
 
 import math
+from collections import Counter
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Literal
@@ -91,6 +92,11 @@ def vocabulary(belief: Belief) -> Vocabulary:
             for t in belief.things
             for value in (t.color, t.hue, t.size_class)
             if value
+        ),
+        single=frozenset(
+            n
+            for n, k in Counter(t.name for t in (*belief.containers, *belief.on_platform())).items()
+            if k == 1
         ),
     )
 

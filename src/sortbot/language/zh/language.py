@@ -150,10 +150,14 @@ class ChineseLanguage:
             told, lambda words: self._landmark(words, vocab), vocab.containers
         )
         rest, places = read_places(marked)
-        parse = self._parse(rest, vocab)
+        parse, tidy_default = self._parse_slots(rest, vocab)
         denied = self._denied(rest, places, vocab) if places else ()
         kept = tuple(p for p in places if replace(p, dest=True) not in denied and p not in denied)
-        parse = with_places(parse, rest, kept) if kept else parse
+        if kept and tidy_default:  # 离你最近的眼药水收起来: the nearest one, not all
+            placed = with_places(replace(parse, qty=None), rest, kept)
+            parse = placed if placed.qty is not None else replace(placed, qty=parse.qty)
+        elif kept:
+            parse = with_places(parse, rest, kept)
         parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
         return with_holds(parse, held)
@@ -229,6 +233,10 @@ class ChineseLanguage:
         return frozenset(ref.names - vocab.containers)
 
     def _parse(self, text: str, vocab: Vocabulary) -> Parse:
+        return self._parse_slots(text, vocab)[0]
+
+    def _parse_slots(self, text: str, vocab: Vocabulary) -> tuple[Parse, bool]:
+        """The parse of ``text`` and whether its count is only a tidying verb's default."""
         tokens = self._tagger_for(vocab).tokens(text)
         labels = label_tokens(tokens, self.lists, self.cilin)
         kept = tuple(t for t in tokens if t.pos != "PUNCT" and t.lemma not in self.lists.qualifiers)
@@ -249,4 +257,4 @@ class ChineseLanguage:
             plural=s.plural,
             exclude=s.exclude,
             either_number=s.either_number,
-        )
+        ), s.tidy_default

@@ -129,15 +129,15 @@ class Resolver:
         if word in lists.attribute_nouns or word in lists.measure_words:
             return None
         direct = self._lexicon_ref(word, vocab)
-        if direct is not None and direct.kind == "unknown":
-            direct = self._main_sense(word, vocab) or direct
         compounds = self._compounds(word, vocab)
         if compounds and (direct is None or direct.kind == "unknown"):
             return Ref("name", min(compounds), compounds, word, direct=True)
         if direct is not None and direct.kind == "unknown" and word not in vocab.names:
             # a lexicon word for a thing the scene lacks (回形针 "paperclip") may still name a
-            # scene thing CC-CEDICT ties it to (a clip: a paper clip is one, in WordNet)
-            return self._bridged(word, vocab, depth) or replace(direct, direct=True)
+            # scene thing CC-CEDICT ties its main sense to (a clip: a paper clip is one, in
+            # WordNet; 勺子, the lexicon's spoon, "scoop": the scoop); a rarer sense never
+            # (桶 "bucket; can; barrel" is no can)
+            return self._bridged(word, vocab, depth, senses=1) or replace(direct, direct=True)
         if direct is not None and not (direct.kind == "unknown" and word in vocab.names):
             return replace(direct, direct=True)
         if word in vocab.names:  # a map noun spelled as the map spells it (Chinese-valued map)
@@ -166,7 +166,9 @@ class Resolver:
             n for n in vocab.names if len(n) > len(word) and n.endswith(word) and is_han(n)
         )
 
-    def _bridged(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
+    def _bridged(
+        self, word: str, vocab: Vocabulary, depth: int, senses: int | None = None
+    ) -> Ref | None:
         """The scene's English names CC-CEDICT glosses ``word`` with (盘子 on a table with a
         plate and a tray: either, as for a lexicon word of two concepts). An attribute the word
         starts with is kept when the rest names the same (红辣椒 "hot red pepper": red)."""
@@ -174,9 +176,9 @@ class Resolver:
         if bridge is None or not is_han(word):
             return None
         names = sorted(vocab.names - {PLATFORM})
-        found = bridge.english_names(word, names)
+        found = bridge.english_names(word, names, senses)
         if not found:
-            kinds = bridge.english_kinds(word, names)  # 药瓶 "medicine bottle": the vials
+            kinds = bridge.english_kinds(word, names, senses)  # 药瓶 "medicine bottle": vials
             if len(kinds) > 1:
                 return Ref("category", word, frozenset(kinds), word, direct=True)
             if not kinds:
@@ -189,16 +191,6 @@ class Resolver:
             if attrs and rest is not None and rest.key == ref.key:
                 return replace(ref, attrs=attrs + rest.attrs)
         return ref
-
-    def _main_sense(self, word: str, vocab: Vocabulary) -> Ref | None:
-        """A lexicon word for a thing not on the table that names one that is, by CC-CEDICT's
-        main sense of it (勺子, the lexicon's spoon, is "scoop; ladle": the scoop here, the
-        word a reply calls it)."""
-        bridge = self._lexicon.bridge
-        if bridge is None or not is_han(word):
-            return None
-        found = bridge.main_names(word, sorted(vocab.names - {PLATFORM}))
-        return Ref("name", found[0], frozenset(found), word) if found else None
 
     def _synonym(self, word: str, vocab: Vocabulary) -> Ref | None:
         """The scene's Chinese names (of a Chinese-valued map, the lexicon lacks them) that

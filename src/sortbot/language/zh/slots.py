@@ -95,6 +95,9 @@ class Slots:
     plural: bool | None = None
     exclude: Mention | None = None
     either_number: bool = False
+    #: ``qty`` is "all" only as a tidying verb's default (收起来): a place read later that
+    #: singles one out (离你最近的) says one
+    tidy_default: bool = False
 
 
 #: Words that make a noun phrase plural (这些苹果, 孩子们, 那几个).
@@ -172,7 +175,7 @@ def fill(
             roles[role].append(ph)
 
     _partitives(phrases, roles)
-    _trailing_destination(phrases, roles)
+    _trailing_destination(phrases, roles, vocab)
     _count_then_place(roles)
     _topic_place(roles)
     _put_target(roles)
@@ -182,9 +185,13 @@ def fill(
     qty = next((q for q in counts if q is not None), None)
     total = _conjuncts_total(roles["obj"], counts)
     qty = total or qty  # 那个铃鼓和那根笛子(都): the two of them
+    if qty is None and not asking:
+        qty = _each_the_only_one(roles["obj"], vocab)  # 把青口和柠檬放进箱子: the two of them
     tidy = any(t.lemma in lists.tidy_verbs and not lab.negated
                for t, lab in zip(tokens, labels, strict=True))  # fmt: skip
-    if qty is None and tidy and roles["obj"] and not asking:
+    one = any(ph.most or ph.one for ph in roles["obj"])  # 最大的那个收起来: that one
+    tidy_default = qty is None and tidy and bool(roles["obj"]) and not asking and not one
+    if tidy_default:
         qty = "all"  # 把积木收拾一下, 收拾一下桌上的樱桃: putting them all away
     if qty == "all" and any(not ph.also for ph in roles["obj"]):
         # 三个都放，绿的那个也要: the one said "too" is among all of them, not the only one
@@ -234,6 +241,7 @@ def fill(
         unknown=tuple(dict.fromkeys(unknown))[:MAX_UNKNOWN],
         plural=_plural(roles["obj"], tokens),
         either_number=qty is None and _either_number(roles["obj"], tokens),
+        tidy_default=tidy_default,
         exclude=_rejected(tokens, labels, vocab, resolver, lists.attribute_nouns)
         or _rejected_destination(tokens, labels, vocab, resolver),
     )
@@ -391,38 +399,48 @@ def _partitives(phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]]) ->
             chosen.qty = 1
 
 
-def _trailing_destination(phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]]) -> None:
-    """银色的小口琴搁篮子里……红色那个: a phrase with no noun and no count said after a named
-    container destination, telling a kind of attribute (colour, size, place) that the object
-    has been told by already, is about the nearest noun it can be about: the container (the
-    object keeps its own colour; 红苹果放篮子里，左边那个 stays the left apple)."""
+def _trailing_destination(
+    phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]], vocab: Vocabulary
+) -> None:
+    """贴纸放篮子里，前面那个 / 银色的小口琴搁篮子里……红色那个: a phrase with no noun and no
+    count said after a named container destination is about the nearest noun it can be about,
+    the container, when the scene has several of that kind and one can be the colour or size
+    it says; or when it tells a kind of attribute the object was told by already (the object
+    keeps its own colour). Otherwise it stays the object's (口琴放篮子里，银色那个 with one
+    red basket: the silver harmonica)."""
     where = {id(ph): i for i, ph in enumerate(phrases)}
-    named = [
-        where[id(ph)] for ph in roles["dest"] if ph.ref is not None and ph.ref.kind != "platform"
-    ]
-    if not named:
+    dests = [ph for ph in roles["dest"] if ph.ref is not None and ph.ref.kind == "name"]
+    if not dests:
         return
-    last = max(named)
+    last = max(dests, key=lambda ph: where[id(ph)])
+    assert last.ref is not None
+    kinds_of = last.ref.names
+    several = not vocab.single or bool(kinds_of - vocab.single)
     told = {
         a.kind
         for ph in roles["obj"]
-        if ph.ref is not None and where[id(ph)] < last
+        if ph.ref is not None and where[id(ph)] < where[id(last)]
         for a in (*ph.attrs, *ph.ref.attrs)
     }
-    for ph in list(roles["obj"]):
+    for ph in [*roles["obj"], *roles["dest"]]:
         counted = ph.qty not in (None, 1) or ph.all_strong or ph.all_weak
         kinds = {a.kind for a in ph.attrs}
-        if (
-            where[id(ph)] > last
+        if not (
+            where[id(ph)] > where[id(last)]
             and ph.ref is None
             and ph.nominal
             and kinds
-            and kinds <= told
             and not counted
             and ph.ctx is None
         ):
-            roles["obj"].remove(ph)
-            roles["dest"].append(ph)
+            continue
+        values = [a.key for a in ph.attrs if a.kind in ("color", "size")]
+        fits = several and any(all(vocab.can_be(n, v) for v in values) for n in kinds_of)
+        if fits or kinds <= told:
+            if ph in roles["obj"]:
+                roles["obj"].remove(ph)
+                roles["dest"].append(ph)
+            ph.ctx = "dest"  # the container's, not a place of the object said after it
 
 
 def _put_target(roles: dict[Role, list[_Phrase]]) -> None:
@@ -887,6 +905,24 @@ def _conjuncts_total(phrases: list[_Phrase], counts: list[Quantity | None]) -> i
         else:
             return None
     return total
+
+
+def _each_the_only_one(phrases: list[_Phrase], vocab: Vocabulary) -> int | None:
+    """Two or more phrases, uncounted, each naming a different kind the table holds one of
+    (青口和柠檬 with one mussel and one lemon out): one of each, so as many as the kinds. None
+    when a kind has several (虾和柠檬: how many shrimps is asked) or the scene is unknown."""
+    if len(phrases) < 2 or not vocab.single:
+        return None
+    keys = []
+    for ph in phrases:
+        ref = ph.ref
+        counted = ph.qty is not None or ph.all_strong or ph.all_weak
+        if ref is None or ref.kind != "name" or counted or len(ref.names) != 1:
+            return None
+        if not ref.names <= vocab.single:
+            return None
+        keys.append(ref.key)
+    return len(keys) if len(set(keys)) == len(keys) else None
 
 
 def _quantity(ph: _Phrase, asking: bool) -> Quantity | None:
