@@ -90,3 +90,20 @@ def test_the_words_of_a_hurried_user_reach_the_plain_outcome(
     (reply,) = talk(session_en, say, scene=sewing)
     assert reply.act == "confirm", reply.text
     assert _moved(reply) == moved, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("move the blue thread cone to the box", ({4}, {BOX})),
+        ("the gold thimble bottle goes into the basket", ({3}, {BASKET})),
+        ("put the white thraed in the box", ({5}, {BOX})),  # a scene name, a swap
+        ("put the red buton in the box", ({1}, {BOX})),  # a scene name, a letter left out
+    ],
+)
+def test_a_thing_said_with_a_head_the_scene_lacks_or_mistyped_is_that_thing(
+    session_en: SessionFactory, sewing: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    (reply,) = talk(session_en, say, scene=sewing)
+    assert reply.act == "confirm", reply.text
+    assert _moved(reply) == moved, reply.text

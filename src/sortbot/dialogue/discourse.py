@@ -384,7 +384,9 @@ _ZH_ALL_AFTER = (
 
 
 #: Words that end an excluded English phrase ("except the big one into the box").
-_PHRASE_END = re.compile(r"\s+(?:in|into|onto|to|on|inside|and|then|please)\b|[,.;!?]")
+_PHRASE_END = re.compile(
+    r"\s+(?:in|into|onto|to|on|inside|and|then|please)\b|[,.;!?]|\s*(?:-+>|=+>|[\u2192\u21d2\u27f6])"
+)  # (an arrow, "the grey one -> tray", says where things go)
 
 
 def _phrase_end(tail: str) -> int:

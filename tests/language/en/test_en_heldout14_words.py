@@ -44,6 +44,19 @@ def test_a_measure_after_a_name_is_the_named_thing(
     assert p.obj.unknown_name is None and not p.unknown, p
 
 
+def test_a_head_the_scene_lacks_after_a_name_is_said_of_that_thing(en: Any) -> None:
+    """ "the white chalk crayon": no crayon on the table, the chalk is meant."""
+    p = en.parse("put the white chalk crayon in the box", TABLE)
+    assert p.obj.name == "chalk" and p.obj.color == "white", p
+    assert p.obj.unknown_name is None and not p.unknown, p
+
+
+def test_a_container_head_after_a_name_stays_a_container(en: Any) -> None:
+    """ "the soap dish" is a destination word, never the soap."""
+    p = en.parse("put the chalk in the soap dish", TABLE)
+    assert p.obj.name == "chalk" and p.dest.name != "soap" and p.dest.word != "soap", p
+
+
 @pytest.mark.parametrize(
     ("say", "name", "plural", "color"),
     [
@@ -77,6 +90,27 @@ def test_two_swapped_letters_are_the_known_word(
     assert not p.unknown, p.unknown
 
 
+@pytest.mark.parametrize(
+    ("say", "name", "dest"),
+    [
+        ("put the soap into the baskte", "soap", "basket"),  # swapped
+        ("the soap goes into the baskett", "soap", "basket"),  # a letter added
+        ("put the beybade in the box", "beyblade", "box"),  # a scene name, a letter left out
+        ("put the beyblaed in the box", "beyblade", "box"),  # a scene name, swapped
+    ],
+)
+def test_one_slip_of_typing_is_the_word_meant(en: Any, say: str, name: str, dest: str) -> None:
+    p = en.parse(say, TABLE)
+    assert p.obj.name == name and p.dest.name == dest, p
+    assert not p.unknown, p.unknown
+
+
+def test_a_short_word_is_only_mended_by_a_swap(en: Any) -> None:
+    """ "sop" is not taken for "soap": a letter left out is mended from five letters on."""
+    p = en.parse("put the sop in the box", TABLE)
+    assert p.obj.name != "soap", p
+
+
 def test_an_unknown_word_with_no_single_known_swap_is_kept(en: Any) -> None:
     """ "zorp" swaps to nothing known: said back, never guessed."""
     p = en.parse("put the zorp in the box", TABLE)
@@ -106,3 +140,31 @@ def test_an_interjection_is_a_filler(en: Any, say: str) -> None:
 def test_oh_right_acknowledges_it_is_no_side(en: Any) -> None:
     p = en.parse("oh right they're white. the left one", TABLE)
     assert p.obj.color == "white" and p.obj.location == "left", p
+
+
+@pytest.mark.parametrize("arrow", ["->", "-->", "=>", "\u2192"])
+def test_an_arrow_says_where_things_go(en: Any, arrow: str) -> None:
+    p = en.parse(f"the white chalk {arrow} basket", TABLE)
+    assert p.obj.name == "chalk" and p.dest.name == "basket", p
+    assert not p.unknown, p.unknown
+
+
+def test_a_hyphen_or_dash_is_still_no_arrow(en: Any) -> None:
+    p = en.parse("the chalk - sorry - the soap into the box", TABLE)
+    assert p.obj.name == "soap" and p.dest.name == "box", p
+
+
+@pytest.mark.parametrize(
+    ("say", "name", "color"),
+    [
+        ("the coral goes in the box", "coral", None),  # a colour and a thing WordNet knows
+        ("orange into the basket", "orange", None),  # a terse command opens with the thing
+        ("the orange beyblade into the basket", "beyblade", "orange"),
+    ],
+)
+def test_a_colour_that_is_a_thing_names_it_where_the_syntax_says_so(
+    en: Any, say: str, name: str, color: str | None
+) -> None:
+    vocab = Vocabulary(TABLE.names | {"coral", "orange"}, TABLE.containers, TABLE.colors | {"pink"})
+    p = en.parse(say, vocab)
+    assert p.obj.name == name and p.obj.color == color, p

@@ -52,7 +52,7 @@ class EnglishLanguage:
         self.words: EnglishWords = load_words(words_path)
         self._names = NameResolver(self.lexicon, self.words, self.wordnet)
         self._info: dict[str, Info] = {}
-        self._spelling: dict[str, str] = {}
+        self._spelling: dict[str, tuple[str, int]] = {}  # word -> (as meant, how unknown)
         self._wsim: dict[tuple[str, str, str, str], float] = {}
         self._sort: dict[str, bool] = {}
         self._seeds: tuple[tuple[str, int], ...] | None = None
@@ -93,13 +93,14 @@ class EnglishLanguage:
         if marks:
             found = with_landmarks(self._parse(rest, vocab), rest, marks, self.words.put_verbs)
             if found is not None:
-                parse = replace(found, sentence=self._analyse(text)[1])
+                parse = replace(found, sentence=self._analyse(text, vocab.names)[1])
         parse = _superlative(parse or self._parse(text, vocab), text)
         if not left_out:
             return parse
         if len(left_out) == 1 and parse.exclude is None:
             # "the basket that isn't green": what the clause denies is left out
-            return replace(parse, exclude=left_out[0], sentence=self._analyse(said)[1])
+            sent = self._analyse(said, vocab.names)[1]
+            return replace(parse, exclude=left_out[0], sentence=sent)
         return replace(parse, unknown=(*parse.unknown, "not"))  # said back, never ignored
 
     def _landmark(self, words: str, vocab: Vocabulary) -> Mention:
@@ -119,7 +120,7 @@ class EnglishLanguage:
         return said
 
     def _parse(self, text: str, vocab: Vocabulary) -> Parse:
-        ws, sent, cues = self._analyse(text)
+        ws, sent, cues = self._analyse(text, vocab.names)
 
         def modifier(w: Word, before_noun: bool) -> tuple[str, str] | None:
             return self._modifier(w, before_noun, vocab.colors)
@@ -153,34 +154,49 @@ class EnglishLanguage:
                 return True
         return False
 
-    def _analyse(self, text: str) -> tuple[tuple[Word, ...], Sentence, Cues]:
+    def _analyse(
+        self, text: str, names: frozenset[str] = frozenset()
+    ) -> tuple[tuple[Word, ...], Sentence, Cues]:
         if not isinstance(text, str):
             text = str(text)
         raw = tuple(
-            self._spelled(t) for t in tokenize(text, self.words.contractions, self.words.suffixes)
+            self._spelled(t, names)
+            for t in tokenize(text, self.words.contractions, self.words.suffixes)
         )
         infos = [self._word_info(t.norm) for t in raw]
         ws = tag(raw, infos, self.words)
         cues = read_cues(ws, self.words, self.is_sort_verb)
         return ws, sentence(text, ws, cues.interrogative_at), cues
 
-    def _spelled(self, t: RawToken) -> RawToken:
-        """A word nobody knows that is a known word with two neighbouring letters swapped
-        ("teh", "rigth", "bukcet") is that word: the commonest slip of typing. Only when
-        exactly one such word is known (the closed-class lists or the lexicon), so a real
-        word or an unknown name stays as typed."""
+    def _spelled(self, t: RawToken, names: frozenset[str] = frozenset()) -> RawToken:
+        """A word nobody knows that is one edit away from exactly one known word is that word:
+        two neighbouring letters swapped ("teh", "rigth", "bukcet"), or, in a word of five
+        letters or more, one letter left out, added or mistyped ("bucet", "baskett"). The
+        scene's own names (``names``) are tried first, then the closed-class lists and the
+        lexicon. A rare word WordNet has ("maks": "mak") is mended only to a scene name, and
+        only by a swap. A word of the lexicon, a scene name or its plural, or a word near none
+        or several known words stays as typed."""
         n = t.norm
-        found = self._spelling.get(n)
-        if found is None:
-            found = n
-            unknown = 3 <= len(n) <= 20 and n.isascii() and n.isalpha() and not self._known(n)
-            if unknown and not any(self.wordnet.morphy(n, p) for p in ("n", "v", "a", "r")):
-                swaps = {n[:i] + n[i + 1] + n[i] + n[i + 2 :] for i in range(len(n) - 1)}
-                known = sorted(w for w in swaps - {n} if self._known(w))
-                if len(known) == 1:
-                    found = known[0]
-            _remember(self._spelling, n, found)
-        return t if found == n else RawToken(found, found)
+        if n in names:
+            return t
+        entry = self._spelling.get(n)
+        if entry is None:
+            entry = n, 0
+            if 3 <= len(n) <= 20 and n.isascii() and n.isalpha() and not self._known(n):
+                if any(self.wordnet.morphy(n, p) for p in ("n", "v", "a", "r")):
+                    entry = n, 1
+                else:
+                    known = sorted(w for w in _edits(n) if self._known(w))
+                    entry = (known[0] if len(known) == 1 else n), 2
+            _remember(self._spelling, n, entry)
+        fixed, level = entry
+        if level and names and self._word_info(n).lemmas.get("n") in names:
+            return t  # "pompoms" beside the scene's "pompom": a plural is no slip
+        if level and names:
+            named = sorted((_swaps(n) if level == 1 else _edits(n)) & names)
+            if len(named) == 1:
+                fixed = named[0]
+        return t if fixed == n else RawToken(fixed, fixed)
 
     def _known(self, norm: str) -> bool:
         return bool(self.words.tagged(norm) or self.lexicon.lookup(norm, "en"))
@@ -305,6 +321,33 @@ def _superlative(parse: Parse, text: str) -> Parse:
     if parse.obj.size is None or not _SUPERLATIVES.search(text):
         return parse
     return replace(parse, obj=replace(parse.obj, most=True))
+
+
+_LETTERS = "abcdefghijklmnopqrstuvwxyz"
+
+
+def _edits(word: str) -> frozenset[str]:
+    """The words one slip of typing away: two neighbouring letters swapped; from five letters
+    on, also one letter left out, added or replaced.
+
+    >>> sorted(_edits("teh"))
+    ['eth', 'the']
+    >>> "bucket" in _edits("bucet") and "basket" in _edits("baskett")
+    True
+    """
+    n = len(word)
+    out = set(_swaps(word))
+    if n >= 5:
+        out |= {word[:i] + word[i + 1 :] for i in range(n)}
+        out |= {word[:i] + c + word[i:] for i in range(n + 1) for c in _LETTERS}
+        out |= {word[:i] + c + word[i + 1 :] for i in range(n) for c in _LETTERS}
+    out.discard(word)
+    return frozenset(out)
+
+
+def _swaps(word: str) -> frozenset[str]:
+    """The words with two neighbouring letters of ``word`` swapped."""
+    return frozenset(word[:i] + word[i + 1] + word[i] + word[i + 2 :] for i in range(len(word) - 1))
 
 
 def _remember(table: dict[_K, _V], key: _K, value: _V) -> None:

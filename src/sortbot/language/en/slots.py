@@ -862,13 +862,22 @@ def _self_repairs(
         after = [k for k, c in enumerate(out_c) if c.start >= end]
         if not before or not after or after[0] != before[-1] + 1:
             continue
-        a, b = out_c[before[-1]], out_c[after[0]]
+        k = before[-1]
+        a, b = out_c[k], out_c[after[0]]
         if a.start in negated:
             continue
-        restated = _restate(a, out_r[before[-1]], b, out_r[after[0]])
+        restated = _restate(a, out_r[k], b, out_r[after[0]])
+        role = out_r[after[0]].role
+        if restated is None and role in ("thing", "container") and out_r[k].role != role:
+            # "the lime into the left bucket, actually make that the lemon": the thing said
+            # after the destination restates the thing, the last phrase of its own role
+            same = [j for j in before if out_r[j].role == role and out_c[j].start not in negated]
+            if same and b.prep is None:
+                k = same[-1]
+                restated = _restate(out_c[k], out_r[k], b, out_r[after[0]])
         if restated is None:
             continue
-        out_c[before[-1]], out_r[before[-1]] = restated
+        out_c[k], out_r[k] = restated
         del out_c[after[0]], out_r[after[0]]
     return out_c, out_r
 
@@ -1015,6 +1024,14 @@ def _resolve(c: Chunk, vocab: Vocabulary, names: NameResolver) -> Resolved:
         alt = names.resolve(c.head.norm, vocab)
         if alt.kind in ("name", "category"):
             res = alt
+    placed = bool(c.prep_kinds & {"dir", "place"})
+    lacking = res.kind == "unknown" or res.approximate  # ("bottle": no bottle, the nearest box)
+    if lacking and c.compound and not (placed and names.is_container_word(lemma)):
+        # "the highlighter pen", "the spray bottle": a head the scene lacks after a thing's
+        # name is said of that thing (not where things go: "into the fruit bowl")
+        thing = names.resolve(c.compound[-1], vocab)
+        if thing.kind in ("name", "category") and not thing.container:
+            return Resolved("thing", thing, c.compound[-1])
     return Resolved(_role(res, names, lemma), res, c.head.text.lower())
 
 

@@ -208,10 +208,8 @@ def _tag(
             if t in closed:
                 return t
     if kinds & _MODIFIER_KINDS:
-        if "names" in kinds and after_modifier and (not next_nounish or _placing(nxt, words)):
-            return "NOUN"  # "an orange", "the orange goes in the basket", "the lime put …"
-        if "names" in kinds and after_modifier and _place_after(nxt, after):
-            return "NOUN"  # "the lime furthest to the right", "the orange nearest the box"
+        if "names" in kinds and _names_thing(ptag, after_modifier, next_nounish, nxt, after, words):
+            return "NOUN"
         after_be = ptag == "VERB" and pnorm in ("is", "are", "be", "have", "has")
         if "locations" in kinds and after_be and norm not in words.location_extra:
             return "VERB"  # "what is left", "that one is right" (not "that's farther away")
@@ -224,6 +222,23 @@ def _tag(
     if participle and ptag == "NUM" and (nxt is None or nxt.closed & {"ADP", "ADV", "DET"}):
         return "VERB"  # "the three lying on the table": a count, then where they lie
     return _open_tag(info, ptag, pnorm, nxt, after_modifier, words, subject, norm)
+
+
+def _names_thing(
+    ptag: Pos | None,
+    after_modifier: bool,
+    next_nounish: bool,
+    nxt: Info | None,
+    after: Info | None,
+    words: EnglishWords,
+) -> bool:
+    """Whether a word that is both a thing's name and a modifier (a colour) names the thing
+    here: "an orange", "the orange goes in the basket", "the lime put …"; "the lime furthest to
+    the right", "the orange nearest the box"; "lime into the left bucket" (a terse command)."""
+    if after_modifier and (not next_nounish or _placing(nxt, words) or _place_after(nxt, after)):
+        return True
+    opens = ptag is None or ptag in _CLAUSE_OPENERS
+    return opens and nxt is not None and "ADP" in nxt.closed
 
 
 def _placing(info: Info | None, words: EnglishWords) -> bool:
@@ -268,6 +283,8 @@ def _open_tag(
     if len(have) == 1:
         return WN_TAGS[next(iter(have))]
     if after_modifier:
+        if "n" in have and _placing(nxt, words):
+            return "NOUN"  # "the salmon goes on the tray": the thing, not its colour
         if "a" in have and nxt is not None and nxt.nounish:
             return "ADJ"
         verb_next = nxt is not None and bool(nxt.closed & {"ADP", "DET"})

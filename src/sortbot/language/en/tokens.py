@@ -4,7 +4,8 @@ A token keeps the user's text and a normalised form (``norm``) used for every lo
 lower case, contractions expanded (``don't`` -> ``do`` + ``not``, ``I'd`` -> ``i`` + ``would``),
 so a phrase list written once matches all the ways people type it. A dash set off from the
 words ("on the right — sorry, on the left —", " - ", "--") marks a clause like a comma does and
-is normalised to ``","``; a hyphen inside a word ("left-hand") is not a dash.
+is normalised to ``","``; a hyphen inside a word ("left-hand") is not a dash. An arrow ("->",
+"=>", "→") says where things go, as "into" does.
 """
 
 from __future__ import annotations
@@ -23,11 +24,13 @@ _TOKEN = re.compile(
     r"\d+(?i:st|nd|rd|th)\b"  # ordinals in digits ("the 2nd cup"), one word
     r"|\d+(?:[.,]\d+)?"  # numbers
     r"|'?[^\W\d_]+(?:'[^\W\d_]+)*'?"  # words, with inner apostrophes ("don't", "'em")
+    r"|-+>|=+>|[\u2192\u21d2\u27f6]"  # arrows: "the grey one -> tray", "→ tray"
     r"|[?!.,;:]"  # punctuation that marks clauses and questions
     r"|[\u2012-\u2015\u2212]|(?<![^\W_])-+(?![^\W_])"  # dashes: en/em dash, a spaced hyphen
 )
 PUNCT = frozenset("?!.,;:")
 _DASHES = frozenset("-\u2012\u2013\u2014\u2015\u2212")
+_ARROWS = frozenset(">\u2192\u21d2\u27f6")
 
 
 @dataclass(frozen=True)
@@ -68,6 +71,9 @@ def tokenize(
         if len(out) >= MAX_TOKENS:
             break
         surface = m.group()
+        if surface[-1] in _ARROWS:
+            out.append(RawToken(surface, "into"))  # "-> tray": where the things go
+            continue
         if surface[0] in _DASHES:
             out.append(RawToken(surface, ","))  # a pause, like a comma
             continue
