@@ -15,7 +15,7 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import TIE, Belief, Thing, tied_first
 from sortbot.reasoning.desire import Attr, Change, Desire, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, robot_chose_objects, without_location
-from sortbot.reasoning.matching import excluding, landmark_things
+from sortbot.reasoning.matching import excluding, landmark_things, sum_expobj
 
 #: Replies that name the containers in view (with none in view they say so instead).
 _ABOUT_CONTAINERS = frozenset(
@@ -419,7 +419,8 @@ class Renderer:
             d.exclude if d.exclude.name else replace(d.exclude, name=d.obj.name, names=d.obj.names)
         )
         # a place leaves out the one it picks ("except the leftmost one"), a description all
-        left_out = self.spec_phrase(named, 1 if named.location else None, definite=True)
+        one = named.location or len(sum_expobj(belief.on_platform(), named, belief.things)) == 1
+        left_out = self.spec_phrase(named, 1 if one else None, definite=True)
         return self.book.say("except", objects=phrase, excluded=left_out)
 
     def _place(self, o: Assessment, belief: Belief) -> str:
