@@ -31,6 +31,7 @@ from sortbot.perception.models import ObjectModel, class_ranges, smooth_cloud
 from sortbot.perception.plane import Plane
 from sortbot.perception.pose import (
     Pose,
+    _nearest,
     best_start,
     icp,
     model_grid,
@@ -179,6 +180,44 @@ def test_arun_fit_ransac_and_icp_recover_a_pose() -> None:
     np.testing.assert_allclose(composed.t, t + np.array([1.0, 0, 0]))
     with pytest.raises(PerceptionError):
         rigid_fit(p[:2], q[:2])
+
+
+def test_nearest_model_point_is_the_brute_force_one() -> None:
+    """The ring search with its distance bounds finds what comparing every point finds: the
+    nearest model point within the radius (none beyond it), for queries on, near, inside and
+    far from a model, and outside its grid."""
+    rng = np.random.default_rng(5)
+    model = rng.normal(0.0, 0.03, (2000, 3))
+    model[:700] = model[:700] / np.linalg.norm(model[:700], axis=1)[:, None] * 0.05  # a shell
+    grid = model_grid(model)
+    queries = np.concatenate(
+        [
+            model[::7] + rng.normal(0.0, 0.002, (286, 3)),
+            rng.uniform(-0.12, 0.12, (600, 3)),  # in and beyond the grid
+            model[:50],  # on model points
+        ]
+    )
+    for radius in (0.004, 0.01, 0.02, 0.05):
+        got = np.empty(len(queries), dtype=np.int64)
+        d2 = np.empty(len(queries))
+        _nearest(
+            grid.points,
+            grid.cells,
+            grid.gaps,
+            queries,
+            np.eye(3),
+            np.zeros(3),
+            1.0,
+            radius,
+            got,
+            d2,
+        )
+        table = ((queries[:, None, :] - grid.points[None, :, :]) ** 2).sum(axis=2)
+        want = np.argmin(table, axis=1)
+        within = table[np.arange(len(queries)), want] <= radius * radius
+        np.testing.assert_array_equal(got, np.where(within, want, -1))
+        np.testing.assert_array_equal(d2[within], table[np.arange(len(queries)), want][within])
+        assert np.isinf(d2[~within]).all()
 
 
 def test_best_start_is_the_best_of_scoring_each_start() -> None:

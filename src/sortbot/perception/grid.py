@@ -188,6 +188,24 @@ def _scan(
     return best, best_d2
 
 
+#: A hair (m) by which :func:`nearest_within` lowers its distance bounds, so that a point on a
+#: cell's border (binned to either side by rounding) is never passed over.
+HAIR = 1e-9
+
+
+@kernel
+def _gap(x: float, origin: float, cell: float, own: int, other: int) -> float:
+    """Along one axis, how far coordinate ``x`` (in cell ``own``) is from cell ``other``, less
+    ``HAIR``: a lower bound on the distance to any point binned there."""
+    if other < own:
+        g = x - (origin + (other + 1) * cell)
+    elif other > own:
+        g = origin + other * cell - x
+    else:
+        return 0.0
+    return max(g - HAIR, 0.0)
+
+
 @kernel
 def nearest_within(
     q: npt.NDArray[np.float64],
@@ -199,11 +217,14 @@ def nearest_within(
     """The point nearest ``q`` within ``radius`` and its squared distance; (-1, inf) if none.
 
     Cells are visited in rings of growing Chebyshev distance around q's cell; every point of
-    ring r + 1 is at least r cells away, so the search stops once the best is nearer than that.
-    The rings nearer than ``gaps`` (:attr:`Grid.gaps`) of q's cell (or of the grid cell nearest
-    it, when q is outside) hold no point and are skipped; when even the first ring that may hold
-    one is farther than ``radius``, nothing is (a query far from the model returns at once
-    instead of visiting every cell within the radius).
+    ring r + 1 is farther than r cells plus q's distance to the nearest face of its own cell,
+    so the search stops once the best is nearer than that. The rings nearer than ``gaps``
+    (:attr:`Grid.gaps`) of q's cell (or of the grid cell nearest it, when q is outside) hold no
+    point and are skipped; when even the first ring that may hold one is farther than
+    ``radius``, nothing is (a query far from the model returns at once instead of visiting
+    every cell within the radius). Within a ring, a column of cells (and the part of it) that
+    lies farther from q than the best so far is not scanned: none of its points could replace
+    the best, so the answer is the full scan's, ties included (the last of equals scanned).
     """
     origin, cell, dims, order, starts = cells
     best, best_d2 = -1, radius * radius
@@ -217,19 +238,34 @@ def nearest_within(
     first = int(gaps[(i0 * dims[1] + j0) * dims[2] + k0_])
     if (first - 1) * cell > radius:
         return -1, math.inf
+    fx = q[0] - (origin[0] + ci * cell)  # q within its own cell
+    fy = q[1] - (origin[1] + cj * cell)
+    fz = q[2] - (origin[2] + ck * cell)
+    face = max(min(fx, cell - fx, fy, cell - fy, fz, cell - fz) - HAIR, 0.0)
     for r in range(first, reach + 1):
-        k0, k1 = max(ck - r, 0), min(ck + r, dims[2] - 1)
-        if k0 <= k1:
-            for i in range(max(ci - r, 0), min(ci + r, dims[0] - 1) + 1):
-                for j in range(max(cj - r, 0), min(cj + r, dims[1] - 1) + 1):
-                    base = (i * dims[1] + j) * dims[2]
-                    if abs(i - ci) == r or abs(j - cj) == r:  # a face of the ring: all of k
+        for i in range(max(ci - r, 0), min(ci + r, dims[0] - 1) + 1):
+            gx = _gap(q[0], origin[0], cell, ci, i)
+            if gx * gx > best_d2:
+                continue
+            for j in range(max(cj - r, 0), min(cj + r, dims[1] - 1) + 1):
+                gy = _gap(q[1], origin[1], cell, cj, j)
+                g2 = gx * gx + gy * gy
+                if g2 > best_d2:
+                    continue
+                base = (i * dims[1] + j) * dims[2]
+                if abs(i - ci) == r or abs(j - cj) == r:  # a face of the ring: all of k near q
+                    dz = math.sqrt(best_d2 - g2) + HAIR
+                    k0 = max(ck - r, 0, math.floor((q[2] - dz - origin[2]) / cell))
+                    k1 = min(ck + r, dims[2] - 1, math.floor((q[2] + dz - origin[2]) / cell))
+                    if k0 <= k1:
                         best, best_d2 = _scan(
                             q, pts, order, starts[base + k0], starts[base + k1 + 1], best, best_d2
                         )
-                    else:  # inside the ring's x-y square: only its two k layers
-                        for k in (ck - r, ck + r):
-                            if 0 <= k < dims[2]:
+                else:  # inside the ring's x-y square: only its two k layers
+                    for k in (ck - r, ck + r):
+                        if 0 <= k < dims[2]:
+                            gz = _gap(q[2], origin[2], cell, ck, k)
+                            if g2 + gz * gz <= best_d2:
                                 best, best_d2 = _scan(
                                     q,
                                     pts,
@@ -239,7 +275,7 @@ def nearest_within(
                                     best,
                                     best_d2,
                                 )
-        if best >= 0 and best_d2 <= (r * cell) ** 2:
+        if best >= 0 and best_d2 <= (r * cell + face) ** 2:
             break
     if best < 0:
         return -1, math.inf
