@@ -126,18 +126,17 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
         lab = labels[i]
         if lab is not None and lab.label is L.ALL and texts[i + 1] in _SAYING_WHERE:
             labels[i] = Label(L.FUNC)  # 梨都在前排: where they all are, not "all of them"
-    for i in range(1, n - 1):
-        before, after = labels[i - 1], labels[i + 1]
+    for i in range(1, n):
+        before, after = labels[i - 1], labels[i + 1] if i + 1 < n else None
         measure = texts[i] in lists.ba or texts[i] in lists.noun_measures
-        if (
-            measure
-            and before is not None
-            and before.label is L.DEM
-            and before.quantity is None
-            and after is not None
-            and after.label is L.WORD
-        ):
+        if not (measure and before is not None and before.label is L.DEM):
+            continue
+        if before.quantity is not None:
+            continue
+        if after is not None and after.label is L.WORD:
             labels[i] = Label(L.MW)  # 那把叉子, 这盒牛奶: a measure word, not 把 / a box
+        elif texts[i] in lists.noun_measures and _ends_phrase(after) and not _placed(labels, i):
+            labels[i] = Label(L.MW)  # 左边那盒。: "that one", its noun left out, not a box
     for i in range(n - 1):
         after = labels[i + 1]
         counted = after is not None and (
@@ -147,6 +146,23 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
             labels[i] = Label(L.PICK)  # 来几个茄子, 来两个: "give me", not "come"
     final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts)
     return _mark_negation(final, texts, lists)
+
+
+def _ends_phrase(after: Label | None) -> bool:
+    """Nothing follows in the clause but a particle (the end, punctuation, 吧)."""
+    return after is None or after.label in (L.PUNCT, L.QUAL)
+
+
+def _placed(labels: Sequence[Label | None], i: int) -> bool:
+    """A placing verb or marker comes before token ``i`` in its clause (放进那盒: the box)."""
+    for lab in reversed(labels[:i]):
+        if lab is None:
+            continue
+        if lab.label is L.PUNCT:
+            return False
+        if lab.label in (L.PUT, L.TO):
+            return True
+    return False
 
 
 #: After 都, a statement of where or what things are (都在前排, 都是红的), not a request.
