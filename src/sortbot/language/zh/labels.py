@@ -82,6 +82,8 @@ def _sort_verb(word: str, pos: str, lists: WordLists, cilin: Cilin) -> tuple[L, 
             found = _sort_verb(stem, pos, lists, cilin)
             if found:
                 return found[0], found[1] or end in lists.dest_markers
+            if end in lists.dest_markers and _hand_action(stem, cilin):
+                return L.PUT, True  # 挂到, 塞进, 摆在: a hand moving a thing to a place
     if pos == "VERB":
         for code in cilin.senses(word):
             for senses, label in ((lists.put_senses, L.PUT), (lists.pick_senses, L.PICK)):
@@ -89,6 +91,16 @@ def _sort_verb(word: str, pos: str, lists: WordLists, cilin: Cilin) -> tuple[L, 
                     if cilin.code_similarity(code, sense + "=") >= lists.sense_threshold:
                         return label, False
     return None
+
+
+#: Cilin's class of actions of the hand (挂 hang, 塞 stuff, 摆 set out, 搬 carry): with a
+#: destination ending (挂到, 塞进) one puts a thing somewhere. Seeing, walking or finding
+#: (看到, 走到, 找到) are other classes.
+_HAND_ACTIONS = "Fa"
+
+
+def _hand_action(verb: str, cilin: Cilin) -> bool:
+    return len(verb) == 1 and any(code.startswith(_HAND_ACTIONS) for code in cilin.senses(verb))
 
 
 def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> list[Label]:
