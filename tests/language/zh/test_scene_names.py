@@ -117,3 +117,16 @@ def test_a_gloss_that_is_a_category_of_scene_names(zh: ChineseLanguage) -> None:
 
 def words_of(zh: ChineseLanguage, scene: Vocabulary, text: str) -> list[str]:
     return [t.text for t in zh._tagger_for(scene).tokens(text)]
+
+
+def test_everyday_words_of_craft_and_laundry_things(zh: ChineseLanguage) -> None:
+    """The lexicon's words that CC-CEDICT lacks or glosses otherwise: 夹子 is a clothes peg on
+    a washing line (and a clip on a desk), 亮片 glitter, 毛球/绒球 a pompom, 便签本 a notepad."""
+    line = vocab("peg towel basket", "basket")
+    assert zh.parse("两个绿夹子放篮子里", line).obj.name == "peg"
+    assert zh.parse("夹子放篮子里", vocab("clip ruler basket", "basket")).obj.name == "clip"
+    crafts = vocab("glitter pompom notepad box", "box")
+    p = zh.parse("把那瓶金色的亮片放进盒子", crafts)
+    assert (p.obj.name, p.obj.color, p.qty) == ("glitter", "gold", 1)
+    assert zh.parse("小绒球给我放盒子里", crafts).obj.name == "pompom"
+    assert zh.parse("黄色的便签本放盒子", crafts).obj.name == "notepad"
