@@ -72,8 +72,9 @@ def test_a_fragment_with_such_a_word_is_understood(
 def test_a_thing_neither_names_is_still_reported(
     session_zh: SessionFactory, drawer: SemanticMap
 ) -> None:
-    """体温计 (thermometer) is no kind of anything on the table, 剪刀 the lexicon's scissors:
-    both are said back as missing, never taken for the nearest thing."""
-    for say in ("把体温计放进盒子", "把剪刀放到托盘上"):
+    """体温计 (thermometer) is no kind of anything on the table, 剪刀 the lexicon's scissors,
+    针 its needle (CC-CEDICT also glosses it "pin", but a needle is no clip): each is said
+    back as missing, never taken for the nearest thing."""
+    for say in ("把体温计放进盒子", "把剪刀放到托盘上", "那根针放盒子里"):
         (reply,) = talk(session_zh, say, scene=drawer)
         assert reply.act == "mismatch" and reply.intention is None, reply.text

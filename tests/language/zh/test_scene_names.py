@@ -103,15 +103,15 @@ def test_chinese_words_of_english_scene_names_stay_whole(zh: ChineseLanguage) ->
 
 
 def test_a_gloss_that_is_a_category_of_scene_names(zh: ChineseLanguage) -> None:
-    """鞋子 "shoe" covers the sneakers and the sandals (WordNet files both under shoe); 药瓶
-    "medicine bottle" (WordNet lacks it: its head) the only bottle; 体温计 "thermometer" is
-    above none of them and names nothing."""
-    shoes = vocab("sneaker sandal flask box", "box")
-    ref = zh._resolver.resolve("鞋子", shoes)
-    assert ref is not None and ref.names == {"sneaker", "sandal"}
-    ref = zh._resolver.resolve("药瓶", shoes)
+    """药瓶 "medicine bottle" (WordNet lacks it: its head, bottle) covers the flask and the
+    jug, both bottles in WordNet, and names the flask where it is the only bottle; 体温计
+    "thermometer" is above none of them and names nothing."""
+    bottles = vocab("sneaker flask jug box", "box")
+    ref = zh._resolver.resolve("药瓶", bottles)
+    assert ref is not None and ref.kind == "category" and ref.names == {"flask", "jug"}
+    ref = zh._resolver.resolve("药瓶", vocab("sneaker flask box", "box"))
     assert ref is not None and ref.names == {"flask"}
-    ref = zh._resolver.resolve("体温计", shoes)
+    ref = zh._resolver.resolve("体温计", bottles)
     assert ref is None or ref.kind == "unknown"
 
 
@@ -130,3 +130,13 @@ def test_everyday_words_of_craft_and_laundry_things(zh: ChineseLanguage) -> None
     assert (p.obj.name, p.obj.color, p.qty) == ("glitter", "gold", 1)
     assert zh.parse("小绒球给我放盒子里", crafts).obj.name == "pompom"
     assert zh.parse("黄色的便签本放盒子", crafts).obj.name == "notepad"
+
+
+def test_a_lexicon_word_is_no_category_over_another_thing(zh: ChineseLanguage) -> None:
+    """积木 is the lexicon's block (cube); WordNet files a die under cube, but blocks are no
+    dice: on a table of dice 积木 is missing. 回形针 (paperclip) is a kind of clip: the clip."""
+    dice = vocab("die top box", "box")
+    ref = zh._resolver.resolve("积木", dice)
+    assert ref is not None and ref.kind == "unknown"
+    ref = zh._resolver.resolve("回形针", vocab("clip die box", "box"))
+    assert ref is not None and ref.names == {"clip"}
