@@ -13,6 +13,11 @@ PCL's side needs Debian ``libpcl-dev`` (``bench/pcl_ref/pcl_ref.cpp`` is compile
 
     python bench/perception_bench.py [--scenes 20] [--seed 1000] [--kinds edge,sizes]
         [--frames 3] [--json OUT.json]
+    python bench/perception_bench.py --scene-files 'data/heldout*/scenes/*.xml'
+
+``--scene-files``: scene maps written by others, rendered with the workcell's camera and scored
+the same way, per scene and per row (loose, edge, in containers, containers); what the
+simulator cannot place is counted per reason (``scene_files``).
 """
 
 from __future__ import annotations
