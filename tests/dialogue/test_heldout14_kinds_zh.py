@@ -5,6 +5,9 @@ A tidying verb's "all of them" (收起来) gives way to a place that singles one
 杯子收起来: the nearest cup). 正 before a place (正中间, 正前方) is "right at" that place. Two or
 more kinds joined by 和 with no number, each of which the table holds one of (柠檬和香蕉), are
 one of each, with or without 把; a kind the table holds several of is still asked about.
+One thing of a kind counted with a numeral and nothing particular (拿一个蛋挞, 挑个杯子) lets the
+robot take any of those that fit and say which, as in English; 另一个 at that proposal
+turns the robot's choice down (the 一 says no new number), and 那个杯子 is still asked about.
 """
 
 from __future__ import annotations
@@ -95,6 +98,34 @@ def test_a_kind_of_several_is_still_asked_about(
     session_zh: SessionFactory, counter: SemanticMap
 ) -> None:
     (reply,) = talk(session_zh, "把苹果和柠檬放进盒子", scene=counter)
+    assert reply.act in ("ask", "mismatch") and reply.intention is None, reply.text
+
+
+# -- a singular indefinite -----------------------------------------------------------------------
+@pytest.mark.parametrize("line", ["拿一个杯子放进盒子里", "挑个杯子放到盒子里"])
+def test_one_of_a_kind_lets_the_robot_choose(
+    session_zh: SessionFactory, counter: SemanticMap, line: str
+) -> None:
+    (reply,) = talk(session_zh, line, scene=counter)
+    assert reply.act == "confirm" and reply.intention is not None, reply.text
+    (chosen,) = reply.intention.objects
+    assert chosen in {1, 2, 3, 4} and reply.intention.to == BOX
+    assert "我拿" in reply.text  # it says which one it took
+
+
+@pytest.mark.parametrize("answer", ["另一个", "不对，另一个", "不是这个，另一个"])
+def test_another_one_turns_the_choice_down(
+    session_zh: SessionFactory, counter: SemanticMap, answer: str
+) -> None:
+    first, second = talk(session_zh, "拿一个杯子放进盒子里", answer, scene=counter)
+    assert first.intention is not None and second.intention is not None, second.text
+    assert second.act == "confirm" and second.intention.to == BOX, second.text
+    assert set(second.intention.objects) <= {1, 2, 3, 4}
+    assert second.intention.objects != first.intention.objects
+
+
+def test_that_cup_is_asked_about(session_zh: SessionFactory, counter: SemanticMap) -> None:
+    (reply,) = talk(session_zh, "拿那个杯子放进盒子里", scene=counter)
     assert reply.act in ("ask", "mismatch") and reply.intention is None, reply.text
 
 

@@ -105,7 +105,9 @@ class SessionCore:
         s = self.state
         if self._robot_chose() != "obj" or not isinstance(s, Confirming):
             return False
-        if parse.interrogative is not None or parse.qty is not None or parse.any_choice:
+        # 另一个, 换一个: "one" says no new number when the robot chose one
+        qty = None if parse.qty == len(s.assessment.objects) else parse.qty
+        if parse.interrogative is not None or qty is not None or parse.any_choice:
             return False
         kinds = {t.name for t in s.assessment.objects}
         said = (parse.obj, parse.dest) + ((parse.exclude,) if parse.exclude is not None else ())

@@ -257,4 +257,5 @@ class ChineseLanguage:
             plural=s.plural,
             exclude=s.exclude,
             either_number=s.either_number,
+            indefinite=s.indefinite,
         ), s.tidy_default

@@ -98,6 +98,7 @@ class Slots:
     #: ``qty`` is "all" only as a tidying verb's default (收起来): a place read later that
     #: singles one out (离你最近的) says one
     tidy_default: bool = False
+    indefinite: bool = False
 
 
 #: Words that make a noun phrase plural (这些苹果, 孩子们, 那几个).
@@ -242,6 +243,7 @@ def fill(
         plural=_plural(roles["obj"], tokens),
         either_number=qty is None and _either_number(roles["obj"], tokens),
         tidy_default=tidy_default,
+        indefinite=qty == 1 and not asking and _indefinite(roles["obj"]),
         exclude=_rejected(tokens, labels, vocab, resolver, lists.attribute_nouns)
         or _rejected_destination(tokens, labels, vocab, resolver),
     )
@@ -905,6 +907,23 @@ def _conjuncts_total(phrases: list[_Phrase], counts: list[Quantity | None]) -> i
         else:
             return None
     return total
+
+
+def _indefinite(phrases: Sequence[_Phrase]) -> bool:
+    """拿一个蛋挞, 挑个苹果: one thing of a kind, counted with a numeral and no demonstrative,
+    place or superlative (那个蛋挞, 左边那个, 最大的 are particular ones): any of those that fit
+    will do."""
+    if len(phrases) != 1:
+        return False
+    (ph,) = phrases
+    ref = ph.ref
+    return (
+        ph.qty == 1
+        and ref is not None
+        and ref.kind == "name"
+        and not (ph.one or ph.most or ph.there or ph.other or ph.ba or ph.pick or ph.also)
+        and not any(a.kind == "location" for a in (*ph.attrs, *ref.attrs))
+    )
 
 
 def _each_the_only_one(phrases: list[_Phrase], vocab: Vocabulary) -> int | None:
