@@ -140,3 +140,19 @@ def test_a_lexicon_word_is_no_category_over_another_thing(zh: ChineseLanguage) -
     assert ref is not None and ref.kind == "unknown"
     ref = zh._resolver.resolve("回形针", vocab("clip die box", "box"))
     assert ref is not None and ref.names == {"clip"}
+
+
+def test_a_shape_measure_after_a_name_is_part_of_it(zh: ChineseLanguage) -> None:
+    """纱布卷 (a roll of gauze), 黏土块 (a lump of clay), 巧克力块 are the gauze, the clay,
+    the chocolate, on an English-valued table; on a Chinese-valued one with 绷带卷 the bare 绷带 names
+    it. A vessel after a name is the vessel: 茶杯 is no tea, 酒瓶 no wine."""
+    first_aid = vocab("gauze clay chocolate cup bottle tea box", "box")
+    for word, name in (("纱布卷", "gauze"), ("黏土块", "clay"), ("巧克力块", "chocolate")):
+        ref = zh._resolver.resolve(word, first_aid)
+        assert ref is not None and ref.names == {name}, (word, ref)
+    assert zh.parse("把那个白色的纱布卷放进盒子", first_aid).obj.name == "gauze"
+    for word in ("茶杯", "酒瓶"):
+        ref = zh._resolver.resolve(word, first_aid)
+        assert ref is not None and ref.names != {"tea"}, (word, ref)
+    own = vocab("绷带卷 药片 盒子", "盒子")
+    assert zh.parse("两个绷带都放盒子里", own).obj.name == "绷带卷"

@@ -38,6 +38,9 @@ _KINDS: tuple[tuple[str, AttrKind], ...] = (
     ("sizes", "size"),
     ("locations", "location"),
 )
+#: Measure words that tell a thing's shape (a roll, a piece, a strip): after a name they
+#: are part of it (纱布卷, 黏土块, 布条), unlike a vessel (瓶, 杯, 袋: 酒瓶 is a bottle).
+_SHAPE_MEASURES = frozenset("卷块片条根粒颗张支枝朵")
 _DEGREE_SUFFIXES = ("一点儿", "一点", "一些", "点儿", "点", "些", "的")
 PLATFORM = "platform"
 
@@ -153,18 +156,34 @@ class Resolver:
                 return self._attribute_and_bridged(word, vocab, depth) or ref
             return ref
         if depth < 3 and len(word) > 1 and is_han(word):
-            return self._head_ref(word, vocab, depth)
+            return self._piece_of(word, vocab, depth) or self._head_ref(word, vocab, depth)
         return None
+
+    def _piece_of(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
+        """A name with a shape measure after it is that thing (纱布卷 a roll of gauze, 黏土块
+        a lump of clay): the measure says its shape, not another thing. A vessel after a name
+        is the vessel (茶杯, 酒瓶), so only these."""
+        if len(word) < 3 or word[-1] not in _SHAPE_MEASURES:
+            return None
+        ref = self._resolve(word[:-1], vocab, depth + 1)
+        if ref is None or ref.kind not in ("name", "category") or not ref.names:
+            return None
+        return replace(ref, word=word)
 
     @staticmethod
     def _compounds(word: str, vocab: Vocabulary) -> frozenset[str]:
-        """The scene's Chinese names whose head is ``word`` (车钥匙, 门钥匙 for 钥匙): the
-        head alone names them, as 钥匙 names the only key on the table."""
+        """The scene's Chinese names whose head is ``word`` (车钥匙, 门钥匙 for 钥匙), or that
+        are ``word`` and a shape measure (纱布卷 for 纱布): the word alone names them, as 钥匙
+        names the only key on the table."""
         if len(word) < 2 or not is_han(word):
             return frozenset()
         return frozenset(
-            n for n in vocab.names if len(n) > len(word) and n.endswith(word) and is_han(n)
-        )
+            n
+            for n in vocab.names
+            if len(n) > len(word)
+            and is_han(n)
+            and (n.endswith(word) or (n[:-1] == word and n[-1] in _SHAPE_MEASURES))
+        )  # 纱布 for the table's 纱布卷 too: the measure only tells its shape
 
     def _bridged(
         self, word: str, vocab: Vocabulary, depth: int, senses: int | None = None
