@@ -45,6 +45,7 @@ _KEYS = (
     "restrict",
     "withdraw",
     "only",
+    "where_goes",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -102,6 +103,9 @@ class Markers:
     withdraw: tuple[str, ...] = ()
     #: "only" before what is wanted (只要绿球): nothing else of the request stays
     only: tuple[str, ...] = ()
+    #: a question of where something goes ("where should the mask go", "where do I want
+    #: it", 口罩放哪儿): answered by the user in the same breath, it is their request
+    where_goes: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -260,6 +264,7 @@ def markers(lang: str) -> Markers:
         lists["restrict"],
         lists["withdraw"],
         lists["only"],
+        lists["where_goes"],
     )
 
 

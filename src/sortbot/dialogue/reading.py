@@ -36,6 +36,32 @@ class Reading(SessionCore):
                 return rest.strip(" ,，")
         return text
 
+    def _self_asked(self, text: str, m: Markers) -> tuple[Parse | None, str] | None:
+        """ "Where should the white mask go... the red box? yes, put it there", "where do I
+        want it? the box", 白口罩放哪儿？红盒子: the user asks where something goes and
+        answers it in the same breath - no question to the robot. Returns the request the
+        question makes (its objects, no destination yet; None when it names none: "where do I
+        want it?" is about the objects under discussion) and the answer; None when the
+        utterance is no such question (nothing that says where follows it, or it asks where
+        something is or was put)."""
+        found = m.find(text, m.where_goes)
+        cut = _QUESTION_END.search(text, found[0][1]) if found else None
+        if cut is None:
+            return None
+        head, rest = text[: cut.start()], text[cut.end() :].strip(" ,，.。")
+        if not rest or m.says(head, m.where_did_you_put):
+            return None
+        said, after = self._lp(head, self.vocab), self._lp(rest, self.vocab)
+        if said.interrogative != "where" or after.interrogative is not None:
+            return None
+        names = after.dest.named
+        if not (names and names <= self.vocab.containers) and not after.dest.placed:
+            return None  # the answer names no container, nor a place to put it
+        if said.obj.empty or said.obj.named & self.vocab.containers:
+            return None, rest
+        request = replace(said, interrogative=None, sort_cue=True, dest=Mention())
+        return request, rest
+
     def _if_absent(self, text: str, m: Markers) -> str | Reply:
         """ "If there are no pears, the apple will do", "take a lemon if you have no limes",
         如果没有梨，就拿苹果: the condition is checked against the table. When nothing it
@@ -182,6 +208,9 @@ def _last_said(text: str, excluded: str, main: Parse, markers: Markers) -> str |
     return last if not _CLAUSE_BREAK.search(between) and len(between.split()) <= 2 else None
 
 
+#: Where a question the user answers at once ends ("where should it go... the box?"):
+#: a question mark, a trailing pause, a comma
+_QUESTION_END = re.compile(r"[?？]|\.\.\.+|…|[,，;；]")
 _CLAUSE_BREAK = re.compile(r"[,，;；。.!！?？]")
 #: Where a condition's phrase ends: a clause break or "then" (如果没有梨，就…)
 _CONDITION_END = re.compile(r"[,，;；。.!！]|\bthen\b")

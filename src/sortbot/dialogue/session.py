@@ -14,11 +14,12 @@ from dataclasses import replace
 from sortbot.dialogue.again import Again
 from sortbot.dialogue.commands import Commands
 from sortbot.dialogue.confirmation import Confirmation
-from sortbot.dialogue.discourse import markers
+from sortbot.dialogue.discourse import Markers, markers
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import has_content
 from sortbot.dialogue.state import AwaitingWorld, Confirming, Discussing, Idle, Plan
 from sortbot.language.text import prepare
+from sortbot.reasoning.slots import about_destination
 
 __all__ = ["MAX_UTTERANCE", "Session"]
 
@@ -88,6 +89,10 @@ class Session(Confirmation, Again, Commands):
                 self.book.say("not_understood_word", word=word, part=part), "ask", self._asked
             )
         text = self._without_echo(text)
+        answered = self._answered_at_once(text, m)
+        if isinstance(answered, Reply):
+            return answered
+        text = answered
         memory = self._memory_turn(text, m) or self._one_more(text, m) or self._moved_again(text, m)
         if memory is not None:
             return memory
@@ -128,6 +133,21 @@ class Session(Confirmation, Again, Commands):
         if isinstance(self.state, Confirming):
             return self._on_confirmation(parse, self.state)
         return self._on_utterance(parse)
+
+    def _answered_at_once(self, text: str, m: Markers) -> str | Reply:
+        """ "Where should the mask go... the red box?": the question is the request (started
+        now), what follows answers where and is read as this turn's text; a Reply when the
+        objects the question names must be discussed first."""
+        found = self._self_asked(text, m)
+        if found is None:
+            return text
+        request, rest = found
+        if request is not None:
+            started = self._on_utterance(request)
+            asked = self._asked
+            if started.act != "ask" or not asked or not all(about_destination(s) for s in asked):
+                return started
+        return rest
 
     def _repeat_or_greet(self) -> Reply:
         return Reply(self.book.say("ask_task"), "ask", ("interrogative", "Obj_name"))

@@ -42,7 +42,7 @@ from sortbot.reasoning.interaction import (
     which_or_how_many,
     without_location,
 )
-from sortbot.reasoning.matching import excluding, names_containers, sum_expobj
+from sortbot.reasoning.matching import excluding, names_containers, object_pool, sum_expobj
 from sortbot.reasoning.retrieval import Retrieved
 from sortbot.reasoning.slots import Slot, Topic, about_destination, about_object
 
@@ -206,6 +206,7 @@ class Turns(Reading, CaseCycle):
             and pending.desire.topic == "sort"
             and not self._is_new_desire(parse, pending.desire)
         ):
+            parse = self._taken_from(parse, pending.desire)
             desire, changes = replenish(pending.desire, parse, self._asked, self.vocab.containers)
             # A new value for a slot the robot just questioned is an answer, not a change of mind.
             # After "no" -> "what should I change?" the answer is a change: it is said back.
@@ -264,6 +265,23 @@ class Turns(Reading, CaseCycle):
         outcome = assess_sort(self.belief, desire)
         before = pending.desire.obj if pending is not None else None
         return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved), before=before)
+
+    def _taken_from(self, parse: Parse, desire: Desire) -> Parse:
+        """ "There are not enough red pens" - "the one in the bin": after a question or a
+        complaint about the objects, a phrase with no object of its own that names a
+        container holding something of the kind discussed tells that thing by where it is
+        (taken from there), not where it goes."""
+        asked = self._asked
+        if not asked or not all(about_object(s) for s in asked) or not parse.obj.empty:
+            return parse
+        said = parse.dest
+        if said.empty or said == parse.obj or not said.named <= self.vocab.containers:
+            return parse
+        kind = without_location(replace(desire.obj, within=None))
+        inside = object_pool(self.belief, replace(kind, within=said))
+        if not sum_expobj(inside, kind, self.belief.things):
+            return parse  # nothing of that kind in it: where it goes, as said
+        return replace(parse, obj=Mention(within=said), dest=Mention())
 
     def _same_place(self, desire: Desire, parse: Parse) -> Desire:
         """ "In the same basket", "there too", 放那儿, 同一个篮子: the container of the last move,

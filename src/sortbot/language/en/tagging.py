@@ -276,6 +276,8 @@ def _open_tag(
     going = have.get("v")
     if going in words.placing_verbs and going != norm and nxt is not None and "ADP" in nxt.closed:
         return "VERB"  # "whatever is at the back goes in the box": no noun "goes"
+    if going in words.placing_verbs and ptag in ("NOUN", "PRON") and nxt is None:
+        return "VERB"  # "where does the red cup go?", "where should it go": the clause's verb
     if not have:
         if after_modifier or ptag in ("ADP", "VERB"):
             return "NOUN"
