@@ -4,7 +4,8 @@ sentences of our own, then the episodes themselves.
 A tidying verb's "all of them" (收起来) gives way to a place that singles one out (离你最近的
 杯子收起来: the nearest cup). 正 before a place (正中间, 正前方) is "right at" that place. Two or
 more kinds joined by 和 with no number, each of which the table holds one of (柠檬和香蕉), are
-one of each, with or without 把; a kind the table holds several of is still asked about.
+one of each, with or without 把, and a question about them (柠檬和香蕉在哪里) asks about both,
+counted as things, not as lemons; a kind the table holds several of is still asked about.
 One thing of a kind counted with a numeral and nothing particular (拿一个蛋挞, 挑个杯子) lets the
 robot take any of those that fit and say which, as in English; 另一个 at that proposal
 turns the robot's choice down (the 一 says no new number), and 那个杯子 is still asked about.
@@ -99,6 +100,13 @@ def test_a_kind_of_several_is_still_asked_about(
 ) -> None:
     (reply,) = talk(session_zh, "把苹果和柠檬放进盒子", scene=counter)
     assert reply.act in ("ask", "mismatch") and reply.intention is None, reply.text
+
+
+# -- a question about two kinds -------------------------------------------------------------------
+def test_where_are_two_kinds_answers_both(session_zh: SessionFactory, counter: SemanticMap) -> None:
+    (reply,) = talk(session_zh, "柠檬和香蕉在哪里", scene=counter)
+    assert reply.act == "inform" and reply.answer == {"objects": [5, 6]}, reply.text
+    assert reply.text.startswith("有两个东西"), reply.text  # not "two lemons"
 
 
 # -- a singular indefinite -----------------------------------------------------------------------

@@ -532,6 +532,9 @@ class Renderer:
             )
             parts.append(where)
         spec = o.desire.obj
+        if len(spec.names) > 1 and not spec.word and len({t.name for t in o.objects}) > 1:
+            # 柠檬和墨鱼在哪里: several kinds said each by its name, counted as things
+            spec = replace(spec, name=None, names=frozenset())
         if len(o.objects) > 1:
             # "where is the yellow one?" with several: how many, then each one as a list item
             items = [
@@ -542,9 +545,7 @@ class Renderer:
                 "inform_where_several" if o.key == "where_which" else "inform_where_all",
                 count=self.w.number(len(o.objects)),
                 measure=self.measure(spec if not without_location(spec).empty else None),
-                objects=self.spec_phrase(without_location(spec), None)
-                if not without_location(spec).empty
-                else self.things(o.objects),
+                objects=self.spec_phrase(without_location(spec), None),
                 items=self.w.join(items, self.book.say("list_last")),
             )
         obj = self.spec_phrase(without_location(spec), len(o.objects), definite=True)

@@ -115,7 +115,9 @@ def _plural(phrases: Sequence[_Phrase], tokens: Sequence[Token]) -> bool | None:
         ph.all_strong or ph.all_weak or (isinstance(ph.qty, int) and ph.qty > 1) for ph in phrases
     )
     marked = any(m in t.text for t in tokens for m in _PLURAL_MARKS)
-    return counted or marked
+    # 柠檬和墨鱼在哪里: two kinds joined are two things at least
+    kinds = {ph.ref.key for ph in phrases if ph.ref is not None and ph.ref.kind == "name"}
+    return counted or marked or len(kinds) > 1
 
 
 def _either_number(phrases: Sequence[_Phrase], tokens: Sequence[Token]) -> bool:
