@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import threading
+import time
 from dataclasses import replace
 
 import pytest
@@ -210,3 +211,17 @@ def _params(config: CanArmConfig, max_velocity: dict[int, int]) -> list:  # type
         SimJointParams(j.node_id, max_velocity=max_velocity.get(j.node_id, 1_000_000))
         for j in config.modules
     ]
+
+
+def test_a_master_starved_of_the_processor_does_not_take_its_drives_for_dead(
+    arm: CanArm, sim: SimJoints
+) -> None:
+    # Holding the master's lock stops its cycle and its receiving alike, as a process starved of
+    # the processor is stopped; when it runs again the cycle can look before the frames that
+    # waited meanwhile are read. Silence the master did not hear is no dead drive.
+    for _ in range(3):
+        with arm._lock:
+            time.sleep(1.5 * arm.config.heartbeat_timeout)
+        time.sleep(0.2)
+        assert arm.status.state == "enabled", arm.status.message
+    assert arm.execute(hold(arm)).ok

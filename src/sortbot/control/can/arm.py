@@ -44,6 +44,7 @@ if TYPE_CHECKING:
 S = DriveState402
 _FAULTED = (S.FAULT, S.FAULT_REACTION_ACTIVE)
 STANDSTILL = 0.01  # rad/s below which a stopped joint counts as at rest
+STALLED_CYCLE_S = 5.0  # s without one cycle counted: the cycle thread is dead
 
 
 @dataclass
@@ -62,6 +63,7 @@ class _Node:
     emcy_code: int | None = None
     feedback: int = 0  # TPDO2 frames received (one per SYNC)
     last_heard: float = 0.0  # monotonic time of the last heartbeat or TPDO
+    heard_at_sync: int = 0  # the master's SYNC count at that time
     armed: bool = False  # reached Operation Enabled since its goal was last set
 
     def aim(self, goal: Goal) -> None:
@@ -148,6 +150,7 @@ class CanArm(Lifecycle):
             with self._lock:
                 node.position = node.target = position
                 node.last_heard = time.monotonic()
+                node.heard_at_sync = self._syncs
         for node_id in self._nodes:
             network.send_message(p.NMT_COB_ID, bytes((p.NMT_START, node_id)))
 
@@ -311,11 +314,17 @@ class CanArm(Lifecycle):
             if self._motion is not None:
                 raise ControlError("not_ready", f"{label}: another motion is running")
             self._motion = motion
-        # Generous: each cycle waits at most one period for feedback, so ≤ 2 periods per cycle.
-        limit = 2 * (len(setpoints) + settle_cycles) * cfg.cycle_period + 5.0
-        if not motion.done.wait(limit):
-            with self._lock:
-                self._halt("timeout", f"{label}: the cycle thread stopped advancing")
+        # The cycle thread is dead when it stops counting cycles, not when the motion runs
+        # long: on a loaded machine every cycle can take many periods.
+        cycles, since = -1, time.monotonic()
+        while not motion.done.wait(0.25):
+            now = time.monotonic()
+            if motion.cycles != cycles:
+                cycles, since = motion.cycles, now
+            elif now - since > STALLED_CYCLE_S:
+                with self._lock:
+                    self._halt("timeout", f"{label}: the cycle thread stopped advancing")
+                break
         with self._lock:
             final = self._joint_state()
         elapsed = motion.cycles * cfg.cycle_period
@@ -502,6 +511,7 @@ class CanArm(Lifecycle):
             with self._lock:
                 node.statusword, node.position = pdo.statusword, pdo.position
                 node.last_heard = time.monotonic()
+                node.heard_at_sync = self._syncs
 
         return handle
 
@@ -512,6 +522,7 @@ class CanArm(Lifecycle):
                 node.velocity, node.error_code = pdo.velocity, pdo.error_code
                 node.feedback += 1
                 node.last_heard = time.monotonic()
+                node.heard_at_sync = self._syncs
                 self._tick.notify_all()
 
         return handle
@@ -520,6 +531,7 @@ class CanArm(Lifecycle):
         def handle(can_id: int, data: bytearray, timestamp: float) -> None:
             with self._lock:
                 node.last_heard = time.monotonic()
+                node.heard_at_sync = self._syncs
 
         return handle
 
@@ -538,7 +550,18 @@ class CanArm(Lifecycle):
         return [n for n in self._nodes.values() if not self._is_lost(n, now)]
 
     def _is_lost(self, node: _Node, now: float) -> bool:
-        return node.last_heard > 0.0 and now - node.last_heard > self.config.heartbeat_timeout
+        """Nothing heard from ``node`` for the heartbeat timeout, while the master kept sending.
+
+        The SYNC count since is the master's own clock: a process starved of the processor
+        (a loaded machine) sends no SYNC and receives nothing for a while, and when it runs
+        again the cycle thread can look before the receiving thread has read the frames that
+        waited meanwhile. Half the timeout's SYNCs must have gone unanswered too; a node that is
+        gone is still found after the timeout, since they take half of it to send.
+        """
+        cfg = self.config
+        if node.last_heard <= 0.0 or now - node.last_heard <= cfg.heartbeat_timeout:
+            return False
+        return self._syncs - node.heard_at_sync >= cfg.heartbeat_timeout / cfg.cycle_period / 2
 
     def _wait(self, predicate: Callable[[], bool], timeout: float) -> bool:
         with self._lock:
