@@ -82,7 +82,15 @@ def test_an_indefinite_with_a_wrong_destination_discusses_the_destination(
 
 @pytest.mark.parametrize(
     "correction",
-    ["no, the other one", "not that one", "another one", "no, the other pencil", "not this pencil"],
+    [
+        "no, the other one",
+        "not that one",
+        "another one",
+        "no, the other pencil",
+        "not this pencil",
+        "a different one",
+        "no, a different pencil",
+    ],
 )
 def test_a_bare_correction_turns_down_the_object_the_robot_chose(
     session_en: SessionFactory, shelf: SemanticMap, correction: str
@@ -123,12 +131,11 @@ def test_the_other_one_of_two_unlike_objects_names_it(
     assert second.act == "confirm" and _moved(second) == (MUGS - {chosen}, {LEFT_TRAY}), second.text
 
 
+@pytest.mark.parametrize("correction", ["no, the other tray", "no, a different tray please"])
 def test_words_that_only_name_a_container_still_change_the_container(
-    session_en: SessionFactory, shelf: SemanticMap
+    session_en: SessionFactory, shelf: SemanticMap, correction: str
 ) -> None:
-    first, second = talk(
-        session_en, "put a pencil on the grey tray", "no, the other tray", scene=shelf
-    )
+    first, second = talk(session_en, "put a pencil on the grey tray", correction, scene=shelf)
     assert second.act == "confirm", second.text
     assert _moved(second) == (_moved(first)[0], {LEFT_TRAY}), second.text
 
