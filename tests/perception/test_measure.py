@@ -20,6 +20,7 @@ from sortbot.perception.geometry import (
     sphere_segments,
     standing_poses,
 )
+from sortbot.perception.grid import radius_neighbors, search_grid
 from sortbot.perception.matching import (
     l1,
     nearest_descriptors,
@@ -218,6 +219,23 @@ def test_nearest_model_point_is_the_brute_force_one() -> None:
         np.testing.assert_array_equal(got, np.where(within, want, -1))
         np.testing.assert_array_equal(d2[within], table[np.arange(len(queries)), want][within])
         assert np.isinf(d2[~within]).all()
+
+
+def test_radius_neighbours_are_the_brute_force_ones() -> None:
+    """Scanning only the cells the ball reaches finds every point within the radius, each
+    once, with its squared distance (queries inside, at the edge of and outside the grid)."""
+    rng = np.random.default_rng(8)
+    pts = rng.uniform(-0.05, 0.05, (3000, 3))
+    queries = np.concatenate([pts[::30], rng.uniform(-0.08, 0.08, (200, 3))])
+    idx = np.empty(len(pts), dtype=np.int64)
+    d2 = np.empty(len(pts))
+    for radius in (0.003, 0.01, 0.03):
+        grid = search_grid(pts, radius)
+        for q in queries:
+            n = radius_neighbors(q, grid.points, grid.cells, radius, idx, d2)
+            want = np.flatnonzero(((pts - q) ** 2).sum(axis=1) <= radius * radius)
+            assert sorted(idx[:n].tolist()) == want.tolist()
+            np.testing.assert_array_equal(d2[:n], ((pts[idx[:n]] - q) ** 2).sum(axis=1))
 
 
 def test_best_start_is_the_best_of_scoring_each_start() -> None:

@@ -104,6 +104,24 @@ def build_grid(points: npt.ArrayLike, cell: float) -> Grid:
     return Grid(pts, lo, float(cell), dims, order, starts)
 
 
+#: A hair (m) by which the searches lower their distance bounds, so that a point on a
+#: cell's border (binned to either side by rounding) is never passed over.
+HAIR = 1e-9
+
+
+@kernel
+def _gap(x: float, origin: float, cell: float, own: int, other: int) -> float:
+    """Along one axis, how far coordinate ``x`` (in cell ``own``) is from cell ``other``, less
+    ``HAIR``: a lower bound on the distance to any point binned there."""
+    if other < own:
+        g = x - (origin + (other + 1) * cell)
+    elif other > own:
+        g = origin + other * cell - x
+    else:
+        return 0.0
+    return max(g - HAIR, 0.0)
+
+
 @kernel
 def radius_neighbors(
     q: npt.NDArray[np.float64],
@@ -115,7 +133,10 @@ def radius_neighbors(
 ) -> int:
     """Indices and squared distances of points within ``radius`` of ``q`` (``d2 <= r2``).
 
-    Writes at most ``len(out_idx)`` of them (the rest are dropped) and returns the count.
+    Writes at most ``len(out_idx)`` of them (the rest are dropped) and returns the count. Of
+    the cube of cells around q only the ball's are scanned: a column of cells whose box is
+    farther than ``radius`` from q is skipped, and of the others the cells along z that the
+    ball reaches (the same points, in the same order, as scanning the whole cube).
     """
     origin, cell, dims, order, starts = cells
     r2 = radius * radius
@@ -126,18 +147,26 @@ def radius_neighbors(
     n = 0
     cap = out_idx.shape[0]
     for i in range(max(ci - reach, 0), min(ci + reach, dims[0] - 1) + 1):
+        gx = _gap(q[0], origin[0], cell, ci, i)
+        if gx * gx > r2:
+            continue
         for j in range(max(cj - reach, 0), min(cj + reach, dims[1] - 1) + 1):
+            gy = _gap(q[1], origin[1], cell, cj, j)
+            g2 = gx * gx + gy * gy
+            if g2 > r2:
+                continue
             base = (i * dims[1] + j) * dims[2]
-            k0 = max(ck - reach, 0)
-            k1 = min(ck + reach, dims[2] - 1)
+            dz = math.sqrt(r2 - g2) + HAIR
+            k0 = max(ck - reach, 0, math.floor((q[2] - dz - origin[2]) / cell))
+            k1 = min(ck + reach, dims[2] - 1, math.floor((q[2] + dz - origin[2]) / cell))
             if k0 > k1:
                 continue
             for s in range(starts[base + k0], starts[base + k1 + 1]):
                 p = order[s]
                 dx = pts[p, 0] - q[0]
                 dy = pts[p, 1] - q[1]
-                dz = pts[p, 2] - q[2]
-                d2 = dx * dx + dy * dy + dz * dz
+                dz_ = pts[p, 2] - q[2]
+                d2 = dx * dx + dy * dy + dz_ * dz_
                 if d2 <= r2 and n < cap:
                     out_idx[n] = p
                     out_d2[n] = d2
@@ -186,24 +215,6 @@ def _scan(
         if d2 <= best_d2:
             best, best_d2 = p, d2
     return best, best_d2
-
-
-#: A hair (m) by which :func:`nearest_within` lowers its distance bounds, so that a point on a
-#: cell's border (binned to either side by rounding) is never passed over.
-HAIR = 1e-9
-
-
-@kernel
-def _gap(x: float, origin: float, cell: float, own: int, other: int) -> float:
-    """Along one axis, how far coordinate ``x`` (in cell ``own``) is from cell ``other``, less
-    ``HAIR``: a lower bound on the distance to any point binned there."""
-    if other < own:
-        g = x - (origin + (other + 1) * cell)
-    elif other > own:
-        g = origin + other * cell - x
-    else:
-        return 0.0
-    return max(g - HAIR, 0.0)
 
 
 @kernel
