@@ -161,3 +161,15 @@ def test_any_container_after_an_object_that_is_settled(
     """ "the green mug on any tray": one green mug, so "any" is about the tray."""
     (reply,) = talk(session_en, "put the green mug on any tray", scene=shelf)
     assert reply.act == "confirm" and _moved(reply)[0] == {4}, reply.text
+
+
+@pytest.mark.parametrize("correction", ["no, on the left one", "sorry, the one on the left"])
+def test_a_place_said_anew_for_the_container_withdraws_its_colour(
+    session_en: SessionFactory, shelf: SemanticMap, correction: str
+) -> None:
+    """ "the grey tray" - "no, on the left one": the grey tray is on the right, so the tray on
+    the left replaces it, grey and all, and the reply says what changed."""
+    first, second = talk(session_en, "put the green mug on the grey tray", correction, scene=shelf)
+    assert _moved(first) == ({4}, {RIGHT_TRAY}), first.text
+    assert second.act == "confirm" and _moved(second) == ({4}, {LEFT_TRAY}), second.text
+    assert second.text.startswith("Got it: left instead of right"), second.text

@@ -263,8 +263,34 @@ class Turns(Reading, CaseCycle):
         if not parse.obj.empty:
             self._either_number = parse.either_number  # 把火龙果放进篮子里: one, or more?
         outcome = assess_sort(self.belief, desire)
+        if pending is not None and pending.desire.topic == "sort":
+            withdrawn = self._dest_looks_withdrawn(outcome, parse, pending.desire)
+            old = assess_sort(self.belief, pending.desire).destination
+            if withdrawn is not outcome and old is not None and parse.dest.location is not None:
+                where = self.render.relative_location(old, self.belief)
+                if where:  # "Got it: left instead of right."
+                    changes = [Change("Des_location", where, parse.dest.location, "location")]
+            outcome = withdrawn
         before = pending.desire.obj if pending is not None else None
         return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved), before=before)
+
+    def _dest_looks_withdrawn(self, outcome: Assessment, parse: Parse, was: Desire) -> Assessment:
+        """ "Put it on the grey tray" - "no, on the left one" (the grey tray is on the right):
+        a place said anew for the destination that no container of the colour or size said
+        before stands at replaces the container, its colour and size with it (issue 9 §1
+        corrections replace), when a container of that kind stands there."""
+        if outcome.key not in ("mm_dest_location", "mm_dest_none", "mm_dest_attr"):
+            return outcome
+        said, dest = parse.dest, outcome.desire.dest
+        if said.location is None or said.color is not None or said.size is not None:
+            return outcome
+        if was.dest.location == said.location or (dest.color is None and dest.size is None):
+            return outcome
+        relaxed = replace(outcome.desire, dest=replace(dest, color=None, size=None), dest_id=None)
+        again = assess_sort(self.belief, relaxed)
+        if again.destination is None and again.kind != "ask":
+            return outcome
+        return again
 
     def _taken_from(self, parse: Parse, desire: Desire) -> Parse:
         """ "There are not enough red pens" - "the one in the bin": after a question or a
