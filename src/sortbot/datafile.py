@@ -9,6 +9,8 @@ written through (its target is replaced, the link stays) and an existing file ke
 from __future__ import annotations
 
 import contextlib
+import functools
+import hashlib
 import json
 import os
 import stat
@@ -152,7 +154,13 @@ def cached(
     """What ``build`` makes, kept in the cache file ``path`` under ``key``: read back when
     ``load`` finds it current (None: stale or damaged, it is then built again), else built and
     written for next time, atomically and at best (without a cache folder it still works, just
-    slower next time)."""
+    slower next time).
+
+    The key also names the source of the module that defines ``build``: a changed builder (a new
+    release, or two checkouts sharing one cache folder) builds its own file instead of reading
+    one an older builder made from the same data.
+    """
+    key = f"{key}-{_source_hash(build.__code__.co_filename)}"
     with contextlib.suppress(OSError):
         found = load(path.read_bytes(), key)
         if found is not None:
@@ -161,6 +169,14 @@ def cached(
     with contextlib.suppress(OSError):
         write_bytes_atomic(path, dump(made, key))
     return made
+
+
+@functools.cache
+def _source_hash(filename: str) -> str:
+    try:
+        return hashlib.sha1(Path(filename).read_bytes()).hexdigest()[:12]
+    except OSError:
+        return "unknown"
 
 
 def umask() -> int:
