@@ -71,3 +71,30 @@ def test_what_an_exclusion_leaves_out_keeps_its_number(
     """One big shell is left out: "except the big shell", not "the big shells"."""
     (reply,) = talk(session_en, "put every shell except the big one in the box", scene=shelf)
     assert "except the big shell " in reply.text, reply.text
+
+
+@pytest.mark.parametrize("answer", ["the small ones", "just the small ones", "small ones"])
+def test_a_plural_group_answering_how_many_is_all_of_it(
+    session_en: SessionFactory, shelf: SemanticMap, answer: str
+) -> None:
+    """ "Shells into the box" - "how many?" - "just the small ones": both small shells."""
+    first, reply = talk(session_en, "shells into the box", answer, scene=shelf)
+    assert first.act == "ask" and first.slots == ("Obj_qty",), first.text
+    assert reply.act == "confirm", reply.text
+    assert _moved(reply) == ({3, 4}, {BOX}), reply.text
+
+
+def test_a_definite_plural_without_a_noun_is_all_that_fit(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "put the small ones in the basket", scene=shelf)
+    assert reply.act == "confirm", reply.text
+    assert _moved(reply) == ({3, 4}, {BASKET}), reply.text
+
+
+def test_a_scene_name_of_four_letters_or_more_is_mended(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "the big shel into the basket", scene=shelf)
+    assert reply.act == "confirm", reply.text
+    assert _moved(reply) == ({2}, {BASKET}), reply.text

@@ -283,6 +283,10 @@ def replenish(
         # "how many?" / "there is only one" - "the one on the table", "the red one then": a
         # phrase in the singular answers the number too
         said_qty = 1
+    narrowed = not replace(obj_mention, name=None, names=frozenset(), word=None).empty
+    if said_qty is None and "Obj_qty" in asked and parse.plural is True and narrowed:
+        # "how many?" - "just the green ones": the plural group the answer describes, all of it
+        said_qty = "all"
     if said_qty is not None:
         if qty is not None and qty != said_qty:
             changes.append(Change("Obj_qty", str(qty), str(said_qty), "qty"))

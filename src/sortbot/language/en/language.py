@@ -170,8 +170,8 @@ class EnglishLanguage:
 
     def _spelled(self, t: RawToken, names: frozenset[str] = frozenset()) -> RawToken:
         """A word nobody knows that is one edit away from exactly one known word is that word:
-        two neighbouring letters swapped ("teh", "rigth", "bukcet"), or, in a word of five
-        letters or more, one letter left out, added or mistyped ("bucet", "baskett"). The
+        two neighbouring letters swapped ("teh", "rigth", "bukcet"), or, in a word of four
+        letters or more, one letter left out, added or mistyped ("blck", "bucet", "towl"). The
         scene's own names (``names``) are tried first, then the closed-class lists and the
         lexicon. A rare word WordNet has ("maks": "mak") is mended only to a scene name, and
         only by a swap. A word of the lexicon, a scene name or its plural, or a word near none
@@ -186,14 +186,14 @@ class EnglishLanguage:
                 if any(self.wordnet.morphy(n, p) for p in ("n", "v", "a", "r")):
                     entry = n, 1
                 else:
-                    known = sorted(w for w in _edits(n) if self._known(w))
+                    known = sorted(w for w in _edits(n, 4) if self._known(w))
                     entry = (known[0] if len(known) == 1 else n), 2
             _remember(self._spelling, n, entry)
         fixed, level = entry
         if level and names and self._word_info(n).lemmas.get("n") in names:
             return t  # "pompoms" beside the scene's "pompom": a plural is no slip
         if level and names:
-            named = sorted((_swaps(n) if level == 1 else _edits(n)) & names)
+            named = sorted((_swaps(n) if level == 1 else _edits(n, 4)) & names)
             if len(named) == 1:
                 fixed = named[0]
         return t if fixed == n else RawToken(fixed, fixed)
@@ -326,9 +326,9 @@ def _superlative(parse: Parse, text: str) -> Parse:
 _LETTERS = "abcdefghijklmnopqrstuvwxyz"
 
 
-def _edits(word: str) -> frozenset[str]:
-    """The words one slip of typing away: two neighbouring letters swapped; from five letters
-    on, also one letter left out, added or replaced.
+def _edits(word: str, shortest: int = 5) -> frozenset[str]:
+    """The words one slip of typing away: two neighbouring letters swapped; from ``shortest``
+    letters on, also one letter left out, added or replaced.
 
     >>> sorted(_edits("teh"))
     ['eth', 'the']
@@ -337,7 +337,7 @@ def _edits(word: str) -> frozenset[str]:
     """
     n = len(word)
     out = set(_swaps(word))
-    if n >= 5:
+    if n >= shortest:
         out |= {word[:i] + word[i + 1 :] for i in range(n)}
         out |= {word[:i] + c + word[i:] for i in range(n + 1) for c in _LETTERS}
         out |= {word[:i] + c + word[i + 1 :] for i in range(n) for c in _LETTERS}
