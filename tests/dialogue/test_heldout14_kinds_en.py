@@ -107,3 +107,19 @@ def test_a_thing_said_with_a_head_the_scene_lacks_or_mistyped_is_that_thing(
     (reply,) = talk(session_en, say, scene=sewing)
     assert reply.act == "confirm", reply.text
     assert _moved(reply) == moved, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("where should the red button go... the basket? yes, put it there", ({1}, {BASKET})),
+        ("where does the gold thimble belong? in the box.", ({3}, {BOX})),
+        ("the blue thread, where should it go... the basket", ({4}, {BASKET})),
+    ],
+)
+def test_a_where_question_the_user_answers_keeps_its_thing(
+    session_en: SessionFactory, sewing: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    (reply,) = talk(session_en, say, scene=sewing)
+    assert reply.act == "confirm", reply.text
+    assert _moved(reply) == moved, reply.text
