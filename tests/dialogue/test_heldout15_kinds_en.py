@@ -84,14 +84,6 @@ def test_a_plural_group_answering_how_many_is_all_of_it(
     assert _moved(reply) == ({3, 4}, {BOX}), reply.text
 
 
-def test_a_definite_plural_without_a_noun_is_all_that_fit(
-    session_en: SessionFactory, shelf: SemanticMap
-) -> None:
-    (reply,) = talk(session_en, "put the small ones in the basket", scene=shelf)
-    assert reply.act == "confirm", reply.text
-    assert _moved(reply) == ({3, 4}, {BASKET}), reply.text
-
-
 def test_a_scene_name_of_four_letters_or_more_is_mended(
     session_en: SessionFactory, shelf: SemanticMap
 ) -> None:

@@ -97,6 +97,7 @@ def test_two_swapped_letters_are_the_known_word(
         ("the soap goes into the baskett", "soap", "basket"),  # a letter added
         ("put the beybade in the box", "beyblade", "box"),  # a scene name, a letter left out
         ("put the beyblaed in the box", "beyblade", "box"),  # a scene name, swapped
+        ("put the beybaldes in the box", "beyblade", "box"),  # its plural, swapped
     ],
 )
 def test_one_slip_of_typing_is_the_word_meant(en: Any, say: str, name: str, dest: str) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import replace
 from pathlib import Path
 from typing import TypeVar
@@ -186,16 +187,22 @@ class EnglishLanguage:
                 if any(self.wordnet.morphy(n, p) for p in ("n", "v", "a", "r")):
                     entry = n, 1
                 else:
-                    known = sorted(w for w in _edits(n, 4) if self._known(w))
-                    entry = (known[0] if len(known) == 1 else n), 2
+                    known = _one(w for w in _swaps(n) if self._known(w))
+                    known = known or _one(w for w in _edits(n, 4) if self._known(w))
+                    entry = known or n, 2
             _remember(self._spelling, n, entry)
         fixed, level = entry
         if level and names and self._word_info(n).lemmas.get("n") in names:
             return t  # "pompoms" beside the scene's "pompom": a plural is no slip
         if level and names:
-            named = sorted((_swaps(n) if level == 1 else _edits(n, 4)) & names)
-            if len(named) == 1:
-                fixed = named[0]
+            named = _one(_swaps(n) & names)
+            if level == 2:
+                named = named or _one(_edits(n, 4) & names)
+                if n.endswith("s") and not n.endswith("ss") and not named:
+                    # "mussles": a slip of the scene's "mussel", said in the plural
+                    single = _one(_edits(n[:-1], 4) & names)
+                    named = f"{single}s" if single else None
+            fixed = named or fixed
         return t if fixed == n else RawToken(fixed, fixed)
 
     def _known(self, norm: str) -> bool:
@@ -343,6 +350,12 @@ def _edits(word: str, shortest: int = 5) -> frozenset[str]:
         out |= {word[:i] + c + word[i + 1 :] for i in range(n) for c in _LETTERS}
     out.discard(word)
     return frozenset(out)
+
+
+def _one(words: Iterable[str]) -> str | None:
+    """The only word of ``words``; None for none or several."""
+    found = set(words)
+    return found.pop() if len(found) == 1 else None
 
 
 def _swaps(word: str) -> frozenset[str]:

@@ -1187,10 +1187,9 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
     if not no_default and c.one and c.head is None and not c.plural and c.article is not None:
         return 1  # "put the middle one in the box": one object
     placed = c.location is not None or c.rank is not None  # (a row is a group: all of it)
-    described = c.head is not None or (c.one and (c.color is not None or c.size is not None))
-    if not no_default and c.plural and c.article == "the" and described and not placed:
-        # "the white mugs", "the green ones": every one that fits ("the grapes on the right"
-        # may be one bunch of grapes: how many is asked)
+    if not no_default and c.plural and c.article == "the" and c.head is not None and not placed:
+        # "the white mugs": every one that fits ("the grapes on the right" may be one bunch
+        # of grapes: how many is asked)
         return "all"
     if no_default or c.head is None or c.pronoun or c.plural:
         return None
