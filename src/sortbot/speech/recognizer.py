@@ -63,6 +63,10 @@ GENERAL_WORD_FACTOR = 0.1
 #: utterance (the microphone) is filtered as it comes with the background of the last
 #: utterance heard (its own would need the frames still to come).
 DENOISE = True
+#: Gaussians of each mixture scored per frame (PocketSphinx's ``-topn``; 4 by default): 8
+#: helped both voices at no measurable CPU cost (docs/speech.md, session 9). The stock-model
+#: reference of the bench uses the same acoustic settings.
+TOPN = 8
 EXTRA_CONFIG: dict[str, Any] = {}
 
 
@@ -181,6 +185,8 @@ class Decoder:
             "dither": True,  # synthetic or gated audio has exact zeros, log(0) in the features
             "seed": 1,  # the dither's noise is the same every run: a WAV is heard the same way
             "fwdflat": FWDFLAT,
+            # espeak WER 12.0 -> 10.5 %, Piper 5.1 -> 4.7 % (60+60 utterances, session 9)
+            "topn": TOPN,
             "logfn": "/dev/null",
             "samprate": RATE,
             **EXTRA_CONFIG,
