@@ -54,6 +54,16 @@ def talk(make: SessionFactory, *lines: str, **session: object) -> list[Reply]:
     return [s.step(line) for line in lines]
 
 
+def confirmed(replies: list[Reply], objects: set[int], to: int) -> Reply:
+    """The last of ``replies``, which confirms moving ``objects`` (in one intention or several)
+    into ``to``."""
+    last = replies[-1]
+    assert last.act == "confirm", [r.text for r in replies]
+    moved = {o for i in last.intentions for o in i.objects}
+    assert moved == objects and {i.to for i in last.intentions} == {to}, last.text
+    return last
+
+
 # five apples in a line, left to right: 1 big red, 2 small green, 3 small red, 4 small red,
 # 5 big green; a basket (6) left, a box (7) right. The two small red ones (3, 4) have no
 # middle, the three red ones (1, 3, 4) do.

@@ -7,10 +7,9 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.language.lexicon import Lexicon
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 _NAMES = ("envelope", "lantern", "acorn", "mirror", "stamp")
 #: A craft table: 1 white envelope, 2 red lantern, 3 yellow lantern, 4 and 5 brown acorns,
@@ -53,14 +52,6 @@ def test_the_names_are_not_in_the_lexicon() -> None:
         assert not lexicon.lookup(_CHINESE[name], "zh"), name
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> Reply:
-    last = replies[-1]
-    assert last.act == "confirm", [r.text for r in replies]
-    assert last.intention is not None
-    assert set(last.intention.objects) == objects and last.intention.to == to, last.text
-    return last
-
-
 @pytest.mark.parametrize(
     ("say", "moved", "to"),
     [
@@ -74,7 +65,7 @@ def _confirmed(replies: list[Reply], objects: set[int], to: int) -> Reply:
 def test_chinese_words_for_english_names(
     session_zh: SessionFactory, english_table: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    reply = _confirmed(talk(session_zh, say, scene=english_table), moved, to)
+    reply = confirmed(talk(session_zh, say, scene=english_table), moved, to)
     assert not any(n in reply.text for n in _NAMES), reply.text
 
 
@@ -101,7 +92,7 @@ def test_chinese_replies_name_english_valued_things_in_chinese(
 def test_english_words_for_chinese_names(
     session_en: SessionFactory, chinese_table: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    reply = _confirmed(talk(session_en, say, scene=chinese_table), moved, to)
+    reply = confirmed(talk(session_en, say, scene=chinese_table), moved, to)
     assert not any(z in reply.text for z in ("信封", "橡子", "灯笼", "镜子")), reply.text
 
 

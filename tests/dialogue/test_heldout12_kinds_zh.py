@@ -17,12 +17,11 @@ from pathlib import Path
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.eval.episodes import read_episodes
 from sortbot.eval.runner import Resources, make_robot
 from sortbot.eval.user import play
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 _HELDOUT12 = Path(__file__).resolve().parents[2] / "data" / "heldout12"
 
@@ -63,13 +62,6 @@ def shelf() -> SemanticMap:
     return parse_map(_SHELF)
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
-    last = replies[-1]
-    assert last.act == "confirm", [r.text for r in replies]
-    assert last.intention is not None
-    assert set(last.intention.objects) == objects and last.intention.to == to, last.text
-
-
 # -- an afterthought after the destination ------------------------------------------------------
 @pytest.mark.parametrize(
     ("line", "to"),
@@ -83,7 +75,7 @@ def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
 def test_a_colour_after_the_destination_is_the_containers(
     session_zh: SessionFactory, desk: SemanticMap, line: str, to: int
 ) -> None:
-    _confirmed(talk(session_zh, line, scene=desk), {2}, to)
+    confirmed(talk(session_zh, line, scene=desk), {2}, to)
 
 
 def test_a_colour_no_container_has_stays_the_objects(
@@ -91,7 +83,7 @@ def test_a_colour_no_container_has_stays_the_objects(
 ) -> None:
     replies = talk(session_zh, "小钢笔放篮子里，银色的那个", "前面的那个", scene=desk)
     assert replies[0].act == "ask" and "Des_location" in replies[0].slots, replies[0].text
-    _confirmed(replies, {2}, RED_BASKET)
+    confirmed(replies, {2}, RED_BASKET)
 
 
 @pytest.mark.parametrize(
@@ -104,14 +96,14 @@ def test_a_colour_no_container_has_stays_the_objects(
 def test_a_place_after_the_destination_is_the_containers(
     session_zh: SessionFactory, desk: SemanticMap, line: str, to: int
 ) -> None:
-    _confirmed(talk(session_zh, line, scene=desk), {2}, to)
+    confirmed(talk(session_zh, line, scene=desk), {2}, to)
 
 
 def test_with_one_container_a_place_after_it_is_the_objects(
     session_zh: SessionFactory, desk: SemanticMap
 ) -> None:
     # one box: 左边那个 tells no box apart, so it is the left one of the silver pens
-    _confirmed(talk(session_zh, "银钢笔放盒子里，左边那个", scene=desk), {1}, BOX)
+    confirmed(talk(session_zh, "银钢笔放盒子里，左边那个", scene=desk), {1}, BOX)
 
 
 # -- a kind of the thing said, and the main sense of a lexicon word ------------------------------
@@ -120,7 +112,7 @@ def test_the_scoop_by_its_chinese_words(
     session_zh: SessionFactory, shelf: SemanticMap, line: str
 ) -> None:
     replies = talk(session_zh, line, scene=shelf)
-    _confirmed(replies, {SCOOP}, BASKET)
+    confirmed(replies, {SCOOP}, BASKET)
     assert "scoop" not in replies[-1].text
 
 

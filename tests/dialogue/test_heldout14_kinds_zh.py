@@ -17,12 +17,11 @@ from pathlib import Path
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.eval.episodes import read_episodes
 from sortbot.eval.runner import Resources, make_robot
 from sortbot.eval.user import play
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 _DATA = Path(__file__).resolve().parents[2] / "data"
 
@@ -53,13 +52,6 @@ def counter() -> SemanticMap:
     return parse_map(_COUNTER)
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
-    last = replies[-1]
-    assert last.act == "confirm", [r.text for r in replies]
-    moved = {o for i in last.intentions for o in i.objects}
-    assert moved == objects and last.intention is not None and last.intention.to == to, last.text
-
-
 # -- a tidying verb and a place that singles one out ---------------------------------------------
 @pytest.mark.parametrize(
     "line",
@@ -68,13 +60,13 @@ def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
 def test_the_nearest_one_put_away_is_one(
     session_zh: SessionFactory, counter: SemanticMap, line: str
 ) -> None:
-    _confirmed(talk(session_zh, line, "盒子", scene=counter), {3}, BOX)
+    confirmed(talk(session_zh, line, "盒子", scene=counter), {3}, BOX)
 
 
 def test_put_away_with_no_place_is_all_of_them(
     session_zh: SessionFactory, counter: SemanticMap
 ) -> None:
-    _confirmed(talk(session_zh, "把杯子收起来", "盒子", scene=counter), {1, 2, 3, 4}, BOX)
+    confirmed(talk(session_zh, "把杯子收起来", "盒子", scene=counter), {1, 2, 3, 4}, BOX)
 
 
 # -- 正 before a place --------------------------------------------------------------------------
@@ -82,7 +74,7 @@ def test_put_away_with_no_place_is_all_of_them(
     "line", ["第二排正中间那个东西，帮我放进篮子里。", "把第二排正中间的那个放进篮子里"]
 )
 def test_right_in_the_middle(session_zh: SessionFactory, counter: SemanticMap, line: str) -> None:
-    _confirmed(talk(session_zh, line, scene=counter), {6}, BASKET)
+    confirmed(talk(session_zh, line, scene=counter), {6}, BASKET)
 
 
 # -- kinds joined by 和, one of each on the table -----------------------------------------------
@@ -92,7 +84,7 @@ def test_right_in_the_middle(session_zh: SessionFactory, counter: SemanticMap, l
 def test_two_kinds_the_table_holds_one_of_each(
     session_zh: SessionFactory, counter: SemanticMap, line: str
 ) -> None:
-    _confirmed(talk(session_zh, line, scene=counter), {5, 6}, BOX)
+    confirmed(talk(session_zh, line, scene=counter), {5, 6}, BOX)
 
 
 def test_a_kind_of_several_is_still_asked_about(

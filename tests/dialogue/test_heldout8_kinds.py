@@ -16,12 +16,11 @@ from pathlib import Path
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.eval.episodes import Episode, read_episodes
 from sortbot.eval.runner import Resources, make_robot
 from sortbot.eval.user import play
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 _HELDOUT8 = Path(__file__).resolve().parents[2] / "data" / "heldout8"
 
@@ -91,14 +90,6 @@ def _episode(lang: str, ident: str) -> Episode:
     return next(e for e in episodes if e.id == ident)
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
-    last = replies[-1]
-    assert last.act == "confirm", last.text
-    moved = {o for i in last.intentions for o in i.objects}
-    assert moved == objects, last.text
-    assert {i.to for i in last.intentions} == {to}, last.text
-
-
 # -- en: a motion verb's bare place is the object's -------------------------------------------
 @pytest.mark.parametrize(
     ("say", "answer", "moved", "to"),
@@ -118,7 +109,7 @@ def test_a_motion_verbs_bare_place_describes_its_object(
 ) -> None:
     first, *rest = talk(session_en, say, answer, scene=desk)
     assert first.act == "ask" and "Des_name" in first.slots, first.text
-    _confirmed(rest, moved, to)
+    confirmed(rest, moved, to)
 
 
 def test_after_put_a_bare_place_still_says_where_it_goes(
@@ -146,12 +137,12 @@ def test_but_only_narrows_what_came_before(
     moved: set[int],
     to: int,
 ) -> None:
-    _confirmed(talk(session_en, *lines, scene=desk), moved, to)
+    confirmed(talk(session_en, *lines, scene=desk), moved, to)
 
 
 def test_but_not_still_leaves_out(session_en: SessionFactory, desk: SemanticMap) -> None:
     replies = talk(session_en, "Put the cups in the box, but not the yellow one.", scene=desk)
-    _confirmed(replies, {7, 9}, 11)
+    confirmed(replies, {7, 9}, 11)
 
 
 def test_several_ones_after_a_container_are_things(
@@ -159,7 +150,7 @@ def test_several_ones_after_a_container_are_things(
 ) -> None:
     """ "in the white box, the red ones": "ones" (several) is no second name for the box."""
     replies = talk(session_en, "Put the cups in the white box, only the red ones.", scene=desk)
-    _confirmed(replies, {7, 9}, 11)
+    confirmed(replies, {7, 9}, 11)
 
 
 # -- en: an ordinal picks one, article or not ----------------------------------------------------
@@ -176,7 +167,7 @@ def test_several_ones_after_a_container_are_things(
 def test_an_ordinal_without_article_picks_one(
     session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_en, say, scene=desk), moved, to)
+    confirmed(talk(session_en, say, scene=desk), moved, to)
 
 
 def test_a_bare_plural_still_leaves_the_number_open(
@@ -200,14 +191,14 @@ def test_a_count_with_a_participle_of_position_answers_how_many(
 ) -> None:
     first, *rest = talk(session_en, "Put five cups in the box.", answer, scene=desk)
     assert first.act == "mismatch" and first.slots == ("Obj_qty",), first.text
-    _confirmed(rest, {7, 8, 9}, 11)
+    confirmed(rest, {7, 8, 9}, 11)
 
 
 def test_a_thing_lying_somewhere_is_where_it_is(
     session_en: SessionFactory, desk: SemanticMap
 ) -> None:
     replies = talk(session_en, "Put the cup standing on the right in the box", scene=desk)
-    _confirmed(replies, {9}, 11)
+    confirmed(replies, {9}, 11)
 
 
 # -- en: phrasal sorting verbs ---------------------------------------------------------------------
@@ -225,7 +216,7 @@ def test_phrasal_sorting_verbs_ask_where(
 ) -> None:
     first, *rest = talk(session_en, say, "the basket", scene=desk)
     assert first.act == "ask" and "Des_name" in first.slots, first.text
-    _confirmed(rest, moved, 10)
+    confirmed(rest, moved, 10)
 
 
 # -- en: a verb with two objects and no destination ---------------------------------------------
@@ -242,7 +233,7 @@ def test_a_verb_with_two_objects_asks_one_destination(
 ) -> None:
     first, *rest = talk(session_en, say, "the box", scene=desk)
     assert first.act == "ask" and "Des_name" in first.slots, first.text
-    _confirmed(rest, moved, 11)
+    confirmed(rest, moved, 11)
 
 
 @pytest.mark.parametrize(
@@ -257,7 +248,7 @@ def test_a_list_of_objects_is_one_task_each(
     session_en: SessionFactory, desk: SemanticMap, say: str
 ) -> None:
     """The middle one of a list is no apposition to drop: every object listed goes."""
-    _confirmed(talk(session_en, say, scene=desk), {1, 5, 6}, 11)
+    confirmed(talk(session_en, say, scene=desk), {1, 5, 6}, 11)
 
 
 def test_a_list_without_destination_asks_once(
@@ -267,7 +258,7 @@ def test_a_list_without_destination_asks_once(
         session_en, "Put the plate, the spoon and the red mug away.", "the box", scene=desk
     )
     assert first.act == "ask" and "Des_name" in first.slots, first.text
-    _confirmed(rest, {1, 5, 6}, 11)
+    confirmed(rest, {1, 5, 6}, 11)
 
 
 # -- zh: a word of two kinds the scene both has --------------------------------------------------
@@ -282,7 +273,7 @@ def test_a_list_without_destination_asks_once(
 def test_a_shared_word_names_its_own_concept_first(
     session_zh: SessionFactory, kitchen: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_zh, say, scene=kitchen), moved, to)
+    confirmed(talk(session_zh, say, scene=kitchen), moved, to)
 
 
 def test_bucket_or_bin_is_asked_by_their_own_words(
@@ -291,13 +282,13 @@ def test_bucket_or_bin_is_asked_by_their_own_words(
     """桶 of a bucket and a bin: the question names them apart (not "水桶还是桶")."""
     which, *rest = talk(session_zh, "把小盘子放进桶里", "垃圾桶", scene=kitchen)
     assert which.act == "ask" and "水桶" in which.text and "垃圾桶" in which.text, which.text
-    _confirmed(rest, {2}, 11)
+    confirmed(rest, {2}, 11)
 
 
 def test_a_shared_word_names_the_one_the_scene_has(session_zh: SessionFactory) -> None:
     """Without a bucket 桶 is the bin, without plates 盘子 the tray."""
     scene = parse_map(_KITCHEN_ONE_EACH)
-    _confirmed(talk(session_zh, "把刀放进桶里", scene=scene), {5}, 11)
+    confirmed(talk(session_zh, "把刀放进桶里", scene=scene), {5}, 11)
     (reply,) = talk(session_zh, "盘子里有几个苹果？", scene=scene)
     assert reply.act == "inform" and reply.answer is not None, reply.text
     assert reply.answer.get("count") == 0, reply.text
@@ -307,11 +298,11 @@ def test_a_shared_word_names_the_one_the_scene_has(session_zh: SessionFactory) -
 def test_ba_counts_things_with_a_handle(session_zh: SessionFactory, kitchen: SemanticMap) -> None:
     (count,) = talk(session_zh, "桌上有几把勺子？", scene=kitchen)
     assert count.act == "inform" and count.answer == {"count": 2}, count.text
-    _confirmed(talk(session_zh, "把那把刀放进垃圾桶", scene=kitchen), {5}, 11)
-    _confirmed(talk(session_zh, "拿两把勺子放到托盘上", scene=kitchen), {3, 4}, 9)
+    confirmed(talk(session_zh, "把那把刀放进垃圾桶", scene=kitchen), {5}, 11)
+    confirmed(talk(session_zh, "拿两把勺子放到托盘上", scene=kitchen), {3, 4}, 9)
     which, *rest = talk(session_zh, "把那把勺子放到水桶里", "一把，左边的", scene=kitchen)
     assert which.act == "mismatch" and "Obj_location" in which.slots, which.text
-    _confirmed(rest, {3}, 10)
+    confirmed(rest, {3}, 10)
 
 
 # -- zh: a place said after a thing named as one -----------------------------------------------
@@ -324,7 +315,7 @@ def test_a_place_after_a_thing_named_as_one_says_which(
 ) -> None:
     first, *rest = talk(session_zh, say, "放到托盘上", scene=kitchen)
     assert first.act == "ask" and "Des_name" in first.slots, first.text
-    _confirmed(rest, moved, 9)
+    confirmed(rest, moved, 9)
 
 
 # -- the heldout8 episodes -------------------------------------------------------------------

@@ -16,12 +16,11 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.session import Session
 from sortbot.language.base import Language
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 #: A desk: 1 red mug, 2 blue mug, 3 black stapler (front row, left to right); 4 blue pen, 5
 #: red pen, 6 white eraser (middle row); 7 green notebook (back); two green trays on the right,
@@ -50,13 +49,6 @@ def desk() -> SemanticMap:
     return parse_map(_DESK)
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
-    last = replies[-1]
-    assert last.act == "confirm", [r.text for r in replies]
-    moved = {o for i in last.intentions for o in i.objects}
-    assert moved == objects and {i.to for i in last.intentions} == {to}, last.text
-
-
 # -- a request put as a question, then an afterthought ----------------------------------------
 @pytest.mark.parametrize(
     ("say", "moved", "to"),
@@ -69,7 +61,7 @@ def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
 def test_afterthought_after_a_request_put_as_a_question(
     session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_en, say, scene=desk), moved, to)
+    confirmed(talk(session_en, say, scene=desk), moved, to)
 
 
 def test_an_echo_question_still_gives_way_to_what_follows(
@@ -80,7 +72,7 @@ def test_an_echo_question_still_gives_way_to_what_follows(
         session_en, "put the stapler in the basket", "no basket? then the bin", scene=desk
     )
     assert replies[0].act == "mismatch", replies[0].text
-    _confirmed(replies, {3}, BIN)
+    confirmed(replies, {3}, BIN)
 
 
 # -- a self-repair after a pause and a filler ---------------------------------------------------
@@ -95,7 +87,7 @@ def test_an_echo_question_still_gives_way_to_what_follows(
 def test_self_repair_with_a_filler(
     session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int]
 ) -> None:
-    _confirmed(talk(session_en, say, scene=desk), moved, BIN)
+    confirmed(talk(session_en, say, scene=desk), moved, BIN)
 
 
 def test_repair_without_a_pause_is_no_repair(session_en: SessionFactory, desk: SemanticMap) -> None:
@@ -116,7 +108,7 @@ def test_both_counts_the_parts_named(
 ) -> None:
     replies = talk(session_en, "the eraser and the notebook", answer, scene=desk)
     assert replies[0].text.endswith("put them?"), replies[0].text
-    _confirmed(replies, {6, 7}, BIN)
+    confirmed(replies, {6, 7}, BIN)
 
 
 def test_more_than_the_parts_is_still_a_number(
@@ -142,7 +134,7 @@ def test_the_one_answers_not_enough(
     """Two red pens asked for, one on the desk and one in the bin: "the one on the table"."""
     replies = talk(session_en, "put two red pens in the front tray", answer, scene=desk)
     assert replies[0].act == "mismatch" and replies[0].slots == ("Obj_qty",), replies[0].text
-    _confirmed(replies, {5}, FRONT_TRAY)
+    confirmed(replies, {5}, FRONT_TRAY)
 
 
 def test_the_ones_is_no_number(session_en: SessionFactory, desk: SemanticMap) -> None:
@@ -166,7 +158,7 @@ def test_a_place_said_with_is_is_no_destination(
 ) -> None:
     replies = talk(session_en, "put the black mug in the front tray", answer, scene=desk)
     assert replies[0].act == "mismatch", replies[0].text
-    _confirmed(replies, {2}, FRONT_TRAY)
+    confirmed(replies, {2}, FRONT_TRAY)
 
 
 def test_what_is_in_a_container_is_taken_from_there(english: Language, desk: SemanticMap) -> None:
@@ -194,13 +186,13 @@ def test_what_is_in_a_container_is_taken_from_there(english: Language, desk: Sem
 def test_not_after_a_phrase_leaves_out(
     session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_en, say, scene=desk), moved, to)
+    confirmed(talk(session_en, say, scene=desk), moved, to)
 
 
 def test_not_after_a_bare_plural(session_en: SessionFactory, desk: SemanticMap) -> None:
     """ "Mugs, not the one on the left": the one on the right, then where it goes."""
     replies = talk(session_en, "mugs, not the one on the left", "the bin", scene=desk)
-    _confirmed(replies, {2}, BIN)
+    confirmed(replies, {2}, BIN)
 
 
 # -- a where-question the user answers at once ----------------------------------------------------
@@ -215,7 +207,7 @@ def test_not_after_a_bare_plural(session_en: SessionFactory, desk: SemanticMap) 
 def test_a_question_answered_at_once_is_a_request(
     session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_en, say, scene=desk), moved, to)
+    confirmed(talk(session_en, say, scene=desk), moved, to)
 
 
 def test_a_where_question_is_still_a_question(
@@ -237,7 +229,7 @@ def test_a_where_question_is_still_a_question(
 def test_the_one_after_there_is_the_container(
     session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_en, say, scene=desk), moved, to)
+    confirmed(talk(session_en, say, scene=desk), moved, to)
 
 
 def test_the_one_after_there_that_fits_the_object_is_the_object(
@@ -259,7 +251,7 @@ def test_the_one_after_there_that_fits_the_object_is_the_object(
 def test_whatever_is_there_is_the_object(
     session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_en, say, scene=desk), moved, to)
+    confirmed(talk(session_en, say, scene=desk), moved, to)
 
 
 def test_whatever_alone_is_still_a_free_choice(

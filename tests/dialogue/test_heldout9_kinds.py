@@ -20,12 +20,11 @@ from pathlib import Path
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.eval.episodes import Episode, read_episodes
 from sortbot.eval.runner import Resources, make_robot
 from sortbot.eval.user import play
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 _HELDOUT9 = Path(__file__).resolve().parents[2] / "data" / "heldout9"
 
@@ -63,13 +62,6 @@ def _episode(lang: str, ident: str) -> Episode:
     return next(e for e in episodes if e.id == ident)
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
-    last = replies[-1]
-    assert last.act == "confirm", [r.text for r in replies]
-    assert last.intention is not None
-    assert set(last.intention.objects) == objects and last.intention.to == to, last.text
-
-
 # -- zh: Chinese names of the kinds of an English-valued scene ---------------------------------
 @pytest.mark.parametrize(
     ("say", "moved", "to"),
@@ -85,7 +77,7 @@ def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
 def test_chinese_names_a_tool_on_an_english_valued_table(
     session_zh: SessionFactory, shed: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_zh, say, scene=shed), moved, to)
+    confirmed(talk(session_zh, say, scene=shed), moved, to)
 
 
 def test_the_robot_says_tools_in_chinese(session_zh: SessionFactory, shed: SemanticMap) -> None:
@@ -98,7 +90,7 @@ def test_the_robot_says_tools_in_chinese(session_zh: SessionFactory, shed: Seman
 
 
 def test_tools_as_a_category(session_zh: SessionFactory, shed: SemanticMap) -> None:
-    _confirmed(talk(session_zh, "把工具都放到盒子里", scene=shed), {1, 2, 3, 4, 5}, BOX)
+    confirmed(talk(session_zh, "把工具都放到盒子里", scene=shed), {1, 2, 3, 4, 5}, BOX)
 
 
 #: Balls left to right: 1 red, 2 blue, 3 red, 4 red (the red ones' middle is 3, the four have
@@ -130,7 +122,7 @@ def test_middle_with_a_colour_is_the_middle_of_that_colour(
     session_en: SessionFactory, session_zh: SessionFactory, lang: str, say: str
 ) -> None:
     make = session_en if lang == "en" else session_zh
-    _confirmed(talk(make, say, scene=parse_map(_TOYS)), {3}, 8)
+    confirmed(talk(make, say, scene=parse_map(_TOYS)), {3}, 8)
 
 
 @pytest.mark.parametrize(
@@ -171,21 +163,21 @@ _CARS = """<?xml version="1.0" encoding="utf-8"?>
 def test_a_size_inside_a_word_for_the_kind(
     session_zh: SessionFactory, say: str, moved: set[int]
 ) -> None:
-    _confirmed(talk(session_zh, say, scene=parse_map(_CARS)), moved, 4)
+    confirmed(talk(session_zh, say, scene=parse_map(_CARS)), moved, 4)
 
 
 # -- en: a noun with no singular ---------------------------------------------------------------
 def test_pliers_are_understood_and_counted_in_pairs(
     session_en: SessionFactory, shed: SemanticMap
 ) -> None:
-    _confirmed(talk(session_en, "put the red pliers in the bucket", scene=shed), {4}, BUCKET)
+    confirmed(talk(session_en, "put the red pliers in the bucket", scene=shed), {4}, BUCKET)
     (count,) = talk(session_en, "how many pliers are there?", scene=shed)
     assert count.act == "inform" and count.answer == {"count": 2}, count.text
     assert "two pairs of pliers" in count.text, count.text
     # a definite plural is every one that fits, said in pairs
     (both,) = talk(session_en, "move the pliers to the box", scene=shed)
     assert both.act == "confirm" and "two pairs of pliers" in both.text, both.text
-    _confirmed([both], {3, 4}, BOX)
+    confirmed([both], {3, 4}, BOX)
 
 
 # -- a change after "no": the container said by its place -------------------------------------
@@ -211,7 +203,7 @@ def test_a_place_after_no_names_the_other_container(
     make = session_en if lang == "en" else session_zh
     replies = talk(make, *lines, scene=shed, learn=False)
     assert replies[-2].act == "ask", replies[-2].text
-    _confirmed(replies, moved, to)
+    confirmed(replies, moved, to)
 
 
 # -- an exclusion by place, no destination said --------------------------------------------------
@@ -226,7 +218,7 @@ def test_a_place_after_no_names_the_other_container(
 def test_except_the_one_at_a_place(
     session_en: SessionFactory, lines: tuple[str, ...], moved: set[int]
 ) -> None:
-    _confirmed(talk(session_en, *lines, scene=parse_map(_TOYS), learn=False), moved, 8)
+    confirmed(talk(session_en, *lines, scene=parse_map(_TOYS), learn=False), moved, 8)
 
 
 # -- the heldout9 episodes -------------------------------------------------------------------

@@ -23,12 +23,11 @@ from pathlib import Path
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.eval.episodes import Episode, read_episodes
 from sortbot.eval.runner import Resources, make_robot
 from sortbot.eval.user import play
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 _HELDOUT9 = Path(__file__).resolve().parents[2] / "data" / "heldout9"
 
@@ -67,13 +66,6 @@ def _episode(ident: str) -> Episode:
     return next(e for e in episodes if e.id == ident)
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
-    last = replies[-1]
-    assert last.act == "confirm", [r.text for r in replies]
-    moved = {o for i in last.intentions for o in i.objects}
-    assert moved == objects and last.intention is not None and last.intention.to == to, last.text
-
-
 # -- a container told by its colour, closed by 里面 ---------------------------------------------
 @pytest.mark.parametrize(
     ("lines", "moved", "to"),
@@ -86,7 +78,7 @@ def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
 def test_a_colour_closed_by_inside_is_the_container(
     session_zh: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, to)
+    confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, to)
 
 
 def test_two_containers_of_that_colour_are_asked_about(
@@ -96,7 +88,7 @@ def test_two_containers_of_that_colour_are_asked_about(
         session_zh, "白色的那个里面，放那把尺子", "盒子", scene=desk, learn=False
     )
     assert first.act == "ask" and set(first.slots) & {"Des_name", "Des_location"}, first.text
-    _confirmed([answered], {6}, BOX)
+    confirmed([answered], {6}, BOX)
 
 
 def test_a_counted_group_closed_by_inside_is_still_a_partitive(
@@ -104,7 +96,7 @@ def test_a_counted_group_closed_by_inside_is_still_a_partitive(
 ) -> None:
     """两支黑色的里面左边那支: the pick among the two black pencils, not a black container."""
     replies = talk(session_zh, "两支黑色的里面左边那支放到盒子里", scene=desk, learn=False)
-    _confirmed(replies, {2}, BOX)
+    confirmed(replies, {2}, BOX)
 
 
 # -- two kinds joined, each described; a restriction of one of them ---------------------------
@@ -120,7 +112,7 @@ def test_a_counted_group_closed_by_inside_is_still_a_partitive(
 def test_two_kinds_each_with_its_own_description(
     session_zh: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, to)
+    confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, to)
 
 
 @pytest.mark.parametrize(
@@ -135,13 +127,13 @@ def test_a_restriction_narrows_the_kind_it_names(
     session_zh: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int], to: int
 ) -> None:
     """不过只要黑色的铅笔: every black pencil, and the ruler still wanted."""
-    _confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, to)
+    confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, to)
 
 
 def test_a_restriction_of_the_only_kind_still_narrows_it(
     session_zh: SessionFactory, desk: SemanticMap
 ) -> None:
-    _confirmed(
+    confirmed(
         talk(session_zh, "铅笔，不过只要黑铅笔", "盒子", scene=desk, learn=False), {2, 3}, BOX
     )
 
@@ -158,13 +150,13 @@ def test_no_number_asks_which_one_or_how_many(
     assert first.act == "ask" and first.slots[0] == "Obj_qty", first.text
     assert {"Obj_color", "Obj_location"} <= set(first.slots), first.slots
     assert "哪" in first.text and "几" in first.text, first.text  # which one, or how many
-    _confirmed(rest, moved, BOWL)
+    confirmed(rest, moved, BOWL)
 
 
 def test_two_fitting_offer_both(session_zh: SessionFactory, desk: SemanticMap) -> None:
     first, answered = talk(session_zh, "把橡皮放盒子里吧", "粉色那块", scene=desk, learn=False)
     assert first.slots[0] == "Obj_qty" and "两块都要" in first.text, first.text
-    _confirmed([answered], {5}, BOX)
+    confirmed([answered], {5}, BOX)
 
 
 @pytest.mark.parametrize(
@@ -200,7 +192,7 @@ _CUTLERY = """<?xml version="1.0" encoding="utf-8"?>
 def test_that_pair_is_one_thing(session_zh: SessionFactory, say: str) -> None:
     first, answered = talk(session_zh, say, "红的那双", scene=parse_map(_CUTLERY), learn=False)
     assert first.act == "mismatch" and "几" not in first.text, first.text  # which pair?
-    _confirmed([answered], {2}, 4)
+    confirmed([answered], {2}, 4)
 
 
 # -- a question thought aloud, then the command -----------------------------------------------
@@ -215,7 +207,7 @@ def test_that_pair_is_one_thing(session_zh: SessionFactory, say: str) -> None:
 def test_a_question_thought_aloud_then_the_command(
     session_zh: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_zh, say, scene=desk, learn=False), moved, to)
+    confirmed(talk(session_zh, say, scene=desk, learn=False), moved, to)
 
 
 @pytest.mark.parametrize("say", ["尺子放哪儿呢……", "尺子在哪儿？"])
@@ -239,7 +231,7 @@ def test_a_question_with_no_command_after_it_is_asked(
 def test_one_kind_of_two_taken_back_leaves_the_other(
     session_zh: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int]
 ) -> None:
-    _confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, BOWL)
+    confirmed(talk(session_zh, *lines, scene=desk, learn=False), moved, BOWL)
 
 
 # -- Chinese names of a craft table's things (English-valued) -------------------------------
@@ -284,7 +276,7 @@ def craft() -> SemanticMap:
 def test_chinese_names_a_craft_table_thing(
     session_zh: SessionFactory, craft: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_zh, say, scene=craft, learn=False), moved, to)
+    confirmed(talk(session_zh, say, scene=craft, learn=False), moved, to)
 
 
 def test_the_robot_says_craft_things_in_chinese(

@@ -7,9 +7,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 # Chinese-valued: two boxes of 饼干 (left 1, right 2), tins of 茶叶 (green 3, red 4) in the
 # back row; a 盒子 on the left, a 托盘 on the right.
@@ -31,13 +30,6 @@ def shelf() -> SemanticMap:
     return parse_map(_SHELF)
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
-    last = replies[-1]
-    assert last.act == "confirm", [r.text for r in replies]
-    assert last.intention is not None
-    assert set(last.intention.objects) == objects and last.intention.to == to, last.text
-
-
 @pytest.mark.parametrize(
     ("lines", "moved", "to"),
     [
@@ -52,10 +44,10 @@ def test_a_measure_answer_names_the_thing_asked_about(
 ) -> None:
     replies = talk(session_zh, *lines, scene=shelf)
     assert "不是托盘" not in replies[-1].text and "不是盒" not in replies[-1].text
-    _confirmed(replies, moved, to)
+    confirmed(replies, moved, to)
 
 
 def test_after_a_placing_verb_it_is_the_container(
     session_zh: SessionFactory, shelf: SemanticMap
 ) -> None:
-    _confirmed(talk(session_zh, "把红色的茶叶放进那盒", scene=shelf), {4}, BOX)
+    confirmed(talk(session_zh, "把红色的茶叶放进那盒", scene=shelf), {4}, BOX)

@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 #: A kitchen drawer: 1 red grater, 2 green grater, 3 two cork coasters (3, 4), a silver
 #: paper clip 5, a blue flask 6, a brown bear 7 and a yellow duck 8; a white box (9, left)
@@ -37,14 +36,6 @@ def drawer() -> SemanticMap:
     return parse_map(_DRAWER)
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> Reply:
-    last = replies[-1]
-    assert last.act == "confirm", [r.text for r in replies]
-    assert last.intention is not None
-    assert set(last.intention.objects) == objects and last.intention.to == to, last.text
-    return last
-
-
 @pytest.mark.parametrize(
     ("say", "moved", "to"),
     [
@@ -59,14 +50,14 @@ def _confirmed(replies: list[Reply], objects: set[int], to: int) -> Reply:
 def test_chinese_words_name_the_english_valued_things(
     session_zh: SessionFactory, drawer: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    _confirmed(talk(session_zh, say, scene=drawer), moved, to)
+    confirmed(talk(session_zh, say, scene=drawer), moved, to)
 
 
 def test_a_fragment_with_such_a_word_is_understood(
     session_zh: SessionFactory, drawer: SemanticMap
 ) -> None:
     replies = talk(session_zh, "刨丝器，红的。", "托盘", scene=drawer)
-    _confirmed(replies, {1}, TRAY)
+    confirmed(replies, {1}, TRAY)
 
 
 def test_a_thing_neither_names_is_still_reported(

@@ -6,9 +6,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
 # Chinese-valued: a front row of three 铅笔 (left 1, middle 2, right 3) and a 橡皮 row behind
 # (4 near the middle, 5 far right); a 盒子 on the left.
@@ -30,13 +29,6 @@ def desk() -> SemanticMap:
     return parse_map(_DESK)
 
 
-def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
-    last = replies[-1]
-    assert last.act == "confirm", [r.text for r in replies]
-    assert last.intention is not None
-    assert set(last.intention.objects) == objects and last.intention.to == to, last.text
-
-
 @pytest.mark.parametrize(
     ("lines", "moved"),
     [
@@ -51,4 +43,4 @@ def _confirmed(replies: list[Reply], objects: set[int], to: int) -> None:
 def test_one_place_one_thing(
     session_zh: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int]
 ) -> None:
-    _confirmed(talk(session_zh, *lines, scene=desk), moved, BOX)
+    confirmed(talk(session_zh, *lines, scene=desk), moved, BOX)
