@@ -54,13 +54,17 @@ def talk(make: SessionFactory, *lines: str, **session: object) -> list[Reply]:
     return [s.step(line) for line in lines]
 
 
+def moves(reply: Reply) -> tuple[set[int], set[int]]:
+    """The objects that ``reply``'s intentions move, and the containers they move them to."""
+    return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
+
+
 def confirmed(replies: list[Reply], objects: set[int], to: int) -> Reply:
     """The last of ``replies``, which confirms moving ``objects`` (in one intention or several)
     into ``to``."""
     last = replies[-1]
     assert last.act == "confirm", [r.text for r in replies]
-    moved = {o for i in last.intentions for o in i.objects}
-    assert moved == objects and {i.to for i in last.intentions} == {to}, last.text
+    assert moves(last) == (objects, {to}), last.text
     return last
 
 

@@ -9,9 +9,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: A counter: 1 blue cup (left), 2 blue cup (right), 3 red cup (front row); 4, 5, 6 silver
 #: spoons (middle row, left to right); a black box on the left (7), a white box on the
@@ -36,10 +35,6 @@ def counter() -> SemanticMap:
     return parse_map(_COUNTER)
 
 
-def _moved(reply: Reply) -> tuple[set[int], set[int]]:
-    return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
-
-
 def test_a_definite_with_several_fitting_still_asks_which(
     session_en: SessionFactory, counter: SemanticMap
 ) -> None:
@@ -52,7 +47,7 @@ def test_a_place_said_with_an_indefinite_still_picks(
 ) -> None:
     (reply,) = talk(session_en, "put a blue cup on the right into the black box", scene=counter)
     assert reply.act == "confirm", reply.text
-    assert _moved(reply) == ({2}, {LEFT_BOX}), reply.text
+    assert moves(reply) == ({2}, {LEFT_BOX}), reply.text
 
 
 @pytest.mark.parametrize(
@@ -68,7 +63,7 @@ def test_an_open_destination_after_a_place_leaves_the_place_to_the_object(
     """ "... on the left somewhere": the place is the cup's, where it goes is still open."""
     first, last = talk(session_en, say, "in the white box", scene=counter)
     assert first.act == "ask" and "Des_name" in first.slots, first.text
-    assert last.act == "confirm" and _moved(last) == (moved, {RIGHT_BOX}), last.text
+    assert last.act == "confirm" and moves(last) == (moved, {RIGHT_BOX}), last.text
 
 
 def test_a_place_after_somewhere_is_still_the_destination(
@@ -76,7 +71,7 @@ def test_a_place_after_somewhere_is_still_the_destination(
 ) -> None:
     """ "put it somewhere on the left": the place is where it goes."""
     (reply,) = talk(session_en, "put the red cup somewhere on the left", scene=counter)
-    assert reply.act == "confirm" and _moved(reply) == ({3}, {LEFT_BOX}), reply.text
+    assert reply.act == "confirm" and moves(reply) == ({3}, {LEFT_BOX}), reply.text
 
 
 def test_a_substitute_in_the_plural_asks_how_many(
@@ -92,7 +87,7 @@ def test_a_substitute_in_the_plural_asks_how_many(
     )
     assert replies[0].act == "mismatch", replies[0].text
     assert replies[1].act == "ask" and "Obj_qty" in replies[1].slots, replies[1].text
-    assert replies[-1].act == "confirm" and _moved(replies[-1]) == (BLUE_CUPS, {LEFT_BOX})
+    assert replies[-1].act == "confirm" and moves(replies[-1]) == (BLUE_CUPS, {LEFT_BOX})
 
 
 def test_a_substitute_in_the_singular_is_still_one(
@@ -101,4 +96,4 @@ def test_a_substitute_in_the_singular_is_still_one(
     replies = talk(
         session_en, "put the green cup in the black box", "the red one then", scene=counter
     )
-    assert replies[-1].act == "confirm" and _moved(replies[-1]) == ({3}, {LEFT_BOX})
+    assert replies[-1].act == "confirm" and moves(replies[-1]) == ({3}, {LEFT_BOX})

@@ -11,9 +11,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: 1 red button (left), 2 white button (right) in the front row; 6 a pink tamagotchi (a name
 #: WordNet lacks) in the middle; 3 gold thimble, 4 blue thread, 5 white thread in the back
@@ -38,10 +37,6 @@ def sewing() -> SemanticMap:
     return parse_map(_SEWING)
 
 
-def _moved(reply: Reply) -> tuple[set[int], set[int]]:
-    return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
-
-
 def test_a_colour_another_name_has_is_offered_with_the_name(
     session_en: SessionFactory, sewing: SemanticMap
 ) -> None:
@@ -56,7 +51,7 @@ def test_the_other_name_said_after_the_complaint_is_taken(
 ) -> None:
     replies = talk(session_en, "put the gold button in the box", "the thimble then", scene=sewing)
     assert replies[-1].act == "confirm", replies[-1].text
-    assert _moved(replies[-1]) == ({3}, {BOX}), replies[-1].text
+    assert moves(replies[-1]) == ({3}, {BOX}), replies[-1].text
 
 
 def test_insisting_on_the_colour_asks_for_the_name(
@@ -89,7 +84,7 @@ def test_the_words_of_a_hurried_user_reach_the_plain_outcome(
 ) -> None:
     (reply,) = talk(session_en, say, scene=sewing)
     assert reply.act == "confirm", reply.text
-    assert _moved(reply) == moved, reply.text
+    assert moves(reply) == moved, reply.text
 
 
 @pytest.mark.parametrize(
@@ -106,7 +101,7 @@ def test_a_thing_said_with_a_head_the_scene_lacks_or_mistyped_is_that_thing(
 ) -> None:
     (reply,) = talk(session_en, say, scene=sewing)
     assert reply.act == "confirm", reply.text
-    assert _moved(reply) == moved, reply.text
+    assert moves(reply) == moved, reply.text
 
 
 @pytest.mark.parametrize(
@@ -122,4 +117,4 @@ def test_a_where_question_the_user_answers_keeps_its_thing(
 ) -> None:
     (reply,) = talk(session_en, say, scene=sewing)
     assert reply.act == "confirm", reply.text
-    assert _moved(reply) == moved, reply.text
+    assert moves(reply) == moved, reply.text

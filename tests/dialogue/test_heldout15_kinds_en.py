@@ -14,9 +14,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: 1 pink coral; 2 big, 3 small, 4 small white shells (front row, left to right); 5 an
 #: orange (the fruit, orange); 6 a green pear; a blue basket on the left (7), a red box on the
@@ -41,10 +40,6 @@ def shelf() -> SemanticMap:
     return parse_map(_SHELF)
 
 
-def _moved(reply: Reply) -> tuple[set[int], set[int]]:
-    return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
-
-
 @pytest.mark.parametrize(
     ("say", "moved"),
     [
@@ -62,7 +57,7 @@ def test_a_terse_or_repaired_command_reaches_its_outcome(
 ) -> None:
     (reply,) = talk(session_en, say, scene=shelf)
     assert reply.act == "confirm", reply.text
-    assert _moved(reply) == moved, reply.text
+    assert moves(reply) == moved, reply.text
 
 
 def test_what_an_exclusion_leaves_out_keeps_its_number(
@@ -81,7 +76,7 @@ def test_a_plural_group_answering_how_many_is_all_of_it(
     first, reply = talk(session_en, "shells into the box", answer, scene=shelf)
     assert first.act == "ask" and first.slots == ("Obj_qty",), first.text
     assert reply.act == "confirm", reply.text
-    assert _moved(reply) == ({3, 4}, {BOX}), reply.text
+    assert moves(reply) == ({3, 4}, {BOX}), reply.text
 
 
 def test_a_scene_name_of_four_letters_or_more_is_mended(
@@ -89,4 +84,4 @@ def test_a_scene_name_of_four_letters_or_more_is_mended(
 ) -> None:
     (reply,) = talk(session_en, "the big shel into the basket", scene=shelf)
     assert reply.act == "confirm", reply.text
-    assert _moved(reply) == ({2}, {BASKET}), reply.text
+    assert moves(reply) == ({2}, {BASKET}), reply.text

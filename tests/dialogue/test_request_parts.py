@@ -10,9 +10,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: 1, 2 spoons; 3, 4, 5 forks; 6 a knife; a white box on the left (7), a red bowl right (8);
 #: 9 a red cup and 10 a blue cup.
@@ -38,10 +37,6 @@ def drawer() -> SemanticMap:
     return parse_map(_DRAWER)
 
 
-def _moved(reply: Reply) -> tuple[set[int], set[int]]:
-    return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
-
-
 @pytest.mark.parametrize(
     ("lines", "to"),
     [
@@ -56,7 +51,7 @@ def test_every_one_of_each_part_en(
     replies = talk(session_en, *lines, scene=drawer)
     assert replies[0].act == "ask" and "Obj_qty" in replies[0].slots, replies[0].text
     assert replies[-1].act == "confirm", [r.text for r in replies]
-    assert _moved(replies[-1]) == (SPOONS_AND_FORKS, {to}), replies[-1].text
+    assert moves(replies[-1]) == (SPOONS_AND_FORKS, {to}), replies[-1].text
 
 
 @pytest.mark.parametrize("answer", ["五个都要", "全部"])
@@ -65,7 +60,7 @@ def test_every_one_of_each_part_zh(
 ) -> None:
     replies = talk(session_zh, "勺子和叉子", answer, "放到白色的盒子里", scene=drawer)
     assert replies[-1].act == "confirm", [r.text for r in replies]
-    assert _moved(replies[-1]) == (SPOONS_AND_FORKS, {BOX}), replies[-1].text
+    assert moves(replies[-1]) == (SPOONS_AND_FORKS, {BOX}), replies[-1].text
 
 
 def test_a_number_of_neither_kind_is_no_count_of_the_parts(
@@ -92,9 +87,7 @@ def test_a_phrase_without_a_noun_after_and_is_one_more_of_that_kind(
     asked once, of them both."""
     replies = talk(session_en, say, "in the white box", scene=drawer)
     assert replies[0].act == "ask" and replies[0].text.endswith("put them?"), replies[0].text
-    assert replies[-1].act == "confirm" and _moved(replies[-1]) == ({9, 10}, {BOX}), replies[
-        -1
-    ].text
+    assert replies[-1].act == "confirm" and moves(replies[-1]) == ({9, 10}, {BOX}), replies[-1].text
 
 
 def test_a_phrase_after_and_that_names_a_place_still_says_where(
@@ -103,4 +96,4 @@ def test_a_phrase_after_and_that_names_a_place_still_says_where(
     """ "the blue cup and the red cup into the bowl": the place said with the last part is
     where both go."""
     (reply,) = talk(session_en, "put the blue cup and the red cup into the bowl", scene=drawer)
-    assert reply.act == "confirm" and _moved(reply) == ({9, 10}, {BOWL}), reply.text
+    assert reply.act == "confirm" and moves(reply) == ({9, 10}, {BOWL}), reply.text

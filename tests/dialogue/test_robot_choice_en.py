@@ -15,9 +15,8 @@ import itertools
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: 1, 2, 3 yellow pencils in a row (left to right); 4 green mug (back left), 5 black mug (front
 #: right); a blue tray on the left (6), a grey tray on the right (7).
@@ -40,10 +39,6 @@ def shelf() -> SemanticMap:
     return parse_map(_SHELF)
 
 
-def _moved(reply: Reply) -> tuple[set[int], set[int]]:
-    return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
-
-
 @pytest.mark.parametrize(
     ("say", "among", "to"),
     [
@@ -57,7 +52,7 @@ def test_an_indefinite_lets_the_robot_choose_and_say_which(
 ) -> None:
     (reply,) = talk(session_en, say, scene=shelf)
     assert reply.act == "confirm", reply.text
-    moved, dest = _moved(reply)
+    moved, dest = moves(reply)
     assert len(moved) == 1 and moved <= among and dest == {to}, reply.text
     assert reply.text.startswith("I'll take"), reply.text  # it says which one it took
 
@@ -76,7 +71,7 @@ def test_an_indefinite_with_a_wrong_destination_discusses_the_destination(
     replies = talk(session_en, "put a pencil on the red tray", "the grey one", scene=shelf)
     assert replies[0].act == "mismatch" and "Des_name" in replies[0].slots, replies[0].text
     assert replies[-1].act == "confirm", [r.text for r in replies]
-    moved, dest = _moved(replies[-1])
+    moved, dest = moves(replies[-1])
     assert len(moved) == 1 and moved <= PENCILS and dest == {RIGHT_TRAY}
 
 
@@ -96,9 +91,9 @@ def test_a_bare_correction_turns_down_the_object_the_robot_chose(
     session_en: SessionFactory, shelf: SemanticMap, correction: str
 ) -> None:
     first, second = talk(session_en, "put a pencil on the grey tray", correction, scene=shelf)
-    (chosen,), _ = _moved(first)
+    (chosen,), _ = moves(first)
     assert second.act == "confirm", second.text
-    moved, dest = _moved(second)
+    moved, dest = moves(second)
     # another pencil, said which; the tray stays the one said
     assert len(moved) == 1 and moved <= PENCILS - {chosen} and dest == {RIGHT_TRAY}, second.text
     assert second.text.startswith("I'll take") and second.text != first.text, second.text
@@ -114,10 +109,10 @@ def test_turning_every_choice_down_goes_round_never_the_same_one_twice_in_a_row(
         "yes",
         scene=shelf,
     )
-    taken = [next(iter(_moved(r)[0])) for r in replies[:4]]
+    taken = [next(iter(moves(r)[0])) for r in replies[:4]]
     assert set(taken[:3]) == PENCILS, [r.text for r in replies]  # each of the three in turn
     assert all(a != b for a, b in itertools.pairwise(taken)), taken
-    assert replies[-1].act == "execute" and _moved(replies[-1])[0] == {taken[3]}
+    assert replies[-1].act == "execute" and moves(replies[-1])[0] == {taken[3]}
 
 
 def test_the_other_one_of_two_unlike_objects_names_it(
@@ -127,8 +122,8 @@ def test_the_other_one_of_two_unlike_objects_names_it(
     first, second = talk(
         session_en, "move a mug to the blue tray", "no, the other one", scene=shelf
     )
-    (chosen,), _ = _moved(first)
-    assert second.act == "confirm" and _moved(second) == (MUGS - {chosen}, {LEFT_TRAY}), second.text
+    (chosen,), _ = moves(first)
+    assert second.act == "confirm" and moves(second) == (MUGS - {chosen}, {LEFT_TRAY}), second.text
 
 
 @pytest.mark.parametrize("correction", ["no, the other tray", "no, a different tray please"])
@@ -137,7 +132,7 @@ def test_words_that_only_name_a_container_still_change_the_container(
 ) -> None:
     first, second = talk(session_en, "put a pencil on the grey tray", correction, scene=shelf)
     assert second.act == "confirm", second.text
-    assert _moved(second) == (_moved(first)[0], {LEFT_TRAY}), second.text
+    assert moves(second) == (moves(first)[0], {LEFT_TRAY}), second.text
 
 
 @pytest.mark.parametrize("correction", ["no, the other one", "not that one"])
@@ -150,9 +145,9 @@ def test_a_bare_correction_turns_down_the_container_the_robot_chose(
         session_en, "put the green mug on whichever tray you like", correction, scene=shelf
     )
     assert first.act == "confirm", first.text
-    (to,) = _moved(first)[1]
+    (to,) = moves(first)[1]
     assert second.act == "confirm", second.text
-    assert _moved(second) == ({4}, {LEFT_TRAY, RIGHT_TRAY} - {to}), second.text
+    assert moves(second) == ({4}, {LEFT_TRAY, RIGHT_TRAY} - {to}), second.text
 
 
 def test_any_container_after_an_object_that_is_settled(
@@ -160,7 +155,7 @@ def test_any_container_after_an_object_that_is_settled(
 ) -> None:
     """ "the green mug on any tray": one green mug, so "any" is about the tray."""
     (reply,) = talk(session_en, "put the green mug on any tray", scene=shelf)
-    assert reply.act == "confirm" and _moved(reply)[0] == {4}, reply.text
+    assert reply.act == "confirm" and moves(reply)[0] == {4}, reply.text
 
 
 @pytest.mark.parametrize("correction", ["no, on the left one", "sorry, the one on the left"])
@@ -170,6 +165,6 @@ def test_a_place_said_anew_for_the_container_withdraws_its_colour(
     """ "the grey tray" - "no, on the left one": the grey tray is on the right, so the tray on
     the left replaces it, grey and all, and the reply says what changed."""
     first, second = talk(session_en, "put the green mug on the grey tray", correction, scene=shelf)
-    assert _moved(first) == ({4}, {RIGHT_TRAY}), first.text
-    assert second.act == "confirm" and _moved(second) == ({4}, {LEFT_TRAY}), second.text
+    assert moves(first) == ({4}, {RIGHT_TRAY}), first.text
+    assert second.act == "confirm" and moves(second) == ({4}, {LEFT_TRAY}), second.text
     assert second.text.startswith("Got it: left instead of right"), second.text

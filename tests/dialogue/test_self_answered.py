@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: 1 green mug (back left), 2 black mug (front right), 3 yellow pencil; a blue tray on the
 #: left (4), a grey tray on the right (5).
@@ -31,10 +30,6 @@ def shelf() -> SemanticMap:
     return parse_map(_SHELF)
 
 
-def _moved(reply: Reply) -> tuple[set[int], set[int]]:
-    return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
-
-
 @pytest.mark.parametrize(
     ("say", "moved", "to"),
     [
@@ -47,7 +42,7 @@ def test_a_where_question_answered_at_once_is_the_request_en(
     session_en: SessionFactory, shelf: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
     (reply,) = talk(session_en, say, scene=shelf)
-    assert reply.act == "confirm" and _moved(reply) == (moved, {to}), reply.text
+    assert reply.act == "confirm" and moves(reply) == (moved, {to}), reply.text
 
 
 @pytest.mark.parametrize("echo", ["where do I want it? the grey tray", "where to? the grey tray"])
@@ -56,14 +51,14 @@ def test_the_robots_question_echoed_then_answered_en(
 ) -> None:
     first, second = talk(session_en, "take the black mug", echo, scene=shelf)
     assert first.act == "ask" and "Des_name" in first.slots, first.text
-    assert second.act == "confirm" and _moved(second) == ({2}, {RIGHT_TRAY}), second.text
+    assert second.act == "confirm" and moves(second) == ({2}, {RIGHT_TRAY}), second.text
 
 
 def test_a_where_question_answered_at_once_is_the_request_zh(
     session_zh: SessionFactory, shelf: SemanticMap
 ) -> None:
     (reply,) = talk(session_zh, "绿色的杯子放哪儿？放到蓝色的托盘上吧", scene=shelf)
-    assert reply.act == "confirm" and _moved(reply) == ({1}, {LEFT_TRAY}), reply.text
+    assert reply.act == "confirm" and moves(reply) == ({1}, {LEFT_TRAY}), reply.text
 
 
 def test_the_robots_question_echoed_then_answered_zh(
@@ -71,7 +66,7 @@ def test_the_robots_question_echoed_then_answered_zh(
 ) -> None:
     first, second = talk(session_zh, "把黑色的杯子拿起来", "放哪儿呢？灰色的托盘", scene=shelf)
     assert first.act == "ask", first.text
-    assert second.act == "confirm" and _moved(second) == ({2}, {RIGHT_TRAY}), second.text
+    assert second.act == "confirm" and moves(second) == ({2}, {RIGHT_TRAY}), second.text
 
 
 @pytest.mark.parametrize(

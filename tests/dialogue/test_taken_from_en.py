@@ -7,9 +7,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.dialogue.reply import Reply
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: 1 red pen on the table, 2 red pen inside the black bin (4), 3 blue pen; a white box (5).
 _DESK = """<?xml version="1.0" encoding="utf-8"?>
@@ -29,17 +28,13 @@ def desk() -> SemanticMap:
     return parse_map(_DESK)
 
 
-def _moved(reply: Reply) -> tuple[set[int], set[int]]:
-    return {o for i in reply.intentions for o in i.objects}, {i.to for i in reply.intentions}
-
-
 @pytest.mark.parametrize("answer", ["the one in the bin", "ok then, the one inside the black bin"])
 def test_the_one_in_a_container_answers_not_enough(
     session_en: SessionFactory, desk: SemanticMap, answer: str
 ) -> None:
     first, second = talk(session_en, "put two red pens in the box", answer, scene=desk)
     assert first.act == "mismatch" and "Obj_qty" in first.slots, first.text
-    assert second.act == "confirm" and _moved(second) == ({2}, {BOX}), second.text
+    assert second.act == "confirm" and moves(second) == ({2}, {BOX}), second.text
 
 
 def test_a_container_with_nothing_of_that_kind_is_still_where_it_goes(
@@ -50,4 +45,4 @@ def test_a_container_with_nothing_of_that_kind_is_still_where_it_goes(
         session_en, "put two blue pens in the box", "the one in the bin", scene=desk
     )
     assert first.act == "mismatch" and "Obj_qty" in first.slots, first.text
-    assert second.act == "confirm" and _moved(second) == ({3}, {BIN}), second.text
+    assert second.act == "confirm" and moves(second) == ({3}, {BIN}), second.text
