@@ -69,6 +69,10 @@ class _Node:
     def aim(self, goal: Goal) -> None:
         self.goal, self.armed = goal, False
 
+    def heard(self, sync: int) -> None:
+        """A frame came from the drive now, while the master had sent ``sync`` SYNCs."""
+        self.last_heard, self.heard_at_sync = time.monotonic(), sync
+
     @property
     def state(self) -> DriveState402 | None:
         return None if self.statusword is None else state_from_statusword(self.statusword)
@@ -149,8 +153,7 @@ class CanArm(Lifecycle):
             start_heartbeat(remote, node.joint, self.config)
             with self._lock:
                 node.position = node.target = position
-                node.last_heard = time.monotonic()
-                node.heard_at_sync = self._syncs
+                node.heard(self._syncs)
         for node_id in self._nodes:
             network.send_message(p.NMT_COB_ID, bytes((p.NMT_START, node_id)))
 
@@ -510,8 +513,7 @@ class CanArm(Lifecycle):
             pdo = p.decode_tpdo1(bytes(data))
             with self._lock:
                 node.statusword, node.position = pdo.statusword, pdo.position
-                node.last_heard = time.monotonic()
-                node.heard_at_sync = self._syncs
+                node.heard(self._syncs)
 
         return handle
 
@@ -521,8 +523,7 @@ class CanArm(Lifecycle):
             with self._lock:
                 node.velocity, node.error_code = pdo.velocity, pdo.error_code
                 node.feedback += 1
-                node.last_heard = time.monotonic()
-                node.heard_at_sync = self._syncs
+                node.heard(self._syncs)
                 self._tick.notify_all()
 
         return handle
@@ -530,8 +531,7 @@ class CanArm(Lifecycle):
     def _on_heartbeat(self, node: _Node) -> Callable[[int, bytearray, float], None]:
         def handle(can_id: int, data: bytearray, timestamp: float) -> None:
             with self._lock:
-                node.last_heard = time.monotonic()
-                node.heard_at_sync = self._syncs
+                node.heard(self._syncs)
 
         return handle
 
