@@ -18,7 +18,7 @@ _ZH = {
     "compass": {"指南针", "罗盘", "圆规"}, "feather": {"羽毛"}, "pinecone": {"松果", "松球"},
     "stamp": {"邮票"}, "envelope": {"信封"}, "shampoo": {"洗发水"}, "mirror": {"镜子"},
     "kite": {"风筝"}, "cheese": {"奶酪"}, "teddy_bear": {"泰迪熊"}, "acorn": {"橡子"},
-    "ladle": {"勺子"}, "spatula": {"铲子"}, "thermos": {"暖瓶", "保温瓶"},
+    "ladle": {"勺子"}, "spatula": {"铲子", "刮刀"}, "thermos": {"暖瓶", "保温瓶"},
     "candlestick": {"烛台"}, "lamp": {"灯"}, "pillow": {"枕头"}, "blanket": {"毯子"},
     "scarf": {"围巾"}, "umbrella": {"雨伞", "伞"}, "cushion": {"坐垫", "垫子"},
     "broom": {"扫帚"}, "mop": {"拖把"}, "chalk": {"粉笔"}, "pushpin": {"图钉", "大头钉"},
@@ -31,16 +31,28 @@ _ZH = {
     "violin": {"小提琴"}, "guitar": {"吉他"}, "robot": {"机器人"}, "rattle": {"拨浪鼓"},
     "skateboard": {"滑板"}, "raisin": {"葡萄干"}, "almond": {"杏仁"}, "hazelnut": {"榛子"},
     "dumpling": {"饺子"}, "sausage": {"香肠"}, "ham": {"火腿"}, "cracker": {"饼干"},
-    "muffin": {"松饼"}, "pancake": {"煎饼", "薄饼"}, "jam": {"果酱"}, "honey": {"蜂蜜"},
+    "muffin": {"松饼"}, "pancake": {"煎饼", "薄饼", "烙饼"}, "jam": {"果酱"}, "honey": {"蜂蜜"},
     "butter": {"黄油"}, "yogurt": {"酸奶"}, "tofu": {"豆腐"}, "trumpet": {"喇叭", "小号"},
     "noodle": {"面条"},  # CEDICT has "noodles" only
+    "slipper": {"拖鞋"},  # "slippers": WordNet has no plural thing of its own
+    "bacon": {"培根"},  # not 腊肉 "bacon; cured meat", a kind of its own in Chinese
 }  # fmt: skip
-#: Known misses: CEDICT's only gloss for the usual word is another form (拖鞋 "slippers",
-#: 衣架 "clothes hanger", 放大镜 "magnifying glass"), or a rarer word ranks first.
+#: Known misses: CEDICT's only gloss for the usual word is another form (衣架 "clothes
+#: hanger", 放大镜 "magnifying glass"), or it lacks the word (腰果 has no "cashew"), or a rarer
+#: word ranks first (分角器 "protractor" over 量角器 "protractor; angle gauge", 傀儡 over 木偶,
+#: both "puppet"; jieba counts them alike).
 _ZH_MISSES = {
-    "slipper": "拖鞋", "hanger": "衣架", "folder": "文件夹", "protractor": "量角器",
+    "hanger": "衣架", "folder": "文件夹", "protractor": "量角器",
     "magnifier": "放大镜", "cashew": "腰果", "pistachio": "开心果",
-    "bacon": "培根", "puppet": "木偶", "whisk": "打蛋器",
+    "puppet": "木偶", "whisk": "打蛋器",
+}  # fmt: skip
+#: Things whose name has a common word for another sense (issue 9): the word for the thing
+#: on the table, not 枢纽 "hub; hinge", 文件 "document; file", 钳子 "pliers; ...; clamp",
+#: 比赛 "match" (a game), 舞会 "ball" (a dance), 线路 "wire; circuit", 螺旋 "spiral; screw".
+_THINGS = {
+    "hinge": {"铰链", "合页", "合叶"}, "file": {"锉刀"}, "clamp": {"夹具", "夹子"},
+    "match": {"火柴"}, "ball": {"球", "皮球"}, "wire": {"电线"}, "screw": {"螺丝", "螺钉"},
+    "wheelbarrow": {"独轮车"}, "wallet": {"钱包", "皮夹"}, "slipper": {"拖鞋"},
 }  # fmt: skip
 #: Chinese scene names -> the English words a speaker accepts.
 _EN = {
@@ -103,6 +115,14 @@ def test_chinese_reply_word_is_the_common_word(bridge: Bridge, name: str) -> Non
 @pytest.mark.xfail(strict=True, reason="CEDICT glosses the usual word otherwise")
 def test_chinese_reply_word_known_misses(bridge: Bridge, name: str) -> None:
     assert bridge.chinese_word(name) == _ZH_MISSES[name]
+
+
+@pytest.mark.parametrize("name", sorted(_THINGS))
+def test_the_thing_sense_names_it(bridge: Bridge, name: str) -> None:
+    word = bridge.chinese_word(name)
+    assert word in _THINGS[name]
+    assert load_table().freq(word) > 0
+    assert name in bridge.english_names(word, [name, "box"])
 
 
 def test_rarer_senses_and_bound_characters_lose(bridge: Bridge) -> None:

@@ -17,15 +17,16 @@ potato of a table without sweet potatoes, while "thread spool", which WordNet la
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection, Iterable
+from collections.abc import Callable, Collection, Iterable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from sortbot.language.cedict import Cedict, Entry, load_cedict
+from sortbot.language.cedict import PERSON_SUFFIXES, Cedict, Entry, load_cedict, usage
 from sortbot.language.text import is_han
 
 if TYPE_CHECKING:
-    from sortbot.language.en.wordnet import WordNet
+    from sortbot.language.en.wordnet import Synset, SynsetKey, WordNet
+    from sortbot.language.zh.cilin import Cilin
 
 #: English nouns of groups: a classifier glossed with one also counts bunches (把 "bunch").
 _GROUP_NOUNS = frozenset(
@@ -38,6 +39,14 @@ _KIND_SENSES = 2
 #: A classifier given first to this many times fewer nouns than another of a noun's is that
 #: noun's special one (枝 2, 根 43 nouns): the commoner is said.
 _RARE_FACTOR = 4
+#: WordNet's lexicographer files of physical things (animal, artifact, body, food, object,
+#: plant, substance): the senses a thing on a table has.
+_THING_FILES = frozenset({5, 6, 8, 13, 17, 20, 27})
+#: How much commoner a word that mostly means something else (文件 "document; file") must be
+#: to outrank one that means the thing (锉刀 "file").
+_ELSEWHERE_FACTOR = 2000
+#: Cilin's major class of things (物: B); A is people, C time and space, D abstractions...
+_CILIN_THINGS = "B"
 
 
 def singulars(word: str) -> tuple[str, ...]:
@@ -90,6 +99,7 @@ class Bridge:
         self,
         index: Callable[[], Cedict] = load_cedict,
         wordnet: Callable[[], WordNet | None] | None = None,
+        cilin: Callable[[], Cilin | None] | None = None,
     ) -> None:
         self._index_of = index
         self._wordnet_of = wordnet or _default_wordnet
@@ -98,6 +108,10 @@ class Bridge:
         self._wn_loaded = False
         self._kind_memo: dict[tuple[str, str], bool] = {}
         self._primary_counts: dict[str, int] | None = None
+        self._fit_memo: dict[tuple[str, str], bool] = {}
+        self._cilin_of = cilin or _default_cilin
+        self._cilin_db: Cilin | None = None
+        self._cilin_loaded = False
 
     @property
     def index(self) -> Cedict:
@@ -212,29 +226,103 @@ class Bridge:
         return tuple(found)
 
     def chinese_word(self, name: str) -> str | None:
-        """The Chinese word for an English name: the headword a speaker would say for it (the
-        index ranks them), for the name as written, its singular, then a name written as one
-        word split in two ("pinecone": "pine cone", 松球; "paintbrush"). A single character
-        found first gives way to a word of several found for a later form: it is mostly bound
-        or literary. The plural is tried only when nothing else is found (面条 "noodles"): a
-        plural gloss may be another thing ("bowls", 滚球, the game)."""
+        """The Chinese word for an English name: the headword a speaker would say for it, for
+        the name as written, its singular, then a name written as one word split in two
+        ("pinecone": "pine cone", 松球; "paintbrush"). A single character found first gives way
+        to a word of several found for a later form: it is mostly bound or literary. A plural
+        gloss stands for the name when WordNet does not make the plural a thing of its own
+        (拖鞋 "slippers"; not "bowls", 滚球, the game).
+
+        Among a phrase's headwords one that mostly means something else counts
+        :data:`_ELSEWHERE_FACTOR` times less (see :meth:`_elsewhere`: 铰链 "hinge" over 枢纽
+        "hub; hinge; pivot", 锉刀 "file" over 文件 "document; file", 夹具 "clamp; fixture" over
+        钳子 "pliers; ...; clamp"); the rest is :func:`~sortbot.language.cedict.usage`. The
+        thing is the name's commonest WordNet sense that is a physical thing (an object on a
+        table is one: file, the cabinet or the tool, not the record)."""
+        senses = self._thing_senses(name)
         single = None
         for phrase in (*_ordered(forms(name)), *_split_compound(name)):
-            word = self._best(phrase)
+            word = self._best(phrase, senses)
             if word is not None and len(word) > 1:
                 return word
             single = single or word
-        return single or self._best(_plural(name))
+        return single or self._best(_plural(name), senses)
 
-    def _best(self, phrase: str) -> str | None:
-        """The first of the phrase's headwords that names it; a single character for which
-        it is no main sense gives way to a later word of several (轴 "axis; ...; spool", 线轴
-        "thread spool")."""
+    def _ranked(
+        self, phrases: Sequence[str], senses: frozenset[SynsetKey]
+    ) -> list[tuple[str, tuple[bool, bool, bool, float]]]:
+        """The headwords naming any of ``phrases`` (a gloss, or a gloss's head that stands for
+        it), best first: see :meth:`chinese_word`."""
+        rows: dict[str, tuple[bool, bool, bool, float]] = {}
+        for phrase in phrases:
+            for found in self.index.words_for(phrase):
+                word, _, gloss = found.partition("~")
+                if gloss and not self._head_stands(gloss, phrase):
+                    continue
+                entry = self.index.entry(word)
+                if entry is None:
+                    continue
+                at = next(
+                    (i for i, g in enumerate(entry.glosses) if forms(gloss or phrase) & forms(g)),
+                    len(entry.glosses),
+                )  # among its noun glosses; among all of them for usage (verbs count there)
+                pos = entry.positions[at] if at < len(entry.positions) else at
+                rank = (
+                    bool(gloss),
+                    entry.freq == 0,
+                    word.endswith(PERSON_SUFFIXES),
+                    -usage(word, entry.freq, pos, entry.classifiers)
+                    / (_ELSEWHERE_FACTOR if self._elsewhere(entry, gloss or phrase, senses) else 1),
+                )
+                rows[word] = min(rows.get(word, rank), rank)
+        return sorted(rows.items(), key=lambda r: (r[1], r[0]))
+
+    def _elsewhere(self, entry: Entry, phrase: str, senses: frozenset[SynsetKey]) -> bool:
+        """CEDICT says the word mostly means something else than the thing ``phrase`` names:
+        its main gloss is another thing (枢纽 "hub; hinge", 钳子 "pliers; ...; clamp", 文件
+        "document; file"), or the thing is physical and its other glosses are abstractions
+        that are not it (档案 "file; record; archive", 文档 "file; document"): Cilin files the
+        word among abstractions only, or, for a word Cilin lacks, WordNet's commonest sense of
+        each of those glosses is no physical thing."""
+        glosses = entry.glosses
+        if not glosses or not senses:
+            return False
+        if not self._fits(glosses[0], phrase, senses):
+            return True
+        others = [g for g in glosses[1:] if not self._fits(g, phrase, senses)]
+        if not others or not self._physical(senses):
+            return False
+        cilin = self._cilin()
+        classes = cilin.classes(entry.word) if cilin is not None else ()
+        if classes:
+            return not any(c.startswith(_CILIN_THINGS) for c in classes)
+        wn = self._wordnet()
+        return wn is not None and all(
+            synset.lexfile not in _THING_FILES
+            for g in others
+            for synset in wn.synsets(g.replace(" ", "_"), "n", limit=1)
+        )
+
+    def _physical(self, senses: frozenset[SynsetKey]) -> bool:
+        wn = self._wordnet()
+        return wn is not None and any(wn.synset(k).lexfile in _THING_FILES for k in senses)
+
+    def _cilin(self) -> Cilin | None:
+        if not self._cilin_loaded:
+            self._cilin_db, self._cilin_loaded = self._cilin_of(), True
+        return self._cilin_db
+
+    def _best(self, phrase: str, senses: frozenset[SynsetKey] = frozenset()) -> str | None:
+        """The first of the phrase's headwords (with its plural's, when WordNet does not make
+        the plural a thing of its own); a single character for which it is no main sense gives
+        way to a later word of several (轴 "axis; ...; spool", 线轴 "thread spool")."""
+        phrases = [phrase]
+        plural = _plural(phrase)
+        wn = self._wordnet()
+        if plural != phrase and wn is not None and not wn.synsets(plural.replace(" ", "_"), "n"):
+            phrases.append(plural)
         first = None
-        for found in self.index.words_for(phrase):
-            word, _, gloss = found.partition("~")
-            if gloss and not self._head_stands(gloss, phrase):
-                continue
+        for word, _ in self._ranked(phrases, senses):
             if first is None:
                 if len(word) > 1 or self._main_sense(word, phrase):
                     return word
@@ -242,6 +330,41 @@ class Bridge:
             elif len(word) > 1:
                 return word
         return first
+
+    def _thing_senses(self, name: str) -> frozenset[SynsetKey]:
+        """The WordNet noun senses of a name that are physical things (all of them when none
+        is): a thing on a table is an artifact, food, a plant... (file: the tool, the cabinet;
+        not the record)."""
+        wn = self._wordnet()
+        if wn is None:
+            return frozenset()
+        found: tuple[Synset, ...] = ()
+        for phrase in _ordered(forms(name)):
+            found = wn.synsets(phrase.replace(" ", "_"), "n")
+            if found:
+                break
+        things = [s.key for s in found if s.lexfile in _THING_FILES]
+        return frozenset((things or [s.key for s in found])[:1])
+
+    def _fits(self, gloss: str, phrase: str, senses: frozenset[SynsetKey]) -> bool:
+        """A gloss names what ``phrase`` names: it is the phrase, or a WordNet sense of it is
+        one of ``senses``, a synonym ("plumage" for a feather)."""
+        if forms(gloss) & forms(phrase):
+            return True
+        wn = self._wordnet()
+        if wn is None or not senses:
+            return False
+        key = (gloss, ",".join(sorted(f"{p}{o}" for p, o in senses)))
+        found = self._fit_memo.get(key)
+        if found is None:
+            mine = wn.synsets(_singular_phrase(gloss).replace(" ", "_"), "n") or wn.synsets(
+                gloss.replace(" ", "_"), "n"
+            )
+            found = any(
+                s.key in senses or any(wn.is_a(s.key, t, _KIND_STEPS) for t in senses) for s in mine
+            )
+            self._fit_memo[key] = found
+        return found
 
     def _main_sense(self, word: str, phrase: str) -> bool:
         glosses = self.glosses(word)
@@ -378,6 +501,18 @@ def _default_wordnet() -> WordNet | None:
     from sortbot.language.en.wordnet import WordNet, wordnet_available
 
     return WordNet() if wordnet_available() else None  # memory-mapped: opening is cheap
+
+
+def _default_cilin() -> Cilin | None:
+    # imported here: the Chinese package imports the lexicon, which holds a bridge
+    from sortbot import data_dir
+    from sortbot.language.errors import LanguageError
+    from sortbot.language.zh.cilin import load_cilin
+
+    try:
+        return load_cilin(data_dir() / "lexicon" / "cilin_ex.txt")
+    except LanguageError:
+        return None
 
 
 #: Per language of the reply: a name in the other script, and the bridge's word for it.
