@@ -496,6 +496,12 @@ def _question_role(roles: _Roles, c: Chunk, res: Resolution | None, role: Role) 
             roles.place = (c, res)
         return
     if role in ("thing", "unknown", "pronoun", "container") and roles.obj is None:
+        if res is not None and res.approximate:
+            # "how many watering cans are there?" beside a basket: the things asked about
+            # are the word's own, never the nearest container (which stands in for another
+            # container word only as a destination)
+            lemma = c.head_lemma or (c.head.lemma if c.head is not None else "")
+            res = Resolution("unknown", unknown=" ".join((*c.compound, lemma)))
         roles.obj = (c, res)
     elif roles.obj is not None and _same_head(roles.obj[0], c):
         roles.obj = (_merge(roles.obj[0], c), roles.obj[1])

@@ -1,0 +1,56 @@
+"""English dialogue kinds heldout13 showed (issue 9 §1), on a sewing table of our own.
+
+- A how-many question about a container word the scene lacks ("how many laundry bags?"
+  beside a box) counts that word's things, none here: the nearest container stands in for
+  another container word only as a destination.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, talk
+
+#: front row, left to right: 1 red, 2 white, 3 red, 4 blue, 5 red spools; back row: 6 big
+#: yellow button, 7 small yellow button, 8 a grey thimble; a wicker basket on the left (9), a
+#: green box on the right (10), a white tin at the back (11) holding a spool (12).
+_SEWING = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="spool" color="red" shape="cylinder" x="0.31" y="0.22" z="0.66" size="0.06"/>
+  <object id="2" name="spool" color="white" shape="cylinder" x="0.31" y="0.11" z="0.66" size="0.06"/>
+  <object id="3" name="spool" color="red" shape="cylinder" x="0.31" y="0.00" z="0.66" size="0.06"/>
+  <object id="4" name="spool" color="blue" shape="cylinder" x="0.31" y="-0.11" z="0.66" size="0.06"/>
+  <object id="5" name="spool" color="red" shape="cylinder" x="0.31" y="-0.22" z="0.66" size="0.06"/>
+  <object id="6" name="button" color="yellow" shape="cylinder" x="0.47" y="0.15" z="0.64" size="0.05"/>
+  <object id="7" name="button" color="yellow" shape="cylinder" x="0.47" y="0.02" z="0.63" size="0.03"/>
+  <object id="8" name="thimble" color="grey" shape="cylinder" x="0.47" y="-0.12" z="0.64" size="0.04"/>
+  <object id="9" name="basket" color="brown" shape="box" x="0.40" y="0.50" z="0.65" size="0.26"/>
+  <object id="10" name="box" color="green" shape="box" x="0.40" y="-0.50" z="0.65" size="0.26"/>
+  <object id="11" name="tin" color="white" shape="cylinder" x="0.78" y="0.00" z="0.65" size="0.28"/>
+  <object id="12" name="spool" color="red" shape="cylinder" x="0.78" y="0.03" z="0.66" size="0.06"/>
+</semantic_map>
+"""
+BASKET, BOX, TIN = 9, 10, 11
+
+
+@pytest.fixture(scope="module")
+def sewing() -> SemanticMap:
+    return parse_map(_SEWING)
+
+
+@pytest.mark.parametrize("asked", ["how many laundry bags are there?", "how many bins are there"])
+def test_a_how_many_question_counts_the_container_word_it_says(
+    session_en: SessionFactory, sewing: SemanticMap, asked: str
+) -> None:
+    (reply,) = talk(session_en, asked, scene=sewing)
+    assert reply.act == "inform", reply.text
+    assert reply.answer == {"count": 0}, reply.text
+    assert "no " in reply.text and "basket" not in reply.text, reply.text
+
+
+def test_a_how_many_question_about_a_container_there_counts_it(
+    session_en: SessionFactory, sewing: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "how many boxes are there?", scene=sewing)
+    assert reply.act == "inform" and reply.answer == {"count": 1}, reply.text
