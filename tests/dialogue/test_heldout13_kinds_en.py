@@ -3,6 +3,8 @@
 - A how-many question about a container word the scene lacks ("how many laundry bags?"
   beside a box) counts that word's things, none here: the nearest container stands in for
   another container word only as a destination.
+- Objects listed after a command, each after ", and" ("put A in X, and B, and C too"), are
+  more objects of that command, going where it says; none is dropped with its "and".
 """
 
 from __future__ import annotations
@@ -10,7 +12,7 @@ from __future__ import annotations
 import pytest
 
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: front row, left to right: 1 red, 2 white, 3 red, 4 blue, 5 red spools; back row: 6 big
 #: yellow button, 7 small yellow button, 8 a grey thimble; a wicker basket on the left (9), a
@@ -54,3 +56,20 @@ def test_a_how_many_question_about_a_container_there_counts_it(
 ) -> None:
     (reply,) = talk(session_en, "how many boxes are there?", scene=sewing)
     assert reply.act == "inform" and reply.answer == {"count": 1}, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("put the thimble in the box, and the big button, and the white spool too", {8, 6, 2}),
+        ("put the thimble in the box, and the blue spool", {8, 4}),
+        ("move the blue spool into the box, and the white one too", {4, 2}),
+        ("the thimble into the box, and the small button too, everything into the box", {8, 7}),
+    ],
+)
+def test_objects_listed_after_and_join_the_command_before(
+    session_en: SessionFactory, sewing: SemanticMap, say: str, moved: set[int]
+) -> None:
+    (reply,) = talk(session_en, say, scene=sewing)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (moved, {BOX}), reply.text

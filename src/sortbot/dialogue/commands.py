@@ -42,11 +42,16 @@ class Commands(Turns):
             # "…，不过只要红的": a contrast that narrows what came before, no command of its own
             excepting = excepting or any(s == 0 for s, _ in m.find(piece, m.restrict))
             # ("ok then a peach": a particle before "then" is no command of its own)
+            # ("put A in X, and B, and C too": an object said after ", and" is one more
+            # object of the command before it, never folded into it with its "and" lost)
             also = (
                 bool(pieces)
                 and has_content(self._lp(pieces[-1], self.vocab))
-                and self._after_then(text, piece, m)
-                and self._object_only(piece)
+                and (self._after_then(text, piece, m) or self._after_and(text, piece, m))
+                and (
+                    self._object_only(piece)
+                    or self._one_of_kind(self._lp(pieces[-1], self.vocab).obj, piece)
+                )
             )
             if (
                 pieces
@@ -483,6 +488,12 @@ class Commands(Turns):
         at = text.find(piece)
         before = text[:at].rstrip(" ,，;；")
         return at > 0 and any(e == len(before) for _, e in m.find(text, m.then))
+
+    def _after_and(self, text: str, piece: str, m: Markers) -> bool:
+        """``piece`` follows an "and" said after a clause break in ``text`` ("…, and B")."""
+        at = text.find(piece)
+        before = text[:at].rstrip(" ,，;；")
+        return at > 0 and any(e == len(before) for _, e in m.find(text, m.ands))
 
     def _shares_destination(self, left: str, gapped: str, m: Markers) -> bool:
         """ "put the lemon and the banana in the box": a command with a verb and an object but
