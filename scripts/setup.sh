@@ -48,6 +48,7 @@ command -v pyenv >/dev/null 2>&1 && pyenv rehash || true
 # Index CC-CEDICT (the Chinese-English bridge) and the Cilin thesaurus into the cache now, not
 # at the first Chinese session.
 "$PY" -c "from sortbot.language.cedict import load_cedict; load_cedict()" || echo "(CC-CEDICT: indexed on first use)"
+"$PY" -c "from sortbot.language.zh.pinyin import load_pinyin; load_pinyin()" || echo "(pinyin readings: indexed on first use)"
 "$PY" -c "from sortbot.language.zh import ChineseLanguage; ChineseLanguage()" || echo "(Cilin: indexed on first use)"
 # Byte-compile the package: a shell with PYTHONDONTWRITEBYTECODE set would otherwise compile
 # every module again on each start (half a second of a session's start).

@@ -14,9 +14,11 @@ from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.holds import read_holds, with_holds
+from sortbot.language.zh.homophones import repair
 from sortbot.language.zh.labels import L, label_tokens
 from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
 from sortbot.language.zh.names import Resolver
+from sortbot.language.zh.pinyin import load_pinyin
 from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
 from sortbot.language.zh.slots import fill
 from sortbot.language.zh.tokens import Tagger, central_index, normalise
@@ -144,7 +146,7 @@ class ChineseLanguage:
         return sentence_similarity(s1, s2, self.word_similarity)
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
-        text = self._without_address(normalise(text), vocab)
+        text = self._without_address(self._retyped(normalise(text), vocab), vocab)
         told, held = read_holds(text, lambda word: self._held(word, vocab))
         marked, marks = read_landmarks(
             told, lambda words: self._landmark(words, vocab), vocab.containers
@@ -161,6 +163,18 @@ class ChineseLanguage:
         parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
         return with_holds(parse, held)
+
+    def _retyped(self, text: str, vocab: Vocabulary) -> str:
+        """``text`` with the homophones a pinyin input method slipped in read as the words of
+        ours they sound like (茶叶灌 -> 茶叶罐, 做边 -> 左边; :mod:`homophones`)."""
+        tagger, table, pinyin = self._tagger_for(vocab), load_table(), load_pinyin()
+        fixed, _ = repair(
+            text,
+            tagger.knows,
+            table.freq,
+            pinyin.homophones,
+        )
+        return fixed
 
     def _without_address(self, text: str, vocab: Vocabulary) -> str:
         """``text`` without a form of address said apart from the request (师傅，… ; …，老板):

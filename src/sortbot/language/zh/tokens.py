@@ -129,6 +129,10 @@ class Tagger:
         out._tags = {**dict.fromkeys(sorted(han), _KIND_TAGS["names"]), **self._tags}
         return out
 
+    def knows(self, word: str) -> bool:
+        """``word`` is one of ours: the lexicon's, a word list's or the scene's."""
+        return word.lower() in self._tags
+
     def tokens(self, text: str) -> tuple[Token, ...]:
         """All tokens of ``text`` (punctuation included, whitespace dropped)."""
         out: list[Token] = []

@@ -1,0 +1,100 @@
+"""Typing slips of a pinyin input method: one character picked for a homophone (茶叶灌 for
+茶叶罐, 做边 for 左边, 摇控器 for 遥控器).
+
+A run of characters that is no word is read as the word the robot knows (the lexicon, the word
+lists, the scene's names) that sounds the same, tones aside, and differs in exactly one
+character, when exactly one such word exists. A known word is never changed, nor a run that
+cuts across a word (色篮 in 蓝色篮子, 白数 in 白数据线, 拿两 in 拿两个), nor a character that is
+a word of ours by itself (拿 in 拿几个 stays, though 哪几个 sounds the same). A run jieba's dictionary holds is read again only when the
+word it sounds like is far more common (its corpus has 摇控器 3 times, 遥控器 43): the slip is
+then the likelier reading by a wide margin, as a noisy channel would say.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from sortbot.language.text import is_han
+
+#: Longest and shortest run read again (a name of one character is too easily misheard).
+LONGEST, SHORTEST = 4, 2
+#: How much more common than a dictionary word its homophone must be to be read instead.
+MORE_COMMON = 10
+
+
+@dataclass(frozen=True)
+class Repair:
+    """``said`` at ``start`` of the text, read as ``meant``."""
+
+    start: int
+    said: str
+    meant: str
+
+
+def repair(
+    text: str,
+    known: Callable[[str], bool],
+    freq: Callable[[str], int],
+    homophones: Callable[[str], frozenset[str]],
+) -> tuple[str, tuple[Repair, ...]]:
+    """``text`` with each slip read as the word meant, and the repairs made.
+
+    ``known``: a word the robot understands; ``freq``: a word's count in jieba's dictionary (0
+    when it holds none); ``homophones``: the characters read like one.
+
+    >>> words = {"左边", "盒子"}
+    >>> sounds = {"做": frozenset("左作"), "和": frozenset("盒河")}
+    >>> repair("放做边的和子里", words.__contains__, lambda w: 0,
+    ...        lambda ch: sounds.get(ch, frozenset()))[0]
+    '放左边的盒子里'
+    """
+    covered = _word_spans(text, lambda w: known(w) or freq(w) > 0)
+    out, repairs, i = [], [], 0
+    while i < len(text):
+        found = _slip_at(text, i, covered, known, freq, homophones)
+        if found is None:
+            out.append(text[i])
+            i += 1
+            continue
+        repairs.append(Repair(i, text[i : i + len(found)], found))
+        out.append(found)
+        i += len(found)
+    return "".join(out), tuple(repairs)
+
+
+def _word_spans(text: str, is_word: Callable[[str], bool]) -> list[tuple[int, int]]:
+    return [
+        (i, i + n)
+        for n in range(SHORTEST, LONGEST + 2)
+        for i in range(len(text) - n + 1)
+        if is_word(text[i : i + n])
+    ]
+
+
+def _slip_at(
+    text: str,
+    i: int,
+    covered: list[tuple[int, int]],
+    known: Callable[[str], bool],
+    freq: Callable[[str], int],
+    homophones: Callable[[str], frozenset[str]],
+) -> str | None:
+    for n in range(LONGEST, SHORTEST - 1, -1):
+        run = text[i : i + n]
+        if len(run) < n or not is_han(run) or known(run):
+            continue
+        if any(a < i + n and i < b and not (i <= a and b <= i + n) for a, b in covered):
+            continue  # cuts across a word
+        meant = {
+            run[:k] + ch + run[k + 1 :]
+            for k in range(n)
+            if not known(run[k])
+            for ch in homophones(run[k])
+            if known(run[:k] + ch + run[k + 1 :])
+        }
+        seen = freq(run)
+        meant = {m for m in meant if not seen or freq(m) > MORE_COMMON * seen}
+        if len(meant) == 1:
+            return meant.pop()
+    return None
