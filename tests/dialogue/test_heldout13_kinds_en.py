@@ -5,6 +5,9 @@
   another container word only as a destination.
 - Objects listed after a command, each after ", and" ("put A in X, and B, and C too"), are
   more objects of that command, going where it says; none is dropped with its "and".
+- A self-repair that says the whole noun phrase again ("the spool at the front left into the
+  basket, oh wait, the blue spool") replaces the withdrawn phrase, its place too; one without
+  its noun ("…, sorry, on the right") restates only what it says.
 """
 
 from __future__ import annotations
@@ -73,3 +76,22 @@ def test_objects_listed_after_and_join_the_command_before(
     (reply,) = talk(session_en, say, scene=sewing)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == (moved, {BOX}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        # the spool first said is on the left; the blue one is not: its place goes too
+        ("put the spool on the left into the basket, oh wait, the blue spool, sorry", {4}),
+        ("move the red spool on the left to the basket - I mean the blue spool", {4}),
+        ("put the button on the right in the basket, no wait, the big button", {6}),
+        # no noun said again: the place alone is restated, the rest of the phrase stands
+        ("put the big button on the right, sorry, on the left, in the basket", {6}),
+    ],
+)
+def test_a_repair_saying_the_noun_again_replaces_the_whole_phrase(
+    session_en: SessionFactory, sewing: SemanticMap, say: str, moved: set[int]
+) -> None:
+    (reply,) = talk(session_en, say, scene=sewing)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (moved, {BASKET}), reply.text
