@@ -14,10 +14,13 @@ from typing import Any
 
 from sortbot import data_dir
 from sortbot.datafile import read_json_object
-from sortbot.language.bridge import Bridge, singulars
+from sortbot.language.bridge import Bridge, forms, singulars
 from sortbot.language.errors import LanguageError
+from sortbot.language.text import is_han
 
 KINDS = ("colors", "sizes", "locations", "names")
+#: Chinese nominal suffixes: 桶子 and 桶, 盘儿 and 盘 are one noun (see ``Lexicon.lookup``).
+NOUN_SUFFIXES = ("子", "儿")
 
 
 @dataclass(frozen=True)
@@ -59,6 +62,7 @@ class Lexicon:
                     for w in dict.fromkeys((key, *words) if lang == "en" else words):
                         self._index.setdefault((lang, w.lower()), []).append(concept)
         self._add_colour_forms()
+        self._suffixed: dict[str, tuple[Concept, ...]] = {}  # lookup's memo of suffix forms
 
     def _add_colour_forms(self) -> None:
         """A Chinese colour is said with or without 色 (金色 / 金, 银 / 银色): each form the
@@ -71,7 +75,7 @@ class Lexicon:
                     other = w + "色"
                 else:
                     continue
-                if not self.lookup(other, "zh", "colors"):
+                if not any(c.kind == "colors" for c in self._index.get(("zh", other), ())):
                     self._index.setdefault(("zh", other), []).append(concept)
 
     @classmethod
@@ -81,8 +85,38 @@ class Lexicon:
 
     def lookup(self, word: str, lang: str, kind: str | None = None) -> tuple[Concept, ...]:
         """Concepts a word can mean in ``lang`` (optionally of one kind)."""
-        found = self._index.get((lang, word.lower()), [])
-        return tuple(c for c in found if kind is None or c.kind == kind)
+        w = word.lower()
+        found = self._index.get((lang, w))
+        if found is None and lang == "zh":
+            suffixed = self._suffixed.get(w)
+            if suffixed is None:
+                suffixed = self._suffixed[w] = self._suffix_form(w)
+            return tuple(c for c in suffixed if kind is None or c.kind == kind)
+        return tuple(c for c in found or () if kind is None or c.kind == kind)
+
+    def _suffix_form(self, word: str) -> tuple[Concept, ...]:
+        """The nouns ``word`` is a form of with or without a nominal suffix (桶子 for the
+        file's 桶, 盘 for its 盘子, 盖儿 for 盖子): a Chinese noun is said with 子 or 儿 or
+        without, one word. Only where CC-CEDICT does not make ``word`` a different word: it
+        lacks it (桶子), or one of its glosses is the noun's English word (瓶 "bottle" for
+        瓶子); 本 "root" is not 本子, a notebook. Without CC-CEDICT, none."""
+        if self.bridge is None or word in NOUN_SUFFIXES or not is_han(word):
+            return ()
+        if word.endswith(NOUN_SUFFIXES) and len(word) > 1:  # 盖儿: 盖, 盖子
+            others = [word[:-1], *(word[:-1] + s for s in NOUN_SUFFIXES if s != word[-1])]
+        else:
+            others = [word + suffix for suffix in NOUN_SUFFIXES]
+        glosses = set(self.bridge.glosses(word))
+        known = self.bridge.entry(word) is not None
+        out: list[Concept] = []
+        for other in others:
+            for c in self._index.get(("zh", other), []):
+                if c.kind not in ("names", "categories") or c in out:
+                    continue
+                english = {f for w in (c.key, *c.words.get("en", ())) for f in forms(w)}
+                if not known or glosses & english:
+                    out.append(c)
+        return tuple(out)
 
     def is_shade(self, word: str) -> bool:
         """A colour word that names a shade of its concept ("teal" of cyan), not the colour

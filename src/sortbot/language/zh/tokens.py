@@ -136,7 +136,8 @@ class Tagger:
     def tokens(self, text: str) -> tuple[Token, ...]:
         """All tokens of ``text`` (punctuation included, whitespace dropped)."""
         out: list[Token] = []
-        for word, tag in self._split_guesses(self._segmenter.cut(normalise(text))):
+        words = self._with_erhua(self._segmenter.cut(normalise(text)))
+        for word, tag in self._split_guesses(words):
             if not word.strip():
                 continue
             lemma = word.lower()
@@ -145,6 +146,27 @@ class Tagger:
                 pos = "NOUN"  # jieba tags 信封 (envelope) a verb
             out.append(Token(word, lemma, pos))
         return tuple(out)
+
+    def _with_erhua(self, words: list[tuple[str, str | None]]) -> list[tuple[str, str | None]]:
+        """A lone 儿 jieba cut off a noun joins it again (桶 儿 -> 桶儿, 放盘 儿 -> 放 盘儿):
+        the longest end of the word before it that is a noun with 儿 (the lexicon's, or its
+        form without a suffix) takes it; what is left of that word is cut again."""
+        out: list[tuple[str, str | None]] = []
+        for word, tag in words:
+            if word != "儿" or not out:
+                out.append((word, tag))
+                continue
+            before = out[-1][0]
+            for cut in range(len(before)):
+                noun, rest = before[cut:] + word, before[:cut]
+                if is_han(noun) and self._lexicon.lookup(noun, "zh", "names"):
+                    out.pop()
+                    out.extend(self._segmenter.cut(rest) if rest else ())
+                    out.append((noun, "n"))
+                    break
+            else:
+                out.append((word, tag))
+        return out
 
     def _split_guesses(
         self, words: Iterable[tuple[str, str | None]]
