@@ -26,6 +26,7 @@ _KEYS = (
     "all_words",
     "then",
     "and",
+    "and_not",
     "other",
     "unhandled",
     "unhandled_ok",
@@ -106,6 +107,8 @@ class Markers:
     #: a question of where something goes ("where should the mask go", "where do I want
     #: it", 口罩放哪儿): answered by the user in the same breath, it is their request
     where_goes: tuple[str, ...] = ()
+    #: words that hold an "and" marker and are no "and" (同一个 "the same", 不同, 跟前)
+    and_not: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -265,6 +268,7 @@ def markers(lang: str) -> Markers:
         lists["withdraw"],
         lists["only"],
         lists["where_goes"],
+        lists["and_not"],
     )
 
 
@@ -423,8 +427,18 @@ def _breaks(text: str) -> list[tuple[int, int]]:
 
 
 def joined_by_and(text: str, m: Markers) -> tuple[int, int] | None:
-    """Where an "and" joins two phrases inside one piece (not at its start)."""
+    """Where an "and" joins two phrases inside one piece (not at its start); a marker inside
+    a word that is no "and" (放进同一个盒子: "the same") joins nothing.
+
+    >>> joined_by_and("把苹果同梨放进盒子", markers("zh"))
+    (3, 4)
+    >>> joined_by_and("把苹果放进同一个盒子", markers("zh")) is None
+    True
+    """
+    words = m.find(text, m.and_not)
     for s, e in m.find(text, m.ands):
+        if any(ws <= s and e <= we for ws, we in words):
+            continue
         if text[:s].strip() and text[e:].strip():
             return s, e
     return None

@@ -68,6 +68,7 @@ class _Phrase:
     only: bool = False  # said after 只要 / 只拿 (樱桃，不过只要红的): every one of those
     ba: bool = False  # the object of 把 (把火龙果放进篮子里): definite, its number unsaid
     inside: bool = False  # closed by 里 / 里面 (篮子里, 红色的那个里面): the inside of a thing
+    joined: bool = False  # joined to the phrase before or after it by "and" (蛋挞同月饼)
 
     @property
     def empty(self) -> bool:
@@ -155,7 +156,15 @@ def fill(
     roles: dict[Role, list[_Phrase]] = {"obj": [], "dest": [], "ask": []}
     content = sum(1 for lab in live if lab.label not in (L.PUNCT, L.QUAL, L.FUNC, L.DE))
     for ph in phrases:
-        if ph.ref is not None and ph.ref.kind == "unknown" and not _on_topic(ph, sort_cue, asking):
+        # 蛋挞同月饼: a noun joined by "and" to a thing of the table's names a thing too
+        listed = ph.joined and any(
+            o.joined and o.ref is not None and o.ref.kind == "name" for o in phrases
+        )
+        if (
+            ph.ref is not None
+            and ph.ref.kind == "unknown"
+            and not (listed or _on_topic(ph, sort_cue, asking))
+        ):
             unknown.append(ph.ref.word)
             ph.ref = None
         if ph.empty or (
@@ -596,6 +605,7 @@ class _Chunker:
         self.other = False  # 另 was said: the next phrase is "the other one"
         self.only = False  # 只要 / 只拿 was said in this clause
         self.ba = False  # 把 was said in this clause
+        self.joined = False  # an "and" was said after the last phrase: the next is joined
 
     def step(self, i: int, t: Token, lab: Label) -> None:
         k = lab.label
@@ -618,6 +628,11 @@ class _Chunker:
                 last.also = True
         if lab.negated:
             self.close()
+            return
+        if t.lemma in self.lists.conjunctions and k is L.FUNC:
+            self.close()
+            if self.phrases:
+                self.phrases[-1].joined = self.joined = True
             return
         if t.lemma.startswith(_OTHER) and k in (L.WORD, L.FUNC, L.OTHER):
             self.other = True  # 另一根香蕉, 另外那个, 另一边的篮子: its phrase is "the other"
@@ -648,7 +663,11 @@ class _Chunker:
         self.cur = None
 
     def _open(self) -> _Phrase:
-        self.cur = self.cur or _Phrase(self.ctx, epoch=self.epoch, only=self.only, ba=self.ba)
+        if self.cur is None:
+            self.cur = _Phrase(
+                self.ctx, epoch=self.epoch, only=self.only, ba=self.ba, joined=self.joined
+            )
+            self.joined = False
         return self.cur
 
     def _verb_next(self, i: int) -> bool:

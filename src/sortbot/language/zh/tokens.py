@@ -79,6 +79,7 @@ _LIST_TAGS = {
     "corrections": "l", "any_choice": "l", "ask_cues": "v", "dest_markers": "p",
     "postpositions": "f", "ba": "p", "demonstratives": "r", "pronouns": "r", "measure_words": "q",
     "degree": "d", "attribute_nouns": "n", "modal_verbs": "v", "all": "d",
+    "conjunctions": "c",
 }  # fmt: skip
 
 
@@ -113,6 +114,7 @@ class Tagger:
         self._segmenter = Segmenter(table, {**defaults, **overrides}, overrides)
         self._tags: Mapping[str, str] = {**defaults, **overrides}
         self._overrides: Mapping[str, str] = overrides
+        self._function_words = lists.all_words()
 
     def with_names(self, names: Iterable[str]) -> Tagger:
         """A copy whose segmentation keeps each Chinese name of ``names`` (a scene's objects
@@ -204,12 +206,30 @@ class Tagger:
                 yield stem, tag  # 沙锤放: a noun jieba lacks, guessed together with its verb
                 yield tail, self._tags.get(tail)
                 continue
+            joined = self._conjunction_glued(word) if tag is None else None
+            if joined:
+                # 蛋挞同 | 月饼, 同梨: jieba's guess of a noun glued to the "and" after or
+                # before it (southern 同 is no word of its dictionary's between nouns)
+                yield from ((p, self._tags.get(p)) for p in joined)
+                continue
             if tag is None and len(word) > 1 and is_han(word) and word not in self._cilin:
                 parts = self._cover(word)
                 if parts:
                     yield from ((p, self._tags.get(p)) for p in parts)
                     continue
             yield word, tag
+
+    def _conjunction_glued(self, word: str) -> tuple[str, str] | None:
+        """A guessed word that is a one-character conjunction and a noun of one character
+        or more (蛋挞同 -> 蛋挞 同, 同梨 -> 同 梨); None for any other word."""
+        if len(word) < 2 or not is_han(word):
+            return None
+        ands, function = self._lists.conjunctions, self._function_words
+        if word[-1] in ands and word[:-1] not in function:
+            return word[:-1], word[-1]
+        if word[0] in ands and word[1:] not in function:
+            return word[0], word[1:]
+        return None
 
     def _only_a_noun(self, word: str) -> bool:
         """CC-CEDICT gives the word noun senses only (信封 "envelope", no "to ...")."""

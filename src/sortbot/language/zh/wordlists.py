@@ -55,6 +55,7 @@ class WordLists:
     location_prefixes: frozenset[str]
     attribute_nouns: frozenset[str]
     stopwords: frozenset[str]
+    conjunctions: frozenset[str]  # 和, 跟, southern 同: "and" between two noun phrases
     modal_verbs: frozenset[str]
     name_threshold: float
     name_margin: float
