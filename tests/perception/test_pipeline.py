@@ -466,3 +466,40 @@ def test_the_recognition_pool_has_the_threads_asked_each_time() -> None:
     assert _most_at_once(3, 4) == 3
     assert _most_at_once(2, 4) == 2
     assert _pool(3) is _pool(3) and _pool(2) is not _pool(3)
+
+
+@pytest.mark.parametrize(
+    ("container", "content"),
+    [
+        # a silver can standing in a gray bin (held-out desk): one cluster with the bin
+        (("bin", "gray", 0.35, -0.55, 0.28), ("can", "silver", 0.36, -0.55, 0.12)),
+        # a banana in a brown box (held-out market): one cluster with the box
+        (("box", "brown", 0.78, 0.05, 0.24), ("banana", "yellow", 0.79, 0.08, 0.18)),
+    ],
+)
+def test_what_lies_in_a_container_of_a_near_colour_is_found(
+    container: tuple[str, str, float, float, float], content: tuple[str, str, float, float, float]
+) -> None:
+    """Where an object meets a container of a near colour the voxels blend the two, and the
+    clustering joined them: the container was accepted and its contents lost. The points its
+    posed model does not cover are recognised, on its floor."""
+    pytest.importorskip("pybullet")
+    from sortbot.sim.camera import KinectCamera
+    from sortbot.sim.world import World
+
+    objs = tuple(
+        SceneObject(k + 1, name, color, "box", x, y, 0.7, size)
+        for k, (name, color, x, y, size) in enumerate((container, content))
+    )
+    with World(SemanticMap(objects=objs)) as world:
+        world.settle()
+        truth = world.truth()
+        assert world.container_of(2) == 1
+        frame = KinectCamera().render(world, seed=5).frame
+    seen = perceive(frame, load_models()).map
+    assert len(seen) == 2
+    for t in truth:
+        s = min(seen, key=lambda o: float(np.linalg.norm(np.array(o.xyz) - np.array(t.xyz))))
+        assert (s.name, s.color) == (t.name, t.color)
+        assert s.size == pytest.approx(t.size, rel=0.1)
+        assert np.linalg.norm(np.array(s.xyz) - np.array(t.xyz)) < 0.015

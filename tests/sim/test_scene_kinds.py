@@ -45,6 +45,32 @@ def test_kinds_hold_what_they_name() -> None:
     assert any(p <= names for p in pairs)
 
 
+def test_container_scenes_hold_what_tables_hold() -> None:
+    """Every container class, objects of other shapes than fruit in them, against walls."""
+    classes: set[str] = set()
+    shapes: set[str] = set()
+    against = 0
+    for seed in range(12):
+        scene = scene_of_kind("containers", seed)
+        boxes = [o for o in scene if OBJECT_CLASSES[o.name].container is not None]
+        classes |= {b.name for b in boxes}
+        for b in boxes:
+            spec = OBJECT_CLASSES[b.name].container
+            assert spec is not None
+            ex, ey, _ = OBJECT_CLASSES[b.name].geometry(b.size).extents
+            for o in scene:
+                if o in boxes or abs(o.x - b.x) > ex / 2 or abs(o.y - b.y) > ey / 2:
+                    continue
+                shapes.add(o.shape)
+                r = OBJECT_CLASSES[o.name].geometry(o.size).extents[0] / 2
+                room = (ex / 2 - spec.wall - abs(o.x - b.x), ey / 2 - spec.wall - abs(o.y - b.y))
+                assert min(room) > 0.0  # inside its walls
+                against += min(room) < r + 0.01 and not OBJECT_CLASSES[o.name].elongated
+    assert classes == {"basket", "bin", "box", "tray"}
+    assert {"sphere", "cylinder"} <= shapes and len(shapes) >= 3
+    assert against >= 5
+
+
 def test_lying_scenes_hold_objects_off_their_upright_pose() -> None:
     pytest.importorskip("pybullet", reason="rests are found in the simulator")
     from sortbot.sim.rest import euler_matrix

@@ -33,7 +33,7 @@ from sortbot.perception.plane import Plane
 from sortbot.perception.recognise import recognise
 from sortbot.perception.records import Detection
 from sortbot.perception.resolve import free_space, merge, one_per_place
-from sortbot.perception.split import join_pieces, split_rejected
+from sortbot.perception.split import container_contents, join_pieces, split_rejected
 from sortbot.perception.verify import intrinsics_from_cloud
 from sortbot.scene import SceneObject, SemanticMap, kinect_to_robot
 from sortbot.sensor import Mount, RGBDFrame
@@ -146,6 +146,7 @@ def _perceive(
     raw = [free_space(d, ctx) for d in raw]
     raw = join_pieces(raw, scene.clusters, ctx)  # one object the camera sees in two pieces
     detections, clusters = split_rejected(raw, scene.clusters, ctx)
+    detections, clusters = container_contents(detections, clusters, ctx)  # a can in a bin
     detections = merge(detections, clusters, ctx)
     detections = [free_space(d, ctx) for d in detections]  # the parts split and merged too
     detections = one_per_place(detections, clusters, ctx)

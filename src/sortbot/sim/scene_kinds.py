@@ -3,7 +3,9 @@ per seed, each built on :func:`~sortbot.sim.random_scene.random_scene`'s two con
 
 - ``random``: the benchmark's usual random scene (3-8 objects of the common classes).
 - ``crowded``: 14-16 loose objects.
-- ``containers``: 1-3 objects lying in each container (its walls hide part of them).
+- ``containers``: 1-4 objects of any loose class lying in each of two containers of any
+  class (basket, box, tray, bin), colour and size, half of them against a wall (its walls
+  hide part of them; a silver can in a gray bin, a banana in a brown box).
 - ``edge``: 2-4 objects the image border cuts (30-70 % of their width in view), beside others.
 - ``angled``: the elongated classes at any yaw, touching often.
 - ``sizes``: every class at the smallest or largest size it comes in.
@@ -17,7 +19,7 @@ per seed, each built on :func:`~sortbot.sim.random_scene.random_scene`'s two con
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Literal, get_args
 
 import numpy as np
@@ -79,10 +81,14 @@ def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> Sem
         spot: tuple[float, float] | None = None,
         inside: bool = False,
         rest: Rest | None = None,
+        turn: float | None = None,
     ) -> bool:
         """Place one object (at ``spot``, else anywhere in the area) clear of the others and,
-        unless it goes ``inside`` one, of the containers; in ``rest`` (at any yaw) if given."""
+        unless it goes ``inside`` one, of the containers; in ``rest`` (at any yaw) if given;
+        an elongated one at yaw ``turn`` if given, else at any."""
         yaw = float(rng.uniform(0.0, math.pi)) if cls.elongated else 0.0
+        if turn is not None and cls.elongated:
+            yaw = turn
         fp = _footprint(cls, size, yaw)
         if rest is not None:
             yaw = round(float(rng.uniform(-math.pi, math.pi)), 4)
@@ -93,21 +99,18 @@ def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> Sem
             others = placed if inside else placed + walls
             if all(gap(cand, p) >= MIN_GAP for p in others):
                 placed.append(cand)
-                loose.append(_loose(cls, color, size, cand, yaw, rest))
+                loose.append(_loose(cls, color, size, cand, yaw, rest, inside))
                 return True
             if spot is not None:
                 return False
         return False
 
     if kind == "containers":
+        containers = [_any_container(rng, c) for c in containers]
+        walls = [_footprint_of(o) for o in containers]
         for c in containers:
-            inner = OBJECT_CLASSES[c.name].geometry(c.size).extents
-            for _ in range(int(rng.integers(1, 4))):
-                cls, color, size = _draw(rng, ("apple", "orange", "lemon", "peach", "plum", "egg"))
-                half = [e / 2 - 0.012 - size / 2 for e in inner[:2]]
-                x = c.x + float(rng.uniform(-half[0], half[0]))
-                y = c.y + float(rng.uniform(-half[1], half[1]))
-                put(cls, color, size, (x, y), inside=True)
+            for _ in range(int(rng.integers(1, 5))):
+                _put_inside(rng, c, put)
         for _ in range(int(rng.integers(2, 5))):
             put(*_draw(rng, LOOSE_COMMON))
     elif kind == "edge":
@@ -162,6 +165,60 @@ def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> Sem
     return SemanticMap(objects=tuple(objects))
 
 
+def _any_container(rng: np.random.Generator, base: SceneObject) -> SceneObject:
+    """A container of any class, colour and size in ``base``'s place (random scenes hold
+    baskets and boxes only; tables hold trays and bins too)."""
+    cls = OBJECT_CLASSES[str(rng.choice(CONTAINERS))]
+    band = cls.sizes[str(rng.choice(sorted(cls.sizes)))]
+    size = round(float(rng.uniform(*band)), 3)
+    z = TABLE.top + cls.geometry(size).extents[2] / 2
+    color = str(rng.choice(sorted(cls.colors)))
+    return SceneObject(
+        id=1, name=cls.name, color=color, shape=cls.shape, x=base.x, y=base.y, z=z, size=size
+    )
+
+
+def _put_inside(
+    rng: np.random.Generator,
+    box: SceneObject,
+    put: Callable[..., bool],
+) -> bool:
+    """One object of any loose class that fits into the container ``box``, at any yaw when
+    elongated, against one of its walls half of the time (as people put things into one)."""
+    spec = OBJECT_CLASSES[box.name].container
+    assert spec is not None
+    ex, ey, _ = OBJECT_CLASSES[box.name].geometry(box.size).extents
+    inner = (ex / 2 - spec.wall - 0.002, ey / 2 - spec.wall - 0.002)
+    for _ in range(20):
+        cls, color, size = _draw(rng, LOOSE)
+        yaw = float(rng.uniform(0.0, math.pi)) if cls.elongated else 0.0
+        hx, hy = _half_extents(_footprint(cls, size, yaw))
+        room = (inner[0] - hx, inner[1] - hy)
+        if min(room) <= 0.0:
+            continue  # too large for this container: another class
+        x = float(rng.uniform(-room[0], room[0]))
+        y = float(rng.uniform(-room[1], room[1]))
+        if rng.random() < 0.5:  # against a wall
+            if rng.random() < 0.5:
+                x = room[0] * float(rng.choice((-1.0, 1.0)))
+            else:
+                y = room[1] * float(rng.choice((-1.0, 1.0)))
+        return put(cls, color, size, (box.x + x, box.y + y), inside=True, turn=yaw)
+    return False
+
+
+def _half_extents(fp: Footprint) -> tuple[float, float]:
+    """Half the sides of the axis-aligned box that holds a footprint."""
+    if fp.round:
+        return fp.half
+    c, s = abs(math.cos(fp.yaw)), abs(math.sin(fp.yaw))
+    return c * fp.half[0] + s * fp.half[1], s * fp.half[0] + c * fp.half[1]
+
+
+#: A container's floor (its wall's thickness): what lies in one is put down on it.
+_FLOOR = max(c.container.wall for c in OBJECT_CLASSES.values() if c.container is not None)
+#: The container classes (a random scene's two are baskets or boxes).
+CONTAINERS = tuple(sorted(n for n, c in OBJECT_CLASSES.items() if c.container is not None))
 #: The classes ordinary scenes hold (random scenes' own).
 LOOSE_COMMON = ("apple", "orange", "lemon", "banana", "pear", "can", "cube")
 
@@ -185,9 +242,16 @@ def _footprint_of(o: SceneObject) -> Footprint:
 
 
 def _loose(
-    cls: ObjectClass, color: str, size: float, fp: Footprint, yaw: float, rest: Rest | None = None
+    cls: ObjectClass,
+    color: str,
+    size: float,
+    fp: Footprint,
+    yaw: float,
+    rest: Rest | None = None,
+    inside: bool = False,
 ) -> SceneObject:
-    z = TABLE.top + cls.geometry(size).extents[2] / 2 + 0.0005
+    floor = TABLE.top + (_FLOOR if inside else 0.0)  # a container's floor is above the table
+    z = floor + cls.geometry(size).extents[2] / 2 + 0.0005
     extra = {"yaw": f"{yaw:.4f}"} if cls.elongated else {}
     if rest is not None:
         z = TABLE.top + rest.height * size + 0.0005
