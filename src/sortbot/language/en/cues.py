@@ -58,7 +58,8 @@ def read_cues(
     repairs = _repairs(ws, norms, words, used)
     for start, end in repairs:
         used.update(range(start, end))
-    asks = spans(words.asking.find(norms))
+    # a filler or an aside asks nothing: "i wonder if you could put ...", "oh, what is it"
+    asks = [m for m in spans(words.asking.find(norms)) if not _quiet(ws, m)]
     for m in asks:
         used.update(range(m.start, m.end))
     interrogative, at = _interrogative(ws, norms, words, asks, question, frozenset(proposed))
@@ -165,7 +166,9 @@ def _yes_no(
     denies = [
         m
         for m in words.deny.find(norms)
-        if not any(k in used for k in range(m.start, m.end)) and (not question or m.start == first)
+        if not any(k in used for k in range(m.start, m.end))
+        and (not question or m.start == first)
+        and not _quiet(ws, m)  # "if it is no trouble"
     ]
     if affirm is None and denies:
         affirm = False
@@ -265,7 +268,7 @@ def _interrogative(
     found: list[tuple[bool, Match[str]]] = []
     for m in words.interrogatives.find(norms):
         i = m.start
-        if i in proposed:
+        if i in proposed or _quiet(ws, m):
             continue  # "what about the big ones": a proposal, not a question
         prev = _prev_content(ws, i)
         clause_start = prev is None or ws[prev].punct or ws[prev].pos in ("CONJ", "INTJ")
@@ -284,6 +287,11 @@ def _interrogative(
         return None, None
     best = next((m for strong, m in found if strong), found[0][1])
     return best.value, best.start  # type: ignore[return-value]
+
+
+def _quiet(ws: tuple[Word, ...], m: Match[bool] | Match[str]) -> bool:
+    """Every word of the match is a global qualifier (a filler, an aside)."""
+    return all(ws[k].qualifier for k in range(m.start, m.end))
 
 
 def _prev_content(ws: tuple[Word, ...], i: int) -> int | None:

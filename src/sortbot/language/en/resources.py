@@ -95,6 +95,8 @@ class EnglishWords:
     open_articles: frozenset[str]  # "some", "several": a number not said
     qualifiers_anywhere: PhraseSet[bool]
     qualifiers_lead: PhraseSet[bool]
+    #: fillers only as a whole clause beside other words ("oh, what is it", "where was i")
+    qualifiers_aside: frozenset[tuple[str, ...]]
     sort_verbs: frozenset[str]
     sort_phrases: PhraseSet[bool]
     sort_synsets: tuple[str, ...]
@@ -188,6 +190,7 @@ def _build(
         open_articles=words("open_articles"),
         qualifiers_anywhere=phrases(_strings(raw["qualifiers"]["anywhere"])),
         qualifiers_lead=phrases(_strings(raw["qualifiers"]["lead"])),
+        qualifiers_aside=frozenset(tok(p) for p in _strings(raw["qualifiers"]["aside"])),
         sort_verbs=words("sort_verbs"),
         sort_phrases=phrases(_strings(raw["sort_phrases"])),
         sort_synsets=tuple(_strings(sort_syn["synsets"])),

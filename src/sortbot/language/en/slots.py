@@ -676,6 +676,8 @@ def _attach_places(
 
 
 _AXES = {"left": "y", "right": "y", "front": "x", "back": "x"}
+#: the side a superlative of distance lies on: "the nearest one" is a front one, said again
+_WITHIN = {"nearest": "front", "farthest": "back"}
 
 
 def _crosses(a: Chunk, b: Chunk) -> bool:
@@ -1059,6 +1061,8 @@ def _role(res: Resolution, names: NameResolver, lemma: str) -> Role:
 
 
 def _merge(a: Chunk, b: Chunk) -> Chunk:
+    if b.afterthought and a.location is not None and _WITHIN.get(a.location) == b.location:
+        b = replace(b, location=None)  # "the one closest to you, the near one": said again
     if b.afterthought:  # "the big red apple …, the small one": said last, it wins
         a = replace(
             a,

@@ -82,6 +82,12 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
             singular = _singular(norm, wn)
             if singular:
                 lemmas["n"] = singular
+        elif not lemmas:
+            # a plural morphy's rules do not undo ("chilies": -ies to -i, not -y) whose singular
+            # WordNet has ("chili")
+            singular = _singular(norm, wn)
+            if singular:
+                lemmas["n"] = singular
     kinds = {c.kind for c in lexicon.lookup(norm, "en")}
     if (
         not lemmas
@@ -359,7 +365,27 @@ def _qualifiers(tokens: tuple[RawToken, ...], words: EnglishWords) -> set[int]:
                 continue
         clause_start = False
         i += 1
+    out |= _asides(tokens, norms, out, words)
     return out
+
+
+def _asides(
+    tokens: tuple[RawToken, ...], norms: tuple[str, ...], out: set[int], words: EnglishWords
+) -> set[int]:
+    """The words of whole clauses that are asides ("oh, what is it", "where was i", "..., would
+    you."): between pauses or the utterance's edges, qualifiers inside skipped, and only when
+    the utterance says something else too (a lone "what is it?" is a question)."""
+    clauses: list[list[int]] = [[]]
+    for i, t in enumerate(tokens):
+        if t.punct:
+            clauses.append([])
+        elif i not in out:
+            clauses[-1].append(i)
+    found = [c for c in clauses if c and tuple(norms[k] for k in c) in words.qualifiers_aside]
+    said = sum(len(c) for c in clauses)
+    if not found or sum(len(c) for c in found) >= said:
+        return set()
+    return {k for c in found for k in c}
 
 
 def sentence(text: str, tagged: tuple[Word, ...], interrogative_at: int | None) -> Sentence:

@@ -1,0 +1,96 @@
+"""English dialogue kinds heldout17 showed (issue 9 §1), on a deli counter of our own.
+
+- A plural WordNet's morphy does not undo ("chilies": -ies on a word in -i, not -y) is the
+  singular WordNet has, in a request and in a how-many question.
+- Fillers of older, polite speakers: an address ("dear"), a politeness condition ("if it's no
+  bother"), a polite opening ("I was wondering if you could"), and whole clauses that are
+  asides: a word search ("in the, oh, what do you call it, the crate"), self-talk ("let me
+  see."), a tag ("..., will you."). They ask nothing and deny nothing. Alone, "what is it?" is
+  still a question.
+- "heavy" is a size ("the heavy jar" is the big one).
+- An afterthought that says a superlative of distance again ("the one closest to you, the near
+  one") keeps the superlative, not the whole front side.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: front row left to right: 1 green avocado (x 0.30, the frontmost), 2 black avocado (x 0.32,
+#: the closest to the robot), 3 red chili; 4 big jar, 5 small jar at x 0.45; 6 a loaf at the
+#: back; a grey crate left (7), a blue bucket right (8).
+_DELI = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="avocado" color="green" shape="sphere" x="0.30" y="0.20" z="0.66" size="0.07"/>
+  <object id="2" name="avocado" color="black" shape="sphere" x="0.32" y="0.02" z="0.66" size="0.07"/>
+  <object id="3" name="chili" color="red" shape="cylinder" x="0.30" y="-0.16" z="0.65" size="0.05"/>
+  <object id="4" name="jar" color="white" shape="cylinder" x="0.45" y="0.12" z="0.68" size="0.11"/>
+  <object id="5" name="jar" color="white" shape="cylinder" x="0.45" y="-0.08" z="0.66" size="0.07"/>
+  <object id="6" name="loaf" color="brown" shape="box" x="0.60" y="0.00" z="0.67" size="0.09"/>
+  <object id="7" name="crate" color="grey" shape="box" x="0.42" y="0.52" z="0.65" size="0.22"/>
+  <object id="8" name="bucket" color="blue" shape="box" x="0.42" y="-0.52" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+CRATE, BUCKET = 7, 8
+
+
+@pytest.fixture(scope="module")
+def deli() -> SemanticMap:
+    return parse_map(_DELI)
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("put all the avocadoes in the crate", ({1, 2}, {CRATE})),
+        ("the chilies go in the bucket", ({3}, {BUCKET})),
+        ("the loaf into the bucket, dear.", ({6}, {BUCKET})),
+        ("the black avocado in the crate, if it's no bother", ({2}, {CRATE})),
+        ("I was wondering if you could put the loaf into the crate.", ({6}, {CRATE})),
+        ("the chili, in the, oh, what do you call it, the bucket.", ({3}, {BUCKET})),
+        ("let me see. the green avocado into the bucket.", ({1}, {BUCKET})),
+        ("put the loaf in the crate, will you.", ({6}, {CRATE})),
+        ("the heavy jar into the crate", ({4}, {CRATE})),
+        ("the avocado closest to you, the near one, into the bucket", ({2}, {BUCKET})),
+    ],
+)
+def test_a_polite_or_wandering_request_reaches_its_outcome(
+    session_en: SessionFactory, deli: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    (reply,) = talk(session_en, say, scene=deli)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == moved, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "count"), [("how many chilies are there?", 1), ("how many avocados?", 2)]
+)
+def test_how_many_of_a_plural_morphy_does_not_undo(
+    session_en: SessionFactory, deli: SemanticMap, say: str, count: int
+) -> None:
+    (reply,) = talk(session_en, say, scene=deli)
+    assert reply.act == "inform" and reply.answer is not None, reply.text
+    assert reply.answer["count"] == count, reply.text
+
+
+def test_a_word_search_alone_is_still_a_question(
+    session_en: SessionFactory, deli: SemanticMap
+) -> None:
+    """Only beside other words is "what is it" an aside; alone the robot does not confirm."""
+    (reply,) = talk(session_en, "what is it?", scene=deli)
+    assert reply.act != "confirm", reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    ["The loaf, dear.", "Now then, where was I. The loaf, please.", "Oh dear, the loaf. Um."],
+)
+def test_an_object_said_with_fillers_asks_where_it_goes(
+    session_en: SessionFactory, deli: SemanticMap, say: str
+) -> None:
+    """Self-talk and an address neither ask a question nor hide the object named."""
+    (reply,) = talk(session_en, say, scene=deli)
+    assert reply.act == "ask" and "Des_name" in reply.slots, reply.text
