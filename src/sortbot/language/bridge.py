@@ -35,7 +35,7 @@ _GROUP_NOUNS = frozenset(
 #: Hypernym steps from a scene name up to a gloss that is its category (vial -> bottle: 1),
 #: and the gloss's senses tried (its commonest first).
 _KIND_STEPS = 2
-_KIND_SENSES = 2
+_KIND_SENSES = 3
 #: A classifier given first to this many times fewer nouns than another of a noun's is that
 #: noun's special one (枝 2, 根 43 nouns): the commoner is said.
 _RARE_FACTOR = 4
@@ -167,6 +167,26 @@ class Bridge:
         glosses = self.glosses(word)[:senses] if english else ()
         return self._matches(glosses, english)
 
+    def english_composed(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+        """The English names among ``names`` that a Chinese compound CEDICT lacks names part by
+        part: a head (the end of the word, Chinese compounds are head-final) glossed with the
+        name's last word and a modifier one of whose glosses ends with the name's first part
+        (纸杯蛋糕: 纸杯 "paper cup" + 蛋糕 "cake" is a cupcake, cup + cake; 花园地精: garden
+        gnome). A name written as one word is tried at each cut (cup|cake)."""
+        if not is_han(word) or len(word) < 3 or self.index.entry(word) is not None:
+            return ()
+        cuts = [(self.glosses(word[:c]), self.glosses(word[c:])) for c in range(1, len(word))]
+        return tuple(
+            name
+            for name in names
+            if name.isascii()
+            and any(
+                front and tail and self._matches(tail, [head]) and _ends_with(front, modifier)
+                for modifier, head in _name_parts(name)
+                for front, tail in cuts
+            )
+        )
+
     def english_kinds(
         self, word: str, names: Iterable[str], senses: int | None = None
     ) -> tuple[str, ...]:
@@ -246,7 +266,24 @@ class Bridge:
             if word is not None and len(word) > 1:
                 return word
             single = single or word
-        return single or self._best(_plural(name), senses)
+        return single or self._best(_plural(name), senses) or self._composed_word(name)
+
+    def _composed_word(self, name: str) -> str | None:
+        """A name CEDICT lacks that WordNet files under its head, worded part by part as a
+        Chinese compound is built, modifier then head (cupcake, a cake: 杯子 + 蛋糕)."""
+        wn = self._wordnet()
+        if wn is None:
+            return None
+        whole = [s.key for s in wn.synsets(name.strip().lower().replace(" ", "_"), "n")]
+        for modifier, head in _name_parts(name):
+            heads = [s.key for s in wn.synsets(head, "n")]
+            if not any(wn.is_a(w, h) for w in whole for h in heads):
+                continue
+            front = self._best(modifier, self._thing_senses(modifier))
+            back = self._best(head, self._thing_senses(head))
+            if front and back and len(front) > 1 and len(back) > 1:
+                return front + back
+        return None
 
     def _ranked(
         self, phrases: Sequence[str], senses: frozenset[SynsetKey]
@@ -477,6 +514,20 @@ def _plural(name: str) -> str:
     else:
         last += "es" if last.endswith(("ch", "sh", "x")) else "s"
     return " ".join([*words[:-1], last])
+
+
+def _name_parts(name: str) -> list[tuple[str, str]]:
+    """A name as a modifier and a head: its words ("garden gnome"), or a name written as one
+    word at each cut of parts three letters or more ("cupcake": cup, cake)."""
+    words = name.strip().lower().replace("_", " ").replace("-", " ").split()
+    if len(words) > 1:
+        return [(" ".join(words[:-1]), words[-1])]
+    return [(p.split()[0], p.split()[1]) for p in _split_compound(name)]
+
+
+def _ends_with(glosses: tuple[str, ...], modifier: str) -> bool:
+    """Some gloss is the modifier or ends with it ("paper cup" for "cup")."""
+    return any(f == modifier or f.endswith(" " + modifier) for g in glosses for f in forms(g))
 
 
 def _split_compound(name: str) -> list[str]:

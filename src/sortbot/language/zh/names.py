@@ -138,16 +138,25 @@ class Resolver:
         if direct is not None and direct.kind == "unknown" and word not in vocab.names:
             # a lexicon word for a thing the scene lacks (回形针 "paperclip") may still name a
             # scene thing CC-CEDICT ties its main sense to (a clip: a paper clip is one, in
-            # WordNet; 勺子, the lexicon's spoon, "scoop": the scoop); a rarer sense never
-            # (桶 "bucket; can; barrel" is no can)
-            return self._bridged(word, vocab, depth, senses=1) or replace(direct, direct=True)
+            # WordNet; 勺子, the lexicon's spoon, "scoop": the scoop); a rarer sense only a
+            # thing whose words the lexicon does not give (夹子 "clip; clamp": the clamps),
+            # for the lexicon decides its own (桶 "bucket; can; barrel" is no can, 罐子 is)
+            return (
+                self._bridged(word, vocab, depth, senses=1)
+                or self._bridged(word, vocab, depth, among=self._unlexical(vocab))
+                or replace(direct, direct=True)
+            )
         if direct is not None and not (direct.kind == "unknown" and word in vocab.names):
             return replace(direct, direct=True)
         if word in vocab.names:  # a map noun spelled as the map spells it (Chinese-valued map)
             return Ref("name", word, frozenset({word}), word, direct=True)
         if self.attributes(word):
             return None
-        bridged = self._bridged(word, vocab, depth) or self._synonym(word, vocab)
+        bridged = (
+            self._bridged(word, vocab, depth)
+            or self._synonym(word, vocab)
+            or self._composed(word, vocab)
+        )
         if bridged is not None:
             return bridged
         if word in self._cilin:
@@ -186,15 +195,23 @@ class Resolver:
         )  # 纱布 for the table's 纱布卷 too: the measure only tells its shape
 
     def _bridged(
-        self, word: str, vocab: Vocabulary, depth: int, senses: int | None = None
+        self,
+        word: str,
+        vocab: Vocabulary,
+        depth: int,
+        senses: int | None = None,
+        among: frozenset[str] | None = None,
     ) -> Ref | None:
-        """The scene's English names CC-CEDICT glosses ``word`` with (盘子 on a table with a
-        plate and a tray: either, as for a lexicon word of two concepts). An attribute the word
-        starts with is kept when the rest names the same (红辣椒 "hot red pepper": red)."""
+        """The scene's English names (``among`` them, when given) CC-CEDICT glosses ``word``
+        with (盘子 on a table with a plate and a tray: either, as for a lexicon word of two
+        concepts). An attribute the word starts with is kept when the rest names the same
+        (红辣椒 "hot red pepper": red)."""
         bridge = self._lexicon.bridge
         if bridge is None or not is_han(word):
             return None
-        names = sorted(vocab.names - {PLATFORM})
+        names = sorted((vocab.names if among is None else among) - {PLATFORM})
+        if not names:
+            return None
         found = bridge.english_names(word, names, senses)
         if not found:
             kinds = bridge.english_kinds(word, names, senses)  # 药瓶 "medicine bottle": vials
@@ -210,6 +227,25 @@ class Resolver:
             if attrs and rest is not None and rest.key == ref.key:
                 return replace(ref, attrs=attrs + rest.attrs)
         return ref
+
+    def _composed(self, word: str, vocab: Vocabulary) -> Ref | None:
+        """The scene's English names a compound CC-CEDICT lacks names part by part (纸杯蛋糕,
+        paper cup + cake: the cupcakes; see :meth:`Bridge.english_composed`)."""
+        bridge = self._lexicon.bridge
+        if bridge is None:
+            return None
+        found = bridge.english_composed(word, sorted(self._unlexical(vocab) - {PLATFORM}))
+        return Ref("name", found[0], frozenset(found), word, direct=True) if found else None
+
+    def _unlexical(self, vocab: Vocabulary) -> frozenset[str]:
+        """The scene's names the lexicon has no concept for (clamp, cupcake)."""
+        lex = self._lexicon
+        return frozenset(
+            n
+            for n in vocab.names
+            if lex.concept("names", lex.canonical(n, "names")) is None
+            and lex.concept("categories", lex.canonical(n, "names")) is None
+        )
 
     def _synonym(self, word: str, vocab: Vocabulary) -> Ref | None:
         """The scene's Chinese names (of a Chinese-valued map, the lexicon lacks them) that

@@ -1,0 +1,53 @@
+"""Chinese words for things a scene names in English and the lexicon does not know (issue 9):
+a lexicon word's rarer CC-CEDICT sense, a compound CC-CEDICT lacks, said part by part."""
+
+from __future__ import annotations
+
+from tests.language.zh.conftest import vocab
+
+from sortbot.language.bridge import Bridge
+from sortbot.language.zh import ChineseLanguage
+
+#: A workbench: clamps, hinges and files the lexicon has no words for, and a can it has.
+BENCH = vocab("clamp hinge file bolt can tray box", "tray box", "blue orange silver grey")
+#: A bakery and a kitchen shelf with compounds CC-CEDICT lacks.
+BAKERY = vocab("cupcake muffin cookie matchbox tray box", "tray box", "pink white yellow brown")
+
+
+def test_a_lexicon_word_names_a_thing_the_lexicon_lacks_by_a_rarer_sense(
+    zh: ChineseLanguage,
+) -> None:
+    # 夹子 is the lexicon's clip and peg; CC-CEDICT: "clip; clamp; tongs; folder; wallet"
+    p = zh.parse("把橙色的夹子放进托盘", BENCH)
+    assert (p.obj.name, p.obj.color, p.dest.name) == ("clamp", "orange", "tray")
+
+
+def test_a_rarer_sense_never_takes_a_thing_the_lexicon_words_itself(zh: ChineseLanguage) -> None:
+    # 桶 "bucket; can; barrel": the lexicon's can is 罐子, so 桶 names no can
+    p = zh.parse("把桶放进盒子", BENCH)
+    assert p.obj is None or p.obj.name != "can"
+
+
+def test_a_compound_names_what_its_parts_name(zh: ChineseLanguage) -> None:
+    # jieba cuts 纸杯 + 蛋糕: the head, "cake", is then the cupcakes' kind (and the cookies',
+    # WordNet's "small flat sweet cakes"); white tells them apart on this table
+    for said in ("纸杯蛋糕", "杯子蛋糕"):
+        p = zh.parse(f"把白色的{said}放进托盘", BAKERY)
+        assert p.obj is not None and p.obj.color == "white", said
+        assert "cupcake" in (p.obj.names or {p.obj.name}), said
+        assert "muffin" not in (p.obj.names or {p.obj.name}), said
+
+
+def test_compounds_need_both_parts() -> None:
+    bridge = Bridge()
+    assert bridge.english_composed("纸杯蛋糕", ["cupcake", "muffin", "box"]) == ("cupcake",)
+    assert bridge.english_composed("纸杯蛋糕", ["pancake"]) == ()  # the modifier says no pan
+    assert bridge.english_composed("红苹果", ["apple"]) == ()  # not a compound of a name
+    assert bridge.english_composed("信封", ["envelope"]) == ()  # a CEDICT word: its glosses
+
+
+def test_replies_word_a_compound_part_by_part() -> None:
+    bridge = Bridge()
+    assert bridge.chinese_word("cupcake") == "杯子蛋糕"  # WordNet: a cupcake is a cake
+    assert bridge.chinese_word("matchbox") == "火柴盒子"  # the thing sense of "match"
+    assert bridge.english_composed("杯子蛋糕", ["cupcake"]) == ("cupcake",)  # said back
