@@ -31,6 +31,8 @@ from sortbot.perception.matching import (
 from sortbot.perception.models import ObjectModel, class_ranges, smooth_cloud
 from sortbot.perception.plane import Plane
 from sortbot.perception.pose import (
+    FLOOR_PERCENTILE,
+    SINK,
     Pose,
     _nearest,
     best_start,
@@ -39,6 +41,7 @@ from sortbot.perception.pose import (
     ransac_pose,
     residual,
     rigid_fit,
+    scaled_icp,
 )
 from sortbot.perception.shot import DESCRIPTOR_LEN
 from sortbot.perception.verify import VerifyParams, color_match, plausible, size_outside
@@ -202,7 +205,7 @@ def test_nearest_model_point_is_the_brute_force_one() -> None:
         got = np.empty(len(queries), dtype=np.int64)
         d2 = np.empty(len(queries))
         _nearest(
-            grid.points,
+            grid.ordered,
             grid.cells,
             grid.gaps,
             queries,
@@ -213,12 +216,35 @@ def test_nearest_model_point_is_the_brute_force_one() -> None:
             got,
             d2,
         )
-        table = ((queries[:, None, :] - grid.points[None, :, :]) ** 2).sum(axis=2)
+        # the indices are rows of the points in cell order, each the model point it names
+        np.testing.assert_array_equal(grid.ordered, grid.points[grid.order])
+        table = ((queries[:, None, :] - grid.ordered[None, :, :]) ** 2).sum(axis=2)
         want = np.argmin(table, axis=1)
         within = table[np.arange(len(queries)), want] <= radius * radius
         np.testing.assert_array_equal(got, np.where(within, want, -1))
         np.testing.assert_array_equal(d2[within], table[np.arange(len(queries)), want][within])
         assert np.isinf(d2[~within]).all()
+
+
+def test_the_floor_holds_the_posed_model_out_of_the_table() -> None:
+    """The scaled ICP lifts a model its fit sinks into the table until its floor percentile
+    point is ``SINK`` under it, and a model that stays above the table is posed as without
+    a floor (the lift is skipped when too few of its points lie under that level)."""
+    rng = np.random.default_rng(11)
+    shell = rng.normal(0.0, 1.0, (3000, 3))
+    shell = shell / np.linalg.norm(shell, axis=1)[:, None] * 0.04  # a ball, origin at its centre
+    table = Plane((0.0, 0.0, 1.0), 0.0)
+    scene = shell[shell[:, 2] > 0.0][::4] + np.array([0.0, 0.0, 0.03])  # its top, sunk 1 cm
+    start = Pose(np.eye(3), np.array([0.0, 0.0, 0.025]))
+    pose, scale, _, _ = scaled_icp(shell, scene, start, 0.01, 10, floor=table)
+    heights = table.heights(pose.apply(shell * scale))
+    assert np.percentile(heights, FLOOR_PERCENTILE) >= -SINK - 1e-9
+    above = shell[shell[:, 2] > 0.0][::4] + np.array([0.0, 0.0, 0.05])  # resting on the table
+    start = Pose(np.eye(3), np.array([0.002, 0.0, 0.052]))
+    lifted = scaled_icp(shell, above, start, 0.01, 10, floor=table)
+    free = scaled_icp(shell, above, start, 0.01, 10)
+    np.testing.assert_array_equal(lifted[0].t, free[0].t)
+    assert lifted[1:] == free[1:]
 
 
 def test_radius_neighbours_are_the_brute_force_ones() -> None:

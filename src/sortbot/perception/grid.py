@@ -52,6 +52,13 @@ class Grid:
         :func:`nearest_within` nearer than that are empty (computed once per grid)."""
         return cell_gaps(self.dims, self.starts)
 
+    @functools.cached_property
+    def ordered(self) -> Points:
+        """``points`` in cell order (row s is ``points[order[s]]``): what
+        :func:`nearest_within` scans, one cell's points side by side in memory rather than
+        read through ``order`` (its answers index this array)."""
+        return np.ascontiguousarray(self.points[self.order])
+
 
 def cell_gaps(dims: Index, starts: Index) -> npt.NDArray[np.uint8]:
     """:attr:`Grid.gaps` of a grid of ``dims`` cells with CSR offsets ``starts``: grown from
@@ -200,20 +207,18 @@ def neighbor_counts(grid: Grid, queries: npt.ArrayLike, radius: float) -> Index:
 def _scan(
     q: npt.NDArray[np.float64],
     pts: Points,
-    order: Index,
     lo: int,
     hi: int,
     best: int,
     best_d2: float,
 ) -> tuple[int, float]:
     for s in range(lo, hi):
-        p = order[s]
-        dx = pts[p, 0] - q[0]
-        dy = pts[p, 1] - q[1]
-        dz = pts[p, 2] - q[2]
+        dx = pts[s, 0] - q[0]
+        dy = pts[s, 1] - q[1]
+        dz = pts[s, 2] - q[2]
         d2 = dx * dx + dy * dy + dz * dz
         if d2 <= best_d2:
-            best, best_d2 = p, d2
+            best, best_d2 = s, d2
     return best, best_d2
 
 
@@ -226,6 +231,8 @@ def nearest_within(
     radius: float,
 ) -> tuple[int, float]:
     """The point nearest ``q`` within ``radius`` and its squared distance; (-1, inf) if none.
+    ``pts`` is the grid's :attr:`Grid.ordered` (its points in cell order), and so is the index
+    returned: a row of it.
 
     Cells are visited in rings of growing Chebyshev distance around q's cell; every point of
     ring r + 1 is farther than r cells plus q's distance to the nearest face of its own cell,
@@ -237,7 +244,7 @@ def nearest_within(
     lies farther from q than the best so far is not scanned: none of its points could replace
     the best, so the answer is the full scan's, ties included (the last of equals scanned).
     """
-    origin, cell, dims, order, starts = cells
+    origin, cell, dims, _, starts = cells
     best, best_d2 = -1, radius * radius
     reach = math.ceil(radius / cell)
     ci = math.floor((q[0] - origin[0]) / cell)
@@ -270,7 +277,7 @@ def nearest_within(
                     k1 = min(ck + r, dims[2] - 1, math.floor((q[2] + dz - origin[2]) / cell))
                     if k0 <= k1:
                         best, best_d2 = _scan(
-                            q, pts, order, starts[base + k0], starts[base + k1 + 1], best, best_d2
+                            q, pts, starts[base + k0], starts[base + k1 + 1], best, best_d2
                         )
                 else:  # inside the ring's x-y square: only its two k layers
                     for k in (ck - r, ck + r):
@@ -280,7 +287,6 @@ def nearest_within(
                                 best, best_d2 = _scan(
                                     q,
                                     pts,
-                                    order,
                                     starts[base + k],
                                     starts[base + k + 1],
                                     best,

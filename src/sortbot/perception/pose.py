@@ -188,7 +188,9 @@ def _nearest(
     out_d2: npt.NDArray[np.float64],
 ) -> None:
     """For each scene point, taken into model coordinates (R^T (q - t) / s), the nearest model
-    point within ``radius`` (model units): its index (-1 if none) and squared distance."""
+    point within ``radius`` (model units): its index (-1 if none) and squared distance. ``m``
+    is the model grid's :attr:`~sortbot.perception.grid.Grid.ordered` points, which the
+    indices are rows of."""
     q = np.empty(3)
     for i in range(scene.shape[0]):
         dx, dy, dz = scene[i, 0] - t[0], scene[i, 1] - t[1], scene[i, 2] - t[2]
@@ -254,7 +256,7 @@ def best_start(
     rots = np.ascontiguousarray([p.R for p in poses], dtype=np.float64)
     ts = np.ascontiguousarray([p.t for p in poses], dtype=np.float64)
     out = np.zeros(2)
-    k = _best_start(grid.points, grid.cells, grid.gaps, s, rots, ts, float(max_distance), out)
+    k = _best_start(grid.ordered, grid.cells, grid.gaps, s, rots, ts, float(max_distance), out)
     return int(k), float(out[0]), float(out[1])
 
 
@@ -348,6 +350,15 @@ def percentile_in_place(a: npt.NDArray[np.float64], q: float) -> float:
 #: How far (m) a posed model's lowest points may go under the floor: the model clouds' own
 #: noise near the table, and the voxel grid's.
 SINK = 0.004
+#: The posed model's point (percentile of its heights) that is held ``SINK`` above the floor.
+FLOOR_PERCENTILE = 2.0
+
+
+@kernel
+def _floor_rank(n: int) -> int:
+    """The lower rank (0-based) :func:`percentile_in_place` takes ``FLOOR_PERCENTILE`` of n
+    values at."""
+    return int(math.floor(1 + (n - 1) * (FLOOR_PERCENTILE / 100.0)) - 1)
 
 
 @kernel
@@ -382,16 +393,20 @@ def _icp(
             axis = np.empty(3)  # the floor's normal, in scaled model coordinates
             for a in range(3):
                 axis[a] = s * (rot[0, a] * up[0] + rot[1, a] * up[1] + rot[2, a] * up[2])
+            ut = up[0] * t[0] + up[1] * t[1] + up[2] * t[2]
+            # the percentile is at least the value of its lower rank: when no more points
+            # than that rank lie under the level where it would lift the model, it does not
+            # (a hair of 1e-12 m above rounding), and the selection is not needed
+            level = -(ut + floor[3] + SINK) + 1e-12
+            under = 0
             for k in range(m.shape[0]):
                 below[k] = m[k, 0] * axis[0] + m[k, 1] * axis[1] + m[k, 2] * axis[2]
-            low = (
-                percentile_in_place(below, 2.0)
-                + (up[0] * t[0] + up[1] * t[1] + up[2] * t[2])
-                + floor[3]
-                + SINK
-            )
-            if low < 0.0:
-                t -= low * up
+                if below[k] < level:
+                    under += 1
+            if under > _floor_rank(m.shape[0]):
+                low = percentile_in_place(below, FLOOR_PERCENTILE) + ut + floor[3] + SINK
+                if low < 0.0:
+                    t -= low * up
         step = math.sqrt(((t - prev_t) ** 2).sum())
         if step < 1e-5 and abs(s - prev_s) < 1e-4:
             break  # converged
@@ -428,7 +443,7 @@ def scaled_icp(
     rot = np.array(init.R, dtype=np.float64, copy=True)
     t = np.array(init.t, dtype=np.float64, copy=True)
     scale, fitness, rmse = _icp(
-        g.points,
+        g.ordered,
         g.cells,
         g.gaps,
         s_pts,
@@ -475,7 +490,7 @@ def _match(
     rot = np.asarray(pose.R, dtype=np.float64)
     t = np.asarray(pose.t, dtype=np.float64)
     _nearest(
-        grid.points,
+        grid.ordered,
         grid.cells,
         grid.gaps,
         s,
