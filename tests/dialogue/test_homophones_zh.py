@@ -6,22 +6,32 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.language.zh.homophones import repair
+from sortbot.language.zh.homophones import Words, repair
 from sortbot.language.zh.pinyin import load_pinyin, toneless
 from sortbot.scene import SemanticMap, parse_map
 from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
-_SOUNDS = {"快": "筷块", "拖": "托脱", "和": "盒河", "李": "梨理", "做": "左作", "色": "塞"}
+_CURATED = {"橡子"}  # an acorn: a word of its own, though 箱子 sounds the same
+_SOUNDS = {
+    "橡": "箱象",
+    "快": "筷块",
+    "拖": "托脱",
+    "和": "盒河",
+    "李": "梨理",
+    "做": "左作",
+    "色": "塞",
+}
 
 
 def _fixed(text: str, words: set[str], freq: dict[str, int] | None = None) -> str:
     counts = freq or {}
-    return repair(
-        text,
+    sounds = Words(
         words.__contains__,
         lambda w: counts.get(w, 0),
         lambda ch: frozenset(_SOUNDS.get(ch, "")),
-    )[0]
+        lambda w: w in _CURATED,
+    )
+    return repair(text, sounds)[0]
 
 
 def test_a_slip_is_read_as_the_one_word_it_sounds_like() -> None:
@@ -41,6 +51,10 @@ def test_a_character_that_is_our_word_by_itself_stays() -> None:
 def test_a_run_across_a_word_is_not_read_again() -> None:
     # 色子 would be 塞子 (a stopper), but 色 ends 蓝色 here
     assert _fixed("蓝色子", {"塞子", "蓝色"}) == "蓝色子"
+
+
+def test_a_word_of_the_dictionary_is_no_slip() -> None:
+    assert _fixed("两个橡子", {"箱子", "两个"}, {"橡子": 25, "箱子": 721}) == "两个橡子"
 
 
 def test_two_words_it_could_be_leave_it_as_typed() -> None:

@@ -32,27 +32,31 @@ class Repair:
     meant: str
 
 
-def repair(
-    text: str,
-    known: Callable[[str], bool],
-    freq: Callable[[str], int],
-    homophones: Callable[[str], frozenset[str]],
-) -> tuple[str, tuple[Repair, ...]]:
+@dataclass(frozen=True)
+class Words:
+    """What a repair asks of the language: ``known``, a word the robot understands; ``freq``,
+    a word's count in jieba's dictionary (0 when it holds none); ``homophones``, the characters
+    read like one; ``real``, a word of a curated dictionary (CC-CEDICT), never a slip."""
+
+    known: Callable[[str], bool]
+    freq: Callable[[str], int]
+    homophones: Callable[[str], frozenset[str]]
+    real: Callable[[str], bool] = lambda run: False
+
+
+def repair(text: str, words: Words) -> tuple[str, tuple[Repair, ...]]:
     """``text`` with each slip read as the word meant, and the repairs made.
 
-    ``known``: a word the robot understands; ``freq``: a word's count in jieba's dictionary (0
-    when it holds none); ``homophones``: the characters read like one.
-
-    >>> words = {"左边", "盒子"}
+    >>> ours = {"左边", "盒子"}
     >>> sounds = {"做": frozenset("左作"), "和": frozenset("盒河")}
-    >>> repair("放做边的和子里", words.__contains__, lambda w: 0,
-    ...        lambda ch: sounds.get(ch, frozenset()))[0]
+    >>> w = Words(ours.__contains__, lambda w: 0, lambda ch: sounds.get(ch, frozenset()))
+    >>> repair("放做边的和子里", w)[0]
     '放左边的盒子里'
     """
-    covered = _word_spans(text, lambda w: known(w) or freq(w) > 0)
+    covered = _word_spans(text, lambda w: words.known(w) or words.freq(w) > 0)
     out, repairs, i = [], [], 0
     while i < len(text):
-        found = _slip_at(text, i, covered, known, freq, homophones)
+        found = _slip_at(text, i, covered, words)
         if found is None:
             out.append(text[i])
             i += 1
@@ -72,17 +76,11 @@ def _word_spans(text: str, is_word: Callable[[str], bool]) -> list[tuple[int, in
     ]
 
 
-def _slip_at(
-    text: str,
-    i: int,
-    covered: list[tuple[int, int]],
-    known: Callable[[str], bool],
-    freq: Callable[[str], int],
-    homophones: Callable[[str], frozenset[str]],
-) -> str | None:
+def _slip_at(text: str, i: int, covered: list[tuple[int, int]], words: Words) -> str | None:
+    known = words.known
     for n in range(LONGEST, SHORTEST - 1, -1):
         run = text[i : i + n]
-        if len(run) < n or not is_han(run) or known(run):
+        if len(run) < n or not is_han(run) or known(run) or words.real(run):
             continue
         if any(a < i + n and i < b and not (i <= a and b <= i + n) for a, b in covered):
             continue  # cuts across a word
@@ -90,11 +88,11 @@ def _slip_at(
             run[:k] + ch + run[k + 1 :]
             for k in range(n)
             if not known(run[k])
-            for ch in homophones(run[k])
+            for ch in words.homophones(run[k])
             if known(run[:k] + ch + run[k + 1 :])
         }
-        seen = freq(run)
-        meant = {m for m in meant if not seen or freq(m) > MORE_COMMON * seen}
+        seen = words.freq(run)
+        meant = {m for m in meant if not seen or words.freq(m) > MORE_COMMON * seen}
         if len(meant) == 1:
             return meant.pop()
     return None

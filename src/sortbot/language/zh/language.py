@@ -14,7 +14,7 @@ from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.holds import read_holds, with_holds
-from sortbot.language.zh.homophones import repair
+from sortbot.language.zh.homophones import Words, repair
 from sortbot.language.zh.labels import L, label_tokens
 from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
 from sortbot.language.zh.names import Resolver
@@ -168,12 +168,14 @@ class ChineseLanguage:
         """``text`` with the homophones a pinyin input method slipped in read as the words of
         ours they sound like (茶叶灌 -> 茶叶罐, 做边 -> 左边; :mod:`homophones`)."""
         tagger, table, pinyin = self._tagger_for(vocab), load_table(), load_pinyin()
-        fixed, _ = repair(
-            text,
+        bridge = self.lexicon.bridge
+        words = Words(
             tagger.knows,
             table.freq,
             pinyin.homophones,
+            lambda run: bridge is not None and bridge.index.entry(run) is not None,
         )
+        fixed, _ = repair(text, words)
         return fixed
 
     def _without_address(self, text: str, vocab: Vocabulary) -> str:

@@ -84,6 +84,14 @@ class Resolver:
         members = kinds.members if kinds is not None else frozenset()
         return any(c.key in members for c in self._lexicon.lookup(word, "zh", "names"))
 
+    def place_word(self, word: str, vocab: Vocabulary) -> bool:
+        """A word of space or time only (Cilin's class C: 角落, 旮旯, 墙角, 今天), not a name
+        of the scene: where or when, never a thing the scene lacks (角落里 too)."""
+        if word in vocab.names:
+            return False
+        bare = next((word[: -len(p)] for p in self._lists.postpositions if word.endswith(p)), "")
+        return any(w and self._cilin.classes(w) == ("C",) for w in (word, bare))
+
     # -- attributes -------------------------------------------------------------------------
     def attributes(self, word: str) -> tuple[Attr, ...] | None:
         """The attributes a word says (``小绿`` -> small, green); ``None`` if it is not one."""
@@ -150,7 +158,7 @@ class Resolver:
             return replace(direct, direct=True)
         if word in vocab.names:  # a map noun spelled as the map spells it (Chinese-valued map)
             return Ref("name", word, frozenset({word}), word, direct=True)
-        if self.attributes(word):
+        if self.attributes(word) or self.place_word(word, vocab):
             return None
         bridged = (
             self._bridged(word, vocab, depth)

@@ -183,6 +183,14 @@ def fill(
         )
         # 碗里有几个苹果 with no bowl here: the container asked about, not the thing counted
         role = "ask" if absent_container else _role(ph, asking, vocab, sort_cue)
+        if (
+            role == "obj"
+            and ph.ctx == "put"
+            and ph.ref is not None
+            and ph.ref.kind == "unknown"
+            and resolver.container_word(ph.ref.word)
+        ):
+            role = "dest"  # 放篮子 with no basket here: the missing basket is where it goes
         if role:
             roles[role].append(ph)
 
@@ -719,8 +727,8 @@ class _Chunker:
             verdict = _add_word(cur, t, self.vocab, self.resolver)
         if verdict == "no":
             self.close()
-            if _is_content(t):
-                self.unknown.append(t.text)
+            if _is_content(t) and not self.resolver.place_word(t.lemma, self.vocab):
+                self.unknown.append(t.text)  # 那旮旯那个桂皮: a corner is no missing thing
         else:
             cur.last_word = True
 
