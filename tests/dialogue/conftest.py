@@ -90,3 +90,31 @@ def line() -> SemanticMap:
     from sortbot.scene import parse_map
 
     return parse_map(APPLE_LINE)
+
+
+#: A desk: pencils red 1 / blue 2, a white eraser 3, a yellow ruler 4, scissors orange 5 /
+#: black 6, white glue 7, a green notebook 8; a blue box 9 (left), a red basket 10 (right),
+#: a grey tray 11 (back).
+DESK_ZH = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="铅笔" color="红色" shape="box" x="0.30" y="0.20" z="0.64" size="0.15"/>
+  <object id="2" name="铅笔" color="蓝色" shape="box" x="0.30" y="0.00" z="0.64" size="0.15"/>
+  <object id="3" name="橡皮" color="白色" shape="box" x="0.30" y="-0.20" z="0.64" size="0.05"/>
+  <object id="4" name="尺子" color="黄色" shape="box" x="0.45" y="0.20" z="0.64" size="0.20"/>
+  <object id="5" name="剪刀" color="橙色" shape="box" x="0.45" y="0.00" z="0.64" size="0.12"/>
+  <object id="6" name="剪刀" color="黑色" shape="box" x="0.45" y="-0.20" z="0.64" size="0.12"/>
+  <object id="7" name="胶水" color="白色" shape="cylinder" x="0.60" y="0.10" z="0.67" size="0.08"/>
+  <object id="8" name="本子" color="绿色" shape="box" x="0.60" y="-0.10" z="0.63" size="0.18"/>
+  <object id="9" name="盒子" color="蓝色" shape="box" x="0.40" y="0.55" z="0.65" size="0.24"/>
+  <object id="10" name="篮子" color="红色" shape="box" x="0.40" y="-0.55" z="0.65" size="0.26"/>
+  <object id="11" name="托盘" color="灰色" shape="box" x="0.80" y="0.00" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def desk_zh() -> SemanticMap:
+    """The Chinese-valued desk (``DESK_ZH``)."""
+    from sortbot.scene import parse_map
+
+    return parse_map(DESK_ZH)

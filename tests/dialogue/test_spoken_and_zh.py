@@ -1,39 +1,16 @@
 """Chinese "and" as it is spoken (issue 9 §1, heldout13): southern 同 (and 同埋), 及 join two
 objects as 和 and 跟 do, while 同一个 / 同样的 / 同时 stay "the same" and "at once"; a thing
 the table lacks joined to one it has is said back as missing, never dropped. Sentences of our
-own, on a desk of our own."""
+own, on a desk of our own (``DESK_ZH``)."""
 
 from __future__ import annotations
 
 import pytest
 
-from sortbot.scene import SemanticMap, parse_map
+from sortbot.scene import SemanticMap
 from tests.dialogue.conftest import SessionFactory, confirmed, talk
 
-#: A desk: pencils red 1 / blue 2, a white eraser 3, a yellow ruler 4, scissors orange 5 /
-#: black 6, white glue 7, a green notebook 8; a blue box 9 (left), a red basket 10 (right),
-#: a grey tray 11 (back).
-_DESK = """<?xml version="1.0" encoding="utf-8"?>
-<semantic_map frame="robot">
-  <object id="1" name="铅笔" color="红色" shape="box" x="0.30" y="0.20" z="0.64" size="0.15"/>
-  <object id="2" name="铅笔" color="蓝色" shape="box" x="0.30" y="0.00" z="0.64" size="0.15"/>
-  <object id="3" name="橡皮" color="白色" shape="box" x="0.30" y="-0.20" z="0.64" size="0.05"/>
-  <object id="4" name="尺子" color="黄色" shape="box" x="0.45" y="0.20" z="0.64" size="0.20"/>
-  <object id="5" name="剪刀" color="橙色" shape="box" x="0.45" y="0.00" z="0.64" size="0.12"/>
-  <object id="6" name="剪刀" color="黑色" shape="box" x="0.45" y="-0.20" z="0.64" size="0.12"/>
-  <object id="7" name="胶水" color="白色" shape="cylinder" x="0.60" y="0.10" z="0.67" size="0.08"/>
-  <object id="8" name="本子" color="绿色" shape="box" x="0.60" y="-0.10" z="0.63" size="0.18"/>
-  <object id="9" name="盒子" color="蓝色" shape="box" x="0.40" y="0.55" z="0.65" size="0.24"/>
-  <object id="10" name="篮子" color="红色" shape="box" x="0.40" y="-0.55" z="0.65" size="0.26"/>
-  <object id="11" name="托盘" color="灰色" shape="box" x="0.80" y="0.00" z="0.65" size="0.26"/>
-</semantic_map>
-"""
-BOX, BASKET, TRAY = 9, 10, 11
-
-
-@pytest.fixture(scope="module")
-def desk() -> SemanticMap:
-    return parse_map(_DESK)
+BOX, BASKET, TRAY = 9, 10, 11  # on DESK_ZH
 
 
 @pytest.mark.parametrize(
@@ -49,13 +26,13 @@ def desk() -> SemanticMap:
     ],
 )
 def test_southern_and_joins_two_objects(
-    session_zh: SessionFactory, desk: SemanticMap, say: str, moved: set[int], to: int
+    session_zh: SessionFactory, desk_zh: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
-    confirmed(talk(session_zh, say, scene=desk), moved, to)
+    confirmed(talk(session_zh, say, scene=desk_zh), moved, to)
 
 
-def test_the_same_stays_the_same(session_zh: SessionFactory, desk: SemanticMap) -> None:
-    s = session_zh(scene=desk)
+def test_the_same_stays_the_same(session_zh: SessionFactory, desk_zh: SemanticMap) -> None:
+    s = session_zh(scene=desk_zh)
     assert s.step("把尺子放进篮子里").act == "confirm"
     assert s.step("我同意").act == "execute"  # 同意: "I agree"
     confirmed([s.step("本子放到同样的地方")], {8}, BASKET)
@@ -65,14 +42,14 @@ def test_the_same_stays_the_same(session_zh: SessionFactory, desk: SemanticMap) 
 
 @pytest.mark.parametrize("say", ["订书机同尺子放进盒子", "订书机同尺子", "订书机和尺子。"])
 def test_a_missing_thing_joined_to_one_there_is_said_back(
-    session_zh: SessionFactory, desk: SemanticMap, say: str
+    session_zh: SessionFactory, desk_zh: SemanticMap, say: str
 ) -> None:
-    reply = talk(session_zh, say, scene=desk)[-1]
+    reply = talk(session_zh, say, scene=desk_zh)[-1]
     assert reply.act == "mismatch" and "没有订书机" in reply.text, reply.text
 
 
 def test_the_substitute_for_the_missing_one_keeps_the_other(
-    session_zh: SessionFactory, desk: SemanticMap
+    session_zh: SessionFactory, desk_zh: SemanticMap
 ) -> None:
-    replies = talk(session_zh, "订书机同尺子。", "没有订书机？那胶水同尺子", "托盘", scene=desk)
+    replies = talk(session_zh, "订书机同尺子。", "没有订书机？那胶水同尺子", "托盘", scene=desk_zh)
     confirmed(replies, {4, 7}, TRAY)

@@ -146,7 +146,8 @@ class ChineseLanguage:
         return sentence_similarity(s1, s2, self.word_similarity)
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
-        text = self._without_address(self._retyped(normalise(text), vocab), vocab)
+        text = self._tagger.undoubled(self._retyped(normalise(text), vocab))
+        text = self._without_address(text, vocab)
         told, held = read_holds(text, lambda word: self._held(word, vocab))
         marked, marks = read_landmarks(
             told, lambda words: self._landmark(words, vocab), vocab.containers

@@ -9,6 +9,7 @@ phrases are head-final).
 from __future__ import annotations
 
 import copy
+import re
 import unicodedata
 from collections.abc import Iterable, Mapping
 
@@ -115,6 +116,12 @@ class Tagger:
         self._tags: Mapping[str, str] = {**defaults, **overrides}
         self._overrides: Mapping[str, str] = overrides
         self._function_words = lists.all_words()
+        self._table = table
+        verbs = lists.pick_verbs | lists.put_verbs
+        short = sorted((v for v in verbs if 1 <= len(v) <= 2 and is_han(v)), key=len, reverse=True)
+        self._doubled = re.compile(
+            "|".join(f"(?:{re.escape(v)})一?(?:{re.escape(v)})" for v in short)
+        )
 
     def with_names(self, names: Iterable[str]) -> Tagger:
         """A copy whose segmentation keeps each Chinese name of ``names`` (a scene's objects
@@ -271,8 +278,29 @@ class Tagger:
                     best[end] = [*prev, piece]
         return best[len(word)]
 
+    def undoubled(self, text: str) -> str:
+        """A sorting verb said twice is said once (放一放, 放放, 拿一拿, 整理整理 -> 放, 拿, 整理):
+        the softened "just put it" of spoken Mandarin, whose 一 counts nothing. A doubled form
+        jieba's dictionary has as another kind of word stays (整整 "fully", 装装).
+
+        >>> from sortbot.language.zh.language import ChineseLanguage
+        >>> ChineseLanguage()._tagger.undoubled("右边那个呀，放一放。整整两个，帮我收拾收拾")
+        '右边那个呀，放。整整两个，帮我收拾'
+        """
+
+        def once(m: re.Match[str]) -> str:
+            doubled = m.group(0)
+            half = len(doubled) // 2
+            if len(doubled) % 2:
+                return doubled[:half]  # 放一放, 整理一整理
+            tag = self._table.tag(doubled) if self._table.freq(doubled) else None
+            return doubled[:half] if tag in (None, "v") else doubled
+
+        return self._doubled.sub(once, text) if self._doubled.pattern else text
+
     def analyse(self, text: str) -> Sentence:
         """Fig. 8: tokens without qualifiers or punctuation, and the central word."""
+        text = self.undoubled(normalise(text))
         kept = tuple(
             t
             for t in self.tokens(text)
