@@ -913,11 +913,12 @@ def _restate(
         return replace(keep, start=a.start, verb=a.verb), rb  # a new noun: the phrase anew
     if b.head is not None and a.head is None and placed and not a.prep_kinds & {"dir", "place"}:
         return None
-    if b.head is not None and not b.pronoun and a.head is not None:
+    if b.head is not None and not (b.pronoun or b.afterthought) and a.head is not None:
         # "the torch on the left, no wait, the black torch": a whole noun phrase said again
         # is the phrase anew; what the withdrawn one said of the thing (its place) goes with
         # it. A phrase without its noun ("…, sorry, on the left", "the red, no, the green
-        # ones") restates only what it says.
+        # ones", "or rather the green one": its noun taken from the phrase before) restates
+        # only what it says.
         keep = b if b.prep is not None else replace(b, prep=a.prep, prep_kinds=a.prep_kinds)
         return replace(keep, start=a.start, verb=a.verb), rb
     merged = replace(
