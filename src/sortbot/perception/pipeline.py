@@ -23,17 +23,19 @@ from sortbot.perception import kernels
 from sortbot.perception.arrays import Colors, Index, Points, percentile
 from sortbot.perception.color import ColorTable
 from sortbot.perception.config import PerceptionConfig
+from sortbot.perception.contents import container_contents, holder, is_container, recognise_inside
 from sortbot.perception.context import Clock, Context, View
 from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.front import table_scene
 from sortbot.perception.fusion import fuse
+from sortbot.perception.geometry import extent_on_table
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.pinhole import near_border, pixels
 from sortbot.perception.plane import Plane
 from sortbot.perception.recognise import recognise
 from sortbot.perception.records import Detection
 from sortbot.perception.resolve import free_space, merge, one_per_place
-from sortbot.perception.split import container_contents, join_pieces, split_rejected
+from sortbot.perception.split import join_pieces, split_rejected
 from sortbot.perception.verify import intrinsics_from_cloud
 from sortbot.scene import SceneObject, SemanticMap, kinect_to_robot
 from sortbot.sensor import Mount, RGBDFrame
@@ -185,27 +187,57 @@ def _pool(workers: int) -> ThreadPoolExecutor:
 
 
 def _recognise_all(clusters: Sequence[Index], ctx: Context) -> list[Detection]:
-    """Each cluster recognised (``recognise``), in cluster order. The clusters are independent:
-    with the compiled kernels (one core each, the GIL released) they are recognised on a
-    thread per core (``kernels.threads``), the largest first; in numba one after another,
-    its kernels spreading their loops over the cores themselves."""
+    """Each cluster recognised (``recognise``), in cluster order: first those as large as a
+    container, then the others, each lying in an accepted container on its floor
+    (``contents.recognise_inside``: a banana on a bin's floor showed the floor's height too
+    and came out the long banana). The clusters of a phase are independent: with the compiled
+    kernels (one core each, the GIL released) they are recognised on a thread per core
+    (``kernels.threads``), the largest first; in numba one after another, its kernels
+    spreading their own loops over the cores themselves."""
+    large = ctx.config.features.large
+    first = [ci for ci in range(len(clusters)) if _may_hold(ctx.points[clusters[ci]], ctx, large)]
+    out: dict[int, Detection] = {}
+    out.update(_recognise_each(first, clusters, ctx, []))
+    holders = [d for d in out.values() if is_container(d, ctx)]
+    rest = [ci for ci in range(len(clusters)) if ci not in out]
+    out.update(_recognise_each(rest, clusters, ctx, holders))
+    return [out[ci] for ci in range(len(clusters))]
+
+
+def _may_hold(pts: Points, ctx: Context, large: float) -> bool:
+    """Whether a cluster is as large as a container (its footprint's longer side)."""
+    sub = pts[:: max(1, len(pts) // 500)]
+    lo, hi = sub.min(axis=0), sub.max(axis=0)
+    if float(np.linalg.norm(hi - lo)) < large:  # its box's diagonal: most clusters, at once
+        return False
+    return extent_on_table(sub, ctx.plane).length >= large
+
+
+def _recognise_each(
+    cis: Sequence[int], clusters: Sequence[Index], ctx: Context, holders: Sequence[Detection]
+) -> dict[int, Detection]:
+    """The clusters ``cis`` recognised, those lying in one of the ``holders`` on its floor."""
 
     def one(ci: int) -> Detection:
         idx = clusters[ci]
-        return recognise(ci, ctx.points[idx], ctx.colors[idx], ctx, ctx.partial(idx))
+        pts = ctx.points[idx]
+        box = holder(pts, holders) if holders else None
+        if box is not None:
+            return recognise_inside(ci, idx, box, ctx)
+        return recognise(ci, pts, ctx.colors[idx], ctx, ctx.partial(idx))
 
     workers = kernels.threads()
-    if min(workers, len(clusters)) < 2:
-        return [one(ci) for ci in range(len(clusters))]
+    if min(workers, len(cis)) < 2:
+        return {ci: one(ci) for ci in cis}
 
     def timed(ci: int) -> Detection:
         ctx.clock.resume()
         return one(ci)
 
-    largest = sorted(range(len(clusters)), key=lambda ci: -len(clusters[ci]))
+    largest = sorted(cis, key=lambda ci: -len(clusters[ci]))
     pool = _pool(workers)  # no more of its threads busy than there are clusters
     futures = {ci: pool.submit(timed, ci) for ci in largest}
-    out = [futures[ci].result() for ci in range(len(clusters))]
+    out = {ci: futures[ci].result() for ci in cis}
     ctx.clock.resume()  # the waiting is the workers' stages
     return out
 

@@ -19,8 +19,7 @@ from sortbot.perception.context import Context
 from sortbot.perception.errors import given
 from sortbot.perception.geometry import sphere_segments
 from sortbot.perception.normals import estimate_normals
-from sortbot.perception.plane import Plane, plane_basis
-from sortbot.perception.pose import covered
+from sortbot.perception.plane import plane_basis
 from sortbot.perception.recognise import recognise
 from sortbot.perception.records import Detection
 from sortbot.perception.resolve import covers, explains_part, free_space
@@ -116,65 +115,6 @@ def join_pieces(
             if joined.label is not None:
                 out[j], out[k] = joined, None
     return [d for d in out if d is not None]
-
-
-def container_contents(
-    detections: Sequence[Detection], clusters: Sequence[Index], ctx: Context
-) -> tuple[list[Detection], list[Index]]:
-    """What lies in a container may be one cluster with it: where a silver can meets a gray
-    bin, a banana a brown box or a plum a brown basket, the voxels blend the two colours and
-    the colour-conditional clustering joins them through those. The container's posed model
-    still explains most of the cluster and is accepted, and its contents would be lost. So
-    the points of an accepted container's clusters its posed model does not cover (farther
-    from it than the clustering's reach: above its floor, inside its walls) are clustered
-    again and each part recognised, standing on the container's floor (``floor_of``: its
-    height is no part of the object's); the objects found, none a container, are kept.
-    Returns the detections and the clusters they refer to: the given ones, then the parts
-    found."""
-    cfg = ctx.config
-    pts = ctx.points
-    tol, min_cluster = cfg.front.cluster_tolerance, cfg.front.min_cluster
-    out = list(detections)
-    kept = list(clusters)
-    for det in detections:
-        if det.label is None or det.pose is None or det.model is None or not _container(det, ctx):
-            continue
-        idx = np.concatenate([clusters[c] for c in det.clusters])
-        rest = idx[~covered(det.model.grid, pts[idx], det.pose, tol, det.scale)]
-        if len(rest) < min_cluster:
-            continue
-        inside = replace(ctx, plane=floor_of(det, ctx))
-        for c in euclidean_clusters(pts[rest], tol, min_cluster):
-            part = rest[c]
-            found = recognise(len(kept), pts[part], ctx.colors[part], inside, ctx.partial(part))
-            found = free_space(found, inside)
-            if found.label is not None and not _container(found, ctx):
-                out.append(replace(found, clusters=(len(kept),)))
-                kept.append(part)
-    ctx.clock.lap("split")
-    return out, kept
-
-
-def floor_of(container: Detection, ctx: Context) -> Plane:
-    """The plane a posed container's contents stand on: the table's, raised to the median
-    height of its model's points about its centre (its floor; 8-10 mm above the table for
-    the simulator's baskets, boxes, trays and bins)."""
-    model = given(container.model, "a container's model")
-    pose = given(container.pose, "a container's pose")
-    posed = pose.apply(model.cloud * container.scale)
-    normal = np.array(ctx.plane.normal)
-    off = posed - pose.t
-    across = off - np.outer(off @ normal, normal)  # along the table, from its centre
-    central = (across**2).sum(axis=1) < (FLOOR_REACH * model.width * container.scale) ** 2
-    if central.sum() < 10:
-        return ctx.plane
-    lift = float(np.median(ctx.plane.heights(posed[central])))
-    return Plane(ctx.plane.normal, ctx.plane.d - max(lift, 0.0))
-
-
-#: Of a container's footprint, the share about its centre that is floor (a quarter of its
-#: width either way: clear of the walls of the widest and the narrowest).
-FLOOR_REACH = 0.25
 
 
 def _container(d: Detection, ctx: Context) -> bool:
