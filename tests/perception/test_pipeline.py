@@ -475,14 +475,17 @@ def test_the_recognition_pool_has_the_threads_asked_each_time() -> None:
         (("bin", "gray", 0.35, -0.55, 0.28), ("can", "silver", 0.36, -0.55, 0.12)),
         # a banana in a brown box (held-out market): one cluster with the box
         (("box", "brown", 0.78, 0.05, 0.24), ("banana", "yellow", 0.79, 0.08, 0.18)),
+        # a carrot in a tray, its own cluster: on the table it showed the floor's height too
+        (("tray", "gray", 0.42, -0.40, 0.27), ("carrot", "orange", 0.384, -0.452, 0.12)),
     ],
 )
-def test_what_lies_in_a_container_of_a_near_colour_is_found(
+def test_what_lies_in_a_container_is_found_on_its_floor(
     container: tuple[str, str, float, float, float], content: tuple[str, str, float, float, float]
 ) -> None:
     """Where an object meets a container of a near colour the voxels blend the two, and the
     clustering joined them: the container was accepted and its contents lost. The points its
-    posed model does not cover are recognised, on its floor."""
+    posed model does not cover are recognised, on its floor; and so is what lies in one as a
+    cluster of its own."""
     pytest.importorskip("pybullet")
     from sortbot.sim.camera import KinectCamera
     from sortbot.sim.world import World

@@ -31,10 +31,13 @@ def is_container(d: Detection, ctx: Context) -> bool:
     )
 
 
-def floor_of(container: Detection, ctx: Context) -> Plane:
-    """The plane a posed container's contents stand on: the table's, raised to the median
-    height of its model's points about its centre (its floor; 8-10 mm above the table for
-    the simulator's baskets, boxes, trays and bins)."""
+def floor_of(container: Detection, ctx: Context, seen: Points | None = None) -> Plane:
+    """The plane a posed container's contents stand on: the table's, raised to the floor's
+    height: the median height of ``seen`` (the container's cluster) where it lies inside the
+    walls below the floor's height in the posed model (the model's points about its centre,
+    ``FLOOR_REACH``), else that model height. The model's floor comes out 8.4-11 mm above
+    the table for the simulator's 8 mm floors (as the container's pose tilts it), the floor
+    seen 9.0-9.3 mm (the table's band cuts its noisy points below 8 mm)."""
     model = given(container.model, "a container's model")
     pose = given(container.pose, "a container's pose")
     posed = pose.apply(model.cloud * container.scale)
@@ -45,24 +48,34 @@ def floor_of(container: Detection, ctx: Context) -> Plane:
     if central.sum() < 10:
         return ctx.plane
     lift = float(np.median(ctx.plane.heights(posed[central])))
+    if seen is not None and len(seen):
+        local = (seen - pose.t) @ pose.R / container.scale  # in the container's own frame
+        half = np.abs(model.cloud[:, :2]).max(axis=0) - FLOOR_MARGIN
+        inner = (np.abs(local[:, 0]) < half[0]) & (np.abs(local[:, 1]) < half[1])
+        heights = ctx.plane.heights(seen[inner])
+        low = heights[heights < lift + ctx.config.front.min_height]
+        if len(low) >= ctx.config.front.min_cluster:
+            lift = float(np.median(low))
     return Plane(ctx.plane.normal, ctx.plane.d - max(lift, 0.0))
 
 
+#: How far inside a container's outline its floor is looked for (m): past its walls.
+FLOOR_MARGIN = 0.02
 #: Of a container's footprint, the share about its centre that is floor (a quarter of its
 #: width either way: clear of the walls of the widest and the narrowest).
 FLOOR_REACH = 0.25
 
 
-def holder(pts: Points, containers: Sequence[Detection]) -> Detection | None:
-    """The container whose walls hold these points' centre (in its model's footprint), or
-    None."""
+def holder(pts: Points, containers: Sequence[Detection]) -> int | None:
+    """Which of the ``containers`` holds these points' centre within its walls (in its
+    model's footprint), or None."""
     centre = pts.mean(axis=0)
-    for c in containers:
+    for k, c in enumerate(containers):
         model, pose = given(c.model, "a container's model"), given(c.pose, "a container's pose")
         local = pose.R.T @ (centre - pose.t) / c.scale  # in the container's own frame
         half = np.abs(model.cloud[:, :2]).max(axis=0)  # its origin: its box's centre
         if abs(local[0]) < half[0] and abs(local[1]) < half[1]:
-            return c
+            return k
     return None
 
 
@@ -72,10 +85,13 @@ def on_floor(idx: Index, floor: Plane, ctx: Context) -> Index:
     return idx[floor.heights(ctx.points[idx]) >= ctx.config.front.min_height]
 
 
-def recognise_inside(ci: int, idx: Index, container: Detection, ctx: Context) -> Detection:
-    """Recognise the cluster ``idx`` (index ``ci``) lying in ``container``: on its floor, of
-    its points those above the floor's band (all of them when too few are)."""
-    floor = floor_of(container, ctx)
+def recognise_inside(
+    ci: int, idx: Index, container: Detection, ctx: Context, floor: Plane | None = None
+) -> Detection:
+    """Recognise the cluster ``idx`` (index ``ci``) lying in ``container``: on its ``floor``
+    (``floor_of`` when not given), of its points those above the floor's band (all of them
+    when too few are)."""
+    floor = floor or floor_of(container, ctx)
     kept = on_floor(idx, floor, ctx)
     if len(kept) < ctx.config.front.min_cluster:
         kept = idx
@@ -109,9 +125,10 @@ def container_contents(
         rest = idx[~covered(model.grid, pts[idx], pose, tol, det.scale)]
         if len(rest) < min_cluster:
             continue
+        floor = floor_of(det, ctx, pts[idx[~np.isin(idx, rest)]])
         for c in euclidean_clusters(pts[rest], tol, min_cluster):
             part = rest[c]
-            found = recognise_inside(len(kept), part, det, ctx)
+            found = recognise_inside(len(kept), part, det, ctx, floor)
             if found.label is not None and not is_container(found, ctx):
                 out.append(replace(found, clusters=(len(kept),)))
                 kept.append(part)

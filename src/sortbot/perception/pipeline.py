@@ -23,7 +23,13 @@ from sortbot.perception import kernels
 from sortbot.perception.arrays import Colors, Index, Points, percentile
 from sortbot.perception.color import ColorTable
 from sortbot.perception.config import PerceptionConfig
-from sortbot.perception.contents import container_contents, holder, is_container, recognise_inside
+from sortbot.perception.contents import (
+    container_contents,
+    floor_of,
+    holder,
+    is_container,
+    recognise_inside,
+)
 from sortbot.perception.context import Clock, Context, View
 from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.front import table_scene
@@ -197,10 +203,14 @@ def _recognise_all(clusters: Sequence[Index], ctx: Context) -> list[Detection]:
     large = ctx.config.features.large
     first = [ci for ci in range(len(clusters)) if _may_hold(ctx.points[clusters[ci]], ctx, large)]
     out: dict[int, Detection] = {}
-    out.update(_recognise_each(first, clusters, ctx, []))
+    out.update(_recognise_each(first, clusters, ctx))
     holders = [d for d in out.values() if is_container(d, ctx)]
+    floors = [
+        floor_of(d, ctx, ctx.points[np.concatenate([clusters[c] for c in d.clusters])])
+        for d in holders
+    ]
     rest = [ci for ci in range(len(clusters)) if ci not in out]
-    out.update(_recognise_each(rest, clusters, ctx, holders))
+    out.update(_recognise_each(rest, clusters, ctx, holders, floors))
     return [out[ci] for ci in range(len(clusters))]
 
 
@@ -214,16 +224,21 @@ def _may_hold(pts: Points, ctx: Context, large: float) -> bool:
 
 
 def _recognise_each(
-    cis: Sequence[int], clusters: Sequence[Index], ctx: Context, holders: Sequence[Detection]
+    cis: Sequence[int],
+    clusters: Sequence[Index],
+    ctx: Context,
+    holders: Sequence[Detection] = (),
+    floors: Sequence[Plane] = (),
 ) -> dict[int, Detection]:
-    """The clusters ``cis`` recognised, those lying in one of the ``holders`` on its floor."""
+    """The clusters ``cis`` recognised, those lying in one of the ``holders`` on its floor
+    (``floors``, one each)."""
 
     def one(ci: int) -> Detection:
         idx = clusters[ci]
         pts = ctx.points[idx]
-        box = holder(pts, holders) if holders else None
-        if box is not None:
-            return recognise_inside(ci, idx, box, ctx)
+        k = holder(pts, holders) if holders else None
+        if k is not None:
+            return recognise_inside(ci, idx, holders[k], ctx, floors[k])
         return recognise(ci, pts, ctx.colors[idx], ctx, ctx.partial(idx))
 
     workers = kernels.threads()
