@@ -45,8 +45,12 @@ _THING_FILES = frozenset({5, 6, 8, 13, 17, 20, 27})
 #: How much commoner a word that mostly means something else (文件 "document; file") must be
 #: to outrank one that means the thing (锉刀 "file").
 _ELSEWHERE_FACTOR = 2000
+#: WordNet's lexicographer file of artifacts (noun.artifact).
+_ARTIFACT_FILE = 6
 #: Cilin's major class of things (物: B); A is people, C time and space, D abstractions...
 _CILIN_THINGS = "B"
+#: Cilin's classes of tools and machines (Bo) and of things in use (Bp: pots, bottles).
+_CILIN_TOOLS = ("Bo", "Bp")
 
 
 def singulars(word: str) -> tuple[str, ...]:
@@ -173,7 +177,7 @@ class Bridge:
         name's last word and a modifier one of whose glosses ends with the name's first part
         (纸杯蛋糕: 纸杯 "paper cup" + 蛋糕 "cake" is a cupcake, cup + cake; 花园地精: garden
         gnome). A name written as one word is tried at each cut (cup|cake)."""
-        if not is_han(word) or len(word) < 3 or self.index.entry(word) is not None:
+        if not is_han(word) or len(word) < 3 or self.glosses(word):
             return ()
         cuts = [(self.glosses(word[:c]), self.glosses(word[c:])) for c in range(1, len(word))]
         return tuple(
@@ -186,6 +190,44 @@ class Bridge:
                 for front, tail in cuts
             )
         )
+
+    def english_agents(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+        """The English names among ``names`` that are tools named by what they do (sprayer,
+        sprinkler, mixer: a verb and "-er", an artifact in WordNet) which a Chinese word names
+        the Chinese way, the action then the thing that does it (喷壶: 喷 "to spray" + 壶
+        "pot"). The word's own glosses did not name them ("spray bottle")."""
+        wn = self._wordnet()
+        if wn is None or not is_han(word) or len(word) < 2:
+            return ()
+        actions: set[str] = set()  # what the word's start says it does (喷: spray, ...)
+        for cut in range(1, len(word)):
+            verb = self.index.entry(word[:cut])
+            actions.update(verb.actions if verb else ())
+        if not actions or not any(self._tool(word[cut:]) for cut in range(1, len(word))):
+            return ()  # 开瓶器: 开 "to open" ... 器 "device", an object between them
+        found = []
+        for name in names:
+            stems = [st for st in _agent_stems(name) if wn.synsets(st, "v", limit=1)]
+            if stems and actions & set(stems) and self._is_artifact(name):
+                found.append(name)
+        return tuple(found)
+
+    def _tool(self, word: str) -> bool:
+        """A Chinese word for a tool or vessel: Cilin files it so (Bo machines and tools, Bp
+        things in use: 壶, 器, 刀; not 泉, a spring), or, for a word Cilin lacks, CEDICT's main
+        gloss is an artifact in WordNet."""
+        cilin = self._cilin()
+        codes = cilin.senses(word) if cilin is not None and word in cilin else ()
+        if codes:
+            return any(c.startswith(_CILIN_TOOLS) for c in codes)
+        glosses = self.glosses(word)
+        return bool(glosses) and self._is_artifact(glosses[0])
+
+    def _is_artifact(self, phrase: str) -> bool:
+        """WordNet's commonest sense of the noun that is a physical thing is an artifact."""
+        senses = self._thing_senses(phrase)
+        wn = self._wordnet()
+        return wn is not None and any(wn.synset(k).lexfile == _ARTIFACT_FILE for k in senses)
 
     def english_kinds(
         self, word: str, names: Iterable[str], senses: int | None = None
@@ -514,6 +556,22 @@ def _plural(name: str) -> str:
     else:
         last += "es" if last.endswith(("ch", "sh", "x")) else "s"
     return " ".join([*words[:-1], last])
+
+
+def _agent_stems(name: str) -> list[str]:
+    """The verbs an English agent noun may come from ("sprayer" -> spray, "sprinkler" ->
+    sprinkle, "cutter" -> cut); [] for a name of several words or not ending in "er".
+
+    >>> _agent_stems("cutter")
+    ['cutte', 'cutt', 'cut']
+    """
+    word = name.strip().lower()
+    if not word.isalpha() or not word.endswith("er") or len(word) < 5:
+        return []
+    out = [word[:-1], word[:-2]]
+    if len(word) > 5 and word[-3] == word[-4]:
+        out.append(word[:-3])
+    return out
 
 
 def _name_parts(name: str) -> list[tuple[str, str]]:

@@ -107,7 +107,8 @@ class Lexicon:
         else:
             others = [word + suffix for suffix in NOUN_SUFFIXES]
         glosses = set(self.bridge.glosses(word))
-        known = self.bridge.entry(word) is not None
+        entry = self.bridge.entry(word)
+        known = entry is not None and bool(entry.glosses or entry.classifiers)  # not a verb only
         out: list[Concept] = []
         for other in others:
             for c in self._index.get(("zh", other), []):

@@ -51,3 +51,23 @@ def test_replies_word_a_compound_part_by_part() -> None:
     assert bridge.chinese_word("cupcake") == "杯子蛋糕"  # WordNet: a cupcake is a cake
     assert bridge.chinese_word("matchbox") == "火柴盒子"  # the thing sense of "match"
     assert bridge.english_composed("杯子蛋糕", ["cupcake"]) == ("cupcake",)  # said back
+
+
+#: A shed and a kitchen drawer: tools English names by what they do.
+TOOLS = vocab("sprayer sprinkler opener funnel padlock box", "box", "green white red")
+
+
+def test_a_tool_is_named_by_its_action_then_the_thing_that_does_it(zh: ChineseLanguage) -> None:
+    # 喷壶 "spray bottle": 喷 "to spray" + 壶 "pot", a vessel (Cilin Bp) -> the sprayer
+    for said, name in [("喷壶", "sprayer"), ("开瓶器", "opener")]:
+        p = zh.parse(f"把绿色的{said}放进盒子", TOOLS)
+        assert p.obj is not None and (p.obj.name, p.obj.color) == (name, "green"), said
+
+
+def test_the_thing_that_does_it_must_be_a_tool() -> None:
+    bridge = Bridge()
+    assert bridge.english_agents("喷壶", ["sprayer", "funnel"]) == ("sprayer",)
+    assert bridge.english_agents("洒水壶", ["sprinkler"]) == ("sprinkler",)  # 洒 "to sprinkle"
+    assert bridge.english_agents("喷泉", ["sprayer"]) == ()  # 泉, a spring, is no tool: a fountain
+    assert bridge.english_agents("红壶", ["sprayer"]) == ()  # 红 does nothing
+    assert bridge.english_agents("喷壶", ["funnel"]) == ()  # a funnel is named by no action

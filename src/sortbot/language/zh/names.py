@@ -237,12 +237,14 @@ class Resolver:
         return ref
 
     def _composed(self, word: str, vocab: Vocabulary) -> Ref | None:
-        """The scene's English names a compound CC-CEDICT lacks names part by part (纸杯蛋糕,
-        paper cup + cake: the cupcakes; see :meth:`Bridge.english_composed`)."""
+        """The scene's English names a compound names part by part (纸杯蛋糕, paper cup + cake:
+        the cupcakes; 喷壶, spray + pot: the sprayer; see :meth:`Bridge.english_composed` and
+        :meth:`Bridge.english_agents`)."""
         bridge = self._lexicon.bridge
         if bridge is None:
             return None
-        found = bridge.english_composed(word, sorted(self._unlexical(vocab) - {PLATFORM}))
+        names = sorted(self._unlexical(vocab) - {PLATFORM})
+        found = bridge.english_composed(word, names) or bridge.english_agents(word, names)
         return Ref("name", found[0], frozenset(found), word, direct=True) if found else None
 
     def _unlexical(self, vocab: Vocabulary) -> frozenset[str]:
