@@ -8,6 +8,11 @@
   see."), a tag ("..., will you."). They ask nothing and deny nothing. Alone, "what is it?" is
   still a question.
 - "heavy" is a size ("the heavy jar" is the big one).
+- "right" before a preposition is emphasis ("the thing right at the back"), not the side.
+- "The middle one of the front row" is one thing, as "the middle one" is.
+- A cloth the things lie on is the platform ("the loaf on the tablecloth").
+- "How many jars?" - "both pieces": a word for any object counts the kind said, it does not
+  widen it to everything; a definite plural said last ("jars, please, the white ones") is all.
 - An afterthought that says a superlative of distance again ("the one closest to you, the near
   one") keeps the superlative, not the whole front side.
 """
@@ -55,6 +60,9 @@ def deli() -> SemanticMap:
         ("put the loaf in the crate, will you.", ({6}, {CRATE})),
         ("the heavy jar into the crate", ({4}, {CRATE})),
         ("the avocado closest to you, the near one, into the bucket", ({2}, {BUCKET})),
+        ("the avocado, the one right at the front, into the crate", ({1}, {CRATE})),
+        ("put the loaf on the tablecloth into the crate", ({6}, {CRATE})),
+        ("put the middle one of the front row into the bucket", ({2}, {BUCKET})),
     ],
 )
 def test_a_polite_or_wandering_request_reaches_its_outcome(
@@ -94,3 +102,20 @@ def test_an_object_said_with_fillers_asks_where_it_goes(
     """Self-talk and an address neither ask a question nor hide the object named."""
     (reply,) = talk(session_en, say, scene=deli)
     assert reply.act == "ask" and "Des_name" in reply.slots, reply.text
+
+
+def test_both_pieces_counts_the_kind_asked_about(
+    session_en: SessionFactory, deli: SemanticMap
+) -> None:
+    first, reply = talk(session_en, "I'd like jars in the bucket.", "Both pieces.", scene=deli)
+    assert first.act == "ask" and first.slots == ("Obj_qty",), first.text
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({4, 5}, {BUCKET}), reply.text
+
+
+def test_a_definite_plural_said_last_is_all_of_them(
+    session_en: SessionFactory, deli: SemanticMap
+) -> None:
+    first, reply = talk(session_en, "Jars, please, the white ones.", "the crate", scene=deli)
+    assert first.act == "ask" and "Obj_qty" not in first.slots, first.text
+    assert moves(reply) == ({4, 5}, {CRATE}), reply.text

@@ -137,8 +137,11 @@ class Turns(Reading, CaseCycle):
             return False  # "the green one over on the right" answers "which container?"
         if parse.sort_cue and (new.name or new.unknown_name) and not parse.dest.empty:
             return True  # a whole new command: "put the big apple in the left basket"
+        counted = "Obj_qty" in self._asked and old.name in new.names
         if new.name and old.name and new.name != old.name and new.name not in old.names:
-            return True  # (a member of the category said before refines it: 东西 -> 苹果)
+            # (a member of the category said before refines it: 东西 -> 苹果; "how many
+            # cheeses?" - "both pieces" counts the cheeses)
+            return not counted
         if new.color and old.color and new.color != old.color:
             return True
         return bool(new.size and old.size and new.size != old.size)

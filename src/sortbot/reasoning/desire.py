@@ -257,6 +257,10 @@ def replenish(
     # Answering about the object, a phrase without a container noun is not a destination.
     if asked_obj and not asked_dest and dest_mention.name not in containers and not verb_dest:
         dest_mention = Mention()
+    if "Obj_qty" in asked and len(obj_mention.names) > 1 and desire.obj.name in obj_mention.names:
+        # "how many cheeses?" - "both pieces", "all the things": a word for any object counts
+        # the kind already said, it does not widen it
+        obj_mention = replace(obj_mention, name=None, names=frozenset(), word=None)
     withdrawn = parse.exclude if parse.correction else None
     if withdrawn is not None and withdrawn.name is None and not withdrawn.names:
         # "not the green one, the big one": what is rejected is no longer wanted

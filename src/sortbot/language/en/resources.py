@@ -97,6 +97,9 @@ class EnglishWords:
     qualifiers_lead: PhraseSet[bool]
     #: fillers only as a whole clause beside other words ("oh, what is it", "where was i")
     qualifiers_aside: frozenset[tuple[str, ...]]
+    #: emphasis before a preposition ("right in the middle", "dead at the back")
+    intensifiers: frozenset[str]
+    intensified: frozenset[str]
     sort_verbs: frozenset[str]
     sort_phrases: PhraseSet[bool]
     sort_synsets: tuple[str, ...]
@@ -191,6 +194,8 @@ def _build(
         qualifiers_anywhere=phrases(_strings(raw["qualifiers"]["anywhere"])),
         qualifiers_lead=phrases(_strings(raw["qualifiers"]["lead"])),
         qualifiers_aside=frozenset(tok(p) for p in _strings(raw["qualifiers"]["aside"])),
+        intensifiers=frozenset(_strings(raw["qualifiers"]["intensifiers"])),
+        intensified=frozenset(_strings(raw["qualifiers"]["intensified"])),
         sort_verbs=words("sort_verbs"),
         sort_phrases=phrases(_strings(raw["sort_phrases"])),
         sort_synsets=tuple(_strings(sort_syn["synsets"])),

@@ -406,7 +406,7 @@ def _partitive(a: Chunk, of: Chunk) -> Chunk:
         head=of.head if of.head is not None else a.head,
         head_lemma=of.head_lemma if of.head is not None else a.head_lemma,
         pronoun=of.pronoun and of.head is None,
-        one=False,
+        one=a.one and of.head is None,  # "the middle one of the front row": still one
         other=a.other or of.other,
         group=of.group | _said_of(of),
     )
@@ -1091,8 +1091,12 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
         qty = 1  # "the one at the back right, put it in the tray": "it" is one thing
     if b.afterthought and not b.plural and (b.article is not None or b.one) and b.qty is None:
         qty = 1  # "the apples, the right one", "carabiner, orange one": said last, one of them
+    article = a.article
+    if article is None and a.plural and b.afterthought and b.plural and b.article == "the":
+        article = "the"  # "napkins, please, the red ones": the definite plural said last
     return replace(
         a,
+        article=article,
         color=a.color or b.color,
         size=a.size or b.size,
         location=a.location or b.location,

@@ -365,6 +365,16 @@ def _qualifiers(tokens: tuple[RawToken, ...], words: EnglishWords) -> set[int]:
                 continue
         clause_start = False
         i += 1
+    for k in range(len(norms) - 1):
+        # "the one right in the middle", "dead at the back": emphasis, not the right side
+        before = norms[k - 1] if k > 0 else ""
+        if (
+            norms[k] in words.intensifiers
+            and norms[k + 1] in words.intensified
+            and "DET" not in words.tagged(before)
+            and "ADP" not in words.tagged(before)
+        ):
+            out.add(k)
     out |= _asides(tokens, norms, out, words)
     return out
 
