@@ -15,7 +15,7 @@ from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.holds import read_holds, with_holds
 from sortbot.language.zh.homophones import Words, repair
-from sortbot.language.zh.labels import L, label_tokens
+from sortbot.language.zh.labels import L, Label, label_tokens
 from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
 from sortbot.language.zh.names import Resolver
 from sortbot.language.zh.pinyin import load_pinyin
@@ -26,6 +26,13 @@ from sortbot.language.zh.wordlists import WordLists, load_wordlists
 
 #: A clause boundary (kept by the split, so clauses join back as said).
 _CLAUSES = re.compile(r"([,，、;；:：!！])")
+#: A clause or sentence boundary, hesitation dots included (what an aside stands between).
+_STRETCHES = re.compile(r"((?:[,，、;；:：!！?？。…]|\.{2,})+)")  # NFKC makes … "..."
+#: Labels that make a clause part of the request: sorting, asking, answering, counting, pointing.
+_REQUEST_LABELS = frozenset(
+    {L.ANY, L.CORR, L.ASK, L.Q, L.NO, L.PICK, L.PUT, L.BA, L.TO, L.POST, L.DEM, L.NUM, L.ALL,
+     L.MW, L.EXIST}
+)  # fmt: skip
 
 #: Discount for a word Cilin lacks, scored through its head (青苹果 ~ 苹果: 0.9).
 HEAD_DISCOUNT = 0.9
@@ -147,7 +154,7 @@ class ChineseLanguage:
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
         text = self._tagger.undoubled(self._retyped(normalise(text), vocab))
-        text = self._without_address(text, vocab)
+        text = self._without_asides(self._without_address(text, vocab), vocab)
         told, held = read_holds(text, lambda word: self._held(word, vocab))
         marked, marks = read_landmarks(
             told, lambda words: self._landmark(words, vocab), vocab.containers
@@ -192,6 +199,58 @@ class ChineseLanguage:
         if len(parts) >= 3 and self._is_address(parts[-1], vocab):
             text = "".join(parts[:-2])
         return text
+
+    def _without_asides(self, text: str, vocab: Vocabulary) -> str:
+        """``text`` without what the user says about themselves beside the request (我眼睛不太好,
+        我怎么找不到, 我想想喔……, 我老了，看不清楚): a clause of several whose subject is the
+        speaker, and the subjectless clauses right after it, that sort, ask, answer, count,
+        correct and name nothing of the scene."""
+        parts = _STRETCHES.split(text)
+        clauses = parts[0::2]
+        if sum(1 for c in clauses if c.strip()) < 2:
+            return text
+        asides, before = [], False
+        for c in clauses:
+            live = self._live(c, vocab)
+            speaker = bool(live) and live[0][0].text.startswith(tuple(self.lists.first_person))
+            before = bool(live) and (speaker or before) and self._says_nothing(c, live, vocab)
+            asides.append(before)
+        if all(a or not c.strip() for a, c in zip(asides, clauses, strict=True)):
+            return text
+        return "".join(part for i, part in enumerate(parts) if not asides[i // 2]).strip()
+
+    def _live(self, clause: str, vocab: Vocabulary) -> list[tuple[Token, Label]]:
+        tokens = self._tagger_for(vocab).tokens(clause)
+        labels = label_tokens(tokens, self.lists, self.cilin)
+        return [
+            (t, lab)
+            for t, lab in zip(tokens, labels, strict=True)
+            if lab.label not in (L.PUNCT, L.QUAL)
+        ]
+
+    def _says_nothing(
+        self, clause: str, live: list[tuple[Token, Label]], vocab: Vocabulary
+    ) -> bool:
+        """The clause sorts, asks, answers, counts, corrects and names nothing of the scene."""
+        for k, (_, lab) in enumerate(live):
+            if lab.label is L.NO and k > 0 and live[k - 1][0].pos == "NOUN":
+                continue  # 记性不好: said of a noun, not an answer
+            if lab.label in _REQUEST_LABELS:
+                return False
+        p = self._parse(clause, vocab)
+        said = p.obj
+        return not (
+            p.sort_cue
+            or p.interrogative
+            or p.affirm is not None
+            or p.correction
+            or said.name
+            or said.names
+            or said.color
+            or said.size
+            or said.location
+            or not p.dest.empty
+        )
 
     def _is_address(self, clause: str, vocab: Vocabulary) -> bool:
         words = [

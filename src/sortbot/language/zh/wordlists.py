@@ -57,6 +57,7 @@ class WordLists:
     stopwords: frozenset[str]
     conjunctions: frozenset[str]  # 和, 跟, southern 同: "and" between two noun phrases
     modal_verbs: frozenset[str]
+    first_person: frozenset[str]
     name_threshold: float
     name_margin: float
     sense_threshold: float
