@@ -112,6 +112,11 @@ class Resolver:
                 found = self._attributes(word[: -len(suffix)], depth + 1)
                 if found:
                     return found
+        measure = word[-1]  # 大颗, 小块的, 大条: a size with a measure word says that size
+        if measure in self._lists.measure_words and measure not in self._lists.collective_measures:
+            found = self._attributes(word[:-1], depth + 1)
+            if found and all(a.kind == "size" for a in found):
+                return found
         for prefix in self._lists.location_prefixes | self._lists.degree:  # 靠左, 最右, 比较大
             if word.startswith(prefix) and len(word) > len(prefix):
                 found = self._attributes(word[len(prefix) :], depth + 1)

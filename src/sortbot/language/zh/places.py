@@ -27,12 +27,15 @@ _SIDE: dict[str, Location] = {
 _S = "[左右前后]"
 _SUFFIX = "(?:边|面|方|侧)?"
 _NUM = "[一二两三四五六七八九十0-9]+"
+#: How a count from a side is said after it: 左边数第二个, 左起, 左边数来 / 数过来 (Taiwan),
+#: 右边算起.
+_COUNTED = "(?:开始数|开始算|数过来|数过去|数起来|算起来|数起|数来|算起|算来|数|起)"
 _ROW = re.compile(
     rf"(?:(?P<rev>倒数)?第(?P<n>{_NUM})(?P<k1>[排行列])"
-    rf"|(?P<side>{_S}|中间){_SUFFIX}(?:的)?(?:一|那|这)?(?P<k2>[排行列]))"
+    rf"|(?P<side>{_S}|中间){_SUFFIX}(?:的)?(?:那一|这一|一|那|这)?(?P<k2>[排行列]))"
 )
 _RANK = re.compile(
-    rf"(?:从)?(?P<side>{_S}){_SUFFIX}(?:数|起|开始数)?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶|把|串|盒)?"
+    rf"(?:从)?(?P<side>{_S}){_SUFFIX}{_COUNTED}?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶|把|串|盒)?"
 )
 #: 第二个 with no side said: counted from the left, as one reads a row (第二排 is a row).
 _BARE_RANK = re.compile(rf"(?P<rev>倒数)?第(?P<n>{_NUM})(?:个|只|颗|根|块|串|瓶|件|把|盒)")

@@ -72,6 +72,8 @@ def _guess_pos(word: str, cilin: Cilin) -> Pos:
     return "X"
 
 
+#: Characters that negate what follows them inside a word jieba keeps whole.
+_NEGATING = frozenset("不没别")
 #: "Again" before a verb (再来一个, 又拿了两个).
 _AGAIN = frozenset("再又")
 #: jieba tags for our function words jieba does not know (by ``zh.json`` list).
@@ -188,6 +190,12 @@ class Tagger:
                 yield head, self._tags.get(head)  # 就要, 请拿: a qualifier glued to a verb
                 yield rest, self._tags.get(rest)
                 continue
+            if self._negated_predicate(word, tag):
+                # 不太好, 找不到's 不到: a negator and what it denies, not one word (a noun
+                # for CC-CEDICT's "not so good"); the negation then governs what follows
+                yield head, self._tags.get(head)
+                yield from self._segmenter.cut(rest)
+                continue
             verb = self._verb_after_again(word)
             if verb:
                 # 再来一个, 又拿两个: jieba's idiom is "again" + a sorting verb + a count
@@ -237,6 +245,17 @@ class Tagger:
         if word[0] in ands and word[1:] not in function:
             return word[0], word[1:]
         return None
+
+    def _negated_predicate(self, word: str, tag: str | None) -> bool:
+        """A verb, adverb or adjective jieba keeps whole that starts with a negator (不太好,
+        不到, 没用) and is none of our own words (不对, 不要, 没有 keep their meaning)."""
+        return (
+            len(word) > 1
+            and word[0] in _NEGATING
+            and word not in self._tags
+            and tag is not None
+            and tag[0] in "vda"
+        )
 
     def _only_a_noun(self, word: str) -> bool:
         """CC-CEDICT gives the word noun senses only (信封 "envelope", no "to ...")."""
