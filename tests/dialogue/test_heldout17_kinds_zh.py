@@ -61,3 +61,34 @@ def test_an_unknown_thing_of_the_speaker_asked_for_is_still_said_back(
 ) -> None:
     reply = talk(session_zh, "我的眼镜放左边篮子")[-1]
     assert reply.act != "confirm" and "眼镜" in reply.text, reply.text
+
+
+def test_a_pause_inside_one_phrase_is_no_boundary(session_zh: SessionFactory) -> None:
+    # 青苹果……都: the speaker hesitates before 都, which still counts all of them
+    replies = talk(session_zh, "帮我把那些青苹果……都……呃……", "右边篮子")
+    confirmed(replies, {4, 5}, 7)
+
+
+@pytest.mark.parametrize("verb", ["丢掉", "扔掉"])
+def test_away_after_a_putting_verb(session_zh: SessionFactory, verb: str) -> None:
+    replies = talk(session_zh, f"大红苹果帮我{verb}", "左边篮子")
+    confirmed(replies, {1}, 6)
+
+
+def test_a_colour_said_again_with_its_noun_is_one_thing(session_zh: SessionFactory) -> None:
+    # after a complaint about the container, 左边的啦，就左边那个篮子 names the container:
+    # the first, nounless 左边的 is the same basket, not an object on the left
+    replies = talk(session_zh, "大红苹果放到蓝色的篮子里", "左边的啦，就左边那个篮子。")
+    confirmed(replies, {1}, 6)
+    # with a putting verb the two are an object and a container
+    confirmed(talk(session_zh, "大的，放到左边那个篮子"), {1}, 6)
+
+
+def test_a_request_checking_the_thing_is_there(session_zh: SessionFactory) -> None:
+    # 我要青苹果，有没有青苹果: the request; its reply says whether there are any
+    replies = talk(session_zh, "我要……大红苹果，有没有大红苹果？", "放左边篮子")
+    confirmed(replies, {1}, 6)
+    missing = talk(session_zh, "我想要香蕉，有没有香蕉？")[-1]
+    assert missing.act == "mismatch" and "香蕉" in missing.text, missing.text
+    # asked alone, it is still a question
+    assert talk(session_zh, "有没有香蕉？")[-1].act == "inform"

@@ -19,7 +19,8 @@ from sortbot.language.zh.wordlists import WordLists
 #: Longest expression matched, in tokens.
 MAX_SPAN = 5
 #: Verb endings that keep a sorting verb's meaning (拿起来, 拿走) or add a destination (放到).
-_VERB_ENDINGS = ("起来", "起", "走", "出来", "出", "上", "下", "好", "过来", "一下")
+#: 掉 is "away" (丢掉, 扔掉: throw away, put somewhere else).
+_VERB_ENDINGS = ("起来", "起", "走", "出来", "出", "上", "下", "好", "过来", "一下", "掉")
 
 
 class L(Enum):

@@ -140,6 +140,7 @@ def fill(
 ) -> Slots:
     """The slots of one utterance."""
     labels = _remarks(tokens, _thought_aloud(tokens, labels), vocab, resolver)
+    tokens, labels = _without_hesitations(tokens, labels)
     live = [lab for lab in labels if not lab.negated]
     asking_cue = any(lab.label is L.ASK for lab in live)
     questioned = any(lab.label is L.Q for lab in live)
@@ -153,6 +154,7 @@ def fill(
     asking = interrogative is not None and not sort_cue
 
     phrases, unknown, repairs = _chunk(tokens, labels, vocab, resolver, lists)
+    phrases = phrases if sort_cue else _restated(phrases)
     roles: dict[Role, list[_Phrase]] = {"obj": [], "dest": [], "ask": []}
     content = sum(1 for lab in live if lab.label not in (L.PUNCT, L.QUAL, L.FUNC, L.DE))
     for ph in phrases:
@@ -443,6 +445,48 @@ def _scene_word(word: str, vocab: Vocabulary, resolver: Resolver) -> bool:
     return ref is not None and ref.kind in _NAMED and bool(ref.names)
 
 
+def _restated(phrases: list[_Phrase]) -> list[_Phrase]:
+    """白色的啦，就那个白色的桶: a description with no noun said again with its noun after it
+    is one thing described twice; the later phrase, which says what it is, stands for both
+    (the colour is the bin's, not an object's). Only with no sorting verb said: 红的，放红篮子
+    is an object and a container."""
+    out = []
+    for k, ph in enumerate(phrases):
+        bare = ph.ref is None and bool(ph.attrs) and ph.qty is None and not ph.post
+        later = phrases[k + 1 :]
+        if bare and any(
+            p.ref is not None and p.ctx is None and set(ph.attrs) <= set(p.attrs) for p in later
+        ):
+            continue
+        out.append(ph)
+    return out
+
+
+#: What goes on a phrase said before it: 都, 的, 里, a measure word (莲雾……都, 篮子……里面).
+_CONTINUING = frozenset({L.ALL, L.DE, L.POST, L.MW})
+
+
+def _without_hesitations(
+    tokens: Sequence[Token], labels: Sequence[Label]
+) -> tuple[Sequence[Token], Sequence[Label]]:
+    """帮我把桌上的莲雾……都……嗯: a pause (and the fillers after it) before a word that goes
+    on the phrase said before the pause is the speaker hesitating inside one phrase, not a
+    clause boundary: the pause is left out, so 莲雾 都 is all of them."""
+    drop: set[int] = set()
+    for i, (t, lab) in enumerate(zip(tokens, labels, strict=True)):
+        if i == 0 or lab.label is not L.PUNCT or not _pause(t.text):
+            continue
+        j = i + 1
+        while j < len(labels) and labels[j].label is L.QUAL:
+            j += 1
+        if j < len(labels) and labels[j].label in _CONTINUING and not labels[j].negated:
+            drop.update(range(i, j))
+    if not drop:
+        return tokens, labels
+    kept = [k for k in range(len(tokens)) if k not in drop]
+    return [tokens[k] for k in kept], [labels[k] for k in kept]
+
+
 def _pause(text: str) -> bool:
     """A dash or an ellipsis: the speaker breaks off (and may start the phrase again)."""
     return any(ch in text for ch in "—–-…~～") or "..." in text
@@ -596,6 +640,11 @@ def _stative(tokens: Sequence[Token], i: int) -> bool:
     return i + 1 < len(tokens) and tokens[i + 1].lemma in ("了", "着", "过", "的")
 
 
+#: Questions of whether there is such a thing (有没有苹果): beside a request for it, the
+#: request is what is asked (its reply says whether there is one).
+_WHETHER_THERE = frozenset({"有没有", "是否有"})
+
+
 def _interrogative(
     tokens: Sequence[Token],
     labels: Sequence[Label],
@@ -609,6 +658,9 @@ def _interrogative(
         words and words[-1] in lists.question_particles
     )
     bidding = bool(words) and words[-1] in _BIDDING and "?" not in "".join(t.text for t in tokens)
+    asked = [t.lemma for t, lab in zip(tokens, labels, strict=True) if lab.label is L.Q]
+    if sort_cue and asked and all(w in _WHETHER_THERE for w in asked):
+        return None  # 我想要凤梨，有没有凤梨？: the request, checking the thing is there
     if found and found[0] is not None:
         if found[0] == "how_many" and (sort_cue or bidding) and not marked:
             return None  # 拿几个苹果, 那就几个红的吧: "a few", not a question
