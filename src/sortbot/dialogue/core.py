@@ -154,4 +154,5 @@ class SessionCore:
         if found is None:
             found = self.language.parse(text, vocab or self.vocab)
             self._parses[text] = found
+            self.render.heard(found.obj, found.dest)  # replies keep the user's words
         return found

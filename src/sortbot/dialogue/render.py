@@ -38,6 +38,8 @@ class Renderer:
         self.book = book
         self.w = wording
         self.lexicon = lexicon
+        #: each name the user has called by a word of its own (potato: 马铃薯), for replies
+        self._heard: dict[str, str] = {}
 
     @classmethod
     def load(cls, lang: str, lexicon: Lexicon, book: Phrasebook | None = None) -> Renderer:
@@ -55,6 +57,7 @@ class Renderer:
         name = spec.name
         if spec.names and len(spec.names) > 1 and spec.word:
             name = spec.word
+        noun = noun or self.said_noun(spec)
         near = self.near(spec)
         return self.w.np(
             Phrase(name, spec.color, spec.size, spec.place_key, noun=noun, near=near),
@@ -67,7 +70,26 @@ class Renderer:
         if spec is None or not spec.name:
             return self.w.measure(Phrase(None, None, None, None))
         name = spec.word if spec.names and len(spec.names) > 1 and spec.word else spec.name
-        return self.w.measure(Phrase(name, None, None, None))
+        return self.w.measure(Phrase(name, None, None, None, noun=self.said_noun(spec)))
+
+    def said_noun(self, spec: ObjectSpec) -> str | None:
+        """The user's own word for what ``spec`` names when it is one of this language's
+        words for it (马铃薯, not the lexicon's first word 土豆; 桶子, not 垃圾桶), or the word
+        they called it by before: a reply names a thing as the user does. ``None`` for a word
+        that says more (青苹果) or other."""
+        word, name = spec.word, spec.name
+        if not name or (spec.names and len(spec.names) > 1):
+            return None
+        concepts = self.lexicon.lookup(word, self.lang, "names") if word else ()
+        return word if any(c.key == name for c in concepts) else self._heard.get(name)
+
+    def heard(self, *said: ObjectSpec) -> None:
+        """Remember the user's own word for each thing ``said`` names (see :meth:`said_noun`),
+        so that later replies, listings too, keep it."""
+        for spec in said:
+            word = self.said_noun(spec)
+            if word is not None and spec.name is not None:
+                self._heard[spec.name] = word
 
     def chosen_phrase(self, spec: ObjectSpec, things: Sequence[Thing]) -> str:
         """What is about to be moved, by what was said, with the kind the things are when the
@@ -151,7 +173,10 @@ class Renderer:
         return self.w.container(self.noun(thing), loc)
 
     def noun(self, thing: Thing) -> str:
-        """The map's own word when it is a word of this language for the thing ("crate")."""
+        """The user's word for the thing's kind (:meth:`heard`), else the map's own word when
+        it is a word of this language for the thing ("crate")."""
+        if thing.name in self._heard:
+            return self._heard[thing.name]
         raw = thing.label
         concepts = self.lexicon.lookup(raw, self.lang, "names") if raw != thing.name else ()
         if any(c.key == thing.name for c in concepts):
@@ -207,7 +232,9 @@ class Renderer:
         """One object named by its kind and its place, as one of several choices."""
         spec = ObjectSpec(name=thing.name, color=thing.color, size=thing.size_class)
         return self.book.say(
-            "choice_at", object=self.spec_phrase(spec, 0), side=self.side(thing, belief, coords)
+            "choice_at",
+            object=self.spec_phrase(spec, 0, noun=self.noun(thing)),
+            side=self.side(thing, belief, coords),
         )
 
     def value(self, attr: Attr, value: str) -> str:
@@ -283,7 +310,7 @@ class Renderer:
                 ),
             )
         if o.key == "mm_location":
-            spec = ObjectSpec(name=d.obj.name, color=d.obj.color, size=d.obj.size)
+            spec = ObjectSpec(d.obj.name, word=d.obj.word, color=d.obj.color, size=d.obj.size)
             loc = self.w.location(d.obj.place_key or "")
             if len(o.fitting) > 1:
                 # the place does not single them out (a tie, a rank past the end)
@@ -295,7 +322,9 @@ class Renderer:
                 )
             return say("mm_location", object=self.spec_phrase(spec, 0), location=loc)
         if o.key == "mm_dest_attr":
-            wanted = ObjectSpec(name=d.dest.name, color=d.dest.color, size=d.dest.size)
+            wanted = ObjectSpec(
+                name=d.dest.name, word=d.dest.word, color=d.dest.color, size=d.dest.size
+            )
             return say(
                 "mm_dest_attr",
                 wanted=self.spec_phrase(wanted, 0),
@@ -489,7 +518,12 @@ class Renderer:
             return self.book.say(
                 "inform_count_none",
                 objects=self.spec_phrase(
-                    ObjectSpec(name=spec.name or spec.word, color=spec.color, size=spec.size)
+                    ObjectSpec(
+                        name=spec.name or spec.word,
+                        word=spec.word,
+                        color=spec.color,
+                        size=spec.size,
+                    )
                     if not spec.unknown_name
                     else ObjectSpec(name=spec.unknown_name),
                     None,
