@@ -43,7 +43,11 @@ from sortbot.speech.recognizer import (
 )
 from sortbot.speech.rescore import SceneReader
 from sortbot.speech.synth import EspeakSynthesizer, PiperSynthesizer, Synthesizer, speak
-from sortbot.speech.voice import CONFIDENCE_MIN, expected_slots
+from sortbot.speech.voice import CONFIDENCE_MIN, FIT_MIN, expected_slots, understood
+
+#: The threshold of the confidence of sessions 7-9 (the best path's posterior), printed beside
+#: the confidence for the same audio.
+PATH_POSTERIOR_MIN = 0.001
 
 EPISODES = Path(__file__).resolve().parents[1] / "data" / "eval"
 #: voice name -> (synthesiser, speed in words per minute, pitch 0-99)
@@ -74,6 +78,21 @@ OUT_OF_DOMAIN = [
     "remind me to call my mother at six",
     "the train was late because of the snow",
     "can you help me write an email to my boss",
+]
+#: More of them, written after the threshold was chosen on the list above: held out.
+OUT_OF_DOMAIN_HELD = [
+    "the dentist said i should floss more often",
+    "our neighbours are moving to canada next spring",
+    "please book a table for four at eight o'clock",
+    "i think it is going to rain this weekend",
+    "what time does the pharmacy close on sundays",
+    "she has been learning to play the violin",
+    "my phone battery dies before lunch every day",
+    "tell me a joke about elephants",
+    "the price of petrol went up again",
+    "we watched a documentary about whales last night",
+    "how far is it to the nearest airport",
+    "could you translate this letter into german",
 ]
 NOISES: list[tuple[str, float | None]] = [
     ("clean", None),
@@ -165,6 +184,12 @@ def _heard(scene: Path, audio: Audio, expect: tuple[str, ...], confidence: bool 
     return _reader(scene).choose(r, expect, rec.vocabulary), r.words
 
 
+def _understood(scene: Path, r: Recognition, expect: tuple[str, ...] = ()) -> bool:
+    """The product's rule (``voice.understood``) with the model the turn was heard with."""
+    rec = _recognizer(scene)
+    return understood(r, rec.model_for(rec.expectation(expect)))
+
+
 def _init() -> None:
     _W["res"] = Resources()
     _W["stock"] = StockRecognizer(AsrModel.english())
@@ -180,6 +205,8 @@ class Heard:
     rtf: float
     cpu_rtf: float
     stock: tuple[str, ...] | None = None  # the reference recogniser's words (some clean cases)
+    path_posterior: float = 0.0  # the confidence of sessions 7-9, for comparison
+    accepted: bool = False  # understood by the product's rule (voice.understood)
     timed: bool = False  # the confidence pass ran
     top: tuple[str, ...] = ()  # the decoder's own first hypothesis (before the N-best is read)
 
@@ -215,6 +242,7 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[
         else:
             x = Audio(mix_at_snr(audio.samples, noises[kind], snr), audio.rate)
         r, top = _heard(utt.scene, x, utt.expect, confidence=timed and snr is None)
+        accepted = _understood(utt.scene, r, utt.expect)
         r = replace(r, words=rec.plain(r.words))
         stock = None
         if with_stock and snr is None:
@@ -222,7 +250,8 @@ def _one(task: tuple[int, Utterance, str, list[str], bool, bool, bool]) -> list[
         name = "clean" if snr is None else f"{kind} {snr:g} dB"
         conf_pass = timed and snr is None
         top = rec.plain(top)
-        h = Heard(voice, name, ref, r.words, r.confidence, r.rtf, r.cpu_rtf, stock, conf_pass, top)
+        h = Heard(voice, name, ref, r.words, r.confidence, r.rtf, r.cpu_rtf, stock,
+                  r.path_posterior, accepted, conf_pass, top)  # fmt: skip
         out.append(h)
     return out
 
@@ -240,6 +269,7 @@ class VoiceUser:
         self.scene = scene
         self.last: Reply | None = None
         self.heard: list[Recognition] = []
+        self.refused = 0  # turns not understood (asked again)
         self._again = 0
 
     def greet(self) -> Reply:
@@ -255,7 +285,8 @@ class VoiceUser:
         expect = expected_slots(self.last) if self.last is not None else ()
         r, _ = _heard(self.scene, speak(self._voice(), utterance), expect)
         self.heard.append(r)
-        if not r.words or r.confidence < CONFIDENCE_MIN:
+        if not _understood(self.scene, r, expect):
+            self.refused += 1
             assert self.last is not None
             self._again += 1
             return replace(self.last, text=self.session.book.say("say_again"))
@@ -278,7 +309,7 @@ def _episode(task: tuple[Episode, tuple[str, int, int] | None]) -> tuple[Result,
         return play(ep, session), 0
     user = VoiceUser(session, _synth(*voiced), ep.scene)
     result = play(ep, user)
-    return result, sum(1 for r in user.heard if r.confidence < CONFIDENCE_MIN)
+    return result, user.refused
 
 
 def _round_trip(
@@ -302,26 +333,50 @@ def _round_trip(
     return ok, len(texts), wrong
 
 
-def _calibration(heard: list[Heard], scene: Path) -> dict[str, list[float]]:
-    """Confidences of utterances heard right and wrong (clean, where the confidence pass ran),
-    of out-of-domain sentences and of noise bursts: what the threshold is chosen from."""
+def _brown(rng: np.random.Generator, n: int) -> np.ndarray:
+    """Brown (random-walk) noise without its drift: rumble, as of traffic or a fan."""
+    x = np.cumsum(rng.standard_normal(n))
+    x -= np.convolve(x, np.ones(400) / 400, "same")
+    return np.asarray(x / x.std())
+
+
+Calibration = dict[str, list[tuple[bool, float, float]]]
+
+
+def _calibration(heard: list[Heard], scene: Path) -> Calibration:
+    """(understood, confidence, the old path posterior) of utterances heard right (short and
+    long) and wrong (clean, where the confidence pass ran), of out-of-domain sentences (the
+    list the threshold was chosen on, and a held-out one) and of noise bursts."""
     clean = [h for h in heard if h.noise == "clean" and h.timed]
+    right = [h for h in clean if h.hyp == h.ref]
+
+    def of(hs: list[Heard]) -> list[tuple[bool, float, float]]:
+        return [(h.accepted, h.confidence, h.path_posterior) for h in hs]
+
     out = {
-        "episode utterances heard right": [h.confidence for h in clean if h.hyp == h.ref],
-        "episode utterances heard wrong": [h.confidence for h in clean if h.hyp != h.ref],
+        "episode utterances heard right": of(right),
+        "  of them 1-6 words": of([h for h in right if len(h.ref) < 7]),
+        "  of them 7 words or more": of([h for h in right if len(h.ref) >= 7]),
+        "episode utterances heard wrong": of([h for h in clean if h.hyp != h.ref]),
     }
     rec = _recognizer(scene)
-    ood = []
-    for voice in (PRODUCT_VOICE, VOICES["piper joe"]):
-        for text in OUT_OF_DOMAIN:
-            ood.append(rec.recognize(speak(_synth(*voice), text)).confidence)
-    out["out-of-domain sentences"] = ood
+
+    def judged(audio: Audio) -> tuple[bool, float, float]:
+        r = rec.recognize(audio)
+        return _understood(scene, r), r.confidence, r.path_posterior
+
+    for label, texts in (("(chosen on)", OUT_OF_DOMAIN), ("(held out)", OUT_OF_DOMAIN_HELD)):
+        voices = (PRODUCT_VOICE, VOICES["piper joe"])
+        got = [judged(speak(_synth(*v), text)) for v in voices for text in texts]
+        out[f"out-of-domain sentences {label}"] = got
     rng = np.random.default_rng(0)
-    noise = []
-    for _ in range(20):
-        x = rng.uniform(0.05, 0.4) * rng.standard_normal(int(16000 * rng.uniform(0.5, 3.0)))
-        noise.append(rec.recognize(Audio(x.astype(np.float32))).confidence)
-    out["white noise bursts"] = noise
+    for kind in ("white", "brown"):
+        noise = []
+        for _ in range(20):
+            n = int(16000 * rng.uniform(0.5, 3.0))
+            x = rng.standard_normal(n) if kind == "white" else _brown(rng, n)
+            noise.append(judged(Audio((rng.uniform(0.05, 0.4) * x).astype(np.float32))))
+        out[f"{kind} noise bursts"] = noise
     return out
 
 
@@ -507,12 +562,16 @@ def main() -> int:
               " of the robot's replies recognised back exactly (target >= 99%; paper 99%)")  # fmt: skip
         for ref, got in rt_wrong[:5]:
             print(f"  said {ref!r} heard {got!r}")
-    print(f"\nconfidence (threshold {CONFIDENCE_MIN}): share at or above it")
-    for kind, cs in calibration.items():
-        above = sum(c >= CONFIDENCE_MIN for c in cs) / max(len(cs), 1)
+    print(f"\nunderstood (confidence >= {CONFIDENCE_MIN} and fit >= {FIT_MIN}): share, and for "
+          f"the same audio the path posterior of sessions 7-9 at its threshold "
+          f"{PATH_POSTERIOR_MIN}")  # fmt: skip
+    for kind, judged in calibration.items():
+        cs = [c for _, c, _ in judged]
+        above = sum(ok for ok, _, _ in judged) / max(len(judged), 1)
+        old = sum(p >= PATH_POSTERIOR_MIN for _, _, p in judged) / max(len(judged), 1)
         q = np.percentile(cs, [10, 50, 90]) if cs else [float("nan")] * 3
-        print(f"  {kind:34s} n={len(cs):3d}  {100 * above:5.1f}%   p10/p50/p90 "
-              f"{q[0]:.2g}/{q[1]:.2g}/{q[2]:.2g}")  # fmt: skip
+        print(f"  {kind:42s} n={len(cs):3d}  {100 * above:5.1f}%   confidence p10/p50/p90 "
+              f"{q[0]:.2g}/{q[1]:.2g}/{q[2]:.2g}   path posterior {100 * old:5.1f}%")  # fmt: skip
     if lat:
         parts = {
             k: statistics.median(d[k] for d in lat) for k in ("pause", "asr", "dialogue", "tts")

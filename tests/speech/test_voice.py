@@ -184,7 +184,8 @@ def test_chat_headless_from_wav_turns_to_wav_replies(tmp_path: Path) -> None:
     assert acts[-1] == "execute", r.stdout
     assert any(x.startswith("  heard: ") and "confidence=" in x for x in lines)
     replies = sorted(out.glob("reply-*.wav"))
-    assert len(replies) == len(acts)  # greeting and every reply, each one WAV
+    # greeting and every reply, each one WAV (a "say that again" too, which has no act)
+    assert len(replies) == sum(x.startswith("Robot: ") for x in lines) >= len(acts)
 
 
 @needs_asr

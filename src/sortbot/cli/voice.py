@@ -119,6 +119,9 @@ def explain_heard(heard: Heard, out: TextIO) -> None:
     if rec is None:
         return
     lines = [f"  heard: {rec.text!r} confidence={rec.confidence:.2g} rtf={rec.rtf:.3f}"]
+    if rec.posteriors:
+        pairs = zip(rec.words, rec.posteriors, strict=True)
+        lines.append("  word posteriors: " + " ".join(f"{w}:{p:.2f}" for w, p in pairs))
     if heard.parts > 1:
         lines.append(f"  joined {heard.parts} parts split by pauses")
     if rec.alternatives:

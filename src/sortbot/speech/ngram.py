@@ -108,6 +108,23 @@ def train(
     return model
 
 
+def fit(model: NgramModel, words: Sequence[str]) -> float:
+    """How well ``words`` read as a sentence of the model: the mean log10 probability per
+    word (the sentence's end counted as one), each given the two before; -12 a word at most
+    (one the model does not have). Per word, so a long sentence is not worse for its length.
+
+    >>> m = train([("put", "it", "here")] * 3)
+    >>> fit(m, ["put", "it", "here"]) > fit(m, ["here", "it", "put"])
+    True
+    """
+    history = [BOS]
+    logs = []
+    for w in [*words, EOS]:
+        logs.append(max(math.log10(max(model.p(w, history[-2:]), 1e-300)), -12.0))
+        history.append(w)
+    return sum(logs) / len(logs)
+
+
 def to_arpa(model: NgramModel) -> str:
     """The model as ARPA text (log10 probabilities and back-off weights)."""
     by_order: list[list[tuple[str, ...]]] = [[], [], []]

@@ -2,8 +2,9 @@
 
 The domain model (what the robot understands, :mod:`sortbot.speech.corpus`) is mixed with a
 background word loop (:mod:`sortbot.speech.background`); every word gets a pronunciation
-(:mod:`sortbot.speech.pronounce`). The confidence is the best path's posterior probability in
-the search's own word lattice. The search runs while the user speaks (:class:`Live`).
+(:mod:`sortbot.speech.pronounce`). The confidence is the geometric mean of the best path's
+words' posteriors in the search's own word lattice (:mod:`sortbot.speech.confidence`). The
+search runs while the user speaks (:class:`Live`).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import numpy as np
 from sortbot.scene.model import SemanticMap
 from sortbot.speech.audio import RATE, Audio, silence, speech_level, with_floor
 from sortbot.speech.background import background_unigrams, stock_model_dir
+from sortbot.speech.confidence import Segment, read_htk, utterance_confidence, word_posteriors
 from sortbot.speech.corpus import CorpusBuilder, contract
 from sortbot.speech.denoise import Wiener, background
 from sortbot.speech.errors import SpeechError, missing_extra
@@ -67,6 +69,12 @@ DENOISE = True
 #: helped both voices at no measurable CPU cost (docs/speech.md, session 9). The stock-model
 #: reference of the bench uses the same acoustic settings.
 TOPN = 8
+#: The acoustic scale of the lattice's posteriors (PocketSphinx's ``-ascale``, the inverse
+#: weight of the acoustic score against the language model's probability; PocketSphinx's
+#: default). 9.5 (the weight of the best-path search) and 4 were measured for the words'
+#: posteriors (session 10, 100 episode utterances x 2 voices, 96 general sentences, 60 noise
+#: bursts) and let as many or more noise bursts through at the same refusals.
+ASCALE = 20.0
 EXTRA_CONFIG: dict[str, Any] = {}
 
 
@@ -131,13 +139,17 @@ class Recognition:
 
     text: str
     words: Tokens
-    confidence: float  # the best path's posterior in the word lattice (x general words), 0..1
+    confidence: float  # the words' posteriors in the lattice, geometric mean (general x0.1), 0..1
     alternatives: tuple[str, ...]  # the next best distinct hypotheses
     out_of_domain: tuple[str, ...]  # words heard that the domain model does not contain
     audio_seconds: float
     decode_seconds: float
     cpu_seconds: float = 0.0  # the process's CPU time for it (wall time suffers from load)
     wait_seconds: float = 0.0  # of decode_seconds, those after the end of speech (finish)
+    posteriors: tuple[float, ...] = ()  # each word's posterior in the lattice (the confidence's)
+    #: the best path's own posterior (word sequence and boundaries), x0.1 per general word: the
+    #: confidence of sessions 7-9, which falls with the utterance's length; kept for comparison
+    path_posterior: float = 0.0
 
     @property
     def rtf(self) -> float:
@@ -154,10 +166,13 @@ BLOCK_SECONDS = 0.1  # audio handed to the search at a time when a whole utteran
 class Decoder:
     """A PocketSphinx word search, and the confidence from its own word lattice.
 
-    The confidence is the posterior probability of the best path among all the paths of the
-    lattice (forward-backward over it, ``bestpath``): speech the words explain clearly better
-    than any other sequence scores near 1; speech the domain's words fit no better than many
-    others (out-of-domain speech, a wrong guess) spreads the posterior over them. It replaced
+    The confidence is the geometric mean over the best path's words of each word's posterior
+    in the lattice (forward-backward over it, ``bestpath``; the links carrying the same word
+    at the same time summed, :mod:`sortbot.speech.confidence`): a word the audio supports
+    clearly better than its rivals scores near 1, one that many others fit as well (a wrong
+    guess, out-of-domain speech) spreads its posterior over them. Until session 10 it was the
+    posterior of the whole best path, which fell with every word (a right twelve-word request
+    scored 3e-05). The path posterior replaced
     (session 7) a second search, a free phone loop as the filler model, which cost a third of
     the CPU and separated no better (see ``docs/speech.md``). The search runs while the audio
     comes in (:meth:`start`, :class:`Live`), so at the end of speech only its last pass and
@@ -187,6 +202,7 @@ class Decoder:
             "fwdflat": FWDFLAT,
             # espeak WER 12.0 -> 10.5 %, Piper 5.1 -> 4.7 % (60+60 utterances, session 9)
             "topn": TOPN,
+            "ascale": ASCALE,
             "logfn": "/dev/null",
             "samprate": RATE,
             **EXTRA_CONFIG,
@@ -209,6 +225,7 @@ class Decoder:
         self.level = level  # the speech level of the last utterance heard (the floor's)
         self._noise = noise
         self._heard: np.ndarray | None = None  # the last utterance, its background not yet taken
+        self._tmp = tempfile.TemporaryDirectory(prefix="sortbot-lattice-")  # the lattice file
         if cmn is not None:
             self._ps.set_cmn(cmn)
 
@@ -266,6 +283,22 @@ class Decoder:
         for i in range(0, len(audio.samples), step):
             live.feed(Audio(audio.samples[i : i + step], audio.rate))
         return live.finish()
+
+    def word_posteriors(self) -> tuple[float, ...]:
+        """The frame-based posterior of each word of the last utterance's best path in the
+        search's lattice (:mod:`sortbot.speech.confidence`); after ``get_prob``, which runs
+        the lattice's forward-backward."""
+        best = [
+            Segment(s.word.split("(")[0], s.start_frame, s.end_frame)
+            for s in self._ps.seg()
+            if not s.word.startswith(("<", "["))
+        ]
+        if not best:
+            return ()
+        path = Path(self._tmp.name) / "lattice.slf"
+        self._ps.get_lattice().write_htk(str(path))
+        spans = read_htk(path.read_text(encoding="utf-8"), {s.word for s in best})
+        return word_posteriors(spans, best)
 
     def _hypothesis(self) -> tuple[Any, Tokens, list[str]]:
         hyp = self._ps.hyp()
@@ -392,9 +425,14 @@ class Live:
             d.warm = True
             d.level = level
             d.heard(spoken)
-        conf = 0.0
+        conf, path = 0.0, 0.0
+        posteriors: tuple[float, ...] = ()
         if self._confidence and words and hyp is not None:
-            conf = max(0.0, min(1.0, d._ps.get_prob())) * GENERAL_WORD_FACTOR ** len(ood)
+            # the lattice's forward-backward: the posteriors of its links and of the best path
+            path = max(0.0, min(1.0, d._ps.get_prob())) * GENERAL_WORD_FACTOR ** len(ood)
+            posteriors = d.word_posteriors()
+            general = [voc is not None and w not in voc for w in words]
+            conf = utterance_confidence(posteriors, general, GENERAL_WORD_FACTOR)
         if d._live is self:
             d._live = None
         wait = time.perf_counter() - t0
@@ -408,6 +446,8 @@ class Live:
             self._wall + wait,
             self._cpu + time.process_time() - c0,
             wait,
+            posteriors,
+            path,
         )
 
 

@@ -123,4 +123,8 @@ class SceneReader:
         words = speech_language(self.language.code).words(texts[i])
         ood = tuple(w for w in words if vocabulary is not None and w not in vocabulary)
         others = tuple(t for j, t in enumerate(texts) if j != i)
-        return replace(rec, text=texts[i], words=words, alternatives=others, out_of_domain=ood)
+        # the confidence stays the decoder's (its lattice's best path); the words' posteriors
+        # were of that path's words, not of these
+        return replace(
+            rec, text=texts[i], words=words, alternatives=others, out_of_domain=ood, posteriors=()
+        )

@@ -20,20 +20,33 @@ from sortbot.speech.corpus import CorpusBuilder
 from sortbot.speech.devices import Microphone, Speaker
 from sortbot.speech.endpoint import Endpointing, Speech, TurnJoiner, events, pocketsphinx_vad
 from sortbot.speech.errors import SpeechError
-from sortbot.speech.ngram import EOS
+from sortbot.speech.ngram import EOS, NgramModel, fit
 from sortbot.speech.recognizer import DomainRecognizer, Live, Recognition, default_model
 from sortbot.speech.rescore import SceneReader
 from sortbot.speech.synth import Synthesizer, TtsName, synthesizer
 
-#: Below this the robot asks to hear it again, never acts on it. The confidence is the best
-#: path's posterior in the word lattice (``recognizer.Decoder``), which spreads over many
-#: paths in a long utterance: measured (session 7, 60+60 episode utterances in espeak and
-#: Piper, 24 general English sentences, 20 noise bursts; the bench prints it each run), those
-#: heard right scored p10 0.012 / p50 0.11, general sentences p50 2.6e-5 once their general
-#: words count; 0.001 kept every one heard right and passed 2 of the 24 general sentences.
-CONFIDENCE_MIN = 0.001
+#: Below this the robot asks to hear it again, never acts on it. The confidence is the geometric
+#: mean of the words' posteriors in the search's lattice, a word of the general loop counted at
+#: a tenth (``recognizer.Decoder``, :mod:`sortbot.speech.confidence`): it does not fall with the
+#: utterance's length. Chosen with ``bench/speech_confidence.py`` on a development split
+#: (docs/speech.md, session 10): with :data:`FIT_MIN`, as few of the development list's
+#: out-of-domain sentences pass as passed the path posterior of sessions 7-9 at its 0.001.
+CONFIDENCE_MIN = 0.1
+#: ... and below this the words do not read as a request of the task: the hypothesis's mean
+#: log10 probability per word under the language model it was heard with
+#: (:func:`~sortbot.speech.ngram.fit`). Speech outside the task bent into the task's words
+#: ("tell me a joke about elephants" heard "do me onto cups at the front", every word sure in
+#: the lattice) is word salad to the model (median -3.1 on 96 such sentences); the episodes'
+#: utterances heard right score median -1.1, 95 % above -2.2.
+FIT_MIN = -2.2
 END_MIN = 0.02  # p(</s> | last words) below this: the speaker has not finished
 DEFAULT_TIMING = Endpointing()
+
+
+def understood(rec: Recognition, lm: NgramModel, confidence_min: float = CONFIDENCE_MIN) -> bool:
+    """Whether a turn is heard well enough to act on: words, heard with confidence, that read
+    as a sentence of the task under ``lm`` (the model it was heard with)."""
+    return bool(rec.words) and rec.confidence >= confidence_min and fit(lm, rec.words) >= FIT_MIN
 
 
 @dataclass(frozen=True)
@@ -168,7 +181,8 @@ class Listener:
         return finished, rec
 
     def heard(self, rec: Recognition, source: str, parts: int = 1) -> Heard:
-        ok = bool(rec.words) and rec.confidence >= self.confidence_min
+        lm = self.recognizer.model_for(self.recognizer.expectation(self.expecting))
+        ok = understood(rec, lm, self.confidence_min)
         return Heard(rec.text if ok else None, source, rec, parts)
 
     def hear(self, audio: Audio, source: str) -> Heard:
