@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import replace
+from typing import cast
 
 import numpy as np
 import pytest
@@ -12,6 +13,8 @@ from scipy.spatial.transform import Rotation
 from sortbot import data_dir
 from sortbot.perception.cluster import color_split
 from sortbot.perception.color import ColorTable, cluster_color, hsv_cone
+from sortbot.perception.config import PerceptionConfig
+from sortbot.perception.context import Context
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.geometry import (
     extent_on_table,
@@ -43,8 +46,15 @@ from sortbot.perception.pose import (
     rigid_fit,
     scaled_icp,
 )
+from sortbot.perception.recognise import _clearest
 from sortbot.perception.shot import DESCRIPTOR_LEN
-from sortbot.perception.verify import VerifyParams, color_match, plausible, size_outside
+from sortbot.perception.verify import (
+    Hypothesis,
+    VerifyParams,
+    color_match,
+    plausible,
+    size_outside,
+)
 
 TABLE = ColorTable.load()
 
@@ -369,3 +379,41 @@ def test_a_model_cloud_is_smoothed_onto_its_surface() -> None:
     assert np.median(after) < 0.5 * np.median(before)
     assert np.median(np.linalg.norm(out[:-1], axis=1)) == pytest.approx(0.03, abs=0.001)
     assert np.array_equal(out[-1], lone[0])
+
+
+def test_the_clearest_hypothesis_is_checked_for_free_space_only_as_far_as_needed() -> None:
+    """``_clearest`` chooses what taking the best of (passes free space, rank) over every
+    hypothesis chooses, the first of equals, checking free space from the best rank down
+    only until one passes."""
+    m = _model(("red",), ((200, 30, 35),))
+    seen: list[int] = []
+
+    class Stub:
+        config = PerceptionConfig()
+
+        def __init__(self, through: list[float]) -> None:
+            self.through = through
+
+        def sees_posed(self, model: ObjectModel, pose: Pose, scale: float) -> float:
+            k = int(pose.t[0])
+            seen.append(k)
+            return self.through[k]
+
+    rng = np.random.default_rng(2)
+    for trial in range(40):
+        n = int(rng.integers(1, 6))
+        ranks = [(float(rng.integers(0, 2)), float(rng.integers(0, 3))) for _ in range(n)]
+        through = [float(x) for x in rng.choice([0.0, 0.5], n)]
+        hyps = [
+            Hypothesis((0,), m, Pose(np.eye(3), np.array([k, 0.0, 0.0])), 1.0, 1.0, 0.001)
+            for k in range(n)
+        ]
+        limit = Stub.config.max_free_space
+        want = max(range(n), key=lambda k: ((through[k] <= limit), ranks[k], -k))
+        seen.clear()
+        ctx = cast(Context, Stub(through))
+        got = _clearest(list(zip(ranks, hyps, strict=True)), ctx)
+        assert got is hyps[want], trial
+        passed = [k for k in seen if through[k] <= limit]
+        assert len(passed) <= 1 and (not passed or seen[-1] == passed[0])
+    assert _clearest([], cast(Context, Stub([]))) is None

@@ -348,24 +348,38 @@ def _either_way(posing: Posing, firsts: Sequence[Trial]) -> Hypothesis | None:
     ctx, ext = posing.ctx, posing.extent
     cfg = ctx.config
     top = max(f.fitness for f in firsts)
-    best: tuple[tuple[bool, bool, float], Hypothesis] | None = None
+    options: list[Ranked] = []
     for first in firsts:
         if first.fitness < top - 0.15:
             continue
         h = posing.refine(first.start)
-        clear = _clear(h, ctx)
         expect = expected_height(h, h.size, ctx)
         off = 100.0 * abs(ext.height - expect) / expect if expect > 0 else 0.0
-        key = (clear, accept(h, cfg.verify), -(h.rmse / 1e-4 + cfg.verify.w_height * off))
-        if best is None or key > best[0]:
-            best = (key, h)
-    return None if best is None else best[1]
+        key = (accept(h, cfg.verify), -(h.rmse / 1e-4 + cfg.verify.w_height * off))
+        options.append((key, h))
+    return _clearest(options, ctx)
 
 
 def _clear(h: Hypothesis, ctx: Context) -> bool:
     """Whether the camera does not see through the posed model (free space)."""
     pose = given(h.pose, "a hypothesis's pose")
     return ctx.sees_posed(h.model, pose, h.scale) <= ctx.config.max_free_space
+
+
+#: A hypothesis and its rank among others (compared as a tuple: higher is better).
+Ranked = tuple[tuple[float, float], Hypothesis]
+
+
+def _clearest(options: Sequence[Ranked], ctx: Context) -> Hypothesis | None:
+    """Of hypotheses each with its rank (higher is better), the best one the camera does not
+    see through (free space), else the best one; the first of equals. Free space is checked
+    from the best rank down, only until a hypothesis passes it (a posed model's check
+    transforms and projects all its points): the choice is that of checking every one."""
+    order = sorted(range(len(options)), key=lambda k: options[k][0], reverse=True)  # stable
+    for k in order:
+        if _clear(options[k][1], ctx):
+            return options[k][1]
+    return options[order[0]][1] if order else None
 
 
 def _hidden_end(
@@ -381,14 +395,12 @@ def _hidden_end(
     for length, direction in zip(hidden, (axis, across), strict=True):
         if length > posing.ctx.config.pose_threshold:
             steps += [length / 2 * direction, -length / 2 * direction]
-    best: tuple[tuple[bool, float, float], Hypothesis] | None = None
+    options: list[Ranked] = []
     for step in steps:
         moved = [Pose(p.R, p.t + step) for p in inits]
         h = posing.refine(posing.best(moved).start)
-        key = (_clear(h, posing.ctx), h.fitness, -h.rmse)
-        if best is None or key > best[0]:
-            best = (key, h)
-    return None if best is None else best[1]
+        options.append(((h.fitness, -h.rmse), h))
+    return _clearest(options, posing.ctx)
 
 
 def instance_size(h: Hypothesis, ext: Extent, ctx: Context) -> float:
