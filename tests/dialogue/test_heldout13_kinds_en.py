@@ -8,6 +8,8 @@
 - A self-repair that says the whole noun phrase again ("the spool at the front left into the
   basket, oh wait, the blue spool") replaces the withdrawn phrase, its place too; one without
   its noun ("…, sorry, on the right") restates only what it says.
+- "A red one" answering which one (or offered after "no green ones?") is a singular
+  indefinite, as "a red spool" is: any one of those that fit will do, the robot picks one.
 """
 
 from __future__ import annotations
@@ -95,3 +97,21 @@ def test_a_repair_saying_the_noun_again_replaces_the_whole_phrase(
     (reply,) = talk(session_en, say, scene=sewing)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == (moved, {BASKET}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("first", "answer"),
+    [
+        ("put the green spool in the box", "no green? a red one then"),
+        ("put the green spool in the box", "ok, a red one"),
+        ("put the spool in the box", "a red one"),
+    ],
+)
+def test_a_one_with_a_is_any_one_that_fits(
+    session_en: SessionFactory, sewing: SemanticMap, first: str, answer: str
+) -> None:
+    asked, reply = talk(session_en, first, answer, scene=sewing)
+    assert asked.act in ("ask", "mismatch"), asked.text
+    assert reply.act == "confirm", reply.text
+    (moved,), to = moves(reply)
+    assert moved in {1, 3, 5} and to == {BOX}, reply.text

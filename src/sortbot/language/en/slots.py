@@ -1194,9 +1194,15 @@ def _number(c: Chunk | None) -> bool | None:
 
 
 def _indefinite(c: Chunk | None, qty: Quantity | None) -> bool:
-    """ "a white sock", "an apple", "one glove": a single object of a kind, not a particular one
-    ("the white sock", "the one on the left", "one of them" are particular)."""
-    if c is None or qty != 1 or c.plural or c.head is None or c.pronoun:
+    """ "a white sock", "an apple", "one glove", "a pink one": a single object of a kind, not a
+    particular one ("the white sock", "the one on the left", "one of them" are particular)."""
+    if c is None or c.plural or qty not in (None, 1):
+        return False
+    if c.head is None or c.pronoun:
+        # "a pink one then" (an answer: no number of its own): "one" with "a" is as
+        # indefinite as the noun it stands for
+        return c.one and c.article == "a" and c.qty in (None, 1)
+    if qty != 1:
         return False
     return c.article == "a" or (c.article is None and c.qty == 1)
 
