@@ -10,6 +10,8 @@
   its noun ("…, sorry, on the right") restates only what it says.
 - "A red one" answering which one (or offered after "no green ones?") is a singular
   indefinite, as "a red spool" is: any one of those that fit will do, the robot picks one.
+- "I'd like the thimble put away", "I want X set aside": a verb of wanting, its object, and
+  a put verb as that object's participle (not a noun "put" to say back).
 """
 
 from __future__ import annotations
@@ -115,3 +117,28 @@ def test_a_one_with_a_is_any_one_that_fits(
     assert reply.act == "confirm", reply.text
     (moved,), to = moves(reply)
     assert moved in {1, 3, 5} and to == {BOX}, reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "I'd like the thimble put away.",
+        "I want the grey thimble set aside",
+        "we need the thimble put away",
+    ],
+)
+def test_a_wish_with_a_participle_is_a_request(
+    session_en: SessionFactory, sewing: SemanticMap, say: str
+) -> None:
+    """ "I'd like X put away": X is what to move; "put" is the participle, no noun to say
+    back; where it goes is asked."""
+    (reply,) = talk(session_en, say, scene=sewing)
+    assert reply.act == "ask", reply.text
+    assert reply.slots == ("Des_name", "Des_location"), reply.text
+
+
+def test_a_wish_with_a_participle_and_a_destination_is_complete(
+    session_en: SessionFactory, sewing: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "I'd like the big button put in the basket", scene=sewing)
+    assert reply.act == "confirm" and moves(reply) == ({6}, {BASKET}), reply.text

@@ -109,6 +109,7 @@ class EnglishWords:
     put_verbs: frozenset[str]
     motion_verbs: frozenset[str]  # put verbs whose goal needs "to"/"into": "move it to the left"
     placing_verbs: frozenset[str]  # a thing as subject: "the pear goes in the box"
+    desire_verbs: frozenset[str]  # "I'd like the cookie put away": object, then participle
     asking: PhraseSet[bool]
     interrogatives: PhraseSet[str]
     affirm: PhraseSet[bool]
@@ -205,6 +206,7 @@ def _build(
         put_verbs=words("put_verbs"),
         motion_verbs=frozenset(_strings(raw["motion_verbs"]["words"])),
         placing_verbs=words("placing_verbs"),
+        desire_verbs=frozenset(_strings(raw["desire_verbs"]["words"])),
         asking=phrases(_strings(raw["asking_phrases"])),
         interrogatives=PhraseSet.of(valued(raw["interrogatives"])),
         affirm=phrases(_strings(raw["affirm"])),

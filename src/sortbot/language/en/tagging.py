@@ -140,6 +140,7 @@ def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) ->
     prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
     # this clause has a noun and no verb yet: "the tomato at the back | goes"
     noun, verb = False, False
+    wanting = False  # a verb of wanting in this clause: "I'd like | the cookie put away"
     for i, t in enumerate(tokens):
         subject = noun and not verb
         j = i + 1
@@ -150,12 +151,15 @@ def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) ->
         if after is not None and tokens[j + 1].punct:
             after = None
         tag_i = _tag(t.norm, infos[i], prev, nxt, words, subject, after)
+        if tag_i == "NOUN" and wanting and _participle(infos[i], prev, nxt, words):
+            tag_i = "VERB"
         tags.append("PUNCT" if t.punct else tag_i)
         if i not in qualifiers:
             prev = (tags[i], t.norm)
         if tags[i] in ("PUNCT", "CONJ"):
-            noun, verb = False, False
+            noun, verb, wanting = False, False, False
         verb = verb or tags[i] == "VERB"
+        wanting = wanting or (tags[i] == "VERB" and infos[i].lemmas.get("v") in words.desire_verbs)
         # ("the one on the right | goes": "one" stands for a noun)
         noun = noun or tags[i] == "NOUN" or (tags[i] == "PRON" and t.norm in ("one", "ones"))
     return tuple(
@@ -228,6 +232,21 @@ def _tag(
     if participle and ptag == "NUM" and (nxt is None or nxt.closed & {"ADP", "ADV", "DET"}):
         return "VERB"  # "the three lying on the table": a count, then where they lie
     return _open_tag(info, ptag, pnorm, nxt, after_modifier, words, subject, norm)
+
+
+def _participle(
+    info: Info, prev: tuple[Pos, str] | None, nxt: Info | None, words: EnglishWords
+) -> bool:
+    """ "(I'd like) the cookie put away", "(I want) the mug set down": a put verb right after
+    the object of a verb of wanting, ending the clause or followed by a particle or adverb,
+    is that object's participle."""
+    if prev is None or prev[0] not in ("NOUN", "PRON") or info.kinds & {"names", "categories"}:
+        return False
+    if info.lemmas.get("v") not in words.put_verbs:
+        return False
+    if nxt is None or nxt.closed & {"ADV", "ADP", "DET"}:
+        return True
+    return "r" in nxt.lemmas and not nxt.kinds & {"names", "categories"}  # "… set aside"
 
 
 def _names_thing(
