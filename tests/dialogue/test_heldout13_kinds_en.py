@@ -12,6 +12,8 @@
   indefinite, as "a red spool" is: any one of those that fit will do, the robot picks one.
 - "I'd like the thimble put away", "I want X set aside": a verb of wanting, its object, and
   a put verb as that object's participle (not a noun "put" to say back).
+- A command that breaks off after "in the" ("put the red spool at the far left into the")
+  began a destination: the place before it tells which object, and where it goes is asked.
 """
 
 from __future__ import annotations
@@ -142,3 +144,18 @@ def test_a_wish_with_a_participle_and_a_destination_is_complete(
 ) -> None:
     (reply,) = talk(session_en, "I'd like the big button put in the basket", scene=sewing)
     assert reply.act == "confirm" and moves(reply) == ({6}, {BASKET}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("put the red spool on the far right in the", {5}),
+        ("Put the red spool at the far left into the", {1}),
+    ],
+)
+def test_a_destination_broken_off_leaves_the_place_to_the_object(
+    session_en: SessionFactory, sewing: SemanticMap, say: str, moved: set[int]
+) -> None:
+    asked, reply = talk(session_en, say, "the basket", scene=sewing)
+    assert asked.act == "ask" and asked.slots == ("Des_name", "Des_location"), asked.text
+    assert reply.act == "confirm" and moves(reply) == (moved, {BASKET}), reply.text

@@ -120,7 +120,7 @@ def assign(
         for c, r in zip(chunks, resolved, strict=True)
     }
     roles = _Roles()
-    later_dest = _later_destinations(chunks, resolved)
+    later_dest = _later_destinations(chunks, resolved, _unfinished_goal(ws, chunks, words))
     stated = _stated_places(ws)
     for k, c in enumerate(chunks):
         role, res, _ = resolved[k]
@@ -457,16 +457,38 @@ def _stated_places(ws: tuple[Word, ...]) -> frozenset[int]:
     return frozenset(k + 1 for k, w in enumerate(ws) if w.lemma == "be" and w.norm in _IS)
 
 
-def _later_destinations(chunks: list[Chunk], resolved: list[Resolved]) -> list[bool]:
+def _later_destinations(
+    chunks: list[Chunk], resolved: list[Resolved], unfinished: bool = False
+) -> list[bool]:
     """For each chunk: does a destination phrase (a directional preposition before a container
-    or a pronoun) come after it?"""
+    or a pronoun) come after it? With ``unfinished`` one was begun after them all."""
     out = [False] * len(chunks)
-    seen = False
+    seen = unfinished
     for k in range(len(chunks) - 1, -1, -1):
         out[k] = seen
         if "dir" in chunks[k].prep_kinds and resolved[k].role in ("container", "pronoun"):
             seen = True
     return out
+
+
+def _unfinished_goal(ws: tuple[Word, ...], chunks: list[Chunk], words: EnglishWords) -> bool:
+    """ "Put the padlock on the far right in the": the utterance breaks off after a directional
+    preposition and its article, after every phrase: a destination was begun, its noun never
+    said (the place before it tells the object, as it would before "in the bucket")."""
+    k = len(ws) - 1
+    while k >= 0 and ws[k].punct:
+        k -= 1
+    end = k + 1
+    while k >= 0 and ws[k].pos == "DET":
+        k -= 1
+    if k == end - 1 or k < 0 or any(c.end > k for c in chunks):
+        return False
+    norms = tuple(w.norm for w in ws)
+    for start in range(max(0, k - 2), k + 1):
+        m = words.directional.at(norms, start)
+        if m is not None and m.end == k + 1:
+            return True
+    return False
 
 
 def _question_role(roles: _Roles, c: Chunk, res: Resolution | None, role: Role) -> None:
