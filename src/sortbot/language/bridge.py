@@ -229,6 +229,27 @@ class Bridge:
         wn = self._wordnet()
         return wn is not None and any(wn.synset(k).lexfile == _ARTIFACT_FILE for k in senses)
 
+    def english_synonyms(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+        """The English names among ``names`` whose WordNet sense (the commonest physical one,
+        else the commonest) has the Chinese word's main noun gloss as a synonym (矮人 "dwarf":
+        a gnome, WordNet's {gnome, dwarf}), where the name is that sense's first word: 家
+        "home" is no plate, whose commonest physical sense is {home plate, home, plate}."""
+        glosses = self.glosses(word)
+        wn = self._wordnet()
+        if not glosses or wn is None:
+            return ()
+        lemma = _singular_phrase(glosses[0]).replace(" ", "_")
+        return tuple(
+            name
+            for name in names
+            if name.isascii()
+            and not forms(name) & forms(glosses[0])
+            and any(
+                lemma in lemmas and lemmas[0] == name.strip().lower().replace(" ", "_")
+                for lemmas in (wn.synset(k).lemmas for k in self._thing_senses(name))
+            )
+        )
+
     def english_kinds(
         self, word: str, names: Iterable[str], senses: int | None = None
     ) -> tuple[str, ...]:

@@ -71,3 +71,10 @@ def test_the_thing_that_does_it_must_be_a_tool() -> None:
     assert bridge.english_agents("喷泉", ["sprayer"]) == ()  # 泉, a spring, is no tool: a fountain
     assert bridge.english_agents("红壶", ["sprayer"]) == ()  # 红 does nothing
     assert bridge.english_agents("喷壶", ["funnel"]) == ()  # a funnel is named by no action
+
+
+def test_a_wordnet_synonym_of_the_name_names_it() -> None:
+    bridge = Bridge()
+    assert bridge.english_synonyms("矮人", ["gnome", "box"]) == ("gnome",)  # {gnome, dwarf}
+    assert bridge.english_synonyms("家", ["plate", "box"]) == ()  # {home plate, home, plate}
+    assert bridge.english_synonyms("信封", ["envelope"]) == ()  # its own gloss, not a synonym

@@ -131,7 +131,8 @@ class ChineseLanguage:
     def _english_name_units(self, names: frozenset[str]) -> frozenset[str]:
         """The Chinese words CC-CEDICT glosses with an English scene name (吸入器 "inhaler",
         熊 "bear"), kept whole on that scene: jieba lacks 吸入器 (吸入 + 器) and guesses 熊放
-        for 熊 + 放. Words jieba knows of several characters keep jieba's segmentation."""
+        for 熊 + 放. Words jieba knows of several characters keep jieba's segmentation, but for
+        the word a reply names the thing with, which the user may say back (把地精: not 把地)."""
         bridge = self.lexicon.bridge
         if bridge is None:
             return frozenset()
@@ -147,6 +148,9 @@ class ChineseLanguage:
                     and (len(found) == 1 or not table.freq(found))
                 ):
                     out.add(found)
+            said = bridge.chinese_word(name)
+            if said and len(said) > 1 and not self.lexicon.lookup(said, "zh"):
+                out.add(said)  # the robot's own word for it (地精, 杯子蛋糕) is heard back whole
         return frozenset(out)
 
     def sentence_similarity(self, s1: Sentence, s2: Sentence) -> float:

@@ -243,13 +243,18 @@ class Resolver:
 
     def _composed(self, word: str, vocab: Vocabulary) -> Ref | None:
         """The scene's English names a compound names part by part (纸杯蛋糕, paper cup + cake:
-        the cupcakes; 喷壶, spray + pot: the sprayer; see :meth:`Bridge.english_composed` and
-        :meth:`Bridge.english_agents`)."""
+        the cupcakes; 喷壶, spray + pot: the sprayer), or whose main gloss is a WordNet synonym
+        of the name (矮人 "dwarf": the gnome); see :meth:`Bridge.english_composed`,
+        :meth:`Bridge.english_agents` and :meth:`Bridge.english_synonyms`."""
         bridge = self._lexicon.bridge
         if bridge is None:
             return None
         names = sorted(self._unlexical(vocab) - {PLATFORM})
-        found = bridge.english_composed(word, names) or bridge.english_agents(word, names)
+        found = (
+            bridge.english_composed(word, names)
+            or bridge.english_agents(word, names)
+            or bridge.english_synonyms(word, names)
+        )
         return Ref("name", found[0], frozenset(found), word, direct=True) if found else None
 
     def _unlexical(self, vocab: Vocabulary) -> frozenset[str]:
