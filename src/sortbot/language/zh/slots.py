@@ -139,7 +139,7 @@ def fill(
     lists: WordLists,
 ) -> Slots:
     """The slots of one utterance."""
-    labels = _remarks(tokens, _thought_aloud(tokens, labels), vocab, resolver)
+    labels = _thought_aloud(tokens, labels)
     tokens, labels = _without_hesitations(tokens, labels)
     live = [lab for lab in labels if not lab.negated]
     asking_cue = any(lab.label is L.ASK for lab in live)
@@ -399,50 +399,6 @@ def _thought_aloud(tokens: Sequence[Token], labels: Sequence[Label]) -> Sequence
         replace(lab, label=L.FUNC, question=None) if i < cut and lab.label is L.Q else lab
         for i, lab in enumerate(labels)
     ]
-
-
-#: The speaker as a clause's subject (我眼睛不太好, 我怎么找不到, 我想想).
-_SPEAKER = frozenset({"我", "我们", "俺", "咱"})
-#: Labels that make a clause part of the request: a sorting verb, a question, an answer.
-_REQUESTING = frozenset(
-    {L.PICK, L.PUT, L.TO, L.BA, L.Q, L.ASK, L.CORR, L.ANY, L.NO, L.EXIST, L.NUM, L.ALL, L.DEM}
-)
-
-
-def _remarks(
-    tokens: Sequence[Token], labels: Sequence[Label], vocab: Vocabulary, resolver: Resolver
-) -> Sequence[Label]:
-    """莲雾在哪里？我眼睛不太好 / 我怎么找不到: a clause the speaker says of themself, with no
-    sorting verb, question or answer in it and no word of the scene's things, is a remark
-    beside the request; its words ask for nothing (the request's own clauses still do)."""
-    out = list(labels)
-    start = 0
-    for end in [*(i for i, lab in enumerate(labels) if lab.label is L.PUNCT), len(labels)]:
-        words = [i for i in range(start, end) if labels[i].label is not L.QUAL]
-        if (
-            len(words) > 1
-            and end - start < len(labels)  # one clause alone is the whole utterance: kept
-            and tokens[words[0]].lemma in _SPEAKER
-            and not any(_requesting(labels[i]) for i in words)
-            and not any(_scene_word(tokens[i].lemma, vocab, resolver) for i in words)
-        ):
-            for i in words:
-                out[i] = Label(L.FUNC)
-        start = end + 1
-    return out
-
-
-def _requesting(lab: Label) -> bool:
-    """The label makes its clause part of the request (a negated 到 is 找不到's: no place)."""
-    return lab.label in _REQUESTING and not (lab.negated and lab.label is L.TO)
-
-
-def _scene_word(word: str, vocab: Vocabulary, resolver: Resolver) -> bool:
-    """The word is an attribute, or names something of the scene."""
-    if resolver.attributes(word):
-        return True
-    ref = resolver.resolve(word, vocab)
-    return ref is not None and ref.kind in _NAMED and bool(ref.names)
 
 
 def _restated(phrases: list[_Phrase]) -> list[_Phrase]:
