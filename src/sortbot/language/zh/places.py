@@ -34,8 +34,10 @@ _ROW = re.compile(
     rf"(?:(?P<rev>倒数)?第(?P<n>{_NUM})(?P<k1>[排行列])"
     rf"|(?P<side>{_S}|中间){_SUFFIX}(?:的)?(?:那一|这一|一|那|这)?(?P<k2>[排行列]))"
 )
+#: The way a count goes, said after its side: 从左往右数, 从右到左数, 从前向后数.
+_TOWARDS = rf"(?:(?:往|向|到|朝){_S}{_SUFFIX})?"
 _RANK = re.compile(
-    rf"(?:从)?(?P<side>{_S}){_SUFFIX}{_COUNTED}?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶|把|串|盒)?"
+    rf"(?:从)?(?P<side>{_S}){_SUFFIX}{_TOWARDS}{_COUNTED}?(?:的)?第(?P<n>{_NUM})(?:个|只|颗|辆|根|块|本|支|件|瓶|把|串|盒)?"
 )
 #: 第二个 with no side said: counted from the left, as one reads a row (第二排 is a row).
 _BARE_RANK = re.compile(rf"(?P<rev>倒数)?第(?P<n>{_NUM})(?:个|只|颗|根|块|串|瓶|件|把|盒)")
@@ -92,6 +94,8 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     ('把苹果放到盒子里', (ZhPlace(start=1, location=None, also=None, rank=None, row='front', row_rank=2, dest=False), ZhPlace(start=1, location='left', also=None, rank=1, row=None, row_rank=None, dest=False)))
     >>> read_places("左前方的苹果")[1][0].also
     'front'
+    >>> read_places("从右往左数第三个放盒子里")
+    ('放盒子里', (ZhPlace(start=0, location='right', also=None, rank=3, row=None, row_rank=None, dest=False),))
     """
     found: list[tuple[int, int, ZhPlace]] = []
     for m in _ROW.finditer(text):
