@@ -215,6 +215,8 @@ class Turns(Reading, CaseCycle):
             # After "no" -> "what should I change?" the answer is a change: it is said back.
             if self._last_key != "rejected":
                 changes = [c for c in changes if c.slot not in self._asked]
+            if self._last_key == "rejected" or parse.correction:
+                desire = self._said_over(desire, parse.obj, pending.desire)
             if self._last_key == "mm_none":
                 desire = keep_restated(desire, parse.obj, self._asked, pending.desire)
                 desire = self._substitute(desire, parse)
@@ -294,6 +296,20 @@ class Turns(Reading, CaseCycle):
         if again.destination is None and again.kind != "ask":
             return outcome
         return again
+
+    def _said_over(self, desire: Desire, said: Mention, before: Desire) -> Desire:
+        """A correction's description wins over the one it turns down: when nothing fits
+        what is said now together with the colour, size or place said before, those the
+        correction does not say again are dropped (the left pencil turned down, "the blue
+        one": the blue pencil, wherever it lies). A description that still fits stays whole,
+        and so does one that fits nothing either way (said back as it is)."""
+        told = ("color", "size", "location", "also", "rank", "row", "row_rank")
+        new = [a for a in told if getattr(said, a) is not None]
+        old = [a for a in told if getattr(said, a) is None and getattr(before.obj, a) is not None]
+        if not new or not old or assess_sort(self.belief, desire).kind != "mismatch":
+            return desire
+        kept = replace(desire, obj=replace(desire.obj, **dict.fromkeys(old)))  # type: ignore[arg-type]
+        return kept if assess_sort(self.belief, kept).kind != "mismatch" else desire
 
     def _taken_from(self, parse: Parse, desire: Desire) -> Parse:
         """ "There are not enough red pens" - "the one in the bin": after a question or a

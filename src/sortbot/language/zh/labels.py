@@ -157,8 +157,55 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
         )
         if texts[i] in lists.counted_pick_verbs and counted:
             labels[i] = Label(L.PICK)  # 来几个茄子, 来两个: "give me", not "come"
+    _verdicts(labels, texts, lists)
     final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts)
-    return _mark_negation(final, texts, lists)
+    return _mark_negation(_kept_parts(final, texts, lists), texts, lists)
+
+
+def _verdicts(labels: list[Label | None], texts: Sequence[str], lists: WordLists) -> None:
+    """拿错了, 放错, 放对了: a sorting verb judged wrong or right is no request to sort; the
+    wrong one says no (what was done is to change), the right one says nothing new."""
+    for i, text in enumerate(texts):
+        lab = labels[i]
+        if lab is None or lab.label not in (L.PICK, L.PUT, L.OTHER, L.WORD):
+            continue
+        judged = [(text[: -len(w)], w) for w in (*lists.misdone, *lists.well_done)]
+        glued = [(v, w) for v, w in judged if text.endswith(w) and v and _is_sort_verb(v, lists)]
+        if glued:  # 放错, 搞对: one token
+            labels[i] = Label(L.NO) if glued[0][1] in lists.misdone else Label(L.FUNC)
+        elif lab.label in (L.PICK, L.PUT) and i + 1 < len(texts):
+            after = texts[i + 1]
+            if after in lists.misdone or after in lists.well_done:
+                labels[i] = Label(L.FUNC)
+                labels[i + 1] = Label(L.NO) if after in lists.misdone else Label(L.FUNC)
+
+
+def _kept_parts(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:
+    """盒子没错，要黄色那把 / 盒子放对了: a clause that names a part of the proposal and ends by
+    saying it is right keeps that part as it was; its words name nothing new (they are no
+    destination said again, to be asked about when two boxes fit)."""
+    out = list(labels)
+    start = 0
+    for end in [*(i for i, lab in enumerate(labels) if lab.label is L.PUNCT), len(labels)]:
+        said = [i for i in range(start, end) if labels[i].label not in (L.QUAL, L.FUNC)]
+        words = [i for i in said if labels[i].label is L.WORD]
+        closing = [i for i in range(start, end) if labels[i].label is not L.QUAL]
+        last = closing[-1] if closing else None
+        if last is not None and texts[last] in ("了", "的") and len(closing) > 1:
+            last = closing[-2]  # 放对了, 是对的
+        right = last is not None and (
+            texts[last] in lists.part_right
+            or any(texts[last].endswith(w) for w in lists.well_done if len(texts[last]) > len(w))
+        )
+        if right and words and not any(labels[i].negated for i in range(start, end)):
+            for i in range(start, end):
+                out[i] = Label(L.FUNC)
+        start = end + 1
+    return out
+
+
+def _is_sort_verb(word: str, lists: WordLists) -> bool:
+    return word in lists.pick_verbs or word in lists.put_verbs or word in lists.judged_verbs
 
 
 def _ends_phrase(after: Label | None) -> bool:

@@ -1120,9 +1120,13 @@ def _said_of(attrs: Mapping[AttrKind, str]) -> frozenset[Literal["color", "size"
 
 
 def _affirm(tokens: Sequence[Token], labels: Sequence[Label], lists: WordLists) -> bool | None:
-    """Yes / no from the first clause that says something."""
+    """Yes / no from the first clause that says something; a clause that judges what was
+    done wrong (你拿错了, 螺丝刀拿错了) says no."""
     words: list[str] = []
+    judged = False
     for t, lab in zip(tokens, labels, strict=True):
+        misdone = any(t.lemma.endswith(w) for w in lists.misdone)
+        judged = judged or (lab.label is L.NO and misdone and not lab.negated)
         if lab.label is L.PUNCT:
             if words and _pause(t.text) and all(w in lists.qualifiers for w in words):
                 words = []  # 嗯……: a hesitation, not a yes
@@ -1144,7 +1148,7 @@ def _affirm(tokens: Sequence[Token], labels: Sequence[Label], lists: WordLists) 
         return False
     if words[0] in lists.yes_lead:
         return True
-    return None
+    return False if judged else None
 
 
 def _says(text: str, words: frozenset[str]) -> bool:

@@ -55,6 +55,11 @@ class WordLists:
     location_prefixes: frozenset[str]
     attribute_nouns: frozenset[str]
     stopwords: frozenset[str]
+    #: said right after a sorting verb, a verdict on what was done (拿错了, 放对了), no request
+    misdone: frozenset[str]
+    well_done: frozenset[str]
+    part_right: frozenset[str]  # 盒子没错: the part named is right, nothing new about it
+    judged_verbs: frozenset[str]  # 搞错了, 讲错了: verbs of doing or saying a verdict follows
     conjunctions: frozenset[str]  # 和, 跟, southern 同: "and" between two noun phrases
     modal_verbs: frozenset[str]
     first_person: frozenset[str]
@@ -72,8 +77,11 @@ class WordLists:
         return frozenset(out)
 
 
-#: Lists that are no words of the user's (senses) or only the robot's (counting_measures).
-_NOT_WORDS = frozenset({"pick_senses", "put_senses", "counting_measures"})
+#: Lists that are no words of the user's (senses), only the robot's (counting_measures), or
+#: read within the words jieba makes (judged_verbs, misdone, well_done: 放错, 拿 | 错了).
+_NOT_WORDS = frozenset(
+    {"pick_senses", "put_senses", "counting_measures", "judged_verbs", "misdone", "well_done"}
+)
 
 
 def _words(raw: Mapping[str, Any], key: str, source: str, lower: bool = True) -> frozenset[str]:
