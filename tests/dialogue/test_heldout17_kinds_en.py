@@ -13,6 +13,9 @@
 - A cloth the things lie on is the platform ("the loaf on the tablecloth").
 - "How many jars?" - "both pieces": a word for any object counts the kind said, it does not
   widen it to everything; a definite plural said last ("jars, please, the white ones") is all.
+- A compound WordNet has whose head is the scene's name ("the garlic press" beside a press) is
+  that thing, its head a noun even where it could be a verb; "the press thing" is the
+  press.
 - An afterthought that says a superlative of distance again ("the one closest to you, the near
   one") keeps the superlative, not the whole front side.
 """
@@ -26,7 +29,8 @@ from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: front row left to right: 1 green avocado (x 0.30, the frontmost), 2 black avocado (x 0.32,
 #: the closest to the robot), 3 red chili; 4 big jar, 5 small jar at x 0.45; 6 a loaf at the
-#: back; a grey crate left (7), a blue bucket right (8).
+#: back, 9 a silver (garlic) press at the back right; a grey crate left (7), a blue bucket right
+#: (8).
 _DELI = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
   <object id="1" name="avocado" color="green" shape="sphere" x="0.30" y="0.20" z="0.66" size="0.07"/>
@@ -35,6 +39,7 @@ _DELI = """<?xml version="1.0" encoding="utf-8"?>
   <object id="4" name="jar" color="white" shape="cylinder" x="0.45" y="0.12" z="0.68" size="0.11"/>
   <object id="5" name="jar" color="white" shape="cylinder" x="0.45" y="-0.08" z="0.66" size="0.07"/>
   <object id="6" name="loaf" color="brown" shape="box" x="0.60" y="0.00" z="0.67" size="0.09"/>
+  <object id="9" name="press" color="silver" shape="box" x="0.62" y="-0.20" z="0.66" size="0.08"/>
   <object id="7" name="crate" color="grey" shape="box" x="0.42" y="0.52" z="0.65" size="0.22"/>
   <object id="8" name="bucket" color="blue" shape="box" x="0.42" y="-0.52" z="0.65" size="0.22"/>
 </semantic_map>
@@ -63,6 +68,8 @@ def deli() -> SemanticMap:
         ("the avocado, the one right at the front, into the crate", ({1}, {CRATE})),
         ("put the loaf on the tablecloth into the crate", ({6}, {CRATE})),
         ("put the middle one of the front row into the bucket", ({2}, {BUCKET})),
+        ("put the garlic press in the crate", ({9}, {CRATE})),
+        ("the press thing into the bucket", ({9}, {BUCKET})),
     ],
 )
 def test_a_polite_or_wandering_request_reaches_its_outcome(

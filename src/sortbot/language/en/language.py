@@ -165,7 +165,7 @@ class EnglishLanguage:
             for t in tokenize(text, self.words.contractions, self.words.suffixes)
         )
         infos = [self._word_info(t.norm) for t in raw]
-        ws = tag(raw, infos, self.words)
+        ws = tag(raw, infos, self.words, names)
         cues = read_cues(ws, self.words, self.is_sort_verb)
         return ws, sentence(text, ws, cues.interrogative_at), cues
 
@@ -306,6 +306,9 @@ class EnglishLanguage:
                     joint = self._names.resolve(f"{w.lemma} {nxt.lemma}", vocab)
                     if joint.kind in ("name", "category", "platform"):
                         continue  # "production" in "production line"
+                    compound = f"{w.lemma}_{nxt.lemma}"
+                    if nxt.lemma in vocab.names and self.wordnet.has(compound, "n"):
+                        continue  # "soldering" in "soldering iron" beside the scene's iron
                 res = self._names.resolve(w.lemma, vocab)
                 if res.kind in ("name", "category", "platform"):
                     continue

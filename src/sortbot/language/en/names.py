@@ -79,6 +79,10 @@ class NameResolver:
             for s in wn.synsets(_wn_form(lemma), "n", limit=3)
         )
 
+    def is_everything_word(self, lemma: str) -> bool:
+        """Whether a noun names any object at all ("thing", "stuff", "item": en.json)."""
+        return lemma in self._words.everything_words
+
     def is_measure_word(self, lemma: str) -> bool:
         """Whether a noun measures out a thing ("roll", "bar", "piece": en.json measure_nouns)."""
         return lemma in self._words.measure_nouns

@@ -1051,6 +1051,11 @@ def _resolve(c: Chunk, vocab: Vocabulary, names: NameResolver) -> Resolved:
         joint = names.resolve(phrase, vocab)
         if joint.kind in ("name", "category", "platform"):
             return Resolved(_role(joint, names, lemma), joint, phrase)
+        if names.is_everything_word(lemma) and lemma not in vocab.names:
+            # "the blue brace thing": a word for any object after a thing's name is that thing
+            thing = names.resolve(c.compound[-1], vocab)
+            if thing.kind == "name" and not thing.container:
+                return Resolved("thing", thing, c.compound[-1])
         if names.is_measure_word(lemma) and lemma not in vocab.names:
             # "the gauze roll", "a soap bar": a measure noun after a thing's name is that
             # thing (as "a roll of gauze" is); the user's word is the thing's

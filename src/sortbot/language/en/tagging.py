@@ -133,8 +133,14 @@ def _singular(norm: str, wn: WordNet) -> str | None:
     return next((c for c in candidates if len(c) > 1 and wn.morphy(c, "n") == c), None)
 
 
-def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) -> tuple[Word, ...]:
-    """Tag every token; ``infos[i]`` is :func:`word_info` of ``tokens[i].norm``."""
+def tag(
+    tokens: tuple[RawToken, ...],
+    infos: list[Info],
+    words: EnglishWords,
+    names: frozenset[str] = frozenset(),
+) -> tuple[Word, ...]:
+    """Tag every token; ``infos[i]`` is :func:`word_info` of ``tokens[i].norm``; ``names`` are
+    the scene's names (a name that ends a noun phrase is its noun: "the soldering iron in")."""
     qualifiers = _qualifiers(tokens, words)
     tags: list[Pos] = []
     prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
@@ -153,6 +159,8 @@ def tag(tokens: tuple[RawToken, ...], infos: list[Info], words: EnglishWords) ->
         tag_i = _tag(t.norm, infos[i], prev, nxt, words, subject, after)
         if tag_i == "NOUN" and wanting and _participle(infos[i], prev, nxt, words):
             tag_i = "VERB"
+        if tag_i == "VERB" and _name_ends_phrase(t.norm, infos[i], i, tags, names):
+            tag_i = "NOUN"
         tags.append("PUNCT" if t.punct else tag_i)
         if i not in qualifiers:
             prev = (tags[i], t.norm)
@@ -247,6 +255,22 @@ def _participle(
     if nxt is None or nxt.closed & {"ADV", "ADP", "DET"}:
         return True
     return "r" in nxt.lemmas and not nxt.kinds & {"names", "categories"}  # "… set aside"
+
+
+def _name_ends_phrase(
+    norm: str, info: Info, i: int, tags: list[Pos], names: frozenset[str]
+) -> bool:
+    """A scene's name right after the noun of a phrase the article opened ("the soldering
+    iron in the tray"): a compound's head, not the clause's verb ("the apples go in")."""
+    noun = info.lemmas.get("n")
+    if not names or (norm not in names and noun not in names) or i < 2:
+        return False
+    if tags[i - 1] != "NOUN":
+        return False
+    j = i - 2
+    while j >= 0 and tags[j] in ("ADJ", "NOUN"):
+        j -= 1
+    return j >= 0 and tags[j] == "DET"
 
 
 def _names_thing(
