@@ -16,6 +16,8 @@
 - A compound WordNet has whose head is the scene's name ("the garlic press" beside a press) is
   that thing, its head a noun even where it could be a verb; "the press thing" is the
   press.
+- "Which spoon on the left: the red one or the white one?" - "the red one": that one of those
+  offered, where the robot kept the tied place and found no red spoon "on the left".
 - An afterthought that says a superlative of distance again ("the one closest to you, the near
   one") keeps the superlative, not the whole front side.
 """
@@ -29,7 +31,8 @@ from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: front row left to right: 1 green avocado (x 0.30, the frontmost), 2 black avocado (x 0.32,
 #: the closest to the robot), 3 red chili; 4 big jar, 5 small jar at x 0.45; 6 a loaf at the
-#: back, 9 a silver (garlic) press at the back right; a grey crate left (7), a blue bucket right
+#: back, 9 a silver (garlic) press at the back right; spoons red 10 and white 11 on the right tie
+#: for the leftmost spoon (same y); a grey crate left (7), a blue bucket right
 #: (8).
 _DELI = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
@@ -40,6 +43,8 @@ _DELI = """<?xml version="1.0" encoding="utf-8"?>
   <object id="5" name="jar" color="white" shape="cylinder" x="0.45" y="-0.08" z="0.66" size="0.07"/>
   <object id="6" name="loaf" color="brown" shape="box" x="0.60" y="0.00" z="0.67" size="0.09"/>
   <object id="9" name="press" color="silver" shape="box" x="0.62" y="-0.20" z="0.66" size="0.08"/>
+  <object id="10" name="spoon" color="red" shape="box" x="0.45" y="-0.33" z="0.63" size="0.04"/>
+  <object id="11" name="spoon" color="white" shape="box" x="0.62" y="-0.33" z="0.63" size="0.04"/>
   <object id="7" name="crate" color="grey" shape="box" x="0.42" y="0.52" z="0.65" size="0.22"/>
   <object id="8" name="bucket" color="blue" shape="box" x="0.42" y="-0.52" z="0.65" size="0.22"/>
 </semantic_map>
@@ -126,3 +131,14 @@ def test_a_definite_plural_said_last_is_all_of_them(
     first, reply = talk(session_en, "Jars, please, the white ones.", "the crate", scene=deli)
     assert first.act == "ask" and "Obj_qty" not in first.slots, first.text
     assert moves(reply) == ({4, 5}, {CRATE}), reply.text
+
+
+def test_a_colour_picks_one_of_the_tied_objects_offered(
+    session_en: SessionFactory, deli: SemanticMap
+) -> None:
+    first, reply = talk(
+        session_en, "put the spoon on the left in the bucket", "the red one", scene=deli
+    )
+    assert first.act == "mismatch" and "Obj_location" in first.slots, first.text
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({10}, {BUCKET}), reply.text

@@ -318,7 +318,7 @@ class Renderer:
                     "mm_location_tie",
                     object=self.spec_phrase(spec, 0),
                     location=loc,
-                    choices=self.w.choices(self.choices(_tied(o.fitting, d.obj)[:4], belief)),
+                    choices=self.w.choices(self.choices(tied_choices(o.fitting, d.obj), belief)),
                 )
             return say("mm_location", object=self.spec_phrase(spec, 0), location=loc)
         if o.key == "mm_dest_attr":
@@ -606,6 +606,11 @@ def _moot(d: Desire) -> bool:
         return False
     told = [(a, b) for a, b in ((ex.color, obj.color), (ex.size, obj.size)) if a is not None]
     return bool(told) and all(b is not None and a != b for a, b in told)
+
+
+def tied_choices(fitting: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
+    """The choices "I cannot tell which … is on the left" lists (at most four)."""
+    return _tied(fitting, spec)[:4]
 
 
 def _tied(fitting: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:

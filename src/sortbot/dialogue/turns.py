@@ -8,6 +8,7 @@ from dataclasses import replace
 
 from sortbot.dialogue.discourse import markers
 from sortbot.dialogue.reading import Reading
+from sortbot.dialogue.render import tied_choices
 from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.dialogue.reuse import CaseCycle
 from sortbot.dialogue.rules import (
@@ -42,7 +43,13 @@ from sortbot.reasoning.interaction import (
     which_or_how_many,
     without_location,
 )
-from sortbot.reasoning.matching import excluding, names_containers, object_pool, sum_expobj
+from sortbot.reasoning.matching import (
+    excluding,
+    fits,
+    names_containers,
+    object_pool,
+    sum_expobj,
+)
 from sortbot.reasoning.retrieval import Retrieved
 from sortbot.reasoning.slots import Slot, Topic, about_destination, about_object
 
@@ -229,6 +236,15 @@ class Turns(Reading, CaseCycle):
                     desire = replace(desire, qty=None)
             if self._last_key == "mm_location" and not parse.correction:
                 desire = replace(desire, obj=refine_place(pending.desire.obj, desire.obj))
+            if self._last_key in ("mm_location", "mm_location_tie") and not parse.correction:
+                offered = self.state.offered if isinstance(self.state, Discussing) else ()
+                picked = _picked(offered, parse.obj)
+                if picked is not None:
+                    # "which lure on the left: the green one or the yellow one?" - "the green
+                    # one": that one of those offered, the place that tied is settled
+                    spot = dict(location=None, also=None, rank=None, row=None, row_rank=None)
+                    obj = replace(desire.obj, thing=picked.id, **spot)  # type: ignore[arg-type]
+                    desire = replace(desire, obj=obj, qty=1)
             if self._last_key == "mm_dest_attr" and not parse.dest.empty:
                 # the destination said again: its colour and size are the ones said now
                 desire = replace(
@@ -542,7 +558,10 @@ class Turns(Reading, CaseCycle):
         if turn.gives_up:
             self.state = Idle()
             return Reply(turn.text, "fail", (), None, None, explanation)
-        self.state = Discussing(pending, turn.slots, outcome.key, text, repeats, outcome.choices)
+        offered = outcome.choices
+        if not offered and outcome.key == "mm_location" and len(outcome.fitting) > 1:
+            offered = tied_choices(outcome.fitting, outcome.desire.obj)  # those listed
+        self.state = Discussing(pending, turn.slots, outcome.key, text, repeats, offered)
         act = "ask" if outcome.kind == "ask" else "mismatch"
         return Reply(turn.text, act, turn.slots, None, None, explanation)  # type: ignore[arg-type]
 
@@ -568,11 +587,28 @@ def _no_place(parse: Parse) -> bool:
     return parse.dest.empty or parse.dest == parse.obj
 
 
+def _picked(offered: tuple[Thing, ...], said: Mention) -> Thing | None:
+    """The one of the objects offered that a colour or size said alone picks out ("the green
+    one"); None when no objects were offered, a place or another name was said, or the words
+    fit none or several of them."""
+    if len(offered) < 2 or any(t.container for t in offered) or said.placed:
+        return None
+    if said.color is None and said.size is None:
+        return None
+    if said.name is not None and not any(t.name == said.name for t in offered):
+        return None
+    spec = ObjectSpec(color=said.color, size=said.size)
+    chosen = [t for t in offered if fits(t, spec)]
+    return chosen[0] if len(chosen) == 1 else None
+
+
 def _among(offered: tuple[Thing, ...], said: Mention) -> Thing | None:
     """The one of the containers offered that a place said alone picks out (左边那个, "the
     one on the right"); None when nothing was offered, more than a place was said, or the
     place does not pick one of them."""
     if len(offered) < 2 or said.location is None or said.row is not None:
+        return None
+    if not all(t.container for t in offered):
         return None
     if said.name or said.names or said.color or said.size or said.unknown_name or said.near:
         return None

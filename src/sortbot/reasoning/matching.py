@@ -295,6 +295,8 @@ def match_objects(
     unless too few others are left."""
     pool = object_pool(belief, spec)
     fitting = excluding(sum_expobj(pool, spec, belief.things), exclude, belief.things)
+    if spec.thing is not None:
+        fitting = tuple(t for t in fitting if t.id == spec.thing)  # one of those offered
     value = map_match(len(fitting), qty)
     if value is None or value == 0:
         return ObjectMatch(fitting, (), value)
