@@ -308,6 +308,12 @@ class Bridge:
                 found.append(name)
         return tuple(found)
 
+    @staticmethod
+    def name_phrases(name: str) -> list[str]:
+        """The gloss phrases an English name may be in CEDICT, most specific first: as written,
+        its singulars, then written as one word split in two ("teabag": "tea bag")."""
+        return [*_ordered(forms(name)), *_split_compound(name)]
+
     def chinese_word(self, name: str) -> str | None:
         """The Chinese word for an English name: the headword a speaker would say for it, for
         the name as written, its singular, then a name written as one word split in two
@@ -324,7 +330,7 @@ class Bridge:
         table is one: file, the cabinet or the tool, not the record)."""
         senses = self._thing_senses(name)
         single = None
-        for phrase in (*_ordered(forms(name)), *_split_compound(name)):
+        for phrase in self.name_phrases(name):
             word = self._best(phrase, senses)
             if word is not None and len(word) > 1:
                 return word

@@ -78,3 +78,17 @@ def test_a_wordnet_synonym_of_the_name_names_it() -> None:
     assert bridge.english_synonyms("矮人", ["gnome", "box"]) == ("gnome",)  # {gnome, dwarf}
     assert bridge.english_synonyms("家", ["plate", "box"]) == ()  # {home plate, home, plate}
     assert bridge.english_synonyms("信封", ["envelope"]) == ()  # its own gloss, not a synonym
+
+
+#: A tea shelf of our own: a name written as one word that CEDICT glosses as two.
+TEA = vocab("teabag teapot tin box basket", "box basket", "yellow orange white")
+
+
+def test_a_word_for_a_name_written_as_one_stays_whole(zh: ChineseLanguage) -> None:
+    # 茶包 "tea bag" (jieba lacks it): not 茶 + 包放 before the verb
+    p = zh.parse("黄色的茶包放篮子里", TEA)
+    assert p.obj is not None and (p.obj.name, p.obj.color, p.dest.name) == (
+        "teabag",
+        "yellow",
+        "basket",
+    )

@@ -141,7 +141,8 @@ class ChineseLanguage:
         for name in names:
             if not name.isascii():
                 continue
-            for found in bridge.index.words_for(name.replace("_", " ").lower()):
+            found_all = [f for p in bridge.name_phrases(name) for f in bridge.index.words_for(p)]
+            for found in found_all:  # 茶包 "tea bag" for a teabag
                 if (
                     "~" not in found
                     and is_han(found)
