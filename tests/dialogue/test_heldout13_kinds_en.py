@@ -14,6 +14,8 @@
   a put verb as that object's participle (not a noun "put" to say back).
 - A command that breaks off after "in the" ("put the red spool at the far left into the")
   began a destination: the place before it tells which object, and where it goes is asked.
+- "The ones at each end", "at both ends": the first and the last of the group along the line
+  it stands in; two of them.
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: front row, left to right: 1 red, 2 white, 3 red, 4 blue, 5 red spools; back row: 6 big
 #: yellow button, 7 small yellow button, 8 a grey thimble; a wicker basket on the left (9), a
-#: green box on the right (10), a white tin at the back (11) holding a spool (12).
+#: green box on the right (10), a white bowl at the back (11) holding a spool (12).
 _SEWING = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
   <object id="1" name="spool" color="red" shape="cylinder" x="0.31" y="0.22" z="0.66" size="0.06"/>
@@ -38,11 +40,11 @@ _SEWING = """<?xml version="1.0" encoding="utf-8"?>
   <object id="8" name="thimble" color="grey" shape="cylinder" x="0.47" y="-0.12" z="0.64" size="0.04"/>
   <object id="9" name="basket" color="brown" shape="box" x="0.40" y="0.50" z="0.65" size="0.26"/>
   <object id="10" name="box" color="green" shape="box" x="0.40" y="-0.50" z="0.65" size="0.26"/>
-  <object id="11" name="tin" color="white" shape="cylinder" x="0.78" y="0.00" z="0.65" size="0.28"/>
+  <object id="11" name="bowl" color="white" shape="cylinder" x="0.78" y="0.00" z="0.65" size="0.28"/>
   <object id="12" name="spool" color="red" shape="cylinder" x="0.78" y="0.03" z="0.66" size="0.06"/>
 </semantic_map>
 """
-BASKET, BOX, TIN = 9, 10, 11
+BASKET, BOX, BOWL = 9, 10, 11
 
 
 @pytest.fixture(scope="module")
@@ -159,3 +161,30 @@ def test_a_destination_broken_off_leaves_the_place_to_the_object(
     asked, reply = talk(session_en, say, "the basket", scene=sewing)
     assert asked.act == "ask" and asked.slots == ("Des_name", "Des_location"), asked.text
     assert reply.act == "confirm" and moves(reply) == (moved, {BASKET}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("lines", "moved"),
+    [
+        (("spools into the box", "two, the ones at each end"), {1, 5}),
+        (("spools into the box", "just the ones at both ends"), {1, 5}),
+        (("put the red spools at both ends in the box",), {1, 5}),
+        (("move the spools on the two ends to the box",), {1, 5}),
+    ],
+)
+def test_the_ones_at_each_end_are_the_first_and_the_last(
+    session_en: SessionFactory, sewing: SemanticMap, lines: tuple[str, ...], moved: set[int]
+) -> None:
+    *_, reply = talk(session_en, *lines, scene=sewing)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (moved, {BOX}), reply.text
+    assert "at each end" in reply.text, reply.text
+
+
+def test_a_question_about_each_end_of_a_row_names_its_two_ends(
+    session_en: SessionFactory, sewing: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "what is at each end of the back row?", scene=sewing)
+    assert reply.act == "inform", reply.text
+    assert "button" in reply.text and "thimble" in reply.text, reply.text
+    assert "small" not in reply.text, reply.text  # the small button stands between them

@@ -53,6 +53,7 @@ _EN_LOCATION = {
     "middle": "in the middle",
     "nearest": "nearest to me",
     "farthest": "farthest from me",
+    "ends": "at each end",
 }
 _ZH_DIGITS = "零一二三四五六七八九"
 

@@ -20,7 +20,8 @@ Interrogative = Literal["what", "how_many", "where"]
 #: A quantity: a positive number of objects, or every one that fits.
 Quantity = int | Literal["all"]
 #: Canonical spatial words (robot frame, contracts §1).
-Location = Literal["left", "right", "front", "back", "middle", "nearest", "farthest"]
+#: "ends": both ends of the group, along the line it stands in ("the ones at each end").
+Location = Literal["left", "right", "front", "back", "middle", "nearest", "farthest", "ends"]
 #: How a thing stands to a landmark (robot frame): next to it, on one side of it (left_of: at
 #: larger y), nearest to / farthest from it, or between two landmarks.
 Relation = Literal[

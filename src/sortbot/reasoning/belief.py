@@ -286,6 +286,8 @@ def select_place(
     ("front left": the best in both together), or the ``rank``-th along the direction
     ("the second from the left"). "Far left" is "left": the first along it. () when the
     place does not separate the candidates."""
+    if location == "ends" and (rank is not None or also is not None):
+        return ()  # "the second at each end" picks nothing
     if rank is not None:
         if location == "middle" or rank < 1 or rank - 1 + count > len(candidates):
             return ()
@@ -312,6 +314,34 @@ def select_place(
     if count < len(ordered) and score[ordered[count].id] - score[ordered[count - 1].id] < TIE:
         return ()
     return tuple(ordered[:count])
+
+
+def _at_both_ends(candidates: tuple[Thing, ...], count: int) -> tuple[Thing, ...]:
+    """ "The ones at each end": the first and the last along the line the candidates stand in
+    (across the table by y; front to back by x when they stand in a clear column), of those
+    on the table when two or more are; () for any number but two, or when an end is a tie.
+
+    >>> t = lambda i, y: Thing(i, "cup", "red", None, (0.4, y, 0.7), 0.07, False, None)
+    >>> [c.id for c in _at_both_ends((t(1, 0.2), t(2, 0.0), t(3, -0.2)), 2)]
+    [1, 3]
+    """
+    loose = tuple(t for t in candidates if t.inside is None)
+    if len(loose) >= 2:
+        candidates = loose  # a line of things on the table: what lies in a container is none
+    if count != 2 or len(candidates) < 2:
+        return ()
+    xs = [t.xyz[0] for t in candidates]
+    ys = [t.xyz[1] for t in candidates]
+    # a row runs across the table; only a clear column (spread twice as far in depth) is
+    # counted front to back
+    key = _AXIS["left"] if 2 * (max(ys) - min(ys)) >= max(xs) - min(xs) else _AXIS["front"]
+    ordered = sorted(candidates, key=key)
+    if len(ordered) > 2 and (
+        abs(key(ordered[1]) - key(ordered[0])) < TIE
+        or abs(key(ordered[-1]) - key(ordered[-2])) < TIE
+    ):
+        return ()
+    return (ordered[0], ordered[-1])
 
 
 def tied_first(candidates: tuple[Thing, ...], location: Location) -> tuple[Thing, ...]:
@@ -354,8 +384,11 @@ def select_by_location(
             "farthest": True,
             "front": True,
             "back": True,
+            "ends": False,
         }[location]
         return candidates if ok else ()
+    if location == "ends":
+        return _at_both_ends(candidates, count)
     if location == "middle":
         extra = len(candidates) - count
         if extra <= 0 or extra % 2:

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 from sortbot.language.base import Landmark
-from sortbot.reasoning.belief import Belief, Thing, on_side, tied_first
+from sortbot.reasoning.belief import Belief, Thing, on_side, select_place, tied_first
 from sortbot.reasoning.desire import Desire, ObjectSpec
 from sortbot.reasoning.errors import ReasoningError
 from sortbot.reasoning.landmarks import closest
@@ -290,11 +290,14 @@ def _placed_among(
     """What a what / how-many question's place and superlative leave of the fitting things."""
     spec = desire.obj
     only_place = spec.also is None and spec.rank is None and spec.row is None
-    if spec.location and fitting and only_place and desire.qty in (None, "all"):
+    if spec.location == "ends" and only_place and len(fitting) > 1:
+        # "what's at each end?": the first and the last along the line they stand in
+        fitting = select_place(fitting, "ends", 2) or fitting
+    elif spec.location and fitting and only_place and desire.qty in (None, "all"):
         # "what's on the left?", "how many are at the back?": the things in that half
         fitting = on_side(fitting, spec.location) or fitting
     elif spec.location and fitting:
-        wanted = desire.qty if isinstance(desire.qty, int) else 1
+        wanted = desire.qty if isinstance(desire.qty, int) else 2 if spec.location == "ends" else 1
         fitting = pick(fitting, spec, min(wanted, len(fitting)), pool) or fitting
     if spec.most and spec.size is not None and len(fitting) > 1:
         # 哪个梨最大, "which pear is the biggest?": the one most so

@@ -1239,6 +1239,8 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
         return None
     if c.qty is not None:
         return c.qty
+    if c.location == "ends" and c.plural and c.rank is None:
+        return 2  # "the ones at each end": one at either end
     if not no_default and c.one and c.head is None and not c.plural and c.article is not None:
         return 1  # "put the middle one in the box": one object
     placed = c.location is not None or c.rank is not None  # (a row is a group: all of it)
