@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from sortbot.datafile import cached
+from sortbot.datafile import KEPT_CACHES, cached, keyed_path
 
 
 def _load(data: bytes, key: str) -> str | None:
@@ -30,12 +30,41 @@ def test_a_cache_is_built_once_and_read_back_while_its_key_holds(tmp_path: Path)
         return f"value {len(built)}"
 
     assert cached(path, "k1", _load, build, _dump) == "value 1"
-    assert path.read_bytes().endswith(b"\nvalue 1")  # written, its folder made
+    (written,) = path.parent.iterdir()  # its folder made, no temporary left
+    assert written.name.startswith("thing-") and written.suffix == ".cache"
+    assert written.read_bytes().endswith(b"\nvalue 1")
     assert cached(path, "k1", _load, build, _dump) == "value 1" and len(built) == 1
-    assert cached(path, "k2", _load, build, _dump) == "value 2"  # stale: built again
-    path.write_bytes(b"\xff damaged")
-    assert cached(path, "k2", _load, build, _dump) == "value 3"  # damaged: built again
-    assert [p.name for p in path.parent.iterdir()] == ["thing.cache"]  # no temporary left
+    assert cached(path, "k2", _load, build, _dump) == "value 2"  # another key: built
+    written.write_bytes(b"\xff damaged")
+    assert cached(path, "k1", _load, build, _dump) == "value 3"  # damaged: built again
+    assert not any(p.name.startswith(".") for p in path.parent.iterdir())
+
+
+def test_two_keys_sharing_a_folder_keep_a_file_each(tmp_path: Path) -> None:
+    # two checkouts of other versions, started in turn, never rebuild for each other
+    path = tmp_path / "thing.cache"
+    built: list[str] = []
+
+    def build() -> str:
+        built.append("x")
+        return f"value {len(built)}"
+
+    for _ in range(3):
+        cached(path, "a", _load, build, _dump)
+        cached(path, "b", _load, build, _dump)
+    assert built == ["x", "x"]
+
+
+def test_old_cache_files_are_removed_beyond_the_kept_number(tmp_path: Path) -> None:
+    path = tmp_path / "thing.cache"
+    path.write_text("the one file of an older release")
+    for k in range(KEPT_CACHES + 3):
+        cached(path, f"k{k}", _load, lambda: "v", _dump)
+    kept = sorted(p.name for p in tmp_path.iterdir())
+    assert len(kept) == KEPT_CACHES and not path.exists()
+    assert (
+        keyed_path(path, "x") != keyed_path(path, "y") and keyed_path(path, "x").parent == tmp_path
+    )
 
 
 def test_without_a_writable_cache_folder_it_still_builds(tmp_path: Path) -> None:

@@ -144,6 +144,10 @@ def write_text_atomic(path: Path, text: str) -> None:
 T = TypeVar("T")
 
 
+#: Cache files kept per cache (one per key: checkouts and releases side by side).
+KEPT_CACHES = 4
+
+
 def cached(
     path: Path,
     key: str,
@@ -151,24 +155,44 @@ def cached(
     build: Callable[[], T],
     dump: Callable[[T, str], bytes],
 ) -> T:
-    """What ``build`` makes, kept in the cache file ``path`` under ``key``: read back when
-    ``load`` finds it current (None: stale or damaged, it is then built again), else built and
-    written for next time, atomically and at best (without a cache folder it still works, just
-    slower next time).
+    """What ``build`` makes, kept in a cache file named after ``path`` under ``key``: read back
+    when ``load`` finds it current (None: stale or damaged, it is then built again), else built
+    and written for next time, atomically and at best (without a cache folder it still works,
+    just slower next time).
 
     The key also names the source of the module that defines ``build``: a changed builder (a new
     release, or two checkouts sharing one cache folder) builds its own file instead of reading
-    one an older builder made from the same data.
+    one an older builder made from the same data. Each key has a file of its own
+    (``STEM-DIGEST.SUFFIX``), so two checkouts sharing the folder each keep theirs instead of
+    rebuilding in turn; the oldest beyond :data:`KEPT_CACHES` are removed.
     """
     key = f"{key}-{_source_hash(build.__code__.co_filename)}"
+    own = keyed_path(path, key)
     with contextlib.suppress(OSError):
-        found = load(path.read_bytes(), key)
+        found = load(own.read_bytes(), key)
         if found is not None:
             return found
     made = build()
     with contextlib.suppress(OSError):
-        write_bytes_atomic(path, dump(made, key))
+        write_bytes_atomic(own, dump(made, key))
+        _prune(path, own)
     return made
+
+
+def keyed_path(path: Path, key: str) -> Path:
+    """The cache file of ``key`` among those named after ``path``."""
+    digest = hashlib.sha1(key.encode("utf-8")).hexdigest()[:12]
+    return path.with_name(f"{path.stem}-{digest}{path.suffix}")
+
+
+def _prune(path: Path, own: Path) -> None:
+    """Remove the oldest of ``path``'s keyed cache files beyond the kept number (and ``path``
+    itself, the one file an older release used)."""
+    siblings = [p for p in path.parent.glob(f"{path.stem}-*{path.suffix}") if p != own]
+    siblings.sort(key=lambda p: p.stat().st_mtime, reverse=True)
+    for old in [path, *siblings[KEPT_CACHES - 1 :]]:
+        with contextlib.suppress(OSError):
+            old.unlink()
 
 
 @functools.cache

@@ -17,6 +17,7 @@ some ``#`` groups are grab-bags (``芒果`` and ``山楂`` share one).
 
 from __future__ import annotations
 
+import hashlib
 import itertools
 import math
 from collections.abc import Iterable
@@ -165,17 +166,19 @@ def load_cilin(path: Path, folder: Path | None = None) -> Cilin:
     parsed and cached on first use, then read in place in a few milliseconds where parsing its
     17,800 lines takes half a second). Loaded once per process: the result is read-only."""
     try:
-        st = path.stat()
+        data = path.read_bytes()
     except FileNotFoundError:
         raise LanguageError(f"{path}: Cilin file is missing") from None
     except OSError as err:
         raise LanguageError(f"{path}: cannot read Cilin ({err.strerror or err})") from None
-    key = f"{path.resolve()}-{st.st_size}-{st.st_mtime_ns}"
+    # keyed by content, not by path: checkouts of one file share one cache entry (a key with
+    # the path made two worktrees rebuild it in turn, 2-4 s each Chinese start)
+    key = f"cilin-{len(data)}-{hashlib.sha1(data).hexdigest()[:16]}"
 
     def build() -> Cilin:
         try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as err:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError as err:
             raise LanguageError(f"{path}: cannot read Cilin ({err})") from None
         return parse_cilin(text.splitlines(), source=str(path))
 
