@@ -16,6 +16,9 @@
   began a destination: the place before it tells which object, and where it goes is asked.
 - "The ones at each end", "at both ends": the first and the last of the group along the line
   it stands in; two of them.
+- A rank said apart from the colour ("the red one, third from the left") counts along the
+  row of that kind, and the one it picks must have the colour; said with the colour ("the
+  third red spool from the left") it counts among the red ones.
 """
 
 from __future__ import annotations
@@ -188,3 +191,20 @@ def test_a_question_about_each_end_of_a_row_names_its_two_ends(
     assert reply.act == "inform", reply.text
     assert "button" in reply.text and "thimble" in reply.text, reply.text
     assert "small" not in reply.text, reply.text  # the small button stands between them
+
+
+@pytest.mark.parametrize(
+    ("lines", "moved"),
+    [
+        (("put the spool in the box", "the red one, third from the left"), {3}),
+        (("put the red spool, third from the left, in the box",), {3}),
+        (("put the third red spool from the left in the box",), {5}),
+        (("put the spool in the box", "the third red one from the left"), {5}),
+    ],
+)
+def test_a_rank_said_apart_counts_along_the_row_of_its_kind(
+    session_en: SessionFactory, sewing: SemanticMap, lines: tuple[str, ...], moved: set[int]
+) -> None:
+    *_, reply = talk(session_en, *lines, scene=sewing)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (moved, {BOX}), reply.text

@@ -129,6 +129,10 @@ class Mention:
     #: the container a thing is in ("the kiwi in the bowl into the basket", "take the kiwi
     #: from the bowl"): it is taken from there, not from the table
     within: Mention | None = None
+    #: the rank said apart from the colour or size ("the blue one, second from the right"):
+    #: counted among the things of that kind, the one it picks having that colour; said with
+    #: them ("the second blue one from the right") it counts among those they narrow
+    rank_apart: bool = False
 
     @property
     def empty(self) -> bool:

@@ -129,7 +129,9 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
         # the row; "the middle one" after "the back row" is the middle of that row
         place: dict[str, object] = {}
         if new.location is not None:
-            place.update(location=new.location, also=new.also, rank=new.rank)
+            place.update(
+                location=new.location, also=new.also, rank=new.rank, rank_apart=new.rank_apart
+            )
         if new.row is not None:
             place.update(row=new.row, row_rank=new.row_rank)
         elif (

@@ -155,6 +155,11 @@ def pick(
             middle = select_place(row, "middle", count, spec.rank)
             if middle and all(t.id in ids for t in middle):
                 return middle
+    if spec.rank is not None and spec.rank_apart and candidates:
+        # "the blue one, second from the right": second of the row of its kind, and blue
+        apart = _rank_in_group(fitting, spec, count, candidates)
+        if apart:
+            return apart
     found = select_place(fitting, spec.location, count, spec.rank, spec.also)
     if found or not candidates:
         return found

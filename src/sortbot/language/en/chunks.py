@@ -58,6 +58,9 @@ class Chunk:
     #: the attributes said of the group an of-phrase picks from ("the middle one of the red
     #: apples": the colour)
     group: frozenset[Literal["color", "size"]] = frozenset()
+    #: a rank said in a phrase of its own beside one with a colour or size ("the blue one,
+    #: second from the right"): see :attr:`sortbot.language.base.Mention.rank_apart`
+    rank_apart: bool = False
 
     @property
     def headless(self) -> bool:

@@ -369,8 +369,10 @@ def _only_place(c: Chunk) -> bool:
 def _with_place(target: Chunk, place: Chunk) -> Chunk:
     """``target`` with the row, rank and direction ``place`` adds (what target says wins)."""
     keep_own = target.location is not None
+    apart = target.rank is None and place.rank is not None and bool(target.color or target.size)
     return replace(
         target,
+        rank_apart=target.rank_apart or apart,
         start=min(target.start, place.start),
         end=max(target.end, place.end),
         row=target.row or place.row,
@@ -1165,6 +1167,7 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
         row_rank=c.row_rank,
         other=c.other,
         holds=c.holds,
+        rank_apart=c.rank_apart and c.rank is not None and location is not None,
         # "the middle blue toothbrush": the colour said with "middle" names the group it is
         # the middle of (two blue ones have none), as "the middle one of the blue ones" does
         group=c.group | (_said_of(c) if _middle_of_what_it_says(c) else frozenset()),
