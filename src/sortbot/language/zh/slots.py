@@ -363,6 +363,8 @@ def _rejected_destination(
 
 
 _INSIDE = ("里面", "里头", "里边")
+#: 上面 said of a thing not named (上面有什么, 那上面): on it, as on a tray
+_ON_TOP = ("上面", "上头", "上边")
 _ALSO = frozenset({"也", "也要"})
 #: A sentence-final particle of bidding or suggesting (那就几个红的吧): no question
 _BIDDING = frozenset({"吧", "呗"})
@@ -372,15 +374,17 @@ _POINTERS = ("这", "那", "这个", "那个", "它")
 
 
 def _container_pointer(tokens: Sequence[Token], labels: Sequence[Label]) -> str | None:
-    """这里面 / 那个里面 / 它里面 / a bare 里面: a question about some container's contents."""
+    """这里面 / 那个里面 / 它里面 / a bare 里面, and so 那上面 / a bare 上面 (on a thing not named,
+    as a tray is): a question about some container's contents."""
+    pointed = (*_INSIDE, *_ON_TOP)
     for a, b in pairwise(tokens):
-        if b.text in _INSIDE and a.text in _POINTERS:
+        if b.text in pointed and a.text in _POINTERS:
             return a.text + b.text
     for t in tokens:
-        if t.text in ("这里面", "那里面", "这里头", "那里头"):
+        if t.text in ("这里面", "那里面", "这里头", "那里头", "这上面", "那上面"):
             return t.text
     for i, (t, lab) in enumerate(zip(tokens, labels, strict=True)):
-        if t.text in _INSIDE and not lab.negated and (i == 0 or labels[i - 1].label is not L.WORD):
+        if t.text in pointed and not lab.negated and (i == 0 or labels[i - 1].label is not L.WORD):
             return t.text  # 里面有什么: inside something not named (after a noun it is that noun)
     return None
 
