@@ -18,6 +18,9 @@
   press.
 - "Which spoon on the left: the red one or the white one?" - "the red one": that one of those
   offered, where the robot kept the tied place and found no red spoon "on the left".
+- "One of the avocados" is any one of them (the robot picks and says which), as "an avocado" is.
+- A conjunction broken off by a self-repair ("in the crate and, no wait, in the bucket") belongs
+  to what the repair abandons: it joins nothing.
 - An afterthought that says a superlative of distance again ("the one closest to you, the near
   one") keeps the superlative, not the whole front side.
 """
@@ -142,3 +145,25 @@ def test_a_colour_picks_one_of_the_tied_objects_offered(
     assert first.act == "mismatch" and "Obj_location" in first.slots, first.text
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({10}, {BUCKET}), reply.text
+
+
+def test_one_of_a_plural_is_any_of_them(session_en: SessionFactory, deli: SemanticMap) -> None:
+    (reply,) = talk(session_en, "put one of the avocados in the crate", scene=deli)
+    assert reply.act == "confirm", reply.text
+    objects, to = moves(reply)
+    assert len(objects) == 1 and objects <= {1, 2} and to == {CRATE}, reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "put the loaf in the crate and, no wait, in the bucket",
+        "the loaf into the crate and - sorry - into the bucket",
+    ],
+)
+def test_a_conjunction_broken_off_by_a_repair_joins_nothing(
+    session_en: SessionFactory, deli: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=deli)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({6}, {BUCKET}), reply.text

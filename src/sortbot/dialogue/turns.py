@@ -202,6 +202,17 @@ class Turns(Reading, CaseCycle):
             return pending
         return replace(pending, desire=fresh)
 
+    def _one_offered(self, desire: Desire, parse: Parse) -> Desire:
+        """ "Which lure on the left: the green one or the yellow one?" - "the green one": that
+        one of those offered; the place that tied is settled."""
+        offered = self.state.offered if isinstance(self.state, Discussing) else ()
+        picked = _picked(offered, parse.obj)
+        if picked is None:
+            return desire
+        spot = dict(location=None, also=None, rank=None, row=None, row_rank=None)
+        obj = replace(desire.obj, thing=picked.id, **spot)  # type: ignore[arg-type]
+        return replace(desire, obj=obj, qty=1)
+
     def _sort_turn(self, parse: Parse, best: Retrieved | None = None) -> Reply:
         pending = self._pending
         changes: list[Change] = []
@@ -236,15 +247,7 @@ class Turns(Reading, CaseCycle):
                     desire = replace(desire, qty=None)
             if self._last_key == "mm_location" and not parse.correction:
                 desire = replace(desire, obj=refine_place(pending.desire.obj, desire.obj))
-            if self._last_key in ("mm_location", "mm_location_tie") and not parse.correction:
-                offered = self.state.offered if isinstance(self.state, Discussing) else ()
-                picked = _picked(offered, parse.obj)
-                if picked is not None:
-                    # "which lure on the left: the green one or the yellow one?" - "the green
-                    # one": that one of those offered, the place that tied is settled
-                    spot = dict(location=None, also=None, rank=None, row=None, row_rank=None)
-                    obj = replace(desire.obj, thing=picked.id, **spot)  # type: ignore[arg-type]
-                    desire = replace(desire, obj=obj, qty=1)
+                desire = self._one_offered(desire, parse)
             if self._last_key == "mm_dest_attr" and not parse.dest.empty:
                 # the destination said again: its colour and size are the ones said now
                 desire = replace(

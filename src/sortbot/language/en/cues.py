@@ -196,11 +196,18 @@ def _repairs(
             k = before
             while k >= 0 and (ws[k].punct or ws[k].qualifier):
                 k -= 1
+            start = m.start
+            if k > 0 and ws[k].pos == "CONJ" and k + 1 < len(ws) and ws[k + 1].punct:
+                # "in the bucket and, no wait, in the box": a conjunction broken off at the
+                # pause was the start of what the repair abandons
+                start, k = k, k - 1
+                while k >= 0 and (ws[k].punct or ws[k].qualifier):
+                    k -= 1
             if k < 0 or not _phrase_word(ws[k]):
                 continue
             if not _opens_phrase(ws, m.end) or (m.end < len(ws) and norms[m.end] == "than"):
                 continue  # "the red ones rather than the green": a preference, no repair
-            found.append((m.start, m.end))
+            found.append((start, m.end))
     return tuple(sorted(found))
 
 

@@ -1225,7 +1225,10 @@ def _number(c: Chunk | None) -> bool | None:
 
 def _indefinite(c: Chunk | None, qty: Quantity | None) -> bool:
     """ "a white sock", "an apple", "one glove", "a pink one": a single object of a kind, not a
-    particular one ("the white sock", "the one on the left", "one of them" are particular)."""
+    particular one ("the white sock", "the one on the left", "one of them" are particular).
+    "One of the red chilies" is any one of those (a number of one said of a plural noun)."""
+    if c is not None and c.plural and c.qty == 1 and qty == 1 and c.head is not None:
+        return not c.pronoun and c.location is None and c.rank is None and c.row is None
     if c is None or c.plural or qty not in (None, 1):
         return False
     if c.head is None or c.pronoun:
