@@ -61,3 +61,32 @@ def test_a_word_that_says_more_is_not_kept(session_zh: SessionFactory, pantry: S
     # 大土豆 is the lexicon's word with a size in it: the reply says the size once
     reply = talk(session_zh, "把绿色的大土豆放进篮子", scene=pantry)[-1]
     assert "大大" not in reply.text and "大土豆土豆" not in reply.text, reply.text
+
+
+#: A Chinese-valued stall in mainland words: 1 a green 卷心菜, 2 and 3 green 番石榴; a 篮子 (4).
+_STALL = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="卷心菜" color="绿色" shape="球形" x="0.40" y="0.20" z="0.72" size="0.20"/>
+  <object id="2" name="番石榴" color="绿色" shape="球形" x="0.30" y="-0.10" z="0.66" size="0.08"/>
+  <object id="3" name="番石榴" color="绿色" shape="球形" x="0.30" y="-0.25" z="0.66" size="0.08"/>
+  <object id="4" name="篮子" color="棕色" shape="箱形" x="0.45" y="0.55" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize(("word", "mainland"), [("高丽菜", "卷心菜"), ("芭乐", "番石榴")])
+def test_a_taiwan_word_is_understood_and_kept(
+    word: str, mainland: str, session_zh: SessionFactory
+) -> None:
+    stall = parse_map(_STALL)
+    reply = talk(session_zh, f"把红色的{word}放进篮子", scene=stall)[-1]
+    assert reply.act == "mismatch" and word in reply.text, reply.text
+    assert mainland not in reply.text, reply.text
+
+
+def test_a_word_with_more_in_its_sense_is_not_kept(
+    session_zh: SessionFactory, pantry: SemanticMap
+) -> None:
+    # 红辣椒 is "hot red pepper": the reply names the pepper by the map's kind, the colour once
+    reply = talk(session_zh, "绿色的红辣椒放篮子", scene=pantry)[-1]
+    assert reply.act == "mismatch" and "绿红辣椒" not in reply.text, reply.text

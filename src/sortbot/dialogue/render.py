@@ -11,7 +11,9 @@ from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.wording import Depth, Phrase, Side, Wording, wording_for
 from sortbot.language.base import Landmark
+from sortbot.language.bridge import forms
 from sortbot.language.lexicon import Lexicon
+from sortbot.language.text import is_han
 from sortbot.reasoning.belief import TIE, Belief, Thing, tied_first
 from sortbot.reasoning.desire import Attr, Change, Desire, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, robot_chose_objects, without_location
@@ -81,7 +83,25 @@ class Renderer:
         if not name or (spec.names and len(spec.names) > 1):
             return None
         concepts = self.lexicon.lookup(word, self.lang, "names") if word else ()
-        return word if any(c.key == name for c in concepts) else self._heard.get(name)
+        if word and (any(c.key == name for c in concepts) or self._same_sense(word, name)):
+            return word
+        return self._heard.get(name)
+
+    def _same_sense(self, word: str, name: str) -> bool:
+        """CC-CEDICT's main sense of the Chinese ``word`` is the thing ``name`` is (高丽菜
+        "cabbage" for a map's 卷心菜 or "cabbage"; 芭乐 "guava" for 番石榴 "guava (fruit)"),
+        whole: 红辣椒 "hot red pepper" says more than "pepper"."""
+        bridge = self.lexicon.bridge
+        if bridge is None or not is_han(word):
+            return False
+        said = bridge.glosses(word)[:1]
+        if not said:
+            return False
+        if is_han(name):
+            return said == bridge.glosses(name)[:1]
+        concept = self.lexicon.concept("names", name)
+        english = (name, *(concept.words.get("en", ()) if concept else ()))
+        return any(said[0] in forms(w) for w in english)
 
     def heard(self, *said: ObjectSpec) -> None:
         """Remember the user's own word for each thing ``said`` names (see :meth:`said_noun`),
