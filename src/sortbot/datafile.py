@@ -185,10 +185,15 @@ def keyed_path(path: Path, key: str) -> Path:
     return path.with_name(f"{path.stem}-{digest}{path.suffix}")
 
 
+def cache_files(path: Path) -> list[Path]:
+    """The keyed cache files named after ``path`` (:func:`cached`)."""
+    return sorted(path.parent.glob(f"{path.stem}-*{path.suffix}"))
+
+
 def _prune(path: Path, own: Path) -> None:
     """Remove the oldest of ``path``'s keyed cache files beyond the kept number (and ``path``
     itself, the one file an older release used)."""
-    siblings = [p for p in path.parent.glob(f"{path.stem}-*{path.suffix}") if p != own]
+    siblings = [p for p in cache_files(path) if p != own]
     siblings.sort(key=lambda p: p.stat().st_mtime, reverse=True)
     for old in [path, *siblings[KEPT_CACHES - 1 :]]:
         with contextlib.suppress(OSError):

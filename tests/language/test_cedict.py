@@ -9,6 +9,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from sortbot.datafile import cache_files
 from sortbot.language.bridge import Bridge, forms
 from sortbot.language.cedict import (
     INDEX_FILE,
@@ -98,7 +99,7 @@ def test_table_is_a_mapping(rows: dict[str, str], other: str) -> None:
 @pytest.mark.slow  # parses the 122k entries (~10 s)
 def test_cedict_builds_into_the_cache_and_loads_again(tmp_path: Path) -> None:
     first = load_cedict.__wrapped__(tmp_path)
-    assert (tmp_path / INDEX_FILE).is_file()
+    assert len(cache_files(tmp_path / INDEX_FILE)) == 1
     second = load_cedict.__wrapped__(tmp_path)
     assert second.entry("扣子") == first.entry("扣子")
 

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from sortbot.datafile import cache_files
 from sortbot.language.base import Token
 from sortbot.language.errors import LanguageError
 from sortbot.language.zh import ChineseLanguage
@@ -94,7 +95,7 @@ def test_the_cache_reads_back_what_parsing_gives(tmp_path: Path) -> None:
     src.write_text("\n".join(_LINES), encoding="utf-8")
     parsed = parse_cilin(_LINES)
     built = load_cilin.__wrapped__(src, tmp_path)
-    assert (tmp_path / INDEX_FILE).is_file()
+    assert len(cache_files(tmp_path / INDEX_FILE)) == 1
     cached = load_cilin.__wrapped__(src, tmp_path)
     assert not isinstance(cached.codes, dict)  # read from the cache file, not parsed
     for words in (("乙", "乙二"), ("乙", "丙"), ("乙", "己"), ("甲", "庚"), ("乙", "无")):
@@ -116,7 +117,7 @@ def test_a_damaged_cache_is_rebuilt(tmp_path: Path) -> None:
     src = tmp_path / "cilin_ex.txt"
     src.write_text("\n".join(_LINES), encoding="utf-8")
     load_cilin.__wrapped__(src, tmp_path)
-    index = tmp_path / INDEX_FILE
+    (index,) = cache_files(tmp_path / INDEX_FILE)
     index.write_bytes(index.read_bytes()[:-3])
     assert load_cilin.__wrapped__(src, tmp_path).senses("乙二") == ("Ba01A01=",)
 

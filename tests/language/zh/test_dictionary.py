@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from sortbot.datafile import cache_files
 from sortbot.language.zh.dictionary import Segmenter, _dump, _load, build_table, load_table
 
 LINES = ["苹果 500 n", "苹 10 n", "青苹果 20 nz", "篮子 300 n", "右边 400 f", "的 9000 uj"]
@@ -35,9 +36,9 @@ def test_load_table_builds_then_reuses_cache(tmp_path: Path) -> None:
     load_table.cache_clear()
     try:
         first = load_table(tmp_path)
-        assert (tmp_path / "dict.table").is_file()
+        (table,) = cache_files(tmp_path / "dict.table")
         load_table.cache_clear()
-        (tmp_path / "dict.table").write_bytes(b"corrupt")
+        table.write_bytes(b"corrupt")
         again = load_table(tmp_path)  # a damaged cache is rebuilt, not fatal
         assert again.words == first.words
     finally:
