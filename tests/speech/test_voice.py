@@ -246,6 +246,8 @@ def test_answer_patterns_are_filled_from_the_scene() -> None:
     general = set(builder.build(scene))
     assert ("will", "you") not in general  # a lexicon fragment is no sentence of its own
     assert "will" in builder.words()
+    # a name's plural is a word too, for a scene without the thing ("how many kiwis?")
+    assert {"kiwi", "kiwis"} <= set(builder.words()) and "kiwi" not in {o.name for o in scene}
 
 
 @needs_asr

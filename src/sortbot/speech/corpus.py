@@ -265,6 +265,11 @@ class CorpusBuilder:
         lines = [v for values in self.lists.values() for v in values]
         for kind in ("colors", "sizes", "locations", "names", "categories"):
             lines.extend(self.concept_words(kind))
+        # a name's plural as the wording makes it ("how many kiwis?" about a scene without
+        # any: "kiwis" was no word of the model, heard "kiwi see" and refused as no request)
+        for c in self.lexicon.concepts("names"):
+            for noun in c.words.get(self.lang, (c.key,)):
+                lines.append(self.wording.np(Phrase(c.key, noun=noun), None))
         return tuple(dict.fromkeys(w for line in lines for w in tokenize(line, self.lang)))
 
     def answers_to(self, scene: SemanticMap, slots: Sequence[str]) -> list[Tokens]:
