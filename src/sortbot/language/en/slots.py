@@ -1263,6 +1263,8 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
         # bone.", "red cup in the bin"): one; a bare noun alone may be a mass or a kind
         # ("garlic in the bin", "corn, please"): how many stays asked
         return 1
-    if (c.rank is not None or c.last) and res is not None and res.kind == "name":
-        return 1  # "second pen from the right into the box": an ordinal picks one
+    if (c.rank is not None or c.last or c.location is not None) and res is not None:
+        # "second pen from the right into the box", "middle flask onto the tray", "flask on
+        # the far right": an ordinal or a place picks one, as a colour does
+        return 1 if res.kind == "name" else None
     return None
