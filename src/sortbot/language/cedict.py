@@ -24,11 +24,14 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
+from typing import TypeVar
 
 from sortbot import cache_dir
 from sortbot.datafile import cached
 from sortbot.language.errors import LanguageError
 from sortbot.language.table import Table, dump_tables, load_tables
+
+T = TypeVar("T")
 
 MAGIC = b"sortbot-cedict 6\n"
 #: Named by its format, so that a tree of an older one sharing the cache keeps its own.
@@ -314,22 +317,32 @@ def source_file() -> Path:
     )
 
 
+def source_key() -> str:
+    """What names the CC-CEDICT file a cache was built from (its size and time)."""
+    st = source_file().stat()
+    return f"{DATA_FILE}-{st.st_size}-{int(st.st_mtime)}"
+
+
+def read_source(parse: Callable[[Iterable[str], str], T]) -> T:
+    """``parse`` over the lines of the CC-CEDICT file (and the file's name), the file's read
+    errors said as a :class:`LanguageError` naming it."""
+    src = source_file()
+    try:
+        with gzip.open(src, "rt", encoding="utf-8") as f:
+            return parse(f, str(src))
+    except (OSError, EOFError, UnicodeDecodeError) as err:
+        raise LanguageError(f"{src}: cannot read CC-CEDICT ({err})") from None
+
+
 @cache
 def load_cedict(folder: Path | None = None) -> Cedict:
     """CC-CEDICT's index, from our cache (built on first use); shared, never written to."""
-    src = source_file()
-    st = src.stat()
-    key = f"{DATA_FILE}-{st.st_size}-{int(st.st_mtime)}"
-    path = (folder or cache_dir() / "cedict") / INDEX_FILE
 
     def build() -> Cedict:
-        try:
-            with gzip.open(src, "rt", encoding="utf-8") as f:
-                entries = parse_entries(f, source=str(src))
-        except (OSError, EOFError, UnicodeDecodeError) as err:
-            raise LanguageError(f"{src}: cannot read CC-CEDICT ({err})") from None
+        entries = read_source(parse_entries)
         from sortbot.language.zh.dictionary import load_table  # frequencies, at build only
 
         return build_index(entries, load_table().freq)
 
-    return cached(path, key, _load, build, _dump)
+    path = (folder or cache_dir() / "cedict") / INDEX_FILE
+    return cached(path, source_key(), _load, build, _dump)

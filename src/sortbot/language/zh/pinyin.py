@@ -10,7 +10,6 @@ headword spells one character per syllable, so a character's readings in words c
 
 from __future__ import annotations
 
-import gzip
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -19,7 +18,7 @@ from pathlib import Path
 
 from sortbot import cache_dir
 from sortbot.datafile import cached
-from sortbot.language.cedict import DATA_FILE, source_file
+from sortbot.language.cedict import read_source, source_key
 from sortbot.language.errors import LanguageError
 from sortbot.language.table import Table, dump_tables, load_tables
 from sortbot.language.text import is_han
@@ -104,16 +103,9 @@ def _load(data: bytes, key: str) -> Pinyin | None:
 @cache
 def load_pinyin(folder: Path | None = None) -> Pinyin:
     """The readings, from our cache (built on first use from the CC-CEDICT file)."""
-    src = source_file()
-    st = src.stat()
-    key = f"{DATA_FILE}-{st.st_size}-{int(st.st_mtime)}"
-    path = (folder or cache_dir() / "cedict") / INDEX_FILE
 
     def build() -> Pinyin:
-        try:
-            with gzip.open(src, "rt", encoding="utf-8") as f:
-                return parse_readings(f, source=str(src))
-        except (OSError, EOFError, UnicodeDecodeError) as err:
-            raise LanguageError(f"{src}: cannot read CC-CEDICT ({err})") from None
+        return read_source(parse_readings)
 
-    return cached(path, key, _load, build, _dump)
+    path = (folder or cache_dir() / "cedict") / INDEX_FILE
+    return cached(path, source_key(), _load, build, _dump)
