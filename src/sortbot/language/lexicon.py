@@ -19,8 +19,9 @@ from sortbot.language.errors import LanguageError
 from sortbot.language.text import is_han
 
 KINDS = ("colors", "sizes", "locations", "names")
-#: Chinese nominal suffixes: 桶子 and 桶, 盘儿 and 盘 are one noun (see ``Lexicon.lookup``).
-NOUN_SUFFIXES = ("子", "儿")
+#: The nominal suffixes a language's nouns take or leave, by language: 桶子 and 桶, 盘儿 and 盘
+#: are one noun (see ``Lexicon.lookup``).
+NOUN_SUFFIXES: Mapping[str, tuple[str, ...]] = {"zh": ("子", "儿")}
 
 
 @dataclass(frozen=True)
@@ -62,7 +63,8 @@ class Lexicon:
                     for w in dict.fromkeys((key, *words) if lang == "en" else words):
                         self._index.setdefault((lang, w.lower()), []).append(concept)
         self._add_colour_forms()
-        self._suffixed: dict[str, tuple[Concept, ...]] = {}  # lookup's memo of suffix forms
+        #: lookup's memo of suffix forms, by language and word
+        self._suffixed: dict[tuple[str, str], tuple[Concept, ...]] = {}
 
     def _add_colour_forms(self) -> None:
         """A Chinese colour is said with or without 色 (金色 / 金, 银 / 银色): each form the
@@ -87,31 +89,32 @@ class Lexicon:
         """Concepts a word can mean in ``lang`` (optionally of one kind)."""
         w = word.lower()
         found = self._index.get((lang, w))
-        if found is None and lang == "zh":
-            suffixed = self._suffixed.get(w)
+        suffixes = NOUN_SUFFIXES.get(lang)
+        if found is None and suffixes:
+            suffixed = self._suffixed.get((lang, w))
             if suffixed is None:
-                suffixed = self._suffixed[w] = self._suffix_form(w)
+                suffixed = self._suffixed[(lang, w)] = self._suffix_form(w, lang, suffixes)
             return tuple(c for c in suffixed if kind is None or c.kind == kind)
         return tuple(c for c in found or () if kind is None or c.kind == kind)
 
-    def _suffix_form(self, word: str) -> tuple[Concept, ...]:
+    def _suffix_form(self, word: str, lang: str, suffixes: tuple[str, ...]) -> tuple[Concept, ...]:
         """The nouns ``word`` is a form of with or without a nominal suffix (桶子 for the
         file's 桶, 盘 for its 盘子, 盖儿 for 盖子): a Chinese noun is said with 子 or 儿 or
         without, one word. Only where CC-CEDICT does not make ``word`` a different word: it
         lacks it (桶子), or one of its glosses is the noun's English word (瓶 "bottle" for
         瓶子); 本 "root" is not 本子, a notebook. Without CC-CEDICT, none."""
-        if self.bridge is None or word in NOUN_SUFFIXES or not is_han(word):
+        if self.bridge is None or word in suffixes or not is_han(word):
             return ()
-        if word.endswith(NOUN_SUFFIXES) and len(word) > 1:  # 盖儿: 盖, 盖子
-            others = [word[:-1], *(word[:-1] + s for s in NOUN_SUFFIXES if s != word[-1])]
+        if word.endswith(suffixes) and len(word) > 1:  # 盖儿: 盖, 盖子
+            others = [word[:-1], *(word[:-1] + s for s in suffixes if s != word[-1])]
         else:
-            others = [word + suffix for suffix in NOUN_SUFFIXES]
+            others = [word + suffix for suffix in suffixes]
         glosses = set(self.bridge.glosses(word))
         entry = self.bridge.entry(word)
         known = entry is not None and bool(entry.glosses or entry.classifiers)  # not a verb only
         out: list[Concept] = []
         for other in others:
-            for c in self._index.get(("zh", other), []):
+            for c in self._index.get((lang, other), []):
                 if c.kind not in ("names", "categories") or c in out:
                     continue
                 english = {f for w in (c.key, *c.words.get("en", ())) for f in forms(w)}
