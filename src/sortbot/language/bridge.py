@@ -17,6 +17,7 @@ potato of a table without sweet potatoes, while "thread spool", which WordNet la
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Collection, Iterable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -45,6 +46,13 @@ _THING_FILES = frozenset({5, 6, 8, 13, 17, 20, 27})
 #: How much commoner a word that mostly means something else (文件 "document; file") must be
 #: to outrank one that means the thing (锉刀 "file").
 _ELSEWHERE_FACTOR = 2000
+#: Hypernym steps from a scene name up to the head gloss of a compound that names it: the
+#: modifier narrows, so the thing may lie a step deeper (baguette, French bread, white bread,
+#: bread).
+_COMPOUND_STEPS = 3
+#: The shortest word of a modifier's taken as a clue in a definition (not "of", "a").
+_CLUE_LETTERS = 3
+_WORDS = re.compile(r"[a-z]+(?:-[a-z]+)*")
 #: WordNet's lexicographer file of artifacts (noun.artifact).
 _ARTIFACT_FILE = 6
 #: Cilin's major class of things (物: B); A is people, C time and space, D abstractions...
@@ -228,6 +236,94 @@ class Bridge:
         senses = self._thing_senses(phrase)
         wn = self._wordnet()
         return wn is not None and any(wn.synset(k).lexfile == _ARTIFACT_FILE for k in senses)
+
+    def english_headed(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+        """The English names among ``names`` that a Chinese compound CEDICT lacks names by its
+        head, the longest end of the word CEDICT glosses (Chinese compounds are head-final):
+        the name's thing sense has the head's gloss as a word of its own (数据线, 线 "thread;
+        string; wire; line": WordNet's {cable, line}), or is a kind of it within
+        ``_COMPOUND_STEPS`` (法国面包, 面包 "bread": a baguette, French bread, white bread,
+        bread), or a sibling kind, a kind of what the gloss is a kind of, when the modifier
+        says how it differs (球根, 根 "root" + 球 "ball": the bulb, a plant organ as a root is,
+        WordNet's "thickened globular underground stem"). The modifier's word (a gloss, or an
+        adjective WordNet derives from one: globe, globular) in the name's WordNet definition
+        ranks a name first; the best are returned. A compound CEDICT has is read by its
+        glosses instead, and a head that names no scene thing names nothing (no shorter head
+        is tried: 法国面包 is no 包, a bag). When WordNet has the compound said in English (黑麦面包,
+        "rye bread") only a name of that kind is named."""
+        if not is_han(word) or len(word) < 2 or self.glosses(word):
+            return ()
+        wn = self._wordnet()
+        english = sorted(n for n in names if n.isascii())
+        if wn is None or not english:
+            return ()
+        for cut in range(1, len(word)):
+            heads = self.glosses(word[cut:])
+            if not heads:
+                continue
+            clues = self._clues(wn, word[:cut])
+            whole = self._whole(wn, word[:cut], heads)
+            scored = {
+                n: found
+                for n in english
+                if (found := self._headed(wn, n, heads, clues))
+                and (
+                    not whole
+                    or any(wn.is_a(k, w, _KIND_STEPS) for k in self._thing_senses(n) for w in whole)
+                )
+            }
+            if not scored:
+                return ()
+            best = max(scored.values())
+            return tuple(n for n in english if scored.get(n) == best)
+        return ()
+
+    def _headed(
+        self, wn: WordNet, name: str, heads: tuple[str, ...], clues: frozenset[str]
+    ) -> tuple[bool, int] | None:
+        """How a compound with these head glosses and modifier clues names ``name``: (the
+        modifier is in the name's definition, 3 the gloss is a word of the name's sense, 2 a
+        kind of it, 1 a sibling kind), or None."""
+        for key in self._thing_senses(name):
+            synset = wn.synset(key)
+            said = bool(clues & set(_WORDS.findall(synset.definition.lower())))
+            rel = 0
+            for gloss in heads:
+                lemma = _singular_phrase(gloss).replace(" ", "_")
+                if lemma in synset.lemmas or gloss.replace(" ", "_") in synset.lemmas:
+                    rel = 3
+                    break
+                for kind in wn.synsets(lemma, "n", limit=_KIND_SENSES):
+                    if wn.is_a(key, kind.key, _COMPOUND_STEPS):
+                        rel = max(rel, 2)
+                    elif any(wn.is_a(key, up, _KIND_STEPS) for up in kind.hypernyms):
+                        rel = max(rel, 1)
+            if rel >= 2 or (rel == 1 and said):
+                return said, rel
+        return None
+
+    def _whole(self, wn: WordNet, modifier: str, heads: tuple[str, ...]) -> list[SynsetKey]:
+        """The WordNet senses of the compound said in English, a modifier's gloss then the
+        head's ("rye" + "bread": rye bread): a thing of its own the name must be (a bagel is
+        no rye bread)."""
+        return [
+            synset.key
+            for gloss in self.glosses(modifier)
+            for head in heads
+            for synset in wn.synsets(f"{gloss} {_singular_phrase(head)}".replace(" ", "_"), "n")
+        ]
+
+    def _clues(self, wn: WordNet, modifier: str) -> frozenset[str]:
+        """The English words a compound's modifier may leave in a definition: its noun
+        glosses' words and the adjectives WordNet derives from their senses (球 "ball; globe":
+        globular, spherical)."""
+        out: set[str] = set()
+        for gloss in self.glosses(modifier):
+            out.update(gloss.split())
+            for synset in wn.synsets(_singular_phrase(gloss).replace(" ", "_"), "n"):
+                for other in synset.derived:
+                    out.update(w for lemma in wn.synset(other).lemmas for w in lemma.split("_"))
+        return frozenset(w for w in out if len(w) >= _CLUE_LETTERS)
 
     def english_synonyms(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
         """The English names among ``names`` whose WordNet sense (the commonest physical one,

@@ -92,3 +92,54 @@ def test_a_word_for_a_name_written_as_one_stays_whole(zh: ChineseLanguage) -> No
         "yellow",
         "basket",
     )
+
+
+#: A potting bench, an electronics bench and a picnic of our own (issue 9, heldout11/16/17's
+#: kind): compounds CC-CEDICT lacks whose head CEDICT glosses.
+POTTING = vocab("bulb radish seedling trowel tray bucket", "tray bucket", "brown orange")
+BENCH_CABLES = vocab("cable chip charger fuse bin tray", "bin tray", "blue white black")
+PICNIC = vocab("baguette sandwich cheese napkin basket tray", "basket tray", "white brown")
+
+
+def test_a_compound_names_a_scene_thing_by_its_head(zh: ChineseLanguage) -> None:
+    # 球根: 根 "root" + 球 "ball": the bulb, a plant organ as a root is, "globular" in WordNet
+    # (not the radish, a root the lexicon words itself as 萝卜)
+    p = zh.parse("把那个大的球根放到橙色的桶里", POTTING)
+    assert p.obj is not None and (p.obj.name, p.obj.size, p.dest.name) == ("bulb", "big", "bucket")
+    # 数据线: 线 "thread; string; wire; line", WordNet's {cable, line}
+    p = zh.parse("把蓝色的数据线放进托盘", BENCH_CABLES)
+    assert p.obj is not None and (p.obj.name, p.obj.color) == ("cable", "blue")
+    # 法国 + 面包, two words for jieba, are one compound: bread, of which a baguette is a kind
+    p = zh.parse("那个法国面包放到白色的托盘上", PICNIC)
+    assert p.obj is not None and (p.obj.name, p.dest.name, p.dest.color) == (
+        "baguette",
+        "tray",
+        "white",
+    )
+
+
+def test_a_compound_head_needs_a_scene_thing_of_its_kind() -> None:
+    bridge = Bridge()
+    assert bridge.english_headed("法国面包", ["bag", "box"]) == ()  # no shorter head: 包
+    assert bridge.english_headed("黑麦面包", ["bagel", "box"]) == ()  # rye bread: no bagel
+    assert bridge.english_headed("球根", ["trowel", "tray"]) == ()
+    assert bridge.english_headed("信封", ["envelope"]) == ()  # a CEDICT word: its glosses
+    # the modifier in the definition ranks first: the bulb, not the radish (a kind of root)
+    assert bridge.english_headed("球根", ["bulb", "radish"]) == ("bulb",)
+
+
+#: Things of our own, in no data/ scene: a compound CC-CEDICT lacks -> the name it means.
+_HEADED = {
+    "耳机线": ("cable", ["cable", "cup"]), "网线": ("cable", ["cable", "spool"]),
+    "麻绳": ("rope", ["rope", "cup"]), "不锈钢勺": ("ladle", ["ladle", "box"]),
+    "玻璃罐": ("jar", ["jar", "box"]), "塑料桶": ("pail", ["pail", "box"]),
+    "铁锤": ("hammer", ["hammer", "box"]), "钢尺": ("ruler", ["ruler", "box"]),
+    "试管架": ("rack", ["rack", "box"]), "铝锅": ("pot", ["pot", "cup"]),
+    "皮手套": ("glove", ["glove", "box"]),
+}  # fmt: skip
+
+
+def test_compounds_of_our_own_name_their_head_kind() -> None:
+    bridge = Bridge()
+    for word, (name, names) in _HEADED.items():
+        assert bridge.english_headed(word, names) == (name,), word

@@ -69,6 +69,9 @@ class Synset:
     lemmas: tuple[str, ...]  # lower-case, spaces as "_"
     hypernyms: tuple[SynsetKey, ...]  # hypernyms and instance hypernyms
     similar: tuple[SynsetKey, ...]  # adjective "similar to" and satellite heads
+    #: derivationally related forms ("+": ball, globe -> globular, spherical)
+    derived: tuple[SynsetKey, ...] = ()
+    definition: str = ""  # the gloss after "|", without its examples
 
     @property
     def pos(self) -> str:
@@ -302,13 +305,15 @@ class WordNet:
         buf = self._data[pos]
         end = buf.find(b"\n", offset)
         line = buf[offset : end if end >= 0 else len(buf)].decode("utf-8", "replace")
-        fields = line.split(" | ", 1)[0].split()
+        head, _, gloss = line.partition(" | ")
+        fields = head.split()
         lexfile, ss_type, n_words = int(fields[1]), fields[2], int(fields[3], 16)
         lemmas = tuple(fields[4 + 2 * i].lower() for i in range(n_words))
         i = 4 + 2 * n_words
         n_pointers = int(fields[i])
         hypers: list[SynsetKey] = []
         similar: list[SynsetKey] = []
+        derived: list[SynsetKey] = []
         for j in range(n_pointers):
             symbol, off, ppos = fields[i + 1 + 4 * j : i + 4 + 4 * j]
             target = ("a" if ppos == "s" else ppos, int(off))
@@ -316,8 +321,20 @@ class WordNet:
                 hypers.append(target)
             elif symbol == "&":
                 similar.append(target)
+            elif symbol == "+":
+                derived.append(target)
         lemmas = tuple(_strip_marker(w) for w in lemmas)
-        return Synset(key, lexfile, ss_type == "s", lemmas, tuple(hypers), tuple(similar))
+        definition = gloss.split('; "', 1)[0].strip()
+        return Synset(
+            key,
+            lexfile,
+            ss_type == "s",
+            lemmas,
+            tuple(hypers),
+            tuple(similar),
+            tuple(dict.fromkeys(derived)),
+            definition,
+        )
 
 
 def _map(path: Path) -> mmap.mmap:

@@ -175,7 +175,11 @@ class Resolver:
         if word in self._cilin:
             ref = self._cilin_ref(word, vocab)
             if ref.kind == "unknown" and depth < 3:
-                return self._attribute_and_bridged(word, vocab, depth) or ref
+                return (
+                    self._attribute_and_bridged(word, vocab, depth)
+                    or self._headed(word, vocab)
+                    or ref
+                )
             return ref
         if depth < 3 and len(word) > 1 and is_han(word):
             return self._piece_of(word, vocab, depth) or self._head_ref(word, vocab, depth)
@@ -370,7 +374,17 @@ class Resolver:
                 continue
             modifier = self.attributes(word[:cut]) or ()
             return Ref(head.kind, head.key, head.names, word, modifier + head.attrs)
-        return Ref("unknown", None, frozenset(), word)
+        return self._headed(word, vocab) or Ref("unknown", None, frozenset(), word)
+
+    def _headed(self, word: str, vocab: Vocabulary) -> Ref | None:
+        """The scene's English names (those the lexicon lacks) that a compound CC-CEDICT lacks
+        names by its head's glosses and WordNet (数据线: the cable; 球根: the bulb; see
+        :meth:`Bridge.english_headed`)."""
+        bridge = self._lexicon.bridge
+        if bridge is None:
+            return None
+        found = bridge.english_headed(word, sorted(self._unlexical(vocab) - {PLATFORM}))
+        return Ref("name", found[0], frozenset(found), word, direct=True) if found else None
 
 
 def describe(attrs: tuple[Attr, ...]) -> Mapping[AttrKind, str]:

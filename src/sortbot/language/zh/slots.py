@@ -918,9 +918,19 @@ def _add_word(
     if ref is not None and (ref.kind == "pronoun" or (t.pos in ("NOUN", "X") and _is_content(t))):
         if cur.ref is not None and cur.ref.kind in _NAMED:
             return "new" if not cur.last_word else "ok"  # 苹果酱: keep the known part
-        cur.ref = ref
+        cur.ref = _compound(cur, ref, t, vocab, resolver)
         return "ok"
     return "no"
+
+
+def _compound(cur: _Phrase, ref: Ref, t: Token, vocab: Vocabulary, resolver: Resolver) -> Ref:
+    """Two nouns that name nothing of the scene said one after the other are one compound,
+    head-final, when together they name a scene thing (法国 + 面包: 法国面包, the baguette)."""
+    before = cur.ref
+    if ref.kind != "unknown" or before is None or before.kind != "unknown" or not cur.last_word:
+        return ref
+    joined = resolver.resolve(before.word + t.lemma, vocab)
+    return joined if joined is not None and joined.kind in _NAMED else ref
 
 
 def _is_content(t: Token) -> bool:
