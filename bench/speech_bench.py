@@ -187,7 +187,7 @@ def _heard(scene: Path, audio: Audio, expect: tuple[str, ...], confidence: bool 
 def _understood(scene: Path, r: Recognition, expect: tuple[str, ...] = ()) -> bool:
     """The product's rule (``voice.understood``) with the model the turn was heard with."""
     rec = _recognizer(scene)
-    return understood(r, rec.model_for(rec.expectation(expect)))
+    return understood(r, rec.model_for(rec.expectation(expect)), classes=rec.classes)
 
 
 def _init() -> None:

@@ -48,6 +48,8 @@ class Item:
     confidence: float
     fit: float  # how well the words read as a sentence of the task (ngram.fit)
     path: float  # the path posterior of sessions 7-9 (x0.1 per general word)
+    word_fit: float = 0.0  # the fit of session 10: every name a word of its own, no class
+    overlong: bool = False  # a word heard longer than its phones allow (session 11)
 
 
 def _noise(rng: np.random.Generator, kind: str) -> np.ndarray:
@@ -77,8 +79,11 @@ def collect(n: int) -> list[Item]:
             ref = rec.plain(tokenize(u.text, "en"))
             kind = "right" if rec.plain(r.words) == ref else "wrong"
             split = "dev" if i % 2 == 0 else "held"
-            f = fit(rec.model_for(rec.expectation(u.expect)), r.words)
-            items.append(Item(kind, split, len(ref), r.confidence, f, r.path_posterior))
+            f = rec.fit(r.words, u.expect)
+            f0 = fit(rec.model_for(rec.expectation(u.expect)), r.words)
+            items.append(
+                Item(kind, split, len(ref), r.confidence, f, r.path_posterior, f0, bool(r.overlong))
+            )
     scenes = sorted({u.scene for u in utts})
     for split, texts in (("dev", sb.OUT_OF_DOMAIN), ("held", sb.OUT_OF_DOMAIN_HELD)):
         for voice in OOD_VOICES:
@@ -86,16 +91,38 @@ def collect(n: int) -> list[Item]:
             for j, text in enumerate(texts):
                 rec = sb._recognizer(scenes[j % len(scenes)])
                 r = rec.recognize(speak(synth, text))
-                f = fit(rec.lm, r.words)
-                items.append(Item("ood", split, len(r.words), r.confidence, f, r.path_posterior))
+                f, f0 = rec.fit(r.words), fit(rec.lm, r.words)
+                items.append(
+                    Item(
+                        "ood",
+                        split,
+                        len(r.words),
+                        r.confidence,
+                        f,
+                        r.path_posterior,
+                        f0,
+                        bool(r.overlong),
+                    )
+                )
     for split, seed in (("dev", 0), ("held", 1)):
         rng = np.random.default_rng(seed)
         for k in range(30):
             x = _noise(rng, ("white", "brown", "hum")[k % 3])
             rec = sb._recognizer(scenes[k % len(scenes)])
             r = rec.recognize(Audio(x))
-            f = fit(rec.lm, r.words)
-            items.append(Item("noise", split, len(r.words), r.confidence, f, r.path_posterior))
+            f, f0 = rec.fit(r.words), fit(rec.lm, r.words)
+            items.append(
+                Item(
+                    "noise",
+                    split,
+                    len(r.words),
+                    r.confidence,
+                    f,
+                    r.path_posterior,
+                    f0,
+                    bool(r.overlong),
+                )
+            )
     return items
 
 
@@ -143,11 +170,15 @@ def main() -> int:
            lambda i: i.words > 0 and i.path >= sb.PATH_POSTERIOR_MIN)  # fmt: skip
     report(items, f"confidence >= {CONFIDENCE_MIN} alone",
            lambda i: i.words > 0 and i.confidence >= CONFIDENCE_MIN)  # fmt: skip
-    report(items, f"confidence >= {CONFIDENCE_MIN} and fit >= {FIT_MIN} (shipped)",
+    report(items, f"confidence >= {CONFIDENCE_MIN} and fit >= {FIT_MIN}, names as words (session 10)",
+           lambda i: i.words > 0 and i.confidence >= CONFIDENCE_MIN and i.word_fit >= FIT_MIN)  # fmt: skip
+    report(items, f"confidence >= {CONFIDENCE_MIN} and fit >= {FIT_MIN}, names as classes",
            lambda i: i.words > 0 and i.confidence >= CONFIDENCE_MIN and i.fit >= FIT_MIN)  # fmt: skip
+    report(items, "... and no word longer than its phones allow (shipped)",
+           lambda i: i.words > 0 and i.confidence >= CONFIDENCE_MIN and i.fit >= FIT_MIN
+           and not i.overlong)  # fmt: skip
     print(f"\nchosen on dev (as many dev out-of-domain sentences pass as pass the old rule, "
           f"{old_fa}): fit >= {chosen:.3g}")  # fmt: skip
-    return 0
     return 0
 
 

@@ -23,7 +23,7 @@ from sortbot.perception.geometry import (
     sphere_segments,
     standing_poses,
 )
-from sortbot.perception.grid import radius_neighbors, search_grid
+from sortbot.perception.grid import LISTED_GAP, radius_neighbors, search_grid
 from sortbot.perception.matching import (
     l1,
     nearest_descriptors,
@@ -218,6 +218,7 @@ def test_nearest_model_point_is_the_brute_force_one() -> None:
             grid.ordered,
             grid.cells,
             grid.gaps,
+            *grid.listed,
             queries,
             np.eye(3),
             np.zeros(3),
@@ -234,6 +235,27 @@ def test_nearest_model_point_is_the_brute_force_one() -> None:
         np.testing.assert_array_equal(got, np.where(within, want, -1))
         np.testing.assert_array_equal(d2[within], table[np.arange(len(queries)), want][within])
         assert np.isinf(d2[~within]).all()
+
+
+def test_a_cells_list_holds_the_point_nearest_anywhere_in_it() -> None:
+    """Each cell near the model lists every point that is nearest somewhere in it (queries
+    all over the cell, its corners included), and lists few: the points another is nearer
+    than all over the cell are left off. A cell far from every point lists none."""
+    rng = np.random.default_rng(8)
+    model = rng.normal(0.0, 0.03, (1500, 3))
+    model[:600] = model[:600] / np.linalg.norm(model[:600], axis=1)[:, None] * 0.04
+    grid = model_grid(model)
+    heads, rows = grid.listed
+    origin, cell, dims, _, _ = grid.cells
+    listed = np.flatnonzero(np.diff(heads) > 0)
+    assert set(listed.tolist()) == set(np.flatnonzero(grid.gaps <= LISTED_GAP).tolist())
+    assert len(rows) < 20 * len(listed)  # not every point near the cell
+    corners = np.array([[a, b, c] for a in (0, 1) for b in (0, 1) for c in (0, 1)], float)
+    for c in rng.choice(listed, 300, replace=False):
+        ijk = np.array(np.unravel_index(c, tuple(dims)), dtype=np.float64)
+        inside = origin + (ijk + np.vstack([rng.random((40, 3)), corners * (1 - 1e-12)])) * cell
+        table = ((inside[:, None, :] - grid.ordered[None, :, :]) ** 2).sum(axis=2)
+        assert set(np.argmin(table, axis=1).tolist()) <= set(rows[heads[c] : heads[c + 1]].tolist())
 
 
 def test_the_floor_holds_the_posed_model_out_of_the_table() -> None:

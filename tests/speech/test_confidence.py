@@ -15,6 +15,7 @@ from sortbot.speech.confidence import (
     word_posteriors,
 )
 from sortbot.speech.ngram import fit, train
+from sortbot.speech.recognizer import Recognition
 from sortbot.speech.voice import CONFIDENCE_MIN, FIT_MIN, Listener
 from tests.speech.conftest import needs_asr
 from tests.speech.test_voice import _say, listener  # noqa: F401  (the module's fixture)
@@ -147,3 +148,30 @@ def test_the_words_posteriors_are_shown_and_one_per_word(listener: Listener) -> 
     assert len(rec.posteriors) == len(rec.words) > 0
     assert all(0.0 <= p <= 1.0 for p in rec.posteriors)
     assert 0.0 < rec.path_posterior <= rec.confidence  # the path is one of the words' paths
+
+
+@needs_asr
+def test_a_question_about_a_thing_not_on_the_table_reads_as_the_task(
+    listener: Listener,  # noqa: F811
+) -> None:
+    """Table II's en-4-014, "how many kiwis?" on a platform without kiwis: the corpus has
+    only the scene's names in its name slots, so "kiwis" was a unigram and the question, heard
+    right, read as unlikely as word salad (fit -2.25) and was asked again until the turn
+    limit. Scored as the class of the slot it fills it reads as "how many apples" does."""
+    rec = listener.recognizer
+    assert ("kiwis",) in rec.classes and ("bucket",) in rec.classes  # an object, a container
+    for text, like in (
+        ("how many kiwis", "how many apples"),
+        ("put the kiwi in the left basket", "put the apple in the left basket"),
+        ("put the apples in the bucket", "put the apples in the basket"),
+    ):
+        words = tuple(text.split())
+        assert fit(rec.lm, words) < rec.fit(words)
+        assert rec.fit(words) == pytest.approx(rec.fit(tuple(like.split())), abs=0.3)
+        sure = Recognition(text, words, 1.0, (), (), 1.0, 0.1)
+        assert listener.heard(sure, "test").text == text
+    # the class changes nothing in what is not a name, so word salad still reads as such
+    salad = ("the", "in", "how", "put", "many", "on")
+    assert rec.fit(salad) == fit(rec.lm, salad) < FIT_MIN
+    heard = listener.hear(_say("how many kiwis?"), "test")
+    assert heard.text == "how many kiwis", heard.recognition

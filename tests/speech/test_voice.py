@@ -123,6 +123,30 @@ def test_noise_is_not_forced_into_a_command(listener: Listener) -> None:
     assert heard.recognition is not None
 
 
+def _brown(rng: np.random.Generator, seconds: float) -> Audio:
+    """Brown (random-walk) noise without its drift, a rumble as of traffic or a fan."""
+    x = np.cumsum(rng.standard_normal(int(RATE * seconds)))
+    x -= np.convolve(x, np.ones(400) / 400, "same")
+    return Audio((rng.uniform(0.05, 0.4) * x / x.std()).astype(np.float32))
+
+
+@needs_asr
+def test_noise_bursts_are_not_heard_as_a_word(listener: Listener) -> None:
+    """Brown noise was heard as one stretched "what" (1.2-2.7 s for a word of four phones)
+    with word posteriors 0.5-0.8, and "what" alone reads as the task: half of such bursts were
+    acted on (docs/speech.md, session 10). A word far longer than its phones allow is noise."""
+    rng = np.random.default_rng(11)
+    bursts = [_brown(rng, s) for s in (1.5, 2.0, 2.5, 3.0)]
+    bursts += [Audio((0.2 * rng.standard_normal(RATE * 2)).astype(np.float32))]
+    for audio in bursts:
+        heard = listener.hear(audio, "noise")
+        assert heard.text is None, heard.recognition
+    stretched = [listener.recognizer.recognize(a).overlong for a in bursts[:4]]
+    assert any(stretched)  # the rule is what refuses them, not the other checks alone
+    said = listener.hear(_say("what is on the table"), "test")  # "what" said is no noise
+    assert said.recognition is not None and not said.recognition.overlong
+
+
 @needs_asr
 def test_out_of_domain_speech_keeps_its_own_words(listener: Listener) -> None:
     rec = listener.recognizer.recognize(_say("what is the weather like tomorrow"))

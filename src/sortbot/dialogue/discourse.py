@@ -47,6 +47,8 @@ _KEYS = (
     "withdraw",
     "only",
     "where_goes",
+    "repair",
+    "narrow",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -109,6 +111,13 @@ class Markers:
     where_goes: tuple[str, ...] = ()
     #: words that hold an "and" marker and are no "and" (同一个 "the same", 不同, 跟前)
     and_not: tuple[str, ...] = ()
+    #: editing terms said right after an interruption point that start a self-repair
+    #: ("how many baskets— no, sorry, how many plums"), and the words after them that keep
+    #: only the repair of a list being said ("the pear and the fig... no, just the fig")
+    repair: tuple[str, ...] = ()
+    narrow: tuple[str, ...] = ()
+    #: the editing term said in place of none ("... just the fig": "..., sorry, the fig")
+    repair_said: str = ""
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -269,7 +278,70 @@ def markers(lang: str) -> Markers:
         lists["only"],
         lists["where_goes"],
         lists["and_not"],
+        lists["repair"],
+        lists["narrow"],
+        str((entry.get("repair") or [""])[0]),
     )
+
+
+#: An interruption point a self-repair follows: a dash, a trailing pause, a comma.
+_INTERRUPTION = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|\.\.+|\u2026|,)[\s,]*")
+#: The stronger ones (no comma): a repair may follow them with no editing term.
+_BREAK_OFF = re.compile(r"\u2014|\u2013|--|\s-\s|\.\.|\u2026")
+
+
+@dataclass(frozen=True)
+class RepairPoint:
+    """One self-repair inside an utterance: the reparandum ends at ``cut`` (where the
+    interruption starts), the repair starts at ``at`` (after the editing terms); ``narrow``
+    when a ``narrow`` word ("just") came before the repair."""
+
+    cut: int
+    at: int
+    narrow: bool
+    term: str = ""  # the last editing term said ("sorry" in "no, sorry,")
+
+
+def repair_points(text: str, m: Markers) -> tuple[RepairPoint, ...]:
+    """Where ``text`` breaks off and starts again: an interruption point, then one or more
+    editing terms ("no, sorry,", "well,", "er,", "I mean—"), then the repair; a ``narrow`` word
+    alone ("... just the fig") counts after a dash or a trailing pause. Words only, where words
+    are spaced (no markers: nothing).
+
+    >>> repair_points("how many pears— no, sorry, how many figs?", markers("en"))
+    (RepairPoint(cut=14, at=27, narrow=False, term='sorry'),)
+    >>> repair_points("the pear and the fig... just the fig", markers("en"))
+    (RepairPoint(cut=20, at=29, narrow=True, term=''),)
+    >>> repair_points("the red one, the big one", markers("en"))
+    ()
+    """
+    if not m.spaced or not m.repair:
+        return ()
+    low = text.lower()
+    out: list[RepairPoint] = []
+    for brk in _INTERRUPTION.finditer(low):
+        if brk.start() == 0 or (out and brk.start() < out[-1].at):
+            continue
+        at, edits, said = brk.end(), 0, ""
+        while (term := _term_at(low, at, m.repair)) is not None:
+            edits, said, at = edits + 1, text[at:term], term
+            after = _INTERRUPTION.match(low, at)
+            at = after.end() if after else len(low) - len(low[at:].lstrip())
+        narrow = _term_at(low, at, m.narrow)
+        if narrow is not None:
+            at = len(low) - len(low[narrow:].lstrip())
+        strong = _BREAK_OFF.search(low, brk.start(), brk.end()) is not None
+        if (edits or (narrow is not None and strong)) and low[at:].strip(" ,.!?"):
+            out.append(RepairPoint(brk.start(), at, narrow is not None, said))
+    return tuple(out)
+
+
+def _term_at(low: str, at: int, terms: Sequence[str]) -> int | None:
+    """Where one of ``terms`` (whole words, longest first) said at ``at`` ends, if one is."""
+    for t in terms:
+        if low.startswith(t, at) and not re.match(r"[\w']", low[at + len(t) : at + len(t) + 1]):
+            return at + len(t)
+    return None
 
 
 @dataclass(frozen=True)

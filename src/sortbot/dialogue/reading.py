@@ -8,7 +8,13 @@ import re
 from dataclasses import replace
 
 from sortbot.dialogue.core import SessionCore
-from sortbot.dialogue.discourse import Exclusion, Markers, exclusion_readings, split_exclusion
+from sortbot.dialogue.discourse import (
+    Exclusion,
+    Markers,
+    exclusion_readings,
+    repair_points,
+    split_exclusion,
+)
 from sortbot.dialogue.reply import Reply
 from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.interaction import without_location
@@ -35,6 +41,61 @@ class Reading(SessionCore):
             if said.interrogative is None and not (after.obj.empty and after.dest.empty):
                 return rest.strip(" ,，")
         return text
+
+    def _self_repaired(self, text: str, m: Markers) -> str:
+        """A self-repair inside the utterance (issue 9 §1, corrections replace): what the user
+        broke off is withdrawn and the repair said in its place.
+
+        - A repair that is a clause of its own (a question or a verb: "how many baskets— no,
+          sorry, how many plums are there?", "put the fig— sorry, move the pear") restarts
+          the sentence: from where its first word was said before ("how many"), else from
+          the start of the sentence.
+        - After a ``narrow`` word ("the pear and the fig... no, no, just the fig", "a green
+          plum and— well, just a green one") the list being said is withdrawn: its "and" and
+          what followed it go, and the repair restates the phrase before them (the language
+          layer folds a phrase said after an editing term into the one before it).
+
+        Other repairs (of one phrase: "the bucket— er, the basket") are the language layer's."""
+        for _ in range(len(text)):
+            for point in repair_points(text, m):
+                head, rest = text[: point.cut], text[point.at :]
+                begun = max((b.end() for b in _SENTENCE_END.finditer(head)), default=0)
+                withdrawn = head[begun:]
+                if not self._says_something(withdrawn):
+                    continue  # "ok, no, where is the pear?": nothing to withdraw
+                if point.narrow:
+                    ands = m.find(withdrawn, m.ands)
+                    if ands:
+                        keep = text[: begun + ands[-1][0]].rstrip(" ,")
+                        term = point.term or m.repair_said
+                        text = f"{keep}, {term}, {rest}"
+                        break
+                if self._opens_clause(rest):
+                    first = rest.split()[0].lower()
+                    again = [w.start() for w in re.finditer(r"\S+", withdrawn.lower())
+                             if w.group().strip(",.!?") == first]  # fmt: skip
+                    text = text[: begun + (again[-1] if again else 0)] + rest
+                    break
+            else:
+                return text
+        return text
+
+    def _says_something(self, text: str) -> bool:
+        """Some word of ``text`` names or asks (not only "ok", "yes", "hm")."""
+        tokens = self.language.analyse(text).tokens
+        return any(t.pos in ("NOUN", "VERB", "ADJ", "NUM", "PRON") for t in tokens)
+
+    def _opens_clause(self, text: str) -> bool:
+        """``text`` is a clause of its own: a question, or it starts with a verb, and it names
+        what it is about ("the plantain, um, put it in the basket" goes on with what was said:
+        "it" is the plantain)."""
+        said = self._lp(text, self.vocab)
+        if said.obj.empty and said.ask_location is None:
+            return False
+        tokens = self.language.analyse(text).tokens
+        if tokens and tokens[0].pos == "VERB":
+            return True
+        return said.interrogative is not None and not said.sort_cue
 
     def _self_asked(self, text: str, m: Markers) -> tuple[Parse | None, str] | None:
         """ "Where should the white mask go... the red box? yes, put it there", "where do I
@@ -211,6 +272,7 @@ def _last_said(text: str, excluded: str, main: Parse, markers: Markers) -> str |
 #: Where a question the user answers at once ends ("where should it go... the box?"):
 #: a question mark, a trailing pause, a comma
 _QUESTION_END = re.compile(r"[?？]|\.\.\.+|…|[,，;；]")
+_SENTENCE_END = re.compile(r"[.!?;。！？；](?!\.)\s*")
 _CLAUSE_BREAK = re.compile(r"[,，;；。.!！?？]")
 #: Where a condition's phrase ends: a clause break or "then" (如果没有梨，就…)
 _CONDITION_END = re.compile(r"[,，;；。.!！]|\bthen\b")

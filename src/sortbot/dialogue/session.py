@@ -77,6 +77,7 @@ class Session(Confirmation, Again, Commands):
         if isinstance(self.state, AwaitingWorld):
             self.state = Idle()  # the world never reported: nothing is learned from it
         m = markers(self.language.code)
+        text = self._self_repaired(text, m)  # "how many pears— no, sorry, how many figs?"
         held = self._if_absent(text, m)
         if isinstance(held, Reply):
             return held

@@ -59,6 +59,13 @@ class Grid:
         read through ``order`` (its answers index this array)."""
         return np.ascontiguousarray(self.points[self.order])
 
+    @functools.cached_property
+    def listed(self) -> tuple[npt.NDArray[np.int32], npt.NDArray[np.int32]]:
+        """Per cell near a point, the rows of :attr:`ordered` that can be nearest somewhere
+        in it (CSR: ``heads``, ``rows``; :func:`cell_candidates`), which
+        :func:`nearest_point` scans instead of searching ring by ring (computed once)."""
+        return cell_candidates(self.ordered, self.cells, self.gaps)
+
 
 def cell_gaps(dims: Index, starts: Index) -> npt.NDArray[np.uint8]:
     """:attr:`Grid.gaps` of a grid of ``dims`` cells with CSR offsets ``starts``: grown from
@@ -297,3 +304,142 @@ def nearest_within(
     if best < 0:
         return -1, math.inf
     return best, best_d2
+
+
+#: Cells nearer a point than this many cells (:attr:`Grid.gaps`) keep a list of the points that
+#: can be nearest anywhere in them (:attr:`Grid.listed`); a query elsewhere (far from the
+#: model, or outside its grid) is answered by the ring search.
+LISTED_GAP = 2
+#: How much nearer (m^2, in squared distance) a point must be than another all over a cell for
+#: the other to be left off its list: far above the rounding of either distance.
+DOMINANCE = 1e-15
+
+
+@kernel
+def cell_candidates(
+    pts: Points, cells: Cells, gaps: npt.NDArray[np.uint8]
+) -> tuple[npt.NDArray[np.int32], npt.NDArray[np.int32]]:
+    """:attr:`Grid.listed` of a grid (``pts`` its :attr:`Grid.ordered`): per cell (linear
+    index) the rows of the points that can be nearest some point of the cell, in CSR layout
+    (``heads``, ``rows``); cells farther than ``LISTED_GAP`` cells from any point list none.
+
+    The cell's box is widened by ``HAIR``. Of the points, the one whose farthest distance from
+    the box is least bounds the nearest distance from anywhere in it (``U``); a point nearer
+    the box than ``U`` nowhere is never nearest there. Of those left, a point is dropped when
+    an earlier one (by farthest distance) is nearer than it all over the box, by
+    ``DOMINANCE``: where two points are equally near is a plane, so that holds when it holds
+    at the box's corner that favours the dropped point most. Nearer-than is transitive, so
+    what is dropped is never nearest (nor tied) anywhere in the box: the nearest point of a
+    query in the box is always on its list.
+    """
+    origin, cell, dims, _, starts = cells
+    ny, nz = dims[1], dims[2]
+    ncell = dims[0] * ny * nz
+    heads = np.zeros(ncell + 1, dtype=np.int32)
+    rows = np.empty(max(64, 4 * pts.shape[0]), dtype=np.int32)
+    m = pts.shape[0]
+    idx = np.empty(m, dtype=np.int64)
+    far2 = np.empty(m)
+    kept = np.empty(m, dtype=np.int64)
+    lo = np.empty(3)
+    hi = np.empty(3)
+    n = 0
+    for c in range(ncell):
+        heads[c] = n
+        g = int(gaps[c])
+        if g > LISTED_GAP:
+            continue
+        ci, cj, ck = c // (ny * nz), (c // nz) % ny, c % nz
+        own = (ci, cj, ck)
+        for a in range(3):
+            lo[a] = origin[a] + own[a] * cell - HAIR
+            hi[a] = origin[a] + (own[a] + 1) * cell + HAIR
+        # U: the least farthest distance, over the points in the cells within g of this one
+        # (one holds a point); then every point whose box-distance is within U
+        bound = math.inf
+        for pass_ in range(2):
+            reach = g if pass_ == 0 else int(math.sqrt(bound) / cell) + 2
+            count = 0
+            for i in range(max(ci - reach, 0), min(ci + reach, dims[0] - 1) + 1):
+                for j in range(max(cj - reach, 0), min(cj + reach, ny - 1) + 1):
+                    base = (i * ny + j) * nz
+                    k0 = max(ck - reach, 0)
+                    k1 = min(ck + reach, nz - 1)
+                    for s in range(starts[base + k0], starts[base + k1 + 1]):
+                        near2, away2 = 0.0, 0.0
+                        for a in range(3):
+                            x = pts[s, a]
+                            gap = max(lo[a] - x, x - hi[a], 0.0)
+                            span = max(x - lo[a], hi[a] - x)
+                            near2 += gap * gap
+                            away2 += span * span
+                        if pass_ == 0:
+                            bound = min(bound, away2)
+                        elif near2 <= bound * (1.0 + 1e-9) + 1e-18:
+                            idx[count] = s
+                            far2[count] = away2
+                            count += 1
+        order = np.argsort(far2[:count], kind="mergesort")
+        nk = 0
+        for o in range(count):
+            p = idx[order[o]]
+            dropped = False
+            for t in range(nk):
+                r = kept[t]
+                # min over the box of |q - p|^2 - |q - r|^2 = 2 q.(r - p) + |p|^2 - |r|^2
+                low = 0.0
+                for a in range(3):
+                    w = pts[r, a] - pts[p, a]
+                    low += 2.0 * min(lo[a] * w, hi[a] * w)
+                    low += pts[p, a] * pts[p, a] - pts[r, a] * pts[r, a]
+                if low > DOMINANCE:
+                    dropped = True
+                    break
+            if not dropped:
+                kept[nk] = p
+                nk += 1
+        if n + nk > rows.shape[0]:
+            grown = np.empty(2 * rows.shape[0] + nk, dtype=np.int32)
+            grown[:n] = rows[:n]
+            rows = grown
+        sel = np.sort(kept[:nk])
+        for t in range(nk):
+            rows[n + t] = sel[t]
+        n += nk
+    heads[ncell] = n
+    return heads, rows[:n].copy()
+
+
+@kernel
+def nearest_point(
+    q: npt.NDArray[np.float64],
+    pts: Points,
+    cells: Cells,
+    gaps: npt.NDArray[np.uint8],
+    heads: npt.NDArray[np.int32],
+    rows: npt.NDArray[np.int32],
+    radius: float,
+) -> tuple[int, float]:
+    """:func:`nearest_within`'s answer, from the list of q's cell (:attr:`Grid.listed`) when
+    it has one: the nearest of its points within ``radius``, ties to the last listed."""
+    origin, cell, dims, _, _ = cells
+    ci = math.floor((q[0] - origin[0]) / cell)
+    cj = math.floor((q[1] - origin[1]) / cell)
+    ck = math.floor((q[2] - origin[2]) / cell)
+    if 0 <= ci < dims[0] and 0 <= cj < dims[1] and 0 <= ck < dims[2]:
+        c = (ci * dims[1] + cj) * dims[2] + ck
+        a, b = heads[c], heads[c + 1]
+        if b > a:
+            best, best_d2 = -1, radius * radius
+            for s in range(a, b):
+                p = rows[s]
+                dx = pts[p, 0] - q[0]
+                dy = pts[p, 1] - q[1]
+                dz = pts[p, 2] - q[2]
+                d2 = dx * dx + dy * dy + dz * dz
+                if d2 <= best_d2:
+                    best, best_d2 = p, d2
+            if best < 0:
+                return -1, math.inf
+            return best, best_d2
+    return nearest_within(q, pts, cells, gaps, radius)

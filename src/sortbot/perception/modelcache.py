@@ -4,7 +4,7 @@ Loading the database decompresses 42 ``.npz`` files (~54 MB of descriptors), and
 frame then computes, for each model its clusters may be, eq. 7's statistics (~5 ms a model),
 the descriptors in float32 and the ICP search grid (2-8 ms each): ~0.5 s of a first frame. So
 :func:`store` writes each of those arrays, for all models, into one ``.npy`` per kind (float32
-descriptors, float64 points, the statistics, the grid's arrays) and :func:`load` maps them
+descriptors, float64 points, the statistics, the grid's arrays and its cells' lists) and :func:`load` maps them
 (copy-on-write: writable, read from disk only where touched). The folder is named by a digest of
 the database (its index and each file's size and modification time), so an edited or rebuilt
 database is loaded afresh, and its cache written again. What is stored is what the models
@@ -28,7 +28,7 @@ import numpy.typing as npt
 from sortbot.perception.grid import Grid
 from sortbot.perception.matching import SetStats
 
-FORMAT = 2
+FORMAT = 3
 #: Per model: each an array whose first axis is concatenated over the models.
 KINDS = (
     "keypoints",
@@ -42,6 +42,8 @@ KINDS = (
     "grid_order",
     "grid_starts",
     "grid_gaps",
+    "grid_heads",
+    "grid_rows",
     "norms2",
     "support",
 )
@@ -90,6 +92,8 @@ def arrays_of(model: Any) -> tuple[Arrays, float, int]:
         "grid_order": grid.order,
         "grid_starts": grid.starts,
         "grid_gaps": grid.gaps,
+        "grid_heads": grid.listed[0],
+        "grid_rows": grid.listed[1],
         "norms2": model.norms2,
         "support": model.support,
     }

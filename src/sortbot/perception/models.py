@@ -529,7 +529,7 @@ def _cache_folder(root: Path) -> Path | None:
 
 def _derived(model: ObjectModel, arrays: dict[str, Any], cell: float, count: int) -> None:
     """Give a model loaded from the cache the derived data it would compute on first use (its
-    cached properties): eq. 7's statistics, float32 descriptors, the search grid and its gaps,
+    cached properties): eq. 7's statistics, float32 descriptors, the search grid with its gaps and cells' lists,
     the descriptors' squared norms and support."""
     space = vars(model)  # a cached_property's value lives here (the dataclass is frozen)
     space["_stats"] = SetStats(arrays["centroid"][0], arrays["std"][0], count)
@@ -542,7 +542,8 @@ def _derived(model: ObjectModel, arrays: dict[str, Any], cell: float, count: int
         arrays["grid_order"],
         arrays["grid_starts"],
     )
-    vars(grid)["gaps"] = arrays["grid_gaps"]  # its cached property, as computed
+    vars(grid)["gaps"] = arrays["grid_gaps"]  # its cached properties, as computed
+    vars(grid)["listed"] = (arrays["grid_heads"], arrays["grid_rows"])
     space["grid"] = grid
     space["norms2"] = arrays["norms2"]
     space["support"] = arrays["support"]

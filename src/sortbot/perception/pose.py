@@ -16,7 +16,7 @@ import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points
 from sortbot.perception.errors import PerceptionError
-from sortbot.perception.grid import Cells, Grid, build_grid, nearest_within
+from sortbot.perception.grid import Cells, Grid, build_grid, nearest_point
 from sortbot.perception.kernels import kernel
 from sortbot.perception.linalg import det3, svd_small
 from sortbot.perception.plane import Plane
@@ -179,6 +179,8 @@ def _nearest(
     m: Points,
     cells: Cells,
     gaps: npt.NDArray[np.uint8],
+    heads: npt.NDArray[np.int32],
+    rows: npt.NDArray[np.int32],
     scene: Points,
     rot: npt.NDArray[np.float64],
     t: npt.NDArray[np.float64],
@@ -196,7 +198,7 @@ def _nearest(
         dx, dy, dz = scene[i, 0] - t[0], scene[i, 1] - t[1], scene[i, 2] - t[2]
         for a in range(3):
             q[a] = (rot[0, a] * dx + rot[1, a] * dy + rot[2, a] * dz) / scale
-        out_j[i], out_d2[i] = nearest_within(q, m, cells, gaps, radius)
+        out_j[i], out_d2[i] = nearest_point(q, m, cells, gaps, heads, rows, radius)
 
 
 @kernel
@@ -204,6 +206,8 @@ def _best_start(
     m: Points,
     cells: Cells,
     gaps: npt.NDArray[np.uint8],
+    heads: npt.NDArray[np.int32],
+    rows: npt.NDArray[np.int32],
     scene: Points,
     rots: npt.NDArray[np.float64],
     ts: npt.NDArray[np.float64],
@@ -225,7 +229,7 @@ def _best_start(
             dx, dy, dz = scene[i, 0] - t[0], scene[i, 1] - t[1], scene[i, 2] - t[2]
             for a in range(3):
                 q[a] = rot[0, a] * dx + rot[1, a] * dy + rot[2, a] * dz
-            j, d2 = nearest_within(q, m, cells, gaps, radius)
+            j, d2 = nearest_point(q, m, cells, gaps, heads, rows, radius)
             if j >= 0:
                 hits += 1
                 s2 += d2
@@ -256,7 +260,9 @@ def best_start(
     rots = np.ascontiguousarray([p.R for p in poses], dtype=np.float64)
     ts = np.ascontiguousarray([p.t for p in poses], dtype=np.float64)
     out = np.zeros(2)
-    k = _best_start(grid.ordered, grid.cells, grid.gaps, s, rots, ts, float(max_distance), out)
+    k = _best_start(
+        grid.ordered, grid.cells, grid.gaps, *grid.listed, s, rots, ts, float(max_distance), out
+    )
     return int(k), float(out[0]), float(out[1])
 
 
@@ -366,6 +372,8 @@ def _icp(
     m: Points,
     cells: Cells,
     gaps: npt.NDArray[np.uint8],
+    heads: npt.NDArray[np.int32],
+    rows: npt.NDArray[np.int32],
     scene: Points,
     rot: npt.NDArray[np.float64],
     t: npt.NDArray[np.float64],
@@ -384,7 +392,7 @@ def _icp(
     up = floor[:3]
     below = np.empty(m.shape[0])
     for _ in range(iterations):
-        _nearest(m, cells, gaps, scene, rot, t, s, max_distance / s, j, d2)
+        _nearest(m, cells, gaps, heads, rows, scene, rot, t, s, max_distance / s, j, d2)
         if (j >= 0).sum() < 4:
             break
         prev_t, prev_s = t.copy(), s
@@ -410,7 +418,7 @@ def _icp(
         step = math.sqrt(((t - prev_t) ** 2).sum())
         if step < 1e-5 and abs(s - prev_s) < 1e-4:
             break  # converged
-    _nearest(m, cells, gaps, scene, rot, t, s, max_distance / s, j, d2)
+    _nearest(m, cells, gaps, heads, rows, scene, rot, t, s, max_distance / s, j, d2)
     ok = j >= 0
     k = ok.sum()
     if k == 0:
@@ -446,6 +454,7 @@ def scaled_icp(
         g.ordered,
         g.cells,
         g.gaps,
+        *g.listed,
         s_pts,
         rot,
         t,
@@ -493,6 +502,7 @@ def _match(
         grid.ordered,
         grid.cells,
         grid.gaps,
+        *grid.listed,
         s,
         rot,
         t,

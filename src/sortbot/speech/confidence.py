@@ -122,3 +122,33 @@ def utterance_confidence(
         for p, g in zip(posteriors, general, strict=True)
     ]
     return math.exp(sum(logs) / len(logs))
+
+
+#: The longest a phone of a word is taken to last (s), and the longest any word may last
+#: whatever its phones: a word heard over longer than ``max(WORD_SECONDS_MIN, phones x
+#: PHONE_SECONDS_MAX)`` is no word said but a stretch of noise the search had to put a word on
+#: (brown noise, a rumble, heard as one "what" of 1.2-2.7 s). Phones of read speech rarely last
+#: over 0.3 s; the longest word of 454 heard right (episode utterances, espeak at 100 and 160
+#: wpm, Piper; docs/speech.md, session 11) lasted 0.77 s, and a one-phone hesitation ("ah")
+#: 0.61 s.
+PHONE_SECONDS_MAX = 0.3
+WORD_SECONDS_MIN = 1.0
+
+
+def overlong(
+    best: Sequence[Segment], phones: Sequence[int], frame_rate: int = FRAME_RATE
+) -> tuple[str, ...]:
+    """The words of the best path that last longer than their phones allow (see
+    :data:`PHONE_SECONDS_MAX`), given each word's number of phones.
+
+    >>> overlong([Segment("what", 10, 60), Segment("what", 80, 300)], [4, 4])
+    ('what',)
+    >>> overlong([Segment("ah", 0, 90)], [1])  # a long hesitation, under a second
+    ()
+    """
+    out = []
+    for seg, n in zip(best, phones, strict=True):
+        seconds = (seg.end - seg.start + 1) / frame_rate
+        if seconds > max(WORD_SECONDS_MIN, n * PHONE_SECONDS_MAX):
+            out.append(seg.word)
+    return tuple(out)

@@ -272,6 +272,36 @@ class CorpusBuilder:
                 lines.append(self.wording.np(Phrase(c.key, noun=noun), None))
         return tuple(dict.fromkeys(w for line in lines for w in tokenize(line, self.lang)))
 
+    def classes(self, scene: SemanticMap) -> dict[Tokens, tuple[Tokens, ...]]:
+        """The phrases that fill the patterns' name slots, as classes (for
+        :func:`~sortbot.speech.ngram.fit`): every object name of the lexicon, in the singular
+        and in the plural as the wording makes it, to the scene's names of the same number;
+        every container's name to the scene's containers'. The corpus has only the scene's
+        names in those slots, so a question about a thing not on the table ("how many
+        kiwis?") read as unlikely as word salad; as the class it reads as the task does."""
+        words = SceneWords.of(scene, self.lexicon, self.cases.destination_names(self.lexicon))
+        boxes = self.cases.destination_names(self.lexicon)
+        out: dict[Tokens, tuple[Tokens, ...]] = {}
+        for in_scene, is_box in (([n for n, _ in words.kinds], False), (words.containers, True)):
+            members = [self._forms(name, self.lexicon.word("names", name, self.lang))
+                       for name in dict.fromkeys(in_scene)]  # fmt: skip
+            singular = tuple(dict.fromkeys(m[0] for m in members))
+            plural = tuple(dict.fromkeys(m[1] for m in members))
+            for c in self.lexicon.concepts("names"):
+                if (c.key in boxes) != is_box:
+                    continue
+                for noun in c.words.get(self.lang, (c.key,)):
+                    one, many = self._forms(c.key, noun)
+                    for form, cls in ((one, singular), (many, plural)):
+                        if cls and form:
+                            out[form] = tuple(dict.fromkeys([*out.get(form, ()), *cls]))
+        return out
+
+    def _forms(self, name: str, noun: str) -> tuple[Tokens, Tokens]:
+        """A name's noun in the singular and in the plural, as the recogniser spells them."""
+        plural = self.wording.np(Phrase(name, noun=noun), None)
+        return self.respell(tokenize(noun, self.lang)), self.respell(tokenize(plural, self.lang))
+
     def answers_to(self, scene: SemanticMap, slots: Sequence[str]) -> list[Tokens]:
         """What a user may answer when the robot has asked for ``slots`` (an ``ask`` reply's
         slots, or ``confirm``): the answer patterns of those slots, filled from the scene.

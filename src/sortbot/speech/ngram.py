@@ -108,21 +108,69 @@ def train(
     return model
 
 
-def fit(model: NgramModel, words: Sequence[str]) -> float:
+#: The least probability a word of :func:`fit` counts for (-12 in log10): one the model lacks.
+FLOOR = 1e-12
+
+#: A phrase of a word class and the phrases the model has in that class's slot.
+Classes = Mapping[tuple[str, ...], Sequence[tuple[str, ...]]]
+
+
+def fit(model: NgramModel, words: Sequence[str], classes: Classes | None = None) -> float:
     """How well ``words`` read as a sentence of the model: the mean log10 probability per
     word (the sentence's end counted as one), each given the two before; -12 a word at most
     (one the model does not have). Per word, so a long sentence is not worse for its length.
 
+    ``classes``: a phrase that fills a slot of the task (an object's name: "kiwis") counts
+    as its class, the sentence's probability summed over the phrase itself and the class's
+    phrases the model has in that slot (the scene's names), as a class-based model would
+    score it; the choice of the name is no part of whether the sentence reads as the task.
+    A class can only raise the fit (the phrase itself is among the sum's terms).
+
     >>> m = train([("put", "it", "here")] * 3)
     >>> fit(m, ["put", "it", "here"]) > fit(m, ["here", "it", "put"])
     True
+    >>> m = train([("how", "many", "apples")] * 3, words=["kiwis"])
+    >>> round(fit(m, ["how", "many", "kiwis"]), 1), round(fit(m, ["how", "many", "apples"]), 1)
+    (-0.7, -0.1)
+    >>> cls = {("kiwis",): [("apples",)], ("apples",): [("apples",)]}
+    >>> round(fit(m, ["how", "many", "kiwis"], cls), 2), round(fit(m, ["how", "many", "apples"]), 2)
+    (-0.08, -0.08)
     """
-    history = [BOS]
-    logs = []
-    for w in [*words, EOS]:
-        logs.append(max(math.log10(max(model.p(w, history[-2:]), 1e-300)), -12.0))
-        history.append(w)
-    return sum(logs) / len(logs)
+    slots = _slots(tuple(words), classes or {})
+    # the sum over every choice of the slots' phrases, by its last two words (the trigram's
+    # history): a forward pass, exact and linear in the sentence's length
+    states: dict[tuple[str, ...], float] = {(BOS,): 1.0}
+    for alternatives in [*slots, ((EOS,),)]:
+        nxt: dict[tuple[str, ...], float] = defaultdict(float)
+        for history, mass in states.items():
+            for phrase in alternatives:
+                h, p = list(history), mass
+                for w in phrase:
+                    p *= max(model.p(w, h[-2:]), FLOOR)
+                    h.append(w)
+                nxt[tuple(h[-2:])] += p
+        states = nxt
+    total = sum(states.values())
+    return max(math.log10(max(total, 1e-300)), -12.0 * (len(words) + 1)) / (len(words) + 1)
+
+
+def _slots(words: tuple[str, ...], classes: Classes) -> list[tuple[tuple[str, ...], ...]]:
+    """The sentence as its slots: each word alone, or a class's phrase (the longest found
+    first, left to right) with its class's phrases as the alternatives."""
+    longest = max((len(k) for k in classes), default=0)
+    out: list[tuple[tuple[str, ...], ...]] = []
+    i = 0
+    while i < len(words):
+        for n in range(min(longest, len(words) - i), 0, -1):
+            phrase = words[i : i + n]
+            if phrase in classes:
+                out.append(tuple(dict.fromkeys([phrase, *classes[phrase]])))
+                i += n
+                break
+        else:
+            out.append((words[i : i + 1],))
+            i += 1
+    return out
 
 
 def to_arpa(model: NgramModel) -> str:

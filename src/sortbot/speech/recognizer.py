@@ -21,12 +21,18 @@ import numpy as np
 from sortbot.scene.model import SemanticMap
 from sortbot.speech.audio import RATE, Audio, silence, speech_level, with_floor
 from sortbot.speech.background import background_unigrams, stock_model_dir
-from sortbot.speech.confidence import Segment, read_htk, utterance_confidence, word_posteriors
+from sortbot.speech.confidence import (
+    Segment,
+    overlong,
+    read_htk,
+    utterance_confidence,
+    word_posteriors,
+)
 from sortbot.speech.corpus import CorpusBuilder, contract
 from sortbot.speech.denoise import Wiener, background
 from sortbot.speech.errors import SpeechError, missing_extra
 from sortbot.speech.languages import Tokens, speech_language
-from sortbot.speech.ngram import NgramModel, to_arpa, train
+from sortbot.speech.ngram import NgramModel, fit, to_arpa, train
 from sortbot.speech.pronounce import complete_dictionary, read_dictionary
 
 BACKGROUND_WEIGHT = 0.05  # share of the unigram mass for the general word loop
@@ -150,6 +156,9 @@ class Recognition:
     #: the best path's own posterior (word sequence and boundaries), x0.1 per general word: the
     #: confidence of sessions 7-9, which falls with the utterance's length; kept for comparison
     path_posterior: float = 0.0
+    #: words heard over longer than their phones allow (:func:`~sortbot.speech.confidence.
+    #: overlong`): a stretch of noise with a word put on it, never acted on
+    overlong: tuple[str, ...] = ()
 
     @property
     def rtf(self) -> float:
@@ -300,6 +309,14 @@ class Decoder:
         spans = read_htk(path.read_text(encoding="utf-8"), {s.word for s in best})
         return word_posteriors(spans, best)
 
+    def overlong(self) -> tuple[str, ...]:
+        """The words of the last utterance's best path that last longer than their phones
+        allow (:func:`~sortbot.speech.confidence.overlong`)."""
+        segs = [s for s in self._ps.seg() if not s.word.startswith(("<", "["))]
+        best = [Segment(s.word.split("(")[0], s.start_frame, s.end_frame) for s in segs]
+        phones = [len((self._ps.lookup_word(s.word) or "x").split()) for s in segs]
+        return overlong(best, phones)
+
     def _hypothesis(self) -> tuple[Any, Tokens, list[str]]:
         hyp = self._ps.hyp()
         if hyp is None:
@@ -415,6 +432,7 @@ class Live:
             d._ps.process_raw(pcm, False, False)
             d._ps.end_utt()
         hyp, words, alts = d._hypothesis()
+        stretched = d.overlong() if words else ()
         voc = self._vocabulary
         ood = tuple(w for w in words if voc is not None and w not in voc)
         if not words or len(ood) == len(words):
@@ -448,6 +466,7 @@ class Live:
             wait,
             posteriors,
             path,
+            stretched,
         )
 
 
@@ -565,6 +584,8 @@ class DomainRecognizer(CorpusRecognizer):
         self._scene_key: object = None
         self._expanded: dict[str, Tokens] = {}
         self._scene = scene
+        #: the name slots' phrases as classes, for the fit (:meth:`CorpusBuilder.classes`)
+        self.classes: dict[Tokens, tuple[Tokens, ...]] = {}
         self.update_scene(scene)
 
     def update_scene(self, scene: SemanticMap) -> None:
@@ -587,6 +608,12 @@ class DomainRecognizer(CorpusRecognizer):
             )
             self._scene_key = key
             self._scene = scene
+            self.classes = self.builder.classes(scene)
+
+    def fit(self, words: Sequence[str], expect: Sequence[str] = ()) -> float:
+        """How well ``words`` read as the task (:func:`~sortbot.speech.ngram.fit`) under the
+        model a turn answering ``expect`` is heard with, the name slots scored as classes."""
+        return fit(self.model_for(self.expectation(expect)), words, self.classes)
 
     def plain(self, words: Tokens) -> Tokens:
         """``words`` with one spelling for what sounds the same (``spoken_as``) and the

@@ -20,7 +20,7 @@ from sortbot.speech.corpus import CorpusBuilder
 from sortbot.speech.devices import Microphone, Speaker
 from sortbot.speech.endpoint import Endpointing, Speech, TurnJoiner, events, pocketsphinx_vad
 from sortbot.speech.errors import SpeechError
-from sortbot.speech.ngram import EOS, NgramModel, fit
+from sortbot.speech.ngram import EOS, Classes, NgramModel, fit
 from sortbot.speech.recognizer import DomainRecognizer, Live, Recognition, default_model
 from sortbot.speech.rescore import SceneReader
 from sortbot.speech.synth import Synthesizer, TtsName, synthesizer
@@ -43,10 +43,19 @@ END_MIN = 0.02  # p(</s> | last words) below this: the speaker has not finished
 DEFAULT_TIMING = Endpointing()
 
 
-def understood(rec: Recognition, lm: NgramModel, confidence_min: float = CONFIDENCE_MIN) -> bool:
-    """Whether a turn is heard well enough to act on: words, heard with confidence, that read
-    as a sentence of the task under ``lm`` (the model it was heard with)."""
-    return bool(rec.words) and rec.confidence >= confidence_min and fit(lm, rec.words) >= FIT_MIN
+def understood(
+    rec: Recognition,
+    lm: NgramModel,
+    confidence_min: float = CONFIDENCE_MIN,
+    classes: Classes | None = None,
+) -> bool:
+    """Whether a turn is heard well enough to act on: words, heard with confidence, none
+    longer than its phones allow (a noise burst with a word put on it), that read
+    as a sentence of the task under ``lm`` (the model it was heard with; ``classes``: the
+    name slots' phrases scored as their class, :meth:`CorpusBuilder.classes`)."""
+    if not rec.words or rec.confidence < confidence_min or rec.overlong:
+        return False
+    return fit(lm, rec.words, classes) >= FIT_MIN
 
 
 @dataclass(frozen=True)
@@ -182,7 +191,7 @@ class Listener:
 
     def heard(self, rec: Recognition, source: str, parts: int = 1) -> Heard:
         lm = self.recognizer.model_for(self.recognizer.expectation(self.expecting))
-        ok = understood(rec, lm, self.confidence_min)
+        ok = understood(rec, lm, self.confidence_min, self.recognizer.classes)
         return Heard(rec.text if ok else None, source, rec, parts)
 
     def hear(self, audio: Audio, source: str) -> Heard:
