@@ -12,10 +12,12 @@ from sortbot.dialogue.discourse import (
     Exclusion,
     Markers,
     exclusion_readings,
+    markers,
     repair_points,
     split_exclusion,
 )
 from sortbot.dialogue.reply import Reply
+from sortbot.dialogue.rules import has_content
 from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.interaction import without_location
 from sortbot.reasoning.matching import excluding, sum_expobj
@@ -40,6 +42,32 @@ class Reading(SessionCore):
                 continue
             if said.interrogative is None and not (after.obj.empty and after.dest.empty):
                 return rest.strip(" ,，")
+        return self._unmarked_echo(text) if markers(self.language.code).spaced else text
+
+    def _unmarked_echo(self, text: str) -> str:
+        """ "no yellow net hmm the blue one then", "no red mushroom then the white one": the
+        echo typed by speech-to-text with no question mark. The echo is a phrase the utterance
+        opens with a denying determiner ("no yellow net"), that asks for nothing and ends on
+        its noun; when the words after it ask for an object, they are the request. The
+        shortest such opening is the echo. Typed with punctuation ("not the big roll, the
+        small one") the commas tell the clauses apart: a contrast, read by the language."""
+        if _PUNCTUATION.search(text):
+            return text
+        words = text.split()
+        for k in range(2, len(words)):
+            head, rest = " ".join(words[:k]), " ".join(words[k:])
+            said = self._lp(head, self.vocab)
+            if said.exclude is None or has_content(said) or said.interrogative is not None:
+                continue
+            tokens = self.language.analyse(head).tokens
+            if not tokens or tokens[0].pos != "DET":
+                return text  # "not the red one ...": a contrast, no echo of the complaint
+            if tokens[-1].pos not in ("NOUN", "PRON"):
+                continue  # "no yellow" of "no yellow net": the phrase goes on
+            after = self._lp(rest, self.vocab)
+            if not after.obj.empty and after.exclude is None:
+                return rest
+            return text
         return text
 
     def _self_repaired(self, text: str, m: Markers) -> str:
@@ -273,6 +301,8 @@ def _last_said(text: str, excluded: str, main: Parse, markers: Markers) -> str |
 #: a question mark, a trailing pause, a comma
 _QUESTION_END = re.compile(r"[?？]|\.\.\.+|…|[,，;；]")
 _SENTENCE_END = re.compile(r"[.!?;。！？；](?!\.)\s*")
+#: Any punctuation that tells clauses apart (speech-to-text types none)
+_PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
 _CLAUSE_BREAK = re.compile(r"[,，;；。.!！?？]")
 #: Where a condition's phrase ends: a clause break or "then" (如果没有梨，就…)
 _CONDITION_END = re.compile(r"[,，;；。.!！]|\bthen\b")

@@ -974,6 +974,10 @@ def _not_negated(
     left out whole, up to the end of its clause."""
     negated: set[int] = set()
     for n in negations:
+        if ws[n].pos == "INTJ" and n + 1 < len(ws) and ws[n + 1].pos == "DET":
+            # "no the blue net" (speech typed without its comma): "no" answers what was said,
+            # it denies no phrase ("no" before "the" is never the determiner "no")
+            continue
         end = _denied_clause(ws, n, words)
         for k, c in enumerate(chunks):
             if c.start > n and not any(ws[j].punct for j in range(n, c.start)):

@@ -9,7 +9,7 @@ or a noun; "orange" before a noun is a colour, after "an" a fruit).
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from sortbot.language.base import Pos, Sentence, Token
 from sortbot.language.en.resources import EnglishWords
@@ -142,6 +142,7 @@ def tag(
     """Tag every token; ``infos[i]`` is :func:`word_info` of ``tokens[i].norm``; ``names`` are
     the scene's names (a name that ends a noun phrase is its noun: "the soldering iron in")."""
     qualifiers = _qualifiers(tokens, words)
+    infos = _modals(tokens, infos, names)
     tags: list[Pos] = []
     prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
     # this clause has a noun and no verb yet: "the tomato at the back | goes"
@@ -174,6 +175,24 @@ def tag(
         Word(t.text, t.norm, _lemma(t.norm, infos[i], tags[i], words), tags[i], i in qualifiers)
         for i, t in enumerate(tokens)
     )
+
+
+def _modals(tokens: tuple[RawToken, ...], infos: list[Info], names: frozenset[str]) -> list[Info]:
+    """A modal that is also a thing's name ("can") is the modal right before a verb in its
+    base form ("the mushroom on the counter can go in the basket", "the blue net can stay"),
+    unless the scene has a thing of that name: then the noun reading stays open ("the can goes
+    in the bin"). As the modal it names nothing, so the word before it ends the phrase and is
+    its noun ("counter", not an adjective of a "counter can")."""
+    out = list(infos)
+    for i, info in enumerate(infos[:-1]):
+        t, nxt = tokens[i], tokens[i + 1]
+        if "AUX" not in info.closed or "names" not in info.kinds or t.norm in names:
+            continue
+        after = infos[i + 1]
+        base = after.lemmas.get("v") == nxt.norm and not after.closed and nxt.norm not in names
+        if base or nxt.norm == "be":
+            out[i] = replace(info, lemmas={}, kinds=info.kinds - {"names", "categories"})
+    return out
 
 
 def _tag(
