@@ -30,8 +30,10 @@ from sortbot.perception import kernels
 
 def workload() -> None:
     """Every kernel a frame can call, at the argument types frames give it."""
+    from sortbot.perception.grid import cell_candidates
     from sortbot.perception.models import load_models
     from sortbot.perception.pipeline import perceive, perceive_frames
+    from sortbot.perception.pose import model_grid
     from sortbot.perception.warmup import synthetic_frame, warm_up
     from sortbot.sensor.pcd import PointCloud
 
@@ -43,6 +45,9 @@ def workload() -> None:
     xyz = frame.points()  # what a PCD file gives: organized, then as a plain list
     perceive(PointCloud(xyz=xyz, rgb=frame.rgb), models, frame="camera")
     perceive(PointCloud(xyz=xyz.reshape(-1, 3), rgb=frame.rgb.reshape(-1, 3)), models, "camera")
+    # what a database loaded afresh computes once per model (its cache keeps it after that)
+    grid = model_grid(models[0].cloud)
+    cell_candidates(grid.ordered, grid.cells, grid.gaps)
 
 
 def _release_gil() -> None:

@@ -73,8 +73,8 @@ def holder(pts: Points, containers: Sequence[Detection]) -> int | None:
     for k, c in enumerate(containers):
         model, pose = given(c.model, "a container's model"), given(c.pose, "a container's pose")
         local = pose.R.T @ (centre - pose.t) / c.scale  # in the container's own frame
-        half = np.abs(model.cloud[:, :2]).max(axis=0)  # its origin: its box's centre
-        if abs(local[0]) < half[0] and abs(local[1]) < half[1]:
+        hx, hy = model.half_footprint  # its origin: its box's centre
+        if abs(local[0]) < hx and abs(local[1]) < hy:
             return k
     return None
 

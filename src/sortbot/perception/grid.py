@@ -109,13 +109,34 @@ def build_grid(points: npt.ArrayLike, cell: float) -> Grid:
     while np.prod(np.floor(span / cell) + 1) > MAX_CELLS:
         cell *= 1.5
     dims = (np.floor(span / cell) + 1).astype(np.int64)
-    ijk = np.minimum(((pts - lo) / cell).astype(np.int64), dims - 1)
-    lin = (ijk[:, 0] * dims[1] + ijk[:, 1]) * dims[2] + ijk[:, 2]
-    order = np.argsort(lin, kind="stable").astype(np.int64)
-    counts = np.bincount(lin, minlength=int(np.prod(dims)))
-    starts = np.zeros(len(counts) + 1, dtype=np.int64)
-    np.cumsum(counts, out=starts[1:])
+    order, starts = _bucket(pts, lo, float(cell), dims)
     return Grid(pts, lo, float(cell), dims, order, starts)
+
+
+@kernel
+def _bucket(
+    pts: Points, lo: npt.NDArray[np.float64], cell: float, dims: Index
+) -> tuple[Index, Index]:
+    """The points' indices sorted by cell, in index order within a cell (a stable sort of
+    their linear cell indices, by counting: linear in the points and cells), and the CSR
+    offsets of each cell's run."""
+    n = pts.shape[0]
+    lin = np.empty(n, dtype=np.int64)
+    starts = np.zeros(dims[0] * dims[1] * dims[2] + 1, dtype=np.int64)
+    for i in range(n):
+        key = 0
+        for a in range(3):
+            key = key * dims[a] + min(int((pts[i, a] - lo[a]) / cell), dims[a] - 1)
+        lin[i] = key
+        starts[key + 1] += 1
+    for c in range(1, starts.shape[0]):
+        starts[c] += starts[c - 1]
+    fill = starts[:-1].copy()
+    order = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        order[fill[lin[i]]] = i
+        fill[lin[i]] += 1
+    return order, starts
 
 
 #: A hair (m) by which the searches lower their distance bounds, so that a point on a

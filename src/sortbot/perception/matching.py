@@ -31,7 +31,9 @@ def set_stats(descriptors: npt.ArrayLike) -> SetStats:
     if d.ndim != 2 or d.shape[1] != DESCRIPTOR_LEN or len(d) == 0:
         raise PerceptionError(f"descriptor set must be (K>0, {DESCRIPTOR_LEN}), got {d.shape}")
     c = d.mean(axis=0)
-    std = np.sqrt(((d - c) ** 2).mean(axis=0))  # eq. 7 (1/|A|, not 1/(|A|-1))
+    dev = d - c
+    dev *= dev
+    std = np.sqrt(dev.mean(axis=0))  # eq. 7 (1/|A|, not 1/(|A|-1))
     return SetStats(c, std, len(d))
 
 
@@ -86,7 +88,10 @@ def nearest_descriptors(
     mm = squared_norms(m) if norms2 is None else norms2
     ss = squared_norms(s)
     on = s if columns is None else np.ascontiguousarray(s[:, columns])
-    d2 = ss[:, None] + mm[None, :] - 2.0 * (on @ m.T)
+    d2 = ss[:, None] + mm[None, :]
+    product = on @ m.T
+    product *= 2.0
+    d2 -= product  # ss + mm - 2 s.m, in place (the same numbers, two tables fewer)
     np.maximum(d2, 0.0, out=d2)
     i = np.arange(len(s))
     if max_ratio >= 1.0 or len(m) < 2:  # the nearest only

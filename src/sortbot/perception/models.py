@@ -167,6 +167,15 @@ class ObjectModel:
         return best
 
     @functools.cached_property
+    def half_footprint(self) -> tuple[float, float]:
+        """Half the cloud's extent along x and y about its origin (the largest |x|, |y|):
+        the outline within which a container holds what lies in it, computed once."""
+        if not len(self.cloud):
+            return (0.0, 0.0)
+        hx, hy = np.abs(self.cloud[:, :2]).max(axis=0)
+        return (float(hx), float(hy))
+
+    @functools.cached_property
     def grid(self) -> Grid:
         """The neighbour-search grid of ``cloud`` (ICP and residuals), built once."""
         return model_grid(self.cloud)
