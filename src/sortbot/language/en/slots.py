@@ -75,7 +75,7 @@ def assign(
     asking = cues.asking and not cues.sort_cue
     has_put_verb = any(w.pos == "VERB" and w.lemma in words.put_verbs for w in ws)
     chunks = _combined_places(chunks, words)
-    chunks = _measured(chunks, vocab, words)
+    chunks = _measured(chunks, vocab, words, names)
     if not asking:
         chunks = _said_to_be(chunks)
     # (a motion verb's bare place describes its object: "move the cucumber on the right")
@@ -262,18 +262,35 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
     return out
 
 
-def _measured(chunks: list[Chunk], vocab: Vocabulary, words: EnglishWords) -> list[Chunk]:
+def _measured(
+    chunks: list[Chunk], vocab: Vocabulary, words: EnglishWords, names: NameResolver
+) -> list[Chunk]:
     """ "Both rolls of tape", "a bar of soap", "two pairs of scissors": a measure noun counts
     the thing its of-phrase names; the thing is the phrase's noun, the measure gives the
     number (and "the"/"a"). Not when the scene has a thing of the measure's own name ("a ball
-    of yarn" beside balls)."""
+    of yarn" beside balls). What a thing comes packed in measures it too ("the small bag of
+    flour", "three bags of flour", "a jar of honey"): a container word the scene lacks, before
+    "of" and a thing the scene has, said where no destination is ("in the bag of the robot"
+    is none). Said again beside the thing ("flour, the big bag") it is that thing, as "the big
+    one" would be."""
     out: list[Chunk] = []
     for c in chunks:
         prev = out[-1] if out else None
         measure = prev.head_lemma if prev is not None and prev.head is not None else None
+        if prev is not None and measure is not None and _restated_measure(prev, c, vocab, words):
+            out.append(replace(c, head=None, head_lemma=None, pronoun=True, one=True))
+            continue
+        packed = (
+            prev is not None
+            and measure is not None
+            and not prev.prep_kinds & {"dir", "place"}
+            and c.head_lemma in vocab.names
+            and c.head_lemma not in vocab.containers
+            and names.is_container_word(measure)
+        )
         if (
             prev is None
-            or measure not in words.measure_nouns
+            or not (measure in words.measure_nouns or packed)
             or "of" not in c.prep_kinds
             or c.head is None
             or prev.end != c.start
@@ -298,6 +315,20 @@ def _measured(chunks: list[Chunk], vocab: Vocabulary, words: EnglishWords) -> li
             other=prev.other or c.other,
         )
     return out
+
+
+def _restated_measure(prev: Chunk, c: Chunk, vocab: Vocabulary, words: EnglishWords) -> bool:
+    """ "flour, the big bag", "the scissors, the small pair": a measure noun the scene lacks,
+    with a size or colour and no preposition, said right after a thing the scene has, restates
+    that thing."""
+    return (
+        c.head_lemma in words.measure_nouns
+        and c.head_lemma not in vocab.names
+        and not c.prep_kinds
+        and (c.size is not None or c.color is not None)
+        and prev.head_lemma in vocab.names
+        and prev.head_lemma not in vocab.containers
+    )
 
 
 def _said_to_be(chunks: list[Chunk]) -> list[Chunk]:
