@@ -75,6 +75,9 @@ class Commands(Turns):
                 out.extend(two)  # "put A in X but B in Y": two commands, not an exclusion
                 continue
             joined = joined_by_and(piece, m)
+            if joined is not None and self._joins_left_out(piece, joined[0], m):
+                out.append(piece)  # "everything except the kneepad and the puck": one task
+                continue
             if joined is None:
                 # "put the plate, the spoon in the box": a list without "and", each its task
                 out.extend(self._enumerated(piece, m, last=True) or [piece])
@@ -98,7 +101,7 @@ class Commands(Turns):
                 out.extend((left, right))  # "put A in X and B at the front": B goes to X too
             elif whole and self._is_command(gapped):
                 out.extend((left, gapped))
-            elif self._shares_destination(left, gapped, m):
+            elif self._shares_destination(left, gapped, m, piece):
                 # "put A and B in X": two tasks, one destination
                 out.extend((self._each(left, gapped, m), gapped))
             elif (each := self._each_answers(left, right)) is not None:
@@ -130,6 +133,16 @@ class Commands(Turns):
             else:
                 out.append(piece)
         return Split(tuple(out) or (text,), beside)
+
+    def _joins_left_out(self, piece: str, at: int, m: Markers) -> bool:
+        """The "and" at ``at`` joins what an exclusion leaves out ("all the cones except the
+        yellow and blue ones", "everything but the kneepad and the puck"): an exclusion marker
+        comes before it with nothing between them that says where things go."""
+        marks = [e for s, e in m.find(piece, m.excepts) if e <= at]
+        if not marks:
+            return False
+        between = self._lp(piece[marks[-1] : at], self.vocab)
+        return between.dest.empty or between.dest == between.obj
 
     def _parts_counted(self, parse: Parse) -> Parse:
         """ "The comb and the razor" - "where?" - "both into the back box": a number said with
@@ -495,7 +508,7 @@ class Commands(Turns):
         before = text[:at].rstrip(" ,，;；")
         return at > 0 and any(e == len(before) for _, e in m.find(text, m.ands))
 
-    def _shares_destination(self, left: str, gapped: str, m: Markers) -> bool:
+    def _shares_destination(self, left: str, gapped: str, m: Markers, piece: str = "") -> bool:
         """ "put the lemon and the banana in the box": a command with a verb and an object but
         no destination, joined to one that says where; both go there."""
         if not self._is_command(gapped, whole=True):
@@ -504,10 +517,12 @@ class Commands(Turns):
         if self._verb_first(left, m) is None:
             # 把大青苹果和橙子放进盒子 (no verb before 和): two tasks when one phrase has a
             # colour, size or place of its own (one mention would give it to both, and drop
-            # the orange); 把柠檬和罐子都放… stays one task of two kinds
+            # the orange), or when the whole was read as one of them ("the red dumbbell and
+            # the red headband, basket please"); 把柠檬和罐子都放… stays one task of two kinds
             b = self._lp(gapped, self.vocab).obj
             own = (a.obj.color, a.obj.size, a.obj.place_key) != (b.color, b.size, b.place_key)
-            if not (a.obj.name or a.obj.names) or not own:
+            one = not piece or self._both_named(piece, left, gapped)
+            if not (a.obj.name or a.obj.names) or (not own and one):
                 return False
         return a.dest.empty and not a.obj.empty and a.interrogative is None
 

@@ -189,10 +189,28 @@ class Reading(SessionCore):
         if ex is None:
             return self._strict_containers(self._lp(text, self.vocab))
         main = self._strict_containers(self._lp(ex.main, self.vocab))
-        left_out = self._lp(ex.excluded, self.vocab)
-        spec = left_out.obj if not left_out.obj.empty else left_out.dest
+        specs = [self._left_out(part, main, text, m) for part in _each_left_out(ex.excluded, m)]
+        if len(specs) > 1 and all(not s.empty for s in specs):
+            # "except the kneepad and the puck", "but the yellow and blue ones": each one
+            first, *more = specs
+            spec = replace(first, besides=tuple(more))
+        else:
+            spec = self._left_out(ex.excluded, main, text, m)
         if spec.empty:
             return replace(main, unknown=(*main.unknown, ex.excluded))
+        containers = bool(spec.names) and spec.names <= self.vocab.containers
+        if main.qty is None and spec.name not in self.vocab.containers and not containers:
+            main = replace(main, qty="all")  # "everything but the red ones" (not "anywhere
+            # but the left basket": that leaves out a destination)
+        return replace(main, exclude=spec)
+
+    def _left_out(self, excluded: str, main: Parse, text: str, m: Markers) -> Mention:
+        """What one excluded phrase leaves out (empty when it says nothing): a phrase with no
+        name is of the destination's kind where it can only be about a container."""
+        left_out = self._lp(excluded, self.vocab)
+        spec = left_out.obj if not left_out.obj.empty else left_out.dest
+        if spec.empty:
+            return spec
         asked_dest = bool(self._asked) and all(about_destination(s) for s in self._asked)
         dest = main.dest
         anywhere = dest.name is None and bool(dest.names) and dest.names <= self.vocab.containers
@@ -201,7 +219,7 @@ class Reading(SessionCore):
             # 放哪儿都行，除了左边的 / "where?" - 除了左边的都行, "anywhere but the left one":
             # one of the containers
             spec = replace(spec, name=dest.name, names=dest.names or self.vocab.containers)
-        elif nameless and _last_said(text, ex.excluded, main, m) == "dest":
+        elif nameless and _last_said(text, excluded, main, m) == "dest":
             # "into any basket except the green one": the one is a basket, when it leaves some
             # of those baskets out and some in ("all the plums in the box except the one on
             # the far right", with one box, is about the plums)
@@ -211,11 +229,7 @@ class Reading(SessionCore):
             kept = excluding(peers, as_dest, self.belief.things)
             if 0 < len(kept) < len(peers):
                 spec = as_dest
-        containers = bool(spec.names) and spec.names <= self.vocab.containers
-        if main.qty is None and spec.name not in self.vocab.containers and not containers:
-            main = replace(main, qty="all")  # "everything but the red ones" (not "anywhere
-            # but the left basket": that leaves out a destination)
-        return replace(main, exclude=spec)
+        return spec
 
     def _exclusion(self, text: str, m: Markers) -> Exclusion | None:
         """The reading of an exclusion whose left-out part is one phrase with no destination
@@ -228,7 +242,12 @@ class Reading(SessionCore):
         )
         start = m.find(text, m.excepts)[0][0]
         before = self._lp(text[:start], self.vocab) if m.spaced and start else None
-        several = before is not None and before.plural is True and not before.obj.empty
+        # (a row said as the objects, "the back row, except the spatula", names several)
+        several = (
+            before is not None
+            and not before.obj.empty
+            and (before.plural is True or (before.obj.row is not None and not before.obj.named))
+        )
         readings = exclusion_readings(text, m, verbs, several)
         said: list[Exclusion] = []
         for ex in readings:
@@ -271,6 +290,18 @@ class Reading(SessionCore):
         if not meant or meant & targets:
             return m
         return replace(m, name=None, names=frozenset(), unknown_name=m.word)
+
+
+def _each_left_out(excluded: str, m: Markers) -> list[str]:
+    """The phrases an "and" joins in what an exclusion leaves out ("the kneepad and the
+    puck"), or the one phrase."""
+    parts, at = [], 0
+    for s, e in m.find(excluded, m.ands):
+        parts.append(excluded[at:s])
+        at = e
+    parts.append(excluded[at:])
+    said = [p.strip(" ,，") for p in parts]
+    return said if all(said) else [excluded]
 
 
 def _last_said(text: str, excluded: str, main: Parse, markers: Markers) -> str | None:

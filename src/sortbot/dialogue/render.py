@@ -464,12 +464,13 @@ class Renderer:
             return self.chosen_phrase(d.obj, o.objects)  # ("not in the left basket": the
             # destination then says where they go)
         phrase = self.spec_phrase(d.obj, "all" if d.qty == "all" else len(o.objects))
-        named = (
-            d.exclude if d.exclude.name else replace(d.exclude, name=d.obj.name, names=d.obj.names)
-        )
-        # a place leaves out the one it picks ("except the leftmost one"), a description all
-        one = named.location or len(sum_expobj(belief.on_platform(), named, belief.things)) == 1
-        left_out = self.spec_phrase(named, 1 if one else None, definite=True)
+        parts = []
+        for ex in (d.exclude, *d.exclude.besides):
+            named = ex if ex.name else replace(ex, name=d.obj.name, names=d.obj.names)
+            # a place leaves out the one it picks ("except the leftmost one"), a description all
+            one = named.location or len(sum_expobj(belief.on_platform(), named, belief.things)) == 1
+            parts.append(self.spec_phrase(named, 1 if one else None, definite=True))
+        left_out = self.w.join(parts, self.book.say("list_last"))
         return self.book.say("except", objects=phrase, excluded=left_out)
 
     def _place(self, o: Assessment, belief: Belief) -> str:

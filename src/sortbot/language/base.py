@@ -133,6 +133,9 @@ class Mention:
     #: counted among the things of that kind, the one it picks having that colour; said with
     #: them ("the second blue one from the right") it counts among those they narrow
     rank_apart: bool = False
+    #: more left out with this one, said after it with "and" ("except the kneepad and the
+    #: puck"): only an exclusion has them
+    besides: tuple[Mention, ...] = ()
 
     @property
     def empty(self) -> bool:

@@ -259,6 +259,8 @@ def excluding(
     every thing (a place is no attribute a thing has on its own)."""
     if spec is None or spec.empty:
         return things
+    for more in spec.besides:  # "except the kneepad and the puck": each one left out
+        things = excluding(things, more, scene)
     # (a landmark is looked for in the whole scene: 除了碗旁边的梨)
     described = sum_expobj(things, replace(spec, location=None, also=None, rank=None), scene)
     if spec.location is not None:
