@@ -53,6 +53,20 @@ def test_a_run_across_a_word_is_not_read_again() -> None:
     assert _fixed("蓝色子", {"塞子", "蓝色"}) == "蓝色子"
 
 
+def test_a_run_whose_end_a_word_glued_to_a_postposition_is_read_again() -> None:
+    # 子头 is a dictionary word here, but it is 子 and the 头 ("in") said after 盒子
+    counts = {"子头": 5}
+    sounds = Words(
+        {"盒子"}.__contains__,
+        lambda w: counts.get(w, 0),
+        lambda ch: frozenset(_SOUNDS.get(ch, "")),
+        tail=lambda w: w in ("头", "里"),
+    )
+    assert repair("放和子头", sounds)[0] == "放盒子头"
+    no_tail = Words(sounds.known, sounds.freq, sounds.homophones)
+    assert repair("放和子头", no_tail)[0] == "放和子头"
+
+
 def test_a_word_of_the_dictionary_is_no_slip() -> None:
     assert _fixed("两个橡子", {"箱子", "两个"}, {"橡子": 25, "箱子": 721}) == "两个橡子"
 

@@ -6,6 +6,7 @@ digits made plain, and code-like fragments set aside (never read as words or num
 - Every Unicode decimal digit outside Chinese script (fullwidth ``２``, circled ``⑧``,
   dingbat ``❽``, superscript ``²``, other scripts' digits) becomes its ASCII digit; a number form
   with no digit value (``½``, roman numerals) stays a word the layer does not know.
+- A space between two Chinese characters is a pause: it becomes a comma (:func:`pauses`).
 - A run of characters that mixes digits with symbols (``{{7*7}}``, ``-2``, ``3/4``, ``#5``) is
   no number the user gives the robot: it is cut out of the text and kept in ``junk``, so the
   robot can say it did not understand it.
@@ -32,6 +33,8 @@ _CJK = "\u3400-\u9fff\uf900-\ufaff\u3000-\u303f\uff00-\uffef"
 #: A run (up to a space or Chinese text) with a digit next to a symbol.
 _CODE = re.compile(rf"[^\s{_CJK}]*(?:[^{_PLAIN}{_CJK}]\d|\d[^{_PLAIN}{_CJK}])[^\s{_CJK}]*")
 _TRAILING = ".,!?;:。，！？；："
+#: Spaces between two Chinese characters (Chinese is written without spaces).
+_PAUSE = re.compile(r"(?<=[\u3400-\u9fff\uf900-\ufaff])\s+(?=[\u3400-\u9fff\uf900-\ufaff])")
 
 
 @dataclass(frozen=True)
@@ -82,6 +85,17 @@ def plain_digits(text: str) -> str:
     return "".join(out)
 
 
+def pauses(text: str) -> str:
+    """A space between two Chinese characters as the comma it stands for: Chinese is written
+    without spaces, so a space there is a pause that a phone's speech-to-text or a hurried
+    typist left in place of punctuation (嗯 那个粉色的 放到盒子里头嘛), a clause boundary.
+
+    >>> pauses("除了黄的 其他都放左边 ok"), pauses("put it left")
+    ('除了黄的，其他都放左边 ok', 'put it left')
+    """
+    return _PAUSE.sub("，", text)
+
+
 def prepare(text: str, limit: int) -> Prepared:
     """The user's text as a language layer should read it (see the module's docstring).
 
@@ -101,4 +115,4 @@ def prepare(text: str, limit: int) -> Prepared:
         return run[len(core) :]
 
     kept = _CODE.sub(cut, clean)
-    return Prepared(" ".join(kept.split()), tuple(junk))
+    return Prepared(pauses(" ".join(kept.split())), tuple(junk))

@@ -4,9 +4,11 @@
 A run of characters that is no word is read as the word the robot knows (the lexicon, the word
 lists, the scene's names) that sounds the same, tones aside, and differs in exactly one
 character, when exactly one such word exists. A known word is never changed, nor a run that
-cuts across a word (色篮 in 蓝色篮子, 白数 in 白数据线, 拿两 in 拿两个), nor a character that is
-a word of ours by itself (拿 in 拿几个 stays, though 哪几个 sounds the same). A run jieba's dictionary holds is read again only when the
-word it sounds like is far more common (its corpus has 摇控器 3 times, 遥控器 43): the slip is
+cuts across a word (色篮 in 蓝色篮子, 白数 in 白数据线, 拿两 in 拿两个) unless that word is only
+the run's last character and a postposition after it (拖盘头: jieba's 盘头 "hair bun" is 托盘
+and 头 "in it"), nor a character that is a word of ours by itself (拿 in 拿几个 stays, though
+哪几个 sounds the same). A run jieba's dictionary holds is read again only when the word it
+sounds like is far more common (its corpus has 摇控器 3 times, 遥控器 43): the slip is
 then the likelier reading by a wide margin, as a noisy channel would say.
 """
 
@@ -36,12 +38,15 @@ class Repair:
 class Words:
     """What a repair asks of the language: ``known``, a word the robot understands; ``freq``,
     a word's count in jieba's dictionary (0 when it holds none); ``homophones``, the characters
-    read like one; ``real``, a word of a curated dictionary (CC-CEDICT), never a slip."""
+    read like one; ``real``, a word of a curated dictionary (CC-CEDICT), never a slip;
+    ``tail``, a word said after a noun (里, 上, southwestern 头) that a dictionary word may
+    have glued to a slip's last character."""
 
     known: Callable[[str], bool]
     freq: Callable[[str], int]
     homophones: Callable[[str], frozenset[str]]
     real: Callable[[str], bool] = lambda run: False
+    tail: Callable[[str], bool] = lambda word: False
 
 
 def repair(text: str, words: Words) -> tuple[str, tuple[Repair, ...]]:
@@ -76,13 +81,21 @@ def _word_spans(text: str, is_word: Callable[[str], bool]) -> list[tuple[int, in
     ]
 
 
+def _crosses(a: int, b: int, start: int, end: int, text: str, words: Words) -> bool:
+    """The word at ``a:b`` cuts across the run ``start:end``: it overlaps it, is not inside
+    it, and is not the run's end with a postposition after it (盘头 of 拖盘头)."""
+    if b <= start or end <= a or (start <= a and b <= end):
+        return False
+    return not (start < a < end < b and not words.known(text[a:b]) and words.tail(text[end:b]))
+
+
 def _slip_at(text: str, i: int, covered: list[tuple[int, int]], words: Words) -> str | None:
     known = words.known
     for n in range(LONGEST, SHORTEST - 1, -1):
         run = text[i : i + n]
         if len(run) < n or not is_han(run) or known(run) or words.real(run):
             continue
-        if any(a < i + n and i < b and not (i <= a and b <= i + n) for a, b in covered):
+        if any(_crosses(a, b, i, i + n, text, words) for a, b in covered):
             continue  # cuts across a word
         meant = {
             run[:k] + ch + run[k + 1 :]

@@ -66,7 +66,7 @@ class ChineseLanguage:
         return self._tagger.tokens(text)
 
     def analyse(self, text: str) -> Sentence:
-        return self._tagger.analyse(text)
+        return self._tagger.analyse(self._standard(normalise(text), None))
 
     def word_similarity(self, a: Token, b: Token) -> float:
         """Cilin similarity of two words; lexicon synonyms score 1; OOV words by their head."""
@@ -158,7 +158,8 @@ class ChineseLanguage:
         return sentence_similarity(s1, s2, self.word_similarity)
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
-        text = self._tagger.undoubled(self._retyped(normalise(text), vocab))
+        text = self._retyped(normalise(text), vocab)
+        text = self._tagger.undoubled(self._standard(text, vocab))
         text = self._without_asides(self._without_address(text, vocab), vocab)
         told, held = read_holds(text, lambda word: self._held(word, vocab))
         marked, marks = read_landmarks(
@@ -187,9 +188,58 @@ class ChineseLanguage:
             table.freq,
             pinyin.homophones,
             lambda run: bridge is not None and bridge.index.entry(run) is not None,
+            lambda word: word in self.lists.postpositions or word in self.lists.regional_after_noun,
         )
         fixed, _ = repair(text, words)
         return fixed
+
+    def _standard(self, text: str, vocab: Vocabulary | None) -> str:
+        """``text`` with each regional word jieba cuts out read as the standard word it stands
+        for (啥子 -> 什么, 没得 -> 没有, ``zh.json``'s ``regional``), and 头 right after a noun
+        that names a thing of the scene as 里头 (碗头 "in the bowl", 订书机头 "among the
+        staplers"), also where jieba keeps a word of the two that names nothing of the scene
+        (铅笔头 "pencil stub" among pencils; 罐头 "tin" names the cans); without a scene
+        (``vocab`` None) only the former."""
+        lists = self.lists
+        tagger = self._tagger if vocab is None else self._tagger_for(vocab)
+        out: list[str] = []
+        at, before = 0, None
+        for t in tagger.tokens(text):
+            found = text.find(t.text, at)
+            if found < 0:
+                continue
+            meant = lists.regional.get(t.lemma)
+            if meant is None and vocab is not None:
+                meant = self._after_noun(before, t, vocab)
+            if meant is not None:
+                out.extend((text[at:found], meant))
+                at = found + len(t.text)
+            before = t
+        return "".join(out) + text[at:] if out else text
+
+    def _after_noun(self, before: Token | None, t: Token, vocab: Vocabulary) -> str | None:
+        """What ``t`` stands for as a regional word after a scene noun (None: itself)."""
+        after = self.lists.regional_after_noun
+        if t.lemma in after:
+            named = before is not None and self._names_thing(before.lemma, vocab, before.pos)
+            return after[t.lemma] if named else None
+        for tail, meant in after.items():
+            stem = t.lemma[: -len(tail)]
+            if (
+                t.lemma.endswith(tail)
+                and stem
+                and self._names_thing(stem, vocab)
+                and not self._names_thing(t.lemma, vocab)
+            ):
+                return t.text[: len(stem)] + meant
+        return None
+
+    def _names_thing(self, word: str, vocab: Vocabulary, pos: str = "NOUN") -> bool:
+        """``word`` is a noun naming an object or a container of the scene."""
+        if pos != "NOUN":
+            return False
+        ref = self._resolver.resolve(word, vocab)
+        return ref is not None and ref.kind in ("name", "category") and bool(ref.names)
 
     def _without_address(self, text: str, vocab: Vocabulary) -> str:
         """``text`` without a form of address said apart from the request (师傅，… ; …，老板):

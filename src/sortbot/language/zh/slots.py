@@ -743,7 +743,7 @@ class _Chunker:
         if k is not L.PUNCT:
             self.clause.append((i, k))
             return
-        if self.cur is None and self.phrases:
+        if self.cur is None and self.phrases and not self._only_a_group():
             self.phrases[-1].group = False  # a partitive picks within its clause
         retracting = _retraction([c for _, c in self.clause])
         if retracting and self.phrases:
@@ -751,6 +751,12 @@ class _Chunker:
         if _pause(t.text) or retracting:
             self.epoch += 1  # 黄色的车——哦不，蓝色的车: what follows replaces what came before
         self.clause = []
+
+    def _only_a_group(self) -> bool:
+        """The clause is a partitive group alone (两个红的订书机里头，近一点的那个…): it sorts,
+        asks and places nothing, so the pick in the next clause is made from it."""
+        said = {k for _, k in self.clause}
+        return self.phrases[-1].group and not said & _NOT_A_GROUP
 
     def _mark_before(self, k: L, post_before: bool) -> None:
         """What a token says about the closed phrase before it: a place it is in."""
@@ -878,6 +884,12 @@ class _Chunker:
 _INSIDE_POSTS = frozenset({"里", *_INSIDE})
 #: Postpositions that can open a partitive (两个橙子里, 红色的里面, 三个苹果中).
 _PARTITIVE_POSTS = frozenset({"里", "里面", "里头", "里边", "中", "当中", "之中"})
+
+
+#: Labels of a clause that does more than name a group to pick from.
+_NOT_A_GROUP = frozenset(
+    {L.PICK, L.PUT, L.TO, L.BA, L.EXIST, L.Q, L.NEG, L.NO, L.CORR, L.ASK, L.ANY}
+)
 
 
 def _partitive_group(ph: _Phrase, post: Token, vocab: Vocabulary) -> bool:

@@ -63,6 +63,10 @@ class WordLists:
     conjunctions: frozenset[str]  # 和, 跟, southern 同: "and" between two noun phrases
     modal_verbs: frozenset[str]
     first_person: frozenset[str]
+    #: regional words (啥子, 没得) -> the standard word each stands for (什么, 没有)
+    regional: Mapping[str, str]
+    #: regional words that stand for a standard one right after a scene noun (头: 里头)
+    regional_after_noun: Mapping[str, str]
     name_threshold: float
     name_margin: float
     sense_threshold: float
@@ -98,6 +102,16 @@ def _table(raw: Mapping[str, Any], key: str, source: str) -> Mapping[str, Any]:
     return value
 
 
+def _mapping(raw: Mapping[str, Any], key: str, source: str) -> dict[str, str]:
+    value = _table(raw, key, source)
+    out = {}
+    for word, meant in value.items():
+        if not (isinstance(meant, str) and meant.strip() and word.strip()):
+            raise LanguageError(f"{source}: '{key}' must map words to words")
+        out[word.strip().lower()] = meant.strip().lower()
+    return out
+
+
 def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLists:
     """Validate the decoded ``zh.json``."""
     simple = {
@@ -114,6 +128,7 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
             interrogatives.setdefault(w, kind)
     verbs = _table(raw, "sort_verbs", source)
     senses = _table(raw, "sort_senses", source)
+    regional = _table(raw, "regional", source)
     thresholds = _table(raw, "thresholds", source)
     numbers: dict[str, float] = {}
     for key, default in (("name", 0.85), ("name_margin", 0.05), ("sort_sense", 0.99)):
@@ -131,6 +146,8 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         name_threshold=numbers["name"],
         name_margin=numbers["name_margin"],
         sense_threshold=numbers["sort_sense"],
+        regional=_mapping(regional, "words", f"{source}: regional"),
+        regional_after_noun=_mapping(regional, "after_noun", f"{source}: regional"),
     )
 
 
