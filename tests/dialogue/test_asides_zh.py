@@ -45,6 +45,21 @@ def test_an_aside_beside_a_request(
     confirmed(replies, {4}, BOX)
 
 
+@pytest.mark.parametrize(
+    "say",
+    [
+        # a parent to a child (heldout19): the robot, the child or the listener as subject
+        "把顶针放到盒子里，乖，机器人会帮你的",
+        "宝宝别急，顶针放盒子里",
+        "顶针放到盒子里，你看好哦",
+    ],
+)
+def test_an_aside_to_someone_else(
+    session_zh: SessionFactory, sewing: SemanticMap, say: str
+) -> None:
+    confirmed(talk(session_zh, say, scene=sewing), {4}, BOX)
+
+
 def test_an_aside_after_a_question(session_zh: SessionFactory, sewing: SemanticMap) -> None:
     (reply,) = talk(session_zh, "红色的线轴有几个？我记性不好。", scene=sewing)
     assert reply.act == "inform" and "两" in reply.text, reply.text

@@ -72,3 +72,36 @@ def test_tou_after_no_noun_is_no_inside(session_zh: SessionFactory, desk: Semant
     vocab = session_zh(scene=desk).vocab
     assert zh._standard("放那头的篮子", vocab) == "放那头的篮子"  # type: ignore[attr-defined]
     assert zh._standard("篮子头有啥子", vocab) == "篮子里头有什么"  # type: ignore[attr-defined]
+
+
+# A market crate, English-valued: red blocks 1 and 2, a red ball 3, a green net 4, green
+# peppers 5 and 7, a red pepper 6; a blue bucket (8) on the left, a white bowl (9) on the right.
+_CRATE = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="cube" color="red" shape="box" x="0.35" y="0.25" z="0.65" size="0.05"/>
+  <object id="2" name="cube" color="red" shape="box" x="0.35" y="0.10" z="0.65" size="0.05"/>
+  <object id="3" name="ball" color="red" shape="sphere" x="0.45" y="0.00" z="0.66" size="0.07"/>
+  <object id="4" name="net" color="green" shape="box" x="0.45" y="-0.15" z="0.64" size="0.20"/>
+  <object id="5" name="pepper" color="green" shape="sphere" x="0.30" y="-0.10" z="0.66" size="0.08"/>
+  <object id="6" name="pepper" color="red" shape="sphere" x="0.30" y="0.00" z="0.66" size="0.08"/>
+  <object id="7" name="pepper" color="green" shape="sphere" x="0.55" y="0.15" z="0.66" size="0.08"/>
+  <object id="8" name="bucket" color="blue" shape="cylinder" x="0.40" y="0.50" z="0.65" size="0.28"/>
+  <object id="9" name="bowl" color="white" shape="cylinder" x="0.40" y="-0.50" z="0.65" size="0.25"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        # 子 said after a noun CC-CEDICT lacks with it: the net (网)
+        ("把网子放到碗里", {4}, 9),
+        # 青椒 is a green pepper, 红椒 a red one: the colour is in the word
+        ("两个青椒都放碗里", {5, 7}, 9),
+        ("把红椒放到桶里", {6}, 8),
+    ],
+)
+def test_names_said_with_a_suffix_or_a_colour(
+    session_zh: SessionFactory, say: str, moved: set[int], to: int
+) -> None:
+    confirmed(talk(session_zh, say, scene=parse_map(_CRATE)), moved, to)

@@ -293,6 +293,8 @@ def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
         return Label(L.MW)
     if w in lists.stopwords or w in lists.greetings or w in lists.yes or w in lists.qualifiers:
         return Label(L.FUNC)
+    if w in lists.modal_verbs:
+        return Label(L.FUNC)  # 帮 "help", 希望: no thing of the table (Cilin's 帮 is a gang)
     if t.pos in ("NOUN", "ADJ", "X", "PRON", "NUM", "VERB", "ADV"):
         return Label(L.WORD)
     return Label(L.FUNC)

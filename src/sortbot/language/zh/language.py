@@ -257,9 +257,10 @@ class ChineseLanguage:
 
     def _without_asides(self, text: str, vocab: Vocabulary) -> str:
         """``text`` without what the user says about themselves beside the request (我眼睛不太好,
-        我怎么找不到, 我想想喔……, 我老了，看不清楚): a clause of several whose subject is the
-        speaker, and the subjectless clauses right after it, that sort, ask, answer, count,
-        correct and name nothing of the scene."""
+        我怎么找不到, 我想想喔……, 我老了，看不清楚), or to someone else (a parent to a child:
+        机器人会帮你的, 你看好哦): a clause of several whose subject is a person (the speaker, the
+        listener, the robot, a person Cilin names), and the subjectless clauses right after it,
+        that sort, ask, answer, count, correct and name nothing of the scene."""
         parts = _STRETCHES.split(text)
         clauses = parts[0::2]
         if sum(1 for c in clauses if c.strip()) < 2:
@@ -267,12 +268,21 @@ class ChineseLanguage:
         asides, before = [], False
         for c in clauses:
             live = self._live(c, vocab)
-            speaker = bool(live) and live[0][0].text.startswith(tuple(self.lists.first_person))
+            speaker = bool(live) and self._person(live[0][0])
             before = bool(live) and (speaker or before) and self._says_nothing(c, live, vocab)
             asides.append(before)
         if all(a or not c.strip() for a, c in zip(asides, clauses, strict=True)):
             return text
         return "".join(part for i, part in enumerate(parts) if not asides[i // 2]).strip()
+
+    def _person(self, token: Token) -> bool:
+        """``token`` opens a clause with a person as its subject: a first or second person
+        pronoun (我, 我们, 你), the robot (a word it is greeted by: 机器人), or a noun Cilin
+        files only under people (宝宝, 妈妈)."""
+        lists = self.lists
+        if token.text.startswith(tuple(lists.first_person | lists.second_person)):
+            return True
+        return token.lemma in lists.greetings or self.cilin.classes(token.lemma) == ("A",)
 
     def _live(self, clause: str, vocab: Vocabulary) -> list[tuple[Token, Label]]:
         tokens = self._tagger_for(vocab).tokens(clause)

@@ -24,7 +24,7 @@ from dataclasses import dataclass, replace
 from typing import Literal
 
 from sortbot.language.base import Vocabulary
-from sortbot.language.lexicon import Concept, Lexicon
+from sortbot.language.lexicon import NOUN_SUFFIXES, Concept, Lexicon
 from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin
 from sortbot.language.zh.wordlists import WordLists
@@ -49,6 +49,10 @@ PLATFORM = "platform"
 class Attr:
     kind: AttrKind
     key: str
+
+
+#: The nominal suffixes a Chinese noun is said with or without (网子 / 网).
+_SUFFIXES = NOUN_SUFFIXES["zh"]
 
 
 @dataclass(frozen=True)
@@ -169,6 +173,7 @@ class Resolver:
             self._bridged(word, vocab, depth)
             or self._synonym(word, vocab)
             or self._composed(word, vocab)
+            or self._unsuffixed(word, vocab, depth)
         )
         if bridged is not None:
             return bridged
@@ -184,6 +189,20 @@ class Resolver:
         if depth < 3 and len(word) > 1 and is_han(word):
             return self._piece_of(word, vocab, depth) or self._head_ref(word, vocab, depth)
         return None
+
+    def _unsuffixed(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
+        """A noun said with the nominal suffix 子 or 儿 that CC-CEDICT lacks is its stem (网子
+        for 网 "net", as southwestern and northern speech add 子 to nouns): the thing its stem
+        names. A word CC-CEDICT has is its own (本子 "notebook" is no 本)."""
+        bridge = self._lexicon.bridge
+        if bridge is None or depth >= 3 or len(word) < 2 or not word.endswith(_SUFFIXES):
+            return None
+        if bridge.entry(word) is not None:
+            return None
+        ref = self._resolve(word[:-1], vocab, depth + 1)
+        if ref is None or ref.kind not in ("name", "category") or not ref.names:
+            return None
+        return replace(ref, word=word)
 
     def _piece_of(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
         """A name with a shape measure after it is that thing (纱布卷 a roll of gauze, 黏土块
