@@ -120,3 +120,22 @@ def test_a_contrast_is_no_echo(session_en: SessionFactory, garden: SemanticMap, 
     """ "not the X, the Y one": the one replaced keeps the noun; it is no echo to drop."""
     (reply,) = talk(session_en, say, scene=garden)
     assert moves(reply) == ({5}, {TRAY}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("second one from the left in the front row in the tray", ({2}, {TRAY})),
+        ("first one from the left in the front row, into the bucket", ({1}, {BUCKET})),
+        ("so like the white glove in the tray", ({5}, {TRAY})),
+        ("um like the red brush on the counter can go in the bucket", ({3}, {BUCKET})),
+    ],
+)
+def test_clipped_and_filled_requests(
+    session_en: SessionFactory, garden: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    """A clipped "second one …" is one object (no article needed); "like" opening a clause is
+    a filler, not a comparison."""
+    (reply,) = talk(session_en, say, scene=garden)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == moved, reply.text

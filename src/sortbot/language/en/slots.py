@@ -1282,8 +1282,11 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
         return c.qty
     if c.location == "ends" and c.plural and c.rank is None:
         return 2  # "the ones at each end": one at either end
-    if not no_default and c.one and c.head is None and not c.plural and c.article is not None:
-        return 1  # "put the middle one in the box": one object
+    said = c.article is not None or c.content_besides_pronoun
+    if not no_default and c.one and c.head is None and not c.plural and said:
+        # "put the middle one in the box", and clipped: "second one from the left, in the
+        # box", "middle one into the bucket": "one" is one object
+        return 1
     placed = c.location is not None or c.rank is not None  # (a row is a group: all of it)
     if not no_default and c.plural and c.article == "the" and c.head is not None and not placed:
         # "the white mugs": every one that fits ("the grapes on the right" may be one bunch

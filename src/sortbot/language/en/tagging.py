@@ -353,6 +353,8 @@ def _open_tag(
     if len(have) == 1:
         return WN_TAGS[next(iter(have))]
     if after_modifier:
+        if "n" in have and norm in words.row_words:
+            return "NOUN"  # "in the front row in the tray": the row's noun, no verb "row"
         if "n" in have and _placing(nxt, words):
             return "NOUN"  # "the salmon goes on the tray": the thing, not its colour
         if "a" in have and nxt is not None and nxt.nounish:
