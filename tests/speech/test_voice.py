@@ -266,6 +266,10 @@ def test_answer_patterns_are_filled_from_the_scene() -> None:
     scene = read_map(SCENE)
     colours = builder.answers_to(scene, ("Obj_color",))
     assert ("the", "green", "ones") in colours and ("red",) in colours
+    # an interjection may lead an answer ("oh, the green ones", "no, the red one"): the
+    # episodes' "ah, the big red one then" was heard "all the ..." and "no, ..." "blue ..."
+    led = [t for t in colours if t[0] in {"oh", "ah", "no"} and t[1:] in colours]
+    assert led and len(led) < len(colours) / 2
     assert builder.answers_to(scene, ("no_such_slot",)) == []
     general = set(builder.build(scene))
     assert ("will", "you") not in general  # a lexicon fragment is no sentence of its own

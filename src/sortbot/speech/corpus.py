@@ -142,6 +142,10 @@ class CorpusBuilder:
             str(k): tuple(str(t) for t in v) for k, v in raw_answers.items()
         }
         self.answer_share = float(spec.get("answer_share", 0.5))
+        #: a list whose words may lead any answer ("oh, the green ones"), and how often an
+        #: answer pattern is sampled so led, against once as it is
+        self.answer_lead = str(spec.get("answer_lead", ""))
+        self.answer_lead_share = float(spec.get("answer_lead_share", 0.5))
         self.spoken_as = [
             (tokenize(str(a), lang), tokenize(str(b), lang))
             for a, b in spec.get("spoken_as", {}).items()
@@ -154,6 +158,8 @@ class CorpusBuilder:
         for key in self.alone:
             if key not in self.lists:
                 raise SpeechError("bad_path", f"{p}: 'alone' names {key!r}, no lexicon list")
+        if self.answer_lead and self.answer_lead not in self.lists:
+            raise SpeechError("bad_path", f"{p}: 'answer_lead' names no lexicon list")
 
     def concept_words(self, kind: str) -> tuple[str, ...]:
         return tuple(
@@ -235,11 +241,13 @@ class CorpusBuilder:
         concept = self.lexicon.concept("names", "platform")
         return concept.words.get(self.lang, ()) if concept is not None else ()
 
-    def _sample(self, templates: Sequence[str], fill: Mapping[str, Sequence[str]]) -> list[str]:
+    def _sample(
+        self, templates: Sequence[str], fill: Mapping[str, Sequence[str]], samples: int = 0
+    ) -> list[str]:
         rng = random.Random(0)
         out = []
         for template in templates:
-            for _ in range(self.samples):
+            for _ in range(samples or self.samples):
                 out.append(
                     _SLOT.sub(lambda m: rng.choice(self._choices(m.group(1), fill)), template)
                 )
@@ -310,7 +318,13 @@ class CorpusBuilder:
         if not templates:
             return []
         words = SceneWords.of(scene, self.lexicon, self.cases.destination_names(self.lexicon))
-        return self._tokens(self._sample(list(dict.fromkeys(templates)), self._fill(words)))
+        fill = self._fill(words)
+        templates = list(dict.fromkeys(templates))
+        lines = self._sample(templates, fill)
+        if self.answer_lead:  # "oh, the green ones": an interjection before the answer
+            led = [f"{{{self.answer_lead}}} {t}" for t in templates]
+            lines += self._sample(led, fill, max(1, round(self.samples * self.answer_lead_share)))
+        return self._tokens(lines)
 
     def respell(self, words: Tokens) -> Tokens:
         """``spoken_as``: one spelling for word sequences that sound the same."""
