@@ -360,7 +360,7 @@ def exclusion_readings(
     (the language layer tells which reading keeps a place for each part); ``verbs`` are the
     utterance's verbs, before which a phrase ends too; ``plural``: the phrase before the
     marker names several ("the oranges but not the big one"), as good as "all"."""
-    first = split_exclusion(text, m, plural)
+    first = split_exclusion(text, m, plural, verbs)
     if first is None or not m.spaced:
         return (first,) if first is not None else ()
     start, end = m.find(text, m.excepts)[0]
@@ -375,9 +375,13 @@ def exclusion_readings(
     return tuple(out)
 
 
-def split_exclusion(text: str, m: Markers, plural: bool = False) -> Exclusion | None:
+def split_exclusion(
+    text: str, m: Markers, plural: bool = False, verbs: frozenset[str] = frozenset()
+) -> Exclusion | None:
     """The wanted and the excluded part, when an exclusion marker follows (or, in Chinese,
-    leads) a phrase of "all"; None when there is no exclusion.
+    leads) a phrase of "all"; None when there is no exclusion. In Chinese the excluded part
+    ends at a clause break, a word of "all the rest" (都, 其他) or one of ``verbs`` (the
+    utterance's verbs: 试管除了红的放左边, the red ones are left out, the rest go left).
 
     >>> split_exclusion("put all the apples except the big one into the box", markers("en"))
     Exclusion(main='put all the apples into the box', excluded='the big one')
@@ -389,6 +393,10 @@ def split_exclusion(text: str, m: Markers, plural: bool = False) -> Exclusion | 
     Exclusion(main='把绿苹果放进箱子', excluded='那个大的')
     >>> split_exclusion("除了红的以外", markers("zh"))
     Exclusion(main='', excluded='红的')
+    >>> split_exclusion("试管除了红的", markers("zh"))
+    Exclusion(main='试管', excluded='红的')
+    >>> split_exclusion("试管除了红的放左边", markers("zh"), verbs=frozenset({"放"}))
+    Exclusion(main='试管放左边', excluded='红的')
     """
     found = m.find(text, m.excepts)
     if not found:
@@ -408,11 +416,14 @@ def split_exclusion(text: str, m: Markers, plural: bool = False) -> Exclusion | 
     keep = m.find(rest, _ZH_ALL_AFTER)  # 除了杯子都放进…: 都 ends the excluded part, and stays
     if keep and (not close or keep[0][0] < close[0][0]):
         close = [(keep[0][0], keep[0][0])]
+    verb = min((at for v in verbs if (at := rest.find(v.lower())) > 0), default=None)
+    if verb is not None and (not close or verb < close[0][0]):
+        close = [(verb, verb)]
     leads = not text[:start].strip(" ，,。")  # 除了红的: an answer that only leaves out
     if not close:
-        if not (leads or text[:start].rstrip().endswith(("，", ",", "；"))):
-            return None
-        close = [(len(rest), len(rest))]  # 把绿苹果放进箱子，但不要那个大的: to the end
+        # to the end: 把绿苹果放进箱子，但不要那个大的; 试管除了红的 (said after what it
+        # leaves out of, closing the utterance: the test tubes but the red ones)
+        close = [(len(rest), len(rest))]
     cs, ce = close[0]
     excluded = rest[:cs].strip(" ，,。")
     main = (text[:start] + rest[ce:]).strip(" ，,。")

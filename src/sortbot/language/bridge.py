@@ -81,6 +81,16 @@ def singulars(word: str) -> tuple[str, ...]:
     return tuple(out)
 
 
+def _same_sense(a: Sequence[str], b: Sequence[str]) -> bool:
+    """Two words' glosses (main first) say one sense: each main gloss is a gloss of the other,
+    or every gloss of one is a gloss of the other."""
+    fa = [forms(g) for g in a]
+    fb = [forms(g) for g in b]
+    all_a, all_b = frozenset().union(*fa), frozenset().union(*fb)
+    mutual = bool(fa[0] & all_b) and bool(fb[0] & all_a)
+    return mutual or all(f & all_b for f in fa) or all(f & all_a for f in fb)
+
+
 def forms(phrase: str) -> frozenset[str]:
     """A name or gloss as words (``sweet_potato`` -> "sweet potato"), its singulars and, when
     it is several words, them written as one ("pine cone", "pinecone").
@@ -388,19 +398,19 @@ class Bridge:
 
     def synonyms(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
         """The Chinese names among ``names`` that mean what the Chinese ``word`` means: the
-        main noun gloss of one is a noun gloss of the other (松果 "pine cone; strobile" and
-        松球 "pine cone"; 铁锹 "spade; shovel" and 铲子 "shovel; spade; ..."). A sense that is
-        neither's main one (桶 "bucket; can; barrel" and 罐头 "can") is no synonymy."""
+        main noun gloss of each is a noun gloss of the other (铁锹 "spade; shovel" and 铲子
+        "shovel; spade; ..."), or every gloss of one is a gloss of the other (松球 "pine cone"
+        and 松果 "pine cone; strobile"). A sense that is neither's main one (桶 "bucket; can;
+        barrel" and 罐头 "can") is no synonymy, nor is one word's main sense that the other has
+        beside a main sense of its own (量筒 "graduated measuring cylinder" and 量杯 "measuring
+        cup; graduated measuring cylinder": a measuring cup is no cylinder)."""
         mine = self.glosses(word)
         if not mine:
             return ()
         found = []
         for name in sorted(n for n in names if is_han(n) and n != word):
             theirs = self.glosses(name)
-            if theirs and (
-                forms(mine[0]) & {f for g in theirs for f in forms(g)}
-                or forms(theirs[0]) & {f for g in mine for f in forms(g)}
-            ):
+            if theirs and _same_sense(mine, theirs):
                 found.append(name)
         return tuple(found)
 

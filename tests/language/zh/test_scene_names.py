@@ -91,6 +91,22 @@ def test_synonymy_needs_the_main_sense_of_one_side() -> None:
     assert bridge.synonyms("丁物", ["甲物"]) == ()  # no entry
 
 
+def test_a_main_sense_the_other_has_beside_its_own_is_no_synonymy() -> None:
+    """Made-up entries: 戊器's main sense is a minor one of 己器, whose own main sense 戊器
+    lacks (a measuring cup is no cylinder); 庚器 and 辛器 each have the other's main sense."""
+    lines = [
+        "戊器 戊器 [wu4 qi4] /graduated cylinder/volumetric cylinder/",
+        "己器 己器 [ji3 qi4] /measuring cup/graduated cylinder/",
+        "庚器 庚器 [geng1 qi4] /spade/shovel/",
+        "辛器 辛器 [xin1 qi4] /shovel/spade/trowel/",
+    ]
+    index = build_index(parse_entries(lines), lambda w: 0)
+    bridge = Bridge(index=lambda: index, wordnet=lambda: None)
+    assert bridge.synonyms("己器", ["戊器"]) == ()
+    assert bridge.synonyms("戊器", ["己器"]) == ()
+    assert bridge.synonyms("庚器", ["辛器", "戊器"]) == ("辛器",)
+
+
 def test_chinese_words_of_english_scene_names_stay_whole(zh: ChineseLanguage) -> None:
     """On an English-valued table the CC-CEDICT words for its names are units too (刨丝器
     "grater", jieba: 刨 + 丝器), and a one-character one splits jieba's guess (鸭放)."""

@@ -157,6 +157,11 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
         )
         if texts[i] in lists.counted_pick_verbs and counted:
             labels[i] = Label(L.PICK)  # 来几个茄子, 来两个: "give me", not "come"
+    for i in range(1, n):
+        before, after = labels[i - 1], labels[i + 1] if i + 1 < n else None
+        verb = before is not None and before.label in (L.PICK, L.PUT)
+        if texts[i] in _SOFTENERS and verb and labels[i] is not None and _ends_phrase(after):
+            labels[i] = Label(L.QUAL)  # 收拾下, 安排下: 收拾一下, no place "below"
     _verdicts(labels, texts, lists)
     final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts)
     return _mark_negation(_kept_parts(final, texts, lists), texts, lists)
@@ -225,6 +230,8 @@ def _placed(labels: Sequence[Label | None], i: int) -> bool:
     return False
 
 
+#: Said after a sorting verb that ends its clause, 一下 shortened (收拾下, 整下): softening it.
+_SOFTENERS = frozenset({"下"})
 #: After 都, a statement of where or what things are (都在前排, 都是红的), not a request.
 _SAYING_WHERE = frozenset({"在", "是"})
 #: Words that make a wh-word a free choice: 随便哪个, 不管哪个, 无论哪两个.

@@ -69,6 +69,7 @@ class _Phrase:
     ba: bool = False  # the object of 把 (把火龙果放进篮子里): definite, its number unsaid
     inside: bool = False  # closed by 里 / 里面 (篮子里, 红色的那个里面): the inside of a thing
     joined: bool = False  # joined to the phrase before or after it by "and" (蛋挞同月饼)
+    pointed: bool = False  # after a bare 这 / 那 pointing (那黑哑铃): one, when it names a kind
 
     @property
     def empty(self) -> bool:
@@ -368,6 +369,10 @@ _ON_TOP = ("上面", "上头", "上边")
 _ALSO = frozenset({"也", "也要"})
 #: A sentence-final particle of bidding or suggesting (那就几个红的吧): no question
 _BIDDING = frozenset({"吧", "呗"})
+#: Bare demonstratives that may point at one thing with no measure word (那黑哑铃, 这苹果);
+#: of them, those that are never "then".
+_BARE_POINTERS = frozenset({"这", "那"})
+_THIS = frozenset({"这"})
 #: "Only" before what is wanted (只要红的): the phrase is every one of those
 _ONLY = frozenset({"只要", "只需要", "只想要"})  # "too": said of one more of the things meant
 _POINTERS = ("这", "那", "这个", "那个", "它")
@@ -641,7 +646,7 @@ def _chunk(
     lists: WordLists,
 ) -> tuple[list[_Phrase], list[str], set[int]]:
     """Noun phrases with their clause context; words that fit nowhere; self-repair tokens."""
-    chunker = _Chunker(labels, vocab, resolver, lists)
+    chunker = _Chunker(labels, vocab, resolver, lists, [t.lemma for t in tokens])
     for i, (t, lab) in enumerate(zip(tokens, labels, strict=True)):
         chunker.step(i, t, lab)
     chunker.close()
@@ -654,9 +659,15 @@ class _Chunker:
     and the clause context a verb or a marker sets for the phrases after it."""
 
     def __init__(
-        self, labels: Sequence[Label], vocab: Vocabulary, resolver: Resolver, lists: WordLists
+        self,
+        labels: Sequence[Label],
+        vocab: Vocabulary,
+        resolver: Resolver,
+        lists: WordLists,
+        texts: Sequence[str] = (),
     ) -> None:
         self.labels, self.vocab, self.resolver, self.lists = labels, vocab, resolver, lists
+        self.texts = texts
         self.phrases: list[_Phrase] = []
         self.unknown: list[str] = []
         self.repairs: set[int] = set()  # the 哦不 of 黄色的车——哦不，蓝色的: retracting
@@ -666,6 +677,7 @@ class _Chunker:
         self.epoch = 0  # self-repairs so far
         self.clause: list[tuple[int, L]] = []  # tokens since the last punctuation
         self.after_dem = False  # the previous token was a bare demonstrative (那|颗)
+        self.dem_placed = False  # ... said right after a place (桌上|那|根)
         self.other = False  # 另 was said: the next phrase is "the other one"
         self.only = False  # 只要 / 只拿 was said in this clause
         self.ba = False  # 把 was said in this clause
@@ -705,12 +717,18 @@ class _Chunker:
             return
         self._mark_before(k, post_before)
         if k is L.WORD:
+            if dem_before and self.cur is not None and self._pointing(i - 1):
+                self.cur.pointed = True
             self._word(t)
         elif k in _PHRASE:
             self._phrase_part(i, t, lab, dem_before)
             cur = self.cur
             if k is L.DEM and lab.quantity == 1 and cur and self._after_place(i, post_before):
                 cur.there = True  # 桌上那个, 碗里的那个: the one there
+            elif k is L.DEM:
+                self.dem_placed = self._after_place(i, post_before)
+            elif k is L.MW and dem_before and self.dem_placed and cur and cur.one:
+                cur.there = True  # 桌上那根, 盒子里的这颗: as 那个, the one there
         else:
             self.close()
             self._cue(t, lab)
@@ -721,6 +739,8 @@ class _Chunker:
         picked = cur is not None and bool(phrases) and phrases[-1].group and not cur.post
         if cur is not None and self.other:
             cur.other, self.other = True, False
+        if cur is not None and cur.pointed and cur.ref is not None and cur.ref.kind == "name":
+            cur.one = True  # 那黑哑铃, 拿这红杯子: "that dumbbell", one of them
         if cur is not None and (not cur.empty or (picked and cur.one)):
             cur.pick = picked  # 两个橙子里 | 靠后的那个 (| 的那个, its place read apart)
             phrases.append(cur)
@@ -733,6 +753,23 @@ class _Chunker:
             )
             self.joined = False
         return self.cur
+
+    def _pointing(self, i: int) -> bool:
+        """The bare demonstrative at ``i`` (这, 那) points at a thing: 这 always; 那 unless it
+        is "then", opening a clause after another one (没有篮子？那托盘) or one that bids (那
+        绿苹果吧: then green apples)."""
+        if i < 0 or i >= len(self.texts) or self.texts[i] not in _BARE_POINTERS:
+            return False
+        if self.texts[i] in _THIS:
+            return True
+        opens = i == 0 or self.labels[i - 1].label is L.PUNCT
+        if not opens:
+            return True  # 拿那黑哑铃: after a verb it is "that"
+        if i > 0:
+            return False
+        end = next((j for j in range(i, len(self.labels)) if self.labels[j].label is L.PUNCT),
+                   len(self.labels))  # fmt: skip
+        return not any(self.texts[j] in _BIDDING for j in range(i, end))
 
     def _verb_next(self, i: int) -> bool:
         """A sorting verb follows token ``i`` (只|拿红的)."""

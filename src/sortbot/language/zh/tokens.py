@@ -72,6 +72,8 @@ def _guess_pos(word: str, cilin: Cilin) -> Pos:
     return "X"
 
 
+#: Cilin's classes of actions (F-J: of the body, the mind, activities, states, relations).
+_ACTION_CLASSES = frozenset("FGHIJ")
 #: Characters that negate what follows them inside a word jieba keeps whole.
 _NEGATING = frozenset("不没别")
 #: "Again" before a verb (再来一个, 又拿了两个).
@@ -149,7 +151,7 @@ class Tagger:
     def tokens(self, text: str) -> tuple[Token, ...]:
         """All tokens of ``text`` (punctuation included, whitespace dropped)."""
         out: list[Token] = []
-        words = self._with_erhua(self._segmenter.cut(normalise(text)))
+        words = self._measures_apart(self._with_erhua(self._segmenter.cut(normalise(text))))
         for word, tag in self._split_guesses(words):
             if not word.strip():
                 continue
@@ -180,6 +182,32 @@ class Tagger:
             else:
                 out.append((word, tag))
         return out
+
+    def _measures_apart(self, words: list[tuple[str, str | None]]) -> list[tuple[str, str | None]]:
+        """A measure word jieba glued to the colour or size after it is two words (拿根红试管:
+        根 红; 来条大的): a word it guessed, or one of its words (个大, 个小 "big-sized") right
+        after a verb, where the measure word counts one (拿个小烧杯 = 拿一个小烧杯); after a
+        noun 个大 stays the size it says (苹果个大的)."""
+        out: list[tuple[str, str | None]] = []
+        for word, tag in words:
+            head, rest = word[:1], word[1:]
+            glued = (
+                len(word) > 1
+                and head in self._lists.measure_words
+                and self._overrides.get(rest) == "a"
+            )
+            if glued and (word not in self._tags or (bool(out) and self._verb(*out[-1]))):
+                out += [(head, self._tags.get(head)), (rest, self._tags.get(rest))]
+            else:
+                out.append((word, tag))
+        return out
+
+    def _verb(self, word: str, tag: str | None) -> bool:
+        """jieba tags ``word`` a verb, or Cilin files it among actions (换, 挑: jieba's nz, d)."""
+        if (tag or "").startswith("v"):
+            return True
+        own = self._overrides.get(word.lower())
+        return own is None and any(c in _ACTION_CLASSES for c in self._cilin.classes(word))
 
     def _split_guesses(
         self, words: Iterable[tuple[str, str | None]]
