@@ -31,6 +31,7 @@ _K = TypeVar("_K")
 _V = TypeVar("_V")
 _WN_POS = {"NOUN": "n", "VERB": "v", "ADJ": "a", "ADV": "r"}
 _CACHE_LIMIT = 50_000
+_PERSON_LEXFILE = 18  # WordNet's noun.person
 _NUMBER_SIMILARITY = 0.6  # "two" vs "three": both quantities, as HowNet's shared sememe gives
 
 
@@ -165,9 +166,46 @@ class EnglishLanguage:
             for t in tokenize(text, self.words.contractions, self.words.suffixes)
         )
         infos = [self._word_info(t.norm) for t in raw]
-        ws = tag(raw, infos, self.words, names)
+        ws = tag(raw, infos, self.words, names, self._reported(raw, infos, names))
         cues = read_cues(ws, self.words, self.is_sort_verb)
         return ws, sentence(text, ws, cues.interrogative_at), cues
+
+    def _reported(
+        self, raw: tuple[RawToken, ...], infos: list[Info], names: frozenset[str]
+    ) -> frozenset[int]:
+        """The words that pass a person's request on ("Mummy says the timer goes in the
+        basket", "my son wants the red car", "Grandma told me to put ..."): at a clause's
+        start, a noun whose first WordNet sense is a person and that the scene does not name,
+        then a reporting verb (and "that", or "me to"): the request is what follows."""
+        out: set[int] = set()
+        for i in range(len(raw)):
+            if i and not raw[i - 1].punct:
+                continue
+            j = i
+            if j < len(raw) and infos[j].closed & {"DET", "PRON"} and not infos[j].lemmas:
+                j += 1  # "my son", "the kid"
+            if j + 1 >= len(raw) or not self._person(raw[j].norm, infos[j], names):
+                continue
+            verb = infos[j + 1].lemmas.get("v")
+            if verb not in self.words.reporting_verbs:
+                continue
+            end = j + 2
+            if end < len(raw) and raw[end].norm == "that":
+                end += 1
+            elif end + 1 < len(raw) and raw[end + 1].norm == "to" and infos[end].closed:
+                end += 2  # "told me to", "wants you to"
+            if end < len(raw):
+                out.update(range(i, end))
+        return frozenset(out)
+
+    def _person(self, norm: str, info: Info, names: frozenset[str]) -> bool:
+        """A noun that names a person first ("mummy", "my son", "the kid"), not a thing the
+        scene has (a "doll", a toy "teacher")."""
+        noun = info.lemmas.get("n")
+        if noun is None or norm in names or noun in names or info.kinds & {"names", "categories"}:
+            return False
+        first = self.wordnet.synsets(noun, "n", limit=1)
+        return bool(first) and first[0].lexfile == _PERSON_LEXFILE
 
     def _spelled(self, t: RawToken, names: frozenset[str] = frozenset()) -> RawToken:
         """A word nobody knows that is one edit away from exactly one known word is that word:

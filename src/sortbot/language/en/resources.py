@@ -137,6 +137,8 @@ class EnglishWords:
     container_min: float
     neutral: frozenset[str]
     subject_pronouns: frozenset[str]
+    #: "Mummy says …", "my son wants …": a person's words passed on (verb lemmas)
+    reporting_verbs: frozenset[str]
     platform_words: frozenset[str]
     platform_synsets: tuple[str, ...]  # a noun whose first sense is one names the platform
 
@@ -234,6 +236,7 @@ def _build(
         container_min=float(raw["name_similarity"]["container_min"]),
         neutral=words("neutral_words"),
         subject_pronouns=words("subject_pronouns"),
+        reporting_verbs=words("reporting_verbs"),
         platform_words=words("platform_words"),
         platform_synsets=tuple(_strings(raw["platform_synsets"]["synsets"])),
     )

@@ -138,10 +138,12 @@ def tag(
     infos: list[Info],
     words: EnglishWords,
     names: frozenset[str] = frozenset(),
+    asides: frozenset[int] = frozenset(),
 ) -> tuple[Word, ...]:
     """Tag every token; ``infos[i]`` is :func:`word_info` of ``tokens[i].norm``; ``names`` are
-    the scene's names (a name that ends a noun phrase is its noun: "the soldering iron in")."""
-    qualifiers = _qualifiers(tokens, words)
+    the scene's names (a name that ends a noun phrase is its noun: "the soldering iron in");
+    ``asides`` are more words that say nothing about the task (qualifiers)."""
+    qualifiers = _qualifiers(tokens, words) | asides
     infos = _modals(tokens, infos, names)
     tags: list[Pos] = []
     prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
