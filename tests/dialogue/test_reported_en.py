@@ -48,3 +48,27 @@ def test_a_request_passed_on(
     (reply,) = talk(session_en, say, scene=shelf)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == moved, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("the red ball in the bin, kiddo.", ({1}, {BIN})),
+        ("the blue ball in the box son", ({2}, {BOX})),
+        ("yes sweetie, the teddy goes in the box", ({3}, {BOX})),
+    ],
+)
+def test_a_person_spoken_to_is_an_address(
+    session_en: SessionFactory, shelf: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    (reply,) = talk(session_en, say, scene=shelf)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == moved, reply.text
+
+
+def test_a_person_after_a_preposition_is_said_back(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    """ "next to the nanny": a place by someone the robot cannot see is no address."""
+    (reply,) = talk(session_en, "put the red ball next to the nanny", scene=shelf)
+    assert not reply.intentions and "nanny" in reply.text, reply.text

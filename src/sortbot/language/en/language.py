@@ -176,9 +176,20 @@ class EnglishLanguage:
         """The words that pass a person's request on ("Mummy says the timer goes in the
         basket", "my son wants the red car", "Grandma told me to put ..."): at a clause's
         start, a noun whose first WordNet sense is a person and that the scene does not name,
-        then a reporting verb (and "that", or "me to"): the request is what follows."""
+        then a reporting verb (and "that", or "me to"): the request is what follows. Such a
+        noun said to someone ("no sweetie, the small car") is an address."""
         out: set[int] = set()
-        for i in range(len(raw)):
+        for i, t in enumerate(raw):
+            # an address: "no sweetie, ...", "..., kiddo.", "thanks, son": a person alone
+            # between pauses, or after an interjection
+            before = i == 0 or raw[i - 1].punct or "INTJ" in infos[i - 1].closed
+            last = i + 1 == len(raw) or raw[i + 1].punct
+            # typed with no comma, an address ends the utterance after its last phrase ("the
+            # blue ball in the box son"), not a phrase of its own ("next to the teacher")
+            after_phrase = 0 < i == len(raw) - 1 and not infos[i - 1].closed
+            spoken_to = (before or after_phrase) and last and not t.punct
+            if spoken_to and self._person(t.norm, infos[i], names):
+                out.add(i)
             if i and not raw[i - 1].punct:
                 continue
             j = i
