@@ -2,9 +2,10 @@
 
 Loading the database decompresses 42 ``.npz`` files (~54 MB of descriptors), and the first
 frame then computes, for each model its clusters may be, eq. 7's statistics (~5 ms a model),
-the descriptors in float32 and the ICP search grid (2-8 ms each): ~0.5 s of a first frame. So
-:func:`store` writes each of those arrays, for all models, into one ``.npy`` per kind (float32
-descriptors, float64 points, the statistics, the grid's arrays and its cells' lists) and :func:`load` maps them
+the descriptors in float32 and the ICP search grid (2-8 ms each, and its cells' lists of
+nearest-point candidates ~50 ms): ~0.5 s of a first frame. So :func:`store` writes each of
+those arrays, for all models, into one ``.npy`` per kind (float32 descriptors, float64 points,
+the statistics, the grid's arrays and its cells' lists) and :func:`load` maps them
 (copy-on-write: writable, read from disk only where touched). The folder is named by a digest of
 the database (its index and each file's size and modification time), so an edited or rebuilt
 database is loaded afresh, and its cache written again. What is stored is what the models
