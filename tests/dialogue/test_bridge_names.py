@@ -135,3 +135,23 @@ def test_replies_count_with_the_noun_s_measure_word(session_zh: SessionFactory) 
     assert confirm.act == "confirm" and "两根" in confirm.text, confirm.text
     (where,) = talk(session_zh, "香蕉在哪里？", scene=bowl)
     assert "两根" in where.text and "两个" not in where.text, where.text
+
+
+#: An electronics bench: 1 green chip, 2 blue resistor, 3 brown capacitor; a grey box (4).
+_BENCH = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="chip" color="green" shape="box" x="0.30" y="0.20" z="0.63" size="0.03"/>
+  <object id="2" name="resistor" color="blue" shape="cylinder" x="0.30" y="-0.05" z="0.63" size="0.02"/>
+  <object id="3" name="capacitor" color="brown" shape="cylinder" x="0.50" y="0.10" z="0.63" size="0.03"/>
+  <object id="4" name="box" color="grey" shape="box" x="0.40" y="0.55" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+def test_replies_word_a_name_in_the_scene_s_sense(session_zh: SessionFactory) -> None:
+    # a chip among resistors and capacitors is the microchip (芯片), not a chip of wood (碎片)
+    bench = parse_map(_BENCH)
+    (listing,) = talk(session_zh, "桌子上有什么？", scene=bench)
+    assert "芯片" in listing.text and "碎片" not in listing.text, listing.text
+    (missing,) = talk(session_zh, "把红色的芯片放进盒子", scene=bench)
+    assert missing.act == "mismatch" and "芯片" in missing.text, missing.text

@@ -18,7 +18,7 @@ _ZH = {
     "compass": {"指南针", "罗盘", "圆规"}, "feather": {"羽毛"}, "pinecone": {"松果", "松球"},
     "stamp": {"邮票"}, "envelope": {"信封"}, "shampoo": {"洗发水"}, "mirror": {"镜子"},
     "kite": {"风筝"}, "cheese": {"奶酪"}, "teddy_bear": {"泰迪熊"}, "acorn": {"橡子"},
-    "ladle": {"勺子"}, "spatula": {"铲子", "刮刀"}, "thermos": {"暖瓶", "保温瓶"},
+    "ladle": {"勺子"}, "spatula": {"铲子", "刮刀"}, "thermos": {"暖瓶", "保温瓶", "热水瓶"},
     "candlestick": {"烛台"}, "lamp": {"灯"}, "pillow": {"枕头"}, "blanket": {"毯子"},
     "scarf": {"围巾"}, "umbrella": {"雨伞", "伞"}, "cushion": {"坐垫", "垫子"},
     "broom": {"扫帚"}, "mop": {"拖把"}, "chalk": {"粉笔"}, "pushpin": {"图钉", "大头钉"},
@@ -36,15 +36,17 @@ _ZH = {
     "noodle": {"面条"},  # CEDICT has "noodles" only
     "slipper": {"拖鞋"},  # "slippers": WordNet has no plural thing of its own
     "bacon": {"培根"},  # not 腊肉 "bacon; cured meat", a kind of its own in Chinese
+    "hanger": {"衣架"},  # "clothes hanger", WordNet's kind of hanger, not 吊钩 "...; hanger"
+    "protractor": {"量角器"},  # Cilin's word, not 分角器 (jieba counts both 3)
+    "cashew": {"腰果"}, "pistachio": {"开心果"},  # "cashew nuts": WordNet's {cashew, cashew nut}
 }  # fmt: skip
-#: Known misses: CEDICT's only gloss for the usual word is another form (衣架 "clothes
-#: hanger", 放大镜 "magnifying glass"), or it lacks the word (腰果 has no "cashew"), or a rarer
-#: word ranks first (分角器 "protractor" over 量角器 "protractor; angle gauge", 傀儡 over 木偶,
-#: both "puppet"; jieba counts them alike).
+#: Known misses: CEDICT's only gloss for the usual word names a kind WordNet files three
+#: steps below (放大镜 "magnifying glass": a light microscope, a microscope, a magnifier) or a
+#: sibling (打蛋器 "egg beater"; its "whisk" is 拂扫, a broom's); a rarer word ranks first
+#: (傀儡 "(lit. and fig.) puppet" over 木偶 "puppet": the index drops the marker; 资料夹
+#: "(file) folder" over 文件夹 "folder; file (paper)": its "file" reads as the record).
 _ZH_MISSES = {
-    "hanger": "衣架", "folder": "文件夹", "protractor": "量角器",
-    "magnifier": "放大镜", "cashew": "腰果", "pistachio": "开心果",
-    "puppet": "木偶", "whisk": "打蛋器",
+    "folder": "文件夹", "magnifier": "放大镜", "puppet": "木偶", "whisk": "打蛋器",
 }  # fmt: skip
 #: Things whose name has a common word for another sense (issue 9): the word for the thing
 #: on the table, not 枢纽 "hub; hinge", 文件 "document; file", 钳子 "pliers; ...; clamp",
@@ -154,3 +156,68 @@ def test_usage_prefers_things_and_free_words() -> None:
     assert usage("硬币", 185, 0, ("枚",)) > usage("铸币", 205, 0, ())
     assert usage("指南针", 177, 0, ()) > usage("规", 2070, 0, ())
     assert usage("笔", 3249, 0, ("支",)) > usage("大笔", 197, 1, ())
+
+
+#: Household, kitchen, lab and shop things of our own, in no data/ scene and in none of the
+#: lists above: the reply word a speaker accepts, and that word said back naming the thing.
+_OURS = {
+    "telescope": {"望远镜"}, "corkscrew": {"瓶塞钻", "开瓶器", "螺丝锥"}, "colander": {"滤盆", "漏勺"},
+    "grater": {"擦子", "擦菜板", "刨丝器"}, "microscope": {"显微镜"},
+    "pipette": {"移液器", "移液管", "吸管"}, "crucible": {"坩埚"}, "ashtray": {"烟灰缸"},
+    "toaster": {"烤面包机", "多士炉"}, "blender": {"搅拌机", "料理机"}, "saucepan": {"炖锅"},
+    "teacup": {"茶杯"}, "doorknob": {"门把", "门把手"}, "hourglass": {"沙漏"},
+    "wok": {"炒锅"}, "tripod": {"三脚架"}, "paperweight": {"镇纸"}, "coaster": {"杯垫"},
+    "dustpan": {"簸箕"}, "toothpick": {"牙签"}, "helmet": {"头盔"}, "sandpaper": {"砂纸"},
+    "calendar": {"日历"}, "detergent": {"清洁剂", "洗涤剂"},
+}  # fmt: skip
+
+
+#: Of our own too, missed: a rare single character whose main gloss is the name outranks
+#: the usual word, which CEDICT glosses otherwise (丳 "skewer" over 签子 "bamboo stick"), or a
+#: verb-like word does (夹持 "tongs; to clamp" over 夹子 "clip; clamp; tongs").
+_OURS_MISSED = {"skewer": "签子", "tongs": "夹子"}
+
+
+@pytest.mark.parametrize("name", sorted(_OURS_MISSED))
+@pytest.mark.xfail(strict=True, reason="a rarer word ranks first")
+def test_our_own_things_missed(bridge: Bridge, name: str) -> None:
+    assert bridge.chinese_word(name) == _OURS_MISSED[name]
+
+
+def test_our_own_things_are_named_both_ways(bridge: Bridge) -> None:
+    assert not _lexicon_words() & (set(_OURS) | set(_OURS_MISSED))
+    for name, accepted in _OURS.items():
+        word = bridge.chinese_word(name)
+        assert word in accepted, name
+        assert bridge.english_names(word, [name, "box"]) == (name,), name
+        # and on a Chinese-valued map with that word, the English name finds it
+        assert bridge.chinese_names(name, [word, "盒子"]) == (word,), name
+
+
+@pytest.mark.parametrize(
+    ("name", "among", "word"),
+    [
+        ("chip", ["resistor", "capacitor", "fuse", "tray"], "芯片"),
+        ("nut", ["bolt", "washer", "screw", "box"], "螺母"),
+        ("nut", ["almond", "raisin", "apple", "box"], "坚果"),
+        ("bulb", ["lamp", "battery", "switch", "tray"], "电灯泡"),
+        ("bulb", ["radish", "seedling", "trowel", "tray"], "鳞茎"),
+        ("mouse", ["keyboard", "monitor", "tray"], "鼠标"),
+        ("file", ["hammer", "saw", "chisel", "box"], "锉刀"),
+    ],
+)
+def test_the_scene_chooses_the_sense_a_name_is_worded_in(
+    bridge: Bridge, name: str, among: list[str], word: str
+) -> None:
+    # the sense nearest the other things (a chip among resistors is the microchip), then a
+    # word CEDICT glosses with that sense's own words ("microchip", "light bulb") or, for one
+    # gloss alike (坚果, 螺母 "nut"), the one Cilin puts nearest the other things' words
+    assert bridge.chinese_word(name, among) == word
+
+
+def test_the_lexicon_words_a_name_in_the_scene_sense() -> None:
+    from sortbot.language.lexicon import Lexicon
+
+    lexicon = Lexicon.load()
+    assert lexicon.word("names", "chip", "zh", ["resistor", "capacitor"]) == "芯片"
+    assert lexicon.word("names", "chip", "zh") == Bridge().chinese_word("chip")

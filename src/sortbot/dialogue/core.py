@@ -131,6 +131,7 @@ class SessionCore:
         destinations = self.cases.destination_names(self.lexicon)
         self.belief: Belief = build_belief(scene, self.lexicon, destinations)
         self.vocab = vocabulary(self.belief)
+        self.render.scene(self.vocab.names)
 
     def _suppose(self, belief: Belief) -> None:
         """Discuss what follows against ``belief`` (the table as an undo will leave it) until

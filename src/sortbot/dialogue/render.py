@@ -4,7 +4,7 @@ answers and confirmations, in the session's language."""
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
 from sortbot.dialogue.errors import DialogueError
@@ -42,6 +42,16 @@ class Renderer:
         self.lexicon = lexicon
         #: each name the user has called by a word of its own (potato: 马铃薯), for replies
         self._heard: dict[str, str] = {}
+        #: the scene's names: they choose the sense a name of several is worded in
+        self._scene: tuple[str, ...] = ()
+
+    def scene(self, names: Iterable[str]) -> None:
+        """Take the scene's names (a chip among resistors is worded 芯片, among crackers 薯片)."""
+        self._scene = tuple(sorted(names))
+
+    def name_word(self, name: str) -> str:
+        """The lexicon's word for a scene name in this language, in the scene's sense."""
+        return self.lexicon.word("names", name, self.lang, self._scene)
 
     @classmethod
     def load(cls, lang: str, lexicon: Lexicon, book: Phrasebook | None = None) -> Renderer:
@@ -201,7 +211,7 @@ class Renderer:
         concepts = self.lexicon.lookup(raw, self.lang, "names") if raw != thing.name else ()
         if any(c.key == thing.name for c in concepts):
             return raw
-        return self.lexicon.word("names", thing.name, self.lang)
+        return self.name_word(thing.name)
 
     @staticmethod
     def relative_location(thing: Thing, belief: Belief) -> str | None:
@@ -354,7 +364,7 @@ class Renderer:
         if o.key == "mm_dest_none":
             spec = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
             word = spec.unknown_name or spec.word or spec.name or ""
-            word = self.lexicon.word("names", word, self.lang) if spec.name == word else word
+            word = self.name_word(word) if spec.name == word else word
             return say(
                 "mm_dest_none",
                 word=word,
@@ -364,7 +374,7 @@ class Renderer:
         if o.key == "mm_dest_location":
             spec = d.dest if d.topic == "sort" else (d.location or ObjectSpec())
             pool = o.fitting or belief.containers
-            noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
+            noun = self.name_word(pool[0].name) if pool else ""
             return say(
                 "mm_dest_location",
                 container=noun,
@@ -441,7 +451,7 @@ class Renderer:
         options = self.container_options(pool, belief)
         if len({c.name for c in pool}) > 1:
             return self.book.say("ask_container", options=options)  # not "which box: the bowl"
-        noun = self.lexicon.word("names", pool[0].name, self.lang) if pool else ""
+        noun = self.name_word(pool[0].name) if pool else ""
         return self.book.say(o.key, container=noun, options=options)
 
     def _objects(self, o: Assessment, belief: Belief) -> str:

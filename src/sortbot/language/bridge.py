@@ -43,9 +43,6 @@ _RARE_FACTOR = 4
 #: WordNet's lexicographer files of physical things (animal, artifact, body, food, object,
 #: plant, substance): the senses a thing on a table has.
 _THING_FILES = frozenset({5, 6, 8, 13, 17, 20, 27})
-#: How much commoner a word that mostly means something else (文件 "document; file") must be
-#: to outrank one that means the thing (锉刀 "file").
-_ELSEWHERE_FACTOR = 2000
 #: Hypernym steps from a scene name up to the head gloss of a compound that names it: the
 #: modifier narrows, so the thing may lie a step deeper (baguette, French bread, white bread,
 #: bread).
@@ -53,6 +50,13 @@ _COMPOUND_STEPS = 3
 #: The shortest word of a modifier's taken as a clue in a definition (not "of", "a").
 _CLUE_LETTERS = 3
 _WORDS = re.compile(r"[a-z]+(?:-[a-z]+)*")
+#: Entries of the reply-word memo (one per name and scene); cleared beyond it.
+_MEMO_LIMIT = 20_000
+#: The senses of a name among which the scene's domain chooses (commonest first).
+_DOMAIN_SENSES = 8
+#: How near the scene's other things a word Cilin lacks is taken to be: as two things of
+#: different kinds (Cilin's codes first differing at the second level score 0.1-0.65).
+_UNPLACED = 0.5
 #: WordNet's lexicographer file of artifacts (noun.artifact).
 _ARTIFACT_FILE = 6
 #: Cilin's major class of things (物: B); A is people, C time and space, D abstractions...
@@ -111,7 +115,20 @@ class _Direction:
     """How a scene name of the other language is told and worded in one language."""
 
     foreign: Callable[[str], bool]
-    word: Callable[[Bridge, str], str | None]
+    word: Callable[[Bridge, str, Iterable[str]], str | None]
+
+
+@dataclass(frozen=True)
+class _Domain:
+    """What the scene says of a name of several senses: the sense its other things choose,
+    the name's other senses, and the other things' Chinese words."""
+
+    senses: frozenset[SynsetKey]
+    alt: frozenset[SynsetKey]
+    words: tuple[str, ...]
+    #: the sense's words that hold the name ("light bulb", "microchip"): a word CEDICT
+    #: glosses with one is this sense's
+    lemmas: tuple[str, ...] = ()
 
 
 class Bridge:
@@ -131,6 +148,8 @@ class Bridge:
         self._kind_memo: dict[tuple[str, str], bool] = {}
         self._primary_counts: dict[str, int] | None = None
         self._fit_memo: dict[tuple[str, str], bool] = {}
+        self._word_memo: dict[tuple[str, tuple[str, ...]], str | None] = {}
+        self._domain_memo: dict[tuple[tuple[SynsetKey, ...], tuple[str, ...]], SynsetKey] = {}
         self._cilin_of = cilin or _default_cilin
         self._cilin_db: Cilin | None = None
         self._cilin_loaded = False
@@ -247,7 +266,9 @@ class Bridge:
         wn = self._wordnet()
         return wn is not None and any(wn.synset(k).lexfile == _ARTIFACT_FILE for k in senses)
 
-    def english_headed(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
+    def english_headed(
+        self, word: str, names: Iterable[str], among: Iterable[str] | None = None
+    ) -> tuple[str, ...]:
         """The English names among ``names`` that a Chinese compound CEDICT lacks names by its
         head, the longest end of the word CEDICT glosses (Chinese compounds are head-final):
         the name's thing sense has the head's gloss as a word of its own (数据线, 线 "thread;
@@ -260,13 +281,15 @@ class Bridge:
         ranks a name first; the best are returned. A compound CEDICT has is read by its
         glosses instead, and a head that names no scene thing names nothing (no shorter head
         is tried: 法国面包 is no 包, a bag). When WordNet has the compound said in English (黑麦面包,
-        "rye bread") only a name of that kind is named."""
+        "rye bread") only a name of that kind is named. Each name's sense is the one the scene's
+        things ``among`` (all of ``names`` when None) choose (:meth:`_in_domain`)."""
         if not is_han(word) or len(word) < 2 or self.glosses(word):
             return ()
         wn = self._wordnet()
         english = sorted(n for n in names if n.isascii())
         if wn is None or not english:
             return ()
+        scene = english if among is None else sorted(n for n in among if n.isascii())
         for cut in range(1, len(word)):
             heads = self.glosses(word[cut:])
             if not heads:
@@ -276,10 +299,14 @@ class Bridge:
             scored = {
                 n: found
                 for n in english
-                if (found := self._headed(wn, n, heads, clues))
+                if (found := self._headed(wn, n, heads, clues, scene))
                 and (
                     not whole
-                    or any(wn.is_a(k, w, _KIND_STEPS) for k in self._thing_senses(n) for w in whole)
+                    or any(
+                        wn.is_a(k, w, _KIND_STEPS)
+                        for k in self._thing_senses(n, scene)
+                        for w in whole
+                    )
                 )
             }
             if not scored:
@@ -289,12 +316,17 @@ class Bridge:
         return ()
 
     def _headed(
-        self, wn: WordNet, name: str, heads: tuple[str, ...], clues: frozenset[str]
+        self,
+        wn: WordNet,
+        name: str,
+        heads: tuple[str, ...],
+        clues: frozenset[str],
+        among: Sequence[str] = (),
     ) -> tuple[bool, int] | None:
         """How a compound with these head glosses and modifier clues names ``name``: (the
         modifier is in the name's definition, 3 the gloss is a word of the name's sense, 2 a
         kind of it, 1 a sibling kind), or None."""
-        for key in self._thing_senses(name):
+        for key in self._thing_senses(name, among):
             synset = wn.synset(key)
             said = bool(clues & set(_WORDS.findall(synset.definition.lower())))
             rel = 0
@@ -340,6 +372,7 @@ class Bridge:
         else the commonest) has the Chinese word's main noun gloss as a synonym (矮人 "dwarf":
         a gnome, WordNet's {gnome, dwarf}), where the name is that sense's first word: 家
         "home" is no plate, whose commonest physical sense is {home plate, home, plate}."""
+        names = list(names)
         glosses = self.glosses(word)
         wn = self._wordnet()
         if not glosses or wn is None:
@@ -352,7 +385,7 @@ class Bridge:
             and not forms(name) & forms(glosses[0])
             and any(
                 lemma in lemmas and lemmas[0] == name.strip().lower().replace(" ", "_")
-                for lemmas in (wn.synset(k).lemmas for k in self._thing_senses(name))
+                for lemmas in (wn.synset(k).lemmas for k in self._thing_senses(name, names))
             )
         )
 
@@ -420,7 +453,7 @@ class Bridge:
         its singulars, then written as one word split in two ("teabag": "tea bag")."""
         return [*_ordered(forms(name)), *_split_compound(name)]
 
-    def chinese_word(self, name: str) -> str | None:
+    def chinese_word(self, name: str, among: Iterable[str] = ()) -> str | None:
         """The Chinese word for an English name: the headword a speaker would say for it, for
         the name as written, its singular, then a name written as one word split in two
         ("pinecone": "pine cone", 松球; "paintbrush"). A single character found first gives way
@@ -428,20 +461,99 @@ class Bridge:
         gloss stands for the name when WordNet does not make the plural a thing of its own
         (拖鞋 "slippers"; not "bowls", 滚球, the game).
 
-        Among a phrase's headwords one that mostly means something else counts
-        :data:`_ELSEWHERE_FACTOR` times less (see :meth:`_elsewhere`: 铰链 "hinge" over 枢纽
+        Among a phrase's headwords one that mostly means something else comes last, after a
+        word a gloss of which the name heads (see :meth:`_elsewhere`: 铰链 "hinge" over 枢纽
         "hub; hinge; pivot", 锉刀 "file" over 文件 "document; file", 夹具 "clamp; fixture" over
-        钳子 "pliers; ...; clamp"); the rest is :func:`~sortbot.language.cedict.usage`. The
+        钳子 "pliers; ...; clamp", 衣架 "clothes hanger" over 吊钩 "suspended hook; ...;
+        hanger"); the rest is :func:`~sortbot.language.cedict.usage`, and among words of equal
+        usage one Cilin files among things comes first (量角器 over 分角器, "protractor"). The
+        name said with its kind counts as the name (:meth:`_with_kind`: 开心果 "pistachio
+        nuts" and 阿月浑子 "pistachio" are both the pistachio's). The
         thing is the name's commonest WordNet sense that is a physical thing (an object on a
-        table is one: file, the cabinet or the tool, not the record)."""
-        senses = self._thing_senses(name)
+        table is one: file, the cabinet or the tool, not the record); with the scene's other
+        things ``among``, the sense nearest them (:meth:`_in_domain`), and then a word whose
+        other glosses are that sense comes first, one whose other glosses are another sense of
+        the name last, and among the rest the one Cilin puts nearest the other things' words
+        (a chip among resistors: 芯片 "computer chip; microchip", not 碎片 "chip; fragment";
+        a nut among bolts: 螺母, not 坚果)."""
+        key = (name, tuple(sorted(set(among))))
+        if key not in self._word_memo:
+            if len(self._word_memo) >= _MEMO_LIMIT:
+                self._word_memo.clear()
+            self._word_memo[key] = self._chinese_word(name, key[1])
+        return self._word_memo[key]
+
+    def _chinese_word(self, name: str, among: Sequence[str]) -> str | None:
+        domain = self._domain(name, among)
+        senses = domain.senses if domain else self._thing_senses(name)
         single = None
-        for phrase in self.name_phrases(name):
-            word = self._best(phrase, senses)
+        for i, phrase in enumerate(self.name_phrases(name)):
+            also = (*self._with_kind(name), *(domain.lemmas if domain else ())) if i == 0 else ()
+            word = self._best(phrase, senses, also, domain)
             if word is not None and len(word) > 1:
                 return word
             single = single or word
-        return single or self._best(_plural(name), senses) or self._composed_word(name)
+        return single or self._best(_plural(name), senses, (), domain) or self._composed_word(name)
+
+    def _domain(self, name: str, among: Iterable[str]) -> _Domain | None:
+        """The scene's say in wording ``name``: only for a name of several physical senses
+        whose other things choose another than its commonest."""
+        others = sorted({n for n in among if n != name and n.isascii()})
+        pool = self._physical_senses(name)
+        if not others or len(pool) < 2 or not self._physical(frozenset(pool[:1])):
+            return None
+        chosen = self._in_domain(pool, others)
+        if chosen == pool[0]:
+            return None  # the commonest sense: worded as without a scene
+        words = tuple(w for o in others if (w := self.chinese_word(o)) is not None)
+        wn = self._wordnet()
+        own = name.strip().lower().replace(" ", "_")
+        lemmas = tuple(  # the sense's words with the name in them: light bulb, microchip
+            lemma.replace("_", " ")
+            for lemma in (wn.synset(chosen).lemmas if wn is not None else ())
+            if lemma != own and lemma.endswith(own)
+        )
+        return _Domain(frozenset({chosen}), frozenset(pool) - {chosen}, words, lemmas)
+
+    def _sense_fit(self, entry: Entry, phrase: str, domain: _Domain) -> int:
+        """1 when another gloss of the word is the scene's sense of the name (芯片 "computer
+        chip; microchip"), -1 when one is only another sense of it (碎片 "chip; fragment"),
+        else 0."""
+        others = [g for g in entry.glosses if not forms(g) & forms(phrase)]
+        if any(self._fits(g, "", domain.senses) for g in others):
+            return 1
+        if any(self._fits(g, "", domain.alt) for g in others):
+            return -1
+        return 0
+
+    def _near(self, word: str, domain: _Domain) -> float:
+        """How near Cilin puts ``word`` to the other things' words (:data:`_UNPLACED` when
+        it lacks the word)."""
+        cilin = self._cilin()
+        if cilin is None or word not in cilin:
+            return _UNPLACED
+        return max((cilin.similarity(word, w) for w in domain.words), default=0.0)
+
+    def _with_kind(self, name: str) -> tuple[str, ...]:
+        """The name said with its kind, WordNet's synonyms of a physical sense of it that are
+        the name and a word of one of the sense's kinds ("pistachio nut", "cashew nut": CEDICT
+        glosses 开心果 and 腰果 so); never another name of the thing ("file cabinet" is no
+        kind of file)."""
+        wn = self._wordnet()
+        if wn is None:
+            return ()
+        lemma = name.strip().lower().replace(" ", "_")
+        out: list[str] = []
+        for synset in wn.synsets(lemma, "n"):
+            if synset.lexfile not in _THING_FILES:
+                continue
+            kinds = {w for k in wn.hypernym_distances(synset.key) for w in wn.synset(k).lemmas}
+            out += [
+                other.replace("_", " ")
+                for other in synset.lemmas
+                if other.startswith(lemma + "_") and other[len(lemma) + 1 :] in kinds
+            ]
+        return tuple(dict.fromkeys(out))
 
     def _composed_word(self, name: str) -> str | None:
         """A name CEDICT lacks that WordNet files under its head, worded part by part as a
@@ -461,11 +573,15 @@ class Bridge:
         return None
 
     def _ranked(
-        self, phrases: Sequence[str], senses: frozenset[SynsetKey]
-    ) -> list[tuple[str, tuple[bool, bool, bool, float]]]:
+        self,
+        phrases: Sequence[str],
+        senses: frozenset[SynsetKey],
+        domain: _Domain | None = None,
+    ) -> list[tuple[str, tuple[bool, bool, int, bool, float, bool, bool, float, bool]]]:
         """The headwords naming any of ``phrases`` (a gloss, or a gloss's head that stands for
         it), best first: see :meth:`chinese_word`."""
-        rows: dict[str, tuple[bool, bool, bool, float]] = {}
+        rows: dict[str, tuple[bool, bool, int, bool, float, bool, bool, float, bool]] = {}
+        cilin = self._cilin()
         for phrase in phrases:
             for found in self.index.words_for(phrase):
                 word, _, gloss = found.partition("~")
@@ -479,15 +595,39 @@ class Bridge:
                     len(entry.glosses),
                 )  # among its noun glosses; among all of them for usage (verbs count there)
                 pos = entry.positions[at] if at < len(entry.positions) else at
+                elsewhere = self._elsewhere(entry, gloss or phrase, senses)
+                specific = domain is not None and any(
+                    forms(phrase) & forms(lemma) for lemma in domain.lemmas
+                )
+                if not gloss:
+                    tier = 2 if elsewhere else 0
+                else:
+                    tier = 1 if not elsewhere and self._known_kind(gloss, senses) else 3
                 rank = (
-                    bool(gloss),
+                    entry.freq == 0 or word.endswith(PERSON_SUFFIXES),
+                    not specific,
+                    tier,
+                    self._sense_fit(entry, gloss or phrase, domain) < 0 if domain else False,
+                    -self._near(word, domain) if domain and not specific else 0.0,
                     entry.freq == 0,
                     word.endswith(PERSON_SUFFIXES),
-                    -usage(word, entry.freq, pos, entry.classifiers)
-                    / (_ELSEWHERE_FACTOR if self._elsewhere(entry, gloss or phrase, senses) else 1),
+                    -usage(word, entry.freq, pos, entry.classifiers),
+                    cilin is None
+                    or not any(c.startswith(_CILIN_THINGS) for c in cilin.classes(word)),
                 )
                 rows[word] = min(rows.get(word, rank), rank)
         return sorted(rows.items(), key=lambda r: (r[1], r[0]))
+
+    def _known_kind(self, gloss: str, senses: frozenset[SynsetKey]) -> bool:
+        """WordNet files the gloss a name heads under the name's thing sense: "clothes hanger"
+        is a hanger, a kind of its own ("rice cracker", which WordNet lacks, is not known)."""
+        wn = self._wordnet()
+        if wn is None or not senses:
+            return False
+        found = wn.synsets(gloss.replace(" ", "_"), "n") or wn.synsets(
+            _singular_phrase(gloss).replace(" ", "_"), "n"
+        )
+        return any(wn.is_a(s.key, k, _KIND_STEPS) for s in found for k in senses)
 
     def _elsewhere(self, entry: Entry, phrase: str, senses: frozenset[SynsetKey]) -> bool:
         """CEDICT says the word mostly means something else than the thing ``phrase`` names:
@@ -524,17 +664,26 @@ class Bridge:
             self._cilin_db, self._cilin_loaded = self._cilin_of(), True
         return self._cilin_db
 
-    def _best(self, phrase: str, senses: frozenset[SynsetKey] = frozenset()) -> str | None:
-        """The first of the phrase's headwords (with its plural's, when WordNet does not make
-        the plural a thing of its own); a single character for which it is no main sense gives
-        way to a later word of several (轴 "axis; ...; spool", 线轴 "thread spool")."""
-        phrases = [phrase]
-        plural = _plural(phrase)
+    def _best(
+        self,
+        phrase: str,
+        senses: frozenset[SynsetKey] = frozenset(),
+        also: Sequence[str] = (),
+        domain: _Domain | None = None,
+    ) -> str | None:
+        """The first of the headwords of the phrase and of ``also``, its synonyms (with their
+        plurals', when WordNet does not make the plural a thing of its own); a single
+        character for which it is no main sense gives way to a later word of several (轴
+        "axis; ...; spool", 线轴 "thread spool")."""
+        phrases = []
         wn = self._wordnet()
-        if plural != phrase and wn is not None and not wn.synsets(plural.replace(" ", "_"), "n"):
-            phrases.append(plural)
+        for said in (phrase, *also):
+            phrases.append(said)
+            plural = _plural(said)
+            if plural != said and wn is not None and not wn.synsets(plural.replace(" ", "_"), "n"):
+                phrases.append(plural)
         first = None
-        for word, _ in self._ranked(phrases, senses):
+        for word, _ in self._ranked(phrases, senses, domain):
             if first is None:
                 if len(word) > 1 or self._main_sense(word, phrase):
                     return word
@@ -543,20 +692,50 @@ class Bridge:
                 return word
         return first
 
-    def _thing_senses(self, name: str) -> frozenset[SynsetKey]:
-        """The WordNet noun senses of a name that are physical things (all of them when none
-        is): a thing on a table is an artifact, food, a plant... (file: the tool, the cabinet;
-        not the record)."""
+    def _thing_senses(self, name: str, among: Iterable[str] = ()) -> frozenset[SynsetKey]:
+        """The WordNet noun sense of a name that is a physical thing (any sense when none is):
+        a thing on a table is an artifact, food, a plant... (file: the tool, the cabinet; not
+        the record). The commonest, or with the scene's other things ``among``, the one
+        nearest them (:meth:`_in_domain`: a chip among resistors is the microchip)."""
+        pool = self._physical_senses(name)
+        if len(pool) > 1 and self._physical(frozenset(pool[:1])):
+            others = [n for n in among if n != name and n.isascii()]
+            if others:
+                return frozenset({self._in_domain(pool, others)})
+        return frozenset(pool[:1])
+
+    def _physical_senses(self, name: str) -> tuple[SynsetKey, ...]:
+        """The name's WordNet noun senses that are physical things, commonest first (all of
+        them when none is)."""
         wn = self._wordnet()
         if wn is None:
-            return frozenset()
+            return ()
         found: tuple[Synset, ...] = ()
         for phrase in _ordered(forms(name)):
             found = wn.synsets(phrase.replace(" ", "_"), "n")
             if found:
                 break
         things = [s.key for s in found if s.lexfile in _THING_FILES]
-        return frozenset((things or [s.key for s in found])[:1])
+        return tuple(things or [s.key for s in found])
+
+    def _in_domain(self, pool: Sequence[SynsetKey], others: Sequence[str]) -> SynsetKey:
+        """The sense in ``pool`` nearest the other things of the scene: the highest Wu-Palmer
+        similarity to a physical sense of one of them (its nearest neighbour: a sum would be
+        the containers' every table has, pulling toward artifacts); the commonest among
+        equals. The scene's domain chooses the sense (a nut among bolts is the hardware, among
+        almonds the fruit; a bulb beside a radish the plant's, beside a lamp the light)."""
+        wn = self._wordnet()
+        assert wn is not None  # a pool comes from WordNet
+        theirs = [self._physical_senses(o)[:_KIND_SENSES] for o in others]
+        key = (tuple(pool), tuple(others))
+        found = self._domain_memo.get(key)
+        if found is None:
+            scores = [
+                max((wn.wup(k, t) for senses in theirs for t in senses), default=0.0)
+                for k in pool[:_DOMAIN_SENSES]
+            ]
+            found = self._domain_memo[key] = pool[scores.index(max(scores))]
+        return found
 
     def _fits(self, gloss: str, phrase: str, senses: frozenset[SynsetKey]) -> bool:
         """A gloss names what ``phrase`` names: it is the phrase, or a WordNet sense of it is
@@ -569,8 +748,10 @@ class Bridge:
         key = (gloss, ",".join(sorted(f"{p}{o}" for p, o in senses)))
         found = self._fit_memo.get(key)
         if found is None:
-            mine = wn.synsets(_singular_phrase(gloss).replace(" ", "_"), "n") or wn.synsets(
-                gloss.replace(" ", "_"), "n"
+            mine = (
+                wn.synsets(_singular_phrase(gloss).replace(" ", "_"), "n")
+                or wn.synsets(gloss.replace(" ", "_"), "n")
+                or wn.synsets(_wordnet_head(wn, gloss), "n")  # "computer chip": a chip
             )
             found = any(
                 s.key in senses or any(wn.is_a(s.key, t, _KIND_STEPS) for t in senses) for s in mine
@@ -589,7 +770,7 @@ class Bridge:
         glosses = self.glosses(name)
         return glosses[0] if glosses else None
 
-    def word_in(self, name: str, lang: str) -> str | None:
+    def word_in(self, name: str, lang: str, among: Iterable[str] = ()) -> str | None:
         """A scene name written in the other language's script, worded in ``lang`` (button ->
         扣子 for Chinese, 橡子 -> acorn for English); None when the name is in ``lang``'s own
         script already or CC-CEDICT has no word for it. The two directions are the
@@ -597,7 +778,7 @@ class Bridge:
         direction = _DIRECTIONS.get(lang)
         if direction is None or not direction.foreign(name):
             return None
-        return direction.word(self, name)
+        return direction.word(self, name, among)
 
     # -- measure words -----------------------------------------------------------------------
 
@@ -615,7 +796,10 @@ class Bridge:
     def _matches(self, glosses: tuple[str, ...], names: list[str]) -> tuple[str, ...]:
         if not glosses or not names:
             return ()
-        wanted = {n: forms(n) for n in names}
+        wanted = {
+            n: forms(n).union(*(forms(k) for k in self._with_kind(n))) if n.isascii() else forms(n)
+            for n in names
+        }
         exact = [n for g in glosses for n, f in wanted.items() if forms(g) & f]
         if exact:
             return tuple(dict.fromkeys(exact))
@@ -760,5 +944,5 @@ def _default_cilin() -> Cilin | None:
 #: Per language of the reply: a name in the other script, and the bridge's word for it.
 _DIRECTIONS: dict[str, _Direction] = {
     "zh": _Direction(foreign=str.isascii, word=Bridge.chinese_word),
-    "en": _Direction(foreign=is_han, word=Bridge.english_word),
+    "en": _Direction(foreign=is_han, word=lambda bridge, name, _among: bridge.english_word(name)),
 }

@@ -7,7 +7,7 @@ does not know are worded through CC-CEDICT (:mod:`sortbot.language.bridge`), whi
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -152,17 +152,18 @@ class Lexicon:
                 return hits[0].key
         return v
 
-    def word(self, kind: str, key: str, lang: str) -> str:
+    def word(self, kind: str, key: str, lang: str, among: Iterable[str] = ()) -> str:
         """The word for a canonical key in a language (the key itself when unknown). A scene
         name that is a category's word ("object") is worded as that category (东西); a name the
-        lexicon lacks, in the other language's script, as CC-CEDICT words it (button -> 扣子)."""
+        lexicon lacks, in the other language's script, as CC-CEDICT words it (button -> 扣子),
+        in the sense the scene's other things ``among`` choose (a chip among resistors: 芯片)."""
         concept = self.concept(kind, key)
         if concept is None and kind == "names":
             concept = self.concept("categories", key)
         if concept is not None:
             return concept.word(lang)
         if kind == "names" and self.bridge is not None:
-            return self.bridge.word_in(key, lang) or key
+            return self.bridge.word_in(key, lang, among) or key
         return key
 
 

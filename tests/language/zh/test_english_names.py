@@ -143,3 +143,13 @@ def test_compounds_of_our_own_name_their_head_kind() -> None:
     bridge = Bridge()
     for word, (name, names) in _HEADED.items():
         assert bridge.english_headed(word, names) == (name,), word
+
+
+def test_the_scene_chooses_the_sense_of_a_compound_head() -> None:
+    # 球根 names a bulb beside a radish and a trowel (the plant's), not the light bulb of a
+    # bench with a lamp and a battery
+    bridge = Bridge()
+    garden = ["bulb", "radish", "trowel", "tray"]
+    bench = ["bulb", "lamp", "battery", "switch", "tray"]
+    assert bridge.english_headed("球根", ["bulb"], garden) == ("bulb",)
+    assert bridge.english_headed("球根", ["bulb"], bench) == ()

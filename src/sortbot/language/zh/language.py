@@ -149,7 +149,7 @@ class ChineseLanguage:
                     and (len(found) == 1 or not table.freq(found))
                 ):
                     out.add(found)
-            said = bridge.chinese_word(name)
+            said = bridge.chinese_word(name, names)
             if said and len(said) > 1 and not self.lexicon.lookup(said, "zh"):
                 out.add(said)  # the robot's own word for it (地精, 杯子蛋糕) is heard back whole
         return frozenset(out)

@@ -402,7 +402,9 @@ class Resolver:
         bridge = self._lexicon.bridge
         if bridge is None:
             return None
-        found = bridge.english_headed(word, sorted(self._unlexical(vocab) - {PLATFORM}))
+        found = bridge.english_headed(
+            word, sorted(self._unlexical(vocab) - {PLATFORM}), sorted(vocab.names - {PLATFORM})
+        )
         return Ref("name", found[0], frozenset(found), word, direct=True) if found else None
 
 
