@@ -39,6 +39,7 @@ _ZH = {
     "hanger": {"衣架"},  # "clothes hanger", WordNet's kind of hanger, not 吊钩 "...; hanger"
     "protractor": {"量角器"},  # Cilin's word, not 分角器 (jieba counts both 3)
     "cashew": {"腰果"}, "pistachio": {"开心果"},  # "cashew nuts": WordNet's {cashew, cashew nut}
+    "sprayer": {"喷雾器", "喷壶"},  # WordNet's {atomizer, ..., sprayer}, not 喷子 "...; hater"
 }  # fmt: skip
 #: Known misses: CEDICT's only gloss for the usual word names a kind WordNet files three
 #: steps below (放大镜 "magnifying glass": a light microscope, a microscope, a magnifier) or a

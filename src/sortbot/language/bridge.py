@@ -489,7 +489,9 @@ class Bridge:
         single = None
         for i, phrase in enumerate(self.name_phrases(name)):
             also = (*self._with_kind(name), *(domain.lemmas if domain else ())) if i == 0 else ()
-            word = self._best(phrase, senses, also, domain)
+            word = self._best(
+                phrase, senses, also, domain, self._synonyms(senses) if i == 0 else ()
+            )
             if word is not None and len(word) > 1:
                 return word
             single = single or word
@@ -534,6 +536,31 @@ class Bridge:
             return _UNPLACED
         return max((cilin.similarity(word, w) for w in domain.words), default=0.0)
 
+    def _name_forms(self, name: str) -> frozenset[str]:
+        """The forms a gloss naming ``name`` may take: the name's, and for an English name, its
+        forms said with its kind (cashew nut) and its WordNet synonyms (:meth:`_synonyms`:
+        喷雾器 "atomizer" said back is the sprayer the robot named so)."""
+        if not name.isascii():
+            return forms(name)
+        said = (*self._with_kind(name), *self._synonyms(self._thing_senses(name)))
+        return forms(name).union(*(forms(k) for k in said))
+
+    def _synonyms(self, senses: frozenset[SynsetKey]) -> tuple[str, ...]:
+        """The other words of the thing's WordNet sense whose own commonest sense it is
+        ("atomizer", "nebulizer" for a sprayer; not "spray", mostly the liquid): a word
+        CEDICT glosses with one names the thing when the name's own words mostly mean
+        something else (喷雾器 "nebulizer; spray; atomizer" over 喷子 "sprayer; ...; internet
+        troll")."""
+        wn = self._wordnet()
+        if wn is None:
+            return ()
+        return tuple(
+            lemma.replace("_", " ")
+            for key in senses
+            for lemma in wn.synset(key).lemmas[1:]  # the first is the name's own
+            if tuple(s.key for s in wn.synsets(lemma, "n", limit=1)) == (key,)
+        )
+
     def _with_kind(self, name: str) -> tuple[str, ...]:
         """The name said with its kind, WordNet's synonyms of a physical sense of it that are
         the name and a word of one of the sense's kinds ("pistachio nut", "cashew nut": CEDICT
@@ -577,10 +604,11 @@ class Bridge:
         phrases: Sequence[str],
         senses: frozenset[SynsetKey],
         domain: _Domain | None = None,
-    ) -> list[tuple[str, tuple[bool, bool, int, bool, float, bool, bool, float, bool]]]:
+        synonyms: Sequence[str] = (),
+    ) -> list[tuple[str, tuple[bool, bool, int, bool, bool, float, bool, bool, float, bool]]]:
         """The headwords naming any of ``phrases`` (a gloss, or a gloss's head that stands for
         it), best first: see :meth:`chinese_word`."""
-        rows: dict[str, tuple[bool, bool, int, bool, float, bool, bool, float, bool]] = {}
+        rows: dict[str, tuple[bool, bool, int, bool, bool, float, bool, bool, float, bool]] = {}
         cilin = self._cilin()
         for phrase in phrases:
             for found in self.index.words_for(phrase):
@@ -607,6 +635,7 @@ class Bridge:
                     entry.freq == 0 or word.endswith(PERSON_SUFFIXES),
                     not specific,
                     tier,
+                    any(forms(phrase) & forms(other) for other in synonyms),
                     self._sense_fit(entry, gloss or phrase, domain) < 0 if domain else False,
                     -self._near(word, domain) if domain and not specific else 0.0,
                     entry.freq == 0,
@@ -670,6 +699,7 @@ class Bridge:
         senses: frozenset[SynsetKey] = frozenset(),
         also: Sequence[str] = (),
         domain: _Domain | None = None,
+        synonyms: Sequence[str] = (),
     ) -> str | None:
         """The first of the headwords of the phrase and of ``also``, its synonyms (with their
         plurals', when WordNet does not make the plural a thing of its own); a single
@@ -677,13 +707,13 @@ class Bridge:
         "axis; ...; spool", 线轴 "thread spool")."""
         phrases = []
         wn = self._wordnet()
-        for said in (phrase, *also):
+        for said in (phrase, *also, *synonyms):
             phrases.append(said)
             plural = _plural(said)
             if plural != said and wn is not None and not wn.synsets(plural.replace(" ", "_"), "n"):
                 phrases.append(plural)
         first = None
-        for word, _ in self._ranked(phrases, senses, domain):
+        for word, _ in self._ranked(phrases, senses, domain, synonyms):
             if first is None:
                 if len(word) > 1 or self._main_sense(word, phrase):
                     return word
@@ -796,10 +826,7 @@ class Bridge:
     def _matches(self, glosses: tuple[str, ...], names: list[str]) -> tuple[str, ...]:
         if not glosses or not names:
             return ()
-        wanted = {
-            n: forms(n).union(*(forms(k) for k in self._with_kind(n))) if n.isascii() else forms(n)
-            for n in names
-        }
+        wanted = {n: self._name_forms(n) for n in names}
         exact = [n for g in glosses for n, f in wanted.items() if forms(g) & f]
         if exact:
             return tuple(dict.fromkeys(exact))
