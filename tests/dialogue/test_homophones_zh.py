@@ -48,6 +48,18 @@ def test_a_character_that_is_our_word_by_itself_stays() -> None:
     assert _fixed("苹果和子", {"盒子", "和", "苹果"}) == "苹果和子"
 
 
+def test_a_word_of_ours_before_a_nominal_suffix_may_be_a_slip() -> None:
+    # 色 is ours (a colour) but 色子 is no noun of a colour: the stopper 塞子 was meant
+    sounds = Words(
+        {"塞子", "色"}.__contains__,
+        lambda w: 0,
+        lambda ch: frozenset(_SOUNDS.get(ch, "")),
+        suffix=lambda ch: ch in "子儿",
+    )
+    assert repair("拿色子", sounds)[0] == "拿塞子"
+    assert _fixed("拿色子", {"塞子", "色"}) == "拿色子"  # without the suffix rule it stays
+
+
 def test_a_run_across_a_word_is_not_read_again() -> None:
     # 色子 would be 塞子 (a stopper), but 色 ends 蓝色 here
     assert _fixed("蓝色子", {"塞子", "蓝色"}) == "蓝色子"

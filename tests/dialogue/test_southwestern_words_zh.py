@@ -46,6 +46,8 @@ def test_shazi_asks_what(session_zh: SessionFactory, desk: SemanticMap, say: str
         (("铅笔头远一点的那支 放到后头那个篮子里 要得",), {4}, 8),
         # a homophone whose last character jieba glued to the 头 after it (拖 for 托)
         (("把蓝色的本子放到拖盘头",), {2}, 7),
+        # 蓝 "blue" is ours, but 蓝子 is no noun of a colour: the basket (篮子)
+        (("红本子放到后头的蓝子头",), {1}, 8),
         # a tag question before or after the request says nothing
         (("晓得不 红本子放到前头那个托盘里",), {1}, 7),
         (("蓝色的本子放盒子里 晓得了不",), {2}, 5),
@@ -62,8 +64,28 @@ def test_voice_typed_southwestern_requests(
     confirmed(talk(session_zh, *lines, scene=desk), moved, to)
 
 
-def test_yaode_says_yes(session_zh: SessionFactory, desk: SemanticMap) -> None:
-    assert talk(session_zh, "蓝色的本子放盒子里", "要得", scene=desk)[-1].act == "execute"
+@pytest.mark.parametrize(
+    "say", ["红本子放盒子里 蓝本子放篮子里", "红本子放盒子里 然后蓝本子放篮子里 要得"]
+)
+def test_two_commands_said_with_a_pause_between(
+    session_zh: SessionFactory, desk: SemanticMap, say: str
+) -> None:
+    # (蓝本子 is 蓝 + the scene's 本子, not jieba's 蓝本 "blueprint" + 子)
+    reply = talk(session_zh, say, scene=desk)[-1]
+    assert reply.act == "confirm", reply.text
+    done = [(set(i.objects), i.to) for i in reply.intentions]
+    assert done == [({1}, 5), ({2}, 8)], reply.text
+
+
+@pytest.mark.parametrize("yes", ["要得", "得行", "莫得问题", "巴适"])
+def test_southwestern_yes(session_zh: SessionFactory, desk: SemanticMap, yes: str) -> None:
+    assert talk(session_zh, "蓝色的本子放盒子里", yes, scene=desk)[-1].act == "execute"
+
+
+@pytest.mark.parametrize("no", ["不得行", "要不得"])
+def test_southwestern_no(session_zh: SessionFactory, desk: SemanticMap, no: str) -> None:
+    reply = talk(session_zh, "蓝色的本子放盒子里", no, scene=desk)[-1]
+    assert reply.act == "ask" and reply.intention is None, reply.text
 
 
 def test_tou_after_no_noun_is_no_inside(session_zh: SessionFactory, desk: SemanticMap) -> None:

@@ -7,7 +7,8 @@ character, when exactly one such word exists. A known word is never changed, nor
 cuts across a word (色篮 in 蓝色篮子, 白数 in 白数据线, 拿两 in 拿两个) unless that word is only
 the run's last character and a postposition after it (拖盘头: jieba's 盘头 "hair bun" is 托盘
 and 头 "in it"), nor a character that is a word of ours by itself (拿 in 拿几个 stays, though
-哪几个 sounds the same). A run jieba's dictionary holds is read again only when the word it
+哪几个 sounds the same) unless a nominal suffix follows it (蓝子 for 篮子: 子 makes no noun of
+a colour). A run jieba's dictionary holds is read again only when the word it
 sounds like is far more common (its corpus has 摇控器 3 times, 遥控器 43): the slip is
 then the likelier reading by a wide margin, as a noisy channel would say.
 """
@@ -40,13 +41,14 @@ class Words:
     a word's count in jieba's dictionary (0 when it holds none); ``homophones``, the characters
     read like one; ``real``, a word of a curated dictionary (CC-CEDICT), never a slip;
     ``tail``, a word said after a noun (里, 上, southwestern 头) that a dictionary word may
-    have glued to a slip's last character."""
+    have glued to a slip's last character; ``suffix``, a nominal suffix (子, 儿)."""
 
     known: Callable[[str], bool]
     freq: Callable[[str], int]
     homophones: Callable[[str], frozenset[str]]
     real: Callable[[str], bool] = lambda run: False
     tail: Callable[[str], bool] = lambda word: False
+    suffix: Callable[[str], bool] = lambda ch: False
 
 
 def repair(text: str, words: Words) -> tuple[str, tuple[Repair, ...]]:
@@ -89,6 +91,13 @@ def _crosses(a: int, b: int, start: int, end: int, text: str, words: Words) -> b
     return not (start < a < end < b and not words.known(text[a:b]) and words.tail(text[end:b]))
 
 
+def _before_suffix(run: str, k: int, words: Words) -> bool:
+    """Character ``k`` of a two-character run, a word of ours by itself, stands before a
+    nominal suffix (蓝子: 蓝 "blue" + 子): a suffix makes a noun of a noun, never of a colour
+    or a verb, so that character is open to a slip too (蓝子 for 篮子)."""
+    return len(run) == 2 and k == 0 and words.suffix(run[1])
+
+
 def _slip_at(text: str, i: int, covered: list[tuple[int, int]], words: Words) -> str | None:
     known = words.known
     for n in range(LONGEST, SHORTEST - 1, -1):
@@ -100,7 +109,7 @@ def _slip_at(text: str, i: int, covered: list[tuple[int, int]], words: Words) ->
         meant = {
             run[:k] + ch + run[k + 1 :]
             for k in range(n)
-            if not known(run[k])
+            if not known(run[k]) or _before_suffix(run, k, words)
             for ch in words.homophones(run[k])
             if known(run[:k] + ch + run[k + 1 :])
         }

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from sortbot import data_dir
 from sortbot.language.base import Mention, Parse, Sentence, Token, Vocabulary
-from sortbot.language.lexicon import Lexicon
+from sortbot.language.lexicon import NOUN_SUFFIXES, Lexicon
 from sortbot.language.similarity import sentence_similarity
 from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin, load_cilin
@@ -109,9 +109,26 @@ class ChineseLanguage:
         if found is None:
             if len(self._scene_taggers) >= SCENE_TAGGERS:
                 self._scene_taggers.clear()
-            units = key | self._synonym_units(key) | self._english_name_units(key)
+            units = (
+                key
+                | self._lexicon_units(key)
+                | self._synonym_units(key)
+                | self._english_name_units(key)
+            )
             found = self._scene_taggers[key] = self._tagger.with_names(units)
         return found
+
+    def _lexicon_units(self, names: frozenset[str]) -> frozenset[str]:
+        """The lexicon's Chinese words of the scene's names (本子 for the notebooks), kept
+        whole too: jieba's own words must not swallow a colour said before them (蓝本子 is
+        蓝 + 本子 here, not 蓝本 "blueprint" + 子)."""
+        out = set()
+        for name in names:
+            concept = self.lexicon.concept("names", name)
+            for word in concept.words.get("zh", ()) if concept else ():
+                if len(word) > 1 and is_han(word):
+                    out.add(word)
+        return frozenset(out)
 
     def _synonym_units(self, names: frozenset[str]) -> frozenset[str]:
         """Words jieba lacks that CC-CEDICT gives the main sense of a Chinese scene name
@@ -189,6 +206,7 @@ class ChineseLanguage:
             pinyin.homophones,
             lambda run: bridge is not None and bridge.index.entry(run) is not None,
             lambda word: word in self.lists.postpositions or word in self.lists.regional_after_noun,
+            lambda ch: ch in NOUN_SUFFIXES[self.code],
         )
         fixed, _ = repair(text, words)
         return fixed
