@@ -215,7 +215,8 @@ def _babble(utts: list[str], seed: int, length: int) -> np.ndarray:
     rng = np.random.default_rng(seed)
     synth = _synth(*PRODUCT_VOICE)
     out = np.zeros(length, np.float64)
-    for text in rng.choice(utts, size=BABBLE_TALKERS, replace=False):
+    # as many talkers as there are other sentences, up to BABBLE_TALKERS (a short run has few)
+    for text in rng.choice(utts, size=min(BABBLE_TALKERS, len(utts)), replace=False):
         x = speak(synth, str(text)).samples
         x = np.tile(x, int(np.ceil(length / len(x))) + 1)
         off = int(rng.integers(0, len(x) - length + 1))
