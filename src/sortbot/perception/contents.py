@@ -10,7 +10,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from sortbot.perception.arrays import Index, Points
+from sortbot.perception.arrays import Index, Points, median_rows
 from sortbot.perception.cluster import euclidean_clusters
 from sortbot.perception.context import Context
 from sortbot.perception.errors import given
@@ -47,15 +47,17 @@ def floor_of(container: Detection, ctx: Context, seen: Points | None = None) -> 
     central = (across**2).sum(axis=1) < (FLOOR_REACH * model.width * container.scale) ** 2
     if central.sum() < 10:
         return ctx.plane
-    lift = float(np.median(ctx.plane.heights(posed[central])))
+    lift = float(median_rows(ctx.plane.heights(posed[central])))  # np.median's, no numpy.ma
     if seen is not None and len(seen):
         local = (seen - pose.t) @ pose.R / container.scale  # in the container's own frame
-        half = np.abs(model.cloud[:, :2]).max(axis=0) - FLOOR_MARGIN
-        inner = (np.abs(local[:, 0]) < half[0]) & (np.abs(local[:, 1]) < half[1])
+        hx, hy = model.half_footprint
+        inner = (np.abs(local[:, 0]) < hx - FLOOR_MARGIN) & (
+            np.abs(local[:, 1]) < hy - FLOOR_MARGIN
+        )
         heights = ctx.plane.heights(seen[inner])
         low = heights[heights < lift + ctx.config.front.min_height]
         if len(low) >= ctx.config.front.min_cluster:
-            lift = float(np.median(low))
+            lift = float(median_rows(low))
     return Plane(ctx.plane.normal, ctx.plane.d - max(lift, 0.0))
 
 
