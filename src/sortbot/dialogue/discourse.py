@@ -49,6 +49,8 @@ _KEYS = (
     "where_goes",
     "repair",
     "narrow",
+    "tag",
+    "pointed_goal",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -118,6 +120,11 @@ class Markers:
     narrow: tuple[str, ...] = ()
     #: the editing term said in place of none ("... just the fig": "..., sorry, the fig")
     repair_said: str = ""
+    #: question tags that close a remark ("they're green, aren't they.")
+    tags: tuple[str, ...] = ()
+    #: a destination pointing at a container said before the clause ("the tray— put the
+    #: cheese on it"): its last word stands for that container
+    pointed_goal: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -281,6 +288,8 @@ def markers(lang: str) -> Markers:
         lists["repair"],
         lists["narrow"],
         str((entry.get("repair") or [""])[0]),
+        lists["tag"],
+        lists["pointed_goal"],
     )
 
 
@@ -342,6 +351,32 @@ def _term_at(low: str, at: int, terms: Sequence[str]) -> int | None:
         if low.startswith(t, at) and not re.match(r"[\w']", low[at + len(t) : at + len(t) + 1]):
             return at + len(t)
     return None
+
+
+def after_tagged_remark(text: str, m: Markers) -> tuple[str, str] | None:
+    """The first sentence of ``text`` closed by a question tag ("oh, they're green, aren't
+    they.") and what follows it, when something does; None otherwise.
+
+    >>> after_tagged_remark("Oh, they're green, aren't they. Where are the figs?", markers("en"))
+    ("Oh, they're green, aren't they.", 'Where are the figs?')
+    >>> after_tagged_remark("Where are the figs, then?", markers("en")) is None
+    True
+    """
+    if not m.tags or not m.spaced:
+        return None
+    for end in _SENTENCE.finditer(text):
+        said = text[: end.start()].rstrip().lower()
+        rest = text[end.end() :].strip()
+        if not rest:
+            return None
+        for tag in m.tags:
+            if said.endswith(tag) and said[: -len(tag)].rstrip().endswith(","):
+                return text[: end.end()].strip(), rest
+    return None
+
+
+#: Where a sentence ends (a trailing pause is no end).
+_SENTENCE = re.compile(r"(?<!\.)[.!?](?!\.)\s+")
 
 
 @dataclass(frozen=True)

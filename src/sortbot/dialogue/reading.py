@@ -11,6 +11,7 @@ from sortbot.dialogue.core import SessionCore
 from sortbot.dialogue.discourse import (
     Exclusion,
     Markers,
+    after_tagged_remark,
     exclusion_readings,
     markers,
     repair_points,
@@ -26,6 +27,40 @@ from sortbot.reasoning.slots import about_destination
 
 class Reading(SessionCore):
     """Reading an utterance into the parse a turn acts on."""
+
+    def _without_remark(self, text: str, m: Markers) -> str:
+        """ "Oh, they're green, aren't they. Where are the guavas, then?": a remark closed by a
+        question tag asks the robot nothing; when a question or a request that names what it
+        is about follows it, that is what the user wants ("the pear's green, isn't it. Put
+        it in the box": "it" needs the remark, which stays)."""
+        found = after_tagged_remark(text, m)
+        if found is None:
+            return text
+        after = self._lp(found[1], self.vocab)
+        names = not after.obj.empty or after.ask_location is not None
+        return found[1] if names and (after.interrogative is not None or after.sort_cue) else text
+
+    def _goal_said_first(self, text: str, m: Markers) -> str:
+        """ "The white tray, please— put the big cheese on it": a container said first, then
+        a request whose destination points back at it ("on it", "in there"); the container
+        is that destination. The text with the container said in the pointer's place."""
+        found = m.find(text, m.pointed_goal)
+        brk = _FIRST_PAUSE.search(text)
+        if not found or brk is None or brk.end() > found[-1][0]:
+            return text
+        head, rest = text[: brk.start()].strip(), text[brk.end() :]
+        said = self._lp(head, self.vocab)
+        names = said.obj.named or said.dest.named
+        if said.sort_cue or said.interrogative is not None or said.unknown:
+            return text
+        if not names or not names <= self.vocab.containers:
+            return text
+        after = self._lp(rest, self.vocab)
+        if after.obj.empty or not after.dest.empty or after.interrogative is not None:
+            return text
+        s, e = found[-1]
+        start = s + text[s:e].rfind(" ") + 1 if " " in text[s:e] else s
+        return f"{text[brk.end() : start]}{head}{text[e:]}".strip()
 
     def _without_echo(self, text: str) -> str:
         """ "no plums? fine, a lemon then", "没有红的？那就拿绿的": a question that echoes the
@@ -98,7 +133,7 @@ class Reading(SessionCore):
                         term = point.term or m.repair_said
                         text = f"{keep}, {term}, {rest}"
                         break
-                if self._opens_clause(rest):
+                if self._opens_clause(rest, m):
                     first = rest.split()[0].lower()
                     again = [w.start() for w in re.finditer(r"\S+", withdrawn.lower())
                              if w.group().strip(",.!?") == first]  # fmt: skip
@@ -113,12 +148,14 @@ class Reading(SessionCore):
         tokens = self.language.analyse(text).tokens
         return any(t.pos in ("NOUN", "VERB", "ADJ", "NUM", "PRON") for t in tokens)
 
-    def _opens_clause(self, text: str) -> bool:
+    def _opens_clause(self, text: str, m: Markers) -> bool:
         """``text`` is a clause of its own: a question, or it starts with a verb, and it names
         what it is about ("the plantain, um, put it in the basket" goes on with what was said:
-        "it" is the plantain)."""
+        "it" is the plantain; so is "the bowl" in "the bowl, um, put the plum into it")."""
         said = self._lp(text, self.vocab)
         if said.obj.empty and said.ask_location is None:
+            return False
+        if said.sort_cue and said.dest.empty and m.says(text, m.pointed_goal):
             return False
         tokens = self.language.analyse(text).tokens
         if tokens and tokens[0].pos == "VERB":
@@ -331,6 +368,8 @@ def _last_said(text: str, excluded: str, main: Parse, markers: Markers) -> str |
 #: Where a question the user answers at once ends ("where should it go... the box?"):
 #: a question mark, a trailing pause, a comma
 _QUESTION_END = re.compile(r"[?？]|\.\.\.+|…|[,，;；]")
+#: The first pause of an utterance (a dash, a comma, a colon, a sentence's end).
+_FIRST_PAUSE = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,:;.!])\s*")
 _SENTENCE_END = re.compile(r"[.!?;。！？；](?!\.)\s*")
 #: Any punctuation that tells clauses apart (speech-to-text types none)
 _PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
