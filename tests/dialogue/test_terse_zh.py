@@ -3,9 +3,9 @@ measure word jieba glues to the colour or size after it still counts one (拿个
 a bare 这 / 那 before a noun points at one thing (那红杯子: which one?), while 那 opening a
 later clause or a bid is "then"; an exclusion said after the noun, to the end of the request
 or up to its verb (勺子除了黄的), leaves those out; "the one there" said with a measure word
-(那就桌上那只) answers a count the table cannot meet; 安排 sorts as 收拾 does, and 下 after
-the verb is 一下 shortened (收拾下), no place. Scene and
-sentences of our own."""
+(那就桌上那只) answers a count the table cannot meet; 同一个 right after a noun is "and one"
+(一个苹果同一个梨); 安排 sorts as 收拾 does, and 下 after the verb is 一下 shortened (收拾下),
+no place. Scene and sentences of our own (the pencils and the rest on ``DESK_ZH``)."""
 
 from __future__ import annotations
 
@@ -143,3 +143,63 @@ def test_arranging_sorts(session_zh: SessionFactory, shelf: SemanticMap, say: st
     assert first.act == "ask" and "不明白" not in first.text, first.text
     assert last.act == "confirm" and last.intention is not None, last.text
     assert last.intention.to == BOX
+
+
+@pytest.mark.parametrize(
+    ("say", "words"),
+    [
+        ("一个苹果同一个梨", ["一个", "苹果", "同", "一个", "梨"]),  # jieba: 同一个 "the same"
+        ("放进同一个盒子", ["放进", "同一个", "盒子"]),  # after a verb it is "the same"
+    ],
+)
+def test_and_one_after_a_noun_is_no_same(zh: ChineseLanguage, say: str, words: list[str]) -> None:
+    assert [t.text for t in zh.tokens(say)] == words
+
+
+@pytest.mark.parametrize(
+    ("lines", "objects", "to"),
+    [
+        (("拿一支红铅笔同一块橡皮", "托盘"), {1, 3}, 11),
+        (("红铅笔同一把黑剪刀放盒子里",), {1, 6}, 9),
+        (("一把尺子同一个胶水放进托盘",), {4, 7}, 11),
+    ],
+)
+def test_tong_before_a_count_joins_two_things(
+    session_zh: SessionFactory,
+    desk_zh: SemanticMap,
+    lines: tuple[str, ...],
+    objects: set[int],
+    to: int,
+) -> None:
+    """同 said between two counted things (on ``DESK_ZH``) is "and": both are moved, neither
+    is asked for twice (一支红铅笔 is one pencil, not a count of two)."""
+    confirmed(talk(session_zh, *lines, scene=desk_zh), objects, to)
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("绿勺子黄勺子都放盒子", {4, 5, 6}, BOX),  # green (both) and yellow
+        ("勺子 黄的绿的都放篮子里", {4, 5, 6}, BASKET),
+        ("大杯子小杯子都放盒子", {1, 2, 3}, BOX),
+    ],
+)
+def test_two_things_said_side_by_side_are_both_meant(
+    session_zh: SessionFactory, shelf: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    """Two descriptions of one kind said with no "and" (绿的蓝的都要): a second colour or size
+    is a second thing, never one that silently replaces the first."""
+    reply = talk(session_zh, say, scene=shelf)[0]
+    moved = {o for i in reply.intentions for o in i.objects}
+    assert reply.act == "confirm", reply.text
+    assert moved == objects and {i.to for i in reply.intentions} == {to}, reply.text
+
+
+def test_a_colour_after_a_pause_is_no_second_thing(
+    session_zh: SessionFactory, shelf: SemanticMap
+) -> None:
+    """绿勺子……黄的那个: said after a pause, the second colour is a repair, not a second thing
+    joined without "and" (that would be "one kind at a time, please")."""
+    reply = talk(session_zh, "绿勺子给我放篮子里……黄的那个", scene=shelf)[0]
+    assert reply.intentions == () or len(reply.intentions) == 1, reply.text
+    assert "分开说" not in reply.text, reply.text

@@ -74,7 +74,7 @@ class Commands(Turns):
             if two is not None:
                 out.extend(two)  # "put A in X but B in Y": two commands, not an exclusion
                 continue
-            joined = joined_by_and(piece, m)
+            joined = joined_by_and(piece, m, self._after_thing) or self._juxtaposed(piece)
             if joined is not None and self._joins_left_out(piece, joined[0], m):
                 out.append(piece)  # "everything except the kneepad and the puck": one task
                 continue
@@ -577,6 +577,44 @@ class Commands(Turns):
         said = [self._lp(t, self.vocab).obj for t in (left, right)]
         return len(names) > 1 and all(s.name in names for s in said)
 
+    def _juxtaposed(self, piece: str) -> tuple[int, int] | None:
+        """Where two descriptions of things are said side by side with no "and" (绿的蓝的都要,
+        绿试管蓝试管都放左边): a colour or a size right after a thing's name or 的 that
+        contradicts the one said before it, each side describing a thing of the same kind, is
+        a second thing, not a colour that replaces the first (the green tube was kept and the
+        blue one lost)."""
+        tokens = self.language.analyse(piece).tokens
+        at, starts, ends = 0, [], []
+        for t in tokens:
+            found = piece.find(t.text, at)
+            starts.append(found if found >= 0 else at)
+            at = found + len(t.text) if found >= 0 else at
+            ends.append(at)
+        for j in range(1, len(tokens)):
+            after = tokens[j - 1].pos == "NOUN" or tokens[j - 1].lemma == "的"
+            if tokens[j].pos != "ADJ" or not after or piece[ends[j - 1] : starts[j]].strip():
+                continue  # (a pause between them is a repair: 小口琴……红色那个)
+            cut = ends[j - 1]
+            left = self._lp(piece[:cut], self.vocab)
+            a, b = left.obj, self._lp(piece[cut:], self.vocab).obj
+            if a.empty or b.empty or not left.dest.empty:
+                continue
+            if a.named and b.named and not a.named & b.named:
+                continue
+            colors = a.color is not None and b.color is not None and a.color != b.color
+            sizes = a.size is not None and b.size is not None and a.size != b.size
+            if colors or sizes:
+                return cut, cut
+        return None
+
+    def _after_thing(self, before: str) -> bool:
+        """``before`` ends with the name of a thing (一个苹果|同一个梨), not a verb or a marker
+        (放进|同一个盒子)."""
+        tokens = self.language.analyse(before).tokens
+        if not tokens or tokens[-1].pos != "NOUN":
+            return False
+        return bool(self._lp(tokens[-1].text, self.vocab).obj.named)
+
     def _narrowed(self, piece: str, m: Markers) -> list[str] | None:
         """ "The cookies and the chocolate, but only the small cookies", 饼干和巧克力，不过只要
         小的饼干: a restriction (marker ``restrict``) that names one kind of two joined by
@@ -587,7 +625,7 @@ class Commands(Turns):
             return None
         body, narrowing = piece[: said[-1]].strip(" ,，"), piece[said[-1] :]
         kinds = self._lp(narrowing, self.vocab).obj.named
-        joined = joined_by_and(body, m)
+        joined = joined_by_and(body, m, self._after_thing)
         if not kinds or joined is None:
             return None
         left, right = body[: joined[0]].strip(" ,，"), body[joined[1] :].strip(" ,，")

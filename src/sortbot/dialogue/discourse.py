@@ -10,7 +10,7 @@ usual, so this module never reads slots itself.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from functools import cache
 
@@ -544,18 +544,26 @@ def _breaks(text: str) -> list[tuple[int, int]]:
     return [(mm.start(), mm.end()) for mm in re.finditer(r"[,;，；]\s*(?:and\s+)?", text)]
 
 
-def joined_by_and(text: str, m: Markers) -> tuple[int, int] | None:
+def joined_by_and(
+    text: str, m: Markers, after_thing: Callable[[str], bool] | None = None
+) -> tuple[int, int] | None:
     """Where an "and" joins two phrases inside one piece (not at its start); a marker inside
-    a word that is no "and" (放进同一个盒子: "the same") joins nothing.
+    a word that is no "and" (放进同一个盒子: "the same") joins nothing, unless it opens that
+    word right after a thing (``after_thing`` of the text before it: 一个苹果同一个梨, an apple
+    and a pear; the same is said of what follows a verb, 放进同一个盒子).
 
     >>> joined_by_and("把苹果同梨放进盒子", markers("zh"))
     (3, 4)
     >>> joined_by_and("把苹果放进同一个盒子", markers("zh")) is None
     True
+    >>> joined_by_and("一个苹果同一个梨", markers("zh"), lambda before: before.endswith("果"))
+    (4, 5)
     """
     words = m.find(text, m.and_not)
     for s, e in m.find(text, m.ands):
-        if any(ws <= s and e <= we for ws, we in words):
+        inside = [(ws, we) for ws, we in words if ws <= s and e <= we]
+        opens = bool(inside) and all(ws == s for ws, _ in inside)
+        if inside and not (opens and after_thing is not None and after_thing(text[:s])):
             continue
         if text[:s].strip() and text[e:].strip():
             return s, e

@@ -151,7 +151,8 @@ class Tagger:
     def tokens(self, text: str) -> tuple[Token, ...]:
         """All tokens of ``text`` (punctuation included, whitespace dropped)."""
         out: list[Token] = []
-        words = self._measures_apart(self._with_erhua(self._segmenter.cut(normalise(text))))
+        words = self._with_erhua(self._segmenter.cut(normalise(text)))
+        words = self._and_one_apart(self._measures_apart(words))
         for word, tag in self._split_guesses(words):
             if not word.strip():
                 continue
@@ -198,6 +199,21 @@ class Tagger:
             )
             if glued and (word not in self._tags or (bool(out) and self._verb(*out[-1]))):
                 out += [(head, self._tags.get(head)), (rest, self._tags.get(rest))]
+            else:
+                out.append((word, tag))
+        return out
+
+    def _and_one_apart(self, words: list[tuple[str, str | None]]) -> list[tuple[str, str | None]]:
+        """jieba's 同一(个) "the same" right after a noun is "and" and a count (一个苹果同一个梨:
+        an apple and a pear); after a verb it stays "the same" (放进同一个盒子)."""
+        out: list[tuple[str, str | None]] = []
+        for word, tag in words:
+            head, rest = word[:1], word[1:]
+            same = tag == "b" and head in self._lists.conjunctions and rest[:1] == "一"
+            before = out[-1] if out else None
+            noun = before is not None and (self._tags.get(before[0]) or before[1] or "")[:1] == "n"
+            if same and noun:
+                out += [(head, "c"), (rest, self._tags.get(rest) or "m")]
             else:
                 out.append((word, tag))
         return out
