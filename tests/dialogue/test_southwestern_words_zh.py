@@ -64,6 +64,22 @@ def test_voice_typed_southwestern_requests(
     confirmed(talk(session_zh, *lines, scene=desk), moved, to)
 
 
+@pytest.mark.parametrize("answer", ["黄色的 远一点那支", "黄的，靠后的那支"])
+def test_a_description_said_in_two_breaths_is_one_thing(
+    session_zh: SessionFactory, desk: SemanticMap, answer: str
+) -> None:
+    # asked which pencil: colour, then after a pause the place, no destination
+    confirmed(talk(session_zh, "那支铅笔放到盒子里", answer, scene=desk), {4}, 5)
+
+
+def test_a_container_described_in_two_breaths(
+    session_zh: SessionFactory, desk: SemanticMap
+) -> None:
+    # asked which container on the right: the same two breaths name the grey tray
+    replies = talk(session_zh, "红本子放到右边那个", "灰色的 前面那个", scene=desk)
+    confirmed(replies, {1}, 7)
+
+
 @pytest.mark.parametrize(
     "say", ["红本子放盒子里 蓝本子放篮子里", "红本子放盒子里 然后蓝本子放篮子里 要得"]
 )

@@ -222,6 +222,8 @@ def fill(
     unknown += [t.text for t, lab in zip(tokens, labels, strict=True)
                 if lab.label is L.NUM and lab.quantity == "vague" and not lab.negated]  # fmt: skip
     obj, dest = _mention(roles["obj"], vocab), _mention(roles["dest"], vocab)
+    if not (sort_cue or asking) and _apposed_place(roles):
+        dest = obj = _mention(roles["obj"], vocab)  # 红色的，靠左边那个: as was asked
     lone = _lone_place(roles)
     if lone is not None:
         obj = dest  # 前面那个 said alone: the object or the container, as was asked
@@ -539,6 +541,26 @@ def _lone_place(roles: dict[Role, list[_Phrase]]) -> _Phrase | None:
     if ph.ctx is None and places and ph.nominal and not ph.post:
         return ph
     return None
+
+
+def _apposed_place(roles: dict[Role, list[_Phrase]]) -> bool:
+    """红色的，靠左边那个 / 小的 靠后的那个: a description with no noun, then, after a pause, a
+    place-only phrase with 那个/的 and no verb about either: one thing described twice (the
+    one said apart is no destination), an object or a container alike. Moves the place into
+    the object phrases; False when the words are no such pair."""
+    objs, dests = roles["obj"], roles["dest"]
+    if not objs or len(dests) != 1 or roles["ask"]:
+        return False
+    (ph,) = dests
+    places = ph.ref is None and bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
+    unnamed = all(o.ref is None and o.ctx is None and o.attrs for o in objs)
+    if not (places and unnamed and ph.ctx is None and ph.nominal and not ph.post):
+        return False
+    if any(a.kind == "location" for o in objs for a in o.attrs):
+        return False
+    objs.append(ph)
+    dests.clear()
+    return True
 
 
 def _topic_place(roles: dict[Role, list[_Phrase]]) -> None:
