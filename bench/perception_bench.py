@@ -4,8 +4,9 @@ PCL, in the same run; and the first frame of a fresh process next to the warm on
 
 Kinds (``sortbot.sim.scene_kinds``): random, crowded (14-16 objects), containers (objects lying
 in them), edge (cut by the image border), angled (elongated objects at any yaw), sizes (each
-class at its smallest or largest size), lookalike (classes sharing a mesh side by side).
-Targets (issue 15): >= 99.5 % fully right (name, colour, size within 10 %) on every kind, none
+class at its smallest or largest size), lookalike (classes sharing a mesh side by side), lying
+(objects in any of their resting poses), beyond (each class at a size beyond its bands, as far
+as it is supported). Targets (issue 15): >= 99.5 % fully right (name, colour, size within 10 %) on every kind, none
 invented, median position error <= 3 mm; warm frame <= 100 ms and a fresh process's first frame
 <= 250 ms on 2 cores, faster than PCL. An object cut by the image border counts as right when
 it is named, or reported as an unidentified object at its place when too little of it is seen.

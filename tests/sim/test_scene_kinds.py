@@ -40,6 +40,13 @@ def test_kinds_hold_what_they_name() -> None:
         bands = OBJECT_CLASSES[o.name].sizes.values()
         if OBJECT_CLASSES[o.name].container is None:
             assert o.size in (min(r[0] for r in bands), max(r[1] for r in bands))
+    beyond = [o for o in scene_of_kind("beyond", 4) if OBJECT_CLASSES[o.name].container is None]
+    assert len(beyond) >= 5
+    for o in beyond:
+        cls = OBJECT_CLASSES[o.name]
+        lo, hi = cls.supported
+        in_band = any(a < o.size < b for a, b in cls.sizes.values())
+        assert lo <= o.size <= hi and not in_band, o
     pairs = {frozenset(p) for p in LOOKALIKE}
     names = {o.name for o in scene_of_kind("lookalike", 2)}
     assert any(p <= names for p in pairs)

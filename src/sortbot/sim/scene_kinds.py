@@ -9,6 +9,8 @@ per seed, each built on :func:`~sortbot.sim.random_scene.random_scene`'s two con
 - ``edge``: 2-4 objects the image border cuts (30-70 % of their width in view), beside others.
 - ``angled``: the elongated classes at any yaw, touching often.
 - ``sizes``: every class at the smallest or largest size it comes in.
+- ``beyond``: every class at a size beyond those it comes in, below its smallest or above its
+  largest, as far as it is supported (``ObjectClass.supported``: a 6.5 cm cup, a 7 cm can).
 - ``lookalike``: pairs of classes that share a mesh (tomato/apple, peach/apple, lemon/mango ...)
   side by side, in a colour both have when there is one.
 - ``lying``: objects in any of their stable resting poses (``sortbot.sim.rest``: a pear or a
@@ -36,7 +38,7 @@ from sortbot.workcell.layout import KINECT_MOUNT
 from sortbot.workcell.objects import OBJECT_CLASSES, ObjectClass
 
 SceneKind = Literal[
-    "random", "crowded", "containers", "edge", "angled", "sizes", "lookalike", "lying"
+    "random", "crowded", "containers", "edge", "angled", "sizes", "lookalike", "lying", "beyond"
 ]
 SCENE_KINDS: tuple[SceneKind, ...] = get_args(SceneKind)
 
@@ -132,6 +134,15 @@ def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> Sem
             lo = min(r[0] for r in cls.sizes.values())
             hi = max(r[1] for r in cls.sizes.values())
             put(cls, str(rng.choice(sorted(cls.colors))), lo if rng.random() < 0.5 else hi)
+    elif kind == "beyond":
+        for name in rng.choice(LOOSE, size=int(rng.integers(5, 8)), replace=False):
+            cls = OBJECT_CLASSES[str(name)]
+            below, above = cls.supported
+            lo = min(r[0] for r in cls.sizes.values())
+            hi = max(r[1] for r in cls.sizes.values())
+            band = (below, lo) if rng.random() < 0.5 else (hi, above)
+            size = round(float(rng.uniform(*band)), 3)
+            put(cls, str(rng.choice(sorted(cls.colors))), size)
     elif kind == "lookalike":
         for k in rng.choice(len(LOOKALIKE), size=int(rng.integers(2, 4)), replace=False):
             a, b = (OBJECT_CLASSES[n] for n in LOOKALIKE[int(k)])

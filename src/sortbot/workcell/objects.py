@@ -68,10 +68,46 @@ class ObjectClass:
                 f"no {color!r} {self.name} in the simulator (colours: {known})"
             ) from None
 
+    @property
+    def supported(self) -> tuple[float, float]:
+        """The sizes it is supported at (``supported_sizes``: its bands and beyond)."""
+        lo = min(b[0] for b in self.sizes.values())
+        hi = max(b[1] for b in self.sizes.values())
+        return supported_sizes(lo, hi, self.container is not None)
+
     def geometry(self, size: float) -> Geometry:
         if not 0.005 <= size <= 1.0:
             raise WorkcellError(f"{self.name}: size {size} m is outside 0.005-1.0 m")
         return _geometry(self, round(size, 6))
+
+
+#: How far beyond the sizes a class comes in by default (its ``sizes``, the bands random scenes
+#: draw from) it is supported, as a ratio either way: the world builds any class at any size,
+#: and tables hold 6.5 cm cups, 7 cm cans and 9.5 cm tomatoes. The bench's ``beyond`` kind puts
+#: objects there (the model database is built at the bands only: docs/perception.md, Supported
+#: sizes).
+SIZE_REACH = 1.4
+#: Loose objects are supported below this size and containers from it (m): perception takes a
+#: model this large for a container (described coarser, holding what lies in it).
+CONTAINER_FROM = 0.22
+
+
+def supported_sizes(lo: float, hi: float, container: bool) -> tuple[float, float]:
+    """The sizes (m) a class whose bands run from ``lo`` to ``hi`` is supported at: ``lo /
+    SIZE_REACH`` to ``hi * SIZE_REACH`` (to the millimetre), a loose object's below
+    ``CONTAINER_FROM``, a container's from it.
+
+    >>> supported_sizes(0.08, 0.105, False)
+    (0.057, 0.147)
+    >>> supported_sizes(0.11, 0.2, False)
+    (0.079, 0.219)
+    >>> supported_sizes(0.24, 0.3, True)
+    (0.22, 0.42)
+    """
+    below, above = round(lo / SIZE_REACH, 3), round(hi * SIZE_REACH, 3)
+    if container:
+        return max(below, CONTAINER_FROM), above
+    return below, min(above, round(CONTAINER_FROM - 0.001, 3))
 
 
 def _box_of_wood(size: float, spec: Container) -> Geometry:
