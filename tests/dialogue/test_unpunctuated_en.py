@@ -139,3 +139,28 @@ def test_clipped_and_filled_requests(
     (reply,) = talk(session_en, say, scene=garden)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == moved, reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "put the blue glove in the tray put the yellow sponge in the bucket",
+        "the blue glove in the tray the yellow sponge in the bucket",
+        "move the blue glove to the tray okay now the yellow sponge goes in the bucket",
+    ],
+)
+def test_run_on_commands_are_told_apart(
+    session_en: SessionFactory, garden: SemanticMap, say: str
+) -> None:
+    """Two whole commands typed with no punctuation are two commands, in order."""
+    (reply,) = talk(session_en, say, scene=garden)
+    assert reply.act == "confirm", reply.text
+    assert [(i.objects, i.to) for i in reply.intentions] == [((4,), TRAY), ((2,), BUCKET)]
+
+
+def test_a_place_after_a_command_is_no_second_command(
+    session_en: SessionFactory, garden: SemanticMap
+) -> None:
+    """ "... in the bucket the yellow one": an afterthought, not a command of its own."""
+    (reply,) = talk(session_en, "put the sponge in the bucket the yellow one", scene=garden)
+    assert [(i.objects, i.to) for i in reply.intentions] == [((2,), BUCKET)], reply.text

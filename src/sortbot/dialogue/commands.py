@@ -37,7 +37,7 @@ class Commands(Turns):
         the robot cannot take as one request (it says which part, and does nothing)."""
         beside: str | None = None
         pieces: list[str] = []
-        for piece in split_commands(text, m):
+        for piece in split_commands(self._run_on(text, m), m):
             excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
             # "…，不过只要红的": a contrast that narrows what came before, no command of its own
             excepting = excepting or any(s == 0 for s, _ in m.find(piece, m.restrict))
@@ -537,6 +537,30 @@ class Commands(Turns):
         s, e = said[0]
         return f"{left} {gapped[s:e]}" if m.spaced else left + gapped[s:e]
 
+    def _run_on(self, text: str, m: Markers) -> str:
+        """ "put the blue glove in the tray put the yellow sponge in the bucket", "the mug in
+        the bin the pen in the tray": commands run on with no punctuation (speech-to-text),
+        told apart where the words so far make a whole command (an object and where it goes)
+        ending on a noun, and the rest makes one too, opening with an article, a number, a verb
+        or an interjection ("okay now …"); a clause break is put there. Where an "and" or "then"
+        joins them, or any punctuation is typed, the text stays as it is (those are read as
+        they are)."""
+        if not m.spaced or _PUNCTUATION.search(text):
+            return text
+        words = text.split()
+        for k in range(2, len(words) - 1):
+            left, right = " ".join(words[:k]), " ".join(words[k:])
+            if m.opens_with(right, m.ands) or m.opens_with(right, m.then):
+                continue
+            ends, starts = self.language.analyse(left).tokens, self.language.analyse(right).tokens
+            if not ends or not starts or ends[-1].pos != "NOUN":
+                continue
+            if starts[0].pos not in ("DET", "VERB", "NUM", "INTJ"):
+                continue  # "to the front | tray but …", "on the far | right into …": one phrase
+            if self._is_command(left, whole=True) and self._is_command(right, whole=True):
+                return f"{left}, {self._run_on(right, m)}"
+        return text
+
     def _is_command(self, text: str, whole: bool = False) -> bool:
         """A piece that is a command of its own: a sorting verb with an object, or an object
         with a destination (``whole``: the object and the destination both said)."""
@@ -712,3 +736,7 @@ def _gaps(spans: list[tuple[int, int]], end: int) -> list[tuple[int, int]]:
         at = e
     out.append((at, end))
     return out
+
+
+#: Any punctuation that tells clauses apart (speech-to-text types none)
+_PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
