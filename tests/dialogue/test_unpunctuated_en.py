@@ -164,3 +164,22 @@ def test_a_place_after_a_command_is_no_second_command(
     """ "... in the bucket the yellow one": an afterthought, not a command of its own."""
     (reply,) = talk(session_en, "put the sponge in the bucket the yellow one", scene=garden)
     assert [(i.objects, i.to) for i in reply.intentions] == [((2,), BUCKET)], reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("the blew glove can go in the bucket", ({4}, {BUCKET})),
+        ("move the wight glove to the tray", ({5}, {TRAY})),
+        ("put to sponges in the bucket", ({1, 2}, {BUCKET})),
+        ("put the green sponge to the tray", ({1}, {TRAY})),
+    ],
+)
+def test_a_homophone_is_read_where_only_it_fits(
+    session_en: SessionFactory, garden: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    """A colour typed as its homophone between the article and the noun, a number between a
+    verb of putting and a plural noun; "to" before a place is still "to"."""
+    (reply,) = talk(session_en, say, scene=garden)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == moved, reply.text

@@ -166,9 +166,39 @@ class EnglishLanguage:
             for t in tokenize(text, self.words.contractions, self.words.suffixes)
         )
         infos = [self._word_info(t.norm) for t in raw]
+        raw, infos = self._homophones(raw, infos)
         ws = tag(raw, infos, self.words, names, self._reported(raw, infos, names))
         cues = read_cues(ws, self.words, self.is_sort_verb)
         return ws, sentence(text, ws, cues.interrogative_at), cues
+
+    def _homophones(
+        self, raw: tuple[RawToken, ...], infos: list[Info]
+    ) -> tuple[tuple[RawToken, ...], list[Info]]:
+        """A word speech-to-text typed for another that sounds the same (en.json homophones)
+        is that word where only it fits: a colour between an article or a number and the
+        noun ("the blew glove", "the read brush"), a number between a verb of putting and a
+        plural noun ("put to sponges in the bucket", "grab for pens")."""
+        table = self.words.homophones
+        out, found = list(raw), list(infos)
+        for i, t in enumerate(raw):
+            meant = table.get(t.norm)
+            if meant is None or i == 0 or i + 1 >= len(raw):
+                continue
+            before, after = infos[i - 1], infos[i + 1]
+            noun_next = after.nounish and not after.closed and not after.modifier
+            if self.lexicon.lookup(meant, "en", "colors"):
+                fits = noun_next and (bool(before.closed & {"DET"}) or before.number is not None)
+            else:
+                verb = before.lemmas.get("v")
+                putting = verb in self.words.put_verbs or verb in self.words.sort_verbs
+                plural = after.lemmas.get("n") not in (None, raw[i + 1].norm)
+                fits = (
+                    putting and noun_next and plural and self.words.numbers.get(meant) is not None
+                )
+            if fits:
+                out[i] = RawToken(meant, meant)
+                found[i] = self._word_info(meant)
+        return tuple(out), found
 
     def _reported(
         self, raw: tuple[RawToken, ...], infos: list[Info], names: frozenset[str]

@@ -139,6 +139,8 @@ class EnglishWords:
     subject_pronouns: frozenset[str]
     #: "Mummy says …", "my son wants …": a person's words passed on (verb lemmas)
     reporting_verbs: frozenset[str]
+    #: a word speech-to-text types for another that sounds the same ("blew": "blue")
+    homophones: Mapping[str, str]
     platform_words: frozenset[str]
     platform_synsets: tuple[str, ...]  # a noun whose first sense is one names the platform
 
@@ -237,6 +239,7 @@ def _build(
         neutral=words("neutral_words"),
         subject_pronouns=words("subject_pronouns"),
         reporting_verbs=words("reporting_verbs"),
+        homophones={k: str(v) for k, v in raw["homophones"].items() if not k.startswith("_")},
         platform_words=words("platform_words"),
         platform_synsets=tuple(_strings(raw["platform_synsets"]["synsets"])),
     )
