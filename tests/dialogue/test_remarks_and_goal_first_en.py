@@ -4,6 +4,8 @@
   nothing: the question or request said after it, naming what it is about, is what the user
   wants. When that request needs the remark ("…, isn't it. Put it in the box": "it"), the
   remark stays.
+- A denial that echoes the robot's complaint ("there is no green bowl" - "hm, no green one.
+  the white bowl then") answers it; it leaves nothing out of the request.
 - A container said first, then a request whose destination points back at it ("the crate,
   please— put the lemon in it", "That bowl: the plums go in there") is the destination; a
   thing said first ("the lemon— put it in the crate") is still the object.
@@ -92,5 +94,34 @@ def test_a_container_said_first_is_where_the_request_points(
     session_en: SessionFactory, crates: SemanticMap, say: str, moved: tuple[set[int], set[int]]
 ) -> None:
     (reply,) = talk(session_en, say, scene=crates)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == moved, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "answer", "moved"),
+    [
+        ("put the red plum in the green bowl", "ah, no green one. the white one then",
+         ({4}, {BOWL})),
+        ("all the lemons but the one on the left, in the green crate",
+         "oh right, no green crate, the brown one please", ({2}, {CRATE})),
+        ("every plum except the purple one into the black bowl", "hmm no black bowl... the white"
+         " bowl", ({4}, {BOWL})),
+        ("every plum but the purple one, in the green one", "hm, no green one. the white bowl"
+         " then", ({4}, {BOWL})),
+    ],
+)  # fmt: skip
+def test_a_denial_that_echoes_the_complaint_keeps_the_request(
+    session_en: SessionFactory,
+    crates: SemanticMap,
+    say: str,
+    answer: str,
+    moved: tuple[set[int], set[int]],
+) -> None:
+    """ "There is no green bowl" - "ah, no green one. the white one then": the denial echoes
+    what the robot said is missing; it leaves nothing out of the request (its exclusion
+    stays), and what follows it answers."""
+    complaint, reply = talk(session_en, say, answer, scene=crates)
+    assert complaint.act == "mismatch", complaint.text
     assert reply.act == "confirm", reply.text
     assert moves(reply) == moved, reply.text

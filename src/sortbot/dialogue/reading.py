@@ -62,6 +62,34 @@ class Reading(SessionCore):
         start = s + text[s:e].rfind(" ") + 1 if " " in text[s:e] else s
         return f"{text[brk.end() : start]}{head}{text[e:]}".strip()
 
+    def _without_echoed_absence(self, text: str) -> str:
+        """ "There is no yellow basket" - "hm, no yellow one. the white basket then": a first
+        clause that only denies what the robot just said the table lacks (every attribute it
+        says is one the complaint was about) echoes the complaint; what follows it is the
+        answer. A denial of anything else ("not the blue one. the rest") stays."""
+        pending = self._pending
+        if pending is None or self._last_act != "mismatch":
+            return text
+        for cut in _ECHO_END.finditer(text):
+            head, rest = text[: cut.start()], text[cut.end() :].strip()
+            said = self._lp(head, self.vocab)
+            if said.exclude is not None or not (said.obj.empty and said.dest.empty):
+                break  # ("hm, no yellow one": the filler alone denies nothing yet)
+        else:
+            return text
+        denied = said.exclude
+        if denied is None or not said.obj.empty or not said.dest.empty or not rest:
+            return text
+        if denied.location is not None or denied.row is not None or denied.near is not None:
+            return text
+        d = pending.desire
+        complained = d.dest if all(about_destination(s) for s in self._asked) else d.obj
+        told = [(a, b) for a, b in ((denied.color, complained.color), (denied.size, complained.size),
+                (denied.name, complained.name)) if a is not None]  # fmt: skip
+        if not told or any(a != b for a, b in told) or not has_content(self._lp(rest, self.vocab)):
+            return text
+        return rest
+
     def _without_echo(self, text: str) -> str:
         """ "no plums? fine, a lemon then", "没有红的？那就拿绿的": a question that echoes the
         robot's words and is followed by more is no request: what follows is. A request put as
@@ -368,6 +396,8 @@ def _last_said(text: str, excluded: str, main: Parse, markers: Markers) -> str |
 #: Where a question the user answers at once ends ("where should it go... the box?"):
 #: a question mark, a trailing pause, a comma
 _QUESTION_END = re.compile(r"[?？]|\.\.\.+|…|[,，;；]")
+#: Where an echoed clause ends (a sentence's end, a comma).
+_ECHO_END = re.compile(r"[.!;,]\s*")
 #: The first pause of an utterance (a dash, a comma, a colon, a sentence's end).
 _FIRST_PAUSE = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,:;.!])\s*")
 _SENTENCE_END = re.compile(r"[.!?;。！？；](?!\.)\s*")

@@ -89,7 +89,7 @@ class Session(Confirmation, Again, Commands):
             return Reply(
                 self.book.say("not_understood_word", word=word, part=part), "ask", self._asked
             )
-        text = self._without_echo(self._without_remark(text, m))
+        text = self._without_echo(self._without_remark(self._without_echoed_absence(text), m))
         text = self._goal_said_first(text, m)  # "the tray— put the cheese on it"
         answered = self._answered_at_once(text, m)
         if isinstance(answered, Reply):
