@@ -736,3 +736,32 @@ def test_a_rejected_attribute_is_withdrawn(
     asked, told = talk(session_en, "Where is the green mug?", answer, scene=pantry, learn=False)
     assert asked.act == "mismatch"
     assert told.act == "inform" and told.answer == {"objects": [4]}, told.text
+
+
+_FRUIT_BOX = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="apple" color="red" shape="sphere" x="0.40" y="0.10" z="0.67" size="0.09"/>
+  <object id="2" name="apple" color="green" shape="sphere" x="0.50" y="0.00" z="0.66" size="0.065"/>
+  <object id="3" name="pear" color="yellow" shape="sphere" x="0.40" y="-0.10" z="0.67" size="0.09"/>
+  <object id="6" name="basket" color="brown" shape="box" x="0.42" y="0.40" z="0.65" size="0.30"/>
+  <object id="7" name="box" color="white" shape="box" x="0.42" y="-0.40" z="0.65" size="0.30"/>
+</semantic_map>
+"""
+
+
+def test_a_missing_place_replaced_holds_for_both_joined_parts(
+    session_en: SessionFactory,
+) -> None:
+    """ "the red apple and the yellow pear in the bin" - "no bin? then the basket": both go
+    there (the second part no longer complains about the bin again)."""
+    from sortbot.scene import parse_map
+
+    replies = talk(
+        session_en,
+        "put the red apple and the yellow pear in the bin",
+        "no bin? then the basket",
+        scene=parse_map(_FRUIT_BOX),
+    )
+    assert replies[-1].act == "confirm", [r.text for r in replies]
+    assert {i.to for i in replies[-1].intentions} == {6}, replies[-1].text
+    assert {o for i in replies[-1].intentions for o in i.objects} == {1, 3}

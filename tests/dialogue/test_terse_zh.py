@@ -203,3 +203,34 @@ def test_a_colour_after_a_pause_is_no_second_thing(
     reply = talk(session_zh, "绿勺子给我放篮子里……黄的那个", scene=shelf)[0]
     assert reply.intentions == () or len(reply.intentions) == 1, reply.text
     assert "分开说" not in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    "lines",
+    [
+        ("红杯子和蓝杯子都放桶里", "没有桶？那篮子"),
+        ("绿勺子黄勺子都放桶里", "没桶啊，那就篮子吧"),
+    ],
+)
+def test_a_missing_place_replaced_holds_for_every_part(
+    session_zh: SessionFactory, shelf: SemanticMap, lines: tuple[str, ...]
+) -> None:
+    """Two things joined for one place the table lacks: the substitute the user names after
+    the complaint is where both go, not only the first (the second complained again)."""
+    replies = talk(session_zh, *lines, scene=shelf)
+    assert replies[-1].act == "confirm", [r.text for r in replies]
+    assert {i.to for i in replies[-1].intentions} == {BASKET}, replies[-1].text
+    assert (
+        len(replies[-1].intentions) >= 1
+        and len({o for i in replies[-1].intentions for o in i.objects}) >= 2
+    )
+
+
+def test_another_missing_place_is_still_discussed(
+    session_zh: SessionFactory, shelf: SemanticMap
+) -> None:
+    """A later part's own missing place (放柜子里) is not taken for the one replaced."""
+    replies = talk(session_zh, "大杯子放桶里，蓝杯子放柜子里", "没有桶？那篮子", scene=shelf)
+    assert replies[-1].act != "confirm" or BASKET not in {
+        i.to for i in replies[-1].intentions if 3 in i.objects
+    }, replies[-1].text

@@ -100,6 +100,20 @@ def same_destination(parse: Parse, before: Desire) -> Parse:
     return replace(parse, dest=before.dest, sort_cue=True)
 
 
+def replaced_destination(parse: Parse, said: Mention, before: Desire) -> Parse:
+    """ "The cup and the bowl into the bin" - "no bin? the basket then": a later part that
+    names the container the table lacks which the part before named (``said``; or said
+    nothing, taking this part's place: 杯子和碗都放桶里) and the user replaced goes where that
+    part went; another missing container is discussed in its turn."""
+    missing = parse.dest.unknown_name
+    same = said.empty or missing == said.unknown_name
+    if missing is None or not same or before.dest.empty:
+        return parse
+    if parse.dest.name or parse.dest.names:
+        return parse
+    return replace(parse, dest=before.dest)
+
+
 def fragment(parse: Parse) -> bool:
     """A phrase with no verb: it answers what was just asked rather than starting a command."""
     return not any(t.pos == "VERB" for t in parse.sentence.tokens)

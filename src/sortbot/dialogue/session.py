@@ -110,7 +110,7 @@ class Session(Confirmation, Again, Commands):
                 return split
             pieces = split.commands
             if len(pieces) > 1:
-                text, self.plan = pieces[0], Plan((), pieces[1:], split.beside)
+                text, self.plan = pieces[0], Plan((), pieces[1:], split.beside, current=pieces[0])
             elif not isinstance(self.state, Discussing):
                 self._drop_plan()  # a new request: an old plan is gone
         parse = self._parse(text, m)

@@ -93,6 +93,10 @@ class Plan:
     #: bandages" - "how many plasters?" - "all four", with two of each): the parts still to
     #: come whose number was not said take all of theirs
     all_of_each: bool = False
+    #: the text of the part being discussed ("the cup and the bowl into the bin": "the cup
+    #: into the bin"), so a place it names that the table lacks, once replaced ("no bin? the
+    #: basket then"), is replaced for the parts after it that name that place too
+    current: str | None = None
 
 
 State = Idle | Discussing | Confirming | AwaitingWorld

@@ -19,6 +19,7 @@ from sortbot.dialogue.rules import (
     off_topic,
     one_for,
     only_number,
+    replaced_destination,
     row_is_the_objects,
     same_destination,
     where_number,
@@ -525,13 +526,19 @@ class Turns(Reading, CaseCycle):
             if plan.queue:
                 # several commands: this one is ready, the next is discussed before anything moves
                 self.plan = replace(
-                    plan, ready=(*plan.ready, (intention, outcome)), queue=plan.queue[1:]
+                    plan,
+                    ready=(*plan.ready, (intention, outcome)),
+                    queue=plan.queue[1:],
+                    current=plan.queue[0],
                 )
                 self.state = Idle()
                 nxt = self._parse(plan.queue[0], markers(self.language.code))
                 if plan.all_of_each and nxt.qty is None:
                     nxt = replace(nxt, qty="all")  # "all four": all of this part too
                 nxt = same_destination(one_for(nxt, outcome.desire.obj), outcome.desire)
+                said = self._lp(plan.current, self.vocab).dest if plan.current else None
+                if said is not None:
+                    nxt = replaced_destination(nxt, said, outcome.desire)
                 return self._on_utterance(nxt)
             if plan.ready:
                 tasks = [self.render.task(a, self.belief) for _, a in plan.ready]
