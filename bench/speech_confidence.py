@@ -30,6 +30,7 @@ from sortbot.eval.episodes import read_episodes
 from sortbot.speech.audio import Audio
 from sortbot.speech.corpus import tokenize
 from sortbot.speech.ngram import fit
+from sortbot.speech.recognizer import Recognition
 from sortbot.speech.synth import speak
 from sortbot.speech.voice import CONFIDENCE_MIN, FIT_MIN
 
@@ -66,6 +67,11 @@ def _noise(rng: np.random.Generator, kind: str) -> np.ndarray:
     return np.asarray(rng.uniform(0.05, 0.4) * x, np.float32)
 
 
+def _item(kind: str, split: str, words: int, r: Recognition, f: float, f0: float) -> Item:
+    """One scored recognition: what the recogniser heard (r) and its two fits."""
+    return Item(kind, split, words, r.confidence, f, r.path_posterior, f0, bool(r.overlong))
+
+
 def collect(n: int) -> list[Item]:
     sb._init()
     episodes, _ = read_episodes(sb.EPISODES / "en.jsonl")
@@ -81,9 +87,7 @@ def collect(n: int) -> list[Item]:
             split = "dev" if i % 2 == 0 else "held"
             f = rec.fit(r.words, u.expect)
             f0 = fit(rec.model_for(rec.expectation(u.expect)), r.words)
-            items.append(
-                Item(kind, split, len(ref), r.confidence, f, r.path_posterior, f0, bool(r.overlong))
-            )
+            items.append(_item(kind, split, len(ref), r, f, f0))
     scenes = sorted({u.scene for u in utts})
     for split, texts in (("dev", sb.OUT_OF_DOMAIN), ("held", sb.OUT_OF_DOMAIN_HELD)):
         for voice in OOD_VOICES:
@@ -92,18 +96,7 @@ def collect(n: int) -> list[Item]:
                 rec = sb._recognizer(scenes[j % len(scenes)])
                 r = rec.recognize(speak(synth, text))
                 f, f0 = rec.fit(r.words), fit(rec.lm, r.words)
-                items.append(
-                    Item(
-                        "ood",
-                        split,
-                        len(r.words),
-                        r.confidence,
-                        f,
-                        r.path_posterior,
-                        f0,
-                        bool(r.overlong),
-                    )
-                )
+                items.append(_item("ood", split, len(r.words), r, f, f0))
     for split, seed in (("dev", 0), ("held", 1)):
         rng = np.random.default_rng(seed)
         for k in range(30):
@@ -111,18 +104,7 @@ def collect(n: int) -> list[Item]:
             rec = sb._recognizer(scenes[k % len(scenes)])
             r = rec.recognize(Audio(x))
             f, f0 = rec.fit(r.words), fit(rec.lm, r.words)
-            items.append(
-                Item(
-                    "noise",
-                    split,
-                    len(r.words),
-                    r.confidence,
-                    f,
-                    r.path_posterior,
-                    f0,
-                    bool(r.overlong),
-                )
-            )
+            items.append(_item("noise", split, len(r.words), r, f, f0))
     return items
 
 
