@@ -72,3 +72,29 @@ def test_a_person_after_a_preposition_is_said_back(
     """ "next to the nanny": a place by someone the robot cannot see is no address."""
     (reply,) = talk(session_en, "put the red ball next to the nanny", scene=shelf)
     assert not reply.intentions and "nanny" in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("Ball in the bin! no sweetie, say which one... the blue ball in the box.", ({2}, {BOX})),
+        ("Put the teddy in the bin. No wait, the red ball in the bin.", ({1}, {BIN})),
+    ],
+)
+def test_a_request_said_again_after_no_replaces_the_one_before(
+    session_en: SessionFactory, shelf: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    (reply,) = talk(session_en, say, scene=shelf)
+    assert reply.act == "confirm", reply.text
+    assert [(set(i.objects), i.to) for i in reply.intentions] == [
+        (moved[0], next(iter(moved[1])))
+    ], reply.text
+
+
+def test_a_second_sentence_without_no_is_one_more_command(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    (reply,) = talk(
+        session_en, "Put the teddy in the bin. Then the red ball in the box.", scene=shelf
+    )
+    assert [(i.objects, i.to) for i in reply.intentions] == [((3,), BIN), ((1,), BOX)]

@@ -95,6 +95,7 @@ class Reading(SessionCore):
         robot's words and is followed by more is no request: what follows is. A request put as
         a question ("could you put the soap in the far box? the one at the back") is no echo:
         what follows it adds to it."""
+        text = self._restated(text)
         for mark in ("?", "？"):
             head, sep, rest = text.partition(mark)
             if not sep or not rest.strip(" ,，.。!！"):
@@ -106,6 +107,29 @@ class Reading(SessionCore):
             if said.interrogative is None and not (after.obj.empty and after.dest.empty):
                 return rest.strip(" ,，")
         return self._unmarked_echo(text) if markers(self.language.code).spaced else text
+
+    def _restated(self, text: str) -> str:
+        """ "Car in the blue bucket! no sweetie, ... the small red car in the blue bucket.": a
+        sentence that opens with an editing term and denies ("no", "no wait", "sorry, I mean")
+        and says a whole request again (a thing by its name and where it goes) replaces the
+        request said in the sentence before it (a parent restating a child's words). A
+        question before it is kept (what follows may answer it)."""
+        m = markers(self.language.code)
+        if not m.spaced or not m.repair:
+            return text
+        ends = [e.end() for e in _SENTENCE_BREAK.finditer(text)]
+        for cut in ends:
+            head, rest = text[:cut], text[cut:].strip()
+            if not rest or not m.opens_with(rest, m.repair):
+                continue
+            before, after = self._lp(head, self.vocab), self._lp(rest, self.vocab)
+            if before.obj.empty or before.interrogative is not None or "?" in head[-2:]:
+                continue
+            denies = after.affirm is False or after.correction
+            named = bool(after.obj.name or after.obj.names) and not after.dest.empty
+            if denies and named and after.interrogative is None:
+                return rest
+        return text
 
     def _unmarked_echo(self, text: str) -> str:
         """ "no yellow net hmm the blue one then", "no red mushroom then the white one": the
@@ -401,6 +425,8 @@ _ECHO_END = re.compile(r"[.!;,]\s*")
 #: The first pause of an utterance (a dash, a comma, a colon, a sentence's end).
 _FIRST_PAUSE = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,:;.!])\s*")
 _SENTENCE_END = re.compile(r"[.!?;。！？；](?!\.)\s*")
+#: Where a sentence ends (not a trailing pause "...")
+_SENTENCE_BREAK = re.compile(r"(?<!\.)[.!](?!\.)\s+")
 #: Any punctuation that tells clauses apart (speech-to-text types none)
 _PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
 _CLAUSE_BREAK = re.compile(r"[,，;；。.!！?？]")
