@@ -31,6 +31,9 @@ class Info:
     lemmas: Mapping[str, str]  # WordNet POS letter -> lemma, for the POS the word has
     kinds: frozenset[str]  # concept kinds from the lexicon ("colors", "names", ...)
     number: int | None
+    # the nouns the plural's regular ending gives where WordNet's exceptions say another
+    # ("syringes": syrinx, or syringe); the scene's names choose (:func:`_scene_nouns`)
+    other_nouns: tuple[str, ...] = ()
 
     @property
     def nounish(self) -> bool:
@@ -105,9 +108,11 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
     if norm in words.size_extra:
         kinds.add("sizes")
     noun = lemmas.get("n")
+    others: tuple[str, ...] = ()
     if noun and noun != norm:
         kinds |= {c.kind for c in lexicon.lookup(noun, "en") if c.kind in ("names", "categories")}
-    return Info(frozenset(closed), lemmas, frozenset(kinds), number)
+        others = tuple(b for b in wn.regular_bases(norm, "n") if b not in (noun, norm))
+    return Info(frozenset(closed), lemmas, frozenset(kinds), number, others)
 
 
 def _unlisted_singular(norm: str, lexicon: Lexicon) -> str:
@@ -144,7 +149,7 @@ def tag(
     the scene's names (a name that ends a noun phrase is its noun: "the soldering iron in");
     ``asides`` are more words that say nothing about the task (qualifiers)."""
     qualifiers = _qualifiers(tokens, words) | asides
-    infos = _modals(tokens, infos, names)
+    infos = _scene_nouns(_modals(tokens, infos, names), names)
     tags: list[Pos] = []
     prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
     # this clause has a noun and no verb yet: "the tomato at the back | goes"
@@ -177,6 +182,20 @@ def tag(
         Word(t.text, t.norm, _lemma(t.norm, infos[i], tags[i], words), tags[i], i in qualifiers)
         for i, t in enumerate(tokens)
     )
+
+
+def _scene_nouns(infos: list[Info], names: frozenset[str]) -> list[Info]:
+    """A plural whose irregular base names nothing here and whose regular one is a thing the
+    scene has is that thing: "syringes" beside a syringe are syringes, not syrinxes (WordNet
+    lists syrinx -> syringes); "axes" beside an axe, "bases" beside a base."""
+    out = list(infos)
+    for i, info in enumerate(infos):
+        if info.lemmas.get("n") in names:
+            continue
+        named = next((b for b in info.other_nouns if b in names), None)
+        if named is not None:
+            out[i] = replace(info, lemmas={**info.lemmas, "n": named}, kinds=info.kinds | {"names"})
+    return out
 
 
 def _modals(tokens: tuple[RawToken, ...], infos: list[Info], names: frozenset[str]) -> list[Info]:

@@ -187,6 +187,20 @@ class WordNet:
                     return base
         return None
 
+    def regular_bases(self, form: str, pos: str) -> tuple[str, ...]:
+        """Every base the detachment rules give that is a word (``syringes`` -> ``syringe``),
+        whether or not an exception names another (:meth:`morphy` gives ``syrinx``)."""
+        word = form.lower().replace(" ", "_")
+        if pos not in POS_FILES:
+            return ()
+        out: list[str] = []
+        for old, new in _SUFFIXES[pos]:
+            if word.endswith(old) and len(word) > len(old):
+                base = word[: len(word) - len(old)] + new
+                if base not in out and self.has(base, pos):
+                    out.append(base)
+        return tuple(out)
+
     # -- taxonomy ----------------------------------------------------------------------------
 
     def hypernym_distances(self, key: SynsetKey) -> dict[SynsetKey, int]:
