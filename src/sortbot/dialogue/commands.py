@@ -545,8 +545,10 @@ class Commands(Turns):
         or an interjection ("okay now …"); a clause break is put there. Where an "and" or "then"
         joins them, or any punctuation is typed, the text stays as it is (those are read as
         they are)."""
-        if not m.spaced or _PUNCTUATION.search(text):
+        if _PUNCTUATION.search(text):
             return text
+        if not m.spaced:
+            return self._run_on_unspaced(text, m)
         words = text.split()
         for k in range(2, len(words) - 1):
             left, right = " ".join(words[:k]), " ".join(words[k:])
@@ -559,6 +561,27 @@ class Commands(Turns):
                 continue  # "to the front | tray but …", "on the far | right into …": one phrase
             if self._is_command(left, whole=True) and self._is_command(right, whole=True):
                 return f"{left}, {self._run_on(right, m)}"
+        return text
+
+    def _run_on_unspaced(self, text: str, m: Markers) -> str:
+        """ "红本子放盒子里蓝本子放篮子里", "把A放进盒子里把B放进篮子": :meth:`_run_on` for a
+        language written without spaces (voice input leaves no punctuation). A clause break
+        goes between words (the scene's names kept whole) where both sides make a whole
+        command and the left one ends on a noun; of several such places the last, so that
+        what ends the first command ("盒子里") stays with it. Only where two verbs are said:
+        one command has one."""
+        tokens = self._lp(text, self.vocab).sentence.tokens
+        if sum(t.pos == "VERB" for t in tokens) < 2:
+            return text
+        for k in range(len(tokens) - 2, 1, -1):
+            if tokens[k - 1].pos != "NOUN":
+                continue
+            left = "".join(t.text for t in tokens[:k])
+            right = "".join(t.text for t in tokens[k:])
+            if m.opens_with(right, m.ands) or m.opens_with(right, m.then):
+                continue
+            if self._is_command(left, whole=True) and self._is_command(right, whole=True):
+                return f"{self._run_on_unspaced(left, m)}，{right}"
         return text
 
     def _is_command(self, text: str, whole: bool = False) -> bool:
