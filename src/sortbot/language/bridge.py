@@ -427,7 +427,7 @@ class Bridge:
         for name in sorted(n for n in names if is_han(n)):
             found = self._matches(self.glosses(name), [lemma])
             if found:
-                (exact if self._exact(self.glosses(name), lemma) else headed).append(name)
+                (exact if self.exact(self.glosses(name), lemma) else headed).append(name)
         return tuple(exact or headed)
 
     def synonyms(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
@@ -848,7 +848,8 @@ class Bridge:
         return tuple(dict.fromkeys(headed))
 
     @staticmethod
-    def _exact(glosses: tuple[str, ...], lemma: str) -> bool:
+    def exact(glosses: tuple[str, ...], lemma: str) -> bool:
+        """One of ``glosses`` is ``lemma`` (or a form of it: plural, spelling)."""
         f = forms(lemma)
         return any(forms(g) & f for g in glosses)
 
@@ -865,6 +866,14 @@ class Bridge:
         if not self._wn_loaded:
             self._wn, self._wn_loaded = self._wordnet_of(), True
         return self._wn
+
+    def narrower(self, name: str, other: str) -> bool:
+        """WordNet has ``name`` and files a sense of it under ``other`` (a tangerine is an
+        orange; a scoop is no spoon). Without WordNet, or when it lacks ``name``, no."""
+        wn = self._wordnet()
+        if wn is None or not wn.synsets(_singular_phrase(name).replace(" ", "_"), "n"):
+            return False
+        return self._is_kind(name, other)
 
     def _is_kind(self, gloss: str, head: str) -> bool:
         wn = self._wordnet()

@@ -172,3 +172,19 @@ def test_a_shape_measure_after_a_name_is_part_of_it(zh: ChineseLanguage) -> None
         assert ref is not None and ref.names != {"tea"}, (word, ref)
     own = vocab("绷带卷 药片 盒子", "盒子")
     assert zh.parse("两个绷带都放盒子里", own).obj.name == "绷带卷"
+
+
+def test_a_word_whose_own_gloss_is_a_narrower_scene_thing_names_it(zh: ChineseLanguage) -> None:
+    """The lexicon files 碟子 under plate, CC-CEDICT glosses it "saucer", and WordNet files a
+    saucer under plate: beside a plate and saucers 碟子 is the saucers; with only a plate it is
+    still the plate. 勺子 "scoop" stays the spoon beside a scoop (a scoop is no spoon)."""
+    crockery = vocab("plate saucer spoon scoop box", "box")
+    ref = zh._resolver.resolve("碟子", crockery)
+    assert ref is not None and ref.names == {"saucer"}, ref
+    assert zh.parse("把两个碟子放进盒子", crockery).obj.name == "saucer"
+    ref = zh._resolver.resolve("盘子", crockery)
+    assert ref is not None and ref.names == {"plate"}, ref
+    ref = zh._resolver.resolve("碟子", vocab("plate spoon box", "box"))
+    assert ref is not None and ref.names == {"plate"}, ref
+    ref = zh._resolver.resolve("勺子", crockery)
+    assert ref is not None and ref.names == {"spoon"}, ref

@@ -24,6 +24,7 @@ from dataclasses import dataclass, replace
 from typing import Literal
 
 from sortbot.language.base import Vocabulary
+from sortbot.language.bridge import Bridge
 from sortbot.language.lexicon import NOUN_SUFFIXES, Concept, Lexicon
 from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin
@@ -163,6 +164,9 @@ class Resolver:
                 or self._bridged(word, vocab, depth, among=self._unlexical(vocab))
                 or replace(direct, direct=True)
             )
+        own = self._own_word(word, direct, vocab) if direct is not None else None
+        if own is not None:
+            return own
         if direct is not None and not (direct.kind == "unknown" and word in vocab.names):
             return replace(direct, direct=True)
         if word in vocab.names:  # a map noun spelled as the map spells it (Chinese-valued map)
@@ -189,6 +193,26 @@ class Resolver:
         if depth < 3 and len(word) > 1 and is_han(word):
             return self._piece_of(word, vocab, depth) or self._head_ref(word, vocab, depth)
         return None
+
+    def _own_word(self, word: str, direct: Ref, vocab: Vocabulary) -> Ref | None:
+        """A scene thing the lexicon has no concept for, whose name is CC-CEDICT's main gloss of
+        ``word`` and, in WordNet, a kind of the lexicon concept ``word`` was merged into, wins
+        over that concept when no gloss of the word names it: 橘子 "tangerine" beside
+        tangerines and an orange is the tangerines (the lexicon files 橘子 under orange for
+        want of a tangerine); on a table with only oranges it is still the orange. 勺子
+        "scoop" stays the lexicon's spoon beside a scoop: a scoop is no spoon."""
+        bridge = self._lexicon.bridge
+        if bridge is None or direct.kind != "name" or not is_han(word):
+            return None
+        glosses = bridge.glosses(word)
+        if not glosses or any(Bridge.exact(glosses, n) for n in direct.names):
+            return None
+        found = sorted(
+            n
+            for n in self._unlexical(vocab) - direct.names - vocab.containers - {PLATFORM}
+            if Bridge.exact(glosses[:1], n) and all(bridge.narrower(n, d) for d in direct.names)
+        )
+        return Ref("name", found[0], frozenset(found), word, direct=True) if found else None
 
     def _unsuffixed(self, word: str, vocab: Vocabulary, depth: int) -> Ref | None:
         """A noun said with the nominal suffix 子 or 儿 that CC-CEDICT lacks is its stem (网子
