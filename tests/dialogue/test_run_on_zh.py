@@ -35,14 +35,19 @@ def desk() -> SemanticMap:
     ],
 )
 def test_commands_run_together_are_each_done_in_order(
-    session_zh: SessionFactory, desk: SemanticMap, line: str, plan: list[tuple[tuple[int, ...], int]]
+    session_zh: SessionFactory,
+    desk: SemanticMap,
+    line: str,
+    plan: list[tuple[tuple[int, ...], int]],
 ) -> None:
     (reply,) = talk(session_zh, line, scene=desk)
     assert reply.act == "confirm", reply.text
     assert [(i.objects, i.to) for i in reply.intentions] == plan, reply.text
 
 
-def test_one_command_with_two_things_stays_one(session_zh: SessionFactory, desk: SemanticMap) -> None:
+def test_one_command_with_two_things_stays_one(
+    session_zh: SessionFactory, desk: SemanticMap
+) -> None:
     (reply,) = talk(session_zh, "把红本子和杯子放进篮子里", scene=desk)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({1, 3}, {11}), reply.text

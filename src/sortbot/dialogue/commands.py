@@ -37,6 +37,7 @@ class Commands(Turns):
         the robot cannot take as one request (it says which part, and does nothing)."""
         beside: str | None = None
         pieces: list[str] = []
+        text = self._added_sentence(text, m)
         for piece in split_commands(self._run_on(text, m), m):
             excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
             # "…，不过只要红的": a contrast that narrows what came before, no command of its own
@@ -537,6 +538,23 @@ class Commands(Turns):
         s, e = said[0]
         return f"{left} {gapped[s:e]}" if m.spaced else left + gapped[s:e]
 
+    def _added_sentence(self, text: str, m: Markers) -> str:
+        """ "Stethoscope into the yellow box. The splint too.": a sentence that names only an
+        object and closes with an ``also_after`` word, said after a whole command, is one
+        more object of that command; it is joined to it as ", and the splint too" (read as
+        such), not folded into the first sentence and lost."""
+        if not m.spaced or not m.also_after:
+            return text
+        for cut in _SENTENCE_BREAK.finditer(text):
+            head, rest = text[: cut.start()], text[cut.end() :].strip()
+            said = rest.rstrip(" .!")
+            ends = [e for _, e in m.find(said, m.also_after)]
+            if not ends or ends[-1] != len(said):
+                continue
+            if self._is_command(head, whole=True) and self._object_only(said):
+                return f"{head}, and {rest}"
+        return text
+
     def _run_on(self, text: str, m: Markers) -> str:
         """ "put the blue glove in the tray put the yellow sponge in the bucket", "the mug in
         the bin the pen in the tray": commands run on with no punctuation (speech-to-text),
@@ -763,3 +781,5 @@ def _gaps(spans: list[tuple[int, int]], end: int) -> list[tuple[int, int]]:
 
 #: Any punctuation that tells clauses apart (speech-to-text types none)
 _PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
+#: Where a sentence ends and another starts (a trailing pause is no end).
+_SENTENCE_BREAK = re.compile(r"(?<!\.)[.!](?!\.)\s+")

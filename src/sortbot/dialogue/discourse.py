@@ -51,6 +51,7 @@ _KEYS = (
     "narrow",
     "tag",
     "pointed_goal",
+    "also_after",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -125,6 +126,9 @@ class Markers:
     #: a destination pointing at a container said before the clause ("the tray— put the
     #: cheese on it"): its last word stands for that container
     pointed_goal: tuple[str, ...] = ()
+    #: said after an object as a sentence of its own ("… into the box. The splint too."):
+    #: one more object of the command said before it
+    also_after: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -290,6 +294,7 @@ def markers(lang: str) -> Markers:
         str((entry.get("repair") or [""])[0]),
         lists["tag"],
         lists["pointed_goal"],
+        lists["also_after"],
     )
 
 

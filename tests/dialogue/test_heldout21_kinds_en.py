@@ -1,0 +1,61 @@
+"""English dialogue kinds heldout21 showed (issue 9 §2), on a kitchen bench of our own.
+
+- A sentence that names only one more object and closes with "too", "as well" or "also",
+  said after a whole command ("Whisk into the orange bin. The ladle too."), adds that object
+  to the command, as ", and the ladle too" does; it is never dropped.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: front row left to right: 1 whisk, 2 ladle, 3 grater, 4 spatula; back row: 5 tongs,
+#: 6 sieve, 7 peeler; a blue tray (8) left, an orange bin (9) right.
+_BENCH = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="whisk" color="silver" shape="box" x="0.32" y="0.24" z="0.64" size="0.05"/>
+  <object id="2" name="ladle" color="black" shape="box" x="0.31" y="0.08" z="0.64" size="0.05"/>
+  <object id="3" name="grater" color="silver" shape="box" x="0.30" y="-0.08" z="0.64" size="0.05"/>
+  <object id="4" name="spatula" color="red" shape="box" x="0.31" y="-0.24" z="0.64" size="0.05"/>
+  <object id="5" name="tongs" color="black" shape="box" x="0.58" y="0.16" z="0.64" size="0.05"/>
+  <object id="6" name="sieve" color="white" shape="box" x="0.59" y="-0.02" z="0.64" size="0.05"/>
+  <object id="7" name="peeler" color="green" shape="box" x="0.60" y="-0.20" z="0.64" size="0.05"/>
+  <object id="8" name="tray" color="blue" shape="box" x="0.45" y="0.52" z="0.65" size="0.22"/>
+  <object id="9" name="bin" color="orange" shape="box" x="0.45" y="-0.52" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+TRAY, BIN = 8, 9
+
+
+@pytest.fixture(scope="module")
+def bench() -> SemanticMap:
+    return parse_map(_BENCH)
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("Whisk into the orange bin. The ladle too.", ({1, 2}, {BIN})),
+        ("Put the sieve on the blue tray. The peeler as well.", ({6, 7}, {TRAY})),
+        ("put the tongs in the bin. the grater also", ({5, 3}, {BIN})),
+        ("The spatula into the tray! The whisk too.", ({4, 1}, {TRAY})),
+    ],
+)
+def test_a_sentence_of_one_more_object_adds_it_to_the_command(
+    session_en: SessionFactory, bench: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    (reply,) = talk(session_en, say, scene=bench)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == moved, reply.text
+
+
+def test_a_sentence_that_names_no_object_adds_nothing(
+    session_en: SessionFactory, bench: SemanticMap
+) -> None:
+    """ "Too bad." closes with no object: the command before it stands alone."""
+    (reply,) = talk(session_en, "Put the tongs in the bin. Too bad.", scene=bench)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({5}, {BIN}), reply.text
