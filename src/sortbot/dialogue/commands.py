@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
-from sortbot.dialogue.discourse import Markers, joined_by_and, split_commands
+from sortbot.dialogue.discourse import PUNCTUATION, Markers, joined_by_and, split_commands
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import fragment, has_content, one_for
 from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
@@ -563,7 +563,7 @@ class Commands(Turns):
         or an interjection ("okay now …"); a clause break is put there. Where an "and" or "then"
         joins them, or any punctuation is typed, the text stays as it is (those are read as
         they are)."""
-        if _PUNCTUATION.search(text):
+        if PUNCTUATION.search(text):
             return text
         if not m.spaced:
             return self._run_on_unspaced(text, m)
@@ -779,7 +779,5 @@ def _gaps(spans: list[tuple[int, int]], end: int) -> list[tuple[int, int]]:
     return out
 
 
-#: Any punctuation that tells clauses apart (speech-to-text types none)
-_PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
 #: Where a sentence ends and another starts (a trailing pause is no end).
 _SENTENCE_BREAK = re.compile(r"(?<!\.)[.!](?!\.)\s+")

@@ -473,6 +473,8 @@ def split_exclusion(
 
 
 _CLAUSES = re.compile(r"[，,；;。]")
+#: Any punctuation that tells clauses apart (speech-to-text types none)
+PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
 
 
 def _left_out_after(text: str, m: Markers) -> Exclusion | None:

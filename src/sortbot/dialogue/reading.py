@@ -9,6 +9,7 @@ from dataclasses import replace
 
 from sortbot.dialogue.core import SessionCore
 from sortbot.dialogue.discourse import (
+    PUNCTUATION,
     Exclusion,
     Markers,
     after_tagged_remark,
@@ -138,7 +139,7 @@ class Reading(SessionCore):
         its noun; when the words after it ask for an object, they are the request. The
         shortest such opening is the echo. Typed with punctuation ("not the big roll, the
         small one") the commas tell the clauses apart: a contrast, read by the language."""
-        if _PUNCTUATION.search(text):
+        if PUNCTUATION.search(text):
             return text
         words = text.split()
         for k in range(2, len(words)):
@@ -427,8 +428,6 @@ _FIRST_PAUSE = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,:;.!])\s*")
 _SENTENCE_END = re.compile(r"[.!?;。！？；](?!\.)\s*")
 #: Where a sentence ends (not a trailing pause "...")
 _SENTENCE_BREAK = re.compile(r"(?<!\.)[.!](?!\.)\s+")
-#: Any punctuation that tells clauses apart (speech-to-text types none)
-_PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
 _CLAUSE_BREAK = re.compile(r"[,，;；。.!！?？]")
 #: Where a condition's phrase ends: a clause break or "then" (如果没有梨，就…)
 _CONDITION_END = re.compile(r"[,，;；。.!！]|\bthen\b")
