@@ -3,6 +3,9 @@
 - A sentence that names only one more object and closes with "too", "as well" or "also",
   said after a whole command ("Whisk into the orange bin. The ladle too."), adds that object
   to the command, as ", and the ladle too" does; it is never dropped.
+- A headless ordinal ("the third from the right", no noun, no "one") is one object, and a row
+  said first ("In the front row, the third from the right goes ...") narrows it: the row's
+  "in" makes no destination of them.
 """
 
 from __future__ import annotations
@@ -59,3 +62,22 @@ def test_a_sentence_that_names_no_object_adds_nothing(
     (reply,) = talk(session_en, "Put the tongs in the bin. Too bad.", scene=bench)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({5}, {BIN}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("In the back row, the second from the left goes in the blue tray.", ({6}, {TRAY})),
+        ("In the front row, the third from the right goes in the orange bin.", ({2}, {BIN})),
+        ("in the front row, the second one from the left into the tray", ({2}, {TRAY})),
+        ("in the back row, the first from the right into the bin", ({7}, {BIN})),
+        ("put the second from the left in the back row in the tray", ({6}, {TRAY})),
+        ("the second from the left goes in the bin", ({5}, {BIN})),
+    ],
+)
+def test_a_headless_ordinal_names_one_object_of_the_row(
+    session_en: SessionFactory, bench: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    (reply,) = talk(session_en, say, scene=bench)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == moved, reply.text

@@ -245,15 +245,22 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
             out[-1] = _with_place(prev, c)  # "(the apple) on the left in the front row"
             continue
         if prev is not None and describes and ("dir" not in prev.prep_kinds or _only_place(prev)):
+            if prev.row is not None and c.prep is None:
+                # "In the front row, the third from the right": a row said first, then the
+                # rank in it: the "in" of the row makes no destination of the two
+                prev = replace(prev, prep=None, prep_kinds=frozenset())
             out[-1] = _with_place(prev, c)
             continue
         if prev is not None and _only_place(prev) and not c.prep_kinds & {"dir", "source"}:
+            # "In the front row, the third from the right goes ...": a row said first
+            # narrows the phrase after it and lends it no "in" (it is no destination)
+            fronted = prev.row is not None and c.prep is None
             out[-1] = _with_place(
                 replace(
                     c,
                     start=prev.start,
-                    prep=prev.prep or c.prep,
-                    prep_kinds=prev.prep_kinds or c.prep_kinds,
+                    prep=c.prep if fronted else prev.prep or c.prep,
+                    prep_kinds=c.prep_kinds if fronted else prev.prep_kinds or c.prep_kinds,
                 ),
                 prev,
             )
@@ -1286,6 +1293,10 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
     if not no_default and c.one and c.head is None and not c.plural and said:
         # "put the middle one in the box", and clipped: "second one from the left, in the
         # box", "middle one into the bucket": "one" is one object
+        return 1
+    if not no_default and c.rank is not None and c.head is None and not c.plural and said:
+        # "the third from the right (in the front row)": a headless ordinal is one object,
+        # as "the third one from the right" is
         return 1
     placed = c.location is not None or c.rank is not None  # (a row is a group: all of it)
     if not no_default and c.plural and c.article == "the" and c.head is not None and not placed:
