@@ -6,6 +6,8 @@
 - A headless ordinal ("the third from the right", no noun, no "one") is one object, and a row
   said first ("In the front row, the third from the right goes ...") narrows it: the row's
   "in" makes no destination of them.
+- "What's in that one?" with no container said before points at some container, as "what's
+  in it?" does: the robot asks which, and answers about the one named.
 """
 
 from __future__ import annotations
@@ -31,6 +33,12 @@ _BENCH = """<?xml version="1.0" encoding="utf-8"?>
 </semantic_map>
 """
 TRAY, BIN = 8, 9
+#: the same bench with a lemon (10) in the bin
+_FILLED = _BENCH.replace(
+    '  <object id="9"',
+    '  <object id="10" name="lemon" color="yellow" shape="sphere" x="0.45" y="-0.52"'
+    ' z="0.70" size="0.05"/>\n  <object id="9"',
+)
 
 
 @pytest.fixture(scope="module")
@@ -81,3 +89,19 @@ def test_a_headless_ordinal_names_one_object_of_the_row(
     (reply,) = talk(session_en, say, scene=bench)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == moved, reply.text
+
+
+@pytest.mark.parametrize(
+    ("ask", "answer", "inside"),
+    [
+        ("What's in that one?", "the orange bin", [10]),
+        ("what is inside this one?", "the blue tray", []),
+    ],
+)
+def test_what_is_in_that_one_asks_which_container(
+    session_en: SessionFactory, ask: str, answer: str, inside: list[int]
+) -> None:
+    which, told = talk(session_en, ask, answer, scene=parse_map(_FILLED))
+    assert which.act == "ask" and "Des_location" in which.slots, which.text
+    assert told.act == "inform" and told.answer is not None, told.text
+    assert told.answer["objects"] == inside, told.text

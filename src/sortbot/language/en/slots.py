@@ -179,7 +179,8 @@ def assign(
         dest_m = obj_m
     qty = _qty(obj_chunk, obj_res, both or asking)
     ask_m = _mention(place[0], place[1], said.get(id(place[0]))) if place else None
-    if asking and ask_m is None:
+    if asking and (ask_m is None or ask_m.empty):
+        # ("what's in that one?": a place phrase that names nothing points, as "in it" does)
         pointer = _container_pointer(ws)
         if pointer:
             ask_m = Mention(word=pointer)  # "what's in there?": a container not yet named
