@@ -180,12 +180,8 @@ class WordNet:
         for base in self._exceptions[pos].get(word, ()):
             if self.has(base, pos):
                 return base
-        for old, new in _SUFFIXES[pos]:
-            if word.endswith(old) and len(word) > len(old):
-                base = word[: len(word) - len(old)] + new
-                if self.has(base, pos):
-                    return base
-        return None
+        regular = self.regular_bases(word, pos)
+        return regular[0] if regular else None
 
     def regular_bases(self, form: str, pos: str) -> tuple[str, ...]:
         """Every base the detachment rules give that is a word (``syringes`` -> ``syringe``),
