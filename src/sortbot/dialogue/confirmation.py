@@ -8,13 +8,13 @@ from dataclasses import replace
 from sortbot.dialogue.discourse import markers
 from sortbot.dialogue.reply import Explanation, Reply
 from sortbot.dialogue.rules import has_content, rejection_slots
-from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle, Pending
+from sortbot.dialogue.state import AwaitingWorld, Confirming, Done, Idle, Pending, Refusal
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Parse
 from sortbot.reasoning.intention import one_per_container
 from sortbot.reasoning.interaction import assess_sort
 from sortbot.reasoning.matching import names_containers
-from sortbot.reasoning.slots import about_destination
+from sortbot.reasoning.slots import Slot, about_destination
 
 
 class Confirmation(Turns):
@@ -75,20 +75,27 @@ class Confirmation(Turns):
 
     def _rejected(self, confirming: Confirming) -> Reply:
         """A "no" at confirmation: ask what to change. The same proposal refused again means
-        the answer did not help: ask about the other part first (the destination if the
-        objects were asked, and back), then say plainly it cannot tell."""
+        the answer did not help: ask about the other part first (the objects when the answer
+        named only the container, else the destination), then say plainly it cannot tell."""
         key = (confirming.intention.objects, confirming.intention.to)
-        times = self._refusals[1] + 1 if self._refusals[0] == key else 1
-        self._refusals = (key, times)
+        before = self._refusals
+        times = before.times + 1 if before.key == key else 1
+        self._refusals = Refusal(key, times)
         slots = rejection_slots(confirming.assessment)
         if times == 1:
             self._discuss(confirming.pending, slots, "rejected")
             return Reply(self.book.say("rejected"), "ask", slots)
         if times > 2:
-            self.state, self._refusals = Idle(), ((), 0)
+            self.state, self._refusals = Idle(), Refusal()
             return Reply(self.book.say("stuck"), "fail")
-        dest_first = tuple(s for s in slots if about_destination(s))
-        slots = (*dest_first, *(s for s in slots if s not in dest_first))
+        if before.told_destination:
+            # the container was just told and the same proposal came back: it is the
+            # objects that are wrong ("which object, then?"), not the container again
+            picked = ("Obj_location",) if slots[0] == "Obj_location" else ()  # several fit
+            first = (*picked, *(s for s in _WHICH_OBJECT if s not in picked))
+        else:
+            first = tuple(s for s in slots if about_destination(s))
+        slots = (*first, *(s for s in slots if s not in first))
         # the question names one side ("which container?"): a bare answer is about that side
         side = about_destination(slots[0])
         self._discuss(
@@ -150,6 +157,10 @@ class Confirmation(Turns):
             explanation=Explanation(notes=("confirmed",)),
             then=chain[1:],
         )
+
+
+#: the object asked about again when the container was not what was wrong: what it is first
+_WHICH_OBJECT: tuple[Slot, ...] = ("Obj_name", "Obj_color", "Obj_size", "Obj_location", "Obj_qty")
 
 
 def _go_ahead(parse: Parse) -> bool:

@@ -14,7 +14,16 @@ from dataclasses import replace
 from sortbot.dialogue.discourse import Markers
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
-from sortbot.dialogue.state import Confirming, Discussing, Done, Idle, Pending, Plan, State
+from sortbot.dialogue.state import (
+    Confirming,
+    Discussing,
+    Done,
+    Idle,
+    Pending,
+    Plan,
+    Refusal,
+    State,
+)
 from sortbot.language.base import Language, Parse, Vocabulary
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.belief import Belief, Thing, build_belief, vocabulary
@@ -53,7 +62,7 @@ class SessionCore:
         #: what the last executed undo put back, until something is moved again
         self.put_back: tuple[Thing, ...] = ()
         #: the last proposal refused ("no") and how often in a row
-        self._refusals: tuple[tuple[object, ...], int] = ((), 0)
+        self._refusals = Refusal()
         #: how often each sentence was said in the task under way (none a third time)
         self._said: dict[str, int] = {}
         self._last_act = ""  # the last reply's act ("execute": a correction may move it again)

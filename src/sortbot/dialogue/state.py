@@ -99,4 +99,14 @@ class Plan:
     current: str | None = None
 
 
+@dataclass(frozen=True)
+class Refusal:
+    """The last proposal refused ("no"), how often in a row, and whether the answer to "what
+    should I change?" named a container and no object (then the container was not wrong)."""
+
+    key: tuple[object, ...] = ()
+    times: int = 0
+    told_destination: bool = False
+
+
 State = Idle | Discussing | Confirming | AwaitingWorld

@@ -219,6 +219,8 @@ class Turns(Reading, CaseCycle):
         changes: list[Change] = []
         if self._last_key == "rejected" and pending is not None and pending.desire.topic == "sort":
             # the answer to "what should I change?" is a change, as it is at the confirmation
+            told = parse.obj.empty and not parse.dest.empty
+            self._refusals = replace(self._refusals, told_destination=told)
             parse = self._side_of_change(
                 parse, pending.desire, assess_sort(self.belief, pending.desire), another=True
             )
