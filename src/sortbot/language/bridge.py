@@ -49,6 +49,8 @@ _THING_FILES = frozenset({5, 6, 8, 13, 17, 20, 27})
 _COMPOUND_STEPS = 3
 #: The shortest word of a modifier's taken as a clue in a definition (not "of", "a").
 _CLUE_LETTERS = 3
+#: The fewest characters of a compound a definition must say to name the thing by it.
+_DEFINED_PARTS = 2
 _WORDS = re.compile(r"[a-z]+(?:-[a-z]+)*")
 #: Entries of the reply-word memo (one per name and scene); cleared beyond it.
 _MEMO_LIMIT = 20_000
@@ -277,9 +279,9 @@ class Bridge:
         ``_COMPOUND_STEPS`` (法国面包, 面包 "bread": a baguette, French bread, white bread,
         bread), or a sibling kind, a kind of what the gloss is a kind of, when the modifier
         says how it differs (球根, 根 "root" + 球 "ball": the bulb, a plant organ as a root is,
-        WordNet's "thickened globular underground stem"). The modifier's word (a gloss, or an
-        adjective WordNet derives from one: globe, globular) in the name's WordNet definition
-        ranks a name first; the best are returned. A compound CEDICT has is read by its
+        WordNet's "thickened globular underground stem"). The more of the modifier's words (its
+        glosses, and the adjectives WordNet derives from them: globe, globular) the name's
+        WordNet definition says, the higher the name ranks; the best are returned. A compound CEDICT has is read by its
         glosses instead, and a head that names no scene thing names nothing (no shorter head
         is tried: 法国面包 is no 包, a bag). When WordNet has the compound said in English (黑麦面包,
         "rye bread") only a name of that kind is named. Each name's sense is the one the scene's
@@ -323,13 +325,16 @@ class Bridge:
         heads: tuple[str, ...],
         clues: frozenset[str],
         among: Sequence[str] = (),
-    ) -> tuple[bool, int] | None:
-        """How a compound with these head glosses and modifier clues names ``name``: (the
-        modifier is in the name's definition, 3 the gloss is a word of the name's sense, 2 a
-        kind of it, 1 a sibling kind), or None."""
+    ) -> tuple[int, int] | None:
+        """How a compound with these head glosses and modifier clues names ``name``: (how
+        many of the modifier's words the name's definition says, 3 the gloss is a word of the
+        name's sense, 2 a kind of it, 1 a sibling kind), or None. The definition saying more
+        of the modifier ranks first (手术刀, 手术 "surgery": the scalpel, "a thin straight
+        surgical knife used in dissection and surgery", before the lancet, "a surgical knife
+        with a pointed double-edged blade")."""
         for key in self._thing_senses(name, among):
             synset = wn.synset(key)
-            said = bool(clues & set(_WORDS.findall(synset.definition.lower())))
+            said = len(clues & set(_WORDS.findall(synset.definition.lower())))
             rel = 0
             for gloss in heads:
                 lemma = _singular_phrase(gloss).replace(" ", "_")
@@ -344,6 +349,47 @@ class Bridge:
             if rel >= 2 or (rel == 1 and said):
                 return said, rel
         return None
+
+    def english_defined(
+        self, word: str, names: Iterable[str], among: Iterable[str] | None = None
+    ) -> tuple[str, ...]:
+        """The English names among ``names`` whose WordNet definition says what the
+        characters of a Chinese compound CEDICT lacks say, when its head names no scene thing
+        by kind: each character's noun glosses and verbs, as base forms, against the
+        definition's words as base forms (止血带, 止 "to stop" + 血 "blood" + 带 "band": the
+        tourniquet, "bandage that stops the flow of blood"; 针插, 针 "pin" + 插 "to stick
+        in": the pincushion, "a small stiff cushion into which pins are stuck"). More than
+        half of the characters, and at least two, must be said; the names saying the most
+        are returned. Each name's sense is the one the scene's things ``among`` choose."""
+        if not is_han(word) or len(word) < 2 or self.glosses(word):
+            return ()
+        wn = self._wordnet()
+        english = sorted(n for n in names if n.isascii())
+        if wn is None or not english:
+            return ()
+        scene = english if among is None else sorted(n for n in among if n.isascii())
+        parts = [self._said_by(wn, ch) for ch in word]
+        need = max(_DEFINED_PARTS, len(word) // 2 + 1)
+        scored: dict[str, int] = {}
+        for name in english:
+            for key in self._thing_senses(name, scene):
+                synset = wn.synset(key)
+                told = _base_words(wn, " ".join((synset.definition, *synset.lemmas)))
+                said = sum(1 for part in parts if part & told)
+                if said >= need:
+                    scored[name] = max(scored.get(name, 0), said)
+        best = max(scored.values(), default=0)
+        return tuple(n for n in english if best and scored.get(n) == best)
+
+    def _said_by(self, wn: WordNet, char: str) -> frozenset[str]:
+        """What a character says in English, as base forms: the head word of each of its noun
+        glosses and each of its verbs (插 "stick in; pierce", "to insert": stick, pierce,
+        insert)."""
+        entry = self.index.entry(char)
+        if entry is None:
+            return frozenset()
+        heads = [_key_word(p) for p in (*entry.glosses, *entry.actions)]
+        return _base_words(wn, " ".join(h for h in heads if h))
 
     def _whole(self, wn: WordNet, modifier: str, heads: tuple[str, ...]) -> list[SynsetKey]:
         """The WordNet senses of the compound said in English, a modifier's gloss then the
@@ -887,6 +933,36 @@ class Bridge:
         heads = [s.key for s in wn.synsets(_singular_phrase(head).replace(" ", "_"), "n")]
         heads += [s.key for s in wn.synsets(head.replace(" ", "_"), "n")]
         return any(wn.is_a(s.key, h) for s in whole for h in heads)
+
+
+#: English particles of phrasal verbs ("stick in", "look after"): the verb is the word.
+_PARTICLES = frozenset(
+    {"in", "on", "up", "out", "off", "down", "away", "over", "after", "along", "into", "back"}
+)
+
+
+def _key_word(phrase: str) -> str:
+    """The word of a gloss phrase that names: its verb for a phrasal verb ("stick in"),
+    else its last word ("cotton pad"); "" when a word of it is only a particle."""
+    words = phrase.split()
+    if len(words) > 1 and all(w in _PARTICLES for w in words[1:]):
+        return words[0]
+    return words[-1] if words and words[-1] not in _PARTICLES else ""
+
+
+def _base_words(wn: WordNet, text: str) -> frozenset[str]:
+    """The words of an English text of three letters or more with their WordNet base forms
+    as nouns, verbs and adjectives ("stuck" -> stick, "pins" -> pin, "stops" -> stop)."""
+    out: set[str] = set()
+    for word in _WORDS.findall(text.lower().replace("_", " ")):
+        if len(word) < _CLUE_LETTERS:
+            continue
+        out.add(word)
+        for pos in ("n", "v", "a"):
+            base = wn.morphy(word, pos)
+            if base is not None:
+                out.add(base)
+    return frozenset(out)
 
 
 def _wordnet_head(wn: WordNet, gloss: str) -> str:

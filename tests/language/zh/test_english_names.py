@@ -153,3 +153,46 @@ def test_the_scene_chooses_the_sense_of_a_compound_head() -> None:
     bench = ["bulb", "lamp", "battery", "switch", "tray"]
     assert bridge.english_headed("球根", ["bulb"], garden) == ("bulb",)
     assert bridge.english_headed("球根", ["bulb"], bench) == ()
+
+
+def test_the_definition_saying_more_of_the_modifier_ranks_first() -> None:
+    # 手术 "surgery", 外科 "surgery": the scalpel, "a thin straight surgical knife used in
+    # dissection and surgery", before the lancet, "a surgical knife with a pointed ... blade"
+    bridge = Bridge()
+    for word in ("手术刀", "外科刀"):
+        assert bridge.english_headed(word, ["lancet", "scalpel", "tray"]) == ("scalpel",), word
+
+
+#: A supply room and a sewing corner (heldout19/21's kind) and things of our own: a compound
+#: CC-CEDICT lacks whose head names no scene thing by kind, read in the things' definitions.
+SUPPLY = "ampoule syringe scalpel swab tourniquet stethoscope splint lancet bin tray box"
+SEWING = "spool button pincushion thimble scissors zipper bobbin box basket"
+_DEFINED = {
+    "止血带": ("tourniquet", SUPPLY.split()),  # "bandage that stops the flow of blood"
+    "针插": ("pincushion", SEWING.split()),  # "a small stiff cushion into which pins are stuck"
+    "开罐器": ("can_opener", ["can_opener", "knife", "cup", "box"]),  # "cutting cans open"
+    "量雨器": ("rain_gauge", ["rain_gauge", "knife", "cup", "box"]),  # "to measure", rain gauge
+    "开信刀": ("letter_opener", ["letter_opener", "knife", "box"]),  # "cut open ... letters"
+    "熨衣板": ("ironing_board", ["ironing_board", "towel", "box"]),  # "for ironing clothes"
+}
+
+
+def test_a_compound_names_the_thing_its_characters_define() -> None:
+    bridge = Bridge()
+    for word, (name, names) in _DEFINED.items():
+        assert bridge.english_defined(word, names) == (name,), word
+        # and nothing when the scene lacks the thing: no other thing's definition says it
+        assert bridge.english_defined(word, [n for n in names if n != name]) == (), word
+    assert bridge.english_defined("信封", ["envelope"]) == ()  # a CEDICT word: its glosses
+
+
+def test_a_defined_compound_names_the_scene_thing(zh: ChineseLanguage) -> None:
+    supply = vocab(SUPPLY, "bin tray box", "yellow blue red white silver")
+    p = zh.parse("把黄色的止血带放到托盘里", supply)
+    assert p.obj is not None and (p.obj.name, p.obj.color, p.dest.name) == (
+        "tourniquet",
+        "yellow",
+        "tray",
+    )
+    p = zh.parse("那个针插放盒子里", vocab(SEWING, "box basket", "red yellow"))
+    assert p.obj is not None and p.obj.name == "pincushion"

@@ -421,13 +421,17 @@ class Resolver:
 
     def _headed(self, word: str, vocab: Vocabulary) -> Ref | None:
         """The scene's English names (those the lexicon lacks) that a compound CC-CEDICT lacks
-        names by its head's glosses and WordNet (数据线: the cable; 球根: the bulb; see
-        :meth:`Bridge.english_headed`)."""
+        names: those whose WordNet definition says what most of its characters say (止血带:
+        the tourniquet, "bandage that stops the flow of blood"), else by its head's glosses
+        and WordNet (数据线: the cable; 球根: the bulb; see :meth:`Bridge.english_defined`
+        and :meth:`Bridge.english_headed`)."""
         bridge = self._lexicon.bridge
         if bridge is None:
             return None
-        found = bridge.english_headed(
-            word, sorted(self._unlexical(vocab) - {PLATFORM}), sorted(vocab.names - {PLATFORM})
+        names = sorted(self._unlexical(vocab) - {PLATFORM})
+        scene = sorted(vocab.names - {PLATFORM})
+        found = bridge.english_defined(word, names, scene) or bridge.english_headed(
+            word, names, scene
         )
         return Ref("name", found[0], frozenset(found), word, direct=True) if found else None
 
