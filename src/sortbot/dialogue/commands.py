@@ -6,11 +6,11 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
+from sortbot.dialogue.counted import CountedKinds
 from sortbot.dialogue.discourse import PUNCTUATION, Markers, joined_by_and, split_commands
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import fragment, has_content, one_for
 from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
-from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.belief import select_by_location
 from sortbot.reasoning.desire import Desire, replenish
@@ -29,7 +29,7 @@ class Split:
     beside: str | None = None
 
 
-class Commands(Turns):
+class Commands(CountedKinds):
     """Splitting an utterance into the commands it holds."""
 
     def _commands(self, text: str, m: Markers) -> Split | Reply:
@@ -38,6 +38,11 @@ class Commands(Turns):
         beside: str | None = None
         pieces: list[str] = []
         text = self._added_sentence(text, m)
+        counted = self._counted_kinds(text, m)
+        if isinstance(counted, Reply):
+            return counted
+        if counted is not None:
+            return Split(counted)  # 苹果两个，梨一个: each kind its own part
         for piece in split_commands(self._run_on(text, m), m):
             excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
             # "…，不过只要红的": a contrast that narrows what came before, no command of its own
