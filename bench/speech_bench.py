@@ -270,6 +270,7 @@ class VoiceUser:
         self.scene = scene
         self.last: Reply | None = None
         self.heard: list[Recognition] = []
+        self.said: list[tuple[str, str]] = []  # (what the user said, what was heard)
         self.refused = 0  # turns not understood (asked again)
         self._again = 0
 
@@ -286,6 +287,7 @@ class VoiceUser:
         expect = expected_slots(self.last) if self.last is not None else ()
         r, _ = _heard(self.scene, speak(self._voice(), utterance), expect)
         self.heard.append(r)
+        self.said.append((utterance, r.text))
         if not _understood(self.scene, r, expect):
             self.refused += 1
             assert self.last is not None
@@ -296,7 +298,11 @@ class VoiceUser:
         return self.last
 
 
-def _episode(task: tuple[Episode, tuple[str, int, int] | None]) -> tuple[Result, int]:
+#: an episode's result, its turns asked again, and each user turn as (said, heard)
+Played = tuple[Result, int, tuple[tuple[str, str], ...]]
+
+
+def _episode(task: tuple[Episode, tuple[str, int, int] | None]) -> Played:
     ep, voiced = task
     res: Resources = _W["res"]
     session = Session(
@@ -307,10 +313,10 @@ def _episode(task: tuple[Episode, tuple[str, int, int] | None]) -> tuple[Result,
         learn=False,
     )
     if not voiced:
-        return play(ep, session), 0
+        return play(ep, session), 0, ()
     user = VoiceUser(session, _synth(*voiced), ep.scene)
     result = play(ep, user)
-    return result, user.refused
+    return result, user.refused, tuple(user.said)
 
 
 def _round_trip(
@@ -455,6 +461,11 @@ def main() -> int:
     )
     ap.add_argument("--plot", type=Path, default=None)
     ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument(
+        "--errors",
+        action="store_true",
+        help="print each clean utterance heard wrong and each episode failed through the voice",
+    )
     args = ap.parse_args()
     voices = [v.strip() for v in args.voices.split(",") if v.strip()]
     episodes, _bad = read_episodes(EPISODES / "en.jsonl")
@@ -488,13 +499,13 @@ def main() -> int:
             heard.extend(chunk)
         typed = list(tqdm(pool.imap(_episode, [(e, None) for e in eps]), total=len(eps),
                           desc="Table II typed", file=sys.stderr))  # fmt: skip
-        voiced: dict[str, list[tuple[Result, int]]] = {}
+        voiced: dict[str, list[Played]] = {}
         for tv, v in table_voices.items():
             voiced[tv] = list(tqdm(pool.imap(_episode, [(e, v) for e in eps]), total=len(eps),
                                    desc=f"Table II by voice, {tv}", file=sys.stderr))  # fmt: skip
     _init()
     # replies with digits (coordinates) are left out: espeak reads them, the words do not show
-    replies = sorted({t["text"] for r, _ in typed for t in r.transcript} - {""})
+    replies = sorted({t["text"] for r, *_ in typed for t in r.transcript} - {""})
     replies = [t for t in replies if not any(ch.isdigit() for ch in t)]
     rt_texts = replies[:: max(1, len(replies) // args.round_trip)]
     round_trips = {name: _round_trip(rt_texts, v) for name, v in REPLY_VOICES.items()}
@@ -543,20 +554,18 @@ def main() -> int:
           f"median {statistics.median(cpus):.3f}, p90 {cpus[int(0.9 * len(cpus))]:.3f} "
           "(target <= 0.1)")  # fmt: skip
 
-    tr_typed = rates([r for r, _ in typed])
-    tr_voice = {name: rates([r for r, _ in res]) for name, res in voiced.items()}
+    tr_typed = rates([r for r, *_ in typed])
+    tr_voice = {name: rates([r for r, *_ in res]) for name, res in voiced.items()}
     print("\nTable II (proposed), correct rate per dataset:")
     print(f"{'':24s} " + " ".join(f"{d:>7s}" for d in sorted(tr_typed)) + "    all")
-    t2_rows: list[tuple[str, dict[str, float], list[tuple[Result, int]]]] = [
-        ("typed", tr_typed, typed)
-    ]
+    t2_rows: list[tuple[str, dict[str, float], list[Played]]] = [("typed", tr_typed, typed)]
     t2_rows += [(f"by voice, {n.split(' (')[0]}", tr_voice[n], voiced[n]) for n in voiced]
     for label, rr, t2 in t2_rows:
-        overall = sum(r.correct for r, _ in t2) / len(t2)
+        overall = sum(r.correct for r, *_ in t2) / len(t2)
         print(f"{label:24s} " + " ".join(f"{100 * rr[d]:6.1f}%" for d in sorted(rr))
               + f" {100 * overall:6.1f}%")  # fmt: skip
     for tv, t2 in voiced.items():
-        print(f"({tv}: {sum(n for _, n in t2)} turns heard with low confidence and asked "
+        print(f"({tv}: {sum(n for _, n, _ in t2)} turns heard with low confidence and asked "
               "again; espeak then speaks 20 wpm slower each time)")  # fmt: skip
     for name, (rt_ok, rt_n, rt_wrong) in round_trips.items():
         print(f"\nsynthesis round trip, {name}: {rt_ok}/{rt_n} = {100 * rt_ok / max(rt_n, 1):.1f}%"
@@ -582,6 +591,8 @@ def main() -> int:
               f"pause {1000 * parts['pause']:.0f} ms + recognition {1000 * parts['asr']:.0f} ms + "
               f"dialogue {1000 * parts['dialogue']:.0f} ms + first phrase {1000 * parts['tts']:.0f}"
               f" ms = {1000 * (parts['pause'] + after):.0f} ms (target <= 300 ms)")  # fmt: skip
+    if args.errors:
+        _print_errors(all_clean, voiced)
     if args.json:
         rts = {k: v[:2] for k, v in round_trips.items()}
         args.json.write_text(json.dumps({"table": table, "typed": tr_typed, "voice": tr_voice,
@@ -589,6 +600,25 @@ def main() -> int:
     if args.plot:
         _plot(table, voices, conds, args.plot)
     return 0
+
+
+def _print_errors(clean: list[Heard], voiced: dict[str, list[Played]]) -> None:
+    """The clean utterances heard wrong (what was said, what the dialogue got, the decoder's
+    first hypothesis) and, per voice, the episodes Table II failed through the voice."""
+    print("\nclean utterances heard wrong (said / heard / the decoder's first hypothesis):")
+    for h in sorted(clean, key=lambda h: (h.voice, h.ref)):
+        if h.hyp != h.ref:
+            top = "" if h.top == h.hyp else f"  (first: {' '.join(h.top)})"
+            print(f"  {h.voice:18s} {' '.join(h.ref)!r} -> {' '.join(h.hyp)!r}{top}")
+    for tv, t2 in voiced.items():
+        failed = [p for p in t2 if not p[0].correct]
+        print(f"\nTable II failed by voice, {tv}: {len(failed)} of {len(t2)}")
+        for r, n, said in failed:
+            print(f"  {r.episode.id} ({n} asked again): {r.reason}")
+            replies = [str(t.get("text", "")) for t in r.transcript]
+            for i, (text, got) in enumerate(said):  # replies[0] is the greeting
+                print(f"    user {text!r} heard {got!r}")
+                print(f"      robot {replies[i + 1] if i + 1 < len(replies) else ''!r}")
 
 
 def _plot(table: dict[str, dict[str, tuple[float, float]]], voices: list[str], conds: list[str],

@@ -134,6 +134,8 @@ class CorpusBuilder:
         np_spec = spec.get("np", {})
         self.counts: tuple[int | str | None, ...] = tuple(np_spec.get("counts", [None, 1]))
         self.definite: tuple[bool, ...] = tuple(np_spec.get("definite", [False, True]))
+        #: the word that stands for a thing's name in a description ("the small red one")
+        self.pronoun = str(np_spec.get("pronoun", ""))
         self.alone: tuple[str, ...] = tuple(str(k) for k in spec.get("alone", ()))
         raw_answers = spec.get("answers", {})
         if not isinstance(raw_answers, Mapping):
@@ -175,6 +177,7 @@ class CorpusBuilder:
                 for count, definite in product(self.counts, self.definite):
                     p = Phrase(name, col, size, place)
                     out.append(self.wording.np(p, count, definite))
+        out += self.pronoun_phrases(scene, sizes, places)
         for name in scene.containers:
             for place in places:
                 out.append(self.wording.np(Phrase(name, location=place), 1, True))
@@ -184,6 +187,27 @@ class CorpusBuilder:
                     noun = self.lexicon.word("names", name, self.lang)
                     out.append(self.wording.np(Phrase(name, noun=f"{word} {noun}"), 1, True))
         return out
+
+    def pronoun_phrases(
+        self, scene: SceneWords, sizes: Sequence[str | None], places: Sequence[str | None]
+    ) -> list[str]:
+        """The scene's descriptions with the pronoun for the name ("the small red ones",
+        "move the big green one", "the one on the left"), each once: the dialogue reads them
+        as the described things, and the names' phrases alone made "ones" a word the model
+        had after almost nothing ("the small red ones" heard "the small red one ends")."""
+        if not self.pronoun:
+            return []
+        colors = [None, *dict.fromkeys(color for _, color in scene.kinds)]
+        out: dict[str, None] = {}
+        for color, size, place in product(colors, sizes, places):
+            if color is None and size is None and place is None:
+                continue
+            for count, definite in product(self.counts, self.definite):
+                if color is None and size is None and count not in (None, 1):
+                    continue  # "two ones on the left": a count needs a description
+                phrase = Phrase(None, color, size, place, noun=self.pronoun)
+                out[self.wording.np(phrase, count, definite)] = None
+        return list(out)
 
     def case_sentences(self, scene: SceneWords) -> list[str]:
         """Each case's problem, and again with the scene's values in the case's slots."""

@@ -1,0 +1,31 @@
+"""The recogniser's domain corpus: what the robot can understand, as sentences (issue 12)."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot import data_dir
+from sortbot.language.lexicon import Lexicon
+from sortbot.language.registry import load_language
+from sortbot.reasoning.learning import CaseBase
+from sortbot.scene.xml_io import read_map
+from sortbot.speech.corpus import CorpusBuilder
+
+SCENE = data_dir() / "scenes" / "platform.xml"
+
+
+@pytest.fixture(scope="module")
+def builder() -> CorpusBuilder:
+    lexicon = Lexicon.load()
+    return CorpusBuilder("en", lexicon, CaseBase.load(load_language("en", lexicon)))
+
+
+def test_a_description_with_one_for_the_name_is_a_noun_phrase(builder: CorpusBuilder) -> None:
+    # "the small red ones" was heard "the small red one ends": the corpus had "ones" after
+    # almost nothing, since the scene's noun phrases all said the name
+    corpus = set(builder.build(read_map(SCENE)))
+    for phrase in ("the small red ones", "the big green one", "the one on the left"):
+        assert tuple(phrase.split()) in corpus
+    assert ("two", "green", "ones") in corpus
+    assert ("two", "ones", "on", "the", "left") not in corpus  # a count needs a description
+    assert not any(t[-2:] == ("blue", "one") for t in corpus)  # nothing blue on the table
