@@ -238,14 +238,17 @@ class _Scan:
         return loc.end
 
     def _ordinal(self, i: int, w: Word) -> int | None:
-        """ "the second (apple) from the left"."""
-        rank = self.words.ordinals.get(self.norms[i])
-        if rank is None or (i > 0 and self.norms[i - 1] in ("a", "one")):
-            return None
-        if self.b.cur is not None and (self.b.cur.head is not None or self.b.cur.pronoun):
+        """ "the second (apple) from the left", "the second to last (one)"."""
+        said = self.words.ordinal_phrases.at(self.norms, i)
+        end = said.end if said is not None else i + 1
+        rank = said.value if said is not None else self.words.ordinals.get(self.norms[i])
+        if rank is None or (i > 0 and self.norms[i - 1] in ("a", "one") and not _the_one(self.b)):
+            return None  # "wait a second", "one second" (but "the one second from the left")
+        cur = self.b.cur
+        if cur is not None and (cur.head is not None or (cur.pronoun and not _the_one(self.b))):
             self.b.close()
-        self.b.update(i, rank=abs(rank), last=rank < 0)
-        return i + 1
+        self.b.update(end - 1, rank=abs(rank), last=rank < 0)
+        return end
 
     def _quantity(self, i: int, w: Word) -> int | None:
         """ "two", "all", "both of them", "everything"."""
@@ -542,3 +545,10 @@ def _restricts_to_one(ws: tuple[Word, ...], norms: tuple[str, ...], j: int) -> b
 def _plural(w: Word) -> bool:
     n = w.norm
     return (w.lemma != n and n.endswith("s")) or n.endswith("ies") or n in ("mice", "geese", "men")
+
+
+def _the_one(b: _Builder) -> bool:
+    """The phrase being read is "the one" (a pronoun after an article): an ordinal after it
+    counts ("the one second from the left"), as it does not after "one" alone ("one second")."""
+    c = b.cur
+    return c is not None and c.one and c.article == "the"

@@ -87,6 +87,8 @@ class EnglishWords:
     pos: Mapping[str, frozenset[str]]  # universal tag -> words ("AUX" is tagged VERB)
     numbers: Mapping[str, int]
     ordinals: Mapping[str, int]
+    #: ordinals of several words ("second to last", "last but one"); negative from the end
+    ordinal_phrases: PhraseSet[int]
     row_words: frozenset[str]
     #: nouns that end a place and name no thing ("the back left corner", "the far side")
     place_nouns: frozenset[str]
@@ -191,6 +193,7 @@ def _build(
         pos={tag: frozenset(w.lower() for w in ws) for tag, ws in raw["pos"].items()},
         numbers={k: int(v) for k, v in raw["numbers"].items()},
         ordinals={k: int(v) for k, v in raw["ordinals"].items() if not k.startswith("_")},
+        ordinal_phrases=PhraseSet.of(valued(raw["ordinal_phrases"])),
         row_words=frozenset(_strings(raw["row_words"])),
         place_nouns=frozenset(_strings(raw["place_nouns"])),
         quantities=PhraseSet.of(valued(raw["quantity_phrases"])),

@@ -718,11 +718,13 @@ def _attach_places(
             # destination after it) says where they go
             bare_one = prev.one and not prev.content_besides_pronoun
             if later_dest or not has_put_verb or bare_one or _is_place(prev, vocab, names):
+                counted = c if c.rank is not None else prev  # "the second one on the right"
                 out[-1] = replace(
                     _with_place(prev, c),
                     location=c.location,
                     also=c.also,
-                    rank=c.rank,
+                    rank=counted.rank,
+                    last=counted.last,
                     location_after_head=True,
                 )
                 continue
