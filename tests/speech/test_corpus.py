@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import pytest
 
 from sortbot import data_dir
@@ -29,3 +31,13 @@ def test_a_description_with_one_for_the_name_is_a_noun_phrase(builder: CorpusBui
     assert ("two", "green", "ones") in corpus
     assert ("two", "ones", "on", "the", "left") not in corpus  # a count needs a description
     assert not any(t[-2:] == ("blue", "one") for t in corpus)  # nothing blue on the table
+
+
+def test_a_table_fills_a_slot_with_its_phrases_not_their_meanings(builder: CorpusBuilder) -> None:
+    # the interrogatives' values (what, how_many, where) were drawn as phrases too, each as
+    # often as the phrases that mean it: "what" began a quarter of the questions' fills
+    table = json.loads((data_dir() / "lexicon" / "en.json").read_text(encoding="utf-8"))
+    said = [k for k in table["interrogatives"] if not k.startswith("_")]
+    assert builder.lists["interrogatives"] == tuple(said)
+    assert "how_many" not in builder.lists["interrogatives"]
+    assert builder.lists["location_phrases"].count("left") <= 1

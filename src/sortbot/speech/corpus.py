@@ -99,8 +99,9 @@ def _strings(raw: Any) -> Iterator[str]:
             if k.startswith("_"):
                 continue
             if isinstance(v, (str, int, float)) or v is None:
-                yield k
-            yield from _strings(v) if not isinstance(v, str) or "." not in v else iter(())
+                yield k  # a table's value is what the phrase means ("how many": how_many)
+            else:
+                yield from _strings(v)
 
 
 def _lists(raw: Mapping[str, Any]) -> dict[str, tuple[str, ...]]:
