@@ -205,6 +205,13 @@ def test_our_own_things_are_named_both_ways(bridge: Bridge) -> None:
         ("bulb", ["radish", "seedling", "trowel", "tray"], "鳞茎"),
         ("mouse", ["keyboard", "monitor", "tray"], "鼠标"),
         ("file", ["hammer", "saw", "chisel", "box"], "锉刀"),
+        # the scene choosing the commonest sense still chooses: a word whose other glosses
+        # are only another sense of the name is that sense's (墩布 "swab; mop", 水龙 "hose;
+        # pipe; fire hose", 躯干 "trunk; torso")
+        ("swab", ["syringe", "bandage", "thermometer", "tray"], "棉球"),
+        ("swab", ["bucket", "broom", "sponge", "box"], "墩布"),
+        ("hose", ["rake", "trowel", "watering_can", "box"], "软管"),
+        ("trunk", ["suitcase", "bag", "box"], "箱子"),
     ],
 )
 def test_the_scene_chooses_the_sense_a_name_is_worded_in(
@@ -222,3 +229,28 @@ def test_the_lexicon_words_a_name_in_the_scene_sense() -> None:
     lexicon = Lexicon.load()
     assert lexicon.word("names", "chip", "zh", ["resistor", "capacitor"]) == "芯片"
     assert lexicon.word("names", "chip", "zh") == Bridge().chinese_word("chip")
+
+
+#: Things CC-CEDICT has no word for at all, said by their WordNet kind's word (a speaker's
+#: way with a thing she has no word for): heldout21's tourniquet and our own.
+_KINDS = {
+    "tourniquet": "绷带", "pretzel": "饼干", "fedora": "帽子", "sombrero": "帽子",
+    "carafe": "瓶子", "espadrille": "凉鞋", "kazoo": "管乐器",
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("name", sorted(_KINDS))
+def test_a_thing_without_a_word_is_said_by_its_kind(bridge: Bridge, name: str) -> None:
+    assert not bridge.index.words_for(name)
+    word = bridge.chinese_word(name, [name, "box", "tray"])
+    assert word == _KINDS[name]
+    # said back, the kind's word names the thing
+    assert bridge.english_kinds(word, [name, "box", "tray"]) == (name,)
+
+
+def test_a_kind_shared_with_another_thing_is_no_word_for_it(bridge: Bridge) -> None:
+    # beside a cookie (饼干 too) or another hat, the kind's word would name both: none
+    assert bridge.chinese_word("pretzel", ["pretzel", "cookie", "box"]) is None
+    assert bridge.chinese_word("fedora", ["fedora", "sombrero", "box"]) is None
+    # a kind whose word is no thing's is no word for it (leash: restraint, 克制)
+    assert bridge.chinese_word("leash", ["leash", "box"]) is None

@@ -533,16 +533,55 @@ class Bridge:
     def _chinese_word(self, name: str, among: Sequence[str]) -> str | None:
         domain = self._domain(name, among)
         senses = domain.senses if domain else self._thing_senses(name)
+        alt = domain.alt if domain else self._scene_alternatives(name, among, senses)
         single = None
         for i, phrase in enumerate(self.name_phrases(name)):
             also = (*self._with_kind(name), *(domain.lemmas if domain else ())) if i == 0 else ()
             word = self._best(
-                phrase, senses, also, domain, self._synonyms(senses) if i == 0 else ()
+                phrase, senses, also, domain, self._synonyms(senses) if i == 0 else (), alt
             )
             if word is not None and len(word) > 1:
                 return word
             single = single or word
-        return single or self._best(_plural(name), senses, (), domain) or self._composed_word(name)
+        return (
+            single
+            or self._best(_plural(name), senses, (), domain, (), alt)
+            or self._composed_word(name)
+            or self._kind_word(name, senses, among)
+        )
+
+    def _kind_word(
+        self, name: str, senses: frozenset[SynsetKey], among: Sequence[str]
+    ) -> str | None:
+        """A name CEDICT has no word for at all is said by its WordNet kind's, as a speaker
+        says the kind of a thing she has no word for: the word CEDICT glosses first with a
+        direct hypernym's lemma whose own commonest thing sense that kind is, a word for a
+        thing (tourniquet -> bandage, 绷带; pretzel -> cracker, 饼干; not bobber -> float, 彩车,
+        a parade's; not leash -> restraint, 克制, :meth:`_a_thing`), unless
+        another thing of the scene ``among`` is of that kind or is worded so (a cookie, 饼干):
+        said back, the word names the thing (:meth:`english_kinds`)."""
+        wn = self._wordnet()
+        if wn is None or not self._physical(senses):
+            return None
+        others = [n for n in among if n != name and n.isascii()]
+        kinds = sorted({k for key in senses for k in wn.synset(key).hypernyms})
+        for kind in kinds:
+            lemma = wn.synset(kind).lemmas[0].replace("_", " ")
+            if self._thing_senses(lemma) != {kind}:
+                continue
+            word = next(
+                (w for w, rank in self._ranked([lemma], frozenset({kind})) if not rank[0]), None
+            )
+            if word is None or len(word) < 2 or not self._a_thing(word):
+                continue
+            if any(
+                self.chinese_word(o) == word
+                or any(wn.is_a(k, kind, _KIND_STEPS) for k in self._thing_senses(o, among))
+                for o in others
+            ):
+                return None
+            return word
+        return None
 
     def _domain(self, name: str, among: Iterable[str]) -> _Domain | None:
         """The scene's say in wording ``name``: only for a name of several physical senses
@@ -564,14 +603,39 @@ class Bridge:
         )
         return _Domain(frozenset({chosen}), frozenset(pool) - {chosen}, words, lemmas)
 
-    def _sense_fit(self, entry: Entry, phrase: str, domain: _Domain) -> int:
-        """1 when another gloss of the word is the scene's sense of the name (芯片 "computer
-        chip; microchip"), -1 when one is only another sense of it (碎片 "chip; fragment"),
-        else 0."""
+    def _a_thing(self, word: str) -> bool:
+        """Cilin files the Chinese word among things (B: 绷带, 饼干; not 克制 "restraint", 词根
+        "root", abstractions), or, for a word Cilin lacks, WordNet's commonest sense of its
+        main gloss is a physical thing."""
+        cilin = self._cilin()
+        classes = cilin.classes(word) if cilin is not None else ()
+        if classes:
+            return any(c.startswith(_CILIN_THINGS) for c in classes)
+        glosses = self.glosses(word)
+        return bool(glosses) and self._physical(frozenset(self._physical_senses(glosses[0])[:1]))
+
+    def _scene_alternatives(
+        self, name: str, among: Sequence[str], senses: frozenset[SynsetKey]
+    ) -> frozenset[SynsetKey]:
+        """The name's other physical senses when the scene's other things choose its
+        commonest (a swab among syringes and ampoules, the medical one: not the mop);
+        none without a scene, where the commonest sense is only a guess."""
+        others = [n for n in among if n != name and n.isascii()]
+        pool = self._physical_senses(name)
+        if not others or len(pool) < 2 or not self._physical(senses):
+            return frozenset()
+        return frozenset(pool) - senses
+
+    def _sense_fit(
+        self, entry: Entry, phrase: str, senses: frozenset[SynsetKey], alt: frozenset[SynsetKey]
+    ) -> int:
+        """1 when another gloss of the word is the thing's sense of the name (芯片 "computer
+        chip; microchip"), -1 when one is only another sense of it (碎片 "chip; fragment"; 墩布
+        "swab; mop" for a medical swab), else 0."""
         others = [g for g in entry.glosses if not forms(g) & forms(phrase)]
-        if any(self._fits(g, "", domain.senses) for g in others):
+        if any(self._fits(g, "", senses) for g in others):
             return 1
-        if any(self._fits(g, "", domain.alt) for g in others):
+        if alt and any(self._fits(g, "", alt) for g in others):
             return -1
         return 0
 
@@ -658,9 +722,12 @@ class Bridge:
         senses: frozenset[SynsetKey],
         domain: _Domain | None = None,
         synonyms: Sequence[str] = (),
+        alt: frozenset[SynsetKey] = frozenset(),
     ) -> list[tuple[str, tuple[bool, bool, int, bool, bool, float, bool, bool, float, bool]]]:
         """The headwords naming any of ``phrases`` (a gloss, or a gloss's head that stands for
-        it), best first: see :meth:`chinese_word`."""
+        it), best first: see :meth:`chinese_word`. A word whose other glosses are only another
+        of the name's physical senses ``alt`` ranks as one that mostly means something else
+        (墩布 "swab; mop", the mop's, for the medical swab)."""
         rows: dict[str, tuple[bool, bool, int, bool, bool, float, bool, bool, float, bool]] = {}
         cilin = self._cilin()
         for phrase in phrases:
@@ -681,7 +748,8 @@ class Bridge:
                     forms(phrase) & forms(lemma) for lemma in domain.lemmas
                 )
                 if not gloss:
-                    tier = 2 if elsewhere else 0
+                    other = self._sense_fit(entry, phrase, senses, alt) < 0
+                    tier = 2 if elsewhere or other else 0
                 else:
                     tier = 1 if not elsewhere and self._known_kind(gloss, senses) else 3
                 rank = (
@@ -689,7 +757,7 @@ class Bridge:
                     not specific,
                     tier,
                     any(forms(phrase) & forms(other) for other in synonyms),
-                    self._sense_fit(entry, gloss or phrase, domain) < 0 if domain else False,
+                    self._sense_fit(entry, gloss or phrase, senses, alt) < 0,
                     -self._near(word, domain) if domain and not specific else 0.0,
                     entry.freq == 0,
                     word.endswith(PERSON_SUFFIXES),
@@ -753,6 +821,7 @@ class Bridge:
         also: Sequence[str] = (),
         domain: _Domain | None = None,
         synonyms: Sequence[str] = (),
+        alt: frozenset[SynsetKey] = frozenset(),
     ) -> str | None:
         """The first of the headwords of the phrase and of ``also``, its synonyms (with their
         plurals', when WordNet does not make the plural a thing of its own); a single
@@ -766,7 +835,7 @@ class Bridge:
             if plural != said and wn is not None and not wn.synsets(plural.replace(" ", "_"), "n"):
                 phrases.append(plural)
         first = None
-        for word, _ in self._ranked(phrases, senses, domain, synonyms):
+        for word, _ in self._ranked(phrases, senses, domain, synonyms, alt):
             if first is None:
                 if len(word) > 1 or self._main_sense(word, phrase):
                     return word
