@@ -78,6 +78,8 @@ _ACTION_CLASSES = frozenset("FGHIJ")
 _NEGATING = frozenset("不没别")
 #: "Again" before a verb (再来一个, 又拿了两个).
 _AGAIN = frozenset("再又")
+#: Tags of our words whose erhua (块儿, 左边儿, 小的儿) is the same word.
+_ERHUA_STEM_TAGS = frozenset({"q", "f", "a"})
 #: jieba tags for our function words jieba does not know (by ``zh.json`` list).
 _LIST_TAGS = {
     "qualifiers": "y", "greetings": "e", "yes": "e", "no": "e", "negators": "d",
@@ -166,9 +168,17 @@ class Tagger:
     def _with_erhua(self, words: list[tuple[str, str | None]]) -> list[tuple[str, str | None]]:
         """A lone 儿 jieba cut off a noun joins it again (桶 儿 -> 桶儿, 放盘 儿 -> 放 盘儿):
         the longest end of the word before it that is a noun with 儿 (the lexicon's, or its
-        form without a suffix) takes it; what is left of that word is cut again."""
+        form without a suffix) takes it; what is left of that word is cut again. Any other
+        儿 is the erhua of the word it follows and says nothing of its own (左边 儿, 小的 儿,
+        一下 儿, 地方 儿: Beijing 左边儿 is 左边); so is the 儿 of a word jieba keeps whole
+        whose stem is one of our measure words, places or attributes (块儿 is the measure
+        word 块; 这儿 "here" stays 这儿)."""
         out: list[tuple[str, str | None]] = []
-        for word, tag in words:
+        for word, tag in self._erhua_apart(words):
+            stem = word[:-1]
+            if word.endswith("儿") and word not in self._tags and self._erhua_stem(stem):
+                out.append((stem, self._tags.get(stem)))  # 块儿: jieba's word, our 块
+                continue
             if word != "儿" or not out:
                 out.append((word, tag))
                 continue
@@ -181,8 +191,25 @@ class Tagger:
                     out.append((noun, "n"))
                     break
             else:
-                out.append((word, tag))
+                if not is_han(before):
+                    out.append((word, tag))
         return out
+
+    def _erhua_apart(
+        self, words: Iterable[tuple[str, str | None]]
+    ) -> Iterable[tuple[str, str | None]]:
+        """儿 jieba glued to the word of ours after it is two words (桶 儿里 -> 桶 儿 里)."""
+        for word, tag in words:
+            rest = word[1:]
+            if word[:1] == "儿" and rest and word not in self._tags and rest in self._tags:
+                yield "儿", None
+                yield rest, self._tags.get(rest)
+            else:
+                yield word, tag
+
+    def _erhua_stem(self, stem: str) -> bool:
+        """``stem`` is a measure word, place word or attribute of ours (块, 左边, 小)."""
+        return self._tags.get(stem) in _ERHUA_STEM_TAGS
 
     def _measures_apart(self, words: list[tuple[str, str | None]]) -> list[tuple[str, str | None]]:
         """A measure word jieba glued to the colour or size after it is two words (拿根红试管:
