@@ -77,7 +77,10 @@ def read_cues(
     anys = [
         m
         for m in spans(words.any_choice.find(norms))
-        if not _verb_with_object(ws, m) and not _free_relative(ws, m)
+        if not _verb_with_object(ws, m)
+        and not _free_relative(ws, m)
+        # "at either end": a place, not a free choice
+        and words.location_phrases.at(norms, m.start) is None
     ]
     if interrogative is not None:
         anys = []

@@ -357,8 +357,16 @@ class EnglishLanguage:
         """Content words nothing could interpret (for "I don't understand 'florp'")."""
         out: list[str] = []
         words = self.words
+        # the words of a quantity phrase give the number: "a couple of", "half a dozen"
+        counted = {
+            j
+            for m in words.quantities.find(tuple(w.norm for w in ws))
+            for j in range(m.start, m.end)
+        }
         for i, w in enumerate(ws):
-            if i in used or w.qualifier or w.pos not in ("NOUN", "VERB", "ADJ", "X"):
+            if i in used or i in counted or w.qualifier:
+                continue
+            if w.pos not in ("NOUN", "VERB", "ADJ", "X"):
                 continue
             if w.norm.isdigit():
                 continue
@@ -395,10 +403,14 @@ class EnglishLanguage:
                     continue  # a real object word, reported as Mention.unknown_name
             if w.pos == "ADJ" and self._modifier(w, True):
                 continue
+            if w.pos == "ADJ" and i > 0 and ws[i - 1].norm in _SOMEWHERE:
+                continue  # "somewhere sensible", "anywhere safe": where is still open
             if n not in out:
                 out.append(n)
         return tuple(out)
 
+
+_SOMEWHERE = frozenset({"somewhere", "someplace", "anywhere", "elsewhere"})
 
 _SUPERLATIVES = re.compile(
     r"\b(?:biggest|largest|smallest|tiniest|littlest|most (?:big|large|small))\b", re.IGNORECASE

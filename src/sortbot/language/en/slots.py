@@ -1096,7 +1096,8 @@ def _resolve(c: Chunk, vocab: Vocabulary, names: NameResolver) -> Resolved:
     if c.compound:
         phrase = f"{c.compound[-1]} {lemma}"
         joint = names.resolve(phrase, vocab)
-        if joint.kind in ("name", "category", "platform"):
+        nearest = joint.approximate and joint.container  # "ink bottle": only the nearest bowl
+        if joint.kind in ("name", "category", "platform") and not nearest:
             return Resolved(_role(joint, names, lemma), joint, phrase)
         if names.is_everything_word(lemma) and lemma not in vocab.names:
             # "the blue brace thing": a word for any object after a thing's name is that thing
@@ -1121,6 +1122,13 @@ def _resolve(c: Chunk, vocab: Vocabulary, names: NameResolver) -> Resolved:
         # name is said of that thing (not where things go: "into the fruit bowl")
         thing = names.resolve(c.compound[-1], vocab)
         if thing.kind in ("name", "category") and not thing.container:
+            return Resolved("thing", thing, c.compound[-1])
+    if c.compound and res.container and not placed and lemma not in vocab.names:
+        # "the wasabi dish" where the scene has a "wasabi" and a bowl: a vessel word the
+        # scene does not use, after a loose thing's own name, is that thing (not where things
+        # go: "into the fruit bowl"; "the apple basket" says the scene's own word)
+        thing = names.resolve(c.compound[-1], vocab)
+        if thing.kind == "name" and not thing.container:
             return Resolved("thing", thing, c.compound[-1])
     return Resolved(_role(res, names, lemma), res, c.head.text.lower())
 

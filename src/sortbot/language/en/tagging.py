@@ -152,6 +152,7 @@ def tag(
     infos = _scene_nouns(_modals(tokens, infos, names), names)
     tags: list[Pos] = []
     prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
+    last: int | None = None  # the token ``prev`` was
     # this clause has a noun and no verb yet: "the tomato at the back | goes"
     noun, verb = False, False
     wanting = False  # a verb of wanting in this clause: "I'd like | the cookie put away"
@@ -165,13 +166,14 @@ def tag(
         if after is not None and tokens[j + 1].punct:
             after = None
         tag_i = _tag(t.norm, infos[i], prev, nxt, words, subject, after)
-        if tag_i == "NOUN" and wanting and _participle(infos[i], prev, nxt, words):
+        place = last is not None and "locations" in infos[last].kinds
+        if tag_i == "NOUN" and wanting and _participle(infos[i], prev, nxt, words, place):
             tag_i = "VERB"
         if tag_i == "VERB" and _name_ends_phrase(t.norm, infos[i], i, tags, names):
             tag_i = "NOUN"
         tags.append("PUNCT" if t.punct else tag_i)
         if i not in qualifiers:
-            prev = (tags[i], t.norm)
+            prev, last = (tags[i], t.norm), i
         if tags[i] in ("PUNCT", "CONJ"):
             noun, verb, wanting = False, False, False
         verb = verb or tags[i] == "VERB"
@@ -283,12 +285,20 @@ def _tag(
 
 
 def _participle(
-    info: Info, prev: tuple[Pos, str] | None, nxt: Info | None, words: EnglishWords
+    info: Info,
+    prev: tuple[Pos, str] | None,
+    nxt: Info | None,
+    words: EnglishWords,
+    prev_place: bool = False,
 ) -> bool:
     """ "(I'd like) the cookie put away", "(I want) the mug set down": a put verb right after
     the object of a verb of wanting, ending the clause or followed by a particle or adverb,
-    is that object's participle."""
-    if prev is None or prev[0] not in ("NOUN", "PRON") or info.kinds & {"names", "categories"}:
+    is that object's participle; so is one after the object's place ("the jar at the back
+    put away": the place word before it is no adjective of a noun "put")."""
+    if prev is None or info.kinds & {"names", "categories"}:
+        return False
+    place = prev[0] == "ADJ" and prev_place
+    if prev[0] not in ("NOUN", "PRON") and not place:
         return False
     if info.lemmas.get("v") not in words.put_verbs:
         return False
