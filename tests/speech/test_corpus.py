@@ -10,8 +10,9 @@ from sortbot import data_dir
 from sortbot.language.lexicon import Lexicon
 from sortbot.language.registry import load_language
 from sortbot.reasoning.learning import CaseBase
+from sortbot.scene.model import SemanticMap
 from sortbot.scene.xml_io import read_map
-from sortbot.speech.corpus import CorpusBuilder
+from sortbot.speech.corpus import CorpusBuilder, SceneWords
 
 SCENE = data_dir() / "scenes" / "platform.xml"
 
@@ -41,3 +42,19 @@ def test_a_table_fills_a_slot_with_its_phrases_not_their_meanings(builder: Corpu
     assert builder.lists["interrogatives"] == tuple(said)
     assert "how_many" not in builder.lists["interrogatives"]
     assert builder.lists["location_phrases"].count("left") <= 1
+
+
+def test_a_wish_without_a_place_is_a_sentence(builder: CorpusBuilder) -> None:
+    # "I want small green apples" (the paper's first request) was heard "what small green
+    # apples": the patterns had a wish only with its destination, so after "i want" a noun
+    # phrase that ends the sentence was rare
+    scene = read_map(SCENE)
+    corpus = set(builder.build(scene))
+    subjects = set(builder.lists["subject_pronouns"])
+    phrases = {tuple(p.split()) for p in builder.noun_phrases(_scene_words(builder, scene))}
+    for verb in builder.lists["desire_verbs.words"]:
+        assert any(t[0] in subjects and t[1] == verb and t[2:] in phrases for t in corpus), verb
+
+
+def _scene_words(builder: CorpusBuilder, scene: SemanticMap) -> SceneWords:
+    return SceneWords.of(scene, builder.lexicon, builder.cases.destination_names(builder.lexicon))
