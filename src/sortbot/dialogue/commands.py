@@ -521,16 +521,26 @@ class Commands(CountedKinds):
             return False
         a = self._lp(left, self.vocab)
         if self._verb_first(left, m) is None:
+            first = re.split(r"[,;，；]", gapped, maxsplit=1)[0]
             # 把大青苹果和橙子放进盒子 (no verb before 和): two tasks when one phrase has a
             # colour, size or place of its own (one mention would give it to both, and drop
             # the orange), or when the whole was read as one of them ("the red dumbbell and
             # the red headband, basket please"); 把柠檬和罐子都放… stays one task of two kinds
             b = self._lp(gapped, self.vocab).obj
             own = (a.obj.color, a.obj.size, a.obj.place_key) != (b.color, b.size, b.place_key)
+            # a number of its own (苹果同一只梨, 两只鸭子和两只小熊: one number would count
+            # both), said in its own clause ("A and B, both into X": both is the two of them)
+            own = own or any(self._counted(c) for c in (left, first))
             one = not piece or self._both_named(piece, left, gapped)
             if not (a.obj.name or a.obj.names) or (not own and one):
                 return False
         return a.dest.empty and not a.obj.empty and a.interrogative is None
+
+    def _counted(self, text: str) -> bool:
+        """``text`` says a number of things with a numeral (两只鸭子, "two pears"; not the
+        one of "the lemon")."""
+        p = self._lp(text, self.vocab)
+        return isinstance(p.qty, int) and any(t.pos == "NUM" for t in p.sentence.tokens)
 
     def _each(self, left: str, gapped: str, m: Markers) -> str:
         """ "A和B都放…": a word of each said after the second object (都) is of the first

@@ -134,7 +134,7 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
 
     for i, t in enumerate(tokens):
         if labels[i] is None:
-            labels[i] = _word_label(t, lists, cilin)
+            labels[i] = _token_label(t, lists, cilin)
     for i in range(n - 1):
         lab = labels[i]
         if lab is not None and lab.label is L.ALL and texts[i + 1] in _SAYING_WHERE:
@@ -261,6 +261,13 @@ def _free_choice(labels: list[Label], texts: Sequence[str]) -> list[Label]:
 _PLACES = frozenset({"哪里", "哪儿", "哪边"})
 
 
+def _token_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
+    if _without_measure(t.lemma, lists.measure_words) in lists.many_or_how_many:
+        # 好多(个): "many", or "how many" where the sentence asks (read by the slots)
+        return Label(L.NUM, question="how_many", quantity="vague")
+    return _word_label(t, lists, cilin)
+
+
 def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
     w = t.lemma
     if w in lists.interrogatives:
@@ -305,6 +312,11 @@ def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
     if t.pos in ("NOUN", "ADJ", "X", "PRON", "NUM", "VERB", "ADV"):
         return Label(L.WORD)
     return Label(L.FUNC)
+
+
+def _without_measure(word: str, measure_words: Collection[str]) -> str:
+    """``word`` without the measure word it ends with (好多个 -> 好多)."""
+    return word[:-1] if len(word) > 1 and word[-1] in measure_words else word
 
 
 #: First characters of X个 words that are no "verb + one" (整个, 每个, 某个, 半个 …).

@@ -220,7 +220,8 @@ def fill(
         # 三个都放，绿的那个也要: the one said "too" is among all of them, not the only one
         roles["obj"] = [ph for ph in roles["obj"] if not ph.also]
     unknown += [t.text for t, lab in zip(tokens, labels, strict=True)
-                if lab.label is L.NUM and lab.quantity == "vague" and not lab.negated]  # fmt: skip
+                if lab.label is L.NUM and lab.quantity == "vague" and not lab.negated
+                and not (interrogative == "how_many" and lab.question == "how_many")]  # fmt: skip
     obj, dest = _mention(roles["obj"], vocab), _mention(roles["dest"], vocab)
     if not (sort_cue or asking) and _apposed_place(roles):
         dest = obj = _mention(roles["obj"], vocab)  # 红色的，靠左边那个: as was asked
@@ -648,6 +649,8 @@ def _interrogative(
     asked = [t.lemma for t, lab in zip(tokens, labels, strict=True) if lab.label is L.Q]
     if sort_cue and asked and all(w in _WHETHER_THERE for w in asked):
         return None  # 我想要凤梨，有没有凤梨？: the request, checking the thing is there
+    if not found and not sort_cue and _many_asked(labels, marked):
+        return "how_many"  # 有好多个苹果？(southwestern): 好多 asks how many
     if found and found[0] is not None:
         if found[0] == "how_many" and (sort_cue or bidding) and not marked:
             return None  # 拿几个苹果, 那就几个红的吧: "a few", not a question
@@ -658,6 +661,16 @@ def _interrogative(
     if exists and words and words[-1] in lists.question_particles:
         return "how_many"  # 平台上有苹果吗
     return "what" if asking_cue else None
+
+
+def _many_asked(labels: Sequence[Label], marked: bool) -> bool:
+    """A 好多 that asks how many: in a question (marked by its mark or particle), or after a
+    verb of existence (盒子里有好多个苹果); elsewhere it says "many" (好多苹果放到篮子里)."""
+    for i, lab in enumerate(labels):
+        if lab.label is L.NUM and lab.question == "how_many" and not lab.negated:
+            exists = any(b.label is L.EXIST and not b.negated for b in labels[:i])
+            return marked or exists
+    return False
 
 
 def _chunk(

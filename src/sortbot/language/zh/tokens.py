@@ -18,6 +18,7 @@ from sortbot.language.lexicon import Lexicon
 from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin
 from sortbot.language.zh.dictionary import Segmenter, WordTable
+from sortbot.language.zh.numerals import read_quantity
 from sortbot.language.zh.wordlists import WordLists
 
 #: Longest text analysed; the rest of a longer input is ignored (no utterance is that long).
@@ -154,7 +155,7 @@ class Tagger:
         """All tokens of ``text`` (punctuation included, whitespace dropped)."""
         out: list[Token] = []
         words = self._with_erhua(self._segmenter.cut(normalise(text)))
-        words = self._and_one_apart(self._measures_apart(words))
+        words = self._counted_measures(self._and_one_apart(self._measures_apart(words)))
         for word, tag in self._split_guesses(words):
             if not word.strip():
                 continue
@@ -241,6 +242,31 @@ class Tagger:
             noun = before is not None and (self._tags.get(before[0]) or before[1] or "")[:1] == "n"
             if same and noun:
                 out += [(head, "c"), (rest, self._tags.get(rest) or "m")]
+            else:
+                out.append((word, tag))
+        return out
+
+    def _counted_measures(
+        self, words: list[tuple[str, str | None]]
+    ) -> list[tuple[str, str | None]]:
+        """A measure word right after a number is its measure, one word with it as jieba
+        makes 两只 (苹果同一只梨: 同 一只 梨, not 只 "only"; 2只熊: 2只 熊; 好多只鸭子); one
+        glued to the noun after it is cut off that noun when the whole is no word of ours."""
+        lists = self._lists
+        out: list[tuple[str, str | None]] = []
+        for word, tag in words:
+            head, rest = word[:1], word[1:]
+            before = out[-1][0] if out else ""
+            counted = bool(before) and (
+                read_quantity(before, ()) is not None or before in lists.many_or_how_many
+            )
+            if not counted or head not in lists.measure_words:
+                out.append((word, tag))
+            elif not rest:
+                out[-1] = (before + head, "m")
+            elif word not in self._tags and rest in self._tags:
+                out[-1] = (before + head, "m")
+                out.append((rest, self._tags.get(rest)))
             else:
                 out.append((word, tag))
         return out

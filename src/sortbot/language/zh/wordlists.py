@@ -33,6 +33,8 @@ class WordLists:
     all_weak: frozenset[str]
     interrogatives: Mapping[str, Interrogative]  # word -> kind
     question_particles: frozenset[str]
+    #: southwestern 好多 "how many" in a question (有好多个苹果？), standard "many" elsewhere
+    many_or_how_many: frozenset[str]
     existence_verbs: frozenset[str]
     ask_cues: frozenset[str]
     pick_verbs: frozenset[str]
