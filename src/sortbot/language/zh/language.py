@@ -318,6 +318,8 @@ class ChineseLanguage:
         for k, (_, lab) in enumerate(live):
             if lab.label is L.NO and k > 0 and live[k - 1][0].pos == "NOUN":
                 continue  # 记性不好: said of a noun, not an answer
+            if lab.label is L.DEM and k > 0 and self._person(live[k - 1][0]):
+                continue  # 我这眼神儿, 我这记性: the speaker's own, nothing pointed at
             if lab.label in _REQUEST_LABELS:
                 return False
         p = self._parse(clause, vocab)
