@@ -49,6 +49,12 @@ _THING_FILES = frozenset({5, 6, 8, 13, 17, 20, 27})
 _COMPOUND_STEPS = 3
 #: The shortest word of a modifier's taken as a clue in a definition (not "of", "a").
 _CLUE_LETTERS = 3
+#: Adjectives of WordNet's definitions that frame rather than describe ("used for", "made
+#: of") or say a size, which is relative (contracts: big/small among things of one name).
+_FRAMING = frozenset(
+    {"used", "made", "then", "such", "other", "same", "various", "certain", "usual",
+     "small", "large", "big", "little", "long", "short"}
+)  # fmt: skip
 #: The fewest characters of a compound a definition must say to name the thing by it.
 _DEFINED_PARTS = 2
 _WORDS = re.compile(r"[a-z]+(?:-[a-z]+)*")
@@ -299,10 +305,11 @@ class Bridge:
                 continue
             clues = self._clues(wn, word[:cut])
             whole = self._whole(wn, word[:cut], heads)
+            features = self._features(wn, heads[0])
             scored = {
                 n: found
                 for n in english
-                if (found := self._headed(wn, n, heads, clues, scene))
+                if (found := self._headed(wn, n, heads, clues, scene, features))
                 and (
                     not whole
                     or any(
@@ -325,10 +332,14 @@ class Bridge:
         heads: tuple[str, ...],
         clues: frozenset[str],
         among: Sequence[str] = (),
+        features: frozenset[str] = frozenset(),
     ) -> tuple[int, int] | None:
         """How a compound with these head glosses and modifier clues names ``name``: (how
         many of the modifier's words the name's definition says, 3 the gloss is a word of the
-        name's sense, 2 a kind of it, 1 a sibling kind), or None. The definition saying more
+        name's sense, 2 a kind of it, 1 a sibling kind, 0 a thing its definition says to be
+        what the head's main gloss is defined to be, one of ``features``: 采血针, 针 "needle",
+        "a sharp pointed implement": the lancet, "a surgical knife with a pointed
+        double-edged blade"), or None. The definition saying more
         of the modifier ranks first (手术刀, 手术 "surgery": the scalpel, "a thin straight
         surgical knife used in dissection and surgery", before the lancet, "a surgical knife
         with a pointed double-edged blade")."""
@@ -348,6 +359,8 @@ class Bridge:
                         rel = max(rel, 1)
             if rel >= 2 or (rel == 1 and said):
                 return said, rel
+            if features & set(_WORDS.findall(synset.definition.lower())):
+                return said, 0
         return None
 
     def english_defined(
@@ -390,6 +403,17 @@ class Bridge:
             return frozenset()
         heads = [_key_word(p) for p in (*entry.glosses, *entry.actions)]
         return _base_words(wn, " ".join(h for h in heads if h))
+
+    def _features(self, wn: WordNet, gloss: str) -> frozenset[str]:
+        """What a head gloss's thing is defined to be: the adjectives of the definitions of its
+        first physical senses (needle: "a sharp pointed implement": sharp, pointed)."""
+        out: set[str] = set()
+        lemma = _singular_phrase(gloss).replace(" ", "_")
+        for synset in wn.synsets(lemma, "n", limit=_KIND_SENSES):
+            if synset.lexfile in _THING_FILES:
+                words = _WORDS.findall(synset.definition.lower())
+                out.update(w for w in words if len(w) >= _CLUE_LETTERS and wn.has(w, "a"))
+        return frozenset(out - _FRAMING)
 
     def _whole(self, wn: WordNet, modifier: str, heads: tuple[str, ...]) -> list[SynsetKey]:
         """The WordNet senses of the compound said in English, a modifier's gloss then the

@@ -196,3 +196,36 @@ def test_a_defined_compound_names_the_scene_thing(zh: ChineseLanguage) -> None:
     )
     p = zh.parse("那个针插放盒子里", vocab(SEWING, "box basket", "red yellow"))
     assert p.obj is not None and p.obj.name == "pincushion"
+
+
+def test_a_compound_head_names_a_thing_defined_as_its_gloss_is() -> None:
+    # 针 "needle", "a sharp pointed implement": the lancet, "a surgical knife with a pointed
+    # double-edged blade" (jieba's 采血 + 针); of our own, the awl, "a pointed tool for marking
+    # surfaces or for punching small holes", and 刀 "knife", "has a pointed blade with a sharp
+    # edge": the sickle, "an edge tool for cutting grass", and a flint arrowhead
+    bridge = Bridge()
+    assert bridge.english_headed("采血针", SUPPLY.split()) == ("lancet",)
+    assert bridge.english_headed("采血针", ["syringe", "swab", "box"]) == ()  # none is pointed
+    for word, name, names in (
+        ("皮革针", "awl", ["awl", "hammer", "box"]),
+        ("木工针", "awl", ["awl", "chisel", "box"]),
+        ("割草刀", "sickle", ["sickle", "rake", "box"]),
+        ("石刀", "arrowhead", ["arrowhead", "box"]),
+    ):
+        assert bridge.english_headed(word, names) == (name,), word
+    # a size or a framing word ("used for") is no such feature: nothing "used" is a knife
+    assert bridge.english_headed("厨房刀", ["spatula", "cup", "box"]) == ()
+
+
+def test_a_word_said_back_unknown_and_the_noun_after_it_are_one_compound(
+    zh: ChineseLanguage,
+) -> None:
+    # jieba cuts 采血 + 针; together they name the lancets, 针 alone no scene thing
+    supply = vocab(SUPPLY, "bin tray box", "yellow blue red white silver")
+    p = zh.parse("两个采血针都放蓝色托盘里", supply)
+    assert p.obj is not None and (p.obj.name, p.qty, p.dest.name) == ("lancet", 2, "tray")
+    p = zh.parse("三个采血针", supply)
+    assert p.obj is not None and (p.obj.name, p.qty) == ("lancet", 3)
+    # of our own: jieba's 割草 + 刀, the sickle
+    p = zh.parse("把割草刀放进盒子", vocab("sickle rake box", "box", "red"))
+    assert p.obj is not None and p.obj.name == "sickle"

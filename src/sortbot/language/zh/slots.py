@@ -717,10 +717,12 @@ class _Chunker:
         self.only = False  # 只要 / 只拿 was said in this clause
         self.ba = False  # 把 was said in this clause
         self.joined = False  # an "and" was said after the last phrase: the next is joined
+        self.rejected: Token | None = None  # the previous token, a word said back unknown
 
     def step(self, i: int, t: Token, lab: Label) -> None:
         k = lab.label
         dem_before, self.after_dem = self.after_dem, False
+        rejected, self.rejected = self.rejected, None
         post_before = (
             i > 0
             and self.labels[i - 1].label is L.POST
@@ -754,7 +756,7 @@ class _Chunker:
         if k is L.WORD:
             if dem_before and self.cur is not None and self._pointing(i - 1):
                 self.cur.pointed = True
-            self._word(t)
+            self._word(self._joined(rejected, t) if rejected is not None else t)
         elif k in _PHRASE:
             self._phrase_part(i, t, lab, dem_before)
             cur = self.cur
@@ -863,8 +865,22 @@ class _Chunker:
             self.close()
             if _is_content(t) and not self.resolver.place_word(t.lemma, self.vocab):
                 self.unknown.append(t.text)  # 那旮旯那个桂皮: a corner is no missing thing
+                self.rejected = t
         else:
             cur.last_word = True
+
+    def _joined(self, rejected: Token, t: Token) -> Token:
+        """A word said back unknown and the noun right after it are one compound when
+        together they name a scene thing the noun alone does not (jieba's 采血 + 针: 采血针,
+        the lancets, read in their definition; see :meth:`Resolver.resolve`)."""
+        alone = self.resolver.resolve(t.lemma, self.vocab)
+        if alone is not None and alone.kind in _NAMED and alone.names:
+            return t
+        joined = self.resolver.resolve(rejected.lemma + t.lemma, self.vocab)
+        if joined is None or joined.kind not in _NAMED or not joined.names:
+            return t
+        self.unknown.remove(rejected.text)
+        return Token(rejected.text + t.text, rejected.lemma + t.lemma, "NOUN")
 
     def _phrase_part(self, i: int, t: Token, lab: Label, dem_before: bool) -> None:
         """A numeral, demonstrative, measure word, 的, 都 or postposition of a noun phrase."""
