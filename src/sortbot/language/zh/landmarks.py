@@ -72,12 +72,15 @@ class ZhLandmark:
 
 
 def read_landmarks(
-    text: str, mention: Reader, containers: frozenset[str]
+    text: str, mention: Reader, containers: frozenset[str], stops: frozenset[int] = frozenset()
 ) -> tuple[str, tuple[ZhLandmark, ...]]:
     """The text without its landmark phrases, and the landmarks.
 
     ``mention`` reads a landmark's own phrase (a :class:`Mention`; its ``names`` say what it
-    is); ``containers`` are the names that can be a destination.
+    is); ``containers`` are the names that can be a destination; ``stops``, the offsets where
+    a sorting verb of the speaker's ends (搁, 挪, 装 as the tokens say, beside the verbs
+    ``_STOP`` knows): no landmark phrase reaches back over one (把海绵搁右边的篮子里: 右边 is
+    the basket's place, not the right of the sponge).
 
     >>> read = lambda t: Mention(name=t[-1], names=frozenset({t[-1]}))
     >>> out, found = read_landmarks("把碗旁边的梨放到篮子里", read, frozenset({"碗"}))
@@ -103,6 +106,7 @@ def read_landmarks(
         if _overlaps(found, m.start(), m.end()):
             continue
         start = _phrase_start(text, m.start(), pair=bool(m.group("mid")))
+        start = max((e for e in stops if start <= e <= m.start()), default=start)
         lm = text[start : m.start()]
         if not lm or lm.endswith(("的", *_WITHIN)):
             continue  # 红苹果里右边那个: the right one of the red apples, no landmark

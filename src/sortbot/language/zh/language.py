@@ -180,7 +180,10 @@ class ChineseLanguage:
         text = self._without_asides(self._without_address(text, vocab), vocab)
         told, held = read_holds(text, lambda word: self._held(word, vocab))
         marked, marks = read_landmarks(
-            told, lambda words: self._landmark(words, vocab), vocab.containers
+            told,
+            lambda words: self._landmark(words, vocab),
+            vocab.containers,
+            self._verb_ends(told, vocab),
         )
         rest, places = read_places(marked)
         parse, tidy_default = self._parse_slots(rest, vocab)
@@ -194,6 +197,20 @@ class ChineseLanguage:
         parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
         return with_holds(parse, held)
+
+    def _verb_ends(self, text: str, vocab: Vocabulary) -> frozenset[int]:
+        """The offsets in ``text`` where a sorting verb or 把 ends (搁, 挪到, 把)."""
+        tokens = self._tagger_for(vocab).tokens(text)
+        labels = label_tokens(tokens, self.lists, self.cilin)
+        out, at = set(), 0
+        for t, lab in zip(tokens, labels, strict=True):
+            found = text.find(t.text, at)
+            if found < 0:
+                continue
+            at = found + len(t.text)
+            if lab.label in (L.PICK, L.PUT, L.BA):
+                out.add(at)
+        return frozenset(out)
 
     def _retyped(self, text: str, vocab: Vocabulary) -> str:
         """``text`` with the homophones a pinyin input method slipped in read as the words of
