@@ -154,6 +154,8 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
 
 #: Words after which a phrase says where things go (the destination), not which ones.
 _DEST_MARKERS = ("放到", "放进", "放在", "到", "进", "入")
+#: A placing verb with 去 (Taiwan 放去, 丢去, 拿去放): where it goes comes next.
+_GO_TO = re.compile("[放丢扔摆搁塞装收送搬移挪]去")
 
 
 def with_places(parse: Parse, text: str, places: tuple[ZhPlace, ...]) -> Parse:
@@ -161,6 +163,7 @@ def with_places(parse: Parse, text: str, places: tuple[ZhPlace, ...]) -> Parse:
     after a destination marker (a row never names a container), else the object; a bare
     answer that is both keeps both."""
     starts = [text.find(m) for m in _DEST_MARKERS if m in text]
+    starts += [m.start() for m in _GO_TO.finditer(text)][:1]
     dest_from = min(starts) if starts else len(text) + 1
     obj, dest = parse.obj, parse.dest
     # a bare place answers whichever was asked, unless a count makes it the objects' (两个，最左边的)
