@@ -1,0 +1,57 @@
+"""Kinds of English input seen in heldout22 (issue 9 §1), on a desk of our own: a closing
+remark ("and then that's it, that's all") says the request is over and counts nothing."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+# a row of four markers (x 0.30): red 1 (left), blue 2, red 3, blue 4 (right); a grey stapler 5
+# and a silver spoon 6 behind them; a black mug 7 at the back; two green bins at the back, left
+# (11) and right (12), and two green bins at the front, left (13) and right (14)
+_DESK = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="marker" color="red" shape="cylinder" x="0.30" y="0.24" z="0.64" size="0.12"/>
+  <object id="2" name="marker" color="blue" shape="cylinder" x="0.30" y="0.08" z="0.64" size="0.12"/>
+  <object id="3" name="marker" color="red" shape="cylinder" x="0.30" y="-0.08" z="0.64" size="0.12"/>
+  <object id="4" name="marker" color="blue" shape="cylinder" x="0.30" y="-0.24" z="0.64" size="0.12"/>
+  <object id="5" name="stapler" color="grey" shape="box" x="0.46" y="0.10" z="0.65" size="0.14"/>
+  <object id="6" name="spoon" color="silver" shape="cylinder" x="0.46" y="-0.10" z="0.63" size="0.15"/>
+  <object id="7" name="mug" color="black" shape="cylinder" x="0.60" y="0.00" z="0.67" size="0.10"/>
+  <object id="11" name="bin" color="green" shape="box" x="0.72" y="0.45" z="0.65" size="0.22"/>
+  <object id="12" name="bin" color="green" shape="box" x="0.72" y="-0.45" z="0.65" size="0.22"/>
+  <object id="13" name="bin" color="green" shape="box" x="0.32" y="0.50" z="0.65" size="0.22"/>
+  <object id="14" name="bin" color="green" shape="box" x="0.32" y="-0.50" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def desk() -> SemanticMap:
+    return parse_map(_DESK)
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        (
+            "Put the leftmost marker in the bin at the front left, and then that's it, that's all.",
+            {1},
+        ),
+        ("The blue marker on the right into the front left bin. That's all for now.", {4}),
+        (
+            "Could you put the red marker on the right in the front left bin, that's everything.",
+            {3},
+        ),
+        ("the second marker from the left into the front left bin, and that's all", {2}),
+    ],
+)
+def test_a_closing_remark_counts_nothing(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int]
+) -> None:
+    """ "that's all" closing a request is no "all": one thing is moved, not every one."""
+    (reply,) = talk(session_en, say, scene=desk, learn=False)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (moved, {13})
