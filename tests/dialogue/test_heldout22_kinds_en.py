@@ -55,3 +55,22 @@ def test_a_closing_remark_counts_nothing(
     (reply,) = talk(session_en, say, scene=desk, learn=False)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == (moved, {13})
+
+
+@pytest.mark.parametrize(
+    ("say", "bin_"),
+    [
+        ("Take the mug and then put it in the bin at the back on the right.", 12),
+        ("Put the stapler in the bin on the left at the back, please.", 11),
+        ("The spoon goes in the bin at the front on the right.", 14),
+        ("Put the mug in the back bin on the right.", 12),
+    ],
+)
+def test_two_directions_after_a_container_say_which_one(
+    session_en: SessionFactory, desk: SemanticMap, say: str, bin_: int
+) -> None:
+    """"the bin at the back on the right": both places describe the container (a corner),
+    though a put-verb was said (a place after a container is no second destination)."""
+    (reply,) = talk(session_en, say, scene=desk, learn=False)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply)[1] == {bin_}

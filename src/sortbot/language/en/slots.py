@@ -728,7 +728,11 @@ def _attach_places(
                     location_after_head=True,
                 )
                 continue
-        elif describes and prev is not None and (later_dest or not has_put_verb):
+        elif (
+            describes
+            and prev is not None
+            and (later_dest or not has_put_verb or _is_place(prev, vocab, names))
+        ):
             if _crosses(prev, c):
                 # "the plum at the front on the right": both directions together
                 out[-1] = replace(prev, end=c.end, also=prev.location, location=c.location)
