@@ -3,13 +3,15 @@ remark ("and then that's it, that's all") says the request is over and counts no
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from sortbot.scene import SemanticMap, parse_map
 from tests.dialogue.conftest import SessionFactory, moves, talk
 
 # a row of four markers (x 0.30): red 1 (left), blue 2, red 3, blue 4 (right); a grey stapler 5
-# and a silver spoon 6 behind them; a black mug 7 at the back; two green bins at the back, left
+# and a silver spoon 6 behind them; a black mug 7 and two yellow erasers (8, 9) at the back; two green bins at the back, left
 # (11) and right (12), and two green bins at the front, left (13) and right (14)
 _DESK = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
@@ -20,6 +22,8 @@ _DESK = """<?xml version="1.0" encoding="utf-8"?>
   <object id="5" name="stapler" color="grey" shape="box" x="0.46" y="0.10" z="0.65" size="0.14"/>
   <object id="6" name="spoon" color="silver" shape="cylinder" x="0.46" y="-0.10" z="0.63" size="0.15"/>
   <object id="7" name="mug" color="black" shape="cylinder" x="0.60" y="0.00" z="0.67" size="0.10"/>
+  <object id="8" name="eraser" color="yellow" shape="box" x="0.60" y="-0.16" z="0.63" size="0.06"/>
+  <object id="9" name="eraser" color="yellow" shape="box" x="0.60" y="-0.30" z="0.63" size="0.06"/>
   <object id="11" name="bin" color="green" shape="box" x="0.72" y="0.45" z="0.65" size="0.22"/>
   <object id="12" name="bin" color="green" shape="box" x="0.72" y="-0.45" z="0.65" size="0.22"/>
   <object id="13" name="bin" color="green" shape="box" x="0.32" y="0.50" z="0.65" size="0.22"/>
@@ -69,8 +73,38 @@ def test_a_closing_remark_counts_nothing(
 def test_two_directions_after_a_container_say_which_one(
     session_en: SessionFactory, desk: SemanticMap, say: str, bin_: int
 ) -> None:
-    """"the bin at the back on the right": both places describe the container (a corner),
+    """ "the bin at the back on the right": both places describe the container (a corner),
     though a put-verb was said (a place after a container is no second destination)."""
     (reply,) = talk(session_en, say, scene=desk, learn=False)
     assert reply.act == "confirm", reply.text
     assert moves(reply)[1] == {bin_}
+
+
+def test_further_from_you_is_by_distance(session_en: SessionFactory, desk: SemanticMap) -> None:
+    """ "the one further from you" / "closer to the robot": the farther / nearer of those
+    meant, by distance from the robot (the two blue markers stand in one row)."""
+    far = talk(session_en, "the blue marker into the front left bin", "the one further from you",
+               scene=desk, learn=False)  # fmt: skip
+    assert far[0].act == "mismatch", far[0].text
+    assert moves(far[-1]) == ({4}, {13}), far[-1].text
+    near = talk(session_en, "the blue marker into the front left bin",
+                "the one nearer to the robot", scene=desk, learn=False)  # fmt: skip
+    assert moves(near[-1]) == ({2}, {13}), near[-1].text
+
+
+def test_choices_that_read_the_same_are_told_apart(
+    session_en: SessionFactory, session_zh: SessionFactory, desk: SemanticMap
+) -> None:
+    """Offered things or containers that one place word would describe alike ("at the front
+    right" twice, "the bin" twice) are told by where they stand among themselves."""
+    (ask,) = talk(session_en, "Put the mug in the bin", scene=desk, learn=False)
+    offered = ask.text.split(":", 1)[1]
+    parts = [p.strip(" ?,") for p in offered.replace(", or ", ", ").split(", ")]
+    assert len(parts) == 4 and len(set(parts)) == 4, ask.text
+    _, second = talk(session_en, "the eraser into the front left bin",
+                         "the one at the front", scene=desk, learn=False)  # fmt: skip
+    assert "on the left" in second.text and "on the right" in second.text, second.text
+    assert "(x " not in second.text, second.text
+    (zh,) = talk(session_zh, "把杯子放到垃圾桶里", scene=desk, learn=False)
+    offered_zh = re.findall(r"([^：、？]+?)的垃圾桶", zh.text.split("：", 1)[-1])
+    assert len(offered_zh) == 4 and len(set(offered_zh)) == 4, zh.text

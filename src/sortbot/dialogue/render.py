@@ -197,10 +197,10 @@ class Renderer:
             and spec.row is None
             and spec.also is None
         )
-        loc = (
-            spec.location if simple and spec is not None else self.relative_location(thing, belief)
-        )
-        return self.w.container(self.noun(thing), loc)
+        if simple and spec is not None:
+            return self.w.container(self.noun(thing), spec.location)
+        peers = [c for c in belief.containers if c.name == thing.name]
+        return self.w.container(self.noun(thing), place_among(thing, peers))
 
     def noun(self, thing: Thing) -> str:
         """The user's word for the thing's kind (:meth:`heard`), else the map's own word when
@@ -218,26 +218,7 @@ class Renderer:
         """Left/right/middle of a container among the containers of its name, or front/back/
         middle when they stand one behind the other (two boxes both on the left): along the
         axis they spread over most, and only a place no other one shares."""
-        peers = [c for c in belief.containers if c.name == thing.name]
-        if len(peers) < 2:
-            return None
-        spread = {
-            axis: max(c.xyz[axis] for c in peers) - min(c.xyz[axis] for c in peers)
-            for axis in (0, 1)
-        }
-        axis = 1 if spread[1] >= spread[0] else 0
-        ends = ("left", "right") if axis == 1 else ("back", "front")  # largest first
-        ordered = sorted(peers, key=lambda c: -c.xyz[axis])
-        at = [c.xyz[axis] for c in ordered]
-        k = next(i for i, c in enumerate(ordered) if c.id == thing.id)
-        apart = all(abs(at[k] - at[j]) >= TIE for j in range(len(at)) if j != k)
-        if not apart:
-            return None
-        if k == 0:
-            return ends[0]
-        if k == len(ordered) - 1:
-            return ends[1]
-        return "middle" if len(peers) == 3 else None
+        return _end_among(thing, [c for c in belief.containers if c.name == thing.name])
 
     def container_options(self, containers: Sequence[Thing], belief: Belief) -> str:
         return self.w.choices([self.container(c, belief) for c in containers])
@@ -252,19 +233,31 @@ class Renderer:
         return self.w.side(fb, lr, x if coords else None, y if coords else None)
 
     def choices(self, things: Sequence[Thing], belief: Belief) -> list[str]:
-        """Each thing by kind and place; with coordinates when two would read the same."""
+        """Each thing by kind and place. Those that would read the same ("both at the front
+        right") are told by where they stand among themselves ("the one on the left"), else
+        with coordinates."""
         plain = [self.choice(t, belief) for t in things]
         if len(set(plain)) == len(plain):
             return plain
+        told = []
+        for t, p in zip(things, plain, strict=True):
+            same = [u for u, q in zip(things, plain, strict=True) if q == p]
+            where = place_among(t, same) if len(same) > 1 else None
+            told.append(self.choice(t, belief, among=where) if where else p)
+        if len(set(told)) == len(told):
+            return told
         return [self.choice(t, belief, coords=True) for t in things]
 
-    def choice(self, thing: Thing, belief: Belief, coords: bool = False) -> str:
-        """One object named by its kind and its place, as one of several choices."""
+    def choice(
+        self, thing: Thing, belief: Belief, coords: bool = False, among: str | None = None
+    ) -> str:
+        """One object named by its kind and its place (on the platform, or ``among`` the
+        others offered with it), as one of several choices."""
         spec = ObjectSpec(name=thing.name, color=thing.color, size=thing.size_class)
         return self.book.say(
             "choice_at",
             object=self.spec_phrase(spec, 0, noun=self.noun(thing)),
-            side=self.side(thing, belief, coords),
+            side=self.w.location(among) if among else self.side(thing, belief, coords),
         )
 
     def value(self, attr: Attr, value: str) -> str:
@@ -655,3 +648,48 @@ def _tied(fitting: tuple[Thing, ...], spec: ObjectSpec) -> tuple[Thing, ...]:
 def _count(value: str) -> int | str:
     """A quantity slot value as a count for a noun phrase ("2" -> 2, "all" stays)."""
     return int(value) if value.isdigit() else value
+
+
+def _end_among(thing: Thing, peers: Sequence[Thing]) -> str | None:
+    """Left/right (or back/front) end, or the middle of three, of ``thing`` among ``peers``:
+    along the axis they spread over most, and only a place no other one shares."""
+    if len(peers) < 2:
+        return None
+    spread = {
+        axis: max(c.xyz[axis] for c in peers) - min(c.xyz[axis] for c in peers) for axis in (0, 1)
+    }
+    axis = 1 if spread[1] >= spread[0] else 0
+    ends = ("left", "right") if axis == 1 else ("back", "front")  # largest first
+    ordered = sorted(peers, key=lambda c: -c.xyz[axis])
+    at = [c.xyz[axis] for c in ordered]
+    k = next(i for i, c in enumerate(ordered) if c.id == thing.id)
+    apart = all(abs(at[k] - at[j]) >= TIE for j in range(len(at)) if j != k)
+    if not apart:
+        return None
+    if k == 0:
+        return ends[0]
+    if k == len(ordered) - 1:
+        return ends[1]
+    return "middle" if len(peers) == 3 else None
+
+
+def place_among(thing: Thing, peers: Sequence[Thing]) -> str | None:
+    """Where ``thing`` stands among ``peers`` (itself one of them), as a place key no other
+    one shares: an end along the axis they spread over (:func:`_end_among`), else a corner
+    of their group ("back left": four bins in a square), else ``None``."""
+    end = _end_among(thing, peers)
+    if end is not None or len(peers) < 2:
+        return end
+
+    def corner(t: Thing) -> str | None:
+        mid_x = sum(c.xyz[0] for c in peers) / len(peers)
+        mid_y = sum(c.xyz[1] for c in peers) / len(peers)
+        x, y = t.xyz[0], t.xyz[1]
+        fb = "back" if x > mid_x + TIE else "front" if x < mid_x - TIE else None
+        lr = "left" if y > mid_y + TIE else "right" if y < mid_y - TIE else None
+        return f"{fb} {lr}" if fb and lr else None
+
+    mine = corner(thing)
+    if mine is None or any(corner(c) == mine for c in peers if c.id != thing.id):
+        return None
+    return mine
