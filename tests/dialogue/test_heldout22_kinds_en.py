@@ -108,3 +108,22 @@ def test_choices_that_read_the_same_are_told_apart(
     (zh,) = talk(session_zh, "把杯子放到垃圾桶里", scene=desk, learn=False)
     offered_zh = re.findall(r"([^：、？]+?)的垃圾桶", zh.text.split("：", 1)[-1])
     assert len(offered_zh) == 4 and len(set(offered_zh)) == 4, zh.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "The grey stapler and the spoon, both into the front left bin.",
+        "Put the stapler and the black mug both in the front left bin.",
+        "The red marker on the left and the spoon, the two of them into the front left bin.",
+    ],
+)
+def test_both_after_two_joined_things_counts_the_two(
+    session_en: SessionFactory, desk: SemanticMap, say: str
+) -> None:
+    """ "A and B, both into X": "both" counts the two things joined, one of each; it is no
+    "two" of the second (there is one spoon, one mug)."""
+    (reply,) = talk(session_en, say, scene=desk, learn=False)
+    assert reply.act == "confirm", reply.text
+    objects, to = moves(reply)
+    assert len(objects) == 2 and to == {13}, reply.text

@@ -109,6 +109,7 @@ class Commands(CountedKinds):
                 out.extend((left, gapped))
             elif self._shares_destination(left, gapped, m, piece):
                 # "put A and B in X": two tasks, one destination
+                gapped = self._counted_together(gapped, m)
                 out.extend((self._each(left, gapped, m), gapped))
             elif (each := self._each_answers(left, right)) is not None:
                 return each  # "which ones?" -> "the big red one and the small green one"
@@ -552,6 +553,17 @@ class Commands(CountedKinds):
             return left  # 一个苹果和梨都…: its own number stands
         s, e = said[0]
         return f"{left} {gapped[s:e]}" if m.spaced else left + gapped[s:e]
+
+    def _counted_together(self, gapped: str, m: Markers) -> str:
+        """ "the brown clam and the cockle, both into the bowl": "both" said after the second
+        of two joined objects counts the two; the second one, said in the singular, keeps
+        its own number (one cockle), so the count is left out of its part."""
+        said = m.find(gapped, m.together_after)
+        parse = self._lp(gapped, self.vocab)
+        if not said or parse.qty != 2 or parse.plural is not False:
+            return gapped
+        s, e = said[0]
+        return gapped[:s].rstrip(" ,") + ", " + gapped[e:].lstrip(" ,")
 
     def _added_sentence(self, text: str, m: Markers) -> str:
         """ "Stethoscope into the yellow box. The splint too.": a sentence that names only an

@@ -42,6 +42,7 @@ _KEYS = (
     "undo_particle",
     "contrast",
     "each_after",
+    "together_after",
     "one_more",
     "restrict",
     "withdraw",
@@ -99,6 +100,9 @@ class Markers:
     contrast: tuple[str, ...] = ()
     #: said after two joined objects, of each of them (苹果和梨都放…): the first one's too
     each_after: tuple[str, ...] = ()
+    #: said after two joined objects, a count of the two together ("the clam and the
+    #: cockle, both into …"): each keeps its own number
+    together_after: tuple[str, ...] = ()
     #: one more of what was just moved, to the same place (再来一个, 再拿两个)
     one_more: tuple[str, ...] = ()
     #: a contrast that narrows what was said, not one that leaves something out ("the
@@ -283,6 +287,7 @@ def markers(lang: str) -> Markers:
         lists["undo_particle"],
         lists["contrast"],
         lists["each_after"],
+        lists["together_after"],
         lists["one_more"],
         lists["restrict"],
         lists["withdraw"],
