@@ -25,7 +25,8 @@ _SIDE: dict[str, Location] = {
     "后": "back",
 }
 _S = "[左右前后]"
-_SUFFIX = "(?:边|面|方|侧)?"
+#: A side word's suffix (左边, 前面, 左方, 右侧; northern 前头, 后头).
+_SUFFIX = "(?:边|面|方|侧|头)?"
 _NUM = "[一二两三四五六七八九十0-9]+"
 #: How a count from a side is said after it: 左边数第二个, 左起, 左边数来 / 数过来 (Taiwan),
 #: 右边算起.
