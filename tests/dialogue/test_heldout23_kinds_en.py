@@ -150,3 +150,41 @@ def test_indirect_requests_name_their_object(
     *_, reply = talk(session_en, *lines, scene=shelf)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == moved, reply.text
+
+
+def test_some_leaves_the_number_open(session_en: SessionFactory, shelf: SemanticMap) -> None:
+    """ "some jam" (a mass, or a plural said as the singular): how many is asked."""
+    (reply,) = talk(session_en, "I'd like some jam moved, please.", scene=shelf)
+    assert reply.act == "ask", reply.text
+    assert reply.slots == ("Obj_qty",), reply.text
+
+
+def test_a_plural_of_a_synonym_is_worded_as_said(session_en: SessionFactory) -> None:
+    """The map's rolls are a kind of bread to the lexicon: the reply says "rolls"."""
+    scene = parse_map(
+        _SHELF.replace('name="jam" color="red"', 'name="roll" color="red"').replace(
+            'name="jam" color="orange"', 'name="roll" color="orange"'
+        )
+    )
+    (reply,) = talk(session_en, "Put some rolls in the box.", scene=scene)
+    assert "rolls" in reply.text and "bread" not in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("Put the jam on the left and the ink into the box.", [({5, 7}, {BOX})]),
+        (
+            "Could you put the red jar on the right and the apple in the basket?",
+            [({2, 9}, {BASKET})],
+        ),
+        # one ink: "on the left" is where it goes (the bowl on the left)
+        ("Put the ink on the left and the stapler into the box.", [({7}, {BOWL}), ({8}, {BOX})]),
+    ],
+)
+def test_a_place_that_tells_the_first_object_apart_is_where_it_is(
+    session_en: SessionFactory, shelf: SemanticMap, say: str, moved: list[object]
+) -> None:
+    (reply,) = talk(session_en, say, scene=shelf)
+    assert reply.act == "confirm", reply.text
+    assert [(set(i.objects), {i.to}) for i in reply.intentions] == moved, reply.text

@@ -106,7 +106,8 @@ class Commands(CountedKinds):
             if whole and not named and self._object_only(right):
                 out.extend((left, right))  # "put A in X and B at the front": B goes to X too
             elif whole and self._is_command(gapped):
-                out.extend((left, gapped))
+                # ("put A on the left and B in X": A on the left, both into X)
+                out.extend((self._place_of_objects(left, m, named) or left, gapped))
             elif self._shares_destination(left, gapped, m, piece):
                 # "put A and B in X": two tasks, one destination
                 gapped = self._counted_together(gapped, m)
@@ -393,14 +394,45 @@ class Commands(CountedKinds):
     def _assess_objects(self, text: str) -> tuple[Parse, Assessment]:
         """``text`` read as objects of the kind discussed (no destination), and how the table
         answers them."""
+        said = self._lp(text, self.vocab)
+        return said, self._assess_said(said)
+
+    def _assess_said(self, said: Parse) -> Assessment:
         pending = self._pending
         discussed = isinstance(self.state, Discussing) and pending is not None
         base = replace(pending.desire, qty=None) if discussed and pending else Desire("sort")
-        said = self._lp(text, self.vocab)
         desire, _ = replenish(
             base, replace(said, dest=Mention()), self._asked, self.vocab.containers
         )
-        return said, assess_sort(self.belief, desire)
+        return assess_sort(self.belief, desire)
+
+    def _place_of_objects(self, left: str, m: Markers, named: bool) -> str | None:
+        """ "put the jam on the left and the ink into the box": a place after the first
+        object, said where the second part names where both go, is where that object is when
+        it tells apart the objects of its kind (the jam on the left, of two jams), not where
+        it goes; ``left`` without its verb, or None (also when the second part's destination
+        is not ``named``)."""
+        p = self._lp(left, self.vocab)
+        d = p.dest
+        if (
+            not named
+            or d.location is None
+            or d.name
+            or d.names
+            or d.holds
+            or p.obj.location is not None
+        ):
+            return None
+        words = left.split() if m.spaced else []  # ("could you put …": the verb said later)
+        at = next((i for i, w in enumerate(words) if self._lp(w, self.vocab).sort_cue), None)
+        if at is None:
+            return None
+        rest = " ".join(words[at + 1 :])
+        said, placed = self._assess_objects(rest)
+        if said.obj.location != d.location or placed.key.startswith("mm_"):
+            return None
+        unplaced = self._assess_said(replace(said, obj=replace(said.obj, location=None)))
+        return rest if unplaced.key == "mm_many" else None
 
     def _missing_withdrawn(self, phrases: list[str], rest: str) -> str | Reply | None:
         """The answer to "there is no pink block" while other parts of the request wait or are

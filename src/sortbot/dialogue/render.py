@@ -11,7 +11,7 @@ from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.wording import Depth, Phrase, Side, Wording, wording_for
 from sortbot.language.base import Landmark
-from sortbot.language.bridge import forms
+from sortbot.language.bridge import forms, singulars
 from sortbot.language.lexicon import Lexicon
 from sortbot.language.text import is_han
 from sortbot.reasoning.belief import TIE, Belief, Thing, tied_first
@@ -95,6 +95,9 @@ class Renderer:
         concepts = self.lexicon.lookup(word, self.lang, "names") if word else ()
         if word and (any(c.key == name for c in concepts) or self._same_sense(word, name)):
             return word
+        for base in singulars(word or ""):  # "rolls" for the map's rolls (a bread), not "breads"
+            if any(c.key == name for c in self.lexicon.lookup(base, self.lang, "names")):
+                return base
         return self._heard.get(name)
 
     def _same_sense(self, word: str, name: str) -> bool:

@@ -1320,7 +1320,18 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
         return "all"
     if no_default or c.head is None or c.pronoun or c.plural:
         return None
-    if c.article is not None and res is not None and res.kind in ("name", "category", "unknown"):
+    open_number = c.article == "some"  # "some nigiri", "some bread": a mass or a plural
+    if (
+        c.article is not None
+        and not open_number
+        and res is not None
+        and res.kind
+        in (
+            "name",
+            "category",
+            "unknown",
+        )
+    ):
         return 1
     if c.article is None and (c.color or c.size) and res is not None and res.kind == "name":
         # a bare singular narrowed by a colour or size is a clipped "the small bone" ("Small
