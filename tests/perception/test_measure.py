@@ -281,7 +281,9 @@ def test_the_floor_holds_the_posed_model_out_of_the_table() -> None:
 
 def test_radius_neighbours_are_the_brute_force_ones() -> None:
     """Scanning only the cells the ball reaches finds every point within the radius, each
-    once, with its squared distance (queries inside, at the edge of and outside the grid)."""
+    once, with its squared distance (queries inside, at the edge of and outside the grid), in
+    the grid's cell order (the order the descriptors' sums take: skipping cells must not
+    reorder them)."""
     rng = np.random.default_rng(8)
     pts = rng.uniform(-0.05, 0.05, (3000, 3))
     queries = np.concatenate([pts[::30], rng.uniform(-0.08, 0.08, (200, 3))])
@@ -289,10 +291,13 @@ def test_radius_neighbours_are_the_brute_force_ones() -> None:
     d2 = np.empty(len(pts))
     for radius in (0.003, 0.01, 0.03):
         grid = search_grid(pts, radius)
+        rank = np.empty(len(pts), dtype=np.int64)
+        rank[grid.order] = np.arange(len(pts))
         for q in queries:
             n = radius_neighbors(q, grid.points, grid.cells, radius, idx, d2)
             want = np.flatnonzero(((pts - q) ** 2).sum(axis=1) <= radius * radius)
             assert sorted(idx[:n].tolist()) == want.tolist()
+            assert (np.diff(rank[idx[:n]]) > 0).all()
             np.testing.assert_array_equal(d2[:n], ((pts[idx[:n]] - q) ** 2).sum(axis=1))
 
 

@@ -169,9 +169,11 @@ def radius_neighbors(
     """Indices and squared distances of points within ``radius`` of ``q`` (``d2 <= r2``).
 
     Writes at most ``len(out_idx)`` of them (the rest are dropped) and returns the count. Of
-    the cube of cells around q only the ball's are scanned: a column of cells whose box is
-    farther than ``radius`` from q is skipped, and of the others the cells along z that the
-    ball reaches (the same points, in the same order, as scanning the whole cube).
+    the cube of cells around q a column of cells (along z) whose box is farther than
+    ``radius`` from q is skipped, and each other column is scanned over the cube's height:
+    trimming it to the cells the ball reaches (a square root and two divisions a column)
+    cost more than the points it saved on a table scene's surfaces (normals 1.7x faster
+    without). The points found and their order are those of scanning the whole cube.
     """
     origin, cell, dims, order, starts = cells
     r2 = radius * radius
@@ -181,21 +183,19 @@ def radius_neighbors(
     ck = math.floor((q[2] - origin[2]) / cell)
     n = 0
     cap = out_idx.shape[0]
+    k0 = max(ck - reach, 0)
+    k1 = min(ck + reach, dims[2] - 1)
+    if k0 > k1:
+        return 0
     for i in range(max(ci - reach, 0), min(ci + reach, dims[0] - 1) + 1):
         gx = _gap(q[0], origin[0], cell, ci, i)
         if gx * gx > r2:
             continue
         for j in range(max(cj - reach, 0), min(cj + reach, dims[1] - 1) + 1):
             gy = _gap(q[1], origin[1], cell, cj, j)
-            g2 = gx * gx + gy * gy
-            if g2 > r2:
+            if gx * gx + gy * gy > r2:
                 continue
             base = (i * dims[1] + j) * dims[2]
-            dz = math.sqrt(r2 - g2) + HAIR
-            k0 = max(ck - reach, 0, math.floor((q[2] - dz - origin[2]) / cell))
-            k1 = min(ck + reach, dims[2] - 1, math.floor((q[2] + dz - origin[2]) / cell))
-            if k0 > k1:
-                continue
             for s in range(starts[base + k0], starts[base + k1 + 1]):
                 p = order[s]
                 dx = pts[p, 0] - q[0]
