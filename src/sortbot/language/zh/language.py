@@ -115,8 +115,19 @@ class ChineseLanguage:
                 | self._synonym_units(key)
                 | self._english_name_units(key)
             )
-            found = self._scene_taggers[key] = self._tagger.with_names(units)
+            names = Vocabulary(vocab.names, vocab.containers)
+            found = self._tagger.with_names(units).with_compounds(
+                lambda a, b: self._names_together(a, b, names)
+            )
+            self._scene_taggers[key] = found
         return found
+
+    def _names_together(self, a: str, b: str, vocab: Vocabulary) -> bool:
+        """``a`` + ``b`` names a thing of the scene that neither names alone (香叶 "bay leaf"
+        + 包 "packet": the packet of bay leaves; 芥末 碟 stays two words, 芥末 is the wasabi)."""
+        if any(self._names_thing(w, vocab) for w in (a, b)):
+            return False
+        return self._names_thing(a + b, vocab)
 
     def _lexicon_units(self, names: frozenset[str]) -> frozenset[str]:
         """The lexicon's Chinese words of the scene's names (本子 for the notebooks), kept

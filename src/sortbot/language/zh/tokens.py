@@ -11,7 +11,7 @@ from __future__ import annotations
 import copy
 import re
 import unicodedata
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 
 from sortbot.language.base import Pos, Sentence, Token
 from sortbot.language.lexicon import Lexicon
@@ -125,6 +125,7 @@ class Tagger:
         self._tags: Mapping[str, str] = {**defaults, **overrides}
         self._overrides: Mapping[str, str] = overrides
         self._function_words = lists.all_words()
+        self._whole: Callable[[str, str], bool] | None = None
         self._table = table
         verbs = lists.pick_verbs | lists.put_verbs
         short = sorted((v for v in verbs if 1 <= len(v) <= 2 and is_han(v)), key=len, reverse=True)
@@ -147,6 +148,13 @@ class Tagger:
         out._tags = {**dict.fromkeys(sorted(han), _KIND_TAGS["names"]), **self._tags}
         return out
 
+    def with_compounds(self, whole: Callable[[str, str], bool]) -> Tagger:
+        """A copy that keeps two words jieba cut apart as one noun where ``whole(a, b)`` says
+        the two name a thing only together (香叶 包 -> 香叶包, the packet of bay leaves)."""
+        out = copy.copy(self)
+        out._whole = whole
+        return out
+
     def knows(self, word: str) -> bool:
         """``word`` is one of ours: the lexicon's, a word list's or the scene's."""
         return word.lower() in self._tags
@@ -156,7 +164,7 @@ class Tagger:
         out: list[Token] = []
         words = self._with_erhua(self._segmenter.cut(normalise(text)))
         words = self._counted_measures(self._and_one_apart(self._measures_apart(words)))
-        for word, tag in self._split_guesses(words):
+        for word, tag in self._compounds_joined(self._split_guesses(words)):
             if not word.strip():
                 continue
             lemma = word.lower()
@@ -165,6 +173,29 @@ class Tagger:
                 pos = "NOUN"  # jieba tags 信封 (envelope) a verb
             out.append(Token(word, lemma, pos))
         return tuple(out)
+
+    def _compounds_joined(
+        self, words: Iterable[tuple[str, str | None]]
+    ) -> list[tuple[str, str | None]]:
+        """Two Chinese words that name a thing only together (``with_compounds``), one noun;
+        the first must be a noun and no word of ours (那个 包, 大 胡椒, 收到 中间 stay two
+        words), the second a noun or a measure word (包, which jieba may tag "to wrap")."""
+        out: list[tuple[str, str | None]] = []
+        for word, tag in words:
+            before, tag_before = out[-1] if out else ("", None)
+            if (
+                self._whole is not None
+                and is_han(before)
+                and is_han(word)
+                and before not in self._tags
+                and _nominal(tag_before, "n")
+                and (_nominal(tag, "nq") or word in self._lists.measure_words)
+                and self._whole(before, word)
+            ):
+                out[-1] = (before + word, _KIND_TAGS["names"])
+            else:
+                out.append((word, tag))
+        return out
 
     def _with_erhua(self, words: list[tuple[str, str | None]]) -> list[tuple[str, str | None]]:
         """A lone 儿 jieba cut off a noun joins it again (桶 儿 -> 桶儿, 放盘 儿 -> 放 盘儿):
@@ -425,6 +456,11 @@ class Tagger:
             if t.pos != "PUNCT" and t.lemma not in self._lists.qualifiers
         )
         return Sentence(normalise(text), kept, central_index(kept, self._lists))
+
+
+def _nominal(tag: str | None, kinds: str) -> bool:
+    """A jieba tag of one of ``kinds`` (n noun, q measure word), or jieba's guess (None)."""
+    return tag is None or tag[:1] in kinds
 
 
 def central_index(tokens: tuple[Token, ...], lists: WordLists) -> int:
