@@ -188,3 +188,44 @@ def test_a_place_that_tells_the_first_object_apart_is_where_it_is(
     (reply,) = talk(session_en, say, scene=shelf)
     assert reply.act == "confirm", reply.text
     assert [(set(i.objects), {i.to}) for i in reply.intentions] == moved, reply.text
+
+
+@pytest.mark.parametrize(
+    "lines",
+    [
+        ("Put the ink and the stapler in the green box.", "The red box."),
+        ("Put the ink in the green box and the stapler in the green box.", "the red one"),
+        ("The ink and the stapler into the blue box, please.", "Oh, the red box then."),
+    ],
+)
+def test_a_destination_settled_for_one_part_holds_for_the_parts_that_named_it(
+    session_en: SessionFactory, shelf: SemanticMap, lines: tuple[str, ...]
+) -> None:
+    """ "No green box here": the answer settles where both go; the second part is not asked
+    about the same missing colour again."""
+    first, reply = talk(session_en, *lines, scene=shelf)
+    assert first.act == "mismatch", first.text
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({7, 8}, {BOX}), reply.text
+
+
+def test_a_remark_about_oneself_is_no_part_of_the_answer(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    lines = (
+        "Put the stapler in the green box.",
+        "The red box, sorry, my eyes aren't what they were.",
+    )
+    _, reply = talk(session_en, *lines, scene=shelf)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({8}, {BOX}), reply.text
+
+
+def test_a_clause_of_mine_that_names_a_colour_stays(
+    session_en: SessionFactory, shelf: SemanticMap
+) -> None:
+    (reply,) = talk(
+        session_en, "Put the jam in the box, my favourite is the orange one.", scene=shelf
+    )
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({6}, {BOX}), reply.text

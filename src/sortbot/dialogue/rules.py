@@ -104,12 +104,15 @@ def replaced_destination(parse: Parse, said: Mention, before: Desire) -> Parse:
     """ "The cup and the bowl into the bin" - "no bin? the basket then": a later part that
     names the container the table lacks which the part before named (``said``; or said
     nothing, taking this part's place: 杯子和碗都放桶里) and the user replaced goes where that
-    part went; another missing container is discussed in its turn."""
-    missing = parse.dest.unknown_name
-    same = said.empty or missing == said.unknown_name
-    if missing is None or not same or before.dest.empty:
+    part went; another missing container is discussed in its turn. So does one that names
+    the container said for the part before (or for both: "the ink and the stapler in the
+    green box" - "no green box? the red box"), once the user settled where that part goes."""
+    if before.dest.empty or parse.dest.empty:
         return parse
-    if parse.dest.name or parse.dest.names:
+    missing = parse.dest.unknown_name
+    if missing is None:
+        return replace(parse, dest=before.dest) if said.empty or said == parse.dest else parse
+    if not (said.empty or missing == said.unknown_name) or parse.dest.name or parse.dest.names:
         return parse
     return replace(parse, dest=before.dest)
 

@@ -149,6 +149,7 @@ def tag(
     the scene's names (a name that ends a noun phrase is its noun: "the soldering iron in");
     ``asides`` are more words that say nothing about the task (qualifiers)."""
     qualifiers = _qualifiers(tokens, words) | asides
+    qualifiers |= _about_oneself(tokens, infos, qualifiers, names)
     infos = _scene_nouns(_modals(tokens, infos, names), names)
     tags: list[Pos] = []
     prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
@@ -491,6 +492,44 @@ def _asides(
     if not found or sum(len(c) for c in found) >= said:
         return set()
     return {k for c in found for k in c}
+
+
+#: what a clause about the scene says: a thing, a colour, a size or a place
+_SCENE_KINDS = frozenset({"names", "categories", "colors", "sizes", "locations"})
+
+
+def _about_oneself(
+    tokens: tuple[RawToken, ...], infos: list[Info], out: set[int], names: frozenset[str]
+) -> set[int]:
+    """ "The yellow tray, sorry, my eyes aren't what they were": a clause of its own (between
+    pauses, after another one) whose subject is the speaker's ("my eyes", "my memory") and
+    whose verb is "be", saying nothing the scene knows (no thing, colour, size, place or
+    number), is a remark about oneself, not a part of the request; its "not" denies nothing
+    asked. ("my favourite is the red one" names a colour and stays.)"""
+    clauses: list[list[int]] = [[]]
+    for i, t in enumerate(tokens):
+        if t.punct:
+            clauses.append([])
+        elif i not in out:
+            clauses[-1].append(i)
+    found: set[int] = set()
+    before = False
+    for c in clauses:
+        if not c:
+            continue
+        norms = [tokens[k].norm for k in c]
+        scene = any(
+            infos[k].kinds & _SCENE_KINDS or infos[k].number is not None or tokens[k].norm in names
+            for k in c
+        )
+        be = any(n in _BE for n in norms[2:])
+        if before and norms[0] == "my" and len(norms) > 2 and be and not scene:
+            found.update(c)
+        before = True
+    return found
+
+
+_BE = frozenset({"is", "are", "was", "were", "am", "be", "been", "'s", "'re"})
 
 
 def sentence(text: str, tagged: tuple[Word, ...], interrogative_at: int | None) -> Sentence:
