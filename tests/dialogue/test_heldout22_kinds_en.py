@@ -127,3 +127,27 @@ def test_both_after_two_joined_things_counts_the_two(
     assert reply.act == "confirm", reply.text
     objects, to = moves(reply)
     assert len(objects) == 2 and to == {13}, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        (
+            "The marker second from the left— no, third— the third one, into the front left bin.",
+            {3},
+        ),
+        ("Put the second marker from the right, sorry, the first, in the front left bin.", {4}),
+        ("The red marker on the left— no, the other end, in the front left bin.", {3}),
+        ("The blue marker on the right, sorry, the other side, into the front left bin.", {2}),
+        ("The marker on the far left— no, the other end, the far right, front left bin.", {4}),
+    ],
+)
+def test_a_place_repaired_mid_sentence(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int]
+) -> None:
+    """A rank said again after a self-repair replaces the rank and keeps the side it counts
+    from ("second from the left— no, third"); "the other end" is the opposite side of the
+    one withdrawn."""
+    (reply,) = talk(session_en, say, scene=desk, learn=False)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (moved, {13}), reply.text

@@ -74,7 +74,7 @@ def assign(
     """Give every chunk a role and build the Parse."""
     asking = cues.asking and not cues.sort_cue
     has_put_verb = any(w.pos == "VERB" and w.lemma in words.put_verbs for w in ws)
-    chunks = _combined_places(chunks, words)
+    chunks = _combined_places(chunks, words, cues.repairs)
     chunks = _measured(chunks, vocab, words, names)
     if not asking:
         chunks = _said_to_be(chunks)
@@ -93,7 +93,9 @@ def assign(
     chunks = _attach_places(chunks, vocab, names, put_at, open_at)
     resolved = [_resolve(c, vocab, names) for c in chunks]
     chunks, resolved = _one_anaphora(chunks, resolved, vocab)
-    chunks, resolved = _self_repairs(chunks, resolved, cues.repairs, _negated_at(ws, cues))
+    chunks, resolved = _self_repairs(
+        chunks, resolved, cues.repairs, _negated_at(ws, cues), words.place_nouns
+    )
     chunks, resolved = _other_appositions(chunks, resolved)
     chunks, resolved = _contents(chunks, resolved, ws)
     chunks, resolved = _conjoined(chunks, resolved, ws)
@@ -211,7 +213,9 @@ def assign(
     )
 
 
-def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
+def _combined_places(
+    chunks: list[Chunk], words: EnglishWords, repairs: tuple[tuple[int, int], ...] = ()
+) -> list[Chunk]:
     """Places that combine, read before roles are given (issue 9 §1 "location that combines"):
 
     - a phrase headed by "row"/"column" names a row: "the front row", "the row at the back",
@@ -222,6 +226,9 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
       smaller of the green ones";
     - a phrase that only names a row or a rank describes the phrase next to it: "the apple in
       the front row", "the front row, second from the right".
+
+    Nothing combines across a self-repair marker ("second from the left— no, third": the
+    rank said after it restates the one before, see :func:`_restate`).
     """
     out: list[Chunk] = []
     for c in chunks:
@@ -230,6 +237,9 @@ def _combined_places(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
         ):
             c = _as_row(c)
         prev = out[-1] if out else None
+        if prev is not None and any(prev.end <= s and e <= c.start for s, e in repairs):
+            out.append(c)
+            continue
         counted = prev is not None and prev.rank is not None and prev.location is None
         if counted and "source" in c.prep_kinds and c.head is None and c.location is not None:
             side = _OPPOSITE.get(c.location, c.location) if out[-1].last else c.location
@@ -930,9 +940,13 @@ def _self_repairs(
     resolved: list[Resolved],
     repairs: tuple[tuple[int, int], ...],
     negated: frozenset[int] = frozenset(),
+    place_nouns: frozenset[str] = frozenset(),
 ) -> tuple[list[Chunk], list[Resolved]]:
     """Fold each phrase said right after a self-repair marker into the phrase before it,
-    unless that phrase was negated ("not green, sorry, the big one": the second replaces it)."""
+    unless that phrase was negated ("not green, sorry, the big one": the second replaces it).
+    "the other end" (side) there is the side opposite the one withdrawn ("the far left— no,
+    the other end"); a bare place said right after it says that side again ("…, the far
+    right") and is folded in too."""
     out_c, out_r = list(chunks), list(resolved)
     for start, end in repairs:
         before = [k for k, c in enumerate(out_c) if c.end <= start]
@@ -943,6 +957,15 @@ def _self_repairs(
         a, b = out_c[k], out_c[after[0]]
         if a.start in negated:
             continue
+        if _other_end(b, place_nouns) and a.location in _OPPOSITE:
+            b = replace(b, head=None, head_lemma=None, other=False,
+                        location=_OPPOSITE[a.location or ""], rank=a.rank)  # fmt: skip
+            out_r[after[0]] = Resolved("none", None, None)
+            nxt = after[0] + 1
+            if nxt < len(out_c) and _bare_place(out_c[nxt]) and out_c[nxt].start <= b.end + 1:
+                b = replace(b, end=out_c[nxt].end)  # "…, the far right": the same side
+                del out_c[nxt], out_r[nxt]
+            out_c[after[0]] = b
         restated = _restate(a, out_r[k], b, out_r[after[0]])
         role = out_r[after[0]].role
         if restated is None and role in ("thing", "container") and out_r[k].role != role:
@@ -959,6 +982,16 @@ def _self_repairs(
     return out_c, out_r
 
 
+def _other_end(c: Chunk, place_nouns: frozenset[str]) -> bool:
+    """ "the other end", "the other side": a place opposite one said before, no thing."""
+    return c.other and c.head_lemma in place_nouns and not c.placed and c.color is None
+
+
+def _bare_place(c: Chunk) -> bool:
+    """A place said alone, with no noun, count or preposition ("the far right")."""
+    return c.headless and not c.one and c.prep is None and c.qty is None and c.placed
+
+
 def _restate(
     a: Chunk,
     ra: Resolved,
@@ -966,7 +999,15 @@ def _restate(
     rb: Resolved,
 ) -> tuple[Chunk, Resolved] | None:
     """``b`` said again in place of ``a``, or ``None`` when ``b`` is no restatement of it."""
-    said = b.color or b.size or b.location or b.qty is not None or b.head is not None
+    said = (
+        b.color
+        or b.size
+        or b.location
+        or b.qty is not None
+        or b.head is not None
+        or b.rank is not None
+        or b.row is not None
+    )
     bare_pronoun = b.pronoun and not b.one and b.head is None
     if not said or bare_pronoun:
         return None  # "put the apples, sorry, them": nothing restated
@@ -1000,14 +1041,32 @@ def _restate(
         one=a.one and b.head is None,
         color=b.color or a.color,
         size=b.size or a.size,
-        location=b.location or a.location,
-        location_after_head=b.location_after_head if b.location else a.location_after_head,
+        location=a.location,
+        location_after_head=a.location_after_head,
         qty=b.qty if b.qty is not None else a.qty,
         article=a.article or b.article,
         plural=b.plural if b.head is not None or b.one else a.plural,
         other=a.other or b.other,
     )
+    merged = _place_restated(merged, a, b)
     return merged, (rb if b.head is not None and a.head is None else ra)
+
+
+def _place_restated(merged: Chunk, a: Chunk, b: Chunk) -> Chunk:
+    """``merged`` with the place of ``a`` said again by ``b``: a direction said replaces
+    the direction, a rank the rank ("second from the left— no, third": counted from the
+    side said before), a row the row; what ``b`` does not say stays ``a``'s."""
+    out = merged
+    if b.location is not None:
+        out = replace(
+            out, location=b.location, location_after_head=b.location_after_head,
+            also=b.also if b.rank is not None or b.also is not None else a.also,
+        )  # fmt: skip
+    if b.rank is not None:
+        out = replace(out, rank=b.rank, last=b.last)
+    if b.row is not None:
+        out = replace(out, row=b.row, row_rank=b.row_rank)
+    return out
 
 
 def _not_negated(
