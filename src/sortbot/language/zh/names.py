@@ -417,18 +417,25 @@ class Resolver:
                 continue
             modifier = self.attributes(word[:cut]) or ()
             return Ref(head.kind, head.key, head.names, word, modifier + head.attrs)
-        return self._headed(word, vocab) or Ref("unknown", None, frozenset(), word)
+        # no head of it names a scene thing as the lexicon reads it (颜料罐: 罐 is its jar,
+        # and there is none): its head's CC-CEDICT glosses may name one the lexicon has
+        # another word for (罐 "can; jar; pot": the paint pots, the lexicon's 锅)
+        return (
+            self._headed(word, vocab)
+            or self._headed(word, vocab, lexical=True)
+            or Ref("unknown", None, frozenset(), word)
+        )
 
-    def _headed(self, word: str, vocab: Vocabulary) -> Ref | None:
-        """The scene's English names (those the lexicon lacks) that a compound CC-CEDICT lacks
-        names: those whose WordNet definition says what most of its characters say (止血带:
-        the tourniquet, "bandage that stops the flow of blood"), else by its head's glosses
-        and WordNet (数据线: the cable; 球根: the bulb; see :meth:`Bridge.english_defined`
-        and :meth:`Bridge.english_headed`)."""
+    def _headed(self, word: str, vocab: Vocabulary, lexical: bool = False) -> Ref | None:
+        """The scene's English names (those the lexicon lacks; every one when ``lexical``)
+        that a compound CC-CEDICT lacks names: those whose WordNet definition says what most
+        of its characters say (止血带: the tourniquet, "bandage that stops the flow of
+        blood"), else by its head's glosses and WordNet (数据线: the cable; 球根: the bulb;
+        see :meth:`Bridge.english_defined` and :meth:`Bridge.english_headed`)."""
         bridge = self._lexicon.bridge
         if bridge is None:
             return None
-        names = sorted(self._unlexical(vocab) - {PLATFORM})
+        names = sorted((vocab.names if lexical else self._unlexical(vocab)) - {PLATFORM})
         scene = sorted(vocab.names - {PLATFORM})
         found = bridge.english_defined(word, names, scene) or bridge.english_headed(
             word, names, scene
