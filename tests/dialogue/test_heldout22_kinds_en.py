@@ -151,3 +151,23 @@ def test_a_place_repaired_mid_sentence(
     (reply,) = talk(session_en, say, scene=desk, learn=False)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == (moved, {13}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("lines", "moved"),
+    [
+        (("Put the shiny thing in the front left bin.", "the spoon"), {6}),
+        (("Put that in the front left bin for me, the sparkly thing.", "the black mug"), {7}),
+        (("Could you drop the glossy thing into the front left bin", "the stapler"), {5}),
+    ],
+)
+def test_a_thing_with_an_adjective_the_robot_lacks_is_one_thing(
+    session_en: SessionFactory, desk: SemanticMap, lines: tuple[str, ...], moved: set[int]
+) -> None:
+    """ "the shiny thing": an adjective that names no colour, size or place keeps the
+    phrase singular and definite: one thing, and the robot asks which (not how many)."""
+    replies = talk(session_en, *lines, scene=desk, learn=False)
+    assert replies[0].act == "mismatch" and replies[0].slots[0].startswith("Obj_"), replies[0].text
+    assert "Obj_qty" not in replies[0].slots, replies[0].text
+    assert replies[-1].act == "confirm", replies[-1].text
+    assert moves(replies[-1]) == (moved, {13})

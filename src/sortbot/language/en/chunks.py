@@ -437,7 +437,14 @@ class _Scan:
         return i + 1 if w.pos == "VERB" and w.lemma == "be" and self.pending_be else None
 
     def _other(self, i: int, w: Word) -> int:
-        """Any other word ends the phrase; a sorting verb governs the next one."""
+        """Any other word ends the phrase; a sorting verb governs the next one. An adjective
+        of no attribute the robot knows, between a phrase's article and its noun ("the shiny
+        thing"), stays in the phrase: the phrase keeps its article (one thing), and the word
+        is one the parse reports as not understood."""
+        cur, ws = self.b.cur, self.ws
+        inside = cur is not None and cur.article is not None and cur.head is None
+        if inside and w.pos == "ADJ" and i + 1 < len(ws) and ws[i + 1].pos in ("NOUN", "ADJ"):
+            return i + 1
         self.b.close()
         self.pending_be = False
         if w.pos == "VERB":
