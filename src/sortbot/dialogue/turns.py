@@ -39,6 +39,7 @@ from sortbot.reasoning.desire import (
 from sortbot.reasoning.intention import one_per_container
 from sortbot.reasoning.interaction import (
     Assessment,
+    alike_pair,
     assess_ask,
     assess_sort,
     which_or_how_many,
@@ -277,6 +278,8 @@ class Turns(Reading, CaseCycle):
         else:
             desire, _ = replenish(Desire(topic="sort"), parse, (), self.vocab.containers)
             retrieved = best or self._retrieve(parse, ("sort",), desire.slot_values())
+        if parse.pair:
+            desire = alike_pair(self.belief, desire)  # 那双白袜子: the two white socks
         if parse.any_choice:
             desire = _any(desire, parse, self._asked, self.vocab.containers, self._one_fits(desire))
         elif parse.indefinite and not parse.obj.empty:

@@ -221,6 +221,9 @@ class Parse:
     #: the object phrase is a singular indefinite ("a white sock", "one glove"): any one of
     #: those that fit will do, so the robot picks one and says which, it does not ask
     indefinite: bool = False
+    #: one thing counted as a pair (那双白袜子, 一双手套): two alike things, where the scene's
+    #: things come singly (``reasoning.interaction.alike_pair``)
+    pair: bool = False
 
 
 class Language(Protocol):

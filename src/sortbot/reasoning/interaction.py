@@ -133,6 +133,18 @@ def assess_sort(belief: Belief, desire: Desire) -> Assessment:
     return _carrying(_assess_sort(belief, desire, dest_out), dest_out)
 
 
+def alike_pair(belief: Belief, desire: Desire) -> Desire:
+    """One pair said of things that come singly (那双白袜子, 一双手套): where exactly two alike
+    things fit (one name, colour and size class), the pair is the two of them; where the
+    fitting things differ, each is a pair of its own (那双筷子 over a black and a red one: one,
+    and which is asked)."""
+    if desire.qty != 1:
+        return desire
+    fitting = match_objects(belief, desire.obj, None, False, desire.exclude).fitting
+    kinds = {(t.name, t.color, t.size_class) for t in fitting}
+    return replace(desire, qty=2) if len(fitting) == 2 and len(kinds) == 1 else desire
+
+
 def which_or_how_many(belief: Belief, outcome: Assessment) -> Assessment:
     """ "How many?" about a kind said with no number (把火龙果放进篮子里: Chinese marks none)
     when several fit and nothing says where: it may be one of them or several, so the robot

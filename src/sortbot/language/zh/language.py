@@ -447,4 +447,5 @@ class ChineseLanguage:
             exclude=s.exclude,
             either_number=s.either_number,
             indefinite=s.indefinite,
+            pair=s.pair,
         ), s.tidy_default

@@ -70,6 +70,7 @@ class _Phrase:
     inside: bool = False  # closed by 里 / 里面 (篮子里, 红色的那个里面): the inside of a thing
     joined: bool = False  # joined to the phrase before or after it by "and" (蛋挞同月饼)
     pointed: bool = False  # after a bare 这 / 那 pointing (那黑哑铃): one, when it names a kind
+    pair: bool = False  # counted in pairs (那双, 一双): one pair
 
     @property
     def empty(self) -> bool:
@@ -101,6 +102,7 @@ class Slots:
     #: singles one out (离你最近的) says one
     tidy_default: bool = False
     indefinite: bool = False
+    pair: bool = False
 
 
 #: Words that make a noun phrase plural (这些苹果, 孩子们, 那几个).
@@ -269,6 +271,7 @@ def fill(
         either_number=qty is None and _either_number(roles["obj"], tokens),
         tidy_default=tidy_default,
         indefinite=qty == 1 and not asking and _indefinite(roles["obj"]),
+        pair=qty == 1 and any(ph.pair for ph in roles["obj"]),
         exclude=_rejected(tokens, labels, vocab, resolver, lists.attribute_nouns)
         or _rejected_destination(tokens, labels, vocab, resolver),
     )
@@ -908,6 +911,7 @@ class _Chunker:
                 self.close()
                 cur = self._open()
             cur.qty = lab.quantity
+            cur.pair = lab.quantity == 1 and t.lemma.endswith(tuple(self.lists.pair_measures))
         elif k is L.DEM:
             cur.nominal = True
             if lab.quantity == 1:
@@ -918,6 +922,7 @@ class _Chunker:
                 cur.qty = lab.quantity  # 这俩
             self.after_dem = lab.quantity is None and len(t.lemma) == 1
         elif k is L.MW:
+            cur.pair = cur.pair or t.lemma in self.lists.pair_measures  # 那|双
             if dem_before and t.lemma not in self.lists.collective_measures:
                 cur.one = True  # 那|颗, 这|辆
             elif i > 0 and self.labels[i - 1].label in (L.PICK, L.PUT) and cur.qty is None:

@@ -48,6 +48,8 @@ class WordLists:
     demonstratives: frozenset[str]
     pronouns: frozenset[str]
     measure_words: frozenset[str]
+    #: measure words of pairs (一双, 那对): two things that come singly, or one pair
+    pair_measures: frozenset[str]
     collective_measures: frozenset[str]  # 种, 堆: a kind or a group, not one object
     tidy_verbs: frozenset[str]  # 收拾, 整理: putting away every one of the things named
     noun_measures: frozenset[str]  # 盒, 罐: a container's noun, a measure after 那 / a numeral
