@@ -174,8 +174,9 @@ _OURS = {
 
 
 #: Of our own too, missed: a rare single character whose main gloss is the name outranks
-#: the usual word, which CEDICT glosses otherwise (丳 "skewer" over 签子 "bamboo stick"), or a
-#: verb-like word does (夹持 "tongs; to clamp" over 夹子 "clip; clamp; tongs").
+#: the usual word, which CEDICT lacks (丳 "skewer"; no 签子), or a rarer noun whose main gloss
+#: is the name does (夹钳 "tongs" over 夹子 "clip; clamp; tongs", whose main sense is a clip;
+#: 夹持 "to clamp; tongs" is first a verb, no longer said).
 _OURS_MISSED = {"skewer": "签子", "tongs": "夹子"}
 
 
@@ -254,3 +255,13 @@ def test_a_kind_shared_with_another_thing_is_no_word_for_it(bridge: Bridge) -> N
     assert bridge.chinese_word("fedora", ["fedora", "sombrero", "box"]) is None
     # a kind whose word is no thing's is no word for it (leash: restraint, 克制)
     assert bridge.chinese_word("leash", ["leash", "box"]) is None
+
+
+@pytest.mark.parametrize("name", ["can", "filter", "lock", "tongs"])
+def test_a_word_cedict_gives_first_as_a_verb_is_no_things_word(bridge: Bridge, name: str) -> None:
+    # 能够 "to be able to; can", 过滤 "to filter; filter", 锁定 "to lock; lock", 夹持 "to
+    # clamp; tongs": the action's words; a noun CEDICT glosses so names the thing
+    word = bridge.chinese_word(name)
+    entry = bridge.entry(word) if word else None
+    assert entry is not None and entry.positions[0] == 0, word
+    assert name in bridge.english_names(word, [name, "box"])

@@ -532,7 +532,8 @@ class Bridge:
         gloss stands for the name when WordNet does not make the plural a thing of its own
         (拖鞋 "slippers"; not "bowls", 滚球, the game).
 
-        Among a phrase's headwords one that mostly means something else comes last, after a
+        Among a phrase's headwords one that mostly means something else, or that CEDICT
+        gives first as a verb (夹持 "to clamp; tongs"), comes last, after a
         word a gloss of which the name heads (see :meth:`_elsewhere`: 铰链 "hinge" over 枢纽
         "hub; hinge; pivot", 锉刀 "file" over 文件 "document; file", 夹具 "clamp; fixture" over
         钳子 "pliers; ...; clamp", 衣架 "clothes hanger" over 吊钩 "suspended hook; ...;
@@ -767,7 +768,9 @@ class Bridge:
                     len(entry.glosses),
                 )  # among its noun glosses; among all of them for usage (verbs count there)
                 pos = entry.positions[at] if at < len(entry.positions) else at
-                elsewhere = self._elsewhere(entry, gloss or phrase, senses)
+                elsewhere = self._elsewhere(entry, gloss or phrase, senses) or (
+                    entry.verb and bool(entry.positions) and entry.positions[0] > 0
+                )  # first a verb (夹持 "to clamp; tongs"): the thing's word is another
                 specific = domain is not None and any(
                     forms(phrase) & forms(lemma) for lemma in domain.lemmas
                 )
