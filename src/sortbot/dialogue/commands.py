@@ -59,9 +59,19 @@ class Commands(CountedKinds):
                     or self._one_of_kind(self._lp(pieces[-1], self.vocab).obj, piece)
                 )
             )
+            # "no grey one? then the blue one, and the bottles to the basket": the answer to
+            # what the robot asked, then a whole command of its own: two parts
+            answered = (
+                len(pieces) == 1
+                and isinstance(self.state, Discussing)
+                and not self._is_command(pieces[0])
+                and has_content(self._lp(pieces[0], self.vocab))
+                and self._command_of_its_own(piece)
+            )
             if (
                 pieces
                 and not also
+                and not answered
                 and (
                     excepting
                     or not (self._is_command(piece) and self._is_command(pieces[-1], whole=True))
@@ -660,6 +670,15 @@ class Commands(CountedKinds):
             if self._is_command(left, whole=True) and self._is_command(right, whole=True):
                 return f"{self._run_on_unspaced(left, m)}，{right}"
         return text
+
+    def _command_of_its_own(self, text: str) -> bool:
+        """A whole command that a fragment before it cannot be part of: a sorting verb, or a
+        destination that names a container on the table ("the bottles to the basket"), not
+        a place said of the object (桌上得一条蛋卷: the one on the table)."""
+        if not self._is_command(text, whole=True):
+            return False
+        p = self._lp(text, self.vocab)
+        return p.sort_cue or bool(p.dest.named & self.vocab.containers)
 
     def _is_command(self, text: str, whole: bool = False) -> bool:
         """A piece that is a command of its own: a sorting verb with an object, or an object
