@@ -171,3 +171,23 @@ def test_a_thing_with_an_adjective_the_robot_lacks_is_one_thing(
     assert "Obj_qty" not in replies[0].slots, replies[0].text
     assert replies[-1].act == "confirm", replies[-1].text
     assert moves(replies[-1]) == (moved, {13})
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("The leftmost marker and the blue one next to it, into the front left bin.", {1, 2}),
+        ("The rightmost marker and the red one beside it, into the front left bin.", {3, 4}),
+        ("The spoon and the blue marker in front of it, into the front left bin.", {6, 4}),
+        ("The grey stapler and the marker in front of it, into the front left bin.", {5, 2}),
+        ("The stapler and the mug behind it, into the front left bin.", {5, 7}),
+    ],
+)
+def test_a_landmark_pointing_back_at_the_first_of_two_things(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int]
+) -> None:
+    """ "A and the B next to it": "it" is A, the landmark B is told by; "next to" is a
+    place, no "next" that starts another command."""
+    (reply,) = talk(session_en, say, scene=desk, learn=False)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (moved, {13}), reply.text

@@ -25,6 +25,9 @@ _KEYS = (
     "except",
     "all_words",
     "then",
+    "then_not",
+    "pointed_landmark",
+    "pointers",
     "and",
     "and_not",
     "other",
@@ -133,6 +136,12 @@ class Markers:
     #: said after an object as a sentence of its own ("… into the box. The splint too."):
     #: one more object of the command said before it
     also_after: tuple[str, ...] = ()
+    #: words that hold a "then" marker and are no "then" ("next to": a place, not "next")
+    then_not: tuple[str, ...] = ()
+    #: a landmark said as a pointer ("next to it", "beside that one") and the pointers it
+    #: ends with ("it", "that one"): in "A and B next to it", the pointer is A
+    pointed_landmark: tuple[str, ...] = ()
+    pointers: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -300,6 +309,9 @@ def markers(lang: str) -> Markers:
         lists["tag"],
         lists["pointed_goal"],
         lists["also_after"],
+        then_not=lists["then_not"],
+        pointed_landmark=lists["pointed_landmark"],
+        pointers=lists["pointers"],
     )
 
 
@@ -540,7 +552,8 @@ def split_commands(text: str, m: Markers) -> tuple[str, ...]:
     >>> split_commands("put the red apple left, then the green ones right", markers("en"))
     ('put the red apple left', 'the green ones right')
     """
-    cuts = m.find(text, m.then)
+    held = m.find(text, m.then_not)  # ("next to the bowl": no "next")
+    cuts = [(s, e) for s, e in m.find(text, m.then) if not any(a <= s < b for a, b in held)]
     cuts += [(s, e) for s, e in _breaks(text) if not any(a <= s < b for a, b in cuts)]
     cuts.sort()
     pieces, at = [], 0

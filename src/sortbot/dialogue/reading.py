@@ -63,6 +63,43 @@ class Reading(SessionCore):
         start = s + text[s:e].rfind(" ") + 1 if " " in text[s:e] else s
         return f"{text[brk.end() : start]}{head}{text[e:]}".strip()
 
+    def _landmark_said_before(self, text: str, m: Markers) -> str:
+        """ "The leftmost toothbrush and the white one next to it": a landmark that points
+        back ("next to it", ``pointed_landmark``) said in the second of two joined things is
+        the first of them. The text with that thing said in the pointer's place, so that each
+        part reads on its own ("… the white one next to the leftmost toothbrush")."""
+        found = m.find(text, m.pointed_landmark)
+        if not found:
+            return text
+        s, e = found[0]
+        ands = [a for a in m.find(text[:s], m.ands) if a[0] > 0]
+        if not ands:
+            return text
+        a_start, a_end = ands[-1]
+        clause = max((b.end() for b in PUNCTUATION.finditer(text, 0, a_start)), default=0)
+        head = text[clause:a_start].strip(" ,，")
+        words = head.split() if m.spaced else list(head)
+        named = None
+        for k in range(len(words)):  # the longest end of it that names things, no verb
+            said = (" " if m.spaced else "").join(words[k:])
+            p = self._lp(said, self.vocab)
+            if not p.sort_cue and p.obj.named and p.dest.empty and p.interrogative is None:
+                named = said
+                break
+        between = self._lp(text[a_end:s], self.vocab)
+        alone = between.dest.empty or between.dest == between.obj  # (a fragment: either)
+        if named is None or between.obj.empty or not alone:
+            return text
+        said = text[s:e].lower()
+        ends = [said.rfind(p) for p in m.pointers if said.endswith(p)]
+        if not ends:
+            return text
+        out = text[: s + max(ends)] + named + text[e:]
+        whole = self._lp(out, self.vocab).obj
+        if len(whole.named) > 1 and whole.near is not None:
+            return text  # read as one phrase of both kinds, told by one of them: no gain
+        return out
+
     def _without_echoed_absence(self, text: str) -> str:
         """ "There is no yellow basket" - "hm, no yellow one. the white basket then": a first
         clause that only denies what the robot just said the table lacks (every attribute it
