@@ -44,3 +44,11 @@ def test_any_one_will_do(session_zh: SessionFactory, tea: SemanticMap) -> None:
 def test_cheng_alone_says_yes(session_zh: SessionFactory, tea: SemanticMap) -> None:
     last = talk(session_zh, "把蓝杯子放到左边的篮子里", "成", scene=tea)[-1]
     assert last.act == "execute", last.text
+
+
+@pytest.mark.parametrize("say", ["您受累", "受累了"])
+def test_shoulei_is_politeness_not_a_word_to_ask_about(
+    session_zh: SessionFactory, tea: SemanticMap, say: str
+) -> None:
+    reply = talk(session_zh, say, scene=tea)[-1]
+    assert "受累" not in reply.text, reply.text
