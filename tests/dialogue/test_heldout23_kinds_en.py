@@ -137,6 +137,7 @@ def test_a_real_condition_is_still_said_back(
             ({6}, {BOX}),
         ),
         (("Could you find a place for the stapler?", "The bowl."), ({8}, {BOWL})),
+        (("take off the black stapler from table and put in box",), ({8}, {BOX})),
         (("Put the ink somewhere sensible.", "The brown basket."), ({7}, {BASKET})),
         (
             ("I'd like the jars at either end of the front row moved.", "Into the box."),
