@@ -460,6 +460,26 @@ class Bridge:
             )
         )
 
+    def synonym_words(self, name: str, among: Sequence[str] = ()) -> tuple[str, ...]:
+        """The Chinese words of several characters that name an English scene name through a
+        WordNet synonym (:meth:`english_synonyms`: 矮人 "dwarf", 侏儒 for a gnome), for the
+        scene's reading to keep them whole (jieba cuts 小矮人 into 小 + 矮 + 人)."""
+        wn = self._wordnet()
+        if wn is None or not name.isascii():
+            return ()
+        scene = [*among] if name in among else [name, *among]
+        own = name.strip().lower().replace(" ", "_")
+        found: list[str] = []
+        for key in self._thing_senses(name, scene):
+            for lemma in wn.synset(key).lemmas:
+                if lemma == own:
+                    continue
+                for word in self.index.words_for(lemma.replace("_", " ")):
+                    whole = "~" not in word and len(word) > 1 and word not in found
+                    if whole and name in self.english_synonyms(word, scene):
+                        found.append(word)
+        return tuple(found)
+
     def english_kinds(
         self, word: str, names: Iterable[str], senses: int | None = None
     ) -> tuple[str, ...]:

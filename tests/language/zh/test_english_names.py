@@ -229,3 +229,14 @@ def test_a_word_said_back_unknown_and_the_noun_after_it_are_one_compound(
     # of our own: jieba's 割草 + 刀, the sickle
     p = zh.parse("把割草刀放进盒子", vocab("sickle rake box", "box", "red"))
     assert p.obj is not None and p.obj.name == "sickle"
+
+
+def test_a_synonyms_word_jieba_cuts_apart_is_read_whole(zh: ChineseLanguage) -> None:
+    # 矮人 "dwarf", WordNet's {gnome, dwarf}: jieba cuts 小矮人 into 小 + 矮 + 人; kept whole
+    # on a table with a gnome, 小 is its size and 矮人 the gnome
+    shed = vocab("gnome padlock sprayer bucket basket", "bucket basket", "red green")
+    for said in ("把小矮人放到篮子里", "把那个矮人放到篮子里"):
+        p = zh.parse(said, shed)
+        assert p.obj is not None and p.obj.name == "gnome", said
+        assert p.dest is not None and p.dest.name == "basket", said
+    assert "矮人" in Bridge().synonym_words("gnome", ["gnome", "padlock"])

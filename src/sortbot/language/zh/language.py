@@ -177,6 +177,9 @@ class ChineseLanguage:
                     and (len(found) == 1 or not table.freq(found))
                 ):
                     out.add(found)
+            for found in bridge.synonym_words(name, sorted(names)):  # 矮人 "dwarf": gnome
+                if not table.freq(found):
+                    out.add(found)
             said = bridge.chinese_word(name, names)
             if said and len(said) > 1 and not self.lexicon.lookup(said, "zh"):
                 out.add(said)  # the robot's own word for it (地精, 杯子蛋糕) is heard back whole
