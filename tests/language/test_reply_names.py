@@ -43,8 +43,8 @@ _ZH = {
 }  # fmt: skip
 #: Known misses: CEDICT's only gloss for the usual word names a kind WordNet files three
 #: steps below (放大镜 "magnifying glass": a light microscope, a microscope, a magnifier) or a
-#: sibling (打蛋器 "egg beater"; its "whisk" is 拂扫, a broom's); a rarer word ranks first
-#: (傀儡 "(lit. and fig.) puppet" over 木偶 "puppet": the index drops the marker; 资料夹
+#: sibling (打蛋器 "egg beater"; its "whisk" is 笤帚 "whisk broom", a broom's); a commoner word
+#: of a figurative sense ranks first (傀儡 "(lit. and fig.) puppet" over 木偶 "puppet"; 资料夹
 #: "(file) folder" over 文件夹 "folder; file (paper)": its "file" reads as the record).
 _ZH_MISSES = {
     "folder": "文件夹", "magnifier": "放大镜", "puppet": "木偶", "whisk": "打蛋器",
