@@ -6,9 +6,11 @@ objects that changed nothing leaves the container to ask about."""
 
 from __future__ import annotations
 
+from typing import cast
+
 import pytest
 
-from sortbot.reasoning.slots import about_destination, about_object
+from sortbot.reasoning.slots import Slot, about_destination, about_object
 from sortbot.scene import SemanticMap, parse_map
 from tests.dialogue.conftest import SessionFactory, moves, talk
 
@@ -44,7 +46,7 @@ def test_the_container_told_again_asks_about_the_objects(
 ) -> None:
     replies = talk(session_en, say, "no", told, "no", "the blue cup", "yes", scene=kitchen)
     assert [r.act for r in replies[:4]] == ["confirm", "ask", "confirm", "ask"]
-    assert about_object(replies[3].slots[0])
+    assert about_object(cast(Slot, replies[3].slots[0]))
     assert "container" not in replies[3].text
     assert replies[4].act == "confirm"
     assert moves(replies[5]) == ({2}, {TRAY})
@@ -57,4 +59,4 @@ def test_the_objects_told_again_asks_about_the_container(
         session_en, "Put the red cup in the tray.", "no", "the red cup", "no", scene=kitchen
     )
     assert replies[3].act == "ask"
-    assert about_destination(replies[3].slots[0])
+    assert about_destination(cast(Slot, replies[3].slots[0]))

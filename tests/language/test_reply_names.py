@@ -262,6 +262,7 @@ def test_a_word_cedict_gives_first_as_a_verb_is_no_things_word(bridge: Bridge, n
     # 能够 "to be able to; can", 过滤 "to filter; filter", 锁定 "to lock; lock", 夹持 "to
     # clamp; tongs": the action's words; a noun CEDICT glosses so names the thing
     word = bridge.chinese_word(name)
-    entry = bridge.entry(word) if word else None
+    assert word is not None
+    entry = bridge.entry(word)
     assert entry is not None and entry.positions[0] == 0, word
     assert name in bridge.english_names(word, [name, "box"])
