@@ -639,14 +639,12 @@ class Commands(CountedKinds):
         words = text.split()
         for k in range(2, len(words) - 1):
             left, right = " ".join(words[:k]), " ".join(words[k:])
-            if m.opens_with(right, m.ands) or m.opens_with(right, m.then):
-                continue
             ends, starts = self.language.analyse(left).tokens, self.language.analyse(right).tokens
             if not ends or not starts or ends[-1].pos != "NOUN":
                 continue
             if starts[0].pos not in ("DET", "VERB", "NUM", "INTJ"):
                 continue  # "to the front | tray but …", "on the far | right into …": one phrase
-            if self._is_command(left, whole=True) and self._is_command(right, whole=True):
+            if self._cut_is_two_commands(left, right, m):
                 return f"{left}, {self._run_on(right, m)}"
         return text
 
@@ -665,11 +663,16 @@ class Commands(CountedKinds):
                 continue
             left = "".join(t.text for t in tokens[:k])
             right = "".join(t.text for t in tokens[k:])
-            if m.opens_with(right, m.ands) or m.opens_with(right, m.then):
-                continue
-            if self._is_command(left, whole=True) and self._is_command(right, whole=True):
+            if self._cut_is_two_commands(left, right, m):
                 return f"{self._run_on_unspaced(left, m)}，{right}"
         return text
+
+    def _cut_is_two_commands(self, left: str, right: str, m: Markers) -> bool:
+        """Run-on text cut into ``left`` and ``right`` is two commands: each side a whole
+        command, and no "and" or "then" opening the right one (those are read as they are)."""
+        if m.opens_with(right, m.ands) or m.opens_with(right, m.then):
+            return False
+        return self._is_command(left, whole=True) and self._is_command(right, whole=True)
 
     def _command_of_its_own(self, text: str) -> bool:
         """A whole command that a fragment before it cannot be part of: a sorting verb, or a

@@ -5,6 +5,7 @@ name another kind than the nearest one in the scene."""
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
 from dataclasses import replace
 
 from sortbot.dialogue.core import SessionCore
@@ -101,20 +102,49 @@ class Reading(SessionCore):
         return out
 
     def _without_echoed_absence(self, text: str) -> str:
-        """ "There is no yellow basket" - "hm, no yellow one. the white basket then": a first
-        clause that only denies what the robot just said the table lacks (every attribute it
-        says is one the complaint was about) echoes the complaint; what follows it is the
-        answer. A denial of anything else ("not the blue one. the rest") stays."""
+        """An echo of the robot's complaint said before the answer is no request: what follows
+        it is. Typed with punctuation the clauses are cut at it ("hm, no yellow one. the white
+        basket then": a first clause that only denies what the robot just said the table
+        lacks); typed by speech-to-text with none, at the end of the phrase the utterance opens
+        with ("no yellow net hmm the blue one then"). A denial of anything else stays ("not the
+        blue one. the rest", "not the red one …")."""
+        if PUNCTUATION.search(text):
+            text = self._echo_at_pause(text)  # (what follows may be run on with no pause)
+        if PUNCTUATION.search(text) or not markers(self.language.code).spaced:
+            return text
+        return self._echo_at_phrase_end(text)
+
+    def _echo_cuts(self, text: str) -> Iterator[tuple[str, str, Parse]]:
+        """Where an opening echo may end, first to last: each clause break typed (``_ECHO_END``)
+        or, with no punctuation at all, each word boundary after the second word; the words
+        before the cut (read) and those after it."""
+        if PUNCTUATION.search(text):
+            cuts = [(c.start(), c.end()) for c in _ECHO_END.finditer(text)]
+        else:
+            text = " ".join(text.split())
+            cuts = [(c.start(), c.end()) for c in re.finditer(" ", text)][1:]
+        for start, end in cuts:
+            head, rest = text[:start], text[end:].strip()
+            yield head, rest, self._lp(head, self.vocab)
+
+    def _echo_at_pause(self, text: str) -> str:
+        """ "There is no yellow basket" - "hm, no yellow one. the white basket then": the first
+        clause that says anything, when it only denies what the complaint was about (every
+        attribute it says is one the complaint named), echoes it."""
         pending = self._pending
         if pending is None or self._last_act != "mismatch":
             return text
-        for cut in _ECHO_END.finditer(text):
-            head, rest = text[: cut.start()], text[cut.end() :].strip()
-            said = self._lp(head, self.vocab)
-            if said.exclude is not None or not (said.obj.empty and said.dest.empty):
-                break  # ("hm, no yellow one": the filler alone denies nothing yet)
-        else:
+        first = next(
+            (
+                (rest, said)
+                for _, rest, said in self._echo_cuts(text)
+                if said.exclude is not None or not (said.obj.empty and said.dest.empty)
+            ),
+            None,
+        )  # the first clause that says anything ("hm, no yellow one": the filler says nothing)
+        if first is None:
             return text
+        rest, said = first
         denied = said.exclude
         if denied is None or not said.obj.empty or not said.dest.empty or not rest:
             return text
@@ -144,7 +174,7 @@ class Reading(SessionCore):
                 continue
             if said.interrogative is None and not (after.obj.empty and after.dest.empty):
                 return rest.strip(" ,，")
-        return self._unmarked_echo(text) if markers(self.language.code).spaced else text
+        return text
 
     def _restated(self, text: str) -> str:
         """ "Car in the blue bucket! no sweetie, ... the small red car in the blue bucket.": a
@@ -169,19 +199,14 @@ class Reading(SessionCore):
                 return rest
         return text
 
-    def _unmarked_echo(self, text: str) -> str:
+    def _echo_at_phrase_end(self, text: str) -> str:
         """ "no yellow net hmm the blue one then", "no red mushroom then the white one": the
-        echo typed by speech-to-text with no question mark. The echo is a phrase the utterance
-        opens with a denying determiner ("no yellow net"), that asks for nothing and ends on
-        its noun; when the words after it ask for an object, they are the request. The
-        shortest such opening is the echo. Typed with punctuation ("not the big roll, the
-        small one") the commas tell the clauses apart: a contrast, read by the language."""
-        if PUNCTUATION.search(text):
-            return text
-        words = text.split()
-        for k in range(2, len(words)):
-            head, rest = " ".join(words[:k]), " ".join(words[k:])
-            said = self._lp(head, self.vocab)
+        echo typed with no punctuation is a phrase the utterance opens with a denying
+        determiner ("no yellow net"), that asks for nothing and ends on its noun; when the
+        words after it ask for an object, they are the request. The shortest such opening is
+        the echo. (With punctuation the commas tell the clauses apart: "not the big roll, the
+        small one" is a contrast, read by the language.)"""
+        for head, rest, said in self._echo_cuts(text):
             if said.exclude is None or has_content(said) or said.interrogative is not None:
                 continue
             tokens = self.language.analyse(head).tokens
