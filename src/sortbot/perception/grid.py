@@ -268,9 +268,12 @@ def nearest_within(
     (:attr:`Grid.gaps`) of q's cell (or of the grid cell nearest it, when q is outside) hold no
     point and are skipped; when even the first ring that may hold one is farther than
     ``radius``, nothing is (a query far from the model returns at once instead of visiting
-    every cell within the radius). Within a ring, a column of cells (and the part of it) that
-    lies farther from q than the best so far is not scanned: none of its points could replace
-    the best, so the answer is the full scan's, ties included (the last of equals scanned).
+    every cell within the radius). Within a ring, a column of cells that lies farther from q
+    than the best so far is not scanned: none of its points could replace the best, so the
+    answer is the full scan's, ties included (the last of equals scanned). A face column is
+    scanned over the ring's whole height (trimming it to the cells nearer than the best, a
+    square root and two divisions a column, cost more than it saved: queries 1.5 cm off a
+    model ~15 % slower with it).
     """
     origin, cell, dims, _, starts = cells
     best, best_d2 = -1, radius * radius
@@ -299,10 +302,9 @@ def nearest_within(
                 if g2 > best_d2:
                     continue
                 base = (i * dims[1] + j) * dims[2]
-                if abs(i - ci) == r or abs(j - cj) == r:  # a face of the ring: all of k near q
-                    dz = math.sqrt(best_d2 - g2) + HAIR
-                    k0 = max(ck - r, 0, math.floor((q[2] - dz - origin[2]) / cell))
-                    k1 = min(ck + r, dims[2] - 1, math.floor((q[2] + dz - origin[2]) / cell))
+                if abs(i - ci) == r or abs(j - cj) == r:  # a face of the ring: all its k
+                    k0 = max(ck - r, 0)
+                    k1 = min(ck + r, dims[2] - 1)
                     if k0 <= k1:
                         best, best_d2 = _scan(
                             q, pts, starts[base + k0], starts[base + k1 + 1], best, best_d2
