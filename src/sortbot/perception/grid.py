@@ -63,7 +63,7 @@ class Grid:
     def listed(self) -> tuple[npt.NDArray[np.int32], npt.NDArray[np.int32]]:
         """Per cell near a point, the rows of :attr:`ordered` that can be nearest somewhere
         in it (CSR: ``heads``, ``rows``; :func:`cell_candidates`), which
-        :func:`nearest_point` scans instead of searching ring by ring (computed once)."""
+        :func:`nearest_listed` scans instead of searching ring by ring (computed once)."""
         return cell_candidates(self.ordered, self.cells, self.gaps)
 
 
@@ -434,35 +434,46 @@ def cell_candidates(
 
 
 @kernel
-def nearest_point(
-    q: npt.NDArray[np.float64],
-    pts: Points,
-    cells: Cells,
-    gaps: npt.NDArray[np.uint8],
-    heads: npt.NDArray[np.int32],
-    rows: npt.NDArray[np.int32],
-    radius: float,
-) -> tuple[int, float]:
-    """:func:`nearest_within`'s answer, from the list of q's cell (:attr:`Grid.listed`) when
-    it has one: the nearest of its points within ``radius``, ties to the last listed."""
-    origin, cell, dims, _, _ = cells
-    ci = math.floor((q[0] - origin[0]) / cell)
-    cj = math.floor((q[1] - origin[1]) / cell)
-    ck = math.floor((q[2] - origin[2]) / cell)
+def listed_cell(
+    qx: float, qy: float, qz: float, origin: npt.NDArray[np.float64], cell: float, dims: Index
+) -> int:
+    """The linear index of the grid cell holding (qx, qy, qz), -1 outside the grid."""
+    ci = math.floor((qx - origin[0]) / cell)
+    cj = math.floor((qy - origin[1]) / cell)
+    ck = math.floor((qz - origin[2]) / cell)
     if 0 <= ci < dims[0] and 0 <= cj < dims[1] and 0 <= ck < dims[2]:
-        c = (ci * dims[1] + cj) * dims[2] + ck
-        a, b = heads[c], heads[c + 1]
-        if b > a:
-            best, best_d2 = -1, radius * radius
-            for s in range(a, b):
-                p = rows[s]
-                dx = pts[p, 0] - q[0]
-                dy = pts[p, 1] - q[1]
-                dz = pts[p, 2] - q[2]
-                d2 = dx * dx + dy * dy + dz * dz
-                if d2 <= best_d2:
-                    best, best_d2 = p, d2
-            if best < 0:
-                return -1, math.inf
-            return best, best_d2
-    return nearest_within(q, pts, cells, gaps, radius)
+        return int((ci * dims[1] + cj) * dims[2] + ck)
+    return -1
+
+
+@kernel
+def nearest_listed(
+    pts: Points,
+    rows: npt.NDArray[np.int32],
+    a: int,
+    b: int,
+    qx: float,
+    qy: float,
+    qz: float,
+    r2: float,
+) -> tuple[int, float]:
+    """Of the listed rows ``rows[a:b]`` of ``pts``, the one nearest (qx, qy, qz) within
+    squared distance ``r2`` (ties to the last listed) and its squared distance; (-1, inf) if
+    none. A leaf (it calls nothing), so the compiled loops that call it once per query pay
+    no reference counting of its arrays: the per-query search loops (``pose._nearest``,
+    ``pose._best_start``) unpack the grid once and call this and :func:`listed_cell` (and
+    :func:`nearest_within` where the cell lists nothing), where calling one kernel with the
+    grid's eight arrays per query spent as long counting references to them as searching
+    (3x slower on queries near the model)."""
+    best, best_d2 = -1, r2
+    for s in range(a, b):
+        p = rows[s]
+        dx = pts[p, 0] - qx
+        dy = pts[p, 1] - qy
+        dz = pts[p, 2] - qz
+        d2 = dx * dx + dy * dy + dz * dz
+        if d2 <= best_d2:
+            best, best_d2 = p, d2
+    if best < 0:
+        return -1, math.inf
+    return best, best_d2

@@ -16,7 +16,14 @@ import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points
 from sortbot.perception.errors import PerceptionError
-from sortbot.perception.grid import Cells, Grid, build_grid, nearest_point
+from sortbot.perception.grid import (
+    Cells,
+    Grid,
+    build_grid,
+    listed_cell,
+    nearest_listed,
+    nearest_within,
+)
 from sortbot.perception.kernels import kernel
 from sortbot.perception.linalg import det3, svd_small
 from sortbot.perception.plane import Plane
@@ -193,12 +200,20 @@ def _nearest(
     point within ``radius`` (model units): its index (-1 if none) and squared distance. ``m``
     is the model grid's :attr:`~sortbot.perception.grid.Grid.ordered` points, which the
     indices are rows of."""
+    origin, cell, dims, _, _ = cells  # once: per query only leaves are called (nearest_listed)
+    r2 = radius * radius
     q = np.empty(3)
     for i in range(scene.shape[0]):
         dx, dy, dz = scene[i, 0] - t[0], scene[i, 1] - t[1], scene[i, 2] - t[2]
         for a in range(3):
             q[a] = (rot[0, a] * dx + rot[1, a] * dy + rot[2, a] * dz) / scale
-        out_j[i], out_d2[i] = nearest_point(q, m, cells, gaps, heads, rows, radius)
+        c = listed_cell(q[0], q[1], q[2], origin, cell, dims)
+        if c >= 0 and heads[c + 1] > heads[c]:
+            out_j[i], out_d2[i] = nearest_listed(
+                m, rows, heads[c], heads[c + 1], q[0], q[1], q[2], r2
+            )
+        else:
+            out_j[i], out_d2[i] = nearest_within(q, m, cells, gaps, radius)
 
 
 @kernel
@@ -220,6 +235,8 @@ def _best_start(
     its points are unmatched than the best one so far has: it can no longer be the best, so
     the answer is that of scoring every pose in full (``residual``), at a fraction of it."""
     n = scene.shape[0]
+    origin, cell, dims, _, _ = cells  # as in _nearest
+    r2 = radius * radius
     q = np.empty(3)
     best, best_hits, best_rmse = -1, -1, math.inf
     for k in range(rots.shape[0]):
@@ -229,7 +246,11 @@ def _best_start(
             dx, dy, dz = scene[i, 0] - t[0], scene[i, 1] - t[1], scene[i, 2] - t[2]
             for a in range(3):
                 q[a] = rot[0, a] * dx + rot[1, a] * dy + rot[2, a] * dz
-            j, d2 = nearest_point(q, m, cells, gaps, heads, rows, radius)
+            c = listed_cell(q[0], q[1], q[2], origin, cell, dims)
+            if c >= 0 and heads[c + 1] > heads[c]:
+                j, d2 = nearest_listed(m, rows, heads[c], heads[c + 1], q[0], q[1], q[2], r2)
+            else:
+                j, d2 = nearest_within(q, m, cells, gaps, radius)
             if j >= 0:
                 hits += 1
                 s2 += d2
