@@ -181,11 +181,15 @@ class Segmenter:
         tk.FREQ, tk.total, tk.initialized = base, table.total, True
         extra: dict[str, int] = {}
         for w in user_words:
-            if table.freq(w) or len(w) < 2:
+            if len(w) < 2:
                 continue
-            # jieba's suggest_freq: just enough for the word to beat its own split
+            # jieba's suggest_freq: just enough for the word to beat its own split (also
+            # where the table has it rarer than that: 边个 "which", not 边 + 个)
+            segs = [str(seg) for seg in tk.cut(w, HMM=False)]
+            if segs == [w]:
+                continue  # the table keeps it whole already
             p = 1.0
-            for seg in tk.cut(w, HMM=False):
+            for seg in segs:
                 p *= (table.freq(seg) or 1) / table.total
             extra[w] = int(p * table.total) + 1
         self._extra = extra

@@ -164,6 +164,7 @@ class Tagger:
         out: list[Token] = []
         words = self._with_erhua(self._segmenter.cut(normalise(text)))
         words = self._counted_measures(self._and_one_apart(self._measures_apart(words)))
+        words = self._measure_erhua(words)
         for word, tag in self._compounds_joined(self._split_guesses(words)):
             if not word.strip():
                 continue
@@ -300,6 +301,22 @@ class Tagger:
                 out.append((rest, self._tags.get(rest)))
             else:
                 out.append((word, tag))
+        return out
+
+    def _measure_erhua(self, words: list[tuple[str, str | None]]) -> list[tuple[str, str | None]]:
+        """A count with the 儿 of its measure (Beijing 一块儿) counts the noun right after it
+        (一块儿巧克力: 一块 巧克力); elsewhere it is the word itself (一块儿搁篮子里: together)."""
+        out: list[tuple[str, str | None]] = []
+        for k, (word, tag) in enumerate(words):
+            stem = word[:-1]
+            after = words[k + 1] if k + 1 < len(words) else None
+            counted = (
+                word.endswith("儿")
+                and stem[-1:] in self._lists.measure_words
+                and isinstance(read_quantity(stem, self._lists.measure_words), int)
+            )
+            noun = after is not None and (self._tags.get(after[0]) or after[1] or "")[:1] == "n"
+            out.append((stem, "m") if counted and noun else (word, tag))
         return out
 
     def _verb(self, word: str, tag: str | None) -> bool:
