@@ -42,6 +42,7 @@ from sortbot.reasoning.interaction import (
     alike_pair,
     assess_ask,
     assess_sort,
+    robot_chose_objects,
     which_or_how_many,
     without_location,
 )
@@ -302,7 +303,28 @@ class Turns(Reading, CaseCycle):
                     changes = [Change("Des_location", where, parse.dest.location, "location")]
             outcome = withdrawn
         before = pending.desire.obj if pending is not None else None
-        return self._reply_for(outcome, changes, Pending(outcome.desire, retrieved), before=before)
+        outcome, said_back = self._unread_said_back(outcome, parse)
+        pending_now = Pending(outcome.desire, retrieved)
+        return self._reply_for(outcome, changes, pending_now, before=before, said_back=said_back)
+
+    def _unread_said_back(self, outcome: Assessment, parse: Parse) -> tuple[Assessment, str]:
+        """A word said of the object that the robot cannot read ("the florpy toothbrush", "a
+        shiny thing") is said back when it would have to pick among several that fit the
+        rest: the robot asks which one, listing them, and acts on nothing. When what was said
+        besides singles one out (one toothbrush, or "the florpy one on the left") the word
+        cannot change which is meant, and the robot acts with no remark. Said with no noun at all
+        ("the wooden one"), the word is said back with the question what to move."""
+        d = outcome.desire
+        if not parse.unread or d.topic != "sort":
+            return outcome, ""
+        if outcome.kind == "complete":
+            if len(outcome.objects) > 1 or not robot_chose_objects(outcome):
+                return outcome, ""  # one fits; several said in the plural are all taken
+            outcome = assess_sort(self.belief, replace(d, qty=1, any_choice=False))
+        if outcome.key not in ("mm_many", "ask_object"):  # "the wooden one": which one?
+            return outcome, ""
+        w = self.render.w
+        return outcome, self.book.say("unread", words=w.quote(parse.unread[:3])) + w.sentence_gap
 
     def _dest_looks_withdrawn(self, outcome: Assessment, parse: Parse, was: Desire) -> Assessment:
         """ "Put it on the grey tray" - "no, on the left one" (the grey tray is on the right):
@@ -485,6 +507,7 @@ class Turns(Reading, CaseCycle):
         pending: Pending,
         keep_state: bool = False,
         before: ObjectSpec | None = None,
+        said_back: str = "",
     ) -> Reply:
         """The reply to an assessment, and the state it leaves the session in (``keep_state``:
         an answer given in passing leaves the discussion as it was; ``before``: the object as
@@ -503,8 +526,10 @@ class Turns(Reading, CaseCycle):
             and bool(self.plan.queue)
             and all(_no_place(self._lp(p, self.vocab)) for p in self.plan.queue)
         )
-        text = self.render.changes(changes, described) + self.render.outcome(
-            outcome, self.belief, together
+        text = (
+            said_back
+            + self.render.changes(changes, described)
+            + self.render.outcome(outcome, self.belief, together)
         )
         explanation = Explanation(
             case_id=retrieved.case.id if retrieved else None,

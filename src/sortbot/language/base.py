@@ -224,6 +224,10 @@ class Parse:
     #: one thing counted as a pair (那双白袜子, 一双手套): two alike things, where the scene's
     #: things come singly (``reasoning.interaction.alike_pair``)
     pair: bool = False
+    #: words of ``unknown`` said of the object as its modifiers ("the florpy toothbrush", "the
+    #: shiny thing"): they may narrow which object is meant, so when several fit the rest of
+    #: what was said the dialogue says them back and asks which, never drops them
+    unread: tuple[str, ...] = ()
 
 
 class Language(Protocol):

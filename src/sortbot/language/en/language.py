@@ -129,7 +129,8 @@ class EnglishLanguage:
 
         found = chunking.chunk(ws, set(cues.used), self.words, modifier, self.is_sort_verb)
         parse = slots.assign(sent, ws, cues, found, vocab, self._names, self.words)
-        return replace(parse, unknown=self._unknown(ws, cues.used, vocab))
+        unknown = self._unknown(ws, cues.used, vocab)
+        return replace(parse, unknown=unknown, unread=self._unread(ws, unknown, parse, vocab))
 
     # -- pieces ------------------------------------------------------------------------------
 
@@ -407,6 +408,43 @@ class EnglishLanguage:
                 continue  # "somewhere sensible", "anywhere safe": where is still open
             if n not in out:
                 out.append(n)
+        return tuple(out)
+
+    def _unread(
+        self, ws: tuple[Word, ...], unknown: tuple[str, ...], parse: Parse, vocab: Vocabulary
+    ) -> tuple[str, ...]:
+        """The unknown words said before the object's noun as its modifiers ("the florpy
+        toothbrush", "the shiny thing", "the wooden one"): the noun is the object's own word, a
+        word for any thing, or "one"; a phrase after a preposition of direction (the
+        destination) or of place (a landmark) is not the object's."""
+        if not unknown:
+            return ()
+        words = self.words
+        said = {parse.obj.word.lower()} if parse.obj.word else set()
+        other = {parse.dest.word.lower()} if parse.dest.word and parse.dest != parse.obj else set()
+        out: list[str] = []
+        for i, w in enumerate(ws):
+            if w.norm not in unknown or w.norm in out:
+                continue
+            j = i + 1
+            while j < len(ws) and (
+                ws[j].norm in unknown
+                or (ws[j].pos == "ADJ" and self._modifier(ws[j], True, vocab.colors))
+            ):
+                j += 1
+            if j >= len(ws):
+                continue
+            head = ws[j]
+            forms = {head.norm, head.lemma}
+            anything = bool(forms & ({*words.everything_words, "one", "ones"}))
+            if not (forms & said or (anything and not forms & other)):
+                continue
+            k = i - 1
+            while k >= 0 and (ws[k].pos in ("DET", "NUM", "ADJ") or ws[k].norm in unknown):
+                k -= 1
+            if k >= 0 and ws[k].pos == "ADP" and ws[k].norm != "of":
+                continue  # "into the florpy one": the destination, "next to the shiny thing"
+            out.append(w.norm)
         return tuple(out)
 
 
