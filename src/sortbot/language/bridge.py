@@ -292,13 +292,10 @@ class Bridge:
         is tried: 法国面包 is no 包, a bag). When WordNet has the compound said in English (黑麦面包,
         "rye bread") only a name of that kind is named. Each name's sense is the one the scene's
         things ``among`` (all of ``names`` when None) choose (:meth:`_in_domain`)."""
-        if not is_han(word) or len(word) < 2 or self.glosses(word):
+        read = self._unglossed_compound(word, names, among)
+        if read is None:
             return ()
-        wn = self._wordnet()
-        english = sorted(n for n in names if n.isascii())
-        if wn is None or not english:
-            return ()
-        scene = english if among is None else sorted(n for n in among if n.isascii())
+        wn, english, scene = read
         for cut in range(1, len(word)):
             heads = self.glosses(word[cut:])
             if not heads:
@@ -363,6 +360,20 @@ class Bridge:
                 return said, 0
         return None
 
+    def _unglossed_compound(
+        self, word: str, names: Iterable[str], among: Iterable[str] | None
+    ) -> tuple[WordNet, list[str], list[str]] | None:
+        """What reading a Chinese compound CEDICT lacks against the scene takes: WordNet, the
+        English ``names`` and the scene's English names (``among``, all of ``names`` when
+        None); None for a word CEDICT glosses, no compound, or no WordNet or English name."""
+        if not is_han(word) or len(word) < 2 or self.glosses(word):
+            return None
+        wn = self._wordnet()
+        english = sorted(n for n in names if n.isascii())
+        if wn is None or not english:
+            return None
+        return wn, english, english if among is None else sorted(n for n in among if n.isascii())
+
     def english_defined(
         self, word: str, names: Iterable[str], among: Iterable[str] | None = None
     ) -> tuple[str, ...]:
@@ -374,13 +385,10 @@ class Bridge:
         in": the pincushion, "a small stiff cushion into which pins are stuck"). More than
         half of the characters, and at least two, must be said; the names saying the most
         are returned. Each name's sense is the one the scene's things ``among`` choose."""
-        if not is_han(word) or len(word) < 2 or self.glosses(word):
+        read = self._unglossed_compound(word, names, among)
+        if read is None:
             return ()
-        wn = self._wordnet()
-        english = sorted(n for n in names if n.isascii())
-        if wn is None or not english:
-            return ()
-        scene = english if among is None else sorted(n for n in among if n.isascii())
+        wn, english, scene = read
         parts = [self._said_by(wn, ch) for ch in word]
         need = max(_DEFINED_PARTS, len(word) // 2 + 1)
         scored: dict[str, int] = {}

@@ -475,18 +475,24 @@ def _qualifiers(tokens: tuple[RawToken, ...], words: EnglishWords) -> set[int]:
     return out
 
 
-def _asides(
-    tokens: tuple[RawToken, ...], norms: tuple[str, ...], out: set[int], words: EnglishWords
-) -> set[int]:
-    """The words of whole clauses that are asides ("oh, what is it", "where was i", "..., would
-    you."): between pauses or the utterance's edges, qualifiers inside skipped, and only when
-    the utterance says something else too (a lone "what is it?" is a question)."""
+def _clauses(tokens: tuple[RawToken, ...], out: set[int]) -> list[list[int]]:
+    """The token indices of each clause between pauses, those in ``out`` (qualifiers) left out."""
     clauses: list[list[int]] = [[]]
     for i, t in enumerate(tokens):
         if t.punct:
             clauses.append([])
         elif i not in out:
             clauses[-1].append(i)
+    return clauses
+
+
+def _asides(
+    tokens: tuple[RawToken, ...], norms: tuple[str, ...], out: set[int], words: EnglishWords
+) -> set[int]:
+    """The words of whole clauses that are asides ("oh, what is it", "where was i", "..., would
+    you."): between pauses or the utterance's edges, qualifiers inside skipped, and only when
+    the utterance says something else too (a lone "what is it?" is a question)."""
+    clauses = _clauses(tokens, out)
     found = [c for c in clauses if c and tuple(norms[k] for k in c) in words.qualifiers_aside]
     said = sum(len(c) for c in clauses)
     if not found or sum(len(c) for c in found) >= said:
@@ -506,15 +512,9 @@ def _about_oneself(
     whose verb is "be", saying nothing the scene knows (no thing, colour, size, place or
     number), is a remark about oneself, not a part of the request; its "not" denies nothing
     asked. ("my favourite is the red one" names a colour and stays.)"""
-    clauses: list[list[int]] = [[]]
-    for i, t in enumerate(tokens):
-        if t.punct:
-            clauses.append([])
-        elif i not in out:
-            clauses[-1].append(i)
     found: set[int] = set()
     before = False
-    for c in clauses:
+    for c in _clauses(tokens, out):
         if not c:
             continue
         norms = [tokens[k].norm for k in c]
