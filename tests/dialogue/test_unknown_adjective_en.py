@@ -2,9 +2,11 @@
 changes the meaning is said back, never ignored).
 
 - When the noun it modifies (or "thing", "one") fits several objects, the word might be what
-  picks one: the reply names it and asks which, listing the choices; nothing moves.
+  picks one: the reply names it and asks which, listing the choices; nothing moves. Said of
+  all that fit in the plural ("the florpy toothbrushes"), it asks which ones.
 - When the rest of what was said singles one out (one cup on the table, or a place said
-  with it), the word cannot change which is meant: the robot acts, with no remark.
+  with it, or as many as there are: "both"), the word cannot change which is meant: the
+  robot acts, with no remark.
 - Words of feeling ("lovely", "silly") and the words it reads (colour, size, place) are no
   such word.
 """
@@ -104,3 +106,20 @@ def test_an_unread_word_of_the_destination_is_not_the_objects(
     (reply,) = talk(session_en, "put the blue toothbrush in the florpy basket", scene=sink)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({2}, {BASKET}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say", ["put the florpy toothbrushes in the basket", "Put all the shiny things in the bowl."]
+)
+def test_all_that_fit_said_in_the_plural_asks_which_ones(
+    session_en: SessionFactory, sink: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=sink)
+    assert not reply.intentions, reply.text
+    assert "understand '" in reply.text and "which ones" in reply.text, reply.text
+
+
+def test_as_many_as_there_are_acts(session_en: SessionFactory, sink: SemanticMap) -> None:
+    (reply,) = talk(session_en, "put both florpy toothbrushes in the basket", scene=sink)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({1, 2}, {BASKET}), reply.text

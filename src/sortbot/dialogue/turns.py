@@ -310,7 +310,8 @@ class Turns(Reading, CaseCycle):
     def _unread_said_back(self, outcome: Assessment, parse: Parse) -> tuple[Assessment, str]:
         """A word said of the object that the robot cannot read ("the florpy toothbrush", "a
         shiny thing") is said back when it would have to pick among several that fit the
-        rest: the robot asks which one, listing them, and acts on nothing. When what was said
+        rest: the robot asks which one (which ones, of all that fit said in the plural: "all the
+        shiny things"), listing them, and acts on nothing. When what was said
         besides singles one out (one toothbrush, or "the florpy one on the left") the word
         cannot change which is meant, and the robot acts with no remark. Said with no noun at all
         ("the wooden one"), the word is said back with the question what to move."""
@@ -318,9 +319,14 @@ class Turns(Reading, CaseCycle):
         if not parse.unread or d.topic != "sort":
             return outcome, ""
         if outcome.kind == "complete":
-            if len(outcome.objects) > 1 or not robot_chose_objects(outcome):
-                return outcome, ""  # one fits; several said in the plural are all taken
-            outcome = assess_sort(self.belief, replace(d, qty=1, any_choice=False))
+            every = d.qty == "all" and len(outcome.objects) > 1 and not d.obj.placed
+            if not (every or robot_chose_objects(outcome)):
+                return outcome, ""  # one fits, or as many as were asked for are all there
+            which = assess_sort(self.belief, replace(d, qty=1, any_choice=False))
+            if every and which.key == "mm_many":
+                # "all the shiny things": which ones, of those
+                which = replace(which, desire=d, fitting=outcome.objects)
+            outcome = which
         if outcome.key not in ("mm_many", "ask_object"):  # "the wooden one": which one?
             return outcome, ""
         w = self.render.w
