@@ -67,7 +67,8 @@ class Vocabulary:
     a word like "the big one" can name; empty when unknown (then any name may carry any value).
     ``single``: the names the map holds exactly one thing of, counting containers and the
     objects on the platform, not those inside a container (one basket: "the front one" tells no
-    basket apart); empty when unknown.
+    basket apart); empty when unknown. ``labels``: (the map's own word, its name) where the
+    two differ (a map's "roll" that the lexicon files as bread).
     """
 
     names: frozenset[str]
@@ -75,6 +76,7 @@ class Vocabulary:
     colors: frozenset[str] = frozenset()
     described: frozenset[tuple[str, str]] = frozenset()
     single: frozenset[str] = frozenset()
+    labels: frozenset[tuple[str, str]] = frozenset()
 
     def can_be(self, name: str, value: str) -> bool:
         """Some object called ``name`` has the colour or size class ``value`` (or nothing is

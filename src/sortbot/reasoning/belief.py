@@ -98,6 +98,7 @@ def vocabulary(belief: Belief) -> Vocabulary:
             for n, k in Counter(t.name for t in (*belief.containers, *belief.on_platform())).items()
             if k == 1
         ),
+        labels=frozenset((t.label, t.name) for t in belief.things if t.label not in ("", t.name)),
     )
 
 

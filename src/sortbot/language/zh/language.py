@@ -59,7 +59,7 @@ class ChineseLanguage:
         self._tagger = Tagger(load_table(), self.cilin, self.lexicon, self.lists)
         self._resolver = Resolver(self.lexicon, self.cilin, self.lists)
         self._word_memo: dict[tuple[str, str], float] = {}
-        self._scene_taggers: dict[frozenset[str], Tagger] = {}
+        self._scene_taggers: dict[tuple[frozenset[str], frozenset[tuple[str, str]]], Tagger] = {}
 
     def tokens(self, text: str) -> tuple[Token, ...]:
         """Every token of ``text``, punctuation and qualifiers included."""
@@ -104,18 +104,19 @@ class ChineseLanguage:
 
     def _tagger_for(self, vocab: Vocabulary) -> Tagger:
         """The tagger that keeps the scene's own names whole (one per name set, kept)."""
-        key = vocab.names | vocab.containers
+        scene = vocab.names | vocab.containers
+        key = (scene, vocab.labels)
         found = self._scene_taggers.get(key)
         if found is None:
             if len(self._scene_taggers) >= SCENE_TAGGERS:
                 self._scene_taggers.clear()
             units = (
-                key
-                | self._lexicon_units(key)
-                | self._synonym_units(key)
-                | self._english_name_units(key)
+                scene
+                | self._lexicon_units(scene)
+                | self._synonym_units(scene)
+                | self._english_name_units(scene)
             )
-            names = Vocabulary(vocab.names, vocab.containers)
+            names = Vocabulary(vocab.names, vocab.containers, labels=vocab.labels)
             found = self._tagger.with_names(units).with_compounds(
                 lambda a, b: self._names_together(a, b, names)
             )

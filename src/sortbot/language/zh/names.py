@@ -435,12 +435,18 @@ class Resolver:
         bridge = self._lexicon.bridge
         if bridge is None:
             return None
-        names = sorted((vocab.names if lexical else self._unlexical(vocab)) - {PLATFORM})
-        scene = sorted(vocab.names - {PLATFORM})
+        # the map's own words count as names of their things (寿司卷, 卷 "roll": the map's
+        # rolls, which the lexicon files as bread)
+        labels = {label: name for label, name in vocab.labels if label.isascii()}
+        names = sorted(
+            ((vocab.names if lexical else self._unlexical(vocab)) | labels.keys()) - {PLATFORM}
+        )
+        scene = sorted((vocab.names | labels.keys()) - {PLATFORM})
         found = bridge.english_defined(word, names, scene) or bridge.english_headed(
             word, names, scene
         )
-        return Ref("name", found[0], frozenset(found), word, direct=True) if found else None
+        keys = tuple(dict.fromkeys(labels.get(f, f) for f in found))
+        return Ref("name", keys[0], frozenset(keys), word, direct=True) if keys else None
 
 
 def describe(attrs: tuple[Attr, ...]) -> Mapping[AttrKind, str]:
