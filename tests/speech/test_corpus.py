@@ -58,3 +58,17 @@ def test_a_wish_without_a_place_is_a_sentence(builder: CorpusBuilder) -> None:
 
 def _scene_words(builder: CorpusBuilder, scene: SemanticMap) -> SceneWords:
     return SceneWords.of(scene, builder.lexicon, builder.cases.destination_names(builder.lexicon))
+
+
+def test_a_phrase_added_to_one_table_leaves_the_other_patterns_sampled_alike(
+    builder: CorpusBuilder,
+) -> None:
+    """Each pattern draws its fills on its own: one more colour changes the sentences of the
+    patterns with a colour slot, not those sampled after them (a lexicon edit elsewhere had
+    reshuffled the whole corpus, and with it what the recogniser heard)."""
+    templates = ["put the {color} one in the {container}", "grab {num} of them"]
+    fill = {"color": ["red", "green"], "container": ["box", "tray"], "num": ["two", "three"]}
+    before = builder._sample(templates, fill, samples=8)
+    after = builder._sample(templates, {**fill, "color": ["red", "green", "blue"]}, samples=8)
+    assert before[8:] == after[8:]
+    assert before[:8] != after[:8]

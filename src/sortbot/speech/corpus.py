@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import random
 import re
+import zlib
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import pairwise, product
@@ -269,13 +270,17 @@ class CorpusBuilder:
     def _sample(
         self, templates: Sequence[str], fill: Mapping[str, Sequence[str]], samples: int = 0
     ) -> list[str]:
-        rng = random.Random(0)
         out = []
         for template in templates:
+            # each pattern its own draws: a phrase added to one table reshuffles only the
+            # patterns that use it, not every sentence sampled after it
+            rng = random.Random(zlib.crc32(template.encode()))
+
+            def draw(m: re.Match[str], rng: random.Random = rng) -> str:
+                return rng.choice(self._choices(m.group(1), fill))
+
             for _ in range(samples or self.samples):
-                out.append(
-                    _SLOT.sub(lambda m: rng.choice(self._choices(m.group(1), fill)), template)
-                )
+                out.append(_SLOT.sub(draw, template))
         return out
 
     def build(self, scene: SemanticMap) -> list[Tokens]:
