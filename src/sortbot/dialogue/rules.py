@@ -111,10 +111,11 @@ def replaced_destination(parse: Parse, said: Mention, before: Desire) -> Parse:
         return parse
     missing = parse.dest.unknown_name
     if missing is None:
-        return replace(parse, dest=before.dest) if said.empty or said == parse.dest else parse
-    if not (said.empty or missing == said.unknown_name) or parse.dest.name or parse.dest.names:
-        return parse
-    return replace(parse, dest=before.dest)
+        same = said.empty or said == parse.dest
+    else:
+        unnamed = not (parse.dest.name or parse.dest.names)
+        same = unnamed and (said.empty or missing == said.unknown_name)
+    return replace(parse, dest=before.dest) if same else parse
 
 
 def fragment(parse: Parse) -> bool:
