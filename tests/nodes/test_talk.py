@@ -17,11 +17,17 @@ LINE = "put the apple in the basket"
 class Said:
     """The ``speech_to_text`` publisher: the lines said, in order."""
 
-    def __init__(self) -> None:
+    def __init__(self, discovered_after: int = 0) -> None:
         self.lines: list[str] = []
+        self.looks = 0
+        self.discovered_after = discovered_after  # looks before the robot's reader is matched
 
     def publish(self, msg: Any) -> None:
         self.lines.append(msg.data)
+
+    def readers(self) -> int:
+        self.looks += 1
+        return int(self.looks > self.discovered_after)
 
 
 def _replies(*replies: rm.Reply) -> Any:
@@ -88,3 +94,14 @@ def test_waiting_passes_over_other_events_until_the_deadline() -> None:
             return None
 
     assert wait_for(next_reply, ("greeting",), 0.05) is None  # nothing came in time
+
+
+def test_a_line_waits_until_the_robot_listens() -> None:
+    """Published before discovery matched the robot's reader, a line on the volatile topic
+    would reach no one: it is said once the reader is there, and never said to no one."""
+    late = Said(discovered_after=3)
+    got = say_line(LINE, late, _replies(rm.Reply(heard=LINE, act="ask")), 1.0)
+    assert got is not None and late.lines == [LINE] and late.looks == 4
+    deaf = Said(discovered_after=10**9)
+    assert say_line(LINE, deaf, _replies(rm.Reply(heard=LINE, act="ask")), 0.2) is None
+    assert deaf.lines == []

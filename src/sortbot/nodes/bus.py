@@ -60,6 +60,11 @@ class Inbox:
 class Publisher(Protocol):
     def publish(self, msg: Any) -> None: ...
 
+    def readers(self) -> int:
+        """How many subscriptions a message published now would reach (on DDS: the readers
+        discovery has matched so far; a volatile topic's message before that reaches no one)."""
+        ...
+
 
 class Bus(Protocol):
     """What a node needs of the middleware."""
@@ -80,6 +85,9 @@ class _LocalPublisher:
             raise TypeError(f"{self._topic.name} carries {self._topic.type.__name__}")
         self._bus.deliver(self._topic, msg)
 
+    def readers(self) -> int:
+        return self._bus.readers(self._topic)
+
 
 class LocalBus:
     """The in-process bus: messages are handed over as they are (they are frozen)."""
@@ -99,6 +107,10 @@ class LocalBus:
             kept = list(self._latched.get(topic.name, ()))
         for msg in kept:
             inbox.put(topic, handler, msg)
+
+    def readers(self, topic: Topic[Any]) -> int:
+        with self._lock:
+            return len(self._subs.get(topic.name, ()))
 
     def deliver(self, topic: Topic[Any], msg: Any) -> None:
         with self._lock:

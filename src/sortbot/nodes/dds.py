@@ -213,6 +213,9 @@ class _DdsPublisher:
         with self._lock:
             self._writer.write(sample)
 
+    def readers(self) -> int:
+        return len(self._writer.get_matched_subscriptions())
+
 
 _DOMAINS: dict[int, tuple[str, Any]] = {}
 

@@ -35,11 +35,30 @@ def wait_for(next_reply: NextReply, events: tuple[str, ...], timeout: float) -> 
     return None
 
 
+#: s between looks at whether the robot's ear has been discovered yet
+HEARD_POLL = 0.05
+
+
+def heard_by_someone(say: Publisher, deadline: float) -> bool:
+    """Wait until a message on ``say`` reaches a reader (``time.monotonic()`` deadline).
+    ``speech_to_text`` is volatile: a line published before discovery has matched the
+    reasoning node's reader reaches no one and is never retransmitted. The robot's greeting
+    comes on a transient-local topic, so it can arrive before that match is made (one lossy
+    link is enough to delay it)."""
+    while say.readers() == 0:
+        if time.monotonic() >= deadline:
+            return False
+        time.sleep(HEARD_POLL)
+    return True
+
+
 def say_line(line: str, say: Publisher, next_reply: NextReply, timeout: float) -> Answer | None:
     """Say ``line`` until the robot answers it, each wait at most ``timeout`` s; None when it
-    never does (nor sees the table again after it could not)."""
-    say.publish(std.String(line))
+    never does (nor sees the table again after it could not, nor listens at all)."""
     deadline = time.monotonic() + timeout
+    if not heard_by_someone(say, deadline):
+        return None
+    say.publish(std.String(line))
     while (reply := next_reply(deadline)) is not None:
         if reply.event == "resumed" and reply.heard != line:
             say.publish(std.String(line))  # restarted before it heard this line
