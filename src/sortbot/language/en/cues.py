@@ -311,6 +311,21 @@ def _prev_content(ws: tuple[Word, ...], i: int) -> int | None:
     return j if j >= 0 else None
 
 
+def _sort_phrases(
+    ws: tuple[Word, ...], norms: tuple[str, ...], words: EnglishWords
+) -> list[tuple[int, int]]:
+    """Where sorting phrases are, left to right, also those said with adjectives inside
+    ("find somewhere sensible for", "find a good spot for": read with the adjectives left
+    out, as "find somewhere for"); the longer reading wins."""
+    at = [k for k, w in enumerate(ws) if w.pos != "ADJ"]
+    spans = {m.start: m.end for m in words.sort_phrases.find(norms)}
+    for m in words.sort_phrases.find(tuple(norms[k] for k in at)):
+        start, end = at[m.start], at[m.end - 1] + 1
+        if end > spans.get(start, start):
+            spans[start] = end
+    return sorted(spans.items())
+
+
 def _sort_cue(
     ws: tuple[Word, ...],
     norms: tuple[str, ...],
@@ -318,10 +333,10 @@ def _sort_cue(
     used: set[int],
     is_sort_verb: Callable[[Word], bool],
 ) -> int | None:
-    for m in words.sort_phrases.find(norms):
-        if not any(k in used for k in range(m.start, m.end)):
-            used.update(range(m.start, m.end))
-            return m.start
+    for start, end in _sort_phrases(ws, norms, words):
+        if not any(k in used for k in range(start, end)):
+            used.update(range(start, end))
+            return start
     for i, w in enumerate(ws):
         if i in used or w.pos != "VERB" or not is_sort_verb(w):
             continue

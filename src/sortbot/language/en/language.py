@@ -21,7 +21,7 @@ from sortbot.language.en.landmarks import (
 from sortbot.language.en.names import NameResolver
 from sortbot.language.en.negated import cut_negated_clauses
 from sortbot.language.en.resources import EnglishWords, load_words
-from sortbot.language.en.tagging import Info, Word, sentence, tag, word_info
+from sortbot.language.en.tagging import SCENE_KINDS, Info, Word, sentence, tag, word_info
 from sortbot.language.en.tokens import RawToken, tokenize
 from sortbot.language.en.wordnet import WordNet
 from sortbot.language.lexicon import Lexicon
@@ -166,11 +166,42 @@ class EnglishLanguage:
             self._spelled(t, names)
             for t in tokenize(text, self.words.contractions, self.words.suffixes)
         )
+        raw = self._analytic_superlatives(raw)
         infos = [self._word_info(t.norm) for t in raw]
         raw, infos = self._homophones(raw, infos)
         ws = tag(raw, infos, self.words, names, self._reported(raw, infos, names))
         cues = read_cues(ws, self.words, self.is_sort_verb)
         return ws, sentence(text, ws, cues.interrogative_at), cues
+
+    def _analytic_superlatives(self, raw: tuple[RawToken, ...]) -> tuple[RawToken, ...]:
+        """ "The notebook most near to you", "the most far tray": "most" before an adjective
+        whose superlative the robot reads as a place or a size is that superlative
+        ("nearest", "farthest"), as learners say it."""
+        out: list[RawToken] = []
+        i = 0
+        while i < len(raw):
+            t = raw[i]
+            meant = self._superlative(raw[i + 1].norm) if i + 1 < len(raw) else None
+            if t.norm in self.words.analytic_superlative and meant is not None:
+                out.append(RawToken(f"{t.text} {raw[i + 1].text}", meant))
+                i += 2
+                continue
+            out.append(t)
+            i += 1
+        return tuple(out)
+
+    def _superlative(self, base: str) -> str | None:
+        """The superlative of adjective ``base`` that names a place or a size, or None."""
+        if not base.isalpha() or base in self.words.analytic_superlative:
+            return None
+        regular = (base + "est", base + "st", base + base[-1] + "est", base[:-1] + "iest")
+        irregular = self.wordnet.inflected(base, "a")
+        for form in (*regular, *irregular):
+            if not form.endswith("est") or not self._word_info(form).kinds & _PLACE_OR_SIZE:
+                continue
+            if form in irregular or base in self.wordnet.regular_bases(form, "a"):
+                return form
+        return None
 
     def _homophones(
         self, raw: tuple[RawToken, ...], infos: list[Info]
@@ -242,9 +273,10 @@ class EnglishLanguage:
 
     def _person(self, norm: str, info: Info, names: frozenset[str]) -> bool:
         """A noun that names a person first ("mummy", "my son", "the kid"), not a thing the
-        scene has (a "doll", a toy "teacher")."""
+        scene has (a "doll", a toy "teacher"), nor a word of colour, size or place ("white",
+        whose first WordNet sense is a person, said alone answers "what colour?")."""
         noun = info.lemmas.get("n")
-        if noun is None or norm in names or noun in names or info.kinds & {"names", "categories"}:
+        if noun is None or norm in names or noun in names or info.kinds & SCENE_KINDS:
             return False
         first = self.wordnet.synsets(noun, "n", limit=1)
         return bool(first) and first[0].lexfile == _PERSON_LEXFILE
@@ -404,7 +436,7 @@ class EnglishLanguage:
                     continue  # a real object word, reported as Mention.unknown_name
             if w.pos == "ADJ" and self._modifier(w, True):
                 continue
-            if w.pos == "ADJ" and i > 0 and ws[i - 1].norm in _SOMEWHERE:
+            if w.pos == "ADJ" and i > 0 and ws[i - 1].norm in words.open_places:
                 continue  # "somewhere sensible", "anywhere safe": where is still open
             if n not in out:
                 out.append(n)
@@ -448,7 +480,7 @@ class EnglishLanguage:
         return tuple(out)
 
 
-_SOMEWHERE = frozenset({"somewhere", "someplace", "anywhere", "elsewhere"})
+_PLACE_OR_SIZE = frozenset({"locations", "sizes"})
 
 _SUPERLATIVES = re.compile(
     r"\b(?:biggest|largest|smallest|tiniest|littlest|most (?:big|large|small))\b", re.IGNORECASE

@@ -139,12 +139,20 @@ class EnglishWords:
     container_min: float
     neutral: frozenset[str]
     subject_pronouns: frozenset[str]
+    speaker_possessives: frozenset[str]  # "my eyes aren't what they were": about oneself
+    open_places: frozenset[str]  # "somewhere", "anywhere": a destination left open
+    analytic_superlative: frozenset[str]  # "most near": the superlative "nearest"
     #: "Mummy says …", "my son wants …": a person's words passed on (verb lemmas)
     reporting_verbs: frozenset[str]
     #: a word speech-to-text types for another that sounds the same ("blew": "blue")
     homophones: Mapping[str, str]
     platform_words: frozenset[str]
     platform_synsets: tuple[str, ...]  # a noun whose first sense is one names the platform
+
+    @property
+    def be_forms(self) -> frozenset[str]:
+        """The forms of "be" ("is", "'s", "were"), from the lemma table."""
+        return frozenset({"be", *(k for k, v in self.lemmas.items() if v == "be")})
 
     def tagged(self, word: str) -> frozenset[str]:
         """The closed-class tags a word can have (empty for open-class words)."""
@@ -241,6 +249,9 @@ def _build(
         container_min=float(raw["name_similarity"]["container_min"]),
         neutral=words("neutral_words"),
         subject_pronouns=words("subject_pronouns"),
+        speaker_possessives=frozenset(_strings(raw["speaker_possessives"]["words"])),
+        open_places=frozenset(_strings(raw["open_places"]["words"])),
+        analytic_superlative=frozenset(_strings(raw["analytic_superlative"]["words"])),
         reporting_verbs=words("reporting_verbs"),
         homophones={k: str(v) for k, v in raw["homophones"].items() if not k.startswith("_")},
         platform_words=words("platform_words"),

@@ -89,8 +89,9 @@ def assign(
     )
     # "put the white sock on the left somewhere": an open destination said after the place
     # ("somewhere", "anywhere") leaves that place to the object
-    open_at = max((k for k, w in enumerate(ws) if w.norm in _OPEN_PLACES), default=None)
-    chunks = _attach_places(chunks, vocab, names, put_at, open_at)
+    open_at = max((k for k, w in enumerate(ws) if w.norm in words.open_places), default=None)
+    pauses = frozenset(k for k, w in enumerate(ws) if w.punct)
+    chunks = _attach_places(chunks, vocab, names, put_at, open_at, pauses)
     resolved = [_resolve(c, vocab, names) for c in chunks]
     chunks, resolved = _one_anaphora(chunks, resolved, vocab)
     chunks, resolved = _self_repairs(
@@ -688,24 +689,29 @@ def _takes(c: Chunk, words: EnglishWords) -> bool:
 
 
 #: words that say "some place, not named": where to put it is left open
-_OPEN_PLACES = frozenset({"somewhere", "someplace", "anywhere"})
-
-
 def _attach_places(
     chunks: list[Chunk],
     vocab: Vocabulary,
     names: NameResolver,
     put_at: int | None,
     open_at: int | None = None,
+    pauses: frozenset[int] = frozenset(),
 ) -> list[Chunk]:
     """ "the one on the right", "the apple at the back": a bare place right after a phrase
     describes it, unless a put-verb (``put_at``: the first one's index) said before the phrase
     needs it as the destination and none comes later ("the block at the front left, move it":
-    the verb comes after, so the place is the block's)."""
+    the verb comes after, so the place is the block's). A phrase that restates the verb's
+    object after a pause ("put tulip, the yellow one on the left") is a description of its
+    own, said apart from the verb: its place is the thing's."""
     out: list[Chunk] = []
     for k, c in enumerate(chunks):
         prev = out[-1] if out else None
-        has_put_verb = put_at is not None and prev is not None and put_at < prev.start
+        has_put_verb = (
+            put_at is not None
+            and prev is not None
+            and put_at < prev.start
+            and not _restates_object(prev, out[:-1], put_at, pauses)
+        )
         bare_place = (
             c.headless
             and not c.one  # "in the right one" names a thing (a container), not a place
@@ -752,6 +758,19 @@ def _attach_places(
             continue
         out.append(c)
     return out
+
+
+def _restates_object(c: Chunk, before: list[Chunk], put_at: int, pauses: frozenset[int]) -> bool:
+    """``c`` names a thing again after a pause, in a clause of no verb of its own, and the
+    verb at ``put_at`` already had its object before that pause: "put tulip, the yellow one",
+    "move the cup, the red one"."""
+    if c.verb is not None or c.prep is not None or not (c.head is not None or c.pronoun):
+        return False
+    pause = max((k for k in pauses if put_at < k < c.start), default=None)
+    return pause is not None and any(
+        put_at < d.start and d.end <= pause and d.prep is None and (d.head or d.pronoun)
+        for d in before
+    )
 
 
 _AXES = {"left": "y", "right": "y", "front": "x", "back": "x"}
@@ -839,7 +858,8 @@ def _other_appositions(
     chunks: list[Chunk], resolved: list[Resolved]
 ) -> tuple[list[Chunk], list[Resolved]]:
     """ "the other one, the brown basket": a bare "the other one" followed by a phrase with a
-    noun is that phrase (which is then the other one)."""
+    noun is that phrase (which is then the other one). "Grey, the grey bucket": a bare
+    attribute said again in the phrase after it is that phrase, said twice."""
     out_c, out_r = list(chunks), list(resolved)
     k = 0
     while k + 1 < len(out_c):
@@ -850,8 +870,27 @@ def _other_appositions(
                                    prep_kinds=b.prep_kinds or a.prep_kinds, other=True)  # fmt: skip
             del out_c[k], out_r[k]
             continue
+        if _said_again(a, b):
+            del out_c[k], out_r[k]
+            continue
         k += 1
     return out_c, out_r
+
+
+def _said_again(a: Chunk, b: Chunk) -> bool:
+    """``a`` is only a colour, size or place ("grey"), apart from ``b`` (a pause between),
+    and ``b`` names a thing with each of them ("the grey bucket")."""
+    said = {"color": a.color, "size": a.size, "location": a.location}
+    return (
+        a.modifiers_only
+        and a.prep is None
+        and not a.other
+        and a.rank is None
+        and b.head is not None
+        and b.start > a.end
+        and any(said.values())
+        and all(v is None or getattr(b, k) == v for k, v in said.items())
+    )
 
 
 _HOLDING = frozenset({"contain", "hold", "have"})  # "the box containing / that has the lemon"

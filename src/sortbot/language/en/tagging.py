@@ -149,7 +149,7 @@ def tag(
     the scene's names (a name that ends a noun phrase is its noun: "the soldering iron in");
     ``asides`` are more words that say nothing about the task (qualifiers)."""
     qualifiers = _qualifiers(tokens, words) | asides
-    qualifiers |= _about_oneself(tokens, infos, qualifiers, names)
+    qualifiers |= _about_oneself(tokens, infos, qualifiers, names, words)
     infos = _scene_nouns(_modals(tokens, infos, names), names)
     tags: list[Pos] = []
     prev: tuple[Pos, str] | None = None  # context skips qualifiers: "could you | grab"
@@ -242,10 +242,12 @@ def _tag(
     if info.number is not None:
         return "NUM"
     if norm in words.ordinals and (
-        ptag == "DET" or ((ptag is None or ptag in _CLAUSE_OPENERS) and next_nounish)
+        ptag == "DET"
+        or ((ptag is None or ptag in _CLAUSE_OPENERS or ptag == "VERB") and next_nounish)
     ):
         # "the last orange": an ordinal after the article, then the noun; "second peg from the
-        # left, in the bucket": a terse ordinal opening the phrase, then the noun
+        # left, in the bucket", "put second rose from left in the box": a terse ordinal opening
+        # the phrase (or right after the verb, the article left out), then the noun
         return "ADJ"
     closed = info.closed
     kinds = info.kinds
@@ -500,12 +502,16 @@ def _asides(
     return {k for c in found for k in c}
 
 
-#: what a clause about the scene says: a thing, a colour, a size or a place
-_SCENE_KINDS = frozenset({"names", "categories", "colors", "sizes", "locations"})
+#: what a word about the scene says: a thing, a colour, a size or a place
+SCENE_KINDS = frozenset({"names", "categories", "colors", "sizes", "locations"})
 
 
 def _about_oneself(
-    tokens: tuple[RawToken, ...], infos: list[Info], out: set[int], names: frozenset[str]
+    tokens: tuple[RawToken, ...],
+    infos: list[Info],
+    out: set[int],
+    names: frozenset[str],
+    words: EnglishWords,
 ) -> set[int]:
     """ "The yellow tray, sorry, my eyes aren't what they were": a clause of its own (between
     pauses, after another one) whose subject is the speaker's ("my eyes", "my memory") and
@@ -519,17 +525,15 @@ def _about_oneself(
             continue
         norms = [tokens[k].norm for k in c]
         scene = any(
-            infos[k].kinds & _SCENE_KINDS or infos[k].number is not None or tokens[k].norm in names
+            infos[k].kinds & SCENE_KINDS or infos[k].number is not None or tokens[k].norm in names
             for k in c
         )
-        be = any(n in _BE for n in norms[2:])
-        if before and norms[0] == "my" and len(norms) > 2 and be and not scene:
+        be = any(n in words.be_forms for n in norms[2:])
+        own = norms[0] in words.speaker_possessives
+        if before and own and len(norms) > 2 and be and not scene:
             found.update(c)
         before = True
     return found
-
-
-_BE = frozenset({"is", "are", "was", "were", "am", "be", "been", "'s", "'re"})
 
 
 def sentence(text: str, tagged: tuple[Word, ...], interrogative_at: int | None) -> Sentence:

@@ -122,6 +122,7 @@ class WordNet:
             }
         except (OSError, ValueError) as err:
             raise LanguageError(f"cannot read WordNet in {self.root} ({err})") from None
+        self._inflected: dict[tuple[str, str], tuple[str, ...]] | None = None
         self._offsets: dict[tuple[str, str], tuple[int, ...]] = {}
         self._synsets: dict[SynsetKey, Synset] = {}
         self._paths: dict[SynsetKey, dict[SynsetKey, int]] = {}
@@ -182,6 +183,18 @@ class WordNet:
                 return base
         regular = self.regular_bases(word, pos)
         return regular[0] if regular else None
+
+    def inflected(self, base: str, pos: str) -> tuple[str, ...]:
+        """The forms WordNet's exception lists give for ``base`` (``far`` -> ``farther``,
+        ``farthest``, ...): the irregular ones the detachment rules cannot undo."""
+        if self._inflected is None:
+            table: dict[tuple[str, str], list[str]] = {}
+            for p, exc in self._exceptions.items():
+                for form, bases in exc.items():
+                    for b in bases:
+                        table.setdefault((b, p), []).append(form)
+            self._inflected = {k: tuple(v) for k, v in table.items()}
+        return self._inflected.get((base.lower(), pos), ())
 
     def regular_bases(self, form: str, pos: str) -> tuple[str, ...]:
         """Every base the detachment rules give that is a word (``syringes`` -> ``syringe``),
