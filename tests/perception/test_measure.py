@@ -37,6 +37,7 @@ from sortbot.perception.pose import (
     FLOOR_PERCENTILE,
     SINK,
     Pose,
+    _best_triple,
     _nearest,
     best_start,
     icp,
@@ -194,6 +195,43 @@ def test_arun_fit_ransac_and_icp_recover_a_pose() -> None:
     np.testing.assert_allclose(composed.t, t + np.array([1.0, 0, 0]))
     with pytest.raises(PerceptionError):
         rigid_fit(p[:2], q[:2])
+
+
+@pytest.mark.parametrize("n", [12, 40, 64, 150])
+def test_ransac_picks_and_counts_as_scoring_every_triple_in_full(n: int) -> None:
+    """RANSAC's hypotheses: three distinct correspondences a row (the first three of a row's
+    random ranks, as a full sort of the row gives them, up to 64 correspondences), and of the
+    triples the first with most inliers, with its inliers: as counting every correspondence of
+    every triple (the count gives a triple up once it cannot beat the best)."""
+    rng = np.random.default_rng(n)
+    r = Rotation.random(random_state=n).as_matrix()
+    p = rng.uniform(-0.05, 0.05, (n, 3))
+    q = p @ r.T + np.array([0.2, 0.0, 0.9]) + rng.normal(0, 0.002, (n, 3))
+    q[: n // 2] = rng.uniform(-0.05, 0.05, (n // 2, 3)) + np.array([0.2, 0.0, 0.9])
+    draws = np.random.default_rng(0).random((500, n))
+    pick = np.argsort(draws, axis=1)[:, :3] if n <= 64 else rng.integers(0, n, (500, 3))
+    best, best_in = -1, np.zeros(n, dtype=bool)
+    for a, b, c in pick:  # every triple a rigid motion can map, scored on every pair
+        tri = [a, b, c]
+        dp = np.linalg.norm(p[tri][:, None] - p[tri][None], axis=2)
+        dq = np.linalg.norm(q[tri][:, None] - q[tri][None], axis=2)
+        area = np.linalg.norm(np.cross(p[b] - p[a], p[c] - p[a]))
+        off = dp[np.triu_indices(3, 1)]
+        if np.abs(dp - dq).max() > 0.008 or area <= 1e-6 or off.min() <= 0:
+            continue
+        fit = rigid_fit(p[tri], q[tri])
+        here = np.linalg.norm(fit.apply(p) - q, axis=1) < 0.004
+        if here.sum() > best:
+            best, best_in = int(here.sum()), here
+    inliers = np.zeros(n, dtype=np.bool_)
+    assert _best_triple(p, q, pick.astype(np.int64), 0.004, inliers) == best
+    assert inliers.tolist() == best_in.tolist()
+    if n <= 64:  # ransac_pose draws the same triples
+        refit = rigid_fit(p[best_in], q[best_in])
+        keep = np.linalg.norm(refit.apply(p) - q, axis=1) < 0.004
+        pose, found = ransac_pose(p, q, 0.004)
+        assert found.tolist() == keep.tolist()
+        np.testing.assert_allclose(pose.R, rigid_fit(p[keep], q[keep]).R, atol=1e-12)
 
 
 def test_nearest_model_point_is_the_brute_force_one() -> None:

@@ -124,6 +124,8 @@ def _best_triple(
                 r[a, c] = vt[0, a] * u_[c, 0] + vt[1, a] * u_[c, 1] + d * vt[2, a] * u_[c, 2]
         count = 0
         for k in range(n):
+            if count + n - k <= best:
+                break  # no more inliers than the best's, whatever the rest give
             dist2 = 0.0
             for a in range(3):
                 m = r[a, 0] * (p[k, 0] - cp[0]) + r[a, 1] * (p[k, 1] - cp[1])
@@ -153,11 +155,14 @@ def ransac_pose(
     if n < 3 or q.shape != p.shape:
         raise PerceptionError(f"ransac_pose needs >= 3 correspondences, got {n}")
     rng = np.random.default_rng(seed)
-    pick = (
-        np.argsort(rng.random((iterations, n)), axis=1)[:, :3]
-        if n <= 64
-        else (rng.integers(0, n, size=(iterations, 3)))
-    )
+    if n <= 64:  # three distinct ones a row: the ranks of its three smallest draws
+        draws = rng.random((iterations, n))
+        three = np.argpartition(draws, 2, axis=1)[:, :3]
+        pick = np.take_along_axis(
+            three, np.argsort(np.take_along_axis(draws, three, axis=1), axis=1), axis=1
+        )
+    else:
+        pick = rng.integers(0, n, size=(iterations, 3))
     best_in = np.zeros(n, dtype=np.bool_)
     if _best_triple(p, q, pick.astype(np.int64), float(threshold), best_in) < 0:
         raise PerceptionError("no consistent pose among the correspondences")

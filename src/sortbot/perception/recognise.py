@@ -79,6 +79,16 @@ def recognise(
     cut = partial() and ctx.cut_by_border(pts)  # its top may be out of view too
     kept: list[Verified] = []
     seeds: dict[int, Pose | None] = {}  # each model's descriptor start, found once
+    forced: dict[int, Hypothesis | None] = {}  # and the pose refined from it, once
+
+    def from_descriptors(posing: Posing) -> Hypothesis | None:
+        # a model's is asked when its pose fits loosely and again when it is the chosen one
+        if id(posing.model) not in forced:
+            forced[id(posing.model)] = _hypothesis(
+                posing, feats, force_descriptors=True, seeds=seeds
+            )
+        return forced[id(posing.model)]
+
     for c in _shortlist(ranked, ctx, cut)[: cfg.candidates]:
         posing = Posing(ci, c.model, c.distance, c.extent, sub, ctx, _band(c.model) if cut else 0.2)
         h = _hypothesis(posing, feats, partial=partial, seeds=seeds)
@@ -89,7 +99,7 @@ def recognise(
             and not accept(h, cfg.verify)
         ):  # it explains the cluster but not closely: the footprint's start may be a local
             # minimum (a mango at an angle, 2.4 mm); the descriptor start may not be
-            again = _hypothesis(posing, feats, force_descriptors=True, seeds=seeds)
+            again = from_descriptors(posing)
             if again is not None and again.rmse < h.rmse and _clear(again, ctx):
                 h = again
         if h is not None and accept(h, cfg.verify):
@@ -111,7 +121,7 @@ def recognise(
     refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
     if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
         posing = Posing(ci, h.model, h.distance, ext, sub, ctx, _band(h.model) if cut else 0.2)
-        better = _hypothesis(posing, feats, force_descriptors=True, seeds=seeds)
+        better = from_descriptors(posing)
         if (
             better is not None
             and accept(better, cfg.verify)
