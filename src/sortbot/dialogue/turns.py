@@ -318,7 +318,9 @@ class Turns(Reading, CaseCycle):
         d = outcome.desire
         if not parse.unread or d.topic != "sort":
             return outcome, ""
-        if outcome.kind == "complete":
+        if outcome.objects and outcome.key not in _WHICH_OBJECT:
+            # the objects are settled ("confirm", or the destination is asked next): said back
+            # only where the word could change which of them are meant
             every = d.qty == "all" and len(outcome.objects) > 1 and not d.obj.placed
             if not (every or robot_chose_objects(outcome)):
                 return outcome, ""  # one fits, or as many as were asked for are all there
@@ -327,7 +329,7 @@ class Turns(Reading, CaseCycle):
                 # "all the shiny things": which ones, of those
                 which = replace(which, desire=d, fitting=outcome.objects)
             outcome = which
-        if outcome.key not in ("mm_many", "ask_object"):  # "the wooden one": which one?
+        if outcome.key not in _WHICH_OBJECT:
             return outcome, ""
         w = self.render.w
         return outcome, self.book.say("unread", words=w.quote(parse.unread[:3])) + w.sentence_gap
@@ -497,6 +499,9 @@ class Turns(Reading, CaseCycle):
         if outcome.key == "where_which" and self._last_key == "where_which":
             # the answer to "which one?" did not single one out: say where each of them is
             outcome = assess_ask(self.belief, replace(desire, qty="all"))
+        outcome, said_back = self._unread_asked(outcome, parse)
+        if said_back:
+            return self._reply_for(outcome, [], Pending(desire, retrieved), said_back=said_back)
         if outcome.kind == "inform":
             self._retain(desire, retrieved, {"answer": [t.id for t in outcome.objects]})
             if pending is not None and pending.desire.topic == "ask":
@@ -504,6 +509,25 @@ class Turns(Reading, CaseCycle):
             # a question asked in the middle of a task leaves the task where it was
             return self._reply_for(outcome, [], Pending(desire, retrieved), keep_state=True)
         return self._reply_for(outcome, [], Pending(desire, retrieved))
+
+    def _unread_asked(self, outcome: Assessment, parse: Parse) -> tuple[Assessment, str]:
+        """A question with a word said of its object that the robot cannot read ("how many
+        shiny cups are there?", 有几个闪亮的罐子？): its answer would depend on the word, so the
+        word is said back and the robot says what it sees of the rest ("There is a white cup
+        and a red cup"), never a count or a choice made as if the word were not said. When one
+        thing fits the rest ("what colour is the shiny cup?" with one cup) the word cannot
+        change the answer, and it is answered with no remark."""
+        d = outcome.desire
+        if not parse.unread or d.topic != "ask":
+            return outcome, ""
+        about = outcome.objects or outcome.fitting
+        counted = d.interrogative == "how_many" and outcome.kind == "inform"
+        if not about or (len(about) < 2 and not counted):
+            return outcome, ""
+        if counted:  # what there is of the rest, not how many of them the word would leave
+            outcome = assess_ask(self.belief, replace(d, interrogative="what", qty=None))
+        w = self.render.w
+        return outcome, self.book.say("unread", words=w.quote(parse.unread[:3])) + w.sentence_gap
 
     # -- replies --------------------------------------------------------------------------------
     def _reply_for(
@@ -626,6 +650,11 @@ class Turns(Reading, CaseCycle):
                 named = excluding(named or self.belief.containers, left_out, self.belief.things)
             return named or self.belief.containers
         return outcome.fitting
+
+
+#: Keys of a reply that asks which objects, or how many, are meant ("the wooden one": which
+#: one?; 把闪亮的杯子放进盒子: which one, or both?): where an unread word is said back.
+_WHICH_OBJECT = frozenset({"mm_many", "ask_object", "ask_which_or_qty", "ask_qty"})
 
 
 def _no_place(parse: Parse) -> bool:

@@ -22,6 +22,7 @@ from sortbot.language.zh.pinyin import load_pinyin
 from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
 from sortbot.language.zh.slots import fill
 from sortbot.language.zh.tokens import Tagger, central_index, normalise
+from sortbot.language.zh.unread import unread_modifiers
 from sortbot.language.zh.wordlists import WordLists, load_wordlists
 
 #: A clause boundary (kept by the split, so clauses join back as said).
@@ -425,6 +426,10 @@ class ChineseLanguage:
             return frozenset()
         return frozenset(ref.names - vocab.containers)
 
+    def _attribute(self, word: str) -> bool:
+        """``word`` is a colour, size or place the robot reads (红, 大, 左边)."""
+        return bool(self._resolver.attributes(word))
+
     def _parse(self, text: str, vocab: Vocabulary) -> Parse:
         return self._parse_slots(text, vocab)[0]
 
@@ -435,6 +440,8 @@ class ChineseLanguage:
         kept = tuple(t for t in tokens if t.pos != "PUNCT" and t.lemma not in self.lists.qualifiers)
         sentence = Sentence(normalise(text), kept, central_index(kept, self.lists))
         s = fill(tokens, labels, vocab, self._resolver, self.lists)
+        heads = frozenset({s.obj.word} if s.obj.word else ())
+        unread = unread_modifiers(tokens, labels, s.unknown, heads, self._attribute)
         return Parse(
             sentence=sentence,
             sort_cue=s.sort_cue,
@@ -447,6 +454,7 @@ class ChineseLanguage:
             any_choice=s.any_choice,
             correction=s.correction,
             unknown=s.unknown,
+            unread=unread,
             plural=s.plural,
             exclude=s.exclude,
             either_number=s.either_number,
