@@ -120,8 +120,7 @@ class Commands(CountedKinds):
                 out.extend((self._place_of_objects(left, m, named) or left, gapped))
             elif self._shares_destination(left, gapped, m, piece):
                 # "put A and B in X": two tasks, one destination
-                gapped = self._counted_together(gapped, m)
-                out.extend((self._each(left, gapped, m), gapped))
+                out.extend(self._shared_parts(left, gapped, m))
             elif (each := self._each_answers(left, right)) is not None:
                 return each  # "which ones?" -> "the big red one and the small green one"
             elif (parts := self._part_absent(left, right)) is not None:
@@ -574,6 +573,9 @@ class Commands(CountedKinds):
             # a number of its own (苹果同一只梨, 两只鸭子和两只小熊: one number would count
             # both), said in its own clause ("A and B, both into X": both is the two of them)
             own = own or any(self._counted(c) for c in (left, first))
+            # 鸭子和梨，两个都放进盒子: where nouns say no number, a count of the two together
+            # gives each its own (one), so they are two tasks
+            own = own or (bool(m.one_each) and bool(m.find(gapped, m.together_after)))
             one = not piece or self._both_named(piece, left, gapped)
             if not (a.obj.name or a.obj.names) or (not own and one):
                 return False
@@ -596,15 +598,31 @@ class Commands(CountedKinds):
         s, e = said[0]
         return f"{left} {gapped[s:e]}" if m.spaced else left + gapped[s:e]
 
+    def _shared_parts(self, left: str, gapped: str, m: Markers) -> tuple[str, str]:
+        """The two tasks of "put A and B in X": A with what is said of each (都), and B; a
+        count of the two together keeps each one's own number ("both": the clam and the
+        cockle), or, where nouns say none, gives each one (鸭子和梨，两个都…: 鸭子一个, 梨一个)."""
+        together = self._counted_together(gapped, m)
+        first = self._each(left, together, m)
+        if together != gapped and m.one_each and self._lp(first, self.vocab).qty is None:
+            first += m.one_each[0]
+        return first, together
+
     def _counted_together(self, gapped: str, m: Markers) -> str:
         """ "the brown clam and the cockle, both into the bowl": "both" said after the second
         of two joined objects counts the two; the second one, said in the singular, keeps
         its own number (one cockle), so the count is left out of its part."""
         said = m.find(gapped, m.together_after)
-        parse = self._lp(gapped, self.vocab)
-        if not said or parse.qty != 2 or parse.plural is not False:
+        if not said:
             return gapped
         s, e = said[0]
+        if m.one_each:
+            # 鸭子和梨，两个都放进盒子: where nouns say no number, the count of the two is one
+            # of each (the second one's here; the first is given its own)
+            return gapped[:s].rstrip(" ,，") + "，" + m.one_each[0] + gapped[e:].lstrip(" ,，")
+        parse = self._lp(gapped, self.vocab)
+        if parse.qty != 2 or parse.plural is not False:
+            return gapped
         return gapped[:s].rstrip(" ,") + ", " + gapped[e:].lstrip(" ,")
 
     def _added_sentence(self, text: str, m: Markers) -> str:

@@ -56,6 +56,7 @@ _KEYS = (
     "tag",
     "pointed_goal",
     "also_after",
+    "one_each",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -142,6 +143,9 @@ class Markers:
     #: ends with ("it", "that one"): in "A and B next to it", the pointer is A
     pointed_landmark: tuple[str, ...] = ()
     pointers: tuple[str, ...] = ()
+    #: where nouns say no number (Chinese), the count that gives each of two joined objects
+    #: one when a count of the two together follows them (鸭子和梨，两个都…: 一个 each)
+    one_each: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -312,6 +316,7 @@ def markers(lang: str) -> Markers:
         then_not=lists["then_not"],
         pointed_landmark=lists["pointed_landmark"],
         pointers=lists["pointers"],
+        one_each=lists["one_each"],
     )
 
 

@@ -206,16 +206,21 @@ class ChineseLanguage:
         denied = self._denied(rest, places, vocab) if places else ()
         kept = tuple(p for p in places if replace(p, dest=True) not in denied and p not in denied)
         if kept and tidy_default:  # 离你最近的眼药水收起来: the nearest one, not all
-            placed = with_places(replace(parse, qty=None), rest, kept)
+            placed = with_places(
+                replace(parse, qty=None), rest, kept, self._verb_ends(rest, vocab, _PLACING)
+            )
             parse = placed if placed.qty is not None else replace(placed, qty=parse.qty)
         elif kept:
-            parse = with_places(parse, rest, kept)
+            parse = with_places(parse, rest, kept, self._verb_ends(rest, vocab, _PLACING))
         parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
         return with_holds(parse, held)
 
-    def _verb_ends(self, text: str, vocab: Vocabulary) -> frozenset[int]:
-        """The offsets in ``text`` where a sorting verb or 把 ends (搁, 挪到, 把)."""
+    def _verb_ends(
+        self, text: str, vocab: Vocabulary, kinds: frozenset[L] = frozenset({L.PICK, L.PUT, L.BA})
+    ) -> frozenset[int]:
+        """The offsets in ``text`` where a sorting verb or 把 ends (搁, 挪到, 把); of a
+        placing verb or marker only, with ``kinds`` (放, 摆, 去, 到)."""
         tokens = self._tagger_for(vocab).tokens(text)
         labels = label_tokens(tokens, self.lists, self.cilin)
         out, at = set(), 0
@@ -224,7 +229,7 @@ class ChineseLanguage:
             if found < 0:
                 continue
             at = found + len(t.text)
-            if lab.label in (L.PICK, L.PUT, L.BA):
+            if lab.label in kinds:
                 out.add(at)
         return frozenset(out)
 
@@ -461,3 +466,7 @@ class ChineseLanguage:
             indefinite=s.indefinite,
             pair=s.pair,
         ), s.tidy_default
+
+
+#: Labels of a placing verb or marker: a place said right after one is where things go.
+_PLACING = frozenset({L.PUT, L.TO})

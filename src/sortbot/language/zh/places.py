@@ -159,10 +159,13 @@ _DEST_MARKERS = ("放到", "放进", "放在", "到", "进", "入")
 _GO_TO = re.compile("[放丢扔摆搁塞装收送搬移挪]去")
 
 
-def with_places(parse: Parse, text: str, places: tuple[ZhPlace, ...]) -> Parse:
+def with_places(
+    parse: Parse, text: str, places: tuple[ZhPlace, ...], placing: frozenset[int] = frozenset()
+) -> Parse:
     """The parse with each place on the phrase it was said in: the destination when it comes
-    after a destination marker (a row never names a container), else the object; a bare
-    answer that is both keeps both."""
+    after a destination marker or right after a placing verb or marker (``placing``: the
+    offsets where one ends; 放左前方那个盒子, 拿去左边的盒子), and a row never names a
+    container; else the object; a bare answer that is both keeps both."""
     starts = [text.find(m) for m in _DEST_MARKERS if m in text]
     starts += [m.start() for m in _GO_TO.finditer(text)][:1]
     dest_from = min(starts) if starts else len(text) + 1
@@ -170,10 +173,11 @@ def with_places(parse: Parse, text: str, places: tuple[ZhPlace, ...]) -> Parse:
     # a bare place answers whichever was asked, unless a count makes it the objects' (两个，最左边的)
     both = obj == dest and (not obj.empty or parse.qty is None)
     for p in places:
+        after = p.start > dest_from or p.start in placing
         # after a destination marker, or said of a container alone (右边前面的盒子)
-        of_dest = p.start > dest_from or (obj.empty and parse.qty is None and not parse.sort_cue)
-        to_dest = p.row is None and of_dest and (not dest.empty or p.start > dest_from)
-        if to_dest and (not both or p.start > dest_from):  # 放到后面右边那个里面: where to
+        of_dest = after or (obj.empty and parse.qty is None and not parse.sort_cue)
+        to_dest = p.row is None and of_dest and (not dest.empty or after)
+        if to_dest and (not both or after):  # 放到后面右边那个里面: where to
             dest = _placed(dest, p)
         else:
             obj = _placed(obj, p)

@@ -208,7 +208,7 @@ def fill(
         roles[role] = _repaired(found)
     counts = [_quantity(ph, asking) for ph in roles["obj"]]
     qty = next((q for q in counts if q is not None), None)
-    total = _conjuncts_total(roles["obj"], counts)
+    total = _conjuncts_total(roles["obj"], counts) or _each_of_those_named(roles["obj"])
     qty = total or qty  # 那个铃鼓和那根笛子(都): the two of them
     if qty is None and not asking:
         qty = _each_the_only_one(roles["obj"], vocab)  # 把青口和柠檬放进箱子: the two of them
@@ -1107,6 +1107,21 @@ def _conjuncts_total(phrases: list[_Phrase], counts: list[Quantity | None]) -> i
         else:
             return None
     return total
+
+
+def _each_of_those_named(phrases: list[_Phrase]) -> int | None:
+    """鸭子和梨，两个都放进盒子: a bare count said of as many phrases as it counts, each
+    naming a different thing with no count of its own, is one of each (two: a duck and the
+    pear), not "both" of the first (两个都 said of one kind is all of them). None otherwise."""
+    named = [ph for ph in phrases if not ph.bare]
+    counts = [ph for ph in phrases if ph.bare and isinstance(ph.qty, int)]
+    refs = {ph.ref.key for ph in named if ph.ref is not None}
+    if len(named) < 2 or len(counts) != 1 or len(refs) != len(named):
+        return None
+    if any(ph.qty is not None or ph.all_strong or ph.all_weak for ph in named):
+        return None
+    (count,) = counts
+    return count.qty if count.qty == len(named) else None
 
 
 def _indefinite(phrases: Sequence[_Phrase]) -> bool:
