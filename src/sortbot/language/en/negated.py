@@ -18,6 +18,17 @@ _CLAUSE = re.compile(
     re.IGNORECASE,
 )
 
+#: The same predicate with no relative pronoun, in a question about the things ("how many
+#: jars are not white?", "which cups aren't red?"): read only where the text asks.
+_PREDICATE = re.compile(
+    r"\s+(?:is\s+not|isn't|are\s+not|aren't|'s\s+not|'re\s+not|is\s+n't|are\s+n't)"
+    r"\s+(?P<what>[A-Za-z]+(?:\s+[A-Za-z]+)?)\b",
+    re.IGNORECASE,
+)
+_ASKED = re.compile(r"^\s*(?:how\s+many|which|what)\b", re.IGNORECASE)
+#: An attribute said with "non-" before the noun ("the non-white jars", "non red cups").
+_NON = re.compile(r"\bnon-?\s*(?P<what>[A-Za-z]+)\s+(?P<noun>[A-Za-z]+)\b", re.IGNORECASE)
+
 Reader = Callable[[str], Mention]
 
 
@@ -32,9 +43,16 @@ def cut_negated_clauses(
     >>> cut_negated_clauses("put it in the basket that isn't green", read, lambda t: "basket")
     ('put it in the basket', (Mention(name='basket', ...color='green'...),))
     """
-    out, found, cut = "", [], 0
-    for m in _CLAUSE.finditer(text):
+    text, non = _cut_non(text, read)
+    out, found, cut = "", list(non), 0
+    clauses = list(_CLAUSE.finditer(text))
+    if not clauses and _ASKED.match(text):
+        clauses = list(_PREDICATE.finditer(text))
+    asked = bool(_ASKED.match(text))
+    for m in clauses:
         noun = noun_before(text[: m.start()])
+        if noun is None and asked:
+            noun = "things"  # "what is not white?": of all the things
         if noun is None:
             continue
         for words in (m.group("what"), m.group("what").split()[0]):
@@ -50,3 +68,25 @@ def cut_negated_clauses(
     if not found:
         return text, ()
     return " ".join((out + text[cut:]).split()), tuple(found)
+
+
+def _cut_non(text: str, read: Reader) -> tuple[str, tuple[Mention, ...]]:
+    """``text`` with "non-white jars" said as "jars", and what each such prefix leaves out
+    (the white jars); a "non-" word that is no colour or size stays, to be said back.
+
+    >>> def read(t):
+    ...     w = t.split()
+    ...     return Mention(name=w[-1], names=frozenset({w[-1]}), color=w[1])
+    >>> _cut_non("how many non-white jars are there", read)[0]
+    'how many jars are there'
+    """
+    found: list[Mention] = []
+    out, cut = "", 0
+    for m in _NON.finditer(text):
+        what = read(f"the {m.group('what')} {m.group('noun')}")
+        if not ((what.color or what.size) and (what.name or what.names)):
+            continue
+        out += text[cut : m.start()] + m.group("noun")
+        found.append(what)
+        cut = m.end()
+    return (out + text[cut:], tuple(found)) if found else (text, ())

@@ -17,7 +17,8 @@ from sortbot.language.zh.holds import read_holds, with_holds
 from sortbot.language.zh.homophones import Words, repair
 from sortbot.language.zh.labels import L, Label, label_tokens
 from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
-from sortbot.language.zh.names import Resolver
+from sortbot.language.zh.names import Resolver, describe
+from sortbot.language.zh.negated import cut_negated_modifiers
 from sortbot.language.zh.pinyin import load_pinyin
 from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
 from sortbot.language.zh.slots import fill
@@ -193,6 +194,9 @@ class ChineseLanguage:
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
         text = self._retyped(normalise(text), vocab)
         text = self._tagger.undoubled(self._standard(text, vocab))
+        text, left_out = cut_negated_modifiers(
+            text, self._attributes_said, lambda word: self._names_thing(word, vocab)
+        )
         text = self._without_asides(self._without_address(text, vocab), vocab)
         told, held = read_holds(text, lambda word: self._held(word, vocab))
         marked, marks = read_landmarks(
@@ -214,7 +218,12 @@ class ChineseLanguage:
             parse = with_places(parse, rest, kept, self._verb_ends(rest, vocab, _PLACING))
         parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
-        return with_holds(parse, held)
+        parse = with_holds(parse, held)
+        if not left_out:
+            return parse
+        if len(left_out) == 1 and parse.exclude is None:
+            return replace(parse, exclude=left_out[0])  # 不是白色的罐子: the jars but the white
+        return replace(parse, unknown=(*parse.unknown, "不是"))  # said back, never ignored
 
     def _verb_ends(
         self, text: str, vocab: Vocabulary, kinds: frozenset[L] = frozenset({L.PICK, L.PUT, L.BA})
@@ -430,6 +439,14 @@ class ChineseLanguage:
         if ref is None or ref.kind != "name" or not ref.direct:
             return frozenset()
         return frozenset(ref.names - vocab.containers)
+
+    def _attributes_said(self, word: str) -> Mention | None:
+        """The colour and size ``word`` says (白色, 大), or None when it says neither."""
+        said = describe(self._resolver.attributes(word) or ())
+        size = said.get("size")
+        if not said.get("color") and size not in ("big", "small"):
+            return None
+        return Mention(color=said.get("color"), size=size if size in ("big", "small") else None)  # type: ignore[arg-type]
 
     def _attribute(self, word: str) -> bool:
         """``word`` is a colour, size or place the robot reads (红, 大, 左边)."""
