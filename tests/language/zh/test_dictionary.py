@@ -59,3 +59,14 @@ def test_segmenter_user_words_are_per_instance() -> None:
 def test_bad_dictionary_line() -> None:
     with pytest.raises(ValueError, match="not a jieba entry"):
         build_table(["苹果 lots n"])
+
+
+def test_a_barred_word_is_segmented_as_if_the_table_lacked_it() -> None:
+    """那朵红 (a name from a novel) is never cut out: 那朵 + 红色, also in a scene's copy."""
+    t = build_table(["那朵红 5000 nr", "那 900 r", "朵 50 q", "红色 10 a", "色 10 n", "的 9000 uj"])
+    plain = Segmenter(t, {})
+    barred = Segmenter(t, {}, barred=["那朵红"])
+    assert plain.cut("那朵红色的")[0][0] == "那朵红"
+    # 那朵 is jieba's guess of the two single characters (the tagger cuts it apart)
+    assert [w for w, _ in barred.cut("那朵红色的")] == ["那朵", "红色", "的"]
+    assert [w for w, _ in barred.with_units(["蓝色"]).cut("那朵红色的")] == ["那朵", "红色", "的"]

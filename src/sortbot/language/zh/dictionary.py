@@ -50,6 +50,13 @@ class WordTable:
         i = bisect.bisect_left(self.words, frag)
         return i < len(self.words) and self.words[i].startswith(frag)
 
+    def starting_with(self, prefix: str) -> Iterable[str]:
+        """The words that start with ``prefix``, in order."""
+        i = bisect.bisect_left(self.words, prefix)
+        while i < len(self.words) and self.words[i].startswith(prefix):
+            yield self.words[i]
+            i += 1
+
     def freq(self, word: str) -> int:
         i = self.index(word)
         return self.freqs[i] if i >= 0 else 0
@@ -162,7 +169,8 @@ class Segmenter:
     """jieba segmentation with POS tags.
 
     ``user_words`` maps extra words to the tag they get when the table lacks them;
-    ``overrides`` to a tag that replaces the table's.
+    ``overrides`` to a tag that replaces the table's; the table's words in ``barred`` are
+    never cut out (the text is segmented as if the table lacked them).
     """
 
     def __init__(
@@ -171,6 +179,7 @@ class Segmenter:
         user_words: Mapping[str, str],
         overrides: Mapping[str, str] | None = None,
         folder: Path | None = None,
+        barred: Iterable[str] = (),
     ) -> None:
         self._table = table
         self._defaults = dict(user_words)
@@ -192,6 +201,8 @@ class Segmenter:
             for seg in segs:
                 p *= (table.freq(seg) or 1) / table.total
             extra[w] = int(p * table.total) + 1
+        # a frequency of 0 keeps a word out of jieba's DAG (its prefixes stay)
+        extra.update((w, 0) for w in barred if w not in user_words and table.freq(w))
         self._extra = extra
         self._tokenizer = self._make_tokenizer(extra, folder)
         self._folder = folder

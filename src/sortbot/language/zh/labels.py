@@ -8,7 +8,7 @@ label. Negated stretches (``不是三个``, ``别放左边``) are marked so that
 from __future__ import annotations
 
 from collections.abc import Collection, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import Enum
 
 from sortbot.language.base import Interrogative, Token
@@ -164,7 +164,8 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
             labels[i] = Label(L.QUAL)  # 收拾下, 安排下: 收拾一下, no place "below"
     _verdicts(labels, texts, lists)
     final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts)
-    return _mark_negation(_kept_parts(final, texts, lists), texts, lists)
+    final = _kept_parts(_rejected_parts(final, texts, lists), texts, lists)
+    return _mark_negation(final, texts, lists)
 
 
 def _verdicts(labels: list[Label | None], texts: Sequence[str], lists: WordLists) -> None:
@@ -183,6 +184,34 @@ def _verdicts(labels: list[Label | None], texts: Sequence[str], lists: WordLists
             if after in lists.misdone or after in lists.well_done:
                 labels[i] = Label(L.FUNC)
                 labels[i + 1] = Label(L.NO) if after in lists.misdone else Label(L.FUNC)
+
+
+#: What a noun phrase said as the topic of a verdict is made of (花瓶, 红的那个, 左边那个盒子).
+_TOPIC = frozenset({L.WORD, L.DE, L.DEM, L.MW, L.NUM, L.DEG, L.POST, L.ALL})
+
+
+def _rejected_parts(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:
+    """花瓶不行, 红的不要, 左边那个不对: a noun phrase said first and then judged with a no-word
+    (a negator that is one, 不要, only where it closes its clause) is what the user rules out;
+    its words are negated as those after 不要 are (不要红的), not a new thing or place asked
+    for. 红的没有 says what there is not, and stays as it is."""
+    out = list(labels)
+    for i, lab in enumerate(labels):
+        if lab.negated or lab.label not in (L.NO, L.NEG) or texts[i] not in lists.no:
+            continue
+        after = [k for k in range(i + 1, len(labels)) if labels[k].label is not L.QUAL]
+        closes = not after or labels[after[0]].label is L.PUNCT or texts[after[0]] == "了"
+        if lab.label is L.NEG and not closes:
+            continue  # 不要红的: the negator governs what follows it
+        start = i
+        while start > 0 and labels[start - 1].label in (*_TOPIC, L.QUAL):
+            start -= 1
+        topic = range(start, i)
+        if any(labels[k].label is L.WORD for k in topic):
+            for k in topic:
+                if labels[k].label is not L.QUAL:
+                    out[k] = replace(out[k], negated=True)
+    return out
 
 
 def _kept_parts(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:

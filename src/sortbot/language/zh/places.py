@@ -42,6 +42,15 @@ _RANK = re.compile(
 )
 #: 第二个 with no side said: counted from the left, as one reads a row (第二排 is a row).
 _BARE_RANK = re.compile(rf"(?P<rev>倒数)?第(?P<n>{_NUM})(?:个|只|颗|根|块|串|瓶|件|把|盒)")
+#: The side a bare ordinal is counted from, said after it (第二个甜筒，从左边数 / 右边数起 /
+#: 从右往左数): with its count verb, or it would be a destination (第二个放右边).
+_COUNTED_AFTER = re.compile(
+    rf"[，,、]?(?:从)?(?P<side>{_S}){_SUFFIX}{_TOWARDS}"
+    "(?:开始数|开始算|数过来|数过去|数起来|算起来|数起|数来|算起|算来|数|算|起)"
+)
+_OPPOSITE: dict[Location, Location] = {
+    "left": "right", "right": "left", "front": "back", "back": "front"
+}  # fmt: skip
 #: 最左边 / 最前面 / 最靠后: the first from that side (a superlative picks one).
 _MOST = re.compile(
     rf"最(?:靠)?(?:(?P<side>[左右]){_SUFFIX}|(?P<fb>[前后])(?:边|面|方|侧|头|(?=的|[那这一]|排)))"
@@ -97,8 +106,10 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     'front'
     >>> read_places("从右往左数第三个放盒子里")
     ('放盒子里', (ZhPlace(start=0, location='right', also=None, rank=3, row=None, row_rank=None, dest=False),))
+    >>> read_places("第三个梨，从右边数")
+    ('梨', (ZhPlace(start=0, location='right', also=None, rank=3, row=None, row_rank=None, dest=False),))
     """
-    found: list[tuple[int, int, ZhPlace]] = []
+    found: list[tuple[int, int, ZhPlace | None]] = []
     for m in _ROW.finditer(text):
         if m.group("n"):
             n = parse_number(m.group("n"))
@@ -124,7 +135,13 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
         n = parse_number(m.group("n"))
         if n is None or _overlaps(found, m.start(), m.end()):
             continue
-        first: Location = "right" if m.group("rev") else "left"  # 倒数第二个: from the end
+        first: Location = "left"
+        side = _COUNTED_AFTER.search(text, m.end())
+        if side is not None and not _overlaps(found, side.start(), side.end()):
+            first = _SIDE[side.group("side")]
+            found.append((side.start(), side.end(), None))  # said of the rank: cut, no place
+        if m.group("rev"):
+            first = _OPPOSITE[first]  # 倒数第二个: from the other end
         found.append((m.start(), m.end(), ZhPlace(0, location=first, rank=n)))
     for m in _MOST.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
@@ -146,9 +163,11 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     out_text, places, cut = "", [], 0
     for start, end, place in found:
         out_text += text[cut:start]
+        cut = end
+        if place is None:
+            continue
         places.append(ZhPlace(len(out_text), place.location, place.also, place.rank,
                               place.row, place.row_rank))  # fmt: skip
-        cut = end
     out_text += text[cut:]
     return out_text, tuple(places)
 
@@ -216,5 +235,5 @@ def _placed(m: Mention, p: ZhPlace) -> Mention:
     return out
 
 
-def _overlaps(found: list[tuple[int, int, ZhPlace]], start: int, end: int) -> bool:
+def _overlaps(found: list[tuple[int, int, ZhPlace | None]], start: int, end: int) -> bool:
     return any(s < end and start < e for s, e, _ in found)

@@ -113,6 +113,26 @@ def user_words(lexicon: Lexicon, lists: WordLists) -> tuple[dict[str, str], dict
     return overrides, defaults
 
 
+#: jieba's tags of proper names (person, place, other).
+_PROPER_NAMES = frozenset({"nr", "nrfg", "nrt", "ns", "nz"})
+
+
+def pointed_names(table: WordTable, lists: WordLists, ours: Mapping[str, str]) -> frozenset[str]:
+    """The proper names of jieba's table that are a demonstrative and the start of a noun
+    phrase (a measure word, a colour or a size): 那朵红, 那顶蓝, 那根银, 那小瓶, 那红布 are
+    names from the novels its counts come from, and here always "that red (one)" and so on."""
+    starts = lists.measure_words | lists.counting_measures
+    attributes = {w for w, tag in ours.items() if tag == "a"}
+    out = set()
+    for dem in (d for d in lists.demonstratives if len(d) == 1):
+        for word in table.starting_with(dem):
+            rest = word[1:]
+            phrase = rest[:1] in starts or any(rest[:k] in attributes for k in (1, 2))
+            if phrase and word not in ours and table.tag(word) in _PROPER_NAMES:
+                out.add(word)
+    return frozenset(out)
+
+
 class Tagger:
     """Segments and tags text; one per language instance (its jieba state is its own)."""
 
@@ -121,7 +141,8 @@ class Tagger:
         self._lists = lists
         self._lexicon = lexicon
         overrides, defaults = user_words(lexicon, lists)
-        self._segmenter = Segmenter(table, {**defaults, **overrides}, overrides)
+        barred = pointed_names(table, lists, overrides)
+        self._segmenter = Segmenter(table, {**defaults, **overrides}, overrides, barred=barred)
         self._tags: Mapping[str, str] = {**defaults, **overrides}
         self._overrides: Mapping[str, str] = overrides
         self._function_words = lists.all_words()
