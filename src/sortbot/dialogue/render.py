@@ -12,7 +12,7 @@ from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.wording import Depth, Phrase, Side, Wording, wording_for
 from sortbot.language.base import Landmark
 from sortbot.language.bridge import forms, singulars
-from sortbot.language.lexicon import Lexicon
+from sortbot.language.lexicon import Concept, Lexicon
 from sortbot.language.text import is_han
 from sortbot.reasoning.belief import TIE, Belief, Thing, tied_first
 from sortbot.reasoning.desire import Attr, Change, Desire, ObjectSpec
@@ -93,12 +93,24 @@ class Renderer:
         if not name or (spec.names and len(spec.names) > 1):
             return None
         concepts = self.lexicon.lookup(word, self.lang, "names") if word else ()
-        if word and (any(c.key == name for c in concepts) or self._same_sense(word, name)):
+        if word and (
+            any(c.key == name for c in concepts)
+            or self._same_sense(word, name)
+            or self._kind_of(concepts, name)
+        ):
             return word
         for base in singulars(word or ""):  # "rolls" for the map's rolls (a bread), not "breads"
             if any(c.key == name for c in self.lexicon.lookup(base, self.lang, "names")):
                 return base
         return self._heard.get(name)
+
+    def _kind_of(self, concepts: tuple[Concept, ...], name: str) -> bool:
+        """The user's word is the lexicon's for a kind of ``name`` (胡椒磨 "pepper mill" for a
+        map's mills, 化妆棉 "cotton pad" for its pads): the thing is called as the user knows it,
+        not by another sense of the map's word (制造厂 "mill", 印台 "ink pad")."""
+        bridge = self.lexicon.bridge
+        english = tuple(w for c in concepts for w in c.words.get("en", ()))
+        return bridge is not None and bool(english) and bool(bridge.names_glossed(english, [name]))
 
     def _same_sense(self, word: str, name: str) -> bool:
         """CC-CEDICT's main sense of the Chinese ``word`` is the thing ``name`` is (高丽菜

@@ -217,6 +217,11 @@ class Bridge:
         glosses = self.glosses(word)[:senses] if english else ()
         return self._matches(glosses, english)
 
+    def names_glossed(self, glosses: tuple[str, ...], names: list[str]) -> tuple[str, ...]:
+        """The English ``names`` that English ``glosses`` say, as :meth:`english_names` reads a
+        word's CC-CEDICT glosses: one of them, else a gloss's head ("cotton pad": pad)."""
+        return self._matches(glosses, names)
+
     def english_composed(self, word: str, names: Iterable[str]) -> tuple[str, ...]:
         """The English names among ``names`` that a Chinese compound CEDICT lacks names part by
         part: a head (the end of the word, Chinese compounds are head-final) glossed with the

@@ -67,6 +67,7 @@ class Ref:
     attrs: tuple[Attr, ...] = ()  # attributes inside the word itself (青苹果: green)
     direct: bool = False  # found in the lexicon or the map itself, not by similarity
     generic: bool = False  # a category of every object (东西, 物品)
+    kind_of: bool = False  # names the thing as a kind of what it says (碟 "dish": a bowl)
 
 
 class Resolver:
@@ -162,6 +163,7 @@ class Resolver:
             return (
                 self._bridged(word, vocab, depth, senses=1)
                 or self._bridged(word, vocab, depth, among=self._unlexical(vocab))
+                or self._lexicon_headed(word, vocab)
                 or replace(direct, direct=True)
             )
         own = self._own_word(word, direct, vocab) if direct is not None else None
@@ -279,8 +281,8 @@ class Resolver:
                 return Ref("category", word, frozenset(kinds), word, direct=True)
             if not kinds:
                 return None
-            found = kinds
-        ref = Ref("name", found[0], frozenset(found), word, direct=True)
+        ref = Ref("name", (found or kinds)[0], frozenset(found or kinds), word, direct=True,
+                  kind_of=not found)  # fmt: skip
         for cut in range(1, len(word) if depth < 3 else 1):
             attrs = self.attributes(word[:cut])
             rest = self._resolve(word[cut:], vocab, depth + 1) if attrs else None
@@ -354,6 +356,20 @@ class Resolver:
                     ref = replace(ref, attrs=self._size_in_name(word, ref.key, vocab))
                 return ref
         return None
+
+    def _lexicon_headed(self, word: str, vocab: Vocabulary) -> Ref | None:
+        """The scene's English names that head the lexicon's English for ``word``, as they
+        head a CC-CEDICT gloss (化妆棉 "cotton pad": the pads; 胡椒磨 "pepper mill": the mills;
+        地钉 "tent peg": the pegs), where WordNet files the whole under the head or lacks it."""
+        bridge = self._lexicon.bridge
+        names = sorted(n for n in vocab.names - {PLATFORM} if n.isascii())
+        if bridge is None or not names:
+            return None
+        english = tuple(
+            w for c in self._lexicon.lookup(word, "zh", "names") for w in c.words.get("en", ())
+        )
+        found = bridge.names_glossed(english, names)
+        return Ref("name", found[0], frozenset(found), word, direct=True) if found else None
 
     def _size_in_name(self, word: str, key: str, vocab: Vocabulary) -> tuple[Attr, ...]:
         """小汽车 is a word for any car, and also 小 + 汽车: where the scene has cars of both

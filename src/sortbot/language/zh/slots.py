@@ -1018,7 +1018,9 @@ def _add_word(
     if ref is not None and ref.kind in _NAMED and (ref.direct or t.pos in ("NOUN", "X")):
         if cur.ref is not None and cur.ref.kind in _NAMED and not cur.last_word:
             return "new"
-        cur.ref = ref  # adjacent nouns are a compound, head-final: 苹果篮子 is a basket
+        served = ref.kind_of and cur.ref is not None and cur.ref.kind == "name" and cur.ref.direct
+        if not served:  # 芥末碟: the wasabi in its dish, the table's bowl only a kind of dish
+            cur.ref = ref  # adjacent nouns are a compound, head-final: 苹果篮子 is a basket
         return "ok"
     if ref is not None and (ref.kind == "pronoun" or (t.pos in ("NOUN", "X") and _is_content(t))):
         if cur.ref is not None and cur.ref.kind in _NAMED:
