@@ -101,6 +101,24 @@ def test_cshot_is_unit_length_and_rigid_invariant(scene: tuple[np.ndarray, np.nd
     assert both.mean() > 0.8 and np.median(cos) > 0.999
 
 
+def test_cshot_finds_the_frames_it_would_be_given(scene: tuple[np.ndarray, np.ndarray]) -> None:
+    """Without frames, CSHOT's own (from the neighbours each descriptor takes) are
+    ``shot_frames``' to the bit, and so are the descriptors; a keypoint too sparse for a
+    frame has none (NaN) and no descriptor."""
+    pts, col = scene
+    n = estimate_normals(pts, 0.01)
+    lone = np.vstack([pts, [[0.6, 0.3, 0.7]]])  # a point with no neighbour: no frame
+    kp = np.concatenate([uniform_keypoints(pts, 0.012), [len(pts)]])
+    cols = np.vstack([col, [[10, 200, 10]]]).astype(np.uint8)
+    nrm = np.vstack([n, [[0.0, 0.0, -1.0]]])
+    given = shot_frames(lone, lone[kp], 0.03)
+    d, f = cshot(lone, cols, nrm, kp, 0.03)
+    d_given, f_given = cshot(lone, cols, nrm, kp, 0.03, frames=given)
+    assert np.isnan(f[-1]).all() and np.isnan(d[-1]).all()
+    assert np.array_equal(f, given, equal_nan=True) and f_given is given
+    assert np.array_equal(d, d_given, equal_nan=True)
+
+
 def test_cshot_colour_part_is_relative(scene: tuple[np.ndarray, np.ndarray]) -> None:
     """A uniformly coloured object: all colour votes in the first bins, whatever its colour."""
     pts, _ = scene

@@ -18,7 +18,12 @@ from sortbot.perception.arrays import Points, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, Grid, search_grid
 from sortbot.perception.kernels import kernel, prange
 from sortbot.perception.linalg import eigvals3, eigvec3
-from sortbot.perception.neighbourhood import WEIGHTED, neighbourhood_covariance, workspace
+from sortbot.perception.neighbourhood import (
+    WEIGHTED,
+    Workspace,
+    neighbourhood_covariance,
+    workspace,
+)
 
 Frames = npt.NDArray[np.float64]  # (K, 3, 3): rows x, y, z axes
 
@@ -58,42 +63,65 @@ def _frames_range(
 ) -> None:
     n = pts.shape[0]
     ws = workspace(n)
-    idx, d2, w, _, sc = ws
-    vij = np.empty((n, 3))
-    dist = np.empty(n)
-    x = np.empty(3)
-    z = np.empty(3)
+    fb = frame_buffers(n)
     for k in range(lo, hi):
-        c = kps[k]
-        m, _ = neighbourhood_covariance(c, pts, cells, radius, WEIGHTED, 5, ws)
-        if m < 5:  # fewer than 5 besides the keypoint either
-            continue
-        wsum = 0.0
-        valid = 0
-        for t in range(m):
-            p = idx[t]
-            dx, dy, dz = pts[p, 0] - c[0], pts[p, 1] - c[1], pts[p, 2] - c[2]
-            if dx == 0.0 and dy == 0.0 and dz == 0.0:
-                continue  # the keypoint itself (it adds nothing to the scatter either)
-            vij[valid, 0], vij[valid, 1], vij[valid, 2] = dx, dy, dz
-            dist[valid] = d2[t]
-            wsum += w[t]
-            valid += 1
-        if valid < 5 or wsum <= 0.0:
-            continue
-        e_min, _, e_max = eigvals3(sc)
-        if not (eigvec3(sc, e_max, x) and eigvec3(sc, e_min, z)):
-            continue
-        dot = x[0] * z[0] + x[1] * z[1] + x[2] * z[2]
-        x -= dot * z
-        x /= math.sqrt(x[0] ** 2 + x[1] ** 2 + x[2] ** 2)
-        _disambiguate(vij, dist, valid, x)
-        _disambiguate(vij, dist, valid, z)
-        out[k, 0] = x
-        out[k, 2] = z
-        out[k, 1, 0] = z[1] * x[2] - z[2] * x[1]
-        out[k, 1, 1] = z[2] * x[0] - z[0] * x[2]
-        out[k, 1, 2] = z[0] * x[1] - z[1] * x[0]
+        m, _ = neighbourhood_covariance(kps[k], pts, cells, radius, WEIGHTED, 5, ws)
+        if m >= 5:  # fewer than 5 besides the keypoint either: NaN
+            frame_of(kps[k], pts, m, ws, fb, out[k])
+
+
+#: :func:`frame_of`'s buffers: the neighbours' offsets and squared distances, x and z.
+FrameBuffers = tuple[
+    Points, npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]
+]
+
+
+@kernel
+def frame_buffers(n: int) -> FrameBuffers:
+    """Room for :func:`frame_of`'s work, for a cloud of ``n`` points."""
+    return np.empty((n, 3)), np.empty(n), np.empty(3), np.empty(3)
+
+
+@kernel
+def frame_of(
+    c: npt.NDArray[np.float64],
+    pts: Points,
+    m: int,
+    ws: Workspace,
+    fb: FrameBuffers,
+    out: npt.NDArray[np.float64],
+) -> None:
+    """The frame at ``c`` from its ``m`` >= 5 neighbours and their ``WEIGHTED`` scatter in
+    ``ws`` (:func:`~sortbot.perception.neighbourhood.neighbourhood_covariance`) into ``out``
+    (3, 3), left as it is (NaN) when there is none."""
+    idx, d2, w, _, sc = ws
+    vij, dist, x, z = fb
+    wsum = 0.0
+    valid = 0
+    for t in range(m):
+        p = idx[t]
+        dx, dy, dz = pts[p, 0] - c[0], pts[p, 1] - c[1], pts[p, 2] - c[2]
+        if dx == 0.0 and dy == 0.0 and dz == 0.0:
+            continue  # the keypoint itself (it adds nothing to the scatter either)
+        vij[valid, 0], vij[valid, 1], vij[valid, 2] = dx, dy, dz
+        dist[valid] = d2[t]
+        wsum += w[t]
+        valid += 1
+    if valid < 5 or wsum <= 0.0:
+        return
+    e_min, _, e_max = eigvals3(sc)
+    if not (eigvec3(sc, e_max, x) and eigvec3(sc, e_min, z)):
+        return
+    dot = x[0] * z[0] + x[1] * z[1] + x[2] * z[2]
+    x -= dot * z
+    x /= math.sqrt(x[0] ** 2 + x[1] ** 2 + x[2] ** 2)
+    _disambiguate(vij, dist, valid, x)
+    _disambiguate(vij, dist, valid, z)
+    out[0] = x
+    out[2] = z
+    out[1, 0] = z[1] * x[2] - z[2] * x[1]
+    out[1, 1] = z[2] * x[0] - z[0] * x[2]
+    out[1, 2] = z[0] * x[1] - z[1] * x[0]
 
 
 @kernel(parallel=True)

@@ -64,10 +64,20 @@ def neighbourhood_covariance(
     their scatter about ``centre`` (one of ``ABOUT_MEAN``, ``ABOUT_POINT``, ``WEIGHTED``)
     divided by its largest entry, in ``ws[4]``. Returns ``(m, scale)``: the scatter is
     ``ws[4] * scale``; scale 0.0 when there are fewer than ``min_count`` neighbours."""
-    idx, d2, w, c, cov = ws
-    m = radius_neighbors(q, pts, cells, radius, idx, d2)
+    m = radius_neighbors(q, pts, cells, radius, ws[0], ws[1])
     if m < min_count:
         return m, 0.0
+    return m, found_covariance(q, pts, m, radius, centre, ws)
+
+
+@kernel
+def found_covariance(
+    q: Floats, pts: Points, m: int, radius: float, centre: int, ws: Workspace
+) -> float:
+    """:func:`neighbourhood_covariance` of neighbours already found: the ``m`` in ``ws``'s
+    indices and squared distances (a search that needs the same neighbours for more, CSHOT,
+    finds them once). Returns the scale."""
+    idx, d2, w, c, cov = ws
     if centre == ABOUT_MEAN:
         cx = cy = cz = 0.0
         for k in range(m):
@@ -84,4 +94,4 @@ def neighbourhood_covariance(
         scatter3(pts, idx, m, c, w[:m], cov)
     else:
         scatter3(pts, idx, m, c, w[:0], cov)
-    return m, scaled_copy(cov, cov)
+    return scaled_copy(cov, cov)

@@ -18,8 +18,8 @@ import numpy.typing as npt
 from sortbot.perception.arrays import Index, Points, as_colors, as_points, positive
 from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
 from sortbot.perception.kernels import kernel, prange
-from sortbot.perception.lrf import Frames, shot_frames
-from sortbot.perception.neighbourhood import neighbour_buffers
+from sortbot.perception.lrf import Frames, frame_buffers, frame_of
+from sortbot.perception.neighbourhood import WEIGHTED, found_covariance, workspace
 
 SHAPE_BINS = 10  # PCL's nr_shape_bins_: 11 slots per volume
 COLOR_BINS = 30  # PCL's nr_color_bins_: 31 slots per volume
@@ -157,19 +157,29 @@ def _cshot_range(
     kp_lab: npt.NDArray[np.float32],
     frames: Frames,
     radius: float,
+    own_frames: bool,
     out: npt.NDArray[np.float32],
     lo: int,
     hi: int,
 ) -> None:
-    idx, d2 = neighbour_buffers(pts.shape[0])
+    ws = workspace(pts.shape[0])
+    idx, d2 = ws[0], ws[1]
+    fb = frame_buffers(pts.shape[0])
     h = np.empty(DESCRIPTOR_LEN)
     for k in range(lo, hi):
+        if own_frames:  # the frame from the neighbours the descriptor takes (one search)
+            m = radius_neighbors(kps[k], pts, cells, radius, idx, d2)
+            if m < 5:
+                continue
+            found_covariance(kps[k], pts, m, radius, WEIGHTED, ws)
+            frame_of(kps[k], pts, m, ws, fb, frames[k])
         fr = frames[k]
         if not (np.isfinite(fr[0, 0]) and np.isfinite(fr[1, 0]) and np.isfinite(fr[2, 0])):
             continue
-        m = radius_neighbors(kps[k], pts, cells, radius, idx, d2)
-        if m < 5:
-            continue
+        if not own_frames:
+            m = radius_neighbors(kps[k], pts, cells, radius, idx, d2)
+            if m < 5:
+                continue
         h[:] = 0.0
         lr, ar, br = kp_lab[k, 0], kp_lab[k, 1], kp_lab[k, 2]
         for t in range(m):
@@ -235,7 +245,10 @@ def _cshot(
     kp_lab: npt.NDArray[np.float32],
     frames: Frames,
     radius: float,
+    own_frames: bool,
 ) -> npt.NDArray[np.float32]:
+    """The descriptors at ``kps``; with ``own_frames``, their SHOT frames first, into
+    ``frames`` (NaN on entry), from the same neighbourhoods."""
     n = kps.shape[0]
     out = np.full((n, DESCRIPTOR_LEN), np.nan, dtype=np.float32)
     chunks = min(CHUNKS, max(n, 1))
@@ -250,6 +263,7 @@ def _cshot(
             kp_lab,
             frames,
             radius,
+            own_frames,
             out,
             lo,
             hi,
@@ -267,7 +281,9 @@ def cshot(
 ) -> tuple[npt.NDArray[np.float32], Frames]:
     """CSHOT descriptors (K, 1344) and frames (K, 3, 3) at ``keypoints`` (indices into the cloud).
 
-    ``frames`` defaults to :func:`~sortbot.perception.lrf.shot_frames` with the same radius.
+    ``frames`` defaults to the SHOT frames at the same radius
+    (:func:`~sortbot.perception.lrf.shot_frames`), found in the same pass: each keypoint's
+    neighbours are searched once for its frame and its descriptor.
     A keypoint with fewer than 5 neighbours or no frame gets a row of NaN, as in PCL.
     """
     pts = as_points(points)
@@ -280,11 +296,11 @@ def cshot(
         raise ValueError("keypoints must be indices into the cloud")
     radius = positive(radius, "radius")
     kps = pts[kp]
-    g = search_grid(pts, radius) if len(pts) else None  # the frames' neighbourhoods too
-    if frames is None:
-        frames = shot_frames(pts, kps, radius, g)
-    if len(kp) == 0 or g is None:
-        return np.zeros((len(kp), DESCRIPTOR_LEN), np.float32), frames
+    own = frames is None  # found with the descriptors, from the same neighbour searches
+    out = np.full((len(kp), 3, 3), np.nan) if frames is None else frames
+    if len(kp) == 0 or len(pts) == 0:
+        return np.zeros((len(kp), DESCRIPTOR_LEN), np.float32), out
+    g = search_grid(pts, radius)
     lab = rgb_to_lab(col)
-    desc = _cshot(pts, nrm, lab, g.cells, kps, lab[kp], frames, radius)
-    return desc, frames
+    desc = _cshot(pts, nrm, lab, g.cells, kps, lab[kp], out, radius, own)
+    return desc, out
