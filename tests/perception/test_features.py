@@ -68,6 +68,25 @@ def test_uniform_keypoints_cover_the_cloud(scene: tuple[np.ndarray, np.ndarray])
     assert d.max() < 0.02
 
 
+@pytest.mark.parametrize("seed", range(6))
+def test_uniform_keypoints_are_each_cubes_point_nearest_its_centroid(seed: int) -> None:
+    """Per cube of the spacing, the point nearest the cube's centroid, the lowest index of
+    equally near ones (points on a 1 mm lattice: many ties), by brute force."""
+    rng = np.random.default_rng(seed)
+    pts = np.round(rng.uniform(0.0, 0.05, (int(rng.integers(1, 400)), 3)), 3)
+    spacing = 0.012
+    cube = np.floor(pts / spacing).astype(np.int64)
+    want = []
+    for c in {tuple(x) for x in cube.tolist()}:
+        members = np.flatnonzero((cube == c).all(axis=1))
+        centroid = np.stack(
+            [np.bincount(np.zeros(len(members), int), pts[members, k]) for k in range(3)], axis=1
+        ) / len(members)
+        d = np.linalg.norm(pts[members] - centroid, axis=1)
+        want.append(int(members[np.flatnonzero(d == d.min())[0]]))
+    assert uniform_keypoints(pts, spacing).tolist() == sorted(want)
+
+
 def test_frames_are_right_handed_and_equivariant(scene: tuple[np.ndarray, np.ndarray]) -> None:
     pts, _ = scene
     kp = uniform_keypoints(pts, 0.02)

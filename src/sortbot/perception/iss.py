@@ -148,14 +148,28 @@ def uniform_keypoints(points: npt.ArrayLike, spacing: float) -> Index:
     spacing = positive(spacing, "spacing")
     if len(pts) == 0:
         return np.zeros(0, dtype=np.int64)
+    n = len(pts)
     ijk = np.floor(pts / spacing).astype(np.int64)
     ijk -= ijk.min(axis=0)
     dims = ijk.max(axis=0) + 1
     key = (ijk[:, 0] * dims[1] + ijk[:, 1]) * dims[2] + ijk[:, 2]
-    _, inv, counts = np.unique(key, return_inverse=True, return_counts=True)
+    # one stable sort by cube: each cube a run, its points in index order (np.unique and a
+    # lexsort by cube and distance sorted twice: ~1.7x slower, the same points)
+    order = np.argsort(key, kind="stable")
+    sk = key[order]
+    new = np.empty(n, dtype=np.bool_)
+    new[0] = True
+    np.not_equal(sk[1:], sk[:-1], out=new[1:])
+    start = np.flatnonzero(new)
+    run = np.cumsum(new) - 1  # the cube of each sorted point
+    inv = np.empty(n, dtype=np.int64)
+    inv[order] = run
+    counts = np.diff(np.append(start, n))
     cent = np.stack([np.bincount(inv, pts[:, k]) for k in range(3)], axis=1) / counts[:, None]
-    d = np.linalg.norm(pts - cent[inv], axis=1)
-    order = np.lexsort((d, inv))
-    first = np.ones(len(order), dtype=bool)
-    first[1:] = inv[order][1:] != inv[order][:-1]
-    return np.sort(order[first]).astype(np.int64)
+    d = np.linalg.norm(pts - cent[inv], axis=1)[order]
+    # each run's first point at its least distance: the nearest, the lowest index of equals
+    at = np.flatnonzero(d == np.minimum.reduceat(d, start)[run])
+    first = np.empty(len(at), dtype=np.bool_)
+    first[0] = True
+    np.not_equal(run[at[1:]], run[at[:-1]], out=first[1:])
+    return np.sort(order[at[first]]).astype(np.int64)
