@@ -7,7 +7,13 @@ import re
 from dataclasses import dataclass, replace
 
 from sortbot.dialogue.counted import CountedKinds
-from sortbot.dialogue.discourse import PUNCTUATION, Markers, joined_by_and, split_commands
+from sortbot.dialogue.discourse import (
+    PUNCTUATION,
+    Markers,
+    exclusion_markers,
+    joined_by_and,
+    split_commands,
+)
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import fragment, has_content, one_for
 from sortbot.dialogue.state import Confirming, Discussing, Idle, Pending, Plan
@@ -44,7 +50,7 @@ class Commands(CountedKinds):
         if counted is not None:
             return Split(counted)  # 苹果两个，梨一个: each kind its own part
         for piece in split_commands(self._run_on(text, m), m):
-            excepting = any(s == 0 for s, _ in m.find(piece, m.excepts))  # "…, but not X"
+            excepting = any(s == 0 for s, _ in exclusion_markers(piece, m))  # "…, but not X"
             # "…，不过只要红的": a contrast that narrows what came before, no command of its own
             excepting = excepting or any(s == 0 for s, _ in m.find(piece, m.restrict))
             # ("ok then a peach": a particle before "then" is no command of its own)
@@ -155,7 +161,7 @@ class Commands(CountedKinds):
         """The "and" at ``at`` joins what an exclusion leaves out ("all the cones except the
         yellow and blue ones", "everything but the kneepad and the puck"): an exclusion marker
         comes before it with nothing between them that says where things go."""
-        marks = [e for s, e in m.find(piece, m.excepts) if e <= at]
+        marks = [e for s, e in exclusion_markers(piece, m) if e <= at]
         if not marks:
             return False
         between = self._lp(piece[marks[-1] : at], self.vocab)
@@ -314,7 +320,8 @@ class Commands(CountedKinds):
         verb; [] when ``text`` is no such list. With ``last`` the list is the whole request
         and its last phrase may say where all go ("put the plate, the spoon in the box"); then
         each phrase names a kind of its own (not "the cup, the red cup": said again)."""
-        parts = [p.strip() for p in re.split(r"[,，、]", text) if p.strip()]
+        # (a dash parts phrases too: "那个小的白线轴——哦不，那个白色的划粉" is a self-repair)
+        parts = [p.strip() for p in re.split(r"[,，、]|—+", text) if p.strip()]
         if len(parts) < 2 or not self._is_command(parts[0]):
             return []
         first = self._lp(parts[0], self.vocab)

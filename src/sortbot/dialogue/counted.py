@@ -58,6 +58,8 @@ class CountedKinds(Turns):
         places = [c for c in clauses if c.place]
         if len(kinds) < 2 or len({c.kind for c in kinds}) < len(kinds):
             return None
+        if not {c.kind for c in kinds} <= self._lp(text, self.vocab).obj.named:
+            return None  # 那个小的白线轴——哦不，那个白色的划粉: a self-repair, the later kind only
         if len(totals) > 1 or len(places) > 1 or any(c.count is None for c in kinds):
             return None
         if totals:

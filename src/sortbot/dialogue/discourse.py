@@ -425,7 +425,7 @@ def exclusion_readings(
     first = split_exclusion(text, m, plural, verbs)
     if first is None or not m.spaced:
         return (first,) if first is not None else ()
-    start, end = m.find(text, m.excepts)[0]
+    start, end = exclusion_markers(text, m)[0]
     head, tail = text[:start].strip(), text[end:]
     cuts = [c.start() for c in _PHRASE_END.finditer(tail)] + [len(tail)]
     cuts += [w.start() for w in re.finditer(r"\s+(\w+)", tail) if w.group(1).lower() in verbs]
@@ -460,7 +460,7 @@ def split_exclusion(
     >>> split_exclusion("试管除了红的放左边", markers("zh"), verbs=frozenset({"放"}))
     Exclusion(main='试管放左边', excluded='红的')
     """
-    found = m.find(text, m.excepts)
+    found = exclusion_markers(text, m)
     if not found:
         return _left_out_after(text, m)
     start, end = found[0]
@@ -492,6 +492,27 @@ def split_exclusion(
     if excluded and not main and leads:
         return Exclusion("", excluded)  # 除了红的(以外): the rest of what was meant
     return Exclusion(main.lstrip("，, "), excluded) if excluded and main else None
+
+
+#: What closes the frame a one-character Chinese marker opens (除…以外): without it 除 is no
+#: exclusion (删除, 除非).
+_FRAME_CLOSE = ("以外", "之外")
+
+
+def exclusion_markers(text: str, m: Markers) -> list[tuple[int, int]]:
+    """Where the exclusion markers of ``text`` are (``Markers.find`` over ``m.excepts``), a
+    one-character one only where its frame closes."""
+    return [(s, e) for s, e in m.find(text, m.excepts) if _framed(text, s, e, m)]
+
+
+def _framed(text: str, start: int, end: int, m: Markers) -> bool:
+    """A marker found at ``start``..``end`` that excludes: any marker of two characters or
+    more, and a one-character one only with its frame closed in the same clause (除棕色那片以外).
+    """
+    if m.spaced or end - start > 1:
+        return True
+    clause = _CLAUSES.split(text[end:], maxsplit=1)[0]
+    return any(close in clause for close in _FRAME_CLOSE)
 
 
 _CLAUSES = re.compile(r"[，,；;。]")

@@ -14,6 +14,7 @@ from sortbot.dialogue.discourse import (
     Exclusion,
     Markers,
     after_tagged_remark,
+    exclusion_markers,
     exclusion_readings,
     markers,
     repair_points,
@@ -386,13 +387,13 @@ class Reading(SessionCore):
     def _exclusion(self, text: str, m: Markers) -> Exclusion | None:
         """The reading of an exclusion whose left-out part is one phrase with no destination
         and whose main part keeps the destination, the longest such first."""
-        if not m.says(text, m.excepts):
+        if not exclusion_markers(text, m):
             # 中间那个不要: what is left out is said before the marker (or nothing is)
             return split_exclusion(text, m) if m.says(text, m.except_after) else None
         verbs = frozenset(
             t.text.lower() for t in self.language.analyse(text).tokens if t.pos == "VERB"
         )
-        start = m.find(text, m.excepts)[0][0]
+        start = exclusion_markers(text, m)[0][0]
         before = self._lp(text[:start], self.vocab) if m.spaced and start else None
         # (a row said as the objects, "the back row, except the spatula", names several)
         several = (
@@ -461,7 +462,7 @@ def _last_said(text: str, excluded: str, main: Parse, markers: Markers) -> str |
     "dest"): a nameless excluded phrase ("the green one") is one of those. The marker is no
     part of what is between them (", not the back one": its comma is no clause break)."""
     before = text.lower()[: max(text.lower().find(excluded.lower()), 0)]
-    marks = [s for s, _ in markers.find(before, markers.excepts)]
+    marks = [s for s, _ in exclusion_markers(before, markers)]
     if marks and before[marks[-1]] in ",，":
         before = before[: marks[-1]]
     at = {

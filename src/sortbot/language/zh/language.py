@@ -29,7 +29,7 @@ from sortbot.language.zh.wordlists import WordLists, load_wordlists
 #: A clause boundary (kept by the split, so clauses join back as said).
 _CLAUSES = re.compile(r"([,，、;；:：!！])")
 #: A clause or sentence boundary, hesitation dots included (what an aside stands between).
-_STRETCHES = re.compile(r"((?:[,，、;；:：!！?？。…]|\.{2,})+)")  # NFKC makes … "..."
+_STRETCHES = re.compile(r"((?:[,，、;；:：!！?？。…—~]|\.{2,}|-{2,})+)")  # NFKC makes … "..."
 #: Labels that make a clause part of the request: sorting, asking, answering, counting, pointing.
 _REQUEST_LABELS = frozenset(
     {L.ANY, L.CORR, L.ASK, L.Q, L.NO, L.PICK, L.PUT, L.BA, L.TO, L.POST, L.DEM, L.NUM, L.ALL,
@@ -349,6 +349,14 @@ class ChineseLanguage:
             return True
         return token.lemma in lists.greetings or self.cilin.classes(token.lemma) == ("A",)
 
+    def _someone_else(self, token: Token) -> bool:
+        """``token`` names a person other than the speaker, the listener and the robot: a noun
+        Cilin files only under people (宝宝, 娃儿), said to get that person's attention."""
+        lists = self.lists
+        if token.text.startswith(tuple(lists.first_person | lists.second_person)):
+            return False
+        return token.lemma not in lists.greetings and self.cilin.classes(token.lemma) == ("A",)
+
     def _live(self, clause: str, vocab: Vocabulary) -> list[tuple[Token, Label]]:
         tokens = self._tagger_for(vocab).tokens(clause)
         labels = label_tokens(tokens, self.lists, self.cilin)
@@ -361,7 +369,15 @@ class ChineseLanguage:
     def _says_nothing(
         self, clause: str, live: list[tuple[Token, Label]], vocab: Vocabulary
     ) -> bool:
-        """The clause sorts, asks, answers, counts, corrects and names nothing of the scene."""
+        """The clause sorts, asks, answers, counts, corrects and names nothing of the scene.
+        A clause opening with someone else's name (宝宝你别抓, 娃儿莫动) is said to that person:
+        its verbs are theirs, so only naming something of the scene makes it part of the request."""
+        if live and self._someone_else(live[0][0]):
+            said = self._parse(clause, vocab)
+            obj = said.obj
+            return not (obj.name or obj.names or obj.color or obj.size or obj.location) and (
+                said.dest.empty
+            )
         for k, (_, lab) in enumerate(live):
             if lab.label is L.NO and k > 0 and live[k - 1][0].pos == "NOUN":
                 continue  # 记性不好: said of a noun, not an answer
