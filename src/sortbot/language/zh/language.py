@@ -373,10 +373,10 @@ class ChineseLanguage:
         A clause opening with someone else's name (宝宝你别抓, 娃儿莫动) is said to that person:
         its verbs are theirs, so only naming something of the scene makes it part of the request."""
         if live and self._someone_else(live[0][0]):
-            said = self._parse(clause, vocab)
-            obj = said.obj
+            told = self._parse(clause, vocab)
+            obj = told.obj
             return not (obj.name or obj.names or obj.color or obj.size or obj.location) and (
-                said.dest.empty
+                told.dest.empty
             )
         for k, (_, lab) in enumerate(live):
             if lab.label is L.NO and k > 0 and live[k - 1][0].pos == "NOUN":
