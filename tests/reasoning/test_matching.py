@@ -109,6 +109,30 @@ def test_a_kind_in_one_line_counts_the_tables_rows() -> None:
     assert sum_expobj(table, third) == ()
 
 
+def test_the_tables_row_counts_where_the_kind_lies_in_it() -> None:
+    """ "the white tiles in the second row" (heldout26's 第二排的三张白色麻将): tiles lie in the
+    table's second row and alone at the back, so the table's second row is meant, not the
+    tiles' own second line; where the table's row holds none of the kind, its own rows count."""
+
+    def thing(i: int, name: str, color: str, x: float, y: float) -> Thing:
+        return Thing(i, name, color, None, (x, y, 0.66), 0.04, False, None)
+
+    table = (
+        thing(1, "marble", "red", 0.30, 0.2), thing(2, "marble", "blue", 0.30, 0.0),
+        thing(3, "tile", "white", 0.45, 0.2), thing(4, "tile", "green", 0.45, 0.05),
+        thing(5, "tile", "white", 0.45, -0.1), thing(6, "lime", "green", 0.45, -0.25),
+        thing(7, "tile", "green", 0.73, 0.1),
+    )  # fmt: skip
+    white = ObjectSpec(
+        name="tile", names=frozenset({"tile"}), color="white", row="front", row_rank=2
+    )
+    assert [t.id for t in sum_expobj(table, white)] == [3, 5]
+    tiles = ObjectSpec(name="tile", names=frozenset({"tile"}), row="front", row_rank=2)
+    assert [t.id for t in sum_expobj(table, tiles)] == [3, 4, 5]
+    marbles = ObjectSpec(name="marble", names=frozenset({"marble"}), row="front", row_rank=2)
+    assert sum_expobj(table, marbles) == ()  # one line of marbles: no second row of them
+
+
 def test_a_word_for_any_thing_counts_the_rows_of_what_fits() -> None:
     """ "the red thing in the back row": red cups in front, a red can in the row of cans behind,
     bottles at the very back; the rows are those of the kinds that are red."""

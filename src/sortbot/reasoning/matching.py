@@ -126,6 +126,13 @@ def row_of_kind(
     if not (kind.name or kind.names) or len(peers) == len(candidates):
         kinds = {t.name for t in found}
         peers = tuple(t for t in candidates if t.name in kinds) or found
+    # the table's row when the kind lies in it ("第二排的三张白色麻将": the table's second row,
+    # though the kind has a row of its own before it); else the rows of its kind ("the white
+    # egg in the second row" behind a row of apples: the eggs' own second row)
+    ids = {t.id for t in peers}
+    table = tuple(t for t in in_row(candidates, spec.row, spec.row_rank) if t.id in ids)
+    if table:
+        return table
     row = in_row(peers, spec.row, spec.row_rank)
     if row or len(peers) == len(candidates):
         return row

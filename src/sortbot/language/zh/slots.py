@@ -949,6 +949,8 @@ class _Chunker:
             self.ctx, self.ba = "obj", True
         elif k is L.PICK:
             self.ctx = "dest" if lab.dest else "obj"
+        elif k is L.PUT and not lab.dest and t.lemma in self.lists.do_verbs:
+            self.ctx, self.put_seen = None, True  # 整棕的 takes the brown one, 整碗里 puts
         elif k is L.PUT:
             self.ctx, self.put_seen = ("dest" if lab.dest else "put"), True
         elif k is L.TO and (t.lemma != "在" or self.put_seen):

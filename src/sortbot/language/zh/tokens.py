@@ -375,6 +375,14 @@ class Tagger:
                 yield head, self._tags.get(head)  # 那大, 这辆, 支笔: two words jieba joined
                 yield rest, self._tags.get(rest)
                 continue
+            if (
+                head in lists.put_verbs
+                and self._tags.get(word) != _KIND_TAGS["names"]
+                and self._tags.get(rest) == _KIND_TAGS["names"]
+            ):
+                yield head, "v"  # 整碗里: northern 整 "put" glued to the scene's bowl
+                yield rest, self._tags.get(rest)
+                continue
             stem, tail = word[:-1], word[-1:]
             if tail in lists.postpositions and self._lexicon.lookup(stem, "zh", "names"):
                 yield stem, self._tags.get(stem) or tag  # 桌上, 台子上, 盒里: a place and its 上

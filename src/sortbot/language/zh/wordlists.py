@@ -64,6 +64,8 @@ class WordLists:
     well_done: frozenset[str]
     part_right: frozenset[str]  # 盒子没错: the part named is right, nothing new about it
     judged_verbs: frozenset[str]  # 搞错了, 讲错了: verbs of doing or saying a verdict follows
+    #: 整, 弄: placing verbs of any doing, placing only where a container or a place follows
+    do_verbs: frozenset[str]
     conjunctions: frozenset[str]  # 和, 跟, southern 同: "and" between two noun phrases
     modal_verbs: frozenset[str]
     first_person: frozenset[str]
