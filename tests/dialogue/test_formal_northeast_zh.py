@@ -91,3 +91,20 @@ def test_any_one_of_them_will_do(session_zh: SessionFactory, study: SemanticMap)
     last = replies[-1]
     assert last.act == "confirm", [r.text for r in replies]
     assert last.intention is not None and len(last.intention.objects) == 1, last.text
+
+
+@pytest.mark.parametrize("say", ["把三颗棋子中间的那颗放进碗里。", "三颗棋子里中间的那颗放进碗里"])
+def test_the_one_in_the_middle_of_a_counted_group(
+    session_zh: SessionFactory, study: SemanticMap, say: str
+) -> None:
+    # 三颗棋子 is the group the one is picked from (as with 里), not how many are moved
+    confirmed(talk(session_zh, say, scene=study), {2}, BOWL)
+
+
+def test_an_ordinal_in_a_row_restated_by_what_stands_there(
+    session_zh: SessionFactory, study: SemanticMap
+) -> None:
+    # the eraser is alone of its kind in the back row: the second from the left is counted
+    # along the row (a green weight, then the eraser), and it is the eraser
+    replies = talk(session_zh, "请将最后一排从左数第二块、即那块棕色橡皮放入碗内。", scene=study)
+    confirmed(replies, {9}, BOWL)

@@ -189,7 +189,12 @@ def _rank_in_group(
         return ()
     ids = {t.id for t in fitting}
     base = replace(spec, location=None, also=None, rank=None)
-    for wider in (replace(base, color=None), replace(base, color=None, size=None)):
+    widened = [replace(base, color=None), replace(base, color=None, size=None)]
+    if spec.row is not None:
+        # "第三排从右数第二把、即那把棕色茶夹": counted along the row, whatever stands in it
+        anything = replace(base, color=None, size=None, name=None, names=frozenset(), word=None)
+        widened.append(anything)
+    for wider in widened:
         if wider == base:
             continue
         group = sum_expobj(candidates, wider)

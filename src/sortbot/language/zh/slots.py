@@ -71,6 +71,7 @@ class _Phrase:
     joined: bool = False  # joined to the phrase before or after it by "and" (蛋挞同月饼)
     pointed: bool = False  # after a bare 这 / 那 pointing (那黑哑铃): one, when it names a kind
     pair: bool = False  # counted in pairs (那双, 一双): one pair
+    do: bool = False  # after 整 / 弄 (do_verbs): a bare description is what is taken (整棕的)
 
     @property
     def empty(self) -> bool:
@@ -144,6 +145,7 @@ def fill(
     """The slots of one utterance."""
     labels = _thought_aloud(tokens, labels)
     tokens, labels = _without_hesitations(tokens, labels)
+    tokens, labels = _implied_group(tokens, labels, vocab, resolver)
     live = [lab for lab in labels if not lab.negated]
     asking_cue = any(lab.label is L.ASK for lab in live)
     questioned = any(lab.label is L.Q for lab in live)
@@ -433,6 +435,43 @@ def _restated(phrases: list[_Phrase]) -> list[_Phrase]:
     return out
 
 
+def _implied_group(
+    tokens: Sequence[Token], labels: Sequence[Label], vocab: Vocabulary, resolver: Resolver
+) -> tuple[Sequence[Token], Sequence[Label]]:
+    """三颗红色跳棋中间的那颗: a counted noun with a place right after it and then 的 and a
+    demonstrative is the group the one is picked from, as if 里 closed it (三颗红色跳棋里中间的
+    那颗); the count is the group's, not how many are moved."""
+    at: list[int] = []
+    counted = False
+    for i, (t, lab) in enumerate(zip(tokens, labels, strict=True)):
+        k = lab.label
+        if k in (L.PUNCT, L.PICK, L.PUT, L.TO, L.BA, L.POST, L.DEM):
+            counted = False
+        if k is L.NUM and isinstance(lab.quantity, int) and lab.quantity > 1:
+            counted = True
+        if not counted or i == 0 or i + 2 >= len(tokens) or k is not L.WORD:
+            continue
+        attrs = resolver.attributes(t.lemma)
+        before = resolver.resolve(tokens[i - 1].lemma, vocab)
+        if (
+            attrs
+            and all(a.kind == "location" for a in attrs)
+            and before is not None
+            and before.kind == "name"
+            and labels[i + 1].label is L.DE
+            and labels[i + 2].label is L.DEM
+        ):
+            at.append(i)
+            counted = False
+    if not at:
+        return tokens, labels
+    out_t, out_l = list(tokens), list(labels)
+    for i in reversed(at):
+        out_t.insert(i, Token("里", "里", "ADP"))
+        out_l.insert(i, Label(L.POST))
+    return out_t, out_l
+
+
 #: What goes on a phrase said before it: 都, 的, 里, a measure word (莲雾……都, 篮子……里面).
 _CONTINUING = frozenset({L.ALL, L.DE, L.POST, L.MW})
 
@@ -530,7 +569,15 @@ def _put_target(roles: dict[Role, list[_Phrase]]) -> None:
         return
     for ph in list(roles["obj"]):
         counted = ph.qty is not None or ph.all_strong or ph.all_weak
-        if ph.ctx == "put" and ph.ref is None and ph.attrs and ph.nominal and not counted:
+        taken = ph.do  # 整棕的: after 整 a bare description is what is taken
+        if (
+            ph.ctx == "put"
+            and ph.ref is None
+            and ph.attrs
+            and ph.nominal
+            and not counted
+            and not taken
+        ):
             roles["obj"].remove(ph)
             roles["dest"].append(ph)
 
@@ -720,6 +767,7 @@ class _Chunker:
         self.only = False  # 只要 / 只拿 was said in this clause
         self.ba = False  # 把 was said in this clause
         self.joined = False  # an "and" was said after the last phrase: the next is joined
+        self.do = False  # the placing verb said last is one of any doing (整, 弄)
         self.rejected: Token | None = None  # the previous token, a word said back unknown
 
     def step(self, i: int, t: Token, lab: Label) -> None:
@@ -789,7 +837,12 @@ class _Chunker:
     def _open(self) -> _Phrase:
         if self.cur is None:
             self.cur = _Phrase(
-                self.ctx, epoch=self.epoch, only=self.only, ba=self.ba, joined=self.joined
+                self.ctx,
+                epoch=self.epoch,
+                only=self.only,
+                ba=self.ba,
+                joined=self.joined,
+                do=self.do and self.ctx == "put",
             )
             self.joined = False
         return self.cur
@@ -949,10 +1002,9 @@ class _Chunker:
             self.ctx, self.ba = "obj", True
         elif k is L.PICK:
             self.ctx = "dest" if lab.dest else "obj"
-        elif k is L.PUT and not lab.dest and t.lemma in self.lists.do_verbs:
-            self.ctx, self.put_seen = None, True  # 整棕的 takes the brown one, 整碗里 puts
         elif k is L.PUT:
             self.ctx, self.put_seen = ("dest" if lab.dest else "put"), True
+            self.do = t.lemma in self.lists.do_verbs  # 整棕的 takes the brown one, 整碗里 puts
         elif k is L.TO and (t.lemma != "在" or self.put_seen):
             self.ctx = "dest"
         elif (
