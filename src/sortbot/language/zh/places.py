@@ -172,9 +172,8 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     return out_text, tuple(places)
 
 
-#: Words after which a phrase says where things go (the destination), not which ones: the
-#: markers, and a placing verb said right before the place (放左前方的托盘, 移至右后方的托盘).
-_DEST_MARKERS = ("放", "搁", "到", "进", "入", "至")
+#: Words after which a phrase says where things go (the destination), not which ones.
+_DEST_MARKERS = ("放到", "放进", "放在", "到", "进", "入")
 #: A placing verb with 去 (Taiwan 放去, 丢去, 拿去放): where it goes comes next.
 _GO_TO = re.compile("[放丢扔摆搁塞装收送搬移挪]去")
 
