@@ -26,12 +26,12 @@ def builder() -> CorpusBuilder:
 def test_a_description_with_one_for_the_name_is_a_noun_phrase(builder: CorpusBuilder) -> None:
     # "the small red ones" was heard "the small red one ends": the corpus had "ones" after
     # almost nothing, since the scene's noun phrases all said the name
-    corpus = set(builder.build(read_map(SCENE)))
+    corpus = builder.build(read_map(SCENE))
     for phrase in ("the small red ones", "the big green one", "the one on the left"):
         assert tuple(phrase.split()) in corpus
     assert ("two", "green", "ones") in corpus
     assert ("two", "ones", "on", "the", "left") not in corpus  # a count needs a description
-    assert not any(t[-2:] == ("blue", "one") for t in corpus)  # nothing blue on the table
+    assert ("the", "blue", "one") not in corpus  # nothing blue on the table
 
 
 def test_a_table_fills_a_slot_with_its_phrases_not_their_meanings(builder: CorpusBuilder) -> None:
@@ -49,26 +49,55 @@ def test_a_wish_without_a_place_is_a_sentence(builder: CorpusBuilder) -> None:
     # apples": the patterns had a wish only with its destination, so after "i want" a noun
     # phrase that ends the sentence was rare
     scene = read_map(SCENE)
-    corpus = set(builder.build(scene))
-    subjects = set(builder.lists["subject_pronouns"])
-    phrases = {tuple(p.split()) for p in builder.noun_phrases(_scene_words(builder, scene))}
+    corpus = builder.build(scene)
+    assert "i" in builder.lists["subject_pronouns"]
+    phrases = sorted(tuple(p.split()) for p in builder.noun_phrases(_scene_words(builder, scene)))
     for verb in builder.lists["desire_verbs.words"]:
-        assert any(t[0] in subjects and t[1] == verb and t[2:] in phrases for t in corpus), verb
+        for np in (phrases[0], phrases[-1], ("small", "green", "apples")):
+            assert ("i", verb, *np) in corpus, (verb, np)
 
 
 def _scene_words(builder: CorpusBuilder, scene: SemanticMap) -> SceneWords:
     return SceneWords.of(scene, builder.lexicon, builder.cases.destination_names(builder.lexicon))
 
 
-def test_a_phrase_added_to_one_table_leaves_the_other_patterns_sampled_alike(
+def test_a_phrase_added_to_one_table_leaves_the_other_patterns_alike(
     builder: CorpusBuilder,
 ) -> None:
-    """Each pattern draws its fills on its own: one more colour changes the sentences of the
-    patterns with a colour slot, not those sampled after them (a lexicon edit elsewhere had
-    reshuffled the whole corpus, and with it what the recogniser heard)."""
+    """One more colour changes the patterns with a colour slot, not the others (a lexicon
+    edit elsewhere had reshuffled the whole corpus, and with it what the recogniser heard)."""
     templates = ["put the {color} one in the {container}", "grab {num} of them"]
     fill = {"color": ["red", "green"], "container": ["box", "tray"], "num": ["two", "three"]}
-    before = builder._sample(templates, fill, samples=8)
-    after = builder._sample(templates, {**fill, "color": ["red", "green", "blue"]}, samples=8)
-    assert before[8:] == after[8:]
-    assert before[:8] != after[:8]
+    before = builder._patterns(templates, fill, samples=8)
+    after = builder._patterns(templates, {**fill, "color": ["red", "green", "blue"]}, samples=8)
+    assert before[1] == after[1]
+    assert before[0] != after[0]
+
+
+def test_every_pair_of_a_patterns_slots_is_in_the_counts(builder: CorpusBuilder) -> None:
+    """A class-based corpus: after "could you" (one of the leads) every sort verb is as
+    likely as every other, whichever the patterns' random fills drew (150 fills of 45 leads
+    x 54 verbs had left p(verb | could you) between 10^-5.3 and 10^-1.3, and "could you move
+    all ..." heard "could you all ...")."""
+    from sortbot.speech.ngram import estimate
+
+    corpus = builder.build(read_map(SCENE))
+    model = estimate(corpus.counts())
+    verbs = [v for v in builder.lists["sort_verbs"] if " " not in v]
+    assert "could you" in builder.lists["qualifiers.lead"] and len(verbs) > 20
+    p = [model.p(v, ["could", "you"]) for v in verbs]
+    assert min(p) > max(p) / 10  # (a verb may also be in a case sentence after "could you")
+    said = "could you move the small red apples into the left basket"
+    assert tuple(said.split()) in corpus
+
+
+def test_a_pattern_mass_is_its_number_of_distinct_sentences(builder: CorpusBuilder) -> None:
+    # the patterns weigh what their deduplicated random fills did: a slot of two phrases
+    # is two sentences, not 150, and a pattern of millions is as many as it was filled
+    few, many = builder._patterns(
+        ["{affirm}", "{sort_verbs} {np} {directional_prepositions} {dest}"],
+        builder._fill(_scene_words(builder, read_map(SCENE))),
+    )
+    affirm = len(set(builder.lists["affirm"]))
+    assert 0.9 * affirm < few.mass <= affirm
+    assert many.mass == pytest.approx(builder.samples, rel=0.01)

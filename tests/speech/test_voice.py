@@ -268,10 +268,15 @@ def test_answer_patterns_are_filled_from_the_scene() -> None:
     assert ("the", "green", "ones") in colours and ("red",) in colours
     # an interjection may lead an answer ("oh, the green ones", "no, the red one"): the
     # episodes' "ah, the big red one then" was heard "all the ..." and "no, ..." "blue ..."
-    led = [t for t in colours if t[0] in {"oh", "ah", "no"} and t[1:] in colours]
-    assert led and len(led) < len(colours) / 2
-    assert builder.answers_to(scene, ("no_such_slot",)) == []
-    general = set(builder.build(scene))
+    assert ("oh", "the", "green", "ones") in colours and ("no", "red") in colours
+    # the lead's list is named as the lexicon spells it (pos.INTJ); a slot pattern of
+    # lower-case letters only had left it as the words "pos intj" in a third of the answers
+    assert "intj" not in colours.vocabulary
+    led = [p for p in colours.patterns if p.generates(("ah", "red"))]
+    mass = sum(p.mass for p in colours.patterns)
+    assert led and sum(p.mass for p in led) < mass / 2
+    assert len(builder.answers_to(scene, ("no_such_slot",))) == 0
+    general = builder.build(scene)
     assert ("will", "you") not in general  # a lexicon fragment is no sentence of its own
     assert "will" in builder.words()
     # a name's plural is a word too, for a scene without the thing ("how many kiwis?")

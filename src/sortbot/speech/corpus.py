@@ -8,9 +8,7 @@ from the task patterns of ``data/speech/<lang>.json``. Rebuilt when the scene ch
 
 from __future__ import annotations
 
-import random
 import re
-import zlib
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import pairwise, product
@@ -23,10 +21,11 @@ from sortbot.dialogue.wording import Phrase, Wording, wording_for
 from sortbot.language.lexicon import Lexicon
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.model import SemanticMap
+from sortbot.speech.classlm import ClassCorpus, Pattern, PhraseClass, distinct
 from sortbot.speech.errors import SpeechError
 from sortbot.speech.languages import Tokens, speech_language
 
-_SLOT = re.compile(r"\{([a-z_.]+)\}")
+_SLOT = re.compile(r"\{([A-Za-z_.]+)\}")  # lexicon keys as they are spelled (pos.INTJ)
 #: Template slots filled from the scene and the concepts (the others name lexicon lists).
 FILL_SLOTS = (
     "np",
@@ -267,24 +266,38 @@ class CorpusBuilder:
         concept = self.lexicon.concept("names", "platform")
         return concept.words.get(self.lang, ()) if concept is not None else ()
 
-    def _sample(
+    def _patterns(
         self, templates: Sequence[str], fill: Mapping[str, Sequence[str]], samples: int = 0
-    ) -> list[str]:
+    ) -> list[Pattern]:
+        """Each template as a pattern of classes: a slot is the class of its fills (with the
+        words written after it, so that a contraction or a spelling across the two is made:
+        "{interrogatives} is" has "what's"), every fill alike; the pattern's mass is the
+        number of distinct sentences that ``samples`` random fills of it give (every one of
+        a pattern with fewer combinations), as when the patterns were filled at random."""
+        made: dict[tuple[str, Tokens], PhraseClass] = {}
         out = []
         for template in templates:
-            # each pattern its own draws: a phrase added to one table reshuffles only the
-            # patterns that use it, not every sentence sampled after it
-            rng = random.Random(zlib.crc32(template.encode()))
-
-            def draw(m: re.Match[str], rng: random.Random = rng) -> str:
-                return rng.choice(self._choices(m.group(1), fill))
-
-            for _ in range(samples or self.samples):
-                out.append(_SLOT.sub(draw, template))
+            pieces = _SLOT.split(template)
+            classes: list[PhraseClass] = []
+            lead = tokenize(pieces[0], self.lang)
+            if lead:
+                classes.append(PhraseClass.of(self.respell(lead)))
+            combinations = 1
+            for slot, text in zip(pieces[1::2], pieces[2::2], strict=True):
+                tail = tokenize(text, self.lang)
+                choices = self._choices(slot, fill)
+                if (slot, tail) not in made:
+                    made[(slot, tail)] = PhraseClass.uniform(
+                        self.respell((*tokenize(c, self.lang), *tail)) for c in choices
+                    )
+                classes.append(made[(slot, tail)])
+                combinations *= len(choices)
+            out.append(Pattern(tuple(classes), distinct(combinations, samples or self.samples)))
         return out
 
-    def build(self, scene: SemanticMap) -> list[Tokens]:
-        """The corpus for one scene (deterministic): the sentences a user may say.
+    def build(self, scene: SemanticMap) -> ClassCorpus:
+        """The corpus for one scene (deterministic): the sentences a user may say, and the
+        task patterns as patterns of classes (:mod:`sortbot.speech.classlm`).
 
         The lexicon's phrases are sentences of their own only for the lists named ``alone``
         in the patterns file (yes, no, numbers ...); the rest are :meth:`words`.
@@ -294,8 +307,8 @@ class CorpusBuilder:
         lines: list[str] = [*self.case_sentences(words), *fill["np"], *fill["dest"]]
         for key in self.alone:
             lines.extend(self.lists[key])
-        lines.extend(self._sample(self.templates, fill))
-        return self._tokens(lines)
+        sentences = ClassCorpus.of(self._tokens(lines))
+        return sentences + ClassCorpus(tuple(self._patterns(self.templates, fill)))
 
     def words(self) -> Tokens:
         """Every word of the lexicon's phrases and the concepts: in the vocabulary, so that
@@ -340,21 +353,23 @@ class CorpusBuilder:
         plural = self.wording.np(Phrase(name, noun=noun), None)
         return self.respell(tokenize(noun, self.lang)), self.respell(tokenize(plural, self.lang))
 
-    def answers_to(self, scene: SemanticMap, slots: Sequence[str]) -> list[Tokens]:
+    def answers_to(self, scene: SemanticMap, slots: Sequence[str]) -> ClassCorpus:
         """What a user may answer when the robot has asked for ``slots`` (an ``ask`` reply's
         slots, or ``confirm``): the answer patterns of those slots, filled from the scene.
         Empty when the patterns file has none for them."""
         templates = [t for slot in slots for t in self.answers.get(slot, ())]
         if not templates:
-            return []
+            return ClassCorpus()
         words = SceneWords.of(scene, self.lexicon, self.cases.destination_names(self.lexicon))
         fill = self._fill(words)
         templates = list(dict.fromkeys(templates))
-        lines = self._sample(templates, fill)
+        patterns = self._patterns(templates, fill)
         if self.answer_lead:  # "oh, the green ones": an interjection before the answer
             led = [f"{{{self.answer_lead}}} {t}" for t in templates]
-            lines += self._sample(led, fill, max(1, round(self.samples * self.answer_lead_share)))
-        return self._tokens(lines)
+            patterns += self._patterns(
+                led, fill, max(1, round(self.samples * self.answer_lead_share))
+            )
+        return ClassCorpus(tuple(patterns))
 
     def respell(self, words: Tokens) -> Tokens:
         """``spoken_as``: one spelling for word sequences that sound the same."""

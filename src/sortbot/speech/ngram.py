@@ -62,6 +62,11 @@ def train(
     >>> "which" in m2.vocabulary, m2.p("which", ["<s>"]) < m2.p("put", ["<s>"])
     (True, True)
     """
+    return estimate(count(sentences), background, background_weight, words)
+
+
+def count(sentences: Iterable[Sequence[str]]) -> list[Counter[tuple[str, ...]]]:
+    """The n-gram counts of ``sentences`` by order (1-3), ``<s>`` and ``</s>`` around each."""
     counts: list[Counter[tuple[str, ...]]] = [Counter(), Counter(), Counter()]
     for sent in sentences:
         toks = [BOS, *sent, EOS]
@@ -70,9 +75,29 @@ def train(
                 gram = tuple(toks[i : i + n])
                 if gram != (BOS,):
                     counts[n - 1][gram] += 1
+    return counts
+
+
+def estimate(
+    counts: Sequence[Mapping[tuple[str, ...], float]],
+    background: Mapping[str, float] | None = None,
+    background_weight: float = 0.05,
+    words: Iterable[str] = (),
+    cutoff: float = 0.0,
+) -> NgramModel:
+    """The model of n-gram ``counts`` (:func:`count`'s, or expected counts, which may be
+    fractions: a count under one is discounted in proportion, D x c, so a pair seen in a
+    fifth of a sentence keeps a share of its own; whole counts as in :func:`train`).
+    Bigrams and trigrams counted under ``cutoff`` are left out, their mass to the back-off
+    (count cut-offs, as SRILM's ``-gtNmin``).
+
+    >>> m = estimate([{("a",): 1.0, ("</s>",): 1.0}, {("<s>", "a"): 0.2, ("a", "</s>"): 1.0}, {}])
+    >>> round(m.p("a", ["<s>"]), 2)
+    0.5
+    """
     prob: dict[tuple[str, ...], float] = {}
     # Unigrams: add-half smoothed domain estimate, mixed with the background.
-    uni = {g[0]: c for g, c in counts[0].items()}
+    uni = {g[0]: c for g, c in counts[0].items() if c > 0}
     for w in words:
         if w not in (BOS, EOS):
             uni.setdefault(w, 0)
@@ -91,11 +116,13 @@ def train(
     backoff: dict[tuple[str, ...], float] = {}
     followers: dict[tuple[str, ...], list[str]] = defaultdict(list)
     for n in (2, 3):
-        hist_count: Counter[tuple[str, ...]] = Counter()
+        hist_count: dict[tuple[str, ...], float] = defaultdict(float)
         for gram, c in counts[n - 1].items():
             hist_count[gram[:-1]] += c
         for gram, c in counts[n - 1].items():
-            prob[gram] = (c - DISCOUNT) / hist_count[gram[:-1]]
+            if c <= 0 or c < cutoff:
+                continue
+            prob[gram] = (c - DISCOUNT * min(1.0, c)) / hist_count[gram[:-1]]
             followers[gram[:-1]].append(gram[-1])
     model = NgramModel(prob, backoff)
     # Back-off weights (Katz's alpha): the mass left after discounting, spread over the lower

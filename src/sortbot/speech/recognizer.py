@@ -21,6 +21,7 @@ import numpy as np
 from sortbot.scene.model import SemanticMap
 from sortbot.speech.audio import RATE, Audio, silence, speech_level, with_floor
 from sortbot.speech.background import background_unigrams, stock_model_dir
+from sortbot.speech.classlm import ClassCorpus, Counts, added, token_mass
 from sortbot.speech.confidence import (
     Segment,
     overlong,
@@ -32,10 +33,11 @@ from sortbot.speech.corpus import CorpusBuilder, contract
 from sortbot.speech.denoise import Wiener, background
 from sortbot.speech.errors import SpeechError, missing_extra
 from sortbot.speech.languages import Tokens, speech_language
-from sortbot.speech.ngram import NgramModel, fit, to_arpa, train
+from sortbot.speech.ngram import NgramModel, estimate, fit, to_arpa
 from sortbot.speech.pronounce import complete_dictionary, read_dictionary
 
 BACKGROUND_WEIGHT = 0.05  # share of the unigram mass for the general word loop
+CUTOFF = 0.2  # bigrams and trigrams counted less are left to the back-off (ngram.estimate)
 ALTERNATIVES = 4
 #: Silence put before every utterance: the acoustic model expects silence before speech, and a
 #: WAV trimmed at its first sound lost its first phone ("put two apples" heard "what two
@@ -470,18 +472,16 @@ class Live:
         )
 
 
-def answer_repeats(general: Sequence[Tokens], answers: Sequence[Tokens], share: float) -> int:
-    """How many times the answer patterns go into the corpus so that they hold ``share`` of
-    its word counts (at least once).
+def answer_repeats(general: float, answers: float, share: float) -> float:
+    """How many times the answer patterns' counts go into the corpus's so that they hold
+    ``share`` of its tokens (``general`` and ``answers`` tokens; at least once).
 
-    >>> answer_repeats([("a", "b", "c")] * 30, [("yes",)] * 4, 0.5)
-    15
+    >>> answer_repeats(120, 8, 0.5)
+    15.0
     """
-    n_gen = sum(len(t) + 1 for t in general)
-    n_ans = sum(len(t) + 1 for t in answers)
-    if n_ans == 0 or not 0 < share < 1:
-        return 1
-    return max(1, round(share / (1 - share) * n_gen / n_ans))
+    if answers <= 0 or not 0 < share < 1:
+        return 1.0
+    return max(1.0, share / (1 - share) * general / answers)
 
 
 class CorpusRecognizer:
@@ -497,19 +497,23 @@ class CorpusRecognizer:
         self.lm = NgramModel({}, {})
         self.vocabulary: frozenset[str] = frozenset()
         self.generated: Mapping[str, tuple[str, ...]] = {}
-        self._corpus: list[Tokens] = []
+        self._counts: Counts = ClassCorpus().counts()
         self._words: Tokens = ()
         self._searches: dict[str, NgramModel] = {}
 
-    def _train(self, corpus: Sequence[Tokens], words: Iterable[str]) -> NgramModel:
+    def _train(self, counts: Counts, words: Iterable[str]) -> NgramModel:
         bg = {w: p for w, p in self._background.items() if w in self._known}
-        return train(corpus, bg, BACKGROUND_WEIGHT if bg else 0.0, words)
+        return estimate(counts, bg, BACKGROUND_WEIGHT if bg else 0.0, words, CUTOFF)
 
-    def compile(self, corpus: list[Tokens], words: Iterable[str] = ()) -> None:
-        """Build the language model and dictionary of ``corpus`` and load them; ``words`` are
-        in the vocabulary (and the dictionary) without being sentences."""
+    def compile(self, corpus: ClassCorpus | Sequence[Tokens], words: Iterable[str] = ()) -> None:
+        """Build the language model and dictionary of ``corpus`` (patterns of classes, or
+        plain sentences) and load them; ``words`` are in the vocabulary (and the dictionary)
+        without being sentences."""
         words = tuple(words)
-        lm = self._train(corpus, words)
+        if not isinstance(corpus, ClassCorpus):
+            corpus = ClassCorpus.of(tuple(t) for t in corpus)
+        counts = corpus.counts()
+        lm = self._train(counts, words)
         prons, generated = complete_dictionary(
             lm.vocabulary, self._known, self.model.generate_pronunciations
         )
@@ -529,18 +533,19 @@ class CorpusRecognizer:
             self.model, root / "domain.arpa", root / "domain.dict", cmn, level, noise
         )
         self.lm = lm
-        self.vocabulary = frozenset(w for s in corpus for w in s) | frozenset(words)
+        self.vocabulary = corpus.vocabulary | frozenset(words)
         self.generated = {w: prons[w] for w in generated}
-        self._corpus, self._words, self._searches = list(corpus), words, {}
+        self._counts, self._words, self._searches = counts, words, {}
 
-    def add_expectation(self, name: str, answers: Sequence[Tokens], share: float) -> None:
+    def add_expectation(self, name: str, answers: ClassCorpus, share: float) -> None:
         """A second model for when ``answers`` are expected: the corpus with the answers
         weighted to ``share`` of its counts (words outside the dictionary were given to
         :meth:`compile` as ``words``)."""
         if self._decoder is None:
             raise SpeechError("recognition", "the recogniser has no language model yet")
-        reps = answer_repeats(self._corpus, answers, share)
-        lm = self._train([*self._corpus, *(list(answers) * reps)], self._words)
+        extra = answers.counts()
+        reps = answer_repeats(token_mass(self._counts), token_mass(extra), share)
+        lm = self._train(added(self._counts, extra, reps), self._words)
         path = Path(self._tmp.name) / f"expect-{len(self._searches)}.arpa"
         path.write_text(to_arpa(lm), encoding="utf-8")
         self._decoder.add_lm(name, path)
@@ -595,17 +600,14 @@ class DomainRecognizer(CorpusRecognizer):
             answer_words = {
                 w
                 for slot in self.builder.answers
-                for t in self.builder.answers_to(scene, (slot,))
-                for w in t
+                for w in self.builder.answers_to(scene, (slot,)).vocabulary
             }
             words = (*self.builder.words(), *sorted(answer_words))
             corpus = self.builder.build(scene)
-            rules = self.builder.contractions(corpus, self._known.__contains__)
+            rules = self.builder.contractions(corpus.phrases(), self._known.__contains__)
             self._expanded = {word: parts for parts, word in rules}
-            spoken = [contract(t, rules) for t in corpus]
-            self.compile(
-                [*corpus, *(c for c, t in zip(spoken, corpus, strict=True) if c != t)], words
-            )
+            # each phrase also as it is spoken contracted ("what is" and "what's")
+            self.compile(corpus.rewritten(lambda t: contract(t, rules)), words)
             self._scene_key = key
             self._scene = scene
             self.classes = self.builder.classes(scene)

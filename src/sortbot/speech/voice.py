@@ -40,6 +40,11 @@ CONFIDENCE_MIN = 0.1
 #: utterances heard right score median -1.1, 95 % above -2.2.
 FIT_MIN = -2.2
 END_MIN = 0.02  # p(</s> | last words) below this: the speaker has not finished
+#: The last word's posterior below this: where the segment ends is not heard clearly, so
+#: whether the speaker finished is not known either and the fragment waits for the rest
+#: ("grab the small green apples and put them in the", cut by a pause, was heard "... put
+#: to lot", its last word at 0.003, and answered alone); the confidence's own floor.
+END_WORD_MIN = CONFIDENCE_MIN
 DEFAULT_TIMING = Endpointing()
 
 
@@ -177,7 +182,8 @@ class Listener:
 
     def judge(self, audio: Audio) -> tuple[bool, Recognition]:
         """Recognise (finish the utterance decoded while it was spoken, if it was fed exactly
-        this audio); and does the sentence read as finished (p(</s> | last two words))?"""
+        this audio); and does the sentence read as finished (p(</s> | last two words), the
+        last word heard clearly)?"""
         live, self._live = self._live, None
         if live is not None and live.samples == len(audio.samples):
             rec = self._read(live.finish())
@@ -186,7 +192,8 @@ class Listener:
                 live.drop()
             rec = self.recognize(audio)
         lm = self.recognizer.model_for(self.recognizer.expectation(self.expecting))
-        finished = not rec.words or lm.p(EOS, rec.words[-2:]) >= END_MIN
+        clear = not rec.posteriors or rec.posteriors[-1] >= END_WORD_MIN
+        finished = not rec.words or (clear and lm.p(EOS, rec.words[-2:]) >= END_MIN)
         return finished, rec
 
     def heard(self, rec: Recognition, source: str, parts: int = 1) -> Heard:
