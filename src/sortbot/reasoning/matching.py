@@ -184,7 +184,9 @@ def _rank_in_group(
 ) -> tuple[Thing, ...]:
     """A rank past the end of the fitting ones ("the blue one, second from the left" with one
     blue block) is counted among the group its colour, then its size, narrowed: those of its
-    kind (in its row) whatever their colour; what it picks must fit."""
+    kind (in its row) whatever their colour; what it picks must fit. Said with a row and past
+    the end of its kind there too ("the green siphon, second row, third from the left"), it
+    is the place in that row, whatever stands in it."""
     if spec.location is None:
         return ()
     ids = {t.id for t in fitting}

@@ -97,7 +97,7 @@ def assign(
     chunks, resolved = _self_repairs(
         chunks, resolved, cues.repairs, _negated_at(ws, cues), words.place_nouns
     )
-    chunks, resolved = _other_appositions(chunks, resolved)
+    chunks, resolved = _other_appositions(chunks, resolved, words.everything_words)
     chunks, resolved = _contents(chunks, resolved, ws)
     chunks, resolved = _conjoined(chunks, resolved, ws)
     keep = _not_negated(chunks, ws, cues.negations, words)
@@ -232,11 +232,7 @@ def _combined_places(
     rank said after it restates the one before, see :func:`_restate`).
     """
     out: list[Chunk] = []
-    for c in chunks:
-        if c.head is not None and (
-            c.head.norm in words.row_words or (c.head_lemma or "") in words.row_words
-        ):
-            c = _as_row(c)
+    for c in _rows(chunks, words):
         prev = out[-1] if out else None
         if prev is not None and any(prev.end <= s and e <= c.start for s, e in repairs):
             out.append(c)
@@ -279,6 +275,42 @@ def _combined_places(
             continue
         out.append(c)
     return out
+
+
+def _rows(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
+    """The phrases headed by "row"/"column" as rows ("the front row", "the second row",
+    counted from the front); a side to count from said right after a row given by its rank
+    alone is the side it is counted from ("the second row from the back")."""
+    out: list[Chunk] = []
+    counted: Chunk | None = None  # the last row, when said by its rank alone
+    for c in chunks:
+        if c.head is not None and (
+            c.head.norm in words.row_words or (c.head_lemma or "") in words.row_words
+        ):
+            side_said = c.location is not None
+            c = _as_row(c)
+            counted = None if side_said or c.row_rank is None else c
+        elif out and out[-1] is counted and _counted_from(c):
+            side = _OPPOSITE.get(c.location or "", c.location) if counted.last else c.location
+            out[-1] = counted = replace(counted, end=c.end, row=side)
+            continue
+        out.append(c)
+    return out
+
+
+def _counted_from(c: Chunk) -> bool:
+    """ "from the back", "from the left": a side to count from, and nothing else."""
+    return (
+        "source" in c.prep_kinds
+        and c.head is None
+        and not c.pronoun
+        and c.location in _OPPOSITE
+        and c.also is None
+        and c.rank is None
+        and c.row is None
+        and c.color is None
+        and c.size is None
+    )
 
 
 def _measured(
@@ -855,22 +887,31 @@ def _can_carry(res: Resolution | None, values: list[str], vocab: Vocabulary) -> 
 
 
 def _other_appositions(
-    chunks: list[Chunk], resolved: list[Resolved]
+    chunks: list[Chunk], resolved: list[Resolved], anything: frozenset[str] = frozenset()
 ) -> tuple[list[Chunk], list[Resolved]]:
     """ "the other one, the brown basket": a bare "the other one" followed by a phrase with a
     noun is that phrase (which is then the other one). "Grey, the grey bucket": a bare
-    attribute said again in the phrase after it is that phrase, said twice."""
+    attribute said again in the phrase after it is that phrase, said twice. So is a phrase
+    whose noun names any thing ("the leftmost piece, the big orange coral", "the thing at the
+    back, the lamp"): the thing the second phrase names, where the first one says it is."""
     out_c, out_r = list(chunks), list(resolved)
     k = 0
     while k + 1 < len(out_c):
         a, b = out_c[k], out_c[k + 1]
         bare = a.other and a.head is None and not a.content_besides_pronoun
+        named = b.head is not None and b.verb is None and out_r[k + 1].role == "thing"
         if bare and b.head is not None and b.verb is None:
             out_c[k + 1] = replace(b, start=a.start, prep=b.prep or a.prep,
                                    prep_kinds=b.prep_kinds or a.prep_kinds, other=True)  # fmt: skip
             del out_c[k], out_r[k]
             continue
         if _said_again(a, b):
+            del out_c[k], out_r[k]
+            continue
+        if a.head_lemma in anything and named and b.prep is None:
+            qty = b.qty if b.qty is not None else a.qty
+            placed = replace(_with_place(b, a), prep=a.prep, prep_kinds=a.prep_kinds, qty=qty)
+            out_c[k + 1] = placed
             del out_c[k], out_r[k]
             continue
         k += 1

@@ -284,7 +284,8 @@ def _tag(
     participle = norm.endswith("ing") and "v" in info.lemmas
     if participle and ptag == "NUM" and (nxt is None or nxt.closed & {"ADP", "ADV", "DET"}):
         return "VERB"  # "the three lying on the table": a count, then where they lie
-    return _open_tag(info, ptag, pnorm, nxt, after_modifier, words, subject, norm)
+    ranked = _rank_next(nxt, after, words)
+    return _open_tag(info, ptag, pnorm, nxt, after_modifier, words, subject, norm, ranked)
 
 
 def _participle(
@@ -360,6 +361,14 @@ def _place_after(nxt: Info | None, after: Info | None) -> bool:
     return after is None or bool(after.closed & {"ADP", "DET", "PART"})
 
 
+def _rank_next(nxt: Info | None, after: Info | None, words: EnglishWords) -> bool:
+    """An ordinal comes next and counts from a side ("second from the left", "third to
+    last"): it ranks the phrase before it, and modifies no noun."""
+    if nxt is None or after is None or _norm_of(nxt) not in words.ordinals:
+        return False
+    return bool(after.closed & {"ADP", "PART"})
+
+
 def _norm_of(info: Info) -> str:
     return info.lemmas.get("n", "")
 
@@ -373,6 +382,7 @@ def _open_tag(
     words: EnglishWords,
     subject: bool = False,
     norm: str = "",
+    ranked: bool = False,
 ) -> Pos:
     have = info.lemmas
     going = have.get("v")
@@ -391,8 +401,8 @@ def _open_tag(
             return "NOUN"  # "in the front row in the tray": the row's noun, no verb "row"
         if "n" in have and _placing(nxt, words):
             return "NOUN"  # "the salmon goes on the tray": the thing, not its colour
-        if "a" in have and nxt is not None and nxt.nounish:
-            return "ADJ"
+        if "a" in have and nxt is not None and nxt.nounish and not ranked:
+            return "ADJ"  # (not "the pedal second from the left": the rank after the noun)
         verb_next = nxt is not None and bool(nxt.closed & {"ADP", "DET"})
         if "v" in have and subject and ptag != "DET" and verb_next:
             return "VERB"  # "the red tomato at the back goes into the bucket"
