@@ -12,6 +12,7 @@ from sortbot.dialogue.discourse import (
     Markers,
     exclusion_markers,
     joined_by_and,
+    repair_points,
     split_commands,
 )
 from sortbot.dialogue.reply import Reply
@@ -319,10 +320,12 @@ class Commands(CountedKinds):
         destination and object phrases listed after it, each a command of its own sharing the
         verb; [] when ``text`` is no such list. With ``last`` the list is the whole request
         and its last phrase may say where all go ("put the plate, the spoon in the box"); then
-        each phrase names a kind of its own (not "the cup, the red cup": said again)."""
+        each phrase names a kind of its own (not "the cup, the red cup": said again). A
+        phrase broken off for another ("put the cups— no, the plates, in the box") is a
+        self-repair, no list."""
         # (a dash parts phrases too: "那个小的白线轴——哦不，那个白色的划粉" is a self-repair)
         parts = [p.strip() for p in re.split(r"[,，、]|—+", text) if p.strip()]
-        if len(parts) < 2 or not self._is_command(parts[0]):
+        if len(parts) < 2 or not self._is_command(parts[0]) or repair_points(text, m):
             return []
         first = self._lp(parts[0], self.vocab)
         if not first.dest.empty:

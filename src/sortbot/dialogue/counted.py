@@ -7,7 +7,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from sortbot.dialogue.discourse import Markers, joined_by_and
+from sortbot.dialogue.discourse import Markers, joined_by_and, repair_points
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.turns import Turns
 from sortbot.language.base import Quantity
@@ -40,6 +40,8 @@ class CountedKinds(Turns):
         list (read as usual)."""
         if joined_by_and(text, m) is not None:
             return None  # "A and B": the ways of reading "and" decide
+        if repair_points(text, m):
+            return None  # "the pink coral. No, the pink shell": one kind said in another's place
         clauses: list[Clause] = []
         for piece in _CLAUSE.split(text):
             piece = piece.strip()

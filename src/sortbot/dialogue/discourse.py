@@ -320,8 +320,9 @@ def markers(lang: str) -> Markers:
     )
 
 
-#: An interruption point a self-repair follows: a dash, a trailing pause, a comma.
-_INTERRUPTION = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|\.\.+|\u2026|,)[\s,]*")
+#: An interruption point a self-repair follows: a dash, a trailing pause, a comma, the end
+#: of a sentence ("The pink coral. No, the pink shell").
+_INTERRUPTION = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|\.\.+|\u2026|,|[.!](?=\s))[\s,]*")
 #: The stronger ones (no comma): a repair may follow them with no editing term.
 _BREAK_OFF = re.compile(r"\u2014|\u2013|--|\s-\s|\.\.|\u2026")
 

@@ -183,35 +183,50 @@ def _yes_no(
 def _repairs(
     ws: tuple[Word, ...], norms: tuple[str, ...], words: EnglishWords, used: set[int]
 ) -> tuple[tuple[int, int], ...]:
-    """Self-repair markers with a phrase word before them and a phrase after them."""
-    found: list[tuple[int, int]] = []
+    """Self-repair markers with a phrase word before them and a phrase after them. Editing
+    terms said one after another ("no, actually, just one", "sorry, no, the red one") are
+    one marker."""
+    terms: list[tuple[int, int]] = []
     for table, after_pause in ((words.repair, False), (words.repair_after_pause, True)):
         for m in table.find(norms):
             if any(k in used for k in range(m.start, m.end)):
                 continue
-            if any(m.start < e and s < m.end for s, e in found):
-                continue
-            before = _prev_content(ws, m.start)
-            if before is None:
+            if any(m.start < e and s < m.end for s, e in terms):
                 continue
             if after_pause and not _after_pause(ws, m.start):
                 continue
-            k = before
+            terms.append((m.start, m.end))
+    found: list[tuple[int, int]] = []
+    for start, end in _chains(ws, sorted(terms)):
+        before = _prev_content(ws, start)
+        if before is None:
+            continue
+        k = before
+        while k >= 0 and (ws[k].punct or ws[k].qualifier):
+            k -= 1
+        if k > 0 and ws[k].pos == "CONJ" and k + 1 < len(ws) and ws[k + 1].punct:
+            # "in the bucket and, no wait, in the box": a conjunction broken off at the
+            # pause was the start of what the repair abandons
+            start, k = k, k - 1
             while k >= 0 and (ws[k].punct or ws[k].qualifier):
                 k -= 1
-            start = m.start
-            if k > 0 and ws[k].pos == "CONJ" and k + 1 < len(ws) and ws[k + 1].punct:
-                # "in the bucket and, no wait, in the box": a conjunction broken off at the
-                # pause was the start of what the repair abandons
-                start, k = k, k - 1
-                while k >= 0 and (ws[k].punct or ws[k].qualifier):
-                    k -= 1
-            if k < 0 or not _phrase_word(ws[k]):
-                continue
-            if not _opens_phrase(ws, m.end) or (m.end < len(ws) and norms[m.end] == "than"):
-                continue  # "the red ones rather than the green": a preference, no repair
-            found.append((start, m.end))
-    return tuple(sorted(found))
+        if k < 0 or not _phrase_word(ws[k]):
+            continue
+        if not _opens_phrase(ws, end) or (end < len(ws) and norms[end] == "than"):
+            continue  # "the red ones rather than the green": a preference, no repair
+        found.append((start, end))
+    return tuple(found)
+
+
+def _chains(ws: tuple[Word, ...], terms: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    """Editing terms with only pauses and fillers between them, each run as one span."""
+    out: list[tuple[int, int]] = []
+    for start, end in terms:
+        if out and all(ws[k].punct or ws[k].qualifier for k in range(out[-1][1], start)):
+            out[-1] = (out[-1][0], end)
+        else:
+            out.append((start, end))
+    return out
 
 
 def _after_pause(ws: tuple[Word, ...], i: int) -> bool:

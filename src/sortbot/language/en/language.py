@@ -11,6 +11,7 @@ from typing import TypeVar
 from sortbot.language.base import Mention, Parse, Sentence, Token, Vocabulary
 from sortbot.language.en import chunks as chunking
 from sortbot.language.en import slots
+from sortbot.language.en.asides import said_to_others
 from sortbot.language.en.cues import Cues, read_cues
 from sortbot.language.en.landmarks import (
     among_others,
@@ -169,7 +170,9 @@ class EnglishLanguage:
         raw = self._analytic_superlatives(raw)
         infos = [self._word_info(t.norm) for t in raw]
         raw, infos = self._homophones(raw, infos)
-        ws = tag(raw, infos, self.words, names, self._reported(raw, infos, names))
+        others = said_to_others(raw, infos, names, self._person, self.lexicon, self.words)
+        asides = self._reported(raw, infos, names) | others
+        ws = tag(raw, infos, self.words, names, asides)
         cues = read_cues(ws, self.words, self.is_sort_verb)
         return ws, sentence(text, ws, cues.interrogative_at), cues
 
@@ -434,6 +437,8 @@ class EnglishLanguage:
                     continue
                 if res.kind == "unknown" and self.wordnet.has(w.lemma, "n"):
                     continue  # a real object word, reported as Mention.unknown_name
+                if res.kind == "other" and _purpose_at(ws, i, words.purpose_prepositions):
+                    continue  # "three tarts for the party": what they are for, no thing
             if w.pos == "ADJ" and self._modifier(w, True):
                 continue
             if w.pos == "ADJ" and i > 0 and ws[i - 1].norm in words.open_places:
@@ -531,3 +536,13 @@ def _remember(table: dict[_K, _V], key: _K, value: _V) -> None:
     if len(table) >= _CACHE_LIMIT:
         table.clear()
     table[key] = value
+
+
+def _purpose_at(ws: tuple[Word, ...], i: int, purpose: frozenset[str]) -> bool:
+    """Word ``i`` is the noun of a phrase that says what the request is for ("for the
+    party", "for my kids"): a purpose preposition, then only determiners, numbers and
+    adjectives before it."""
+    k = i - 1
+    while k >= 0 and ws[k].pos in ("DET", "NUM", "ADJ", "PRON") and not ws[k].punct:
+        k -= 1
+    return k >= 0 and ws[k].norm in purpose

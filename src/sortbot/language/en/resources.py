@@ -140,6 +140,8 @@ class EnglishWords:
     neutral: frozenset[str]
     subject_pronouns: frozenset[str]
     speaker_possessives: frozenset[str]  # "my eyes aren't what they were": about oneself
+    third_persons: frozenset[str]  # "— she's crying —": what someone else does
+    purpose_prepositions: frozenset[str]  # "for the party": what the request is for
     open_places: frozenset[str]  # "somewhere", "anywhere": a destination left open
     analytic_superlative: frozenset[str]  # "most near": the superlative "nearest"
     #: "Mummy says …", "my son wants …": a person's words passed on (verb lemmas)
@@ -250,6 +252,8 @@ def _build(
         neutral=words("neutral_words"),
         subject_pronouns=words("subject_pronouns"),
         speaker_possessives=frozenset(_strings(raw["speaker_possessives"]["words"])),
+        third_persons=frozenset(_strings(raw["third_persons"]["words"])),
+        purpose_prepositions=frozenset(_strings(raw["purpose_prepositions"]["words"])),
         open_places=frozenset(_strings(raw["open_places"]["words"])),
         analytic_superlative=frozenset(_strings(raw["analytic_superlative"]["words"])),
         reporting_verbs=words("reporting_verbs"),

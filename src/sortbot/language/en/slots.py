@@ -93,6 +93,7 @@ def assign(
     pauses = frozenset(k for k, w in enumerate(ws) if w.punct)
     chunks = _attach_places(chunks, vocab, names, put_at, open_at, pauses)
     resolved = [_resolve(c, vocab, names) for c in chunks]
+    chunks, resolved, withdrawn = _other_than_withdrawn(chunks, resolved, cues.repairs)
     chunks, resolved = _one_anaphora(chunks, resolved, vocab)
     chunks, resolved = _self_repairs(
         chunks, resolved, cues.repairs, _negated_at(ws, cues), words.place_nouns
@@ -208,7 +209,7 @@ def assign(
         any_choice=cues.any_choice,
         correction=correction,
         unknown=(),
-        exclude=_mention(*rejected[0], None) if len(rejected) == 1 else None,
+        exclude=_mention(*rejected[0], None) if len(rejected) == 1 else withdrawn,
         plural=_number(obj_chunk),
         indefinite=_indefinite(obj_chunk, qty),
     )
@@ -1015,6 +1016,32 @@ def _negated_at(ws: tuple[Word, ...], cues: Cues) -> frozenset[int]:
     return frozenset(n + 1 for n in cues.negations if n + 1 < len(ws) and not ws[n + 1].punct)
 
 
+def _other_than_withdrawn(
+    chunks: list[Chunk], resolved: list[Resolved], repairs: tuple[tuple[int, int], ...]
+) -> tuple[list[Chunk], list[Resolved], Mention | None]:
+    """ "the pink pacifier— no wait, the other one": a bare "the other one" said as the
+    repair of a thing is another thing of that kind, not the one withdrawn; what the withdrawn
+    phrase said of it (its colour, size, place) goes with it and is left out (the Mention
+    returned, None when no such repair was said)."""
+    out_c, out_r = list(chunks), list(resolved)
+    left_out: list[Mention] = []
+    for start, end in repairs:
+        before = [k for k, c in enumerate(out_c) if c.end <= start]
+        after = [k for k, c in enumerate(out_c) if c.start >= end]
+        if not before or not after or after[0] != before[-1] + 1:
+            continue
+        k = before[-1]
+        a, b, (role, res, said) = out_c[k], out_c[after[0]], out_r[k]
+        bare = b.other and b.headless and not b.content_besides_pronoun and b.prep is None
+        if not bare or a.head is None or role != "thing" or a.prep is not None:
+            continue
+        left_out.append(_mention(a, res, said))
+        unplaced = replace(a, location=None, also=None, rank=None, row=None, row_rank=None)
+        out_c[k] = replace(unplaced, end=b.end, color=None, size=None, other=True)
+        del out_c[after[0]], out_r[after[0]]
+    return out_c, out_r, left_out[0] if len(left_out) == 1 else None
+
+
 def _self_repairs(
     chunks: list[Chunk],
     resolved: list[Resolved],
@@ -1046,6 +1073,13 @@ def _self_repairs(
                 b = replace(b, end=out_c[nxt].end)  # "…, the far right": the same side
                 del out_c[nxt], out_r[nxt]
             out_c[after[0]] = b
+        if _only_count(b) and out_r[k].role != "thing":
+            # "two red cups into the bin... actually make that three": a number counts the
+            # things, never where they go
+            things = [j for j in before if out_r[j].role == "thing"]
+            if things and out_c[things[-1]].start not in negated:
+                k = things[-1]
+                a = out_c[k]
         restated = _restate(a, out_r[k], b, out_r[after[0]])
         role = out_r[after[0]].role
         if restated is None and role in ("thing", "container") and out_r[k].role != role:
@@ -1060,6 +1094,19 @@ def _self_repairs(
         out_c[k], out_r[k] = restated
         del out_c[after[0]], out_r[after[0]]
     return out_c, out_r
+
+
+def _only_count(c: Chunk) -> bool:
+    """A phrase that says a number and nothing else ("three", "just one")."""
+    return (
+        c.qty is not None
+        and c.head is None
+        and not c.pronoun
+        and c.prep is None
+        and c.color is None
+        and c.size is None
+        and not c.placed
+    )
 
 
 def _other_end(c: Chunk, place_nouns: frozenset[str]) -> bool:
@@ -1094,6 +1141,8 @@ def _restate(
     if b.verb is not None and (a.verb is None or a.verb.lemma != b.verb.lemma):
         return None  # a new clause governed by another verb
     placed = bool(b.prep_kinds & {"dir", "place"})
+    if b.head is not None and rb.role == "other" and b.prep is not None and not placed:
+        return None  # "three tarts, um, for the party": what they are for, no thing
     if b.head is not None and a.head is not None and b.head_lemma != a.head_lemma:
         if b.prep is not None and placed != bool(a.prep_kinds & {"dir", "place"}):
             return None  # "the apple, sorry, into the box": another role, no restatement

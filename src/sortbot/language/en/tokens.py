@@ -29,7 +29,8 @@ _TOKEN = re.compile(
     r"|[\u2012-\u2015\u2212]|(?<![^\W_])-+(?![^\W_])"  # dashes: en/em dash, a spaced hyphen
 )
 PUNCT = frozenset("?!.,;:")
-_DASHES = frozenset("-\u2012\u2013\u2014\u2015\u2212")
+#: the characters a dash is typed with ("—", "–", "-", "--")
+DASHES = frozenset("-\u2012\u2013\u2014\u2015\u2212")
 _ARROWS = frozenset(">\u2192\u21d2\u27f6")
 
 
@@ -74,7 +75,7 @@ def tokenize(
         if surface[-1] in _ARROWS:
             out.append(RawToken(surface, "into"))  # "-> tray": where the things go
             continue
-        if surface[0] in _DASHES:
+        if surface[0] in DASHES:
             out.append(RawToken(surface, ","))  # a pause, like a comma
             continue
         out.extend(_split_word(surface, contractions, suffixes))
