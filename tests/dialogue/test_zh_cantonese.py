@@ -1,0 +1,99 @@
+"""Putonghua typed with Cantonese words (issue 9): the register of Guangdong and Hong Kong,
+read as the standard words it stands for (zh.json ``regional``, discourse.json's exclusions,
+concepts.json's names), never dropped:
+
+- demonstratives and places: 呢个 / 呢啲 (this, these), 入面 (inside), 上高 (on top),
+  左手边 / 右手边, a container's 度 (篮度 'in the basket');
+- aspect and particles: 晒 (all) after the verb, 放埋 (put away), 咗 (了), 除咗 (except);
+- verbs and answers: 攞 (take), 得 / 得啦 / 啱 (OK, right), 冇呀 (no);
+- Cantonese names: 蕉 (banana), 薯仔 (potato), 波 (ball), a bare 杯 (cup, no longer a measure
+  word only);
+- exclusion said in the register (除咗大嘅, 除咗红色嘅) leaves out what it names.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: a fruit stall: a big and a small red apple and a green apple, three oranges, a banana, a
+#: potato, a ball, a white cup; a lemon in a white bowl; a basket on the left (large y) and one on the
+#: right, a tray at the back.
+_STALL = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="apple" color="red" shape="sphere" x="0.40" y="0.15" z="0.67" size="0.09"/>
+  <object id="2" name="apple" color="red" shape="sphere" x="0.40" y="0.05" z="0.66" size="0.06"/>
+  <object id="3" name="apple" color="green" shape="sphere" x="0.40" y="-0.05" z="0.66" size="0.06"/>
+  <object id="4" name="orange" color="orange" shape="sphere" x="0.50" y="0.15" z="0.66" size="0.07"/>
+  <object id="5" name="orange" color="orange" shape="sphere" x="0.50" y="0.05" z="0.66" size="0.07"/>
+  <object id="6" name="orange" color="orange" shape="sphere" x="0.50" y="-0.05" z="0.66" size="0.07"/>
+  <object id="7" name="banana" color="yellow" shape="box" x="0.35" y="-0.15" z="0.66" size="0.12"/>
+  <object id="8" name="potato" color="brown" shape="sphere" x="0.55" y="-0.15" z="0.66" size="0.06"/>
+  <object id="9" name="ball" color="blue" shape="sphere" x="0.30" y="0.00" z="0.66" size="0.06"/>
+  <object id="10" name="lemon" color="yellow" shape="sphere" x="0.60" y="0.00" z="0.67" size="0.05"/>
+  <object id="11" name="cup" color="white" shape="cylinder" x="0.70" y="0.20" z="0.67" size="0.08"/>
+  <object id="20" name="bowl" color="white" shape="cylinder" x="0.60" y="0.00" z="0.65" size="0.14"/>
+  <object id="21" name="basket" color="brown" shape="box" x="0.45" y="0.45" z="0.65" size="0.22"/>
+  <object id="22" name="basket" color="brown" shape="box" x="0.45" y="-0.45" z="0.65" size="0.22"/>
+  <object id="23" name="tray" color="white" shape="box" x="0.75" y="0.00" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+LEFT, RIGHT, TRAY = 21, 22, 23
+
+
+@pytest.fixture(scope="module")
+def stall() -> SemanticMap:
+    return parse_map(_STALL)
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("攞晒啲橙放埋入左手边嘅篮度", {4, 5, 6}, LEFT),
+        ("除咗大嘅苹果，其他苹果放入右手边嘅篮", {2, 3}, RIGHT),
+        ("啲苹果全部放入右手边嘅篮，除咗红色嘅", {3}, RIGHT),
+        ("将个薯仔摆喺托盘上高", {8}, TRAY),
+        ("唔该将只蕉放入右手边个篮入面", {7}, RIGHT),
+        ("攞个波放喺托盘度先", {9}, TRAY),
+    ],
+)
+def test_a_cantonese_request_is_read(
+    session_zh: SessionFactory, stall: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=stall)
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+def test_inside_a_container_is_asked_with_rumian(
+    session_zh: SessionFactory, stall: SemanticMap
+) -> None:
+    (reply,) = talk(session_zh, "碗入面有咩？", scene=stall)
+    assert reply.act == "inform", reply.text
+    assert "柠檬" in reply.text and "平台上" not in reply.text, reply.text
+
+
+def test_a_bare_cup_is_a_cup(session_zh: SessionFactory, stall: SemanticMap) -> None:
+    (reply,) = talk(session_zh, "嗰个杯係咩色嘅？", scene=stall)
+    assert "白" in reply.text, reply.text
+
+
+def test_this_basket_asks_which(session_zh: SessionFactory, stall: SemanticMap) -> None:
+    (reply,) = talk(session_zh, "呢个篮入面有咩？", scene=stall)
+    assert "左边" in reply.text and "右边" in reply.text, reply.text
+
+
+@pytest.mark.parametrize("answer", ["得", "得啦", "得嘞", "啱"])
+def test_ok_in_cantonese_confirms(
+    session_zh: SessionFactory, stall: SemanticMap, answer: str
+) -> None:
+    asked, done = talk(session_zh, "拎个苹果放入托盘", answer, scene=stall)
+    assert asked.act == "confirm", asked.text
+    assert done.act != "confirm" and "还需要" not in done.text, done.text
+
+
+def test_mou_answers_no(session_zh: SessionFactory, stall: SemanticMap) -> None:
+    asked, answered = talk(session_zh, "拎个苹果放入托盘", "冇呀", scene=stall)
+    assert asked.act == "confirm", asked.text
+    assert "还需要" not in answered.text and not answered.intentions, answered.text
