@@ -336,16 +336,14 @@ class Renderer:
             )
         if o.key in ("mm_many", "ask_which_or_qty"):
             # which one(s)? - or, of a kind said with no number, which one or how many?
+            # (柚子和椰子: 个 counts things of several kinds)
+            measure = self.measure(d.obj if len({t.name for t in o.fitting}) == 1 else None)
             return say(
                 o.key,
                 be=self.be_list(o.fitting),
                 available=self.things(o.fitting),
-                one=self.w.which(d.qty == 1 or o.key != "mm_many"),
-                more=say(
-                    "more_both" if len(o.fitting) == 2 else "more_count",
-                    # (柚子和椰子: 个 counts things of several kinds)
-                    measure=self.measure(d.obj if len({t.name for t in o.fitting}) == 1 else None),
-                ),
+                one=self.w.which(d.qty == 1 or o.key != "mm_many", measure),
+                more=say("more_both" if len(o.fitting) == 2 else "more_count", measure=measure),
             )
         if o.key == "mm_location":
             spec = ObjectSpec(d.obj.name, word=d.obj.word, color=d.obj.color, size=d.obj.size)
@@ -355,10 +353,16 @@ class Renderer:
                 return say(
                     "mm_location_tie",
                     object=self.spec_phrase(spec, 0),
+                    measure=self.measure(spec),
                     location=loc,
                     choices=self.w.choices(self.choices(tied_choices(o.fitting, d.obj), belief)),
                 )
-            return say("mm_location", object=self.spec_phrase(spec, 0), location=loc)
+            return say(
+                "mm_location",
+                object=self.spec_phrase(spec, 0),
+                location=loc,
+                measure=self.measure(spec),
+            )
         if o.key == "mm_dest_attr":
             wanted = ObjectSpec(
                 name=d.dest.name, word=d.dest.word, color=d.dest.color, size=d.dest.size
@@ -545,6 +549,7 @@ class Renderer:
             "mm_landmark_none",
             landmark=self.landmark(missing, lm.relation == "between" and lm.second is None),
             object=self.spec_phrase(replace(o.desire.obj, near=None), 0),
+            measure=self.measure(o.desire.obj),
         )
 
     @staticmethod

@@ -14,7 +14,8 @@ from typing import Literal, Protocol
 
 from sortbot import data_dir
 from sortbot.dialogue.errors import DialogueError
-from sortbot.language.lexicon import Lexicon
+from sortbot.language.lexicon import NOUN_SUFFIXES, Lexicon
+from sortbot.language.text import is_han
 
 EN_NUMBERS = [
     "zero",
@@ -148,8 +149,8 @@ class Wording(Protocol):
         """``text`` as the start of a sentence."""
         ...
 
-    def which(self, single: bool) -> str:
-        """The pronoun of "which one(s)" for one thing or several."""
+    def which(self, single: bool, measure: str) -> str:
+        """The pronoun of "which one(s)" for one thing or several (counted by ``measure``)."""
         ...
 
     def measure(self, p: Phrase) -> str:
@@ -186,7 +187,7 @@ class EnglishWording:
     def capital(self, text: str) -> str:
         return text[:1].upper() + text[1:]
 
-    def which(self, single: bool) -> str:
+    def which(self, single: bool, measure: str) -> str:
         return "one" if single else "ones"
 
     def measure(self, p: Phrase) -> str:
@@ -266,6 +267,16 @@ class EnglishWording:
 
 
 _ZH_THING = "东西"  # a thing of no named kind
+
+
+def _heads(noun: str) -> list[str]:
+    """The heads of a Chinese compound noun, longest first: its proper endings, the nominal
+    suffix 子/儿 set aside (化妆棉: 妆棉, 棉; 夹子: 夹)."""
+    stem = noun[:-1] if len(noun) > 1 and noun[-1] in NOUN_SUFFIXES["zh"] else noun
+    start = 0 if stem != noun else 1
+    return [stem[i:] for i in range(start, len(stem)) if is_han(stem[i:])]
+
+
 _ZH_SIDES = {"left": "左", "right": "右", "middle": "中间", "front": "前", "back": "后"}
 
 
@@ -287,14 +298,23 @@ class ChineseWording:
         return p.noun or (self.lexicon.word("names", p.name, "zh") if p.name else _ZH_THING)
 
     def measure_of(self, noun: str) -> str:
-        """The measure word counting one ``noun``: CC-CEDICT's that fits (一根香蕉, 一把剪刀),
-        else 个."""
+        """The measure word counting one ``noun``: the lexicon's (一片化妆棉, 一张麻将), else
+        CC-CEDICT's that fits (一根香蕉, 一把剪刀), else its head's, the last morphemes of a
+        compound CEDICT lacks (麻绳: 绳 -> 一根; 丝带: 带 -> 一条; 药瓶: 瓶 is a container,
+        counted with 个), else 个."""
         found = self._measures.get(noun)
         if found is None:
-            bridge = self.lexicon.bridge
-            found = (bridge.classifier(noun, self._counting) if bridge else None) or "个"
+            found = self._measure_of(noun) or next(
+                (m for head in _heads(noun) if (m := self._measure_of(head))), "个"
+            )
             self._measures[noun] = found
         return found
+
+    def _measure_of(self, noun: str) -> str | None:
+        bridge = self.lexicon.bridge
+        return self.lexicon.measure(noun, "zh") or (
+            bridge.classifier(noun, self._counting) if bridge else None
+        )
 
     def be(self, count: int) -> str:
         return ""  # no copula agreement in Chinese
@@ -318,8 +338,8 @@ class ChineseWording:
     def capital(self, text: str) -> str:
         return text
 
-    def which(self, single: bool) -> str:
-        return "个" if single else "些"
+    def which(self, single: bool, measure: str) -> str:
+        return (measure or "个") if single else "些"  # 哪根, 哪些
 
     def number(self, n: int) -> str:
         if n == 2:

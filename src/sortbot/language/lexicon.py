@@ -8,7 +8,7 @@ does not know are worded through CC-CEDICT (:mod:`sortbot.language.bridge`), whi
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -33,6 +33,9 @@ class Concept:
     #: colours only: words of the concept that name a shade of their own ("teal", "scarlet"):
     #: two things a scene gives two of them stay apart (see ``reasoning.belief``)
     shades: frozenset[str] = frozenset()
+    #: names only: the measure word a reply counts one with, per language, where the
+    #: dictionary's is not the one for a thing on a table (化妆棉: 片; 麻将, a tile: 张, not 副)
+    measures: Mapping[str, str] = field(default_factory=dict)
 
     def word(self, lang: str) -> str:
         """The word replies use for this concept in ``lang`` (falls back to the key)."""
@@ -130,6 +133,14 @@ class Lexicon:
             w in c.shades for c in self.lookup(w, "zh", "colors")
         )
 
+    def measure(self, noun: str, lang: str) -> str | None:
+        """The measure word the lexicon gives a name ``noun`` of ``lang`` (None: it gives
+        none)."""
+        for concept in self.lookup(noun, lang, "names"):
+            if lang in concept.measures:
+                return concept.measures[lang]
+        return None
+
     def concept(self, kind: str, key: str) -> Concept | None:
         return self._concepts.get((kind, key))
 
@@ -182,10 +193,18 @@ def _concept(kind: str, key: str, entry: Any, source: str) -> Concept:
     shades = entry.get("shades", [])
     if not isinstance(shades, list) or not all(isinstance(w, str) for w in shades):
         raise LanguageError(f"{source}: {kind}.{key}.shades must be a list of words")
+    measures = entry.get("measure", {})
+    if not isinstance(measures, Mapping) or not all(
+        isinstance(m, str) and len(m) == 1 and lang in words for lang, m in measures.items()
+    ):
+        raise LanguageError(
+            f"{source}: {kind}.{key}.measure must map a language to one measure word"
+        )
     return Concept(
         key=key,
         kind=kind,
         words=words,
         members=frozenset(members),
         shades=frozenset(w.lower() for w in shades),
+        measures=dict(measures),
     )
