@@ -31,6 +31,9 @@ def add_parser(subparsers: Any) -> None:
         "--views", type=non_negative_int, default=6, help="azimuths per object (default 6)"
     )
     b.add_argument("--only", default=None, help="comma-separated class names to (re)build")
+    b.add_argument(
+        "--missing", action="store_true", help="build only the models the database lacks"
+    )
     a = sub.add_parser("add", help="add a model from a point cloud of one object")
     a.add_argument("name", help="the object's name (label), e.g. mug")
     a.add_argument("file", type=Path, help="PCD file of the object (camera frame)")
@@ -62,6 +65,8 @@ def _build(args: argparse.Namespace) -> int:
         build_model,
         database_bytes,
         default_models_dir,
+        indexed,
+        model_stem,
         save_models,
     )
 
@@ -77,6 +82,13 @@ def _build(args: argparse.Namespace) -> int:
         if not specs:
             raise CommandFailed(f"no simulated class among {sorted(wanted)}")
     folder = args.models or default_models_dir()
+    if args.missing:  # a spec's model file is named as build_model names it
+        have = indexed(folder)
+        specs = [
+            s
+            for s in specs
+            if f"{model_stem(f'{s.label}-{round(s.size * 1000)}mm')}.npz" not in have
+        ]
     for spec in tqdm(specs, desc="models", unit="model"):
         seen = list(sim_views(spec, azimuths=args.views))
         view_rests = [0] * len(seen)
@@ -96,7 +108,7 @@ def _build(args: argparse.Namespace) -> int:
             rests=[(r.rotation, r.height * spec.size) for r in rests],
             view_rests=view_rests,
         )
-        save_models([model], folder)
+        save_models([replace(model, usual=spec.usual)], folder)
     print(f"{len(specs)} models in {folder} ({database_bytes(folder) / 1e6:.1f} MB)")
     return 0
 

@@ -91,12 +91,25 @@ class ObjectModel:
     #: models are built at its size bands, but a tomato between them is a tomato all the
     #: same; (0, 0): this model's own ``sizes``.
     class_range: tuple[float, float] = (0.0, 0.0)
+    #: Whether its band is one of the sizes its class usually comes in (the bands random
+    #: scenes draw from), or one beyond them that it is supported at too (a 6.5 cm cup).
+    usual: bool = True
+    #: The sizes its class usually comes in, its usual models' bands together (m; none: as
+    #: ``class_sizes``): a size beyond them is believed when no other class explains the
+    #: cluster as well at a size it usually comes in (verify.unusual).
+    usual_bands: tuple[tuple[float, float], ...] = ()
 
     @property
     def sizes(self) -> tuple[float, float]:
         """The size band an instance may have (nominal +-15% when none was given)."""
         lo, hi = self.size_range
         return (lo, hi) if hi > 0 else (0.85 * self.size, 1.15 * self.size)
+
+    @property
+    def usual_sizes(self) -> tuple[tuple[float, float], ...]:
+        """The sizes an instance of its class usually has (``usual_bands``), or
+        ``class_sizes``."""
+        return self.usual_bands or (self.class_sizes,)
 
     @property
     def class_sizes(self) -> tuple[float, float]:
@@ -118,9 +131,7 @@ class ObjectModel:
 
     @property
     def stem(self) -> str:
-        base = self.name or f"{self.label}-{round(self.size * 1000)}mm"
-        # Letters of any script stay (苹果 and 梨 are two files, not one "_"); the rest is "_".
-        return re.sub(r"[^\w.-]+", "_", unicodedata.normalize("NFC", base)).lstrip(".") or "_"
+        return model_stem(self.name or f"{self.label}-{round(self.size * 1000)}mm")
 
     @functools.cached_property
     def descriptors32(self) -> npt.NDArray[np.float32]:
@@ -193,6 +204,16 @@ class ObjectModel:
         n = rgb_to_lab(np.array(self.rgb, dtype=np.uint8)).astype(np.float64)
         out: npt.NDArray[np.float64] = n * np.array([100.0, 120.0, 120.0])
         return out
+
+
+def model_stem(name: str) -> str:
+    """The file stem of a model named ``name`` (a simulated one's: label-size in mm).
+
+    >>> model_stem("苹果 big-90mm")
+    '苹果_big-90mm'
+    """
+    # Letters of any script stay (苹果 and 梨 are two files, not one "_"); the rest is "_".
+    return re.sub(r"[^\w.-]+", "_", unicodedata.normalize("NFC", name)).lstrip(".") or "_"
 
 
 #: A table in an object's frame: its unit normal and the origin's height above it (m).
@@ -406,6 +427,7 @@ def save_models(models: Sequence[ObjectModel], folder: str | os.PathLike[str]) -
             "size_range": [round(v, 4) for v in m.size_range],
             "rgb": [list(c) for c in m.rgb],
             "height": round(m.height, 4),
+            "usual": m.usual,
             "rests": [
                 {
                     "rotation": [round(float(v), 6) for v in r.rotation.ravel()],
@@ -420,6 +442,14 @@ def save_models(models: Sequence[ObjectModel], folder: str | os.PathLike[str]) -
     tmp.write_text(json.dumps(index, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
     os.replace(tmp, root / INDEX)
     return root
+
+
+def indexed(folder: str | os.PathLike[str]) -> set[str]:
+    """The model files a database folder's index lists (none: no database there yet)."""
+    root = Path(folder)
+    if not (root / INDEX).exists():
+        return set()
+    return {str(e.get("file")) for e in _read_index(root)["models"] if isinstance(e, dict)}
 
 
 def _read_index(root: Path) -> dict[str, Any]:
@@ -448,6 +478,7 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
     out = []
     files = []
     ranges = class_ranges(index["models"])
+    usual = usual_bands(index["models"])
     entry: Any
     for entry in index["models"]:
         e: dict[str, Any] = entry
@@ -482,6 +513,8 @@ def load_models(folder: str | os.PathLike[str] | None = None) -> tuple[ObjectMod
                 height=float(e.get("height", 0.0)),
                 rests=tuple(_model_rest(r) for r in e.get("rests", [])),
                 class_range=ranges.get(str(e["label"]), (0.0, 0.0)),
+                usual=_usual(e),
+                usual_bands=usual.get(str(e["label"]), ()),
             )
         except KeyError as err:
             raise PerceptionError(f"{root}: model entry or file lacks {err}") from None
@@ -521,6 +554,43 @@ def class_ranges(entries: Any) -> dict[str, tuple[float, float]]:
         a, b = out.get(label, (lo, hi))
         out[label] = (min(a, lo), max(b, hi))
     return out
+
+
+def usual_bands(entries: Any) -> dict[str, tuple[tuple[float, float], ...]]:
+    """Each label's usual sizes over the index ``entries`` (``class_ranges``' entries, of
+    those not marked unusual): their bands, a gap between two no wider than ``bands.MAX_GAP``
+    (one that got no band of its own) joined into one.
+
+    >>> usual_bands([{"label": "ball", "size": 0.06, "size_range": [0.055, 0.065]},
+    ...     {"label": "ball", "size": 0.1, "size_range": [0.095, 0.105]},
+    ...     {"label": "ball", "size": 0.08, "size_range": [0.065, 0.095], "usual": False},
+    ...     {"label": "apple", "size": 0.064, "size_range": [0.06, 0.068]},
+    ...     {"label": "apple", "size": 0.09, "size_range": [0.085, 0.095]}])
+    {'ball': ((0.055, 0.065), (0.095, 0.105)), 'apple': ((0.06, 0.095),)}
+    """
+    from sortbot.perception.bands import MAX_GAP
+
+    bands: dict[str, list[tuple[float, float]]] = {}
+    for e in entries if isinstance(entries, list) else []:
+        if not _usual(e):
+            continue
+        for label, band in class_ranges([e]).items():
+            bands.setdefault(label, []).append(band)
+    out = {}
+    for label, found in bands.items():
+        joined: list[tuple[float, float]] = []
+        for lo, hi in sorted(found):
+            if joined and lo <= MAX_GAP * joined[-1][1]:
+                joined[-1] = (joined[-1][0], max(hi, joined[-1][1]))
+            else:
+                joined.append((lo, hi))
+        out[label] = tuple(joined)
+    return out
+
+
+def _usual(entry: Any) -> bool:
+    """Whether an index entry's band is a usual size of its class (unsaid: it is)."""
+    return not isinstance(entry, dict) or entry.get("usual", True) is not False
 
 
 #: A database smaller than this (a test's, a few scans) loads fast enough uncached.

@@ -22,12 +22,14 @@ from sortbot.perception.pose import Pose, best_start, ransac_pose, scaled_icp
 from sortbot.perception.records import Candidate, Detection, Verified
 from sortbot.perception.verify import (
     Hypothesis,
+    VerifyParams,
     accept,
     color_match,
     lab,
     plausible,
     score,
     size_outside,
+    unusual,
 )
 
 
@@ -111,12 +113,13 @@ def recognise(
                     h,
                     c.extent,
                     c.color_name,
+                    unusual(h, size, cfg.verify),
                 )
             )
     clock.lap("pose")
     if not kept:
         return rejected
-    best = min(kept, key=lambda k: k.score)
+    best = _chosen(kept)
     h, ext = best.hypothesis, best.extent
     refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
     if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
@@ -154,6 +157,19 @@ def recognise(
     return replace(det, keypoints=rejected.keypoints)
 
 
+def _chosen(kept: Sequence[Verified]) -> Verified:
+    """Of verified hypotheses, each class's best by score (a class's sizes are alike to it),
+    then of those the one whose score with its size's ``unusual``ness is lowest: a size
+    beyond those its class usually comes in is believed when no other class explains the
+    cluster as closely at a size it comes in. The first of equals."""
+    best: dict[str, Verified] = {}
+    for k in kept:
+        label = k.hypothesis.model.label
+        if label not in best or k.score < best[label].score:
+            best[label] = k
+    return min(best.values(), key=lambda k: k.score + k.unusual)
+
+
 def _candidates(
     feats: Features,
     box: Extent,
@@ -177,15 +193,57 @@ def _candidates(
             # a model's eq. 7 statistics are computed the first time a cluster may be it
             ranked.append(Candidate(set_distance(scene_stats, m.stats()), m, ext, de, cname))
     ranked.sort(key=lambda c: c.distance)
-    return ranked
+    return _bands_posed(ranked, partial, vp)
+
+
+def _bands_posed(
+    ranked: Sequence[Candidate], partial: Callable[[], bool], vp: VerifyParams
+) -> list[Candidate]:
+    """Of each class's candidate models (its size bands: models.py), the ``vp.bands_posed``
+    whose bands lie nearest the measured size, in eq. 6's order: a class modelled at five
+    sizes does not fill the models posed per cluster. Of a cluster seen only in part
+    (``partial``) the size in view is a lower bound: every band reaching up to it (within
+    ``vp.lower_bound_slack``; else the largest) may be it, never a smaller one its visible
+    part would fit (a big banana in a basket as a small one)."""
+    by_label: dict[str, list[Candidate]] = {}
+    for c in ranked:
+        by_label.setdefault(c.model.label, []).append(c)
+    if all(len(cs) <= 1 for cs in by_label.values()):
+        return list(ranked)
+    keep: set[int] = set()
+    for cs in by_label.values():
+        if len(cs) > 1 and partial():  # every band it may be, none it cannot
+            largest = max(cs, key=lambda c: c.model.sizes[1])
+            keep.update(id(c) for c in cs if _reaches(c, vp.lower_bound_slack))
+            keep.add(id(largest))
+            continue
+        near = sorted(cs, key=lambda c: _off_band(c.model, c.extent.size * c.model.size_scale))
+        keep.update(id(c) for c in near[: vp.bands_posed])
+    return [c for c in ranked if id(c) in keep]
+
+
+def _off_band(m: ObjectModel, size: float) -> float:
+    """How far (relative) a size lies outside the model's own band (0: inside it)."""
+    lo, hi = m.sizes
+    return max(0.0, lo - size, size - hi) / size
+
+
+def _reaches(c: Candidate, slack: float) -> bool:
+    """Whether the candidate's band reaches up to the cluster's measured size."""
+    return c.extent.size * c.model.size_scale <= c.model.sizes[1] * (1.0 + slack)
 
 
 def _shortlist(ranked: Sequence[Candidate], ctx: Context, cut: bool = False) -> list[Candidate]:
     """eq. 6 shortlists the models; of those, the ones whose colour and size are near the
     best's are posed (verification then picks the one that explains the cluster best), in
-    the order of colour and size, or, of an object the image border ``cut``s, in eq. 6's."""
+    the order of colour and size, or, of an object the image border ``cut``s, in eq. 6's.
+    A model at a size its class usually comes in (``ObjectModel.usual``) is shortlisted
+    against the nearest such model: one at a size beyond them nearer still (a 4.3 cm apple
+    nearer the top of a pear than the pear) does not push it out."""
     vp = ctx.config.verify
-    short = [c for c in ranked if c.distance <= vp.shortlist * ranked[0].distance]
+    usual = [c.distance for c in ranked if c.model.usual]
+    near = {True: min(usual, default=ranked[0].distance), False: ranked[0].distance}
+    short = [c for c in ranked if c.distance <= vp.shortlist * near[c.model.usual]]
     w_color, w_size, _ = vp.weights
 
     def cheap(c: Candidate) -> float:

@@ -52,3 +52,4 @@ class Verified:
     hypothesis: Hypothesis
     extent: Extent
     color_name: str
+    unusual: float = 0.0  # verify.unusual: what its size adds against another class's

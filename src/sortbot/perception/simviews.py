@@ -34,21 +34,31 @@ class ModelSpec:
     colors: tuple[str, ...]
     size_range: tuple[float, float]
     rgb: tuple[tuple[int, int, int], ...]
+    usual: bool = True  # one of the class's own bands (the rest: sizes beyond them)
 
 
 def model_specs() -> list[ModelSpec]:
-    """One model per simulated class and size band (the band's middle size)."""
+    """One model per simulated class and size band (the band's middle size): its own bands
+    and the bands over the rest of the sizes it is supported at (:mod:`.bands`)."""
+    from sortbot.perception.bands import class_bands
     from sortbot.workcell.objects import OBJECT_CLASSES
 
     out = []
     for cls in OBJECT_CLASSES.values():
-        for lo, hi in cls.sizes.values():
+        others = [
+            (c.colors, c.sizes.values())
+            for c in OBJECT_CLASSES.values()
+            if c is not cls and c.container is not None
+        ]
+        containers = others if cls.container is not None else []
+        rgb = tuple(
+            (round(255 * c[0]), round(255 * c[1]), round(255 * c[2])) for c in cls.colors.values()
+        )
+        for (lo, hi), own in class_bands(cls.sizes, cls.supported, cls.colors, containers):
+            lo, hi = round(lo, 4), round(hi, 4)
             mid = round((lo + hi) / 2, 4)
-            rgb = tuple(
-                (round(255 * c[0]), round(255 * c[1]), round(255 * c[2]))
-                for c in cls.colors.values()
-            )
-            out.append(ModelSpec(cls.name, cls.shape, mid, tuple(cls.colors), (lo, hi), rgb))
+            spec = ModelSpec(cls.name, cls.shape, mid, tuple(cls.colors), (lo, hi), rgb, own)
+            out.append(spec)
     return out
 
 

@@ -34,6 +34,12 @@ class VerifyParams:
     w_height: float = 0.5
     gate: float = 3.0
     w_cheap_size: float = 0.3  # weight of the measured size before posing (partly hidden!)  # models whose colour-and-size score is this much worse are not posed
+    #: Of each class's models that fit colour and size, this many are posed: those whose size
+    #: bands lie nearest the cluster's measured size (recognise._bands_posed).
+    bands_posed: int = 2
+    #: Of a cluster seen only in part, the measured size is a lower bound: a model whose band
+    #: ends more than this (relative) below it is not posed.
+    lower_bound_slack: float = 0.05
     min_fitness: float = 0.85  # fraction of cluster points near the posed model
     max_rmse: float = 0.003  # m, for objects described at the base resolution (2x for big ones)
     check_color: bool = True
@@ -127,6 +133,15 @@ def score(
         off = max(0.0, height - expect) if cut else abs(height - expect)
         out += params.w_height * 100.0 * off / expect
     return out
+
+
+def unusual(h: Hypothesis, size: float, params: VerifyParams) -> float:
+    """What an instance of ``size`` adds to ``score`` against another class's: how far (in
+    the score's size units) it lies outside the sizes its class usually comes in
+    (``ObjectModel.usual_sizes``): a 4 cm ball is believed when no class that comes in 4 cm
+    explains the cluster as closely (a cube in a basket)."""
+    off = min(max(0.0, lo - size, size - hi) for lo, hi in h.model.usual_sizes)
+    return params.weights[1] * 100.0 * off / size
 
 
 def accept(h: Hypothesis, params: VerifyParams, large: float = 0.22) -> bool:
