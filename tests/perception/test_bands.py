@@ -3,27 +3,25 @@
 from __future__ import annotations
 
 import itertools
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from sortbot.perception.bands import MAX_GAP, MAX_RATIO, class_bands
+from sortbot.perception.config import PerceptionConfig
 from sortbot.perception.geometry import Extent
 from sortbot.perception.models import ObjectModel
-from sortbot.perception.recognise import _bands_posed
-from sortbot.perception.records import Candidate
+from sortbot.perception.recognise import _bands_posed, _chosen, _shortlist
+from sortbot.perception.records import Candidate, Verified
 from sortbot.perception.shot import DESCRIPTOR_LEN
-from sortbot.perception.verify import VerifyParams
+from sortbot.perception.simviews import model_specs
+from sortbot.perception.verify import Hypothesis, VerifyParams, unusual
 from sortbot.workcell.objects import OBJECT_CLASSES
 
 
 def _bands(cls):
-    containers = [
-        (c.colors, c.sizes.values())
-        for c in OBJECT_CLASSES.values()
-        if c is not cls and c.container is not None
-    ]
-    return class_bands(cls.sizes, cls.supported, cls.colors, containers if cls.container else [])
+    return class_bands(cls.sizes, cls.supported)
 
 
 @pytest.mark.parametrize("name", sorted(c.name for c in OBJECT_CLASSES.values() if not c.container))
@@ -44,20 +42,18 @@ def test_a_wide_gap_between_bands_gets_a_band():
     assert (0.065, 0.095) in bands
 
 
-def test_container_bands_keep_out_of_a_same_coloured_containers_bands():
-    containers = [c for c in OBJECT_CLASSES.values() if c.container]
-    for cls in containers:
-        extra = [b for b, own in _bands(cls) if not own]
-        assert extra, cls.name
-        for other in containers:
-            if other is cls or not set(cls.colors) & set(other.colors):
-                continue
-            for a, b in extra:
-                for lo, hi in other.sizes.values():
-                    assert b <= lo + 1e-9 or a >= hi - 1e-9, (cls.name, other.name, (a, b))
+def test_containers_are_modelled_at_their_own_bands():
+    for cls in OBJECT_CLASSES.values():
+        specs = [(s.size_range, s.usual) for s in model_specs() if s.label == cls.name]
+        if cls.container is not None:
+            assert sorted(specs) == [(b, True) for b in sorted(cls.sizes.values())]
+        else:
+            assert sorted(specs) == [
+                ((round(a, 4), round(b, 4)), own) for (a, b), own in _bands(cls)
+            ]
 
 
-def _model(label, lo, hi):
+def _model(label, lo, hi, usual=True, bands=(), whole=(0.0, 0.0)):
     return ObjectModel(
         label,
         "sphere",
@@ -68,6 +64,9 @@ def _model(label, lo, hi):
         np.zeros((1, 9), dtype=np.float32),
         np.zeros((1, 3)),
         size_range=(lo, hi),
+        usual=usual,
+        usual_bands=bands,
+        class_range=whole,
     )
 
 
@@ -105,3 +104,40 @@ def test_a_partly_seen_cluster_poses_no_band_below_its_size_in_view():
 def test_a_part_larger_than_every_band_poses_the_largest():
     out = _bands_posed(_ranked(0.2, APPLE), lambda: True, VerifyParams())
     assert _sizes(out) == [("apple", (0.085, 0.095))]
+
+
+def _verified(model, score, size):
+    h = Hypothesis((0,), model, None, 1.0, 1.0, 0.001, size / model.size)
+    ext = Extent((0.0, 0.0, 0.0), size, size, size, size)
+    return Verified(score, h, ext, "red", unusual(h, size, VerifyParams()))
+
+
+CUBE = _model("cube", 0.04, 0.045, bands=((0.04, 0.06),))
+BALL = _model("ball", 0.039, 0.055, usual=False, bands=((0.055, 0.065), (0.095, 0.105)))
+SMALL_BALL = _model("ball", 0.055, 0.065, bands=BALL.usual_bands)
+
+
+def test_a_size_its_class_seldom_comes_in_yields_to_another_class_at_a_usual_one():
+    # a 4.4 cm cube in a basket: a 4 cm ball fits its visible part a little closer
+    cube, ball = _verified(CUBE, 12.0, 0.044), _verified(BALL, 10.0, 0.040)
+    assert _chosen([ball, cube]) is cube
+    # ... but of one class the closer fit is kept, whatever its size
+    small = _verified(SMALL_BALL, 11.0, 0.056)
+    assert _chosen([small, ball]) is ball
+    # ... and a size beyond the usual is believed when it explains the cluster far better
+    assert _chosen([_verified(CUBE, 60.0, 0.044), ball]) is ball
+
+
+def test_usual_models_are_shortlisted_against_the_nearest_usual_one():
+    # the top of a pear the lemon before it hides: a 4.3 cm apple's descriptors are nearer
+    apple = _model("apple", 0.043, 0.06, usual=False, whole=(0.043, 0.133))
+    pear = _model("pear", 0.1, 0.11, whole=(0.057, 0.154))
+    ranked = [Candidate(5.0, apple, EXT, 0.0, "yellow"), Candidate(7.8, pear, EXT, 0.0, "yellow")]
+    ctx = SimpleNamespace(config=PerceptionConfig())
+    assert [c.model.label for c in _shortlist(ranked, ctx)] == ["apple", "pear"]
+    usual = _model("apple", 0.06, 0.068, whole=(0.043, 0.133))
+    wider = [Candidate(5.0, usual, EXT, 0.0, "yellow"), ranked[1]]
+    assert [c.model.label for c in _shortlist(wider, ctx)] == ["apple"]
+
+
+EXT = Extent((0.0, 0.0, 0.0), 0.06, 0.06, 0.06, 0.06)

@@ -1,19 +1,19 @@
 """The size bands a class is modelled at: its own bands (the sizes random scenes draw from)
 and, over the rest of the sizes it is supported at (``ObjectClass.supported``), bands below,
 above and across a wide gap between them, each narrow enough that its model, built at the
-band's middle, is within ~17 % of either end (issue 15: a 6.5 cm cup, a 0.15 m ball).
+band's middle, is within ~19 % of either end (issue 15: a 6.5 cm cup, a 0.15 m ball).
 
-A container's extra bands leave out the bands of another container class of one of its
-colours: only the height of its walls tells a black basket from a black bin, and a bin model
-reaching into the basket's sizes took a 0.313 m basket for a bin (docs/perception.md,
-Session 11).
+Containers are modelled at their own bands only (``simviews.model_specs``): bands beyond them,
+kept out of another same-coloured container's, took two containers holding things on the
+outside scenes for the band below (a 0.28 m brown box as 0.222; docs/perception.md, Session
+12).
 """
 
 from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 Band = tuple[float, float]
 
@@ -23,8 +23,6 @@ MAX_RATIO = 1.47
 #: A gap between two of a class's bands wider than this (ratio) gets a band of its own: a
 #: ball's 0.065-0.095 (an apple's 0.068-0.085 is near enough to either band).
 MAX_GAP = 1.25
-#: Pieces of a band narrower than this (m) are not modelled: the bands beside them cover them.
-MIN_WIDTH = 0.005
 
 
 def split(lo: float, hi: float) -> list[Band]:
@@ -45,58 +43,28 @@ def split(lo: float, hi: float) -> list[Band]:
     return [(ends[k], ends[k + 1]) for k in range(n)]
 
 
-def without(band: Band, taken: Iterable[Band]) -> list[Band]:
-    """The parts of ``band`` outside every band of ``taken`` (none narrower than MIN_WIDTH).
-
-    >>> without((0.30, 0.42), [(0.26, 0.28), (0.30, 0.32)])
-    [(0.32, 0.42)]
-    >>> without((0.22, 0.26), [(0.24, 0.26)])
-    [(0.22, 0.24)]
-    """
-    parts = [band]
-    for a, b in taken:
-        parts = [p for lo, hi in parts for p in ((lo, min(hi, a)), (max(lo, b), hi))]
-        parts = [(lo, hi) for lo, hi in parts if hi - lo > 1e-9]
-    return [(lo, hi) for lo, hi in parts if hi - lo >= MIN_WIDTH]
-
-
-def extra_bands(own: Sequence[Band], supported: Band, taken: Iterable[Band] = ()) -> list[Band]:
+def extra_bands(own: Sequence[Band], supported: Band) -> list[Band]:
     """The bands a class is modelled at besides its ``own``: from the lowest ``supported`` size
     up to them, from them up to the highest, and across each gap between them wider than
-    ``MAX_GAP``; none inside a band of ``taken`` (another class it cannot be told from by
-    colour and size: a container's).
+    ``MAX_GAP``, each ``split`` as narrow as ``MAX_RATIO``.
 
     >>> extra_bands([(0.060, 0.068), (0.085, 0.095)], (0.043, 0.133))
     [(0.043, 0.06), (0.095, 0.133)]
     >>> extra_bands([(0.055, 0.065), (0.095, 0.105)], (0.039, 0.147))
     [(0.039, 0.055), (0.065, 0.095), (0.105, 0.147)]
-    >>> extra_bands([(0.24, 0.26), (0.28, 0.30)], (0.22, 0.42), [(0.26, 0.28), (0.30, 0.32)])
-    [(0.22, 0.24), (0.32, 0.42)]
+    >>> extra_bands([(0.15, 0.165), (0.185, 0.2)], (0.107, 0.2))
+    [(0.107, 0.15)]
     """
     bands = sorted(own)
     low, high = supported
     spans = [(low, bands[0][0])]
     spans += [(a[1], b[0]) for a, b in itertools.pairwise(bands) if b[0] > MAX_GAP * a[1]]
     spans.append((bands[-1][1], high))
-    out: list[Band] = []
-    blocked = [*taken, *bands]
-    for lo, hi in spans:
-        for part in without((lo, hi), blocked):
-            out += split(*part)
-    return sorted(out)
+    return [band for lo, hi in spans for band in split(lo, hi)]
 
 
-def class_bands(
-    sizes: Mapping[str, Band],
-    supported: Band,
-    colors: Iterable[str],
-    containers: Iterable[tuple[Iterable[str], Iterable[Band]]] = (),
-) -> list[tuple[Band, bool]]:
+def class_bands(sizes: Mapping[str, Band], supported: Band) -> list[tuple[Band, bool]]:
     """Every band a class is modelled at, each with whether it is one of its own ``sizes``
-    (the rest: ``extra_bands``), smallest first. ``containers``: for a container, the other
-    container classes' colours and bands; those sharing a colour with it are ``taken``."""
-    mine = set(colors)
-    taken = [b for cs, bands in containers if mine & set(cs) for b in bands]
+    (the rest: ``extra_bands``), smallest first."""
     own = sorted(sizes.values())
-    out = [(b, True) for b in own] + [(b, False) for b in extra_bands(own, supported, taken)]
-    return sorted(out)
+    return sorted([(b, True) for b in own] + [(b, False) for b in extra_bands(own, supported)])
