@@ -9,12 +9,14 @@ import numpy as np
 import pytest
 
 from sortbot.cli.main import main
+from sortbot.perception.bands import class_bands
 from sortbot.perception.errors import PerceptionError
 from sortbot.perception.models import ObjectModel, build_model, load_models, save_models
 from sortbot.perception.pipeline import _pool, perceive
 from sortbot.scene import SceneObject, SemanticMap, kinect_to_robot, read_map
 from sortbot.sensor import Mount, RGBDFrame, save_npz
 from sortbot.sensor.pcd import read_pcd, write_pcd
+from sortbot.workcell.objects import object_class
 from tests.perception.synth import (
     MOUNT,
     TABLE_Z,
@@ -242,7 +244,11 @@ def test_models_build_from_the_simulator(tmp_path: Path) -> None:
     db = tmp_path / "db"
     assert main(["models", "build", "--only", "cube", "--views", "2", "--models", str(db)]) == 0
     built = load_models(db)
-    assert sorted(m.label for m in built) == ["cube", "cube"]
+    cube = object_class("cube")  # its own two bands and those beyond them, to its supported
+    bands = class_bands(cube.sizes, cube.supported)
+    assert len(bands) > 2
+    assert sorted(m.label for m in built) == ["cube"] * len(bands)
+    assert sorted(m.usual for m in built) == sorted(usual for _, usual in bands)
     assert all(m.rgb and m.size_range[1] > 0 and m.height > 0 for m in built)
     assert main(["models", "build", "--only", "unicorn", "--models", str(db)]) == 2  # bad input
 
@@ -506,3 +512,32 @@ def test_what_lies_in_a_container_is_found_on_its_floor(
         assert (s.name, s.color) == (t.name, t.color)
         assert s.size == pytest.approx(t.size, rel=0.1)
         assert np.linalg.norm(np.array(s.xyz) - np.array(t.xyz)) < 0.015
+
+
+@pytest.mark.parametrize("noise", [7119, 5])
+def test_a_pear_touching_an_apple_and_an_orange_is_kept_where_it_is(noise: int) -> None:
+    """Crowded scene 1017's corner: the pear is a cluster of its own, and its side is in the
+    cluster of the yellow apple and the orange it touches; split, that side alone is posed as
+    a pear the camera sees through. The two are one pear, posed as its own cluster's pose
+    explains both (posed as the side's, the camera saw through it and neither was kept), and
+    centred at that pose's origin (the footprint of both put it 9 mm off)."""
+    pytest.importorskip("pybullet")
+    from sortbot.sim.camera import KinectCamera
+    from sortbot.sim.world import World
+
+    objs = (
+        SceneObject(1, "orange", "orange", "sphere", 0.6742, 0.1832, 0.6566, 0.066),
+        SceneObject(2, "apple", "yellow", "sphere", 0.5934, 0.1743, 0.6714, 0.094),
+        SceneObject(3, "pear", "green", "pear", 0.6557, 0.1247, 0.6685, 0.085),
+    )
+    with World(SemanticMap(objects=objs)) as world:
+        world.settle()
+        truth = world.truth()
+        frame = KinectCamera().render(world, seed=noise).frame
+    seen = perceive(frame, load_models()).map
+    assert sorted(s.name for s in seen) == ["apple", "orange", "pear"]
+    for t in truth:
+        s = min(seen, key=lambda o: float(np.linalg.norm(np.array(o.xyz) - np.array(t.xyz))))
+        assert (s.name, s.color) == (t.name, t.color)
+        assert s.size == pytest.approx(t.size, rel=0.1)
+        assert np.linalg.norm(np.array(s.xyz) - np.array(t.xyz)) < 0.006

@@ -43,7 +43,12 @@ def explains_part(d: Detection, points: Points, cfg: PerceptionConfig) -> bool:
 
 def merge(raw: Sequence[Detection], clusters: Sequence[Index], ctx: Context) -> list[Detection]:
     """Clusters of one object (same label, overlapping, and one of their posed models explains
-    them all) become one detection."""
+    them all) become one detection, posed as the member whose posed model explains them all
+    best: a piece of the object split from a neighbour's cluster may fit the model nearer in
+    eq. 6 (a pear's side cut from the apple it touched, posed as a pear the camera sees
+    through) while the pear's own cluster, posed whole, explains both. A round one's size and
+    centre are its sphere fit to them all; any other's its posed model's, as ``recognise``
+    gives them (the footprint of a pear's cluster and a side of it put the centre 9 mm off)."""
     pts, cfg = ctx.points, ctx.config
     accepted = [d for d in raw if d.label is not None]
     out = [d for d in raw if d.label is None]
@@ -61,26 +66,19 @@ def merge(raw: Sequence[Detection], clusters: Sequence[Index], ctx: Context) -> 
         if not any(explains_part(d, pts[idx], cfg) for d in members):
             out += members  # two of a kind side by side, not one object in pieces
             continue
-        best = min(members, key=lambda d: d.distance)
+        sub = pts[idx[:: max(1, len(idx) // 400)]]
+        best = max(members, key=lambda d: (*explains(d, sub, cfg), -d.distance))
         box, sph = extents(pts[idx], ctx.plane)
         ext = sph if (best.shape == "sphere" and sph is not None) else box
         model = given(best.model, "a detection's model")
         size, centre = calibrated(ext, model)
-        out.append(
-            Detection(
-                tuple(c for d in members for c in d.clusters),
-                best.label,
-                best.shape,
-                color_match(model, median_color(ctx.colors[idx]), best.color)[1],
-                size,
-                centre,
-                best.distance,
-                best.fitness,
-                best.rmse,
-                best.pose,
-                best.model,
-            )
-        )
+        if best.shape != "sphere" and cfg.size_from_model:  # as recognise: its posed model's
+            size = best.size
+            centre = best.center if cfg.center_from_model else centre
+        color = color_match(model, median_color(ctx.colors[idx]), best.color)[1]
+        clusters_of = tuple(c for d in members for c in d.clusters)
+        # its fitted scale stays: the camera must not see through the model as it was posed
+        out.append(replace(best, clusters=clusters_of, color=color, size=size, center=centre))
     return out
 
 
