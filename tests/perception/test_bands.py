@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from types import SimpleNamespace
+from typing import cast
 
 import numpy as np
 import pytest
 
 from sortbot.perception.bands import MAX_GAP, MAX_RATIO, class_bands
 from sortbot.perception.config import PerceptionConfig
+from sortbot.perception.context import Context
 from sortbot.perception.geometry import Extent
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.recognise import _bands_posed, _chosen, _shortlist
@@ -17,15 +20,17 @@ from sortbot.perception.records import Candidate, Verified
 from sortbot.perception.shot import DESCRIPTOR_LEN
 from sortbot.perception.simviews import model_specs
 from sortbot.perception.verify import Hypothesis, VerifyParams, unusual
-from sortbot.workcell.objects import OBJECT_CLASSES
+from sortbot.workcell.objects import OBJECT_CLASSES, ObjectClass
+
+Band = tuple[float, float]
 
 
-def _bands(cls):
+def _bands(cls: ObjectClass) -> list[tuple[Band, bool]]:
     return class_bands(cls.sizes, cls.supported)
 
 
 @pytest.mark.parametrize("name", sorted(c.name for c in OBJECT_CLASSES.values() if not c.container))
-def test_loose_bands_cover_the_supported_sizes(name):
+def test_loose_bands_cover_the_supported_sizes(name: str) -> None:
     cls = OBJECT_CLASSES[name]
     bands = _bands(cls)
     lo, hi = cls.supported
@@ -37,12 +42,12 @@ def test_loose_bands_cover_the_supported_sizes(name):
     assert len(bands) > len(cls.sizes)  # every class is modelled beyond its own bands
 
 
-def test_a_wide_gap_between_bands_gets_a_band():
+def test_a_wide_gap_between_bands_gets_a_band() -> None:
     bands = [b for b, own in _bands(OBJECT_CLASSES["ball"]) if not own]
     assert (0.065, 0.095) in bands
 
 
-def test_containers_are_modelled_at_their_own_bands():
+def test_containers_are_modelled_at_their_own_bands() -> None:
     for cls in OBJECT_CLASSES.values():
         specs = [(s.size_range, s.usual) for s in model_specs() if s.label == cls.name]
         if cls.container is not None:
@@ -53,7 +58,14 @@ def test_containers_are_modelled_at_their_own_bands():
             ]
 
 
-def _model(label, lo, hi, usual=True, bands=(), whole=(0.0, 0.0)):
+def _model(
+    label: str,
+    lo: float,
+    hi: float,
+    usual: bool = True,
+    bands: tuple[Band, ...] = (),
+    whole: Band = (0.0, 0.0),
+) -> ObjectModel:
     return ObjectModel(
         label,
         "sphere",
@@ -74,16 +86,16 @@ APPLE = [_model("apple", *b) for b in ((0.043, 0.06), (0.06, 0.068), (0.085, 0.0
 TOMATO = [_model("tomato", 0.055, 0.062)]
 
 
-def _ranked(size, models):
+def _ranked(size: float, models: Sequence[ObjectModel]) -> list[Candidate]:
     ext = Extent((0.0, 0.0, 0.0), size, size, size, size)
     return [Candidate(float(k), m, ext, 0.0, "red") for k, m in enumerate(models)]
 
 
-def _sizes(out):
+def _sizes(out: Sequence[Candidate]) -> list[tuple[str, Band]]:
     return [(c.model.label, c.model.size_range) for c in out]
 
 
-def test_a_whole_cluster_poses_the_two_bands_nearest_its_size():
+def test_a_whole_cluster_poses_the_two_bands_nearest_its_size() -> None:
     out = _bands_posed(_ranked(0.066, [*APPLE, *TOMATO]), lambda: False, VerifyParams())
     assert _sizes(out) == [
         ("apple", (0.043, 0.06)),
@@ -92,7 +104,7 @@ def test_a_whole_cluster_poses_the_two_bands_nearest_its_size():
     ]
 
 
-def test_a_partly_seen_cluster_poses_no_band_below_its_size_in_view():
+def test_a_partly_seen_cluster_poses_no_band_below_its_size_in_view() -> None:
     # 0.07 in view: the object is at least that big, so neither 0.043-0.060 nor (beyond the
     # slack) 0.060-0.068 may be it, however well the smaller models fit the part in view
     out = _bands_posed(_ranked(0.07, APPLE), lambda: True, VerifyParams(lower_bound_slack=0.02))
@@ -101,12 +113,12 @@ def test_a_partly_seen_cluster_poses_no_band_below_its_size_in_view():
     assert ("apple", (0.06, 0.068)) in _sizes(whole)
 
 
-def test_a_part_larger_than_every_band_poses_the_largest():
+def test_a_part_larger_than_every_band_poses_the_largest() -> None:
     out = _bands_posed(_ranked(0.2, APPLE), lambda: True, VerifyParams())
     assert _sizes(out) == [("apple", (0.085, 0.095))]
 
 
-def _verified(model, score, size):
+def _verified(model: ObjectModel, score: float, size: float) -> Verified:
     h = Hypothesis((0,), model, None, 1.0, 1.0, 0.001, size / model.size)
     ext = Extent((0.0, 0.0, 0.0), size, size, size, size)
     return Verified(score, h, ext, "red", unusual(h, size, VerifyParams()))
@@ -117,23 +129,26 @@ BALL = _model("ball", 0.039, 0.055, usual=False, bands=((0.055, 0.065), (0.095, 
 SMALL_BALL = _model("ball", 0.055, 0.065, bands=BALL.usual_bands)
 
 
-def test_a_size_its_class_seldom_comes_in_yields_to_another_class_at_a_usual_one():
+def test_a_size_its_class_seldom_comes_in_yields_to_another_class_at_a_usual_one() -> None:
     # a 4.4 cm cube in a basket: a 4 cm ball fits its visible part a little closer
     cube, ball = _verified(CUBE, 12.0, 0.044), _verified(BALL, 10.0, 0.040)
     assert _chosen([ball, cube]) is cube
     # ... but of one class the closer fit is kept, whatever its size
     small = _verified(SMALL_BALL, 11.0, 0.056)
     assert _chosen([small, ball]) is ball
+    # ... unless the cluster is seen only in part: the view does not pin its size, and a usual
+    # size that explains it as closely is believed (a banana half hidden behind a can)
+    assert _chosen([small, ball], in_part=True) is small
     # ... and a size beyond the usual is believed when it explains the cluster far better
     assert _chosen([_verified(CUBE, 60.0, 0.044), ball]) is ball
 
 
-def test_usual_models_are_shortlisted_against_the_nearest_usual_one():
+def test_usual_models_are_shortlisted_against_the_nearest_usual_one() -> None:
     # the top of a pear the lemon before it hides: a 4.3 cm apple's descriptors are nearer
     apple = _model("apple", 0.043, 0.06, usual=False, whole=(0.043, 0.133))
     pear = _model("pear", 0.1, 0.11, whole=(0.057, 0.154))
     ranked = [Candidate(5.0, apple, EXT, 0.0, "yellow"), Candidate(7.8, pear, EXT, 0.0, "yellow")]
-    ctx = SimpleNamespace(config=PerceptionConfig())
+    ctx = cast(Context, SimpleNamespace(config=PerceptionConfig()))
     assert [c.model.label for c in _shortlist(ranked, ctx)] == ["apple", "pear"]
     usual = _model("apple", 0.06, 0.068, whole=(0.043, 0.133))
     wider = [Candidate(5.0, usual, EXT, 0.0, "yellow"), ranked[1]]

@@ -119,7 +119,7 @@ def recognise(
     clock.lap("pose")
     if not kept:
         return rejected
-    best = _chosen(kept)
+    best = _chosen(kept, partial())
     h, ext = best.hypothesis, best.extent
     refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
     if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
@@ -157,15 +157,22 @@ def recognise(
     return replace(det, keypoints=rejected.keypoints)
 
 
-def _chosen(kept: Sequence[Verified]) -> Verified:
+def _chosen(kept: Sequence[Verified], in_part: bool = False) -> Verified:
     """Of verified hypotheses, each class's best by score (a class's sizes are alike to it),
     then of those the one whose score with its size's ``unusual``ness is lowest: a size
     beyond those its class usually comes in is believed when no other class explains the
-    cluster as closely at a size it comes in. The first of equals."""
+    cluster as closely at a size it comes in. Of a cluster seen only in part (``in_part``)
+    the view does not pin the size, so within a class too: a banana half hidden behind a
+    can is not a small one that fits the half in view, when one of its usual size, its
+    hidden end behind the can, explains it as closely. The first of equals."""
+
+    def rank(k: Verified) -> float:
+        return k.score + k.unusual if in_part else k.score
+
     best: dict[str, Verified] = {}
     for k in kept:
         label = k.hypothesis.model.label
-        if label not in best or k.score < best[label].score:
+        if label not in best or rank(k) < rank(best[label]):
             best[label] = k
     return min(best.values(), key=lambda k: k.score + k.unusual)
 
