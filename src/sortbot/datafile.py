@@ -23,7 +23,7 @@ from typing import Any, TypeVar
 MAX_DATA_BYTES = 64 * 1024 * 1024
 
 
-def read_bytes_capped(path: Path, cap: int, what: str, error: type[Exception]) -> bytes:
+def read_bytes_capped(path: Path, cap: int, what: str, error: Callable[[str], Exception]) -> bytes:
     """At most ``cap`` bytes of ``path``; a larger file, or any OS problem, is ``error``.
 
     >>> read_bytes_capped(Path("/dev/zero"), 16, "map", ValueError)
@@ -51,7 +51,7 @@ def read_bytes_capped(path: Path, cap: int, what: str, error: type[Exception]) -
 
 
 def read_json_object(
-    path: Path, what: str, error: type[Exception], cap: int = MAX_DATA_BYTES
+    path: Path, what: str, error: Callable[[str], Exception], cap: int = MAX_DATA_BYTES
 ) -> Mapping[str, Any]:
     """The JSON object in ``path``; any problem is ``error`` naming the file and ``what`` it is.
 
@@ -63,7 +63,7 @@ def read_json_object(
 
 
 def parse_json_object(
-    data: bytes, source: str, what: str, error: type[Exception]
+    data: bytes, source: str, what: str, error: Callable[[str], Exception]
 ) -> Mapping[str, Any]:
     """The JSON object in ``data`` (UTF-8); a problem is ``error`` naming ``source``."""
     try:

@@ -336,3 +336,27 @@ def test_a_streamed_turn_is_filtered_with_the_last_turns_background(listener: Li
     assert streamed.words and live.samples == len(noisy.samples)
     rec.recognize(audio)  # a clean turn: nothing to remove next time
     assert decoder.noise is None
+
+
+def test_a_language_without_recogniser_patterns_says_so_in_one_line(tmp_path: Path) -> None:
+    """A Chinese model folder given, but no patterns for the domain model: one clear line
+    before any work, naming what is missing (it was a TypeError traceback)."""
+    lexicon = Lexicon.load()
+    with pytest.raises(SpeechError) as err:
+        CorpusBuilder("zh", lexicon, CaseBase.load(load_language("zh", lexicon)))
+    assert err.value.kind == "no_model" and "'zh'" in str(err.value)
+    bad = tmp_path / "patterns.json"
+    with pytest.raises(SpeechError) as err:  # a missing or malformed patterns file names it
+        CorpusBuilder("en", lexicon, CaseBase.load(load_language("en", lexicon)), bad)
+    assert err.value.kind == "bad_path" and str(bad) in str(err.value)
+    model = tmp_path / "zh-model" / "hmm"
+    model.mkdir(parents=True)
+    (model / "mdef").write_text("")
+    (tmp_path / "zh-model" / "zh.dic").write_text("")
+    write_wav(tmp_path / "turn.wav", silence(0.5))
+    r = sortbot(
+        "chat", "--lang", "zh", "--scene", str(SCENE), "--no-learn",
+        "--audio-in", str(tmp_path / "turn.wav"), "--asr-model", str(tmp_path / "zh-model"),
+    )  # fmt: skip
+    assert r.returncode != 0
+    assert "Traceback" not in r.stderr and "not available yet" in r.stderr, r.stderr

@@ -118,6 +118,11 @@ def _lists(raw: Mapping[str, Any]) -> dict[str, tuple[str, ...]]:
     return out
 
 
+def _bad_file(message: str) -> SpeechError:
+    """A data file the corpus needs that is missing or malformed (``message`` names it)."""
+    return SpeechError("bad_path", message)
+
+
 class CorpusBuilder:
     """Everything but the scene, loaded once per language; :meth:`build` per scene."""
 
@@ -127,9 +132,15 @@ class CorpusBuilder:
         self.cases = cases
         self.wording: Wording = wording_for(lang, lexicon)
         self._lex_path = data_dir() / "lexicon" / f"{lang}.json"
-        self.lists = _lists(read_json_object(self._lex_path, "lexicon", SpeechError))
+        self.lists = _lists(read_json_object(self._lex_path, "lexicon", _bad_file))
         p = path or data_dir() / "speech" / f"{lang}.json"
-        spec = read_json_object(p, "speech corpus patterns", SpeechError)
+        if path is None and not p.exists():
+            raise SpeechError(
+                "no_model",
+                f"speech input in {lang!r} is not available yet: this build has no patterns"
+                f" for its recogniser's language model ({p}); type instead",
+            )
+        spec = read_json_object(p, "speech corpus patterns", _bad_file)
         self.templates = tuple(str(t) for t in spec.get("templates", ()))
         self.samples = int(spec.get("samples", 40))
         np_spec = spec.get("np", {})
@@ -388,7 +399,7 @@ class CorpusBuilder:
         """Spoken contractions of the corpus's word pairs ("what is" -> "what's"): the
         lexicon's whole-word contractions with an apostrophe and its suffix rules (n't, 's,
         're ...), kept where ``is_word`` (the pronunciation dictionary) knows the result."""
-        raw = read_json_object(self._lex_path, "lexicon", SpeechError)
+        raw = read_json_object(self._lex_path, "lexicon", _bad_file)
         rules: dict[Tokens, str] = {}
         suffixes = {v: k for k, v in raw.get("suffixes", {}).items() if isinstance(v, str)}
         pairs = {(a, b) for t in corpus for a, b in pairwise(t)}
