@@ -158,11 +158,32 @@ class Commands(CountedKinds):
                 out.append(piece)
         return Split(tuple(out) or (text,), beside)
 
+    def _leave_said_first(self, text: str, m: Markers) -> str:
+        """ "Leave the white mug, put the red mugs in the box", "keep the big one and put the
+        rest away": a clause opening the utterance with a word of leaving a thing where it is,
+        with no destination of its own, before a whole command, is what that command leaves
+        out: read as said after it ("put the red mugs in the box, leave the white mug"). "Leave
+        it in the box" names where it goes and stays as it is."""
+        if not m.spaced or not any(s == 0 for s, _ in m.find(text, m.leave_first)):
+            return text
+        cut = _CLAUSE_END.search(text)
+        if cut is None:
+            return text
+        clause, rest = text[: cut.start()].strip(), text[cut.end() :].strip()
+        said = self._lp(clause, self.vocab)
+        if (not said.dest.empty and said.dest != said.obj) or not self._is_command(rest):
+            return text
+        return f"{rest.rstrip(' .!')}, {clause}"
+
     def _joins_left_out(self, piece: str, at: int, m: Markers) -> bool:
         """The "and" at ``at`` joins what an exclusion leaves out ("all the cones except the
         yellow and blue ones", "everything but the kneepad and the puck"): an exclusion marker
-        comes before it with nothing between them that says where things go."""
-        marks = [e for s, e in exclusion_markers(piece, m) if e <= at]
+        comes before it with nothing between them that says where things go; or the "and"
+        opens the exclusion itself ("..., and keep the blue one")."""
+        found = exclusion_markers(piece, m)
+        if any(s == at for s, _ in found):
+            return True
+        marks = [e for s, e in found if e <= at]
         if not marks:
             return False
         between = self._lp(piece[marks[-1] : at], self.vocab)
@@ -442,11 +463,10 @@ class Commands(CountedKinds):
             or p.obj.location is not None
         ):
             return None
-        words = left.split() if m.spaced else []  # ("could you put …": the verb said later)
-        at = next((i for i, w in enumerate(words) if self._lp(w, self.vocab).sort_cue), None)
-        if at is None:
+        found = self._sort_verb(left, m, anywhere=True)  # ("could you put …": said later)
+        if found is None:
             return None
-        rest = " ".join(words[at + 1 :])
+        rest = found[1]
         said, placed = self._assess_objects(rest)
         if said.obj.location != d.location or placed.key.startswith("mm_"):
             return None
@@ -572,7 +592,7 @@ class Commands(CountedKinds):
         if not self._is_command(gapped, whole=True):
             return False
         a = self._lp(left, self.vocab)
-        if self._verb_first(left, m) is None:
+        if self._sort_verb(left, m) is None:
             first = re.split(r"[,;，；]", gapped, maxsplit=1)[0]
             # 把大青苹果和橙子放进盒子 (no verb before 和): two tasks when one phrase has a
             # colour, size or place of its own (one mention would give it to both, and drop
@@ -721,19 +741,29 @@ class Commands(CountedKinds):
             return not p.obj.empty and not p.dest.empty
         return (p.sort_cue and not p.obj.empty) or (not p.obj.empty and not p.dest.empty)
 
-    def _verb_first(self, text: str, m: Markers) -> str | None:
-        """The sorting verb a piece starts with ("put", "把"), if any."""
-        heads = [text.split()[0]] if m.spaced and text.split() else [text[:1], text[:2]]
-        for head in heads:
+    def _sort_verb(self, text: str, m: Markers, anywhere: bool = False) -> tuple[str, str] | None:
+        """A piece's sorting verb and the words after it: the one the piece starts with
+        ("put", "把"), or with ``anywhere`` the first said in it ("could you put …"; in a
+        language written with spaces only), if any."""
+        if m.spaced:
+            words = text.split()
+            for i, w in enumerate(words if anywhere else words[:1]):
+                if self._lp(w, self.vocab).sort_cue:
+                    return w, " ".join(words[i + 1 :])
+            return None
+        if anywhere:
+            return None
+        for head in (text[:1], text[:2]):
             if head and self._lp(head, self.vocab).sort_cue:
-                return head
+                return head, text[len(head) :]
         return None
 
     def _gapped(self, left: str, right: str, m: Markers) -> str:
         """ "put A in X and B in Y": the second clause shares the first one's verb."""
-        verb = self._verb_first(left, m)
-        if verb is None or self._verb_first(right, m) is not None:
+        found = self._sort_verb(left, m)
+        if found is None or self._sort_verb(right, m) is not None:
             return right
+        verb = found[0]
         return f"{verb} {right}" if m.spaced else verb + right
 
     def _two_places(self, left: str, right: str) -> bool:
@@ -829,7 +859,7 @@ class Commands(CountedKinds):
     def _two_objects(self, left: str, right: str, m: Markers) -> bool:
         """ "the red one and the green one": two object phrases joined, no verb after "and"."""
         a, b = self._lp(left, self.vocab), self._lp(right, self.vocab)
-        if self._verb_first(right, m) is not None and not b.dest.empty:
+        if self._sort_verb(right, m) is not None and not b.dest.empty:
             return False  # "grab X and put it into Y": one command, two verbs
         if b.obj.empty or a.obj.empty or "all" in (a.qty, b.qty):
             return False
@@ -863,6 +893,10 @@ class Commands(CountedKinds):
         later = outcomes[1] if ready[0] is outcomes[0] else outcomes[0]
         self.plan = Plan(((self._intention(ready[0]), ready[0]),), ())
         return self._reply_for(later, [], Pending(later.desire, pending.retrieved))
+
+
+#: where a clause said first ends: a pause, or "and" / "then" joining the next one
+_CLAUSE_END = re.compile(r"\s*[,;]\s*(?:and\s+|then\s+)?|\s+(?:and|then)\s+", re.IGNORECASE)
 
 
 def _without_kinds(desire: Desire, withdrawn: set[str]) -> Desire | None:

@@ -19,6 +19,7 @@ from sortbot.datafile import read_json_object
 from sortbot.dialogue.errors import DialogueError
 
 _KEYS = (
+    "leave_first",
     "undo",
     "what_did_you_do",
     "where_did_you_put",
@@ -139,6 +140,10 @@ class Markers:
     also_after: tuple[str, ...] = ()
     #: words that hold a "then" marker and are no "then" ("next to": a place, not "next")
     then_not: tuple[str, ...] = ()
+    #: a clause opening the utterance with one of them and no destination leaves its object
+    #: where it is ("leave the white mug, put the red ones in the box"): what the command
+    #: after it leaves out
+    leave_first: tuple[str, ...] = ()
     #: a landmark said as a pointer ("next to it", "beside that one") and the pointers it
     #: ends with ("it", "that one"): in "A and B next to it", the pointer is A
     pointed_landmark: tuple[str, ...] = ()
@@ -314,6 +319,7 @@ def markers(lang: str) -> Markers:
         lists["pointed_goal"],
         lists["also_after"],
         then_not=lists["then_not"],
+        leave_first=lists["leave_first"],
         pointed_landmark=lists["pointed_landmark"],
         pointers=lists["pointers"],
         one_each=lists["one_each"],

@@ -92,6 +92,7 @@ class Session(Confirmation, Again, Commands):
         text = self._without_echo(self._without_remark(self._without_echoed_absence(text), m))
         text = self._goal_said_first(text, m)  # "the tray— put the cheese on it"
         text = self._landmark_said_before(text, m)  # "A and the white one next to it"
+        text = self._leave_said_first(text, m)  # "leave the white mug, put the rest away"
         answered = self._answered_at_once(text, m)
         if isinstance(answered, Reply):
             return answered

@@ -74,6 +74,8 @@ class Turns(Reading, CaseCycle):
         if parse.interrogative is not None:
             if off_topic(parse):
                 return self._not_understood(parse, off_topic=True)
+            if "not" in parse.unknown:
+                return self._not_understood(parse)  # a denial the robot cannot read
             return self._ask_turn(parse)
         asking = pending is not None and pending.desire.topic == "ask" and bool(self._asked)
         if asking and (fragment(parse) or only_number(parse)):

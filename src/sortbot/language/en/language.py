@@ -20,7 +20,7 @@ from sortbot.language.en.landmarks import (
     with_landmarks,
 )
 from sortbot.language.en.names import NameResolver
-from sortbot.language.en.negated import cut_negated_clauses
+from sortbot.language.en.negated import cut_negated_clauses, negated_predicate
 from sortbot.language.en.resources import EnglishWords, load_words
 from sortbot.language.en.tagging import SCENE_KINDS, Info, Word, sentence, tag, word_info
 from sortbot.language.en.tokens import RawToken, tokenize
@@ -98,6 +98,10 @@ class EnglishLanguage:
             if found is not None:
                 parse = replace(found, sentence=self._analyse(text, vocab.names)[1])
         parse = _superlative(parse or self._parse(text, vocab), text)
+        if self._denies_in_question(text):
+            # "how many cups are not on the left?": a denial a question makes that no reading
+            # above took (no attribute, no clause) is said back, never dropped
+            return replace(parse, unknown=(*parse.unknown, "not"))
         if not left_out:
             return parse
         if len(left_out) == 1 and parse.exclude is None:
@@ -105,6 +109,16 @@ class EnglishLanguage:
             sent = self._analyse(said, vocab.names)[1]
             return replace(parse, exclude=left_out[0], sentence=sent)
         return replace(parse, unknown=(*parse.unknown, "not"))  # said back, never ignored
+
+    def _denies_in_question(self, text: str) -> bool:
+        """The text asks a question and still says "not" outside its asides ("..., my eyes
+        aren't what they were" is a remark about oneself)."""
+        if not negated_predicate(text):
+            return False  # ("I can't quite see from here": no predicate of the things)
+        ws, _, cues = self._analyse(text)
+        return cues.asking and any(
+            w.norm == "not" and not w.qualifier and i not in cues.used for i, w in enumerate(ws)
+        )
 
     def _landmark(self, words: str, vocab: Vocabulary) -> Mention:
         """What a landmark's words describe ("the blue cup", "the left basket"); a noun the

@@ -32,6 +32,11 @@ _NON = re.compile(r"\bnon-?\s*(?P<what>[A-Za-z]+)\s+(?P<noun>[A-Za-z]+)\b", re.I
 Reader = Callable[[str], Mention]
 
 
+def negated_predicate(text: str) -> bool:
+    """The text denies a predicate with no relative pronoun ("the cups are not on the left")."""
+    return _PREDICATE.search(text) is not None
+
+
 def cut_negated_clauses(
     text: str, read: Reader, noun_before: Callable[[str], str | None]
 ) -> tuple[str, tuple[Mention, ...]]:
