@@ -83,3 +83,26 @@ def test_a_request_for_the_non_white_takes_the_others(
 ) -> None:
     (reply,) = talk(session_en if lang == "en" else session_zh, say, scene=jars)
     assert moves(reply) == ({3}, {BOX}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "how many jars are not on the left?",
+        "How many jars are there that are not on the left?",
+        "put the jars that are not on the left in the box",
+    ],
+)
+def test_a_negated_predicate_it_cannot_read_is_said_back(
+    session_en: SessionFactory, jars: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=jars)
+    assert "'not'" in reply.text, reply.text
+    assert not reply.intentions, reply.text
+
+
+def test_an_unread_word_with_a_place_read_apart_is_said_back(
+    session_en: SessionFactory, jars: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "how many shiny jars are on the left?", scene=jars)
+    assert "'shiny'" in reply.text, reply.text

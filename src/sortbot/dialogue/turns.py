@@ -526,8 +526,9 @@ class Turns(Reading, CaseCycle):
         counted = d.interrogative == "how_many" and outcome.kind == "inform"
         if not about or (len(about) < 2 and not counted):
             return outcome, ""
-        if counted:  # what there is of the rest, not how many of them the word would leave
-            outcome = assess_ask(self.belief, replace(d, interrogative="what", qty=None))
+        if counted:  # what there is of the kind, not how many of them the word would leave
+            listed = replace(d, interrogative="what", qty=None, obj=without_location(d.obj))
+            outcome = assess_ask(self.belief, listed)
         w = self.render.w
         return outcome, self.book.say("unread", words=w.quote(parse.unread[:3])) + w.sentence_gap
 

@@ -90,7 +90,8 @@ class EnglishLanguage:
             return self._landmark(words, vocab)
 
         text = said = among_others(text)
-        text, left_out = cut_negated_clauses(text, reader, lambda t: noun_before(t, reader))
+        negated = cut_negated_clauses(text, reader, lambda t: noun_before(t, reader))
+        text, left_out = negated.text, negated.left_out
         rest, marks = read_landmarks(text, reader)
         parse = None
         if marks:
@@ -102,6 +103,8 @@ class EnglishLanguage:
             # "how many cups are not on the left?": a denial a question makes that no reading
             # above took (no attribute, no clause) is said back, never dropped
             return replace(parse, unknown=(*parse.unknown, "not"))
+        if negated.unread:  # "the jars that are not on the left": "not" is said back
+            parse = replace(parse, unread=(*parse.unread, "not"))
         if not left_out:
             return parse
         if len(left_out) == 1 and parse.exclude is None:
@@ -471,7 +474,9 @@ class EnglishLanguage:
         if not unknown:
             return ()
         words = self.words
-        said = {parse.obj.word.lower()} if parse.obj.word else set()
+        # the noun as said, or (its word lost to a place read apart: "the shiny cups on the
+        # left") the scene's name it stands for
+        said = {parse.obj.word.lower()} if parse.obj.word else set(parse.obj.names)
         other = {parse.dest.word.lower()} if parse.dest.word and parse.dest != parse.obj else set()
         out: list[str] = []
         for i, w in enumerate(ws):

@@ -2,13 +2,15 @@
 apples which are not red", "the one that's not big". The clause is cut out of the text and its
 predicate read as what the phrase before it leaves out: "the basket that isn't green" is a
 basket, never the green one. Only a predicate of attributes is read (colour, size: one or two
-words); any other clause under negation stays in the text, where its "not" is said back.
+words); any other clause under negation stays in the text, and its "not" is said back
+(``Parse.unread``: where several things fit the rest, the robot asks which).
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Callable
+from dataclasses import dataclass
 
 from sortbot.language.base import Mention
 
@@ -37,16 +39,26 @@ def negated_predicate(text: str) -> bool:
     return _PREDICATE.search(text) is not None
 
 
+@dataclass(frozen=True)
+class Negated:
+    """A text without its negated attribute clauses, what each leaves out, and whether a
+    negated predicate was left unread ("the jars that are not on the left": said back)."""
+
+    text: str
+    left_out: tuple[Mention, ...] = ()
+    unread: bool = False
+
+
 def cut_negated_clauses(
     text: str, read: Reader, noun_before: Callable[[str], str | None]
-) -> tuple[str, tuple[Mention, ...]]:
+) -> Negated:
     """The text without its negated attribute clauses, and what each leaves out.
 
     >>> def read(t):
     ...     w = t.split()
     ...     return Mention(name=w[-1], names=frozenset({w[-1]}), color=w[1] if len(w) > 2 else None)
     >>> cut_negated_clauses("put it in the basket that isn't green", read, lambda t: "basket")
-    ('put it in the basket', (Mention(name='basket', ...color='green'...),))
+    Negated(text='put it in the basket', left_out=(Mention(name='basket', ...color='green'...),), unread=False)
     """
     text, non = _cut_non(text, read)
     out, found, cut = "", list(non), 0
@@ -54,6 +66,7 @@ def cut_negated_clauses(
     if not clauses and _ASKED.match(text):
         clauses = list(_PREDICATE.finditer(text))
     asked = bool(_ASKED.match(text))
+    unread = False
     for m in clauses:
         noun = noun_before(text[: m.start()])
         if noun is None and asked:
@@ -65,14 +78,15 @@ def cut_negated_clauses(
             if (what.color or what.size) and (what.name or what.names):
                 break
         else:
+            unread = True  # "the jars that are not on the left": not ignored, said back
             continue
         end = m.start("what") + len(words)
         out += text[cut : m.start()]
         found.append(what)
         cut = end
     if not found:
-        return text, ()
-    return " ".join((out + text[cut:]).split()), tuple(found)
+        return Negated(text, (), unread)
+    return Negated(" ".join((out + text[cut:]).split()), tuple(found), unread)
 
 
 def _cut_non(text: str, read: Reader) -> tuple[str, tuple[Mention, ...]]:
