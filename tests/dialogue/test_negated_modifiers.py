@@ -106,3 +106,12 @@ def test_an_unread_word_with_a_place_read_apart_is_said_back(
 ) -> None:
     (reply,) = talk(session_en, "how many shiny jars are on the left?", scene=jars)
     assert "'shiny'" in reply.text, reply.text
+
+
+@pytest.mark.parametrize("say", ["有几个罐子不在左边？", "哪些罐子不在左边？"])
+def test_a_question_denying_where_things_are_says_the_negation_back(
+    session_zh: SessionFactory, jars: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_zh, say, scene=jars)
+    assert "“不”" in reply.text, reply.text
+    assert "没有罐子" not in reply.text, reply.text

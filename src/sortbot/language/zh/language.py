@@ -218,7 +218,7 @@ class ChineseLanguage:
             parse = with_places(parse, rest, kept, self._verb_ends(rest, vocab, _PLACING))
         parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
-        parse = with_holds(parse, held)
+        parse = _asked_not_there(with_holds(parse, held), vocab)
         if not left_out:
             return parse
         if len(left_out) == 1 and parse.exclude is None:
@@ -501,5 +501,20 @@ class ChineseLanguage:
         ), s.tidy_default
 
 
+def _asked_not_there(parse: Parse, vocab: Vocabulary) -> Parse:
+    """A question about things that denies where they are (有几个罐子不在左边？): read as a
+    destination ruled out, it would leave every thing counted or none; no container is
+    asked about, so the negation is said back (``Parse.unread``), never dropped."""
+    out = parse.exclude
+    if parse.interrogative is None or parse.sort_cue or out is None or not out.names:
+        return parse
+    asked = parse.obj.names or ({parse.obj.name} if parse.obj.name else set())
+    if not out.names <= vocab.containers or (asked and asked <= vocab.containers):
+        return parse
+    return replace(parse, exclude=None, unread=(*parse.unread, _NOT))
+
+
+#: The negation said back when a question denies what it cannot read.
+_NOT = "不"
 #: Labels of a placing verb or marker: a place said right after one is where things go.
 _PLACING = frozenset({L.PUT, L.TO})
