@@ -471,6 +471,8 @@ def split_exclusion(
     if not found:
         return _left_out_after(text, m)
     start, end = found[0]
+    if not m.spaced and text[start:end] in _FRAME_CLOSE:
+        return _left_out_before(text, start, end, verbs)
     if m.spaced:
         if not (plural or m.says(text[:start], m.all_words)):
             return None
@@ -523,6 +525,33 @@ def _framed(text: str, start: int, end: int, m: Markers) -> bool:
 
 
 _CLAUSES = re.compile(r"[，,；;。]")
+#: Chinese words that put the object before the verb (把红的放…): an excluded phrase said
+#: before its closing marker (红丝带以外) starts after them
+_DISPOSAL = ("把", "将")
+
+
+def _left_out_before(text: str, start: int, end: int, verbs: frozenset[str]) -> Exclusion | None:
+    """A closing marker with no opener (红丝带以外的丝带都放进篮子, 把红的之外的拿走) leaves out
+    the phrase before it, back to a 把/将, one of ``verbs`` or a clause break; the rest,
+    with the thing left out of, is what is wanted.
+
+    >>> _left_out_before("把红丝带以外的丝带放到篮子里", 4, 6, frozenset({"放"}))
+    Exclusion(main='把丝带放到篮子里', excluded='红丝带')
+    >>> _left_out_before("红丝带以外，都放进篮子", 3, 5, frozenset({"放"}))
+    Exclusion(main='都放进篮子', excluded='红丝带')
+    """
+    head = text[:start]
+    low = head.lower()
+    cuts = [low.rfind(w) + len(w) for w in (*_DISPOSAL, *verbs) if w and w.lower() in low]
+    cuts += [mm.end() for mm in _CLAUSES.finditer(head)]
+    # the last cut that leaves something out (a "verb" may be the end of the phrase's own
+    # noun as the segmenter split it: 红丝|带)
+    cut = max((c for c in cuts if head[c:].strip(" ，,。")), default=0)
+    excluded = head[cut:].strip(" ，,。")
+    main = (head[:cut] + text[end:].lstrip("的").lstrip(" ，,")).strip(" ，,。")
+    return Exclusion(main, excluded) if excluded and main else None
+
+
 #: Any punctuation that tells clauses apart (speech-to-text types none)
 PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
 
