@@ -1016,6 +1016,17 @@ def _negated_at(ws: tuple[Word, ...], cues: Cues) -> frozenset[int]:
     return frozenset(n + 1 for n in cues.negations if n + 1 < len(ws) and not ws[n + 1].punct)
 
 
+def _around_repair(chunks: list[Chunk], start: int, end: int) -> tuple[list[int], int] | None:
+    """The phrases said before a self-repair marker at ``start``..``end`` (their indices, the
+    last the one repaired) and the index of the phrase right after it; None unless both are
+    there and next to each other."""
+    before = [k for k, c in enumerate(chunks) if c.end <= start]
+    after = [k for k, c in enumerate(chunks) if c.start >= end]
+    if not before or not after or after[0] != before[-1] + 1:
+        return None
+    return before, after[0]
+
+
 def _other_than_withdrawn(
     chunks: list[Chunk], resolved: list[Resolved], repairs: tuple[tuple[int, int], ...]
 ) -> tuple[list[Chunk], list[Resolved], Mention | None]:
@@ -1026,19 +1037,19 @@ def _other_than_withdrawn(
     out_c, out_r = list(chunks), list(resolved)
     left_out: list[Mention] = []
     for start, end in repairs:
-        before = [k for k, c in enumerate(out_c) if c.end <= start]
-        after = [k for k, c in enumerate(out_c) if c.start >= end]
-        if not before or not after or after[0] != before[-1] + 1:
+        around = _around_repair(out_c, start, end)
+        if around is None:
             continue
+        before, j = around
         k = before[-1]
-        a, b, (role, res, said) = out_c[k], out_c[after[0]], out_r[k]
+        a, b, (role, res, said) = out_c[k], out_c[j], out_r[k]
         bare = b.other and b.headless and not b.content_besides_pronoun and b.prep is None
         if not bare or a.head is None or role != "thing" or a.prep is not None:
             continue
         left_out.append(_mention(a, res, said))
         unplaced = replace(a, location=None, also=None, rank=None, row=None, row_rank=None)
         out_c[k] = replace(unplaced, end=b.end, color=None, size=None, other=True)
-        del out_c[after[0]], out_r[after[0]]
+        del out_c[j], out_r[j]
     return out_c, out_r, left_out[0] if len(left_out) == 1 else None
 
 
@@ -1056,43 +1067,43 @@ def _self_repairs(
     right") and is folded in too."""
     out_c, out_r = list(chunks), list(resolved)
     for start, end in repairs:
-        before = [k for k, c in enumerate(out_c) if c.end <= start]
-        after = [k for k, c in enumerate(out_c) if c.start >= end]
-        if not before or not after or after[0] != before[-1] + 1:
+        around = _around_repair(out_c, start, end)
+        if around is None:
             continue
+        before, j = around
         k = before[-1]
-        a, b = out_c[k], out_c[after[0]]
+        a, b = out_c[k], out_c[j]
         if a.start in negated:
             continue
         if _other_end(b, place_nouns) and a.location in _OPPOSITE:
             b = replace(b, head=None, head_lemma=None, other=False,
                         location=_OPPOSITE[a.location or ""], rank=a.rank)  # fmt: skip
-            out_r[after[0]] = Resolved("none", None, None)
-            nxt = after[0] + 1
+            out_r[j] = Resolved("none", None, None)
+            nxt = j + 1
             if nxt < len(out_c) and _bare_place(out_c[nxt]) and out_c[nxt].start <= b.end + 1:
                 b = replace(b, end=out_c[nxt].end)  # "…, the far right": the same side
                 del out_c[nxt], out_r[nxt]
-            out_c[after[0]] = b
+            out_c[j] = b
         if _only_count(b) and out_r[k].role != "thing":
             # "two red cups into the bin... actually make that three": a number counts the
             # things, never where they go
-            things = [j for j in before if out_r[j].role == "thing"]
+            things = [i for i in before if out_r[i].role == "thing"]
             if things and out_c[things[-1]].start not in negated:
                 k = things[-1]
                 a = out_c[k]
-        restated = _restate(a, out_r[k], b, out_r[after[0]])
-        role = out_r[after[0]].role
+        restated = _restate(a, out_r[k], b, out_r[j])
+        role = out_r[j].role
         if restated is None and role in ("thing", "container") and out_r[k].role != role:
             # "the lime into the left bucket, actually make that the lemon": the thing said
             # after the destination restates the thing, the last phrase of its own role
-            same = [j for j in before if out_r[j].role == role and out_c[j].start not in negated]
+            same = [i for i in before if out_r[i].role == role and out_c[i].start not in negated]
             if same and b.prep is None:
                 k = same[-1]
-                restated = _restate(out_c[k], out_r[k], b, out_r[after[0]])
+                restated = _restate(out_c[k], out_r[k], b, out_r[j])
         if restated is None:
             continue
         out_c[k], out_r[k] = restated
-        del out_c[after[0]], out_r[after[0]]
+        del out_c[j], out_r[j]
     return out_c, out_r
 
 
