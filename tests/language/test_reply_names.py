@@ -28,7 +28,7 @@ _ZH = {
     "syringe": {"注射器"}, "pill": {"药丸", "药片"}, "tweezers": {"镊子"},
     "lipstick": {"口红"}, "perfume": {"香水"}, "necklace": {"项链"}, "earring": {"耳环"},
     "sunglasses": {"墨镜", "太阳镜"}, "harmonica": {"口琴"}, "drum": {"鼓"},
-    "violin": {"小提琴"}, "guitar": {"吉他"}, "robot": {"机器人"}, "rattle": {"拨浪鼓"},
+    "violin": {"小提琴"}, "guitar": {"吉他"}, "robot": {"机器人"},  # rattle: the lexicon's (摇铃)
     "skateboard": {"滑板"}, "raisin": {"葡萄干"}, "almond": {"杏仁"}, "hazelnut": {"榛子"},
     "dumpling": {"饺子"}, "sausage": {"香肠"}, "ham": {"火腿"}, "cracker": {"饼干"},
     "muffin": {"松饼"}, "pancake": {"煎饼", "薄饼", "烙饼"}, "jam": {"果酱"}, "honey": {"蜂蜜"},
