@@ -97,3 +97,21 @@ def test_mou_answers_no(session_zh: SessionFactory, stall: SemanticMap) -> None:
     asked, answered = talk(session_zh, "拎个苹果放入托盘", "冇呀", scene=stall)
     assert asked.act == "confirm", asked.text
     assert "还需要" not in answered.text and not answered.intentions, answered.text
+
+
+@pytest.mark.parametrize("where", ["喺边", "喺边度", "喺边度呀"])
+def test_hai_bin_asks_where(session_zh: SessionFactory, stall: SemanticMap, where: str) -> None:
+    """喺边 / 喺边度 (where): a question, never a request to move the thing."""
+    (reply,) = talk(session_zh, f"个蕉{where}", scene=stall)
+    assert reply.act == "inform" and not reply.intentions, reply.text
+    assert reply.answer == {"objects": [7]}, reply.text
+
+
+def test_a_where_question_corrected_stays_a_question(
+    session_zh: SessionFactory, stall: SemanticMap
+) -> None:
+    """黄色薯仔喺边 with no yellow potato, then 棕色嘅: where the brown one is, not
+    where to put it."""
+    absent, answered = talk(session_zh, "黄色薯仔喺边", "棕色嘅，唔好意思", scene=stall)
+    assert absent.act == "mismatch", absent.text
+    assert answered.act == "inform" and answered.answer == {"objects": [8]}, answered.text
