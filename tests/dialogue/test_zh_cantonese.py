@@ -115,3 +115,48 @@ def test_a_where_question_corrected_stays_a_question(
     absent, answered = talk(session_zh, "黄色薯仔喺边", "棕色嘅，唔好意思", scene=stall)
     assert absent.act == "mismatch", absent.text
     assert answered.act == "inform" and answered.answer == {"objects": [8]}, answered.text
+
+
+#: a dim-sum counter (Chinese-valued): two 烧卖, a 萝卜糕, a 春卷; a bowl at the back, a tray
+#: in front
+_COUNTER = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="烧卖" color="黄色" shape="圆柱体" x="0.32" y="0.20" z="0.65" size="0.05"/>
+  <object id="2" name="烧卖" color="黄色" shape="圆柱体" x="0.32" y="0.04" z="0.65" size="0.05"/>
+  <object id="3" name="萝卜糕" color="白色" shape="长方体" x="0.47" y="-0.12" z="0.67" size="0.09"/>
+  <object id="4" name="春卷" color="棕色" shape="圆柱体" x="0.58" y="0.10" z="0.68" size="0.11"/>
+  <object id="5" name="碗" color="白色" shape="圆柱体" x="0.78" y="0.42" z="0.65" size="0.22"/>
+  <object id="6" name="托盘" color="红色" shape="长方体" x="0.34" y="-0.52" z="0.65" size="0.30"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def counter() -> SemanticMap:
+    return parse_map(_COUNTER)
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("碟萝卜糕放入个碗", {3}, 5),  # 碟 'the plate of', not a plate to put it on
+        ("一碟萝卜糕放入托盘", {3}, 6),
+        ("唔该，笼烧卖全部放入托盘", {1, 2}, 6),  # 笼 'the steamer of'
+    ],
+)
+def test_a_vessel_opening_the_phrase_counts_what_follows(
+    session_zh: SessionFactory, counter: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+@pytest.mark.parametrize("say", ["个叉烧包放入托盘", "菠萝包放入个碗", "碟肠粉放入托盘"])
+def test_an_absent_food_before_the_verb_is_the_object(
+    session_zh: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    """叉烧包 / 菠萝包 (buns; 包 read by its head as 'bag', a container) before 放入 and a
+    container: the thing to move, which is not here; not a second destination."""
+    absent, answered = talk(session_zh, say, "冇呀？咁拎春卷啦", scene=counter)
+    assert absent.act == "mismatch" and "Obj_name" in absent.slots, absent.text
+    assert moves(answered) == ({4}, {6 if "托盘" in say else 5}), answered.text

@@ -150,6 +150,7 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
             labels[i] = Label(L.MW)  # 那把叉子, 这盒牛奶: a measure word, not 把 / a box
         elif texts[i] in lists.noun_measures and _ends_phrase(after) and not _placed(labels, i):
             labels[i] = Label(L.MW)  # 左边那盒。: "that one", its noun left out, not a box
+    _opening_vessels(labels, texts, lists)
     for i in range(n - 1):
         after = labels[i + 1]
         counted = after is not None and (
@@ -240,6 +241,23 @@ def _kept_parts(labels: list[Label], texts: Sequence[str], lists: WordLists) -> 
 
 def _is_sort_verb(word: str, lists: WordLists) -> bool:
     return word in lists.pick_verbs or word in lists.put_verbs or word in lists.judged_verbs
+
+
+def _opening_vessels(labels: list[Label | None], texts: Sequence[str], lists: WordLists) -> None:
+    """碟肠粉放入碗, 笼烧卖: a vessel's noun opening a phrase before the noun of what it holds
+    is its measure word (the Cantonese classifier said for "the"), "the plate of", not a
+    plate; after a placing verb it stays the container (放入碟)."""
+    for i in range(len(texts) - 1):
+        before, after = labels[i - 1] if i else None, labels[i + 1]
+        opens = before is None or before.label in (L.PUNCT, L.QUAL, L.BA, L.PICK)
+        if (
+            texts[i] in lists.noun_measures
+            and opens
+            and after is not None
+            and after.label is L.WORD
+            and not _placed(labels, i)
+        ):
+            labels[i] = Label(L.MW)
 
 
 def _ends_phrase(after: Label | None) -> bool:

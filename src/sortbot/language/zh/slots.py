@@ -623,7 +623,9 @@ def _topic_place(roles: dict[Role, list[_Phrase]]) -> None:
         return
     for ph in list(roles["dest"]):
         places = ph.ref is None and bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
-        if ph.ctx is None and places and ph.nominal and not ph.post:
+        # 叉烧包放入托盘: a compound only guessed to be a container by its head (包 "bag")
+        guessed = ph.ref is not None and ph.ref.kind == "name" and not ph.ref.direct
+        if ph.ctx is None and ((places and ph.nominal) or guessed) and not ph.post:
             roles["dest"].remove(ph)
             roles["obj"].append(ph)
 
