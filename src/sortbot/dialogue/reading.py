@@ -351,11 +351,32 @@ class Reading(SessionCore):
             spec = self._left_out(ex.excluded, main, text, m)
         if spec.empty:
             return replace(main, unknown=(*main.unknown, ex.excluded))
+        if not exclusion_markers(text, m) and self._whole_kind(spec, main.obj, ex.main):
+            # 把花瓶和杯子都放进盒子，花瓶不要了: a kind the request named, taken back, is no
+            # "all but the vases"; of a request that named only other kinds (把杯子放进盒子，
+            # 花瓶不要了) it leaves out nothing, and the number stays what was said
+            rest = main.obj.named - spec.named
+            if rest == main.obj.named:
+                return main
+            name = main.obj.name if main.obj.name in rest else min(rest)
+            obj = replace(main.obj, name=name, names=frozenset(rest), word=None)
+            return replace(main, obj=obj)
         containers = bool(spec.names) and spec.names <= self.vocab.containers
         if main.qty is None and spec.name not in self.vocab.containers and not containers:
             main = replace(main, qty="all")  # "everything but the red ones" (not "anywhere
             # but the left basket": that leaves out a destination)
         return replace(main, exclude=spec)
+
+    def _whole_kind(self, spec: Mention, said: Mention, main: str) -> bool:
+        """``spec`` is a kind of thing and nothing else (花瓶), said of a request that names
+        kinds of its own, not a category ("the fruit", 东西) that an exclusion narrows."""
+        if not spec.named or replace(spec, word=None) != Mention(name=spec.name, names=spec.names):
+            return False
+        if not said.named or spec.named >= said.named:
+            return False
+        lang = self.language.code
+        words = {t.lemma for t in self.language.analyse(main).tokens}
+        return not any(self.lexicon.lookup(w, lang, "categories") for w in words)
 
     def _left_out(self, excluded: str, main: Parse, text: str, m: Markers) -> Mention:
         """What one excluded phrase leaves out (empty when it says nothing): a phrase with no
