@@ -1,7 +1,7 @@
 """ "How many apples?" - "two", 两个 (issue 9 §1, fragments answer what was asked): a number
 given as the answer, of a kind already named and with nothing that tells which, counts some
-off; any of those that fit will do, and the reply says which ones the robot took. "One" still
-asks which, and a number said with a colour takes that colour. On the rows scene (red apples
+off; any of those that fit will do, and the reply says which ones the robot took (the rule:
+``Turns._count_of_a_kind``); a number said with a colour takes that colour. On the rows scene (red apples
 1-3, green apples 4 and 5, an orange 6; baskets 7 left and 8 right, box 9)."""
 
 from __future__ import annotations
@@ -40,20 +40,6 @@ def test_a_number_answered_counts_any_off(
     assert r.intention is not None and r.intention.to == 9
     assert len(r.intention.objects) == count
     assert set(r.intention.objects) <= {1, 2, 3, 4, 5}
-
-
-@pytest.mark.parametrize(
-    ("factory", "lines"),
-    [
-        ("session_zh", ("苹果放进盒子", "一个")),
-        ("session_en", ("apples into the box", "one")),
-    ],
-)
-def test_one_still_asks_which(
-    request: pytest.FixtureRequest, rows: SemanticMap, factory: str, lines: tuple[str, ...]
-) -> None:
-    *_, r = talk(request.getfixturevalue(factory), *lines, scene=rows)
-    assert r.act == "mismatch", r.text
 
 
 @pytest.mark.parametrize(

@@ -47,6 +47,7 @@ def fruit() -> SemanticMap:
         (("橙子一个，梨两个，总共三个，放进盒子",), {4, 5, 6}, BOX),
         # the answer to "how many pears?" gives the number of each kind of the request
         (("梨同橙子", "两个，梨要离你最近那个，橙子一个", "盒子"), {4, 6}, BOX),
+        (("把苹果和梨放到篮子里", "苹果两个，梨一个", "红的", "近的"), {1, 2, 4}, BASKET),
         (("把苹果和橙子放到篮子里", "两个红苹果一个橙子"), {1, 2, 6}, BASKET),
     ],
 )
@@ -63,15 +64,9 @@ def test_each_kind_takes_its_own_count(
 def test_the_count_asked_for_one_kind_is_not_spread_over_the_other(
     session_zh: SessionFactory, fruit: SemanticMap
 ) -> None:
-    # "two apples, one pear": any two of the three apples (a number answered counts them off:
-    # test_counted_off), then which pear; never two of all five
-    which, last = talk(session_zh, "把苹果和梨放到篮子里", "苹果两个，梨一个", "近的", scene=fruit)[
-        1:
-    ]
-    assert which.act == "mismatch" and "梨" in which.text and "苹果" not in which.text, which.text
-    assert last.act == "confirm", last.text
-    apples = [o for i in last.intentions for o in i.objects if o in (1, 2, 3)]
-    assert len(apples) == 2 and {o for i in last.intentions for o in i.objects} - {1, 2, 3} == {4}
+    # "two apples, one pear": the robot asks which apples, never about two of all five
+    reply = talk(session_zh, "把苹果和梨放到篮子里", "苹果两个，梨一个", scene=fruit)[-1]
+    assert reply.act == "mismatch" and "苹果" in reply.text and "梨" not in reply.text, reply.text
 
 
 @pytest.mark.parametrize(

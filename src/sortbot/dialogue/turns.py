@@ -303,7 +303,7 @@ class Turns(Reading, CaseCycle):
         else:
             desire, _ = replenish(Desire(topic="sort"), parse, (), self.vocab.containers)
             retrieved = best or self._retrieve(parse, ("sort",), desire.slot_values())
-        desire = self._same_place(self._choice(desire, parse, pending), parse)
+        desire = self._same_place(self._choice(desire, parse), parse)
         if not desire.slot_values():
             self.state = Idle()
             return self._not_understood(parse)
@@ -323,12 +323,10 @@ class Turns(Reading, CaseCycle):
         pending_now = Pending(outcome.desire, retrieved)
         return self._reply_for(outcome, changes, pending_now, before=before, said_back=said_back)
 
-    def _choice(self, desire: Desire, parse: Parse, pending: Pending | None) -> Desire:
+    def _choice(self, desire: Desire, parse: Parse) -> Desire:
         """Which of those that fit the robot may choose itself, as the words let it."""
         if parse.pair:
             desire = alike_pair(self.belief, desire)  # 那双白袜子: the two white socks
-        if pending is not None and _counted_off(parse, pending.desire, self._asked):
-            desire = replace(desire, any_choice=True)
         if parse.any_choice:
             return _any(desire, parse, self._asked, self.vocab.containers, self._one_fits(desire))
         if parse.indefinite and not parse.obj.empty:
@@ -720,28 +718,6 @@ def _among(offered: tuple[Thing, ...], said: Mention) -> Thing | None:
         return None
     chosen = select_place(offered, said.location, 1, said.rank, said.also)
     return chosen[0] if len(chosen) == 1 else None
-
-
-def _counted_off(parse: Parse, before: Desire, asked: tuple[Slot, ...]) -> bool:
-    """ "How many sausages?" - "two", 两条: a number of a kind named, given as the answer with
-    nothing that tells which, counts some off, as "grab two of them" does: any of those that
-    fit will do (the reply says which ones the robot took). "One" is not read so: "which
-    one?" is what a single thing among several asks for."""
-    said = parse.obj
-    return (
-        "Obj_qty" in asked
-        and before.qty is None
-        and isinstance(parse.qty, int)
-        and parse.qty >= 2
-        and bool(before.obj.named)
-        and said.name in (None, before.obj.name)
-        and said.color is None
-        and said.size is None
-        and not said.placed
-        and said.near is None
-        and said.thing is None
-        and not parse.correction
-    )
 
 
 def _any(
