@@ -118,10 +118,10 @@ def test_a_part_larger_than_every_band_poses_the_largest() -> None:
     assert _sizes(out) == [("apple", (0.085, 0.095))]
 
 
-def _verified(model: ObjectModel, score: float, size: float) -> Verified:
+def _verified(model: ObjectModel, score: float, size: float, partial: bool = True) -> Verified:
     h = Hypothesis((0,), model, None, 1.0, 1.0, 0.001, size / model.size)
     ext = Extent((0.0, 0.0, 0.0), size, size, size, size)
-    return Verified(score, h, ext, "red", unusual(h, size, VerifyParams()))
+    return Verified(score, h, ext, "red", unusual(h, size, VerifyParams(), partial))
 
 
 CUBE = _model("cube", 0.04, 0.045, bands=((0.04, 0.06),))
@@ -156,3 +156,31 @@ def test_usual_models_are_shortlisted_against_the_nearest_usual_one() -> None:
 
 
 EXT = Extent((0.0, 0.0, 0.0), 0.06, 0.06, 0.06, 0.06)
+
+
+CUP = _model("cup", 0.057, 0.08, usual=False, bands=((0.08, 0.105),))
+SMALL_EGG = _model("egg", 0.036, 0.05, usual=False, bands=((0.05, 0.064),))
+EGG = _model("egg", 0.05, 0.055, bands=SMALL_EGG.usual_bands)
+
+
+def test_of_a_cluster_seen_whole_the_shape_outweighs_an_unusual_size() -> None:
+    # beyond 1002: a 6 cm cup fits its cluster far closer than a 4.9 cm cube (scores 18.0
+    # against 32.8), but cups usually come in 8-10.5 cm: 35 % off, more than the fit's margin
+    cube = _verified(CUBE, 32.8, 0.049, partial=False)
+    cup = _verified(CUP, 18.0, 0.059, partial=False)
+    assert _chosen([cube, cup]) is cup
+    # seen in part the shape says less: the size counts in full
+    assert (
+        _chosen([_verified(CUBE, 32.8, 0.049), _verified(CUP, 18.0, 0.059)]).hypothesis.model
+        is CUBE
+    )
+
+
+def test_of_a_cluster_seen_whole_a_class_is_sized_by_the_model_whose_band_holds_the_fit() -> None:
+    # beyond 1001: a 4.2 cm egg; the 5.2 cm model shrunk to 4.6 cm fits a little closer
+    # (27.5 against 28.3) than the 4.3 cm one fitted at 4.5 cm, but beyond its own band
+    small = _verified(SMALL_EGG, 28.3, 0.045, partial=False)
+    usual = _verified(EGG, 27.5, 0.046, partial=False)
+    assert _chosen([usual, small]) is small
+    # within its own band the closer fit is kept
+    assert _chosen([_verified(EGG, 27.5, 0.051, partial=False), small]).hypothesis.model is EGG

@@ -541,3 +541,32 @@ def test_a_pear_touching_an_apple_and_an_orange_is_kept_where_it_is(noise: int) 
         assert (s.name, s.color) == (t.name, t.color)
         assert s.size == pytest.approx(t.size, rel=0.1)
         assert np.linalg.norm(np.array(s.xyz) - np.array(t.xyz)) < 0.006
+
+
+@pytest.mark.parametrize("noise", [7014, 7007])
+def test_a_cup_beyond_its_usual_sizes_is_no_cube(noise: int) -> None:
+    """Beyond scene 1002's cup: a 6 cm red cup (cups usually come in 8-10.5 cm) was taken for
+    a 4.9 cm cube, whose shape fits it far worse (scores 18 against 33; the cup's size 35 %
+    off its usual ones counted in full). Beside it an egg and a cube at sizes beyond and
+    within their usual ones stay what they are."""
+    pytest.importorskip("pybullet")
+    from sortbot.sim.camera import KinectCamera
+    from sortbot.sim.world import World
+
+    objs = (
+        SceneObject(1, "cup", "red", "cylinder", 0.668, 0.13, 0.655, 0.060),
+        SceneObject(2, "egg", "white", "ellipsoid", 0.276, 0.0, 0.646, 0.042),
+        SceneObject(3, "cube", "green", "box", 0.428, 0.112, 0.6445, 0.039),
+    )
+    with World(SemanticMap(objects=objs)) as world:
+        world.settle()
+        truth = world.truth()
+        frame = KinectCamera().render(world, seed=noise).frame
+    seen = perceive(frame, load_models()).map
+    assert len(seen) == len(truth)
+    wrong = []
+    for t in truth:
+        s = min(seen, key=lambda o: float(np.linalg.norm(np.array(o.xyz) - np.array(t.xyz))))
+        if (s.name, s.color) != (t.name, t.color) or abs(s.size - t.size) > 0.1 * t.size:
+            wrong.append(f"{t.color} {t.name} {t.size:.3f} seen as {s.color} {s.name} {s.size:.3f}")
+    assert wrong == []

@@ -113,13 +113,13 @@ def recognise(
                     h,
                     c.extent,
                     c.color_name,
-                    unusual(h, size, cfg.verify),
+                    unusual(h, size, cfg.verify, partial()),
                 )
             )
     clock.lap("pose")
     if not kept:
         return rejected
-    best = _chosen(kept, partial())
+    best = _chosen(kept, partial(), cfg.verify)
     h, ext = best.hypothesis, best.extent
     refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
     if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
@@ -157,17 +157,29 @@ def recognise(
     return replace(det, keypoints=rejected.keypoints)
 
 
-def _chosen(kept: Sequence[Verified], in_part: bool = False) -> Verified:
+def _chosen(
+    kept: Sequence[Verified], in_part: bool = False, vp: VerifyParams | None = None
+) -> Verified:
     """Of verified hypotheses, each class's best by score (a class's sizes are alike to it),
     then of those the one whose score with its size's ``unusual``ness is lowest: a size
     beyond those its class usually comes in is believed when no other class explains the
-    cluster as closely at a size it comes in. Of a cluster seen only in part (``in_part``)
-    the view does not pin the size, so within a class too: a banana half hidden behind a
-    can is not a small one that fits the half in view, when one of its usual size, its
-    hidden end behind the can, explains it as closely. The first of equals."""
+    cluster as closely at a size it comes in. Of a cluster seen whole, within a class the
+    size in view is pinned: a model scaled more than ``vp.own_band_slack`` beyond its own
+    band counts the rest of the way (a 4.2 cm egg fitted by the 5.2 cm model shrunk to 4.6,
+    9 % below its band, is less an egg of that size than the 4.3 cm model fitted at 4.5: a
+    model's views are of its own size, and the scaled ICP stops short of the size it is
+    drawn to). Of a cluster seen only in part (``in_part``) the view does not pin the size, so
+    within a class its ``unusual``ness counts: a banana half hidden behind a can is not a
+    small one that fits the half in view, when one of its usual size, its hidden end behind
+    the can, explains it as closely. The first of equals."""
+    vp = vp or VerifyParams()
 
     def rank(k: Verified) -> float:
-        return k.score + k.unusual if in_part else k.score
+        if in_part:
+            return k.score + k.unusual
+        h = k.hypothesis
+        beyond = max(0.0, _off_band(h.model, h.size) - vp.own_band_slack)
+        return k.score + vp.weights[1] * 100.0 * beyond
 
     best: dict[str, Verified] = {}
     for k in kept:

@@ -40,6 +40,14 @@ class VerifyParams:
     #: Of a cluster seen only in part, the measured size is a lower bound: a model whose band
     #: ends more than this (relative) below it is not posed.
     lower_bound_slack: float = 0.05
+    #: Of a cluster seen whole, how far (percent) a size beyond the usual ones counts at most
+    #: against another class's (verify.unusual): a class is supported at every size it comes
+    #: in, so once a size is unusual the shape in view decides (a 6 cm cup is no cube).
+    unusual_cap: float = 10.0
+    #: Of a cluster seen whole, a model scaled more than this (relative) beyond its own band
+    #: counts the rest against its class's other bands (recognise._chosen): its views are of
+    #: its own size, and the scaled ICP stops short of the size it is drawn to.
+    own_band_slack: float = 0.05
     min_fitness: float = 0.85  # fraction of cluster points near the posed model
     max_rmse: float = 0.003  # m, for objects described at the base resolution (2x for big ones)
     check_color: bool = True
@@ -135,13 +143,19 @@ def score(
     return out
 
 
-def unusual(h: Hypothesis, size: float, params: VerifyParams) -> float:
+def unusual(h: Hypothesis, size: float, params: VerifyParams, partial: bool = True) -> float:
     """What an instance of ``size`` adds to ``score`` against another class's: how far (in
     the score's size units) it lies outside the sizes its class usually comes in
     (``ObjectModel.usual_sizes``): a 4 cm ball is believed when no class that comes in 4 cm
-    explains the cluster as closely (a cube in a basket)."""
-    off = min(max(0.0, lo - size, size - hi) for lo, hi in h.model.usual_sizes)
-    return params.weights[1] * 100.0 * off / size
+    explains the cluster as closely (a cube in a basket). Of a cluster seen whole (not
+    ``partial``) the view pins the shape, so the size counts at most ``unusual_cap``: a
+    6 cm cup, beyond the sizes cups usually come in, fits its cluster far closer than a 5 cm
+    cube does and is a cup; of one seen in part the shape in view says less, and the size
+    counts in full."""
+    off = 100.0 * min(max(0.0, lo - size, size - hi) for lo, hi in h.model.usual_sizes) / size
+    if not partial:
+        off = min(off, params.unusual_cap)
+    return params.weights[1] * off
 
 
 def accept(h: Hypothesis, params: VerifyParams, large: float = 0.22) -> bool:
