@@ -71,7 +71,8 @@ class Session(Confirmation, Again, Commands):
             # "{{7*7}}", "-2": no number to act on, and nothing else is read around it
             text = self.book.say("not_understood", words=self.render.w.quote(prepared.junk[:3]))
             return Reply(text, "ask", self._asked or ("interrogative", "Obj_name"))
-        text = prepared.text
+        # a regional word stands for its standard one in the markers too (除脱 = 除了, 覅 = 不要)
+        text = self.language.standard(prepared.text, self.vocab)
         if not text:
             return self._repeat_or_greet()
         if isinstance(self.state, AwaitingWorld):

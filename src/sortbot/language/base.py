@@ -252,3 +252,10 @@ class Language(Protocol):
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
         """Extract the slots of an utterance against the scene's vocabulary."""
         ...
+
+    def standard(self, text: str, vocab: Vocabulary) -> str:
+        """``text`` with each word of a regional register read as the standard word it stands
+        for (啥子 -> 什么, 覅 -> 不要), cut as the scene's words are, so that the dialogue's
+        markers (exclusion, "and", withdrawal) are heard in every register; a language with no
+        such words returns it as is."""
+        ...

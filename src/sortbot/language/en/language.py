@@ -66,6 +66,10 @@ class EnglishLanguage:
         """Tokenise, tag, drop global qualifiers, find the central word (Fig. 8)."""
         return self._analyse(text)[1]
 
+    def standard(self, text: str, vocab: Vocabulary) -> str:
+        """``text`` itself: English has no regional words of its own here."""
+        return text
+
     def word_similarity(self, a: Token, b: Token) -> float:
         """1 for the same lemma; Wu-Palmer over WordNet senses of the same POS; else 0."""
         if a.lemma == b.lemma:

@@ -70,6 +70,12 @@ class ChineseLanguage:
     def analyse(self, text: str) -> Sentence:
         return self._tagger.analyse(self._standard(normalise(text), None))
 
+    def standard(self, text: str, vocab: Vocabulary) -> str:
+        """``text`` with its regional words (``zh.json``'s ``regional``: 除脱 -> 除了, 搭 -> 和,
+        覅 -> 不要) read as the standard words they stand for, the scene's names cut whole (拨片
+        is no 拨); nothing else is changed."""
+        return self._standard(text, vocab)
+
     def word_similarity(self, a: Token, b: Token) -> float:
         """Cilin similarity of two words; lexicon synonyms score 1; OOV words by their head."""
         x, y = a.lemma, b.lemma
