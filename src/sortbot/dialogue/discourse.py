@@ -58,6 +58,9 @@ _KEYS = (
     "pointed_goal",
     "also_after",
     "one_each",
+    "frame_close",
+    "disposal",
+    "all_after",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -151,6 +154,16 @@ class Markers:
     #: where nouns say no number (Chinese), the count that gives each of two joined objects
     #: one when a count of the two together follows them (鸭子和梨，两个都…: 一个 each)
     one_each: tuple[str, ...] = ()
+    #: what closes the frame a one-character exclusion marker opens (除…以外: without it 除
+    #: is no exclusion, 删除, 除非); said with no opener (红丝带以外的丝带), it leaves out what
+    #: comes before it
+    frame_close: tuple[str, ...] = ()
+    #: words that put the object before the verb (把红的放…): a phrase left out before a
+    #: ``frame_close`` marker starts after them
+    disposal: tuple[str, ...] = ()
+    #: words after an excluded phrase that belong to the rest (除了杯子都…, 除了大的全…,
+    #: 除了柠檬还有什么, 除了红的其他都要, 除了柠檬桌上还有什么)
+    all_after: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -323,6 +336,9 @@ def markers(lang: str) -> Markers:
         pointed_landmark=lists["pointed_landmark"],
         pointers=lists["pointers"],
         one_each=lists["one_each"],
+        frame_close=lists["frame_close"],
+        disposal=lists["disposal"],
+        all_after=lists["all_after"],
     )
 
 
@@ -471,8 +487,8 @@ def split_exclusion(
     if not found:
         return _left_out_after(text, m)
     start, end = found[0]
-    if not m.spaced and text[start:end] in _FRAME_CLOSE:
-        return _left_out_before(text, start, end, verbs)
+    if not m.spaced and text[start:end] in m.frame_close:
+        return _left_out_before(text, start, end, m, verbs)
     if m.spaced:
         if not (plural or m.says(text[:start], m.all_words)):
             return None
@@ -483,8 +499,8 @@ def split_exclusion(
             tail[:cut].strip(" ,"),
         )
     rest = text[end:]
-    close = m.find(rest, ("以外", "之外", "，", ",", "、", "；", "。"))
-    keep = m.find(rest, _ZH_ALL_AFTER)  # 除了杯子都放进…: 都 ends the excluded part, and stays
+    close = m.find(rest, (*m.frame_close, "，", ",", "、", "；", "。"))
+    keep = m.find(rest, m.all_after)  # 除了杯子都放进…: 都 ends the excluded part, and stays
     if keep and (not close or keep[0][0] < close[0][0]):
         close = [(keep[0][0], keep[0][0])]
     verb = min((at for v in verbs if (at := rest.find(v.lower())) > 0), default=None)
@@ -503,15 +519,12 @@ def split_exclusion(
     return Exclusion(main.lstrip("，, "), excluded) if excluded and main else None
 
 
-#: What closes the frame a one-character Chinese marker opens (除…以外): without it 除 is no
-#: exclusion (删除, 除非).
-_FRAME_CLOSE = ("以外", "之外")
-
-
 def exclusion_markers(text: str, m: Markers) -> list[tuple[int, int]]:
-    """Where the exclusion markers of ``text`` are (``Markers.find`` over ``m.excepts``), a
-    one-character one only where its frame closes."""
-    return [(s, e) for s, e in m.find(text, m.excepts) if _framed(text, s, e, m)]
+    """Where the exclusion markers of ``text`` are (``Markers.find`` over ``m.excepts`` and
+    the ``m.frame_close`` markers, which also exclude said alone), a one-character one only
+    where its frame closes."""
+    said = sorted((*m.excepts, *m.frame_close), key=len, reverse=True)
+    return [(s, e) for s, e in m.find(text, said) if _framed(text, s, e, m)]
 
 
 def _framed(text: str, start: int, end: int, m: Markers) -> bool:
@@ -521,28 +534,27 @@ def _framed(text: str, start: int, end: int, m: Markers) -> bool:
     if m.spaced or end - start > 1:
         return True
     clause = _CLAUSES.split(text[end:], maxsplit=1)[0]
-    return any(close in clause for close in _FRAME_CLOSE)
+    return any(close in clause for close in m.frame_close)
 
 
 _CLAUSES = re.compile(r"[，,；;。]")
-#: Chinese words that put the object before the verb (把红的放…): an excluded phrase said
-#: before its closing marker (红丝带以外) starts after them
-_DISPOSAL = ("把", "将")
 
 
-def _left_out_before(text: str, start: int, end: int, verbs: frozenset[str]) -> Exclusion | None:
+def _left_out_before(
+    text: str, start: int, end: int, m: Markers, verbs: frozenset[str]
+) -> Exclusion | None:
     """A closing marker with no opener (红丝带以外的丝带都放进篮子, 把红的之外的拿走) leaves out
-    the phrase before it, back to a 把/将, one of ``verbs`` or a clause break; the rest,
-    with the thing left out of, is what is wanted.
+    the phrase before it, back to a ``disposal`` word (把/将), one of ``verbs`` or a clause
+    break; the rest, with the thing left out of, is what is wanted.
 
-    >>> _left_out_before("把红丝带以外的丝带放到篮子里", 4, 6, frozenset({"放"}))
+    >>> _left_out_before("把红丝带以外的丝带放到篮子里", 4, 6, markers("zh"), frozenset({"放"}))
     Exclusion(main='把丝带放到篮子里', excluded='红丝带')
-    >>> _left_out_before("红丝带以外，都放进篮子", 3, 5, frozenset({"放"}))
+    >>> _left_out_before("红丝带以外，都放进篮子", 3, 5, markers("zh"), frozenset({"放"}))
     Exclusion(main='都放进篮子', excluded='红丝带')
     """
     head = text[:start]
     low = head.lower()
-    cuts = [low.rfind(w) + len(w) for w in (*_DISPOSAL, *verbs) if w and w.lower() in low]
+    cuts = [low.rfind(w) + len(w) for w in (*m.disposal, *verbs) if w and w.lower() in low]
     cuts += [mm.end() for mm in _CLAUSES.finditer(head)]
     # the last cut that leaves something out (a "verb" may be the end of the phrase's own
     # noun as the segmenter split it: 红丝|带)
@@ -576,24 +588,6 @@ def _left_out_after(text: str, m: Markers) -> Exclusion | None:
                 rest = [c for j, c in enumerate(clauses) if j != k]
                 return Exclusion("，".join(rest), head)
     return None
-
-
-#: Words after a Chinese excluded phrase that belong to the rest (除了杯子都…, 除了大的全…,
-#: 除了柠檬还有什么, 除了红的其他都要, 除了柠檬桌上还有什么).
-_ZH_ALL_AFTER = (
-    "都",
-    "全",
-    "也都",
-    "还",
-    "也",
-    "别的",
-    "其他",
-    "其余",
-    "桌上",
-    "桌子上",
-    "台上",
-    "平台上",
-)
 
 
 #: Words that end an excluded English phrase ("except the big one into the box").
