@@ -185,6 +185,7 @@ class Tagger:
         out: list[Token] = []
         words = self._with_erhua(self._segmenter.cut(normalise(text)))
         words = self._counted_measures(self._and_one_apart(self._measures_apart(words)))
+        words = _asked_whether_apart(words, self._tags)
         words = self._measure_erhua(words)
         for word, tag in self._compounds_joined(self._split_guesses(words)):
             if not word.strip():
@@ -524,3 +525,27 @@ def central_index(tokens: tuple[Token, ...], lists: WordLists) -> int:
         i for i, t in enumerate(tokens) if t.pos == "NOUN" and t.lemma not in lists.measure_words
     ]
     return nouns[-1] if nouns else 0
+
+
+#: What follows an adverb's 有 in a yes-no question (还有 没有 -> 还 有没有)
+_NOT_HAVE = ("没有", "冇", "没")
+
+
+def _asked_whether_apart(
+    words: list[tuple[str, str | None]], tags: Mapping[str, str]
+) -> list[tuple[str, str | None]]:
+    """jieba's 还有 | 没有 (还有没有罐头？, 仲有冇): the adverb and the question 有没有, as
+    有没有罐头？ is, not "still have" and "have not".
+
+    >>> _asked_whether_apart([("还有", "v"), ("没有", "v"), ("罐头", "n")], {})
+    [('还', 'd'), ('有没有', 'v'), ('罐头', 'n')]
+    """
+    out: list[tuple[str, str | None]] = []
+    for word, tag in words:
+        before = out[-1][0] if out else ""
+        if word in _NOT_HAVE and len(before) > 1 and before.endswith("有"):
+            out[-1] = (before[:-1], tags.get(before[:-1]) or "d")
+            out.append(("有没有", tags.get("有没有") or "v"))
+        else:
+            out.append((word, tag))
+    return out
