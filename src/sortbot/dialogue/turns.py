@@ -239,9 +239,23 @@ class Turns(Reading, CaseCycle):
         obj = replace(desire.obj, thing=picked.id, **spot)  # type: ignore[arg-type]
         return replace(desire, obj=obj, qty=1)
 
+    def _pointed_back(self, parse: Parse) -> Parse:
+        """ "Where is the orange?" - "put it in the box", 将佢放入托盘: a pronoun said right
+        after an answer, with nothing else of the object, stands for what the answer was about
+        ("them": all of it; "it": one of it)."""
+        last = self._answered_before
+        if last is None or last.obj.empty or not parse.obj.empty or parse.plural is None:
+            return parse
+        if parse.qty is not None or parse.interrogative is not None:
+            return parse
+        obj = replace(last.obj, word=None)
+        return replace(parse, obj=obj, qty="all" if parse.plural else 1)
+
     def _sort_turn(self, parse: Parse, best: Retrieved | None = None) -> Reply:
         pending = self._pending
         changes: list[Change] = []
+        if pending is None or pending.desire.topic != "sort":
+            parse = self._pointed_back(parse)
         if self._last_key == "rejected" and pending is not None and pending.desire.topic == "sort":
             # the answer to "what should I change?" is a change, as it is at the confirmation
             told = parse.obj.empty and not parse.dest.empty
