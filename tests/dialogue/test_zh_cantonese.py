@@ -160,3 +160,26 @@ def test_an_absent_food_before_the_verb_is_the_object(
     absent, answered = talk(session_zh, say, "冇呀？咁拎春卷啦", scene=counter)
     assert absent.act == "mismatch" and "Obj_name" in absent.slots, absent.text
     assert moves(answered) == ({4}, {6 if "托盘" in say else 5}), answered.text
+
+
+@pytest.mark.parametrize("answer", ["冇呀", "不要了", "冇就算啦", "算了"])
+def test_no_after_there_is_none_calls_the_task_off(
+    session_zh: SessionFactory, counter: SemanticMap, answer: str
+) -> None:
+    """平台上没有肠粉 — 冇呀 / 不要了 ('no, then none'): the request is dropped, not asked
+    again (对不起，我还需要知道这个)."""
+    absent, answered = talk(session_zh, "肠粉放入托盘", answer, scene=counter)
+    assert absent.act == "mismatch", absent.text
+    assert not answered.intentions and "还需要" not in answered.text, answered.text
+    assert answered.act == "ask" and "Obj_name" in answered.slots, answered.text
+    (again,) = talk(session_zh, "春卷放入托盘", scene=counter)
+    assert moves(again) == ({4}, {6}), again.text
+
+
+@pytest.mark.parametrize("answer", ["不要了", "算了"])
+def test_no_while_asked_how_many_calls_the_task_off(
+    session_zh: SessionFactory, counter: SemanticMap, answer: str
+) -> None:
+    asked, answered = talk(session_zh, "烧卖放入托盘", answer, scene=counter)
+    assert asked.act == "ask" and "Obj_qty" in asked.slots, asked.text
+    assert not answered.intentions and "还需要" not in answered.text, answered.text
