@@ -183,3 +183,25 @@ def test_no_while_asked_how_many_calls_the_task_off(
     asked, answered = talk(session_zh, "烧卖放入托盘", answer, scene=counter)
     assert asked.act == "ask" and "Obj_qty" in asked.slots, asked.text
     assert not answered.intentions and "还需要" not in answered.text, answered.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("啲橙放入左手边嘅篮", {4, 5, 6}, LEFT),  # 啲 + noun: "the oranges", all of them
+        ("唔该，啲红色苹果放入托盘", {1, 2}, TRAY),
+        ("将啲苹果放入右手边个篮", {1, 2, 3}, RIGHT),
+    ],
+)
+def test_di_opening_a_phrase_is_all_of_them(
+    session_zh: SessionFactory, stall: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=stall)
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+def test_di_after_an_adjective_is_still_a_bit(
+    session_zh: SessionFactory, stall: SemanticMap
+) -> None:
+    (reply,) = talk(session_zh, "大啲嘅苹果放入托盘", scene=stall)
+    assert moves(reply) == ({1}, {TRAY}), reply.text

@@ -280,6 +280,8 @@ class ChineseLanguage:
             if found < 0:
                 continue
             meant = lists.regional.get(t.lemma)
+            if t.lemma in lists.regional_opening and _opens_phrase(before, lists):
+                meant = lists.regional_opening[t.lemma]  # 啲烧卖放入托盘: all of them
             if meant is None and vocab is not None:
                 meant = self._after_noun(before, t, vocab)
             if meant is not None:
@@ -524,3 +526,9 @@ def _asked_not_there(parse: Parse, vocab: Vocabulary) -> Parse:
 _NOT = "不"
 #: Labels of a placing verb or marker: a place said right after one is where things go.
 _PLACING = frozenset({L.PUT, L.TO})
+
+
+def _opens_phrase(before: Token | None, lists: WordLists) -> bool:
+    """A word after ``before`` opens a noun phrase: it starts the clause (nothing or a pause
+    before it) or follows 把 / 将."""
+    return before is None or before.pos == "PUNCT" or before.lemma in lists.ba

@@ -74,6 +74,9 @@ class WordLists:
     regional: Mapping[str, str]
     #: regional words that stand for a standard one right after a scene noun (头: 里头)
     regional_after_noun: Mapping[str, str]
+    #: regional words that stand for a standard one where they open a noun phrase, at the
+    #: start of a clause or after 把 (啲: 全部, "the" of a plural, all of them)
+    regional_opening: Mapping[str, str]
     name_threshold: float
     name_margin: float
     sense_threshold: float
@@ -155,6 +158,7 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         sense_threshold=numbers["sort_sense"],
         regional=_mapping(regional, "words", f"{source}: regional"),
         regional_after_noun=_mapping(regional, "after_noun", f"{source}: regional"),
+        regional_opening=_mapping(regional, "opening", f"{source}: regional"),
     )
 
 
