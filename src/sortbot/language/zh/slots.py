@@ -669,10 +669,33 @@ def _repaired(phrases: list[_Phrase]) -> list[_Phrase]:
     if len({ph.epoch for ph in phrases}) < 2:
         return phrases
     ordered = sorted(phrases, key=lambda ph: -ph.epoch)
+    ordered = _restated_whole(ordered)
     named = [ph.epoch for ph in ordered if ph.ref is not None]
     if not named:
         return ordered
     return [ph if ph.epoch >= named[0] else replace(ph, ref=None) for ph in ordered]
+
+
+def _restated_whole(ordered: list[_Phrase]) -> list[_Phrase]:
+    """小白划粉，不对，白的: a self-repair that says again one of the earlier description's
+    attributes restates the whole description, so the earlier attributes it leaves out (小)
+    are withdrawn; one that repeats none (大红线轴，不对，小的) changes only what it says."""
+    last = ordered[0].epoch
+    later = {(a.kind, a.key) for ph in ordered if ph.epoch == last for a in _all_attrs(ph)}
+    earlier = {(a.kind, a.key) for ph in ordered if ph.epoch < last for a in _all_attrs(ph)}
+    if not later & earlier:
+        return ordered
+    out = []
+    for ph in ordered:
+        if ph.epoch < last:
+            ref = ph.ref
+            ph = replace(ph, attrs=[], ref=replace(ref, attrs=()) if ref is not None else None)
+        out.append(ph)
+    return out
+
+
+def _all_attrs(ph: _Phrase) -> tuple[Attr, ...]:
+    return (*ph.attrs, *(ph.ref.attrs if ph.ref is not None else ()))
 
 
 def _stative(tokens: Sequence[Token], i: int) -> bool:
