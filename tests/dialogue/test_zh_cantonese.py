@@ -205,3 +205,14 @@ def test_di_after_an_adjective_is_still_a_bit(
 ) -> None:
     (reply,) = talk(session_zh, "大啲嘅苹果放入托盘", scene=stall)
     assert moves(reply) == ({1}, {TRAY}), reply.text
+
+
+@pytest.mark.parametrize("answer", ["得一只咩？咁就嗰只啦", "得一只咩？得，就佢啦"])
+def test_me_after_a_count_asks_only_that_many(
+    session_zh: SessionFactory, stall: SemanticMap, answer: str
+) -> None:
+    """两只蕉 with one banana — 得一只咩？('only one?', 咩 a question particle after a count,
+    not 'what'), then that one: the banana, not a list of what there is."""
+    short, answered = talk(session_zh, "两只蕉放入托盘", answer, scene=stall)
+    assert short.act == "mismatch" and "Obj_qty" in short.slots, short.text
+    assert moves(answered) == ({7}, {TRAY}), answered.text

@@ -282,6 +282,8 @@ class ChineseLanguage:
             meant = lists.regional.get(t.lemma)
             if t.lemma in lists.regional_opening and _opens_phrase(before, lists):
                 meant = lists.regional_opening[t.lemma]  # 啲烧卖放入托盘: all of them
+            if t.lemma in lists.regional_after_count and before is not None and before.pos == "NUM":
+                meant = lists.regional_after_count[t.lemma]  # 得一件咩？: only one?
             if meant is None and vocab is not None:
                 meant = self._after_noun(before, t, vocab)
             if meant is not None:

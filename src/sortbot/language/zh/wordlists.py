@@ -77,6 +77,9 @@ class WordLists:
     #: regional words that stand for a standard one where they open a noun phrase, at the
     #: start of a clause or after 把 (啲: 全部, "the" of a plural, all of them)
     regional_opening: Mapping[str, str]
+    #: regional words that stand for a standard one right after a count (一件咩: 一件吗,
+    #: "only one?", where 咩 elsewhere asks what)
+    regional_after_count: Mapping[str, str]
     name_threshold: float
     name_margin: float
     sense_threshold: float
@@ -159,6 +162,7 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         regional=_mapping(regional, "words", f"{source}: regional"),
         regional_after_noun=_mapping(regional, "after_noun", f"{source}: regional"),
         regional_opening=_mapping(regional, "opening", f"{source}: regional"),
+        regional_after_count=_mapping(regional, "after_count", f"{source}: regional"),
     )
 
 
