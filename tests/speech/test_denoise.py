@@ -7,7 +7,17 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sortbot.speech.audio import RATE
-from sortbot.speech.denoise import FRAME, HOP, Wiener, _window, background, denoise, noise_spectrum
+from sortbot.speech.denoise import (
+    FRAME,
+    HOP,
+    SPAN_MARGIN,
+    Wiener,
+    _window,
+    background,
+    denoise,
+    noise_spectrum,
+    speech_span,
+)
 
 
 def _vowel(seconds: float = 1.0) -> np.ndarray:
@@ -82,3 +92,28 @@ def test_noise_alone_is_left_as_it_is() -> None:
     # nothing above the background to bring out: the filter's residue would be heard as words
     x = (0.3 * np.random.default_rng(3).standard_normal(2 * RATE)).astype(np.float32)
     assert np.array_equal(denoise(x), x)
+
+
+def _chatter(seconds: float, seed: int) -> np.ndarray:
+    """Babble-like background: noise whose loudness comes and goes as syllables do (4 Hz)."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(int(RATE * seconds)) / RATE
+    swing = 0.6 + 0.4 * np.sin(2 * np.pi * 4 * t + rng.uniform(0, 6))
+    return (swing * rng.standard_normal(len(t))).astype(np.float32)
+
+
+def test_the_speech_span_leaves_out_the_background_before_and_after_the_voice() -> None:
+    voice = _vowel(2.0)  # sound from 0.5 s to 1.5 s
+    for seed, level in ((1, 0.02), (2, 0.05)):
+        x = (voice + level * _chatter(2.0, seed)).astype(np.float32)
+        start, end = speech_span(x)
+        margin = SPAN_MARGIN * RATE
+        assert 0.5 * RATE - margin - 0.1 * RATE <= start <= 0.5 * RATE
+        assert 1.5 * RATE <= end <= 1.5 * RATE + margin + 0.1 * RATE
+
+
+def test_without_a_background_the_span_is_the_whole_utterance() -> None:
+    clean = _vowel()  # digital silence around the voice: decoded as it always was
+    assert speech_span(clean) == (0, len(clean))
+    hum = (0.05 * _chatter(1.0, 3)).astype(np.float32)  # a background and no voice over it
+    assert speech_span(hum) == (0, len(hum))

@@ -360,3 +360,34 @@ def test_a_language_without_recogniser_patterns_says_so_in_one_line(tmp_path: Pa
     )  # fmt: skip
     assert r.returncode != 0
     assert "Traceback" not in r.stderr and "not available yet" in r.stderr, r.stderr
+
+
+@needs_asr
+def test_babble_after_a_whole_utterance_is_not_decoded(
+    listener: Listener, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # other people talking go on after the command: that stretch was searched as words
+    import sortbot.speech.recognizer as recognizer
+    from sortbot.speech.denoise import SPAN_MARGIN
+
+    said = speak(EspeakSynthesizer("en", 140, 35), "put the red apple into the basket")
+    audio = np.concatenate([said.at(RATE).samples, np.zeros(RATE, np.float32)])
+    others = ["what is on the table", "how many lemons are there", "move the cups to the left"]
+    babble = np.zeros(len(audio))
+    for i, text in enumerate(others):
+        x = np.tile(_say(text).at(RATE).samples, 4)
+        babble += x[1000 * i : 1000 * i + len(audio)]
+    noisy = Audio(mix_at_snr(audio, babble.astype(np.float32), 10.0), RATE)
+    decoded: list[int] = []
+    real = recognizer.with_floor
+
+    def spy(x: np.ndarray, *args: object) -> np.ndarray:
+        decoded.append(len(x))
+        return real(x, *args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(recognizer, "with_floor", spy, raising=True)
+    heard = listener.recognizer.recognize(noisy)
+    lead = round(recognizer.LEAD_IN * RATE)
+    voice = len(said.at(RATE).samples)
+    assert decoded and decoded[0] < lead + voice + round((SPAN_MARGIN + 0.1) * RATE)
+    assert heard.words

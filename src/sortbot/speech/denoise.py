@@ -147,3 +147,51 @@ def denoise(x: Samples) -> Samples:
         return x
     f = Wiener(noise)
     return np.concatenate([f.feed(x), f.flush()])
+
+
+#: Frames of the speech span's energy (10 ms) and the window it is smoothed over (50 ms): a
+#: burst of the background shorter than that does not count as the speaker's voice.
+SPAN_FRAME = 160
+SPAN_SMOOTH = 5
+#: Kept either side of the span (weak first and last sounds, a fricative under the noise).
+SPAN_MARGIN = 0.2
+#: Where between the quiet frames' energy and the loud ones' (in dB) the voice starts: two
+#: thirds of the way up, above the peaks of a babble 10 dB under the voice (half way, its
+#: peaks after a command were taken for the voice).
+SPAN_LEVEL = 2 / 3
+
+
+def speech_span(x: Samples, rate: int = 16000) -> tuple[int, int]:
+    """The samples ``x[start:end]`` that hold the speaker's voice in an utterance with a
+    background (as heard, before :func:`denoise`, whose residue of a background that comes and
+    goes is no steady floor to measure against): from the first to the last stretch louder than the
+    level :data:`SPAN_LEVEL` of the way from the quiet frames' energy to the loud ones', with :data:`SPAN_MARGIN`
+    either side. The whole of ``x`` where there is no background (digital silence) or no
+    voice over it (:func:`background`'s test), so clean audio is decoded as it was.
+
+    Babble (other people talking) is no stationary noise for the filter to remove, and in the
+    stretches before and after the command, where it is all there is, the search heard it as
+    words: "the left basket" at 10 dB babble was heard "the little demands two small it".
+
+    >>> rng = np.random.default_rng(0)
+    >>> x = 0.01 * rng.standard_normal(48000)
+    >>> x[16000:24000] += 0.3 * np.sin(np.arange(8000) / 3)
+    >>> speech_span(x.astype(np.float32))
+    (12480, 27520)
+    >>> speech_span(np.zeros(8000, np.float32))
+    (0, 8000)
+    """
+    n = len(x) // SPAN_FRAME
+    whole = (0, len(x))
+    if n < 2 * SPAN_SMOOTH:
+        return whole
+    frames = x[: n * SPAN_FRAME].astype(np.float64).reshape(n, SPAN_FRAME)
+    energy = np.convolve(np.mean(frames**2, axis=1), np.ones(SPAN_SMOOTH) / SPAN_SMOOTH, "same")
+    quiet, loud = np.percentile(energy, [NOISE_PERCENTILE, 100.0 - NOISE_PERCENTILE])
+    if quiet <= 0.0 or loud < SPEECH_OVER_NOISE * quiet:
+        return whole
+    active = np.nonzero(energy > quiet ** (1 - SPAN_LEVEL) * loud**SPAN_LEVEL)[0]
+    margin = round(SPAN_MARGIN * rate)
+    start = max(0, int(active[0]) * SPAN_FRAME - margin)
+    end = min(len(x), (int(active[-1]) + 1) * SPAN_FRAME + margin)
+    return start, end

@@ -30,7 +30,7 @@ from sortbot.speech.confidence import (
     word_posteriors,
 )
 from sortbot.speech.corpus import CorpusBuilder, contract
-from sortbot.speech.denoise import Wiener, background
+from sortbot.speech.denoise import Wiener, background, speech_span
 from sortbot.speech.errors import SpeechError, missing_extra
 from sortbot.speech.languages import Tokens, speech_language
 from sortbot.speech.ngram import NgramModel, estimate, fit, to_arpa
@@ -83,6 +83,10 @@ TOPN = 8
 #: posteriors (session 10, 100 episode utterances x 2 voices, 96 general sentences, 60 noise
 #: bursts) and let as many or more noise bursts through at the same refusals.
 ASCALE = 20.0
+#: Audio that is there whole and has a background is decoded over the span of the speaker's
+#: voice only (:func:`~sortbot.speech.denoise.speech_span`): babble before and after a command
+#: was heard as words.
+SPAN = True
 EXTRA_CONFIG: dict[str, Any] = {}
 
 
@@ -419,7 +423,9 @@ class Live:
         noise = background(spoken) if DENOISE and self._whole else None
         if noise is not None:
             f = Wiener(noise)
-            raw = np.concatenate([raw[:lead], f.feed(spoken), f.flush()])
+            clean = np.concatenate([f.feed(spoken), f.flush()])
+            start, end = speech_span(spoken) if SPAN else (0, len(clean))
+            raw = np.concatenate([raw[:lead], clean[start:end]])
         level = speech_level(raw)
         if self._whole:  # searched now, in one piece, with the utterance's own mean and level
             pcm = Audio(with_floor(raw, level, self._rng, FLOOR_DB)).pcm16()
