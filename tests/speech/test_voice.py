@@ -19,7 +19,7 @@ from sortbot.language.registry import load_language
 from sortbot.reasoning.learning import CaseBase
 from sortbot.scene.model import SceneObject, SemanticMap
 from sortbot.scene.xml_io import read_map
-from sortbot.speech.audio import RATE, Audio, mix_at_snr, silence, write_wav
+from sortbot.speech.audio import RATE, Audio, mix_at_snr, silence, with_floor, write_wav
 from sortbot.speech.corpus import CorpusBuilder
 from sortbot.speech.endpoint import Endpointing
 from sortbot.speech.errors import SpeechError
@@ -379,11 +379,11 @@ def test_babble_after_a_whole_utterance_is_not_decoded(
         babble += x[1000 * i : 1000 * i + len(audio)]
     noisy = Audio(mix_at_snr(audio, babble.astype(np.float32), 10.0), RATE)
     decoded: list[int] = []
-    real = recognizer.with_floor
+    real = with_floor
 
-    def spy(x: np.ndarray, *args: object) -> np.ndarray:
+    def spy(x: np.ndarray, level: float, rng: np.random.Generator, below: float) -> np.ndarray:
         decoded.append(len(x))
-        return real(x, *args)  # type: ignore[arg-type]
+        return real(x, level, rng, below)
 
     monkeypatch.setattr(recognizer, "with_floor", spy, raising=True)
     heard = listener.recognizer.recognize(noisy)

@@ -159,6 +159,10 @@ SPAN_MARGIN = 0.2
 #: thirds of the way up, above the peaks of a babble 10 dB under the voice (half way, its
 #: peaks after a command were taken for the voice).
 SPAN_LEVEL = 2 / 3
+#: A background this far under the voice (30 dB: a quiet room's floor) is no talk to be heard
+#: as words, and the whole utterance is decoded: trimmed to the span, Piper's clean "how many
+#: walnuts are in the box", heard right, fell from confidence 0.5-0.9 to 0.02 (asked again).
+SPAN_OVER_NOISE = 1000.0
 
 
 def speech_span(x: Samples, rate: int = 16000) -> tuple[int, int]:
@@ -188,7 +192,7 @@ def speech_span(x: Samples, rate: int = 16000) -> tuple[int, int]:
     frames = x[: n * SPAN_FRAME].astype(np.float64).reshape(n, SPAN_FRAME)
     energy = np.convolve(np.mean(frames**2, axis=1), np.ones(SPAN_SMOOTH) / SPAN_SMOOTH, "same")
     quiet, loud = np.percentile(energy, [NOISE_PERCENTILE, 100.0 - NOISE_PERCENTILE])
-    if quiet <= 0.0 or loud < SPEECH_OVER_NOISE * quiet:
+    if quiet <= 0.0 or not SPEECH_OVER_NOISE * quiet <= loud <= SPAN_OVER_NOISE * quiet:
         return whole
     active = np.nonzero(energy > quiet ** (1 - SPAN_LEVEL) * loud**SPAN_LEVEL)[0]
     margin = round(SPAN_MARGIN * rate)
