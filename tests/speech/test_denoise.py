@@ -117,3 +117,10 @@ def test_without_a_background_the_span_is_the_whole_utterance() -> None:
     assert speech_span(clean) == (0, len(clean))
     hum = (0.05 * _chatter(1.0, 3)).astype(np.float32)  # a background and no voice over it
     assert speech_span(hum) == (0, len(hum))
+
+
+def test_a_faint_floor_under_the_voice_is_no_background_to_trim() -> None:
+    # Piper's clean audio: trimmed to the span, a request heard right lost its confidence
+    rng = np.random.default_rng(4)
+    voice = (_vowel(2.0) + 1e-4 * rng.standard_normal(2 * RATE)).astype(np.float32)
+    assert speech_span(voice) == (0, len(voice))
