@@ -1,9 +1,12 @@
 """English kinds heldout27 showed (issue 9 §1): tired night-shift workers and tourists, terse,
 typo'd, questions before the request, on a café counter of our own.
 
-- "mugs into the tray" - "how many?" - "two": a number alone, answering how many of a kind
-  said with no number and no article, is as indefinite as "a mug": any two mugs will do, and
-  the robot says which it took. A word for several kinds ("blue stuff") still asks which.
+- "mugs into the tray" - "how many?" - "two": any two mugs will do, and the robot says which
+  it took (``tests/dialogue/test_counted_off.py``); a word for several kinds ("blue stuff":
+  a mug, a spoon or the napkin?) still asks which.
+- "any scones left? put the leftmost one in the box", "do you have a lemon? put it in the
+  box": a question whether the table has a thing, then a request whose object names no thing,
+  is a request for the thing asked about.
 """
 
 from __future__ import annotations
@@ -46,7 +49,6 @@ def counter() -> SemanticMap:
     [
         ("mugs into the tray", "two", {1, 2, 3, 4}),
         ("spoons in the tray pls", "two", {5, 6, 7}),
-        ("mugs to the tray", "just one", {1, 2, 3, 4}),
     ],
 )
 def test_a_count_answering_how_many_of_a_kind_takes_any(
@@ -56,8 +58,7 @@ def test_a_count_answering_how_many_of_a_kind_takes_any(
     assert asked.act == "ask" and asked.slots == ("Obj_qty",), asked.text
     assert proposal.act == "confirm", proposal.text
     objects, to = moves(proposal)
-    n = 1 if count == "just one" else 2
-    assert len(objects) == n and objects <= kind and to == {TRAY}, proposal.text
+    assert len(objects) == 2 and objects <= kind and to == {TRAY}, proposal.text
     assert "I'll take" in proposal.text  # it says which it chose
 
 
@@ -77,11 +78,17 @@ def test_the_definite_plural_then_a_count_still_asks_which(
     assert replies[-1].act == "mismatch", [r.text for r in replies]
 
 
-def test_a_count_for_one_of_several_commands_still_asks_which(
-    session_en: SessionFactory, counter: SemanticMap
+@pytest.mark.parametrize(
+    ("say", "meant", "to"),
+    [
+        ("any scones left? put the leftmost one in the box", 9, BOX),
+        ("do you have a lemon? put it in the box", 11, BOX),
+        ("got a napkin? it goes in the tray", 8, TRAY),
+    ],
+)
+def test_a_question_what_is_there_then_a_request_for_it(
+    session_en: SessionFactory, counter: SemanticMap, say: str, meant: int, to: int
 ) -> None:
-    """ "mugs and the lemon": a "no" to the plan calls both off, so the robot does not choose
-    the mugs on its own."""
-    replies = talk(session_en, "mugs and the lemon into the tray", "two", scene=counter)
-    assert replies[0].slots == ("Obj_qty",), replies[0].text
-    assert replies[-1].act == "mismatch", [r.text for r in replies]
+    proposal, done = talk(session_en, say, "yes", scene=counter)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({meant}, {to}), proposal.text

@@ -174,6 +174,8 @@ class Reading(SessionCore):
             if said.sort_cue and not said.obj.empty and said.affirm is None:
                 continue
             if said.interrogative is None and not (after.obj.empty and after.dest.empty):
+                if _asks_what_it_is(said, after):
+                    return text  # "do you have a rattle? put it in the basket": the rattle
                 return rest.strip(" ,，")
         return text
 
@@ -464,6 +466,19 @@ class Reading(SessionCore):
         if not meant or meant & targets:
             return m
         return replace(m, name=None, names=frozenset(), unknown_name=m.word)
+
+
+def _asks_what_it_is(question: Parse, request: Parse) -> bool:
+    """ "Any croissants left out? put the leftmost one in the basket", "do you have a rattle?
+    put it in the right basket": a question whether the table has a thing, then a request
+    whose object names no thing ("it", "the leftmost one"): that object is the thing asked
+    about, so the question is read with the request. A question that denies ("no plums?")
+    echoes the robot's complaint: what follows it is another thing."""
+    asked, obj = question.obj, request.obj
+    names_thing = bool(asked.named or asked.unknown_name)
+    names_none = not (obj.named or obj.unknown_name or obj.word)
+    denies = question.exclude is not None or question.affirm is not None
+    return names_thing and names_none and not denies and not question.sort_cue
 
 
 def _each_left_out(excluded: str, m: Markers) -> list[str]:
