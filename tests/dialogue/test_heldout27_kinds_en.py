@@ -7,6 +7,13 @@ typo'd, questions before the request, on a café counter of our own.
 - "any scones left? put the leftmost one in the box", "do you have a lemon? put it in the
   box": a question whether the table has a thing, then a request whose object names no thing,
   is a request for the thing asked about.
+- "tray, put the lemon there": a container said first, then "there" alone, is the destination.
+- Chat spelling and slips: "n" is "and", "r" is "are"; an adverb of the word lists
+  mistyped ("whereever", "anywere") is that adverb, not a word said back.
+- "where's the green mug?" - "There is no green mug on the platform, but there are …" -
+  "sorry, the blue one": one of those listed, on the table (not the blue mug in the box too).
+- "how many robots are there?": toy robots, none here (the robot calls itself no object only
+  when addressed: "robot, how many mugs are there?").
 """
 
 from __future__ import annotations
@@ -18,7 +25,7 @@ from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: front row, left to right: mugs red 1, blue 2, red 3, white 4; row 2: spoons big silver 5,
 #: small silver 6, small blue 7, a blue napkin 8; row 3: scones 9, 10 (brown), a yellow lemon
-#: 11. A black tray front left 12, a white box back right 13.
+#: 11. A black tray front left 12, a white box back right 13 holding a blue mug 14.
 _COUNTER = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
   <object id="1" name="mug" color="red" shape="cylinder" x="0.30" y="0.24" z="0.67" size="0.09"/>
@@ -34,6 +41,7 @@ _COUNTER = """<?xml version="1.0" encoding="utf-8"?>
   <object id="11" name="lemon" color="yellow" shape="sphere" x="0.60" y="-0.15" z="0.66" size="0.07"/>
   <object id="12" name="tray" color="black" shape="box" x="0.35" y="0.52" z="0.65" size="0.26"/>
   <object id="13" name="box" color="white" shape="box" x="0.78" y="-0.45" z="0.65" size="0.26"/>
+  <object id="14" name="mug" color="blue" shape="cylinder" x="0.78" y="-0.45" z="0.70" size="0.09"/>
 </semantic_map>
 """
 TRAY, BOX = 12, 13
@@ -92,3 +100,46 @@ def test_a_question_what_is_there_then_a_request_for_it(
     proposal, done = talk(session_en, say, "yes", scene=counter)
     assert proposal.act == "confirm", proposal.text
     assert moves(done) == ({meant}, {to}), proposal.text
+
+
+@pytest.mark.parametrize(
+    ("say", "meant", "to"),
+    [
+        ("tray at the front, put the lemon there", {11}, TRAY),
+        ("the white box, put the napkin there", {8}, BOX),
+        ("the lemon n the napkin in the box pls", {8, 11}, BOX),
+    ],
+)
+def test_terse_requests_are_read_whole(
+    session_en: SessionFactory, counter: SemanticMap, say: str, meant: set[int], to: int
+) -> None:
+    proposal, done = talk(session_en, say, "yes", scene=counter)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == (meant, {to}), proposal.text
+
+
+@pytest.mark.parametrize("said", ["the lemon, whereever", "the lemon, anywere"])
+def test_a_mistyped_adverb_is_no_word_said_back(
+    session_en: SessionFactory, counter: SemanticMap, said: str
+) -> None:
+    (reply,) = talk(session_en, said, scene=counter)
+    assert reply.act == "ask" and "Des_name" in reply.slots, reply.text
+
+
+def test_robots_asked_about_are_things(session_en: SessionFactory, counter: SemanticMap) -> None:
+    (reply,) = talk(session_en, "how many robots are there", scene=counter)
+    assert reply.act == "inform" and reply.answer == {"count": 0}, reply.text
+    (reply,) = talk(session_en, "robot, how many spoons are there?", scene=counter)
+    assert reply.act == "inform" and reply.answer == {"count": 3}, reply.text
+
+
+def test_the_answer_to_no_such_thing_picks_of_those_listed(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    none, where = talk(session_en, "Where's the green mug?", "sorry, the blue one", scene=counter)
+    assert none.act == "mismatch", none.text
+    assert where.act == "inform" and where.answer == {"objects": [2]}, where.text
+    *_, inside = talk(
+        session_en, "Where's the green mug?", "sorry, the blue one in the box", scene=counter
+    )
+    assert inside.act == "inform" and inside.answer == {"objects": [14]}, inside.text

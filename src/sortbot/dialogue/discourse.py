@@ -56,6 +56,7 @@ _KEYS = (
     "narrow",
     "tag",
     "pointed_goal",
+    "goal_into",
     "also_after",
     "one_each",
     "frame_close",
@@ -164,6 +165,10 @@ class Markers:
     #: words after an excluded phrase that belong to the rest (除了杯子都…, 除了大的全…,
     #: 除了柠檬还有什么, 除了红的其他都要, 除了柠檬桌上还有什么)
     all_after: tuple[str, ...] = ()
+    #: the word said before a container said before the clause where the pointer is a
+    #: place word alone ("the tray at the front, put the jam there": "… the jam into the
+    #: tray at the front")
+    goal_into: str = ""
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -331,6 +336,7 @@ def markers(lang: str) -> Markers:
         lists["tag"],
         lists["pointed_goal"],
         lists["also_after"],
+        goal_into=str((entry.get("goal_into") or [""])[0]),
         then_not=lists["then_not"],
         leave_first=lists["leave_first"],
         pointed_landmark=lists["pointed_landmark"],

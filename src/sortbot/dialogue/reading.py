@@ -62,7 +62,10 @@ class Reading(SessionCore):
         if after.obj.empty or not after.dest.empty or after.interrogative is not None:
             return text
         s, e = found[-1]
-        start = s + text[s:e].rfind(" ") + 1 if " " in text[s:e] else s
+        if " " in text[s:e]:
+            start = s + text[s:e].rfind(" ") + 1  # "on it": the container said for "it"
+        else:
+            start, head = s, f"{m.goal_into} {head}".strip()  # "there": "into the tray"
         return f"{text[brk.end() : start]}{head}{text[e:]}".strip()
 
     def _landmark_said_before(self, text: str, m: Markers) -> str:
