@@ -7,6 +7,8 @@ typo'd, questions before the request, on a café counter of our own.
 - "any scones left? put the leftmost one in the box", "do you have a lemon? put it in the
   box": a question whether the table has a thing, then a request whose object names no thing,
   is a request for the thing asked about.
+- "blue stuff, not the napkin": a word for several kinds before ", not" names several, so
+  what follows is left out of them (it had been taken as the one thing wanted).
 - "tray, put the lemon there": a container said first, then "there" alone, is the destination.
 - Chat spelling and slips: "n" is "and", "r" is "are"; an adverb of the word lists
   mistyped ("whereever", "anywere") is that adverb, not a word said back.
@@ -143,3 +145,13 @@ def test_the_answer_to_no_such_thing_picks_of_those_listed(
         session_en, "Where's the green mug?", "sorry, the blue one in the box", scene=counter
     )
     assert inside.act == "inform" and inside.answer == {"objects": [14]}, inside.text
+
+
+def test_a_word_for_several_kinds_then_not_leaves_out(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    proposal, done = talk(
+        session_en, "blue stuff, not the napkin, into the tray", "yes", scene=counter
+    )
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({2, 7}, {TRAY}), proposal.text

@@ -421,11 +421,16 @@ class Reading(SessionCore):
         )
         start = exclusion_markers(text, m)[0][0]
         before = self._lp(text[:start], self.vocab) if m.spaced and start else None
-        # (a row said as the objects, "the back row, except the spatula", names several)
+        # (a row said as the objects, "the back row, except the spatula", names several, as
+        # a word for several kinds does, "green stuff, not the big dinosaur")
         several = (
             before is not None
             and not before.obj.empty
-            and (before.plural is True or (before.obj.row is not None and not before.obj.named))
+            and (
+                before.plural is True
+                or (before.obj.row is not None and not before.obj.named)
+                or len(before.obj.named) > 1
+            )
         )
         readings = exclusion_readings(text, m, verbs, several)
         said: list[Exclusion] = []
