@@ -9,6 +9,8 @@ typo'd, questions before the request, on a café counter of our own.
   is a request for the thing asked about.
 - "blue stuff, not the napkin": a word for several kinds before ", not" names several, so
   what follows is left out of them (it had been taken as the one thing wanted).
+- "the small silver spoon, no, the silver one": a self-repair that says again only part of
+  what was said, unchanged, withdraws the rest ("small"): two silver spoons, which one?
 - "tray, put the lemon there": a container said first, then "there" alone, is the destination.
 - Chat spelling and slips: "n" is "and", "r" is "are"; an adverb of the word lists
   mistyped ("whereever", "anywere") is that adverb, not a word said back.
@@ -155,3 +157,16 @@ def test_a_word_for_several_kinds_then_not_leaves_out(
     )
     assert proposal.act == "confirm", proposal.text
     assert moves(done) == ({2, 7}, {TRAY}), proposal.text
+
+
+def test_a_repair_saying_again_part_withdraws_the_rest(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    (which,) = talk(
+        session_en, "put the small silver spoon, no, the silver one in the tray", scene=counter
+    )
+    assert which.act == "mismatch", which.text
+    (big,) = talk(
+        session_en, "put the small silver spoon, no, the big one in the tray", scene=counter
+    )
+    assert big.act == "confirm" and moves(big) == ({5}, {TRAY}), big.text

@@ -1171,6 +1171,11 @@ def _restate(
         # only what it says.
         keep = b if b.prep is not None else replace(b, prep=a.prep, prep_kinds=a.prep_kinds)
         return replace(keep, start=a.start, verb=a.verb), rb
+    color, size = b.color or a.color, b.size or a.size
+    if _says_again_only_part(a, b):
+        # "the small white chalk, no, the white one": what the repair says again unchanged
+        # cannot be what it repairs; the modifier it leaves out is withdrawn
+        color, size = b.color, b.size
     merged = replace(
         a,
         end=b.end,
@@ -1179,8 +1184,8 @@ def _restate(
         compound=b.compound if b.head is not None else a.compound,
         pronoun=a.pronoun and b.head is None,
         one=a.one and b.head is None,
-        color=b.color or a.color,
-        size=b.size or a.size,
+        color=color,
+        size=size,
         location=a.location,
         location_after_head=a.location_after_head,
         qty=b.qty if b.qty is not None else a.qty,
@@ -1190,6 +1195,17 @@ def _restate(
     )
     merged = _place_restated(merged, a, b)
     return merged, (rb if b.head is not None and a.head is None else ra)
+
+
+def _says_again_only_part(a: Chunk, b: Chunk) -> bool:
+    """The repair ``b`` says again some of the colour and size ``a`` said, each as it was,
+    and changes neither ("the small white chalk, no, the white one"), nor anything else of
+    the thing (a number, a place)."""
+    same = (b.color is not None and b.color == a.color) or (b.size is not None and b.size == a.size)
+    changed = b.color not in (None, a.color) or b.size not in (None, a.size)
+    fewer = (a.color is not None and b.color is None) or (a.size is not None and b.size is None)
+    other = b.qty is not None or b.placed or (b.head is not None and b.head_lemma != a.head_lemma)
+    return same and fewer and not changed and not other
 
 
 def _place_restated(merged: Chunk, a: Chunk, b: Chunk) -> Chunk:
