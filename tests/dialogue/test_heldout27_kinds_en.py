@@ -1,9 +1,9 @@
 """English kinds heldout27 showed (issue 9 §1): tired night-shift workers and tourists, terse,
 typo'd, questions before the request, on a café counter of our own.
 
-- "mugs into the tray" - "how many?" - "two": any two mugs will do, and the robot says which
-  it took (``tests/dialogue/test_counted_off.py``); a word for several kinds ("blue stuff":
-  a mug, a spoon or the napkin?) still asks which.
+- "mugs into the tray" - "how many?" - "two": a number alone, answering how many of a kind
+  said with no number and no article, is as indefinite as "a mug": any two mugs will do, and
+  the robot says which it took. A word for several kinds ("blue stuff") still asks which.
 - "any scones left? put the leftmost one in the box", "do you have a lemon? put it in the
   box": a question whether the table has a thing, then a request whose object names no thing,
   is a request for the thing asked about.
@@ -14,10 +14,8 @@ typo'd, questions before the request, on a café counter of our own.
 - "tray, put the lemon there": a container said first, then "there" alone, is the destination.
 - Chat spelling and slips: "n" is "and", "r" is "are"; an adverb of the word lists
   mistyped ("whereever", "anywere") is that adverb, not a word said back.
-- "where's the green mug?" - "There is no green mug on the platform, but there are …" -
-  "sorry, the blue one": one of those listed, on the table (not the blue mug in the box too).
 - "how many robots are there?": toy robots, none here (the robot calls itself no object only
-  when addressed: "robot, how many mugs are there?").
+  when addressed: "robot, how many spoons are there?").
 """
 
 from __future__ import annotations
@@ -29,7 +27,7 @@ from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: front row, left to right: mugs red 1, blue 2, red 3, white 4; row 2: spoons big silver 5,
 #: small silver 6, small blue 7, a blue napkin 8; row 3: scones 9, 10 (brown), a yellow lemon
-#: 11. A black tray front left 12, a white box back right 13 holding a blue mug 14.
+#: 11. A black tray front left 12, a white box back right 13.
 _COUNTER = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
   <object id="1" name="mug" color="red" shape="cylinder" x="0.30" y="0.24" z="0.67" size="0.09"/>
@@ -45,7 +43,6 @@ _COUNTER = """<?xml version="1.0" encoding="utf-8"?>
   <object id="11" name="lemon" color="yellow" shape="sphere" x="0.60" y="-0.15" z="0.66" size="0.07"/>
   <object id="12" name="tray" color="black" shape="box" x="0.35" y="0.52" z="0.65" size="0.26"/>
   <object id="13" name="box" color="white" shape="box" x="0.78" y="-0.45" z="0.65" size="0.26"/>
-  <object id="14" name="mug" color="blue" shape="cylinder" x="0.78" y="-0.45" z="0.70" size="0.09"/>
 </semantic_map>
 """
 TRAY, BOX = 12, 13
@@ -61,6 +58,7 @@ def counter() -> SemanticMap:
     [
         ("mugs into the tray", "two", {1, 2, 3, 4}),
         ("spoons in the tray pls", "two", {5, 6, 7}),
+        ("mugs to the tray", "just one", {1, 2, 3, 4}),
     ],
 )
 def test_a_count_answering_how_many_of_a_kind_takes_any(
@@ -70,7 +68,8 @@ def test_a_count_answering_how_many_of_a_kind_takes_any(
     assert asked.act == "ask" and asked.slots == ("Obj_qty",), asked.text
     assert proposal.act == "confirm", proposal.text
     objects, to = moves(proposal)
-    assert len(objects) == 2 and objects <= kind and to == {TRAY}, proposal.text
+    n = 1 if count == "just one" else 2
+    assert len(objects) == n and objects <= kind and to == {TRAY}, proposal.text
     assert "I'll take" in proposal.text  # it says which it chose
 
 
@@ -87,6 +86,16 @@ def test_the_definite_plural_then_a_count_still_asks_which(
 ) -> None:
     """ "the mugs" are all of them; "two" then leaves which two open."""
     replies = talk(session_en, "the mugs into the tray", "two", scene=counter)
+    assert replies[-1].act == "mismatch", [r.text for r in replies]
+
+
+def test_a_count_for_one_of_several_commands_still_asks_which(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    """ "mugs and the lemon": a "no" to the plan calls both off, so the robot does not choose
+    the mugs on its own."""
+    replies = talk(session_en, "mugs and the lemon into the tray", "two", scene=counter)
+    assert replies[0].slots == ("Obj_qty",), replies[0].text
     assert replies[-1].act == "mismatch", [r.text for r in replies]
 
 
@@ -137,18 +146,6 @@ def test_robots_asked_about_are_things(session_en: SessionFactory, counter: Sema
     assert reply.act == "inform" and reply.answer == {"count": 3}, reply.text
 
 
-def test_the_answer_to_no_such_thing_picks_of_those_listed(
-    session_en: SessionFactory, counter: SemanticMap
-) -> None:
-    none, where = talk(session_en, "Where's the green mug?", "sorry, the blue one", scene=counter)
-    assert none.act == "mismatch", none.text
-    assert where.act == "inform" and where.answer == {"objects": [2]}, where.text
-    *_, inside = talk(
-        session_en, "Where's the green mug?", "sorry, the blue one in the box", scene=counter
-    )
-    assert inside.act == "inform" and inside.answer == {"objects": [14]}, inside.text
-
-
 def test_a_word_for_several_kinds_then_not_leaves_out(
     session_en: SessionFactory, counter: SemanticMap
 ) -> None:
@@ -170,3 +167,12 @@ def test_a_repair_saying_again_part_withdraws_the_rest(
         session_en, "put the small silver spoon, no, the big one in the tray", scene=counter
     )
     assert big.act == "confirm" and moves(big) == ({5}, {TRAY}), big.text
+
+
+def test_just_one_answering_how_many_takes_any_but_asks_within_a_plan(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    _, one = talk(session_en, "mugs into the tray", "just one", scene=counter)
+    assert one.act == "confirm" and "I'll take" in one.text, one.text
+    replies = talk(session_en, "mugs and the lemon into the tray", "just one", scene=counter)
+    assert replies[-1].act == "mismatch", [r.text for r in replies]

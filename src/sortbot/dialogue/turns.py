@@ -518,7 +518,6 @@ class Turns(Reading, CaseCycle):
                 desire = self._substitute(desire, parse, self.belief.items)
                 on_table = parse.ask_location is not None and parse.ask_location.name == "platform"
                 desire = self._withdrawn(desire, parse.obj, anew=on_table)
-                desire = self._of_those_listed(desire, parse)
             about_place = bool(self._asked) and self._asked[0] in ("location", "Des_location")
             on_table = parse.ask_location is not None and parse.ask_location.name == "platform"
             if about_place or on_table or parse.dest.name in self.vocab.containers:
@@ -552,20 +551,6 @@ class Turns(Reading, CaseCycle):
             # a question asked in the middle of a task leaves the task where it was
             return self._reply_for(outcome, [], Pending(desire, retrieved), keep_state=True)
         return self._reply_for(outcome, [], Pending(desire, retrieved))
-
-    def _of_those_listed(self, desire: Desire, parse: Parse) -> Desire:
-        """ "Where's the purple chip?" - "There is no purple chip on the platform, but there are
-        three black chips and a green chip." - "sorry, the green one": the answer picks of the
-        things the robot listed, which are those on the table, not the green chip in the tray
-        too. An answer that says a place of its own, or that nothing on the table fits, is
-        asked about everywhere."""
-        dest = parse.dest
-        other_dest = not dest.empty and dest != parse.obj  # (a fragment is read as both)
-        said_place = parse.ask_location is not None or other_dest or parse.obj.placed
-        if said_place or desire.location is not None:
-            return desire
-        on_table = replace(desire, location=Mention(name="platform"))
-        return on_table if assess_ask(self.belief, on_table).kind == "inform" else desire
 
     def _unread_asked(self, outcome: Assessment, parse: Parse) -> tuple[Assessment, str]:
         """A question with a word said of its object that the robot cannot read ("how many
