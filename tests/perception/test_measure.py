@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import replace
+from pathlib import Path
 from typing import cast
 
 import numpy as np
@@ -32,7 +33,7 @@ from sortbot.perception.matching import (
     support,
 )
 from sortbot.perception.models import ObjectModel, class_ranges, smooth_cloud
-from sortbot.perception.plane import Plane
+from sortbot.perception.plane import Plane, above_table, ransac_plane
 from sortbot.perception.pose import (
     FLOOR_PERCENTILE,
     SINK,
@@ -47,6 +48,7 @@ from sortbot.perception.pose import (
     rigid_fit,
     scaled_icp,
 )
+from sortbot.perception.preprocess import pass_through, voxel_grid
 from sortbot.perception.recognise import _clearest
 from sortbot.perception.shot import DESCRIPTOR_LEN
 from sortbot.perception.verify import (
@@ -56,6 +58,8 @@ from sortbot.perception.verify import (
     plausible,
     size_outside,
 )
+from sortbot.sensor.pcd import read_pcd
+from tests.perception.synth import object_cloud, on_table_box, on_table_sphere
 
 TABLE = ColorTable.load()
 
@@ -337,6 +341,62 @@ def test_radius_neighbours_are_the_brute_force_ones() -> None:
             assert sorted(idx[:n].tolist()) == want.tolist()
             assert (np.diff(rank[idx[:n]]) > 0).all()
             np.testing.assert_array_equal(d2[:n], ((pts[idx[:n]] - q) ** 2).sum(axis=1))
+
+
+def _kinect_above_table() -> np.ndarray | None:
+    """The points above the table of PCL's real Kinect sample frame on a 3 mm grid (None when
+    the PCL sample clouds are not next to the repository)."""
+    root = Path(__file__).parents[2]  # the repository, or a worktree one folder further in
+    found = [
+        up / "shared/data/pcl/table_scene_mug_stereo_textured.pcd"
+        for up in (root.parent, root.parent.parent)
+    ]
+    mug = next((f for f in found if f.exists()), None)
+    if mug is None:
+        return None
+    xyz = read_pcd(mug).xyz.reshape(-1, 3).astype(np.float64)
+    xyz = xyz[pass_through(xyz)]
+    plane, inl = ransac_plane(xyz, 0.01)
+    pts, _ = voxel_grid(xyz[above_table(xyz, plane, xyz[inl])], None, 0.003)
+    return pts
+
+
+@pytest.mark.parametrize("cloud", ["simulated", "kinect"])
+def test_radius_neighbours_with_room_for_all_are_those_of_a_short_buffer(cloud: str) -> None:
+    """With room for every point the search writes each candidate and counts only those
+    within the radius (no branch on the distance); with less it tests each one. Both give the
+    same neighbours, distances and order (the normals', ISS's and CSHOT's sums, to the last
+    bit), and a short buffer keeps the first it has room for, on a real Kinect frame's
+    objects and on a simulated table scene's."""
+    if cloud == "kinect":
+        found = _kinect_above_table()
+        if found is None:
+            pytest.skip("needs the PCL sample clouds in ../shared/data/pcl next to the repository")
+        pts = found
+    else:
+        xyz, _ = object_cloud(
+            [
+                on_table_sphere(0.45, 0.0, 0.08, (200, 30, 35)),
+                on_table_box(0.4, -0.12, (0.05, 0.05, 0.05), (40, 80, 200)),
+            ]
+        )
+        pts, _ = voxel_grid(xyz, None, 0.003)
+    assert len(pts) > 500
+    for radius in (0.01, 0.018, 0.03):  # the normals', ISS's and CSHOT's
+        grid = search_grid(pts, radius)
+        roomy = (np.empty(len(pts), dtype=np.int64), np.empty(len(pts)))
+        short = (np.empty(len(pts) - 1, dtype=np.int64), np.empty(len(pts) - 1))
+        few = (np.empty(7, dtype=np.int64), np.empty(7))
+        for q in pts[:: max(1, len(pts) // 300)]:
+            n = radius_neighbors(q, pts, grid.cells, radius, *roomy)
+            m = radius_neighbors(q, pts, grid.cells, radius, *short)
+            k = radius_neighbors(q, pts, grid.cells, radius, *few)
+            assert m == n and k == min(n, 7)
+            np.testing.assert_array_equal(roomy[0][:n], short[0][:n])
+            np.testing.assert_array_equal(roomy[1][:n], short[1][:n])
+            np.testing.assert_array_equal(roomy[0][:k], few[0][:k])
+            want = ((pts - q) ** 2).sum(axis=1) <= radius * radius
+            assert sorted(roomy[0][:n].tolist()) == np.flatnonzero(want).tolist()
 
 
 def test_best_start_is_the_best_of_scoring_each_start() -> None:

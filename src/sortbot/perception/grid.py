@@ -174,6 +174,11 @@ def radius_neighbors(
     trimming it to the cells the ball reaches (a square root and two divisions a column)
     cost more than the points it saved on a table scene's surfaces (normals 1.7x faster
     without). The points found and their order are those of scanning the whole cube.
+
+    With room for every point (``len(out_idx) >= len(pts)``, as every caller here gives) each
+    candidate is written and the count moves on only when it is within the radius: no branch
+    on the distance, whose outcome a surface's candidates make a coin toss (the searches of
+    normals, ISS and CSHOT ~30 % faster, the same neighbours in the same order).
     """
     origin, cell, dims, order, starts = cells
     r2 = radius * radius
@@ -187,6 +192,7 @@ def radius_neighbors(
     k1 = min(ck + reach, dims[2] - 1)
     if k0 > k1:
         return 0
+    roomy = cap >= pts.shape[0]  # each point is scanned once: n < cap at every write
     for i in range(max(ci - reach, 0), min(ci + reach, dims[0] - 1) + 1):
         gx = _gap(q[0], origin[0], cell, ci, i)
         if gx * gx > r2:
@@ -196,6 +202,17 @@ def radius_neighbors(
             if gx * gx + gy * gy > r2:
                 continue
             base = (i * dims[1] + j) * dims[2]
+            if roomy:
+                for s in range(starts[base + k0], starts[base + k1 + 1]):
+                    p = order[s]
+                    dx = pts[p, 0] - q[0]
+                    dy = pts[p, 1] - q[1]
+                    dz_ = pts[p, 2] - q[2]
+                    d2 = dx * dx + dy * dy + dz_ * dz_
+                    out_idx[n] = p
+                    out_d2[n] = d2
+                    n += d2 <= r2
+                continue
             for s in range(starts[base + k0], starts[base + k1 + 1]):
                 p = order[s]
                 dx = pts[p, 0] - q[0]
