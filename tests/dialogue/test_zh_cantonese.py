@@ -216,3 +216,15 @@ def test_me_after_a_count_asks_only_that_many(
     short, answered = talk(session_zh, "两只蕉放入托盘", answer, scene=stall)
     assert short.act == "mismatch" and "Obj_qty" in short.slots, short.text
     assert moves(answered) == ({7}, {TRAY}), answered.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects"), [("最近你嗰粒烧卖放入托盘", {2}), ("最远你嗰粒烧卖放入托盘", {1})]
+)
+def test_nearest_you_in_cantonese_order(
+    session_zh: SessionFactory, counter: SemanticMap, say: str, objects: set[int]
+) -> None:
+    """最近你 / 最远你 ('nearest you', 离你最近 in Cantonese order): the one nearest the robot
+    (or farthest), not a question which one."""
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert moves(reply) == (objects, {6}), reply.text

@@ -68,6 +68,7 @@ _COMPOUND = re.compile(
 _FROM = re.compile(
     r"离(?:机器人|机械臂|手臂|你|我)(?:这边|那边)?(?P<m>最)?(?:更|比较|稍微)?(?P<d>近|远)(?:一点|一些|点|些)?"
     r"|(?P<m2>最)?(?:更|比较)?(?P<n>靠近|挨着)(?:机器人|机械臂|你|我)(?:一点|一些|点|些)?"
+    r"|(?P<m3>最)(?P<d3>近|远)(?:机器人|机械臂|手臂|你|我)(?:这边|那边)?"  # 最近你 (Cantonese order)
 )
 
 
@@ -149,8 +150,9 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
             found.append((m.start(), m.end(), ZhPlace(0, location=side, rank=1)))
     for m in _FROM.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
-            where: Location = "nearest" if m.group("n") or m.group("d") == "近" else "farthest"
-            most = 1 if m.group("m") or m.group("m2") else None  # 离我最近的: the one nearest
+            near = m.group("n") or "近" in (m.group("d"), m.group("d3"))
+            where: Location = "nearest" if near else "farthest"
+            most = 1 if m.group("m") or m.group("m2") or m.group("m3") else None  # 离我最近的
             found.append((m.start(), m.end(), ZhPlace(0, location=where, rank=most)))
     for m in _COMPOUND.finditer(text):
         if _overlaps(found, m.start(), m.end()):
