@@ -323,8 +323,13 @@ class Bridge:
             }
             if not scored:
                 return ()
-            best = max(scored.values())
-            return tuple(n for n in english if scored.get(n) == best)
+            # a thing that is only defined as the head's thing is (rel 0: 颜料罐's "metal"
+            # stencil) never outranks one the head names or has as a kind (the paint pot)
+            ranked = {n: (rel > 0, said, rel) for n, (said, rel) in scored.items()}
+            best = max(ranked.values())
+            if not best[0] and 3 in self._head_relations(wn, word, scene).values():
+                return ()  # the pot is a name the lexicon has: not looked up here
+            return tuple(n for n in english if ranked.get(n) == best)
         return ()
 
     def _headed(
@@ -371,8 +376,8 @@ class Bridge:
         """What reading a Chinese compound CEDICT lacks against the scene takes: WordNet, the
         English ``names`` and the scene's English names (``among``, all of ``names`` when
         None); None for a word CEDICT glosses, no compound, or no WordNet or English name."""
-        if not is_han(word) or len(word) < 2 or self.glosses(word):
-            return None
+        if not is_han(word) or len(set(word)) < 2 or self.glosses(word):
+            return None  # 画画, 看看: a word said twice (a verb's reduplication), no compound
         wn = self._wordnet()
         english = sorted(n for n in names if n.isascii())
         if wn is None or not english:
@@ -405,7 +410,23 @@ class Bridge:
                 if said >= need:
                     scored[name] = max(scored.get(name, 0), said)
         best = max(scored.values(), default=0)
-        return tuple(n for n in english if best and scored.get(n) == best)
+        found = tuple(n for n in english if best and scored.get(n) == best)
+        headed = self._head_relations(wn, word, scene) if found else {}
+        own = any(rel == 3 for rel in headed.values())
+        if own and not any(headed.get(n, 0) >= 2 for n in found):
+            return ()  # 颜料罐 is the paint pot, not the stencil "paint can pass" through
+        return found
+
+    def _head_relations(self, wn: WordNet, word: str, scene: Sequence[str]) -> dict[str, int]:
+        """How the compound's head (its longest glossed end) names each English name of the
+        ``scene`` it names (:meth:`_headed`'s relation: 3 a gloss is the name's own word, 罐
+        "can; jar; pot" and the pot; 2 a kind of it; 1 a sibling kind; 0 by definition)."""
+        for cut in range(1, len(word)):
+            heads = self.glosses(word[cut:])
+            if heads:
+                found = {n: self._headed(wn, n, heads, frozenset(), scene) for n in scene}
+                return {n: f[1] for n, f in found.items() if f is not None}
+        return {}
 
     def _said_by(self, wn: WordNet, char: str) -> frozenset[str]:
         """What a character says in English, as base forms: the head word of each of its noun

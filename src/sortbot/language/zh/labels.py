@@ -151,6 +151,7 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
         elif texts[i] in lists.noun_measures and _ends_phrase(after) and not _placed(labels, i):
             labels[i] = Label(L.MW)  # 左边那盒。: "that one", its noun left out, not a box
     _opening_vessels(labels, texts, lists)
+    _few_and_modals(labels, tokens, lists, cilin)
     for i in range(n - 1):
         after = labels[i + 1]
         counted = after is not None and (
@@ -167,6 +168,25 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
     final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts)
     final = _kept_parts(_rejected_parts(final, texts, lists), texts, lists)
     return _mark_negation(final, texts, lists)
+
+
+def _few_and_modals(
+    labels: list[Label | None], tokens: Sequence[Token], lists: WordLists, cilin: Cilin
+) -> None:
+    """这几个, 那几个 point at "these few" and ask nothing; 要 (想要…) before a verb of some
+    other doing is "going to" (我要写电话号码, 小朋友要画画), no thing asked for."""
+    for i in range(1, len(tokens)):
+        before, lab = labels[i - 1], labels[i]
+        few = lab is not None and lab.label is L.Q and lab.question == "how_many"
+        pointed = before is not None and before.label is L.DEM
+        if few and pointed and tokens[i].lemma.startswith("几"):
+            labels[i] = Label(L.FUNC)
+    for i in range(len(tokens) - 1):
+        lab, after = labels[i], labels[i + 1]
+        modal = lab is not None and lab.label is L.PICK and tokens[i].lemma in lists.modal_verbs
+        other = after is not None and after.label in (L.WORD, L.FUNC)
+        if modal and other and _doing(tokens[i + 1], cilin):
+            labels[i] = Label(L.FUNC)
 
 
 def _verdicts(labels: list[Label | None], texts: Sequence[str], lists: WordLists) -> None:
@@ -312,6 +332,8 @@ def _token_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
     if _without_measure(t.lemma, lists.measure_words) in lists.many_or_how_many:
         # 好多(个): "many", or "how many" where the sentence asks (read by the slots)
         return Label(L.NUM, question="how_many", quantity="vague")
+    if _which_count(t.lemma, lists):
+        return Label(L.Q, question="what")  # 哪俩, 哪两个: which two
     return _word_label(t, lists, cilin)
 
 
@@ -359,6 +381,26 @@ def _word_label(t: Token, lists: WordLists, cilin: Cilin) -> Label:
     if t.pos in ("NOUN", "ADJ", "X", "PRON", "NUM", "VERB", "ADV"):
         return Label(L.WORD)
     return Label(L.FUNC)
+
+
+#: Cilin's major classes of doing (F actions, H activities: 泡茶, 画画) and of things (B).
+_DOING = frozenset({"F", "H"})
+_THINGS = "B"
+
+
+def _doing(t: Token, cilin: Cilin) -> bool:
+    """``t`` is a verb of doing: tagged a verb, or filed by Cilin under doings and no thing
+    (泡茶, 画画, which the tagger takes for nouns)."""
+    classes = set(cilin.classes(t.lemma))
+    return t.pos == "VERB" or (bool(classes & _DOING) and _THINGS not in classes)
+
+
+def _which_count(word: str, lists: WordLists) -> bool:
+    """``word`` is 哪 with a count (哪俩, 哪两个, 哪三支): "which two", asked or, beside 都,
+    left to the robot (随便哪俩都成)."""
+    rest = word[1:]
+    found = read_quantity(rest, lists.measure_words) if rest else None
+    return word.startswith("哪") and isinstance(found, int)
 
 
 def _without_measure(word: str, measure_words: Collection[str]) -> str:

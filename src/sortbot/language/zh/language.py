@@ -343,7 +343,7 @@ class ChineseLanguage:
         asides, before = [], False
         for c in clauses:
             live = self._live(c, vocab)
-            speaker = bool(live) and self._person(live[0][0])
+            speaker = bool(live) and (self._person(live[0][0]) or self._subject_else(live))
             before = bool(live) and (speaker or before) and self._says_nothing(c, live, vocab)
             asides.append(before)
         if all(a or not c.strip() for a, c in zip(asides, clauses, strict=True)):
@@ -357,7 +357,27 @@ class ChineseLanguage:
         lists = self.lists
         if token.text.startswith(tuple(lists.first_person | lists.second_person)):
             return True
-        return token.lemma in lists.greetings or self.cilin.classes(token.lemma) == ("A",)
+        return token.lemma in lists.greetings or self._people(token)
+
+    def _people(self, token: Token) -> bool:
+        """Cilin files the word, or the end of a noun Cilin knows (小朋友: 朋友; not the 哪个
+        of 随便哪个, a question word), only under people."""
+        lists, word = self.lists, token.lemma
+        head = self._head(word) if token.pos == "NOUN" else None
+        if head in lists.interrogatives or head in lists.pronouns or head in lists.demonstratives:
+            head = None
+        return self.cilin.classes(head or word) == ("A",)
+
+    def _subject_else(self, live: list[tuple[Token, Label]]) -> bool:
+        """The clause opens with someone else as its subject: a person's name (宝宝), one of
+        the speaker's (我孙子, 我孙女: 我 + a person), or the thing talked about (它坏掉了)."""
+        first = live[0][0]
+        if first.lemma in self.lists.third_person:
+            return True
+        if self._someone_else(first):
+            return True
+        mine = first.lemma in self.lists.first_person and len(live) > 1
+        return mine and self._someone_else(live[1][0])
 
     def _someone_else(self, token: Token) -> bool:
         """``token`` names a person other than the speaker, the listener and the robot: a noun
@@ -365,7 +385,7 @@ class ChineseLanguage:
         lists = self.lists
         if token.text.startswith(tuple(lists.first_person | lists.second_person)):
             return False
-        return token.lemma not in lists.greetings and self.cilin.classes(token.lemma) == ("A",)
+        return token.lemma not in lists.greetings and self._people(token)
 
     def _live(self, clause: str, vocab: Vocabulary) -> list[tuple[Token, Label]]:
         tokens = self._tagger_for(vocab).tokens(clause)
@@ -382,7 +402,7 @@ class ChineseLanguage:
         """The clause sorts, asks, answers, counts, corrects and names nothing of the scene.
         A clause opening with someone else's name (宝宝你别抓, 娃儿莫动) is said to that person:
         its verbs are theirs, so only naming something of the scene makes it part of the request."""
-        if live and self._someone_else(live[0][0]):
+        if live and self._subject_else(live):
             told = self._parse(clause, vocab)
             obj = told.obj
             return not (obj.name or obj.names or obj.color or obj.size or obj.location) and (

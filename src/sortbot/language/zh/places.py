@@ -25,8 +25,10 @@ _SIDE: dict[str, Location] = {
     "后": "back",
 }
 _S = "[左右前后]"
-#: A side word's suffix (左边, 前面, 左方, 右侧; northern 前头, 后头).
-_SUFFIX = "(?:边|面|方|侧|头)?"
+#: A side word's suffix (左边, 前面, 左方, 右侧; northern 前头, 后头, with Beijing's 儿: 左边儿).
+_SUFFIX = "(?:(?:边|面|方|侧|头)儿?)?"
+#: The 儿 a Beijing speaker says after a place word (左前边儿, 最前头儿): the same place.
+_ER = "儿?"
 _NUM = "[一二两三四五六七八九十0-9]+"
 #: How a count from a side is said after it: 左边数第二个, 左起, 左边数来 / 数过来 (Taiwan),
 #: 右边算起.
@@ -53,14 +55,14 @@ _OPPOSITE: dict[Location, Location] = {
 }  # fmt: skip
 #: 最左边 / 最前面 / 最靠后: the first from that side (a superlative picks one).
 _MOST = re.compile(
-    rf"最(?:靠)?(?:(?P<side>[左右]){_SUFFIX}|(?P<fb>[前后])(?:边|面|方|侧|头|(?=的|[那这一]|排)))"
+    rf"最(?:靠)?(?:(?P<side>[左右]){_SUFFIX}|(?P<fb>[前后])(?:(?:边|面|方|侧|头){_ER}|(?=的|[那这一]|排)))"
 )  # 最后把… / 最前 alone is "finally" / "first", 最后面的 / 最后那个 / 最前排 a place
 _COMPOUND = re.compile(
-    rf"(?P<a>[左右])(?P<b>[前后])(?:方|边|面|角)"
-    rf"|(?P<c>[前后])(?P<d>[左右])(?:方|边|面|角)"
+    rf"(?P<a>[左右])(?P<b>[前后])(?:方|边|面|角){_ER}"
+    rf"|(?P<c>[前后])(?P<d>[左右])(?:方|边|面|角){_ER}"
     rf"|(?P<e>[前后]){_SUFFIX}(?:靠|偏)(?P<f>[左右]){_SUFFIX}"
-    rf"|(?P<g>[前后])(?:边|面|方|头)(?P<h>[左右])(?:边|面|方|侧)"  # 后面左边那个
-    rf"|(?P<i>[左右])(?:边|面|侧)(?P<j>[前后])(?:边|面|方|头)"  # 右边前面的
+    rf"|(?P<g>[前后])(?:边|面|方|头){_ER}(?P<h>[左右])(?:边|面|方|侧){_ER}"  # 后面左边那个
+    rf"|(?P<i>[左右])(?:边|面|侧){_ER}(?P<j>[前后])(?:边|面|方|头){_ER}"  # 右边前面的
 )
 
 

@@ -70,6 +70,7 @@ class WordLists:
     modal_verbs: frozenset[str]
     first_person: frozenset[str]
     second_person: frozenset[str]
+    third_person: frozenset[str]
     #: regional words (啥子, 没得) -> the standard word each stands for (什么, 没有)
     regional: Mapping[str, str]
     #: regional words that stand for a standard one right after a scene noun (头: 里头)
