@@ -62,6 +62,9 @@ _KEYS = (
     "frame_close",
     "disposal",
     "all_after",
+    "hedge",
+    "aside_joins",
+    "addressee",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -169,6 +172,13 @@ class Markers:
     #: place word alone ("the tray at the front, put the jam there": "… the jam into the
     #: tray at the front")
     goal_into: str = ""
+    #: a clause opened by one of them that names nothing of the scene is courtesy, not a
+    #: condition ("if it isn't too much bother", "if I may ask"): ``dialogue.asides``
+    hedges: tuple[str, ...] = ()
+    #: words that join a remark to the request after a pause ("…, so could you …")
+    aside_joins: tuple[str, ...] = ()
+    #: the words for the robot as a subject ("you"): a statement about it is no remark
+    addressee: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -345,6 +355,9 @@ def markers(lang: str) -> Markers:
         frame_close=lists["frame_close"],
         disposal=lists["disposal"],
         all_after=lists["all_after"],
+        hedges=lists["hedge"],
+        aside_joins=lists["aside_joins"],
+        addressee=lists["addressee"],
     )
 
 

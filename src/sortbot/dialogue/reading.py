@@ -8,7 +8,7 @@ import re
 from collections.abc import Iterator
 from dataclasses import replace
 
-from sortbot.dialogue.core import SessionCore
+from sortbot.dialogue.asides import Asides
 from sortbot.dialogue.discourse import (
     PUNCTUATION,
     Exclusion,
@@ -28,7 +28,7 @@ from sortbot.reasoning.matching import excluding, sum_expobj
 from sortbot.reasoning.slots import about_destination
 
 
-class Reading(SessionCore):
+class Reading(Asides):
     """Reading an utterance into the parse a turn acts on."""
 
     def _without_remark(self, text: str, m: Markers) -> str:

@@ -83,6 +83,9 @@ class Session(Confirmation, Again, Commands):
         if isinstance(held, Reply):
             return held
         text = m.restricted(held)  # "…, but only the red ones": no exclusion
+        text = self._without_hedges(text, m)  # "…, if it isn't too much bother"
+        text = self._without_asides(text, m)  # "It's for the drainpipe."
+        text = self._asked_then_requested(text, m)  # "Do you see X? Put it in Y"
         word = m.unhandled_word(text)
         if word is not None and not self._lp(text).any_choice:  # "the left or the right, any"
             # "or", "unless": a word that changes the meaning is said back, and nothing moves

@@ -1,0 +1,128 @@
+"""What polite, talkative users wrap a request in (issue 9 §1, heldout28: older users who
+hedge, give reasons and ask before they ask): none of it is part of the request.
+
+- A courtesy condition ("if it isn't too much bother", "if I may ask", "if you'd be so good"):
+  a clause opened by a ``hedge`` marker that names nothing of the scene. A condition that
+  does ("if it's red, …") stays, and is said back as before.
+- A remark beside the request ("My son is mending the garden gate, so …", "It's for the
+  drainpipe.", "The lid's gone dry."): a statement with a subject of its own, no sorting word,
+  no question and nothing of the scene. Its words are not taken for things the user wants.
+- A question before the request that points back at what it asked about ("Do you see the
+  pink tape? Could you put it in the bin on the left?"): the request is what the user wants,
+  and the question's things are its object.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+from sortbot.dialogue.core import SessionCore
+from sortbot.dialogue.discourse import Markers
+from sortbot.language.base import Parse
+
+#: Where a sentence ends (kept with the sentence before it).
+_SENTENCE_END = re.compile(r"(?<=[.!?;。！？；])\s*")
+#: Where a clause ends after a hedge: a pause or the end of a sentence.
+_CLAUSE_END = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,，;；.。!！?？])")
+#: A question's end.
+_QUESTION_END = re.compile(r"[?？]")
+
+
+class Asides(SessionCore):
+    """Reading the courtesy, remarks and lead-in questions out of an utterance."""
+
+    def _without_hedges(self, text: str, m: Markers) -> str:
+        """ "If it isn't too much bother, I'd like all the screws in the left bin" -> "I'd
+        like all the screws in the left bin": a courtesy condition is no condition."""
+        for s, e in reversed(m.find(text, m.hedges)):
+            brk = _CLAUSE_END.search(text, e)
+            end = brk.start() if brk else len(text)
+            said = self._lp(text[e:end].strip(" ,，"), self.vocab)
+            if _names_something(said) or not text[e:end].strip():
+                continue
+            head, tail = text[:s].rstrip(), text[end:]
+            if not head:  # (the clause opened the utterance: its pause goes too)
+                tail = tail.lstrip(" ,，;；\u2014\u2013-")
+            elif head[-1:] in ",，" and (not tail.strip() or tail.lstrip()[:1] in ".!?。！？"):
+                head = head[:-1]  # "…, please, if you would." -> "…, please."
+            text = f"{head} {tail.lstrip()}".strip() if m.spaced else head + tail.lstrip()
+        return text
+
+    def _without_asides(self, text: str, m: Markers) -> str:
+        """ "It's only rice, it isn't heavy. Put the sack in the basket" -> "Put the sack in
+        the basket": a remark beside a request is dropped, when something else is said."""
+        pieces = self._pieces(text, m)
+        if len(pieces) < 2:
+            return text
+        kept = [p for p in pieces if not self._is_aside(p, m)]
+        if not kept or len(kept) == len(pieces):
+            return text
+        rest = (" " if m.spaced else "").join(kept)
+        joins = m.find(rest, m.aside_joins)
+        if joins and joins[0][0] == 0:  # "…, so would you kindly take …": the "so" goes too
+            rest = rest[joins[0][1] :].lstrip(" ,，")
+        said = self._lp(rest, self.vocab)
+        return rest if said.sort_cue or said.interrogative is not None else text
+
+    def _pieces(self, text: str, m: Markers) -> list[str]:
+        """The sentences of ``text``, and the clauses a join after a pause starts ("…, so
+        could you …")."""
+        out: list[str] = []
+        for sentence in _SENTENCE_END.split(text):
+            at = 0
+            for s, _ in m.find(sentence, m.aside_joins):
+                before = sentence[:s].rstrip()
+                if before[-1:] in ",，\u2014\u2013-" and before[at:].strip(" ,，\u2014\u2013-"):
+                    out.append(sentence[at:s].strip())
+                    at = s
+            out.append(sentence[at:].strip())
+        return [p for p in out if p]
+
+    def _is_aside(self, piece: str, m: Markers) -> bool:
+        """A statement of something beside the task: a subject of its own (not "you") before
+        its verb, no sorting word, no question, and nothing of the scene."""
+        said = self._lp(piece, self.vocab)
+        if _QUESTION_END.search(piece) or said.sort_cue or _names_something(said):
+            return False
+        tokens = said.sentence.tokens
+        verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
+        if said.any_choice or verb is None or verb == 0:
+            return False
+        subject = tokens[:verb]
+        if any(t.text.lower() in m.addressee for t in subject):
+            return False  # "you can leave it": about the robot
+        if any(t.pos == "NOUN" for t in subject):
+            return True  # "My knee isn't what it was": its "not" denies nothing of the task
+        answers = said.affirm is not None or said.correction  # "That's not right."
+        return not answers and any(t.pos == "PRON" for t in subject)
+
+    def _asked_then_requested(self, text: str, m: Markers) -> str:
+        """ "Do you see the second screw from the right? I'd like that one in the tray" ->
+        "the second screw from the right. I'd like that one in the tray": a question about
+        things, then a request that names none of its own (it points back at them)."""
+        q = _QUESTION_END.search(text)
+        if q is None or not text[q.end() :].strip():
+            return text
+        head, rest = text[: q.start()], text[q.end() :].strip()
+        asked, then = self._lp(head + text[q.start()], self.vocab), self._lp(rest, self.vocab)
+        if asked.sort_cue or asked.obj.empty or not asked.dest.empty:
+            return text  # ("Is there a …?" has no question word: the mark says it)
+        if not then.sort_cue or then.interrogative is not None or then.obj.named:
+            return text
+        if then.affirm is not None:
+            return text  # "Where is the honey? I can't find it": no request
+        words = head.split() if m.spaced else list(head)
+        for k in range(1, len(words)):
+            phrase = (" " if m.spaced else "").join(words[k:])
+            said = self._lp(phrase, self.vocab)
+            if said.interrogative is None and not said.sort_cue and said.obj == asked.obj:
+                return f"{phrase}. {rest}" if m.spaced else f"{phrase}。{rest}"
+        return text
+
+
+def _names_something(said: Parse) -> bool:
+    """The parse says something of the scene: a thing, a container, a colour, a place (a
+    word the scene has no thing for, "the garden gate", is not of the scene)."""
+    obj, dest = (replace(x, unknown_name=None) for x in (said.obj, said.dest))
+    return not (obj.empty and dest.empty) or said.ask_location is not None
