@@ -35,11 +35,18 @@ class Asides(SessionCore):
     def _without_hedges(self, text: str, m: Markers) -> str:
         """ "If it isn't too much bother, I'd like all the screws in the left bin" -> "I'd
         like all the screws in the left bin": a courtesy condition is no condition."""
+        longer = [(s, e) for s, e in m.find(text, m.unhandled) if text[s:e].lower() not in m.hedges]
         for s, e in reversed(m.find(text, m.hedges)):
+            if any(ls <= s and e <= le for ls, le in longer):
+                continue  # "only if it fits": a condition however little it names
             brk = _CLAUSE_END.search(text, e)
             end = brk.start() if brk else len(text)
             said = self._lp(text[e:end].strip(" ,，"), self.vocab)
-            if _names_something(said) or not text[e:end].strip():
+            if said.sort_cue and said.affirm is None and m.opens_with(text[e:end], m.addressee):
+                # "I'd be grateful if you'd put the red tape …": the condition is the request
+                text = text[:s] + text[e:].lstrip() if m.spaced else text[:s] + text[e:]
+                continue
+            if _names_something(said) or self._says_a_name(said) or not text[e:end].strip():
                 continue
             head, tail = text[:s].rstrip(), text[end:]
             if not head:  # (the clause opened the utterance: its pause goes too)
@@ -48,6 +55,10 @@ class Asides(SessionCore):
                 head = head[:-1]  # "…, please, if you would." -> "…, please."
             text = f"{head} {tail.lstrip()}".strip() if m.spaced else head + tail.lstrip()
         return text
+
+    def _says_a_name(self, said: Parse) -> bool:
+        """A word of ``said`` is the name of one of the scene's things ("… use the bowl")."""
+        return any(t.lemma in self.vocab.names for t in said.sentence.tokens)
 
     def _without_asides(self, text: str, m: Markers) -> str:
         """ "It's only rice, it isn't heavy. Put the sack in the basket" -> "Put the sack in
@@ -84,6 +95,8 @@ class Asides(SessionCore):
         its verb, no sorting word, no question, and nothing of the scene."""
         said = self._lp(piece, self.vocab)
         if _QUESTION_END.search(piece) or said.sort_cue or _names_something(said):
+            return False
+        if self._says_a_name(said):
             return False
         tokens = said.sentence.tokens
         verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
