@@ -47,6 +47,8 @@ def shelf() -> SemanticMap:
          ({4}, {BASKET})),
         ("I'd be grateful if you'd put the white tin into the box.", ({5}, {BOX})),
         ("the blue jar into the basket if you would", ({1}, {BASKET})),
+        ("I wonder if you could put the second tin from the left into the box.", ({4}, {BOX})),
+        ("I'd be so grateful if you'd move the green jar to the basket.", ({2}, {BASKET})),
     ],
 )  # fmt: skip
 def test_a_courtesy_condition_is_no_condition(

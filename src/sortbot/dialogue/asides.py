@@ -44,7 +44,9 @@ class Asides(SessionCore):
             said = self._lp(text[e:end].strip(" ,，"), self.vocab)
             if said.sort_cue and said.affirm is None and m.opens_with(text[e:end], m.addressee):
                 # "I'd be grateful if you'd put the red tape …": the condition is the request
-                text = text[:s] + text[e:].lstrip() if m.spaced else text[:s] + text[e:]
+                framed = self._lp(text[:s], self.vocab)
+                if not (framed.sort_cue or _names_something(framed) or self._says_a_name(framed)):
+                    text = text[e:].lstrip()
                 continue
             if _names_something(said) or self._says_a_name(said) or not text[e:end].strip():
                 continue
@@ -113,9 +115,11 @@ class Asides(SessionCore):
     def _asked_then_requested(self, text: str, m: Markers) -> str:
         """ "Do you see the second screw from the right? I'd like that one in the tray" ->
         "the second screw from the right. I'd like that one in the tray": a question about
-        things, then a request that names none of its own (it points back at them)."""
+        things, then a request that names none of its own (it points back at them). Where
+        words are spaced: the question's object phrase is the longest end of it that names the
+        same things and asks nothing (Chinese lead-in questions are the zh layer's)."""
         q = _QUESTION_END.search(text)
-        if q is None or not text[q.end() :].strip():
+        if not m.spaced or q is None or not text[q.end() :].strip():
             return text
         head, rest = text[: q.start()], text[q.end() :].strip()
         asked, then = self._lp(head + text[q.start()], self.vocab), self._lp(rest, self.vocab)
