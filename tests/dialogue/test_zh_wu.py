@@ -10,6 +10,7 @@ joins as 和 does, 覅了 calls a task off as 不要了 does), never dropped:
   勿对 / 弗对 (no), 覅了 (no more);
 - places and sizes: 辣 / 辣辣 (在), 里厢 / 里向 (里面), 高头, 当中 (the middle one), 老大 /
   交关 (very), 篮头 (a basket);
+- all: 侪 (都), 统统; a verb: 掼 (扔);
 - questions: 啥 / 啥个 / 啥物事 (what), 啥地方 (where), 几化 (how many), 看到…伐 (is there);
 - exclusion said before or after (除脱大个, 大个覅拿) leaves out what it names.
 """
@@ -62,6 +63,8 @@ def table() -> SemanticMap:
         ("拿老大个苹果摆到盒子里", {1}, BOX),
         ("大个红苹果搭香蕉统统摆到盒子里", {1, 6}, BOX),
         ("拿大个红苹果搭蓝个杯子摆到右边篮头里", {1, 8}, RIGHT),
+        ("红苹果侪摆到盒子里", {1, 2}, BOX),
+        ("把香蕉掼到盒子里", {6}, BOX),
     ],
 )
 def test_a_wu_request_is_read(
@@ -82,6 +85,7 @@ def test_a_wu_request_is_read(
         ("苹果统统摆到盒子里，绿个勿要摆", {1, 2}, BOX),
         ("覅拿大个，拿小个红苹果摆到盒子里", {2}, BOX),
         ("除脱香蕉，其他物事统统摆到盒子里", {1, 2, 3, 4, 5, 7, 8}, BOX),
+        ("苹果侪摆到左边篮头里，除脱绿个", {1, 2}, LEFT),
     ],
 )
 def test_what_wu_leaves_out_is_not_moved(
@@ -210,3 +214,8 @@ def test_shanghai_names_are_read(
 def test_a_shanghai_pear_is_seen(session_zh: SessionFactory) -> None:
     (reply,) = talk(session_zh, "侬看到生梨伐？", scene=parse_map(_STALL))
     assert reply.act == "inform" and reply.answer == {"count": 1}, reply.text
+
+
+def test_both_answer_how_many_with_zai(session_zh: SessionFactory, table: SemanticMap) -> None:
+    _, both = talk(session_zh, "拿红苹果摆到盒子里", "两只侪要", scene=table)
+    assert both.act == "confirm" and moves(both) == ({1, 2}, {BOX}), both.text
