@@ -522,19 +522,12 @@ def test_a_pear_touching_an_apple_and_an_orange_is_kept_where_it_is(noise: int) 
     explains both (posed as the side's, the camera saw through it and neither was kept), and
     centred at that pose's origin (the footprint of both put it 9 mm off)."""
     pytest.importorskip("pybullet")
-    from sortbot.sim.camera import KinectCamera
-    from sortbot.sim.world import World
-
     objs = (
         SceneObject(1, "orange", "orange", "sphere", 0.6742, 0.1832, 0.6566, 0.066),
         SceneObject(2, "apple", "yellow", "sphere", 0.5934, 0.1743, 0.6714, 0.094),
         SceneObject(3, "pear", "green", "pear", 0.6557, 0.1247, 0.6685, 0.085),
     )
-    with World(SemanticMap(objects=objs)) as world:
-        world.settle()
-        truth = world.truth()
-        frame = KinectCamera().render(world, seed=noise).frame
-    seen = perceive(frame, load_models()).map
+    truth, seen = _settled_and_seen(objs, noise)
     assert sorted(s.name for s in seen) == ["apple", "orange", "pear"]
     for t in truth:
         s = min(seen, key=lambda o: float(np.linalg.norm(np.array(o.xyz) - np.array(t.xyz))))
@@ -550,19 +543,12 @@ def test_a_cup_beyond_its_usual_sizes_is_no_cube(noise: int) -> None:
     off its usual ones counted in full). Beside it an egg and a cube at sizes beyond and
     within their usual ones stay what they are."""
     pytest.importorskip("pybullet")
-    from sortbot.sim.camera import KinectCamera
-    from sortbot.sim.world import World
-
     objs = (
         SceneObject(1, "cup", "red", "cylinder", 0.668, 0.13, 0.655, 0.060),
         SceneObject(2, "egg", "white", "ellipsoid", 0.276, 0.0, 0.646, 0.042),
         SceneObject(3, "cube", "green", "box", 0.428, 0.112, 0.6445, 0.039),
     )
-    with World(SemanticMap(objects=objs)) as world:
-        world.settle()
-        truth = world.truth()
-        frame = KinectCamera().render(world, seed=noise).frame
-    seen = perceive(frame, load_models()).map
+    truth, seen = _settled_and_seen(objs, noise)
     assert len(seen) == len(truth)
     wrong = []
     for t in truth:
@@ -570,3 +556,18 @@ def test_a_cup_beyond_its_usual_sizes_is_no_cube(noise: int) -> None:
         if (s.name, s.color) != (t.name, t.color) or abs(s.size - t.size) > 0.1 * t.size:
             wrong.append(f"{t.color} {t.name} {t.size:.3f} seen as {s.color} {s.name} {s.size:.3f}")
     assert wrong == []
+
+
+def _settled_and_seen(
+    objs: tuple[SceneObject, ...], noise: int
+) -> tuple[tuple[SceneObject, ...], tuple[SceneObject, ...]]:
+    """The simulator's truth for ``objs`` once they have settled, and what perception sees in
+    one Kinect frame of them (camera noise seed ``noise``)."""
+    from sortbot.sim.camera import KinectCamera
+    from sortbot.sim.world import World
+
+    with World(SemanticMap(objects=objs)) as world:
+        world.settle()
+        truth = world.truth()
+        frame = KinectCamera().render(world, seed=noise).frame
+    return tuple(truth), tuple(perceive(frame, load_models()).map)
