@@ -215,9 +215,12 @@ class EnglishLanguage:
         return tuple(out)
 
     def _superlative(self, base: str) -> str | None:
-        """The superlative of adjective ``base`` that names a place or a size, or None."""
+        """The superlative of adjective ``base`` that names a place or a size, or None; a side
+        word's is the one in -most ("left": "leftmost")."""
         if not base.isalpha() or base in self.words.analytic_superlative:
             return None
+        if "locations" in self._word_info(base + "most").kinds:
+            return base + "most"  # "most left", "most front": a side's superlative ("leftmost")
         regular = (base + "est", base + "st", base + base[-1] + "est", base[:-1] + "iest")
         irregular = self.wordnet.inflected(base, "a")
         for form in (*regular, *irregular):
