@@ -45,10 +45,10 @@ class Asides(SessionCore):
             if said.sort_cue and said.affirm is None and m.opens_with(text[e:end], m.addressee):
                 # "I'd be grateful if you'd put the red tape …": the condition is the request
                 framed = self._lp(text[:s], self.vocab)
-                if not (framed.sort_cue or _names_something(framed) or self._says_a_name(framed)):
+                if not (framed.sort_cue or self._of_scene(framed)):
                     text = text[e:].lstrip()
                 continue
-            if _names_something(said) or self._says_a_name(said) or not text[e:end].strip():
+            if self._of_scene(said) or not text[e:end].strip():
                 continue
             head, tail = text[:s].rstrip(), text[end:]
             if not head:  # (the clause opened the utterance: its pause goes too)
@@ -58,9 +58,12 @@ class Asides(SessionCore):
             text = f"{head} {tail.lstrip()}".strip() if m.spaced else head + tail.lstrip()
         return text
 
-    def _says_a_name(self, said: Parse) -> bool:
-        """A word of ``said`` is the name of one of the scene's things ("… use the bowl")."""
-        return any(t.lemma in self.vocab.names for t in said.sentence.tokens)
+    def _of_scene(self, said: Parse) -> bool:
+        """``said`` names something of the scene: a thing, a container, a colour, a place, or a
+        word that is one of its things' names ("… use the bowl", read as no slot)."""
+        return _names_something(said) or any(
+            t.lemma in self.vocab.names for t in said.sentence.tokens
+        )
 
     def _without_asides(self, text: str, m: Markers) -> str:
         """ "It's only rice, it isn't heavy. Put the sack in the basket" -> "Put the sack in
@@ -96,9 +99,7 @@ class Asides(SessionCore):
         """A statement of something beside the task: a subject of its own (not "you") before
         its verb, no sorting word, no question, and nothing of the scene."""
         said = self._lp(piece, self.vocab)
-        if _QUESTION_END.search(piece) or said.sort_cue or _names_something(said):
-            return False
-        if self._says_a_name(said):
+        if _QUESTION_END.search(piece) or said.sort_cue or self._of_scene(said):
             return False
         tokens = said.sentence.tokens
         verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
