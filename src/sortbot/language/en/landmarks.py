@@ -21,7 +21,6 @@ from dataclasses import dataclass, replace
 from sortbot.language.base import Landmark, Mention, Parse, Relation
 
 _RELATIONS: tuple[tuple[str, Relation], ...] = (
-    ("right next to", "beside"),
     ("next to", "beside"),
     ("beside", "beside"),
     ("alongside", "beside"),
@@ -56,12 +55,15 @@ _RELATIONS: tuple[tuple[str, Relation], ...] = (
     ("between", "between"),
 )
 _REL = "|".join(re.escape(w) for w, _ in _RELATIONS)
+#: Words that only stress a relation said right after them ("right behind", "just next to",
+#: "directly in front of"): cut with it, never read as a side ("the right" is one, below).
+_STRESS = "right|just|directly|immediately|dead|smack|squarely|straight"
 _KIND = dict(_RELATIONS)
 #: A relation, then a determiner opening the landmark's noun phrase; a relative clause
 #: ("that is", "which sits") before the relation is cut with it.
 _FIND = re.compile(
     rf"(?:\b(?:that|which|who)(?:\s+(?:is|are|sits|sit|lies|lie|stands|stand|'s))?\s+"
-    rf"|\b(?:sitting|lying|standing)\s+)?\b(?P<rel>{_REL})\s+(?P<lm>(?:the|a|an|that|this|"
+    rf"|\b(?:sitting|lying|standing)\s+)?(?:\b(?P<stress>{_STRESS})\s+)?\b(?P<rel>{_REL})\s+(?P<lm>(?:the|a|an|that|this|"
     rf"those|these|both)\b[^,.;:!?]*)",
     re.IGNORECASE,
 )
@@ -126,7 +128,11 @@ def read_landmarks(text: str, mention: Reader) -> tuple[str, tuple[EnLandmark, .
         first, second = _noun_phrase(words, pair=relation == "between")
         if not first:
             continue
-        noun = noun_before(text[: m.start()], mention)
+        start = m.start()
+        before = text[: m.start("stress")].split() if m.group("stress") else []
+        if before and _DET.fullmatch(before[-1]):
+            start = m.start("rel")  # "the one on the right behind the cup": a side, then it
+        noun = noun_before(text[:start], mention)
         a = _landmark(_with_noun(first, noun), mention)
         b = _landmark(_with_noun(second, noun), mention) if second else None
         if a is None or (second and b is None):
@@ -135,7 +141,7 @@ def read_landmarks(text: str, mention: Reader) -> tuple[str, tuple[EnLandmark, .
             continue  # "between the apples" names no two ends
         used = len(first) + (len(second) + 1 if second else 0)
         end = m.start("lm") + len(" ".join(words[:used]))
-        out += text[cut : m.start()].rstrip() + " "
+        out += text[cut:start].rstrip() + " "
         marks.append(EnLandmark(len(out), Landmark(relation, a, b)))
         cut = end
     if not marks:

@@ -200,13 +200,18 @@ class EnglishLanguage:
     def _analytic_superlatives(self, raw: tuple[RawToken, ...]) -> tuple[RawToken, ...]:
         """ "The notebook most near to you", "the most far tray": "most" before an adjective
         whose superlative the robot reads as a place or a size is that superlative
-        ("nearest", "farthest"), as learners say it."""
+        ("nearest", "farthest"), as learners say it; "more" before one whose comparative is
+        a place is that comparative ("the scaler more close to you": "closer")."""
         out: list[RawToken] = []
         i = 0
         while i < len(raw):
             t = raw[i]
-            meant = self._superlative(raw[i + 1].norm) if i + 1 < len(raw) else None
-            if t.norm in self.words.analytic_superlative and meant is not None:
+            meant = None
+            if i + 1 < len(raw) and t.norm in self.words.analytic_superlative:
+                meant = self._superlative(raw[i + 1].norm)
+            elif i + 1 < len(raw) and t.norm in self.words.analytic_comparative:
+                meant = self._comparative(raw[i + 1].norm)
+            if meant is not None:
                 out.append(RawToken(f"{t.text} {raw[i + 1].text}", meant))
                 i += 2
                 continue
@@ -225,6 +230,20 @@ class EnglishLanguage:
         irregular = self.wordnet.inflected(base, "a")
         for form in (*regular, *irregular):
             if not form.endswith("est") or not self._word_info(form).kinds & _PLACE_OR_SIZE:
+                continue
+            if form in irregular or base in self.wordnet.regular_bases(form, "a"):
+                return form
+        return None
+
+    def _comparative(self, base: str) -> str | None:
+        """The comparative of adjective ``base`` that names a place ("close": "closer"), or
+        None (a size's is not read: "more small ones" are other small ones)."""
+        if not base.isalpha() or base in self.words.analytic_comparative:
+            return None
+        regular = (base + "er", base + "r", base + base[-1] + "er", base[:-1] + "ier")
+        irregular = self.wordnet.inflected(base, "a")
+        for form in (*regular, *irregular):
+            if not form.endswith("er") or "locations" not in self._word_info(form).kinds:
                 continue
             if form in irregular or base in self.wordnet.regular_bases(form, "a"):
                 return form

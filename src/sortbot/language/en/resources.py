@@ -144,6 +144,7 @@ class EnglishWords:
     purpose_prepositions: frozenset[str]  # "for the party": what the request is for
     open_places: frozenset[str]  # "somewhere", "anywhere": a destination left open
     analytic_superlative: frozenset[str]  # "most near": the superlative "nearest"
+    analytic_comparative: frozenset[str]  # "more close": the comparative "closer"
     #: "Mummy says …", "my son wants …": a person's words passed on (verb lemmas)
     reporting_verbs: frozenset[str]
     #: a word speech-to-text types for another that sounds the same ("blew": "blue")
@@ -256,6 +257,7 @@ def _build(
         purpose_prepositions=frozenset(_strings(raw["purpose_prepositions"]["words"])),
         open_places=frozenset(_strings(raw["open_places"]["words"])),
         analytic_superlative=frozenset(_strings(raw["analytic_superlative"]["words"])),
+        analytic_comparative=frozenset(_strings(raw["analytic_comparative"]["words"])),
         reporting_verbs=words("reporting_verbs"),
         homophones={k: str(v) for k, v in raw["homophones"].items() if not k.startswith("_")},
         platform_words=words("platform_words"),

@@ -104,14 +104,15 @@ def assign(
     keep = _not_negated(chunks, ws, cues.negations, words)
     # "not the green one, the big one": a rejected attribute (no noun) is withdrawn; said
     # alone ("not the red ones", "don't take the big one") a rejected thing is what the
-    # answer leaves out, never what it asks for
+    # answer leaves out, never what it asks for; said after the thing it contrasts with
+    # ("the blue capacitor, not the big one"), it is left out of that thing's kind
     alone = not keep
     rejected = [
         (c, r.res)
         for k, (c, r) in enumerate(zip(chunks, resolved, strict=True))
         if k not in keep
         and not _bare_pronoun(c)
-        and (c.head is None or alone)
+        and (c.head is None or alone or _contrasted(chunks, resolved, keep, k))
         and (not c.prep_kinds or (alone and r.role == "container"))
         and (c.head is None or r.role in ("thing", "container"))
     ]
@@ -1247,6 +1248,15 @@ def _not_negated(
                 negated.update(j for j, d in enumerate(chunks) if n < d.start < end)
                 break
     return {k for k in range(len(chunks)) if k not in negated}
+
+
+def _contrasted(chunks: list[Chunk], resolved: list[Resolved], keep: set[int], k: int) -> bool:
+    """The rejected chunk ``k`` names the kind of a thing kept before it ("the blue capacitor,
+    not the big one"): a contrast within that kind, not a thing withdrawn for another."""
+    head = chunks[k].head_lemma
+    return head is not None and any(
+        j in keep and resolved[j].role == "thing" and chunks[j].head_lemma == head for j in range(k)
+    )
 
 
 def _denied_clause(ws: tuple[Word, ...], n: int, words: EnglishWords) -> int | None:

@@ -1,0 +1,92 @@
+"""English kinds heldout29 and heldout30 showed (issue 9): learners and impatient experts.
+
+- "Right" before a relation only stresses it ("the cup right behind the blue one", "right in
+  front of"): it is no side of the table; after an article it still is ("the one on the right
+  behind the box").
+- "More" before a place word is its comparative, as learners say it ("the mug more close to
+  you" = closer); not before a size ("more small ones" are others).
+- A rejected phrase said after the thing it contrasts with ("the blue cup, not the big one")
+  leaves that one out of the thing's kind; it is no correction withdrawing a word.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: a column of three mugs at y 0.30, front to back: red 1, blue 2, blue 3 (3 big); a row of
+#: two cups at x 0.40, as far forward as each other: green 4 on the left (the nearer to the
+#: robot's base), green 5 on the right; a box (10) at the front right, a bucket (11) at the
+#: back right.
+_DESK = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="mug" color="red" shape="cylinder" x="0.30" y="0.30" z="0.66" size="0.08"/>
+  <object id="2" name="mug" color="blue" shape="cylinder" x="0.45" y="0.30" z="0.66" size="0.08"/>
+  <object id="3" name="mug" color="blue" shape="cylinder" x="0.60" y="0.30" z="0.66" size="0.12"/>
+  <object id="4" name="cup" color="green" shape="cylinder" x="0.40" y="0.05" z="0.66" size="0.07"/>
+  <object id="5" name="cup" color="green" shape="cylinder" x="0.40" y="-0.15" z="0.66" size="0.07"/>
+  <object id="10" name="box" color="white" shape="box" x="0.35" y="-0.50" z="0.65" size="0.24"/>
+  <object id="11" name="bucket" color="grey" shape="cylinder" x="0.80" y="-0.45" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+BOX, BUCKET = 10, 11
+
+
+@pytest.fixture(scope="module")
+def desk() -> SemanticMap:
+    return parse_map(_DESK)
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("the mug right behind the red one, into the box", {2}),
+        ("the mug right behind the small blue one into the box", {3}),
+    ],
+)
+def test_right_before_a_relation_only_stresses_it(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int]
+) -> None:
+    reply = talk(session_en, say, scene=desk)[-1]
+    assert reply.act == "confirm", reply.text
+    assert moves(reply)[0] == moved, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        ("the cup more close to you, of the two, put in box", {4}),
+        ("green cup more near to you put in bucket", {4}),
+    ],
+)
+def test_more_and_a_place_word_is_its_comparative(
+    session_en: SessionFactory, desk: SemanticMap, say: str, moved: set[int]
+) -> None:
+    (reply,) = talk(session_en, say, scene=desk)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply)[0] == moved, reply.text
+
+
+def test_more_and_a_size_word_is_no_comparative(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "put more small ones in the box", scene=desk)
+    assert reply.act != "confirm", reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "box: the blue mug, not the big one",
+        "put the blue mug in the box, not the big one",
+        "the blue mug, not the big mug, into the box",
+    ],
+)
+def test_a_rejected_phrase_after_its_thing_leaves_one_of_its_kind_out(
+    session_en: SessionFactory, desk: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=desk)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({2}, {BOX}), reply.text
