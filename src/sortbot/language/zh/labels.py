@@ -135,10 +135,7 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
     for i, t in enumerate(tokens):
         if labels[i] is None:
             labels[i] = _token_label(t, lists, cilin)
-    for i in range(n - 1):
-        lab = labels[i]
-        if lab is not None and lab.label is L.ALL and texts[i + 1] in _SAYING_WHERE:
-            labels[i] = Label(L.FUNC)  # 梨都在前排: where they all are, not "all of them"
+    _all_said_where(labels, texts)
     for i in range(1, n):
         before, after = labels[i - 1], labels[i + 1] if i + 1 < n else None
         measure = texts[i] in lists.ba or texts[i] in lists.noun_measures
@@ -168,6 +165,19 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
     final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts)
     final = _kept_parts(_rejected_parts(final, texts, lists), texts, lists)
     return _mark_negation(final, texts, lists)
+
+
+def _all_said_where(labels: list[Label | None], texts: Sequence[str]) -> None:
+    """梨都在前排: 都 before 在/是 says where or what they all are, not "all of them"; before 在
+    and a where-word (粉饼都在什么地方？) it asks where each of them is: all of them."""
+    n = len(texts)
+    for i in range(n - 1):
+        lab = labels[i]
+        if lab is None or lab.label is not L.ALL or texts[i + 1] not in _SAYING_WHERE:
+            continue
+        asked = labels[i + 2] if i + 2 < n else None
+        if asked is None or asked.label is not L.Q or asked.question != "where":
+            labels[i] = Label(L.FUNC)
 
 
 def _few_and_modals(

@@ -275,11 +275,13 @@ class ChineseLanguage:
         tagger = self._tagger if vocab is None else self._tagger_for(vocab)
         out: list[str] = []
         at, before = 0, None
-        for t in tagger.tokens(text):
+        tokens = tagger.tokens(text)
+        for i, t in enumerate(tokens):
             found = text.find(t.text, at)
             if found < 0:
                 continue
-            meant = lists.regional.get(t.lemma)
+            meant = self._alone(before, t, tokens[i + 1] if i + 1 < len(tokens) else None)
+            meant = meant or lists.regional.get(t.lemma) or self._after_verb(t)
             if t.lemma in lists.regional_opening and _opens_phrase(before, lists):
                 meant = lists.regional_opening[t.lemma]  # 啲烧卖放入托盘: all of them
             if t.lemma in lists.regional_after_count and before is not None and before.pos == "NUM":
@@ -291,6 +293,29 @@ class ChineseLanguage:
                 at = found + len(t.text)
             before = t
         return "".join(out) + text[at:] if out else text
+
+    def _alone(self, before: Token | None, t: Token, after: Token | None) -> str | None:
+        """What ``t`` stands for as a regional word with no noun after it (黑色个: 黑色那个,
+        当中个，: 中间那个); a one-character word only after a colour, size or place (两个, 这个
+        are counts and pointing)."""
+        meant = self.lists.regional_alone.get(t.lemma)
+        ended = after is None or after.pos in _NO_NOUN or after.lemma in self.lists.qualifiers
+        if meant is None or not ended:
+            return None  # 黑色个粉饼: 的 before its noun
+        if len(t.lemma) == 1 and (before is None or not self._attribute(before.lemma)):
+            return None
+        return meant
+
+    def _after_verb(self, t: Token) -> str | None:
+        """What a word jieba guessed of a verb and a regional word glued after it stands for
+        (收脱: 收掉); None for any other word."""
+        if not self._tagger.guessed(t.lemma):
+            return None
+        for tail, meant in self.lists.regional_after_verb.items():
+            stem = t.lemma[: -len(tail)]
+            if stem and t.lemma.endswith(tail) and self._tagger.verb(stem):
+                return t.text[: len(stem)] + meant
+        return None
 
     def _after_noun(self, before: Token | None, t: Token, vocab: Vocabulary) -> str | None:
         """What ``t`` stands for as a regional word after a scene noun (None: itself)."""
@@ -544,6 +569,8 @@ def _asked_not_there(parse: Parse, vocab: Vocabulary) -> Parse:
     return replace(parse, exclude=None, unread=(*parse.unread, _NOT))
 
 
+#: Parts of speech after which no noun follows a word (the clause ends, or a verb comes).
+_NO_NOUN = frozenset({"PUNCT", "VERB", "ADP", "ADV"})
 #: The negation said back when a question denies what it cannot read.
 _NOT = "不"
 #: Labels of a placing verb or marker: a place said right after one is where things go.

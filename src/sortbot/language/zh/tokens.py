@@ -180,11 +180,20 @@ class Tagger:
         """``word`` is one of ours: the lexicon's, a word list's or the scene's."""
         return word.lower() in self._tags
 
+    def guessed(self, word: str) -> bool:
+        """``word`` is neither ours nor in jieba's dictionary (a guess of its HMM)."""
+        return not self.knows(word) and not self._table.freq(word)
+
+    def verb(self, word: str) -> bool:
+        """``word`` is a verb (jieba's tag, or Cilin's actions)."""
+        return self._verb(word, self._tags.get(word) or self._table.tag(word))
+
     def tokens(self, text: str) -> tuple[Token, ...]:
         """All tokens of ``text`` (punctuation included, whitespace dropped)."""
         out: list[Token] = []
         words = self._with_erhua(self._segmenter.cut(normalise(text)))
         words = self._counted_measures(self._and_one_apart(self._measures_apart(words)))
+        words = self._regional_across(words)
         words = _asked_whether_apart(words, self._tags)
         words = self._measure_erhua(words)
         for word, tag in self._compounds_joined(self._split_guesses(words)):
@@ -300,6 +309,25 @@ class Tagger:
                 out.append((word, tag))
         return out
 
+    def _regional_across(self, words: list[tuple[str, str | None]]) -> list[tuple[str, str | None]]:
+        """A regional word of two characters jieba cut across, its second character glued to
+        a measure word after it (Cantonese 几多 "how many": 几|多条 -> 几多 条)."""
+        out: list[tuple[str, str | None]] = []
+        for word, tag in words:
+            before = out[-1][0] if out else ""
+            joined = before + word[:1]
+            if (
+                len(before) == 1
+                and len(joined) == 2
+                and joined in self._lists.regional
+                and word[1:] in self._lists.measure_words
+            ):
+                out[-1] = (joined, self._tags.get(joined))
+                out.append((word[1:], "q"))
+            else:
+                out.append((word, tag))
+        return out
+
     def _counted_measures(
         self, words: list[tuple[str, str | None]]
     ) -> list[tuple[str, str | None]]:
@@ -404,12 +432,27 @@ class Tagger:
                 # before it (southern 同 is no word of its dictionary's between nouns)
                 yield from ((p, self._tags.get(p)) for p in joined)
                 continue
+            glued = self._regional_glued(word) if tag is None else None
+            if glued:
+                yield from ((p, self._tags.get(p)) for p in glued)  # 离侬: 离 + Wu 侬 "you"
+                continue
             if tag is None and len(word) > 1 and is_han(word) and word not in self._cilin:
                 parts = self._cover(word)
                 if parts:
                     yield from ((p, self._tags.get(p)) for p in parts)
                     continue
             yield word, tag
+
+    def _regional_glued(self, word: str) -> tuple[str, str] | None:
+        """A guessed word of two characters, one a regional word of one (侬, 伊, 辣) and the
+        other a word of jieba's dictionary (离侬 -> 离 侬); None for any other word."""
+        if len(word) != 2 or not is_han(word):
+            return None
+        regional = self._lists.regional
+        a, b = word[0], word[1]
+        if (b in regional and self._table.freq(a)) or (a in regional and self._table.freq(b)):
+            return a, b
+        return None
 
     def _conjunction_glued(self, word: str) -> tuple[str, str] | None:
         """A guessed word that is a one-character conjunction and a noun of one character

@@ -81,6 +81,11 @@ class WordLists:
     #: regional words that stand for a standard one right after a count (一件咩: 一件吗,
     #: "only one?", where 咩 elsewhere asks what)
     regional_after_count: Mapping[str, str]
+    #: regional words that stand for a standard one where no noun follows them (Wu 个 after
+    #: an attribute: 黑色个 "the black one", 那个; before a noun it is 的: 黑色个粉饼)
+    regional_alone: Mapping[str, str]
+    #: regional words that stand for a standard one glued after a verb (Wu 脱: 收脱 收掉)
+    regional_after_verb: Mapping[str, str]
     name_threshold: float
     name_margin: float
     sense_threshold: float
@@ -164,6 +169,8 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         regional_after_noun=_mapping(regional, "after_noun", f"{source}: regional"),
         regional_opening=_mapping(regional, "opening", f"{source}: regional"),
         regional_after_count=_mapping(regional, "after_count", f"{source}: regional"),
+        regional_alone=_mapping(regional, "alone", f"{source}: regional"),
+        regional_after_verb=_mapping(regional, "after_verb", f"{source}: regional"),
     )
 
 
