@@ -33,6 +33,17 @@ from sortbot.perception.matching import (
     support,
 )
 from sortbot.perception.models import ObjectModel, class_ranges, smooth_cloud
+from sortbot.perception.neighbourhood import (
+    ABOUT_MEAN,
+    ABOUT_POINT,
+    block_buffers,
+    block_covariance,
+    block_within,
+    cell_at,
+    found_covariance,
+    gather_block,
+    workspace,
+)
 from sortbot.perception.plane import Plane, above_table, ransac_plane
 from sortbot.perception.pose import (
     FLOOR_PERCENTILE,
@@ -397,6 +408,48 @@ def test_radius_neighbours_with_room_for_all_are_those_of_a_short_buffer(cloud: 
             np.testing.assert_array_equal(roomy[0][:k], few[0][:k])
             want = ((pts - q) ** 2).sum(axis=1) <= radius * radius
             assert sorted(roomy[0][:n].tolist()) == np.flatnonzero(want).tolist()
+
+
+@pytest.mark.parametrize("cloud", ["simulated", "kinect"])
+def test_a_cells_block_gives_each_point_its_radius_neighbours_in_their_order(cloud: str) -> None:
+    """Normals and ISS go through a cloud cell by cell: each point keeps those of its cell's
+    candidates within the radius, which must be the neighbours the point's own search finds,
+    in its order (the sums of the scatter, to the last bit), and the scatter the same to the
+    bit, on a real Kinect frame's objects and on a simulated table scene's."""
+    if cloud == "kinect":
+        found = _kinect_above_table()
+        if found is None:
+            pytest.skip("needs the PCL sample clouds in ../shared/data/pcl next to the repository")
+        pts = found
+    else:
+        xyz, _ = object_cloud(
+            [
+                on_table_sphere(0.45, 0.0, 0.08, (200, 30, 35)),
+                on_table_box(0.4, -0.12, (0.05, 0.05, 0.05), (40, 80, 200)),
+            ]
+        )
+        pts, _ = voxel_grid(xyz, None, 0.003)
+    blk = block_buffers(len(pts))
+    ws = workspace(len(pts))
+    cov = np.empty((3, 3))
+    for radius, cell_radius in ((0.01, 0.01), (0.018, 0.018), (0.012, 0.018)):  # ISS's grid
+        grid = search_grid(pts, cell_radius)
+        checked = 0
+        for s in range(0, len(pts), max(1, len(pts) // 400)):
+            c = cell_at(grid.starts, s)
+            assert grid.starts[c] <= s < grid.starts[c + 1]
+            nc = gather_block(pts, grid.cells, c, radius, blk)
+            q = pts[grid.order[s]]
+            m = block_within(blk, nc, q, radius)
+            n = radius_neighbors(q, pts, grid.cells, radius, ws[0], ws[1])
+            assert m == n
+            np.testing.assert_array_equal(blk[0][blk[2][:m]], ws[0][:n])
+            for centre in (ABOUT_MEAN, ABOUT_POINT):
+                scale = block_covariance(q, blk, m, centre, cov)
+                assert scale == found_covariance(q, pts, n, radius, centre, ws)
+                np.testing.assert_array_equal(cov, ws[4])
+            checked += 1
+        assert checked > 300
 
 
 def test_best_start_is_the_best_of_scoring_each_start() -> None:

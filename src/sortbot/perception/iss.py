@@ -14,14 +14,16 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Index, Points, as_points, positive
-from sortbot.perception.grid import CHUNKS, Cells, radius_neighbors, search_grid
+from sortbot.perception.grid import CHUNKS, Cells, search_grid
 from sortbot.perception.kernels import kernel, prange
 from sortbot.perception.linalg import eigvals3
 from sortbot.perception.neighbourhood import (
     ABOUT_POINT,
-    neighbour_buffers,
-    neighbourhood_covariance,
-    workspace,
+    block_buffers,
+    block_covariance,
+    block_within,
+    cell_at,
+    gather_block,
 )
 
 
@@ -51,16 +53,28 @@ def _third_eigenvalues_range(
     lo: int,
     hi: int,
 ) -> None:
-    ws = workspace(pts.shape[0])
-    for i in range(lo, hi):
-        m, s = neighbourhood_covariance(pts[i], pts, cells, radius, ABOUT_POINT, min_n, ws)
-        if m < min_n:
-            continue
-        e3, e2, e1 = eigvals3(ws[4])  # ascending: e3 smallest
-        if e3 < 0 or e2 <= 0 or e1 <= 0:
-            continue
-        if e2 / e1 < g21 and e3 / e2 < g32:
-            lam3[i] = e3 * s
+    """λ3 of the salient points at positions ``lo:hi`` of the grid's order, cell by cell
+    (:func:`~sortbot.perception.neighbourhood.gather_block`)."""
+    order, starts = cells[3], cells[4]
+    blk = block_buffers(pts.shape[0])
+    sc = np.empty((3, 3))
+    s = lo
+    while s < hi:
+        c = cell_at(starts, s)
+        end = min(starts[c + 1], hi)
+        nc = gather_block(pts, cells, c, radius, blk)
+        for t in range(s, end):
+            i = order[t]
+            m = block_within(blk, nc, pts[i], radius)
+            if m < min_n:
+                continue
+            scale = block_covariance(pts[i], blk, m, ABOUT_POINT, sc)
+            e3, e2, e1 = eigvals3(sc)  # ascending: e3 smallest
+            if e3 < 0 or e2 <= 0 or e1 <= 0:
+                continue
+            if e2 / e1 < g21 and e3 / e2 < g32:
+                lam3[i] = e3 * scale
+        s = end
 
 
 @kernel(parallel=True)
@@ -92,19 +106,33 @@ def _non_max_range(
     lo: int,
     hi: int,
 ) -> None:
-    idx, d2 = neighbour_buffers(pts.shape[0])
-    for i in range(lo, hi):
-        if lam3[i] <= 0.0:
-            continue
-        m = radius_neighbors(pts[i], pts, cells, radius, idx, d2)
-        if m < min_n:
-            continue
-        is_max = True
-        for k in range(m):
-            if lam3[i] < lam3[idx[k]]:
-                is_max = False
-                break
-        keep[i] = is_max
+    """Which salient points at positions ``lo:hi`` of the grid's order have the largest λ3
+    within ``radius``, cell by cell (the candidates of a cell gathered only when it holds a
+    salient point)."""
+    order, starts = cells[3], cells[4]
+    blk = block_buffers(pts.shape[0])
+    idx, near = blk[0], blk[2]
+    s = lo
+    while s < hi:
+        c = cell_at(starts, s)
+        end = min(starts[c + 1], hi)
+        nc = -1
+        for t in range(s, end):
+            i = order[t]
+            if lam3[i] <= 0.0:
+                continue
+            if nc < 0:
+                nc = gather_block(pts, cells, c, radius, blk)
+            m = block_within(blk, nc, pts[i], radius)
+            if m < min_n:
+                continue
+            is_max = True
+            for k in range(m):
+                if lam3[i] < lam3[idx[near[k]]]:
+                    is_max = False
+                    break
+            keep[i] = is_max
+        s = end
 
 
 @kernel(parallel=True)
