@@ -101,3 +101,16 @@ def test_a_pattern_mass_is_its_number_of_distinct_sentences(builder: CorpusBuild
     affirm = len(set(builder.lists["affirm"]))
     assert 0.9 * affirm < few.mass <= affirm
     assert many.mass == pytest.approx(builder.samples, rel=0.01)
+
+
+def test_a_request_lead_asks_for_its_verb(builder: CorpusBuilder) -> None:
+    """"could you", "i want you to" lead a request's verb, never a noun phrase: after an
+    affirmation the answer patterns put the leads before a noun phrase ("yes could you the
+    small red apples"), and "could you move all the oranges ..." was heard "could you all
+    the oranges ..."; a conjunction leads it there ("okay so the small red apples")."""
+    corpus = builder.build(read_map(SCENE))
+    assert ("yes", "could", "you", "the", "small", "red", "apples") not in corpus
+    assert ("okay", "so", "the", "small", "red", "apples") in corpus
+    answers = builder.answers_to(read_map(SCENE), ["Obj_color"])
+    assert ("yes", "could", "you", "red") not in answers
+    assert ("yes", "then", "red") in answers
