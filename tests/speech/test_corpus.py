@@ -103,8 +103,22 @@ def test_a_pattern_mass_is_its_number_of_distinct_sentences(builder: CorpusBuild
     assert many.mass == pytest.approx(builder.samples, rel=0.01)
 
 
+def test_a_count_above_two_is_in_the_noun_phrases(builder: CorpusBuilder) -> None:
+    """The noun phrases' counts were none, one, two and all, so "put the four lemons into
+    the left box" read p(four | put the) = 10^-6.3 and was heard "put the floor lemons ...":
+    the numbers above them are one count choice more, shared among them."""
+    from sortbot.speech.ngram import estimate
+
+    corpus = builder.build(read_map(SCENE))
+    for said in ("put the four small green apples into the left basket", "take three apples"):
+        assert tuple(said.split()) in corpus
+    model = estimate(corpus.counts())
+    two, four = (model.p(n, ["put", "the"]) for n in ("two", "four"))
+    assert two / 100 < four < two  # one choice, shared among the numbers above two
+
+
 def test_a_request_lead_asks_for_its_verb(builder: CorpusBuilder) -> None:
-    """"could you", "i want you to" lead a request's verb, never a noun phrase: after an
+    """ "could you", "i want you to" lead a request's verb, never a noun phrase: after an
     affirmation the answer patterns put the leads before a noun phrase ("yes could you the
     small red apples"), and "could you move all the oranges ..." was heard "could you all
     the oranges ..."; a conjunction leads it there ("okay so the small red apples")."""

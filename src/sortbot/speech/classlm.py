@@ -50,6 +50,19 @@ class PhraseClass:
         return cls(tuple(weights.items()))
 
     @classmethod
+    def weighted(cls, phrases: Iterable[tuple[Tokens, float]]) -> PhraseClass:
+        """Each phrase at its share of the weights (a phrase given twice: the two summed).
+
+        >>> PhraseClass.weighted([(("two",), 1.0), (("four",), 0.5), (("two",), 0.5)]).phrases
+        ((('two',), 0.75), (('four',), 0.25))
+        """
+        weights: dict[Tokens, float] = defaultdict(float)
+        for p, w in phrases:
+            weights[p] += w
+        total = sum(weights.values())
+        return cls(tuple((p, w / total) for p, w in weights.items()) if total > 0 else ())
+
+    @classmethod
     def of(cls, phrase: Tokens) -> PhraseClass:
         return cls(((phrase, 1.0),))
 

@@ -118,6 +118,18 @@ def _lists(raw: Mapping[str, Any]) -> dict[str, tuple[str, ...]]:
     return out
 
 
+#: A slot's phrases and their weights.
+Fill = Mapping[str, float]
+
+
+def _alike(phrases: Iterable[str]) -> dict[str, float]:
+    """Phrases of one weight each (a phrase listed twice weighs two)."""
+    out: dict[str, float] = {}
+    for p in phrases:
+        out[p] = out.get(p, 0.0) + 1.0
+    return out
+
+
 def _bad_file(message: str) -> SpeechError:
     """A data file the corpus needs that is missing or malformed (``message`` names it)."""
     return SpeechError("bad_path", message)
@@ -145,6 +157,9 @@ class CorpusBuilder:
         self.samples = int(spec.get("samples", 40))
         np_spec = spec.get("np", {})
         self.counts: tuple[int | str | None, ...] = tuple(np_spec.get("counts", [None, 1]))
+        #: the numbers of this lexicon table above the counts are one count choice more,
+        #: shared among them ("put the four lemons ...", "put three peaches ...")
+        self.more_counts = self._more_counts(str(np_spec.get("more_counts", "")), p)
         self.definite: tuple[bool, ...] = tuple(np_spec.get("definite", [False, True]))
         #: the word that stands for a thing's name in a description ("the small red one")
         self.pronoun = str(np_spec.get("pronoun", ""))
@@ -175,51 +190,78 @@ class CorpusBuilder:
         if self.answer_lead and self.answer_lead not in self.lists:
             raise SpeechError("bad_path", f"{p}: 'answer_lead' names no lexicon list")
 
+    def _more_counts(self, table: str, path: Path) -> tuple[int, ...]:
+        if not table:
+            return ()
+        raw = read_json_object(self._lex_path, "lexicon", _bad_file).get(table)
+        if not isinstance(raw, Mapping):
+            raise SpeechError("bad_path", f"{path}: 'more_counts' names no lexicon table")
+        top = max((c for c in self.counts if isinstance(c, int)), default=0)
+        return tuple(sorted({v for v in raw.values() if isinstance(v, int) and v > top}))
+
+    def count_choices(self) -> list[tuple[int | str | None, float]]:
+        """The counts a noun phrase is said with, each with its weight: the listed ones alike,
+        and the numbers above them as one choice more, shared among them."""
+        out: list[tuple[int | str | None, float]] = [(c, 1.0) for c in self.counts]
+        out += [(n, 1.0 / len(self.more_counts)) for n in self.more_counts]
+        return out
+
     def concept_words(self, kind: str) -> tuple[str, ...]:
         return tuple(
             w for c in self.lexicon.concepts(kind) for w in c.words.get(self.lang, (c.key,))
         )
 
     def noun_phrases(self, scene: SceneWords) -> list[str]:
+        return list(self.weighted_noun_phrases(scene))
+
+    def weighted_noun_phrases(self, scene: SceneWords) -> dict[str, float]:
+        """The scene's noun phrases, each with its weight in the noun phrases' class (its
+        count's weight, :meth:`count_choices`; the most of any two ways it is made)."""
         sizes: list[str | None] = [None, *(c.key for c in self.lexicon.concepts("sizes"))]
         places: list[str | None] = [None, *(c.key for c in self.lexicon.concepts("locations"))]
-        out = []
+        out: dict[str, float] = {}
+
+        def add(phrase: str, weight: float = 1.0) -> None:
+            out[phrase] = max(out.get(phrase, 0.0), weight)
+
         for (name, color), size, place in product(scene.kinds, sizes, places):
             for col in (None, color):
-                for count, definite in product(self.counts, self.definite):
-                    p = Phrase(name, col, size, place)
-                    out.append(self.wording.np(p, count, definite))
-        out += self.pronoun_phrases(scene, sizes, places)
+                for (count, weight), definite in product(self.count_choices(), self.definite):
+                    add(self.wording.np(Phrase(name, col, size, place), count, definite), weight)
+        for phrase, weight in self.pronoun_phrases(scene, sizes, places).items():
+            add(phrase, weight)
         for name in scene.containers:
             for place in places:
-                out.append(self.wording.np(Phrase(name, location=place), 1, True))
-                out.append(self.wording.np(Phrase(name, location=place), None, True))
+                add(self.wording.np(Phrase(name, location=place), 1, True))
+                add(self.wording.np(Phrase(name, location=place), None, True))
                 if place:  # "the left basket": the place word as the noun's modifier
                     word = self.lexicon.word("locations", place, self.lang)
                     noun = self.lexicon.word("names", name, self.lang)
-                    out.append(self.wording.np(Phrase(name, noun=f"{word} {noun}"), 1, True))
+                    add(self.wording.np(Phrase(name, noun=f"{word} {noun}"), 1, True))
         return out
 
     def pronoun_phrases(
         self, scene: SceneWords, sizes: Sequence[str | None], places: Sequence[str | None]
-    ) -> list[str]:
+    ) -> dict[str, float]:
         """The scene's descriptions with the pronoun for the name ("the small red ones",
-        "move the big green one", "the one on the left"), each once: the dialogue reads them
-        as the described things, and the names' phrases alone made "ones" a word the model
-        had after almost nothing ("the small red ones" heard "the small red one ends")."""
+        "move the big green one", "the one on the left"), each once, with its count's weight:
+        the dialogue reads them as the described things, and the names' phrases alone made
+        "ones" a word the model had after almost nothing ("the small red ones" heard "the
+        small red one ends")."""
         if not self.pronoun:
-            return []
+            return {}
         colors = [None, *dict.fromkeys(color for _, color in scene.kinds)]
-        out: dict[str, None] = {}
+        out: dict[str, float] = {}
         for color, size, place in product(colors, sizes, places):
             if color is None and size is None and place is None:
                 continue
-            for count, definite in product(self.counts, self.definite):
+            for (count, weight), definite in product(self.count_choices(), self.definite):
                 if color is None and size is None and count not in (None, 1):
                     continue  # "two ones on the left": a count needs a description
-                phrase = Phrase(None, color, size, place, noun=self.pronoun)
-                out[self.wording.np(phrase, count, definite)] = None
-        return list(out)
+                phrase = self.wording.np(Phrase(None, color, size, place, noun=self.pronoun),
+                                         count, definite)  # fmt: skip
+                out[phrase] = max(out.get(phrase, 0.0), weight)
+        return out
 
     def case_sentences(self, scene: SceneWords) -> list[str]:
         """Each case's problem, and again with the scene's values in the case's slots."""
@@ -251,18 +293,20 @@ class CorpusBuilder:
             return text.replace(a, b)
         return re.sub(rf"\b{re.escape(a)}\b", b, text)
 
-    def _fill(self, words: SceneWords) -> dict[str, Sequence[str]]:
-        nps = self.noun_phrases(words)
-        dests = [p for p in nps if any(self._mentions(p, c) for c in words.containers)] or nps
-        dest_set = set(dests)
-        things = [p for p in nps if p not in dest_set] or nps
+    def _fill(self, words: SceneWords) -> dict[str, Fill]:
+        """Each slot's phrases with their weights (the noun phrases' counts', the others'
+        alike; a phrase listed twice counts twice)."""
+        nps = self.weighted_noun_phrases(words)
+        dests = {
+            p: w for p, w in nps.items() if any(self._mentions(p, c) for c in words.containers)
+        }
+        dests = dests or nps
+        things = {p: w for p, w in nps.items() if p not in dests} or nps
         names: list[str] = []
         for name, _color in words.kinds:
             noun = self.lexicon.word("names", name, self.lang)
             names += [noun, self.wording.np(Phrase(name, noun=noun), None)]
-        return {
-            "np": things,
-            "dest": dests,
+        plain: dict[str, Sequence[str]] = {
             "num": list(self.lists.get("numbers", ())) or ["one"],
             "color": self.concept_words("colors"),
             "size": self.concept_words("sizes"),
@@ -272,13 +316,14 @@ class CorpusBuilder:
             "container": [self.lexicon.word("names", c, self.lang) for c in words.containers],
             "surface": [*self.lists.get("platform_words", ()), *self._platform_words()],
         }
+        return {"np": things, "dest": dests, **{k: _alike(v) for k, v in plain.items()}}
 
     def _platform_words(self) -> tuple[str, ...]:
         concept = self.lexicon.concept("names", "platform")
         return concept.words.get(self.lang, ()) if concept is not None else ()
 
     def _patterns(
-        self, templates: Sequence[str], fill: Mapping[str, Sequence[str]], samples: int = 0
+        self, templates: Sequence[str], fill: Mapping[str, Fill | Sequence[str]], samples: int = 0
     ) -> list[Pattern]:
         """Each template as a pattern of classes: a slot is the class of its fills (with the
         words written after it, so that a contraction or a spelling across the two is made:
@@ -298,8 +343,9 @@ class CorpusBuilder:
                 tail = tokenize(text, self.lang)
                 choices = self._choices(slot, fill)
                 if (slot, tail) not in made:
-                    made[(slot, tail)] = PhraseClass.uniform(
-                        self.respell((*tokenize(c, self.lang), *tail)) for c in choices
+                    made[(slot, tail)] = PhraseClass.weighted(
+                        (self.respell((*tokenize(c, self.lang), *tail)), w)
+                        for c, w in choices.items()
                     )
                 classes.append(made[(slot, tail)])
                 combinations *= len(choices)
@@ -315,10 +361,15 @@ class CorpusBuilder:
         """
         words = SceneWords.of(scene, self.lexicon, self.cases.destination_names(self.lexicon))
         fill = self._fill(words)
-        lines: list[str] = [*self.case_sentences(words), *fill["np"], *fill["dest"]]
+        lines: list[str] = list(self.case_sentences(words))
         for key in self.alone:
             lines.extend(self.lists[key])
-        sentences = ClassCorpus.of(self._tokens(lines))
+        mass = dict.fromkeys(self._tokens(lines), 1.0)
+        for phrase, w in [*fill["np"].items(), *fill["dest"].items()]:
+            t = self.respell(tokenize(phrase, self.lang))
+            if t:
+                mass[t] = max(mass.get(t, 0.0), w)
+        sentences = ClassCorpus(tuple(Pattern.sentence(t, m) for t, m in mass.items()))
         return sentences + ClassCorpus(tuple(self._patterns(self.templates, fill)))
 
     def words(self) -> Tokens:
@@ -416,8 +467,9 @@ class CorpusBuilder:
         out = [self.respell(tokenize(line, self.lang)) for line in lines]
         return [t for t in dict.fromkeys(out) if t]
 
-    def _choices(self, slot: str, fill: Mapping[str, Sequence[str]]) -> Sequence[str]:
-        return fill.get(slot) or self.lists.get(slot) or ("",)
+    def _choices(self, slot: str, fill: Mapping[str, Fill | Sequence[str]]) -> Fill:
+        given = fill.get(slot) or self.lists.get(slot) or ("",)
+        return given if isinstance(given, Mapping) else _alike(given)
 
     def _mentions(self, phrase: str, container: str) -> bool:
         word = self.lexicon.word("names", container, self.lang)

@@ -11,6 +11,7 @@ import math
 from collections import Counter, defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from itertools import pairwise
 
 BOS, EOS = "<s>", "</s>"
 DISCOUNT = 0.5  # absolute discount D for bigrams and trigrams
@@ -133,6 +134,17 @@ def estimate(
         lower = 1.0 - sum(model.p(w, h[1:]) for w in seen)
         backoff[h] = left / lower if lower > 1e-12 else 1.0
     return model
+
+
+def said_together(model: NgramModel, words: Sequence[str]) -> bool:
+    """Whether each word of ``words`` follows the one before it in the model's bigrams (not
+    through the back-off to the unigrams alone): a sequence the task says.
+
+    >>> m = train([("put", "them", "in", "the", "box")])
+    >>> said_together(m, ["in", "the", "box"]), said_together(m, ["put", "box"])
+    (True, False)
+    """
+    return all((a, b) in model.prob for a, b in pairwise(words))
 
 
 #: The least probability a word of :func:`fit` counts for (-12 in log10): one the model lacks.

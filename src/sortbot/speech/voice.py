@@ -20,7 +20,7 @@ from sortbot.speech.corpus import CorpusBuilder
 from sortbot.speech.devices import Microphone, Speaker
 from sortbot.speech.endpoint import Endpointing, Speech, TurnJoiner, events, pocketsphinx_vad
 from sortbot.speech.errors import SpeechError
-from sortbot.speech.ngram import EOS, Classes, NgramModel, fit
+from sortbot.speech.ngram import EOS, Classes, NgramModel, fit, said_together
 from sortbot.speech.recognizer import DomainRecognizer, Live, Recognition, default_model
 from sortbot.speech.rescore import SceneReader
 from sortbot.speech.synth import Synthesizer, TtsName, synthesizer
@@ -183,7 +183,9 @@ class Listener:
     def judge(self, audio: Audio) -> tuple[bool, Recognition]:
         """Recognise (finish the utterance decoded while it was spoken, if it was fed exactly
         this audio); and does the sentence read as finished (p(</s> | last two words), the
-        last word heard clearly)?"""
+        last word heard clearly, the last words a sequence of the task: "... and put them in
+        the", cut by a pause, was heard "... and put you could", words the task never says
+        one after the other, and answered alone)?"""
         live, self._live = self._live, None
         if live is not None and live.samples == len(audio.samples):
             rec = self._read(live.finish())
@@ -193,7 +195,8 @@ class Listener:
             rec = self.recognize(audio)
         lm = self.recognizer.model_for(self.recognizer.expectation(self.expecting))
         clear = not rec.posteriors or rec.posteriors[-1] >= END_WORD_MIN
-        finished = not rec.words or (clear and lm.p(EOS, rec.words[-2:]) >= END_MIN)
+        said = said_together(lm, rec.words[-3:])
+        finished = not rec.words or (clear and said and lm.p(EOS, rec.words[-2:]) >= END_MIN)
         return finished, rec
 
     def heard(self, rec: Recognition, source: str, parts: int = 1) -> Heard:
