@@ -1,0 +1,73 @@
+"""Putonghua said quickly with Wuhan words (issue 9): the register of Wuhan and the middle
+Yangtze, read as the standard words it stands for (zh.json ``regional``), never left unread:
+
+- the all-purpose verb 搞 (弄: 搞到盒子里 "put it in the box", 搞走 / 搞开 "take it away",
+  搞错了 "got it wrong"), 克 for 去 (搞到篮子里克), 搞快点 (快点);
+- negation: 冇 / 冇得 (没有), 冇熟 (没熟: unripe, green), 莫 (别);
+- particles and degree: 撒 (嘛), 咯, 蛮 (很), 一哈 (一下);
+- questions: 么事 (什么), 么样 (怎么样).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: a noodle stall's side table: a big and a small red pepper, a green pepper (left to right),
+#: a green and a yellow lemon, a white cup; a spoon in a red bowl at the back; a basket on the
+#: left (large y), a white box on the right.
+_STALL = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="辣椒" color="红色" shape="box" x="0.40" y="0.15" z="0.67" size="0.12"/>
+  <object id="2" name="辣椒" color="红色" shape="box" x="0.40" y="0.05" z="0.66" size="0.07"/>
+  <object id="3" name="辣椒" color="绿色" shape="box" x="0.40" y="-0.05" z="0.66" size="0.07"/>
+  <object id="4" name="柠檬" color="绿色" shape="sphere" x="0.50" y="0.10" z="0.66" size="0.06"/>
+  <object id="5" name="柠檬" color="黄色" shape="sphere" x="0.50" y="-0.05" z="0.66" size="0.06"/>
+  <object id="6" name="杯子" color="白色" shape="cylinder" x="0.30" y="-0.20" z="0.67" size="0.08"/>
+  <object id="7" name="勺子" color="银色" shape="box" x="0.65" y="0.00" z="0.67" size="0.05"/>
+  <object id="20" name="碗" color="红色" shape="cylinder" x="0.65" y="0.00" z="0.65" size="0.14"/>
+  <object id="21" name="篮子" color="棕色" shape="box" x="0.45" y="0.45" z="0.65" size="0.22"/>
+  <object id="22" name="盒子" color="白色" shape="box" x="0.45" y="-0.45" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+BOWL, BASKET, BOX = 20, 21, 22
+
+
+@pytest.fixture(scope="module")
+def stall() -> SemanticMap:
+    return parse_map(_STALL)
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("把那个杯子搞到盒子里", {6}, BOX),
+        ("大的那个红辣椒搞到篮子里克", {1}, BASKET),
+        ("红辣椒全部搞到右边的盒子里", {1, 2}, BOX),
+        ("搞快点，那个杯子搞到篮子里", {6}, BASKET),
+        ("冇熟的那个柠檬放盒子里", {4}, BOX),
+        ("那个黄柠檬搞到篮子里，它蛮酸", {5}, BASKET),
+    ],
+)
+def test_a_wuhan_request_is_read(
+    session_zh: SessionFactory, stall: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=stall)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+@pytest.mark.parametrize("say", ["把杯子搞走", "杯子搞走"])
+def test_gao_away_asks_where_to(session_zh: SessionFactory, stall: SemanticMap, say: str) -> None:
+    asked, done = talk(session_zh, say, "篮子", scene=stall)
+    assert asked.act == "ask" and "Des_name" in asked.slots, asked.text
+    assert done.act == "confirm" and moves(done) == ({6}, {BASKET}), done.text
+
+
+def test_a_bare_question_with_mashi_lists_what_is_inside(
+    session_zh: SessionFactory, stall: SemanticMap
+) -> None:
+    (reply,) = talk(session_zh, "碗里头有么事？", scene=stall)
+    assert reply.act == "inform" and reply.answer == {"objects": [7]}, reply.text
