@@ -71,3 +71,37 @@ def test_a_bare_question_with_mashi_lists_what_is_inside(
 ) -> None:
     (reply,) = talk(session_zh, "碗里头有么事？", scene=stall)
     assert reply.act == "inform" and reply.answer == {"objects": [7]}, reply.text
+
+
+#: a bicycle bench with English values: a red and a white reflector, a black tyre, a black
+#: patch, a silver pump, a brown bunny; a black box on the right.
+_BENCH = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="reflector" color="red" shape="box" x="0.35" y="0.20" z="0.63" size="0.05"/>
+  <object id="2" name="reflector" color="white" shape="box" x="0.35" y="0.05" z="0.63" size="0.05"/>
+  <object id="3" name="tyre" color="black" shape="cylinder" x="0.50" y="0.20" z="0.66" size="0.20"/>
+  <object id="4" name="patch" color="black" shape="box" x="0.50" y="0.00" z="0.63" size="0.04"/>
+  <object id="5" name="pump" color="silver" shape="cylinder" x="0.60" y="-0.10" z="0.66" size="0.25"/>
+  <object id="6" name="bunny" color="brown" shape="box" x="0.40" y="-0.20" z="0.66" size="0.10"/>
+  <object id="20" name="box" color="black" shape="box" x="0.45" y="-0.45" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+
+
+def test_a_tyre_patch_is_the_patch(session_zh: SessionFactory) -> None:
+    """补胎片 (a tyre patch) is the patch, not the tyre its first character names."""
+    (reply,) = talk(session_zh, "那个补胎片放盒子里", scene=parse_map(_BENCH))
+    assert reply.act == "confirm" and moves(reply) == ({4}, {20}), reply.text
+
+
+def test_a_reflector_said_alone_is_read(session_zh: SessionFactory) -> None:
+    """红色的反光片 (a bare fragment): the reflector, asked where it goes."""
+    asked, done = talk(session_zh, "红色的反光片", "盒子", scene=parse_map(_BENCH))
+    assert asked.act == "ask" and "Des_name" in asked.slots, asked.text
+    assert done.act == "confirm" and moves(done) == ({1}, {20}), done.text
+
+
+def test_bench_things_are_said_in_chinese(session_zh: SessionFactory) -> None:
+    (reply,) = talk(session_zh, "桌上有么事？", scene=parse_map(_BENCH))
+    for word in ("反光片", "轮胎", "补丁", "打气筒", "兔子"):
+        assert word in reply.text, reply.text
