@@ -348,8 +348,11 @@ def nearest_within(
 
 #: Cells nearer a point than this many cells (:attr:`Grid.gaps`) keep a list of the points that
 #: can be nearest anywhere in them (:attr:`Grid.listed`); a query elsewhere (far from the
-#: model, or outside its grid) is answered by the ring search.
-LISTED_GAP = 2
+#: model, or outside its grid) is answered by the ring search. 7 reaches as far as the pose's
+#: start search asks (2 cm, twice the pose threshold, on a model's 3 mm cells): with 2 a third
+#: of its queries, the scene points 6 mm-2 cm off a start's model, went to the ring search,
+#: four fifths of its time (the starts ranked ~2x faster, the lists ~30 % more rows).
+LISTED_GAP = 7
 #: How much nearer (m^2, in squared distance) a point must be than another all over a cell for
 #: the other to be left off its list: far above the rounding of either distance.
 DOMINANCE = 1e-15

@@ -29,7 +29,7 @@ import numpy.typing as npt
 from sortbot.perception.grid import Grid
 from sortbot.perception.matching import SetStats
 
-FORMAT = 3
+FORMAT = 4  # 4: the grids' lists reach grid.LISTED_GAP = 7 cells (3: 2)
 #: Per model: each an array whose first axis is concatenated over the models.
 KINDS = (
     "keypoints",
