@@ -148,7 +148,7 @@ def tag(
     """Tag every token; ``infos[i]`` is :func:`word_info` of ``tokens[i].norm``; ``names`` are
     the scene's names (a name that ends a noun phrase is its noun: "the soldering iron in");
     ``asides`` are more words that say nothing about the task (qualifiers)."""
-    qualifiers = _qualifiers(tokens, words) | asides
+    qualifiers = _named_here(_qualifiers(tokens, words), tokens, infos, names) | asides
     qualifiers |= _about_oneself(tokens, infos, qualifiers, names, words)
     infos = _scene_nouns(_modals(tokens, infos, names), names)
     tags: list[Pos] = []
@@ -185,6 +185,22 @@ def tag(
         Word(t.text, t.norm, _lemma(t.norm, infos[i], tags[i], words), tags[i], i in qualifiers)
         for i, t in enumerate(tokens)
     )
+
+
+def _named_here(
+    qualifiers: set[int], tokens: tuple[RawToken, ...], infos: list[Info], names: frozenset[str]
+) -> set[int]:
+    """A filler word that is the name of things the scene has ("robot" on a toy-repair bench)
+    is that name where it ends a phrase the article or a modifier opened ("the big robot",
+    "the middle blue robot"); said to the robot elsewhere ("hey robot, …") it is a filler."""
+    out = set(qualifiers)
+    for k in qualifiers:
+        if k == 0 or k - 1 in qualifiers or tokens[k - 1].punct or tokens[k].norm not in names:
+            continue
+        before = infos[k - 1]
+        if "DET" in before.closed or before.modifier or before.number is not None:
+            out.discard(k)
+    return out
 
 
 def _scene_nouns(infos: list[Info], names: frozenset[str]) -> list[Info]:
@@ -278,6 +294,8 @@ def _tag(
             return "VERB"  # "what is left", "that one is right" (not "that's farther away")
         if "locations" in kinds and ptag == "DET" and not next_nounish:
             return "NOUN"  # "on the left"
+        if "locations" in kinds and ptag == "DET" and _points_back(nxt, after, words):
+            return "NOUN"  # "the yellow tag on the left put it …": no "left put" to modify
         return "ADJ"
     if "names" in kinds or "categories" in kinds:
         return "NOUN"
@@ -361,6 +379,15 @@ def _place_after(nxt: Info | None, after: Info | None) -> bool:
     return after is None or bool(after.closed & {"ADP", "DET", "PART"})
 
 
+def _points_back(verb: Info | None, nxt: Info | None, words: EnglishWords) -> bool:
+    """``verb`` is a sorting or putting verb and a pronoun follows it ("put it", "move them"):
+    a command whose object is the phrase said before it."""
+    if verb is None or nxt is None or "PRON" not in nxt.closed:
+        return False
+    going = verb.lemmas.get("v")
+    return going is not None and (going in words.sort_verbs or going in words.put_verbs)
+
+
 def _rank_next(nxt: Info | None, after: Info | None, words: EnglishWords) -> bool:
     """An ordinal comes next and counts from a side ("second from the left", "third to
     last"): it ranks the phrase before it, and modifies no noun."""
@@ -409,6 +436,10 @@ def _open_tag(
         return "NOUN" if "n" in have else WN_TAGS[next(iter(have))]
     if "v" in have and ptag in ("NOUN", "PRON") and nxt is not None and nxt.closed & {"ADP", "DET"}:
         return "VERB"  # "the apples go into ...", "the pear goes on the tray"
+    if ptag == "NOUN" and _points_back(info, nxt, words):
+        # "the red pruner put it in the back tray" (dictated, no comma): a phrase said first
+        # and a sorting verb whose object points back at it; no compound noun "pruner put"
+        return "VERB"
     verbal_context = (
         ptag == "PART"
         or pnorm in words.subject_pronouns
