@@ -20,6 +20,7 @@ from dataclasses import replace
 from sortbot.dialogue.core import SessionCore
 from sortbot.dialogue.discourse import Markers
 from sortbot.language.base import Parse
+from sortbot.reasoning.slots import about_destination
 
 #: Where a sentence ends (kept with the sentence before it).
 _SENTENCE_END = re.compile(r"(?<=[.!?;。！？；])\s*")
@@ -27,6 +28,8 @@ _SENTENCE_END = re.compile(r"(?<=[.!?;。！？；])\s*")
 _CLAUSE_END = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,，;；.。!！?？])")
 #: A question's end.
 _QUESTION_END = re.compile(r"[?？]")
+#: A clause with the pause or the sentence end that closes it.
+_CLAUSE = re.compile(r"[^,;.!?\u2026]+[,;.!?\u2026\s]*")
 
 
 class Asides(SessionCore):
@@ -112,6 +115,46 @@ class Asides(SessionCore):
             return True  # "My knee isn't what it was": its "not" denies nothing of the task
         answers = said.affirm is not None or said.correction  # "That's not right."
         return not answers and any(t.pos == "PRON" for t in subject)
+
+    def _without_reasons(self, text: str, m: Markers) -> str:
+        """ "the right-hand one, the left one's for the ice" -> "the right-hand one", "three?
+        oh right, one's already in the other bucket. two then" -> "three? oh right, two then":
+        an answer given with a reason. A clause that states something (a subject, then a verb
+        of ``reason_verbs``: "the tray's full", "there's only one") beside clauses that answer
+        what was asked on their own is no part of the answer; its things (the other bucket,
+        the ice) are not what the user wants. A statement the answer needs stays ("the box is
+        on the right, that one")."""
+        asked = self._asked
+        if not m.spaced or not asked or not m.reason_verbs:
+            return text
+        clauses = [c.group() for c in _CLAUSE.finditer(text)]
+        kept = [c for c in clauses if not self._states_reason(c, m)]
+        if not kept or len(kept) == len(clauses):
+            return text
+        rest = "".join(kept).strip()
+        said = self._lp(rest, self.vocab)
+        if asked[0] == "Obj_qty":
+            answers = said.qty is not None
+        elif about_destination(asked[0]):
+            answers = not (said.dest.empty and said.obj.empty)
+        else:
+            answers = not said.obj.empty
+        return rest if answers else text
+
+    def _states_reason(self, clause: str, m: Markers) -> bool:
+        """``clause`` is a statement: no question, a subject that is not the robot, then a
+        verb of ``reason_verbs`` ("one's already in the other bucket", "I'm doing three
+        things at once")."""
+        if _QUESTION_END.search(clause):
+            return False
+        tokens = self._lp(clause, self.vocab).sentence.tokens
+        verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
+        if verb is None or verb == 0 or tokens[verb].lemma not in m.reason_verbs:
+            return False
+        subject = tokens[:verb]
+        if any(t.text.lower() in m.addressee for t in subject):
+            return False
+        return any(t.pos in ("PRON", "NOUN", "NUM") for t in subject)
 
     def _asked_then_requested(self, text: str, m: Markers) -> str:
         """ "Do you see the second screw from the right? I'd like that one in the tray" ->

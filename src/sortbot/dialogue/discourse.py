@@ -65,6 +65,7 @@ _KEYS = (
     "hedge",
     "aside_joins",
     "addressee",
+    "reason_verbs",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -179,6 +180,9 @@ class Markers:
     aside_joins: tuple[str, ...] = ()
     #: the words for the robot as a subject ("you"): a statement about it is no remark
     addressee: tuple[str, ...] = ()
+    #: the lemmas of a statement's verb that give a reason beside an answer ("the left one's
+    #: for the ice", "one's already in the other bucket"): ``dialogue.asides``
+    reason_verbs: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -358,6 +362,7 @@ def markers(lang: str) -> Markers:
         hedges=lists["hedge"],
         aside_joins=lists["aside_joins"],
         addressee=lists["addressee"],
+        reason_verbs=lists["reason_verbs"],
     )
 
 

@@ -176,7 +176,15 @@ class Reading(Asides):
             after = self._lp(rest, self.vocab)
             if said.sort_cue and not said.obj.empty and said.affirm is None:
                 continue
-            if said.interrogative is None and not (after.obj.empty and after.dest.empty):
+            # "three? two then", "both? just the one then": the number echoed, then the one meant
+            recount = (
+                said.qty is not None
+                and after.qty is not None
+                and not has_content(replace(said, qty=None))
+            )
+            if said.interrogative is None and (
+                recount or not (after.obj.empty and after.dest.empty)
+            ):
                 if _asks_what_it_is(said, after):
                     return text  # "do you have a rattle? put it in the basket": the rattle
                 return rest.strip(" ,，")

@@ -91,13 +91,26 @@ def one_for(parse: Parse, before: ObjectSpec) -> Parse:
     return replace(parse, obj=named, dest=dest)
 
 
-def same_destination(parse: Parse, before: Desire) -> Parse:
+def same_destination(parse: Parse, before: Desire, same: bool = False) -> Parse:
     """ "put A in X and also B", "…, then B": a later command that names an object and no
-    place to put it goes where the one before went."""
+    place to put it goes where the one before went. So does one that says ``same`` of a
+    container of that kind and tells it apart no other way ("put A in the front box, and B
+    too, same box")."""
     bare = parse.obj == parse.dest
-    if parse.obj.empty or not (parse.dest.empty or bare) or before.dest.empty:
+    if parse.obj.empty or before.dest.empty:
+        return parse
+    if same and not bare and _same_kind(parse.dest, before.dest):
+        return replace(parse, dest=before.dest, sort_cue=True)
+    if not (parse.dest.empty or bare):
         return parse
     return replace(parse, dest=before.dest, sort_cue=True)
+
+
+def _same_kind(said: Mention, before: Mention) -> bool:
+    """``said`` names the kind of container ``before`` is, nothing that tells one apart."""
+    told = (said.color, said.size, said.location, said.rank, said.row, said.near)
+    names = said.names or frozenset({said.name} if said.name else ())
+    return all(x is None for x in told) and bool(names) and names <= (before.names or {before.name})
 
 
 def replaced_destination(parse: Parse, said: Mention, before: Desire) -> Parse:

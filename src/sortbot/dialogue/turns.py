@@ -635,10 +635,12 @@ class Turns(Reading, CaseCycle):
                     current=plan.queue[0],
                 )
                 self.state = Idle()
-                nxt = self._parse(plan.queue[0], markers(self.language.code))
+                m = markers(self.language.code)
+                nxt = self._parse(plan.queue[0], m)
                 if plan.all_of_each and nxt.qty is None:
                     nxt = replace(nxt, qty="all")  # "all four": all of this part too
-                nxt = same_destination(one_for(nxt, outcome.desire.obj), outcome.desire)
+                same = m.says(plan.queue[0], m.same_container)  # "…, same box"
+                nxt = same_destination(one_for(nxt, outcome.desire.obj), outcome.desire, same)
                 said = self._lp(plan.current, self.vocab).dest if plan.current else None
                 if said is not None:
                     nxt = replaced_destination(nxt, said, outcome.desire)
