@@ -5,6 +5,11 @@ table of our own.
   ("the red clamp put it in the back tray", "the yellow chalk on the left move it …"): the
   verb is the command's, not the head of a compound noun "clamp put", and the place said
   before it ("on the left") stays the thing's.
+- A restart with no punctuation ("put the grey tray um put the rag in the back tray"): an
+  editing term, then a clause that opens with the verb said before it, starts the sentence
+  again; what was broken off is withdrawn.
+- The complaint's colour echoed alone ("no green oh right the white one then"): what follows
+  it is the answer.
 """
 
 from __future__ import annotations
@@ -50,3 +55,28 @@ def test_a_thing_said_first_then_a_verb_pointing_back(
     (reply,) = talk(session_en, say, scene=shop)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == (things, {tray}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "put the grey tray um put the rag in the back tray",
+        "okay so put the red uh put the rag in the back tray",
+    ],
+)
+def test_a_dictated_restart(session_en: SessionFactory, shop: SemanticMap, say: str) -> None:
+    (reply,) = talk(session_en, say, scene=shop)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({5}, {BACK_TRAY}), reply.text
+
+
+def test_the_complaints_colour_echoed_alone(session_en: SessionFactory, shop: SemanticMap) -> None:
+    complaint, reply = talk(
+        session_en,
+        "put the green clamp in the back tray",
+        "no green oh right the blue one then",
+        scene=shop,
+    )
+    assert complaint.act == "mismatch", complaint.text
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({2}, {BACK_TRAY}), reply.text

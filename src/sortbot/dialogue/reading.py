@@ -154,13 +154,21 @@ class Reading(Asides):
             return text
         if denied.location is not None or denied.row is not None or denied.near is not None:
             return text
+        if not self._echoes_complaint(denied) or not has_content(self._lp(rest, self.vocab)):
+            return text
+        return rest
+
+    def _echoes_complaint(self, denied: Mention) -> bool:
+        """Every attribute ``denied`` says is one the robot's last complaint named ("no
+        yellow one" after "There is no yellow basket")."""
+        pending = self._pending
+        if pending is None or self._last_act != "mismatch":
+            return False
         d = pending.desire
         complained = d.dest if all(about_destination(s) for s in self._asked) else d.obj
         told = [(a, b) for a, b in ((denied.color, complained.color), (denied.size, complained.size),
                 (denied.name, complained.name)) if a is not None]  # fmt: skip
-        if not told or any(a != b for a, b in told) or not has_content(self._lp(rest, self.vocab)):
-            return text
-        return rest
+        return bool(told) and all(a == b for a, b in told)
 
     def _without_echo(self, text: str) -> str:
         """ "no plums? fine, a lemon then", "没有红的？那就拿绿的": a question that echoes the
@@ -227,6 +235,13 @@ class Reading(Asides):
             if not tokens or tokens[0].pos != "DET":
                 return text  # "not the red one ...": a contrast, no echo of the complaint
             if tokens[-1].pos not in ("NOUN", "PRON"):
+                # "no green oh right the white one then": the complaint's colour alone, when
+                # a phrase of its own follows (not "no yellow" of "no yellow net")
+                after = self._lp(rest, self.vocab)
+                nxt = self.language.analyse(rest).tokens[:1]
+                alone = not nxt or nxt[0].pos not in ("NOUN", "PRON")
+                if alone and not after.obj.empty and self._echoes_complaint(said.exclude):
+                    return rest
                 continue  # "no yellow" of "no yellow net": the phrase goes on
             after = self._lp(rest, self.vocab)
             if not after.obj.empty and after.exclude is None:
@@ -248,6 +263,7 @@ class Reading(Asides):
           layer folds a phrase said after an editing term into the one before it).
 
         Other repairs (of one phrase: "the bucket— er, the basket") are the language layer's."""
+        text = self._restarted(text, m)
         for _ in range(len(text)):
             for point in repair_points(text, m):
                 head, rest = text[: point.cut], text[point.at :]
@@ -270,6 +286,30 @@ class Reading(Asides):
                     break
             else:
                 return text
+        return text
+
+    def _restarted(self, text: str, m: Markers) -> str:
+        """ "put the brown basket um put the lemon in the brown basket" -> "put the lemon in
+        the brown basket": dictated with no punctuation, an editing term ("um", "sorry", "I
+        mean") followed by a clause that opens with the verb said before it restarts the
+        sentence from where that verb was first said."""
+        if not m.spaced or PUNCTUATION.search(text):
+            return text
+        low = text.lower()
+        for word in re.finditer(r"\S+", low):
+            if word.start() == 0:
+                continue
+            term = next((t for t in m.repair if low.startswith(t, word.start())), None)
+            end = word.start() + len(term) if term else -1
+            if term is None or re.match(r"[\w']", low[end : end + 1]):
+                continue
+            rest = text[end:].strip()
+            first = rest.split()[0].lower() if rest else ""
+            said = [
+                w.start() for w in re.finditer(r"\S+", low[: word.start()]) if w.group() == first
+            ]
+            if said and self._opens_clause(rest, m) and self._says_something(text[: word.start()]):
+                return text[: said[-1]] + rest
         return text
 
     def _says_something(self, text: str) -> bool:
