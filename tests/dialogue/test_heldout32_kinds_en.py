@@ -156,3 +156,18 @@ def test_same_box_is_the_box_of_the_part_before(session_en: SessionFactory) -> N
     )
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({3, 7}, {8}), reply.text
+
+
+def test_a_statement_about_the_answer_itself_stays(session_en: SessionFactory) -> None:
+    """ "the green one, it's the one on the left": "it" is the answer, and where it is says
+    which one."""
+    scene = parse_map(_TWO_BOXES)
+    asked, reply = talk(
+        session_en,
+        "put the green robot in the bin",
+        "the green one, it's the one on the left",
+        scene=scene,
+    )
+    assert asked.act in ("ask", "mismatch"), asked.text
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({1}, {BIN}), reply.text

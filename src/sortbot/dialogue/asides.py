@@ -154,6 +154,10 @@ class Asides(SessionCore):
         subject = tokens[:verb]
         if any(t.text.lower() in m.addressee for t in subject):
             return False
+        if " ".join(t.text.lower() for t in subject) in m.pointers:
+            # "the red one, it's at the front": more about the answer itself, unless it says
+            # nothing of the scene ("…, it's the light in here")
+            return not self._of_scene(self._lp(clause, self.vocab))
         return any(t.pos in ("PRON", "NOUN", "NUM") for t in subject)
 
     def _asked_then_requested(self, text: str, m: Markers) -> str:
