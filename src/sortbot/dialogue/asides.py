@@ -154,7 +154,7 @@ class Asides(SessionCore):
         subject = tokens[:verb]
         if any(t.text.lower() in m.addressee for t in subject):
             return False
-        if " ".join(t.text.lower() for t in subject) in m.pointers:
+        if " ".join(t.text.lower() for t in subject) in m.answer_subjects:
             # "the red one, it's at the front": more about the answer itself, unless it says
             # nothing of the scene ("…, it's the light in here")
             return not self._of_scene(self._lp(clause, self.vocab))

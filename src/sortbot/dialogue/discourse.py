@@ -66,6 +66,7 @@ _KEYS = (
     "aside_joins",
     "addressee",
     "reason_verbs",
+    "answer_subjects",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -183,6 +184,9 @@ class Markers:
     #: the lemmas of a statement's verb that give a reason beside an answer ("the left one's
     #: for the ice", "one's already in the other bucket"): ``dialogue.asides``
     reason_verbs: tuple[str, ...] = ()
+    #: a statement's subjects that point at the answer itself ("it's the one on the left",
+    #: "they're all at the back"): such a statement names more of it, no reason beside it
+    answer_subjects: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -363,6 +367,7 @@ def markers(lang: str) -> Markers:
         aside_joins=lists["aside_joins"],
         addressee=lists["addressee"],
         reason_verbs=lists["reason_verbs"],
+        answer_subjects=lists["answer_subjects"],
     )
 
 
