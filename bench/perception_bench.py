@@ -6,7 +6,8 @@ Kinds (``sortbot.sim.scene_kinds``): random, crowded (14-16 objects), containers
 in them), edge (cut by the image border), angled (elongated objects at any yaw), sizes (each
 class at its smallest or largest size), lookalike (classes sharing a mesh side by side), lying
 (objects in any of their resting poses), beyond (each class at a size beyond its bands, as far
-as it is supported). Targets (issue 15): >= 99.5 % fully right (name, colour, size within 10 %) on every kind, none
+as it is supported), containers_beyond (containers at or towards the ends of their supported
+sizes, holding a few objects). Targets (issue 15): >= 99.5 % fully right (name, colour, size within 10 %) on every kind, none
 invented, median position error <= 3 mm; warm frame <= 100 ms and a fresh process's first frame
 <= 250 ms on 2 cores, faster than PCL. An object cut by the image border counts as right when
 it is named, or reported as an unidentified object at its place when too little of it is seen.
@@ -307,9 +308,9 @@ def _report_scene_files(out: dict[str, object]) -> None:
         if key in stats:
             for k in every:
                 every[k] += stats[key][k]
-            _row(key, stats[key], pos_err.get(key, []), width=13)
+            _row(key, stats[key], pos_err.get(key, []), width=13, hidden=True)
     every["invented"] = stats.get("all", _new_stats())["invented"]
-    _row("all", every, [e for v in pos_err.values() for e in v], width=13)
+    _row("all", every, [e for v in pos_err.values() for e in v], width=13, hidden=True)
     print("targets: right >= 99.5 % on every row, 0 invented, position median <= 3 mm")
     n = sum(len(v) for v in left_out.values())
     print(f"\nnot simulated, left out of the worlds: {n} objects")
@@ -526,8 +527,9 @@ def main() -> int:
     bar.close()
 
     print(f"\n{args.scenes} scenes per kind from seed {args.seed}, {args.frames} frame(s) each")
+    width = max(11, *(len(k) for k in kinds))
     print(
-        f"{'kind':>11} {'objects':>7} {'right':>7} {'name':>6} {'colour':>6} {'size':>6} "
+        f"{'kind':>{width}} {'objects':>7} {'right':>7} {'name':>6} {'colour':>6} {'size':>6} "
         f"{'missed':>6} {'invent':>6} {'unid.':>5} {'pos mm':>6} {'p95 mm':>6}"
     )
     every = _new_stats()
@@ -535,8 +537,8 @@ def main() -> int:
         st = per_kind[kind]
         for key in every:
             every[key] += st[key]
-        _row(kind, st, pos_err[kind])
-    _row("all", every, [e for v in pos_err.values() for e in v])
+        _row(kind, st, pos_err[kind], width=width)
+    _row("all", every, [e for v in pos_err.values() for e in v], width=width)
     print("targets: right >= 99.5 % on every kind, 0 invented, position median <= 3 mm")
 
     print(f"\n{'stage':>14} {'ours ms':>9} {'PCL ms':>9} {'PCL/ours':>9}")
@@ -596,7 +598,9 @@ def main() -> int:
     return 0
 
 
-def _row(kind: str, st: dict[str, int], errs: list[float], width: int = 11) -> None:
+def _row(
+    kind: str, st: dict[str, int], errs: list[float], width: int = 11, hidden: bool = False
+) -> None:
     n = max(st["objects"], 1)
     med = 1000 * statistics.median(errs) if errs else float("nan")
     p95 = 1000 * float(np.percentile(errs, 95)) if errs else float("nan")
@@ -604,7 +608,7 @@ def _row(kind: str, st: dict[str, int], errs: list[float], width: int = 11) -> N
         f"{kind:>{width}} {st['objects']:>7} {st['right'] / n:>7.1%} {st['name'] / n:>6.1%} "
         f"{st['color'] / n:>6.1%} {st['size'] / n:>6.1%} {st['missed']:>6} {st['invented']:>6} "
         f"{st['unidentified']:>5} {med:>6.1f} {p95:>6.1f}"
-        + (f" {st['hidden']:>6}" if width != 11 else "")
+        + (f" {st['hidden']:>6}" if hidden else "")
     )
 
 

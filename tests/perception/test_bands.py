@@ -10,12 +10,12 @@ from typing import cast
 import numpy as np
 import pytest
 
-from sortbot.perception.bands import MAX_GAP, MAX_RATIO, class_bands
+from sortbot.perception.bands import CONTAINER_RATIO, MAX_GAP, MAX_RATIO, class_bands
 from sortbot.perception.config import PerceptionConfig
 from sortbot.perception.context import Context
 from sortbot.perception.geometry import Extent
 from sortbot.perception.models import ObjectModel
-from sortbot.perception.recognise import _bands_posed, _chosen, _shortlist
+from sortbot.perception.recognise import _bands_posed, _chosen, _first_posed, _shortlist
 from sortbot.perception.records import Candidate, Verified
 from sortbot.perception.shot import DESCRIPTOR_LEN
 from sortbot.perception.simviews import model_specs
@@ -47,15 +47,30 @@ def test_a_wide_gap_between_bands_gets_a_band() -> None:
     assert (0.065, 0.095) in bands
 
 
-def test_containers_are_modelled_at_their_own_bands() -> None:
+def test_every_class_is_modelled_at_its_bands() -> None:
     for cls in OBJECT_CLASSES.values():
         specs = [(s.size_range, s.usual) for s in model_specs() if s.label == cls.name]
-        if cls.container is not None:
-            assert sorted(specs) == [(b, True) for b in sorted(cls.sizes.values())]
-        else:
-            assert sorted(specs) == [
-                ((round(a, 4), round(b, 4)), own) for (a, b), own in _bands(cls)
-            ]
+        bands = class_bands(cls.sizes, cls.supported, cls.container is not None)
+        assert sorted(specs) == [((round(a, 4), round(b, 4)), own) for (a, b), own in bands]
+
+
+@pytest.mark.parametrize("name", sorted(c.name for c in OBJECT_CLASSES.values() if c.container))
+def test_containers_are_modelled_up_to_their_largest_supported_size_in_narrow_bands(
+    name: str,
+) -> None:
+    """A container's walls keep their height whatever its size: a model scaled far from its
+    own size has walls of the wrong height, so its bands above its own are as narrow as its
+    own; none below (one seen in part is as large as a smaller one)."""
+    cls = OBJECT_CLASSES[name]
+    bands = class_bands(cls.sizes, cls.supported, container=True)
+    own = min(b[0] for b in cls.sizes.values())
+    assert bands[0][0][0] == pytest.approx(own) and bands[-1][0][1] == pytest.approx(
+        cls.supported[1]
+    )
+    for (a, _), (b, _) in itertools.pairwise(bands):
+        assert b[0] <= MAX_GAP * a[1]
+    assert all(b / a <= CONTAINER_RATIO + 1e-9 for (a, b), _ in bands)
+    assert sorted(b for b, own in bands if own) == sorted(cls.sizes.values())
 
 
 def _model(
@@ -184,3 +199,18 @@ def test_of_a_cluster_seen_whole_a_class_is_sized_by_the_model_whose_band_holds_
     assert _chosen([usual, small]) is small
     # within its own band the closer fit is kept
     assert _chosen([_verified(EGG, 27.5, 0.051, partial=False), small]).hypothesis.model is EGG
+
+
+def test_of_a_cluster_seen_in_part_the_usual_bands_are_posed_first() -> None:
+    # heldout9 fruit_stall: a brown box the image border cuts; its four bands above its own
+    # came first in eq. 6's order and the three posed left its own 0.27 m band out
+    own = _model("box", 0.26, 0.28)
+    above = [_model("box", lo, hi, usual=False) for lo, hi in ((0.35, 0.38), (0.41, 0.45))]
+    bigger = _model("box", 0.30, 0.32)
+    short = [Candidate(6.0 + k, m, EXT, 0.0, "brown") for k, m in enumerate([*above, own, bigger])]
+    posed = [c.model for c in _first_posed(short, lambda: True, 0.22)[:3]]
+    assert posed == [own, bigger, above[0]]
+    # seen whole, eq. 6's order stands
+    assert [c.model for c in _first_posed(short, lambda: False, 0.22)] == [c.model for c in short]
+    # and a loose class's band beyond its own keeps its place (a 9 cm bottle beside a glass)
+    assert [c.model for c in _first_posed(short, lambda: True, 0.5)] == [c.model for c in short]

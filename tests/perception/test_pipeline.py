@@ -558,6 +558,37 @@ def test_a_cup_beyond_its_usual_sizes_is_no_cube(noise: int) -> None:
     assert wrong == []
 
 
+@pytest.mark.parametrize(
+    "objs",
+    [
+        # containers_beyond 1002: a 0.42 m bin (12 cm walls) was a 0.415 basket (10 cm walls)
+        (SceneObject(1, "bin", "black", "box", 0.3972, -0.31, 0.685, 0.42),),
+        # containers_beyond 1003: a 0.42 m gray bin holding a ball and a banana was missed
+        (
+            SceneObject(1, "ball", "blue", "sphere", 0.5991, 0.2309, 0.664, 0.061),
+            SceneObject(2, "banana", "yellow", "cylinder", 0.4003, 0.3113, 0.6462, 0.154),
+            SceneObject(3, "bin", "gray", "box", 0.4296, 0.31, 0.685, 0.42),
+        ),
+    ],
+    ids=["bin", "bin-holding-two"],
+)
+def test_containers_at_the_ends_of_their_sizes_are_what_they_are(
+    objs: tuple[SceneObject, ...],
+) -> None:
+    """Containers are supported up to 1.4x their largest size; modelled at their own bands
+    only, a 0.42 m bin was missed or taken for a basket (a bin's walls keep their height
+    whatever its size: the basket's lower walls fitted the bin's model scaled up). What lies
+    in one is found too."""
+    pytest.importorskip("pybullet")
+    truth, seen = _settled_and_seen(objs, 5)
+    wrong = []
+    for t in truth:
+        s = min(seen, key=lambda o: float(np.linalg.norm(np.array(o.xyz) - np.array(t.xyz))))
+        if (s.name, s.color) != (t.name, t.color) or abs(s.size - t.size) > 0.1 * t.size:
+            wrong.append(f"{t.color} {t.name} {t.size:.3f} seen as {s.color} {s.name} {s.size:.3f}")
+    assert wrong == [] and len(seen) == len(truth)
+
+
 def _settled_and_seen(
     objs: tuple[SceneObject, ...], noise: int
 ) -> tuple[tuple[SceneObject, ...], tuple[SceneObject, ...]]:

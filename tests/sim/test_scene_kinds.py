@@ -78,6 +78,36 @@ def test_container_scenes_hold_what_tables_hold() -> None:
     assert against >= 5
 
 
+def test_containers_beyond_their_bands_are_in_view() -> None:
+    """Each container at a size beyond its bands (the ends of its supported sizes among them),
+    its outer wall where the camera sees it whole, some holding things."""
+    fx, fy, cx, cy = KINECT_V1
+    T = np.linalg.inv(DEFAULT_MOUNT.robot_from_camera())
+    ends = 0
+    held = 0
+    for seed in range(8):
+        scene = scene_of_kind("containers_beyond", seed)
+        boxes = [o for o in scene if OBJECT_CLASSES[o.name].container is not None]
+        assert len(boxes) == 2
+        for b in boxes:
+            cls = OBJECT_CLASSES[b.name]
+            lo, hi = cls.supported
+            assert lo <= b.size <= hi
+            assert not any(a < b.size < c for a, c in cls.sizes.values()), b
+            ends += b.size in (lo, hi)
+            ex, ey, ez = cls.geometry(b.size).extents
+            for sx in (-1, 1):
+                for sy in (-1, 1):
+                    corner = (b.x + sx * ex / 2, b.y + sy * ey / 2, b.z + ez / 2, 1.0)
+                    p = T @ np.array(corner)
+                    u, v = fx * p[0] / p[2] + cx, fy * p[1] / p[2] + cy
+                    assert 0 <= u <= 639 and 0 <= v <= 479, (b, corner)
+            held += any(
+                abs(o.x - b.x) < ex / 2 and abs(o.y - b.y) < ey / 2 for o in scene if o != b
+            )
+    assert ends >= 4 and held >= 4
+
+
 def test_lying_scenes_hold_objects_off_their_upright_pose() -> None:
     pytest.importorskip("pybullet", reason="rests are found in the simulator")
     from sortbot.sim.rest import euler_matrix

@@ -91,7 +91,9 @@ def recognise(
             )
         return forced[id(posing.model)]
 
-    for c in _shortlist(ranked, ctx, cut)[: cfg.candidates]:
+    for c in _first_posed(_shortlist(ranked, ctx, cut), partial, cfg.features.large)[
+        : cfg.candidates
+    ]:
         posing = Posing(ci, c.model, c.distance, c.extent, sub, ctx, _band(c.model) if cut else 0.2)
         h = _hypothesis(posing, feats, partial=partial, seeds=seeds)
         if (
@@ -239,6 +241,21 @@ def _bands_posed(
         near = sorted(cs, key=lambda c: _off_band(c.model, c.extent.size * c.model.size_scale))
         keep.update(id(c) for c in near[: vp.bands_posed])
     return [c for c in ranked if id(c) in keep]
+
+
+def _first_posed(
+    short: Sequence[Candidate], partial: Callable[[], bool], large: float
+) -> list[Candidate]:
+    """The shortlist in the order its models are posed: of a cluster seen only in part, a
+    container's models (``large``) at the sizes it usually comes in before its bands above
+    them (``_chosen`` believes a size beyond them only when it explains the cluster better by
+    its ``unusual``ness). A container is modelled at four narrow bands above its own
+    (bands.py), every band reaching up to the part in view may be it, and in eq. 6's order
+    they left a box the image border cuts with its own band unposed."""
+    if not partial():
+        return list(short)
+    late = [c for c in short if c.model.size >= large and not c.model.usual]
+    return [c for c in short if c not in late] + late
 
 
 def _off_band(m: ObjectModel, size: float) -> float:

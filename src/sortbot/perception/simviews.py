@@ -39,9 +39,8 @@ class ModelSpec:
 
 def model_specs() -> list[ModelSpec]:
     """One model per simulated class and size band (the band's middle size): its own bands
-    and, of a loose class, the bands over the rest of the sizes it is supported at
-    (:mod:`.bands`; a container's walls keep their height whatever its size: its own bands
-    only, docs/perception.md Session 12)."""
+    and bands over the rest of the sizes it is supported at (:mod:`.bands`; a container's
+    narrower: its walls keep their height whatever its size)."""
     from sortbot.perception.bands import class_bands
     from sortbot.workcell.objects import OBJECT_CLASSES
 
@@ -50,10 +49,7 @@ def model_specs() -> list[ModelSpec]:
         rgb = tuple(
             (round(255 * c[0]), round(255 * c[1]), round(255 * c[2])) for c in cls.colors.values()
         )
-        bands = class_bands(cls.sizes, cls.supported)
-        for (lo, hi), own in (
-            bands if cls.container is None else [(b, True) for b in cls.sizes.values()]
-        ):
+        for (lo, hi), own in class_bands(cls.sizes, cls.supported, cls.container is not None):
             lo, hi = round(lo, 4), round(hi, 4)
             mid = round((lo + hi) / 2, 4)
             spec = ModelSpec(cls.name, cls.shape, mid, tuple(cls.colors), (lo, hi), rgb, own)

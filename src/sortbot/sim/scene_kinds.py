@@ -11,6 +11,9 @@ per seed, each built on :func:`~sortbot.sim.random_scene.random_scene`'s two con
 - ``sizes``: every class at the smallest or largest size it comes in.
 - ``beyond``: every class at a size beyond those it comes in, below its smallest or above its
   largest, as far as it is supported (``ObjectClass.supported``: a 6.5 cm cup, a 7 cm can).
+- ``containers_beyond``: two containers of any class, colour and size beyond those it comes in,
+  at or towards the ends of the sizes it is supported at (a 0.22 m bin, a 0.448 m tray), each
+  holding 0-2 objects, beside 2-4 loose ones.
 - ``lookalike``: pairs of classes that share a mesh (tomato/apple, peach/apple, lemon/mango ...)
   side by side, in a colour both have when there is one.
 - ``lying``: objects in any of their stable resting poses (``sortbot.sim.rest``: a pear or a
@@ -38,7 +41,16 @@ from sortbot.workcell.layout import KINECT_MOUNT
 from sortbot.workcell.objects import OBJECT_CLASSES, ObjectClass
 
 SceneKind = Literal[
-    "random", "crowded", "containers", "edge", "angled", "sizes", "lookalike", "lying", "beyond"
+    "random",
+    "crowded",
+    "containers",
+    "edge",
+    "angled",
+    "sizes",
+    "lookalike",
+    "lying",
+    "beyond",
+    "containers_beyond",
 ]
 SCENE_KINDS: tuple[SceneKind, ...] = get_args(SceneKind)
 
@@ -107,11 +119,12 @@ def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> Sem
                 return False
         return False
 
-    if kind == "containers":
-        containers = [_any_container(rng, c) for c in containers]
+    if kind in ("containers", "containers_beyond"):
+        beyond = kind == "containers_beyond"
+        containers = [_any_container(rng, c, beyond) for c in containers]
         walls = [_footprint_of(o) for o in containers]
         for c in containers:
-            for _ in range(int(rng.integers(1, 5))):
+            for _ in range(int(rng.integers(0, 3) if beyond else rng.integers(1, 5))):
                 _put_inside(rng, c, put)
         for _ in range(int(rng.integers(2, 5))):
             put(*_draw(rng, LOOSE_COMMON))
@@ -176,16 +189,41 @@ def scene_of_kind(kind: SceneKind, seed: int, mount: Mount | None = None) -> Sem
     return SemanticMap(objects=tuple(objects))
 
 
-def _any_container(rng: np.random.Generator, base: SceneObject) -> SceneObject:
+#: How far from the robot's middle (|y|, m) a container's outer wall may reach: the camera sees
+#: the whole of one there (the top of a 12 cm wall 0.67 m from the robot leaves the image at
+#: |y| ~ 0.53).
+_OUTER_Y = 0.52
+
+
+def _any_container(rng: np.random.Generator, base: SceneObject, beyond: bool) -> SceneObject:
     """A container of any class, colour and size in ``base``'s place (random scenes hold
-    baskets and boxes only; tables hold trays and bins too)."""
+    baskets and boxes only; tables hold trays and bins too); ``beyond``: at a size beyond its
+    bands, at the end of the sizes it is supported at half of the time, moved towards the
+    middle as far as its outer wall must be to stay in view."""
     cls = OBJECT_CLASSES[str(rng.choice(CONTAINERS))]
-    band = cls.sizes[str(rng.choice(sorted(cls.sizes)))]
-    size = round(float(rng.uniform(*band)), 3)
-    z = TABLE.top + cls.geometry(size).extents[2] / 2
+    if beyond:
+        below, above = cls.supported
+        lo = min(r[0] for r in cls.sizes.values())
+        hi = max(r[1] for r in cls.sizes.values())
+        small = rng.random() < 0.5
+        band = (below, lo) if small else (hi, above)
+        end = band[0] if small else band[1]
+        size = end if rng.random() < 0.5 else round(float(rng.uniform(*band)), 3)
+    else:
+        band = cls.sizes[str(rng.choice(sorted(cls.sizes)))]
+        size = round(float(rng.uniform(*band)), 3)
+    _, ey, ez = cls.geometry(size).extents
+    y = math.copysign(min(abs(base.y), _OUTER_Y - ey / 2), base.y)
     color = str(rng.choice(sorted(cls.colors)))
     return SceneObject(
-        id=1, name=cls.name, color=color, shape=cls.shape, x=base.x, y=base.y, z=z, size=size
+        id=1,
+        name=cls.name,
+        color=color,
+        shape=cls.shape,
+        x=base.x,
+        y=round(y, 4),
+        z=TABLE.top + ez / 2,
+        size=size,
     )
 
 
