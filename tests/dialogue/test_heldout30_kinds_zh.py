@@ -105,3 +105,25 @@ _COLLARS = """<?xml version="1.0" encoding="utf-8"?>
 def test_jiduo_asks_how_many(session_zh: SessionFactory, say: str, count: int) -> None:
     (reply,) = talk(session_zh, say, scene=parse_map(_COLLARS))
     assert reply.act == "inform" and reply.answer == {"count": count}, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        # a repair naming another container: the withdrawn one's place goes with it
+        ("白勺子摆左手边碗里，哦不，摆托盘里", {6}, TRAY),
+        ("白勺子放白色的碗里，不对，放托盘里", {6}, TRAY),
+        # 算了，换到…: "move it to … instead"
+        ("白勺子摆托盘里，算了，换到前面个碗", {6}, NEAR_BOWL),
+        # a remark of someone else's doing after the command (Wu 阿拉 我们, 伊 他)
+        ("白勺子摆托盘里，阿拉等伊收钞票", {6}, TRAY),
+        # two ordinals joined by Wu 搭 "and", gathered by 侪 "both": one of each
+        ("左数第二只杯子搭右数第一只，侪摆托盘里", {2, 4}, TRAY),
+    ],
+)
+def test_terse_corrections_and_remarks(
+    session_zh: SessionFactory, cups: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=cups)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text

@@ -82,6 +82,7 @@ class Commands(CountedKinds):
                 and (
                     excepting
                     or not (self._is_command(piece) and self._is_command(pieces[-1], whole=True))
+                    or self._remark_after(pieces[-1], piece, m)
                 )
             ):
                 pieces[-1] += (", " if m.spaced else "，") + piece  # one command after all
@@ -730,6 +731,22 @@ class Commands(CountedKinds):
             return False
         p = self._lp(text, self.vocab)
         return p.sort_cue or bool(p.dest.named & self.vocab.containers)
+
+    def _remark_after(self, before: str, piece: str, m: Markers) -> bool:
+        """``piece``, said after the command ``before``, is a remark the language reads out of
+        the two together (…，阿拉等伊收钞票 "we're waiting for her to take the money": someone
+        else's doing): it names nothing of the scene and adds nothing to ``before``."""
+        said = self._lp(piece, self.vocab)
+        if self._of_scene(said):
+            return False
+        joined = self._lp(before + (", " if m.spaced else "，") + piece, self.vocab)
+        alone = self._lp(before, self.vocab)
+        return (joined.obj, joined.dest, joined.qty, joined.unknown) == (
+            alone.obj,
+            alone.dest,
+            alone.qty,
+            alone.unknown,
+        )
 
     def _is_command(self, text: str, whole: bool = False) -> bool:
         """A piece that is a command of its own: a sorting verb with an object, or an object

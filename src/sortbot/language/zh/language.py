@@ -404,6 +404,21 @@ class ChineseLanguage:
         mine = first.lemma in self.lists.first_person and len(live) > 1
         return mine and self._someone_else(live[1][0])
 
+    def _waits_for_another(self, live: list[tuple[Token, Label]]) -> bool:
+        """The speaker's clause tells of someone else's doing (阿拉等伊收钞票 "we're waiting
+        for her to take the money", 我们等他付钱): a verb of the speaker's that is no request,
+        then another person (他, 它, 客人) before any request word; what follows is theirs."""
+        if not self._person(live[0][0]):
+            return False
+        for k in range(1, len(live) - 1):
+            (verb, lab), (doer, _) = live[k], live[k + 1]
+            if lab.label in _REQUEST_LABELS:
+                return False
+            other = doer.lemma in self.lists.third_person or self._someone_else(doer)
+            if other and (verb.pos == "VERB" or self._tagger.verb(verb.lemma)):
+                return True
+        return False
+
     def _someone_else(self, token: Token) -> bool:
         """``token`` names a person other than the speaker, the listener and the robot: a noun
         Cilin files only under people (宝宝, 娃儿), said to get that person's attention."""
@@ -427,7 +442,7 @@ class ChineseLanguage:
         """The clause sorts, asks, answers, counts, corrects and names nothing of the scene.
         A clause opening with someone else's name (宝宝你别抓, 娃儿莫动) is said to that person:
         its verbs are theirs, so only naming something of the scene makes it part of the request."""
-        if live and self._subject_else(live):
+        if live and (self._subject_else(live) or self._waits_for_another(live)):
             told = self._parse(clause, vocab)
             obj = told.obj
             return not (obj.name or obj.names or obj.color or obj.size or obj.location) and (

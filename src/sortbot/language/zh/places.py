@@ -213,6 +213,8 @@ def with_places(
     qty = parse.qty
     if qty is None and _singles_out(obj, text, places):
         qty = 1
+    if qty == "all" and obj.rank is not None and obj.rank != parse.obj.rank:
+        qty = 1  # A和右数第一支，都放…: 都 gathers the parts, and an ordinal says one
     return replace(parse, obj=obj, dest=dest, qty=qty)
 
 

@@ -670,10 +670,18 @@ def _repaired(phrases: list[_Phrase]) -> list[_Phrase]:
         return phrases
     ordered = sorted(phrases, key=lambda ph: -ph.epoch)
     ordered = _restated_whole(ordered)
-    named = [ph.epoch for ph in ordered if ph.ref is not None]
+    named = [ph for ph in ordered if ph.ref is not None]
     if not named:
         return ordered
-    return [ph if ph.epoch >= named[0] else replace(ph, ref=None) for ph in ordered]
+    last = named[0]
+    key = last.ref.key if last.ref is not None else None
+    # 右边的托盘，哦不，盒子里: a repair naming another kind of thing names a new one, and the
+    # description of the withdrawn one (its place, colour, size) goes with it
+    other = any(ph.epoch < last.epoch and ph.ref is not None and ph.ref.key != key for ph in named)
+    return [
+        ph if ph.epoch >= last.epoch else replace(ph, ref=None, attrs=[] if other else ph.attrs)
+        for ph in ordered
+    ]
 
 
 def _restated_whole(ordered: list[_Phrase]) -> list[_Phrase]:

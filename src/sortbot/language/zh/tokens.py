@@ -444,22 +444,26 @@ class Tagger:
             yield word, tag
 
     def _regional_glued(self, word: str) -> tuple[str, str] | None:
-        """A guessed word of two characters, one a regional word of one (侬, 伊, 辣) and the
-        other a word of jieba's dictionary (离侬 -> 离 侬); None for any other word."""
-        if len(word) != 2 or not is_han(word):
+        """A guessed word of a regional word of one character (侬, 伊, 搭) and a word of jieba's
+        dictionary or of ours (离侬 -> 离 侬, 搭右数 -> 搭 右数); None for any other word."""
+        if len(word) < 2 or not is_han(word):
             return None
         regional = self._lists.regional
-        a, b = word[0], word[1]
-        if (b in regional and self._table.freq(a)) or (a in regional and self._table.freq(b)):
-            return a, b
+        for one, other in ((word[:1], word[1:]), (word[-1:], word[:-1])):
+            if one in regional and (self._table.freq(other) or self.knows(other)):
+                return (one, other) if word.startswith(one) else (other, one)
         return None
 
     def _conjunction_glued(self, word: str) -> tuple[str, str] | None:
-        """A guessed word that is a one-character conjunction and a noun of one character
-        or more (蛋挞同 -> 蛋挞 同, 同梨 -> 同 梨); None for any other word."""
+        """A guessed word that is a one-character conjunction (a regional one too: Wu 搭 "and")
+        and a noun of one character or more (蛋挞同 -> 蛋挞 同, 同梨 -> 同 梨, 搭右数 -> 搭 右数);
+        None for any other word."""
         if len(word) < 2 or not is_han(word):
             return None
-        ands, function = self._lists.conjunctions, self._function_words
+        lists, function = self._lists, self._function_words
+        ands = lists.conjunctions | {
+            w for w, meant in lists.regional.items() if len(w) == 1 and meant in lists.conjunctions
+        }
         if word[-1] in ands and word[:-1] not in function:
             return word[:-1], word[-1]
         if word[0] in ands and word[1:] not in function:
