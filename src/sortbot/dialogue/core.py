@@ -9,6 +9,7 @@ together. Nothing is global: two sessions in one process never interfere.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import replace
 
 from sortbot.dialogue.discourse import Markers
@@ -77,6 +78,14 @@ class SessionCore:
         #: many?" about it asks which one, or how many
         self._either_number = False
         self.update_scene(scene)
+
+    def _said_back(self, words: Sequence[str]) -> str:
+        """The sentence saying back words the robot did not understand, each quoted (three at
+        most), with the gap before the next sentence: the one way a word it could not read
+        reaches a reply (an unknown word, a meaning-changing word it cannot act on, a word
+        said of an object it cannot judge), worded by the phrasebook's ``unread``."""
+        w = self.render.w
+        return self.book.say("unread", words=w.quote(tuple(words)[:3])) + w.sentence_gap
 
     # -- state views ----------------------------------------------------------------------------
     @property

@@ -69,7 +69,7 @@ class Session(Confirmation, Again, Commands):
         prepared = prepare(utterance, MAX_UTTERANCE)
         if prepared.junk:
             # "{{7*7}}", "-2": no number to act on, and nothing else is read around it
-            text = self.book.say("not_understood", words=self.render.w.quote(prepared.junk[:3]))
+            text = self._said_back(prepared.junk) + self.book.say("can_do")
             return Reply(text, "ask", self._asked or ("interrogative", "Obj_name"))
         # a regional word stands for its standard one in the markers too (除脱 = 除了, 覅 = 不要)
         text = self.language.standard(prepared.text, self.vocab)

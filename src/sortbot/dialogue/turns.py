@@ -74,7 +74,7 @@ class Turns(Reading, CaseCycle):
         if parse.interrogative is not None:
             if off_topic(parse):
                 return self._not_understood(parse, off_topic=True)
-            if "not" in parse.unknown:
+            if parse.meaning_unread:
                 return self._not_understood(parse)  # a denial the robot cannot read
             return self._ask_turn(parse)
         asking = pending is not None and pending.desire.topic == "ask" and bool(self._asked)
@@ -124,8 +124,7 @@ class Turns(Reading, CaseCycle):
         if off_topic:
             text = self.book.say("off_topic")
         elif parse.unknown:
-            words = self.render.w.quote(parse.unknown[:3])
-            text = self.book.say("not_understood", words=words)
+            text = self._said_back(parse.unknown) + self.book.say("can_do")
         elif parse.affirm is False and parse.sort_cue:
             text = self.book.say("declined")  # "don't put the lemon in the box": nothing moves
         elif parse.affirm is not None:
@@ -373,8 +372,7 @@ class Turns(Reading, CaseCycle):
             outcome = which
         if outcome.key not in _WHICH_OBJECT:
             return outcome, ""
-        w = self.render.w
-        return outcome, self.book.say("unread", words=w.quote(parse.unread[:3])) + w.sentence_gap
+        return outcome, self._said_back(parse.unread)
 
     def _dest_looks_withdrawn(self, outcome: Assessment, parse: Parse, was: Desire) -> Assessment:
         """ "Put it on the grey tray" - "no, on the left one" (the grey tray is on the right):
@@ -569,8 +567,7 @@ class Turns(Reading, CaseCycle):
         if counted:  # what there is of the kind, not how many of them the word would leave
             listed = replace(d, interrogative="what", qty=None, obj=without_location(d.obj))
             outcome = assess_ask(self.belief, listed)
-        w = self.render.w
-        return outcome, self.book.say("unread", words=w.quote(parse.unread[:3])) + w.sentence_gap
+        return outcome, self._said_back(parse.unread)
 
     # -- replies --------------------------------------------------------------------------------
     def _reply_for(

@@ -230,6 +230,10 @@ class Parse:
     #: shiny thing"): they may narrow which object is meant, so when several fit the rest of
     #: what was said the dialogue says them back and asks which, never drops them
     unread: tuple[str, ...] = ()
+    #: words of ``unknown`` that change the meaning (a negation the layer could not read:
+    #: "how many cups are not on the left?", 有几个罐子不在左边？): said back, and nothing is
+    #: answered or moved, in every language alike
+    meaning_unread: tuple[str, ...] = ()
 
 
 class Language(Protocol):

@@ -106,7 +106,7 @@ class EnglishLanguage:
         if self._denies_in_question(text):
             # "how many cups are not on the left?": a denial a question makes that no reading
             # above took (no attribute, no clause) is said back, never dropped
-            return replace(parse, unknown=(*parse.unknown, "not"))
+            return replace(parse, unknown=(*parse.unknown, "not"), meaning_unread=("not",))
         if negated.unread:  # "the jars that are not on the left": "not" is said back
             parse = replace(parse, unread=(*parse.unread, "not"))
         if not left_out:
@@ -115,7 +115,9 @@ class EnglishLanguage:
             # "the basket that isn't green": what the clause denies is left out
             sent = self._analyse(said, vocab.names)[1]
             return replace(parse, exclude=left_out[0], sentence=sent)
-        return replace(parse, unknown=(*parse.unknown, "not"))  # said back, never ignored
+        return replace(
+            parse, unknown=(*parse.unknown, "not"), meaning_unread=("not",)
+        )  # said back, never ignored
 
     def _denies_in_question(self, text: str) -> bool:
         """The text asks a question and still says "not" outside its asides ("..., my eyes

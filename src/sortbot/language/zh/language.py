@@ -229,7 +229,7 @@ class ChineseLanguage:
             return parse
         if len(left_out) == 1 and parse.exclude is None:
             return replace(parse, exclude=left_out[0])  # 不是白色的罐子: the jars but the white
-        return replace(parse, unknown=(*parse.unknown, "不是"))  # said back, never ignored
+        return _meaning_unread(parse, "不是")  # said back, never ignored
 
     def _verb_ends(
         self, text: str, vocab: Vocabulary, kinds: frozenset[L] = frozenset({L.PICK, L.PUT, L.BA})
@@ -574,14 +574,20 @@ class ChineseLanguage:
 def _asked_not_there(parse: Parse, vocab: Vocabulary) -> Parse:
     """A question about things that denies where they are (有几个罐子不在左边？): read as a
     destination ruled out, it would leave every thing counted or none; no container is
-    asked about, so the negation is said back (``Parse.unread``), never dropped."""
+    asked about, so the negation is said back and nothing answered (``Parse.unknown``, as
+    English's "how many cups are not on the left?"), never dropped."""
     out = parse.exclude
     if parse.interrogative is None or parse.sort_cue or out is None or not out.names:
         return parse
     asked = parse.obj.names or ({parse.obj.name} if parse.obj.name else set())
     if not out.names <= vocab.containers or (asked and asked <= vocab.containers):
         return parse
-    return replace(parse, exclude=None, unread=(*parse.unread, _NOT))
+    return _meaning_unread(replace(parse, exclude=None), _NOT)
+
+
+def _meaning_unread(parse: Parse, word: str) -> Parse:
+    """``parse`` with ``word``, a word that changes the meaning it could not read, said back."""
+    return replace(parse, unknown=(*parse.unknown, word), meaning_unread=(word,))
 
 
 #: Parts of speech after which no noun follows a word (the clause ends, or a verb comes).
