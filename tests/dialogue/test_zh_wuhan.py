@@ -105,3 +105,22 @@ def test_bench_things_are_said_in_chinese(session_zh: SessionFactory) -> None:
     (reply,) = talk(session_zh, "桌上有么事？", scene=parse_map(_BENCH))
     for word in ("反光片", "轮胎", "补丁", "打气筒", "兔子"):
         assert word in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    "answer",
+    [
+        "三个？就两个撒，那两个",
+        "三个？哦，有一个已经在碗里了，那就两个",
+        "三个？冇得三个，两个",
+        "三个？桌上就两个，那两个",
+    ],
+)
+def test_a_miscount_fixed_aloud_says_the_count_last(
+    session_zh: SessionFactory, stall: SemanticMap, answer: str
+) -> None:
+    """Told there are too few, the user echoes the wrong number, reasons aloud about what is
+    there and says the count meant last: that count, not the thing said in the reason."""
+    asked, fixed = talk(session_zh, "三个红辣椒放盒子里", answer, scene=stall)
+    assert asked.act == "mismatch" and "Obj_qty" in asked.slots, asked.text
+    assert fixed.act == "confirm" and moves(fixed) == ({1, 2}, {BOX}), fixed.text

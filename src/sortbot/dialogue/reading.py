@@ -198,6 +198,28 @@ class Reading(Asides):
                 return rest.strip(" ,，")
         return text
 
+    def _count_concluded(self, text: str) -> str:
+        """ "哦，有一个已经在篮子里了，那就三个", "桌上就两包，那两包", "there's only one, so one":
+        asked how many, a user who reasons aloud about the numbers says the count meant last,
+        as a clause that is a bare count ("leave one for the display" is more than a count).
+        Every clause before it says a count too (what is there, what was miscounted) or
+        nothing of the scene; a clause that names something else (a colour, where it goes)
+        keeps the whole answer."""
+        if "Obj_qty" not in self._asked:
+            return text
+        clauses = [c for c in _CLAUSE_BREAK.split(text) if c.strip()]
+        if len(clauses) < 2:
+            return text
+        last = self._lp(clauses[-1].strip(), self.vocab)
+        bare = last.obj.empty and last.dest.empty and not (last.sort_cue or last.unknown)
+        if last.qty is None or not bare or last.interrogative is not None:
+            return text
+        for clause in clauses[:-1]:
+            said = self._lp(clause.strip(), self.vocab)
+            if said.qty is None and has_content(said):
+                return text
+        return clauses[-1].strip()
+
     def _restated(self, text: str) -> str:
         """ "Car in the blue bucket! no sweetie, ... the small red car in the blue bucket.": a
         sentence that opens with an editing term and denies ("no", "no wait", "sorry, I mean")
