@@ -90,3 +90,54 @@ def test_a_rejected_phrase_after_its_thing_leaves_one_of_its_kind_out(
     (reply,) = talk(session_en, say, scene=desk)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({2}, {BOX}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "put all the mugs in the box. Leave the blue ones.",
+        "put all the mugs in the box, the blue ones can stay",
+        "Could you put all the mugs into the box, please? The blue ones can stay where they are.",
+        "put all the mugs except the blue ones in the box. The blue ones can stay where they are.",
+        "put all the mugs except the blue ones in the box. Leave the blue mugs.",
+    ],
+)
+def test_a_thing_left_where_it_is_after_the_command_is_left_out(
+    session_en: SessionFactory, desk: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=desk)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({1}, {BOX}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "the red mug and also the small blue mug into box",
+        "the red mug, and also the small blue mug into the box",
+        "the red mug and then the small blue mug into the box",
+    ],
+)
+def test_and_also_between_two_things_joins_them(
+    session_en: SessionFactory, desk: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=desk)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({1, 2}, {BOX}), reply.text
+
+
+def test_a_bare_noun_said_with_a_bare_destination_is_one(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    first, second = talk(session_en, "cup to box", "the left one", scene=desk)
+    assert first.act == "mismatch" and first.slots, first.text  # which one, not how many
+    assert "how many" not in first.text.lower(), first.text
+    assert second.act == "confirm", second.text
+    assert moves(second) == ({4}, {BOX}), second.text
+
+
+def test_a_bare_noun_said_with_a_destination_of_its_own_article_is_asked_about(
+    session_en: SessionFactory, desk: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "cup to the box", scene=desk)
+    assert reply.act == "ask" and reply.slots == ("Obj_qty",), reply.text

@@ -82,7 +82,10 @@ class Asides(SessionCore):
         if joins and joins[0][0] == 0:  # "…, so would you kindly take …": the "so" goes too
             rest = rest[joins[0][1] :].lstrip(" ,，")
         said = self._lp(rest, self.vocab)
-        return rest if said.sort_cue or said.interrogative is not None else text
+        # ("hang on, I'm soldering. second fuse from the right, front bin": a request said
+        # without a verb, an object and where it goes, is one too)
+        whole = not (said.obj.empty or said.dest.empty) and said.obj != said.dest
+        return rest if said.sort_cue or whole or said.interrogative is not None else text
 
     def _pieces(self, text: str, m: Markers) -> list[str]:
         """The sentences of ``text``, and the clauses a join after a pause starts ("…, so

@@ -10,10 +10,10 @@ from sortbot.dialogue.counted import CountedKinds
 from sortbot.dialogue.discourse import (
     PUNCTUATION,
     Markers,
+    command_pieces,
     exclusion_markers,
     joined_by_and,
     repair_points,
-    split_commands,
 )
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import fragment, has_content, one_for
@@ -50,7 +50,8 @@ class Commands(CountedKinds):
             return counted
         if counted is not None:
             return Split(counted)  # 苹果两个，梨一个: each kind its own part
-        for piece in split_commands(self._run_on(text, m), m):
+        for said in command_pieces(self._run_on(text, m), m):
+            piece = said.text
             excepting = any(s == 0 for s, _ in exclusion_markers(piece, m))  # "…, but not X"
             # "…，不过只要红的": a contrast that narrows what came before, no command of its own
             excepting = excepting or any(s == 0 for s, _ in m.find(piece, m.restrict))
@@ -85,7 +86,9 @@ class Commands(CountedKinds):
                     or self._remark_after(pieces[-1], piece, m)
                 )
             ):
-                pieces[-1] += (", " if m.spaced else "，") + piece  # one command after all
+                # one command after all ("A and also B into X": its "and" is kept)
+                joint = (" and " if said.and_joined else ", ") if m.spaced else "，"
+                pieces[-1] += joint + piece
             else:
                 pieces.append(piece)
         out: list[str] = []

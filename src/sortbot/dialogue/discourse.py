@@ -20,6 +20,8 @@ from sortbot.dialogue.errors import DialogueError
 
 _KEYS = (
     "leave_first",
+    "stays",
+    "leave_said",
     "undo",
     "what_did_you_do",
     "where_did_you_put",
@@ -153,6 +155,10 @@ class Markers:
     #: where it is ("leave the white mug, put the red ones in the box"): what the command
     #: after it leaves out
     leave_first: tuple[str, ...] = ()
+    #: said after a thing, a sentence after a command that leaves it where it is ("the black
+    #: ones can stay where they are"); read as ``leave_said`` and the thing
+    stays: tuple[str, ...] = ()
+    leave_said: str = ""
     #: a landmark said as a pointer ("next to it", "beside that one") and the pointers it
     #: ends with ("it", "that one"): in "A and B next to it", the pointer is A
     pointed_landmark: tuple[str, ...] = ()
@@ -357,6 +363,8 @@ def markers(lang: str) -> Markers:
         goal_into=str((entry.get("goal_into") or [""])[0]),
         then_not=lists["then_not"],
         leave_first=lists["leave_first"],
+        stays=lists["stays"],
+        leave_said=str((entry.get("leave_said") or [""])[0]),
         pointed_landmark=lists["pointed_landmark"],
         pointers=lists["pointers"],
         one_each=lists["one_each"],
@@ -637,17 +645,39 @@ def split_commands(text: str, m: Markers) -> tuple[str, ...]:
     >>> split_commands("put the red apple left, then the green ones right", markers("en"))
     ('put the red apple left', 'the green ones right')
     """
+    return tuple(p.text for p in command_pieces(text, m))
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One piece of :func:`command_pieces`; ``and_joined`` when the "then" marker before it
+    holds an "and" ("A and also B into X"): put back together, the pieces are joined by "and"."""
+
+    text: str
+    and_joined: bool = False
+
+
+def command_pieces(text: str, m: Markers) -> tuple[Piece, ...]:
+    """The pieces of :func:`split_commands`, each with how it was joined to the one before.
+
+    >>> command_pieces("the cup and also the mug into the box", markers("en"))[1]
+    Piece(text='the mug into the box', and_joined=True)
+    """
     held = m.find(text, m.then_not)  # ("next to the bowl": no "next")
-    cuts = [(s, e) for s, e in m.find(text, m.then) if not any(a <= s < b for a, b in held)]
-    cuts += [(s, e) for s, e in _breaks(text) if not any(a <= s < b for a, b in cuts)]
+    thens = [(s, e) for s, e in m.find(text, m.then) if not any(a <= s < b for a, b in held)]
+    cuts = [(s, e, bool(m.find(text[s:e], m.ands))) for s, e in thens]
+    cuts += [(s, e, False) for s, e in _breaks(text) if not any(a <= s < b for a, b in thens)]
     cuts.sort()
-    pieces, at = [], 0
-    for s, e in cuts:
-        pieces.append(text[at:s])
+    out: list[Piece] = []
+    at, joined = 0, False
+    for s, e, with_and in (*cuts, (len(text), len(text), False)):
+        piece = text[at:s].strip(" ,，;；")
+        if piece:
+            out.append(Piece(piece, joined and bool(out)))
+            joined = False
+        joined = joined or with_and
         at = e
-    pieces.append(text[at:])
-    out = tuple(p.strip(" ,，;；") for p in pieces)
-    return tuple(p for p in out if p)
+    return tuple(out)
 
 
 def _breaks(text: str) -> list[tuple[int, int]]:

@@ -15,6 +15,7 @@ from sortbot.dialogue.again import Again
 from sortbot.dialogue.commands import Commands
 from sortbot.dialogue.confirmation import Confirmation
 from sortbot.dialogue.discourse import Markers, markers
+from sortbot.dialogue.leaving import Leaving
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import has_content
 from sortbot.dialogue.state import AwaitingWorld, Confirming, Discussing, Idle, Plan
@@ -27,7 +28,7 @@ __all__ = ["MAX_UTTERANCE", "Session"]
 MAX_UTTERANCE = 2000
 
 
-class Session(Confirmation, Again, Commands):
+class Session(Confirmation, Again, Commands, Leaving):
     """One conversation about one scene.
 
     With ``retain_after_execution``, a confirmed sorting desire is learned only once
@@ -99,6 +100,7 @@ class Session(Confirmation, Again, Commands):
         text = self._goal_said_first(text, m)  # "the tray— put the cheese on it"
         text = self._landmark_said_before(text, m)  # "A and the white one next to it"
         text = self._leave_said_first(text, m)  # "leave the white mug, put the rest away"
+        text = self._leave_said_after(text, m)  # "…. The black ones can stay where they are."
         answered = self._answered_at_once(text, m)
         if isinstance(answered, Reply):
             return answered

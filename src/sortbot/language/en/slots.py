@@ -182,7 +182,7 @@ def assign(
     dest_m = _mention(dest[0], dest[1], said.get(id(dest[0]))) if dest else Mention()
     if both and obj_chunk is not None:
         dest_m = obj_m
-    qty = _qty(obj_chunk, obj_res, both or asking)
+    qty = _qty(obj_chunk, obj_res, both or asking, _articles_dropped(dest))
     ask_m = _mention(place[0], place[1], said.get(id(place[0]))) if place else None
     if asking and (ask_m is None or ask_m.empty):
         # ("what's in that one?": a place phrase that names nothing points, as "in it" does)
@@ -1522,7 +1522,18 @@ def _indefinite(c: Chunk | None, qty: Quantity | None) -> bool:
     return c.article == "a" or (c.article is None and c.qty == 1)
 
 
-def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity | None:
+def _articles_dropped(dest: Found | None) -> bool:
+    """The destination is a bare singular noun ("wedge to tray", "cup in box"): the user drops
+    the articles a noun needs, so a bare object noun said with it is a singular one too."""
+    if dest is None:
+        return False
+    c = dest[0]
+    return c.head is not None and c.article is None and not c.plural and not c.pronoun
+
+
+def _qty(
+    c: Chunk | None, res: Resolution | None, no_default: bool, articles_dropped: bool = False
+) -> Quantity | None:
     if c is None:
         return None
     if c.qty is not None:
@@ -1562,6 +1573,10 @@ def _qty(c: Chunk | None, res: Resolution | None, no_default: bool) -> Quantity 
         # a bare singular narrowed by a colour or size is a clipped "the small bone" ("Small
         # bone.", "red cup in the bin"): one; a bare noun alone may be a mass or a kind
         # ("garlic in the bin", "corn, please"): how many stays asked
+        return 1
+    if c.article is None and articles_dropped and res is not None and res.kind == "name":
+        # "wedge to tray" (no article anywhere): a clipped "the wedge to the tray", one; with
+        # its own article the destination shows the bare noun is meant bare ("glue to the bin")
         return 1
     if (c.rank is not None or c.last or c.location is not None) and res is not None:
         # "second pen from the right into the box", "middle flask onto the tray", "flask on

@@ -1,0 +1,84 @@
+"""A sentence said after a whole command that leaves a thing where it is (issue 9 §1,
+heldout28: "Put all the screws in the left bin. Leave the black ones.", "… The black ones can
+stay where they are."): what the command leaves out, never one more thing to move. Said when the
+command already leaves that thing out ("all the screws except the black ones …"), it only says
+so again.
+"""
+
+from __future__ import annotations
+
+import re
+
+from sortbot.dialogue.core import SessionCore
+from sortbot.dialogue.discourse import Markers, split_exclusion
+from sortbot.language.base import Mention
+
+#: Where a sentence (or a clause) ends and another starts; a trailing pause is no end.
+_BREAK = re.compile(r"(?<!\.)[.!?;,](?!\.)\s+")
+
+
+class Leaving(SessionCore):
+    """Reading a thing left where it is, said after the command."""
+
+    def _leave_said_after(self, text: str, m: Markers) -> str:
+        """ "Put all the screws in the left bin. The black ones can stay where they are." ->
+        "Put all the screws in the left bin, leave the black ones": the last sentence (or
+        clause), when it leaves a thing where it is (it opens with a ``leave_first`` word, or
+        says the thing and then a ``stays`` word) and names nowhere else for it, after a
+        whole command. When the command leaves that thing out already, the sentence goes."""
+        if not m.spaced:
+            return text
+        for cut in _BREAK.finditer(text):
+            head, rest = text[: cut.start()].strip(), text[cut.end() :].strip()
+            if _BREAK.search(rest) or not self._whole_command(head):
+                continue
+            left = self._left_where_it_is(rest.rstrip(" .!"), m)
+            if left is None:
+                continue
+            restated = split_exclusion(head, m)
+            if restated is not None and _same_thing(self._lp(restated.excluded).obj, left):
+                return head  # "… except the black ones …. The black ones can stay."
+            thing = _stays(rest.rstrip(" .!"), m)
+            said = rest.rstrip(" .!") if thing is None else f"{m.leave_said} {thing}"
+            return f"{head.rstrip(' .!?')}, {said[:1].lower()}{said[1:]}"
+        return text
+
+    def _left_where_it_is(self, said: str, m: Markers) -> Mention | None:
+        """The thing a sentence leaves where it is ("leave the black ones", "the black ones
+        can stay where they are"), or None."""
+        thing = _stays(said, m)
+        if thing is None:
+            if not m.opens_with(said, m.leave_first):
+                return None
+            thing = said
+        p = self._lp(thing)
+        if p.obj.empty or p.interrogative is not None or (not p.dest.empty and p.dest != p.obj):
+            return None  # ("leave it in the box": where it goes)
+        return p.obj
+
+    def _whole_command(self, text: str) -> bool:
+        """An object and where it goes, no question."""
+        p = self._lp(text)
+        return p.interrogative is None and p.obj != p.dest and not (p.obj.empty or p.dest.empty)
+
+
+def _stays(said: str, m: Markers) -> str | None:
+    """The thing said before a ``stays`` word ("the black ones" of "the black ones can stay
+    where they are"), or None."""
+    found = m.find(said, m.stays)
+    if not found or found[0][0] == 0:
+        return None
+    return said[: found[0][0]].strip() or None
+
+
+def _same_thing(a: Mention, b: Mention) -> bool:
+    """Two phrases that tell the same things apart the same way ("the black ones", "the black
+    screws"): what one of them says of its things the other says the same or not at all."""
+    told = False
+    for x, y in ((a.color, b.color), (a.size, b.size), (a.location, b.location),
+                 (a.name, b.name), (a.rank, b.rank), (a.row, b.row)):  # fmt: skip
+        if x is not None and y is not None:
+            if x != y:
+                return False
+            told = True
+    return told
