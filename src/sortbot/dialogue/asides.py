@@ -6,7 +6,8 @@ hedge, give reasons and ask before they ask): none of it is part of the request.
   does ("if it's red, …") stays, and is said back as before.
 - A remark beside the request ("My son is mending the garden gate, so …", "It's for the
   drainpipe.", "The lid's gone dry."): a statement with a subject of its own, no sorting word,
-  no question and nothing of the scene. Its words are not taken for things the user wants.
+  no question and nothing of the scene, or one that says what is done as a rule ("It always
+  goes in a basket."). Its words are not taken for things the user wants.
 - A question before the request that points back at what it asked about ("Do you see the
   pink tape? Could you put it in the bin on the left?"): the request is what the user wants,
   and the question's things are its object.
@@ -105,9 +106,15 @@ class Asides(SessionCore):
         """A statement of something beside the task: a subject of its own (not "you") before
         its verb, no sorting word, no question, and nothing of the scene."""
         said = self._lp(piece, self.vocab)
-        if _QUESTION_END.search(piece) or said.sort_cue or self._of_scene(said):
+        if _QUESTION_END.search(piece):
             return False
         tokens = said.sentence.tokens
+        if m.says(piece, m.habitual) and tokens and tokens[0].pos in ("PRON", "NOUN", "DET"):
+            # "It always goes in a basket.": what is done as a rule, told by a subject of its
+            # own (not "always put the red ones left", an instruction)
+            return tokens[0].text.lower() not in m.addressee
+        if said.sort_cue or self._of_scene(said):
+            return False
         verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
         if said.any_choice or verb is None or verb == 0:
             return False

@@ -69,6 +69,7 @@ _KEYS = (
     "addressee",
     "reason_verbs",
     "answer_subjects",
+    "habitual",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -193,6 +194,9 @@ class Markers:
     #: a statement's subjects that point at the answer itself ("it's the one on the left",
     #: "they're all at the back"): such a statement names more of it, no reason beside it
     answer_subjects: tuple[str, ...] = ()
+    #: a statement with one of them says what is done as a rule ("It always goes in a
+    #: basket."): a remark beside the request, whatever it names
+    habitual: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -376,6 +380,7 @@ def markers(lang: str) -> Markers:
         addressee=lists["addressee"],
         reason_verbs=lists["reason_verbs"],
         answer_subjects=lists["answer_subjects"],
+        habitual=lists["habitual"],
     )
 
 
@@ -442,7 +447,7 @@ def _term_at(low: str, at: int, terms: Sequence[str]) -> int | None:
 
 def after_tagged_remark(text: str, m: Markers) -> tuple[str, str] | None:
     """The first sentence of ``text`` closed by a question tag ("oh, they're green, aren't
-    they.") and what follows it, when something does; None otherwise.
+    they.", "it's blue, is it —") and what follows it, when something does; None otherwise.
 
     >>> after_tagged_remark("Oh, they're green, aren't they. Where are the figs?", markers("en"))
     ("Oh, they're green, aren't they.", 'Where are the figs?')
@@ -451,7 +456,7 @@ def after_tagged_remark(text: str, m: Markers) -> tuple[str, str] | None:
     """
     if not m.tags or not m.spaced:
         return None
-    for end in _SENTENCE.finditer(text):
+    for end in _TAG_END.finditer(text):
         said = text[: end.start()].rstrip().lower()
         rest = text[end.end() :].strip()
         if not rest:
@@ -464,6 +469,9 @@ def after_tagged_remark(text: str, m: Markers) -> tuple[str, str] | None:
 
 #: Where a sentence ends (a trailing pause is no end).
 _SENTENCE = re.compile(r"(?<!\.)[.!?](?!\.)\s+")
+#: Where a tagged remark may end: a sentence's end or a dash ("oh, it's blue, is it — the
+#: blue tray, then").
+_TAG_END = re.compile(r"(?<!\.)[.!?](?!\.)\s+|\s*[\u2014\u2013]\s*|\s+--?\s+")
 
 
 @dataclass(frozen=True)

@@ -54,7 +54,10 @@ class Leaving(SessionCore):
         p = self._lp(thing)
         if p.obj.empty or p.interrogative is not None or (not p.dest.empty and p.dest != p.obj):
             return None  # ("leave it in the box": where it goes)
-        return p.obj
+        o = p.obj
+        if not (o.name or o.names or o.color or o.size or o.location or o.row):
+            return None  # ("… so it stays dry": no thing told apart)
+        return o
 
     def _whole_command(self, text: str) -> bool:
         """An object and where it goes, no question."""

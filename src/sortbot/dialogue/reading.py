@@ -34,14 +34,19 @@ class Reading(Asides):
     def _without_remark(self, text: str, m: Markers) -> str:
         """ "Oh, they're green, aren't they. Where are the guavas, then?": a remark closed by a
         question tag asks the robot nothing; when a question or a request that names what it
-        is about follows it, that is what the user wants ("the pear's green, isn't it. Put
-        it in the box": "it" needs the remark, which stays)."""
+        is about follows it, or an answer to what the robot just asked or complained of, that
+        is what the user wants ("the pear's green, isn't it. Put it in the box": "it" needs
+        the remark, which stays)."""
         found = after_tagged_remark(text, m)
         if found is None:
             return text
         after = self._lp(found[1], self.vocab)
         names = not after.obj.empty or after.ask_location is not None
-        return found[1] if names and (after.interrogative is not None or after.sort_cue) else text
+        # (or what follows answers what the robot just said it cannot do: "Black? Oh, it's
+        # blue, is it — the blue tray, then")
+        answers = self._pending is not None and self._last_act in ("ask", "mismatch")
+        asks = after.interrogative is not None or after.sort_cue
+        return found[1] if (names and asks) or (answers and has_content(after)) else text
 
     def _goal_said_first(self, text: str, m: Markers) -> str:
         """ "The white tray, please— put the big cheese on it": a container said first, then
@@ -190,9 +195,13 @@ class Reading(Asides):
                 and after.qty is not None
                 and not has_content(replace(said, qty=None))
             )
-            if said.interrogative is None and (
-                recount or not (after.obj.empty and after.dest.empty)
-            ):
+            # ("is there no green one? then it must be the blue tape": a question that only
+            # asks again what the robot just said the table lacks asks nothing new)
+            denied = said.exclude
+            again = said.obj.empty and denied is not None and self._echoes_complaint(denied)
+            again = again and denied is not None and denied.location is None
+            asks = said.interrogative is not None and not again
+            if not asks and (recount or not (after.obj.empty and after.dest.empty)):
                 if _asks_what_it_is(said, after):
                     return text  # "do you have a rattle? put it in the basket": the rattle
                 return rest.strip(" ,，")

@@ -15,6 +15,7 @@ from sortbot.dialogue.again import Again
 from sortbot.dialogue.commands import Commands
 from sortbot.dialogue.confirmation import Confirmation
 from sortbot.dialogue.discourse import Markers, markers
+from sortbot.dialogue.doubts import Doubts
 from sortbot.dialogue.leaving import Leaving
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import has_content
@@ -28,7 +29,7 @@ __all__ = ["MAX_UTTERANCE", "Session"]
 MAX_UTTERANCE = 2000
 
 
-class Session(Confirmation, Again, Commands, Leaving):
+class Session(Confirmation, Again, Commands, Leaving, Doubts):
     """One conversation about one scene.
 
     With ``retain_after_execution``, a confirmed sorting desire is learned only once
@@ -79,6 +80,7 @@ class Session(Confirmation, Again, Commands, Leaving):
         if isinstance(self.state, AwaitingWorld):
             self.state = Idle()  # the world never reported: nothing is learned from it
         m = markers(self.language.code)
+        text = self._doubt_settled(text, m)  # "the canister — or is it blue? no, it's green —"
         text = self._self_repaired(text, m)  # "how many pears— no, sorry, how many figs?"
         held = self._if_absent(text, m)
         if isinstance(held, Reply):

@@ -270,13 +270,20 @@ def excluding(
 ) -> tuple[Thing, ...]:
     """The things an exclusion ("except the big one") leaves. An excluded place ("except the
     leftmost one", 除了最左边那个) leaves out the one it picks among those it describes, not
-    every thing (a place is no attribute a thing has on its own)."""
+    every thing (a place is no attribute a thing has on its own); an excluded size, only the
+    things known to be of that size."""
     if spec is None or spec.empty:
         return things
     for more in spec.besides:  # "except the kneepad and the puck": each one left out
         things = excluding(things, more, scene)
     # (a landmark is looked for in the whole scene: 除了碗旁边的梨)
-    described = sum_expobj(things, replace(spec, location=None, also=None, rank=None), scene)
+    base = replace(spec, location=None, also=None, rank=None)
+    described = sum_expobj(things, base, scene)
+    if spec.size:
+        # a size leaves out only what is known to be of it: the one sack on the table is
+        # neither big nor small ("the sack that isn't heavy" is that sack)
+        sized = tuple(t for t in things if fits(t, base)) or _big_among_kinds(things, base)
+        described = tuple(t for t in described if t in sized)
     if spec.location is not None:
         left_out = {t.id for t in pick(described, spec, 1)}
         if not left_out:

@@ -168,7 +168,12 @@ def tag(
             after = None
         tag_i = _tag(t.norm, infos[i], prev, nxt, words, subject, after)
         place = last is not None and "locations" in infos[last].kinds
-        if tag_i == "NOUN" and wanting and _participle(infos[i], prev, nxt, words, place):
+        if (
+            tag_i == "NOUN"
+            and (wanting or subject)
+            and _participle(infos[i], prev, nxt, words, place)
+        ):
+            # ("yellow cartridge put there", as learners order it: the object, then its verb)
             tag_i = "VERB"
         if tag_i == "VERB" and _name_ends_phrase(t.norm, infos[i], i, tags, names):
             tag_i = "NOUN"
@@ -555,25 +560,25 @@ def _about_oneself(
     words: EnglishWords,
 ) -> set[int]:
     """ "The yellow tray, sorry, my eyes aren't what they were": a clause of its own (between
-    pauses, after another one) whose subject is the speaker's ("my eyes", "my memory") and
+    pauses, before or after another one) whose subject is the speaker's ("my eyes", "my memory") and
     whose verb is "be", saying nothing the scene knows (no thing, colour, size, place or
     number), is a remark about oneself, not a part of the request; its "not" denies nothing
     asked. ("my favourite is the red one" names a colour and stays.)"""
     found: set[int] = set()
-    before = False
-    for c in _clauses(tokens, out):
-        if not c:
-            continue
+    clauses = [c for c in _clauses(tokens, out) if c]
+    for c in clauses if len(clauses) > 1 else ():
         norms = [tokens[k].norm for k in c]
+        own = norms[0] in words.speaker_possessives
+        # the speaker's own part named by a place word is no place ("my back isn't what it
+        # was"): only the words after it may say something of the scene
+        said = c[2:] if own and len(c) > 1 and infos[c[1]].kinds == {"locations"} else c
         scene = any(
             infos[k].kinds & SCENE_KINDS or infos[k].number is not None or tokens[k].norm in names
-            for k in c
+            for k in said
         )
         be = any(n in words.be_forms for n in norms[2:])
-        own = norms[0] in words.speaker_possessives
-        if before and own and len(norms) > 2 and be and not scene:
+        if own and len(norms) > 2 and be and not scene:
             found.update(c)
-        before = True
     return found
 
 
