@@ -820,7 +820,10 @@ class Commands(CountedKinds):
                 continue  # (a pause between them is a repair: 小口琴……红色那个)
             cut = ends[j - 1]
             left = self._lp(piece[:cut], self.vocab)
-            a, b = left.obj, self._lp(piece[cut:], self.vocab).obj
+            # the second description ends with its clause (黄的大球儿，不对，红的: the red is
+            # a repair's, no colour of the 大 after 黄的)
+            clause = re.split(r"[,，;；。!！?？、]|—+|…+|\.{3,}", piece[cut:], maxsplit=1)[0]
+            a, b = left.obj, self._lp(clause, self.vocab).obj
             if a.empty or b.empty or not left.dest.empty:
                 continue
             if a.named and b.named and not a.named & b.named:

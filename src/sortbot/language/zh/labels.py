@@ -162,7 +162,7 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
         if texts[i] in _SOFTENERS and verb and labels[i] is not None and _ends_phrase(after):
             labels[i] = Label(L.QUAL)  # 收拾下, 安排下: 收拾一下, no place "below"
     _verdicts(labels, texts, lists)
-    final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts)
+    final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts, lists)
     final = _kept_parts(_rejected_parts(final, texts, lists), texts, lists)
     return _mark_negation(final, texts, lists)
 
@@ -311,13 +311,15 @@ def _placed(labels: Sequence[Label | None], i: int) -> bool:
 _SOFTENERS = frozenset({"下"})
 #: After 都, a statement of where or what things are (都在前排, 都是红的), not a request.
 _SAYING_WHERE = frozenset({"在", "是"})
-#: Words that make a wh-word a free choice: 随便哪个, 不管哪个, 无论哪两个.
-_FREE = ("不管", "无论", "不论")
+#: Words that make a wh-word a free choice: 随便哪个, 不管哪个, 无论哪两个, Beijing 甭管.
+_FREE = ("不管", "无论", "不论", "甭管", "别管")
 
 
-def _free_choice(labels: list[Label], texts: Sequence[str]) -> list[Label]:
+def _free_choice(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:
     """A wh-word with 都/随便 is a free choice, not a question (哪个橙子都行, 随便哪两个,
-    哪两个都可以): the 哪 words of such a clause become "any"; a count stays a count."""
+    哪两个都可以): the 哪 words of such a clause become "any"; a count stays a count. So is
+    什么 before an attribute after 不管 (甭管啥颜色, 不管什么颜色: whatever colour, as 颜色无所谓
+    says), no question about what there is."""
     out = list(labels)
     start = 0
     for end in [*(i for i, lab in enumerate(labels) if lab.label is L.PUNCT), len(labels)]:
@@ -328,10 +330,18 @@ def _free_choice(labels: list[Label], texts: Sequence[str]) -> list[Label]:
                 # 放哪儿都行: a place after a placing verb is any destination
                 placed = i > 0 and out[i - 1].label in (L.PUT, L.TO)
                 place_ok = texts[i] not in _PLACES or placed
-                if out[i].label is L.Q and texts[i].startswith("哪") and place_ok:
+                which = texts[i].startswith("哪") and place_ok
+                if out[i].label is L.Q and (which or _whatever_attribute(texts, i, lists)):
                     out[i] = Label(L.ANY)
         start = end + 1
     return out
+
+
+def _whatever_attribute(texts: Sequence[str], i: int, lists: WordLists) -> bool:
+    """``texts[i]`` is 什么 right after a 不管 word and before an attribute (不管什么颜色)."""
+    before, after = texts[i - 1] if i > 0 else "", texts[i + 1] if i + 1 < len(texts) else ""
+    what = lists.interrogatives.get(texts[i]) == "what"
+    return what and before in _FREE and after in lists.attribute_nouns
 
 
 #: 哪 words that ask where, even beside 都 (哪里都找了: a place, not a choice of objects).

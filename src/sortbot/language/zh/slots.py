@@ -404,18 +404,40 @@ def _container_pointer(tokens: Sequence[Token], labels: Sequence[Label]) -> str 
 
 def _thought_aloud(tokens: Sequence[Token], labels: Sequence[Label]) -> Sequence[Label]:
     """红筷子放哪儿呢……放盒子里: a question broken off by a pause and answered by a command
-    after it is the speaker thinking aloud; its question words ask nothing."""
+    after it is the speaker thinking aloud; its question words ask nothing. So is a 'put it
+    where' that trails off unanswered (那把钳子，搁……搁哪儿呢……): the speaker wonders where to
+    put the thing, a request whose destination is still open, no question about where it is."""
     pauses = [i for i, t in enumerate(tokens) if labels[i].label is L.PUNCT and _pause(t.text)]
     if not pauses:
         return labels
     cut = pauses[-1]
     told = any(lab.label in (L.PICK, L.PUT, L.TO) and not lab.negated for lab in labels[cut:])
+    if _trails_off(labels, cut):
+        told = any(
+            lab.question == "where" and _restarted(tokens, labels, pauses, i - 1)
+            for i, lab in enumerate(labels[:cut])
+            if i > 0 and lab.label is L.Q
+        )
     if not told or not any(lab.label is L.Q for lab in labels[:cut]):
         return labels
     return [
         replace(lab, label=L.FUNC, question=None) if i < cut and lab.label is L.Q else lab
         for i, lab in enumerate(labels)
     ]
+
+
+def _restarted(
+    tokens: Sequence[Token], labels: Sequence[Label], pauses: Sequence[int], at: int
+) -> bool:
+    """``at`` is a placing verb said right after a pause that broke off the same verb (搁……搁)."""
+    if labels[at].label not in (L.PUT, L.TO) or at - 1 not in pauses or at < 2:
+        return False
+    return tokens[at - 2].text == tokens[at].text
+
+
+def _trails_off(labels: Sequence[Label], cut: int) -> bool:
+    """The pause at ``cut`` ends the utterance: nothing but punctuation and fillers after it."""
+    return all(lab.label in (L.PUNCT, L.QUAL) for lab in labels[cut:])
 
 
 def _restated(phrases: list[_Phrase]) -> list[_Phrase]:

@@ -287,6 +287,7 @@ class Tagger:
                 len(word) > 1
                 and head in self._lists.measure_words
                 and self._overrides.get(rest) == "a"
+                and self._tags.get(word) != _KIND_TAGS["names"]  # 面粉 is flour, not 面 粉
             )
             if glued and (word not in self._tags or (bool(out) and self._verb(*out[-1]))):
                 out += [(head, self._tags.get(head)), (rest, self._tags.get(rest))]
