@@ -530,7 +530,7 @@ def split_exclusion(
     """
     found = exclusion_markers(text, m)
     if not found:
-        return _left_out_after(text, m)
+        return left_out_after(text, m)
     start, end = found[0]
     if not m.spaced and text[start:end] in m.frame_close:
         return _left_out_before(text, start, end, m, verbs)
@@ -613,11 +613,11 @@ def _left_out_before(
 PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
 
 
-def _left_out_after(text: str, m: Markers) -> Exclusion | None:
+def left_out_after(text: str, m: Markers) -> Exclusion | None:
     """红苹果都放右边，中间那个不要 / 大的除外，其他都放左边: one clause that ends with a marker
     said after what it leaves out; the other clauses are what is wanted.
 
-    >>> _left_out_after("红苹果都放右边，中间那个不要", markers("zh"))
+    >>> left_out_after("红苹果都放右边，中间那个不要", markers("zh"))
     Exclusion(main='红苹果都放右边', excluded='中间那个')
     """
     if m.spaced or not m.except_after:

@@ -16,6 +16,7 @@ from sortbot.dialogue.discourse import (
     after_tagged_remark,
     exclusion_markers,
     exclusion_readings,
+    left_out_after,
     markers,
     repair_points,
     split_exclusion,
@@ -495,6 +496,7 @@ class Reading(Asides):
         if not exclusion_markers(text, m):
             # 中间那个不要: what is left out is said before the marker (or nothing is)
             return split_exclusion(text, m) if m.says(text, m.except_after) else None
+        text = self._without_restated(text, m)
         verbs = frozenset(
             t.text.lower() for t in self.language.analyse(text).tokens if t.pos == "VERB"
         )
@@ -523,6 +525,25 @@ class Reading(Asides):
         # no destination said: the longest left-out part that says something ("the dates
         # except the one on the left" leaves out the left one, not "the one" of the left dates)
         return said[0] if said else readings[-1] if readings else None
+
+    def _without_restated(self, text: str, m: Markers) -> str:
+        """``text`` without a clause that leaves out again what its exclusion left out (除了黑色
+        的以外，螺帽都放到桶里，黑色的先留着: the black ones, said twice); a clause that leaves
+        out something else stays."""
+        again = left_out_after(text, m)
+        first = split_exclusion(again.main, m) if again is not None else None
+        if again is None or first is None or not exclusion_markers(again.main, m):
+            return text
+        said, restated = (
+            self._lp(first.excluded, self.vocab).obj,
+            self._lp(again.excluded, self.vocab).obj,
+        )
+        if restated.empty or not restated.named <= (said.named or restated.named):
+            return text
+        attributes = ("color", "size", "location", "rank", "row")
+        if any(getattr(restated, a) not in (None, getattr(said, a)) for a in attributes):
+            return text
+        return again.main
 
     def _strict_containers(self, parse: Parse) -> Parse:
         """A container word the lexicon knows as another kind names that kind, not the nearest.

@@ -706,9 +706,11 @@ def _no_place(parse: Parse) -> bool:
 
 def _picked(offered: tuple[Thing, ...], said: Mention) -> Thing | None:
     """The one of the objects offered that a colour or size said alone picks out ("the green
-    one"); None when no objects were offered, a place or another name was said, or the words
-    fit none or several of them."""
-    if len(offered) < 2 or any(t.container for t in offered) or said.placed:
+    one"), or a colour or size with a place among those offered (右边那个，小的 of a big and a
+    small white mug both on the left: the right one of the two, which is the small one); None
+    when no objects were offered, another name was said, or the words fit none or several of
+    them (or the place picks one the colour or size does not fit)."""
+    if len(offered) < 2 or any(t.container for t in offered):
         return None
     if said.color is None and said.size is None:
         return None
@@ -716,6 +718,11 @@ def _picked(offered: tuple[Thing, ...], said: Mention) -> Thing | None:
         return None
     spec = ObjectSpec(color=said.color, size=said.size)
     chosen = [t for t in offered if fits(t, spec)]
+    if said.placed:
+        if said.location is None or said.row is not None or said.near is not None:
+            return None
+        there = select_place(offered, said.location, 1, said.rank, said.also)
+        chosen = [t for t in there if t in chosen]
     return chosen[0] if len(chosen) == 1 else None
 
 

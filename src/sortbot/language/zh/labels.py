@@ -163,6 +163,7 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
             labels[i] = Label(L.QUAL)  # 收拾下, 安排下: 收拾一下, no place "below"
     _verdicts(labels, texts, lists)
     final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts, lists)
+    final = _habits_told(final, texts, lists)
     final = _kept_parts(_rejected_parts(final, texts, lists), texts, lists)
     return _mark_negation(final, texts, lists)
 
@@ -333,6 +334,25 @@ def _free_choice(labels: list[Label], texts: Sequence[str], lists: WordLists) ->
                 which = texts[i].startswith("哪") and place_ok
                 if out[i].label is L.Q and (which or _whatever_attribute(texts, i, lists)):
                     out[i] = Label(L.ANY)
+        start = end + 1
+    return out
+
+
+def _habits_told(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:
+    """A clause that opens with the speaker and a word of habit (我习惯这样放啦, 我一般放那里)
+    tells the speaker's own ways: its sorting verbs ask for nothing."""
+    out = list(labels)
+    start = 0
+    for end in [*(i for i, lab in enumerate(labels) if lab.label is L.PUNCT), len(labels)]:
+        said = [i for i in range(start, end) if out[i].label is not L.QUAL]
+        habit = (
+            len(said) > 1
+            and texts[said[0]] in lists.first_person
+            and texts[said[1]] in lists.habits
+        )
+        for i in said if habit else ():
+            if out[i].label in (L.PICK, L.PUT, L.TO):
+                out[i] = Label(L.FUNC)
         start = end + 1
     return out
 

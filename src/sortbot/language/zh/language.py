@@ -364,7 +364,7 @@ class ChineseLanguage:
         parts = _STRETCHES.split(text)
         clauses = parts[0::2]
         if sum(1 for c in clauses if c.strip()) < 2:
-            return text
+            return "" if self._theirs(text, vocab) else text
         asides, before = [], False
         for c in clauses:
             live = self._live(c, vocab)
@@ -374,6 +374,15 @@ class ChineseLanguage:
         if all(a or not c.strip() for a, c in zip(asides, clauses, strict=True)):
             return text
         return "".join(part for i, part in enumerate(parts) if not asides[i // 2]).strip()
+
+    def _theirs(self, clause: str, vocab: Vocabulary) -> bool:
+        """One clause said of someone else's doing (我孙女要拿去学校用: the granddaughter's
+        taking, not the robot's), naming nothing of the scene: no request, said alone too (as
+        a part of a longer turn split off, it would be taken for a command of its own)."""
+        live = self._live(clause, vocab)
+        if not live or not self._subject_else(live) or live[0][0].lemma in self.lists.third_person:
+            return False
+        return self._says_nothing(clause, live, vocab)
 
     def _person(self, token: Token) -> bool:
         """``token`` opens a clause with a person as its subject: a first or second person
@@ -444,9 +453,8 @@ class ChineseLanguage:
         its verbs are theirs, so only naming something of the scene makes it part of the request."""
         if live and (self._subject_else(live) or self._waits_for_another(live)):
             told = self._parse(clause, vocab)
-            obj = told.obj
-            return not (obj.name or obj.names or obj.color or obj.size or obj.location) and (
-                told.dest.empty
+            return not any(  # (学校 in 我孙女要拿去学校用 is no container of the scene)
+                m.name or m.names or m.color or m.size or m.location for m in (told.obj, told.dest)
             )
         for k, (_, lab) in enumerate(live):
             if lab.label is L.NO and k > 0 and live[k - 1][0].pos == "NOUN":

@@ -147,7 +147,11 @@ def fill(
     tokens, labels = _without_hesitations(tokens, labels)
     tokens, labels = _implied_group(tokens, labels, vocab, resolver)
     live = [lab for lab in labels if not lab.negated]
-    asking_cue = any(lab.label is L.ASK for lab in live)
+    asking_cue = any(
+        lab.label is L.ASK and not _opens_request(tokens, labels, i, lists)
+        for i, lab in enumerate(labels)
+        if not lab.negated
+    )
     questioned = any(lab.label is L.Q for lab in live)
     sort_cue = not asking_cue and any(
         lab.label in (L.PICK, L.PUT)
@@ -400,6 +404,25 @@ def _container_pointer(tokens: Sequence[Token], labels: Sequence[Label]) -> str 
         if t.text in pointed and not lab.negated and (i == 0 or labels[i - 1].label is not L.WORD):
             return t.text  # 里面有什么: inside something not named (after a noun it is that noun)
     return None
+
+
+def _opens_request(
+    tokens: Sequence[Token], labels: Sequence[Label], at: int, lists: WordLists
+) -> bool:
+    """The ask cue at ``at`` is a polite opener (请问一下喔，…可以帮我放到右边的盒子吗？): one of
+    ``polite_asks``, said with a clause that asks nothing (no question word) and holds a
+    sorting verb; 请问苹果放在哪里？ still asks."""
+    if tokens[at].lemma not in lists.polite_asks:
+        return False
+    start = 0
+    for end in [*(i for i, lab in enumerate(labels) if lab.label is L.PUNCT), len(labels)]:
+        clause = [labels[i] for i in range(start, end) if i != at]
+        asks = any(lab.label in (L.Q, L.ASK) for lab in clause)
+        told = any(lab.label in (L.PICK, L.PUT) and not lab.negated for lab in clause)
+        if told and not asks:
+            return True
+        start = end + 1
+    return False
 
 
 def _thought_aloud(tokens: Sequence[Token], labels: Sequence[Label]) -> Sequence[Label]:

@@ -37,6 +37,8 @@ class WordLists:
     many_or_how_many: frozenset[str]
     existence_verbs: frozenset[str]
     ask_cues: frozenset[str]
+    #: ask cues that are also the polite opener of a request (请问…可以帮我拿…吗)
+    polite_asks: frozenset[str]
     pick_verbs: frozenset[str]
     counted_pick_verbs: frozenset[str]  # 来: a sorting verb before a count (来几个, 来两个)
     put_verbs: frozenset[str]
@@ -69,6 +71,8 @@ class WordLists:
     conjunctions: frozenset[str]  # 和, 跟, southern 同: "and" between two noun phrases
     modal_verbs: frozenset[str]
     first_person: frozenset[str]
+    #: said by the speaker of their own ways (我习惯这样放, 我一般放那里): no request
+    habits: frozenset[str]
     second_person: frozenset[str]
     third_person: frozenset[str]
     #: regional words (啥子, 没得) -> the standard word each stands for (什么, 没有)
