@@ -372,6 +372,24 @@ def _kinect_above_table() -> np.ndarray | None:
     return pts
 
 
+def _search_cloud(cloud: str) -> np.ndarray:
+    """The points the neighbour-search tests run on: a real Kinect frame's objects above the
+    table (skipped without PCL's sample clouds) or a simulated scene's, voxelised at 3 mm."""
+    if cloud == "kinect":
+        found = _kinect_above_table()
+        if found is None:
+            pytest.skip("needs the PCL sample clouds in ../shared/data/pcl next to the repository")
+        return found
+    xyz, _ = object_cloud(
+        [
+            on_table_sphere(0.45, 0.0, 0.08, (200, 30, 35)),
+            on_table_box(0.4, -0.12, (0.05, 0.05, 0.05), (40, 80, 200)),
+        ]
+    )
+    pts, _ = voxel_grid(xyz, None, 0.003)
+    return pts
+
+
 @pytest.mark.parametrize("cloud", ["simulated", "kinect"])
 def test_radius_neighbours_with_room_for_all_are_those_of_a_short_buffer(cloud: str) -> None:
     """With room for every point the search writes each candidate and counts only those
@@ -379,19 +397,7 @@ def test_radius_neighbours_with_room_for_all_are_those_of_a_short_buffer(cloud: 
     same neighbours, distances and order (the normals', ISS's and CSHOT's sums, to the last
     bit), and a short buffer keeps the first it has room for, on a real Kinect frame's
     objects and on a simulated table scene's."""
-    if cloud == "kinect":
-        found = _kinect_above_table()
-        if found is None:
-            pytest.skip("needs the PCL sample clouds in ../shared/data/pcl next to the repository")
-        pts = found
-    else:
-        xyz, _ = object_cloud(
-            [
-                on_table_sphere(0.45, 0.0, 0.08, (200, 30, 35)),
-                on_table_box(0.4, -0.12, (0.05, 0.05, 0.05), (40, 80, 200)),
-            ]
-        )
-        pts, _ = voxel_grid(xyz, None, 0.003)
+    pts = _search_cloud(cloud)
     assert len(pts) > 500
     for radius in (0.01, 0.018, 0.03):  # the normals', ISS's and CSHOT's
         grid = search_grid(pts, radius)
@@ -416,19 +422,7 @@ def test_a_cells_block_gives_each_point_its_radius_neighbours_in_their_order(clo
     candidates within the radius, which must be the neighbours the point's own search finds,
     in its order (the sums of the scatter, to the last bit), and the scatter the same to the
     bit, on a real Kinect frame's objects and on a simulated table scene's."""
-    if cloud == "kinect":
-        found = _kinect_above_table()
-        if found is None:
-            pytest.skip("needs the PCL sample clouds in ../shared/data/pcl next to the repository")
-        pts = found
-    else:
-        xyz, _ = object_cloud(
-            [
-                on_table_sphere(0.45, 0.0, 0.08, (200, 30, 35)),
-                on_table_box(0.4, -0.12, (0.05, 0.05, 0.05), (40, 80, 200)),
-            ]
-        )
-        pts, _ = voxel_grid(xyz, None, 0.003)
+    pts = _search_cloud(cloud)
     blk = block_buffers(len(pts))
     ws = workspace(len(pts))
     cov = np.empty((3, 3))
