@@ -12,7 +12,7 @@ from sortbot.datafile import read_json_object
 from sortbot.dialogue.errors import DialogueError
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: three jars (1 white left, 2 black middle, 3 white right), a box on the left.
 _JARS = """<?xml version="1.0" encoding="utf-8"?>
@@ -77,3 +77,35 @@ def test_a_denial_in_a_question_is_said_back_alike(
     (reply,) = talk(request.getfixturevalue(factory), say, scene=jars)
     assert reply.act == "ask" and reply.answer is None, reply.text
     assert word in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "i want the black jar to stay, put the other jars in the box",
+        "the black jar can stay, put the other jars in the box",
+        "put the jars in the box and the black one should remain",
+    ],
+)
+def test_a_stay_not_read_as_leaving_a_thing_out_is_said_back(
+    session_en: SessionFactory, jars: SemanticMap, say: str
+) -> None:
+    """A "stay" the robot cannot read as what a command leaves out is said back, and nothing
+    moves: before, the thing said to stay was the one taken."""
+    (reply,) = talk(session_en, say, scene=jars)
+    assert reply.act == "ask" and not reply.intentions, reply.text
+    assert "'" in reply.text and ("stay" in reply.text or "remain" in reply.text), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "put the jars in the box. the black one can stay where it is",
+        "put the jars in the box, the black one can stay",
+    ],
+)
+def test_a_stay_after_the_command_still_leaves_it_out(
+    session_en: SessionFactory, jars: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=jars)
+    assert reply.act == "confirm" and moves(reply) == ({1, 3}, {10}), reply.text

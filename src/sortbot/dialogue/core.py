@@ -15,6 +15,7 @@ from dataclasses import replace
 from sortbot.dialogue.discourse import Markers
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
+from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.state import (
     Confirming,
     Discussing,
@@ -86,6 +87,13 @@ class SessionCore:
         said of an object it cannot judge), worded by the phrasebook's ``unread``."""
         w = self.render.w
         return self.book.say("unread", words=w.quote(tuple(words)[:3])) + w.sentence_gap
+
+    def _cannot_act_on(self, word: str, text: str) -> Reply:
+        """The reply to a request holding a word that changes its meaning and that the robot
+        cannot act on ("or", "unless", a "stay" it could not read as leaving a thing out): the
+        word and the part it is in are said back, and nothing moves."""
+        part = text if len(text) <= 80 else text[:77] + "..."
+        return Reply(self.book.say("not_understood_word", word=word, part=part), "ask", self._asked)
 
     # -- state views ----------------------------------------------------------------------------
     @property

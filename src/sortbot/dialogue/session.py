@@ -93,16 +93,16 @@ class Session(Confirmation, Again, Commands, Leaving, Doubts):
         word = m.unhandled_word(text)
         if word is not None and not self._lp(text).any_choice:  # "the left or the right, any"
             # "or", "unless": a word that changes the meaning is said back, and nothing moves
-            part = text if len(text) <= 80 else text[:77] + "..."
-            return Reply(
-                self.book.say("not_understood_word", word=word, part=part), "ask", self._asked
-            )
+            return self._cannot_act_on(word, text)
         text = self._without_echo(self._without_remark(self._without_echoed_absence(text), m))
         text = self._count_concluded(text)  # "有一个已经在篮子里了，那就三个"
         text = self._goal_said_first(text, m)  # "the tray— put the cheese on it"
         text = self._landmark_said_before(text, m)  # "A and the white one next to it"
         text = self._leave_said_first(text, m)  # "leave the white mug, put the rest away"
         text = self._leave_said_after(text, m)  # "…. The black ones can stay where they are."
+        stays = m.find(text, m.stays) if m.spaced else []
+        if stays:  # "I want the big one to stay, put …": leaving said as neither rule reads it
+            return self._cannot_act_on(text[stays[0][0] : stays[0][1]], text)
         answered = self._answered_at_once(text, m)
         if isinstance(answered, Reply):
             return answered
