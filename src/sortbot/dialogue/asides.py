@@ -85,7 +85,7 @@ class Asides(SessionCore):
         said = self._lp(rest, self.vocab)
         # ("hang on, I'm soldering. second fuse from the right, front bin": a request said
         # without a verb, an object and where it goes, is one too)
-        whole = not (said.obj.empty or said.dest.empty) and said.obj != said.dest
+        whole = self._is_command(rest, whole=True)
         return rest if said.sort_cue or whole or said.interrogative is not None else text
 
     def _pieces(self, text: str, m: Markers) -> list[str]:

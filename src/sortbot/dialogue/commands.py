@@ -751,16 +751,6 @@ class Commands(CountedKinds):
             alone.unknown,
         )
 
-    def _is_command(self, text: str, whole: bool = False) -> bool:
-        """A piece that is a command of its own: a sorting verb with an object, or an object
-        with a destination (``whole``: the object and the destination both said)."""
-        p = self._lp(text, self.vocab)
-        if p.interrogative is not None or p.obj == p.dest:
-            return False  # a question, or a bare phrase that answers either slot
-        if whole:
-            return not p.obj.empty and not p.dest.empty
-        return (p.sort_cue and not p.obj.empty) or (not p.obj.empty and not p.dest.empty)
-
     def _sort_verb(self, text: str, m: Markers, anywhere: bool = False) -> tuple[str, str] | None:
         """A piece's sorting verb and the words after it: the one the piece starts with
         ("put", "把"), or with ``anywhere`` the first said in it ("could you put …"; in a

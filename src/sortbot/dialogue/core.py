@@ -88,6 +88,16 @@ class SessionCore:
         w = self.render.w
         return self.book.say("unread", words=w.quote(tuple(words)[:3])) + w.sentence_gap
 
+    def _is_command(self, text: str, whole: bool = False) -> bool:
+        """A piece that is a command of its own: a sorting verb with an object, or an object
+        with a destination (``whole``: the object and the destination both said)."""
+        p = self._lp(text, self.vocab)
+        if p.interrogative is not None or p.obj == p.dest:
+            return False  # a question, or a bare phrase that answers either slot
+        if whole:
+            return not p.obj.empty and not p.dest.empty
+        return (p.sort_cue and not p.obj.empty) or (not p.obj.empty and not p.dest.empty)
+
     def _cannot_act_on(self, word: str, text: str) -> Reply:
         """The reply to a request holding a word that changes its meaning and that the robot
         cannot act on ("or", "unless", a "stay" it could not read as leaving a thing out): the

@@ -30,7 +30,7 @@ class Leaving(SessionCore):
             return text
         for cut in _BREAK.finditer(text):
             head, rest = text[: cut.start()].strip(), text[cut.end() :].strip()
-            if _BREAK.search(rest) or not self._whole_command(head):
+            if _BREAK.search(rest) or not self._is_command(head, whole=True):
                 continue
             left = self._left_where_it_is(rest.rstrip(" .!"), m)
             if left is None:
@@ -58,11 +58,6 @@ class Leaving(SessionCore):
         if not (o.name or o.names or o.color or o.size or o.location or o.row):
             return None  # ("… so it stays dry": no thing told apart)
         return o
-
-    def _whole_command(self, text: str) -> bool:
-        """An object and where it goes, no question."""
-        p = self._lp(text)
-        return p.interrogative is None and p.obj != p.dest and not (p.obj.empty or p.dest.empty)
 
 
 def _stays(said: str, m: Markers) -> str | None:
