@@ -27,8 +27,8 @@ class Again(Memory, Others):
         if not self._just_moved():
             return None
         parse = self._lp(text, self.vocab)
-        if parse.interrogative is not None:
-            return None
+        if parse.interrogative is not None or self._rest_of_objects(text):
+            return None  # ("now the others in the left basket": the rest, not these again)
         parse = self._opposite(parse, text, m) or self._other(parse, text, m)
         if parse.dest.empty:
             return None

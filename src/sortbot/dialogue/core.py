@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import replace
 
-from sortbot.dialogue.discourse import Markers
+from sortbot.dialogue.discourse import Markers, markers, without_spans
 from sortbot.dialogue.phrases import Phrasebook
 from sortbot.dialogue.render import Renderer
 from sortbot.dialogue.reply import Reply
@@ -92,11 +92,26 @@ class SessionCore:
         """A piece that is a command of its own: a sorting verb with an object, or an object
         with a destination (``whole``: the object and the destination both said)."""
         p = self._lp(text, self.vocab)
-        if p.interrogative is not None or p.obj == p.dest:
+        rest = p.obj.empty and self._rest_of_objects(text)  # ("put the rest away")
+        if p.interrogative is not None or (p.obj == p.dest and not rest):
             return False  # a question, or a bare phrase that answers either slot
+        said = not p.obj.empty or rest
         if whole:
-            return not p.obj.empty and not p.dest.empty
-        return (p.sort_cue and not p.obj.empty) or (not p.obj.empty and not p.dest.empty)
+            return said and not p.dest.empty
+        return (p.sort_cue and said) or (said and not p.dest.empty)
+
+    def _rest_of_objects(self, text: str) -> bool:
+        """``text`` says its objects as what is left ("the others in the left basket", 剩下的
+        放左边): a ``rest`` marker that says nothing of where things go (放到其他篮子 does), in
+        a request, not a question (``dialogue.remainder``)."""
+        m = markers(self.language.code)
+        spans = m.rest_said(text)
+        if not spans:
+            return False
+        p = self._lp(text, self.vocab)
+        if p.interrogative is not None:
+            return False
+        return self._lp(without_spans(text, spans), self.vocab).dest == p.dest
 
     def _cannot_act_on(self, word: str, text: str) -> Reply:
         """The reply to a request holding a word that changes its meaning and that the robot

@@ -70,6 +70,8 @@ _KEYS = (
     "reason_verbs",
     "answer_subjects",
     "habitual",
+    "rest",
+    "rest_not",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -197,6 +199,11 @@ class Markers:
     #: a statement with one of them says what is done as a rule ("It always goes in a
     #: basket."): a remark beside the request, whatever it names
     habitual: tuple[str, ...] = ()
+    #: the objects said as what is left ("the others", "the rest", 剩下的, 其他的): every loose
+    #: thing of the kind said, or of the kind of what it is set against, but that
+    #: (``dialogue.remainder``); ``rest_not`` are words that hold one and are none (特别的)
+    rest: tuple[str, ...] = ()
+    rest_not: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -272,6 +279,15 @@ class Markers:
             text = f"{text[:s].rstrip(' ,')}, {word}{text[e:]}" if self.spaced else text
         return text
 
+    def rest_said(self, text: str) -> list[tuple[int, int]]:
+        """Where ``text`` says the objects as what is left ("the others", 剩下的)."""
+        not_rest = self.find(text, self.rest_not)
+        return [
+            (s, e)
+            for s, e in self.find(text, self.rest)
+            if not any(ns <= s and e <= ne for ns, ne in not_rest)
+        ]
+
     def says(self, text: str, phrases: Sequence[str]) -> bool:
         return bool(self.find(text, phrases))
 
@@ -295,6 +311,17 @@ def _whole_word(phrase: str) -> re.Pattern[str]:
 
 #: Where a marker has a gap of words ("put … back").
 GAP = "…"
+
+
+def without_spans(text: str, spans: Sequence[tuple[int, int]]) -> str:
+    """``text`` without the parts at ``spans`` (left to right, not overlapping)."""
+    out, at = [], 0
+    for s, e in spans:
+        out.append(text[at:s])
+        at = e
+    out.append(text[at:])
+    joined = "".join(out)
+    return " ".join(joined.split()) if " " in text else joined
 
 
 @cache
@@ -381,6 +408,8 @@ def markers(lang: str) -> Markers:
         reason_verbs=lists["reason_verbs"],
         answer_subjects=lists["answer_subjects"],
         habitual=lists["habitual"],
+        rest=lists["rest"],
+        rest_not=lists["rest_not"],
     )
 
 
@@ -535,8 +564,8 @@ def split_exclusion(
     if not m.spaced and text[start:end] in m.frame_close:
         return _left_out_before(text, start, end, m, verbs)
     if m.spaced:
-        if not (plural or m.says(text[:start], m.all_words)):
-            return None
+        if not (plural or m.says(text[:start], m.all_words) or m.rest_said(text[:start])):
+            return None  # ("the rest, leave the big one" is as good as "all")
         tail = text[end:]
         cut = _phrase_end(tail)
         return Exclusion(

@@ -21,6 +21,7 @@ from sortbot.dialogue.discourse import (
     repair_points,
     split_exclusion,
 )
+from sortbot.dialogue.remainder import Remainder
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import has_content
 from sortbot.language.base import Mention, Parse
@@ -29,7 +30,7 @@ from sortbot.reasoning.matching import excluding, sum_expobj
 from sortbot.reasoning.slots import about_destination
 
 
-class Reading(Asides):
+class Reading(Asides, Remainder):
     """Reading an utterance into the parse a turn acts on."""
 
     def _without_remark(self, text: str, m: Markers) -> str:
@@ -422,6 +423,11 @@ class Reading(Asides):
         return main.strip(" ,，")
 
     def _parse(self, text: str, m: Markers) -> Parse:
+        """The language layer's parse, with an exclusion read apart ("except the big one") and
+        the objects said as what is left ("the others") resolved."""
+        return self._rest_resolved(self._parse_said(text, m), text, m)
+
+    def _parse_said(self, text: str, m: Markers) -> Parse:
         """The language layer's parse, with an exclusion read apart ("except the big one")."""
         ex = self._exclusion(text, m)
         if ex is None:

@@ -482,6 +482,8 @@ class Renderer:
         d = o.desire
         if _named_each(d.obj) and not d.exclude and o.objects:
             return self.things(o.objects)  # "the lemon and the banana": each by its name
+        if d.exclude is not None and d.exclude.thing is not None and o.objects:
+            return self.things(o.objects)  # "… and the others": the others one by one
         if d.exclude is None or d.exclude.empty or o.dest_out is not None or _moot(d):
             return self.chosen_phrase(d.obj, o.objects)  # ("not in the left basket": the
             # destination then says where they go)

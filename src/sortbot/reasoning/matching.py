@@ -276,6 +276,8 @@ def excluding(
         return things
     for more in spec.besides:  # "except the kneepad and the puck": each one left out
         things = excluding(things, more, scene)
+    if spec.thing is not None:  # one thing already taken ("… and the others in the box")
+        return tuple(t for t in things if t.id != spec.thing)
     # (a landmark is looked for in the whole scene: 除了碗旁边的梨)
     base = replace(spec, location=None, also=None, rank=None)
     described = sum_expobj(things, base, scene)
