@@ -214,3 +214,24 @@ def test_of_a_cluster_seen_in_part_the_usual_bands_are_posed_first() -> None:
     assert [c.model for c in _first_posed(short, lambda: False, 0.22)] == [c.model for c in short]
     # and a loose class's band beyond its own keeps its place (a 9 cm bottle beside a glass)
     assert [c.model for c in _first_posed(short, lambda: True, 0.5)] == [c.model for c in short]
+
+
+GAP_BALL = _model("ball", 0.065, 0.095, usual=False, bands=BALL.usual_bands)
+USUAL_APPLE = _model("apple", 0.06, 0.068, bands=((0.06, 0.095),))
+
+
+def test_of_a_cluster_seen_whole_a_size_between_its_class_usual_ones_is_not_unusual() -> None:
+    # heldout19 toy_room: a 7 cm red ball, between the 6 and 10 cm balls usually seen, fits
+    # closer than the 6.4 cm apple model scaled to it (18.1 against 21.2); with the gap
+    # counted against it (7 %) it was named an apple, as were 7 and 9 cm red balls on 4 more
+    # outside scenes
+    ball = _verified(GAP_BALL, 18.1, 0.069, partial=False)
+    apple = _verified(USUAL_APPLE, 21.2, 0.070, partial=False)
+    assert ball.unusual == 0.0
+    assert _chosen([apple, ball]) is ball
+    # beyond the smallest and largest usual sizes the size still counts (capped)
+    assert _verified(BALL, 18.1, 0.045, partial=False).unusual > 0.0
+    # seen in part each usual band counts in full: an apple the border cuts is a ball too
+    assert _verified(GAP_BALL, 18.1, 0.069).unusual > 5.0
+    cut = [_verified(USUAL_APPLE, 21.2, 0.070), _verified(GAP_BALL, 18.1, 0.069)]
+    assert _chosen(cut, in_part=True).hypothesis.model is USUAL_APPLE

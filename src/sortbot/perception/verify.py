@@ -150,9 +150,15 @@ def unusual(h: Hypothesis, size: float, params: VerifyParams, partial: bool = Tr
     explains the cluster as closely (a cube in a basket). Of a cluster seen whole (not
     ``partial``) the view pins the shape, so the size counts at most ``unusual_cap``: a
     6 cm cup, beyond the sizes cups usually come in, fits its cluster far closer than a 5 cm
-    cube does and is a cup; of one seen in part the shape in view says less, and the size
-    counts in full."""
-    off = 100.0 * min(max(0.0, lo - size, size - hi) for lo, hi in h.model.usual_sizes) / size
+    cube does and is a cup; and only beyond the smallest and largest of those sizes: a 7 cm
+    ball, between the 6 and 10 cm balls usually seen, is as much a ball as they are, and its
+    shape, not that gap, tells it from a 7 cm apple. Of one seen in part the shape in view
+    says less (an apple the border cuts is a ball as well), and the size counts in full
+    against each usual band."""
+    bands = h.model.usual_sizes
+    if not partial:  # seen whole: between two sizes its class comes in is as much that class
+        bands = ((min(lo for lo, _ in bands), max(hi for _, hi in bands)),)
+    off = 100.0 * min(max(0.0, lo - size, size - hi) for lo, hi in bands) / size
     if not partial:
         off = min(off, params.unusual_cap)
     return params.weights[1] * off
