@@ -273,6 +273,7 @@ class ChineseLanguage:
         (``vocab`` None) only the former."""
         lists = self.lists
         tagger = self._tagger if vocab is None else self._tagger_for(vocab)
+        text = self._after_attribute(text, tagger)
         out: list[str] = []
         at, before = 0, None
         tokens = tagger.tokens(text)
@@ -293,6 +294,32 @@ class ChineseLanguage:
                 at = found + len(t.text)
             before = t
         return "".join(out) + text[at:] if out else text
+
+    def _after_attribute(self, text: str, tagger: Tagger) -> str:
+        """``text`` with each online-register character of ``zh.json``'s ``after_attribute``
+        read as the word it stands for right after a colour, size or place, wherever jieba
+        cuts (大滴白酸奶 -> 大的白酸奶, 绿滴 -> 绿的, 右边滴那个 -> 右边的那个); one that starts
+        a word of the scene's or of jieba's dictionary stays (红滴管: the red dropper)."""
+        marks = self.lists.after_attribute
+        if not any(ch in marks for ch in text):
+            return text
+        out = list(text)
+        for i, ch in enumerate(text):
+            meant = marks.get(ch)
+            if meant is None or not self._attribute_ends(text, i):
+                continue
+            starts = (text[i:k] for k in range(i + 2, min(len(text), i + _WORD_CHARS) + 1))
+            if not any(tagger.knows(w) or load_table().freq(w) for w in starts):
+                out[i] = meant
+        return "".join(out)
+
+    def _attribute_ends(self, text: str, end: int) -> bool:
+        """A colour, size or place of ours, or a postposition, ends right before ``end``."""
+        for start in range(max(0, end - _WORD_CHARS), end):
+            word = text[start:end]
+            if is_han(word) and (self._attribute(word) or word in self.lists.postpositions):
+                return True
+        return False
 
     def _alone(self, before: Token | None, t: Token, after: Token | None) -> str | None:
         """What ``t`` stands for as a regional word with no noun after it (黑色个: 黑色那个,
@@ -598,6 +625,8 @@ def _meaning_unread(parse: Parse, word: str) -> Parse:
     return replace(parse, unknown=(*parse.unknown, word), meaning_unread=(word,))
 
 
+#: Longest word looked at around an online-register character (最右边, 滴管).
+_WORD_CHARS = 4
 #: Parts of speech after which no noun follows a word (the clause ends, or a verb comes).
 _NO_NOUN = frozenset({"PUNCT", "VERB", "ADP", "ADV"})
 #: The negation said back when a question denies what it cannot read.

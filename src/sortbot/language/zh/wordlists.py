@@ -75,7 +75,8 @@ class WordLists:
     habits: frozenset[str]
     second_person: frozenset[str]
     third_person: frozenset[str]
-    #: regional words (啥子, 没得) -> the standard word each stands for (什么, 没有)
+    #: regional words (啥子, 没得) and words of the online register (木有, 肿么) -> the
+    #: standard word each stands for (什么, 没有, 怎么)
     regional: Mapping[str, str]
     #: regional words that stand for a standard one right after a scene noun (头: 里头)
     regional_after_noun: Mapping[str, str]
@@ -90,6 +91,9 @@ class WordLists:
     regional_alone: Mapping[str, str]
     #: regional words that stand for a standard one glued after a verb (Wu 脱: 收脱 收掉)
     regional_after_verb: Mapping[str, str]
+    #: online-register characters that stand for a standard word right after a colour, size
+    #: or place, glued to it or not (滴 for 的: 大滴白酸奶, 绿滴, 右边滴那个)
+    after_attribute: Mapping[str, str]
     name_threshold: float
     name_margin: float
     sense_threshold: float
@@ -152,6 +156,7 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
     verbs = _table(raw, "sort_verbs", source)
     senses = _table(raw, "sort_senses", source)
     regional = _table(raw, "regional", source)
+    online = _table(raw, "online", source)
     thresholds = _table(raw, "thresholds", source)
     numbers: dict[str, float] = {}
     for key, default in (("name", 0.85), ("name_margin", 0.05), ("sort_sense", 0.99)):
@@ -169,13 +174,24 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         name_threshold=numbers["name"],
         name_margin=numbers["name_margin"],
         sense_threshold=numbers["sort_sense"],
-        regional=_mapping(regional, "words", f"{source}: regional"),
+        regional={
+            **_mapping(regional, "words", f"{source}: regional"),
+            **_mapping(online, "words", f"{source}: online"),
+        },
         regional_after_noun=_mapping(regional, "after_noun", f"{source}: regional"),
         regional_opening=_mapping(regional, "opening", f"{source}: regional"),
         regional_after_count=_mapping(regional, "after_count", f"{source}: regional"),
         regional_alone=_mapping(regional, "alone", f"{source}: regional"),
         regional_after_verb=_mapping(regional, "after_verb", f"{source}: regional"),
+        after_attribute=_after_attribute(online, f"{source}: online"),
     )
+
+
+def _after_attribute(raw: Mapping[str, Any], source: str) -> dict[str, str]:
+    found = _mapping(raw, "after_attribute", source)
+    if any(len(w) != 1 for w in found):
+        raise LanguageError(f"{source}: 'after_attribute' maps single characters to words")
+    return found
 
 
 @cache
