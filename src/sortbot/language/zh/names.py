@@ -159,11 +159,13 @@ class Resolver:
             # scene thing CC-CEDICT ties its main sense to (a clip: a paper clip is one, in
             # WordNet; 勺子, the lexicon's spoon, "scoop": the scoop); a rarer sense only a
             # thing whose words the lexicon does not give (夹子 "clip; clamp": the clamps),
-            # for the lexicon decides its own (桶 "bucket; can; barrel" is no can, 罐子 is)
+            # for the lexicon decides its own (桶 "bucket; can; barrel" is no can, 罐子 is);
+            # or one it names part by part (喷壶, the lexicon's plant mister: a sprayer)
             return (
                 self._bridged(word, vocab, depth, senses=1)
                 or self._bridged(word, vocab, depth, among=self._unlexical(vocab))
                 or self._lexicon_headed(word, vocab)
+                or self._composed(word, vocab)
                 or replace(direct, direct=True)
             )
         own = self._own_word(word, direct, vocab) if direct is not None else None
