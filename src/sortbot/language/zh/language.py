@@ -12,6 +12,7 @@ from sortbot.language.lexicon import NOUN_SUFFIXES, Lexicon
 from sortbot.language.similarity import sentence_similarity
 from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin, load_cilin
+from sortbot.language.zh.denied import Denied, denied_command
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.holds import read_holds, with_holds
 from sortbot.language.zh.homophones import Words, repair
@@ -200,6 +201,38 @@ class ChineseLanguage:
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
         text = self._retyped(normalise(text), vocab)
         text = self._tagger.undoubled(self._standard(text, vocab))
+        tokens = self._tagger_for(vocab).tokens(text)
+        denied = denied_command(
+            [t.text for t in tokens], label_tokens(tokens, self.lists, self.cilin)
+        )
+        if denied is not None:
+            return self._denied_command(text, denied, vocab)
+        return self._parse_said(text, vocab)
+
+    def _denied_command(self, text: str, denied: Denied, vocab: Vocabulary) -> Parse:
+        """不要把大苹果放左边: nothing to move (the robot says it will not); with a clause after
+        it that says where and names no object of its own (…，放右边 / …，把它放右边), the
+        denied command's object is put there."""
+        after = denied.after
+        for ba in sorted(self.lists.ba, key=len):
+            for it in sorted(self.lists.pronouns, key=len, reverse=True):
+                if after.startswith(ba + it):
+                    after = after[len(ba + it) :]  # …，把它放右边: the object said before
+                    break
+        said_after = self._parse_said(after, vocab) if after else None
+        if said_after is not None and said_after.obj.empty and said_after.sort_cue:
+            return self._parse_said(
+                f"{next(iter(sorted(self.lists.ba)))}{denied.obj}{after}", vocab
+            )
+        if said_after is not None and (said_after.sort_cue or not said_after.obj.empty):
+            return self._parse_said(text, vocab)  # a command of its own after it
+        said = self._parse_said(text, vocab)
+        return replace(
+            said, obj=Mention(), dest=Mention(), qty=None, exclude=None, affirm=False,
+            sort_cue=True, correction=False, plural=None,
+        )  # fmt: skip
+
+    def _parse_said(self, text: str, vocab: Vocabulary) -> Parse:
         text, left_out = cut_negated_modifiers(
             text, self._attributes_said, lambda word: self._names_thing(word, vocab)
         )
