@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
 from dataclasses import replace
 from pathlib import Path
 from typing import TypeVar
@@ -22,6 +21,7 @@ from sortbot.language.en.landmarks import (
 from sortbot.language.en.names import NameResolver
 from sortbot.language.en.negated import cut_negated_clauses, negated_predicate
 from sortbot.language.en.resources import EnglishWords, load_words
+from sortbot.language.en.spelling import edits, nearest, one, swaps
 from sortbot.language.en.tagging import SCENE_KINDS, Info, Word, sentence, tag, word_info
 from sortbot.language.en.tokens import RawToken, tokenize
 from sortbot.language.en.wordnet import WordNet
@@ -55,7 +55,8 @@ class EnglishLanguage:
         self.words: EnglishWords = load_words(words_path)
         self._names = NameResolver(self.lexicon, self.words, self.wordnet)
         self._info: dict[str, Info] = {}
-        self._spelling: dict[str, tuple[str, int]] = {}  # word -> (as meant, how unknown)
+        #: word -> (as meant, how unknown, the known words one slip away)
+        self._spelling: dict[str, tuple[str, int, frozenset[str]]] = {}
         self._wsim: dict[tuple[str, str, str, str], float] = {}
         self._sort: dict[str, bool] = {}
         self._seeds: tuple[tuple[str, int], ...] | None = None
@@ -67,8 +68,40 @@ class EnglishLanguage:
         return self._analyse(text)[1]
 
     def standard(self, text: str, vocab: Vocabulary) -> str:
-        """``text`` itself: English has no regional words of its own here."""
-        return text
+        """``text`` as meant when typed in a hurry: texting shorthand written out (en.json
+        ``shorthand``: "pls", "n", "u"; ``digit_words``: "2" before "the" or "u"), and each
+        slip of typing mended to the word the robot knows (``_spelled``: "exept", "moev",
+        "wite" beside white things), so that every reader of the text sees the words meant.
+        A capitalised word inside a sentence (a name) and a word with an apostrophe stay as
+        typed; so does a real word the robot does not know ("the kiwis")."""
+        words = self.words
+        found = list(_WORD.finditer(text))
+        out: list[str] = []
+        end = 0
+        for k, m in enumerate(found):
+            w = m.group()
+            low = w.lower()
+            before = text[found[k - 1].end() : m.start()] if k else ""
+            start = k == 0 or bool(_SENTENCE_END.search(before))
+            meant = None
+            if w != low and not (start and w[1:] == low[1:]):
+                pass  # "Jamie", "NASA": a name, or shouted
+            elif low in words.shorthand:
+                meant = words.shorthand[low]
+            elif low in words.digit_words:
+                after = found[k + 1] if k + 1 < len(found) else None
+                if after is not None and not text[m.end() : after.start()].strip():
+                    nxt = after.group().lower()
+                    if words.shorthand.get(nxt, nxt) in words.digit_words_before:
+                        meant = words.digit_words[low]  # "closest 2 u", "2 the tray"
+            elif "'" not in low and low not in words.contractions:
+                fixed = self._spelled(RawToken(low, low), vocab.names, vocab.colors).norm
+                meant = fixed if fixed != low else None
+            if meant is not None:
+                out.append(text[end : m.start()] + meant)
+                end = m.end()
+        out.append(text[end:])
+        return "".join(out)
 
     def word_similarity(self, a: Token, b: Token) -> float:
         """1 for the same lemma; Wu-Palmer over WordNet senses of the same POS; else 0."""
@@ -329,44 +362,62 @@ class EnglishLanguage:
         first = self.wordnet.synsets(noun, "n", limit=1)
         return bool(first) and first[0].lexfile == _PERSON_LEXFILE
 
-    def _spelled(self, t: RawToken, names: frozenset[str] = frozenset()) -> RawToken:
-        """A word nobody knows that is one edit away from exactly one known word is that word:
-        two neighbouring letters swapped ("teh", "rigth", "bukcet"), or, in a word of four
-        letters or more, one letter left out, added or mistyped ("blck", "bucet", "towl"). The
-        scene's own names (``names``) are tried first, then the closed-class lists and the
-        lexicon. A rare word WordNet has ("maks": "mak") is mended only to a scene name, and
-        only by a swap. A word of the lexicon, a scene name or its plural, or a word near none
-        or several known words stays as typed."""
+    def _spelled(
+        self,
+        t: RawToken,
+        names: frozenset[str] = frozenset(),
+        colors: frozenset[str] = frozenset(),
+    ) -> RawToken:
+        """A word nobody knows that is one slip of typing away from one known word is that
+        word: two neighbouring letters swapped ("teh", "rigth", "bukcet"), or, in a word of
+        four letters or more, one letter left out, added or mistyped ("blck", "bucet",
+        "towl"). The scene's own names (``names``) are tried first, then every word the robot
+        knows (en.json, the lexicon); among several, the one that sounds as typed, then one of
+        the scene's names and ``colors``, then a swap or a keyboard slip wins
+        (spelling.nearest). A rare
+        word WordNet has ("maks": "mak") is mended only to a scene name, and only by a swap. A
+        word of the lexicon, a scene name or its plural, a known word with a plural "-s"
+        ("others"), or a word near none or several known words alike stays as typed."""
         n = t.norm
         if n in names:
             return t
         entry = self._spelling.get(n)
         if entry is None:
-            entry = n, 0
+            entry = n, 0, frozenset()
+            es = len(n) > 4 and n.endswith("es") and self._known(n[:-2])
+            inflected = n.endswith("s") and (self._known(n[:-1]) or es)
             if 3 <= len(n) <= 20 and n.isascii() and n.isalpha() and not self._known(n):
-                if any(self.wordnet.morphy(n, p) for p in ("n", "v", "a", "r")):
-                    entry = n, 1
+                if inflected:
+                    pass  # "others": a known word's plural is no slip
+                elif any(self.wordnet.morphy(n, p) for p in ("n", "v", "a", "r")):
+                    entry = n, 1, frozenset()
                 else:
-                    known = _one(w for w in _swaps(n) if self._known(w))
-                    known = known or _one(w for w in _edits(n, 4) if self._known(w))
-                    entry = known or n, 2
+                    near = frozenset(w for w in edits(n, 4) if self._known(w))
+                    entry = one(near) or n, 2, near
             _remember(self._spelling, n, entry)
-        fixed, level = entry
+        fixed, level, near = entry
         if level and names and self._word_info(n).lemmas.get("n") in names:
             return t  # "pompoms" beside the scene's "pompom": a plural is no slip
+        if level == 2 and fixed == n and near:
+            # "evry": "every", not "very"; "wite" beside white things: "white", not "with"
+            fixed = nearest(n, near, names | colors) or n
         if level and names:
-            named = _one(_swaps(n) & names)
+            named = one(swaps(n) & names)
             if level == 2:
-                named = named or _one(_edits(n, 4) & names)
+                named = named or one(edits(n, 4) & names)
                 if n.endswith("s") and not n.endswith("ss") and not named:
                     # "mussles": a slip of the scene's "mussel", said in the plural
-                    single = _one(_edits(n[:-1], 4) & names)
+                    single = one(edits(n[:-1], 4) & names)
                     named = f"{single}s" if single else None
             fixed = named or fixed
         return t if fixed == n else RawToken(fixed, fixed)
 
     def _known(self, norm: str) -> bool:
-        return bool(self.words.tagged(norm) or self.lexicon.lookup(norm, "en"))
+        return bool(
+            norm in self.words.vocabulary
+            or self.words.tagged(norm)
+            or self.lexicon.lookup(norm, "en")
+        )
 
     def _word_info(self, norm: str) -> Info:
         found = self._info.get(norm)
@@ -533,6 +584,9 @@ class EnglishLanguage:
 
 
 _PLACE_OR_SIZE = frozenset({"locations", "sizes"})
+#: the words of a text as the tokenizer cuts them (tokens.py), for mending them in place
+_WORD = re.compile(r"\d+(?i:st|nd|rd|th)\b|\d+(?:[.,]\d+)?|[^\W\d_]+(?:'[^\W\d_]+)*")
+_SENTENCE_END = re.compile(r"[.!?]")
 
 _SUPERLATIVES = re.compile(
     r"\b(?:biggest|largest|smallest|tiniest|littlest|most (?:big|large|small))\b", re.IGNORECASE
@@ -544,39 +598,6 @@ def _superlative(parse: Parse, text: str) -> Parse:
     if parse.obj.size is None or not _SUPERLATIVES.search(text):
         return parse
     return replace(parse, obj=replace(parse.obj, most=True))
-
-
-_LETTERS = "abcdefghijklmnopqrstuvwxyz"
-
-
-def _edits(word: str, shortest: int = 5) -> frozenset[str]:
-    """The words one slip of typing away: two neighbouring letters swapped; from ``shortest``
-    letters on, also one letter left out, added or replaced.
-
-    >>> sorted(_edits("teh"))
-    ['eth', 'the']
-    >>> "bucket" in _edits("bucet") and "basket" in _edits("baskett")
-    True
-    """
-    n = len(word)
-    out = set(_swaps(word))
-    if n >= shortest:
-        out |= {word[:i] + word[i + 1 :] for i in range(n)}
-        out |= {word[:i] + c + word[i:] for i in range(n + 1) for c in _LETTERS}
-        out |= {word[:i] + c + word[i + 1 :] for i in range(n) for c in _LETTERS}
-    out.discard(word)
-    return frozenset(out)
-
-
-def _one(words: Iterable[str]) -> str | None:
-    """The only word of ``words``; None for none or several."""
-    found = set(words)
-    return found.pop() if len(found) == 1 else None
-
-
-def _swaps(word: str) -> frozenset[str]:
-    """The words with two neighbouring letters of ``word`` swapped."""
-    return frozenset(word[:i] + word[i + 1] + word[i] + word[i + 2 :] for i in range(len(word) - 1))
 
 
 def _remember(table: dict[_K, _V], key: _K, value: _V) -> None:

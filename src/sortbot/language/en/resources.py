@@ -83,6 +83,13 @@ class EnglishWords:
 
     contractions: Mapping[str, tuple[str, ...]]
     suffixes: Mapping[str, str]
+    #: texting shorthand and what it stands for ("pls": "please", "n": "and")
+    shorthand: Mapping[str, str]
+    #: a digit typed for a word ("2": "to"), only right before one of ``digit_words_before``
+    digit_words: Mapping[str, str]
+    digit_words_before: frozenset[str]
+    #: every word the lists of en.json are written in: words a slip of typing can be meant as
+    vocabulary: frozenset[str]
     lemmas: Mapping[str, str]
     pos: Mapping[str, frozenset[str]]  # universal tag -> words ("AUX" is tagged VERB)
     numbers: Mapping[str, int]
@@ -170,6 +177,9 @@ def load_words(path: Path | None = None) -> EnglishWords:
         contractions = {
             k.lower(): tuple(v) for k, v in raw["contractions"].items() if not k.startswith("_")
         }
+        shorthand = {k.lower(): str(v) for k, v in raw["shorthand"].items() if k[0] != "_"}
+        for k, v in shorthand.items():
+            contractions.setdefault(k, tuple(v.split()))
         suffixes = dict(raw["suffixes"])
 
         def tok(text: str) -> tuple[str, ...]:
@@ -197,9 +207,14 @@ def _build(
 
     sort_syn = raw["sort_verb_synsets"]
     lexfiles = {k: v for k, v in raw["object_lexfiles"].items() if not k.startswith("_")}
+    digits = raw["digit_words"]
     return EnglishWords(
         contractions=contractions,
         suffixes=suffixes,
+        shorthand={k.lower(): str(v) for k, v in raw["shorthand"].items() if k[0] != "_"},
+        digit_words={str(k): str(v) for k, v in digits["words"].items()},
+        digit_words_before=frozenset(_strings(digits["before"])),
+        vocabulary=frozenset(w for w in _all_words(raw, tok) if w.isalpha()),
         lemmas={k: v for k, v in raw["lemmas"].items() if not k.startswith("_")},
         pos={tag: frozenset(w.lower() for w in ws) for tag, ws in raw["pos"].items()},
         numbers={k: int(v) for k, v in raw["numbers"].items()},
@@ -263,6 +278,28 @@ def _build(
         platform_words=words("platform_words"),
         platform_synsets=tuple(_strings(raw["platform_synsets"]["synsets"])),
     )
+
+
+#: sections whose strings are no words a user types (synset names, homophones' misheard forms)
+_NOT_WORDS = frozenset({"homophones", "shorthand", "digit_words"})
+
+
+def _all_words(raw: Any, tok: Tokenize, top: bool = True) -> Iterable[str]:
+    """The words of every string in ``raw`` and of the keys below its sections ("how many"),
+    comments, section names, tags ("DET") and synset names left out."""
+    if isinstance(raw, str):
+        if "." not in raw:
+            yield from tok(raw)
+    elif isinstance(raw, list):
+        for item in raw:
+            yield from _all_words(item, tok, False)
+    elif isinstance(raw, dict):
+        for k, v in raw.items():
+            if k.startswith("_") or k in _NOT_WORDS:
+                continue
+            if not top and not k.isupper() and "_" not in k:
+                yield from _all_words(k, tok, False)
+            yield from _all_words(v, tok, False)
 
 
 def _strings(items: Any) -> list[str]:

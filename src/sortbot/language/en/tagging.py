@@ -209,12 +209,17 @@ def _named_here(
 
 
 def _scene_nouns(infos: list[Info], names: frozenset[str]) -> list[Info]:
-    """A plural whose irregular base names nothing here and whose regular one is a thing the
-    scene has is that thing: "syringes" beside a syringe are syringes, not syrinxes (WordNet
+    """A colour word that is the name of things the scene has can name them; a plural whose
+    irregular base names nothing here and whose regular one is a thing the scene has is that
+    thing: "syringes" beside a syringe are syringes, not syrinxes (WordNet
     lists syrinx -> syringes); "axes" beside an axe, "bases" beside a base."""
     out = list(infos)
     for i, info in enumerate(infos):
         if info.lemmas.get("n") in names:
+            if info.kinds & {"colors"} and "names" not in info.kinds:
+                # "the white cream" on a pharmacy counter: a colour word the scene names
+                # things by is a name too, and where it stands decides which (_names_thing)
+                out[i] = replace(info, kinds=info.kinds | {"names"})
             continue
         named = next((b for b in info.other_nouns if b in names), None)
         if named is not None:
