@@ -589,6 +589,21 @@ def test_containers_at_the_ends_of_their_sizes_are_what_they_are(
     assert wrong == [] and len(seen) == len(truth)
 
 
+@pytest.mark.parametrize("noise", [1, 2, 7014])
+def test_a_container_at_its_smallest_size_is_seen(noise: int) -> None:
+    """containers_beyond 1002: a 0.22 m tray holding an orange was missed: its lowest band's
+    0.27 m model, the scaled ICP started at the model's own size, stopped at 0.256 and
+    explained a fifth of the tray loosely; started at the tray's measured size it fits."""
+    pytest.importorskip("pybullet")
+    objs = (
+        SceneObject(1, "tray", "gray", "box", 0.413, 0.38, 0.645, 0.22),
+        SceneObject(2, "orange", "orange", "sphere", 0.358, 0.368, 0.671, 0.08),
+    )
+    _, seen = _settled_and_seen(objs, noise)
+    trays = [o for o in seen if o.name == "tray"]
+    assert len(trays) == 1 and abs(trays[0].size - 0.22) < 0.022
+
+
 def _settled_and_seen(
     objs: tuple[SceneObject, ...], noise: int
 ) -> tuple[tuple[SceneObject, ...], tuple[SceneObject, ...]]:

@@ -405,16 +405,18 @@ def _icp(
     t: npt.NDArray[np.float64],
     max_distance: float,
     iterations: int,
-    max_scale: float,
+    scales: npt.NDArray[np.float64],
     floor: npt.NDArray[np.float64],
 ) -> tuple[float, float, float]:
-    """ICP (scaled when ``max_scale`` > 0) from rot, t (updated in place): (scale, fitness,
-    rmse in scene units). ``floor`` (nx, ny, nz, d; all 0: none) is a plane the posed model
-    may not sink under (its 2nd percentile point is lifted to ``SINK`` under it)."""
+    """ICP from rot, t (updated in place) and the scale ``scales[0]``, scaled when
+    ``scales[1]`` (the most the scale may differ from 1) > 0: (scale, fitness, rmse in scene
+    units). ``floor`` (nx, ny, nz, d; all 0: none) is a plane the posed model may not sink
+    under (its 2nd percentile point is lifted to ``SINK`` under it)."""
     n = scene.shape[0]
     j = np.empty(n, dtype=np.int64)
     d2 = np.empty(n)
-    s = 1.0
+    s = scales[0]
+    max_scale = scales[1]
     up = floor[:3]
     below = np.empty(m.shape[0])
     for _ in range(iterations):
@@ -461,6 +463,7 @@ def scaled_icp(
     grid: Grid | None = None,
     max_scale: float = 0.2,
     floor: Plane | None = None,
+    scale: float = 1.0,
 ) -> tuple[Pose, float, float, float]:
     """ICP that also fits the model's scale about its origin (instances differ in size), each
     scene point matched to the nearest model point within ``max_distance``: returns the pose,
@@ -468,7 +471,9 @@ def scaled_icp(
     ``max_distance`` of the posed model (fitness) and their RMS distance. ``grid`` is the
     model's :func:`model_grid` (callers reuse it). ``floor``: the table, which the posed
     model may not sink into (the camera sees nothing of an object under the band above the
-    table: without it a smaller model sunk into the table fits the part in view as well)."""
+    table: without it a smaller model sunk into the table fits the part in view as well).
+    ``scale``: the scale it starts from (clamped to 1 +- ``max_scale``; the instance's
+    measured size over the model's, when known: from 1 few steps may stop short of it)."""
     m = as_points(model_cloud, "model cloud")
     s_pts = as_points(scene_cloud, "scene cloud")
     if len(m) < 3 or len(s_pts) < 3:
@@ -486,7 +491,7 @@ def scaled_icp(
         t,
         float(max_distance),
         int(iterations),
-        float(max_scale),
+        np.array([min(max(scale, 1.0 - max_scale), 1.0 + max_scale), max_scale], dtype=np.float64),
         np.zeros(4) if floor is None else np.array([*floor.normal, floor.d], dtype=np.float64),
     )
     return Pose(rot, t), float(scale), float(fitness), float(rmse)

@@ -94,7 +94,7 @@ def recognise(
     for c in _first_posed(_shortlist(ranked, ctx, cut), partial, cfg.features.large)[
         : cfg.candidates
     ]:
-        posing = Posing(ci, c.model, c.distance, c.extent, sub, ctx, _band(c.model) if cut else 0.2)
+        posing = _posing(ci, c.model, c.distance, c.extent, sub, ctx, cut, partial())
         h = _hypothesis(posing, feats, partial=partial, seeds=seeds)
         if (
             h is not None
@@ -125,7 +125,7 @@ def recognise(
     h, ext = best.hypothesis, best.extent
     refine = h.model.shape != "sphere" and h.model.size < cfg.features.large
     if refine and not h.from_descriptors:  # the chosen one: its descriptor pose (eqs. 9-10)
-        posing = Posing(ci, h.model, h.distance, ext, sub, ctx, _band(h.model) if cut else 0.2)
+        posing = _posing(ci, h.model, h.distance, ext, sub, ctx, cut, partial())
         better = from_descriptors(posing)
         if (
             better is not None
@@ -310,6 +310,10 @@ class Posing:
     #: border cuts, only within the model's size band (the part in view does not pin the
     #: size: the scaled ICP shrank a banana whose end was in view to fit it)
     max_scale: float = 0.2
+    #: The scale the scaled ICP starts from (``_posing``): of a container seen whole its
+    #: measured size over the model's (from 1 its ten steps stopped short of a 0.22 m tray's
+    #: 0.83: the 0.27 m model came out 0.256 and fitted a fifth of the tray loosely); else 1.
+    scale: float = 1.0
 
     def best(self, poses: Sequence[Pose]) -> Trial:
         """Of start poses, the one that explains most of the cluster's points, then fits
@@ -330,10 +334,32 @@ class Posing:
             m.grid,
             max_scale=self.max_scale,
             floor=ctx.plane,
+            scale=self.scale,
         )
         return Hypothesis(
             (self.cluster,), m, pose, self.distance, fit, rmse, scale, from_descriptors
         )
+
+
+def _posing(
+    ci: int,
+    m: ObjectModel,
+    distance: float,
+    ext: Extent,
+    sub: Points,
+    ctx: Context,
+    cut: bool,
+    partial: bool,
+) -> Posing:
+    """``m`` posed on cluster ``ci``: of one the border ``cut``s scaled within its band only;
+    a container's (a model as large as ``features.large``) on one seen whole (not
+    ``partial``) from its measured size: a scale 15 % off moves its walls 2-3 cm, beyond
+    what the ICP's correspondences reach (``pose_threshold``), where a loose object's few
+    millimetres are within it (and its measured size is less sure: the tip of a carrot
+    lying flat is under the table's band)."""
+    whole_container = not partial and m.size >= ctx.config.features.large
+    scale = calibrated(ext, m)[0] / m.size if whole_container else 1.0
+    return Posing(ci, m, distance, ext, sub, ctx, _band(m) if cut else 0.2, scale)
 
 
 def _band(m: ObjectModel) -> float:
