@@ -9,6 +9,7 @@ from dataclasses import dataclass, replace
 from sortbot.dialogue.counted import CountedKinds
 from sortbot.dialogue.discourse import (
     PUNCTUATION,
+    SENTENCE_BREAK,
     Markers,
     command_pieces,
     exclusion_markers,
@@ -666,7 +667,7 @@ class Commands(CountedKinds):
         such), not folded into the first sentence and lost."""
         if not m.spaced or not m.also_after:
             return text
-        for cut in _SENTENCE_BREAK.finditer(text):
+        for cut in SENTENCE_BREAK.finditer(text):
             head, rest = text[: cut.start()], text[cut.end() :].strip()
             said = rest.rstrip(" .!")
             ends = [e for _, e in m.find(said, m.also_after)]
@@ -933,7 +934,3 @@ def _gaps(spans: list[tuple[int, int]], end: int) -> list[tuple[int, int]]:
         at = e
     out.append((at, end))
     return out
-
-
-#: Where a sentence ends and another starts (a trailing pause is no end).
-_SENTENCE_BREAK = re.compile(r"(?<!\.)[.!](?!\.)\s+")

@@ -498,9 +498,14 @@ def after_tagged_remark(text: str, m: Markers) -> tuple[str, str] | None:
 
 #: Where a sentence ends (a trailing pause is no end).
 _SENTENCE = re.compile(r"(?<!\.)[.!?](?!\.)\s+")
+#: Where a statement ends and another starts, not at a question mark (a trailing pause is no
+#: end): "Put the jam on the tray. The honey too."
+SENTENCE_BREAK = re.compile(r"(?<!\.)[.!](?!\.)\s+")
+#: A dash that sets a part of the utterance off ("— the blue tray", " -- ").
+DASH = re.compile(r"\s*[\u2014\u2013]\s*|\s+--?\s+")
 #: Where a tagged remark may end: a sentence's end or a dash ("oh, it's blue, is it — the
 #: blue tray, then").
-_TAG_END = re.compile(r"(?<!\.)[.!?](?!\.)\s+|\s*[\u2014\u2013]\s*|\s+--?\s+")
+_TAG_END = re.compile(rf"{_SENTENCE.pattern}|{DASH.pattern}")
 
 
 @dataclass(frozen=True)

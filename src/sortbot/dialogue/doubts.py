@@ -15,11 +15,9 @@ import re
 from itertools import pairwise
 
 from sortbot.dialogue.core import SessionCore
-from sortbot.dialogue.discourse import Markers
+from sortbot.dialogue.discourse import DASH, Markers
 from sortbot.dialogue.rules import has_content
 
-#: A dash that sets an interruption off.
-_DASH = re.compile(r"\s*[\u2014\u2013]\s*|\s+--?\s+")
 #: Where a clause of the interruption ends.
 _CLAUSE = re.compile(r"[,.;!?]+")
 #: "it's green", "they are the blue ones": what the user says the thing is.
@@ -36,7 +34,7 @@ class Doubts(SessionCore):
         or is it blue? No, no, it's green — …" -> "the canister — sorry, green — …")."""
         if not m.spaced or not m.repair_said:
             return text
-        dashes = list(_DASH.finditer(text))
+        dashes = list(DASH.finditer(text))
         for first, second in pairwise(dashes):
             if not text[: first.start()].strip():
                 continue

@@ -11,6 +11,7 @@ from dataclasses import replace
 from sortbot.dialogue.asides import Asides
 from sortbot.dialogue.discourse import (
     PUNCTUATION,
+    SENTENCE_BREAK,
     Exclusion,
     Markers,
     after_tagged_remark,
@@ -240,7 +241,7 @@ class Reading(Asides, Remainder):
         m = markers(self.language.code)
         if not m.spaced or not m.repair:
             return text
-        ends = [e.end() for e in _SENTENCE_BREAK.finditer(text)]
+        ends = [e.end() for e in SENTENCE_BREAK.finditer(text)]
         for cut in ends:
             head, rest = text[:cut], text[cut:].strip()
             if not rest or not m.opens_with(rest, m.repair):
@@ -639,8 +640,6 @@ _ECHO_END = re.compile(r"[.!;,]\s*")
 #: The first pause of an utterance (a dash, a comma, a colon, a sentence's end).
 _FIRST_PAUSE = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,:;.!])\s*")
 _SENTENCE_END = re.compile(r"[.!?;。！？；](?!\.)\s*")
-#: Where a sentence ends (not a trailing pause "...")
-_SENTENCE_BREAK = re.compile(r"(?<!\.)[.!](?!\.)\s+")
 _CLAUSE_BREAK = re.compile(r"[,，;；。.!！?？]")
 #: Where a condition's phrase ends: a clause break or "then" (如果没有梨，就…)
 _CONDITION_END = re.compile(r"[,，;；。.!！]|\bthen\b")
