@@ -146,3 +146,19 @@ def test_the_rest_after_a_move_zh(session_zh: SessionFactory) -> None:
 def test_another_basket_is_no_rest_of_objects_zh(session_zh: SessionFactory) -> None:
     (reply,) = talk(session_zh, "把大苹果放到其他篮子")
     assert {o for i in reply.intentions for o in i.objects} <= {1}, reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "put the big apple in the right basket, the rest can stay",
+        "Put the big apple in the right basket. The others can stay where they are.",
+        "put the big apple in the right basket, leave the rest",
+    ],
+)
+def test_the_rest_staying_after_a_command_changes_nothing(
+    session_en: SessionFactory, say: str
+) -> None:
+    (reply,) = talk(session_en, say)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({1}, {RIGHT}), reply.text

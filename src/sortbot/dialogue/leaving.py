@@ -32,6 +32,8 @@ class Leaving(SessionCore):
             head, rest = text[: cut.start()].strip(), text[cut.end() :].strip()
             if _BREAK.search(rest) or not self._is_command(head, whole=True):
                 continue
+            if self._rest_stays(rest.rstrip(" .!"), m):
+                return head  # "…, the rest can stay": what the command leaves out already
             left = self._left_where_it_is(rest.rstrip(" .!"), m)
             if left is None:
                 continue
@@ -42,6 +44,17 @@ class Leaving(SessionCore):
             said = rest.rstrip(" .!") if thing is None else f"{m.leave_said} {thing}"
             return f"{head.rstrip(' .!?')}, {said[:1].lower()}{said[1:]}"
         return text
+
+    def _rest_stays(self, said: str, m: Markers) -> bool:
+        """The sentence leaves what is left where it is ("the rest can stay", "leave the
+        others"): the thing it leaves is said as what is left and as nothing else."""
+        thing = _stays(said, m)
+        if thing is None and m.opens_with(said, m.leave_first):
+            thing = said
+        if thing is None or not m.rest_said(thing):
+            return False
+        p = self._lp(thing)
+        return p.obj.empty and p.interrogative is None
 
     def _left_where_it_is(self, said: str, m: Markers) -> Mention | None:
         """The thing a sentence leaves where it is ("leave the black ones", "the black ones
