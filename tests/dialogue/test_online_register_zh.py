@@ -6,7 +6,8 @@ the standard words they stand for (zh.json ``online``), never dropped and never 
   the red dropper);
 - 木有 没有, 肿么 怎么, 酱紫 这样 ("then"), 东东 东西, 好滴 好的: an echo of the robot's "there
   is none" and a substitute (木有紫的？那就绿滴吧) take the substitute;
-- an exclusion said with 滴 (除了红滴 其他橡皮) leaves out what it names.
+- an exclusion said with 滴 (除了红滴 其他橡皮) leaves out what it names;
+- laughter and praise (hhh, 哈哈哈, nb, yyds) are fillers, never said back.
 """
 
 from __future__ import annotations
@@ -101,3 +102,13 @@ def test_haodi_confirms(session_zh: SessionFactory, desk: SemanticMap) -> None:
 def test_dongdong_asks_what(session_zh: SessionFactory, desk: SemanticMap) -> None:
     (reply,) = talk(session_zh, "托盘里有啥东东", scene=desk)
     assert reply.act == "inform" and reply.answer == {"objects": [11]}, reply.text
+
+
+@pytest.mark.parametrize("answer", ["hhh 好滴", "哈哈哈 好的", "嘻嘻 是滴 么么哒", "好 yyds"])
+def test_laughter_and_praise_are_fillers(
+    session_zh: SessionFactory, desk: SemanticMap, answer: str
+) -> None:
+    """hhh / 哈哈哈 said with a yes: the yes confirms, the laughter is no word to say back."""
+    asked, done = talk(session_zh, "那个蓝橡皮放托盘", answer, scene=desk)
+    assert asked.act == "confirm", asked.text
+    assert done.act == "execute", done.text
