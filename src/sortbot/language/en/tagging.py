@@ -212,7 +212,8 @@ def _scene_nouns(infos: list[Info], names: frozenset[str]) -> list[Info]:
     """A colour word that is the name of things the scene has can name them; a plural whose
     irregular base names nothing here and whose regular one is a thing the scene has is that
     thing: "syringes" beside a syringe are syringes, not syrinxes (WordNet
-    lists syrinx -> syringes); "axes" beside an axe, "bases" beside a base."""
+    lists syrinx -> syringes); "axes" beside an axe, "bases" beside a base. A word WordNet has
+    only as a verb is, where the scene has a thing of that name, that thing ("the swaddle")."""
     out = list(infos)
     for i, info in enumerate(infos):
         if info.lemmas.get("n") in names:
@@ -220,6 +221,13 @@ def _scene_nouns(infos: list[Info], names: frozenset[str]) -> list[Info]:
                 # "the white cream" on a pharmacy counter: a colour word the scene names
                 # things by is a name too, and where it stands decides which (_names_thing)
                 out[i] = replace(info, kinds=info.kinds | {"names"})
+            continue
+        verb = info.lemmas.get("v")
+        if "n" not in info.lemmas and verb in names and not info.closed:
+            # a thing's name WordNet knows only as a verb ("swaddle", "swaddles"): the scene has
+            # one, so here it is that thing's noun
+            noun = {**info.lemmas, "n": verb}
+            out[i] = replace(info, lemmas=noun, kinds=info.kinds | {"names"})
             continue
         named = next((b for b in info.other_nouns if b in names), None)
         if named is not None:
