@@ -105,6 +105,9 @@ def test_a_statement_about_the_scene_is_no_remark(
          ({4}, {BOX})),
         ("Can you see the second tin from the left? I'd like that one in the basket.",
          ({4}, {BASKET})),
+        # an "okay" opening the request agrees with what the robot will answer: still a request
+        ("How many tins are on the shelf? Okay, all of them into the box.", ({3, 4, 5}, {BOX})),
+        ("Which jar is the blue one? OK, move it to the basket.", ({1}, {BASKET})),
     ],
 )  # fmt: skip
 def test_a_question_then_a_request_pointing_back_is_the_request(

@@ -185,8 +185,8 @@ class Asides(SessionCore):
             return text  # ("Is there a …?" has no question word: the mark says it)
         if not then.sort_cue or then.interrogative is not None or then.obj.named:
             return text
-        if then.affirm is not None:
-            return text  # "Where is the honey? I can't find it": no request
+        if then.affirm is False:
+            return text  # "Where is the honey? I can't find it": no request ("Okay, move them" is)
         words = head.split() if m.spaced else list(head)
         for k in range(1, len(words)):
             phrase = (" " if m.spaced else "").join(words[k:])
