@@ -215,7 +215,32 @@ def _repairs(
         if not _opens_phrase(ws, end) or (end < len(ws) and norms[end] == "than"):
             continue  # "the red ones rather than the green": a preference, no repair
         found.append((start, end))
-    return tuple(found)
+    return tuple(sorted(found + _closing_repairs(ws, norms, words, found)))
+
+
+def _closing_repairs(
+    ws: tuple[Word, ...], norms: tuple[str, ...], words: EnglishWords, found: list[tuple[int, int]]
+) -> list[tuple[int, int]]:
+    """A phrase said on its own after a pause and closed by a marker that it replaces what was
+    said ("Put the drumstick in the tray. The bowl instead."): the pause before it is the
+    repair ("instead of the tray" is no such close)."""
+    out: list[tuple[int, int]] = []
+    for m in words.repair_closing.find(norms):
+        if m.end < len(ws) and not ws[m.end].punct:
+            continue
+        p = m.start - 1
+        while p >= 0 and not ws[p].punct and ws[p].pos not in ("VERB", "CONJ"):
+            p -= 1
+        if p < 1 or not ws[p].punct or p + 1 == m.start or not _opens_phrase(ws, p + 1):
+            continue
+        if any(p <= s < m.start for s, _ in found):
+            continue  # "hang on, the bowl instead": the marker before it repairs already
+        k = p
+        while k >= 0 and (ws[k].punct or ws[k].qualifier):
+            k -= 1
+        if k >= 0 and _phrase_word(ws[k]):
+            out.append((p, p + 1))
+    return out
 
 
 def _chains(ws: tuple[Word, ...], terms: list[tuple[int, int]]) -> list[tuple[int, int]]:

@@ -128,6 +128,7 @@ class EnglishWords:
     any_choice: PhraseSet[bool]
     repair: PhraseSet[bool]  # self-repair markers between two phrases ("sorry", "i mean")
     repair_after_pause: PhraseSet[bool]  # the same, only after a pause ("no", "wait")
+    repair_closing: PhraseSet[bool]  # closing a phrase said after a pause ("the bowl instead")
     proposals: PhraseSet[bool]  # "how about", "go with": the phrase after is a plain answer
     directional: PhraseSet[str]
     source: PhraseSet[str]
@@ -249,6 +250,7 @@ def _build(
         any_choice=phrases(_strings(raw["any_choice"])),
         repair=phrases(_strings(raw["self_repair"]["anywhere"])),
         repair_after_pause=phrases(_strings(raw["self_repair"]["after_pause"])),
+        repair_closing=phrases(_strings(raw["self_repair"]["closing"])),
         proposals=phrases(_strings(raw["proposal_phrases"])),
         directional=PhraseSet.of({tok(p): p for p in _strings(raw["directional_prepositions"])}),
         source=PhraseSet.of({tok(p): p for p in _strings(raw["source_prepositions"])}),
