@@ -17,7 +17,7 @@ from sortbot.language.text import is_han
 from sortbot.reasoning.belief import TIE, Belief, Thing, tied_first
 from sortbot.reasoning.desire import Attr, Change, Desire, ObjectSpec
 from sortbot.reasoning.interaction import Assessment, robot_chose_objects, without_location
-from sortbot.reasoning.matching import excluding, landmark_things, sum_expobj
+from sortbot.reasoning.matching import excluding, landmark_things, object_pool, sum_expobj
 
 #: Replies that name the containers in view (with none in view they say so instead).
 _ABOUT_CONTAINERS = frozenset(
@@ -492,8 +492,13 @@ class Renderer:
         for ex in (d.exclude, *d.exclude.besides):
             named = ex if ex.name else replace(ex, name=d.obj.name, names=d.obj.names)
             # a place leaves out the one it picks ("except the leftmost one"), a description all
-            one = named.location or len(sum_expobj(belief.on_platform(), named, belief.things)) == 1
-            parts.append(self.spec_phrase(named, 1 if one else None, definite=True))
+            pool = object_pool(belief, named)  # (the container it is in, when said)
+            one = named.location or len(sum_expobj(pool, named, belief.things)) == 1
+            part = self.spec_phrase(named, 1 if one else None, definite=True)
+            if ex.within is not None:  # "not the one in the tray": said with where it is
+                where = self.spec_phrase(ex.within, 1, definite=True)
+                part = self.book.say("from_container", objects=part, container=where)
+            parts.append(part)
         left_out = self.w.join(parts, self.book.say("list_last"))
         return self.book.say("except", objects=phrase, excluded=left_out)
 

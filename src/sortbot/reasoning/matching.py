@@ -286,6 +286,10 @@ def excluding(
         # neither big nor small ("the sack that isn't heavy" is that sack)
         sized = tuple(t for t in things if fits(t, base)) or _big_among_kinds(things, base)
         described = tuple(t for t in described if t in sized)
+    if spec.within is not None:
+        # "the bracket, not the one in the tray": only what lies in that container is left out
+        holders = _holders(tuple(t for t in scene or () if t.container), spec.within)
+        described = tuple(t for t in described if t.inside is not None and t.inside in holders)
     if spec.location is not None:
         left_out = {t.id for t in pick(described, spec, 1)}
         if not left_out:
@@ -300,16 +304,20 @@ def object_pool(belief: Belief, spec: ObjectSpec) -> tuple[Thing, ...]:
     spec says they are in ("the kiwi in the bowl"; none when no such container is here)."""
     if spec.within is None:
         return belief.on_platform()
-    where = spec.within
+    ids = _holders(belief.containers, spec.within)
+    return tuple(t for t in belief.items if t.inside in ids)
+
+
+def _holders(containers: tuple[Thing, ...], where: ObjectSpec) -> frozenset[int]:
+    """The ids of the containers ``where`` describes ("the tray", "the left bin")."""
     named = ObjectSpec(
         name=where.name, names=where.names, color=where.color, size=where.size,
         unknown_name=where.unknown_name,
     )  # fmt: skip
-    holders = sum_expobj(belief.containers, named)
+    holders = sum_expobj(containers, named)
     if where.location is not None and len(holders) > 1:
         holders = pick(holders, where, 1)
-    ids = {c.id for c in holders}
-    return tuple(t for t in belief.items if t.inside in ids)
+    return frozenset(c.id for c in holders)
 
 
 def match_objects(

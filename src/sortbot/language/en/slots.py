@@ -102,6 +102,13 @@ def assign(
     chunks, resolved = _contents(chunks, resolved, ws)
     chunks, resolved = _conjoined(chunks, resolved, ws)
     keep = _not_negated(chunks, ws, cues.negations, words)
+    # "the small bracket, not the one (sitting) in the tray, …": the container said with the
+    # rejected phrase is where the rejected one is, not where the kept one is taken from
+    held = _held_by_rejected(chunks, resolved, keep, ws)
+    keep -= set(held.values())
+    held_in = {
+        id(chunks[k]): _mention(chunks[j], resolved[j].res, resolved[j][2]) for k, j in held.items()
+    }
     # "not the green one, the big one": a rejected attribute (no noun) is withdrawn; said
     # alone ("not the red ones", "don't take the big one") a rejected thing is what the
     # answer leaves out, never what it asks for; said after the thing it contrasts with
@@ -210,7 +217,7 @@ def assign(
         any_choice=cues.any_choice,
         correction=correction,
         unknown=(),
-        exclude=_mention(*rejected[0], None) if len(rejected) == 1 else withdrawn,
+        exclude=_rejected(rejected, held_in) if len(rejected) == 1 else withdrawn,
         plural=_number(obj_chunk),
         indefinite=_indefinite(obj_chunk, qty),
     )
@@ -1248,6 +1255,38 @@ def _not_negated(
                 negated.update(j for j, d in enumerate(chunks) if n < d.start < end)
                 break
     return {k for k in range(len(chunks)) if k not in negated}
+
+
+def _held_by_rejected(
+    chunks: list[Chunk], resolved: list[Resolved], keep: set[int], ws: tuple[Word, ...]
+) -> dict[int, int]:
+    """Each rejected phrase followed, in the same stretch of speech, by a container it is in
+    ("not the one sitting in the tray, …"), with a destination said after that container:
+    the rejected chunk's index -> the container's."""
+    out: dict[int, int] = {}
+    for k in range(len(chunks) - 1):
+        j = k + 1
+        if k in keep or j not in keep or resolved[j].role != "container":
+            continue
+        c, d = chunks[k], chunks[j]
+        if d.prep not in ("in", "inside", "on") or any(
+            ws[i].punct or ws[i].pos == "CONJ" for i in range(c.end + 1, d.start)
+        ):
+            continue
+        later = [i for i in range(j + 1, len(chunks)) if resolved[i].role == "container"]
+        if resolved[k].role in ("thing", "pronoun", "unknown", "none") and later:
+            out[k] = j
+    return out
+
+
+def _rejected(
+    rejected: list[tuple[Chunk, Resolution | None]], held_in: dict[int, Mention]
+) -> Mention:
+    """What the one rejected phrase leaves out, with the container it was said to be in."""
+    c, res = rejected[0]
+    found = _mention(c, res, None)
+    within = held_in.get(id(c))
+    return found if within is None else replace(found, within=within)
 
 
 def _contrasted(chunks: list[Chunk], resolved: list[Resolved], keep: set[int], k: int) -> bool:
