@@ -21,6 +21,7 @@ from sortbot.dialogue.errors import DialogueError
 _KEYS = (
     "leave_first",
     "stays",
+    "in_place",
     "leave_said",
     "undo",
     "what_did_you_do",
@@ -162,6 +163,9 @@ class Markers:
     #: ones can stay where they are"); read as ``leave_said`` and the thing
     stays: tuple[str, ...] = ()
     leave_said: str = ""
+    #: ending what a ``leave_first`` word leaves, where it leaves it ("leave the big one where
+    #: it is", "… alone"): no more of the thing
+    in_place: tuple[str, ...] = ()
     #: a landmark said as a pointer ("next to it", "beside that one") and the pointers it
     #: ends with ("it", "that one"): in "A and B next to it", the pointer is A
     pointed_landmark: tuple[str, ...] = ()
@@ -395,6 +399,7 @@ def markers(lang: str) -> Markers:
         then_not=lists["then_not"],
         leave_first=lists["leave_first"],
         stays=lists["stays"],
+        in_place=lists["in_place"],
         leave_said=str((entry.get("leave_said") or [""])[0]),
         pointed_landmark=lists["pointed_landmark"],
         pointers=lists["pointers"],
@@ -569,8 +574,14 @@ def split_exclusion(
     if not m.spaced and text[start:end] in m.frame_close:
         return _left_out_before(text, start, end, m, verbs)
     if m.spaced:
-        if not (plural or m.says(text[:start], m.all_words) or m.rest_said(text[:start])):
-            return None  # ("the rest, leave the big one" is as good as "all")
+        leaving = (
+            text[start:end].strip(" ,").lower().endswith(m.leave_first) if m.leave_first else False
+        )
+        said_all = m.says(text[:start], m.all_words) or m.rest_said(text[:start])
+        if not (plural or leaving or said_all):
+            # ("the rest, leave the big one" is as good as "all"; "the small caster goes in the
+            # tray, leave the big one": what is left where it is is left out of one thing too)
+            return None
         tail = text[end:]
         cut = _phrase_end(tail)
         return Exclusion(

@@ -41,7 +41,8 @@ class Leaving(SessionCore):
             if restated is not None and _same_thing(self._lp(restated.excluded).obj, left):
                 return head  # "… except the black ones …. The black ones can stay."
             thing = _stays(rest.rstrip(" .!"), m)
-            said = rest.rstrip(" .!") if thing is None else f"{m.leave_said} {thing}"
+            said = rest.rstrip(" .!")
+            said = _without_in_place(said, m) if thing is None else f"{m.leave_said} {thing}"
             return f"{head.rstrip(' .!?')}, {said[:1].lower()}{said[1:]}"
         return text
 
@@ -63,7 +64,7 @@ class Leaving(SessionCore):
         if thing is None:
             if not m.opens_with(said, m.leave_first):
                 return None
-            thing = said
+            thing = _without_in_place(said, m)
         p = self._lp(thing)
         if p.obj.empty or p.interrogative is not None or (not p.dest.empty and p.dest != p.obj):
             return None  # ("leave it in the box": where it goes)
@@ -71,6 +72,16 @@ class Leaving(SessionCore):
         if not (o.name or o.names or o.color or o.size or o.location or o.row):
             return None  # ("… so it stays dry": no thing told apart)
         return o
+
+
+def _without_in_place(said: str, m: Markers) -> str:
+    """ "leave the big one where it is" -> "leave the big one": where it is left says nothing
+    more of the thing."""
+    low = said.lower()
+    for tail in m.in_place:  # (the longest first)
+        if low.endswith(" " + tail) and len(low) > len(tail) + 1:
+            return said[: len(said) - len(tail)].rstrip(" ,")
+    return said
 
 
 def _stays(said: str, m: Markers) -> str | None:
