@@ -612,9 +612,19 @@ class Commands(CountedKinds):
             # gives each its own (one), so they are two tasks
             own = own or (bool(m.one_each) and bool(m.find(gapped, m.together_after)))
             one = not piece or self._both_named(piece, left, gapped)
-            if not (a.obj.name or a.obj.names) or (not own and one):
+            # ("the yellow one and the red one, both into the blue one": told apart by colour
+            # or place, with no name, they are still two things)
+            told = a.obj.name or a.obj.names or a.obj.color or a.obj.size or a.obj.place_key
+            if not told or (not own and one):
                 return False
-        return a.dest.empty and not a.obj.empty and a.interrogative is None
+        # (a bare phrase, "the yellow one", could answer either slot: said with no verb before
+        # a command while nothing is asked, it is one of the things)
+        bare = (
+            a.dest == a.obj
+            and self._sort_verb(left, m) is None
+            and not isinstance(self.state, Discussing)
+        )
+        return (a.dest.empty or bare) and not a.obj.empty and a.interrogative is None
 
     def _counted(self, text: str) -> bool:
         """``text`` says a number of things with a numeral (两只鸭子, "two pears"; not the

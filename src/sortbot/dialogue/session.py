@@ -128,7 +128,13 @@ class Session(Confirmation, Again, Commands, Leaving, Doubts):
         parse = self._parse(text, m)
         parse = self._opposite(parse, text, m) or self._other(parse, text, m)
         parse = self._parts_counted(parse)
-        if self.plan.queue and parse.dest.empty and not parse.obj.empty:
+        # ("the yellow one and …" said while nothing is asked: a thing, not an answer)
+        bare = (
+            parse.dest == parse.obj
+            and not parse.sort_cue
+            and not isinstance(self.state, Discussing)
+        )
+        if self.plan.queue and (parse.dest.empty or bare) and not parse.obj.empty:
             # "A and B into X", "A, B and C into X": where the next part that says it goes
             for piece in self.plan.queue:
                 later = self._lp(piece, self.vocab)
