@@ -396,8 +396,9 @@ class EnglishLanguage:
                     entry = one(near) or n, 2, near
             _remember(self._spelling, n, entry)
         fixed, level, near = entry
-        if level and names and self._word_info(n).lemmas.get("n") in names:
-            return t  # "pompoms" beside the scene's "pompom": a plural is no slip
+        info = self._word_info(n) if level and names else None
+        if info is not None and (info.lemmas.get("n") in names or set(info.other_nouns) & names):
+            return t  # "pompoms" beside the scene's "pompom", "onesies": a plural is no slip
         if level == 2 and fixed == n and near:
             # "evry": "every", not "very"; "wite" beside white things: "white", not "with"
             fixed = nearest(n, near, names | colors) or n

@@ -112,6 +112,8 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
     if noun and noun != norm:
         kinds |= {c.kind for c in lexicon.lookup(noun, "en") if c.kind in ("names", "categories")}
         others = tuple(b for b in wn.regular_bases(norm, "n") if b not in (noun, norm))
+        if norm.endswith("ies") and noun == norm[:-3] + "y" and norm[:-1] not in others:
+            others += (norm[:-1],)  # "onesies" of a "onesie" WordNet lacks: the scene decides
     return Info(frozenset(closed), lemmas, frozenset(kinds), number, others)
 
 
