@@ -119,6 +119,7 @@ def assign(
         for k, (c, r) in enumerate(zip(chunks, resolved, strict=True))
         if k not in keep
         and not _bare_pronoun(c)
+        and not _pointer_replaced(chunks, keep, ws, k)
         and (c.head is None or alone or _contrasted(chunks, resolved, keep, k))
         and (not c.prep_kinds or (alone and r.role == "container"))
         and (c.head is None or r.role in ("thing", "container"))
@@ -1257,6 +1258,22 @@ def _not_negated(
     return {k for k in range(len(chunks)) if k not in negated}
 
 
+_DEMONSTRATIVES = frozenset({"that", "this", "those", "these"})
+
+
+def _pointer_replaced(chunks: list[Chunk], keep: set[int], ws: tuple[Word, ...], k: int) -> bool:
+    """The rejected chunk ``k`` only points back ("the big diaper, no, not that one, the small
+    one"): with a phrase said before it and one after it, it withdraws the one before, which
+    the one after replaces; it leaves nothing else out."""
+    c = chunks[k]
+    said = (c.color, c.size, c.location, c.rank, c.row)
+    if any(v is not None for v in said) or ws[c.start].norm not in _DEMONSTRATIVES:
+        return False
+    if any(ws[i].pos == "NOUN" for i in range(c.start, c.end)):
+        return False  # ("not that basket": a noun of its own; "one" takes one said before)
+    return any(j in keep for j in range(k)) and any(j in keep for j in range(k + 1, len(chunks)))
+
+
 def _held_by_rejected(
     chunks: list[Chunk], resolved: list[Resolved], keep: set[int], ws: tuple[Word, ...]
 ) -> dict[int, int]:
@@ -1270,7 +1287,7 @@ def _held_by_rejected(
             continue
         c, d = chunks[k], chunks[j]
         if d.prep not in ("in", "inside", "on") or any(
-            ws[i].punct or ws[i].pos == "CONJ" for i in range(c.end + 1, d.start)
+            ws[i].punct or ws[i].pos == "CONJ" for i in range(c.end, d.start)
         ):
             continue
         later = [i for i in range(j + 1, len(chunks)) if resolved[i].role == "container"]
