@@ -15,6 +15,7 @@ from sortbot.dialogue.discourse import (
     exclusion_markers,
     joined_by_and,
     repair_points,
+    then_markers,
 )
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import fragment, has_content, one_for
@@ -583,7 +584,7 @@ class Commands(CountedKinds):
         """``piece`` follows a "then" marker in ``text`` ("…, and also B", "…, then B")."""
         at = text.find(piece)
         before = text[:at].rstrip(" ,，;；")
-        return at > 0 and any(e == len(before) for _, e in m.find(text, m.then))
+        return at > 0 and any(e == len(before) for _, e in then_markers(text, m))
 
     def _after_and(self, text: str, piece: str, m: Markers) -> bool:
         """``piece`` follows an "and" said after a clause break in ``text`` ("…, and B")."""

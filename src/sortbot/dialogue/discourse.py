@@ -716,8 +716,7 @@ def command_pieces(text: str, m: Markers) -> tuple[Piece, ...]:
     >>> command_pieces("the cup and also the mug into the box", markers("en"))[1]
     Piece(text='the mug into the box', and_joined=True)
     """
-    held = m.find(text, m.then_not)  # ("next to the bowl": no "next")
-    thens = [(s, e) for s, e in m.find(text, m.then) if not any(a <= s < b for a, b in held)]
+    thens = then_markers(text, m)
     cuts = [(s, e, bool(m.find(text[s:e], m.ands))) for s, e in thens]
     cuts += [(s, e, False) for s, e in _breaks(text) if not any(a <= s < b for a, b in thens)]
     cuts.sort()
@@ -731,6 +730,27 @@ def command_pieces(text: str, m: Markers) -> tuple[Piece, ...]:
         joined = joined or with_and
         at = e
     return tuple(out)
+
+
+def then_markers(text: str, m: Markers) -> list[tuple[int, int]]:
+    """Where "then" markers join two parts of ``text``: not inside a word that holds one
+    ("next to the bowl": no "next"), nor closing a phrase ("the orange one then, the fruit")."""
+    held = m.find(text, m.then_not)
+    return [
+        (s, e)
+        for s, e in m.find(text, m.then)
+        if not any(a <= s < b for a, b in held) and not _closes_phrase(text, s, e, m)
+    ]
+
+
+def _closes_phrase(text: str, s: int, e: int, m: Markers) -> bool:
+    """A "then" said at the end of a phrase, with words before it in its clause and a pause
+    or the end right after it ("the orange one then, the fruit", "two then."): "in that case",
+    no second command (", after that, …" opens its clause: it does join two)."""
+    if not m.spaced:
+        return False
+    before = re.split(r"[,;.!?]", text[:s])[-1].strip()
+    return bool(before) and re.match(r"\s*(?:[,;.!?]|$)", text[e:]) is not None
 
 
 def _breaks(text: str) -> list[tuple[int, int]]:
