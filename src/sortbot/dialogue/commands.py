@@ -615,7 +615,9 @@ class Commands(CountedKinds):
             one = not piece or self._both_named(piece, left, gapped)
             # ("the yellow one and the red one, both into the blue one": told apart by colour
             # or place, with no name, they are still two things)
-            told = a.obj.name or a.obj.names or a.obj.color or a.obj.size or a.obj.place_key
+            # (where words are spaced: 把红的和绿的放到… stays one request, said back)
+            attrs = m.spaced and bool(a.obj.color or a.obj.size or a.obj.place_key)
+            told = bool(a.obj.name or a.obj.names) or attrs
             if not told or (not own and one):
                 return False
         # (a bare phrase, "the yellow one", could answer either slot: said with no verb before
