@@ -92,6 +92,26 @@ def line() -> SemanticMap:
     return parse_map(APPLE_LINE)
 
 
+#: A shelf: two black pots, big 1 and small 2, lids red 3 / blue 4, and a brown box (10).
+POT_SHELF = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="pot" color="black" shape="cylinder" x="0.40" y="0.20" z="0.66" size="0.14"/>
+  <object id="2" name="pot" color="black" shape="cylinder" x="0.45" y="-0.05" z="0.62" size="0.06"/>
+  <object id="3" name="lid" color="red" shape="box" x="0.50" y="-0.20" z="0.62" size="0.08"/>
+  <object id="4" name="lid" color="blue" shape="box" x="0.55" y="0.10" z="0.62" size="0.08"/>
+  <object id="10" name="box" color="brown" shape="box" x="0.75" y="0.30" z="0.65" size="0.24"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture
+def shelf() -> SemanticMap:
+    """The shelf of pots and lids (``POT_SHELF``)."""
+    from sortbot.scene import parse_map
+
+    return parse_map(POT_SHELF)
+
+
 #: A desk: pencils red 1 / blue 2, a white eraser 3, a yellow ruler 4, scissors orange 5 /
 #: black 6, white glue 7, a green notebook 8; a blue box 9 (left), a red basket 10 (right),
 #: a grey tray 11 (back).

@@ -6,22 +6,8 @@ from __future__ import annotations
 
 import pytest
 
-from sortbot.scene import SemanticMap, parse_map
+from sortbot.scene import SemanticMap
 from tests.dialogue.conftest import SessionFactory, moves, talk
-
-SHELF = """<?xml version="1.0" encoding="utf-8"?>
-<semantic_map frame="robot">
-  <object id="1" name="pot" color="black" shape="cylinder" x="0.40" y="0.20" z="0.66" size="0.14"/>
-  <object id="2" name="pot" color="black" shape="cylinder" x="0.45" y="-0.05" z="0.62" size="0.06"/>
-  <object id="3" name="lid" color="red" shape="box" x="0.50" y="-0.20" z="0.62" size="0.08"/>
-  <object id="10" name="box" color="brown" shape="box" x="0.75" y="0.30" z="0.65" size="0.24"/>
-</semantic_map>
-"""
-
-
-@pytest.fixture
-def shelf() -> SemanticMap:
-    return parse_map(SHELF)
 
 
 @pytest.mark.parametrize(
