@@ -158,6 +158,22 @@ def test_set_distance_eqs_6_to_8() -> None:
         set_stats(np.zeros((0, DESCRIPTOR_LEN)))
 
 
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_set_stats_are_numpys_mean_and_deviation_to_the_bit(dtype: type) -> None:
+    """eq. 7 in one pass over a set (a kernel): the same numbers as numpy's column means of
+    the set in float64 and of its squared deviations, to the last bit (the model statistics
+    the cache keeps were computed so)."""
+    rng = np.random.default_rng(1)
+    for k in (1, 2, 7, 9, 160, 333):
+        d = (rng.random((k, DESCRIPTOR_LEN)) * (rng.random(DESCRIPTOR_LEN) < 0.3)).astype(dtype)
+        x = d.astype(np.float64)
+        dev = x - x.mean(axis=0)
+        stats = set_stats(d)
+        assert stats.centroid.tobytes() == x.mean(axis=0).tobytes()
+        assert stats.std.tobytes() == np.sqrt((dev * dev).mean(axis=0)).tobytes()
+        assert stats.count == k
+
+
 def test_nearest_descriptors() -> None:
     rng = np.random.default_rng(0)
     model = rng.random((50, DESCRIPTOR_LEN)).astype(np.float32)

@@ -9,7 +9,15 @@ import pytest
 
 from sortbot.perception.cluster import euclidean_clusters, merge_stacked
 from sortbot.perception.errors import PerceptionError
-from sortbot.perception.plane import above_table, fit_plane_lsq, hull_2d, inside_hull, ransac_plane
+from sortbot.perception.plane import (
+    HULL_FILTER_FROM,
+    _monotone_chain,
+    above_table,
+    fit_plane_lsq,
+    hull_2d,
+    inside_hull,
+    ransac_plane,
+)
 from sortbot.perception.preprocess import (
     pass_through,
     radius_outliers,
@@ -83,6 +91,28 @@ def test_least_squares_plane_and_hull() -> None:
     assert abs(plane.normal[2]) > 0.999 and abs(abs(plane.d) - 0.5) < 0.01
     hull = hull_2d(xy)
     assert inside_hull(np.array([[0.0, 0.0], [5.0, 5.0]]), hull).tolist() == [True, False]
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_hull_sorts_only_points_that_may_be_vertices_and_finds_the_same_hull(seed: int) -> None:
+    """Above ``HULL_FILTER_FROM`` points the hull sorts only those not well inside the extreme
+    points' quadrilateral: the vertices are those of every point sorted, in the same order
+    (round footprints, boxes with points on their edges, a 1 mm lattice: ties and collinear
+    runs, a line: no hull)."""
+    rng = np.random.default_rng(seed)
+    angle = rng.uniform(0, 2 * np.pi, 3000)
+    clouds = [
+        rng.normal(0.3, 0.05, (int(rng.integers(HULL_FILTER_FROM + 1, 4000)), 2)),
+        np.c_[np.cos(angle), np.sin(angle)] * rng.uniform(0, 0.04, (3000, 1)),
+        np.round(rng.uniform(-0.05, 0.05, (2000, 2)), 3),
+        np.r_[rng.uniform(0, 1, (500, 2)), [[0, 0], [1, 0], [1, 1], [0, 1]], [[0.5, 0]] * 3],
+        np.c_[np.linspace(0, 1, 100), np.linspace(0, 2, 100)],
+    ]
+    for xy in clouds:
+        every = np.ascontiguousarray(xy[np.lexsort((xy[:, 1], xy[:, 0]))])
+        want = every[_monotone_chain(every)] if len(_monotone_chain(every)) >= 3 else xy[:0]
+        assert len(xy) > HULL_FILTER_FROM
+        assert hull_2d(xy).tolist() == want.tolist()
 
 
 def test_clusters_respect_size_limits() -> None:

@@ -30,7 +30,10 @@ from sortbot.perception import kernels
 
 def workload() -> None:
     """Every kernel a frame can call, at the argument types frames give it."""
+    import numpy as np
+
     from sortbot.perception.grid import cell_candidates
+    from sortbot.perception.matching import set_stats
     from sortbot.perception.models import load_models
     from sortbot.perception.pipeline import perceive, perceive_frames
     from sortbot.perception.pose import model_grid
@@ -48,6 +51,7 @@ def workload() -> None:
     # what a database loaded afresh computes once per model (its cache keeps it after that)
     grid = model_grid(models[0].cloud)
     cell_candidates(grid.ordered, grid.cells, grid.gaps)
+    set_stats(models[0].descriptors.astype(np.float64))  # a set given as float64
 
 
 def _release_gil() -> None:

@@ -45,7 +45,22 @@ class ColorTable:
 
     @classmethod
     def load(cls, path: Path | None = None) -> ColorTable:
+        """The table in ``path`` (default: the package's), read once while the file is
+        unchanged (``perceive`` asks for it every frame; its arrays are read-only)."""
         p = path or data_dir() / "perception" / "colors.json"
+        try:
+            stamp = p.stat().st_mtime_ns
+        except FileNotFoundError:
+            raise PerceptionError(f"{p}: colour table is missing") from None
+        except OSError as err:
+            raise PerceptionError(f"{p}: cannot read colour table ({err})") from None
+        kept = _LOADED.get(p)
+        if kept is None or kept[0] != stamp:
+            kept = _LOADED[p] = (stamp, cls._read(p))
+        return kept[1]
+
+    @classmethod
+    def _read(cls, p: Path) -> ColorTable:
         try:
             raw = json.loads(p.read_text(encoding="utf-8"))
         except FileNotFoundError:
@@ -66,13 +81,20 @@ class ColorTable:
             protos.append(hsv_cone(arr.clip(0, 255) / 255.0))
         if not names:
             raise PerceptionError(f"{p}: colour table is empty")
-        return cls(tuple(names), np.vstack(protos), np.array(owner, dtype=np.int64))
+        prototypes, owners = np.vstack(protos), np.array(owner, dtype=np.int64)
+        prototypes.setflags(write=False)
+        owners.setflags(write=False)
+        return cls(tuple(names), prototypes, owners)
 
     def name_of(self, rgb: npt.ArrayLike) -> str:
         """The colour name of one sRGB colour (uint8 triple)."""
         q = hsv_cone(np.asarray(rgb, dtype=np.float64).reshape(1, 3) / 255.0)
         d = np.linalg.norm(self.prototypes - q, axis=1)
         return self.names[int(self.owner[int(np.argmin(d))])]
+
+
+#: Each colour table read (by path): its file's modification time and the table.
+_LOADED: dict[Path, tuple[int, ColorTable]] = {}
 
 
 def median_color(rgb: npt.ArrayLike) -> npt.NDArray[np.uint8]:

@@ -8,6 +8,7 @@ non-maxima radius (which must also hold ``min_neighbors`` points). No border est
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -176,7 +177,6 @@ def uniform_keypoints(points: npt.ArrayLike, spacing: float) -> Index:
     spacing = positive(spacing, "spacing")
     if len(pts) == 0:
         return np.zeros(0, dtype=np.int64)
-    n = len(pts)
     ijk = np.floor(pts / spacing).astype(np.int64)
     ijk -= ijk.min(axis=0)
     dims = ijk.max(axis=0) + 1
@@ -184,20 +184,39 @@ def uniform_keypoints(points: npt.ArrayLike, spacing: float) -> Index:
     # one stable sort by cube: each cube a run, its points in index order (np.unique and a
     # lexsort by cube and distance sorted twice: ~1.7x slower, the same points)
     order = np.argsort(key, kind="stable")
-    sk = key[order]
-    new = np.empty(n, dtype=np.bool_)
-    new[0] = True
-    np.not_equal(sk[1:], sk[:-1], out=new[1:])
-    start = np.flatnonzero(new)
-    run = np.cumsum(new) - 1  # the cube of each sorted point
-    inv = np.empty(n, dtype=np.int64)
-    inv[order] = run
-    counts = np.diff(np.append(start, n))
-    cent = np.stack([np.bincount(inv, pts[:, k]) for k in range(3)], axis=1) / counts[:, None]
-    d = np.linalg.norm(pts - cent[inv], axis=1)[order]
-    # each run's first point at its least distance: the nearest, the lowest index of equals
-    at = np.flatnonzero(d == np.minimum.reduceat(d, start)[run])
-    first = np.empty(len(at), dtype=np.bool_)
-    first[0] = True
-    np.not_equal(run[at[1:]], run[at[:-1]], out=first[1:])
-    return np.sort(order[at[first]]).astype(np.int64)
+    return np.sort(_nearest_centroids(pts, order, key[order]))
+
+
+@kernel
+def _nearest_centroids(pts: Points, order: Index, sk: Index) -> Index:
+    """Of each run of equal ``sk`` (the cubes' keys, sorted stably: ``order``), the point
+    nearest the run's centroid, the first of equals. The sums, the division and the distances
+    are numpy's ``bincount``, ``/`` and ``linalg.norm`` of the same numbers in the same order
+    (each cube's points added in index order from 0.0), so the points are the same."""
+    n = order.shape[0]
+    out = np.empty(n, dtype=np.int64)
+    runs = 0
+    lo = 0
+    while lo < n:
+        hi = lo + 1
+        while hi < n and sk[hi] == sk[lo]:
+            hi += 1
+        sx, sy, sz = 0.0, 0.0, 0.0
+        for t in range(lo, hi):
+            p = order[t]
+            sx += pts[p, 0]
+            sy += pts[p, 1]
+            sz += pts[p, 2]
+        count = float(hi - lo)
+        cx, cy, cz = sx / count, sy / count, sz / count
+        best, at = np.inf, order[lo]
+        for t in range(lo, hi):
+            p = order[t]
+            dx, dy, dz = pts[p, 0] - cx, pts[p, 1] - cy, pts[p, 2] - cz
+            d = math.sqrt(dx * dx + dy * dy + dz * dz)
+            if d < best:
+                best, at = d, p
+        out[runs] = at
+        runs += 1
+        lo = hi
+    return out[:runs]

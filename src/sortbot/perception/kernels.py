@@ -54,6 +54,7 @@ KERNEL_MODULES = (
     "iss",
     "linalg",
     "lrf",
+    "matching",
     "neighbourhood",
     "normals",
     "plane",

@@ -7,12 +7,14 @@ their deviations (eq. 6). Only the 1344 CSHOT values enter: the 9 frame values d
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.errors import PerceptionError
+from sortbot.perception.kernels import kernel
 from sortbot.perception.shot import DESCRIPTOR_LEN
 
 Descriptors = npt.NDArray[np.float32]
@@ -27,14 +29,36 @@ class SetStats:
 
 def set_stats(descriptors: npt.ArrayLike) -> SetStats:
     """Centroid and per-dimension standard deviation of a descriptor set (eq. 7)."""
-    d = np.asarray(descriptors, dtype=np.float64)
+    d = np.asarray(descriptors)
     if d.ndim != 2 or d.shape[1] != DESCRIPTOR_LEN or len(d) == 0:
         raise PerceptionError(f"descriptor set must be (K>0, {DESCRIPTOR_LEN}), got {d.shape}")
-    c = d.mean(axis=0)
-    dev = d - c
-    dev *= dev
-    std = np.sqrt(dev.mean(axis=0))  # eq. 7 (1/|A|, not 1/(|A|-1))
+    d = np.ascontiguousarray(d, dtype=np.float32 if d.dtype == np.float32 else np.float64)
+    c, std = _moments(d)
     return SetStats(c, std, len(d))
+
+
+@kernel
+def _moments(
+    d: npt.NDArray[np.floating],
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Per column, the mean and the standard deviation about it (eq. 7: 1/|A|, not
+    1/(|A|-1)), in float64: numpy's ``mean(axis=0)`` of the rows, to the bit (each column's
+    sum from 0.0, row after row, over the count), without its (K, 1344) temporaries."""
+    k, m = d.shape
+    c = np.zeros(m)
+    dev = np.zeros(m)
+    for i in range(k):
+        for j in range(m):
+            c[j] += np.float64(d[i, j])
+    for j in range(m):
+        c[j] /= k
+    for i in range(k):
+        for j in range(m):
+            e = np.float64(d[i, j]) - c[j]
+            dev[j] += e * e
+    for j in range(m):
+        dev[j] = math.sqrt(dev[j] / k)
+    return c, dev
 
 
 def l1(a: npt.ArrayLike, b: npt.ArrayLike) -> float:

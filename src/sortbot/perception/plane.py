@@ -129,6 +129,48 @@ def ransac_plane(
     return plane, inliers
 
 
+#: Above this many points :func:`hull_2d` sorts only those not well inside the quadrilateral
+#: of the extreme points (Akl and Toussaint's heuristic: about a third of a round footprint).
+HULL_FILTER_FROM = 32
+
+
+@kernel
+def _hull_candidates(p: npt.NDArray[np.float64]) -> Index:
+    """The points (indices, ascending) not inside the quadrilateral of the lowest and highest
+    x and y by more than a hair (1e-9 of its span squared, far above the rounding of the
+    cross products): the hull's vertices are among them, and the monotone chain finds the
+    same ones (a point it drops is well inside, never a turn it decides)."""
+    n = p.shape[0]
+    ext = np.zeros(4, dtype=np.int64)  # lowest x, lowest y, highest x, highest y: CCW
+    for i in range(1, n):
+        if p[i, 0] < p[ext[0], 0]:
+            ext[0] = i
+        if p[i, 1] < p[ext[1], 1]:
+            ext[1] = i
+        if p[i, 0] > p[ext[2], 0]:
+            ext[2] = i
+        if p[i, 1] > p[ext[3], 1]:
+            ext[3] = i
+    span = max(p[ext[2], 0] - p[ext[0], 0], p[ext[3], 1] - p[ext[1], 1])
+    hair = 1e-9 * span * span
+    out = np.empty(n, dtype=np.int64)
+    k = 0
+    for i in range(n):
+        inside = True
+        for e in range(4):
+            a, b = ext[e], ext[(e + 1) % 4]
+            cross = (p[b, 0] - p[a, 0]) * (p[i, 1] - p[a, 1]) - (p[b, 1] - p[a, 1]) * (
+                p[i, 0] - p[a, 0]
+            )
+            if not cross > hair:
+                inside = False
+                break
+        if not inside:
+            out[k] = i
+            k += 1
+    return out[:k]
+
+
 @kernel
 def _monotone_chain(p: npt.NDArray[np.float64]) -> Index:
     """Andrew's monotone chain on points sorted by x, then y: the hull's vertices
@@ -158,7 +200,11 @@ def hull_2d(xy: npt.ArrayLike) -> npt.NDArray[np.float64]:
     p = np.asarray(xy, dtype=np.float64)
     if len(p) < 3:
         return p
-    s = np.ascontiguousarray(p[np.lexsort((p[:, 1], p[:, 0]))])
+    if len(p) > HULL_FILTER_FROM:  # the points well inside cannot be vertices: sort the rest
+        c = p[_hull_candidates(np.ascontiguousarray(p))]
+        s = np.ascontiguousarray(c[np.lexsort((c[:, 1], c[:, 0]))])
+    else:
+        s = np.ascontiguousarray(p[np.lexsort((p[:, 1], p[:, 0]))])
     vertices = _monotone_chain(s)
     if len(vertices) < 3:  # all points on a line
         return p[:0]

@@ -10,7 +10,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sortbot.perception.arrays import Colors, Points
-from sortbot.perception.color import cluster_color, median_color
+from sortbot.perception.color import median_color
 from sortbot.perception.context import Context, never
 from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.features import Features, describe
@@ -62,8 +62,8 @@ def recognise(
     either end at the visible end, choosing among those poses by free space. The detection
     carries the keypoints its descriptors were computed at."""
     cfg, clock = ctx.config, ctx.clock
-    color = cluster_color(col, ctx.color_table)
     median = median_color(col)
+    color = ctx.color_table.name_of(median)  # cluster_color, from the median at hand
     box, sph = extents(pts[:: max(1, len(pts) // 3000)], ctx.plane)
     clock.lap("color_size")
     feats = describe(pts, col, cfg.features.for_size(box.size))
