@@ -165,7 +165,9 @@ def test_set_stats_are_numpys_mean_and_deviation_to_the_bit(dtype: type) -> None
     the cache keeps were computed so)."""
     rng = np.random.default_rng(1)
     for k in (1, 2, 7, 9, 160, 333):
-        d = (rng.random((k, DESCRIPTOR_LEN)) * (rng.random(DESCRIPTOR_LEN) < 0.3)).astype(dtype)
+        d: np.ndarray = (
+            rng.random((k, DESCRIPTOR_LEN)) * (rng.random(DESCRIPTOR_LEN) < 0.3)
+        ).astype(dtype)
         x = d.astype(np.float64)
         dev = x - x.mean(axis=0)
         stats = set_stats(d)

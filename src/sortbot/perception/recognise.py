@@ -17,6 +17,7 @@ from sortbot.perception.features import Features, describe
 from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent, standing_poses
 from sortbot.perception.matching import nearest_descriptors, set_distance, set_stats
 from sortbot.perception.models import ObjectModel
+from sortbot.perception.modeltable import model_table
 from sortbot.perception.plane import Plane
 from sortbot.perception.pose import Pose, best_start, ransac_pose, scaled_icp
 from sortbot.perception.records import Candidate, Detection, Verified
@@ -24,9 +25,7 @@ from sortbot.perception.verify import (
     Hypothesis,
     VerifyParams,
     accept,
-    color_match,
     lab,
-    plausible,
     score,
     size_outside,
     unusual,
@@ -203,16 +202,24 @@ def _candidates(
     """The models whose colour and size band fit the cluster, nearest by eq. 6 first."""
     scene_stats = set_stats(feats.descriptors)
     cl, ca, cb = lab(median).reshape(-1)[:3].tolist()
-    median_lab = (float(cl), float(ca), float(cb))  # plain numbers: matched to every model
     vp = ctx.config.verify
+    table = model_table(ctx.models)  # every model's colour and size at once (verify.plausible)
+    de, which = table.color_matches((float(cl), float(ca), float(cb)), color)
+    sizes = np.where(table.sphere, box.size if sph is None else sph.size, box.size) * table.scale
+    colored = ~(de > vp.max_color_de) if vp.check_color else np.ones(len(de), dtype=np.bool_)
+    tolerance = 100.0 * vp.size_tolerance
+    sure = colored & (table.size_outside(sizes) <= tolerance)
+    maybe = colored & ~sure & (table.size_outside(sizes, True) <= tolerance)
+    if maybe.any() and partial():  # a size below the band, of a cluster part of which is hidden
+        sure |= maybe
     ranked = []
-    for m in ctx.models:
+    plain = set(table.plain)
+    for i in np.flatnonzero(sure).tolist():
+        m = table.models[i]
         ext = sph if (m.shape == "sphere" and sph is not None) else box
-        de, cname = color_match(m, median, color, median_lab)
-        size = ext.size * m.size_scale
-        if plausible(m, de, size, vp) or (plausible(m, de, size, vp, True) and partial()):
-            # a model's eq. 7 statistics are computed the first time a cluster may be it
-            ranked.append(Candidate(set_distance(scene_stats, m.stats()), m, ext, de, cname))
+        cname = color if i in plain else m.colors[int(which[i])]
+        # a model's eq. 7 statistics are computed the first time a cluster may be it
+        ranked.append(Candidate(set_distance(scene_stats, m.stats()), m, ext, float(de[i]), cname))
     ranked.sort(key=lambda c: c.distance)
     return _bands_posed(ranked, partial, vp)
 

@@ -95,7 +95,8 @@ def color_match(
     # a model has one to three colours: plain floats, not arrays (called per model per cluster)
     best, name = math.inf, model.colors[0]
     for (ml, ma, mb), cname in zip(model.lab_values, model.colors, strict=True):
-        d = math.sqrt((ml - cl) ** 2 + (ma - ca) ** 2 + (mb - cb) ** 2)
+        dl, da, db = ml - cl, ma - ca, mb - cb  # squared by products (as numpy squares them)
+        d = math.sqrt(dl * dl + da * da + db * db)
         if d < best:
             best, name = d, cname
     return best, name
@@ -307,35 +308,69 @@ def occluded(
     u, v = pixels(p, K)
     if near_border(u, v, depth.shape):
         return True  # cut off by the image border
-    u0, u1, v0, v1 = u.min() - ring, u.max() + ring, v.min() - ring, v.max() + ring
-    own = np.full((v1 - v0 + 1, u1 - u0 + 1), np.inf)
-    np.minimum.at(own, (v - v0, u - u0), p[:, 2])
-    # the cluster's nearest depth within the ring's reach of each pixel
-    local = _min_filter(own, 2 * ring + 1)
-    around = np.isfinite(local) & ~np.isfinite(own)
-    # the voxel grid thins the cluster: its own pixels have gaps, so a gap is not the ring
-    around &= ~(_min_filter(own, 3) < np.inf)
-    seen = np.asarray(depth[v0 : v1 + 1, u0 : u1 + 1], dtype=np.float64)
-    valid = around & np.isfinite(seen) & (seen > 0)
-    if not valid.any():
+    valid, nearer = _ring_nearer(_image(depth), u, v, np.ascontiguousarray(p[:, 2]), ring, margin)
+    if valid == 0:
         return False
-    nearer = seen[valid] < local[valid] - margin
-    return bool(nearer.mean() >= min_share)
+    return bool(nearer / valid >= min_share)
 
 
-def _min_filter(image: npt.NDArray[np.float64], size: int) -> npt.NDArray[np.float64]:
-    """The minimum over each pixel's ``size`` x ``size`` window (odd), +inf outside the image
+@kernel
+def _ring_nearer(
+    depth: npt.NDArray[np.floating],
+    u: npt.NDArray[np.int64],
+    v: npt.NDArray[np.int64],
+    z: npt.NDArray[np.float64],
+    ring: int,
+    margin: float,
+) -> tuple[int, int]:
+    """Of the pixels in a ``ring`` around a cluster's pixels (u, v; depth ``z``, the ring
+    inside the image): how many show a valid depth, and at how many it is nearer the camera
+    by ``margin`` than the cluster's nearest depth within the ring's reach. A pixel is of the
+    ring when no point falls in it or next to it (the voxel grid thins the cluster: its own
+    pixels have gaps, and a gap is not the ring) and one falls within ``ring`` of it."""
+    u0, u1, v0, v1 = u.min() - ring, u.max() + ring, v.min() - ring, v.max() + ring
+    own = np.full((v1 - v0 + 1, u1 - u0 + 1), np.inf)  # a z-buffer over the points' box
+    for k in range(len(z)):
+        i, j = v[k] - v0, u[k] - u0
+        if z[k] < own[i, j]:
+            own[i, j] = z[k]
+    local = _window_min(own, ring)
+    touched = _window_min(own, 1)
+    h, w = depth.shape
+    valid = nearer = 0
+    for i in range(max(0, -v0), min(own.shape[0], h - v0)):  # the ring's part in the image
+        for j in range(max(0, -u0), min(own.shape[1], w - u0)):
+            if local[i, j] == np.inf or touched[i, j] < np.inf:
+                continue
+            seen = np.float64(depth[i + v0, j + u0])
+            if seen > 0 and seen < np.inf:  # NaN compares false: invalid pixels drop out
+                valid += 1
+                if seen < local[i, j] - margin:
+                    nearer += 1
+    return valid, nearer
+
+
+@kernel
+def _window_min(image: npt.NDArray[np.float64], r: int) -> npt.NDArray[np.float64]:
+    """The minimum over each pixel's (2 r + 1)^2 window, +inf outside the image
     (scipy.ndimage's ``minimum_filter`` with ``mode="constant", cval=inf``), row then column."""
-    r = size // 2
     h, w = image.shape
-    padded = np.full((h + 2 * r, w + 2 * r), np.inf)
-    padded[r : r + h, r : r + w] = image
-    rows = padded[:, :w].copy()
-    for k in range(1, size):
-        np.minimum(rows, padded[:, k : k + w], out=rows)
-    out = rows[:h].copy()
-    for k in range(1, size):
-        np.minimum(out, rows[k : k + h], out=out)
+    rows = np.full((h, w), np.inf)
+    for i in range(h):
+        for j in range(w):
+            best = np.inf
+            for b in range(max(j - r, 0), min(j + r, w - 1) + 1):
+                if image[i, b] < best:
+                    best = image[i, b]
+            rows[i, j] = best
+    out = np.full((h, w), np.inf)
+    for i in range(h):
+        for j in range(w):
+            best = np.inf
+            for a in range(max(i - r, 0), min(i + r, h - 1) + 1):
+                if rows[a, j] < best:
+                    best = rows[a, j]
+            out[i, j] = best
     return out
 
 
