@@ -320,6 +320,8 @@ class ChineseLanguage:
                 meant = lists.regional_opening[t.lemma]  # 啲烧卖放入托盘: all of them
             if t.lemma in lists.regional_after_count and before is not None and before.pos == "NUM":
                 meant = lists.regional_after_count[t.lemma]  # 得一件咩？: only one?
+            if t.lemma in lists.regional_asked and self._asks_for(tokens, i):
+                meant = lists.regional_asked[t.lemma]  # 里头有撒？: what is in it
             if meant is None and vocab is not None:
                 meant = self._after_noun(before, t, vocab)
             if meant is not None:
@@ -353,6 +355,15 @@ class ChineseLanguage:
             if is_han(word) and (self._attribute(word) or word in self.lists.postpositions):
                 return True
         return False
+
+    def _asks_for(self, tokens: tuple[Token, ...], i: int) -> bool:
+        """Whether ``tokens[i]`` stands where a verb of having or being has what it asks for:
+        right after one (有撒) or after one and its 的 (装的撒)."""
+        asked_after = self.lists.regional_asked_after
+        before = tokens[i - 1].lemma if i > 0 else None
+        if before in asked_after:
+            return True
+        return before == "的" and i > 1 and tokens[i - 2].lemma in asked_after
 
     def _alone(self, before: Token | None, t: Token, after: Token | None) -> str | None:
         """What ``t`` stands for as a regional word with no noun after it (黑色个: 黑色那个,

@@ -206,8 +206,10 @@ def with_places(
             obj = _placed(obj, p)
             if both:
                 dest = _placed(dest, p)
-    if any(p.row for p in places) and dest.name is None and obj.name is None and not both:
-        # 后排中间的那个: a row is of objects, so the place said with it is the object's too
+    placed_only = replace(dest, location=None, also=None, rank=None).empty
+    if any(p.row for p in places) and obj.name is None and not both and placed_only:
+        # 后排中间的那个: a row is of objects, so the place said with it is the object's too;
+        # a destination said by more than a place (第二排那个白的，放粉的里) stays the destination
         obj = replace(obj, location=obj.location or dest.location, also=obj.also or dest.also)
         dest = Mention()
     qty = parse.qty

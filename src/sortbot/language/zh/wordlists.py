@@ -94,6 +94,11 @@ class WordLists:
     #: online-register characters that stand for a standard word right after a colour, size
     #: or place, glued to it or not (滴 for 的: 大滴白酸奶, 绿滴, 右边滴那个)
     after_attribute: Mapping[str, str]
+    #: regional words that stand for a standard one as what a verb of having or being asks
+    #: for (north-western 撒 after 有, 是 or 装的: 什么; Sichuan 撒 elsewhere is 嘛)
+    regional_asked: Mapping[str, str]
+    #: the verbs after which ``regional_asked`` words are asked for (有, 是, 装)
+    regional_asked_after: tuple[str, ...]
     name_threshold: float
     name_margin: float
     sense_threshold: float
@@ -184,6 +189,8 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         regional_alone=_mapping(regional, "alone", f"{source}: regional"),
         regional_after_verb=_mapping(regional, "after_verb", f"{source}: regional"),
         after_attribute=_after_attribute(online, f"{source}: online"),
+        regional_asked=_mapping(regional, "asked", f"{source}: regional"),
+        regional_asked_after=tuple(sorted(_words(regional, "asked_after", f"{source}: regional"))),
     )
 
 
