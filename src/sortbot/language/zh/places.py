@@ -65,6 +65,14 @@ _COMPOUND = re.compile(
     rf"|(?P<i>[左右])(?:边|面|侧){_ER}(?P<j>[前后])(?:边|面|方|头){_ER}"  # 右边前面的
 )
 
+#: A depth said as a row next to a count or a superlative from a side: 前头左数第二个 /
+#: 前头最右边那个 / 从右数第二个，前头的 (the front row, counted from that side). Only the
+#: separators between the two may stand between them.
+_DEPTH = rf"(?<![最往向到朝靠偏从])(?P<fb>[前后])(?:边|面|方|头){_ER}"
+_DEPTH_BEFORE = re.compile(rf"{_DEPTH}(?:的)?(?:[，,、])?$")
+_DEPTH_AFTER = re.compile(
+    rf"^(?:的)?(?:那个|那只|这个)?[，,、]{_DEPTH}(?:那排|这排|一排)?(?:的)?(?=$|[，,、])"
+)
 
 #: Distance from the robot (离机器人近一点, 离你最远): nearest / farthest, by distance, not by x.
 _FROM = re.compile(
@@ -85,6 +93,7 @@ class ZhPlace:
     row: Location | None = None
     row_rank: int | None = None
     dest: bool = False  # said under a negated placing verb (不要放后面左边那个)
+    depth: bool = False  # a bare 前头 / 后面 said with a count from a side (前头左数第二个)
 
 
 def with_denied_places(parse: Parse, places: tuple[ZhPlace, ...], vocab: Vocabulary) -> Parse:
@@ -150,6 +159,7 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
         if not _overlaps(found, m.start(), m.end()):
             side = _SIDE[m.group("side") or m.group("fb")]
             found.append((m.start(), m.end(), ZhPlace(0, location=side, rank=1)))
+    found += _depth_rows(text, found)
     for m in _FROM.finditer(text):
         if not _overlaps(found, m.start(), m.end()):
             near = m.group("n") or "近" in (m.group("d"), m.group("d3"))
@@ -171,7 +181,7 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
         if place is None:
             continue
         places.append(ZhPlace(len(out_text), place.location, place.also, place.rank,
-                              place.row, place.row_rank))  # fmt: skip
+                              place.row, place.row_rank, depth=place.depth))  # fmt: skip
     out_text += text[cut:]
     return out_text, tuple(places)
 
@@ -197,6 +207,8 @@ def with_places(
     both = obj == dest and (not obj.empty or parse.qty is None)
     for p in places:
         after = p.start > dest_from or p.start in placing
+        if p.depth and after:
+            continue  # 放后面左边第一个盒子里: of a container only its count from the side
         # after a destination marker, or said of a container alone (右边前面的盒子)
         of_dest = after or (obj.empty and parse.qty is None and not parse.sort_cue)
         to_dest = p.row is None and of_dest and (not dest.empty or after)
@@ -240,6 +252,30 @@ def _placed(m: Mention, p: ZhPlace) -> Mention:
         out = replace(out, row=p.row, row_rank=p.row_rank)
     if p.location is not None:
         out = replace(out, location=p.location, also=p.also, rank=p.rank)
+    return out
+
+
+def _depth_rows(
+    text: str, found: list[tuple[int, int, ZhPlace | None]]
+) -> list[tuple[int, int, ZhPlace | None]]:
+    """The rows a bare 前头 / 后面 names right before or after a place counted from the left or
+    the right (前头左数第二个: the second from the left of the front row)."""
+    out: list[tuple[int, int, ZhPlace | None]] = []
+    for start, end, place in list(found):
+        if place is None or place.row is not None or place.location not in ("left", "right"):
+            continue
+        if place.rank is None or place.also is not None:
+            continue
+        before = _DEPTH_BEFORE.search(text, 0, start)
+        after = _DEPTH_AFTER.search(text[end:])
+        if before is not None and not _overlaps(found + out, before.start(), before.end()):
+            row: Location = _SIDE[before.group("fb")]
+            out.append((before.start(), before.end(), ZhPlace(0, row=row, depth=True)))
+        elif after is not None and not _overlaps(found + out, end, end + after.end()):
+            row = _SIDE[after.group("fb")]
+            out.append(
+                (end + after.start("fb"), end + after.end(), ZhPlace(0, row=row, depth=True))
+            )
     return out
 
 
