@@ -5,7 +5,10 @@ and look, containers by colour and place only), on a kitchen table of our own:
   placing verb by its colour alone (放红的里): the row is the object's, the colour the
   container's;
 - north-western 撒 (= 啥) as what 有 / 是 / 装的 ask for (里头有撒？, 装的撒？) asks what is in
-  a container; Sichuan 撒 elsewhere stays the particle 嘛 (就两个撒).
+  a container; Sichuan 撒 elsewhere stays the particle 嘛 (就两个撒); 离额 is 离我;
+- 前头 / 后头 said with a count from a side (前头左数第二个, 从右数第二个，前头的) is the row it
+  is counted in; 前头那些黑的都… is those at the front, not every black one; "随便哪个" after
+  "which of the black ones at the front?" takes any of those tied there.
 """
 
 from __future__ import annotations
@@ -82,3 +85,47 @@ def test_sa_particle_stays(session_zh: SessionFactory, kitchen: SemanticMap) -> 
     replies = talk(session_zh, "黑杯子放红的里", "就两个撒", scene=kitchen)
     assert replies[-1].act == "confirm", [r.text for r in replies]
     assert len(moves(replies[-1])[0]) == 2, replies[-1].text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("前头左数第二个，放红的里", {2}, BOX),
+        ("后头最右边那个，搁蓝的里头", {8}, BASKET),
+        ("从右数第二个，前头的，放蓝的里", {3}, BASKET),
+    ],
+)
+def test_depth_with_count_from_side_is_row(
+    session_zh: SessionFactory, kitchen: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    """前头 / 后头 said with a count from a side names the row it is counted in."""
+    (reply,) = talk(session_zh, say, scene=kitchen)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+def test_depth_of_container_keeps_count(session_zh: SessionFactory, kitchen: SemanticMap) -> None:
+    (reply,) = talk(session_zh, "把白杯子放后面右边第一个碗里", scene=kitchen)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({3}, {BOWL}), reply.text
+
+
+def test_all_at_a_side(session_zh: SessionFactory, kitchen: SemanticMap) -> None:
+    """前头那些黑的都…: the black ones at the front, not the black chopsticks at the back."""
+    (reply,) = talk(session_zh, "前头那些黑的，都放白的里头", scene=kitchen)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({1, 2, 4}, {BOWL}), reply.text
+
+
+def test_any_of_those_tied_at_a_side(session_zh: SessionFactory, kitchen: SemanticMap) -> None:
+    replies = talk(session_zh, "拿一个前头的黑的，放红的里", "随便哪个", scene=kitchen)
+    assert replies[-1].act == "confirm", [r.text for r in replies]
+    objects, to = moves(replies[-1])
+    assert len(objects) == 1 and objects <= {1, 2, 4} and to == {BOX}, replies[-1].text
+
+
+def test_e_is_me_after_li(session_zh: SessionFactory, kitchen: SemanticMap) -> None:
+    """North-western 额 (我) in 离额最近: the nearest to the speaker, no object called 离额."""
+    (reply,) = talk(session_zh, "离额最近的那个黑的，放红的里", scene=kitchen)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({2}, {BOX}), reply.text

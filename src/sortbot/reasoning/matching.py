@@ -15,6 +15,7 @@ from sortbot.reasoning.belief import (
     Belief,
     Thing,
     in_row,
+    on_side,
     select_by_location,
     select_place,
     size_classes,
@@ -339,8 +340,20 @@ def match_objects(
     if value is None or value == 0:
         return ObjectMatch(fitting, (), value)
     wanted = len(fitting) if qty == "all" else int(qty)  # type: ignore[arg-type]
+    if spec.location and qty == "all" and _side_only(spec):
+        # "all the black ones at the front", 前头那些黑的都…: those in that half of where
+        # they stand (every one of them when they stand in one line), not every black one
+        return ObjectMatch(fitting, on_side(fitting, spec.location) or fitting, 1.0)
     if spec.location and wanted <= len(fitting):
         chosen = pick(fitting, spec, wanted, pool)
+        if not chosen and any_choice and _side_only(spec):
+            # "a black one at the front" with three in the front row: any of those the side
+            # leaves tied, the nearest first
+            tie = tied_first(fitting, spec.location)
+            rest = tuple(t for t in tie if t.id not in declined)
+            among = rest if len(rest) >= wanted else tie
+            chosen = tuple(sorted(among, key=lambda t: t.distance)[:wanted])
+            chosen = chosen if len(chosen) == wanted else ()
         if not chosen:
             return ObjectMatch(fitting, (), 0.0, location_failed=True)
         return ObjectMatch(fitting, chosen, 1.0)
@@ -370,6 +383,16 @@ def match_objects(
     if value == 1:
         return ObjectMatch(fitting, fitting, 1.0)
     return ObjectMatch(fitting, (), value)
+
+
+def _side_only(spec: ObjectSpec) -> bool:
+    """The place is one side and nothing more (no rank, corner, row or superlative)."""
+    return (
+        spec.location in ("left", "right", "front", "back")
+        and spec.rank is None
+        and spec.also is None
+        and spec.row is None
+    )
 
 
 @dataclass(frozen=True)
