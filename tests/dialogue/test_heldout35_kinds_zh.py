@@ -129,3 +129,12 @@ def test_e_is_me_after_li(session_zh: SessionFactory, kitchen: SemanticMap) -> N
     (reply,) = talk(session_zh, "离额最近的那个黑的，放红的里", scene=kitchen)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({2}, {BOX}), reply.text
+
+
+def test_compound_place_of_container_asked_about(
+    session_zh: SessionFactory, kitchen: SemanticMap
+) -> None:
+    """后头左边那个蓝的里头有啥？: the corner picks the container, then all it holds."""
+    (reply,) = talk(session_zh, "后头左边那个蓝的里头有啥？", scene=kitchen)
+    assert reply.act == "inform", reply.text
+    assert reply.answer is not None and set(reply.answer["objects"]) == {9, 10}, reply.text

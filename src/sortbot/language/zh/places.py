@@ -203,6 +203,20 @@ def with_places(
     starts += [m.start() for m in _GO_TO.finditer(text)][:1]
     dest_from = min(starts) if starts else len(text) + 1
     obj, dest = parse.obj, parse.dest
+    asked = parse.ask_location
+    if (
+        parse.interrogative is not None
+        and asked is not None
+        and not asked.empty
+        and obj.empty
+        and dest.empty
+        and all(p.row is None for p in places)
+    ):
+        # 后头左边那个蓝的里头装的啥？: the place is the container's asked about, not of
+        # what it holds
+        for p in places:
+            asked = _placed(asked, p)
+        return replace(parse, ask_location=asked)
     # a bare place answers whichever was asked, unless a count makes it the objects' (两个，最左边的)
     both = obj == dest and (not obj.empty or parse.qty is None)
     for p in places:
