@@ -340,10 +340,13 @@ def match_objects(
     if value is None or value == 0:
         return ObjectMatch(fitting, (), value)
     wanted = len(fitting) if qty == "all" else int(qty)  # type: ignore[arg-type]
-    if spec.location and qty == "all" and _side_only(spec):
+    place = spec.location
+    side = on_side(fitting, place) if place and qty == "all" and _side_only(spec) else ()
+    if len(side) > 1:
         # "all the black ones at the front", 前头那些黑的都…: those in that half of where
-        # they stand (every one of them when they stand in one line), not every black one
-        return ObjectMatch(fitting, on_side(fitting, spec.location) or fitting, 1.0)
+        # they stand, not every black one; a plural that the side would leave one of (or
+        # none: they stand in one line) is every one of them, as before
+        return ObjectMatch(fitting, side, 1.0)
     if spec.location and wanted <= len(fitting):
         chosen = pick(fitting, spec, wanted, pool)
         if not chosen and any_choice and _side_only(spec):
