@@ -173,11 +173,12 @@ _OURS = {
 }  # fmt: skip
 
 
-#: Of our own too, missed: a rare single character whose main gloss is the name outranks
-#: the usual word, which CEDICT lacks (丳 "skewer"; no 签子), or a rarer noun whose main gloss
-#: is the name does (夹钳 "tongs" over 夹子 "clip; clamp; tongs", whose main sense is a clip;
-#: 夹持 "to clamp; tongs" is first a verb, no longer said).
-_OURS_MISSED = {"skewer": "签子", "tongs": "夹子"}
+#: Of our own too, missed: a rarer noun whose main gloss is the name outranks the usual word
+#: (夹钳 "tongs" over 夹子 "clip; clamp; tongs", whose main sense is a clip; 夹持 "to clamp;
+#: tongs" is first a verb, no longer said). The skewer, missed the same way (丳 "skewer", and
+#: CEDICT lacks 签子, so 签子 said of one was read as the drumstick beside it, heldout34), is
+#: the lexicon's now (concepts.json).
+_OURS_MISSED = {"tongs": "夹子"}
 
 
 @pytest.mark.parametrize("name", sorted(_OURS_MISSED))

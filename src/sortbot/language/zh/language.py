@@ -441,10 +441,47 @@ class ChineseLanguage:
             live = self._live(c, vocab)
             speaker = bool(live) and (self._person(live[0][0]) or self._subject_else(live))
             before = bool(live) and (speaker or before) and self._says_nothing(c, live, vocab)
-            asides.append(before)
+            asides.append(before or self._remark(live, vocab))
         if all(a or not c.strip() for a, c in zip(asides, clauses, strict=True)):
             return text
         return "".join(part for i, part in enumerate(parts) if not asides[i // 2]).strip()
+
+    def _remark(self, live: list[tuple[Token, Label]], vocab: Vocabulary) -> bool:
+        """The clause says what the user thinks of a thing, in a quality the robot does not
+        see (这个很好认, 很新鲜, 这玩意儿很苦, 很简单的事儿; Tianjin 倍儿 is 很): a degree word
+        and the quality, after at most a pointing word and a noun of nothing in the scene, and
+        nothing after it but 的 and such a noun. 很大的 and 很红 say a size or a colour, and
+        很重的 (the heavy one) ends with 的: a description, kept."""
+        said: list[tuple[str, L]] = []
+        for t, lab in live:  # jieba's 很脆 is 很 + 脆
+            degree = next((d for d in self.lists.degree if t.lemma.startswith(d)), None)
+            if lab.label is L.WORD and degree and len(t.lemma) > len(degree):
+                said += [(degree, L.DEG), (t.lemma[len(degree) :], L.WORD)]
+            else:
+                said.append((t.lemma, lab.label))
+        kinds = [kind for _, kind in said]
+        if L.DEG not in kinds:
+            return False
+        k = kinds.index(L.DEG)
+        head, tail = said[:k], said[k + 1 :]
+        if not tail or tail[0][1] is not L.WORD or tail[-1][1] is L.DE:
+            return False
+        if any(kind not in (L.DEM, L.WORD) for _, kind in head):
+            return False
+        if any(kind not in (L.WORD, L.DE) for _, kind in tail):
+            return False
+        resolver = self._resolver
+        for word, kind in (*head, *tail):
+            if kind is not L.WORD:
+                continue
+            if word in vocab.names or resolver.attributes(word) is not None:
+                return False
+            ref = resolver.resolve(word, vocab)  # (玩意儿, 东西: any thing, none in particular)
+            if ref is not None and ref.kind != "unknown" and not ref.generic:
+                return False
+            if resolver.place_word(word, vocab):
+                return False
+        return True
 
     def _theirs(self, clause: str, vocab: Vocabulary) -> bool:
         """One clause said of someone else's doing (我孙女要拿去学校用: the granddaughter's

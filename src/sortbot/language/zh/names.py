@@ -151,7 +151,7 @@ class Resolver:
         if word in lists.attribute_nouns or word in lists.measure_words:
             return None
         direct = self._lexicon_ref(word, vocab)
-        compounds = self._compounds(word, vocab)
+        compounds = self._compounds(word, vocab) if word not in vocab.names else frozenset()
         if compounds and (direct is None or direct.kind == "unknown"):
             return Ref("name", min(compounds), compounds, word, direct=True)
         if direct is not None and direct.kind == "unknown" and word not in vocab.names:

@@ -1,0 +1,129 @@
+"""Putonghua said the Tianjin way (issue 9): chatty supervisors who joke about what they hand
+over, read as the standard words they stand for (zh.json ``regional``), never left unread:
+
+- 介 for 这 (介个, 介玩意儿), 倍儿 for 很, 甭 for 别 (别的甭动), 结了 "that's it", 别介 "no,
+  don't" before a correction;
+- a remark on the thing beside the request (介个倍儿好认 "this one's easy to spot", 倍儿脆,
+  倍儿新鲜): a quality the robot does not see, said of nothing in the scene, is no object;
+- a scene name inside another scene name (萝卜 beside 胡萝卜): the name said is its own thing;
+- everyday Chinese words for English-valued things (角码 brackets, 插销 latches, 木销 dowels,
+  酸黄瓜 pickles, 签子 skewers, 连体衣 onesies, 小鞋 booties, 包被 swaddles).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: a grocer's back table: two white radishes (big 1, small 2), an orange carrot (3), a green
+#: cucumber (4), a yellow lemon (5); a basket on the left, a blue tray on the right.
+_GROCER = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="萝卜" color="白色" shape="box" x="0.40" y="0.20" z="0.68" size="0.14"/>
+  <object id="2" name="萝卜" color="白色" shape="box" x="0.40" y="0.05" z="0.66" size="0.08"/>
+  <object id="3" name="胡萝卜" color="橙色" shape="box" x="0.40" y="-0.10" z="0.66" size="0.08"/>
+  <object id="4" name="黄瓜" color="绿色" shape="box" x="0.55" y="0.10" z="0.66" size="0.09"/>
+  <object id="5" name="柠檬" color="黄色" shape="sphere" x="0.55" y="-0.10" z="0.66" size="0.06"/>
+  <object id="20" name="篮子" color="棕色" shape="box" x="0.45" y="0.45" z="0.65" size="0.22"/>
+  <object id="21" name="托盘" color="蓝色" shape="box" x="0.45" y="-0.45" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+BASKET, TRAY = 20, 21
+
+
+@pytest.fixture(scope="module")
+def grocer() -> SemanticMap:
+    return parse_map(_GROCER)
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("介小萝卜，搁托盘里", {2}, TRAY),
+        ("那根黄瓜搁篮子里，介玩意儿倍儿脆", {4}, BASKET),
+        ("柠檬搁托盘里，倍儿酸", {5}, TRAY),
+        ("那个胡萝卜搁篮子里，倍儿新鲜的货", {3}, BASKET),
+        ("就那根黄瓜，搁托盘里，别的您甭动", {4}, TRAY),
+        ("那个柠檬搁篮子里，结了", {5}, BASKET),
+        ("那根黄瓜搁篮子里……哎别介，搁托盘里", {4}, TRAY),
+    ],
+)
+def test_a_tianjin_request_is_read(
+    session_zh: SessionFactory, grocer: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=grocer)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+def test_a_remark_of_a_size_is_no_remark(session_zh: SessionFactory, grocer: SemanticMap) -> None:
+    """很大 says a size of the scene: it picks the big radish, not a remark to drop."""
+    (reply,) = talk(session_zh, "萝卜搁篮子里，很大的那个", scene=grocer)
+    assert reply.act == "confirm" and moves(reply) == ({1}, {BASKET}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("白萝卜都搁托盘里", {1, 2}, TRAY),
+        ("小的那个萝卜搁篮子里", {2}, BASKET),
+        ("萝卜全搁篮子里", {1, 2}, BASKET),
+    ],
+)
+def test_a_name_inside_a_name_is_its_own_thing(
+    session_zh: SessionFactory, grocer: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    """萝卜 on a table with 胡萝卜 too is the radishes: the carrot only contains the word."""
+    (reply,) = talk(session_zh, say, scene=grocer)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+def test_a_name_inside_a_name_is_counted_alone(
+    session_zh: SessionFactory, grocer: SemanticMap
+) -> None:
+    (reply,) = talk(session_zh, "萝卜有几个？", scene=grocer)
+    assert reply.act == "inform" and reply.answer == {"count": 2}, reply.text
+
+
+#: a workshop and nursery table with English values: a big silver and a small black bracket,
+#: a silver latch, two brown dowels, a green pickle, a silver skewer, a white onesie, a blue
+#: bootie, a pink swaddle; a box on the right.
+_MIXED = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="bracket" color="silver" shape="box" x="0.35" y="0.25" z="0.64" size="0.09"/>
+  <object id="2" name="bracket" color="black" shape="box" x="0.35" y="0.10" z="0.63" size="0.05"/>
+  <object id="3" name="latch" color="silver" shape="box" x="0.35" y="-0.05" z="0.63" size="0.05"/>
+  <object id="4" name="dowel" color="brown" shape="cylinder" x="0.50" y="0.25" z="0.63" size="0.06"/>
+  <object id="5" name="dowel" color="brown" shape="cylinder" x="0.50" y="0.10" z="0.63" size="0.06"/>
+  <object id="6" name="pickle" color="green" shape="box" x="0.50" y="-0.05" z="0.64" size="0.07"/>
+  <object id="7" name="skewer" color="silver" shape="box" x="0.50" y="-0.20" z="0.63" size="0.15"/>
+  <object id="8" name="onesie" color="white" shape="box" x="0.62" y="0.20" z="0.64" size="0.18"/>
+  <object id="9" name="bootie" color="blue" shape="box" x="0.62" y="0.00" z="0.64" size="0.07"/>
+  <object id="10" name="swaddle" color="pink" shape="box" x="0.62" y="-0.20" z="0.64" size="0.20"/>
+  <object id="20" name="box" color="black" shape="box" x="0.45" y="-0.50" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize(
+    ("say", "objects"),
+    [
+        ("那个大角码搁盒子里", {1}),
+        ("把插销放到盒子里", {3}),
+        ("两根木销都放盒子里", {4, 5}),
+        ("那根酸黄瓜放盒子里", {6}),
+        ("那根签子放盒子里", {7}),
+        ("连体衣放盒子里", {8}),
+        ("那只蓝小鞋搁盒子里", {9}),
+        ("包被放到盒子里", {10}),
+    ],
+)
+def test_everyday_words_name_english_valued_things(
+    session_zh: SessionFactory, say: str, objects: set[int]
+) -> None:
+    (reply,) = talk(session_zh, say, scene=parse_map(_MIXED))
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {20}), reply.text
