@@ -7,7 +7,11 @@ over, read as the standard words they stand for (zh.json ``regional``), never le
   倍儿新鲜): a quality the robot does not see, said of nothing in the scene, is no object;
 - a scene name inside another scene name (萝卜 beside 胡萝卜): the name said is its own thing;
 - everyday Chinese words for English-valued things (角码 brackets, 插销 latches, 木销 dowels,
-  酸黄瓜 pickles, 签子 skewers, 连体衣 onesies, 小鞋 booties, 包被 swaddles).
+  酸黄瓜 pickles, 签子 skewers, 连体衣 onesies, 小鞋 booties, 包被 swaddles);
+- careful supervisors who ask about the table before they command, in one utterance (桌上白萝卜
+  有几个？行，全放托盘里; 是不是有个柠檬？有就搁托盘里), rule every container of a kind out
+  (篮子都甭用, 哪个篮子都别搁), take back a container they ruled out, leave where for later
+  (搁哪儿回头再说).
 """
 
 from __future__ import annotations
@@ -127,3 +131,76 @@ def test_everyday_words_name_english_valued_things(
     (reply,) = talk(session_zh, say, scene=parse_map(_MIXED))
     assert reply.act == "confirm", reply.text
     assert moves(reply) == (objects, {20}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("桌上白萝卜有几个？行，全放托盘里", {1, 2}, TRAY),
+        ("萝卜一共几个？俩？那俩都搁篮子里", {1, 2}, BASKET),
+        ("我看看，桌上有几个萝卜？甭管几个，都给我搁托盘里", {1, 2}, TRAY),
+        ("白萝卜有几个？甭数了，全搁篮子里", {1, 2}, BASKET),
+    ],
+)
+def test_a_count_asked_then_a_request_is_the_request(
+    session_zh: SessionFactory, grocer: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    """A question about how many, then a request that points back at them (全, 那俩): the user
+    does not wait for the count; the question's things are the request's object."""
+    (reply,) = talk(session_zh, say, scene=grocer)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("篮子都甭用，那个柠檬搁托盘里", {5}, TRAY),
+        ("哪个篮子都别搁，黄瓜放托盘里", {4}, TRAY),
+        ("萝卜都搁托盘里，一个甭留", {1, 2}, TRAY),
+    ],
+)
+def test_neither_and_none_left(
+    session_zh: SessionFactory, grocer: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    """X都甭用 / 哪个X都别搁 rules every X out as the destination; 一个甭留 is all of them."""
+    (reply,) = talk(session_zh, say, scene=grocer)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+def test_a_container_ruled_out_then_asked_for_is_wanted(
+    session_zh: SessionFactory, grocer: SemanticMap
+) -> None:
+    """不是蓝托盘，是红托盘 on a table with only the blue one: told there is no red tray, the
+    user takes the blue one after all; the one ruled out before is the one asked for now."""
+    asked, done = talk(
+        session_zh, "不是蓝托盘，是红托盘，把柠檬搁红托盘里", "哦，没红的，就蓝的吧", scene=grocer
+    )
+    assert asked.act == "mismatch", asked.text
+    assert done.act == "confirm" and moves(done) == ({5}, {TRAY}), done.text
+
+
+@pytest.mark.parametrize(("say", "count"), [("萝卜桌上有几个？", 2), ("白萝卜台子上有几个", 2)])
+def test_things_said_before_the_table_are_counted(
+    session_zh: SessionFactory, grocer: SemanticMap, say: str, count: int
+) -> None:
+    """萝卜桌上有几个 (the radishes, on the table: how many?) counts the radishes; the thing
+    and the table said one after the other are no compound ("the radish table")."""
+    (reply,) = talk(session_zh, say, scene=grocer)
+    assert reply.act == "inform" and reply.answer == {"count": count}, reply.text
+
+
+def test_is_there_then_if_so_put_it(session_zh: SessionFactory, grocer: SemanticMap) -> None:
+    """桌上是不是有个柠檬？有就搁托盘里: asked whether there is one, then told what to do if
+    so; 是不是有 asks as 有没有 does."""
+    (reply,) = talk(session_zh, "桌上是不是有个柠檬？有就搁托盘里", scene=grocer)
+    assert reply.act == "confirm" and moves(reply) == ({5}, {TRAY}), reply.text
+
+
+def test_where_left_for_later_is_asked(session_zh: SessionFactory, grocer: SemanticMap) -> None:
+    """柠檬先拿起来，搁哪儿回头再说: the destination is left for later, so the robot asks
+    where; it does not say where the lemon is."""
+    asked, done = talk(session_zh, "柠檬先拿起来，搁哪儿回头再说", "篮子", scene=grocer)
+    assert asked.act == "ask" and "Des_name" in asked.slots, asked.text
+    assert done.act == "confirm" and moves(done) == ({5}, {BASKET}), done.text

@@ -175,9 +175,10 @@ class Asides(SessionCore):
         "the second screw from the right. I'd like that one in the tray": a question about
         things, then a request that names none of its own (it points back at them). Where
         words are spaced: the question's object phrase is the longest end of it that names the
-        same things and asks nothing (Chinese lead-in questions are the zh layer's)."""
+        same things and asks nothing; where they are not, the longest run of its words that
+        does ("桌上黄鸭梨有几个？得，全搁右边篮子里": 黄鸭梨, then the request)."""
         q = _QUESTION_END.search(text)
-        if not m.spaced or q is None or not text[q.end() :].strip():
+        if q is None or not text[q.end() :].strip():
             return text
         head, rest = text[: q.start()], text[q.end() :].strip()
         asked, then = self._lp(head + text[q.start()], self.vocab), self._lp(rest, self.vocab)
@@ -187,13 +188,28 @@ class Asides(SessionCore):
             return text
         if then.affirm is False:
             return text  # "Where is the honey? I can't find it": no request ("Okay, move them" is)
-        words = head.split() if m.spaced else list(head)
-        for k in range(1, len(words)):
-            phrase = (" " if m.spaced else "").join(words[k:])
+        for phrase in self._asked_phrases(head, m):
             said = self._lp(phrase, self.vocab)
             if said.interrogative is None and not said.sort_cue and said.obj == asked.obj:
-                return f"{phrase}. {rest}" if m.spaced else f"{phrase}。{rest}"
+                return f"{phrase}. {rest}" if m.spaced else f"{phrase}，{rest}"
         return text
+
+    def _asked_phrases(self, head: str, m: Markers) -> list[str]:
+        """The phrases of a question its object may be, longest first: the ends of it where
+        words are spaced ("the second screw from the right" of "do you see …"), else every run
+        of its words (the question word may come last: 黄鸭梨 of 桌上黄鸭梨有几个)."""
+        if m.spaced:
+            words = head.split()
+            return [" ".join(words[k:]) for k in range(1, len(words))]
+        cuts, at = [0], 0
+        for token in self.language.analyse(head).tokens:
+            found = head.find(token.text, at)
+            if found < 0:
+                return []
+            at = found + len(token.text)
+            cuts.append(at)
+        runs = [head[a:b] for i, a in enumerate(cuts) for b in cuts[i + 1 :] if (a, b) != (0, at)]
+        return sorted((r for r in runs if r.strip()), key=len, reverse=True)
 
 
 def _names_something(said: Parse) -> bool:

@@ -301,6 +301,11 @@ def replenish(
     location = desire.location
     if parse.ask_location is not None:
         location = parse.ask_location
+    exclude = parse.exclude or desire.exclude
+    if parse.exclude is None and _said_again(exclude, dest_mention, containers):
+        # "not the yellow box, the white one" - "no white one? the yellow one then": the
+        # container ruled out before is the one asked for now
+        exclude = None
     new = replace(
         desire,
         qty=qty,
@@ -309,9 +314,20 @@ def replenish(
         interrogative=interrogative,
         location=location,
         text=desire.text or parse.sentence.text,
-        exclude=parse.exclude or desire.exclude,
+        exclude=exclude,
     )
     return new, changes
+
+
+def _said_again(excluded: Mention | None, dest: Mention, containers: frozenset[str]) -> bool:
+    """``dest`` names again the container ``excluded`` ruled out: each of its colour, size
+    and place that it says is the excluded one's, and its name, if any."""
+    if excluded is None or excluded.name not in containers or dest.empty:
+        return False
+    said = [(a, b) for a, b in ((dest.color, excluded.color), (dest.size, excluded.size),
+            (dest.location, excluded.location)) if a is not None]  # fmt: skip
+    named = dest.name is None or dest.name == excluded.name
+    return bool(said) and named and all(a == b for a, b in said)
 
 
 def _place_only(m: Mention) -> bool:

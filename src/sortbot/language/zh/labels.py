@@ -226,19 +226,25 @@ def _rejected_parts(labels: list[Label], texts: Sequence[str], lists: WordLists)
     """花瓶不行, 红的不要, 左边那个不对: a noun phrase said first and then judged with a no-word
     (a negator that is one, 不要, only where it closes its clause) is what the user rules out;
     its words are negated as those after 不要 are (不要红的), not a new thing or place asked
-    for. 红的没有 says what there is not, and stays as it is."""
+    for. So is one said with 都 and then a placing or using verb that closes the clause
+    (俩托盘都别用, 哪个篮子都别搁: neither, none of them). 红的没有 says what there is not,
+    and stays as it is."""
     out = list(labels)
     for i, lab in enumerate(labels):
         if lab.negated or lab.label not in (L.NO, L.NEG) or texts[i] not in lists.no:
             continue
         after = [k for k in range(i + 1, len(labels)) if labels[k].label is not L.QUAL]
         closes = not after or labels[after[0]].label is L.PUNCT or texts[after[0]] == "了"
-        if lab.label is L.NEG and not closes:
-            continue  # 不要红的: the negator governs what follows it
         start = i
-        while start > 0 and labels[start - 1].label in (*_TOPIC, L.QUAL):
+        while start > 0 and labels[start - 1].label in (*_TOPIC, L.ANY, L.QUAL):
             start -= 1
         topic = range(start, i)
+        every = any(labels[k].label is L.ALL for k in topic)
+        if every and after and labels[after[0]].label in (L.PUT, L.FUNC):
+            rest = after[1:]
+            closes = not rest or labels[rest[0]].label is L.PUNCT or texts[rest[0]] == "了"
+        if lab.label is L.NEG and not closes:
+            continue  # 不要红的: the negator governs what follows it
         if any(labels[k].label is L.WORD for k in topic):
             for k in topic:
                 if labels[k].label is not L.QUAL:

@@ -143,7 +143,7 @@ def fill(
     lists: WordLists,
 ) -> Slots:
     """The slots of one utterance."""
-    labels = _thought_aloud(tokens, labels)
+    labels = _deferred(tokens, _thought_aloud(tokens, labels), lists)
     tokens, labels = _without_hesitations(tokens, labels)
     tokens, labels = _implied_group(tokens, labels, vocab, resolver)
     live = [lab for lab in labels if not lab.negated]
@@ -423,6 +423,25 @@ def _opens_request(
             return True
         start = end + 1
     return False
+
+
+def _deferred(
+    tokens: Sequence[Token], labels: Sequence[Label], lists: WordLists
+) -> Sequence[Label]:
+    """白扎带先拿起来，搁哪儿回头再说: a 'where' after a sorting verb that the speaker leaves for
+    later (a word ending in one of ``deferrals`` in its clause) asks nothing: the request's
+    destination is still open, to be asked, no question about where the thing is."""
+    out = list(labels)
+    start = 0
+    for end in [*(i for i, lab in enumerate(labels) if lab.label is L.PUNCT), len(labels)]:
+        clause = range(start, end)
+        later = any(tokens[i].lemma.endswith(tuple(lists.deferrals)) for i in clause)
+        for i in clause if later else ():
+            told = any(lab.label in (L.PICK, L.PUT) and not lab.negated for lab in labels[:i])
+            if out[i].label is L.Q and out[i].question == "where" and told:
+                out[i] = replace(out[i], label=L.FUNC, question=None)
+        start = end + 1
+    return out
 
 
 def _thought_aloud(tokens: Sequence[Token], labels: Sequence[Label]) -> Sequence[Label]:
@@ -1150,6 +1169,8 @@ def _add_word(
     if ref is not None and ref.kind in _NAMED and (ref.direct or t.pos in ("NOUN", "X")):
         if cur.ref is not None and cur.ref.kind in _NAMED and not cur.last_word:
             return "new"
+        if ref.kind == "platform" and cur.ref is not None and cur.ref.kind != "platform":
+            return "new"  # 红苹果|桌上有几个: the things, then the table they are on
         served = ref.kind_of and cur.ref is not None and cur.ref.kind == "name" and cur.ref.direct
         if not served:  # 芥末碟: the wasabi in its dish, the table's bowl only a kind of dish
             cur.ref = ref  # adjacent nouns are a compound, head-final: 苹果篮子 is a basket

@@ -39,6 +39,8 @@ class WordLists:
     ask_cues: frozenset[str]
     #: ask cues that are also the polite opener of a request (请问…可以帮我拿…吗)
     polite_asks: frozenset[str]
+    #: said after a 'put it where' the speaker leaves for later (搁哪儿回头再说): no question
+    deferrals: frozenset[str]
     pick_verbs: frozenset[str]
     counted_pick_verbs: frozenset[str]  # 来: a sorting verb before a count (来几个, 来两个)
     put_verbs: frozenset[str]
