@@ -204,3 +204,11 @@ def test_where_left_for_later_is_asked(session_zh: SessionFactory, grocer: Seman
     asked, done = talk(session_zh, "柠檬先拿起来，搁哪儿回头再说", "篮子", scene=grocer)
     assert asked.act == "ask" and "Des_name" in asked.slots, asked.text
     assert done.act == "confirm" and moves(done) == ({5}, {BASKET}), done.text
+
+
+def test_an_echo_question_is_no_lead_in(session_zh: SessionFactory, grocer: SemanticMap) -> None:
+    """红的？托盘是蓝的，放那个: the robot's complaint echoed asks nothing about the table, so
+    its colour is no object's; the request after it answers where."""
+    asked, done = talk(session_zh, "柠檬放红托盘里", "红的？托盘是蓝的，放那个", scene=grocer)
+    assert asked.act == "mismatch", asked.text
+    assert done.act == "confirm" and moves(done) == ({5}, {TRAY}), done.text

@@ -184,6 +184,8 @@ class Asides(SessionCore):
         asked, then = self._lp(head + text[q.start()], self.vocab), self._lp(rest, self.vocab)
         if asked.sort_cue or asked.obj.empty or not asked.dest.empty:
             return text  # ("Is there a …?" has no question word: the mark says it)
+        if not m.spaced and asked.interrogative is None:
+            return text  # 红的？桶是蓝的，放左边那个: an echo of the robot's words asks nothing
         if not then.sort_cue or then.interrogative is not None or then.obj.named:
             return text
         if then.affirm is False:
