@@ -212,3 +212,19 @@ def test_an_echo_question_is_no_lead_in(session_zh: SessionFactory, grocer: Sema
     asked, done = talk(session_zh, "柠檬放红托盘里", "红的？托盘是蓝的，放那个", scene=grocer)
     assert asked.act == "mismatch", asked.text
     assert done.act == "confirm" and moves(done) == ({5}, {TRAY}), done.text
+
+
+#: two onesies (white, pink) and a box, English values.
+_ONESIES = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="onesie" color="white" shape="box" x="0.45" y="0.20" z="0.64" size="0.18"/>
+  <object id="2" name="onesie" color="pink" shape="box" x="0.45" y="0.00" z="0.64" size="0.18"/>
+  <object id="20" name="box" color="black" shape="box" x="0.45" y="-0.45" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+
+
+def test_onesies_said_in_english_are_the_onesies(session_en: SessionFactory) -> None:
+    """The onesie's concept (for 连体衣) keeps the English plural read: not 'no onesy'."""
+    (reply,) = talk(session_en, "Move both onesies into the box.", scene=parse_map(_ONESIES))
+    assert reply.act == "confirm" and moves(reply) == ({1, 2}, {20}), reply.text
