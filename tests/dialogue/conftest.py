@@ -105,7 +105,7 @@ POT_SHELF = """<?xml version="1.0" encoding="utf-8"?>
 
 
 @pytest.fixture
-def shelf() -> SemanticMap:
+def pot_shelf() -> SemanticMap:
     """The shelf of pots and lids (``POT_SHELF``)."""
     from sortbot.scene import parse_map
 

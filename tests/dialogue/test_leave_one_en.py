@@ -20,8 +20,8 @@ from tests.dialogue.conftest import SessionFactory, moves, talk
     ],
 )
 def test_the_thing_left_is_not_moved(
-    session_en: SessionFactory, shelf: SemanticMap, line: str
+    session_en: SessionFactory, pot_shelf: SemanticMap, line: str
 ) -> None:
-    (reply,) = talk(session_en, line, scene=shelf)
+    (reply,) = talk(session_en, line, scene=pot_shelf)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({2}, {10}), reply.text

@@ -19,8 +19,8 @@ from tests.dialogue.conftest import SessionFactory, moves, talk
     ],
 )
 def test_a_pointer_withdraws_the_phrase_before(
-    session_en: SessionFactory, shelf: SemanticMap, line: str, objects: set[int]
+    session_en: SessionFactory, pot_shelf: SemanticMap, line: str, objects: set[int]
 ) -> None:
-    (reply,) = talk(session_en, line, scene=shelf)
+    (reply,) = talk(session_en, line, scene=pot_shelf)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == (objects, {10}), reply.text

@@ -113,13 +113,13 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     """The text without its combined place phrases, and the places.
 
     >>> read_places("把第二排左边第一个苹果放到盒子里")
-    ('把苹果放到盒子里', (ZhPlace(start=1, location=None, also=None, rank=None, row='front', row_rank=2, dest=False), ZhPlace(start=1, location='left', also=None, rank=1, row=None, row_rank=None, dest=False)))
+    ('把苹果放到盒子里', (ZhPlace(start=1, location=None, also=None, rank=None, row='front', row_rank=2, dest=False, depth=False), ZhPlace(start=1, location='left', also=None, rank=1, row=None, row_rank=None, dest=False, depth=False)))
     >>> read_places("左前方的苹果")[1][0].also
     'front'
     >>> read_places("从右往左数第三个放盒子里")
-    ('放盒子里', (ZhPlace(start=0, location='right', also=None, rank=3, row=None, row_rank=None, dest=False),))
+    ('放盒子里', (ZhPlace(start=0, location='right', also=None, rank=3, row=None, row_rank=None, dest=False, depth=False),))
     >>> read_places("第三个梨，从右边数")
-    ('梨', (ZhPlace(start=0, location='right', also=None, rank=3, row=None, row_rank=None, dest=False),))
+    ('梨', (ZhPlace(start=0, location='right', also=None, rank=3, row=None, row_rank=None, dest=False, depth=False),))
     """
     found: list[tuple[int, int, ZhPlace | None]] = []
     for m in _ROW.finditer(text):
