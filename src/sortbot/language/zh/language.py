@@ -322,6 +322,7 @@ class ChineseLanguage:
                 meant = lists.regional_after_count[t.lemma]  # 得一件咩？: only one?
             if t.lemma in lists.regional_asked and self._asks_for(tokens, i):
                 meant = lists.regional_asked[t.lemma]  # 里头有撒？: what is in it
+            meant = self._then(tokens, i) or meant
             if meant is None and vocab is not None:
                 meant = self._after_noun(before, t, vocab)
             if meant is not None:
@@ -364,6 +365,27 @@ class ChineseLanguage:
         if before in asked_after:
             return True
         return before == "的" and i > 1 and tokens[i - 2].lemma in asked_after
+
+    def _then(self, tokens: tuple[Token, ...], i: int) -> str | None:
+        """What ``tokens[i]`` stands for as a regional "then" (Singapore 酱: 这样) opening a
+        clause after another one, a verb, 把 or an adverb next (…？酱拿绿色那本, …？酱把墨镜
+        放进去), or glued by jieba to the verb after it (…？酱放托盘: 这样放); None elsewhere
+        (酱放进盒子 opening the utterance, 酱的 before 的: the sauce)."""
+        if i < 2 or tokens[i - 1].pos != "PUNCT":
+            return None  # it opens the utterance, or no clause ends right before it
+        t, lists = tokens[i], self.lists
+        meant = lists.regional_then.get(t.lemma)
+        if meant is not None:
+            after = tokens[i + 1] if i + 1 < len(tokens) else None
+            verb = after is not None and (after.pos in ("VERB", "ADV") or after.lemma in lists.ba)
+            return meant if verb else None
+        if not self._tagger.guessed(t.lemma):
+            return None
+        for head, meant in lists.regional_then.items():
+            rest = t.lemma[len(head) :]
+            if t.lemma.startswith(head) and rest and self._tagger.verb(rest):
+                return meant + t.text[len(head) :]
+        return None
 
     def _alone(self, before: Token | None, t: Token, after: Token | None) -> str | None:
         """What ``t`` stands for as a regional word with no noun after it (黑色个: 黑色那个,

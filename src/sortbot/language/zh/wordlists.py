@@ -93,6 +93,9 @@ class WordLists:
     regional_alone: Mapping[str, str]
     #: regional words that stand for a standard one glued after a verb (Wu 脱: 收脱 收掉)
     regional_after_verb: Mapping[str, str]
+    #: regional words that stand for a standard one where they open a clause after another
+    #: one and a verb, 把 or an adverb follows (Singapore 酱: 这样 "so, then"; 果酱 elsewhere)
+    regional_then: Mapping[str, str]
     #: online-register characters that stand for a standard word right after a colour, size
     #: or place, glued to it or not (滴 for 的: 大滴白酸奶, 绿滴, 右边滴那个)
     after_attribute: Mapping[str, str]
@@ -190,6 +193,7 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         regional_after_count=_mapping(regional, "after_count", f"{source}: regional"),
         regional_alone=_mapping(regional, "alone", f"{source}: regional"),
         regional_after_verb=_mapping(regional, "after_verb", f"{source}: regional"),
+        regional_then=_mapping(regional, "then", f"{source}: regional"),
         after_attribute=_after_attribute(online, f"{source}: online"),
         regional_asked=_mapping(regional, "asked", f"{source}: regional"),
         regional_asked_after=tuple(sorted(_words(regional, "asked_after", f"{source}: regional"))),
