@@ -228,3 +228,89 @@ def test_onesies_said_in_english_are_the_onesies(session_en: SessionFactory) -> 
     """The onesie's concept (for 连体衣) keeps the English plural read: not 'no onesy'."""
     (reply,) = talk(session_en, "Move both onesies into the box.", scene=parse_map(_ONESIES))
     assert reply.act == "confirm" and moves(reply) == ({1, 2}, {20}), reply.text
+
+
+#: a hardware bench in rows: three lemons in the front row (1 left, 2 middle, 3 right), two
+#: green cucumbers behind (big 4 further left than any lemon, small 5); a basket on the left holding a carrot (6), a tray
+#: on the right.
+_ROWS = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="柠檬" color="黄色" shape="sphere" x="0.30" y="0.20" z="0.66" size="0.06"/>
+  <object id="2" name="柠檬" color="黄色" shape="sphere" x="0.30" y="0.00" z="0.66" size="0.06"/>
+  <object id="3" name="柠檬" color="黄色" shape="sphere" x="0.30" y="-0.20" z="0.66" size="0.06"/>
+  <object id="4" name="黄瓜" color="绿色" shape="box" x="0.50" y="0.28" z="0.67" size="0.14"/>
+  <object id="5" name="黄瓜" color="绿色" shape="box" x="0.50" y="-0.10" z="0.66" size="0.08"/>
+  <object id="6" name="胡萝卜" color="橙色" shape="box" x="0.45" y="0.45" z="0.68" size="0.08"/>
+  <object id="20" name="篮子" color="棕色" shape="box" x="0.45" y="0.45" z="0.65" size="0.22"/>
+  <object id="21" name="托盘" color="蓝色" shape="box" x="0.45" y="-0.45" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def rows() -> SemanticMap:
+    return parse_map(_ROWS)
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("头一排最左边那个，搁托盘里", {1}, TRAY),
+        ("头排最左边那个搁篮子里", {1}, BASKET),
+        ("中间那个柠檬搁托盘里嘛", {2}, TRAY),
+    ],
+)
+def test_the_head_row_and_the_particle(
+    session_zh: SessionFactory, rows: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    """头一排 / 头排 is the first row (第一排); 嘛 ending a clause stays the particle."""
+    (reply,) = talk(session_zh, say, scene=rows)
+    assert reply.act == "confirm" and moves(reply) == (objects, {to}), reply.text
+
+
+@pytest.mark.parametrize("say", ["篮子里头搁的嘛？", "篮子里有嘛？", "篮子里装的嘛东西？"])
+def test_ma_asks_what(session_zh: SessionFactory, rows: SemanticMap, say: str) -> None:
+    """Tianjin 嘛 is 什么 after a verb of having or putting (搁的嘛, 有嘛) and before a noun."""
+    (reply,) = talk(session_zh, say, scene=rows)
+    assert reply.act == "inform" and reply.answer == {"objects": [6]}, reply.text
+
+
+@pytest.mark.parametrize("answer", ["嘛红的，绿的，小的那根", "什么红的，绿的，小的那根"])
+def test_an_echoed_word_is_rejected(
+    session_zh: SessionFactory, rows: SemanticMap, answer: str
+) -> None:
+    """嘛红的，绿的 ("red? no, green"), after the robot found no red cucumber: the echoed colour
+    is rejected, not asked about, and the words after it say which."""
+    asked, done = talk(session_zh, "红黄瓜搁托盘里", answer, scene=rows)
+    assert asked.act == "mismatch", asked.text
+    assert done.act == "confirm" and moves(done) == ({5}, {TRAY}), done.text
+
+
+@pytest.mark.parametrize(
+    "say", ["那根黄瓜，左边的，不对，右边的，搁托盘里", "那根左边的黄瓜，不对，右边的，搁托盘里"]
+)
+def test_a_place_repaired_stays_the_things(
+    session_zh: SessionFactory, rows: SemanticMap, say: str
+) -> None:
+    """左边的，不对，右边的: the repair says the place again, of the same thing (the cucumber on
+    the right), never where it goes."""
+    (reply,) = talk(session_zh, say, scene=rows)
+    assert reply.act == "confirm" and moves(reply) == ({5}, {TRAY}), reply.text
+
+
+@pytest.mark.parametrize("say", ["把第一排最右边那个收起来", "第一排最右边那个，收起来"])
+def test_a_place_in_a_command_is_the_things(
+    session_zh: SessionFactory, rows: SemanticMap, say: str
+) -> None:
+    """把第一排最右边那个收起来: in a command the place said with no noun is what is tidied
+    away, not also where it goes; the robot asks where."""
+    asked, done = talk(session_zh, say, "托盘", scene=rows)
+    assert asked.act == "ask" and "Des_name" in asked.slots, asked.text
+    assert done.act == "confirm" and moves(done) == ({3}, {TRAY}), done.text
+
+
+def test_ma_after_want_is_the_particle(session_zh: SessionFactory, rows: SemanticMap) -> None:
+    """三个都要嘛 ("all three, then"): 嘛 after 要 asks nothing unless a question mark follows."""
+    asked, done = talk(session_zh, "四个柠檬放托盘里", "三个都要嘛", scene=rows)
+    assert asked.act == "mismatch", asked.text
+    assert done.act == "confirm" and moves(done) == ({1, 2, 3}, {TRAY}), done.text

@@ -124,3 +124,50 @@ def test_a_miscount_fixed_aloud_says_the_count_last(
     asked, fixed = talk(session_zh, "三个红辣椒放盒子里", answer, scene=stall)
     assert asked.act == "mismatch" and "Obj_qty" in asked.slots, asked.text
     assert fixed.act == "confirm" and moves(fixed) == ({1, 2}, {BOX}), fixed.text
+
+
+@pytest.mark.parametrize(
+    ("say", "answer", "objects"),
+    [
+        ("中间那个柠檬放盒子里", "两个哪有中间撒，左边那个", {4}),
+        ("中间那个红辣椒放盒子里", "两个哪来的中间？右边那个", {2}),
+    ],
+)
+def test_no_such_middle_then_the_choice(
+    session_zh: SessionFactory, stall: SemanticMap, say: str, answer: str, objects: set[int]
+) -> None:
+    """两个哪有中间撒 ("of two, where's the middle?"): the user's objection to the robot's
+    question, beside the answer after it, which is read on its own."""
+    asked, done = talk(session_zh, say, answer, scene=stall)
+    assert asked.act == "mismatch", asked.text
+    assert done.act == "confirm" and moves(done) == (objects, {BOX}), done.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("那个黄柠檬放篮子里，那是我的中饭", {5}, BASKET),
+        ("那个杯子搞到盒子里，盖子坏了", {6}, BOX),
+        ("那个杯子放盒子里，线搞乱了", {6}, BOX),
+    ],
+)
+def test_a_comment_beside_the_request_is_no_object(
+    session_zh: SessionFactory, stall: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    """那是我的中饭 ("that's my lunch"), 盖子坏了 ("the lid's broken"): what a thing the robot
+    does not see is, or what happened to it, said beside the request, names no object."""
+    (reply,) = talk(session_zh, say, scene=stall)
+    assert reply.act == "confirm" and moves(reply) == (objects, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    ["那个杯子放盒子里，黄柠檬也一样", "那个杯子放盒子里，黄柠檬跟刚才一样，也放盒子里"],
+)
+def test_one_more_thing_the_same_way(
+    session_zh: SessionFactory, stall: SemanticMap, say: str
+) -> None:
+    """黄柠檬也一样 / 跟刚才一样 after a command: one more thing, put where the command says;
+    刚才 ("just now") is no thing on the table."""
+    (reply,) = talk(session_zh, say, scene=stall)
+    assert reply.act == "confirm" and moves(reply) == ({5, 6}, {BOX}), reply.text

@@ -18,8 +18,9 @@ from sortbot.language.zh.holds import read_holds, with_holds
 from sortbot.language.zh.homophones import Words, repair
 from sortbot.language.zh.labels import L, Label, label_tokens
 from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
+from sortbot.language.zh.likewise import likewise
 from sortbot.language.zh.names import Resolver, describe
-from sortbot.language.zh.negated import cut_negated_modifiers
+from sortbot.language.zh.negated import cut_negated_modifiers, echoes_rejected
 from sortbot.language.zh.pinyin import load_pinyin
 from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
 from sortbot.language.zh.slots import fill
@@ -75,7 +76,7 @@ class ChineseLanguage:
         """``text`` with its regional words (``zh.json``'s ``regional``: 除脱 -> 除了, 搭 -> 和,
         覅 -> 不要) read as the standard words they stand for, the scene's names cut whole (拨片
         is no 拨); nothing else is changed."""
-        return self._standard(text, vocab)
+        return likewise(self._standard(text, vocab))
 
     def word_similarity(self, a: Token, b: Token) -> float:
         """Cilin similarity of two words; lexicon synonyms score 1; OOV words by their head."""
@@ -200,7 +201,8 @@ class ChineseLanguage:
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
         text = self._retyped(normalise(text), vocab)
-        text = self._tagger.undoubled(self._standard(text, vocab))
+        text = self._tagger.undoubled(likewise(self._standard(text, vocab)))
+        text = echoes_rejected(text, self._attribute)
         tokens = self._tagger_for(vocab).tokens(text)
         denied = denied_command(
             [t.text for t in tokens], label_tokens(tokens, self.lists, self.cilin)
@@ -359,11 +361,18 @@ class ChineseLanguage:
 
     def _asks_for(self, tokens: tuple[Token, ...], i: int) -> bool:
         """Whether ``tokens[i]`` stands where a verb of having or being has what it asks for:
-        right after one (有撒) or after one and its 的 (装的撒)."""
+        right after one (有撒) or after one and its 的 (装的撒); or, cut as a particle, with a
+        noun or an adjective after it in its clause (Tianjin 放嘛地方, 嘛颜色的): a particle
+        ends its clause, so one before a word is the question word."""
         asked_after = self.lists.regional_asked_after
         before = tokens[i - 1].lemma if i > 0 else None
+        after = tokens[i + 1] if i + 1 < len(tokens) else None
+        if tokens[i].pos == "PART" and after is not None and after.pos in ("NOUN", "ADJ"):
+            return True
         if before in asked_after:
             return True
+        if before in self.lists.regional_asked_in_question:
+            return after is not None and after.text in ("?", "？")  # 要嘛？, not 都要嘛
         return before == "的" and i > 1 and tokens[i - 2].lemma in asked_after
 
     def _then(self, tokens: tuple[Token, ...], i: int) -> str | None:
@@ -463,10 +472,30 @@ class ChineseLanguage:
             live = self._live(c, vocab)
             speaker = bool(live) and (self._person(live[0][0]) or self._subject_else(live))
             before = bool(live) and (speaker or before) and self._says_nothing(c, live, vocab)
-            asides.append(before or self._remark(live, vocab))
+            asides.append(
+                before
+                or self._remark(live, vocab)
+                or self._no_such(live)
+                or self._comment(live, vocab)
+            )
         if all(a or not c.strip() for a, c in zip(asides, clauses, strict=True)):
             return text
         return "".join(part for i, part in enumerate(parts) if not asides[i // 2]).strip()
+
+    def _no_such(self, live: list[tuple[Token, Label]]) -> bool:
+        """The clause says, by asking where there is one, that there is no such place, colour
+        or size (两个哪有中间, 四条哪有中间？, 哪来的红的): maybe the count of the things asked
+        about, a ``no_such`` word, the attribute and its 的, nothing else."""
+        words = [t.lemma for t, _ in live]
+        if words and live[0][1].label is L.NUM:
+            words = words[1:]
+        said = "".join(words)
+        lead = next(
+            (w for w in sorted(self.lists.no_such, key=len, reverse=True) if said.startswith(w)),
+            None,
+        )
+        what = said[len(lead) :].removesuffix("的") if lead else ""
+        return bool(what) and self._attribute(what)
 
     def _remark(self, live: list[tuple[Token, Label]], vocab: Vocabulary) -> bool:
         """The clause says what the user thinks of a thing, in a quality the robot does not
@@ -492,18 +521,36 @@ class ChineseLanguage:
             return False
         if any(kind not in (L.WORD, L.DE) for _, kind in tail):
             return False
+        return all(self._of_nothing(word, vocab) for word, kind in (*head, *tail) if kind is L.WORD)
+
+    def _of_nothing(self, word: str, vocab: Vocabulary) -> bool:
+        """``word`` names no thing, colour, size or place of the scene (中饭, 线, 玩意儿)."""
         resolver = self._resolver
-        for word, kind in (*head, *tail):
-            if kind is not L.WORD:
-                continue
-            if word in vocab.names or resolver.attributes(word) is not None:
-                return False
-            ref = resolver.resolve(word, vocab)  # (玩意儿, 东西: any thing, none in particular)
-            if ref is not None and ref.kind != "unknown" and not ref.generic:
-                return False
-            if resolver.place_word(word, vocab):
-                return False
-        return True
+        if word in vocab.names or resolver.attributes(word) is not None:
+            return False
+        ref = resolver.resolve(word, vocab)  # (玩意儿, 东西: any thing, none in particular)
+        if ref is not None and ref.kind != "unknown" and not ref.generic:
+            return False
+        return not resolver.place_word(word, vocab)
+
+    def _comment(self, live: list[tuple[Token, Label]], vocab: Vocabulary) -> bool:
+        """The clause says something of a thing the robot does not see, beside the request:
+        what the thing pointed at is (那是我的中饭: a pointing word, 是, maybe whose, and a noun
+        of nothing in the scene), or what happened to such a thing (线搞乱了, 盖子坏了: the noun,
+        a word of what happened, and 了). 苹果掉了 and 那是红的 say a thing or a colour of the
+        scene: kept."""
+        said = [(t.lemma, t.pos, lab.label) for t, lab in live]
+        if len(said) == 3 and said[2][0] == "了" and said[0][1] == "NOUN":
+            (noun, _, _), (what, pos, kind), _ = said
+            happened = kind is L.WORD and pos in ("VERB", "ADJ")
+            return happened and self._of_nothing(noun, vocab) and self._of_nothing(what, vocab)
+        pointing = self.lists.third_person | {"那", "这", "那个", "这个"}
+        if len(said) < 3 or said[0][0] not in pointing or said[1][0] != "是":
+            return False
+        tail = said[2:]
+        if tail[-1][1] != "NOUN" or any(k not in (L.WORD, L.FUNC, L.DE) for _, _, k in tail):
+            return False
+        return all(self._of_nothing(word, vocab) for word, _, k in tail if k is L.WORD)
 
     def _theirs(self, clause: str, vocab: Vocabulary) -> bool:
         """One clause said of someone else's doing (我孙女要拿去学校用: the granddaughter's

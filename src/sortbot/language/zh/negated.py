@@ -6,6 +6,10 @@ every jar as if 不是 were not said.
 
 Said at the opening of a clause that asks nothing (不是白色的罐子，是红色的: a correction), the
 negation is left to the slot reader; so is one with no noun after 的 (罐子不是白色的, 不是大的那个).
+
+A word the robot said echoed after 什么 / 啥 as a clause of its own, with more said after it
+(什么红的，银的 / Tianjin 嘛红的，银的 "red? no: silver"), rejects that word: it reads as 不是红的,
+never as a question about red things.
 """
 
 from __future__ import annotations
@@ -20,6 +24,11 @@ _NEGATED = re.compile(r"(?:不是|并非|非)(?P<what>[^\s，。,.？?！!、；
 #: A sentence that asks (a question mark or a question word).
 _ASKS = re.compile(r"[？?]|几|多少|哪|什么|啥")
 _OPENS = "，。,.；;！!？?：:"
+
+#: 什么 / 啥 + a short word + 的 and maybe a particle, as the utterance's first clause.
+_ECHOED = re.compile(
+    r"^(?P<q>什么|啥子|啥)(?P<what>[^\s，。,.？?！!、；;的]{1,4})(?P<de>的)?(?:呀|啊|呢)?[，,、]\s*(?=\S)"
+)
 
 #: What an attribute word says: its colour and size (None: it is no attribute).
 Attributes = Callable[[str], Mention | None]
@@ -57,3 +66,24 @@ def cut_negated_modifiers(
     if not found:
         return text, ()
     return out + text[cut:], tuple(found)
+
+
+def echoes_rejected(text: str, attribute: Callable[[str], bool]) -> str:
+    """``text`` with an echoed word rejected at its opening read as 不是 (什么红的，银的 ->
+    不是红的，银的); any other text as it is.
+
+    >>> def attr(w):
+    ...     return w in ("红", "大", "左边")
+    >>> echoes_rejected("什么红的，银的，小的那个", attr)
+    '不是红的，银的，小的那个'
+    >>> echoes_rejected("啥大的呀，小的", attr)
+    '不是大的，小的'
+    >>> echoes_rejected("什么红的？", attr)
+    '什么红的？'
+    >>> echoes_rejected("什么东西，放盒子里", attr)
+    '什么东西，放盒子里'
+    """
+    m = _ECHOED.match(text)
+    if m is None or not attribute(m.group("what")):
+        return text
+    return f"不是{m.group('what')}的，{text[m.end() :]}"

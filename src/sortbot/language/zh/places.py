@@ -33,8 +33,9 @@ _NUM = "[一二两三四五六七八九十0-9]+"
 #: How a count from a side is said after it: 左边数第二个, 左起, 左边数来 / 数过来 (Taiwan),
 #: 右边算起.
 _COUNTED = "(?:开始数|开始算|数过来|数过去|数起来|算起来|数起|数来|算起|算来|数|起)"
+#: 头一排 / 头排 (northern): the first row, as 第一排; 里头 / 前头 before it stay theirs.
 _ROW = re.compile(
-    rf"(?:(?P<rev>倒数)?第(?P<n>{_NUM})(?P<k1>[排行列])"
+    rf"(?:(?:(?P<rev>倒数)?第(?P<n>{_NUM})|(?<![里外前后上下])(?P<head>头)一?)(?P<k1>[排行列])"
     rf"|(?P<side>{_S}|中间){_SUFFIX}(?:的)?(?:那一|这一|一|那|这)?(?P<k2>[排行列]))"
 )
 #: The way a count goes, said after its side: 从左往右数, 从右到左数, 从前向后数.
@@ -123,8 +124,8 @@ def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     """
     found: list[tuple[int, int, ZhPlace | None]] = []
     for m in _ROW.finditer(text):
-        if m.group("n"):
-            n = parse_number(m.group("n"))
+        if m.group("n") or m.group("head"):
+            n = parse_number(m.group("n")) if m.group("n") else 1
             if n is None:
                 continue
             # 倒数第二排: counted from the other end (the back; 列 from the right)
@@ -218,7 +219,8 @@ def with_places(
             asked = _placed(asked, p)
         return replace(parse, ask_location=asked)
     # a bare place answers whichever was asked, unless a count makes it the objects' (两个，最左边的)
-    both = obj == dest and (not obj.empty or parse.qty is None)
+    # or a verb of sorting makes it a command (把最右边那个收起来: what is tidied away)
+    both = obj == dest and (not obj.empty or parse.qty is None) and not parse.sort_cue
     for p in places:
         after = p.start > dest_from or p.start in placing
         if p.depth and after:

@@ -206,6 +206,7 @@ def fill(
             roles[role].append(ph)
 
     _partitives(phrases, roles)
+    _repair_in_place(phrases, roles)
     _trailing_destination(phrases, roles, vocab)
     _count_then_place(roles)
     _topic_place(roles)
@@ -582,6 +583,27 @@ def _partitives(phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]]) ->
             chosen.qty = 1
 
 
+def _repair_in_place(phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]]) -> None:
+    """那根胡萝卜，左边的，不对，右边的: a self-repair with no noun and no count that says again
+    a kind of attribute of the phrase it takes back says it of that phrase's thing: it takes
+    that phrase's role (the carrot on the right), not the one a bare place has alone (a
+    destination)."""
+    role_of = {id(ph): r for r, found in roles.items() for ph in found}
+    for k, ph in enumerate(phrases):
+        before = [o for o in phrases[:k] if o.epoch < ph.epoch]
+        if not before or ph.ref is not None or ph.ctx is not None or ph.qty is not None:
+            continue
+        taken_back = before[-1]
+        was, now = role_of.get(id(taken_back)), role_of.get(id(ph))
+        kinds = {a.kind for a in ph.attrs}
+        if was is None or now is None or was == now or not kinds:
+            continue
+        if kinds <= {a.kind for a in _all_attrs(taken_back)}:
+            roles[now].remove(ph)
+            roles[was].append(ph)
+            role_of[id(ph)] = was
+
+
 def _trailing_destination(
     phrases: Sequence[_Phrase], roles: dict[Role, list[_Phrase]], vocab: Vocabulary
 ) -> None:
@@ -705,14 +727,39 @@ def _count_then_place(roles: dict[Role, list[_Phrase]]) -> None:
     named = len(roles["obj"]) == 1 and _unplaced_name(roles["obj"][0])
     if not (counted or named):
         return
-    # 那个黄梨，左边的: a place said after the thing, with no container said anywhere
-    alone = len(roles["dest"]) == 1
-    for ph in list(roles["dest"]):
-        places = bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
-        which = counted or ((ph.one or alone) and ph.qty is None)
-        if ph.ctx is None and ph.ref is None and places and ph.nominal and not ph.post and which:
-            roles["dest"].remove(ph)
+    # 那个黄梨，左边的: a place said after the thing, with no other destination said but a
+    # container named after it (那根黄瓜，右边的，搁托盘里) or a place a self-repair takes back
+    # (那根胡萝卜，左边的，不对，右边的: both go with the thing, the later winning)
+    dest = roles["dest"]
+    places = [ph for ph in dest if _place_only(ph)]
+    moved: list[_Phrase] = []
+    for k, ph in enumerate(dest):
+        if ph not in places:
+            continue
+        alone = all(
+            (o in places and o.epoch < ph.epoch) or (o.ref is not None and j > k)
+            for j, o in enumerate(dest)
+            if o is not ph
+        )
+        if counted or ((ph.one or alone) and ph.qty is None):
+            moved.append(ph)
+    latest = min((ph.epoch for ph in moved), default=None)
+    for ph in places:
+        if ph in moved or (latest is not None and ph.epoch < latest and not counted):
+            dest.remove(ph)
             roles["obj"].append(ph)
+
+
+def _place_only(ph: _Phrase) -> bool:
+    """右边的 / 左边那个: a thing said by its place alone, not closed by a postposition."""
+    return (
+        ph.ctx is None
+        and ph.ref is None
+        and bool(ph.attrs)
+        and all(a.kind == "location" for a in ph.attrs)
+        and ph.nominal
+        and not ph.post
+    )
 
 
 def _unplaced_name(ph: _Phrase) -> bool:

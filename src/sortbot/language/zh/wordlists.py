@@ -36,6 +36,8 @@ class WordLists:
     #: southwestern 好多 "how many" in a question (有好多个苹果？), standard "many" elsewhere
     many_or_how_many: frozenset[str]
     existence_verbs: frozenset[str]
+    #: 哪有 / 哪来的: "where is there …?" said to mean there is none (两个哪有中间)
+    no_such: frozenset[str]
     ask_cues: frozenset[str]
     #: ask cues that are also the polite opener of a request (请问…可以帮我拿…吗)
     polite_asks: frozenset[str]
@@ -104,6 +106,8 @@ class WordLists:
     regional_asked: Mapping[str, str]
     #: the verbs after which ``regional_asked`` words are asked for (有, 是, 装)
     regional_asked_after: tuple[str, ...]
+    #: the verbs after which they are asked for only before a question mark (要嘛？)
+    regional_asked_in_question: tuple[str, ...]
     name_threshold: float
     name_margin: float
     sense_threshold: float
@@ -197,6 +201,9 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         after_attribute=_after_attribute(online, f"{source}: online"),
         regional_asked=_mapping(regional, "asked", f"{source}: regional"),
         regional_asked_after=tuple(sorted(_words(regional, "asked_after", f"{source}: regional"))),
+        regional_asked_in_question=tuple(
+            sorted(_words(regional, "asked_in_question", f"{source}: regional"))
+        ),
     )
 
 
