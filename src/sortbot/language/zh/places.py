@@ -232,7 +232,7 @@ def with_places(
             dest = _placed(dest, p)
         else:
             obj = _placed(obj, p)
-            if both:
+            if both and p.row is None:  # a row is of loose things, never of containers
                 dest = _placed(dest, p)
     placed_only = replace(dest, location=None, also=None, rank=None).empty
     if any(p.row for p in places) and obj.name is None and not both and placed_only:

@@ -1329,7 +1329,12 @@ def _each_of_those_named(phrases: list[_Phrase]) -> int | None:
 def _indefinite(phrases: Sequence[_Phrase]) -> bool:
     """拿一个蛋挞, 挑个苹果: one thing of a kind, counted with a numeral and no demonstrative,
     place or superlative (那个蛋挞, 左边那个, 最大的 are particular ones): any of those that fit
-    will do."""
+    will do. The kind may be said first and the count after the verb (风车拿1个, 垫片整一个):
+    the same one of a kind."""
+    if len(phrases) == 2 and phrases[1].bare and phrases[0].qty is None:
+        named, counted = phrases
+        if not (counted.one or counted.there or counted.all_strong or counted.all_weak):
+            phrases = (replace(named, qty=counted.qty),)
     if len(phrases) != 1:
         return False
     (ph,) = phrases
