@@ -159,3 +159,20 @@ def test_a_kind_then_one_counted_is_any_one(
     assert reply.act == "confirm", reply.text
     objects, to = moves(reply)
     assert len(objects) == 1 and objects <= {4, 5} and to == {BLACK_TRAY}, reply.text
+
+
+@pytest.mark.parametrize("say", ["杯子留1个，其他全部放桶头。", "杯子留下一个，其他的放桶里。"])
+def test_keeping_a_count_takes_all_but_those(
+    session_zh: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    objects, to = moves(reply)
+    assert len(objects) == 2 and objects <= {1, 2, 3} and to == {BIN}, reply.text
+
+
+def test_keeping_as_many_as_there_are_asks_how_many(
+    session_zh: SessionFactory, counter: SemanticMap
+) -> None:
+    (reply,) = talk(session_zh, "勺子留2个，其他的放桶里。", scene=counter)
+    assert reply.act == "ask" and reply.slots == ("Obj_qty",), reply.text

@@ -425,8 +425,8 @@ class Reading(Asides, Remainder):
 
     def _parse(self, text: str, m: Markers) -> Parse:
         """The language layer's parse, with an exclusion read apart ("except the big one") and
-        the objects said as what is left ("the others") resolved."""
-        return self._rest_resolved(self._parse_said(text, m), text, m)
+        the objects said as what is left ("the others", "all but two") resolved."""
+        return self._kept_back(self._rest_resolved(self._parse_said(text, m), text, m))
 
     def _parse_said(self, text: str, m: Markers) -> Parse:
         """The language layer's parse, with an exclusion read apart ("except the big one")."""

@@ -54,6 +54,20 @@ class Remainder(SessionCore):
         qty = "all" if parse.qty is None and (rest or parse.plural is not False) else parse.qty
         return replace(parse, obj=obj, qty=qty, exclude=exclude)
 
+    def _kept_back(self, parse: Parse) -> Parse:
+        """``parse`` with "all but N" (``Parse.keep``: 留两个, "all but two") read as the number
+        of loose things that fit but N, any of them; unchanged when a number of its own was
+        said, and without a number when no more than N fit (the robot asks how many)."""
+        if parse.keep is None or parse.obj.empty or parse.qty not in (None, "all"):
+            return parse
+        fit = excluding(
+            sum_expobj(self.belief.on_platform(), parse.obj), parse.exclude, self.belief.things
+        )
+        if len(fit) <= parse.keep:
+            return replace(parse, qty=None, keep=None)
+        # which ones stay is left to the robot, as "any of them" leaves it
+        return replace(parse, qty=len(fit) - parse.keep, keep=None, any_choice=True)
+
     def _of_kinds(self, kinds: frozenset[str], left_out: Mention | None) -> Mention:
         """The loose things of the one kind ``kinds`` names, when some of it is not
         ``left_out`` ("the big apple …, and the others": the other apples), or else every

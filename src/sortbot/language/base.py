@@ -234,6 +234,9 @@ class Parse:
     #: "how many cups are not on the left?", 有几个罐子不在左边？): said back, and nothing is
     #: answered or moved, in every language alike
     meaning_unread: tuple[str, ...] = ()
+    #: "all but N" (留两个, "all but two"): how many of the things that fit stay where they are;
+    #: the dialogue takes every other one (``dialogue.remainder``)
+    keep: int | None = None
 
 
 class Language(Protocol):

@@ -16,6 +16,7 @@ from sortbot.language.zh.denied import Denied, denied_command
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.holds import read_holds, with_holds
 from sortbot.language.zh.homophones import Words, repair
+from sortbot.language.zh.kept import read_kept
 from sortbot.language.zh.labels import L, Label, label_tokens
 from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
 from sortbot.language.zh.likewise import likewise
@@ -209,6 +210,9 @@ class ChineseLanguage:
         )
         if denied is not None:
             return self._denied_command(text, denied, vocab)
+        kept = read_kept(text, self.lists.keep_counted, self.lists.measure_words)
+        if kept is not None:  # 寿司留2个，其他全部放托盘: all but two, never "two"
+            return replace(self._parse_said(kept[0], vocab), keep=kept[1])
         return self._parse_said(text, vocab)
 
     def _denied_command(self, text: str, denied: Denied, vocab: Vocabulary) -> Parse:

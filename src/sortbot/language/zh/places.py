@@ -232,7 +232,9 @@ def with_places(
             dest = _placed(dest, p)
         else:
             obj = _placed(obj, p)
-            if both and p.row is None:  # a row is of loose things, never of containers
+            if both and (p.row is None or not placing):
+                # (前头一排收一哈: with a placing verb a row is of the things put, never of
+                # where they go; a bare answer, 前排左边第二个, answers whichever was asked)
                 dest = _placed(dest, p)
     placed_only = replace(dest, location=None, also=None, rank=None).empty
     if any(p.row for p in places) and obj.name is None and not both and placed_only:

@@ -72,6 +72,8 @@ class WordLists:
     judged_verbs: frozenset[str]  # 搞错了, 讲错了: verbs of doing or saying a verdict follows
     #: 整, 弄: placing verbs of any doing, placing only where a container or a place follows
     do_verbs: frozenset[str]
+    #: 留, 留下: said with a count, that many of the things named stay (留2个: all but two)
+    keep_counted: frozenset[str]
     conjunctions: frozenset[str]  # 和, 跟, southern 同: "and" between two noun phrases
     modal_verbs: frozenset[str]
     first_person: frozenset[str]
