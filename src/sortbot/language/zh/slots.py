@@ -1332,8 +1332,9 @@ def _indefinite(phrases: Sequence[_Phrase]) -> bool:
     will do. The kind may be said first and the count after the verb (风车拿1个, 垫片整一个):
     the same one of a kind."""
     if len(phrases) == 2 and phrases[1].bare and phrases[0].qty is None:
-        named, counted = phrases
-        if not (counted.one or counted.there or counted.all_strong or counted.all_weak):
+        named, counted = phrases  # (梨一个 with no verb between counts per kind, 苹果两个，梨一个)
+        verb = named.ctx is None and counted.ctx is not None
+        if verb and not (counted.one or counted.there or counted.all_strong or counted.all_weak):
             phrases = (replace(named, qty=counted.qty),)
     if len(phrases) != 1:
         return False
