@@ -209,18 +209,21 @@ class Turns(Reading, CaseCycle):
     def _count_of_a_kind(self, desire: Desire, parse: Parse, was: Desire) -> Desire:
         """ "Yogurts to the tray" - "how many?" - "two": a number alone, answering how many
         of a kind said with no number and no article, is as indefinite as "a yogurt": any of
-        that kind will do, and the reply says which the robot took. A place or a particular
-        thing said of them still picks; a word for several kinds ("green stuff": a marble or a
-        dinosaur?) leaves the choice to the user, as a part of several commands said at once
-        does ("mugs and scones"): a "no" to their proposal calls them all off, so a choice
-        the robot made there could not be turned down on its own."""
+        that kind will do, and the reply says which the robot took (of a row said alone, any
+        in that row). A place or a particular thing said of them still picks; a word for
+        several kinds ("green stuff": a marble or a dinosaur?) leaves the choice to the user,
+        as a part of several commands said at once does ("mugs and scones"): a "no" to their
+        proposal calls them all off, so a choice the robot made there could not be turned
+        down on its own."""
         obj, plan = desire.obj, self.plan
         if "Obj_qty" not in self._asked or was.qty is not None:
             return desire  # the number was asked for, not said again
         if plan.ready or plan.queue or plan.current is not None:
             return desire
         said_only_count = isinstance(parse.qty, int) and parse.obj.empty and not parse.correction
-        if not said_only_count or obj.placed or obj.thing is not None or obj.rank is not None:
+        # (a row said alone is a group: "some from the front" - "two" is any two in that row)
+        picks = obj.location is not None or obj.rank is not None
+        if not said_only_count or picks or obj.thing is not None:
             return desire
         fitting = sum_expobj(object_pool(self.belief, obj), obj, self.belief.things)
         if len({t.name for t in fitting}) != 1:

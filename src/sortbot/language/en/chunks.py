@@ -479,6 +479,31 @@ def _crosses(a: str, b: str) -> bool:
     return a in _AXES and b in _AXES and _AXES[a] != _AXES[b]
 
 
+def colour_heads(
+    chunks: list[Chunk], names: frozenset[str], colour_of: Callable[[Word], str | None]
+) -> list[Chunk]:
+    """ "Cheddars, the orange", "the mugs, the blue": a word that is both a thing and a colour
+    ("orange"), heading a phrase of its own right after a phrase naming the scene's things,
+    where the scene has no thing of that name, is that colour said of the things before (as
+    "the orange ones" is), not a thing the scene lacks."""
+    out: list[Chunk] = []
+    for c in chunks:
+        prev = out[-1] if out else None
+        key = colour_of(c.head) if c.head is not None and c.prep is None else None
+        if (
+            key is not None
+            and prev is not None
+            and prev.head_lemma in names
+            and c.head_lemma not in names
+            and c.color is None
+            and not c.compound
+            and c.qty is None
+        ):
+            c = replace(c, head=None, head_lemma=None, plural=False, color=key)
+        out.append(c)
+    return out
+
+
 def _with_modifier(c: Chunk, kind: str, key: str) -> Chunk:
     if kind == "color":
         return replace(c, color=key)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 from typing import TypeVar
@@ -185,6 +186,7 @@ class EnglishLanguage:
             return self._modifier(w, before_noun, vocab.colors)
 
         found = chunking.chunk(ws, set(cues.used), self.words, modifier, self.is_sort_verb)
+        found = chunking.colour_heads(found, vocab.names, self._colour_of(vocab))
         parse = slots.assign(sent, ws, cues, found, vocab, self._names, self.words)
         unknown = self._unknown(ws, cues.used, vocab)
         return replace(parse, unknown=unknown, unread=self._unread(ws, unknown, parse, vocab))
@@ -456,6 +458,16 @@ class EnglishLanguage:
             if color:
                 return "color", color
         return None
+
+    def _colour_of(self, vocab: Vocabulary) -> Callable[[Word], str | None]:
+        """The colour a word names, where some thing of the scene has that colour."""
+
+        def colour(w: Word) -> str | None:
+            mod = self._modifier(w, True, vocab.colors)
+            key = mod[1] if mod is not None and mod[0] == "color" else None
+            return key if key is not None and key in vocab.colors else None
+
+        return colour
 
     def _wordnet_color(self, lemma: str) -> str | None:
         wn = self.wordnet

@@ -255,7 +255,7 @@ def _build(
         directional=PhraseSet.of({tok(p): p for p in _strings(raw["directional_prepositions"])}),
         source=PhraseSet.of({tok(p): p for p in _strings(raw["source_prepositions"])}),
         place=PhraseSet.of({tok(p): p for p in _strings(raw["place_prepositions"])}),
-        location_phrases=PhraseSet.of(valued(raw["location_phrases"])),
+        location_phrases=PhraseSet.of(_articles_optional(valued(raw["location_phrases"]))),
         location_extra={k: v for k, v in raw["location_extra"].items() if not k.startswith("_")},
         size_extra={k: v for k, v in raw["size_extra"].items() if not k.startswith("_")},
         color_synsets={k: v for k, v in raw["color_synsets"].items() if not k.startswith("_")},
@@ -302,6 +302,21 @@ def _all_words(raw: Any, tok: Tokenize, top: bool = True) -> Iterable[str]:
             if not top and not k.isupper() and "_" not in k:
                 yield from _all_words(k, tok, False)
             yield from _all_words(v, tok, False)
+
+
+def _articles_optional(table: Mapping[tuple[str, ...], Any]) -> dict[tuple[str, ...], Any]:
+    """A place of several words said with its article left out, as learners say it ("in
+    middle", "at back", "closest to robot"), means what it means with the article.
+
+    >>> sorted(_articles_optional({("in", "the", "middle"): "middle"}))
+    [('in', 'middle'), ('in', 'the', 'middle')]
+    """
+    out = dict(table)
+    for phrase, value in table.items():
+        bare = tuple(w for w in phrase if w != "the")
+        if len(bare) > 1:
+            out.setdefault(bare, value)
+    return out
 
 
 def _strings(items: Any) -> list[str]:

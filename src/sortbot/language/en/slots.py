@@ -75,6 +75,8 @@ def assign(
     asking = cues.asking and not cues.sort_cue
     has_put_verb = any(w.pos == "VERB" and w.lemma in words.put_verbs for w in ws)
     chunks = _combined_places(chunks, words, cues.repairs)
+    if not asking:
+        chunks = _sides_taken_from(chunks)
     chunks = _measured(chunks, vocab, words, names)
     if not asking:
         chunks = _said_to_be(chunks)
@@ -158,6 +160,11 @@ def assign(
     obj_chunk, obj_res = obj if obj else (None, None)
     both = False
     for c in loose:
+        if obj_chunk is None and dest is not None and _describes_goal(dest[0], c):
+            # "sorry, yellow basket, left side": no thing named, a bare side said right
+            # after the container is where that container is
+            dest = (_with_place(dest[0], c), dest[1])
+            continue
         if (
             obj_chunk is None
             and c.verb is None
@@ -255,6 +262,17 @@ def _combined_places(
         if prev is not None and "of" in c.prep_kinds and (prev.head is None or prev.one):
             out[-1] = _partitive(prev, c)
             continue
+        if prev is not None and "of" in c.prep_kinds and _placed_among(prev, c):
+            # "the soda in the middle of the red ones": the place is judged among the ones
+            # the of-phrase describes
+            out[-1] = replace(
+                prev,
+                end=c.end,
+                color=prev.color or c.color,
+                size=prev.size or c.size,
+                group=prev.group | _said_of(c),
+            )
+            continue
         if prev is not None and prev.row is not None and _only_place(prev) and _bare_side(c):
             out[-1] = _with_place(prev, c)  # "the second row, on the left": a side in the row
             continue
@@ -287,13 +305,28 @@ def _combined_places(
     return out
 
 
+def _placed_among(thing: Chunk, of: Chunk) -> bool:
+    """``thing`` names a thing and its place; ``of`` is "of the red ones": the group, by a
+    colour or size and no place or noun of its own."""
+    return (
+        thing.head is not None
+        and thing.placed
+        and of.one
+        and of.plural
+        and of.head is None
+        and (of.color is not None or of.size is not None)
+        and not of.placed
+        and of.qty is None
+    )
+
+
 def _rows(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
     """The phrases headed by "row"/"column" as rows ("the front row", "the second row",
     counted from the front); a side to count from said right after a row given by its rank
     alone is the side it is counted from ("the second row from the back")."""
     out: list[Chunk] = []
     counted: Chunk | None = None  # the last row, when said by its rank alone
-    for c in chunks:
+    for c in _numbered_rows(chunks, words):
         if c.head is not None and (
             c.head.norm in words.row_words or (c.head_lemma or "") in words.row_words
         ):
@@ -303,6 +336,31 @@ def _rows(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
         elif out and out[-1] is counted and _counted_from(c):
             side = _OPPOSITE.get(c.location or "", c.location) if counted.last else c.location
             out[-1] = counted = replace(counted, end=c.end, row=side)
+            continue
+        out.append(c)
+    return out
+
+
+def _numbered_rows(chunks: list[Chunk], words: EnglishWords) -> list[Chunk]:
+    """ "row two", "the row 2", "column three": a number right after a row's noun is the
+    row's rank (the second row), not how many things."""
+    out: list[Chunk] = []
+    for c in chunks:
+        prev = out[-1] if out else None
+        numbered = (
+            prev is not None
+            and prev.head is not None
+            and (prev.head.norm in words.row_words or (prev.head_lemma or "") in words.row_words)
+            and prev.rank is None
+            and prev.end == c.start
+            and isinstance(c.qty, int)
+            and not c.prep_kinds
+            and c.head is None
+            and not c.pronoun
+            and all(v is None for v in (c.color, c.size, c.location, c.rank, c.row))
+        )
+        if prev is not None and numbered and isinstance(c.qty, int):
+            out[-1] = replace(prev, end=c.end, rank=c.qty)
             continue
         out.append(c)
     return out
@@ -320,6 +378,39 @@ def _counted_from(c: Chunk) -> bool:
         and c.row is None
         and c.color is None
         and c.size is None
+    )
+
+
+def _sides_taken_from(chunks: list[Chunk]) -> list[Chunk]:
+    """ "Red gouda from the right", "take it from left side", "from the right, the second
+    one": a side said with "from" and no noun (no container to take from) is where the thing
+    is, never where it goes; it is read as a side said on its own ("the red gouda, right"),
+    so that a rank said with it or after it counts from that side; the front or the back,
+    with no rank, is the row there. (A side right after a rank, "second from the left", was
+    joined to it before.)"""
+    out: list[Chunk] = []
+    for c in chunks:
+        if _side_from(c) and c.location in _ROW_SIDES and c.rank is None:
+            # "some brown ones from the front": what stands in the front row
+            c = replace(c, prep=None, prep_kinds=frozenset(), location=None, row=c.location)
+        elif _side_from(c):
+            c = replace(c, prep=None, prep_kinds=frozenset())
+        out.append(c)
+    return out
+
+
+_ROW_SIDES = frozenset({"front", "back"})
+
+
+def _side_from(c: Chunk) -> bool:
+    """ "from the right", "from the right the second one": "from", a side, no noun."""
+    return (
+        "source" in c.prep_kinds
+        and c.head is None
+        and c.location in _OPPOSITE
+        and c.row is None
+        and not c.holds
+        and (not c.pronoun or (c.one and c.rank is not None))
     )
 
 
@@ -720,6 +811,19 @@ def _taken_from(roles: _Roles, c: Chunk, res: Resolution | None, role: Role, ctx
     return True
 
 
+def _describes_goal(goal: Chunk, c: Chunk) -> bool:
+    """``c`` is a bare side ("left", "left side"), said after ``goal`` with no preposition of
+    its own, where ``goal`` says no place yet."""
+    return (
+        c.start >= goal.end
+        and c.prep is None
+        and _bare_side(c)
+        and goal.location is None
+        and goal.rank is None
+        and goal.row is None
+    )
+
+
 def _bare_pronoun(c: Chunk) -> bool:
     """ "it", "them": a pronoun with nothing said about it."""
     return c.pronoun and not c.one and c.head is None and not c.content_besides_pronoun
@@ -939,6 +1043,8 @@ def _said_again(a: Chunk, b: Chunk) -> bool:
         and a.rank is None
         and b.head is not None
         and b.start > a.end
+        # ("the rightmost one, in the right bin": a thing, then where it goes)
+        and not (a.one and "dir" in b.prep_kinds)
         and any(said.values())
         and all(v is None or getattr(b, k) == v for k, v in said.items())
     )
@@ -1429,6 +1535,9 @@ def _role(res: Resolution, names: NameResolver, lemma: str) -> Role:
 
 
 def _merge(a: Chunk, b: Chunk) -> Chunk:
+    # "second float from the left, the yellow one": a rank said in a phrase apart from the
+    # colour or size is counted among the things of the kind
+    apart = _rank_apart_from(a, b) or _rank_apart_from(b, a)
     if b.afterthought and a.location is not None and _WITHIN.get(a.location) == b.location:
         b = replace(b, location=None)  # "the one closest to you, the near one": said again
     if b.afterthought:  # "the big red apple …, the small one": said last, it wins
@@ -1453,6 +1562,16 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
         # "they're all in front, the one on the far left": both directions together
         a = replace(a, also=a.location, location=b.location)
     own = a.location is not None
+    if own and _counts_from_side(a, b):
+        # "the soda on the right, the second one": a rank said apart from a side counts
+        # from that side ("the last one" from the other end)
+        side = _OPPOSITE[a.location or ""] if b.last else a.location
+        a = replace(a, location=side, rank=b.rank)
+    elif not own and _counts_from_side(b, a):
+        # "the second soda, from the right": the side said after the rank
+        b = replace(b, location=_OPPOSITE[b.location or ""] if a.last else b.location)
+        b = replace(b, rank=a.rank)
+    ranked = a if own or (b.location is None and b.rank is None) else b
     qty = a.qty if a.qty is not None else b.qty
     if qty is None and _bare_pronoun(a) and not a.plural and b.headless and not b.plural:
         qty = 1  # "the one at the back right, put it in the tray": "it" is one thing
@@ -1468,13 +1587,44 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
         size=a.size or b.size,
         location=a.location or b.location,
         also=a.also if own else b.also,
-        rank=a.rank if own else b.rank,
+        # a rank goes with the side it counts from; with no side said, the one said stands
+        # ("the second soda, the red one", "the soda, the last one")
+        rank=ranked.rank,
+        last=ranked.last,
+        rank_apart=a.rank_apart or b.rank_apart or apart,
         row=a.row or b.row,
         row_rank=a.row_rank if a.row else b.row_rank,
         qty=qty,
         other=a.other or b.other,
         group=a.group | b.group,
     )
+
+
+def _rank_apart_from(ranked: Chunk, described: Chunk) -> bool:
+    """``ranked`` says a rank and no colour or size, ``described`` a colour or size and no
+    rank."""
+    return (
+        ranked.rank is not None
+        and ranked.color is None
+        and ranked.size is None
+        and described.rank is None
+        and (described.color is not None or described.size is not None)
+    )
+
+
+def _counts_from_side(a: Chunk, b: Chunk) -> bool:
+    """``a`` says a side of the table and no rank, ``b`` a rank and no side of its own."""
+    return (
+        a.location in _SIDES
+        and a.also is None
+        and a.rank is None
+        and b.rank is not None
+        and b.location is None
+        and b.row is None
+    )
+
+
+_SIDES = frozenset({"left", "right"})
 
 
 def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Mention:

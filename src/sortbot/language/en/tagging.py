@@ -298,7 +298,10 @@ def _tag(
                 return "NOUN"  # "the can", "the trash can"
             return "VERB"
         if norm == "to":
-            return "PART" if nxt is not None and "v" in nxt.lemmas and not nxt.closed else "ADP"
+            # ("put to left basket": a place word after "to" is no infinitive's verb)
+            infinitive = nxt is not None and "v" in nxt.lemmas and not nxt.closed
+            place = nxt is not None and "locations" in nxt.kinds
+            return "PART" if infinitive and not place else "ADP"
         if norm == "like" and (ptag == "VERB" or pnorm in words.subject_pronouns):
             return "VERB"
         if "DET" in closed and (next_nounish or norm in ("a", "an", "the")):
@@ -506,6 +509,7 @@ def _qualifiers(tokens: tuple[RawToken, ...], words: EnglishWords) -> set[int]:
         if m.end - m.start > 1 and m.start > 0 and "DET" in words.tagged(norms[m.start - 1]):
             continue  # "second from the right away": after "the", "right" is the side
         out.update(range(m.start, m.end))
+    out.update(k for k, n in enumerate(norms) if _drawn_out_filler(n, words))
     i = 0
     clause_start = True
     while i < len(norms):
@@ -536,6 +540,21 @@ def _qualifiers(tokens: tuple[RawToken, ...], words: EnglishWords) -> set[int]:
             out.add(k)
     out |= _asides(tokens, norms, out, words)
     return out
+
+
+def _drawn_out_filler(norm: str, words: EnglishWords) -> bool:
+    """A hesitation with its sounds drawn out ("ehh", "ummmm", "errr"): one of the fillers
+    once its repeated letters are said once.
+
+    >>> from sortbot.language.en.resources import load_words
+    >>> _drawn_out_filler("ehhh", load_words()), _drawn_out_filler("off", load_words())
+    (True, False)
+    """
+    short = "".join(c for k, c in enumerate(norm) if k == 0 or norm[k - 1] != c)
+    if short == norm or not short.isalpha():
+        return False
+    found = words.qualifiers_anywhere.at((short,), 0)
+    return found is not None and found.end == 1
 
 
 def _clauses(tokens: tuple[RawToken, ...], out: set[int]) -> list[list[int]]:
