@@ -617,3 +617,18 @@ def _settled_and_seen(
         truth = world.truth()
         frame = KinectCamera().render(world, seed=noise).frame
     return tuple(truth), tuple(perceive(frame, load_models()).map)
+
+
+@pytest.mark.parametrize("noise", [7021, 5])
+def test_a_ball_behind_a_bins_wall_is_its_size(noise: int) -> None:
+    """containers_beyond 1003: a 6.1 cm ball against the far wall of a 0.42 m bin shows the
+    camera its top over the front wall; the sphere fitted to that cap came out 0.054 (11 %
+    under), floating 12 mm above the bin's floor. Resting on the floor it is its size."""
+    pytest.importorskip("pybullet")
+    objs = (
+        SceneObject(1, "bin", "gray", "box", 0.43, 0.31, 0.685, 0.42),
+        SceneObject(2, "ball", "blue", "sphere", 0.599, 0.231, 0.664, 0.061),
+    )
+    _, seen = _settled_and_seen(objs, noise)
+    balls = [o for o in seen if o.name == "ball"]
+    assert len(balls) == 1 and abs(balls[0].size - 0.061) < 0.0061

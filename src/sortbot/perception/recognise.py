@@ -21,6 +21,7 @@ from sortbot.perception.modeltable import model_table
 from sortbot.perception.plane import Plane
 from sortbot.perception.pose import Pose, best_start, ransac_pose, scaled_icp
 from sortbot.perception.records import Candidate, Detection, Verified
+from sortbot.perception.support import resting_sphere
 from sortbot.perception.verify import (
     Hypothesis,
     VerifyParams,
@@ -33,10 +34,11 @@ from sortbot.perception.verify import (
 
 
 def extents(pts: Points, plane: Plane) -> tuple[Extent, Extent | None]:
-    """The cluster's footprint box and, when it is round enough to fit one, its sphere."""
+    """The cluster's footprint box and, when it is round enough to fit one, its sphere (resting
+    on the plane when its lower half is hidden: ``support.resting_sphere``)."""
     box = extent_on_table(pts, plane)
     try:
-        sph: Extent | None = sphere_extent(pts, plane, box)
+        sph: Extent | None = resting_sphere(pts, plane, sphere_extent(pts, plane, box))
     except PerceptionError:
         sph = None
     return box, sph
