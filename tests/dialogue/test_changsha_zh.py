@@ -124,3 +124,39 @@ def test_everyday_chinese_names_find_english_valued_things(
     (reply,) = talk(session_zh, say, scene=parse_map(_GARDEN))
     assert reply.act == "confirm", reply.text
     assert moves(reply) == (objects, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("lines", "objects", "to"),
+    [
+        (("药瓶放到托盘里", "嗯……让我看一下……大的那只。"), {1}, TRAY),
+        (("药瓶放到托盘里", "我看一下啰，眼睛花哒……细的那只"), {2}, TRAY),
+        (("药瓶放到托盘里", "哎呀，你问得好……让我想想……大的那只咯。"), {1}, TRAY),
+        (("人老哒，眼睛花哒，帮我把那只体温计放到托盘里",), {4}, TRAY),
+        (("我人老哒，手脚不灵便，帮我把那只体温计放到篮子里咯。",), {4}, BASKET),
+    ],
+)
+def test_the_speakers_own_hesitation_is_no_request(
+    session_zh: SessionFactory,
+    clinic: SemanticMap,
+    lines: tuple[str, ...],
+    objects: set[int],
+    to: int,
+) -> None:
+    """让我看一下, 我看一下 and 你问得好 are the speaker's (or the listener's) own looking or
+    asking, said before the answer: no question of what the table holds; 人老了 'I'm old now'
+    is said of the speaker, and 看不清楚 'can't see clearly' is a verb, no thing's name."""
+    confirmed(talk(session_zh, *lines, scene=clinic), objects, to)
+
+
+@pytest.mark.parametrize(
+    "say",
+    ["看不清楚……篮子里有什么东西啊？", "哎，人老哒，眼睛花哒，看不清楚……篮子里有么子东西啊？"],
+)
+def test_a_question_after_a_remark_asks_about_its_container(
+    session_zh: SessionFactory, clinic: SemanticMap, say: str
+) -> None:
+    """看不清楚 had been the name of a thing in the basket: 'nothing in the basket', a silent
+    wrong answer."""
+    (reply,) = talk(session_zh, say, scene=clinic)
+    assert reply.act == "inform" and "口罩" in reply.text, reply.text

@@ -474,6 +474,8 @@ class ChineseLanguage:
         asides, before = [], False
         for c in clauses:
             live = self._live(c, vocab)
+            if len(live) > 1 and live[0][0].lemma in self.lists.let_verbs:
+                live = live[1:] if self._person(live[1][0]) else live  # 让我想想: my doing
             speaker = bool(live) and (self._person(live[0][0]) or self._subject_else(live))
             before = bool(live) and (speaker or before) and self._says_nothing(c, live, vocab)
             asides.append(
@@ -572,6 +574,8 @@ class ChineseLanguage:
         lists = self.lists
         if token.text.startswith(tuple(lists.first_person | lists.second_person)):
             return True
+        if token.lemma in lists.self_words:
+            return True  # 人老了: the speaker of themselves
         return token.lemma in lists.greetings or self._people(token)
 
     def _people(self, token: Token) -> bool:
@@ -637,18 +641,29 @@ class ChineseLanguage:
             return not any(  # (学校 in 我孙女要拿去学校用 is no container of the scene)
                 m.name or m.names or m.color or m.size or m.location for m in (told.obj, told.dest)
             )
+        lists = self.lists
+        j = 1 if len(live) > 1 and live[0][0].lemma in lists.first_person else 0
+        if len(live) > j and live[j][0].lemma in lists.self_words:
+            own = live[j][0].text  # (我)人老了: the speaker, no thing called 人
+            at = clause.find(own)
+            clause, live = clause[:at] + clause[at + len(own) :], live[:j] + live[j + 1 :]
+        own_ask = False
         for k, (_, lab) in enumerate(live):
             if lab.label is L.NO and k > 0 and live[k - 1][0].pos == "NOUN":
                 continue  # 记性不好: said of a noun, not an answer
             if lab.label is L.DEM and k > 0 and self._person(live[k - 1][0]):
                 continue  # 我这眼神儿, 我这记性: the speaker's own, nothing pointed at
+            if lab.label is L.ASK and k > 0 and self._person(live[k - 1][0]):
+                own_ask = True  # 我看一下, 你问得好: that person's own looking or asking
+                continue
             if lab.label in _REQUEST_LABELS:
                 return False
         p = self._parse(clause, vocab)
         said = p.obj
+        asks = p.interrogative and not (own_ask and all(lab.label is not L.Q for _, lab in live))
         return not (
             p.sort_cue
-            or p.interrogative
+            or asks
             or p.affirm is not None
             or p.correction
             or said.name

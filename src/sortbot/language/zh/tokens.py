@@ -77,6 +77,8 @@ def _guess_pos(word: str, cilin: Cilin) -> Pos:
 _ACTION_CLASSES = frozenset("FGHIJ")
 #: Characters that negate what follows them inside a word jieba keeps whole.
 _NEGATING = frozenset("不没别")
+#: Between a verb and its complement, what makes the verb's potential form (看不清, 拿得动).
+_POTENTIAL = frozenset("不得")
 #: "Again" before a verb (再来一个, 又拿了两个).
 _AGAIN = frozenset("再又")
 #: Tags of our words whose erhua (块儿, 左边儿, 小的儿) is the same word.
@@ -394,6 +396,9 @@ class Tagger:
                 yield head, self._tags.get(head)
                 yield from self._segmenter.cut(rest)
                 continue
+            if self._potential(word, tag):
+                yield word, "v"  # 看不清楚, 拿不动: a verb and what it can't reach, no name
+                continue
             verb = self._verb_after_again(word)
             if verb:
                 # 再来一个, 又拿两个: jieba's idiom is "again" + a sorting verb + a count
@@ -481,6 +486,19 @@ class Tagger:
             and tag is not None
             and tag[0] in "vda"
         )
+
+    def _potential(self, word: str, tag: str | None) -> bool:
+        """A word jieba guessed, or keeps as a set phrase, that is a verb, 不 or 得 and a
+        complement of its dictionary (看不清楚 "can't see clearly", 拿不动, 看得清): the verb's
+        potential form, no noun."""
+        if tag not in (None, "l") or len(word) < 3 or not is_han(word) or word in self._cilin:
+            return False
+        for k in (1, 2):
+            head, mid, rest = word[:k], word[k : k + 1], word[k + 1 :]
+            known = bool(rest) and (bool(self._table.freq(rest)) or rest in self._tags)
+            if mid in _POTENTIAL and known and self._verb(head, self._tags.get(head)):
+                return True
+        return False
 
     def _only_a_noun(self, word: str) -> bool:
         """CC-CEDICT gives the word noun senses only (信封 "envelope", no "to ...")."""

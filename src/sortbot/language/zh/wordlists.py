@@ -77,6 +77,10 @@ class WordLists:
     conjunctions: frozenset[str]  # 和, 跟, southern 同: "and" between two noun phrases
     modal_verbs: frozenset[str]
     first_person: frozenset[str]
+    #: nouns a speaker says of themselves (人老了 "I'm old now"): the speaker as a subject
+    self_words: frozenset[str]
+    #: verbs of letting before the speaker (让我想想, 等我看一下): the speaker's own doing
+    let_verbs: frozenset[str]
     #: said by the speaker of their own ways (我习惯这样放, 我一般放那里): no request
     habits: frozenset[str]
     second_person: frozenset[str]
