@@ -160,3 +160,32 @@ def test_a_question_after_a_remark_asks_about_its_container(
     wrong answer."""
     (reply,) = talk(session_zh, say, scene=clinic)
     assert reply.act == "inform" and "口罩" in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    "say", ["篮子里有么子啊？我坐咯块看不到。", "篮子里有什么啊？我坐这里看不到。"]
+)
+def test_where_the_speaker_sits_is_no_place_asked_about(
+    session_zh: SessionFactory, clinic: SemanticMap, say: str
+) -> None:
+    """我坐咯块 'I sit here' is the speaker's doing (坐 sorts only by a Cilin sense near a
+    placing verb's): the question stays one of the basket, not the whole table."""
+    (reply,) = talk(session_zh, say, scene=clinic)
+    assert reply.act == "inform" and "口罩" in reply.text and "棉签" not in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("左边——哎，不对不对，右边那只药瓶，放到托盘里去咯", {2}, TRAY),
+        ("右边——不是不是，左边那只药瓶，放到篮子里", {1}, BASKET),
+    ],
+)
+def test_a_place_taken_back_is_no_place_of_the_destination(
+    session_zh: SessionFactory, clinic: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    """The withdrawn side had stayed as the destination's: 'there is no tray on the left'
+    where the only tray is on the right (or the wrong one of two containers)."""
+    (reply,) = talk(session_zh, say, scene=clinic)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text

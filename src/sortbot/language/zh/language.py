@@ -647,7 +647,7 @@ class ChineseLanguage:
             own = live[j][0].text  # (我)人老了: the speaker, no thing called 人
             at = clause.find(own)
             clause, live = clause[:at] + clause[at + len(own) :], live[:j] + live[j + 1 :]
-        own_ask = False
+        own_ask = own_verb = False
         for k, (_, lab) in enumerate(live):
             if lab.label is L.NO and k > 0 and live[k - 1][0].pos == "NOUN":
                 continue  # 记性不好: said of a noun, not an answer
@@ -656,13 +656,16 @@ class ChineseLanguage:
             if lab.label is L.ASK and k > 0 and self._person(live[k - 1][0]):
                 own_ask = True  # 我看一下, 你问得好: that person's own looking or asking
                 continue
+            if lab.label in (L.PICK, L.PUT) and k > 0 and self._guessed_sort_verb(live, k):
+                own_verb = True  # 我坐这里: Cilin's sense of a verb of ours, the speaker's doing
+                continue
             if lab.label in _REQUEST_LABELS:
                 return False
         p = self._parse(clause, vocab)
         said = p.obj
         asks = p.interrogative and not (own_ask and all(lab.label is not L.Q for _, lab in live))
         return not (
-            p.sort_cue
+            (p.sort_cue and not own_verb)
             or asks
             or p.affirm is not None
             or p.correction
@@ -673,6 +676,15 @@ class ChineseLanguage:
             or said.location
             or not p.dest.empty
         )
+
+    def _guessed_sort_verb(self, live: list[tuple[Token, Label]], k: int) -> bool:
+        """``live[k]`` is a verb right after the speaker (我坐, not 你放) that sorts only by a
+        Cilin sense near a sorting verb's (坐 'sit'), none of ``zh.json``'s sort_verbs: the
+        speaker's own doing, said beside the request (我坐这里看不到)."""
+        lists, verb = self.lists, live[k][0].lemma
+        if live[k - 1][0].lemma not in lists.first_person:
+            return False
+        return verb not in lists.pick_verbs and verb not in lists.put_verbs
 
     def _is_address(self, clause: str, vocab: Vocabulary) -> bool:
         words = [

@@ -72,6 +72,7 @@ class _Phrase:
     pointed: bool = False  # after a bare 这 / 那 pointing (那黑哑铃): one, when it names a kind
     pair: bool = False  # counted in pairs (那双, 一双): one pair
     do: bool = False  # after 整 / 弄 (do_verbs): a bare description is what is taken (整棕的)
+    withdrawn: bool = False  # said before a clause that only takes back (右边——不对，左边那只)
 
     @property
     def empty(self) -> bool:
@@ -163,6 +164,7 @@ def fill(
     asking = interrogative is not None and not sort_cue
 
     phrases, unknown, repairs = _chunk(tokens, labels, vocab, resolver, lists)
+    phrases = _unsaid(phrases)
     phrases = phrases if sort_cue else _restated(phrases)
     roles: dict[Role, list[_Phrase]] = {"obj": [], "dest": [], "ask": []}
     content = sum(1 for lab in live if lab.label not in (L.PUNCT, L.QUAL, L.FUNC, L.DE))
@@ -775,6 +777,25 @@ def _unplaced_name(ph: _Phrase) -> bool:
     )
 
 
+def _unsaid(phrases: list[_Phrase]) -> list[_Phrase]:
+    """Without each nameless description taken back by a self-repair that says again what
+    kind of thing it told (右边——哎，不对不对，左边那只棉球: 左边 replaces 右边, which is no
+    place of the destination either); a named one is left to :func:`_repaired`."""
+    out = []
+    for ph in phrases:
+        kinds = {a.kind for a in ph.attrs}
+        later = (o for o in phrases if o.epoch > ph.epoch)
+        if (
+            ph.withdrawn
+            and ph.ref is None
+            and kinds
+            and any(a.kind in kinds for o in later for a in _all_attrs(o))
+        ):
+            continue
+        out.append(ph)
+    return out
+
+
 def _repaired(phrases: list[_Phrase]) -> list[_Phrase]:
     """Phrases of one role, later self-repairs first; a repaired noun replaces the earlier one."""
     if len({ph.epoch for ph in phrases}) < 2:
@@ -1022,6 +1043,8 @@ class _Chunker:
         retracting = _retraction([c for _, c in self.clause])
         if retracting and self.phrases:
             self.repairs.update(j for j, _ in self.clause)
+            for ph in self.phrases:
+                ph.withdrawn = True
         if _pause(t.text) or retracting:
             self.epoch += 1  # 黄色的车——哦不，蓝色的车: what follows replaces what came before
         self.clause = []
