@@ -176,3 +176,28 @@ def test_keeping_as_many_as_there_are_asks_how_many(
 ) -> None:
     (reply,) = talk(session_zh, "勺子留2个，其他的放桶里。", scene=counter)
     assert reply.act == "ask" and reply.slots == ("Obj_qty",), reply.text
+
+
+
+#: Two black trays, left (20) and right (21), and a red cup (1) and a green spoon (2).
+_TRAYS = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="杯子" color="红色" shape="圆柱体" x="0.32" y="0.08" z="0.67" size="0.08"/>
+  <object id="2" name="勺子" color="绿色" shape="长方体" x="0.32" y="-0.10" z="0.64" size="0.12"/>
+  <object id="20" name="托盘" color="黑色" shape="长方体" x="0.45" y="0.45" z="0.65" size="0.26"/>
+  <object id="21" name="托盘" color="黑色" shape="长方体" x="0.45" y="-0.45" z="0.65" size="0.26"/>
+</semantic_map>
+"""  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("红杯子，放克左手边托盘——右手边的。", {1}, 21),
+        ("勺子放右边托盘——左边的。", {2}, 20),
+    ],
+)
+def test_a_bare_place_after_a_dash_repairs_the_destination(
+    session_zh: SessionFactory, say: str, moved: set[int], to: int
+) -> None:
+    confirmed(talk(session_zh, say, scene=parse_map(_TRAYS)), moved, to)
