@@ -178,7 +178,6 @@ def test_keeping_as_many_as_there_are_asks_how_many(
     assert reply.act == "ask" and reply.slots == ("Obj_qty",), reply.text
 
 
-
 #: Two black trays, left (20) and right (21), and a red cup (1) and a green spoon (2).
 _TRAYS = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">

@@ -51,7 +51,9 @@ _SELF = frozenset({"机器人", "机械臂", "手臂", "你", "我", "我们", "
 #: What may come before a postposed landmark's noun phrase and ends it (a verb, 把, a marker,
 #: a pause or a dash, which repairs what came before: 托盘——右边的 is the right tray; or the
 #: 靠/偏 of a thing's own place: 靠左边的那个 is the one on the left, not left of 靠).
-_STOP = re.compile(r"[，,。；;！!？?：:、—~…]|-{2,}|\.{2,}|把|将|拿|抓|取|要|放|是|给|帮|请|在|到|进|从|离|靠|偏")
+_STOP = re.compile(
+    r"[，,。；;！!？?：:、—~…]|-{2,}|\.{2,}|把|将|拿|抓|取|要|放|是|给|帮|请|在|到|进|从|离|靠|偏"
+)
 _AND = re.compile(r"和|跟|与")
 #: The verb of a relative clause before its landmark (放在碗前面的, 在篮子旁边的).
 _LOCATIVE = ("放在", "摆在", "搁在", "位于", "就在", "在")
