@@ -1,0 +1,55 @@
+"""English kinds heldout37/38 showed (issue 9): an expert's terse commands and an elderly
+user's long ones, on a bench of our own.
+
+- "everything in row 2 except the clamp, left bin": a number said right after "row" or
+  "column" is the row's rank, as "the second row" is (before, "2" was read as a count of its
+  own and the row was dropped, so the place after it was lost too).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: front row: red spools 1, 2; row 2: blue spool 3, silver clamp 4, red thimble 5; row 3:
+#: green spool 6, gold clamp 7. A brown bin left 8, one right 9, a white box 10.
+_TABLE = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="spool" color="red" shape="cylinder" x="0.30" y="0.15" z="0.66" size="0.06"/>
+  <object id="2" name="spool" color="red" shape="cylinder" x="0.30" y="-0.15" z="0.66" size="0.06"/>
+  <object id="3" name="spool" color="blue" shape="cylinder" x="0.45" y="0.20" z="0.66" size="0.06"/>
+  <object id="4" name="clamp" color="silver" shape="box" x="0.45" y="0.00" z="0.66" size="0.08"/>
+  <object id="5" name="thimble" color="red" shape="cylinder" x="0.45" y="-0.20" z="0.65" size="0.03"/>
+  <object id="6" name="spool" color="green" shape="cylinder" x="0.60" y="0.15" z="0.66" size="0.06"/>
+  <object id="7" name="clamp" color="gold" shape="box" x="0.60" y="-0.15" z="0.66" size="0.08"/>
+  <object id="8" name="bin" color="brown" shape="box" x="0.80" y="0.42" z="0.65" size="0.26"/>
+  <object id="9" name="bin" color="brown" shape="box" x="0.80" y="-0.42" z="0.65" size="0.26"/>
+  <object id="10" name="box" color="white" shape="box" x="0.33" y="0.47" z="0.65" size="0.22"/>
+</semantic_map>
+"""
+LEFT_BIN, BOX = 8, 10
+
+
+@pytest.fixture(scope="module")
+def craft_table() -> SemanticMap:
+    return parse_map(_TABLE)
+
+
+@pytest.mark.parametrize(
+    ("say", "meant", "to"),
+    [
+        ("Everything in row 2 except the clamp, left bin.", {3, 5}, LEFT_BIN),
+        ("Everything in row 2, left bin.", {3, 4, 5}, LEFT_BIN),
+        ("put the spool in row three into the white box", {6}, BOX),
+        ("the clamp in row 2 into the box", {4}, BOX),
+        ("Everything in row 3 except the spools, white box.", {7}, BOX),
+    ],
+)
+def test_a_number_after_row_is_the_rows_rank(
+    session_en: SessionFactory, craft_table: SemanticMap, say: str, meant: set[int], to: int
+) -> None:
+    proposal, done = talk(session_en, say, "yes", scene=craft_table)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == (meant, {to}), proposal.text
