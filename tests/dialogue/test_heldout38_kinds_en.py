@@ -4,6 +4,9 @@ user's long ones, on a bench of our own.
 - "everything in row 2 except the clamp, left bin": a number said right after "row" or
   "column" is the row's rank, as "the second row" is (before, "2" was read as a count of its
   own and the row was dropped, so the place after it was lost too).
+- "Of the two silver bangles, dear, the smaller bangle, please": the group said first, in an
+  of-phrase, narrows the phrase after it (its colour kept) as "the smaller of the two silver
+  bangles" does.
 """
 
 from __future__ import annotations
@@ -13,13 +16,13 @@ import pytest
 from sortbot.scene import SemanticMap, parse_map
 from tests.dialogue.conftest import SessionFactory, moves, talk
 
-#: front row: red spools 1, 2; row 2: blue spool 3, silver clamp 4, red thimble 5; row 3:
+#: front row: red spools big 1, small 2; row 2: smallest, blue spool 3, silver clamp 4, red thimble 5; row 3:
 #: green spool 6, gold clamp 7. A brown bin left 8, one right 9, a white box 10.
 _TABLE = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
   <object id="1" name="spool" color="red" shape="cylinder" x="0.30" y="0.15" z="0.66" size="0.06"/>
-  <object id="2" name="spool" color="red" shape="cylinder" x="0.30" y="-0.15" z="0.66" size="0.06"/>
-  <object id="3" name="spool" color="blue" shape="cylinder" x="0.45" y="0.20" z="0.66" size="0.06"/>
+  <object id="2" name="spool" color="red" shape="cylinder" x="0.30" y="-0.15" z="0.65" size="0.04"/>
+  <object id="3" name="spool" color="blue" shape="cylinder" x="0.45" y="0.20" z="0.65" size="0.03"/>
   <object id="4" name="clamp" color="silver" shape="box" x="0.45" y="0.00" z="0.66" size="0.08"/>
   <object id="5" name="thimble" color="red" shape="cylinder" x="0.45" y="-0.20" z="0.65" size="0.03"/>
   <object id="6" name="spool" color="green" shape="cylinder" x="0.60" y="0.15" z="0.66" size="0.06"/>
@@ -53,3 +56,19 @@ def test_a_number_after_row_is_the_rows_rank(
     proposal, done = talk(session_en, say, "yes", scene=craft_table)
     assert proposal.act == "confirm", proposal.text
     assert moves(done) == (meant, {to}), proposal.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "Of the two red spools, dear, the smaller spool, please — into the white box.",
+        "Of the red spools, the smaller one into the white box.",
+        "the smaller of the two red spools into the white box",
+    ],
+)
+def test_a_group_said_first_narrows_the_phrase_after_it(
+    session_en: SessionFactory, craft_table: SemanticMap, say: str
+) -> None:
+    proposal, done = talk(session_en, say, "yes", scene=craft_table)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({2}, {BOX}), proposal.text

@@ -273,6 +273,11 @@ def _combined_places(
                 group=prev.group | _said_of(c),
             )
             continue
+        if prev is not None and len(out) == 1 and _fronted_group(prev, c):
+            # "Of the two silver bangles, the smaller bangle": the group said first narrows
+            # the phrase after it as "the smaller of the two silver bangles" does
+            out[-1] = replace(_partitive(c, prev), start=prev.start, plural=c.plural)
+            continue
         if prev is not None and prev.row is not None and _only_place(prev) and _bare_side(c):
             out[-1] = _with_place(prev, c)  # "the second row, on the left": a side in the row
             continue
@@ -595,6 +600,19 @@ def _partitive(a: Chunk, of: Chunk) -> Chunk:
         other=a.other or of.other,
         group=of.group | _said_of(of),
     )
+
+
+def _fronted_group(of: Chunk, c: Chunk) -> bool:
+    """ "Of the two silver bangles, the smaller bangle (please)": an utterance that opens with
+    an of-phrase naming a group, then a phrase of no preposition that picks from it, headless
+    ("the smaller one") or with the group's own noun."""
+    if of.prep is None or "of" not in of.prep_kinds or of.head is None or of.pronoun:
+        return False
+    if c.prep is not None or c.prep_kinds:
+        return False
+    if c.head is None or c.one:
+        return c.one or c.size is not None or c.rank is not None or c.location is not None
+    return (c.head_lemma or c.head.norm) == (of.head_lemma or of.head.norm)
 
 
 def _said_of(c: Chunk) -> frozenset[Literal["color", "size"]]:
