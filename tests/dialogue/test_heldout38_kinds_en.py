@@ -7,6 +7,8 @@ user's long ones, on a bench of our own.
 - "Of the two silver bangles, dear, the smaller bangle, please": the group said first, in an
   of-phrase, narrows the phrase after it (its colour kept) as "the smaller of the two silver
   bangles" does.
+- "Could I have clamps put in the box?": after an auxiliary a word's "-s" form is a noun's
+  plural, no verb (before, "clamps" was tagged the verb "clamp" and nothing was understood).
 """
 
 from __future__ import annotations
@@ -72,3 +74,19 @@ def test_a_group_said_first_narrows_the_phrase_after_it(
     proposal, done = talk(session_en, say, "yes", scene=craft_table)
     assert proposal.act == "confirm", proposal.text
     assert moves(done) == ({2}, {BOX}), proposal.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "Could I have clamps put in the white box, dear?",
+        "Can I have clamps moved to the white box?",
+    ],
+)
+def test_a_plural_after_have_is_the_thing_not_a_verb(
+    session_en: SessionFactory, craft_table: SemanticMap, say: str
+) -> None:
+    reply, proposal, done = talk(session_en, say, "both", "yes", scene=craft_table)
+    assert reply.act == "ask", reply.text  # how many clamps
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({4, 7}, {BOX}), proposal.text

@@ -468,7 +468,11 @@ def _open_tag(
         or pnorm in words.subject_pronouns
         or (ptag == "VERB" and pnorm in words.pos.get("AUX", frozenset()))
     )
-    if "v" in have and verbal_context:
+    # after an auxiliary a verb is bare or a participle, never its "-s" form: "could I have
+    # brooches put in the basket" has the noun's plural, no verb "brooch"
+    s_form = "n" in have and norm.endswith("s") and norm != have.get("v")
+    after_aux = ptag == "VERB" and pnorm in words.pos.get("AUX", frozenset())
+    if "v" in have and verbal_context and not (after_aux and s_form):
         return "VERB"
     clause_start = ptag is None or ptag in _CLAUSE_OPENERS
     if "v" in have and ptag == "ADV" and have["v"] in words.sort_verbs:
