@@ -9,6 +9,8 @@ user's long ones, on a bench of our own.
   bangles" does.
 - "Could I have clamps put in the box?": after an auxiliary a word's "-s" form is a noun's
   plural, no verb (before, "clamps" was tagged the verb "clamp" and nothing was understood).
+- "Not yellow? Red, then, dear — the red spool on the right": a "then" set off by commas after a lone
+  word closes it ("in that case"), no second command; "put X in Y, then, Z in W" stays two.
 """
 
 from __future__ import annotations
@@ -90,3 +92,31 @@ def test_a_plural_after_have_is_the_thing_not_a_verb(
     assert reply.act == "ask", reply.text  # how many clamps
     assert proposal.act == "confirm", proposal.text
     assert moves(done) == ({4, 7}, {BOX}), proposal.text
+
+
+def test_a_then_after_a_lone_word_is_in_that_case(
+    session_en: SessionFactory, craft_table: SemanticMap
+) -> None:
+    complaint, proposal, done = talk(
+        session_en,
+        "the yellow spool into the white box, please",
+        "Not yellow? Red, then, dear — the red spool on the right.",
+        "yes",
+        scene=craft_table,
+    )
+    assert complaint.act == "mismatch", complaint.text
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({2}, {BOX}), proposal.text
+
+
+def test_a_then_after_a_command_still_joins_two(
+    session_en: SessionFactory, craft_table: SemanticMap
+) -> None:
+    proposal, done = talk(
+        session_en,
+        "put the blue spool in the white box, then, the gold clamp in the left bin",
+        "yes",
+        scene=craft_table,
+    )
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({3, 7}, {BOX, LEFT_BIN}), proposal.text

@@ -746,11 +746,26 @@ def then_markers(text: str, m: Markers) -> list[tuple[int, int]]:
 def _closes_phrase(text: str, s: int, e: int, m: Markers) -> bool:
     """A "then" said at the end of a phrase, with words before it in its clause and a pause
     or the end right after it ("the orange one then, the fruit", "two then."): "in that case",
-    no second command (", after that, …" opens its clause: it does join two)."""
+    no second command (", after that, …" opens its clause: it does join two). Set off by
+    commas after a clause of one word, it closes that word ("Not blue? Green, then, dear —
+    the green stake"); after a longer clause it joins two ("put X in Y, then, Z in W").
+
+    >>> _closes_phrase("Green, then, the green stake", 7, 11, markers("en"))
+    True
+    >>> _closes_phrase("put the cup in the box, then, the mug", 24, 28, markers("en"))
+    False
+    """
     if not m.spaced:
         return False
-    before = re.split(r"[,;.!?]", text[:s])[-1].strip()
-    return bool(before) and re.match(r"\s*(?:[,;.!?]|$)", text[e:]) is not None
+    if re.match(r"\s*(?:[,;.!?]|$)", text[e:]) is None:
+        return False
+    head = text[:s].rstrip()
+    before = re.split(r"[,;.!?]", head)[-1].strip()
+    if before:
+        return True
+    if not head.endswith(","):
+        return False
+    return len(re.split(r"[,;.!?]", head[:-1])[-1].split()) == 1
 
 
 def _breaks(text: str) -> list[tuple[int, int]]:
