@@ -11,6 +11,9 @@ user's long ones, on a bench of our own.
   plural, no verb (before, "clamps" was tagged the verb "clamp" and nothing was understood).
 - "Not yellow? Red, then, dear — the red spool on the right": a "then" set off by commas after a lone
   word closes it ("in that case"), no second command; "put X in Y, then, Z in W" stays two.
+- "The ring nearest to me — er, nearest to you, I mean, dear — the gold ring": an editing
+  term that closes a repair set off by dashes confirms it; the phrase after the dash goes on
+  with the one repaired (before, it replaced the repaired place).
 """
 
 from __future__ import annotations
@@ -120,3 +123,18 @@ def test_a_then_after_a_command_still_joins_two(
     )
     assert proposal.act == "confirm", proposal.text
     assert moves(done) == ({3, 7}, {BOX, LEFT_BIN}), proposal.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "The clamp nearest to me — er, nearest to you, I mean, dear — the clamp, into the white box.",
+        "The clamp farthest from you — no, sorry, nearest to you, I mean — the clamp, into the white box.",
+    ],
+)
+def test_a_repair_closed_inside_dashes_keeps_its_place(
+    session_en: SessionFactory, craft_table: SemanticMap, say: str
+) -> None:
+    proposal, done = talk(session_en, say, "yes", scene=craft_table)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({4}, {BOX}), proposal.text

@@ -214,8 +214,32 @@ def _repairs(
             continue
         if not _opens_phrase(ws, end) or (end < len(ws) and norms[end] == "than"):
             continue  # "the red ones rather than the green": a preference, no repair
+        if found and _closes_dashed_repair(ws, found[-1], start, end):
+            continue
         found.append((start, end))
     return tuple(sorted(found + _closing_repairs(ws, norms, words, found)))
+
+
+def _closes_dashed_repair(
+    ws: tuple[Word, ...], before: tuple[int, int], start: int, end: int
+) -> bool:
+    """An editing term said after a repair that a dash set off, closing that part before its
+    dash ("the ring nearest to me — er, nearest to you, I mean, dear — the gold ring"): it
+    confirms the repair, and the phrase after the dash goes on with the one repaired, no new
+    repair of it."""
+    k = before[0] - 1
+    while k >= 0 and (ws[k].punct or ws[k].qualifier) and not _dash(ws[k]):
+        k -= 1
+    if k < 0 or not _dash(ws[k]) or any(_dash(w) for w in ws[before[1] : start]):
+        return False
+    k = end
+    while k < len(ws) and (ws[k].punct or ws[k].qualifier) and not _dash(ws[k]):
+        k += 1
+    return k < len(ws) and _dash(ws[k])
+
+
+def _dash(w: Word) -> bool:
+    return w.punct and w.text.strip() in ("\u2014", "\u2013", "-", "--")
 
 
 def _closing_repairs(
