@@ -84,9 +84,19 @@ class SessionCore:
         """The sentence saying back words the robot did not understand, each quoted (three at
         most), with the gap before the next sentence: the one way a word it could not read
         reaches a reply (an unknown word, a meaning-changing word it cannot act on, a word
-        said of an object it cannot judge), worded by the phrasebook's ``unread``."""
+        said of an object it cannot judge), worded by the phrasebook's ``unread``; an outline
+        the scene cannot judge (长长的 of things of no known proportions) by ``unjudged``."""
         w = self.render.w
-        return self.book.say("unread", words=w.quote(tuple(words)[:3])) + w.sentence_gap
+        code = self.language.code
+        shapes = [x for x in words if self.lexicon.lookup(x, code, "shapes")]
+        unread = [x for x in words if x not in shapes]
+        out = ""
+        if unread:
+            out += self.book.say("unread", words=w.quote(tuple(unread)[:3])) + w.sentence_gap
+        if shapes:
+            # 长长的 where no one knows which thing is long: a word read, a look not judged
+            out += self.book.say("unjudged", words=w.quote(tuple(shapes)[:1])) + w.sentence_gap
+        return out
 
     def _is_command(self, text: str, whole: bool = False) -> bool:
         """A piece that is a command of its own: a sorting verb with an object, or an object

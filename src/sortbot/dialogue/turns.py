@@ -51,6 +51,7 @@ from sortbot.reasoning.matching import (
     fits,
     names_containers,
     object_pool,
+    outline_judged,
     sum_expobj,
 )
 from sortbot.reasoning.retrieval import Retrieved
@@ -325,6 +326,7 @@ class Turns(Reading, CaseCycle):
             return self._not_understood(parse)
         if not parse.obj.empty:
             self._either_number = parse.either_number  # 把火龙果放进篮子里: one, or more?
+        desire, parse = self._outline_said_back(desire, parse)
         outcome = assess_sort(self.belief, desire)
         if pending is not None and pending.desire.topic == "sort":
             withdrawn = self._dest_looks_withdrawn(outcome, parse, pending.desire)
@@ -350,6 +352,17 @@ class Turns(Reading, CaseCycle):
             # one the robot took); a place said with it still picks among them
             return replace(desire, any_choice=True)
         return desire
+
+    def _outline_said_back(self, desire: Desire, parse: Parse) -> tuple[Desire, Parse]:
+        """An outline said of the object (圆圆的那个, 长长的那个黑的) that the scene cannot judge
+        for the things the rest may mean (``outline_judged``) is dropped from the desire and
+        said back as a word the robot cannot read, as any unread modifier is."""
+        shape = desire.obj.shape
+        if shape is None or outline_judged(self.belief, desire.obj):
+            return desire, parse
+        word = self.lexicon.word("shapes", shape, self.language.code)
+        unread = parse.unread if word in parse.unread else (*parse.unread, word)
+        return replace(desire, obj=replace(desire.obj, shape=None)), replace(parse, unread=unread)
 
     def _unread_said_back(self, outcome: Assessment, parse: Parse) -> tuple[Assessment, str]:
         """A word said of the object that the robot cannot read ("the florpy toothbrush", "a
@@ -538,6 +551,7 @@ class Turns(Reading, CaseCycle):
             # "which can is on the far right?" asks for one; "what's on the left?" for all
             # that are there
             desire = replace(desire, qty=1) if parse.plural is False else desire
+        desire, parse = self._outline_said_back(desire, parse)
         outcome = assess_ask(self.belief, desire)
         if outcome.key == "where_which" and self._last_key == "where_which":
             # the answer to "which one?" did not single one out: say where each of them is

@@ -22,6 +22,9 @@ Quantity = int | Literal["all"]
 #: Canonical spatial words (robot frame, contracts §1).
 #: "ends": both ends of the group, along the line it stands in ("the ones at each end").
 Location = Literal["left", "right", "front", "back", "middle", "nearest", "farthest", "ends"]
+#: A thing's outline as words tell it (concepts.json ``shapes``): 圆圆的, 长长的, 扁扁的.
+Outline = Literal["round", "long", "flat"]
+OUTLINES: tuple[Outline, ...] = ("round", "long", "flat")
 #: How a thing stands to a landmark (robot frame): next to it, on one side of it (left_of: at
 #: larger y), nearest to / farthest from it, or between two landmarks.
 Relation = Literal[
@@ -103,6 +106,8 @@ class Mention:
     size: Literal["big", "small"] | None = None
     location: Location | None = None
     unknown_name: str | None = None
+    #: what it looks like in outline (圆圆的, 长长的, 扁扁的): only things known to look so fit
+    shape: Outline | None = None
     #: Places that combine (issue 9): ``also`` a second direction ("front left": location
     #: left, also front); ``rank`` the n-th along ``location`` ("second from the left": 2);
     #: ``row`` the row (front/back/middle, by x) or column (left/right, by y) the object is in,
@@ -145,6 +150,7 @@ class Mention:
             self.name
             or self.color
             or self.size
+            or self.shape
             or self.location
             or self.unknown_name
             or self.row

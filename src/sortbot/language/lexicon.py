@@ -18,7 +18,7 @@ from sortbot.language.bridge import Bridge, forms, singulars
 from sortbot.language.errors import LanguageError
 from sortbot.language.text import is_han
 
-KINDS = ("colors", "sizes", "locations", "names")
+KINDS = ("colors", "sizes", "shapes", "locations", "names")
 #: The nominal suffixes a language's nouns take or leave, by language: 桶子 and 桶, 盘儿 and 盘
 #: are one noun (see ``Lexicon.lookup``).
 NOUN_SUFFIXES: Mapping[str, tuple[str, ...]] = {"zh": ("子", "儿")}

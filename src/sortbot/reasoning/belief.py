@@ -11,11 +11,12 @@ from __future__ import annotations
 import math
 from collections import Counter
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 from sortbot.language.base import Location, Vocabulary
 from sortbot.language.lexicon import Lexicon
+from sortbot.reasoning.outlines import Looks, looks_of
 from sortbot.scene.model import SemanticMap
 
 SizeClass = Literal["big", "small"]
@@ -41,6 +42,8 @@ class Thing:
     #: the colour a general word names it by when ``color`` is a shade the scene keeps apart
     #: ("teal" and "turquoise" cups: "the cyan cup" is either); "" when ``color`` is that word
     hue: str = ""
+    #: the outlines it is known to have and those not known (``reasoning.outlines``)
+    looks: Looks = field(default_factory=Looks)
 
     @property
     def distance(self) -> float:
@@ -162,6 +165,7 @@ def build_belief(smap: SemanticMap, lexicon: Lexicon, container_names: Iterable[
                 inside=inside,
                 label=o.name,
                 hue=hues.get(o.id, ""),
+                looks=looks_of(names[o.id], o.shape, o.size),
             )
         )
     return Belief(tuple(things))

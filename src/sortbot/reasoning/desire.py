@@ -118,8 +118,7 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
         updates["within"] = new.within  # "the kiwi in the bowl": taken from there
     if new.near is not None:
         updates["near"] = new.near  # "the one next to the blue cup": a landmark said anew
-    if new.size is not None:
-        updates["most"] = new.most  # "the biggest" said anew, or only "the big one"
+    updates.update(_looks_anew(new))
     if new.thing is not None:
         updates["thing"] = new.thing  # "the same basket": the one resolved
     elif old.thing is not None and (new.name or new.placed or new.color or new.other):
@@ -174,6 +173,17 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
     return replace(old, **updates) if updates else old  # type: ignore[arg-type]
 
 
+def _looks_anew(new: ObjectSpec) -> dict[str, object]:
+    """What ``new`` says anew of how the thing looks beyond its colour and size: "the biggest"
+    or only "the big one", and its outline (圆圆的那个)."""
+    out: dict[str, object] = {}
+    if new.size is not None:
+        out["most"] = new.most
+    if new.shape is not None:
+        out["shape"] = new.shape
+    return out
+
+
 def _withdrawn(
     old: ObjectSpec, new: ObjectSpec, slots: dict[str, Slot], changes: list[Change]
 ) -> ObjectSpec:
@@ -197,7 +207,7 @@ def without_place_words(spec: ObjectSpec) -> ObjectSpec:
 def _without_looks_and_place(spec: ObjectSpec) -> ObjectSpec:
     """``spec`` with its colour, size and every word of place (row, landmark, group) dropped:
     what was said about a thing withdrawn or replaced by another kind."""
-    return replace(without_place_words(spec), color=None, size=None, group=frozenset())
+    return replace(without_place_words(spec), color=None, size=None, shape=None, group=frozenset())
 
 
 def replenish(

@@ -51,9 +51,25 @@ def fits(thing: Thing, spec: ObjectSpec, lenient_size: bool = False) -> bool:
             return False
     elif spec.color and spec.color not in (thing.color, thing.hue):
         return False
+    if spec.shape and spec.shape not in thing.looks.has:
+        return False  # 圆圆的那个: only a thing known to be round
     if not spec.size or thing.size_class == spec.size:
         return True
     return lenient_size and thing.size_class is None
+
+
+def outline_judged(belief: Belief, spec: ObjectSpec) -> bool:
+    """The outline ``spec`` says (圆圆的那个, "the round one") is known, for every loose thing
+    the rest of ``spec`` fits, to hold or not, and holds for some: only then can it pick them
+    out; elsewhere it is said back (``reasoning.outlines``: a cylinder of no known proportions
+    may be round or long)."""
+    if spec.shape is None:
+        return True
+    rest = replace(spec, shape=None)
+    pool = [t for t in belief.items if fits(t, rest, lenient_size=True)]
+    if any(spec.shape in t.looks.unknown for t in pool):
+        return False
+    return any(spec.shape in t.looks.has for t in pool)
 
 
 def sum_expobj(

@@ -30,13 +30,14 @@ from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin
 from sortbot.language.zh.wordlists import WordLists
 
-AttrKind = Literal["color", "size", "location"]
+AttrKind = Literal["color", "size", "shape", "location"]
 RefKind = Literal["name", "category", "platform", "pronoun", "unknown"]
 #: The longest word read as attributes (比较大一点儿的 is 7): longer ones are no attribute.
 _MAX_ATTRIBUTE_CHARS = 12
 _KINDS: tuple[tuple[str, AttrKind], ...] = (
     ("colors", "color"),
     ("sizes", "size"),
+    ("shapes", "shape"),
     ("locations", "location"),
 )
 #: Measure words that tell a thing's shape (a roll, a piece, a strip): after a name they

@@ -1447,6 +1447,7 @@ def _mention(phrases: Sequence[_Phrase], vocab: Vocabulary) -> Mention:
             word=out.word or (ref.word if ref is not None else None),
             color=out.color or attrs.get("color"),
             size=out.size or (size if size in ("big", "small") else None),  # type: ignore[arg-type]
+            shape=out.shape or attrs.get("shape"),  # type: ignore[arg-type]
             location=out.location or attrs.get("location"),  # type: ignore[arg-type]
             unknown_name=out.unknown_name
             or (ref.word if ref is not None and ref.kind == "unknown" else None),
