@@ -212,6 +212,7 @@ def fill(
     _trailing_destination(phrases, roles, vocab)
     _count_then_place(roles)
     _topic_place(roles)
+    _place_said_after(phrases, roles)
     _put_target(roles)
     for role, found in roles.items():
         roles[role] = _repaired(found)
@@ -700,6 +701,32 @@ def _apposed_place(roles: dict[Role, list[_Phrase]]) -> bool:
     objs.append(ph)
     dests.clear()
     return True
+
+
+def _place_said_after(phrases: list[_Phrase], roles: dict[Role, list[_Phrase]]) -> None:
+    """红的那个，前头的，放右手边灰的里: a description with no noun, then, after a pause, a
+    place-only phrase with 的/那个 before any verb, then a placing verb with a destination of
+    its own: the place is the object's, said after it (as ``_apposed_place`` reads it in an
+    answer), not a second destination whose place would replace the one said for it."""
+    objs, dests = roles["obj"], roles["dest"]
+    apart = [ph for ph in dests if ph.ctx is None]
+    marked = [ph for ph in dests if ph.ctx in ("dest", "put")]
+    if not objs or roles["ask"] or len(apart) != 1 or not marked:
+        return
+    (ph,) = apart
+    at = {id(p): i for i, p in enumerate(phrases)}
+    if any(id(p) not in at for p in (*objs, *dests)):
+        return
+    if not (max(at[id(o)] for o in objs) < at[id(ph)] < min(at[id(m)] for m in marked)):
+        return  # 蓝的那个，放灰的里，右边的: a place said after the destination is its own
+    places = ph.ref is None and bool(ph.attrs) and all(a.kind == "location" for a in ph.attrs)
+    unnamed = all(o.ref is None and o.ctx is None and o.attrs for o in objs)
+    if not (places and unnamed and ph.nominal and not ph.post):
+        return
+    if any(a.kind == "location" for o in objs for a in o.attrs):
+        return  # 左边那个红的，前面的: two places said of it; which is whose stays as it was
+    dests.remove(ph)
+    objs.append(ph)
 
 
 def _topic_place(roles: dict[Role, list[_Phrase]]) -> None:
