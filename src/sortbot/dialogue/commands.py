@@ -24,7 +24,7 @@ from sortbot.language.base import Mention, Parse
 from sortbot.reasoning.belief import select_by_location
 from sortbot.reasoning.desire import Desire, replenish
 from sortbot.reasoning.interaction import Assessment, assess_sort, without_location
-from sortbot.reasoning.matching import sum_expobj
+from sortbot.reasoning.matching import match_objects, sum_expobj
 from sortbot.reasoning.slots import about_object
 
 
@@ -616,7 +616,10 @@ class Commands(CountedKinds):
             # ("the yellow one and the red one, both into the blue one": told apart by colour
             # or place, with no name, they are still two things)
             # (where words are spaced: 把红的和绿的放到… stays one request, said back)
-            attrs = m.spaced and bool(a.obj.color or a.obj.size or a.obj.place_key)
+            # (unspaced, it is two things where each phrase on its own picks out one thing:
+            # 白的跟黄的，都搁红的里头 with one white thing and one yellow one)
+            looks = bool(a.obj.color or a.obj.size or a.obj.place_key)
+            attrs = looks and (m.spaced or self._each_singles_out(left, first))
             told = bool(a.obj.name or a.obj.names) or attrs
             if not told or (not own and one):
                 return False
@@ -628,6 +631,18 @@ class Commands(CountedKinds):
             and not isinstance(self.state, Discussing)
         )
         return (a.dest.empty or bare) and not a.obj.empty and a.interrogative is None
+
+    def _each_singles_out(self, *phrases: str) -> bool:
+        """Each of ``phrases``, read as the objects alone, picks out exactly one thing on the
+        table (前头最右边那个白的, 第二排那个红的): no number is left open by either."""
+        for text in phrases:
+            said = self._lp(text, self.vocab)
+            if said.obj.empty or said.qty not in (None, 1, "all"):
+                return False
+            found = match_objects(self.belief, said.obj, 1)
+            if found.value != 1.0 or len(found.selected) != 1:
+                return False
+        return True
 
     def _counted(self, text: str) -> bool:
         """``text`` says a number of things with a numeral (两只鸭子, "two pears"; not the
@@ -888,7 +903,12 @@ class Commands(CountedKinds):
         a, b = self._lp(left, self.vocab), self._lp(right, self.vocab)
         if self._sort_verb(right, m) is not None and not b.dest.empty:
             return False  # "grab X and put it into Y": one command, two verbs
-        if b.obj.empty or a.obj.empty or "all" in (a.qty, b.qty):
+        if b.obj.empty or a.obj.empty:
+            return False
+        named = any(p.obj.name or p.obj.names for p in (a, b))
+        if "all" in (a.qty, b.qty) and named:
+            # (红的跟黄的，都搁碗里 names no kind: one phrase would keep the red and drop the
+            # yellow, so it is two objects, said back, as without 都)
             return False
         return (b.obj.name, b.obj.color, b.obj.size) != (a.obj.name, a.obj.color, a.obj.size)
 
