@@ -49,9 +49,7 @@ class Leaving(SessionCore):
     def _rest_stays(self, said: str, m: Markers) -> bool:
         """The sentence leaves what is left where it is ("the rest can stay", "leave the
         others"): the thing it leaves is said as what is left and as nothing else."""
-        thing = _stays(said, m)
-        if thing is None and m.opens_with(said, m.leave_first):
-            thing = said
+        thing = _thing_left(said, m)
         if thing is None or not m.rest_said(thing):
             return False
         p = self._lp(thing)
@@ -60,11 +58,9 @@ class Leaving(SessionCore):
     def _left_where_it_is(self, said: str, m: Markers) -> Mention | None:
         """The thing a sentence leaves where it is ("leave the black ones", "the black ones
         can stay where they are"), or None."""
-        thing = _stays(said, m)
+        thing = _thing_left(said, m)
         if thing is None:
-            if not m.opens_with(said, m.leave_first):
-                return None
-            thing = _without_in_place(said, m)
+            return None
         p = self._lp(thing)
         if p.obj.empty or p.interrogative is not None or (not p.dest.empty and p.dest != p.obj):
             return None  # ("leave it in the box": where it goes)
@@ -72,6 +68,16 @@ class Leaving(SessionCore):
         if not (o.name or o.names or o.color or o.size or o.location or o.row):
             return None  # ("… so it stays dry": no thing told apart)
         return o
+
+
+def _thing_left(said: str, m: Markers) -> str | None:
+    """What a sentence leaves where it is: the thing before its ``stays`` word ("the black ones
+    can stay"), or all it says after a ``leave_first`` word ("leave the black ones where they
+    are" -> "leave the black ones"); None when it leaves nothing."""
+    thing = _stays(said, m)
+    if thing is None and m.opens_with(said, m.leave_first):
+        thing = _without_in_place(said, m)
+    return thing
 
 
 def _without_in_place(said: str, m: Markers) -> str:

@@ -204,12 +204,13 @@ class ChineseLanguage:
         text = self._retyped(normalise(text), vocab)
         text = self._tagger.undoubled(likewise(self._standard(text, vocab)))
         text = echoes_rejected(text, self._attribute)
-        tokens = self._tagger_for(vocab).tokens(text)
-        denied = denied_command(
-            [t.text for t in tokens], label_tokens(tokens, self.lists, self.cilin)
-        )
-        if denied is not None:
-            return self._denied_command(text, denied, vocab)
+        if any(ba in text for ba in self.lists.ba):  # (a denied command is said with 把)
+            tokens = self._tagger_for(vocab).tokens(text)
+            denied = denied_command(
+                [t.text for t in tokens], label_tokens(tokens, self.lists, self.cilin)
+            )
+            if denied is not None:
+                return self._denied_command(text, denied, vocab)
         kept = read_kept(text, self.lists.keep_counted, self.lists.measure_words)
         if kept is not None:  # 寿司留2个，其他全部放托盘: all but two, never "two"
             return replace(self._parse_said(kept[0], vocab), keep=kept[1])
@@ -219,12 +220,16 @@ class ChineseLanguage:
         """不要把大苹果放左边: nothing to move (the robot says it will not); with a clause after
         it that says where and names no object of its own (…，放右边 / …，把它放右边), the
         denied command's object is put there."""
-        after = denied.after
-        for ba in sorted(self.lists.ba, key=len):
-            for it in sorted(self.lists.pronouns, key=len, reverse=True):
-                if after.startswith(ba + it):
-                    after = after[len(ba + it) :]  # …，把它放右边: the object said before
-                    break
+        said_it = next(  # …，把它放右边: the object said before
+            (
+                ba + it
+                for ba in sorted(self.lists.ba, key=len)
+                for it in sorted(self.lists.pronouns, key=len, reverse=True)
+                if denied.after.startswith(ba + it)
+            ),
+            "",
+        )
+        after = denied.after[len(said_it) :]
         said_after = self._parse_said(after, vocab) if after else None
         if said_after is not None and said_after.obj.empty and said_after.sort_cue:
             return self._parse_said(
