@@ -19,7 +19,7 @@ import re
 from dataclasses import replace
 
 from sortbot.dialogue.core import SessionCore
-from sortbot.dialogue.discourse import Markers
+from sortbot.dialogue.discourse import DASH, Markers
 from sortbot.language.base import Parse
 from sortbot.reasoning.slots import about_destination
 
@@ -27,6 +27,8 @@ from sortbot.reasoning.slots import about_destination
 _SENTENCE_END = re.compile(r"(?<=[.!?;。！？；])\s*")
 #: Where a clause ends after a hedge: a pause or the end of a sentence.
 _CLAUSE_END = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,，;；.。!！?？])")
+#: A pause left over where an aside was cut out ("X — , Y", "X , .").
+_DANGLING = re.compile(r"\s*[,，\u2014\u2013]\s*([,，.。!！?？\u2014\u2013])")
 #: A question's end.
 _QUESTION_END = re.compile(r"[?？]")
 #: A clause with the pause or the sentence end that closes it.
@@ -51,7 +53,11 @@ class Asides(SessionCore):
                 framed = self._lp(text[:s], self.vocab)
                 if not (framed.sort_cue or self._of_scene(framed)):
                     text = text[e:].lstrip()
-                continue
+                    continue
+                if self._of_scene(said):
+                    continue
+                # ("Purple pansies, please, if you've a moment to spare": the request is said
+                # before it, and the condition names nothing of it: a courtesy)
             if self._of_scene(said) or not text[e:end].strip():
                 continue
             head, tail = text[:s].rstrip(), text[end:]
@@ -75,24 +81,31 @@ class Asides(SessionCore):
         pieces = self._pieces(text, m)
         if len(pieces) < 2:
             return text
-        kept = [p for p in pieces if not self._is_aside(p, m)]
-        if not kept or len(kept) == len(pieces):
+        asides = [p for p in pieces if self._is_aside(p, m)]
+        if not asides or len(asides) == len(pieces):
             return text
-        rest = (" " if m.spaced else "").join(kept)
+        rest = text
+        for aside in asides:  # (what is kept keeps its own pauses: "the red — no, the pink one")
+            rest = rest.replace(aside, " ", 1)
+        rest = _DANGLING.sub(r"\1", re.sub(r"\s+", " ", rest)).strip(" ,，\u2014\u2013-")
+        if not m.spaced:
+            rest = rest.replace(" ", "")
         joins = m.find(rest, m.aside_joins)
         if joins and joins[0][0] == 0:  # "…, so would you kindly take …": the "so" goes too
             rest = rest[joins[0][1] :].lstrip(" ,，")
         said = self._lp(rest, self.vocab)
         # ("hang on, I'm soldering. second fuse from the right, front bin": a request said
-        # without a verb, an object and where it goes, is one too)
-        whole = self._is_command(rest, whole=True)
+        # without a verb, an object and where it goes, is one too; so is a thing said alone,
+        # "The loupe, please, dear. I've finished with it now.": the robot asks where)
+        whole = self._is_command(rest, whole=True) or not said.obj.empty
         return rest if said.sort_cue or whole or said.interrogative is not None else text
 
     def _pieces(self, text: str, m: Markers) -> list[str]:
-        """The sentences of ``text``, and the clauses a join after a pause starts ("…, so
-        could you …")."""
+        """The sentences of ``text``, the parts a dash sets off in them ("The yellow flapjack,
+        please — I've been eyeing it since breakfast"), and the clauses a join after a pause
+        starts ("…, so could you …")."""
         out: list[str] = []
-        for sentence in _SENTENCE_END.split(text):
+        for sentence in (p for s in _SENTENCE_END.split(text) for p in DASH.split(s)):
             at = 0
             for s, _ in m.find(sentence, m.aside_joins):
                 before = sentence[:s].rstrip()
@@ -119,11 +132,14 @@ class Asides(SessionCore):
         if said.any_choice or verb is None or verb == 0:
             return False
         subject = tokens[:verb]
-        if any(t.text.lower() in m.addressee for t in subject):
+        # ("you're very patient", "I'm sorry I'm so slow": what someone is, said of them)
+        being = tokens[verb].lemma == "be" and all(t.pos == "PRON" for t in subject)
+        if any(t.text.lower() in m.addressee for t in subject) and not being:
             return False  # "you can leave it": about the robot
         if any(t.pos == "NOUN" for t in subject):
             return True  # "My knee isn't what it was": its "not" denies nothing of the task
-        answers = said.affirm is not None or said.correction  # "That's not right."
+        # ("That's not right.", "sorry, I mean …" answer; "I'm sorry" says what the user is)
+        answers = said.affirm is not None or (said.correction and not being)
         return not answers and any(t.pos == "PRON" for t in subject)
 
     def _without_reasons(self, text: str, m: Markers) -> str:

@@ -184,6 +184,7 @@ class Reading(Asides, Remainder):
         a question ("could you put the soap in the far box? the one at the back") is no echo:
         what follows it adds to it."""
         text = self._restated(text)
+        text = self._without_mused(text)
         for mark in ("?", "？"):
             head, sep, rest = text.partition(mark)
             if not sep or not rest.strip(" ,，.。!！"):
@@ -209,6 +210,26 @@ class Reading(Asides, Remainder):
                     return text  # "do you have a rattle? put it in the basket": the rattle
                 return rest.strip(" ,，")
         return text
+
+    def _without_mused(self, text: str) -> str:
+        """ "Oh, um, which box... the box at the front, please", "哪个托盘……前面那个": asked, a
+        user who says the robot's question over to themselves, trailing off, and then answers
+        it means the answer. The words before the pause ask with a question word about the
+        very thing the robot asked about (each attribute they say is the pending desire's), and
+        what follows says something and asks nothing."""
+        pending = self._pending
+        brk = _TRAIL.search(text)
+        if pending is None or self._last_act not in ("ask", "mismatch") or brk is None:
+            return text
+        head, rest = text[: brk.start()], text[brk.end() :].strip(" ,，")
+        said, after = self._lp(head, self.vocab), self._lp(rest, self.vocab)
+        if said.interrogative is None or said.sort_cue or after.interrogative is not None:
+            return text
+        echoed = [m for m in (said.obj, said.dest) if not m.empty]
+        asked = (pending.desire.obj, pending.desire.dest)
+        if not echoed or not all(any(_says_of(m, a) for a in asked) for m in echoed):
+            return text
+        return rest if has_content(after) else text
 
     def _count_concluded(self, text: str) -> str:
         """ "哦，有一个已经在篮子里了，那就三个", "桌上就两包，那两包", "there's only one, so one":
@@ -581,6 +602,18 @@ class Reading(Asides, Remainder):
         if not meant or meant & targets:
             return m
         return replace(m, name=None, names=frozenset(), unknown_name=m.word)
+
+
+#: A pause the speaker trails off at ("which box... the box at the front", "哪个……前面那个").
+_TRAIL = re.compile(r"\.{3}|\u2026+")
+
+
+def _says_of(said: Mention, of: Mention) -> bool:
+    """Every attribute ``said`` tells (name, colour, size) is the one ``of`` has, and it tells
+    one."""
+    told = [(a, b) for a, b in ((said.name, of.name), (said.color, of.color),
+            (said.size, of.size)) if a is not None]  # fmt: skip
+    return bool(told) and all(a == b for a, b in told)
 
 
 def _asks_what_it_is(question: Parse, request: Parse) -> bool:

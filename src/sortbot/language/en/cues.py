@@ -407,5 +407,16 @@ def _sort_cue(
         nxt = next((j for j in range(i + 1, len(ws)) if not ws[j].qualifier), None)
         if w.lemma in ("want", "need", "like") and nxt is not None and ws[nxt].norm == "to":
             continue  # "want to know": the next verb decides
+        if _perfect(ws, i):
+            continue  # "I've put them down somewhere": what was done, not what to do
         return i
     return None
+
+
+def _perfect(ws: tuple[Word, ...], i: int) -> bool:
+    """``ws[i]`` is a past participle after "have" ("I've put", "she had already moved"):
+    the verb tells what was done."""
+    k = i - 1
+    while k >= 0 and (ws[k].qualifier or ws[k].pos == "ADV"):
+        k -= 1
+    return k > 0 and ws[k].lemma == "have" and ws[k - 1].pos == "PRON"
