@@ -9,6 +9,10 @@ jeweller's bench of our own.
   ("Four rings, are there? Then the silver one") asks nothing.
 - "I've put them down somewhere" tells what was done: nothing to move.
 - A courtesy condition said after the request ("…, if you've a moment to spare") is none.
+- "not the one in the basket", said of a kind that lies in that basket, is where the one left
+  out lies, never where the others go.
+- "the bangle then — the big bangle": a "then" before a pause joins no second command.
+- "Oh, my eyes, my eyes.": the speaker's own things are no things of the table.
 """
 
 from __future__ import annotations
@@ -20,7 +24,8 @@ from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: three gold rings 1, 2, 3 and a silver ring 4 in a front row (left to right); a big silver
 #: bangle 5 and a small one 6, a black loupe 7 behind them; two white boxes on the right, at
-#: the front (8) and at the back (9); a red bowl on the left (10).
+#: the front (8) and at the back (9); a red bowl on the left (10); a brown basket at the back
+#: (11) holding a gold ring 12 and a small silver bangle 13.
 _BENCH = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
   <object id="1" name="ring" color="gold" shape="cylinder" x="0.30" y="0.24" z="0.64" size="0.03"/>
@@ -33,9 +38,12 @@ _BENCH = """<?xml version="1.0" encoding="utf-8"?>
   <object id="8" name="box" color="white" shape="box" x="0.32" y="-0.48" z="0.65" size="0.18"/>
   <object id="9" name="box" color="white" shape="box" x="0.62" y="-0.48" z="0.65" size="0.18"/>
   <object id="10" name="bowl" color="red" shape="box" x="0.45" y="0.50" z="0.65" size="0.18"/>
+  <object id="11" name="basket" color="brown" shape="box" x="0.70" y="0.30" z="0.65" size="0.20"/>
+  <object id="12" name="ring" color="gold" shape="cylinder" x="0.70" y="0.30" z="0.64" size="0.03"/>
+  <object id="13" name="bangle" color="silver" shape="cylinder" x="0.72" y="0.26" z="0.65" size="0.05"/>
 </semantic_map>
 """
-FRONT_BOX, BACK_BOX, BOWL = 8, 9, 10
+FRONT_BOX, BACK_BOX, BOWL, BASKET = 8, 9, 10, 11
 
 
 @pytest.fixture(scope="module")
@@ -96,7 +104,7 @@ def test_what_was_done_is_no_request(session_en: SessionFactory, jeweller: Seman
         "memory isn't so good.",
         scene=jeweller,
     )
-    assert reply.act == "inform" and "two silver bangles" in reply.text, reply.text
+    assert reply.act == "inform" and "three silver bangles" in reply.text, reply.text
 
 
 def test_a_courtesy_after_the_request(session_en: SessionFactory, jeweller: SemanticMap) -> None:
@@ -106,3 +114,47 @@ def test_a_courtesy_after_the_request(session_en: SessionFactory, jeweller: Sema
         scene=jeweller,
     )
     assert moves(reply) == ({4}, {BOWL}), reply.text
+
+
+def test_left_out_where_it_lies(session_en: SessionFactory, jeweller: SemanticMap) -> None:
+    (reply,) = talk(
+        session_en,
+        "The gold rings, dear, not the one in the basket, into the box at the front.",
+        scene=jeweller,
+    )
+    assert moves(reply) == ({1, 2, 3}, {FRONT_BOX}), reply.text
+    replies = talk(
+        session_en,
+        "The small bangle on the bench, dear, not the bangle in the basket.",
+        "the bowl",
+        scene=jeweller,
+    )
+    assert replies[0].act == "ask" and "Des_name" in replies[0].slots, replies[0].text
+    assert moves(replies[-1]) == ({6}, {BOWL}), [r.text for r in replies]
+
+
+def test_then_before_a_pause(session_en: SessionFactory, jeweller: SemanticMap) -> None:
+    replies = talk(
+        session_en,
+        "The purple bangle into the bowl, please.",
+        "Oh, not purple? Well, the silver bangle then — the big silver bangle.",
+        scene=jeweller,
+    )
+    assert moves(replies[-1]) == ({5}, {BOWL}), [r.text for r in replies]
+
+
+def test_the_speakers_own_are_no_things(session_en: SessionFactory, jeweller: SemanticMap) -> None:
+    replies = talk(
+        session_en,
+        "The green ring into the bowl, please.",
+        "Not green? Oh, my eyes, my eyes. The silver ring, then, dear.",
+        scene=jeweller,
+    )
+    assert moves(replies[-1]) == ({4}, {BOWL}), [r.text for r in replies]
+
+
+def test_the_very_end_on_the_right(session_en: SessionFactory, jeweller: SemanticMap) -> None:
+    (reply,) = talk(
+        session_en, "The gold ring at the very end on the right into the bowl.", scene=jeweller
+    )
+    assert moves(reply) == ({3}, {BOWL}), reply.text

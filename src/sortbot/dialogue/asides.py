@@ -126,6 +126,8 @@ class Asides(SessionCore):
             # "It always goes in a basket.": what is done as a rule, told by a subject of its
             # own (not "always put the red ones left", an instruction)
             return tokens[0].text.lower() not in m.addressee
+        if self._only_own(said, m):
+            return True  # "Oh, my eyes, my eyes.": the user's own, nothing of the table
         if said.sort_cue or self._of_scene(said):
             return False
         verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
@@ -141,6 +143,20 @@ class Asides(SessionCore):
         # ("That's not right.", "sorry, I mean …" answer; "I'm sorry" says what the user is)
         answers = said.affirm is not None or (said.correction and not being)
         return not answers and any(t.pos == "PRON" for t in subject)
+
+    def _only_own(self, said: Parse, m: Markers) -> bool:
+        """Every noun ``said`` has is one of the speaker's own ("my eyes", "my glasses") of a
+        kind the table has none of, and it asks and requests nothing else."""
+        tokens = said.sentence.tokens
+        nouns = [k for k, t in enumerate(tokens) if t.pos == "NOUN"]
+        if not nouns or said.sort_cue or said.interrogative is not None or not said.dest.empty:
+            return False
+        return all(
+            k > 0
+            and tokens[k - 1].text.lower() in m.own
+            and tokens[k].lemma not in self.vocab.names
+            for k in nouns
+        )
 
     def _without_reasons(self, text: str, m: Markers) -> str:
         """ "the right-hand one, the left one's for the ice" -> "the right-hand one", "three?

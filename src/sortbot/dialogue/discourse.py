@@ -73,6 +73,7 @@ _KEYS = (
     "habitual",
     "rest",
     "rest_not",
+    "own",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -203,6 +204,9 @@ class Markers:
     #: a statement with one of them says what is done as a rule ("It always goes in a
     #: basket."): a remark beside the request, whatever it names
     habitual: tuple[str, ...] = ()
+    #: words for the speaker's own ("my eyes", "our tomatoes"): what they tell is the user's,
+    #: no thing of the table unless the table has that kind (``dialogue.asides``)
+    own: tuple[str, ...] = ()
     #: the objects said as what is left ("the others", "the rest", 剩下的, 其他的): every loose
     #: thing of the kind said, or of the kind of what it is set against, but that
     #: (``dialogue.remainder``); ``rest_not`` are words that hold one and are none (特别的)
@@ -415,6 +419,7 @@ def markers(lang: str) -> Markers:
         habitual=lists["habitual"],
         rest=lists["rest"],
         rest_not=lists["rest_not"],
+        own=lists["own"],
     )
 
 
@@ -745,10 +750,11 @@ def then_markers(text: str, m: Markers) -> list[tuple[int, int]]:
 
 def _closes_phrase(text: str, s: int, e: int, m: Markers) -> bool:
     """A "then" said at the end of a phrase, with words before it in its clause and a pause
-    or the end right after it ("the orange one then, the fruit", "two then."): "in that case",
-    no second command (", after that, …" opens its clause: it does join two). Set off by
-    commas after a clause of one word, it closes that word ("Not blue? Green, then, dear —
-    the green stake"); after a longer clause it joins two ("put X in Y, then, Z in W").
+    or the end right after it ("the orange one then, the fruit", "two then.", "the brown cake
+    then — the big one"): "in that case", no second command (", after that, …" opens its
+    clause: it does join two). Set off by commas after a clause of one word, it closes that
+    word ("Not blue? Green, then, dear — the green stake"); after a longer clause it joins two
+    ("put X in Y, then, Z in W").
 
     >>> _closes_phrase("Green, then, the green stake", 7, 11, markers("en"))
     True
@@ -757,7 +763,7 @@ def _closes_phrase(text: str, s: int, e: int, m: Markers) -> bool:
     """
     if not m.spaced:
         return False
-    if re.match(r"\s*(?:[,;.!?]|$)", text[e:]) is None:
+    if re.match(r"\s*(?:[,;.!?\u2014\u2013]|--?\s|$)", text[e:]) is None:
         return False
     head = text[:s].rstrip()
     before = re.split(r"[,;.!?]", head)[-1].strip()

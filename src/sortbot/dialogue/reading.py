@@ -498,6 +498,14 @@ class Reading(Asides, Remainder):
         spec = left_out.obj if not left_out.obj.empty else left_out.dest
         if spec.empty:
             return spec
+        lies_in = self._lies_in(excluded, left_out, main)
+        if lies_in is not None:  # ("not the one in the basket": one of the main kind)
+            obj = (
+                left_out.obj
+                if left_out.obj.named
+                else replace(left_out.obj, name=main.obj.name, names=main.obj.names)
+            )
+            return replace(obj, within=lies_in)
         asked_dest = bool(self._asked) and all(about_destination(s) for s in self._asked)
         dest = main.dest
         anywhere = dest.name is None and bool(dest.names) and dest.names <= self.vocab.containers
@@ -517,6 +525,26 @@ class Reading(Asides, Remainder):
             if 0 < len(kept) < len(peers):
                 spec = as_dest
         return spec
+
+    def _lies_in(self, excluded: str, left_out: Parse, main: Parse) -> Mention | None:
+        """The container an excluded thing is said with ("not the crumpet in the basket", "not
+        the one in the basket") when such a thing lies in such a container: where it lies,
+        not where anything goes. With nothing of the kind in it ("everything except the
+        banana in the basket") the container stays the destination."""
+        obj, dest = left_out.obj, left_out.dest
+        if dest.empty or dest == obj or not dest.named <= self.vocab.containers:
+            return None
+        said = [
+            t for t in self.language.analyse(excluded).tokens if t.lemma in self.vocab.containers
+        ]
+        if len(said) != 1:
+            return None  # ("the one in the basket, into the tray": where it goes too)
+        kind = obj.named or main.obj.named
+        if not kind or kind & self.vocab.containers:
+            return None
+        holders = sum_expobj(self.belief.containers, without_location(dest), self.belief.things)
+        inside = [t for c in holders for t in self.belief.inside(c.id) if t.name in kind]
+        return dest if inside else None
 
     def _exclusion(self, text: str, m: Markers) -> Exclusion | None:
         """The reading of an exclusion whose left-out part is one phrase with no destination
@@ -545,6 +573,8 @@ class Reading(Asides, Remainder):
         said: list[Exclusion] = []
         for ex in readings:
             main, left_out = self._lp(ex.main, self.vocab), self._lp(ex.excluded, self.vocab)
+            if self._lies_in(ex.excluded, left_out, main) is not None:
+                return ex  # "the madeleines, not the one in the basket": where it lies
             no_dest = left_out.dest.empty or left_out.dest == left_out.obj
             if no_dest and not left_out.obj.empty and not main.dest.empty:
                 return ex

@@ -1402,8 +1402,9 @@ def _held_by_rejected(
     chunks: list[Chunk], resolved: list[Resolved], keep: set[int], ws: tuple[Word, ...]
 ) -> dict[int, int]:
     """Each rejected phrase followed, in the same stretch of speech, by a container it is in
-    ("not the one sitting in the tray, …"), with a destination said after that container:
-    the rejected chunk's index -> the container's."""
+    ("not the one sitting in the tray, …", "the crumpet on the counter, not the crumpet in the
+    basket"): the rejected chunk's index -> the container's. Where the thing kept goes is
+    said elsewhere or asked, never the container the rejected one lies in."""
     out: dict[int, int] = {}
     for k in range(len(chunks) - 1):
         j = k + 1
@@ -1414,8 +1415,7 @@ def _held_by_rejected(
             ws[i].punct or ws[i].pos == "CONJ" for i in range(c.end, d.start)
         ):
             continue
-        later = [i for i in range(j + 1, len(chunks)) if resolved[i].role == "container"]
-        if resolved[k].role in ("thing", "pronoun", "unknown", "none") and later:
+        if resolved[k].role in ("thing", "pronoun", "unknown", "none"):
             out[k] = j
     return out
 
