@@ -74,6 +74,7 @@ _KEYS = (
     "rest",
     "rest_not",
     "own",
+    "held_in",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -207,6 +208,9 @@ class Markers:
     #: words for the speaker's own ("my eyes", "our tomatoes"): what they tell is the user's,
     #: no thing of the table unless the table has that kind (``dialogue.asides``)
     own: tuple[str, ...] = ()
+    #: the words before a container that say a thing lies in it ("not the one in the
+    #: basket"), not that it goes there ("into")
+    held_in: tuple[str, ...] = ()
     #: the objects said as what is left ("the others", "the rest", 剩下的, 其他的): every loose
     #: thing of the kind said, or of the kind of what it is set against, but that
     #: (``dialogue.remainder``); ``rest_not`` are words that hold one and are none (特别的)
@@ -420,6 +424,7 @@ def markers(lang: str) -> Markers:
         rest=lists["rest"],
         rest_not=lists["rest_not"],
         own=lists["own"],
+        held_in=lists["held_in"],
     )
 
 

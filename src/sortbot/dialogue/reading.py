@@ -455,6 +455,9 @@ class Reading(Asides, Remainder):
         if ex is None:
             return self._strict_containers(self._lp(text, self.vocab))
         main = self._strict_containers(self._lp(ex.main, self.vocab))
+        counted = self._all_but(main, self._lp(ex.excluded, self.vocab))
+        if counted is not None:
+            return counted
         specs = [self._left_out(part, main, text, m) for part in _each_left_out(ex.excluded, m)]
         if len(specs) > 1 and all(not s.empty for s in specs):
             # "except the kneepad and the puck", "but the yellow and blue ones": each one
@@ -480,6 +483,27 @@ class Reading(Asides, Remainder):
             # but the left basket": that leaves out a destination)
         return replace(main, exclude=spec)
 
+    def _all_but(self, main: Parse, left_out: Parse) -> Parse | None:
+        """ "Toggles, all but one, into the bowl", "all the kazoos except two", and "all but
+        one" as the answer to how many: a bare number left out of all of a kind leaves that
+        many fewer of the loose things that fit (the thing asked about, in an answer). None
+        when the left-out part says more than a number; leaving none to move, it asks for
+        none (the robot says how many there are, and nothing moves)."""
+        n = left_out.qty
+        if not isinstance(n, int) or not (left_out.obj.empty and left_out.dest.empty):
+            return None
+        if main.qty not in (None, "all"):
+            return None
+        obj = main.obj
+        if obj.empty and self._pending is not None:
+            obj = self._pending.desire.obj
+        if obj.empty:
+            return None
+        fitting = sum_expobj(self.belief.on_platform(), obj, self.belief.things)
+        if len(fitting) <= n:
+            return replace(main, qty=0)
+        return replace(main, qty=len(fitting) - n, any_choice=True)  # (which ones: any)
+
     def _whole_kind(self, spec: Mention, said: Mention, main: str) -> bool:
         """``spec`` is a kind of thing and nothing else (花瓶), said of a request that names
         kinds of its own, not a category ("the fruit", 东西) that an exclusion narrows."""
@@ -498,7 +522,7 @@ class Reading(Asides, Remainder):
         spec = left_out.obj if not left_out.obj.empty else left_out.dest
         if spec.empty:
             return spec
-        lies_in = self._lies_in(excluded, left_out, main)
+        lies_in = self._lies_in(excluded, left_out, main, m)
         if lies_in is not None:  # ("not the one in the basket": one of the main kind)
             obj = (
                 left_out.obj
@@ -526,7 +550,7 @@ class Reading(Asides, Remainder):
                 spec = as_dest
         return spec
 
-    def _lies_in(self, excluded: str, left_out: Parse, main: Parse) -> Mention | None:
+    def _lies_in(self, excluded: str, left_out: Parse, main: Parse, m: Markers) -> Mention | None:
         """The container an excluded thing is said with ("not the crumpet in the basket", "not
         the one in the basket") when such a thing lies in such a container: where it lies,
         not where anything goes. With nothing of the kind in it ("everything except the
@@ -534,11 +558,15 @@ class Reading(Asides, Remainder):
         obj, dest = left_out.obj, left_out.dest
         if dest.empty or dest == obj or not dest.named <= self.vocab.containers:
             return None
-        said = [
-            t for t in self.language.analyse(excluded).tokens if t.lemma in self.vocab.containers
-        ]
+        tokens = self.language.analyse(excluded).tokens
+        said = [k for k, t in enumerate(tokens) if t.lemma in self.vocab.containers]
         if len(said) != 1:
             return None  # ("the one in the basket, into the tray": where it goes too)
+        k = said[0] - 1
+        while k >= 0 and tokens[k].pos in ("DET", "ADJ", "NUM"):
+            k -= 1  # ("in the left basket")
+        if k < 0 or tokens[k].text.lower() not in m.held_in:
+            return None  # ("but one into the bowl": where they go)
         kind = obj.named or main.obj.named
         if not kind or kind & self.vocab.containers:
             return None
@@ -573,7 +601,7 @@ class Reading(Asides, Remainder):
         said: list[Exclusion] = []
         for ex in readings:
             main, left_out = self._lp(ex.main, self.vocab), self._lp(ex.excluded, self.vocab)
-            if self._lies_in(ex.excluded, left_out, main) is not None:
+            if self._lies_in(ex.excluded, left_out, main, m) is not None:
                 return ex  # "the madeleines, not the one in the basket": where it lies
             no_dest = left_out.dest.empty or left_out.dest == left_out.obj
             if no_dest and not left_out.obj.empty and not main.dest.empty:
