@@ -13,6 +13,8 @@ jeweller's bench of our own.
   out lies, never where the others go.
 - "the bangle then — the big bangle": a "then" before a pause joins no second command.
 - "Oh, my eyes, my eyes.": the speaker's own things are no things of the table.
+- "I could have sworn it was silver", "It looks blue to me": what the user thought, beside the
+  answer, is no more thing wanted.
 """
 
 from __future__ import annotations
@@ -158,3 +160,24 @@ def test_the_very_end_on_the_right(session_en: SessionFactory, jeweller: Semanti
         session_en, "The gold ring at the very end on the right into the bowl.", scene=jeweller
     )
     assert moves(reply) == ({3}, {BOWL}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("first", "then"),
+    [
+        (
+            "The silver loupe into the bowl, please.",
+            "Oh, it's black? I could have sworn it was silver... well, the loupe anyway, the "
+            "black loupe.",
+        ),
+        (
+            "The loupe into the blue bowl, please.",
+            "Oh, red, is it? It looks blue to me. Well, that bowl, dear, the red bowl.",
+        ),
+    ],
+)
+def test_what_the_user_thought_is_an_aside(
+    session_en: SessionFactory, jeweller: SemanticMap, first: str, then: str
+) -> None:
+    replies = talk(session_en, first, then, scene=jeweller)
+    assert moves(replies[-1]) == ({7}, {BOWL}), [r.text for r in replies]

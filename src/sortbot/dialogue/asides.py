@@ -128,6 +128,8 @@ class Asides(SessionCore):
             return tokens[0].text.lower() not in m.addressee
         if self._only_own(said, m):
             return True  # "Oh, my eyes, my eyes.": the user's own, nothing of the table
+        if m.opens_with(piece, m.believed) and not said.sort_cue:
+            return True  # "I could have sworn it was silver.": what the user thought before
         if said.sort_cue or self._of_scene(said):
             return False
         verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)

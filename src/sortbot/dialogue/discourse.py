@@ -75,6 +75,7 @@ _KEYS = (
     "rest_not",
     "own",
     "held_in",
+    "believed",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -211,6 +212,10 @@ class Markers:
     #: the words before a container that say a thing lies in it ("not the one in the
     #: basket"), not that it goes there ("into")
     held_in: tuple[str, ...] = ()
+    #: what opens a statement of what the user thought or thinks they see ("I could have
+    #: sworn it was silver", "It looks red to me"): beside a request, the value the robot has
+    #: just said is not there, remembered, never one more thing wanted (``dialogue.asides``)
+    believed: tuple[str, ...] = ()
     #: the objects said as what is left ("the others", "the rest", 剩下的, 其他的): every loose
     #: thing of the kind said, or of the kind of what it is set against, but that
     #: (``dialogue.remainder``); ``rest_not`` are words that hold one and are none (特别的)
@@ -425,6 +430,7 @@ def markers(lang: str) -> Markers:
         rest_not=lists["rest_not"],
         own=lists["own"],
         held_in=lists["held_in"],
+        believed=lists["believed"],
     )
 
 
