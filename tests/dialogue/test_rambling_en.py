@@ -181,3 +181,15 @@ def test_what_the_user_thought_is_an_aside(
 ) -> None:
     replies = talk(session_en, first, then, scene=jeweller)
     assert moves(replies[-1]) == ({7}, {BOWL}), [r.text for r in replies]
+
+
+@pytest.mark.parametrize(
+    ("answer", "to"), [("white box, front.", FRONT_BOX), ("white box, back", BACK_BOX)]
+)
+def test_a_coloured_container_then_its_place(
+    session_en: SessionFactory, jeweller: SemanticMap, answer: str, to: int
+) -> None:
+    """(heldout38: "grey tray, right." answering "where?" looped on "which tray?": the place
+    said after a container that has a colour was taken for the object's)"""
+    replies = talk(session_en, "Put the loupe away.", answer, scene=jeweller)
+    assert moves(replies[-1]) == ({7}, {to}), [r.text for r in replies]

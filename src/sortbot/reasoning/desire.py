@@ -254,13 +254,14 @@ def replenish(
     ):
         obj_mention, dest_mention = dest_mention, Mention()
     # Answering about the destination, the colour and size said without an object noun are
-    # the container's ("the green one over on the right": the green basket on the right).
+    # the container's ("the green one over on the right": the green basket on the right; "grey
+    # tray, right": the grey tray on the right), unless the container is said otherwise.
     loose = obj_mention.name is None and not obj_mention.empty and not obj_mention.unknown_name
     answers_dest = asked_dest and not asked_obj and not dest_mention.empty
-    if loose and answers_dest and dest_mention.color is None:
+    if loose and answers_dest and not _told_otherwise(obj_mention, dest_mention):
         dest_mention = replace(
             dest_mention,
-            color=obj_mention.color,
+            color=dest_mention.color or obj_mention.color,
             size=dest_mention.size or obj_mention.size,
             location=dest_mention.location or obj_mention.location,
             holds=dest_mention.holds or obj_mention.holds,
@@ -327,6 +328,18 @@ def replenish(
         exclude=exclude,
     )
     return new, changes
+
+
+def _told_otherwise(loose: Mention, dest: Mention) -> bool:
+    """``dest`` says a colour, size or place other than the one ``loose`` says."""
+    return any(
+        a is not None and b is not None and a != b
+        for a, b in (
+            (loose.color, dest.color),
+            (loose.size, dest.size),
+            (loose.location, dest.location),
+        )
+    )
 
 
 def _said_again(excluded: Mention | None, dest: Mention, containers: frozenset[str]) -> bool:
