@@ -62,3 +62,10 @@ def test_leaving_out_every_one_moves_nothing(
 ) -> None:
     (reply,) = talk(session_en, "The blue toggles, all but three, into the box.", scene=toggles)
     assert reply.act == "mismatch" and not reply.intentions, reply.text
+
+
+def test_a_thing_left_out_is_no_number(session_en: SessionFactory, toggles: SemanticMap) -> None:
+    (reply,) = talk(
+        session_en, "The toggles, all but the one in the bowl, into the box.", scene=toggles
+    )
+    assert moves(reply) == ({1, 2, 3, 4}, {BOX}), reply.text

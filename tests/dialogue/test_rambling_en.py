@@ -193,3 +193,19 @@ def test_a_coloured_container_then_its_place(
     said after a container that has a colour was taken for the object's)"""
     replies = talk(session_en, "Put the loupe away.", answer, scene=jeweller)
     assert moves(replies[-1]) == ({7}, {to}), [r.text for r in replies]
+
+
+@pytest.mark.parametrize(
+    ("say", "moved"),
+    [
+        # only a small bangle lies in the basket: the big one is no thing in it
+        ("Put the bangles apart from the big one in the basket.", ({6}, {BASKET})),
+        # a verb after the left-out one: where the others go, though a gold ring lies there
+        ("Every gold ring except the one on the left goes in the basket.", ({2, 3}, {BASKET})),
+    ],
+)
+def test_left_out_then_where_the_others_go(
+    session_en: SessionFactory, jeweller: SemanticMap, say: str, moved: tuple[set[int], set[int]]
+) -> None:
+    (reply,) = talk(session_en, say, scene=jeweller)
+    assert moves(reply) == moved, reply.text

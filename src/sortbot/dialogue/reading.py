@@ -492,6 +492,8 @@ class Reading(Asides, Remainder):
         n = left_out.qty
         if not isinstance(n, int) or not (left_out.obj.empty and left_out.dest.empty):
             return None
+        if not all(t.pos == "NUM" for t in left_out.sentence.tokens):
+            return None  # ("碗里那只不算": that one in the bowl, a thing, not a number)
         if main.qty not in (None, "all"):
             return None
         obj = main.obj
@@ -567,12 +569,17 @@ class Reading(Asides, Remainder):
             k -= 1  # ("in the left basket")
         if k < 0 or tokens[k].text.lower() not in m.held_in:
             return None  # ("but one into the bowl": where they go)
+        if any(t.pos == "VERB" for t in tokens[:k]):
+            return None  # ("except the orange one goes on the tray")
         kind = obj.named or main.obj.named
         if not kind or kind & self.vocab.containers:
             return None
         holders = sum_expobj(self.belief.containers, without_location(dest), self.belief.things)
-        inside = [t for c in holders for t in self.belief.inside(c.id) if t.name in kind]
-        return dest if inside else None
+        inside = tuple(t for c in holders for t in self.belief.inside(c.id))
+        # (such a one lies there: "apart from the blue one in the bucket", with only a green
+        # one in it, says where the others go)
+        said_of = obj if obj.named else replace(obj, name=min(kind), names=kind)
+        return dest if sum_expobj(inside, without_location(said_of), self.belief.things) else None
 
     def _exclusion(self, text: str, m: Markers) -> Exclusion | None:
         """The reading of an exclusion whose left-out part is one phrase with no destination
