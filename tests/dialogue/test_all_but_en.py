@@ -1,6 +1,7 @@
 """ "All but N" (issue 9 §2, heldout38: a terse expert user): a bare number left out of all of a
 kind leaves that many fewer of the loose things that fit, any of them, in a request or as the
-answer to how many. Before, the number was dropped and every one of them was moved.
+answer to how many (leaving none, the robot asks how many). Before, the number was dropped and
+every one of them was moved.
 """
 
 from __future__ import annotations
@@ -61,7 +62,7 @@ def test_leaving_out_every_one_moves_nothing(
     session_en: SessionFactory, toggles: SemanticMap
 ) -> None:
     (reply,) = talk(session_en, "The blue toggles, all but three, into the box.", scene=toggles)
-    assert reply.act == "mismatch" and not reply.intentions, reply.text
+    assert reply.act == "ask" and "Obj_qty" in reply.slots and not reply.intentions, reply.text
 
 
 def test_a_thing_left_out_is_no_number(session_en: SessionFactory, toggles: SemanticMap) -> None:

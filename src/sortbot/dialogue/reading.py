@@ -485,26 +485,15 @@ class Reading(Asides, Remainder):
 
     def _all_but(self, main: Parse, left_out: Parse) -> Parse | None:
         """ "Toggles, all but one, into the bowl", "all the kazoos except two", and "all but
-        one" as the answer to how many: a bare number left out of all of a kind leaves that
-        many fewer of the loose things that fit (the thing asked about, in an answer). None
-        when the left-out part says more than a number; leaving none to move, it asks for
-        none (the robot says how many there are, and nothing moves)."""
+        one" as the answer to how many: a bare number left out of all of a kind is the number
+        kept back (``Parse.keep``, read as a count by ``_kept_back``). None when the left-out
+        part says more than a number, or a number of its own was said."""
         n = left_out.qty
         if not isinstance(n, int) or not (left_out.obj.empty and left_out.dest.empty):
             return None
         if not all(t.pos == "NUM" for t in left_out.sentence.tokens):
             return None  # ("碗里那只不算": that one in the bowl, a thing, not a number)
-        if main.qty not in (None, "all"):
-            return None
-        obj = main.obj
-        if obj.empty and self._pending is not None:
-            obj = self._pending.desire.obj
-        if obj.empty:
-            return None
-        fitting = sum_expobj(self.belief.on_platform(), obj, self.belief.things)
-        if len(fitting) <= n:
-            return replace(main, qty=0)
-        return replace(main, qty=len(fitting) - n, any_choice=True)  # (which ones: any)
+        return replace(main, keep=n) if main.qty in (None, "all") else None
 
     def _whole_kind(self, spec: Mention, said: Mention, main: str) -> bool:
         """``spec`` is a kind of thing and nothing else (花瓶), said of a request that names

@@ -56,12 +56,16 @@ class Remainder(SessionCore):
 
     def _kept_back(self, parse: Parse) -> Parse:
         """``parse`` with "all but N" (``Parse.keep``: 留两个, "all but two") read as the number
-        of loose things that fit but N, any of them; unchanged when a number of its own was
-        said, and without a number when no more than N fit (the robot asks how many)."""
-        if parse.keep is None or parse.obj.empty or parse.qty not in (None, "all"):
+        of loose things that fit but N, any of them (said alone, "all but one." answering how
+        many, of the thing asked about); unchanged when a number of its own was said, and
+        without a number when no more than N fit (the robot asks how many)."""
+        obj = parse.obj
+        if obj.empty and self._pending is not None and "Obj_qty" in self._asked:
+            obj = self._pending.desire.obj
+        if parse.keep is None or obj.empty or parse.qty not in (None, "all"):
             return parse
         fit = excluding(
-            sum_expobj(self.belief.on_platform(), parse.obj), parse.exclude, self.belief.things
+            sum_expobj(self.belief.on_platform(), obj), parse.exclude, self.belief.things
         )
         if len(fit) <= parse.keep:
             return replace(parse, qty=None, keep=None)
