@@ -255,7 +255,8 @@ def replenish(
         obj_mention, dest_mention = dest_mention, Mention()
     # Answering about the destination, the colour and size said without an object noun are
     # the container's ("the green one over on the right": the green basket on the right; "grey
-    # tray, right": the grey tray on the right), unless the container is said otherwise.
+    # tray, right": the grey tray on the right), unless the container's colour or size is
+    # said otherwise.
     loose = obj_mention.name is None and not obj_mention.empty and not obj_mention.unknown_name
     answers_dest = asked_dest and not asked_obj and not dest_mention.empty
     if loose and answers_dest and not _told_otherwise(obj_mention, dest_mention):
@@ -331,14 +332,11 @@ def replenish(
 
 
 def _told_otherwise(loose: Mention, dest: Mention) -> bool:
-    """``dest`` says a colour, size or place other than the one ``loose`` says."""
+    """``dest`` says a colour or size other than the one ``loose`` says: another thing (two
+    places combine: "the one on the left, at the front")."""
     return any(
         a is not None and b is not None and a != b
-        for a, b in (
-            (loose.color, dest.color),
-            (loose.size, dest.size),
-            (loose.location, dest.location),
-        )
+        for a, b in ((loose.color, dest.color), (loose.size, dest.size))
     )
 
 
