@@ -174,9 +174,7 @@ class Reading(Asides, Remainder):
             return False
         d = pending.desire
         complained = d.dest if all(about_destination(s) for s in self._asked) else d.obj
-        told = [(a, b) for a, b in ((denied.color, complained.color), (denied.size, complained.size),
-                (denied.name, complained.name)) if a is not None]  # fmt: skip
-        return bool(told) and all(a == b for a, b in told)
+        return _says_of(denied, complained)
 
     def _without_echo(self, text: str) -> str:
         """ "no plums? fine, a lemon then", "没有红的？那就拿绿的": a question that echoes the

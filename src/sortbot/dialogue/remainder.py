@@ -59,10 +59,12 @@ class Remainder(SessionCore):
         of loose things that fit but N, any of them (said alone, "all but one." answering how
         many, of the thing asked about); unchanged when a number of its own was said, and
         without a number when no more than N fit (the robot asks how many)."""
+        if parse.keep is None or parse.qty not in (None, "all"):
+            return parse
         obj = parse.obj
         if obj.empty and self._pending is not None and "Obj_qty" in self._asked:
             obj = self._pending.desire.obj
-        if parse.keep is None or obj.empty or parse.qty not in (None, "all"):
+        if obj.empty:
             return parse
         fit = excluding(
             sum_expobj(self.belief.on_platform(), obj), parse.exclude, self.belief.things
