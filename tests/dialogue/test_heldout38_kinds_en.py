@@ -130,6 +130,12 @@ def test_a_then_after_a_command_still_joins_two(
     [
         "The clamp nearest to me — er, nearest to you, I mean, dear — the clamp, into the white box.",
         "The clamp farthest from you — no, sorry, nearest to you, I mean — the clamp, into the white box.",
+        # every dash the tokenizer knows sets the part off alike: the horizontal bar, the
+        # figure dash, the minus sign, a run of hyphens
+        "The clamp nearest to me \u2015 er, nearest to you, I mean, dear \u2015 the clamp, into the white box.",
+        "The clamp nearest to me \u2012 er, nearest to you, I mean, dear \u2012 the clamp, into the white box.",
+        "The clamp nearest to me \u2212 er, nearest to you, I mean, dear \u2212 the clamp, into the white box.",
+        "The clamp nearest to me --- er, nearest to you, I mean, dear --- the clamp, into the white box.",
     ],
 )
 def test_a_repair_closed_inside_dashes_keeps_its_place(

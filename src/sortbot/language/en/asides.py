@@ -13,7 +13,7 @@ from collections.abc import Callable
 
 from sortbot.language.en.resources import EnglishWords
 from sortbot.language.en.tagging import Info
-from sortbot.language.en.tokens import DASHES, RawToken
+from sortbot.language.en.tokens import RawToken, is_dash
 from sortbot.language.lexicon import Lexicon
 
 #: Whether a word names a person first (WordNet): the language's own test ("sweetie", "kid").
@@ -29,7 +29,7 @@ def said_to_others(
     words: EnglishWords,
 ) -> frozenset[int]:
     """The indices of the words of every interruption said to someone else."""
-    cuts = [i for i, t in enumerate(raw) if t.norm == "," and t.text[:1] in DASHES]
+    cuts = [i for i, t in enumerate(raw) if t.norm == "," and is_dash(t.text)]
     if not cuts:
         return frozenset()
     out: set[int] = set()

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from sortbot.language.base import Interrogative
 from sortbot.language.en.resources import EnglishWords, Match
 from sortbot.language.en.tagging import Word
+from sortbot.language.en.tokens import is_dash
 
 
 @dataclass(frozen=True)
@@ -239,7 +240,7 @@ def _closes_dashed_repair(
 
 
 def _dash(w: Word) -> bool:
-    return w.punct and w.text.strip() in ("\u2014", "\u2013", "-", "--")
+    return w.punct and is_dash(w.text.strip())
 
 
 def _closing_repairs(

@@ -34,6 +34,15 @@ DASHES = frozenset("-\u2012\u2013\u2014\u2015\u2212")
 _ARROWS = frozenset(">\u2192\u21d2\u27f6")
 
 
+def is_dash(text: str) -> bool:
+    """Whether a token's surface is a dash (the tokenizer keeps a run of them as one token).
+
+    >>> [is_dash(t) for t in ("\u2014", "--", "\u2015", "-x", "x")]
+    [True, True, True, False, False]
+    """
+    return bool(text) and all(c in DASHES for c in text)
+
+
 @dataclass(frozen=True)
 class RawToken:
     """A token before tagging: surface text and normalised form."""
@@ -75,7 +84,7 @@ def tokenize(
         if surface[-1] in _ARROWS:
             out.append(RawToken(surface, "into"))  # "-> tray": where the things go
             continue
-        if surface[0] in DASHES:
+        if is_dash(surface):
             out.append(RawToken(surface, ","))  # a pause, like a comma
             continue
         out.extend(_split_word(surface, contractions, suffixes))
