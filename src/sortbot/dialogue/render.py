@@ -574,6 +574,12 @@ class Renderer:
                         word=spec.word,
                         color=spec.color,
                         size=spec.size,
+                        # "no black ones at the front": the place counted in is said
+                        location=spec.location,
+                        also=spec.also,
+                        rank=spec.rank,
+                        row=spec.row,
+                        row_rank=spec.row_rank,
                     )
                     if not spec.unknown_name
                     else ObjectSpec(name=spec.unknown_name),

@@ -244,6 +244,28 @@ def on_side(things: tuple[Thing, ...], side: Location) -> tuple[Thing, ...]:
     return tuple(t for t, v in zip(things, values, strict=True) if v < middle - TIE)
 
 
+def on_side_of(
+    things: tuple[Thing, ...], side: Location, table: tuple[Thing, ...]
+) -> tuple[Thing, ...]:
+    """The things in the ``side`` half of the ``table`` (every thing where they stand): "how
+    many black ones are at the front?" with the one black thing at the back is none. When the
+    table has no such half (all in one line), the half of the things' own spread, or all of
+    them when they stand in one line too.
+
+    >>> t = lambda i, x: Thing(i, "cup", "red", None, (x, 0.0, 0.7), 0.07, False, None)
+    >>> table = (t(1, 0.3), t(2, 0.3), t(3, 0.6))
+    >>> [x.id for x in on_side_of(table[2:], "front", table)]
+    []
+    >>> [x.id for x in on_side_of(table[:2], "front", table)]
+    [1, 2]
+    """
+    half = on_side(table, side)
+    if half:
+        ids = {t.id for t in half}
+        return tuple(t for t in things if t.id in ids)
+    return on_side(things, side) or things
+
+
 def rows(candidates: tuple[Thing, ...], side: Location) -> list[tuple[Thing, ...]]:
     """The rows of the candidates, the one at ``side`` first: front/back/middle group by x
     (rows across the table), left/right by y (columns); a gap over ROW_GAP starts a new row.

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 from sortbot.language.base import Landmark
-from sortbot.reasoning.belief import Belief, Thing, on_side, select_place, tied_first
+from sortbot.reasoning.belief import Belief, Thing, on_side_of, select_place, tied_first
 from sortbot.reasoning.desire import Desire, ObjectSpec
 from sortbot.reasoning.errors import ReasoningError
 from sortbot.reasoning.landmarks import closest
@@ -306,8 +306,9 @@ def _placed_among(
         # "what's at each end?": the first and the last along the line they stand in
         fitting = select_place(fitting, "ends", 2) or fitting
     elif spec.location and fitting and only_place and desire.qty in (None, "all"):
-        # "what's on the left?", "how many are at the back?": the things in that half
-        fitting = on_side(fitting, spec.location) or fitting
+        # "what's on the left?", "how many are at the back?": the things in that half of
+        # where everything stands (前头黑的有几个 with the one black thing at the back: none)
+        fitting = on_side_of(fitting, spec.location, pool)
     elif spec.location and fitting:
         wanted = desire.qty if isinstance(desire.qty, int) else 2 if spec.location == "ends" else 1
         fitting = pick(fitting, spec, min(wanted, len(fitting)), pool) or fitting

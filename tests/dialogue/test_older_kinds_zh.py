@@ -1,0 +1,77 @@
+"""Kinds of the older Chinese held-out failures (heldout32-38), on a table of our own:
+
+- 前头 / 后头 with a colour in a how-many question is that half of the table (前头黑的有几个 with
+  the one black thing at the back: none), in English too ("how many black ones are at the
+  front?"); the answer says the place counted in.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, talk
+
+#: a front row of soaps (brown 1 left, red 2, brown 3 right), a second row with a blue comb 4
+#: and a red towel 5, a back row with a black brush 6 and a green sponge 7; a white bowl front
+#: left (20) holding a brown soap (8), a grey tray back right (21) holding a black brush (9).
+_BATH = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="肥皂" color="棕色" shape="长方体" x="0.30" y="0.20" z="0.65" size="0.06"/>
+  <object id="2" name="肥皂" color="红色" shape="长方体" x="0.30" y="0.00" z="0.65" size="0.06"/>
+  <object id="3" name="肥皂" color="棕色" shape="长方体" x="0.30" y="-0.20" z="0.65" size="0.06"/>
+  <object id="4" name="梳子" color="蓝色" shape="长方体" x="0.46" y="0.12" z="0.65" size="0.14"/>
+  <object id="5" name="毛巾" color="红色" shape="长方体" x="0.46" y="-0.12" z="0.66" size="0.12"/>
+  <object id="6" name="刷子" color="黑色" shape="长方体" x="0.62" y="0.10" z="0.66" size="0.14"/>
+  <object id="7" name="海绵" color="绿色" shape="长方体" x="0.62" y="-0.10" z="0.65" size="0.10"/>
+  <object id="20" name="碗" color="白色" shape="圆柱体" x="0.34" y="0.50" z="0.65" size="0.20"/>
+  <object id="21" name="托盘" color="灰色" shape="长方体" x="0.76" y="-0.46" z="0.65" size="0.22"/>
+  <object id="8" name="肥皂" color="棕色" shape="长方体" x="0.34" y="0.50" z="0.65" size="0.06"/>
+  <object id="9" name="刷子" color="黑色" shape="长方体" x="0.76" y="-0.46" z="0.66" size="0.14"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def bath() -> SemanticMap:
+    return parse_map(_BATH)
+
+
+@pytest.mark.parametrize(
+    ("say", "count"),
+    [
+        ("前头黑的有几个？", 0),
+        ("前面绿的有几个？", 0),
+        ("后头黑的有几个？", 1),
+        ("后头红的有几个？", 0),
+        ("前头红的有几个？", 1),
+        ("前头棕色的有几个？", 2),
+    ],
+)
+def test_side_counted_is_half_of_table_zh(
+    session_zh: SessionFactory, bath: SemanticMap, say: str, count: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=bath)
+    assert reply.act == "inform", reply.text
+    assert reply.answer is not None and reply.answer["count"] == count, reply.text
+    if count == 0:
+        assert "前面" in reply.text or "后面" in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "count"),
+    [
+        ("How many black ones are at the front?", 0),
+        ("how many green things are there at the front?", 0),
+        ("How many black ones are at the back?", 1),
+        ("how many red ones are at the front?", 1),
+    ],
+)
+def test_side_counted_is_half_of_table_en(
+    session_en: SessionFactory, bath: SemanticMap, say: str, count: int
+) -> None:
+    (reply,) = talk(session_en, say, scene=bath)
+    assert reply.act == "inform", reply.text
+    assert reply.answer is not None and reply.answer["count"] == count, reply.text
+    if count == 0:
+        assert "front" in reply.text, reply.text
