@@ -144,7 +144,7 @@ def fill(
     lists: WordLists,
 ) -> Slots:
     """The slots of one utterance."""
-    labels = _deferred(tokens, _thought_aloud(tokens, labels), lists)
+    labels = _deferred(tokens, _thought_aloud(tokens, _wondered_where(tokens, labels)), lists)
     tokens, labels = _without_hesitations(tokens, labels)
     tokens, labels = _implied_group(tokens, labels, vocab, resolver)
     live = [lab for lab in labels if not lab.negated]
@@ -446,6 +446,50 @@ def _deferred(
                 out[i] = replace(out[i], label=L.FUNC, question=None)
         start = end + 1
     return out
+
+
+def _wondered_where(tokens: Sequence[Token], labels: Sequence[Label]) -> Sequence[Label]:
+    """报纸……撂哪块呢, 你帮我把圆规……搁哪块呢, 搁到哪儿呢: a 'where' right after a placing verb
+    wonders where the thing should go - a request whose destination is still open, to be
+    asked, no question about where the thing is - when the verb says a goal (到 / 进), or
+    follows 把 or a pause after what it is about. Said as one (钳子搁哪儿呢？: 搁 is also 'be
+    at'), and as 放在哪里 (where it is kept), 放哪了 / 搁哪儿去了 (where it went) or a question
+    asked as one (想知道…放哪), it still asks."""
+    if any(lab.label is L.ASK for lab in labels):
+        return labels
+    out = list(labels)
+    for i, lab in enumerate(labels):
+        if lab.label is not L.Q or lab.question != "where" or i == 0:
+            continue
+        verb, goal = i - 1, False
+        if labels[verb].label is L.TO:
+            if tokens[verb].lemma in _KEPT_AT:
+                continue  # 放在哪里: where it is
+            verb, goal = verb - 1, True
+        put = labels[verb] if verb >= 0 else None
+        if put is None or put.label is not L.PUT or put.negated:
+            continue
+        if tokens[verb].lemma.endswith(_KEPT_AT) or _done_after(tokens, labels, i):
+            continue
+        goal = goal or put.dest
+        paused = verb > 0 and labels[verb - 1].label is L.PUNCT
+        if goal or paused or any(b.label is L.BA for b in labels[:verb]):
+            out[i] = replace(lab, label=L.FUNC, question=None)
+    return out
+
+
+#: The markers of where a thing is kept (放在哪里, 搁在哪儿): no destination asked for.
+_KEPT_AT = ("在",)
+
+
+def _done_after(tokens: Sequence[Token], labels: Sequence[Label], at: int) -> bool:
+    """A 了 follows ``at`` in its clause: what was done is asked (放哪了, 搁哪儿去了)."""
+    for t, lab in zip(tokens[at + 1 :], labels[at + 1 :], strict=True):
+        if lab.label is L.PUNCT:
+            return False
+        if "了" in t.text:
+            return True
+    return False
 
 
 def _thought_aloud(tokens: Sequence[Token], labels: Sequence[Label]) -> Sequence[Label]:

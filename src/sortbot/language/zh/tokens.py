@@ -107,6 +107,8 @@ def user_words(lexicon: Lexicon, lists: WordLists) -> tuple[dict[str, str], dict
         defaults[w] = "r"
     for w, meant in lists.regional.items():
         defaults[w] = defaults.get(meant, "x")  # 没得 is cut out as 没有 would be
+    for w in lists.regional_alone:
+        defaults.setdefault(w, "r")  # 哪块 cut whole, to be 哪里 where no noun follows
     overrides: dict[str, str] = dict.fromkeys(lists.pick_verbs | lists.put_verbs, "v")
     for kind, tag in _KIND_TAGS.items():
         for concept in lexicon.concepts(kind):
