@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 
@@ -128,3 +129,24 @@ def test_a_request_lead_asks_for_its_verb(builder: CorpusBuilder) -> None:
     answers = builder.answers_to(read_map(SCENE), ["Obj_color"])
     assert ("yes", "could", "you", "red") not in answers
     assert ("yes", "then", "red") in answers
+
+
+def test_a_question_word_takes_a_noun_phrase_without_its_article(builder: CorpusBuilder) -> None:
+    """A question word is its noun phrase's determiner ("how many red apples", "which green
+    ones"): the question patterns took every noun phrase, "what the red apple" among them, so
+    a request's start was as likely a question's ("put the big yellow apple into ..." heard
+    "what the big yellow apple into ...", Piper, 3 of 48 development utterances)."""
+    from sortbot.speech.ngram import estimate
+
+    corpus = builder.build(read_map(SCENE))
+    assert ("how", "many", "red", "apples", "are", "in", "the", "basket") in corpus
+    assert ("what", "the", "red", "apple") not in corpus
+    model = estimate(corpus.counts())
+
+    def logp(said: str) -> float:
+        words = ["<s>", *said.split(), "</s>"]
+        return sum(
+            math.log10(model.p(w, words[max(0, i - 2) : i])) for i, w in enumerate(words) if i
+        )
+
+    assert logp("what the red apple") < logp("put the red apple") - 0.3

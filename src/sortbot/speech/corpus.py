@@ -29,6 +29,7 @@ _SLOT = re.compile(r"\{([A-Za-z_.]+)\}")  # lexicon keys as they are spelled (po
 #: Template slots filled from the scene and the concepts (the others name lexicon lists).
 FILL_SLOTS = (
     "np",
+    "bare_np",
     "dest",
     "num",
     "color",
@@ -214,9 +215,15 @@ class CorpusBuilder:
     def noun_phrases(self, scene: SceneWords) -> list[str]:
         return list(self.weighted_noun_phrases(scene))
 
-    def weighted_noun_phrases(self, scene: SceneWords) -> dict[str, float]:
+    def weighted_noun_phrases(
+        self, scene: SceneWords, definite: Sequence[bool] | None = None, counted: bool = True
+    ) -> dict[str, float]:
         """The scene's noun phrases, each with its weight in the noun phrases' class (its
-        count's weight, :meth:`count_choices`; the most of any two ways it is made)."""
+        count's weight, :meth:`count_choices`; the most of any two ways it is made); with
+        ``definite``, only those made so (the patterns' choices by default); not ``counted``:
+        with no count or "a" only."""
+        articles = self.definite if definite is None else tuple(definite)
+        counts = [(c, w) for c, w in self.count_choices() if counted or c in (None, 1)]
         sizes: list[str | None] = [None, *(c.key for c in self.lexicon.concepts("sizes"))]
         places: list[str | None] = [None, *(c.key for c in self.lexicon.concepts("locations"))]
         out: dict[str, float] = {}
@@ -226,9 +233,9 @@ class CorpusBuilder:
 
         for (name, color), size, place in product(scene.kinds, sizes, places):
             for col in (None, color):
-                for (count, weight), definite in product(self.count_choices(), self.definite):
-                    add(self.wording.np(Phrase(name, col, size, place), count, definite), weight)
-        for phrase, weight in self.pronoun_phrases(scene, sizes, places).items():
+                for (count, weight), the in product(counts, articles):
+                    add(self.wording.np(Phrase(name, col, size, place), count, the), weight)
+        for phrase, weight in self.pronoun_phrases(scene, sizes, places, articles, counts).items():
             add(phrase, weight)
         for name in scene.containers:
             for place in places:
@@ -241,7 +248,12 @@ class CorpusBuilder:
         return out
 
     def pronoun_phrases(
-        self, scene: SceneWords, sizes: Sequence[str | None], places: Sequence[str | None]
+        self,
+        scene: SceneWords,
+        sizes: Sequence[str | None],
+        places: Sequence[str | None],
+        articles: Sequence[bool] | None = None,
+        counts: Sequence[tuple[int | str | None, float]] | None = None,
     ) -> dict[str, float]:
         """The scene's descriptions with the pronoun for the name ("the small red ones",
         "move the big green one", "the one on the left"), each once, with its count's weight:
@@ -255,7 +267,11 @@ class CorpusBuilder:
         for color, size, place in product(colors, sizes, places):
             if color is None and size is None and place is None:
                 continue
-            for (count, weight), definite in product(self.count_choices(), self.definite):
+            choices = product(
+                self.count_choices() if counts is None else counts,
+                self.definite if articles is None else articles,
+            )
+            for (count, weight), definite in choices:
                 if color is None and size is None and count not in (None, 1):
                     continue  # "two ones on the left": a count needs a description
                 phrase = self.wording.np(Phrase(None, color, size, place, noun=self.pronoun),
@@ -302,6 +318,14 @@ class CorpusBuilder:
         }
         dests = dests or nps
         things = {p: w for p, w in nps.items() if p not in dests} or nps
+        #: after a question word, which is the phrase's determiner ("how many green apples",
+        #: "which red ones"; no article, no count): "what the red apple" is no question, and
+        #: as one of the patterns' fills it made "put the ..." heard "what the ..."
+        bare = {
+            p: w
+            for p, w in self.weighted_noun_phrases(words, (False,), counted=False).items()
+            if p not in dests
+        } or things
         names: list[str] = []
         for name, _color in words.kinds:
             noun = self.lexicon.word("names", name, self.lang)
@@ -316,7 +340,12 @@ class CorpusBuilder:
             "container": [self.lexicon.word("names", c, self.lang) for c in words.containers],
             "surface": [*self.lists.get("platform_words", ()), *self._platform_words()],
         }
-        return {"np": things, "dest": dests, **{k: _alike(v) for k, v in plain.items()}}
+        return {
+            "np": things,
+            "bare_np": bare,
+            "dest": dests,
+            **{k: _alike(v) for k, v in plain.items()},
+        }
 
     def _platform_words(self) -> tuple[str, ...]:
         concept = self.lexicon.concept("names", "platform")
