@@ -149,12 +149,14 @@ class NameResolver:
         if not senses:
             return Resolution("unknown", unknown=lemma)
         # senses that are things, so a shared colour sense ("peach", "apricot") merges nothing
-        mine = {s.key for s in senses if s.lexfile in self._words.object_lexfiles}
+        mine = self._lexicon_senses(
+            lemma, {s.key for s in senses if s.lexfile in self._words.object_lexfiles}
+        )
         same: set[str] = set()
         kinds_of: set[str] = set()
         covers: set[str] = set()
         for name in sorted(vocab.names):
-            for s in wn.synsets(_wn_form(name), "n"):
+            for s in (s for w in _map_words(name, vocab) for s in wn.synsets(_wn_form(w), "n")):
                 if s.key in mine:
                     same.add(name)
                 elif any(wn.is_a(k, s.key) for k in mine):
@@ -177,6 +179,16 @@ class NameResolver:
         if self.is_object_word(lemma):
             return Resolution("unknown", unknown=lemma)
         return Resolution("other")
+
+    def _lexicon_senses(self, lemma: str, mine: set[SynsetKey]) -> set[SynsetKey]:
+        """Of a word the lexicon files as a name, the senses it shares with that name's other
+        words: the lexicon says which thing it is ("tin" is a can, not WordNet's tea
+        canister, also called a tin); all of ``mine`` when it shares none or is not filed."""
+        shared: set[SynsetKey] = set()
+        for c in self._lex.lookup(lemma, "en", "names"):
+            for word in {c.key, *c.words.get("en", ())} - {lemma}:
+                shared |= mine & {s.key for s in self._wn.synsets(_wn_form(word), "n")}
+        return shared or mine
 
     def _nearest_container(self, mine: set[SynsetKey], vocab: Vocabulary) -> set[str]:
         best, names = 0.0, set()
@@ -221,6 +233,20 @@ class NameResolver:
     def _keys(self, names: tuple[str, ...]) -> tuple[SynsetKey, ...]:
         found = (self._wn.synset_named(n) for n in names)
         return tuple(s.key for s in found if s is not None)
+
+
+def _map_words(name: str, vocab: Vocabulary) -> tuple[str, ...]:
+    """The words the map itself uses for a vocabulary name, as WordNet is asked about them:
+    a map's "bun" that the lexicon files as bread is a bun, so a muffin (a kind of bread) is
+    not one of them; the name itself where the map's words are its own or not English.
+
+    >>> _map_words("bread", Vocabulary(frozenset({"bread"}), frozenset(), labels=frozenset({("bun", "bread")})))
+    ('bun',)
+    >>> _map_words("apple", Vocabulary(frozenset({"apple"}), frozenset(), labels=frozenset({("苹果", "apple")})))
+    ('apple',)
+    """
+    own = sorted(w for w, n in vocab.labels if n == name and w.isascii())
+    return tuple(own) or (name,)
 
 
 def _wn_form(lemma: str) -> str:
