@@ -122,6 +122,10 @@ class Mention:
     #: a container told by what is in it ("the basket with the plum", "the one the egg is in"):
     #: the names of those objects
     holds: frozenset[str] = frozenset()
+    #: a container told by what is not in it: ``vacant`` nothing at all ("the empty bucket",
+    #: 空的盒子), ``lacks`` nothing of those names ("the bucket without the bottle")
+    vacant: bool = False
+    lacks: frozenset[str] = frozenset()
     #: a thing told by where it stands to another ("the apple next to the blue cup",
     #: 碗旁边的梨): the relation and the landmark's own description
     near: Landmark | None = None
@@ -155,6 +159,8 @@ class Mention:
             or self.unknown_name
             or self.row
             or self.holds
+            or self.vacant
+            or self.lacks
             or self.near
             or self.thing is not None
         )

@@ -114,6 +114,8 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
         updates.update(name=new.name, names=new.names, word=new.word, unknown_name=new.unknown_name)
     if new.holds:
         updates["holds"] = new.holds
+    if new.vacant or new.lacks:
+        updates.update(vacant=new.vacant, lacks=new.lacks)  # "the empty one", "without the bottle"
     if new.within is not None:
         updates["within"] = new.within  # "the kiwi in the bowl": taken from there
     if new.near is not None:
@@ -266,6 +268,8 @@ def replenish(
             size=dest_mention.size or obj_mention.size,
             location=dest_mention.location or obj_mention.location,
             holds=dest_mention.holds or obj_mention.holds,
+            vacant=dest_mention.vacant or obj_mention.vacant,
+            lacks=dest_mention.lacks or obj_mention.lacks,
         )
         obj_mention = Mention()
     # Answering about the object, a phrase without a container noun is not a destination.

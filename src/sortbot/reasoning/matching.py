@@ -452,6 +452,13 @@ def match_destination(
         fitting = tuple(
             c for c in fitting if any(t.name in spec.holds for t in belief.inside(c.id))
         )
+    if spec.vacant or spec.lacks:
+        # "the empty bucket", "the bucket without the bottle": nothing (of those) is in it
+        fitting = tuple(
+            c
+            for c in fitting
+            if not any(spec.vacant or t.name in spec.lacks for t in belief.inside(c.id))
+        )
     if spec.near is not None and fitting:
         # "the box next to the bowl", 碗旁边的盒子: the containers standing so to it (the
         # nearest when the relation is "nearest to", or when one is clearly nearest of those)

@@ -50,6 +50,8 @@ class Chunk:
     row_rank: int | None = None  # "the second row"
     other: bool = False  # "the other basket": not the one meant so far
     holds: frozenset[str] = frozenset()  # "the basket with the plum": names of what is in it
+    vacant: bool = False  # "the empty bucket", "the bucket which is empty": nothing in it
+    lacks: frozenset[str] = frozenset()  # "the bucket without the bottle": none of those in it
     last: bool = False  # the rank counts from the other end: "the last row", "the last one"
     after_be: bool = False  # right after "is"/"are": "(the big one) is on the right"
     #: "…, the small one": a "one" that took its noun from a phrase said before; what it says
@@ -77,6 +79,7 @@ class Chunk:
             and self.qty is None
             and self.rank is None
             and self.row is None
+            and not self.vacant
         )
 
     @property
@@ -335,8 +338,14 @@ class _Scan:
     def _predicate(self, i: int, w: Word) -> int | None:
         """ "the apples that are green": the modifier describes the phrase before."""
         b = self.b
-        if not (self.pending_be and b.chunks and b.cur is None and w.pos in ("ADJ", "NOUN")):
+        vacant = w.norm in self.words.vacant_words  # "is empty" (tagged as the verb too)
+        if not (
+            self.pending_be and b.chunks and b.cur is None and (w.pos in ("ADJ", "NOUN") or vacant)
+        ):
             return None
+        if vacant:
+            b.chunks[-1] = replace(b.chunks[-1], vacant=True)  # "the bucket which is empty"
+            return i + 1
         mod = self.modifier(w, False)
         if mod is None:
             return None
@@ -352,6 +361,12 @@ class _Scan:
         if before_noun and w.pos == "NOUN" and ws[i + 1].pos == "ADJ":
             nxt = self.modifier(ws[i + 1], False)
             before_noun = nxt is None or nxt[0] != "location"  # "the lime furthest to …"
+        opened = b.cur is not None and b.cur.head is None and not b.cur.pronoun
+        if w.norm in self.words.vacant_words and (w.pos == "ADJ" or opened):
+            if b.cur is not None and (b.cur.head is not None or b.cur.pronoun):
+                b.close()
+            b.update(i, vacant=True)  # "the empty bucket", "an empty one"
+            return i + 1
         mod = self.modifier(w, before_noun) if w.pos in ("ADJ", "NOUN", "ADV") else None
         if mod is None or (w.pos == "NOUN" and mod[0] == "color" and not before_noun):
             return None

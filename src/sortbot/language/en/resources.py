@@ -99,6 +99,7 @@ class EnglishWords:
     row_words: frozenset[str]
     #: nouns that end a place and name no thing ("the back left corner", "the far side")
     place_nouns: frozenset[str]
+    vacant_words: frozenset[str]  # "the empty bucket": a container with nothing in it
     quantities: PhraseSet[int | str]
     singular_articles: frozenset[str]
     open_articles: frozenset[str]  # "some", "several": a number not said
@@ -223,6 +224,7 @@ def _build(
         ordinal_phrases=PhraseSet.of(valued(raw["ordinal_phrases"])),
         row_words=frozenset(_strings(raw["row_words"])),
         place_nouns=frozenset(_strings(raw["place_nouns"])),
+        vacant_words=frozenset(_strings(raw["vacant_words"])),
         quantities=PhraseSet.of(valued(raw["quantity_phrases"])),
         singular_articles=words("singular_articles"),
         open_articles=words("open_articles"),

@@ -1076,7 +1076,8 @@ def _contents(
     chunks: list[Chunk], resolved: list[Resolved], ws: tuple[Word, ...]
 ) -> tuple[list[Chunk], list[Resolved]]:
     """A container told by what is in it: "the basket with the plum", "the box containing the
-    lemon", "the one the egg is in". The object phrase becomes what the container holds."""
+    lemon", "the one the egg is in"; or by what is not: "the bucket without the bottle". The
+    object phrase becomes what the container holds (or lacks)."""
     out_c, out_r = list(chunks), list(resolved)
     k = 1
     while k < len(out_c):
@@ -1091,6 +1092,10 @@ def _contents(
         with_ok = other_object or answer  # "the one with the plum" answers "which basket?"
         if holder and rc.role == "thing" and names and _holds(a, c, ws, with_ok):
             out_c[k - 1] = replace(a, end=c.end, holds=names)
+            del out_c[k], out_r[k]
+            continue
+        if holder and rc.role == "thing" and names and c.prep == "without":
+            out_c[k - 1] = replace(a, end=c.end, lacks=names)  # "the bucket without the bottle"
             del out_c[k], out_r[k]
             continue
         k += 1
@@ -1673,6 +1678,8 @@ def _mention(c: Chunk | None, res: Resolution | None, word: str | None) -> Menti
         row_rank=c.row_rank,
         other=c.other,
         holds=c.holds,
+        vacant=c.vacant,
+        lacks=c.lacks,
         rank_apart=c.rank_apart and c.rank is not None and location is not None,
         # "the middle blue toothbrush": the colour said with "middle" names the group it is
         # the middle of (two blue ones have none), as "the middle one of the blue ones" does

@@ -215,7 +215,8 @@ def _scene_nouns(infos: list[Info], names: frozenset[str]) -> list[Info]:
     irregular base names nothing here and whose regular one is a thing the scene has is that
     thing: "syringes" beside a syringe are syringes, not syrinxes (WordNet
     lists syrinx -> syringes); "axes" beside an axe, "bases" beside a base. A word WordNet has
-    only as a verb is, where the scene has a thing of that name, that thing ("the swaddle")."""
+    only as a verb or an adjective is, where the scene has a thing of that name, that thing ("the
+    swaddle", "the gummy")."""
     out = list(infos)
     for i, info in enumerate(infos):
         if info.lemmas.get("n") in names:
@@ -224,11 +225,11 @@ def _scene_nouns(infos: list[Info], names: frozenset[str]) -> list[Info]:
                 # things by is a name too, and where it stands decides which (_names_thing)
                 out[i] = replace(info, kinds=info.kinds | {"names"})
             continue
-        verb = info.lemmas.get("v")
-        if "n" not in info.lemmas and verb in names and not info.closed:
-            # a thing's name WordNet knows only as a verb ("swaddle", "swaddles"): the scene has
-            # one, so here it is that thing's noun
-            noun = {**info.lemmas, "n": verb}
+        other = next((b for b in info.lemmas.values() if b in names), None)
+        if "n" not in info.lemmas and other is not None and not info.closed:
+            # a thing's name WordNet knows only as a verb or an adjective ("swaddle",
+            # "swaddles", "a gummy"): the scene has one, so here it is that thing's noun
+            noun = {**info.lemmas, "n": other}
             out[i] = replace(info, lemmas=noun, kinds=info.kinds | {"names"})
             continue
         named = next((b for b in info.other_nouns if b in names), None)

@@ -1,0 +1,105 @@
+"""English kinds heldout40/41 showed (issue 9), on a bar counter of our own.
+
+- "Middle gummy into the back bowl": a word WordNet knows only as an adjective ("gummy",
+  sticky) that the scene names things by is those things' noun, as a verb-only word is
+  ("the swaddle"); before, it was dropped and "the gummy" was any object.
+- "the empty bucket", "the bucket which is empty", "the empty one", "the bucket without the
+  bottle": a container told by what is not in it. Before, "empty" and "without" were not
+  read and the robot asked which bucket until it gave up.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: gummies red 1, orange 2, green 3 in a row; a lime 4; a corkscrew 5. Silver buckets left 6
+#: (a bottle 9 in it) and right 7 (empty); a black tray 8 holding a lime 10.
+_BAR = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="gummy" color="red" shape="sphere" x="0.30" y="0.20" z="0.64" size="0.03"/>
+  <object id="2" name="gummy" color="orange" shape="sphere" x="0.30" y="0.05" z="0.64" size="0.03"/>
+  <object id="3" name="gummy" color="green" shape="sphere" x="0.30" y="-0.10" z="0.64" size="0.03"/>
+  <object id="4" name="lime" color="green" shape="sphere" x="0.45" y="0.10" z="0.65" size="0.05"/>
+  <object id="5" name="corkscrew" color="silver" shape="box" x="0.45" y="-0.10" z="0.68" size="0.12"/>
+  <object id="6" name="bucket" color="silver" shape="cylinder" x="0.35" y="0.52" z="0.65" size="0.22"/>
+  <object id="7" name="bucket" color="silver" shape="cylinder" x="0.35" y="-0.52" z="0.65" size="0.22"/>
+  <object id="8" name="tray" color="black" shape="box" x="0.75" y="0.40" z="0.65" size="0.30"/>
+  <object id="9" name="bottle" color="green" shape="cylinder" x="0.35" y="0.52" z="0.78" size="0.30"/>
+  <object id="10" name="lime" color="green" shape="sphere" x="0.75" y="0.40" z="0.68" size="0.05"/>
+</semantic_map>
+"""
+LEFT_BUCKET, RIGHT_BUCKET, TRAY = 6, 7, 8
+
+
+@pytest.fixture(scope="module")
+def bar() -> SemanticMap:
+    return parse_map(_BAR)
+
+
+@pytest.mark.parametrize(
+    ("say", "meant"),
+    [
+        ("Middle gummy into the tray.", {2}),
+        ("Put the red gummy in the tray.", {1}),
+        ("The green gummy, tray.", {3}),
+        ("the leftmost gummy into the tray please", {1}),
+    ],
+)
+def test_an_adjective_the_scene_names_things_by_is_their_noun(
+    session_en: SessionFactory, bar: SemanticMap, say: str, meant: set[int]
+) -> None:
+    proposal, done = talk(session_en, say, "yes", scene=bar)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == (meant, {TRAY}), proposal.text
+
+
+def test_all_the_gummies_are_the_things_of_that_name(
+    session_en: SessionFactory, bar: SemanticMap
+) -> None:
+    proposal, done = talk(session_en, "put all the gummies in the tray", "yes", scene=bar)
+    assert moves(done) == ({1, 2, 3}, {TRAY}), proposal.text
+
+
+@pytest.mark.parametrize(
+    ("say", "to"),
+    [
+        ("Put the corkscrew in the empty bucket.", RIGHT_BUCKET),
+        ("Put the corkscrew in the bucket which is empty.", RIGHT_BUCKET),
+        ("put the corkscrew into the bucket that is empty", RIGHT_BUCKET),
+        ("Put the corkscrew in the bucket without the bottle.", RIGHT_BUCKET),
+        ("corkscrew to bucket without bottle", RIGHT_BUCKET),
+        ("Put the corkscrew in the bucket with the bottle.", LEFT_BUCKET),
+    ],
+)
+def test_a_container_told_by_what_is_not_in_it(
+    session_en: SessionFactory, bar: SemanticMap, say: str, to: int
+) -> None:
+    proposal, done = talk(session_en, say, "yes", scene=bar)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({5}, {to}), proposal.text
+
+
+@pytest.mark.parametrize(
+    "answer", ["the empty one", "the empty bucket", "the one without the bottle"]
+)
+def test_which_bucket_answered_by_what_is_not_in_it(
+    session_en: SessionFactory, bar: SemanticMap, answer: str
+) -> None:
+    question, proposal, done = talk(
+        session_en, "put the corkscrew in the bucket", answer, "yes", scene=bar
+    )
+    assert question.act in ("ask", "mismatch"), question.text
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({5}, {RIGHT_BUCKET}), proposal.text
+
+
+def test_no_empty_container_of_that_kind_is_said_so(
+    session_en: SessionFactory, bar: SemanticMap
+) -> None:
+    """The tray holds a lime: "the empty tray" fits nothing, and nothing moves."""
+    (reply,) = talk(session_en, "put the corkscrew in the empty tray", scene=bar)
+    assert reply.act != "confirm", reply.text
+    assert not reply.intentions, reply.text
