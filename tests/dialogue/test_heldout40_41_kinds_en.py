@@ -103,3 +103,42 @@ def test_no_empty_container_of_that_kind_is_said_so(
     (reply,) = talk(session_en, "put the corkscrew in the empty tray", scene=bar)
     assert reply.act != "confirm", reply.text
     assert not reply.intentions, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "to"),
+    [
+        # a place set off by a pause after the container, with or without its article
+        ("put the corkscrew in the silver bucket, on the right", RIGHT_BUCKET),
+        ("put the corkscrew in the silver bucket, on left", LEFT_BUCKET),
+        # a learner's "of" for "on"
+        ("put the corkscrew into bucket of right side", RIGHT_BUCKET),
+        ("Put the corkscrew in the bucket of the left side.", LEFT_BUCKET),
+    ],
+)
+def test_a_place_said_after_the_container(
+    session_en: SessionFactory, bar: SemanticMap, say: str, to: int
+) -> None:
+    proposal, done = talk(session_en, say, "yes", scene=bar)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({5}, {to}), proposal.text
+
+
+@pytest.mark.parametrize("answer", ["sorry, silver bucket, on left", "into bucket of left side"])
+def test_which_bucket_answered_with_a_place_after_it(
+    session_en: SessionFactory, bar: SemanticMap, answer: str
+) -> None:
+    question, proposal, done = talk(
+        session_en, "put the corkscrew in the bucket", answer, "yes", scene=bar
+    )
+    assert proposal.act == "confirm", (question.text, proposal.text)
+    assert moves(done) == ({5}, {LEFT_BUCKET}), proposal.text
+
+
+def test_the_middle_one_of_a_group_is_still_a_group(
+    session_en: SessionFactory, bar: SemanticMap
+) -> None:
+    proposal, done = talk(
+        session_en, "put the middle one of the gummies in the tray", "yes", scene=bar
+    )
+    assert moves(done) == ({2}, {TRAY}), proposal.text

@@ -554,6 +554,47 @@ def _only_place(c: Chunk) -> bool:
     )
 
 
+def _place_of(roles: _Roles, c: Chunk) -> bool:
+    """ "the bucket of right side", "the box of the left end": a place said with "of" right
+    after a phrase that says no place is where that thing is, as with "on" (a learner's
+    preposition; "the middle one of the red apples" has a noun, so it is no place)."""
+    if c.head is not None or c.one or c.pronoun or c.location is None:
+        return False
+    dest, obj = roles.dest, roles.obj
+    if dest is not None and dest[0].end == c.start and dest[0].location is None:
+        roles.dest = (_with_place(dest[0], c), dest[1])
+        return True
+    if obj is not None and obj[0].end == c.start and obj[0].location is None:
+        roles.obj = (_with_place(obj[0], c), obj[1])
+        return True
+    return False
+
+
+def _place_destination(
+    roles: _Roles, c: Chunk, res: Resolution | None, role: Role, platform_ok: bool
+) -> None:
+    """A place phrase that is no object's place: the destination, or the place of the one
+    already said."""
+    if roles.dest is None and role != "other" and (role != "platform" or platform_ok):
+        roles.dest = (c, res)
+    elif role == "none" and roles.dest is not None and _sets_off_place(roles.dest[0], c):
+        roles.dest = (_with_place(roles.dest[0], c), roles.dest[1])
+
+
+def _sets_off_place(dest: Chunk, c: Chunk) -> bool:
+    """A place said right after the destination, set off by a pause ("in the black box, on
+    the left", "black box, on left"): where that container is, when it says no place of its
+    own (before, the place was dropped and the robot asked which box until it gave up)."""
+    return (
+        dest.location is None
+        and dest.row is None
+        and not c.one
+        and c.head is None
+        and c.location is not None
+        and 0 <= c.start - dest.end <= 1
+    )
+
+
 def _with_place(target: Chunk, place: Chunk) -> Chunk:
     """``target`` with the row, rank and direction ``place`` adds (what target says wins)."""
     keep_own = target.location is not None
@@ -765,11 +806,12 @@ def _command_role(
         ):
             roles.obj = (replace(obj[0], location=c.location), obj[1])
             return
-        if roles.dest is None and role != "other" and (role != "platform" or platform_ok):
-            roles.dest = (c, res)
+        _place_destination(roles, c, res, role, platform_ok)
         return
     if c.prep == "with" and role in ("thing", "unknown") and roles.obj is None:
         roles.obj = (c, res)  # "into the bucket with the kiwi, please": the kiwi goes there
+        return
+    if "of" in prep and _place_of(roles, c):
         return
     if "source" in prep or "other" in prep or "of" in prep:
         return
