@@ -72,6 +72,9 @@ def test_all_the_gummies_are_the_things_of_that_name(
         ("Put the corkscrew in the bucket without the bottle.", RIGHT_BUCKET),
         ("corkscrew to bucket without bottle", RIGHT_BUCKET),
         ("Put the corkscrew in the bucket with the bottle.", LEFT_BUCKET),
+        # said apart, after the container: the phrase with "one" tells which
+        ("put the corkscrew in the bucket, the empty one", RIGHT_BUCKET),
+        ("put the corkscrew in the bucket, the one with the bottle", LEFT_BUCKET),
     ],
 )
 def test_a_container_told_by_what_is_not_in_it(

@@ -1662,6 +1662,9 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
         qty=qty,
         other=a.other or b.other,
         group=a.group | b.group,
+        holds=a.holds or b.holds,  # "the bucket, the one with the bottle"
+        vacant=a.vacant or b.vacant,  # "the bucket, the empty one"
+        lacks=a.lacks | b.lacks,
     )
 
 
