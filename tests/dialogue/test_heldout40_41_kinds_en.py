@@ -145,3 +145,32 @@ def test_the_middle_one_of_a_group_is_still_a_group(
         session_en, "put the middle one of the gummies in the tray", "yes", scene=bar
     )
     assert moves(done) == ({2}, {TRAY}), proposal.text
+
+
+#: an ice-cream counter without sprinkles: a marshmallow white 1, pink 2; a brown box 3
+_COUNTER = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="marshmallow" color="white" shape="box" x="0.40" y="0.10" z="0.65" size="0.04"/>
+  <object id="2" name="marshmallow" color="pink" shape="box" x="0.40" y="-0.10" z="0.65" size="0.04"/>
+  <object id="3" name="box" color="brown" shape="box" x="0.70" y="-0.40" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+def test_a_plural_that_alone_names_a_thing_is_that_thing(session_en: SessionFactory) -> None:
+    """ "Sprinkles" is a food only in the plural (a "sprinkle" is light rain): asked about,
+    there are none; asked for, the robot says there are none and keeps the destination for
+    the substitute (before, the word was taken for rain: "I can only help with objects")."""
+    counter = parse_map(_COUNTER)
+    (count,) = talk(session_en, "How many sprinkles?", scene=counter)
+    assert count.act == "inform", count.text
+    assert "no sprinkles" in count.text and "sprinkleses" not in count.text, count.text
+    complaint, proposal, done = talk(
+        session_en,
+        "Sprinkles, box.",
+        "no sprinkles? marshmallows then. both.",
+        "yes",
+        scene=counter,
+    )
+    assert complaint.act == "mismatch", complaint.text
+    assert moves(done) == ({1, 2}, {3}), proposal.text

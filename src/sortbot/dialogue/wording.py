@@ -197,7 +197,14 @@ class EnglishWording:
         return EN_NUMBERS[n] if 0 <= n < len(EN_NUMBERS) else str(n)
 
     def plural(self, noun: str) -> str:
-        if noun in _EN_PAIRS:
+        """``apple`` -> ``apples``; a noun already plural as named ("sprinkles", "series",
+        "pliers") stays as it is.
+
+        >>> w = EnglishWording(Lexicon.__new__(Lexicon))
+        >>> [w.plural(n) for n in ("cherry", "box", "sprinkles", "glass", "bus", "mango")]
+        ['cherries', 'boxes', 'sprinkles', 'glasses', 'buses', 'mangoes']
+        """
+        if noun in _EN_PAIRS or (noun.endswith("es") and len(noun) > 3):
             return noun
         if noun.endswith("y") and len(noun) > 1 and noun[-2] not in "aeiou":
             return noun[:-1] + "ies"
