@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -10,7 +12,15 @@ from sortbot.perception.iss import ISSParams, iss_keypoints, uniform_keypoints
 from sortbot.perception.linalg import eigh3
 from sortbot.perception.lrf import shot_frames
 from sortbot.perception.normals import estimate_normals
-from sortbot.perception.shot import DESCRIPTOR_LEN, SHAPE_LEN, cshot, rgb_to_lab
+from sortbot.perception.shot import (
+    DESCRIPTOR_LEN,
+    SHAPE_LEN,
+    _volume,
+    cshot,
+    fast_acos,
+    fast_atan2,
+    rgb_to_lab,
+)
 from tests.perception.synth import Box, Sphere, object_cloud
 
 
@@ -166,3 +176,91 @@ def test_lab_of_primaries() -> None:
     np.testing.assert_allclose(lab[0], [1.0, 0, 0], atol=0.01)
     np.testing.assert_allclose(lab[1], [0.0, 0, 0], atol=0.01)
     assert lab[2, 1] > 0.5  # red: large positive a
+
+
+def test_fast_trig_is_the_librarys_within_1e12() -> None:
+    """CSHOT's acos and atan2 (series, not the library's calls) over [-1, 1] and every
+    quadrant, with the edges and axes the descriptor meets (x or y exactly 0)."""
+    rng = np.random.default_rng(5)
+    c = np.concatenate([rng.uniform(-1, 1, 20000), [-1.0, -0.5, 0.0, 0.5, 1.0, 0.5000001]])
+    acos = np.array([fast_acos(float(v)) for v in c])
+    assert np.abs(acos - np.arccos(c)).max() < 1e-12
+    y = np.concatenate([rng.normal(size=20000), [0.0, 0.0, 1.0, -1.0, 2.0, -3.0]])
+    x = np.concatenate([rng.normal(size=20000), [1.0, -1.0, 0.0, 0.0, 2.0, -3.0]])
+    atan = np.array([fast_atan2(float(a), float(b)) for a, b in zip(y, x, strict=True)])
+    assert np.abs(atan - np.arctan2(y, x)).max() < 1e-12
+
+
+def test_cshot_votes_as_the_per_channel_reference(scene: tuple[np.ndarray, np.ndarray]) -> None:
+    """The kernel's fused, branch-free votes give each keypoint the descriptor of a plain
+    reference: PCL's interpolation written out per channel, with the library's acos and
+    atan2, in the frames the kernel found."""
+    pts, col = scene
+    n = estimate_normals(pts, 0.01)
+    kp = uniform_keypoints(pts, 0.02)[:12]
+    d, f = cshot(pts, col, n, kp, 0.03)
+    lab = rgb_to_lab(col).astype(np.float64)
+    checked = 0
+    for k, i in enumerate(kp):
+        if not np.isfinite(d[k]).all():
+            continue
+        want = _reference_cshot(pts, n, lab, int(i), f[k], 0.03)
+        np.testing.assert_allclose(d[k], want, atol=1e-6)
+        checked += 1
+    assert checked >= 8
+
+
+def _reference_cshot(
+    pts: np.ndarray, nrm: np.ndarray, lab: np.ndarray, i: int, fr: np.ndarray, radius: float
+) -> np.ndarray:
+    h = np.zeros(DESCRIPTOR_LEN)
+    r12, r14, r34, hp = radius / 2, radius / 4, 3 * radius / 4, math.pi / 2
+
+    def vote(offset: int, nbins: int, pos: float, v: int, d: float, incl: float, az: float) -> None:
+        stride, step = nbins + 1, math.floor(pos + 0.5)
+        frac, base = pos - step, offset + v * (nbins + 1)
+        w = 1 - abs(frac)
+        if frac > 0:
+            h[base + (step + 1) % nbins] += frac
+        else:
+            h[base + (step - 1 + nbins) % nbins] -= frac
+        if d > r12:
+            rd = (d - r34) / r12
+            w += 1 - rd if d > r34 else 1 + rd
+            if d <= r34:
+                h[offset + (v - 2) * stride + step] -= rd
+        else:
+            rd = (d - r14) / r12
+            w += 1 + rd if d < r14 else 1 - rd
+            if d >= r14:
+                h[offset + (v + 2) * stride + step] += rd
+        if incl > hp:
+            e = (incl - 3 * math.pi / 4) / hp
+            w += 1 - e if incl > 3 * math.pi / 4 else 1 + e
+            if incl <= 3 * math.pi / 4:
+                h[offset + (v + 1) * stride + step] -= e
+        else:
+            e = (incl - math.pi / 4) / hp
+            w += 1 + e if incl < math.pi / 4 else 1 - e
+            if incl >= math.pi / 4:
+                h[offset + (v - 1) * stride + step] += e
+        a = max(-0.5, min((az - (-7 * math.pi / 8 + (v >> 2) * math.pi / 4)) / (math.pi / 4), 0.5))
+        w += 1 - a if a > 0 else 1 + a
+        h[offset + ((v + 4 if a > 0 else v - 4) % 32) * stride + step] += abs(a)
+        h[base + step] += w
+
+    for p in np.flatnonzero(((pts - pts[i]) ** 2).sum(1) <= radius * radius):
+        d = math.dist(pts[p], pts[i])
+        if d < 1e-15 or not np.isfinite(nrm[p]).all():
+            continue
+        x, y, z = fr @ (pts[p] - pts[i])
+        v = int(_volume(x, y, z, d, radius / 2))
+        cos = min(max(float(nrm[p] @ fr[2]), -1.0), 1.0)
+        cdist = (
+            abs(lab[i, 0] - lab[p, 0])
+            + (abs(lab[i, 1] - lab[p, 1]) + abs(lab[i, 2] - lab[p, 2])) / 2
+        ) / 3
+        incl, az = math.acos(min(max(z / d, -1.0), 1.0)), math.atan2(y, x)
+        vote(0, 10, (1 + cos) * 5, v, d, incl, az)
+        vote(SHAPE_LEN, 30, min(max(cdist, 0.0), 1.0) * 30, v, d, incl, az)
+    return h / np.linalg.norm(h)

@@ -80,13 +80,95 @@ def _volume(x: float, y: float, z: float, d: float, half: float) -> int:
     return v
 
 
+#: asin(x) = x + x^3 P(x^2) on [0, 0.5] and atan(u) = u + u^3 Q(u^2) on [0, 1]: least-squares
+#: fits (numpy's ``polyfit`` on 48,000 points, Chebyshev-spaced and even), within 5e-13 rad of
+#: ``math.asin`` / ``math.atan`` (``tests/perception/test_shot_trig.py``). CSHOT takes an
+#: acos and an atan2 per neighbour; the library's were a third of its time.
+_ASIN = (
+    0.166666666667146,
+    0.07499999964124524,
+    0.04464289724589751,
+    0.0303802551095595,
+    0.02240729121706375,
+    0.01694867325270198,
+    0.016636149021938298,
+    0.0016540331914545454,
+    0.0277354209024937,
+)
+_ATAN = (
+    -0.3333333333331432,
+    0.19999999991288783,
+    -0.14285713599151398,
+    0.11111089611716571,
+    -0.09090554402785732,
+    0.07688755488137504,
+    -0.06643180394919579,
+    0.05774091665803509,
+    -0.04901752675765773,
+    0.03862531430079204,
+    -0.026362918202364975,
+    0.014381315996805817,
+    -0.005704280299827633,
+    0.001434310993605519,
+    -0.0001696029020917542,
+)
+
+
 @kernel
-def _vote(
+def _asin_series(t: float) -> float:
+    """P(t) of ``_ASIN`` (Estrin's scheme: four short chains, not one long one)."""
+    c = _ASIN
+    t2 = t * t
+    t4 = t2 * t2
+    low = (c[0] + c[1] * t) + t2 * (c[2] + c[3] * t)
+    high = (c[4] + c[5] * t) + t2 * (c[6] + c[7] * t)
+    return low + t4 * high + t4 * t4 * c[8]
+
+
+@kernel
+def _atan_series(t: float) -> float:
+    """Q(t) of ``_ATAN`` (Estrin's scheme)."""
+    c = _ATAN
+    t2 = t * t
+    t4 = t2 * t2
+    a = (c[0] + c[1] * t) + t2 * (c[2] + c[3] * t)
+    b = (c[4] + c[5] * t) + t2 * (c[6] + c[7] * t)
+    e = (c[8] + c[9] * t) + t2 * (c[10] + c[11] * t)
+    f = (c[12] + c[13] * t) + t2 * c[14]
+    return (a + t4 * b) + t4 * t4 * (e + t4 * f)
+
+
+@kernel
+def fast_acos(c: float) -> float:
+    """acos(c), c in [-1, 1], within 1e-12 rad: acos|c| = pi/2 - asin|c| up to 0.5, else
+    2 asin(sqrt((1 - |c|) / 2)); acos(-c) = pi - acos(c). Selects, no unpredictable branch."""
+    a = abs(c)
+    big = a > 0.5
+    x = math.sqrt((1.0 - a) * 0.5) if big else a
+    t = x * x
+    p = x + x * t * _asin_series(t)
+    r = 2.0 * p if big else math.pi / 2.0 - p
+    return math.pi - r if c < 0 else r
+
+
+@kernel
+def fast_atan2(y: float, x: float) -> float:
+    """atan2(y, x), not both 0, within 1e-12 rad: atan of the smaller over the larger of |x|,
+    |y|, then the octant and quadrant (``atan2(+0.0, x < 0)`` is pi, as the library's)."""
+    ax, ay = abs(x), abs(y)
+    steep = ay > ax
+    u = (ax if steep else ay) / (ay if steep else ax)
+    p = u + u * (u * u) * _atan_series(u * u)
+    r = math.pi / 2.0 - p if steep else p
+    r = math.pi - r if x < 0 else r
+    return -r if y < 0 else r
+
+
+@kernel
+def _votes(
     h: npt.NDArray[np.float64],
-    offset: int,
-    stride: int,
-    nbins: int,
-    binpos: float,
+    shape_pos: float,
+    color_pos: float,
     v: int,
     d: float,
     radius: float,
@@ -95,56 +177,60 @@ def _vote(
     az: float,
     has_az: bool,
 ) -> None:
-    """One neighbour's quadrilinear vote into one channel (shape or colour) of ``h``."""
+    """One neighbour's quadrilinear votes into both channels of ``h`` (shape, then colour):
+    the shell, elevation and azimuth weights found once for both, and each adjacent bin
+    written whether or not the neighbour gives it anything (0.0 then: every vote is >= 0, so
+    a bin's sum is the same to the bit) instead of branching on which side it falls."""
     r12, r14, r34 = radius / 2.0, radius / 4.0, radius * 3.0 / 4.0
-    step = math.floor(binpos + 0.5)
-    frac = binpos - step
-    w = 1.0 - abs(frac)
-    base = offset + v * stride
-    if frac > 0:  # adjacent histogram bin (PCL wraps it around the first nbins)
-        h[base + (step + 1) % nbins] += frac
-    else:
-        h[base + (step - 1 + nbins) % nbins] -= frac
     if d > r12:  # adjacent shell
         rd = (d - r34) / r12
-        if d > r34:
-            w += 1.0 - rd
-        else:
-            w += 1.0 + rd
-            h[offset + (v - 2) * stride + step] -= rd
+        w_shell = 1.0 - rd if d > r34 else 1.0 + rd
+        s_vote = 0.0 if d > r34 else -rd
+        s_vol = v - 2
     else:
         rd = (d - r14) / r12
-        if d < r14:
-            w += 1.0 + rd
-        else:
-            w += 1.0 - rd
-            h[offset + (v + 2) * stride + step] += rd
+        w_shell = 1.0 + rd if d < r14 else 1.0 - rd
+        s_vote = 0.0 if d < r14 else rd
+        s_vol = v + 2
     half_pi = math.pi / 2.0
     if incl > half_pi or (abs(incl - half_pi) < 1e-30 and z <= 0):  # adjacent elevation
         idist = (incl - 3.0 * math.pi / 4.0) / half_pi
-        if incl > 3.0 * math.pi / 4.0:
-            w += 1.0 - idist
-        else:
-            w += 1.0 + idist
-            h[offset + (v + 1) * stride + step] -= idist
+        w_el = 1.0 - idist if incl > 3.0 * math.pi / 4.0 else 1.0 + idist
+        e_vote = 0.0 if incl > 3.0 * math.pi / 4.0 else -idist
+        e_vol = v + 1
     else:
         idist = (incl - math.pi / 4.0) / half_pi
-        if incl < math.pi / 4.0:
-            w += 1.0 + idist
-        else:
-            w += 1.0 - idist
-            h[offset + (v - 1) * stride + step] += idist
+        w_el = 1.0 + idist if incl < math.pi / 4.0 else 1.0 - idist
+        e_vote = 0.0 if incl < math.pi / 4.0 else idist
+        e_vol = v - 1
+    w_az, a_vote, a_vol = 0.0, 0.0, v
     if has_az:  # adjacent azimuth sector
         sel = v >> 2
         adist = (az - (-7.0 * math.pi / 8.0 + sel * math.pi / 4.0)) / (math.pi / 4.0)
         adist = max(-0.5, min(adist, 0.5))
-        if adist > 0:
-            w += 1.0 - adist
-            h[offset + ((v + 4) % VOLUMES) * stride + step] += adist
+        w_az = 1.0 - adist if adist > 0 else 1.0 + adist
+        a_vote = adist if adist > 0 else -adist
+        a_vol = (v + 4) % VOLUMES if adist > 0 else (v - 4 + VOLUMES) % VOLUMES
+    for channel in range(2):
+        if channel == 0:
+            offset, stride, nbins, binpos = 0, SHAPE_BINS + 1, SHAPE_BINS, shape_pos
         else:
-            w += 1.0 + adist
-            h[offset + ((v - 4 + VOLUMES) % VOLUMES) * stride + step] -= adist
-    h[base + step] += w
+            offset, stride, nbins, binpos = SHAPE_LEN, COLOR_BINS + 1, COLOR_BINS, color_pos
+        step = math.floor(binpos + 0.5)
+        frac = binpos - step
+        w = 1.0 - abs(frac)
+        base = offset + v * stride
+        # adjacent histogram bin (PCL wraps it around the first nbins)
+        h[base + (step + 1) % nbins] += max(frac, 0.0)
+        h[base + (step - 1 + nbins) % nbins] += max(-frac, 0.0)
+        w += w_shell
+        h[offset + s_vol * stride + step] += s_vote
+        w += w_el
+        h[offset + e_vol * stride + step] += e_vote
+        if has_az:
+            w += w_az
+            h[offset + a_vol * stride + step] += a_vote
+        h[base + step] += w
 
 
 @kernel
@@ -207,24 +293,10 @@ def _cshot_range(
             cdist = min(max(cdist, 0.0), 1.0)
             color_pos = cdist * COLOR_BINS
             v = _volume(x, y, z, d, radius / 2.0)
-            incl = math.acos(min(max(z / d, -1.0), 1.0))
+            incl = fast_acos(min(max(z / d, -1.0), 1.0))
             has_az = y != 0.0 or x != 0.0
-            az = math.atan2(y, x) if has_az else 0.0
-            _vote(h, 0, SHAPE_BINS + 1, SHAPE_BINS, shape_pos, v, d, radius, incl, z, az, has_az)
-            _vote(
-                h,
-                SHAPE_LEN,
-                COLOR_BINS + 1,
-                COLOR_BINS,
-                color_pos,
-                v,
-                d,
-                radius,
-                incl,
-                z,
-                az,
-                has_az,
-            )
+            az = fast_atan2(y, x) if has_az else 0.0
+            _votes(h, shape_pos, color_pos, v, d, radius, incl, z, az, has_az)
         norm = 0.0
         for j in range(DESCRIPTOR_LEN):
             norm += h[j] * h[j]
