@@ -2,7 +2,10 @@
 
 - 前头 / 后头 with a colour in a how-many question is that half of the table (前头黑的有几个 with
   the one black thing at the back: none), in English too ("how many black ones are at the
-  front?"); the answer says the place counted in.
+  front?"); the answer says the place counted in;
+- what the speaker says of a person or of themselves beside the request is an aside (Changsha
+  heldout37): what the listener is (你真是个好孩子: no count of things), whose the thing is
+  (这是我媳妇的: a person's), what the speaker cannot do (我戴不进去了: no "into").
 """
 
 from __future__ import annotations
@@ -10,7 +13,7 @@ from __future__ import annotations
 import pytest
 
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: a front row of soaps (brown 1 left, red 2, brown 3 right), a second row with a blue comb 4
 #: and a red towel 5, a back row with a black brush 6 and a green sponge 7; a white bowl front
@@ -30,6 +33,7 @@ _BATH = """<?xml version="1.0" encoding="utf-8"?>
   <object id="9" name="刷子" color="黑色" shape="长方体" x="0.76" y="-0.46" z="0.66" size="0.14"/>
 </semantic_map>
 """
+BOWL, TRAY = 20, 21
 
 
 @pytest.fixture(scope="module")
@@ -75,3 +79,31 @@ def test_side_counted_is_half_of_table_en(
     assert reply.answer is not None and reply.answer["count"] == count, reply.text
     if count == 0:
         assert "front" in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("把红毛巾放到碗里，你真是个好孩子。", {5}, BOWL),
+        ("那把蓝梳子放到托盘里，你真是个好孩子。", {4}, TRAY),
+        ("两块棕色的肥皂都放到碗里去，这是我媳妇的。", {1, 3}, BOWL),
+        ("绿海绵放到托盘里，那是我孙女的。", {7}, TRAY),
+    ],
+)
+def test_remark_about_a_person_is_an_aside(
+    session_zh: SessionFactory, bath: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=bath)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say", ["那把蓝梳子，劳烦你啰，我戴不进去了。", "那条红毛巾，劳烦你，我戴不上去了。"]
+)
+def test_what_the_speaker_cannot_do_is_an_aside(
+    session_zh: SessionFactory, bath: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_zh, say, scene=bath)
+    assert reply.act == "ask" and "Des_name" in reply.slots, reply.text
+    assert "戴" not in reply.text, reply.text

@@ -39,6 +39,10 @@ _REQUEST_LABELS = frozenset(
      L.MW, L.EXIST}
 )  # fmt: skip
 
+#: Verbs of being after a person (你真是个好孩子): the count after them says what the person
+#: is, no number of things.
+_COPULAS = frozenset({"是", "真是", "就是", "也是"})
+
 #: Discount for a word Cilin lacks, scored through its head (青苹果 ~ 苹果: 0.9).
 HEAD_DISCOUNT = 0.9
 #: Scene taggers kept at once (one per distinct set of scene names).
@@ -559,7 +563,11 @@ class ChineseLanguage:
         if len(said) < 3 or said[0][0] not in pointing or said[1][0] != "是":
             return False
         tail = said[2:]
-        if tail[-1][1] != "NOUN" or any(k not in (L.WORD, L.FUNC, L.DE) for _, _, k in tail):
+        # 这是我媳妇的: whose it is, a person's (not 那是红的, a colour of the scene)
+        owned = len(tail) > 1 and tail[-1][2] is L.DE and self._person(live[-2][0])
+        if (tail[-1][1] != "NOUN" and not owned) or any(
+            k not in (L.WORD, L.FUNC, L.DE) for _, _, k in tail
+        ):
             return False
         return all(self._of_nothing(word, vocab) for word, _, k in tail if k is L.WORD)
 
@@ -661,6 +669,11 @@ class ChineseLanguage:
             if lab.label is L.ASK and k > 0 and self._person(live[k - 1][0]):
                 own_ask = True  # 我看一下, 你问得好: that person's own looking or asking
                 continue
+            if lab.label in (L.MW, L.NUM) and self._said_to_be(live, k):
+                continue  # 你真是个好孩子: what the person is, no count of things
+            if lab.label in (L.TO, L.PUT) and self._cannot(live, k):
+                own_verb = True  # 我戴不进去了, 我戴不上去: what the speaker cannot do
+                continue
             if lab.label in (L.PICK, L.PUT) and k > 0 and self._guessed_sort_verb(live, k):
                 own_verb = True  # 我坐这里: Cilin's sense of a verb of ours, the speaker's doing
                 continue
@@ -681,6 +694,25 @@ class ChineseLanguage:
             or said.location
             or not p.dest.empty
         )
+
+    def _said_to_be(self, live: list[tuple[Token, Label]], k: int) -> bool:
+        """``live[k]`` is a count or a measure word right after a verb of being whose subject
+        opens the clause and is a person (你真是个好孩子, 我是一个老人家): a predicate, what
+        that person is."""
+        return k > 1 and live[k - 1][0].lemma in _COPULAS and self._person(live[0][0])
+
+    def _cannot(self, live: list[tuple[Token, Label]], k: int) -> bool:
+        """``live[k]`` is the direction of a verb of the speaker's negated as what cannot be
+        done (我戴不进去, 我戴不上去: the verb, 不, the direction), the verb none of ours: the
+        speaker telling what they cannot do, no request to put anything anywhere."""
+        if (
+            k < 3
+            or live[k - 1][1].label is not L.NEG
+            or live[0][0].lemma not in self.lists.first_person
+        ):
+            return False
+        verb, lab = live[k - 2]
+        return lab.label is L.WORD and (verb.pos == "VERB" or self._tagger.verb(verb.lemma))
 
     def _guessed_sort_verb(self, live: list[tuple[Token, Label]], k: int) -> bool:
         """``live[k]`` is a verb right after the speaker (我坐, not 你放) that sorts only by a
