@@ -5,7 +5,10 @@
   front?"); the answer says the place counted in;
 - what the speaker says of a person or of themselves beside the request is an aside (Changsha
   heldout37): what the listener is (你真是个好孩子: no count of things), whose the thing is
-  (这是我媳妇的: a person's), what the speaker cannot do (我戴不进去了: no "into").
+  (这是我媳妇的: a person's), what the speaker cannot do (我戴不进去了: no "into");
+- a description with no noun closed by 里头 and followed by a place and 那只 is the group the
+  place picks from (就是棕色的里头中间那只, restating the object), not a container; after a
+  placing verb (放到白的里头) it stays the container.
 """
 
 from __future__ import annotations
@@ -107,3 +110,20 @@ def test_what_the_speaker_cannot_do_is_an_aside(
     (reply,) = talk(session_zh, say, scene=bath)
     assert reply.act == "ask" and "Des_name" in reply.slots, reply.text
     assert "戴" not in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "objects", "to"),
+    [
+        ("左边那块棕色的肥皂，就是棕色的里头左边那块，放到托盘里", {1}, TRAY),
+        ("右边那块棕肥皂，棕色的里头右边那块，放到碗里去", {3}, BOWL),
+        ("棕色的里头右边那块，放到碗里", {3}, BOWL),
+        ("红肥皂放到白的里头", {2}, BOWL),
+    ],
+)
+def test_description_closed_by_li_picks_from_a_group(
+    session_zh: SessionFactory, bath: SemanticMap, say: str, objects: set[int], to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=bath)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == (objects, {to}), reply.text

@@ -1060,6 +1060,8 @@ class _Chunker:
     def close(self) -> None:
         """End the phrase being read (kept unless it says nothing)."""
         cur, phrases = self.cur, self.phrases
+        if cur is not None and phrases and not cur.post and _picks_among(phrases[-1], cur):
+            phrases[-1].group = True  # 棕色的里头|中间那只: the brown ones, the middle one
         picked = cur is not None and bool(phrases) and phrases[-1].group and not cur.post
         if cur is not None and self.other:
             cur.other, self.other = True, False
@@ -1275,6 +1277,20 @@ _PARTITIVE_POSTS = frozenset({"里", "里面", "里头", "里边", "中", "当�
 _NOT_A_GROUP = frozenset(
     {L.PICK, L.PUT, L.TO, L.BA, L.EXIST, L.Q, L.NEG, L.NO, L.CORR, L.ASK, L.ANY}
 )
+
+
+def _picks_among(before: _Phrase, ph: _Phrase) -> bool:
+    """棕色的里头|中间那只: a description with no noun and no count closed by 里 or 中, not
+    where something is put (搁粉的里头 is a container), is the group the place and the one
+    said right after it pick from."""
+    if before.group or not before.post or before.ref is not None or not before.attrs:
+        return False
+    if before.ctx in ("put", "dest") or ph.ctx in ("put", "dest") or ph.ref is not None:
+        return False
+    if not before.inside:
+        return False
+    placed = any(a.kind == "location" for a in ph.attrs)
+    return placed and ph.one
 
 
 def _partitive_group(ph: _Phrase, post: Token, vocab: Vocabulary) -> bool:
