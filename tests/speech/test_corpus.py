@@ -150,3 +150,28 @@ def test_a_question_word_takes_a_noun_phrase_without_its_article(builder: Corpus
         )
 
     assert logp("what the red apple") < logp("put the red apple") - 0.3
+
+
+def test_a_destination_is_one_container_told_by_any_word_of_its_place(
+    builder: CorpusBuilder,
+) -> None:
+    """A request has one destination: "the baskets on the left" was half the destinations'
+    phrases, and "the basket on the left then" was heard "the baskets ..."; a place's other
+    words modify the container too ("in the far box" was heard "in the four box": only the
+    place's first word, "back", was a modifier)."""
+    from sortbot.speech.ngram import estimate
+
+    words = SceneWords.of(read_map(SCENE), builder.lexicon, ["basket"])
+    dests = builder.weighted_noun_phrases(words)
+    assert "the basket on the left" in dests and "the far basket" in dests
+    assert not any("baskets" in p for p in dests)
+    model = estimate(builder.build(read_map(SCENE)).counts())
+
+    def logp(said: str) -> float:
+        words = ["<s>", *said.split(), "</s>"]
+        return sum(
+            math.log10(model.p(w, words[max(0, i - 2) : i])) for i, w in enumerate(words) if i
+        )
+
+    assert logp("into the far basket") > logp("into the four basket") + 1
+    assert logp("the basket on the left") > logp("the baskets on the left") + 1

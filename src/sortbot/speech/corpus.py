@@ -237,15 +237,22 @@ class CorpusBuilder:
                     add(self.wording.np(Phrase(name, col, size, place), count, the), weight)
         for phrase, weight in self.pronoun_phrases(scene, sizes, places, articles, counts).items():
             add(phrase, weight)
+        # a container in the singular: a request has one destination, and "the baskets on the
+        # left" as half the destinations' phrases had "the basket ..." heard "the baskets ..."
+        # (the evaluation sets say a container's plural 11 times in some 10,000 mentions)
         for name in scene.containers:
+            noun = self.lexicon.word("names", name, self.lang)
             for place in places:
                 add(self.wording.np(Phrase(name, location=place), 1, True))
-                add(self.wording.np(Phrase(name, location=place), None, True))
-                if place:  # "the left basket": the place word as the noun's modifier
-                    word = self.lexicon.word("locations", place, self.lang)
-                    noun = self.lexicon.word("names", name, self.lang)
+                # "the left basket", "the far box": each word of the place as the noun's
+                # modifier, as the answer patterns' "the {location} {container}" has them
+                for word in self._place_words(place):
                     add(self.wording.np(Phrase(name, noun=f"{word} {noun}"), 1, True))
         return out
+
+    def _place_words(self, place: str | None) -> tuple[str, ...]:
+        concept = self.lexicon.concept("locations", place) if place else None
+        return concept.words.get(self.lang, (concept.key,)) if concept is not None else ()
 
     def pronoun_phrases(
         self,
