@@ -174,3 +174,14 @@ def test_a_plural_that_alone_names_a_thing_is_that_thing(session_en: SessionFact
     )
     assert complaint.act == "mismatch", complaint.text
     assert moves(done) == ({1, 2}, {3}), proposal.text
+
+
+@pytest.mark.parametrize("say", ["The nearer gummy, tray.", "put the closer gummy into the tray"])
+def test_nearer_is_by_distance_from_the_robot(
+    session_en: SessionFactory, bar: SemanticMap, say: str
+) -> None:
+    """The gummies stand in a row as far forward as each other: "nearer", like "closer", is
+    the one nearest the robot (2, y 0.05), not "at the front" (a tie; before, the robot asked)."""
+    proposal, done = talk(session_en, say, "yes", scene=bar)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({2}, {TRAY}), proposal.text

@@ -439,12 +439,19 @@ class EnglishLanguage:
             return "color", w.norm  # "navy cans"; "the lime ball" when the scene has one
         if w.norm in colors and lex.is_shade(w.norm):
             return "color", w.norm  # "the teal cup" beside a turquoise one: the scene's shade
-        for kind, slot in (("colors", "color"), ("sizes", "size"), ("locations", "location")):
-            hits = lex.lookup(w.norm, "en", kind) or lex.lookup(w.lemma, "en", kind)
+        kinds = (("colors", "color"), ("sizes", "size"), ("locations", "location"))
+        for kind, slot in kinds:
+            hits = lex.lookup(w.norm, "en", kind)
             if hits:
                 return slot, hits[0].key
         if w.norm in words.location_extra:
+            # before the lemma's own place: "nearer" is "nearest" (of two, the one closer to
+            # the robot), not "near" (at the front)
             return "location", words.location_extra[w.norm]
+        for kind, slot in kinds:
+            hits = lex.lookup(w.lemma, "en", kind)
+            if hits:
+                return slot, hits[0].key
         for form in (w.norm, w.lemma):
             if form in words.size_extra:
                 return "size", words.size_extra[form]
