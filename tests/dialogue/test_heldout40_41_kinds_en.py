@@ -185,3 +185,45 @@ def test_nearer_is_by_distance_from_the_robot(
     proposal, done = talk(session_en, say, "yes", scene=bar)
     assert proposal.act == "confirm", proposal.text
     assert moves(done) == ({2}, {TRAY}), proposal.text
+
+
+#: a craft table: sticks red 1 (left) and green 2 (right), cans blue 3 and grey 4 at the back,
+#: a lemon 5; a brown basket 6
+_CRAFT = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="stick" color="red" shape="box" x="0.35" y="0.10" z="0.65" size="0.08"/>
+  <object id="2" name="stick" color="green" shape="box" x="0.35" y="-0.10" z="0.65" size="0.08"/>
+  <object id="3" name="can" color="blue" shape="cylinder" x="0.55" y="0.10" z="0.68" size="0.10"/>
+  <object id="4" name="can" color="grey" shape="cylinder" x="0.55" y="-0.10" z="0.68" size="0.10"/>
+  <object id="5" name="lemon" color="yellow" shape="sphere" x="0.45" y="0.00" z="0.65" size="0.05"/>
+  <object id="6" name="basket" color="brown" shape="box" x="0.70" y="-0.40" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+@pytest.mark.parametrize(
+    ("say", "meant"),
+    [
+        ("Stick on the left into the basket.", {1}),
+        ("stick on the right, basket", {2}),
+        ("Can on the left into the basket.", {3}),
+        ("Can on the right, basket.", {4}),
+    ],
+)
+def test_a_bare_name_that_is_also_a_verb_opens_a_terse_command(
+    session_en: SessionFactory, say: str, meant: set[int]
+) -> None:
+    """The scene has sticks and cans: said first with nothing after it to act on, the word
+    is the thing (before, "stick" was the verb and "can" the modal, and nothing was
+    understood)."""
+    proposal, done = talk(session_en, say, "yes", scene=parse_map(_CRAFT))
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == (meant, {6}), proposal.text
+
+
+@pytest.mark.parametrize(
+    "say", ["stick the lemon in the basket", "Can you put the lemon in the basket?"]
+)
+def test_the_verb_stays_where_it_acts_on_something(session_en: SessionFactory, say: str) -> None:
+    proposal, done = talk(session_en, say, "yes", scene=parse_map(_CRAFT))
+    assert moves(done) == ({5}, {6}), proposal.text

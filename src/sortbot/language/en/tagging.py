@@ -185,7 +185,10 @@ def tag(
         ):
             # ("yellow cartridge put there", as learners order it: the object, then its verb)
             tag_i = "VERB"
-        if tag_i == "VERB" and _name_ends_phrase(t.norm, infos[i], i, tags, names):
+        if tag_i == "VERB" and (
+            _name_ends_phrase(t.norm, infos[i], i, tags, names)
+            or _bare_name_opens(t.norm, infos[i], prev, nxt, names)
+        ):
             tag_i = "NOUN"
         tags.append("PUNCT" if t.punct else tag_i)
         if i not in qualifiers:
@@ -375,6 +378,20 @@ def _name_ends_phrase(
     while j >= 0 and tags[j] in ("ADJ", "NOUN"):
         j -= 1
     return j >= 0 and tags[j] == "DET"
+
+
+def _bare_name_opens(
+    norm: str, info: Info, prev: tuple[Pos, str] | None, nxt: Info | None, names: frozenset[str]
+) -> bool:
+    """A scene's name that is also a verb, opening a clause with nothing it could act on
+    after it ("Stick into the basket.", "Pack, basket", "can on the left into the box"): a
+    terse command's object, not the verb ("stick it in the basket" keeps the verb)."""
+    noun = info.lemmas.get("n")
+    if not names or (norm not in names and noun not in names):
+        return False
+    if prev is not None and prev[0] not in ("PUNCT", "CONJ"):
+        return False
+    return nxt is None or "ADP" in nxt.closed
 
 
 def _names_thing(
