@@ -1,7 +1,8 @@
 """A container told by what is in it (issue 9 §1 fragments): 有李子的那个篮子, 装着鸡蛋的箱子,
 李子在的那个, 柠檬所在的篮子. Read before the slots, like the places: the relative clause is cut
 out of the text (its 的 stays, so 有李子的那个篮子 is still 的那个篮子) and the names of what the
-container holds are put on the destination.
+container holds are put on the destination. So is one told by what is not in it: 空的托盘,
+空着的那个, 空桶 (nothing), 没有瓶子的那个桶 (none of those).
 
 A clause is only read so when its noun names an object kind of the scene that is not a
 container: 桌上有红的吗 (no noun) and 有篮子的 (a container) are left as they are.
@@ -16,10 +17,15 @@ from dataclasses import replace
 from sortbot.language.base import Parse
 
 #: 有李子的 / 装着鸡蛋的 / 放了柠檬的 (…的 container): the noun follows the verb.
-_HAS = re.compile(r"(?:有|装着|装有|装了|放着|放了|盛着)(?P<n>[^，,。；;的有在]{1,6}?)的")
+_HAS = re.compile(r"(?<!没)(?:有|装着|装有|装了|放着|放了|盛着)(?P<n>[^，,。；;的有在]{1,6}?)的")
 #: 李子在的 / 柠檬所在的 / 鸡蛋在里面的: the noun precedes 在.
 _IN = re.compile(r"(?:所在|在里面|在里头|在里边|在)的")
 _LONGEST = 6
+#: 没有瓶子的 / 没装鸡蛋的 (…的 container): none of those is in it; not 没有苹果的话 ("if there
+#: is no apple")
+_LACKS = re.compile(r"(?:没有|没装|没放|没装着|没放着)(?P<n>[^，,。；;的有在]{1,6}?)的(?!话)")
+#: 空的 / 空着的 / 空空的 / 空个 (Wu 个 for 的): nothing is in it
+_VACANT = re.compile(r"空(?:着|空)?(?:的|个)(?!话)")
 
 
 def read_holds(text: str, names_of: Callable[[str], frozenset[str]]) -> tuple[str, frozenset[str]]:
@@ -47,6 +53,47 @@ def read_holds(text: str, names_of: Callable[[str], frozenset[str]]) -> tuple[st
             if names:
                 return text[:start] + "的" + text[m.end() :], names
     return text, frozenset()
+
+
+def read_vacancy(
+    text: str, names_of: Callable[[str], frozenset[str]], is_container: Callable[[str], bool]
+) -> tuple[str, bool, frozenset[str]]:
+    """The text without what says a container is empty (``True``) or lacks some object kinds
+    (their names); ``is_container`` tells whether a word names a container of the scene, as
+    空 must be said right before one when no 的 follows it (空桶; not 有空, 空调).
+
+    >>> plum = lambda w: frozenset({"plum"}) if w == "李子" else frozenset()
+    >>> box = lambda w: w in ("篮子", "桶")
+    >>> read_vacancy("把猕猴桃放进空的那个篮子里", plum, box)
+    ('把猕猴桃放进的那个篮子里', True, frozenset())
+    >>> read_vacancy("放到空桶里", plum, box)
+    ('放到桶里', True, frozenset())
+    >>> read_vacancy("放到没有李子的篮子里", plum, box)
+    ('放到的篮子里', False, frozenset({'plum'}))
+    >>> read_vacancy("没有李子的话就放桶里", plum, box)
+    ('没有李子的话就放桶里', False, frozenset())
+    """
+    for m in _LACKS.finditer(text):
+        names = names_of(_bare(m.group("n")))
+        if names:
+            return text[: m.start()] + "的" + text[m.end() :], False, names
+    vacant = _VACANT.search(text)
+    if vacant is not None:
+        return text[: vacant.start()] + "的" + text[vacant.end() :], True, frozenset()
+    for k, ch in enumerate(text):
+        rest = text[k + 1 : k + 1 + _LONGEST]
+        if ch == "空" and any(is_container(rest[:n]) for n in range(1, len(rest) + 1)):
+            return text[:k] + text[k + 1 :], True, frozenset()
+    return text, False, frozenset()
+
+
+def with_vacancy(parse: Parse, vacant: bool, lacks: frozenset[str]) -> Parse:
+    """The parse with the destination told by what is not in it (see :func:`with_holds`)."""
+    if not vacant and not lacks:
+        return parse
+    dest = replace(parse.dest, vacant=vacant, lacks=lacks)
+    obj = dest if parse.obj == parse.dest else parse.obj
+    return replace(parse, obj=obj, dest=dest)
 
 
 def _bare(word: str) -> str:

@@ -14,7 +14,7 @@ from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.denied import Denied, denied_command
 from sortbot.language.zh.dictionary import load_table
-from sortbot.language.zh.holds import read_holds, with_holds
+from sortbot.language.zh.holds import read_holds, read_vacancy, with_holds, with_vacancy
 from sortbot.language.zh.homophones import Words, repair
 from sortbot.language.zh.kept import read_kept
 from sortbot.language.zh.labels import L, Label, label_tokens
@@ -252,7 +252,10 @@ class ChineseLanguage:
             text, self._attributes_said, lambda word: self._names_thing(word, vocab)
         )
         text = self._without_asides(self._without_address(text, vocab), vocab)
-        told, held = read_holds(text, lambda word: self._held(word, vocab))
+        told, vacant, lacks = read_vacancy(
+            text, lambda word: self._held(word, vocab), lambda word: self._container(word, vocab)
+        )
+        told, held = read_holds(told, lambda word: self._held(word, vocab))
         marked, marks = read_landmarks(
             told,
             lambda words: self._landmark(words, vocab),
@@ -272,7 +275,7 @@ class ChineseLanguage:
             parse = with_places(parse, rest, kept, self._verb_ends(rest, vocab, _PLACING))
         parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
-        parse = _asked_not_there(with_holds(parse, held), vocab)
+        parse = _asked_not_there(with_vacancy(with_holds(parse, held), vacant, lacks), vocab)
         if not left_out:
             return parse
         if len(left_out) == 1 and parse.exclude is None:
@@ -778,6 +781,17 @@ class ChineseLanguage:
         if ref is None or ref.kind != "name" or not ref.direct:
             return frozenset()
         return frozenset(ref.names - vocab.containers)
+
+    def _container(self, word: str, vocab: Vocabulary) -> bool:
+        """``word`` names containers of the scene (桶, 托盘): 空桶 is an empty one."""
+        ref = self._resolver.resolve(word, vocab)
+        return (
+            ref is not None
+            and ref.kind == "name"
+            and ref.direct
+            and bool(ref.names)
+            and ref.names <= vocab.containers
+        )
 
     def _attributes_said(self, word: str) -> Mention | None:
         """The colour and size ``word`` says (白色, 大), or None when it says neither."""
