@@ -114,6 +114,9 @@ def test_no_empty_container_of_that_kind_is_said_so(
         # a place set off by a pause after the container, with or without its article
         ("put the corkscrew in the silver bucket, on the right", RIGHT_BUCKET),
         ("put the corkscrew in the silver bucket, on left", LEFT_BUCKET),
+        # a bare side right after the container that follows the thing
+        ("corkscrew, bucket, right", RIGHT_BUCKET),
+        ("put the corkscrew in the silver bucket, left", LEFT_BUCKET),
         # a learner's "of" for "on"
         ("put the corkscrew into bucket of right side", RIGHT_BUCKET),
         ("Put the corkscrew in the bucket of the left side.", LEFT_BUCKET),
@@ -227,3 +230,10 @@ def test_a_bare_name_that_is_also_a_verb_opens_a_terse_command(
 def test_the_verb_stays_where_it_acts_on_something(session_en: SessionFactory, say: str) -> None:
     proposal, done = talk(session_en, say, "yes", scene=parse_map(_CRAFT))
     assert moves(done) == ({5}, {6}), proposal.text
+
+
+def test_a_bare_side_before_the_container_is_the_things(
+    session_en: SessionFactory, bar: SemanticMap
+) -> None:
+    proposal, done = talk(session_en, "gummy, left, into the tray", "yes", scene=bar)
+    assert moves(done) == ({1}, {TRAY}), proposal.text

@@ -160,9 +160,10 @@ def assign(
     obj_chunk, obj_res = obj if obj else (None, None)
     both = False
     for c in loose:
-        if obj_chunk is None and dest is not None and _describes_goal(dest[0], c):
+        if dest is not None and _describes_goal(dest[0], c) and _after_goal(obj_chunk, dest[0], c):
             # "sorry, yellow basket, left side": no thing named, a bare side said right
-            # after the container is where that container is
+            # after the container is where that container is; so is one said right after
+            # the container that follows the thing ("the taillight in the black box, left")
             dest = (_with_place(dest[0], c), dest[1])
             continue
         if (
@@ -882,6 +883,12 @@ def _describes_goal(goal: Chunk, c: Chunk) -> bool:
         and goal.rank is None
         and goal.row is None
     )
+
+
+def _after_goal(thing: Chunk | None, goal: Chunk, c: Chunk) -> bool:
+    """No thing is named, or the thing comes before the goal and ``c`` right after it (a
+    pause between them at most)."""
+    return thing is None or (thing.end <= goal.start and 0 <= c.start - goal.end <= 1)
 
 
 def _bare_pronoun(c: Chunk) -> bool:
