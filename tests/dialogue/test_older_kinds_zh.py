@@ -8,7 +8,10 @@
   (这是我媳妇的: a person's), what the speaker cannot do (我戴不进去了: no "into");
 - a description with no noun closed by 里头 and followed by a place and 那只 is the group the
   place picks from (就是棕色的里头中间那只, restating the object), not a container; after a
-  placing verb (放到白的里头) it stays the container.
+  placing verb (放到白的里头) it stays the container;
+- two kinds joined by 和 / 跟 with the same look said of each (大三文鱼跟大手卷, heldout38), each
+  picking out one thing, are one of each, not "how many?" of the first; where one of them
+  fits several (棕肥皂和蓝梳子 with two brown soaps), the number is still asked.
 """
 
 from __future__ import annotations
@@ -127,3 +130,26 @@ def test_description_closed_by_li_picks_from_a_group(
     (reply,) = talk(session_zh, say, scene=bath)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == (objects, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "to"),
+    [
+        ("红肥皂和红毛巾放到碗里", BOWL),
+        ("红肥皂跟红毛巾，放托盘里", TRAY),
+        ("红的肥皂和红的毛巾放到托盘里", TRAY),
+    ],
+)
+def test_same_look_of_two_kinds_each_one(
+    session_zh: SessionFactory, bath: SemanticMap, say: str, to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=bath)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({2, 5}, {to}), reply.text
+
+
+def test_same_look_of_two_kinds_one_of_several_asks(
+    session_zh: SessionFactory, bath: SemanticMap
+) -> None:
+    (reply,) = talk(session_zh, "棕肥皂和蓝梳子放到碗里", scene=bath)
+    assert reply.act == "ask" and "Obj_qty" in reply.slots, reply.text

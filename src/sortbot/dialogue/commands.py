@@ -614,6 +614,10 @@ class Commands(CountedKinds):
             # 鸭子和梨，两个都放进盒子: where nouns say no number, a count of the two together
             # gives each its own (one), so they are two tasks
             own = own or (bool(m.one_each) and bool(m.find(gapped, m.together_after)))
+            # 大三文鱼跟大手卷 with one big salmon and one big hand roll: the same look said
+            # of each, each picking out one thing, is one of each, not "how many?" of both
+            same_looks = bool(a.obj.color or a.obj.size) and not (m.spaced or own)
+            own = own or (same_looks and self._each_singles_out(left, first))
             one = not piece or self._both_named(piece, left, gapped)
             # ("the yellow one and the red one, both into the blue one": told apart by colour
             # or place, with no name, they are still two things)
