@@ -75,6 +75,12 @@ def read_cues(
         # at once is no question; its words are no phrase
         used.update(range(at or 0, answered))
         interrogative, at = None, None
+    wondered = _wondered_where(ws, words, interrogative, at)
+    if wondered is not None:
+        # "the one behind the bait, where's it go, er", "the red magazine, in the, in the...
+        # oh where": the user wonders where the thing goes and leaves it open
+        used.update(range(at or 0, wondered))
+        interrogative, at = None, None
     anys = [
         m
         for m in spans(words.any_choice.find(norms))
@@ -93,7 +99,7 @@ def read_cues(
     for m in corrections:
         used.update(range(m.start, m.end))
     sort_at = _sort_cue(ws, norms, words, used, is_sort_verb)
-    sort_cue = (sort_at is not None and not asks) or answered is not None
+    sort_cue = (sort_at is not None and not asks) or answered is not None or wondered is not None
     if sort_cue and at is not None and sort_at is not None:
         if at < sort_at:
             sort_cue = False
@@ -131,6 +137,37 @@ def _answered_where(
     if not any(not w.punct and not w.qualifier for w in ws[end:]):
         return None
     return end
+
+
+def _wondered_where(
+    ws: tuple[Word, ...], words: EnglishWords, interrogative: Interrogative | None, at: int | None
+) -> int | None:
+    """Where the clause of a where-question ends that the user asks of a thing they have just
+    named, apart (a pause between), and leaves unanswered: "the one behind the bait, where's
+    it go, er" (a placing verb), "the red magazine, in the, in the... oh where" (a bare
+    "where" after a destination begun, its noun never said). It asks nothing of the robot's
+    own: the thing is to go somewhere not yet said. None when there is no such clause ("where
+    does the red magazine go?" asks where it belongs; "the red magazine, where is it?" asks
+    where it stands)."""
+    if interrogative != "where" or at is None:
+        return None
+    before = [k for k in range(at) if not ws[k].punct and not ws[k].qualifier]
+    if not before or not any(ws[k].punct for k in range(before[-1] + 1, at)):
+        return None
+    end = next((k for k in range(at + 1, len(ws)) if ws[k].punct), len(ws))
+    if any(not w.punct and not w.qualifier for w in ws[end:]):
+        return None
+    clause = [k for k in range(at + 1, end) if not ws[k].qualifier]
+    placing = words.placing_verbs | words.put_verbs
+    if any(ws[k].norm in placing or ws[k].lemma in placing for k in clause):
+        return end
+    norms = tuple(w.norm for w in ws)
+    begun = any(
+        (m := words.directional.at(norms, k)) is not None
+        and all(ws[j].pos == "DET" or ws[j].punct or ws[j].qualifier for j in range(m.end, at))
+        for k in before
+    )
+    return end if not clause and begun else None
 
 
 def _yes_no(

@@ -101,6 +101,8 @@ def assign(
         chunks, resolved, cues.repairs, _negated_at(ws, cues), words.place_nouns
     )
     chunks, resolved = _other_appositions(chunks, resolved, words.everything_words)
+    chunks, resolved = _vessel_appositions(chunks, resolved, ws, vocab)
+    chunks, resolved = _goal_said_first(chunks, resolved, ws)
     chunks, resolved = _contents(chunks, resolved, ws)
     chunks, resolved = _conjoined(chunks, resolved, ws)
     keep = _not_negated(chunks, ws, cues.negations, words)
@@ -1097,6 +1099,74 @@ def _other_appositions(
             continue
         k += 1
     return out_c, out_r
+
+
+def _apart(a: Chunk, b: Chunk, ws: tuple[Word, ...]) -> bool:
+    """``a`` is said before ``b`` with a pause between them and no verb of ``b``'s own."""
+    return a.end <= b.start and any(w.punct for w in ws[a.end : b.start])
+
+
+def _vessel_appositions(
+    chunks: list[Chunk], resolved: list[Resolved], ws: tuple[Word, ...], vocab: Vocabulary
+) -> tuple[list[Chunk], list[Resolved]]:
+    """ "the white tub, the bait, put it on the tray": a vessel word the scene does not use,
+    said on its own right before a phrase naming a loose thing, is what that thing comes in
+    (as "the bait tub" is, see :func:`_resolve`): one thing, told twice, with the colour or
+    size said of the vessel where the thing can have it (a colour no such thing has keeps
+    the two apart: "the red tub, the bait", where no bait is red, is no bait)."""
+    out_c, out_r = list(chunks), list(resolved)
+    for k in range(len(out_c) - 1):
+        a, b = out_c[k], out_c[k + 1]
+        ra, rb = out_r[k], out_r[k + 1]
+        unused = ra.res is not None and (ra.res.kind == "unknown" or ra.res.approximate)
+        if not (ra.role == "container" and unused and rb.role == "thing" and rb.res is not None):
+            continue
+        if a.prep_kinds or b.prep_kinds or a.verb is not None or b.verb is not None:
+            continue
+        if a.placed or a.qty not in (None, 1) or not _apart(a, b, ws):
+            continue
+        said = [v for v in (a.color, a.size) if v is not None]
+        if not all(any(vocab.can_be(n, v) for n in rb.res.named) for v in said):
+            continue
+        out_c[k + 1] = replace(
+            b, start=a.start, color=b.color or a.color, size=b.size or a.size, article=a.article
+        )
+        del out_c[k], out_r[k]
+        break
+    return out_c, out_r
+
+
+def _goal_said_first(
+    chunks: list[Chunk], resolved: list[Resolved], ws: tuple[Word, ...]
+) -> tuple[list[Chunk], list[Resolved]]:
+    """ "the yellow bin, put the red cap in the yellow bin", "the green box — put the bait in
+    it": a container said on its own before a command that puts a thing into it (again, or
+    as "it") is the destination, said first; it is not a thing to move. What it says that
+    the later phrase leaves out ("the left bin, … in the bin") is said of the destination."""
+    if len(chunks) < 3:
+        return chunks, resolved
+    a, ra = chunks[0], resolved[0]
+    if a.prep_kinds or a.verb is not None or ra.role != "container" or ra.res is None:
+        return chunks, resolved
+    for k in range(1, len(chunks)):
+        b, rb = chunks[k], resolved[k]
+        if "dir" not in b.prep_kinds or not _apart(a, b, ws):
+            continue
+        things = any(r.role == "thing" for r in resolved[1:k])
+        again = rb.role == "container" and b.head_lemma == a.head_lemma
+        said = {"color": a.color, "size": a.size, "location": a.location}
+        fits = all(v is None or getattr(b, n) in (None, v) for n, v in said.items())
+        if things and again and fits:
+            told = _with_place(replace(b, color=b.color or a.color, size=b.size or a.size), a)
+            rest = [told if j == k else c for j, c in enumerate(chunks)]
+            return rest[1:], resolved[1:]
+        if things and b.pronoun and not b.one and not b.plural:
+            told = replace(a, start=b.start, end=b.end, prep=b.prep, prep_kinds=b.prep_kinds,
+                           verb=b.verb)  # fmt: skip
+            rest = [told if j == k else c for j, c in enumerate(chunks)]
+            return rest[1:], [ra if j == k else r for j, r in enumerate(resolved)][1:]
+        return chunks, resolved
+    return chunks, resolved
 
 
 def _said_again(a: Chunk, b: Chunk) -> bool:

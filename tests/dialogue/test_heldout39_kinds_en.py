@@ -1,0 +1,111 @@
+"""English kinds heldout39 showed (issue 9): a distracted parent, whose sentences trail off
+and start again, on a table of our own.
+
+- "the yellow bin, put the red spool in the yellow bin": a container said on its own before
+  a command that puts a thing into it again (or into "it") is the destination said first, not
+  a thing to move.
+- "the red tin, the paprika, put it in the green box": a vessel word the table has no such
+  thing of, said right before a thing it can hold, is what that thing comes in (as "the
+  paprika tin" is); a colour the thing cannot have keeps them apart.
+- "the sponge, in the, in the... oh where", "the stapler, where's it go, er": a where-question
+  the user asks of a thing just named, and leaves unanswered, asks where it is to go: the
+  robot asks for the destination, it does not tell where the thing stands.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: front row mugs white 1 / white 2 / white 3 / blue 4; row 2 red spool 5, red paprika 6;
+#: row 3 yellow sponge 7, black stapler 8; grey rag 9 behind the sponge. Yellow bins front
+#: left 10 and front right 11, a green box back right 12, an orange tray back left 13.
+_TABLE = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="mug" color="white" shape="cylinder" x="0.30" y="0.24" z="0.67" size="0.08"/>
+  <object id="2" name="mug" color="white" shape="cylinder" x="0.30" y="0.08" z="0.67" size="0.08"/>
+  <object id="3" name="mug" color="white" shape="cylinder" x="0.30" y="-0.08" z="0.67" size="0.08"/>
+  <object id="4" name="mug" color="blue" shape="cylinder" x="0.30" y="-0.24" z="0.67" size="0.08"/>
+  <object id="5" name="spool" color="red" shape="cylinder" x="0.46" y="0.20" z="0.66" size="0.06"/>
+  <object id="6" name="paprika" color="red" shape="cylinder" x="0.46" y="0.00" z="0.66" size="0.07"/>
+  <object id="7" name="sponge" color="yellow" shape="box" x="0.62" y="0.15" z="0.66" size="0.08"/>
+  <object id="8" name="stapler" color="black" shape="box" x="0.62" y="-0.15" z="0.66" size="0.10"/>
+  <object id="9" name="rag" color="grey" shape="box" x="0.72" y="0.15" z="0.66" size="0.09"/>
+  <object id="10" name="bin" color="yellow" shape="cylinder" x="0.34" y="0.52" z="0.65" size="0.24"/>
+  <object id="11" name="bin" color="yellow" shape="cylinder" x="0.34" y="-0.52" z="0.65" size="0.24"/>
+  <object id="12" name="box" color="green" shape="box" x="0.78" y="-0.40" z="0.65" size="0.24"/>
+  <object id="13" name="tray" color="orange" shape="box" x="0.80" y="0.42" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+LEFT_BIN, BOX, TRAY = 10, 12, 13
+
+
+@pytest.fixture(scope="module")
+def kitchen() -> SemanticMap:
+    return parse_map(_TABLE)
+
+
+@pytest.mark.parametrize(
+    ("lines", "meant", "to"),
+    [
+        (("the yellow bin, put the red spool in the yellow bin", "the left one"), {5}, LEFT_BIN),
+        (("the green box, put the stapler in it",), {8}, BOX),
+        (("the left bin, put the sponge in the bin",), {7}, LEFT_BIN),
+        (("the orange tray... put the rag in the orange tray",), {9}, TRAY),
+    ],
+)
+def test_a_container_said_first_is_the_destination(
+    session_en: SessionFactory,
+    kitchen: SemanticMap,
+    lines: tuple[str, ...],
+    meant: set[int],
+    to: int,
+) -> None:
+    *_, proposal, done = talk(session_en, *lines, "yes", scene=kitchen)
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == (meant, {to}), proposal.text
+
+
+def test_a_vessel_said_before_a_thing_is_what_it_comes_in(
+    session_en: SessionFactory, kitchen: SemanticMap
+) -> None:
+    proposal, done = talk(
+        session_en, "the red tin, the paprika, put it in the green box", "yes", scene=kitchen
+    )
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({6}, {BOX}), proposal.text
+
+
+def test_a_vessel_of_a_colour_the_thing_lacks_is_not_it(
+    session_en: SessionFactory, kitchen: SemanticMap
+) -> None:
+    (reply,) = talk(session_en, "the blue tin, the paprika, put it in the green box", scene=kitchen)
+    assert reply.act == "mismatch", reply.text
+    assert "tin" in reply.text, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "meant"),
+    [
+        ("the sponge, in the, in the... oh where", {7}),
+        ("the stapler, where's it go, er", {8}),
+        ("the one behind the sponge, where does it go?", {9}),
+    ],
+)
+def test_wondering_where_a_thing_goes_leaves_its_destination_open(
+    session_en: SessionFactory, kitchen: SemanticMap, say: str, meant: set[int]
+) -> None:
+    where, proposal, done = talk(session_en, say, "the orange tray", "yes", scene=kitchen)
+    assert where.act == "ask", where.text
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == (meant, {TRAY}), proposal.text
+
+
+@pytest.mark.parametrize("say", ["where is the sponge?", "the sponge, where is it?"])
+def test_asking_where_a_thing_stands_is_still_answered(
+    session_en: SessionFactory, kitchen: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=kitchen)
+    assert reply.act == "inform", reply.text
