@@ -189,9 +189,12 @@ class Asides(SessionCore):
         """``clause`` is a statement: no question, a subject that is not the robot, then a
         verb of ``reason_verbs`` ("one's already in the other bucket", "I'm doing three
         things at once")."""
-        if _QUESTION_END.search(clause):
+        said = self._lp(clause, self.vocab)
+        if _QUESTION_END.search(clause) and (said.interrogative is not None or said.sort_cue):
+            # ("oh, the other one's in the basket? just the one then": a statement said with a
+            # rise, the user's own surprise, is a reason too; a question asks)
             return False
-        tokens = self._lp(clause, self.vocab).sentence.tokens
+        tokens = said.sentence.tokens
         verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
         if verb is None or verb == 0 or tokens[verb].lemma not in m.reason_verbs:
             return False

@@ -197,6 +197,9 @@ class Landmark:
     relation: Relation
     what: Mention
     second: Mention | None = None
+    #: "next to it", "in front of it": the landmark is one said before (``what`` is empty
+    #: until the dialogue or the rest of the utterance tells which)
+    back: bool = False
 
 
 @dataclass(frozen=True)

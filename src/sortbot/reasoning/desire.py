@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import Literal
 
-from sortbot.language.base import Interrogative, Mention, Parse, Quantity
+from sortbot.language.base import Interrogative, Landmark, Mention, Parse, Quantity
 from sortbot.reasoning.slots import Slot, about_destination, about_object
 from sortbot.reasoning.slots import Topic as Topic  # re-exported for older importers
 
@@ -95,6 +95,14 @@ _SPEC_SLOTS: dict[Side, dict[str, Slot]] = {
 }
 
 
+def _landmark_anew(old: ObjectSpec, new: ObjectSpec) -> Landmark | None:
+    """The landmark ``new`` says, if any: "in front of it, I mean" is the relation said anew
+    to the landmark ``old`` has (none when ``old`` has no landmark to point back at)."""
+    if new.near is None or not new.near.back:
+        return new.near
+    return replace(old.near, relation=new.near.relation) if old.near is not None else None
+
+
 def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Change]) -> ObjectSpec:
     """Fill ``old`` from ``new``; a differing value replaces the old one and is recorded."""
     updates: dict[str, object] = {}
@@ -118,8 +126,9 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
         updates.update(vacant=new.vacant, lacks=new.lacks)  # "the empty one", "without the bottle"
     if new.within is not None:
         updates["within"] = new.within  # "the kiwi in the bowl": taken from there
-    if new.near is not None:
-        updates["near"] = new.near  # "the one next to the blue cup": a landmark said anew
+    near = _landmark_anew(old, new)
+    if near is not None:
+        updates["near"] = near  # "the one next to the blue cup": a landmark said anew
     updates.update(_looks_anew(new))
     if new.thing is not None:
         updates["thing"] = new.thing  # "the same basket": the one resolved

@@ -185,6 +185,16 @@ def pick(
         if apart:
             return apart
     found = select_place(fitting, spec.location, count, spec.rank, spec.also)
+    if not found and spec.near is not None and candidates:
+        # "the right one, by the foil": the place is judged among those of its kind, as it is
+        # said without the landmark, and the one it picks must stand so to the landmark too
+        ids = {t.id for t in fitting}
+        kind = replace(spec, near=None, location=None, also=None, rank=None, rank_apart=False)
+        placed = select_place(
+            sum_expobj(candidates, kind), spec.location, count, spec.rank, spec.also
+        )
+        if placed and all(t.id in ids for t in placed):
+            return placed
     if found or not candidates:
         return found
     if spec.rank is not None:

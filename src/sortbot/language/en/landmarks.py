@@ -64,7 +64,7 @@ _KIND = dict(_RELATIONS)
 _FIND = re.compile(
     rf"(?:\b(?:that|which|who)(?:\s+(?:is|are|sits|sit|lies|lie|stands|stand|'s))?\s+"
     rf"|\b(?:sitting|lying|standing)\s+)?(?:\b(?P<stress>{_STRESS})\s+)?\b(?P<rel>{_REL})\s+(?P<lm>(?:the|a|an|that|this|"
-    rf"those|these|both)\b[^,.;:!?]*)",
+    rf"those|these|both)\b[^,.;:!?]*|it\b)",
     re.IGNORECASE,
 )
 #: Words that end a landmark's noun phrase (prepositions, conjunctions, verbs).
@@ -125,6 +125,14 @@ def read_landmarks(text: str, mention: Reader) -> tuple[str, tuple[EnLandmark, .
             continue
         relation = _KIND[m.group("rel").lower()]
         words = m.group("lm").split()
+        if words[0].lower() == "it":
+            if relation == "between":
+                continue
+            # "(put it in the basket) next to it", "in front of it, I mean": one said before
+            out += text[cut : m.start()].rstrip() + " "
+            marks.append(EnLandmark(len(out), Landmark(relation, Mention(), back=True)))
+            cut = m.end()
+            continue
         first, second = _noun_phrase(words, pair=relation == "between")
         if not first:
             continue
@@ -203,6 +211,15 @@ def _landmark(words: str, mention: Reader) -> Mention | None:
     return None
 
 
+def _goal_said(words: list[str], dest: Mention) -> bool:
+    """The words after the last directional word before a landmark name the destination
+    ("put the apple into the basket | next to the cup"), not a place of the object ("the
+    cork on the right | by the foil, into the green bin": the bin is said after it)."""
+    if dest.word is None:
+        return True
+    return dest.word.lower() in (w.strip(",.;:!?'\"") for w in words)
+
+
 def with_landmarks(
     parse: Parse, text: str, marks: tuple[EnLandmark, ...], put_verbs: frozenset[str]
 ) -> Parse | None:
@@ -211,17 +228,32 @@ def with_landmarks(
     obj, dest = parse.obj, parse.dest
     both = obj == dest
     qty = parse.qty
-    words = text.lower().split()
     for mark in marks:
         before = text[: mark.start].lower().split()
         directional = [i for i, w in enumerate(before) if w in _DIRECTIONAL]
-        after_dest = bool(directional) and not dest.empty and not both
+        after_dest = (
+            bool(directional)
+            and not dest.empty
+            and not both
+            and _goal_said(before[directional[-1] + 1 :], dest)
+        )
         if after_dest:
-            dest = replace(dest, near=mark.landmark)
+            back = mark.landmark.back and not obj.empty and not both
+            # "put it in the basket next to it": the thing put there is the landmark
+            told = replace(mark.landmark, what=replace(obj, near=None), back=False)
+            dest = replace(dest, near=told if back else mark.landmark)
             continue
         what = mark.landmark.what
-        placing = any(w in put_verbs for w in words) and dest.empty and not parse.interrogative
+        # ("the headlamp next to the orange tray, put it somewhere": a verb said after the
+        # landmark puts the thing told by it; the landmark is no destination)
+        said_first = [w for w in before if w not in _DIRECTIONAL]
+        verb_first = any(w in put_verbs for w in before) or not said_first
+        placing = verb_first and dest.empty and not parse.interrogative
         if placing and mark.landmark.relation == "beside" and (what.name or what.unknown_name):
+            return None
+        if mark.landmark.back and (placing or parse.interrogative):
+            # "put the apple next to it": where it goes; "what's next to it?": what stands
+            # there, by a thing said before; neither tells the object by a landmark
             return None
         obj = replace(obj, near=mark.landmark)
         if both:

@@ -1028,6 +1028,10 @@ def _one_anaphora(
         if c.plural:
             # "put the pens in the red box, only the blue ones": several are no one container
             found = [j for j in found if out_r[j][0] != "container"] or found
+        if "dir" not in c.prep_kinds and k + 1 < len(chunks) and "dir" in chunks[k + 1].prep_kinds:
+            # "the green caddy, not the one in the basket, that one goes on the tray": a one
+            # said with where it goes is a thing put there, never the container said before
+            found = [j for j in found if out_r[j][0] != "container"] or found
         if not found:
             continue
         values = [v for v in (c.color, c.size) if v]
@@ -1332,6 +1336,11 @@ def _self_repairs(
         a, b = out_c[k], out_c[j]
         if a.start in negated:
             continue
+        if j + 1 < len(out_c) and b.article is None and _said_twice(a, out_c[j + 1]):
+            # "the tray, no basket, the tray": the phrase said again after the repair is
+            # what is meant; "no" denies the bare noun between, it repairs nothing
+            del out_c[j : j + 2], out_r[j : j + 2]
+            continue
         if _other_end(b, place_nouns) and a.location in _OPPOSITE:
             b = replace(b, head=None, head_lemma=None, other=False,
                         location=_OPPOSITE[a.location or ""], rank=a.rank)  # fmt: skip
@@ -1362,6 +1371,16 @@ def _self_repairs(
         out_c[k], out_r[k] = restated
         del out_c[j], out_r[j]
     return out_c, out_r
+
+
+def _said_twice(a: Chunk, c: Chunk) -> bool:
+    """``c`` says ``a``'s noun again, with nothing of its own ("the tray", after "the tray")."""
+    return (
+        a.head_lemma is not None
+        and c.head_lemma == a.head_lemma
+        and c.prep in (None, a.prep)
+        and (c.color, c.size, c.location, c.qty) == (a.color, a.size, a.location, a.qty)
+    )
 
 
 def _only_count(c: Chunk) -> bool:
