@@ -222,3 +222,17 @@ def test_a_one_said_with_where_it_goes_is_a_thing(
     )
     assert proposal.act == "confirm", proposal.text
     assert moves(done) == ({5}, {TRAY}), proposal.text
+
+
+def test_it_after_a_relation_is_the_landmark_said_before_in_the_same_breath(
+    session_en: SessionFactory, kitchen: SemanticMap
+) -> None:
+    proposal, done = talk(
+        session_en,
+        "hang on... the one behind the right sponge. not the sponge, the thing behind it. "
+        "green box.",
+        "yes",
+        scene=kitchen,
+    )
+    assert proposal.act == "confirm", proposal.text
+    assert moves(done) == ({9}, {BOX}), proposal.text

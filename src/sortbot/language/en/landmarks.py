@@ -244,6 +244,13 @@ def with_landmarks(
             dest = replace(dest, near=told if back else mark.landmark)
             continue
         what = mark.landmark.what
+        said_before = [m.landmark for m in marks if m.start < mark.start and not m.landmark.back]
+        if mark.landmark.back and said_before:
+            # "the one behind the turmeric. not the turmeric, the thing behind it": "it" is
+            # the landmark said before
+            told = replace(said_before[-1], relation=mark.landmark.relation)
+            mark = replace(mark, landmark=told)
+            what = told.what
         # ("the headlamp next to the orange tray, put it somewhere": a verb said after the
         # landmark puts the thing told by it; the landmark is no destination)
         said_first = [w for w in before if w not in _DIRECTIONAL]
