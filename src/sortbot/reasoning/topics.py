@@ -103,13 +103,15 @@ def _ask_destination(desire: Desire) -> Guidance:
 
 
 def _open_question(d: Desire) -> bool:
-    """ "What is there?" needs no object; "how many?" only when a container is named."""
+    """ "What is there?" needs no object; "how many?" only when a container is named, or
+    meant and not yet named ("how many in it?", 里头有几样: the robot asks which one)."""
     if d.interrogative == "what":
         return True
     place = d.location
     named = place is not None and (
         place.name not in (None, "platform")
         or bool(place.location or place.color)  # "how many in the white one?"
+        or (place.empty and bool(place.word))
     )
     return d.interrogative == "how_many" and named
 
