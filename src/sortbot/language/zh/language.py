@@ -22,6 +22,7 @@ from sortbot.language.zh.landmarks import read_landmarks, with_landmarks
 from sortbot.language.zh.likewise import likewise
 from sortbot.language.zh.names import Resolver, describe
 from sortbot.language.zh.negated import cut_negated_modifiers, echoes_rejected
+from sortbot.language.zh.particles import ParticleContext, read_particles
 from sortbot.language.zh.pinyin import load_pinyin
 from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
 from sortbot.language.zh.slots import fill
@@ -325,6 +326,7 @@ class ChineseLanguage:
         lists = self.lists
         tagger = self._tagger if vocab is None else self._tagger_for(vocab)
         text = self._after_attribute(text, tagger)
+        text = self._particles(text, tagger, vocab)
         out: list[str] = []
         at, before = 0, None
         tokens = tagger.tokens(text)
@@ -341,6 +343,8 @@ class ChineseLanguage:
             if t.lemma in lists.regional_asked and self._asks_for(tokens, i):
                 meant = lists.regional_asked[t.lemma]  # 里头有撒？: what is in it
             meant = self._then(tokens, i) or meant
+            if t.lemma in lists.regional_pointed and self._points_alone(tokens, i + 1):
+                meant = lists.regional_pointed[t.lemma]  # 当中那根: the middle one
             if meant is None and vocab is not None:
                 meant = self._after_noun(before, t, vocab)
             if meant is not None:
@@ -367,6 +371,53 @@ class ChineseLanguage:
                 out[i] = meant
         return "".join(out)
 
+    def _particles(self, text: str, tagger: Tagger, vocab: Vocabulary | None) -> str:
+        """``text`` with each regional particle of ``zh.json`` (Wu 个 for 的) read as the word
+        it stands for between a modifier and a noun phrase (:mod:`particles`)."""
+        marks = self.lists.regional_particle
+        if not any(ch in marks for ch in text):
+            return text
+
+        def names(word: str) -> bool:
+            if vocab is None:
+                return False
+            ref = self._resolver.resolve(word, vocab)
+            return ref is not None and ref.kind in ("name", "category", "platform")
+
+        def head(rest: str) -> Token | None:
+            return next(iter(tagger.tokens(rest)), None)
+
+        def modifier_ends(s: str, end: int) -> bool:
+            for start in range(max(0, end - _WORD_CHARS), end):
+                word = s[start:end]
+                if not is_han(word):
+                    continue
+                if self._attribute(word):
+                    return True
+                if word in self.lists.postpositions and start > 0:
+                    before = tagger.tokens(s[:start])
+                    if before and (before[-1].pos == "NOUN" or names(before[-1].lemma)):
+                        return True  # 台子上个信; not a verb's 放上个
+            return False
+
+        def opens_noun(rest: str) -> bool:
+            t = head(rest)
+            if t is None:
+                return False
+            if names(t.lemma) or t.lemma in self.lists.demonstratives:
+                return True
+            return t.pos in ("NOUN", "NUM", "X") or (t.pos == "ADJ" and self._attribute(t.lemma))
+
+        def in_word(s: str, at: int) -> bool:
+            for w in self.lists.regional:
+                k = w.find(s[at]) if len(w) > 1 else -1
+                if k >= 0 and s[at - k : at - k + len(w)] == w:
+                    return True  # 当中个红口红: the regional word 当中个
+            t = head(s[at:])
+            return t is not None and len(t.lemma) > 1 and not names(t.lemma[1:])
+
+        return read_particles(text, marks, ParticleContext(modifier_ends, opens_noun, in_word))
+
     def _attribute_ends(self, text: str, end: int) -> bool:
         """A colour, size or place of ours, or a postposition, ends right before ``end``."""
         for start in range(max(0, end - _WORD_CHARS), end):
@@ -374,6 +425,18 @@ class ChineseLanguage:
             if is_han(word) and (self._attribute(word) or word in self.lists.postpositions):
                 return True
         return False
+
+    def _points_alone(self, tokens: tuple[Token, ...], i: int) -> bool:
+        """``tokens[i:]`` open with a pointing word, its measure word or not, that ends the
+        phrase (那只，/ 那个 / 那根摆到…): nothing more is said of the thing pointed at."""
+        lists = self.lists
+        if i >= len(tokens) or tokens[i].lemma not in lists.demonstratives:
+            return False
+        i += 1
+        if i < len(tokens) and tokens[i].lemma in lists.measure_words:
+            i += 1
+        after = tokens[i] if i < len(tokens) else None
+        return after is None or after.pos in _NO_NOUN or after.lemma in lists.qualifiers
 
     def _asks_for(self, tokens: tuple[Token, ...], i: int) -> bool:
         """Whether ``tokens[i]`` stands where a verb of having or being has what it asks for:

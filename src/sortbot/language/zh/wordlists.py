@@ -99,6 +99,13 @@ class WordLists:
     #: regional words that stand for a standard one where no noun follows them (Wu 个 after
     #: an attribute: 黑色个 "the black one", 那个; before a noun it is 的: 黑色个粉饼)
     regional_alone: Mapping[str, str]
+    #: regional characters that stand for a standard word between a modifier (a colour, size
+    #: or place, or a postposition after a noun) and the noun phrase after it (Wu 个 for 的:
+    #: 红个吸管, 台子上个信, 黑个那只), glued to either or not
+    regional_particle: Mapping[str, str]
+    #: words that stand for a standard one right before a pointing word and its measure word
+    #: that end the phrase (当中那根: 中间, "the middle one"; 苹果当中红的那个 "among")
+    regional_pointed: Mapping[str, str]
     #: regional words that stand for a standard one glued after a verb (Wu 脱: 收脱 收掉)
     regional_after_verb: Mapping[str, str]
     #: regional words that stand for a standard one where they open a clause after another
@@ -202,9 +209,11 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         regional_opening=_mapping(regional, "opening", f"{source}: regional"),
         regional_after_count=_mapping(regional, "after_count", f"{source}: regional"),
         regional_alone=_mapping(regional, "alone", f"{source}: regional"),
+        regional_particle=_single_characters(regional, "particle", f"{source}: regional"),
+        regional_pointed=_mapping(regional, "pointed", f"{source}: regional"),
         regional_after_verb=_mapping(regional, "after_verb", f"{source}: regional"),
         regional_then=_mapping(regional, "then", f"{source}: regional"),
-        after_attribute=_after_attribute(online, f"{source}: online"),
+        after_attribute=_single_characters(online, "after_attribute", f"{source}: online"),
         regional_asked=_mapping(regional, "asked", f"{source}: regional"),
         regional_asked_after=tuple(sorted(_words(regional, "asked_after", f"{source}: regional"))),
         regional_asked_in_question=tuple(
@@ -213,10 +222,10 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
     )
 
 
-def _after_attribute(raw: Mapping[str, Any], source: str) -> dict[str, str]:
-    found = _mapping(raw, "after_attribute", source)
+def _single_characters(raw: Mapping[str, Any], key: str, source: str) -> dict[str, str]:
+    found = _mapping(raw, key, source)
     if any(len(w) != 1 for w in found):
-        raise LanguageError(f"{source}: 'after_attribute' maps single characters to words")
+        raise LanguageError(f"{source}: '{key}' maps single characters to words")
     return found
 
 
