@@ -94,7 +94,10 @@ class NameResolver:
         syns = self._wn.synsets(_wn_form(lemma), "n")
         if not syns:
             return True  # not an English word we know: let the reasoning report it
-        return any(s.lexfile in self._words.object_lexfiles for s in syns[:2])
+        # or its plural is a thing WordNet lists on its own ("sprinkles", the food; a
+        # "sprinkle" is light rain)
+        plural = self._wn.synsets(_wn_form(lemma) + "s", "n", limit=2)
+        return any(s.lexfile in self._words.object_lexfiles for s in (*syns[:2], *plural))
 
     # -- resolution steps --------------------------------------------------------------------
 

@@ -81,12 +81,9 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
                 lemmas[p] = base
         if lemmas.get("n") == norm:
             # WordNet lists a few plurals as nouns of their own ("eggs", "glasses"); for objects
-            # on a table the plural of the base noun is the reading people mean, unless only
-            # the plural names a thing ("sprinkles" on ice cream; a "sprinkle" is light rain)
+            # on a table the plural of the base noun is the reading people mean
             singular = _singular(norm, wn)
-            if singular and (
-                _names_things(singular, words, wn) or not _names_things(norm, words, wn)
-            ):
+            if singular:
                 lemmas["n"] = singular
         elif not lemmas:
             # a plural morphy's rules do not undo ("chilies": -ies to -i, not -y) whose singular
@@ -118,11 +115,6 @@ def word_info(norm: str, words: EnglishWords, lexicon: Lexicon, wn: WordNet) -> 
         if norm.endswith("ies") and noun == norm[:-3] + "y" and norm[:-1] not in others:
             others += (norm[:-1],)  # "onesies" of a "onesie" WordNet lacks: the scene decides
     return Info(frozenset(closed), lemmas, frozenset(kinds), number, others)
-
-
-def _names_things(noun: str, words: EnglishWords, wn: WordNet) -> bool:
-    """Some noun sense of the word is a thing on a table (an artifact, food, a plant...)."""
-    return any(s.lexfile in words.object_lexfiles for s in wn.synsets(noun, "n"))
 
 
 def _unlisted_singular(norm: str, lexicon: Lexicon) -> str:
