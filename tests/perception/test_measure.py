@@ -60,7 +60,7 @@ from sortbot.perception.pose import (
     scaled_icp,
 )
 from sortbot.perception.preprocess import pass_through, voxel_grid
-from sortbot.perception.recognise import _clearest
+from sortbot.perception.recognise import _clearest, set_distances
 from sortbot.perception.shot import DESCRIPTOR_LEN
 from sortbot.perception.verify import (
     Hypothesis,
@@ -156,6 +156,20 @@ def test_set_distance_eqs_6_to_8() -> None:
     assert set_distance(sa, sa) == 0.0
     with pytest.raises(PerceptionError):
         set_stats(np.zeros((0, DESCRIPTOR_LEN)))
+
+
+def test_set_distances_at_once_are_eq_6_pair_by_pair_to_the_bit() -> None:
+    """A cluster's distance to every model that may be it, in one call (``_candidates``), is
+    the number eq. 6 gives each pair alone: the shortlist's order cannot change. Sets of mixed
+    float32 and float64 descriptors, as a cluster's and the models' are."""
+    rng = np.random.default_rng(3)
+    scene = set_stats(rng.random((25, DESCRIPTOR_LEN)).astype(np.float32))
+    others = [set_stats(rng.random((int(k), DESCRIPTOR_LEN))) for k in rng.integers(2, 90, 17)]
+    others.append(set_stats(rng.random((9, DESCRIPTOR_LEN)).astype(np.float32) ** 3))
+    got = set_distances(scene, others)
+    assert got == [set_distance(scene, o) for o in others]
+    assert all(isinstance(d, float) for d in got)
+    assert set_distances(scene, []) == []
 
 
 @pytest.mark.parametrize("dtype", [np.float32, np.float64])

@@ -15,7 +15,7 @@ from sortbot.perception.context import Context, never
 from sortbot.perception.errors import PerceptionError, given
 from sortbot.perception.features import Features, describe
 from sortbot.perception.geometry import Extent, extent_on_table, sphere_extent, standing_poses
-from sortbot.perception.matching import nearest_descriptors, set_distance, set_stats
+from sortbot.perception.matching import SetStats, nearest_descriptors, set_stats
 from sortbot.perception.models import ObjectModel
 from sortbot.perception.modeltable import model_table
 from sortbot.perception.plane import Plane
@@ -216,14 +216,38 @@ def _candidates(
         sure |= maybe
     ranked = []
     plain = set(table.plain)
-    for i in np.flatnonzero(sure).tolist():
+    chosen = np.flatnonzero(sure).tolist()
+    # a model's eq. 7 statistics are computed the first time a cluster may be it
+    distances = set_distances(scene_stats, [table.models[i].stats() for i in chosen])
+    for i, distance in zip(chosen, distances, strict=True):
         m = table.models[i]
         ext = sph if (m.shape == "sphere" and sph is not None) else box
         cname = color if i in plain else m.colors[int(which[i])]
-        # a model's eq. 7 statistics are computed the first time a cluster may be it
-        ranked.append(Candidate(set_distance(scene_stats, m.stats()), m, ext, float(de[i]), cname))
+        ranked.append(Candidate(distance, m, ext, float(de[i]), cname))
     ranked.sort(key=lambda c: c.distance)
     return _bands_posed(ranked, partial, vp)
+
+
+def set_distances(a: SetStats, others: Sequence[SetStats]) -> list[float]:
+    """Eq. 6's D(A, B) to each set of ``others`` at once, each the number
+    :func:`~sortbot.perception.matching.set_distance` gives (a row's sum is summed as one
+    array's: the same additions in the same order), without a pair of numpy calls per model.
+
+    >>> from sortbot.perception.matching import set_distance
+    >>> a = SetStats(np.array([1.0, 2.0]), np.array([0.5, 0.5]), 3)
+    >>> b = SetStats(np.array([0.0, 4.0]), np.array([0.5, 1.5]), 2)
+    >>> set_distances(a, [b, a]) == [set_distance(a, b), 0.0]
+    True
+    """
+    if not others:
+        return []
+    centroids = np.stack([np.asarray(o.centroid, dtype=np.float64) for o in others])
+    stds = np.stack([np.asarray(o.std, dtype=np.float64) for o in others])
+    centroids -= np.asarray(a.centroid, dtype=np.float64)
+    stds -= np.asarray(a.std, dtype=np.float64)
+    d = np.abs(centroids, out=centroids).sum(axis=1) + np.abs(stds, out=stds).sum(axis=1)
+    out: list[float] = d.tolist()
+    return out
 
 
 def _bands_posed(
