@@ -13,7 +13,7 @@ from __future__ import annotations
 import pytest
 
 from sortbot.scene import SemanticMap, parse_map
-from tests.dialogue.conftest import SessionFactory, talk
+from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: four buns and two canisters on the table, a basket
 _COUNTER = """<?xml version="1.0" encoding="utf-8"?>
@@ -52,3 +52,29 @@ def test_a_word_counts_only_what_the_map_calls_it(
     reply = talk(session_en, say, scene=counter)[-1]
     assert reply.act == "inform", reply.text
     assert reply.answer == {"count": count}, reply.text
+
+
+#: two geraniums and a basil (plants), a pruner and a cane (tools), a bucket
+_BENCH = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="geranium" color="red" shape="cylinder" x="0.30" y="0.20" z="0.70" size="0.12"/>
+  <object id="2" name="geranium" color="pink" shape="cylinder" x="0.30" y="0.00" z="0.70" size="0.12"/>
+  <object id="3" name="basil" color="green" shape="cylinder" x="0.55" y="0.10" z="0.70" size="0.12"/>
+  <object id="4" name="pruner" color="red" shape="box" x="0.45" y="-0.15" z="0.66" size="0.10"/>
+  <object id="5" name="cane" color="green" shape="cylinder" x="0.55" y="-0.15" z="0.66" size="0.20"/>
+  <object id="6" name="bucket" color="grey" shape="cylinder" x="0.70" y="-0.40" z="0.65" size="0.26"/>
+</semantic_map>
+"""
+
+
+def test_a_wide_word_is_a_category_over_the_names_filed_under_it(
+    session_en: SessionFactory,
+) -> None:
+    """ "the plants": WordNet files "plant" (flora) with its widest nouns (noun.Tops), which
+    were never read as things; it covers the geraniums and the basil, not the tools."""
+    bench = parse_map(_BENCH)
+    reply = talk(session_en, "how many plants are there?", scene=bench)[-1]
+    assert reply.answer == {"count": 3}, reply.text
+    reply = talk(session_en, "put the plant in the back row in the bucket", scene=bench)[-1]
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({3}, {6}), reply.text

@@ -20,7 +20,7 @@ from dataclasses import replace
 
 from sortbot.dialogue.core import SessionCore
 from sortbot.dialogue.discourse import DASH, Markers
-from sortbot.language.base import Parse
+from sortbot.language.base import Parse, Token
 from sortbot.reasoning.slots import about_destination
 
 #: Where a sentence ends (kept with the sentence before it).
@@ -102,12 +102,13 @@ class Asides(SessionCore):
 
     def _pieces(self, text: str, m: Markers) -> list[str]:
         """The sentences of ``text``, the parts a dash sets off in them ("The yellow flapjack,
-        please — I've been eyeing it since breakfast"), and the clauses a join after a pause
-        starts ("…, so could you …")."""
+        please — I've been eyeing it since breakfast"), and the clauses a join or the speaker
+        as subject starts after a pause ("…, so could you …", "…, dear, I've finished")."""
         out: list[str] = []
         for sentence in (p for s in _SENTENCE_END.split(text) for p in DASH.split(s)):
             at = 0
-            for s, _ in m.find(sentence, m.aside_joins):
+            opens = m.find(sentence, m.aside_joins) + m.find(sentence, m.aside_subjects)
+            for s, _ in sorted(opens):
                 before = sentence[:s].rstrip()
                 if before[-1:] in ",，\u2014\u2013-" and before[at:].strip(" ,，\u2014\u2013-"):
                     out.append(sentence[at:s].strip())
@@ -130,9 +131,14 @@ class Asides(SessionCore):
             return True  # "Oh, my eyes, my eyes.": the user's own, nothing of the table
         if m.opens_with(piece, m.believed) and not said.sort_cue:
             return True  # "I could have sworn it was silver.": what the user thought before
-        if said.sort_cue or self._of_scene(said):
+        if self._of_scene(said):
             return False
         verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
+        if said.sort_cue:
+            # ("My tomatoes won't be needing them", "I don't like to get up", "the sun's in my
+            # eyes": a verb like a sorting one, said of something the table lacks or denied of
+            # the speaker, with nothing of the scene, tells; "I need them" still asks)
+            return verb is not None and verb > 0 and self._tells_of_itself(tokens[:verb], said, m)
         if said.any_choice or verb is None or verb == 0:
             return False
         subject = tokens[:verb]
@@ -145,6 +151,19 @@ class Asides(SessionCore):
         # ("That's not right.", "sorry, I mean …" answer; "I'm sorry" says what the user is)
         answers = said.affirm is not None or (said.correction and not being)
         return not answers and any(t.pos == "PRON" for t in subject)
+
+    @staticmethod
+    def _tells_of_itself(subject: tuple[Token, ...], said: Parse, m: Markers) -> bool:
+        """A statement with a subject of its own that no request has: a thing (the scene has
+        none of it: "my tomatoes"), or the speaker or another person with the verb denied
+        ("I don't like to get up"). Never one about the robot ("you can't …")."""
+        if not subject or any(t.text.lower() in m.addressee for t in subject):
+            return False
+        lacked = {said.obj.unknown_name, said.dest.unknown_name, *said.unknown} - {None}
+        if any(t.pos == "NOUN" and t.lemma in lacked for t in subject):
+            return True
+        denied = any(t.lemma in m.denials for t in said.sentence.tokens[len(subject) :])
+        return denied and any(t.pos == "PRON" for t in subject)
 
     def _only_own(self, said: Parse, m: Markers) -> bool:
         """Every noun ``said`` has is one of the speaker's own ("my eyes", "my glasses") of a

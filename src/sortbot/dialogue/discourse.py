@@ -67,6 +67,7 @@ _KEYS = (
     "all_after",
     "hedge",
     "aside_joins",
+    "aside_subjects",
     "addressee",
     "reason_verbs",
     "answer_subjects",
@@ -76,6 +77,7 @@ _KEYS = (
     "own",
     "held_in",
     "believed",
+    "denials",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -195,6 +197,9 @@ class Markers:
     hedges: tuple[str, ...] = ()
     #: words that join a remark to the request after a pause ("…, so could you …")
     aside_joins: tuple[str, ...] = ()
+    #: the speaker as the subject that opens a clause after a pause ("The secateurs, please,
+    #: dear, I've finished pruning for today"): a remark may start there
+    aside_subjects: tuple[str, ...] = ()
     #: the words for the robot as a subject ("you"): a statement about it is no remark
     addressee: tuple[str, ...] = ()
     #: the lemmas of a statement's verb that give a reason beside an answer ("the left one's
@@ -216,6 +221,9 @@ class Markers:
     #: sworn it was silver", "It looks red to me"): beside a request, the value the robot has
     #: just said is not there, remembered, never one more thing wanted (``dialogue.asides``)
     believed: tuple[str, ...] = ()
+    #: the word lemmas that deny a statement's verb ("I don't like to get up", "they won't be
+    #: needing them"): what the speaker does not do or want is told, not asked for
+    denials: tuple[str, ...] = ()
     #: the objects said as what is left ("the others", "the rest", 剩下的, 其他的): every loose
     #: thing of the kind said, or of the kind of what it is set against, but that
     #: (``dialogue.remainder``); ``rest_not`` are words that hold one and are none (特别的)
@@ -422,6 +430,7 @@ def markers(lang: str) -> Markers:
         all_after=lists["all_after"],
         hedges=lists["hedge"],
         aside_joins=lists["aside_joins"],
+        aside_subjects=lists["aside_subjects"],
         addressee=lists["addressee"],
         reason_verbs=lists["reason_verbs"],
         answer_subjects=lists["answer_subjects"],
@@ -431,6 +440,7 @@ def markers(lang: str) -> Markers:
         own=lists["own"],
         held_in=lists["held_in"],
         believed=lists["believed"],
+        denials=lists["denials"],
     )
 
 

@@ -155,6 +155,8 @@ class NameResolver:
         mine = self._lexicon_senses(
             lemma, {s.key for s in senses if s.lexfile in self._words.object_lexfiles}
         )
+        # ("the plants": WordNet files the flora sense with the widest nouns, a category only)
+        wide = {s.key for s in senses if s.lexfile in self._words.category_lexfiles}
         same: set[str] = set()
         kinds_of: set[str] = set()
         covers: set[str] = set()
@@ -164,7 +166,7 @@ class NameResolver:
                     same.add(name)
                 elif any(wn.is_a(k, s.key) for k in mine):
                     kinds_of.add(name)  # the word is a kind of this name
-                elif any(wn.is_a(s.key, k) for k in mine):
+                elif any(wn.is_a(s.key, k) for k in mine | wide):
                     covers.add(name)  # the word is a category over this name
         for found in (same, kinds_of):
             if found:

@@ -145,6 +145,8 @@ class EnglishWords:
     container_synsets: tuple[str, ...]
     not_container_synsets: tuple[str, ...]
     object_lexfiles: frozenset[int]
+    #: files of the widest nouns ("plant", "animal": noun.Tops): a category over things only
+    category_lexfiles: frozenset[int]
     container_min: float
     neutral: frozenset[str]
     subject_pronouns: frozenset[str]
@@ -209,6 +211,7 @@ def _build(
 
     sort_syn = raw["sort_verb_synsets"]
     lexfiles = {k: v for k, v in raw["object_lexfiles"].items() if not k.startswith("_")}
+    tops = {k: v for k, v in raw["category_lexfiles"].items() if not k.startswith("_")}
     digits = raw["digit_words"]
     return EnglishWords(
         contractions=contractions,
@@ -268,6 +271,7 @@ def _build(
         container_synsets=tuple(_strings(raw["container_synsets"])),
         not_container_synsets=tuple(_strings(raw["not_container_synsets"]["synsets"])),
         object_lexfiles=frozenset(int(v) for v in lexfiles.values()),
+        category_lexfiles=frozenset(int(v) for v in tops.values()),
         container_min=float(raw["name_similarity"]["container_min"]),
         neutral=words("neutral_words"),
         subject_pronouns=words("subject_pronouns"),
