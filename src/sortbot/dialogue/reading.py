@@ -192,9 +192,11 @@ class Reading(Asides, Remainder):
             if said.sort_cue and not said.obj.empty and said.affirm is None:
                 continue
             # "three? two then", "both? just the one then": the number echoed, then the one meant
+            # (also as one thing pointed at, "both? then that one")
+            one = after.plural is False and not has_content(after)
             recount = (
                 said.qty is not None
-                and after.qty is not None
+                and (after.qty is not None or one)
                 and not has_content(replace(said, qty=None))
             )
             # ("is there no green one? then it must be the blue tape": a question that only
