@@ -13,6 +13,9 @@ of the scene, is told, not asked: the request or question beside it is what is m
 "The secateurs, please, dear, I've finished pruning for today.": such a remark may follow a
 comma, opened by the speaker as its subject ("'finished'" was said back as not understood).
 "Now then, um, bear with me... the ring …": "bear with me" is a plea for patience, no bear.
+"I'm all right, thank you — but how many paint pots are there on the table altogether?": the
+"but" opens the question, it leaves nothing out (it was read as "all right but …": all the
+things on the right, and the robot asked where to put them).
 """
 
 from __future__ import annotations
@@ -108,3 +111,21 @@ def test_a_request_said_after_a_question_still_asks(
     reply = talk(session_en, "Where are the small green apples? I need them.", scene=table)[-1]
     assert reply.act == "ask", reply.text
     assert "Des_name" in reply.slots, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "answer"),
+    [
+        (
+            "I'm all right, thank you — but how many red apples are there on the table altogether?",
+            {"count": 3},
+        ),
+        ("Lovely day, isn't it — but what's in the right basket?", {"objects": [8, 9]}),
+    ],
+)
+def test_a_question_after_but_leaves_nothing_out(
+    session_en: SessionFactory, table: SemanticMap, say: str, answer: dict[str, object]
+) -> None:
+    reply = talk(session_en, say, scene=table)[-1]
+    assert reply.act == "inform", reply.text
+    assert reply.answer == answer, reply.text

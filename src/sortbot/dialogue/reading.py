@@ -593,7 +593,13 @@ class Reading(Asides, Remainder):
                 or len(before.obj.named) > 1
             )
         )
-        readings = exclusion_readings(text, m, verbs, several)
+        # ("I'm all right, thank you — but how many paint pots are there?": a question after
+        # the marker leaves nothing out, it is what the user asks)
+        readings = [
+            ex
+            for ex in exclusion_readings(text, m, verbs, several)
+            if self._lp(ex.excluded, self.vocab).interrogative is None
+        ]
         said: list[Exclusion] = []
         for ex in readings:
             main, left_out = self._lp(ex.main, self.vocab), self._lp(ex.excluded, self.vocab)
