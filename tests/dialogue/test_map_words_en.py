@@ -10,6 +10,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from sortbot.scene import SemanticMap, parse_map
@@ -78,3 +80,10 @@ def test_a_wide_word_is_a_category_over_the_names_filed_under_it(
     reply = talk(session_en, "put the plant in the back row in the bucket", scene=bench)[-1]
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({3}, {6}), reply.text
+
+
+def test_a_category_said_in_the_plural_is_worded_once_plural(session_en: SessionFactory) -> None:
+    """The reply names the things by the user's word, made plural once ("six plantses" before)."""
+    bench = parse_map(_BENCH)
+    reply = talk(session_en, "how many plants are there?", scene=bench)[-1]
+    assert re.search(r"\bthree plants\b", reply.text), reply.text

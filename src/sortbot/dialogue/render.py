@@ -68,7 +68,7 @@ class Renderer:
     ) -> str:
         name = spec.name
         if spec.names and len(spec.names) > 1 and spec.word:
-            name = spec.word
+            name = self._singular(spec.word)
         noun = noun or self.said_noun(spec)
         near = self.near(spec)
         return self.w.np(
@@ -76,6 +76,13 @@ class Renderer:
             count,
             definite,
         )
+
+    def _singular(self, word: str) -> str:
+        """The user's word for several names as its singular, which the wording makes plural
+        again ("plants" -> "plant": "six plants", never "six plantses"); the word itself when it
+        is no plural the wording makes."""
+        found = [s for s in singulars(word) if self.w.plural(s) == word]
+        return min(found, key=len) if found else word
 
     def measure(self, spec: ObjectSpec | None) -> str:
         """The measure word counting what ``spec`` names (你要抓几根香蕉); 个's for nothing named."""

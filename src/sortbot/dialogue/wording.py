@@ -119,6 +119,10 @@ class Wording(Protocol):
 
     def number(self, n: int) -> str: ...
 
+    def plural(self, noun: str) -> str:
+        """The plural ``np`` says of ``noun`` (a noun with no plural form: itself)."""
+        ...
+
     def be(self, count: int) -> str:
         """The copula agreeing with the first of ``count`` things listed ("there is a … and
         two …")."""
@@ -347,6 +351,9 @@ class ChineseWording:
 
     def which(self, single: bool, measure: str) -> str:
         return (measure or "个") if single else "些"  # 哪根, 哪些
+
+    def plural(self, noun: str) -> str:
+        return noun  # a Chinese noun says no number
 
     def number(self, n: int) -> str:
         if n == 2:
