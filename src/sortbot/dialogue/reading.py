@@ -25,9 +25,10 @@ from sortbot.dialogue.discourse import (
 from sortbot.dialogue.remainder import Remainder
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import has_content
-from sortbot.language.base import Mention, Parse
+from sortbot.language.base import Location, Mention, Parse, Relation
+from sortbot.reasoning.belief import Thing
 from sortbot.reasoning.interaction import without_location
-from sortbot.reasoning.matching import excluding, sum_expobj
+from sortbot.reasoning.matching import excluding, landmark_things, sum_expobj
 from sortbot.reasoning.slots import about_destination
 
 
@@ -453,8 +454,8 @@ class Reading(Asides, Remainder):
         """The language layer's parse, with an exclusion read apart ("except the big one")."""
         ex = self._exclusion(text, m)
         if ex is None:
-            return self._strict_containers(self._lp(text, self.vocab))
-        main = self._strict_containers(self._lp(ex.main, self.vocab))
+            return self._strict_containers(self._placed_or_beside(self._lp(text, self.vocab)))
+        main = self._strict_containers(self._placed_or_beside(self._lp(ex.main, self.vocab)))
         counted = self._all_but(main, self._lp(ex.excluded, self.vocab))
         if counted is not None:
             return counted
@@ -633,6 +634,13 @@ class Reading(Asides, Remainder):
             return text
         return again.main
 
+    def _placed_or_beside(self, parse: Parse) -> Parse:
+        """A side said of a kind right before a demonstrative (苹果左边那个, 修正液右手边那个) is
+        where the one stands to that thing where one such thing is on the table, and its
+        place among them where several are (the left apple)."""
+        obj = own_place_or_landmark(parse.obj, self.belief.things)
+        return parse if obj is parse.obj else replace(parse, obj=obj)
+
     def _strict_containers(self, parse: Parse) -> Parse:
         """A container word the lexicon knows as another kind names that kind, not the nearest.
 
@@ -666,6 +674,39 @@ class Reading(Asides, Remainder):
 
 #: A pause the speaker trails off at ("which box... the box at the front", "哪个……前面那个").
 _TRAIL = re.compile(r"\.{3}|\u2026+")
+
+
+#: The place among its kind a side of a landmark is read as (左边: left_of -> left).
+_OWN_PLACE: dict[Relation, Location] = {
+    "left_of": "left",
+    "right_of": "right",
+    "front_of": "front",
+    "behind": "back",
+}
+
+
+def own_place_or_landmark(spec: Mention, things: tuple[Thing, ...]) -> Mention:
+    """``spec`` with a landmark that may be its own place (``Landmark.own_place``) decided:
+    a landmark where its words pick out one thing on the table or none (a missing one is said
+    back), the place among the things they pick where they pick several."""
+    near = spec.near
+    if near is None or not near.own_place:
+        return spec
+    anchors, _ = landmark_things(things, near)
+    if len(anchors) <= 1 or near.relation not in _OWN_PLACE:
+        return replace(spec, near=replace(near, own_place=False))
+    what = near.what
+    return replace(
+        spec,
+        name=what.name,
+        names=what.names,
+        word=what.word,
+        color=spec.color or what.color,
+        size=spec.size or what.size,
+        unknown_name=spec.unknown_name or what.unknown_name,
+        location=_OWN_PLACE[near.relation],
+        near=None,
+    )
 
 
 def _says_of(said: Mention, of: Mention) -> bool:

@@ -200,6 +200,10 @@ class Landmark:
     #: "next to it", "in front of it": the landmark is one said before (``what`` is empty
     #: until the dialogue or the rest of the utterance tells which)
     back: bool = False
+    #: the side word may instead be the place of the thing among those ``what`` describes
+    #: (苹果左边那个: the left one of the apples, where several stand; 修正液右手边那个: the one
+    #: right of the only 修正液); the dialogue decides on the scene
+    own_place: bool = False
 
 
 @dataclass(frozen=True)

@@ -59,13 +59,27 @@ def test_between_two_kinds(zh: ChineseLanguage) -> None:
         "两个苹果左边那个",  # the left one of the two
         "离你最近的苹果",  # a distance from the robot
         "最靠近我的梨",
-        "苹果左边那个",  # the apples, the left one
     ],
 )
 def test_places_that_are_no_landmark(zh: ChineseLanguage, text: str) -> None:
     p = zh.parse(text, TABLE)
     assert p.obj.near is None and p.dest.near is None, text
     assert p.obj.placed, text
+
+
+@pytest.mark.parametrize(
+    ("text", "relation"), [("苹果左边那个", "left_of"), ("梨后头那个，放碗里", "behind")]
+)
+def test_a_side_before_that_one_may_be_its_own_place(
+    zh: ChineseLanguage, text: str, relation: str
+) -> None:
+    """苹果左边那个: left of the apple, or the left one of the apples; the scene decides."""
+    p = zh.parse(text, TABLE)
+    assert p.obj.near is not None and p.obj.near.own_place, text
+    assert (p.obj.near.relation, p.obj.near.what.name) == (
+        relation,
+        "apple" if "苹" in text else "pear",
+    )
 
 
 def test_the_destination_can_have_the_landmark(zh: ChineseLanguage) -> None:

@@ -26,6 +26,10 @@ from sortbot.language.base import Landmark, Mention, Parse, Relation
 from sortbot.language.zh.names import PLATFORM
 
 _BESIDE = "旁边|边上|旁|附近|跟前|身边|隔壁|周围|一旁"
+#: Measure words of one thing after a demonstrative (那个, 那节, 这张, 那团).
+_ONE = "个颗只枚件块根条粒辆台支枝本片串节张团盏把瓶包卷袋盒罐"
+#: A demonstrative and its measure word: a noun phrase of its own starts there (挨着印泥那个).
+_POINTED = rf"[那这哪]一?[{_ONE}]"
 _SIDES: dict[str, Relation] = {
     "左": "left_of",
     "右": "right_of",
@@ -34,13 +38,14 @@ _SIDES: dict[str, Relation] = {
 }
 #: A relation word after its landmark, then what must follow (的, a demonstrative, a count).
 _POSTPOSED = re.compile(
-    rf"(?P<rel>{_BESIDE}|(?P<side>[左右前后])(?:边|面|方|侧|头)|背后|(?P<mid>中间|之间|当中))"
-    r"(?=的|[那这哪][一]?[个颗只根串条块件本瓶辆]|[一两二三四五六七八九十]+[个颗只根串条]|有|还有)"
+    rf"(?P<rel>{_BESIDE}|(?P<side>[左右前后])(?:手边|边|面|方|侧|头)|背后|(?P<mid>中间|之间|当中))"
+    rf"(?=的|{_POINTED}|[一两二三四五六七八九十]+[个颗只根串条]|有|还有)"
 )
-#: A relation verb before its landmark, up to the 的 that ends the clause (挨着蓝杯子的).
+#: A relation verb before its landmark, up to the 的 that ends the clause (挨着蓝杯子的) or the
+#: demonstrative that opens the thing's own phrase (挨着印泥那个托盘, 挨着大的那个).
 _PREPOSED = re.compile(
     r"(?P<most>最|更|比较)?(?P<rel>紧挨着|挨着|靠着|紧靠着|贴着|挨近|靠近|紧邻|邻近)"
-    r"(?P<lm>[^，,。；;！!？?的]{1,10}?)(?=的)"
+    rf"(?P<lm>[^，,。；;！!？?的]{{1,10}}?)(?=的|{_POINTED})"
 )
 #: 离 + landmark + (最) 近 / 远: the one nearest to / farthest from it.
 _DISTANCE = re.compile(
@@ -143,9 +148,13 @@ def _postposed(
     if m.group("side") or m.group("rel") == "背后":
         relation = _SIDES[m.group("side")] if m.group("side") else "behind"
         what = _landmark(lm, mention, counted_ok=False)
-        if what is None or not _side_of_landmark(what, after, mention, containers):
+        if what is None:
             return None
-        return Landmark(relation, what)
+        if _side_of_landmark(what, after, mention, containers):
+            return Landmark(relation, what)
+        if m.group("side") and what.names and _pointed_alone(lm, after, mention):
+            return Landmark(relation, what, own_place=True)
+        return None
     what = _landmark(lm, mention)
     return Landmark("beside", what) if what is not None else None
 
@@ -158,10 +167,31 @@ def _side_of_landmark(
     of its own kind (蓝杯子左边的那个)."""
     if (what.names and what.names <= containers) or after.startswith(("有", "还有")):
         return True  # 篮子前面的那个, 蓝杯子后面有什么
-    head = mention(after.removeprefix("的")) if after else Mention()
+    head = mention(_own_phrase(after.removeprefix("的"))) if after else Mention()
     if head.names and what.names:
         return not (head.names & what.names)
     return after.startswith("的") and not head.names
+
+
+def _pointed_alone(lm: str, after: str, mention: Reader) -> bool:
+    """A demonstrative with no noun of its own follows the side word (修正液右手边那个, 灯泡后头
+    那个红的): the one on that side of the thing, or, where several such things stand, the one
+    on that side among them (苹果左边那个); the scene decides (``Landmark.own_place``). A side
+    said as a superlative (第一排最右边那个) is a place only."""
+    if lm.endswith(_DEGREE) or not re.match(_POINTED, after):
+        return False
+    return not mention(_own_phrase(after)).names
+
+
+#: Words of degree before a side: the side is a superlative place (最右边, 更靠左).
+_DEGREE = ("最", "更", "比较", "稍微")
+
+
+def _own_phrase(after: str) -> str:
+    """The noun phrase that opens ``after``, up to the verb, marker or pause that ends it
+    (那个放到碗里: 那个; the bowl is the destination's)."""
+    end = _STOP.search(after)
+    return after[: end.start()] if end else after
 
 
 def _landmark(lm: str, mention: Reader, counted_ok: bool = True) -> Mention | None:
@@ -211,7 +241,7 @@ def with_landmarks(parse: Parse, text: str, marks: tuple[ZhLandmark, ...]) -> Pa
     retracted = max((m.end() for m in _RETRACT.finditer(text)), default=0)
     marks = tuple(m for m in marks if m.start >= retracted)  # 碗旁边的…不对，大番茄: taken back
     obj, dest = parse.obj, parse.dest
-    both = obj == dest
+    both = obj == dest and not parse.sort_cue  # 修正液右手边那个，收一下: the object's only
     qty = parse.qty
     for mark in marks:
         # after a destination marker, or said of a container alone (碗旁边的盒子)
@@ -231,4 +261,4 @@ def with_landmarks(parse: Parse, text: str, marks: tuple[ZhLandmark, ...]) -> Pa
 #: A self-repair that takes back what came before it (…不对，/ 哦不，/ 说错了，).
 _RETRACT = re.compile(r"(?:不对|哦不|说错了|错了|不是不是)[，,]")
 #: A singular demonstrative right after the landmark phrase (篮子旁边的那个, 碗前面这只).
-_ONE_AFTER = re.compile("的?[那这]一?[个颗只枚件块根条粒辆台支本片串]")
+_ONE_AFTER = re.compile(rf"的?[那这]一?[{_ONE}]")
