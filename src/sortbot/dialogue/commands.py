@@ -849,7 +849,7 @@ class Commands(CountedKinds):
             # a repair's, no colour of the 大 after 黄的)
             clause = re.split(r"[,，;；。!！?？、]|—+|…+|\.{3,}", piece[cut:], maxsplit=1)[0]
             a, b = left.obj, self._lp(clause, self.vocab).obj
-            if a.empty or b.empty or not left.dest.empty:
+            if a.empty or b.empty or not left.dest.empty or self._landmark_of(piece, b):
                 continue
             if a.named and b.named and not a.named & b.named:
                 continue
@@ -858,6 +858,17 @@ class Commands(CountedKinds):
             if colors or sizes:
                 return cut, cut
         return None
+
+    def _landmark_of(self, piece: str, said: Mention) -> bool:
+        """``said`` describes the landmark ``piece`` tells its thing by (小的黑计算器，挨着大的
+        那个: the big one is where the small one stands, no second thing)."""
+        near = self._lp(piece, self.vocab).obj.near
+        if near is None:
+            return False
+        what = near.what
+        return (what.color, what.size) == (said.color, said.size) and (
+            not said.named or said.named == what.named
+        )
 
     def _after_thing(self, before: str) -> bool:
         """``before`` ends with the name of a thing (一个苹果|同一个梨), not a verb or a marker

@@ -373,6 +373,12 @@ def match_objects(
         # they stand, not every black one; a plural that the side would leave one of (or
         # none: they stand in one line) is every one of them, as before
         return ObjectMatch(fitting, side, 1.0)
+    if spec.location and spec.near is not None:
+        # "the right one, next to the black battery": both tell the one meant; the place is
+        # judged among those the other words fit, and the landmark must hold for it
+        placed = _placed_apart(belief, spec, wanted, pool, exclude)
+        if placed and {t.id for t in placed} <= {t.id for t in fitting}:
+            return ObjectMatch(fitting, placed, 1.0)
     if spec.location and wanted <= len(fitting):
         chosen = pick(fitting, spec, wanted, pool)
         if not chosen and any_choice and _side_only(spec):
@@ -412,6 +418,20 @@ def match_objects(
     if value == 1:
         return ObjectMatch(fitting, fitting, 1.0)
     return ObjectMatch(fitting, (), value)
+
+
+def _placed_apart(
+    belief: Belief,
+    spec: ObjectSpec,
+    wanted: int,
+    pool: tuple[Thing, ...],
+    exclude: ObjectSpec | None,
+) -> tuple[Thing, ...]:
+    """The ``wanted`` things the place of ``spec`` picks among those it fits without its
+    landmark (() when it picks none)."""
+    unbound = replace(spec, near=None)
+    among = excluding(sum_expobj(pool, unbound, belief.things), exclude, belief.things)
+    return pick(among, unbound, wanted, pool) if wanted <= len(among) else ()
 
 
 def _side_only(spec: ObjectSpec) -> bool:

@@ -98,7 +98,7 @@ def read_landmarks(
     found: list[tuple[int, int, Landmark]] = []
     for m in _PREPOSED.finditer(text):
         lm = m.group("lm").strip()
-        what = _landmark(lm, mention)
+        what = _landmark(lm, mention, described_ok=True)
         if what is None:
             continue
         relation: Relation = "nearest_to" if m.group("most") else "beside"
@@ -194,9 +194,13 @@ def _own_phrase(after: str) -> str:
     return after[: end.start()] if end else after
 
 
-def _landmark(lm: str, mention: Reader, counted_ok: bool = True) -> Mention | None:
+def _landmark(
+    lm: str, mention: Reader, counted_ok: bool = True, described_ok: bool = False
+) -> Mention | None:
     """The landmark's own description, or None when the words are no landmark (nothing
-    named, the platform, the robot or the user, or a count where a count makes a partitive)."""
+    named, the platform, the robot or the user, or a count where a count makes a partitive);
+    after a relation verb a colour or a size alone describes one too (挨着大的那个: the big
+    one)."""
     lm = lm.strip()
     if not lm or lm in _SELF or len(lm) > _LONGEST:
         return None
@@ -205,7 +209,8 @@ def _landmark(lm: str, mention: Reader, counted_ok: bool = True) -> Mention | No
     what = mention(lm)
     if what.name == PLATFORM or PLATFORM in what.names:
         return None
-    if not (what.name or what.names or what.unknown_name):
+    described = described_ok and (what.color is not None or what.size is not None)
+    if not (what.name or what.names or what.unknown_name or described):
         return None
     return replace(what, near=None)
 
