@@ -125,6 +125,7 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
 
     spans(lists.any_choice, Label(L.ANY))
     spans(lists.corrections, Label(L.CORR))
+    spans(lists.asked_again, Label(L.FUNC))  # 咋又问哩: a complaint, before 问 is an ask cue
     spans(lists.ask_cues, Label(L.ASK))
     spans({w for w in lists.pick_verbs if len(w) > 1}, Label(L.PICK), single=False)
     for kind in ("where", "how_many", "what"):  # 什么地方 is where, not what
@@ -163,9 +164,23 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
             labels[i] = Label(L.QUAL)  # 收拾下, 安排下: 收拾一下, no place "below"
     _verdicts(labels, texts, lists)
     final = _free_choice([lab or Label(L.OTHER) for lab in labels], texts, lists)
+    final = _universal_questions(final, texts, lists)
     final = _habits_told(final, texts, lists)
     final = _kept_parts(_rejected_parts(final, texts, lists), texts, lists)
     return _mark_negation(final, texts, lists)
+
+
+def _universal_questions(
+    labels: list[Label], texts: Sequence[str], lists: WordLists
+) -> list[Label]:
+    """什么也别问, 哪个都不要: a question word with 也 or 都 and a negator after it is "any at
+    all", under the negation; it asks nothing."""
+    out = list(labels)
+    for i in range(len(texts) - 2):
+        said = labels[i].label is L.Q and texts[i + 1] in lists.wh_universal
+        if said and (texts[i + 2] in lists.negators or labels[i + 2].label in (L.NEG, L.NO)):
+            out[i] = Label(L.FUNC)
+    return out
 
 
 def _all_said_where(labels: list[Label | None], texts: Sequence[str]) -> None:

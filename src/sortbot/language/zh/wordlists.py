@@ -39,6 +39,10 @@ class WordLists:
     #: 哪有 / 哪来的: "where is there …?" said to mean there is none (两个哪有中间)
     no_such: frozenset[str]
     ask_cues: frozenset[str]
+    #: 又问, 还问: the robot asking again, the speaker's complaint (咋又问哩？), no question
+    asked_again: frozenset[str]
+    #: 也, 都 between a question word and a negator: "any at all" (什么也别问), no question
+    wh_universal: frozenset[str]
     #: ask cues that are also the polite opener of a request (请问…可以帮我拿…吗)
     polite_asks: frozenset[str]
     #: said after a 'put it where' the speaker leaves for later (搁哪儿回头再说): no question
