@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, get_args
 
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from sortbot.language.base import Mention, Parse, Sentence, Vocabulary
+from sortbot.language.base import Location, Mention, Parse, Sentence, Vocabulary
 from sortbot.language.en.wordnet import wordnet_available
 
 pytestmark = pytest.mark.skipif(
@@ -94,16 +94,7 @@ def _valid(p: Parse, text: str) -> None:
         assert m.names <= VOCAB.names
         assert m.color is None or isinstance(m.color, str)
         assert m.size in (None, "big", "small")
-        assert m.location in (
-            None,
-            "left",
-            "right",
-            "front",
-            "back",
-            "middle",
-            "nearest",
-            "farthest",
-        )
+        assert m.location is None or m.location in get_args(Location)
     assert all(isinstance(u, str) and u for u in p.unknown)
 
 
@@ -142,3 +133,9 @@ def test_hostile_inputs(en: Any, text: str) -> None:
 
 def test_hypothesis_runs_fixture_once(en: Any) -> None:
     assert en.code == "en"
+
+
+def test_each_end_is_a_place_the_parse_may_give(en: Any) -> None:
+    """ "AECH/END" (Hypothesis's find): spelled back to "each end", the place at both ends of
+    a row, one of the places a mention may say."""
+    _valid(en.parse("AECH/END", VOCAB), "AECH/END")
