@@ -43,6 +43,8 @@ def shop() -> SemanticMap:
         "I'd be grateful if the blue cup could go into the basket.",
         "If it isn't too much trouble, I wonder if the blue cup could go into the basket.",
         "It would be lovely if the blue cup could go into the basket.",
+        "I'd be awfully grateful if the blue cup could go into the basket.",
+        "It would be really wonderful if the blue cup could go into the basket.",
     ],
 )
 def test_a_hedged_request_is_a_request(
