@@ -167,7 +167,64 @@ def label_tokens(tokens: Sequence[Token], lists: WordLists, cilin: Cilin) -> lis
     final = _universal_questions(final, texts, lists)
     final = _habits_told(final, texts, lists)
     final = _kept_parts(_rejected_parts(final, texts, lists), texts, lists)
-    return _mark_negation(final, texts, lists)
+    return _mark_negation(_wondered(_either_or(final, texts), texts, lists), texts, lists)
+
+
+#: The negators of an A-not-A question (会不会, 有没有).
+_A_NOT_A = "不没"
+
+
+def _either_or(labels: list[Label], texts: Sequence[str]) -> list[Label]:
+    """会不会太麻烦你…, 方不方便…, 要不要放…: a verb or adjective said, negated and said again
+    asks whether, however jieba cuts it (会 | 不 | 会, 要 | 不要, 方不 | 方便); its negator
+    negates nothing after it. A question word of its own (有没有) stays one, and a negator
+    said again is no A-not-A (不不不，不是这个)."""
+    out = list(labels)
+    joined = "".join(texts)
+    owner = [i for i, t in enumerate(texts) for _ in t]  # the token of each character
+    for c in range(1, len(joined) - 1):
+        if joined[c] not in _A_NOT_A or joined[c - 1] != joined[c + 1] or joined[c - 1] in _A_NOT_A:
+            continue
+        k = owner[c]
+        if out[k].label is not L.Q and out[k].question is None:
+            out[k] = Label(L.QUAL)
+    return out
+
+
+#: Punctuation that ends a sentence: what a wondering word frames runs to it, past commas.
+_SENTENCE_ENDS = frozenset("。？！?!；;")
+
+
+def _wondered(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:
+    """不知道桌上有几个茶杯咧？, 不知道能不能帮我拿…: a wondering word before a sentence that
+    asks (a question word, an A-not-A such as 能不能, a closing 吗) is its polite frame, "I
+    wonder", no negation of what it asks; alone (不知道。) it stays a no."""
+    out = list(labels)
+    i = 0
+    while i < len(texts):
+        length = _matches(texts, i, lists.wondering)
+        if not length:
+            i += 1
+            continue
+        end = next(
+            (k for k in range(i + length, len(texts)) if texts[k] in _SENTENCE_ENDS), len(texts)
+        )
+        if any(_asks(labels[k], texts[k], lists) for k in range(i + length, end)):
+            out[i : i + length] = [Label(L.QUAL)] * length
+        i += length
+    return out
+
+
+def _asks(label: Label, text: str, lists: WordLists) -> bool:
+    """A word that makes its sentence a question: a question word, a question particle, or a
+    verb said as A-not-A (能不能, 有没有, 可不可以)."""
+    if label.label is L.Q or label.question is not None or text in lists.question_particles:
+        return True
+    for neg in "不没":
+        head, _, rest = text.partition(neg)
+        if head and rest.startswith(head):
+            return True
+    return False
 
 
 def _universal_questions(

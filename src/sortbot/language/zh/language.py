@@ -345,6 +345,7 @@ class ChineseLanguage:
             meant = self._then(tokens, i) or meant
             if t.lemma in lists.regional_pointed and self._points_alone(tokens, i + 1):
                 meant = lists.regional_pointed[t.lemma]  # 当中那根: the middle one
+            meant = self._comparative(tokens, i) or meant  # 卡大的: 较大的
             if meant is None and vocab is not None:
                 meant = self._after_noun(before, t, vocab)
             if meant is not None:
@@ -425,6 +426,20 @@ class ChineseLanguage:
             if is_han(word) and (self._attribute(word) or word in self.lists.postpositions):
                 return True
         return False
+
+    def _comparative(self, tokens: tuple[Token, ...], i: int) -> str | None:
+        """What ``tokens[i]`` stands for as a regional comparative (Minnan 卡: 较) right before a
+        size, place or colour of ours, the next token or glued to it (卡大的, 卡 | 大的 ->
+        较大的); None elsewhere (卡车, 卡片)."""
+        t = tokens[i]
+        for word, meant in self.lists.regional_comparative.items():
+            if t.lemma == word:
+                after = tokens[i + 1].lemma if i + 1 < len(tokens) else ""
+                return meant if after and self._attribute(after) else None
+            rest = t.lemma[len(word) :]
+            if t.lemma.startswith(word) and rest and self._attribute(rest):
+                return meant + rest
+        return None
 
     def _points_alone(self, tokens: tuple[Token, ...], i: int) -> bool:
         """``tokens[i:]`` open with a pointing word, its measure word or not, that ends the

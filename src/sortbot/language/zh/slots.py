@@ -932,14 +932,17 @@ def _interrogative(
         words and words[-1] in lists.question_particles
     )
     bidding = bool(words) and words[-1] in _BIDDING and "?" not in "".join(t.text for t in tokens)
+    yes_no = bool(words) and words[-1] in lists.question_particles
     asked = [t.lemma for t, lab in zip(tokens, labels, strict=True) if lab.label is L.Q]
     if sort_cue and asked and all(w in _WHETHER_THERE for w in asked):
         return None  # 我想要凤梨，有没有凤梨？: the request, checking the thing is there
     if not found and not sort_cue and _many_asked(labels, marked):
         return "how_many"  # 有好多个苹果？(southwestern): 好多 asks how many
     if found and found[0] is not None:
-        if found[0] == "how_many" and (sort_cue or bidding) and not marked:
-            return None  # 拿几个苹果, 那就几个红的吧: "a few", not a question
+        if found[0] == "how_many" and (sort_cue or bidding) and (yes_no or not marked):
+            # 拿几个苹果, 那就几个红的吧: "a few", not a question; so in a request asked with
+            # 吗 (可以帮我拿几个茶杯放进碗里吗？), whose question words are indefinites
+            return None
         return found[0]
     if sort_cue:
         return None

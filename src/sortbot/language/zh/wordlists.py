@@ -45,6 +45,8 @@ class WordLists:
     wh_universal: frozenset[str]
     #: ask cues that are also the polite opener of a request (请问…可以帮我拿…吗)
     polite_asks: frozenset[str]
+    #: 不知道, 不清楚 before what the clause asks: "I wonder", the frame of a question, no no
+    wondering: frozenset[str]
     #: said after a 'put it where' the speaker leaves for later (搁哪儿回头再说): no question
     deferrals: frozenset[str]
     pick_verbs: frozenset[str]
@@ -110,6 +112,9 @@ class WordLists:
     #: words that stand for a standard one right before a pointing word and its measure word
     #: that end the phrase (当中那根: 中间, "the middle one"; 苹果当中红的那个 "among")
     regional_pointed: Mapping[str, str]
+    #: regional words that stand for a standard one right before a size, place or colour
+    #: (Minnan 卡: 较, 卡大的 "the bigger one"; 卡车 stays a truck)
+    regional_comparative: Mapping[str, str]
     #: regional words that stand for a standard one glued after a verb (Wu 脱: 收脱 收掉)
     regional_after_verb: Mapping[str, str]
     #: regional words that stand for a standard one where they open a clause after another
@@ -140,10 +145,12 @@ class WordLists:
 
 
 #: Lists that are no words of the user's (senses), only the robot's (counting_measures), or
-#: read within the words jieba makes (judged_verbs, misdone, well_done: 放错, 拿 | 错了).
+#: read within the words jieba makes (judged_verbs, misdone, well_done: 放错, 拿 | 错了;
+#: wondering: 不 | 知道, whose 不 alone is still a no).
 _NOT_WORDS = frozenset(
-    {"pick_senses", "put_senses", "counting_measures", "judged_verbs", "misdone", "well_done"}
-)
+    {"pick_senses", "put_senses", "counting_measures", "judged_verbs", "misdone", "well_done",
+     "wondering"}
+)  # fmt: skip
 
 
 def _words(raw: Mapping[str, Any], key: str, source: str, lower: bool = True) -> frozenset[str]:
@@ -215,6 +222,7 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         regional_alone=_mapping(regional, "alone", f"{source}: regional"),
         regional_particle=_single_characters(regional, "particle", f"{source}: regional"),
         regional_pointed=_mapping(regional, "pointed", f"{source}: regional"),
+        regional_comparative=_mapping(regional, "comparative", f"{source}: regional"),
         regional_after_verb=_mapping(regional, "after_verb", f"{source}: regional"),
         regional_then=_mapping(regional, "then", f"{source}: regional"),
         after_attribute=_single_characters(online, "after_attribute", f"{source}: online"),
