@@ -25,9 +25,10 @@ from sortbot.dialogue.discourse import (
 from sortbot.dialogue.remainder import Remainder
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import has_content
+from sortbot.dialogue.state import Discussing
 from sortbot.language.base import Location, Mention, Parse, Relation
 from sortbot.reasoning.belief import Thing
-from sortbot.reasoning.interaction import without_location
+from sortbot.reasoning.interaction import assess_sort, without_location
 from sortbot.reasoning.matching import excluding, landmark_things, sum_expobj
 from sortbot.reasoning.slots import about_destination
 
@@ -253,6 +254,40 @@ class Reading(Asides, Remainder):
             if said.qty is None and has_content(said):
                 return text
         return clauses[-1].strip()
+
+    def _choice_concluded(self, text: str) -> str:
+        """ "hmm, two only; then the one on the left side", "four wheels, no middle, fair
+        enough. the second from the right": asked which of several things, a user who first
+        says back how many there are (the number the robot found) picks in the clause that
+        ends the answer. That count is the robot's own, said back, not a number wanted; every
+        clause before the pick says it or nothing of the scene ("no middle", "fair enough")."""
+        s = self.state
+        asked = self._asked
+        if not isinstance(s, Discussing) or not asked or "Obj_qty" in asked:
+            return text
+        if any(about_destination(slot) for slot in asked):
+            return text
+        clauses = [c for c in _CLAUSE_BREAK.split(text) if c.strip()]
+        if len(clauses) < 2:
+            return text
+        last = self._lp(clauses[-1].strip(), self.vocab)
+        picks = not last.obj.empty and (last.dest.empty or last.dest == last.obj)
+        if not picks or last.qty is not None or last.interrogative is not None or last.unknown:
+            return text
+        found = s.offered or assess_sort(self.belief, s.pending.desire).fitting
+        names = {t.name for t in found}
+        counted = False
+        for clause in clauses[:-1]:
+            said = self._lp(clause.strip(), self.vocab)
+            of_them = said.obj.empty or (
+                said.obj == Mention(name=said.obj.name, names=said.obj.names, word=said.obj.word)
+                and said.obj.names <= names
+            )
+            if said.qty == len(found) and of_them and (said.dest.empty or said.dest == said.obj):
+                counted = True
+            elif has_content(said):
+                return text
+        return clauses[-1].strip() if counted else text
 
     def _restated(self, text: str) -> str:
         """ "Car in the blue bucket! no sweetie, ... the small red car in the blue bucket.": a

@@ -96,6 +96,7 @@ class Session(Confirmation, Again, Commands, Leaving, Doubts):
             return self._cannot_act_on(word, text)
         text = self._without_echo(self._without_remark(self._without_echoed_absence(text), m))
         text = self._count_concluded(text)  # "有一个已经在篮子里了，那就三个"
+        text = self._choice_concluded(text)  # "four wheels, no middle. the second from the right"
         text = self._goal_said_first(text, m)  # "the tray— put the cheese on it"
         text = self._landmark_said_before(text, m)  # "A and the white one next to it"
         text = self._leave_said_first(text, m)  # "leave the white mug, put the rest away"
