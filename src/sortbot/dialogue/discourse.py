@@ -21,6 +21,7 @@ from sortbot.dialogue.errors import DialogueError
 _KEYS = (
     "leave_first",
     "stays",
+    "wish",
     "in_place",
     "leave_said",
     "undo",
@@ -167,6 +168,10 @@ class Markers:
     #: said after a thing, a sentence after a command that leaves it where it is ("the black
     #: ones can stay where they are"); read as ``leave_said`` and the thing
     stays: tuple[str, ...] = ()
+    #: a wish said before the thing a ``stays`` word leaves ("I want the big one to stay"):
+    #: the thing is what follows it, and it opens a sentence of its own after a command
+    #: said without a pause ("… in the brown box i want the big one to stay")
+    wish: tuple[str, ...] = ()
     leave_said: str = ""
     #: ending what a ``leave_first`` word leaves, where it leaves it ("leave the big one where
     #: it is", "… alone"): no more of the thing
@@ -420,6 +425,7 @@ def markers(lang: str) -> Markers:
         then_not=lists["then_not"],
         leave_first=lists["leave_first"],
         stays=lists["stays"],
+        wish=lists["wish"],
         in_place=lists["in_place"],
         leave_said=str((entry.get("leave_said") or [""])[0]),
         pointed_landmark=lists["pointed_landmark"],

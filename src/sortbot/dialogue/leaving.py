@@ -28,8 +28,11 @@ class Leaving(SessionCore):
         whole command. When the command leaves that thing out already, the sentence goes."""
         if not m.spaced:
             return text
-        for cut in _BREAK.finditer(text):
-            head, rest = text[: cut.start()].strip(), text[cut.end() :].strip()
+        # (a sentence opened by a wish, with no pause before it, starts where the wish does)
+        cuts = [(c.start(), c.end()) for c in _BREAK.finditer(text)]
+        cuts += [(s, s) for s, _ in m.find(text, m.wish) if s > 0]
+        for start, end in sorted(cuts):
+            head, rest = text[:start].strip(), text[end:].strip()
             if _BREAK.search(rest) or not self._is_command(head, whole=True):
                 continue
             if self._rest_stays(rest.rstrip(" .!"), m):
@@ -96,7 +99,11 @@ def _stays(said: str, m: Markers) -> str | None:
     found = m.find(said, m.stays)
     if not found or found[0][0] == 0:
         return None
-    return said[: found[0][0]].strip() or None
+    thing = said[: found[0][0]].strip()
+    wished = m.find(thing, m.wish)
+    if wished and wished[0][0] == 0:
+        thing = thing[wished[0][1] :].strip()  # "I want the big one to stay": the big one
+    return thing or None
 
 
 def _same_thing(a: Mention, b: Mention) -> bool:
