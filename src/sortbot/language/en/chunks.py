@@ -500,15 +500,24 @@ def colour_heads(
     """ "Cheddars, the orange", "the mugs, the blue": a word that is both a thing and a colour
     ("orange"), heading a phrase of its own right after a phrase naming the scene's things,
     where the scene has no thing of that name, is that colour said of the things before (as
-    "the orange ones" is), not a thing the scene lacks."""
+    "the orange ones" is), not a thing the scene lacks. So is one said right before a phrase
+    that names the scene's things by that colour and restates it ("the orange — the small
+    orange marigold")."""
     out: list[Chunk] = []
-    for c in chunks:
+    for k, c in enumerate(chunks):
         prev = out[-1] if out else None
+        after = chunks[k + 1] if k + 1 < len(chunks) else None
         key = colour_of(c.head) if c.head is not None and c.prep is None else None
+        restated = (
+            after is not None
+            and after.prep is None
+            and after.head_lemma in names
+            and after.color == key
+            and after.start > c.end  # (apart: a pause between)
+        )
         if (
             key is not None
-            and prev is not None
-            and prev.head_lemma in names
+            and ((prev is not None and prev.head_lemma in names) or restated)
             and c.head_lemma not in names
             and c.color is None
             and not c.compound
