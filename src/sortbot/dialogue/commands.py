@@ -27,6 +27,9 @@ from sortbot.reasoning.interaction import Assessment, assess_sort, without_locat
 from sortbot.reasoning.matching import match_objects, sum_expobj
 from sortbot.reasoning.slots import about_object
 
+#: The first pause of a part ("both, the brown"): a comma, a dash, a colon.
+_PAUSE = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,:;])\s*")
+
 
 @dataclass(frozen=True)
 class Split:
@@ -195,20 +198,31 @@ class Commands(CountedKinds):
         between = self._lp(piece[marks[-1] : at], self.vocab)
         return between.dest.empty or between.dest == between.obj
 
-    def _parts_counted(self, parse: Parse) -> Parse:
+    def _parts_counted(self, parse: Parse, text: str = "") -> Parse:
         """ "The comb and the razor" - "where?" - "both into the back box": a number said with
         no object while the parts of one request are discussed counts those parts together
         ("both", "all of them", "the two"), not more of the part discussed now. When it is
         every one of each part ("plasters and bandages" - "how many plasters?" - "all four",
         two of each; "all of them"), each part whose number was not said takes all of its
-        own (:attr:`Plan.all_of_each`)."""
+        own (:attr:`Plan.all_of_each`). So does a number said apart before the parts of this
+        very utterance ("how many?" - "both, the brown and the white one": one each)."""
         qty = parse.qty
-        if not self.plan.queue or qty is None or not parse.obj.empty:
+        if not self.plan.queue or qty is None:
             return parse
+        later = [self._lp(p, self.vocab) for p in self.plan.queue]
+        if not parse.obj.empty:
+            # (or a number of more than one said of a singular part: "both the brown bunny
+            # and the white one", the two together)
+            apart = self._counted_apart(text, qty) or (parse.plural is False and qty != 1)
+            if not apart or any(isinstance(p.qty, str) for p in later):
+                return parse
+            single = all(n is not True for n in (parse.plural, *(p.plural for p in later)))
+            together = 1 + sum(p.qty if isinstance(p.qty, int) else 1 for p in later)
+            together += sum(len(a.objects) for _, a in self.plan.ready)
+            return replace(parse, qty=None) if single and qty == together else parse
         if not isinstance(self.state, Discussing) or self.state.pending.desire.topic != "sort":
             return parse
         desire = self.state.pending.desire
-        later = [self._lp(p, self.vocab) for p in self.plan.queue]
         parts = [(desire.qty, desire.obj), *((p.qty, p.obj) for p in later)]
         counted = sum(len(a.objects) for _, a in self.plan.ready)
         one_each = counted + sum(n if isinstance(n, int) else 1 for n, _ in parts)
@@ -222,6 +236,18 @@ class Commands(CountedKinds):
             self.plan = replace(self.plan, all_of_each=True)
             return replace(parse, qty="all" if desire.qty is None else None)
         return parse
+
+    def _counted_apart(self, text: str, qty: object) -> bool:
+        """``text`` is the first part of this utterance's parts, and opens with the number
+        ``qty`` said alone before a pause ("both, the brown"), not one of the part's own
+        ("two red cups")."""
+        if not text or self.plan.current != text:
+            return False
+        head = _PAUSE.split(text, maxsplit=1)
+        if len(head) < 2 or not head[1].strip():
+            return False
+        said = self._lp(head[0], self.vocab)
+        return said.qty == qty and said.obj.empty and said.dest.empty
 
     def _withdrawal(self, text: str, m: Markers) -> str | Reply | None:
         """A part of a request taken back (markers ``withdraw``, and ``only`` before what is

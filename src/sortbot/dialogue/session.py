@@ -128,7 +128,7 @@ class Session(Confirmation, Again, Commands, Leaving, Doubts):
                 self._drop_plan()  # a new request: an old plan is gone
         parse = self._parse(text, m)
         parse = self._opposite(parse, text, m) or self._other(parse, text, m)
-        parse = self._parts_counted(parse)
+        parse = self._parts_counted(parse, text)
         # ("the yellow one and …" said while nothing is asked: a thing, not an answer)
         bare = (
             parse.dest == parse.obj
