@@ -1699,6 +1699,9 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
     # "second float from the left, the yellow one": a rank said in a phrase apart from the
     # colour or size is counted among the things of the kind
     apart = _rank_apart_from(a, b) or _rank_apart_from(b, a)
+    # "the middle tag, the white one": the middle is of what its own phrase says (the tags),
+    # the colour said after it is of the one it picks, never of that group
+    middle_of = _said_of(a) if _middle_of_what_it_says(a) and b.afterthought else None
     if b.afterthought and a.location is not None and _WITHIN.get(a.location) == b.location:
         b = replace(b, location=None)  # "the one closest to you, the near one": said again
     if b.afterthought:  # "the big red apple …, the small one": said last, it wins
@@ -1757,7 +1760,8 @@ def _merge(a: Chunk, b: Chunk) -> Chunk:
         row_rank=a.row_rank if a.row else b.row_rank,
         qty=qty,
         other=a.other or b.other,
-        group=a.group | b.group,
+        group=a.group | b.group | (middle_of or frozenset()),
+        afterthought=a.afterthought or middle_of is not None,
         holds=a.holds or b.holds,  # "the bucket, the one with the bottle"
         vacant=a.vacant or b.vacant,  # "the bucket, the empty one"
         lacks=a.lacks | b.lacks,
