@@ -100,6 +100,90 @@ class Asides(SessionCore):
         whole = self._is_command(rest, whole=True) or not said.obj.empty
         return rest if said.sort_cue or whole or said.interrogative is not None else text
 
+    def _without_story(self, text: str, m: Markers) -> str:
+        """ "I need blue thread for a school uniform. Where are the blue spools?", "The
+        grandchildren keep cutting paper with my good scissors, so put the scissors in the
+        white box": statements told before a request or a question that says all it needs on
+        its own (its object by what it is) are the story
+        around it, no part of it: their words (thread, cutting paper) are not what the user
+        wants. A request that points back at the story ("… Put it away") keeps it."""
+        pieces = self._pieces(text, m) if m.spaced else []
+        if len(pieces) < 2:
+            return text
+        last = pieces[-1]
+        joins = m.find(last, m.aside_joins)
+        if joins and joins[0][0] == 0:  # "…, so put the scissors …": the "so" goes too
+            last = last[joins[0][1] :].lstrip(" ,，")
+        if not all(self._is_statement(p, m) for p in pieces[:-1]):
+            return text
+        if self._says_all(last):
+            return last
+        return self._told_then_requested(pieces[:-1], last) or text
+
+    def _told_then_requested(self, told: list[str], last: str) -> str | None:
+        """ "The middle red button has a chip in it. Pop that one into the right basket" ->
+        "The middle red button. Pop that one into the right basket": statements, then a
+        request whose object only points back ("that one", "it") at the thing the last
+        statement that names one is about; the rest of the story (a chip in it) is no part
+        of it. The thing's phrase is the longest run of that statement's words that names
+        the same things and nothing else."""
+        then = self._lp(last, self.vocab)
+        if not then.sort_cue or then.interrogative is not None or not then.obj.empty:
+            return None
+        for piece in reversed(told):
+            about = self._lp(piece, self.vocab).obj
+            if about.name or about.names:
+                break
+        else:
+            return None
+        words = piece.rstrip(" .!;,").split()
+        runs = sorted(
+            (words[a:b] for a in range(len(words)) for b in range(a + 1, len(words) + 1)),
+            key=len,
+            reverse=True,
+        )
+        for run in runs:
+            said = self._lp(" ".join(run), self.vocab)
+            plain = said.interrogative is None and not said.sort_cue and said.dest.empty
+            if plain and said.obj == about:
+                return f"{' '.join(run).rstrip(' ,')}. {last}"
+        return None
+
+    def _says_all(self, piece: str) -> bool:
+        """``piece`` is a request that says its object by what it is ("put the scissors
+        away", "so blue spools into the bin") or a question about what it names."""
+        said = self._lp(piece, self.vocab)
+        if said.interrogative is not None:
+            return not said.obj.empty or said.ask_location is not None
+        return self._is_command(piece) and not said.obj.empty and said.affirm is None
+
+    def _is_statement(self, piece: str, m: Markers) -> bool:
+        """``piece`` states something: a verb after a subject of its own (not the robot), no
+        question, no answer, denied or not ("I don't know where anything is"). Said of someone else ("my grandson dropped something in the
+        bowl") it is never a request; said of the speaker ("I need blue thread") it is one
+        only when it says what and where ("I'd like the red ones in the box")."""
+        if _QUESTION_END.search(piece):
+            return False
+        said = self._lp(piece, self.vocab)
+        if said.correction or said.affirm is True:
+            return False  # ("sorry, I mean the big one", "yes, I'd like that": answers)
+        tokens = said.sentence.tokens
+        verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
+        if verb is None or verb == 0:
+            return False
+        subject = tokens[:verb]
+        if any(t.text.lower() in m.addressee for t in subject):
+            return False
+        if said.interrogative is not None:
+            # ("so now I don't know where anything is": a question word after the subject
+            # and its verb asks nothing; "where are they" opens with it)
+            opening = self._lp(" ".join(t.text for t in subject), self.vocab)
+            if opening.interrogative is not None:
+                return False
+        if any(t.pos == "NOUN" for t in subject):
+            return True
+        return not self._is_command(piece, whole=True)
+
     def _pieces(self, text: str, m: Markers) -> list[str]:
         """The sentences of ``text``, the parts a dash sets off in them ("The yellow flapjack,
         please — I've been eyeing it since breakfast"), and the clauses a join or the speaker

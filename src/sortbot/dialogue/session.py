@@ -88,6 +88,7 @@ class Session(Confirmation, Again, Commands, Leaving, Doubts):
         text = m.restricted(held)  # "…, but only the red ones": no exclusion
         text = self._without_hedges(text, m)  # "…, if it isn't too much bother"
         text = self._without_asides(text, m)  # "It's for the drainpipe."
+        text = self._without_story(text, m)  # "I need blue thread. Where are the blue spools?"
         text = self._without_reasons(text, m)  # "the right one, the left one's for the ice"
         text = self._asked_then_requested(text, m)  # "Do you see X? Put it in Y"
         word = m.unhandled_word(text)
