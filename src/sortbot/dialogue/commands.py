@@ -282,7 +282,13 @@ class Commands(CountedKinds):
         kept: list[str] = []
         for clause in re.split(r"[,，;；。.!！]", text):
             clause = clause.strip()
-            said = m.find(clause, m.withdraw)
+            # ("the pink scrap": a marker that is a name of the scene's things, said inside
+            # a phrase, names them; opening the clause it is the verb, "scrap the blue one")
+            said = [
+                (a, b)
+                for a, b in m.find(clause, m.withdraw)
+                if a == 0 or clause[a:b].lower() not in self.vocab.names
+            ]
             if not said:
                 kept.append(clause)
                 continue

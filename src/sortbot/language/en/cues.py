@@ -39,9 +39,13 @@ class Cues:
 
 
 def read_cues(
-    ws: tuple[Word, ...], words: EnglishWords, is_sort_verb: Callable[[Word], bool]
+    ws: tuple[Word, ...],
+    words: EnglishWords,
+    is_sort_verb: Callable[[Word], bool],
+    names: frozenset[str] = frozenset(),
 ) -> Cues:
-    """Dialogue acts and topic cues (no noun phrases yet)."""
+    """Dialogue acts and topic cues (no noun phrases yet); ``names`` are the scene's names (a
+    denial word that is one of them, said as a noun, names things: "the pink scrap")."""
     norms = tuple(w.norm for w in ws)
     content = [i for i, w in enumerate(ws) if not w.punct]
     core = [i for i in content if not ws[i].qualifier]
@@ -94,7 +98,10 @@ def read_cues(
     for m in anys:
         used.update(range(m.start, m.end))
 
-    affirm, negations = _yes_no(ws, norms, words, content, core, used, interrogative is not None)
+    named = {i for i, w in enumerate(ws) if w.pos == "NOUN" and w.lemma in names}
+    affirm, negations = _yes_no(
+        ws, norms, words, content, core, used, interrogative is not None, frozenset(named)
+    )
     corrections = spans(words.correction.find(norms))
     for m in corrections:
         used.update(range(m.start, m.end))
@@ -178,14 +185,16 @@ def _yes_no(
     core: list[int],
     used: set[int],
     question: bool,
+    named: frozenset[int] = frozenset(),
 ) -> tuple[bool | None, tuple[int, ...]]:
-    """Yes / no / neither, and where negations start; the words read are added to ``used``."""
+    """Yes / no / neither, and where negations start; the words read are added to ``used``.
+    ``named`` are words that name the scene's things (never a denial: "the pink scrap")."""
     bare = tuple(norms[i] for i in content)
     if bare and (bare in words.affirm_alone_only or bare in words.affirm):
         if bare not in words.affirm_alone_only:
             used.update(content)  # "right" alone stays readable as a place too
         return True, ()
-    if bare and bare in words.deny:
+    if bare and bare in words.deny and not named.intersection(content):
         used.update(content)
         return False, ()
     affirm: bool | None = None
@@ -207,7 +216,7 @@ def _yes_no(
     denies = [
         m
         for m in words.deny.find(norms)
-        if not any(k in used for k in range(m.start, m.end))
+        if not any(k in used or k in named for k in range(m.start, m.end))
         and (not question or m.start == first)
         and not _quiet(ws, m)  # "if it is no trouble"
     ]

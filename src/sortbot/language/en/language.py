@@ -231,7 +231,7 @@ class EnglishLanguage:
         others = said_to_others(raw, infos, names, self._person, self.lexicon, self.words)
         asides = self._reported(raw, infos, names) | others
         ws = tag(raw, infos, self.words, names, asides)
-        cues = read_cues(ws, self.words, self.is_sort_verb)
+        cues = read_cues(ws, self.words, self.is_sort_verb, names)
         return ws, sentence(text, ws, cues.interrogative_at), cues
 
     def _analytic_superlatives(self, raw: tuple[RawToken, ...]) -> tuple[RawToken, ...]:
