@@ -876,12 +876,13 @@ def _taken_from(roles: _Roles, c: Chunk, res: Resolution | None, role: Role, ctx
 
 def _describes_goal(goal: Chunk, c: Chunk) -> bool:
     """``c`` is a bare side ("left", "left side"), said after ``goal`` with no preposition of
-    its own, where ``goal`` says no place yet."""
+    its own, where ``goal`` says no place yet, or says that side ("the left box! Left!": said
+    again)."""
     return (
         c.start >= goal.end
         and c.prep is None
         and _bare_side(c)
-        and goal.location is None
+        and (goal.location is None or (goal.location == c.location and goal.also == c.also))
         and goal.rank is None
         and goal.row is None
     )
