@@ -417,13 +417,16 @@ class Commands(CountedKinds):
     def _one_of_kind(self, before: Mention, right: str) -> bool:
         """ "put the white radish and the red one": a phrase after "and" that says only what
         the object is like, no noun, no verb, no place, is one of the kind named before it;
-        something of that kind and look is on the table."""
+        something of that kind and look is on the table. After a phrase that names no kind
+        either ("take the yellow one and the blue one") it is whatever has that look."""
         p = self._lp(right, self.vocab)
         said = p.obj
         like = bool(said.color or said.size) and not (said.name or said.names or said.unknown_name)
-        if not like or not (before.name or before.names) or not fragment(p):
+        if not like or not fragment(p):
             return False
         if not (p.dest.empty or p.dest == said) or p.interrogative is not None or p.unknown:
+            return False
+        if not (before.name or before.names) and (before.unknown_name or not before.color):
             return False
         one = one_for(p, before)
         desire, _ = replenish(
