@@ -91,6 +91,7 @@ class Session(Confirmation, Again, Commands, Leaving, Doubts):
         text = self._without_story(text, m)  # "I need blue thread. Where are the blue spools?"
         text = self._without_reasons(text, m)  # "the right one, the left one's for the ice"
         text = self._asked_then_requested(text, m)  # "Do you see X? Put it in Y"
+        text = self.language.without_story(text, self.vocab)  # "我等一下要去喝老爸茶"
         word = m.unhandled_word(text)
         if word is not None and not self._lp(text).any_choice:  # "the left or the right, any"
             # "or", "unless": a word that changes the meaning is said back, and nothing moves

@@ -285,3 +285,10 @@ class Language(Protocol):
         markers (exclusion, "and", withdrawal) are heard in every register; a language with no
         such words returns it as is."""
         ...
+
+    def without_story(self, text: str, vocab: Vocabulary) -> str:
+        """``text`` without the story a request is told in: of several clauses, those that
+        carry no request (阿婆我孙女最喜欢红色的扣子，…; 我等一下要去喝老爸茶) are context and left
+        out, so that no reader of the turn takes their words for things wanted or commands; a
+        language that reads none returns it as is."""
+        ...

@@ -68,6 +68,10 @@ class EnglishLanguage:
         """Tokenise, tag, drop global qualifiers, find the central word (Fig. 8)."""
         return self._analyse(text)[1]
 
+    def without_story(self, text: str, vocab: Vocabulary) -> str:
+        """English reads the asides of a story in the dialogue (``dialogue.asides``)."""
+        return text
+
     def standard(self, text: str, vocab: Vocabulary) -> str:
         """``text`` as meant when typed in a hurry: texting shorthand written out (en.json
         ``shorthand``: "pls", "n", "u"; ``digit_words``: "2" before "the" or "u"), and each

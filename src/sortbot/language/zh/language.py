@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import replace
+from itertools import pairwise
 from pathlib import Path
 
 from sortbot import data_dir
@@ -26,6 +27,7 @@ from sortbot.language.zh.particles import ParticleContext, read_particles
 from sortbot.language.zh.pinyin import load_pinyin
 from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
 from sortbot.language.zh.slots import fill
+from sortbot.language.zh.story import Clause, told_apart
 from sortbot.language.zh.tokens import Tagger, central_index, normalise
 from sortbot.language.zh.unread import unread_modifiers
 from sortbot.language.zh.wordlists import WordLists, load_wordlists
@@ -253,6 +255,7 @@ class ChineseLanguage:
             text, self._attributes_said, lambda word: self._names_thing(word, vocab)
         )
         text = self._without_asides(self._without_address(text, vocab), vocab)
+        text = self._without_story(text, vocab)
         told, vacant, lacks = read_vacancy(
             text, lambda word: self._held(word, vocab), lambda word: self._container(word, vocab)
         )
@@ -577,6 +580,150 @@ class ChineseLanguage:
         if all(a or not c.strip() for a, c in zip(asides, clauses, strict=True)):
             return text
         return "".join(part for i, part in enumerate(parts) if not asides[i // 2]).strip()
+
+    def without_story(self, text: str, vocab: Vocabulary) -> str:
+        """``text`` without the clauses of the story a request is told in (:mod:`story`).
+
+        >>> zh = ChineseLanguage()
+        >>> v = Vocabulary(frozenset({"针插", "盒子"}), frozenset({"盒子"}))
+        >>> zh.without_story("那个针插放去右边那个盒子，我等一下要去喝老爸茶，回来再钉裤脚。", v)
+        '那个针插放去右边那个盒子。'
+        """
+        return self._without_story(text, vocab)
+
+    def _without_story(self, text: str, vocab: Vocabulary) -> str:
+        """``text`` without the clauses of the story a request is told in (:mod:`story`)."""
+        parts = _STRETCHES.split(text)
+        if sum(1 for c in parts[0::2] if c.strip()) < 2:
+            return text
+        clauses = []
+        for i in range(0, len(parts), 2):
+            pause = parts[i + 1] if i + 1 < len(parts) else ""
+            if parts[i].strip():
+                clauses.append(self._story_clause(parts[i], pause, vocab))
+            elif clauses:
+                clauses[-1] = replace(clauses[-1], pause=clauses[-1].pause + pause)
+        said = told_apart(clauses)
+        return text if said is None else said
+
+    def _story_clause(self, clause: str, pause: str, vocab: Vocabulary) -> Clause:
+        """What ``clause`` says, read on its own, for :func:`story.told_apart`."""
+        lists = self.lists
+        live = self._live(clause, vocab)
+        marked, marks = read_landmarks(  # 挨着大的那个: a landmark, no noun 挨着
+            clause,
+            lambda words: self._landmark(words, vocab),
+            vocab.containers,
+            self._verb_ends(clause, vocab),
+        )
+        rest, places = read_places(marked)  # 从右边数第二粒: a place, no noun 数
+        located = bool(places or marks)
+        p = self._parse(rest, vocab)
+        kinds = [lab.label for _, lab in live]
+        told = self._told(live)
+        scene = bool(p.obj.names or p.dest.names) or any(
+            lab.label is L.WORD and self._names_thing(t.lemma, vocab, t.pos) for t, lab in live
+        )
+        foreign = any(
+            lab.label is L.WORD
+            and t.pos == "NOUN"
+            and self._of_no_scene(t.lemma, vocab)
+            and t.lemma not in lists.stopwords
+            for t, lab in (self._live(rest, vocab) if located else live)
+        ) or any(m.unknown_name for m in (p.obj, p.dest))
+        placed = (
+            any(
+                kind in (L.PUT, L.TO) and any(t.pos == "NOUN" for t, _ in live[k + 1 :])
+                for k, kind in enumerate(kinds)
+                if kind is L.TO or live[k][1].dest
+            )
+            and L.PUT in kinds
+        )
+        negated = any(
+            kind in (L.CORR, L.NO, L.ANY)
+            or (kind is L.NEG and not (k and live[k - 1][0].pos == "VERB"))
+            for k, kind in enumerate(kinds)
+        )  # (拿不稳, 剪不动: what cannot be done, no negated request)
+        keeps = (negated and not told) or any(w in clause for w in lists.story_kept)
+        cue = bool(p.sort_cue or p.interrogative is not None or p.correction or p.any_choice)
+        said_first = clause[: len(clause) - len(rest)] if located and clause.endswith(rest) else ""
+        rest_lead, whole = self._lead(rest, self._live(rest, vocab), vocab, bool(said_first))
+        lead = said_first + rest_lead if said_first else self._lead(clause, live, vocab)[0]
+        return Clause(
+            text=clause,
+            pause=pause,
+            cue=cue,
+            told=told,
+            scene=scene,
+            foreign=foreign,
+            placed=placed,
+            keeps=keeps,
+            phrase=bool(live) and whole,
+            object_said=not p.obj.empty or located or (p.interrogative is not None and scene),
+            lead=lead,
+        )
+
+    def _told(self, live: list[tuple[Token, Label]]) -> bool:
+        """The clause tells someone's doing, no request: a person (他, 阿姐, 我妹妹) before its
+        sorting verb, a verb said as done (Hainan 有拿, 又拿回来; not 你有看到…吗？, asked of
+        the listener), or the speaker's own doing (红的我要自己用)."""
+        lists = self.lists
+        verb = next((k for k, (_, lab) in enumerate(live) if lab.label in (L.PICK, L.PUT)), None)
+        before = live[: len(live) if verb is None else verb]
+        if any(t.lemma in lists.story_people or self._someone_else(t) for t, _ in before):
+            return True
+        if any(t.lemma in lists.story_own for t, _ in live):
+            return True
+        if live and live[0][0].text.startswith(tuple(lists.second_person)):
+            return False
+        return any(
+            t.lemma in lists.story_past and (after.label in (L.PICK, L.PUT) or then.pos == "VERB")
+            for (t, _), (then, after) in pairwise(live)
+        )
+
+    def _of_no_scene(self, word: str, vocab: Vocabulary) -> bool:
+        """``word`` names nothing of the scene (:meth:`_of_nothing`), or only by a guess at a
+        kind of its things (针线礼物 "a sewing gift": no thing of the sewing table)."""
+        if self._of_nothing(word, vocab):
+            return True
+        ref = self._resolver.resolve(word, vocab)
+        return ref is not None and ref.kind == "category" and not ref.direct
+
+    def _lead(
+        self,
+        clause: str,
+        live: list[tuple[Token, Label]],
+        vocab: Vocabulary,
+        placed: bool = False,
+    ) -> tuple[str, bool]:
+        """The noun phrase of the scene ``clause`` opens with, maybe after 是 (那个小黄线轴我妹妹
+        借去: 那个小黄线轴; 中间那粒是…: 中间那粒; 是蓝色的布头), "" when it opens with none; and
+        whether the clause is only a noun phrase (右边, 两粒, 那个小黄线轴). ``placed``: a place
+        was said right before it (从右边数 + 第二粒)."""
+        end, named, pointed, described, at = 0, False, False, False, 0
+        for k, (t, lab) in enumerate(live):
+            found = clause.find(t.text, at)
+            if found < 0:
+                break
+            kind = lab.label
+            if k == 0 and t.lemma in _COPULAS and len(live) > 1:
+                pass  # (讲错了，是蓝色的布头: what it is)
+            elif kind is L.WORD and self._names_thing(t.lemma, vocab):
+                named = True
+            elif kind is L.WORD and (
+                self._attribute(t.lemma) or self._resolver.place_word(t.lemma, vocab)
+            ):
+                described = True
+            elif kind is L.NUM:
+                pointed = described = True  # (…，两粒: a count)
+            elif kind in (L.DEM, L.MW, L.ALL):
+                pointed = True
+            elif kind not in (L.DE, L.DEG, L.POST):
+                break
+            at = end = found + len(t.text)
+        whole = (named or pointed or described or placed) and not clause[end:].strip()
+        lead = clause[:end] if named or (pointed and described) or placed else ""
+        return lead, whole
 
     def _no_such(self, live: list[tuple[Token, Label]]) -> bool:
         """The clause says, by asking where there is one, that there is no such place, colour

@@ -91,6 +91,14 @@ class WordLists:
     habits: frozenset[str]
     second_person: frozenset[str]
     third_person: frozenset[str]
+    #: people whose doing a story clause tells (他, 她, 孙仔), beside Cilin's
+    story_people: frozenset[str]
+    #: before a verb, what was done (Hainan 有拿, 又拿回来): a story, no request
+    story_past: frozenset[str]
+    #: one's own doing (红的我要自己用): a story, no request
+    story_own: frozenset[str]
+    #: words that keep a story clause in the request (除了, 还是, 留): they change the meaning
+    story_kept: frozenset[str]
     #: regional words (啥子, 没得) and words of the online register (木有, 肿么) -> the
     #: standard word each stands for (什么, 没有, 怎么)
     regional: Mapping[str, str]
@@ -149,7 +157,7 @@ class WordLists:
 #: wondering: 不 | 知道, whose 不 alone is still a no).
 _NOT_WORDS = frozenset(
     {"pick_senses", "put_senses", "counting_measures", "judged_verbs", "misdone", "well_done",
-     "wondering"}
+     "wondering", "story_kept"}
 )  # fmt: skip
 
 
