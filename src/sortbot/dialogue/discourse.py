@@ -79,6 +79,11 @@ _KEYS = (
     "held_in",
     "believed",
     "denials",
+    "suggest",
+    "suggest_not",
+    "wish_open",
+    "wish_close",
+    "wish_not_within",
 )
 #: A marker's gap ("put … back"): one to this many words.
 GAP_WORDS = 6
@@ -234,6 +239,15 @@ class Markers:
     #: (``dialogue.remainder``); ``rest_not`` are words that hold one and are none (特别的)
     rest: tuple[str, ...] = ()
     rest_not: tuple[str, ...] = ()
+    #: the opener of a suggestion, said first and once (要不把…放…吧, 不如…): the request it
+    #: opens (``dialogue.frames``); ``suggest_not`` are words that hold one and are none (要不然)
+    suggest: tuple[str, ...] = ()
+    suggest_not: tuple[str, ...] = ()
+    #: a condition (``wish_open``) whose clause ends in a ``wish_close`` ("it would be good")
+    #: and holds no ``wish_not_within`` (a consequence: 就) is a wish: the request it frames
+    wish_open: tuple[str, ...] = ()
+    wish_close: tuple[str, ...] = ()
+    wish_not_within: tuple[str, ...] = ()
 
     def opens_with(self, text: str, phrases: Sequence[str]) -> bool:
         """``text`` starts with one of the phrases (as whole words where words are spaced)."""
@@ -447,6 +461,11 @@ def markers(lang: str) -> Markers:
         held_in=lists["held_in"],
         believed=lists["believed"],
         denials=lists["denials"],
+        suggest=lists["suggest"],
+        suggest_not=lists["suggest_not"],
+        wish_open=lists["wish_open"],
+        wish_close=lists["wish_close"],
+        wish_not_within=lists["wish_not_within"],
     )
 
 

@@ -16,6 +16,7 @@ from sortbot.dialogue.commands import Commands
 from sortbot.dialogue.confirmation import Confirmation
 from sortbot.dialogue.discourse import Markers, markers
 from sortbot.dialogue.doubts import Doubts
+from sortbot.dialogue.frames import suggestion_opened, wish_granted
 from sortbot.dialogue.leaving import Leaving
 from sortbot.dialogue.reply import Reply
 from sortbot.dialogue.rules import has_content
@@ -87,6 +88,7 @@ class Session(Confirmation, Again, Commands, Leaving, Doubts):
             return held
         text = m.restricted(held)  # "…, but only the red ones": no exclusion
         text = self._without_hedges(text, m)  # "…, if it isn't too much bother"
+        text = wish_granted(suggestion_opened(text, m), m)  # 要不…吧, 要是能…就好了
         text = self._without_asides(text, m)  # "It's for the drainpipe."
         text = self._without_story(text, m)  # "I need blue thread. Where are the blue spools?"
         text = self._without_reasons(text, m)  # "the right one, the left one's for the ice"

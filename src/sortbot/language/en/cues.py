@@ -57,7 +57,7 @@ def read_cues(
     question = "?" in norms
     proposed: set[int] = set()
     for m in words.proposals.find(norms):
-        if _opens_phrase(ws, m.end) and _starts_clause(ws, m.start):
+        if _opens_phrase(ws, m.end, doing=True) and _starts_clause(ws, m.start):
             proposed.update(range(m.start, m.end))
     used.update(proposed)
     repairs = _repairs(ws, norms, words, used)
@@ -339,10 +339,13 @@ def _phrase_word(w: Word) -> bool:
     return w.pos in ("NOUN", "ADJ", "NUM", "PRON", "X") or (w.pos == "ADV" and w.norm != "not")
 
 
-def _opens_phrase(ws: tuple[Word, ...], j: int) -> bool:
-    """A noun phrase (or a bare place) starts at ``j``, pauses and qualifiers skipped."""
+def _opens_phrase(ws: tuple[Word, ...], j: int, doing: bool = False) -> bool:
+    """A noun phrase (or a bare place) starts at ``j``, pauses and qualifiers skipped; with
+    ``doing``, a verb's ``-ing`` form too ("what about putting the stove in …")."""
     while j < len(ws) and (ws[j].punct or ws[j].qualifier):
         j += 1
+    if j < len(ws) and doing and ws[j].pos == "VERB" and ws[j].norm.endswith("ing"):
+        return True
     return j < len(ws) and ws[j].pos in ("DET", "ADJ", "NUM", "NOUN", "PRON", "ADP", "X")
 
 

@@ -437,6 +437,19 @@ def _rank_next(nxt: Info | None, after: Info | None, words: EnglishWords) -> boo
     return bool(after.closed & {"ADP", "PART"})
 
 
+def _doing_named(
+    info: Info, norm: str, ptag: Pos | None, nxt: Info | None, words: EnglishWords
+) -> bool:
+    """A putting verb's ``-ing`` form after a preposition, its object next: "how about putting
+    the green stove in …" names the doing (no noun "putting", as in a putting green)."""
+    verb = info.lemmas.get("v")
+    if not norm.endswith("ing") or verb is None or ptag != "ADP" or nxt is None:
+        return False
+    return (verb in words.sort_verbs or verb in words.put_verbs) and bool(
+        nxt.closed & {"DET", "PRON"}
+    )
+
+
 def _norm_of(info: Info) -> str:
     return info.lemmas.get("n", "")
 
@@ -456,8 +469,14 @@ def _open_tag(
     going = have.get("v")
     if going in words.placing_verbs and going != norm and nxt is not None and "ADP" in nxt.closed:
         return "VERB"  # "whatever is at the back goes in the box": no noun "goes"
-    if going in words.placing_verbs and ptag in ("NOUN", "PRON") and nxt is None:
-        return "VERB"  # "where does the red cup go?", "where should it go": the clause's verb
+    if (
+        going in words.placing_verbs
+        and ptag in ("NOUN", "PRON")
+        and (nxt is None or not nxt.nounish)
+    ):
+        # "where does the red cup go?", "where should it go": the clause's verb; so too before a
+        # word that names nothing ("might the brown biscuit go somewhere?", "… go away")
+        return "VERB"
     if not have:
         if after_modifier or ptag in ("ADP", "VERB"):
             return "NOUN"
@@ -485,6 +504,7 @@ def _open_tag(
         ptag == "PART"
         or pnorm in words.subject_pronouns
         or (ptag == "VERB" and pnorm in words.pos.get("AUX", frozenset()))
+        or _doing_named(info, norm, ptag, nxt, words)
     )
     # after an auxiliary a verb is bare or a participle, never its "-s" form: "could I have
     # brooches put in the basket" has the noun's plural, no verb "brooch"

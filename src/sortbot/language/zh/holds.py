@@ -24,8 +24,9 @@ _LONGEST = 6
 #: 没有瓶子的 / 没装鸡蛋的 (…的 container): none of those is in it; not 没有苹果的话 ("if there
 #: is no apple")
 _LACKS = re.compile(r"(?:没有|没装|没放|没装着|没放着)(?P<n>[^，,。；;的有在]{1,6}?)的(?!话)")
-#: 空的 / 空着的 / 空空的 / 空个 (Wu 个 for 的): nothing is in it
-_VACANT = re.compile(r"空(?:着|空)?(?:的|个)(?!话)")
+#: 空的 / 空着的 / 空空的 / 空个 (Wu 个 for 的): nothing is in it (not 有空的话 "if you're
+#: free", 有空的时候 "when you're free")
+_VACANT = re.compile(r"空(?:着|空)?(?:的|个)(?!话|时候|时)")
 
 
 def read_holds(text: str, names_of: Callable[[str], frozenset[str]]) -> tuple[str, frozenset[str]]:

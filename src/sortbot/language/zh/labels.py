@@ -552,7 +552,9 @@ def demonstrative_count(word: str, lists: WordLists) -> int | None:
 
 
 def _mark_negation(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:
-    """Mark what a negator governs: up to punctuation, a re-assertion (是, 要) or the end."""
+    """Mark what a negator governs: up to punctuation, a re-assertion (是, 要) or the end. A
+    modal right after the negator is part of it (不应该放, 不想放, 不需要放): the verb after the
+    modal is what is negated, no re-assertion."""
     out = list(labels)
     i = 0
     while i < len(out):
@@ -560,8 +562,11 @@ def _mark_negation(labels: list[Label], texts: Sequence[str], lists: WordLists) 
             i += 1
             continue
         j = i + 1
+        first = j
+        while first < len(out) and texts[first] in lists.modal_verbs:
+            first += 1
         while j < len(out) and out[j].label not in (L.PUNCT, L.CORR, L.ANY):
-            if texts[j] in lists.reassert and j > i + 1:
+            if texts[j] in lists.reassert and j > first:
                 break
             out[j] = Label(out[j].label, True, out[j].question, out[j].quantity, out[j].dest)
             j += 1

@@ -1,0 +1,105 @@
+"""Request frames (issue 9; outside testers keep finding new ways of asking): a question, a
+suggestion or a wish around a plain request asks for the same thing ("Might the brown biscuit
+go somewhere?", "Would it be possible for … to go in …?", "What if … went into …?", "What
+about putting …?", "…, no rush.", "…, that would be great."). Before, these were said back
+as a condition, read as a question about the box, or not read at all. A real condition and
+a negation still are not acted on."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: biscuits brown 1 and orange 2, a small green stove 3, a big silver stove 4, a green
+#: teapot 5; a basket 6 (holding a red cup 8), a box 7
+_COUNTER = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="biscuit" color="brown" shape="box" x="0.35" y="0.20" z="0.65" size="0.06"/>
+  <object id="2" name="biscuit" color="orange" shape="box" x="0.35" y="0.05" z="0.65" size="0.06"/>
+  <object id="3" name="stove" color="green" shape="box" x="0.50" y="0.15" z="0.67" size="0.09"/>
+  <object id="4" name="stove" color="silver" shape="box" x="0.50" y="-0.05" z="0.70" size="0.18"/>
+  <object id="5" name="teapot" color="green" shape="sphere" x="0.60" y="-0.20" z="0.68" size="0.12"/>
+  <object id="6" name="basket" color="brown" shape="box" x="0.70" y="-0.45" z="0.65" size="0.26"/>
+  <object id="7" name="box" color="white" shape="box" x="0.70" y="0.45" z="0.65" size="0.26"/>
+  <object id="8" name="cup" color="red" shape="cylinder" x="0.70" y="-0.45" z="0.66" size="0.08"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def counter() -> SemanticMap:
+    return parse_map(_COUNTER)
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("Would it be possible for the orange biscuit to go in the basket?", 2, 6),
+        ("Is it possible for the orange biscuit to go into the box?", 2, 7),
+        ("Is there any chance you could move the orange biscuit to the basket?", 2, 6),
+        ("What if the orange biscuit went into the box?", 2, 7),
+        ("What if we put the brown biscuit in the basket?", 1, 6),
+        ("I'd prefer it if the orange biscuit went in the basket.", 2, 6),
+        ("What about putting the brown biscuit into the box?", 1, 7),
+        ("How about putting the green stove in the basket?", 3, 6),
+        ("Put the orange biscuit in the basket, no rush.", 2, 6),
+        ("If possible, could the brown biscuit go into the box, no hurry?", 1, 7),
+        ("Put the green stove in the box, take your time.", 3, 7),
+        ("If you could put the green stove in the basket, that would be great.", 3, 6),
+        ("If you could put the orange biscuit in the box, that'd be lovely.", 2, 7),
+    ],
+)
+def test_a_framed_request_is_the_request(
+    session_en: SessionFactory, counter: SemanticMap, say: str, thing: int, to: int
+) -> None:
+    (reply,) = talk(session_en, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing}, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "Might the orange biscuit go somewhere?",
+        "Could the orange biscuit go somewhere?",
+        "Can the orange biscuit go away?",
+    ],
+)
+def test_a_framed_request_with_no_place_asks_where(
+    session_en: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    asked, done = talk(session_en, say, "the box", scene=counter)
+    assert asked.act == "ask" and "Des_name" in asked.slots, asked.text
+    assert done.act == "confirm" and moves(done) == ({2}, {7}), done.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "What if I put the orange biscuit in the basket myself?",
+        "Put the orange biscuit in the basket if the teapot is empty.",
+        "If the basket is empty, put the orange biscuit in it.",
+    ],
+)
+def test_a_real_condition_is_still_said_back(
+    session_en: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=counter)
+    assert not reply.intentions and "'if'" in reply.text.lower(), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "The orange biscuit shouldn't go in the basket, no rush.",
+        "I'd rather the orange biscuit didn't go in the basket.",
+        "What about not putting the orange biscuit in the basket?",
+    ],
+)
+def test_a_negated_frame_moves_nothing_there(
+    session_en: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=counter)
+    assert 6 not in moves(reply)[1], reply.text

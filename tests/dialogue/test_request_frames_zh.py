@@ -1,0 +1,93 @@
+"""Request frames in Chinese (issue 9): a suggestion opener (要不…吧, 要么…吧, 不如…), a wish
+said as a condition (要是能…就好了, 如果能…就好了, …就太好了), an unhurried courtesy (有空的时候,
+不急) around a plain request ask for the same thing. Before, 要不 was read as 'want not' and
+the robot asked what to take, 要么 / 要是 / 如果 were said back as an 'or' or a condition, 太好了
+was a thing the table lacked, and 有空的时候 made the basket an empty one. A negated modal
+(不应该放, 不该放, 不想放) negates the verb after it: before, 不应该放篮子里 put it into the
+basket. 要么…要么… and a real condition (如果…就…) are still said back."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, moves, talk
+
+#: bookmarks yellow 1 / red 2, a white fan 3; a basket 4 (holding a blue badge 7), a tray 5
+#: (holding a green postcard 8), a box 6
+_COUNTER_ZH = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="书签" color="黄色" shape="box" x="0.35" y="0.20" z="0.65" size="0.10"/>
+  <object id="2" name="书签" color="红色" shape="box" x="0.35" y="0.00" z="0.65" size="0.10"/>
+  <object id="3" name="扇子" color="白色" shape="box" x="0.50" y="-0.10" z="0.66" size="0.14"/>
+  <object id="4" name="篮子" color="黄色" shape="box" x="0.70" y="-0.45" z="0.65" size="0.26"/>
+  <object id="5" name="托盘" color="白色" shape="box" x="0.75" y="0.45" z="0.65" size="0.30"/>
+  <object id="6" name="盒子" color="红色" shape="box" x="0.35" y="0.55" z="0.65" size="0.22"/>
+  <object id="7" name="徽章" color="蓝色" shape="cylinder" x="0.70" y="-0.45" z="0.65" size="0.05"/>
+  <object id="8" name="明信片" color="绿色" shape="box" x="0.75" y="0.45" z="0.66" size="0.15"/>
+</semantic_map>
+"""
+
+
+@pytest.fixture(scope="module")
+def counter() -> SemanticMap:
+    return parse_map(_COUNTER_ZH)
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("要不把黄色的书签放托盘里吧？", 1, 5),
+        ("要不白色的扇子放篮子里？", 3, 4),
+        ("要么把红色的书签放进盒子吧。", 2, 6),
+        ("要不咱们把黄色的书签放到篮子里吧。", 1, 4),
+        ("要是能把黄色的书签放到托盘里就好了。", 1, 5),
+        ("如果能把白色的扇子放进篮子就好了。", 3, 4),
+        ("要是红色的书签能放到盒子里就好了。", 2, 6),
+        ("能把黄色的书签放篮子里就太好了。", 1, 4),
+        ("如果能把白色的扇子放进托盘，那就太好了。", 3, 5),
+        ("有空的时候把黄色的书签放到篮子里。", 1, 4),
+        ("不着急，把红色的书签放托盘里。", 2, 5),
+        ("方便的时候把白色的扇子放进托盘。", 3, 5),
+    ],
+)
+def test_a_framed_request_is_the_request(
+    session_zh: SessionFactory, counter: SemanticMap, say: str, thing: int, to: int
+) -> None:
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing}, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    ["黄色的书签不应该放篮子里。", "黄色的书签不该放篮子里。", "黄色的书签不想放篮子里。"],
+)
+def test_a_negated_modal_negates_the_verb_after_it(
+    session_zh: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert 4 not in moves(reply)[1], reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "word"),
+    [
+        ("要么把黄色的书签放托盘里，要么放篮子里。", "要么"),
+        ("如果托盘是空的就把黄色的书签放进去就好了。", "如果"),
+        ("要是篮子空着，就把黄色的书签放到篮子里。", "要是"),
+        ("要不然把黄色的书签放托盘里。", "不然"),
+    ],
+)
+def test_either_or_and_a_real_condition_are_still_said_back(
+    session_zh: SessionFactory, counter: SemanticMap, say: str, word: str
+) -> None:
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert not reply.intentions and f"“{word}”" in reply.text, reply.text
+
+
+def test_or_else_after_a_request_moves_nothing(
+    session_zh: SessionFactory, counter: SemanticMap
+) -> None:
+    (reply,) = talk(session_zh, "放托盘里吧，要不放篮子里。", scene=counter)
+    assert not reply.intentions, reply.text
