@@ -1,7 +1,8 @@
 """Request frames in Chinese (issue 9): a suggestion opener (要不…吧, 要么…吧, 不如…), a wish
 said as a condition (要是能…就好了, 如果能…就好了, …就太好了), an unhurried courtesy (有空的时候,
 不急) around a plain request ask for the same thing. Before, 要不 was read as 'want not' and
-the robot asked what to take, 要么 / 要是 / 如果 were said back as an 'or' or a condition, 太好了
+the robot asked what to take, 你看粉色的桃子 ('what do you think: the pink peach …') read
+看粉色 as a name, 要么 / 要是 / 如果 were said back as an 'or' or a condition, 太好了
 was a thing the table lacked, and 有空的时候 made the basket an empty one. A negated modal
 (不应该放, 不该放, 不想放) negates the verb after it: before, 不应该放篮子里 put it into the
 basket. 要么…要么… and a real condition (如果…就…) are still said back."""
@@ -14,7 +15,7 @@ from sortbot.scene import SemanticMap, parse_map
 from tests.dialogue.conftest import SessionFactory, moves, talk
 
 #: bookmarks yellow 1 / red 2, a white fan 3; a basket 4 (holding a blue badge 7), a tray 5
-#: (holding a green postcard 8), a box 6
+#: (holding a green postcard 8), a box 6; a pink peach 9, a silver medallion 10, an orange 11
 _COUNTER_ZH = """<?xml version="1.0" encoding="utf-8"?>
 <semantic_map frame="robot">
   <object id="1" name="书签" color="黄色" shape="box" x="0.35" y="0.20" z="0.65" size="0.10"/>
@@ -25,6 +26,9 @@ _COUNTER_ZH = """<?xml version="1.0" encoding="utf-8"?>
   <object id="6" name="盒子" color="红色" shape="box" x="0.35" y="0.55" z="0.65" size="0.22"/>
   <object id="7" name="徽章" color="蓝色" shape="cylinder" x="0.70" y="-0.45" z="0.65" size="0.05"/>
   <object id="8" name="明信片" color="绿色" shape="box" x="0.75" y="0.45" z="0.66" size="0.15"/>
+  <object id="9" name="桃子" color="粉色" shape="sphere" x="0.55" y="0.15" z="0.67" size="0.07"/>
+  <object id="10" name="纪念币" color="银色" shape="cylinder" x="0.55" y="0.30" z="0.65" size="0.05"/>
+  <object id="11" name="橙子" color="橙色" shape="sphere" x="0.55" y="-0.30" z="0.67" size="0.08"/>
 </semantic_map>
 """
 
@@ -49,6 +53,8 @@ def counter() -> SemanticMap:
         ("有空的时候把黄色的书签放到篮子里。", 1, 4),
         ("不着急，把红色的书签放托盘里。", 2, 5),
         ("方便的时候把白色的扇子放进托盘。", 3, 5),
+        ("你看粉色的桃子放篮子里行不行？", 9, 4),
+        ("您看银色的纪念币放盒子里怎么样？", 10, 6),
     ],
 )
 def test_a_framed_request_is_the_request(
