@@ -185,16 +185,6 @@ def pick(
         if apart:
             return apart
     found = select_place(fitting, spec.location, count, spec.rank, spec.also)
-    if not found and spec.near is not None and candidates:
-        # "the right one, by the foil": the place is judged among those of its kind, as it is
-        # said without the landmark, and the one it picks must stand so to the landmark too
-        ids = {t.id for t in fitting}
-        kind = replace(spec, near=None, location=None, also=None, rank=None, rank_apart=False)
-        placed = select_place(
-            sum_expobj(candidates, kind), spec.location, count, spec.rank, spec.also
-        )
-        if placed and all(t.id in ids for t in placed):
-            return placed
     if found or not candidates:
         return found
     if spec.rank is not None:
@@ -374,8 +364,9 @@ def match_objects(
         # none: they stand in one line) is every one of them, as before
         return ObjectMatch(fitting, side, 1.0)
     if spec.location and spec.near is not None:
-        # "the right one, next to the black battery": both tell the one meant; the place is
-        # judged among those the other words fit, and the landmark must hold for it
+        # "the right one, next to the black battery", "the right one, by the foil": both tell
+        # the one meant; the place is judged among those the other words fit, and the
+        # landmark must hold for it
         placed = _placed_apart(belief, spec, wanted, pool, exclude)
         if placed and {t.id for t in placed} <= {t.id for t in fitting}:
             return ObjectMatch(fitting, placed, 1.0)
