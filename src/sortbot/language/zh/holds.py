@@ -88,11 +88,21 @@ def read_vacancy(
     return text, False, frozenset()
 
 
-def with_vacancy(parse: Parse, vacant: bool, lacks: frozenset[str]) -> Parse:
-    """The parse with the destination told by what is not in it (see :func:`with_holds`)."""
-    if not vacant and not lacks:
+def with_contents(
+    parse: Parse,
+    *,
+    holds: frozenset[str] = frozenset(),
+    vacant: bool = False,
+    lacks: frozenset[str] = frozenset(),
+) -> Parse:
+    """The parse with the destination told by its contents: what is in it (``holds``, from
+    :func:`read_holds`), that nothing is (``vacant``) or none of ``lacks`` (from
+    :func:`read_vacancy`); a bare answer (的那个, 左边的) that named neither side is the
+    destination."""
+    if not (holds or vacant or lacks):
         return parse
-    dest = replace(parse.dest, vacant=vacant, lacks=lacks)
+    dest = replace(parse.dest, holds=holds, vacant=vacant, lacks=lacks)
+    # still either side: the slot asked decides
     obj = dest if parse.obj == parse.dest else parse.obj
     return replace(parse, obj=obj, dest=dest)
 
@@ -101,15 +111,3 @@ def _bare(word: str) -> str:
     for dem in ("那个", "这个", "那", "这"):
         word = word.removeprefix(dem)
     return word
-
-
-def with_holds(parse: Parse, names: frozenset[str]) -> Parse:
-    """The parse with the destination told by its contents; a bare answer (的那个, 左边的) that
-    named neither side is the destination."""
-    if not names:
-        return parse
-    dest = replace(parse.dest, holds=names)
-    obj = parse.obj
-    if obj == parse.dest:
-        obj = dest  # still either side: the slot asked decides
-    return replace(parse, obj=obj, dest=dest)

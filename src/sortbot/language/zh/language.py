@@ -15,7 +15,7 @@ from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin, load_cilin
 from sortbot.language.zh.denied import Denied, denied_command
 from sortbot.language.zh.dictionary import load_table
-from sortbot.language.zh.holds import read_holds, read_vacancy, with_holds, with_vacancy
+from sortbot.language.zh.holds import read_holds, read_vacancy, with_contents
 from sortbot.language.zh.homophones import Words, repair
 from sortbot.language.zh.kept import read_kept
 from sortbot.language.zh.labels import L, Label, label_tokens
@@ -279,7 +279,8 @@ class ChineseLanguage:
             parse = with_places(parse, rest, kept, self._verb_ends(rest, vocab, _PLACING))
         parse = with_denied_places(parse, denied, vocab) if denied else parse
         parse = with_landmarks(parse, marked, marks) if marks else parse
-        parse = _asked_not_there(with_vacancy(with_holds(parse, held), vacant, lacks), vocab)
+        parse = with_contents(parse, holds=held, vacant=vacant, lacks=lacks)
+        parse = _asked_not_there(parse, vocab)
         if not left_out:
             return parse
         if len(left_out) == 1 and parse.exclude is None:
