@@ -126,7 +126,7 @@ class Commands(CountedKinds):
             put = self._lp(gapped, self.vocab).dest
             # a place that picks no container ("at the front" of two baskets side by side)
             # tells where the object is; one that picks one ("on the right") is where it goes
-            named = bool(put.name or put.names or put.holds or put.vacant or put.lacks) or bool(
+            named = bool(put.name or put.names or put.by_contents) or bool(
                 put.location and select_by_location(self.belief.containers, put.location, 1)
             )
             if whole and not named and self._object_only(right):
@@ -500,9 +500,7 @@ class Commands(CountedKinds):
             or d.location is None
             or d.name
             or d.names
-            or d.holds
-            or d.vacant
-            or d.lacks
+            or d.by_contents
             or p.obj.location is not None
         ):
             return None

@@ -158,12 +158,16 @@ class Mention:
             or self.location
             or self.unknown_name
             or self.row
-            or self.holds
-            or self.vacant
-            or self.lacks
+            or self.by_contents
             or self.near
             or self.thing is not None
         )
+
+    @property
+    def by_contents(self) -> bool:
+        """The container is told by its contents: what is in it ("the basket with the plum"),
+        that nothing is ("the empty bucket") or what is not ("the bucket without the bottle")."""
+        return bool(self.holds or self.vacant or self.lacks)
 
     @property
     def named(self) -> frozenset[str]:

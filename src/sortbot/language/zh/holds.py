@@ -99,9 +99,9 @@ def with_contents(
     :func:`read_holds`), that nothing is (``vacant``) or none of ``lacks`` (from
     :func:`read_vacancy`); a bare answer (的那个, 左边的) that named neither side is the
     destination."""
-    if not (holds or vacant or lacks):
-        return parse
     dest = replace(parse.dest, holds=holds, vacant=vacant, lacks=lacks)
+    if not dest.by_contents:
+        return parse
     # still either side: the slot asked decides
     obj = dest if parse.obj == parse.dest else parse.obj
     return replace(parse, obj=obj, dest=dest)
