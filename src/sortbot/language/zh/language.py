@@ -8,11 +8,12 @@ from itertools import pairwise
 from pathlib import Path
 
 from sortbot import data_dir
-from sortbot.language.base import Mention, Parse, Sentence, Token, Vocabulary
+from sortbot.language.base import Language, Mention, Parse, Sentence, Token, Vocabulary
 from sortbot.language.lexicon import NOUN_SUFFIXES, Lexicon
 from sortbot.language.similarity import sentence_similarity
 from sortbot.language.text import is_han
 from sortbot.language.zh.cilin import Cilin, load_cilin
+from sortbot.language.zh.codeswitch import read_english
 from sortbot.language.zh.denied import Denied, denied_command
 from sortbot.language.zh.dictionary import load_table
 from sortbot.language.zh.holds import read_holds, read_vacancy, with_contents
@@ -72,6 +73,9 @@ class ChineseLanguage:
         self._resolver = Resolver(self.lexicon, self.cilin, self.lists)
         self._word_memo: dict[tuple[str, str], float] = {}
         self._scene_taggers: dict[tuple[frozenset[str], frozenset[tuple[str, str]]], Tagger] = {}
+        #: the English language layer, for English words said in a Chinese sentence (loaded
+        #: when one first is)
+        self._english: Language | None = None
 
     def tokens(self, text: str) -> tuple[Token, ...]:
         """Every token of ``text``, punctuation and qualifiers included."""
@@ -208,7 +212,8 @@ class ChineseLanguage:
         return sentence_similarity(s1, s2, self.word_similarity)
 
     def parse(self, text: str, vocab: Vocabulary) -> Parse:
-        text = self._retyped(normalise(text), vocab)
+        text = read_english(normalise(text), lambda word: self._english_meaning(word, vocab))
+        text = self._retyped(text, vocab)
         text = self._tagger.undoubled(likewise(self._standard(text, vocab)))
         text = echoes_rejected(text, self._attribute)
         if any(ba in text for ba in self.lists.ba):  # (a denied command is said with 把)
@@ -222,6 +227,54 @@ class ChineseLanguage:
         if kept is not None:  # 寿司留2个，其他全部放托盘: all but two, never "two"
             return replace(self._parse_said(kept[0], vocab), keep=kept[1])
         return self._parse_said(text, vocab)
+
+    def _english_meaning(self, word: str, vocab: Vocabulary) -> str | None:
+        """The Chinese word for an English ``word`` said in a Chinese sentence, as the English
+        language layer reads it: a colour, size or place (red 红色, small 小, left 左边); a
+        sorting verb (move, put: zh.json's ``code_switch``); a name (box 盒子, bucket as the
+        scene's 桶); ``None`` for a word it gives no meaning to and a scene's own English name
+        (mug on an English-valued map), which the Chinese reading knows as said."""
+        if self._english is None:
+            from sortbot.language.registry import load_language  # (the registry loads us)
+
+            self._english = load_language("en", self.lexicon)
+        english = self._english
+        tokens = english.analyse(word).tokens
+        lemma = tokens[0].lemma if len(tokens) == 1 else word.lower()
+        said = self._chinese_name(lemma, vocab)
+        if said is not None:
+            return said if said != word else None
+        parse = english.parse(word, vocab)
+        told = parse.obj if not parse.obj.empty else parse.dest
+        if parse.sort_cue and told.empty:
+            return self.lists.english_sort_verb
+        for kind, key in (
+            ("colors", told.color),
+            ("sizes", told.size),
+            ("locations", told.location),
+        ):
+            if key is not None:
+                return self.lexicon.word(kind, key, "zh")
+        return None
+
+    def _chinese_name(self, lemma: str, vocab: Vocabulary) -> str | None:
+        """The word a Chinese sentence names what the English noun ``lemma`` names with: the
+        scene's own word for it (a Chinese-valued map's 桶 for "bucket"), else the concept's
+        Chinese word (盒子 for a box the scene lacks, said back as missing); the scene's English
+        name as it is; ``None`` for a word that names no thing."""
+        chinese = {name: label for label, name in vocab.labels if is_han(label)}
+        if lemma in vocab.names:
+            return chinese.get(lemma, lemma)
+        labels = {label for label, _ in vocab.labels}
+        if lemma in labels:
+            return lemma
+        for kind in ("names", "categories"):
+            for concept in self.lexicon.lookup(lemma, "en", kind):
+                if concept.key in chinese:
+                    return chinese[concept.key]
+                words = concept.words.get("zh", ())
+                return next((w for w in words if w in labels), concept.word("zh"))
+        return None
 
     def _denied_command(self, text: str, denied: Denied, vocab: Vocabulary) -> Parse:
         """不要把大苹果放左边: nothing to move (the robot says it will not); with a clause after

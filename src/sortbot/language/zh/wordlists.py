@@ -138,6 +138,8 @@ class WordLists:
     regional_asked_after: tuple[str, ...]
     #: the verbs after which they are asked for only before a question mark (要嘛？)
     regional_asked_in_question: tuple[str, ...]
+    #: the Chinese verb an English sorting verb inside a Chinese sentence is read as (move 到左边)
+    english_sort_verb: str
     name_threshold: float
     name_margin: float
     sense_threshold: float
@@ -239,7 +241,15 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         regional_asked_in_question=tuple(
             sorted(_words(regional, "asked_in_question", f"{source}: regional"))
         ),
+        english_sort_verb=_word(_table(raw, "code_switch", source), "sort_verb", source),
     )
+
+
+def _word(raw: Mapping[str, Any], key: str, source: str) -> str:
+    value = raw.get(key)
+    if not (isinstance(value, str) and value.strip()):
+        raise LanguageError(f"{source}: '{key}' must be a word")
+    return value.strip()
 
 
 def _single_characters(raw: Mapping[str, Any], key: str, source: str) -> dict[str, str]:
