@@ -244,19 +244,27 @@ class Resolver:
             return None
         return replace(ref, word=word)
 
-    @staticmethod
-    def _compounds(word: str, vocab: Vocabulary) -> frozenset[str]:
-        """The scene's Chinese names whose head is ``word`` (车钥匙, 门钥匙 for 钥匙), or that
-        are ``word`` and a shape measure (纱布卷 for 纱布): the word alone names them, as 钥匙
-        names the only key on the table."""
-        if len(word) < 2 or not is_han(word):
+    def _compounds(self, word: str, vocab: Vocabulary) -> frozenset[str]:
+        """The scene's Chinese names whose head is ``word`` (车钥匙, 门钥匙 for 钥匙), or its
+        stem where the lexicon gives the stem without 子 / 儿 the word's meaning (陶杯 for 杯子,
+        釉罐 for 罐子: a pottery cup is a cup), or that are ``word`` and a shape measure (纱布卷
+        for 纱布): the word alone names them, as 钥匙 names the only key on the table."""
+        if not is_han(word):
             return frozenset()
+        heads = {word} if len(word) >= 2 else set()
+        stem = word[:-1]
+        if stem and word.endswith(_SUFFIXES):
+            meant = {c.key for c in self._lexicon.lookup(word, "zh", "names")}
+            if meant & {c.key for c in self._lexicon.lookup(stem, "zh", "names")}:
+                heads.add(stem)
         return frozenset(
             n
             for n in vocab.names
-            if len(n) > len(word)
-            and is_han(n)
-            and (n.endswith(word) or (n[:-1] == word and n[-1] in _SHAPE_MEASURES))
+            if is_han(n)
+            and (
+                any(len(n) > len(h) and n.endswith(h) for h in heads)
+                or (len(word) >= 2 and n[:-1] == word and n[-1] in _SHAPE_MEASURES)
+            )
         )  # 纱布 for the table's 纱布卷 too: the measure only tells its shape
 
     def _bridged(
