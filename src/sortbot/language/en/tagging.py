@@ -169,6 +169,10 @@ def tag(
         if after is not None and tokens[j + 1].punct:
             after = None
         tag_i = _tag(t.norm, infos[i], prev, nxt, words, subject, after)
+        if tag_i != "VERB" and _object_opens(infos[i], prev, nxt, names, words):
+            # "in green box put red brushes", "into bucket grey move tile blue" (a learner's
+            # place first, the articles left out): the clause's verb
+            tag_i = "VERB"
         place = last is not None and "locations" in infos[last].kinds
         if (
             tag_i == "NOUN"
@@ -448,6 +452,26 @@ def _doing_named(
     return (verb in words.sort_verbs or verb in words.put_verbs) and bool(
         nxt.closed & {"DET", "PRON"}
     )
+
+
+def _object_opens(
+    verb: Info,
+    prev: tuple[Pos, str] | None,
+    nxt: Info | None,
+    names: frozenset[str],
+    words: EnglishWords,
+) -> bool:
+    """``verb`` is a listed sorting verb (no thing's name) right after a noun or the
+    adjective said after one, and what follows opens an object phrase with no article: a
+    colour, size or place, a count, or a thing's name ("put red brushes", "move two tiles",
+    "move tile blue")."""
+    going = verb.lemmas.get("v")
+    if going not in words.sort_verbs or verb.kinds & {"names", "categories"}:
+        return False
+    if prev is None or prev[0] not in ("NOUN", "ADJ") or nxt is None or nxt.closed:
+        return False
+    named = nxt.lemmas.get("n") in names or bool(nxt.kinds & {"names"})
+    return named or bool(nxt.kinds & _MODIFIER_KINDS) or nxt.number is not None
 
 
 def _norm_of(info: Info) -> str:
