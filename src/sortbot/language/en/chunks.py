@@ -379,6 +379,11 @@ class _Scan:
             if kind == "location" and cur.location_after_head and _joins(cur, key):
                 b.update(i, also=cur.location, location=key)  # "the apple front left"
                 return i + 1
+            if kind in ("color", "size") and getattr(cur, kind) is None and _ends_phrase(ws, i):
+                # "in box green put two tiles", "what is in the tray white?" (a learner's
+                # adjective after its noun, no noun after it): the noun before it has it
+                b.update(i, **{kind: key})
+                return i + 1
             b.close()
         cur = b.cur
         if kind == "location" and cur is not None and _joins(cur, key):
@@ -479,6 +484,14 @@ def _floating(ws: tuple[Word, ...], i: int, words: EnglishWords) -> bool:
         and ws[j - 1].pos == "PRON"
         and ws[j - 1].norm in words.subject_pronouns | {"these", "those", "it"}
     )
+
+
+def _ends_phrase(ws: tuple[Word, ...], i: int) -> bool:
+    """No noun or pronoun follows the adjectives from ``i`` on: they end their phrase."""
+    j = i + 1
+    while j < len(ws) and ws[j].pos == "ADJ":
+        j += 1
+    return j == len(ws) or ws[j].pos not in ("NOUN", "PRON", "NUM", "X")
 
 
 def _joins(c: Chunk, key: str) -> bool:
