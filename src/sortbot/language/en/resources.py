@@ -140,6 +140,9 @@ class EnglishWords:
     color_synsets: Mapping[str, str]
     pronouns: PhraseSet[bool]
     everything_words: frozenset[str]
+    #: the forms of "be" that say several ("are", "were") and one ("is", "'s")
+    plural_be: frozenset[str]
+    singular_be: frozenset[str]
     measure_nouns: frozenset[str]  # "both rolls of tape": the measure counts the thing after "of"
     pair_nouns: frozenset[str]  # no singular: "a pair of pliers" is one thing
     container_synsets: tuple[str, ...]
@@ -266,6 +269,8 @@ def _build(
         color_synsets={k: v for k, v in raw["color_synsets"].items() if not k.startswith("_")},
         pronouns=phrases(_strings(raw["pronouns"])),
         everything_words=words("everything_words"),
+        plural_be=frozenset(_strings(raw["be_number"]["plural"])),
+        singular_be=frozenset(_strings(raw["be_number"]["singular"])),
         measure_nouns=frozenset(_strings(raw["measure_nouns"]["words"])),
         pair_nouns=frozenset(_strings(raw["pair_nouns"]["words"])),
         container_synsets=tuple(_strings(raw["container_synsets"])),

@@ -229,7 +229,7 @@ def assign(
         correction=correction,
         unknown=(),
         exclude=_rejected(rejected, held_in) if len(rejected) == 1 else withdrawn,
-        plural=_number(obj_chunk),
+        plural=_where_number(_number(obj_chunk), ws, cues, words),
         indefinite=_indefinite(obj_chunk, qty),
     )
 
@@ -1880,6 +1880,23 @@ def _number(c: Chunk | None) -> bool | None:
     if c is None or (c.head is None and not c.pronoun):
         return None
     return c.plural
+
+
+def _where_number(
+    number: bool | None, ws: tuple[Word, ...], cues: Cues, words: EnglishWords
+) -> bool | None:
+    """The number a where-question asks for: the copula right after "where" says it where the
+    phrase says none ("where is the small?": one), and "are" says several where a learner's
+    noun says one ("where are the brush?": every one is told, which answers either)."""
+    at = cues.interrogative_at
+    if cues.interrogative != "where" or at is None or at + 1 >= len(ws):
+        return number
+    be = ws[at + 1].norm
+    if be in words.plural_be and not number:
+        return True
+    if be in words.singular_be and number is None:
+        return False
+    return number
 
 
 def _indefinite(c: Chunk | None, qty: Quantity | None) -> bool:
