@@ -1134,8 +1134,10 @@ class _Chunker:
     def _mark_before(self, k: L, post_before: bool) -> None:
         """What a token says about the closed phrase before it: a place it is in."""
         last = self.phrases[-1] if self.phrases else None
-        if k is L.DE and last is not None and last.post and self.cur is None:
-            last.modifier = True  # the place the next noun is in, not a destination
+        if k is L.DE and last is not None and post_before:
+            # the place the next noun is in, not a destination; a 的 after another word
+            # (…放到红垃圾桶里，有害的那个: a word said back) is that word's
+            last.modifier = True
         if k in (L.DEM, L.NUM) and post_before and last is not None and last.ctx in (None, "obj"):
             last.modifier = True  # 桌子上|这两根: where they are, not where they go
 
