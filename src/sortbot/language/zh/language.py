@@ -402,7 +402,7 @@ class ChineseLanguage:
             meant = self._then(tokens, i) or meant
             if t.lemma in lists.regional_pointed and self._points_alone(tokens, i + 1):
                 meant = lists.regional_pointed[t.lemma]  # 当中那根: the middle one
-            meant = self._comparative(tokens, i) or meant  # 卡大的: 较大的
+            meant = self._comparative(tokens, i) or self._disposal(tokens, i) or meant
             if meant is None and vocab is not None:
                 meant = self._after_noun(before, t, vocab)
             if meant is not None:
@@ -493,6 +493,22 @@ class ChineseLanguage:
             if t.lemma == word:
                 after = tokens[i + 1].lemma if i + 1 < len(tokens) else ""
                 return meant if after and self._attribute(after) else None
+            rest = t.lemma[len(word) :]
+            if t.lemma.startswith(word) and rest and self._attribute(rest):
+                return meant + rest
+        return None
+
+    def _disposal(self, tokens: tuple[Token, ...], i: int) -> str | None:
+        """What ``tokens[i]`` stands for as a regional 把 (Wu 拨) with a thing after it, the
+        next token or glued to it (拨 | 它, 拨红 | 苹果 -> 把红苹果); None before a person
+        (拨 | 我: 给我) or at the end."""
+        t, lists = tokens[i], self.lists
+        people = lists.first_person | lists.second_person
+        for word, meant in lists.regional_disposal.items():
+            if t.lemma == word:
+                after = tokens[i + 1] if i + 1 < len(tokens) else None
+                thing = after is not None and after.pos != "PUNCT" and after.lemma not in people
+                return meant if thing else None
             rest = t.lemma[len(word) :]
             if t.lemma.startswith(word) and rest and self._attribute(rest):
                 return meant + rest

@@ -123,6 +123,9 @@ class WordLists:
     #: regional words that stand for a standard one right before a size, place or colour
     #: (Minnan 卡: 较, 卡大的 "the bigger one"; 卡车 stays a truck)
     regional_comparative: Mapping[str, str]
+    #: regional words that stand for a standard one where a thing, not a person, follows
+    #: (Wu 拨: 把, 拨伊放进去; 拨我 stays 给我)
+    regional_disposal: Mapping[str, str]
     #: regional words that stand for a standard one glued after a verb (Wu 脱: 收脱 收掉)
     regional_after_verb: Mapping[str, str]
     #: regional words that stand for a standard one where they open a clause after another
@@ -233,6 +236,7 @@ def parse_wordlists(raw: Mapping[str, Any], source: str = "<zh.json>") -> WordLi
         regional_particle=_single_characters(regional, "particle", f"{source}: regional"),
         regional_pointed=_mapping(regional, "pointed", f"{source}: regional"),
         regional_comparative=_mapping(regional, "comparative", f"{source}: regional"),
+        regional_disposal=_mapping(regional, "disposal", f"{source}: regional"),
         regional_after_verb=_mapping(regional, "after_verb", f"{source}: regional"),
         regional_then=_mapping(regional, "then", f"{source}: regional"),
         after_attribute=_single_characters(online, "after_attribute", f"{source}: online"),
