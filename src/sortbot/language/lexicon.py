@@ -36,6 +36,9 @@ class Concept:
     #: names only: the measure word a reply counts one with, per language, where the
     #: dictionary's is not the one for a thing on a table (化妆棉: 片; 麻将, a tile: 张, not 副)
     measures: Mapping[str, str] = field(default_factory=dict)
+    #: names only: per language, the names this concept's words also say where the scene has
+    #: none of this concept (橘子, a tangerine, is said of any orange: a table of oranges)
+    loosely: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
 
     def word(self, lang: str) -> str:
         """The word replies use for this concept in ``lang`` (falls back to the key)."""
@@ -200,6 +203,12 @@ def _concept(kind: str, key: str, entry: Any, source: str) -> Concept:
         raise LanguageError(
             f"{source}: {kind}.{key}.measure must map a language to one measure word"
         )
+    loosely = entry.get("loosely", {})
+    if not isinstance(loosely, Mapping) or not all(
+        lang in words and isinstance(ks, list) and all(isinstance(k, str) for k in ks)
+        for lang, ks in loosely.items()
+    ):
+        raise LanguageError(f"{source}: {kind}.{key}.loosely must map a language to names")
     return Concept(
         key=key,
         kind=kind,
@@ -207,4 +216,5 @@ def _concept(kind: str, key: str, entry: Any, source: str) -> Concept:
         members=frozenset(members),
         shades=frozenset(w.lower() for w in shades),
         measures=dict(measures),
+        loosely={lang: tuple(ks) for lang, ks in loosely.items()},
     )

@@ -162,8 +162,11 @@ class Resolver:
             # thing whose words the lexicon does not give (夹子 "clip; clamp": the clamps),
             # for the lexicon decides its own (桶 "bucket; can; barrel" is no can, 罐子 is);
             # or one it names part by part (喷壶, the lexicon's plant mister: a sprayer)
+            main = self._bridged(word, vocab, depth, senses=1)
+            if main is not None and main.kind_of and not main.names & self._unlexical(vocab):
+                main = None  # 橙子 beside tangerines: the lexicon keeps its two kinds apart
             return (
-                self._bridged(word, vocab, depth, senses=1)
+                main
                 or self._bridged(word, vocab, depth, among=self._unlexical(vocab))
                 or self._lexicon_headed(word, vocab)
                 or self._composed(word, vocab)
@@ -202,10 +205,8 @@ class Resolver:
     def _own_word(self, word: str, direct: Ref, vocab: Vocabulary) -> Ref | None:
         """A scene thing the lexicon has no concept for, whose name is CC-CEDICT's main gloss of
         ``word`` and, in WordNet, a kind of the lexicon concept ``word`` was merged into, wins
-        over that concept when no gloss of the word names it: 橘子 "tangerine" beside
-        tangerines and an orange is the tangerines (the lexicon files 橘子 under orange for
-        want of a tangerine); on a table with only oranges it is still the orange. 勺子
-        "scoop" stays the lexicon's spoon beside a scoop: a scoop is no spoon."""
+        over that concept when no gloss of the word names it. 勺子 "scoop" stays the
+        lexicon's spoon beside a scoop: a scoop is no spoon."""
         bridge = self._lexicon.bridge
         if bridge is None or direct.kind != "name" or not is_han(word):
             return None
@@ -358,6 +359,14 @@ class Resolver:
             names = self._lexicon.lookup(word, lang, "names")
             if names:  # 桶 is a bin or a bucket, 萝卜 a carrot or a radish: the scene's one
                 present = [c for c in names if c.key in vocab.names]
+                if not present:  # 橘子 on a table of oranges, none of its own kind: the oranges
+                    present = [
+                        loose
+                        for c in names
+                        for key in c.loosely.get(lang, ())
+                        if key in vocab.names
+                        and (loose := self._lexicon.concept("names", key)) is not None
+                    ]
                 ref = self._concept_ref((present or names)[0], word, vocab)
                 if len(present) > 1 and ref.kind == "name":
                     # the scene has both (盘子: a plate and a tray): either, as the role and
