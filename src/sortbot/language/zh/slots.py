@@ -851,17 +851,15 @@ def _unplaced_name(ph: _Phrase) -> bool:
 def _unsaid(phrases: list[_Phrase]) -> list[_Phrase]:
     """Without each nameless description taken back by a self-repair that says again what
     kind of thing it told (右边——哎，不对不对，左边那只棉球: 左边 replaces 右边, which is no
-    place of the destination either); a named one is left to :func:`_repaired`."""
+    place of the destination either) or names a thing anew (从右边——不是不是，从左边数第二只
+    珍珠: the count from the left is read apart, and 右边 is taken back all the same; 红的——
+    不对，手镯); a named one is left to :func:`_repaired`."""
     out = []
     for ph in phrases:
         kinds = {a.kind for a in ph.attrs}
-        later = (o for o in phrases if o.epoch > ph.epoch)
-        if (
-            ph.withdrawn
-            and ph.ref is None
-            and kinds
-            and any(a.kind in kinds for o in later for a in _all_attrs(o))
-        ):
+        later = [o for o in phrases if o.epoch > ph.epoch]
+        restated = any(a.kind in kinds for o in later for a in _all_attrs(o))
+        if ph.withdrawn and ph.ref is None and kinds and (restated or any(o.ref for o in later)):
             continue
         out.append(ph)
     return out
