@@ -103,3 +103,23 @@ def test_a_negated_frame_moves_nothing_there(
 ) -> None:
     (reply,) = talk(session_en, say, scene=counter)
     assert 6 not in moves(reply)[1], reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("The orange biscuit goes somewhere on the right.", 2, 6),
+        ("The green teapot should go on the left.", 5, 7),
+        ("The big silver stove can go somewhere on the left.", 4, 7),
+        ("The brown biscuit goes on the right, please.", 1, 6),
+        ("The brown biscuit on the left goes on the right.", 1, 6),
+    ],
+)
+def test_a_place_after_a_placing_verb_is_where_it_goes(
+    session_en: SessionFactory, counter: SemanticMap, say: str, thing: int, to: int
+) -> None:
+    """ "The X goes (somewhere) on the right": the thing is the verb's subject, the place
+    after the verb is its destination, never where the thing is ("no X on the right")."""
+    (reply,) = talk(session_en, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing}, {to}), reply.text

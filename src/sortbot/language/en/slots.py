@@ -149,7 +149,13 @@ def assign(
                 c,
                 res,
                 role,
-                _Context(cues.sort_cue, has_put_verb, later_dest[k], words, stated),
+                _Context(
+                    cues.sort_cue,
+                    has_put_verb or _placed_by_subject(ws, c, words),
+                    later_dest[k],
+                    words,
+                    stated,
+                ),
             )
     obj, dest, place, loose = roles.obj, roles.dest, roles.place, roles.loose
     there = _pointed_goal(ws, words) if not asking and dest is None else None
@@ -844,6 +850,13 @@ def _command_role(
             roles.obj = (replace(roles.obj[0], qty=c.qty), roles.obj[1])
     elif role == "none" and c.content:
         roles.loose.append(c)
+
+
+def _placed_by_subject(ws: tuple[Word, ...], c: Chunk, words: EnglishWords) -> bool:
+    """A placing verb said before ``c``, the thing its subject ("the big orange goes (somewhere)
+    on the right", "… should go at the back"): the place after it is where the thing goes, as
+    after "put", not where it is."""
+    return any(w.pos == "VERB" and w.lemma in words.placing_verbs for w in ws[: c.start])
 
 
 def _stated_where(
