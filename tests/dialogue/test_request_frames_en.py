@@ -81,6 +81,9 @@ def test_a_framed_request_with_no_place_asks_where(
         "What if I put the orange biscuit in the basket myself?",
         "Put the orange biscuit in the basket if the teapot is empty.",
         "If the basket is empty, put the orange biscuit in it.",
+        "What if the orange biscuit is in the basket?",
+        "What if the basket is full?",
+        "What if it is in the box?",
     ],
 )
 def test_a_real_condition_is_still_said_back(
