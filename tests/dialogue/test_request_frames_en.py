@@ -126,3 +126,47 @@ def test_a_place_after_a_placing_verb_is_where_it_goes(
     (reply,) = talk(session_en, say, scene=counter)
     assert reply.act == "confirm", reply.text
     assert moves(reply) == ({thing}, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("Why not put the orange biscuit in the basket?", 2, 6),
+        ("Why don't you put the green stove into the box?", 3, 7),
+        ("Why don't we move the green teapot to the basket?", 5, 6),
+        ("Won't you put the brown biscuit in the box, please?", 1, 7),
+        ("Can't you put the orange biscuit in the basket?", 2, 6),
+        ("Couldn't you move the big silver stove into the box?", 4, 7),
+        ("Wouldn't it be better to put the green teapot in the box?", 5, 7),
+        ("Don't you think the brown biscuit should go in the basket?", 1, 6),
+        ("You couldn't put the green stove in the basket, could you?", 3, 6),
+    ],
+)
+def test_a_negative_question_proposes_the_request(
+    session_en: SessionFactory, counter: SemanticMap, say: str, thing: int, to: int
+) -> None:
+    """ "Why not …?", "won't you …?", "you couldn't …, could you?": the negation is the
+    question's, a polite push, not the request's (before: "Okay, I will not do that")."""
+    (reply,) = talk(session_en, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing}, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "Why didn't you put the orange biscuit in the basket?",
+        "You wouldn't put the orange biscuit in the basket, would you?",
+        "You won't put the orange biscuit in the basket, will you?",
+        "You couldn't put the orange biscuit in the basket.",
+        "Let's not put the orange biscuit in the basket.",
+        "Maybe don't put the orange biscuit in the basket.",
+        "The orange biscuit doesn't belong in the basket.",
+        "I don't want the orange biscuit in the basket.",
+    ],
+)
+def test_a_negation_around_a_request_still_moves_nothing_there(
+    session_en: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=counter)
+    assert 6 not in moves(reply)[1], reply.text
