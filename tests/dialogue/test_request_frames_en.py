@@ -170,3 +170,39 @@ def test_a_negation_around_a_request_still_moves_nothing_there(
 ) -> None:
     (reply,) = talk(session_en, say, scene=counter)
     assert 6 not in moves(reply)[1], reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("Is it ok if the orange biscuit goes into the box?", 2, 7),
+        ("Is it alright if the green teapot goes in the basket?", 5, 6),
+        ("Would you mind if the brown biscuit went in the box?", 1, 7),
+        ("Do you mind if we put the green stove in the basket?", 3, 6),
+        ("Mind if the big silver stove goes in the box?", 4, 7),
+        ("Would it be okay if you moved the orange biscuit to the basket?", 2, 6),
+    ],
+)
+def test_asking_leave_for_a_move_is_the_request(
+    session_en: SessionFactory, counter: SemanticMap, say: str, thing: int, to: int
+) -> None:
+    """ "Is it ok if the X goes in Y?", "do you mind if we …?": asking leave for the move
+    asks for it (before, the 'if' was said back)."""
+    (reply,) = talk(session_en, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing}, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "Do you mind if I put the orange biscuit in the basket myself?",
+        "Is it ok if the basket is full?",
+        "Would you mind if the teapot is still in the box?",
+    ],
+)
+def test_asking_leave_for_something_else_is_still_said_back(
+    session_en: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_en, say, scene=counter)
+    assert not reply.intentions and "'if'" in reply.text.lower(), reply.text
