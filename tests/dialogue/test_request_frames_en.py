@@ -206,3 +206,31 @@ def test_asking_leave_for_something_else_is_still_said_back(
 ) -> None:
     (reply,) = talk(session_en, say, scene=counter)
     assert not reply.intentions and "'if'" in reply.text.lower(), reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("The green teapot should be on the left.", 5, 7),
+        ("The orange biscuit ought to be somewhere on the right.", 2, 6),
+        ("I'd like the green stove to end up on the right.", 3, 6),
+        ("The brown biscuit should end up on the left, please.", 1, 7),
+        ("I'd like the biscuits to end up on the left.", None, 7),
+    ],
+)
+def test_a_place_a_thing_is_to_end_in_is_where_it_goes(
+    session_en: SessionFactory, counter: SemanticMap, say: str, thing: int | None, to: int
+) -> None:
+    """ "The X should be / end up on the left": the place of the state it is to end in is its
+    destination (before, the place was the thing's and the robot asked where it goes)."""
+    (reply,) = talk(session_en, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing} if thing else {1, 2}, {to}), reply.text
+
+
+def test_a_thing_said_to_be_somewhere_is_still_where_it_is(
+    session_en: SessionFactory, counter: SemanticMap
+) -> None:
+    """ "… is on the right" (a finite "be") still says where the thing is."""
+    (reply,) = talk(session_en, "The big one is on the right, put it in the box.", scene=counter)
+    assert moves(reply) == ({4}, {7}), reply.text

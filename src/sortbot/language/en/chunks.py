@@ -298,7 +298,15 @@ class _Scan:
         return end
 
     def _after_be(self, i: int) -> bool:
-        return i > 0 and self.ws[i - 1].pos == "VERB" and self.ws[i - 1].lemma == "be"
+        """Right after a finite "be" ("the big one is | on the right"); the bare form says
+        where a thing is to be ("it should be | on the left")."""
+        before = self.ws[i - 1] if i > 0 else None
+        return (
+            before is not None
+            and before.pos == "VERB"
+            and before.lemma == "be"
+            and before.norm != "be"
+        )
 
     def _article(self, i: int, w: Word) -> int | None:
         if not (w.pos == "DET" or w.norm in ("a", "an", "the")):

@@ -119,6 +119,7 @@ class EnglishWords:
     put_verbs: frozenset[str]
     motion_verbs: frozenset[str]  # put verbs whose goal needs "to"/"into": "move it to the left"
     placing_verbs: frozenset[str]  # a thing as subject: "the pear goes in the box"
+    outcome_phrases: PhraseSet[bool]  # "(the pear) should be / end up (on the left)"
     desire_verbs: frozenset[str]  # "I'd like the cookie put away": object, then participle
     asking: PhraseSet[bool]
     interrogatives: PhraseSet[str]
@@ -248,6 +249,7 @@ def _build(
         put_verbs=words("put_verbs"),
         motion_verbs=frozenset(_strings(raw["motion_verbs"]["words"])),
         placing_verbs=words("placing_verbs"),
+        outcome_phrases=phrases(_strings(raw["outcome_phrases"]["words"])),
         desire_verbs=frozenset(_strings(raw["desire_verbs"]["words"])),
         asking=phrases(_strings(raw["asking_phrases"])),
         interrogatives=PhraseSet.of(valued(raw["interrogatives"])),

@@ -853,10 +853,14 @@ def _command_role(
 
 
 def _placed_by_subject(ws: tuple[Word, ...], c: Chunk, words: EnglishWords) -> bool:
-    """A placing verb said before ``c``, the thing its subject ("the big orange goes (somewhere)
-    on the right", "… should go at the back"): the place after it is where the thing goes, as
-    after "put", not where it is."""
-    return any(w.pos == "VERB" and w.lemma in words.placing_verbs for w in ws[: c.start])
+    """A placing verb or a state to end in said before ``c``, the thing its subject ("the big
+    orange goes (somewhere) on the right", "… should go at the back", "… should be / end up
+    on the left"): the place after it is where the thing goes, as after "put", not where it
+    is."""
+    if any(w.pos == "VERB" and w.lemma in words.placing_verbs for w in ws[: c.start]):
+        return True
+    norms = tuple(w.norm for w in ws)
+    return any(m.start < c.start for m in words.outcome_phrases.find(norms))
 
 
 def _stated_where(
