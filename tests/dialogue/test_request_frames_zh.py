@@ -98,3 +98,31 @@ def test_or_else_after_a_request_moves_nothing(
 ) -> None:
     (reply,) = talk(session_zh, "放托盘里吧，要不放篮子里。", scene=counter)
     assert not reply.intentions, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("白色的扇子应该在托盘里。", 3, 5),
+        ("我希望红色的书签在篮子里。", 2, 4),
+        ("我想让粉色的桃子在盒子里。", 9, 6),
+        ("橙子最好在托盘里。", 11, 5),
+        ("银色的纪念币应当在右边。", 10, 4),
+    ],
+)
+def test_where_a_thing_should_be_is_where_it_goes(
+    session_zh: SessionFactory, counter: SemanticMap, say: str, thing: int, to: int
+) -> None:
+    """应该 / 最好 / 希望 / 想让 … 在 Y: where the thing is to end up; before, 在 said where it
+    is and the robot asked where to put it (or did not know 最好)."""
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing}, {to}), reply.text
+
+
+@pytest.mark.parametrize("say", ["黄色的书签在托盘里。", "让我看看黄色的书签在哪里。"])
+def test_where_a_thing_is_is_still_no_destination(
+    session_zh: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert not reply.intentions, reply.text

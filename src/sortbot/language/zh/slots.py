@@ -1248,7 +1248,7 @@ class _Chunker:
         elif k is L.PUT:
             self.ctx, self.put_seen = ("dest" if lab.dest else "put"), True
             self.do = t.lemma in self.lists.do_verbs  # 整棕的 takes the brown one, 整碗里 puts
-        elif k is L.TO and (t.lemma != "在" or self.put_seen):
+        elif k is L.TO and (t.lemma != "在" or self.put_seen or self._outcome_said()):
             self.ctx = "dest"
         elif (
             k is L.TO
@@ -1259,6 +1259,11 @@ class _Chunker:
             self.ctx = "obj"  # 大的在右边: where the thing said is, not where it goes
         elif k is L.OTHER and _is_content(t):
             self.unknown.append(t.text)
+
+    def _outcome_said(self) -> bool:
+        """The clause so far says where a thing is to end up (应该, 最好, 希望, 想让 …): a 在
+        after it marks the destination (红杯子应该在托盘里), as after a putting verb."""
+        return any(self.texts[i] in self.lists.outcome_words for i, _ in self.clause)
 
     def _names_a_thing(self, ph: _Phrase) -> bool:
         """A phrase that can only be an object (大的, 那个苹果): no container or platform."""

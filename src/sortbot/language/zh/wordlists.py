@@ -82,6 +82,8 @@ class WordLists:
     keep_counted: frozenset[str]
     conjunctions: frozenset[str]  # 和, 跟, southern 同: "and" between two noun phrases
     modal_verbs: frozenset[str]
+    #: said before 在 in a clause, they make it the destination (红杯子应该在托盘里)
+    outcome_words: frozenset[str]
     first_person: frozenset[str]
     #: nouns a speaker says of themselves (人老了 "I'm old now"): the speaker as a subject
     self_words: frozenset[str]
