@@ -126,3 +126,35 @@ def test_where_a_thing_is_is_still_no_destination(
 ) -> None:
     (reply,) = talk(session_zh, say, scene=counter)
     assert not reply.intentions, reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("我觉得粉色的桃子放盒子里比较好。", 9, 6),
+        ("我看粉色的桃子还是放托盘里吧。", 9, 5),
+        ("依我看，白色的扇子放篮子里。", 3, 4),
+        ("我认为粉色的桃子应该放在篮子里。", 9, 4),
+        ("建议把红色的书签放进托盘。", 2, 5),
+        ("不妨把黄色的书签放到托盘里。", 1, 5),
+        ("你不妨把白色的扇子放进盒子。", 3, 6),
+        ("白色的扇子不妨放到篮子里。", 3, 4),
+    ],
+)
+def test_an_opinion_or_a_soft_suggestion_is_the_request(
+    session_zh: SessionFactory, counter: SemanticMap, say: str, thing: int, to: int
+) -> None:
+    """我觉得 / 我看 / 依我看 / 我认为 / 建议 said first open a suggestion (as 你看 does); 不妨
+    'might as well' is courtesy, no 不 (before: 不妨把… was a 'no', …不妨放到篮子里 put the fan
+    into the other container, 觉得粉色 / 看粉色 asked how many oranges)."""
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing}, {to}), reply.text
+
+
+@pytest.mark.parametrize("say", ["我看不见黄色的书签放哪了。", "我觉得不要把黄色的书签放篮子里。"])
+def test_seeing_and_a_negated_opinion_stay_what_they_were(
+    session_zh: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert 4 not in moves(reply)[1], reply.text
