@@ -158,3 +158,43 @@ def test_seeing_and_a_negated_opinion_stay_what_they_were(
 ) -> None:
     (reply,) = talk(session_zh, say, scene=counter)
     assert 4 not in moves(reply)[1], reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("为什么不把黄色的书签放托盘里呢？", 1, 5),
+        ("干嘛不把白色的扇子放到篮子里？", 3, 4),
+        ("怎么不把粉色的桃子放盒子里？", 9, 6),
+        ("你就不能把红色的书签放到托盘里吗？", 2, 5),
+        ("是否可以把橙子放到篮子里？", 11, 4),
+        ("你介不介意把银色的纪念币放进盒子？", 10, 6),
+        ("白色的扇子放托盘里没问题吧？", 3, 5),
+        ("如果不介意的话，把黄色的书签放进篮子。", 1, 4),
+    ],
+)
+def test_a_question_that_asks_for_a_move_is_the_request(
+    session_zh: SessionFactory, counter: SemanticMap, say: str, thing: int, to: int
+) -> None:
+    """为什么不 / 干嘛不 / 怎么不 'why not', 你就不能…吗 'can't you just', 是否可以, 介不介意 'do
+    you mind', …没问题吧 'that's fine, isn't it', 如果不介意的话 'if you don't mind': the 不 is
+    the question's, not the request's (before: 'which things', 是否 / 不介意 were things the
+    platform lacked, 如果 was said back)."""
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing}, {to}), reply.text
+
+
+@pytest.mark.parametrize(
+    "say",
+    [
+        "你不能把黄色的书签放托盘里。",
+        "不能把黄色的书签放托盘里。",
+        "为什么没把黄色的书签放托盘里？",
+    ],
+)
+def test_a_prohibition_or_a_complaint_moves_nothing_there(
+    session_zh: SessionFactory, counter: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert 5 not in moves(reply)[1], reply.text
