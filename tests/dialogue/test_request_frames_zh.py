@@ -198,3 +198,28 @@ def test_a_prohibition_or_a_complaint_moves_nothing_there(
 ) -> None:
     (reply,) = talk(session_zh, say, scene=counter)
     assert 5 not in moves(reply)[1], reply.text
+
+
+@pytest.mark.parametrize(
+    ("say", "thing", "to"),
+    [
+        ("白色的扇子放右边行吗？", 3, 4),
+        ("粉色的桃子放右边行不行？", 9, 4),
+        ("橙子放右边行吧。", 11, 4),
+    ],
+)
+def test_ok_asked_after_a_side_is_no_row(
+    session_zh: SessionFactory, counter: SemanticMap, say: str, thing: int, to: int
+) -> None:
+    """…放右边行吗 'on the right, OK?': 右边行 was read as the right row and the robot asked
+    where to put it; 行 before 吗 / 不 / 吧 asks whether that is fine."""
+    (reply,) = talk(session_zh, say, scene=counter)
+    assert reply.act == "confirm", reply.text
+    assert moves(reply) == ({thing}, {to}), reply.text
+
+
+def test_a_row_said_after_a_side_is_still_a_row(
+    session_zh: SessionFactory, counter: SemanticMap
+) -> None:
+    (reply,) = talk(session_zh, "把左边那一行的书签放进篮子。", scene=counter)
+    assert reply.act == "confirm" and moves(reply) == ({1}, {4}), reply.text

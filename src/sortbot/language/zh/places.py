@@ -33,10 +33,12 @@ _NUM = "[一二两三四五六七八九十0-9]+"
 #: How a count from a side is said after it: 左边数第二个, 左起, 左边数来 / 数过来 (Taiwan),
 #: 右边算起.
 _COUNTED = "(?:开始数|开始算|数过来|数过去|数起来|算起来|数起|数来|算起|算来|数|起)"
+#: A row word; 行 asking "is that OK" (放左边行吗, 行不行, 行吧, 行了) is none.
+_ROW_WORD = "(?:[排列]|行(?![吗么不吧啊呀啦了嘛哦？?]))"
 #: 头一排 / 头排 (northern): the first row, as 第一排; 里头 / 前头 before it stay theirs.
 _ROW = re.compile(
-    rf"(?:(?:(?P<rev>倒数)?第(?P<n>{_NUM})|(?<![里外前后上下])(?P<head>头)一?)(?P<k1>[排行列])"
-    rf"|(?P<side>{_S}|中间){_SUFFIX}(?:的)?(?:那一|这一|一|那|这)?(?P<k2>[排行列]))"
+    rf"(?:(?:(?P<rev>倒数)?第(?P<n>{_NUM})|(?<![里外前后上下])(?P<head>头)一?)(?P<k1>{_ROW_WORD})"
+    rf"|(?P<side>{_S}|中间){_SUFFIX}(?:的)?(?:那一|这一|一|那|这)?(?P<k2>{_ROW_WORD}))"
 )
 #: The way a count goes, said after its side: 从左往右数, 从右到左数, 从前向后数.
 _TOWARDS = rf"(?:(?:往|向|到|朝){_S}{_SUFFIX})?"
