@@ -26,7 +26,13 @@ from sortbot.language.zh.names import Resolver, describe
 from sortbot.language.zh.negated import cut_negated_modifiers, echoes_rejected
 from sortbot.language.zh.particles import ParticleContext, read_particles
 from sortbot.language.zh.pinyin import load_pinyin
-from sortbot.language.zh.places import ZhPlace, read_places, with_denied_places, with_places
+from sortbot.language.zh.places import (
+    ZhPlace,
+    counts_from,
+    read_places,
+    with_denied_places,
+    with_places,
+)
 from sortbot.language.zh.slots import fill
 from sortbot.language.zh.story import Clause, told_apart
 from sortbot.language.zh.tokens import Tagger, central_index, normalise
@@ -728,7 +734,8 @@ class ChineseLanguage:
             foreign=foreign,
             placed=placed,
             keeps=keeps,
-            phrase=bool(live) and whole,
+            # (从右边数: the side the ordinal before it counts from, part of that phrase)
+            phrase=(bool(live) and whole) or counts_from(clause),
             object_said=not p.obj.empty or located or (p.interrogative is not None and scene),
             lead=lead,
         )

@@ -112,6 +112,15 @@ def with_denied_places(parse: Parse, places: tuple[ZhPlace, ...], vocab: Vocabul
     return replace(parse, exclude=left_out)
 
 
+def counts_from(text: str) -> bool:
+    """``text`` is only the side a count goes from, said after its ordinal (从右边数, 左边数起).
+
+    >>> counts_from("从右边数"), counts_from("左边数起"), counts_from("放右边")
+    (True, True, False)
+    """
+    return _COUNTED_AFTER.fullmatch(text.strip()) is not None
+
+
 def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
     """The text without its combined place phrases, and the places.
 
