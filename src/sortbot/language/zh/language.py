@@ -682,6 +682,11 @@ class ChineseLanguage:
         said = told_apart(clauses)
         return text if said is None else said
 
+    def _no_request_before(self, t: Token, vocab: Vocabulary) -> bool:
+        """A negator after ``t`` negates no request: after a verb it says what cannot be done
+        (拿不稳), after a noun of nothing in the scene how that is (手脚不灵便, 眼睛不好)."""
+        return t.pos == "VERB" or (t.pos == "NOUN" and self._of_no_scene(t.lemma, vocab))
+
     def _story_clause(self, clause: str, pause: str, vocab: Vocabulary) -> Clause:
         """What ``clause`` says, read on its own, for :func:`story.told_apart`."""
         lists = self.lists
@@ -717,9 +722,9 @@ class ChineseLanguage:
         )
         negated = any(
             kind in (L.CORR, L.NO, L.ANY)
-            or (kind is L.NEG and not (k and live[k - 1][0].pos == "VERB"))
+            or (kind is L.NEG and not (k and self._no_request_before(live[k - 1][0], vocab)))
             for k, kind in enumerate(kinds)
-        )  # (拿不稳, 剪不动: what cannot be done, no negated request)
+        )  # (拿不稳, 剪不动: what cannot be done; 手脚不灵便: how the speaker is)
         keeps = (negated and not told) or any(w in clause for w in lists.story_kept)
         cue = bool(p.sort_cue or p.interrogative is not None or p.correction or p.any_choice)
         said_first = clause[: len(clause) - len(rest)] if located and clause.endswith(rest) else ""
