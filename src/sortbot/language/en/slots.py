@@ -75,6 +75,7 @@ def assign(
     asking = cues.asking and not cues.sort_cue
     has_put_verb = any(w.pos == "VERB" and w.lemma in words.put_verbs for w in ws)
     chunks = _combined_places(chunks, words, cues.repairs)
+    chunks = _with_in_it(chunks)
     if not asking:
         chunks = _sides_taken_from(chunks)
     chunks = _measured(chunks, vocab, words, names)
@@ -238,6 +239,23 @@ def assign(
         plural=_where_number(_number(obj_chunk), ws, cues, words),
         indefinite=_indefinite(obj_chunk, qty),
     )
+
+
+def _with_in_it(chunks: list[Chunk]) -> list[Chunk]:
+    """ "the thimble with the dent in it", "the basket with the thimble in it": a pointer
+    said right after a "with" phrase is the thing that phrase describes, no destination (the
+    dent is in the thimble); it goes, and "with the thimble" tells the basket as before."""
+    return [
+        c
+        for k, c in enumerate(chunks)
+        if not (
+            k > 0
+            and chunks[k - 1].prep == "with"
+            and c.start == chunks[k - 1].end
+            and c.prep in _IN
+            and _bare_pronoun(c)
+        )
+    ]
 
 
 def _combined_places(
