@@ -187,7 +187,10 @@ def tag(
         ):
             tag_i = "NOUN"
         tags.append("PUNCT" if t.punct else tag_i)
-        if i not in qualifiers:
+        # ("I nearly sat on …", "she always keeps …": an adverb between the subject and
+        # its verb leaves the subject the verb's context)
+        adverb_after_subject = tags[i] == "ADV" and prev is not None and _subject(prev, words)
+        if i not in qualifiers and not adverb_after_subject:
             prev, last = (tags[i], t.norm), i
         if tags[i] in ("PUNCT", "CONJ"):
             noun, verb, wanting = False, False, False
@@ -199,6 +202,11 @@ def tag(
         Word(t.text, t.norm, _lemma(t.norm, infos[i], tags[i], words), tags[i], i in qualifiers)
         for i, t in enumerate(tokens)
     )
+
+
+def _subject(prev: tuple[Pos, str], words: EnglishWords) -> bool:
+    """The word before is a subject pronoun ("I", "she")."""
+    return prev[0] == "PRON" and prev[1] in words.subject_pronouns
 
 
 def _named_here(
