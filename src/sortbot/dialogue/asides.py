@@ -192,6 +192,7 @@ class Asides(SessionCore):
         for sentence in (p for s in _SENTENCE_END.split(text) for p in DASH.split(s)):
             at = 0
             opens = m.find(sentence, m.aside_joins) + m.find(sentence, m.aside_subjects)
+            opens += m.find(sentence, m.own)  # "…, my eyes.", "…, my customer wants …"
             for s, _ in sorted(opens):
                 before = sentence[:s].rstrip()
                 if before[-1:] in ",，\u2014\u2013-" and before[at:].strip(" ,，\u2014\u2013-"):
@@ -215,6 +216,8 @@ class Asides(SessionCore):
             return True  # "Oh, my eyes, my eyes.": the user's own, nothing of the table
         if m.opens_with(piece, m.believed) and not said.sort_cue:
             return True  # "I could have sworn it was silver.": what the user thought before
+        if said.sort_cue and self._wanted_by_another(piece, said, m):
+            return True  # "…, my customer wants a navy hem.": a want told, not passed on
         if self._of_scene(said):
             return False
         verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
@@ -248,6 +251,14 @@ class Asides(SessionCore):
             return True
         denied = any(t.lemma in m.denials for t in said.sentence.tokens[len(subject) :])
         return denied and any(t.pos == "PRON" for t in subject)
+
+    def _wanted_by_another(self, piece: str, said: Parse, m: Markers) -> bool:
+        """``piece`` tells what someone of the speaker's wants ("my customer wants a navy
+        hem", "our neighbour needs a new lid"): it opens with the speaker's own and a word the
+        scene names nothing by, and what is wanted is a thing the table has none of."""
+        words = piece.lower().split()
+        own = m.opens_with(piece, m.own) and len(words) > 1 and words[1] not in self.vocab.names
+        return own and said.obj.unknown_name is not None and not said.obj.names
 
     def _only_own(self, said: Parse, m: Markers) -> bool:
         """Every noun ``said`` has is one of the speaker's own ("my eyes", "my glasses") of a
