@@ -283,15 +283,18 @@ class Asides(SessionCore):
         the ice) are not what the user wants. A statement the answer needs stays ("the box is
         on the right, that one")."""
         asked = self._asked
-        if not m.spaced or not asked or not m.reason_verbs:
+        if not m.spaced or not m.reason_verbs:
             return text
         clauses = [c.group() for c in _CLAUSE.finditer(text)]
-        kept = [c for c in clauses if not self._states_reason(c, m)]
+        reason = self._states_reason if asked else self._states_purpose
+        kept = [c for c in clauses if not reason(c, m)]
         if not kept or len(kept) == len(clauses):
             return text
         rest = "".join(kept).strip()
         said = self._lp(rest, self.vocab)
-        if asked[0] == "Obj_qty":
+        if not asked:  # a request said with the reason ("…; the left one is for fabric")
+            answers = said.sort_cue and not (said.obj.empty or said.dest.empty)
+        elif asked[0] == "Obj_qty":
             answers = said.qty is not None
         elif about_destination(asked[0]):
             answers = not (said.dest.empty and said.obj.empty)
@@ -320,6 +323,28 @@ class Asides(SessionCore):
             # nothing of the scene ("…, it's the light in here")
             return not self._of_scene(self._lp(clause, self.vocab))
         return any(t.pos in ("PRON", "NOUN", "NUM") for t in subject)
+
+    def _states_purpose(self, clause: str, m: Markers) -> bool:
+        """``clause`` says what something is for, and that is nothing of the scene ("the left
+        one is for fabric", "grey is for funerals", "that's the basket for grey and brown
+        threads"): a subject, a verb of ``reason_verbs``, then (after what it is) a ``purposes``
+        word and a phrase whose nouns are no names of the table's things. ("The box is for the apples" names
+        them: a request said as a rule, it stays.)"""
+        if _QUESTION_END.search(clause):
+            return False
+        tokens = self._lp(clause, self.vocab).sentence.tokens
+        verb = next((k for k, t in enumerate(tokens) if t.pos == "VERB"), None)
+        if verb is None or verb == 0 or tokens[verb].lemma not in m.reason_verbs:
+            return False
+        if any(t.text.lower() in m.addressee for t in tokens[:verb]):
+            return False
+        at = next(
+            (k for k in range(verb + 1, len(tokens)) if tokens[k].text.lower() in m.purposes), None
+        )
+        if at is None:
+            return False
+        nouns = [t.lemma for t in tokens[at + 1 :] if t.pos == "NOUN"]
+        return bool(nouns) and not any(n in self.vocab.names for n in nouns)
 
     def _asked_then_requested(self, text: str, m: Markers) -> str:
         """ "Do you see the second screw from the right? I'd like that one in the tray" ->

@@ -72,6 +72,7 @@ _KEYS = (
     "addressee",
     "reason_verbs",
     "answer_subjects",
+    "purposes",
     "habitual",
     "rest",
     "rest_not",
@@ -218,6 +219,9 @@ class Markers:
     #: a statement's subjects that point at the answer itself ("it's the one on the left",
     #: "they're all at the back"): such a statement names more of it, no reason beside it
     answer_subjects: tuple[str, ...] = ()
+    #: the words that say what something is for after its verb ("the left one's for
+    #: fabric"): said of nothing of the scene, a reason beside a request (``dialogue.asides``)
+    purposes: tuple[str, ...] = ()
     #: a statement with one of them says what is done as a rule ("It always goes in a
     #: basket."): a remark beside the request, whatever it names
     habitual: tuple[str, ...] = ()
@@ -454,6 +458,7 @@ def markers(lang: str) -> Markers:
         addressee=lists["addressee"],
         reason_verbs=lists["reason_verbs"],
         answer_subjects=lists["answer_subjects"],
+        purposes=lists["purposes"],
         habitual=lists["habitual"],
         rest=lists["rest"],
         rest_not=lists["rest_not"],
