@@ -25,6 +25,8 @@ from sortbot.reasoning.slots import about_destination
 
 #: Where a sentence ends (kept with the sentence before it).
 _SENTENCE_END = re.compile(r"(?<=[.!?;。！？；])\s*")
+#: The marks that end a sentence.
+_ENDS = ".!?;。！？；"
 #: Where a clause ends after a hedge: a pause or the end of a sentence.
 _CLAUSE_END = re.compile(r"\s*(?:\u2014|\u2013|--+|\s-\s|[,，;；.。!！?？])")
 #: A pause left over where an aside was cut out ("X — , Y", "X , .").
@@ -86,7 +88,7 @@ class Asides(SessionCore):
             return text
         rest = text
         for aside in asides:  # (what is kept keeps its own pauses: "the red — no, the pink one")
-            rest = rest.replace(aside, " ", 1)
+            rest = _cut(rest, aside)
         rest = _DANGLING.sub(r"\1", re.sub(r"\s+", " ", rest)).strip(" ,，\u2014\u2013-")
         if not m.spaced:
             rest = rest.replace(" ", "")
@@ -388,6 +390,19 @@ class Asides(SessionCore):
             cuts.append(at)
         runs = [head[a:b] for i, a in enumerate(cuts) for b in cuts[i + 1 :] if (a, b) != (0, at)]
         return sorted((r for r in runs if r.strip()), key=len, reverse=True)
+
+
+def _cut(text: str, aside: str) -> str:
+    """``text`` without ``aside``; a sentence the aside ended still ends where it was ("I
+    had it at breakfast, I'm sure. Where is …" -> "I had it at breakfast, . Where is …", the
+    pause then dropped), so the sentences around it stay apart."""
+    at = text.find(aside)
+    if at < 0:
+        return text
+    before = text[:at].rstrip(" ,，\u2014\u2013-")
+    ends = aside[-1:] in _ENDS and bool(before) and before[-1] not in _ENDS
+    mark = aside[-1] if ends else ""
+    return f"{text[:at]}{mark} {text[at + len(aside) :]}"
 
 
 def _names_something(said: Parse) -> bool:
