@@ -539,6 +539,10 @@ class Turns(Reading, CaseCycle):
                 desire = answer_place(desire, parse)
             retrieved = pending.retrieved
         else:
+            if pending is not None:
+                # "no green one? where's the silver one, then?": a thing said by its look
+                # alone is of the kind just talked about (a thimble, not silver scissors)
+                parse = one_for(parse, pending.desire.obj)
             desire, _ = replenish(Desire(topic="ask"), parse, (), self.vocab.containers)
             if desire.obj.empty and pending is not None and not pending.desire.obj.empty:
                 # "how many are there?" is about what we were just talking about.
