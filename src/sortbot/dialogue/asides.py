@@ -195,13 +195,30 @@ class Asides(SessionCore):
             at = 0
             opens = m.find(sentence, m.aside_joins) + m.find(sentence, m.aside_subjects)
             opens += m.find(sentence, m.own)  # "…, my eyes.", "…, my customer wants …"
-            for s, _ in sorted(opens):
+            opens += self._commands_after_pauses(sentence, m)  # "…, put the spools in …"
+            for s, _ in sorted(set(opens)):
                 before = sentence[:s].rstrip()
                 if before[-1:] in ",，\u2014\u2013-" and before[at:].strip(" ,，\u2014\u2013-"):
                     out.append(sentence[at:s].strip())
                     at = s
             out.append(sentence[at:].strip())
         return [p for p in out if p]
+
+    def _commands_after_pauses(self, sentence: str, m: Markers) -> list[tuple[int, int]]:
+        """Where a command opens after a comma ("The two big spools have my good silk on
+        them, put them …"): the clause after it opens with a sorting verb. Not after a
+        condition or what is to stay ("If the basket is empty, put …", "the black jar can
+        stay, put …"): those are part of the request."""
+        out = []
+        for pause in re.finditer(r",\s*", sentence):
+            before = sentence[: pause.start()]
+            if m.find(before, m.unhandled) or m.find(before, m.stays):
+                continue
+            said = self._lp(sentence[pause.end() :], self.vocab)
+            tokens = said.sentence.tokens
+            if said.sort_cue and tokens and tokens[0].pos == "VERB":
+                out.append((pause.end(), pause.end()))
+        return out
 
     def _is_aside(self, piece: str, m: Markers) -> bool:
         """A statement of something beside the task: a subject of its own (not "you") before
