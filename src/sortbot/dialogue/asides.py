@@ -305,8 +305,14 @@ class Asides(SessionCore):
         if not m.spaced or not m.reason_verbs:
             return text
         clauses = [c.group() for c in _CLAUSE.finditer(text)]
-        reason = self._states_reason if asked else self._states_purpose
-        kept = [c for c in clauses if not reason(c, m)]
+        if asked:
+            kept = [c for c in clauses if not self._states_reason(c, m)]
+        else:
+            kept = [
+                c
+                for c in clauses
+                if not (self._states_purpose(c, m) or self._echoed(c, "".join(clauses)))
+            ]
         if not kept or len(kept) == len(clauses):
             return text
         rest = "".join(kept).strip()
@@ -342,6 +348,20 @@ class Asides(SessionCore):
             # nothing of the scene ("…, it's the light in here")
             return not self._of_scene(self._lp(clause, self.vocab))
         return any(t.pos in ("PRON", "NOUN", "NUM") for t in subject)
+
+    def _echoed(self, clause: str, text: str) -> bool:
+        """``clause`` only says again values the rest of ``text`` said ("The red ribbon goes
+        in the white box; red and white, …"): its words are all modifiers ("red", "white")
+        and joins, each said before of the request's things, a comment on them, no more
+        things wanted."""
+        words = self._lp(clause, self.vocab).sentence.tokens
+        if not words or not all(t.pos in ("ADJ", "CONJ") for t in words):
+            return False
+        at = text.find(clause)
+        rest = text[:at] + " " + text[at + len(clause) :]
+        said = {t.lemma for t in self._lp(rest, self.vocab).sentence.tokens}
+        values = [t.lemma for t in words if t.pos == "ADJ"]
+        return bool(values) and all(v in said for v in values)
 
     def _states_purpose(self, clause: str, m: Markers) -> bool:
         """``clause`` says what something is for, and that is nothing of the scene ("the left
