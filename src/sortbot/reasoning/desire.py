@@ -103,6 +103,14 @@ def _landmark_anew(old: ObjectSpec, new: ObjectSpec) -> Landmark | None:
     return replace(old.near, relation=new.near.relation) if old.near is not None else None
 
 
+def _landmark_replaced(old: ObjectSpec, new: ObjectSpec) -> dict[str, object]:
+    """A landmark the scene has none of ("the basket at the back, by the window") tells no
+    place apart: a place said anew with none ("the one on the right") replaces it."""
+    near = old.near
+    lacking = near is not None and near.what.unknown_name is not None and not near.what.names
+    return {"near": None} if lacking and new.near is None else {}
+
+
 def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Change]) -> ObjectSpec:
     """Fill ``old`` from ``new``; a differing value replaces the old one and is recorded."""
     updates: dict[str, object] = {}
@@ -167,6 +175,7 @@ def merge_spec(old: ObjectSpec, new: ObjectSpec, prefix: Side, changes: list[Cha
                 Change(slots["location"], old.place_key or "", merged.place_key or "", "location")
             )
         updates.update(place)
+        updates.update(_landmark_replaced(old, new))  # "by the window" -> "on the right"
     if new.placed:
         updates["group"] = new.group  # the group a place is judged within is said with it
     elif new.color is not None or new.size is not None:
