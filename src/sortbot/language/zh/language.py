@@ -712,17 +712,17 @@ class ChineseLanguage:
             and t.lemma not in lists.stopwords
             for t, lab in (self._live(rest, vocab) if located else live)
         ) or any(m.unknown_name for m in (p.obj, p.dest))
-        placed = (
+        placed = L.PUT in kinds and (
             any(
                 kind in (L.PUT, L.TO) and any(t.pos == "NOUN" for t, _ in live[k + 1 :])
                 for k, kind in enumerate(kinds)
                 if kind is L.TO or live[k][1].dest
             )
-            and L.PUT in kinds
+            or bool(p.dest.unknown_name)  # (放篮子: the basket the scene lacks is said back)
         )
         negated = any(
-            kind in (L.CORR, L.NO, L.ANY)
-            or (kind is L.NEG and not (k and self._no_request_before(live[k - 1][0], vocab)))
+            kind in (L.CORR, L.ANY)
+            or (kind in (L.NO, L.NEG) and not (k and self._no_request_before(live[k - 1][0], vocab)))
             for k, kind in enumerate(kinds)
         )  # (拿不稳, 剪不动: what cannot be done; 手脚不灵便: how the speaker is)
         keeps = (negated and not told) or any(w in clause for w in lists.story_kept)
