@@ -61,6 +61,7 @@ class _Phrase:
     epoch: int = 0  # self-repairs before the phrase (黄色的车——哦不，蓝色的车): later ones win
     group: bool = False  # 两个橙子里: the group a partitive picks from (its count is the group's)
     pick: bool = False  # 两个橙子里|近一点的那个: the one picked from the group before it
+    topic: bool = False  # 两个红线团，比较小的那个…: a counted clause alone, the group picked from
     other: bool = False  # 另一根香蕉, 另外那个: not the one meant so far
     most: bool = False  # a size superlative (最大的): one object
     also: bool = False  # 绿的那个也要: one more of those meant, not a narrowing
@@ -1064,6 +1065,9 @@ class _Chunker:
         if cur is not None and phrases and not cur.post and _picks_among(phrases[-1], cur):
             phrases[-1].group = True  # 棕色的里头|中间那只: the brown ones, the middle one
         picked = cur is not None and bool(phrases) and phrases[-1].group and not cur.post
+        if picked and cur is not None and phrases[-1].topic:
+            # 三粒绿纽扣，中间那粒…: only a description with no noun of its own picks from it
+            picked = cur.ref is None and cur.ctx not in ("put", "dest") and bool(cur.attrs)
         if cur is not None and self.other:
             cur.other, self.other = True, False
         if cur is not None and cur.pointed and cur.ref is not None and cur.ref.kind == "name":
@@ -1112,7 +1116,10 @@ class _Chunker:
         if k is not L.PUNCT:
             self.clause.append((i, k))
             return
-        if self.cur is None and self.phrases and not self._only_a_group():
+        topic = self._counted_alone()
+        if topic is not None:
+            topic.group = topic.topic = True
+        elif self.cur is None and self.phrases and not self._only_a_group():
             self.phrases[-1].group = False  # a partitive picks within its clause
         retracting = _retraction([c for _, c in self.clause])
         if retracting and self.phrases:
@@ -1122,6 +1129,22 @@ class _Chunker:
         if _pause(t.text) or retracting:
             self.epoch += 1  # 黄色的车——哦不，蓝色的车: what follows replaces what came before
         self.clause = []
+
+    def _counted_alone(self) -> _Phrase | None:
+        """The phrase of a clause that is only a counted noun phrase of the scene's things (三粒
+        绿纽扣，…; 两个红线团，…): it sorts, asks and places nothing, so a description in the
+        next clause (中间那粒, 比较小的那个) picks from it, and its count is the group's."""
+        said = {k for _, k in self.clause}
+        if not said or not said <= {L.NUM, L.MW, L.WORD, L.DE, L.DEM, L.DEG}:
+            return None
+        alone = [self.cur] if self.cur is not None and not self.phrases else self.phrases
+        if len(alone) != 1 or alone[0] is None:
+            return None
+        ph = alone[0]
+        ref = ph.ref
+        named = ref is not None and ref.kind == "name" and bool(ref.names)
+        counted = isinstance(ph.qty, int) and ph.qty > 1
+        return ph if counted and named and not ph.post else None
 
     def _only_a_group(self) -> bool:
         """The clause is a partitive group alone (两个红的订书机里头，近一点的那个…): it sorts,
