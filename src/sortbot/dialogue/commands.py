@@ -184,13 +184,28 @@ class Commands(CountedKinds):
             return text
         return f"{rest.rstrip(' .!')}, {clause}"
 
+    def _left_out_after(self, piece: str, at: int, m: Markers) -> bool:
+        """The clause of ``piece`` that holds ``at`` ends with a marker said after what it
+        leaves out (剪刀跟针插都不要动), with nothing in it that says where things go."""
+        if m.spaced:
+            return False
+        end = next((p.start() for p in PUNCTUATION.finditer(piece, at)), len(piece))
+        start = max((p.end() for p in PUNCTUATION.finditer(piece, 0, at)), default=0)
+        clause = piece[start:end].rstrip(" !！吧了啊")
+        marker = next((w for w in m.except_after if clause.endswith(w)), None)
+        if marker is None:
+            return False
+        said = self._lp(clause.removesuffix(marker), self.vocab)
+        return said.dest.empty or said.dest == said.obj
+
     def _joins_left_out(self, piece: str, at: int, m: Markers) -> bool:
         """The "and" at ``at`` joins what an exclusion leaves out ("all the cones except the
         yellow and blue ones", "everything but the kneepad and the puck"): an exclusion marker
         comes before it with nothing between them that says where things go; or the "and"
-        opens the exclusion itself ("..., and keep the blue one")."""
+        opens the exclusion itself ("..., and keep the blue one"); or, in Chinese, the clause it
+        is in ends with a marker said after what it leaves out (剪刀跟针插都不要动: both)."""
         found = exclusion_markers(piece, m)
-        if any(s == at for s, _ in found):
+        if any(s == at for s, _ in found) or self._left_out_after(piece, at, m):
             return True
         marks = [e for s, e in found if e <= at]
         if not marks:

@@ -714,12 +714,15 @@ def _left_out_before(
 PUNCTUATION = re.compile(r"[,，;；。.!！?？:：]")
 
 
-def left_out_after(text: str, m: Markers) -> Exclusion | None:
+def left_out_after(text: str, m: Markers, kept_for: bool = False) -> Exclusion | None:
     """红苹果都放右边，中间那个不要 / 大的除外，其他都放左边: one clause that ends with a marker
-    said after what it leaves out; the other clauses are what is wanted.
+    said after what it leaves out; the other clauses are what is wanted. ``kept_for``: the
+    marker may be followed by what the thing is kept for (黑的那粒我留着自己钉).
 
     >>> left_out_after("红苹果都放右边，中间那个不要", markers("zh"))
     Exclusion(main='红苹果都放右边', excluded='中间那个')
+    >>> left_out_after("扣子都放左边，黑的那粒我留着自己钉", markers("zh"), kept_for=True)
+    Exclusion(main='扣子都放左边', excluded='黑的那粒我')
     """
     if m.spaced or not m.except_after:
         return None
@@ -729,6 +732,9 @@ def left_out_after(text: str, m: Markers) -> Exclusion | None:
     for k, clause in enumerate(clauses):
         bare = clause.rstrip(" !！吧了啊")
         for marker in m.except_after:
+            at = bare.find(marker) if kept_for else -1
+            if at > 0:
+                bare = bare[: at + len(marker)]
             head = bare.removesuffix(marker).removesuffix("就").strip()
             if bare.endswith(marker) and head:
                 rest = [c for j, c in enumerate(clauses) if j != k]

@@ -503,11 +503,13 @@ class Reading(Asides, Remainder):
             spec = self._left_out(ex.excluded, main, text, m)
         if spec.empty:
             return replace(main, unknown=(*main.unknown, ex.excluded))
-        if not exclusion_markers(text, m) and self._whole_kind(spec, main.obj, ex.main):
+        parts = (replace(spec, besides=()), *spec.besides)  # (剪刀跟针插都不要动: each)
+        rest = main.obj.named - frozenset().union(*(part.named for part in parts))
+        whole = all(self._whole_kind(part, main.obj, ex.main) for part in parts)
+        if not exclusion_markers(text, m) and whole and rest:
             # 把花瓶和杯子都放进盒子，花瓶不要了: a kind the request named, taken back, is no
             # "all but the vases"; of a request that named only other kinds (把杯子放进盒子，
             # 花瓶不要了) it leaves out nothing, and the number stays what was said
-            rest = main.obj.named - spec.named
             if rest == main.obj.named:
                 return main
             name = main.obj.name if main.obj.name in rest else min(rest)
@@ -606,12 +608,19 @@ class Reading(Asides, Remainder):
         said_of = obj if obj.named else replace(obj, name=min(kind), names=kind)
         return dest if sum_expobj(inside, without_location(said_of), self.belief.things) else None
 
+    def _puts(self, said: str) -> bool:
+        """``said`` sorts a thing to a place (放去右边的盒子给她留着): a marker after it says
+        what the thing is put there for, it leaves nothing out."""
+        parse = self._lp(said, self.vocab)
+        return parse.sort_cue and not parse.dest.empty
+
     def _exclusion(self, text: str, m: Markers) -> Exclusion | None:
         """The reading of an exclusion whose left-out part is one phrase with no destination
         and whose main part keeps the destination, the longest such first."""
         if not exclusion_markers(text, m):
             # 中间那个不要: what is left out is said before the marker (or nothing is)
-            return split_exclusion(text, m) if m.says(text, m.except_after) else None
+            ex = split_exclusion(text, m) if m.says(text, m.except_after) else None
+            return None if ex is None or self._puts(ex.excluded) else ex
         text = self._without_restated(text, m)
         verbs = frozenset(
             t.text.lower() for t in self.language.analyse(text).tokens if t.pos == "VERB"
@@ -652,9 +661,9 @@ class Reading(Asides, Remainder):
 
     def _without_restated(self, text: str, m: Markers) -> str:
         """``text`` without a clause that leaves out again what its exclusion left out (除了黑色
-        的以外，螺帽都放到桶里，黑色的先留着: the black ones, said twice); a clause that leaves
-        out something else stays."""
-        again = left_out_after(text, m)
+        的以外，螺帽都放到桶里，黑色的先留着: the black ones, said twice; 黑的那粒我留着自己钉,
+        with what for); a clause that leaves out something else stays."""
+        again = left_out_after(text, m, kept_for=True)
         first = split_exclusion(again.main, m) if again is not None else None
         if again is None or first is None or not exclusion_markers(again.main, m):
             return text
