@@ -327,7 +327,8 @@ def _rejected_parts(labels: list[Label], texts: Sequence[str], lists: WordLists)
 def _kept_parts(labels: list[Label], texts: Sequence[str], lists: WordLists) -> list[Label]:
     """盒子没错，要黄色那把 / 盒子放对了: a clause that names a part of the proposal and ends by
     saying it is right keeps that part as it was; its words name nothing new (they are no
-    destination said again, to be asked about when two boxes fit)."""
+    destination said again, to be asked about when two boxes fit). Said right only instead
+    (放进碗里面才对, 蓝的才是对的), what it names is the correction, read as said."""
     out = list(labels)
     start = 0
     for end in [*(i for i, lab in enumerate(labels) if lab.label is L.PUNCT), len(labels)]:
@@ -341,7 +342,11 @@ def _kept_parts(labels: list[Label], texts: Sequence[str], lists: WordLists) -> 
             texts[last] in lists.part_right
             or any(texts[last].endswith(w) for w in lists.well_done if len(texts[last]) > len(w))
         )
-        if right and words and not any(labels[i].negated for i in range(start, end)):
+        instead = [k for k in closing[-4:] if k != last and texts[k] in lists.right_instead]
+        if right and instead:
+            for k in range(instead[0], end):  # (才是对的: the verdict, no thing called 是对的)
+                out[k] = Label(L.FUNC)
+        elif right and words and not any(labels[i].negated for i in range(start, end)):
             for i in range(start, end):
                 out[i] = Label(L.FUNC)
         start = end + 1

@@ -1542,9 +1542,9 @@ def _any_one(tokens: Sequence[Token], labels: Sequence[Label], lists: WordLists)
 
 
 def _retraction(clause: Sequence[L]) -> bool:
-    """A clause that only takes back what came before: 哦不, 不对, 不是."""
-    return any(k in (L.NEG, L.NO) for k in clause) and all(
-        k in (L.NEG, L.NO, L.QUAL, L.FUNC) for k in clause
+    """A clause that only takes back what came before: 哦不, 不对, 不是, 哎呀说错了."""
+    return any(k in (L.NEG, L.NO, L.CORR) for k in clause) and all(
+        k in (L.NEG, L.NO, L.CORR, L.QUAL, L.FUNC) for k in clause
     )
 
 

@@ -75,6 +75,7 @@ class WordLists:
     misdone: frozenset[str]
     well_done: frozenset[str]
     part_right: frozenset[str]  # 盒子没错: the part named is right, nothing new about it
+    right_instead: frozenset[str]  # 放进碗里才对: before part_right, the right one instead
     judged_verbs: frozenset[str]  # 搞错了, 讲错了: verbs of doing or saying a verdict follows
     #: 整, 弄: placing verbs of any doing, placing only where a container or a place follows
     do_verbs: frozenset[str]
@@ -164,7 +165,7 @@ class WordLists:
 #: wondering: 不 | 知道, whose 不 alone is still a no).
 _NOT_WORDS = frozenset(
     {"pick_senses", "put_senses", "counting_measures", "judged_verbs", "misdone", "well_done",
-     "wondering", "story_kept"}
+     "wondering", "story_kept", "right_instead"}
 )  # fmt: skip
 
 
