@@ -701,10 +701,11 @@ class ChineseLanguage:
         located = bool(places or marks)
         p = self._parse(rest, vocab)
         kinds = [lab.label for _, lab in live]
-        told = self._told(live)
         scene = bool(p.obj.names or p.dest.names) or any(
             lab.label is L.WORD and self._names_thing(t.lemma, vocab, t.pos) for t, lab in live
         )
+        cue = bool(p.sort_cue or p.interrogative is not None or p.correction or p.any_choice)
+        told = self._told(live) or (not (scene and cue) and self._minded(clause))
         foreign = any(
             lab.label is L.WORD
             and t.pos == "NOUN"
@@ -722,11 +723,12 @@ class ChineseLanguage:
         )
         negated = any(
             kind in (L.CORR, L.ANY)
-            or (kind in (L.NO, L.NEG) and not (k and self._no_request_before(live[k - 1][0], vocab)))
+            or (
+                kind in (L.NO, L.NEG) and not (k and self._no_request_before(live[k - 1][0], vocab))
+            )
             for k, kind in enumerate(kinds)
         )  # (拿不稳, 剪不动: what cannot be done; 手脚不灵便: how the speaker is)
         keeps = (negated and not told) or any(w in clause for w in lists.story_kept)
-        cue = bool(p.sort_cue or p.interrogative is not None or p.correction or p.any_choice)
         said_first = clause[: len(clause) - len(rest)] if located and clause.endswith(rest) else ""
         rest_lead, whole = self._lead(rest, self._live(rest, vocab), vocab, bool(said_first))
         lead = said_first + rest_lead if said_first else self._lead(clause, live, vocab)[0]
@@ -744,6 +746,15 @@ class ChineseLanguage:
             object_said=not p.obj.empty or located or (p.interrogative is not None and scene),
             lead=lead,
         )
+
+    def _minded(self, clause: str) -> bool:
+        """The speaker opens the clause with what they know, forget or remember (我都不懂放哪里了,
+        我忘了放哪了, 我记得碗是红的): of a clause that names nothing on the table, or neither
+        sorts nor asks, the state of mind they speak in, no request (我不知道红扣子在哪里？
+        asks)."""
+        lists = self.lists
+        opens = clause.lstrip().startswith(tuple(lists.first_person))
+        return opens and any(w in clause for w in lists.story_minded)
 
     def _told(self, live: list[tuple[Token, Label]]) -> bool:
         """The clause tells someone's doing, no request: a person (他, 阿姐, 我妹妹) before its

@@ -100,6 +100,8 @@ class WordLists:
     story_past: frozenset[str]
     #: one's own doing (红的我要自己用): a story, no request
     story_own: frozenset[str]
+    #: the speaker's mind (我都不懂放哪里了, 我记得碗是红的): a story clause, no request
+    story_minded: frozenset[str]
     #: words that keep a story clause in the request (除了, 还是, 留): they change the meaning
     story_kept: frozenset[str]
     #: regional words (啥子, 没得) and words of the online register (木有, 肿么) -> the
@@ -165,7 +167,7 @@ class WordLists:
 #: wondering: 不 | 知道, whose 不 alone is still a no).
 _NOT_WORDS = frozenset(
     {"pick_senses", "put_senses", "counting_measures", "judged_verbs", "misdone", "well_done",
-     "wondering", "story_kept", "right_instead"}
+     "wondering", "story_kept", "story_minded", "right_instead"}
 )  # fmt: skip
 
 
