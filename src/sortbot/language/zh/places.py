@@ -118,7 +118,7 @@ def counts_from(text: str) -> bool:
     >>> counts_from("从右边数"), counts_from("左边数起"), counts_from("放右边")
     (True, True, False)
     """
-    return _COUNTED_AFTER.fullmatch(text.strip()) is not None
+    return _COUNTED_AFTER.fullmatch(text.strip(" ，,")) is not None
 
 
 def read_places(text: str) -> tuple[str, tuple[ZhPlace, ...]]:
