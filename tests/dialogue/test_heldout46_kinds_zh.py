@@ -1,0 +1,46 @@
+"""Kinds of heldout46 (a Northeastern speaker typing with a pinyin IME), Chinese: a camera's
+gear on an English-valued table is called by its everyday Chinese name (相机带 a strap, 镜头盖
+a cap, 镜头 a lens). Scene and sentences of our own."""
+
+from __future__ import annotations
+
+import pytest
+
+from sortbot.scene import SemanticMap, parse_map
+from tests.dialogue.conftest import SessionFactory, confirmed, talk
+
+#: A camera bag of our own: 1 a black strap, 2 a white cap, 3 a black cap, 4 a silver lens,
+#: 5-6 blue cards; a green tray (7, left), an orange box (8, right).
+_BAG = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="strap" color="black" shape="box" x="0.35" y="0.20" z="0.64" size="0.18"/>
+  <object id="2" name="cap" color="white" shape="cylinder" x="0.35" y="0.00" z="0.63" size="0.05"/>
+  <object id="3" name="cap" color="black" shape="cylinder" x="0.35" y="-0.18" z="0.63" size="0.05"/>
+  <object id="4" name="lens" color="silver" shape="cylinder" x="0.55" y="0.15" z="0.67" size="0.09"/>
+  <object id="5" name="card" color="blue" shape="box" x="0.55" y="-0.05" z="0.63" size="0.04"/>
+  <object id="6" name="card" color="blue" shape="box" x="0.60" y="-0.20" z="0.63" size="0.04"/>
+  <object id="7" name="tray" color="green" shape="box" x="0.40" y="0.46" z="0.65" size="0.28"/>
+  <object id="8" name="box" color="orange" shape="box" x="0.40" y="-0.46" z="0.65" size="0.26"/>
+</semantic_map>
+"""  # fmt: skip
+TRAY, BOX = 7, 8
+
+
+@pytest.fixture(scope="module")
+def bag() -> SemanticMap:
+    return parse_map(_BAG)
+
+
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("黑相机带放绿托盘里", {1}, TRAY),
+        ("把白镜头盖放进橙盒子", {2}, BOX),
+        ("黑色的镜头盖放托盘里", {3}, TRAY),
+        ("银镜头放盒子里", {4}, BOX),
+    ],
+)
+def test_camera_gear_is_found_by_its_chinese_name(
+    session_zh: SessionFactory, bag: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    confirmed(talk(session_zh, say, scene=bag), moved, to)
