@@ -1,6 +1,7 @@
 """Kinds of heldout46 (a Northeastern speaker typing with a pinyin IME), Chinese: a camera's
 gear on an English-valued table is called by its everyday Chinese name (相机带 a strap, 镜头盖
-a cap, 镜头 a lens). Scene and sentences of our own."""
+a cap, 镜头 a lens), and the Northeastern where-word 哪嘎达 asks where things are. Scene and
+sentences of our own."""
 
 from __future__ import annotations
 
@@ -44,3 +45,12 @@ def test_camera_gear_is_found_by_its_chinese_name(
     session_zh: SessionFactory, bag: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
     confirmed(talk(session_zh, say, scene=bag), moved, to)
+
+
+@pytest.mark.parametrize("say", ["蓝卡片都在哪嘎达", "那俩蓝卡片都搁哪旮旯呢"])
+def test_northeastern_where_word_asks_where(
+    session_zh: SessionFactory, bag: SemanticMap, say: str
+) -> None:
+    (reply,) = talk(session_zh, say, scene=bag)
+    assert reply.act == "inform" and "右" in reply.text, (reply.act, reply.text)
+    assert "嘎达" not in reply.text and "旮旯" not in reply.text, reply.text
