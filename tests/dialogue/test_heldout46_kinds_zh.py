@@ -54,3 +54,34 @@ def test_northeastern_where_word_asks_where(
     (reply,) = talk(session_zh, say, scene=bag)
     assert reply.act == "inform" and "右" in reply.text, (reply.act, reply.text)
     assert "嘎达" not in reply.text and "旮旯" not in reply.text, reply.text
+
+
+#: A print shop's counter of our own, Chinese-valued: 1 a red memory card (存储卡), 2 a black
+#: photo frame (相框); a white basket (3, left), a grey box (4, right).
+_COUNTER = """<?xml version="1.0" encoding="utf-8"?>
+<semantic_map frame="robot">
+  <object id="1" name="存储卡" color="红色" shape="箱形" x="0.40" y="0.10" z="0.63" size="0.04"/>
+  <object id="2" name="相框" color="黑色" shape="箱形" x="0.55" y="-0.10" z="0.67" size="0.16"/>
+  <object id="3" name="篮子" color="白色" shape="箱形" x="0.40" y="0.46" z="0.65" size="0.28"/>
+  <object id="4" name="盒子" color="灰色" shape="箱形" x="0.40" y="-0.46" z="0.65" size="0.26"/>
+</semantic_map>
+"""  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def counter() -> SemanticMap:
+    return parse_map(_COUNTER)
+
+
+@pytest.mark.parametrize(
+    ("say", "moved", "to"),
+    [
+        ("红存贮卡搁盒子里", {1}, 4),
+        ("把那个黑像框放篮子里", {2}, 3),
+        ("黑镜框放进灰盒子", {2}, 4),
+    ],
+)
+def test_a_variant_spelling_of_a_name_finds_the_thing(
+    session_zh: SessionFactory, counter: SemanticMap, say: str, moved: set[int], to: int
+) -> None:
+    confirmed(talk(session_zh, say, scene=counter), moved, to)
