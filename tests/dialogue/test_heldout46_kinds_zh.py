@@ -85,3 +85,13 @@ def test_a_variant_spelling_of_a_name_finds_the_thing(
     session_zh: SessionFactory, counter: SemanticMap, say: str, moved: set[int], to: int
 ) -> None:
     confirmed(talk(session_zh, say, scene=counter), moved, to)
+
+
+@pytest.mark.parametrize("answer", ["整俩", "弄俩", "整仨"])
+def test_a_northern_verb_and_a_bare_count_answers_how_many(
+    session_zh: SessionFactory, bag: SemanticMap, answer: str
+) -> None:
+    """整俩 "get two": jieba keeps the verb and the count as one word, which names nothing."""
+    asked, answered = talk(session_zh, "黑镜头盖", answer, scene=bag)
+    assert asked.act == "ask", asked.text
+    assert "还需要知道" not in answered.text and "几个" not in answered.text, answered.text

@@ -381,6 +381,13 @@ class Tagger:
         own = self._overrides.get(word.lower())
         return own is None and any(c in _ACTION_CLASSES for c in self._cilin.classes(word))
 
+    def _verb_and_count(self, head: str, rest: str) -> bool:
+        """``head`` is a sorting verb of ours (pick, put or do) and ``rest`` a bare count
+        (俩, 仨, 两): jieba's dictionary word of the two is no word of ours."""
+        lists = self._lists
+        verbs = lists.pick_verbs | lists.put_verbs | lists.do_verbs
+        return bool(rest) and head in verbs and isinstance(read_quantity(rest, ()), int)
+
     def _split_guesses(
         self, words: Iterable[tuple[str, str | None]]
     ) -> Iterable[tuple[str, str | None]]:
@@ -407,6 +414,10 @@ class Tagger:
                 yield head, "d"
                 yield verb, "v"
                 yield from self._segmenter.cut(word[1 + len(verb) :])
+                continue
+            if word not in self._tags and self._verb_and_count(head, rest):
+                yield head, "v"  # 整俩, 整仨: northern 整 "get" and a count, jieba's one word
+                yield rest, "m"
                 continue
             if word not in self._tags and self._glued(head, rest):
                 yield head, self._tags.get(head)  # 那大, 这辆, 支笔: two words jieba joined
