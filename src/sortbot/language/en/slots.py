@@ -92,7 +92,14 @@ def assign(
     )
     # "put the white sock on the left somewhere": an open destination said after the place
     # ("somewhere", "anywhere") leaves that place to the object
-    open_at = max((k for k, w in enumerate(ws) if w.norm in words.open_places), default=None)
+    norms = tuple(w.norm for w in ws)
+    asides = {k for m in words.qualifiers_anywhere.find(norms) for k in range(m.start, m.end)}
+    open_at = max(
+        (k for k, w in enumerate(ws) if w.norm in words.open_places and k not in asides),
+        default=None,
+    )  # ("right away" is said of the time, not the place)
+    if put_at is not None and put_at + 1 < len(ws) and ws[put_at + 1].norm in words.open_places:
+        open_at = len(ws)  # "put away the film on the left": the verb's own open destination
     pauses = frozenset(k for k, w in enumerate(ws) if w.punct)
     chunks = _attach_places(chunks, vocab, names, put_at, open_at, pauses)
     resolved = [_resolve(c, vocab, names) for c in chunks]
