@@ -336,7 +336,7 @@ def _tag(
         if "locations" in kinds and ptag == "DET" and _points_back(nxt, after, words):
             return "NOUN"  # "the yellow tag on the left put it …": no "left put" to modify
         return "ADJ"
-    if "names" in kinds or "categories" in kinds:
+    if ("names" in kinds or "categories" in kinds) and not _verb_opening(info, ptag, nxt):
         return "NOUN"
     participle = norm.endswith("ing") and "v" in info.lemmas
     if participle and ptag == "NUM" and (nxt is None or nxt.closed & {"ADP", "ADV", "DET"}):
@@ -439,6 +439,14 @@ def _points_back(verb: Info | None, nxt: Info | None, words: EnglishWords) -> bo
         return False
     going = verb.lemmas.get("v")
     return going is not None and (going in words.sort_verbs or going in words.put_verbs)
+
+
+def _verb_opening(info: Info, ptag: Pos | None, nxt: Info | None) -> bool:
+    """A thing's name that is also a verb opens its clause right before an article or
+    another determiner: the command's verb ("scrap the blue one", "tape the box"), no
+    thing ("the pink scrap", "scrap in the box")."""
+    clause_start = ptag is None or ptag in _CLAUSE_OPENERS
+    return clause_start and "v" in info.lemmas and nxt is not None and "DET" in nxt.closed
 
 
 def _rank_next(nxt: Info | None, after: Info | None, words: EnglishWords) -> bool:
