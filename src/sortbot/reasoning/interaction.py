@@ -329,9 +329,20 @@ def _absent_place(belief: Belief, desire: Desire) -> Assessment | None:
         return None
     if not place.unknown_name and match_destination(belief, place).fitting:
         return None
+    if not place.unknown_name and _kind_there(belief, place):
+        return None  # "in the blue box" where the box is brown: which one is asked
     return Assessment(
         "inform", "inform_count_no_place", (), desire, fitting=belief.containers, count=0
     )
+
+
+def _kind_there(belief: Belief, place: ObjectSpec) -> bool:
+    """The one container of the kind said stands there, only not of the colour or size said
+    ("the blue box" where the one box is brown): a slip of the word that tells it apart, not
+    a kind the table lacks (of several boxes, none white, "the white box" is none of them)."""
+    if not (place.name or place.names) or not (place.color or place.size):
+        return False
+    return len(match_destination(belief, replace(place, color=None, size=None)).fitting) == 1
 
 
 def assess_ask(belief: Belief, desire: Desire) -> Assessment:
